@@ -1,0 +1,326 @@
+"""Loop closures on Pinocchio 4.1's constraint API, and the proximal closure solver.
+
+This is the one module that talks to Pinocchio's constraint classes; the rest of
+rsrkit sees :class:`LoopClosure`, :class:`JointCoupling` and :class:`LoopSolver`.
+
+Pinocchio 4.1 quirks absorbed here (DESIGN.md section 3):
+- constraint models are wrapped in ``pin.ConstraintModel`` and passed as
+  ``pin.StdVec_ConstraintModel`` / ``StdVec_ConstraintData`` (a plain list given to
+  ``ConstraintCholeskyDecomposition.compute`` aborts the interpreter);
+- the residual of a loop is ``constraint_position_error`` of the extracted data (frame
+  B seen from frame A: 3 rows for a point anchor, 6 for a frame anchor) after
+  ``calc``, and ``jacobian`` is + d residual / dq;
+- mimic joints cannot be used with constraints, so couplings are linear joint-space
+  rows handled here (:class:`JointCoupling`), with the model loaded ``mimic=False``.
+
+The solver is the proximal (augmented-Lagrangian) iteration of Carpentier et al.
+(RSS 2021) used by Pinocchio for inverse geometry: at each step
+``ConstraintCholeskyDecomposition`` factors [[-mu I, J], [J^T, M]] with a metric M
+(small rho on free joints, a large weight on held joints) and solves for the step and
+the multipliers; held joints are then projected back onto their values, and coupling
+rows are enforced exactly through a Schur complement on the same factorisation.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from .errors import ModelFormatError
+
+#: Loop type -> Pinocchio 4.1 constraint class.
+CONSTRAINT_CLASSES = {
+    "3d": pin.PointAnchorConstraintModel,
+    "6d": pin.FrameAnchorConstraintModel,
+}
+ROWS = {"3d": 3, "6d": 6}
+
+
+@dataclass(frozen=True)
+class LoopClosure:
+    """One loop: frame B (on one branch) brought onto frame A (on the other).
+
+    Attributes:
+        frame_a, frame_b: frame names in the model.
+        type: "3d" (the frame origins coincide: a spherical joint) or "6d" (the frames
+            coincide: a rigid weld).
+        joint_a, joint_b: parent joint ids of the frames.
+        placement_a, placement_b: frame placements in their parent joint frames.
+    """
+
+    frame_a: str
+    frame_b: str
+    type: str
+    joint_a: int
+    joint_b: int
+    placement_a: pin.SE3
+    placement_b: pin.SE3
+
+    @property
+    def rows(self) -> int:
+        """Number of scalar constraint equations (3 or 6)."""
+        return ROWS[self.type]
+
+    @property
+    def name(self) -> str:
+        return f"{self.frame_a}-{self.frame_b}"
+
+
+@dataclass(frozen=True)
+class JointCoupling:
+    """A linear joint-space constraint q_follower = multiplier q_leader + offset.
+
+    This is what a URDF ``<mimic>`` tag means; rsrkit keeps it as a constraint row
+    rather than a Pinocchio mimic joint (unusable with constraints in 4.1).
+    """
+
+    follower: str
+    leader: str
+    multiplier: float
+    offset: float
+    follower_q: int
+    follower_v: int
+    leader_q: int
+    leader_v: int
+
+    def residual(self, q: np.ndarray) -> float:
+        """q_f - m q_l - offset [rad or m]."""
+        return float(q[self.follower_q] - self.multiplier * q[self.leader_q] - self.offset)
+
+
+def make_loop_closures(
+    model: pin.Model, pairs: Sequence[tuple[str, str]], types: Sequence[str], source: str
+) -> tuple[LoopClosure, ...]:
+    """LoopClosure objects for frame-name pairs; a missing frame raises ModelFormatError."""
+    out = []
+    for (a, b), kind in zip(pairs, types, strict=True):
+        if kind not in CONSTRAINT_CLASSES:
+            raise ModelFormatError(
+                f"{source}: loop {a}-{b} has type {kind!r}; valid: {', '.join(CONSTRAINT_CLASSES)}"
+            )
+        for name in (a, b):
+            if not model.existFrame(name):
+                raise ModelFormatError(
+                    f"{source}: loop frame {name!r} does not exist in the URDF; frames with "
+                    f"'closedloop' in their name: {_similar_frames(model)}"
+                )
+        fa = model.frames[model.getFrameId(a)]
+        fb = model.frames[model.getFrameId(b)]
+        if fa.parentJoint == fb.parentJoint:
+            raise ModelFormatError(
+                f"{source}: loop {a}-{b} joins two frames of the same body (joint "
+                f"{model.names[fa.parentJoint]!r}); a loop must join two branches"
+            )
+        out.append(
+            LoopClosure(
+                a, b, kind, fa.parentJoint, fb.parentJoint, fa.placement.copy(), fb.placement.copy()
+            )
+        )
+    return tuple(out)
+
+
+def _similar_frames(model: pin.Model) -> list[str]:
+    names = sorted({f.name for f in model.frames if "closedloop" in f.name})
+    return names or ["(none)"]
+
+
+def constraint_models(
+    model: pin.Model, closures: Sequence[LoopClosure]
+) -> pin.StdVec_ConstraintModel:
+    """The Pinocchio 4.1 constraint models of the loops (point or frame anchors)."""
+    models = pin.StdVec_ConstraintModel()
+    for c in closures:
+        cls = CONSTRAINT_CLASSES[c.type]
+        cm = pin.ConstraintModel(cls(model, c.joint_a, c.placement_a, c.joint_b, c.placement_b))
+        models.append(cm)
+    return models
+
+
+@dataclass(frozen=True)
+class ClosureResult:
+    """Outcome of a closure solve.
+
+    Attributes:
+        q: configuration (nq) at the end of the solve.
+        residual: largest loop or coupling error [m for 3d rows; m or rad for 6d].
+        iterations: Newton (proximal) iterations done.
+        converged: residual <= the requested tolerance.
+    """
+
+    q: np.ndarray
+    residual: float
+    iterations: int
+    converged: bool
+
+
+class LoopSolver:
+    """Residuals, Jacobians and the proximal solve of a model's loops and couplings.
+
+    Holds Pinocchio's data and constraint workspaces for one model; not thread-safe.
+    """
+
+    #: Metric on free joints, weight on held joints, proximal parameter (see module doc).
+    RHO = 1e-3
+    HELD_WEIGHT = 1e8
+    MU = 1e-8
+
+    def __init__(
+        self,
+        model: pin.Model,
+        closures: Sequence[LoopClosure],
+        couplings: Sequence[JointCoupling] = (),
+    ):
+        self.model = model
+        self.data = model.createData()
+        self.closures = tuple(closures)
+        self.couplings = tuple(couplings)
+        self.constraint_models = constraint_models(model, self.closures)
+        self.constraint_datas = pin.StdVec_ConstraintData()
+        for cm in self.constraint_models:
+            self.constraint_datas.append(cm.createData())
+        self._errors = [cd.extract() for cd in self.constraint_datas]
+        self.loop_rows = sum(c.rows for c in self.closures)
+        self._kkt = (
+            pin.ConstraintCholeskyDecomposition(
+                model, self.data, self.constraint_models, self.constraint_datas
+            )
+            if self.closures
+            else None
+        )
+        nv = model.nv
+        self.coupling_matrix = np.zeros((len(self.couplings), nv))
+        for k, c in enumerate(self.couplings):
+            self.coupling_matrix[k, c.follower_v] += 1.0
+            self.coupling_matrix[k, c.leader_v] -= c.multiplier
+
+    # -- residuals and Jacobians -------------------------------------------------------
+    def loop_residual(self, q: np.ndarray) -> np.ndarray:
+        """Stacked loop errors at q (frame B seen from frame A), ``loop_rows`` entries."""
+        pin.forwardKinematics(self.model, self.data, q)
+        return self._loop_errors()
+
+    def _loop_errors(self) -> np.ndarray:
+        for cm, cd in zip(self.constraint_models, self.constraint_datas, strict=True):
+            cm.calc(self.model, self.data, cd)
+        if not self._errors:
+            return np.zeros(0)
+        return np.concatenate([e.constraint_position_error for e in self._errors])
+
+    def coupling_residual(self, q: np.ndarray) -> np.ndarray:
+        """q_f - m q_l - offset for each coupling."""
+        return np.array([c.residual(q) for c in self.couplings])
+
+    def loop_jacobian(self, q: np.ndarray) -> np.ndarray:
+        """d(loop residual)/dq, shape (loop_rows, nv), with dq in Pinocchio's tangent space."""
+        pin.computeJointJacobians(self.model, self.data, q)
+        self._loop_errors()
+        if not self.closures:
+            return np.zeros((0, self.model.nv))
+        return pin.getConstraintsJacobian(
+            self.model, self.data, self.constraint_models, self.constraint_datas
+        )
+
+    def constraint_jacobian(self, q: np.ndarray) -> np.ndarray:
+        """Loop rows stacked over coupling rows: shape (loop_rows + couplings, nv)."""
+        return np.vstack([self.loop_jacobian(q), self.coupling_matrix])
+
+    def max_error(self, q: np.ndarray) -> float:
+        """Largest absolute loop or coupling error at q."""
+        r = np.concatenate([self.loop_residual(q), self.coupling_residual(q)])
+        return float(np.max(np.abs(r))) if r.size else 0.0
+
+    # -- the solve ------------------------------------------------------------------
+    def solve(
+        self,
+        q0: np.ndarray,
+        held: Sequence[tuple[int, int, float]] = (),
+        tol: float = 1e-12,
+        max_iter: int = 50,
+    ) -> ClosureResult:
+        """Close the loops from q0, keeping ``held`` joints at their values.
+
+        Args:
+            q0: starting configuration (nq).
+            held: (idx_q, idx_v, value) of 1-dof joints that must not move (motors).
+            tol: largest accepted loop/coupling error [m, rad].
+            max_iter: iteration budget.
+
+        Returns:
+            The configuration reached; ``converged`` says whether ``tol`` was met.
+        """
+        model, data = self.model, self.data
+        q = np.array(q0, dtype=float, copy=True)
+        held_q = np.array([h[0] for h in held], dtype=int)
+        held_v = np.array([h[1] for h in held], dtype=int)
+        held_val = np.array([h[2] for h in held], dtype=float)
+        q[held_q] = held_val
+        metric = np.full(model.nv, self.RHO)
+        metric[held_v] = self.HELD_WEIGHT
+        nc = self.loop_rows
+        ncpl = len(self.couplings)
+        C = self.coupling_matrix
+        # Right-hand sides for the coupling forces -C^T (Schur complement columns).
+        coupling_rhs = np.zeros((nc + model.nv, ncpl))
+        coupling_rhs[nc:, :] = -C.T
+
+        y = np.zeros(nc)
+        e, c = self._residuals_with_jacobians(q)
+        merit = _merit(e, c)
+        it = 0
+        while True:
+            worst = _worst(e, c)
+            if worst <= tol or it >= max_iter:
+                return ClosureResult(q=q, residual=worst, iterations=it, converged=worst <= tol)
+            it += 1
+            data.M = np.diag(metric)
+            if self._kkt is not None:
+                self._kkt.compute(
+                    model, data, self.constraint_models, self.constraint_datas, self.MU
+                )
+                rhs = np.zeros((nc + model.nv, 1 + ncpl))
+                rhs[:nc, 0] = -e - self.MU * y
+                rhs[:, 1:] = coupling_rhs
+                z = self._kkt.solve(rhs)
+                z = z.reshape(nc + model.nv, 1 + ncpl)
+                step, forces = z[:, 0], z[:, 1:]
+            else:  # couplings only: the metric alone is the KKT matrix
+                step = np.zeros(model.nv)
+                forces = coupling_rhs / metric[:, None]
+            if ncpl:
+                S = C @ forces[nc:, :]
+                nu = np.linalg.solve(S, -c - C @ step[nc:])
+                step = step + forces @ nu
+            dq = step[nc:]
+            lam = step[:nc]
+            alpha = 1.0
+            while True:
+                q_try = pin.integrate(model, q, alpha * dq)
+                q_try[held_q] = held_val
+                e_try, c_try = self._residuals_with_jacobians(q_try)
+                merit_try = _merit(e_try, c_try)
+                if merit_try < merit * (1.0 - 1e-4 * alpha) or alpha < 1e-3 or merit_try == 0.0:
+                    break
+                alpha *= 0.5
+            q, e, c, merit = q_try, e_try, c_try, merit_try
+            y = lam
+
+    def _residuals_with_jacobians(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Loop and coupling residuals at q, with the joint Jacobians left in data."""
+        pin.computeJointJacobians(self.model, self.data, q)
+        return self._loop_errors(), self.coupling_residual(q)
+
+
+def _merit(e: np.ndarray, c: np.ndarray) -> float:
+    return float(e @ e + c @ c)
+
+
+def _worst(e: np.ndarray, c: np.ndarray) -> float:
+    m = 0.0
+    if e.size:
+        m = float(np.max(np.abs(e)))
+    if c.size:
+        m = max(m, float(np.max(np.abs(c))))
+    return m

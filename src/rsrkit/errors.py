@@ -1,0 +1,68 @@
+"""The exceptions rsrkit raises.
+
+Every error is an :class:`RsrkitError`; the subclasses say what went wrong. Messages
+name the bad value and what would have been valid.
+"""
+
+from __future__ import annotations
+
+
+class RsrkitError(Exception):
+    """Base class of every error raised by rsrkit."""
+
+
+class ParameterError(RsrkitError, ValueError):
+    """A dimension, limit or option is impossible (zero, negative, NaN, out of range)."""
+
+
+class UnknownNameError(RsrkitError, LookupError):
+    """A preset, model, joint or frame name that does not exist."""
+
+    def __str__(self) -> str:  # LookupError would quote the message
+        return str(self.args[0]) if self.args else ""
+
+
+class ModelFormatError(RsrkitError):
+    """A URDF or loop-sidecar YAML that is malformed or inconsistent."""
+
+
+class ConvergenceError(RsrkitError):
+    """An iterative solve stopped before meeting its tolerance.
+
+    Attributes:
+        residual: largest remaining error when the solver stopped [m or rad].
+        iterations: number of iterations done.
+    """
+
+    def __init__(self, message: str, residual: float, iterations: int):
+        super().__init__(message)
+        self.residual = residual
+        self.iterations = iterations
+
+
+class SingularityError(RsrkitError):
+    """The configuration is singular or too close to a singularity to trust.
+
+    Attributes:
+        measure: the smallest singular value (or distance) that triggered the error.
+        legs: the legs (1-based, bottom layer first) involved, when known.
+    """
+
+    def __init__(self, message: str, measure: float, legs: tuple[int, ...] = ()):
+        super().__init__(message)
+        self.measure = measure
+        self.legs = legs
+
+
+class UnreachableError(RsrkitError):
+    """A target pose or input that the mechanism cannot reach.
+
+    Attributes:
+        shortfall: by how much the target is missed [m or rad].
+        legs: the legs (1-based) that cannot reach, when known.
+    """
+
+    def __init__(self, message: str, shortfall: float, legs: tuple[int, ...] = ()):
+        super().__init__(message)
+        self.shortfall = shortfall
+        self.legs = legs

@@ -1,0 +1,127 @@
+"""The loaded mechanism: a Pinocchio kinematic tree plus its loops, motors and couplings."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pinocchio as pin
+
+from .closure import JointCoupling, LoopClosure, LoopSolver
+from .parameters import StackDesign
+
+if TYPE_CHECKING:
+    from .kinematics import ForwardSolution, InverseSolution
+
+
+@dataclass(frozen=True)
+class Actuation:
+    """The actuated joints (``name_mot``) and where they sit in q and v."""
+
+    motors: tuple[str, ...]
+    idx_q: tuple[int, ...]
+    idx_v: tuple[int, ...]
+
+
+@dataclass(frozen=True)
+class LayerIndex:
+    """Where one 3-RSR layer's joints and platform sit in the model.
+
+    Attributes:
+        layer: 1-based layer number, bottom first.
+        input_q: q indices of the three input revolutes (motor or coupled).
+        passive_q: q indices of the three platform-side revolutes.
+        platform: name of the platform link (its frame is the platform frame O_n).
+        platform_frame: frame id of ``platform``.
+    """
+
+    layer: int
+    input_q: tuple[int, int, int]
+    passive_q: tuple[int, int, int]
+    platform: str
+    platform_frame: int
+
+
+@dataclass(frozen=True, eq=False)
+class Mechanism:
+    """A closed-loop mechanism as Pinocchio sees it.
+
+    Attributes:
+        name: model name (folder name for loaded folders).
+        model: the kinematic tree (loaded with ``mimic=False``).
+        visual_model, collision_model: geometry attached to the tree.
+        closures: the loop closures (cut joints), one per ``closed_loop`` entry.
+        actuation: the motors.
+        couplings: joint couplings read from the URDF mimic tags.
+        q_home: the designed home configuration, every loop closed.
+        design: the rsrkit design when the model is a 3-RSR stack, else None.
+        layers: per-layer index of a 3-RSR stack (empty for other robots).
+        source: folder the model was read from, None when built in memory.
+        urdf_xml: the URDF text the model was built from.
+    """
+
+    name: str
+    model: pin.Model
+    visual_model: pin.GeometryModel
+    collision_model: pin.GeometryModel
+    closures: tuple[LoopClosure, ...]
+    actuation: Actuation
+    couplings: tuple[JointCoupling, ...]
+    q_home: np.ndarray
+    design: StackDesign | None = None
+    layers: tuple[LayerIndex, ...] = ()
+    source: Path | None = None
+    urdf_xml: str = field(default="", repr=False)
+
+    @cached_property
+    def solver(self) -> LoopSolver:
+        """The closure solver (workspace reused across calls)."""
+        return LoopSolver(self.model, self.closures, self.couplings)
+
+    @property
+    def constraint_models(self) -> pin.StdVec_ConstraintModel:
+        """Pinocchio 4.1 constraint models of the loops (point / frame anchors)."""
+        return self.solver.constraint_models
+
+    @property
+    def loop_rows(self) -> int:
+        """Number of scalar loop-closure equations."""
+        return self.solver.loop_rows
+
+    @property
+    def platform_names(self) -> tuple[str, ...]:
+        """Platform links bottom to top (3-RSR stacks only)."""
+        return tuple(layer.platform for layer in self.layers)
+
+    def loop_residual(self, q: np.ndarray) -> float:
+        """Largest loop or coupling error at q [m]."""
+        return self.solver.max_error(np.asarray(q, dtype=float))
+
+    def platform_poses(self, q: np.ndarray) -> list[pin.SE3]:
+        """World poses of the platforms, bottom to top, at configuration q."""
+        data = self.model.createData()
+        pin.framesForwardKinematics(self.model, data, np.asarray(q, dtype=float))
+        return [data.oMf[layer.platform_frame].copy() for layer in self.layers]
+
+    def forward_kinematics(
+        self,
+        beta: np.ndarray,
+        beta2: np.ndarray | None = None,
+        q0: np.ndarray | None = None,
+        **options,
+    ) -> ForwardSolution:
+        """Close the loops with the motors at ``beta`` [rad]; see kinematics.forward_kinematics."""
+        from .kinematics import forward_kinematics
+
+        return forward_kinematics(self, beta, beta2=beta2, q0=q0, **options)
+
+    def inverse_kinematics(
+        self, height: float, rx: float, ry: float, branch: str = "inward", **options
+    ) -> InverseSolution:
+        """Inputs that put the top platform at (height [m], rx, ry [rad]); see rsrkit.kinematics."""
+        from .kinematics import inverse_kinematics
+
+        return inverse_kinematics(self, height, rx, ry, branch=branch, **options)

@@ -1,0 +1,54 @@
+"""The named models shipped with rsrkit, shaped like ``example_robot_data.load(name)``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .errors import UnknownNameError
+from .loading import load_folder, load_text
+from .mechanism import Mechanism
+from .parameters import PAPER, LayerParameters, StackDesign
+from .urdf_builder import generate
+
+#: Model name -> design, for the committed folders under ``urdf/``.
+MODELS: dict[str, StackDesign] = {
+    "rsr_single": StackDesign(PAPER, layers=1),
+    "rsr_double": StackDesign(PAPER, layers=2, coupled=True),
+    "rsr_double_uncoupled": StackDesign(PAPER, layers=2, coupled=False),
+}
+
+
+def models_dir() -> Path:
+    """Folder holding the committed model folders (``urdf/`` of the source tree, or the
+    copy packaged inside the installed wheel)."""
+    here = Path(__file__).resolve().parent
+    packaged = here / "models"
+    if packaged.is_dir():
+        return packaged
+    return here.parents[1] / "urdf"
+
+
+def list_models() -> list[str]:
+    """Names accepted by :func:`load`."""
+    return sorted(MODELS)
+
+
+def load(name_or_folder: str | Path) -> Mechanism:
+    """Load a registered model by name, or any folder holding robot.urdf + robot.yaml."""
+    key = str(name_or_folder)
+    if key in MODELS:
+        return load_folder(models_dir() / key)
+    path = Path(name_or_folder)
+    if path.is_dir():
+        return load_folder(path)
+    raise UnknownNameError(
+        f"unknown model {key!r}: not a registered name ({', '.join(list_models())}) and not a "
+        "folder holding robot.urdf + robot.yaml"
+    )
+
+
+def build(params: LayerParameters, layers: int = 1, coupled: bool = True) -> Mechanism:
+    """Generate and load a stack of ``layers`` layers in memory (no files written)."""
+    design = StackDesign(params, layers=layers, coupled=coupled)
+    generated = generate(design)
+    return load_text(generated.urdf_xml, generated.sidecar, name=generated.name)
