@@ -1,0 +1,89 @@
+"""Arguments shared by several subcommands: which mechanism, which dimensions, units."""
+
+from __future__ import annotations
+
+import argparse
+import math
+from collections.abc import Sequence
+
+from ..errors import ParameterError
+from ..mechanism import Mechanism
+from ..parameters import PRESETS, LayerParameters, StackDesign, preset
+from ..registry import MODELS, build, load
+
+#: --mechanism value -> (layers, coupled).
+MECHANISMS = {"single": (1, True), "double": (2, True), "double-uncoupled": (2, False)}
+
+
+def add_dimension_arguments(parser: argparse.ArgumentParser) -> None:
+    """--preset NAME | --base-radius M --link-length M."""
+    group = parser.add_argument_group("dimensions (default: the paper preset)")
+    group.add_argument("--preset", choices=sorted(PRESETS), help="named parameter set")
+    group.add_argument("--base-radius", type=float, metavar="M", help="base radius R [m]")
+    group.add_argument("--link-length", type=float, metavar="M", help="each link's length l [m]")
+
+
+def add_mechanism_arguments(
+    parser: argparse.ArgumentParser, choices: Sequence[str] = tuple(MECHANISMS)
+) -> None:
+    """--mechanism {single,double,double-uncoupled} | --layers N [--uncoupled], and dimensions."""
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument(
+        "--mechanism", choices=list(choices), help="which mechanism (default single)"
+    )
+    group.add_argument("--layers", type=int, metavar="N", help="a stack of N >= 1 layers")
+    parser.add_argument(
+        "--uncoupled", action="store_true", help="with --layers: every layer has its own inputs"
+    )
+    add_dimension_arguments(parser)
+
+
+def layer_parameters(args: argparse.Namespace) -> LayerParameters:
+    """The LayerParameters the dimension arguments ask for."""
+    base = preset(args.preset) if args.preset else preset("paper")
+    if args.base_radius is None and args.link_length is None:
+        return base
+    if args.preset:
+        raise ParameterError("give either --preset or --base-radius/--link-length, not both")
+    if args.base_radius is None or args.link_length is None:
+        raise ParameterError("--base-radius and --link-length go together (both in metres)")
+    changes: dict[str, float] = {
+        "base_radius": args.base_radius,
+        "platform_radius": args.base_radius,
+        "link_length": args.link_length,
+    }
+    # Keep the home pose valid when the link is longer than the radius.
+    R, l = args.base_radius, args.link_length
+    if math.isfinite(l) and 0.0 < R < l:
+        crossing = math.acos(R / l)
+        changes["home_input"] = max(base.home_input, 0.5 * (crossing + math.pi / 2))
+    return base.with_(**changes)
+
+
+def stack_design(args: argparse.Namespace) -> StackDesign:
+    """The StackDesign of --mechanism / --layers / --uncoupled and the dimensions."""
+    if getattr(args, "layers", None) is not None:
+        layers, coupled = args.layers, not args.uncoupled
+    else:
+        if getattr(args, "uncoupled", False):
+            raise ParameterError(
+                "--uncoupled goes with --layers N (or use --mechanism double-uncoupled)"
+            )
+        layers, coupled = MECHANISMS[getattr(args, "mechanism", None) or "single"]
+    return StackDesign(layer_parameters(args), layers=layers, coupled=coupled)
+
+
+def mechanism(args: argparse.Namespace) -> Mechanism:
+    """Load (registered paper models) or build (other dimensions, N layers) the mechanism."""
+    design = stack_design(args)
+    for name, registered in MODELS.items():
+        if registered == design:
+            return load(name)
+    return build(design.layer, layers=design.layers, coupled=design.coupled)
+
+
+def angles(values: Sequence[float] | None, degrees: bool) -> list[float] | None:
+    """Angles from the command line in radians (converted when --deg is given)."""
+    if values is None:
+        return None
+    return [math.radians(v) if degrees else float(v) for v in values]
