@@ -148,12 +148,14 @@ class ClosureResult:
         residual: largest loop or coupling error [m for 3d rows; m or rad for 6d].
         iterations: Newton (proximal) iterations done.
         converged: residual <= the requested tolerance.
+        jacobian: d(loop and coupling residuals)/dq at ``q`` (rows: loops then couplings).
     """
 
     q: np.ndarray
     residual: float
     iterations: int
     converged: bool
+    jacobian: np.ndarray
 
 
 class LoopSolver:
@@ -181,6 +183,9 @@ class LoopSolver:
         self.constraint_datas = pin.StdVec_ConstraintData()
         for cm in self.constraint_models:
             self.constraint_datas.append(cm.createData())
+        # Iterating a StdVec creates wrappers each time (5 us per item): keep plain lists
+        # of the same C++ objects, and the extracted data whose error fields stay live.
+        self._pairs = list(zip(self.constraint_models, self.constraint_datas, strict=True))
         self._errors = [cd.extract() for cd in self.constraint_datas]
         self.loop_rows = sum(c.rows for c in self.closures)
         self._kkt = (
@@ -195,6 +200,10 @@ class LoopSolver:
         for k, c in enumerate(self.couplings):
             self.coupling_matrix[k, c.follower_v] += 1.0
             self.coupling_matrix[k, c.leader_v] -= c.multiplier
+        self._follower_q = np.array([c.follower_q for c in self.couplings], dtype=int)
+        self._leader_q = np.array([c.leader_q for c in self.couplings], dtype=int)
+        self._multiplier = np.array([c.multiplier for c in self.couplings])
+        self._offset = np.array([c.offset for c in self.couplings])
 
     # -- residuals and Jacobians -------------------------------------------------------
     def loop_residual(self, q: np.ndarray) -> np.ndarray:
@@ -203,15 +212,16 @@ class LoopSolver:
         return self._loop_errors()
 
     def _loop_errors(self) -> np.ndarray:
-        for cm, cd in zip(self.constraint_models, self.constraint_datas, strict=True):
-            cm.calc(self.model, self.data, cd)
+        model, data = self.model, self.data
+        for cm, cd in self._pairs:
+            cm.calc(model, data, cd)
         if not self._errors:
             return np.zeros(0)
         return np.concatenate([e.constraint_position_error for e in self._errors])
 
     def coupling_residual(self, q: np.ndarray) -> np.ndarray:
         """q_f - m q_l - offset for each coupling."""
-        return np.array([c.residual(q) for c in self.couplings])
+        return q[self._follower_q] - self._multiplier * q[self._leader_q] - self._offset
 
     def loop_jacobian(self, q: np.ndarray) -> np.ndarray:
         """d(loop residual)/dq, shape (loop_rows, nv), with dq in Pinocchio's tangent space."""
@@ -266,6 +276,7 @@ class LoopSolver:
         coupling_rhs = np.zeros((nc + model.nv, ncpl))
         coupling_rhs[nc:, :] = -C.T
 
+        data.M = np.diag(metric)  # read by the decomposition, never overwritten here
         y = np.zeros(nc)
         e, c = self._residuals_with_jacobians(q)
         merit = _merit(e, c)
@@ -273,9 +284,14 @@ class LoopSolver:
         while True:
             worst = _worst(e, c)
             if worst <= tol or it >= max_iter:
-                return ClosureResult(q=q, residual=worst, iterations=it, converged=worst <= tol)
+                return ClosureResult(
+                    q=q,
+                    residual=worst,
+                    iterations=it,
+                    converged=worst <= tol,
+                    jacobian=self._current_jacobian(),
+                )
             it += 1
-            data.M = np.diag(metric)
             if self._kkt is not None:
                 self._kkt.compute(
                     model, data, self.constraint_models, self.constraint_datas, self.MU
@@ -307,6 +323,15 @@ class LoopSolver:
             q, e, c, merit = q_try, e_try, c_try, merit_try
             y = lam
 
+    def _current_jacobian(self) -> np.ndarray:
+        """Constraint Jacobian from the joint Jacobians and loop data already in ``data``."""
+        if not self.closures:
+            return self.coupling_matrix.copy()
+        J = pin.getConstraintsJacobian(
+            self.model, self.data, self.constraint_models, self.constraint_datas
+        )
+        return np.vstack([J, self.coupling_matrix]) if self.couplings else J
+
     def _residuals_with_jacobians(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Loop and coupling residuals at q, with the joint Jacobians left in data."""
         pin.computeJointJacobians(self.model, self.data, q)
@@ -318,9 +343,7 @@ def _merit(e: np.ndarray, c: np.ndarray) -> float:
 
 
 def _worst(e: np.ndarray, c: np.ndarray) -> float:
-    m = 0.0
-    if e.size:
-        m = float(np.max(np.abs(e)))
+    m = float(np.abs(e).max()) if e.size else 0.0
     if c.size:
-        m = max(m, float(np.max(np.abs(c))))
+        m = max(m, float(np.abs(c).max()))
     return m

@@ -81,6 +81,31 @@ class Mechanism:
         """The closure solver (workspace reused across calls)."""
         return LoopSolver(self.model, self.closures, self.couplings)
 
+    @cached_property
+    def motor_q(self) -> np.ndarray:
+        """q indices of the motors (int array)."""
+        return np.asarray(self.actuation.idx_q, dtype=int)
+
+    @cached_property
+    def motor_v(self) -> np.ndarray:
+        """v indices of the motors (int array)."""
+        return np.asarray(self.actuation.idx_v, dtype=int)
+
+    @cached_property
+    def passive_v(self) -> np.ndarray:
+        """v indices of every joint that is not a motor (int array, increasing)."""
+        return np.setdiff1d(np.arange(self.model.nv), self.motor_v)
+
+    @cached_property
+    def layer_input_q(self) -> np.ndarray:
+        """q indices of every layer's input revolutes, shape (layers, 3)."""
+        return np.array([layer.input_q for layer in self.layers], dtype=int).reshape(-1, 3)
+
+    @cached_property
+    def layer_passive_q(self) -> np.ndarray:
+        """q indices of every layer's platform-side revolutes, shape (layers, 3)."""
+        return np.array([layer.passive_q for layer in self.layers], dtype=int).reshape(-1, 3)
+
     @property
     def constraint_models(self) -> pin.StdVec_ConstraintModel:
         """Pinocchio 4.1 constraint models of the loops (point / frame anchors)."""
@@ -102,9 +127,12 @@ class Mechanism:
 
     def platform_poses(self, q: np.ndarray) -> list[pin.SE3]:
         """World poses of the platforms, bottom to top, at configuration q."""
-        data = self.model.createData()
-        pin.framesForwardKinematics(self.model, data, np.asarray(q, dtype=float))
-        return [data.oMf[layer.platform_frame].copy() for layer in self.layers]
+        data = self.solver.data
+        pin.forwardKinematics(self.model, data, np.asarray(q, dtype=float))
+        return [
+            pin.updateFramePlacement(self.model, data, layer.platform_frame).copy()
+            for layer in self.layers
+        ]
 
     def forward_kinematics(
         self,

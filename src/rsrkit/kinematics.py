@@ -1,0 +1,442 @@
+"""Closed-loop forward and inverse kinematics through Pinocchio's proximal solver.
+
+Forward kinematics holds the motors at the given inputs and closes the loops with
+:class:`rsrkit.closure.LoopSolver` (Pinocchio's ``ConstraintCholeskyDecomposition``).
+For 3-RSR stacks it returns the designed (mirror) assembly mode by default: when the
+solve from the start configuration lands in another mode (which happens near the
+forward singularities at large tilts, where two modes come close), it is redone by
+continuation along the straight input path from the start, each step predicted along
+the closed-loop tangent and corrected by the closure solve, halving steps that change
+the mode.
+
+Inverse kinematics finds the motor inputs that put the top platform at height z and
+horizontal rotation-vector components (rx, ry): damped least squares on the closed-loop
+Jacobian d(z, rx, ry)/d(beta), with the loops closed again after every step.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from . import assembly
+from .errors import ConvergenceError, ParameterError, SingularityError, UnreachableError
+from .mechanism import Mechanism
+
+#: Default closure tolerance [m].
+FK_TOLERANCE = 1e-12
+#: Below this sigma_min / sigma_max of the passive block (unit columns): singular.
+SINGULAR_RATIO = 1e-6
+#: Largest input change [rad] of one continuation step (halved on a mode change).
+CONTINUATION_STEP = 0.2
+#: Tolerance on the inverse-kinematics task (z [m], rx, ry [rad]).
+IK_TOLERANCE = 1e-13
+BRANCHES = ("inward", "outward")
+
+
+@dataclass(frozen=True)
+class ForwardSolution:
+    """Closed configuration for given motor inputs.
+
+    Attributes:
+        q: full configuration (nq).
+        beta: motor values [rad], in ``mech.actuation.motors`` order.
+        platforms: world pose of every platform, bottom to top (empty for robots that
+            are not 3-RSR stacks).
+        residual: largest loop or coupling error [m].
+        iterations: closure iterations spent (continuation steps included).
+        converged: residual <= tolerance.
+        mode: ``designed``, ``other`` or ``unclassified`` (see rsrkit.assembly).
+        sigma_ratio: sigma_min / sigma_max of the passive constraint block with unit
+            columns (0 at a forward singularity).
+    """
+
+    q: np.ndarray
+    beta: np.ndarray
+    platforms: tuple[pin.SE3, ...]
+    residual: float
+    iterations: int
+    converged: bool
+    mode: str
+    sigma_ratio: float
+
+    @property
+    def top(self) -> pin.SE3:
+        """Pose of the top platform in the world frame."""
+        if not self.platforms:
+            raise ParameterError("this mechanism has no platform (not a 3-RSR stack)")
+        return self.platforms[-1]
+
+
+@dataclass(frozen=True)
+class InverseSolution:
+    """Motor inputs reaching a top-platform target, with the closed configuration.
+
+    Attributes:
+        beta: motor values [rad].
+        forward: the closed configuration at ``beta`` (pose, residual, mode).
+        target: the requested (z [m], rx [rad], ry [rad]).
+        task_error: largest |reached - target| over (z, rx, ry) [m or rad].
+        iterations: Newton steps on the inputs.
+        branch: ``inward`` (every knee inside its base revolute, beta < pi/2) or
+            ``outward`` (beta > pi/2), or ``mixed``.
+    """
+
+    beta: np.ndarray
+    forward: ForwardSolution
+    target: tuple[float, float, float]
+    task_error: float
+    iterations: int
+    branch: str
+
+    @property
+    def q(self) -> np.ndarray:
+        return self.forward.q
+
+    @property
+    def platforms(self) -> tuple[pin.SE3, ...]:
+        return self.forward.platforms
+
+    @property
+    def residual(self) -> float:
+        """Loop residual of the reached configuration [m]."""
+        return self.forward.residual
+
+
+def motor_vector(mech: Mechanism, beta, beta2=None) -> np.ndarray:
+    """The motor values [rad] from ``beta`` (and ``beta2`` for an uncoupled double)."""
+    n = len(mech.actuation.motors)
+    try:
+        b = np.atleast_1d(np.asarray(beta, dtype=float)).ravel()
+        if beta2 is not None:
+            b = np.concatenate([b, np.atleast_1d(np.asarray(beta2, dtype=float)).ravel()])
+    except (TypeError, ValueError):
+        raise ParameterError(f"inputs must be numbers in rad, got {beta!r}") from None
+    if b.size != n:
+        hint = " (give beta2 for the upper layer)" if beta2 is None and 2 * b.size == n else ""
+        raise ParameterError(
+            f"{mech.name} has {n} motors ({', '.join(mech.actuation.motors)}); got {b.size} "
+            f"input value(s){hint}"
+        )
+    if not np.all(np.isfinite(b)):
+        raise ParameterError(f"inputs must be finite angles in rad, got {b.tolist()}")
+    lo = mech.model.lowerPositionLimit[mech.motor_q]
+    hi = mech.model.upperPositionLimit[mech.motor_q]
+    outside = np.flatnonzero((b < lo) | (b > hi))
+    if outside.size:
+        k = int(outside[0])
+        raise ParameterError(
+            f"input {mech.actuation.motors[k]} = {b[k]!r} rad is outside its limits "
+            f"[{lo[k]:.6g}, {hi[k]:.6g}] rad"
+        )
+    return b
+
+
+def _held(mech: Mechanism, motors: np.ndarray):
+    return list(zip(mech.actuation.idx_q, mech.actuation.idx_v, motors, strict=True))
+
+
+def _unit_columns(J: np.ndarray) -> np.ndarray:
+    norms = np.linalg.norm(J, axis=0)
+    return J / np.where(norms > 0.0, norms, 1.0)
+
+
+def passive_sigma_ratio(mech: Mechanism, jacobian: np.ndarray) -> float:
+    """sigma_min / sigma_max of the passive columns of a constraint Jacobian (loop +
+    coupling rows, columns scaled to unit norm): 0 when the motors no longer determine
+    the passive joints (a forward, type-II singularity)."""
+    Jp = _unit_columns(jacobian[:, mech.passive_v])
+    rows, cols = Jp.shape
+    if rows < cols or cols == 0:
+        return 0.0
+    s = np.linalg.svd(Jp, compute_uv=False)
+    return float(s[cols - 1] / s[0]) if s[0] > 0.0 else 0.0
+
+
+def _singular_loops(mech: Mechanism, jacobian: np.ndarray) -> tuple[int, ...]:
+    """Loops (1-based; 3-RSR: the leg numbers) that carry the lost rank."""
+    Jp = _unit_columns(jacobian[:, mech.passive_v])
+    U, _, _ = np.linalg.svd(Jp, full_matrices=True)
+    weights = U[:, min(Jp.shape) - 1]
+    per_loop, start = [], 0
+    for c in mech.closures:
+        per_loop.append(float(np.linalg.norm(weights[start : start + c.rows])))
+        start += c.rows
+    if not per_loop:
+        return ()
+    top = max(per_loop)
+    return tuple(k + 1 for k, w in enumerate(per_loop) if w >= 0.3 * top)
+
+
+def closed_loop_tangent(mech: Mechanism, jacobian: np.ndarray) -> np.ndarray:
+    """dq/d(motors) at a closed configuration from its constraint Jacobian, (nv, motors).
+
+    From J_passive dq_passive + J_motor dq_motor = 0 (loop and coupling rows):
+    dq_passive = -pinv(J_passive) J_motor dq_motor.
+    """
+    motor_v, passive = mech.motor_v, mech.passive_v
+    T = np.zeros((mech.model.nv, motor_v.size))
+    T[motor_v, np.arange(motor_v.size)] = 1.0
+    T[passive, :] = -np.linalg.lstsq(jacobian[:, passive], jacobian[:, motor_v], rcond=None)[0]
+    return T
+
+
+def forward_kinematics(
+    mech: Mechanism,
+    beta,
+    beta2=None,
+    q0: np.ndarray | None = None,
+    *,
+    tol: float = FK_TOLERANCE,
+    max_iter: int = 30,
+    raise_on_failure: bool = True,
+    check_singularity: bool = True,
+) -> ForwardSolution:
+    """Close the loops with the motors at ``beta`` [rad].
+
+    Args:
+        mech: the mechanism.
+        beta: motor inputs [rad] (3 for coupled stacks, 3 N for uncoupled, one per
+            ``name_mot`` joint for other robots).
+        beta2: the upper layer's inputs of an uncoupled double (instead of giving all
+            six in ``beta``).
+        q0: warm start (a nearby closed configuration in the wanted mode); default: the
+            home configuration.
+        tol: largest accepted loop error [m].
+        max_iter: iteration budget of one closure solve.
+        raise_on_failure: raise ConvergenceError instead of returning converged=False.
+        check_singularity: raise SingularityError when the result is (nearly) singular.
+    """
+    motors = motor_vector(mech, beta, beta2)
+    start = mech.q_home if q0 is None else np.asarray(q0, dtype=float)
+    if start.shape != (mech.model.nq,):
+        raise ParameterError(f"q0 must have nq = {mech.model.nq} entries, got shape {start.shape}")
+    result = mech.solver.solve(start, _held(mech, motors), tol=tol, max_iter=max_iter)
+    iterations = result.iterations
+    if assembly.classifiable(mech) and (
+        not result.converged or assembly.assembly_mode(mech, result.q) != assembly.DESIGNED
+    ):
+        start_mode_ok = assembly.assembly_mode(mech, start) == assembly.DESIGNED
+        if start_mode_ok:
+            result, spent = _continuation(mech, start, motors, tol, max_iter)
+            iterations += spent
+    mode = assembly.assembly_mode(mech, result.q)
+    if not result.converged and raise_on_failure:
+        raise ConvergenceError(
+            f"forward kinematics of {mech.name} at beta = {np.round(motors, 6).tolist()} rad did "
+            f"not converge: loop residual {result.residual:.3g} m after {iterations} iterations "
+            "(the inputs may be outside the workspace or at a singularity)",
+            result.residual,
+            iterations,
+        )
+    ratio = passive_sigma_ratio(mech, result.jacobian)
+    if check_singularity and result.converged and ratio < SINGULAR_RATIO:
+        legs = _singular_loops(mech, result.jacobian)
+        raise SingularityError(
+            f"{mech.name} is singular at beta = {np.round(motors, 6).tolist()} rad: the motors "
+            f"no longer determine the passive joints (sigma_min/sigma_max = {ratio:.2e} < "
+            f"{SINGULAR_RATIO:g}); legs (loops) involved: {list(legs)}",
+            ratio,
+            legs,
+        )
+    return ForwardSolution(
+        q=result.q,
+        beta=motors,
+        platforms=tuple(mech.platform_poses(result.q)),
+        residual=result.residual,
+        iterations=iterations,
+        converged=result.converged,
+        mode=mode,
+        sigma_ratio=ratio,
+    )
+
+
+def _continuation(mech, start, motors, tol, max_iter, max_halvings: int = 6):
+    """Follow the straight input path from ``start`` to ``motors``: predict each step
+    along the closed-loop tangent, correct it by the closure solve, and halve a step
+    that fails or leaves the designed mode."""
+    held0 = start[mech.motor_q]
+    current = mech.solver.solve(start, _held(mech, held0), tol=1e-9, max_iter=max_iter)
+    spent = current.iterations
+    s, q, J = 0.0, current.q, current.jacobian
+    span = float(np.max(np.abs(motors - held0))) if motors.size else 0.0
+    h = 1.0 if span == 0.0 else min(1.0, CONTINUATION_STEP / span)
+    halvings = 0
+    while True:
+        s_next = min(1.0, s + h)
+        last = s_next >= 1.0
+        target = held0 + (motors - held0) * s_next
+        guess = pin.integrate(
+            mech.model, q, closed_loop_tangent(mech, J) @ (target - q[mech.motor_q])
+        )
+        result = mech.solver.solve(
+            guess, _held(mech, target), tol=tol if last else 1e-9, max_iter=max_iter
+        )
+        spent += result.iterations
+        ok = result.converged and assembly.assembly_mode(mech, result.q) == assembly.DESIGNED
+        if not ok:
+            halvings += 1
+            if halvings > max_halvings:
+                return result, spent
+            h *= 0.5
+            continue
+        if last:
+            return result, spent
+        s, q, J = s_next, result.q, result.jacobian
+
+
+def top_task(mech: Mechanism, q: np.ndarray) -> np.ndarray:
+    """(z [m], rx, ry [rad]) of the top platform at q: its height and the horizontal
+    components of its rotation vector log3(R) (world frame)."""
+    top = mech.platform_poses(q)[-1]
+    r = pin.log3(top.rotation)
+    return np.array([top.translation[2], r[0], r[1]])
+
+
+def _task_jacobian(mech: Mechanism, q: np.ndarray) -> np.ndarray:
+    """d(z, rx, ry)/dq (3 x nv) of the top platform."""
+    model, data = mech.model, mech.solver.data
+    frame = mech.layers[-1].platform_frame
+    pin.computeJointJacobians(model, data, q)
+    pin.updateFramePlacements(model, data)
+    J_world = pin.getFrameJacobian(model, data, frame, pin.LOCAL_WORLD_ALIGNED)
+    J_local = pin.getFrameJacobian(model, data, frame, pin.LOCAL)
+    R = data.oMf[frame].rotation
+    drot = pin.Jlog3(R) @ J_local[3:6, :]
+    return np.vstack([J_world[2:3, :], drot[0:2, :]])
+
+
+def _branch_of(beta: np.ndarray) -> str:
+    inward = beta < np.pi / 2
+    return "inward" if inward.all() else ("outward" if (~inward).all() else "mixed")
+
+
+def inverse_kinematics(
+    mech: Mechanism,
+    height: float,
+    rx: float,
+    ry: float,
+    branch: str = "inward",
+    *,
+    beta0=None,
+    tol: float = IK_TOLERANCE,
+    max_iter: int = 50,
+) -> InverseSolution:
+    """Motor inputs [rad] that put the top platform at (height [m], rx, ry [rad]).
+
+    Args:
+        mech: a coupled 3-RSR stack (single, double, N-layer).
+        height: z of the top platform frame in the world frame [m].
+        rx, ry: horizontal components of the top platform's rotation vector [rad]; the
+            vertical component is zero for this family.
+        branch: ``inward`` (knees inside the base revolutes) or ``outward``; selects the
+            starting inputs of the Newton iteration.
+        beta0: explicit starting inputs instead of the branch's.
+        tol: accepted task error [m, rad].
+        max_iter: Newton steps on the inputs.
+    """
+    _check_ik_mechanism(mech)
+    target = np.array([height, rx, ry], dtype=float)
+    if not np.all(np.isfinite(target)):
+        raise ParameterError(f"target (height, rx, ry) must be finite, got {target.tolist()}")
+    if branch not in BRANCHES:
+        raise ParameterError(f"branch {branch!r} is not one of {', '.join(BRANCHES)}")
+    home = mech.design.layer.home_input
+    if beta0 is None:
+        start_input = home if branch == "inward" else np.pi - home
+        beta = np.full(len(mech.actuation.motors), start_input)
+    else:
+        beta = motor_vector(mech, beta0)
+    fk = forward_kinematics(mech, beta, check_singularity=False)
+    q = fk.q
+    lo = mech.model.lowerPositionLimit[mech.motor_q]
+    hi = mech.model.upperPositionLimit[mech.motor_q]
+    error = top_task(mech, q) - target
+    it = 0
+    while float(np.abs(error).max()) > tol:
+        if it >= max_iter:
+            _raise_unreachable(mech, target, branch, error, it)
+        it += 1
+        tangent = closed_loop_tangent(mech, mech.solver.constraint_jacobian(q))
+        A = _task_jacobian(mech, q) @ tangent
+        damping = 1e-12
+        step = -np.linalg.solve(A.T @ A + damping * np.eye(A.shape[1]), A.T @ error)
+        limit = 0.2
+        scale = min(1.0, limit / max(float(np.abs(step).max()), 1e-300))
+        beta = np.clip(beta + scale * step, lo, hi)
+        fk = forward_kinematics(mech, beta, q0=q, check_singularity=False, raise_on_failure=False)
+        if not fk.converged:
+            _raise_unreachable(mech, target, branch, error, it)
+        q = fk.q
+        error = top_task(mech, q) - target
+    fk = forward_kinematics(mech, beta, q0=q)  # singularity check on the answer
+    return InverseSolution(
+        beta=fk.beta,
+        forward=fk,
+        target=(float(target[0]), float(target[1]), float(target[2])),
+        task_error=float(np.abs(error).max()),
+        iterations=it,
+        branch=_branch_of(fk.beta),
+    )
+
+
+def _check_ik_mechanism(mech: Mechanism) -> None:
+    if not mech.layers or mech.design is None:
+        raise ParameterError(
+            f"inverse kinematics needs a 3-RSR stack (its top platform is the target); "
+            f"{mech.name} is not one"
+        )
+    if not mech.design.coupled and mech.design.layers > 1:
+        raise ParameterError(
+            f"{mech.name} is uncoupled: its {len(mech.actuation.motors)} inputs are not fixed "
+            "by a top-platform target; solve each layer, or use the coupled stack"
+        )
+
+
+def _raise_unreachable(mech, target, branch, error, iterations):
+    """Explain why the Newton iteration failed: which leg cannot reach, by how much."""
+    detail = ""
+    try:
+        from .closed_form import diagnose_reach
+
+        detail = "; " + diagnose_reach(mech.design, target, branch)
+    except ImportError:  # closed form not available
+        pass
+    except Exception as exc:  # the diagnosis itself is the answer
+        detail = f"; {exc}"
+    raise UnreachableError(
+        f"{mech.name} cannot reach z = {target[0]:.6g} m, rx = {target[1]:.6g} rad, ry = "
+        f"{target[2]:.6g} rad on the {branch} branch: task error "
+        f"{float(np.abs(error).max()):.3g} after {iterations} steps{detail}",
+        float(np.abs(error).max()),
+    )
+
+
+def inverse_kinematics_pose(
+    mech: Mechanism, target: pin.SE3, branch: str = "inward", *, tol: float = 1e-9
+) -> InverseSolution:
+    """Inputs reaching a full top-platform pose, or UnreachableError saying by how much.
+
+    The 3-RSR's top platform moves in a 3-dimensional family: its x, y and the vertical
+    rotation-vector component follow from (z, rx, ry). The target's z and (rx, ry) are
+    solved for; if the reached pose differs from ``target`` by more than ``tol`` (m or
+    rad), the error says how far the target is from the reachable family.
+    """
+    r = pin.log3(target.rotation)
+    ik = inverse_kinematics(
+        mech, float(target.translation[2]), float(r[0]), float(r[1]), branch=branch
+    )
+    reached = ik.forward.top
+    position_off = float(np.linalg.norm(reached.translation - target.translation))
+    rotation_off = float(np.linalg.norm(pin.log3(target.rotation.T @ reached.rotation)))
+    if max(position_off, rotation_off) > tol:
+        raise UnreachableError(
+            f"the pose is not reachable exactly: with its height and tilt the top platform is "
+            f"at {np.round(reached.translation, 9).tolist()} m, {position_off:.3g} m and "
+            f"{rotation_off:.3g} rad away from the target (this mechanism fixes x, y and the "
+            "vertical rotation component from z, rx, ry)",
+            max(position_off, rotation_off),
+        )
+    return ik
