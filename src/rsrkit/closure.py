@@ -15,10 +15,11 @@ Pinocchio 4.1 quirks absorbed here (DESIGN.md section 3):
 
 The solver is the proximal (augmented-Lagrangian) iteration of Carpentier et al.
 (RSS 2021) used by Pinocchio for inverse geometry: at each step
-``ConstraintCholeskyDecomposition`` factors [[-mu I, J], [J^T, M]] with a metric M
-(small rho on free joints, a large weight on held joints) and solves for the step and
-the multipliers; held joints are then projected back onto their values, and coupling
-rows are enforced exactly through a Schur complement on the same factorisation.
+``ConstraintCholeskyDecomposition`` factors [[-mu I, J], [J^T, M]] with the metric
+M = rho I and solves for the step and the multipliers. Joint-space rows (couplings, and
+"this joint does not move" for held motors) are enforced exactly through a Schur
+complement on the same factorisation: one solve with a few extra right-hand sides and
+a small dense system, so the held joints do not drift and Newton stays quadratic.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import eigenpy
 import numpy as np
 import pinocchio as pin
 
@@ -140,12 +142,36 @@ def constraint_models(
 
 
 @dataclass(frozen=True)
+class HeldJoints:
+    """One-dof joints held at fixed values during a closure solve (the motors).
+
+    Attributes:
+        idx_q, idx_v: their indices in q and v (int arrays).
+        values: the values they are held at [rad or m].
+    """
+
+    idx_q: np.ndarray
+    idx_v: np.ndarray
+    values: np.ndarray
+
+    @classmethod
+    def from_triples(cls, held: Sequence[tuple[int, int, float]]) -> HeldJoints:
+        """From (idx_q, idx_v, value) triples."""
+        return cls(
+            np.array([h[0] for h in held], dtype=int),
+            np.array([h[1] for h in held], dtype=int),
+            np.array([h[2] for h in held], dtype=float),
+        )
+
+
+@dataclass(frozen=True)
 class ClosureResult:
     """Outcome of a closure solve.
 
     Attributes:
         q: configuration (nq) at the end of the solve.
-        residual: largest loop or coupling error [m for 3d rows; m or rad for 6d].
+        residual: largest loop error (distance between the frame origins [m]; for 6d
+            loops also the rotation angle between the frames [rad]) or coupling error.
         iterations: Newton (proximal) iterations done.
         converged: residual <= the requested tolerance.
         jacobian: d(loop and coupling residuals)/dq at ``q`` (rows: loops then couplings).
@@ -164,10 +190,9 @@ class LoopSolver:
     Holds Pinocchio's data and constraint workspaces for one model; not thread-safe.
     """
 
-    #: Metric on free joints, weight on held joints, proximal parameter (see module doc).
+    #: Metric rho I of the step, and the proximal parameter (see module doc).
     RHO = 1e-3
-    HELD_WEIGHT = 1e8
-    MU = 1e-8
+    MU = 1e-10
 
     def __init__(
         self,
@@ -188,6 +213,8 @@ class LoopSolver:
         self._pairs = list(zip(self.constraint_models, self.constraint_datas, strict=True))
         self._errors = [cd.extract() for cd in self.constraint_datas]
         self.loop_rows = sum(c.rows for c in self.closures)
+        self._rows_cache: dict[bytes, np.ndarray] = {}
+        self._metric = self.RHO * np.eye(model.nv)
         self._kkt = (
             pin.ConstraintCholeskyDecomposition(
                 model, self.data, self.constraint_models, self.constraint_datas
@@ -238,15 +265,14 @@ class LoopSolver:
         return np.vstack([self.loop_jacobian(q), self.coupling_matrix])
 
     def max_error(self, q: np.ndarray) -> float:
-        """Largest absolute loop or coupling error at q."""
-        r = np.concatenate([self.loop_residual(q), self.coupling_residual(q)])
-        return float(np.max(np.abs(r))) if r.size else 0.0
+        """Largest loop error (gap [m], or rotation [rad] of a 6d loop) or coupling error."""
+        return _worst(self.loop_residual(q), self.coupling_residual(q))
 
     # -- the solve ------------------------------------------------------------------
     def solve(
         self,
         q0: np.ndarray,
-        held: Sequence[tuple[int, int, float]] = (),
+        held: HeldJoints | Sequence[tuple[int, int, float]] = (),
         tol: float = 1e-12,
         max_iter: int = 50,
     ) -> ClosureResult:
@@ -254,74 +280,77 @@ class LoopSolver:
 
         Args:
             q0: starting configuration (nq).
-            held: (idx_q, idx_v, value) of 1-dof joints that must not move (motors).
+            held: joints that must not move (motors): a HeldJoints, or
+                (idx_q, idx_v, value) triples of one-dof joints.
             tol: largest accepted loop/coupling error [m, rad].
             max_iter: iteration budget.
 
         Returns:
             The configuration reached; ``converged`` says whether ``tol`` was met.
         """
-        model, data = self.model, self.data
+        model, data, kkt = self.model, self.data, self._kkt
+        held = held if isinstance(held, HeldJoints) else HeldJoints.from_triples(held)
         q = np.array(q0, dtype=float, copy=True)
-        held_q = np.array([h[0] for h in held], dtype=int)
-        held_v = np.array([h[1] for h in held], dtype=int)
-        held_val = np.array([h[2] for h in held], dtype=float)
-        q[held_q] = held_val
-        metric = np.full(model.nv, self.RHO)
-        metric[held_v] = self.HELD_WEIGHT
-        nc = self.loop_rows
+        q[held.idx_q] = held.values
+        data.M = self._metric
+        nc, nv = self.loop_rows, model.nv
+        # Joint-space rows G dq = g, enforced exactly through a Schur complement on the
+        # KKT factorisation: the couplings, then one row per held joint (dq_j = 0).
+        G = self._joint_rows(held.idx_v)
+        ng = G.shape[0]
+        rhs = np.zeros((nc + nv, 1 + ng)) if ng else np.zeros(nc + nv)
+        if ng:
+            rhs[nc:, 1:] = -G.T
+        g = np.zeros(ng)
         ncpl = len(self.couplings)
-        C = self.coupling_matrix
-        # Right-hand sides for the coupling forces -C^T (Schur complement columns).
-        coupling_rhs = np.zeros((nc + model.nv, ncpl))
-        coupling_rhs[nc:, :] = -C.T
-
-        data.M = np.diag(metric)  # read by the decomposition, never overwritten here
+        mu = self.MU
         y = np.zeros(nc)
         e, c = self._residuals_with_jacobians(q)
-        merit = _merit(e, c)
+        merit = float(e @ e + c @ c)
         it = 0
         while True:
             worst = _worst(e, c)
             if worst <= tol or it >= max_iter:
-                return ClosureResult(
-                    q=q,
-                    residual=worst,
-                    iterations=it,
-                    converged=worst <= tol,
-                    jacobian=self._current_jacobian(),
-                )
+                return ClosureResult(q, worst, it, worst <= tol, self._current_jacobian())
             it += 1
-            if self._kkt is not None:
-                self._kkt.compute(
-                    model, data, self.constraint_models, self.constraint_datas, self.MU
-                )
-                rhs = np.zeros((nc + model.nv, 1 + ncpl))
-                rhs[:nc, 0] = -e - self.MU * y
-                rhs[:, 1:] = coupling_rhs
-                z = self._kkt.solve(rhs)
-                z = z.reshape(nc + model.nv, 1 + ncpl)
-                step, forces = z[:, 0], z[:, 1:]
-            else:  # couplings only: the metric alone is the KKT matrix
-                step = np.zeros(model.nv)
-                forces = coupling_rhs / metric[:, None]
-            if ncpl:
-                S = C @ forces[nc:, :]
-                nu = np.linalg.solve(S, -c - C @ step[nc:])
-                step = step + forces @ nu
+            if kkt is not None:
+                kkt.compute(model, data, self.constraint_models, self.constraint_datas, mu)
+                if ng:
+                    rhs[:nc, 0] = -e - mu * y
+                    z = kkt.solve(rhs).reshape(nc + nv, 1 + ng)
+                    step, forces = z[:, 0], z[:, 1:]
+                else:
+                    rhs[:nc] = -e - mu * y
+                    step = kkt.solve(rhs)
+            else:  # joint rows only: the metric alone is the KKT matrix
+                step = np.zeros(nv)
+                forces = rhs[:, 1:] / self.RHO
+            if ng:
+                g[:ncpl] = -c
+                S = G @ forces[nc:, :]
+                step = step + forces @ eigenpy.PartialPivLU(S).solve(g - G @ step[nc:])
             dq = step[nc:]
-            lam = step[:nc]
             alpha = 1.0
             while True:
-                q_try = pin.integrate(model, q, alpha * dq)
-                q_try[held_q] = held_val
+                q_try = pin.integrate(model, q, alpha * dq if alpha != 1.0 else dq)
+                q_try[held.idx_q] = held.values
                 e_try, c_try = self._residuals_with_jacobians(q_try)
-                merit_try = _merit(e_try, c_try)
+                merit_try = float(e_try @ e_try + c_try @ c_try)
                 if merit_try < merit * (1.0 - 1e-4 * alpha) or alpha < 1e-3 or merit_try == 0.0:
                     break
                 alpha *= 0.5
             q, e, c, merit = q_try, e_try, c_try, merit_try
-            y = lam
+            y = step[:nc]
+
+    def _joint_rows(self, held_v: np.ndarray) -> np.ndarray:
+        """Coupling rows stacked over one unit row per held joint, cached per held set."""
+        key = held_v.tobytes()
+        G = self._rows_cache.get(key)
+        if G is None:
+            E = np.zeros((held_v.size, self.model.nv))
+            E[np.arange(held_v.size), held_v] = 1.0
+            G = self._rows_cache[key] = np.vstack([self.coupling_matrix, E])
+        return G
 
     def _current_jacobian(self) -> np.ndarray:
         """Constraint Jacobian from the joint Jacobians and loop data already in ``data``."""
@@ -338,12 +367,10 @@ class LoopSolver:
         return self._loop_errors(), self.coupling_residual(q)
 
 
-def _merit(e: np.ndarray, c: np.ndarray) -> float:
-    return float(e @ e + c @ c)
-
-
 def _worst(e: np.ndarray, c: np.ndarray) -> float:
-    m = float(np.abs(e).max()) if e.size else 0.0
+    """Largest loop error (Euclidean norm of each 3-row block: the gap of a 3d loop, or
+    the position and the rotation error of a 6d loop) or coupling error."""
+    m = float(np.sqrt((e.reshape(-1, 3) ** 2).sum(axis=1).max())) if e.size else 0.0
     if c.size:
         m = max(m, float(np.abs(c).max()))
     return m

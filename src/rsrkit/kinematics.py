@@ -18,21 +18,32 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import eigenpy
 import numpy as np
 import pinocchio as pin
 
 from . import assembly
+from .closure import HeldJoints
 from .errors import ConvergenceError, ParameterError, SingularityError, UnreachableError
 from .mechanism import Mechanism
 
 #: Default closure tolerance [m].
 FK_TOLERANCE = 1e-12
-#: Below this sigma_min / sigma_max of the passive block (unit columns): singular.
-SINGULAR_RATIO = 1e-6
+#: Below this reciprocal condition number of the passive block (unit columns), FK
+#: reports a singularity (for the knee crossing of paper_eq9: within ~1e-5 rad of it).
+SINGULAR_RCOND = 1e-6
 #: Largest input change [rad] of one continuation step (halved on a mode change).
 CONTINUATION_STEP = 0.2
-#: Tolerance on the inverse-kinematics task (z [m], rx, ry [rad]).
-IK_TOLERANCE = 1e-13
+#: Tolerance on the inverse-kinematics task (z [m], rx, ry [rad]), and the loop
+#: tolerance [m] of the closures inside it (tighter than FK's default so that the task
+#: error is not limited by the closure error).
+IK_TOLERANCE = 1e-12
+IK_CLOSURE_TOLERANCE = 1e-15
+#: A task error this small that stops decreasing is the numerical floor: accepted.
+IK_FLOOR = 1e-11
+#: Damping (squared) of the least-squares step, and the largest input change per step [rad].
+IK_DAMPING = 1e-12
+IK_STEP_LIMIT = 0.2
 BRANCHES = ("inward", "outward")
 
 
@@ -49,8 +60,10 @@ class ForwardSolution:
         iterations: closure iterations spent (continuation steps included).
         converged: residual <= tolerance.
         mode: ``designed``, ``other`` or ``unclassified`` (see rsrkit.assembly).
-        sigma_ratio: sigma_min / sigma_max of the passive constraint block with unit
-            columns (0 at a forward singularity).
+        rcond: reciprocal condition number of the passive constraint block with unit
+            columns (1 = well conditioned, 0 = forward singularity).
+        tangent: dq/d(motors) at q, shape (nv, motors): the closed-loop Jacobian of
+            the whole configuration (a warm start from this solution uses it).
     """
 
     q: np.ndarray
@@ -60,7 +73,8 @@ class ForwardSolution:
     iterations: int
     converged: bool
     mode: str
-    sigma_ratio: float
+    rcond: float
+    tangent: np.ndarray
 
     @property
     def top(self) -> pin.SE3:
@@ -107,11 +121,11 @@ class InverseSolution:
 
 def motor_vector(mech: Mechanism, beta, beta2=None) -> np.ndarray:
     """The motor values [rad] from ``beta`` (and ``beta2`` for an uncoupled double)."""
-    n = len(mech.actuation.motors)
+    n = mech.motor_q.size
     try:
-        b = np.atleast_1d(np.asarray(beta, dtype=float)).ravel()
+        b = np.asarray(beta, dtype=float).reshape(-1)
         if beta2 is not None:
-            b = np.concatenate([b, np.atleast_1d(np.asarray(beta2, dtype=float)).ravel()])
+            b = np.concatenate([b, np.asarray(beta2, dtype=float).reshape(-1)])
     except (TypeError, ValueError):
         raise ParameterError(f"inputs must be numbers in rad, got {beta!r}") from None
     if b.size != n:
@@ -120,13 +134,12 @@ def motor_vector(mech: Mechanism, beta, beta2=None) -> np.ndarray:
             f"{mech.name} has {n} motors ({', '.join(mech.actuation.motors)}); got {b.size} "
             f"input value(s){hint}"
         )
-    if not np.all(np.isfinite(b)):
-        raise ParameterError(f"inputs must be finite angles in rad, got {b.tolist()}")
-    lo = mech.model.lowerPositionLimit[mech.motor_q]
-    hi = mech.model.upperPositionLimit[mech.motor_q]
-    outside = np.flatnonzero((b < lo) | (b > hi))
-    if outside.size:
-        k = int(outside[0])
+    lo, hi, limited = mech.motor_limits
+    bad = ~np.isfinite(b) | (limited & ((b < lo) | (b > hi)))
+    if bad.any():
+        k = int(np.flatnonzero(bad)[0])
+        if not np.isfinite(b[k]):
+            raise ParameterError(f"inputs must be finite angles in rad, got {b.tolist()}")
         raise ParameterError(
             f"input {mech.actuation.motors[k]} = {b[k]!r} rad is outside its limits "
             f"[{lo[k]:.6g}, {hi[k]:.6g}] rad"
@@ -134,20 +147,21 @@ def motor_vector(mech: Mechanism, beta, beta2=None) -> np.ndarray:
     return b
 
 
-def _held(mech: Mechanism, motors: np.ndarray):
-    return list(zip(mech.actuation.idx_q, mech.actuation.idx_v, motors, strict=True))
+def _held(mech: Mechanism, motors: np.ndarray) -> HeldJoints:
+    return HeldJoints(mech.motor_q, mech.motor_v, motors)
 
 
-def _unit_columns(J: np.ndarray) -> np.ndarray:
+def _unit_columns(J: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     norms = np.linalg.norm(J, axis=0)
-    return J / np.where(norms > 0.0, norms, 1.0)
+    scale = np.where(norms > 0.0, norms, 1.0)
+    return J / scale, scale
 
 
 def passive_sigma_ratio(mech: Mechanism, jacobian: np.ndarray) -> float:
     """sigma_min / sigma_max of the passive columns of a constraint Jacobian (loop +
     coupling rows, columns scaled to unit norm): 0 when the motors no longer determine
     the passive joints (a forward, type-II singularity)."""
-    Jp = _unit_columns(jacobian[:, mech.passive_v])
+    Jp, _ = _unit_columns(jacobian[:, mech.passive_v])
     rows, cols = Jp.shape
     if rows < cols or cols == 0:
         return 0.0
@@ -155,9 +169,49 @@ def passive_sigma_ratio(mech: Mechanism, jacobian: np.ndarray) -> float:
     return float(s[cols - 1] / s[0]) if s[0] > 0.0 else 0.0
 
 
+def passive_analysis(mech: Mechanism, jacobian: np.ndarray) -> tuple[float, np.ndarray]:
+    """Conditioning of the passive block and the closed-loop tangent at a closed q.
+
+    From J_passive dq_passive + J_motor dq_motor = 0 (loop and coupling rows):
+    dq_passive = -J_passive^-1 J_motor dq_motor (least squares when the loops have
+    redundant rows). The square case uses Eigen's LU through eigenpy (Pinocchio's own
+    binding layer), whose solve and condition estimate cost a few microseconds where
+    numpy's take tens.
+
+    Returns:
+        rcond: reciprocal 1-norm condition number of the passive block with unit
+            columns (1 = perfectly conditioned, 0 = forward singularity); for a
+            non-square block, sigma_min / sigma_max.
+        tangent: dq/d(motors), shape (nv, motors).
+    """
+    motor_v, passive = mech.motor_v, mech.passive_v
+    Jp = jacobian[:, passive]
+    Jm = jacobian[:, motor_v]
+    T = np.zeros((mech.model.nv, motor_v.size))
+    T[motor_v, np.arange(motor_v.size)] = 1.0
+    rows, cols = Jp.shape
+    if rows == cols and cols:
+        scale = np.sqrt((Jp * Jp).sum(axis=0))
+        scale[scale == 0.0] = 1.0
+        lu = eigenpy.PartialPivLU(Jp / scale)
+        rcond = float(lu.rcond())
+        if not rcond > 0.0:  # exactly singular (or NaN)
+            return 0.0, T
+        T[passive, :] = -lu.solve(Jm) / scale[:, None]
+        return rcond, T
+    rcond = passive_sigma_ratio(mech, jacobian)
+    T[passive, :] = -np.linalg.lstsq(Jp, Jm, rcond=None)[0]
+    return rcond, T
+
+
+def closed_loop_tangent(mech: Mechanism, jacobian: np.ndarray) -> np.ndarray:
+    """dq/d(motors) at a closed configuration from its constraint Jacobian, (nv, motors)."""
+    return passive_analysis(mech, jacobian)[1]
+
+
 def _singular_loops(mech: Mechanism, jacobian: np.ndarray) -> tuple[int, ...]:
     """Loops (1-based; 3-RSR: the leg numbers) that carry the lost rank."""
-    Jp = _unit_columns(jacobian[:, mech.passive_v])
+    Jp, _ = _unit_columns(jacobian[:, mech.passive_v])
     U, _, _ = np.linalg.svd(Jp, full_matrices=True)
     weights = U[:, min(Jp.shape) - 1]
     per_loop, start = [], 0
@@ -170,29 +224,17 @@ def _singular_loops(mech: Mechanism, jacobian: np.ndarray) -> tuple[int, ...]:
     return tuple(k + 1 for k, w in enumerate(per_loop) if w >= 0.3 * top)
 
 
-def closed_loop_tangent(mech: Mechanism, jacobian: np.ndarray) -> np.ndarray:
-    """dq/d(motors) at a closed configuration from its constraint Jacobian, (nv, motors).
-
-    From J_passive dq_passive + J_motor dq_motor = 0 (loop and coupling rows):
-    dq_passive = -pinv(J_passive) J_motor dq_motor.
-    """
-    motor_v, passive = mech.motor_v, mech.passive_v
-    T = np.zeros((mech.model.nv, motor_v.size))
-    T[motor_v, np.arange(motor_v.size)] = 1.0
-    T[passive, :] = -np.linalg.lstsq(jacobian[:, passive], jacobian[:, motor_v], rcond=None)[0]
-    return T
-
-
 def forward_kinematics(
     mech: Mechanism,
     beta,
     beta2=None,
-    q0: np.ndarray | None = None,
+    q0: np.ndarray | ForwardSolution | None = None,
     *,
     tol: float = FK_TOLERANCE,
     max_iter: int = 30,
     raise_on_failure: bool = True,
     check_singularity: bool = True,
+    warm_predictor: bool = True,
 ) -> ForwardSolution:
     """Close the loops with the motors at ``beta`` [rad].
 
@@ -202,27 +244,36 @@ def forward_kinematics(
             ``name_mot`` joint for other robots).
         beta2: the upper layer's inputs of an uncoupled double (instead of giving all
             six in ``beta``).
-        q0: warm start (a nearby closed configuration in the wanted mode); default: the
-            home configuration.
+        q0: warm start: a nearby closed configuration (array) or the ForwardSolution
+            of a nearby input (then its tangent is reused); default: home.
         tol: largest accepted loop error [m].
         max_iter: iteration budget of one closure solve.
         raise_on_failure: raise ConvergenceError instead of returning converged=False.
         check_singularity: raise SingularityError when the result is (nearly) singular.
+        warm_predictor: with ``q0``, start from q0 moved along the closed-loop tangent
+            (dq/dbeta at q0) by the input change, a first-order predictor.
     """
     motors = motor_vector(mech, beta, beta2)
-    start = mech.q_home if q0 is None else np.asarray(q0, dtype=float)
+    previous = q0 if isinstance(q0, ForwardSolution) else None
+    start = mech.q_home if q0 is None else (previous.q if previous else np.asarray(q0, float))
     if start.shape != (mech.model.nq,):
         raise ParameterError(f"q0 must have nq = {mech.model.nq} entries, got shape {start.shape}")
-    result = mech.solver.solve(start, _held(mech, motors), tol=tol, max_iter=max_iter)
+    guess = start
+    if q0 is not None and warm_predictor:
+        # First-order prediction along the closed-loop tangent at the warm start.
+        if previous is not None:
+            tangent = previous.tangent
+        else:
+            tangent = closed_loop_tangent(mech, mech.solver.constraint_jacobian(start))
+        guess = pin.integrate(mech.model, start, tangent @ (motors - start[mech.motor_q]))
+    result = mech.solver.solve(guess, _held(mech, motors), tol=tol, max_iter=max_iter)
     iterations = result.iterations
-    if assembly.classifiable(mech) and (
-        not result.converged or assembly.assembly_mode(mech, result.q) != assembly.DESIGNED
-    ):
-        start_mode_ok = assembly.assembly_mode(mech, start) == assembly.DESIGNED
-        if start_mode_ok:
+    mode = assembly.assembly_mode(mech, result.q)
+    if mode == assembly.OTHER or (not result.converged and mode != assembly.UNCLASSIFIED):
+        if assembly.assembly_mode(mech, start) == assembly.DESIGNED:
             result, spent = _continuation(mech, start, motors, tol, max_iter)
             iterations += spent
-    mode = assembly.assembly_mode(mech, result.q)
+            mode = assembly.assembly_mode(mech, result.q)
     if not result.converged and raise_on_failure:
         raise ConvergenceError(
             f"forward kinematics of {mech.name} at beta = {np.round(motors, 6).tolist()} rad did "
@@ -231,14 +282,14 @@ def forward_kinematics(
             result.residual,
             iterations,
         )
-    ratio = passive_sigma_ratio(mech, result.jacobian)
-    if check_singularity and result.converged and ratio < SINGULAR_RATIO:
+    rcond, tangent = passive_analysis(mech, result.jacobian)
+    if check_singularity and result.converged and rcond < SINGULAR_RCOND:
         legs = _singular_loops(mech, result.jacobian)
         raise SingularityError(
             f"{mech.name} is singular at beta = {np.round(motors, 6).tolist()} rad: the motors "
-            f"no longer determine the passive joints (sigma_min/sigma_max = {ratio:.2e} < "
-            f"{SINGULAR_RATIO:g}); legs (loops) involved: {list(legs)}",
-            ratio,
+            f"no longer determine the passive joints (reciprocal condition {rcond:.2e} < "
+            f"{SINGULAR_RCOND:g}); legs (loops) involved: {list(legs)}",
+            rcond,
             legs,
         )
     return ForwardSolution(
@@ -249,7 +300,8 @@ def forward_kinematics(
         iterations=iterations,
         converged=result.converged,
         mode=mode,
-        sigma_ratio=ratio,
+        rcond=rcond,
+        tangent=tangent,
     )
 
 
@@ -349,29 +401,39 @@ def inverse_kinematics(
         beta = np.full(len(mech.actuation.motors), start_input)
     else:
         beta = motor_vector(mech, beta0)
-    fk = forward_kinematics(mech, beta, check_singularity=False)
+    fk = forward_kinematics(mech, beta, tol=IK_CLOSURE_TOLERANCE, check_singularity=False)
     q = fk.q
     lo = mech.model.lowerPositionLimit[mech.motor_q]
     hi = mech.model.upperPositionLimit[mech.motor_q]
     error = top_task(mech, q) - target
-    it = 0
+    it, stalled, best = 0, 0, np.inf
     while float(np.abs(error).max()) > tol:
+        size = float(np.abs(error).max())
+        stalled = stalled + 1 if size >= best else 0
+        best = min(best, size)
+        if stalled >= 2 and size <= IK_FLOOR:
+            break  # at the floating-point floor of the closure and the pose
         if it >= max_iter:
             _raise_unreachable(mech, target, branch, error, it)
         it += 1
         tangent = closed_loop_tangent(mech, mech.solver.constraint_jacobian(q))
         A = _task_jacobian(mech, q) @ tangent
-        damping = 1e-12
-        step = -np.linalg.solve(A.T @ A + damping * np.eye(A.shape[1]), A.T @ error)
-        limit = 0.2
-        scale = min(1.0, limit / max(float(np.abs(step).max()), 1e-300))
+        step = -np.linalg.solve(A.T @ A + IK_DAMPING * np.eye(A.shape[1]), A.T @ error)
+        scale = min(1.0, IK_STEP_LIMIT / max(float(np.abs(step).max()), 1e-300))
         beta = np.clip(beta + scale * step, lo, hi)
-        fk = forward_kinematics(mech, beta, q0=q, check_singularity=False, raise_on_failure=False)
+        fk = forward_kinematics(
+            mech,
+            beta,
+            q0=q,
+            tol=IK_CLOSURE_TOLERANCE,
+            check_singularity=False,
+            raise_on_failure=False,
+        )
         if not fk.converged:
             _raise_unreachable(mech, target, branch, error, it)
         q = fk.q
         error = top_task(mech, q) - target
-    fk = forward_kinematics(mech, beta, q0=q)  # singularity check on the answer
+    fk = forward_kinematics(mech, beta, q0=q, tol=IK_CLOSURE_TOLERANCE)  # checks singularity
     return InverseSolution(
         beta=fk.beta,
         forward=fk,

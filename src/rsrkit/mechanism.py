@@ -92,6 +92,14 @@ class Mechanism:
         return np.asarray(self.actuation.idx_v, dtype=int)
 
     @cached_property
+    def motor_limits(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(lower, upper, limited) of the motors [rad]; URDF joints without lower/upper
+        read as [0, 0] in Pinocchio and count as unlimited."""
+        lo = self.model.lowerPositionLimit[self.motor_q].copy()
+        hi = self.model.upperPositionLimit[self.motor_q].copy()
+        return lo, hi, lo < hi
+
+    @cached_property
     def passive_v(self) -> np.ndarray:
         """v indices of every joint that is not a motor (int array, increasing)."""
         return np.setdiff1d(np.arange(self.model.nv), self.motor_v)
