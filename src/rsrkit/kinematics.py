@@ -32,6 +32,10 @@ FK_TOLERANCE = 1e-12
 #: Below this reciprocal condition number of the passive block (unit columns), FK
 #: reports a singularity (for the knee crossing of paper_eq9: within ~1e-5 rad of it).
 SINGULAR_RCOND = 1e-6
+#: Below this conditioning FK tightens its closure tolerance in proportion (the pose
+#: error grows like residual / rcond), but not below the floating-point floor [m].
+POLISH_RCOND = 1e-2
+CLOSURE_FLOOR = 1e-15
 #: Largest input change [rad] of one continuation step (halved on a mode change).
 CONTINUATION_STEP = 0.2
 #: Tolerance on the inverse-kinematics task (z [m], rx, ry [rad]), and the loop
@@ -283,6 +287,15 @@ def forward_kinematics(
             iterations,
         )
     rcond, tangent = passive_analysis(mech, result.jacobian)
+    if result.converged and 0.0 < rcond < POLISH_RCOND:
+        # Ill-conditioned: the pose error is about residual / rcond, so tighten the
+        # closure in proportion (one or two more quadratic steps), down to the floor.
+        tighter = max(tol * rcond / POLISH_RCOND, CLOSURE_FLOOR)
+        polished = mech.solver.solve(result.q, _held(mech, motors), tol=tighter, max_iter=3)
+        if polished.residual < result.residual:
+            iterations += polished.iterations
+            result = polished
+            rcond, tangent = passive_analysis(mech, result.jacobian)
     if check_singularity and result.converged and rcond < SINGULAR_RCOND:
         legs = _singular_loops(mech, result.jacobian)
         raise SingularityError(
@@ -458,21 +471,37 @@ def _check_ik_mechanism(mech: Mechanism) -> None:
 
 
 def _raise_unreachable(mech, target, branch, error, iterations):
-    """Explain why the Newton iteration failed: which leg cannot reach, by how much."""
-    detail = ""
-    try:
-        from .closed_form import diagnose_reach
+    """Explain why the Newton iteration failed: which leg cannot reach, by how much.
 
-        detail = "; " + diagnose_reach(mech.design, target, branch)
-    except ImportError:  # closed form not available
-        pass
-    except Exception as exc:  # the diagnosis itself is the answer
-        detail = f"; {exc}"
+    The closed form decides reachability leg by leg (is the knee plane within reach of
+    the lower link's circle?); its answer is passed on when it has one.
+    """
+    from . import closed_form
+
+    legs: tuple[int, ...] = ()
+    shortfall = float(np.abs(error).max())
+    detail = ""
+    if mech.design.layer.equal_radii:
+        try:
+            closed_form.inverse_kinematics(
+                target[0],
+                target[1],
+                target[2],
+                mech.design.layer,
+                layers=mech.design.layers,
+                branch=branch,
+            )
+        except UnreachableError as exc:
+            legs, shortfall = exc.legs, exc.shortfall
+            detail = f": {exc}"
+        except ParameterError as exc:
+            detail = f": {exc}"
     raise UnreachableError(
         f"{mech.name} cannot reach z = {target[0]:.6g} m, rx = {target[1]:.6g} rad, ry = "
-        f"{target[2]:.6g} rad on the {branch} branch: task error "
-        f"{float(np.abs(error).max()):.3g} after {iterations} steps{detail}",
-        float(np.abs(error).max()),
+        f"{target[2]:.6g} rad on the {branch} branch (task error "
+        f"{float(np.abs(error).max()):.3g} after {iterations} steps){detail}",
+        shortfall,
+        legs,
     )
 
 
