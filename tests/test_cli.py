@@ -2,9 +2,15 @@
 
 from __future__ import annotations
 
+import json
+import math
 import subprocess
 import sys
 
+import numpy as np
+import pytest
+
+import rsrkit
 from rsrkit.cli import main
 
 from .conftest import ROOT
@@ -47,3 +53,92 @@ def test_demo_reports_the_three_models(tmp_path):
         assert name in result.stdout
     assert "nv 12, loop rows 9" in result.stdout
     assert "nv 24, loop rows 18" in result.stdout
+
+
+def test_fk_json_schema():
+    result = run("fk", "--mechanism", "double", "--beta", "40", "45", "50", "--deg", "--json")
+    assert result.returncode == 0, result.stderr
+    out = json.loads(result.stdout)
+    assert set(out) == {
+        "mechanism",
+        "beta",
+        "platforms",
+        "residual",
+        "iterations",
+        "converged",
+        "mode",
+    }
+    assert out["mechanism"] == "double" and out["mode"] == "designed" and out["converged"]
+    assert out["beta"] == pytest.approx([math.radians(v) for v in (40, 45, 50)])
+    assert [p["name"] for p in out["platforms"]] == ["l1_platform", "l2_platform"]
+    for p in out["platforms"]:
+        assert len(p["position"]) == 3 and np.array(p["rotation"]).shape == (3, 3)
+    assert out["residual"] < 1e-12
+    # the same numbers as the Python API
+    sol = rsrkit.load("rsr_double").forward_kinematics(np.radians([40, 45, 50]))
+    np.testing.assert_allclose(out["platforms"][1]["position"], sol.top.translation, atol=1e-12)
+
+
+def test_fk_uncoupled_needs_beta2_and_beta2_needs_uncoupled():
+    ok = run(
+        "fk",
+        "--mechanism",
+        "double-uncoupled",
+        "--beta",
+        "0.7",
+        "0.8",
+        "0.9",
+        "--beta2",
+        "0.8",
+        "0.8",
+        "0.8",
+        "--json",
+    )
+    assert ok.returncode == 0, ok.stderr
+    assert len(json.loads(ok.stdout)["beta"]) == 6
+    for args in (
+        ("--mechanism", "double-uncoupled", "--beta", "0.7", "0.8", "0.9"),
+        ("--mechanism", "single", "--beta", "0.7", "0.8", "0.9", "--beta2", "1", "1", "1"),
+    ):
+        bad = run("fk", *args)
+        assert bad.returncode == 2 and "beta2" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_ik_json_round_trips_through_fk():
+    result = run(
+        "ik",
+        "--mechanism",
+        "double",
+        "--height",
+        "0.1",
+        "--rx",
+        "10",
+        "--ry",
+        "5",
+        "--deg",
+        "--json",
+    )
+    assert result.returncode == 0, result.stderr
+    out = json.loads(result.stdout)
+    assert set(out) == {"mechanism", "beta", "platforms", "residual"}
+    top = out["platforms"][-1]
+    assert top["position"][2] == pytest.approx(0.1, abs=1e-12)
+    fk = rsrkit.load("rsr_double").forward_kinematics(out["beta"])
+    np.testing.assert_allclose(fk.top.translation, top["position"], atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("ik", "--mechanism", "single", "--height", "0.5"),  # out of reach
+        ("fk", "--mechanism", "single", "--beta", "0.7", "0.8"),  # two inputs
+        ("fk", "--mechanism", "single", "--beta", "0.7", "0.8", "9"),  # past the limit
+        ("fk", "--preset", "paper_eq9", "--beta", "55.0397", "55.0397", "55.0397", "--deg"),
+        ("fk", "--base-radius", "0.04", "--beta", "0.7", "0.8", "0.9"),  # half the dimensions
+    ],
+)
+def test_bad_kinematics_input_is_one_line(args):
+    result = run(*args)
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1

@@ -37,11 +37,16 @@ def mode_deviation(mech: Mechanism, q: np.ndarray) -> float:
     return float(np.abs(_wrap(q[mech.layer_passive_q] + q[mech.layer_input_q])).max())
 
 
+_COS_TOLERANCE = float(np.cos(MODE_TOLERANCE))
+
+
 def assembly_mode(mech: Mechanism, q: np.ndarray) -> str:
     """``designed``, ``other``, or ``unclassified`` (robots without the mirror test)."""
     if not classifiable(mech):
         return UNCLASSIFIED
-    return DESIGNED if mode_deviation(mech, q) <= MODE_TOLERANCE else OTHER
+    # cos(passive + input) >= cos(tol): |passive + input| <= tol modulo 2 pi.
+    aligned = np.cos(q[mech.layer_passive_q] + q[mech.layer_input_q]).min() >= _COS_TOLERANCE
+    return DESIGNED if aligned else OTHER
 
 
 def layer_inputs(mech: Mechanism, motors: np.ndarray) -> list[np.ndarray]:

@@ -307,10 +307,13 @@ class LoopSolver:
         y = np.zeros(nc)
         e, c = self._residuals_with_jacobians(q)
         merit = float(e @ e + c @ c)
+        tol2 = tol * tol
         it = 0
         while True:
-            worst = _worst(e, c)
-            if worst <= tol or it >= max_iter:
+            # ||(e, c)|| <= tol implies every loop gap and coupling error is; the exact
+            # largest one is only needed for the report (and when the norm is not enough).
+            if merit <= tol2 or it >= max_iter or (merit <= 9.0 * tol2 and _worst(e, c) <= tol):
+                worst = _worst(e, c)
                 return ClosureResult(q, worst, it, worst <= tol, self._current_jacobian())
             it += 1
             if kkt is not None:

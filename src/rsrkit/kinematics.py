@@ -408,6 +408,7 @@ def inverse_kinematics(
         raise ParameterError(f"target (height, rx, ry) must be finite, got {target.tolist()}")
     if branch not in BRANCHES:
         raise ParameterError(f"branch {branch!r} is not one of {', '.join(BRANCHES)}")
+    _check_reach(mech, target, branch)
     home = mech.design.layer.home_input
     if beta0 is None:
         start_input = home if branch == "inward" else np.pi - home
@@ -468,6 +469,26 @@ def _check_ik_mechanism(mech: Mechanism) -> None:
             f"{mech.name} is uncoupled: its {len(mech.actuation.motors)} inputs are not fixed "
             "by a top-platform target; solve each layer, or use the coupled stack"
         )
+
+
+def _check_reach(mech: Mechanism, target: np.ndarray, branch: str) -> None:
+    """Fail fast on targets the legs cannot reach (the closed form's leg-by-leg test:
+    does the knee plane of the target meet each lower link's circle?)."""
+    if not mech.design.layer.equal_radii:
+        return
+    from . import closed_form
+
+    try:
+        closed_form.inverse_kinematics(
+            target[0],
+            target[1],
+            target[2],
+            mech.design.layer,
+            layers=mech.design.layers,
+            branch=branch,
+        )
+    except UnreachableError as exc:
+        raise UnreachableError(f"{mech.name}: {exc}", exc.shortfall, exc.legs) from None
 
 
 def _raise_unreachable(mech, target, branch, error, iterations):

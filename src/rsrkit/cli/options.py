@@ -87,3 +87,38 @@ def angles(values: Sequence[float] | None, degrees: bool) -> list[float] | None:
     if values is None:
         return None
     return [math.radians(v) if degrees else float(v) for v in values]
+
+
+def mechanism_label(args: argparse.Namespace) -> str:
+    """The mechanism as the command line names it (for JSON output)."""
+    design = stack_design(args)
+    if getattr(args, "layers", None) is None:
+        return getattr(args, "mechanism", None) or "single"
+    return f"stack-{design.layers}" + ("" if design.coupled or design.layers == 1 else "-uncoupled")
+
+
+def platforms_json(names, poses) -> list[dict]:
+    """[{"name", "position" [m], "rotation" (3 x 3)}] bottom to top."""
+    return [
+        {
+            "name": name,
+            "position": [float(v) for v in pose.translation],
+            "rotation": [[float(v) for v in row] for row in pose.rotation],
+        }
+        for name, pose in zip(names, poses, strict=True)
+    ]
+
+
+def format_platforms(names, poses) -> str:
+    """Human-readable platform poses: position in mm, tilt in degrees."""
+    import pinocchio as pin
+
+    lines = []
+    for name, pose in zip(names, poses, strict=True):
+        r = pin.log3(pose.rotation)
+        p = pose.translation * 1e3
+        lines.append(
+            f"  {name}: position ({p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}) mm, rotation vector "
+            f"({math.degrees(r[0]):.4f}, {math.degrees(r[1]):.4f}, {math.degrees(r[2]):.4f}) deg"
+        )
+    return "\n".join(lines)
