@@ -93,8 +93,10 @@ def main() -> None:
         lambda b: solve_legs_least_squares(b, params), few
     )
 
-    print(f"rsrkit {rsrkit.__version__}, Python {platform.python_version()}, numpy "
-          f"{np.__version__}, {platform.machine()}; medians per pose")
+    print(
+        f"rsrkit {rsrkit.__version__}, Python {platform.python_version()}, numpy "
+        f"{np.__version__}, {platform.machine()}; medians per pose"
+    )
     for name, us in rows.items():
         print(f"  {name:44s} {us:10.2f} us")
     print(f"  (warm iterations per step: single {it_single:.2f}, double {it_double:.2f})")
@@ -102,10 +104,14 @@ def main() -> None:
     ratio = rows["scipy least_squares, single"] / rows["pinocchio FK cold, single"]
     print("ratios")
     print(f"  least_squares / pinocchio FK cold (single)   {ratio:8.1f} x")
-    print(f"  pinocchio FK cold / closed form one pose     "
-          f"{rows['pinocchio FK cold, single'] / rows['closed form, one pose, single']:8.1f} x")
-    print(f"  cold / warm (single)                         "
-          f"{rows['pinocchio FK cold, single'] / rows['pinocchio FK warm, single']:8.1f} x")
+    print(
+        f"  pinocchio FK cold / closed form one pose     "
+        f"{rows['pinocchio FK cold, single'] / rows['closed form, one pose, single']:8.1f} x"
+    )
+    print(
+        f"  cold / warm (single)                         "
+        f"{rows['pinocchio FK cold, single'] / rows['pinocchio FK warm, single']:8.1f} x"
+    )
     print("targets (issue 3)")
     checks = [
         ("cold FK single <= 150 us", rows["pinocchio FK cold, single"] <= 150),

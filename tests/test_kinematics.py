@@ -187,5 +187,5 @@ def test_bad_inputs(single, double_uncoupled):
         single.inverse_kinematics(0.05, 0.0, 0.0, branch="sideways")
     with pytest.raises(ParameterError, match="uncoupled"):
         double_uncoupled.inverse_kinematics(0.1, 0.0, 0.0)
-    with pytest.raises(UnreachableError, match="out of reach.*leg 1 by 0.21076 m"):
+    with pytest.raises(UnreachableError, match=r"out of reach.*leg 1 by 0\.21076 m"):
         single.inverse_kinematics(0.5, 0.0, 0.0)  # half a metre: far above 2 l
