@@ -189,3 +189,12 @@ def test_bad_inputs(single, double_uncoupled):
         double_uncoupled.inverse_kinematics(0.1, 0.0, 0.0)
     with pytest.raises(UnreachableError, match=r"out of reach.*leg 1 by 0\.21076 m"):
         single.inverse_kinematics(0.5, 0.0, 0.0)  # half a metre: far above 2 l
+
+
+def test_ik_names_the_leg_whose_input_would_leave_its_limits(single):
+    """Outward knees at a large tilt: leg 1 would need beta slightly past pi."""
+    z, rx, ry = top_task(single, single.forward_kinematics(np.radians([35, 55, 45])).q)
+    with pytest.raises(UnreachableError, match="outside their limits") as info:
+        single.inverse_kinematics(z, rx, ry, branch="outward")
+    assert info.value.legs == (1,)
+    assert 0 < info.value.shortfall < 0.01

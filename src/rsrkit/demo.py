@@ -2,10 +2,23 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
-from .parameters import PAPER
-from .registry import MODELS, build
+import numpy as np
+import pinocchio as pin
+
+from . import closed_form
+from .kinematics import top_task
+from .mechanism import Mechanism
+from .registry import MODELS, build, load
+
+#: Inputs shown by the demo [rad]: home, a moderate tilt, a larger one.
+DEMO_INPUTS = (
+    (math.radians(45.0),) * 3,
+    tuple(math.radians(v) for v in (40.0, 45.0, 50.0)),
+    tuple(math.radians(v) for v in (35.0, 55.0, 45.0)),
+)
 
 
 def _section(title: str) -> None:
@@ -14,14 +27,80 @@ def _section(title: str) -> None:
     print("-" * len(title))
 
 
-def run_demo(out: str | Path = "rsrkit-out") -> None:
-    """Print the report of every registered mechanism (built in memory from ``PAPER``)."""
+def _models() -> dict[str, Mechanism]:
     _section("Models (paper preset: R = 44.97 mm, l = 39.24 mm per link)")
+    mechs = {}
     for name, design in MODELS.items():
-        mech = build(PAPER, layers=design.layers, coupled=design.coupled)
+        mech = load(name)
+        built = build(design.layer, layers=design.layers, coupled=design.coupled)
+        same = list(built.model.names) == list(mech.model.names) and np.array_equal(
+            built.q_home, mech.q_home
+        )
         couplings = ", ".join(f"{c.follower} = {c.multiplier:g} {c.leader}" for c in mech.couplings)
-        print(f"{name}:")
+        print(
+            f"{name}:  (urdf/{name}/, {'identical to' if same else 'DIFFERS from'} the generator)"
+        )
         print(f"  nq {mech.model.nq}, nv {mech.model.nv}, loop rows {mech.loop_rows}")
         print(f"  motors: {', '.join(mech.actuation.motors)}")
         print(f"  couplings: {couplings or 'none'}")
         print(f"  home loop residual: {mech.loop_residual(mech.q_home):.3e} m")
+        mechs[name] = mech
+    return mechs
+
+
+def _closed_form_top(mech: Mechanism, motors: np.ndarray):
+    design = mech.design
+    if design.coupled:
+        poses = closed_form.stack_poses(motors, design.layer, layers=design.layers)
+    else:
+        per_layer = motors.reshape(design.layers, 1, 3)
+        poses = closed_form.stack_poses(
+            per_layer, design.layer, layers=design.layers, coupled=False
+        )
+    return poses.top.position[0], poses.top.rotation[0]
+
+
+def _kinematics(mechs: dict[str, Mechanism]) -> None:
+    _section("Forward kinematics (Pinocchio proximal solve) vs the paper's closed form")
+    for name, mech in mechs.items():
+        print(f"{name}:")
+        for beta in DEMO_INPUTS:
+            motors = np.array(beta * (len(mech.actuation.motors) // 3))
+            sol = mech.forward_kinematics(motors)
+            position, rotation = _closed_form_top(mech, motors)
+            dp = np.linalg.norm(sol.top.translation - position)
+            dr = np.linalg.norm(pin.log3(rotation.T @ sol.top.rotation))
+            p = sol.top.translation * 1e3
+            tilt = math.degrees(np.linalg.norm(pin.log3(sol.top.rotation)))
+            deg = "/".join(f"{math.degrees(b):.0f}" for b in beta)
+            print(
+                f"  beta {deg} deg: top at ({p[0]:7.3f}, {p[1]:7.3f}, {p[2]:7.3f}) mm, tilt "
+                f"{tilt:6.3f} deg; {sol.iterations} it, residual {sol.residual:.1e} m, "
+                f"{sol.mode}; vs closed form {dp:.1e} m, {dr:.1e} rad"
+            )
+    _section("Inverse kinematics (damped least squares on the closed-loop Jacobian)")
+    for name in ("rsr_single", "rsr_double"):
+        mech = mechs[name]
+        for beta in DEMO_INPUTS[1:]:
+            z, rx, ry = top_task(mech, mech.forward_kinematics(beta, tol=1e-15).q)
+            for branch in ("inward", "outward"):
+                try:
+                    ik = mech.inverse_kinematics(z, rx, ry, branch=branch)
+                except Exception as exc:  # an unreachable branch is a result, not a crash
+                    print(f"  {name} {branch}: {exc}")
+                    continue
+                exact = closed_form.inverse_kinematics(
+                    z, rx, ry, mech.design.layer, layers=mech.design.layers, branch=branch
+                ).beta[0]
+                deg = ", ".join(f"{math.degrees(b):8.4f}" for b in ik.beta)
+                print(
+                    f"  {name} z {z * 1e3:7.3f} mm, r ({math.degrees(rx):6.2f}, "
+                    f"{math.degrees(ry):6.2f}) deg, {branch:7s}: beta ({deg}) deg in "
+                    f"{ik.iterations} steps; vs closed form {np.abs(ik.beta - exact).max():.1e} rad"
+                )
+
+
+def run_demo(out: str | Path = "rsrkit-out") -> None:
+    """Build, load and solve every registered mechanism and print the report."""
+    mechs = _models()
+    _kinematics(mechs)

@@ -16,6 +16,7 @@ Jacobian d(z, rx, ry)/d(beta), with the loops closed again after every step.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import eigenpy
@@ -472,23 +473,41 @@ def _check_ik_mechanism(mech: Mechanism) -> None:
 
 
 def _check_reach(mech: Mechanism, target: np.ndarray, branch: str) -> None:
-    """Fail fast on targets the legs cannot reach (the closed form's leg-by-leg test:
-    does the knee plane of the target meet each lower link's circle?)."""
+    """Fail fast on targets the legs cannot reach: the closed form's leg-by-leg test (does
+    the knee plane of the target meet each lower link's circle?) and whether the inputs
+    it needs are within the motors' limits. Only a diagnosis: the numerical IK does not
+    start from the closed-form answer."""
     if not mech.design.layer.equal_radii:
         return
     from . import closed_form
 
     try:
-        closed_form.inverse_kinematics(
+        exact = closed_form.inverse_kinematics(
             target[0],
             target[1],
             target[2],
             mech.design.layer,
             layers=mech.design.layers,
             branch=branch,
-        )
+        ).beta[0]
     except UnreachableError as exc:
         raise UnreachableError(f"{mech.name}: {exc}", exc.shortfall, exc.legs) from None
+    lo, hi, limited = (a[:3] for a in mech.motor_limits)
+    wrapped = lo + np.mod(exact - lo, 2.0 * np.pi)
+    outside = limited & (wrapped > hi)
+    if outside.any():
+        legs = tuple(int(i) + 1 for i in np.flatnonzero(outside))
+        beyond = np.minimum(wrapped - hi, lo + 2.0 * np.pi - wrapped)
+        excess = float(beyond[outside].max())
+        detail = ", ".join(f"leg {i}: beta = {math.degrees(wrapped[i - 1]):.4f} deg" for i in legs)
+        raise UnreachableError(
+            f"{mech.name} reaches z = {target[0]:.6g} m, rx = {target[1]:.6g} rad, ry = "
+            f"{target[2]:.6g} rad on the {branch} branch only with inputs outside their limits "
+            f"[{lo[0]:.6g}, {hi[0]:.6g}] rad ({detail}; {excess:.3g} rad beyond); try the "
+            "other branch",
+            excess,
+            legs,
+        )
 
 
 def _raise_unreachable(mech, target, branch, error, iterations):
