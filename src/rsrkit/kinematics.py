@@ -511,37 +511,14 @@ def _check_reach(mech: Mechanism, target: np.ndarray, branch: str) -> None:
 
 
 def _raise_unreachable(mech, target, branch, error, iterations):
-    """Explain why the Newton iteration failed: which leg cannot reach, by how much.
-
-    The closed form decides reachability leg by leg (is the knee plane within reach of
-    the lower link's circle?); its answer is passed on when it has one.
-    """
-    from . import closed_form
-
-    legs: tuple[int, ...] = ()
-    shortfall = float(np.abs(error).max())
-    detail = ""
-    if mech.design.layer.equal_radii:
-        try:
-            closed_form.inverse_kinematics(
-                target[0],
-                target[1],
-                target[2],
-                mech.design.layer,
-                layers=mech.design.layers,
-                branch=branch,
-            )
-        except UnreachableError as exc:
-            legs, shortfall = exc.legs, exc.shortfall
-            detail = f": {exc}"
-        except ParameterError as exc:
-            detail = f": {exc}"
+    """The Newton iteration failed on a target that passed the reach test (_check_reach):
+    report the remaining task error (a singularity on the way is the usual cause)."""
     raise UnreachableError(
-        f"{mech.name} cannot reach z = {target[0]:.6g} m, rx = {target[1]:.6g} rad, ry = "
-        f"{target[2]:.6g} rad on the {branch} branch (task error "
-        f"{float(np.abs(error).max()):.3g} after {iterations} steps){detail}",
-        shortfall,
-        legs,
+        f"{mech.name} did not reach z = {target[0]:.6g} m, rx = {target[1]:.6g} rad, ry = "
+        f"{target[2]:.6g} rad on the {branch} branch: task error "
+        f"{float(np.abs(error).max()):.3g} after {iterations} steps (a singularity between the "
+        "start and the target? try beta0 closer to the answer)",
+        float(np.abs(error).max()),
     )
 
 
