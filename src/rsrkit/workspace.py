@@ -1,0 +1,120 @@
+"""Workspace slices: the top platform's height and tilt over a grid of two inputs.
+
+The slice varies the first two motors (legs 1 and 2 of the bottom layer) around a
+centre and keeps every other motor at its centre value. The grid is walked outward
+from its centre, each solve warm-started from the neighbour just solved; points where
+the loops do not close in the designed (mirror) assembly mode are NaN (the mode test
+needs equal base and platform radii; other designs keep every closed point).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import ParameterError
+from .mechanism import Mechanism
+from .platform_pose import tilt_azimuth
+from .sweep import close_at_inputs, closed_configurations, home_inputs
+
+#: Default half-width of the slice [rad] and samples per axis.
+SLICE_SPAN = math.radians(20.0)
+SLICE_SAMPLES = 25
+#: Largest |passive_i + input_i| [rad] of a point counted in the designed mode.
+MODE_TOLERANCE = 1e-6
+
+
+def _mode_deviation(mech: Mechanism, q: np.ndarray) -> float:
+    """Largest |passive_i + input_i| over all legs [rad]: 0 in the designed (mirror)
+    assembly mode of an equal-radii stack (DESIGN.md section 1)."""
+    worst = 0.0
+    for layer in mech.layers:
+        total = q[list(layer.passive_q)] + q[list(layer.input_q)]
+        worst = max(worst, float(np.max(np.abs((total + np.pi) % (2 * np.pi) - np.pi))))
+    return worst
+
+
+@dataclass(frozen=True)
+class WorkspaceSlice:
+    """Top-platform height and tilt over a grid of the first two motors.
+
+    Attributes:
+        beta1, beta2: grid values of motors 1 and 2 [rad], shapes (n1,), (n2,).
+        centre: the motor vector the slice is taken around [rad].
+        height: z of the top platform, shape (n2, n1) [m]; NaN where not closed.
+        tilt: tilt of the top platform, shape (n2, n1) [rad]; NaN where not closed.
+        closed: True where the loops closed in the designed mode, shape (n2, n1).
+    """
+
+    beta1: np.ndarray
+    beta2: np.ndarray
+    centre: np.ndarray
+    height: np.ndarray
+    tilt: np.ndarray
+    closed: np.ndarray
+
+
+def workspace_slice(
+    mech: Mechanism,
+    span: float = SLICE_SPAN,
+    samples: int = SLICE_SAMPLES,
+    centre: np.ndarray | None = None,
+) -> WorkspaceSlice:
+    """The slice centre +- span in motors 1 and 2 (see the module doc).
+
+    Args:
+        mech: a 3-RSR stack.
+        span: half-width of the grid in each input [rad].
+        samples: grid points per axis (>= 2).
+        centre: the motor vector at the grid centre (default: the home inputs).
+    """
+    if not mech.layers:
+        raise ParameterError(f"a workspace slice needs a 3-RSR stack; {mech.name} is not one")
+    if not (math.isfinite(span) and span > 0.0):
+        raise ParameterError(f"span must be a positive angle in rad, got {span!r}")
+    if isinstance(samples, bool) or not isinstance(samples, int) or samples < 2:
+        raise ParameterError(f"samples must be an integer >= 2, got {samples!r}")
+    centre = home_inputs(mech) if centre is None else np.asarray(centre, dtype=float)
+    if centre.shape != (len(mech.actuation.motors),):
+        raise ParameterError(
+            f"centre must hold {len(mech.actuation.motors)} inputs, got shape {centre.shape}"
+        )
+    beta1 = centre[0] + np.linspace(-span, span, samples)
+    beta2 = centre[1] + np.linspace(-span, span, samples)
+    height = np.full((samples, samples), np.nan)
+    tilt = np.full((samples, samples), np.nan)
+    closed = np.zeros((samples, samples), dtype=bool)
+    mirror = mech.design is not None and mech.design.layer.equal_radii
+
+    def solve(i: int, j: int, q_start: np.ndarray) -> np.ndarray | None:
+        beta = centre.copy()
+        beta[:2] = beta1[i], beta2[j]
+        result = close_at_inputs(mech, beta, q_start)
+        if not result.converged or (mirror and _mode_deviation(mech, result.q) > MODE_TOLERANCE):
+            return None
+        top = mech.platform_poses(result.q)[-1]
+        height[j, i] = top.translation[2]
+        tilt[j, i] = tilt_azimuth(top)[0]
+        closed[j, i] = True
+        return result.q
+
+    # Walk outward from the centre: up and down the middle column, then from it along
+    # each row to both sides; a walk stops at the first point that does not close in
+    # the designed mode (the points beyond it stay NaN).
+    mid = samples // 2
+    q_mid = closed_configurations(mech, centre[None, :])[0]
+    for rows in (range(mid, samples), range(mid - 1, -1, -1)):
+        q_row = q_mid
+        for j in rows:
+            q_row = solve(mid, j, q_row)
+            if q_row is None:
+                break
+            for columns in (range(mid + 1, samples), range(mid - 1, -1, -1)):
+                q = q_row
+                for i in columns:
+                    q = solve(i, j, q)
+                    if q is None:
+                        break
+    return WorkspaceSlice(beta1, beta2, centre, height, tilt, closed)
