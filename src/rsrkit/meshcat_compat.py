@@ -1,0 +1,93 @@
+"""Workarounds for meshcat 0.3.2: the one module that knows where it is broken.
+
+What is broken, and what we do instead (DESIGN.md section 5):
+
+- ``Visualizer.close()`` calls ``ViewerWindow.close()``, which does not exist. The
+  zmq server is a subprocess started in its own session (so Ctrl-C in a terminal does
+  not reach it), and meshcat only kills it from an ``atexit`` hook, which does not run
+  when the interpreter dies of SIGTERM. :func:`stop_server` terminates it explicitly.
+- The server's stdout and stderr are pipes that nobody reads after start-up; it writes
+  a line to stderr for every browser connection, so a long session would fill the
+  pipe and freeze the server. :func:`start_visualizer` drains both in daemon threads.
+- ``ViewerWindow`` prints the URL on stdout when it starts; the CLI prints its own.
+- Pinocchio's ``setCameraPosition/Target/Preset`` call ``set_cam_pos``/``set_cam_target``,
+  which meshcat 0.3.2's Visualizer does not have, and the viewer JS has no command to
+  move the orbit target: the camera always looks at the three.js world origin.
+  :func:`set_camera` moves the scene root instead (the scene is translated so that
+  the target lands on that origin, the camera rig is moved back onto it) and places
+  the camera through ``/Cameras/default/rotated/<object>``'s ``position`` property.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import math
+import subprocess
+import threading
+
+import meshcat
+import numpy as np
+import pinocchio as pin
+
+#: Node holding the default camera; its parent "rotated" turns z-up into three.js y-up.
+CAMERA_NODE = "/Cameras/default/rotated/<object>"
+#: Vertical field of view of meshcat's default perspective camera [deg].
+CAMERA_FOV_DEG = 75.0
+
+
+def start_visualizer() -> meshcat.Visualizer:
+    """A meshcat Visualizer on a fresh local zmq server subprocess (quiet on stdout)."""
+    with contextlib.redirect_stdout(io.StringIO()):
+        vis = meshcat.Visualizer()
+    proc = vis.window.server_proc
+    for stream in (proc.stdout, proc.stderr):
+        threading.Thread(target=_drain, args=(stream,), daemon=True).start()
+    return vis
+
+
+def _drain(stream) -> None:
+    with contextlib.suppress(OSError, ValueError):
+        for _ in iter(lambda: stream.read(4096), b""):
+            pass
+
+
+def server_pid(vis: meshcat.Visualizer) -> int | None:
+    """Process id of the zmq server that ``vis`` started (None if it did not start one)."""
+    proc = getattr(vis.window, "server_proc", None)
+    return None if proc is None else proc.pid
+
+
+def stop_server(vis: meshcat.Visualizer, timeout: float = 5.0) -> None:
+    """Close the zmq socket and stop the server subprocess that ``vis`` started."""
+    window = vis.window
+    with contextlib.suppress(Exception):
+        window.zmq_socket.close(linger=0)
+    proc = getattr(window, "server_proc", None)
+    if proc is None or proc.poll() is not None:
+        return
+    proc.terminate()
+    try:
+        proc.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:  # deaf to SIGTERM: kill it
+        proc.kill()
+        proc.wait(timeout=timeout)
+
+
+def set_camera(vis: meshcat.Visualizer, eye: np.ndarray, target: np.ndarray) -> None:
+    """Look from ``eye`` at ``target`` (world frame, z up) [m]; see the module doc."""
+    eye = np.asarray(eye, dtype=float)
+    target = np.asarray(target, dtype=float)
+    # meshcat's scene root is rotated by -pi/2 about x (three.js is y up); keep that
+    # rotation and add the translation that brings `target` to the orbit centre.
+    root = pin.SE3(pin.utils.rotate("x", -math.pi / 2), np.zeros(3)) * pin.SE3(np.eye(3), -target)
+    vis["/"].set_transform(root.homogeneous)
+    # The camera rig hangs below the root: put it back on the target, so that the
+    # camera's parent frame is the three.js world frame the orbit controls assume.
+    vis["/Cameras/default"].set_transform(pin.SE3(np.eye(3), target).homogeneous)
+    # The rig's "rotated" node undoes the root rotation: in the camera's parent frame a
+    # world offset (x, y, z) from the target reads (x, z, -y).
+    offset = eye - target
+    vis[CAMERA_NODE].set_property(
+        "position", [float(offset[0]), float(offset[2]), float(-offset[1])]
+    )
