@@ -15,7 +15,7 @@ from importlib import import_module
 from ..errors import RsrkitError
 
 #: Subcommand modules, in the order ``rsrkit --help`` lists them.
-SUBCOMMANDS = ("demo", "generate")
+SUBCOMMANDS = ("demo", "generate", "view", "export_html", "plot")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -6,6 +6,9 @@ import argparse
 import math
 from collections.abc import Sequence
 
+import numpy as np
+
+from .. import sweep
 from ..errors import ParameterError
 from ..mechanism import Mechanism
 from ..parameters import PRESETS, LayerParameters, StackDesign, preset
@@ -87,3 +90,26 @@ def angles(values: Sequence[float] | None, degrees: bool) -> list[float] | None:
     if values is None:
         return None
     return [math.radians(v) if degrees else float(v) for v in values]
+
+
+def add_input_arguments(parser: argparse.ArgumentParser) -> None:
+    """--beta B1 B2 B3 [--beta2 B1 B2 B3] [--deg]: the motor inputs."""
+    group = parser.add_argument_group("inputs (default: the home inputs)")
+    group.add_argument(
+        "--beta", type=float, nargs=3, metavar="B", help="inputs of the bottom layer's legs 1-3"
+    )
+    group.add_argument(
+        "--beta2", type=float, nargs=3, metavar="B", help="upper layer's inputs (uncoupled double)"
+    )
+    group.add_argument("--deg", action="store_true", help="--beta/--beta2 are in degrees")
+
+
+def motor_inputs(args: argparse.Namespace, mech: Mechanism) -> np.ndarray | None:
+    """The motor vector [rad] of --beta/--beta2, or None when --beta is not given."""
+    beta = angles(args.beta, args.deg)
+    beta2 = angles(args.beta2, args.deg)
+    if beta is None:
+        if beta2 is not None:
+            raise ParameterError("--beta2 goes with --beta (the bottom layer's inputs)")
+        return None
+    return sweep.motor_inputs(mech, beta, beta2)

@@ -1,0 +1,41 @@
+"""``rsrkit export-html``: write one self-contained, offline HTML page of a mechanism."""
+
+from __future__ import annotations
+
+import argparse
+
+from ..screw_axes import read_screw_axes
+from ..sweep import closed_configuration, sweep_inputs
+from .options import add_input_arguments, add_mechanism_arguments, mechanism, motor_inputs
+
+NAME = "export-html"
+HELP = "write a self-contained HTML page (no server needed) showing the mechanism"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--out", required=True, metavar="FILE.html", help="page to write")
+    add_mechanism_arguments(parser)
+    add_input_arguments(parser)
+    parser.add_argument(
+        "--animate", action="store_true", help="animate the built-in sweep around the inputs"
+    )
+    parser.add_argument(
+        "--screws", metavar="FILE", help="draw the screw axes listed in a YAML/JSON file"
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..html_export import export_html  # meshcat is imported on use: faster CLI start
+
+    mech = mechanism(args)
+    beta = motor_inputs(args, mech)
+    screws = read_screw_axes(args.screws) if args.screws else ()
+    if args.animate:
+        path = export_html(
+            mech, args.out, configurations=sweep_inputs(mech, centre=beta), screws=screws
+        )
+    else:
+        q = mech.q_home if beta is None else closed_configuration(mech, beta)
+        path = export_html(mech, args.out, q, screws=screws)
+    print(path)
+    return 0

@@ -1,0 +1,60 @@
+"""``rsrkit view``: show a mechanism in the browser and serve until interrupted."""
+
+from __future__ import annotations
+
+import argparse
+import signal
+import sys
+import time
+
+from ..screw_axes import read_screw_axes
+from ..sweep import closed_configuration, sweep_inputs
+from .options import add_input_arguments, add_mechanism_arguments, mechanism, motor_inputs
+
+NAME = "view"
+HELP = "start a meshcat viewer on 127.0.0.1, print its URL and serve until Ctrl-C"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_mechanism_arguments(parser)
+    add_input_arguments(parser)
+    parser.add_argument(
+        "--animate", action="store_true", help="loop the built-in sweep around the inputs"
+    )
+    parser.add_argument(
+        "--screws",
+        metavar="FILE",
+        help="draw the screw axes listed in a YAML/JSON file (point, direction, kind, pitch)",
+    )
+    parser.add_argument(
+        "--no-markers", action="store_true", help="bodies only: no frame triads, no knee markers"
+    )
+
+
+def _stop(signum: int, _frame) -> None:
+    raise SystemExit(128 + signum)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..viewer import show  # meshcat is imported on use: the CLI starts faster
+
+    mech = mechanism(args)
+    beta = motor_inputs(args, mech)
+    q = mech.q_home if beta is None else closed_configuration(mech, beta)
+    screws = read_screw_axes(args.screws) if args.screws else ()
+    frames = sweep_inputs(mech, centre=beta) if args.animate else None
+    markers = not args.no_markers
+    # SIGTERM ends the process like Ctrl-C does, through the finally block below.
+    previous = signal.signal(signal.SIGTERM, _stop)
+    viewer = show(mech, q, screws=screws, triads=markers, knees=markers)
+    try:
+        if frames is not None:
+            viewer.frame(frames)
+            viewer.play(frames)
+        print(f"{mech.name}: {viewer.url}", flush=True)
+        print("serving; press Ctrl-C to stop", file=sys.stderr, flush=True)
+        while True:
+            time.sleep(3600.0)
+    finally:
+        viewer.close()
+        signal.signal(signal.SIGTERM, previous)

@@ -1,0 +1,78 @@
+"""``rsrkit plot`` and the plot functions write real PNGs of the asked size, not blank."""
+
+from __future__ import annotations
+
+import struct
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from rsrkit.cli import main
+from rsrkit.demo_outputs import write_demo_outputs
+from rsrkit.errors import ParameterError
+from rsrkit.plots import plot_error, save_png
+
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+def _png_size(path) -> tuple[int, int]:
+    """(width, height) from the PNG header, read without an image library."""
+    data = path.read_bytes()
+    assert data[:8] == PNG_SIGNATURE
+    assert data[12:16] == b"IHDR"
+    return struct.unpack(">II", data[16:24])
+
+
+def _assert_not_blank(path) -> None:
+    pixels = np.asarray(Image.open(path).convert("RGB"), dtype=int)
+    ink = (pixels < 200).any(axis=-1).mean()  # lines, text, images
+    colours = len(np.unique(pixels.reshape(-1, 3), axis=0))
+    assert ink > 0.02 and colours > 50, (ink, colours)
+
+
+@pytest.mark.parametrize(
+    ("kind", "extra"),
+    [
+        ("pose", ["--mechanism", "double", "--frames", "31"]),
+        ("singular", ["--mechanism", "single", "--frames", "31"]),
+        ("workspace", ["--mechanism", "single", "--samples", "7", "--span", "10", "--deg"]),
+    ],
+)
+def test_plot_command_writes_a_png_of_the_requested_size(kind, extra, tmp_path):
+    out = tmp_path / f"{kind}.png"
+    assert main(["plot", kind, "--out", str(out), "--width", "640", "--height", "420", *extra]) == 0
+    assert _png_size(out) == (640, 420)
+    _assert_not_blank(out)
+
+
+def test_plot_command_rejects_a_span_outside_the_workspace_plot(tmp_path, capsys):
+    assert main(["plot", "pose", "--out", str(tmp_path / "p.png"), "--span", "0.1"]) == 2
+    assert "--span applies to the workspace plot only" in capsys.readouterr().err
+
+
+def test_error_plot_draws_the_absolute_difference(tmp_path):
+    x = np.linspace(0.0, 1.0, 20)
+    reference = np.column_stack([np.sin(x), np.cos(x)])
+    numerical = reference + np.column_stack([1e-9 * x, np.full_like(x, -3e-12)])
+    fig = plot_error(x, reference, numerical, labels=["x", "y"])
+    lines = fig.axes[0].get_lines()
+    np.testing.assert_allclose(lines[0].get_ydata(), np.maximum(1e-9 * x, 1e-18), rtol=1e-6)
+    np.testing.assert_allclose(lines[1].get_ydata(), 3e-12, rtol=1e-3)
+    out = save_png(fig, tmp_path / "error.png")
+    assert _png_size(out) == (900, 600)
+    _assert_not_blank(out)
+    with pytest.raises(ParameterError, match="same shape"):
+        plot_error(x, reference, numerical[:, :1])
+    with pytest.raises(ParameterError, match="width must be a whole number of pixels"):
+        plot_error(x, reference, numerical, width=10)
+
+
+def test_demo_outputs_are_a_page_and_three_plots(tmp_path):
+    paths = write_demo_outputs(tmp_path / "out")
+    assert [p.suffix for p in paths] == [".html", ".png", ".png", ".png"]
+    assert all(p.parent == tmp_path / "out" and p.stat().st_size > 0 for p in paths)
+    assert "new MeshCat.Viewer" in paths[0].read_text()
+    for png in paths[1:]:
+        assert _png_size(png) == (900, 600)
+        _assert_not_blank(png)

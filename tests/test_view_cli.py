@@ -1,0 +1,155 @@
+"""``rsrkit view`` serves the viewer on its URL and stops cleanly on Ctrl-C or SIGTERM,
+leaving no meshcat server behind."""
+
+from __future__ import annotations
+
+import re
+import selectors
+import signal
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+import rsrkit
+from rsrkit import meshcat_compat
+from rsrkit.viewer import MechanismViewer
+
+URL = re.compile(r"(http://127\.0\.0\.1:\d+/static/)")
+START_TIMEOUT = 60.0
+
+
+def _children(pid: int) -> set[int]:
+    """Process ids whose parent is ``pid`` (from /proc)."""
+    out = set()
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            stat = (entry / "stat").read_text()
+        except OSError:
+            continue
+        # Fields after the command name (which may contain spaces) in parentheses.
+        fields = stat.rsplit(")", 1)[1].split()
+        if int(fields[1]) == pid:
+            out.add(int(entry.name))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    """True if ``pid`` runs (a zombie, dead but not reaped, does not count)."""
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return False
+    return stat.rsplit(")", 1)[1].split()[0] != "Z"
+
+
+def _get(url: str) -> tuple[int, str]:
+    with urllib.request.urlopen(url, timeout=5) as response:
+        return response.status, response.read().decode("utf-8", "replace")
+
+
+def _refused(url: str) -> bool:
+    try:
+        _get(url)
+    except (urllib.error.URLError, ConnectionError, OSError):
+        return True
+    return False
+
+
+def _start_view(*args: str) -> tuple[subprocess.Popen, str]:
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "rsrkit", "view", *args],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    selector = selectors.DefaultSelector()
+    selector.register(proc.stdout, selectors.EVENT_READ)
+    deadline = time.monotonic() + START_TIMEOUT
+    while time.monotonic() < deadline:
+        if not selector.select(timeout=max(0.0, deadline - time.monotonic())):
+            break
+        line = proc.stdout.readline()
+        if not line:  # exited before printing its URL
+            break
+        match = URL.search(line)
+        if match:
+            return proc, match.group(1)
+    proc.kill()
+    _, err = proc.communicate(timeout=10)
+    pytest.fail(f"rsrkit view printed no URL within {START_TIMEOUT} s; stderr:\n{err}")
+
+
+@pytest.mark.parametrize(
+    ("signum", "exit_code"), [(signal.SIGINT, 130), (signal.SIGTERM, 128 + signal.SIGTERM)]
+)
+def test_view_answers_on_its_url_and_stops_without_leaving_a_server(signum, exit_code):
+    proc, url = _start_view("--mechanism", "single", "--animate")
+    try:
+        status, body = _get(url)
+        assert status == 200 and "MeshCat" in body
+        servers = _children(proc.pid)
+        assert servers, "the meshcat server should be a child of rsrkit view"
+        proc.send_signal(signum)
+        assert proc.wait(timeout=20) == exit_code
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        proc.stdout.close()
+        proc.stderr.close()
+    deadline = time.monotonic() + 10.0
+    while any(_alive(pid) for pid in servers) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not any(_alive(pid) for pid in servers)
+    assert _refused(url)
+
+
+def test_view_rejects_bad_inputs_in_one_line():
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "rsrkit",
+            "view",
+            "--mechanism",
+            "double-uncoupled",
+            "--beta",
+            "0.7",
+            "0.7",
+            "0.7",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "beta2" in lines[0] and "6 motors" in lines[0]
+
+
+def test_viewer_close_stops_its_server():
+    viewer = MechanismViewer(rsrkit.load("rsr_single"))
+    pid = viewer.server_pid
+    assert pid is not None and _alive(pid)
+    status, _ = _get(viewer.url)
+    assert status == 200
+    viewer.close()
+    viewer.close()  # idempotent
+    assert not _alive(pid)
+    assert _refused(viewer.url)
+
+
+def test_stop_server_kills_a_server_deaf_to_sigterm(monkeypatch):
+    vis = meshcat_compat.start_visualizer()
+    pid = meshcat_compat.server_pid(vis)
+    # A server that ignores SIGTERM: terminate() sends nothing.
+    monkeypatch.setattr(vis.window.server_proc, "terminate", lambda: None)
+    meshcat_compat.stop_server(vis, timeout=0.5)
+    assert not _alive(pid)
