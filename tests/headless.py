@@ -39,7 +39,7 @@ def skip_reason() -> str | None:
     """Why the browser tests cannot run here, or None."""
     if not CHROMIUM.exists():
         found = shutil.which("chromium")
-        hint = f" (found {found}, but the tests use /usr/bin/chromium)" if found else ""
+        hint = f" (there is {found} on PATH, but the tests use {CHROMIUM})" if found else ""
         return (
             f"no Chromium at {CHROMIUM}{hint}: install Debian's package with "
             "`apt-get install -y chromium`"
