@@ -53,6 +53,12 @@ def test_demo_reports_the_three_models(tmp_path):
         assert name in result.stdout
     assert "nv 12, loop rows 9" in result.stdout
     assert "nv 24, loop rows 18" in result.stdout
+    written = [line.strip() for line in result.stdout.splitlines() if str(tmp_path) in line]
+    names = {p.rsplit("/", 1)[-1] for p in written}
+    assert {"rsr_double.html", "rsr_double_error.png"} <= names
+    for path in written:
+        if path.endswith((".html", ".png")):
+            assert (tmp_path / path.rsplit("/", 1)[-1]).stat().st_size > 10_000
 
 
 def test_fk_json_schema():

@@ -52,7 +52,7 @@ import pinocchio as pin
 
 from .errors import ParameterError, SingularityError, UnreachableError
 from .layout import LEGS_PER_LAYER, radial
-from .parameters import LayerParameters
+from .parameters import LayerParameters, StackDesign
 
 #: A knee triangle whose smallest height (|C1C2 x C1C3| / longest side) is below this
 #: fraction of the link length l is degenerate: the knee plane, hence the platform pose,
@@ -323,6 +323,21 @@ def stack_poses(
     for r in rel[1:]:
         platforms.append(platforms[-1].compose(r))
     return StackPoses(layers=rel, platforms=tuple(platforms))
+
+
+def design_poses(design: StackDesign, motors: np.ndarray) -> StackPoses:
+    """:func:`stack_poses` of a mechanism from its motor vectors, shape (N, motors) or
+    (motors,) [rad], in the order of ``name_mot`` (3 per layer when uncoupled)."""
+    motors = np.atleast_2d(np.asarray(motors, dtype=float))
+    if design.coupled or design.layers == 1:
+        return stack_poses(motors, design.layer, layers=design.layers)
+    if motors.shape[1] != 3 * design.layers:
+        raise ParameterError(
+            f"an uncoupled {design.layers}-layer stack has {3 * design.layers} motors, got "
+            f"{motors.shape[1]} values per sample"
+        )
+    per_layer = motors.reshape(len(motors), design.layers, 3).transpose(1, 0, 2)
+    return stack_poses(per_layer, design.layer, layers=design.layers, coupled=False)
 
 
 # --------------------------------------------------------------------------- the pose family

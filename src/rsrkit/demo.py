@@ -49,15 +49,8 @@ def _models() -> dict[str, Mechanism]:
 
 
 def _closed_form_top(mech: Mechanism, motors: np.ndarray):
-    design = mech.design
-    if design.coupled:
-        poses = closed_form.stack_poses(motors, design.layer, layers=design.layers)
-    else:
-        per_layer = motors.reshape(design.layers, 1, 3)
-        poses = closed_form.stack_poses(
-            per_layer, design.layer, layers=design.layers, coupled=False
-        )
-    return poses.top.position[0], poses.top.rotation[0]
+    top = closed_form.design_poses(mech.design, motors).top
+    return top.position[0], top.rotation[0]
 
 
 def _kinematics(mechs: dict[str, Mechanism]) -> None:
@@ -100,7 +93,18 @@ def _kinematics(mechs: dict[str, Mechanism]) -> None:
                 )
 
 
+def _outputs(out: str | Path) -> None:
+    from .demo_outputs import write_demo_outputs
+
+    _section(f"Pages and plots (written to {out}/)")
+    for path in write_demo_outputs(out):
+        print(f"  {Path(path).resolve()}")
+    print("  open the .html file in a browser: it runs offline, no server needed")
+
+
 def run_demo(out: str | Path = "rsrkit-out") -> None:
-    """Build, load and solve every registered mechanism and print the report."""
+    """Build, load and solve every registered mechanism, print the report and write the
+    viewable outputs into ``out``."""
     mechs = _models()
     _kinematics(mechs)
+    _outputs(out)

@@ -7,10 +7,11 @@ from pathlib import Path
 
 import numpy as np
 
+from . import closed_form
 from .conditioning import passive_singular_values
 from .html_export import export_html
 from .platform_pose import platform_pose_series
-from .plots import plot_pose, plot_singular_values, plot_workspace, save_png
+from .plots import plot_error, plot_pose, plot_singular_values, plot_workspace, save_png
 from .registry import load
 from .sweep import closed_configurations, sweep_input_values
 from .workspace_slice import workspace_slice
@@ -23,7 +24,9 @@ def write_demo_outputs(out_dir: str | Path) -> list[Path]:
       a self-contained page to open from disk;
     - ``rsr_double_pose.png``, ``rsr_double_singular.png``: platform pose and the passive
       block's singular values along that sweep;
-    - ``rsr_double_workspace.png``: a workspace slice of the top platform.
+    - ``rsr_double_workspace.png``: a workspace slice of the top platform;
+    - ``rsr_double_error.png``: Pinocchio's top-platform position against the paper's
+      closed form along the sweep.
     """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -49,4 +52,23 @@ def write_demo_outputs(out_dir: str | Path) -> list[Path]:
     paths.append(save_png(singular, out / "rsr_double_singular.png"))
     ws = plot_workspace(workspace_slice(mech), title="rsr_double: workspace slice (top platform)")
     paths.append(save_png(ws, out / "rsr_double_workspace.png"))
+    paths.append(
+        save_png(
+            error_figure(mech, inputs, configurations, s, xlabel), out / "rsr_double_error.png"
+        )
+    )
     return paths
+
+
+def error_figure(mech, inputs, configurations, x, xlabel: str):
+    """Pinocchio's top-platform position against the closed form's along a path."""
+    reference = closed_form.design_poses(mech.design, inputs).top.position
+    numerical = np.array([mech.platform_poses(q)[-1].translation for q in configurations])
+    return plot_error(
+        x,
+        reference,
+        numerical,
+        labels=("x", "y", "z"),
+        xlabel=xlabel,
+        title=f"{mech.name}: top platform, Pinocchio solve vs closed form",
+    )

@@ -8,6 +8,7 @@ import math
 import numpy as np
 
 from ..conditioning import passive_singular_values
+from ..demo_outputs import error_figure
 from ..errors import ParameterError
 from ..mechanism import Mechanism
 from ..platform_pose import platform_pose_series
@@ -23,6 +24,7 @@ KINDS = {
     "pose": "inputs and platform height, tilt, centre along the built-in sweep",
     "singular": "singular values of the passive constraint block along the built-in sweep",
     "workspace": "top-platform height and tilt over a grid of inputs 1 and 2",
+    "error": "top-platform position, Pinocchio solve vs the closed form, along the sweep",
 }
 
 
@@ -65,6 +67,8 @@ def figure(kind: str, mech: Mechanism, args: argparse.Namespace):
     inputs = sweep_input_values(mech, frames=args.frames, centre=centre)
     configurations = closed_configurations(mech, inputs)
     s = np.linspace(0.0, 2.0 * math.pi, len(configurations))
+    if kind == "error":
+        return error_figure(mech, inputs, configurations, s, xlabel)
     if kind == "pose":
         series = platform_pose_series(mech, configurations)
         title = f"{mech.name}: platform pose along the sweep"
