@@ -68,9 +68,9 @@ def test_error_plot_draws_the_absolute_difference(tmp_path):
         plot_error(x, reference, numerical, width=10)
 
 
-def test_demo_outputs_are_a_page_and_three_plots(tmp_path):
+def test_demo_outputs_are_a_page_and_four_plots(tmp_path):
     paths = write_demo_outputs(tmp_path / "out")
-    assert [p.suffix for p in paths] == [".html", ".png", ".png", ".png"]
+    assert [p.suffix for p in paths] == [".html", ".png", ".png", ".png", ".png"]
     assert all(p.parent == tmp_path / "out" and p.stat().st_size > 0 for p in paths)
     assert "new MeshCat.Viewer" in paths[0].read_text()
     for png in paths[1:]:
