@@ -78,3 +78,26 @@ def export_html(
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(text, encoding="utf-8")
     return path
+
+
+def notebook_view(
+    mech: Mechanism,
+    q: np.ndarray | None = None,
+    configurations: Sequence[np.ndarray] | None = None,
+    *,
+    screws: Sequence[ScrewAxis] = (),
+    height: int = 420,
+):
+    """The page as an inline notebook output (an iframe holding the static page).
+
+    The output is plain HTML saved in the notebook, so it still shows the mechanism
+    after the kernel is gone (meshcat's own ``jupyter_cell`` needs a live server).
+    """
+    from IPython.display import HTML
+
+    text = page_html(mech, q, configurations, screws=screws)
+    # Wrapped in a div: IPython warns about HTML outputs that start with <iframe.
+    return HTML(
+        f'<div><iframe srcdoc="{html.escape(text, quote=True)}" style="width: 100%; '
+        f'height: {int(height)}px; border: none"></iframe></div>'
+    )
