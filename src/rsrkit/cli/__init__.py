@@ -15,7 +15,7 @@ from importlib import import_module
 from ..errors import RsrkitError
 
 #: Subcommand modules, in the order ``rsrkit --help`` lists them.
-SUBCOMMANDS = ("demo", "generate")
+SUBCOMMANDS = ("demo", "dof", "generate")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,83 @@
+"""``rsrkit dof``: the degree-of-freedom analysis of a mechanism at a closed configuration."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from ..errors import ParameterError
+from ..mobility import format_report, mobility
+from ..registry import load
+from .options import add_mechanism_arguments, angles, mechanism
+
+NAME = "dof"
+HELP = (
+    "mobility, platform DOF and motion type, free motions, Grübler count and singularity "
+    "measures at a closed configuration"
+)
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_mechanism_arguments(parser)
+    parser.add_argument(
+        "--model",
+        metavar="FOLDER",
+        help="any folder with robot.urdf + robot.yaml (analysed at its closed neutral pose)",
+    )
+    parser.add_argument(
+        "--beta",
+        type=float,
+        nargs="+",
+        metavar="B",
+        help="motor values (3 per input layer) [rad, or deg with --deg]; default: home",
+    )
+    parser.add_argument(
+        "--beta2",
+        type=float,
+        nargs=3,
+        metavar="B",
+        help="upper-layer inputs of the uncoupled double (default: the same as --beta)",
+    )
+    parser.add_argument("--deg", action="store_true", help="--beta/--beta2 are in degrees")
+    parser.add_argument(
+        "--platform", metavar="FRAME", help="frame taken as the platform (default: see docs)"
+    )
+    parser.add_argument("--json", action="store_true", help="print the report as JSON")
+
+
+def _load(args: argparse.Namespace):
+    if args.model is None:
+        return mechanism(args)
+    given = [
+        f"--{name.replace('_', '-')}"
+        for name in ("mechanism", "layers", "preset", "base_radius", "link_length")
+        if getattr(args, name, None) is not None
+    ] + (["--uncoupled"] if args.uncoupled else [])
+    if given:
+        raise ParameterError(f"--model FOLDER cannot be combined with {', '.join(given)}")
+    return load(args.model)
+
+
+def run(args: argparse.Namespace) -> int:
+    mech = _load(args)
+    beta = angles(args.beta, args.deg)
+    beta2 = angles(args.beta2, args.deg)
+    uncoupled_double = mech.design is not None and not mech.design.coupled and len(mech.layers) == 2
+    if beta2 is not None and not uncoupled_double:
+        raise ParameterError(
+            f"--beta2 is for the uncoupled double only; {mech.name} has "
+            f"{len(mech.actuation.motors)} motors: give them all with --beta"
+        )
+    if beta2 is not None and beta is None:
+        raise ParameterError("--beta2 goes with --beta (the lower layer's inputs)")
+    q = None
+    if beta is not None:
+        if uncoupled_double and beta2 is None and len(beta) == 3:
+            beta2 = beta
+        q = mech.forward_kinematics(beta, beta2).q
+    report = mobility(mech, q, platform=args.platform)
+    if args.json:
+        print(json.dumps(report.as_dict(), indent=2))
+    else:
+        print(format_report(report))
+    return 0
