@@ -199,7 +199,13 @@ class MobilityReport:
     parasitic: ParasiticMotion
 
     def as_dict(self) -> dict[str, object]:
-        """The JSON record of ``rsrkit dof --json`` (exactly these keys)."""
+        """The JSON record of ``rsrkit dof --json`` (exactly these keys).
+
+        ``free_motions``: list of {kind, axis, point, pitch} (point and pitch null for a
+        translation); ``grubler``: {count (spatial), bodies, joints, freedoms, couplings,
+        loop_orders, order_count, reason}; ``sigma_min``: {constraint, forward, inverse}
+        (see rsrkit.singularity); ``singular``: the singular kinds, [] when regular.
+        """
         return {
             "nv": self.nv,
             "constraint_rows": self.constraint_rows,
@@ -379,7 +385,8 @@ def grubler_count(mech: Mechanism, q: np.ndarray, mobility: int) -> GrublerCount
         rank = model.nv - mobility
         parts = [
             f"the rank count is {mobility} = nv {model.nv} - rank {rank}, Grübler's {spatial} "
-            f"assumes all {rows} constraint rows independent, but {rows - rank} are dependent"
+            f"assumes all {rows} constraint rows independent, but {rows - rank} of them "
+            "depend on the others"
         ]
         low = [k + 1 for k, lam in enumerate(orders) if lam < 6]
         if low:
@@ -427,6 +434,7 @@ def parasitic_motion(
         v = pin.SE3(np.eye(3), m.point - pose.translation).act(pin.Motion(m.pitch * m.axis, m.axis))
         lin = v.linear - T @ (T.T @ v.linear)
         rate = max(rate, float(np.linalg.norm(lin)))
+    rate = 0.0 if rate <= RANK_TOL * max(1.0, float(np.linalg.norm(pose.translation))) else rate
     return ParasiticMotion(
         translation=dp - tra @ (tra.T @ dp),
         rotation=rho - rot @ (rot.T @ rho),

@@ -74,7 +74,8 @@ def run(args: argparse.Namespace) -> int:
     if beta is not None:
         if uncoupled_double and beta2 is None and len(beta) == 3:
             beta2 = beta
-        q = mech.forward_kinematics(beta, beta2).q
+        # A singular configuration is worth analysing: the report says it is singular.
+        q = mech.forward_kinematics(beta, beta2, check_singularity=False).q
     report = mobility(mech, q, platform=args.platform)
     if args.json:
         print(json.dumps(report.as_dict(), indent=2))

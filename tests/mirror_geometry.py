@@ -1,0 +1,72 @@
+"""Closed-form geometry of one 3-RSR layer in the designed (mirror) mode, for the tests.
+
+Independent of the URDF, the Jacobians and the solvers: knees from the paper's eq. 9
+(corrected, ERRATA.md), the knee plane, and the platform as the mirror image of the base
+in that plane (DESIGN.md section 1): O1 = 2 d n, Rot = (I - 2 n n^T) diag(1, 1, -1).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from rsrkit.layout import radial, tangent
+
+Z = np.array([0.0, 0.0, 1.0])
+
+
+def knee(R: float, l: float, beta: float, leg: int) -> np.ndarray:
+    """C_i = A_i + l (-cos b u_i + sin b z), in the layer's base frame [m]."""
+    u = radial(leg)
+    return R * u + l * (-np.cos(beta) * u + np.sin(beta) * Z)
+
+
+@dataclass(frozen=True)
+class KneePlane:
+    """Unit normal n (n_z > 0) and offset d (n . x = d) of the plane through the knees."""
+
+    normal: np.ndarray
+    offset: float
+
+    @property
+    def tilt(self) -> float:
+        """phi, the angle between n and z [rad]."""
+        return float(np.arccos(np.clip(self.normal[2], -1.0, 1.0)))
+
+
+def knee_plane(R: float, l: float, betas) -> KneePlane:
+    c = [knee(R, l, b, i) for i, b in enumerate(betas)]
+    n = np.cross(c[1] - c[0], c[2] - c[0])
+    n = n / np.linalg.norm(n)
+    if n[2] < 0:
+        n = -n
+    return KneePlane(n, float(n @ c[0]))
+
+
+def mirror_platform(R: float, l: float, betas) -> pin.SE3:
+    """Pose of the platform frame in the layer's base frame (mirror mode)."""
+    k = knee_plane(R, l, betas)
+    n = k.normal
+    rot = (np.eye(3) - 2.0 * np.outer(n, n)) @ np.diag([1.0, 1.0, -1.0])
+    return pin.SE3(rot, 2.0 * k.offset * n)
+
+
+def base_revolute(R: float, leg: int) -> tuple[np.ndarray, np.ndarray]:
+    """(point A_i, axis t_i) of a layer's input revolute, in its base frame."""
+    return R * radial(leg), tangent(leg)
+
+
+def platform_revolute(platform: pin.SE3, R: float, leg: int) -> tuple[np.ndarray, np.ndarray]:
+    """(point B_i, axis Rot t_i) of a layer's platform revolute, in its base frame."""
+    return platform.act(R * radial(leg)), platform.rotation @ tangent(leg)
+
+
+def reflection_line(a: KneePlane, b: KneePlane) -> tuple[np.ndarray, np.ndarray]:
+    """(point, direction) of the common line of two planes (not parallel)."""
+    d = np.cross(a.normal, b.normal)
+    d = d / np.linalg.norm(d)
+    A = np.vstack([a.normal, b.normal, d])
+    p = np.linalg.solve(A, np.array([a.offset, b.offset, 0.0]))
+    return p, d
