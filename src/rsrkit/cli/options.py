@@ -6,7 +6,10 @@ import argparse
 import math
 from collections.abc import Sequence
 
+import numpy as np
+
 from ..errors import ParameterError
+from ..kinematics import motor_vector
 from ..mechanism import Mechanism
 from ..parameters import PRESETS, LayerParameters, StackDesign, preset
 from ..registry import MODELS, build, load
@@ -87,3 +90,61 @@ def angles(values: Sequence[float] | None, degrees: bool) -> list[float] | None:
     if values is None:
         return None
     return [math.radians(v) if degrees else float(v) for v in values]
+
+
+def mechanism_label(args: argparse.Namespace) -> str:
+    """The mechanism as the command line names it (for JSON output)."""
+    design = stack_design(args)
+    if getattr(args, "layers", None) is None:
+        return getattr(args, "mechanism", None) or "single"
+    return f"stack-{design.layers}" + ("" if design.coupled or design.layers == 1 else "-uncoupled")
+
+
+def platforms_json(names, poses) -> list[dict]:
+    """[{"name", "position" [m], "rotation" (3 x 3)}] bottom to top."""
+    return [
+        {
+            "name": name,
+            "position": [float(v) for v in pose.translation],
+            "rotation": [[float(v) for v in row] for row in pose.rotation],
+        }
+        for name, pose in zip(names, poses, strict=True)
+    ]
+
+
+def format_platforms(names, poses) -> str:
+    """Human-readable platform poses: position in mm, tilt in degrees."""
+    import pinocchio as pin
+
+    lines = []
+    for name, pose in zip(names, poses, strict=True):
+        r = pin.log3(pose.rotation)
+        p = pose.translation * 1e3
+        lines.append(
+            f"  {name}: position ({p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}) mm, rotation vector "
+            f"({math.degrees(r[0]):.4f}, {math.degrees(r[1]):.4f}, {math.degrees(r[2]):.4f}) deg"
+        )
+    return "\n".join(lines)
+
+
+def add_input_arguments(parser: argparse.ArgumentParser) -> None:
+    """--beta B1 B2 B3 [--beta2 B1 B2 B3] [--deg]: the motor inputs."""
+    group = parser.add_argument_group("inputs (default: the home inputs)")
+    group.add_argument(
+        "--beta", type=float, nargs=3, metavar="B", help="inputs of the bottom layer's legs 1-3"
+    )
+    group.add_argument(
+        "--beta2", type=float, nargs=3, metavar="B", help="upper layer's inputs (uncoupled double)"
+    )
+    group.add_argument("--deg", action="store_true", help="--beta/--beta2 are in degrees")
+
+
+def motor_inputs(args: argparse.Namespace, mech: Mechanism) -> np.ndarray | None:
+    """The motor vector [rad] of --beta/--beta2, or None when --beta is not given."""
+    beta = angles(args.beta, args.deg)
+    beta2 = angles(args.beta2, args.deg)
+    if beta is None:
+        if beta2 is not None:
+            raise ParameterError("--beta2 goes with --beta (the bottom layer's inputs)")
+        return None
+    return motor_vector(mech, beta, beta2)
