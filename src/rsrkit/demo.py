@@ -9,8 +9,11 @@ import numpy as np
 import pinocchio as pin
 
 from . import closed_form
+from .branches import analyse_stack
+from .finite_screws import finite_motion
 from .kinematics import top_task
 from .mechanism import Mechanism
+from .mobility import format_report, mobility
 from .registry import MODELS, build, load
 
 #: Inputs shown by the demo [rad]: home, a moderate tilt, a larger one.
@@ -46,6 +49,23 @@ def _models() -> dict[str, Mechanism]:
         print(f"  home loop residual: {mech.loop_residual(mech.q_home):.3e} m")
         mechs[name] = mech
     return mechs
+
+
+def _degrees_of_freedom(mechs: dict[str, Mechanism]) -> None:
+    _section("Degrees of freedom at home (Jacobian rank, checked against screw theory)")
+    for mech in mechs.values():
+        report = mobility(mech)
+        print(format_report(report))
+        screws = analyse_stack(mech, report.q)
+        same = screws.platform_twists.same_span(report.platform_twists)
+        print(
+            f"  screw theory (branch intersections, layer by layer): platform DOF {screws.dof}, "
+            f"{'the same' if same else 'a DIFFERENT'} twist system"
+        )
+    _section("Finite motion of the top platform (sampled closed configurations)")
+    for mech in mechs.values():
+        for reference in ("base", "home"):
+            print(finite_motion(mech, samples=6, reference=reference).statement)
 
 
 def _closed_form_top(mech: Mechanism, motors: np.ndarray):
@@ -106,5 +126,6 @@ def run_demo(out: str | Path = "rsrkit-out") -> None:
     """Build, load and solve every registered mechanism, print the report and write the
     viewable outputs into ``out``."""
     mechs = _models()
+    _degrees_of_freedom(mechs)
     _kinematics(mechs)
     _outputs(out)
