@@ -15,7 +15,7 @@ from importlib import import_module
 from ..errors import RsrkitError
 
 #: Subcommand modules, in the order ``rsrkit --help`` lists them.
-SUBCOMMANDS = ("demo", "dof", "generate", "fk", "ik", "view", "export_html", "plot")
+SUBCOMMANDS = ("demo", "generate", "fk", "ik", "dof", "view", "export_html", "plot")
 
 
 def build_parser() -> argparse.ArgumentParser:

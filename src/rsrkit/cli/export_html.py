@@ -4,9 +4,15 @@ from __future__ import annotations
 
 import argparse
 
-from ..screw_axes import read_screw_axes
 from ..sweep import closed_configuration, sweep_inputs
-from .options import add_input_arguments, add_mechanism_arguments, mechanism, motor_inputs
+from .options import (
+    add_input_arguments,
+    add_mechanism_arguments,
+    add_screw_arguments,
+    mechanism,
+    motor_inputs,
+    screw_axes,
+)
 
 NAME = "export-html"
 HELP = "write a self-contained HTML page (no server needed) showing the mechanism"
@@ -19,9 +25,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--animate", action="store_true", help="animate the built-in sweep around the inputs"
     )
-    parser.add_argument(
-        "--screws", metavar="FILE", help="draw the screw axes listed in a YAML/JSON file"
-    )
+    add_screw_arguments(parser)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -29,13 +33,12 @@ def run(args: argparse.Namespace) -> int:
 
     mech = mechanism(args)
     beta = motor_inputs(args, mech)
-    screws = read_screw_axes(args.screws) if args.screws else ()
+    q = mech.q_home if beta is None else closed_configuration(mech, beta)
+    screws = screw_axes(args, mech, q)
     if args.animate:
-        path = export_html(
-            mech, args.out, configurations=sweep_inputs(mech, centre=beta), screws=screws
-        )
+        frames = sweep_inputs(mech, centre=beta)
+        path = export_html(mech, args.out, configurations=frames, screws=screws)
     else:
-        q = mech.q_home if beta is None else closed_configuration(mech, beta)
         path = export_html(mech, args.out, q, screws=screws)
     print(path)
     return 0

@@ -148,3 +148,29 @@ def motor_inputs(args: argparse.Namespace, mech: Mechanism) -> np.ndarray | None
             raise ParameterError("--beta2 goes with --beta (the bottom layer's inputs)")
         return None
     return motor_vector(mech, beta, beta2)
+
+
+def add_screw_arguments(parser: argparse.ArgumentParser) -> None:
+    """--screws (the DOF analysis) and --screws-file FILE (axes listed in YAML/JSON)."""
+    parser.add_argument(
+        "--screws",
+        action="store_true",
+        help="draw the DOF analysis: the top platform's free-motion axes and each leg's "
+        "constraint-wrench line",
+    )
+    parser.add_argument(
+        "--screws-file",
+        metavar="FILE",
+        help="draw the screw axes listed in a YAML/JSON file (point, direction, kind, pitch)",
+    )
+
+
+def screw_axes(args: argparse.Namespace, mech: Mechanism, q: np.ndarray) -> list:
+    """The axes --screws / --screws-file ask for, at the closed configuration q."""
+    from ..dof_axes import analysis_axes
+    from ..screw_axes import read_screw_axes
+
+    axes = list(read_screw_axes(args.screws_file)) if args.screws_file else []
+    if args.screws:
+        axes += analysis_axes(mech, q)
+    return axes

@@ -7,9 +7,15 @@ import signal
 import sys
 import time
 
-from ..screw_axes import read_screw_axes
 from ..sweep import closed_configuration, sweep_inputs
-from .options import add_input_arguments, add_mechanism_arguments, mechanism, motor_inputs
+from .options import (
+    add_input_arguments,
+    add_mechanism_arguments,
+    add_screw_arguments,
+    mechanism,
+    motor_inputs,
+    screw_axes,
+)
 
 NAME = "view"
 HELP = "start a meshcat viewer on 127.0.0.1, print its URL and serve until Ctrl-C"
@@ -21,11 +27,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--animate", action="store_true", help="loop the built-in sweep around the inputs"
     )
-    parser.add_argument(
-        "--screws",
-        metavar="FILE",
-        help="draw the screw axes listed in a YAML/JSON file (point, direction, kind, pitch)",
-    )
+    add_screw_arguments(parser)
     parser.add_argument(
         "--no-markers", action="store_true", help="bodies only: no frame triads, no knee markers"
     )
@@ -41,7 +43,7 @@ def run(args: argparse.Namespace) -> int:
     mech = mechanism(args)
     beta = motor_inputs(args, mech)
     q = mech.q_home if beta is None else closed_configuration(mech, beta)
-    screws = read_screw_axes(args.screws) if args.screws else ()
+    screws = screw_axes(args, mech, q)
     frames = sweep_inputs(mech, centre=beta) if args.animate else None
     markers = not args.no_markers
     # SIGTERM ends the process like Ctrl-C does, through the finally block below.
