@@ -512,6 +512,7 @@ def input_trajectory(
     knot_step: float = DEFAULT_KNOT_STEP,
     start: float = 0.0,
     stop: float | None = None,
+    check_workspace: bool = True,
 ) -> InputTrajectory:
     """Motor inputs that move the top platform along ``reading``, by numerical IK.
 
@@ -524,13 +525,15 @@ def input_trajectory(
             the previous knot's inputs.
         knot_step: largest spacing of the IK knots [s].
         start, stop: the time window [s] (default: the whole reading).
+        check_workspace: also fail where the inputs are singular, cross the legs or
+            make links collide (:func:`rsrkit.workspace.classify`).
 
     Raises:
         UnreachableError, SingularityError, ConvergenceError: the first time where the
-            IK fails; the message names that time (found to
-            :data:`UNREACHABLE_RESOLUTION` s by bisection), the target there, and the
-            IK's reason (which legs miss by how much). The exception's ``time``
-            attribute holds that time [s].
+            IK fails or the workspace check does; the message names that time (found
+            to :data:`UNREACHABLE_RESOLUTION` s by bisection), the target there, and
+            the reason (which legs miss by how much, legs crossing, collision). The
+            exception's ``time`` attribute holds that time [s].
     """
     _check_stack(mech)
     stop = reading.duration if stop is None else float(stop)
@@ -544,7 +547,7 @@ def input_trajectory(
     tick = time.perf_counter()
     times, betas, rates, targets, qs, iters, segments = [], [], [], [], [], [], []
     previous = None
-    last_good = None
+    failure = None
     for k, seg_times in enumerate(_knot_times(reading, start, stop, knot_step)):
         first = len(times)
         # Every segment starts on the right limit of its first time (the left limit of
@@ -554,16 +557,28 @@ def input_trajectory(
         target = np.vstack([head.target, left.target])
         target_rate = np.vstack([head.rate, left.rate])
         for t, goal, goal_rate in zip(seg_times, target, target_rate, strict=True):
-            ik = _solve_knot(mech, reading, branch, t, goal, previous, last_good)
+            try:
+                ik = _ik(mech, goal, branch, previous)
+            except _IK_FAILURES as exc:
+                failure = (float(t), exc)
+                break
             A = top_task_jacobian(mech, ik.q) @ ik.forward.tangent
-            times.append(t)
+            times.append(float(t))
             betas.append(ik.beta)
             rates.append(np.linalg.solve(A, goal_rate))
             targets.append(goal)
             qs.append(ik.q)
             iters.append(ik.iterations)
-            previous, last_good = ik, t
+            previous = ik
+        if failure:
+            break
         segments.append((first, len(times)))
+    if check_workspace and betas:
+        _check_knots(mech, reading, branch, times, betas, failure)
+    if failure:
+        t_bad, exc = failure
+        good = (times[-1], betas[-1]) if times else None
+        raise _first_failure(mech, reading, branch, good, t_bad, exc, check_workspace) from exc
     solve_time = time.perf_counter() - tick
     beta = np.array(betas)
     target = np.array(targets)
@@ -606,43 +621,104 @@ def _ik(mech, goal, branch, previous):
     return mech.inverse_kinematics(goal[0], goal[1], goal[2], branch=branch, beta0=beta0)
 
 
-def _solve_knot(mech, reading, branch, t, goal, previous, last_good):
+def _workspace_problem(mech: Mechanism, beta: np.ndarray) -> list:
+    """For each input set: None, or the exception saying why it is outside the workspace
+    (singular, legs crossed, links colliding: :func:`rsrkit.workspace.classify`)."""
+    from . import workspace
+
+    params = mech.design.layer
+    c = workspace.classify(np.asarray(beta)[:, :3], params, mech.design.layers)
+    out = []
+    R, l = params.base_radius, params.link_length
+    for k, label in enumerate(c.label):
+        if label == workspace.CLOSED:
+            out.append(None)
+        elif label == workspace.SINGULAR:
+            out.append(
+                SingularityError(
+                    f"the inputs {np.round(c.beta[k], 6).tolist()} rad are singular (knee "
+                    f"triangle height {c.knee_height[k]:.3g} l, leg-equation conditioning "
+                    f"{c.condition[k]:.3g} < {workspace.CONDITION_TOLERANCE:g})",
+                    float(c.condition[k]),
+                    (1, 2, 3),
+                )
+            )
+        elif label == workspace.CROSSING:
+            radial = R - l * np.cos(c.beta[k])
+            legs = tuple(int(i) + 1 for i in np.flatnonzero(radial < 0.0))
+            detail = ", ".join(f"leg {i} by {-radial[i - 1]:.6g} m" for i in legs)
+            out.append(
+                UnreachableError(
+                    f"the legs cross: knees past the axis ({detail}); with l > R the knees "
+                    "must stay outward of acos(R/l) (try branch='outward')",
+                    float(-radial.min()),
+                    legs,
+                )
+            )
+        else:
+            out.append(
+                UnreachableError(
+                    "links or platforms collide (conservative primitive test of rsrkit.workspace)",
+                    0.0,
+                )
+            )
+    return out
+
+
+def _attempt(mech, reading, branch, t, previous, check):
+    """(IK solution or None, None or the reason the time t is outside the workspace)."""
+    goal = sample(reading, t).target[0]
     try:
-        return _ik(mech, goal, branch, previous)
+        ik = _ik(mech, goal, branch, previous)
     except _IK_FAILURES as exc:
-        first, cause = t, exc
-        if last_good is not None and t > last_good:
-            first, cause = _first_failure(mech, reading, branch, last_good, t, previous, exc)
-        raise _at_time(exc, first, cause, reading, last_good) from exc
+        return None, exc
+    if check:
+        problem = _workspace_problem(mech, ik.beta[None, :])[0]
+        if problem is not None:
+            return ik, problem
+    return ik, None
 
 
-def _first_failure(mech, reading, branch, t_ok, t_bad, previous, exc):
-    """Bisect (t_ok, t_bad] for the first time the IK fails."""
-    cause = exc
-    while t_bad - t_ok > UNREACHABLE_RESOLUTION:
-        t = 0.5 * (t_ok + t_bad)
-        goal = sample(reading, t).target[0]
-        try:
-            previous = _ik(mech, goal, branch, previous)
-            t_ok = t
-        except _IK_FAILURES as failure:
-            t_bad, cause = t, failure
-    return t_bad, cause
+def _check_knots(mech, reading, branch, times, betas, failure) -> None:
+    """Raise for the first knot (before an IK failure) outside the workspace."""
+    problems = _workspace_problem(mech, np.array(betas))
+    bad = next((k for k, p in enumerate(problems) if p is not None), None)
+    if bad is None:
+        return
+    if failure and failure[0] < times[bad]:
+        return  # the IK failure comes first
+    good = (times[bad - 1], betas[bad - 1]) if bad else None
+    raise _first_failure(mech, reading, branch, good, times[bad], problems[bad], True)
 
 
-def _at_time(exc, t, cause, reading, last_good):
+@dataclass(frozen=True)
+class _Previous:
+    beta: np.ndarray
+
+
+def _first_failure(mech, reading, branch, good, t_bad, cause, check):
+    """The error at the first failing time, bisected in (t_good, t_bad]."""
+    t_ok = None
+    if good is not None:
+        t_ok, previous = good[0], _Previous(good[1])
+        while t_bad - t_ok > UNREACHABLE_RESOLUTION:
+            t = 0.5 * (t_ok + t_bad)
+            ik, problem = _attempt(mech, reading, branch, t, previous, check)
+            if problem is None:
+                t_ok, previous = t, ik
+            else:
+                t_bad, cause = t, problem
+    return _at_time(t_bad, t_ok, cause, reading)
+
+
+def _at_time(t, t_ok, cause, reading):
     goal = sample(reading, t).target[0]
     tilt = math.degrees(math.hypot(goal[1], goal[2]))
-    where = (
-        f"at t = {t:.4f} s (z = {goal[0] * 1e3:.4f} mm, tilt {tilt:.4f} deg"
-        + (
-            f"; the last reachable time is {last_good:.4f} s or later"
-            if last_good is not None
-            else ""
-        )
-        + f", {reading.name} reading)"
+    reachable = "" if t_ok is None else f"; reachable until {t_ok:.5f} s"
+    message = (
+        f"the trajectory ({reading.name} reading) leaves the workspace at t = {t:.5f} s (z = "
+        f"{goal[0] * 1e3:.4f} mm, tilt {tilt:.4f} deg{reachable}): {cause}"
     )
-    message = f"the trajectory leaves the workspace {where}: {cause}"
     if isinstance(cause, UnreachableError):
         err = UnreachableError(message, cause.shortfall, cause.legs)
     elif isinstance(cause, SingularityError):

@@ -15,7 +15,7 @@ from importlib import import_module
 from ..errors import RsrkitError
 
 #: Subcommand modules, in the order ``rsrkit --help`` lists them.
-SUBCOMMANDS = ("demo", "generate", "fk", "ik")
+SUBCOMMANDS = ("demo", "generate", "fk", "ik", "trajectory", "workspace")
 
 
 def build_parser() -> argparse.ArgumentParser:
