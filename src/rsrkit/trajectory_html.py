@@ -70,7 +70,7 @@ def write_trajectory_html(
                 viz.viewer = recorder
                 viz.display(q[k])
         viz.viewer = vis
-        vis.set_animation(animation, play=True, repetitions=0)
+        vis.set_animation(animation, play=True, repetitions=1000)  # loops
         html = vis.static_html()
     finally:
         _stop_server(vis)

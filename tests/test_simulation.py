@@ -1,0 +1,178 @@
+"""The paper's experiment: closed-form theory path against Pinocchio's constrained dynamics.
+
+Shortened windows of the trajectory keep the tests fast; the full 15 s runs in
+benchmarks/trajectory.py and the demo.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import rsrkit
+from rsrkit.errors import ParameterError
+from rsrkit.kinematics import closed_loop_tangent
+from rsrkit.simulation import (
+    ConstrainedDynamics,
+    SimulationSettings,
+    legacy_constraint_models,
+    run_experiment,
+    simulate,
+)
+from rsrkit.trajectory import TrajectoryReading, input_trajectory
+
+#: Stated bounds: theory vs simulation (target 1e-3 mm; paper 0.1 mm), and loop drift.
+POSITION_BOUND = 1e-6  # m
+TILT_BOUND = 1e-6  # rad
+STEP_DRIFT_BOUND = 1e-8  # m, one 1 ms step before the projection
+BAUMGARTE_DRIFT_BOUND = 1e-6  # m, Baumgarte alone over the window
+
+
+@pytest.fixture(scope="module")
+def blend_inputs(double):
+    """The double layer through the tilt's start (the 5 s blend), 0.8 s."""
+    return input_trajectory(double, TrajectoryReading.smoothed(), start=4.7, stop=5.5)
+
+
+@pytest.fixture(scope="module")
+def blend_run(double, blend_inputs):
+    return simulate(double, blend_inputs)
+
+
+def test_the_simulated_path_matches_the_closed_form_theory(blend_run):
+    r = blend_run
+    assert r.steps == 800 and r.duration == pytest.approx(0.8)
+    assert r.max_position_error < POSITION_BOUND
+    assert r.max_tilt_error < TILT_BOUND
+    assert r.max_loop_drift < STEP_DRIFT_BOUND
+    assert r.loop_residual.max() < 1e-13  # after the projection
+    assert r.saturated_steps == 0
+    assert np.ptp(r.theory_rotation[:, 0, 2]) > 0.05
+
+
+def test_the_motors_track_the_reference_inputs(double, blend_run):
+    q_motor = blend_run.q[:, double.motor_q]
+    assert np.abs(q_motor - blend_run.reference).max() < 1e-12
+
+
+def test_the_couplings_hold_in_the_dynamics(double, blend_run):
+    # l2_input_i = -l1_passive_i, read from the configurations directly
+    for c in double.couplings:
+        gap = blend_run.q[:, c.follower_q] - c.multiplier * blend_run.q[:, c.leader_q]
+        assert np.abs(gap).max() < 1e-12
+
+
+def test_baumgarte_alone_bounds_the_drift_and_the_error(double, blend_inputs):
+    plain = simulate(double, blend_inputs, SimulationSettings(stabilization="none"))
+    corrected = simulate(double, blend_inputs, SimulationSettings(stabilization="baumgarte"))
+    assert corrected.max_loop_drift < BAUMGARTE_DRIFT_BOUND
+    assert corrected.max_loop_drift < 0.5 * plain.max_loop_drift
+    assert corrected.max_position_error < POSITION_BOUND
+    for c in double.couplings:  # the coupling rows get the same correction
+        gap = corrected.q[:, c.follower_q] - c.multiplier * corrected.q[:, c.leader_q]
+        assert np.abs(gap).max() < 1e-9
+
+
+def test_the_literal_jump_cannot_be_tracked_and_the_error_decays():
+    mech = rsrkit.load("rsr_double")
+    r = run_experiment(mech, TrajectoryReading.literal(), start=4.9, stop=5.3)
+    after = r.time > 5.0
+    assert r.saturated_steps >= 1  # the torques hit the 5 N m effort limit
+    assert r.position_error[after][0] > 1e-3  # theory jumped by 5 deg of tilt
+    assert r.position_error[-1] < 1e-2 * r.position_error[after][0]
+    assert r.position_error[~after].max() < POSITION_BOUND
+
+
+def test_the_accelerations_keep_the_loops_and_couplings_closed(double):
+    """Second time derivative of the loop gaps along q(t) = q + t v + t^2/2 a, by
+    finite differences of Pinocchio's loop residual: zero."""
+    settings = SimulationSettings(stabilization="none")
+    dynamics = ConstrainedDynamics(double, settings)
+    fk = double.forward_kinematics(np.radians([40.0, 45.0, 52.0]))
+    v = fk.tangent @ np.array([0.4, -0.3, 0.2])
+    a = dynamics.acceleration(fk.q, v, np.array([0.02, -0.01, 0.015]))
+    h = 1e-4
+
+    def gaps(step):
+        q = pin.integrate(double.model, fk.q, step * v + 0.5 * step * step * a)
+        return double.solver.loop_residual(q)
+
+    second = (gaps(h) - 2 * gaps(0.0) + gaps(-h)) / h**2
+    assert np.abs(second).max() < 1e-4  # m/s^2; a's own size is ~1e2
+    assert np.abs(double.solver.coupling_matrix @ a).max() < 1e-9
+    assert np.abs(a).max() > 1.0
+
+
+def test_the_motor_response_is_the_derivative_of_the_acceleration(double):
+    dynamics = ConstrainedDynamics(double, SimulationSettings())
+    fk = double.forward_kinematics(np.radians([42.0, 47.0, 44.0]))
+    v = fk.tangent @ np.array([0.1, 0.2, -0.1])
+    a0, response = dynamics.motor_response(fk.q, v)
+    np.testing.assert_allclose(dynamics.acceleration(fk.q, v, np.zeros(3)), a0, atol=1e-9)
+    for k in range(3):
+        tau = np.zeros(3)
+        tau[k] = 1e-2
+        a = dynamics.acceleration(fk.q, v, tau)
+        np.testing.assert_allclose((a - a0) / 1e-2, response[:, k], rtol=1e-7, atol=1e-6)
+
+
+@pytest.mark.parametrize("name", ["rsr_single", "rsr_double"])
+def test_holding_torques_balance_gravity_by_virtual_work(name):
+    """At rest with zero motor acceleration the computed torque is the gravity torque
+    at the motors, T^T g(q) (T = dq/dbeta, the closed-loop tangent)."""
+    mech = rsrkit.load(name)
+    fk = mech.forward_kinematics(np.radians([38.0, 50.0, 45.0]))
+    dynamics = ConstrainedDynamics(mech, SimulationSettings())
+    v = np.zeros(mech.model.nv)
+    a0, response = dynamics.motor_response(fk.q, v)
+    tau = np.linalg.solve(response[mech.motor_v], -a0[mech.motor_v])
+    gravity = pin.computeGeneralizedGravity(mech.model, mech.model.createData(), fk.q)
+    T = closed_loop_tangent(mech, mech.solver.constraint_jacobian(fk.q))
+    np.testing.assert_allclose(tau, T.T @ gravity, rtol=1e-8, atol=1e-12)
+    assert np.abs(tau).max() > 1e-3  # N m: the platforms weigh something
+
+
+def test_the_legacy_constraints_are_the_loops(double):
+    models = legacy_constraint_models(double)
+    data = double.model.createData()
+    datas = pin.StdVec_RigidConstraintData()
+    for cm in models:
+        datas.append(cm.createData())
+    q = double.forward_kinematics(np.radians([40.0, 45.0, 50.0])).q
+    pin.computeJointJacobians(double.model, data, q)
+    for cm, cd in zip(models, datas, strict=True):
+        cm.calc(double.model, data, cd)  # the Jacobian reads the contact placements
+    J = pin.getConstraintsJacobian(double.model, data, models, datas)
+    assert len(models) == len(double.closures) == 6
+    # the legacy type measures point A relative to point B: the opposite sign of the
+    # PointAnchor Jacobian of the closure solver, same rows otherwise
+    np.testing.assert_allclose(J, -double.solver.loop_jacobian(q), atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    "options",
+    [
+        {"dt": 0.0},
+        {"dt": 0.1},
+        {"dt": 0.01, "bandwidth": 60.0},
+        {"stabilization": "magic"},
+        {"feedforward": "future"},
+    ],
+)
+def test_bad_settings_are_parameter_errors(options):
+    with pytest.raises(ParameterError):
+        SimulationSettings(**options)
+
+
+def test_inputs_of_another_mechanism_are_refused(single, blend_inputs):
+    with pytest.raises(ParameterError, match="computed for rsr_double"):
+        simulate(single, blend_inputs)
+
+
+def test_a_three_layer_stack_simulates_too():
+    mech = rsrkit.build(rsrkit.PAPER, layers=3)
+    r = run_experiment(mech, start=4.5, stop=4.9)
+    assert r.max_position_error < POSITION_BOUND and r.max_loop_drift < STEP_DRIFT_BOUND
+    # eq. 41 at 4.5 s (before the 5 s blend), scaled by N / 2 = 1.5
+    assert r.theory_position[0, 2] == pytest.approx(1.5e-3 * (-0.8 * 4.5**2 + 8 * 4.5 + 95))

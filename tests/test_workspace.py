@@ -1,0 +1,170 @@
+"""Workspace sweep: classification, closed form vs Pinocchio, collisions vs coal, volume."""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import rsrkit
+from rsrkit import closed_form
+from rsrkit import workspace as ws
+from rsrkit.errors import ParameterError, SingularityError
+
+PAPER, EQ9 = rsrkit.PAPER, rsrkit.PAPER_EQ9
+
+
+@pytest.mark.parametrize("name, layers", [("rsr_single", 1), ("rsr_double", 2)])
+def test_closed_form_sweep_agrees_with_pinocchio_on_a_random_subset(name, layers):
+    mech = rsrkit.load(name)
+    result = ws.classify(ws.input_samples(PAPER, 4000, seed=11), PAPER, layers)
+    check = ws.check_with_pinocchio(mech, result, count=25, seed=4)
+    assert check.checked == 25 and check.designed == 25
+    assert check.max_position_difference < 1e-9
+    assert check.max_rotation_difference < 1e-9
+
+
+def test_hand_made_cases_are_classified():
+    star = math.acos(EQ9.base_radius / EQ9.link_length)  # knees meet on the axis
+    beta = np.array(
+        [
+            [star] * 3,  # singular: the three knees coincide
+            [star - 0.05] * 3,  # every knee past the axis
+            [star - 0.05, math.radians(75), math.radians(75)],  # one leg crossed
+            [math.radians(75)] * 3,  # the preset's home: level, legs apart
+            [math.pi / 2 + 0.3] * 3,  # knees outward
+        ]
+    )
+    labels = [ws.LABELS[k] for k in ws.classify(beta, EQ9, 1).label]
+    assert labels == ["singular", "crossing", "crossing", "closed", "closed"]
+    # Pinocchio agrees that beta* is singular
+    with pytest.raises(SingularityError):
+        rsrkit.build(EQ9).forward_kinematics(beta[0])
+    # the paper preset (l < R) never crosses; its flat extremes collide
+    flat = np.array([[0.02] * 3, [math.pi / 4] * 3, [math.pi - 0.02] * 3])
+    assert [ws.LABELS[k] for k in ws.classify(flat, PAPER, 2).label] == [
+        "colliding",
+        "closed",
+        "colliding",
+    ]
+
+
+@pytest.mark.parametrize("layers", [1, 2, 3])
+def test_level_poses_rise_to_2_n_l_sin_beta(layers):
+    beta = np.radians(np.linspace(30, 150, 25))[:, None].repeat(3, axis=1)
+    result = ws.classify(beta, PAPER, layers)
+    z = 2 * layers * PAPER.link_length * np.sin(beta[:, 0])
+    np.testing.assert_allclose(result.position[:, 2], z, atol=1e-15)
+    np.testing.assert_allclose(result.position[:, :2], 0.0, atol=1e-15)
+    np.testing.assert_allclose(result.tilt, 0.0, atol=1e-12)
+
+
+def _collision_geometry(mech):
+    """Coal collision pairs of the rods, knee spheres and discs that rsrkit's test
+    covers: pairs of links that share no joint, links against discs they are not
+    jointed to, and disc pairs (hubs excluded, as in the primitive test)."""
+    gm = pin.GeometryModel(mech.collision_model)
+
+    def ident(name):
+        link, k = name.rsplit("_", 1)
+        if link == "base":
+            return ("disc", 0), "disc"
+        parts = link.split("_")
+        layer = int(parts[0][1:])
+        if parts[1] == "platform":
+            return ("disc", layer), "disc"
+        return (parts[1], layer, int(parts[2]) - 1), ("hub", "rod", "knee")[int(k)]
+
+    ids = [ident(g.name) for g in gm.geometryObjects]
+    for a, b in itertools.combinations(range(len(ids)), 2):
+        (ia, ra), (ib, rb) = ids[a], ids[b]
+        if "hub" in (ra, rb) or ia == ib:
+            continue
+        if (ia[0] == "disc") != (ib[0] == "disc"):
+            segment, disc = (ib, ia) if ia[0] == "disc" else (ia, ib)
+            if ws._attached(segment, disc[1]):
+                continue
+        elif ia[0] != "disc" and ws._shares_joint(ia, ib):
+            continue
+        gm.addCollisionPair(pin.CollisionPair(a, b))
+    return gm, pin.GeometryData(gm)
+
+
+@pytest.mark.parametrize("name, layers, count", [("rsr_single", 1, 120), ("rsr_double", 2, 80)])
+def test_the_primitive_collision_test_is_conservative_against_coal(name, layers, count):
+    mech = rsrkit.load(name)
+    gm, gd = _collision_geometry(mech)
+    beta = np.random.default_rng(5).uniform(0.05, math.pi - 0.05, size=(count, 3))
+    result = ws.classify(beta, PAPER, layers)
+    coal = np.zeros(count, dtype=bool)
+    for k in np.flatnonzero(result.label != ws.SINGULAR):
+        q = mech.forward_kinematics(beta[k]).q
+        coal[k] = pin.computeCollisions(mech.model, mech.model.createData(), gm, gd, q, True)
+    mine = result.label == ws.COLLIDING
+    assert coal.sum() >= 10  # the check is not vacuous
+    assert not np.any(coal & ~mine)  # never misses a collision coal finds
+    assert (mine & ~coal).sum() <= 0.1 * mine.sum()  # and is not much more cautious
+
+
+def test_leg_roots_contain_the_closed_form_ik_branches():
+    for layers in (1, 2):
+        swept = ws.classify(ws.input_samples(PAPER, 200, seed=3), PAPER, layers)
+        z, rx, ry = swept.task[swept.label == ws.CLOSED].T  # reachable targets
+        normal, s = ws.layer_of_top(z, rx, ry, layers)
+        roots = ws.leg_roots(normal, s, PAPER)
+        for branch in ("inward", "outward"):
+            beta = closed_form.inverse_kinematics(z, rx, ry, PAPER, layers, branch).beta
+            distance = np.minimum(np.abs(roots[0] - beta), np.abs(roots[1] - beta))
+            assert distance.max() < 1e-12
+
+
+def test_every_closed_input_sample_is_a_reachable_target():
+    """The forward sweep and the IK-based volume test agree on the reachable set."""
+    for layers in (1, 2):
+        result = ws.classify(ws.input_samples(PAPER, 3000, seed=9), PAPER, layers)
+        closed = result.label == ws.CLOSED
+        assert ws.reachable_targets(result.task[closed], PAPER, layers).all()
+        # above the highest level pose 2 N l nothing is reachable
+        far = np.column_stack([np.full(5, 2.01 * layers * PAPER.link_length), np.zeros((5, 2))])
+        assert not ws.reachable_targets(far, PAPER, layers).any()
+
+
+def test_workspace_grows_with_the_number_of_layers():
+    reports = ws.workspace_by_layers(PAPER, (1, 2, 3), samples=6000, volume_points=4000)
+    for n, r in zip((1, 2, 3), reports, strict=True):
+        top = 2 * n * PAPER.link_length  # the level pose at beta = pi/2
+        assert 0.97 * top < r.height_range[1] <= top
+        assert r.layers == n and sum(r.counts.values()) == r.samples == 6000
+        assert r.volume.error < 0.1 * r.volume.volume
+        assert all(b.height[1] - b.height[0] == pytest.approx(ws.BAND_WIDTH) for b in r.bands)
+        assert max(b.max_tilt for b in r.bands) == r.max_tilt
+    spans = [r.height_range[1] - r.height_range[0] for r in reports]
+    assert spans[0] < spans[1] < spans[2]
+    assert reports[0].max_tilt < reports[1].max_tilt < reports[2].max_tilt
+    assert reports[0].volume.volume < reports[1].volume.volume < reports[2].volume.volume
+
+
+def test_the_grid_sweep_covers_the_input_box():
+    beta = ws.input_samples(PAPER, 1000, method="grid")
+    assert beta.shape == (1000, 3)
+    lo, hi = PAPER.input_limits
+    assert beta.min() == pytest.approx(lo + 0.05 * (hi - lo))
+    assert len(np.unique(beta[:, 0])) == 10
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda: ws.input_samples(PAPER, 0),
+        lambda: ws.input_samples(PAPER, 10, method="sobol"),
+        lambda: ws.classify(np.zeros((2, 2)), PAPER),
+        lambda: ws.workspace(PAPER, 1, 100, band_width=0.0),
+        lambda: ws.workspace_of(rsrkit.load("rsr_double_uncoupled"), 100),
+    ],
+)
+def test_bad_input_is_a_parameter_error(call):
+    with pytest.raises(ParameterError):
+        call()
