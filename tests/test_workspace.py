@@ -5,6 +5,7 @@ from __future__ import annotations
 import itertools
 import math
 
+import coal
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -65,11 +66,23 @@ def test_level_poses_rise_to_2_n_l_sin_beta(layers):
 def _collision_geometry(mech):
     """Coal collision pairs of the rods, knee spheres and discs that rsrkit's test
     covers: pairs of links that share no joint, links against discs they are not
-    jointed to, and disc pairs (hubs excluded, as in the primitive test)."""
+    jointed to, disc pairs, and everything but the base and the first layer's lower
+    links against the mounting surface, a half-space under the base plate (hubs
+    excluded, as in the primitive test)."""
     gm = pin.GeometryModel(mech.collision_model)
+    h = 0.5 * PAPER.platform_thickness
+    ground = pin.GeometryObject(
+        "ground_0",
+        0,
+        pin.SE3.Identity(),
+        coal.Halfspace(np.array([0.0, 0.0, 1.0]), -h),  # z <= -h
+    )
+    gm.addGeometryObject(ground)
 
     def ident(name):
         link, k = name.rsplit("_", 1)
+        if link == "ground":
+            return ("ground",), "ground"
         if link == "base":
             return ("disc", 0), "disc"
         parts = link.split("_")
@@ -83,7 +96,11 @@ def _collision_geometry(mech):
         (ia, ra), (ib, rb) = ids[a], ids[b]
         if "hub" in (ra, rb) or ia == ib:
             continue
-        if (ia[0] == "disc") != (ib[0] == "disc"):
+        if "ground" in (ra, rb):
+            other = ib if ra == "ground" else ia
+            if other == ("disc", 0) or other[:2] == ("lower", 1):
+                continue
+        elif (ia[0] == "disc") != (ib[0] == "disc"):
             segment, disc = (ib, ia) if ia[0] == "disc" else (ia, ib)
             if ws._attached(segment, disc[1]):
                 continue
@@ -145,6 +162,12 @@ def test_workspace_grows_with_the_number_of_layers():
     assert spans[0] < spans[1] < spans[2]
     assert reports[0].max_tilt < reports[1].max_tilt < reports[2].max_tilt
     assert reports[0].volume.volume < reports[1].volume.volume < reports[2].volume.volume
+
+
+def test_long_sweeps_show_a_progress_bar(capsys):
+    ws.workspace(PAPER, 1, 2 * ws.CHUNK + 10, volume_points=100, progress=True)
+    bar = capsys.readouterr().err
+    assert "workspace sweep" in bar and "3/3" in bar
 
 
 def test_the_grid_sweep_covers_the_input_box():

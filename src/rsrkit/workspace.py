@@ -14,13 +14,16 @@ is classified, first match wins:
 2. ``crossing``: a knee is past the axis, R - l cos(beta_i) < 0 (legs crossed; for l > R
    below beta* = acos(R/l)).
 3. ``colliding``: a conservative primitive test (never misses a collision of the
-   primitives, may report a near miss as one). Links are capsules (segment between the
-   joint centres, radius max(link radius, knee radius): the rod and the knee sphere);
-   the base and the platforms are solid discs of radius R and the plate thickness.
-   Tested: every pair of links that share no joint; every link against every disc it
+   primitives, may report a near miss as one). Each link's rod is a capsule around the
+   segment between its joint centres (radius: the link radius; the capsule contains
+   the URDF's rod cylinder), each knee a sphere on its lower link, the base and the
+   platforms solid discs of radius R and the plate thickness. Tested: every pair of
+   parts of links that share no joint; every part against every disc its link
    is not jointed to (capsule clipped to the disc's slab, then its in-plane distance to
    the disc centre); every pair of discs (separating axes: both normals, their cross
-   product, the centre line). Not modelled: the revolute hubs.
+   product, the centre line); every part against the mounting surface under the base
+   plate (z = -thickness / 2), except the first layer's lower links, which start on
+   the base. Not modelled: the revolute hubs.
 4. ``closed``: everything else, the reachable samples.
 
 Reported over the closed samples: the height range of the top platform centre, the
@@ -58,8 +61,9 @@ LABELS = ("closed", "singular", "crossing", "colliding")
 CLOSED, SINGULAR, CROSSING, COLLIDING = range(4)
 METHODS = ("random", "grid")
 
-#: A knee triangle with smallest height below this fraction of l is degenerate.
-KNEE_HEIGHT_TOLERANCE = 1e-6
+#: A knee triangle with smallest height below this fraction of l is degenerate (twice
+#: the closed form's own threshold, so that it never raises on a sample kept here).
+KNEE_HEIGHT_TOLERANCE = 2.0 * closed_form.KNEE_TRIANGLE_TOLERANCE
 #: sigma_min / sigma_max of the leg equations' Jacobian below this is singular (about
 #: 1e3 times the threshold of rsrkit.kinematics, which uses another scaling).
 CONDITION_TOLERANCE = 1e-3
@@ -189,12 +193,13 @@ def _transform(position, rotation, points):
 
 
 def stack_primitives(poses: closed_form.StackPoses, knees: np.ndarray, params: LayerParameters):
-    """World-frame link segments and discs of a coupled stack.
+    """World-frame capsules and discs of a coupled stack.
 
     Returns:
-        segments: dict (kind, layer, leg) -> ((n, 3) start, (n, 3) end); kind "lower"
-            (base revolute to knee) or "upper" (knee to platform revolute); layer 1-based,
-            leg 0-based.
+        capsules: dict (kind, layer, leg) -> ((n, 3) start, (n, 3) end, radius [m]);
+            kind "lower" (rod from the base revolute to the knee), "upper" (rod from the
+            knee to the platform revolute) or "knee" (the knee sphere, a capsule of zero
+            length, part of the lower link); layer 1-based, leg 0-based.
         discs: list of ((n, 3) centre, (n, 3) unit normal), base first.
     """
     n = knees.shape[0]
@@ -202,21 +207,33 @@ def stack_primitives(poses: closed_form.StackPoses, knees: np.ndarray, params: L
     anchors = R * _U  # (3, 3) revolute centres in a platform's own frame
     frames = [(np.zeros((n, 3)), np.broadcast_to(np.eye(3), (n, 3, 3)))]
     frames += [(pl.position, pl.rotation) for pl in poses.platforms]
-    segments = {}
+    capsules = {}
+    rod, ball = params.link_radius, params.knee_radius
     for layer in range(1, len(poses.platforms) + 1):
         below, above = frames[layer - 1], frames[layer]
         a = _transform(*below, np.broadcast_to(anchors, (n, 3, 3)))
         c = _transform(*below, knees)
         b = _transform(*above, np.broadcast_to(anchors, (n, 3, 3)))
         for i in range(LEGS_PER_LAYER):
-            segments[("lower", layer, i)] = (a[:, i], c[:, i])
-            segments[("upper", layer, i)] = (c[:, i], b[:, i])
+            capsules[("lower", layer, i)] = (a[:, i], c[:, i], rod)
+            capsules[("knee", layer, i)] = (c[:, i], c[:, i], ball)
+            capsules[("upper", layer, i)] = (c[:, i], b[:, i], rod)
     discs = [(pos, rot[:, :, 2]) for pos, rot in frames]
-    return segments, discs
+    return capsules, discs
+
+
+def _body(part):
+    """The link a part belongs to (the knee sphere is on the lower link)."""
+    kind, layer, leg = part
+    return ("lower" if kind == "knee" else kind, layer, leg)
 
 
 def _shares_joint(s1, s2) -> bool:
-    (k1, n1, i1), (k2, n2, i2) = sorted([s1, s2], key=lambda s: (s[1], s[0] == "upper"))
+    """Parts of the same link, or of two links that meet at a joint."""
+    b1, b2 = _body(s1), _body(s2)
+    if b1 == b2:
+        return True
+    (k1, n1, i1), (k2, n2, i2) = sorted([b1, b2], key=lambda s: (s[1], s[0] == "upper"))
     if i1 != i2:
         return False
     same_knee = n1 == n2 and {k1, k2} == {"lower", "upper"}
@@ -224,27 +241,40 @@ def _shares_joint(s1, s2) -> bool:
     return same_knee or same_platform_revolute
 
 
-def _attached(segment, disc: int) -> bool:
-    kind, layer, _ = segment
+def _attached(part, disc: int) -> bool:
+    """The part's link is jointed to disc ``disc`` (0 = base, n = platform n)."""
+    kind, layer, _ = _body(part)
     return disc == (layer - 1 if kind == "lower" else layer)
 
 
 def _collides(poses, knees, params: LayerParameters) -> np.ndarray:
-    segments, discs = stack_primitives(poses, knees, params)
-    r = max(params.link_radius, params.knee_radius)
+    capsules, discs = stack_primitives(poses, knees, params)
     R, h = params.base_radius, 0.5 * params.platform_thickness
     hit = np.zeros(knees.shape[0], dtype=bool)
-    names = list(segments)
+    names = list(capsules)
     for s1, s2 in itertools.combinations(names, 2):
         if _shares_joint(s1, s2):
             continue
-        hit |= _segment_distance(*segments[s1], *segments[s2]) < 2.0 * r
+        p0, p1, r1 = capsules[s1]
+        q0, q1, r2 = capsules[s2]
+        hit |= _segment_distance(p0, p1, q0, q1) < r1 + r2
     for name in names:
+        p0, p1, r = capsules[name]
         for k, disc in enumerate(discs):
             if not _attached(name, k):
-                hit |= _capsule_meets_disc(*segments[name], r, *disc, R, h)
+                hit |= _capsule_meets_disc(p0, p1, r, *disc, R, h)
     for (ca, na), (cb, nb) in itertools.combinations(discs, 2):
         hit |= _discs_meet(ca, na, cb, nb, R, h)
+    # the mounting surface under the base (z = -h): only the first layer's lower links
+    # start at the base; nothing else may reach below it
+    ground = -h
+    for name, (p0, p1, r) in capsules.items():
+        if _body(name)[:2] != ("lower", 1):
+            hit |= np.minimum(p0[:, 2], p1[:, 2]) - r < ground
+    up = np.array([0.0, 0.0, 1.0])
+    for centre, normal in discs[1:]:
+        lowest = centre[:, 2] - _disc_extent(normal, np.broadcast_to(up, normal.shape), R, h)
+        hit |= lowest < ground
     return hit
 
 
