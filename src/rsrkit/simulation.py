@@ -43,14 +43,14 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
 from . import closed_form
 from .closure import HeldJoints
-from .errors import ParameterError
+from .errors import ConvergenceError, ParameterError
 from .kinematics import closed_loop_tangent
 from .mechanism import Mechanism
 from .trajectory import (
@@ -62,8 +62,10 @@ from .trajectory import (
 
 FEEDFORWARD = ("discrete", "continuous")
 STABILIZATION = ("both", "baumgarte", "projection", "none")
-#: Closure tolerance of the projection step [m].
+#: Closure tolerance of the projection step [m], and the largest residual accepted when
+#: the solve stops at its floating-point floor short of it.
 PROJECTION_TOLERANCE = 1e-14
+PROJECTION_ACCEPT = 1e-12
 
 
 @dataclass(frozen=True)
@@ -267,7 +269,6 @@ class SimulationResult:
     loop_residual: np.ndarray
     saturated_steps: int
     wall_time: float
-    extra: dict = field(default_factory=dict)
 
     @property
     def steps(self) -> int:
@@ -388,12 +389,27 @@ def simulate(
         saturated += bool(np.any(clipped != tau))
         a = dynamics.acceleration(q, v, clipped)
         v = v + dt * a
+        if not np.isfinite(v).all():
+            raise ConvergenceError(
+                f"the simulation of {mech.name} diverged at t = {times[k + 1]:.4f} s (non-finite "
+                "velocities); try a smaller dt or lower gains",
+                math.inf,
+                k + 1,
+            )
         q = pin.integrate(mech.model, q, dt * v)
         drift[k + 1] = mech.loop_residual(q)
         if settings.uses_projection:
             closed = solver.solve(
                 q, HeldJoints(mq, mv, q[mq].copy()), tol=PROJECTION_TOLERANCE, max_iter=10
             )
+            if not closed.converged and closed.residual > PROJECTION_ACCEPT:
+                raise ConvergenceError(
+                    f"the projection of {mech.name} onto the closed loops failed at t = "
+                    f"{times[k + 1]:.4f} s (residual {closed.residual:.3g} m; a singular "
+                    "configuration?)",
+                    closed.residual,
+                    closed.iterations,
+                )
             q = closed.q
             v = closed_loop_tangent(mech, closed.jacobian) @ v[mv]
             residual[k + 1] = closed.residual

@@ -33,7 +33,9 @@ Inputs. :func:`input_trajectory` solves the numerical inverse kinematics
 (d(z, rx, ry)/d beta), and interpolates with cubic Hermite polynomials between knots;
 value and slope jumps of the reading are segment boundaries, never interpolated across.
 The paper's closed form (:func:`rsrkit.closed_form.inverse_kinematics`) is the
-cross-check.
+cross-check. The knots' inputs are also classified (:func:`rsrkit.workspace.classify`:
+singular, legs crossing, links colliding); the first time where the IK or that check
+fails is found by bisection and named in the error.
 """
 
 from __future__ import annotations
@@ -546,7 +548,7 @@ def input_trajectory(
         raise ParameterError(f"knot_step must be in (0, 1] s, got {knot_step!r}")
     tick = time.perf_counter()
     times, betas, rates, targets, qs, iters, segments = [], [], [], [], [], [], []
-    previous = None
+    beta0 = None
     failure = None
     for k, seg_times in enumerate(_knot_times(reading, start, stop, knot_step)):
         first = len(times)
@@ -558,7 +560,7 @@ def input_trajectory(
         target_rate = np.vstack([head.rate, left.rate])
         for t, goal, goal_rate in zip(seg_times, target, target_rate, strict=True):
             try:
-                ik = _ik(mech, goal, branch, previous)
+                ik = _ik(mech, goal, branch, beta0)
             except _IK_FAILURES as exc:
                 failure = (float(t), exc)
                 break
@@ -569,7 +571,7 @@ def input_trajectory(
             targets.append(goal)
             qs.append(ik.q)
             iters.append(ik.iterations)
-            previous = ik
+            beta0 = ik.beta
         if failure:
             break
         segments.append((first, len(times)))
@@ -616,8 +618,8 @@ def input_trajectory(
 _IK_FAILURES = (UnreachableError, SingularityError, ConvergenceError)
 
 
-def _ik(mech, goal, branch, previous):
-    beta0 = None if previous is None else previous.beta
+def _ik(mech, goal, branch, beta0):
+    """Numerical IK warm-started from the inputs ``beta0`` (None: the branch's start)."""
     return mech.inverse_kinematics(goal[0], goal[1], goal[2], branch=branch, beta0=beta0)
 
 
@@ -665,11 +667,11 @@ def _workspace_problem(mech: Mechanism, beta: np.ndarray) -> list:
     return out
 
 
-def _attempt(mech, reading, branch, t, previous, check):
+def _attempt(mech, reading, branch, t, beta0, check):
     """(IK solution or None, None or the reason the time t is outside the workspace)."""
     goal = sample(reading, t).target[0]
     try:
-        ik = _ik(mech, goal, branch, previous)
+        ik = _ik(mech, goal, branch, beta0)
     except _IK_FAILURES as exc:
         return None, exc
     if check:
@@ -691,21 +693,16 @@ def _check_knots(mech, reading, branch, times, betas, failure) -> None:
     raise _first_failure(mech, reading, branch, good, times[bad], problems[bad], True)
 
 
-@dataclass(frozen=True)
-class _Previous:
-    beta: np.ndarray
-
-
 def _first_failure(mech, reading, branch, good, t_bad, cause, check):
     """The error at the first failing time, bisected in (t_good, t_bad]."""
     t_ok = None
     if good is not None:
-        t_ok, previous = good[0], _Previous(good[1])
+        t_ok, beta0 = good
         while t_bad - t_ok > UNREACHABLE_RESOLUTION:
             t = 0.5 * (t_ok + t_bad)
-            ik, problem = _attempt(mech, reading, branch, t, previous, check)
+            ik, problem = _attempt(mech, reading, branch, t, beta0, check)
             if problem is None:
-                t_ok, previous = t, ik
+                t_ok, beta0 = t, ik.beta
             else:
                 t_bad, cause = t, problem
     return _at_time(t_bad, t_ok, cause, reading)
