@@ -15,7 +15,18 @@ from importlib import import_module
 from ..errors import RsrkitError
 
 #: Subcommand modules, in the order ``rsrkit --help`` lists them.
-SUBCOMMANDS = ("demo", "generate", "fk", "ik", "dof", "view", "export_html", "plot")
+SUBCOMMANDS = (
+    "demo",
+    "generate",
+    "fk",
+    "ik",
+    "dof",
+    "trajectory",
+    "workspace",
+    "view",
+    "export_html",
+    "plot",
+)
 
 
 def build_parser() -> argparse.ArgumentParser:
