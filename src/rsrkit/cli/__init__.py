@@ -14,8 +14,9 @@ from importlib import import_module
 
 from ..errors import RsrkitError
 
-#: Subcommand modules, in the order ``rsrkit --help`` lists them.
-SUBCOMMANDS = ("demo", "generate", "fk", "ik")
+#: Subcommands, in the order ``rsrkit --help`` lists them (module: the name with
+#: underscores for hyphens).
+SUBCOMMANDS = ("demo", "generate", "fk", "ik", "export-mjcf")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -25,7 +26,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name in SUBCOMMANDS:
-        module = import_module(f"{__name__}.{name}")
+        module = import_module(f"{__name__}.{name.replace('-', '_')}")
         p = sub.add_parser(module.NAME, help=module.HELP, description=module.HELP)
         module.add_arguments(p)
         p.set_defaults(_run=module.run)

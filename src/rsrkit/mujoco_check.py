@@ -1,0 +1,153 @@
+"""Drive an exported MJCF's motors in MuJoCo and read the settled platform poses.
+
+MuJoCo is the second engine: it knows nothing of rsrkit's closure solver, it only
+integrates the dynamics of the exported bodies with soft equality constraints at the
+knees. When the position servos have brought the inputs to their targets and the motion
+has died out, the platform poses it reports should be the ones rsrkit's forward
+kinematics computes. ``mujoco`` is an optional dependency (``pip install
+rsrkit[mujoco]``).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from .errors import ConvergenceError, ParameterError, RsrkitError
+
+#: Settling stops when every joint velocity is below this [rad/s or m/s] ...
+SETTLED_VELOCITY = 1e-9
+#: ... checked this often [steps], and at the latest after this much simulated time [s].
+CHECK_EVERY = 200
+MAX_DURATION = 20.0
+
+
+def _mujoco():
+    try:
+        import mujoco
+    except ImportError:
+        raise RsrkitError(
+            "MuJoCo is not installed; install the optional extra: pip install 'rsrkit[mujoco]'"
+        ) from None
+    return mujoco
+
+
+def load_model(xml: str):
+    """Compile MJCF text into a ``mujoco.MjModel``; compile errors raise RsrkitError."""
+    mujoco = _mujoco()
+    try:
+        return mujoco.MjModel.from_xml_string(xml)
+    except ValueError as exc:
+        raise RsrkitError(f"MuJoCo cannot compile the MJCF: {exc}") from None
+
+
+@dataclass(frozen=True)
+class SettledPose:
+    """Where MuJoCo's simulation came to rest.
+
+    Attributes:
+        platforms: world poses of the platform bodies, bottom to top.
+        inputs: qpos of the actuated joints at rest [rad] (the servo targets minus the
+            sag under load).
+        qpos: MuJoCo's full configuration at rest (MuJoCo's joint order).
+        time: simulated time until rest [s].
+        max_velocity: largest joint velocity at the end [rad/s or m/s].
+        constraint_residual: largest equality-constraint violation at the end (knee
+            gap [m], coupling error [rad]).
+        settled: max_velocity <= the requested velocity before the time ran out.
+    """
+
+    platforms: tuple[pin.SE3, ...]
+    inputs: np.ndarray
+    qpos: np.ndarray
+    time: float
+    max_velocity: float
+    constraint_residual: float
+    settled: bool
+
+
+def platform_bodies(model) -> tuple[str, ...]:
+    """Names of the platform bodies of an rsrkit MJCF, bottom to top (tree order)."""
+    mujoco = _mujoco()
+    names = []
+    for b in range(model.nbody):
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b)
+        if name and name.endswith("_platform"):
+            names.append(name)
+    return tuple(names)
+
+
+def settle(
+    model,
+    targets: Sequence[float],
+    *,
+    velocity_tol: float = SETTLED_VELOCITY,
+    max_duration: float = MAX_DURATION,
+    raise_on_failure: bool = True,
+) -> SettledPose:
+    """Start from the ``home`` keyframe, set the servo targets and simulate until rest.
+
+    Args:
+        model: a compiled rsrkit MJCF (``load_model``).
+        targets: one target angle per actuator [rad], in actuator order.
+        velocity_tol: rest = every |qvel| below this.
+        max_duration: simulated-time budget [s].
+        raise_on_failure: raise ConvergenceError when the budget runs out first.
+    """
+    mujoco = _mujoco()
+    try:
+        ctrl = np.asarray(targets, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise ParameterError(f"targets must be numbers in rad, got {targets!r}") from None
+    if ctrl.size != model.nu:
+        raise ParameterError(f"the model has {model.nu} actuators; got {ctrl.size} target(s)")
+    lo, hi = model.actuator_ctrlrange[:, 0], model.actuator_ctrlrange[:, 1]
+    bad = ~np.isfinite(ctrl) | (ctrl < lo) | (ctrl > hi)
+    if bad.any():
+        k = int(np.flatnonzero(bad)[0])
+        raise ParameterError(
+            f"target {k} = {ctrl[k]!r} rad is outside the actuator's range "
+            f"[{lo[k]:.6g}, {hi[k]:.6g}] rad"
+        )
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, 0)
+    data.ctrl[:] = ctrl
+    limit = math.ceil(max_duration / model.opt.timestep)
+    steps, speed = 0, math.inf
+    while steps < limit:
+        for _ in range(CHECK_EVERY):
+            mujoco.mj_step(model, data)
+        steps += CHECK_EVERY
+        speed = float(np.abs(data.qvel).max())
+        if not math.isfinite(speed):
+            break
+        if speed <= velocity_tol:
+            break
+    mujoco.mj_forward(model, data)
+    settled = speed <= velocity_tol
+    if not settled and raise_on_failure:
+        raise ConvergenceError(
+            f"MuJoCo did not come to rest within {max_duration:g} s (largest joint velocity "
+            f"{speed:.3g} > {velocity_tol:g})",
+            speed,
+            steps,
+        )
+    poses = []
+    for name in platform_bodies(model):
+        b = model.body(name).id
+        poses.append(pin.SE3(data.xmat[b].reshape(3, 3).copy(), data.xpos[b].copy()))
+    inputs = np.array([data.qpos[model.jnt_qposadr[j]] for j in model.actuator_trnid[:, 0]])
+    equality_rows = data.efc_pos[: data.ne]
+    return SettledPose(
+        platforms=tuple(poses),
+        inputs=inputs,
+        qpos=data.qpos.copy(),
+        time=float(data.time),
+        max_velocity=speed,
+        constraint_residual=float(np.abs(equality_rows).max()) if data.ne else 0.0,
+        settled=settled,
+    )
