@@ -18,6 +18,8 @@ import numpy as np
 import pinocchio as pin
 
 from .errors import ConvergenceError, ParameterError, RsrkitError
+from .mechanism import Mechanism
+from .mjcf import PLATFORM_BALL, PLATFORM_SLIDES
 
 #: Settling stops when every joint velocity is below this [rad/s or m/s] ...
 SETTLED_VELOCITY = 1e-9
@@ -56,8 +58,8 @@ class SettledPose:
         qpos: MuJoCo's full configuration at rest (MuJoCo's joint order).
         time: simulated time until rest [s].
         max_velocity: largest joint velocity at the end [rad/s or m/s].
-        constraint_residual: largest equality-constraint violation at the end (knee
-            gap [m], coupling error [rad]).
+        constraint_residual: largest equality-constraint violation at the end (a knee
+            gap component [m] or a coupling error [rad]).
         settled: max_velocity <= the requested velocity before the time ran out.
     """
 
@@ -151,3 +153,36 @@ def settle(
         constraint_residual=float(np.abs(equality_rows).max()) if data.ne else 0.0,
         settled=settled,
     )
+
+
+def qpos_from_configuration(model, mech: Mechanism, q: np.ndarray) -> np.ndarray:
+    """MuJoCo qpos of an rsrkit MJCF for the rsrkit configuration ``q`` of ``mech``.
+
+    Hinges carry the URDF joint values (the MJCF's ``ref`` makes them mean the same);
+    a platform's floating joint (position, quaternion x y z w) becomes its three slides
+    and its ball joint (quaternion w x y z).
+    """
+    mujoco = _mujoco()
+    q = np.asarray(q, dtype=float)
+    if q.shape != (mech.model.nq,):
+        raise ParameterError(f"q must have nq = {mech.model.nq} entries, got shape {q.shape}")
+    qpos = model.qpos0.copy()
+    for j in range(1, mech.model.njoints):
+        name = mech.model.names[j]
+        joint = mech.model.joints[j]
+        values = q[joint.idx_q : joint.idx_q + joint.nq]
+        if joint.nq == 1:
+            targets = [(name, values)]
+        elif joint.shortname() == "JointModelFreeFlyer":
+            x, y, z, w = values[3:7]
+            targets = [(name + s, values[k : k + 1]) for k, s in enumerate(PLATFORM_SLIDES)]
+            targets.append((name + PLATFORM_BALL, np.array([w, x, y, z])))
+        else:
+            raise ParameterError(f"joint {name!r} ({joint.shortname()}) has no MJCF counterpart")
+        for mj_name, value in targets:
+            jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, mj_name)
+            if jid < 0:
+                raise ParameterError(f"the MuJoCo model has no joint {mj_name!r}")
+            adr = model.jnt_qposadr[jid]
+            qpos[adr : adr + value.size] = value
+    return qpos
