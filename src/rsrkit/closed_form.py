@@ -309,6 +309,7 @@ def stack_poses(
     """
     _check_params(params)
     _check_layers(layers)
+    _check_coupled(coupled)
     if coupled:
         one = _layer_pose(_as_inputs("beta", beta), params)
         rel = (one,) * layers
@@ -460,6 +461,7 @@ def inverse_kinematics(
     _check_layers(layers)
     if branch not in BRANCHES:
         raise ParameterError(f"unknown branch {branch!r}; valid branches: {', '.join(BRANCHES)}")
+    _check_coupled(coupled)
     if not coupled and layers > 1:
         raise ParameterError(
             f"the top pose of an uncoupled {layers}-layer stack does not determine its "
@@ -663,6 +665,11 @@ def _check_params(params: LayerParameters) -> None:
             f"{params.platform_radius!r} m != base_radius {params.base_radius!r} m; use the "
             "numerical kinematics (rsrkit.kinematics) for unequal radii"
         )
+
+
+def _check_coupled(coupled: object) -> None:
+    if not isinstance(coupled, (bool, np.bool_)):
+        raise ParameterError(f"coupled must be True or False, got {coupled!r}")
 
 
 def _check_layers(layers: int) -> None:

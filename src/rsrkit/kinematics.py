@@ -260,9 +260,10 @@ def forward_kinematics(
     """
     motors = motor_vector(mech, beta, beta2)
     previous = q0 if isinstance(q0, ForwardSolution) else None
-    start = mech.q_home if q0 is None else (previous.q if previous else np.asarray(q0, float))
-    if start.shape != (mech.model.nq,):
-        raise ParameterError(f"q0 must have nq = {mech.model.nq} entries, got shape {start.shape}")
+    if q0 is None:
+        start = mech.q_home
+    else:
+        start = previous.q if previous else mech.check_configuration(q0, "q0")
     guess = start
     if q0 is not None and warm_predictor:
         # First-order prediction along the closed-loop tangent at the warm start.
@@ -404,10 +405,15 @@ def inverse_kinematics(
         max_iter: Newton steps on the inputs.
     """
     _check_ik_mechanism(mech)
-    target = np.array([height, rx, ry], dtype=float)
-    if not np.all(np.isfinite(target)):
+    try:
+        target = np.array([height, rx, ry], dtype=float)
+    except (TypeError, ValueError):
+        raise ParameterError(
+            f"height, rx, ry must be numbers [m, rad, rad], got {height!r}, {rx!r}, {ry!r}"
+        ) from None
+    if target.shape != (3,) or not np.all(np.isfinite(target)):
         raise ParameterError(f"target (height, rx, ry) must be finite, got {target.tolist()}")
-    if branch not in BRANCHES:
+    if not isinstance(branch, str) or branch not in BRANCHES:
         raise ParameterError(f"branch {branch!r} is not one of {', '.join(BRANCHES)}")
     _check_reach(mech, target, branch)
     home = mech.design.layer.home_input

@@ -28,8 +28,12 @@ HOME_TOLERANCE = 1e-12
 
 def load_folder(folder: str | Path) -> Mechanism:
     """Load ``folder/robot.urdf`` with its loops from ``folder/robot.yaml``."""
-    folder = Path(folder)
-    if not folder.is_dir():
+    try:
+        folder = Path(folder)
+        is_folder = folder.is_dir()
+    except (TypeError, ValueError, OSError) as exc:
+        raise ModelFormatError(f"{folder!r}: not a usable folder path ({exc})") from None
+    if not is_folder:
         raise ModelFormatError(
             f"{folder}: not a folder; expected a folder with {URDF_FILE} and {SIDECAR_FILE}"
         )

@@ -11,6 +11,7 @@ import numpy as np
 import pinocchio as pin
 
 from .closure import JointCoupling, LoopClosure, LoopSolver
+from .errors import ParameterError
 from .parameters import StackDesign
 
 if TYPE_CHECKING:
@@ -129,14 +130,31 @@ class Mechanism:
         """Platform links bottom to top (3-RSR stacks only)."""
         return tuple(layer.platform for layer in self.layers)
 
+    def check_configuration(self, q, name: str = "q") -> np.ndarray:
+        """``q`` as a finite float array of shape (nq,); ParameterError otherwise."""
+        try:
+            out = np.asarray(q, dtype=float)
+        except (TypeError, ValueError):
+            raise ParameterError(
+                f"{name} must be {self.model.nq} numbers (a configuration of {self.name}), "
+                f"got {type(q).__name__}"
+            ) from None
+        if out.shape != (self.model.nq,):
+            raise ParameterError(
+                f"{name} must have nq = {self.model.nq} entries, got shape {out.shape}"
+            )
+        if not np.all(np.isfinite(out)):
+            raise ParameterError(f"{name} must be finite, got {out.tolist()}")
+        return out
+
     def loop_residual(self, q: np.ndarray) -> float:
         """Largest loop or coupling error at q [m]."""
-        return self.solver.max_error(np.asarray(q, dtype=float))
+        return self.solver.max_error(self.check_configuration(q))
 
     def platform_poses(self, q: np.ndarray) -> list[pin.SE3]:
         """World poses of the platforms, bottom to top, at configuration q."""
         data = self.solver.data
-        pin.forwardKinematics(self.model, data, np.asarray(q, dtype=float))
+        pin.forwardKinematics(self.model, data, self.check_configuration(q))
         return [
             pin.updateFramePlacement(self.model, data, layer.platform_frame).copy()
             for layer in self.layers

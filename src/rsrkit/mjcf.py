@@ -103,18 +103,25 @@ class MjcfSettings:
                 raise ParameterError(f"{name} must be a finite number >= 0, got {value!r}")
         if self.servo_kv is not None and not (_is_number(self.servo_kv) and self.servo_kv >= 0):
             raise ParameterError(f"servo_kv must be None or >= 0, got {self.servo_kv!r}")
-        if not (len(self.equality_solref) == 2 and all(map(_is_number, self.equality_solref))):
-            raise ParameterError(f"equality_solref must be 2 numbers, got {self.equality_solref!r}")
-        if self.equality_solref[0] < 2.0 * self.timestep:
+        solref = _numbers(self.equality_solref, 2)
+        if solref is None or solref[0] <= 0 or solref[1] <= 0:
             raise ParameterError(
-                f"equality_solref time constant {self.equality_solref[0]!r} s must be at least "
-                f"twice the timestep ({2.0 * self.timestep:g} s), or MuJoCo clamps it"
+                f"equality_solref must be 2 positive numbers (time constant [s], damping "
+                f"ratio), got {self.equality_solref!r}"
             )
-        imp = self.equality_solimp
-        if not (len(imp) == 5 and all(map(_is_number, imp)) and 0 < imp[0] < 1 and 0 < imp[1] < 1):
+        if solref[0] < 2.0 * self.timestep:
             raise ParameterError(
-                f"equality_solimp must be 5 numbers with 0 < dmin, dmax < 1, got {imp!r}"
+                f"equality_solref time constant {solref[0]!r} s must be at least twice the "
+                f"timestep ({2.0 * self.timestep:g} s), or MuJoCo clamps it"
             )
+        imp = _numbers(self.equality_solimp, 5)
+        if imp is None or not (0 < imp[0] < 1 and 0 < imp[1] < 1 and imp[2] > 0):
+            raise ParameterError(
+                f"equality_solimp must be 5 numbers with 0 < dmin, dmax < 1 and width > 0, got "
+                f"{self.equality_solimp!r}"
+            )
+        if not isinstance(self.gravity, bool):
+            raise ParameterError(f"gravity must be True or False, got {self.gravity!r}")
 
     @property
     def kv(self) -> float:
@@ -124,12 +131,22 @@ class MjcfSettings:
         return 2.0 * math.sqrt(self.servo_kp * self.motor_armature)
 
 
+def _numbers(value: object, count: int) -> tuple[float, ...] | None:
+    """``count`` finite numbers as floats, or None."""
+    if not isinstance(value, (tuple, list)) or len(value) != count:
+        return None
+    if not all(map(_is_number, value)):
+        return None
+    return tuple(float(v) for v in value)
+
+
 def _is_number(value: object) -> bool:
-    return (
-        isinstance(value, (int, float))
-        and not isinstance(value, bool)
-        and math.isfinite(float(value))
-    )
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return False
+    try:
+        return math.isfinite(float(value))
+    except OverflowError:  # an int beyond the float range
+        return False
 
 
 def _num(values) -> str:

@@ -15,14 +15,22 @@ from .errors import ParameterError, UnknownNameError
 def _check_positive(name: str, value: float) -> None:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ParameterError(f"{name} must be a number in metres/SI units, got {value!r}")
-    if not math.isfinite(value) or value <= 0.0:
+    if not _finite(value) or value <= 0.0:
         raise ParameterError(f"{name} must be a finite positive number, got {value!r}")
+
+
+def _finite(value: int | float) -> bool:
+    """math.isfinite that says False for ints beyond the float range."""
+    try:
+        return math.isfinite(value)
+    except OverflowError:
+        return False
 
 
 def _check_interval(name: str, interval: tuple[float, float]) -> None:
     try:
         lower, upper = (float(v) for v in interval)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ParameterError(
             f"{name} must be a pair (lower, upper) in rad, got {interval!r}"
         ) from None
@@ -86,7 +94,11 @@ class LayerParameters:
         _check_interval("passive_limits", self.passive_limits)
         object.__setattr__(self, "input_limits", tuple(float(v) for v in self.input_limits))
         object.__setattr__(self, "passive_limits", tuple(float(v) for v in self.passive_limits))
-        if not isinstance(self.home_input, (int, float)) or not math.isfinite(self.home_input):
+        if (
+            isinstance(self.home_input, bool)
+            or not isinstance(self.home_input, (int, float))
+            or not _finite(self.home_input)
+        ):
             raise ParameterError(
                 f"home_input must be a finite angle [rad], got {self.home_input!r}"
             )
@@ -161,12 +173,19 @@ class LayerParameters:
     @classmethod
     def from_dict(cls, values: dict[str, object]) -> LayerParameters:
         """Inverse of :meth:`as_dict`; unknown keys raise :class:`ParameterError`."""
+        if not isinstance(values, dict):
+            raise ParameterError(
+                f"layer parameters must be a mapping of names to values, got {values!r}"
+            )
         known = {f.name for f in fields(cls) if f.init}
-        unknown = sorted(set(values) - known)
+        unknown = sorted(set(map(str, values)) - known)
         if unknown:
             raise ParameterError(
                 f"unknown layer parameter(s) {unknown}; valid names: {sorted(known)}"
             )
+        missing = [name for name in ("base_radius", "link_length") if name not in values]
+        if missing:
+            raise ParameterError(f"missing layer parameter(s) {missing}")
         kwargs = {k: tuple(v) if isinstance(v, list) else v for k, v in values.items()}
         return cls(**kwargs)  # type: ignore[arg-type]
 
@@ -184,7 +203,7 @@ def preset(name: str) -> LayerParameters:
     """The named parameter preset (``paper`` or ``paper_eq9``)."""
     try:
         return PRESETS[name]
-    except KeyError:
+    except (KeyError, TypeError):
         raise UnknownNameError(
             f"unknown preset {name!r}; valid presets: {', '.join(sorted(PRESETS))}"
         ) from None
@@ -211,6 +230,8 @@ class StackDesign:
             raise ParameterError(f"layer must be LayerParameters, got {type(self.layer).__name__}")
         if isinstance(self.layers, bool) or not isinstance(self.layers, int) or self.layers < 1:
             raise ParameterError(f"layers must be an integer >= 1, got {self.layers!r}")
+        if not isinstance(self.coupled, bool):
+            raise ParameterError(f"coupled must be True or False, got {self.coupled!r}")
         if self.layers > 1 and not self.layer.equal_radii:
             raise ParameterError(
                 f"stacking needs platform_radius == base_radius (the upper layer's base is the "

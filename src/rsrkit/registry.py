@@ -38,9 +38,12 @@ def load(name_or_folder: str | Path) -> Mechanism:
     key = str(name_or_folder)
     if key in MODELS:
         return load_folder(models_dir() / key)
-    path = Path(name_or_folder)
-    if path.is_dir():
-        return load_folder(path)
+    try:
+        is_folder = Path(name_or_folder).is_dir()
+    except (TypeError, ValueError, OSError):  # not a path, or one the OS refuses
+        is_folder = False
+    if is_folder:
+        return load_folder(Path(name_or_folder))
     raise UnknownNameError(
         f"unknown model {key!r}: not a registered name ({', '.join(list_models())}) and not a "
         "folder holding robot.urdf + robot.yaml"
