@@ -331,7 +331,9 @@ class LoopSolver:
             if ng:
                 g[:ncpl] = -c
                 S = G @ forces[nc:, :]
-                step = step + forces @ eigenpy.PartialPivLU(S).solve(g - G @ step[nc:])
+                # eigenpy returns a 1 x 1 system's solution as a (1, 1) matrix: flatten it.
+                correction = eigenpy.PartialPivLU(S).solve(g - G @ step[nc:]).reshape(-1)
+                step = step + forces @ correction
             dq = step[nc:]
             alpha = 1.0
             while True:

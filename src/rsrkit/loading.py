@@ -183,10 +183,16 @@ def _home(model, closures, couplings, actuation, sidecar, where) -> np.ndarray:
     solver = LoopSolver(model, closures, couplings)
     result = solver.solve(q, tol=HOME_TOLERANCE, max_iter=200)
     if not result.converged:
+        detail = ""
+        if closures:  # name the loop with the largest gap (3 rows per 3-row block)
+            gaps = np.linalg.norm(solver.loop_residual(result.q).reshape(-1, 3), axis=1)
+            owner = np.repeat(np.arange(len(closures)), [c.rows // 3 for c in closures])
+            k = int(np.argmax(gaps))
+            detail = f"; largest loop gap {gaps[k]:.3g} at {closures[int(owner[k])].name}"
         raise ConvergenceError(
             f"{where}: the loops do not close from the "
             f"{'home' if sidecar.home else 'neutral'} configuration (residual "
-            f"{result.residual:.3g} after {result.iterations} iterations)",
+            f"{result.residual:.3g} after {result.iterations} iterations{detail})",
             result.residual,
             result.iterations,
         )

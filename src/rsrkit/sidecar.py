@@ -62,6 +62,17 @@ class LoopSidecar:
         return text
 
 
+def _yaml_problem(exc: yaml.YAMLError) -> str:
+    """PyYAML's error in one line: the problem, where it is, and what it was parsing."""
+    problem = getattr(exc, "problem", None)
+    mark = getattr(exc, "problem_mark", None)
+    if problem is None or mark is None:
+        return " ".join(str(exc).split())
+    text = f"{problem} at line {mark.line + 1}, column {mark.column + 1}"
+    context = getattr(exc, "context", None)
+    return f"{text} ({context})" if context else text
+
+
 def _flow(value: list) -> str:
     return yaml.safe_dump(value, default_flow_style=True, width=10**6).strip()
 
@@ -71,7 +82,7 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
     try:
         content = yaml.safe_load(text)
     except yaml.YAMLError as exc:
-        raise ModelFormatError(f"{source}: not valid YAML: {exc}") from None
+        raise ModelFormatError(f"{source}: not valid YAML: {_yaml_problem(exc)}") from None
     if content is None:
         raise ModelFormatError(f"{source}: empty file; expected keys closed_loop, type, name_mot")
     if not isinstance(content, dict):

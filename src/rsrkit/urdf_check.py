@@ -80,7 +80,7 @@ def tree_problems(robot: yourdfpy.Robot) -> list[str]:
         else:
             parent_of[j.child] = j.name
         if j.origin is not None and not np.all(np.isfinite(j.origin)):
-            problems.append(f"joint {j.name!r} has a non-finite origin")
+            problems.append(f"joint {j.name!r} has a non-finite origin (NaN or inf in xyz or rpy)")
         moving = j.type in (*ONE_DOF_TYPES, "planar")
         if (
             moving

@@ -1,0 +1,6 @@
+closed_loop: [[closedloop1_A, closedloop1_B]]
+type: [3d]
+name_mot: [crank_joint]
+rsrkit:
+  home:
+    crank_joint: .nan

@@ -1,0 +1,2 @@
+- closedloop1_A
+- closedloop1_B
