@@ -15,6 +15,7 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
+import rsrkit.assembly
 from rsrkit.cli import main
 from rsrkit.mjcf import MjcfSettings, mjcf_xml
 
@@ -23,6 +24,7 @@ mujoco = pytest.importorskip(
 )
 
 from rsrkit.mujoco_check import (  # noqa: E402
+    configuration_from_qpos,
     load_model,
     platform_bodies,
     qpos_from_configuration,
@@ -41,8 +43,10 @@ DESIGNS = {
     "double-eq9": rsrkit.StackDesign(rsrkit.PAPER_EQ9, 2, coupled=True),
 }
 
-#: Input offsets from home [deg], one row per motor triple (resized for 6 motors).
-OFFSETS = ((0.0, 0.0, 0.0), (-5.0, 5.0, 0.0), (8.0, -4.0, 10.0))
+#: Input offsets from home [deg], one row per motor triple (resized for 6 motors); the
+#: last one is near a singularity (rcond 0.017 for the uncoupled double), where a step
+#: of the servo targets sent MuJoCo into another assembly mode.
+OFFSETS = ((0.0, 0.0, 0.0), (-5.0, 5.0, 0.0), (8.0, -4.0, 10.0), (-10.0, 10.0, 0.0))
 
 
 def _mechanism(design):
@@ -95,6 +99,11 @@ def test_settled_pose_is_rsrkit_fk(cases, name, offsets):
     dp, dr = _pose_errors(rest.platforms, fk.platforms)
     assert dp < POSITION_TOL and dr < ROTATION_TOL, (dp, dr)
     np.testing.assert_allclose(rest.inputs, beta, atol=1e-9)
+    # MuJoCo's rest configuration, read back, is one of rsrkit's closed configurations,
+    # in the designed assembly mode.
+    q = configuration_from_qpos(model, mech, rest.qpos)
+    assert mech.loop_residual(q) < 1e-9
+    assert rsrkit.assembly.assembly_mode(mech, q) == "designed"
     if np.any(offsets):  # the platform really moved away from home
         home = mech.forward_kinematics(mech.q_home[mech.motor_q])
         assert _pose_errors(rest.platforms, home.platforms)[0] > 1e-3
@@ -162,3 +171,29 @@ def test_bad_targets_raise_rsrkit_errors(cases):
         load_model("<mujoco><worldbody><body><joint type='bogus'/></body></worldbody></mujoco>")
     with pytest.raises(rsrkit.ConvergenceError, match="did not come to rest"):
         settle(model, [0.5, 0.9, 0.8], max_duration=0.05)
+
+
+def test_the_demo_section_reports_the_agreement():
+    from rsrkit.second_opinion import agreement, report
+
+    mechs = {n: rsrkit.load(n) for n in ("rsr_single", "rsr_double", "rsr_double_uncoupled")}
+    beta = np.radians([40.0, 50.0, 45.0])
+    for mech in mechs.values():
+        a = agreement(mech, np.resize(beta, len(mech.actuation.motors)))
+        assert a.position_error < POSITION_TOL and a.rotation_error < ROTATION_TOL
+        assert a.mjcf_loop_residual < 1e-12 and a.settle_time > 0
+    text = report(mechs, [beta])
+    assert len(text.splitlines()) == 3 and "rsr_double_uncoupled beta=(40.0, 50.0, 45.0)" in text
+
+
+def test_a_step_of_the_targets_can_change_the_assembly_mode(cases):
+    """Why settle() ramps the targets: stepping them near a singularity lets the servo
+    transient carry MuJoCo into another (closed) assembly mode."""
+    design, mech, model = cases["double-uncoupled"]
+    beta = _inputs(design, mech, OFFSETS[3])
+    stepped = settle(model, beta, ramp=0.0)
+    q = configuration_from_qpos(model, mech, stepped.qpos)
+    assert mech.loop_residual(q) < 1e-9
+    assert rsrkit.assembly.assembly_mode(mech, q) == "other"
+    dp, _ = _pose_errors(stepped.platforms, mech.forward_kinematics(beta).platforms)
+    assert dp > 1e-2

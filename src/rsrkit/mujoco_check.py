@@ -26,6 +26,8 @@ SETTLED_VELOCITY = 1e-9
 #: ... checked this often [steps], and at the latest after this much simulated time [s].
 CHECK_EVERY = 200
 MAX_DURATION = 20.0
+#: Duration of the servo-target ramp from home [s].
+RAMP_DURATION = 0.5
 
 
 def _mujoco():
@@ -87,17 +89,26 @@ def settle(
     model,
     targets: Sequence[float],
     *,
+    ramp: float = RAMP_DURATION,
     velocity_tol: float = SETTLED_VELOCITY,
     max_duration: float = MAX_DURATION,
     raise_on_failure: bool = True,
 ) -> SettledPose:
-    """Start from the ``home`` keyframe, set the servo targets and simulate until rest.
+    """Start from the ``home`` keyframe, move the servo targets to ``targets`` and
+    simulate until rest.
+
+    The targets travel from home along a smoothstep over ``ramp`` seconds. A step
+    instead (``ramp=0``) saturates the servos and the violent transient can carry the
+    stack into another assembly mode when the inputs are near a singularity (seen on
+    rsr_double_uncoupled at 35, 55, 45 deg in both layers); a ramp keeps MuJoCo on the
+    branch it starts on, as a real controller would.
 
     Args:
         model: a compiled rsrkit MJCF (``load_model``).
         targets: one target angle per actuator [rad], in actuator order.
-        velocity_tol: rest = every |qvel| below this.
-        max_duration: simulated-time budget [s].
+        ramp: duration of the target ramp [s] (>= 0).
+        velocity_tol: rest = every |qvel| below this, checked after the ramp.
+        max_duration: simulated-time budget after the ramp [s].
         raise_on_failure: raise ConvergenceError when the budget runs out first.
     """
     mujoco = _mujoco()
@@ -115,8 +126,15 @@ def settle(
             f"target {k} = {ctrl[k]!r} rad is outside the actuator's range "
             f"[{lo[k]:.6g}, {hi[k]:.6g}] rad"
         )
+    if not (isinstance(ramp, (int, float)) and math.isfinite(ramp) and ramp >= 0):
+        raise ParameterError(f"ramp must be a duration >= 0 [s], got {ramp!r}")
     data = mujoco.MjData(model)
     mujoco.mj_resetDataKeyframe(model, data, 0)
+    start = data.ctrl.copy()
+    while data.time < ramp:
+        s = data.time / ramp
+        data.ctrl[:] = start + (ctrl - start) * (s * s * (3.0 - 2.0 * s))
+        mujoco.mj_step(model, data)
     data.ctrl[:] = ctrl
     limit = math.ceil(max_duration / model.opt.timestep)
     steps, speed = 0, math.inf
@@ -186,3 +204,31 @@ def qpos_from_configuration(model, mech: Mechanism, q: np.ndarray) -> np.ndarray
             adr = model.jnt_qposadr[jid]
             qpos[adr : adr + value.size] = value
     return qpos
+
+
+def configuration_from_qpos(model, mech: Mechanism, qpos: np.ndarray) -> np.ndarray:
+    """rsrkit configuration of ``mech`` for a MuJoCo qpos of its MJCF (inverse of
+    :func:`qpos_from_configuration`)."""
+    mujoco = _mujoco()
+    qpos = np.asarray(qpos, dtype=float)
+    q = pin.neutral(mech.model)
+    for j in range(1, mech.model.njoints):
+        name = mech.model.names[j]
+        joint = mech.model.joints[j]
+
+        def values(mj_name: str, size: int) -> np.ndarray:
+            jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, mj_name)
+            if jid < 0:
+                raise ParameterError(f"the MuJoCo model has no joint {mj_name!r}")
+            adr = model.jnt_qposadr[jid]
+            return qpos[adr : adr + size]
+
+        if joint.nq == 1:
+            q[joint.idx_q] = values(name, 1)[0]
+        elif joint.shortname() == "JointModelFreeFlyer":
+            xyz = [values(name + s, 1)[0] for s in PLATFORM_SLIDES]
+            w, x, y, z = values(name + PLATFORM_BALL, 4)
+            q[joint.idx_q : joint.idx_q + 7] = [*xyz, x, y, z, w]
+        else:
+            raise ParameterError(f"joint {name!r} ({joint.shortname()}) has no MJCF counterpart")
+    return q
