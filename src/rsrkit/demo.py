@@ -9,8 +9,11 @@ import numpy as np
 import pinocchio as pin
 
 from . import closed_form
+from .branches import analyse_stack
+from .finite_screws import finite_motion
 from .kinematics import top_task
 from .mechanism import Mechanism
+from .mobility import format_report, mobility
 from .registry import MODELS, build, load
 
 #: Inputs shown by the demo [rad]: home, a moderate tilt, a larger one.
@@ -48,16 +51,26 @@ def _models() -> dict[str, Mechanism]:
     return mechs
 
 
-def _closed_form_top(mech: Mechanism, motors: np.ndarray):
-    design = mech.design
-    if design.coupled:
-        poses = closed_form.stack_poses(motors, design.layer, layers=design.layers)
-    else:
-        per_layer = motors.reshape(design.layers, 1, 3)
-        poses = closed_form.stack_poses(
-            per_layer, design.layer, layers=design.layers, coupled=False
+def _degrees_of_freedom(mechs: dict[str, Mechanism]) -> None:
+    _section("Degrees of freedom at home (Jacobian rank, checked against screw theory)")
+    for mech in mechs.values():
+        report = mobility(mech)
+        print(format_report(report))
+        screws = analyse_stack(mech, report.q)
+        same = screws.platform_twists.same_span(report.platform_twists)
+        print(
+            f"  screw theory (branch intersections, layer by layer): platform DOF {screws.dof}, "
+            f"{'the same' if same else 'a DIFFERENT'} twist system"
         )
-    return poses.top.position[0], poses.top.rotation[0]
+    _section("Finite motion of the top platform (sampled closed configurations)")
+    for mech in mechs.values():
+        for reference in ("base", "home"):
+            print(finite_motion(mech, samples=6, reference=reference).statement)
+
+
+def _closed_form_top(mech: Mechanism, motors: np.ndarray):
+    top = closed_form.design_poses(mech.design, motors).top
+    return top.position[0], top.rotation[0]
 
 
 def _kinematics(mechs: dict[str, Mechanism]) -> None:
@@ -100,7 +113,19 @@ def _kinematics(mechs: dict[str, Mechanism]) -> None:
                 )
 
 
+def _outputs(out: str | Path) -> None:
+    from .demo_outputs import write_demo_outputs
+
+    _section(f"Pages and plots (written to {out}/)")
+    for path in write_demo_outputs(out):
+        print(f"  {Path(path).resolve()}")
+    print("  open the .html file in a browser: it runs offline, no server needed")
+
+
 def run_demo(out: str | Path = "rsrkit-out") -> None:
-    """Build, load and solve every registered mechanism and print the report."""
+    """Build, load and solve every registered mechanism, print the report and write the
+    viewable outputs into ``out``."""
     mechs = _models()
+    _degrees_of_freedom(mechs)
     _kinematics(mechs)
+    _outputs(out)

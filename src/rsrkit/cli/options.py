@@ -6,7 +6,10 @@ import argparse
 import math
 from collections.abc import Sequence
 
+import numpy as np
+
 from ..errors import ParameterError
+from ..kinematics import motor_vector
 from ..mechanism import Mechanism
 from ..parameters import PRESETS, LayerParameters, StackDesign, preset
 from ..registry import MODELS, build, load
@@ -122,3 +125,52 @@ def format_platforms(names, poses) -> str:
             f"({math.degrees(r[0]):.4f}, {math.degrees(r[1]):.4f}, {math.degrees(r[2]):.4f}) deg"
         )
     return "\n".join(lines)
+
+
+def add_input_arguments(parser: argparse.ArgumentParser) -> None:
+    """--beta B1 B2 B3 [--beta2 B1 B2 B3] [--deg]: the motor inputs."""
+    group = parser.add_argument_group("inputs (default: the home inputs)")
+    group.add_argument(
+        "--beta", type=float, nargs=3, metavar="B", help="inputs of the bottom layer's legs 1-3"
+    )
+    group.add_argument(
+        "--beta2", type=float, nargs=3, metavar="B", help="upper layer's inputs (uncoupled double)"
+    )
+    group.add_argument("--deg", action="store_true", help="--beta/--beta2 are in degrees")
+
+
+def motor_inputs(args: argparse.Namespace, mech: Mechanism) -> np.ndarray | None:
+    """The motor vector [rad] of --beta/--beta2, or None when --beta is not given."""
+    beta = angles(args.beta, args.deg)
+    beta2 = angles(args.beta2, args.deg)
+    if beta is None:
+        if beta2 is not None:
+            raise ParameterError("--beta2 goes with --beta (the bottom layer's inputs)")
+        return None
+    return motor_vector(mech, beta, beta2)
+
+
+def add_screw_arguments(parser: argparse.ArgumentParser) -> None:
+    """--screws (the DOF analysis) and --screws-file FILE (axes listed in YAML/JSON)."""
+    parser.add_argument(
+        "--screws",
+        action="store_true",
+        help="draw the DOF analysis: the top platform's free-motion axes and each leg's "
+        "constraint-wrench line",
+    )
+    parser.add_argument(
+        "--screws-file",
+        metavar="FILE",
+        help="draw the screw axes listed in a YAML/JSON file (point, direction, kind, pitch)",
+    )
+
+
+def screw_axes(args: argparse.Namespace, mech: Mechanism, q: np.ndarray) -> list:
+    """The axes --screws / --screws-file ask for, at the closed configuration q."""
+    from ..dof_axes import analysis_axes
+    from ..screw_axes import read_screw_axes
+
+    axes = list(read_screw_axes(args.screws_file)) if args.screws_file else []
+    if args.screws:
+        axes += analysis_axes(mech, q)
+    return axes
