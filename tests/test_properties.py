@@ -10,8 +10,8 @@ Runs are bounded (``max_examples``, no deadline, no example database) and, by de
 derandomized so that CI sees the same examples every run; set
 ``HYPOTHESIS_PROFILE=explore`` to search more widely.
 
-Mobility is computed here as nv - rank(constraint Jacobian) with an explicit SVD gap
-(the DOF analysis module, rsrkit.mobility, is being written on another branch).
+Mobility is computed here as nv - rank(constraint Jacobian) with an explicit SVD gap,
+and compared with rsrkit.mobility (the DOF analysis), which must agree.
 """
 
 from __future__ import annotations
@@ -31,6 +31,7 @@ from rsrkit import closed_form
 from rsrkit.errors import RsrkitError
 from rsrkit.kinematics import inverse_kinematics_pose, top_task
 from rsrkit.mjcf import MjcfSettings, mjcf_xml
+from rsrkit.mobility import mobility as rsrkit_mobility
 
 settings.register_profile(
     "ci",
@@ -236,6 +237,11 @@ def test_mobility_away_from_singularities(params, layers, coupled, extra):
     J = mech.solver.constraint_jacobian(fk.q)
     expected = 3 if (coupled or layers == 1) else 3 * layers
     assert _mobility(J, mech.model.nv) == expected
+    # rsrkit's DOF analysis agrees, and the motors determine the motion
+    report = rsrkit_mobility(mech, fk.q)
+    assert report.mobility == expected and report.actuation_ok
+    if coupled or layers == 1:
+        assert report.motion_type == "2R1T"
 
 
 # -- no exception escapes but rsrkit's own ---------------------------------------------
@@ -342,6 +348,7 @@ def test_closed_form_raises_only_rsrkit_errors(beta, z, rx, layers):
 def test_configuration_queries_raise_only_rsrkit_errors(paper_single, q):
     _only_rsrkit_errors(paper_single.loop_residual, q)
     _only_rsrkit_errors(paper_single.platform_poses, q)
+    _only_rsrkit_errors(rsrkit_mobility, paper_single, q)
 
 
 @given(kp=_anything, timestep=_anything, solref=_anything, layers=st.integers(-2, 4))
@@ -386,3 +393,17 @@ def test_inputs_the_fuzzing_found_get_clear_messages(paper_single):
         rsrkit.load("x" * 5000)  # the OS refuses the name (ENAMETOOLONG)
     with pytest.raises(P, match="equality_solref must be 2 positive numbers"):
         MjcfSettings(equality_solref=0.0)
+
+
+@given(q=_anything, name=_scalars, amplitude=_scalars, centre=_anything)
+def test_analysis_functions_raise_only_rsrkit_errors(paper_single, q, name, amplitude, centre):
+    from rsrkit import conditioning, finite_screws, singularity, sweep, workspace_slice
+
+    _only_rsrkit_errors(singularity.singularity_measures, paper_single, q)
+    _only_rsrkit_errors(singularity.singularity_measures, paper_single, paper_single.q_home, name)
+    _only_rsrkit_errors(rsrkit_mobility, paper_single, None, platform=name)
+    _only_rsrkit_errors(conditioning.passive_singular_values, paper_single, q)
+    _only_rsrkit_errors(sweep.sweep_input_values, paper_single, 5, amplitude, amplitude, centre)
+    _only_rsrkit_errors(workspace_slice.workspace_slice, paper_single, amplitude, 2, centre)
+    _only_rsrkit_errors(finite_screws.displacement, q)
+    _only_rsrkit_errors(finite_screws.screw_product, q, centre)

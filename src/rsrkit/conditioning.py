@@ -16,5 +16,5 @@ from .mechanism import Mechanism
 def passive_singular_values(mech: Mechanism, q: np.ndarray) -> np.ndarray:
     """Singular values (descending) of d(loop and coupling residuals)/d(passive v) at q
     [m/rad for revolute columns, dimensionless for the floating bases' translations]."""
-    jacobian = mech.solver.constraint_jacobian(np.asarray(q, dtype=float))
+    jacobian = mech.solver.constraint_jacobian(mech.check_configuration(q))
     return np.linalg.svd(jacobian[:, mech.passive_v], compute_uv=False)

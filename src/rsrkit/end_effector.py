@@ -44,7 +44,7 @@ def choose_platform(mech: Mechanism, platform: str | None = None) -> PlatformCho
     """The platform frame of ``mech`` by the module's rule (``platform``: a frame name)."""
     model = mech.model
     if platform is not None:
-        if not model.existFrame(platform):
+        if not isinstance(platform, str) or not model.existFrame(platform):
             names = sorted({f.name for f in model.frames})
             raise UnknownNameError(
                 f"{mech.name} has no frame {platform!r}; frames: {', '.join(names)}"

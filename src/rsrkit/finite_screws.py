@@ -118,7 +118,10 @@ def finite_screw_vector(displacement: pin.SE3) -> np.ndarray:
 
 
 def _split(vector: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
-    x = np.asarray(vector, dtype=float).reshape(-1)
+    try:
+        x = np.asarray(vector, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise ParameterError(f"a finite screw is a finite 6-vector, got {vector!r}") from None
     if x.shape != (6,) or not np.all(np.isfinite(x)):
         raise ParameterError(f"a finite screw is a finite 6-vector, got {vector!r}")
     return x[0:3], x[3:6]

@@ -325,9 +325,7 @@ def _least_pitch(v0: np.ndarray, w: np.ndarray, T: np.ndarray) -> np.ndarray:
 def _check_closed(mech: Mechanism, q: np.ndarray | None) -> np.ndarray:
     if q is None:
         return mech.q_home.copy()
-    q = np.asarray(q, dtype=float)
-    if q.shape != (mech.model.nq,):
-        raise ParameterError(f"q must have nq = {mech.model.nq} entries, got shape {q.shape}")
+    q = mech.check_configuration(q)
     err = mech.loop_residual(q)
     if not err <= CLOSED_TOLERANCE:
         raise ParameterError(

@@ -238,7 +238,7 @@ def singularity_measures(
     expected: GenericRanks | None = None,
 ) -> SingularityMeasures:
     """The constraint, forward (type II) and inverse (type I) measures at closed q."""
-    q = np.asarray(q, dtype=float)
+    q = mech.check_configuration(q)
     choice = choose_platform(mech, platform)
     expected = expected or generic_ranks(mech, platform)
     raw = _raw(mech, q, choice.frame_id)

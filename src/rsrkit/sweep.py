@@ -37,6 +37,18 @@ def home_inputs(mech: Mechanism) -> np.ndarray:
     return np.array(mech.q_home[list(mech.actuation.idx_q)], dtype=float)
 
 
+def _is_real(value: object) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def input_array(name: str, value: object) -> np.ndarray:
+    """``value`` as a float array of input angles [rad], or ParameterError naming ``name``."""
+    try:
+        return np.asarray(value, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        raise ParameterError(f"{name} must be input angles in rad, got {value!r}") from None
+
+
 def sweep_input_values(
     mech: Mechanism,
     frames: int = SWEEP_FRAMES,
@@ -58,9 +70,9 @@ def sweep_input_values(
     if isinstance(frames, bool) or not isinstance(frames, int) or frames < 2:
         raise ParameterError(f"frames must be an integer >= 2, got {frames!r}")
     for name, value in (("tilt", tilt), ("heave", heave)):
-        if not math.isfinite(value):
+        if not (_is_real(value) and math.isfinite(value)):
             raise ParameterError(f"{name} amplitude must be a finite angle in rad, got {value!r}")
-    centre = home_inputs(mech) if centre is None else np.asarray(centre, dtype=float)
+    centre = home_inputs(mech) if centre is None else input_array("centre", centre)
     n = len(mech.actuation.motors)
     if centre.shape != (n,):
         raise ParameterError(f"centre must hold {n} inputs, got shape {centre.shape}")

@@ -18,7 +18,7 @@ from . import assembly
 from .errors import ParameterError, RsrkitError
 from .mechanism import Mechanism
 from .platform_pose import tilt_azimuth
-from .sweep import home_inputs
+from .sweep import home_inputs, input_array
 
 #: Default half-width of the slice [rad] and samples per axis.
 SLICE_SPAN = math.radians(20.0)
@@ -61,11 +61,12 @@ def workspace_slice(
     """
     if not mech.layers:
         raise ParameterError(f"a workspace slice needs a 3-RSR stack; {mech.name} is not one")
-    if not (math.isfinite(span) and span > 0.0):
+    real = isinstance(span, (int, float)) and not isinstance(span, bool)
+    if not (real and math.isfinite(span) and span > 0.0):
         raise ParameterError(f"span must be a positive angle in rad, got {span!r}")
     if isinstance(samples, bool) or not isinstance(samples, int) or samples < 2:
         raise ParameterError(f"samples must be an integer >= 2, got {samples!r}")
-    centre = home_inputs(mech) if centre is None else np.asarray(centre, dtype=float)
+    centre = home_inputs(mech) if centre is None else input_array("centre", centre)
     if centre.shape != (len(mech.actuation.motors),):
         raise ParameterError(
             f"centre must hold {len(mech.actuation.motors)} inputs, got shape {centre.shape}"
