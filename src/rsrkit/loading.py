@@ -28,8 +28,12 @@ HOME_TOLERANCE = 1e-12
 
 def load_folder(folder: str | Path) -> Mechanism:
     """Load ``folder/robot.urdf`` with its loops from ``folder/robot.yaml``."""
-    folder = Path(folder)
-    if not folder.is_dir():
+    try:
+        folder = Path(folder)
+        is_folder = folder.is_dir()
+    except (TypeError, ValueError, OSError) as exc:
+        raise ModelFormatError(f"{folder!r}: not a usable folder path ({exc})") from None
+    if not is_folder:
         raise ModelFormatError(
             f"{folder}: not a folder; expected a folder with {URDF_FILE} and {SIDECAR_FILE}"
         )
@@ -179,10 +183,16 @@ def _home(model, closures, couplings, actuation, sidecar, where) -> np.ndarray:
     solver = LoopSolver(model, closures, couplings)
     result = solver.solve(q, tol=HOME_TOLERANCE, max_iter=200)
     if not result.converged:
+        detail = ""
+        if closures:  # name the loop with the largest gap (3 rows per 3-row block)
+            gaps = np.linalg.norm(solver.loop_residual(result.q).reshape(-1, 3), axis=1)
+            owner = np.repeat(np.arange(len(closures)), [c.rows // 3 for c in closures])
+            k = int(np.argmax(gaps))
+            detail = f"; largest loop gap {gaps[k]:.3g} at {closures[int(owner[k])].name}"
         raise ConvergenceError(
             f"{where}: the loops do not close from the "
             f"{'home' if sidecar.home else 'neutral'} configuration (residual "
-            f"{result.residual:.3g} after {result.iterations} iterations)",
+            f"{result.residual:.3g} after {result.iterations} iterations{detail})",
             result.residual,
             result.iterations,
         )

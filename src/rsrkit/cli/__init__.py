@@ -26,6 +26,7 @@ SUBCOMMANDS = (
     "view",
     "export_html",
     "plot",
+    "export_mjcf",
 )
 
 
