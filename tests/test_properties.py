@@ -183,17 +183,16 @@ def test_inverse_of_forward_is_identity(params, layers, extra):
 
 
 #: Counterexamples hypothesis found with RCOND_MIN = 1e-2 (l > R, tilt ~35-46 deg, rcond
-#: ~0.01): the numerical IK, started from the home inputs, either stalls (case 1) or
-#: lands on a mixed-branch solution while asked for "inward" (case 2), although the
-#: closed form gives the inward inputs. Strict xfail: when the IK is fixed these XPASS
-#: and fail, so the marker gets removed.
+#: ~0.01): Newton from the home inputs either stalled (case 1) or landed on a mixed-
+#: branch solution while asked for "inward" (case 2), although the closed form gives the
+#: inward inputs. The IK now backtracks and falls back to continuation along the task
+#: path with a branch check; these cases stay as regression tests.
 IK_COUNTEREXAMPLES = [
     pytest.param(0.0625, 0.109375, 1.1526274912941274, id="stalls-l=1.75R"),
     pytest.param(0.0625, 0.125, 1.24354709204596, id="mixed-branch-l=2R"),
 ]
 
 
-@pytest.mark.xfail(strict=True, reason="numerical IK does not follow the branch at large tilt")
 @pytest.mark.parametrize(("R", "l", "home"), IK_COUNTEREXAMPLES)
 def test_inverse_of_forward_known_counterexamples(R, l, home):
     params = rsrkit.LayerParameters(base_radius=R, link_length=l, home_input=home)

@@ -522,6 +522,28 @@ def inverse_kinematics(
     return ClosedFormInverse(beta=beta, branch=branch, knees=knees, layer=layer, top=top)
 
 
+def knee_branches(beta: np.ndarray, normal: np.ndarray, params: LayerParameters) -> tuple[str, ...]:
+    """Which root of its leg equation each knee is on: ``inward`` or ``outward``.
+
+    Knee i lies on its lower link's circle and in the knee plane with unit normal n:
+    a cos b + b' sin b = c with a = -l n.u_i, b' = l n_z, whose two roots are psi +- alpha,
+    psi = atan2(b', a); the other root of beta_i is 2 psi - beta_i. The knee is inward
+    when it is the one nearer the axis (the larger cos), as in :func:`inverse_kinematics`.
+
+    Args:
+        beta: (3,) inputs of one layer [rad].
+        normal: unit normal of that layer's knee plane (n_z > 0), in the layer's frame.
+        params: layer dimensions.
+    """
+    beta = np.asarray(beta, dtype=float).reshape(3)
+    n = np.asarray(normal, dtype=float).reshape(3)
+    psi = np.arctan2(params.link_length * n[2], -params.link_length * (_U @ n))
+    other = 2.0 * psi - beta
+    return tuple(
+        "inward" if c >= o else "outward" for c, o in zip(np.cos(beta), np.cos(other), strict=True)
+    )
+
+
 # --------------------------------------------------------------------------- internals
 
 

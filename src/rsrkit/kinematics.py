@@ -99,8 +99,8 @@ class InverseSolution:
         target: the requested (z [m], rx [rad], ry [rad]).
         task_error: largest |reached - target| over (z, rx, ry) [m or rad].
         iterations: Newton steps on the inputs.
-        branch: ``inward`` (every knee inside its base revolute, beta < pi/2) or
-            ``outward`` (beta > pi/2), or ``mixed``.
+        branch: ``inward`` (every knee of the bottom layer on the root of its leg
+            equation nearer the axis), ``outward`` (the other root), or ``mixed``.
     """
 
     beta: np.ndarray
@@ -362,8 +362,9 @@ def top_task(mech: Mechanism, q: np.ndarray) -> np.ndarray:
     return np.array([top.translation[2], r[0], r[1]])
 
 
-def _task_jacobian(mech: Mechanism, q: np.ndarray) -> np.ndarray:
-    """d(z, rx, ry)/dq (3 x nv) of the top platform."""
+def top_task_jacobian(mech: Mechanism, q: np.ndarray) -> np.ndarray:
+    """d(z, rx, ry)/dq (3 x nv) of the top platform at q (tree Jacobian: the loops are
+    not enforced; multiply by a closed-loop tangent for d/dbeta)."""
     model, data = mech.model, mech.solver.data
     frame = mech.layers[-1].platform_frame
     pin.computeJointJacobians(model, data, q)
@@ -375,9 +376,18 @@ def _task_jacobian(mech: Mechanism, q: np.ndarray) -> np.ndarray:
     return np.vstack([J_world[2:3, :], drot[0:2, :]])
 
 
-def _branch_of(beta: np.ndarray) -> str:
-    inward = beta < np.pi / 2
-    return "inward" if inward.all() else ("outward" if (~inward).all() else "mixed")
+def leg_branches(mech: Mechanism, q: np.ndarray) -> tuple[str, ...]:
+    """``inward`` / ``outward`` for each leg of the bottom layer at a closed designed-mode q
+    (the knee plane's normal is the direction of the bottom platform's centre, O1 = 2 d n)."""
+    from .closed_form import knee_branches
+
+    position = mech.platform_poses(q)[0].translation
+    normal = position / np.linalg.norm(position)
+    return knee_branches(q[mech.layer_input_q[0]], normal, mech.design.layer)
+
+
+def _branch_name(branches: tuple[str, ...]) -> str:
+    return branches[0] if len(set(branches)) == 1 else "mixed"
 
 
 def inverse_kinematics(
@@ -388,6 +398,7 @@ def inverse_kinematics(
     branch: str = "inward",
     *,
     beta0=None,
+    q0: np.ndarray | ForwardSolution | None = None,
     tol: float = IK_TOLERANCE,
     max_iter: int = 50,
 ) -> InverseSolution:
@@ -400,7 +411,10 @@ def inverse_kinematics(
             vertical component is zero for this family.
         branch: ``inward`` (knees inside the base revolutes) or ``outward``; selects the
             starting inputs of the Newton iteration.
-        beta0: explicit starting inputs instead of the branch's.
+        beta0: explicit starting inputs instead of the branch's (then the answer's branch
+            is whatever the iteration reaches from there, reported in ``branch``).
+        q0: warm start for the first closure solve (a nearby closed configuration or
+            ForwardSolution, e.g. the previous sample of a trajectory).
         tol: accepted task error [m, rad].
         max_iter: Newton steps on the inputs.
     """
@@ -422,11 +436,44 @@ def inverse_kinematics(
         beta = np.full(len(mech.actuation.motors), start_input)
     else:
         beta = motor_vector(mech, beta0)
-    fk = forward_kinematics(mech, beta, tol=IK_CLOSURE_TOLERANCE, check_singularity=False)
-    q = fk.q
-    lo = mech.model.lowerPositionLimit[mech.motor_q]
-    hi = mech.model.upperPositionLimit[mech.motor_q]
-    error = top_task(mech, q) - target
+    start = forward_kinematics(mech, beta, q0=q0, tol=IK_CLOSURE_TOLERANCE, check_singularity=False)
+    wanted = branch if beta0 is None else None
+    attempt = _ik_newton(mech, start, target, tol, max_iter)
+    if not attempt.reached or (wanted and _branch_name(leg_branches(mech, attempt.fk.q)) != wanted):
+        # Newton from the start slid away (strongly curved task map near singularities):
+        # follow the straight task path from the start's (z, rx, ry) to the target.
+        attempt = _ik_continuation(mech, start, target, tol, max_iter, wanted)
+    if not attempt.reached:
+        _raise_unreachable(mech, target, branch, attempt.error, attempt.iterations)
+    fk = forward_kinematics(mech, attempt.fk.beta, q0=attempt.fk, tol=IK_CLOSURE_TOLERANCE)
+    return InverseSolution(
+        beta=fk.beta,
+        forward=fk,
+        target=(float(target[0]), float(target[1]), float(target[2])),
+        task_error=float(np.abs(attempt.error).max()),
+        iterations=attempt.iterations,
+        branch=_branch_name(leg_branches(mech, fk.q)),
+    )
+
+
+@dataclass(frozen=True)
+class _IKAttempt:
+    fk: ForwardSolution
+    error: np.ndarray
+    iterations: int
+    reached: bool
+
+
+def _ik_newton(
+    mech: Mechanism, start: ForwardSolution, target: np.ndarray, tol: float, max_iter: int
+) -> _IKAttempt:
+    """Newton on the inputs with a backtracking line search on the task error (height
+    measured in link lengths, so that metres and radians weigh alike)."""
+    weight = np.array([1.0 / mech.design.layer.link_length, 1.0, 1.0])
+    lo, hi = mech.motor_limits[0], mech.motor_limits[1]
+    fk = start
+    error = top_task(mech, fk.q) - target
+    merit = float(np.sum((weight * error) ** 2))
     it, stalled, best = 0, 0, np.inf
     while float(np.abs(error).max()) > tol:
         size = float(np.abs(error).max())
@@ -435,34 +482,65 @@ def inverse_kinematics(
         if stalled >= 2 and size <= IK_FLOOR:
             break  # at the floating-point floor of the closure and the pose
         if it >= max_iter:
-            _raise_unreachable(mech, target, branch, error, it)
+            return _IKAttempt(fk, error, it, False)
         it += 1
-        tangent = closed_loop_tangent(mech, mech.solver.constraint_jacobian(q))
-        A = _task_jacobian(mech, q) @ tangent
+        A = top_task_jacobian(mech, fk.q) @ fk.tangent
         step = -np.linalg.solve(A.T @ A + IK_DAMPING * np.eye(A.shape[1]), A.T @ error)
-        scale = min(1.0, IK_STEP_LIMIT / max(float(np.abs(step).max()), 1e-300))
-        beta = np.clip(beta + scale * step, lo, hi)
-        fk = forward_kinematics(
-            mech,
-            beta,
-            q0=q,
-            tol=IK_CLOSURE_TOLERANCE,
-            check_singularity=False,
-            raise_on_failure=False,
-        )
-        if not fk.converged:
-            _raise_unreachable(mech, target, branch, error, it)
-        q = fk.q
-        error = top_task(mech, q) - target
-    fk = forward_kinematics(mech, beta, q0=q, tol=IK_CLOSURE_TOLERANCE)  # checks singularity
-    return InverseSolution(
-        beta=fk.beta,
-        forward=fk,
-        target=(float(target[0]), float(target[1]), float(target[2])),
-        task_error=float(np.abs(error).max()),
-        iterations=it,
-        branch=_branch_of(fk.beta),
-    )
+        step *= min(1.0, IK_STEP_LIMIT / max(float(np.abs(step).max()), 1e-300))
+        alpha = 1.0
+        while True:
+            trial = forward_kinematics(
+                mech,
+                np.clip(fk.beta + alpha * step, lo, hi),
+                q0=fk,
+                tol=IK_CLOSURE_TOLERANCE,
+                check_singularity=False,
+                raise_on_failure=False,
+            )
+            if trial.converged:
+                trial_error = top_task(mech, trial.q) - target
+                trial_merit = float(np.sum((weight * trial_error) ** 2))
+                if trial_merit < merit or size <= 1e3 * IK_FLOOR:
+                    break
+            alpha *= 0.5
+            if alpha < 1.0 / 64.0:
+                return _IKAttempt(fk, error, it, False)
+        fk, error, merit = trial, trial_error, trial_merit
+    return _IKAttempt(fk, error, it, True)
+
+
+def _ik_continuation(
+    mech: Mechanism,
+    start: ForwardSolution,
+    target: np.ndarray,
+    tol: float,
+    max_iter: int,
+    branch: str | None,
+    max_halvings: int = 8,
+) -> _IKAttempt:
+    """Newton along the straight task path from the start's task to the target, in
+    steps of at most IK_STEP_LIMIT in rx, ry and as many link lengths in z, halving a
+    step that fails or changes branch."""
+    origin = top_task(mech, start.q)
+    span = np.abs(target - origin) / np.array([mech.design.layer.link_length, 1.0, 1.0])
+    h = min(1.0, IK_STEP_LIMIT / max(float(span.max()), 1e-300))
+    s, fk, spent, halvings = 0.0, start, 0, 0
+    while True:
+        s_next = min(1.0, s + h)
+        last = s_next >= 1.0
+        goal = origin + (target - origin) * s_next
+        attempt = _ik_newton(mech, fk, goal, tol if last else 1e-9, max_iter)
+        spent += attempt.iterations
+        same = branch is None or _branch_name(leg_branches(mech, attempt.fk.q)) == branch
+        if not (attempt.reached and same):
+            halvings += 1
+            if halvings > max_halvings:
+                return _IKAttempt(attempt.fk, attempt.error, spent, False)
+            h *= 0.5
+            continue
+        if last:
+            return _IKAttempt(attempt.fk, attempt.error, spent, True)
+        s, fk = s_next, attempt.fk
 
 
 def _check_ik_mechanism(mech: Mechanism) -> None:

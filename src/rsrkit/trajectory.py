@@ -47,12 +47,11 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-import pinocchio as pin
 from numpy.polynomial import Polynomial
 
 from . import closed_form
 from .errors import ConvergenceError, ParameterError, SingularityError, UnreachableError
-from .kinematics import top_task
+from .kinematics import InverseSolution, top_task, top_task_jacobian
 from .mechanism import Mechanism
 
 #: Times where the paper's pieces meet [s].
@@ -469,22 +468,6 @@ def _hermite(t0, t1, y0, y1, d0, d1, t, derivative):
     return (h00 * y0 + h01 * y1) / h**2 + (h10 * d0 + h11 * d1) / h
 
 
-def top_task_jacobian(mech: Mechanism, q: np.ndarray) -> np.ndarray:
-    """d(z, rx, ry)/dq of the top platform at q, (3, nv), in Pinocchio's tangent space.
-
-    z is the height of the top platform frame and (rx, ry) the horizontal components of
-    log3 of its world rotation, as in :func:`rsrkit.kinematics.top_task`.
-    """
-    model, data = mech.model, mech.solver.data
-    frame = mech.layers[-1].platform_frame
-    pin.computeJointJacobians(model, data, q)
-    pin.updateFramePlacements(model, data)
-    J_world = pin.getFrameJacobian(model, data, frame, pin.LOCAL_WORLD_ALIGNED)
-    J_local = pin.getFrameJacobian(model, data, frame, pin.LOCAL)
-    drot = pin.Jlog3(data.oMf[frame].rotation) @ J_local[3:6, :]
-    return np.vstack([J_world[2:3, :], drot[0:2, :]])
-
-
 def _knot_times(reading: TrajectoryReading, start: float, stop: float, step: float):
     """Knot times per segment: the window cut at every value or slope jump."""
     cuts = sorted({d.time for d in reading.discontinuities(orders=(0, 1)) if start < d.time < stop})
@@ -548,7 +531,7 @@ def input_trajectory(
         raise ParameterError(f"knot_step must be in (0, 1] s, got {knot_step!r}")
     tick = time.perf_counter()
     times, betas, rates, targets, qs, iters, segments = [], [], [], [], [], [], []
-    beta0 = None
+    previous = None
     failure = None
     for k, seg_times in enumerate(_knot_times(reading, start, stop, knot_step)):
         first = len(times)
@@ -560,7 +543,7 @@ def input_trajectory(
         target_rate = np.vstack([head.rate, left.rate])
         for t, goal, goal_rate in zip(seg_times, target, target_rate, strict=True):
             try:
-                ik = _ik(mech, goal, branch, beta0)
+                ik = _ik(mech, goal, branch, previous)
             except _IK_FAILURES as exc:
                 failure = (float(t), exc)
                 break
@@ -571,7 +554,7 @@ def input_trajectory(
             targets.append(goal)
             qs.append(ik.q)
             iters.append(ik.iterations)
-            beta0 = ik.beta
+            previous = ik
         if failure:
             break
         segments.append((first, len(times)))
@@ -618,9 +601,16 @@ def input_trajectory(
 _IK_FAILURES = (UnreachableError, SingularityError, ConvergenceError)
 
 
-def _ik(mech, goal, branch, beta0):
-    """Numerical IK warm-started from the inputs ``beta0`` (None: the branch's start)."""
-    return mech.inverse_kinematics(goal[0], goal[1], goal[2], branch=branch, beta0=beta0)
+def _ik(mech, goal, branch, previous):
+    """Numerical IK warm-started from ``previous``: the last knot's InverseSolution (its
+    inputs and closed configuration), or inputs alone, or None (the branch's start)."""
+    if previous is None:
+        return mech.inverse_kinematics(goal[0], goal[1], goal[2], branch=branch)
+    if isinstance(previous, InverseSolution):
+        return mech.inverse_kinematics(
+            goal[0], goal[1], goal[2], branch=branch, beta0=previous.beta, q0=previous.forward
+        )
+    return mech.inverse_kinematics(goal[0], goal[1], goal[2], branch=branch, beta0=previous)
 
 
 def _workspace_problem(mech: Mechanism, beta: np.ndarray) -> list:
