@@ -100,3 +100,15 @@ def test_broken_folder_gives_its_error_and_changes_nothing(case):
     with pytest.raises(error):
         rsrkit.load(folder)
     assert _snapshot(folder) == before
+
+
+def test_cold_fk_of_the_four_bar_stays_within_its_joint_limits():
+    """From home, without a warm start, FK must not jump to the crossed four-bar (its
+    rocker would leave the URDF range [-1.5, 1.5] rad): the parallelogram is found."""
+    mech = load_folder(CORPUS / "valid")
+    q_of = {n: mech.model.joints[mech.model.getJointId(n)].idx_q for n in mech.model.names[1:]}
+    for crank in (0.6, 0.9, 1.2, -0.9, -1.3):
+        fk = mech.forward_kinematics([crank])
+        assert fk.converged and fk.within_limits
+        assert fk.q[q_of["rocker_joint"]] == pytest.approx(crank, abs=1e-12)
+        assert fk.q[q_of["coupler_joint"]] == pytest.approx(-crank, abs=1e-12)

@@ -65,6 +65,7 @@ class ForwardSolution:
         iterations: closure iterations spent (continuation steps included).
         converged: residual <= tolerance.
         mode: ``designed``, ``other`` or ``unclassified`` (see rsrkit.assembly).
+        within_limits: every one-dof joint is within its URDF limits.
         rcond: reciprocal condition number of the passive constraint block with unit
             columns (1 = well conditioned, 0 = forward singularity).
         tangent: dq/d(motors) at q, shape (nv, motors): the closed-loop Jacobian of
@@ -78,6 +79,7 @@ class ForwardSolution:
     iterations: int
     converged: bool
     mode: str
+    within_limits: bool
     rcond: float
     tangent: np.ndarray
 
@@ -274,12 +276,12 @@ def forward_kinematics(
         guess = pin.integrate(mech.model, start, tangent @ (motors - start[mech.motor_q]))
     result = mech.solver.solve(guess, _held(mech, motors), tol=tol, max_iter=max_iter)
     iterations = result.iterations
+    if not _acceptable(mech, result) and _acceptable_start(mech, start):
+        # The direct solve left the start's branch (the designed mode of a 3-RSR stack;
+        # the joint limits of other robots): follow the input path instead.
+        result, spent = _continuation(mech, start, motors, tol, max_iter)
+        iterations += spent
     mode = assembly.assembly_mode(mech, result.q)
-    if mode == assembly.OTHER or (not result.converged and mode != assembly.UNCLASSIFIED):
-        if assembly.assembly_mode(mech, start) == assembly.DESIGNED:
-            result, spent = _continuation(mech, start, motors, tol, max_iter)
-            iterations += spent
-            mode = assembly.assembly_mode(mech, result.q)
     if not result.converged and raise_on_failure:
         raise ConvergenceError(
             f"forward kinematics of {mech.name} at beta = {np.round(motors, 6).tolist()} rad did "
@@ -315,15 +317,32 @@ def forward_kinematics(
         iterations=iterations,
         converged=result.converged,
         mode=mode,
+        within_limits=mech.within_limits(result.q),
         rcond=rcond,
         tangent=tangent,
     )
 
 
+def _acceptable(mech: Mechanism, result) -> bool:
+    """A converged solve in the designed mode (3-RSR stacks), or within every one-dof
+    joint's URDF limits (other robots, whose modes rsrkit cannot name)."""
+    if not result.converged:
+        return False
+    if assembly.classifiable(mech):
+        return assembly.assembly_mode(mech, result.q) == assembly.DESIGNED
+    return mech.within_limits(result.q)
+
+
+def _acceptable_start(mech: Mechanism, q: np.ndarray) -> bool:
+    if assembly.classifiable(mech):
+        return assembly.assembly_mode(mech, q) == assembly.DESIGNED
+    return mech.within_limits(q)
+
+
 def _continuation(mech, start, motors, tol, max_iter, max_halvings: int = 6):
     """Follow the straight input path from ``start`` to ``motors``: predict each step
     along the closed-loop tangent, correct it by the closure solve, and halve a step
-    that fails or leaves the designed mode."""
+    that fails or is not acceptable (leaves the designed mode or the joint limits)."""
     held0 = start[mech.motor_q]
     current = mech.solver.solve(start, _held(mech, held0), tol=1e-9, max_iter=max_iter)
     spent = current.iterations
@@ -342,7 +361,7 @@ def _continuation(mech, start, motors, tol, max_iter, max_halvings: int = 6):
             guess, _held(mech, target), tol=tol if last else 1e-9, max_iter=max_iter
         )
         spent += result.iterations
-        ok = result.converged and assembly.assembly_mode(mech, result.q) == assembly.DESIGNED
+        ok = _acceptable(mech, result)
         if not ok:
             halvings += 1
             if halvings > max_halvings:

@@ -101,6 +101,26 @@ class Mechanism:
         return lo, hi, lo < hi
 
     @cached_property
+    def joint_limits(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(idx_q, lower, upper) of the one-dof joints whose URDF gives a range."""
+        idx, lo, hi = [], [], []
+        for joint in self.model.joints[1:]:
+            if joint.nq == 1:
+                a = self.model.lowerPositionLimit[joint.idx_q]
+                b = self.model.upperPositionLimit[joint.idx_q]
+                if a < b:
+                    idx.append(joint.idx_q)
+                    lo.append(a)
+                    hi.append(b)
+        return np.array(idx, dtype=int), np.array(lo), np.array(hi)
+
+    def within_limits(self, q: np.ndarray, margin: float = 1e-9) -> bool:
+        """Every one-dof joint within its URDF range (up to ``margin``) at q."""
+        idx, lo, hi = self.joint_limits
+        values = q[idx]
+        return bool(np.all((values >= lo - margin) & (values <= hi + margin)))
+
+    @cached_property
     def passive_v(self) -> np.ndarray:
         """v indices of every joint that is not a motor (int array, increasing)."""
         return np.setdiff1d(np.arange(self.model.nv), self.motor_v)
