@@ -56,11 +56,15 @@ def test_trajectory_writes_the_plot_and_the_animation(tmp_path, capsys):
     ]
     (animation,) = [c for c in commands if c["type"] == "set_animation"]
     tracks = {a["path"]: a["clip"]["tracks"] for a in animation["animations"]}
-    platform = tracks["/meshcat/rsr_single/visuals/l1_platform_0"]
+    (platform,) = [t for path, t in tracks.items() if path.endswith("/visuals/l1_platform_0")]
     assert {t["name"] for t in platform} == {".position", ".quaternion"}
     assert all(len(t["keys"]) == 10 for t in platform)  # 0.3 s at 30 frames/s
-    heights = [k["value"][2] for k in platform[0]["keys"]]
-    assert heights[0] == pytest.approx(0.0575, abs=1e-5)  # about 115 mm / 2 at 5 s
+    position = next(t for t in platform if t["name"] == ".position")
+    quaternion = next(t for t in platform if t["name"] == ".quaternion")
+    heights = [k["value"][2] for k in position["keys"]]
+    assert max(heights) - min(heights) < 1e-5  # the height is held after 5 s ...
+    turn = np.array(quaternion["keys"][-1]["value"]) - np.array(quaternion["keys"][0]["value"])
+    assert np.abs(turn).max() > 1e-3  # ... while the tilt starts
 
 
 def test_workspace_json_schema(capsys):

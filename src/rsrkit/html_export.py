@@ -101,3 +101,35 @@ def notebook_view(
         f'<div><iframe srcdoc="{html.escape(text, quote=True)}" style="width: 100%; '
         f'height: {int(height)}px; border: none"></iframe></div>'
     )
+
+
+def export_trajectory_html(
+    mech: Mechanism,
+    times: np.ndarray,
+    configurations: np.ndarray,
+    path: str | Path,
+    *,
+    fps: int = FPS,
+    title: str | None = None,
+) -> Path:
+    """Write an offline page that plays timed configurations in real time.
+
+    Args:
+        mech: the mechanism.
+        times: (n,) sample times [s], increasing.
+        configurations: (n, nq) configurations at those times.
+        path: output file.
+        fps: frame rate of the page; each frame shows the sample nearest its time.
+    """
+    times = np.asarray(times, dtype=float)
+    q = np.asarray(configurations, dtype=float)
+    if q.ndim != 2 or q.shape[1] != mech.model.nq or q.shape[0] != times.size or times.size < 2:
+        raise ParameterError(
+            f"configurations must have shape (len(times) >= 2, nq = {mech.model.nq}), got "
+            f"{q.shape} for {times.size} times"
+        )
+    if np.any(np.diff(times) <= 0.0):
+        raise ParameterError("times must increase strictly")
+    frames = max(2, round(float(times[-1] - times[0]) * fps) + 1)
+    picks = np.searchsorted(times, times[0] + np.arange(frames) / fps).clip(0, times.size - 1)
+    return export_html(mech, path, configurations=list(q[picks]), fps=fps, title=title)

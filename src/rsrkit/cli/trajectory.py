@@ -102,9 +102,9 @@ def run(args: argparse.Namespace) -> int:
 
         plot_trajectory(result, args.plot)
     if args.html:
-        from ..trajectory_html import write_trajectory_html
+        from ..html_export import export_trajectory_html
 
-        write_trajectory_html(mech, result.time, result.q, args.html)
+        export_trajectory_html(mech, result.time, result.q, args.html)
     if args.json:
         out = result.to_json()
         out["mechanism"] = mechanism_label(args)
