@@ -122,10 +122,29 @@ def _outputs(out: str | Path) -> None:
     print("  open the .html file in a browser: it runs offline, no server needed")
 
 
+def _motion() -> None:
+    from .simulation import trajectory_summary
+    from .workspace import workspace_comparison
+
+    _section("The paper's trajectory (eqs. 41-43): theory vs constrained-dynamics simulation")
+    print(trajectory_summary())
+    _section("Workspace: single vs double layer (and taller stacks)")
+    print(workspace_comparison())
+
+
+def _second_opinion(mechs: dict[str, Mechanism]) -> None:
+    from .second_opinion import report
+
+    _section("A second engine: the same models exported to MJCF and settled in MuJoCo")
+    print(report(mechs, DEMO_INPUTS[1:2]))
+
+
 def run_demo(out: str | Path = "rsrkit-out") -> None:
     """Build, load and solve every registered mechanism, print the report and write the
     viewable outputs into ``out``."""
     mechs = _models()
     _degrees_of_freedom(mechs)
     _kinematics(mechs)
+    _motion()
+    _second_opinion(mechs)
     _outputs(out)
