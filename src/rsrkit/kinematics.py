@@ -257,8 +257,8 @@ def forward_kinematics(
         max_iter: iteration budget of one closure solve.
         raise_on_failure: raise ConvergenceError instead of returning converged=False.
         check_singularity: raise SingularityError when the result is (nearly) singular.
-        warm_predictor: with ``q0``, start from q0 moved along the closed-loop tangent
-            (dq/dbeta at q0) by the input change, a first-order predictor.
+        warm_predictor: start from the start configuration (q0, or home) moved along
+            its closed-loop tangent dq/dbeta by the input change: a first-order predictor.
     """
     motors = motor_vector(mech, beta, beta2)
     previous = q0 if isinstance(q0, ForwardSolution) else None
@@ -267,10 +267,12 @@ def forward_kinematics(
     else:
         start = previous.q if previous else mech.check_configuration(q0, "q0")
     guess = start
-    if q0 is not None and warm_predictor:
-        # First-order prediction along the closed-loop tangent at the warm start.
+    if warm_predictor:
+        # First-order prediction along the closed-loop tangent at the start.
         if previous is not None:
             tangent = previous.tangent
+        elif q0 is None:
+            tangent = mech.home_tangent
         else:
             tangent = closed_loop_tangent(mech, mech.solver.constraint_jacobian(start))
         guess = pin.integrate(mech.model, start, tangent @ (motors - start[mech.motor_q]))
@@ -295,7 +297,9 @@ def forward_kinematics(
         # Ill-conditioned: the pose error is about residual / rcond, so tighten the
         # closure in proportion (one or two more quadratic steps), down to the floor.
         tighter = max(tol * rcond / POLISH_RCOND, CLOSURE_FLOOR)
-        polished = mech.solver.solve(result.q, _held(mech, motors), tol=tighter, max_iter=3)
+        polished = result
+        if result.residual > tighter:
+            polished = mech.solver.solve(result.q, _held(mech, motors), tol=tighter, max_iter=3)
         if polished.residual < result.residual:
             iterations += polished.iterations
             result = polished
@@ -312,7 +316,7 @@ def forward_kinematics(
     return ForwardSolution(
         q=result.q,
         beta=motors,
-        platforms=tuple(mech.platform_poses(result.q)),
+        platforms=tuple(mech._platform_poses(result.q)),
         residual=result.residual,
         iterations=iterations,
         converged=result.converged,

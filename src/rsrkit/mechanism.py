@@ -101,6 +101,14 @@ class Mechanism:
         return lo, hi, lo < hi
 
     @cached_property
+    def home_tangent(self) -> np.ndarray:
+        """dq/d(motors) at the home configuration (nv x motors): the first-order predictor
+        of a cold forward-kinematics solve."""
+        from .kinematics import closed_loop_tangent
+
+        return closed_loop_tangent(self, self.solver.constraint_jacobian(self.q_home))
+
+    @cached_property
     def joint_limits(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(idx_q, lower, upper) of the one-dof joints whose URDF gives a range."""
         idx, lo, hi = [], [], []
@@ -173,8 +181,12 @@ class Mechanism:
 
     def platform_poses(self, q: np.ndarray) -> list[pin.SE3]:
         """World poses of the platforms, bottom to top, at configuration q."""
+        return self._platform_poses(self.check_configuration(q))
+
+    def _platform_poses(self, q: np.ndarray) -> list[pin.SE3]:
+        """platform_poses for a q already known to be a valid configuration."""
         data = self.solver.data
-        pin.forwardKinematics(self.model, data, self.check_configuration(q))
+        pin.forwardKinematics(self.model, data, q)
         return [
             pin.updateFramePlacement(self.model, data, layer.platform_frame).copy()
             for layer in self.layers
