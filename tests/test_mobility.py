@@ -13,7 +13,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from rsrkit import ParameterError, UnknownNameError
+from rsrkit import PAPER, ParameterError, UnknownNameError
 from rsrkit.loading import load_text
 from rsrkit.mobility import format_report, mobility
 from rsrkit.sidecar import read_sidecar
@@ -247,3 +247,20 @@ def test_bad_configurations_and_platforms(single):
         mobility(single, q[:5])
     with pytest.raises(UnknownNameError, match="no frame 'hand'"):
         mobility(single, platform="hand")
+
+
+def test_dof_as_a_function_of_the_number_of_layers():
+    """N stacked layers: n = 1 + 7 N bodies (base; per layer a platform and six links),
+    g = 9 N joints (3 input and 3 platform revolutes, 3 knees), sum f = 15 N, and 3 (N - 1)
+    couplings when coupled, so Grübler gives 3 N - 3 (N - 1) = 3 coupled and 3 N
+    uncoupled; the Jacobian rank must say the same, and the coupled top platform 2R1T."""
+    from rsrkit.mobility import dof_by_layers
+
+    for row in dof_by_layers(PAPER, layers=(1, 2, 3, 4)):
+        n = row.layers
+        couplings = 3 * (n - 1) if row.coupled else 0
+        grubler = 6 * ((1 + 7 * n) - 9 * n - 1) + 15 * n - couplings
+        assert row.grubler == grubler
+        assert row.mobility == grubler == (3 if row.coupled else 3 * n)
+        if row.coupled:
+            assert (row.platform_dof, row.motion_type) == (3, "2R1T")

@@ -62,6 +62,11 @@ def _degrees_of_freedom(mechs: dict[str, Mechanism]) -> None:
             f"  screw theory (branch intersections, layer by layer): platform DOF {screws.dof}, "
             f"{'the same' if same else 'a DIFFERENT'} twist system"
         )
+    from .mobility import dof_by_layers, format_dof_by_layers
+    from .parameters import PAPER
+
+    _section("Degrees of freedom as a function of the number of layers (at home)")
+    print(format_dof_by_layers(dof_by_layers(PAPER)))
     _section("Finite motion of the top platform (sampled closed configurations)")
     for mech in mechs.values():
         for reference in ("base", "home"):

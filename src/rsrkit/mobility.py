@@ -30,6 +30,7 @@ The platform is chosen by :func:`rsrkit.end_effector.choose_platform`.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -38,6 +39,7 @@ import pinocchio as pin
 from .end_effector import PlatformChoice, choose_platform
 from .errors import ParameterError
 from .mechanism import Mechanism
+from .parameters import LayerParameters
 from .screws import (
     RANK_TOL,
     ScrewSystem,
@@ -542,4 +544,51 @@ def format_report(report: MobilityReport) -> str:
         f"  parasitic since home: translation {np.linalg.norm(p.translation) * 1e3:.4g} mm, "
         f"rotation {np.linalg.norm(p.rotation):.3g} rad; rate {p.rate * 1e3:.4g} mm/rad"
     )
+    return "\n".join(lines)
+
+
+@dataclass(frozen=True)
+class StackDof:
+    """Mobility and top-platform DOF of an N-layer stack at its home configuration."""
+
+    layers: int
+    coupled: bool
+    mobility: int
+    platform_dof: int
+    motion_type: str
+    grubler: int
+
+
+def dof_by_layers(
+    params: LayerParameters, layers: Sequence[int] = (1, 2, 3, 4)
+) -> tuple[StackDof, ...]:
+    """:func:`mobility` of coupled and uncoupled stacks of each height, at home."""
+    from .registry import build
+
+    out = []
+    for n in layers:
+        for coupled in (True, False) if n > 1 else (True,):
+            report = mobility(build(params, layers=n, coupled=coupled))
+            out.append(
+                StackDof(
+                    n,
+                    coupled,
+                    report.mobility,
+                    report.platform_dof,
+                    report.motion_type,
+                    report.grubler.spatial,
+                )
+            )
+    return tuple(out)
+
+
+def format_dof_by_layers(rows: Sequence[StackDof]) -> str:
+    """One line per stack: layers, coupling, mobility, platform DOF, motion type."""
+    lines = ["layers  coupling    mobility  platform DOF  motion  Grubler"]
+    for r in rows:
+        kind = "coupled" if r.coupled else "uncoupled"
+        lines.append(
+            f"{r.layers:6d}  {kind:10s}  {r.mobility:8d}  {r.platform_dof:12d}  "
+            f"{r.motion_type:6s}  {r.grubler:7d}"
+        )
     return "\n".join(lines)
