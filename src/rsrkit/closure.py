@@ -15,11 +15,12 @@ Pinocchio 4.1 quirks absorbed here (DESIGN.md section 3):
 
 The solver is the proximal (augmented-Lagrangian) iteration of Carpentier et al.
 (RSS 2021) used by Pinocchio for inverse geometry: at each step
-``ConstraintCholeskyDecomposition`` factors [[-mu I, J], [J^T, M]] with the metric
-M = rho I and solves for the step and the multipliers. Joint-space rows (couplings, and
-"this joint does not move" for held motors) are enforced exactly through a Schur
-complement on the same factorisation: one solve with a few extra right-hand sides and
-a small dense system, so the held joints do not drift and Newton stays quadratic.
+``ConstraintCholeskyDecomposition`` factors [[-mu I, J], [J^T, M]] with a metric M
+(rho on free joints, a weight 1e12 times larger on held joints, which then absorb a
+negligible part of each step and are reset to their values) and solves for the step
+and the multipliers. Coupling rows are enforced exactly through a Schur complement on
+the same factorisation: one solve with a few extra right-hand sides and a small dense
+system.
 """
 
 from __future__ import annotations
@@ -190,8 +191,11 @@ class LoopSolver:
     Holds Pinocchio's data and constraint workspaces for one model; not thread-safe.
     """
 
-    #: Metric rho I of the step, and the proximal parameter (see module doc).
+    #: Metric rho on free joints, weight on held joints, proximal parameter (module doc).
+    #: At a weight ratio of 1e12 a held joint absorbs ~1e-12 of a step (then reset): the
+    #: iteration stays quadratic down to the floating-point floor.
     RHO = 1e-3
+    HELD_WEIGHT = 1e9
     MU = 1e-10
 
     def __init__(
@@ -213,8 +217,7 @@ class LoopSolver:
         self._pairs = list(zip(self.constraint_models, self.constraint_datas, strict=True))
         self._errors = [cd.extract() for cd in self.constraint_datas]
         self.loop_rows = sum(c.rows for c in self.closures)
-        self._rows_cache: dict[bytes, np.ndarray] = {}
-        self._metric = self.RHO * np.eye(model.nv)
+        self._metrics: dict[bytes, np.ndarray] = {}
         self._kkt = (
             pin.ConstraintCholeskyDecomposition(
                 model, self.data, self.constraint_models, self.constraint_datas
@@ -290,19 +293,17 @@ class LoopSolver:
         """
         model, data, kkt = self.model, self.data, self._kkt
         held = held if isinstance(held, HeldJoints) else HeldJoints.from_triples(held)
+        idx_q, values = held.idx_q, held.values
         q = np.array(q0, dtype=float, copy=True)
-        q[held.idx_q] = held.values
-        data.M = self._metric
+        q[idx_q] = values
+        data.M = self._metric(held.idx_v)  # read by the decomposition, never overwritten
         nc, nv = self.loop_rows, model.nv
-        # Joint-space rows G dq = g, enforced exactly through a Schur complement on the
-        # KKT factorisation: the couplings, then one row per held joint (dq_j = 0).
-        G = self._joint_rows(held.idx_v)
-        ng = G.shape[0]
-        rhs = np.zeros((nc + nv, 1 + ng)) if ng else np.zeros(nc + nv)
-        if ng:
-            rhs[nc:, 1:] = -G.T
-        g = np.zeros(ng)
         ncpl = len(self.couplings)
+        C = self.coupling_matrix
+        # Column 0: the step; columns 1..: the coupling forces -C^T (Schur complement).
+        rhs = np.zeros((nc + nv, 1 + ncpl)) if ncpl else np.zeros(nc + nv)
+        if ncpl:
+            rhs[nc:, 1:] = -C.T
         mu = self.MU
         y = np.zeros(nc)
         e, c = self._residuals_with_jacobians(q)
@@ -318,27 +319,25 @@ class LoopSolver:
             it += 1
             if kkt is not None:
                 kkt.compute(model, data, self.constraint_models, self.constraint_datas, mu)
-                if ng:
+                if ncpl:
                     rhs[:nc, 0] = -e - mu * y
-                    z = kkt.solve(rhs).reshape(nc + nv, 1 + ng)
+                    z = kkt.solve(rhs).reshape(nc + nv, 1 + ncpl)
                     step, forces = z[:, 0], z[:, 1:]
                 else:
                     rhs[:nc] = -e - mu * y
                     step = kkt.solve(rhs)
-            else:  # joint rows only: the metric alone is the KKT matrix
+            else:  # couplings only: the metric alone is the KKT matrix
                 step = np.zeros(nv)
-                forces = rhs[:, 1:] / self.RHO
-            if ng:
-                g[:ncpl] = -c
-                S = G @ forces[nc:, :]
+                forces = rhs[:, 1:] / np.diag(data.M)[:, None]
+            if ncpl:
                 # eigenpy returns a 1 x 1 system's solution as a (1, 1) matrix: flatten it.
-                correction = eigenpy.PartialPivLU(S).solve(g - G @ step[nc:]).reshape(-1)
-                step = step + forces @ correction
+                nu = eigenpy.PartialPivLU(C @ forces[nc:, :]).solve(-c - C @ step[nc:])
+                step = step + forces @ nu.reshape(-1)
             dq = step[nc:]
             alpha = 1.0
             while True:
-                q_try = pin.integrate(model, q, alpha * dq if alpha != 1.0 else dq)
-                q_try[held.idx_q] = held.values
+                q_try = pin.integrate(model, q, dq if alpha == 1.0 else alpha * dq)
+                q_try[idx_q] = values  # held joints moved by ~1e-12 of the step: back
                 e_try, c_try = self._residuals_with_jacobians(q_try)
                 merit_try = float(e_try @ e_try + c_try @ c_try)
                 if merit_try < merit * (1.0 - 1e-4 * alpha) or alpha < 1e-3 or merit_try == 0.0:
@@ -347,15 +346,15 @@ class LoopSolver:
             q, e, c, merit = q_try, e_try, c_try, merit_try
             y = step[:nc]
 
-    def _joint_rows(self, held_v: np.ndarray) -> np.ndarray:
-        """Coupling rows stacked over one unit row per held joint, cached per held set."""
+    def _metric(self, held_v: np.ndarray) -> np.ndarray:
+        """diag(rho on free joints, HELD_WEIGHT on held ones), cached per held set."""
         key = held_v.tobytes()
-        G = self._rows_cache.get(key)
-        if G is None:
-            E = np.zeros((held_v.size, self.model.nv))
-            E[np.arange(held_v.size), held_v] = 1.0
-            G = self._rows_cache[key] = np.vstack([self.coupling_matrix, E])
-        return G
+        M = self._metrics.get(key)
+        if M is None:
+            diag = np.full(self.model.nv, self.RHO)
+            diag[held_v] = self.HELD_WEIGHT
+            M = self._metrics[key] = np.diag(diag)
+        return M
 
     def _current_jacobian(self) -> np.ndarray:
         """Constraint Jacobian from the joint Jacobians and loop data already in ``data``."""
