@@ -143,8 +143,9 @@ def test_warm_start_follows_a_smooth_path_in_few_iterations(double):
         sol = double.forward_kinematics(beta, q0=sol)
         assert sol.mode == "designed" and sol.residual < 1e-12
         counts.append(sol.iterations)
-    # a tangent-predicted warm start is within ~1e-9 m: one or two Newton steps
-    assert max(counts) <= 2
+    # the warm start predicts along the tangent and extrapolates the last step's
+    # second-order correction: one Newton step per sample after the first two
+    assert max(counts) <= 2 and np.mean(counts) <= 1.05
 
 
 @pytest.mark.parametrize("robot", EXTERNAL_ROBOTS)

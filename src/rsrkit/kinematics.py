@@ -70,6 +70,10 @@ class ForwardSolution:
             columns (1 = well conditioned, 0 = forward singularity).
         tangent: dq/d(motors) at q, shape (nv, motors): the closed-loop Jacobian of
             the whole configuration (a warm start from this solution uses it).
+        last_step, last_correction: predictor state of a warm-started solve: the input
+            change from the warm start [rad], and the tangent-space correction (nv) the
+            solve added to the first-order prediction; the next warm start extrapolates
+            it (None for a cold solve).
     """
 
     q: np.ndarray
@@ -82,6 +86,8 @@ class ForwardSolution:
     within_limits: bool
     rcond: float
     tangent: np.ndarray
+    last_step: np.ndarray | None = None
+    last_correction: np.ndarray | None = None
 
     @property
     def top(self) -> pin.SE3:
@@ -194,11 +200,10 @@ def passive_analysis(mech: Mechanism, jacobian: np.ndarray) -> tuple[float, np.n
     motor_v, passive = mech.motor_v, mech.passive_v
     Jp = jacobian[:, passive]
     Jm = jacobian[:, motor_v]
-    T = np.zeros((mech.model.nv, motor_v.size))
-    T[motor_v, np.arange(motor_v.size)] = 1.0
+    T = mech.tangent_template.copy()
     rows, cols = Jp.shape
     if rows == cols and cols:
-        scale = np.sqrt((Jp * Jp).sum(axis=0))
+        scale = np.sqrt(np.einsum("ij,ij->j", Jp, Jp))
         scale[scale == 0.0] = 1.0
         lu = eigenpy.PartialPivLU(Jp / scale)
         rcond = float(lu.rcond())
@@ -266,24 +271,30 @@ def forward_kinematics(
         start = mech.q_home
     else:
         start = previous.q if previous else mech.check_configuration(q0, "q0")
-    guess = start
+    guess, step, predicted = start, motors - start[mech.motor_q], None
     if warm_predictor:
-        # First-order prediction along the closed-loop tangent at the start.
+        # First-order prediction along the closed-loop tangent at the start ...
         if previous is not None:
             tangent = previous.tangent
         elif q0 is None:
             tangent = mech.home_tangent
         else:
             tangent = closed_loop_tangent(mech, mech.solver.constraint_jacobian(start))
-        guess = pin.integrate(mech.model, start, tangent @ (motors - start[mech.motor_q]))
+        predicted = tangent @ step
+        # ... plus, along a trajectory, the second-order term the last step needed,
+        # rescaled to this step (it grows with the square of the input change).
+        guess = pin.integrate(mech.model, start, predicted + _curvature(previous, step))
     result = mech.solver.solve(guess, _held(mech, motors), tol=tol, max_iter=max_iter)
     iterations = result.iterations
-    if not _acceptable(mech, result) and _acceptable_start(mech, start):
+    mode = assembly.assembly_mode(mech, result.q)
+    within = mech.within_limits(result.q)
+    if not _acceptable(mech, result, mode, within) and _acceptable_start(mech, start):
         # The direct solve left the start's branch (the designed mode of a 3-RSR stack;
         # the joint limits of other robots): follow the input path instead.
         result, spent = _continuation(mech, start, motors, tol, max_iter)
         iterations += spent
-    mode = assembly.assembly_mode(mech, result.q)
+        mode = assembly.assembly_mode(mech, result.q)
+        within = mech.within_limits(result.q)
     if not result.converged and raise_on_failure:
         raise ConvergenceError(
             f"forward kinematics of {mech.name} at beta = {np.round(motors, 6).tolist()} rad did "
@@ -313,6 +324,9 @@ def forward_kinematics(
             rcond,
             legs,
         )
+    correction = None
+    if predicted is not None and result.converged and previous is not None:
+        correction = pin.difference(mech.model, start, result.q) - predicted
     return ForwardSolution(
         q=result.q,
         beta=motors,
@@ -321,20 +335,36 @@ def forward_kinematics(
         iterations=iterations,
         converged=result.converged,
         mode=mode,
-        within_limits=mech.within_limits(result.q),
+        within_limits=within,
         rcond=rcond,
         tangent=tangent,
+        last_step=step if correction is not None else None,
+        last_correction=correction,
     )
 
 
-def _acceptable(mech: Mechanism, result) -> bool:
+def _curvature(previous: ForwardSolution | None, step: np.ndarray) -> np.ndarray | float:
+    """Second-order predictor term: the previous step's correction scaled by
+    (|step| / |previous step|)^2 when the two steps point the same way, else 0."""
+    if previous is None or previous.last_correction is None:
+        return 0.0
+    last = previous.last_step
+    n_last, n_step = float(np.linalg.norm(last)), float(np.linalg.norm(step))
+    if n_last == 0.0 or n_step == 0.0 or float(last @ step) < 0.9 * n_last * n_step:
+        return 0.0
+    ratio = n_step / n_last
+    return previous.last_correction * (ratio * ratio) if ratio < 2.0 else 0.0
+
+
+def _acceptable(mech: Mechanism, result, mode: str | None = None, within=None) -> bool:
     """A converged solve in the designed mode (3-RSR stacks), or within every one-dof
     joint's URDF limits (other robots, whose modes rsrkit cannot name)."""
     if not result.converged:
         return False
     if assembly.classifiable(mech):
-        return assembly.assembly_mode(mech, result.q) == assembly.DESIGNED
-    return mech.within_limits(result.q)
+        mode = assembly.assembly_mode(mech, result.q) if mode is None else mode
+        return mode == assembly.DESIGNED
+    return mech.within_limits(result.q) if within is None else within
 
 
 def _acceptable_start(mech: Mechanism, q: np.ndarray) -> bool:

@@ -126,7 +126,14 @@ class Mechanism:
         """Every one-dof joint within its URDF range (up to ``margin``) at q."""
         idx, lo, hi = self.joint_limits
         values = q[idx]
-        return bool(np.all((values >= lo - margin) & (values <= hi + margin)))
+        return bool((values >= lo - margin).all() and (values <= hi + margin).all())
+
+    @cached_property
+    def tangent_template(self) -> np.ndarray:
+        """(nv, motors) zeros with the identity in the motor rows (dq/dmotors of motors)."""
+        T = np.zeros((self.model.nv, self.motor_v.size))
+        T[self.motor_v, np.arange(self.motor_v.size)] = 1.0
+        return T
 
     @cached_property
     def passive_v(self) -> np.ndarray:
