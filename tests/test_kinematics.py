@@ -134,7 +134,7 @@ def test_ik_of_a_full_pose_says_when_it_is_off_the_family(single):
 
 
 def test_warm_start_follows_a_smooth_path_in_few_iterations(double):
-    t = np.linspace(0.0, 2.0 * math.pi, 200)
+    t = np.linspace(0.0, 2.0 * math.pi, 400)  # steps of ~3 mrad
     home = double.design.layer.home_input
     path = home + 0.2 * np.stack([np.cos(t), np.cos(t + 2.1), np.cos(t + 4.2)], axis=1)
     sol = double.forward_kinematics(path[0])
