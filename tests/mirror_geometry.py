@@ -1,20 +1,31 @@
 """Closed-form geometry of one 3-RSR layer in the designed (mirror) mode, for the tests.
 
-Independent of the URDF, the Jacobians and the solvers: knees from the paper's eq. 9
-(corrected, ERRATA.md), the knee plane, and the platform as the mirror image of the base
-in that plane (DESIGN.md section 1): O1 = 2 d n, Rot = (I - 2 n n^T) diag(1, 1, -1).
+Independent of rsrkit (no rsrkit code), the URDF, the Jacobians and the solvers: knees
+from the paper's eq. 9 (corrected, ERRATA.md), the knee plane, and the platform as the
+mirror image of the base in that plane (DESIGN.md section 1): O1 = 2 d n,
+Rot = (I - 2 n n^T) diag(1, 1, -1).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
-from rsrkit.layout import radial, tangent
-
 Z = np.array([0.0, 0.0, 1.0])
+AZIMUTHS = (0.0, 2.0 * math.pi / 3.0, 4.0 * math.pi / 3.0)
+
+
+def radial(leg: int) -> np.ndarray:
+    """u_i, the radial unit vector of leg ``leg`` (0-based)."""
+    return np.array([math.cos(AZIMUTHS[leg]), math.sin(AZIMUTHS[leg]), 0.0])
+
+
+def tangent(leg: int) -> np.ndarray:
+    """t_i = z x u_i, the revolute axis of leg ``leg`` (0-based)."""
+    return np.cross(Z, radial(leg))
 
 
 def knee(R: float, l: float, beta: float, leg: int) -> np.ndarray:
@@ -51,6 +62,19 @@ def mirror_platform(R: float, l: float, betas) -> pin.SE3:
     n = k.normal
     rot = (np.eye(3) - 2.0 * np.outer(n, n)) @ np.diag([1.0, 1.0, -1.0])
     return pin.SE3(rot, 2.0 * k.offset * n)
+
+
+def layer_pose(R: float, l: float, betas) -> np.ndarray:
+    """4x4 pose of a layer's platform in its base frame (mirror mode)."""
+    return mirror_platform(R, l, betas).homogeneous
+
+
+def stack_top_pose(R: float, l: float, layer_inputs) -> np.ndarray:
+    """4x4 pose of the top platform of a stack, each layer with its own inputs."""
+    pose = np.eye(4)
+    for betas in layer_inputs:
+        pose = pose @ layer_pose(R, l, betas)
+    return pose
 
 
 def base_revolute(R: float, leg: int) -> tuple[np.ndarray, np.ndarray]:

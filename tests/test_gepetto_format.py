@@ -67,6 +67,21 @@ def both(request):
     return rsrkit.load(folder), _gepetto_reading(folder)
 
 
+def _their_constraint_jacobian(model, constraints, q) -> np.ndarray:
+    """The stacked Jacobian of their legacy RigidConstraintModels at q."""
+    data = model.createData()
+    pin.computeJointJacobians(model, data, q)
+    datas = [cm.createData() for cm in constraints]
+    for cm, cd in zip(constraints, datas, strict=True):
+        cm.calc(model, data, cd)
+    return np.vstack(
+        [
+            pin.getConstraintJacobian(model, data, cm, cd)
+            for cm, cd in zip(constraints, datas, strict=True)
+        ]
+    )
+
+
 def test_same_tree_loops_and_motors(both):
     mech, (model, constraints, motors) = both
     assert list(model.names) == list(mech.model.names)
@@ -100,18 +115,8 @@ def test_their_constraint_jacobian_annihilates_our_closed_loop_tangent(both):
     PointAnchorConstraintModel rsrkit uses) has the same rank, and rsrkit's closed-loop
     tangent dq/dbeta lies in its null space."""
     mech, (model, constraints, _motors) = both
-    data = model.createData()
     fk = mech.forward_kinematics(INPUTS[: len(mech.actuation.motors)])
-    pin.computeJointJacobians(model, data, fk.q)
-    datas = [cm.createData() for cm in constraints]
-    for cm, cd in zip(constraints, datas, strict=True):
-        cm.calc(model, data, cd)
-    J = np.vstack(
-        [
-            pin.getConstraintJacobian(model, data, cm, cd)
-            for cm, cd in zip(constraints, datas, strict=True)
-        ]
-    )
+    J = _their_constraint_jacobian(model, constraints, fk.q)
     ours = mech.solver.loop_jacobian(fk.q)
     assert np.linalg.matrix_rank(J, tol=1e-9) == np.linalg.matrix_rank(ours, tol=1e-9)
     assert np.abs(J @ fk.tangent).max() < 1e-10
@@ -125,18 +130,8 @@ def test_their_reading_sees_no_coupling():
     the uncoupled stack (6) with only 3 motors named."""
     mech = rsrkit.load("rsr_double")
     model, constraints, motors = _gepetto_reading(ROOT / "urdf" / "rsr_double")
-    data = model.createData()
     fk = mech.forward_kinematics(INPUTS[:3])
-    pin.computeJointJacobians(model, data, fk.q)
-    datas = [cm.createData() for cm in constraints]
-    for cm, cd in zip(constraints, datas, strict=True):
-        cm.calc(model, data, cd)
-    J = np.vstack(
-        [
-            pin.getConstraintJacobian(model, data, cm, cd)
-            for cm, cd in zip(constraints, datas, strict=True)
-        ]
-    )
+    J = _their_constraint_jacobian(model, constraints, fk.q)
     s = np.linalg.svd(J, compute_uv=False)
     mobility_theirs = model.nv - int((s > 1e-9 * s[0]).sum())
     s = np.linalg.svd(mech.solver.constraint_jacobian(fk.q), compute_uv=False)

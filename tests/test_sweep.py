@@ -22,7 +22,7 @@ from rsrkit.sweep import (
     sweep_inputs,
 )
 
-from .mirror_reference import layer_pose, stack_top_pose
+from .mirror_geometry import layer_pose, stack_top_pose
 
 FRAMES = 25
 

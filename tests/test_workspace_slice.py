@@ -15,7 +15,7 @@ from rsrkit.errors import ParameterError
 from rsrkit.sweep import closed_configurations, sweep_inputs
 from rsrkit.workspace_slice import workspace_slice
 
-from .mirror_reference import stack_top_pose
+from .mirror_geometry import stack_top_pose
 
 SAMPLES = 9
 
