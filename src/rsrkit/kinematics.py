@@ -221,6 +221,20 @@ def closed_loop_tangent(mech: Mechanism, jacobian: np.ndarray) -> np.ndarray:
     return passive_analysis(mech, jacobian)[1]
 
 
+def _check_regular(mech: Mechanism, motors: np.ndarray, rcond: float, jacobian) -> None:
+    """SingularityError naming the legs when rcond is below SINGULAR_RCOND."""
+    if rcond >= SINGULAR_RCOND:
+        return
+    legs = _singular_loops(mech, jacobian)
+    raise SingularityError(
+        f"{mech.name} is singular at beta = {np.round(motors, 6).tolist()} rad: the motors "
+        f"no longer determine the passive joints (reciprocal condition {rcond:.2e} < "
+        f"{SINGULAR_RCOND:g}); legs (loops) involved: {list(legs)}",
+        rcond,
+        legs,
+    )
+
+
 def _singular_loops(mech: Mechanism, jacobian: np.ndarray) -> tuple[int, ...]:
     """Loops (1-based; 3-RSR: the leg numbers) that carry the lost rank."""
     Jp, _ = _unit_columns(jacobian[:, mech.passive_v])
@@ -315,15 +329,8 @@ def forward_kinematics(
             iterations += polished.iterations
             result = polished
             rcond, tangent = passive_analysis(mech, result.jacobian)
-    if check_singularity and result.converged and rcond < SINGULAR_RCOND:
-        legs = _singular_loops(mech, result.jacobian)
-        raise SingularityError(
-            f"{mech.name} is singular at beta = {np.round(motors, 6).tolist()} rad: the motors "
-            f"no longer determine the passive joints (reciprocal condition {rcond:.2e} < "
-            f"{SINGULAR_RCOND:g}); legs (loops) involved: {list(legs)}",
-            rcond,
-            legs,
-        )
+    if check_singularity and result.converged:
+        _check_regular(mech, motors, rcond, result.jacobian)
     correction = None
     if predicted is not None and result.converged and previous is not None:
         correction = pin.difference(mech.model, start, result.q) - predicted
@@ -498,7 +505,9 @@ def inverse_kinematics(
         attempt = _ik_continuation(mech, start, target, tol, max_iter, wanted)
     if not attempt.reached:
         _raise_unreachable(mech, target, branch, attempt.error, attempt.iterations)
-    fk = forward_kinematics(mech, attempt.fk.beta, q0=attempt.fk, tol=IK_CLOSURE_TOLERANCE)
+    fk = attempt.fk
+    if fk.rcond < SINGULAR_RCOND:  # the Newton steps did not check: the answer must be regular
+        _check_regular(mech, fk.beta, fk.rcond, mech.solver.constraint_jacobian(fk.q))
     return InverseSolution(
         beta=fk.beta,
         forward=fk,
