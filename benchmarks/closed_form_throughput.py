@@ -14,7 +14,7 @@ import numpy as np
 import pinocchio as pin
 
 import rsrkit
-from rsrkit import closed_form as cf
+from rsrkit.rsr import closed_form as cf
 
 
 def _best(fn, repeats: int = 5) -> float:

@@ -7,7 +7,7 @@ Prints the median time per pose of
   warm along a smooth trajectory (previous solution as warm start), single and double;
 - the paper's closed form, one pose at a time and per pose in a batch of 10^5;
 - the obvious alternative a user would write: scipy.optimize.least_squares on the six
-  leg equations (rsrkit.leg_equations), started from the level home pose;
+  leg equations (rsrkit.rsr.leg_equations), started from the level home pose;
 and the ratios between them, with the targets of issue 3.
 
 Cold inputs are random within +-0.3 rad of the home input (tilts up to ~35 deg per
@@ -25,8 +25,8 @@ import time
 import numpy as np
 
 import rsrkit
-from rsrkit import closed_form
-from rsrkit.leg_equations import solve_legs_least_squares
+from rsrkit.rsr import closed_form
+from rsrkit.rsr.leg_equations import solve_legs_least_squares
 
 
 def _median_us(fn, items) -> float:

@@ -23,8 +23,8 @@ import numpy as np
 import pinocchio as pin
 
 import rsrkit
-from rsrkit.mjcf import MjcfSettings, mjcf_xml, write_mjcf
-from rsrkit.second_opinion import agreement
+from rsrkit.interop.mjcf import MjcfSettings, mjcf_xml, write_mjcf
+from rsrkit.interop.second_opinion import agreement
 
 
 def _best_of(fn, repeat: int = 5) -> float:
@@ -39,7 +39,7 @@ def _best_of(fn, repeat: int = 5) -> float:
 def main() -> None:
     import mujoco
 
-    from rsrkit.mujoco_check import load_model, settle
+    from rsrkit.interop.mujoco_check import load_model, settle
 
     offsets = np.radians([-10.0, 0.0, 10.0])
     grid = [np.array(c) for c in itertools.product(offsets, repeat=3)]

@@ -17,8 +17,8 @@ import math
 import platform
 
 import rsrkit
-from rsrkit.simulation import SimulationSettings, simulate
-from rsrkit.trajectory import TrajectoryReading, input_trajectory
+from rsrkit.core.dynamics.simulation import SimulationSettings, simulate
+from rsrkit.rsr.trajectory import TrajectoryReading, input_trajectory
 
 
 def main() -> None:

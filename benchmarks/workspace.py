@@ -20,8 +20,8 @@ import platform
 import time
 
 import rsrkit
-from rsrkit import closed_form
-from rsrkit import workspace as ws
+from rsrkit.rsr import closed_form
+from rsrkit.rsr import workspace as ws
 
 
 def main() -> None:

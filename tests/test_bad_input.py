@@ -8,10 +8,10 @@ import shutil
 import pytest
 
 import rsrkit
+from rsrkit.core.io.folder import write_models
+from rsrkit.core.io.loader import load_folder
 from rsrkit.errors import ModelFormatError, ParameterError, UnknownNameError
-from rsrkit.loading import load_folder
-from rsrkit.model_folder import write_models
-from rsrkit.urdf_builder import generate
+from rsrkit.rsr.generator import generate
 
 from .conftest import ROOT
 

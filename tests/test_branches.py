@@ -2,7 +2,7 @@
 
 Reference geometry: tests/mirror_geometry.py (knees from eq. 9, the platform as the
 mirror image of the base in the knee plane), independent of the URDF and the Jacobians;
-the Jacobian-rank platform twists (rsrkit.mobility) for the comparison with screw
+the Jacobian-rank platform twists (rsrkit.core.analysis.mobility) for the comparison with screw
 theory; scipy's null_space for the self-motion of the uncoupled double.
 """
 
@@ -14,17 +14,8 @@ import pytest
 from scipy.linalg import null_space
 
 from rsrkit import ParameterError
-from rsrkit.branches import (
-    analyse_branch,
-    analyse_layer,
-    analyse_stack,
-    branch_frame,
-    double_branch_twists,
-    paper_eq8,
-)
-from rsrkit.layout import radial, tangent
-from rsrkit.mobility import platform_twist_system
-from rsrkit.screws import (
+from rsrkit.core.analysis.mobility import platform_twist_system
+from rsrkit.core.analysis.screws import (
     ScrewSystem,
     force_wrench,
     reciprocal_product,
@@ -32,7 +23,16 @@ from rsrkit.screws import (
     spherical_twists,
     translation_twist,
 )
-from rsrkit.singularity import platform_jacobian
+from rsrkit.core.analysis.singularity import platform_jacobian
+from rsrkit.rsr.branches import (
+    analyse_branch,
+    analyse_layer,
+    analyse_stack,
+    branch_frame,
+    double_branch_twists,
+    paper_eq8,
+)
+from rsrkit.rsr.layout import radial, tangent
 
 from . import mirror_geometry as mg
 

@@ -13,7 +13,7 @@ import pytest
 
 import rsrkit
 from rsrkit import errors
-from rsrkit.loading import load_folder
+from rsrkit.core.io.loader import load_folder
 
 from .conftest import DATA
 

@@ -9,13 +9,13 @@ import pytest
 from matplotlib.colors import rgb_to_hsv
 
 import rsrkit
-from rsrkit.animation import FPS
-from rsrkit.html_export import export_html
-from rsrkit.markers import SCREW_COLOURS
-from rsrkit.screw_axes import ScrewAxis
-from rsrkit.sweep import sweep_inputs
-from rsrkit.urdf_builder import layer_rgba
-from rsrkit.viewer import show
+from rsrkit.core.analysis.screw_axes import ScrewAxis
+from rsrkit.rsr.generator import layer_rgba
+from rsrkit.rsr.sweep import sweep_inputs
+from rsrkit.viz.animation import FPS
+from rsrkit.viz.html_export import export_html
+from rsrkit.viz.markers import SCREW_COLOURS
+from rsrkit.viz.viewer import show
 
 from . import headless
 

@@ -15,8 +15,8 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-from rsrkit import closed_form as cf
 from rsrkit.errors import ParameterError, SingularityError, UnreachableError
+from rsrkit.rsr import closed_form as cf
 
 PAPER = rsrkit.PAPER
 EQ9 = rsrkit.PAPER_EQ9

@@ -8,7 +8,7 @@ import numpy as np
 
 import rsrkit
 from rsrkit.cli import main
-from rsrkit.dof_axes import analysis_axes
+from rsrkit.rsr.dof_axes import analysis_axes
 
 
 def _distance_to_line(point, line_point, direction):

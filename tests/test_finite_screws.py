@@ -14,7 +14,7 @@ import pinocchio as pin
 import pytest
 
 from rsrkit import ParameterError, SingularityError
-from rsrkit.finite_screws import (
+from rsrkit.rsr.finite_screws import (
     FiniteScrew,
     displacement,
     finite_motion,

@@ -11,9 +11,9 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-from rsrkit import closed_form
+from rsrkit.core.solve.forward import top_task
 from rsrkit.errors import UnreachableError
-from rsrkit.kinematics import top_task
+from rsrkit.rsr import closed_form
 
 RNG = np.random.default_rng(7)
 

@@ -9,8 +9,8 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
+from rsrkit.core.solve.forward import top_task
 from rsrkit.errors import ParameterError, SingularityError, UnreachableError
-from rsrkit.kinematics import top_task
 
 from .conftest import EXTERNAL_ROBOTS
 
@@ -125,11 +125,11 @@ def test_ik_of_fk_returns_the_inputs(name, branch):
 
 def test_ik_of_a_full_pose_says_when_it_is_off_the_family(single):
     sol = single.forward_kinematics([0.7, 0.8, 0.9])
-    ik = rsrkit.kinematics.inverse_kinematics_pose(single, sol.top)
+    ik = rsrkit.core.solve.forward.inverse_kinematics_pose(single, sol.top)
     np.testing.assert_allclose(ik.beta, [0.7, 0.8, 0.9], atol=1e-10)
     shifted = pin.SE3(sol.top.rotation, sol.top.translation + np.array([0.002, 0.0, 0.0]))
     with pytest.raises(UnreachableError, match="not reachable exactly") as info:
-        rsrkit.kinematics.inverse_kinematics_pose(single, shifted)
+        rsrkit.core.solve.forward.inverse_kinematics_pose(single, shifted)
     assert info.value.shortfall == pytest.approx(0.002, rel=1e-6)
 
 

@@ -14,9 +14,9 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-from rsrkit import closed_form as cf
 from rsrkit.errors import ConvergenceError, ParameterError, RsrkitError
-from rsrkit.leg_equations import leg_residuals, solve_legs_least_squares
+from rsrkit.rsr import closed_form as cf
+from rsrkit.rsr.leg_equations import leg_residuals, solve_legs_least_squares
 
 from .test_closed_form import AZIMUTHS
 

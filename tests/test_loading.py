@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 import rsrkit
-from rsrkit.closure import LoopSolver
+from rsrkit.core.solve.closure import LoopSolver
 
 from .conftest import EXTERNAL_DIR, EXTERNAL_ROBOTS, ROOT
 

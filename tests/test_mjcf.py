@@ -17,7 +17,7 @@ import pytest
 
 import rsrkit
 from rsrkit.cli import main
-from rsrkit.mjcf import MjcfSettings, mjcf_tree, mjcf_xml, motor_joints, write_mjcf
+from rsrkit.interop.mjcf import MjcfSettings, mjcf_tree, mjcf_xml, motor_joints, write_mjcf
 
 CASES = {
     "single": rsrkit.StackDesign(rsrkit.PAPER, 1),

@@ -14,10 +14,14 @@ import pinocchio as pin
 import pytest
 
 from rsrkit import PAPER, ParameterError, UnknownNameError
-from rsrkit.loading import load_text
-from rsrkit.mobility import format_report, mobility
-from rsrkit.sidecar import read_sidecar
-from rsrkit.singularity import closed_loop_jacobian, forward_jacobian, platform_jacobian
+from rsrkit.core.analysis.mobility import format_report, mobility
+from rsrkit.core.analysis.singularity import (
+    closed_loop_jacobian,
+    forward_jacobian,
+    platform_jacobian,
+)
+from rsrkit.core.io.loader import load_text
+from rsrkit.core.io.sidecar import read_sidecar
 
 from . import mirror_geometry as mg
 from .conftest import EXTERNAL_DIR
@@ -191,7 +195,7 @@ def test_the_knee_crossing_configuration_gains_a_motion():
     and span 2, so the platform may rotate about any axis through that point and
     translate vertically (3R1T, 4 DOF); the nine loop rows have rank 8."""
     import rsrkit
-    from rsrkit.parameters import PAPER_EQ9
+    from rsrkit.rsr.parameters import PAPER_EQ9
 
     m = rsrkit.build(PAPER_EQ9)
     R, l = PAPER_EQ9.base_radius, PAPER_EQ9.link_length
@@ -254,7 +258,7 @@ def test_dof_as_a_function_of_the_number_of_layers():
     g = 9 N joints (3 input and 3 platform revolutes, 3 knees), sum f = 15 N, and 3 (N - 1)
     couplings when coupled, so Grübler gives 3 N - 3 (N - 1) = 3 coupled and 3 N
     uncoupled; the Jacobian rank must say the same, and the coupled top platform 2R1T."""
-    from rsrkit.mobility import dof_by_layers
+    from rsrkit.core.analysis.mobility import dof_by_layers
 
     for row in dof_by_layers(PAPER, layers=(1, 2, 3, 4)):
         n = row.layers

@@ -10,10 +10,10 @@ import pytest
 import yourdfpy
 
 import rsrkit
-from rsrkit.layout import LEG_AZIMUTHS
-from rsrkit.registry import MODELS
-from rsrkit.urdf_builder import generate
-from rsrkit.urdf_check import tree_problems
+from rsrkit.core.io.urdf import tree_problems
+from rsrkit.rsr.generator import generate
+from rsrkit.rsr.layout import LEG_AZIMUTHS
+from rsrkit.rsr.registry import MODELS
 
 from .conftest import ROOT
 

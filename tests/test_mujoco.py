@@ -15,15 +15,15 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-import rsrkit.assembly
+import rsrkit.rsr.modes
 from rsrkit.cli import main
-from rsrkit.mjcf import MjcfSettings, mjcf_xml
+from rsrkit.interop.mjcf import MjcfSettings, mjcf_xml
 
 mujoco = pytest.importorskip(
     "mujoco", reason="MuJoCo is not installed (pip install 'rsrkit[mujoco]'; it is in [dev])"
 )
 
-from rsrkit.mujoco_check import (  # noqa: E402
+from rsrkit.interop.mujoco_check import (  # noqa: E402
     configuration_from_qpos,
     load_model,
     platform_bodies,
@@ -103,7 +103,7 @@ def test_settled_pose_is_rsrkit_fk(cases, name, offsets):
     # in the designed assembly mode.
     q = configuration_from_qpos(model, mech, rest.qpos)
     assert mech.loop_residual(q) < 1e-9
-    assert rsrkit.assembly.assembly_mode(mech, q) == "designed"
+    assert rsrkit.rsr.modes.assembly_mode(mech, q) == "designed"
     if np.any(offsets):  # the platform really moved away from home
         home = mech.forward_kinematics(mech.q_home[mech.motor_q])
         assert _pose_errors(rest.platforms, home.platforms)[0] > 1e-3
@@ -174,7 +174,7 @@ def test_bad_targets_raise_rsrkit_errors(cases):
 
 
 def test_the_demo_section_reports_the_agreement():
-    from rsrkit.second_opinion import agreement, report
+    from rsrkit.interop.second_opinion import agreement, report
 
     mechs = {n: rsrkit.load(n) for n in ("rsr_single", "rsr_double", "rsr_double_uncoupled")}
     beta = np.radians([40.0, 50.0, 45.0])
@@ -194,6 +194,6 @@ def test_a_step_of_the_targets_can_change_the_assembly_mode(cases):
     stepped = settle(model, beta, ramp=0.0)
     q = configuration_from_qpos(model, mech, stepped.qpos)
     assert mech.loop_residual(q) < 1e-9
-    assert rsrkit.assembly.assembly_mode(mech, q) == "other"
+    assert rsrkit.rsr.modes.assembly_mode(mech, q) == "other"
     dp, _ = _pose_errors(stepped.platforms, mech.forward_kinematics(beta).platforms)
     assert dp > 1e-2

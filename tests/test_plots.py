@@ -11,7 +11,7 @@ from PIL import Image
 from rsrkit.cli import main
 from rsrkit.demo_outputs import write_demo_outputs
 from rsrkit.errors import ParameterError
-from rsrkit.plots import plot_error, save_png
+from rsrkit.viz.plots import plot_error, save_png
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 

@@ -11,7 +11,7 @@ derandomized so that CI sees the same examples every run; set
 ``HYPOTHESIS_PROFILE=explore`` to search more widely.
 
 Mobility is computed here as nv - rank(constraint Jacobian) with an explicit SVD gap,
-and compared with rsrkit.mobility (the DOF analysis), which must agree.
+and compared with rsrkit.core.analysis.mobility (the DOF analysis), which must agree.
 """
 
 from __future__ import annotations
@@ -27,11 +27,11 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 import rsrkit
-from rsrkit import closed_form
+from rsrkit.core.analysis.mobility import mobility as rsrkit_mobility
+from rsrkit.core.solve.forward import inverse_kinematics_pose, top_task
 from rsrkit.errors import RsrkitError
-from rsrkit.kinematics import inverse_kinematics_pose, top_task
-from rsrkit.mjcf import MjcfSettings, mjcf_xml
-from rsrkit.mobility import mobility as rsrkit_mobility
+from rsrkit.interop.mjcf import MjcfSettings, mjcf_xml
+from rsrkit.rsr import closed_form
 
 settings.register_profile(
     "ci",
@@ -396,7 +396,9 @@ def test_inputs_the_fuzzing_found_get_clear_messages(paper_single):
 
 @given(q=_anything, name=_scalars, amplitude=_scalars, centre=_anything)
 def test_analysis_functions_raise_only_rsrkit_errors(paper_single, q, name, amplitude, centre):
-    from rsrkit import conditioning, finite_screws, singularity, sweep, workspace_slice
+    from rsrkit.core.analysis import singularity
+    from rsrkit.core.solve import conditioning
+    from rsrkit.rsr import finite_screws, sweep, workspace_slice
 
     _only_rsrkit_errors(singularity.singularity_measures, paper_single, q)
     _only_rsrkit_errors(singularity.singularity_measures, paper_single, paper_single.q_home, name)

@@ -9,8 +9,8 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from rsrkit.core.analysis.screw_axes import ScrewAxis, read_screw_axes
 from rsrkit.errors import ParameterError
-from rsrkit.screw_axes import ScrewAxis, read_screw_axes
 
 
 def _placement(seed: int) -> pin.SE3:

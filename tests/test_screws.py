@@ -2,7 +2,7 @@
 
 References: the textbook Plücker formulas (direction; r x direction) written with
 numpy cross products, the classical reciprocal product s1.s02 + s2.s01, and the joint
-axes of the 3-RSR from rsrkit.layout (A_i = R u_i, axis t_i).
+axes of the 3-RSR from rsrkit.rsr.layout (A_i = R u_i, axis t_i).
 """
 
 from __future__ import annotations
@@ -14,8 +14,7 @@ import pinocchio as pin
 import pytest
 
 from rsrkit import ParameterError
-from rsrkit.layout import radial, tangent
-from rsrkit.screws import (
+from rsrkit.core.analysis.screws import (
     ScrewSystem,
     couple_wrench,
     force_wrench,
@@ -30,6 +29,7 @@ from rsrkit.screws import (
     twist_to_plucker,
     wrench_to_plucker,
 )
+from rsrkit.rsr.layout import radial, tangent
 
 RNG = np.random.default_rng(7)
 

@@ -11,16 +11,16 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-from rsrkit.errors import ParameterError
-from rsrkit.kinematics import closed_loop_tangent
-from rsrkit.simulation import (
+from rsrkit.core.dynamics.simulation import (
     ConstrainedDynamics,
     SimulationSettings,
     legacy_constraint_models,
     run_experiment,
     simulate,
 )
-from rsrkit.trajectory import TrajectoryReading, input_trajectory
+from rsrkit.core.solve.forward import closed_loop_tangent
+from rsrkit.errors import ParameterError
+from rsrkit.rsr.trajectory import TrajectoryReading, input_trajectory
 
 #: Stated bounds: theory vs simulation (target 1e-3 mm; paper 0.1 mm), and loop drift.
 POSITION_BOUND = 1e-6  # m

@@ -15,8 +15,7 @@ import pytest
 
 import rsrkit
 from rsrkit import ParameterError
-from rsrkit.parameters import PAPER_EQ9
-from rsrkit.singularity import (
+from rsrkit.core.analysis.singularity import (
     SINGULAR_RATIO,
     closed_loop_jacobian,
     forward_jacobian,
@@ -25,6 +24,7 @@ from rsrkit.singularity import (
     scan_path,
     singularity_measures,
 )
+from rsrkit.rsr.parameters import PAPER_EQ9
 
 from . import mirror_geometry as mg
 

@@ -10,10 +10,10 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
+from rsrkit.core.solve.forward import motor_vector as motor_inputs
 from rsrkit.errors import ConvergenceError, ParameterError
-from rsrkit.kinematics import motor_vector as motor_inputs
-from rsrkit.platform_pose import platform_pose_series, tilt_azimuth
-from rsrkit.sweep import (
+from rsrkit.rsr.platform_pose import platform_pose_series, tilt_azimuth
+from rsrkit.rsr.sweep import (
     SWEEP_HEAVE,
     SWEEP_TILT,
     closed_configuration,

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 import rsrkit
-from rsrkit import closed_form
 from rsrkit.errors import ParameterError, UnreachableError
-from rsrkit.trajectory import TrajectoryReading, input_trajectory, sample
+from rsrkit.rsr import closed_form
+from rsrkit.rsr.trajectory import TrajectoryReading, input_trajectory, sample
 
 DEG = math.pi / 180.0
 

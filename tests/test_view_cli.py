@@ -16,8 +16,8 @@ from pathlib import Path
 import pytest
 
 import rsrkit
-from rsrkit import meshcat_compat
-from rsrkit.viewer import MechanismViewer
+from rsrkit._compat import meshcat as meshcat_compat
+from rsrkit.viz.viewer import MechanismViewer
 
 URL = re.compile(r"(http://127\.0\.0\.1:\d+/static/)")
 START_TIMEOUT = 60.0

@@ -11,9 +11,9 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-from rsrkit import closed_form
-from rsrkit import workspace as ws
 from rsrkit.errors import ParameterError, SingularityError
+from rsrkit.rsr import closed_form
+from rsrkit.rsr import workspace as ws
 
 PAPER, EQ9 = rsrkit.PAPER, rsrkit.PAPER_EQ9
 

@@ -10,10 +10,10 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-from rsrkit.conditioning import passive_singular_values
+from rsrkit.core.solve.conditioning import passive_singular_values
 from rsrkit.errors import ParameterError
-from rsrkit.sweep import closed_configurations, sweep_inputs
-from rsrkit.workspace_slice import workspace_slice
+from rsrkit.rsr.sweep import closed_configurations, sweep_inputs
+from rsrkit.rsr.workspace_slice import workspace_slice
 
 from .mirror_geometry import stack_top_pose
 

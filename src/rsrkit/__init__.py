@@ -4,6 +4,7 @@ Pipeline: parameters -> URDF generation -> files (``urdf/``) -> loading -> closu
 solving -> analysis -> viewing. Units are SI and radians throughout.
 """
 
+from .core.mechanism import Mechanism
 from .errors import (
     ConvergenceError,
     ModelFormatError,
@@ -13,9 +14,8 @@ from .errors import (
     UnknownNameError,
     UnreachableError,
 )
-from .mechanism import Mechanism
-from .parameters import PAPER, PAPER_EQ9, PRESETS, LayerParameters, StackDesign, preset
-from .registry import build, list_models, load, models_dir
+from .rsr.parameters import PAPER, PAPER_EQ9, PRESETS, LayerParameters, StackDesign, preset
+from .rsr.registry import build, list_models, load, models_dir
 
 __version__ = "0.1.0"
 

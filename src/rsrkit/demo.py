@@ -8,13 +8,13 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from . import closed_form
-from .branches import analyse_stack
-from .finite_screws import finite_motion
-from .kinematics import top_task
-from .mechanism import Mechanism
-from .mobility import format_report, mobility
-from .registry import MODELS, build, load
+from .core.analysis.mobility import format_report, mobility
+from .core.mechanism import Mechanism
+from .core.solve.forward import top_task
+from .rsr import closed_form
+from .rsr.branches import analyse_stack
+from .rsr.finite_screws import finite_motion
+from .rsr.registry import MODELS, build, load
 
 #: Inputs shown by the demo [rad]: home, a moderate tilt, a larger one.
 DEMO_INPUTS = (
@@ -62,8 +62,8 @@ def _degrees_of_freedom(mechs: dict[str, Mechanism]) -> None:
             f"  screw theory (branch intersections, layer by layer): platform DOF {screws.dof}, "
             f"{'the same' if same else 'a DIFFERENT'} twist system"
         )
-    from .mobility import dof_by_layers, format_dof_by_layers
-    from .parameters import PAPER
+    from .core.analysis.mobility import dof_by_layers, format_dof_by_layers
+    from .rsr.parameters import PAPER
 
     _section("Degrees of freedom as a function of the number of layers (at home)")
     print(format_dof_by_layers(dof_by_layers(PAPER)))
@@ -128,8 +128,8 @@ def _outputs(out: str | Path) -> None:
 
 
 def _motion() -> None:
-    from .simulation import trajectory_summary
-    from .workspace import workspace_comparison
+    from .core.dynamics.simulation import trajectory_summary
+    from .rsr.workspace import workspace_comparison
 
     _section("The paper's trajectory (eqs. 41-43): theory vs constrained-dynamics simulation")
     print(trajectory_summary())
@@ -138,7 +138,7 @@ def _motion() -> None:
 
 
 def _second_opinion(mechs: dict[str, Mechanism]) -> None:
-    from .second_opinion import report
+    from .interop.second_opinion import report
 
     _section("A second engine: the same models exported to MJCF and settled in MuJoCo")
     print(report(mechs, DEMO_INPUTS[1:2]))

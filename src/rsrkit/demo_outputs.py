@@ -7,14 +7,14 @@ from pathlib import Path
 
 import numpy as np
 
-from . import closed_form
-from .conditioning import passive_singular_values
-from .html_export import export_html
-from .platform_pose import platform_pose_series
-from .plots import plot_error, plot_pose, plot_singular_values, plot_workspace, save_png
-from .registry import load
-from .sweep import closed_configurations, sweep_input_values
-from .workspace_slice import workspace_slice
+from .core.solve.conditioning import passive_singular_values
+from .rsr import closed_form
+from .rsr.platform_pose import platform_pose_series
+from .rsr.registry import load
+from .rsr.sweep import closed_configurations, sweep_input_values
+from .rsr.workspace_slice import workspace_slice
+from .viz.html_export import export_html
+from .viz.plots import plot_error, plot_pose, plot_singular_values, plot_workspace, save_png
 
 
 def write_demo_outputs(out_dir: str | Path) -> list[Path]:

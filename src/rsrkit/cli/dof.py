@@ -5,9 +5,9 @@ from __future__ import annotations
 import argparse
 import json
 
+from ..core.analysis.mobility import format_report, mobility
 from ..errors import ParameterError
-from ..mobility import format_report, mobility
-from ..registry import load
+from ..rsr.registry import load
 from .options import add_mechanism_arguments, angles, mechanism
 
 NAME = "dof"

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from ..sweep import closed_configuration, sweep_inputs
+from ..rsr.sweep import closed_configuration, sweep_inputs
 from .options import (
     add_input_arguments,
     add_mechanism_arguments,
@@ -29,7 +29,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..html_export import export_html  # meshcat is imported on use: faster CLI start
+    from ..viz.html_export import export_html  # meshcat is imported on use: faster CLI start
 
     mech = mechanism(args)
     beta = motor_inputs(args, mech)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from ..mjcf import MjcfSettings, write_mjcf
+from ..interop.mjcf import MjcfSettings, write_mjcf
 from .options import add_mechanism_arguments, stack_design
 
 NAME = "export-mjcf"

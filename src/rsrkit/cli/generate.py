@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import argparse
 
-from ..model_folder import write_models
-from ..parameters import StackDesign
-from ..registry import MODELS
-from ..urdf_builder import generate
+from ..core.io.folder import write_models
+from ..rsr.generator import generate
+from ..rsr.parameters import StackDesign
+from ..rsr.registry import MODELS
 from .options import add_dimension_arguments, layer_parameters
 
 NAME = "generate"

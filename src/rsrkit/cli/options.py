@@ -8,11 +8,11 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ..core.mechanism import Mechanism
+from ..core.solve.forward import motor_vector
 from ..errors import ParameterError
-from ..kinematics import motor_vector
-from ..mechanism import Mechanism
-from ..parameters import PRESETS, LayerParameters, StackDesign, preset
-from ..registry import MODELS, build, load
+from ..rsr.parameters import PRESETS, LayerParameters, StackDesign, preset
+from ..rsr.registry import MODELS, build, load
 
 #: --mechanism value -> (layers, coupled).
 MECHANISMS = {"single": (1, True), "double": (2, True), "double-uncoupled": (2, False)}
@@ -167,8 +167,8 @@ def add_screw_arguments(parser: argparse.ArgumentParser) -> None:
 
 def screw_axes(args: argparse.Namespace, mech: Mechanism, q: np.ndarray) -> list:
     """The axes --screws / --screws-file ask for, at the closed configuration q."""
-    from ..dof_axes import analysis_axes
-    from ..screw_axes import read_screw_axes
+    from ..core.analysis.screw_axes import read_screw_axes
+    from ..rsr.dof_axes import analysis_axes
 
     axes = list(read_screw_axes(args.screws_file)) if args.screws_file else []
     if args.screws:

@@ -7,14 +7,14 @@ import math
 
 import numpy as np
 
-from ..conditioning import passive_singular_values
+from ..core.mechanism import Mechanism
+from ..core.solve.conditioning import passive_singular_values
 from ..demo_outputs import error_figure
 from ..errors import ParameterError
-from ..mechanism import Mechanism
-from ..platform_pose import platform_pose_series
-from ..plots import HEIGHT, WIDTH, plot_pose, plot_singular_values, plot_workspace, save_png
-from ..sweep import SWEEP_FRAMES, closed_configurations, sweep_input_values
-from ..workspace_slice import SLICE_SAMPLES, SLICE_SPAN, workspace_slice
+from ..rsr.platform_pose import platform_pose_series
+from ..rsr.sweep import SWEEP_FRAMES, closed_configurations, sweep_input_values
+from ..rsr.workspace_slice import SLICE_SAMPLES, SLICE_SPAN, workspace_slice
+from ..viz.plots import HEIGHT, WIDTH, plot_pose, plot_singular_values, plot_workspace, save_png
 from .options import add_input_arguments, add_mechanism_arguments, mechanism, motor_inputs
 
 NAME = "plot"

@@ -5,9 +5,9 @@ from __future__ import annotations
 import argparse
 import json
 
+from ..core.dynamics.simulation import SimulationSettings, run_experiment, trajectory_summary
 from ..errors import ParameterError
-from ..simulation import SimulationSettings, run_experiment, trajectory_summary
-from ..trajectory import DEFAULT_BLEND, DEFAULT_KNOT_STEP, TILT_AFTER, TrajectoryReading
+from ..rsr.trajectory import DEFAULT_BLEND, DEFAULT_KNOT_STEP, TILT_AFTER, TrajectoryReading
 from .options import add_mechanism_arguments, mechanism, mechanism_label
 
 NAME = "trajectory"
@@ -98,11 +98,11 @@ def run(args: argparse.Namespace) -> int:
         knot_step=args.knot_step,
     )
     if args.plot:
-        from ..motion_plots import plot_trajectory
+        from ..viz.motion_plots import plot_trajectory
 
         plot_trajectory(result, args.plot)
     if args.html:
-        from ..html_export import export_trajectory_html
+        from ..viz.html_export import export_trajectory_html
 
         export_trajectory_html(mech, result.time, result.q, args.html)
     if args.json:

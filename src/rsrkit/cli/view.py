@@ -7,7 +7,7 @@ import signal
 import sys
 import time
 
-from ..sweep import closed_configuration, sweep_inputs
+from ..rsr.sweep import closed_configuration, sweep_inputs
 from .options import (
     add_input_arguments,
     add_mechanism_arguments,
@@ -38,7 +38,7 @@ def _stop(signum: int, _frame) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..viewer import show  # meshcat is imported on use: the CLI starts faster
+    from ..viz.viewer import show  # meshcat is imported on use: the CLI starts faster
 
     mech = mechanism(args)
     beta = motor_inputs(args, mech)

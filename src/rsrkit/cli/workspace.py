@@ -6,7 +6,7 @@ import argparse
 import json
 
 from ..errors import ParameterError
-from ..workspace import BAND_WIDTH, METHODS, format_reports, workspace_of
+from ..rsr.workspace import BAND_WIDTH, METHODS, format_reports, workspace_of
 from .options import add_mechanism_arguments, mechanism, mechanism_label
 
 NAME = "workspace"
@@ -67,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
         volume_points=args.volume_points,
     )
     if args.plot:
-        from ..motion_plots import plot_workspace
+        from ..viz.motion_plots import plot_workspace
 
         plot_workspace([report], args.plot)
     if args.json:

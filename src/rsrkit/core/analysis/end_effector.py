@@ -1,0 +1,77 @@
+"""Which body of a closed-loop model is "the platform" whose motion the analysis reports.
+
+The rule, in order:
+1. the frame named by the caller (``platform=``);
+2. for an rsrkit 3-RSR stack, the top platform link;
+3. the first frame whose name is in :data:`END_EFFECTOR_NAMES` (the names used by
+   Gepetto's example-parallel-robots and most URDFs: effector, end_effector, ee, tool,
+   platform, foot);
+4. otherwise the body of the deepest joint of the tree (most joints between it and
+   the root) that carries no loop-closure frame, the last such joint in the model's
+   order on ties. The loop frames sit on the bodies where a loop is cut (the halves of
+   a rod, the pin of a welded pair), which spin freely and are not end effectors.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import pinocchio as pin
+
+from ...errors import UnknownNameError
+from ..mechanism import Mechanism
+
+#: Frame names taken as the end effector when the caller names none (rule 3).
+END_EFFECTOR_NAMES = ("effector", "end_effector", "ee", "tool", "platform", "foot")
+
+
+@dataclass(frozen=True)
+class PlatformChoice:
+    """The frame whose twist is "the platform's".
+
+    Attributes:
+        frame_id: Pinocchio frame id.
+        name: frame name.
+        rule: which rule chose it (human-readable).
+    """
+
+    frame_id: int
+    name: str
+    rule: str
+
+
+def choose_platform(mech: Mechanism, platform: str | None = None) -> PlatformChoice:
+    """The platform frame of ``mech`` by the module's rule (``platform``: a frame name)."""
+    model = mech.model
+    if platform is not None:
+        if not isinstance(platform, str) or not model.existFrame(platform):
+            names = sorted({f.name for f in model.frames})
+            raise UnknownNameError(
+                f"{mech.name} has no frame {platform!r}; frames: {', '.join(names)}"
+            )
+        fid = model.getFrameId(platform)
+        return PlatformChoice(fid, platform, "frame named by the caller")
+    if mech.layers:
+        top = mech.layers[-1]
+        return PlatformChoice(top.platform_frame, top.platform, "top platform of the 3-RSR stack")
+    for name in END_EFFECTOR_NAMES:
+        if model.existFrame(name):
+            return PlatformChoice(
+                model.getFrameId(name), name, f"frame named {name!r} (end-effector names)"
+            )
+    loop_joints = {c.joint_a for c in mech.closures} | {c.joint_b for c in mech.closures}
+    depth = [0] * model.njoints
+    best, best_depth = 0, -1
+    for j in range(1, model.njoints):
+        depth[j] = depth[model.parents[j]] + 1
+        if j not in loop_joints and depth[j] >= best_depth:
+            best, best_depth = j, depth[j]
+    for fid, frame in enumerate(model.frames):
+        if frame.type == pin.FrameType.BODY and frame.parentJoint == best:
+            return PlatformChoice(
+                fid, frame.name, "body of the deepest joint without a loop-closure frame"
+            )
+    name = model.names[best]
+    return PlatformChoice(
+        model.getFrameId(name), name, "frame of the deepest joint without a loop-closure frame"
+    )

@@ -1,0 +1,594 @@
+"""Jacobian-rank mobility of a closed-loop mechanism at a closed configuration.
+
+With J the constraint Jacobian (loop rows and coupling rows, ``LoopSolver.
+constraint_jacobian``, nv columns) at a closed configuration q:
+
+- mobility = nv - rank J (the dimension of the admissible velocities, null J);
+- redundant constraints = rows - rank J (rows that repeat others, e.g. the three
+  out-of-plane rows of a planar loop closed by a 6d weld);
+- platform DOF = rank of J_e N, N a basis of null J and J_e the platform's Jacobian:
+  the dimension of the platform's instantaneous twist system;
+- actuation: the motors determine the platform's motion when (a) the motor rates of the
+  admissible motions span all motors (independent motors) and (b) holding the motors
+  leaves the platform still (J_e vanishes on the motor-locked motions). Motions that move
+  neither the motors nor the platform (the spin of a rod between two spherical joints,
+  the pin between two coaxial revolutes of a cut loop) are counted as idle motions and
+  do not spoil the actuation;
+- free motions: a basis of the platform's twist system as screws (rotation axes with a
+  point and pitch, translation directions), chosen deterministically (axes aligned with
+  the world axes as far as the system allows); motion type "<r>R<t>T" with r the rank of
+  the angular parts and t the number of pure translations;
+- parasitic motion: how far the platform has moved, since a reference configuration,
+  along the directions that were not free there, and the velocity of its origin across
+  the free translations per unit free rotation (the axes of a 3-RSR do not pass through
+  the platform centre);
+- the Grübler-Kutzbach count beside it (:class:`GrublerCount`).
+
+The platform is chosen by :func:`rsrkit.end_effector.choose_platform`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from ...errors import ParameterError
+from ...rsr.parameters import LayerParameters
+from ..mechanism import Mechanism
+from .end_effector import PlatformChoice, choose_platform
+from .screws import (
+    RANK_TOL,
+    ScrewSystem,
+    column_basis,
+    joint_twists,
+    screw_geometry,
+    spherical_twists,
+)
+from .singularity import SingularityMeasures, platform_jacobian, singularity_measures
+
+#: Largest loop / coupling error [m, rad] of a configuration accepted as closed.
+CLOSED_TOLERANCE = 1e-8
+#: Angular parts of a platform twist basis below this (rad/s per unit twist) count as
+#: zero when the free motions are labelled: a twist that rotates by less is reported as
+#: a translation. Far above round-off (1e-13 here) and far below any designed rotation.
+MOTION_TOL = 1e-6
+
+
+@dataclass(frozen=True)
+class FreeMotion:
+    """One free motion of the platform, as a screw in the world frame.
+
+    Attributes:
+        kind: ``rotation`` (pitch 0), ``screw`` (finite nonzero pitch) or
+            ``translation`` (infinite pitch).
+        axis: unit direction (world).
+        point: the axis point closest to the platform origin [m, world]; None for a
+            translation.
+        pitch: [m/rad]; ``math.inf`` for a translation.
+    """
+
+    kind: str
+    axis: np.ndarray
+    point: np.ndarray | None
+    pitch: float
+
+    def as_dict(self) -> dict[str, object]:
+        """JSON form; a translation has ``point`` and ``pitch`` null (infinite pitch)."""
+        return {
+            "kind": self.kind,
+            "axis": [float(x) for x in self.axis],
+            "point": None if self.point is None else [float(x) for x in self.point],
+            "pitch": None if math.isinf(self.pitch) else float(self.pitch),
+        }
+
+
+@dataclass(frozen=True)
+class GrublerCount:
+    """The Grübler-Kutzbach count of the mechanism and why it may differ from the rank.
+
+    Physical counts (free-flyer joints of the tree are virtual and not counted; each 3d
+    loop is a spherical joint, each 6d loop welds two bodies into one):
+
+    Attributes:
+        bodies: n, rigid bodies including the ground.
+        joints: g, physical joints.
+        freedoms: sum of the joints' freedoms f.
+        couplings: joint couplings (each removes one freedom).
+        spatial: 6 (n - g - 1) + sum f - couplings.
+        loop_orders: for each loop, the order lambda of the screw system spanned by the
+            twists of its joints at the configuration (6 for a spatial loop, 3 for a
+            planar one).
+        order_count: sum f - sum lambda - couplings, over the model's loops (the
+            Kutzbach count with each loop's own order; the tree's free-flyers included).
+        mobility: the Jacobian-rank mobility it is compared with.
+        reason: why the counts differ (empty when they agree).
+    """
+
+    bodies: int
+    joints: int
+    freedoms: int
+    couplings: int
+    spatial: int
+    loop_orders: tuple[int, ...]
+    order_count: int
+    mobility: int
+    reason: str
+
+    def as_dict(self) -> dict[str, object]:
+        return {
+            "count": self.spatial,
+            "bodies": self.bodies,
+            "joints": self.joints,
+            "freedoms": self.freedoms,
+            "couplings": self.couplings,
+            "loop_orders": list(self.loop_orders),
+            "order_count": self.order_count,
+            "reason": self.reason,
+        }
+
+
+@dataclass(frozen=True)
+class ParasiticMotion:
+    """Platform motion along directions that are not free.
+
+    Attributes:
+        translation: displacement of the platform origin since the reference
+            configuration, minus its part along the free translation directions there
+            [m, world].
+        rotation: rotation vector log3(R R_ref^T) minus its part along the free rotation
+            directions there [rad, world].
+        rate: largest speed of the platform origin across the free translations per
+            unit angular speed of a free rotation, at the configuration [m/rad].
+    """
+
+    translation: np.ndarray
+    rotation: np.ndarray
+    rate: float
+
+
+@dataclass(frozen=True, eq=False)
+class MobilityReport:
+    """The degree-of-freedom analysis of a mechanism at one closed configuration.
+
+    Attributes:
+        name: mechanism name.
+        q: the configuration analysed.
+        platform: the platform frame and the rule that chose it.
+        nv: velocity dimension of the kinematic tree.
+        constraint_rows: loop rows + coupling rows.
+        constraint_rank: rank of the constraint Jacobian.
+        redundant_constraints: rows - rank.
+        couplings: number of coupling rows.
+        mobility: nv - rank.
+        platform_dof: dimension of the platform's twist system.
+        motion_type: "<r>R<t>T" of the platform's twist system.
+        free_motions: a basis of the platform's twist system as screws.
+        platform_twists: that twist system (world frame, at the world origin).
+        motors: number of motors.
+        independent_motors: rank of the motors' rates over the admissible motions.
+        motor_locked_dof: platform DOF left with the motors held (0 when determined).
+        idle_motions: admissible motions moving neither the motors nor the platform.
+        actuation_ok: independent motors and motor_locked_dof == 0.
+        grubler: the Grübler-Kutzbach count.
+        singularity: forward, inverse and constraint measures.
+        parasitic: parasitic motion since the home configuration.
+    """
+
+    name: str
+    q: np.ndarray
+    platform: PlatformChoice
+    nv: int
+    constraint_rows: int
+    constraint_rank: int
+    redundant_constraints: int
+    couplings: int
+    mobility: int
+    platform_dof: int
+    motion_type: str
+    free_motions: tuple[FreeMotion, ...]
+    platform_twists: ScrewSystem
+    motors: int
+    independent_motors: int
+    motor_locked_dof: int
+    idle_motions: int
+    actuation_ok: bool
+    grubler: GrublerCount
+    singularity: SingularityMeasures
+    parasitic: ParasiticMotion
+
+    def as_dict(self) -> dict[str, object]:
+        """The JSON record of ``rsrkit dof --json`` (exactly these keys).
+
+        ``free_motions``: list of {kind, axis, point, pitch} (point and pitch null for a
+        translation); ``grubler``: {count (spatial), bodies, joints, freedoms, couplings,
+        loop_orders, order_count, reason}; ``sigma_min``: {constraint, forward, inverse}
+        (see rsrkit.singularity); ``singular``: the singular kinds, [] when regular.
+        """
+        return {
+            "nv": self.nv,
+            "constraint_rows": self.constraint_rows,
+            "constraint_rank": self.constraint_rank,
+            "redundant_constraints": self.redundant_constraints,
+            "couplings": self.couplings,
+            "mobility": self.mobility,
+            "platform_dof": self.platform_dof,
+            "motion_type": self.motion_type,
+            "free_motions": [m.as_dict() for m in self.free_motions],
+            "actuation_ok": self.actuation_ok,
+            "grubler": self.grubler.as_dict(),
+            "sigma_min": {k: _finite(v) for k, v in self.singularity.sigma_min.items()},
+            "singular": list(self.singularity.types),
+        }
+
+
+def _finite(x: float) -> float | None:
+    return float(x) if math.isfinite(x) else None
+
+
+# -- linear algebra ------------------------------------------------------------------
+def _rank(a: np.ndarray, tol: float = RANK_TOL) -> int:
+    if a.size == 0:
+        return 0
+    s = np.linalg.svd(a, compute_uv=False)
+    return int(np.count_nonzero(s > tol * max(1.0, float(s[0]))))
+
+
+def _null(a: np.ndarray, tol: float = RANK_TOL) -> np.ndarray:
+    """Orthonormal basis (columns) of the null space of a (m x n)."""
+    n = a.shape[1]
+    if a.shape[0] == 0:
+        return np.eye(n)
+    _, s, vt = np.linalg.svd(a, full_matrices=True)
+    r = int(np.count_nonzero(s > tol * max(1.0, float(s[0]) if s.size else 1.0)))
+    return vt[r:, :].T
+
+
+def _aligned_basis(span: np.ndarray, tol: float = RANK_TOL) -> np.ndarray:
+    """Orthonormal basis of the column space of a 3 x k matrix, its vectors taken one
+    by one as the normalised projection of the world axis projecting best (sign: along
+    that axis), so that a system containing x, y or z returns those axes."""
+    if span.shape[1] == 0:
+        return np.zeros((3, 0))
+    u, s, _ = np.linalg.svd(span, full_matrices=False)
+    q = u[:, : int(np.count_nonzero(s > tol * max(1.0, float(s[0]))))]
+    out: list[np.ndarray] = []
+    for _ in range(q.shape[1]):
+        best, best_norm = None, -1.0
+        for e in np.eye(3):
+            v = q @ (q.T @ e)
+            for u in out:
+                v = v - u * (u @ v)
+            n = float(np.linalg.norm(v))
+            if n > best_norm + 1e-12:
+                best, best_norm = v, n
+        out.append(best / best_norm)
+    return np.column_stack(out) if out else np.zeros((3, 0))
+
+
+# -- free motions ------------------------------------------------------------------------
+def free_motions(
+    system: ScrewSystem, reference: np.ndarray, tol: float = MOTION_TOL
+) -> tuple[tuple[FreeMotion, ...], str]:
+    """A deterministic screw basis of a twist system (world frame) and its motion type.
+
+    Args:
+        system: a twist system in the world frame (twists at the world origin).
+        reference: the point [m, world] the returned axis points are closest to.
+        tol: relative tolerance on the angular parts (:data:`MOTION_TOL`).
+
+    Returns:
+        (free motions, motion type "<r>R<t>T"): first the r rotations (or screws) about
+        axes along an orthonormal basis of the angular parts, then the t translations.
+        Adding a translation of the system to a twist keeps it in the system, so each
+        rotation is taken with the smallest pitch the translations allow (zero when
+        they have a component along its axis), and among those the axis closest to
+        ``reference``.
+    """
+    if system.kind != "twist":
+        raise ParameterError(f"free motions are twists, got a {system.kind} system")
+    c = np.asarray(reference, dtype=float)
+    # Twists at the reference point (velocity of c; world axes).
+    at_c = system.basis().transformed(pin.SE3(np.eye(3), c).inverse(), "at reference")
+    P = at_c.matrix
+    k = P.shape[1]
+    W = P[3:6, :]
+    r = _rank(W, tol)
+    trans = P @ _null(W, tol) if k else np.zeros((6, 0))
+    T = _aligned_basis(trans[0:3, :])
+    motions: list[FreeMotion] = []
+    for w in _aligned_basis(W, tol).T:
+        y = np.linalg.lstsq(W, w, rcond=None)[0]
+        twist = P @ y
+        v = _least_pitch(twist[0:3], w, T)
+        g = screw_geometry(np.concatenate([v, twist[3:6]]), "twist")
+        kind = "rotation" if g.pitch == 0.0 else "screw"
+        motions.append(FreeMotion(kind, g.direction, c + g.point, g.pitch))
+    for d in T.T:
+        motions.append(FreeMotion("translation", d, None, math.inf))
+    return tuple(motions), f"{r}R{k - r}T"
+
+
+def _least_pitch(v0: np.ndarray, w: np.ndarray, T: np.ndarray) -> np.ndarray:
+    """v = v0 + T a of least |w.v| (zero if T allows), then of least norm (T orthonormal)."""
+    if T.shape[1] == 0:
+        return v0
+    a = -T.T @ v0
+    g = T.T @ w
+    if float(g @ g) > MOTION_TOL**2:
+        a = a + g * (-float(w @ v0) - float(g @ a)) / float(g @ g)
+    return v0 + T @ a
+
+
+# -- the analysis --------------------------------------------------------------------
+def _check_closed(mech: Mechanism, q: np.ndarray | None) -> np.ndarray:
+    if q is None:
+        return mech.q_home.copy()
+    q = mech.check_configuration(q)
+    err = mech.loop_residual(q)
+    if not err <= CLOSED_TOLERANCE:
+        raise ParameterError(
+            f"q is not a closed configuration of {mech.name}: loop/coupling error {err:.3g} "
+            f"> {CLOSED_TOLERANCE:g}; close it first (mech.forward_kinematics(beta))"
+        )
+    return q
+
+
+def platform_twist_system(
+    mech: Mechanism, q: np.ndarray, platform: str | None = None, tol: float = RANK_TOL
+) -> ScrewSystem:
+    """The platform's instantaneous twist system at closed q: J_e(world) null(J)."""
+    q = _check_closed(mech, q)
+    choice = choose_platform(mech, platform)
+    N = _null(mech.solver.constraint_jacobian(q), tol)
+    Je = platform_jacobian(mech, q, choice.frame_id, pin.WORLD)
+    return ScrewSystem(column_basis(Je @ N, tol), "twist", "world")
+
+
+def _loop_path(model: pin.Model, a: int, b: int) -> list[int]:
+    """Tree joints on the path between joints a and b (excluding their common part)."""
+    sa, sb = set(model.supports[a]), set(model.supports[b])
+    return sorted(j for j in sa ^ sb if j != 0)
+
+
+def grubler_count(mech: Mechanism, q: np.ndarray, mobility: int) -> GrublerCount:
+    """The Grübler-Kutzbach count (spatial and with per-loop orders) beside ``mobility``."""
+    model = mech.model
+    free_flyers = [
+        j for j in range(1, model.njoints) if model.joints[j].shortname() == "JointModelFreeFlyer"
+    ]
+    n3 = sum(1 for c in mech.closures if c.type == "3d")
+    n6 = sum(1 for c in mech.closures if c.type == "6d")
+    ncpl = len(mech.couplings)
+    bodies = model.njoints - n6
+    joints = model.njoints - 1 - len(free_flyers) + n3
+    freedoms = model.nv - 6 * len(free_flyers) + 3 * n3
+    spatial = 6 * (bodies - joints - 1) + freedoms - ncpl
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, q)
+    orders = []
+    for c in mech.closures:
+        path = _loop_path(model, c.joint_a, c.joint_b)
+        twists = joint_twists(model, data, q, path)
+        if c.type == "3d":
+            twists = twists.union(
+                spherical_twists((data.oMi[c.joint_a] * c.placement_a).translation)
+            )
+        orders.append(twists.rank())
+    order_count = model.nv + 3 * n3 - sum(orders) - ncpl
+    reason = ""
+    if spatial != mobility:
+        rows = mech.loop_rows + ncpl
+        rank = model.nv - mobility
+        parts = [
+            f"the rank count is {mobility} = nv {model.nv} - rank {rank}, Grübler's {spatial} "
+            f"assumes all {rows} constraint rows independent, but {rows - rank} of them "
+            "depend on the others"
+        ]
+        low = [k + 1 for k, lam in enumerate(orders) if lam < 6]
+        if low:
+            parts.append(
+                f"loops {low} move in screw systems of order {[orders[k - 1] for k in low]} "
+                f"(planar or spherical): counted with each loop's order, sum f - sum lambda "
+                f"= {order_count}" + (" agrees" if order_count == mobility else "")
+            )
+        if order_count != mobility:
+            parts.append("the rest is a special (singular or overconstrained) geometry")
+        reason = "; ".join(parts)
+    return GrublerCount(
+        bodies, joints, freedoms, ncpl, spatial, tuple(orders), order_count, mobility, reason
+    )
+
+
+def parasitic_motion(
+    mech: Mechanism,
+    q: np.ndarray,
+    reference_q: np.ndarray | None = None,
+    platform: str | None = None,
+) -> ParasiticMotion:
+    """Displacement along non-free directions since ``reference_q`` (default home)."""
+    q = _check_closed(mech, q)
+    ref = _check_closed(mech, reference_q)
+    choice = choose_platform(mech, platform)
+    data = mech.model.createData()
+    poses = []
+    for x in (ref, q):
+        pin.framesForwardKinematics(mech.model, data, x)
+        poses.append(data.oMf[choice.frame_id].copy())
+    ref_pose, pose = poses
+    motions, _ = free_motions(platform_twist_system(mech, ref, platform), ref_pose.translation)
+    rot = np.column_stack([m.axis for m in motions if m.kind != "translation"] or [np.zeros(3)])
+    tra = np.column_stack([m.axis for m in motions if m.kind == "translation"] or [np.zeros(3)])
+    dp = pose.translation - ref_pose.translation
+    rho = pin.log3(pose.rotation @ ref_pose.rotation.T)
+    here, _ = free_motions(platform_twist_system(mech, q, platform), pose.translation)
+    t_here = [m.axis for m in here if m.kind == "translation"]
+    T = np.column_stack(t_here) if t_here else np.zeros((3, 0))
+    rate = 0.0
+    for m in here:
+        if m.kind == "translation":
+            continue
+        v = pin.SE3(np.eye(3), m.point - pose.translation).act(pin.Motion(m.pitch * m.axis, m.axis))
+        lin = v.linear - T @ (T.T @ v.linear)
+        rate = max(rate, float(np.linalg.norm(lin)))
+    rate = 0.0 if rate <= RANK_TOL * max(1.0, float(np.linalg.norm(pose.translation))) else rate
+    return ParasiticMotion(
+        translation=dp - tra @ (tra.T @ dp),
+        rotation=rho - rot @ (rot.T @ rho),
+        rate=rate,
+    )
+
+
+def mobility(
+    mech: Mechanism,
+    q: np.ndarray | None = None,
+    platform: str | None = None,
+    tol: float = RANK_TOL,
+) -> MobilityReport:
+    """The DOF analysis of ``mech`` at the closed configuration q (default: home).
+
+    Args:
+        mech: any loaded mechanism (rsrkit stacks or URDF + YAML folders).
+        q: a closed configuration (nq); ``mech.forward_kinematics(beta).q`` gives one.
+        platform: frame whose motion is "the platform's" (default: see
+            :mod:`rsrkit.end_effector`).
+        tol: relative singular-value tolerance of every rank.
+    """
+    q = _check_closed(mech, q)
+    model = mech.model
+    choice = choose_platform(mech, platform)
+    J = mech.solver.constraint_jacobian(q)
+    rows = J.shape[0]
+    rank = _rank(J, tol)
+    N = _null(J, tol)
+    mob = N.shape[1]
+    Je = platform_jacobian(mech, q, choice.frame_id, pin.WORLD)
+    platform_twists = ScrewSystem(column_basis(Je @ N, tol), "twist", "world")
+    Sm = N[mech.motor_v, :]
+    independent = _rank(Sm, tol)
+    locked = N @ _null(Sm, tol) if Sm.size else N
+    locked_dof = _rank(Je @ locked, tol)
+    idle = _null(np.vstack([Sm, Je @ N]), tol).shape[1] if mob else 0
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, q)
+    centre = data.oMf[choice.frame_id].translation
+    motions, kind = free_motions(platform_twists, centre)
+    return MobilityReport(
+        name=mech.name,
+        q=q,
+        platform=choice,
+        nv=model.nv,
+        constraint_rows=rows,
+        constraint_rank=rank,
+        redundant_constraints=rows - rank,
+        couplings=len(mech.couplings),
+        mobility=mob,
+        platform_dof=platform_twists.size,
+        motion_type=kind,
+        free_motions=motions,
+        platform_twists=platform_twists,
+        motors=len(mech.actuation.motors),
+        independent_motors=independent,
+        motor_locked_dof=locked_dof,
+        idle_motions=idle,
+        actuation_ok=independent == len(mech.actuation.motors) and locked_dof == 0,
+        grubler=grubler_count(mech, q, mob),
+        singularity=singularity_measures(mech, q, platform),
+        parasitic=parasitic_motion(mech, q, None, platform),
+    )
+
+
+# -- text ------------------------------------------------------------------------------
+def _vec(x: np.ndarray, digits: int = 4) -> str:
+    return "(" + ", ".join(f"{v:+.{digits}f}" for v in x) + ")"
+
+
+def format_report(report: MobilityReport) -> str:
+    """The report as a few lines of text (lengths in mm, angles in rad)."""
+    r = report
+    lines = [
+        f"{r.name}: platform {r.platform.name!r} ({r.platform.rule})",
+        f"  nv {r.nv}, constraint rows {r.constraint_rows} ({r.couplings} coupling), rank "
+        f"{r.constraint_rank}, redundant {r.redundant_constraints}",
+        f"  mobility {r.mobility}, platform DOF {r.platform_dof} ({r.motion_type}), motors "
+        f"{r.motors} (independent {r.independent_motors}), idle motions {r.idle_motions}",
+        f"  actuation {'ok' if r.actuation_ok else 'NOT ok'}: with the motors held the "
+        f"platform keeps {r.motor_locked_dof} DOF",
+    ]
+    for m in r.free_motions:
+        if m.kind == "translation":
+            lines.append(f"    translation along {_vec(m.axis)}")
+        else:
+            pitch = "" if m.kind == "rotation" else f", pitch {m.pitch * 1e3:.4g} mm/rad"
+            lines.append(
+                f"    {m.kind} about {_vec(m.axis)} through {_vec(m.point * 1e3, 3)} mm{pitch}"
+            )
+    g = r.grubler
+    lines.append(
+        f"  Grübler-Kutzbach: 6 (n - g - 1) + sum f - couplings = 6 ({g.bodies} - {g.joints} - "
+        f"1) + {g.freedoms} - {g.couplings} = {g.spatial}" + (" (agrees)" if not g.reason else "")
+    )
+    if g.reason:
+        lines.append(f"    differs: {g.reason}")
+    s = r.singularity
+    lines.append(
+        "  sigma_min: "
+        + ", ".join(f"{k} {s[k].sigma_min:.3g} (cond {s[k].condition:.3g})" for k in s.sigma_min)
+        + (f"; SINGULAR: {', '.join(s.types)}" if s.types else "; regular")
+    )
+    p = r.parasitic
+    lines.append(
+        f"  parasitic since home: translation {np.linalg.norm(p.translation) * 1e3:.4g} mm, "
+        f"rotation {np.linalg.norm(p.rotation):.3g} rad; rate {p.rate * 1e3:.4g} mm/rad"
+    )
+    return "\n".join(lines)
+
+
+@dataclass(frozen=True)
+class StackDof:
+    """Mobility and top-platform DOF of an N-layer stack at its home configuration."""
+
+    layers: int
+    coupled: bool
+    mobility: int
+    platform_dof: int
+    motion_type: str
+    grubler: int
+
+
+def dof_by_layers(
+    params: LayerParameters, layers: Sequence[int] = (1, 2, 3, 4)
+) -> tuple[StackDof, ...]:
+    """:func:`mobility` of coupled and uncoupled stacks of each height, at home."""
+    from ...rsr.registry import build
+
+    out = []
+    for n in layers:
+        for coupled in (True, False) if n > 1 else (True,):
+            report = mobility(build(params, layers=n, coupled=coupled))
+            out.append(
+                StackDof(
+                    n,
+                    coupled,
+                    report.mobility,
+                    report.platform_dof,
+                    report.motion_type,
+                    report.grubler.spatial,
+                )
+            )
+    return tuple(out)
+
+
+def format_dof_by_layers(rows: Sequence[StackDof]) -> str:
+    """One line per stack: layers, coupling, mobility, platform DOF, motion type."""
+    lines = ["layers  coupling    mobility  platform DOF  motion  Grubler"]
+    for r in rows:
+        kind = "coupled" if r.coupled else "uncoupled"
+        lines.append(
+            f"{r.layers:6d}  {kind:10s}  {r.mobility:8d}  {r.platform_dof:12d}  "
+            f"{r.motion_type:6s}  {r.grubler:7d}"
+        )
+    return "\n".join(lines)

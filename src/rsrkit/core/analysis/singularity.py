@@ -1,0 +1,429 @@
+"""Singularity measures of a closed-loop mechanism, and scans that locate singular sets.
+
+Split the constraint Jacobian (loop rows and coupling rows, ``LoopSolver.
+constraint_jacobian``) by columns into the motors and the passive joints,
+J = [J_passive, J_motor], so that at a closed configuration J_passive dq_passive +
+J_motor dq_motor = 0 and, as in Gepetto's toolbox-parallel-robots,
+dq_passive / dq_motor = -pinv(J_passive) J_motor (``kinematics.closed_loop_tangent``).
+With J_e the platform Jacobian (twist of the platform frame: velocity of its origin and
+angular velocity, world axes, ``pin.LOCAL_WORLD_ALIGNED``), the forward velocity map is
+F = J_e dq/dq_motor (6 x motors). Three measures follow, each the r-th singular value
+sigma_r (r = the matrix's generic rank) and the condition number sigma_1 / sigma_r:
+
+- ``constraint``: J itself. Its rank drops where the loop constraints become
+  dependent (a constraint singularity: the mechanism gains a motion, e.g. the three
+  constraint forces of a 3-RSR layer become concurrent when the knees meet on the axis).
+- ``forward`` (type II, Gosselin-Angeles): J_passive, restricted to the passive motions
+  that move something (idle motions such as the spin of a rod between two spherical
+  joints, which move neither the motors nor the platform, are removed first). Its rank
+  drops where the motors, held still, no longer hold the platform: pinv(J_passive) and F
+  blow up, the forward kinematics branches.
+- ``inverse`` (type I): F. Its rank drops where some motor motion leaves the platform
+  still (a leg fully stretched or folded): the inverse velocity map F^+ blows up.
+
+The generic rank r of each matrix is the largest rank seen at the home configuration and
+at a few closed configurations with slightly moved motors (:func:`generic_ranks`): the
+rank is lower semicontinuous, so its maximum over nearby generic samples is its value
+almost everywhere. The same samples give each matrix's scale (its largest sigma_1). A
+measure is called singular when sigma_r / scale falls below :data:`SINGULAR_RATIO`; the
+scale is fixed per mechanism because sigma_1 itself may vanish at a singularity (with
+the three legs of a 3-RSR stretched at once, F is zero). The values mix metres and
+radians (twists at a point, joint velocities of revolutes and free-flyers): compare them
+along a scan of one mechanism, not across mechanisms.
+"""
+
+from __future__ import annotations
+
+import math
+import weakref
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from ...errors import ParameterError
+from ..mechanism import Mechanism
+from ..solve.forward import closed_loop_tangent
+from .end_effector import choose_platform
+from .screws import RANK_TOL
+
+#: sigma_r / scale below this: singular.
+SINGULAR_RATIO = 1e-6
+#: Motor perturbation [rad or m] of the samples that fix the generic ranks.
+GENERIC_STEP = 0.05
+KINDS = ("constraint", "forward", "inverse")
+
+
+@dataclass(frozen=True)
+class JacobianMeasure:
+    """Singular values of one Jacobian and its distance to rank deficiency.
+
+    Attributes:
+        kind: ``constraint``, ``forward`` or ``inverse`` (see the module doc).
+        singular_values: all singular values, largest first.
+        expected_rank: the generic rank r of this Jacobian for this mechanism.
+        scale: the generic sigma_1 of this Jacobian for this mechanism.
+    """
+
+    kind: str
+    singular_values: np.ndarray
+    expected_rank: int
+    scale: float
+
+    @property
+    def sigma_min(self) -> float:
+        """sigma_r, the r-th singular value (0 if the matrix has fewer)."""
+        r = self.expected_rank
+        if r == 0:
+            return math.inf
+        return float(self.singular_values[r - 1]) if self.singular_values.size >= r else 0.0
+
+    @property
+    def sigma_max(self) -> float:
+        return float(self.singular_values[0]) if self.singular_values.size else 0.0
+
+    @property
+    def ratio(self) -> float:
+        """sigma_r / scale (1 when r = 0): 0 at a singularity, of order 1 far from one."""
+        if self.expected_rank == 0:
+            return 1.0
+        return self.sigma_min / self.scale if self.scale > 0.0 else 0.0
+
+    @property
+    def condition(self) -> float:
+        """sigma_1 / sigma_r (inf at a singularity)."""
+        return self.sigma_max / self.sigma_min if self.sigma_min > 0.0 else math.inf
+
+    @property
+    def singular(self) -> bool:
+        return self.ratio < SINGULAR_RATIO
+
+
+@dataclass(frozen=True)
+class SingularityMeasures:
+    """The three measures at one configuration."""
+
+    constraint: JacobianMeasure
+    forward: JacobianMeasure
+    inverse: JacobianMeasure
+
+    def __getitem__(self, kind: str) -> JacobianMeasure:
+        if kind not in KINDS:
+            raise ParameterError(f"singularity kind {kind!r} is not one of {', '.join(KINDS)}")
+        return getattr(self, kind)
+
+    @property
+    def types(self) -> tuple[str, ...]:
+        """The kinds that are singular here (empty when the configuration is regular)."""
+        return tuple(k for k in KINDS if self[k].singular)
+
+    @property
+    def sigma_min(self) -> dict[str, float]:
+        return {k: self[k].sigma_min for k in KINDS}
+
+
+@dataclass(frozen=True)
+class GenericRanks:
+    """Generic ranks and scales (largest sigma_1) of the constraint, passive (non-idle)
+    and forward-map Jacobians of one mechanism and platform."""
+
+    constraint: int
+    forward: int
+    inverse: int
+    scales: tuple[float, float, float]
+
+    def measure(self, kind: str, singular_values: np.ndarray) -> JacobianMeasure:
+        k = KINDS.index(kind)
+        return JacobianMeasure(kind, singular_values, getattr(self, kind), self.scales[k])
+
+
+# -- the Jacobians ---------------------------------------------------------------------
+def platform_jacobian(
+    mech: Mechanism,
+    q: np.ndarray,
+    frame_id: int,
+    reference: pin.ReferenceFrame = pin.LOCAL_WORLD_ALIGNED,
+) -> np.ndarray:
+    """6 x nv Jacobian of the platform frame's twist ([v; w]) in the given reference."""
+    model, data = mech.model, mech.model.createData()
+    pin.computeJointJacobians(model, data, np.asarray(q, dtype=float))
+    pin.updateFramePlacements(model, data)
+    return pin.getFrameJacobian(model, data, frame_id, reference)
+
+
+def closed_loop_jacobian(mech: Mechanism, q: np.ndarray) -> np.ndarray:
+    """dq/dq_motor (nv x motors): dq_passive = -pinv(J_passive) J_motor dq_motor."""
+    return closed_loop_tangent(mech, mech.solver.constraint_jacobian(np.asarray(q, dtype=float)))
+
+
+def forward_jacobian(mech: Mechanism, q: np.ndarray, platform: str | None = None) -> np.ndarray:
+    """F (6 x motors): the platform twist [v of its origin; w] (world axes) per motor rate."""
+    choice = choose_platform(mech, platform)
+    return platform_jacobian(mech, q, choice.frame_id) @ closed_loop_jacobian(mech, q)
+
+
+def _singular_values(a: np.ndarray) -> np.ndarray:
+    if a.size == 0:
+        return np.zeros(0)
+    return np.linalg.svd(a, compute_uv=False)
+
+
+def _non_idle_passive(mech: Mechanism, J: np.ndarray, Je: np.ndarray) -> np.ndarray:
+    """J_passive restricted to the complement of the idle passive motions (those that
+    keep every loop closed and the platform still with the motors held)."""
+    passive = mech.passive_v
+    stacked = np.vstack([J[:, passive], Je[:, passive]])
+    _, s, vt = np.linalg.svd(stacked, full_matrices=True)
+    r = int(np.count_nonzero(s > RANK_TOL * max(1.0, float(s[0]) if s.size else 1.0)))
+    return J[:, passive] @ vt[:r, :].T
+
+
+def _raw(mech: Mechanism, q: np.ndarray, frame_id: int) -> dict[str, np.ndarray]:
+    J = mech.solver.constraint_jacobian(q)
+    Je = platform_jacobian(mech, q, frame_id)
+    F = Je @ closed_loop_tangent(mech, J)
+    return {
+        "constraint": _singular_values(J),
+        "forward": _singular_values(_non_idle_passive(mech, J, Je)),
+        "inverse": _singular_values(F),
+    }
+
+
+def _rank(s: np.ndarray) -> int:
+    if s.size == 0:
+        return 0
+    return int(np.count_nonzero(s > RANK_TOL * max(1.0, float(s[0]))))
+
+
+_GENERIC: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def generic_ranks(mech: Mechanism, platform: str | None = None) -> GenericRanks:
+    """The generic ranks of the three Jacobians (max over home and 3 nearby samples).
+
+    Cached per mechanism and platform frame.
+    """
+    choice = choose_platform(mech, platform)
+    cache = _GENERIC.setdefault(mech, {})
+    if choice.frame_id in cache:
+        return cache[choice.frame_id]
+    rng = np.random.default_rng(20260101)
+    lo = mech.model.lowerPositionLimit[mech.motor_q]
+    hi = mech.model.upperPositionLimit[mech.motor_q]
+    home = mech.q_home[mech.motor_q]
+    samples = [mech.q_home]
+    for _ in range(3):
+        motors = np.clip(home + rng.uniform(-GENERIC_STEP, GENERIC_STEP, home.size), lo, hi)
+        fk = mech.forward_kinematics(
+            motors, q0=mech.q_home, check_singularity=False, raise_on_failure=False
+        )
+        if fk.converged:
+            samples.append(fk.q)
+    best = {k: 0 for k in KINDS}
+    scale = {k: 0.0 for k in KINDS}
+    for q in samples:
+        for k, s in _raw(mech, q, choice.frame_id).items():
+            best[k] = max(best[k], _rank(s))
+            scale[k] = max(scale[k], float(s[0]) if s.size else 0.0)
+    ranks = GenericRanks(**best, scales=tuple(scale[k] for k in KINDS))
+    cache[choice.frame_id] = ranks
+    return ranks
+
+
+def singularity_measures(
+    mech: Mechanism,
+    q: np.ndarray,
+    platform: str | None = None,
+    expected: GenericRanks | None = None,
+) -> SingularityMeasures:
+    """The constraint, forward (type II) and inverse (type I) measures at closed q."""
+    q = mech.check_configuration(q)
+    choice = choose_platform(mech, platform)
+    expected = expected or generic_ranks(mech, platform)
+    raw = _raw(mech, q, choice.frame_id)
+    return SingularityMeasures(**{k: expected.measure(k, raw[k]) for k in KINDS})
+
+
+# -- scans -----------------------------------------------------------------------------
+@dataclass(frozen=True)
+class ScanPoint:
+    """One closed configuration of a scan.
+
+    Attributes:
+        inputs: motor values [rad or m].
+        q: the configuration reached.
+        converged: the loops closed to tolerance (measures are NaN-free only then).
+        measures: the singularity measures, None when the closure failed.
+        determinant: det(J_passive) when J_passive is square, else None (its sign
+            flips across a type II singularity).
+    """
+
+    inputs: np.ndarray
+    q: np.ndarray
+    converged: bool
+    measures: SingularityMeasures | None
+    determinant: float | None
+
+
+@dataclass(frozen=True)
+class SingularPoint:
+    """A local minimum of a measure along a scan, below the threshold.
+
+    Attributes:
+        index: position in the scan (grid index tuple for grid scans).
+        inputs: motor values there [rad or m].
+        kind: ``constraint``, ``forward`` or ``inverse``.
+        ratio: sigma_r / scale there.
+    """
+
+    index: int | tuple[int, ...]
+    inputs: np.ndarray
+    kind: str
+    ratio: float
+
+
+def _point(mech, motors, q0, frame_id, expected) -> ScanPoint:
+    fk = mech.forward_kinematics(motors, q0=q0, check_singularity=False, raise_on_failure=False)
+    if not fk.converged:
+        return ScanPoint(np.asarray(motors, float), fk.q, False, None, None)
+    raw = _raw(mech, fk.q, frame_id)
+    measures = SingularityMeasures(**{k: expected.measure(k, raw[k]) for k in KINDS})
+    Jp = mech.solver.constraint_jacobian(fk.q)[:, mech.passive_v]
+    det = float(np.linalg.det(Jp)) if Jp.shape[0] == Jp.shape[1] else None
+    return ScanPoint(np.asarray(motors, float), fk.q, True, measures, det)
+
+
+@dataclass(frozen=True)
+class PathScan:
+    """Measures along a path of motor inputs (closed by continuation)."""
+
+    points: tuple[ScanPoint, ...]
+
+    def ratios(self, kind: str) -> np.ndarray:
+        """sigma_r / scale of ``kind`` at every point (NaN where the closure failed)."""
+        return np.array([p.measures[kind].ratio if p.measures else np.nan for p in self.points])
+
+    def determinants(self) -> np.ndarray:
+        """det(J_passive) along the path (NaN where not square or not closed)."""
+        return np.array([np.nan if p.determinant is None else p.determinant for p in self.points])
+
+    def singular_points(self, threshold: float = 1e-2) -> tuple[SingularPoint, ...]:
+        """Interior local minima of every measure with a ratio below ``threshold``, and
+        every point that is singular outright (ratio < SINGULAR_RATIO)."""
+        out = []
+        for kind in KINDS:
+            r = self.ratios(kind)
+            for i in range(r.size):
+                if not np.isfinite(r[i]):
+                    continue
+                interior = 0 < i < r.size - 1
+                minimum = interior and r[i] <= r[i - 1] and r[i] <= r[i + 1]
+                if (minimum and r[i] < threshold) or r[i] < SINGULAR_RATIO:
+                    out.append(SingularPoint(i, self.points[i].inputs, kind, float(r[i])))
+        return tuple(sorted(out, key=lambda p: (p.index, p.kind)))
+
+
+def scan_path(
+    mech: Mechanism, path: np.ndarray, platform: str | None = None, q0: np.ndarray | None = None
+) -> PathScan:
+    """Close the loops at every row of ``path`` (k x motors [rad or m]), each solve started
+    from the previous configuration, and measure the three Jacobians there."""
+    path = np.asarray(path, dtype=float)
+    n = len(mech.actuation.motors)
+    if path.ndim != 2 or path.shape[1] != n:
+        raise ParameterError(
+            f"a path for {mech.name} is a k x {n} array of motor values, got shape {path.shape}"
+        )
+    choice = choose_platform(mech, platform)
+    expected = generic_ranks(mech, platform)
+    q = mech.q_home if q0 is None else np.asarray(q0, dtype=float)
+    points = []
+    for motors in path:
+        p = _point(mech, motors, q, choice.frame_id, expected)
+        points.append(p)
+        if p.converged:
+            q = p.q
+    return PathScan(tuple(points))
+
+
+@dataclass(frozen=True)
+class GridScan:
+    """Measures over a grid of two motor inputs, the other motors held.
+
+    Attributes:
+        motors: the two motor positions (indices into ``actuation.motors``) varied.
+        axes: the two value arrays [rad or m].
+        points: grid points, row-major (``points[i][j]`` at axes[0][i], axes[1][j]).
+    """
+
+    motors: tuple[int, int]
+    axes: tuple[np.ndarray, np.ndarray]
+    points: tuple[tuple[ScanPoint, ...], ...]
+
+    def ratios(self, kind: str) -> np.ndarray:
+        """sigma_r / scale of ``kind`` on the grid (NaN where the closure failed)."""
+        return np.array(
+            [[p.measures[kind].ratio if p.measures else np.nan for p in row] for row in self.points]
+        )
+
+    def determinants(self) -> np.ndarray:
+        return np.array(
+            [
+                [np.nan if p.determinant is None else p.determinant for p in row]
+                for row in self.points
+            ]
+        )
+
+    def sign_changes(self) -> list[tuple[tuple[int, int], tuple[int, int]]]:
+        """Neighbouring grid points between which det(J_passive) changes sign: a type II
+        singular curve passes between them."""
+        d = self.determinants()
+        out = []
+        for i in range(d.shape[0]):
+            for j in range(d.shape[1]):
+                for di, dj in ((1, 0), (0, 1)):
+                    a, b = i + di, j + dj
+                    if a < d.shape[0] and b < d.shape[1] and d[i, j] * d[a, b] < 0.0:
+                        out.append(((i, j), (a, b)))
+        return out
+
+
+def scan_inputs(
+    mech: Mechanism,
+    motors: tuple[int, int],
+    axes: tuple[Sequence[float], Sequence[float]],
+    base: Sequence[float] | None = None,
+    platform: str | None = None,
+) -> GridScan:
+    """Measures over the grid axes[0] x axes[1] of two motors, the others at ``base``
+    (default: their home values). Rows are swept back and forth so that each solve starts
+    from a neighbour."""
+    n = len(mech.actuation.motors)
+    if len(motors) != 2 or len(set(motors)) != 2 or not all(0 <= m < n for m in motors):
+        raise ParameterError(f"motors must be two distinct indices in 0..{n - 1}, got {motors!r}")
+    a0 = np.asarray(axes[0], dtype=float)
+    a1 = np.asarray(axes[1], dtype=float)
+    values = mech.q_home[mech.motor_q].copy() if base is None else np.asarray(base, float).copy()
+    if values.shape != (n,):
+        raise ParameterError(f"base must hold {n} motor values, got {np.shape(base)}")
+    choice = choose_platform(mech, platform)
+    expected = generic_ranks(mech, platform)
+    q = mech.q_home
+    rows: list[list[ScanPoint | None]] = []
+    for i, x in enumerate(a0):
+        row: list[ScanPoint | None] = [None] * a1.size
+        order = range(a1.size) if i % 2 == 0 else range(a1.size - 1, -1, -1)
+        for j in order:
+            m = values.copy()
+            m[motors[0]], m[motors[1]] = x, a1[j]
+            p = _point(mech, m, q, choice.frame_id, expected)
+            row[j] = p
+            if p.converged:
+                q = p.q
+        rows.append(row)
+    return GridScan(
+        (int(motors[0]), int(motors[1])),
+        (a0, a1),
+        tuple(tuple(r) for r in rows),  # type: ignore[arg-type]
+    )

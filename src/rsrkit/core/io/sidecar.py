@@ -1,0 +1,169 @@
+"""The loop sidecar: ``robot.yaml`` beside ``robot.urdf``.
+
+The format is the "extended URDF" of Gepetto's example-parallel-robots (Batto, De
+Matteis, Mansard, 2025), so their loader and ours read the same folder:
+
+    closed_loop: [[frameA, frameB], ...]   # frames brought together by each loop
+    type: ['3d', ...]                      # 3d: point coincidence, 6d: frames coincide
+    name_mot: [joint, ...]                 # actuated joints
+
+rsrkit adds one key of its own, ``rsrkit``, holding the design (layer parameters,
+number of layers, coupling) and the designed home configuration; other tools ignore it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+from ...errors import ModelFormatError
+
+#: Loop types and the constraint each one means.
+LOOP_TYPES = ("3d", "6d")
+
+
+@dataclass(frozen=True)
+class LoopSidecar:
+    """Contents of a robot.yaml.
+
+    Attributes:
+        closed_loop: pairs (frame A, frame B) of frame names, one per loop.
+        types: "3d" or "6d" per loop (lower case).
+        motors: names of the actuated joints (``name_mot``).
+        design: rsrkit's design record (``rsrkit.design``), None for other robots.
+        home: designed home configuration, joint name -> value [rad or m]; None when
+            the file does not give one.
+    """
+
+    closed_loop: tuple[tuple[str, str], ...]
+    types: tuple[str, ...]
+    motors: tuple[str, ...]
+    design: dict | None = None
+    home: dict[str, float] | None = field(default=None)
+
+    def to_yaml(self) -> str:
+        """The YAML text, deterministic (same sidecar, same bytes)."""
+        lines = [
+            "closed_loop: " + _flow([list(p) for p in self.closed_loop]),
+            "type: " + _flow(list(self.types)),
+            "name_mot: " + _flow(list(self.motors)),
+        ]
+        text = "\n".join(lines) + "\n"
+        extra = {}
+        if self.design is not None:
+            extra["design"] = self.design
+        if self.home is not None:
+            extra["home"] = {k: float(v) for k, v in self.home.items()}
+        if extra:
+            text += yaml.safe_dump({"rsrkit": extra}, sort_keys=False, default_flow_style=False)
+        return text
+
+
+def _yaml_problem(exc: yaml.YAMLError) -> str:
+    """PyYAML's error in one line: the problem, where it is, and what it was parsing."""
+    problem = getattr(exc, "problem", None)
+    mark = getattr(exc, "problem_mark", None)
+    if problem is None or mark is None:
+        return " ".join(str(exc).split())
+    text = f"{problem} at line {mark.line + 1}, column {mark.column + 1}"
+    context = getattr(exc, "context", None)
+    return f"{text} ({context})" if context else text
+
+
+def _flow(value: list) -> str:
+    return yaml.safe_dump(value, default_flow_style=True, width=10**6).strip()
+
+
+def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
+    """Parse robot.yaml text; ``source`` names the file in error messages."""
+    try:
+        content = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        raise ModelFormatError(f"{source}: not valid YAML: {_yaml_problem(exc)}") from None
+    if content is None:
+        raise ModelFormatError(f"{source}: empty file; expected keys closed_loop, type, name_mot")
+    if not isinstance(content, dict):
+        raise ModelFormatError(
+            f"{source}: expected a mapping with keys closed_loop, type, name_mot, got "
+            f"{type(content).__name__}"
+        )
+    loops_raw = content.get("closed_loop", [])
+    if loops_raw is None:
+        loops_raw = []
+    if not isinstance(loops_raw, list):
+        raise ModelFormatError(f"{source}: closed_loop must be a list of [frameA, frameB] pairs")
+    loops: list[tuple[str, str]] = []
+    for k, pair in enumerate(loops_raw):
+        if (
+            not isinstance(pair, list)
+            or len(pair) != 2
+            or not all(isinstance(n, str) and n for n in pair)
+        ):
+            raise ModelFormatError(
+                f"{source}: closed_loop[{k}] = {pair!r} must be a pair of frame names"
+            )
+        if pair[0] == pair[1]:
+            raise ModelFormatError(f"{source}: closed_loop[{k}] joins frame {pair[0]!r} to itself")
+        loops.append((pair[0], pair[1]))
+    types_raw = content.get("type")
+    if types_raw is None:
+        types_raw = ["6d"] * len(loops)  # the format's default
+    if not isinstance(types_raw, list):
+        raise ModelFormatError(f"{source}: type must be a list, one of {LOOP_TYPES} per loop")
+    if len(types_raw) != len(loops):
+        raise ModelFormatError(
+            f"{source}: {len(loops)} loop(s) in closed_loop but {len(types_raw)} in type; "
+            "give one type per loop"
+        )
+    types = []
+    for k, t in enumerate(types_raw):
+        low = str(t).lower()
+        if low not in LOOP_TYPES:
+            raise ModelFormatError(
+                f"{source}: type[{k}] = {t!r} is not a loop type; valid: {', '.join(LOOP_TYPES)}"
+            )
+        types.append(low)
+    motors_raw = content.get("name_mot", [])
+    if motors_raw is None:
+        motors_raw = []
+    if not isinstance(motors_raw, list) or not all(isinstance(m, str) for m in motors_raw):
+        raise ModelFormatError(f"{source}: name_mot must be a list of joint names")
+    if len(set(motors_raw)) != len(motors_raw):
+        raise ModelFormatError(f"{source}: name_mot lists a joint twice: {motors_raw}")
+    design = home = None
+    ours = content.get("rsrkit")
+    if ours is not None:
+        if not isinstance(ours, dict):
+            raise ModelFormatError(f"{source}: the rsrkit key must be a mapping")
+        design = ours.get("design")
+        home_raw = ours.get("home")
+        if home_raw is not None:
+            if not isinstance(home_raw, dict):
+                raise ModelFormatError(f"{source}: rsrkit.home must map joint names to values")
+            home = {}
+            for name, value in home_raw.items():
+                if not isinstance(value, (int, float)) or not math.isfinite(value):
+                    raise ModelFormatError(
+                        f"{source}: rsrkit.home[{name!r}] = {value!r} is not a finite number"
+                    )
+                home[str(name)] = float(value)
+    return LoopSidecar(tuple(loops), tuple(types), tuple(motors_raw), design, home)
+
+
+def read_sidecar(path: str | Path) -> LoopSidecar:
+    """Read and parse a robot.yaml file."""
+    path = Path(path)
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise ModelFormatError(f"{path}: cannot read the loop sidecar: {exc.strerror}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ModelFormatError(
+            f"{path}: not UTF-8 text (byte {exc.start}); a robot.yaml must be UTF-8"
+        ) from None
+    return parse_sidecar(text, str(path))

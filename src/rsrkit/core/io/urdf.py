@@ -1,0 +1,172 @@
+"""Strict reading and checking of URDF text, before Pinocchio sees it.
+
+yourdfpy's ``validate()`` only checks that fields are present (a joint naming a
+missing child passes) and urdfdom's messages are terse, so the tree is checked here:
+one root link, every joint's parent and child exist, no link has two parents, no
+cycle, finite numbers, known joint types, and mimic tags that name an existing
+one-degree-of-freedom joint other than their own. Problems are collected and reported
+together, each naming the element at fault.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from collections.abc import Iterable
+
+import numpy as np
+import yourdfpy
+from lxml import etree
+
+from ...errors import ModelFormatError
+
+JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed", "floating", "planar")
+ONE_DOF_TYPES = ("revolute", "continuous", "prismatic")
+
+
+def decode_urdf(raw: bytes, source: str) -> str:
+    """URDF bytes -> text; empty or non-UTF-8 files raise ModelFormatError."""
+    if not raw.strip():
+        raise ModelFormatError(f"{source}: empty file; expected a URDF <robot> document")
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ModelFormatError(
+            f"{source}: not UTF-8 text (bad byte at offset {exc.start}); URDF must be UTF-8"
+        ) from None
+
+
+def parse_urdf(text: str, source: str) -> yourdfpy.URDF:
+    """Parse URDF text strictly (XML errors are errors) into yourdfpy's data model."""
+    raw = text.encode("utf-8")
+    try:
+        root = etree.fromstring(raw, parser=etree.XMLParser(remove_blank_text=True))
+    except etree.XMLSyntaxError as exc:
+        raise ModelFormatError(f"{source}: not well-formed XML: {exc}") from None
+    if root.tag != "robot":
+        raise ModelFormatError(f"{source}: the root element is <{root.tag}>, expected <robot>")
+    try:
+        urdf = yourdfpy.URDF.load(io.BytesIO(raw), build_scene_graph=False, load_meshes=False)
+    except Exception as exc:  # yourdfpy raises bare ValueError/TypeError on bad numbers
+        raise ModelFormatError(f"{source}: cannot parse the URDF: {exc}") from None
+    return urdf
+
+
+def tree_problems(robot: yourdfpy.Robot) -> list[str]:
+    """Everything wrong with a robot's structure (empty list when it is a valid tree)."""
+    problems: list[str] = []
+    links = [link.name for link in robot.links]
+    joints = [joint.name for joint in robot.joints]
+    problems += [f"link {n!r} is defined twice" for n in _duplicates(links)]
+    problems += [f"joint {n!r} is defined twice" for n in _duplicates(joints)]
+    link_set = set(links)
+    parent_of: dict[str, str] = {}
+    joint_by_name = {j.name: j for j in robot.joints}
+    for j in robot.joints:
+        if j.type not in JOINT_TYPES:
+            problems.append(
+                f"joint {j.name!r} has type {j.type!r}; valid: {', '.join(JOINT_TYPES)}"
+            )
+        for role, link in (("parent", j.parent), ("child", j.child)):
+            if link not in link_set:
+                problems.append(
+                    f"joint {j.name!r} names {role} link {link!r}, which does not exist"
+                )
+        if j.child in parent_of:
+            problems.append(
+                f"link {j.child!r} is the child of two joints ({parent_of[j.child]!r} and "
+                f"{j.name!r}); a URDF must be a tree: close loops in robot.yaml instead"
+            )
+        else:
+            parent_of[j.child] = j.name
+        if j.origin is not None and not np.all(np.isfinite(j.origin)):
+            problems.append(f"joint {j.name!r} has a non-finite origin (NaN or inf in xyz or rpy)")
+        moving = j.type in (*ONE_DOF_TYPES, "planar")
+        if (
+            moving
+            and j.axis is not None
+            and (not np.all(np.isfinite(j.axis)) or np.linalg.norm(j.axis) == 0)
+        ):
+            problems.append(f"joint {j.name!r} has an invalid axis {[float(a) for a in j.axis]}")
+        if j.limit is not None:
+            for attr in ("lower", "upper", "effort", "velocity"):
+                v = getattr(j.limit, attr)
+                if v is not None and not math.isfinite(v):
+                    problems.append(f"joint {j.name!r} has a non-finite limit {attr}={v!r}")
+        if j.mimic is not None:
+            leader = joint_by_name.get(j.mimic.joint)
+            if leader is None:
+                problems.append(
+                    f"joint {j.name!r} mimics {j.mimic.joint!r}, which is not a joint of the robot"
+                )
+            elif leader.name == j.name:
+                problems.append(f"joint {j.name!r} mimics itself")
+            elif leader.type not in ONE_DOF_TYPES or j.type not in ONE_DOF_TYPES:
+                problems.append(
+                    f"mimic {j.name!r} -> {leader.name!r}: both joints must be one of "
+                    f"{', '.join(ONE_DOF_TYPES)}"
+                )
+            elif leader.mimic is not None:
+                problems.append(
+                    f"joint {j.name!r} mimics {leader.name!r}, which is itself a mimic joint"
+                )
+            for attr in ("multiplier", "offset"):
+                v = getattr(j.mimic, attr)
+                if v is not None and not math.isfinite(v):
+                    problems.append(f"joint {j.name!r} has a non-finite mimic {attr}={v!r}")
+    for link in robot.links:
+        for kind, items in (("visual", link.visuals), ("collision", link.collisions)):
+            for item in items:
+                if item.origin is not None and not np.all(np.isfinite(item.origin)):
+                    problems.append(f"link {link.name!r} has a {kind} with a non-finite origin")
+        if link.inertial is not None:
+            inertial = link.inertial
+            if inertial.mass is not None and not (
+                math.isfinite(inertial.mass) and inertial.mass >= 0
+            ):
+                problems.append(f"link {link.name!r} has mass {inertial.mass!r}; expected >= 0")
+            if inertial.origin is not None and not np.all(np.isfinite(inertial.origin)):
+                problems.append(f"link {link.name!r} has a non-finite inertial origin")
+    roots = [n for n in links if n not in parent_of]
+    if link_set and not roots:
+        problems.append("no root link: every link is a child, so the joints form a cycle")
+    elif len(roots) > 1:
+        problems.append(
+            f"{len(roots)} root links {sorted(roots)}; a URDF tree has exactly one (join the "
+            "others with a joint)"
+        )
+    problems += _cycle_problems(robot, parent_of, joint_by_name)
+    return problems
+
+
+def _duplicates(names: Iterable[str]) -> list[str]:
+    seen, dup = set(), []
+    for n in names:
+        if n in seen and n not in dup:
+            dup.append(n)
+        seen.add(n)
+    return dup
+
+
+def _cycle_problems(robot, parent_of, joint_by_name) -> list[str]:
+    problems = []
+    reported: set[str] = set()
+    for start in parent_of:
+        path, link = [], start
+        while link in parent_of and link not in path:
+            path.append(link)
+            link = joint_by_name[parent_of[link]].parent
+        if link in path:
+            cycle = path[path.index(link) :]
+            key = min(cycle)
+            if key not in reported:
+                reported.add(key)
+                problems.append(f"the joints form a cycle through links {cycle}")
+    return problems
+
+
+def check_urdf(urdf: yourdfpy.URDF, source: str) -> None:
+    """Raise ModelFormatError listing every structural problem of the parsed URDF."""
+    problems = tree_problems(urdf.robot)
+    if problems:
+        raise ModelFormatError(f"{source}: " + "; ".join(problems))

@@ -1,0 +1,234 @@
+"""Drive an exported MJCF's motors in MuJoCo and read the settled platform poses.
+
+MuJoCo is the second engine: it knows nothing of rsrkit's closure solver, it only
+integrates the dynamics of the exported bodies with soft equality constraints at the
+knees. When the position servos have brought the inputs to their targets and the motion
+has died out, the platform poses it reports should be the ones rsrkit's forward
+kinematics computes. ``mujoco`` is an optional dependency (``pip install
+rsrkit[mujoco]``).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from ..core.mechanism import Mechanism
+from ..errors import ConvergenceError, ParameterError, RsrkitError
+from .mjcf import PLATFORM_BALL, PLATFORM_SLIDES
+
+#: Settling stops when every joint velocity is below this [rad/s or m/s] ...
+SETTLED_VELOCITY = 1e-9
+#: ... checked this often [steps], and at the latest after this much simulated time [s].
+CHECK_EVERY = 200
+MAX_DURATION = 20.0
+#: Duration of the servo-target ramp from home [s].
+RAMP_DURATION = 0.5
+
+
+def _mujoco():
+    try:
+        import mujoco
+    except ImportError:
+        raise RsrkitError(
+            "MuJoCo is not installed; install the optional extra: pip install 'rsrkit[mujoco]'"
+        ) from None
+    return mujoco
+
+
+def load_model(xml: str):
+    """Compile MJCF text into a ``mujoco.MjModel``; compile errors raise RsrkitError."""
+    mujoco = _mujoco()
+    try:
+        return mujoco.MjModel.from_xml_string(xml)
+    except ValueError as exc:
+        raise RsrkitError(f"MuJoCo cannot compile the MJCF: {exc}") from None
+
+
+@dataclass(frozen=True)
+class SettledPose:
+    """Where MuJoCo's simulation came to rest.
+
+    Attributes:
+        platforms: world poses of the platform bodies, bottom to top.
+        inputs: qpos of the actuated joints at rest [rad] (the servo targets minus the
+            sag under load).
+        qpos: MuJoCo's full configuration at rest (MuJoCo's joint order).
+        time: simulated time until rest [s].
+        max_velocity: largest joint velocity at the end [rad/s or m/s].
+        constraint_residual: largest equality-constraint violation at the end (a knee
+            gap component [m] or a coupling error [rad]).
+        settled: max_velocity <= the requested velocity before the time ran out.
+    """
+
+    platforms: tuple[pin.SE3, ...]
+    inputs: np.ndarray
+    qpos: np.ndarray
+    time: float
+    max_velocity: float
+    constraint_residual: float
+    settled: bool
+
+
+def platform_bodies(model) -> tuple[str, ...]:
+    """Names of the platform bodies of an rsrkit MJCF, bottom to top (tree order)."""
+    mujoco = _mujoco()
+    names = []
+    for b in range(model.nbody):
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b)
+        if name and name.endswith("_platform"):
+            names.append(name)
+    return tuple(names)
+
+
+def settle(
+    model,
+    targets: Sequence[float],
+    *,
+    ramp: float = RAMP_DURATION,
+    velocity_tol: float = SETTLED_VELOCITY,
+    max_duration: float = MAX_DURATION,
+    raise_on_failure: bool = True,
+) -> SettledPose:
+    """Start from the ``home`` keyframe, move the servo targets to ``targets`` and
+    simulate until rest.
+
+    The targets travel from home along a smoothstep over ``ramp`` seconds. A step
+    instead (``ramp=0``) saturates the servos and the violent transient can carry the
+    stack into another assembly mode when the inputs are near a singularity (seen on
+    rsr_double_uncoupled at 35, 55, 45 deg in both layers); a ramp keeps MuJoCo on the
+    branch it starts on, as a real controller would.
+
+    Args:
+        model: a compiled rsrkit MJCF (``load_model``).
+        targets: one target angle per actuator [rad], in actuator order.
+        ramp: duration of the target ramp [s] (>= 0).
+        velocity_tol: rest = every |qvel| below this, checked after the ramp.
+        max_duration: simulated-time budget after the ramp [s].
+        raise_on_failure: raise ConvergenceError when the budget runs out first.
+    """
+    mujoco = _mujoco()
+    try:
+        ctrl = np.asarray(targets, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise ParameterError(f"targets must be numbers in rad, got {targets!r}") from None
+    if ctrl.size != model.nu:
+        raise ParameterError(f"the model has {model.nu} actuators; got {ctrl.size} target(s)")
+    lo, hi = model.actuator_ctrlrange[:, 0], model.actuator_ctrlrange[:, 1]
+    bad = ~np.isfinite(ctrl) | (ctrl < lo) | (ctrl > hi)
+    if bad.any():
+        k = int(np.flatnonzero(bad)[0])
+        raise ParameterError(
+            f"target {k} = {ctrl[k]!r} rad is outside the actuator's range "
+            f"[{lo[k]:.6g}, {hi[k]:.6g}] rad"
+        )
+    if not (isinstance(ramp, (int, float)) and math.isfinite(ramp) and ramp >= 0):
+        raise ParameterError(f"ramp must be a duration >= 0 [s], got {ramp!r}")
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, 0)
+    start = data.ctrl.copy()
+    while data.time < ramp:
+        s = data.time / ramp
+        data.ctrl[:] = start + (ctrl - start) * (s * s * (3.0 - 2.0 * s))
+        mujoco.mj_step(model, data)
+    data.ctrl[:] = ctrl
+    limit = math.ceil(max_duration / model.opt.timestep)
+    steps, speed = 0, math.inf
+    while steps < limit:
+        for _ in range(CHECK_EVERY):
+            mujoco.mj_step(model, data)
+        steps += CHECK_EVERY
+        speed = float(np.abs(data.qvel).max())
+        if not math.isfinite(speed):
+            break
+        if speed <= velocity_tol:
+            break
+    mujoco.mj_forward(model, data)
+    settled = speed <= velocity_tol
+    if not settled and raise_on_failure:
+        raise ConvergenceError(
+            f"MuJoCo did not come to rest within {max_duration:g} s (largest joint velocity "
+            f"{speed:.3g} > {velocity_tol:g})",
+            speed,
+            steps,
+        )
+    poses = []
+    for name in platform_bodies(model):
+        b = model.body(name).id
+        poses.append(pin.SE3(data.xmat[b].reshape(3, 3).copy(), data.xpos[b].copy()))
+    inputs = np.array([data.qpos[model.jnt_qposadr[j]] for j in model.actuator_trnid[:, 0]])
+    equality_rows = data.efc_pos[: data.ne]
+    return SettledPose(
+        platforms=tuple(poses),
+        inputs=inputs,
+        qpos=data.qpos.copy(),
+        time=float(data.time),
+        max_velocity=speed,
+        constraint_residual=float(np.abs(equality_rows).max()) if data.ne else 0.0,
+        settled=settled,
+    )
+
+
+def qpos_from_configuration(model, mech: Mechanism, q: np.ndarray) -> np.ndarray:
+    """MuJoCo qpos of an rsrkit MJCF for the rsrkit configuration ``q`` of ``mech``.
+
+    Hinges carry the URDF joint values (the MJCF's ``ref`` makes them mean the same);
+    a platform's floating joint (position, quaternion x y z w) becomes its three slides
+    and its ball joint (quaternion w x y z).
+    """
+    mujoco = _mujoco()
+    q = np.asarray(q, dtype=float)
+    if q.shape != (mech.model.nq,):
+        raise ParameterError(f"q must have nq = {mech.model.nq} entries, got shape {q.shape}")
+    qpos = model.qpos0.copy()
+    for j in range(1, mech.model.njoints):
+        name = mech.model.names[j]
+        joint = mech.model.joints[j]
+        values = q[joint.idx_q : joint.idx_q + joint.nq]
+        if joint.nq == 1:
+            targets = [(name, values)]
+        elif joint.shortname() == "JointModelFreeFlyer":
+            x, y, z, w = values[3:7]
+            targets = [(name + s, values[k : k + 1]) for k, s in enumerate(PLATFORM_SLIDES)]
+            targets.append((name + PLATFORM_BALL, np.array([w, x, y, z])))
+        else:
+            raise ParameterError(f"joint {name!r} ({joint.shortname()}) has no MJCF counterpart")
+        for mj_name, value in targets:
+            jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, mj_name)
+            if jid < 0:
+                raise ParameterError(f"the MuJoCo model has no joint {mj_name!r}")
+            adr = model.jnt_qposadr[jid]
+            qpos[adr : adr + value.size] = value
+    return qpos
+
+
+def configuration_from_qpos(model, mech: Mechanism, qpos: np.ndarray) -> np.ndarray:
+    """rsrkit configuration of ``mech`` for a MuJoCo qpos of its MJCF (inverse of
+    :func:`qpos_from_configuration`)."""
+    mujoco = _mujoco()
+    qpos = np.asarray(qpos, dtype=float)
+    q = pin.neutral(mech.model)
+    for j in range(1, mech.model.njoints):
+        name = mech.model.names[j]
+        joint = mech.model.joints[j]
+
+        def values(mj_name: str, size: int) -> np.ndarray:
+            jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, mj_name)
+            if jid < 0:
+                raise ParameterError(f"the MuJoCo model has no joint {mj_name!r}")
+            adr = model.jnt_qposadr[jid]
+            return qpos[adr : adr + size]
+
+        if joint.nq == 1:
+            q[joint.idx_q] = values(name, 1)[0]
+        elif joint.shortname() == "JointModelFreeFlyer":
+            xyz = [values(name + s, 1)[0] for s in PLATFORM_SLIDES]
+            w, x, y, z = values(name + PLATFORM_BALL, 4)
+            q[joint.idx_q : joint.idx_q + 7] = [*xyz, x, y, z, w]
+        else:
+            raise ParameterError(f"joint {name!r} ({joint.shortname()}) has no MJCF counterpart")
+    return q

@@ -1,0 +1,812 @@
+"""Workspace of coupled 3-RSR stacks: sweep the inputs, classify, measure the reachable set.
+
+Every input beta in the motors' box (grid or random) has a designed (mirror) assembly
+mode, given by the paper's closed form (:mod:`rsrkit.closed_form`, vectorised). A sample
+is classified, first match wins:
+
+1. ``singular``: the knee triangle is degenerate (smallest height below
+   :data:`KNEE_HEIGHT_TOLERANCE` l) or the leg equations are ill-conditioned: with the
+   knees fixed, the six equations |B_i - C_i|^2 = l^2, (B_i - C_i) . w_i = 0 of a layer's
+   platform have a Jacobian (dimensionless: lengths in units of l) whose
+   sigma_min / sigma_max is below :data:`CONDITION_TOLERANCE` (the motors no longer
+   hold the platform: a forward, type-II singularity). In a coupled stack every layer
+   has the same inputs, hence the same conditioning.
+2. ``crossing``: a knee is past the axis, R - l cos(beta_i) < 0 (legs crossed; for l > R
+   below beta* = acos(R/l)).
+3. ``colliding``: a conservative primitive test (never misses a collision of the
+   primitives, may report a near miss as one). Each link's rod is a capsule around the
+   segment between its joint centres (radius: the link radius; the capsule contains
+   the URDF's rod cylinder), each knee a sphere on its lower link, the base and the
+   platforms solid discs of radius R and the plate thickness. Tested: every pair of
+   parts of links that share no joint; every part against every disc its link
+   is not jointed to (capsule clipped to the disc's slab, then its in-plane distance to
+   the disc centre); every pair of discs (separating axes: both normals, their cross
+   product, the centre line); every part against the mounting surface under the base
+   plate (z = -thickness / 2), except the first layer's lower links, which start on
+   the base. Not modelled: the revolute hubs.
+4. ``closed``: everything else, the reachable samples.
+
+Reported over the closed samples: the height range of the top platform centre, the
+largest tilt (rotation angle of the top platform), the largest tilt per height band,
+and the parasitic displacement (the x, y of the top platform centre, |(x, y)|).
+
+Volume of the reachable (z, rx, ry) set [m rad^2]: Monte Carlo in task space, because
+input samples land unevenly in it. Points are drawn uniformly in the box around the
+closed samples' (z, rx, ry) (padded by :data:`VOLUME_PADDING` of each range); a point is
+reachable when one of the 8 designed-mode input sets that reach it (two roots of each
+leg's knee equation, as in the closed-form IK) lies within the input limits and is
+classified ``closed``. volume = box volume x reachable fraction, with its binomial
+standard error. rx, ry are the components of the top platform's rotation vector.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import sys
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from ..core.mechanism import Mechanism
+from ..errors import ParameterError
+from . import closed_form
+from .layout import LEGS_PER_LAYER, radial, tangent
+from .parameters import LayerParameters
+
+LABELS = ("closed", "singular", "crossing", "colliding")
+CLOSED, SINGULAR, CROSSING, COLLIDING = range(4)
+METHODS = ("random", "grid")
+
+#: A knee triangle with smallest height below this fraction of l is degenerate (twice
+#: the closed form's own threshold, so that it never raises on a sample kept here).
+KNEE_HEIGHT_TOLERANCE = 2.0 * closed_form.KNEE_TRIANGLE_TOLERANCE
+#: sigma_min / sigma_max of the leg equations' Jacobian below this is singular (about
+#: 1e3 times the threshold of rsrkit.kinematics, which uses another scaling).
+CONDITION_TOLERANCE = 1e-3
+#: Default height band width [m].
+BAND_WIDTH = 0.01
+#: Padding of the Monte Carlo box (fraction of each range, each side).
+VOLUME_PADDING = 0.05
+#: Samples per chunk of the sweep (memory and progress bar granularity).
+CHUNK = 20_000
+#: Show a progress bar (when ``progress`` is None) from this many samples on.
+PROGRESS_FROM = 200_000
+
+_U = np.array([radial(i) for i in range(LEGS_PER_LAYER)])
+_T = np.array([tangent(i) for i in range(LEGS_PER_LAYER)])
+
+
+# --------------------------------------------------------------------------- classification
+
+
+@dataclass(frozen=True, eq=False)
+class Classification:
+    """Labels and top-platform poses of a batch of input samples.
+
+    Attributes:
+        beta: (n, 3) inputs [rad] (every layer of the coupled stack has them).
+        label: (n,) index into :data:`LABELS`.
+        position: (n, 3) top platform centre [m] (NaN where singular).
+        rotation: (n, 3, 3) top platform axes (NaN where singular).
+        knee_height: (n,) smallest height of the knee triangle / l.
+        condition: (n,) sigma_min / sigma_max of the leg equations' Jacobian.
+    """
+
+    beta: np.ndarray
+    label: np.ndarray
+    position: np.ndarray
+    rotation: np.ndarray
+    knee_height: np.ndarray
+    condition: np.ndarray
+
+    @property
+    def task(self) -> np.ndarray:
+        """(n, 3) z [m], rx, ry [rad] of the top platform (rotation vector components)."""
+        return np.column_stack([self.position[:, 2], _log3(self.rotation)[:, :2]])
+
+    @property
+    def tilt(self) -> np.ndarray:
+        """(n,) rotation angle of the top platform [rad]."""
+        return np.linalg.norm(_log3(self.rotation), axis=1)
+
+    def counts(self) -> dict[str, int]:
+        return {name: int(np.count_nonzero(self.label == k)) for k, name in enumerate(LABELS)}
+
+
+def classify(beta, params: LayerParameters, layers: int = 1) -> Classification:
+    """Classify input samples of a coupled stack (module docstring).
+
+    Args:
+        beta: (n, 3) or (3,) inputs [rad].
+        params: layer dimensions (equal radii).
+        layers: number of coupled layers.
+    """
+    knees = closed_form.knee_points(beta, params)  # validates beta and params
+    if isinstance(layers, bool) or not isinstance(layers, (int, np.integer)) or layers < 1:
+        raise ParameterError(f"layers must be an integer >= 1, got {layers!r}")
+    beta = np.atleast_2d(np.asarray(beta, dtype=float))
+    n = beta.shape[0]
+    R, l = params.base_radius, params.link_length
+    label = np.full(n, CLOSED, dtype=np.int8)
+    height = _knee_height(knees) / l
+    degenerate = height < KNEE_HEIGHT_TOLERANCE
+    position = np.full((n, 3), np.nan)
+    rotation = np.full((n, 3, 3), np.nan)
+    condition = np.zeros(n)
+    ok = ~degenerate
+    if ok.any():
+        poses = closed_form.stack_poses(beta[ok], params, layers=layers)
+        layer = poses.layers[0]
+        condition[ok] = _leg_condition(layer.position, layer.rotation, knees[ok], R, l)
+        position[ok] = poses.top.position
+        rotation[ok] = poses.top.rotation
+        colliding = np.zeros(n, dtype=bool)
+        colliding[ok] = _collides(poses, knees[ok], params)
+        label[colliding] = COLLIDING
+    crossing = (R - l * np.cos(beta) < 0.0).any(axis=1)
+    label[crossing] = CROSSING
+    label[degenerate | (condition < CONDITION_TOLERANCE)] = SINGULAR
+    return Classification(beta, label, position, rotation, height, condition)
+
+
+def _knee_height(knees: np.ndarray) -> np.ndarray:
+    """Smallest height of each knee triangle, |C1C2 x C1C3| / longest side [m]."""
+    e12 = knees[:, 1] - knees[:, 0]
+    e13 = knees[:, 2] - knees[:, 0]
+    e23 = knees[:, 2] - knees[:, 1]
+    longest = np.sqrt(np.max([(e * e).sum(axis=1) for e in (e12, e13, e23)], axis=0))
+    area2 = np.linalg.norm(np.cross(e12, e13), axis=1)
+    return np.divide(area2, longest, out=np.zeros_like(area2), where=longest > 0.0)
+
+
+def _leg_condition(p, rot, knees, R, l) -> np.ndarray:
+    """sigma_min / sigma_max of d(leg equations)/d(platform twist), lengths in units of l.
+
+    Rows per leg: [d, r x d] / l^2 (from |d|^2 / 2, d = B - C) and
+    [w, r x w + w x d] / l (from d . w), with r = B - p, w = Rot t_i, columns (dp / l,
+    d omega) in the layer's base frame.
+    """
+    n = p.shape[0]
+    J = np.empty((n, 6, 6))
+    for i in range(LEGS_PER_LAYER):
+        r = R * np.einsum("nij,j->ni", rot, _U[i])
+        w = np.einsum("nij,j->ni", rot, _T[i])
+        d = p + r - knees[:, i]
+        J[:, 2 * i, :3] = d / l
+        J[:, 2 * i, 3:] = np.cross(r, d) / (l * l)
+        J[:, 2 * i + 1, :3] = w
+        J[:, 2 * i + 1, 3:] = (np.cross(r, w) + np.cross(w, d)) / l
+    s = np.linalg.svd(J, compute_uv=False)
+    return np.divide(s[:, -1], s[:, 0], out=np.zeros(n), where=s[:, 0] > 0.0)
+
+
+# --------------------------------------------------------------------------- collisions
+
+
+def _transform(position, rotation, points):
+    """Points (n, k, 3) given in the frames (position, rotation) -> world."""
+    return position[:, None, :] + np.einsum("nij,nkj->nki", rotation, points)
+
+
+def stack_primitives(poses: closed_form.StackPoses, knees: np.ndarray, params: LayerParameters):
+    """World-frame capsules and discs of a coupled stack.
+
+    Returns:
+        capsules: dict (kind, layer, leg) -> ((n, 3) start, (n, 3) end, radius [m]);
+            kind "lower" (rod from the base revolute to the knee), "upper" (rod from the
+            knee to the platform revolute) or "knee" (the knee sphere, a capsule of zero
+            length, part of the lower link); layer 1-based, leg 0-based.
+        discs: list of ((n, 3) centre, (n, 3) unit normal), base first.
+    """
+    n = knees.shape[0]
+    R = params.base_radius
+    anchors = R * _U  # (3, 3) revolute centres in a platform's own frame
+    frames = [(np.zeros((n, 3)), np.broadcast_to(np.eye(3), (n, 3, 3)))]
+    frames += [(pl.position, pl.rotation) for pl in poses.platforms]
+    capsules = {}
+    rod, ball = params.link_radius, params.knee_radius
+    for layer in range(1, len(poses.platforms) + 1):
+        below, above = frames[layer - 1], frames[layer]
+        a = _transform(*below, np.broadcast_to(anchors, (n, 3, 3)))
+        c = _transform(*below, knees)
+        b = _transform(*above, np.broadcast_to(anchors, (n, 3, 3)))
+        for i in range(LEGS_PER_LAYER):
+            capsules[("lower", layer, i)] = (a[:, i], c[:, i], rod)
+            capsules[("knee", layer, i)] = (c[:, i], c[:, i], ball)
+            capsules[("upper", layer, i)] = (c[:, i], b[:, i], rod)
+    discs = [(pos, rot[:, :, 2]) for pos, rot in frames]
+    return capsules, discs
+
+
+def _body(part):
+    """The link a part belongs to (the knee sphere is on the lower link)."""
+    kind, layer, leg = part
+    return ("lower" if kind == "knee" else kind, layer, leg)
+
+
+def _shares_joint(s1, s2) -> bool:
+    """Parts of the same link, or of two links that meet at a joint."""
+    b1, b2 = _body(s1), _body(s2)
+    if b1 == b2:
+        return True
+    (k1, n1, i1), (k2, n2, i2) = sorted([b1, b2], key=lambda s: (s[1], s[0] == "upper"))
+    if i1 != i2:
+        return False
+    same_knee = n1 == n2 and {k1, k2} == {"lower", "upper"}
+    same_platform_revolute = k1 == "upper" and k2 == "lower" and n2 == n1 + 1
+    return same_knee or same_platform_revolute
+
+
+def _attached(part, disc: int) -> bool:
+    """The part's link is jointed to disc ``disc`` (0 = base, n = platform n)."""
+    kind, layer, _ = _body(part)
+    return disc == (layer - 1 if kind == "lower" else layer)
+
+
+def _collides(poses, knees, params: LayerParameters) -> np.ndarray:
+    capsules, discs = stack_primitives(poses, knees, params)
+    R, h = params.base_radius, 0.5 * params.platform_thickness
+    hit = np.zeros(knees.shape[0], dtype=bool)
+    names = list(capsules)
+    for s1, s2 in itertools.combinations(names, 2):
+        if _shares_joint(s1, s2):
+            continue
+        p0, p1, r1 = capsules[s1]
+        q0, q1, r2 = capsules[s2]
+        hit |= _segment_distance(p0, p1, q0, q1) < r1 + r2
+    for name in names:
+        p0, p1, r = capsules[name]
+        for k, disc in enumerate(discs):
+            if not _attached(name, k):
+                hit |= _capsule_meets_disc(p0, p1, r, *disc, R, h)
+    for (ca, na), (cb, nb) in itertools.combinations(discs, 2):
+        hit |= _discs_meet(ca, na, cb, nb, R, h)
+    # the mounting surface under the base (z = -h): only the first layer's lower links
+    # start at the base; nothing else may reach below it
+    ground = -h
+    for name, (p0, p1, r) in capsules.items():
+        if _body(name)[:2] != ("lower", 1):
+            hit |= np.minimum(p0[:, 2], p1[:, 2]) - r < ground
+    up = np.array([0.0, 0.0, 1.0])
+    for centre, normal in discs[1:]:
+        lowest = centre[:, 2] - _disc_extent(normal, np.broadcast_to(up, normal.shape), R, h)
+        hit |= lowest < ground
+    return hit
+
+
+def _dot(a, b):
+    return np.einsum("ni,ni->n", a, b)
+
+
+def _segment_distance(p0, p1, q0, q1) -> np.ndarray:
+    """Distance between segments p0p1 and q0q1, row-wise (closest points with clamping)."""
+    d1, d2, r = p1 - p0, q1 - q0, p0 - q0
+    a, e, f = _dot(d1, d1), _dot(d2, d2), _dot(d2, r)
+    b, c = _dot(d1, d2), _dot(d1, r)
+    denom = a * e - b * b
+    tiny = 1e-300
+    s = np.where(denom > 1e-12 * a * e, np.clip((b * f - c * e) / np.maximum(denom, tiny), 0, 1), 0)
+    t = (b * s + f) / np.maximum(e, tiny)
+    # t outside [0, 1]: clamp it and recompute s
+    s = np.where(t < 0.0, np.clip(-c / np.maximum(a, tiny), 0, 1), s)
+    s = np.where(t > 1.0, np.clip((b - c) / np.maximum(a, tiny), 0, 1), s)
+    t = np.clip(t, 0.0, 1.0)
+    return np.linalg.norm(p0 + s[:, None] * d1 - q0 - t[:, None] * d2, axis=1)
+
+
+def _capsule_meets_disc(p0, p1, r, c, nrm, R, h) -> np.ndarray:
+    """Conservative: the capsule (p0p1, r) may touch the disc (centre c, normal nrm, radius
+    R, half thickness h). The part of the segment within distance h + r of the disc's
+    mid-plane must come within R + r of the axis."""
+    u0, u1 = _dot(p0 - c, nrm), _dot(p1 - c, nrm)
+    lo, hi = -h - r, h + r
+    du = u1 - u0
+    safe = np.where(np.abs(du) > 1e-300, du, 1.0)
+    ta, tb = (lo - u0) / safe, (hi - u0) / safe
+    t0 = np.where(np.abs(du) > 1e-300, np.minimum(ta, tb), -np.inf)
+    t1 = np.where(np.abs(du) > 1e-300, np.maximum(ta, tb), np.inf)
+    inside = (u0 >= lo) & (u0 <= hi)
+    t0, t1 = np.maximum(t0, 0.0), np.minimum(t1, 1.0)
+    overlap = np.where(np.abs(du) > 1e-300, t0 <= t1, inside)
+    t0 = np.where(np.abs(du) > 1e-300, t0, 0.0)
+    t1 = np.where(np.abs(du) > 1e-300, t1, 1.0)
+    d = p1 - p0
+    a = p0 + t0[:, None] * d - c
+    b = p0 + t1[:, None] * d - c
+    a -= _dot(a, nrm)[:, None] * nrm  # in-plane components
+    b -= _dot(b, nrm)[:, None] * nrm
+    ab = b - a
+    den = np.maximum(_dot(ab, ab), 1e-300)
+    s = np.clip(-_dot(a, ab) / den, 0.0, 1.0)
+    radial = np.linalg.norm(a + s[:, None] * ab, axis=1)
+    return overlap & (radial <= R + r)
+
+
+def _disc_extent(nrm, axis, R, h):
+    cos = np.abs(_dot(nrm, axis))
+    return R * np.sqrt(np.clip(1.0 - cos * cos, 0.0, 1.0)) + h * cos
+
+
+def _discs_meet(ca, na, cb, nb, R, h) -> np.ndarray:
+    """Conservative: no separating axis among na, nb, na x nb and the centre line."""
+    separated = np.zeros(ca.shape[0], dtype=bool)
+    cross = np.cross(na, nb)
+    centre = cb - ca
+    for axis in (na, nb, cross, centre):
+        norm = np.linalg.norm(axis, axis=1)
+        valid = norm > 1e-9
+        unit = axis / np.where(valid, norm, 1.0)[:, None]
+        gap = (
+            np.abs(_dot(centre, unit)) - _disc_extent(na, unit, R, h) - _disc_extent(nb, unit, R, h)
+        )
+        separated |= valid & (gap > 0.0)
+    return ~separated
+
+
+def _log3(rotation: np.ndarray) -> np.ndarray:
+    """Rotation vectors of (n, 3, 3) rotations (NaN rows stay NaN)."""
+    axis = 0.5 * np.stack(
+        [
+            rotation[:, 2, 1] - rotation[:, 1, 2],
+            rotation[:, 0, 2] - rotation[:, 2, 0],
+            rotation[:, 1, 0] - rotation[:, 0, 1],
+        ],
+        axis=1,
+    )
+    sin = np.linalg.norm(axis, axis=1)
+    cos = 0.5 * (np.trace(rotation, axis1=1, axis2=2) - 1.0)
+    angle = np.arctan2(sin, cos)
+    scale = np.where(sin > 1e-12, angle / np.where(sin > 1e-12, sin, 1.0), 1.0)
+    out = axis * scale[:, None]
+    # near pi the skew part vanishes; the family never gets there (tilts < pi)
+    return out
+
+
+# --------------------------------------------------------------------------- the sweep
+
+
+@dataclass(frozen=True)
+class HeightBand:
+    """Reachable samples with the top platform centre at lo < z <= hi.
+
+    Attributes:
+        height: (lo, hi) [m].
+        max_tilt: largest tilt [rad].
+        max_parasitic: largest |(x, y)| of the top platform centre [m].
+        samples: closed samples in the band.
+    """
+
+    height: tuple[float, float]
+    max_tilt: float
+    max_parasitic: float
+    samples: int
+
+
+@dataclass(frozen=True)
+class WorkspaceVolume:
+    """Monte Carlo volume of the reachable (z, rx, ry) set (module docstring).
+
+    Attributes:
+        volume: box volume x reachable fraction [m rad^2].
+        error: its binomial standard error [m rad^2].
+        points: Monte Carlo points drawn.
+        box: ((z lo, z hi), (rx lo, rx hi), (ry lo, ry hi)) [m, rad].
+        fraction: reachable fraction of the box.
+    """
+
+    volume: float
+    error: float
+    points: int
+    box: tuple[tuple[float, float], ...]
+    fraction: float
+
+
+@dataclass(frozen=True)
+class WorkspaceReport:
+    """The workspace of one coupled stack.
+
+    Attributes:
+        mechanism: model name (``rsr_single``, ``rsr_double``, ``rsr_stack<N>``).
+        layers: number of layers.
+        params: the layer dimensions.
+        method: ``random`` or ``grid``.
+        samples: input samples classified.
+        counts: samples per label.
+        height_range: (min, max) height of the top platform centre over the closed
+            samples [m].
+        max_tilt: largest tilt [rad].
+        bands: per height band: largest tilt and parasitic displacement.
+        max_parasitic: largest |(x, y)| of the top platform centre [m].
+        volume: the reachable (z, rx, ry) volume.
+        hull_volume: volume of the convex hull of the closed samples' (z, rx, ry)
+            [m rad^2], a reference (None without scipy).
+        elapsed: wall-clock time of the sweep and the volume [s].
+    """
+
+    mechanism: str
+    layers: int
+    params: LayerParameters
+    method: str
+    samples: int
+    counts: dict
+    height_range: tuple[float, float]
+    max_tilt: float
+    bands: tuple[HeightBand, ...]
+    max_parasitic: float
+    volume: WorkspaceVolume
+    hull_volume: float | None
+    elapsed: float
+
+    @property
+    def reachable_fraction(self) -> float:
+        return self.counts["closed"] / self.samples
+
+    def to_json(self) -> dict:
+        """The CLI's JSON object (SI units: m, rad)."""
+        return {
+            "mechanism": self.mechanism,
+            "layers": self.layers,
+            "method": self.method,
+            "samples": self.samples,
+            "counts": dict(self.counts),
+            "reachable_fraction": self.reachable_fraction,
+            "height_range": [float(v) for v in self.height_range],
+            "max_tilt": self.max_tilt,
+            "max_tilt_by_height": [
+                {"height": [float(b.height[0]), float(b.height[1])], "max_tilt": b.max_tilt}
+                for b in self.bands
+            ],
+            "max_parasitic": self.max_parasitic,
+            "volume": self.volume.volume,
+            "volume_error": self.volume.error,
+            "hull_volume": self.hull_volume,
+            "elapsed": self.elapsed,
+        }
+
+
+def input_samples(
+    params: LayerParameters, samples: int, method: str = "random", seed: int = 0
+) -> np.ndarray:
+    """Inputs in the motors' box [rad]: uniform random, or the centres of an n^3 grid
+    (n = round(samples^(1/3)))."""
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 1:
+        raise ParameterError(f"samples must be an integer >= 1, got {samples!r}")
+    lo, hi = params.input_limits
+    if method == "random":
+        return np.random.default_rng(seed).uniform(lo, hi, size=(samples, 3))
+    if method == "grid":
+        n = max(1, round(samples ** (1.0 / 3.0)))
+        axis = lo + (np.arange(n) + 0.5) * (hi - lo) / n
+        return np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), axis=-1).reshape(-1, 3)
+    raise ParameterError(f"method {method!r} is not one of {', '.join(METHODS)}")
+
+
+def _chunks(total: int, progress: bool | None, label: str):
+    starts = range(0, total, CHUNK)
+    show = progress if progress is not None else (total >= PROGRESS_FROM and sys.stderr.isatty())
+    if not show:
+        return starts
+    from tqdm import tqdm
+
+    return tqdm(starts, desc=label, unit="chunk", total=math.ceil(total / CHUNK))
+
+
+def sweep_inputs(
+    beta: np.ndarray, params: LayerParameters, layers: int, progress: bool | None = None
+) -> Classification:
+    """:func:`classify` in chunks (with a tqdm bar for long runs)."""
+    parts = [
+        classify(beta[s : s + CHUNK], params, layers)
+        for s in _chunks(beta.shape[0], progress, "workspace sweep")
+    ]
+    return Classification(
+        *(
+            np.concatenate([getattr(p, f) for p in parts])
+            for f in Classification.__dataclass_fields__
+        )
+    )
+
+
+def workspace(
+    params: LayerParameters,
+    layers: int = 1,
+    samples: int = 100_000,
+    *,
+    method: str = "random",
+    seed: int = 0,
+    band_width: float = BAND_WIDTH,
+    volume_points: int = 20_000,
+    progress: bool | None = None,
+    name: str | None = None,
+) -> WorkspaceReport:
+    """Sweep the inputs of a coupled stack and report its reachable workspace.
+
+    Args:
+        params: layer dimensions (equal radii).
+        layers: number of coupled layers N >= 1.
+        samples: input samples (``grid``: rounded to a cube n^3).
+        method: ``random`` or ``grid``.
+        seed: random seed (samples and Monte Carlo points).
+        band_width: height band width [m].
+        volume_points: Monte Carlo points for the volume (0: skip it).
+        progress: tqdm progress bar; None shows one for long sweeps on a terminal.
+        name: mechanism name for the report (default from ``layers``).
+    """
+    if not (isinstance(band_width, (int, float)) and band_width > 0 and math.isfinite(band_width)):
+        raise ParameterError(f"band_width must be a positive length [m], got {band_width!r}")
+    tick = time.perf_counter()
+    result = sweep_inputs(input_samples(params, samples, method, seed), params, layers, progress)
+    closed = result.label == CLOSED
+    if not closed.any():
+        raise ParameterError(
+            f"no reachable sample among {result.beta.shape[0]} ({result.counts()}); "
+            "increase samples or check the dimensions"
+        )
+    task = result.task[closed]
+    position = result.position[closed]
+    tilt = result.tilt[closed]
+    parasitic = np.hypot(position[:, 0], position[:, 1])
+    z = task[:, 0]
+    bands = []
+    first = math.floor(z.min() / band_width)
+    last = math.ceil(z.max() / band_width)
+    for k in range(first, last):
+        lo, hi = k * band_width, (k + 1) * band_width
+        inside = (z > lo) & (z <= hi)
+        if inside.any():
+            bands.append(
+                HeightBand(
+                    (lo, hi),
+                    float(tilt[inside].max()),
+                    float(parasitic[inside].max()),
+                    int(inside.sum()),
+                )
+            )
+    volume = reachable_volume(params, layers, task, volume_points, seed=seed + 1)
+    return WorkspaceReport(
+        mechanism=name or _stack_name(layers),
+        layers=layers,
+        params=params,
+        method=method,
+        samples=int(result.beta.shape[0]),
+        counts=result.counts(),
+        height_range=(float(z.min()), float(z.max())),
+        max_tilt=float(tilt.max()),
+        bands=tuple(bands),
+        max_parasitic=float(parasitic.max()),
+        volume=volume,
+        hull_volume=_hull_volume(task),
+        elapsed=time.perf_counter() - tick,
+    )
+
+
+def workspace_of(mech: Mechanism, samples: int = 100_000, **options) -> WorkspaceReport:
+    """:func:`workspace` of a loaded coupled 3-RSR stack."""
+    design = mech.design
+    if design is None or not mech.layers:
+        raise ParameterError(f"{mech.name} is not a 3-RSR stack")
+    if design.layers > 1 and not design.coupled:
+        raise ParameterError(
+            f"{mech.name} is uncoupled: its top platform leaves the (z, rx, ry) family, so "
+            "this workspace (a coupled stack's) does not apply; use the coupled stack"
+        )
+    return workspace(design.layer, design.layers, samples, name=mech.name, **options)
+
+
+def _stack_name(layers: int) -> str:
+    return {1: "rsr_single", 2: "rsr_double"}.get(layers, f"rsr_stack{layers}")
+
+
+def _hull_volume(task: np.ndarray) -> float | None:
+    try:
+        from scipy.spatial import ConvexHull
+    except ImportError:
+        return None
+    if task.shape[0] < 5:
+        return None
+    return float(ConvexHull(task).volume)
+
+
+# --------------------------------------------------------------------------- volume
+
+
+def layer_of_top(z, rx, ry, layers: int) -> tuple[np.ndarray, np.ndarray]:
+    """Knee-plane normal n (n, 3) and centre distance s (n,) [m] of each layer of a coupled
+    stack whose top platform is at (z, rx, ry): the layer pose T1 with T1^N = top,
+    rotation exp3((rx, ry, 0) / N), position s n."""
+    top = closed_form.family_pose(z, rx, ry, layers)
+    vec = np.column_stack([np.atleast_1d(rx), np.atleast_1d(ry), np.zeros(np.size(rx))])
+    vec = np.broadcast_to(vec, (len(top), 3)) / layers
+    rot1 = np.array([pin.exp3(w) for w in vec])
+    total = np.broadcast_to(np.eye(3), rot1.shape).copy()
+    power = total.copy()
+    for _ in range(layers - 1):
+        power = power @ rot1
+        total += power
+    p1 = np.linalg.solve(total, top.position[:, :, None])[:, :, 0]  # top = sum_j R1^j p1
+    s = np.linalg.norm(p1, axis=1)
+    return p1 / s[:, None], s
+
+
+def leg_roots(normal: np.ndarray, s: np.ndarray, params: LayerParameters) -> np.ndarray:
+    """Both inputs of every leg that put its knee in the knee plane n . x = s / 2.
+
+    a cos(beta) + b sin(beta) = c with a = -l n.u_i, b = l n_z, c = s/2 - R n.u_i
+    (as in :func:`rsrkit.closed_form.inverse_kinematics`).
+
+    Returns:
+        (2, n, 3) roots [rad] in (-pi, pi]; NaN where the leg cannot reach the plane.
+    """
+    R, l = params.base_radius, params.link_length
+    nu = normal @ _U.T
+    a = -l * nu
+    b = l * np.broadcast_to(normal[:, 2:3], nu.shape)
+    c = 0.5 * s[:, None] - R * nu
+    r = np.hypot(a, b)
+    ratio = c / r
+    reach = np.abs(ratio) <= 1.0 + closed_form.REACH_TOLERANCE
+    psi = np.arctan2(b, a)
+    alpha = np.arccos(np.clip(ratio, -1.0, 1.0))
+    roots = np.stack([psi + alpha, psi - alpha])
+    roots = np.pi - np.mod(np.pi - roots, 2.0 * np.pi)
+    return np.where(reach[None], roots, np.nan)
+
+
+def reachable_targets(task: np.ndarray, params: LayerParameters, layers: int) -> np.ndarray:
+    """(m,) True where some designed-mode input set within the limits reaches the
+    (z, rx, ry) target and is classified closed."""
+    task = np.atleast_2d(task)
+    normal, s = layer_of_top(task[:, 0], task[:, 1], task[:, 2], layers)
+    roots = leg_roots(normal, s, params)
+    lo, hi = params.input_limits
+    roots = np.where(roots < lo, roots + 2.0 * np.pi, roots)
+    m = task.shape[0]
+    reachable = np.zeros(m, dtype=bool)
+    for pick in itertools.product((0, 1), repeat=LEGS_PER_LAYER):
+        beta = np.stack([roots[pick[i], :, i] for i in range(LEGS_PER_LAYER)], axis=1)
+        valid = np.all(np.isfinite(beta) & (beta >= lo) & (beta <= hi), axis=1) & ~reachable
+        if not valid.any():
+            continue
+        idx = np.flatnonzero(valid)
+        for start in range(0, idx.size, CHUNK):
+            part = idx[start : start + CHUNK]
+            reachable[part] |= classify(beta[part], params, layers).label == CLOSED
+    return reachable
+
+
+def reachable_volume(
+    params: LayerParameters,
+    layers: int,
+    task: np.ndarray,
+    points: int = 20_000,
+    *,
+    seed: int = 1,
+) -> WorkspaceVolume:
+    """Monte Carlo volume of the reachable (z, rx, ry) set in the padded box of ``task``."""
+    lo, hi = task.min(axis=0), task.max(axis=0)
+    pad = VOLUME_PADDING * np.maximum(hi - lo, 1e-9)
+    lo, hi = lo - pad, hi + pad
+    lo[0] = max(lo[0], 1e-9)  # heights stay above the base
+    box = tuple((float(a), float(b)) for a, b in zip(lo, hi, strict=True))
+    size = float(np.prod(hi - lo))
+    if points <= 0:
+        return WorkspaceVolume(math.nan, math.nan, 0, box, math.nan)
+    target = np.random.default_rng(seed).uniform(lo, hi, size=(points, 3))
+    tilt_ok = np.hypot(target[:, 1], target[:, 2]) < np.pi
+    hit = np.zeros(points, dtype=bool)
+    hit[tilt_ok] = reachable_targets(target[tilt_ok], params, layers)
+    p = float(hit.mean())
+    return WorkspaceVolume(
+        volume=size * p,
+        error=size * math.sqrt(max(p * (1.0 - p), 0.0) / points),
+        points=points,
+        box=box,
+        fraction=p,
+    )
+
+
+# --------------------------------------------------------------------------- checks, N layers
+
+
+@dataclass(frozen=True)
+class PinocchioCheck:
+    """Closed form against Pinocchio's closure solve on a subset of closed samples.
+
+    Attributes:
+        checked: samples compared.
+        max_position_difference: largest |top centre difference| [m].
+        max_rotation_difference: largest rotation angle between the top frames [rad].
+        designed: samples Pinocchio also found in the designed mode.
+        seconds_per_sample: Pinocchio's wall-clock time per sample [s].
+    """
+
+    checked: int
+    max_position_difference: float
+    max_rotation_difference: float
+    designed: int
+    seconds_per_sample: float
+
+
+def check_with_pinocchio(
+    mech: Mechanism, result: Classification, count: int = 20, seed: int = 0
+) -> PinocchioCheck:
+    """Compare the closed-form top poses of ``count`` random closed samples with
+    ``mech.forward_kinematics`` (the Pinocchio proximal solve)."""
+    closed = np.flatnonzero(result.label == CLOSED)
+    if closed.size == 0:
+        raise ParameterError("no closed sample to check")
+    pick = np.random.default_rng(seed).choice(closed, size=min(count, closed.size), replace=False)
+    dp = dr = 0.0
+    designed = 0
+    tick = time.perf_counter()
+    for k in pick:
+        sol = mech.forward_kinematics(result.beta[k])
+        dp = max(dp, float(np.linalg.norm(sol.top.translation - result.position[k])))
+        dr = max(dr, float(np.linalg.norm(pin.log3(result.rotation[k].T @ sol.top.rotation))))
+        designed += sol.mode == "designed"
+    elapsed = time.perf_counter() - tick
+    return PinocchioCheck(int(pick.size), dp, dr, designed, elapsed / max(pick.size, 1))
+
+
+def workspace_by_layers(
+    params: LayerParameters,
+    layers: Sequence[int] = (1, 2, 3, 4),
+    samples: int = 20_000,
+    **options,
+) -> tuple[WorkspaceReport, ...]:
+    """:func:`workspace` of coupled stacks of each height in ``layers``, same samples."""
+    return tuple(workspace(params, n, samples, **options) for n in layers)
+
+
+def format_reports(reports: Sequence[WorkspaceReport]) -> str:
+    """A table: one line per stack."""
+    lines = [
+        f"{'mechanism':13s} {'reach':>6s} {'height range [mm]':>19s} {'max tilt':>9s} "
+        f"{'volume [mm deg^2]':>22s} {'parasitic':>10s}"
+    ]
+    to_mm_deg2 = 1e3 * math.degrees(1.0) ** 2
+    for r in reports:
+        z0, z1 = (v * 1e3 for v in r.height_range)
+        vol, err = r.volume.volume * to_mm_deg2, r.volume.error * to_mm_deg2
+        lines.append(
+            f"{r.mechanism:13s} {r.reachable_fraction:6.1%} {z0:8.2f} - {z1:8.2f} "
+            f"{math.degrees(r.max_tilt):7.2f}deg {vol:13.4g} +- {err:6.2g} "
+            f"{r.max_parasitic * 1e3:7.2f} mm"
+        )
+    return "\n".join(lines)
+
+
+def workspace_comparison(
+    params: LayerParameters | None = None,
+    samples: int = 20_000,
+    layers: Sequence[int] = (1, 2, 3, 4),
+    volume_points: int = 10_000,
+) -> str:
+    """A few lines for ``rsrkit demo``: single vs double (and N layers) in numbers."""
+    from .parameters import PAPER
+
+    params = params or PAPER
+    reports = workspace_by_layers(params, layers, samples, volume_points=volume_points)
+    by_n = {r.layers: r for r in reports}
+    lines = [
+        f"Workspace of coupled stacks (R = {params.base_radius * 1e3:g} mm, l = "
+        f"{params.link_length * 1e3:g} mm; {samples} random inputs each, closed form; volume "
+        f"by Monte Carlo in (z, rx, ry), {volume_points} points)",
+        format_reports(reports),
+    ]
+    if 1 in by_n and 2 in by_n:
+        s, d = by_n[1], by_n[2]
+        lines.append(
+            f"double vs single: height span x{_span(d) / _span(s):.2f}, largest tilt "
+            f"x{d.max_tilt / s.max_tilt:.2f}, (z, rx, ry) volume "
+            f"x{d.volume.volume / s.volume.volume:.2f}"
+        )
+    return "\n".join(lines)
+
+
+def _span(report: WorkspaceReport) -> float:
+    return report.height_range[1] - report.height_range[0]

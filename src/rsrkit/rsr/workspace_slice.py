@@ -1,0 +1,111 @@
+"""Workspace slices: the top platform's height and tilt over a grid of two inputs.
+
+The slice varies the first two motors (legs 1 and 2 of the bottom layer) around a
+centre and keeps every other motor at its centre value. The grid is walked outward
+from its centre, each solve warm-started from the neighbour just solved; points where
+the loops do not close in the designed (mirror) assembly mode are NaN (the mode test
+needs equal base and platform radii; other designs keep every closed point).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..core.mechanism import Mechanism
+from ..errors import ParameterError, RsrkitError
+from . import modes as assembly
+from .platform_pose import tilt_azimuth
+from .sweep import home_inputs, input_array
+
+#: Default half-width of the slice [rad] and samples per axis.
+SLICE_SPAN = math.radians(20.0)
+SLICE_SAMPLES = 25
+
+
+@dataclass(frozen=True)
+class WorkspaceSlice:
+    """Top-platform height and tilt over a grid of the first two motors.
+
+    Attributes:
+        beta1, beta2: grid values of motors 1 and 2 [rad], shapes (n1,), (n2,).
+        centre: the motor vector the slice is taken around [rad].
+        height: z of the top platform, shape (n2, n1) [m]; NaN where not closed.
+        tilt: tilt of the top platform, shape (n2, n1) [rad]; NaN where not closed.
+        closed: True where the loops closed in the designed mode, shape (n2, n1).
+    """
+
+    beta1: np.ndarray
+    beta2: np.ndarray
+    centre: np.ndarray
+    height: np.ndarray
+    tilt: np.ndarray
+    closed: np.ndarray
+
+
+def workspace_slice(
+    mech: Mechanism,
+    span: float = SLICE_SPAN,
+    samples: int = SLICE_SAMPLES,
+    centre: np.ndarray | None = None,
+) -> WorkspaceSlice:
+    """The slice centre +- span in motors 1 and 2 (see the module doc).
+
+    Args:
+        mech: a 3-RSR stack.
+        span: half-width of the grid in each input [rad].
+        samples: grid points per axis (>= 2).
+        centre: the motor vector at the grid centre (default: the home inputs).
+    """
+    if not mech.layers:
+        raise ParameterError(f"a workspace slice needs a 3-RSR stack; {mech.name} is not one")
+    real = isinstance(span, (int, float)) and not isinstance(span, bool)
+    if not (real and math.isfinite(span) and span > 0.0):
+        raise ParameterError(f"span must be a positive angle in rad, got {span!r}")
+    if isinstance(samples, bool) or not isinstance(samples, int) or samples < 2:
+        raise ParameterError(f"samples must be an integer >= 2, got {samples!r}")
+    centre = home_inputs(mech) if centre is None else input_array("centre", centre)
+    if centre.shape != (len(mech.actuation.motors),):
+        raise ParameterError(
+            f"centre must hold {len(mech.actuation.motors)} inputs, got shape {centre.shape}"
+        )
+    beta1 = centre[0] + np.linspace(-span, span, samples)
+    beta2 = centre[1] + np.linspace(-span, span, samples)
+    height = np.full((samples, samples), np.nan)
+    tilt = np.full((samples, samples), np.nan)
+    closed = np.zeros((samples, samples), dtype=bool)
+
+    def solve(i: int, j: int, start) -> object | None:
+        beta = centre.copy()
+        beta[:2] = beta1[i], beta2[j]
+        try:
+            sol = mech.forward_kinematics(beta, q0=start)
+        except RsrkitError:  # singular or not closed: not part of the slice
+            return None
+        if sol.mode == assembly.OTHER:
+            return None
+        height[j, i] = sol.top.translation[2]
+        tilt[j, i] = tilt_azimuth(sol.top)[0]
+        closed[j, i] = True
+        return sol
+
+    # Walk outward from the centre: up and down the middle column, then from it along
+    # each row to both sides; a walk stops at the first point that does not close in
+    # the designed mode (the points beyond it stay NaN).
+    mid = samples // 2
+    q_mid = mech.forward_kinematics(centre)
+    for rows in (range(mid, samples), range(mid - 1, -1, -1)):
+        q_row = q_mid
+        for j in rows:
+            q_row = solve(mid, j, q_row)
+            if q_row is None:
+                break
+            for columns in (range(mid + 1, samples), range(mid - 1, -1, -1)):
+                q = q_row
+                for i in columns:
+                    q = solve(i, j, q)
+                    if q is None:
+                        break
+    return WorkspaceSlice(beta1, beta2, centre, height, tilt, closed)

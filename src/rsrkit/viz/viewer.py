@@ -1,0 +1,127 @@
+"""The live viewer: a local meshcat server showing a mechanism in the browser.
+
+    >>> v = rsrkit.viewer.show(rsrkit.load("rsr_double"))   # starts the server
+    >>> print(v.url)                                        # open it in a browser
+    >>> v.display(q)                                        # move the bodies
+    >>> v.play(rsrkit.sweep.sweep_inputs(v.mech))           # the browser loops the clip
+    >>> v.close()                                           # stops the server
+
+The server is a subprocess on 127.0.0.1 (zmq for commands, HTTP + websocket for
+browsers); :meth:`MechanismViewer.close` (or leaving a ``with`` block) stops it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from .._compat import meshcat as meshcat_compat
+from ..core.analysis.screw_axes import ScrewAxis
+from ..core.mechanism import Mechanism
+from .animation import FPS, build_animation
+from .scene import MechanismScene
+
+
+class MechanismViewer:
+    """A mechanism in a live meshcat viewer (one server per viewer).
+
+    Attributes:
+        mech: the mechanism shown.
+        scene: what is drawn (bodies, markers, camera).
+        url: the page to open in a browser (http://127.0.0.1:<port>/static/).
+    """
+
+    def __init__(self, mech: Mechanism, triads: bool = True, knees: bool = True):
+        self.mech = mech
+        self._vis = meshcat_compat.start_visualizer()
+        try:
+            self.scene = MechanismScene(mech, self._vis, triads=triads, knees=knees)
+        except BaseException:
+            meshcat_compat.stop_server(self._vis)
+            raise
+        self.url: str = self._vis.url()
+        self._closed = False
+
+    @property
+    def server_pid(self) -> int | None:
+        """Process id of the meshcat server subprocess."""
+        return meshcat_compat.server_pid(self._vis)
+
+    def display(self, q: np.ndarray) -> None:
+        """Place the bodies and markers at configuration q (nq)."""
+        self.scene.display(q)
+
+    def frame(self, configurations: Sequence[np.ndarray]) -> None:
+        """Aim the camera so that the mechanism fits the view in every configuration."""
+        self.scene.frame_camera(configurations)
+
+    def show_screws(self, axes: Sequence[ScrewAxis]) -> None:
+        """Draw screw axes (world frame), replacing the ones drawn before."""
+        self.scene.show_screws(axes)
+
+    def play(
+        self,
+        configurations: Sequence[np.ndarray],
+        fps: int = FPS,
+        repetitions: float = math.inf,
+    ) -> None:
+        """Hand the trajectory to the browser as an animation that it plays and loops.
+
+        Args:
+            configurations: one configuration (nq) per key frame.
+            fps: key frames per second.
+            repetitions: how many times to play it (``math.inf``: loop forever).
+        """
+        animation = build_animation(self.scene, configurations, fps)
+        self._vis.set_animation(animation, play=True, repetitions=repetitions)
+
+    def static_html(self) -> str:
+        """The current scene (with its animation) as one self-contained HTML page."""
+        return self._vis.static_html()
+
+    def close(self) -> None:
+        """Stop the meshcat server (idempotent)."""
+        if not self._closed:
+            self._closed = True
+            meshcat_compat.stop_server(self._vis)
+
+    def __enter__(self) -> MechanismViewer:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def show(
+    mech: Mechanism,
+    q: np.ndarray | None = None,
+    *,
+    screws: Sequence[ScrewAxis] = (),
+    triads: bool = True,
+    knees: bool = True,
+) -> MechanismViewer:
+    """Start a live viewer showing ``mech`` at q (default: its closed home configuration).
+
+    Args:
+        mech: the mechanism.
+        q: configuration to show (nq); it should be closed (see rsrkit.sweep).
+        screws: screw axes to draw (world frame), e.g. from the DOF analysis.
+        triads: draw the world and platform frames.
+        knees: mark the loop-closure points (the spherical joints).
+
+    Returns:
+        The viewer; call ``close()`` (or use it in a ``with`` block) to stop the server.
+    """
+    q = mech.q_home if q is None else np.asarray(q, dtype=float)
+    viewer = MechanismViewer(mech, triads=triads, knees=knees)
+    try:
+        viewer.display(q)
+        viewer.frame([q])
+        if screws:
+            viewer.show_screws(screws)
+    except BaseException:
+        viewer.close()
+        raise
+    return viewer
