@@ -17,7 +17,8 @@ import math
 import platform
 
 import rsrkit
-from rsrkit.core.dynamics.simulation import SimulationSettings, simulate
+from rsrkit.core.dynamics.simulation import SimulationSettings
+from rsrkit.rsr.experiment import simulate
 from rsrkit.rsr.trajectory import TrajectoryReading, input_trajectory
 
 

@@ -44,7 +44,7 @@ def configurations(mech, count: int, seed: int):
     closed to 1e-15 so that comparisons with the closed form see the geometry, not the
     solver's default tolerance amplified by the conditioning."""
     rng = np.random.default_rng(seed)
-    home = mech.q_home[mech.motor_q]
+    home = mech.q0[mech.motor_q]
     out = []
     for _ in range(count):
         motors = home + rng.uniform(-SPREAD, SPREAD, home.size)
@@ -77,7 +77,7 @@ def mech(request):
 
 
 def test_every_rsr_branch_has_rank_5_and_one_constraint_wrench(mech):
-    for _, q in [(None, mech.q_home), *configurations(mech, 2, seed=1)]:
+    for _, q in [(None, mech.q0), *configurations(mech, 2, seed=1)]:
         for layer in range(1, len(mech.layers) + 1):
             for leg in (1, 2, 3):
                 b = analyse_branch(mech, q, layer, leg)
@@ -117,7 +117,7 @@ def test_the_constraint_force_is_reciprocal_to_the_joint_twists_of_the_geometry(
 def test_at_home_the_constraint_force_runs_through_the_knee_along_the_axes(single):
     p = single.design.layer
     for i in range(3):
-        b = analyse_branch(single, single.q_home, 1, i + 1)
+        b = analyse_branch(single, single.q0, 1, i + 1)
         C = mg.knee(p.base_radius, p.link_length, p.home_input, i)
         expected = ScrewSystem.from_forces([force_wrench(tangent(i), C)])
         assert b.constraint_wrenches.same_span(expected)
@@ -145,7 +145,7 @@ def test_a_layer_may_rotate_about_lines_in_its_knee_plane_and_translate_along_it
 
 def test_screw_theory_and_jacobian_rank_give_the_same_platform_twists(mech):
     expected_dof = {"rsr_single": 3, "rsr_double": 3, "rsr_double_uncoupled": 5}[mech.name]
-    for _, q in [(None, mech.q_home), *configurations(mech, 2, seed=4)]:
+    for _, q in [(None, mech.q0), *configurations(mech, 2, seed=4)]:
         screws = analyse_stack(mech, q)
         jacobian = platform_twist_system(mech, q)
         assert screws.dof == jacobian.rank() == expected_dof
@@ -210,7 +210,7 @@ def test_the_models_double_branch_has_eq8s_layout_with_both_knees_inward(double)
     p = double.design.layer
     beta, l = p.home_input, p.link_length
     a, b, c = 2 * l * np.sin(beta), l * np.cos(beta), l * np.sin(beta)
-    whole = double_branch_twists(double, double.q_home, 1)
+    whole = double_branch_twists(double, double.q0, 1)
     y = [0, 1, 0]
     expected = ScrewSystem.from_motions(
         [
@@ -232,7 +232,7 @@ def test_branch_frame_at_home(single):
     p = single.design.layer
     h = 2 * p.link_length * np.sin(p.home_input)
     for i in range(3):
-        frame = branch_frame(single, single.q_home, 1, i + 1)
+        frame = branch_frame(single, single.q0, 1, i + 1)
         np.testing.assert_allclose(
             frame.translation, p.base_radius * radial(i) + [0, 0, h], atol=1e-12
         )
@@ -242,10 +242,10 @@ def test_branch_frame_at_home(single):
 
 def test_branch_analysis_rejects_what_is_not_a_3rsr_branch(single, external):
     with pytest.raises(ParameterError, match="3-RSR stack"):
-        analyse_branch(external["5bar_linkage"], external["5bar_linkage"].q_home, 1, 1)
+        analyse_branch(external["5bar_linkage"], external["5bar_linkage"].q0, 1, 1)
     with pytest.raises(ParameterError, match="leg must be"):
-        analyse_branch(single, single.q_home, 1, 4)
+        analyse_branch(single, single.q0, 1, 4)
     with pytest.raises(ParameterError, match="layer must be"):
-        analyse_branch(single, single.q_home, 2, 1)
+        analyse_branch(single, single.q0, 2, 1)
     with pytest.raises(ParameterError, match="not a double layer"):
-        double_branch_twists(single, single.q_home, 1)
+        double_branch_twists(single, single.q0, 1)

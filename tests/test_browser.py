@@ -131,7 +131,7 @@ def test_live_viewer_shows_the_mechanism_and_follows_display(page, double, doubl
         _open(page, viewer.url, double)
         np.testing.assert_allclose(
             _node_pose(page, "l2_platform_0"),
-            double.platform_poses(double.q_home)[-1].homogeneous,
+            double.platform_poses(double.q0)[-1].homogeneous,
             atol=1e-9,
         )
         before = headless.screenshot(page)

@@ -222,7 +222,7 @@ def test_closed_form_closes_the_urdf_single(single):
     rng = _rng(4)
     for beta in rng.uniform(0.45, 1.0, (5, 3)):
         pose = cf.layer_pose(beta, PAPER)
-        q = single.q_home.copy()
+        q = single.q0.copy()
         (layer,) = single.layers
         q[list(layer.input_q)] = beta
         q[list(layer.passive_q)] = pose.passive[0]
@@ -241,7 +241,7 @@ def test_closed_form_closes_the_urdf_double(coupled, double, double_uncoupled):
         b1 = rng.uniform(0.45, 1.0, 3)
         b2 = b1 if coupled else rng.uniform(0.45, 1.0, 3)
         stack = cf.stack_poses(b1 if coupled else [b1, b2], PAPER, layers=2, coupled=coupled)
-        q = mech.q_home.copy()
+        q = mech.q0.copy()
         for idx, b, layer, rel in zip(mech.layers, (b1, b2), (1, 2), stack.layers, strict=True):
             q[list(idx.input_q)] = b
             q[list(idx.passive_q)] = rel.passive[0]

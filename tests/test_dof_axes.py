@@ -18,7 +18,7 @@ def _distance_to_line(point, line_point, direction):
 
 def test_single_layer_axes_at_home(single):
     p = rsrkit.PAPER
-    axes = analysis_axes(single, single.q_home)
+    axes = analysis_axes(single, single.q0)
     twists = [a for a in axes if a.kind == "twist"]
     wrenches = [a for a in axes if a.kind == "wrench"]
     assert len(twists) == 3 and len(wrenches) == 3

@@ -11,7 +11,7 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-from rsrkit.core.solve.forward import top_task
+from rsrkit.rsr.kinematics import top_task
 from rsrkit.errors import UnreachableError
 from rsrkit.rsr import closed_form
 
@@ -64,7 +64,7 @@ def test_numerical_ik_equals_the_closed_form_ik(layers, branch):
     centre = params.home_input if branch == "inward" else np.pi - params.home_input
     for beta in centre + RNG.uniform(-0.25, 0.25, (4, 3)):
         z, rx, ry = top_task(mech, mech.forward_kinematics(beta, tol=1e-15).q)
-        numerical = mech.inverse_kinematics(z, rx, ry, branch=branch)
+        numerical = mech.height_tilt_ik(z, rx, ry, branch=branch)
         exact = closed_form.inverse_kinematics(z, rx, ry, params, layers=layers, branch=branch)
         np.testing.assert_allclose(numerical.beta, exact.beta[0], atol=1e-10)
 
@@ -74,6 +74,6 @@ def test_unreachable_ik_names_the_leg_and_the_shortfall():
     mech = rsrkit.build(rsrkit.PAPER)
     z = 0.1  # the platform's highest level pose is at 2 l = 0.07848 m
     with pytest.raises(UnreachableError) as info:
-        mech.inverse_kinematics(z, 0.0, 0.0)
+        mech.height_tilt_ik(z, 0.0, 0.0)
     assert set(info.value.legs) == {1, 2, 3}
     assert info.value.shortfall == pytest.approx(z / 2 - rsrkit.PAPER.link_length, rel=1e-9)

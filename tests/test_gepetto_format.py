@@ -106,7 +106,7 @@ def test_rsrkit_fk_closes_their_constraints(both):
     fk = mech.forward_kinematics(beta)
     assert _their_residual(model, data, constraints, fk.q) < 1e-12
     opened = fk.q.copy()
-    opened[mech.motor_q] = mech.q_home[mech.motor_q]
+    opened[mech.motor_q] = mech.q0[mech.motor_q]
     assert _their_residual(model, data, constraints, opened) > 1e-4
 
 

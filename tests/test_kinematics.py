@@ -9,7 +9,8 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-from rsrkit.core.solve.forward import top_task
+import rsrkit.rsr.kinematics
+from rsrkit.rsr.kinematics import top_task
 from rsrkit.errors import ParameterError, SingularityError, UnreachableError
 
 from .conftest import EXTERNAL_ROBOTS
@@ -116,7 +117,7 @@ def test_ik_of_fk_returns_the_inputs(name, branch):
     for _ in range(5):
         beta = centre + RNG.uniform(-0.2, 0.2, 3)
         z, rx, ry = top_task(mech, mech.forward_kinematics(beta, tol=1e-15).q)
-        ik = mech.inverse_kinematics(z, rx, ry, branch=branch)
+        ik = mech.height_tilt_ik(z, rx, ry, branch=branch)
         np.testing.assert_allclose(ik.beta, beta, atol=1e-10)
         assert ik.branch == branch
         reached = top_task(mech, ik.q)
@@ -125,11 +126,11 @@ def test_ik_of_fk_returns_the_inputs(name, branch):
 
 def test_ik_of_a_full_pose_says_when_it_is_off_the_family(single):
     sol = single.forward_kinematics([0.7, 0.8, 0.9])
-    ik = rsrkit.core.solve.forward.inverse_kinematics_pose(single, sol.top)
+    ik = rsrkit.rsr.kinematics.pose_ik(single, sol.top)
     np.testing.assert_allclose(ik.beta, [0.7, 0.8, 0.9], atol=1e-10)
     shifted = pin.SE3(sol.top.rotation, sol.top.translation + np.array([0.002, 0.0, 0.0]))
     with pytest.raises(UnreachableError, match="not reachable exactly") as info:
-        rsrkit.core.solve.forward.inverse_kinematics_pose(single, shifted)
+        rsrkit.rsr.kinematics.pose_ik(single, shifted)
     assert info.value.shortfall == pytest.approx(0.002, rel=1e-6)
 
 
@@ -151,7 +152,7 @@ def test_warm_start_follows_a_smooth_path_in_few_iterations(double):
 @pytest.mark.parametrize("robot", EXTERNAL_ROBOTS)
 def test_fk_of_external_robots(robot, external):
     mech = external[robot]
-    beta = mech.q_home[mech.motor_q] + 0.02
+    beta = mech.q0[mech.motor_q] + 0.02
     sol = mech.forward_kinematics(beta, check_singularity=False)
     assert sol.converged and sol.mode == "unclassified"
     data = mech.model.createData()
@@ -185,17 +186,17 @@ def test_bad_inputs(single, double_uncoupled):
     with pytest.raises(ParameterError, match="outside its limits"):
         single.forward_kinematics([0.7, 0.8, 4.0])
     with pytest.raises(ParameterError, match="branch"):
-        single.inverse_kinematics(0.05, 0.0, 0.0, branch="sideways")
+        single.height_tilt_ik(0.05, 0.0, 0.0, branch="sideways")
     with pytest.raises(ParameterError, match="uncoupled"):
-        double_uncoupled.inverse_kinematics(0.1, 0.0, 0.0)
+        double_uncoupled.height_tilt_ik(0.1, 0.0, 0.0)
     with pytest.raises(UnreachableError, match=r"out of reach.*leg 1 by 0\.21076 m"):
-        single.inverse_kinematics(0.5, 0.0, 0.0)  # half a metre: far above 2 l
+        single.height_tilt_ik(0.5, 0.0, 0.0)  # half a metre: far above 2 l
 
 
 def test_ik_names_the_leg_whose_input_would_leave_its_limits(single):
     """Outward knees at a large tilt: leg 1 would need beta slightly past pi."""
     z, rx, ry = top_task(single, single.forward_kinematics(np.radians([35, 55, 45])).q)
     with pytest.raises(UnreachableError, match="outside their limits") as info:
-        single.inverse_kinematics(z, rx, ry, branch="outward")
+        single.height_tilt_ik(z, rx, ry, branch="outward")
     assert info.value.legs == (1,)
     assert 0 < info.value.shortfall < 0.01

@@ -27,7 +27,7 @@ def test_load_by_name_equals_load_by_folder_and_build():
     built = rsrkit.build(rsrkit.PAPER, layers=2, coupled=True)
     for other in (by_folder, built):
         assert list(other.model.names) == list(by_name.model.names)
-        np.testing.assert_array_equal(other.q_home, by_name.q_home)
+        np.testing.assert_array_equal(other.q0, by_name.q0)
         assert other.design == by_name.design
 
 
@@ -45,7 +45,7 @@ def test_external_robot_loads_with_meshes_and_closes(robot, external):
     assert meshes and all(p.suffix.lower() == ".stl" and p.is_file() for p in meshes)
     # The home configuration closes every loop, measured on the frames themselves.
     data = mech.model.createData()
-    pin.framesForwardKinematics(mech.model, data, mech.q_home)
+    pin.framesForwardKinematics(mech.model, data, mech.q0)
     for (a, b), t in zip(spec["closed_loop"], spec["type"], strict=True):
         Ma = data.oMf[mech.model.getFrameId(a)]
         Mb = data.oMf[mech.model.getFrameId(b)]
@@ -56,7 +56,7 @@ def test_external_robot_loads_with_meshes_and_closes(robot, external):
 
 def test_loop_residual_matches_frame_distance(single):
     """The constraint residual is the knee distance, checked away from the closed pose."""
-    q = single.q_home.copy()
+    q = single.q0.copy()
     q[single.actuation.idx_q[0]] += 0.2
     data = single.model.createData()
     pin.framesForwardKinematics(single.model, data, q)
@@ -73,7 +73,7 @@ def test_loop_residual_matches_frame_distance(single):
 def test_loop_jacobian_against_finite_differences(double):
     solver = LoopSolver(double.model, double.closures, double.couplings)
     rng = np.random.default_rng(1)
-    q = pin.integrate(double.model, double.q_home, 0.05 * rng.standard_normal(double.model.nv))
+    q = pin.integrate(double.model, double.q0, 0.05 * rng.standard_normal(double.model.nv))
     J = solver.loop_jacobian(q)
     eps = 1e-7
     for k in range(double.model.nv):

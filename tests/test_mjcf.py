@@ -90,7 +90,7 @@ def test_bodies_and_inertias_sit_where_the_urdf_puts_them(exported):
     data, ref = model.createData(), mech.model.createData()
     rng = np.random.default_rng(7)
     for _ in range(3):
-        q = pin.integrate(mech.model, mech.q_home, 0.3 * rng.standard_normal(mech.model.nv))
+        q = pin.integrate(mech.model, mech.q0, 0.3 * rng.standard_normal(mech.model.nv))
         pin.framesForwardKinematics(mech.model, ref, q)
         pin.framesForwardKinematics(model, data, _configuration_for(model, mech, q))
         bodies = [f.name for f in mech.model.frames if f.type == pin.FrameType.BODY]
@@ -131,7 +131,7 @@ def test_knee_constraints_join_the_same_points_as_ours(exported):
     data, ref = model.createData(), mech.model.createData()
     rng = np.random.default_rng(3)
     for _ in range(3):
-        q = pin.integrate(mech.model, mech.q_home, 0.3 * rng.standard_normal(mech.model.nv))
+        q = pin.integrate(mech.model, mech.q0, 0.3 * rng.standard_normal(mech.model.nv))
         pin.framesForwardKinematics(mech.model, ref, q)
         pin.forwardKinematics(model, data, _configuration_for(model, mech, q))
         for key, c in ours.items():
@@ -168,7 +168,7 @@ def test_rsrkit_fk_closes_the_mjcf_loops(exported, beta_deg):
     assert worst(_configuration_for(model, mech, fk.q)) < 1e-12
     if np.any(offsets):
         opened = fk.q.copy()
-        opened[mech.motor_q] = mech.q_home[mech.motor_q]
+        opened[mech.motor_q] = mech.q0[mech.motor_q]
         assert worst(_configuration_for(model, mech, opened)) > 1e-4
 
 
@@ -202,7 +202,7 @@ def test_xml_structure_names_the_urdf_parts():
     hinges = {j.get("name"): float(j.get("ref")) for j in root.iter("joint") if j.get("ref")}
     for name, ref in hinges.items():
         joint = mech.model.joints[mech.model.getJointId(name)]
-        assert ref == pytest.approx(mech.q_home[joint.idx_q], abs=1e-12), name
+        assert ref == pytest.approx(mech.q0[joint.idx_q], abs=1e-12), name
 
 
 def test_gravity_setting_and_bad_settings():

@@ -14,7 +14,8 @@ import pinocchio as pin
 import pytest
 
 from rsrkit import PAPER, ParameterError, UnknownNameError
-from rsrkit.core.analysis.mobility import format_report, mobility
+from rsrkit.core.analysis.mobility import mobility
+from rsrkit.reports import dof_report as format_report
 from rsrkit.core.analysis.singularity import (
     closed_loop_jacobian,
     forward_jacobian,
@@ -46,7 +47,7 @@ def mech(request):
 
 def test_mobility_and_platform_dof_at_home_and_random_closed_configurations(mech):
     mob, dof, grubler = EXPECTED[mech.name]
-    for _, q in [(None, mech.q_home), *configurations(mech, 3, seed=11)]:
+    for _, q in [(None, mech.q0), *configurations(mech, 3, seed=11)]:
         r = mobility(mech, q)
         assert (r.mobility, r.platform_dof) == (mob, dof)
         assert r.redundant_constraints == 0 and r.constraint_rank == r.constraint_rows
@@ -73,7 +74,7 @@ def test_motion_type_at_home_and_where_the_rotation_axes_are(single, double, dou
         np.testing.assert_allclose(translations[0].axis, [0, 0, 1], atol=1e-12)
         assert math.isinf(translations[0].pitch) and translations[0].point is None
         # The platform centre is off the axes: rotating moves it sideways.
-        top = m.platform_poses(m.q_home)[-1].translation[2]
+        top = m.platform_poses(m.q0)[-1].translation[2]
         assert r.parasitic.rate == pytest.approx(top - height, abs=1e-12)
     assert mobility(double_uncoupled).motion_type == "2R3T"
 
@@ -243,7 +244,7 @@ def test_json_record_and_text(single):
 
 
 def test_bad_configurations_and_platforms(single):
-    q = single.q_home.copy()
+    q = single.q0.copy()
     q[0] += 0.1
     with pytest.raises(ParameterError, match="not a closed configuration"):
         mobility(single, q)
@@ -258,7 +259,7 @@ def test_dof_as_a_function_of_the_number_of_layers():
     g = 9 N joints (3 input and 3 platform revolutes, 3 knees), sum f = 15 N, and 3 (N - 1)
     couplings when coupled, so Grübler gives 3 N - 3 (N - 1) = 3 coupled and 3 N
     uncoupled; the Jacobian rank must say the same, and the coupled top platform 2R1T."""
-    from rsrkit.core.analysis.mobility import dof_by_layers
+    from rsrkit.rsr.dof import dof_by_layers
 
     for row in dof_by_layers(PAPER, layers=(1, 2, 3, 4)):
         n = row.layers

@@ -41,19 +41,19 @@ def test_home_closes_the_knees(name):
     """At home every knee frame pair coincides, measured on frame placements directly."""
     mech = rsrkit.load(name)
     data = mech.model.createData()
-    pin.framesForwardKinematics(mech.model, data, mech.q_home)
+    pin.framesForwardKinematics(mech.model, data, mech.q0)
     for c in mech.closures:
         a = data.oMf[mech.model.getFrameId(c.frame_a)].translation
         b = data.oMf[mech.model.getFrameId(c.frame_b)].translation
         assert np.linalg.norm(a - b) < 1e-12
-    assert mech.loop_residual(mech.q_home) < 1e-12
+    assert mech.loop_residual(mech.q0) < 1e-12
 
 
 def test_home_is_the_level_pose_of_the_paper(single):
     """Knee i at C_i = (R - l cos b) u_i + l sin b z (eq. 9-11), platform at 2 l sin b."""
     p = rsrkit.PAPER
     data = single.model.createData()
-    pin.framesForwardKinematics(single.model, data, single.q_home)
+    pin.framesForwardKinematics(single.model, data, single.q0)
     b = p.home_input
     for i, a in enumerate(LEG_AZIMUTHS):
         u = np.array([math.cos(a), math.sin(a), 0.0])
@@ -62,7 +62,7 @@ def test_home_is_the_level_pose_of_the_paper(single):
         )
         got = data.oMf[single.model.getFrameId(f"closedloop{i + 1}_A")].translation
         np.testing.assert_allclose(got, expected, atol=1e-15)
-    (platform,) = single.platform_poses(single.q_home)
+    (platform,) = single.platform_poses(single.q0)
     np.testing.assert_allclose(platform.translation, [0, 0, 2 * p.link_length * math.sin(b)])
     np.testing.assert_allclose(platform.rotation, np.eye(3), atol=1e-15)
 
@@ -164,4 +164,4 @@ def test_n_layer_stack_counts():
         assert mech.loop_rows == 9 * layers
         assert len(mech.actuation.motors) == (3 if coupled else 3 * layers)
         assert len(mech.couplings) == (3 * (layers - 1) if coupled else 0)
-        assert mech.loop_residual(mech.q_home) < 1e-12
+        assert mech.loop_residual(mech.q0) < 1e-12

@@ -15,7 +15,6 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-import rsrkit.rsr.modes
 from rsrkit.cli import main
 from rsrkit.interop.mjcf import MjcfSettings, mjcf_xml
 
@@ -103,9 +102,9 @@ def test_settled_pose_is_rsrkit_fk(cases, name, offsets):
     # in the designed assembly mode.
     q = configuration_from_qpos(model, mech, rest.qpos)
     assert mech.loop_residual(q) < 1e-9
-    assert rsrkit.rsr.modes.assembly_mode(mech, q) == "designed"
+    assert mech.assembly_mode(q) == "designed"
     if np.any(offsets):  # the platform really moved away from home
-        home = mech.forward_kinematics(mech.q_home[mech.motor_q])
+        home = mech.forward_kinematics(mech.q0[mech.motor_q])
         assert _pose_errors(rest.platforms, home.platforms)[0] > 1e-3
 
 
@@ -116,7 +115,7 @@ def test_mujoco_kinematics_at_the_fk_configuration(cases, name):
     (knees, couplings) are satisfied."""
     design, mech, model = cases[name]
     np.testing.assert_allclose(
-        qpos_from_configuration(model, mech, mech.q_home), model.qpos0, atol=1e-12
+        qpos_from_configuration(model, mech, mech.q0), model.qpos0, atol=1e-12
     )
     fk = mech.forward_kinematics(_inputs(design, mech, OFFSETS[2]))
     data = mujoco.MjData(model)
@@ -174,7 +173,8 @@ def test_bad_targets_raise_rsrkit_errors(cases):
 
 
 def test_the_demo_section_reports_the_agreement():
-    from rsrkit.interop.second_opinion import agreement, report
+    from rsrkit.interop.second_opinion import agreement
+    from rsrkit.reports import second_opinion_report as report
 
     mechs = {n: rsrkit.load(n) for n in ("rsr_single", "rsr_double", "rsr_double_uncoupled")}
     beta = np.radians([40.0, 50.0, 45.0])
@@ -194,6 +194,6 @@ def test_a_step_of_the_targets_can_change_the_assembly_mode(cases):
     stepped = settle(model, beta, ramp=0.0)
     q = configuration_from_qpos(model, mech, stepped.qpos)
     assert mech.loop_residual(q) < 1e-9
-    assert rsrkit.rsr.modes.assembly_mode(mech, q) == "other"
+    assert mech.assembly_mode(q) == "other"
     dp, _ = _pose_errors(stepped.platforms, mech.forward_kinematics(beta).platforms)
     assert dp > 1e-2

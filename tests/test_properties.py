@@ -28,7 +28,7 @@ from hypothesis.extra import numpy as hnp
 
 import rsrkit
 from rsrkit.core.analysis.mobility import mobility as rsrkit_mobility
-from rsrkit.core.solve.forward import inverse_kinematics_pose, top_task
+from rsrkit.rsr.kinematics import pose_ik, top_task
 from rsrkit.errors import RsrkitError
 from rsrkit.interop.mjcf import MjcfSettings, mjcf_xml
 from rsrkit.rsr import closed_form
@@ -174,11 +174,11 @@ def test_inverse_of_forward_is_identity(params, layers, extra):
     branch = _branch(mech, fk.q, beta)
     assume(branch is not None)
     z, rx, ry = top_task(mech, fk.q)
-    ik = mech.inverse_kinematics(z, rx, ry, branch=branch)
+    ik = mech.height_tilt_ik(z, rx, ry, branch=branch)
     np.testing.assert_allclose(ik.beta, beta, atol=1e-8)
     np.testing.assert_allclose(top_task(mech, ik.q), [z, rx, ry], atol=1e-11)
     # the full-pose variant lands on the same inputs
-    full = inverse_kinematics_pose(mech, fk.top, branch=branch)
+    full = pose_ik(mech, fk.top, branch=branch)
     np.testing.assert_allclose(full.beta, beta, atol=1e-8)
 
 
@@ -206,7 +206,7 @@ def test_inverse_of_forward_known_counterexamples(R, l, home):
         beta,
         atol=1e-9,
     )
-    ik = mech.inverse_kinematics(*top_task(mech, fk.q), branch="inward")
+    ik = mech.height_tilt_ik(*top_task(mech, fk.q), branch="inward")
     np.testing.assert_allclose(ik.beta, beta, atol=1e-8)
 
 
@@ -330,8 +330,16 @@ def test_forward_kinematics_raises_only_rsrkit_errors(paper_single, paper_double
 
 @given(height=_anything, rx=_anything, ry=_anything, branch=_anything)
 def test_inverse_kinematics_raises_only_rsrkit_errors(paper_single, height, rx, ry, branch):
-    _only_rsrkit_errors(paper_single.inverse_kinematics, height, rx, ry)
-    _only_rsrkit_errors(paper_single.inverse_kinematics, 0.06, 0.0, 0.0, branch=branch)
+    _only_rsrkit_errors(paper_single.height_tilt_ik, height, rx, ry)
+    _only_rsrkit_errors(paper_single.height_tilt_ik, 0.06, 0.0, 0.0, branch=branch)
+
+
+@given(target=_anything, frame=_anything)
+def test_frame_inverse_kinematics_raises_only_rsrkit_errors(paper_single, target, frame):
+    _only_rsrkit_errors(paper_single.inverse_kinematics, {"l1_platform": target})
+    _only_rsrkit_errors(paper_single.inverse_kinematics, target)
+    if isinstance(frame, str):
+        _only_rsrkit_errors(paper_single.inverse_kinematics, {frame: [0.0, 0.0, 0.05]})
 
 
 @given(beta=_anything, z=_anything, rx=_anything, layers=_anything)
@@ -373,9 +381,9 @@ def test_inputs_the_fuzzing_found_get_clear_messages(paper_single):
     with pytest.raises(P, match="q0 must be 13 numbers"):
         paper_single.forward_kinematics([0.7, 0.8, 0.75], q0={"a": 1})
     with pytest.raises(P, match="height, rx, ry must be numbers"):
-        paper_single.inverse_kinematics(0.06, [], None)
-    with pytest.raises(P, match="branch array"):
-        paper_single.inverse_kinematics(0.06, 0.0, 0.0, branch=np.zeros(2))
+        paper_single.height_tilt_ik(0.06, [], None)
+    with pytest.raises(P, match=r"branch \[0\.0, 0\.0\] is not one of inward, outward"):
+        paper_single.height_tilt_ik(0.06, 0.0, 0.0, branch=np.zeros(2))
     with pytest.raises(P, match="base_radius must be a finite positive number"):
         rsrkit.LayerParameters(base_radius=10**400, link_length=0.04)
     with pytest.raises(P, match="input_limits must be a pair"):
@@ -401,7 +409,7 @@ def test_analysis_functions_raise_only_rsrkit_errors(paper_single, q, name, ampl
     from rsrkit.rsr import finite_screws, sweep, workspace_slice
 
     _only_rsrkit_errors(singularity.singularity_measures, paper_single, q)
-    _only_rsrkit_errors(singularity.singularity_measures, paper_single, paper_single.q_home, name)
+    _only_rsrkit_errors(singularity.singularity_measures, paper_single, paper_single.q0, name)
     _only_rsrkit_errors(rsrkit_mobility, paper_single, None, platform=name)
     _only_rsrkit_errors(conditioning.passive_singular_values, paper_single, q)
     _only_rsrkit_errors(sweep.sweep_input_values, paper_single, 5, amplitude, amplitude, centre)

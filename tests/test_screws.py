@@ -178,7 +178,7 @@ def test_joint_twists_of_the_3rsr_inputs_are_the_base_revolutes(single):
     twists = joint_twists(
         single.model,
         single.model.createData(),
-        single.q_home,
+        single.q0,
         [f"l1_input_{i + 1}" for i in range(3)],
     )
     for i in range(3):

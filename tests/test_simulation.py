@@ -11,14 +11,9 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-from rsrkit.core.dynamics.simulation import (
-    ConstrainedDynamics,
-    SimulationSettings,
-    legacy_constraint_models,
-    run_experiment,
-    simulate,
-)
-from rsrkit.core.solve.forward import closed_loop_tangent
+from rsrkit.core.dynamics.simulation import ConstrainedDynamics, SimulationSettings
+from rsrkit.rsr.experiment import run_experiment, simulate
+from rsrkit.core.solve.conditioning import closed_loop_tangent
 from rsrkit.errors import ParameterError
 from rsrkit.rsr.trajectory import TrajectoryReading, input_trajectory
 
@@ -134,7 +129,7 @@ def test_holding_torques_balance_gravity_by_virtual_work(name):
 
 
 def test_the_legacy_constraints_are_the_loops(double):
-    models = legacy_constraint_models(double)
+    models = double.rigid_constraint_models()
     data = double.model.createData()
     datas = pin.StdVec_RigidConstraintData()
     for cm in models:

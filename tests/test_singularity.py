@@ -50,11 +50,11 @@ def test_generic_ranks_of_the_three_mechanisms(single, double, double_uncoupled)
 
 
 def test_closed_loop_jacobian_is_gepettos_formula(single):
-    q = single.q_home
+    q = single.q0
     J = single.solver.constraint_jacobian(q)
     G = closed_loop_jacobian(single, q)
-    Jp, Jm = J[:, single.passive_v], J[:, single.motor_v]
-    np.testing.assert_allclose(G[single.passive_v], -np.linalg.pinv(Jp) @ Jm, atol=1e-12)
+    Jp, Jm = J[:, single.passive.passive_v], J[:, single.motor_v]
+    np.testing.assert_allclose(G[single.passive.passive_v], -np.linalg.pinv(Jp) @ Jm, atol=1e-12)
     np.testing.assert_allclose(G[single.motor_v], np.eye(3), atol=0)
     np.testing.assert_allclose(J @ G, 0.0, atol=1e-13)
 
@@ -132,4 +132,4 @@ def test_bad_scans_raise(single):
     with pytest.raises(ParameterError, match="two distinct"):
         scan_inputs(single, (0, 0), ([0.7], [0.7]))
     with pytest.raises(ParameterError, match="singularity kind"):
-        singularity_measures(single, single.q_home)["type3"]
+        singularity_measures(single, single.q0)["type3"]

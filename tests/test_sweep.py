@@ -10,7 +10,6 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-from rsrkit.core.solve.forward import motor_vector as motor_inputs
 from rsrkit.errors import ConvergenceError, ParameterError
 from rsrkit.rsr.platform_pose import platform_pose_series, tilt_azimuth
 from rsrkit.rsr.sweep import (
@@ -92,16 +91,16 @@ def test_inputs_out_of_reach_are_reported_with_their_sample():
 
 
 def test_bad_inputs_name_the_valid_shape(single, double_uncoupled):
-    with pytest.raises(ParameterError, match=r"6 motors.*give beta2"):
-        motor_inputs(double_uncoupled, [0.7, 0.7, 0.7])
+    with pytest.raises(ParameterError, match=r"6 motors"):
+        double_uncoupled.inputs([0.7, 0.7, 0.7])
     with pytest.raises(ParameterError, match="finite"):
-        motor_inputs(single, [0.7, float("nan"), 0.7])
+        single.inputs([0.7, float("nan"), 0.7])
     with pytest.raises(ParameterError, match="3 columns"):
         closed_configurations(single, np.zeros((2, 4)))
     with pytest.raises(ParameterError, match="frames must be an integer >= 2"):
         sweep_input_values(single, frames=1)
     np.testing.assert_array_equal(
-        motor_inputs(double_uncoupled, [0.1, 0.2, 0.3], [0.4, 0.5, 0.6]),
+        double_uncoupled.inputs([0.1, 0.2, 0.3], [0.4, 0.5, 0.6]),
         [0.1, 0.2, 0.3, 0.4, 0.5, 0.6],
     )
 

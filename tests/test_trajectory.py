@@ -157,7 +157,7 @@ def test_a_tilt_past_the_workspace_names_the_first_unreachable_time(double):
     assert 6.5 < err.time < 8.0 and "tilt" in str(err) and err.legs
     # just before it the IK succeeds, at it the leg-by-leg reach test fails
     before = sample(reading, err.time - 2e-4).target[0]
-    double.inverse_kinematics(*before)
+    double.height_tilt_ik(*before)
     at = sample(reading, err.time).target[0]
     with pytest.raises(UnreachableError):
         closed_form.inverse_kinematics(*at, rsrkit.PAPER, layers=2)

@@ -66,7 +66,7 @@ def test_passive_singular_values_match_finite_differences(name, request):
     q = sweep_inputs(mech, frames=9)[3]
     eps = 1e-6
     columns = []
-    for k in mech.passive_v:
+    for k in mech.passive.passive_v:
         dv = np.zeros(mech.model.nv)
         dv[k] = eps
         plus = _residuals(mech, pin.integrate(mech.model, q, dv))
@@ -75,7 +75,7 @@ def test_passive_singular_values_match_finite_differences(name, request):
     reference = np.linalg.svd(np.array(columns).T, compute_uv=False)
     np.testing.assert_allclose(passive_singular_values(mech, q), reference, rtol=1e-6, atol=1e-9)
     # Square and regular away from singularities: the passive joints are determined.
-    assert len(mech.passive_v) == mech.loop_rows + len(mech.couplings)
+    assert len(mech.passive.passive_v) == mech.loop_rows + len(mech.couplings)
     assert reference[-1] > 1e-4
 
 
@@ -92,7 +92,7 @@ def test_sigma_min_vanishes_linearly_at_the_knee_crossing():
     sigma = {
         b: passive_singular_values(mech, q)[-1] for b, q in zip(path, configurations, strict=True)
     }
-    home_sigma = passive_singular_values(mech, mech.q_home)[-1]
+    home_sigma = passive_singular_values(mech, mech.q0)[-1]
     ratios = np.array([sigma[crossing + g] / g for g in gaps])
     assert sigma[crossing + gaps[-1]] < 0.05 * home_sigma
     np.testing.assert_allclose(ratios, ratios[-1], rtol=0.1)

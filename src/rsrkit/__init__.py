@@ -1,11 +1,16 @@
-"""rsrkit: single- and double-layer 3-RSR parallel mechanisms as checkable Pinocchio models.
+"""rsrkit: closed-loop mechanisms on Pinocchio, with the 3-RSR stacks of the paper as flagship.
 
-Pipeline: parameters -> URDF generation -> files (``urdf/``) -> loading -> closure
-solving -> analysis -> viewing. Units are SI and radians throughout.
+Layers (``docs/architecture.md``): :mod:`rsrkit.core` works on any closed-loop robot
+(URDF + loop sidecar), :mod:`rsrkit.rsr` is the 3-RSR family on top of it, then
+:mod:`rsrkit.viz` and :mod:`rsrkit.interop`, the reports and the command line. Units are
+SI and radians throughout.
 """
 
 from .core.mechanism import Mechanism
+from .core.solve.forward import ForwardSolution
+from .core.solve.inverse import FrameTarget, InverseSolution
 from .errors import (
+    AssemblyModeError,
     ConvergenceError,
     ModelFormatError,
     ParameterError,
@@ -16,21 +21,28 @@ from .errors import (
 )
 from .rsr.parameters import PAPER, PAPER_EQ9, PRESETS, LayerParameters, StackDesign, preset
 from .rsr.registry import build, list_models, load, models_dir
+from .rsr.stack import Stack, StackSolution
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 __all__ = [
     "PAPER",
     "PAPER_EQ9",
     "PRESETS",
+    "AssemblyModeError",
     "ConvergenceError",
+    "ForwardSolution",
+    "FrameTarget",
+    "InverseSolution",
     "LayerParameters",
     "Mechanism",
     "ModelFormatError",
     "ParameterError",
     "RsrkitError",
     "SingularityError",
+    "Stack",
     "StackDesign",
+    "StackSolution",
     "UnknownNameError",
     "UnreachableError",
     "build",

@@ -8,12 +8,22 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from .core.analysis.mobility import format_report, mobility
+from .core.analysis.mobility import mobility
 from .core.mechanism import Mechanism
-from .core.solve.forward import top_task
+from .demo_outputs import write_demo_outputs
+from .reports import (
+    dof_report,
+    format_dof_by_layers,
+    second_opinion_report,
+    trajectory_summary,
+    workspace_comparison,
+)
 from .rsr import closed_form
 from .rsr.branches import analyse_stack
+from .rsr.dof import dof_by_layers
 from .rsr.finite_screws import finite_motion
+from .rsr.kinematics import top_task
+from .rsr.parameters import PAPER
 from .rsr.registry import MODELS, build, load
 
 #: Inputs shown by the demo [rad]: home, a moderate tilt, a larger one.
@@ -37,7 +47,7 @@ def _models() -> dict[str, Mechanism]:
         mech = load(name)
         built = build(design.layer, layers=design.layers, coupled=design.coupled)
         same = list(built.model.names) == list(mech.model.names) and np.array_equal(
-            built.q_home, mech.q_home
+            built.q0, mech.q0
         )
         couplings = ", ".join(f"{c.follower} = {c.multiplier:g} {c.leader}" for c in mech.couplings)
         print(
@@ -46,7 +56,7 @@ def _models() -> dict[str, Mechanism]:
         print(f"  nq {mech.model.nq}, nv {mech.model.nv}, loop rows {mech.loop_rows}")
         print(f"  motors: {', '.join(mech.actuation.motors)}")
         print(f"  couplings: {couplings or 'none'}")
-        print(f"  home loop residual: {mech.loop_residual(mech.q_home):.3e} m")
+        print(f"  home loop residual: {mech.loop_residual(mech.q0):.3e} m")
         mechs[name] = mech
     return mechs
 
@@ -55,15 +65,13 @@ def _degrees_of_freedom(mechs: dict[str, Mechanism]) -> None:
     _section("Degrees of freedom at home (Jacobian rank, checked against screw theory)")
     for mech in mechs.values():
         report = mobility(mech)
-        print(format_report(report))
+        print(dof_report(report))
         screws = analyse_stack(mech, report.q)
         same = screws.platform_twists.same_span(report.platform_twists)
         print(
             f"  screw theory (branch intersections, layer by layer): platform DOF {screws.dof}, "
             f"{'the same' if same else 'a DIFFERENT'} twist system"
         )
-    from .core.analysis.mobility import dof_by_layers, format_dof_by_layers
-    from .rsr.parameters import PAPER
 
     _section("Degrees of freedom as a function of the number of layers (at home)")
     print(format_dof_by_layers(dof_by_layers(PAPER)))
@@ -103,7 +111,7 @@ def _kinematics(mechs: dict[str, Mechanism]) -> None:
             z, rx, ry = top_task(mech, mech.forward_kinematics(beta, tol=1e-15).q)
             for branch in ("inward", "outward"):
                 try:
-                    ik = mech.inverse_kinematics(z, rx, ry, branch=branch)
+                    ik = mech.height_tilt_ik(z, rx, ry, branch=branch)
                 except Exception as exc:  # an unreachable branch is a result, not a crash
                     print(f"  {name} {branch}: {exc}")
                     continue
@@ -119,7 +127,6 @@ def _kinematics(mechs: dict[str, Mechanism]) -> None:
 
 
 def _outputs(out: str | Path) -> None:
-    from .demo_outputs import write_demo_outputs
 
     _section(f"Pages and plots (written to {out}/)")
     for path in write_demo_outputs(out):
@@ -128,8 +135,6 @@ def _outputs(out: str | Path) -> None:
 
 
 def _motion() -> None:
-    from .core.dynamics.simulation import trajectory_summary
-    from .rsr.workspace import workspace_comparison
 
     _section("The paper's trajectory (eqs. 41-43): theory vs constrained-dynamics simulation")
     print(trajectory_summary())
@@ -138,10 +143,9 @@ def _motion() -> None:
 
 
 def _second_opinion(mechs: dict[str, Mechanism]) -> None:
-    from .interop.second_opinion import report
 
     _section("A second engine: the same models exported to MJCF and settled in MuJoCo")
-    print(report(mechs, DEMO_INPUTS[1:2]))
+    print(second_opinion_report(mechs, DEMO_INPUTS[1:2]))
 
 
 def run_demo(out: str | Path = "rsrkit-out") -> None:

@@ -6,6 +6,17 @@ name the bad value and what would have been valid.
 
 from __future__ import annotations
 
+__all__ = [
+    "AssemblyModeError",
+    "ConvergenceError",
+    "ModelFormatError",
+    "ParameterError",
+    "RsrkitError",
+    "SingularityError",
+    "UnknownNameError",
+    "UnreachableError",
+]
+
 
 class RsrkitError(Exception):
     """Base class of every error raised by rsrkit."""
@@ -66,3 +77,19 @@ class UnreachableError(RsrkitError):
         super().__init__(message)
         self.shortfall = shortfall
         self.legs = legs
+
+
+class AssemblyModeError(RsrkitError):
+    """The loops close at the inputs, but not in the requested assembly mode (or not
+    within the joint limits), and no singularity-free path to it was found.
+
+    Attributes:
+        requested: the mode asked for (``designed``, or ``limits`` for robots without a
+            mode classifier).
+        reached: the mode of the closed configuration that was found.
+    """
+
+    def __init__(self, message: str, requested: str, reached: str):
+        super().__init__(message)
+        self.requested = requested
+        self.reached = reached

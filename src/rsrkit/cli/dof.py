@@ -5,9 +5,11 @@ from __future__ import annotations
 import argparse
 import json
 
-from ..core.analysis.mobility import format_report, mobility
+from ..core.analysis.mobility import mobility
 from ..errors import ParameterError
+from ..reports import dof_report
 from ..rsr.registry import load
+from ..rsr.stack import Stack
 from .options import add_mechanism_arguments, angles, mechanism
 
 NAME = "dof"
@@ -62,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
     mech = _load(args)
     beta = angles(args.beta, args.deg)
     beta2 = angles(args.beta2, args.deg)
-    uncoupled_double = mech.design is not None and not mech.design.coupled and len(mech.layers) == 2
+    uncoupled_double = isinstance(mech, Stack) and not mech.design.coupled and len(mech.layers) == 2
     if beta2 is not None and not uncoupled_double:
         raise ParameterError(
             f"--beta2 is for the uncoupled double only; {mech.name} has "
@@ -80,5 +82,5 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(report.as_dict(), indent=2))
     else:
-        print(format_report(report))
+        print(dof_report(report))
     return 0

@@ -9,6 +9,7 @@ import math
 import numpy as np
 
 from ..errors import ParameterError
+from ..rsr.stack import Stack
 from .options import (
     add_mechanism_arguments,
     angles,
@@ -44,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
     mech = mechanism(args)
     beta = angles(args.beta, args.deg)
     beta2 = angles(args.beta2, args.deg)
-    uncoupled_double = mech.design is not None and mech.design.name == "rsr_double_uncoupled"
+    uncoupled_double = isinstance(mech, Stack) and mech.design.name == "rsr_double_uncoupled"
     if beta2 is not None and not uncoupled_double:
         raise ParameterError("--beta2 is only for --mechanism double-uncoupled")
     if uncoupled_double and beta2 is None and len(beta) == 3:

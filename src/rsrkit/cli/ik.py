@@ -42,7 +42,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     mech = mechanism(args)
     rx, ry = (math.radians(v) if args.deg else v for v in (args.rx, args.ry))
-    ik = mech.inverse_kinematics(args.height, rx, ry, branch=args.branch)
+    ik = mech.height_tilt_ik(args.height, rx, ry, branch=args.branch)
     if args.json:
         print(
             json.dumps(

@@ -9,7 +9,6 @@ from collections.abc import Sequence
 import numpy as np
 
 from ..core.mechanism import Mechanism
-from ..core.solve.forward import motor_vector
 from ..errors import ParameterError
 from ..rsr.parameters import PRESETS, LayerParameters, StackDesign, preset
 from ..rsr.registry import MODELS, build, load
@@ -147,7 +146,7 @@ def motor_inputs(args: argparse.Namespace, mech: Mechanism) -> np.ndarray | None
         if beta2 is not None:
             raise ParameterError("--beta2 goes with --beta (the bottom layer's inputs)")
         return None
-    return motor_vector(mech, beta, beta2)
+    return mech.inputs(beta, beta2)
 
 
 def add_screw_arguments(parser: argparse.ArgumentParser) -> None:

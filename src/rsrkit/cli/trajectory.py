@@ -5,8 +5,10 @@ from __future__ import annotations
 import argparse
 import json
 
-from ..core.dynamics.simulation import SimulationSettings, run_experiment, trajectory_summary
+from ..core.dynamics.simulation import SimulationSettings
 from ..errors import ParameterError
+from ..reports import trajectory_summary
+from ..rsr.experiment import run_experiment
 from ..rsr.trajectory import DEFAULT_BLEND, DEFAULT_KNOT_STEP, TILT_AFTER, TrajectoryReading
 from .options import add_mechanism_arguments, mechanism, mechanism_label
 

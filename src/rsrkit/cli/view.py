@@ -42,7 +42,7 @@ def run(args: argparse.Namespace) -> int:
 
     mech = mechanism(args)
     beta = motor_inputs(args, mech)
-    q = mech.q_home if beta is None else closed_configuration(mech, beta)
+    q = mech.q0 if beta is None else closed_configuration(mech, beta)
     screws = screw_axes(args, mech, q)
     frames = sweep_inputs(mech, centre=beta) if args.animate else None
     markers = not args.no_markers

@@ -6,7 +6,8 @@ import argparse
 import json
 
 from ..errors import ParameterError
-from ..rsr.workspace import BAND_WIDTH, METHODS, format_reports, workspace_of
+from ..reports import format_reports
+from ..rsr.workspace import BAND_WIDTH, METHODS, workspace_of
 from .options import add_mechanism_arguments, mechanism, mechanism_label
 
 NAME = "workspace"

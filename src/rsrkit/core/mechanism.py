@@ -1,154 +1,117 @@
-"""The loaded mechanism: a Pinocchio kinematic tree plus its loops, motors and couplings."""
+"""The loaded mechanism: a Pinocchio kinematic tree plus its loops, couplings and motors."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import math
+from collections.abc import Mapping, Sequence
 from functools import cached_property
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
 
-from ..errors import ParameterError
-from ..rsr.parameters import StackDesign
-from .solve.closure import JointCoupling, LoopClosure, LoopSolver
+from .._validate import brief, finite_scalar
+from ..errors import ParameterError, UnknownNameError
+from .analysis.mobility import MobilityReport, mobility
+from .loops import (
+    Actuation,
+    JointCoupling,
+    LoopClosure,
+    rigid_constraint_models,
+)
+from .solve.closure import ClosureTolerance, HeldJoints, LoopSolver
+from .solve.conditioning import PassiveAnalysis, PassiveStructure, analyse_passive, passive_rank
+from .solve.forward import ForwardSolution, forward_kinematics
+from .solve.inverse import FrameTarget, InverseSolution, inverse_kinematics
 
-if TYPE_CHECKING:
-    from .solve.forward import ForwardSolution, InverseSolution
+__all__ = ["DEFAULT_TOLERANCE", "LIMIT_SLACK", "UNCLASSIFIED", "Mechanism", "size_of"]
 
-
-@dataclass(frozen=True)
-class Actuation:
-    """The actuated joints (``name_mot``) and where they sit in q and v."""
-
-    motors: tuple[str, ...]
-    idx_q: tuple[int, ...]
-    idx_v: tuple[int, ...]
-
-
-@dataclass(frozen=True)
-class LayerIndex:
-    """Where one 3-RSR layer's joints and platform sit in the model.
-
-    Attributes:
-        layer: 1-based layer number, bottom first.
-        input_q: q indices of the three input revolutes (motor or coupled).
-        passive_q: q indices of the three platform-side revolutes.
-        platform: name of the platform link (its frame is the platform frame O_n).
-        platform_frame: frame id of ``platform``.
-    """
-
-    layer: int
-    input_q: tuple[int, int, int]
-    passive_q: tuple[int, int, int]
-    platform: str
-    platform_frame: int
+#: Default closure tolerance, relative to the mechanism's size (1e-12 m at 0.1 m).
+DEFAULT_TOLERANCE = 1e-11
+#: Joint values this far outside their URDF limits still count as within [rad, or
+#: mechanism sizes for prismatic joints].
+LIMIT_SLACK = 1e-9
+#: Mode of every configuration of a mechanism without a mode classifier.
+UNCLASSIFIED = "unclassified"
+#: Motor offsets [rad or sizes] of the closed samples that fix the generic rank.
+_GENERIC_STEP = 0.05
 
 
-@dataclass(frozen=True, eq=False)
 class Mechanism:
-    """A closed-loop mechanism as Pinocchio sees it.
+    """A closed-loop mechanism as Pinocchio sees it, with rsrkit's solvers on top.
 
     Attributes:
-        name: model name (folder name for loaded folders).
-        model: the kinematic tree (loaded with ``mimic=False``).
+        name: model name (the folder's name for loaded folders).
+        model, data: the kinematic tree (URDF loaded with ``mimic=False``) and the
+            ``pin.Data`` every algorithm of this mechanism works in (one thread at a
+            time; :meth:`copy` gives an independent mechanism).
         visual_model, collision_model: geometry attached to the tree.
+        q0: a closed home configuration (also ``model.referenceConfigurations["home"]``).
         closures: the loop closures (cut joints), one per ``closed_loop`` entry.
-        actuation: the motors.
-        couplings: joint couplings read from the URDF mimic tags.
-        q_home: the designed home configuration, every loop closed.
-        design: the rsrkit design when the model is a 3-RSR stack, else None.
-        layers: per-layer index of a 3-RSR stack (empty for other robots).
-        source: folder the model was read from, None when built in memory.
+        couplings: joint couplings (URDF ``<mimic>`` tags) as constraint rows.
+        actuation: the motors (``name_mot``), in order.
+        source: folder the model was read from (None when built in memory).
         urdf_xml: the URDF text the model was built from.
+        tolerance: closure tolerance relative to :attr:`scale`.
+        respect_limits: whether solutions must keep every joint within its URDF limits.
+        scale: the mechanism's size [m] (span of its joint origins at home).
+        end_effectors: frames whose placements FK returns by default.
     """
 
-    name: str
-    model: pin.Model
-    visual_model: pin.GeometryModel
-    collision_model: pin.GeometryModel
-    closures: tuple[LoopClosure, ...]
-    actuation: Actuation
-    couplings: tuple[JointCoupling, ...]
-    q_home: np.ndarray
-    design: StackDesign | None = None
-    layers: tuple[LayerIndex, ...] = ()
-    source: Path | None = None
-    urdf_xml: str = field(default="", repr=False)
+    def __init__(
+        self,
+        *,
+        name: str,
+        model: pin.Model,
+        visual_model: pin.GeometryModel,
+        collision_model: pin.GeometryModel,
+        closures: Sequence[LoopClosure],
+        couplings: Sequence[JointCoupling],
+        actuation: Actuation,
+        q0: np.ndarray,
+        source: Path | None = None,
+        urdf_xml: str = "",
+        tolerance: float = DEFAULT_TOLERANCE,
+        respect_limits: bool = True,
+        end_effectors: Sequence[str] | None = None,
+        scale: float | None = None,
+    ):
+        self.name = name
+        self.model = model
+        self.data = model.createData()
+        self.visual_model = visual_model
+        self.collision_model = collision_model
+        self.closures = tuple(closures)
+        self.couplings = tuple(couplings)
+        self.actuation = actuation
+        self.source = source
+        self.urdf_xml = urdf_xml
+        self.tolerance = _relative_tolerance(tolerance)
+        self.respect_limits = bool(respect_limits)
+        self.q0 = np.array(q0, dtype=float)
+        self.q0.setflags(write=False)
+        model.referenceConfigurations["home"] = self.q0.copy()
+        self.scale = size_of(model, self.q0) if scale is None else float(scale)
+        self.solver = LoopSolver(model, self.closures, self.couplings, self.data)
+        self.end_effectors = (
+            tuple(end_effectors) if end_effectors is not None else _leaf_bodies(self)
+        )
 
-    @cached_property
-    def solver(self) -> LoopSolver:
-        """The closure solver (workspace reused across calls)."""
-        return LoopSolver(self.model, self.closures, self.couplings)
+    def __repr__(self) -> str:
+        return (
+            f"<{type(self).__name__} {self.name!r}: nq={self.nq} nv={self.nv}, "
+            f"{len(self.closures)} loops, {len(self.couplings)} couplings, "
+            f"{len(self.actuation.motors)} motors>"
+        )
 
-    @cached_property
-    def motor_q(self) -> np.ndarray:
-        """q indices of the motors (int array)."""
-        return np.asarray(self.actuation.idx_q, dtype=int)
+    # -- Pinocchio-style accessors -------------------------------------------------------
+    @property
+    def nq(self) -> int:
+        return self.model.nq
 
-    @cached_property
-    def motor_v(self) -> np.ndarray:
-        """v indices of the motors (int array)."""
-        return np.asarray(self.actuation.idx_v, dtype=int)
-
-    @cached_property
-    def motor_limits(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(lower, upper, limited) of the motors [rad]; URDF joints without lower/upper
-        read as [0, 0] in Pinocchio and count as unlimited."""
-        lo = self.model.lowerPositionLimit[self.motor_q].copy()
-        hi = self.model.upperPositionLimit[self.motor_q].copy()
-        return lo, hi, lo < hi
-
-    @cached_property
-    def home_tangent(self) -> np.ndarray:
-        """dq/d(motors) at the home configuration (nv x motors): the first-order predictor
-        of a cold forward-kinematics solve."""
-        from .solve.forward import closed_loop_tangent
-
-        return closed_loop_tangent(self, self.solver.constraint_jacobian(self.q_home))
-
-    @cached_property
-    def joint_limits(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(idx_q, lower, upper) of the one-dof joints whose URDF gives a range."""
-        idx, lo, hi = [], [], []
-        for joint in self.model.joints[1:]:
-            if joint.nq == 1:
-                a = self.model.lowerPositionLimit[joint.idx_q]
-                b = self.model.upperPositionLimit[joint.idx_q]
-                if a < b:
-                    idx.append(joint.idx_q)
-                    lo.append(a)
-                    hi.append(b)
-        return np.array(idx, dtype=int), np.array(lo), np.array(hi)
-
-    def within_limits(self, q: np.ndarray, margin: float = 1e-9) -> bool:
-        """Every one-dof joint within its URDF range (up to ``margin``) at q."""
-        idx, lo, hi = self.joint_limits
-        values = q[idx]
-        return bool((values >= lo - margin).all() and (values <= hi + margin).all())
-
-    @cached_property
-    def tangent_template(self) -> np.ndarray:
-        """(nv, motors) zeros with the identity in the motor rows (dq/dmotors of motors)."""
-        T = np.zeros((self.model.nv, self.motor_v.size))
-        T[self.motor_v, np.arange(self.motor_v.size)] = 1.0
-        return T
-
-    @cached_property
-    def passive_v(self) -> np.ndarray:
-        """v indices of every joint that is not a motor (int array, increasing)."""
-        return np.setdiff1d(np.arange(self.model.nv), self.motor_v)
-
-    @cached_property
-    def layer_input_q(self) -> np.ndarray:
-        """q indices of every layer's input revolutes, shape (layers, 3)."""
-        return np.array([layer.input_q for layer in self.layers], dtype=int).reshape(-1, 3)
-
-    @cached_property
-    def layer_passive_q(self) -> np.ndarray:
-        """q indices of every layer's platform-side revolutes, shape (layers, 3)."""
-        return np.array([layer.passive_q for layer in self.layers], dtype=int).reshape(-1, 3)
+    @property
+    def nv(self) -> int:
+        return self.model.nv
 
     @property
     def constraint_models(self) -> pin.StdVec_ConstraintModel:
@@ -156,65 +119,415 @@ class Mechanism:
         return self.solver.constraint_models
 
     @property
+    def constraint_datas(self) -> pin.StdVec_ConstraintData:
+        """Their datas, paired with :attr:`data`."""
+        return self.solver.constraint_datas
+
+    def rigid_constraint_models(
+        self, baumgarte: tuple[float, float] = (0.0, 0.0)
+    ) -> pin.StdVec_RigidConstraintModel:
+        """The loops as ``pin.RigidConstraintModel`` for ``pin.initConstraintDynamics`` /
+        ``pin.constraintDynamics`` (Baumgarte gains (Kp [1/s^2], Kd [1/s]))."""
+        return rigid_constraint_models(self.model, self.closures, baumgarte)
+
+    def robot_wrapper(self) -> pin.RobotWrapper:
+        """A ``pin.RobotWrapper`` of the tree and its geometry, with ``q0`` = home.
+
+        It knows nothing of the loops: use it for Pinocchio's own algorithms and viewers.
+        """
+        robot = pin.RobotWrapper(self.model, self.collision_model, self.visual_model)
+        robot.q0 = self.q0.copy()
+        return robot
+
+    def copy(self) -> Mechanism:
+        """The same mechanism with its own ``data`` and solver workspace (for threads)."""
+        clone = object.__new__(type(self))
+        clone.__dict__.update(
+            {k: v for k, v in self.__dict__.items() if k not in ("data", "solver")}
+        )
+        clone.data = self.model.createData()
+        clone.solver = LoopSolver(self.model, self.closures, self.couplings, clone.data)
+        return clone
+
+    # -- family hooks (a mechanism family such as rsrkit.rsr overrides these) -------------
+    @property
+    def designed_mode(self) -> str | None:
+        """The assembly mode FK returns by default; None without a mode classifier."""
+        return None
+
+    @property
+    def assembly_modes(self) -> tuple[str, ...]:
+        """Names :meth:`assembly_mode` can return (empty without a classifier)."""
+        return ()
+
+    def assembly_mode(self, q: np.ndarray) -> str:
+        """Assembly mode of a closed configuration (``unclassified`` without a classifier)."""
+        return UNCLASSIFIED
+
+    def predict(self, motors: np.ndarray) -> np.ndarray | None:
+        """A configuration near the requested mode's closed one (closed form), or None."""
+        return None
+
+    def describe_loops(self, loops: Sequence[int]) -> str:
+        """How error messages name loops (1-based indices into :attr:`closures`)."""
+        return f"loops involved: {list(loops)}"
+
+    @property
+    def platform(self) -> str | None:
+        """The frame whose motion the DOF analysis reports by default (None: a rule picks
+        one, :func:`rsrkit.core.analysis.end_effector.choose_platform`)."""
+        return None
+
+    # -- motors ----------------------------------------------------------------------------
+    @cached_property
+    def motor_q(self) -> np.ndarray:
+        """q indices of the motors' values (two per continuous motor: cos, sin)."""
+        return np.array(
+            [
+                i
+                for i, n in zip(self.actuation.idx_q, self._motor_nq, strict=True)
+                for i in range(i, i + n)
+            ],
+            dtype=int,
+        )
+
+    @cached_property
+    def motor_v(self) -> np.ndarray:
+        """v indices of the motors (int array)."""
+        return np.asarray(self.actuation.idx_v, dtype=int)
+
+    @cached_property
+    def _motor_nq(self) -> tuple[int, ...]:
+        return tuple(self.model.joints[self.model.getJointId(n)].nq for n in self.actuation.motors)
+
+    @cached_property
+    def _continuous(self) -> np.ndarray:
+        return np.array([n == 2 for n in self._motor_nq], dtype=bool)
+
+    @cached_property
+    def motor_units(self) -> np.ndarray:
+        """(motors,) 1 for rotary motors, :attr:`scale` for prismatic ones: the unit that
+        makes a motor step comparable across kinds."""
+        units = []
+        for name in self.actuation.motors:
+            kind = self.model.joints[self.model.getJointId(name)].shortname()
+            units.append(
+                self.scale if "Prismatic" in kind or kind.startswith("JointModelP") else 1.0
+            )
+        return np.array(units)
+
+    def motor_values(self, q: np.ndarray) -> np.ndarray:
+        """Motor values [rad or m] at configuration q (angles for continuous motors)."""
+        if not self._continuous.any():
+            return q[self.motor_q]
+        out, k = [], 0
+        for n in self._motor_nq:
+            out.append(
+                math.atan2(q[self.motor_q[k + 1]], q[self.motor_q[k]])
+                if n == 2
+                else q[self.motor_q[k]]
+            )
+            k += n
+        return np.array(out)
+
+    def held(self, motors: np.ndarray) -> HeldJoints:
+        """The motors held at ``motors`` (q-level values: cos, sin for continuous ones)."""
+        if not self._continuous.any():
+            return HeldJoints(self.motor_q, self.motor_v, motors)
+        values = []
+        for value, n in zip(motors, self._motor_nq, strict=True):
+            values += [math.cos(value), math.sin(value)] if n == 2 else [value]
+        return HeldJoints(self.motor_q, self.motor_v, np.array(values))
+
+    @cached_property
+    def motor_limits(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(lower, upper, limited) of the motors; joints without a URDF range (Pinocchio
+        reads them as [0, 0], or +-inf) and continuous joints count as unlimited."""
+        lo, hi = [], []
+        for n, iq in zip(self._motor_nq, self.actuation.idx_q, strict=True):
+            if n == 1:
+                lo.append(self.model.lowerPositionLimit[iq])
+                hi.append(self.model.upperPositionLimit[iq])
+            else:
+                lo.append(-np.inf)
+                hi.append(np.inf)
+        lo, hi = np.array(lo), np.array(hi)
+        limited = (lo < hi) & np.isfinite(lo) & np.isfinite(hi)
+        return lo, hi, limited
+
+    def motor_vector(self, motors: object) -> np.ndarray:
+        """``motors`` as a checked float array in ``name_mot`` order [rad or m]."""
+        names = self.actuation.motors
+        n = len(names)
+        if isinstance(motors, (str, bytes, Mapping)):
+            raise ParameterError(
+                f"motors must be {n} numbers ({', '.join(names)}), got {brief(motors)}"
+            )
+        try:
+            b = np.asarray(motors, dtype=float).reshape(-1)
+        except (TypeError, ValueError, OverflowError):
+            raise ParameterError(
+                f"motors must be {n} numbers ({', '.join(names)}) in rad or m, got {brief(motors)}"
+            ) from None
+        if b.size != n:
+            raise ParameterError(
+                f"{self.name} has {n} motors ({', '.join(names)}); got {b.size} value(s)"
+            )
+        if not np.all(np.isfinite(b)):
+            raise ParameterError(f"motor values must be finite, got {brief(b)}")
+        lo, hi, limited = self.motor_limits
+        slack = LIMIT_SLACK * self.motor_units
+        bad = limited & ((b < lo - slack) | (b > hi + slack))
+        if bad.any():
+            k = int(np.flatnonzero(bad)[0])
+            raise ParameterError(
+                f"motor {names[k]} = {b[k]!r} is outside its limits [{lo[k]:.6g}, {hi[k]:.6g}]"
+            )
+        return np.clip(b, np.where(limited, lo, -np.inf), np.where(limited, hi, np.inf))
+
+    # -- limits -----------------------------------------------------------------------------
+    @cached_property
+    def joint_limits(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(idx_q, lower, upper) of the one-dof joints whose URDF gives a finite range."""
+        idx, lo, hi = [], [], []
+        for joint in self.model.joints[1:]:
+            if joint.nq == 1:
+                a = self.model.lowerPositionLimit[joint.idx_q]
+                b = self.model.upperPositionLimit[joint.idx_q]
+                if a < b and math.isfinite(a) and math.isfinite(b):
+                    idx.append(joint.idx_q)
+                    lo.append(a)
+                    hi.append(b)
+        return np.array(idx, dtype=int), np.array(lo), np.array(hi)
+
+    def within_limits(self, q: np.ndarray, slack: float = LIMIT_SLACK) -> bool:
+        """Every one-dof joint within its URDF range (up to ``slack``) at q."""
+        idx, lo, hi = self.joint_limits
+        values = q[idx]
+        return bool((values >= lo - slack).all() and (values <= hi + slack).all())
+
+    def limit_violation(self, q: np.ndarray) -> str:
+        """The joint furthest outside its limits at q, as text ('' when none is)."""
+        idx, lo, hi = self.joint_limits
+        if idx.size == 0:
+            return ""
+        values = q[idx]
+        excess = np.maximum(lo - values, values - hi)
+        k = int(np.argmax(excess))
+        if excess[k] <= LIMIT_SLACK:
+            return ""
+        joint = next(
+            n
+            for j, n in zip(self.model.joints[1:], list(self.model.names)[1:], strict=True)
+            if j.idx_q == idx[k] and j.nq == 1
+        )
+        return f"joint {joint} = {values[k]:.6g} is outside its limits [{lo[k]:.6g}, {hi[k]:.6g}]"
+
+    # -- configurations and frames ---------------------------------------------------------
+    def check_configuration(self, q: object, name: str = "q") -> np.ndarray:
+        """``q`` as a finite float array of shape (nq,); ParameterError otherwise."""
+        try:
+            out = np.asarray(q, dtype=float)
+        except (TypeError, ValueError, OverflowError):
+            raise ParameterError(
+                f"{name} must be {self.nq} numbers (a configuration of {self.name}), got {brief(q)}"
+            ) from None
+        if out.shape != (self.nq,):
+            raise ParameterError(f"{name} must have nq = {self.nq} entries, got shape {out.shape}")
+        if not np.all(np.isfinite(out)):
+            raise ParameterError(f"{name} must be finite, got {brief(out)}")
+        return out
+
+    def check_tolerance(self, tol: float | None) -> float:
+        """A relative closure tolerance (None: :attr:`tolerance`)."""
+        return self.tolerance if tol is None else _relative_tolerance(tol)
+
+    def check_frames(self, frames: Sequence[str]) -> tuple[str, ...]:
+        """Frame names, each checked to exist."""
+        if isinstance(frames, str):
+            frames = (frames,)
+        out = []
+        for name in frames:
+            if not isinstance(name, str) or not self.model.existFrame(name):
+                known = sorted({f.name for f in self.model.frames})
+                shown = ", ".join(known[:40]) + (", ..." if len(known) > 40 else "")
+                raise UnknownNameError(f"{self.name} has no frame {brief(name)}; frames: {shown}")
+            out.append(name)
+        return tuple(out)
+
+    def frame_placements(
+        self, q: np.ndarray, frames: Sequence[str], *, updated: bool = False
+    ) -> dict[str, pin.SE3]:
+        """World placements of ``frames`` at q (``updated``: ``data`` already holds q's
+        forward kinematics)."""
+        if not updated:
+            pin.forwardKinematics(self.model, self.data, q)
+        return {
+            name: pin.updateFramePlacement(
+                self.model, self.data, self.model.getFrameId(name)
+            ).copy()
+            for name in frames
+        }
+
+    def loop_residual(self, q: object) -> float:
+        """Largest loop gap [m], 6d-loop rotation or coupling error [rad] at q."""
+        return self.solver.max_error(self.check_configuration(q))
+
+    @property
     def loop_rows(self) -> int:
         """Number of scalar loop-closure equations."""
         return self.solver.loop_rows
 
-    @property
-    def platform_names(self) -> tuple[str, ...]:
-        """Platform links bottom to top (3-RSR stacks only)."""
-        return tuple(layer.platform for layer in self.layers)
+    # -- solver structure (fixed per mechanism) ----------------------------------------------
+    @cached_property
+    def row_weights(self) -> np.ndarray:
+        """(rows,) 1/scale on loop position rows, 1 elsewhere."""
+        return self.solver.row_weights(self.scale)
 
-    def check_configuration(self, q, name: str = "q") -> np.ndarray:
-        """``q`` as a finite float array of shape (nq,); ParameterError otherwise."""
-        try:
-            out = np.asarray(q, dtype=float)
-        except (TypeError, ValueError):
-            raise ParameterError(
-                f"{name} must be {self.model.nq} numbers (a configuration of {self.name}), "
-                f"got {type(q).__name__}"
-            ) from None
-        if out.shape != (self.model.nq,):
-            raise ParameterError(
-                f"{name} must have nq = {self.model.nq} entries, got shape {out.shape}"
-            )
-        if not np.all(np.isfinite(out)):
-            raise ParameterError(f"{name} must be finite, got {out.tolist()}")
-        return out
+    @cached_property
+    def passive(self) -> PassiveStructure:
+        """Generic rank, idle freedoms and redundant rows of the passive block."""
+        passive_v = np.setdiff1d(np.arange(self.nv), self.motor_v)
+        rows = self.solver.rows
+        rank = passive_rank(self._weighted_jacobian(self.q0), passive_v)
+        # The rank is lower semicontinuous: its maximum over nearby closed samples is
+        # its value almost everywhere (home itself may be special).
+        rng = np.random.default_rng(20260101)
+        lo, hi, limited = self.motor_limits
+        home = self.motor_values(self.q0)
+        tol = ClosureTolerance.relative(1e-10, self.scale)
+        for _ in range(3):
+            step = rng.uniform(-_GENERIC_STEP, _GENERIC_STEP, home.size) * self.motor_units
+            motors = np.where(limited, np.clip(home + step, lo, hi), home + step)
+            closed = self.solver.solve(self.q0, self.held(motors), tol, max_iter=50)
+            if closed.converged:
+                rank = max(rank, passive_rank(self._weighted_jacobian(closed.q), passive_v))
+        return PassiveStructure(self.motor_v, passive_v, rows, rank)
 
-    def loop_residual(self, q: np.ndarray) -> float:
-        """Largest loop or coupling error at q [m]."""
-        return self.solver.max_error(self.check_configuration(q))
+    @cached_property
+    def step_solver(self):
+        """The passive block's solve used by the reduced Newton corrector."""
+        return self.passive.step_solver()
 
-    def platform_poses(self, q: np.ndarray) -> list[pin.SE3]:
-        """World poses of the platforms, bottom to top, at configuration q."""
-        return self._platform_poses(self.check_configuration(q))
+    def _weighted_jacobian(self, q: np.ndarray) -> np.ndarray:
+        return self.solver.constraint_jacobian(q) * self.row_weights[:, None]
 
-    def _platform_poses(self, q: np.ndarray) -> list[pin.SE3]:
-        """platform_poses for a q already known to be a valid configuration."""
-        data = self.solver.data
-        pin.forwardKinematics(self.model, data, q)
-        return [
-            pin.updateFramePlacement(self.model, data, layer.platform_frame).copy()
-            for layer in self.layers
-        ]
+    @cached_property
+    def home_analysis(self) -> PassiveAnalysis:
+        """Conditioning and closed-loop tangent at home (the cold-start predictor)."""
+        return analyse_passive(self.passive, self._weighted_jacobian(self.q0), self.nv)
 
+    @cached_property
+    def home_sign(self) -> int:
+        """Orientation of the passive block at home (0 when it is not square)."""
+        return self.passive_sign(self._weighted_jacobian(self.q0))
+
+    def passive_sign(self, weighted_jacobian: np.ndarray) -> int:
+        """Sign of det(passive block with unit columns); 0 when it is not square."""
+        if not self.passive.square or self.passive.passive_v.size == 0:
+            return 0
+        import eigenpy
+
+        Jp = weighted_jacobian[:, self.passive.passive_v]
+        det = float(eigenpy.PartialPivLU(Jp).determinant())
+        return int(np.sign(det))
+
+    # -- high-level entry points --------------------------------------------------------------
     def forward_kinematics(
         self,
-        beta: np.ndarray,
-        beta2: np.ndarray | None = None,
-        q0: np.ndarray | None = None,
-        **options,
+        motors: Sequence[float] | np.ndarray,
+        *,
+        q0: np.ndarray | ForwardSolution | None = None,
+        frames: Sequence[str] | None = None,
+        mode: str | None = None,
+        tol: float | None = None,
+        max_iter: int = 30,
+        raise_on_failure: bool = True,
+        check_singularity: bool = True,
+        predict: bool = True,
     ) -> ForwardSolution:
-        """Close the loops with the motors at ``beta`` [rad]; see kinematics.forward_kinematics."""
-        from .solve.forward import forward_kinematics
+        """Close the loops with the motors at ``motors`` [rad or m, ``name_mot`` order].
 
-        return forward_kinematics(self, beta, beta2=beta2, q0=q0, **options)
+        See :func:`rsrkit.core.solve.forward.forward_kinematics` for the arguments.
+        """
+        return forward_kinematics(
+            self,
+            motors,
+            q0=q0,
+            frames=frames,
+            mode=mode,
+            tol=tol,
+            max_iter=max_iter,
+            raise_on_failure=raise_on_failure,
+            check_singularity=check_singularity,
+            predict=predict,
+        )
 
     def inverse_kinematics(
-        self, height: float, rx: float, ry: float, branch: str = "inward", **options
+        self,
+        targets: Mapping[str, pin.SE3 | Sequence[float] | FrameTarget],
+        *,
+        q0: np.ndarray | ForwardSolution | None = None,
+        mode: str | None = None,
+        tol: float = 1e-10,
+        max_iter: int = 100,
     ) -> InverseSolution:
-        """Inputs that put the top platform at (height [m], rx, ry [rad]); see rsrkit.kinematics."""
-        from .solve.forward import inverse_kinematics
+        """Motor values that bring frames to targets: ``{frame: pin.SE3}`` for a full pose,
+        ``{frame: (x, y, z)}`` for a position [m, world]. See
+        :func:`rsrkit.core.solve.inverse.inverse_kinematics`."""
+        return inverse_kinematics(self, targets, q0=q0, mode=mode, tol=tol, max_iter=max_iter)
 
-        return inverse_kinematics(self, height, rx, ry, branch=branch, **options)
+    def dof(self, q: np.ndarray | None = None, platform: str | None = None) -> MobilityReport:
+        """The DOF analysis (mobility, platform DOF and motion type, actuation, Grübler,
+        singularity measures) at closed q (default home)."""
+        return mobility(self, q, platform=platform)
+
+    def show(self, q: np.ndarray | None = None, *, open_browser: bool = False):
+        """Display q (default home) in meshcat and return Pinocchio's ``MeshcatVisualizer``.
+
+        The meshcat server listens on 127.0.0.1 only; ``viz.viewer.url()`` is its page.
+        Close it with ``rsrkit.close_viewer(viz)`` or when the interpreter exits.
+        """
+        from .._compat.meshcat import pinocchio_visualizer
+
+        q = self.q0 if q is None else self.check_configuration(q)
+        viz = pinocchio_visualizer(self.model, self.collision_model, self.visual_model)
+        viz.display(q)
+        if open_browser:
+            viz.viewer.open()
+        return viz
+
+
+def _relative_tolerance(tol: object) -> float:
+    return finite_scalar(tol, "tolerance (relative to the mechanism's size)", low=1e-15, high=1e-2)
+
+
+def size_of(model: pin.Model, q: np.ndarray) -> float:
+    """Span of the joint origins and frames at q [m] (1 when they all coincide): the
+    length that closure tolerances are relative to."""
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, q)
+    points = np.array(
+        [data.oMi[j].translation for j in range(model.njoints)] + [f.translation for f in data.oMf]
+    )
+    span = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
+    return span if span > 0.0 and math.isfinite(span) else 1.0
+
+
+def _leaf_bodies(mech: Mechanism) -> tuple[str, ...]:
+    """Bodies of the tree's leaf joints that carry no loop frame (the end effectors of a
+    legged robot's legs, a gripper's fingers); else the platform rule's frame."""
+    from .analysis.end_effector import choose_platform
+
+    model = mech.model
+    loop_joints = {c.joint_a for c in mech.closures} | {c.joint_b for c in mech.closures}
+    leaves = [j for j in range(1, model.njoints) if not list(model.children[j])]
+    out = []
+    for j in leaves:
+        if j in loop_joints:
+            continue
+        for frame in model.frames:
+            if frame.type == pin.FrameType.BODY and frame.parentJoint == j:
+                out.append(frame.name)
+                break
+    return tuple(out) if out else (choose_platform(mech).name,)

@@ -1,1 +1,3 @@
-"""TODO"""
+"""Other engines and formats: MJCF export and the MuJoCo second opinion."""
+
+__all__: list[str] = []

@@ -98,27 +98,3 @@ def agreement(mech: Mechanism, beta) -> Agreement:
         settle_time=rest.time,
         mjcf_loop_residual=_mjcf_loop_residual(design, mech, fk.q),
     )
-
-
-def report(mechanisms: dict[str, Mechanism], inputs) -> str:
-    """The demo's section: one line per mechanism and input (text, no trailing newline).
-
-    ``inputs`` are bottom-layer inputs [rad]; an uncoupled stack repeats them per layer.
-    Without MuJoCo installed the section says how to get it.
-    """
-    try:
-        import mujoco  # noqa: F401
-    except ImportError:
-        return "MuJoCo is not installed: pip install 'rsrkit[mujoco]' for this section"
-    lines = []
-    for name, mech in mechanisms.items():
-        for beta in inputs:
-            b = np.resize(np.asarray(beta, dtype=float), len(mech.actuation.motors))
-            a = agreement(mech, b)
-            deg = ", ".join(f"{np.degrees(v):.1f}" for v in b[:3])
-            lines.append(
-                f"{name} beta=({deg}) deg: MuJoCo - rsrkit {a.position_error:.1e} m, "
-                f"{a.rotation_error:.1e} rad (rest after {a.settle_time:.1f} s); "
-                f"Pinocchio MJCF knee gap {a.mjcf_loop_residual:.1e} m"
-            )
-    return "\n".join(lines)

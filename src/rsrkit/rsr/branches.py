@@ -46,9 +46,9 @@ from ..core.analysis.screws import (
     joint_twists,
     spherical_twists,
 )
-from ..core.mechanism import Mechanism
 from ..errors import ParameterError, SingularityError
 from .layout import stack_names
+from .stack import Stack
 
 #: Frame label of the paper's eq. 8 coordinates.
 EQ8_FRAME = "paper eq. 8 branch frame"
@@ -135,15 +135,15 @@ class StackAnalysis:
         return self.platform_twists.rank()
 
 
-def _require_stack(mech: Mechanism) -> None:
-    if not mech.layers or mech.design is None:
+def _require_stack(mech: Stack) -> None:
+    if not isinstance(mech, Stack):
         raise ParameterError(
             f"the branch analysis needs a 3-RSR stack; {mech.name} is not one (use "
             "rsrkit.mobility.mobility for any closed-loop model)"
         )
 
 
-def _check(mech: Mechanism, layer: int, leg: int) -> None:
+def _check(mech: Stack, layer: int, leg: int) -> None:
     _require_stack(mech)
     n = len(mech.layers)
     if not (isinstance(layer, int) and 1 <= layer <= n):
@@ -152,7 +152,7 @@ def _check(mech: Mechanism, layer: int, leg: int) -> None:
         raise ParameterError(f"leg must be 1, 2 or 3, got {leg!r}")
 
 
-def branch_frame(mech: Mechanism, q: np.ndarray, layer: int, leg: int) -> pin.SE3:
+def branch_frame(mech: Stack, q: np.ndarray, layer: int, leg: int) -> pin.SE3:
     """World placement of the paper's branch frame of one leg (see BranchAnalysis)."""
     _check(mech, layer, leg)
     model, data = mech.model, mech.model.createData()
@@ -167,7 +167,7 @@ def branch_frame(mech: Mechanism, q: np.ndarray, layer: int, leg: int) -> pin.SE
     return pin.SE3(np.column_stack([x, np.cross(z, x), z]), origin.copy())
 
 
-def analyse_branch(mech: Mechanism, q: np.ndarray, layer: int, leg: int) -> BranchAnalysis:
+def analyse_branch(mech: Stack, q: np.ndarray, layer: int, leg: int) -> BranchAnalysis:
     """Twists, rank and constraint wrench(es) of one R-S-R branch at q."""
     _check(mech, layer, leg)
     q = np.asarray(q, dtype=float)
@@ -192,7 +192,7 @@ def analyse_branch(mech: Mechanism, q: np.ndarray, layer: int, leg: int) -> Bran
     )
 
 
-def analyse_layer(mech: Mechanism, q: np.ndarray, layer: int) -> LayerAnalysis:
+def analyse_layer(mech: Stack, q: np.ndarray, layer: int) -> LayerAnalysis:
     """The three branches of a layer, their intersection and their constraint union."""
     branches = tuple(analyse_branch(mech, q, layer, leg) for leg in (1, 2, 3))
     twists = branches[0].twists
@@ -214,7 +214,7 @@ def _branch_rates(branch: BranchAnalysis, twist: np.ndarray) -> np.ndarray:
     return rates
 
 
-def analyse_stack(mech: Mechanism, q: np.ndarray, tol: float = RANK_TOL) -> StackAnalysis:
+def analyse_stack(mech: Stack, q: np.ndarray, tol: float = RANK_TOL) -> StackAnalysis:
     """The top platform's twist system from the branches alone (no constraint Jacobian).
 
     Uncoupled: the sum of the layers' relative systems. Coupled: for each twist V_1 of
@@ -226,7 +226,7 @@ def analyse_stack(mech: Mechanism, q: np.ndarray, tol: float = RANK_TOL) -> Stac
     _require_stack(mech)
     q = np.asarray(q, dtype=float)
     layers = tuple(analyse_layer(mech, q, n) for n in range(1, len(mech.layers) + 1))
-    coupled = bool(mech.design.coupled) if mech.design is not None else True
+    coupled = bool(mech.design.coupled)
     if not coupled or len(layers) == 1:
         total = layers[0].platform_twists
         for la in layers[1:]:
@@ -275,7 +275,7 @@ def analyse_stack(mech: Mechanism, q: np.ndarray, tol: float = RANK_TOL) -> Stac
     return StackAnalysis(layers, system, coupled)
 
 
-def double_branch_twists(mech: Mechanism, q: np.ndarray, leg: int) -> ScrewSystem:
+def double_branch_twists(mech: Stack, q: np.ndarray, leg: int) -> ScrewSystem:
     """The whole branch of a double layer, base to top (R S R R S R: 10 twists), in the
     paper's branch frame at the intermediate pivot (layer 1's B_i)."""
     if len(mech.layers) != 2:

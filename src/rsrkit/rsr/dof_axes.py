@@ -14,15 +14,15 @@ import numpy as np
 
 from ..core.analysis.mobility import mobility
 from ..core.analysis.screw_axes import ScrewAxis
-from ..core.mechanism import Mechanism
 from .branches import analyse_stack
+from .stack import Stack
 
 
-def analysis_axes(mech: Mechanism, q: np.ndarray, constraints: bool = True) -> list[ScrewAxis]:
+def analysis_axes(mech: Stack, q: np.ndarray, constraints: bool = True) -> list[ScrewAxis]:
     """Free-motion axes of the top platform and, for 3-RSR stacks, every leg's
     constraint-wrench line, at the closed configuration q (world frame)."""
     report = mobility(mech, q)
-    top = mech.platform_poses(q)[-1].translation if mech.layers else np.zeros(3)
+    top = mech.platform_poses(q)[-1].translation if isinstance(mech, Stack) else np.zeros(3)
     axes = [
         ScrewAxis(
             point=top if motion.point is None else motion.point,
@@ -33,7 +33,7 @@ def analysis_axes(mech: Mechanism, q: np.ndarray, constraints: bool = True) -> l
         )
         for k, motion in enumerate(report.free_motions)
     ]
-    if constraints and mech.layers:
+    if constraints and isinstance(mech, Stack):
         for layer in analyse_stack(mech, q).layers:
             for branch in layer.branches:
                 for k, wrench in enumerate(branch.constraints):

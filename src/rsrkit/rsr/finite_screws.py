@@ -46,8 +46,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from ..core.mechanism import Mechanism
 from ..errors import ParameterError, SingularityError
+from .stack import Stack
 
 #: Angles within this of pi are half-turns [rad]: no finite screw vector.
 HALF_TURN_TOL = 1e-9
@@ -234,12 +234,12 @@ class FiniteMotionSet:
         )
 
 
-def _top_pose(mech: Mechanism, q: np.ndarray) -> pin.SE3:
+def _top_pose(mech: Stack, q: np.ndarray) -> pin.SE3:
     return mech.platform_poses(q)[-1]
 
 
 def finite_motion(
-    mech: Mechanism,
+    mech: Stack,
     samples: int = 8,
     spread: float = 0.25,
     reference: str = "base",
@@ -257,13 +257,13 @@ def finite_motion(
         seed: random seed.
         step: central-difference step on the inputs for the local dimension [rad].
     """
-    if not mech.layers:
+    if not isinstance(mech, Stack):
         raise ParameterError(f"finite_motion needs a 3-RSR stack; {mech.name} is not one")
     if reference not in ("base", "home"):
         raise ParameterError(f"reference must be 'base' or 'home', got {reference!r}")
     if not (isinstance(samples, int) and samples >= 1):
         raise ParameterError(f"samples must be an integer >= 1, got {samples!r}")
-    home_pose = _top_pose(mech, mech.q_home)
+    home_pose = _top_pose(mech, mech.q0)
     ref = pin.SE3.Identity() if reference == "base" else home_pose.inverse()
 
     def screw_at(beta: np.ndarray, q0: np.ndarray) -> tuple[FiniteScrew, np.ndarray]:
@@ -271,11 +271,11 @@ def finite_motion(
         return finite_screw(_top_pose(mech, fk.q) * ref), fk.q
 
     rng = np.random.default_rng(seed)
-    home = mech.q_home[mech.motor_q]
+    home = mech.motor_values(mech.q0)
     inputs = home + rng.uniform(-spread, spread, size=(samples, home.size))
     screws, configurations = [], []
     for beta in inputs:
-        s, q = screw_at(beta, mech.q_home)
+        s, q = screw_at(beta, mech.q0)
         screws.append(s)
         configurations.append(q)
     columns = []

@@ -15,8 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from ..core.mechanism import Mechanism
 from ..errors import ParameterError
+from .stack import Stack
 
 
 def tilt_azimuth(pose: pin.SE3) -> tuple[float, float]:
@@ -51,9 +51,9 @@ class PoseSeries:
         return self.position[:, 2]
 
 
-def platform_pose_series(mech: Mechanism, configurations: Sequence[np.ndarray]) -> list[PoseSeries]:
+def platform_pose_series(mech: Stack, configurations: Sequence[np.ndarray]) -> list[PoseSeries]:
     """Pose series of every platform, bottom to top, over ``configurations``."""
-    if not mech.layers:
+    if not isinstance(mech, Stack):
         raise ParameterError(f"{mech.name} has no 3-RSR platforms to follow")
     poses = [mech.platform_poses(q) for q in configurations]
     out = []

@@ -1,14 +1,24 @@
-"""The named models shipped with rsrkit, shaped like ``example_robot_data.load(name)``."""
+"""Loading by name or folder, shaped like ``example_robot_data.load(name)``.
+
+``load`` reads a registered model (the committed folders under ``urdf/``) or any model
+folder; folders whose sidecar carries an rsrkit 3-RSR design record load as a
+:class:`~rsrkit.rsr.stack.Stack`, every other folder as a generic
+:class:`~rsrkit.core.mechanism.Mechanism`.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from ..core.io.loader import load_folder, load_text
-from ..core.mechanism import Mechanism
-from ..errors import UnknownNameError
+from ..core.io.loader import load_text, read_folder
+from ..core.io.sidecar import LoopSidecar
+from ..core.mechanism import DEFAULT_TOLERANCE, Mechanism
+from ..errors import ModelFormatError, ParameterError, UnknownNameError
 from .generator import generate
 from .parameters import PAPER, LayerParameters, StackDesign
+from .stack import Stack
+
+__all__ = ["MODELS", "build", "design_of", "list_models", "load", "models_dir"]
 
 #: Model name -> design, for the committed folders under ``urdf/``.
 MODELS: dict[str, StackDesign] = {
@@ -21,11 +31,11 @@ MODELS: dict[str, StackDesign] = {
 def models_dir() -> Path:
     """Folder holding the committed model folders (``urdf/`` of the source tree, or the
     copy packaged inside the installed wheel)."""
-    here = Path(__file__).resolve().parent
+    here = Path(__file__).resolve().parent.parent
     packaged = here / "models"
     if packaged.is_dir():
         return packaged
-    return here.parents[2] / "urdf"
+    return here.parents[1] / "urdf"
 
 
 def list_models() -> list[str]:
@@ -33,25 +43,75 @@ def list_models() -> list[str]:
     return sorted(MODELS)
 
 
-def load(name_or_folder: str | Path) -> Mechanism:
-    """Load a registered model by name, or any folder holding robot.urdf + robot.yaml."""
+def design_of(sidecar: LoopSidecar, where: str) -> StackDesign | None:
+    """The 3-RSR design recorded in a sidecar's ``rsrkit.design``, or None."""
+    record = sidecar.design
+    if record is None:
+        return None
+    try:
+        params = LayerParameters.from_dict(dict(record["parameters"]))
+        return StackDesign(params, layers=int(record["layers"]), coupled=bool(record["coupled"]))
+    except (KeyError, TypeError, ValueError, ParameterError) as exc:
+        raise ModelFormatError(f"{where}: invalid rsrkit.design record: {exc}") from None
+
+
+def load(
+    name_or_folder: str | Path,
+    *,
+    tolerance: float = DEFAULT_TOLERANCE,
+    respect_limits: bool = True,
+) -> Mechanism:
+    """Load a registered model by name, or any folder holding robot.urdf + robot.yaml.
+
+    Args:
+        name_or_folder: a name of :func:`list_models` or a model folder.
+        tolerance: closure tolerance relative to the mechanism's size.
+        respect_limits: solutions must keep every joint within its URDF limits.
+    """
     key = str(name_or_folder)
     if key in MODELS:
-        return load_folder(models_dir() / key)
+        folder = models_dir() / key
+    else:
+        try:
+            is_folder = Path(name_or_folder).is_dir()
+        except (TypeError, ValueError, OSError):  # not a path, or one the OS refuses
+            is_folder = False
+        if not is_folder:
+            shown = key if len(key) <= 200 else key[:197] + "..."
+            raise UnknownNameError(
+                f"unknown model {shown!r}: not a registered name ({', '.join(list_models())}) "
+                "and not a folder holding robot.urdf + robot.yaml"
+            )
+        folder = Path(name_or_folder)
+    text, sidecar, folder = read_folder(folder)
+    return _load(text, sidecar, folder.name, folder, tolerance, respect_limits)
+
+
+def _load(text, sidecar, name, folder, tolerance, respect_limits) -> Mechanism:
+    where = str(folder / "robot.yaml") if folder is not None else "<robot.yaml>"
+    design = design_of(sidecar, where)
+    options = {
+        "name": name,
+        "package_dir": folder,
+        "source": folder,
+        "tolerance": tolerance,
+        "respect_limits": respect_limits,
+    }
+    if design is None:
+        return load_text(text, sidecar, **options)
     try:
-        is_folder = Path(name_or_folder).is_dir()
-    except (TypeError, ValueError, OSError):  # not a path, or one the OS refuses
-        is_folder = False
-    if is_folder:
-        return load_folder(Path(name_or_folder))
-    raise UnknownNameError(
-        f"unknown model {key!r}: not a registered name ({', '.join(list_models())}) and not a "
-        "folder holding robot.urdf + robot.yaml"
-    )
+        return load_text(text, sidecar, factory=Stack, extra={"design": design}, **options)
+    except (KeyError, RuntimeError, IndexError) as exc:  # names of the design not in the URDF
+        raise ModelFormatError(
+            f"{where}: its rsrkit.design record ({design.name}) does not match the URDF "
+            f"({exc}); remove the rsrkit key to load the folder as a generic robot"
+        ) from None
 
 
-def build(params: LayerParameters, layers: int = 1, coupled: bool = True) -> Mechanism:
+def build(params: LayerParameters, layers: int = 1, coupled: bool = True) -> Stack:
     """Generate and load a stack of ``layers`` layers in memory (no files written)."""
     design = StackDesign(params, layers=layers, coupled=coupled)
     generated = generate(design)
-    return load_text(generated.urdf_xml, generated.sidecar, name=generated.name)
+    return _load(
+        generated.urdf_xml, generated.sidecar, generated.name, None, DEFAULT_TOLERANCE, True
+    )

@@ -20,9 +20,9 @@ import math
 
 import numpy as np
 
-from ..core.mechanism import Mechanism
 from ..errors import ConvergenceError, ParameterError, SingularityError
 from .layout import LEG_AZIMUTHS
+from .stack import Stack
 
 #: Built-in sweep: input amplitudes of the tilt circle and of the heave [rad].
 SWEEP_TILT = math.radians(6.0)
@@ -32,9 +32,9 @@ SWEEP_FRAMES = 121
 PATH_TOLERANCE = 1e-12
 
 
-def home_inputs(mech: Mechanism) -> np.ndarray:
+def home_inputs(mech: Stack) -> np.ndarray:
     """Motor values [rad] of the home configuration, in ``mech.actuation.motors`` order."""
-    return np.array(mech.q_home[list(mech.actuation.idx_q)], dtype=float)
+    return np.array(mech.motor_values(mech.q0), dtype=float)
 
 
 def _is_real(value: object) -> bool:
@@ -50,7 +50,7 @@ def input_array(name: str, value: object) -> np.ndarray:
 
 
 def sweep_input_values(
-    mech: Mechanism,
+    mech: Stack,
     frames: int = SWEEP_FRAMES,
     tilt: float = SWEEP_TILT,
     heave: float = SWEEP_HEAVE,
@@ -65,7 +65,7 @@ def sweep_input_values(
         heave: amplitude of the heave [rad of input].
         centre: inputs the sweep moves around (default: the home inputs).
     """
-    if not mech.layers:
+    if not isinstance(mech, Stack):
         raise ParameterError(f"the built-in sweep needs a 3-RSR stack; {mech.name} is not one")
     if isinstance(frames, bool) or not isinstance(frames, int) or frames < 2:
         raise ParameterError(f"frames must be an integer >= 2, got {frames!r}")
@@ -82,7 +82,7 @@ def sweep_input_values(
 
 
 def closed_configurations(
-    mech: Mechanism, inputs: np.ndarray, q0: np.ndarray | None = None
+    mech: Stack, inputs: np.ndarray, q0: np.ndarray | None = None
 ) -> list[np.ndarray]:
     """Close the loops at each row of ``inputs`` with forward kinematics, each solve
     warm-started from the previous solution (so the path stays in one assembly mode).
@@ -119,7 +119,7 @@ def closed_configurations(
 
 
 def sweep_inputs(
-    mech: Mechanism,
+    mech: Stack,
     frames: int = SWEEP_FRAMES,
     tilt: float = SWEEP_TILT,
     heave: float = SWEEP_HEAVE,
@@ -130,7 +130,7 @@ def sweep_inputs(
     return closed_configurations(mech, inputs)
 
 
-def closed_configuration(mech: Mechanism, beta: np.ndarray) -> np.ndarray:
+def closed_configuration(mech: Stack, beta: np.ndarray) -> np.ndarray:
     """The closed configuration (nq) with the motors at ``beta`` [rad], in the designed
     assembly mode (forward kinematics from home)."""
     return mech.forward_kinematics(beta).q

@@ -28,11 +28,11 @@ and eq. 43 repeats eq. 42. The reading used here (``ERRATA.md``, "Eqs. 41-43"):
   layer moves as a layer of the paper's double does; N = 2 is the paper's trajectory.
 
 Inputs. :func:`input_trajectory` solves the numerical inverse kinematics
-(``mech.inverse_kinematics``, warm-started with the previous knot's inputs) on knots a
+(``mech.height_tilt_ik``, warm-started from the previous knot) on knots a
 ``knot_step`` apart, takes the input rates from the closed-loop task Jacobian
 (d(z, rx, ry)/d beta), and interpolates with cubic Hermite polynomials between knots;
 value and slope jumps of the reading are segment boundaries, never interpolated across.
-The paper's closed form (:func:`rsrkit.closed_form.inverse_kinematics`) is the
+The paper's closed form (:func:`rsrkit.rsr.closed_form.inverse_kinematics`) is the
 cross-check. The knots' inputs are also classified (:func:`rsrkit.workspace.classify`:
 singular, legs crossing, links colliding); the first time where the IK or that check
 fails is found by bisection and named in the error.
@@ -49,10 +49,10 @@ from typing import Literal
 import numpy as np
 from numpy.polynomial import Polynomial
 
-from ..core.mechanism import Mechanism
-from ..core.solve.forward import InverseSolution, top_task, top_task_jacobian
 from ..errors import ConvergenceError, ParameterError, SingularityError, UnreachableError
 from . import closed_form
+from .kinematics import TaskSolution, top_task, top_task_jacobian
+from .stack import Stack
 
 #: Times where the paper's pieces meet [s].
 PAPER_BREAKPOINTS = (5.0, 10.0)
@@ -479,9 +479,11 @@ def _knot_times(reading: TrajectoryReading, start: float, stop: float, step: flo
     return segments
 
 
-def _check_stack(mech: Mechanism) -> None:
-    if not mech.layers or mech.design is None:
-        raise ParameterError(f"{mech.name} is not a 3-RSR stack: it has no top platform to move")
+def _check_stack(mech: Stack) -> None:
+    if not isinstance(mech, Stack):
+        raise ParameterError(
+            f"{getattr(mech, 'name', mech)!r} is not a 3-RSR stack: it has no top platform to move"
+        )
     if mech.design.layers > 1 and not mech.design.coupled:
         raise ParameterError(
             f"{mech.name} is uncoupled: a top-platform trajectory does not fix its "
@@ -490,7 +492,7 @@ def _check_stack(mech: Mechanism) -> None:
 
 
 def input_trajectory(
-    mech: Mechanism,
+    mech: Stack,
     reading: TrajectoryReading,
     *,
     branch: str = "inward",
@@ -602,18 +604,20 @@ _IK_FAILURES = (UnreachableError, SingularityError, ConvergenceError)
 
 
 def _ik(mech, goal, branch, previous):
-    """Numerical IK warm-started from ``previous``: the last knot's InverseSolution (its
-    inputs and closed configuration), or inputs alone, or None (the branch's start)."""
+    """Height/tilt IK warm-started from ``previous``: the last knot's TaskSolution (its
+    closed configuration; and its inputs when the IK is numerical), inputs alone, or None."""
     if previous is None:
-        return mech.inverse_kinematics(goal[0], goal[1], goal[2], branch=branch)
-    if isinstance(previous, InverseSolution):
-        return mech.inverse_kinematics(
-            goal[0], goal[1], goal[2], branch=branch, beta0=previous.beta, q0=previous.forward
+        return mech.height_tilt_ik(goal[0], goal[1], goal[2], branch=branch)
+    if isinstance(previous, TaskSolution):
+        beta0 = None if mech.classifiable else previous.beta
+        return mech.height_tilt_ik(
+            goal[0], goal[1], goal[2], branch=branch, beta0=beta0, q0=previous.forward
         )
-    return mech.inverse_kinematics(goal[0], goal[1], goal[2], branch=branch, beta0=previous)
+    beta0 = None if mech.classifiable else previous
+    return mech.height_tilt_ik(goal[0], goal[1], goal[2], branch=branch, beta0=beta0)
 
 
-def _workspace_problem(mech: Mechanism, beta: np.ndarray) -> list:
+def _workspace_problem(mech: Stack, beta: np.ndarray) -> list:
     """For each input set: None, or the exception saying why it is outside the workspace
     (singular, legs crossed, links colliding: :func:`rsrkit.workspace.classify`)."""
     from . import workspace

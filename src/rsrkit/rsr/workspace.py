@@ -51,11 +51,11 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from ..core.mechanism import Mechanism
 from ..errors import ParameterError
 from . import closed_form
 from .layout import LEGS_PER_LAYER, radial, tangent
 from .parameters import LayerParameters
+from .stack import Stack
 
 LABELS = ("closed", "singular", "crossing", "colliding")
 CLOSED, SINGULAR, CROSSING, COLLIDING = range(4)
@@ -584,11 +584,11 @@ def workspace(
     )
 
 
-def workspace_of(mech: Mechanism, samples: int = 100_000, **options) -> WorkspaceReport:
+def workspace_of(mech: Stack, samples: int = 100_000, **options) -> WorkspaceReport:
     """:func:`workspace` of a loaded coupled 3-RSR stack."""
+    if not isinstance(mech, Stack):
+        raise ParameterError(f"{getattr(mech, 'name', mech)!r} is not a 3-RSR stack")
     design = mech.design
-    if design is None or not mech.layers:
-        raise ParameterError(f"{mech.name} is not a 3-RSR stack")
     if design.layers > 1 and not design.coupled:
         raise ParameterError(
             f"{mech.name} is uncoupled: its top platform leaves the (z, rx, ry) family, so "
@@ -732,10 +732,11 @@ class PinocchioCheck:
 
 
 def check_with_pinocchio(
-    mech: Mechanism, result: Classification, count: int = 20, seed: int = 0
+    mech: Stack, result: Classification, count: int = 20, seed: int = 0
 ) -> PinocchioCheck:
     """Compare the closed-form top poses of ``count`` random closed samples with
-    ``mech.forward_kinematics`` (the Pinocchio proximal solve)."""
+    ``mech.forward_kinematics`` (Pinocchio's closure solve, without the closed-form
+    prediction, so that the two computations share nothing)."""
     closed = np.flatnonzero(result.label == CLOSED)
     if closed.size == 0:
         raise ParameterError("no closed sample to check")
@@ -744,7 +745,7 @@ def check_with_pinocchio(
     designed = 0
     tick = time.perf_counter()
     for k in pick:
-        sol = mech.forward_kinematics(result.beta[k])
+        sol = mech.forward_kinematics(result.beta[k], predict=False)
         dp = max(dp, float(np.linalg.norm(sol.top.translation - result.position[k])))
         dr = max(dr, float(np.linalg.norm(pin.log3(result.rotation[k].T @ sol.top.rotation))))
         designed += sol.mode == "designed"
@@ -760,53 +761,3 @@ def workspace_by_layers(
 ) -> tuple[WorkspaceReport, ...]:
     """:func:`workspace` of coupled stacks of each height in ``layers``, same samples."""
     return tuple(workspace(params, n, samples, **options) for n in layers)
-
-
-def format_reports(reports: Sequence[WorkspaceReport]) -> str:
-    """A table: one line per stack."""
-    lines = [
-        f"{'mechanism':13s} {'reach':>6s} {'height range [mm]':>19s} {'max tilt':>9s} "
-        f"{'volume [mm deg^2]':>22s} {'parasitic':>10s}"
-    ]
-    to_mm_deg2 = 1e3 * math.degrees(1.0) ** 2
-    for r in reports:
-        z0, z1 = (v * 1e3 for v in r.height_range)
-        vol, err = r.volume.volume * to_mm_deg2, r.volume.error * to_mm_deg2
-        lines.append(
-            f"{r.mechanism:13s} {r.reachable_fraction:6.1%} {z0:8.2f} - {z1:8.2f} "
-            f"{math.degrees(r.max_tilt):7.2f}deg {vol:13.4g} +- {err:6.2g} "
-            f"{r.max_parasitic * 1e3:7.2f} mm"
-        )
-    return "\n".join(lines)
-
-
-def workspace_comparison(
-    params: LayerParameters | None = None,
-    samples: int = 20_000,
-    layers: Sequence[int] = (1, 2, 3, 4),
-    volume_points: int = 10_000,
-) -> str:
-    """A few lines for ``rsrkit demo``: single vs double (and N layers) in numbers."""
-    from .parameters import PAPER
-
-    params = params or PAPER
-    reports = workspace_by_layers(params, layers, samples, volume_points=volume_points)
-    by_n = {r.layers: r for r in reports}
-    lines = [
-        f"Workspace of coupled stacks (R = {params.base_radius * 1e3:g} mm, l = "
-        f"{params.link_length * 1e3:g} mm; {samples} random inputs each, closed form; volume "
-        f"by Monte Carlo in (z, rx, ry), {volume_points} points)",
-        format_reports(reports),
-    ]
-    if 1 in by_n and 2 in by_n:
-        s, d = by_n[1], by_n[2]
-        lines.append(
-            f"double vs single: height span x{_span(d) / _span(s):.2f}, largest tilt "
-            f"x{d.max_tilt / s.max_tilt:.2f}, (z, rx, ry) volume "
-            f"x{d.volume.volume / s.volume.volume:.2f}"
-        )
-    return "\n".join(lines)
-
-
-def _span(report: WorkspaceReport) -> float:
-    return report.height_range[1] - report.height_range[0]

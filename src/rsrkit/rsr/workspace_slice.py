@@ -14,10 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.mechanism import Mechanism
 from ..errors import ParameterError, RsrkitError
-from . import modes as assembly
 from .platform_pose import tilt_azimuth
+from .stack import OTHER, Stack
 from .sweep import home_inputs, input_array
 
 #: Default half-width of the slice [rad] and samples per axis.
@@ -46,7 +45,7 @@ class WorkspaceSlice:
 
 
 def workspace_slice(
-    mech: Mechanism,
+    mech: Stack,
     span: float = SLICE_SPAN,
     samples: int = SLICE_SAMPLES,
     centre: np.ndarray | None = None,
@@ -59,7 +58,7 @@ def workspace_slice(
         samples: grid points per axis (>= 2).
         centre: the motor vector at the grid centre (default: the home inputs).
     """
-    if not mech.layers:
+    if not isinstance(mech, Stack):
         raise ParameterError(f"a workspace slice needs a 3-RSR stack; {mech.name} is not one")
     real = isinstance(span, (int, float)) and not isinstance(span, bool)
     if not (real and math.isfinite(span) and span > 0.0):
@@ -84,7 +83,7 @@ def workspace_slice(
             sol = mech.forward_kinematics(beta, q0=start)
         except RsrkitError:  # singular or not closed: not part of the slice
             return None
-        if sol.mode == assembly.OTHER:
+        if sol.mode == OTHER:
             return None
         height[j, i] = sol.top.translation[2]
         tilt[j, i] = tilt_azimuth(sol.top)[0]

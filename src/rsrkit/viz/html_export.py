@@ -33,7 +33,7 @@ def page_html(
     """The page's HTML text (see :func:`export_html` for the arguments)."""
     frames = list(configurations) if configurations is not None else []
     if q is None:
-        q = frames[0] if frames else mech.q_home
+        q = frames[0] if frames else mech.q0
     with MechanismViewer(mech) as viewer:
         viewer.display(q)
         viewer.frame(frames or [q])

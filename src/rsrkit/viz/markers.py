@@ -75,10 +75,8 @@ class SceneMarkers:
         if triads:
             # Not "<root>/frames": Pinocchio's visualizer owns that group and hides it.
             markers.append(FrameMarker(f"{root}/triads/world", 0, True))
-            for layer in mech.layers:
-                markers.append(
-                    FrameMarker(f"{root}/triads/{layer.platform}", layer.platform_frame, True)
-                )
+            for name in mech.end_effectors:
+                markers.append(FrameMarker(f"{root}/triads/{name}", model.getFrameId(name), True))
         if knees:
             for k, closure in enumerate(mech.closures, start=1):
                 frame = model.getFrameId(closure.frame_a)

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.dynamics.simulation import SimulationResult
+from ..rsr.experiment import SimulationResult
 from ..rsr.workspace import WorkspaceReport
 
 

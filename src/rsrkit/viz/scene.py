@@ -33,13 +33,10 @@ FRAMING_MARGIN = 1.25
 
 
 def mechanism_size(mech: Mechanism) -> float:
-    """A length [m] that scales the markers: the base radius of a 3-RSR stack, else the
-    radius of the home pose's geometry."""
-    if mech.design is not None:
-        return float(mech.design.layer.base_radius)
+    """A length [m] that scales the markers: the radius of the home pose's geometry."""
     data = mech.model.createData()
     gdata = mech.visual_model.createData()
-    pin.updateGeometryPlacements(mech.model, data, mech.visual_model, gdata, mech.q_home)
+    pin.updateGeometryPlacements(mech.model, data, mech.visual_model, gdata, mech.q0)
     points = np.array([m.translation for m in gdata.oMg]) if len(gdata.oMg) else np.zeros((1, 3))
     return max(float(np.max(np.ptp(points, axis=0))) / 2.0, 1e-3)
 

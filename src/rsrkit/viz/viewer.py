@@ -114,7 +114,7 @@ def show(
     Returns:
         The viewer; call ``close()`` (or use it in a ``with`` block) to stop the server.
     """
-    q = mech.q_home if q is None else np.asarray(q, dtype=float)
+    q = mech.q0 if q is None else np.asarray(q, dtype=float)
     viewer = MechanismViewer(mech, triads=triads, knees=knees)
     try:
         viewer.display(q)

@@ -1,1 +1,3 @@
-"""TODO"""
+"""Screw theory and Jacobian-rank analysis of closed-loop mechanisms."""
+
+__all__: list[str] = []

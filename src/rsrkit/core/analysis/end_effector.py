@@ -2,7 +2,7 @@
 
 The rule, in order:
 1. the frame named by the caller (``platform=``);
-2. for an rsrkit 3-RSR stack, the top platform link;
+2. the mechanism's own platform (``mech.platform``, e.g. a 3-RSR stack's top platform);
 3. the first frame whose name is in :data:`END_EFFECTOR_NAMES` (the names used by
    Gepetto's example-parallel-robots and most URDFs: effector, end_effector, ee, tool,
    platform, foot);
@@ -15,11 +15,14 @@ The rule, in order:
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import pinocchio as pin
 
 from ...errors import UnknownNameError
-from ..mechanism import Mechanism
+
+if TYPE_CHECKING:
+    from ..mechanism import Mechanism
 
 #: Frame names taken as the end effector when the caller names none (rule 3).
 END_EFFECTOR_NAMES = ("effector", "end_effector", "ee", "tool", "platform", "foot")
@@ -51,9 +54,9 @@ def choose_platform(mech: Mechanism, platform: str | None = None) -> PlatformCho
             )
         fid = model.getFrameId(platform)
         return PlatformChoice(fid, platform, "frame named by the caller")
-    if mech.layers:
-        top = mech.layers[-1]
-        return PlatformChoice(top.platform_frame, top.platform, "top platform of the 3-RSR stack")
+    if mech.platform is not None:
+        name = mech.platform
+        return PlatformChoice(model.getFrameId(name), name, "the mechanism's platform")
     for name in END_EFFECTOR_NAMES:
         if model.existFrame(name):
             return PlatformChoice(

@@ -30,15 +30,13 @@ The platform is chosen by :func:`rsrkit.end_effector.choose_platform`.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
 
 from ...errors import ParameterError
-from ...rsr.parameters import LayerParameters
-from ..mechanism import Mechanism
 from .end_effector import PlatformChoice, choose_platform
 from .screws import (
     RANK_TOL,
@@ -49,6 +47,9 @@ from .screws import (
     spherical_twists,
 )
 from .singularity import SingularityMeasures, platform_jacobian, singularity_measures
+
+if TYPE_CHECKING:
+    from ..mechanism import Mechanism
 
 #: Largest loop / coupling error [m, rad] of a configuration accepted as closed.
 CLOSED_TOLERANCE = 1e-8
@@ -326,7 +327,7 @@ def _least_pitch(v0: np.ndarray, w: np.ndarray, T: np.ndarray) -> np.ndarray:
 # -- the analysis --------------------------------------------------------------------
 def _check_closed(mech: Mechanism, q: np.ndarray | None) -> np.ndarray:
     if q is None:
-        return mech.q_home.copy()
+        return mech.q0.copy()
     q = mech.check_configuration(q)
     err = mech.loop_residual(q)
     if not err <= CLOSED_TOLERANCE:
@@ -499,96 +500,3 @@ def mobility(
         singularity=singularity_measures(mech, q, platform),
         parasitic=parasitic_motion(mech, q, None, platform),
     )
-
-
-# -- text ------------------------------------------------------------------------------
-def _vec(x: np.ndarray, digits: int = 4) -> str:
-    return "(" + ", ".join(f"{v:+.{digits}f}" for v in x) + ")"
-
-
-def format_report(report: MobilityReport) -> str:
-    """The report as a few lines of text (lengths in mm, angles in rad)."""
-    r = report
-    lines = [
-        f"{r.name}: platform {r.platform.name!r} ({r.platform.rule})",
-        f"  nv {r.nv}, constraint rows {r.constraint_rows} ({r.couplings} coupling), rank "
-        f"{r.constraint_rank}, redundant {r.redundant_constraints}",
-        f"  mobility {r.mobility}, platform DOF {r.platform_dof} ({r.motion_type}), motors "
-        f"{r.motors} (independent {r.independent_motors}), idle motions {r.idle_motions}",
-        f"  actuation {'ok' if r.actuation_ok else 'NOT ok'}: with the motors held the "
-        f"platform keeps {r.motor_locked_dof} DOF",
-    ]
-    for m in r.free_motions:
-        if m.kind == "translation":
-            lines.append(f"    translation along {_vec(m.axis)}")
-        else:
-            pitch = "" if m.kind == "rotation" else f", pitch {m.pitch * 1e3:.4g} mm/rad"
-            lines.append(
-                f"    {m.kind} about {_vec(m.axis)} through {_vec(m.point * 1e3, 3)} mm{pitch}"
-            )
-    g = r.grubler
-    lines.append(
-        f"  Grübler-Kutzbach: 6 (n - g - 1) + sum f - couplings = 6 ({g.bodies} - {g.joints} - "
-        f"1) + {g.freedoms} - {g.couplings} = {g.spatial}" + (" (agrees)" if not g.reason else "")
-    )
-    if g.reason:
-        lines.append(f"    differs: {g.reason}")
-    s = r.singularity
-    lines.append(
-        "  sigma_min: "
-        + ", ".join(f"{k} {s[k].sigma_min:.3g} (cond {s[k].condition:.3g})" for k in s.sigma_min)
-        + (f"; SINGULAR: {', '.join(s.types)}" if s.types else "; regular")
-    )
-    p = r.parasitic
-    lines.append(
-        f"  parasitic since home: translation {np.linalg.norm(p.translation) * 1e3:.4g} mm, "
-        f"rotation {np.linalg.norm(p.rotation):.3g} rad; rate {p.rate * 1e3:.4g} mm/rad"
-    )
-    return "\n".join(lines)
-
-
-@dataclass(frozen=True)
-class StackDof:
-    """Mobility and top-platform DOF of an N-layer stack at its home configuration."""
-
-    layers: int
-    coupled: bool
-    mobility: int
-    platform_dof: int
-    motion_type: str
-    grubler: int
-
-
-def dof_by_layers(
-    params: LayerParameters, layers: Sequence[int] = (1, 2, 3, 4)
-) -> tuple[StackDof, ...]:
-    """:func:`mobility` of coupled and uncoupled stacks of each height, at home."""
-    from ...rsr.registry import build
-
-    out = []
-    for n in layers:
-        for coupled in (True, False) if n > 1 else (True,):
-            report = mobility(build(params, layers=n, coupled=coupled))
-            out.append(
-                StackDof(
-                    n,
-                    coupled,
-                    report.mobility,
-                    report.platform_dof,
-                    report.motion_type,
-                    report.grubler.spatial,
-                )
-            )
-    return tuple(out)
-
-
-def format_dof_by_layers(rows: Sequence[StackDof]) -> str:
-    """One line per stack: layers, coupling, mobility, platform DOF, motion type."""
-    lines = ["layers  coupling    mobility  platform DOF  motion  Grubler"]
-    for r in rows:
-        kind = "coupled" if r.coupled else "uncoupled"
-        lines.append(
-            f"{r.layers:6d}  {kind:10s}  {r.mobility:8d}  {r.platform_dof:12d}  "
-            f"{r.motion_type:6s}  {r.grubler:7d}"
-        )
-    return "\n".join(lines)

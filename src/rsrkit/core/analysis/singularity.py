@@ -38,15 +38,18 @@ import math
 import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
 
 from ...errors import ParameterError
-from ..mechanism import Mechanism
-from ..solve.forward import closed_loop_tangent
+from ..solve.conditioning import closed_loop_tangent
 from .end_effector import choose_platform
 from .screws import RANK_TOL
+
+if TYPE_CHECKING:
+    from ..mechanism import Mechanism
 
 #: sigma_r / scale below this: singular.
 SINGULAR_RATIO = 1e-6
@@ -172,7 +175,7 @@ def _singular_values(a: np.ndarray) -> np.ndarray:
 def _non_idle_passive(mech: Mechanism, J: np.ndarray, Je: np.ndarray) -> np.ndarray:
     """J_passive restricted to the complement of the idle passive motions (those that
     keep every loop closed and the platform still with the motors held)."""
-    passive = mech.passive_v
+    passive = mech.passive.passive_v
     stacked = np.vstack([J[:, passive], Je[:, passive]])
     _, s, vt = np.linalg.svd(stacked, full_matrices=True)
     r = int(np.count_nonzero(s > RANK_TOL * max(1.0, float(s[0]) if s.size else 1.0)))
@@ -209,14 +212,14 @@ def generic_ranks(mech: Mechanism, platform: str | None = None) -> GenericRanks:
     if choice.frame_id in cache:
         return cache[choice.frame_id]
     rng = np.random.default_rng(20260101)
-    lo = mech.model.lowerPositionLimit[mech.motor_q]
-    hi = mech.model.upperPositionLimit[mech.motor_q]
-    home = mech.q_home[mech.motor_q]
-    samples = [mech.q_home]
+    lo, hi, limited = mech.motor_limits
+    home = mech.motor_values(mech.q0)
+    samples = [mech.q0]
     for _ in range(3):
-        motors = np.clip(home + rng.uniform(-GENERIC_STEP, GENERIC_STEP, home.size), lo, hi)
+        step = rng.uniform(-GENERIC_STEP, GENERIC_STEP, home.size) * mech.motor_units
+        motors = np.where(limited, np.clip(home + step, lo, hi), home + step)
         fk = mech.forward_kinematics(
-            motors, q0=mech.q_home, check_singularity=False, raise_on_failure=False
+            motors, q0=mech.q0, mode="any", check_singularity=False, raise_on_failure=False
         )
         if fk.converged:
             samples.append(fk.q)
@@ -284,12 +287,14 @@ class SingularPoint:
 
 
 def _point(mech, motors, q0, frame_id, expected) -> ScanPoint:
-    fk = mech.forward_kinematics(motors, q0=q0, check_singularity=False, raise_on_failure=False)
+    fk = mech.forward_kinematics(
+        motors, q0=q0, mode="any", check_singularity=False, raise_on_failure=False
+    )
     if not fk.converged:
         return ScanPoint(np.asarray(motors, float), fk.q, False, None, None)
     raw = _raw(mech, fk.q, frame_id)
     measures = SingularityMeasures(**{k: expected.measure(k, raw[k]) for k in KINDS})
-    Jp = mech.solver.constraint_jacobian(fk.q)[:, mech.passive_v]
+    Jp = mech.solver.constraint_jacobian(fk.q)[:, mech.passive.passive_v]
     det = float(np.linalg.det(Jp)) if Jp.shape[0] == Jp.shape[1] else None
     return ScanPoint(np.asarray(motors, float), fk.q, True, measures, det)
 
@@ -337,7 +342,7 @@ def scan_path(
         )
     choice = choose_platform(mech, platform)
     expected = generic_ranks(mech, platform)
-    q = mech.q_home if q0 is None else np.asarray(q0, dtype=float)
+    q = mech.q0 if q0 is None else np.asarray(q0, dtype=float)
     points = []
     for motors in path:
         p = _point(mech, motors, q, choice.frame_id, expected)
@@ -404,12 +409,12 @@ def scan_inputs(
         raise ParameterError(f"motors must be two distinct indices in 0..{n - 1}, got {motors!r}")
     a0 = np.asarray(axes[0], dtype=float)
     a1 = np.asarray(axes[1], dtype=float)
-    values = mech.q_home[mech.motor_q].copy() if base is None else np.asarray(base, float).copy()
+    values = mech.motor_values(mech.q0) if base is None else np.asarray(base, float).copy()
     if values.shape != (n,):
         raise ParameterError(f"base must hold {n} motor values, got {np.shape(base)}")
     choice = choose_platform(mech, platform)
     expected = generic_ranks(mech, platform)
-    q = mech.q_home
+    q = mech.q0
     rows: list[list[ScanPoint | None]] = []
     for i, x in enumerate(a0):
         row: list[ScanPoint | None] = [None] * a1.size

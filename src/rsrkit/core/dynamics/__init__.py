@@ -1,1 +1,3 @@
-"""TODO"""
+"""Constrained dynamics of closed-loop mechanisms."""
+
+__all__: list[str] = []

@@ -1,33 +1,39 @@
-"""Load a robot.urdf + robot.yaml pair into a :class:`Mechanism`.
+"""Load a robot.urdf + robot.yaml pair (or URDF text + a parsed sidecar) into a Mechanism.
 
-Works for rsrkit's own models and for any folder in the extended-URDF format (the
-external robots of Gepetto's example-parallel-robots load with their meshes).
+Works for rsrkit's own models and for any folder in the extended-URDF format of
+Gepetto's example-parallel-robots (``docs/extended_urdf.md``). A family (such as the
+3-RSR stacks of :mod:`rsrkit.rsr`) passes its own ``factory`` to get its Mechanism
+subclass from the same pieces.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pinocchio as pin
 
-from ...errors import ConvergenceError, ModelFormatError, ParameterError
-from ...rsr.layout import stack_names
-from ...rsr.parameters import LayerParameters, StackDesign
-from ..mechanism import Actuation, LayerIndex, Mechanism
-from ..solve.closure import JointCoupling, LoopSolver, make_loop_closures
+from ...errors import ConvergenceError, ModelFormatError
+from ..loops import Actuation, JointCoupling, make_loop_closures
+from ..mechanism import DEFAULT_TOLERANCE, LIMIT_SLACK, Mechanism, size_of
+from ..solve.closure import ClosureTolerance, HeldJoints, LoopSolver
 from .sidecar import LoopSidecar, read_sidecar
 from .urdf import ONE_DOF_TYPES, check_urdf, decode_urdf, parse_urdf
+
+__all__ = ["SIDECAR_FILE", "URDF_FILE", "load_folder", "load_text", "read_folder"]
 
 URDF_FILE = "robot.urdf"
 SIDECAR_FILE = "robot.yaml"
 
-#: Tolerance of the home configuration's loop closure [m].
-HOME_TOLERANCE = 1e-12
+#: Pinocchio joints with one degree of freedom that can be motors (continuous joints,
+#: JointModelRUB*, store cos and sin).
+_MOTOR_NQ = (1, 2)
 
 
-def load_folder(folder: str | Path) -> Mechanism:
-    """Load ``folder/robot.urdf`` with its loops from ``folder/robot.yaml``."""
+def read_folder(folder: str | Path) -> tuple[str, LoopSidecar, Path]:
+    """(URDF text, parsed sidecar, folder) of a model folder, checked to exist."""
     try:
         folder = Path(folder)
         is_folder = folder.is_dir()
@@ -45,8 +51,36 @@ def load_folder(folder: str | Path) -> Mechanism:
                 f"{path}: missing; a model folder holds {URDF_FILE} and {SIDECAR_FILE}"
             )
     text = decode_urdf(urdf_path.read_bytes(), str(urdf_path))
-    sidecar = read_sidecar(yaml_path)
-    return load_text(text, sidecar, name=folder.name, package_dir=folder, source=folder)
+    return text, read_sidecar(yaml_path), folder
+
+
+def load_folder(
+    folder: str | Path,
+    *,
+    tolerance: float = DEFAULT_TOLERANCE,
+    respect_limits: bool = True,
+    factory: Callable[..., Mechanism] = Mechanism,
+) -> Mechanism:
+    """Load ``folder/robot.urdf`` with its loops from ``folder/robot.yaml``.
+
+    Args:
+        folder: the model folder.
+        tolerance: closure tolerance relative to the mechanism's size (CAD-rounded
+            models whose loops close only to ~1e-7 of their size need ~1e-6).
+        respect_limits: solutions must keep every joint within its URDF limits.
+        factory: the Mechanism class (or a callable with its keyword arguments).
+    """
+    text, sidecar, folder = read_folder(folder)
+    return load_text(
+        text,
+        sidecar,
+        name=folder.name,
+        package_dir=folder,
+        source=folder,
+        tolerance=tolerance,
+        respect_limits=respect_limits,
+        factory=factory,
+    )
 
 
 def load_text(
@@ -55,6 +89,11 @@ def load_text(
     name: str | None = None,
     package_dir: Path | None = None,
     source: Path | None = None,
+    *,
+    tolerance: float = DEFAULT_TOLERANCE,
+    respect_limits: bool = True,
+    factory: Callable[..., Mechanism] = Mechanism,
+    extra: dict[str, Any] | None = None,
 ) -> Mechanism:
     """Build a Mechanism from URDF text and a parsed sidecar (no files needed)."""
     where = str(source / URDF_FILE) if source is not None else "<urdf>"
@@ -77,42 +116,42 @@ def load_text(
     closures = make_loop_closures(model, sidecar.closed_loop, sidecar.types, yaml_where)
     actuation = _actuation(model, sidecar, yaml_where)
     couplings = _couplings(model, urdf, where)
-    design = _design(sidecar, yaml_where)
-    layers = _layers(model, design) if design is not None else ()
-    q_home = _home(model, closures, couplings, actuation, sidecar, yaml_where)
-    return Mechanism(
+    q0 = _home(model, closures, couplings, sidecar, yaml_where, tolerance, respect_limits)
+    return factory(
         name=name or urdf.robot.name,
         model=model,
         visual_model=visual,
         collision_model=collision,
         closures=closures,
-        actuation=actuation,
         couplings=couplings,
-        q_home=q_home,
-        design=design,
-        layers=layers,
+        actuation=actuation,
+        q0=q0,
         source=source,
         urdf_xml=urdf_xml,
+        tolerance=tolerance,
+        respect_limits=respect_limits,
+        **(extra or {}),
     )
 
 
-def _joint(model: pin.Model, name: str, where: str, what: str):
+def _joint(model: pin.Model, name: str, where: str, what: str, nq: tuple[int, ...] = (1,)):
     if not model.existJointName(name):
         names = list(model.names)[1:]
+        shown = ", ".join(names[:40]) + (", ..." if len(names) > 40 else "")
         raise ModelFormatError(
-            f"{where}: {what} {name!r} is not a joint of the model; joints: {names}"
+            f"{where}: {what} {name!r} is not a joint of the model; joints: {shown}"
         )
     joint = model.joints[model.getJointId(name)]
-    if joint.nq != 1 or joint.nv != 1:
+    if joint.nv != 1 or joint.nq not in nq:
         raise ModelFormatError(
             f"{where}: {what} {name!r} is a {joint.shortname()} joint; it must have one degree "
-            "of freedom"
+            "of freedom (revolute, continuous or prismatic)"
         )
     return joint
 
 
 def _actuation(model: pin.Model, sidecar: LoopSidecar, where: str) -> Actuation:
-    joints = [_joint(model, n, where, "motor") for n in sidecar.motors]
+    joints = [_joint(model, n, where, "motor", _MOTOR_NQ) for n in sidecar.motors]
     return Actuation(
         motors=tuple(sidecar.motors),
         idx_q=tuple(j.idx_q for j in joints),
@@ -144,56 +183,79 @@ def _couplings(model: pin.Model, urdf, where: str) -> tuple[JointCoupling, ...]:
     return tuple(out)
 
 
-def _design(sidecar: LoopSidecar, where: str) -> StackDesign | None:
-    record = sidecar.design
-    if record is None:
-        return None
-    try:
-        params = LayerParameters.from_dict(dict(record["parameters"]))
-        return StackDesign(params, layers=int(record["layers"]), coupled=bool(record["coupled"]))
-    except (KeyError, TypeError, ParameterError) as exc:
-        raise ModelFormatError(f"{where}: invalid rsrkit.design record: {exc}") from None
-
-
-def _layers(model: pin.Model, design: StackDesign) -> tuple[LayerIndex, ...]:
-    out = []
-    for layer in stack_names(design.layers):
-
-        def q_of(name: str) -> int:
-            return model.joints[model.getJointId(name)].idx_q
-
-        out.append(
-            LayerIndex(
-                layer=layer.layer,
-                input_q=tuple(q_of(leg.input_joint) for leg in layer.legs),  # type: ignore[arg-type]
-                passive_q=tuple(q_of(leg.passive_joint) for leg in layer.legs),  # type: ignore[arg-type]
-                platform=layer.platform_link,
-                platform_frame=model.getFrameId(layer.platform_link, pin.FrameType.BODY),
-            )
-        )
-    return tuple(out)
-
-
-def _home(model, closures, couplings, actuation, sidecar, where) -> np.ndarray:
+def _home(model, closures, couplings, sidecar, where, tolerance, respect_limits) -> np.ndarray:
+    """Close the loops from the sidecar's home (or the neutral configuration), every joint
+    free; the result must lie within the joint limits when they are respected."""
     q = pin.neutral(model)
     if sidecar.home is not None:
         for name, value in sidecar.home.items():
             joint = _joint(model, name, where, "home joint")
             q[joint.idx_q] = value
     solver = LoopSolver(model, closures, couplings)
-    result = solver.solve(q, tol=HOME_TOLERANCE, max_iter=200)
+    scale = size_of(model, q)
+    tol = ClosureTolerance.relative(tolerance, scale)
+    result = solver.solve(q, HeldJoints.none(), tol, max_iter=200)
+    for _ in range(5):  # closed outside the limits: pull the joints back in, close again
+        if not (respect_limits and result.converged and _outside_limits(model, result.q)):
+            break
+        result = solver.solve(_clip_to_limits(model, result.q), HeldJoints.none(), tol, 200)
     if not result.converged:
-        detail = ""
-        if closures:  # name the loop with the largest gap (3 rows per 3-row block)
-            gaps = np.linalg.norm(solver.loop_residual(result.q).reshape(-1, 3), axis=1)
-            owner = np.repeat(np.arange(len(closures)), [c.rows // 3 for c in closures])
-            k = int(np.argmax(gaps))
-            detail = f"; largest loop gap {gaps[k]:.3g} at {closures[int(owner[k])].name}"
         raise ConvergenceError(
             f"{where}: the loops do not close from the "
-            f"{'home' if sidecar.home else 'neutral'} configuration (residual "
-            f"{result.residual:.3g} after {result.iterations} iterations{detail})",
+            f"{'home' if sidecar.home else 'neutral'} configuration: "
+            f"{_worst_loop(solver, result.q, closures)} "
+            f"after {result.iterations} iterations, above the tolerance {tol.length:.3g} m / "
+            f"{tol.angle:.3g} rad (load(..., tolerance=...) relative to the size "
+            f"{scale:.3g} m; CAD-rounded models may need 1e-6)",
             result.residual,
             result.iterations,
         )
+    if respect_limits:
+        bad = _outside_limits(model, result.q)
+        if bad:
+            raise ConvergenceError(
+                f"{where}: the loops close from the {'home' if sidecar.home else 'neutral'} "
+                f"configuration only outside the joint limits ({bad}); give a home inside "
+                "them in robot.yaml (rsrkit: home:), or load with respect_limits=False",
+                0.0,
+                result.iterations,
+            )
     return result.q
+
+
+def _worst_loop(solver: LoopSolver, q: np.ndarray, closures) -> str:
+    if not closures:
+        return f"coupling error {solver.max_error(q):.3g}"
+    e = solver.loop_residual(q)
+    gaps, start = [], 0
+    for c in closures:
+        gaps.append(float(np.linalg.norm(e[start : start + 3])))
+        start += c.rows
+    k = int(np.argmax(gaps))
+    return f"largest loop gap {gaps[k]:.3g} m at {closures[k].name}"
+
+
+def _outside_limits(model: pin.Model, q: np.ndarray) -> str:
+    for j in range(1, model.njoints):
+        joint = model.joints[j]
+        if joint.nq != 1:
+            continue
+        lo = model.lowerPositionLimit[joint.idx_q]
+        hi = model.upperPositionLimit[joint.idx_q]
+        if lo < hi and np.isfinite(lo) and np.isfinite(hi):
+            v = q[joint.idx_q]
+            if v < lo - LIMIT_SLACK or v > hi + LIMIT_SLACK:
+                return f"joint {model.names[j]} = {v:.6g} outside [{lo:.6g}, {hi:.6g}]"
+    return ""
+
+
+def _clip_to_limits(model: pin.Model, q: np.ndarray) -> np.ndarray:
+    out = q.copy()
+    for j in range(1, model.njoints):
+        joint = model.joints[j]
+        if joint.nq == 1:
+            lo = model.lowerPositionLimit[joint.idx_q]
+            hi = model.upperPositionLimit[joint.idx_q]
+            if lo < hi and np.isfinite(lo) and np.isfinite(hi):
+                out[joint.idx_q] = min(max(q[joint.idx_q], lo), hi)
+    return out

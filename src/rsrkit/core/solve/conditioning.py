@@ -1,20 +1,190 @@
-"""How far a closed configuration is from a forward-kinematic singularity.
+"""How the passive joints depend on the motors: rank, conditioning, closed-loop tangent.
 
-With the motors held, the loops (and couplings) fix the passive joints when the
-constraint Jacobian restricted to the passive velocity columns has full column
-rank; its smallest singular value sigma_min drops to zero at a singularity, where
-the platform gains a motion the motors do not control.
+Split the constraint Jacobian (loop and coupling rows) by columns into the motors and
+the passive joints, J = [J_m, J_p]. At a closed configuration J_p dv_p + J_m dv_m = 0,
+so (Gepetto's toolbox-parallel-robots' formula) dv_p / dv_m = -pinv(J_p) J_m.
+
+The *passive structure* of a mechanism is fixed: the generic rank r of J_p (its rank
+almost everywhere), the idle freedoms n_p - r (passive motions the motors do not fix:
+a rod spinning between two ball joints, an unactuated joint in an open sub-chain) and
+the redundant rows n_rows - r (the out-of-plane rows of a planar loop closed in 6d).
+Forward kinematics holds idle freedoms at their warm-start value (minimum-norm steps),
+and singularity checks measure the r-th singular value, not the smallest.
+
+Conditioning is measured with the columns of J_p scaled to unit norm (revolute columns
+are in m/rad, free-flyer translations dimensionless) and the position rows divided by
+the mechanism's size, which makes it independent of units and of the design's size.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import eigenpy
 import numpy as np
 
-from ..mechanism import Mechanism
+__all__ = [
+    "LU_RCOND_FLOOR",
+    "RANK_TOL",
+    "STEP_DAMPING",
+    "PassiveAnalysis",
+    "PassiveStructure",
+    "analyse_passive",
+    "closed_loop_tangent",
+    "passive_rank",
+    "passive_singular_values",
+]
+
+#: Relative singular-value threshold of the generic rank.
+RANK_TOL = 1e-8
 
 
-def passive_singular_values(mech: Mechanism, q: np.ndarray) -> np.ndarray:
+@dataclass(frozen=True)
+class PassiveStructure:
+    """The fixed structure of the passive block of a mechanism's constraint Jacobian.
+
+    Attributes:
+        motor_v: v indices of the motors.
+        passive_v: v indices of every other joint (increasing).
+        rows: constraint rows (loops, then couplings).
+        rank: generic rank of the passive block.
+    """
+
+    motor_v: np.ndarray
+    passive_v: np.ndarray
+    rows: int
+    rank: int
+
+    @property
+    def idle(self) -> int:
+        """Passive freedoms the motors do not fix (held at their warm-start value)."""
+        return int(self.passive_v.size - self.rank)
+
+    @property
+    def redundant(self) -> int:
+        """Constraint rows that repeat others."""
+        return int(self.rows - self.rank)
+
+    @property
+    def square(self) -> bool:
+        """One LU solves the passive block: as many independent rows as passive joints."""
+        return self.rows == self.passive_v.size == self.rank
+
+    def step_solver(self) -> Callable[[np.ndarray, np.ndarray], np.ndarray]:
+        """``solve(J_p, r) -> dv_p`` with J_p dv_p = r: LU when square, else the
+        minimum-norm least-squares solution truncated at the generic rank."""
+        if self.square:
+            return _lu_solve
+        rank = self.rank
+
+        def solve(Jp: np.ndarray, r: np.ndarray) -> np.ndarray:
+            return _damped(Jp, r, rank)
+
+        return solve
+
+
+#: Below this reciprocal condition the LU step gives way to a damped least-squares step:
+#: near a singularity round-off along the nearly singular direction would be amplified
+#: into an arbitrary motion (at the singularity itself the Newton step is undefined).
+LU_RCOND_FLOOR = 1e-6
+#: Damping of that step, relative to the largest singular value: directions with
+#: singular values well above it get the full Newton step.
+STEP_DAMPING = 1e-8
+
+
+def _lu_solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
+    # Eigen's LU through eigenpy (Pinocchio's binding layer): a few us where numpy takes
+    # tens. Its solve returns a 1 x 1 system's answer as (1, 1) and a one-column
+    # right-hand side as a vector: reshape to what was asked.
+    lu = eigenpy.PartialPivLU(A)
+    if lu.rcond() > LU_RCOND_FLOOR:
+        return np.asarray(lu.solve(b)).reshape(b.shape)
+    return _damped(A, b, A.shape[1])
+
+
+def _damped(A: np.ndarray, b: np.ndarray, rank: int) -> np.ndarray:
+    """Damped minimum-norm least-squares solution of A x = b: the ``rank`` largest
+    singular values kept, each direction weighted s / (s^2 + lambda) with lambda =
+    (STEP_DAMPING s_1)^2. The norm is the plain one of v (as the proximal solver's
+    metric): a singular direction is left where the iteration started."""
+    U, s, Vt = np.linalg.svd(A, full_matrices=False)
+    k = min(rank, s.size)
+    if k == 0 or not s[0] > 0.0:
+        return np.zeros((A.shape[1],) + b.shape[1:])
+    gain = s[:k] / (s[:k] ** 2 + (STEP_DAMPING * s[0]) ** 2)
+    coef = (U[:, :k].T @ b) * (gain if b.ndim == 1 else gain[:, None])
+    return Vt[:k].T @ coef
+
+
+def _unit_columns(J: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    norms = np.sqrt(np.einsum("ij,ij->j", J, J))
+    scale = np.where(norms > 0.0, norms, 1.0)
+    return J / scale, scale
+
+
+def passive_rank(weighted_jacobian: np.ndarray, passive_v: np.ndarray) -> int:
+    """Numerical rank of the passive block (unit columns, relative threshold RANK_TOL)."""
+    Jp = weighted_jacobian[:, passive_v]
+    if Jp.size == 0:
+        return 0
+    s = np.linalg.svd(_unit_columns(Jp)[0], compute_uv=False)
+    return int(np.count_nonzero(s > RANK_TOL * s[0])) if s[0] > 0.0 else 0
+
+
+@dataclass(frozen=True)
+class PassiveAnalysis:
+    """Conditioning and closed-loop tangent at one closed configuration.
+
+    Attributes:
+        rcond: reciprocal condition of the passive block with unit columns, at its
+            generic rank (1 = perfectly conditioned, 0 = forward singularity): the LU's
+            1-norm estimate when the block is square, sigma_r / sigma_1 otherwise.
+        tangent: dq/d(motors), shape (nv, motors), in Pinocchio's tangent space.
+    """
+
+    rcond: float
+    tangent: np.ndarray
+
+
+def analyse_passive(
+    structure: PassiveStructure, weighted_jacobian: np.ndarray, nv: int
+) -> PassiveAnalysis:
+    """rcond and tangent from a constraint Jacobian whose rows are already weighted."""
+    motor_v, passive = structure.motor_v, structure.passive_v
+    Jp = weighted_jacobian[:, passive]
+    Jm = weighted_jacobian[:, motor_v]
+    T = np.zeros((nv, motor_v.size))
+    T[motor_v, np.arange(motor_v.size)] = 1.0
+    if passive.size == 0:
+        return PassiveAnalysis(1.0, T)
+    Js, scale = _unit_columns(Jp)
+    if structure.square:
+        lu = eigenpy.PartialPivLU(Js)
+        rcond = float(lu.rcond())
+        if not rcond > 0.0:  # exactly singular (or NaN)
+            return PassiveAnalysis(0.0, T)
+        T[passive, :] = -np.asarray(lu.solve(Jm)).reshape(Jm.shape) / scale[:, None]
+        return PassiveAnalysis(rcond, T)
+    U, s, Vt = np.linalg.svd(Js, full_matrices=False)
+    k = structure.rank
+    if k == 0 or not s[0] > 0.0:
+        return PassiveAnalysis(1.0 if k == 0 else 0.0, T)
+    rcond = float(s[k - 1] / s[0])
+    if rcond > 0.0:
+        T[passive, :] = -(Vt[:k].T @ ((U[:, :k].T @ Jm) / s[:k, None])) / scale[:, None]
+    return PassiveAnalysis(rcond, T)
+
+
+def passive_singular_values(mech, q: np.ndarray) -> np.ndarray:
     """Singular values (descending) of d(loop and coupling residuals)/d(passive v) at q
-    [m/rad for revolute columns, dimensionless for the floating bases' translations]."""
+    [m/rad for revolute columns, dimensionless for free-flyer translations]."""
     jacobian = mech.solver.constraint_jacobian(mech.check_configuration(q))
-    return np.linalg.svd(jacobian[:, mech.passive_v], compute_uv=False)
+    return np.linalg.svd(jacobian[:, mech.passive.passive_v], compute_uv=False)
+
+
+def closed_loop_tangent(mech, jacobian: np.ndarray) -> np.ndarray:
+    """dq/d(motors), (nv, motors), at a closed configuration from its constraint Jacobian
+    (loop and coupling rows): dv_p = -pinv(J_p) J_m dv_m."""
+    weighted = jacobian * mech.row_weights[:, None]
+    return analyse_passive(mech.passive, weighted, mech.nv).tangent

@@ -1,84 +1,91 @@
-"""Closed-loop forward and inverse kinematics through Pinocchio's proximal solver.
+"""Closed-loop forward kinematics: the motors held, the loops closed, the answer re-checked.
 
-Forward kinematics holds the motors at the given inputs and closes the loops with
-:class:`rsrkit.closure.LoopSolver` (Pinocchio's ``ConstraintCholeskyDecomposition``).
-For 3-RSR stacks it returns the designed (mirror) assembly mode by default: when the
-solve from the start configuration lands in another mode (which happens near the
-forward singularities at large tilts, where two modes come close), it is redone by
-continuation along the straight input path from the start, each step predicted along
-the closed-loop tangent and corrected by the closure solve, halving steps that change
-the mode.
+Every solution that returns has been checked once more from scratch: the loops and
+couplings closed within the tolerance, the motors at the requested values, the
+configuration in the requested assembly mode (a family's classifier, e.g. the 3-RSR's
+mirror mode) or, for robots without one, on the start's branch, and within the joint
+limits when the mechanism respects them. Anything else raises a named error
+(:class:`ConvergenceError`, :class:`AssemblyModeError`, :class:`SingularityError`) or,
+with ``raise_on_failure=False``, returns ``converged=False`` with the reason.
 
-Inverse kinematics finds the motor inputs that put the top platform at height z and
-horizontal rotation-vector components (rx, ry): damped least squares on the closed-loop
-Jacobian d(z, rx, ry)/d(beta), with the loops closed again after every step.
+How the answer is found (``docs/solvers.md``): a first-order prediction from the start
+along its closed-loop tangent (or the family's closed-form prediction for a cold start),
+corrected by the reduced Newton solve; when that lands outside the requested mode or
+fails, continuation along the straight motor path from the start (then from home),
+halving steps that fail, change mode or come near a singularity.
 """
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
 
-import eigenpy
 import numpy as np
 import pinocchio as pin
 
-from ...errors import ConvergenceError, ParameterError, SingularityError, UnreachableError
-from ...rsr import modes as assembly
-from ..mechanism import Mechanism
-from .closure import HeldJoints
+from ...errors import AssemblyModeError, ConvergenceError, ParameterError, SingularityError
+from .closure import ClosureResult, ClosureTolerance, HeldJoints
+from .conditioning import analyse_passive
 
-#: Default closure tolerance [m].
-FK_TOLERANCE = 1e-12
-#: Below this reciprocal condition number of the passive block (unit columns), FK
-#: reports a singularity (for the knee crossing of paper_eq9: within ~1e-5 rad of it).
+if TYPE_CHECKING:
+    from ..mechanism import Mechanism
+
+__all__ = [
+    "ANY",
+    "CONTINUATION_STEP",
+    "SINGULAR_RCOND",
+    "ForwardSolution",
+    "forward_kinematics",
+]
+
+#: ``mode=ANY`` accepts any closed configuration (still within limits when respected).
+ANY = "any"
+#: Below this reciprocal condition of the passive block, the motors no longer determine
+#: the passive joints: a forward (type II) singularity.
 SINGULAR_RCOND = 1e-6
-#: Below this conditioning FK tightens its closure tolerance in proportion (the pose
-#: error grows like residual / rcond), but not below the floating-point floor [m].
+#: Below this conditioning the closure is tightened in proportion (the pose error grows
+#: like residual / rcond), down to the floating-point floor (relative).
 POLISH_RCOND = 1e-2
 CLOSURE_FLOOR = 1e-15
-#: Largest input change [rad] of one continuation step (halved on a mode change).
+#: Largest motor change of one continuation step [rad, or mechanism sizes for prismatic
+#: motors], halved on failure at most MAX_HALVINGS times in a row.
 CONTINUATION_STEP = 0.2
-#: Tolerance on the inverse-kinematics task (z [m], rx, ry [rad]), and the loop
-#: tolerance [m] of the closures inside it (tighter than FK's default so that the task
-#: error is not limited by the closure error).
-IK_TOLERANCE = 1e-12
-IK_CLOSURE_TOLERANCE = 1e-15
-#: A task error this small that stops decreasing is the numerical floor: accepted.
-IK_FLOOR = 1e-11
-#: Damping (squared) of the least-squares step, and the largest input change per step [rad].
-IK_DAMPING = 1e-12
-IK_STEP_LIMIT = 0.2
-BRANCHES = ("inward", "outward")
+MAX_HALVINGS = 12
+#: Closure tolerance (relative) of intermediate continuation steps.
+PATH_TOLERANCE = 1e-9
 
 
 @dataclass(frozen=True)
 class ForwardSolution:
-    """Closed configuration for given motor inputs.
+    """Closed configuration for given motor values.
 
     Attributes:
         q: full configuration (nq).
-        beta: motor values [rad], in ``mech.actuation.motors`` order.
-        platforms: world pose of every platform, bottom to top (empty for robots that
-            are not 3-RSR stacks).
-        residual: largest loop or coupling error [m].
-        iterations: closure iterations spent (continuation steps included).
-        converged: residual <= tolerance.
-        mode: ``designed``, ``other`` or ``unclassified`` (see rsrkit.assembly).
-        within_limits: every one-dof joint is within its URDF limits.
-        rcond: reciprocal condition number of the passive constraint block with unit
-            columns (1 = well conditioned, 0 = forward singularity).
-        tangent: dq/d(motors) at q, shape (nv, motors): the closed-loop Jacobian of
-            the whole configuration (a warm start from this solution uses it).
-        last_step, last_correction: predictor state of a warm-started solve: the input
-            change from the warm start [rad], and the tangent-space correction (nv) the
-            solve added to the first-order prediction; the next warm start extrapolates
-            it (None for a cold solve).
+        motors: motor values [rad or m], in ``name_mot`` order.
+        frames: world placement of each requested frame (default: the mechanism's end
+            effectors), in request order.
+        residual: largest loop gap [m], 6d-loop rotation or coupling error [rad].
+        iterations: Newton iterations spent (continuation included).
+        converged: every check passed (always True unless ``raise_on_failure=False``).
+        mode: assembly mode of q (``unclassified`` for robots without a classifier).
+        within_limits: every one-dof joint within its URDF limits (with a small slack).
+        rcond: reciprocal condition of the passive block (1 = well conditioned, 0 =
+            forward singularity), at its generic rank.
+        tangent: dq/d(motors) at q, (nv, motors): the closed-loop Jacobian of the whole
+            configuration (a warm start from this solution uses it).
+        idle: passive freedoms the motors do not fix (held at their warm-start value).
+        reason: why ``converged`` is False (empty otherwise).
+        sign: orientation of the passive block (sign of its determinant, 0 when it is
+            not square): continuation keeps it on robots without a mode classifier.
+        last_step, last_correction: predictor state of a warm-started solve (the motor
+            change from the warm start, and the correction the solve added to the
+            first-order prediction); None for a cold solve.
     """
 
     q: np.ndarray
-    beta: np.ndarray
-    platforms: tuple[pin.SE3, ...]
+    motors: np.ndarray
+    frames: dict[str, pin.SE3]
     residual: float
     iterations: int
     converged: bool
@@ -86,274 +93,373 @@ class ForwardSolution:
     within_limits: bool
     rcond: float
     tangent: np.ndarray
-    last_step: np.ndarray | None = None
-    last_correction: np.ndarray | None = None
-
-    @property
-    def top(self) -> pin.SE3:
-        """Pose of the top platform in the world frame."""
-        if not self.platforms:
-            raise ParameterError("this mechanism has no platform (not a 3-RSR stack)")
-        return self.platforms[-1]
+    idle: int = 0
+    reason: str = ""
+    sign: int = 0
+    last_step: np.ndarray | None = field(default=None, repr=False)
+    last_correction: np.ndarray | None = field(default=None, repr=False)
 
 
 @dataclass(frozen=True)
-class InverseSolution:
-    """Motor inputs reaching a top-platform target, with the closed configuration.
+class _Judged:
+    """A corrector result with its checks."""
 
-    Attributes:
-        beta: motor values [rad].
-        forward: the closed configuration at ``beta`` (pose, residual, mode).
-        target: the requested (z [m], rx [rad], ry [rad]).
-        task_error: largest |reached - target| over (z, rx, ry) [m or rad].
-        iterations: Newton steps on the inputs.
-        branch: ``inward`` (every knee of the bottom layer on the root of its leg
-            equation nearer the axis), ``outward`` (the other root), or ``mixed``.
-    """
-
-    beta: np.ndarray
-    forward: ForwardSolution
-    target: tuple[float, float, float]
-    task_error: float
-    iterations: int
-    branch: str
+    result: ClosureResult
+    mode: str
+    within: bool
+    rcond: float
+    tangent: np.ndarray
+    sign: int
+    problem: str  # "" when acceptable; else converge | mode | limits | branch | singular
+    detail: str = ""
 
     @property
-    def q(self) -> np.ndarray:
-        return self.forward.q
-
-    @property
-    def platforms(self) -> tuple[pin.SE3, ...]:
-        return self.forward.platforms
-
-    @property
-    def residual(self) -> float:
-        """Loop residual of the reached configuration [m]."""
-        return self.forward.residual
-
-
-def motor_vector(mech: Mechanism, beta, beta2=None) -> np.ndarray:
-    """The motor values [rad] from ``beta`` (and ``beta2`` for an uncoupled double)."""
-    n = mech.motor_q.size
-    try:
-        b = np.asarray(beta, dtype=float).reshape(-1)
-        if beta2 is not None:
-            b = np.concatenate([b, np.asarray(beta2, dtype=float).reshape(-1)])
-    except (TypeError, ValueError):
-        raise ParameterError(f"inputs must be numbers in rad, got {beta!r}") from None
-    if b.size != n:
-        hint = " (give beta2 for the upper layer)" if beta2 is None and 2 * b.size == n else ""
-        raise ParameterError(
-            f"{mech.name} has {n} motors ({', '.join(mech.actuation.motors)}); got {b.size} "
-            f"input value(s){hint}"
-        )
-    lo, hi, limited = mech.motor_limits
-    bad = ~np.isfinite(b) | (limited & ((b < lo) | (b > hi)))
-    if bad.any():
-        k = int(np.flatnonzero(bad)[0])
-        if not np.isfinite(b[k]):
-            raise ParameterError(f"inputs must be finite angles in rad, got {b.tolist()}")
-        raise ParameterError(
-            f"input {mech.actuation.motors[k]} = {b[k]!r} rad is outside its limits "
-            f"[{lo[k]:.6g}, {hi[k]:.6g}] rad"
-        )
-    return b
-
-
-def _held(mech: Mechanism, motors: np.ndarray) -> HeldJoints:
-    return HeldJoints(mech.motor_q, mech.motor_v, motors)
-
-
-def _unit_columns(J: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    norms = np.linalg.norm(J, axis=0)
-    scale = np.where(norms > 0.0, norms, 1.0)
-    return J / scale, scale
-
-
-def passive_sigma_ratio(mech: Mechanism, jacobian: np.ndarray) -> float:
-    """sigma_min / sigma_max of the passive columns of a constraint Jacobian (loop +
-    coupling rows, columns scaled to unit norm): 0 when the motors no longer determine
-    the passive joints (a forward, type-II singularity)."""
-    Jp, _ = _unit_columns(jacobian[:, mech.passive_v])
-    rows, cols = Jp.shape
-    if rows < cols or cols == 0:
-        return 0.0
-    s = np.linalg.svd(Jp, compute_uv=False)
-    return float(s[cols - 1] / s[0]) if s[0] > 0.0 else 0.0
-
-
-def passive_analysis(mech: Mechanism, jacobian: np.ndarray) -> tuple[float, np.ndarray]:
-    """Conditioning of the passive block and the closed-loop tangent at a closed q.
-
-    From J_passive dq_passive + J_motor dq_motor = 0 (loop and coupling rows):
-    dq_passive = -J_passive^-1 J_motor dq_motor (least squares when the loops have
-    redundant rows). The square case uses Eigen's LU through eigenpy (Pinocchio's own
-    binding layer), whose solve and condition estimate cost a few microseconds where
-    numpy's take tens.
-
-    Returns:
-        rcond: reciprocal 1-norm condition number of the passive block with unit
-            columns (1 = perfectly conditioned, 0 = forward singularity); for a
-            non-square block, sigma_min / sigma_max.
-        tangent: dq/d(motors), shape (nv, motors).
-    """
-    motor_v, passive = mech.motor_v, mech.passive_v
-    Jp = jacobian[:, passive]
-    Jm = jacobian[:, motor_v]
-    T = mech.tangent_template.copy()
-    rows, cols = Jp.shape
-    if rows == cols and cols:
-        scale = np.sqrt(np.einsum("ij,ij->j", Jp, Jp))
-        scale[scale == 0.0] = 1.0
-        lu = eigenpy.PartialPivLU(Jp / scale)
-        rcond = float(lu.rcond())
-        if not rcond > 0.0:  # exactly singular (or NaN)
-            return 0.0, T
-        T[passive, :] = -lu.solve(Jm) / scale[:, None]
-        return rcond, T
-    rcond = passive_sigma_ratio(mech, jacobian)
-    T[passive, :] = -np.linalg.lstsq(Jp, Jm, rcond=None)[0]
-    return rcond, T
-
-
-def closed_loop_tangent(mech: Mechanism, jacobian: np.ndarray) -> np.ndarray:
-    """dq/d(motors) at a closed configuration from its constraint Jacobian, (nv, motors)."""
-    return passive_analysis(mech, jacobian)[1]
-
-
-def _check_regular(mech: Mechanism, motors: np.ndarray, rcond: float, jacobian) -> None:
-    """SingularityError naming the legs when rcond is below SINGULAR_RCOND."""
-    if rcond >= SINGULAR_RCOND:
-        return
-    legs = _singular_loops(mech, jacobian)
-    raise SingularityError(
-        f"{mech.name} is singular at beta = {np.round(motors, 6).tolist()} rad: the motors "
-        f"no longer determine the passive joints (reciprocal condition {rcond:.2e} < "
-        f"{SINGULAR_RCOND:g}); legs (loops) involved: {list(legs)}",
-        rcond,
-        legs,
-    )
-
-
-def _singular_loops(mech: Mechanism, jacobian: np.ndarray) -> tuple[int, ...]:
-    """Loops (1-based; 3-RSR: the leg numbers) that carry the lost rank."""
-    Jp, _ = _unit_columns(jacobian[:, mech.passive_v])
-    U, _, _ = np.linalg.svd(Jp, full_matrices=True)
-    weights = U[:, min(Jp.shape) - 1]
-    per_loop, start = [], 0
-    for c in mech.closures:
-        per_loop.append(float(np.linalg.norm(weights[start : start + c.rows])))
-        start += c.rows
-    if not per_loop:
-        return ()
-    top = max(per_loop)
-    return tuple(k + 1 for k, w in enumerate(per_loop) if w >= 0.3 * top)
+    def ok(self) -> bool:
+        return not self.problem
 
 
 def forward_kinematics(
     mech: Mechanism,
-    beta,
-    beta2=None,
-    q0: np.ndarray | ForwardSolution | None = None,
+    motors: Sequence[float] | np.ndarray,
     *,
-    tol: float = FK_TOLERANCE,
+    q0: np.ndarray | ForwardSolution | None = None,
+    frames: Sequence[str] | None = None,
+    mode: str | None = None,
+    tol: float | None = None,
     max_iter: int = 30,
     raise_on_failure: bool = True,
     check_singularity: bool = True,
-    warm_predictor: bool = True,
+    predict: bool = True,
 ) -> ForwardSolution:
-    """Close the loops with the motors at ``beta`` [rad].
+    """Close the loops with the motors at ``motors``.
 
     Args:
         mech: the mechanism.
-        beta: motor inputs [rad] (3 for coupled stacks, 3 N for uncoupled, one per
-            ``name_mot`` joint for other robots).
-        beta2: the upper layer's inputs of an uncoupled double (instead of giving all
-            six in ``beta``).
-        q0: warm start: a nearby closed configuration (array) or the ForwardSolution
-            of a nearby input (then its tangent is reused); default: home.
-        tol: largest accepted loop error [m].
-        max_iter: iteration budget of one closure solve.
-        raise_on_failure: raise ConvergenceError instead of returning converged=False.
-        check_singularity: raise SingularityError when the result is (nearly) singular.
-        warm_predictor: start from the start configuration (q0, or home) moved along
-            its closed-loop tangent dq/dbeta by the input change: a first-order predictor.
+        motors: one value per ``name_mot`` joint [rad, or m for prismatic motors].
+        q0: warm start: a nearby closed configuration (nq array) or the ForwardSolution
+            of nearby motor values (its tangent is reused); default: home.
+        frames: frames whose world placement to return (default ``mech.end_effectors``).
+        mode: requested assembly mode: default the mechanism's designed mode (for
+            robots without a classifier: the start's branch), or ``"any"``.
+        tol: closure tolerance relative to the mechanism's size (default
+            ``mech.tolerance``); gaps are met to ``tol * mech.scale`` metres.
+        max_iter: iteration budget of one corrector solve.
+        raise_on_failure: raise a named error instead of returning ``converged=False``.
+        check_singularity: raise SingularityError when the answer is (nearly) singular.
+        predict: on a cold start, use the family's closed-form prediction when it has one.
     """
-    motors = motor_vector(mech, beta, beta2)
+    target = mech.motor_vector(motors)
+    requested = _requested_mode(mech, mode)
+    tolerance = ClosureTolerance.relative(mech.check_tolerance(tol), mech.scale)
+    max_iter = _positive_int(max_iter, "max_iter")
+    names = mech.end_effectors if frames is None else mech.check_frames(frames)
     previous = q0 if isinstance(q0, ForwardSolution) else None
     if q0 is None:
-        start = mech.q_home
+        start, start_tangent, start_sign = mech.q0, mech.home_analysis.tangent, mech.home_sign
+    elif previous is not None:
+        start, start_tangent, start_sign = previous.q, previous.tangent, previous.sign
     else:
-        start = previous.q if previous else mech.check_configuration(q0, "q0")
-    guess, step, predicted = start, motors - start[mech.motor_q], None
-    if warm_predictor:
-        # First-order prediction along the closed-loop tangent at the start ...
-        if previous is not None:
-            tangent = previous.tangent
-        elif q0 is None:
-            tangent = mech.home_tangent
-        else:
-            tangent = closed_loop_tangent(mech, mech.solver.constraint_jacobian(start))
-        predicted = tangent @ step
-        # ... plus, along a trajectory, the second-order term the last step needed,
-        # rescaled to this step (it grows with the square of the input change).
-        guess = pin.integrate(mech.model, start, predicted + _curvature(previous, step))
-    result = mech.solver.solve(guess, _held(mech, motors), tol=tol, max_iter=max_iter)
-    iterations = result.iterations
-    mode = assembly.assembly_mode(mech, result.q)
-    within = mech.within_limits(result.q)
-    if not _acceptable(mech, result, mode, within) and _acceptable_start(mech, start):
-        # The direct solve left the start's branch (the designed mode of a 3-RSR stack;
-        # the joint limits of other robots): follow the input path instead.
-        result, spent = _continuation(mech, start, motors, tol, max_iter)
-        iterations += spent
-        mode = assembly.assembly_mode(mech, result.q)
-        within = mech.within_limits(result.q)
-    if not result.converged and raise_on_failure:
-        raise ConvergenceError(
-            f"forward kinematics of {mech.name} at beta = {np.round(motors, 6).tolist()} rad did "
-            f"not converge: loop residual {result.residual:.3g} m after {iterations} iterations "
-            "(the inputs may be outside the workspace or at a singularity)",
-            result.residual,
-            iterations,
-        )
-    rcond, tangent = passive_analysis(mech, result.jacobian)
-    if result.converged and 0.0 < rcond < POLISH_RCOND:
-        # Ill-conditioned: the pose error is about residual / rcond, so tighten the
-        # closure in proportion (one or two more quadratic steps), down to the floor.
-        tighter = max(tol * rcond / POLISH_RCOND, CLOSURE_FLOOR)
-        polished = result
-        if result.residual > tighter:
-            polished = mech.solver.solve(result.q, _held(mech, motors), tol=tighter, max_iter=3)
-        if polished.residual < result.residual:
-            iterations += polished.iterations
-            result = polished
-            rcond, tangent = passive_analysis(mech, result.jacobian)
-    if check_singularity and result.converged:
-        _check_regular(mech, motors, rcond, result.jacobian)
+        start = mech.check_configuration(q0, "q0")
+        judged_start = _analyse(mech, start)
+        start_tangent, start_sign = judged_start.tangent, judged_start.sign
+    step = target - start[mech.motor_q]
+    predicted = start_tangent @ step
+    guess = pin.integrate(mech.model, start, predicted + _curvature(previous, step))
+    prediction = mech.predict(target) if q0 is None and predict else None
+    if prediction is not None:
+        guess = prediction
+    first = _correct(mech, guess, target, tolerance, max_iter)
+    judged = _judge(mech, first, requested, start_sign, check_singularity)
+    iterations = judged.result.iterations
+    failures = [judged]
+    if not judged.ok:
+        origins = [start] if _start_acceptable(mech, start, requested) else []
+        if q0 is not None and _start_acceptable(mech, mech.q0, requested):
+            origins.append(mech.q0)
+        for origin in origins:
+            sign = start_sign if origin is start else mech.home_sign
+            judged, spent = _continuation(
+                mech, origin, target, tolerance, max_iter, requested, sign, check_singularity
+            )
+            iterations += spent
+            if judged.ok:
+                break
+            failures.append(judged)
+    if not judged.ok:
+        return _failure(mech, target, failures, iterations, names, raise_on_failure, tolerance)
+    judged, spent = _polish(mech, judged, target, tolerance, requested, start_sign)
+    iterations += spent
+    _recheck(mech, judged, target, tolerance, requested)
+    if check_singularity:
+        _check_regular(mech, target, judged)
     correction = None
-    if predicted is not None and result.converged and previous is not None:
-        correction = pin.difference(mech.model, start, result.q) - predicted
+    if previous is not None:
+        correction = pin.difference(mech.model, start, judged.result.q) - predicted
     return ForwardSolution(
-        q=result.q,
-        beta=motors,
-        platforms=tuple(mech._platform_poses(result.q)),
-        residual=result.residual,
+        q=judged.result.q,
+        motors=target,
+        frames=mech.frame_placements(judged.result.q, names, updated=True),
+        residual=judged.result.residual,
         iterations=iterations,
-        converged=result.converged,
-        mode=mode,
-        within_limits=within,
-        rcond=rcond,
-        tangent=tangent,
+        converged=True,
+        mode=judged.mode,
+        within_limits=judged.within,
+        rcond=judged.rcond,
+        tangent=judged.tangent,
+        idle=mech.passive.idle,
+        sign=judged.sign,
         last_step=step if correction is not None else None,
         last_correction=correction,
     )
 
 
+# -- pieces ------------------------------------------------------------------------------
+def _positive_int(value: object, name: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
+        raise ParameterError(f"{name} must be a positive integer, got {value!r}")
+    return int(value)
+
+
+def _requested_mode(mech: Mechanism, mode: str | None) -> str | None:
+    """None: the start's branch (no classifier); else a mode name or ANY."""
+    if mode is None:
+        return mech.designed_mode
+    valid = (ANY, *mech.assembly_modes)
+    if not isinstance(mode, str) or mode not in valid:
+        raise ParameterError(f"mode {mode!r} is not one of {', '.join(valid)}")
+    return mode
+
+
+def _correct(mech: Mechanism, guess, target, tol: ClosureTolerance, max_iter: int):
+    held = HeldJoints(mech.motor_q, mech.motor_v, target)
+    return mech.solver.solve_reduced(
+        guess, held, mech.passive.passive_v, mech.step_solver, tol, max_iter
+    )
+
+
+def _analyse(mech: Mechanism, q: np.ndarray, jacobian: np.ndarray | None = None):
+    """(rcond, tangent, sign) at q (jacobian: the constraint Jacobian there, if known)."""
+    J = mech.solver.constraint_jacobian(q) if jacobian is None else jacobian
+    weighted = J * mech.row_weights[:, None]
+    analysis = analyse_passive(mech.passive, weighted, mech.model.nv)
+    sign = mech.passive_sign(weighted) if mech.designed_mode is None else 0
+    return _Judged(
+        ClosureResult(q, 0.0, 0.0, 0, True, J), "", True, analysis.rcond, analysis.tangent, sign, ""
+    )
+
+
+def _judge(
+    mech: Mechanism,
+    result: ClosureResult,
+    requested: str | None,
+    start_sign: int,
+    check_singularity: bool,
+) -> _Judged:
+    """Checks of one corrector result, in the order a user cares about."""
+    q = result.q
+    base = _analyse(mech, q, result.jacobian)
+    mode = mech.assembly_mode(q)
+    within = mech.within_limits(q)
+    problem, detail = "", ""
+    if not result.converged:
+        problem = "converge"
+        detail = f"loop residual {result.residual:.3g} after {result.iterations} iterations"
+    elif requested not in (None, ANY) and mode != requested:
+        problem, detail = "mode", f"reached the {mode} assembly mode"
+    elif mech.respect_limits and not within:
+        problem, detail = "limits", mech.limit_violation(q)
+    elif requested is None and start_sign and base.sign and base.sign != start_sign:
+        problem, detail = "branch", "crossed a singularity (the passive block changed orientation)"
+    elif check_singularity and base.rcond < SINGULAR_RCOND:
+        problem, detail = "singular", f"reciprocal condition {base.rcond:.2e}"
+    return _Judged(result, mode, within, base.rcond, base.tangent, base.sign, problem, detail)
+
+
+def _start_acceptable(mech: Mechanism, q: np.ndarray, requested: str | None) -> bool:
+    if requested not in (None, ANY) and mech.assembly_mode(q) != requested:
+        return False
+    return not mech.respect_limits or mech.within_limits(q)
+
+
+def _continuation(
+    mech: Mechanism,
+    origin: np.ndarray,
+    target: np.ndarray,
+    tol: ClosureTolerance,
+    max_iter: int,
+    requested: str | None,
+    sign: int,
+    check_singularity: bool,
+) -> tuple[_Judged, int]:
+    """Follow the straight motor path from ``origin`` to ``target``: predict each step
+    along the closed-loop tangent, correct it, and halve a step that fails, changes
+    mode, leaves the limits or comes near a singularity. Only a result at ``target``
+    itself is ever returned as acceptable."""
+    held0 = origin[mech.motor_q]
+    path_tol = ClosureTolerance.relative(PATH_TOLERANCE, tol.scale)
+    current = _judge(mech, _correct(mech, origin, held0, path_tol, max_iter), requested, sign, True)
+    spent = current.result.iterations
+    if not current.ok:
+        return current, spent
+    span = float(np.max(np.abs(target - held0) / mech.motor_units)) if target.size else 0.0
+    h = 1.0 if span == 0.0 else min(1.0, CONTINUATION_STEP / span)
+    s, halvings = 0.0, 0
+    while True:
+        s_next = min(1.0, s + h)
+        last = s_next >= 1.0
+        goal = held0 + (target - held0) * s_next
+        q = current.result.q
+        guess = pin.integrate(mech.model, q, current.tangent @ (goal - q[mech.motor_q]))
+        result = _correct(mech, guess, goal, tol if last else path_tol, max_iter)
+        spent += result.iterations
+        # Intermediate steps must stay regular even when the caller does not check.
+        judged = _judge(mech, result, requested, sign, check_singularity or not last)
+        if not judged.ok:
+            halvings += 1
+            if halvings > MAX_HALVINGS:
+                detail = (
+                    f"continuation stalled at {100.0 * s:.4g} % of the motor path from the "
+                    f"start: {judged.detail}"
+                )
+                return replace(judged, detail=detail), spent
+            h *= 0.5
+            continue
+        halvings = max(0, halvings - 1)
+        if last:
+            return judged, spent
+        s, current = s_next, judged
+        h = min(2.0 * h, 1.0 if span == 0.0 else CONTINUATION_STEP / span)
+
+
+def _polish(mech, judged: _Judged, target, tol: ClosureTolerance, requested, start_sign):
+    """Ill-conditioned answers: tighten the closure in proportion (the pose error is about
+    residual / rcond); keep the tighter answer only if it passes every check."""
+    if not 0.0 < judged.rcond < POLISH_RCOND:
+        return judged, 0
+    tighter = tol.tightened(judged.rcond / POLISH_RCOND, CLOSURE_FLOOR)
+    if judged.result.closed_under(tighter):
+        return judged, 0
+    polished = _correct(mech, judged.result.q, target, tighter, 3)
+    if polished.residual >= judged.result.residual or not polished.closed_under(tol):
+        return judged, polished.iterations
+    again = _judge(mech, replace(polished, converged=True), requested, start_sign, False)
+    return (again if again.ok else judged), polished.iterations
+
+
+def _split(mech: Mechanism, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    return mech.solver.loop_residual(q), mech.solver.coupling_residual(q)
+
+
+def _recheck(mech, judged: _Judged, target, tol: ClosureTolerance, requested) -> None:
+    """The answer once more from scratch; a failure here is a bug, never a result."""
+    q = judged.result.q
+    e, c = _split(mech, q)
+    problems = []
+    if not mech.solver.is_closed(e, c, tol):
+        problems.append(f"loops not closed (residual {mech.solver.worst(e, c):.3g})")
+    off = np.abs(q[mech.motor_q] - target)
+    if off.size and float(off.max()) > 1e-10 * float(np.max(mech.motor_units)):
+        problems.append(f"motors off the request by {float(off.max()):.3g}")
+    mode = mech.assembly_mode(q)
+    if requested not in (None, ANY) and mode != requested:
+        problems.append(f"in the {mode} mode, not {requested}")
+    if mech.respect_limits and not mech.within_limits(q):
+        problems.append(mech.limit_violation(q))
+    if problems:
+        raise ConvergenceError(
+            f"forward kinematics of {mech.name} at motors {_fmt(target)} produced an answer "
+            f"that fails its re-check ({'; '.join(problems)}); this is a bug, please report it",
+            float(mech.solver.worst(e, c)),
+            judged.result.iterations,
+        )
+
+
+def _failure(mech, target, failures, iterations, names, raise_on_failure, tol):
+    """Raise the named error of the most informative failure, or return it unconverged."""
+    order = {"mode": 0, "branch": 1, "limits": 2, "singular": 3, "converge": 4}
+    worst = min(failures, key=lambda j: order[j.problem])
+    reasons = "; ".join(dict.fromkeys(f"{j.problem}: {j.detail}" for j in failures))
+    where = f"forward kinematics of {mech.name} at motors {_fmt(target)}"
+    if raise_on_failure:
+        if worst.problem in ("mode", "branch", "limits"):
+            requested = mech.designed_mode or ("limits" if worst.problem == "limits" else "branch")
+            raise AssemblyModeError(
+                f"{where}: the loops close, but not in the requested mode ({requested}) and "
+                f"no singularity-free motor path from the start reaches it ({reasons}); "
+                "pass mode='any' to accept any closed configuration",
+                requested,
+                worst.mode,
+            )
+        if worst.problem == "singular":
+            legs = _singular_loops(mech, worst.result.jacobian)
+            raise SingularityError(
+                f"{where} is singular: the motors no longer determine the passive joints "
+                f"({reasons}); {mech.describe_loops(legs)}",
+                worst.rcond,
+                legs,
+            )
+        raise ConvergenceError(
+            f"{where} did not converge ({reasons}); the motors may be outside the workspace",
+            worst.result.residual,
+            iterations,
+        )
+    q = worst.result.q
+    return ForwardSolution(
+        q=q,
+        motors=target,
+        frames=mech.frame_placements(q, names),
+        residual=worst.result.residual,
+        iterations=iterations,
+        converged=False,
+        mode=worst.mode,
+        within_limits=worst.within,
+        rcond=worst.rcond,
+        tangent=worst.tangent,
+        idle=mech.passive.idle,
+        reason=reasons,
+        sign=worst.sign,
+    )
+
+
+def _check_regular(mech: Mechanism, target: np.ndarray, judged: _Judged) -> None:
+    if judged.rcond >= SINGULAR_RCOND:
+        return
+    legs = _singular_loops(mech, judged.result.jacobian)
+    raise SingularityError(
+        f"{mech.name} is singular at motors {_fmt(target)}: the motors no longer determine "
+        f"the passive joints (reciprocal condition {judged.rcond:.2e} < {SINGULAR_RCOND:g}); "
+        f"{mech.describe_loops(legs)}",
+        judged.rcond,
+        legs,
+    )
+
+
+def _singular_loops(mech: Mechanism, jacobian: np.ndarray) -> tuple[int, ...]:
+    """Loops (1-based; for a 3-RSR stack the leg numbers) that carry the lost rank: the
+    rows of the left singular vectors of the passive block whose singular values fall
+    below the singularity threshold (at least the last one within its generic rank)."""
+    weighted = jacobian * mech.row_weights[:, None]
+    Jp = weighted[:, mech.passive.passive_v]
+    norms = np.linalg.norm(Jp, axis=0)
+    Jp = Jp / np.where(norms > 0.0, norms, 1.0)
+    if Jp.size == 0 or not mech.closures:
+        return ()
+    U, s, _ = np.linalg.svd(Jp, full_matrices=True)
+    rank = max(mech.passive.rank, 1)
+    lost = [k for k in range(min(rank, s.size)) if s[k] < SINGULAR_RCOND * s[0]] or [rank - 1]
+    weights = np.linalg.norm(U[:, lost], axis=1)
+    per_loop, start = [], 0
+    for c in mech.closures:
+        per_loop.append(float(np.linalg.norm(weights[start : start + c.rows])))
+        start += c.rows
+    top = max(per_loop)
+    return tuple(k + 1 for k, w in enumerate(per_loop) if w >= 0.3 * top)
+
+
 def _curvature(previous: ForwardSolution | None, step: np.ndarray) -> np.ndarray | float:
     """Second-order predictor term: the previous step's correction scaled by
     (|step| / |previous step|)^2 when the two steps point the same way, else 0."""
-    if previous is None or previous.last_correction is None:
+    if previous is None or previous.last_correction is None or previous.last_step is None:
         return 0.0
     last = previous.last_step
     n_last, n_step = float(np.linalg.norm(last)), float(np.linalg.norm(step))
@@ -363,334 +469,10 @@ def _curvature(previous: ForwardSolution | None, step: np.ndarray) -> np.ndarray
     return previous.last_correction * (ratio * ratio) if ratio < 2.0 else 0.0
 
 
-def _acceptable(mech: Mechanism, result, mode: str | None = None, within=None) -> bool:
-    """A converged solve in the designed mode (3-RSR stacks), or within every one-dof
-    joint's URDF limits (other robots, whose modes rsrkit cannot name)."""
-    if not result.converged:
-        return False
-    if assembly.classifiable(mech):
-        mode = assembly.assembly_mode(mech, result.q) if mode is None else mode
-        return mode == assembly.DESIGNED
-    return mech.within_limits(result.q) if within is None else within
-
-
-def _acceptable_start(mech: Mechanism, q: np.ndarray) -> bool:
-    if assembly.classifiable(mech):
-        return assembly.assembly_mode(mech, q) == assembly.DESIGNED
-    return mech.within_limits(q)
-
-
-def _continuation(mech, start, motors, tol, max_iter, max_halvings: int = 6):
-    """Follow the straight input path from ``start`` to ``motors``: predict each step
-    along the closed-loop tangent, correct it by the closure solve, and halve a step
-    that fails or is not acceptable (leaves the designed mode or the joint limits)."""
-    held0 = start[mech.motor_q]
-    current = mech.solver.solve(start, _held(mech, held0), tol=1e-9, max_iter=max_iter)
-    spent = current.iterations
-    s, q, J = 0.0, current.q, current.jacobian
-    span = float(np.max(np.abs(motors - held0))) if motors.size else 0.0
-    h = 1.0 if span == 0.0 else min(1.0, CONTINUATION_STEP / span)
-    halvings = 0
-    while True:
-        s_next = min(1.0, s + h)
-        last = s_next >= 1.0
-        target = held0 + (motors - held0) * s_next
-        guess = pin.integrate(
-            mech.model, q, closed_loop_tangent(mech, J) @ (target - q[mech.motor_q])
-        )
-        result = mech.solver.solve(
-            guess, _held(mech, target), tol=tol if last else 1e-9, max_iter=max_iter
-        )
-        spent += result.iterations
-        ok = _acceptable(mech, result)
-        if not ok:
-            halvings += 1
-            if halvings > max_halvings:
-                return result, spent
-            h *= 0.5
-            continue
-        if last:
-            return result, spent
-        s, q, J = s_next, result.q, result.jacobian
-
-
-def top_task(mech: Mechanism, q: np.ndarray) -> np.ndarray:
-    """(z [m], rx, ry [rad]) of the top platform at q: its height and the horizontal
-    components of its rotation vector log3(R) (world frame)."""
-    top = mech.platform_poses(q)[-1]
-    r = pin.log3(top.rotation)
-    return np.array([top.translation[2], r[0], r[1]])
-
-
-def top_task_jacobian(mech: Mechanism, q: np.ndarray) -> np.ndarray:
-    """d(z, rx, ry)/dq (3 x nv) of the top platform at q (tree Jacobian: the loops are
-    not enforced; multiply by a closed-loop tangent for d/dbeta)."""
-    model, data = mech.model, mech.solver.data
-    frame = mech.layers[-1].platform_frame
-    pin.computeJointJacobians(model, data, q)
-    pin.updateFramePlacements(model, data)
-    J_world = pin.getFrameJacobian(model, data, frame, pin.LOCAL_WORLD_ALIGNED)
-    J_local = pin.getFrameJacobian(model, data, frame, pin.LOCAL)
-    R = data.oMf[frame].rotation
-    drot = pin.Jlog3(R) @ J_local[3:6, :]
-    return np.vstack([J_world[2:3, :], drot[0:2, :]])
-
-
-def leg_branches(mech: Mechanism, q: np.ndarray) -> tuple[str, ...]:
-    """``inward`` / ``outward`` for each leg of the bottom layer at a closed designed-mode q
-    (the knee plane's normal is the direction of the bottom platform's centre, O1 = 2 d n)."""
-    from ...rsr.closed_form import knee_branches
-
-    position = mech.platform_poses(q)[0].translation
-    normal = position / np.linalg.norm(position)
-    return knee_branches(q[mech.layer_input_q[0]], normal, mech.design.layer)
-
-
-def _branch_name(branches: tuple[str, ...]) -> str:
-    return branches[0] if len(set(branches)) == 1 else "mixed"
-
-
-def inverse_kinematics(
-    mech: Mechanism,
-    height: float,
-    rx: float,
-    ry: float,
-    branch: str = "inward",
-    *,
-    beta0=None,
-    q0: np.ndarray | ForwardSolution | None = None,
-    tol: float = IK_TOLERANCE,
-    max_iter: int = 50,
-) -> InverseSolution:
-    """Motor inputs [rad] that put the top platform at (height [m], rx, ry [rad]).
-
-    Args:
-        mech: a coupled 3-RSR stack (single, double, N-layer).
-        height: z of the top platform frame in the world frame [m].
-        rx, ry: horizontal components of the top platform's rotation vector [rad]; the
-            vertical component is zero for this family.
-        branch: ``inward`` (knees inside the base revolutes) or ``outward``; selects the
-            starting inputs of the Newton iteration.
-        beta0: explicit starting inputs instead of the branch's (then the answer's branch
-            is whatever the iteration reaches from there, reported in ``branch``).
-        q0: warm start for the first closure solve (a nearby closed configuration or
-            ForwardSolution, e.g. the previous sample of a trajectory).
-        tol: accepted task error [m, rad].
-        max_iter: Newton steps on the inputs.
-    """
-    _check_ik_mechanism(mech)
-    try:
-        target = np.array([height, rx, ry], dtype=float)
-    except (TypeError, ValueError):
-        raise ParameterError(
-            f"height, rx, ry must be numbers [m, rad, rad], got {height!r}, {rx!r}, {ry!r}"
-        ) from None
-    if target.shape != (3,) or not np.all(np.isfinite(target)):
-        raise ParameterError(f"target (height, rx, ry) must be finite, got {target.tolist()}")
-    if not isinstance(branch, str) or branch not in BRANCHES:
-        raise ParameterError(f"branch {branch!r} is not one of {', '.join(BRANCHES)}")
-    _check_reach(mech, target, branch)
-    home = mech.design.layer.home_input
-    if beta0 is None:
-        start_input = home if branch == "inward" else np.pi - home
-        beta = np.full(len(mech.actuation.motors), start_input)
-    else:
-        beta = motor_vector(mech, beta0)
-    start = forward_kinematics(mech, beta, q0=q0, tol=IK_CLOSURE_TOLERANCE, check_singularity=False)
-    wanted = branch if beta0 is None else None
-    attempt = _ik_newton(mech, start, target, tol, max_iter)
-    if not attempt.reached or (wanted and _branch_name(leg_branches(mech, attempt.fk.q)) != wanted):
-        # Newton from the start slid away (strongly curved task map near singularities):
-        # follow the straight task path from the start's (z, rx, ry) to the target.
-        attempt = _ik_continuation(mech, start, target, tol, max_iter, wanted)
-    if not attempt.reached:
-        _raise_unreachable(mech, target, branch, attempt.error, attempt.iterations)
-    fk = attempt.fk
-    if fk.rcond < SINGULAR_RCOND:  # the Newton steps did not check: the answer must be regular
-        _check_regular(mech, fk.beta, fk.rcond, mech.solver.constraint_jacobian(fk.q))
-    return InverseSolution(
-        beta=fk.beta,
-        forward=fk,
-        target=(float(target[0]), float(target[1]), float(target[2])),
-        task_error=float(np.abs(attempt.error).max()),
-        iterations=attempt.iterations,
-        branch=_branch_name(leg_branches(mech, fk.q)),
+def _fmt(values: np.ndarray) -> str:
+    return (
+        "["
+        + ", ".join(f"{v:.6g}" for v in values[:24])
+        + (", ..." if values.size > 24 else "")
+        + "]"
     )
-
-
-@dataclass(frozen=True)
-class _IKAttempt:
-    fk: ForwardSolution
-    error: np.ndarray
-    iterations: int
-    reached: bool
-
-
-def _ik_newton(
-    mech: Mechanism, start: ForwardSolution, target: np.ndarray, tol: float, max_iter: int
-) -> _IKAttempt:
-    """Newton on the inputs with a backtracking line search on the task error (height
-    measured in link lengths, so that metres and radians weigh alike)."""
-    weight = np.array([1.0 / mech.design.layer.link_length, 1.0, 1.0])
-    lo, hi = mech.motor_limits[0], mech.motor_limits[1]
-    fk = start
-    error = top_task(mech, fk.q) - target
-    merit = float(np.sum((weight * error) ** 2))
-    it, stalled, best = 0, 0, np.inf
-    while float(np.abs(error).max()) > tol:
-        size = float(np.abs(error).max())
-        stalled = stalled + 1 if size >= best else 0
-        best = min(best, size)
-        if stalled >= 2 and size <= IK_FLOOR:
-            break  # at the floating-point floor of the closure and the pose
-        if it >= max_iter:
-            return _IKAttempt(fk, error, it, False)
-        it += 1
-        A = top_task_jacobian(mech, fk.q) @ fk.tangent
-        step = -np.linalg.solve(A.T @ A + IK_DAMPING * np.eye(A.shape[1]), A.T @ error)
-        step *= min(1.0, IK_STEP_LIMIT / max(float(np.abs(step).max()), 1e-300))
-        alpha = 1.0
-        while True:
-            trial = forward_kinematics(
-                mech,
-                np.clip(fk.beta + alpha * step, lo, hi),
-                q0=fk,
-                tol=IK_CLOSURE_TOLERANCE,
-                check_singularity=False,
-                raise_on_failure=False,
-            )
-            if trial.converged:
-                trial_error = top_task(mech, trial.q) - target
-                trial_merit = float(np.sum((weight * trial_error) ** 2))
-                if trial_merit < merit or size <= 1e3 * IK_FLOOR:
-                    break
-            alpha *= 0.5
-            if alpha < 1.0 / 64.0:
-                return _IKAttempt(fk, error, it, False)
-        fk, error, merit = trial, trial_error, trial_merit
-    return _IKAttempt(fk, error, it, True)
-
-
-def _ik_continuation(
-    mech: Mechanism,
-    start: ForwardSolution,
-    target: np.ndarray,
-    tol: float,
-    max_iter: int,
-    branch: str | None,
-    max_halvings: int = 8,
-) -> _IKAttempt:
-    """Newton along the straight task path from the start's task to the target, in
-    steps of at most IK_STEP_LIMIT in rx, ry and as many link lengths in z, halving a
-    step that fails or changes branch."""
-    origin = top_task(mech, start.q)
-    span = np.abs(target - origin) / np.array([mech.design.layer.link_length, 1.0, 1.0])
-    h = min(1.0, IK_STEP_LIMIT / max(float(span.max()), 1e-300))
-    s, fk, spent, halvings = 0.0, start, 0, 0
-    while True:
-        s_next = min(1.0, s + h)
-        last = s_next >= 1.0
-        goal = origin + (target - origin) * s_next
-        attempt = _ik_newton(mech, fk, goal, tol if last else 1e-9, max_iter)
-        spent += attempt.iterations
-        same = branch is None or _branch_name(leg_branches(mech, attempt.fk.q)) == branch
-        if not (attempt.reached and same):
-            halvings += 1
-            if halvings > max_halvings:
-                return _IKAttempt(attempt.fk, attempt.error, spent, False)
-            h *= 0.5
-            continue
-        if last:
-            return _IKAttempt(attempt.fk, attempt.error, spent, True)
-        s, fk = s_next, attempt.fk
-
-
-def _check_ik_mechanism(mech: Mechanism) -> None:
-    if not mech.layers or mech.design is None:
-        raise ParameterError(
-            f"inverse kinematics needs a 3-RSR stack (its top platform is the target); "
-            f"{mech.name} is not one"
-        )
-    if not mech.design.coupled and mech.design.layers > 1:
-        raise ParameterError(
-            f"{mech.name} is uncoupled: its {len(mech.actuation.motors)} inputs are not fixed "
-            "by a top-platform target; solve each layer, or use the coupled stack"
-        )
-
-
-def _check_reach(mech: Mechanism, target: np.ndarray, branch: str) -> None:
-    """Fail fast on targets the legs cannot reach: the closed form's leg-by-leg test (does
-    the knee plane of the target meet each lower link's circle?) and whether the inputs
-    it needs are within the motors' limits. Only a diagnosis: the numerical IK does not
-    start from the closed-form answer."""
-    if not mech.design.layer.equal_radii:
-        return
-    from ...rsr import closed_form
-
-    try:
-        exact = closed_form.inverse_kinematics(
-            target[0],
-            target[1],
-            target[2],
-            mech.design.layer,
-            layers=mech.design.layers,
-            branch=branch,
-        ).beta[0]
-    except UnreachableError as exc:
-        raise UnreachableError(f"{mech.name}: {exc}", exc.shortfall, exc.legs) from None
-    lo, hi, limited = (a[:3] for a in mech.motor_limits)
-    wrapped = lo + np.mod(exact - lo, 2.0 * np.pi)
-    outside = limited & (wrapped > hi)
-    if outside.any():
-        legs = tuple(int(i) + 1 for i in np.flatnonzero(outside))
-        beyond = np.minimum(wrapped - hi, lo + 2.0 * np.pi - wrapped)
-        excess = float(beyond[outside].max())
-        detail = ", ".join(f"leg {i}: beta = {math.degrees(wrapped[i - 1]):.4f} deg" for i in legs)
-        raise UnreachableError(
-            f"{mech.name} reaches z = {target[0]:.6g} m, rx = {target[1]:.6g} rad, ry = "
-            f"{target[2]:.6g} rad on the {branch} branch only with inputs outside their limits "
-            f"[{lo[0]:.6g}, {hi[0]:.6g}] rad ({detail}; {excess:.3g} rad beyond); try the "
-            "other branch",
-            excess,
-            legs,
-        )
-
-
-def _raise_unreachable(mech, target, branch, error, iterations):
-    """The Newton iteration failed on a target that passed the reach test (_check_reach):
-    report the remaining task error (a singularity on the way is the usual cause)."""
-    raise UnreachableError(
-        f"{mech.name} did not reach z = {target[0]:.6g} m, rx = {target[1]:.6g} rad, ry = "
-        f"{target[2]:.6g} rad on the {branch} branch: task error "
-        f"{float(np.abs(error).max()):.3g} after {iterations} steps (a singularity between the "
-        "start and the target? try beta0 closer to the answer)",
-        float(np.abs(error).max()),
-    )
-
-
-def inverse_kinematics_pose(
-    mech: Mechanism, target: pin.SE3, branch: str = "inward", *, tol: float = 1e-9
-) -> InverseSolution:
-    """Inputs reaching a full top-platform pose, or UnreachableError saying by how much.
-
-    The 3-RSR's top platform moves in a 3-dimensional family: its x, y and the vertical
-    rotation-vector component follow from (z, rx, ry). The target's z and (rx, ry) are
-    solved for; if the reached pose differs from ``target`` by more than ``tol`` (m or
-    rad), the error says how far the target is from the reachable family.
-    """
-    r = pin.log3(target.rotation)
-    ik = inverse_kinematics(
-        mech, float(target.translation[2]), float(r[0]), float(r[1]), branch=branch
-    )
-    reached = ik.forward.top
-    position_off = float(np.linalg.norm(reached.translation - target.translation))
-    rotation_off = float(np.linalg.norm(pin.log3(target.rotation.T @ reached.rotation)))
-    if max(position_off, rotation_off) > tol:
-        raise UnreachableError(
-            f"the pose is not reachable exactly: with its height and tilt the top platform is "
-            f"at {np.round(reached.translation, 9).tolist()} m, {position_off:.3g} m and "
-            f"{rotation_off:.3g} rad away from the target (this mechanism fixes x, y and the "
-            "vertical rotation component from z, rx, ry)",
-            max(position_off, rotation_off),
-        )
-    return ik

@@ -1,0 +1,200 @@
+"""Every text report and summary rsrkit prints: DOF, workspace, trajectory, second opinion.
+
+Algorithms return dataclasses; this module turns them into the lines that ``rsrkit
+demo`` and the command line print. Lengths in mm and angles in degrees here, for people.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from .core.analysis.mobility import MobilityReport
+from .core.dynamics.simulation import SimulationSettings
+from .core.mechanism import Mechanism
+from .interop.second_opinion import agreement
+from .rsr.dof import StackDof
+from .rsr.experiment import SimulationResult, run_experiment
+from .rsr.parameters import PAPER, LayerParameters
+from .rsr.registry import load
+from .rsr.trajectory import TrajectoryReading
+from .rsr.workspace import WorkspaceReport, workspace_by_layers
+
+__all__ = [
+    "dof_report",
+    "format_dof_by_layers",
+    "format_reports",
+    "second_opinion_report",
+    "trajectory_summary",
+    "workspace_comparison",
+]
+
+
+def _vec(x: np.ndarray, digits: int = 4) -> str:
+    return "(" + ", ".join(f"{v:+.{digits}f}" for v in x) + ")"
+
+
+def dof_report(report: MobilityReport) -> str:
+    """The report as a few lines of text (lengths in mm, angles in rad)."""
+    r = report
+    lines = [
+        f"{r.name}: platform {r.platform.name!r} ({r.platform.rule})",
+        f"  nv {r.nv}, constraint rows {r.constraint_rows} ({r.couplings} coupling), rank "
+        f"{r.constraint_rank}, redundant {r.redundant_constraints}",
+        f"  mobility {r.mobility}, platform DOF {r.platform_dof} ({r.motion_type}), motors "
+        f"{r.motors} (independent {r.independent_motors}), idle motions {r.idle_motions}",
+        f"  actuation {'ok' if r.actuation_ok else 'NOT ok'}: with the motors held the "
+        f"platform keeps {r.motor_locked_dof} DOF",
+    ]
+    for m in r.free_motions:
+        if m.kind == "translation":
+            lines.append(f"    translation along {_vec(m.axis)}")
+        else:
+            pitch = "" if m.kind == "rotation" else f", pitch {m.pitch * 1e3:.4g} mm/rad"
+            lines.append(
+                f"    {m.kind} about {_vec(m.axis)} through {_vec(m.point * 1e3, 3)} mm{pitch}"
+            )
+    g = r.grubler
+    lines.append(
+        f"  Grübler-Kutzbach: 6 (n - g - 1) + sum f - couplings = 6 ({g.bodies} - {g.joints} - "
+        f"1) + {g.freedoms} - {g.couplings} = {g.spatial}" + (" (agrees)" if not g.reason else "")
+    )
+    if g.reason:
+        lines.append(f"    differs: {g.reason}")
+    s = r.singularity
+    lines.append(
+        "  sigma_min: "
+        + ", ".join(f"{k} {s[k].sigma_min:.3g} (cond {s[k].condition:.3g})" for k in s.sigma_min)
+        + (f"; SINGULAR: {', '.join(s.types)}" if s.types else "; regular")
+    )
+    p = r.parasitic
+    lines.append(
+        f"  parasitic since home: translation {np.linalg.norm(p.translation) * 1e3:.4g} mm, "
+        f"rotation {np.linalg.norm(p.rotation):.3g} rad; rate {p.rate * 1e3:.4g} mm/rad"
+    )
+    return "\n".join(lines)
+
+
+def format_dof_by_layers(rows: Sequence[StackDof]) -> str:
+    """One line per stack: layers, coupling, mobility, platform DOF, motion type."""
+    lines = ["layers  coupling    mobility  platform DOF  motion  Grubler"]
+    for r in rows:
+        kind = "coupled" if r.coupled else "uncoupled"
+        lines.append(
+            f"{r.layers:6d}  {kind:10s}  {r.mobility:8d}  {r.platform_dof:12d}  "
+            f"{r.motion_type:6s}  {r.grubler:7d}"
+        )
+    return "\n".join(lines)
+
+
+def format_reports(reports: Sequence[WorkspaceReport]) -> str:
+    """A table: one line per stack."""
+    lines = [
+        f"{'mechanism':13s} {'reach':>6s} {'height range [mm]':>19s} {'max tilt':>9s} "
+        f"{'volume [mm deg^2]':>22s} {'parasitic':>10s}"
+    ]
+    to_mm_deg2 = 1e3 * math.degrees(1.0) ** 2
+    for r in reports:
+        z0, z1 = (v * 1e3 for v in r.height_range)
+        vol, err = r.volume.volume * to_mm_deg2, r.volume.error * to_mm_deg2
+        lines.append(
+            f"{r.mechanism:13s} {r.reachable_fraction:6.1%} {z0:8.2f} - {z1:8.2f} "
+            f"{math.degrees(r.max_tilt):7.2f}deg {vol:13.4g} +- {err:6.2g} "
+            f"{r.max_parasitic * 1e3:7.2f} mm"
+        )
+    return "\n".join(lines)
+
+
+def workspace_comparison(
+    params: LayerParameters | None = None,
+    samples: int = 20_000,
+    layers: Sequence[int] = (1, 2, 3, 4),
+    volume_points: int = 10_000,
+) -> str:
+    """A few lines for ``rsrkit demo``: single vs double (and N layers) in numbers."""
+    params = params or PAPER
+    reports = workspace_by_layers(params, layers, samples, volume_points=volume_points)
+    by_n = {r.layers: r for r in reports}
+    lines = [
+        f"Workspace of coupled stacks (R = {params.base_radius * 1e3:g} mm, l = "
+        f"{params.link_length * 1e3:g} mm; {samples} random inputs each, closed form; volume "
+        f"by Monte Carlo in (z, rx, ry), {volume_points} points)",
+        format_reports(reports),
+    ]
+    if 1 in by_n and 2 in by_n:
+        s, d = by_n[1], by_n[2]
+        lines.append(
+            f"double vs single: height span x{_span(d) / _span(s):.2f}, largest tilt "
+            f"x{d.max_tilt / s.max_tilt:.2f}, (z, rx, ry) volume "
+            f"x{d.volume.volume / s.volume.volume:.2f}"
+        )
+    return "\n".join(lines)
+
+
+def _span(report: WorkspaceReport) -> float:
+    return report.height_range[1] - report.height_range[0]
+
+
+def second_opinion_report(mechanisms: dict[str, Mechanism], inputs) -> str:
+    """The demo's section: one line per mechanism and input (text, no trailing newline).
+
+    ``inputs`` are bottom-layer inputs [rad]; an uncoupled stack repeats them per layer.
+    Without MuJoCo installed the section says how to get it.
+    """
+    try:
+        import mujoco  # noqa: F401
+    except ImportError:
+        return "MuJoCo is not installed: pip install 'rsrkit[mujoco]' for this section"
+    lines = []
+    for name, mech in mechanisms.items():
+        for beta in inputs:
+            b = np.resize(np.asarray(beta, dtype=float), len(mech.actuation.motors))
+            a = agreement(mech, b)
+            deg = ", ".join(f"{np.degrees(v):.1f}" for v in b[:3])
+            lines.append(
+                f"{name} beta=({deg}) deg: MuJoCo - rsrkit {a.position_error:.1e} m, "
+                f"{a.rotation_error:.1e} rad (rest after {a.settle_time:.1f} s); "
+                f"Pinocchio MJCF knee gap {a.mjcf_loop_residual:.1e} m"
+            )
+    return "\n".join(lines)
+
+
+def trajectory_summary(
+    mech: Mechanism | None = None,
+    reading: TrajectoryReading | None = None,
+    settings: SimulationSettings | None = None,
+    *,
+    result: SimulationResult | None = None,
+) -> str:
+    """A few lines for ``rsrkit demo``: theory against simulation on the paper's trajectory.
+
+    Args:
+        mech: default the paper's double layer (``rsr_double``).
+        reading, settings: see :func:`run_experiment`.
+        result: an already computed result to describe instead.
+    """
+    if result is None:
+        if mech is None:
+            mech = load("rsr_double")
+        result = run_experiment(mech, reading, settings)
+    r = result
+    s = r.settings
+    torques = ", ".join(f"{t * 1e3:.2f}" for t in r.max_torque)
+    return "\n".join(
+        [
+            f"{r.mechanism}: {r.inputs.reading.describe()}",
+            f"  inputs by numerical IK on {r.inputs.knot_time.size} knots "
+            f"({r.inputs.solve_time:.2f} s; vs closed-form IK "
+            f"{r.inputs.closed_form_deviation:.1e} rad)",
+            f"  simulated {r.duration:g} s in {r.steps} steps of {s.dt * 1e3:g} ms "
+            f"({s.stabilization} drift handling, {s.feedforward} feedforward): "
+            f"{r.wall_time:.2f} s wall clock, {r.real_time_factor:.1f}x real time",
+            f"  theory vs simulation: position {r.max_position_error * 1e3:.2e} mm, tilt "
+            f"{math.degrees(r.max_tilt_error):.2e} deg (paper: < 0.1 mm; target < 1e-3 mm)",
+            f"  loop drift per step {r.max_loop_drift:.1e} m (after projection "
+            f"{r.loop_residual.max():.1e} m); largest motor torques ({torques}) mN m"
+            + (f"; {r.saturated_steps} steps saturated" if r.saturated_steps else ""),
+        ]
+    )

@@ -1,0 +1,227 @@
+"""A 3-RSR stack as a mechanism: the generic closed-loop model plus what the family knows.
+
+:class:`Stack` is a :class:`~rsrkit.core.mechanism.Mechanism` whose hooks the 3-RSR
+family fills: the designed (mirror) assembly mode and its classifier, the closed-form
+prediction that seeds a cold forward-kinematics solve, the platforms as end effectors,
+and the paper's conveniences (``beta2`` for an uncoupled double, height/tilt IK).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, fields
+
+import numpy as np
+import pinocchio as pin
+
+from ..core.mechanism import Mechanism
+from ..core.solve.forward import ForwardSolution
+from ..errors import ParameterError, RsrkitError
+from .closed_form import design_poses
+from .layout import stack_names
+from .parameters import StackDesign
+
+__all__ = ["DESIGNED", "MODE_TOLERANCE", "OTHER", "LayerIndex", "Stack", "StackSolution"]
+
+DESIGNED = "designed"
+OTHER = "other"
+#: Largest |passive + input| [rad] still counted as the designed mode.
+MODE_TOLERANCE = 1e-6
+_COS_TOLERANCE = float(np.cos(MODE_TOLERANCE))
+
+
+@dataclass(frozen=True)
+class LayerIndex:
+    """Where one 3-RSR layer's joints and platform sit in the model.
+
+    Attributes:
+        layer: 1-based layer number, bottom first.
+        input_q: q indices of the three input revolutes (motor or coupled).
+        passive_q: q indices of the three platform-side revolutes.
+        platform: name of the platform link (its frame is the platform frame O_n).
+        platform_frame: frame id of ``platform``.
+        platform_joint: joint id of the platform's floating joint.
+    """
+
+    layer: int
+    input_q: tuple[int, int, int]
+    passive_q: tuple[int, int, int]
+    platform: str
+    platform_frame: int
+    platform_joint: int
+
+
+@dataclass(frozen=True)
+class StackSolution(ForwardSolution):
+    """A forward-kinematics solution of a 3-RSR stack.
+
+    Attributes:
+        platforms: world pose of every platform, bottom to top.
+    """
+
+    platforms: tuple[pin.SE3, ...] = ()
+
+    @property
+    def beta(self) -> np.ndarray:
+        """The motor inputs [rad] (the paper's beta)."""
+        return self.motors
+
+    @property
+    def top(self) -> pin.SE3:
+        """Pose of the top platform in the world frame."""
+        return self.platforms[-1]
+
+
+class Stack(Mechanism):
+    """A stack of 3-RSR layers (the paper's single and double layer, or N layers).
+
+    Attributes (beyond :class:`Mechanism`'s):
+        design: the layer parameters, number of layers and coupling.
+        layers: per-layer index of joints and platforms, bottom first.
+    """
+
+    def __init__(self, *, design: StackDesign, **kwargs):
+        model = kwargs["model"]
+        layers = _layers(model, design)
+        kwargs.setdefault("end_effectors", tuple(layer.platform for layer in layers))
+        super().__init__(**kwargs)
+        self.design = design
+        self.layers = layers
+        self.layer_input_q = np.array([la.input_q for la in layers], dtype=int).reshape(-1, 3)
+        self.layer_passive_q = np.array([la.passive_q for la in layers], dtype=int).reshape(-1, 3)
+
+    # -- family hooks ---------------------------------------------------------------------
+    @property
+    def classifiable(self) -> bool:
+        """Equal radii: the designed mode is the mirror one and has the joint-space test."""
+        return self.design.layer.equal_radii
+
+    @property
+    def designed_mode(self) -> str | None:
+        return DESIGNED if self.classifiable else None
+
+    @property
+    def assembly_modes(self) -> tuple[str, ...]:
+        return (DESIGNED, OTHER) if self.classifiable else ()
+
+    def assembly_mode(self, q: np.ndarray) -> str:
+        """``designed`` when every platform-side revolute is at minus its leg's input
+        (modulo 2 pi): each platform is the mirror of its base in the knee plane."""
+        if not self.classifiable:
+            return super().assembly_mode(q)
+        aligned = np.cos(q[self.layer_passive_q] + q[self.layer_input_q]).min() >= _COS_TOLERANCE
+        return DESIGNED if aligned else OTHER
+
+    def predict(self, motors: np.ndarray) -> np.ndarray | None:
+        """The designed-mode configuration from the closed form (equal radii only)."""
+        if not self.classifiable:
+            return None
+        try:
+            poses = design_poses(self.design, motors)
+        except RsrkitError:  # a degenerate knee triangle: no prediction
+            return None
+        q = np.array(self.q0, dtype=float)
+        model = self.model
+        world = {0: pin.SE3.Identity()}  # joint id -> world placement of its frame
+        for k, layer in enumerate(self.layers):
+            beta = motors[:3] if self.design.coupled else motors[3 * k : 3 * (k + 1)]
+            q[list(layer.input_q)] = beta
+            q[list(layer.passive_q)] = -beta
+            frame = model.frames[layer.platform_frame]
+            joint = layer.platform_joint
+            world[joint] = poses.platforms[k].se3() * frame.placement.inverse()
+            parent = world[model.parents[joint]]
+            local = (parent * model.jointPlacements[joint]).inverse() * world[joint]
+            idx = model.joints[joint].idx_q
+            q[idx : idx + 7] = pin.SE3ToXYZQUAT(local)
+        return q
+
+    def describe_loops(self, loops: Sequence[int]) -> str:
+        """Loop k of a stack is leg ((k - 1) mod 3) + 1 of layer ((k - 1) // 3) + 1."""
+        return f"legs (loops) involved: {list(loops)}"
+
+    @property
+    def platform(self) -> str:
+        return self.layers[-1].platform
+
+    @property
+    def platform_names(self) -> tuple[str, ...]:
+        """Platform links bottom to top."""
+        return tuple(layer.platform for layer in self.layers)
+
+    def platform_poses(self, q: np.ndarray) -> list[pin.SE3]:
+        """World poses of the platforms, bottom to top, at configuration q."""
+        q = self.check_configuration(q)
+        return list(self.frame_placements(q, self.platform_names).values())
+
+    # -- conveniences of the paper ----------------------------------------------------------
+    def inputs(self, beta: Sequence[float] | np.ndarray, beta2=None) -> np.ndarray:
+        """The motor vector from ``beta`` (and ``beta2``, an uncoupled double's upper layer)."""
+        if beta2 is None:
+            n = np.size(beta) if isinstance(beta, (list, tuple, np.ndarray)) else 0
+            if n * 2 == len(self.actuation.motors) and self.design.layers == 2:
+                raise ParameterError(
+                    f"{self.name} has {2 * n} motors; got {n} values: give beta2 for the upper "
+                    "layer's inputs"
+                )
+            return self.motor_vector(beta)
+        try:
+            joined = np.concatenate(
+                [
+                    np.asarray(beta, dtype=float).reshape(-1),
+                    np.asarray(beta2, dtype=float).reshape(-1),
+                ]
+            )
+        except (TypeError, ValueError):
+            raise ParameterError(
+                f"beta and beta2 must be numbers in rad, got {beta!r}, {beta2!r}"
+            ) from None
+        return self.motor_vector(joined)
+
+    def forward_kinematics(  # type: ignore[override]
+        self,
+        motors: Sequence[float] | np.ndarray,
+        beta2: Sequence[float] | np.ndarray | None = None,
+        **options,
+    ) -> StackSolution:
+        """Close the loops with the motors at ``motors`` (the paper's beta) [rad];
+        ``beta2``: the upper layer's inputs of an uncoupled double. Other keyword
+        arguments as :meth:`Mechanism.forward_kinematics`."""
+        sol = super().forward_kinematics(self.inputs(motors, beta2), **options)
+        frames = sol.frames
+        if all(n in frames for n in self.platform_names):
+            platforms = tuple(frames[n] for n in self.platform_names)
+        else:
+            platforms = tuple(self.frame_placements(sol.q, self.platform_names).values())
+        return StackSolution(
+            **{f.name: getattr(sol, f.name) for f in fields(ForwardSolution)},
+            platforms=platforms,
+        )
+
+    def height_tilt_ik(
+        self, height: float, rx: float, ry: float, branch: str = "inward", **options
+    ):
+        """Inputs [rad] that put the top platform at (height [m], rx, ry [rad]); see
+        :func:`rsrkit.rsr.kinematics.height_tilt_ik`."""
+        from .kinematics import height_tilt_ik
+
+        return height_tilt_ik(self, height, rx, ry, branch=branch, **options)
+
+
+def _layers(model: pin.Model, design: StackDesign) -> tuple[LayerIndex, ...]:
+    def q_of(name: str) -> int:
+        return model.joints[model.getJointId(name)].idx_q
+
+    out = []
+    for layer in stack_names(design.layers):
+        out.append(
+            LayerIndex(
+                layer=layer.layer,
+                input_q=tuple(q_of(leg.input_joint) for leg in layer.legs),  # type: ignore[arg-type]
+                passive_q=tuple(q_of(leg.passive_joint) for leg in layer.legs),  # type: ignore[arg-type]
+                platform=layer.platform_link,
+                platform_frame=model.getFrameId(layer.platform_link, pin.FrameType.BODY),
+                platform_joint=model.getJointId(layer.platform_joint),
+            )
+        )
+    return tuple(out)
