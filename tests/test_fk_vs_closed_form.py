@@ -11,9 +11,9 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-from rsrkit.rsr.kinematics import top_task
 from rsrkit.errors import UnreachableError
 from rsrkit.rsr import closed_form
+from rsrkit.rsr.kinematics import top_task
 
 RNG = np.random.default_rng(7)
 

@@ -10,8 +10,8 @@ import pytest
 
 import rsrkit
 import rsrkit.rsr.kinematics
-from rsrkit.rsr.kinematics import top_task
 from rsrkit.errors import ParameterError, SingularityError, UnreachableError
+from rsrkit.rsr.kinematics import top_task
 
 from .conftest import EXTERNAL_ROBOTS
 

@@ -15,7 +15,6 @@ import pytest
 
 from rsrkit import PAPER, ParameterError, UnknownNameError
 from rsrkit.core.analysis.mobility import mobility
-from rsrkit.reports import dof_report as format_report
 from rsrkit.core.analysis.singularity import (
     closed_loop_jacobian,
     forward_jacobian,
@@ -23,6 +22,7 @@ from rsrkit.core.analysis.singularity import (
 )
 from rsrkit.core.io.loader import load_text
 from rsrkit.core.io.sidecar import read_sidecar
+from rsrkit.reports import dof_report as format_report
 
 from . import mirror_geometry as mg
 from .conftest import EXTERNAL_DIR

@@ -28,10 +28,10 @@ from hypothesis.extra import numpy as hnp
 
 import rsrkit
 from rsrkit.core.analysis.mobility import mobility as rsrkit_mobility
-from rsrkit.rsr.kinematics import pose_ik, top_task
 from rsrkit.errors import RsrkitError
 from rsrkit.interop.mjcf import MjcfSettings, mjcf_xml
 from rsrkit.rsr import closed_form
+from rsrkit.rsr.kinematics import pose_ik, top_task
 
 settings.register_profile(
     "ci",

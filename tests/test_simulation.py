@@ -12,9 +12,9 @@ import pytest
 
 import rsrkit
 from rsrkit.core.dynamics.simulation import ConstrainedDynamics, SimulationSettings
-from rsrkit.rsr.experiment import run_experiment, simulate
 from rsrkit.core.solve.conditioning import closed_loop_tangent
 from rsrkit.errors import ParameterError
+from rsrkit.rsr.experiment import run_experiment, simulate
 from rsrkit.rsr.trajectory import TrajectoryReading, input_trajectory
 
 #: Stated bounds: theory vs simulation (target 1e-3 mm; paper 0.1 mm), and loop drift.

@@ -111,7 +111,7 @@ def _damped(A: np.ndarray, b: np.ndarray, rank: int) -> np.ndarray:
     U, s, Vt = np.linalg.svd(A, full_matrices=False)
     k = min(rank, s.size)
     if k == 0 or not s[0] > 0.0:
-        return np.zeros((A.shape[1],) + b.shape[1:])
+        return np.zeros((A.shape[1], *b.shape[1:]))
     gain = s[:k] / (s[:k] ** 2 + (STEP_DAMPING * s[0]) ** 2)
     coef = (U[:, :k].T @ b) * (gain if b.ndim == 1 else gain[:, None])
     return Vt[:k].T @ coef
