@@ -1,0 +1,1 @@
+"""Reading and writing robot descriptions (URDF + loop sidecar, and conversions into them)."""
