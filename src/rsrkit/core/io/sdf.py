@@ -50,7 +50,9 @@ Differences from Pinocchio, on purpose
   rotors stay as free revolute joints (their inertia is real).
 - ``ball`` joints in the spanning tree become three revolute joints about the joint frame's
   x, y and z axes (``<joint>__rx``, ``__ry``, ``__rz``, with massless links between): exact
-  except at the gimbal lock (``__ry`` at +-pi/2), far from Cassie's rods' range.
+  except at the gimbal lock (``__ry`` at +-pi/2), far from Cassie's rods' range. (URDF has
+  no ball joint; Pinocchio's SDF parser uses its spherical joint.) ``universal`` and
+  ``revolute2`` joints become ``<joint>__axis1`` and ``<joint>__axis2``.
 - Every URDF link keeps its SDF link frame. Where a joint frame is offset from its child link
   frame (SDF joint ``<pose>``), the joint moves a massless link ``<joint>__frame`` at the joint
   frame and the child hangs from it by a fixed joint (Pinocchio instead moves the body frame
@@ -70,6 +72,9 @@ collision and inertial poses to their link (SDF 1.4-1.6, and the 1.7+ defaults);
 ``<use_parent_model_frame>`` is true (1.5/1.6) or ``expressed_in`` names another frame (1.7+);
 SDF 1.4 axes are in the model frame (as the SDF 1.4 to 1.5 conversion assumes). ``<pose>`` may
 carry ``degrees`` and ``rotation_format="quat_xyzw"`` (1.9).
+
+A model fixed to ``world`` gets a URDF root link ``world`` and is placed by its model
+``<pose>``; otherwise the URDF root is the root link and the model pose is not used.
 
 Reference pose
 --------------
@@ -103,10 +108,9 @@ import os
 import tempfile
 import xml.etree.ElementTree as ET
 from collections import deque
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from types import MappingProxyType
 
 import numpy as np
 
@@ -169,7 +173,8 @@ class SdfConversion:
         motors: actuated joints, from ``<transmission>`` elements if the SDF has any, else
             empty (see :data:`CASSIE_MOTORS` and :func:`with_motors`).
         reference_q: joint name -> value [rad or m] of the SDF's reference pose, for every
-            one-dof URDF joint (all zeros: SDF defines joint zero at the link poses).
+            one-dof URDF joint (all zeros: SDF defines joint zero at the link poses; a
+            ``continuous`` joint's value is its angle, stored by Pinocchio as cos, sin).
         notes: what was approximated, left out or assumed, one sentence each.
         couplings: ``(gearbox_joint, input_joint, output_joint, factor)`` per SDF gearbox
             whose two angles are carried by tree joints: ``q[output] = factor * q[input]``.
@@ -180,7 +185,7 @@ class SdfConversion:
     urdf_xml: str
     loops: tuple[tuple[str, str, str], ...]
     motors: tuple[str, ...]
-    reference_q: Mapping[str, float]
+    reference_q: dict[str, float]
     notes: tuple[str, ...]
     couplings: tuple[tuple[str, str, str, float], ...] = ()
     loop_joints: tuple[str, ...] = ()
@@ -399,6 +404,7 @@ class _Joint:
     child: str
     elem: ET.Element
     order: int
+    child_frame: str = ""  # the <child> as written (a link or, SDF 1.8+, a frame)
 
 
 @dataclass
@@ -538,7 +544,7 @@ def _collect(rd: _Reader, elem: ET.Element) -> _Model:
             if e is None or not (e.text or "").strip():
                 raise rd.error(_desc(sub), f"has no <{tag}>; give the {tag} link's name")
             ends.append(e.text.strip())
-        joints[name] = _Joint(name, jtype, ends[0], ends[1], sub, k)
+        joints[name] = _Joint(name, jtype, ends[0], ends[1], sub, k, child_frame=ends[1])
     if not links:
         raise rd.error(where_model, "has no <link>; nothing to convert")
     return _Model(elem.get("name", "robot"), elem, links, joints, frames)
@@ -829,7 +835,7 @@ class _Converter:
         m, rd = self.model, self.rd
         self.resolve_ends()
         root, tree, loop_joints, floating = self.spanning_tree()
-        P = _Placements(rd, m, {n: j.child for n, j in m.joints.items()})
+        P = _Placements(rd, m, {n: j.child_frame for n, j in m.joints.items()})
         X = {n: P(n, _desc(e)) for n, e in m.links.items()}
         X["world"] = P("world", _desc(m.elem))
         XJ = {n: P(n, _desc(j.elem)) for n, j in m.joints.items()}
@@ -898,7 +904,7 @@ class _Converter:
         self.final_notes(m, tree, loop_joints, copies)
         ET.indent(urdf.robot)
         xml = ET.tostring(urdf.robot, encoding="unicode") + "\n"
-        reference = MappingProxyType({n: 0.0 for n in urdf.dof_joints})
+        reference = {n: 0.0 for n in urdf.dof_joints}
         return SdfConversion(
             urdf_xml=xml,
             loops=tuple(loops),
