@@ -109,7 +109,7 @@ import tempfile
 import xml.etree.ElementTree as ET
 from collections import deque
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -403,7 +403,6 @@ class _Joint:
     parent: str  # a link name or "world"
     child: str
     elem: ET.Element
-    order: int
     child_frame: str = ""  # the <child> as written (a link or, SDF 1.8+, a frame)
 
 
@@ -414,7 +413,6 @@ class _Model:
     links: dict[str, ET.Element]  # file order
     joints: dict[str, _Joint]  # file order
     frames: dict[str, ET.Element]
-    placements: dict[str, np.ndarray] = field(default_factory=dict)  # name -> model frame
 
 
 class _Placements:
@@ -530,7 +528,7 @@ def _collect(rd: _Reader, elem: ET.Element) -> _Model:
             links[claim(sub.get("name"), sub)] = sub
         elif sub.tag == "frame":
             frames[claim(sub.get("name"), sub)] = sub
-    for k, sub in enumerate(elem.findall("joint")):
+    for sub in elem.findall("joint"):
         name = claim(sub.get("name"), sub)
         jtype = (sub.get("type") or "").strip()
         if jtype not in _JOINT_TYPES:
@@ -544,7 +542,7 @@ def _collect(rd: _Reader, elem: ET.Element) -> _Model:
             if e is None or not (e.text or "").strip():
                 raise rd.error(_desc(sub), f"has no <{tag}>; give the {tag} link's name")
             ends.append(e.text.strip())
-        joints[name] = _Joint(name, jtype, ends[0], ends[1], sub, k, child_frame=ends[1])
+        joints[name] = _Joint(name, jtype, ends[0], ends[1], sub, child_frame=ends[1])
     if not links:
         raise rd.error(where_model, "has no <link>; nothing to convert")
     return _Model(elem.get("name", "robot"), elem, links, joints, frames)
@@ -901,7 +899,7 @@ class _Converter:
 
         couplings = self.gearboxes(tree, loop_joints, XJ, P)
         motors = self.transmissions(urdf)
-        self.final_notes(m, tree, loop_joints, copies)
+        self.final_notes(m, copies)
         ET.indent(urdf.robot)
         xml = ET.tostring(urdf.robot, encoding="unicode") + "\n"
         reference = {n: 0.0 for n in urdf.dof_joints}
@@ -1202,7 +1200,7 @@ class _Converter:
                     motors.append(name)
         return tuple(motors)
 
-    def final_notes(self, m: _Model, tree, loops, copies) -> None:
+    def final_notes(self, m: _Model, copies: dict[str, int]) -> None:
         n = self.notes
         if self.gimbals:
             n.append(
