@@ -18,8 +18,8 @@ rows is identically zero). Per leg, the right leg mirroring the left:
   achilles-spring, tarsus-crank, crank-rod (6), and the loop joints tarsus-spring (R) and
   shin-spring (P) on copies (2).
   knee-spring loop {knee-spring-joint, knee-shin-joint: both along (0.0008, -1, 0);
-  shin-spring slider along (-0.71, 0, -0.71), perpendicular}: planar weld, 3.
-  achilles loop {pitch-rod ball, achilles-spring (tilted 4.4 deg), tarsus-spring,
+  shin-spring slider along (-0.71, 0, -0.71), perpendicular to 6e-4 rad}: planar weld, 3.
+  achilles loop {pitch-rod ball, achilles-spring (tilted 4.5 deg), tarsus-spring,
   shin-tarsus, knee-shin, knee-op}: spatial weld, 6.
   foot loop {tarsus-crank, crank-rod, foot-op: all along -y; plantar-foot ball}: 2.
   M = 42 - 2 x (3 + 6 + 2) = 20, of which 10 are the rotors: SDF gearboxes are couplings
@@ -32,7 +32,7 @@ rows is identically zero). Per leg, the right leg mirroring the left:
 - cassie_v2.sdf, nv = 22 = 2 x 11 (roll/yaw/pitch/knee-op, knee-shin, shin-tarsus,
   tarsus-spring, achilles-spring, tarsus-crank, crank-rod, foot-op).
   achilles loop cut at the pitch-rod ball {knee-op, knee-shin, shin-tarsus along -y;
-  tarsus-spring, achilles-spring tilted 4.4 deg}: spatial ball, 3. foot loop: 2.
+  tarsus-spring, achilles-spring tilted 4.5 deg}: spatial ball, 3. foot loop: 2.
   M = 22 - 2 x (3 + 2) = 12.
 - cassie_reduced.sdf, nv = 23 = 1 (the 'static' slider from world) + 2 x 11: as v2, but the
   plantar rod's frame is yawed by 0.1 rad, so crank-rod's axis (0.0998, -0.995, 0) leaves
@@ -217,6 +217,22 @@ def test_builds_with_the_sdf_loops(cassie):
     }
     assert all(v == 0.0 for v in conv.reference_q.values())
     assert conv.motors == ()  # the Cassie SDFs have no transmission elements
+
+
+def test_coordinates_against_pinocchios_sdf_parser():
+    """Pinocchio's C++ SDF parser gives cassie.sdf nq = 62 (its unittest/sdf.cpp): every
+    joint a joint, gearboxes as revolutes, balls as spherical joints (nq 4). Ours has 42:
+    no gearbox joints (10), the two ball loop joints as 3d loops (2 x 4) and the two ball
+    tree joints as three revolutes (2 x (4 - 3))."""
+    model = ET.parse(CASSIE_DIR / "cassie.sdf").getroot().find("model")
+    types = [j.get("type") for j in model.findall("joint")]
+    pinocchio_nq = sum(4 if t == "ball" else 1 for t in types)
+    assert pinocchio_nq == 62
+    conv = read_sdf(CASSIE_DIR / "cassie.sdf")
+    ball_loops = sum(t == "3d" for *_, t in conv.loops)
+    ball_tree = types.count("ball") - ball_loops
+    ours = pinocchio_nq - types.count("gearbox") - 4 * ball_loops - ball_tree
+    assert ours == 42 == pin.buildModelFromXML(conv.urdf_xml).nq
 
 
 def test_loop_count_is_the_sdf_graph_cycle_count(cassie):
