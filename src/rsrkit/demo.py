@@ -26,6 +26,12 @@ from .rsr.kinematics import top_task
 from .rsr.parameters import PAPER
 from .rsr.registry import MODELS, build, load
 
+__all__ = [
+    "DEMO_INPUTS",
+    "run_demo",
+]
+
+
 #: Inputs shown by the demo [rad]: home, a moderate tilt, a larger one.
 DEMO_INPUTS = (
     (math.radians(45.0),) * 3,

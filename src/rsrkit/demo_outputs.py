@@ -16,6 +16,11 @@ from .rsr.workspace_slice import workspace_slice
 from .viz.html_export import export_html
 from .viz.plots import plot_error, plot_pose, plot_singular_values, plot_workspace, save_png
 
+__all__ = [
+    "error_figure",
+    "write_demo_outputs",
+]
+
 
 def write_demo_outputs(out_dir: str | Path) -> list[Path]:
     """Write into ``out_dir`` (created if needed) and return the paths:

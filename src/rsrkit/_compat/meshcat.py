@@ -30,6 +30,17 @@ import meshcat
 import numpy as np
 import pinocchio as pin
 
+__all__ = [
+    "CAMERA_FOV_DEG",
+    "CAMERA_NODE",
+    "pinocchio_visualizer",
+    "server_pid",
+    "set_camera",
+    "start_visualizer",
+    "stop_server",
+]
+
+
 #: Node holding the default camera; its parent "rotated" turns z-up into three.js y-up.
 CAMERA_NODE = "/Cameras/default/rotated/<object>"
 #: Vertical field of view of meshcat's default perspective camera [deg].
@@ -91,3 +102,19 @@ def set_camera(vis: meshcat.Visualizer, eye: np.ndarray, target: np.ndarray) -> 
     vis[CAMERA_NODE].set_property(
         "position", [float(offset[0]), float(offset[2]), float(-offset[1])]
     )
+
+
+def pinocchio_visualizer(model: pin.Model, collision_model, visual_model):
+    """Pinocchio's ``MeshcatVisualizer`` of a model, on a viewer of :func:`start_visualizer`,
+    with the visual model loaded. Stop its server with ``stop_server(viz.viewer)``."""
+    from pinocchio.visualize import MeshcatVisualizer
+
+    vis = start_visualizer()
+    try:
+        viz = MeshcatVisualizer(model, collision_model, visual_model)
+        viz.initViewer(viewer=vis)
+        viz.loadViewerModel()
+    except BaseException:
+        stop_server(vis)
+        raise
+    return viz

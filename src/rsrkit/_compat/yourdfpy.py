@@ -13,6 +13,10 @@ from __future__ import annotations
 import yourdfpy
 from lxml import etree
 
+__all__ = [
+    "write_urdf_xml",
+]
+
 
 class _URDFWritingMimic(yourdfpy.URDF):
     """yourdfpy.URDF whose joint writer keeps the <mimic> tag."""

@@ -21,6 +21,20 @@ from ..core.mechanism import Mechanism
 from ..errors import ConvergenceError, ParameterError, RsrkitError
 from .mjcf import PLATFORM_BALL, PLATFORM_SLIDES
 
+__all__ = [
+    "CHECK_EVERY",
+    "MAX_DURATION",
+    "RAMP_DURATION",
+    "SETTLED_VELOCITY",
+    "SettledPose",
+    "configuration_from_qpos",
+    "load_model",
+    "platform_bodies",
+    "qpos_from_configuration",
+    "settle",
+]
+
+
 #: Settling stops when every joint velocity is below this [rad/s or m/s] ...
 SETTLED_VELOCITY = 1e-9
 #: ... checked this often [steps], and at the latest after this much simulated time [s].

@@ -24,6 +24,11 @@ from ..core.mechanism import Mechanism
 from ..rsr.parameters import StackDesign
 from .mjcf import MjcfSettings, mjcf_xml, write_mjcf
 
+__all__ = [
+    "Agreement",
+    "agreement",
+]
+
 
 @dataclass(frozen=True)
 class Agreement:

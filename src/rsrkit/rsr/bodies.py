@@ -20,6 +20,17 @@ import pinocchio as pin
 
 from .parameters import LayerParameters
 
+__all__ = [
+    "HUB_LENGTH_FACTOR",
+    "HUB_RADIUS_FACTOR",
+    "Primitive",
+    "body_inertia",
+    "disc",
+    "lower_link",
+    "upper_link",
+]
+
+
 # Orientations taking a primitive's own axis (z for URDF cylinders) to a body axis.
 _Z_TO_X = pin.utils.rotate("y", math.pi / 2)
 _Z_TO_Y = pin.utils.rotate("x", -math.pi / 2)

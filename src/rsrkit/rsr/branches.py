@@ -50,6 +50,21 @@ from ..errors import ParameterError, SingularityError
 from .layout import stack_names
 from .stack import Stack
 
+__all__ = [
+    "EQ8_FRAME",
+    "BranchAnalysis",
+    "LayerAnalysis",
+    "StackAnalysis",
+    "analyse_branch",
+    "analyse_layer",
+    "analyse_stack",
+    "branch_frame",
+    "constraint_line",
+    "double_branch_twists",
+    "paper_eq8",
+]
+
+
 #: Frame label of the paper's eq. 8 coordinates.
 EQ8_FRAME = "paper eq. 8 branch frame"
 

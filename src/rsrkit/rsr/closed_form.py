@@ -54,6 +54,28 @@ from ..errors import ParameterError, SingularityError, UnreachableError
 from .layout import LEGS_PER_LAYER, radial
 from .parameters import LayerParameters, StackDesign
 
+__all__ = [
+    "BRANCHES",
+    "KNEE_TRIANGLE_TOLERANCE",
+    "REACH_TOLERANCE",
+    "ClosedFormInverse",
+    "FamilyProjection",
+    "LayerPose",
+    "PlatformPoses",
+    "StackPoses",
+    "design_poses",
+    "family_pose",
+    "inverse_kinematics",
+    "knee_branches",
+    "knee_points",
+    "layer_pose",
+    "position_eq37",
+    "project_to_family",
+    "rotation_eq27",
+    "stack_poses",
+]
+
+
 #: A knee triangle whose smallest height (|C1C2 x C1C3| / longest side) is below this
 #: fraction of the link length l is degenerate: the knee plane, hence the platform pose,
 #: is not determined by the inputs (three knees on a line, or two knees together).

@@ -17,6 +17,10 @@ from ..core.analysis.screw_axes import ScrewAxis
 from .branches import analyse_stack
 from .stack import Stack
 
+__all__ = [
+    "analysis_axes",
+]
+
 
 def analysis_axes(mech: Stack, q: np.ndarray, constraints: bool = True) -> list[ScrewAxis]:
     """Free-motion axes of the top platform and, for 3-RSR stacks, every leg's

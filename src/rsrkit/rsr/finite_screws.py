@@ -49,6 +49,21 @@ import pinocchio as pin
 from ..errors import ParameterError, SingularityError
 from .stack import Stack
 
+__all__ = [
+    "HALF_TURN_TOL",
+    "TRANSLATION_TOL",
+    "FiniteMotionSet",
+    "FiniteScrew",
+    "displacement",
+    "finite_motion",
+    "finite_screw",
+    "finite_screw_vector",
+    "screw_from_vector",
+    "screw_product",
+    "triangle_product",
+]
+
+
 #: Angles within this of pi are half-turns [rad]: no finite screw vector.
 HALF_TURN_TOL = 1e-9
 #: Below this rotation angle [rad] a displacement is a pure translation.

@@ -24,6 +24,18 @@ from .bodies import Primitive, body_inertia, disc, lower_link, upper_link
 from .layout import LEGS_PER_LAYER, anchor_placement, level_pose, stack_names
 from .parameters import LayerParameters, StackDesign
 
+__all__ = [
+    "BASE_RGBA",
+    "COUPLING_MULTIPLIER",
+    "COUPLING_OFFSET",
+    "LAYER_HUES",
+    "GeneratedModel",
+    "build_robot",
+    "generate",
+    "layer_rgba",
+]
+
+
 #: Hue of each layer's material (cycled for tall stacks); the base is grey.
 LAYER_HUES = (0.58, 0.08, 0.33, 0.78, 0.0, 0.15)
 BASE_RGBA = (0.55, 0.55, 0.55, 1.0)

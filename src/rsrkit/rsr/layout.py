@@ -19,6 +19,22 @@ import pinocchio as pin
 
 from ..errors import ParameterError
 
+__all__ = [
+    "BASE_LINK",
+    "LEGS_PER_LAYER",
+    "LEG_AZIMUTHS",
+    "LayerNames",
+    "LegNames",
+    "LevelPose",
+    "anchor_placement",
+    "layer_prefix",
+    "level_pose",
+    "radial",
+    "stack_names",
+    "tangent",
+]
+
+
 #: Azimuths a_i of the three legs [rad].
 LEG_AZIMUTHS: tuple[float, float, float] = (0.0, 2.0 * math.pi / 3.0, 4.0 * math.pi / 3.0)
 LEGS_PER_LAYER = 3

@@ -23,6 +23,13 @@ from ..errors import ConvergenceError, ParameterError, RsrkitError
 from .layout import LEGS_PER_LAYER, level_pose, radial, tangent
 from .parameters import LayerParameters
 
+__all__ = [
+    "LegSolution",
+    "leg_residuals",
+    "solve_legs_least_squares",
+]
+
+
 _U = np.array([radial(i) for i in range(LEGS_PER_LAYER)])
 _T = np.array([tangent(i) for i in range(LEGS_PER_LAYER)])
 

@@ -11,6 +11,15 @@ from dataclasses import dataclass, fields, replace
 
 from ..errors import ParameterError, UnknownNameError
 
+__all__ = [
+    "PAPER",
+    "PAPER_EQ9",
+    "PRESETS",
+    "LayerParameters",
+    "StackDesign",
+    "preset",
+]
+
 
 def _check_positive(name: str, value: float) -> None:
     if isinstance(value, bool) or not isinstance(value, (int, float)):

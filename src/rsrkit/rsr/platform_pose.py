@@ -18,6 +18,12 @@ import pinocchio as pin
 from ..errors import ParameterError
 from .stack import Stack
 
+__all__ = [
+    "PoseSeries",
+    "platform_pose_series",
+    "tilt_azimuth",
+]
+
 
 def tilt_azimuth(pose: pin.SE3) -> tuple[float, float]:
     """(theta, delta) [rad] of a pose: angle of its z axis from the vertical, and the

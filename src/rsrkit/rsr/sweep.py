@@ -24,6 +24,20 @@ from ..errors import ConvergenceError, ParameterError, SingularityError
 from .layout import LEG_AZIMUTHS
 from .stack import Stack
 
+__all__ = [
+    "PATH_TOLERANCE",
+    "SWEEP_FRAMES",
+    "SWEEP_HEAVE",
+    "SWEEP_TILT",
+    "closed_configuration",
+    "closed_configurations",
+    "home_inputs",
+    "input_array",
+    "sweep_input_values",
+    "sweep_inputs",
+]
+
+
 #: Built-in sweep: input amplitudes of the tilt circle and of the heave [rad].
 SWEEP_TILT = math.radians(6.0)
 SWEEP_HEAVE = math.radians(8.0)

@@ -54,6 +54,25 @@ from . import closed_form
 from .kinematics import TaskSolution, top_task, top_task_jacobian
 from .stack import Stack
 
+__all__ = [
+    "DEFAULT_BLEND",
+    "DEFAULT_KNOT_STEP",
+    "JUMP_TOLERANCE",
+    "PAPER_BREAKPOINTS",
+    "PAPER_DURATION",
+    "PAPER_LAYERS",
+    "QUANTITIES",
+    "TILT_AFTER",
+    "UNREACHABLE_RESOLUTION",
+    "Discontinuity",
+    "InputTrajectory",
+    "TaskPath",
+    "TrajectoryReading",
+    "input_trajectory",
+    "sample",
+]
+
+
 #: Times where the paper's pieces meet [s].
 PAPER_BREAKPOINTS = (5.0, 10.0)
 #: The paper's trajectory lasts 15 s.

@@ -57,6 +57,35 @@ from .layout import LEGS_PER_LAYER, radial, tangent
 from .parameters import LayerParameters
 from .stack import Stack
 
+__all__ = [
+    "BAND_WIDTH",
+    "CHUNK",
+    "CONDITION_TOLERANCE",
+    "KNEE_HEIGHT_TOLERANCE",
+    "LABELS",
+    "METHODS",
+    "PROGRESS_FROM",
+    "VOLUME_PADDING",
+    "Classification",
+    "HeightBand",
+    "PinocchioCheck",
+    "WorkspaceReport",
+    "WorkspaceVolume",
+    "check_with_pinocchio",
+    "classify",
+    "input_samples",
+    "layer_of_top",
+    "leg_roots",
+    "reachable_targets",
+    "reachable_volume",
+    "stack_primitives",
+    "sweep_inputs",
+    "workspace",
+    "workspace_by_layers",
+    "workspace_of",
+]
+
+
 LABELS = ("closed", "singular", "crossing", "colliding")
 CLOSED, SINGULAR, CROSSING, COLLIDING = range(4)
 METHODS = ("random", "grid")

@@ -19,6 +19,14 @@ from .platform_pose import tilt_azimuth
 from .stack import OTHER, Stack
 from .sweep import home_inputs, input_array
 
+__all__ = [
+    "SLICE_SAMPLES",
+    "SLICE_SPAN",
+    "WorkspaceSlice",
+    "workspace_slice",
+]
+
+
 #: Default half-width of the slice [rad] and samples per axis.
 SLICE_SPAN = math.radians(20.0)
 SLICE_SAMPLES = 25

@@ -16,6 +16,13 @@ from meshcat.animation import Animation
 from ..errors import ParameterError
 from .scene import MechanismScene
 
+__all__ = [
+    "FPS",
+    "build_animation",
+    "duration",
+]
+
+
 #: Default playback rate [key frames per second].
 FPS = 30
 

@@ -20,6 +20,13 @@ from ..errors import ParameterError
 from .animation import FPS
 from .viewer import MechanismViewer
 
+__all__ = [
+    "export_html",
+    "export_trajectory_html",
+    "notebook_view",
+    "page_html",
+]
+
 
 def page_html(
     mech: Mechanism,

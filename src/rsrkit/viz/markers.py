@@ -20,6 +20,25 @@ import pinocchio as pin
 from ..core.analysis.screw_axes import ScrewAxis
 from ..core.mechanism import Mechanism
 
+__all__ = [
+    "AXIS_COLOURS",
+    "GRID_COLOUR",
+    "GRID_HALF_WIDTH",
+    "HELIX_RADIUS",
+    "KNEE_COLOUR",
+    "KNEE_RADIUS",
+    "SCREW_COLOURS",
+    "SCREW_LENGTH",
+    "SCREW_RADIUS",
+    "TRIAD_LENGTH",
+    "TRIAD_RADIUS",
+    "FrameMarker",
+    "SceneMarkers",
+    "draw_screw_axes",
+    "floor_grid",
+]
+
+
 #: Colours (0xRRGGBB) of the triad axes, the knee markers, the two kinds of screw and
 #: the floor grid.
 AXIS_COLOURS = (0xE02020, 0x20B020, 0x2040E0)

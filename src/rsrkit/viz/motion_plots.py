@@ -14,6 +14,11 @@ import numpy as np
 from ..rsr.experiment import SimulationResult
 from ..rsr.workspace import WorkspaceReport
 
+__all__ = [
+    "plot_trajectory",
+    "plot_workspace",
+]
+
 
 def _pyplot():
     import matplotlib

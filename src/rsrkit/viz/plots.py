@@ -22,6 +22,19 @@ from ..rsr.workspace_slice import WorkspaceSlice
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
+__all__ = [
+    "DPI",
+    "ERROR_FLOOR",
+    "HEIGHT",
+    "WIDTH",
+    "plot_error",
+    "plot_pose",
+    "plot_singular_values",
+    "plot_workspace",
+    "save_png",
+]
+
+
 #: Resolution of every figure [dots per inch]; sizes are given in pixels.
 DPI = 100
 WIDTH = 900

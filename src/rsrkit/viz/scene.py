@@ -23,6 +23,17 @@ from ..core.mechanism import Mechanism
 from ..errors import ParameterError
 from .markers import SceneMarkers, draw_screw_axes, floor_grid
 
+__all__ = [
+    "FRAMING_MARGIN",
+    "ROOT",
+    "VIEW_AZIMUTH",
+    "VIEW_ELEVATION",
+    "MechanismScene",
+    "configuration",
+    "mechanism_size",
+]
+
+
 #: Node (under the visualizer's /meshcat root) holding everything rsrkit draws.
 ROOT = "rsrkit"
 #: View direction of the default camera: azimuth and elevation [rad].

@@ -23,6 +23,11 @@ from ..core.mechanism import Mechanism
 from .animation import FPS, build_animation
 from .scene import MechanismScene
 
+__all__ = [
+    "MechanismViewer",
+    "show",
+]
+
 
 class MechanismViewer:
     """A mechanism in a live meshcat viewer (one server per viewer).

@@ -24,6 +24,13 @@ from ...errors import UnknownNameError
 if TYPE_CHECKING:
     from ..mechanism import Mechanism
 
+__all__ = [
+    "END_EFFECTOR_NAMES",
+    "PlatformChoice",
+    "choose_platform",
+]
+
+
 #: Frame names taken as the end effector when the caller names none (rule 3).
 END_EFFECTOR_NAMES = ("effector", "end_effector", "ee", "tool", "platform", "foot")
 

@@ -51,6 +51,21 @@ from .singularity import SingularityMeasures, platform_jacobian, singularity_mea
 if TYPE_CHECKING:
     from ..mechanism import Mechanism
 
+__all__ = [
+    "CLOSED_TOLERANCE",
+    "MOTION_TOL",
+    "FreeMotion",
+    "GrublerCount",
+    "MobilityReport",
+    "ParasiticMotion",
+    "free_motions",
+    "grubler_count",
+    "mobility",
+    "parasitic_motion",
+    "platform_twist_system",
+]
+
+
 #: Largest loop / coupling error [m, rad] of a configuration accepted as closed.
 CLOSED_TOLERANCE = 1e-8
 #: Angular parts of a platform twist basis below this (rad/s per unit twist) count as

@@ -22,6 +22,15 @@ import yaml
 
 from ...errors import ParameterError
 
+__all__ = [
+    "KINDS",
+    "ScrewAxis",
+    "as_screw_axes",
+    "read_screw_axes",
+    "screw_axes_from_data",
+]
+
+
 #: Kinds of screw: a free motion of the platform, or a wrench the legs impose on it.
 KINDS = ("twist", "wrench")
 

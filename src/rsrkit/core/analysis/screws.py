@@ -33,6 +33,32 @@ import pinocchio as pin
 
 from ...errors import ParameterError
 
+__all__ = [
+    "KINDS",
+    "PURE_TOL",
+    "RANK_TOL",
+    "TWIST",
+    "WRENCH",
+    "ScrewGeometry",
+    "ScrewSystem",
+    "column_basis",
+    "couple_wrench",
+    "force_wrench",
+    "joint_twists",
+    "orthogonal_complement",
+    "plucker_to_twist",
+    "plucker_to_wrench",
+    "reciprocal_product",
+    "rotation_twist",
+    "screw_geometry",
+    "screw_twist",
+    "spherical_twists",
+    "translation_twist",
+    "twist_to_plucker",
+    "wrench_to_plucker",
+]
+
+
 #: Relative tolerance on singular values for ranks, bases and complements.
 RANK_TOL = 1e-9
 #: Below this norm of the angular (twist) or force (wrench) part, a screw is a pure

@@ -51,6 +51,27 @@ from .screws import RANK_TOL
 if TYPE_CHECKING:
     from ..mechanism import Mechanism
 
+__all__ = [
+    "GENERIC_STEP",
+    "KINDS",
+    "SINGULAR_RATIO",
+    "GenericRanks",
+    "GridScan",
+    "JacobianMeasure",
+    "PathScan",
+    "ScanPoint",
+    "SingularPoint",
+    "SingularityMeasures",
+    "closed_loop_jacobian",
+    "forward_jacobian",
+    "generic_ranks",
+    "platform_jacobian",
+    "scan_inputs",
+    "scan_path",
+    "singularity_measures",
+]
+
+
 #: sigma_r / scale below this: singular.
 SINGULAR_RATIO = 1e-6
 #: Motor perturbation [rad or m] of the samples that fix the generic ranks.

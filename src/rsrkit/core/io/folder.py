@@ -16,6 +16,10 @@ from ...errors import RsrkitError
 from ...rsr.generator import GeneratedModel
 from .loader import SIDECAR_FILE, URDF_FILE
 
+__all__ = [
+    "write_models",
+]
+
 
 def write_models(models: Sequence[GeneratedModel], out: str | Path) -> list[Path]:
     """Write each model to ``out/<name>/``, replacing what was there; returns the folders."""

@@ -21,6 +21,14 @@ import yaml
 
 from ...errors import ModelFormatError
 
+__all__ = [
+    "LOOP_TYPES",
+    "LoopSidecar",
+    "parse_sidecar",
+    "read_sidecar",
+]
+
+
 #: Loop types and the constraint each one means.
 LOOP_TYPES = ("3d", "6d")
 

@@ -20,6 +20,16 @@ from lxml import etree
 
 from ...errors import ModelFormatError
 
+__all__ = [
+    "JOINT_TYPES",
+    "ONE_DOF_TYPES",
+    "check_urdf",
+    "decode_urdf",
+    "parse_urdf",
+    "tree_problems",
+]
+
+
 JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed", "floating", "planar")
 ONE_DOF_TYPES = ("revolute", "continuous", "prismatic")
 
