@@ -14,7 +14,9 @@ What it does, in order:
   replaces them (docs/extended_urdf.md): ``SPHERICAL`` -> one spherical joint at the
   joint's placement, ``UJOINT_AB`` -> a revolute about the joint frame's A axis at the
   joint's placement followed by a revolute about B at the identity (the child body and
-  frames hang on the second), ``FIXED`` -> the joint is locked at its neutral value.
+  frames hang on the second; unlike Gepetto's loader, the replaced joint's own frame
+  keeps its name, on the second joint), ``FIXED`` -> the joint is locked at its neutral
+  value (by name, so it does not matter where UJOINTs added joints).
   Any other type raises :class:`UnsupportedFeature`; a ``joint_name`` that names no
   URDF joint is skipped and listed (Gepetto's loader skips it silently).  Loop frames
   are looked up by name, the link (BODY) frame first, else any frame of that name (a
