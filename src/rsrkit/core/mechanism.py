@@ -201,7 +201,8 @@ class Mechanism:
         return tuple(self.model.joints[self.model.getJointId(n)].nq for n in self.actuation.motors)
 
     @cached_property
-    def _continuous(self) -> np.ndarray:
+    def continuous_motors(self) -> np.ndarray:
+        """(motors,) True for continuous (unbounded, cos/sin) motors."""
         return np.array([n == 2 for n in self._motor_nq], dtype=bool)
 
     @cached_property
@@ -216,9 +217,22 @@ class Mechanism:
             )
         return np.array(units)
 
+    @cached_property
+    def velocity_units(self) -> np.ndarray:
+        """(nv,) 1 for rotational velocity coordinates, :attr:`scale` for translational
+        ones (free-flyer linear parts, prismatic joints): makes v's entries comparable."""
+        units = np.ones(self.nv)
+        for joint in self.model.joints[1:]:
+            kind = joint.shortname()
+            if "FreeFlyer" in kind or "Planar" in kind or "Translation" in kind:
+                units[joint.idx_v : joint.idx_v + (2 if "Planar" in kind else 3)] = self.scale
+            elif "Prismatic" in kind or kind.startswith("JointModelP"):
+                units[joint.idx_v] = self.scale
+        return units
+
     def motor_values(self, q: np.ndarray) -> np.ndarray:
         """Motor values [rad or m] at configuration q (angles for continuous motors)."""
-        if not self._continuous.any():
+        if not self.continuous_motors.any():
             return q[self.motor_q]
         out, k = [], 0
         for n in self._motor_nq:
@@ -232,7 +246,7 @@ class Mechanism:
 
     def held(self, motors: np.ndarray) -> HeldJoints:
         """The motors held at ``motors`` (q-level values: cos, sin for continuous ones)."""
-        if not self._continuous.any():
+        if not self.continuous_motors.any():
             return HeldJoints(self.motor_q, self.motor_v, motors)
         values = []
         for value, n in zip(motors, self._motor_nq, strict=True):
@@ -255,6 +269,14 @@ class Mechanism:
         limited = (lo < hi) & np.isfinite(lo) & np.isfinite(hi)
         return lo, hi, limited
 
+    @property
+    def motor_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lower, upper) that motor values must respect: the URDF limits when the
+        mechanism respects limits, +-inf where a motor has none or limits are lifted."""
+        lo, hi, limited = self.motor_limits
+        use = limited & self.respect_limits
+        return np.where(use, lo, -np.inf), np.where(use, hi, np.inf)
+
     def motor_vector(self, motors: object) -> np.ndarray:
         """``motors`` as a checked float array in ``name_mot`` order [rad or m]."""
         names = self.actuation.motors
@@ -275,13 +297,16 @@ class Mechanism:
             )
         if not np.all(np.isfinite(b)):
             raise ParameterError(f"motor values must be finite, got {brief(b)}")
+        if not self.respect_limits:
+            return b
         lo, hi, limited = self.motor_limits
         slack = LIMIT_SLACK * self.motor_units
         bad = limited & ((b < lo - slack) | (b > hi + slack))
         if bad.any():
             k = int(np.flatnonzero(bad)[0])
             raise ParameterError(
-                f"motor {names[k]} = {b[k]!r} is outside its limits [{lo[k]:.6g}, {hi[k]:.6g}]"
+                f"motor {names[k]} = {float(b[k])!r} is outside its limits [{lo[k]:.6g}, "
+                f"{hi[k]:.6g}] (load with respect_limits=False to lift the URDF limits)"
             )
         return np.clip(b, np.where(limited, lo, -np.inf), np.where(limited, hi, np.inf))
 
@@ -299,6 +324,47 @@ class Mechanism:
                     lo.append(a)
                     hi.append(b)
         return np.array(idx, dtype=int), np.array(lo), np.array(hi)
+
+    @cached_property
+    def _full_turns(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(idx_q, idx_v, lower) of passive revolutes whose range spans a full turn or
+        more (motors and coupled joints keep their values: their rows are linear in q)."""
+        iq, iv, lo = [], [], []
+        kept = set(self.actuation.idx_q)
+        for c in self.couplings:
+            kept |= {c.follower_q, c.leader_q}
+        for joint in self.model.joints[1:]:
+            kind = joint.shortname()
+            if joint.nq != 1 or "Prismatic" in kind or kind.startswith("JointModelP"):
+                continue
+            if joint.idx_q in kept:
+                continue
+            a = self.model.lowerPositionLimit[joint.idx_q]
+            b = self.model.upperPositionLimit[joint.idx_q]
+            if math.isfinite(a) and math.isfinite(b) and b - a >= 2.0 * math.pi - 1e-9:
+                iq.append(joint.idx_q)
+                iv.append(joint.idx_v)
+                lo.append(a)
+        return np.array(iq, dtype=int), np.array(iv, dtype=int), np.array(lo)
+
+    def wrap_velocity(self, dv: np.ndarray) -> np.ndarray:
+        """A tangent-space difference with full-turn revolutes' entries in (-pi, pi]."""
+        _, iv, _ = self._full_turns
+        if iv.size == 0:
+            return dv
+        out = np.array(dv, dtype=float)
+        out[iv] = np.angle(np.exp(1j * out[iv]))
+        return out
+
+    def wrap(self, q: np.ndarray) -> np.ndarray:
+        """q with every revolute whose range spans a full turn brought into that range
+        (the same pose: a revolute's angle only matters modulo 2 pi)."""
+        idx, _, lo = self._full_turns
+        if idx.size == 0:
+            return q
+        out = np.array(q, dtype=float)
+        out[idx] = lo + np.mod(out[idx] - lo, 2.0 * math.pi)
+        return out
 
     def within_limits(self, q: np.ndarray, slack: float = LIMIT_SLACK) -> bool:
         """Every one-dof joint within its URDF range (up to ``slack``) at q."""
@@ -393,12 +459,12 @@ class Mechanism:
         # The rank is lower semicontinuous: its maximum over nearby closed samples is
         # its value almost everywhere (home itself may be special).
         rng = np.random.default_rng(20260101)
-        lo, hi, limited = self.motor_limits
+        lo, hi = self.motor_bounds
         home = self.motor_values(self.q0)
         tol = ClosureTolerance.relative(1e-10, self.scale)
         for _ in range(3):
             step = rng.uniform(-_GENERIC_STEP, _GENERIC_STEP, home.size) * self.motor_units
-            motors = np.where(limited, np.clip(home + step, lo, hi), home + step)
+            motors = np.clip(home + step, lo, hi)
             closed = self.solver.solve(self.q0, self.held(motors), tol, max_iter=50)
             if closed.converged:
                 rank = max(rank, passive_rank(self._weighted_jacobian(closed.q), passive_v))

@@ -378,7 +378,8 @@ def family_pose(
     and l (they decide which members are reachable: :func:`inverse_kinematics`).
 
     Args:
-        z: (N,) or scalar height of the top platform centre [m], > 0.
+        z: (N,) or scalar height of the top platform centre [m]; a tilted stack of
+            several layers may reach below z = 0.
         rx, ry: (N,) or scalars, horizontal components of the rotation vector [rad],
             |(rx, ry)| < pi.
         layers: number of coupled layers.
@@ -477,7 +478,8 @@ def inverse_kinematics(
     past the axis (crossed legs); this function does not check that, nor input limits.
 
     Args:
-        z: (N,) or scalar height of the top platform centre [m], > 0.
+        z: (N,) or scalar height of the top platform centre [m]; a tilted stack of
+            several layers may reach below z = 0.
         rx, ry: (N,) or scalars, horizontal rotation vector of the top platform [rad],
             |(rx, ry)| < pi.
         params: layer dimensions, equal radii.
@@ -584,25 +586,51 @@ def _family(
         raise ParameterError(
             f"tilt |(rx, ry)| = {float(theta[bad])!r} rad (sample {bad}) must be below pi rad"
         )
-    if np.any(z <= 0.0):
-        bad = int(np.argmax(z <= 0.0))
-        raise ParameterError(
-            f"height z = {float(z[bad])!r} m (sample {bad}) must be > 0: the platform is "
-            "above the base"
-        )
     # axis (rx, ry, 0) / theta = (-sin delta, cos delta, 0); delta = 0 when level.
     delta = np.arctan2(-rx, ry)
-    phi = 0.5 * theta / layers
-    sphi = np.sin(phi)
-    n = np.stack([sphi * np.cos(delta), sphi * np.sin(delta), np.cos(phi)], axis=1)
-    rot1 = _mirror_rotation(n)
-    # top z = s * e_z . sum_{j<N} Rot1^j n
-    direction = n.copy()
-    total = n.copy()
-    for _ in range(layers - 1):
-        direction = np.einsum("nij,nj->ni", rot1, direction)
-        total += direction
-    s = z / total[:, 2]
+    # Each layer turns by theta_1 about that axis with N theta_1 = theta (mod 2 pi): the
+    # smallest |theta_1| first (theta / N), then the others in (-pi, pi), for targets that
+    # only a stack of strongly tilted layers reaches (its top below the base, say). A
+    # member is valid when every layer's platform is above its base (centre distance s > 0).
+    turns = sorted(range(-layers, layers + 1), key=lambda k: (abs(k), k))
+    chosen = None
+    for k in turns:
+        theta1 = (theta + 2.0 * np.pi * k) / layers
+        if np.all(np.abs(theta1) >= np.pi):
+            continue
+        phi = 0.5 * theta1
+        sphi = np.sin(phi)
+        n = np.stack([sphi * np.cos(delta), sphi * np.sin(delta), np.cos(phi)], axis=1)
+        rot1 = _mirror_rotation(n)
+        # top z = s * e_z . sum_{j<N} Rot1^j n
+        direction = n.copy()
+        total = n.copy()
+        for _ in range(layers - 1):
+            direction = np.einsum("nij,nj->ni", rot1, direction)
+            total += direction
+        with np.errstate(divide="ignore", invalid="ignore"):
+            s = z / total[:, 2]
+        valid = (s > 0.0) & (np.abs(theta1) < np.pi)
+        if chosen is None:
+            chosen = [n, rot1, s, valid]
+        else:
+            take = valid & ~chosen[3]
+            chosen[0] = np.where(take[:, None], n, chosen[0])
+            chosen[1] = np.where(take[:, None, None], rot1, chosen[1])
+            chosen[2] = np.where(take, s, chosen[2])
+            chosen[3] = chosen[3] | valid
+        if chosen[3].all():
+            break
+    n, rot1, s, valid = chosen
+    if not valid.all():
+        # Each layer's platform sits above its base (the knees are above it): a tilted
+        # stack's top may be below z = 0, but only with every layer's distance positive.
+        bad = int(np.argmax(~valid))
+        raise ParameterError(
+            f"height z = {float(z[bad])!r} m (sample {bad}) is not reachable with the tilt "
+            f"{float(theta[bad])!r} rad: no stack of {layers} identical layers with their "
+            "platforms above their bases (centre distance > 0) gives it"
+        )
     layer = _FamilyLayer(position=s[:, None] * n, rotation=rot1, normal=n, center_distance=s)
     top = PlatformPoses(layer.position, rot1)
     for _ in range(layers - 1):

@@ -272,7 +272,7 @@ def _ik_newton(stack, start: StackSolution, target, tol: float, max_iter: int) -
     """Newton on the inputs with a backtracking line search on the task error (height
     measured in link lengths, so that metres and radians weigh alike)."""
     weight = np.array([1.0 / stack.design.layer.link_length, 1.0, 1.0])
-    lo, hi = stack.motor_limits[0], stack.motor_limits[1]
+    lo, hi = stack.motor_bounds
     fk = start
     error = top_task(stack, fk.q) - target
     merit = float(np.sum((weight * error) ** 2))

@@ -60,13 +60,16 @@ def load(
     *,
     tolerance: float = DEFAULT_TOLERANCE,
     respect_limits: bool = True,
+    mimic: bool = True,
 ) -> Mechanism:
     """Load a registered model by name, or any folder holding robot.urdf + robot.yaml.
 
     Args:
         name_or_folder: a name of :func:`list_models` or a model folder.
-        tolerance: closure tolerance relative to the mechanism's size.
+        tolerance: closure tolerance relative to the mechanism's size (CAD-rounded models
+            whose loops close only to ~1e-7 of their size need ~1e-6).
         respect_limits: solutions must keep every joint within its URDF limits.
+        mimic: honour URDF ``<mimic>`` tags as couplings (Gepetto's loader ignores them).
     """
     key = str(name_or_folder)
     if key in MODELS:
@@ -84,10 +87,10 @@ def load(
             )
         folder = Path(name_or_folder)
     text, sidecar, folder = read_folder(folder)
-    return _load(text, sidecar, folder.name, folder, tolerance, respect_limits)
+    return _load(text, sidecar, folder.name, folder, tolerance, respect_limits, mimic)
 
 
-def _load(text, sidecar, name, folder, tolerance, respect_limits) -> Mechanism:
+def _load(text, sidecar, name, folder, tolerance, respect_limits, mimic=True) -> Mechanism:
     where = str(folder / "robot.yaml") if folder is not None else "<robot.yaml>"
     design = design_of(sidecar, where)
     options = {
@@ -96,6 +99,7 @@ def _load(text, sidecar, name, folder, tolerance, respect_limits) -> Mechanism:
         "source": folder,
         "tolerance": tolerance,
         "respect_limits": respect_limits,
+        "mimic": mimic,
     }
     if design is None:
         return load_text(text, sidecar, **options)

@@ -7,8 +7,8 @@ The rule, in order:
    Gepetto's example-parallel-robots and most URDFs: effector, end_effector, ee, tool,
    platform, foot);
 4. otherwise the body of the deepest joint of the tree (most joints between it and
-   the root) that carries no loop-closure frame, the last such joint in the model's
-   order on ties. The loop frames sit on the bodies where a loop is cut (the halves of
+   the root) that carries a link and no loop-closure frame, the last such joint in the
+   model's order on ties. The loop frames sit on the bodies where a loop is cut (the halves of
    a rod, the pin of a welded pair), which spin freely and are not end effectors.
 """
 
@@ -70,11 +70,14 @@ def choose_platform(mech: Mechanism, platform: str | None = None) -> PlatformCho
                 model.getFrameId(name), name, f"frame named {name!r} (end-effector names)"
             )
     loop_joints = {c.joint_a for c in mech.closures} | {c.joint_b for c in mech.closures}
+    # Joints that carry a body (a link of the URDF), not the massless first revolute of a
+    # universal joint that a sidecar replacement inserted.
+    carries_body = {f.parentJoint for f in model.frames if f.type == pin.FrameType.BODY}
     depth = [0] * model.njoints
     best, best_depth = 0, -1
     for j in range(1, model.njoints):
         depth[j] = depth[model.parents[j]] + 1
-        if j not in loop_joints and depth[j] >= best_depth:
+        if j not in loop_joints and j in carries_body and depth[j] >= best_depth:
             best, best_depth = j, depth[j]
     for fid, frame in enumerate(model.frames):
         if frame.type == pin.FrameType.BODY and frame.parentJoint == best:

@@ -233,12 +233,12 @@ def generic_ranks(mech: Mechanism, platform: str | None = None) -> GenericRanks:
     if choice.frame_id in cache:
         return cache[choice.frame_id]
     rng = np.random.default_rng(20260101)
-    lo, hi, limited = mech.motor_limits
+    lo, hi = mech.motor_bounds
     home = mech.motor_values(mech.q0)
     samples = [mech.q0]
     for _ in range(3):
         step = rng.uniform(-GENERIC_STEP, GENERIC_STEP, home.size) * mech.motor_units
-        motors = np.where(limited, np.clip(home + step, lo, hi), home + step)
+        motors = np.clip(home + step, lo, hi)
         fk = mech.forward_kinematics(
             motors, q0=mech.q0, mode="any", check_singularity=False, raise_on_failure=False
         )

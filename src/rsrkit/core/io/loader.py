@@ -19,6 +19,7 @@ from ...errors import ConvergenceError, ModelFormatError
 from ..loops import Actuation, JointCoupling, make_loop_closures
 from ..mechanism import DEFAULT_TOLERANCE, LIMIT_SLACK, Mechanism, size_of
 from ..solve.closure import ClosureTolerance, HeldJoints, LoopSolver
+from .replace import replace_joints
 from .sidecar import LoopSidecar, read_sidecar
 from .urdf import ONE_DOF_TYPES, check_urdf, decode_urdf, parse_urdf
 
@@ -59,6 +60,7 @@ def load_folder(
     *,
     tolerance: float = DEFAULT_TOLERANCE,
     respect_limits: bool = True,
+    mimic: bool = True,
     factory: Callable[..., Mechanism] = Mechanism,
 ) -> Mechanism:
     """Load ``folder/robot.urdf`` with its loops from ``folder/robot.yaml``.
@@ -68,6 +70,7 @@ def load_folder(
         tolerance: closure tolerance relative to the mechanism's size (CAD-rounded
             models whose loops close only to ~1e-7 of their size need ~1e-6).
         respect_limits: solutions must keep every joint within its URDF limits.
+        mimic: honour URDF ``<mimic>`` tags as couplings (Gepetto's loader ignores them).
         factory: the Mechanism class (or a callable with its keyword arguments).
     """
     text, sidecar, folder = read_folder(folder)
@@ -79,6 +82,7 @@ def load_folder(
         source=folder,
         tolerance=tolerance,
         respect_limits=respect_limits,
+        mimic=mimic,
         factory=factory,
     )
 
@@ -92,6 +96,7 @@ def load_text(
     *,
     tolerance: float = DEFAULT_TOLERANCE,
     respect_limits: bool = True,
+    mimic: bool = True,
     factory: Callable[..., Mechanism] = Mechanism,
     extra: dict[str, Any] | None = None,
 ) -> Mechanism:
@@ -111,11 +116,14 @@ def load_text(
         except (RuntimeError, ValueError, OSError) as exc:
             raise ModelFormatError(f"{where}: cannot load the {kind} geometry: {exc}") from None
     visual, collision = geoms
-
     yaml_where = str(source / SIDECAR_FILE) if source is not None else "<robot.yaml>"
+    model, (visual, collision) = replace_joints(
+        model, (visual, collision), sidecar.joint_names, sidecar.joint_types, yaml_where
+    )
     closures = make_loop_closures(model, sidecar.closed_loop, sidecar.types, yaml_where)
     actuation = _actuation(model, sidecar, yaml_where)
-    couplings = _couplings(model, urdf, where)
+    couplings = _couplings(model, urdf, where) if mimic else ()
+    _check_motors_not_coupled(actuation, couplings, yaml_where)
     q0 = _home(model, closures, couplings, sidecar, yaml_where, tolerance, respect_limits)
     return factory(
         name=name or urdf.robot.name,
@@ -183,44 +191,109 @@ def _couplings(model: pin.Model, urdf, where: str) -> tuple[JointCoupling, ...]:
     return tuple(out)
 
 
+#: Extra starting points tried when the loops do not close from the home/neutral one.
+HOME_RETRIES = 4
+
+
+def _check_motors_not_coupled(actuation: Actuation, couplings, where: str) -> None:
+    followers = {c.follower: c.leader for c in couplings}
+    both = [m for m in actuation.motors if m in followers]
+    if both:
+        pairs = ", ".join(f"{m} (mimics {followers[m]})" for m in both[:6])
+        raise ModelFormatError(
+            f"{where}: name_mot lists joints that the URDF couples to others by <mimic>: "
+            f"{pairs}; a joint cannot be both driven and coupled. Remove them from "
+            "name_mot, or load with mimic=False to ignore the URDF's mimic tags (as "
+            "Gepetto's loader does)"
+        )
+
+
 def _home(model, closures, couplings, sidecar, where, tolerance, respect_limits) -> np.ndarray:
-    """Close the loops from the sidecar's home (or the neutral configuration), every joint
-    free; the result must lie within the joint limits when they are respected."""
-    q = pin.neutral(model)
+    """A closed configuration within the joint limits: the loops closed with every joint
+    free from the sidecar's home (or the neutral configuration), then, if that fails,
+    from the middle of the joint ranges and from a few seeded random configurations."""
+    first = pin.neutral(model)
     if sidecar.home is not None:
         for name, value in sidecar.home.items():
             joint = _joint(model, name, where, "home joint")
-            q[joint.idx_q] = value
+            first[joint.idx_q] = value
     solver = LoopSolver(model, closures, couplings)
-    scale = size_of(model, q)
+    scale = size_of(model, first)
     tol = ClosureTolerance.relative(tolerance, scale)
-    result = solver.solve(q, HeldJoints.none(), tol, max_iter=200)
-    for _ in range(5):  # closed outside the limits: pull the joints back in, close again
-        if not (respect_limits and result.converged and _outside_limits(model, result.q)):
-            break
-        result = solver.solve(_clip_to_limits(model, result.q), HeldJoints.none(), tol, 200)
-    if not result.converged:
+    rng = np.random.default_rng(0)
+    starts = [first, _mid_range(model, first)]
+    starts += [_random_configuration(model, rng) for _ in range(HOME_RETRIES)]
+    best, outside = None, ""
+    for start in starts:
+        result = solver.solve(start, HeldJoints.none(), tol, max_iter=200)
+        if respect_limits and result.converged and not outside:
+            outside = _outside_limits(model, result.q)
+        for attempt in range(6):  # closed outside the limits: pull the joints back in
+            if not (respect_limits and result.converged and _outside_limits(model, result.q)):
+                break
+            clipped, held = _clip_to_limits(model, result.q)
+            if attempt % 2:  # every other round, hold the offenders at their limits first
+                result = solver.solve(clipped, held, tol, 200)
+                clipped = result.q
+            result = solver.solve(clipped, HeldJoints.none(), tol, 200)
+        if result.converged and not (respect_limits and _outside_limits(model, result.q)):
+            return result.q
+        if best is None or result.residual < best.residual:
+            best = result
+    origin = "home" if sidecar.home else "neutral"
+    if outside:
         raise ConvergenceError(
-            f"{where}: the loops do not close from the "
-            f"{'home' if sidecar.home else 'neutral'} configuration: "
-            f"{_worst_loop(solver, result.q, closures)} "
-            f"after {result.iterations} iterations, above the tolerance {tol.length:.3g} m / "
-            f"{tol.angle:.3g} rad (load(..., tolerance=...) relative to the size "
-            f"{scale:.3g} m; CAD-rounded models may need 1e-6)",
-            result.residual,
-            result.iterations,
+            f"{where}: the loops close from the {origin} configuration only outside the joint "
+            f"limits ({outside}); give a home inside them in robot.yaml (rsrkit: home:), or "
+            "load with respect_limits=False",
+            0.0,
+            best.iterations,
         )
-    if respect_limits:
-        bad = _outside_limits(model, result.q)
-        if bad:
-            raise ConvergenceError(
-                f"{where}: the loops close from the {'home' if sidecar.home else 'neutral'} "
-                f"configuration only outside the joint limits ({bad}); give a home inside "
-                "them in robot.yaml (rsrkit: home:), or load with respect_limits=False",
-                0.0,
-                result.iterations,
-            )
-    return result.q
+    raise ConvergenceError(
+        f"{where}: the loops do not close from the {origin} configuration (nor from "
+        f"{len(starts) - 1} other starts): {_worst_loop(solver, best.q, closures)} "
+        f"after {best.iterations} iterations, above the tolerance {tol.length:.3g} m / "
+        f"{tol.angle:.3g} rad (load(..., tolerance=...) relative to the size {scale:.3g} m; "
+        "CAD-rounded models may need 1e-6)",
+        best.residual,
+        best.iterations,
+    )
+
+
+def _mid_range(model: pin.Model, q: np.ndarray) -> np.ndarray:
+    out = q.copy()
+    for j in range(1, model.njoints):
+        joint = model.joints[j]
+        if joint.nq == 1:
+            lo = model.lowerPositionLimit[joint.idx_q]
+            hi = model.upperPositionLimit[joint.idx_q]
+            if lo < hi and np.isfinite(lo) and np.isfinite(hi):
+                out[joint.idx_q] = 0.5 * (lo + hi)
+    return out
+
+
+def _random_configuration(model: pin.Model, rng: np.random.Generator) -> np.ndarray:
+    """Seeded random configuration: one-dof joints within their limits (or +-pi), ball
+    and free-flyer rotations uniform, translations at neutral."""
+    q = pin.neutral(model)
+    for j in range(1, model.njoints):
+        joint = model.joints[j]
+        i, kind = joint.idx_q, joint.shortname()
+        if joint.nq == 1:
+            lo = model.lowerPositionLimit[i]
+            hi = model.upperPositionLimit[i]
+            finite = lo < hi and np.isfinite(lo) and np.isfinite(hi)
+            q[i] = rng.uniform(lo, hi) if finite else rng.uniform(-np.pi, np.pi)
+        elif joint.nq == 2:  # continuous: cos, sin
+            a = rng.uniform(-np.pi, np.pi)
+            q[i : i + 2] = (np.cos(a), np.sin(a))
+        elif "Spherical" in kind and joint.nq == 4:
+            quat = rng.normal(size=4)
+            q[i : i + 4] = quat / np.linalg.norm(quat)
+        elif "FreeFlyer" in kind:
+            quat = rng.normal(size=4)
+            q[i + 3 : i + 7] = quat / np.linalg.norm(quat)
+    return q
 
 
 def _worst_loop(solver: LoopSolver, q: np.ndarray, closures) -> str:
@@ -249,13 +322,20 @@ def _outside_limits(model: pin.Model, q: np.ndarray) -> str:
     return ""
 
 
-def _clip_to_limits(model: pin.Model, q: np.ndarray) -> np.ndarray:
+def _clip_to_limits(model: pin.Model, q: np.ndarray) -> tuple[np.ndarray, HeldJoints]:
+    """q with every one-dof joint clipped into its limits, and those clipped as held."""
     out = q.copy()
+    iq, iv = [], []
     for j in range(1, model.njoints):
         joint = model.joints[j]
         if joint.nq == 1:
             lo = model.lowerPositionLimit[joint.idx_q]
             hi = model.upperPositionLimit[joint.idx_q]
             if lo < hi and np.isfinite(lo) and np.isfinite(hi):
-                out[joint.idx_q] = min(max(q[joint.idx_q], lo), hi)
-    return out
+                value = min(max(q[joint.idx_q], lo), hi)
+                if value != q[joint.idx_q]:
+                    iq.append(joint.idx_q)
+                    iv.append(joint.idx_v)
+                out[joint.idx_q] = value
+    held = HeldJoints(np.array(iq, dtype=int), np.array(iv, dtype=int), out[iq])
+    return out, held

@@ -44,6 +44,8 @@ class LoopSidecar:
         design: rsrkit's design record (``rsrkit.design``), None for other robots.
         home: designed home configuration, joint name -> value [rad or m]; None when
             the file does not give one.
+        joint_names, joint_types: URDF joints to replace and by what (``joint_name`` /
+            ``joint_type``: SPHERICAL, FIXED, UJOINT_AB; see rsrkit.core.io.replace).
     """
 
     closed_loop: tuple[tuple[str, str], ...]
@@ -51,6 +53,8 @@ class LoopSidecar:
     motors: tuple[str, ...]
     design: dict | None = None
     home: dict[str, float] | None = field(default=None)
+    joint_names: tuple[str, ...] = ()
+    joint_types: tuple[str, ...] = ()
 
     def to_yaml(self) -> str:
         """The YAML text, deterministic (same sidecar, same bytes)."""
@@ -59,6 +63,9 @@ class LoopSidecar:
             "type: " + _flow(list(self.types)),
             "name_mot: " + _flow(list(self.motors)),
         ]
+        if self.joint_names:
+            lines.append("joint_name: " + _flow(list(self.joint_names)))
+            lines.append("joint_type: " + _flow(list(self.joint_types)))
         text = "\n".join(lines) + "\n"
         extra = {}
         if self.design is not None:
@@ -158,7 +165,25 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
                         f"{source}: rsrkit.home[{name!r}] = {value!r} is not a finite number"
                     )
                 home[str(name)] = float(value)
-    return LoopSidecar(tuple(loops), tuple(types), tuple(motors_raw), design, home)
+    names, kinds = _replacements(content, source)
+    return LoopSidecar(tuple(loops), tuple(types), tuple(motors_raw), design, home, names, kinds)
+
+
+def _replacements(content: dict, source: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """``joint_name`` / ``joint_type``: two lists of strings of the same length."""
+    names = content.get("joint_name") or []
+    kinds = content.get("joint_type") or []
+    for key, value in (("joint_name", names), ("joint_type", kinds)):
+        if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
+            raise ModelFormatError(f"{source}: {key} must be a list of names")
+    if len(names) != len(kinds):
+        raise ModelFormatError(
+            f"{source}: {len(names)} joint_name entries but {len(kinds)} joint_type entries; "
+            "give one type per replaced joint"
+        )
+    if len(set(names)) != len(names):
+        raise ModelFormatError(f"{source}: joint_name lists a joint twice")
+    return tuple(names), tuple(kinds)
 
 
 def read_sidecar(path: str | Path) -> LoopSidecar:

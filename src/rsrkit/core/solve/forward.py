@@ -25,7 +25,7 @@ import numpy as np
 import pinocchio as pin
 
 from ...errors import AssemblyModeError, ConvergenceError, ParameterError, SingularityError
-from .closure import ClosureResult, ClosureTolerance, HeldJoints
+from .closure import ClosureResult, ClosureTolerance
 from .conditioning import analyse_passive
 
 if TYPE_CHECKING:
@@ -54,6 +54,11 @@ CONTINUATION_STEP = 0.2
 MAX_HALVINGS = 12
 #: Closure tolerance (relative) of intermediate continuation steps.
 PATH_TOLERANCE = 1e-9
+#: Largest correction a solve may make to its prediction [rad, or mechanism sizes for
+#: translations]: a corrector that moves further has jumped to some other branch of the
+#: closure, so the answer is found by continuation instead (a guard for robots without
+#: a mode classifier, where the answer could otherwise silently change assembly mode).
+JUMP_LIMIT = 0.5
 
 
 @dataclass(frozen=True)
@@ -162,14 +167,14 @@ def forward_kinematics(
         start = mech.check_configuration(q0, "q0")
         judged_start = _analyse(mech, start)
         start_tangent, start_sign = judged_start.tangent, judged_start.sign
-    step = target - start[mech.motor_q]
+    step = target - mech.motor_values(start)
     predicted = start_tangent @ step
     guess = pin.integrate(mech.model, start, predicted + _curvature(previous, step))
     prediction = mech.predict(target) if q0 is None and predict else None
     if prediction is not None:
         guess = prediction
     first = _correct(mech, guess, target, tolerance, max_iter)
-    judged = _judge(mech, first, requested, start_sign, check_singularity)
+    judged = _judge(mech, first, requested, start_sign, check_singularity, guess)
     iterations = judged.result.iterations
     failures = [judged]
     if not judged.ok:
@@ -231,10 +236,11 @@ def _requested_mode(mech: Mechanism, mode: str | None) -> str | None:
 
 
 def _correct(mech: Mechanism, guess, target, tol: ClosureTolerance, max_iter: int):
-    held = HeldJoints(mech.motor_q, mech.motor_v, target)
-    return mech.solver.solve_reduced(
+    held = mech.held(target)
+    result = mech.solver.solve_reduced(
         guess, held, mech.passive.passive_v, mech.step_solver, tol, max_iter
     )
+    return replace(result, q=mech.wrap(result.q))
 
 
 def _analyse(mech: Mechanism, q: np.ndarray, jacobian: np.ndarray | None = None):
@@ -254,8 +260,10 @@ def _judge(
     requested: str | None,
     start_sign: int,
     check_singularity: bool,
+    guess: np.ndarray | None = None,
 ) -> _Judged:
-    """Checks of one corrector result, in the order a user cares about."""
+    """Checks of one corrector result, in the order a user cares about (``guess``: the
+    prediction it started from, for the jump guard)."""
     q = result.q
     base = _analyse(mech, q, result.jacobian)
     mode = mech.assembly_mode(q)
@@ -270,9 +278,18 @@ def _judge(
         problem, detail = "limits", mech.limit_violation(q)
     elif requested is None and start_sign and base.sign and base.sign != start_sign:
         problem, detail = "branch", "crossed a singularity (the passive block changed orientation)"
+    elif requested is None and guess is not None and _jump(mech, guess, q) > JUMP_LIMIT:
+        problem = "branch"
+        detail = f"the solve moved {_jump(mech, guess, q):.3g} away from its prediction"
     elif check_singularity and base.rcond < SINGULAR_RCOND:
         problem, detail = "singular", f"reciprocal condition {base.rcond:.2e}"
     return _Judged(result, mode, within, base.rcond, base.tangent, base.sign, problem, detail)
+
+
+def _jump(mech: Mechanism, guess: np.ndarray, q: np.ndarray) -> float:
+    """Largest coordinate of the correction from ``guess`` to ``q`` [rad, sizes]."""
+    step = mech.wrap_velocity(pin.difference(mech.model, guess, q))
+    return float(np.max(np.abs(step) / mech.velocity_units))
 
 
 def _start_acceptable(mech: Mechanism, q: np.ndarray, requested: str | None) -> bool:
@@ -295,7 +312,7 @@ def _continuation(
     along the closed-loop tangent, correct it, and halve a step that fails, changes
     mode, leaves the limits or comes near a singularity. Only a result at ``target``
     itself is ever returned as acceptable."""
-    held0 = origin[mech.motor_q]
+    held0 = mech.motor_values(origin)
     path_tol = ClosureTolerance.relative(PATH_TOLERANCE, tol.scale)
     current = _judge(mech, _correct(mech, origin, held0, path_tol, max_iter), requested, sign, True)
     spent = current.result.iterations
@@ -309,11 +326,11 @@ def _continuation(
         last = s_next >= 1.0
         goal = held0 + (target - held0) * s_next
         q = current.result.q
-        guess = pin.integrate(mech.model, q, current.tangent @ (goal - q[mech.motor_q]))
+        guess = pin.integrate(mech.model, q, current.tangent @ (goal - mech.motor_values(q)))
         result = _correct(mech, guess, goal, tol if last else path_tol, max_iter)
         spent += result.iterations
         # Intermediate steps must stay regular even when the caller does not check.
-        judged = _judge(mech, result, requested, sign, check_singularity or not last)
+        judged = _judge(mech, result, requested, sign, check_singularity or not last, guess)
         if not judged.ok:
             halvings += 1
             if halvings > MAX_HALVINGS:
@@ -357,7 +374,7 @@ def _recheck(mech, judged: _Judged, target, tol: ClosureTolerance, requested) ->
     problems = []
     if not mech.solver.is_closed(e, c, tol):
         problems.append(f"loops not closed (residual {mech.solver.worst(e, c):.3g})")
-    off = np.abs(q[mech.motor_q] - target)
+    off = np.abs(_wrap(mech, mech.motor_values(q) - target))
     if off.size and float(off.max()) > 1e-10 * float(np.max(mech.motor_units)):
         problems.append(f"motors off the request by {float(off.max()):.3g}")
     mode = mech.assembly_mode(q)
@@ -467,6 +484,14 @@ def _curvature(previous: ForwardSolution | None, step: np.ndarray) -> np.ndarray
         return 0.0
     ratio = n_step / n_last
     return previous.last_correction * (ratio * ratio) if ratio < 2.0 else 0.0
+
+
+def _wrap(mech: Mechanism, difference: np.ndarray) -> np.ndarray:
+    """Motor differences, continuous motors' wrapped into (-pi, pi]."""
+    out = np.array(difference, dtype=float)
+    continuous = mech.continuous_motors
+    out[continuous] = np.angle(np.exp(1j * out[continuous]))
+    return out
 
 
 def _fmt(values: np.ndarray) -> str:

@@ -229,9 +229,7 @@ def _merit(e: np.ndarray) -> float:
 
 
 def _newton(mech, start: ForwardSolution, goal, tol: float, max_iter: int, mode) -> _Attempt:
-    lo, hi, limited = mech.motor_limits
-    lo = np.where(limited, lo, -np.inf)
-    hi = np.where(limited, hi, np.inf)
+    lo, hi = mech.motor_bounds
     fk = start
     e, A, p_err, r_err = _task(mech, fk.q, goal)
     merit = _merit(e)
