@@ -1,7 +1,7 @@
 """Headless Chromium through Playwright, and what the browser tests measure on a page.
 
 Debian's ``chromium`` renders WebGL through SwiftShader with the flags below
-(DESIGN.md section 5); Playwright's own browser download does not work here, so the
+(docs/pinocchio_notes.md); Playwright's own browser download does not work here, so the
 tests drive ``/usr/bin/chromium``. Without Chromium or Playwright the browser tests
 skip and say which one is missing.
 """

@@ -1,8 +1,8 @@
 """Closed-form geometry of one 3-RSR layer in the designed (mirror) mode, for the tests.
 
 Independent of rsrkit (no rsrkit code), the URDF, the Jacobians and the solvers: knees
-from the paper's eq. 9 (corrected, ERRATA.md), the knee plane, and the platform as the
-mirror image of the base in that plane (DESIGN.md section 1): O1 = 2 d n,
+from the paper's eq. 9 (corrected, docs/errata.md), the knee plane, and the platform as the
+mirror image of the base in that plane (docs/mechanisms.md): O1 = 2 d n,
 Rot = (I - 2 n n^T) diag(1, 1, -1).
 """
 

@@ -129,7 +129,7 @@ def test_paper_parameters_and_eq27_eq37():
 
 
 def test_level_home_pose():
-    """All inputs equal: platform level at height 2 l sin(beta) (DESIGN.md sec. 1)."""
+    """All inputs equal: platform level at height 2 l sin(beta) (docs/mechanisms.md)."""
     pose = cf.layer_pose([PAPER.home_input] * 3, PAPER)
     np.testing.assert_allclose(
         pose.position[0], [0, 0, 2 * PAPER.link_length * math.sin(PAPER.home_input)], atol=1e-16
@@ -332,7 +332,7 @@ def test_inverse_of_forward_is_identity(preset, branch, layers):
         (PAPER, 2, (0.095, 0.115), math.radians(40.0), "inward"),  # the paper's trajectory
         (PAPER, 3, (0.15, 0.17), 0.6, "inward"),
         (EQ9, 1, (0.14, 0.15), 0.12, "inward"),
-        (EQ9, 2, (0.095, 0.115), math.radians(40.0), "outward"),  # DESIGN.md sec. 1
+        (EQ9, 2, (0.095, 0.115), math.radians(40.0), "outward"),  # docs/mechanisms.md
     ],
 )
 def test_forward_of_inverse_reaches_the_target(params, layers, heights, tilt, branch):

@@ -139,7 +139,7 @@ def test_single_and_coupled_double_turn_about_the_knee_planes_trace_on_the_base(
             k = mg.knee_plane(p.base_radius, p.link_length, layers[0])
             axis, point, angle = _mirror_screw(k, multiple)
             f = finite_screw(mech.platform_poses(q)[-1])
-            np.testing.assert_allclose(f.axis, axis, atol=1e-10)  # z x n: DESIGN.md sec. 1
+            np.testing.assert_allclose(f.axis, axis, atol=1e-10)  # z x n: docs/mechanisms.md
             np.testing.assert_allclose(f.point, point, atol=1e-10)
             assert f.angle == pytest.approx(angle, abs=1e-10)
             assert abs(f.translation) < 1e-11

@@ -114,7 +114,7 @@ def test_tilt_and_azimuth_invert_the_papers_rotation():
 
 
 def test_pose_series_of_the_double_layer_doubles_the_tilt(double):
-    # T_top = T_mid T_mid in the designed mode (DESIGN.md section 1): the top platform
+    # T_top = T_mid T_mid in the designed mode (docs/mechanisms.md): the top platform
     # tilts twice as much as the intermediate one, toward the same azimuth.
     series = platform_pose_series(double, sweep_inputs(double, frames=FRAMES))
     mid, top = series

@@ -81,7 +81,7 @@ def test_passive_singular_values_match_finite_differences(name, request):
 
 def test_sigma_min_vanishes_linearly_at_the_knee_crossing():
     # l > R: the knees meet on the axis at beta* = acos(R / l), a singularity
-    # (DESIGN.md section 1); sigma_min must go to zero proportionally to beta - beta*.
+    # (docs/mechanisms.md); sigma_min must go to zero proportionally to beta - beta*.
     mech = rsrkit.build(rsrkit.PAPER_EQ9)
     p = mech.design.layer
     crossing = math.acos(p.base_radius / p.link_length)

@@ -1,6 +1,6 @@
 """Workarounds for meshcat 0.3.2: the one module that knows where it is broken.
 
-What is broken, and what we do instead (DESIGN.md section 5):
+What is broken, and what we do instead (docs/pinocchio_notes.md, "meshcat 0.3.2"):
 
 - ``Visualizer.close()`` calls ``ViewerWindow.close()``, which does not exist. The
   zmq server is a subprocess started in its own session (so Ctrl-C in a terminal does

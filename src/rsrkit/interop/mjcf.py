@@ -1,6 +1,6 @@
 """MuJoCo (MJCF) export of a 3-RSR stack, from the same parameters as the URDF.
 
-The body tree is the URDF's (DESIGN.md section 2), written with
+The body tree is the URDF's (docs/mechanisms.md, "How the mechanism becomes a URDF"), written with
 :mod:`xml.etree.ElementTree` from :mod:`rsrkit.layout` (anchor frames, home pose, names)
 and :mod:`rsrkit.bodies` (primitives and inertias), so the two files describe the same
 bodies, masses and joints:

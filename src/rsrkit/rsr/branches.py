@@ -25,7 +25,7 @@ at z = 0 (the intermediate pivot), +a and -a, and two spherical joints at (b, 0,
 its rank is 6: the chain alone would impose no constraint on the top platform. It does
 NOT follow that the top platform has 6 DOF, nor that it has 3: the three chains are not
 independent, they share the intermediate platform, so the analysis must be done per
-layer (rank 5 per RSR branch, one constraint force each), see ERRATA.md. In rsrkit's
+layer (rank 5 per RSR branch, one constraint force each), see docs/errata.md. In rsrkit's
 double layer the two knees of a branch are both on the inner side, at (b, 0, +c) and
 (b, 0, -c) in that frame (mirror images in the branch xy-plane, not centrally
 symmetric as eq. 8 has them); the chain's rank is 6 either way.

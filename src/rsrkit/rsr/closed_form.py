@@ -15,12 +15,12 @@ Symbols follow the paper (section IV, eqs. 9-17 single layer, 18-40 double layer
   between n and z.
 
 In the designed (mirror) assembly mode the platform is the mirror image of the base in
-the knee plane (DESIGN.md section 1): O1 = 2 d n (eq. 37), Rot = (I - 2 n n^T)
+the knee plane (docs/mechanisms.md): O1 = 2 d n (eq. 37), Rot = (I - 2 n n^T)
 diag(1, 1, -1) (eq. 27 fixed), and the passive joint of leg i is at -beta_i. That mode
 exists for every input, because mirroring a lower link gives an upper link of the same
 length whose axis Rot t_i is still perpendicular to it.
 
-Errata fixed here (``/work/shared/paper/ERRATA.md``, cited by equation):
+Errata fixed here (``docs/errata.md``, cited by equation):
 
 - "Eq. 11 / 20 / 30": C3's y is -(sqrt 3 / 2)(R - l cos beta_3), not
   +(sqrt 3 / 2)(R - l cos beta_2).

@@ -1,7 +1,7 @@
 """Generate the URDF and loop sidecar of a 3-RSR stack from its parameters.
 
 Built on yourdfpy's dataclasses (no xacro, no XML templates). The URDF is a tree
-(DESIGN.md section 2): each layer's platform floats on the link below it, every leg is
+(docs/mechanisms.md): each layer's platform floats on the link below it, every leg is
 cut at its knee, and the knee frames ``closedloop<k>_A`` (lower link) and
 ``closedloop<k>_B`` (upper link) are closed by a 3-D point constraint listed in the
 sidecar. In a coupled stack, each upper layer's input revolute mimics the output

@@ -1,6 +1,6 @@
 """Where things are in a 3-RSR stack: leg azimuths, anchor frames and names.
 
-Conventions (DESIGN.md section 1): world frame O at the base centre, z up, x toward
+Conventions (docs/mechanisms.md): world frame O at the base centre, z up, x toward
 A1. Leg i = 1, 2, 3 sits at azimuth a_i = 0, 120, 240 deg with radial unit u_i and
 tangent t_i = z x u_i. The revolute of a leg at radius R has its frame at R u_i,
 rotated by a_i about z, so the joint axis is the frame's y axis (t_i).

@@ -5,7 +5,7 @@ The paper prints (section V, heights in mm, tilts in degrees, t in s)::
     p(t)     = -0.8 t^2 + 8 t + 95                   0 <= t <= 5;   "0"  5 < t <= 15
     theta(t) = 0  0 <= t <= 5;   -0.32 t^3 + 7.4 t^2 - 48 t + 100   5 < t <= 10;   "0"  10 < t <= 15
 
-and eq. 43 repeats eq. 42. The reading used here (``ERRATA.md``, "Eqs. 41-43"):
+and eq. 43 repeats eq. 42. The reading used here (``docs/errata.md``, "Eqs. 41-43"):
 
 - p is the height of the top platform centre above the base centre. It rises from 95
   to 115 mm over 0..5 s and arrives with zero slope; the printed "0 for 5 < t <= 15"
