@@ -78,7 +78,7 @@ class FiniteScrew:
         axis: unit direction s of the screw axis (for a pure translation: of t).
         point: r, the axis point closest to the frame origin [m]; for a pure translation
             the origin (any point would do).
-        angle: theta in [0, pi] [rad].
+        angle: theta, between 0 and pi [rad].
         translation: t along s [m].
     """
 

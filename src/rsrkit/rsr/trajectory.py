@@ -342,7 +342,7 @@ def sample(reading: TrajectoryReading, times, side: Literal["left", "right"] = "
 
     Args:
         reading: the reading.
-        times: scalar or (n,) times in [0, reading.duration] [s].
+        times: scalar or (n,) times from 0 to ``reading.duration`` [s].
         side: at a breakpoint, the piece on its ``left`` (the paper's intervals,
             0 <= t <= 5, 5 < t <= 10, ...) or on its ``right``.
     """

@@ -380,7 +380,7 @@ class GridScan:
     Attributes:
         motors: the two motor positions (indices into ``actuation.motors``) varied.
         axes: the two value arrays [rad or m].
-        points: grid points, row-major (``points[i][j]`` at axes[0][i], axes[1][j]).
+        points: grid points, row-major (``points[i][j]`` at ``axes[0][i]``, ``axes[1][j]``).
     """
 
     motors: tuple[int, int]

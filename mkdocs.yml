@@ -1,0 +1,49 @@
+site_name: rsrkit
+site_description: Closed-loop mechanisms on Pinocchio, with the paper's 3-RSR stacks as flagship
+repo_url: https://example.invalid/rsrkit
+docs_dir: docs
+site_dir: site
+strict: true
+theme:
+  name: material
+  features:
+    - navigation.sections
+    - content.code.copy
+nav:
+  - Home: index.md
+  - Guide:
+      - Architecture: architecture.md
+      - The 3-RSR mechanisms: mechanisms.md
+      - Closing the loops (FK, IK): solvers.md
+      - The extended-URDF sidecar: extended_urdf.md
+      - Robot corpus: robot_corpus.md
+      - Comparison with other tools: comparison.md
+      - Paper errata: errata.md
+      - Library notes: pinocchio_notes.md
+  - API reference:
+      - rsrkit: api/index.md
+      - Core: api/core.md
+      - 3-RSR family: api/rsr.md
+      - Viewing and interop: api/viz.md
+plugins:
+  - search
+  - mkdocstrings:
+      handlers:
+        python:
+          paths: [src]
+          options:
+            docstring_style: google
+            # Parameters documented together ("rx, ry: ...") and untyped Args entries
+            # are kept as written; broken references still fail the strict build.
+            docstring_options:
+              warn_unknown_params: false
+              warn_missing_types: false
+            show_source: false
+            show_root_heading: true
+            members_order: source
+            filters: ["!^_"]
+markdown_extensions:
+  - admonition
+  - tables
+  - toc:
+      permalink: true
