@@ -1,0 +1,107 @@
+"""The reliability sweeps of tests/test_reliability.py at full size: thousands of seeded
+inputs per mechanism against the independent references, with a table of outcomes.
+
+    python benchmarks/reliability.py [--samples N] [--corpus-samples M]
+
+Every answer rsrkit returns is compared with tests/rsr_reference.py (3-RSR stacks) or
+tests/reference/ (the public corpus); "wrong" must be 0 everywhere, "refused regular" is
+the share of regular, reachable inputs that rsrkit refused.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+import rsrkit  # noqa: E402
+from tests import rsr_reference as rr  # noqa: E402
+from tests.reference import load_reference, loop_residual, motor_values  # noqa: E402
+from tests.test_reliability import CORPUS, CORPUS_OPTIONS, CORPUS_REFUSED  # noqa: E402
+
+
+def stacks(samples: int) -> None:
+    print(f"3-RSR stacks, {samples} inputs per sweep (seeded)")
+    print(
+        f"{'mechanism':18s} {'sweep':8s} {'cases':>6s} {'right':>6s} {'wrong':>6s} "
+        f"{'refused regular':>16s} {'refused near-singular':>22s} {'s':>6s}"
+    )
+    for label, params, layers, coupled in rr.mechanism_cases():
+        mech = rsrkit.build(params, layers=layers, coupled=coupled)
+        sweeps = {
+            "cold": lambda m=mech: rr.sweep_fk(m, params, layers, coupled, samples, seed=11),
+            "numeric": lambda m=mech: rr.sweep_fk(
+                m, params, layers, coupled, samples, seed=12, predict=False
+            ),
+            "warm": lambda m=mech: rr.sweep_fk(
+                m, params, layers, coupled, samples, seed=13, warm_jump=0.5
+            ),
+        }
+        if coupled:
+            sweeps["ik"] = lambda m=mech: rr.sweep_ik(m, params, layers, samples, seed=14)
+        for kind, run in sweeps.items():
+            tick = time.perf_counter()
+            t = run()
+            c = t.counts
+            print(
+                f"{label:18s} {kind:8s} {t.total:6d} {c['right_regular'] + c['right_near']:6d} "
+                f"{c['wrong']:6d} {c['refused_regular']:8d} ({100 * t.refusal_rate():5.2f} %) "
+                f"{c['refused_near']:22d} {time.perf_counter() - tick:6.1f}"
+            )
+            for case in t.wrong[:3]:
+                print("   WRONG", case)
+
+
+def corpus(samples: int) -> None:
+    print(f"\nPublic corpus, {samples} random motor offsets within +-0.05 of home")
+    rng = np.random.default_rng(2026)
+    total = answered = 0
+    for folder in sorted(p for p in CORPUS.iterdir() if (p / "robot.yaml").is_file()):
+        if folder.name in CORPUS_REFUSED:
+            print(f"{folder.name:22s} refused at load, as documented")
+            continue
+        mech = rsrkit.load(folder, **CORPUS_OPTIONS.get(folder.name, {}))
+        ref = load_reference(folder)
+        home = mech.motor_values(mech.q0)
+        lo, hi = mech.motor_bounds
+        ok = wrong = refused = 0
+        tick = time.perf_counter()
+        for _ in range(samples):
+            motors = np.clip(home + rng.uniform(-0.05, 0.05, home.size) * mech.motor_units, lo, hi)
+            try:
+                sol = mech.forward_kinematics(motors)
+            except rsrkit.RsrkitError:
+                refused += 1
+                continue
+            gap = np.abs(loop_residual(ref, sol.q)).max()
+            off = np.abs(motor_values(ref, sol.q) - motors).max()
+            if gap > 1e-8 * mech.scale * max(1.0, mech.tolerance / 1e-11) or off > 1e-10:
+                wrong += 1
+            else:
+                ok += 1
+        total += samples
+        answered += ok
+        print(
+            f"{folder.name:22s} right {ok:5d} wrong {wrong} refused {refused:4d} "
+            f"({time.perf_counter() - tick:.1f} s)"
+        )
+    print(f"corpus: {answered} of {total} answered ({100 * answered / max(total, 1):.1f} %)")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--samples", type=int, default=2000)
+    parser.add_argument("--corpus-samples", type=int, default=200)
+    args = parser.parse_args()
+    stacks(args.samples)
+    corpus(args.corpus_samples)
+
+
+if __name__ == "__main__":
+    main()
