@@ -34,20 +34,17 @@ def stacks(samples: int) -> None:
     )
     for label, params, layers, coupled in rr.mechanism_cases():
         mech = rsrkit.build(params, layers=layers, coupled=coupled)
+        args = (mech, params, layers, coupled, samples)
         sweeps = {
-            "cold": lambda m=mech: rr.sweep_fk(m, params, layers, coupled, samples, seed=11),
-            "numeric": lambda m=mech: rr.sweep_fk(
-                m, params, layers, coupled, samples, seed=12, predict=False
-            ),
-            "warm": lambda m=mech: rr.sweep_fk(
-                m, params, layers, coupled, samples, seed=13, warm_jump=0.5
-            ),
+            "cold": (rr.sweep_fk, args, {"seed": 11}),
+            "numeric": (rr.sweep_fk, args, {"seed": 12, "predict": False}),
+            "warm": (rr.sweep_fk, args, {"seed": 13, "warm_jump": 0.5}),
         }
         if coupled:
-            sweeps["ik"] = lambda m=mech: rr.sweep_ik(m, params, layers, samples, seed=14)
-        for kind, run in sweeps.items():
+            sweeps["ik"] = (rr.sweep_ik, (mech, params, layers, samples), {"seed": 14})
+        for kind, (run, positional, keywords) in sweeps.items():
             tick = time.perf_counter()
-            t = run()
+            t = run(*positional, **keywords)
             c = t.counts
             print(
                 f"{label:18s} {kind:8s} {t.total:6d} {c['right_regular'] + c['right_near']:6d} "
