@@ -1,11 +1,15 @@
 """``rsrkit view`` serves the viewer on its URL and stops cleanly on Ctrl-C or SIGTERM,
-leaving no meshcat server behind."""
+leaving no meshcat server behind; the server listens on 127.0.0.1 only and dies with its
+parent however the parent dies (SIGHUP, kill -9)."""
 
 from __future__ import annotations
 
+import contextlib
+import os
 import re
 import selectors
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -87,7 +91,8 @@ def _start_view(*args: str) -> tuple[subprocess.Popen, str]:
 
 
 @pytest.mark.parametrize(
-    ("signum", "exit_code"), [(signal.SIGINT, 130), (signal.SIGTERM, 128 + signal.SIGTERM)]
+    ("signum", "exit_code"),
+    [(signal.SIGINT, 130), (signal.SIGTERM, 128 + signal.SIGTERM)],
 )
 def test_view_answers_on_its_url_and_stops_without_leaving_a_server(signum, exit_code):
     proc, url = _start_view("--mechanism", "single", "--animate")
@@ -153,3 +158,71 @@ def test_stop_server_kills_a_server_deaf_to_sigterm(monkeypatch):
     monkeypatch.setattr(vis.window.server_proc, "terminate", lambda: None)
     meshcat_compat.stop_server(vis, timeout=0.5)
     assert not _alive(pid)
+
+
+def _listening(pid: int) -> list[tuple[str, int]]:
+    """(address, port) of the TCP sockets ``pid`` listens on, read from /proc/net/tcp{,6}."""
+    inodes = set()
+    for fd in Path(f"/proc/{pid}/fd").iterdir():
+        with contextlib.suppress(OSError):
+            target = os.readlink(fd)
+            if target.startswith("socket:["):
+                inodes.add(target[8:-1])
+    out = []
+    for table, size in (("tcp", 4), ("tcp6", 16)):
+        for line in Path(f"/proc/net/{table}").read_text().splitlines()[1:]:
+            fields = line.split()
+            local, state, inode = fields[1], fields[3], fields[9]
+            if state != "0A" or inode not in inodes:  # 0A: LISTEN
+                continue
+            address, port = local.split(":")
+            raw = bytes.fromhex(address)
+            # /proc prints each 32-bit word in host (little-endian) order.
+            words = b"".join(raw[i : i + 4][::-1] for i in range(0, size, 4))
+            family = socket.AF_INET if size == 4 else socket.AF_INET6
+            out.append((socket.inet_ntop(family, words), int(port, 16)))
+    return out
+
+
+def test_server_listens_on_loopback_only():
+    vis = meshcat_compat.start_visualizer()
+    try:
+        pid = meshcat_compat.server_pid(vis)
+        sockets = _listening(pid)
+        web_port = int(vis.url().rsplit(":", 1)[1].split("/")[0])
+        zmq_port = int(vis.window.zmq_url.rsplit(":", 1)[1])
+        assert {port for _, port in sockets} == {web_port, zmq_port}
+        assert {address for address, _ in sockets} == {"127.0.0.1"}, sockets
+    finally:
+        meshcat_compat.stop_server(vis)
+
+
+_PARENT = (
+    "from rsrkit._compat import meshcat as mc; vis = mc.start_visualizer(); "
+    "print(mc.server_pid(vis), vis.url(), flush=True); import time; time.sleep(120)"
+)
+
+
+@pytest.mark.parametrize("signum", [signal.SIGHUP, signal.SIGKILL], ids=["SIGHUP", "SIGKILL"])
+def test_server_dies_with_its_parent(signum):
+    parent = subprocess.Popen(
+        [sys.executable, "-c", _PARENT], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+    try:
+        line = parent.stdout.readline().split()
+        assert line, parent.stderr.read()
+        server, url = int(line[0]), line[1]
+        assert _alive(server) and _get(url)[0] == 200
+        parent.send_signal(signum)  # neither signal lets the parent run any cleanup
+        parent.wait(timeout=20)
+    finally:
+        if parent.poll() is None:
+            parent.kill()
+            parent.wait()
+        parent.stdout.close()
+        parent.stderr.close()
+    deadline = time.monotonic() + 10.0
+    while _alive(server) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not _alive(server)
+    assert _refused(url)

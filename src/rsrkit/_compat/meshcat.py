@@ -2,6 +2,12 @@
 
 What is broken, and what we do instead (DESIGN.md section 5):
 
+- meshcat's server listens on every interface (its bridge calls tornado's
+  ``app.listen(port)`` without an address) although its URL says 127.0.0.1, and it
+  outlives a parent killed by SIGHUP, SIGKILL or an unhandled SIGTERM.
+  :func:`start_visualizer` starts the server itself, through
+  :mod:`rsrkit._compat.meshcat_server` (meshcat's bridge bound to one address, exiting
+  with its parent), and hands its URL to a ``meshcat.Visualizer``.
 - ``Visualizer.close()`` calls ``ViewerWindow.close()``, which does not exist. The
   zmq server is a subprocess started in its own session (so Ctrl-C in a terminal does
   not reach it), and meshcat only kills it from an ``atexit`` hook, which does not run
@@ -23,19 +29,27 @@ from __future__ import annotations
 import contextlib
 import io
 import math
+import os
+import re
 import subprocess
+import sys
 import threading
+from pathlib import Path
 
 import meshcat
+import meshcat.visualizer
 import numpy as np
 import pinocchio as pin
 
 __all__ = [
     "CAMERA_FOV_DEG",
     "CAMERA_NODE",
+    "DEFAULT_HOST",
+    "SERVER_START_TIMEOUT",
     "pinocchio_visualizer",
     "server_pid",
     "set_camera",
+    "set_legend",
     "start_visualizer",
     "stop_server",
 ]
@@ -47,14 +61,82 @@ CAMERA_NODE = "/Cameras/default/rotated/<object>"
 CAMERA_FOV_DEG = 75.0
 
 
-def start_visualizer() -> meshcat.Visualizer:
-    """A meshcat Visualizer on a fresh local zmq server subprocess (quiet on stdout)."""
-    with contextlib.redirect_stdout(io.StringIO()):
-        vis = meshcat.Visualizer()
-    proc = vis.window.server_proc
+#: Address the servers listen on unless told otherwise.
+DEFAULT_HOST = "127.0.0.1"
+#: How long the server may take to print its URLs [s].
+SERVER_START_TIMEOUT = 60.0
+_SERVER_SCRIPT = Path(__file__).with_name("meshcat_server.py")
+# Run the script by path from -c: as ``-m rsrkit._compat.meshcat_server`` it would import
+# rsrkit (and Pinocchio) first; as ``python FILE`` its folder, which holds this module
+# (named meshcat), would shadow the meshcat package.
+_RUN_SCRIPT = "import runpy, sys; runpy.run_path(sys.argv.pop(1), run_name='__main__')"
+
+
+def start_visualizer(host: str = DEFAULT_HOST) -> meshcat.Visualizer:
+    """A meshcat Visualizer on a fresh server subprocess listening on ``host`` only.
+
+    The server exits with this process (whatever kills it); its stdout and stderr are
+    drained so that it never blocks on a full pipe.
+    """
+    proc = _start_server(host)
+    try:
+        zmq_url, web_url = _read_urls(proc)
+        with contextlib.redirect_stdout(io.StringIO()):  # ViewerWindow prints the URL
+            window = meshcat.visualizer.ViewerWindow(
+                zmq_url=zmq_url, start_server=False, server_args=[]
+            )
+    except BaseException:
+        proc.kill()
+        proc.wait()
+        raise
+    window.server_proc = proc
+    window.web_url = web_url
     for stream in (proc.stdout, proc.stderr):
         threading.Thread(target=_drain, args=(stream,), daemon=True).start()
-    return vis
+    return meshcat.Visualizer(window=window)
+
+
+def _start_server(host: str) -> subprocess.Popen:
+    args = [sys.executable, "-u", "-c", _RUN_SCRIPT, str(_SERVER_SCRIPT)]
+    args += ["--host", host, "--parent", str(os.getpid())]
+    if threading.current_thread() is threading.main_thread():
+        args.append("--pdeathsig")
+    # Its own session: Ctrl-C in a terminal reaches this process, which stops the server.
+    return subprocess.Popen(
+        args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True
+    )
+
+
+def _read_urls(proc: subprocess.Popen) -> tuple[str, str]:
+    """The server's two start-up lines: zmq_url=..., web_url=..."""
+    found: dict[str, str] = {}
+    reader = threading.Thread(target=_read_start_lines, args=(proc.stdout, found), daemon=True)
+    reader.start()
+    reader.join(SERVER_START_TIMEOUT)
+    if "web_url" not in found:
+        proc.kill()
+        _, err = proc.communicate(timeout=10)
+        raise RuntimeError(
+            "the meshcat server did not start: "
+            + (err.decode("utf-8", "replace").strip() or "no output")
+        )
+    return found["zmq_url"], found["web_url"]
+
+
+def _read_start_lines(stream, found: dict[str, str]) -> None:
+    for raw in iter(stream.readline, b""):
+        match = re.match(r"^(zmq_url|web_url)=(.*)$", raw.decode("utf-8", "replace").strip())
+        if match:
+            found[match.group(1)] = match.group(2)
+            if len(found) == 2:
+                return
+
+
+def set_legend(vis: meshcat.Visualizer, legend_html: str) -> None:
+    """Show the HTML fragment ``legend_html`` in the server's page and static page."""
+    socket = vis.window.zmq_socket
+    socket.send_multipart([b"legend", legend_html.encode("utf-8")])
+    socket.recv()
 
 
 def _drain(stream) -> None:
@@ -104,12 +186,12 @@ def set_camera(vis: meshcat.Visualizer, eye: np.ndarray, target: np.ndarray) -> 
     )
 
 
-def pinocchio_visualizer(model: pin.Model, collision_model, visual_model):
+def pinocchio_visualizer(model: pin.Model, collision_model, visual_model, host: str = DEFAULT_HOST):
     """Pinocchio's ``MeshcatVisualizer`` of a model, on a viewer of :func:`start_visualizer`,
     with the visual model loaded. Stop its server with ``stop_server(viz.viewer)``."""
     from pinocchio.visualize import MeshcatVisualizer
 
-    vis = start_visualizer()
+    vis = start_visualizer(host)
     try:
         viz = MeshcatVisualizer(model, collision_model, visual_model)
         viz.initViewer(viewer=vis)

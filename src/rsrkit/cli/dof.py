@@ -8,9 +8,8 @@ import json
 from ..core.analysis.mobility import mobility
 from ..errors import ParameterError
 from ..reports import dof_report
-from ..rsr.registry import load
 from ..rsr.stack import Stack
-from .options import add_mechanism_arguments, angles, mechanism
+from .options import add_mechanism_arguments, angles, mechanism_or_model
 
 NAME = "dof"
 HELP = (
@@ -47,21 +46,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print the report as JSON")
 
 
-def _load(args: argparse.Namespace):
-    if args.model is None:
-        return mechanism(args)
-    given = [
-        f"--{name.replace('_', '-')}"
-        for name in ("mechanism", "layers", "preset", "base_radius", "link_length")
-        if getattr(args, name, None) is not None
-    ] + (["--uncoupled"] if args.uncoupled else [])
-    if given:
-        raise ParameterError(f"--model FOLDER cannot be combined with {', '.join(given)}")
-    return load(args.model)
-
-
 def run(args: argparse.Namespace) -> int:
-    mech = _load(args)
+    mech = mechanism_or_model(args)
     beta = angles(args.beta, args.deg)
     beta2 = angles(args.beta2, args.deg)
     uncoupled_double = isinstance(mech, Stack) and not mech.design.coupled and len(mech.layers) == 2

@@ -84,6 +84,32 @@ def mechanism(args: argparse.Namespace) -> Mechanism:
     return build(design.layer, layers=design.layers, coupled=design.coupled)
 
 
+def mechanism_or_model(args: argparse.Namespace) -> Mechanism:
+    """``--model FOLDER`` (any robot, or a registered name) when given, else
+    :func:`mechanism`; --model does not combine with the 3-RSR options."""
+    if getattr(args, "model", None) is None:
+        return mechanism(args)
+    given = [
+        f"--{name.replace('_', '-')}"
+        for name in ("mechanism", "layers", "preset", "base_radius", "link_length")
+        if getattr(args, name, None) is not None
+    ] + (["--uncoupled"] if getattr(args, "uncoupled", False) else [])
+    if given:
+        raise ParameterError(f"--model FOLDER cannot be combined with {', '.join(given)}")
+    return load(args.model)
+
+
+def add_host_argument(parser: argparse.ArgumentParser) -> None:
+    """--host ADDRESS: where a server listens (default 127.0.0.1, this machine only)."""
+    parser.add_argument(
+        "--host",
+        default="127.0.0.1",
+        metavar="ADDRESS",
+        help="address the server listens on (default 127.0.0.1: this machine only; "
+        "0.0.0.0 exposes it to the network)",
+    )
+
+
 def angles(values: Sequence[float] | None, degrees: bool) -> list[float] | None:
     """Angles from the command line in radians (converted when --deg is given)."""
     if values is None:

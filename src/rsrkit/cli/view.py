@@ -9,6 +9,7 @@ import time
 
 from ..rsr.sweep import closed_configuration, sweep_inputs
 from .options import (
+    add_host_argument,
     add_input_arguments,
     add_mechanism_arguments,
     add_screw_arguments,
@@ -18,7 +19,7 @@ from .options import (
 )
 
 NAME = "view"
-HELP = "start a meshcat viewer on 127.0.0.1, print its URL and serve until Ctrl-C"
+HELP = "start a meshcat viewer (127.0.0.1 unless --host), print its URL and serve until Ctrl-C"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -31,6 +32,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--no-markers", action="store_true", help="bodies only: no frame triads, no knee markers"
     )
+    add_host_argument(parser)
 
 
 def _stop(signum: int, _frame) -> None:
@@ -46,9 +48,10 @@ def run(args: argparse.Namespace) -> int:
     screws = screw_axes(args, mech, q)
     frames = sweep_inputs(mech, centre=beta) if args.animate else None
     markers = not args.no_markers
-    # SIGTERM ends the process like Ctrl-C does, through the finally block below.
-    previous = signal.signal(signal.SIGTERM, _stop)
-    viewer = show(mech, q, screws=screws, triads=markers, knees=markers)
+    # SIGTERM and SIGHUP (the terminal closed) end the process like Ctrl-C does, through
+    # the finally block below; the server also exits by itself if this process is killed.
+    previous = {s: signal.signal(s, _stop) for s in (signal.SIGTERM, signal.SIGHUP)}
+    viewer = show(mech, q, screws=screws, triads=markers, knees=markers, host=args.host)
     try:
         if frames is not None:
             viewer.frame(frames)
@@ -59,4 +62,5 @@ def run(args: argparse.Namespace) -> int:
             time.sleep(3600.0)
     finally:
         viewer.close()
-        signal.signal(signal.SIGTERM, previous)
+        for s, handler in previous.items():
+            signal.signal(s, handler)
