@@ -6,6 +6,7 @@ import argparse
 
 from ..rsr.sweep import closed_configuration, sweep_inputs
 from .options import (
+    add_host_argument,
     add_input_arguments,
     add_mechanism_arguments,
     add_screw_arguments,
@@ -26,6 +27,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--animate", action="store_true", help="animate the built-in sweep around the inputs"
     )
     add_screw_arguments(parser)
+    add_host_argument(parser)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -37,8 +39,8 @@ def run(args: argparse.Namespace) -> int:
     screws = screw_axes(args, mech, q)
     if args.animate:
         frames = sweep_inputs(mech, centre=beta)
-        path = export_html(mech, args.out, configurations=frames, screws=screws)
+        path = export_html(mech, args.out, configurations=frames, screws=screws, host=args.host)
     else:
-        path = export_html(mech, args.out, q, screws=screws)
+        path = export_html(mech, args.out, q, screws=screws, host=args.host)
     print(path)
     return 0

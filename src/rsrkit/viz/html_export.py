@@ -14,6 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .._atomic import write_text
+from .._compat.meshcat import DEFAULT_HOST
 from ..core.analysis.screw_axes import ScrewAxis
 from ..core.mechanism import Mechanism
 from ..errors import ParameterError
@@ -36,12 +38,13 @@ def page_html(
     screws: Sequence[ScrewAxis] = (),
     fps: int = FPS,
     title: str | None = None,
+    host: str = DEFAULT_HOST,
 ) -> str:
     """The page's HTML text (see :func:`export_html` for the arguments)."""
     frames = list(configurations) if configurations is not None else []
     if q is None:
         q = frames[0] if frames else mech.q0
-    with MechanismViewer(mech) as viewer:
+    with MechanismViewer(mech, host=host) as viewer:
         viewer.display(q)
         viewer.frame(frames or [q])
         if screws:
@@ -62,6 +65,7 @@ def export_html(
     screws: Sequence[ScrewAxis] = (),
     fps: int = FPS,
     title: str | None = None,
+    host: str = DEFAULT_HOST,
 ) -> Path:
     """Write one offline HTML page showing ``mech``.
 
@@ -74,6 +78,7 @@ def export_html(
         screws: screw axes to draw (world frame).
         fps: key frames per second of the animation.
         title: page title (default ``rsrkit: <name>``).
+        host: address of the meshcat server that builds the page, while it runs.
 
     Returns:
         The path written.
@@ -81,9 +86,9 @@ def export_html(
     path = Path(path)
     if path.is_dir():
         raise ParameterError(f"--out {str(path)!r} is a folder; give a file name such as page.html")
-    text = page_html(mech, q, configurations, screws=screws, fps=fps, title=title)
+    text = page_html(mech, q, configurations, screws=screws, fps=fps, title=title, host=host)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(text, encoding="utf-8")
+    write_text(path, text)
     return path
 
 

@@ -40,10 +40,11 @@ __all__ = [
 
 
 #: Colours (0xRRGGBB) of the triad axes, the knee markers, the two kinds of screw and
-#: the floor grid.
+#: the floor grid (rsrkit.viz.legend says what each means). Twists are teal, not green:
+#: green is the triads' y axis and the third layer's colour.
 AXIS_COLOURS = (0xE02020, 0x20B020, 0x2040E0)
 KNEE_COLOUR = 0xFFD020
-SCREW_COLOURS = {"twist": 0x10B040, "wrench": 0xD01890}
+SCREW_COLOURS = {"twist": 0x00A8A0, "wrench": 0xD01890}
 GRID_COLOUR = 0xC8C8C8
 
 #: Proportions relative to the mechanism size.

@@ -6,8 +6,9 @@
     >>> v.play(rsrkit.sweep.sweep_inputs(v.mech))           # the browser loops the clip
     >>> v.close()                                           # stops the server
 
-The server is a subprocess on 127.0.0.1 (zmq for commands, HTTP + websocket for
-browsers); :meth:`MechanismViewer.close` (or leaving a ``with`` block) stops it.
+The server is a subprocess listening on 127.0.0.1 only, unless told otherwise (zmq for
+commands, HTTP + websocket for browsers); :meth:`MechanismViewer.close` (or leaving a
+``with`` block) stops it, and it exits by itself when this process dies.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from .._compat import meshcat as meshcat_compat
 from ..core.analysis.screw_axes import ScrewAxis
 from ..core.mechanism import Mechanism
 from .animation import FPS, build_animation
+from .legend import legend_entries, legend_html
 from .scene import MechanismScene
 
 __all__ = [
@@ -38,9 +40,15 @@ class MechanismViewer:
         url: the page to open in a browser (http://127.0.0.1:<port>/static/).
     """
 
-    def __init__(self, mech: Mechanism, triads: bool = True, knees: bool = True):
+    def __init__(
+        self,
+        mech: Mechanism,
+        triads: bool = True,
+        knees: bool = True,
+        host: str = meshcat_compat.DEFAULT_HOST,
+    ):
         self.mech = mech
-        self._vis = meshcat_compat.start_visualizer()
+        self._vis = meshcat_compat.start_visualizer(host)
         try:
             self.scene = MechanismScene(mech, self._vis, triads=triads, knees=knees)
         except BaseException:
@@ -48,6 +56,12 @@ class MechanismViewer:
             raise
         self.url: str = self._vis.url()
         self._closed = False
+        self._markers = {"triads": triads, "knees": knees, "screws": False}
+        self._show_legend()
+
+    def _show_legend(self) -> None:
+        entries = legend_entries(self.mech, **self._markers)
+        meshcat_compat.set_legend(self._vis, legend_html(entries))
 
     @property
     def server_pid(self) -> int | None:
@@ -65,6 +79,9 @@ class MechanismViewer:
     def show_screws(self, axes: Sequence[ScrewAxis]) -> None:
         """Draw screw axes (world frame), replacing the ones drawn before."""
         self.scene.show_screws(axes)
+        if self._markers["screws"] != bool(axes):
+            self._markers["screws"] = bool(axes)
+            self._show_legend()
 
     def play(
         self,
@@ -106,6 +123,7 @@ def show(
     screws: Sequence[ScrewAxis] = (),
     triads: bool = True,
     knees: bool = True,
+    host: str = meshcat_compat.DEFAULT_HOST,
 ) -> MechanismViewer:
     """Start a live viewer showing ``mech`` at q (default: its closed home configuration).
 
@@ -115,12 +133,13 @@ def show(
         screws: screw axes to draw (world frame), e.g. from the DOF analysis.
         triads: draw the world and platform frames.
         knees: mark the loop-closure points (the spherical joints).
+        host: address the server listens on (default 127.0.0.1: this machine only).
 
     Returns:
         The viewer; call ``close()`` (or use it in a ``with`` block) to stop the server.
     """
     q = mech.q0 if q is None else np.asarray(q, dtype=float)
-    viewer = MechanismViewer(mech, triads=triads, knees=knees)
+    viewer = MechanismViewer(mech, triads=triads, knees=knees, host=host)
     try:
         viewer.display(q)
         viewer.frame([q])
