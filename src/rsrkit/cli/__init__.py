@@ -24,6 +24,7 @@ SUBCOMMANDS = (
     "trajectory",
     "workspace",
     "view",
+    "explore",
     "export_html",
     "plot",
     "export_mjcf",

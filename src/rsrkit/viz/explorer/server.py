@@ -1,0 +1,386 @@
+"""The explorer's web server: one page with the controls beside meshcat's 3D view.
+
+One tornado server in this process, bound to one address (127.0.0.1 by default), serves
+the page, meshcat's viewer JavaScript (from the meshcat package) and one websocket per
+page. Over the websocket the page sends requests as JSON (motor values, a task, a frame
+target, toggles) and receives the readouts as JSON and the scene as meshcat's own binary
+commands, which its ``MeshCat.Viewer`` draws (``handle_command_bytearray``): no meshcat
+server process, nothing left behind when the server stops.
+
+Requests are answered in order on the server's loop; a page sends its next request only
+when the previous one is answered, the latest slider value winning, so a fast slider
+never builds a backlog. The DOF analysis runs in a worker thread once the pose has
+settled for :data:`ANALYSIS_DELAY` seconds.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import json
+import threading
+from concurrent.futures import Future, ThreadPoolExecutor
+from importlib import resources
+
+import tornado.escape
+import tornado.httpserver
+import tornado.netutil
+import tornado.web
+import tornado.websocket
+from meshcat.servers.zmqserver import VIEWER_ROOT
+
+from ..._compat.meshcat import DEFAULT_HOST
+from ...core.mechanism import Mechanism
+from ...errors import ParameterError, RsrkitError
+from ..legend import legend_entries, legend_html
+from .channel import SceneChannel, visualizer
+from .session import ExplorerSession
+
+__all__ = ["ANALYSIS_DELAY", "ExplorerServer"]
+
+#: Quiet time [s] after the last accepted pose before the analysis runs.
+ANALYSIS_DELAY = 0.15
+
+
+def _asset(name: str) -> str:
+    return resources.files(__package__).joinpath("static", name).read_text(encoding="utf-8")
+
+
+class ExplorerServer:
+    """An explorer of ``mech`` served on ``http://host:port/``.
+
+    Use :meth:`serve` to run it in the calling thread until interrupted, or
+    :meth:`start` / :meth:`stop` to run it in a background thread (notebooks, tests).
+
+    Attributes:
+        session: the explorer state (mechanism, scene, last good pose).
+        url: the explorer page; ``url + "view"`` is the 3D view alone.
+    """
+
+    def __init__(self, mech: Mechanism, host: str = DEFAULT_HOST, port: int = 0):
+        if isinstance(port, bool) or not isinstance(port, int) or not 0 <= port <= 65535:
+            raise ParameterError(f"port must be an integer in [0, 65535], got {port!r}")
+        self.channel = SceneChannel()
+        self.session = ExplorerSession(mech, visualizer(self.channel))
+        try:
+            self._sockets = tornado.netutil.bind_sockets(port, address=host)
+        except OSError as exc:
+            raise ParameterError(f"cannot listen on {host}:{port}: {exc.strerror}") from None
+        self.host = host
+        self.port = int(self._sockets[0].getsockname()[1])
+        shown = f"[{host}]" if ":" in host else host
+        self.url = f"http://{shown}:{self.port}/"
+        self._clients: set[_Socket] = set()
+        #: Callables given every message sent to the pages (on the server's thread).
+        self.listeners: list = []
+        self._executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix="rsrkit-explorer")
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._stopped: asyncio.Event | None = None
+        self._thread: threading.Thread | None = None
+        self._ready = threading.Event()
+        self._analysis_timer = None
+        self._analysis_running = False
+        self._analysis_dirty = False
+
+    # -- running ------------------------------------------------------------------------------
+    def serve(self) -> None:
+        """Serve in this thread until :meth:`stop` (or Ctrl-C, which propagates)."""
+        try:
+            asyncio.run(self._main())
+        finally:
+            self._close_sockets()
+
+    def start(self) -> ExplorerServer:
+        """Serve from a background (daemon) thread; returns once the server listens."""
+        self._thread = threading.Thread(target=self.serve, name="rsrkit-explorer", daemon=True)
+        self._thread.start()
+        self._ready.wait(30.0)
+        return self
+
+    def stop(self, timeout: float = 10.0) -> None:
+        """Stop serving and release the port (idempotent)."""
+        loop, stopped = self._loop, self._stopped
+        if loop is not None and stopped is not None and not loop.is_closed():
+            with contextlib.suppress(RuntimeError):
+                loop.call_soon_threadsafe(stopped.set)
+        if self._thread is not None and self._thread is not threading.current_thread():
+            self._thread.join(timeout)
+        self._close_sockets()
+        self._executor.shutdown(wait=False, cancel_futures=True)
+
+    def __enter__(self) -> ExplorerServer:
+        return self.start()
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
+
+    async def _main(self) -> None:
+        self._loop = asyncio.get_running_loop()
+        self._stopped = asyncio.Event()
+        app = tornado.web.Application(
+            [
+                (r"/", _Page, {"server": self, "page": "explorer.html"}),
+                (r"/view", _Page, {"server": self, "page": "view.html"}),
+                (r"/explorer\.js", _Script, {"name": "explorer.js"}),
+                (r"/meshcat/(main\.min\.js)", tornado.web.StaticFileHandler, {"path": VIEWER_ROOT}),
+                (r"/state", _State, {"server": self}),
+                (r"/ws", _Socket, {"server": self}),
+            ],
+            websocket_max_message_size=1 << 20,
+        )
+        http = tornado.httpserver.HTTPServer(app)
+        http.add_sockets(self._sockets)
+        self._ready.set()
+        self._schedule_analysis(0.0)
+        try:
+            await self._stopped.wait()
+        finally:
+            http.stop()
+            for client in list(self._clients):
+                client.close()
+            with contextlib.suppress(Exception):
+                await asyncio.wait_for(http.close_all_connections(), 2.0)
+
+    def _close_sockets(self) -> None:
+        for sock in self._sockets:
+            with contextlib.suppress(OSError):
+                sock.close()
+
+    # -- requests (on the loop) ------------------------------------------------------------
+    def handle(self, client: _Socket, message: dict) -> None:
+        """Answer one page's request (on the loop)."""
+        reply = self._answer(message)
+        if reply["type"] == "state":
+            self._broadcast_state(reply, client)
+        elif reply["type"] != "none":
+            client.send_json(reply)
+
+    def request(self, message: dict, timeout: float = 60.0) -> dict:
+        """Answer a request from another thread (a notebook widget): the reply as JSON.
+
+        The pages see the result as if one of them had asked.
+        """
+        done: Future = Future()
+
+        def run() -> None:
+            try:
+                reply = self._answer(message)
+                if reply["type"] == "state":
+                    self._broadcast_state(reply, None)
+                done.set_result(reply)
+            except BaseException as exc:  # handed to the calling thread
+                done.set_exception(exc)
+
+        self._call(run)
+        return done.result(timeout)
+
+    def _answer(self, message: dict) -> dict:
+        op = message.get("op")
+        session = self.session
+        reply_to = message.get("id")
+        try:
+            if op == "motors":
+                readout = session.move_motors(message.get("values"))
+            elif op == "task":
+                readout = session.move_task(
+                    _number(message, "z"), _number(message, "rx"), _number(message, "ry")
+                )
+            elif op == "target":
+                readout = session.move_target(str(message.get("frame")), message.get("position"))
+            elif op == "toggle":
+                self._toggle(str(message.get("name")), bool(message.get("on")))
+                readout = session.readout
+            elif op == "cloud_frame":
+                session.cloud_frame = session.mech.check_frames([str(message.get("frame"))])[0]
+                return {"type": "none"}
+            elif op == "where":
+                frame = session.mech.check_frames([str(message.get("frame"))])[0]
+                place = session.mech.frame_placements(session.readout.q, [frame])[frame]
+                return {"type": "where", "frame": frame, "position": place.translation.tolist()}
+            else:
+                raise ParameterError(
+                    f"unknown request {op!r}; requests: motors, task, target, toggle, "
+                    "cloud_frame, where"
+                )
+        except RsrkitError as exc:
+            return {"type": "error", "id": reply_to, "message": str(exc)}
+        if readout.ok and op != "toggle":
+            self._schedule_analysis(ANALYSIS_DELAY)
+        return {"type": "state", **readout.as_json(), "id": reply_to}
+
+    def _toggle(self, name: str, on: bool) -> None:
+        session = self.session
+        session.toggle(name, on)
+        if name == "workspace" and on:
+            frame = session.cloud_frame
+            self._broadcast({"type": "cloud", "frame": frame, "points": None})
+            future = self._executor.submit(session.cloud, frame)
+            future.add_done_callback(lambda f: self._call(self._cloud_done, frame, f))
+
+    def _cloud_done(self, frame: str, future: Future) -> None:
+        try:
+            points = future.result()
+        except RsrkitError as exc:
+            self._broadcast({"type": "error", "id": None, "message": str(exc)})
+            return
+        self.session.show_cloud(frame, points)
+        self._broadcast({"type": "cloud", "frame": frame, "points": len(points)})
+
+    # -- the analysis (worker thread) --------------------------------------------------------
+    def _schedule_analysis(self, delay: float) -> None:
+        loop = self._loop
+        if self._analysis_timer is not None:
+            self._analysis_timer.cancel()
+        self._analysis_timer = loop.call_later(delay, self._start_analysis)
+
+    def _start_analysis(self) -> None:
+        self._analysis_timer = None
+        if self._analysis_running:
+            self._analysis_dirty = True
+            return
+        self._analysis_running = True
+        future = self._executor.submit(self.session.analyse, self.session.readout)
+        future.add_done_callback(lambda f: self._call(self._analysis_done, f))
+
+    def _analysis_done(self, future: Future) -> None:
+        self._analysis_running = False
+        if future.cancelled():
+            return
+        analysis = future.result()
+        if self.session.apply_analysis(analysis):
+            self._broadcast({"type": "analysis", **analysis.as_json()})
+        if self._analysis_dirty or analysis.pose != self.session.readout.pose:
+            self._analysis_dirty = False
+            self._start_analysis()
+
+    def _call(self, fn, *args) -> None:
+        """Run ``fn(*args)`` on the loop (from any thread)."""
+        loop = self._loop
+        if loop is not None and not loop.is_closed():
+            with contextlib.suppress(RuntimeError):
+                loop.call_soon_threadsafe(fn, *args)
+
+    # -- clients ---------------------------------------------------------------------------
+    def _broadcast_state(self, state: dict, requester) -> None:
+        """``state`` to every page; only the requester's copy keeps the request's id."""
+        for client in list(self._clients):
+            client.send_json(state if client is requester else {**state, "id": None})
+        self._notify(state)
+
+    def _broadcast(self, message: dict) -> None:
+        for client in list(self._clients):
+            client.send_json(message)
+        self._notify(message)
+
+    def _notify(self, message: dict) -> None:
+        for listener in list(self.listeners):
+            listener(message)
+
+    def hello(self, client: _Socket) -> None:
+        """A new page: its controls, the scene so far, the state and last analysis."""
+        self._clients.add(client)
+        session = self.session
+        client.send_json({"type": "controls", **session.controls()})
+        self.channel.subscribe(client.send_scene)
+        client.send_json({"type": "state", **session.readout.as_json(), "id": None})
+        if session.analysis is not None and session.analysis.pose == session.readout.pose:
+            client.send_json({"type": "analysis", **session.analysis.as_json()})
+
+    def goodbye(self, client: _Socket) -> None:
+        self._clients.discard(client)
+        self.channel.unsubscribe(client.send_scene)
+
+    def legend(self) -> str:
+        entries = legend_entries(self.session.mech, screws=True, cloud=True)
+        return legend_html(entries)
+
+
+def _number(message: dict, key: str) -> float:
+    value = message.get(key)
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ParameterError(f"{key} must be a number, got {value!r}")
+    return float(value)
+
+
+class _Page(tornado.web.RequestHandler):
+    def initialize(self, server: ExplorerServer, page: str) -> None:
+        self.server, self.page = server, page
+
+    def get(self) -> None:
+        text = _asset(self.page)
+        text = text.replace("{{title}}", tornado.escape.xhtml_escape(self.server.session.mech.name))
+        text = text.replace("{{legend}}", self.server.legend())
+        self.set_header("Cache-Control", "no-store")
+        self.write(text)
+
+
+class _Script(tornado.web.RequestHandler):
+    def initialize(self, name: str) -> None:
+        self.name = name
+
+    def get(self) -> None:
+        self.set_header("Content-Type", "application/javascript; charset=utf-8")
+        self.set_header("Cache-Control", "no-store")
+        self.write(_asset(self.name))
+
+
+class _State(tornado.web.RequestHandler):
+    def initialize(self, server: ExplorerServer) -> None:
+        self.server = server
+
+    def get(self) -> None:
+        self.set_header("Cache-Control", "no-store")
+        self.write(self.server.session.readout.as_json())
+
+
+class _Socket(tornado.websocket.WebSocketHandler):
+    """One page. Scene commands are batched into one binary frame per turn of the loop:
+    each command as a 4-byte big-endian length and its msgpack bytes."""
+
+    def initialize(self, server: ExplorerServer) -> None:
+        self.server = server
+        self.loop = asyncio.get_running_loop()
+        self._outbox: list[bytes] = []
+        self._outbox_lock = threading.Lock()
+
+    def open(self) -> None:
+        self.set_nodelay(True)  # small frames go out at once, not after a delayed ACK
+        self.server.hello(self)
+
+    def on_message(self, message) -> None:
+        try:
+            request = json.loads(message)
+            if not isinstance(request, dict):
+                raise ValueError
+        except ValueError:
+            self.send_json({"type": "error", "id": None, "message": "requests are JSON objects"})
+            return
+        self.server.handle(self, request)
+
+    def on_close(self) -> None:
+        self.server.goodbye(self)
+
+    def send_json(self, message: dict) -> None:
+        with contextlib.suppress(RuntimeError):  # the loop is closed: the page is gone
+            self.loop.call_soon_threadsafe(self._write_json, json.dumps(message))
+
+    def send_scene(self, packed: bytes) -> None:
+        """Channel subscriber: called from any thread, written on the loop, in order."""
+        with self._outbox_lock:
+            first = not self._outbox
+            self._outbox.append(len(packed).to_bytes(4, "big") + packed)
+        if first:
+            with contextlib.suppress(RuntimeError):
+                self.loop.call_soon_threadsafe(self._flush)
+
+    def _flush(self) -> None:
+        with self._outbox_lock:
+            batch, self._outbox = self._outbox, []
+        if batch:
+            with contextlib.suppress(tornado.websocket.WebSocketClosedError):
+                self.write_message(b"".join(batch), binary=True)
+
+    def _write_json(self, text: str) -> None:
+        self._flush()  # the scene commands sent before this message arrive first
+        with contextlib.suppress(tornado.websocket.WebSocketClosedError):
+            self.write_message(text)

@@ -1,0 +1,461 @@
+"""What the explorer does, whatever shows it: move motors, tasks or frame targets, keep the
+last good pose, and read the mechanism out.
+
+An :class:`ExplorerSession` holds one mechanism, its scene (a
+:class:`~rsrkit.viz.scene.MechanismScene` on any ``meshcat.Visualizer``) and the last
+closed solution. Each request (motor values, a 3-RSR height/tilt task, a frame target)
+is solved warm-started from that solution; the answer is shown only when the solver
+returned it re-checked (closed loops, assembly mode, limits, away from a singularity),
+otherwise the view stays at the last good pose and the readout carries the error's
+message. The slower analysis (mobility, motion type, singular values, screw axes) and
+the workspace cloud run on a copy of the mechanism in a worker thread
+(:meth:`analyse` / :meth:`cloud` may be called from any thread), so that the owner
+thread keeps answering while a slider moves.
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from dataclasses import dataclass, field, replace
+
+import meshcat
+import meshcat.geometry as mg
+import numpy as np
+import pinocchio as pin
+
+from ...core.mechanism import Mechanism
+from ...core.solve.forward import SINGULAR_RCOND, ForwardSolution
+from ...errors import ParameterError, RsrkitError, UnknownNameError
+from ...rsr.stack import Stack
+from ..legend import CLOUD_COLOUR
+from ..scene import ROOT, MechanismScene
+
+__all__ = [
+    "CLOUD_SAMPLES",
+    "NEAR_RATIO",
+    "NEAR_RCOND",
+    "Analysis",
+    "ExplorerSession",
+    "MotorControl",
+    "Readout",
+    "TaskControl",
+]
+
+#: Below this conditioning of the passive block the readout warns of a nearby forward
+#: singularity (the solver refuses below ``SINGULAR_RCOND``).
+NEAR_RCOND = 1e-3
+#: Below this ratio sigma_min / generic sigma_1 of a measure, the analysis warns.
+NEAR_RATIO = 1e-3
+#: Samples of the workspace cloud, the largest motor step between two of them [rad, or
+#: mechanism sizes for prismatic motors], and the time the walk may take [s] (robots
+#: whose solves often fail stop early with fewer points).
+CLOUD_SAMPLES = 600
+CLOUD_STEP = 0.1
+CLOUD_BUDGET = 4.0
+#: Range [rad] of a slider for a motor without URDF limits, around its home value.
+UNLIMITED_RANGE = math.pi
+
+
+@dataclass(frozen=True)
+class MotorControl:
+    """One motor slider: name, range and unit (``rad`` or ``m``)."""
+
+    name: str
+    lower: float
+    upper: float
+    unit: str
+    limited: bool
+
+
+@dataclass(frozen=True)
+class TaskControl:
+    """One 3-RSR task slider: ``z`` [m], ``rx`` or ``ry`` [rad], with its range."""
+
+    name: str
+    lower: float
+    upper: float
+    unit: str
+
+
+@dataclass(frozen=True)
+class Readout:
+    """The state after a request.
+
+    Attributes:
+        seq: request number (increases by one per request).
+        pose: request number of the pose shown (``seq`` when ok, else an earlier one).
+        ok: the request was solved and is shown; False: the view kept the last good pose.
+        message: why the request was refused (empty when ok).
+        request: ``home``, ``motors``, ``task`` or ``target``.
+        motors: motor values of the pose shown [rad or m], ``name_mot`` order.
+        q: configuration shown.
+        frames: world placement of each end effector at ``q``.
+        residual: largest loop gap [m] or coupling / 6d rotation error [rad] at ``q``.
+        mode: assembly mode of ``q``.
+        rcond: conditioning of the passive block at ``q`` (0 at a forward singularity).
+        band: ``regular``, ``near`` (rcond < NEAR_RCOND) or ``singular``.
+        task: (z [m], rx, ry [rad]) of a 3-RSR stack's top platform, else None.
+    """
+
+    seq: int
+    pose: int
+    ok: bool
+    message: str
+    request: str
+    motors: np.ndarray
+    q: np.ndarray
+    frames: dict[str, pin.SE3]
+    residual: float
+    mode: str
+    rcond: float
+    band: str
+    task: tuple[float, float, float] | None = None
+
+    def as_json(self) -> dict:
+        """JSON form (SI units and radians; rotation matrices row by row)."""
+        return {
+            "seq": self.seq,
+            "pose": self.pose,
+            "ok": self.ok,
+            "message": self.message,
+            "request": self.request,
+            "motors": [float(v) for v in self.motors],
+            "frames": {
+                name: {
+                    "position": [float(v) for v in pose.translation],
+                    "rotation": [[float(v) for v in row] for row in pose.rotation],
+                    "rotation_vector": [float(v) for v in pin.log3(pose.rotation)],
+                }
+                for name, pose in self.frames.items()
+            },
+            "residual": float(self.residual),
+            "mode": self.mode,
+            "rcond": float(self.rcond),
+            "band": self.band,
+            "task": None if self.task is None else [float(v) for v in self.task],
+        }
+
+
+@dataclass(frozen=True)
+class Analysis:
+    """The DOF analysis at the pose of request ``pose``.
+
+    Attributes:
+        pose: the request whose pose was analysed (:attr:`Readout.pose`).
+        mobility: nv - rank of the constraint Jacobian.
+        platform: the frame whose motion is analysed.
+        platform_dof, motion_type: dimension and type ("2R1T") of its twist system.
+        actuation_ok: the motors determine the platform's motion.
+        sigma_min: {constraint, forward, inverse}: smallest generic singular value.
+        ratio: the same divided by its generic largest one (0 at a singularity).
+        singular: the singular kinds here.
+        band: ``regular``, ``near`` (some ratio < NEAR_RATIO) or ``singular``.
+        screws: the screw axes drawn when the screw toggle is on (free motions and, for
+            3-RSR stacks, the legs' constraint wrenches).
+        message: why the analysis failed (empty otherwise).
+    """
+
+    pose: int
+    mobility: int = 0
+    platform: str = ""
+    platform_dof: int = 0
+    motion_type: str = ""
+    actuation_ok: bool = False
+    sigma_min: dict[str, float] = field(default_factory=dict)
+    ratio: dict[str, float] = field(default_factory=dict)
+    singular: tuple[str, ...] = ()
+    band: str = "regular"
+    screws: tuple = ()
+    message: str = ""
+
+    def as_json(self) -> dict:
+        def finite(x: float) -> float | None:
+            return float(x) if math.isfinite(x) else None
+
+        return {
+            "pose": self.pose,
+            "mobility": self.mobility,
+            "platform": self.platform,
+            "platform_dof": self.platform_dof,
+            "motion_type": self.motion_type,
+            "actuation_ok": self.actuation_ok,
+            "sigma_min": {k: finite(v) for k, v in self.sigma_min.items()},
+            "ratio": {k: finite(v) for k, v in self.ratio.items()},
+            "singular": list(self.singular),
+            "band": self.band,
+            "screws": len(self.screws),
+            "message": self.message,
+        }
+
+
+class ExplorerSession:
+    """One mechanism being explored in one scene.
+
+    Requests (:meth:`move_motors`, :meth:`move_task`, :meth:`move_target`, toggles) come
+    from one thread at a time; :meth:`analyse` and :meth:`cloud` work on a copy of the
+    mechanism and may run in another.
+    """
+
+    def __init__(self, mech: Mechanism, vis: meshcat.Visualizer):
+        self.mech = mech
+        self.scene = MechanismScene(mech, vis)
+        self._worker_mech = mech.copy()
+        self._worker_lock = threading.Lock()
+        self._clouds: dict[str, np.ndarray] = {}
+        self.toggles = {"screws": False, "frames": True, "knees": True, "workspace": False}
+        self.cloud_frame = mech.end_effectors[-1]
+        self._seq = 0
+        self._last = mech.forward_kinematics(mech.motor_values(mech.q0), q0=mech.q0)
+        self.readout = self._accept(self._last, "home")
+        self.analysis: Analysis | None = None
+        self.scene.frame_camera([mech.q0])
+
+    # -- what the page shows ----------------------------------------------------------------
+    @property
+    def motor_controls(self) -> tuple[MotorControl, ...]:
+        mech = self.mech
+        lo, hi, limited = mech.motor_limits
+        home = mech.motor_values(mech.q0)
+        out = []
+        for k, name in enumerate(mech.actuation.motors):
+            unit = "m" if mech.motor_units[k] != 1.0 else "rad"
+            span = UNLIMITED_RANGE if unit == "rad" else mech.scale
+            low, high = (lo[k], hi[k]) if limited[k] else (home[k] - span, home[k] + span)
+            out.append(MotorControl(name, float(low), float(high), unit, bool(limited[k])))
+        return tuple(out)
+
+    @property
+    def task_controls(self) -> tuple[TaskControl, ...]:
+        """Height and tilt sliders of a coupled 3-RSR stack (empty for other robots)."""
+        if not _has_task(self.mech):
+            return ()
+        from .task_range import task_ranges
+
+        (z0, z1), (r0, r1) = task_ranges(self.mech)
+        return (
+            TaskControl("z", z0, z1, "m"),
+            TaskControl("rx", r0, r1, "rad"),
+            TaskControl("ry", r0, r1, "rad"),
+        )
+
+    @property
+    def target_frames(self) -> tuple[str, ...]:
+        """Frames a target can be given for: end effectors first, then every body."""
+        bodies = [f.name for f in self.mech.model.frames if f.type == pin.FrameType.BODY]
+        first = list(reversed(self.mech.end_effectors))  # a stack's top platform first
+        return tuple(first + sorted(set(bodies) - set(first)))
+
+    def controls(self) -> dict:
+        """JSON description of the page's controls."""
+        return {
+            "name": self.mech.name,
+            "motors": [vars(c) for c in self.motor_controls],
+            "task": [vars(c) for c in self.task_controls],
+            "frames": list(self.target_frames),
+            "end_effectors": list(self.mech.end_effectors),
+            "toggles": dict(self.toggles),
+            "cloud_frame": self.cloud_frame,
+            "scale": self.mech.scale,
+        }
+
+    # -- requests --------------------------------------------------------------------------
+    def move_motors(self, motors) -> Readout:
+        """Show the closed pose at motor values ``motors`` [rad or m], or keep the last."""
+        try:
+            values = self.mech.motor_vector(motors)
+            sol = self.mech.forward_kinematics(values, q0=self._last)
+        except RsrkitError as exc:
+            return self._refuse("motors", exc)
+        return self._accept(sol, "motors")
+
+    def move_task(self, z: float, rx: float, ry: float) -> Readout:
+        """Put a coupled 3-RSR stack's top platform at height z [m], tilt (rx, ry) [rad]."""
+        if not _has_task(self.mech):
+            return self._refuse(
+                "task", ParameterError(f"{self.mech.name} has no height/tilt task sliders")
+            )
+        try:
+            answer = self.mech.height_tilt_ik(z, rx, ry, q0=self._last.q)
+        except RsrkitError as exc:
+            return self._refuse("task", exc)
+        return self._accept(answer.forward, "task")
+
+    def move_target(self, frame: str, position) -> Readout:
+        """Bring ``frame``'s origin to ``position`` (x, y, z) [m, world]."""
+        try:
+            self.mech.check_frames([frame])
+            point = np.asarray(position, dtype=float).reshape(3)
+            if not np.all(np.isfinite(point)):
+                raise ParameterError(f"target position must be finite, got {point.tolist()}")
+        except (TypeError, ValueError):
+            return self._refuse(
+                "target", ParameterError(f"target position must be 3 numbers, got {position!r}")
+            )
+        except RsrkitError as exc:
+            return self._refuse("target", exc)
+        try:
+            answer = self.mech.inverse_kinematics({frame: point}, q0=self._last)
+        except RsrkitError as exc:
+            return self._refuse("target", exc)
+        return self._accept(answer.forward, "target")
+
+    def toggle(self, name: str, on: bool) -> None:
+        """Show or hide ``screws``, ``frames`` (triads), ``knees`` or ``workspace``."""
+        if name not in self.toggles:
+            raise UnknownNameError(f"no toggle {name!r}; toggles: {', '.join(self.toggles)}")
+        self.toggles[name] = bool(on)
+        vis = self.scene.vis
+        if name == "frames":
+            vis[f"{ROOT}/triads"].set_property("visible", bool(on))
+        elif name == "knees":
+            vis[f"{ROOT}/knees"].set_property("visible", bool(on))
+        elif name == "screws":
+            if on and self.analysis is not None and self.analysis.pose == self.readout.pose:
+                self.scene.show_screws(self.analysis.screws)
+            vis[f"{ROOT}/screws"].set_property("visible", bool(on))
+        elif name == "workspace":
+            vis[f"{ROOT}/workspace"].set_property("visible", bool(on))
+
+    # -- slow parts, on a copy (any thread) ----------------------------------------------------
+    def analyse(self, readout: Readout) -> Analysis:
+        """The DOF analysis (and screw axes) at ``readout``'s pose."""
+        from ...rsr.dof_axes import analysis_axes
+
+        with self._worker_lock:
+            mech = self._worker_mech
+            try:
+                report = mech.dof(readout.q)
+                screws = tuple(analysis_axes(mech, readout.q))
+            except RsrkitError as exc:
+                return Analysis(pose=readout.pose, message=str(exc))
+        measures = report.singularity
+        ratio = {k: measures[k].ratio for k in ("constraint", "forward", "inverse")}
+        band = (
+            "singular"
+            if measures.types
+            else ("near" if min(ratio.values()) < NEAR_RATIO else "regular")
+        )
+        return Analysis(
+            pose=readout.pose,
+            mobility=report.mobility,
+            platform=report.platform.name,
+            platform_dof=report.platform_dof,
+            motion_type=report.motion_type,
+            actuation_ok=report.actuation_ok,
+            sigma_min=dict(measures.sigma_min),
+            ratio=ratio,
+            singular=tuple(measures.types),
+            band=band,
+            screws=screws,
+        )
+
+    def apply_analysis(self, analysis: Analysis) -> bool:
+        """Keep ``analysis`` and redraw the screws, if it is of the pose shown now."""
+        if analysis.pose != self.readout.pose:
+            return False
+        self.analysis = analysis
+        if self.toggles["screws"]:
+            self.scene.show_screws(analysis.screws)
+            self.scene.vis[f"{ROOT}/screws"].set_property("visible", True)
+        return True
+
+    def cloud(
+        self,
+        frame: str,
+        samples: int = CLOUD_SAMPLES,
+        seed: int = 0,
+        budget: float = CLOUD_BUDGET,
+    ) -> np.ndarray:
+        """(n <= samples, 3) positions [m, world] of ``frame`` over a random walk of the
+        motors within their slider ranges, each step a warm-started closed solve (failed
+        steps are dropped), for at most ``budget`` seconds; cached per frame."""
+        self.mech.check_frames([frame])
+        if frame in self._clouds:
+            return self._clouds[frame]
+        controls = self.motor_controls
+        lo = np.array([c.lower for c in controls])
+        hi = np.array([c.upper for c in controls])
+        rng = np.random.default_rng(seed)
+        with self._worker_lock:
+            mech = self._worker_mech
+            sol = mech.forward_kinematics(mech.motor_values(mech.q0), q0=mech.q0)
+            points = []
+            deadline = time.monotonic() + budget
+            for _ in range(samples):
+                if time.monotonic() > deadline:
+                    break
+                step = rng.uniform(-CLOUD_STEP, CLOUD_STEP, lo.size) * mech.motor_units
+                motors = np.clip(sol.motors + step, lo, hi)
+                nxt = mech.forward_kinematics(
+                    motors, q0=sol, frames=(frame,), raise_on_failure=False
+                )
+                if nxt.converged:
+                    sol = nxt
+                    points.append(nxt.frames[frame].translation.copy())
+        cloud = np.array(points).reshape(-1, 3)
+        self._clouds[frame] = cloud
+        return cloud
+
+    def show_cloud(self, frame: str, points: np.ndarray) -> None:
+        """Draw ``points`` as the workspace cloud of ``frame``."""
+        self.cloud_frame = frame
+        size = 0.02 * self.scene.size
+        geometry = mg.PointsGeometry(points.T.astype(np.float32))
+        material = mg.PointsMaterial(size=size, color=CLOUD_COLOUR)
+        self.scene.vis[f"{ROOT}/workspace"].set_object(mg.Points(geometry, material))
+        self.scene.vis[f"{ROOT}/workspace"].set_property("visible", self.toggles["workspace"])
+
+    # -- bookkeeping -------------------------------------------------------------------------
+    def _accept(self, sol: ForwardSolution, request: str) -> Readout:
+        self._seq += 1
+        self._last = sol
+        self.scene.display(sol.q)
+        frames = self.mech.frame_placements(sol.q, self.mech.end_effectors)
+        self.readout = Readout(
+            seq=self._seq,
+            pose=self._seq,
+            ok=True,
+            message="",
+            request=request,
+            motors=np.array(sol.motors, dtype=float),
+            q=np.array(sol.q),
+            frames=frames,
+            residual=float(sol.residual),
+            mode=sol.mode,
+            rcond=float(sol.rcond),
+            band=_band(sol.rcond),
+            task=_task(self.mech, sol.q),
+        )
+        return self.readout
+
+    def _refuse(self, request: str, exc: RsrkitError) -> Readout:
+        self._seq += 1
+        self.readout = replace(
+            self.readout,
+            seq=self._seq,
+            ok=False,
+            message=f"{type(exc).__name__}: {exc}",
+            request=request,
+        )
+        return self.readout
+
+
+def _band(rcond: float) -> str:
+    if rcond < SINGULAR_RCOND:
+        return "singular"
+    return "near" if rcond < NEAR_RCOND else "regular"
+
+
+def _has_task(mech: Mechanism) -> bool:
+    return isinstance(mech, Stack) and (mech.design.coupled or mech.design.layers == 1)
+
+
+def _task(mech: Mechanism, q: np.ndarray) -> tuple[float, float, float] | None:
+    if not _has_task(mech):
+        return None
+    from ...rsr.kinematics import top_task
+
+    z, rx, ry = top_task(mech, q)
+    return (float(z), float(rx), float(ry))
