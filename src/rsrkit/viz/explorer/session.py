@@ -19,6 +19,7 @@ import math
 import threading
 import time
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import meshcat
 import meshcat.geometry as mg
@@ -213,7 +214,7 @@ class ExplorerSession:
         self.scene.frame_camera([mech.q0])
 
     # -- what the page shows ----------------------------------------------------------------
-    @property
+    @cached_property
     def motor_controls(self) -> tuple[MotorControl, ...]:
         mech = self.mech
         lo, hi, limited = mech.motor_limits
@@ -226,7 +227,7 @@ class ExplorerSession:
             out.append(MotorControl(name, float(low), float(high), unit, bool(limited[k])))
         return tuple(out)
 
-    @property
+    @cached_property
     def task_controls(self) -> tuple[TaskControl, ...]:
         """Height and tilt sliders of a coupled 3-RSR stack (empty for other robots)."""
         if not _has_task(self.mech):
@@ -240,7 +241,7 @@ class ExplorerSession:
             TaskControl("ry", r0, r1, "rad"),
         )
 
-    @property
+    @cached_property
     def target_frames(self) -> tuple[str, ...]:
         """Frames a target can be given for: end effectors first, then every body."""
         bodies = [f.name for f in self.mech.model.frames if f.type == pin.FrameType.BODY]

@@ -10,7 +10,7 @@ from ...rsr.workspace import CLOSED, classify
 __all__ = ["TASK_GRID", "task_ranges"]
 
 #: Inputs per motor of the grid the ranges are read from (the three motors alike).
-TASK_GRID = 25
+TASK_GRID = 13
 
 
 def task_ranges(stack: Stack) -> tuple[tuple[float, float], tuple[float, float]]:

@@ -102,8 +102,9 @@ function shownScale(unit) { return unit === "m" ? 1000 : DEG; }
 function slider(parent, id, name, lo, hi, scale, step, onInput) {
   const row = el("div", { class: "control" }, parent);
   el("span", { class: "name", text: name, title: name }, row);
+  // step "any": a typed value is sent as typed, not snapped to a grid of the range.
   const range = el("input", {
-    type: "range", id: id, min: (lo * scale).toFixed(4), max: (hi * scale).toFixed(4), step: step,
+    type: "range", id: id, min: String(lo * scale), max: String(hi * scale), step: "any",
   }, row);
   const box = el("input", { type: "number", id: id + "-value", step: step }, row);
   el("div", {
@@ -179,15 +180,16 @@ function fillTarget(position) {
 function resync(ex) {
   const st = ex.state;
   if (!st || ex.dragging) return;
+  // Full precision in the slider (it is what the next request sends), 2 decimals shown.
   st.motors.forEach((v, k) => {
     const s = ex.motorInputs[k];
-    s.range.value = (v * s.scale).toFixed(4);
+    s.range.value = String(v * s.scale);
     s.box.value = (v * s.scale).toFixed(2);
   });
   if (st.task && ex.taskInputs.length) {
     st.task.forEach((v, k) => {
       const s = ex.taskInputs[k];
-      s.range.value = (v * s.scale).toFixed(4);
+      s.range.value = String(v * s.scale);
       s.box.value = (v * s.scale).toFixed(2);
     });
   }
