@@ -1,13 +1,23 @@
-"""``rsrkit export-html`` writes one page that needs nothing but itself."""
+"""``rsrkit export-html`` writes one page that needs nothing but itself, with a legend of
+its colours, and animated screw axes that follow the pose."""
 
 from __future__ import annotations
 
 import base64
 import re
 
+import numpy as np
+import pinocchio as pin
 import umsgpack
 
 from rsrkit.cli import main
+from rsrkit.core.analysis.screw_axes import ScrewAxis
+from rsrkit.rsr.dof_axes import analysis_axes
+from rsrkit.rsr.generator import layer_rgba
+from rsrkit.rsr.sweep import sweep_inputs
+from rsrkit.viz.html_export import export_html
+from rsrkit.viz.legend import LEGEND_ID
+from rsrkit.viz.markers import AXIS_COLOURS, KNEE_COLOUR, SCREW_COLOURS
 
 # Everything a page could fetch from elsewhere: script/style/image sources, imports,
 # fetch() and CSS url() pointing at http(s). (The inlined viewer script mentions
@@ -56,3 +66,50 @@ def test_export_to_a_folder_is_refused_in_one_line(tmp_path, capsys):
     assert main(["export-html", "--mechanism", "single", "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "is a folder" in err[0]
+
+
+def _track(animation: dict, path: str, prop: str) -> list:
+    """Key-frame values of one property of one node in a decoded set_animation."""
+    for entry in animation["animations"]:
+        if entry["path"] == path:
+            for track in entry["clip"]["tracks"]:
+                if track["name"] == f".{prop}":
+                    return [key["value"] for key in track["keys"]]
+    raise AssertionError(f"no {prop} track for {path}")
+
+
+def test_animated_screw_axes_follow_the_pose(tmp_path, double):
+    frames = sweep_inputs(double, frames=5)
+    per_frame = [analysis_axes(double, q) for q in frames]
+    out = export_html(
+        double, tmp_path / "screws.html", configurations=frames, frame_screws=per_frame
+    )
+    (animation,) = [c for c in _commands(out.read_text()) if c["type"] == "set_animation"]
+    node = "/meshcat/rsrkit/screws/constraint_l1_leg1_0_wrench"
+    positions = np.array(_track(animation, node, "position"))
+    quaternions = _track(animation, node, "quaternion")  # (x, y, z, w), three.js order
+    assert len(positions) == len(frames)
+    # Independent of the screw code: leg 1's constraint force passes through its knee,
+    # which Pinocchio places at the first loop's frame at every frame of the sweep.
+    knee_frame = double.closures[0].frame_a
+    for k, q in enumerate(frames):
+        knee = double.frame_placements(q, [knee_frame])[knee_frame].translation
+        x, y, z, w = quaternions[k]
+        direction = pin.Quaternion(w, x, y, z).toRotationMatrix() @ np.array([0.0, 1.0, 0.0])
+        offset = knee - positions[k]
+        assert np.linalg.norm(offset - (offset @ direction) * direction) < 1e-9
+    assert np.linalg.norm(positions[2] - positions[0]) > 1e-3  # it moved with the legs
+
+
+def test_pages_carry_a_legend_of_their_colours(tmp_path, single):
+    still = export_html(single, tmp_path / "still.html").read_text()
+    axes = [ScrewAxis([0.0, 0.0, 0.03], [1.0, 0.0, 0.0], "twist", 0.0)]
+    with_screws = export_html(single, tmp_path / "screws.html", screws=axes).read_text()
+    for text in (still, with_screws):
+        legend = re.search(rf'<div id="{LEGEND_ID}".*?</div></div>', text, re.DOTALL).group(0)
+        colours = set(re.findall(r'data-colour="(#[0-9a-f]{6})"', legend))
+        assert colours >= {f"#{c:06x}" for c in AXIS_COLOURS} | {f"#{KNEE_COLOUR:06x}"}
+        link = "#" + "".join(f"{round(255 * c):02x}" for c in layer_rgba(1, "link")[:3])
+        assert link in colours
+    twist = f"#{SCREW_COLOURS['twist']:06x}"
+    assert twist not in still and twist in with_screws

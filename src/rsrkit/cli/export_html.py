@@ -39,7 +39,11 @@ def run(args: argparse.Namespace) -> int:
     screws = screw_axes(args, mech, q)
     if args.animate:
         frames = sweep_inputs(mech, centre=beta)
-        path = export_html(mech, args.out, configurations=frames, screws=screws, host=args.host)
+        # The axes move with the mechanism: computed at every frame of the sweep.
+        per_frame = [screw_axes(args, mech, f) for f in frames] if screws else None
+        path = export_html(
+            mech, args.out, configurations=frames, host=args.host, frame_screws=per_frame
+        )
     else:
         path = export_html(mech, args.out, q, screws=screws, host=args.host)
     print(path)

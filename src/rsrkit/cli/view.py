@@ -47,6 +47,8 @@ def run(args: argparse.Namespace) -> int:
     q = mech.q0 if beta is None else closed_configuration(mech, beta)
     screws = screw_axes(args, mech, q)
     frames = sweep_inputs(mech, centre=beta) if args.animate else None
+    # Animated, the axes move with the mechanism: computed at every frame of the sweep.
+    per_frame = [screw_axes(args, mech, f) for f in frames] if frames and screws else None
     markers = not args.no_markers
     # SIGTERM and SIGHUP (the terminal closed) end the process like Ctrl-C does, through
     # the finally block below; the server also exits by itself if this process is killed.
@@ -55,7 +57,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         if frames is not None:
             viewer.frame(frames)
-            viewer.play(frames)
+            viewer.play(frames, screws=per_frame)
         print(f"{mech.name}: {viewer.url}", flush=True)
         print("serving; press Ctrl-C to stop", file=sys.stderr, flush=True)
         while True:

@@ -11,8 +11,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pinocchio as pin
 
-from ..core.analysis.mobility import mobility
+from ..core.analysis.end_effector import choose_platform
+from ..core.analysis.mobility import free_motions, platform_twist_system
 from ..core.analysis.screw_axes import ScrewAxis
 from .branches import analyse_stack
 from .stack import Stack
@@ -25,7 +27,12 @@ __all__ = [
 def analysis_axes(mech: Stack, q: np.ndarray, constraints: bool = True) -> list[ScrewAxis]:
     """Free-motion axes of the top platform and, for 3-RSR stacks, every leg's
     constraint-wrench line, at the closed configuration q (world frame)."""
-    report = mobility(mech, q)
+    # The platform's twist system alone (not the whole DOF report): an animation asks for
+    # these axes at every frame.
+    choice = choose_platform(mech)
+    pin.forwardKinematics(mech.model, mech.data, q)
+    centre = pin.updateFramePlacement(mech.model, mech.data, choice.frame_id).translation
+    motions, _ = free_motions(platform_twist_system(mech, q, choice.name), centre)
     top = mech.platform_poses(q)[-1].translation if isinstance(mech, Stack) else np.zeros(3)
     axes = [
         ScrewAxis(
@@ -35,7 +42,7 @@ def analysis_axes(mech: Stack, q: np.ndarray, constraints: bool = True) -> list[
             pitch=motion.pitch,
             name=f"free_{k}_{motion.kind}",
         )
-        for k, motion in enumerate(report.free_motions)
+        for k, motion in enumerate(motions)
     ]
     if constraints and isinstance(mech, Stack):
         for layer in analyse_stack(mech, q).layers:

@@ -39,6 +39,7 @@ def page_html(
     fps: int = FPS,
     title: str | None = None,
     host: str = DEFAULT_HOST,
+    frame_screws: Sequence[Sequence[ScrewAxis]] | None = None,
 ) -> str:
     """The page's HTML text (see :func:`export_html` for the arguments)."""
     frames = list(configurations) if configurations is not None else []
@@ -50,7 +51,7 @@ def page_html(
         if screws:
             viewer.show_screws(screws)
         if frames:
-            viewer.play(frames, fps=fps)
+            viewer.play(frames, fps=fps, screws=frame_screws)
         text = viewer.static_html()
     heading = html.escape(title if title is not None else f"rsrkit: {mech.name}")
     return text.replace("<title>MeshCat</title>", f"<title>{heading}</title>", 1)
@@ -66,6 +67,7 @@ def export_html(
     fps: int = FPS,
     title: str | None = None,
     host: str = DEFAULT_HOST,
+    frame_screws: Sequence[Sequence[ScrewAxis]] | None = None,
 ) -> Path:
     """Write one offline HTML page showing ``mech``.
 
@@ -79,6 +81,8 @@ def export_html(
         fps: key frames per second of the animation.
         title: page title (default ``rsrkit: <name>``).
         host: address of the meshcat server that builds the page, while it runs.
+        frame_screws: with ``configurations``, the screw axes at each of them (world
+            frame): the animation moves them with the pose.
 
     Returns:
         The path written.
@@ -86,7 +90,16 @@ def export_html(
     path = Path(path)
     if path.is_dir():
         raise ParameterError(f"--out {str(path)!r} is a folder; give a file name such as page.html")
-    text = page_html(mech, q, configurations, screws=screws, fps=fps, title=title, host=host)
+    text = page_html(
+        mech,
+        q,
+        configurations,
+        screws=screws,
+        fps=fps,
+        title=title,
+        host=host,
+        frame_screws=frame_screws,
+    )
     path.parent.mkdir(parents=True, exist_ok=True)
     write_text(path, text)
     return path

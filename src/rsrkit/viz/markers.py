@@ -36,6 +36,8 @@ __all__ = [
     "SceneMarkers",
     "draw_screw_axes",
     "floor_grid",
+    "screw_node",
+    "screw_pose",
 ]
 
 
@@ -140,6 +142,16 @@ class SceneMarkers:
         return out
 
 
+def screw_node(path: str, axis: ScrewAxis, index: int) -> str:
+    """Node path of a screw axis under ``path``: its name (or ``screw<k>``) and kind."""
+    return f"{path}/{axis.name or f'screw{index + 1}'}_{axis.kind}"
+
+
+def screw_pose(axis: ScrewAxis) -> np.ndarray:
+    """4x4 world pose of a screw axis's node: origin on its point, local y along it."""
+    return _along(axis.direction, axis.point)
+
+
 def draw_screw_axes(
     vis: meshcat.Visualizer, path: str, axes: Sequence[ScrewAxis], size: float
 ) -> None:
@@ -148,43 +160,38 @@ def draw_screw_axes(
     A finite-pitch screw is a rod of length ``SCREW_LENGTH * size`` centred on its
     point, with an arrowhead on its direction and, for a non-zero pitch, a helix whose
     handedness and advance show the pitch. An infinite-pitch screw (a translation or a
-    couple) is a free vector: an arrow starting at its point.
+    couple) is a free vector: an arrow starting at its point. Each axis is one node
+    placed by :func:`screw_pose` (its parts are fixed in it), so that an animation moves
+    it with one transform per key frame.
     """
     vis[path].delete()
     length, radius = SCREW_LENGTH * size, SCREW_RADIUS * size
     head = 8.0 * radius
+    y = np.array([0.0, 1.0, 0.0])
     for k, axis in enumerate(axes):
-        node = vis[f"{path}/{axis.name or f'screw{k + 1}'}_{axis.kind}"]
+        node = vis[screw_node(path, axis, k)]
         colour = SCREW_COLOURS[axis.kind]
-        d, p = axis.direction, axis.point
-        start = p if axis.infinite_pitch else p - 0.5 * length * d
-        tip = start + length * d
+        start = 0.0 if axis.infinite_pitch else -0.5 * length
+        node.set_transform(screw_pose(axis))
         node["rod"].set_object(mg.Cylinder(length - head, radius), _material(colour))
-        node["rod"].set_transform(_along(d, start + 0.5 * (length - head) * d))
+        node["rod"].set_transform(_along(y, (start + 0.5 * (length - head)) * y))
         cone = mg.Cylinder(head, radiusTop=0.0, radiusBottom=3.0 * radius)
         node["head"].set_object(cone, _material(colour))
-        node["head"].set_transform(_along(d, tip - 0.5 * head * d))
+        node["head"].set_transform(_along(y, (start + length - 0.5 * head) * y))
         if not axis.infinite_pitch and axis.pitch != 0.0:
-            node["helix"].set_object(_helix(axis, length, HELIX_RADIUS * size, colour))
+            node["helix"].set_object(_helix(axis.pitch, length, HELIX_RADIUS * size, colour))
 
 
-def _helix(axis: ScrewAxis, length: float, radius: float, colour: int) -> mg.Line:
-    """Three turns around the axis; one turn advances 2 pi |pitch| (shown up to ``length``)."""
-    turn = min(2.0 * math.pi * abs(axis.pitch), length / 3.0)
+def _helix(pitch: float, length: float, radius: float, colour: int) -> mg.Line:
+    """Three turns around the node's y axis; one turn advances 2 pi |pitch| (shown up to
+    ``length``), right-handed for a positive pitch."""
+    turn = min(2.0 * math.pi * abs(pitch), length / 3.0)
     angle = np.linspace(0.0, 3 * 2.0 * math.pi, 180)
-    if axis.pitch < 0.0:
+    if pitch < 0.0:
         angle = -angle
-    e1 = np.cross(axis.direction, [1.0, 0.0, 0.0])
-    if np.linalg.norm(e1) < 0.1:
-        e1 = np.cross(axis.direction, [0.0, 1.0, 0.0])
-    e1 /= np.linalg.norm(e1)
-    e2 = np.cross(axis.direction, e1)
     advance = np.abs(angle) / (2.0 * math.pi) * turn - 1.5 * turn
-    points = (
-        axis.point[:, None]
-        + radius * (np.cos(angle) * e1[:, None] + np.sin(angle) * e2[:, None])
-        + advance * axis.direction[:, None]
-    )
+    # Right-handed about +y: from z toward x.
+    points = np.stack([radius * np.sin(angle), advance, radius * np.cos(angle)])
     return mg.Line(mg.PointsGeometry(points.astype(np.float32)), mg.LineBasicMaterial(color=colour))
 
 

@@ -21,11 +21,12 @@ from .._compat import meshcat as meshcat_compat
 from ..core.analysis.screw_axes import ScrewAxis, as_screw_axes
 from ..core.mechanism import Mechanism
 from ..errors import ParameterError
-from .markers import SceneMarkers, draw_screw_axes, floor_grid
+from .markers import SceneMarkers, draw_screw_axes, floor_grid, screw_node, screw_pose
 
 __all__ = [
     "FRAMING_MARGIN",
     "ROOT",
+    "SCREWS",
     "VIEW_AZIMUTH",
     "VIEW_ELEVATION",
     "MechanismScene",
@@ -34,8 +35,10 @@ __all__ = [
 ]
 
 
-#: Node (under the visualizer's /meshcat root) holding everything rsrkit draws.
+#: Node (under the visualizer's /meshcat root) holding everything rsrkit draws, and the
+#: one holding the screw axes.
 ROOT = "rsrkit"
+SCREWS = f"{ROOT}/screws"
 #: View direction of the default camera: azimuth and elevation [rad].
 VIEW_AZIMUTH = math.radians(35.0)
 VIEW_ELEVATION = math.radians(22.0)
@@ -50,6 +53,22 @@ def mechanism_size(mech: Mechanism) -> float:
     pin.updateGeometryPlacements(mech.model, data, mech.visual_model, gdata, mech.q0)
     points = np.array([m.translation for m in gdata.oMg]) if len(gdata.oMg) else np.zeros((1, 3))
     return max(float(np.max(np.ptp(points, axis=0))) / 2.0, 1e-3)
+
+
+def _box_corners(geom: pin.GeometryObject) -> np.ndarray:
+    """(8, 3) corners of a geometry's bounding box in its own frame [m] (its origin alone
+    when the shape has no box)."""
+    shape = geom.geometry
+    try:
+        shape.computeLocalAABB()
+        box = shape.aabb_local
+        low, high = np.array(box.min_), np.array(box.max_)
+    except (AttributeError, RuntimeError):
+        return np.zeros((1, 3))
+    if not (np.all(np.isfinite(low)) and np.all(np.isfinite(high))):
+        return np.zeros((1, 3))
+    pick = np.array([[i, j, k] for i in (0, 1) for j in (0, 1) for k in (0, 1)], dtype=bool)
+    return np.where(pick, high, low)
 
 
 def configuration(mech: Mechanism, q: np.ndarray) -> np.ndarray:
@@ -84,6 +103,7 @@ class MechanismScene:
         self.markers.load(vis)
         self._data = mech.model.createData()
         self._gdata = mech.visual_model.createData()
+        self._corners = [_box_corners(g) for g in mech.visual_model.geometryObjects]
         self._style()
 
     def _style(self) -> None:
@@ -107,7 +127,12 @@ class MechanismScene:
 
     def show_screws(self, axes: Sequence[ScrewAxis]) -> None:
         """Draw screw axes (world frame), replacing the ones drawn before."""
-        draw_screw_axes(self.vis, f"{ROOT}/screws", as_screw_axes(axes), self.size)
+        draw_screw_axes(self.vis, SCREWS, as_screw_axes(axes), self.size)
+
+    def screw_transforms(self, axes: Sequence[ScrewAxis]) -> dict[str, np.ndarray]:
+        """World pose (4x4) of the node of each screw axis (as :meth:`show_screws` names them)."""
+        axes = as_screw_axes(axes)
+        return {screw_node(SCREWS, axis, k): screw_pose(axis) for k, axis in enumerate(axes)}
 
     def transforms(self, q: np.ndarray) -> dict[str, np.ndarray]:
         """World pose (4x4) of every moving node (bodies and markers) at q."""
@@ -129,15 +154,28 @@ class MechanismScene:
         out.update(self.markers.transforms(self._data))
         return out
 
-    def frame_camera(self, configurations: Sequence[np.ndarray]) -> None:
-        """Aim the camera so that every body and marker is in view in all ``configurations``."""
+    def extent(self, configurations: Sequence[np.ndarray]) -> np.ndarray:
+        """Points (k, 3) [m, world] whose bounding box holds every body and marker in all
+        ``configurations``: the corners of each visual geometry's bounding box (meshes
+        included), knee centres and triad tips."""
         points = []
         for q in configurations:
             self._place(q)
-            points.extend(pose[:3, 3] for pose in self._node_poses().values())
-            points.extend(self.markers.extent(self._data))
-        points = np.array(points)
+            for gid, corners in enumerate(self._corners):
+                pose = self._gdata.oMg[gid]
+                points.append(corners @ pose.rotation.T + pose.translation)
+            points.append(self.markers.extent(self._data))
+        return np.vstack(points)
+
+    def frame_camera(self, configurations: Sequence[np.ndarray]) -> None:
+        """Aim the camera so that every body and marker is in view in all
+        ``configurations``, and lay the floor grid under the lowest of them."""
+        points = self.extent(configurations)
         low, high = points.min(axis=0), points.max(axis=0)
+        floor = min(0.0, float(low[2]))
+        self.vis[f"{ROOT}/floor"].set_transform(
+            pin.SE3(np.eye(3), np.array([0, 0, floor])).homogeneous
+        )
         centre = 0.5 * (low + high)
         view = np.array(
             [

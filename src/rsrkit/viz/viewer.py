@@ -88,6 +88,7 @@ class MechanismViewer:
         configurations: Sequence[np.ndarray],
         fps: int = FPS,
         repetitions: float = math.inf,
+        screws: Sequence[Sequence[ScrewAxis]] | None = None,
     ) -> None:
         """Hand the trajectory to the browser as an animation that it plays and loops.
 
@@ -95,8 +96,12 @@ class MechanismViewer:
             configurations: one configuration (nq) per key frame.
             fps: key frames per second.
             repetitions: how many times to play it (``math.inf``: loop forever).
+            screws: the screw axes at each configuration (world frame), drawn so that
+                they follow the pose; None keeps the axes drawn before, fixed.
         """
-        animation = build_animation(self.scene, configurations, fps)
+        if screws is not None:
+            self.show_screws(_every_axis(self.scene, screws))
+        animation = build_animation(self.scene, configurations, fps, screws)
         self._vis.set_animation(animation, play=True, repetitions=repetitions)
 
     def static_html(self) -> str:
@@ -114,6 +119,16 @@ class MechanismViewer:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+def _every_axis(scene, screws: Sequence[Sequence[ScrewAxis]]) -> list[ScrewAxis]:
+    """Each axis of a per-frame list once (its first occurrence), so that every node an
+    animation moves exists."""
+    seen: dict[str, ScrewAxis] = {}
+    for axes in screws:
+        for path, axis in zip(scene.screw_transforms(axes), axes, strict=True):
+            seen.setdefault(path, axis)
+    return list(seen.values())
 
 
 def show(

@@ -79,6 +79,20 @@ class SceneChannel:
             if subscriber in self._subscribers:
                 self._subscribers.remove(subscriber)
 
+    def transform(self, path: str) -> np.ndarray | None:
+        """The 4x4 transform last set on node ``path`` (e.g. ``/meshcat/rsrkit/floor``)."""
+        parts = [p for p in path.split("/") if p]
+        with self._lock:
+            node = self._tree
+            for part in parts:
+                if part not in node:
+                    return None
+                node = node[part]
+            packed = node.transform
+        if packed is None:
+            return None
+        return np.array(umsgpack.unpackb(packed)["matrix"], dtype=float).reshape(4, 4).T
+
     # -- the scene, kept as meshcat's server keeps it ---------------------------------------
     def _record(self, data: dict, packed: bytes) -> None:
         kind = data["type"]

@@ -55,6 +55,8 @@ NEAR_RATIO = 1e-3
 CLOUD_SAMPLES = 600
 CLOUD_STEP = 0.1
 CLOUD_BUDGET = 4.0
+#: Motor offset [rad, or mechanism sizes] of the poses the first camera frames.
+FRAMING_STEP = 0.3
 #: Range [rad] of a slider for a motor without URDF limits, around its home value.
 UNLIMITED_RANGE = math.pi
 
@@ -211,7 +213,24 @@ class ExplorerSession:
         self._last = mech.forward_kinematics(mech.motor_values(mech.q0), q0=mech.q0)
         self.readout = self._accept(self._last, "home")
         self.analysis: Analysis | None = None
-        self.scene.frame_camera([mech.q0])
+        self.scene.frame_camera(self._framing_poses())
+
+    def _framing_poses(self) -> list[np.ndarray]:
+        """Home and the closed poses one FRAMING_STEP away on each motor: the camera
+        frames them, so that moderate moves stay in view."""
+        mech, home = self.mech, self._last
+        poses = [home.q]
+        for k in range(home.motors.size):
+            for sign in (-1.0, 1.0):
+                motors = home.motors.copy()
+                motors[k] += sign * FRAMING_STEP * mech.motor_units[k]
+                lo, hi, limited = mech.motor_limits
+                if limited[k]:
+                    motors[k] = min(max(motors[k], lo[k]), hi[k])
+                sol = mech.forward_kinematics(motors, q0=home, raise_on_failure=False)
+                if sol.converged:
+                    poses.append(sol.q)
+        return poses
 
     # -- what the page shows ----------------------------------------------------------------
     @cached_property
