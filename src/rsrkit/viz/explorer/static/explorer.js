@@ -11,7 +11,7 @@ function startExplorer(pane, withControls) {
   const ex = {
     viewer: viewer, controls: null, state: null, analysis: null, states: 0,
     sent: 0, inflight: null, pending: null, dragging: false, nextId: 1, cloud: null,
-    lastError: null, batches: 0,
+    lastError: null, batches: 0, applyMs: 0,
   };
   window.explorer = ex;
   const ws = new WebSocket(`ws://${location.host}/ws`);
@@ -21,6 +21,7 @@ function startExplorer(pane, withControls) {
   ws.onmessage = (event) => {
     if (typeof event.data !== "string") {
       // A batch of meshcat commands: (4-byte big-endian length, msgpack bytes) each.
+      const t0 = performance.now();
       const view = new DataView(event.data);
       for (let at = 0; at < view.byteLength;) {
         const n = view.getUint32(at);
@@ -28,6 +29,7 @@ function startExplorer(pane, withControls) {
         at += 4 + n;
       }
       ex.batches += 1;
+      ex.applyMs += performance.now() - t0;  // time spent applying scene commands
       return;
     }
     const msg = JSON.parse(event.data);
