@@ -118,3 +118,24 @@ def test_explore_cli_rejects_bad_input_in_one_line(tmp_path, capsys):
         assert main(["explore", *args]) == 2
         lines = capsys.readouterr().err.strip().splitlines()
         assert len(lines) == 1 and words in lines[0], lines
+
+
+def test_screw_axes_follow_the_pose_shown(session, double):
+    session.toggle("screws", True)
+    try:
+        node = "/meshcat/rsrkit/screws/constraint_l1_leg1_0_wrench"
+        knee_frame = double.closures[0].frame_a
+        lines = []
+        for beta in ([40.0, 45.0, 50.0], [30.0, 55.0, 45.0]):
+            readout = session.move_motors(np.radians(beta))
+            assert session.apply_analysis(session.analyse(readout))
+            pose = session.scene.vis.window.transform(node)
+            # Independent of the screw code: leg 1's constraint force passes through its
+            # knee, placed by Pinocchio at this pose.
+            knee = double.frame_placements(readout.q, [knee_frame])[knee_frame].translation
+            direction, offset = pose[:3, 1], knee - pose[:3, 3]
+            assert np.linalg.norm(offset - (offset @ direction) * direction) < 1e-9
+            lines.append(pose)
+        assert not np.allclose(lines[0], lines[1], atol=1e-4)
+    finally:
+        session.toggle("screws", False)

@@ -197,6 +197,20 @@ def test_server_listens_on_loopback_only():
         meshcat_compat.stop_server(vis)
 
 
+def test_mechanism_show_hands_back_pinocchio_s_visualizer_on_loopback(single):
+    from pinocchio.visualize import MeshcatVisualizer
+
+    viz = single.show()
+    try:
+        assert isinstance(viz, MeshcatVisualizer)
+        assert _get(viz.viewer.url())[0] == 200
+        pid = meshcat_compat.server_pid(viz.viewer)
+        assert {address for address, _ in _listening(pid)} == {"127.0.0.1"}
+    finally:
+        meshcat_compat.stop_server(viz.viewer)
+    assert not _alive(pid)
+
+
 _PARENT = (
     "from rsrkit._compat import meshcat as mc; vis = mc.start_visualizer(); "
     "print(mc.server_pid(vis), vis.url(), flush=True); import time; time.sleep(120)"

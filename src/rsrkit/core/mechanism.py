@@ -486,7 +486,8 @@ class Mechanism:
         """Display q (default home) in meshcat and return Pinocchio's ``MeshcatVisualizer``.
 
         The meshcat server listens on 127.0.0.1 only; ``viz.viewer.url()`` is its page.
-        Close it with ``rsrkit.close_viewer(viz)`` or when the interpreter exits.
+        It exits with this process (however it ends); to stop it sooner:
+        ``rsrkit._compat.meshcat.stop_server(viz.viewer)``.
         """
         from .._compat.meshcat import pinocchio_visualizer
 
