@@ -209,6 +209,10 @@ function showState(ex, st) {
     el("td", { text: name }, row);
     el("td", { text: `(${p}) mm, rotation vector (${r}) deg` }, row);
   }
+  // The target boxes follow the selected frame while nobody is typing in them.
+  const selected = document.getElementById("target-frame").value;
+  const typing = document.activeElement && document.activeElement.id.startsWith("target-");
+  if (st.ok && st.frames[selected] && !typing) fillTarget(st.frames[selected].position);
   text("residual", `${st.residual.toExponential(2)} m`);
   text("mode", st.mode);
   const rc = document.getElementById("rcond");
