@@ -65,11 +65,18 @@ async def _websocket_rate(url: str, samples: np.ndarray) -> float:
                     return data
 
     start = time.perf_counter()
+    served = []
     for k, motors in enumerate(samples):
         ws.write_message(json.dumps({"op": "motors", "values": motors.tolist(), "id": k}))
-        assert (await reply(k))["ok"]
+        state = await reply(k)
+        assert state["ok"]
+        served.append(state["elapsed"])
     rate = len(samples) / (time.perf_counter() - start)
     ws.close()
+    print(
+        f"  (server: {1e3 * np.median(served):.2f} ms median per request in the explorer "
+        f"process, i.e. {1 / np.median(served):.0f} requests/s of server time)"
+    )
     return rate
 
 

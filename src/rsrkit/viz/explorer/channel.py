@@ -57,6 +57,24 @@ class SceneChannel:
         for subscriber in subscribers:
             subscriber(packed)
 
+    def set_transforms(self, poses: dict[str, np.ndarray]) -> None:
+        """Place many nodes at once: {absolute node path: 4x4 pose}. The same commands as
+        ``vis[path].set_transform(pose)`` for each, without meshcat's per-call objects
+        (an explorer update places every body)."""
+        batch = []
+        with self._lock:
+            for path, pose in poses.items():
+                packed = pack_transform(path, pose)
+                if self._unchanged(path, packed):
+                    continue
+                self._record({"type": "set_transform", "path": path}, packed)
+                batch.append(packed)
+            subscribers = list(self._subscribers)
+            self.commands_sent += len(batch)
+        for packed in batch:
+            for subscriber in subscribers:
+                subscriber(packed)
+
     def _unchanged(self, path: str, packed: bytes) -> bool:
         parts = [p for p in path.split("/") if p]
         node = self._tree

@@ -32,6 +32,7 @@ from ...errors import ParameterError, RsrkitError, UnknownNameError
 from ...rsr.stack import Stack
 from ..legend import CLOUD_COLOUR
 from ..scene import ROOT, MechanismScene
+from .channel import SceneChannel
 
 __all__ = [
     "CLOUD_SAMPLES",
@@ -100,6 +101,7 @@ class Readout:
         rcond: conditioning of the passive block at ``q`` (0 at a forward singularity).
         band: ``regular``, ``near`` (rcond < NEAR_RCOND) or ``singular``.
         task: (z [m], rx, ry [rad]) of a 3-RSR stack's top platform, else None.
+        elapsed: time spent on the request (solve, checks, scene commands) [s].
     """
 
     seq: int
@@ -115,6 +117,7 @@ class Readout:
     rcond: float
     band: str
     task: tuple[float, float, float] | None = None
+    elapsed: float = 0.0
 
     def as_json(self) -> dict:
         """JSON form (SI units and radians; rotation matrices row by row)."""
@@ -138,6 +141,7 @@ class Readout:
             "rcond": float(self.rcond),
             "band": self.band,
             "task": None if self.task is None else [float(v) for v in self.task],
+            "elapsed": float(self.elapsed),
         }
 
 
@@ -210,6 +214,7 @@ class ExplorerSession:
         self.toggles = {"screws": False, "frames": True, "knees": True, "workspace": False}
         self.cloud_frame = mech.end_effectors[-1]
         self._seq = 0
+        self._started = time.perf_counter()
         self._last = mech.forward_kinematics(mech.motor_values(mech.q0), q0=mech.q0)
         self.readout = self._accept(self._last, "home")
         self.analysis: Analysis | None = None
@@ -283,6 +288,7 @@ class ExplorerSession:
     # -- requests --------------------------------------------------------------------------
     def move_motors(self, motors) -> Readout:
         """Show the closed pose at motor values ``motors`` [rad or m], or keep the last."""
+        self._started = time.perf_counter()
         try:
             values = self.mech.motor_vector(motors)
             sol = self.mech.forward_kinematics(values, q0=self._last)
@@ -292,6 +298,7 @@ class ExplorerSession:
 
     def move_task(self, z: float, rx: float, ry: float) -> Readout:
         """Put a coupled 3-RSR stack's top platform at height z [m], tilt (rx, ry) [rad]."""
+        self._started = time.perf_counter()
         if not _has_task(self.mech):
             return self._refuse(
                 "task", ParameterError(f"{self.mech.name} has no height/tilt task sliders")
@@ -304,6 +311,7 @@ class ExplorerSession:
 
     def move_target(self, frame: str, position) -> Readout:
         """Bring ``frame``'s origin to ``position`` (x, y, z) [m, world]."""
+        self._started = time.perf_counter()
         try:
             self.mech.check_frames([frame])
             point = np.asarray(position, dtype=float).reshape(3)
@@ -431,7 +439,7 @@ class ExplorerSession:
     def _accept(self, sol: ForwardSolution, request: str) -> Readout:
         self._seq += 1
         self._last = sol
-        self.scene.display(sol.q)
+        self._display(sol.q)
         frames = self.mech.frame_placements(sol.q, self.mech.end_effectors)
         self.readout = Readout(
             seq=self._seq,
@@ -447,8 +455,19 @@ class ExplorerSession:
             rcond=float(sol.rcond),
             band=_band(sol.rcond),
             task=_task(self.mech, sol.q),
+            elapsed=time.perf_counter() - self._started,
         )
         return self.readout
+
+    def _display(self, q: np.ndarray) -> None:
+        window = self.scene.vis.window
+        if isinstance(window, SceneChannel):  # every node's pose in one batch
+            root = self.scene.vis.path.lower()
+            window.set_transforms(
+                {f"{root}/{path}": pose for path, pose in self.scene.transforms(q).items()}
+            )
+        else:
+            self.scene.display(q)
 
     def _refuse(self, request: str, exc: RsrkitError) -> Readout:
         self._seq += 1
@@ -458,6 +477,7 @@ class ExplorerSession:
             ok=False,
             message=f"{type(exc).__name__}: {exc}",
             request=request,
+            elapsed=time.perf_counter() - self._started,
         )
         return self.readout
 

@@ -214,6 +214,7 @@ function showState(ex, st) {
   const typing = document.activeElement && document.activeElement.id.startsWith("target-");
   if (st.ok && st.frames[selected] && !typing) fillTarget(st.frames[selected].position);
   text("residual", `${st.residual.toExponential(2)} m`);
+  text("elapsed", `${st.request}: ${(1000 * st.elapsed).toFixed(1)} ms in the solver and scene`);
   text("mode", st.mode);
   const rc = document.getElementById("rcond");
   rc.textContent = `${st.rcond.toExponential(2)} (passive block, 0 = forward singular)`;
