@@ -7,6 +7,7 @@ import json
 import socket
 
 import numpy as np
+import pinocchio as pin
 import pytest
 import umsgpack
 from meshcat.commands import SetTransform
@@ -139,3 +140,20 @@ def test_screw_axes_follow_the_pose_shown(session, double):
         assert not np.allclose(lines[0], lines[1], atol=1e-4)
     finally:
         session.toggle("screws", False)
+
+
+def test_batched_placement_is_what_pinocchio_s_visualizer_draws(double):
+    """The explorer places bodies in one batch; Pinocchio's MeshcatVisualizer, on a second
+    channel, draws the same pose node by node: the transforms must agree."""
+    fast = ExplorerSession(double.copy(), visualizer(SceneChannel()))
+    readout = fast.move_motors(np.radians([40.0, 45.0, 50.0]))
+    reference = ExplorerSession(double.copy(), visualizer(SceneChannel()))
+    reference.scene.display(readout.q)
+    nodes = [
+        "/meshcat/" + fast.scene.bodies.getViewerNodeName(g, pin.GeometryType.VISUAL)
+        for g in double.visual_model.geometryObjects
+    ]
+    for node in [*nodes, "/meshcat/rsrkit/triads/l2_platform", "/meshcat/rsrkit/knees/knee1"]:
+        np.testing.assert_array_equal(
+            fast.scene.vis.window.transform(node), reference.scene.vis.window.transform(node)
+        )
