@@ -139,19 +139,22 @@ def test_mujoco_kinematics_at_the_fk_configuration(cases, name):
 
 @pytest.mark.parametrize("name", ["single", "double", "double-uncoupled"])
 def test_gravity_sag_matches_the_statics_of_the_closed_chain(name):
-    """With gravity the servos hold the load at beta = target - T^T g(q) / kp."""
+    """With gravity the servos hold the load at beta = target - T^T g(q) / kp, the statics
+    of the closed chain at the pose where they hold it (kp: each servo's stiffness as
+    written in the MJCF)."""
     design = DESIGNS[name]
     mech = _mechanism(design)
     settings = MjcfSettings(gravity=True)
     model = load_model(mjcf_xml(design, settings))
+    kp = model.actuator_gainprm[:, 0]
     beta = _inputs(design, mech, OFFSETS[1])
     rest = settle(model, beta)
-    fk = mech.forward_kinematics(beta)
-    gravity = pin.computeGeneralizedGravity(mech.model, mech.model.createData(), fk.q)
-    predicted = fk.tangent.T @ gravity / settings.servo_kp
+    held = mech.forward_kinematics(rest.inputs)
+    gravity = pin.computeGeneralizedGravity(mech.model, mech.model.createData(), held.q)
+    predicted = held.tangent.T @ gravity / kp
     sag = beta - rest.inputs
     assert np.abs(predicted).max() > 1e-5  # a real load
-    # First order in the sag, and MuJoCo's constraints stretch a little: 2 % of the sag.
+    # MuJoCo's constraints stretch a little: 2 % of the sag.
     np.testing.assert_allclose(sag, predicted, atol=0.02 * np.abs(predicted).max())
     # Where the inputs actually are, the pose is the kinematic one (up to that stretch).
     dp, dr = _pose_errors(rest.platforms, mech.forward_kinematics(rest.inputs).platforms)
@@ -189,7 +192,17 @@ def test_the_demo_section_reports_the_agreement():
 def test_a_step_of_the_targets_can_change_the_assembly_mode(cases):
     """Why settle() ramps the targets: stepping them near a singularity lets the servo
     transient carry MuJoCo into another (closed) assembly mode."""
-    design, mech, model = cases["double-uncoupled"]
+    design, mech, _ = cases["double-uncoupled"]
+    # stiff servos on heavy rotors, as a fast industrial drive (the default gains are
+    # gentler and do not overshoot that far)
+    stiff = MjcfSettings(
+        gravity=False,
+        servo_kp=2000.0,
+        servo_kv=2.0 * (2000.0 * 0.01) ** 0.5,
+        motor_armature=0.01,
+        joint_damping=0.01,
+    )
+    model = load_model(mjcf_xml(design, stiff))
     beta = _inputs(design, mech, OFFSETS[3])
     stepped = settle(model, beta, ramp=0.0)
     q = configuration_from_qpos(model, mech, stepped.qpos)

@@ -1,108 +1,136 @@
-"""MuJoCo (MJCF) export of a 3-RSR stack, from the same parameters as the URDF.
+"""MuJoCo (MJCF) export of any loaded closed-loop robot.
 
-The body tree is the URDF's (DESIGN.md section 2), written with
-:mod:`xml.etree.ElementTree` from :mod:`rsrkit.layout` (anchor frames, home pose, names)
-and :mod:`rsrkit.bodies` (primitives and inertias), so the two files describe the same
-bodies, masses and joints:
+The MJCF is written from the loaded :class:`~rsrkit.core.mechanism.Mechanism` (its
+Pinocchio tree, geometry, loops, couplings and motors), with :mod:`xml.etree.ElementTree`:
 
-- ``base`` is a body without a joint (welded to the world). Each leg's lower link hangs
-  from the layer's base on its input hinge, each layer's platform floats on its base,
-  and the upper links hang from the platform on the passive hinges.
-- A platform floats through three slide joints (x, y, z of the base frame) followed by
-  a ball joint, named ``<platform_joint>_x/_y/_z`` and ``<platform_joint>_ball``: the
-  same six degrees of freedom as the URDF's ``floating`` joint. A ``<freejoint/>`` is
-  not possible: MuJoCo accepts free joints only in children of the worldbody, and
-  Pinocchio's MJCF parser reads only the first body of the worldbody, so every body
-  hangs below ``base``.
-- Every body is written in the designed home pose (all inputs at ``home_input``, level
-  platforms) and each hinge carries ``ref`` = its home angle. MuJoCo's qpos0 is then
-  the closed home configuration, and a hinge's qpos means what the URDF joint value
-  means (``ref`` is the joint value of the pose as written).
-- Each knee is ``<equality><connect body1=lower body2=upper anchor=(-l, 0, 0)>``: the
-  anchor is the knee centre in the lower link's frame; MuJoCo (and Pinocchio's parser)
-  place the upper link's point from qpos0, where the loops are closed. Sites
-  ``closedloop<k>_A`` / ``closedloop<k>_B`` mark the knee on both links, as the URDF's
-  loop frames do.
-- A coupled stack's couplings are ``<equality><joint joint1=follower joint2=leader
-  polycoef="a0 m 0 0 0">``. MuJoCo's polynomial acts on deviations from qpos0,
-  ``y - y0 = a0 + a1 (x - x0) + ...`` with y = joint1, x = joint2; for the URDF's
-  ``follower = m leader + offset`` this is a1 = m and a0 = m x0 + offset - y0, which is
-  0 here since the home pose satisfies the coupling (``polycoef="0 -1 0 0 0"``).
-- The motors are ``<position>`` actuators on the input joints (ctrl = target angle
-  [rad], the joint's qpos), force-limited to the URDF's effort.
+- one MuJoCo body per Pinocchio joint, named after the joint's child link, with the joint's
+  inertia (``model.inertias``: fixed links already merged in) and its geometry; the root link
+  is a body without a joint (welded to the world). Every body is written in the closed home
+  configuration, each joint carrying its home value as ``ref`` (:mod:`.mjcf_joints`), so
+  MuJoCo's ``qpos0`` is the closed home and a joint's qpos means what Pinocchio's value means;
+- Pinocchio frames that are not bodies (the loop frames, end effectors) become sites;
+- each ``3d`` loop is ``<equality><connect body1 body2 anchor>`` (anchor: frame A in body1;
+  MuJoCo places body2's point from ``qpos0``, where the loops are closed); each ``6d`` loop is
+  ``<weld>`` with ``relpose`` = the pose of body2 in body1 when frames A and B coincide and
+  ``anchor`` = frame B's origin in body2;
+- each coupling ``follower = m leader + offset`` is ``<equality><joint joint1=follower
+  joint2=leader polycoef="a0 m 0 0 0">``: MuJoCo's polynomial acts on deviations from
+  qpos0, y - y0 = a0 + a1 (x - x0), hence a0 = m x0 + offset - y0, which is 0 because the
+  written follower value is m x0 + offset;
+- each motor is a ``<position>`` actuator (ctrl = target [rad or m]) with gains from the
+  inertia it drives (:mod:`.mjcf_servos`), ``ctrlrange`` from its limits and ``forcerange``
+  from the URDF effort;
+- joint limits are written when the mechanism respects them (a robot loaded with
+  ``respect_limits=False`` closes outside them, where MuJoCo would push it back);
+- meshes are copied into a folder beside the XML, or referenced (:mod:`.mjcf_meshes`).
 
-Contacts are disabled (``contype = conaffinity = 0``): the links touch at the knees by
-construction. The settings that make the static pose match the kinematic one are in
-:class:`MjcfSettings` (see tests/test_mujoco.py for what was measured).
+Contacts are off by default (``contype = conaffinity = 0``): the links of a closed chain
+touch at their joints by construction. The keyframe ``home`` holds qpos0 and the home
+motor targets.
 """
 
 from __future__ import annotations
 
 import math
+import os
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
 
-from ..errors import ParameterError, RsrkitError
-from ..rsr.bodies import Primitive, body_inertia, disc, lower_link, upper_link
-from ..rsr.generator import BASE_RGBA, COUPLING_MULTIPLIER, COUPLING_OFFSET, layer_rgba
-from ..rsr.layout import anchor_placement, level_pose, stack_names
-from ..rsr.parameters import LayerParameters, StackDesign
+from .._atomic import OutputError, write_text
+from ..core.mechanism import Mechanism
+from ..errors import ParameterError
+from ..rsr.layout import stack_names
+from ..rsr.parameters import StackDesign
+from .mjcf_joints import FLOATING_BALL, FLOATING_SLIDES, JointMap, joint_maps, qpos_values
+from .mjcf_meshes import MESH_MODES, MeshAsset, MeshPlan, copy_meshes, plan_meshes
+from .mjcf_servos import ServoGains, joint_damping, servo_gains
 
-#: Suffixes of the four joints that float a platform on its base.
-PLATFORM_SLIDES = ("_x", "_y", "_z")
-PLATFORM_BALL = "_ball"
+__all__ = [
+    "PLATFORM_BALL",
+    "PLATFORM_SLIDES",
+    "MjcfExport",
+    "MjcfSettings",
+    "export_mjcf",
+    "joint_layout",
+    "mesh_folder",
+    "mjcf_tree",
+    "mjcf_xml",
+    "motor_joints",
+    "write_mjcf",
+]
+
+#: Suffixes of the four joints that float a platform (any free-flyer below another body).
+PLATFORM_SLIDES = FLOATING_SLIDES
+PLATFORM_BALL = FLOATING_BALL
 
 
 @dataclass(frozen=True)
 class MjcfSettings:
     """Simulation settings written into the MJCF.
 
-    The defaults make the static pose under the position servos the kinematic one: with
-    gravity off it matches rsrkit's FK to ~1e-12 m after 1-3 s of simulated time; with
-    gravity on the inputs sag by (closed-loop tangent)^T g(q) / kp (~1e-5 rad for the
-    paper's dimensions) and MuJoCo's soft constraints stretch by ~1e-9 m.
+    With gravity off the settled pose under the position servos is the kinematic one;
+    with gravity on the motors sag by (T^T g(q))_i / kp_i and MuJoCo's soft constraints
+    stretch a little (docs/mujoco_agreement.md has the figures per robot).
 
     Attributes:
-        gravity: write standard gravity (0, 0, -9.81) m/s^2; False writes zero gravity,
-            the scene in which the settled pose is purely kinematic.
+        gravity: write the model's gravity (Pinocchio's, -9.81 m/s^2 along z); False writes
+            zero gravity, the scene in which the settled pose is purely kinematic.
         timestep: integration step [s] (implicitfast integrator).
-        servo_kp: position-servo stiffness [N m/rad].
-        servo_kv: position-servo damping [N m s/rad]; None: critical damping of the
-            motor armature, 2 sqrt(kp armature).
-        motor_armature: reflected rotor inertia of each motor [kg m^2] (a small geared
-            motor); it keeps the stiff servo stable at ``timestep``.
-        joint_damping: viscous damping of every joint [N m s/rad or N s/m].
-        equality_solref: (time constant [s], damping ratio) of the knee and coupling
+        servo_frequency: natural frequency of every motor's position servo about the
+            inertia it drives [rad/s]; at most 0.5 / timestep.
+        servo_damping_ratio: damping ratio of the servos.
+        servo_kp, servo_kv: a stiffness [N m/rad] / damping [N m s/rad] for every motor
+            instead of the derived ones (None: derived).
+        motor_armature: rotor inertia added to each motor joint [kg m^2 or kg]; None: the
+            inertia the motor drives (a matched rotor, :mod:`.mjcf_servos` says why).
+        joint_damping: viscous damping of every joint [N m s/rad or N s/m]; None: the
+            joint's inertia times ``damping_rate``.
+        damping_rate: [1/s], see ``joint_damping``.
+        equality_solref: (time constant [s], damping ratio) of the loop and coupling
             constraints; MuJoCo needs the time constant >= 2 timesteps.
         equality_solimp: MuJoCo's constraint impedance (dmin, dmax, width [m], midpoint,
-            power); dmin = dmax close to 1 makes the constraint nearly hard (its static
-            stretch under a load scales with 1 - d).
+            power); dmin = dmax close to 1 makes the constraints nearly hard.
+        joint_limits: write the URDF joint limits (None: when the mechanism respects them).
+        force_limits: limit each servo's force to the URDF effort (when the URDF gives one).
+        contacts: write the collision geometry with contacts enabled (default off).
     """
 
     gravity: bool = True
     timestep: float = 5e-4
-    servo_kp: float = 2000.0
+    servo_frequency: float = 100.0
+    servo_damping_ratio: float = 1.0
+    servo_kp: float | None = None
     servo_kv: float | None = None
-    motor_armature: float = 0.01
-    joint_damping: float = 0.01
+    motor_armature: float | None = None
+    joint_damping: float | None = None
+    damping_rate: float = 20.0
     equality_solref: tuple[float, float] = (0.001, 1.0)
     equality_solimp: tuple[float, float, float, float, float] = (0.9999, 0.9999, 1e-4, 0.5, 2.0)
+    joint_limits: bool | None = None
+    force_limits: bool = True
+    contacts: bool = False
 
     def __post_init__(self) -> None:
-        for name in ("timestep", "servo_kp"):
+        for name in ("timestep", "servo_frequency", "servo_damping_ratio"):
+            if not (_is_number(getattr(self, name)) and getattr(self, name) > 0):
+                raise ParameterError(
+                    f"{name} must be a finite positive number, got {getattr(self, name)!r}"
+                )
+        for name in ("servo_kp", "servo_kv", "joint_damping", "motor_armature"):
             value = getattr(self, name)
-            if not (_is_number(value) and value > 0):
-                raise ParameterError(f"{name} must be a finite positive number, got {value!r}")
-        for name in ("motor_armature", "joint_damping"):
+            if value is not None and not (_is_number(value) and value >= 0):
+                raise ParameterError(f"{name} must be None or a finite number >= 0, got {value!r}")
+        if self.servo_kp is not None and not self.servo_kp > 0:
+            raise ParameterError(f"servo_kp must be None or > 0, got {self.servo_kp!r}")
+        for name in ("damping_rate",):
             value = getattr(self, name)
             if not (_is_number(value) and value >= 0):
                 raise ParameterError(f"{name} must be a finite number >= 0, got {value!r}")
-        if self.servo_kv is not None and not (_is_number(self.servo_kv) and self.servo_kv >= 0):
-            raise ParameterError(f"servo_kv must be None or >= 0, got {self.servo_kv!r}")
         solref = _numbers(self.equality_solref, 2)
         if solref is None or solref[0] <= 0 or solref[1] <= 0:
             raise ParameterError(
@@ -120,15 +148,18 @@ class MjcfSettings:
                 f"equality_solimp must be 5 numbers with 0 < dmin, dmax < 1 and width > 0, got "
                 f"{self.equality_solimp!r}"
             )
-        if not isinstance(self.gravity, bool):
-            raise ParameterError(f"gravity must be True or False, got {self.gravity!r}")
-
-    @property
-    def kv(self) -> float:
-        """The servo damping actually written [N m s/rad]."""
-        if self.servo_kv is not None:
-            return float(self.servo_kv)
-        return 2.0 * math.sqrt(self.servo_kp * self.motor_armature)
+        if self.servo_frequency * self.timestep > 0.5:
+            raise ParameterError(
+                f"servo_frequency {self.servo_frequency!r} rad/s is too stiff for the timestep "
+                f"{self.timestep!r} s: keep it at most 0.5 / timestep = {0.5 / self.timestep:g}"
+            )
+        for name in ("gravity", "force_limits", "contacts"):
+            if not isinstance(getattr(self, name), bool):
+                raise ParameterError(f"{name} must be True or False, got {getattr(self, name)!r}")
+        if self.joint_limits is not None and not isinstance(self.joint_limits, bool):
+            raise ParameterError(
+                f"joint_limits must be None, True or False, got {self.joint_limits!r}"
+            )
 
 
 def _numbers(value: object, count: int) -> tuple[float, ...] | None:
@@ -149,9 +180,36 @@ def _is_number(value: object) -> bool:
         return False
 
 
+@dataclass(frozen=True, eq=False)
+class MjcfExport:
+    """An MJCF document and what went into it.
+
+    Attributes:
+        xml: the MJCF text (UTF-8 XML with a declaration).
+        reference: the configuration the bodies are written in (MuJoCo's qpos0): the closed
+            home, with each coupling's follower at exactly m leader + offset.
+        joints: how each Pinocchio joint was written (:class:`.mjcf_joints.JointMap`).
+        gains: the position servos' gains.
+        meshes: the mesh assets (files to copy for ``meshes='copy'``).
+        notes: what was left out or approximated, one sentence each.
+    """
+
+    xml: str
+    reference: np.ndarray
+    joints: tuple[JointMap, ...]
+    gains: ServoGains
+    meshes: tuple[MeshAsset, ...]
+    notes: tuple[str, ...]
+
+
+def _fmt(value: float) -> str:
+    text = repr(float(value))
+    return text[:-2] if text.endswith(".0") else text
+
+
 def _num(values) -> str:
-    """Space-separated numbers at full double precision."""
-    return " ".join(repr(float(v)) for v in np.atleast_1d(values))
+    """Space-separated numbers at full double precision (shortest round-trip form)."""
+    return " ".join(_fmt(v) for v in np.atleast_1d(np.asarray(values, dtype=float)))
 
 
 def _quat_wxyz(rotation: np.ndarray) -> np.ndarray:
@@ -165,203 +223,471 @@ def _place(element: ET.Element, placement: pin.SE3) -> None:
         element.set("quat", _num(_quat_wxyz(placement.rotation)))
 
 
-def _inertial(body: ET.Element, primitives: list[Primitive], params: LayerParameters) -> None:
-    inertia = body_inertia(primitives, params.density)
+def _reference(mech: Mechanism) -> np.ndarray:
+    """Home, with every coupling's follower set to m leader + offset exactly."""
+    q = np.array(mech.q0, dtype=float, copy=True)
+    for c in mech.couplings:
+        q[c.follower_q] = c.multiplier * q[c.leader_q] + c.offset
+    return q
+
+
+def joint_layout(mech: Mechanism) -> tuple[JointMap, ...]:
+    """How :func:`export_mjcf` writes each joint of ``mech`` (for mapping q to qpos)."""
+    names = _body_names(mech.model)
+    return joint_maps(mech.model, _reference(mech), free_at_root=names[0] == "world")
+
+
+def _body_names(model: pin.Model) -> list[str]:
+    """MuJoCo body name per joint id: its child link (the BODY frame right after it)."""
+    names = [""] * model.njoints
+    for frame in model.frames:
+        if frame.type != pin.FrameType.BODY or names[frame.parentJoint]:
+            continue
+        previous = model.frames[frame.parentFrame]
+        if (frame.parentJoint == 0 and frame.parentFrame == 0) or (
+            previous.type == pin.FrameType.JOINT and frame.parentJoint != 0
+        ):
+            names[frame.parentJoint] = frame.name
+    for j in range(1, model.njoints):
+        names[j] = names[j] or f"{model.names[j]}_body"
+    names[0] = names[0] or "world"
+    return names
+
+
+def _inertial(body: ET.Element, inertia: pin.Inertia) -> None:
+    if inertia.mass <= 0.0:
+        return
     I = np.asarray(inertia.inertia)
     ET.SubElement(
         body,
         "inertial",
         pos=_num(inertia.lever),
-        mass=repr(float(inertia.mass)),
+        mass=_fmt(inertia.mass),
         fullinertia=_num([I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2]]),
     )
 
 
-def _geoms(body: ET.Element, name: str, primitives: list[Primitive], rgba) -> None:
-    for k, p in enumerate(primitives):
-        geom = ET.SubElement(body, "geom", name=f"{name}_{p.role}{k}", type=p.shape)
-        if p.shape == "sphere":
-            geom.set("size", _num([p.radius]))
-        else:
-            geom.set("size", _num([p.radius, p.length / 2.0]))
-        _place(geom, p.placement)
-        geom.set("rgba", _num(rgba))
+_PRIMITIVES = {
+    "Cylinder": ("cylinder", lambda g: [g.radius, g.halfLength]),
+    "Sphere": ("sphere", lambda g: [g.radius]),
+    "Box": ("box", lambda g: list(g.halfSide)),
+    "Capsule": ("capsule", lambda g: [g.radius, g.halfLength]),
+    "Ellipsoid": ("ellipsoid", lambda g: list(g.radii)),
+}
 
 
-def _body(parent: ET.Element, name: str, placement: pin.SE3) -> ET.Element:
-    body = ET.SubElement(parent, "body", name=name)
-    _place(body, placement)
-    return body
+def _is_mesh(obj) -> bool:
+    kind = type(obj.geometry).__name__
+    return kind.startswith("BVHModel") or kind == "Convex" or kind.startswith("Convex")
 
 
-def _dress(body: ET.Element, primitives: list[Primitive], params: LayerParameters, rgba) -> None:
-    """The body's inertial and geoms (after its joints, as MJCF files usually read)."""
-    _inertial(body, primitives, params)
-    _geoms(body, body.get("name"), primitives, rgba)
+def _geom(body: ET.Element, obj, name: str, plan: MeshPlan, collision: bool) -> str | None:
+    """Write one geometry object; returns a note when it cannot be written."""
+    kind = type(obj.geometry).__name__
+    attrs: dict[str, str] = {"name": name}
+    if _is_mesh(obj):
+        asset = plan.asset_for(obj.meshPath, obj.meshScale)
+        if asset is None:
+            return None  # counted in the plan's skipped list
+        attrs.update(type="mesh", mesh=asset)
+    elif kind in _PRIMITIVES:
+        shape, size = _PRIMITIVES[kind]
+        attrs.update(type=shape, size=_num(size(obj.geometry)))
+    else:
+        return f"geometry {obj.name!r} ({kind}) has no MJCF shape and was left out"
+    geom = ET.SubElement(body, "geom", attrs)
+    _place(geom, obj.placement)
+    if collision:
+        geom.set("contype", "1")
+        geom.set("conaffinity", "1")
+        geom.set("group", "3")
+    else:
+        geom.set("group", "1")
+        # meshColor is single precision: write its shortest float32 form
+        rgba = np.clip(np.asarray(obj.meshColor, dtype=np.float32), 0.0, 1.0)
+        geom.set("rgba", " ".join(np.format_float_positional(v, trim="-") for v in rgba))
+    return None
 
 
-def _hinge(body: ET.Element, name: str, home: float, limits: tuple[float, float]) -> ET.Element:
-    return ET.SubElement(
-        body,
-        "joint",
-        name=name,
-        type="hinge",
-        axis="0 1 0",
-        ref=repr(float(home)),
-        range=_num(limits),
-        limited="true",
-    )
+def _mesh_geometry(mech: Mechanism, settings: MjcfSettings):
+    objects = [(o, False) for o in mech.visual_model.geometryObjects]
+    if settings.contacts:
+        objects += [(o, True) for o in mech.collision_model.geometryObjects]
+    return objects
 
 
-def _rotate_y(angle: float) -> pin.SE3:
-    return pin.SE3(pin.utils.rotate("y", angle), np.zeros(3))
+def export_mjcf(
+    mech: Mechanism,
+    settings: MjcfSettings | None = None,
+    *,
+    meshes: str = "reference",
+    mesh_dir: str | None = None,
+    resource_roots: Sequence[str | os.PathLike] = (),
+) -> MjcfExport:
+    """The MJCF of a loaded mechanism (module docstring).
 
+    Args:
+        mech: any loaded or built mechanism.
+        settings: simulation settings (default :class:`MjcfSettings`).
+        meshes: ``reference`` (absolute paths of the files the model loaded), ``copy``
+            (file names inside ``mesh_dir``, see :func:`write_mjcf`) or ``none``.
+        mesh_dir: the mesh folder, relative to the XML (``copy`` only).
+        resource_roots: folders besides the model's own whose meshes may be copied.
 
-def mjcf_tree(design: StackDesign, settings: MjcfSettings | None = None) -> ET.ElementTree:
-    """The MJCF document of ``design`` as an ElementTree (see the module doc)."""
-    if not isinstance(design, StackDesign):
-        raise ParameterError(f"design must be a StackDesign, got {type(design).__name__}")
+    Raises:
+        ModelFormatError: a joint without an MJCF counterpart, or an unusable mesh.
+    """
+    if not isinstance(mech, Mechanism):
+        raise ParameterError(
+            f"expected a Mechanism (rsrkit.load) or a StackDesign, got {type(mech).__name__}"
+        )
     settings = MjcfSettings() if settings is None else settings
-    p = design.layer
-    home = level_pose(p.base_radius, p.platform_radius, p.link_length, p.home_input)
-    names = stack_names(design.layers)
-    knee = np.array([-p.link_length, 0.0, 0.0])
+    if not isinstance(settings, MjcfSettings):
+        raise ParameterError(f"settings must be an MjcfSettings, got {type(settings).__name__}")
+    model = mech.model
+    q_ref = _reference(mech)
+    names = _body_names(model)
+    maps = joint_maps(model, q_ref, free_at_root=names[0] == "world")
+    by_joint = {jm.joint: jm for jm in maps}
+    objects = _mesh_geometry(mech, settings)
+    roots = ([mech.source] if mech.source is not None else []) + list(resource_roots)
+    plan = plan_meshes(
+        ((o.meshPath, o.meshScale) for o, _ in objects if _is_mesh(o)), meshes, roots
+    )
+    limits = mech.respect_limits if settings.joint_limits is None else settings.joint_limits
+    gains = servo_gains(
+        mech,
+        settings.servo_frequency,
+        settings.servo_damping_ratio,
+        settings.motor_armature,
+        settings.servo_kp,
+        settings.servo_kv,
+    )
+    damping = joint_damping(mech, settings.damping_rate, settings.joint_damping)
+    notes: list[str] = []
 
-    root = ET.Element("mujoco", model=design.name)
-    ET.SubElement(root, "compiler", angle="radian", autolimits="true")
+    root = ET.Element("mujoco", model=mech.name)
+    compiler = ET.SubElement(
+        root, "compiler", angle="radian", autolimits="true", inertiafromgeom="false"
+    )
+    if meshes == "copy" and plan.assets:
+        compiler.set("meshdir", mesh_dir or "meshes")
+    gravity = model.gravity.linear if settings.gravity else np.zeros(3)
     ET.SubElement(
         root,
         "option",
-        timestep=_num(settings.timestep),
-        gravity="0 0 -9.81" if settings.gravity else "0 0 0",
+        timestep=_fmt(settings.timestep),
+        gravity=_num(gravity),
         integrator="implicitfast",
     )
     default = ET.SubElement(root, "default")
     ET.SubElement(default, "geom", contype="0", conaffinity="0")
-    ET.SubElement(default, "joint", damping=_num(settings.joint_damping))
     ET.SubElement(
         default,
         "equality",
         solref=_num(settings.equality_solref),
         solimp=_num(settings.equality_solimp),
     )
+    if plan.assets:
+        asset = ET.SubElement(root, "asset")
+        for a in plan.assets:
+            ET.SubElement(asset, "mesh", name=a.name, file=a.file, scale=_num(a.scale))
     world = ET.SubElement(root, "worldbody")
     ET.SubElement(world, "light", name="top", pos="0 0 1", dir="0 0 -1", directional="true")
-    base = _body(world, names[0].base_link, pin.SE3.Identity())
-    _dress(base, disc(p.base_radius, p), p, BASE_RGBA)
-    bodies = {names[0].base_link: base}
-    motors = motor_joints(design)
-    equality = ET.Element("equality")
-    couplings = ET.Element("equality")  # appended after the knees
-    actuator = ET.Element("actuator")
-    home_ctrl = []
-    for layer in names:
-        base = bodies[layer.base_link]
-        link_rgba = layer_rgba(layer.layer, "link")
-        base_radius = p.base_radius if layer.layer == 1 else p.platform_radius
-        for i, leg in enumerate(layer.legs):
-            lower = _body(
-                base, leg.lower_link, anchor_placement(i, base_radius) * _rotate_y(p.home_input)
-            )
-            hinge = _hinge(lower, leg.input_joint, p.home_input, p.input_limits)
-            if leg.input_joint in motors:
-                hinge.set("armature", _num(settings.motor_armature))
-            _dress(lower, lower_link(p), p, link_rgba)
-            ET.SubElement(lower, "site", name=leg.frame_a, pos=_num(knee))
-        platform = _body(
-            base, layer.platform_link, pin.SE3(np.eye(3), np.array([0.0, 0.0, home.height]))
+    bodies: dict[int, ET.Element] = {}
+    if names[0] == "world":
+        bodies[0] = world
+    else:
+        base = ET.SubElement(world, "body", name=names[0])
+        _inertial(base, model.inertias[0])
+        bodies[0] = base
+    data = model.createData()
+    pin.forwardKinematics(model, data, q_ref)
+    motor_dofs = {int(v): float(a) for v, a in zip(mech.motor_v, gains.armature, strict=True)}
+    host = _hosts(mech, maps)
+    chains: dict[int, list[int]] = {}
+    for j in range(1, model.njoints):
+        chains.setdefault(host[j], []).append(j)
+    unbalanced = []
+    for j in range(1, model.njoints):
+        if host[j] != j:
+            continue  # written in the body of the joint it is merged into
+        chain = chains[j]
+        jm = by_joint[j]
+        up = model.parents[chain[0]]
+        parent = world if jm.kind == "free" else bodies[up]
+        body = ET.SubElement(parent, "body", name=names[j])
+        _place(body, data.oMi[up].actInv(data.oMi[j]))
+        for k in chain:
+            # joint k's frame in the body's (a merged massless parent's joint sits above it)
+            frame = pin.SE3.Identity() if k == j else data.oMi[j].actInv(data.oMi[k])
+            _joint(body, model, by_joint[k], frame, q_ref, damping, motor_dofs, settings, limits)
+        _inertial(body, model.inertias[j])
+        if _violates_triangle(model.inertias[j]):
+            unbalanced.append(names[j])
+        bodies[j] = body
+    if unbalanced:
+        compiler.set("balanceinertia", "true")
+        notes.append(
+            "inertias that violate the triangle inequality (MuJoCo refuses them) were "
+            f"balanced by MuJoCo's balanceinertia: {', '.join(unbalanced[:8])}"
+            + (", ..." if len(unbalanced) > 8 else "")
         )
-        for suffix, axis in zip(PLATFORM_SLIDES, ("1 0 0", "0 1 0", "0 0 1"), strict=True):
-            ET.SubElement(
-                platform, "joint", name=layer.platform_joint + suffix, type="slide", axis=axis
-            )
-        ET.SubElement(platform, "joint", name=layer.platform_joint + PLATFORM_BALL, type="ball")
-        _dress(platform, disc(p.platform_radius, p), p, layer_rgba(layer.layer, "platform"))
-        bodies[layer.platform_link] = platform
-        for i, leg in enumerate(layer.legs):
-            upper = _body(
-                platform,
-                leg.upper_link,
-                anchor_placement(i, p.platform_radius) * _rotate_y(home.passive_angle),
-            )
-            _hinge(upper, leg.passive_joint, home.passive_angle, p.passive_limits)
-            _dress(upper, upper_link(p), p, link_rgba)
-            ET.SubElement(upper, "site", name=leg.frame_b, pos=_num(knee))
+    for k, (obj, collision) in enumerate(objects):
+        name = obj.name + ("_collision" if collision else "")
+        note = _geom(bodies[obj.parentJoint], obj, name or f"geom{k}", plan, collision)
+        if note:
+            notes.append(note)
+    _sites(model, names, bodies)
+    equality = ET.SubElement(root, "equality")
+    for c in mech.closures:
+        if c.type == "3d":
             ET.SubElement(
                 equality,
                 "connect",
-                name=f"closedloop{leg.loop}",
-                body1=leg.lower_link,
-                body2=leg.upper_link,
-                anchor=_num(knee),
+                name=c.name,
+                body1=names[c.joint_a],
+                body2=names[c.joint_b],
+                anchor=_num(c.placement_a.translation),
             )
-            if design.coupled and layer.layer > 1:
-                leader = names[layer.layer - 2].legs[i].passive_joint
-                # y - y0 = a0 + m (x - x0): follower y, leader x, both from qpos0 (home).
-                a0 = COUPLING_MULTIPLIER * home.passive_angle + COUPLING_OFFSET - p.home_input
-                ET.SubElement(
-                    couplings,
-                    "joint",
-                    name=f"coupling_{leg.input_joint}",
-                    joint1=leg.input_joint,
-                    joint2=leader,
-                    polycoef=_num([a0, COUPLING_MULTIPLIER, 0.0, 0.0, 0.0]),
-                )
-            else:
-                ET.SubElement(
-                    actuator,
-                    "position",
-                    name=f"motor_{leg.input_joint}",
-                    joint=leg.input_joint,
-                    kp=_num(settings.servo_kp),
-                    kv=_num(settings.kv),
-                    ctrlrange=_num(p.input_limits),
-                    forcerange=_num([-p.effort, p.effort]),
-                )
-                home_ctrl.append(p.home_input)
-    equality.extend(list(couplings))
-    root.append(equality)
-    root.append(actuator)
+        else:
+            relpose = c.placement_a * c.placement_b.inverse()
+            ET.SubElement(
+                equality,
+                "weld",
+                name=c.name,
+                body1=names[c.joint_a],
+                body2=names[c.joint_b],
+                anchor=_num(c.placement_b.translation),
+                relpose=_num([*relpose.translation, *_quat_wxyz(relpose.rotation)]),
+            )
+    for c in mech.couplings:
+        a0 = c.multiplier * q_ref[c.leader_q] + c.offset - q_ref[c.follower_q]
+        ET.SubElement(
+            equality,
+            "joint",
+            name=f"coupling_{c.follower}",
+            joint1=c.follower,
+            joint2=c.leader,
+            polycoef=_num([a0, c.multiplier, 0.0, 0.0, 0.0]),
+        )
+    _actuators(root, mech, gains, settings, limits, notes)
+    qpos = [v for jm in maps for _, values in qpos_values(jm, q_ref) for v in values]
     keyframe = ET.SubElement(root, "keyframe")
-    ET.SubElement(keyframe, "key", name="home", ctrl=_num(home_ctrl))
+    home = mech.motor_values(q_ref)
+    ET.SubElement(keyframe, "key", name="home", qpos=_num(qpos), ctrl=_num(home))
+    if plan.skipped:
+        notes.append(
+            f"{len(plan.skipped)} mesh file(s) left out ("
+            + ("meshes='none'" if meshes == "none" else "MuJoCo reads STL, OBJ and MSH only")
+            + "): "
+            + ", ".join(Path(p).name for p in plan.skipped[:5])
+            + (", ..." if len(plan.skipped) > 5 else "")
+        )
+    if not limits and len(mech.joint_limits[0]):
+        notes.append(
+            "joint limits not written (the mechanism does not respect them: it was loaded "
+            "with respect_limits=False)"
+        )
     tree = ET.ElementTree(root)
     ET.indent(tree, space="  ")
-    return tree
+    text = "<?xml version='1.0' encoding='utf-8'?>\n"
+    text += ET.tostring(tree.getroot(), encoding="unicode") + "\n"
+    return MjcfExport(text, q_ref, maps, gains, plan.assets, tuple(notes))
 
 
-def mjcf_xml(design: StackDesign, settings: MjcfSettings | None = None) -> str:
-    """The MJCF text of ``design`` (UTF-8 XML with a declaration)."""
-    tree = mjcf_tree(design, settings)
-    body = ET.tostring(tree.getroot(), encoding="unicode")
-    return "<?xml version='1.0' encoding='utf-8'?>\n" + body + "\n"
+def _joint(body, model, jm: JointMap, frame, q_ref, damping, motor_dofs, settings, limits) -> None:
+    """Write the MJCF joint(s) of ``jm`` into ``body``; ``frame`` is the joint's frame (at
+    q_ref) in the body's frame (the identity unless a massless parent was merged in)."""
+    joint = model.joints[jm.joint]
+    dofs = range(joint.idx_v, joint.idx_v + joint.nv)
+    if jm.kind == "free":
+        ET.SubElement(body, "freejoint", name=jm.name)
+        return
+    if jm.kind in ("floating", "ball"):
+        if jm.kind == "floating":
+            for k, (name, axis) in enumerate(
+                zip(jm.mjcf_names[:3], ("1 0 0", "0 1 0", "0 0 1"), strict=True)
+            ):
+                ET.SubElement(
+                    body,
+                    "joint",
+                    name=name,
+                    type="slide",
+                    axis=axis,
+                    damping=_fmt(damping[dofs[k]]),
+                )
+        ball_damping = float(np.mean([damping[v] for v in dofs[-3:]]))
+        ET.SubElement(
+            body, "joint", name=jm.mjcf_names[-1], type="ball", damping=_fmt(ball_damping)
+        )
+        return
+    element = ET.SubElement(
+        body,
+        "joint",
+        name=jm.name,
+        type="slide" if jm.kind == "slide" else "hinge",
+    )
+    if np.linalg.norm(frame.translation) > 0.0:
+        element.set("pos", _num(frame.translation))
+    element.set("axis", _num(frame.rotation @ jm.axis))
+    (value,) = qpos_values(jm, q_ref)[0][1]
+    element.set("ref", _fmt(value))
+    if jm.kind != "continuous" and limits:
+        lo = model.lowerPositionLimit[jm.idx_q]
+        hi = model.upperPositionLimit[jm.idx_q]
+        if lo < hi and math.isfinite(lo) and math.isfinite(hi):
+            element.set("range", _num([lo, hi]))
+            element.set("limited", "true")
+    element.set("damping", _fmt(damping[dofs[0]]))
+    if motor_dofs.get(dofs[0], 0.0) > 0.0:
+        element.set("armature", _fmt(motor_dofs[dofs[0]]))
 
 
-def write_mjcf(design: StackDesign, path: str | Path, settings: MjcfSettings | None = None) -> Path:
-    """Write the MJCF of ``design`` to ``path`` (parent folders created); returns it."""
-    text = mjcf_xml(design, settings)
+def _hosts(mech: Mechanism, maps: tuple[JointMap, ...]) -> list[int]:
+    """Joint id whose MuJoCo body holds each joint. MuJoCo refuses moving bodies without
+    mass, so a massless link between two one-dof joints (the middle links of a ball joint
+    made of three revolutes) is not written: its joint goes into its child's body, where
+    MuJoCo applies the body's joints in order, each about its axis as written, which is the
+    same motion. Only bare links are merged: no geometry, no frame, no loop on them."""
+    model = mech.model
+    one_dof = {jm.joint for jm in maps if jm.kind in ("hinge", "slide", "continuous")}
+    busy = {c.joint_a for c in mech.closures} | {c.joint_b for c in mech.closures}
+    for geometry in (mech.visual_model, mech.collision_model):
+        busy |= {o.parentJoint for o in geometry.geometryObjects}
+    for frame in model.frames:
+        if frame.type == pin.FrameType.OP_FRAME or (
+            frame.type == pin.FrameType.BODY
+            and model.frames[frame.parentFrame].type != pin.FrameType.JOINT
+        ):
+            busy.add(frame.parentJoint)
+    host = list(range(model.njoints))
+    for j in range(model.njoints - 1, 0, -1):
+        children = list(model.children[j])
+        inertia = model.inertias[j]
+        bare = inertia.mass == 0.0 and not np.any(np.asarray(inertia.inertia))
+        if bare and j in one_dof and j not in busy and len(children) == 1:
+            if children[0] in one_dof:
+                host[j] = host[children[0]]
+    return host
+
+
+def _violates_triangle(inertia: pin.Inertia) -> bool:
+    """Principal moments that break A + B >= C (MuJoCo's check, relative 1e-12)."""
+    if inertia.mass <= 0.0:
+        return False
+    moments = np.sort(np.linalg.eigvalsh(np.asarray(inertia.inertia)))
+    return bool(moments[0] + moments[1] < moments[2] * (1.0 - 1e-12))
+
+
+def _sites(model: pin.Model, names: list[str], bodies: dict[int, ET.Element]) -> None:
+    """Every BODY or OP_FRAME frame that is not a MuJoCo body becomes a site."""
+    written = set(names)
+    for frame in model.frames:
+        if frame.type not in (pin.FrameType.BODY, pin.FrameType.OP_FRAME):
+            continue
+        if frame.name in written or frame.name == "universe":
+            continue
+        written.add(frame.name)
+        site = ET.SubElement(bodies[frame.parentJoint], "site", name=frame.name)
+        _place(site, frame.placement)
+
+
+def _actuators(root, mech: Mechanism, gains: ServoGains, settings, limits, notes) -> None:
+    actuator = ET.SubElement(root, "actuator")
+    lo, hi, limited = mech.motor_limits
+    effort = mech.model.effortLimit[mech.motor_v]
+    for k, name in enumerate(mech.actuation.motors):
+        element = ET.SubElement(
+            actuator,
+            "position",
+            name=f"motor_{name}",
+            joint=name,
+            kp=_fmt(gains.kp[k]),
+            kv=_fmt(gains.kv[k]),
+        )
+        if limits and limited[k]:
+            element.set("ctrlrange", _num([lo[k], hi[k]]))
+        if settings.force_limits and effort[k] > 0 and math.isfinite(effort[k]):
+            element.set("forcerange", _num([-effort[k], effort[k]]))
+
+
+def _stack(design: StackDesign) -> Mechanism:
+    """The registered model of a design (its committed folder) or a built one."""
+    from ..rsr.registry import MODELS, build, load
+
+    for name, registered in MODELS.items():
+        if registered == design:
+            return load(name)
+    return build(design.layer, layers=design.layers, coupled=design.coupled)
+
+
+def _mechanism(source: Mechanism | StackDesign) -> Mechanism:
+    if isinstance(source, StackDesign):
+        return _stack(source)
+    if not isinstance(source, Mechanism):
+        raise ParameterError(
+            f"expected a Mechanism (rsrkit.load) or a StackDesign, got {type(source).__name__}"
+        )
+    return source
+
+
+def mjcf_xml(
+    source: Mechanism | StackDesign,
+    settings: MjcfSettings | None = None,
+    *,
+    meshes: str = "reference",
+    resource_roots: Sequence[str | os.PathLike] = (),
+) -> str:
+    """The MJCF text of a mechanism (or of a 3-RSR design: its registered or built
+    stack); meshes referenced by absolute path unless ``meshes='none'``."""
+    return export_mjcf(
+        _mechanism(source), settings, meshes=meshes, resource_roots=resource_roots
+    ).xml
+
+
+def mjcf_tree(source: Mechanism | StackDesign, settings: MjcfSettings | None = None):
+    """The MJCF document as an ``ElementTree``."""
+    return ET.ElementTree(ET.fromstring(mjcf_xml(source, settings)))
+
+
+def mesh_folder(path: str | Path) -> str:
+    """Name of the mesh folder written beside ``path`` (``<stem>_meshes``)."""
+    return f"{Path(path).stem}_meshes"
+
+
+def write_mjcf(
+    source: Mechanism | StackDesign,
+    path: str | Path,
+    settings: MjcfSettings | None = None,
+    *,
+    meshes: str = "copy",
+    resource_roots: Sequence[str | os.PathLike] = (),
+) -> Path:
+    """Write the MJCF to ``path`` (parent folders created) and, with ``meshes='copy'``,
+    the mesh files the model references into ``<stem>_meshes/`` beside it; every file is
+    written atomically. Returns the XML's path."""
+    mech = _mechanism(source)
+    if meshes not in MESH_MODES:
+        raise ParameterError(f"meshes must be one of {', '.join(MESH_MODES)}, got {meshes!r}")
     path = Path(path)
+    export = export_mjcf(
+        mech, settings, meshes=meshes, mesh_dir=mesh_folder(path), resource_roots=resource_roots
+    )
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text, encoding="utf-8")
     except OSError as exc:
-        raise RsrkitError(f"cannot write {path}: {exc.strerror}") from None
-    return path
+        raise OutputError(f"cannot write {path}: {exc.strerror}") from None
+    if meshes == "copy":
+        copy_meshes(MeshPlan(export.meshes, {}, ()), path.parent / mesh_folder(path))
+    return write_text(path, export.xml)
 
 
 def motor_joints(design: StackDesign) -> tuple[str, ...]:
-    """The actuated joints in actuator order (the sidecar's ``name_mot`` order)."""
+    """The actuated joints of a 3-RSR design in actuator order (``name_mot`` order)."""
     out = []
     for layer in stack_names(design.layers):
         if design.coupled and layer.layer > 1:
             break
         out += [leg.input_joint for leg in layer.legs]
     return tuple(out)
-
-
-__all__ = [
-    "MjcfSettings",
-    "mjcf_tree",
-    "mjcf_xml",
-    "motor_joints",
-    "write_mjcf",
-]

@@ -19,7 +19,8 @@ import pinocchio as pin
 
 from ..core.mechanism import Mechanism
 from ..errors import ConvergenceError, ParameterError, RsrkitError
-from .mjcf import PLATFORM_BALL, PLATFORM_SLIDES
+from .mjcf import joint_layout
+from .mjcf_joints import configuration_from_values, qpos_values
 
 __all__ = [
     "CHECK_EVERY",
@@ -187,62 +188,42 @@ def settle(
     )
 
 
-def qpos_from_configuration(model, mech: Mechanism, q: np.ndarray) -> np.ndarray:
-    """MuJoCo qpos of an rsrkit MJCF for the rsrkit configuration ``q`` of ``mech``.
-
-    Hinges carry the URDF joint values (the MJCF's ``ref`` makes them mean the same);
-    a platform's floating joint (position, quaternion x y z w) becomes its three slides
-    and its ball joint (quaternion w x y z).
-    """
+def _joint_values(model, mech: Mechanism, qpos: np.ndarray) -> dict[str, np.ndarray]:
     mujoco = _mujoco()
-    q = np.asarray(q, dtype=float)
-    if q.shape != (mech.model.nq,):
-        raise ParameterError(f"q must have nq = {mech.model.nq} entries, got shape {q.shape}")
-    qpos = model.qpos0.copy()
-    for j in range(1, mech.model.njoints):
-        name = mech.model.names[j]
-        joint = mech.model.joints[j]
-        values = q[joint.idx_q : joint.idx_q + joint.nq]
-        if joint.nq == 1:
-            targets = [(name, values)]
-        elif joint.shortname() == "JointModelFreeFlyer":
-            x, y, z, w = values[3:7]
-            targets = [(name + s, values[k : k + 1]) for k, s in enumerate(PLATFORM_SLIDES)]
-            targets.append((name + PLATFORM_BALL, np.array([w, x, y, z])))
-        else:
-            raise ParameterError(f"joint {name!r} ({joint.shortname()}) has no MJCF counterpart")
-        for mj_name, value in targets:
-            jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, mj_name)
+    out = {}
+    for jm in joint_layout(mech):
+        for name in jm.mjcf_names:
+            jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
             if jid < 0:
-                raise ParameterError(f"the MuJoCo model has no joint {mj_name!r}")
+                raise ParameterError(f"the MuJoCo model has no joint {name!r}")
+            adr = model.jnt_qposadr[jid]
+            size = {0: 7, 1: 4}.get(int(model.jnt_type[jid]), 1)  # free, ball, slide/hinge
+            out[name] = np.asarray(qpos[adr : adr + size], dtype=float)
+    return out
+
+
+def qpos_from_configuration(model, mech: Mechanism, q: np.ndarray) -> np.ndarray:
+    """MuJoCo qpos of ``mech``'s MJCF export for the rsrkit configuration ``q``
+    (:mod:`rsrkit.interop.mjcf_joints` gives the rules per joint type)."""
+    mujoco = _mujoco()
+    q = mech.check_configuration(q)
+    qpos = model.qpos0.copy()
+    for jm in joint_layout(mech):
+        for name, value in qpos_values(jm, q):
+            jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+            if jid < 0:
+                raise ParameterError(f"the MuJoCo model has no joint {name!r}")
             adr = model.jnt_qposadr[jid]
             qpos[adr : adr + value.size] = value
     return qpos
 
 
 def configuration_from_qpos(model, mech: Mechanism, qpos: np.ndarray) -> np.ndarray:
-    """rsrkit configuration of ``mech`` for a MuJoCo qpos of its MJCF (inverse of
+    """rsrkit configuration of ``mech`` for a MuJoCo qpos of its MJCF export (inverse of
     :func:`qpos_from_configuration`)."""
-    mujoco = _mujoco()
     qpos = np.asarray(qpos, dtype=float)
-    q = pin.neutral(mech.model)
-    for j in range(1, mech.model.njoints):
-        name = mech.model.names[j]
-        joint = mech.model.joints[j]
-
-        def values(mj_name: str, size: int) -> np.ndarray:
-            jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, mj_name)
-            if jid < 0:
-                raise ParameterError(f"the MuJoCo model has no joint {mj_name!r}")
-            adr = model.jnt_qposadr[jid]
-            return qpos[adr : adr + size]
-
-        if joint.nq == 1:
-            q[joint.idx_q] = values(name, 1)[0]
-        elif joint.shortname() == "JointModelFreeFlyer":
-            xyz = [values(name + s, 1)[0] for s in PLATFORM_SLIDES]
-            w, x, y, z = values(name + PLATFORM_BALL, 4)
-            q[joint.idx_q : joint.idx_q + 7] = [*xyz, x, y, z, w]
-        else:
-            raise ParameterError(f"joint {name!r} ({joint.shortname()}) has no MJCF counterpart")
-    return q
+    if qpos.shape != (model.nq,):
+        raise ParameterError(f"qpos must have {model.nq} entries, got shape {qpos.shape}")
+    return configuration_from_values(
+        joint_layout(mech), pin.neutral(mech.model), _joint_values(model, mech, qpos)
+    )

@@ -21,7 +21,6 @@ import numpy as np
 import pinocchio as pin
 
 from ..core.mechanism import Mechanism
-from ..rsr.parameters import StackDesign
 from .mjcf import MjcfSettings, mjcf_xml, write_mjcf
 
 __all__ = [
@@ -64,9 +63,9 @@ def _mjcf_configuration(model: pin.Model, mech: Mechanism, q: np.ndarray) -> np.
     return out
 
 
-def _mjcf_loop_residual(design: StackDesign, mech: Mechanism, q: np.ndarray) -> float:
+def _mjcf_loop_residual(mech: Mechanism, q: np.ndarray) -> float:
     with tempfile.TemporaryDirectory() as folder:
-        path = write_mjcf(design, Path(folder) / "model.xml")
+        path = write_mjcf(mech, Path(folder) / "model.xml", meshes="none")
         model, points, _frames = pin.buildModelAndConstraintsFromMJCF(str(path))
     data = model.createData()
     pin.forwardKinematics(model, data, _mjcf_configuration(model, mech, q))
@@ -84,9 +83,8 @@ def agreement(mech: Mechanism, beta) -> Agreement:
     """MuJoCo's settled pose and Pinocchio's MJCF loops against rsrkit's FK at ``beta``."""
     from .mujoco_check import load_model, settle
 
-    design = mech.design
     fk = mech.forward_kinematics(beta)
-    rest = settle(load_model(mjcf_xml(design, MjcfSettings(gravity=False))), fk.beta)
+    rest = settle(load_model(mjcf_xml(mech, MjcfSettings(gravity=False))), fk.beta)
     dp = max(
         float(np.linalg.norm(a.translation - b.translation))
         for a, b in zip(rest.platforms, fk.platforms, strict=True)
@@ -101,5 +99,5 @@ def agreement(mech: Mechanism, beta) -> Agreement:
         position_error=dp,
         rotation_error=dr,
         settle_time=rest.time,
-        mjcf_loop_residual=_mjcf_loop_residual(design, mech, fk.q),
+        mjcf_loop_residual=_mjcf_loop_residual(mech, fk.q),
     )
