@@ -256,7 +256,8 @@ class Mechanism:
         return lo, hi, limited
 
     def motor_vector(self, motors: object) -> np.ndarray:
-        """``motors`` as a checked float array in ``name_mot`` order [rad or m]."""
+        """``motors`` as a checked float array in ``name_mot`` order [rad or m], within the
+        motor limits when the mechanism respects them."""
         names = self.actuation.motors
         n = len(names)
         if isinstance(motors, (str, bytes, Mapping)):
@@ -276,6 +277,8 @@ class Mechanism:
         if not np.all(np.isfinite(b)):
             raise ParameterError(f"motor values must be finite, got {brief(b)}")
         lo, hi, limited = self.motor_limits
+        if not self.respect_limits:  # solutions may leave the limits: so may the motors
+            return b
         slack = LIMIT_SLACK * self.motor_units
         bad = limited & ((b < lo - slack) | (b > hi + slack))
         if bad.any():
