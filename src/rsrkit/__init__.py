@@ -16,6 +16,7 @@ from .errors import (
     ParameterError,
     RsrkitError,
     SingularityError,
+    UnderactuatedError,
     UnknownNameError,
     UnreachableError,
 )
@@ -43,6 +44,7 @@ __all__ = [
     "Stack",
     "StackDesign",
     "StackSolution",
+    "UnderactuatedError",
     "UnknownNameError",
     "UnreachableError",
     "build",

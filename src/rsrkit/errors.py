@@ -13,6 +13,7 @@ __all__ = [
     "ParameterError",
     "RsrkitError",
     "SingularityError",
+    "UnderactuatedError",
     "UnknownNameError",
     "UnreachableError",
 ]
@@ -63,6 +64,21 @@ class SingularityError(RsrkitError):
         super().__init__(message)
         self.measure = measure
         self.legs = legs
+
+
+class UnderactuatedError(RsrkitError):
+    """A load (or a motion) that the motors cannot balance: part of it acts on freedoms no
+    motor drives, so the state is not an equilibrium (or not a feasible motion).
+
+    Attributes:
+        residual: the largest unbalanced generalized force [N m or N].
+        joints: the joints that carry it, largest first.
+    """
+
+    def __init__(self, message: str, residual: float, joints: tuple[str, ...] = ()):
+        super().__init__(message)
+        self.residual = residual
+        self.joints = joints
 
 
 class UnreachableError(RsrkitError):

@@ -12,7 +12,9 @@ Pinocchio tree, geometry, loops, couplings and motors), with :mod:`xml.etree.Ele
 - each ``3d`` loop is ``<equality><connect body1 body2 anchor>`` (anchor: frame A in body1;
   MuJoCo places body2's point from ``qpos0``, where the loops are closed); each ``6d`` loop is
   ``<weld>`` with ``relpose`` = the pose of body2 in body1 when frames A and B coincide and
-  ``anchor`` = frame B's origin in body2;
+  ``anchor`` = body2's origin (MuJoCo 4.1's engine takes relpose's position as the body1
+  point that meets body2's anchor, whatever the anchor, so only a zero anchor gives the
+  documented meaning; for a weld any point will do);
 - each coupling ``follower = m leader + offset`` is ``<equality><joint joint1=follower
   joint2=leader polycoef="a0 m 0 0 0">``: MuJoCo's polynomial acts on deviations from
   qpos0, y - y0 = a0 + a1 (x - x0), hence a0 = m x0 + offset - y0, which is 0 because the
@@ -458,7 +460,7 @@ def export_mjcf(
                 name=c.name,
                 body1=names[c.joint_a],
                 body2=names[c.joint_b],
-                anchor=_num(c.placement_b.translation),
+                anchor="0 0 0",
                 relpose=_num([*relpose.translation, *_quat_wxyz(relpose.rotation)]),
             )
     for c in mech.couplings:

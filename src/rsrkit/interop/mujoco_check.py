@@ -133,7 +133,9 @@ def settle(
         raise ParameterError(f"targets must be numbers in rad, got {targets!r}") from None
     if ctrl.size != model.nu:
         raise ParameterError(f"the model has {model.nu} actuators; got {ctrl.size} target(s)")
-    lo, hi = model.actuator_ctrlrange[:, 0], model.actuator_ctrlrange[:, 1]
+    limited = model.actuator_ctrllimited.astype(bool)
+    lo = np.where(limited, model.actuator_ctrlrange[:, 0], -np.inf)
+    hi = np.where(limited, model.actuator_ctrlrange[:, 1], np.inf)
     bad = ~np.isfinite(ctrl) | (ctrl < lo) | (ctrl > hi)
     if bad.any():
         k = int(np.flatnonzero(bad)[0])

@@ -1,0 +1,443 @@
+"""Inverse dynamics of a closed chain: the motor torques (and loop forces) behind a motion.
+
+For a motion (q, v, a) that keeps the loops closed, the tree's equations of motion
+M(q) a + h(q, v) = S^T tau + J^T lambda + G^T mu, with
+
+- tau_tree = M a + h = ``pin.rnea(q, v, a)`` (gravity included, payloads as point masses on
+  a copy of the model),
+- S the motor selection (tau: motor torques [N m] or forces [N]),
+- J the loop constraint Jacobian (Pinocchio 4.1's point / frame anchors: lambda is what the
+  loops transmit), G the coupling rows (mu: the couplings' torques),
+
+are solved for x = (tau, lambda, mu) as the linear system [S^T J^T G^T] x = tau_tree. Where
+the loops are redundant (a planar loop closed in 6d) the loop forces are statically
+indeterminate and the minimum-norm ones are returned; the motor torques stay unique unless
+the motors themselves are redundant (``torque_unique``). A load the motors and loops cannot
+balance (gravity on a freedom no motor drives: a rod spinning about an axis off its centre
+of mass) leaves a residual, ``unbalanced``; above the tolerance it raises
+:class:`~rsrkit.errors.UnderactuatedError` naming the loaded joints.
+
+Every answer is re-checked: the residual of the equations of motion, and, where the torques
+are unique and balanced, against the reduced (virtual-work) form tau = T^T tau_tree with
+T = dq/d(motors) the closed-loop tangent (J T = 0 and S T = I give T^T S^T tau = tau).
+
+:func:`closed_loop_motion` builds a consistent (q, v, a) from motor values, velocities and
+accelerations: q by forward kinematics, v = T dm, and a = T ddm + c where the drift c (with
+no motor part) cancels the loops' velocity-product acceleration, J c = -Jdot v (Pinocchio's
+``constraint_acceleration_error`` at a = 0).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pinocchio as pin
+
+from ..._validate import finite_scalar, finite_vector
+from ...errors import ParameterError, SingularityError, UnderactuatedError
+from ..loops import constraint_datas
+from ..solve.conditioning import analyse_passive, passive_rank
+from ..solve.forward import SINGULAR_RCOND, ForwardSolution
+
+if TYPE_CHECKING:
+    from ..mechanism import Mechanism
+
+__all__ = [
+    "ClosedChainForces",
+    "ClosedLoopMotion",
+    "Payload",
+    "closed_loop_motion",
+    "gravity_compensation",
+    "inverse_dynamics",
+    "loop_drift",
+]
+
+#: Relative tolerance of the checks: consistency of (q, v, a) with the loops, the residual of
+#: the equations of motion, and the agreement with the reduced form.
+TOLERANCE = 1e-8
+#: How idle freedoms are treated (``inverse_dynamics``).
+IDLE = ("fixed", "free")
+
+
+@dataclass(frozen=True)
+class Payload:
+    """A point mass carried by a frame.
+
+    Attributes:
+        frame: frame name.
+        mass: [kg], > 0.
+        offset: centre of mass in the frame's axes, from its origin [m].
+    """
+
+    frame: str
+    mass: float
+    offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.frame, str) or not self.frame:
+            raise ParameterError(f"payload frame must be a frame name, got {self.frame!r}")
+        mass = finite_scalar(self.mass, "payload mass", "kg", low=0.0, low_open=True)
+        offset = finite_vector(self.offset, "payload offset", 3, "m")
+        object.__setattr__(self, "mass", mass)
+        object.__setattr__(self, "offset", tuple(float(v) for v in offset))
+
+
+@dataclass(frozen=True, eq=False)
+class ClosedChainForces:
+    """Motor torques and constraint forces of a closed chain at one state.
+
+    Attributes:
+        torque: (motors,) motor torques [N m] (forces [N] for prismatic motors), in
+            ``name_mot`` order.
+        loop_forces: per loop, what it transmits: (3,) the force [N] on frame B's body at
+            frame B's origin (``3d``), or (6,) force [N] then moment [N m] (``6d``), in frame
+            A's axes; frame A's body feels the opposite.
+        coupling_forces: (couplings,) torque [N m] (or force [N]) of each coupling on its
+            follower joint; its leader feels -multiplier times it.
+        tree_torque: (nv,) M a + h: the generalized forces the motion needs [N m or N].
+        unbalanced: largest generalized force that neither the motors nor the loops supply
+            [N m or N] (zero up to round-off when the motion is feasible).
+        balanced: unbalanced is within the tolerance.
+        torque_unique: the motor torques are determined (no redundant motors).
+        indeterminate: number of independent constraint-force combinations left free
+            (redundant loop rows); the minimum-norm forces are returned.
+        rcond: reciprocal condition of the passive block (0: forward singularity).
+        acceleration: (nv,) the acceleration the forces produce: the given one, plus with
+            ``idle="free"`` the idle freedoms' own acceleration.
+        idle_acceleration: (idle,) that acceleration along each idle freedom (an
+            orthonormal basis of the passive motions the motors do not fix) [rad/s^2 or
+            m/s^2]; empty with ``idle="fixed"``.
+    """
+
+    torque: np.ndarray
+    loop_forces: tuple[np.ndarray, ...]
+    coupling_forces: np.ndarray
+    tree_torque: np.ndarray
+    unbalanced: float
+    balanced: bool
+    torque_unique: bool
+    indeterminate: int
+    rcond: float
+    acceleration: np.ndarray
+    idle_acceleration: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class ClosedLoopMotion:
+    """A state on the closed-loop manifold built from motor values and their derivatives.
+
+    Attributes:
+        q: (nq,) closed configuration.
+        v: (nv,) velocity [rad/s or m/s] tangent to the loops (J v = 0).
+        a: (nv,) acceleration [rad/s^2 or m/s^2] that keeps them closed (J a + Jdot v = 0).
+        forward: the forward-kinematics solution at q (warm start for the next state).
+    """
+
+    q: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    forward: ForwardSolution
+
+
+class _Workspace:
+    """A model (with the payloads as point masses) and the datas this module works in."""
+
+    def __init__(self, mech: Mechanism, payloads: Sequence[Payload]):
+        self.mech = mech
+        self.model = _with_payloads(mech, payloads)
+        self.data = self.model.createData()
+        self.constraints = mech.solver.constraint_models
+        self.datas = constraint_datas(self.constraints)
+        self.G = mech.solver.coupling_matrix
+
+    def _calc(self) -> list:
+        out = []
+        for cm, cd in zip(self.constraints, self.datas, strict=True):
+            cm.calc(self.model, self.data, cd)
+            out.append(cd.extract())
+        return out
+
+    def jacobian(self, q: np.ndarray) -> np.ndarray:
+        """Loop rows over coupling rows, (rows, nv)."""
+        if not len(self.constraints):
+            return self.G.copy()
+        pin.computeJointJacobians(self.model, self.data, q)
+        self._calc()
+        J = pin.getConstraintsJacobian(self.model, self.data, self.constraints, self.datas)
+        return np.vstack([J, self.G])
+
+    def drift(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Jdot v, (rows,): the loops' acceleration at a = 0 (zero on coupling rows)."""
+        rows = [np.zeros(self.G.shape[0])]
+        if len(self.constraints):
+            pin.forwardKinematics(self.model, self.data, q, v, np.zeros(self.model.nv))
+            rows.insert(0, np.concatenate([e.constraint_acceleration_error for e in self._calc()]))
+        return np.concatenate(rows)
+
+    def tree_torque(self, q: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
+        return np.array(pin.rnea(self.model, self.data, q, v, a))
+
+    def mass_matrix(self, q: np.ndarray) -> np.ndarray:
+        M = np.array(pin.crba(self.model, self.data, q))
+        return np.triu(M) + np.triu(M, 1).T  # crba fills the upper triangle
+
+
+def _with_payloads(mech: Mechanism, payloads: Sequence[Payload]) -> pin.Model:
+    if isinstance(payloads, Payload):
+        payloads = (payloads,)
+    if not payloads:
+        return mech.model
+    model = pin.Model(mech.model)
+    for p in payloads:
+        if not isinstance(p, Payload):
+            raise ParameterError(f"payloads must be Payload objects, got {type(p).__name__}")
+        (name,) = mech.check_frames([p.frame])
+        frame = model.frames[model.getFrameId(name)]
+        lever = frame.placement.act(np.asarray(p.offset))
+        point = pin.Inertia(p.mass, lever, np.zeros((3, 3)))
+        model.inertias[frame.parentJoint] = model.inertias[frame.parentJoint] + point
+    return model
+
+
+def _vector(mech: Mechanism, value: object, name: str) -> np.ndarray:
+    return finite_vector(value, name, mech.nv)
+
+
+def _check_state(ws: _Workspace, q, v, a, J: np.ndarray, tol: float) -> None:
+    """q closed, v tangent, a consistent, all relative to the sizes involved."""
+    mech = ws.mech
+    w = mech.row_weights
+    residual = mech.solver.max_error(q)
+    limit = tol * mech.scale
+    if residual > limit:
+        raise ParameterError(
+            f"q does not close the loops of {mech.name}: largest error {residual:.3g} (m or rad) "
+            f"> {limit:.3g}; close it with forward_kinematics first"
+        )
+    Jw = J * w[:, None]
+    size = float(np.linalg.norm(Jw, 2)) if Jw.size else 0.0
+    vel = float(np.abs(Jw @ v).max(initial=0.0))
+    if vel > tol * (size * float(np.abs(v).max(initial=0.0)) + 1e-300):
+        raise ParameterError(
+            f"v is not tangent to the closed loops of {mech.name}: |J v| = {vel:.3g} (per "
+            "unit size); use v = T dm with T the forward solution's tangent"
+        )
+    gamma = ws.drift(q, v) * w
+    acc = float(np.abs(Jw @ a + gamma).max(initial=0.0))
+    scale = size * float(np.abs(a).max(initial=0.0)) + float(np.abs(gamma).max(initial=0.0))
+    if acc > tol * (scale + 1e-300):
+        raise ParameterError(
+            f"a does not keep the loops of {mech.name} closed: |J a + Jdot v| = {acc:.3g} (per "
+            "unit size); closed_loop_motion builds a consistent one"
+        )
+
+
+def inverse_dynamics(
+    mech: Mechanism,
+    q: object,
+    v: object,
+    a: object,
+    *,
+    payloads: Sequence[Payload] = (),
+    idle: str = "fixed",
+    tol: float = TOLERANCE,
+    raise_on_failure: bool = True,
+    check_singularity: bool = True,
+    _workspace: _Workspace | None = None,
+) -> ClosedChainForces:
+    """Motor torques and loop forces that produce the motion (q, v, a) (module docstring).
+
+    Args:
+        mech: any mechanism.
+        q: (nq,) a closed configuration (e.g. ``forward_kinematics(...).q``).
+        v: (nv,) velocity tangent to the loops [rad/s or m/s, Pinocchio's tangent space].
+        a: (nv,) acceleration keeping the loops closed [rad/s^2 or m/s^2].
+        payloads: point masses carried by frames (weight and inertia).
+        idle: ``fixed``: ``a`` is the motion, idle freedoms included (a load on them that
+            no motor balances is an error); ``free``: the idle freedoms (passive motions
+            the motors do not fix, such as a rod spinning between two ball joints) take
+            the acceleration the dynamics gives them, added to ``a``.
+        tol: relative tolerance of the consistency checks and of the balance.
+        raise_on_failure: raise UnderactuatedError when the load cannot be balanced
+            (else return ``balanced=False``).
+        check_singularity: raise SingularityError at a forward singularity, where the
+            loop forces are unbounded.
+    """
+    tol = finite_scalar(tol, "tol", low=1e-15, high=1e-2)
+    if idle not in IDLE:
+        raise ParameterError(f"idle must be one of {', '.join(IDLE)}, got {idle!r}")
+    ws = _workspace or _Workspace(mech, payloads)
+    q = mech.check_configuration(q)
+    v, a = _vector(mech, v, "v"), _vector(mech, a, "a")
+    J = ws.jacobian(q)
+    _check_state(ws, q, v, a, J, tol)
+    b = ws.tree_torque(q, v, a)
+    N = _idle_basis(mech, J) if idle == "free" else np.zeros((mech.nv, 0))
+    MN = ws.mass_matrix(q) @ N if N.size else N
+    return _solve(ws, q, a, J, b, MN, N, tol, raise_on_failure, check_singularity)
+
+
+def gravity_compensation(
+    mech: Mechanism,
+    q: object,
+    *,
+    payloads: Sequence[Payload] = (),
+    tol: float = TOLERANCE,
+    raise_on_failure: bool = True,
+    check_singularity: bool = True,
+) -> ClosedChainForces:
+    """Motor torques [N m or N] (and loop forces) that hold the closed configuration q at
+    rest against gravity (and the payloads' weight)."""
+    zero = np.zeros(mech.nv)
+    return inverse_dynamics(
+        mech,
+        q,
+        zero,
+        zero,
+        payloads=payloads,
+        tol=tol,
+        raise_on_failure=raise_on_failure,
+        check_singularity=check_singularity,
+    )
+
+
+def _idle_basis(mech: Mechanism, J: np.ndarray) -> np.ndarray:
+    """(nv, idle) orthonormal passive motions in the null space of the passive block."""
+    passive = mech.passive.passive_v
+    out = np.zeros((mech.nv, mech.passive.idle))
+    if not out.size:
+        return out
+    Jp = (J * mech.row_weights[:, None])[:, passive]
+    _, _, Vt = np.linalg.svd(Jp, full_matrices=True)
+    out[passive] = Vt[mech.passive.rank :].T
+    return out
+
+
+def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singularity):
+    mech = ws.mech
+    nm, nv = mech.motor_v.size, mech.nv
+    S = np.zeros((nm, nv))
+    S[np.arange(nm), mech.motor_v] = 1.0
+    # unknowns: tau, lambda (loops), mu (couplings), then the idle accelerations alpha:
+    # S^T tau + J^T lambda + G^T mu - M N alpha = M a + h
+    A = np.hstack([S.T, J.T, -MN])
+    norms = np.linalg.norm(A, axis=0)
+    # unit columns; a column that is round-off (an out-of-plane row of a planar loop closed
+    # in 6d: ~1e-16) is a zero column, not one to blow up to unit size
+    scale = np.where(norms > 1e-12 * float(norms.max(initial=0.0)), norms, np.inf)
+    U, s, Vt = np.linalg.svd(A / scale, full_matrices=True)
+    # rank([S^T J^T]) = motors + rank of the passive block: its generic rank, as in
+    # forward kinematics (a relative threshold would keep near-null directions of badly
+    # scaled models and add garbage along them)
+    rank = min(nm + mech.passive.rank + N.shape[1], int(np.count_nonzero(s > 0.0)))
+    y = Vt[:rank].T @ ((U[:, :rank].T @ b) / s[:rank])
+    x = y / scale
+    null = Vt[rank:].T / scale[:, None]  # (unknowns, free combinations)
+    weighted = J * mech.row_weights[:, None]
+    # the torques are unique unless some loop rows involve the motors alone (redundant
+    # motors): then the whole Jacobian has a higher rank than its passive block
+    torque_unique = passive_rank(weighted, np.arange(nv)) == mech.passive.rank
+    supplied = A @ x
+    r = supplied - b
+    size = max(float(np.abs(b).max(initial=0.0)), float(np.abs(supplied).max(initial=0.0)))
+    unbalanced = float(np.abs(r).max(initial=0.0))
+    balanced = unbalanced <= tol * max(size, 1e-300) or unbalanced == 0.0
+    analysis = analyse_passive(mech.passive, weighted, nv)
+    if check_singularity and analysis.rcond < SINGULAR_RCOND and mech.passive.passive_v.size:
+        raise SingularityError(
+            f"{mech.name} is at a forward singularity (reciprocal condition "
+            f"{analysis.rcond:.2e} < {SINGULAR_RCOND:g}): the loop forces are unbounded",
+            analysis.rcond,
+        )
+    if not balanced and raise_on_failure:
+        raise UnderactuatedError(
+            f"the motors of {mech.name} cannot balance this load: {unbalanced:.3g} N m (or N) "
+            f"is left on joints no motor drives ({_loaded(mech, r)}); such a state is not "
+            "an equilibrium or a feasible motion of the closed chain",
+            unbalanced,
+            _loaded_names(mech, r),
+        )
+    tau = x[:nm]
+    rows = J.shape[0]
+    alpha = x[nm + rows :]
+    if balanced and torque_unique:
+        reduced = analysis.tangent.T @ (b + MN @ alpha)
+        gap = float(np.abs(reduced - tau).max(initial=0.0))
+        if gap > 1e3 * tol * max(size, 1e-300) and gap > 0.0:
+            raise SingularityError(
+                f"the torques of {mech.name} from the equations of motion and from virtual "
+                f"work differ by {gap:.3g} N m (reciprocal condition {analysis.rcond:.2e}): "
+                "too close to a singularity to trust",
+                analysis.rcond,
+            )
+    forces, start = [], nm
+    for c in mech.closures:
+        forces.append(x[start : start + c.rows].copy())
+        start += c.rows
+    return ClosedChainForces(
+        torque=tau.copy(),
+        loop_forces=tuple(forces),
+        coupling_forces=x[start : nm + rows].copy(),
+        tree_torque=b + MN @ alpha,
+        unbalanced=unbalanced,
+        balanced=balanced,
+        torque_unique=torque_unique,
+        indeterminate=int(null.shape[1]),
+        rcond=analysis.rcond,
+        acceleration=a + N @ alpha,
+        idle_acceleration=alpha.copy(),
+    )
+
+
+def _loaded_names(mech: Mechanism, r: np.ndarray) -> tuple[str, ...]:
+    order = np.argsort(-np.abs(r))
+    names = []
+    for iv in order[:3]:
+        if abs(r[iv]) <= 0.1 * abs(r[order[0]]):
+            break
+        for j in range(1, mech.model.njoints):
+            joint = mech.model.joints[j]
+            if joint.idx_v <= iv < joint.idx_v + joint.nv:
+                names.append(mech.model.names[j])
+    return tuple(names)
+
+
+def _loaded(mech: Mechanism, r: np.ndarray) -> str:
+    return ", ".join(_loaded_names(mech, r)) or "?"
+
+
+def loop_drift(mech: Mechanism, q: object, v: object) -> np.ndarray:
+    """Jdot v at (q, v): the loops' acceleration when a = 0, loop rows then coupling rows
+    (zeros) [m/s^2 or rad/s^2]."""
+    q = mech.check_configuration(q)
+    return _Workspace(mech, ()).drift(q, _vector(mech, v, "v"))
+
+
+def closed_loop_motion(
+    mech: Mechanism,
+    motors: object,
+    velocity: object,
+    acceleration: object,
+    *,
+    q0: np.ndarray | ForwardSolution | None = None,
+) -> ClosedLoopMotion:
+    """The closed state with the motors at ``motors`` [rad or m], moving at ``velocity``
+    [rad/s or m/s] with ``acceleration`` [rad/s^2 or m/s^2] (``name_mot`` order); idle
+    freedoms get no velocity and no acceleration of their own (minimum-norm)."""
+    n = len(mech.actuation.motors)
+    dm = finite_vector(velocity, "motor velocity", n, "rad/s or m/s")
+    ddm = finite_vector(acceleration, "motor acceleration", n, "rad/s^2 or m/s^2")
+    fk = mech.forward_kinematics(motors, q0=q0)
+    T = fk.tangent
+    v = T @ dm
+    ws = _Workspace(mech, ())
+    gamma = ws.drift(fk.q, v) * mech.row_weights
+    J = ws.jacobian(fk.q) * mech.row_weights[:, None]
+    c = np.zeros(mech.nv)
+    passive = mech.passive.passive_v
+    if passive.size and gamma.size:
+        c[passive] = mech.step_solver(J[:, passive], -gamma)
+    return ClosedLoopMotion(fk.q, v, T @ ddm + c, fk)
