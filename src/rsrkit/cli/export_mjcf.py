@@ -1,28 +1,78 @@
-"""``rsrkit export-mjcf``: write a mechanism as a MuJoCo MJCF file."""
+"""``rsrkit export-mjcf``: write any robot (or a 3-RSR stack) as a MuJoCo MJCF file."""
 
 from __future__ import annotations
 
 import argparse
+import json
 
-from ..interop.mjcf import MjcfSettings, write_mjcf
-from .options import add_mechanism_arguments, stack_design
+from ..interop.mjcf import MjcfSettings, export_mjcf, mesh_folder, write_export
+from ..interop.mjcf_meshes import MESH_MODES
+from ._robot import add_robot_arguments, robot
 
 NAME = "export-mjcf"
-HELP = "write a mechanism as MuJoCo MJCF (knees as connect constraints, position servos)"
+HELP = (
+    "write a robot as MuJoCo MJCF (loops as connect/weld equalities, couplings as joint "
+    "equalities, motors as position servos, meshes copied beside the file)"
+)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    add_mechanism_arguments(parser)
+    add_robot_arguments(parser)
     parser.add_argument("--out", required=True, metavar="FILE.xml", help="MJCF file to write")
     parser.add_argument(
         "--no-gravity",
         action="store_true",
         help="write zero gravity (the scene whose settled pose is purely kinematic)",
     )
+    parser.add_argument(
+        "--meshes",
+        choices=MESH_MODES,
+        default="copy",
+        help="copy the referenced mesh files into FILE_meshes/ (default), reference them "
+        "by absolute path, or leave them out",
+    )
+    parser.add_argument(
+        "--resource-root",
+        action="append",
+        default=[],
+        metavar="DIR",
+        help="a folder besides the model's own whose meshes may be copied (repeatable)",
+    )
+    parser.add_argument(
+        "--no-force-limits",
+        action="store_true",
+        help="do not limit the servo forces to the URDF efforts",
+    )
+    parser.add_argument("--json", action="store_true", help="print a JSON object")
 
 
 def run(args: argparse.Namespace) -> int:
-    design = stack_design(args)
-    path = write_mjcf(design, args.out, MjcfSettings(gravity=not args.no_gravity))
+    mech = robot(args)
+    settings = MjcfSettings(gravity=not args.no_gravity, force_limits=not args.no_force_limits)
+    export = export_mjcf(
+        mech,
+        settings,
+        meshes=args.meshes,
+        mesh_dir=mesh_folder(args.out),
+        resource_roots=args.resource_root,
+    )
+    path = write_export(export, args.out)
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    "model": mech.name,
+                    "path": str(path),
+                    "meshes": [a.file for a in export.meshes],
+                    "motors": list(mech.actuation.motors),
+                    "kp": [float(v) for v in export.gains.kp],
+                    "kv": [float(v) for v in export.gains.kv],
+                    "notes": list(export.notes),
+                }
+            )
+        )
+        return 0
     print(path)
+    for note in export.notes:
+        print(f"note: {note}")
     return 0

@@ -45,7 +45,7 @@ import pinocchio as pin
 
 from .._atomic import OutputError, write_text
 from ..core.mechanism import Mechanism
-from ..errors import ParameterError
+from ..errors import ModelFormatError, ParameterError
 from ..rsr.layout import stack_names
 from ..rsr.parameters import StackDesign
 from .mjcf_joints import FLOATING_BALL, FLOATING_SLIDES, JointMap, joint_maps, qpos_values
@@ -63,6 +63,7 @@ __all__ = [
     "mjcf_tree",
     "mjcf_xml",
     "motor_joints",
+    "write_export",
     "write_mjcf",
 ]
 
@@ -424,6 +425,11 @@ def export_mjcf(
             # joint k's frame in the body's (a merged massless parent's joint sits above it)
             frame = pin.SE3.Identity() if k == j else data.oMi[j].actInv(data.oMi[k])
             _joint(body, model, by_joint[k], frame, q_ref, damping, motor_dofs, settings, limits)
+        if model.inertias[j].mass <= 0.0:
+            raise ModelFormatError(
+                f"link {names[j]!r} moves (joint {model.names[j]!r}) but has no mass; MuJoCo "
+                "refuses moving bodies without mass and inertia: give it an <inertial>"
+            )
         _inertial(body, model.inertias[j])
         if _violates_triangle(model.inertias[j]):
             unbalanced.append(names[j])
@@ -672,16 +678,23 @@ def write_mjcf(
     mech = _mechanism(source)
     if meshes not in MESH_MODES:
         raise ParameterError(f"meshes must be one of {', '.join(MESH_MODES)}, got {meshes!r}")
-    path = Path(path)
     export = export_mjcf(
         mech, settings, meshes=meshes, mesh_dir=mesh_folder(path), resource_roots=resource_roots
     )
+    return write_export(export, path)
+
+
+def write_export(export: MjcfExport, path: str | Path) -> Path:
+    """Write an :func:`export_mjcf` result to ``path`` with its mesh files (those of a
+    ``copy`` export, into ``<stem>_meshes/``, the folder it was exported for)."""
+    path = Path(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise OutputError(f"cannot write {path}: {exc.strerror}") from None
-    if meshes == "copy":
-        copy_meshes(MeshPlan(export.meshes, {}, ()), path.parent / mesh_folder(path))
+    copies = [a for a in export.meshes if not Path(a.file).is_absolute()]
+    if copies:
+        copy_meshes(MeshPlan(tuple(copies), {}, ()), path.parent / mesh_folder(path))
     return write_text(path, export.xml)
 
 

@@ -1,11 +1,11 @@
-"""Drive an exported MJCF's motors in MuJoCo and read the settled platform poses.
+"""Drive an exported MJCF's motors in MuJoCo, read where it settles, map qpos to and from q.
 
 MuJoCo is the second engine: it knows nothing of rsrkit's closure solver, it only
 integrates the dynamics of the exported bodies with soft equality constraints at the
-knees. When the position servos have brought the inputs to their targets and the motion
-has died out, the platform poses it reports should be the ones rsrkit's forward
-kinematics computes. ``mujoco`` is an optional dependency (``pip install
-rsrkit[mujoco]``).
+loops. When the position servos have brought the motors to their targets and the motion
+has died out, the poses it reports should be the ones rsrkit's forward kinematics
+computes (:mod:`.mujoco_agreement` compares them). ``mujoco`` is an optional dependency
+(``pip install rsrkit[mujoco]``).
 """
 
 from __future__ import annotations
@@ -78,6 +78,7 @@ class SettledPose:
         constraint_residual: largest equality-constraint violation at the end (a knee
             gap component [m] or a coupling error [rad]).
         settled: max_velocity <= the requested velocity before the time ran out.
+        actuator_force: (actuators,) the servos' forces at the end [N m or N].
     """
 
     platforms: tuple[pin.SE3, ...]
@@ -87,10 +88,12 @@ class SettledPose:
     max_velocity: float
     constraint_residual: float
     settled: bool
+    actuator_force: np.ndarray
 
 
 def platform_bodies(model) -> tuple[str, ...]:
-    """Names of the platform bodies of an rsrkit MJCF, bottom to top (tree order)."""
+    """Names of the platform bodies of a 3-RSR stack's MJCF (``*_platform``), bottom to top
+    (tree order); empty for other robots."""
     mujoco = _mujoco()
     names = []
     for b in range(model.nbody):
@@ -156,8 +159,7 @@ def settle(
     limit = math.ceil(max_duration / model.opt.timestep)
     steps, speed = 0, math.inf
     while steps < limit:
-        for _ in range(CHECK_EVERY):
-            mujoco.mj_step(model, data)
+        mujoco.mj_step(model, data, nstep=CHECK_EVERY)
         steps += CHECK_EVERY
         speed = float(np.abs(data.qvel).max())
         if not math.isfinite(speed):
@@ -187,6 +189,7 @@ def settle(
         max_velocity=speed,
         constraint_residual=float(np.abs(equality_rows).max()) if data.ne else 0.0,
         settled=settled,
+        actuator_force=data.actuator_force.copy(),
     )
 
 

@@ -1,0 +1,89 @@
+"""The robots the any-robot tests run on, in one list that is easy to extend.
+
+- the three registered 3-RSR models;
+- Gepetto's example-parallel-robots (``tests/data/example-parallel-robots/robots/``);
+- example-robot-data's Cassie (``cassie_v2.sdf``), converted by :mod:`rsrkit.core.io.sdf`
+  with its ten motors into a temporary folder. It closes at the SDF's reference pose only
+  with ``respect_limits=False`` (its foot motors and cranks sit at 0, outside [-2.44,
+  -0.61]). ``cassie.sdf`` is not in the list: its knee-spring loop is shaky (singular
+  value 2.8e-7 of the largest, tests/test_sdf.py), so forward kinematics refuses every
+  motor setting as singular (reciprocal condition 1.25e-7 < 1e-6);
+- every folder under ``tests/data/robots/`` that holds ``robot.urdf`` and ``robot.yaml``.
+
+Add a robot by adding a folder there, or a line to :data:`EXTRA`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+import rsrkit
+
+DATA = Path(__file__).resolve().parent / "data"
+GEPETTO = DATA / "example-parallel-robots" / "robots"
+ROBOTS_DIR = DATA / "robots"
+CASSIE_DIR = (
+    Path(pin.__file__).resolve().parents[4]
+    / "share"
+    / "example-robot-data"
+    / "robots"
+    / "cassie_description"
+    / "robots"
+)
+REGISTERED = ("rsr_single", "rsr_double", "rsr_double_uncoupled")
+GEPETTO_ROBOTS = ("5bar_linkage", "cassie_like", "digit_like", "robot_delta", "wl16_like")
+
+
+def _cassie(workdir: Path) -> rsrkit.Mechanism:
+    from rsrkit.core.io.sdf import CASSIE_MOTORS, read_sdf, with_motors, write_model_folder
+
+    folder = write_model_folder(
+        with_motors(read_sdf(CASSIE_DIR / "cassie_v2.sdf"), CASSIE_MOTORS), workdir / "cassie"
+    )
+    return rsrkit.load(folder, respect_limits=False)
+
+
+#: name -> loader(workdir) for robots that are not plain folders.
+EXTRA: dict[str, Callable[[Path], rsrkit.Mechanism]] = {}
+if CASSIE_DIR.is_dir():
+    EXTRA["cassie"] = _cassie
+
+
+def _folders() -> dict[str, Path]:
+    out = {name: GEPETTO / name for name in GEPETTO_ROBOTS}
+    if ROBOTS_DIR.is_dir():
+        for folder in sorted(ROBOTS_DIR.iterdir()):
+            if (folder / "robot.urdf").is_file() and (folder / "robot.yaml").is_file():
+                out[folder.name] = folder
+    return out
+
+
+ROBOTS: tuple[str, ...] = (*REGISTERED, *_folders(), *EXTRA)
+
+
+def load_robot(name: str, workdir: Path) -> rsrkit.Mechanism:
+    """The corpus robot ``name`` (``workdir``: where converted models may be written)."""
+    if name in REGISTERED:
+        return rsrkit.load(name)
+    if name in EXTRA:
+        return EXTRA[name](workdir)
+    return rsrkit.load(_folders()[name])
+
+
+def motor_samples(mech: rsrkit.Mechanism, count: int, amplitude: float = 0.05, seed: int = 0):
+    """Home, then ``count`` motor settings within ``amplitude`` [rad, or mechanism sizes
+    for prismatic motors] of it (inside the motor limits when the mechanism respects them)."""
+    rng = np.random.default_rng(seed)
+    home = mech.motor_values(mech.q0)
+    lo, hi, limited = mech.motor_limits
+    out = [home]
+    for _ in range(count):
+        m = home + rng.uniform(-amplitude, amplitude, home.size) * mech.motor_units
+        if mech.respect_limits:
+            m = np.where(limited, np.clip(m, lo, hi), m)
+        out.append(m)
+    return out

@@ -1,0 +1,318 @@
+"""MJCF export of any loaded robot, read back by MuJoCo, an engine that shares no code with rsrkit.
+
+For every robot of the corpus (tests/robot_corpus.py):
+- MuJoCo's own kinematics and mass matrix at open configurations (loops not closed) are
+  Pinocchio's: the tree, the joint axes, the inertias and the gravity were exported;
+- driven by its position servos in zero gravity, MuJoCo comes to rest where rsrkit's
+  forward kinematics puts every body and site, at home and at random motor offsets;
+- with gravity, the servo forces that hold a pose are rsrkit's gravity compensation there.
+docs/mujoco_agreement.md has the measured figures (benchmarks/mujoco_agreement.py).
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import rsrkit
+from rsrkit.cli import main
+from rsrkit.core.io.loader import load_text
+from rsrkit.core.io.sidecar import LoopSidecar
+from rsrkit.interop.mjcf import MjcfSettings, export_mjcf, joint_layout, mjcf_xml, write_mjcf
+
+from .robot_corpus import ROBOTS, load_robot, motor_samples
+
+mujoco = pytest.importorskip("mujoco", reason="MuJoCo is not installed (it is in [dev])")
+
+from rsrkit.interop.mujoco_agreement import agreement, holding  # noqa: E402
+from rsrkit.interop.mujoco_check import (  # noqa: E402
+    configuration_from_qpos,
+    load_model,
+    qpos_from_configuration,
+)
+
+#: The issue asks for 1e-6 m "where MuJoCo's soft constraints allow"; every robot here
+#: settles within 1e-12 m (docs/mujoco_agreement.md), so the tests hold it to 1e-9 m.
+POSITION_TOL = 1e-9  # [m]
+ROTATION_TOL = 1e-8  # [rad]
+#: Holding torques: MuJoCo's soft loops stretch under the load (1e-7 to 7e-5 relative).
+HOLDING_TOL = 5e-4
+#: Robots whose idle freedoms carry no gravity load, so that the motors can hold them.
+HOLDABLE = tuple(r for r in ROBOTS if r not in ("wl16_like", "cassie"))
+
+
+@pytest.fixture(scope="module")
+def robots(tmp_path_factory) -> dict[str, rsrkit.Mechanism]:
+    folder = tmp_path_factory.mktemp("corpus")
+    return {name: load_robot(name, folder) for name in ROBOTS}
+
+
+@pytest.fixture(scope="module")
+def kinematic(robots) -> dict[str, object]:
+    """Each robot's zero-gravity MJCF, compiled."""
+    settings = MjcfSettings(gravity=False, force_limits=False)
+    return {n: load_model(mjcf_xml(m, settings, meshes="none")) for n, m in robots.items()}
+
+
+def _open_configuration(mech, rng) -> np.ndarray:
+    return pin.integrate(mech.model, mech.q0, 0.3 * rng.standard_normal(mech.nv))
+
+
+def _qvel_to_v(model, mech, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
+    """Pinocchio's v for a MuJoCo qvel (hinges and slides one to one; a floating joint's
+    slides are along its home axes and its ball's rate is in the body frame)."""
+    v = np.zeros(mech.nv)
+    for jm in joint_layout(mech):
+        joint = mech.model.joints[jm.joint]
+        dofs = [model.jnt_dofadr[model.joint(n).id] for n in jm.mjcf_names]
+        if jm.kind in ("hinge", "slide", "continuous"):
+            v[joint.idx_v] = qvel[dofs[0]]
+        elif jm.kind == "floating":
+            w, x, y, z = qpos[model.jnt_qposadr[model.joint(jm.mjcf_names[3]).id] :][:4]
+            Rb = pin.Quaternion(w, x, y, z).toRotationMatrix()
+            rate = np.array([qvel[d] for d in dofs[:3]])
+            omega = qvel[dofs[3] : dofs[3] + 3]
+            # M(q) = M0 (Trans(s) Rot(Rb)): local linear velocity (R0 Rb)^T R0 sdot
+            v[joint.idx_v : joint.idx_v + 6] = np.concatenate([Rb.T @ rate, omega])
+        else:
+            pytest.skip(f"no velocity map for {jm.kind} joints in this test")
+    return v
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_mujoco_kinematics_and_inertia_are_pinocchios(robots, kinematic, name):
+    """At random open configurations, MuJoCo puts every body and site where Pinocchio puts
+    the frame of the same name, its kinetic energy for a random velocity is Pinocchio's
+    (the rotors' armature added), and with gravity its bias force at rest is Pinocchio's
+    generalized gravity."""
+    mech, model = robots[name], kinematic[name]
+    export = export_mjcf(mech, MjcfSettings(force_limits=False), meshes="none")
+    heavy = load_model(export.xml)
+    np.testing.assert_allclose(qpos_from_configuration(model, mech, mech.q0), model.qpos0)
+    assert sum(model.body_mass) == pytest.approx(sum(i.mass for i in mech.model.inertias))
+    rng = np.random.default_rng(11)
+    data = mujoco.MjData(heavy)
+    for _ in range(2):
+        q = _open_configuration(mech, rng)
+        data.qpos[:] = qpos_from_configuration(heavy, mech, q)
+        np.testing.assert_allclose(configuration_from_qpos(heavy, mech, data.qpos), q, atol=1e-12)
+        data.qvel[:] = rng.standard_normal(heavy.nv)
+        mujoco.mj_forward(heavy, data)
+        compared = 0
+        for b in range(1, heavy.nbody):
+            frame = mech.frame_placements(q, [heavy.body(b).name])[heavy.body(b).name]
+            np.testing.assert_allclose(data.xpos[b], frame.translation, atol=1e-12)
+            np.testing.assert_allclose(data.xmat[b].reshape(3, 3), frame.rotation, atol=1e-11)
+            compared += 1
+        for s in range(heavy.nsite):
+            frame = mech.frame_placements(q, [heavy.site(s).name])[heavy.site(s).name]
+            np.testing.assert_allclose(data.site_xpos[s], frame.translation, atol=1e-12)
+        assert compared >= mech.model.njoints - 1 - _merged(mech)
+        M = np.zeros((heavy.nv, heavy.nv))
+        mujoco.mj_fullM(heavy, data, M)
+        armature = heavy.dof_armature
+        kinetic = 0.5 * data.qvel @ (M - np.diag(armature)) @ data.qvel
+        v = _qvel_to_v(heavy, mech, data.qpos, data.qvel)
+        ours = pin.computeKineticEnergy(mech.model, mech.model.createData(), q, v)
+        assert kinetic == pytest.approx(ours, rel=1e-9, abs=1e-12)
+        if not any(jm.kind == "floating" for jm in joint_layout(mech)):
+            data.qvel[:] = 0.0
+            mujoco.mj_forward(heavy, data)
+            g = pin.computeGeneralizedGravity(mech.model, mech.model.createData(), q)
+            scale = np.abs(g).max()
+            np.testing.assert_allclose(data.qfrc_bias, g, atol=1e-10 * scale)
+
+
+def _merged(mech) -> int:
+    """Massless links between one-dof joints are not MuJoCo bodies."""
+    from rsrkit.interop.mjcf import _hosts
+
+    host = _hosts(mech, joint_layout(mech))
+    return sum(1 for j in range(1, mech.model.njoints) if host[j] != j)
+
+
+@pytest.mark.parametrize("sample", range(3))
+@pytest.mark.parametrize("name", ROBOTS)
+def test_mujoco_settles_where_rsrkit_fk_puts_every_body(robots, kinematic, name, sample):
+    """Zero gravity: MuJoCo's rest pose under the servos is rsrkit's FK at the targets, for
+    every body and site; read back, it closes rsrkit's loops with the motors on target."""
+    mech, model = robots[name], kinematic[name]
+    motors = motor_samples(mech, 2, seed=3)[sample]
+    a = agreement(mech, motors, model=model)
+    assert a.compared >= 3
+    assert a.position_error < POSITION_TOL, (a.worst, a.position_error)
+    assert a.rotation_error < ROTATION_TOL
+    assert a.motor_error < 1e-9
+    assert a.loop_residual < 1e-9 * mech.scale
+    assert a.branch_error < POSITION_TOL
+    if sample:  # the check can fail: the robot really moved away from home
+        home = agreement(mech, motor_samples(mech, 0)[0], model=model)
+        assert home.position_error < POSITION_TOL
+        fk_home = mech.forward_kinematics(motor_samples(mech, 0)[0])
+        fk = mech.forward_kinematics(motors)
+        moved = max(
+            np.linalg.norm(fk.frames[f].translation - fk_home.frames[f].translation)
+            for f in fk.frames
+        )
+        assert moved > 1e-4 * mech.scale
+
+
+@pytest.mark.parametrize("name", HOLDABLE)
+def test_servo_forces_holding_a_pose_are_rsrkits_gravity_compensation(robots, name):
+    """Gravity on: at rest MuJoCo's actuator forces balance gravity through its own
+    constraint solver; rsrkit's closed-chain statics at the pose MuJoCo holds give the
+    same torques."""
+    mech = robots[name]
+    h = holding(mech, motor_samples(mech, 1, seed=3)[1])
+    assert np.abs(h.rsrkit).max() > 0.0
+    np.testing.assert_allclose(h.mujoco, h.rsrkit, atol=HOLDING_TOL * np.abs(h.rsrkit).max())
+    assert h.relative_error < HOLDING_TOL
+
+
+def test_meshes_are_copied_beside_the_xml_and_only_those_referenced(robots, tmp_path):
+    mech = robots["5bar_linkage"]
+    path = write_mjcf(mech, tmp_path / "out" / "five.xml")
+    folder = tmp_path / "out" / "five_meshes"
+    referenced = {g.meshPath for g in mech.visual_model.geometryObjects}
+    copied = sorted(p.name for p in folder.iterdir())
+    assert copied == sorted({p.rsplit("/", 1)[-1] for p in referenced})
+    assert len(list(mech.source.glob("*.stl"))) > len(copied)  # not a folder listing
+    model = mujoco.MjModel.from_xml_path(str(path))
+    assert model.nmesh == len(copied)
+    for name in copied:
+        assert (folder / name).read_bytes() == (mech.source / name).read_bytes()
+    root = ET.parse(path).getroot()
+    assert root.find("compiler").get("meshdir") == "five_meshes"
+    # reference mode: absolute paths to the files the model loaded; none: no mesh at all
+    resolved = {str(Path(p).resolve()) for p in referenced}
+    assert {m.get("file") for m in ET.fromstring(mjcf_xml(mech)).iter("mesh")} == resolved
+    bare = export_mjcf(mech, meshes="none")
+    assert not ET.fromstring(bare.xml).findall(".//mesh") and "left out" in bare.notes[0]
+
+
+def test_meshes_outside_the_model_folder_need_a_trusted_root(robots, tmp_path):
+    """The converted Cassie's meshes live in example-robot-data, not in its folder."""
+    from .robot_corpus import CASSIE_DIR
+
+    mech = robots["cassie"]
+    with pytest.raises(rsrkit.ModelFormatError, match="outside the model's folder"):
+        write_mjcf(mech, tmp_path / "c.xml")
+    assert not (tmp_path / "c.xml").exists()
+    path = write_mjcf(mech, tmp_path / "c.xml", resource_roots=[CASSIE_DIR.parent])
+    assert mujoco.MjModel.from_xml_path(str(path)).nmesh > 0
+
+
+def test_what_is_written_follows_the_model(robots):
+    double = ET.fromstring(mjcf_xml(robots["rsr_double"]))
+    assert len(double.findall("./equality/connect")) == 6
+    assert len(double.findall("./equality/joint")) == 3
+    hinges = [j for j in double.find("worldbody").iter("joint") if j.get("type") == "hinge"]
+    assert len(hinges) == 12 and all(j.get("range") for j in hinges)
+    delta = ET.fromstring(mjcf_xml(robots["robot_delta"]))
+    assert len(delta.findall("./equality/weld")) == 3
+    assert [a.get("joint") for a in delta.iter("position")] == list(
+        robots["robot_delta"].actuation.motors
+    )
+    cassie = export_mjcf(robots["cassie"], meshes="none")
+    assert not [j for j in ET.fromstring(cassie.xml).iter("joint") if j.get("range")]
+    assert any("joint limits not written" in n for n in cassie.notes)
+    assert all(
+        a.get("forcerange") is None
+        for a in ET.fromstring(mjcf_xml(robots["rsr_single"], MjcfSettings(force_limits=False)))
+        .find("actuator")
+        .iter("position")
+    )
+
+
+_FOUR_BAR = """<robot name="fourbar">
+  <link name="ground"><inertial><mass value="1"/>
+    <inertia ixx="1e-3" iyy="1e-3" izz="1e-3" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="crank"><inertial><mass value="0.2"/><origin xyz="0.05 0 0"/>
+    <inertia ixx="1e-5" iyy="2e-4" izz="2e-4" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="rocker"><inertial><mass value="0.3"/><origin xyz="0.1 0 0"/>
+    <inertia ixx="1e-5" iyy="1e-3" izz="1e-3" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="coupler"><inertial><mass value="0.25"/><origin xyz="0.1 0 0"/>
+    <inertia ixx="1e-5" iyy="8e-4" izz="8e-4" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="tip_a"/><link name="tip_b"/>
+  <joint name="crank_joint" type="continuous"><parent link="ground"/><child link="crank"/>
+    <axis xyz="0 0 1"/></joint>
+  <joint name="rocker_joint" type="revolute"><parent link="ground"/><child link="rocker"/>
+    <origin xyz="0.2 0 0" rpy="0 0 1.5707963267948966"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="5" velocity="1"/></joint>
+  <joint name="coupler_joint" type="continuous"><parent link="crank"/><child link="coupler"/>
+    <origin xyz="0.1 0 0" rpy="0 0 0.7"/><axis xyz="0 0 1"/></joint>
+  <joint name="tip_a_fixed" type="fixed"><parent link="coupler"/><child link="tip_a"/>
+    <origin xyz="0.2 0 0"/></joint>
+  <joint name="tip_b_fixed" type="fixed"><parent link="rocker"/><child link="tip_b"/>
+    <origin xyz="0.2 0 0"/></joint>
+</robot>"""
+
+
+def test_continuous_joints_become_hinges_and_the_loop_closes_in_mujoco():
+    """A four-bar on continuous joints (Pinocchio stores cos, sin: nq = 2), closed by a 3d
+    loop: hinges in MJCF, the angle as qpos, and MuJoCo settles on rsrkit's FK. (The motor
+    is the revolute rocker: rsrkit's FK cannot take a continuous motor yet, its predictor
+    subtracts the motor values from the motor's two q entries.)"""
+    sidecar = LoopSidecar((("tip_a", "tip_b"),), ("3d",), ("rocker_joint",))
+    mech = load_text(_FOUR_BAR, sidecar, name="fourbar")
+    for name in ("crank_joint", "coupler_joint"):
+        assert mech.model.joints[mech.model.getJointId(name)].nq == 2
+    export = export_mjcf(mech, MjcfSettings(gravity=False, force_limits=False))
+    hinges = {j.get("name"): j for j in ET.fromstring(export.xml).iter("joint")}
+    assert hinges["crank_joint"].get("type") == "hinge" and not hinges["crank_joint"].get("range")
+    assert hinges["rocker_joint"].get("range") == "-3 3"
+    model = load_model(export.xml)
+    for offset in (0.0, 0.2):
+        a = agreement(mech, mech.motor_values(mech.q0) + offset, model=model)
+        assert a.position_error < POSITION_TOL and a.motor_error < 1e-9
+
+
+def test_a_floating_root_becomes_a_freejoint_and_other_joints_are_refused():
+    floating = _FOUR_BAR.replace(
+        '<link name="tip_a"/>',
+        '<link name="tip_a"/><link name="world"/><joint name="float" type="floating">'
+        '<parent link="world"/><child link="ground"/><origin xyz="0 0 1"/></joint>',
+    )
+    sidecar = LoopSidecar((("tip_a", "tip_b"),), ("3d",), ("rocker_joint",))
+    mech = load_text(floating, sidecar, name="floating")
+    root = ET.fromstring(mjcf_xml(mech))
+    free = root.find("./worldbody/body/freejoint")
+    assert free is not None and free.get("name") == "float"
+    model = load_model(mjcf_xml(mech))
+    q = _open_configuration(mech, np.random.default_rng(2))
+    np.testing.assert_allclose(
+        configuration_from_qpos(model, mech, qpos_from_configuration(model, mech, q)), q, atol=1e-12
+    )
+    data = mujoco.MjData(model)
+    data.qpos[:] = qpos_from_configuration(model, mech, q)
+    mujoco.mj_kinematics(model, data)
+    frame = mech.frame_placements(q, ["coupler"])["coupler"]
+    np.testing.assert_allclose(data.xpos[model.body("coupler").id], frame.translation, atol=1e-12)
+    planar = _FOUR_BAR.replace(
+        'name="rocker_joint" type="revolute"', 'name="rocker_joint" type="planar"'
+    )
+    with pytest.raises(rsrkit.ModelFormatError, match=r"rocker_joint.*no MJCF counterpart"):
+        mjcf_xml(load_text(planar, LoopSidecar((), (), ("crank_joint",)), name="planar"))
+    massless = floating.replace(
+        '<link name="ground"><inertial><mass value="1"/>',
+        '<link name="ground"><inertial><mass value="0"/>',
+    )
+    with pytest.raises(rsrkit.ModelFormatError, match=r"ground.*no mass"):
+        mjcf_xml(load_text(massless, sidecar, name="massless"))
+
+
+def test_cli_exports_any_model_folder(robots, tmp_path, capsys):
+    from .robot_corpus import GEPETTO
+
+    out = tmp_path / "delta.xml"
+    assert main(["export-mjcf", "--model", str(GEPETTO / "robot_delta"), "--out", str(out)]) == 0
+    assert capsys.readouterr().out.splitlines()[0] == str(out)
+    model = mujoco.MjModel.from_xml_path(str(out))
+    assert model.nu == 2 and model.neq == 3 and (tmp_path / "delta_meshes").is_dir()
+    assert main(["export-mjcf", "--model", str(tmp_path / "nowhere"), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "not a folder" in err
