@@ -12,6 +12,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from .core.analysis.mobility import MobilityReport
+from .core.dynamics.inverse_dynamics import ClosedChainForces
 from .core.dynamics.simulation import SimulationSettings
 from .core.mechanism import Mechanism
 from .interop.second_opinion import agreement
@@ -27,6 +28,7 @@ __all__ = [
     "format_dof_by_layers",
     "format_reports",
     "second_opinion_report",
+    "torques_report",
     "trajectory_summary",
     "workspace_comparison",
 ]
@@ -198,3 +200,42 @@ def trajectory_summary(
             + (f"; {r.saturated_steps} steps saturated" if r.saturated_steps else ""),
         ]
     )
+
+
+def torques_report(
+    mech: Mechanism,
+    motors: Sequence[np.ndarray],
+    forces: Sequence[ClosedChainForces],
+    *,
+    moving: bool = False,
+    payload: str = "",
+) -> str:
+    """``rsrkit torques``: per pose, the motor values, torques and the loop forces (SI)."""
+    names = mech.actuation.motors
+    what = "torques along the motion" if moving else "gravity compensation"
+    lines = [f"{mech.name}: {what}" + (f", payload {payload}" if payload else "")]
+    width = max(len(n) for n in names)
+    for k, (m, f) in enumerate(zip(motors, forces, strict=True)):
+        if len(motors) > 1:
+            lines.append(f"  pose {k}:")
+        for name, value, tau in zip(names, m, f.torque, strict=True):
+            lines.append(f"    {name:<{width}}  {value:+.6f}  torque {tau:+.6e} N m")
+        loads = [float(np.linalg.norm(v[:3])) for v in f.loop_forces]
+        if loads:
+            k_max = int(np.argmax(loads))
+            lines.append(
+                f"    loops: largest force {loads[k_max]:.4e} N at {mech.closures[k_max].name}"
+                + (
+                    f" ({f.indeterminate} indeterminate combination(s), minimum norm)"
+                    if f.indeterminate
+                    else ""
+                )
+            )
+        if f.idle_acceleration.size:
+            lines.append(
+                f"    idle freedoms accelerate at up to "
+                f"{float(np.abs(f.idle_acceleration).max()):.3e} rad/s^2"
+            )
+        if not f.torque_unique:
+            lines.append("    the motors are redundant: minimum-norm torques")
+    return "\n".join(lines)

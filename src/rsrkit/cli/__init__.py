@@ -27,6 +27,7 @@ SUBCOMMANDS = (
     "export_html",
     "plot",
     "export_mjcf",
+    "torques",
 )
 
 

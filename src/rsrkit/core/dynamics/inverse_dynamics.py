@@ -46,6 +46,8 @@ if TYPE_CHECKING:
     from ..mechanism import Mechanism
 
 __all__ = [
+    "IDLE",
+    "TOLERANCE",
     "ClosedChainForces",
     "ClosedLoopMotion",
     "Payload",

@@ -1,0 +1,135 @@
+"""``rsrkit torques`` and ``rsrkit export-mjcf --json``: the JSON contracts and one-line errors.
+
+The numbers are those of the Python API (checked against virtual work and MuJoCo in
+tests/test_inverse_dynamics.py and tests/test_mjcf_any.py); here the command line must
+hand them over unchanged, in SI units, whatever the angle unit typed.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+import rsrkit
+from rsrkit.cli import main
+from rsrkit.core.dynamics.inverse_dynamics import (
+    Payload,
+    closed_loop_motion,
+    gravity_compensation,
+    inverse_dynamics,
+)
+
+from .robot_corpus import GEPETTO
+
+DELTA = GEPETTO / "robot_delta"
+
+
+def _run(capsys, *argv: str) -> dict:
+    assert main(["torques", *argv, "--json"]) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+def _error(capsys, *argv: str) -> str:
+    assert main(["torques", *argv]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1, err
+    return err
+
+
+def test_home_gravity_compensation_of_a_stack(capsys):
+    out = _run(capsys, "--mechanism", "double")
+    mech = rsrkit.load("rsr_double")
+    expected = gravity_compensation(mech, mech.q0)
+    (pose,) = out["poses"]
+    assert out["model"] == "rsr_double" and out["motor_names"] == list(mech.actuation.motors)
+    assert out["idle"] == "fixed" and out["payload"] is None
+    np.testing.assert_allclose(pose["torque"], expected.torque, rtol=1e-12)
+    assert len(pose["loop_forces"]) == 6 and len(pose["coupling_forces"]) == 3
+    assert main(["torques", "--mechanism", "double"]) == 0
+    text = capsys.readouterr().out
+    assert "gravity compensation" in text and "N m" in text
+
+
+def test_motors_in_degrees_and_a_payload_on_any_model(capsys):
+    out = _run(
+        capsys, "--model", str(DELTA), "--motors", "-3", "9", "--deg",
+        "--payload", "0.01", "--frame", "effector", "--offset", "0", "0", "0.01",
+    )  # fmt: skip
+    mech = rsrkit.load(DELTA)
+    fk = mech.forward_kinematics(np.radians([-3.0, 9.0]))
+    expected = gravity_compensation(mech, fk.q, payloads=[Payload("effector", 0.01, (0, 0, 0.01))])
+    (pose,) = out["poses"]
+    np.testing.assert_allclose(pose["motors"], np.radians([-3.0, 9.0]), rtol=1e-15)
+    np.testing.assert_allclose(pose["torque"], expected.torque, rtol=1e-10)
+    assert out["payload"] == {"mass": 0.01, "frame": "effector", "offset": [0.0, 0.0, 0.01]}
+    assert out["angles_in"] == "deg"
+
+
+def test_a_pose_file_with_velocities_and_accelerations(capsys, tmp_path):
+    mech = rsrkit.load("rsr_single")
+    names = mech.actuation.motors
+    rows = [[0.7, 0.8, 0.75, 1.0, -0.5, 0.2, 0.0, 3.0, -2.0], [0.72, 0.79, 0.76, 0, 0, 0, 0, 0, 0]]
+    header = [*names, *(f"v:{n}" for n in names), *(f"a:{n}" for n in names)]
+    path = tmp_path / "poses.csv"
+    path.write_text(",".join(header) + "\n" + "\n".join(",".join(map(str, r)) for r in rows))
+    out = _run(capsys, "--mechanism", "single", "--pose-file", str(path))
+    assert out["idle"] == "free" and len(out["poses"]) == 2
+    for row, pose in zip(rows, out["poses"], strict=True):
+        state = closed_loop_motion(mech, row[:3], row[3:6], row[6:])
+        expected = inverse_dynamics(mech, state.q, state.v, state.a, idle="free")
+        np.testing.assert_allclose(pose["torque"], expected.torque, rtol=1e-9)
+        assert pose["velocity"] == row[3:6] and pose["acceleration"] == row[6:]
+    degrees = tmp_path / "deg.csv"
+    degrees.write_text(",".join(names) + "\n40,45,50\n")
+    out = _run(capsys, "--mechanism", "single", "--pose-file", str(degrees), "--deg")
+    np.testing.assert_allclose(out["poses"][0]["motors"], np.radians([40, 45, 50]))
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("", "empty"),
+        ("l1_input_1,l1_input_2\n0.7,0.8\n", "missing: ['l1_input_3']"),
+        ("l1_input_1,l1_input_2,l1_input_3,knee\n0.7,0.8,0.7,1\n", "unknown: ['knee']"),
+        ("l1_input_1,l1_input_2,l1_input_3\n", "no pose"),
+        ("l1_input_1,l1_input_2,l1_input_3\n0.7,nan,0.7\n", "line 2 holds a NaN"),
+        ("l1_input_1,l1_input_2,l1_input_3\n0.7,x,0.7\n", "line 2 holds a value that is not"),
+        ("l1_input_1,l1_input_2,l1_input_3\n0.7,0.8\n", "line 2 has 2 values"),
+    ],
+)
+def test_bad_pose_files_give_one_line(capsys, tmp_path, text, message):
+    path = tmp_path / "p.csv"
+    path.write_text(text)
+    assert message in _error(capsys, "--mechanism", "single", "--pose-file", str(path))
+
+
+def test_bad_arguments_give_one_line(capsys, tmp_path):
+    assert "needs --frame NAME" in _error(capsys, "--model", str(DELTA), "--payload", "1")
+    assert "has no frame 'moon'" in _error(
+        capsys, "--model", str(DELTA), "--payload", "1", "--frame", "moon"
+    )
+    assert "go with --payload" in _error(capsys, "--model", str(DELTA), "--frame", "effector")
+    assert "payload mass" in _error(
+        capsys, "--model", str(DELTA), "--payload", "-1", "--frame", "effector"
+    )
+    assert "has 2 motors" in _error(capsys, "--model", str(DELTA), "--motors", "0.1")
+    assert "cannot be combined" in _error(capsys, "--model", str(DELTA), "--mechanism", "single")
+    assert "--ignore-limits goes with --model" in _error(capsys, "--ignore-limits")
+    assert "cannot read the pose file" in _error(
+        capsys, "--mechanism", "single", "--pose-file", str(tmp_path / "none.csv")
+    )
+    err = _error(capsys, "--model", str(GEPETTO / "wl16_like"))
+    assert "cannot balance" in err and "no motor drives" in err
+
+
+def test_export_mjcf_json(capsys, tmp_path):
+    out = tmp_path / "five.xml"
+    five = GEPETTO / "5bar_linkage"
+    assert main(["export-mjcf", "--model", str(five), "--out", str(out), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    mech = rsrkit.load(five)
+    assert data["path"] == str(out) and data["motors"] == list(mech.actuation.motors)
+    assert sorted(data["meshes"]) == sorted(p.name for p in (tmp_path / "five_meshes").iterdir())
+    assert len(data["kp"]) == len(data["kv"]) == 2 and min(data["kp"]) > 0
