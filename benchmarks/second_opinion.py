@@ -8,7 +8,8 @@ Measures, for rsr_single, rsr_double and rsr_double_uncoupled (paper preset):
 - rsrkit FK time, MuJoCo settle time (wall and simulated) at a grid of inputs;
 - the largest MuJoCo - rsrkit platform pose difference over that grid (zero gravity),
   and the largest knee gap of Pinocchio's MJCF constraints at rsrkit's FK;
-- with gravity, the servo sag against the closed-chain statics T^T g / kp.
+- with gravity, the servo sag against the closed-chain statics T^T g / kp (at the target:
+  first order in the sag).
 Gepetto's toolbox-parallel-robots is tried too and reported as importable or not.
 """
 
@@ -88,14 +89,16 @@ def main() -> None:
         rest = settle(gmodel, beta)
         fk = mech.forward_kinematics(beta)
         g = pin.computeGeneralizedGravity(mech.model, mech.model.createData(), fk.q)
-        predicted = fk.tangent.T @ g / settings.servo_kp
+        kp = gmodel.actuator_gainprm[:, 0]  # derived from each motor's reflected inertia
+        predicted = fk.tangent.T @ g / kp
         sag = beta - rest.inputs
         pose_off = max(
             np.linalg.norm(a.translation - b.translation)
             for a, b in zip(rest.platforms, fk.platforms, strict=True)
         )
         print(
-            f"  gravity, kp {settings.servo_kp:g} N m/rad: sag {np.abs(sag).max():.2e} rad, "
+            f"  gravity, kp {kp.min():.3g}-{kp.max():.3g} N m/rad: sag "
+            f"{np.abs(sag).max():.2e} rad, "
             f"statics T^T g/kp off by {np.abs(sag - predicted).max():.1e} rad; pose vs FK(ctrl) "
             f"{pose_off:.1e} m"
         )
