@@ -15,6 +15,8 @@ Add a robot by adding a folder there, or a line to :data:`EXTRA`.
 
 from __future__ import annotations
 
+import functools
+import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
@@ -72,6 +74,18 @@ def load_robot(name: str, workdir: Path) -> rsrkit.Mechanism:
     if name in EXTRA:
         return EXTRA[name](workdir)
     return rsrkit.load(_folders()[name])
+
+
+@functools.cache
+def corpus() -> dict[str, rsrkit.Mechanism]:
+    """Every corpus robot, loaded once per test session (converted models are written to a
+    temporary folder removed at exit)."""
+    folder = tempfile.TemporaryDirectory(prefix="rsrkit-corpus-")
+    _KEEP.append(folder)
+    return {name: load_robot(name, Path(folder.name)) for name in ROBOTS}
+
+
+_KEEP: list[tempfile.TemporaryDirectory] = []
 
 
 def motor_samples(mech: rsrkit.Mechanism, count: int, amplitude: float = 0.05, seed: int = 0):

@@ -27,7 +27,7 @@ from rsrkit.core.dynamics.inverse_dynamics import (
 )
 from rsrkit.core.dynamics.simulation import ConstrainedDynamics, SimulationSettings
 
-from .robot_corpus import load_robot, motor_samples
+from .robot_corpus import corpus, motor_samples
 
 #: Relative agreement asked by the issue (1e-9 N m relative).
 VIRTUAL_WORK_TOL = 1e-9
@@ -39,10 +39,8 @@ STATICS = ("rsr_single", "rsr_double", "rsr_double_uncoupled", "5bar_linkage", "
 
 
 @pytest.fixture(scope="module")
-def robots(tmp_path_factory) -> dict[str, rsrkit.Mechanism]:
-    folder = tmp_path_factory.mktemp("corpus")
-    names = (*STATICS, "wl16_like")
-    return {name: load_robot(name, folder) for name in names}
+def robots() -> dict[str, rsrkit.Mechanism]:
+    return corpus()
 
 
 def _potential(mech, motors, start, payload: Payload | None = None) -> float:

@@ -24,7 +24,7 @@ from rsrkit.core.io.loader import load_text
 from rsrkit.core.io.sidecar import LoopSidecar
 from rsrkit.interop.mjcf import MjcfSettings, export_mjcf, joint_layout, mjcf_xml, write_mjcf
 
-from .robot_corpus import ROBOTS, load_robot, motor_samples
+from .robot_corpus import ROBOTS, corpus, motor_samples
 
 mujoco = pytest.importorskip("mujoco", reason="MuJoCo is not installed (it is in [dev])")
 
@@ -46,9 +46,8 @@ HOLDABLE = tuple(r for r in ROBOTS if r not in ("wl16_like", "cassie"))
 
 
 @pytest.fixture(scope="module")
-def robots(tmp_path_factory) -> dict[str, rsrkit.Mechanism]:
-    folder = tmp_path_factory.mktemp("corpus")
-    return {name: load_robot(name, folder) for name in ROBOTS}
+def robots() -> dict[str, rsrkit.Mechanism]:
+    return corpus()
 
 
 @pytest.fixture(scope="module")
@@ -150,8 +149,6 @@ def test_mujoco_settles_where_rsrkit_fk_puts_every_body(robots, kinematic, name,
     assert a.loop_residual < 1e-9 * mech.scale
     assert a.branch_error < POSITION_TOL
     if sample:  # the check can fail: the robot really moved away from home
-        home = agreement(mech, motor_samples(mech, 0)[0], model=model)
-        assert home.position_error < POSITION_TOL
         fk_home = mech.forward_kinematics(motor_samples(mech, 0)[0])
         fk = mech.forward_kinematics(motors)
         moved = max(
