@@ -16,6 +16,8 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import rsrkit
 from rsrkit.core.dynamics.inverse_dynamics import (
@@ -272,3 +274,30 @@ def test_a_forward_singularity_is_refused():
     fk = mech.forward_kinematics([star] * 3, check_singularity=False)
     with pytest.raises(rsrkit.SingularityError, match="forward singularity"):
         gravity_compensation(mech, fk.q)
+
+
+_junk = st.one_of(
+    st.none(),
+    st.text(max_size=3),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.integers(-(10**30), 10**30),
+    st.lists(st.floats(allow_nan=True), max_size=14),
+    st.dictionaries(st.text(max_size=2), st.integers(), max_size=2),
+)
+
+
+@settings(max_examples=20, deadline=None)
+@given(q=_junk, v=_junk, a=_junk, tol=_junk, idle=_junk, payloads=_junk)
+def test_junk_raises_only_rsrkit_errors(q, v, a, tol, idle, payloads):
+    mech = corpus()["rsr_single"]
+    for call in (
+        lambda: inverse_dynamics(mech, q, v, a),
+        lambda: inverse_dynamics(mech, mech.q0, np.zeros(12), np.zeros(12), tol=tol, idle=idle),
+        lambda: gravity_compensation(mech, mech.q0, payloads=payloads),
+        lambda: closed_loop_motion(mech, q, v, a),
+        lambda: Payload("l1_platform", tol, q),
+    ):
+        try:
+            call()
+        except rsrkit.RsrkitError:
+            pass

@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
-from ..._validate import finite_scalar, finite_vector
+from ..._validate import brief, finite_scalar, finite_vector
 from ...errors import ParameterError, SingularityError, UnderactuatedError
 from ..loops import constraint_datas
 from ..solve.conditioning import analyse_passive, passive_rank
@@ -190,12 +190,12 @@ class _Workspace:
 def _with_payloads(mech: Mechanism, payloads: Sequence[Payload]) -> pin.Model:
     if isinstance(payloads, Payload):
         payloads = (payloads,)
+    if not isinstance(payloads, (list, tuple)) or not all(isinstance(p, Payload) for p in payloads):
+        raise ParameterError(f"payloads must be a list of Payload objects, got {brief(payloads)}")
     if not payloads:
         return mech.model
     model = pin.Model(mech.model)
     for p in payloads:
-        if not isinstance(p, Payload):
-            raise ParameterError(f"payloads must be Payload objects, got {type(p).__name__}")
         (name,) = mech.check_frames([p.frame])
         frame = model.frames[model.getFrameId(name)]
         lever = frame.placement.act(np.asarray(p.offset))
@@ -269,7 +269,7 @@ def inverse_dynamics(
             loop forces are unbounded.
     """
     tol = finite_scalar(tol, "tol", low=1e-15, high=1e-2)
-    if idle not in IDLE:
+    if not isinstance(idle, str) or idle not in IDLE:
         raise ParameterError(f"idle must be one of {', '.join(IDLE)}, got {idle!r}")
     ws = _workspace or _Workspace(mech, payloads)
     q = mech.check_configuration(q)
