@@ -301,3 +301,35 @@ def test_junk_raises_only_rsrkit_errors(q, v, a, tol, idle, payloads):
             call()
         except rsrkit.RsrkitError:
             pass
+
+
+def test_the_experiments_computed_torques_are_the_inverse_dynamics_of_its_reference(robots):
+    """track() (the 3-RSR experiment's simulation: constraintDynamics, couplings by Schur
+    complement, computed-torque motors) with the discrete feedforward lands the motors on
+    the reference, with the reference's backward-difference velocity and second central
+    difference acceleration; the torques it applied are rsrkit's inverse dynamics there."""
+    from rsrkit.core.dynamics.simulation import track
+
+    mech = robots["rsr_double"]
+    home = mech.motor_values(mech.q0)
+    amplitude, w = np.array([0.1, -0.05, 0.08]), 2 * np.pi * 2
+
+    class Reference:
+        start, stop = 0.0, 0.06
+
+        def evaluate(self, times, derivative=0):
+            t = np.asarray(times)[:, None]
+            return [home + amplitude * np.sin(w * t), amplitude * w * np.cos(w * t),
+                    -amplitude * w * w * np.sin(w * t)][derivative]  # fmt: skip
+
+    settings = SimulationSettings(stabilization="projection")  # no Baumgarte term
+    run = track(mech, Reference(), mech.q0, settings)
+    dt = settings.dt
+    grid = Reference().evaluate(np.concatenate([[-dt], run.time, [run.time[-1] + dt]]))
+    velocity = (grid[1:-1] - grid[:-2]) / dt
+    acceleration = (grid[2:] - 2 * grid[1:-1] + grid[:-2]) / dt**2
+    for k in range(0, run.torque.shape[0], 15):
+        state = closed_loop_motion(mech, grid[k + 1], velocity[k], acceleration[k], q0=run.q[k])
+        ours = inverse_dynamics(mech, state.q, state.v, state.a).torque
+        scale = np.abs(run.torque[k]).max()
+        np.testing.assert_allclose(ours, run.torque[k], rtol=0, atol=1e-9 * scale)
