@@ -28,6 +28,7 @@ SUBCOMMANDS = (
     "export_html",
     "plot",
     "export_mjcf",
+    "torques",
 )
 
 
