@@ -298,11 +298,9 @@ class Mechanism:
             )
         if not np.all(np.isfinite(b)):
             raise ParameterError(f"motor values must be finite, got {brief(b)}")
-        if not self.respect_limits:
-            return b
-        lo, hi, limited = self.motor_limits
         if not self.respect_limits:  # solutions may leave the limits: so may the motors
             return b
+        lo, hi, limited = self.motor_limits
         slack = LIMIT_SLACK * self.motor_units
         bad = limited & ((b < lo - slack) | (b > hi + slack))
         if bad.any():
