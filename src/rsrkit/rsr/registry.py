@@ -8,6 +8,7 @@ folder; folders whose sidecar carries an rsrkit 3-RSR design record load as a
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 
 from ..core.io.loader import load_text, read_folder
@@ -60,6 +61,8 @@ def load(
     *,
     tolerance: float = DEFAULT_TOLERANCE,
     respect_limits: bool = True,
+    trust: bool = False,
+    package_dirs: Sequence[str | Path] = (),
 ) -> Mechanism:
     """Load a registered model by name, or any folder holding robot.urdf + robot.yaml.
 
@@ -67,6 +70,10 @@ def load(
         name_or_folder: a name of :func:`list_models` or a model folder.
         tolerance: closure tolerance relative to the mechanism's size.
         respect_limits: solutions must keep every joint within its URDF limits.
+        trust: read the model's meshes and textures from anywhere; by default only
+            files inside the folder, ``package_dirs`` and example-robot-data's robots are
+            read (:mod:`rsrkit.core.io.resources`).
+        package_dirs: further folders the model's meshes may come from.
     """
     key = str(name_or_folder)
     if key in MODELS:
@@ -84,10 +91,12 @@ def load(
             )
         folder = Path(name_or_folder)
     text, sidecar, folder = read_folder(folder)
-    return _load(text, sidecar, folder.name, folder, tolerance, respect_limits)
+    return _load(text, sidecar, folder.name, folder, tolerance, respect_limits, trust, package_dirs)
 
 
-def _load(text, sidecar, name, folder, tolerance, respect_limits) -> Mechanism:
+def _load(
+    text, sidecar, name, folder, tolerance, respect_limits, trust=False, package_dirs=()
+) -> Mechanism:
     where = str(folder / "robot.yaml") if folder is not None else "<robot.yaml>"
     design = design_of(sidecar, where)
     options = {
@@ -96,6 +105,8 @@ def _load(text, sidecar, name, folder, tolerance, respect_limits) -> Mechanism:
         "source": folder,
         "tolerance": tolerance,
         "respect_limits": respect_limits,
+        "trust": trust,
+        "package_dirs": package_dirs,
     }
     if design is None:
         return load_text(text, sidecar, **options)

@@ -4,23 +4,31 @@ Works for rsrkit's own models and for any folder in the extended-URDF format of
 Gepetto's example-parallel-robots (``docs/extended_urdf.md``). A family (such as the
 3-RSR stacks of :mod:`rsrkit.rsr`) passes its own ``factory`` to get its Mechanism
 subclass from the same pieces.
+
+Hostile folders: meshes and textures must lie in the folder or a declared package root
+(:mod:`rsrkit.core.io.resources`, ``trust=True`` to lift that), and the sizes of
+:mod:`rsrkit.limits` hold: robot.urdf <= 32 MiB, robot.yaml <= 1 MiB (depth <= 32, no
+aliases), <= 5000 links and joints, nv <= 200 (Pinocchio's Data takes ~64 nv^3 bytes).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pinocchio as pin
+from lxml import etree
 
 from ...errors import ConvergenceError, ModelFormatError
+from ...limits import MAX_NV, MAX_SIDECAR_BYTES, MAX_URDF_BYTES
 from ..loops import Actuation, JointCoupling, make_loop_closures
 from ..mechanism import DEFAULT_TOLERANCE, LIMIT_SLACK, Mechanism, size_of
 from ..solve.closure import ClosureTolerance, HeldJoints, LoopSolver
+from .resources import ResourceRoots, confine_urdf_resources
 from .sidecar import LoopSidecar, read_sidecar
-from .urdf import ONE_DOF_TYPES, check_urdf, decode_urdf, parse_urdf
+from .urdf import ONE_DOF_TYPES, check_urdf, decode_urdf, parse_urdf, parse_xml
 
 __all__ = ["SIDECAR_FILE", "URDF_FILE", "load_folder", "load_text", "read_folder"]
 
@@ -45,12 +53,21 @@ def read_folder(folder: str | Path) -> tuple[str, LoopSidecar, Path]:
         )
     urdf_path = folder / URDF_FILE
     yaml_path = folder / SIDECAR_FILE
-    for path in (urdf_path, yaml_path):
+    for path, limit in ((urdf_path, MAX_URDF_BYTES), (yaml_path, MAX_SIDECAR_BYTES)):
         if not path.is_file():
             raise ModelFormatError(
                 f"{path}: missing; a model folder holds {URDF_FILE} and {SIDECAR_FILE}"
             )
-    text = decode_urdf(urdf_path.read_bytes(), str(urdf_path))
+        size = path.stat().st_size
+        if size > limit:
+            raise ModelFormatError(
+                f"{path}: {size} bytes, above the limit of {limit} (rsrkit.limits)"
+            )
+    try:
+        raw = urdf_path.read_bytes()
+    except OSError as exc:
+        raise ModelFormatError(f"{urdf_path}: cannot read: {exc.strerror}") from None
+    text = decode_urdf(raw, str(urdf_path))
     return text, read_sidecar(yaml_path), folder
 
 
@@ -60,6 +77,8 @@ def load_folder(
     tolerance: float = DEFAULT_TOLERANCE,
     respect_limits: bool = True,
     factory: Callable[..., Mechanism] = Mechanism,
+    trust: bool = False,
+    package_dirs: Sequence[str | Path] = (),
 ) -> Mechanism:
     """Load ``folder/robot.urdf`` with its loops from ``folder/robot.yaml``.
 
@@ -69,6 +88,9 @@ def load_folder(
             models whose loops close only to ~1e-7 of their size need ~1e-6).
         respect_limits: solutions must keep every joint within its URDF limits.
         factory: the Mechanism class (or a callable with its keyword arguments).
+        trust: read meshes and textures from anywhere (default: only from the folder,
+            ``package_dirs`` and example-robot-data's robots).
+        package_dirs: further folders meshes may come from (``package://`` roots).
     """
     text, sidecar, folder = read_folder(folder)
     return load_text(
@@ -80,6 +102,8 @@ def load_folder(
         tolerance=tolerance,
         respect_limits=respect_limits,
         factory=factory,
+        trust=trust,
+        package_dirs=package_dirs,
     )
 
 
@@ -94,20 +118,37 @@ def load_text(
     respect_limits: bool = True,
     factory: Callable[..., Mechanism] = Mechanism,
     extra: dict[str, Any] | None = None,
+    trust: bool = False,
+    package_dirs: Sequence[str | Path] = (),
 ) -> Mechanism:
-    """Build a Mechanism from URDF text and a parsed sidecar (no files needed)."""
+    """Build a Mechanism from URDF text and a parsed sidecar (no files needed).
+
+    Meshes are resolved from ``package_dir`` and ``package_dirs`` by the rule of
+    :mod:`rsrkit.core.io.resources` (``trust=True``: from anywhere).
+    """
     where = str(source / URDF_FILE) if source is not None else "<urdf>"
+    roots = ResourceRoots.of_model(package_dir, package_dirs, trust=trust)
     urdf = parse_urdf(urdf_xml, where)
     check_urdf(urdf, where)
+    tree = parse_xml(urdf_xml, where)
+    geometry_xml = urdf_xml
+    if confine_urdf_resources(tree, roots, where):
+        geometry_xml = etree.tostring(tree, encoding="unicode")
     try:
         model = pin.buildModelFromXML(urdf_xml, False)
     except (RuntimeError, ValueError) as exc:
         raise ModelFormatError(f"{where}: Pinocchio cannot build the model: {exc}") from None
-    dirs = [str(package_dir)] if package_dir is not None else []
+    if model.nv > MAX_NV:
+        raise ModelFormatError(
+            f"{where}: {model.nv} velocity coordinates, above the limit of {MAX_NV} "
+            f"(rsrkit.limits.MAX_NV: Pinocchio's Data would take about "
+            f"{64 * model.nv**3 / 2**30:.1f} GiB)"
+        )
+    dirs = [str(p) for p in roots.packages]
     geoms = []
     for kind in (pin.GeometryType.VISUAL, pin.GeometryType.COLLISION):
         try:
-            geoms.append(pin.buildGeomFromUrdfString(model, urdf_xml, kind, package_dirs=dirs))
+            geoms.append(pin.buildGeomFromUrdfString(model, geometry_xml, kind, package_dirs=dirs))
         except (RuntimeError, ValueError, OSError) as exc:
             raise ModelFormatError(f"{where}: cannot load the {kind} geometry: {exc}") from None
     visual, collision = geoms

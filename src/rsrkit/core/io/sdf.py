@@ -93,6 +93,10 @@ for each ROOT in the colon-separated ``GZ_SIM_RESOURCE_PATH``, ``IGN_GAZEBO_RESO
 ``NAME`` gives ``folder/rest``, a folder holding ``NAME`` gives ``folder/NAME/rest``); Cassie's
 ``model://example-robot-data/robots/cassie_description/meshes/*.stl`` resolve that way to the
 installed package. ``package://`` and unresolved URIs are kept as written, with a note.
+Every resolved path must then pass the loader's rule (:mod:`rsrkit.core.io.resources`):
+allowed roots are the SDF's folder, the resource paths above and ``package_dirs``, and
+example-robot-data's robots folder; a path outside them (``../``, an absolute path, a
+symlink out) is refused unless ``trust=True``.
 
 Not supported (ModelFormatError naming the element): ``screw`` joints and unknown types,
 nested ``<model>`` and ``<include>`` in the model, joints whose parent or child is missing,
@@ -105,7 +109,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import tempfile
 import xml.etree.ElementTree as ET
 from collections import deque
 from collections.abc import Iterable, Sequence
@@ -114,7 +117,9 @@ from pathlib import Path
 
 import numpy as np
 
-from rsrkit.errors import ModelFormatError
+from ..._atomic import OutputError, write_text
+from ...errors import ModelFormatError
+from .resources import ResourceRoots
 
 __all__ = [
     "CASSIE_MOTORS",
@@ -653,9 +658,20 @@ def _origin(parent: ET.Element, T: np.ndarray) -> None:
 
 
 class _Converter:
-    def __init__(self, path: Path, model_name: str | None, tree_joints: Sequence[str]):
+    def __init__(
+        self,
+        path: Path,
+        model_name: str | None,
+        tree_joints: Sequence[str],
+        package_dirs: Sequence[str | os.PathLike] = (),
+        trust: bool = False,
+    ):
         self.path = path
         self.source = path.name
+        declared = [Path(p) for p in package_dirs]
+        for var in _URI_ENV:
+            declared.extend(Path(p) for p in os.environ.get(var, "").split(os.pathsep) if p)
+        self.resources = ResourceRoots.of_model(path.resolve().parent, declared, trust=trust)
         try:
             root = ET.parse(path).getroot()
         except ET.ParseError as exc:
@@ -1117,9 +1133,17 @@ class _Converter:
                 ET.SubElement(m, "color", rgba=_vec(color))
 
     def resolve_uri(self, uri: str, where: str) -> str:
+        """The mesh file of ``uri``, found by the rules of the module docstring and checked
+        by the resources rule; unresolved URIs are kept as written, with a note."""
+        found = self._find_uri(uri, where)
+        if found is None:
+            return uri
+        return str(self.resources.check(found, uri, f"{self.source}: {where}"))
+
+    def _find_uri(self, uri: str, where: str) -> Path | None:
         base = self.path.resolve().parent
         if uri.startswith("file://"):
-            return str((base / uri[len("file://") :]).resolve())
+            return base / uri[len("file://") :]
         if uri.startswith("model://"):
             rest = uri[len("model://") :]
             name, _, tail = rest.partition("/")
@@ -1129,21 +1153,22 @@ class _Converter:
             for root in roots:
                 cand = root / name / tail
                 if cand.is_file():
-                    return str(cand.resolve())
+                    return cand
             for folder in [base, *base.parents]:
                 if folder.name == name and (folder / tail).is_file():
-                    return str((folder / tail).resolve())
+                    return folder / tail
                 if (folder / name / tail).is_file():
-                    return str((folder / name / tail).resolve())
+                    return folder / name / tail
             self.unresolved.append(f"{uri} ({where})")
-            return uri
+            return None
         if "://" in uri:
             self.unresolved.append(f"{uri} ({where})")
-            return uri
-        path = (base / uri).resolve()
+            return None
+        path = base / uri
         if not path.is_file():
-            self.unresolved.append(f"{uri} -> {path}, not found ({where})")
-        return str(path)
+            self.unresolved.append(f"{uri} -> {path.resolve()}, not found ({where})")
+            return None
+        return path
 
     def gearboxes(
         self, tree: list[_Joint], loops: list[_Joint], XJ: dict[str, np.ndarray], P: _Placements
@@ -1246,7 +1271,12 @@ class _Converter:
 
 
 def read_sdf(
-    path: str | os.PathLike, model_name: str | None = None, *, tree_joints: Sequence[str] = ()
+    path: str | os.PathLike,
+    model_name: str | None = None,
+    *,
+    tree_joints: Sequence[str] = (),
+    package_dirs: Sequence[str | os.PathLike] = (),
+    trust: bool = False,
 ) -> SdfConversion:
     """Convert one SDF model to a URDF tree plus loops (module docstring for the rules).
 
@@ -1256,12 +1286,14 @@ def read_sdf(
             several.
         tree_joints: joints that must be the tree parent of their child (Pinocchio's
             ``parentGuidance``); by default the first parent joint met breadth-first.
+        package_dirs: further folders meshes may come from.
+        trust: accept mesh files anywhere (module docstring, "Mesh paths").
 
     Raises:
         ModelFormatError: malformed or unsupported SDF; the message names the element and
             what would be valid.
     """
-    return _Converter(Path(path), model_name, tree_joints).run()
+    return _Converter(Path(path), model_name, tree_joints, package_dirs, trust).run()
 
 
 def with_motors(conv: SdfConversion, motors: Sequence[str]) -> SdfConversion:
@@ -1286,14 +1318,10 @@ def write_model_folder(conv: SdfConversion, folder: str | os.PathLike) -> Path:
     :func:`os.replace`, so a reader never sees a half-written file. Returns the folder.
     """
     out = Path(folder)
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"cannot create {out}: {exc.strerror}") from None
     for name, text in ((URDF_FILE, conv.urdf_xml), (SIDECAR_FILE, conv.sidecar_yaml())):
-        fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=out)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as f:
-                f.write(text)
-            os.replace(tmp, out / name)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+        write_text(out / name, text)
     return out

@@ -19,7 +19,9 @@ from pathlib import Path
 
 import yaml
 
+from ..._validate import brief
 from ...errors import ModelFormatError
+from ...limits import MAX_SIDECAR_BYTES, MAX_YAML_DEPTH, MAX_YAML_NODES
 
 __all__ = [
     "LOOP_TYPES",
@@ -81,6 +83,53 @@ def _yaml_problem(exc: yaml.YAMLError) -> str:
     return f"{text} ({context})" if context else text
 
 
+def _safe_yaml(text: str, source: str):
+    """``yaml.safe_load`` that refuses aliases (an alias bomb expands a few hundred bytes
+    into gigabytes of messages), nesting deeper than MAX_YAML_DEPTH and more than
+    MAX_YAML_NODES nodes, checked on the node graph before anything is built."""
+    if len(text) > MAX_SIDECAR_BYTES:
+        raise ModelFormatError(
+            f"{source}: {len(text)} characters, above the limit of {MAX_SIDECAR_BYTES} "
+            "(rsrkit.limits.MAX_SIDECAR_BYTES)"
+        )
+    loader = yaml.SafeLoader(text)
+    try:
+        try:
+            node = loader.get_single_node()
+        except RecursionError:
+            raise ModelFormatError(
+                f"{source}: nested deeper than {MAX_YAML_DEPTH} levels (rsrkit.limits)"
+            ) from None
+        if node is None:
+            return None
+        seen: set[int] = set()
+        stack = [(node, 1)]
+        while stack:
+            current, depth = stack.pop()
+            if id(current) in seen:
+                raise ModelFormatError(
+                    f"{source}: uses a YAML alias (*name); robot.yaml must spell every value "
+                    "out (aliases are refused: a few of them can expand without bound)"
+                )
+            seen.add(id(current))
+            if len(seen) > MAX_YAML_NODES:
+                raise ModelFormatError(
+                    f"{source}: more than {MAX_YAML_NODES} YAML nodes (rsrkit.limits)"
+                )
+            if depth > MAX_YAML_DEPTH:
+                raise ModelFormatError(
+                    f"{source}: nested deeper than {MAX_YAML_DEPTH} levels (rsrkit.limits)"
+                )
+            if isinstance(current, yaml.SequenceNode):
+                stack.extend((child, depth + 1) for child in current.value)
+            elif isinstance(current, yaml.MappingNode):
+                for key, value in current.value:
+                    stack.extend(((key, depth + 1), (value, depth + 1)))
+        return loader.construct_document(node)
+    finally:
+        loader.dispose()
+
+
 def _flow(value: list) -> str:
     return yaml.safe_dump(value, default_flow_style=True, width=10**6).strip()
 
@@ -88,7 +137,7 @@ def _flow(value: list) -> str:
 def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
     """Parse robot.yaml text; ``source`` names the file in error messages."""
     try:
-        content = yaml.safe_load(text)
+        content = _safe_yaml(text, source)
     except yaml.YAMLError as exc:
         raise ModelFormatError(f"{source}: not valid YAML: {_yaml_problem(exc)}") from None
     if content is None:
@@ -111,7 +160,7 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
             or not all(isinstance(n, str) and n for n in pair)
         ):
             raise ModelFormatError(
-                f"{source}: closed_loop[{k}] = {pair!r} must be a pair of frame names"
+                f"{source}: closed_loop[{k}] = {brief(pair)} must be a pair of frame names"
             )
         if pair[0] == pair[1]:
             raise ModelFormatError(f"{source}: closed_loop[{k}] joins frame {pair[0]!r} to itself")
@@ -131,7 +180,8 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
         low = str(t).lower()
         if low not in LOOP_TYPES:
             raise ModelFormatError(
-                f"{source}: type[{k}] = {t!r} is not a loop type; valid: {', '.join(LOOP_TYPES)}"
+                f"{source}: type[{k}] = {brief(t)} is not a loop type; valid: "
+                f"{', '.join(LOOP_TYPES)}"
             )
         types.append(low)
     motors_raw = content.get("name_mot", [])
@@ -140,7 +190,7 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
     if not isinstance(motors_raw, list) or not all(isinstance(m, str) for m in motors_raw):
         raise ModelFormatError(f"{source}: name_mot must be a list of joint names")
     if len(set(motors_raw)) != len(motors_raw):
-        raise ModelFormatError(f"{source}: name_mot lists a joint twice: {motors_raw}")
+        raise ModelFormatError(f"{source}: name_mot lists a joint twice: {brief(motors_raw)}")
     design = home = None
     ours = content.get("rsrkit")
     if ours is not None:
@@ -155,7 +205,8 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
             for name, value in home_raw.items():
                 if not isinstance(value, (int, float)) or not math.isfinite(value):
                     raise ModelFormatError(
-                        f"{source}: rsrkit.home[{name!r}] = {value!r} is not a finite number"
+                        f"{source}: rsrkit.home[{brief(name)}] = {brief(value)} is not a finite "
+                        "number"
                     )
                 home[str(name)] = float(value)
     return LoopSidecar(tuple(loops), tuple(types), tuple(motors_raw), design, home)

@@ -19,6 +19,7 @@ import yourdfpy
 from lxml import etree
 
 from ...errors import ModelFormatError
+from ...limits import MAX_LINKS, MAX_URDF_BYTES
 
 __all__ = [
     "JOINT_TYPES",
@@ -26,16 +27,24 @@ __all__ = [
     "check_urdf",
     "decode_urdf",
     "parse_urdf",
+    "parse_xml",
     "tree_problems",
 ]
 
 
 JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed", "floating", "planar")
 ONE_DOF_TYPES = ("revolute", "continuous", "prismatic")
+#: Problems listed in one error message (the rest are counted).
+_SHOWN_PROBLEMS = 10
 
 
 def decode_urdf(raw: bytes, source: str) -> str:
-    """URDF bytes -> text; empty or non-UTF-8 files raise ModelFormatError."""
+    """URDF bytes -> text; empty, oversized or non-UTF-8 files raise ModelFormatError."""
+    if len(raw) > MAX_URDF_BYTES:
+        raise ModelFormatError(
+            f"{source}: {len(raw)} bytes, above the limit of {MAX_URDF_BYTES} "
+            "(rsrkit.limits.MAX_URDF_BYTES)"
+        )
     if not raw.strip():
         raise ModelFormatError(f"{source}: empty file; expected a URDF <robot> document")
     try:
@@ -46,20 +55,63 @@ def decode_urdf(raw: bytes, source: str) -> str:
         ) from None
 
 
+def parse_xml(text: str, source: str):
+    """Parse URDF text strictly into an lxml element (the ``<robot>`` root).
+
+    Refused: malformed XML, a root other than ``<robot>``, more than
+    :data:`~rsrkit.limits.MAX_LINKS` links or joints, and any DOCTYPE with entity
+    declarations: lxml would expand them where urdfdom (Pinocchio's parser) does not, so
+    the two would read different robots (an inertial written ``&m;`` is silently dropped
+    by urdfdom), and external entities would read other files.
+    """
+    raw = text.encode("utf-8")
+    if len(raw) > MAX_URDF_BYTES:
+        raise ModelFormatError(
+            f"{source}: {len(raw)} bytes, above the limit of {MAX_URDF_BYTES} "
+            "(rsrkit.limits.MAX_URDF_BYTES)"
+        )
+    parser = etree.XMLParser(
+        remove_blank_text=True, resolve_entities=False, no_network=True, load_dtd=False
+    )
+    try:
+        root = etree.fromstring(raw, parser=parser)
+    except etree.XMLSyntaxError as exc:
+        raise ModelFormatError(f"{source}: not well-formed XML: {_brief(str(exc))}") from None
+    docinfo = root.getroottree().docinfo
+    if docinfo.internalDTD is not None or docinfo.doctype or docinfo.system_url:
+        raise ModelFormatError(
+            f"{source}: has a <!DOCTYPE> (entity declarations); URDF parsers disagree on "
+            "entities (urdfdom does not expand them), so write the values out instead"
+        )
+    if any(isinstance(e, etree._Entity) for e in root.iter()):
+        raise ModelFormatError(f"{source}: uses an XML entity reference; write the value out")
+    if root.tag != "robot":
+        raise ModelFormatError(
+            f"{source}: the root element is <{_brief(str(root.tag))}>, expected <robot>"
+        )
+    for tag in ("link", "joint"):
+        count = sum(1 for _ in root.iter(tag))
+        if count > MAX_LINKS:
+            raise ModelFormatError(
+                f"{source}: {count} <{tag}> elements, above the limit of {MAX_LINKS} "
+                "(rsrkit.limits.MAX_LINKS)"
+            )
+    return root
+
+
 def parse_urdf(text: str, source: str) -> yourdfpy.URDF:
     """Parse URDF text strictly (XML errors are errors) into yourdfpy's data model."""
-    raw = text.encode("utf-8")
-    try:
-        root = etree.fromstring(raw, parser=etree.XMLParser(remove_blank_text=True))
-    except etree.XMLSyntaxError as exc:
-        raise ModelFormatError(f"{source}: not well-formed XML: {exc}") from None
-    if root.tag != "robot":
-        raise ModelFormatError(f"{source}: the root element is <{root.tag}>, expected <robot>")
+    root = parse_xml(text, source)
+    raw = etree.tostring(root)
     try:
         urdf = yourdfpy.URDF.load(io.BytesIO(raw), build_scene_graph=False, load_meshes=False)
     except Exception as exc:  # yourdfpy raises bare ValueError/TypeError on bad numbers
-        raise ModelFormatError(f"{source}: cannot parse the URDF: {exc}") from None
+        raise ModelFormatError(f"{source}: cannot parse the URDF: {_brief(str(exc))}") from None
     return urdf
+
+
+def _brief(text: str, limit: int = 300) -> str:
+    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 def tree_problems(robot: yourdfpy.Robot) -> list[str]:
@@ -129,6 +181,9 @@ def tree_problems(robot: yourdfpy.Robot) -> list[str]:
             for item in items:
                 if item.origin is not None and not np.all(np.isfinite(item.origin)):
                     problems.append(f"link {link.name!r} has a {kind} with a non-finite origin")
+                problems += [
+                    f"link {link.name!r} has a {kind} {text}" for text in _shape_problems(item)
+                ]
         if link.inertial is not None:
             inertial = link.inertial
             if inertial.mass is not None and not (
@@ -149,6 +204,40 @@ def tree_problems(robot: yourdfpy.Robot) -> list[str]:
     return problems
 
 
+def _shape_problems(item) -> list[str]:
+    """NaN, infinite or negative sizes of a visual/collision shape (urdfdom drops such
+    shapes without a word)."""
+    geometry = getattr(item, "geometry", None)
+    if geometry is None:
+        return []
+    out = []
+    fields = {
+        "box": ("size",),
+        "cylinder": ("radius", "length"),
+        "sphere": ("radius",),
+        "mesh": ("scale",),
+    }
+    for shape, attrs in fields.items():
+        value = getattr(geometry, shape, None)
+        if value is None:
+            continue
+        for attr in attrs:
+            v = getattr(value, attr, None)
+            if v is None:
+                if shape != "mesh":
+                    out.append(f"{shape} without its {attr}")
+                continue
+            try:
+                x = np.asarray(v, dtype=float)
+            except (TypeError, ValueError):
+                out.append(f"{shape} {attr} {v!r} is not a number")
+                continue
+            if not np.all(np.isfinite(x)) or np.any(x < 0):
+                shown = [float(a) for a in np.atleast_1d(x)][:3]
+                out.append(f"{shape} {attr} {shown}: sizes must be finite and >= 0")
+    return out
+
+
 def _duplicates(names: Iterable[str]) -> list[str]:
     seen, dup = set(), []
     for n in names:
@@ -159,19 +248,25 @@ def _duplicates(names: Iterable[str]) -> list[str]:
 
 
 def _cycle_problems(robot, parent_of, joint_by_name) -> list[str]:
+    """Cycles of the child -> parent map, each reported once; linear in the links (every
+    link is walked once: a walk stops at a link an earlier walk already settled)."""
     problems = []
-    reported: set[str] = set()
+    settled: set[str] = set()
     for start in parent_of:
-        path, link = [], start
-        while link in parent_of and link not in path:
+        if start in settled:
+            continue
+        path: list[str] = []
+        on_path: set[str] = set()
+        link = start
+        while link in parent_of and link not in settled and link not in on_path:
             path.append(link)
+            on_path.add(link)
             link = joint_by_name[parent_of[link]].parent
-        if link in path:
+        if link in on_path:
             cycle = path[path.index(link) :]
-            key = min(cycle)
-            if key not in reported:
-                reported.add(key)
-                problems.append(f"the joints form a cycle through links {cycle}")
+            shown = cycle if len(cycle) <= 20 else [*cycle[:20], f"... ({len(cycle)} links)"]
+            problems.append(f"the joints form a cycle through links {shown}")
+        settled.update(path)
     return problems
 
 
@@ -179,4 +274,7 @@ def check_urdf(urdf: yourdfpy.URDF, source: str) -> None:
     """Raise ModelFormatError listing every structural problem of the parsed URDF."""
     problems = tree_problems(urdf.robot)
     if problems:
-        raise ModelFormatError(f"{source}: " + "; ".join(problems))
+        shown = problems[:_SHOWN_PROBLEMS]
+        more = len(problems) - len(shown)
+        tail = f"; and {more} more problem(s)" if more else ""
+        raise ModelFormatError(f"{source}: " + "; ".join(shown) + tail)

@@ -1,0 +1,221 @@
+"""Where a model's files may come from: its folder, its declared package roots, and
+example-robot-data's installed robots.
+
+A URDF or SDF names meshes (and a Collada mesh names texture images); their bytes end up
+base64 in exported pages and are sent to viewer clients. So every such file is resolved
+here, by one rule, and refused when its real path (symlinks followed) lies outside the
+allowed roots:
+
+- the model's folder;
+- package roots declared by the caller (``package_dirs``; for SDF also the Gazebo
+  resource paths of the environment);
+- example-robot-data's installed ``robots`` folder (its own public models, such as
+  Cassie's meshes).
+
+Accepted forms: a path relative to the folder (or to a package root), an absolute path,
+``file://PATH`` and ``package://NAME/PATH`` (``NAME/PATH`` or, when the root is the
+package itself or NAME is empty, ``PATH`` under a package root). Anything else
+(``http://``, ``model://`` left unresolved...) is refused. ``trust=True`` lifts the
+folder rule for models the user trusts (files must still exist and fit
+:data:`~rsrkit.limits.MAX_RESOURCE_BYTES`). Hard links are not detected.
+"""
+
+from __future__ import annotations
+
+import os
+import xml.etree.ElementTree as ET
+from collections.abc import Iterable
+from dataclasses import dataclass
+from pathlib import Path
+
+from ...errors import ModelFormatError
+from ...limits import MAX_RESOURCE_BYTES
+
+__all__ = [
+    "ResourceRoots",
+    "confine_urdf_resources",
+    "dae_textures",
+    "example_robot_data_robots",
+]
+
+_TRUST_HINT = (
+    "move the file into the model folder, declare its root (package_dirs=[...]), or trust "
+    "this model's files (trust=True; command line --trust-resources)"
+)
+
+
+def example_robot_data_robots() -> Path | None:
+    """The installed ``example-robot-data/robots`` folder, or None when not installed."""
+    try:
+        import pinocchio as pin
+    except ImportError:  # pragma: no cover - pin is a dependency
+        return None
+    # pin lives in <prefix>/lib/pythonX.Y/site-packages/pinocchio/__init__.py
+    folder = Path(pin.__file__).resolve().parents[4] / "share" / "example-robot-data" / "robots"
+    return folder if folder.is_dir() else None
+
+
+def _real(path: Path) -> Path:
+    try:
+        return path.resolve(strict=False)
+    except (OSError, RuntimeError):  # symlink loops
+        return path.absolute()
+
+
+@dataclass(frozen=True)
+class ResourceRoots:
+    """The folders a model's files may come from.
+
+    Attributes:
+        folder: the model's own folder (relative paths start here), or None.
+        packages: package roots searched for ``package://`` and relative paths.
+        roots: every allowed root, as real paths.
+        trust: accept files anywhere.
+    """
+
+    folder: Path | None
+    packages: tuple[Path, ...]
+    roots: tuple[Path, ...]
+    trust: bool = False
+
+    @classmethod
+    def of_model(
+        cls,
+        folder: str | os.PathLike | None,
+        package_dirs: Iterable[str | os.PathLike] = (),
+        *,
+        trust: bool = False,
+    ) -> ResourceRoots:
+        """The roots of a model read from ``folder`` with declared ``package_dirs``."""
+        if not isinstance(trust, bool):
+            raise ModelFormatError(f"trust must be True or False, got {trust!r}")
+        if isinstance(package_dirs, (str, bytes, os.PathLike)):
+            package_dirs = [package_dirs]
+        base = Path(folder) if folder is not None else None
+        packages = tuple(Path(p) for p in package_dirs)
+        roots = [_real(p) for p in ([base] if base is not None else []) + list(packages)]
+        erd = example_robot_data_robots()
+        if erd is not None:
+            roots.append(_real(erd))
+        return cls(base, packages, tuple(roots), trust)
+
+    def allows(self, path: Path) -> bool:
+        """Whether the real path of ``path`` lies inside one of the roots."""
+        real = _real(path)
+        return self.trust or any(real == r or real.is_relative_to(r) for r in self.roots)
+
+    def check(self, path: Path, uri: str, where: str) -> Path:
+        """``path`` as a real path, refused unless it is an allowed, existing, small file."""
+        real = _real(path)
+        if not self.allows(real):
+            shown = ", ".join(str(r) for r in self.roots) or "none (a model without a folder)"
+            raise ModelFormatError(
+                f"{where}: {uri!r} resolves to {real}, outside the model's folders ({shown}); "
+                f"{_TRUST_HINT}"
+            )
+        if not real.is_file():
+            raise ModelFormatError(f"{where}: {uri!r} resolves to {real}, which is not a file")
+        size = real.stat().st_size
+        if size > MAX_RESOURCE_BYTES:
+            raise ModelFormatError(
+                f"{where}: {real} has {size} bytes, above the limit of {MAX_RESOURCE_BYTES} "
+                "(rsrkit.limits.MAX_RESOURCE_BYTES)"
+            )
+        return real
+
+    def locate(self, uri: str, where: str, base: Path | None = None) -> Path:
+        """The file ``uri`` names (relative paths from ``base``, default the folder),
+        checked by :meth:`check`."""
+        text = uri.strip()
+        if not text:
+            raise ModelFormatError(f"{where}: an empty file name")
+        if "\x00" in text:
+            raise ModelFormatError(f"{where}: the file name {text!r} holds a NUL byte")
+        if text.startswith("package://"):
+            return self.check(self._package(text, where), uri, where)
+        if text.startswith("file://"):
+            text = text[len("file://") :]
+        elif "://" in text:
+            raise ModelFormatError(
+                f"{where}: {uri!r}: only file paths, file:// and package:// are read (a model "
+                "loads nothing from the network)"
+            )
+        path = Path(text)
+        if path.is_absolute():
+            return self.check(path, uri, where)
+        starts = [base] if base is not None else []
+        starts += [p for p in ([self.folder] if self.folder else []) + list(self.packages)]
+        for start in starts:
+            if (start / path).is_file():
+                return self.check(start / path, uri, where)
+        if not starts:
+            raise ModelFormatError(
+                f"{where}: {uri!r} is a relative path but the model has no folder; load it "
+                "from its folder or give package_dirs"
+            )
+        return self.check(starts[0] / path, uri, where)
+
+    def _package(self, uri: str, where: str) -> Path:
+        name, _, rest = uri[len("package://") :].partition("/")
+        candidates = []
+        for root in ([self.folder] if self.folder else []) + list(self.packages):
+            candidates.append(root / name / rest)
+            if not name or root.name == name:
+                candidates.append(root / rest)
+        for c in candidates:
+            if c.is_file():
+                return c
+        if not candidates:
+            raise ModelFormatError(f"{where}: {uri!r} needs a package root; give package_dirs")
+        tried = ", ".join(str(c) for c in candidates[:6])
+        raise ModelFormatError(f"{where}: {uri!r} not found (looked for {tried})")
+
+
+def dae_textures(dae: Path, roots: ResourceRoots, where: str) -> list[Path]:
+    """The texture images a Collada file names (``library_images``' ``init_from``), each
+    checked by the same rule; the viewer embeds them in pages."""
+    try:
+        tree = ET.parse(dae)
+    except (ET.ParseError, OSError, RecursionError) as exc:
+        raise ModelFormatError(f"{where}: {dae} is not a readable Collada file ({exc})") from None
+    out = []
+    for lib in tree.getroot().iter():
+        if not str(lib.tag).endswith("library_images"):
+            continue
+        for e in lib.iter():
+            tag = str(e.tag)
+            if (tag.endswith("init_from") or tag.endswith("}ref") or tag == "ref") and (
+                e.text and e.text.strip()
+            ):
+                out.append(roots.locate(e.text, f"{where} texture of {dae.name}", dae.parent))
+    return out
+
+
+def _describe(element, source: str) -> str:
+    parts = []
+    node = element.getparent()
+    while node is not None:
+        if node.tag in ("visual", "collision", "link", "material"):
+            name = node.get("name")
+            parts.append(f"{node.tag} {name!r}" if name else node.tag)
+        node = node.getparent()
+    return f"{source}: {' of '.join(parts) or 'robot'} <{element.tag}>"
+
+
+def confine_urdf_resources(root, roots: ResourceRoots, source: str) -> bool:
+    """Resolve every ``<mesh filename>`` and ``<texture filename>`` of a parsed URDF (an
+    lxml element tree root) to its checked real path, in place; True when any was found."""
+    changed = False
+    for element in list(root.iter("mesh", "texture")):
+        where = _describe(element, source)
+        name = element.get("filename")
+        if name is None:
+            if element.tag == "mesh":
+                raise ModelFormatError(f"{where} has no filename attribute")
+            continue
+        path = roots.locate(name, where)
+        if path.suffix.lower() == ".dae":
+            dae_textures(path, roots, where)
+        element.set("filename", str(path))
+        changed = True
+    return changed
