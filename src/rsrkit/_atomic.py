@@ -4,12 +4,31 @@ Every file rsrkit writes (pages, plots, JSON, model files) goes through these he
 the content is written to a temporary file in the destination's folder, flushed to
 disk, then moved over the destination with ``os.replace`` (atomic on POSIX). A failure
 or a kill at any moment leaves the previous file untouched and no stray temporary.
+
+Folders (a set of model folders) are replaced whole by :func:`atomic_folder`:
+
+1. lock the parent folder (``flock``; a second writer waits for the first);
+2. remove what killed runs left: ``.<name>.staging-*`` and ``.<name>.old-*`` (an old
+   folder is first put back if the target is missing, see 5);
+3. the caller fills a staging folder ``.<name>.staging-*`` beside the target;
+4. every file and the staging folder are flushed to disk;
+5. swap: ``renameat2(RENAME_EXCHANGE)`` exchanges staging and target in one atomic
+   step (Linux >= 3.15 on ext4, xfs, btrfs, tmpfs); where the file system cannot, the
+   target is renamed to ``.<name>.old-*`` and the staging to the target, and a kill
+   between the two renames is undone by step 2 of the next run;
+6. the old folder is removed and the lock released.
+
+A kill at any point leaves the old folder or the new one, each complete.
 """
 
 from __future__ import annotations
 
 import contextlib
+import ctypes
+import errno
+import fcntl
 import os
+import shutil
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -17,10 +36,10 @@ from typing import IO
 
 from .errors import RsrkitError
 
-__all__ = ["OutputError", "atomic_output", "write_bytes", "write_text"]
+__all__ = ["OutputError", "atomic_folder", "atomic_output", "write_bytes", "write_text"]
 
 
-class OutputError(RsrkitError):
+class OutputError(RsrkitError, OSError):
     """An output file cannot be written (missing folder, no permission, disk full)."""
 
 
@@ -67,3 +86,110 @@ def write_bytes(path: str | Path, data: bytes) -> Path:
 def write_text(path: str | Path, text: str, encoding: str = "utf-8") -> Path:
     """Write ``text`` to ``path`` atomically; returns the path."""
     return write_bytes(path, text.encode(encoding))
+
+
+def _step(name: str) -> None:
+    """Called between the steps of :func:`atomic_folder` (tests inject kills here)."""
+
+
+_AT_FDCWD = -100
+_RENAME_EXCHANGE = 2
+
+
+def _exchange(a: Path, b: Path) -> bool:
+    """Swap the paths ``a`` and ``b`` atomically; False when the system cannot."""
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        renameat2 = libc.renameat2
+    except (OSError, AttributeError):
+        return False
+    if renameat2(_AT_FDCWD, os.fsencode(a), _AT_FDCWD, os.fsencode(b), _RENAME_EXCHANGE) == 0:
+        return True
+    code = ctypes.get_errno()
+    if code in (errno.EINVAL, errno.ENOSYS, errno.ENOTSUP, errno.EOPNOTSUPP):
+        return False
+    raise OSError(code, os.strerror(code), str(b))
+
+
+def _fsync_tree(folder: Path) -> None:
+    for path in sorted(folder.rglob("*"), reverse=True):
+        fd = os.open(path, os.O_RDONLY)
+        try:
+            os.fsync(fd)
+        finally:
+            os.close(fd)
+    fd = os.open(folder, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def _recover(target: Path) -> None:
+    """Undo what a killed run left beside ``target`` (module docstring, step 2)."""
+    parent, name = target.parent, target.name
+    olds = sorted(parent.glob(f".{name}.old-*"))
+    if not target.exists() and olds:
+        olds[-1].rename(target)  # killed between the two renames: put the old one back
+        olds = olds[:-1]
+    for leftover in [*olds, *parent.glob(f".{name}.staging-*")]:
+        shutil.rmtree(leftover, ignore_errors=True)
+
+
+@contextlib.contextmanager
+def atomic_folder(target: str | Path) -> Iterator[Path]:
+    """A staging folder that replaces the folder ``target`` whole on success.
+
+    The caller writes the new folder's content into the yielded path; on an exception
+    the staging folder is removed and ``target`` is untouched. Raises OutputError when
+    the parent folder cannot be created or written.
+    """
+    target = Path(target)
+    parent = target.parent if str(target.parent) else Path(".")
+    if target.exists() and not target.is_dir():
+        raise OutputError(f"{target} exists and is not a folder")
+    try:
+        parent.mkdir(parents=True, exist_ok=True)
+        lock = os.open(parent, os.O_RDONLY)
+    except OSError as exc:
+        raise OutputError(f"cannot write into {parent}: {exc.strerror}") from None
+    staging = None
+    try:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        _step("locked")
+        _recover(target)
+        staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.staging-", dir=parent))
+        yield staging
+        _step("filled")
+        _fsync_tree(staging)
+        _step("flushed")
+        if not target.exists():
+            staging.rename(target)
+            staging = None
+        elif _exchange(staging, target):
+            _step("exchanged")  # staging now holds the old folder
+        else:
+            old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-", dir=parent))
+            old.rmdir()
+            target.rename(old)
+            _step("moved-old")
+            staging.rename(target)
+            staging = old
+        _fsync_tree_parent(parent)
+        _step("swapped")
+    except OutputError:
+        raise
+    except OSError as exc:
+        raise OutputError(f"cannot write {target}: {exc.strerror or exc}") from None
+    finally:
+        if staging is not None:
+            shutil.rmtree(staging, ignore_errors=True)
+        os.close(lock)  # releases the lock
+
+
+def _fsync_tree_parent(parent: Path) -> None:
+    fd = os.open(parent, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)

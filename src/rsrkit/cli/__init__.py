@@ -2,17 +2,25 @@
 
 Each subcommand module defines ``NAME``, ``HELP``, ``add_arguments(parser)`` and
 ``run(args) -> int``. Errors are reported as one line on stderr with a non-zero exit
-code (2 for bad input), never as a traceback.
+code (2 for bad input), never as a traceback: rsrkit's own errors, and also the ones a
+hostile value can still provoke deeper down (an overflow, a recursion limit, memory),
+which are named as internal limits. A closed output pipe (``rsrkit demo | head -1``) ends
+the command quietly. Usage errors print the subcommand's own usage.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import re
 import sys
 from collections.abc import Sequence
 from importlib import import_module
 
+from .. import __version__
 from ..errors import RsrkitError
+from ..limits import MAX_ERROR_CHARS
+from .options import Parser
 
 #: Subcommand modules, in the order ``rsrkit --help`` lists them.
 SUBCOMMANDS = (
@@ -30,11 +38,17 @@ SUBCOMMANDS = (
 )
 
 
+#: ``np.float64(0.5)`` -> ``0.5`` in messages.
+_NUMPY_SCALAR = re.compile(r"np\.(?:float|int|uint|bool_?)\d*\(([^()]*)\)")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="rsrkit",
-        description="3-RSR parallel mechanisms on Pinocchio: models, kinematics, DOF analysis.",
+        description="Closed-loop mechanisms on Pinocchio (the 3-RSR stacks of the paper, and "
+        "any robot.urdf + robot.yaml folder): models, kinematics, DOF analysis, motion.",
     )
+    parser.add_argument("--version", action="version", version=f"rsrkit {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name in SUBCOMMANDS:
         module = import_module(f"{__name__}.{name}")
@@ -44,16 +58,53 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _one_line(text: str) -> str:
+    """The message on one line, numpy scalars shown as numbers, capped in length."""
+    line = _NUMPY_SCALAR.sub(r"\1", " ".join(str(text).split()))
+    if len(line) > MAX_ERROR_CHARS:
+        line = line[: MAX_ERROR_CHARS - 3] + "..."
+    return line
+
+
+def _report(command: str, message: str) -> int:
+    try:
+        print(f"rsrkit {command}: error: {_one_line(message)}", file=sys.stderr, flush=True)
+    except (BrokenPipeError, OSError):
+        pass
+    return 2
+
+
+def _quiet_pipe() -> int:
+    """stdout's reader went away: point stdout at /dev/null so that the interpreter's
+    final flush does not raise again, and exit like a killed pipe writer."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
+    return 141
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    command = args.command
     try:
-        return int(args._run(args) or 0)
+        code = int(args._run(args) or 0)
+        sys.stdout.flush()  # a closed pipe shows here, not at the interpreter's exit
+        return code
     except RsrkitError as exc:
-        print(f"rsrkit {args.command}: error: {exc}", file=sys.stderr)
-        return 2
+        return _report(command, str(exc))
+    except BrokenPipeError:
+        return _quiet_pipe()
     except KeyboardInterrupt:
         return 130
+    except OverflowError as exc:
+        return _report(command, f"a value is too large to compute with ({exc})")
+    except MemoryError:
+        return _report(command, "out of memory: use smaller values (see rsrkit.limits)")
+    except RecursionError:
+        return _report(command, "input nested too deeply to process")
 
 
 if __name__ == "__main__":  # pragma: no cover

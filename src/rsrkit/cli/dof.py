@@ -8,9 +8,14 @@ import json
 from ..core.analysis.mobility import mobility
 from ..errors import ParameterError
 from ..reports import dof_report
-from ..rsr.registry import load
 from ..rsr.stack import Stack
-from .options import add_mechanism_arguments, angles, mechanism
+from .options import (
+    add_mechanism_arguments,
+    add_model_arguments,
+    angles,
+    check_motor_limits,
+    mechanism,
+)
 
 NAME = "dof"
 HELP = (
@@ -21,11 +26,7 @@ HELP = (
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_mechanism_arguments(parser)
-    parser.add_argument(
-        "--model",
-        metavar="FOLDER",
-        help="any folder with robot.urdf + robot.yaml (analysed at its closed neutral pose)",
-    )
+    add_model_arguments(parser)
     parser.add_argument(
         "--beta",
         type=float,
@@ -47,21 +48,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print the report as JSON")
 
 
-def _load(args: argparse.Namespace):
-    if args.model is None:
-        return mechanism(args)
-    given = [
-        f"--{name.replace('_', '-')}"
-        for name in ("mechanism", "layers", "preset", "base_radius", "link_length")
-        if getattr(args, name, None) is not None
-    ] + (["--uncoupled"] if args.uncoupled else [])
-    if given:
-        raise ParameterError(f"--model FOLDER cannot be combined with {', '.join(given)}")
-    return load(args.model)
-
-
 def run(args: argparse.Namespace) -> int:
-    mech = _load(args)
+    mech = mechanism(args)
     beta = angles(args.beta, args.deg)
     beta2 = angles(args.beta2, args.deg)
     uncoupled_double = isinstance(mech, Stack) and not mech.design.coupled and len(mech.layers) == 2
@@ -76,6 +64,8 @@ def run(args: argparse.Namespace) -> int:
     if beta is not None:
         if uncoupled_double and beta2 is None and len(beta) == 3:
             beta2 = beta
+        if beta2 is None:
+            check_motor_limits(mech, beta, args.deg, "--beta")
         # A singular configuration is worth analysing: the report says it is singular.
         q = mech.forward_kinematics(beta, beta2, check_singularity=False).q
     report = mobility(mech, q, platform=args.platform)

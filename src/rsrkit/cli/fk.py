@@ -11,37 +11,104 @@ import numpy as np
 from ..errors import ParameterError
 from ..rsr.stack import Stack
 from .options import (
+    add_frame_arguments,
     add_mechanism_arguments,
+    add_model_arguments,
     angles,
+    check_motor_limits,
+    format_frames,
     format_platforms,
+    frames_json,
     mechanism,
     mechanism_label,
+    model_label,
+    motor_kinds,
+    motor_values,
     platforms_json,
+    uses_model,
 )
 
 NAME = "fk"
-HELP = "forward kinematics: platform poses for given input angles"
+HELP = "forward kinematics: frame (platform) poses for given motor values"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_mechanism_arguments(parser)
+    add_model_arguments(parser)
     parser.add_argument(
         "--beta",
         nargs="+",
         type=float,
-        required=True,
         metavar="B",
-        help="input angles of the (lower) layer [rad, or deg with --deg]; 3N values for "
-        "--layers N --uncoupled",
+        help="3-RSR: input angles of the (lower) layer [rad, or deg with --deg]; 3N values "
+        "for --layers N --uncoupled",
     )
     parser.add_argument(
         "--beta2", nargs=3, type=float, metavar="B", help="upper layer inputs (double-uncoupled)"
     )
+    parser.add_argument(
+        "--motors",
+        type=float,
+        nargs="+",
+        metavar="V",
+        help="--model: motor values in name_mot order [rad or m; deg with --deg] "
+        "(default: the home pose)",
+    )
+    add_frame_arguments(parser)
     parser.add_argument("--deg", action="store_true", help="angles are given in degrees")
     parser.add_argument("--json", action="store_true", help="print a JSON object")
 
 
+def _run_model(args: argparse.Namespace) -> int:
+    if args.beta is not None or args.beta2 is not None:
+        raise ParameterError("with --model give the motor values with --motors (name_mot order)")
+    mech = mechanism(args)
+    motors = motor_values(args, mech)
+    frames = mech.check_frames(args.frame) if args.frame else None
+    if motors is None:
+        motors = mech.motor_values(mech.q0)
+    sol = mech.forward_kinematics(motors, q0=mech.q0, frames=frames)
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    "model": model_label(args, mech),
+                    "motors": [float(v) for v in sol.motors],
+                    "motor_names": list(mech.actuation.motors),
+                    "q": [float(v) for v in sol.q],
+                    "frames": frames_json(sol.frames),
+                    "residual": float(sol.residual),
+                    "iterations": int(sol.iterations),
+                    "converged": bool(sol.converged),
+                    "mode": sol.mode,
+                }
+            )
+        )
+        return 0
+    print(f"{mech.name}: motors ({_motor_text(mech, sol.motors)})")
+    print(format_frames(sol.frames))
+    print(
+        f"  loop residual {sol.residual:.2e} m after {sol.iterations} iterations, "
+        f"{sol.mode} assembly mode, conditioning {sol.rcond:.3g}"
+    )
+    return 0
+
+
+def _motor_text(mech, motors) -> str:
+    angle = motor_kinds(mech)
+    return ", ".join(
+        f"{name} {math.degrees(v):.4f} deg" if a else f"{name} {v * 1e3:.4f} mm"
+        for name, v, a in zip(mech.actuation.motors, motors, angle, strict=True)
+    )
+
+
 def run(args: argparse.Namespace) -> int:
+    if uses_model(args):
+        return _run_model(args)
+    if args.motors is not None or args.frame is not None:
+        raise ParameterError("--motors and --frame go with --model FOLDER; 3-RSR inputs: --beta")
+    if args.beta is None:
+        raise ParameterError("give the inputs with --beta B1 B2 B3 (or a model with --model)")
     mech = mechanism(args)
     beta = angles(args.beta, args.deg)
     beta2 = angles(args.beta2, args.deg)
@@ -50,6 +117,7 @@ def run(args: argparse.Namespace) -> int:
         raise ParameterError("--beta2 is only for --mechanism double-uncoupled")
     if uncoupled_double and beta2 is None and len(beta) == 3:
         raise ParameterError("double-uncoupled needs --beta2 B1 B2 B3 (the upper layer's inputs)")
+    check_motor_limits(mech, beta + (beta2 or []), args.deg, "--beta")
     sol = mech.forward_kinematics(beta, beta2)
     if args.json:
         print(

@@ -6,26 +6,54 @@ import argparse
 import json
 import math
 
+import numpy as np
+import pinocchio as pin
+
+from ..errors import ParameterError
+from ..rsr.stack import Stack
 from .options import (
     add_mechanism_arguments,
+    add_model_arguments,
+    check_number,
+    format_frames,
     format_platforms,
+    frames_json,
     mechanism,
     mechanism_label,
     platforms_json,
+    uses_model,
 )
 
 NAME = "ik"
-HELP = "inverse kinematics: inputs for a top-platform height and tilt"
+HELP = (
+    "inverse kinematics: motor values for a frame target (--model), or for a top-platform "
+    "height and tilt (3-RSR)"
+)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_mechanism_arguments(parser, choices=("single", "double"))
+    add_model_arguments(parser)
+    parser.add_argument("--frame", metavar="NAME", help="--model: the frame to bring to the target")
+    parser.add_argument(
+        "--position",
+        type=float,
+        nargs=3,
+        metavar=("X", "Y", "Z"),
+        help="--model: target position of the frame [m, world]",
+    )
+    parser.add_argument(
+        "--rotation",
+        type=float,
+        nargs=9,
+        metavar="R",
+        help="--model: target rotation, row-major R11 R12 .. R33 (world); default: position only",
+    )
     parser.add_argument(
         "--height",
         type=float,
-        required=True,
         metavar="Z",
-        help="height of the top platform centre [m]",
+        help="3-RSR: height of the top platform centre [m]",
     )
     parser.add_argument("--rx", type=float, default=0.0, help="rotation vector x [rad or deg]")
     parser.add_argument("--ry", type=float, default=0.0, help="rotation vector y [rad or deg]")
@@ -39,9 +67,76 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print a JSON object")
 
 
-def run(args: argparse.Namespace) -> int:
+def _target(args: argparse.Namespace):
+    position = np.array([check_number(v, "--position", "m") for v in args.position], dtype=float)
+    if args.rotation is None:
+        return position
+    for v in args.rotation:
+        check_number(v, "--rotation", "")
+    R = np.array(args.rotation, dtype=float).reshape(3, 3)
+    error = float(np.abs(R.T @ R - np.eye(3)).max())
+    if error > 1e-6 or np.linalg.det(R) < 0:
+        raise ParameterError(
+            f"--rotation is not a rotation matrix (|R^T R - I| = {error:.3g}, det "
+            f"{np.linalg.det(R):.6g}); give 9 numbers row by row of a proper rotation"
+        )
+    U, _, Vt = np.linalg.svd(R)
+    return pin.SE3(U @ Vt, position)
+
+
+def _run_model(args: argparse.Namespace) -> int:
+    if args.height is not None or args.rx != 0.0 or args.ry != 0.0 or args.deg:
+        raise ParameterError(
+            "--height/--rx/--ry/--deg are the 3-RSR form; with --model give "
+            "--frame NAME --position X Y Z [--rotation ...]"
+        )
+    if args.frame is None or args.position is None:
+        raise ParameterError("--model needs --frame NAME and --position X Y Z [m]")
     mech = mechanism(args)
-    rx, ry = (math.radians(v) if args.deg else v for v in (args.rx, args.ry))
+    frame = mech.check_frames([args.frame])[0]
+    sol = mech.inverse_kinematics({frame: _target(args)}, q0=mech.q0)
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    "motors": [float(v) for v in sol.motors],
+                    "motor_names": list(mech.actuation.motors),
+                    "q": [float(v) for v in sol.q],
+                    "frames": frames_json(sol.frames),
+                    "residual": float(sol.residual),
+                    "converged": bool(sol.forward.converged),
+                }
+            )
+        )
+        return 0
+    shown = ", ".join(
+        f"{n} {v:.6g}" for n, v in zip(mech.actuation.motors, sol.motors, strict=True)
+    )
+    print(f"{mech.name}: motors ({shown}) [rad or m]")
+    print(format_frames(sol.frames))
+    print(
+        f"  loop residual {sol.residual:.2e} m, target error {sol.position_error:.2e} m, "
+        f"{sol.rotation_error:.2e} rad"
+    )
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    if uses_model(args):
+        return _run_model(args)
+    if args.frame is not None or args.position is not None or args.rotation is not None:
+        raise ParameterError("--frame/--position/--rotation go with --model FOLDER")
+    if args.height is None:
+        raise ParameterError(
+            "give --height Z [m] (3-RSR), or --model FOLDER --frame NAME --position X Y Z"
+        )
+    mech = mechanism(args)
+    if not isinstance(mech, Stack):  # pragma: no cover - the 3-RSR forms build stacks
+        raise ParameterError("--height/--rx/--ry apply to 3-RSR stacks")
+    check_number(args.height, "--height", "m")
+    unit = "deg" if args.deg else "rad"
+    rx, ry = (check_number(v, f"--{n}", unit) for n, v in (("rx", args.rx), ("ry", args.ry)))
+    rx, ry = (math.radians(v) if args.deg else v for v in (rx, ry))
     ik = mech.height_tilt_ik(args.height, rx, ry, branch=args.branch)
     if args.json:
         print(

@@ -1,17 +1,100 @@
-"""Arguments shared by several subcommands: which mechanism, which dimensions, units."""
+"""Arguments shared by several subcommands: which mechanism (a 3-RSR design or any model
+folder), which dimensions, motors, frames, units, and the checks of their values.
+
+Values are parsed loosely by argparse (numbers as numbers, ``1e3`` as a count) and checked
+here, so that a bad value gives one line naming the flag and the valid range, in the units
+the user typed (degrees with ``--deg``).
+"""
 
 from __future__ import annotations
 
 import argparse
 import math
+import re
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 
+from .._validate import brief
 from ..core.mechanism import Mechanism
 from ..errors import ParameterError
+from ..limits import MAX_LAYERS
 from ..rsr.parameters import PRESETS, LayerParameters, StackDesign, preset
 from ..rsr.registry import MODELS, build, load
+from ..rsr.stack import Stack
+
+#: What argparse takes for a negative number rather than an option: -1, -.5, -1e-05, -inf.
+_NEGATIVE = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-inf$|^-infinity$", re.I)
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse that reads ``--rx -1e-05`` as a value (argparse's own matcher misses the
+    exponent form and says "expected one argument")."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = _NEGATIVE
+        self._has_negative_number_optionals = []
+
+
+def count(text: str) -> int:
+    """An argparse ``type``: a whole number, also written ``1e5``; checked later."""
+    try:
+        return int(text)
+    except ValueError:
+        pass
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if not math.isfinite(value) or value != int(value):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number")
+    return int(value)
+
+
+def positive_int(flag: str, high: int):
+    """An argparse ``type`` for counts checked at once (1..high); see :func:`check_count`."""
+
+    def parse(text: str) -> int:
+        return check_count(count(text), flag, 1, high)
+
+    parse.__name__ = "count"
+    return parse
+
+
+def check_count(value: int, flag: str, low: int, high: int | None = None) -> int:
+    """``value`` within [low, high], or one ParameterError naming the flag."""
+    if value < low or (high is not None and value > high):
+        hi = "" if high is None else f", {high}"
+        shown = str(value) if len(str(value)) <= 30 else f"{float(value):.3g}"
+        what = f"[{low}{hi}]" if high is not None else f">= {low}"
+        raise ParameterError(f"{flag} {shown} is outside {what}")
+    return value
+
+
+def check_number(
+    value: float,
+    flag: str,
+    unit: str,
+    *,
+    low: float | None = None,
+    high: float | None = None,
+    low_open: bool = False,
+) -> float:
+    """A finite number within its range, or one ParameterError naming the flag and unit."""
+    where = f" {unit}" if unit else ""
+    if not math.isfinite(value):
+        raise ParameterError(f"{flag} must be a finite number{where}, got {value!r}")
+    if (low is not None and (value <= low if low_open else value < low)) or (
+        high is not None and value > high
+    ):
+        left = "(" if low_open else "["
+        lo = "-inf" if low is None else f"{low:g}"
+        hi = "inf" if high is None else f"{high:g}"
+        raise ParameterError(f"{flag} {value:g}{where} is outside {left}{lo}, {hi}]")
+    return value
+
 
 #: --mechanism value -> (layers, coupled).
 MECHANISMS = {"single": (1, True), "double": (2, True), "double-uncoupled": (2, False)}
@@ -33,7 +116,12 @@ def add_mechanism_arguments(
     group.add_argument(
         "--mechanism", choices=list(choices), help="which mechanism (default single)"
     )
-    group.add_argument("--layers", type=int, metavar="N", help="a stack of N >= 1 layers")
+    group.add_argument(
+        "--layers",
+        type=positive_int("--layers", MAX_LAYERS),
+        metavar="N",
+        help=f"a stack of N layers, 1..{MAX_LAYERS}",
+    )
     parser.add_argument(
         "--uncoupled", action="store_true", help="with --layers: every layer has its own inputs"
     )
@@ -76,7 +164,10 @@ def stack_design(args: argparse.Namespace) -> StackDesign:
 
 
 def mechanism(args: argparse.Namespace) -> Mechanism:
-    """Load (registered paper models) or build (other dimensions, N layers) the mechanism."""
+    """The model folder of --model, or the 3-RSR design of the mechanism arguments: loaded
+    (registered paper models) or built (other dimensions, N layers)."""
+    if getattr(args, "model", None) is not None:
+        return load_model(args)
     design = stack_design(args)
     for name, registered in MODELS.items():
         if registered == design:
@@ -92,11 +183,12 @@ def angles(values: Sequence[float] | None, degrees: bool) -> list[float] | None:
 
 
 def mechanism_label(args: argparse.Namespace) -> str:
-    """The mechanism as the command line names it (for JSON output)."""
+    """The mechanism as the command line names it (for JSON output): the --mechanism
+    choice, or the model name the text output prints (rsr_stack3, ...)."""
     design = stack_design(args)
     if getattr(args, "layers", None) is None:
         return getattr(args, "mechanism", None) or "single"
-    return f"stack-{design.layers}" + ("" if design.coupled or design.layers == 1 else "-uncoupled")
+    return design.name
 
 
 def platforms_json(names, poses) -> list[dict]:
@@ -173,3 +265,180 @@ def screw_axes(args: argparse.Namespace, mech: Mechanism, q: np.ndarray) -> list
     if args.screws:
         axes += analysis_axes(mech, q)
     return axes
+
+
+# -- any model folder --------------------------------------------------------------------------
+_DESIGN_FLAGS = ("mechanism", "layers", "preset", "base_radius", "link_length")
+
+
+def add_model_arguments(parser: argparse.ArgumentParser) -> None:
+    """--model FOLDER [--trust-resources] [--tolerance REL]."""
+    group = parser.add_argument_group("any closed-loop robot")
+    group.add_argument(
+        "--model",
+        metavar="FOLDER",
+        help="a model folder (robot.urdf + robot.yaml) or a registered name; replaces "
+        "--mechanism/--layers and the dimensions",
+    )
+    group.add_argument(
+        "--trust-resources",
+        action="store_true",
+        help="read the model's meshes and textures from outside its folder (trusted models "
+        "only: their bytes end up in pages)",
+    )
+    group.add_argument(
+        "--tolerance",
+        type=float,
+        metavar="REL",
+        help="loop-closure tolerance relative to the model's size (default 1e-11; "
+        "CAD-rounded models may need 1e-6)",
+    )
+
+
+def uses_model(args: argparse.Namespace) -> bool:
+    """Whether --model was given."""
+    return getattr(args, "model", None) is not None
+
+
+def load_model(args: argparse.Namespace) -> Mechanism:
+    """The mechanism of --model, refusing 3-RSR design flags given with it."""
+    given = [
+        f"--{name.replace('_', '-')}"
+        for name in _DESIGN_FLAGS
+        if getattr(args, name, None) is not None
+    ] + (["--uncoupled"] if getattr(args, "uncoupled", False) else [])
+    if given:
+        raise ParameterError(f"--model FOLDER cannot be combined with {', '.join(given)}")
+    options = {"trust": bool(getattr(args, "trust_resources", False))}
+    tolerance = getattr(args, "tolerance", None)
+    if tolerance is not None:
+        options["tolerance"] = check_number(
+            tolerance, "--tolerance", "", low=0.0, high=1e-2, low_open=True
+        )
+    return load(args.model, **options)
+
+
+def add_motor_arguments(parser: argparse.ArgumentParser, *, deg: bool = True) -> None:
+    """--motors V ... [--deg]: motor values in name_mot order."""
+    parser.add_argument(
+        "--motors",
+        type=float,
+        nargs="+",
+        metavar="V",
+        help="motor values in the model's name_mot order [rad or m; deg with --deg for "
+        "revolute motors] (default: the home pose)",
+    )
+    if deg:
+        parser.add_argument(
+            "--deg", action="store_true", help="angles are in degrees (prismatic motors stay in m)"
+        )
+
+
+def add_frame_arguments(parser: argparse.ArgumentParser, *, many: bool = True) -> None:
+    """--frame NAME ... (frames to report; default the model's end effectors)."""
+    parser.add_argument(
+        "--frame",
+        nargs="+" if many else None,
+        metavar="NAME",
+        help="frame(s) of the model to report (default: its end effectors)"
+        if many
+        else "the frame to report",
+    )
+
+
+def motor_kinds(mech: Mechanism) -> np.ndarray:
+    """(motors,) True for angular motors (revolute, continuous), False for prismatic."""
+    out = []
+    for name in mech.actuation.motors:
+        kind = mech.model.joints[mech.model.getJointId(name)].shortname()
+        out.append(not ("Prismatic" in kind or kind.startswith("JointModelP")))
+    return np.array(out, dtype=bool)
+
+
+def _units(mech: Mechanism, degrees: bool) -> tuple[np.ndarray, np.ndarray]:
+    """(unit names, SI per typed unit) of each motor."""
+    angle = motor_kinds(mech)
+    unit = np.where(angle, "deg" if degrees else "rad", "m")
+    scale = np.where(angle & degrees, math.pi / 180.0, 1.0)
+    return unit, scale
+
+
+def check_motor_limits(mech: Mechanism, values: Sequence[float], degrees: bool, flag: str) -> None:
+    """Refuse motor values [SI] outside the motors' limits, in the units the user typed
+    (nothing is checked when the count does not match: the solver names that)."""
+    names = mech.actuation.motors
+    if len(values) != len(names):
+        return
+    unit, scale = _units(mech, degrees)
+    si = np.asarray(values, dtype=float)
+    typed = si / scale
+    for k, v in enumerate(typed):
+        check_number(float(v), f"{flag} value {k + 1} ({names[k]})", str(unit[k]))
+    lo, hi, limited = mech.motor_limits
+    slack = 1e-9
+    for k in np.flatnonzero(limited & ((si < lo - slack) | (si > hi + slack))):
+        s = scale[k]
+        raise ParameterError(
+            f"{flag}: {names[k]} = {typed[k]:g} {unit[k]} is outside its limits "
+            f"[{lo[k] / s:.6g}, {hi[k] / s:.6g}] {unit[k]}"
+        )
+
+
+def motor_values(args: argparse.Namespace, mech: Mechanism) -> np.ndarray | None:
+    """The motor vector [SI] of --motors (None when not given), checked against the number
+    of motors and their limits with messages in the units typed."""
+    values = getattr(args, "motors", None)
+    if values is None:
+        return None
+    names = mech.actuation.motors
+    if len(values) != len(names):
+        raise ParameterError(
+            f"--motors: {mech.name} has {len(names)} motors ({', '.join(names)}), got "
+            f"{len(values)} value(s)"
+        )
+    degrees = bool(getattr(args, "deg", False))
+    _, scale = _units(mech, degrees)
+    si = np.array(values, dtype=float) * scale
+    check_motor_limits(mech, si, degrees, "--motors")
+    return si
+
+
+def frames_json(frames) -> dict:
+    """{name: {"position": [3] m, "rotation": 3 x 3}} of a dict of pin.SE3."""
+    return {
+        name: {
+            "position": [float(v) for v in pose.translation],
+            "rotation": [[float(v) for v in row] for row in pose.rotation],
+        }
+        for name, pose in frames.items()
+    }
+
+
+def format_frames(frames) -> str:
+    """Human-readable frame placements: position in mm, rotation vector in degrees."""
+    return format_platforms(list(frames), list(frames.values()))
+
+
+def model_label(args: argparse.Namespace, mech: Mechanism) -> str:
+    """The --model argument as given (a folder path or a registered name)."""
+    return str(args.model) if uses_model(args) else mech.name
+
+
+def is_stack(mech: Mechanism) -> bool:
+    """Whether ``mech`` is a 3-RSR stack (the --mechanism forms apply)."""
+    return isinstance(mech, Stack)
+
+
+def output_path(path: str, flag: str, suffixes: Sequence[str]) -> Path:
+    """An output file path for ``flag``: not a folder, with one of ``suffixes``."""
+    out = Path(path)
+    if out.is_dir() or path.endswith(("/", "\\")):
+        raise ParameterError(
+            f"{flag} {brief(path)} is a folder; give a file name such as "
+            f"{out / ('out' + suffixes[0])}"
+        )
+    if out.suffix.lower() not in suffixes:
+        raise ParameterError(
+            f"{flag} {brief(path)}: give a file name ending in {' or '.join(suffixes)}"
+        )
+    return out

@@ -9,7 +9,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields, replace
 
+from .._validate import brief
 from ..errors import ParameterError, UnknownNameError
+from ..limits import MAX_LAYERS
 
 __all__ = [
     "PAPER",
@@ -237,8 +239,15 @@ class StackDesign:
     def __post_init__(self) -> None:
         if not isinstance(self.layer, LayerParameters):
             raise ParameterError(f"layer must be LayerParameters, got {type(self.layer).__name__}")
-        if isinstance(self.layers, bool) or not isinstance(self.layers, int) or self.layers < 1:
-            raise ParameterError(f"layers must be an integer >= 1, got {self.layers!r}")
+        if (
+            isinstance(self.layers, bool)
+            or not isinstance(self.layers, int)
+            or not 1 <= self.layers <= MAX_LAYERS
+        ):
+            raise ParameterError(
+                f"layers must be an integer in [1, {MAX_LAYERS}], got {brief(self.layers)} "
+                f"(rsrkit.limits.MAX_LAYERS: Pinocchio's Data grows as nv^3, 12 velocity coordinates a layer)"
+            )
         if not isinstance(self.coupled, bool):
             raise ParameterError(f"coupled must be True or False, got {self.coupled!r}")
         if self.layers > 1 and not self.layer.equal_radii:

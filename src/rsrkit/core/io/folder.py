@@ -1,51 +1,75 @@
-"""Write generated models to disk as ``<out>/<name>/robot.urdf`` + ``robot.yaml``.
+"""Write model folders to disk as ``<out>/<name>/robot.urdf`` + ``robot.yaml``.
 
-Writing is all-or-nothing: every model is first written into a temporary folder beside
-the target, then moved into place, so an interrupted ``rsrkit generate`` never leaves
-a half-written model folder.
+The folder ``out`` is replaced whole (:func:`rsrkit._atomic.atomic_folder`: staging,
+lock, one atomic exchange), so a kill at any moment of ``rsrkit generate`` leaves the
+old set of models or the new one, never a mix, and two runs at once do not interleave.
+Model folders already in ``out`` that are not rewritten are kept; anything else in
+``out`` makes the write refuse (``out`` is a folder of model folders, not a place to
+mix with other files).
 """
 
 from __future__ import annotations
 
 import shutil
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Protocol
 
-from ...errors import RsrkitError
-from ...rsr.generator import GeneratedModel
+from ..._atomic import OutputError, atomic_folder
 from .loader import SIDECAR_FILE, URDF_FILE
 
-__all__ = [
-    "write_models",
-]
+__all__ = ["ModelFiles", "model_folders", "write_models"]
 
 
-def write_models(models: Sequence[GeneratedModel], out: str | Path) -> list[Path]:
-    """Write each model to ``out/<name>/``, replacing what was there; returns the folders."""
+class ModelFiles(Protocol):
+    """What a model folder is written from (e.g. :class:`rsrkit.rsr.generator.GeneratedModel`)."""
+
+    name: str
+    urdf_xml: str
+
+    @property
+    def sidecar(self): ...  # has .to_yaml() -> str
+
+
+def model_folders(out: Path) -> tuple[list[str], list[str]]:
+    """(model folders, other entries) directly under ``out`` (dot entries ignored)."""
+    models, others = [], []
+    if not out.is_dir():
+        return models, others
+    for entry in sorted(out.iterdir()):
+        if entry.name.startswith("."):
+            continue
+        if entry.is_dir() and (entry / URDF_FILE).is_file() and (entry / SIDECAR_FILE).is_file():
+            models.append(entry.name)
+        else:
+            others.append(entry.name)
+    return models, others
+
+
+def write_models(models: Sequence[ModelFiles], out: str | Path) -> list[Path]:
+    """Write each model to ``out/<name>/``, replacing what was there; returns the folders.
+
+    Raises:
+        OutputError: ``out`` holds files that are not model folders, or cannot be written.
+    """
     out = Path(out)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        staging = Path(tempfile.mkdtemp(prefix=".rsrkit-generate-", dir=out))
-    except OSError as exc:
-        raise RsrkitError(f"cannot write into {out}: {exc.strerror}") from None
-    try:
+    if out.is_symlink():
+        raise OutputError(f"{out} is a symbolic link; give the real folder")
+    names = [m.name for m in models]
+    with atomic_folder(out) as staging:
+        existing, others = model_folders(out)  # under the lock
+        if others:
+            shown = ", ".join(others[:5]) + (", ..." if len(others) > 5 else "")
+            raise OutputError(
+                f"{out} holds entries that are not model folders ({shown}); generate replaces "
+                "the whole folder: give a new or empty folder (--out DIR)"
+            )
+        for name in existing:
+            if name not in names:
+                shutil.copytree(out / name, staging / name)
         for m in models:
             folder = staging / m.name
             folder.mkdir()
             (folder / URDF_FILE).write_text(m.urdf_xml, encoding="utf-8")
             (folder / SIDECAR_FILE).write_text(m.sidecar.to_yaml(), encoding="utf-8")
-        written = []
-        for m in models:
-            target = out / m.name
-            old = None
-            if target.exists():
-                old = staging / f".old-{m.name}"
-                target.rename(old)
-            (staging / m.name).rename(target)
-            written.append(target)
-        return written
-    except OSError as exc:
-        raise RsrkitError(f"cannot write the models into {out}: {exc}") from None
-    finally:
-        shutil.rmtree(staging, ignore_errors=True)
+    return [out / name for name in names]
