@@ -1,4 +1,5 @@
-"""``rsrkit plot``: write a PNG figure of a mechanism's kinematics."""
+"""``rsrkit plot``: write a figure (PNG, SVG or PDF, by the extension) of a mechanism's
+kinematics: a 3-RSR design, or any model folder (--model)."""
 
 from __future__ import annotations
 
@@ -7,38 +8,77 @@ import math
 
 import numpy as np
 
+from ..core.analysis.motor_sweep import follow, motor_sweep
+from ..core.analysis.workspace import reachable_cloud
 from ..core.mechanism import Mechanism
 from ..core.solve.conditioning import passive_singular_values
 from ..demo_outputs import error_figure
 from ..errors import ParameterError
+from ..limits import MAX_PLOT_FRAMES, MAX_SLICE_SAMPLES, MAX_WORKSPACE_SAMPLES
 from ..rsr.platform_pose import platform_pose_series
 from ..rsr.sweep import SWEEP_FRAMES, closed_configurations, sweep_input_values
 from ..rsr.workspace_slice import SLICE_SAMPLES, SLICE_SPAN, workspace_slice
-from ..viz.plots import HEIGHT, WIDTH, plot_pose, plot_singular_values, plot_workspace, save_png
-from .options import add_input_arguments, add_mechanism_arguments, mechanism, motor_inputs
+from ..viz.plots import (
+    HEIGHT,
+    WIDTH,
+    figure_format,
+    plot_pose,
+    plot_singular_values,
+    plot_workspace,
+    save_figure,
+)
+from .options import (
+    add_input_arguments,
+    add_mechanism_arguments,
+    add_model_arguments,
+    check_count,
+    check_number,
+    count,
+    mechanism,
+    motor_inputs,
+    motor_kinds,
+    uses_model,
+)
 
 NAME = "plot"
-HELP = "plot the platform pose or the singular values along the sweep, or a workspace slice"
+HELP = "plot the platform pose or the singular values along the sweep, or a workspace"
 
 KINDS = {
-    "pose": "inputs and platform height, tilt, centre along the built-in sweep",
+    "pose": "inputs and platform height, tilt, centre (--model: frame positions) along the "
+    "built-in sweep",
     "singular": "singular values of the passive constraint block along the built-in sweep",
-    "workspace": "top-platform height and tilt over a grid of inputs 1 and 2",
-    "error": "top-platform position, Pinocchio solve vs the closed form, along the sweep",
+    "workspace": "top-platform height and tilt over a grid of inputs 1 and 2 (--model: the "
+    "reachable cloud of a frame)",
+    "error": "3-RSR: top-platform position, Pinocchio solve vs the closed form, along the sweep",
 }
+#: Default samples of the reachable cloud of --model workspace plots.
+CLOUD_SAMPLES = 1000
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "kind", choices=list(KINDS), help="; ".join(f"{k}: {v}" for k, v in KINDS.items())
     )
-    parser.add_argument("--out", required=True, metavar="FILE.png", help="PNG file to write")
-    parser.add_argument("--width", type=int, default=WIDTH, metavar="PX", help="image width")
-    parser.add_argument("--height", type=int, default=HEIGHT, metavar="PX", help="image height")
+    parser.add_argument(
+        "--out",
+        required=True,
+        metavar="FILE",
+        help="figure to write; the extension names the format (.png, .svg, .pdf)",
+    )
+    parser.add_argument("--width", type=count, default=WIDTH, metavar="PX", help="image width")
+    parser.add_argument("--height", type=count, default=HEIGHT, metavar="PX", help="image height")
     add_mechanism_arguments(parser)
+    add_model_arguments(parser)
     add_input_arguments(parser)
     parser.add_argument(
-        "--frames", type=int, default=SWEEP_FRAMES, metavar="N", help="samples along the sweep"
+        "--frame", nargs="+", metavar="NAME", help="--model: frames to plot (default end effectors)"
+    )
+    parser.add_argument(
+        "--frames",
+        type=count,
+        default=SWEEP_FRAMES,
+        metavar="N",
+        help=f"samples along the sweep (2..{MAX_PLOT_FRAMES})",
     )
     parser.add_argument(
         "--span",
@@ -48,19 +88,70 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         f"(default {math.degrees(SLICE_SPAN):g} deg)",
     )
     parser.add_argument(
-        "--samples", type=int, default=SLICE_SAMPLES, metavar="N", help="workspace: grid size"
+        "--samples",
+        type=count,
+        metavar="N",
+        help=f"workspace: grid size per input (default {SLICE_SAMPLES}, at most "
+        f"{MAX_SLICE_SAMPLES}); --model: motor samples (default {CLOUD_SAMPLES})",
     )
+    parser.add_argument("--seed", type=count, default=0, help="--model workspace: random seed")
+
+
+def _model_figure(kind: str, mech: Mechanism, args: argparse.Namespace):
+    """The figures of any mechanism (--model)."""
+    from ..core.solve.conditioning import passive_singular_values as singular
+    from ..viz.frame_plots import plot_cloud, plot_frames_along
+
+    size = {"width": args.width, "height": args.height}
+    if args.beta is not None or args.beta2 is not None or args.span is not None:
+        raise ParameterError("--beta/--beta2/--span are 3-RSR options; not with --model")
+    if kind == "error":
+        raise ParameterError("plot error compares with the 3-RSR closed form: not for --model")
+    if kind == "workspace":
+        samples = CLOUD_SAMPLES if args.samples is None else args.samples
+        check_count(samples, "--samples", 1, MAX_WORKSPACE_SAMPLES)
+        check_count(args.seed, "--seed", 0, 2**63 - 1)
+        frame = args.frame[0] if args.frame else None
+        return plot_cloud(reachable_cloud(mech, frame, samples, seed=args.seed), **size)
+    names = mech.check_frames(args.frame) if args.frame else mech.end_effectors
+    motors = motor_sweep(mech, frames=args.frames)
+    solutions = follow(mech, motors, names)
+    s = np.linspace(0.0, 2.0 * math.pi, len(solutions))
+    xlabel = "sweep phase s [rad]"
+    if kind == "pose":
+        positions = {n: np.array([sol.frames[n].translation for sol in solutions]) for n in names}
+        return plot_frames_along(
+            s,
+            motors,
+            positions,
+            motor_names=mech.actuation.motors,
+            angular=motor_kinds(mech),
+            xlabel=xlabel,
+            title=f"{mech.name}: frames along the motor sweep",
+            **size,
+        )
+    sigma = np.array([singular(mech, sol.q) for sol in solutions])
+    title = f"{mech.name}: passive constraint block along the motor sweep"
+    return plot_singular_values(s, sigma, xlabel=xlabel, title=title, **size)
 
 
 def figure(kind: str, mech: Mechanism, args: argparse.Namespace):
     """The figure of ``kind`` for ``mech`` with the options in ``args``."""
+    check_count(args.frames, "--frames", 2, MAX_PLOT_FRAMES)
+    if uses_model(args):
+        return _model_figure(kind, mech, args)
+    if args.frame is not None:
+        raise ParameterError("--frame goes with --model FOLDER")
     centre = motor_inputs(args, mech)
     size = {"width": args.width, "height": args.height}
     xlabel = "sweep phase s [rad]"
     if kind == "workspace":
+        samples = SLICE_SAMPLES if args.samples is None else args.samples
+        check_count(samples, "--samples", 2, MAX_SLICE_SAMPLES)
         span = SLICE_SPAN if args.span is None else args.span
+        check_number(span, "--span", "deg" if args.deg else "rad", low=0.0, low_open=True)
         span = math.radians(span) if args.deg and args.span is not None else span
-        ws = workspace_slice(mech, span=span, samples=args.samples, centre=centre)
+        ws = workspace_slice(mech, span=span, samples=samples, centre=centre)
         return plot_workspace(ws, title=f"{mech.name}: workspace slice (top platform)", **size)
     if args.span is not None:
         raise ParameterError("--span applies to the workspace plot only")
@@ -80,6 +171,7 @@ def figure(kind: str, mech: Mechanism, args: argparse.Namespace):
 
 
 def run(args: argparse.Namespace) -> int:
+    figure_format(args.out)  # a bad file name fails before the work
     mech = mechanism(args)
-    print(save_png(figure(args.kind, mech, args), args.out))
+    print(save_figure(figure(args.kind, mech, args), args.out))
     return 0

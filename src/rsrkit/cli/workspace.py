@@ -1,4 +1,5 @@
-"""``rsrkit workspace``: sweep the inputs, classify, report the reachable workspace."""
+"""``rsrkit workspace``: sweep the inputs, classify, report the reachable workspace (a
+coupled 3-RSR stack in closed form; any model folder by sampling its motors)."""
 
 from __future__ import annotations
 
@@ -6,12 +7,42 @@ import argparse
 import json
 
 from ..errors import ParameterError
+from ..limits import MAX_HEIGHT_BANDS, MAX_WORKSPACE_SAMPLES
 from ..reports import format_reports
 from ..rsr.workspace import BAND_WIDTH, METHODS, workspace_of
-from .options import add_mechanism_arguments, mechanism, mechanism_label
+from .options import (
+    add_mechanism_arguments,
+    add_model_arguments,
+    check_count,
+    check_number,
+    count,
+    mechanism,
+    mechanism_label,
+    model_label,
+    uses_model,
+)
 
 NAME = "workspace"
-HELP = "reachable workspace of a coupled stack: heights, tilts, volume"
+HELP = (
+    "reachable workspace: heights, tilts and volume of a coupled 3-RSR stack, or the "
+    "reachable cloud of a frame of any model (--model)"
+)
+#: Default motor samples of --model.
+MODEL_SAMPLES = 2000
+#: Keys of the --model --json object.
+MODEL_JSON_KEYS = (
+    "model",
+    "frame",
+    "samples",
+    "reached",
+    "reachable_fraction",
+    "failures",
+    "dimension",
+    "measure",
+    "measure_unit",
+    "bounds",
+    "elapsed",
+)
 
 #: Keys of the --json object.
 JSON_KEYS = (
@@ -34,35 +65,119 @@ JSON_KEYS = (
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_mechanism_arguments(parser, choices=("single", "double"))
+    add_model_arguments(parser)
     parser.add_argument(
-        "--samples", type=int, default=100_000, metavar="N", help="input samples (default 1e5)"
+        "--samples",
+        type=count,
+        metavar="N",
+        help=f"input samples (default 1e5; --model: {MODEL_SAMPLES}; at most "
+        f"{MAX_WORKSPACE_SAMPLES:.0e})",
     )
-    parser.add_argument("--method", choices=METHODS, default="random", help="random or grid")
-    parser.add_argument("--seed", type=int, default=0, help="random seed")
+    parser.add_argument("--method", choices=METHODS, help="random (default) or grid (3-RSR)")
+    parser.add_argument("--seed", type=count, default=0, help="random seed (>= 0)")
+    parser.add_argument("--frame", metavar="NAME", help="--model: the frame whose reach is sampled")
     parser.add_argument(
         "--band", type=float, default=BAND_WIDTH, metavar="M", help="height band width [m]"
     )
     parser.add_argument(
         "--volume-points",
-        type=int,
+        type=count,
         default=20_000,
         metavar="N",
         help="Monte Carlo points of the volume (0: skip)",
     )
     parser.add_argument("--json", action="store_true", help="print a JSON object (SI units)")
-    parser.add_argument("--plot", metavar="FILE.png", help="write tilt/parasitic per height band")
+    parser.add_argument(
+        "--plot",
+        metavar="FILE",
+        help="write a figure (.png, .svg, .pdf): tilt/parasitic per height band, or the "
+        "reachable cloud (--model)",
+    )
+
+
+def _run_model(args: argparse.Namespace) -> int:
+    from ..core.analysis.workspace import reachable_cloud
+
+    if args.method is not None:
+        raise ParameterError("--method is for the 3-RSR closed-form sweep, not --model")
+    samples = check_count(
+        MODEL_SAMPLES if args.samples is None else args.samples,
+        "--samples",
+        1,
+        MAX_WORKSPACE_SAMPLES,
+    )
+    mech = mechanism(args)
+    cloud = reachable_cloud(mech, args.frame, samples, seed=args.seed)
+    if cloud.reached == 0:
+        raise ParameterError(
+            f"{mech.name}: none of the {samples} motor samples closed ({cloud.failures}); "
+            "check the motor limits or give more samples"
+        )
+    if args.plot:
+        from ..viz.frame_plots import plot_cloud
+        from ..viz.plots import save_figure
+
+        save_figure(plot_cloud(cloud), args.plot)
+    if args.json:
+        out = cloud.to_json()
+        out["model"] = model_label(args, mech)
+        print(json.dumps({key: out[key] for key in MODEL_JSON_KEYS}))
+        return 0
+    units = {0: "", 1: "m", 2: "m^2", 3: "m^3"}[cloud.dimension]
+    lo, hi = cloud.bounds
+    print(
+        f"{mech.name}: {cloud.frame} reached in {cloud.reached} of {cloud.samples} motor "
+        f"samples ({100.0 * cloud.reached / cloud.samples:.1f} %)"
+    )
+    print(
+        "  bounds x [{:.2f}, {:.2f}] y [{:.2f}, {:.2f}] z [{:.2f}, {:.2f}] mm".format(
+            *(1e3 * v for pair in zip(lo, hi, strict=True) for v in pair)
+        )
+    )
+    size = "n/a" if cloud.measure is None else f"{cloud.measure:.4g} {units}"
+    print(f"  the cloud spans {cloud.dimension} dimension(s); convex hull {size}")
+    if cloud.failures:
+        print(f"  not closed: {cloud.failures}")
+    print(f"  {cloud.elapsed:.2f} s")
+    if args.plot:
+        print(f"  plot written to {args.plot}")
+    return 0
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.plot:
+        from ..viz.plots import figure_format
+
+        figure_format(args.plot)
+    check_count(args.seed, "--seed", 0, 2**32 - 1)
+    if uses_model(args):
+        return _run_model(args)
+    if args.frame is not None:
+        raise ParameterError("--frame goes with --model FOLDER")
+    samples = check_count(
+        100_000 if args.samples is None else args.samples, "--samples", 1, MAX_WORKSPACE_SAMPLES
+    )
+    method = args.method or "random"
+    if method == "grid":
+        n = max(1, round(samples ** (1.0 / 3.0)))
+        if n < 3:
+            raise ParameterError(
+                f"--method grid --samples {samples}: the grid is n^3 with n = round(samples^(1/3)) "
+                f"= {n}; give at least 27 samples (3 per input)"
+            )
+    check_count(args.volume_points, "--volume-points", 0, MAX_WORKSPACE_SAMPLES)
+    check_number(args.band, "--band", "m", low=0.0, low_open=True)
     mech = mechanism(args)
-    if args.samples < 1:
-        raise ParameterError(f"--samples must be >= 1, got {args.samples}")
-    if args.volume_points < 0:
-        raise ParameterError(f"--volume-points must be >= 0, got {args.volume_points}")
+    height = 2.0 * mech.design.layers * mech.design.layer.link_length  # a bound on the heights
+    if height / args.band > MAX_HEIGHT_BANDS:
+        raise ParameterError(
+            f"--band {args.band:g} m would cut the heights (up to {height:.3g} m) into more than "
+            f"{MAX_HEIGHT_BANDS} bands; give at least {height / MAX_HEIGHT_BANDS:.3g} m"
+        )
     report = workspace_of(
         mech,
-        args.samples,
-        method=args.method,
+        samples,
+        method=method,
         seed=args.seed,
         band_width=args.band,
         volume_points=args.volume_points,

@@ -246,7 +246,8 @@ class StackDesign:
         ):
             raise ParameterError(
                 f"layers must be an integer in [1, {MAX_LAYERS}], got {brief(self.layers)} "
-                f"(rsrkit.limits.MAX_LAYERS: Pinocchio's Data grows as nv^3, 12 velocity coordinates a layer)"
+                "(rsrkit.limits.MAX_LAYERS: Pinocchio's Data grows as nv^3, with 12 velocity "
+                "coordinates a layer)"
             )
         if not isinstance(self.coupled, bool):
             raise ParameterError(f"coupled must be True or False, got {self.coupled!r}")

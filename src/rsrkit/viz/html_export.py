@@ -9,11 +9,13 @@ page's animation (if any) starts on load and loops.
 from __future__ import annotations
 
 import html
+import os
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
+from .._atomic import OutputError, write_text
 from ..core.analysis.screw_axes import ScrewAxis
 from ..core.mechanism import Mechanism
 from ..errors import ParameterError
@@ -79,12 +81,16 @@ def export_html(
         The path written.
     """
     path = Path(path)
-    if path.is_dir():
-        raise ParameterError(f"--out {str(path)!r} is a folder; give a file name such as page.html")
+    if path.is_dir() or str(path).endswith("/"):
+        raise ParameterError(f"{str(path)!r} is a folder; give a file name such as page.html")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"cannot write {path}: {exc.strerror}") from None
+    if not os.access(path.parent, os.W_OK):  # before the slow page build
+        raise OutputError(f"cannot write {path}: the folder {path.parent} is not writable")
     text = page_html(mech, q, configurations, screws=screws, fps=fps, title=title)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(text, encoding="utf-8")
-    return path
+    return write_text(path, text)
 
 
 def notebook_view(

@@ -13,6 +13,7 @@ import numpy as np
 
 from ..rsr.experiment import SimulationResult
 from ..rsr.workspace import WorkspaceReport
+from .plots import save_figure
 
 __all__ = [
     "plot_trajectory",
@@ -78,10 +79,10 @@ def plot_trajectory(result: SimulationResult, path: str | Path) -> Path:
         fontsize=10,
     )
     fig.tight_layout()
-    out = Path(path)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    try:
+        return save_figure(fig, path, dpi=110)
+    finally:
+        plt.close(fig)
 
 
 def plot_workspace(reports: Sequence[WorkspaceReport], path: str | Path) -> Path:
@@ -110,7 +111,7 @@ def plot_workspace(reports: Sequence[WorkspaceReport], path: str | Path) -> Path
         ax.legend(fontsize=8)
     fig.suptitle("Reachable workspace (closed, non-singular, legs not crossed, no collision)")
     fig.tight_layout()
-    out = Path(path)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    try:
+        return save_figure(fig, path, dpi=110)
+    finally:
+        plt.close(fig)

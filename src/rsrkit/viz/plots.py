@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._atomic import OutputError, atomic_output
 from ..errors import ParameterError
 from ..rsr.platform_pose import PoseSeries
 from ..rsr.workspace_slice import WorkspaceSlice
@@ -25,12 +26,15 @@ if TYPE_CHECKING:
 __all__ = [
     "DPI",
     "ERROR_FLOOR",
+    "FIGURE_FORMATS",
     "HEIGHT",
     "WIDTH",
+    "figure_format",
     "plot_error",
     "plot_pose",
     "plot_singular_values",
     "plot_workspace",
+    "save_figure",
     "save_png",
 ]
 
@@ -54,14 +58,41 @@ def _figure(width: int, height: int) -> Figure:
     return Figure(figsize=(width / DPI, height / DPI), dpi=DPI, layout="constrained")
 
 
-def save_png(fig: Figure, path: str | Path) -> Path:
-    """Write ``fig`` as a PNG of its pixel size; the folder is created if needed."""
+#: File formats a figure is written in, by the output's extension.
+FIGURE_FORMATS = {".png": "png", ".svg": "svg", ".pdf": "pdf"}
+
+
+def figure_format(path: str | Path) -> str:
+    """The format named by ``path``'s extension (png, svg or pdf), or ParameterError."""
     path = Path(path)
-    if path.is_dir():
+    fmt = FIGURE_FORMATS.get(path.suffix.lower())
+    if path.is_dir() or str(path).endswith("/"):
         raise ParameterError(f"{str(path)!r} is a folder; give a file name such as plot.png")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, format="png", dpi=DPI)
+    if fmt is None:
+        raise ParameterError(
+            f"{str(path)!r}: the file name must end in {', '.join(FIGURE_FORMATS)} (the format "
+            "written is the one the extension names)"
+        )
+    return fmt
+
+
+def save_figure(fig, path: str | Path, dpi: int = DPI) -> Path:
+    """Write ``fig`` atomically in the format its extension names (png, svg, pdf)."""
+    path = Path(path)
+    fmt = figure_format(path)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"cannot write {path}: {exc.strerror}") from None
+    with atomic_output(path, "wb") as handle:
+        fig.savefig(handle, format=fmt, dpi=dpi)
     return path
+
+
+def save_png(fig: Figure, path: str | Path) -> Path:
+    """Write ``fig`` at its pixel size, atomically, in the format its extension names
+    (PNG for ``.png``; ``.svg`` and ``.pdf`` too); the folder is created if needed."""
+    return save_figure(fig, path, DPI)
 
 
 def plot_pose(

@@ -1,0 +1,80 @@
+"""A closed motion of any mechanism: every motor swings around its home value, and the
+loops are closed along the way.
+
+Motor k follows ``home_k + a_k sin(s + 2 pi k / m)``, s in [0, 2 pi] (m motors), so the
+path is closed (an animation loops without a jump) and all motors move at once. The
+amplitude a_k is ``fraction`` of the room between home and the nearer limit (limited
+motors) or ``default`` (0.2 rad, or 0.1 of the mechanism's size for prismatic motors).
+Forward kinematics is warm-started from the previous sample.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..._validate import integer
+from ...errors import ConvergenceError, RsrkitError
+from ...limits import MAX_PLOT_FRAMES
+
+if TYPE_CHECKING:
+    from ..mechanism import Mechanism
+    from ..solve.forward import ForwardSolution
+
+__all__ = ["SWEEP_FRACTION", "follow", "motor_sweep"]
+
+#: Share of the room between home and the nearer motor limit that the sweep uses.
+SWEEP_FRACTION = 0.3
+_UNLIMITED_ANGLE = 0.2  # [rad]
+_UNLIMITED_LENGTH = 0.1  # [share of the mechanism's size]
+
+
+def _is_angle(mech: Mechanism) -> np.ndarray:
+    return np.asarray(mech.motor_units) == 1.0
+
+
+def motor_sweep(
+    mech: Mechanism,
+    frames: int = 121,
+    fraction: float = SWEEP_FRACTION,
+    centre: np.ndarray | None = None,
+) -> np.ndarray:
+    """(frames, motors) motor values [rad or m] of the closed sweep (module docstring)."""
+    frames = integer(frames, "frames", low=2, high=MAX_PLOT_FRAMES)
+    home = mech.motor_values(mech.q0) if centre is None else mech.motor_vector(centre)
+    lo, hi, limited = mech.motor_limits
+    room = np.where(limited, np.minimum(home - lo, hi - home), np.inf)
+    default = np.where(_is_angle(mech), _UNLIMITED_ANGLE, _UNLIMITED_LENGTH * mech.scale)
+    amplitude = np.where(np.isfinite(room), fraction * np.maximum(room, 0.0), default)
+    m = home.size
+    s = np.linspace(0.0, 2.0 * math.pi, frames)[:, None]
+    phase = 2.0 * math.pi * np.arange(m)[None, :] / max(m, 1)
+    return home[None, :] + amplitude[None, :] * np.sin(s + phase)
+
+
+def follow(
+    mech: Mechanism,
+    motors: np.ndarray,
+    frames: tuple[str, ...] | None = None,
+) -> list[ForwardSolution]:
+    """Forward kinematics along a motor path, each solve warm-started from the last.
+
+    Raises:
+        ConvergenceError: naming the sample where the path could not be followed.
+    """
+    out: list[ForwardSolution] = []
+    previous = None
+    for k, values in enumerate(np.asarray(motors, dtype=float)):
+        try:
+            sol = mech.forward_kinematics(values, q0=previous or mech.q0, frames=frames)
+        except RsrkitError as exc:
+            raise ConvergenceError(
+                f"{mech.name}: the motion stops at sample {k + 1} of {len(motors)}: {exc}",
+                math.inf,
+                k,
+            ) from None
+        out.append(sol)
+        previous = sol
+    return out
