@@ -13,6 +13,7 @@ import numpy as np
 
 from .core.analysis.mobility import MobilityReport
 from .core.dynamics.simulation import SimulationSettings
+from .core.dynamics.tracking import TrackingReport
 from .core.mechanism import Mechanism
 from .interop.second_opinion import agreement
 from .rsr.dof import StackDof
@@ -27,6 +28,7 @@ __all__ = [
     "format_dof_by_layers",
     "format_reports",
     "second_opinion_report",
+    "tracking_summary",
     "trajectory_summary",
     "workspace_comparison",
 ]
@@ -198,3 +200,28 @@ def trajectory_summary(
             + (f"; {r.saturated_steps} steps saturated" if r.saturated_steps else ""),
         ]
     )
+
+
+def tracking_summary(report: TrackingReport, source: str = "") -> str:
+    """A few lines on a simulated run of any mechanism against its motor reference."""
+    r = report
+    j = r.to_json()
+    s = r.settings
+    lines = [
+        f"{r.mechanism}: {source + ': ' if source else ''}simulated {r.duration:g} s in "
+        f"{r.steps} steps of {s.dt * 1e3:g} ms ({s.stabilization} drift handling, "
+        f"{s.feedforward} feedforward), {j['wall_time']:.2f} s wall clock",
+        f"  motor tracking error {j['max_motor_error']:.2e} rad or m; loop drift per step "
+        f"{j['max_loop_drift']:.2e} m, after projection {j['max_loop_residual']:.2e} m",
+    ]
+    if r.frame is not None:
+        rot = j["max_rotation_error"]
+        tail = "" if rot is None else f", rotation {rot:.2e} rad"
+        lines.append(
+            f"  {r.frame} to its target: {j['max_frame_error'] * 1e3:.3e} mm at most{tail}"
+        )
+    torques = ", ".join(f"{t:.3g}" for t in j["max_torque"])
+    lines.append(
+        f"  largest motor efforts [N m or N]: {torques}; saturated steps {j['saturated_steps']}"
+    )
+    return "\n".join(lines)

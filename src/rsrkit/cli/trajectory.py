@@ -1,19 +1,64 @@
-"""``rsrkit trajectory``: the paper's trajectory, theory vs constrained-dynamics simulation."""
+"""``rsrkit trajectory``: the paper's trajectory, theory vs constrained-dynamics simulation;
+or any model folder following a CSV of motor values or of a frame target (--model --csv)."""
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 
 from ..core.dynamics.simulation import SimulationSettings
 from ..errors import ParameterError
+from ..limits import MAX_SIMULATION_STEPS
 from ..reports import trajectory_summary
 from ..rsr.experiment import run_experiment
-from ..rsr.trajectory import DEFAULT_BLEND, DEFAULT_KNOT_STEP, TILT_AFTER, TrajectoryReading
-from .options import add_mechanism_arguments, mechanism, mechanism_label
+from ..rsr.parameters import PAPER
+from ..rsr.trajectory import (
+    DEFAULT_BLEND,
+    DEFAULT_KNOT_STEP,
+    PAPER_DURATION,
+    TILT_AFTER,
+    TrajectoryReading,
+)
+from .options import (
+    add_mechanism_arguments,
+    add_model_arguments,
+    check_number,
+    mechanism,
+    mechanism_label,
+    model_label,
+    uses_model,
+)
 
 NAME = "trajectory"
-HELP = "the paper's trajectory (eqs. 41-43): theory vs simulated top-platform path"
+HELP = (
+    "the paper's trajectory (eqs. 41-43): theory vs simulated top-platform path; or any "
+    "model following a CSV trajectory (--model F --csv PATH)"
+)
+#: Fewest time steps a simulated window may have.
+MIN_STEPS = 10
+#: Narrowest smoothing blend [s].
+MIN_BLEND = 1e-3
+#: Largest simulated top-platform error accepted as a run (beyond it the run failed) [m].
+FAILED_RUN = 1e-3
+#: Keys of the --model --json object.
+MODEL_JSON_KEYS = (
+    "model",
+    "csv",
+    "kind",
+    "frame",
+    "steps",
+    "dt",
+    "duration",
+    "max_motor_error",
+    "max_loop_drift",
+    "max_loop_residual",
+    "max_frame_error",
+    "max_rotation_error",
+    "max_torque",
+    "saturated_steps",
+    "wall_time",
+)
 
 #: Keys of the --json object.
 JSON_KEYS = (
@@ -36,6 +81,22 @@ JSON_KEYS = (
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_mechanism_arguments(parser, choices=("single", "double"))
+    add_model_arguments(parser)
+    parser.add_argument(
+        "--csv",
+        metavar="PATH",
+        help="--model: the trajectory, a CSV with the header time, <motors in name_mot "
+        "order> [s, rad or m], or time, x, y, z[, rx, ry, rz] [s, m, rad] for --frame",
+    )
+    parser.add_argument(
+        "--frame", metavar="NAME", help="--csv with x, y, z: the frame that follows the target"
+    )
+    parser.add_argument(
+        "--scale-to-design",
+        action="store_true",
+        help="3-RSR designs other than the paper's: scale the paper's heights by the link "
+        "length ratio (default: the paper's heights, unscaled)",
+    )
     parser.add_argument(
         "--reading",
         choices=("smoothed", "literal"),
@@ -73,32 +134,179 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--knot-step", type=float, default=DEFAULT_KNOT_STEP, metavar="S", help="IK knots [s]"
     )
     parser.add_argument("--json", action="store_true", help="print a JSON object (SI units)")
-    parser.add_argument("--plot", metavar="FILE.png", help="write theory vs simulation plots")
+    parser.add_argument(
+        "--plot", metavar="FILE", help="write the plots (.png, .svg or .pdf, by the extension)"
+    )
     parser.add_argument("--html", metavar="FILE.html", help="write a meshcat animation page")
 
 
+def _check_outputs(args: argparse.Namespace) -> None:
+    """Output names are checked before the simulation, not after it."""
+    from ..viz.plots import figure_format
+    from .options import output_path
+
+    if args.plot:
+        figure_format(args.plot)
+    if args.html:
+        output_path(args.html, "--html", (".html", ".htm"))
+
+
+def _settings(args: argparse.Namespace, window: float | None) -> SimulationSettings:
+    dt = check_number(args.dt, "--dt", "s", low=0.0, high=0.05, low_open=True)
+    if window is not None:
+        if window < MIN_STEPS * dt:
+            raise ParameterError(
+                f"the window of {window:g} s holds fewer than {MIN_STEPS} time steps of "
+                f"--dt {dt:g} s; give a longer window (--start/--stop) or a smaller --dt"
+            )
+        if window / dt > MAX_SIMULATION_STEPS:
+            raise ParameterError(
+                f"--dt {dt:g} s over {window:g} s is {window / dt:.3g} steps, above the limit "
+                f"of {MAX_SIMULATION_STEPS} (rsrkit.limits.MAX_SIMULATION_STEPS)"
+            )
+    return SimulationSettings(dt=dt, stabilization=args.stabilization, feedforward=args.feedforward)
+
+
+def _run_model(args: argparse.Namespace) -> int:
+    from ..core.dynamics.reference import frame_path_motors, spline_reference
+    from ..core.dynamics.tracking import track_reference
+    from ..core.io.trajectory_csv import read_trajectory_csv
+    from ..reports import tracking_summary
+
+    if args.csv is None:
+        raise ParameterError("--model needs --csv PATH (time + motors, or time + x, y, z)")
+    if args.scale_to_design:
+        raise ParameterError("--scale-to-design scales the paper's trajectory (3-RSR only)")
+    _check_outputs(args)
+    mech = mechanism(args)
+    table = read_trajectory_csv(args.csv, mech.actuation.motors)
+    settings = _settings(args, float(table.time[-1] - table.time[0]))
+    if table.kind == "frame":
+        if args.frame is None:
+            raise ParameterError(f"{args.csv} holds a frame target: name the frame with --frame")
+        (frame,) = mech.check_frames([args.frame])
+        motors = frame_path_motors(
+            mech, frame, table.time, table.values, progress=_progress(table.time.size, "IK")
+        )
+    else:
+        if args.frame is not None:
+            raise ParameterError(f"{args.csv} holds motor values; --frame is for x, y, z files")
+        frame = None
+        for k, name in enumerate(mech.actuation.motors):
+            lo, hi, limited = (a[k] for a in mech.motor_limits)
+            column = table.values[:, k]
+            if limited and (column.min() < lo - 1e-9 or column.max() > hi + 1e-9):
+                row = int(next(i for i, v in enumerate(column) if v < lo - 1e-9 or v > hi + 1e-9))
+                raise ParameterError(
+                    f"{args.csv}: {name} = {column[row]:g} at t = {table.time[row]:g} s is "
+                    f"outside its limits [{lo:g}, {hi:g}]"
+                )
+        motors = table.values
+    reference = spline_reference(table.time, motors)
+    report = track_reference(
+        mech,
+        reference,
+        settings,
+        frame=frame,
+        target_time=table.time if frame else None,
+        targets=table.values if frame else None,
+    )
+    if args.plot:
+        from ..viz.frame_plots import plot_tracking
+        from ..viz.plots import save_figure
+        from .options import motor_kinds
+
+        figure = plot_tracking(
+            report.run.time,
+            report.run.reference,
+            report.motors,
+            report.run.loop_drift,
+            motor_names=mech.actuation.motors,
+            angular=motor_kinds(mech),
+            frame_error=None if frame is None else (table.time, report.frame_error),
+            title=f"{mech.name}: {args.csv}",
+        )
+        save_figure(figure, args.plot)
+    if args.html:
+        from ..viz.html_export import export_trajectory_html
+
+        export_trajectory_html(mech, report.run.time, report.run.q, args.html)
+    out = report.to_json()
+    if args.json:
+        out.update(model=model_label(args, mech), csv=str(args.csv), kind=table.kind)
+        print(json.dumps({key: out[key] for key in MODEL_JSON_KEYS}))
+    else:
+        print(tracking_summary(report, str(args.csv)))
+        for label, name in ((args.plot, "plot"), (args.html, "animation")):
+            if label:
+                print(f"  {name} written to {label}")
+    return 0
+
+
+def _progress(total: int, label: str):
+    import sys
+
+    if total < 200 or not sys.stderr.isatty():
+        return None
+    from tqdm import tqdm
+
+    return lambda it: tqdm(it, desc=label, unit="row")
+
+
+def _reading(args: argparse.Namespace, mech) -> tuple[TrajectoryReading, str]:
+    """The paper's reading for this stack, scaled to the design only when asked."""
+    layers = mech.design.layers
+    options = {"layers": layers, "tilt_after": args.tilt_after}
+    note = ""
+    ratio = mech.design.layer.link_length / PAPER.link_length
+    if args.scale_to_design:
+        options["height_scale"] = ratio * layers / 2
+        note = (
+            f"  the paper's heights scaled by {ratio:.4g} (link length "
+            f"{mech.design.layer.link_length * 1e3:g} mm / the paper's "
+            f"{PAPER.link_length * 1e3:g} mm) for this design (--scale-to-design)"
+        )
+    elif not math.isclose(ratio, 1.0, rel_tol=1e-12):
+        note = (
+            "  the paper's heights are used unscaled on a design with another link length "
+            "(--scale-to-design scales them)"
+        )
+    if args.reading == "literal":
+        return TrajectoryReading.literal(**options), note
+    check_number(args.blend, "--blend", "s", low=MIN_BLEND)
+    return TrajectoryReading.smoothed(blend=args.blend, **options), note
+
+
 def run(args: argparse.Namespace) -> int:
+    if uses_model(args):
+        return _run_model(args)
+    if args.csv is not None or args.frame is not None:
+        raise ParameterError("--csv and --frame go with --model FOLDER")
+    _check_outputs(args)
+    start = check_number(args.start, "--start", "s", low=0.0, high=PAPER_DURATION)
+    stop = PAPER_DURATION if args.stop is None else args.stop
+    stop = check_number(stop, "--stop", "s", low=start, high=PAPER_DURATION, low_open=True)
+    settings = _settings(args, stop - start)
+    knot = check_number(args.knot_step, "--knot-step", "s", low=max(args.dt, 1e-4), high=1.0)
     mech = mechanism(args)
     if mech.design.layers > 1 and not mech.design.coupled:
         raise ParameterError("the trajectory needs a coupled stack (drop --uncoupled)")
-    layers = mech.design.layers
-    options = {"layers": layers, "tilt_after": args.tilt_after}
-    if args.reading == "literal":
-        reading = TrajectoryReading.literal(**options)
-    else:
-        reading = TrajectoryReading.smoothed(blend=args.blend, **options)
-    settings = SimulationSettings(
-        dt=args.dt, stabilization=args.stabilization, feedforward=args.feedforward
-    )
+    reading, note = _reading(args, mech)
     result = run_experiment(
         mech,
         reading,
         settings,
         branch=args.branch,
-        start=args.start,
+        start=start,
         stop=args.stop,
-        knot_step=args.knot_step,
+        knot_step=knot,
     )
+    if not result.max_position_error <= FAILED_RUN:
+        raise ParameterError(
+            f"the simulated top platform left the theory by {result.max_position_error * 1e3:.3g} "
+            f"mm (more than {FAILED_RUN * 1e3:g} mm): a failed run, not a result; try a smaller "
+            "--dt or a longer window"
+        )
     if args.plot:
         from ..viz.motion_plots import plot_trajectory
 
@@ -113,6 +321,8 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps({key: out[key] for key in JSON_KEYS}))
         return 0
     print(trajectory_summary(result=result))
+    if note:
+        print(note)
     for label, name in ((args.plot, "plot"), (args.html, "animation")):
         if label:
             print(f"  {name} written to {label}")

@@ -103,13 +103,14 @@ def plot_tracking(
     *,
     motor_names: Sequence[str],
     angular: Sequence[bool],
-    frame_error: np.ndarray | None = None,
+    frame_error: tuple[np.ndarray, np.ndarray] | None = None,
     title: str = "Trajectory tracking",
     width: int = WIDTH,
     height: int = HEIGHT,
 ) -> Figure:
     """Reference vs simulated motors, tracking error, loop drift (and the frame's
-    distance to its target when the trajectory was a frame path) against time [s]."""
+    distance to each target, ``frame_error = (target times, distances)``, when the
+    trajectory was a frame path) against time [s]."""
     t = np.asarray(time, dtype=float)
     fig = _figure(width, height)
     ax_m, ax_e = fig.subplots(2, 1, sharex=True)
@@ -124,7 +125,13 @@ def plot_tracking(
     ax_e.semilogy(t, np.maximum(error, ERROR_FLOOR), label="motor tracking error [rad or m]")
     ax_e.semilogy(t, np.maximum(loop_drift, ERROR_FLOOR), ":", label="loop drift [m]")
     if frame_error is not None:
-        ax_e.semilogy(t, np.maximum(frame_error, ERROR_FLOOR), label="frame to target [m]")
+        ax_e.semilogy(
+            frame_error[0],
+            np.maximum(frame_error[1], ERROR_FLOOR),
+            "o",
+            ms=3,
+            label="frame to its targets [m]",
+        )
     ax_e.set_xlabel("time [s]")
     ax_e.set_ylabel("error")
     ax_e.legend(fontsize="small")

@@ -28,7 +28,7 @@ from ...limits import MAX_WORKSPACE_SAMPLES
 if TYPE_CHECKING:
     from ..mechanism import Mechanism
 
-__all__ = ["ReachableCloud", "motor_box", "morton_order", "reachable_cloud"]
+__all__ = ["ReachableCloud", "morton_order", "motor_box", "reachable_cloud"]
 
 #: Relative spread below which a cloud direction counts as flat (planar robots).
 _FLAT = 1e-9

@@ -39,6 +39,7 @@ import numpy as np
 import pinocchio as pin
 
 from ...errors import ConvergenceError, ParameterError
+from ...limits import MAX_SIMULATION_STEPS
 from ..solve.closure import ClosureTolerance
 from ..solve.conditioning import closed_loop_tangent
 
@@ -143,7 +144,7 @@ class ConstrainedDynamics:
         self.prox = pin.ProximalSettings(
             settings.proximal_accuracy, settings.proximal_mu, settings.proximal_max_iter
         )
-        self.loop_rows = 3 * len(self.constraints)
+        self.loop_rows = sum(int(cm.residualSize()) for cm in self.constraints)  # 3d 3, 6d 6
         self.G = mech.solver.coupling_matrix
         nv, nm = self.model.nv, mech.motor_v.size
         # generalized-force directions: unit motor torques, then coupling forces G^T
@@ -238,11 +239,28 @@ def _motor_reference(reference: MotorReference, times: np.ndarray, settings: Sim
     return values, velocity, acceleration
 
 
+#: Steps above which a run shows a progress bar on a terminal (about 3 s).
+PROGRESS_STEPS = 1000
+
+
+def _steps(steps: int, progress: bool | None, label: str):
+    import sys
+
+    show = progress if progress is not None else (steps > PROGRESS_STEPS and sys.stderr.isatty())
+    if not show:
+        return range(steps)
+    from tqdm import tqdm
+
+    return tqdm(range(steps), desc=f"simulating {label}", unit="step", leave=False)
+
+
 def track(
     mech: Mechanism,
     reference: MotorReference,
     q_start: np.ndarray,
     settings: SimulationSettings | None = None,
+    *,
+    progress: bool | None = None,
 ) -> MotorTrack:
     """Simulate ``mech`` tracking ``reference`` from the closed configuration ``q_start``.
 
@@ -251,11 +269,28 @@ def track(
         reference: motor values over time (``start``, ``stop`` [s], ``evaluate``).
         q_start: closed configuration at ``reference.start`` (nq).
         settings: time step, controller and drift handling.
+        progress: a tqdm bar; None shows one on a terminal for runs of more than
+            :data:`PROGRESS_STEPS` steps (a few seconds).
+
+    Every step is kept (about 0.8 KB of arrays a step for the double layer): runs are
+    capped at :data:`~rsrkit.limits.MAX_SIMULATION_STEPS` steps.
     """
     settings = settings or SimulationSettings()
     q = mech.check_configuration(q_start, "q_start")
     dt = settings.dt
-    steps = max(1, round((reference.stop - reference.start) / dt))
+    window = float(reference.stop) - float(reference.start)
+    if not math.isfinite(window) or window < dt:
+        raise ParameterError(
+            f"the reference spans {window:.6g} s, less than one time step dt = {dt:g} s; "
+            "give a longer window or a smaller dt"
+        )
+    if window / dt > MAX_SIMULATION_STEPS:
+        raise ParameterError(
+            f"{window:.6g} s at dt = {dt:g} s is {window / dt:.3g} steps, above the limit of "
+            f"{MAX_SIMULATION_STEPS} (rsrkit.limits.MAX_SIMULATION_STEPS: every step is kept, "
+            "about 0.8 KB each); give a larger dt or a shorter window"
+        )
+    steps = max(1, round(window / dt))
     times = reference.start + dt * np.arange(steps + 1)
     ref, v_ref, a_ref = _motor_reference(reference, times, settings)
     kp = settings.bandwidth**2
@@ -278,7 +313,7 @@ def track(
     drift[0] = residual[0] = mech.loop_residual(q)
     saturated = 0
     tick = time.perf_counter()
-    for k in range(steps):
+    for k in _steps(steps, progress, mech.name):
         a_free, response = dynamics.motor_response(q, v)
         motors = mech.motor_values(q)
         wanted = a_ref[k] + kd * (v_ref[k] - v[mv]) + kp * (ref[k] - motors)
