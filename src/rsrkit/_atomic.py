@@ -61,6 +61,7 @@ def atomic_output(path: str | Path, mode: str = "wb") -> Iterator[IO]:
     except OSError as exc:
         raise OutputError(f"cannot write {path}: {exc.strerror}") from None
     try:
+        os.fchmod(fd, _mode_of(path, 0o666))  # mkstemp's 0600 would hide pages from others
         with os.fdopen(fd, mode) as handle:
             yield handle
             handle.flush()
@@ -74,6 +75,16 @@ def atomic_output(path: str | Path, mode: str = "wb") -> Iterator[IO]:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
+
+
+def _mode_of(path: Path, default: int) -> int:
+    """The permission bits ``path`` has, or ``default`` less the umask for a new file."""
+    try:
+        return path.stat().st_mode & 0o7777
+    except OSError:
+        umask = os.umask(0)
+        os.umask(umask)
+        return default & ~umask
 
 
 def write_bytes(path: str | Path, data: bytes) -> Path:
@@ -159,6 +170,7 @@ def atomic_folder(target: str | Path) -> Iterator[Path]:
         _step("locked")
         _recover(target)
         staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.staging-", dir=parent))
+        os.chmod(staging, _mode_of(target, 0o777))
         yield staging
         _step("filled")
         _fsync_tree(staging)

@@ -17,6 +17,8 @@ import sys
 from collections.abc import Sequence
 from importlib import import_module
 
+import numpy as np
+
 from .. import __version__
 from ..errors import RsrkitError
 from ..limits import MAX_ERROR_CHARS
@@ -105,6 +107,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _report(command, "out of memory: use smaller values (see rsrkit.limits)")
     except RecursionError:
         return _report(command, "input nested too deeply to process")
+    except (np.linalg.LinAlgError, FloatingPointError) as exc:
+        return _report(command, f"numerical failure ({exc}); the values given are degenerate")
 
 
 if __name__ == "__main__":  # pragma: no cover

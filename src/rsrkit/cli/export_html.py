@@ -4,14 +4,15 @@ from __future__ import annotations
 
 import argparse
 
-from ..rsr.sweep import closed_configuration, sweep_inputs
 from .options import (
     add_input_arguments,
     add_mechanism_arguments,
+    add_model_arguments,
     add_screw_arguments,
     mechanism,
-    motor_inputs,
+    output_path,
     screw_axes,
+    shown_configurations,
 )
 
 NAME = "export-html"
@@ -21,9 +22,20 @@ HELP = "write a self-contained HTML page (no server needed) showing the mechanis
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", required=True, metavar="FILE.html", help="page to write")
     add_mechanism_arguments(parser)
+    add_model_arguments(parser)
     add_input_arguments(parser)
     parser.add_argument(
-        "--animate", action="store_true", help="animate the built-in sweep around the inputs"
+        "--motors",
+        type=float,
+        nargs="+",
+        metavar="V",
+        help="--model: motor values in name_mot order [rad or m; deg with --deg]",
+    )
+    parser.add_argument(
+        "--animate",
+        action="store_true",
+        help="animate the built-in sweep around the inputs (--model: every motor swings "
+        "around its home value)",
     )
     add_screw_arguments(parser)
 
@@ -31,12 +43,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from ..viz.html_export import export_html  # meshcat is imported on use: faster CLI start
 
+    output_path(args.out, "--out", (".html", ".htm"))
     mech = mechanism(args)
-    beta = motor_inputs(args, mech)
-    q = mech.q0 if beta is None else closed_configuration(mech, beta)
+    q, frames = shown_configurations(args, mech)
     screws = screw_axes(args, mech, q)
-    if args.animate:
-        frames = sweep_inputs(mech, centre=beta)
+    if frames is not None:
         path = export_html(mech, args.out, configurations=frames, screws=screws)
     else:
         path = export_html(mech, args.out, q, screws=screws)

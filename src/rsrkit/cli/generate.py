@@ -12,7 +12,7 @@ from ..limits import MAX_LAYERS
 from ..rsr.generator import generate
 from ..rsr.parameters import StackDesign
 from ..rsr.registry import MODELS, design_of, models_dir
-from .options import add_dimension_arguments, layer_parameters, positive_int
+from .options import add_dimension_arguments, check_count, count, layer_parameters
 
 NAME = "generate"
 HELP = (
@@ -26,7 +26,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_dimension_arguments(parser)
     parser.add_argument(
         "--layers",
-        type=positive_int("--layers", MAX_LAYERS),
+        type=count,
         metavar="N",
         help=f"write one stack of N layers (1..{MAX_LAYERS}) instead of the three models",
     )
@@ -46,7 +46,8 @@ def _designs(args: argparse.Namespace) -> list[StackDesign]:
         if args.uncoupled:
             raise ParameterError("--uncoupled goes with --layers N")
         return [StackDesign(params, d.layers, d.coupled) for d in MODELS.values()]
-    return [StackDesign(params, args.layers, not args.uncoupled)]
+    layers = check_count(args.layers, "--layers", 1, MAX_LAYERS)
+    return [StackDesign(params, layers, not args.uncoupled)]
 
 
 def _recorded(folder: Path) -> StackDesign | str | None:

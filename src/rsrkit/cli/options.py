@@ -53,16 +53,6 @@ def count(text: str) -> int:
     return int(value)
 
 
-def positive_int(flag: str, high: int):
-    """An argparse ``type`` for counts checked at once (1..high); see :func:`check_count`."""
-
-    def parse(text: str) -> int:
-        return check_count(count(text), flag, 1, high)
-
-    parse.__name__ = "count"
-    return parse
-
-
 def check_count(value: int, flag: str, low: int, high: int | None = None) -> int:
     """``value`` within [low, high], or one ParameterError naming the flag."""
     if value < low or (high is not None and value > high):
@@ -96,6 +86,8 @@ def check_number(
     return value
 
 
+#: Largest --base-radius / --link-length [m].
+MAX_DIMENSION = 10.0
 #: --mechanism value -> (layers, coupled).
 MECHANISMS = {"single": (1, True), "double": (2, True), "double-uncoupled": (2, False)}
 
@@ -117,10 +109,7 @@ def add_mechanism_arguments(
         "--mechanism", choices=list(choices), help="which mechanism (default single)"
     )
     group.add_argument(
-        "--layers",
-        type=positive_int("--layers", MAX_LAYERS),
-        metavar="N",
-        help=f"a stack of N layers, 1..{MAX_LAYERS}",
+        "--layers", type=count, metavar="N", help=f"a stack of N layers, 1..{MAX_LAYERS}"
     )
     parser.add_argument(
         "--uncoupled", action="store_true", help="with --layers: every layer has its own inputs"
@@ -133,6 +122,11 @@ def layer_parameters(args: argparse.Namespace) -> LayerParameters:
     base = preset(args.preset) if args.preset else preset("paper")
     if args.base_radius is None and args.link_length is None:
         return base
+    for flag, value in (("--base-radius", args.base_radius), ("--link-length", args.link_length)):
+        if value is not None and value > MAX_DIMENSION:
+            raise ParameterError(
+                f"{flag} {value:g} m is above {MAX_DIMENSION:g} m (dimensions are in metres)"
+            )
     if args.preset:
         raise ParameterError("give either --preset or --base-radius/--link-length, not both")
     if args.base_radius is None or args.link_length is None:
@@ -153,7 +147,8 @@ def layer_parameters(args: argparse.Namespace) -> LayerParameters:
 def stack_design(args: argparse.Namespace) -> StackDesign:
     """The StackDesign of --mechanism / --layers / --uncoupled and the dimensions."""
     if getattr(args, "layers", None) is not None:
-        layers, coupled = args.layers, not args.uncoupled
+        layers = check_count(args.layers, "--layers", 1, MAX_LAYERS)
+        coupled = not args.uncoupled
     else:
         if getattr(args, "uncoupled", False):
             raise ParameterError(
@@ -442,3 +437,30 @@ def output_path(path: str, flag: str, suffixes: Sequence[str]) -> Path:
             f"{flag} {brief(path)}: give a file name ending in {' or '.join(suffixes)}"
         )
     return out
+
+
+def shown_configurations(args: argparse.Namespace, mech: Mechanism):
+    """(q shown, animation frames or None) of --beta/--motors and --animate, for a 3-RSR
+    design (its built-in sweep) or any model (--model: the motor sweep of
+    :mod:`rsrkit.core.analysis.motor_sweep`)."""
+    if not uses_model(args):
+        from ..rsr.sweep import closed_configuration, sweep_inputs
+
+        if getattr(args, "motors", None) is not None:
+            raise ParameterError("--motors goes with --model FOLDER; 3-RSR inputs: --beta")
+        beta = motor_inputs(args, mech)
+        q = mech.q0 if beta is None else closed_configuration(mech, beta)
+        frames = sweep_inputs(mech, centre=beta) if args.animate else None
+        return q, frames
+    from ..core.analysis.motor_sweep import follow, motor_sweep
+
+    if args.beta is not None or args.beta2 is not None:
+        raise ParameterError("with --model give the motor values with --motors (name_mot order)")
+    if getattr(args, "screws", False) and not is_stack(mech):
+        raise ParameterError("--screws draws the 3-RSR analysis; for --model use --screws-file")
+    motors = motor_values(args, mech)
+    q = mech.q0 if motors is None else mech.forward_kinematics(motors, q0=mech.q0).q
+    frames = None
+    if args.animate:
+        frames = [sol.q for sol in follow(mech, motor_sweep(mech, centre=motors))]
+    return q, frames

@@ -7,14 +7,14 @@ import signal
 import sys
 import time
 
-from ..rsr.sweep import closed_configuration, sweep_inputs
 from .options import (
     add_input_arguments,
     add_mechanism_arguments,
+    add_model_arguments,
     add_screw_arguments,
     mechanism,
-    motor_inputs,
     screw_axes,
+    shown_configurations,
 )
 
 NAME = "view"
@@ -23,9 +23,20 @@ HELP = "start a meshcat viewer on 127.0.0.1, print its URL and serve until Ctrl-
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_mechanism_arguments(parser)
+    add_model_arguments(parser)
     add_input_arguments(parser)
     parser.add_argument(
-        "--animate", action="store_true", help="loop the built-in sweep around the inputs"
+        "--motors",
+        type=float,
+        nargs="+",
+        metavar="V",
+        help="--model: motor values in name_mot order [rad or m; deg with --deg]",
+    )
+    parser.add_argument(
+        "--animate",
+        action="store_true",
+        help="loop the built-in sweep around the inputs (--model: every motor swings around "
+        "its home value)",
     )
     add_screw_arguments(parser)
     parser.add_argument(
@@ -41,10 +52,8 @@ def run(args: argparse.Namespace) -> int:
     from ..viz.viewer import show  # meshcat is imported on use: the CLI starts faster
 
     mech = mechanism(args)
-    beta = motor_inputs(args, mech)
-    q = mech.q0 if beta is None else closed_configuration(mech, beta)
+    q, frames = shown_configurations(args, mech)
     screws = screw_axes(args, mech, q)
-    frames = sweep_inputs(mech, centre=beta) if args.animate else None
     markers = not args.no_markers
     # SIGTERM ends the process like Ctrl-C does, through the finally block below.
     previous = signal.signal(signal.SIGTERM, _stop)
