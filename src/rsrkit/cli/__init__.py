@@ -56,7 +56,7 @@ def build_parser() -> argparse.ArgumentParser:
         module = import_module(f"{__name__}.{name}")
         p = sub.add_parser(module.NAME, help=module.HELP, description=module.HELP)
         module.add_arguments(p)
-        p.set_defaults(_run=module.run)
+        p.set_defaults(_run=module.run, _parser=p)
     return parser
 
 
@@ -89,7 +89,9 @@ def _quiet_pipe() -> int:
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args, extra = parser.parse_known_args(argv)
+    if extra:  # reported by the subcommand, with its own usage
+        args._parser.error(f"unrecognized arguments: {' '.join(extra)}")
     command = args.command
     try:
         code = int(args._run(args) or 0)

@@ -14,6 +14,7 @@ from .options import (
     add_model_arguments,
     angles,
     check_motor_limits,
+    degrees_noted,
     mechanism,
 )
 
@@ -67,7 +68,8 @@ def run(args: argparse.Namespace) -> int:
         if beta2 is None:
             check_motor_limits(mech, beta, args.deg, "--beta")
         # A singular configuration is worth analysing: the report says it is singular.
-        q = mech.forward_kinematics(beta, beta2, check_singularity=False).q
+        with degrees_noted(args, "--beta", args.beta + (args.beta2 or [])):
+            q = mech.forward_kinematics(beta, beta2, check_singularity=False).q
     report = mobility(mech, q, platform=args.platform)
     if args.json:
         print(json.dumps(report.as_dict(), indent=2))

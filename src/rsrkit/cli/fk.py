@@ -16,6 +16,7 @@ from .options import (
     add_model_arguments,
     angles,
     check_motor_limits,
+    degrees_noted,
     format_frames,
     format_platforms,
     frames_json,
@@ -67,7 +68,8 @@ def _run_model(args: argparse.Namespace) -> int:
     frames = mech.check_frames(args.frame) if args.frame else None
     if motors is None:
         motors = mech.motor_values(mech.q0)
-    sol = mech.forward_kinematics(motors, q0=mech.q0, frames=frames)
+    with degrees_noted(args, "--motors", args.motors):
+        sol = mech.forward_kinematics(motors, q0=mech.q0, frames=frames)
     if args.json:
         print(
             json.dumps(
@@ -118,7 +120,8 @@ def run(args: argparse.Namespace) -> int:
     if uncoupled_double and beta2 is None and len(beta) == 3:
         raise ParameterError("double-uncoupled needs --beta2 B1 B2 B3 (the upper layer's inputs)")
     check_motor_limits(mech, beta + (beta2 or []), args.deg, "--beta")
-    sol = mech.forward_kinematics(beta, beta2)
+    with degrees_noted(args, "--beta", args.beta + (args.beta2 or [])):
+        sol = mech.forward_kinematics(beta, beta2)
     if args.json:
         print(
             json.dumps(

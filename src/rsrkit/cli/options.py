@@ -9,6 +9,7 @@ the user typed (degrees with ``--deg``).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import re
 from collections.abc import Sequence
@@ -18,7 +19,7 @@ import numpy as np
 
 from .._validate import brief
 from ..core.mechanism import Mechanism
-from ..errors import ParameterError
+from ..errors import ParameterError, RsrkitError
 from ..limits import MAX_LAYERS
 from ..rsr.parameters import PRESETS, LayerParameters, StackDesign, preset
 from ..rsr.registry import MODELS, build, load
@@ -464,3 +465,17 @@ def shown_configurations(args: argparse.Namespace, mech: Mechanism):
     if args.animate:
         frames = [sol.q for sol in follow(mech, motor_sweep(mech, centre=motors))]
     return q, frames
+
+
+@contextlib.contextmanager
+def degrees_noted(args: argparse.Namespace, flag: str, typed: Sequence[float] | None):
+    """Errors raised inside name the values as the user typed them (degrees with --deg):
+    the solvers speak radians."""
+    try:
+        yield
+    except RsrkitError as exc:
+        if not getattr(args, "deg", False) or not typed:
+            raise
+        shown = " ".join(f"{v:g}" for v in typed)
+        rad = ", ".join(f"{math.radians(v):.6g}" for v in typed)
+        raise RsrkitError(f"{exc} ({flag} {shown} deg = [{rad}] rad)") from None
