@@ -56,8 +56,9 @@ def test_stack_needs_equal_radii_and_positive_layers():
     uneven = rsrkit.LayerParameters(base_radius=0.045, platform_radius=0.04, link_length=0.04)
     with pytest.raises(ParameterError, match="platform_radius == base_radius"):
         rsrkit.StackDesign(uneven, layers=2)
-    with pytest.raises(ParameterError, match="layers must be an integer >= 1"):
-        rsrkit.StackDesign(rsrkit.PAPER, layers=0)
+    for layers in (0, 17):  # 16 layers: nv 192 <= rsrkit.limits.MAX_NV
+        with pytest.raises(ParameterError, match=r"layers must be an integer in \[1, 16\]"):
+            rsrkit.StackDesign(rsrkit.PAPER, layers=layers)
 
 
 @pytest.fixture

@@ -97,8 +97,7 @@ def _describe(design: StackDesign) -> str:
 def run(args: argparse.Namespace) -> int:
     designs = _designs(args)
     out = Path(args.out)
-    if not args.force:
-        _refuse_overwrites(designs, out)
-    for folder in write_models([generate(d) for d in designs], out):
+    check = None if args.force else (lambda folder: _refuse_overwrites(designs, folder))
+    for folder in write_models([generate(d) for d in designs], out, check):
         print(folder)
     return 0

@@ -11,7 +11,7 @@ mix with other files).
 from __future__ import annotations
 
 import shutil
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Protocol
 
@@ -46,8 +46,15 @@ def model_folders(out: Path) -> tuple[list[str], list[str]]:
     return models, others
 
 
-def write_models(models: Sequence[ModelFiles], out: str | Path) -> list[Path]:
+def write_models(
+    models: Sequence[ModelFiles],
+    out: str | Path,
+    check: Callable[[Path], None] | None = None,
+) -> list[Path]:
     """Write each model to ``out/<name>/``, replacing what was there; returns the folders.
+
+    ``check(out)`` runs under the lock, after a killed run's leftovers are undone and
+    before anything is replaced (it raises to refuse the write).
 
     Raises:
         OutputError: ``out`` holds files that are not model folders, or cannot be written.
@@ -58,6 +65,8 @@ def write_models(models: Sequence[ModelFiles], out: str | Path) -> list[Path]:
     names = [m.name for m in models]
     with atomic_folder(out) as staging:
         existing, others = model_folders(out)  # under the lock
+        if check is not None:
+            check(out)
         if others:
             shown = ", ".join(others[:5]) + (", ..." if len(others) > 5 else "")
             raise OutputError(
