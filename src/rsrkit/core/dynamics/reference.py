@@ -23,7 +23,7 @@ from ...errors import ParameterError, RsrkitError, UnreachableError
 if TYPE_CHECKING:
     from ..mechanism import Mechanism
 
-__all__ = ["SplineReference", "frame_path_motors", "spline_reference"]
+__all__ = ["PATH_ANGLE", "PATH_STEP", "SplineReference", "frame_path_motors", "spline_reference"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -70,6 +70,25 @@ def _target(row: np.ndarray) -> np.ndarray | pin.SE3:
     return pin.SE3(pin.exp3(row[3:]), row[:3].copy())
 
 
+#: Largest target move of one IK solve along a frame path: this share of the
+#: mechanism's size [m], and this angle [rad]. Longer row-to-row moves are cut into
+#: substeps (continuation), which keeps the IK on one branch.
+PATH_STEP = 0.01
+PATH_ANGLE = 0.05
+
+
+def _continued(mech: Mechanism, frame: str, substeps, start):
+    """IK through the substeps from ``start``; None when one of them is out of reach."""
+    previous, sol = start, None
+    for target in substeps:
+        try:
+            sol = mech.inverse_kinematics({frame: _target(target)}, q0=previous)
+        except RsrkitError:
+            return None
+        previous = sol.forward
+    return sol
+
+
 def frame_path_motors(
     mech: Mechanism,
     frame: str,
@@ -79,8 +98,11 @@ def frame_path_motors(
     progress=None,
 ) -> np.ndarray:
     """Motor values [rad or m] that bring ``frame`` to each target (x, y, z [m], and
-    optionally a rotation vector rx, ry, rz [rad]), by IK warm-started from the previous
-    row (the first from home).
+    optionally a rotation vector rx, ry, rz [rad]), by IK continued along the path: the
+    first row from home, every later one from the previous row through substeps of at
+    most :data:`PATH_STEP` of the mechanism's size and :data:`PATH_ANGLE`, so that the
+    motors stay on one IK branch (when a substep is out of reach, as interpolated full
+    poses of a robot with fewer than six freedoms are, the row is solved directly).
 
     Raises:
         UnreachableError: naming the first row (and time) the IK cannot reach.
@@ -89,16 +111,27 @@ def frame_path_motors(
     rows = np.asarray(targets, dtype=float)
     out = np.empty((rows.shape[0], len(mech.actuation.motors)))
     previous = mech.q0
+    last = None
     iterator = progress(range(rows.shape[0])) if progress is not None else range(rows.shape[0])
     for k in iterator:
-        try:
-            sol = mech.inverse_kinematics({frame: _target(rows[k])}, q0=previous)
-        except RsrkitError as exc:
-            raise UnreachableError(
-                f"{mech.name}: the frame path leaves the reach of {frame} at row {k + 1} "
-                f"(t = {time[k]:g} s, target {np.round(rows[k], 6).tolist()}): {exc}",
-                getattr(exc, "shortfall", math.inf),
-            ) from None
-        out[k] = sol.motors
+        if last is None:
+            substeps = [rows[k]]
+        else:
+            move = np.linalg.norm(rows[k, :3] - last[:3]) / (PATH_STEP * mech.scale)
+            turn = np.linalg.norm(rows[k, 3:] - last[3:]) / PATH_ANGLE if rows.shape[1] > 3 else 0
+            n = max(1, math.ceil(max(move, turn)))
+            substeps = [last + (rows[k] - last) * (i / n) for i in range(1, n + 1)]
+        sol = _continued(mech, frame, substeps, previous)
+        if sol is None:  # substeps off the reachable set (a full pose of a 3-DOF robot)
+            try:
+                sol = mech.inverse_kinematics({frame: _target(rows[k])}, q0=previous)
+            except RsrkitError as exc:
+                raise UnreachableError(
+                    f"{mech.name}: the frame path leaves the reach of {frame} at row {k + 1} "
+                    f"(t = {time[k]:g} s, target {np.round(rows[k], 6).tolist()}): {exc}",
+                    getattr(exc, "shortfall", math.inf),
+                ) from None
         previous = sol.forward
+        out[k] = sol.motors
+        last = rows[k]
     return out
