@@ -36,9 +36,10 @@ MAX_YAML_DEPTH = 32
 MAX_YAML_NODES = 100_000
 #: Most links (and joints) of a URDF.
 MAX_LINKS = 5_000
-#: Most velocity coordinates of a model. Pinocchio 4.1's ``Data`` takes about 64 nv^3
-#: bytes (measured: nv 100 -> 68 MB, nv 200 -> 0.5 GB, nv 600 -> 13 GB), so this keeps
-#: one ``Data`` near 0.5 GB.
+#: Most velocity coordinates of a model. Pinocchio 4.1's ``Data`` grows as nv^3: 40 to 64
+#: nv^3 bytes (measured, benchmarks/hostile_inputs.py: nv 100 -> 37 MiB resident and 68 MB
+#: peak, nv 200 -> 0.5 GB peak, nv 600 -> 13 GB), so this keeps one ``Data`` under
+#: about 0.5 GB (the 3-RSR stacks: 12 per layer, 1.1 GB at 20 layers, 7 GB at 40).
 MAX_NV = 200
 #: Most layers of a generated 3-RSR stack (12 velocity coordinates per layer).
 MAX_LAYERS = MAX_NV // 12

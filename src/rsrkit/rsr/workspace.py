@@ -52,6 +52,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import ParameterError
+from ..limits import MAX_HEIGHT_BANDS
 from . import closed_form
 from .layout import LEGS_PER_LAYER, radial, tangent
 from .parameters import LayerParameters
@@ -583,6 +584,12 @@ def workspace(
     bands = []
     first = math.floor(z.min() / band_width)
     last = math.ceil(z.max() / band_width)
+    if last - first > MAX_HEIGHT_BANDS:
+        raise ParameterError(
+            f"band_width {band_width:g} m cuts the heights {z.min():.4g}..{z.max():.4g} m into "
+            f"{last - first} bands, above the limit of {MAX_HEIGHT_BANDS} "
+            "(rsrkit.limits.MAX_HEIGHT_BANDS)"
+        )
     for k in range(first, last):
         lo, hi = k * band_width, (k + 1) * band_width
         inside = (z > lo) & (z <= hi)

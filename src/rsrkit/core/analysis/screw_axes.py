@@ -20,7 +20,8 @@ import numpy as np
 import pinocchio as pin
 import yaml
 
-from ...errors import ParameterError
+from ...errors import ModelFormatError, ParameterError
+from ...limits import MAX_SIDECAR_BYTES
 
 __all__ = [
     "KINDS",
@@ -146,15 +147,30 @@ def screw_axes_from_data(entries: object, source: str = "screw axes") -> list[Sc
 
 def read_screw_axes(path: str | Path) -> list[ScrewAxis]:
     """Screw axes from a YAML or JSON file holding a list of mappings."""
+    from ..io.sidecar import safe_yaml
+
     path = Path(path)
     try:
-        text = path.read_text()
+        size = path.stat().st_size
+        if size > MAX_SIDECAR_BYTES:
+            raise ParameterError(
+                f"{path}: {size} bytes, above the limit of {MAX_SIDECAR_BYTES} for a screw file"
+            )
+        text = path.read_text(encoding="utf-8")
     except OSError as exc:
         raise ParameterError(f"cannot read screw axes from {str(path)!r}: {exc.strerror}") from None
+    except UnicodeDecodeError as exc:
+        raise ParameterError(f"{path}: not UTF-8 text (byte {exc.start})") from None
     try:
-        data = json.loads(text) if path.suffix == ".json" else yaml.safe_load(text)
+        data = json.loads(text) if path.suffix == ".json" else safe_yaml(text, str(path))
+    except RecursionError:
+        raise ParameterError(f"{path}: nested too deeply") from None
     except (json.JSONDecodeError, yaml.YAMLError) as exc:
-        raise ParameterError(f"{path}: not valid YAML/JSON: {exc}") from None
+        raise ParameterError(
+            f"{path}: not valid YAML/JSON: {' '.join(str(exc).split())[:300]}"
+        ) from None
+    except ModelFormatError as exc:
+        raise ParameterError(str(exc)) from None
     return screw_axes_from_data(data, str(path))
 
 

@@ -8,7 +8,7 @@ subclass from the same pieces.
 Hostile folders: meshes and textures must lie in the folder or a declared package root
 (:mod:`rsrkit.core.io.resources`, ``trust=True`` to lift that), and the sizes of
 :mod:`rsrkit.limits` hold: robot.urdf <= 32 MiB, robot.yaml <= 1 MiB (depth <= 32, no
-aliases), <= 5000 links and joints, nv <= 200 (Pinocchio's Data takes ~64 nv^3 bytes).
+aliases), <= 5000 links and joints, nv <= 200 (Pinocchio's Data takes up to 64 nv^3 bytes).
 """
 
 from __future__ import annotations
@@ -141,7 +141,7 @@ def load_text(
     if model.nv > MAX_NV:
         raise ModelFormatError(
             f"{where}: {model.nv} velocity coordinates, above the limit of {MAX_NV} "
-            f"(rsrkit.limits.MAX_NV: Pinocchio's Data would take about "
+            f"(rsrkit.limits.MAX_NV: Pinocchio's Data would take up to "
             f"{64 * model.nv**3 / 2**30:.1f} GiB)"
         )
     dirs = [str(p) for p in roots.packages]

@@ -28,6 +28,7 @@ __all__ = [
     "LoopSidecar",
     "parse_sidecar",
     "read_sidecar",
+    "safe_yaml",
 ]
 
 
@@ -83,7 +84,7 @@ def _yaml_problem(exc: yaml.YAMLError) -> str:
     return f"{text} ({context})" if context else text
 
 
-def _safe_yaml(text: str, source: str):
+def safe_yaml(text: str, source: str):
     """``yaml.safe_load`` that refuses aliases (an alias bomb expands a few hundred bytes
     into gigabytes of messages), nesting deeper than MAX_YAML_DEPTH and more than
     MAX_YAML_NODES nodes, checked on the node graph before anything is built."""
@@ -137,7 +138,7 @@ def _flow(value: list) -> str:
 def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
     """Parse robot.yaml text; ``source`` names the file in error messages."""
     try:
-        content = _safe_yaml(text, source)
+        content = safe_yaml(text, source)
     except yaml.YAMLError as exc:
         raise ModelFormatError(f"{source}: not valid YAML: {_yaml_problem(exc)}") from None
     if content is None:
