@@ -281,7 +281,8 @@ class Mechanism:
         if bad.any():
             k = int(np.flatnonzero(bad)[0])
             raise ParameterError(
-                f"motor {names[k]} = {b[k]!r} is outside its limits [{lo[k]:.6g}, {hi[k]:.6g}]"
+                f"motor {names[k]} = {float(b[k])!r} is outside its limits "
+                f"[{lo[k]:.6g}, {hi[k]:.6g}]"
             )
         return np.clip(b, np.where(limited, lo, -np.inf), np.where(limited, hi, np.inf))
 
