@@ -97,7 +97,10 @@ def _describe(design: StackDesign) -> str:
 def run(args: argparse.Namespace) -> int:
     designs = _designs(args)
     out = Path(args.out)
-    check = None if args.force else (lambda folder: _refuse_overwrites(designs, folder))
+    check = None
+    if not args.force:
+        _refuse_overwrites(designs, out)  # before touching anything,
+        check = lambda folder: _refuse_overwrites(designs, folder)  # noqa: E731 - and locked
     for folder in write_models([generate(d) for d in designs], out, check):
         print(folder)
     return 0
