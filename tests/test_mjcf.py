@@ -234,7 +234,7 @@ def test_cli_writes_the_same_file_as_the_api(tmp_path, capsys):
 
 def test_cli_errors_are_one_line(tmp_path, capsys):
     assert main(["export-mjcf", "--layers", "0", "--out", str(tmp_path / "x.xml")]) == 2
-    assert "layers must be an integer >= 1" in capsys.readouterr().err
+    assert "--layers 0 is outside [1, 16]" in capsys.readouterr().err  # rsrkit.limits.MAX_LAYERS
     blocked = tmp_path / "file"
     blocked.write_text("")
     assert main(["export-mjcf", "--out", str(blocked / "x.xml")]) == 2
