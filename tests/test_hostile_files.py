@@ -201,11 +201,25 @@ def test_a_yaml_alias_bomb_gives_a_short_error(tmp_path):
     assert len(str(info.value)) < 400
 
 
-def test_deeply_nested_yaml_is_refused(tmp_path):
+@pytest.mark.parametrize(
+    "text",
+    [
+        "closed_loop: " + "[" * 5000 + "]" * 5000 + "\n",
+        "closed_loop: " + "[" * 500_000 + "\n",  # PyYAML's scanner is quadratic in this
+        "closed_loop:\n" + "- " * 5000 + "x\n",  # block style: the composer's recursion
+    ],
+)
+def test_deeply_nested_yaml_is_refused(tmp_path, text):
     folder = _folder(tmp_path)
-    (folder / "robot.yaml").write_text("closed_loop: " + "[" * 5000 + "]" * 5000 + "\n")
+    (folder / "robot.yaml").write_text(text)
     with pytest.raises(ModelFormatError, match="nested deeper"):
         rsrkit.load(folder)
+    # brackets inside quotes and comments are text, not nesting
+    (folder / "robot.yaml").write_text(
+        (VALID / "robot.yaml").read_text() + "# [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[\n"
+        "note: '[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[['\n"
+    )
+    rsrkit.load(folder)
 
 
 @pytest.mark.parametrize(

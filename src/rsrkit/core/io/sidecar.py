@@ -84,6 +84,29 @@ def _yaml_problem(exc: yaml.YAMLError) -> str:
     return f"{text} ({context})" if context else text
 
 
+def _flow_depth(text: str) -> int:
+    """Deepest nesting of flow brackets ([ and {) outside quotes and comments, in one pass:
+    PyYAML's scanner is quadratic in that depth, so it is checked before PyYAML runs."""
+    depth = deepest = 0
+    quote = ""
+    comment = False
+    for ch in text:
+        if comment:
+            comment = ch != "\n"
+        elif quote:
+            quote = "" if ch == quote else quote
+        elif ch in "'\"":
+            quote = ch
+        elif ch == "#":
+            comment = True
+        elif ch in "[{":
+            depth += 1
+            deepest = max(deepest, depth)
+        elif ch in "]}":
+            depth = max(depth - 1, 0)
+    return deepest
+
+
 def safe_yaml(text: str, source: str):
     """``yaml.safe_load`` that refuses aliases (an alias bomb expands a few hundred bytes
     into gigabytes of messages), nesting deeper than MAX_YAML_DEPTH and more than
@@ -92,6 +115,12 @@ def safe_yaml(text: str, source: str):
         raise ModelFormatError(
             f"{source}: {len(text)} characters, above the limit of {MAX_SIDECAR_BYTES} "
             "(rsrkit.limits.MAX_SIDECAR_BYTES)"
+        )
+    depth = _flow_depth(text)
+    if depth > MAX_YAML_DEPTH:
+        raise ModelFormatError(
+            f"{source}: nested deeper than {MAX_YAML_DEPTH} levels ({depth} brackets; "
+            "rsrkit.limits.MAX_YAML_DEPTH)"
         )
     loader = yaml.SafeLoader(text)
     try:
