@@ -9,7 +9,14 @@ from ..core.analysis.mobility import mobility
 from ..errors import ParameterError
 from ..reports import dof_report
 from ..rsr.stack import Stack
-from .options import add_mechanism_arguments, angles, mechanism_or_model
+from .options import (
+    add_mechanism_arguments,
+    add_model_arguments,
+    angles,
+    check_motor_limits,
+    degrees_noted,
+    mechanism,
+)
 
 NAME = "dof"
 HELP = (
@@ -20,11 +27,7 @@ HELP = (
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_mechanism_arguments(parser)
-    parser.add_argument(
-        "--model",
-        metavar="FOLDER",
-        help="any folder with robot.urdf + robot.yaml (analysed at its closed neutral pose)",
-    )
+    add_model_arguments(parser)
     parser.add_argument(
         "--beta",
         type=float,
@@ -47,7 +50,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    mech = mechanism_or_model(args)
+    mech = mechanism(args)
     beta = angles(args.beta, args.deg)
     beta2 = angles(args.beta2, args.deg)
     uncoupled_double = isinstance(mech, Stack) and not mech.design.coupled and len(mech.layers) == 2
@@ -62,8 +65,11 @@ def run(args: argparse.Namespace) -> int:
     if beta is not None:
         if uncoupled_double and beta2 is None and len(beta) == 3:
             beta2 = beta
+        if beta2 is None:
+            check_motor_limits(mech, beta, args.deg, "--beta")
         # A singular configuration is worth analysing: the report says it is singular.
-        q = mech.forward_kinematics(beta, beta2, check_singularity=False).q
+        with degrees_noted(args, "--beta", args.beta + (args.beta2 or [])):
+            q = mech.forward_kinematics(beta, beta2, check_singularity=False).q
     report = mobility(mech, q, platform=args.platform)
     if args.json:
         print(json.dumps(report.as_dict(), indent=2))

@@ -6,7 +6,7 @@ import argparse
 import signal
 import sys
 
-from .options import add_host_argument, add_mechanism_arguments, mechanism_or_model
+from .options import add_host_argument, add_mechanism_arguments, add_model_arguments, mechanism
 
 NAME = "explore"
 HELP = (
@@ -17,11 +17,7 @@ HELP = (
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_mechanism_arguments(parser)
-    parser.add_argument(
-        "--model",
-        metavar="FOLDER",
-        help="explore any robot: a folder with robot.urdf + robot.yaml (or a registered name)",
-    )
+    add_model_arguments(parser)
     parser.add_argument(
         "--port", type=int, default=0, metavar="P", help="port to listen on (default: any free)"
     )
@@ -35,7 +31,7 @@ def _stop(signum: int, _frame) -> None:
 def run(args: argparse.Namespace) -> int:
     from ..viz.explorer import ExplorerServer  # meshcat and tornado on use: faster CLI start
 
-    mech = mechanism_or_model(args)
+    mech = mechanism(args)
     server = ExplorerServer(mech, host=args.host, port=args.port)
     # SIGTERM and SIGHUP end the server like Ctrl-C does: the port is released on the way.
     previous = {s: signal.signal(s, _stop) for s in (signal.SIGTERM, signal.SIGHUP)}

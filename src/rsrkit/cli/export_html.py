@@ -4,15 +4,16 @@ from __future__ import annotations
 
 import argparse
 
-from ..rsr.sweep import closed_configuration, sweep_inputs
 from .options import (
     add_host_argument,
     add_input_arguments,
     add_mechanism_arguments,
+    add_model_arguments,
     add_screw_arguments,
     mechanism,
-    motor_inputs,
+    output_path,
     screw_axes,
+    shown_configurations,
 )
 
 NAME = "export-html"
@@ -22,9 +23,20 @@ HELP = "write a self-contained HTML page (no server needed) showing the mechanis
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", required=True, metavar="FILE.html", help="page to write")
     add_mechanism_arguments(parser)
+    add_model_arguments(parser)
     add_input_arguments(parser)
     parser.add_argument(
-        "--animate", action="store_true", help="animate the built-in sweep around the inputs"
+        "--motors",
+        type=float,
+        nargs="+",
+        metavar="V",
+        help="--model: motor values in name_mot order [rad or m; deg with --deg]",
+    )
+    parser.add_argument(
+        "--animate",
+        action="store_true",
+        help="animate the built-in sweep around the inputs (--model: every motor swings "
+        "around its home value)",
     )
     add_screw_arguments(parser)
     add_host_argument(parser)
@@ -33,13 +45,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from ..viz.html_export import export_html  # meshcat is imported on use: faster CLI start
 
+    output_path(args.out, "--out", (".html", ".htm"))
     mech = mechanism(args)
-    beta = motor_inputs(args, mech)
-    q = mech.q0 if beta is None else closed_configuration(mech, beta)
+    q, frames = shown_configurations(args, mech)
     screws = screw_axes(args, mech, q)
-    if args.animate:
-        frames = sweep_inputs(mech, centre=beta)
-        # The axes move with the mechanism: computed at every frame of the sweep.
+    if frames is not None:
+        # The axes move with the mechanism: computed at every frame of the animation.
         per_frame = [screw_axes(args, mech, f) for f in frames] if screws else None
         path = export_html(
             mech, args.out, configurations=frames, host=args.host, frame_screws=per_frame

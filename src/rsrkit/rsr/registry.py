@@ -8,6 +8,7 @@ folder; folders whose sidecar carries an rsrkit 3-RSR design record load as a
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 
 from ..core.io.loader import load_text, read_folder
@@ -61,6 +62,8 @@ def load(
     tolerance: float = DEFAULT_TOLERANCE,
     respect_limits: bool = True,
     mimic: bool = True,
+    trust: bool = False,
+    package_dirs: Sequence[str | Path] = (),
 ) -> Mechanism:
     """Load a registered model by name, or any folder holding robot.urdf + robot.yaml.
 
@@ -70,6 +73,10 @@ def load(
             whose loops close only to ~1e-7 of their size need ~1e-6).
         respect_limits: solutions must keep every joint within its URDF limits.
         mimic: honour URDF ``<mimic>`` tags as couplings (Gepetto's loader ignores them).
+        trust: read the model's meshes and textures from anywhere; by default only
+            files inside the folder, ``package_dirs`` and example-robot-data's robots are
+            read (:mod:`rsrkit.core.io.resources`).
+        package_dirs: further folders the model's meshes may come from.
     """
     key = str(name_or_folder)
     if key in MODELS:
@@ -87,10 +94,22 @@ def load(
             )
         folder = Path(name_or_folder)
     text, sidecar, folder = read_folder(folder)
-    return _load(text, sidecar, folder.name, folder, tolerance, respect_limits, mimic)
+    return _load(
+        text, sidecar, folder.name, folder, tolerance, respect_limits, mimic, trust, package_dirs
+    )
 
 
-def _load(text, sidecar, name, folder, tolerance, respect_limits, mimic=True) -> Mechanism:
+def _load(
+    text,
+    sidecar,
+    name,
+    folder,
+    tolerance,
+    respect_limits,
+    mimic=True,
+    trust=False,
+    package_dirs=(),
+) -> Mechanism:
     where = str(folder / "robot.yaml") if folder is not None else "<robot.yaml>"
     design = design_of(sidecar, where)
     options = {
@@ -100,6 +119,8 @@ def _load(text, sidecar, name, folder, tolerance, respect_limits, mimic=True) ->
         "tolerance": tolerance,
         "respect_limits": respect_limits,
         "mimic": mimic,
+        "trust": trust,
+        "package_dirs": package_dirs,
     }
     if design is None:
         return load_text(text, sidecar, **options)

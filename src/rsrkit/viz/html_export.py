@@ -9,12 +9,13 @@ page's animation (if any) starts on load and loops.
 from __future__ import annotations
 
 import html
+import os
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
-from .._atomic import write_text
+from .._atomic import OutputError, write_text
 from .._compat.meshcat import DEFAULT_HOST
 from ..core.analysis.screw_axes import ScrewAxis
 from ..core.mechanism import Mechanism
@@ -88,8 +89,14 @@ def export_html(
         The path written.
     """
     path = Path(path)
-    if path.is_dir():
-        raise ParameterError(f"--out {str(path)!r} is a folder; give a file name such as page.html")
+    if path.is_dir() or str(path).endswith("/"):
+        raise ParameterError(f"{str(path)!r} is a folder; give a file name such as page.html")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"cannot write {path}: {exc.strerror}") from None
+    if not os.access(path.parent, os.W_OK):  # before the slow page build
+        raise OutputError(f"cannot write {path}: the folder {path.parent} is not writable")
     text = page_html(
         mech,
         q,
@@ -100,9 +107,7 @@ def export_html(
         host=host,
         frame_screws=frame_screws,
     )
-    path.parent.mkdir(parents=True, exist_ok=True)
-    write_text(path, text)
-    return path
+    return write_text(path, text)
 
 
 def notebook_view(
