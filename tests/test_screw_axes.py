@@ -9,7 +9,8 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from rsrkit.core.analysis.screw_axes import ScrewAxis, read_screw_axes
+from rsrkit.core.analysis.screw_axes import ScrewAxis
+from rsrkit.core.io.screw_file import read_screw_axes
 from rsrkit.errors import ParameterError
 
 

@@ -265,7 +265,7 @@ def add_screw_arguments(parser: argparse.ArgumentParser) -> None:
 
 def screw_axes(args: argparse.Namespace, mech: Mechanism, q: np.ndarray) -> list:
     """The axes --screws / --screws-file ask for, at the closed configuration q."""
-    from ..core.analysis.screw_axes import read_screw_axes
+    from ..core.io.screw_file import read_screw_axes
     from ..rsr.dof_axes import analysis_axes
 
     axes = list(read_screw_axes(args.screws_file)) if args.screws_file else []

@@ -5,29 +5,24 @@ analysis produces twists and wrenches; :meth:`ScrewAxis.from_motion` and
 :meth:`ScrewAxis.from_force` turn a Pinocchio ``Motion`` / ``Force`` expressed in the
 world frame into its axis. Files of axes (YAML or JSON, a list of mappings with
 ``point``, ``direction``, ``kind`` and optional ``pitch`` and ``name``) are read by
-:func:`read_screw_axes`.
+:func:`rsrkit.core.io.screw_file.read_screw_axes`.
 """
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
-import yaml
 
-from ...errors import ModelFormatError, ParameterError
-from ...limits import MAX_SIDECAR_BYTES
+from ...errors import ParameterError
 
 __all__ = [
     "KINDS",
     "ScrewAxis",
     "as_screw_axes",
-    "read_screw_axes",
     "screw_axes_from_data",
 ]
 
@@ -143,35 +138,6 @@ def screw_axes_from_data(entries: object, source: str = "screw axes") -> list[Sc
         except ParameterError as exc:
             raise ParameterError(f"{source}: entry {k}: {exc}") from None
     return out
-
-
-def read_screw_axes(path: str | Path) -> list[ScrewAxis]:
-    """Screw axes from a YAML or JSON file holding a list of mappings."""
-    from ..io.sidecar import safe_yaml
-
-    path = Path(path)
-    try:
-        size = path.stat().st_size
-        if size > MAX_SIDECAR_BYTES:
-            raise ParameterError(
-                f"{path}: {size} bytes, above the limit of {MAX_SIDECAR_BYTES} for a screw file"
-            )
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ParameterError(f"cannot read screw axes from {str(path)!r}: {exc.strerror}") from None
-    except UnicodeDecodeError as exc:
-        raise ParameterError(f"{path}: not UTF-8 text (byte {exc.start})") from None
-    try:
-        data = json.loads(text) if path.suffix == ".json" else safe_yaml(text, str(path))
-    except RecursionError:
-        raise ParameterError(f"{path}: nested too deeply") from None
-    except (json.JSONDecodeError, yaml.YAMLError) as exc:
-        raise ParameterError(
-            f"{path}: not valid YAML/JSON: {' '.join(str(exc).split())[:300]}"
-        ) from None
-    except ModelFormatError as exc:
-        raise ParameterError(str(exc)) from None
-    return screw_axes_from_data(data, str(path))
 
 
 def as_screw_axes(axes: Sequence[ScrewAxis]) -> tuple[ScrewAxis, ...]:
