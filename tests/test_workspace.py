@@ -12,7 +12,7 @@ import pytest
 
 import rsrkit
 from rsrkit.errors import ParameterError, SingularityError
-from rsrkit.rsr import closed_form
+from rsrkit.rsr import closed_form, collisions
 from rsrkit.rsr import workspace as ws
 
 PAPER, EQ9 = rsrkit.PAPER, rsrkit.PAPER_EQ9
@@ -102,9 +102,9 @@ def _collision_geometry(mech):
                 continue
         elif (ia[0] == "disc") != (ib[0] == "disc"):
             segment, disc = (ib, ia) if ia[0] == "disc" else (ia, ib)
-            if ws._attached(segment, disc[1]):
+            if collisions.attached(segment, disc[1]):
                 continue
-        elif ia[0] != "disc" and ws._shares_joint(ia, ib):
+        elif ia[0] != "disc" and collisions.shares_joint(ia, ib):
             continue
         gm.addCollisionPair(pin.CollisionPair(a, b))
     return gm, pin.GeometryData(gm)

@@ -52,7 +52,8 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import ParameterError
-from . import closed_form
+from . import closed_form, collisions
+from .collisions import stack_primitives
 from .layout import LEGS_PER_LAYER, radial, tangent
 from .parameters import LayerParameters
 from .stack import Stack
@@ -167,16 +168,20 @@ def classify(beta, params: LayerParameters, layers: int = 1) -> Classification:
     rotation = np.full((n, 3, 3), np.nan)
     condition = np.zeros(n)
     ok = ~degenerate
+    crossing = (R - l * np.cos(beta) < 0.0).any(axis=1)
     if ok.any():
         poses = closed_form.stack_poses(beta[ok], params, layers=layers)
         layer = poses.layers[0]
         condition[ok] = _leg_condition(layer.position, layer.rotation, knees[ok], R, l)
         position[ok] = poses.top.position
         rotation[ok] = poses.top.rotation
-        colliding = np.zeros(n, dtype=bool)
-        colliding[ok] = _collides(poses, knees[ok], params)
-        label[colliding] = COLLIDING
-    crossing = (R - l * np.cos(beta) < 0.0).any(axis=1)
+        # singular and crossing samples keep their label: test only the others
+        test = ~(crossing | (condition < CONDITION_TOLERANCE))[ok]
+        if test.any():
+            where = np.flatnonzero(ok)[test]
+            label[where[collisions.colliding(_subset(poses, test), knees[where], params)]] = (
+                COLLIDING
+            )
     label[crossing] = CROSSING
     label[degenerate | (condition < CONDITION_TOLERANCE)] = SINGULAR
     return Classification(beta, label, position, rotation, height, condition)
@@ -209,171 +214,21 @@ def _leg_condition(p, rot, knees, R, l) -> np.ndarray:
         J[:, 2 * i, 3:] = np.cross(r, d) / (l * l)
         J[:, 2 * i + 1, :3] = w
         J[:, 2 * i + 1, 3:] = (np.cross(r, w) + np.cross(w, d)) / l
-    s = np.linalg.svd(J, compute_uv=False)
-    return np.divide(s[:, -1], s[:, 0], out=np.zeros(n), where=s[:, 0] > 0.0)
+    # sigma_min / sigma_max from the eigenvalues of J^T J (ascending), about twice as fast
+    # as the SVD; at the threshold 1e-3 the squared ratio 1e-6 loses no digits that matter
+    w = np.linalg.eigvalsh(np.matmul(J.transpose(0, 2, 1), J))
+    top = w[:, -1]
+    ratio = np.divide(np.maximum(w[:, 0], 0.0), top, out=np.zeros(n), where=top > 0.0)
+    return np.sqrt(ratio)
 
 
-# --------------------------------------------------------------------------- collisions
+def _subset(poses: closed_form.StackPoses, keep: np.ndarray) -> closed_form.StackPoses:
+    """The samples ``keep`` (bool mask) of a batch of stack poses."""
 
+    def cut(pl):
+        return closed_form.PlatformPoses(pl.position[keep], pl.rotation[keep])
 
-def _transform(position, rotation, points):
-    """Points (n, k, 3) given in the frames (position, rotation) -> world."""
-    return position[:, None, :] + np.einsum("nij,nkj->nki", rotation, points)
-
-
-def stack_primitives(poses: closed_form.StackPoses, knees: np.ndarray, params: LayerParameters):
-    """World-frame capsules and discs of a coupled stack.
-
-    Returns:
-        capsules: dict (kind, layer, leg) -> ((n, 3) start, (n, 3) end, radius [m]);
-            kind "lower" (rod from the base revolute to the knee), "upper" (rod from the
-            knee to the platform revolute) or "knee" (the knee sphere, a capsule of zero
-            length, part of the lower link); layer 1-based, leg 0-based.
-        discs: list of ((n, 3) centre, (n, 3) unit normal), base first.
-    """
-    n = knees.shape[0]
-    R = params.base_radius
-    anchors = R * _U  # (3, 3) revolute centres in a platform's own frame
-    frames = [(np.zeros((n, 3)), np.broadcast_to(np.eye(3), (n, 3, 3)))]
-    frames += [(pl.position, pl.rotation) for pl in poses.platforms]
-    capsules = {}
-    rod, ball = params.link_radius, params.knee_radius
-    for layer in range(1, len(poses.platforms) + 1):
-        below, above = frames[layer - 1], frames[layer]
-        a = _transform(*below, np.broadcast_to(anchors, (n, 3, 3)))
-        c = _transform(*below, knees)
-        b = _transform(*above, np.broadcast_to(anchors, (n, 3, 3)))
-        for i in range(LEGS_PER_LAYER):
-            capsules[("lower", layer, i)] = (a[:, i], c[:, i], rod)
-            capsules[("knee", layer, i)] = (c[:, i], c[:, i], ball)
-            capsules[("upper", layer, i)] = (c[:, i], b[:, i], rod)
-    discs = [(pos, rot[:, :, 2]) for pos, rot in frames]
-    return capsules, discs
-
-
-def _body(part):
-    """The link a part belongs to (the knee sphere is on the lower link)."""
-    kind, layer, leg = part
-    return ("lower" if kind == "knee" else kind, layer, leg)
-
-
-def _shares_joint(s1, s2) -> bool:
-    """Parts of the same link, or of two links that meet at a joint."""
-    b1, b2 = _body(s1), _body(s2)
-    if b1 == b2:
-        return True
-    (k1, n1, i1), (k2, n2, i2) = sorted([b1, b2], key=lambda s: (s[1], s[0] == "upper"))
-    if i1 != i2:
-        return False
-    same_knee = n1 == n2 and {k1, k2} == {"lower", "upper"}
-    same_platform_revolute = k1 == "upper" and k2 == "lower" and n2 == n1 + 1
-    return same_knee or same_platform_revolute
-
-
-def _attached(part, disc: int) -> bool:
-    """The part's link is jointed to disc ``disc`` (0 = base, n = platform n)."""
-    kind, layer, _ = _body(part)
-    return disc == (layer - 1 if kind == "lower" else layer)
-
-
-def _collides(poses, knees, params: LayerParameters) -> np.ndarray:
-    capsules, discs = stack_primitives(poses, knees, params)
-    R, h = params.base_radius, 0.5 * params.platform_thickness
-    hit = np.zeros(knees.shape[0], dtype=bool)
-    names = list(capsules)
-    for s1, s2 in itertools.combinations(names, 2):
-        if _shares_joint(s1, s2):
-            continue
-        p0, p1, r1 = capsules[s1]
-        q0, q1, r2 = capsules[s2]
-        hit |= _segment_distance(p0, p1, q0, q1) < r1 + r2
-    for name in names:
-        p0, p1, r = capsules[name]
-        for k, disc in enumerate(discs):
-            if not _attached(name, k):
-                hit |= _capsule_meets_disc(p0, p1, r, *disc, R, h)
-    for (ca, na), (cb, nb) in itertools.combinations(discs, 2):
-        hit |= _discs_meet(ca, na, cb, nb, R, h)
-    # the mounting surface under the base (z = -h): only the first layer's lower links
-    # start at the base; nothing else may reach below it
-    ground = -h
-    for name, (p0, p1, r) in capsules.items():
-        if _body(name)[:2] != ("lower", 1):
-            hit |= np.minimum(p0[:, 2], p1[:, 2]) - r < ground
-    up = np.array([0.0, 0.0, 1.0])
-    for centre, normal in discs[1:]:
-        lowest = centre[:, 2] - _disc_extent(normal, np.broadcast_to(up, normal.shape), R, h)
-        hit |= lowest < ground
-    return hit
-
-
-def _dot(a, b):
-    return np.einsum("ni,ni->n", a, b)
-
-
-def _segment_distance(p0, p1, q0, q1) -> np.ndarray:
-    """Distance between segments p0p1 and q0q1, row-wise (closest points with clamping)."""
-    d1, d2, r = p1 - p0, q1 - q0, p0 - q0
-    a, e, f = _dot(d1, d1), _dot(d2, d2), _dot(d2, r)
-    b, c = _dot(d1, d2), _dot(d1, r)
-    denom = a * e - b * b
-    tiny = 1e-300
-    s = np.where(denom > 1e-12 * a * e, np.clip((b * f - c * e) / np.maximum(denom, tiny), 0, 1), 0)
-    t = (b * s + f) / np.maximum(e, tiny)
-    # t outside [0, 1]: clamp it and recompute s
-    s = np.where(t < 0.0, np.clip(-c / np.maximum(a, tiny), 0, 1), s)
-    s = np.where(t > 1.0, np.clip((b - c) / np.maximum(a, tiny), 0, 1), s)
-    t = np.clip(t, 0.0, 1.0)
-    return np.linalg.norm(p0 + s[:, None] * d1 - q0 - t[:, None] * d2, axis=1)
-
-
-def _capsule_meets_disc(p0, p1, r, c, nrm, R, h) -> np.ndarray:
-    """Conservative: the capsule (p0p1, r) may touch the disc (centre c, normal nrm, radius
-    R, half thickness h). The part of the segment within distance h + r of the disc's
-    mid-plane must come within R + r of the axis."""
-    u0, u1 = _dot(p0 - c, nrm), _dot(p1 - c, nrm)
-    lo, hi = -h - r, h + r
-    du = u1 - u0
-    safe = np.where(np.abs(du) > 1e-300, du, 1.0)
-    ta, tb = (lo - u0) / safe, (hi - u0) / safe
-    t0 = np.where(np.abs(du) > 1e-300, np.minimum(ta, tb), -np.inf)
-    t1 = np.where(np.abs(du) > 1e-300, np.maximum(ta, tb), np.inf)
-    inside = (u0 >= lo) & (u0 <= hi)
-    t0, t1 = np.maximum(t0, 0.0), np.minimum(t1, 1.0)
-    overlap = np.where(np.abs(du) > 1e-300, t0 <= t1, inside)
-    t0 = np.where(np.abs(du) > 1e-300, t0, 0.0)
-    t1 = np.where(np.abs(du) > 1e-300, t1, 1.0)
-    d = p1 - p0
-    a = p0 + t0[:, None] * d - c
-    b = p0 + t1[:, None] * d - c
-    a -= _dot(a, nrm)[:, None] * nrm  # in-plane components
-    b -= _dot(b, nrm)[:, None] * nrm
-    ab = b - a
-    den = np.maximum(_dot(ab, ab), 1e-300)
-    s = np.clip(-_dot(a, ab) / den, 0.0, 1.0)
-    radial = np.linalg.norm(a + s[:, None] * ab, axis=1)
-    return overlap & (radial <= R + r)
-
-
-def _disc_extent(nrm, axis, R, h):
-    cos = np.abs(_dot(nrm, axis))
-    return R * np.sqrt(np.clip(1.0 - cos * cos, 0.0, 1.0)) + h * cos
-
-
-def _discs_meet(ca, na, cb, nb, R, h) -> np.ndarray:
-    """Conservative: no separating axis among na, nb, na x nb and the centre line."""
-    separated = np.zeros(ca.shape[0], dtype=bool)
-    cross = np.cross(na, nb)
-    centre = cb - ca
-    for axis in (na, nb, cross, centre):
-        norm = np.linalg.norm(axis, axis=1)
-        valid = norm > 1e-9
-        unit = axis / np.where(valid, norm, 1.0)[:, None]
-        gap = (
-            np.abs(_dot(centre, unit)) - _disc_extent(na, unit, R, h) - _disc_extent(nb, unit, R, h)
-        )
-        separated |= valid & (gap > 0.0)
-    return ~separated
+    return closed_form.StackPoses(layers=(), platforms=tuple(cut(pl) for pl in poses.platforms))
 
 
 def _log3(rotation: np.ndarray) -> np.ndarray:
