@@ -44,6 +44,7 @@ a layer's pose is that of its platform frame in the frame of the platform below.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -159,9 +160,22 @@ class LayerPose(PlatformPoses):
     p: np.ndarray
     d: np.ndarray
     center_distance: np.ndarray
-    delta: np.ndarray
-    theta: np.ndarray
-    phi: np.ndarray
+
+    # The angles are computed on first use (arctan2 and hypot cost as much as the pose).
+    @functools.cached_property
+    def delta(self) -> np.ndarray:
+        """(N,) azimuth of the tilt, atan2(k, m) [rad] (eq. 16)."""
+        return np.arctan2(self.k, self.m)
+
+    @functools.cached_property
+    def phi(self) -> np.ndarray:
+        """(N,) angle between n and z [rad]."""
+        return np.arctan2(np.hypot(self.m, self.k), self.p)
+
+    @property
+    def theta(self) -> np.ndarray:
+        """(N,) tilt angle, 2 phi [rad] (eq. 17)."""
+        return 2.0 * self.phi
 
 
 @dataclass(frozen=True, eq=False)
@@ -628,35 +642,70 @@ def _mirror_rotation(n: np.ndarray) -> np.ndarray:
 
 
 def _layer_pose(beta: np.ndarray, params: LayerParameters) -> LayerPose:
+    # component by component on (N,) arrays: a few dozen element-wise numpy operations,
+    # no cross/einsum/stack (the batch throughput is set by memory traffic)
     R, l = params.base_radius, params.link_length
-    knees = _knees(beta, R, l)
-    c1 = knees[:, 0]
-    e12 = knees[:, 1] - c1
-    e13 = knees[:, 2] - c1
-    normal = np.cross(e12, e13)  # (m, k, p), eqs. 12-14
-    _check_knee_triangle(knees, normal, l)
-    normal *= np.where(normal[:, 2:3] < 0.0, -1.0, 1.0)  # n_z > 0
-    m, k, p = normal[:, 0], normal[:, 1], normal[:, 2]
-    horizontal = np.hypot(m, k)
-    n = normal / np.sqrt(horizontal * horizontal + p * p)[:, None]
-    d = np.einsum("ni,ni->n", n, c1)
-    phi = np.arctan2(horizontal, p)
+    n_samples = beta.shape[0]
+    lz = l * np.sin(beta)  # (N, 3) knee heights
+    rho = R - l * np.cos(beta)  # (N, 3) radial coordinate of each knee
+    knees = np.empty((n_samples, LEGS_PER_LAYER, 3))
+    knees[:, :, 0] = rho * _U[:, 0]
+    knees[:, :, 1] = rho * _U[:, 1]
+    knees[:, :, 2] = lz
+    x1, y1, z1 = knees[:, 0, 0], knees[:, 0, 1], lz[:, 0]
+    ax, ay, az = knees[:, 1, 0] - x1, knees[:, 1, 1] - y1, lz[:, 1] - z1  # C1C2
+    bx, by, bz = knees[:, 2, 0] - x1, knees[:, 2, 1] - y1, lz[:, 2] - z1  # C1C3
+    m = ay * bz - az * by  # (m, k, p) = C1C2 x C1C3, eqs. 12-14
+    k = az * bx - ax * bz
+    p = ax * by - ay * bx
+    area_sq = m * m + k * k + p * p
+    cx, cy, cz = bx - ax, by - ay, bz - az  # C2C3
+    longest_sq = np.maximum(
+        np.maximum(ax * ax + ay * ay + az * az, bx * bx + by * by + bz * bz),
+        cx * cx + cy * cy + cz * cz,
+    )
+    tol = KNEE_TRIANGLE_TOLERANCE * l
+    if np.any(area_sq <= tol * tol * longest_sq):  # <=: all at one point
+        _check_knee_triangle(knees, np.stack([m, k, p], axis=1), l)
+    flip = np.where(p < 0.0, -1.0, 1.0)  # n_z > 0
+    m, k, p = m * flip, k * flip, p * flip
+    inverse = 1.0 / np.sqrt(area_sq)
+    nx, ny, nz = m * inverse, k * inverse, p * inverse
+    d = nx * x1 + ny * y1 + nz * z1
+    normal = np.empty((n_samples, 3))
+    normal[:, 0], normal[:, 1], normal[:, 2] = nx, ny, nz
+    twice = 2.0 * d
+    position = np.empty((n_samples, 3))
+    position[:, 0], position[:, 1], position[:, 2] = twice * nx, twice * ny, twice * nz
     return LayerPose(
-        position=2.0 * d[:, None] * n,
-        rotation=_mirror_rotation(n),
+        position=position,
+        rotation=_mirror_components(nx, ny, nz),
         beta=beta,
         knees=knees,
         passive=-beta,
-        normal=n,
+        normal=normal,
         m=m,
         k=k,
         p=p,
         d=d,
-        center_distance=2.0 * d,
-        delta=np.arctan2(k, m),
-        theta=2.0 * phi,
-        phi=phi,
+        center_distance=twice,
     )
+
+
+def _mirror_components(nx: np.ndarray, ny: np.ndarray, nz: np.ndarray) -> np.ndarray:
+    """(I - 2 n n^T) diag(1, 1, -1) from the components of unit normals, (N, 3, 3)."""
+    rot = np.empty((nx.shape[0], 3, 3))
+    xy, xz, yz = -2.0 * nx * ny, -2.0 * nx * nz, -2.0 * ny * nz
+    rot[:, 0, 0] = 1.0 - 2.0 * nx * nx
+    rot[:, 0, 1] = xy
+    rot[:, 0, 2] = -xz
+    rot[:, 1, 0] = xy
+    rot[:, 1, 1] = 1.0 - 2.0 * ny * ny
+    rot[:, 1, 2] = -yz
+    rot[:, 2, 0] = xz
+    rot[:, 2, 1] = yz
+    rot[:, 2, 2] = 2.0 * nz * nz - 1.0
+    return rot
 
 
 def _check_knee_triangle(knees: np.ndarray, normal: np.ndarray, l: float) -> None:

@@ -17,7 +17,7 @@ import pinocchio as pin
 from ..core.mechanism import Mechanism
 from ..core.solve.forward import ForwardSolution
 from ..errors import ParameterError, RsrkitError
-from .closed_form import design_poses
+from .closed_form_scalar import design_pose
 from .layout import stack_names
 from .parameters import StackDesign
 
@@ -117,7 +117,7 @@ class Stack(Mechanism):
         if not self.classifiable:
             return None
         try:
-            poses = design_poses(self.design, motors)
+            poses = design_pose(self.design, motors)  # the math-module path: one pose
         except RsrkitError:  # a degenerate knee triangle: no prediction
             return None
         q = np.array(self.q0, dtype=float)
@@ -129,7 +129,7 @@ class Stack(Mechanism):
             q[list(layer.passive_q)] = -beta
             frame = model.frames[layer.platform_frame]
             joint = layer.platform_joint
-            world[joint] = poses.platforms[k].se3() * frame.placement.inverse()
+            world[joint] = poses[k].se3() * frame.placement.inverse()
             parent = world[model.parents[joint]]
             local = (parent * model.jointPlacements[joint]).inverse() * world[joint]
             idx = model.joints[joint].idx_q
