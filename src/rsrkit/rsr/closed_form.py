@@ -65,6 +65,7 @@ __all__ = [
     "PlatformPoses",
     "StackPoses",
     "design_poses",
+    "family_layer",
     "family_pose",
     "inverse_kinematics",
     "knee_branches",
@@ -403,6 +404,18 @@ def family_pose(
     _check_layers(layers)
     z, rx, ry = _as_targets(z, rx, ry)
     return _family(z, rx, ry, layers)[1]
+
+
+def family_layer(
+    z: np.ndarray | float, rx: np.ndarray | float, ry: np.ndarray | float, layers: int = 1
+) -> tuple[np.ndarray, np.ndarray]:
+    """Each layer of a coupled stack whose top platform is at (z, rx, ry) (as
+    :func:`family_pose`): its knee-plane normal n, (N, 3), and its centre distance s,
+    (N,) [m]; the layer's platform sits at s n in the frame below."""
+    _check_layers(layers)
+    z, rx, ry = _as_targets(z, rx, ry)
+    layer = _family(z, rx, ry, layers)[0]
+    return layer.normal, layer.center_distance
 
 
 def project_to_family(

@@ -502,18 +502,7 @@ def layer_of_top(z, rx, ry, layers: int) -> tuple[np.ndarray, np.ndarray]:
     """Knee-plane normal n (n, 3) and centre distance s (n,) [m] of each layer of a coupled
     stack whose top platform is at (z, rx, ry): the layer pose T1 with T1^N = top,
     rotation exp3((rx, ry, 0) / N), position s n."""
-    top = closed_form.family_pose(z, rx, ry, layers)
-    vec = np.column_stack([np.atleast_1d(rx), np.atleast_1d(ry), np.zeros(np.size(rx))])
-    vec = np.broadcast_to(vec, (len(top), 3)) / layers
-    rot1 = np.array([pin.exp3(w) for w in vec])
-    total = np.broadcast_to(np.eye(3), rot1.shape).copy()
-    power = total.copy()
-    for _ in range(layers - 1):
-        power = power @ rot1
-        total += power
-    p1 = np.linalg.solve(total, top.position[:, :, None])[:, :, 0]  # top = sum_j R1^j p1
-    s = np.linalg.norm(p1, axis=1)
-    return p1 / s[:, None], s
+    return closed_form.family_layer(z, rx, ry, layers)
 
 
 def leg_roots(normal: np.ndarray, s: np.ndarray, params: LayerParameters) -> np.ndarray:
