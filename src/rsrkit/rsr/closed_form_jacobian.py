@@ -10,8 +10,9 @@ u_i + l sin beta_i z, normal N = C1C2 x C1C3, n = N / |N|, d = n . C1, platform 
 - dd = dn . C1 + n . dC1; dO1 = 2 (dd n + d dn); dRot Rot^T = [omega]x with omega =
   2 n x dn (the mirror turns twice as fast as its plane).
 
-A coupled stack's top is T1^N, so dT = sum_k T1^k dT1 T1^(N-1-k). Everything is in the
-base frame (world), per unit input [rad]. The task coordinates are (z, rx, ry), the
+A coupled stack's top is T1^N, so its spatial twist is sum_k Ad(T1^k) xi1 (xi1 the
+spatial twist of T1). Everything is in the base frame (world), per unit input [rad].
+The task coordinates are (z, rx, ry), the
 height of the top centre and the horizontal components of its rotation vector r; dr =
 J_l^-1(r) omega with J_l the left Jacobian of SO(3).
 """
@@ -91,33 +92,24 @@ def stack_jacobian(beta: np.ndarray, params: LayerParameters, layers: int = 1) -
     dd[:, 0] += np.einsum("ni,ni->n", n, dknee[:, 0])
     d = layer.d
     dpos = 2.0 * (n[:, :, None] * dd[:, None, :] + d[:, None, None] * dn)
-    omega = 2.0 * np.cross(n[:, :, None], dn, axis=1)
+    omega = 2.0 * _cross(n[:, :, None], dn)
     if layers == 1:
         return StackJacobian(layer.position, layer.rotation, dpos, omega)
-    # dT1_j = [[omega_j]x Rot, dpos_j]; top = T1^N
-    t1 = _homogeneous(layer.position, layer.rotation)
-    powers = [np.broadcast_to(np.eye(4), (count, 4, 4))]
+    # top = T1^N: its spatial twist is sum_k Ad(T1^k) xi, xi = (omega, v) the spatial twist
+    # of T1 (v = dO1 - omega x O1); the top centre moves at v_top + omega_top x p_top
+    rot1, pos1 = layer.rotation, layer.position
+    v1 = dpos - _cross(omega, pos1[:, :, None])
+    rk, pk = np.broadcast_to(np.eye(3), (count, 3, 3)), np.zeros((count, 3))
+    angular = np.zeros((count, 3, 3))
+    spatial = np.zeros((count, 3, 3))
     for _ in range(layers):
-        powers.append(powers[-1] @ t1)
-    top = powers[layers]
-    linear = np.empty((count, 3, 3))
-    angular = np.empty((count, 3, 3))
-    for j in range(3):
-        dt1 = np.zeros((count, 4, 4))
-        dt1[:, :3, :3] = _skew(omega[:, :, j]) @ layer.rotation
-        dt1[:, :3, 3] = dpos[:, :, j]
-        dtop = sum(powers[k] @ dt1 @ powers[layers - 1 - k] for k in range(layers))
-        linear[:, :, j] = dtop[:, :3, 3]
-        spin = dtop[:, :3, :3] @ top[:, :3, :3].transpose(0, 2, 1)
-        angular[:, :, j] = 0.5 * np.stack(
-            [
-                spin[:, 2, 1] - spin[:, 1, 2],
-                spin[:, 0, 2] - spin[:, 2, 0],
-                spin[:, 1, 0] - spin[:, 0, 1],
-            ],
-            axis=1,
-        )
-    return StackJacobian(top[:, :3, 3].copy(), top[:, :3, :3].copy(), linear, angular)
+        w = _mm(rk, omega)  # (count, 3, inputs)
+        angular += w
+        spatial += _mm(rk, v1) + _cross(pk[:, :, None], w)
+        pk = pk + np.einsum("nij,nj->ni", rk, pos1)
+        rk = _mm(rk, rot1)
+    linear = spatial + _cross(angular, pk[:, :, None])
+    return StackJacobian(pk, rk, linear, angular)
 
 
 def task_jacobian(jac: StackJacobian) -> np.ndarray:
@@ -162,11 +154,17 @@ def holding_torques(
     )
 
 
-def _homogeneous(position: np.ndarray, rotation: np.ndarray) -> np.ndarray:
-    out = np.zeros((position.shape[0], 4, 4))
-    out[:, :3, :3] = rotation
-    out[:, :3, 3] = position
-    out[:, 3, 3] = 1.0
+def _mm(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Batched 3 x 3 products."""
+    return np.matmul(a, b)
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Cross products along axis 1 of (N, 3, k) arrays (broadcasting k)."""
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
     return out
 
 

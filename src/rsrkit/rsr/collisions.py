@@ -211,11 +211,20 @@ _UP = np.array([0.0, 0.0, 1.0])[:, None]
 def _screen(centres, i, j, bound_sq, alive) -> tuple[np.ndarray, np.ndarray]:
     """(pair, sample) indices among ``alive`` samples where the bounding spheres of parts
     i and j (centres (parts, 3, n), squared radius sums ``bound_sq``) overlap."""
-    near = np.empty((len(i), centres.shape[2]), dtype=bool)
+    n = centres.shape[2]
+    if len(i) * n <= _GATHER:  # small batches: one gather, no Python loop over pairs
+        g = centres[i] - centres[j]
+        near = g[:, 0] * g[:, 0] + g[:, 1] * g[:, 1] + g[:, 2] * g[:, 2] <= bound_sq[:, None]
+        return np.nonzero(near & alive)
+    near = np.empty((len(i), n), dtype=bool)
     for q in range(len(i)):
         g = centres[i[q]] - centres[j[q]]
         near[q] = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2] <= bound_sq[q]) & alive
     return np.nonzero(near)
+
+
+#: Largest (pair, sample) count screened with one gather (memory: 24 bytes each).
+_GATHER = 200_000
 
 
 def _dot_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:

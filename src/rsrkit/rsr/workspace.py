@@ -75,6 +75,7 @@ __all__ = [
     "check_with_pinocchio",
     "classify",
     "input_samples",
+    "knee_triangle_height",
     "layer_of_top",
     "leg_roots",
     "reachable_targets",
@@ -162,7 +163,7 @@ def classify(beta, params: LayerParameters, layers: int = 1) -> Classification:
     n = beta.shape[0]
     R, l = params.base_radius, params.link_length
     label = np.full(n, CLOSED, dtype=np.int8)
-    height = _knee_height(knees) / l
+    height = knee_triangle_height(knees) / l
     degenerate = height < KNEE_HEIGHT_TOLERANCE
     position = np.full((n, 3), np.nan)
     rotation = np.full((n, 3, 3), np.nan)
@@ -187,7 +188,7 @@ def classify(beta, params: LayerParameters, layers: int = 1) -> Classification:
     return Classification(beta, label, position, rotation, height, condition)
 
 
-def _knee_height(knees: np.ndarray) -> np.ndarray:
+def knee_triangle_height(knees: np.ndarray) -> np.ndarray:
     """Smallest height of each knee triangle, |C1C2 x C1C3| / longest side [m]."""
     e12 = knees[:, 1] - knees[:, 0]
     e13 = knees[:, 2] - knees[:, 0]

@@ -1,0 +1,298 @@
+"""Multi-objective design search: NSGA-II (pymoo) over a design space, evaluated on Dask.
+
+Why pymoo: NSGA-II is a population method, so each generation is one batch of
+independent evaluations (what a cluster wants), and pymoo's run is fixed by its seed and
+the objective values alone. Optuna's multi-objective samplers are trial-by-trial and
+would need a batch layer on top. Each candidate is measured by
+:func:`rsrkit.rsr.design.evaluate.evaluate`, a pure function of (candidate, settings,
+seed): the same seed gives the same front serially, on a local cluster or on a remote
+one, whatever the order in which workers answer and even when a worker dies (Dask
+re-runs its tasks elsewhere).
+
+The front is the set of feasible evaluated candidates that no other feasible candidate
+dominates (all objectives at least as good, one better), best first on the first
+objective.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import math
+import os
+import time
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ...errors import ParameterError, RsrkitError
+from ..parameters import PAPER, PAPER_EQ9
+from .evaluate import Evaluation, EvaluationSettings, evaluate
+from .space import Candidate
+
+__all__ = [
+    "BASELINES",
+    "SearchResult",
+    "dask_client",
+    "pareto_front",
+    "search",
+]
+
+#: The paper's designs, evaluated on the same objectives (both readings of its L).
+BASELINES: tuple[tuple[str, Candidate], ...] = (
+    ("paper single", Candidate(PAPER.base_radius, PAPER.link_length, 1)),
+    ("paper double", Candidate(PAPER.base_radius, PAPER.link_length, 2)),
+    ("paper_eq9 single", Candidate(PAPER_EQ9.base_radius, PAPER_EQ9.link_length, 1)),
+    ("paper_eq9 double", Candidate(PAPER_EQ9.base_radius, PAPER_EQ9.link_length, 2)),
+)
+
+
+@dataclass(frozen=True)
+class SearchResult:
+    """What a search found.
+
+    Attributes:
+        settings: how candidates were measured.
+        seed: the seed of the search and of the Monte Carlo targets.
+        budget: candidate evaluations the search was allowed.
+        evaluations: every distinct candidate evaluated, in the order first asked.
+        front: the Pareto front (module docstring).
+        baselines: (name, evaluation) of the paper's designs on the same settings.
+        runner: "serial" or the Dask scheduler's address.
+        seconds: wall-clock time of the search [s].
+    """
+
+    settings: EvaluationSettings
+    seed: int
+    budget: int
+    evaluations: tuple[Evaluation, ...]
+    front: tuple[Evaluation, ...]
+    baselines: tuple[tuple[str, Evaluation], ...]
+    runner: str
+    seconds: float
+
+    @property
+    def keys(self) -> tuple[str, ...]:
+        return tuple(o.key for o in self.settings.objectives)
+
+    def best(self, key: str | None = None) -> Evaluation:
+        """The front's best design on objective ``key`` (default: the first)."""
+        key = key or self.keys[0]
+        spec = {o.key: o for o in self.settings.objectives}.get(key)
+        if spec is None:
+            raise ParameterError(f"unknown objective {key!r}; this search has {list(self.keys)}")
+        if not self.front:
+            raise ParameterError("the search found no feasible design")
+        return min(self.front, key=lambda e: (spec.minimised(e.values[key]), _order(e)))
+
+    def to_json(self) -> dict[str, object]:
+        return {
+            "seed": self.seed,
+            "budget": self.budget,
+            "evaluated": len(self.evaluations),
+            "feasible": sum(e.feasible for e in self.evaluations),
+            "runner": self.runner,
+            "seconds": self.seconds,
+            "samples": self.settings.samples,
+            "margin": self.settings.margin,
+            "space": self.settings.space.as_dict(),
+            "objectives": [
+                {"key": o.key, "unit": o.unit, "sense": "max" if o.maximise else "min"}
+                for o in self.settings.objectives
+            ],
+            "front": [e.to_json() for e in self.front],
+            "baselines": [{"name": n, **e.to_json()} for n, e in self.baselines],
+        }
+
+
+def pareto_front(evaluations: Sequence[Evaluation], settings: EvaluationSettings):
+    """The feasible evaluations no other feasible one dominates, best first on the first
+    objective (ties: by the candidate's dimensions)."""
+    feasible = [e for e in evaluations if e.feasible]
+    if not feasible:
+        return ()
+    F = np.array([[o.minimised(e.values[o.key]) for o in settings.objectives] for e in feasible])
+    keep = []
+    for i in range(len(feasible)):
+        dominated = np.all(F <= F[i], axis=1) & np.any(F < F[i], axis=1)
+        if not dominated.any():
+            keep.append(i)
+    front = [feasible[i] for i in keep]
+    return tuple(sorted(front, key=lambda e: (tuple(F[feasible.index(e)]), _order(e))))
+
+
+def _order(e: Evaluation) -> tuple:
+    c = e.candidate
+    return (c.layers, c.base_radius, c.link_length)
+
+
+class _Batch:
+    """Evaluates candidates serially or on a Dask client, with a cache and a progress bar."""
+
+    def __init__(self, settings, seed, client, progress, on_submit):
+        self.settings, self.seed, self.client = settings, seed, client
+        self.on_submit = on_submit
+        self.cache: dict[Candidate, Evaluation] = {}
+        self.bar = None
+        if progress:
+            from tqdm import tqdm
+
+            self.bar = tqdm(desc="design evaluations", unit="design", leave=False)
+
+    def __call__(self, candidates: Sequence[Candidate]) -> list[Evaluation]:
+        new = list(dict.fromkeys(c for c in candidates if c not in self.cache))
+        if self.client is None:
+            for c in new:
+                self.cache[c] = evaluate(c, self.settings, self.seed)
+                self._tick()
+        elif new:
+            futures = self.client.map(
+                evaluate,
+                new,
+                [self.settings] * len(new),
+                [self.seed] * len(new),
+                pure=False,
+            )
+            if self.on_submit is not None:
+                self.on_submit(futures)
+            from dask.distributed import as_completed
+
+            for _ in as_completed(futures):
+                self._tick()
+            for c, f in zip(new, futures, strict=True):
+                self.cache[c] = f.result()
+        return [self.cache[c] for c in candidates]
+
+    def _tick(self) -> None:
+        if self.bar is not None:
+            self.bar.update(1)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def search(
+    settings: EvaluationSettings,
+    budget: int,
+    *,
+    seed: int = 0,
+    client=None,
+    population: int | None = None,
+    progress: bool = False,
+    baselines: bool = True,
+    on_submit: Callable[[list], None] | None = None,
+) -> SearchResult:
+    """Search the design space for the Pareto front of the objectives.
+
+    Args:
+        settings: the space, objectives and measurement settings.
+        budget: candidate evaluations asked by NSGA-II (repeats are answered from a cache).
+        seed: seed of NSGA-II and of the Monte Carlo targets.
+        client: a ``dask.distributed.Client`` (None: evaluate in this process).
+        population: NSGA-II population size (default: about sqrt(budget), 8 to 64).
+        progress: show a tqdm progress bar of the evaluations.
+        baselines: also evaluate the paper's designs (:data:`BASELINES`).
+        on_submit: called with the futures of each batch sent to Dask (tests use it).
+    """
+    from pymoo.algorithms.moo.nsga2 import NSGA2
+    from pymoo.core.problem import Problem
+    from pymoo.optimize import minimize
+
+    if isinstance(budget, bool) or not isinstance(budget, int) or budget < 2:
+        raise ParameterError(f"budget must be an integer >= 2 (designs), got {budget!r}")
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise ParameterError(f"seed must be an integer >= 0, got {seed!r}")
+    size = population or int(min(64, max(8, round(math.sqrt(budget)))))
+    size = min(size, budget)
+    space, objectives = settings.space, settings.objectives
+    batch = _Batch(settings, seed, client, progress, on_submit)
+    tick = time.perf_counter()
+
+    class _Problem(Problem):
+        def __init__(self):
+            super().__init__(n_var=space.dimensions, n_obj=len(objectives), n_ieq_constr=1)
+            self.xl, self.xu = np.zeros(space.dimensions), np.ones(space.dimensions)
+
+        def _evaluate(self, X, out, *args, **kwargs):
+            found = batch([space.decode(x) for x in X])
+            out["F"] = np.array(
+                [
+                    [o.minimised(e.values[o.key]) if e.feasible else 0.0 for o in objectives]
+                    for e in found
+                ]
+            )
+            out["G"] = np.array([[0.0 if e.feasible else 1.0] for e in found])
+
+    try:
+        minimize(
+            _Problem(),
+            NSGA2(pop_size=size, eliminate_duplicates=True),
+            ("n_eval", budget),
+            seed=seed,
+            verbose=False,
+        )
+        names = [name for name, _ in BASELINES] if baselines else []
+        base = [evaluate(c, _baseline_settings(settings, c), seed) for _, c in BASELINES]
+        base = base if baselines else []
+    finally:
+        batch.close()
+    evaluations = tuple(batch.cache.values())
+    return SearchResult(
+        settings=settings,
+        seed=seed,
+        budget=budget,
+        evaluations=evaluations,
+        front=pareto_front(evaluations, settings),
+        baselines=tuple(zip(names, base, strict=True)),
+        runner="serial" if client is None else str(client.scheduler.address),
+        seconds=time.perf_counter() - tick,
+    )
+
+
+def _baseline_settings(settings: EvaluationSettings, candidate: Candidate) -> EvaluationSettings:
+    """The search's settings without the space's limits (layer count, envelope), with the
+    Monte Carlo box raised if the baseline could reach above it."""
+    top = 2.0 * candidate.layers * candidate.link_length
+    return replace(settings, enforce_space=False, box_height=max(settings.height_max, top))
+
+
+@contextlib.contextmanager
+def dask_client(scheduler: str | None = None, workers: int | None = None) -> Iterator:
+    """A ``dask.distributed`` client: on the running scheduler at ``scheduler``
+    (``tcp://HOST:PORT``), or on a local cluster of ``workers`` processes (default: one
+    per core) bound to 127.0.0.1. The local cluster is shut down on exit."""
+    try:
+        from dask.distributed import Client, LocalCluster
+    except ImportError:  # pragma: no cover - dask is a dependency
+        raise RsrkitError(
+            "the design search needs dask[distributed]: pip install 'dask[distributed]'"
+        ) from None
+    if scheduler is not None:
+        try:
+            client = Client(scheduler, timeout="10s")
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise RsrkitError(f"cannot reach the Dask scheduler at {scheduler!r}: {exc}") from None
+        try:
+            yield client
+        finally:
+            client.close()
+        return
+    count = workers if workers is not None else (os.cpu_count() or 1)
+    if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+        raise ParameterError(f"workers must be an integer >= 1, got {workers!r}")
+    cluster = LocalCluster(
+        n_workers=count,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address=None,
+        silence_logs=logging.ERROR,
+    )
+    client = Client(cluster)
+    try:
+        yield client
+    finally:
+        client.close()
+        cluster.close()
