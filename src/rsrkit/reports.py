@@ -15,6 +15,7 @@ from .core.analysis.mobility import MobilityReport
 from .core.dynamics.simulation import SimulationSettings
 from .core.mechanism import Mechanism
 from .interop.second_opinion import agreement
+from .rsr.design.search import SearchResult
 from .rsr.dof import StackDof
 from .rsr.experiment import SimulationResult, run_experiment
 from .rsr.parameters import PAPER, LayerParameters
@@ -23,6 +24,7 @@ from .rsr.trajectory import TrajectoryReading
 from .rsr.workspace import WorkspaceReport, workspace_by_layers
 
 __all__ = [
+    "design_report",
     "dof_report",
     "format_dof_by_layers",
     "format_reports",
@@ -198,3 +200,49 @@ def trajectory_summary(
             + (f"; {r.saturated_steps} steps saturated" if r.saturated_steps else ""),
         ]
     )
+
+
+def _design_value(value: float, unit: str) -> str:
+    """An objective value for people: angles in deg, lengths in mm, volumes in mm deg^2."""
+    if unit == "rad":
+        return f"{math.degrees(value):8.2f} deg"
+    if unit == "m":
+        return f"{value * 1e3:8.2f} mm"
+    if unit == "m rad^2":
+        return f"{value * 1e3 * math.degrees(1.0) ** 2:9.4g} mm deg^2"
+    if unit == "m^3":
+        return f"{value * 1e6:8.2f} cm^3"
+    return f"{value:9.4g} {unit}"
+
+
+def design_report(result: SearchResult, rows: int = 20) -> str:
+    """The Pareto front as a table (best first on the first objective) and the paper's
+    designs on the same objectives; dimensions in mm, angles in deg."""
+    specs = result.settings.objectives
+    head = f"{'':16s} {'layers':>6s} {'R [mm]':>8s} {'l [mm]':>8s}  " + "  ".join(
+        f"{o.key} ({'max' if o.maximise else 'min'})" for o in specs
+    )
+    feasible = sum(e.feasible for e in result.evaluations)
+    lines = [
+        f"design search: {len(result.evaluations)} designs evaluated ({feasible} feasible), "
+        f"{result.settings.samples} Monte Carlo samples each, margin {result.settings.margin:g}, "
+        f"seed {result.seed}, {result.runner}, {result.seconds:.1f} s",
+        f"Pareto front ({len(result.front)} designs):",
+        head,
+    ]
+
+    def row(name, e):
+        c = e.candidate
+        start = f"{name:16s} {c.layers:6d} {c.base_radius * 1e3:8.2f} {c.link_length * 1e3:8.2f}  "
+        if not e.feasible:
+            return start + e.reason
+        return start + "  ".join(_design_value(e.values[o.key], o.unit) for o in specs)
+
+    for k, e in enumerate(result.front[:rows]):
+        lines.append(row(f"#{k + 1}", e))
+    if len(result.front) > rows:
+        lines.append(f"... {len(result.front) - rows} more")
+    if result.baselines:
+        lines.append("the paper's designs on the same objectives (outside the space's limits too):")
+        lines += [row(name, e) for name, e in result.baselines]
+    return "\n".join(lines)

@@ -23,6 +23,7 @@ SUBCOMMANDS = (
     "dof",
     "trajectory",
     "workspace",
+    "design",
     "view",
     "export_html",
     "plot",

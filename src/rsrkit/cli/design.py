@@ -1,0 +1,175 @@
+"""``rsrkit design``: choose a coupled 3-RSR stack's dimensions for a task (NSGA-II on Dask)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from ..errors import ParameterError
+from ..reports import design_report
+from ..rsr.design.evaluate import EvaluationSettings
+from ..rsr.design.objectives import OBJECTIVES, parse_objective
+from ..rsr.design.search import dask_client, search
+from ..rsr.design.space import MAX_LAYERS, Candidate, DesignSpace, Envelope, home_envelope
+from ..rsr.parameters import PAPER
+
+NAME = "design"
+HELP = "design synthesis: the Pareto front of R, l and layer count for chosen objectives"
+
+#: Keys of the --json object.
+JSON_KEYS = (
+    "seed",
+    "budget",
+    "evaluated",
+    "feasible",
+    "runner",
+    "seconds",
+    "samples",
+    "margin",
+    "space",
+    "objectives",
+    "front",
+    "baselines",
+    "exported",
+)
+
+
+def _paper_double_envelope() -> tuple[float, float]:
+    c = Candidate(PAPER.base_radius, PAPER.link_length, 2)
+    return home_envelope(c, c.parameters())
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    radius, height = _paper_double_envelope()
+    kinds = "; ".join(
+        f"{k.name} [{k.unit}] ({'max' if k.maximise else 'min'})" for k in OBJECTIVES.values()
+    )
+    parser.add_argument(
+        "--layers",
+        default="1..4",
+        metavar="SPEC",
+        help="layer counts: N, A..B or A,B,... (default 1..4)",
+    )
+    parser.add_argument(
+        "--objective",
+        action="append",
+        metavar="NAME[@ARGS]",
+        help=f"an objective, repeatable (default volume): {kinds}; tilt@HEIGHT_M, "
+        "torque@MASS_KG[,X,Y,Z]",
+    )
+    parser.add_argument(
+        "--envelope",
+        nargs=2,
+        type=float,
+        metavar=("R", "H"),
+        default=None,
+        help=f"largest radius and height at home [m] (default the paper's double: "
+        f"{radius:.4f} {height:.4f})",
+    )
+    parser.add_argument("--budget", type=int, default=200, metavar="N", help="designs (200)")
+    parser.add_argument(
+        "--samples", type=int, default=10_000, metavar="N", help="Monte Carlo samples per design"
+    )
+    parser.add_argument(
+        "--base-radius",
+        nargs=2,
+        type=float,
+        default=(0.02, 0.08),
+        metavar=("LO", "HI"),
+        help="bounds of R [m] (0.02 0.08)",
+    )
+    parser.add_argument(
+        "--link-length",
+        nargs=2,
+        type=float,
+        default=(0.02, 0.08),
+        metavar=("LO", "HI"),
+        help="bounds of l [m] (0.02 0.08)",
+    )
+    parser.add_argument(
+        "--margin", type=float, default=0.1, help="conditioning margin of the Jacobian (0.1)"
+    )
+    parser.add_argument("--seed", type=int, default=0, help="seed of the search and samples")
+    runner = parser.add_mutually_exclusive_group()
+    runner.add_argument(
+        "--scheduler", metavar="ADDR", help="a running Dask scheduler tcp://HOST:PORT"
+    )
+    runner.add_argument("--serial", action="store_true", help="evaluate in this process, no Dask")
+    parser.add_argument(
+        "--workers", type=int, metavar="N", help="local cluster workers (default: one per core)"
+    )
+    parser.add_argument("--json", action="store_true", help="print a JSON object (SI units)")
+    parser.add_argument("--plot", metavar="FILE.png", help="write the Pareto front")
+    parser.add_argument("--export", metavar="DIR", help="write the chosen design as a model folder")
+    parser.add_argument(
+        "--pick", metavar="KEY", help="objective that chooses the exported design (default: first)"
+    )
+
+
+def layer_counts(spec: str) -> tuple[int, ...]:
+    """Layer counts from ``N``, ``A..B`` or ``A,B,...``."""
+    text = str(spec).strip()
+    try:
+        if ".." in text:
+            a, b = (int(v) for v in text.split("..", 1))
+            counts = tuple(range(a, b + 1))
+        else:
+            counts = tuple(int(v) for v in text.split(","))
+    except ValueError:
+        raise ParameterError(
+            f"--layers {spec!r}: give N, A..B or A,B,... with integers in 1..{MAX_LAYERS}"
+        ) from None
+    if not counts or any(not 1 <= n <= MAX_LAYERS for n in counts):
+        raise ParameterError(f"--layers {spec!r}: layer counts must be in 1..{MAX_LAYERS}")
+    return counts
+
+
+def run(args: argparse.Namespace) -> int:
+    envelope = Envelope(*(args.envelope or _paper_double_envelope()))
+    space = DesignSpace(
+        base_radius=tuple(args.base_radius),
+        link_length=tuple(args.link_length),
+        layers=layer_counts(args.layers),
+        envelope=envelope,
+    )
+    objectives = tuple(parse_objective(text) for text in (args.objective or ["volume"]))
+    if isinstance(args.samples, int) and args.samples < 1:
+        raise ParameterError(f"--samples must be >= 1, got {args.samples}")
+    settings = EvaluationSettings(space, objectives, samples=args.samples, margin=args.margin)
+    if args.pick is not None and args.pick not in [o.key for o in objectives]:
+        raise ParameterError(
+            f"--pick {args.pick!r} is not one of the objectives {[o.key for o in objectives]}"
+        )
+    progress = sys.stderr.isatty()
+    if args.serial:
+        result = search(settings, args.budget, seed=args.seed, progress=progress)
+    else:
+        with dask_client(args.scheduler, args.workers) as client:
+            result = search(settings, args.budget, seed=args.seed, client=client, progress=progress)
+    exported = None
+    if args.export:
+        from ..rsr.design.export import export_design
+
+        best = result.best(args.pick)
+        exported = str(export_design(best.candidate, args.export, space.template))
+    if args.plot:
+        from ..viz.design_plots import plot_front
+
+        plot_front(result, args.plot)
+    if args.json:
+        out = result.to_json()
+        out["exported"] = exported
+        print(json.dumps({key: out[key] for key in JSON_KEYS}))
+        return 0
+    print(design_report(result))
+    if exported:
+        c = result.best(args.pick).candidate
+        print(
+            f"exported {c.as_dict()} to {exported}: rsrkit.load({exported!r}); on the command "
+            f"line: --layers {c.layers} --base-radius {c.base_radius:g} --link-length "
+            f"{c.link_length:g}, or rsrkit dof --model {exported}"
+        )
+    if args.plot:
+        print(f"plot written to {args.plot}")
+    return 0
