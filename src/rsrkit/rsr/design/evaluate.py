@@ -89,11 +89,20 @@ class EvaluationSettings:
 
     @property
     def height_max(self) -> float:
-        """Top of the Monte Carlo box [m]: ``box_height``, or the highest level pose of
-        the space, 2 N l."""
+        """Top of the Monte Carlo box [m]: ``box_height``, or the highest pose a design of
+        the space can reach: 2 N l, and at most H / sin(home input) for designs in the
+        envelope."""
         if self.box_height is not None:
             return float(self.box_height)
-        return 2.0 * max(self.space.layers) * self.space.link_length[1]
+        top = 2.0 * max(self.space.layers) * self.space.link_length[1]
+        if not self.enforce_space:
+            return top
+        # a design that fits the envelope has N 2 l sin(home) <= H at home, with its home
+        # input in [template's, pi/2), so no pose of it rises above H / sin(template's)
+        home = self.space.template.home_input
+        if 0.0 < home <= math.pi / 2:
+            top = min(top, self.space.envelope.height / math.sin(home))
+        return top
 
     @property
     def box_volume(self) -> float:
@@ -113,7 +122,7 @@ class Evaluation:
         errors: objective key -> standard error of a Monte Carlo value.
         reachable: Monte Carlo targets reached with the margin.
         samples: Monte Carlo targets drawn.
-        home: (radius, height) at home [m] (NaN when it cannot be built).
+        home: (radius, height) at home [m], None when the candidate cannot be built.
         seconds: wall-clock time of the evaluation [s] (not part of the result's identity).
     """
 
@@ -124,7 +133,7 @@ class Evaluation:
     errors: dict[str, float]
     reachable: int
     samples: int
-    home: tuple[float, float]
+    home: tuple[float, float] | None
     seconds: float = field(default=0.0, compare=False)
 
     def to_json(self) -> dict[str, object]:
@@ -136,8 +145,8 @@ class Evaluation:
             "errors": dict(self.errors),
             "reachable_samples": self.reachable,
             "samples": self.samples,
-            "home_radius": self.home[0],
-            "home_height": self.home[1],
+            "home_radius": self.home[0] if self.home else None,
+            "home_height": self.home[1] if self.home else None,
         }
 
 
@@ -260,10 +269,13 @@ def monte_carlo_targets(settings: EvaluationSettings, seed: int) -> np.ndarray:
 def evaluate(candidate: Candidate, settings: EvaluationSettings, seed: int) -> Evaluation:
     """The objectives of ``candidate`` (module docstring), or the reason it is rejected."""
     tick = time.perf_counter()
-    home = (math.nan, math.nan)
+    home = None
     try:
+        try:
+            home = home_envelope(candidate, candidate.parameters(settings.space.template))
+        except ParameterError:
+            pass  # check_candidate says why
         params = check_candidate(settings.space, candidate, settings.enforce_space)
-        home = home_envelope(candidate, params)
         values, errors, reached = _objectives(candidate, params, settings, seed, home)
     except RsrkitError as exc:
         return Evaluation(

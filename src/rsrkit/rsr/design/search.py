@@ -11,7 +11,8 @@ re-runs its tasks elsewhere).
 
 The front is the set of feasible evaluated candidates that no other feasible candidate
 dominates (all objectives at least as good, one better), best first on the first
-objective.
+objective; candidates with equal objective values count once (the one with fewer layers,
+then smaller R and l).
 """
 
 from __future__ import annotations
@@ -118,8 +119,11 @@ def pareto_front(evaluations: Sequence[Evaluation], settings: EvaluationSettings
         dominated = np.all(F <= F[i], axis=1) & np.any(F < F[i], axis=1)
         if not dominated.any():
             keep.append(i)
-    front = [feasible[i] for i in keep]
-    return tuple(sorted(front, key=lambda e: (tuple(F[feasible.index(e)]), _order(e))))
+    # designs with equal objectives are one point of the front: keep the first by size
+    points: dict[tuple, Evaluation] = {}
+    for i in sorted(keep, key=lambda i: (tuple(F[i]), _order(feasible[i]))):
+        points.setdefault(tuple(F[i]), feasible[i])
+    return tuple(points.values())
 
 
 def _order(e: Evaluation) -> tuple:

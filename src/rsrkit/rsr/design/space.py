@@ -157,10 +157,10 @@ class DesignSpace:
         x = np.clip(np.asarray(x, dtype=float).reshape(3), 0.0, 1.0)
         (r0, r1), (l0, l1) = self.base_radius, self.link_length
         slot = min(int(x[2] * len(self.layers)), len(self.layers) - 1)
-        # rounded to 1e-6 m: a machinist's precision, and equal designs compare equal
+        # rounded to 0.01 mm: a machinist's precision, and equal designs compare equal
         return Candidate(
-            base_radius=round(float(r0 + x[0] * (r1 - r0)), 6),
-            link_length=round(float(l0 + x[1] * (l1 - l0)), 6),
+            base_radius=round(float(r0 + x[0] * (r1 - r0)), 5),
+            link_length=round(float(l0 + x[1] * (l1 - l0)), 5),
             layers=self.layers[slot],
         )
 
