@@ -1,12 +1,17 @@
-"""Throughput of the closed-form forward kinematics (poses per second).
+"""Throughput of the closed form, side by side (not a test).
 
-Run: python benchmarks/closed_form_throughput.py [N]. Prints the best of five runs for
-one batch of N random inputs (single layer, coupled double, uncoupled double), and the
-closed-form inverse kinematics on the same batch.
+Run: python benchmarks/closed_form_throughput.py [N]
+
+- One pose: the vectorised form on a (3,) input against the math-module path
+  (:mod:`rsrkit.rsr.closed_form_scalar`), single and coupled double; the target of issue
+  15 is <= 6 us per pose.
+- Batches of N random inputs (best of five): single layer, coupled double, uncoupled
+  double, and the closed-form IK; the target is >= 4e6 poses/s.
 """
 
 from __future__ import annotations
 
+import os
 import sys
 import time
 
@@ -15,20 +20,32 @@ import pinocchio as pin
 
 import rsrkit
 from rsrkit.rsr import closed_form as cf
+from rsrkit.rsr import closed_form_scalar as cs
 
 
-def _best(fn, repeats: int = 5) -> float:
+def _best(fn, repeats: int = 5, inner: int = 1) -> float:
     best = float("inf")
     for _ in range(repeats):
         start = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - start)
+        for _ in range(inner):
+            fn()
+        best = min(best, (time.perf_counter() - start) / inner)
     return best
 
 
 def main(n: int) -> None:
     rng = np.random.default_rng(0)
     params = rsrkit.PAPER
+    print(f"numpy {np.__version__}, {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}")
+    one = np.array([0.7, 0.8, 0.9])
+    listed = [0.7, 0.8, 0.9]
+    for layers in (1, 2):
+        vec = _best(lambda n=layers: cf.stack_poses(one, params, layers=n), inner=500)
+        fast = _best(lambda n=layers: cs.stack_pose(listed, params, n), inner=5000)
+        print(
+            f"one pose, {layers} layer(s): vectorised {vec * 1e6:7.1f} us, math module "
+            f"{fast * 1e6:5.2f} us: {vec / fast:5.1f}x (target <= 6 us)"
+        )
     beta = rng.uniform(0.45, 1.0, (n, 3))
     beta2 = rng.uniform(0.45, 1.0, (n, 3))
     top = cf.stack_poses(beta, params, layers=1).top
@@ -42,10 +59,13 @@ def main(n: int) -> None:
         ),
         "single layer IK": lambda: cf.inverse_kinematics(z, rx, ry, params),
     }
-    print(f"batch N = {n}, numpy {np.__version__}")
+    print(f"batch N = {n}")
     for name, fn in cases.items():
         seconds = _best(fn)
-        print(f"{name:22s} {seconds * 1e3:8.2f} ms  {n / seconds:12.3e} poses/s")
+        print(
+            f"{name:22s} {seconds * 1e3:8.2f} ms  {n / seconds:12.3e} poses/s "
+            f"({n / seconds / 4e6:.2f}x the 4e6 target)"
+        )
 
 
 if __name__ == "__main__":

@@ -218,7 +218,7 @@ def reach(
 
 
 #: Input sets measured in one batch when there are at most this many.
-_ONE_BATCH = 20_000
+_ONE_BATCH = 2_000
 
 
 def _measure(beta, task, params, layers, margin, payload):
