@@ -192,7 +192,8 @@ def search(
 
     Args:
         settings: the space, objectives and measurement settings.
-        budget: candidate evaluations asked by NSGA-II (repeats are answered from a cache).
+        budget: candidate evaluations asked by NSGA-II (repeats are answered from a cache;
+            the last generation is completed, so up to a population more may be asked).
         seed: seed of NSGA-II and of the Monte Carlo targets.
         client: a ``dask.distributed.Client`` (None: evaluate in this process).
         population: NSGA-II population size (default: about sqrt(budget), 8 to 64).
