@@ -191,3 +191,14 @@ def test_the_grid_sweep_covers_the_input_box():
 def test_bad_input_is_a_parameter_error(call):
     with pytest.raises(ParameterError):
         call()
+
+
+@pytest.mark.parametrize("params, layers", [(PAPER, 1), (PAPER, 2), (PAPER, 3), (EQ9, 1)])
+def test_closed_samples_are_the_classifications_closed_ones(params, layers):
+    """The cheapest-test-first path gives the same closed set and poses as classify."""
+    beta = ws.input_samples(params, 3000, seed=layers)
+    labelled = ws.classify(beta, params, layers)
+    fast = ws.closed_samples(beta, params, layers)
+    np.testing.assert_array_equal(fast.closed, labelled.label == ws.CLOSED)
+    np.testing.assert_array_equal(fast.position[fast.closed], labelled.position[fast.closed])
+    np.testing.assert_array_equal(fast.rotation[fast.closed], labelled.rotation[fast.closed])

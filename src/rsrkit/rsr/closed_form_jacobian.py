@@ -28,7 +28,14 @@ from . import closed_form
 from .layout import LEGS_PER_LAYER, radial
 from .parameters import LayerParameters
 
-__all__ = ["GRAVITY", "StackJacobian", "holding_torques", "stack_jacobian", "task_jacobian"]
+__all__ = [
+    "GRAVITY",
+    "StackJacobian",
+    "holding_torques",
+    "rotation_vectors",
+    "stack_jacobian",
+    "task_jacobian",
+]
 
 #: Standard gravity [m/s^2].
 GRAVITY = 9.80665
@@ -119,7 +126,7 @@ def task_jacobian(jac: StackJacobian) -> np.ndarray:
     dr = J_l^-1(r) omega, J_l^-1 = I - [r]x / 2 + (1/theta^2 - (1 + cos theta) / (2 theta
     sin theta)) [r]x^2, theta = |r|.
     """
-    r = _log3(jac.rotation)
+    r = rotation_vectors(jac.rotation)
     theta = np.linalg.norm(r, axis=1)
     small = theta < 1e-6
     safe = np.where(small, 1.0, theta)
@@ -176,8 +183,8 @@ def _skew(v: np.ndarray) -> np.ndarray:
     return out
 
 
-def _log3(rotation: np.ndarray) -> np.ndarray:
-    """Rotation vectors of (N, 3, 3) rotations with angle below pi."""
+def rotation_vectors(rotation: np.ndarray) -> np.ndarray:
+    """(N, 3) rotation vectors (log3) of (N, 3, 3) rotations with angles below pi [rad]."""
     axis = 0.5 * np.stack(
         [
             rotation[:, 2, 1] - rotation[:, 1, 2],

@@ -68,12 +68,14 @@ __all__ = [
     "PROGRESS_FROM",
     "VOLUME_PADDING",
     "Classification",
+    "ClosedSamples",
     "HeightBand",
     "PinocchioCheck",
     "WorkspaceReport",
     "WorkspaceVolume",
     "check_with_pinocchio",
     "classify",
+    "closed_samples",
     "input_samples",
     "knee_triangle_height",
     "layer_of_top",
@@ -186,6 +188,57 @@ def classify(beta, params: LayerParameters, layers: int = 1) -> Classification:
     label[crossing] = CROSSING
     label[degenerate | (condition < CONDITION_TOLERANCE)] = SINGULAR
     return Classification(beta, label, position, rotation, height, condition)
+
+
+@dataclass(frozen=True, eq=False)
+class ClosedSamples:
+    """Which samples are ``closed``, and their top-platform poses.
+
+    Attributes:
+        closed: (n,) True where :func:`classify` would say ``closed``.
+        position: (n, 3) top platform centre where closed [m] (NaN elsewhere).
+        rotation: (n, 3, 3) top platform axes where closed (NaN elsewhere).
+    """
+
+    closed: np.ndarray
+    position: np.ndarray
+    rotation: np.ndarray
+
+
+def closed_samples(beta: np.ndarray, params: LayerParameters, layers: int = 1) -> ClosedSamples:
+    """The samples :func:`classify` labels ``closed``, computed cheapest test first.
+
+    Only "closed or not" is asked, so the order of the tests does not matter: knee
+    triangle, legs crossing, collisions, and the leg-equation conditioning (a 6 x 6
+    eigenvalue problem per sample) last, only for the samples that are left.
+
+    Args:
+        beta: (n, 3) inputs [rad] (validated by the caller).
+        params: layer dimensions (equal radii).
+        layers: number of coupled layers.
+    """
+    beta = np.atleast_2d(np.asarray(beta, dtype=float))
+    n = beta.shape[0]
+    R, l = params.base_radius, params.link_length
+    position = np.full((n, 3), np.nan)
+    rotation = np.full((n, 3, 3), np.nan)
+    closed = np.zeros(n, dtype=bool)
+    knees = closed_form.knee_points(beta, params)
+    left = np.flatnonzero(
+        (knee_triangle_height(knees) / l >= KNEE_HEIGHT_TOLERANCE)
+        & ~(R - l * np.cos(beta) < 0.0).any(axis=1)
+    )
+    if left.size == 0:
+        return ClosedSamples(closed, position, rotation)
+    poses = closed_form.stack_poses(beta[left], params, layers=layers)
+    free = ~collisions.colliding(poses, knees[left], params)
+    layer = poses.layers[0]
+    condition = _leg_condition(layer.position[free], layer.rotation[free], knees[left[free]], R, l)
+    keep = np.flatnonzero(free)[condition >= CONDITION_TOLERANCE]
+    closed[left[keep]] = True
+    position[left[keep]] = poses.top.position[keep]
+    rotation[left[keep]] = poses.top.rotation[keep]
+    return ClosedSamples(closed, position, rotation)
 
 
 def knee_triangle_height(knees: np.ndarray) -> np.ndarray:

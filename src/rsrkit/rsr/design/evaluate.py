@@ -32,7 +32,12 @@ from ...errors import ParameterError, RsrkitError
 from .. import closed_form
 from .. import workspace as ws
 from ..closed_form import family_layer
-from ..closed_form_jacobian import holding_torques, stack_jacobian, task_jacobian
+from ..closed_form_jacobian import (
+    holding_torques,
+    rotation_vectors,
+    stack_jacobian,
+    task_jacobian,
+)
 from ..layout import LEGS_PER_LAYER
 from ..parameters import LayerParameters
 from .objectives import ObjectiveSpec
@@ -239,10 +244,12 @@ def _measure(beta, task, params, layers, margin, payload):
     rows, sv, jac = rows[keep], sv[keep], _subset(jac, keep)
     if rows.size == 0:
         return None
-    found = ws.classify(beta[rows], params, layers)
-    error = np.abs(found.task - task[rows])
-    ok = found.label == ws.CLOSED
-    ok &= (error[:, 0] < TASK_TOLERANCE * l) & (error[:, 1:].max(axis=1) < 1e-7)
+    found = ws.closed_samples(beta[rows], params, layers)
+    ok = found.closed
+    rv = np.full((rows.size, 3), np.inf)
+    rv[ok] = rotation_vectors(found.rotation[ok])
+    ok &= np.abs(found.position[:, 2] - task[rows, 0]) < TASK_TOLERANCE * l
+    ok &= np.abs(rv[:, :2] - task[rows, 1:]).max(axis=1) < 1e-7
     if not ok.any():
         return None
     if payload is not None:
