@@ -22,6 +22,7 @@ import numpy as np
 from ..._validate import finite_scalar
 from ...errors import ParameterError
 from ..parameters import PAPER, LayerParameters, StackDesign
+from ..workspace import LABELS, classify
 
 __all__ = [
     "MAX_LAYERS",
@@ -197,8 +198,6 @@ def check_candidate(
     colliding, and (with ``enforce_space``) a layer count outside the space or a home pose
     outside the envelope.
     """
-    from ..workspace import LABELS, classify  # the classifier is the rsr family's
-
     if enforce_space and candidate.layers not in space.layers:
         raise ParameterError(
             f"design {candidate.as_dict()} has {candidate.layers} layers; the space allows "
