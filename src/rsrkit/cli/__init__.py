@@ -33,6 +33,7 @@ SUBCOMMANDS = (
     "dof",
     "trajectory",
     "workspace",
+    "design",
     "view",
     "explore",
     "export_html",
