@@ -23,7 +23,8 @@ sys.path.insert(0, str(ROOT))
 import rsrkit  # noqa: E402
 from tests import rsr_reference as rr  # noqa: E402
 from tests.reference import load_reference, loop_residual, motor_values  # noqa: E402
-from tests.test_reliability import CORPUS, CORPUS_OPTIONS, CORPUS_REFUSED  # noqa: E402
+from tests.robot_corpus import CORPUS_OPTIONS, CORPUS_REFUSED  # noqa: E402
+from tests.test_reliability import CORPUS  # noqa: E402
 
 
 def stacks(samples: int) -> None:

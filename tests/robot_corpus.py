@@ -37,6 +37,17 @@ CASSIE_DIR = (
     / "robots"
 )
 REGISTERED = ("rsr_single", "rsr_double", "rsr_double_uncoupled")
+#: Load options the corpus robots need (docs/robot_corpus.md says why).
+CORPUS_OPTIONS = {
+    "robotiq_2f85": {"tolerance": 1e-9},  # planar loops closed in 3d, rounded at 7e-12 m
+    "true_talos_2_legs": {"respect_limits": False, "mimic": False},
+}
+#: Published models that cannot load, with the error they must give (not in ROBOTS).
+CORPUS_REFUSED = {
+    "disney_robot": (rsrkit.ModelFormatError, "did you mean"),
+    "kangaroo_like": (rsrkit.ConvergenceError, "do not close"),
+    "kangaroo_like_2legs": (rsrkit.ConvergenceError, "do not close"),
+}
 GEPETTO_ROBOTS = ("5bar_linkage", "cassie_like", "digit_like", "robot_delta", "wl16_like")
 
 
@@ -59,6 +70,8 @@ def _folders() -> dict[str, Path]:
     out = {name: GEPETTO / name for name in GEPETTO_ROBOTS}
     if ROBOTS_DIR.is_dir():
         for folder in sorted(ROBOTS_DIR.iterdir()):
+            if folder.name in CORPUS_REFUSED:
+                continue
             if (folder / "robot.urdf").is_file() and (folder / "robot.yaml").is_file():
                 out[folder.name] = folder
     return out
@@ -73,7 +86,7 @@ def load_robot(name: str, workdir: Path) -> rsrkit.Mechanism:
         return rsrkit.load(name)
     if name in EXTRA:
         return EXTRA[name](workdir)
-    return rsrkit.load(_folders()[name])
+    return rsrkit.load(_folders()[name], **CORPUS_OPTIONS.get(name, {}))
 
 
 @functools.cache

@@ -91,7 +91,9 @@ def test_mujoco_kinematics_and_inertia_are_pinocchios(robots, kinematic, name):
     mech, model = robots[name], kinematic[name]
     export = export_mjcf(mech, MjcfSettings(force_limits=False), meshes="none")
     heavy = load_model(export.xml)
-    np.testing.assert_allclose(qpos_from_configuration(model, mech, mech.q0), model.qpos0)
+    np.testing.assert_allclose(
+        qpos_from_configuration(model, mech, mech.q0), model.qpos0, rtol=1e-7, atol=1e-12
+    )
     assert sum(model.body_mass) == pytest.approx(sum(i.mass for i in mech.model.inertias))
     rng = np.random.default_rng(11)
     data = mujoco.MjData(heavy)

@@ -24,20 +24,10 @@ from rsrkit.cli import main
 
 from . import rsr_reference as rr
 from .reference import load_reference, loop_residual, motor_values
+from .robot_corpus import CORPUS_OPTIONS, CORPUS_REFUSED
 
 SAMPLES = int(os.environ.get("RSRKIT_SWEEP_SAMPLES", "30"))
 CORPUS = Path(__file__).resolve().parent / "data" / "robots"
-#: Load options the corpus robots need (docs/robot_corpus.md says why).
-CORPUS_OPTIONS = {
-    "robotiq_2f85": {"tolerance": 1e-9},  # planar loops closed in 3d, rounded at 7e-12 m
-    "true_talos_2_legs": {"respect_limits": False, "mimic": False},
-}
-#: Published models that cannot load, with the error they must give.
-CORPUS_REFUSED = {
-    "disney_robot": (rsrkit.ModelFormatError, "did you mean"),
-    "kangaroo_like": (rsrkit.ConvergenceError, "do not close"),
-    "kangaroo_like_2legs": (rsrkit.ConvergenceError, "do not close"),
-}
 
 
 # -- the reproducers of the reliability issue ------------------------------------------------

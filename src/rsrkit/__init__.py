@@ -6,6 +6,7 @@ Layers (``docs/architecture.md``): :mod:`rsrkit.core` works on any closed-loop r
 SI and radians throughout.
 """
 
+from .core.io.example_robots import list_example_robots, load_example_robot, load_sdf
 from .core.mechanism import Mechanism
 from .core.solve.forward import ForwardSolution
 from .core.solve.inverse import FrameTarget, InverseSolution
@@ -48,8 +49,11 @@ __all__ = [
     "UnknownNameError",
     "UnreachableError",
     "build",
+    "list_example_robots",
     "list_models",
     "load",
+    "load_example_robot",
+    "load_sdf",
     "models_dir",
     "preset",
 ]

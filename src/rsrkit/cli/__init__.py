@@ -40,6 +40,7 @@ SUBCOMMANDS = (
     "plot",
     "export_mjcf",
     "torques",
+    "convert",
 )
 
 

@@ -21,7 +21,7 @@ from .loops import (
 )
 from .solve.closure import ClosureTolerance, HeldJoints, LoopSolver
 from .solve.conditioning import PassiveAnalysis, PassiveStructure, analyse_passive, passive_rank
-from .solve.forward import ForwardSolution, forward_kinematics
+from .solve.forward import SINGULAR_RCOND, ForwardSolution, forward_kinematics
 from .solve.inverse import FrameTarget, InverseSolution, inverse_kinematics
 
 __all__ = ["DEFAULT_TOLERANCE", "LIMIT_SLACK", "UNCLASSIFIED", "Mechanism", "size_of"]
@@ -56,6 +56,9 @@ class Mechanism:
         respect_limits: whether solutions must keep every joint within its URDF limits.
         scale: the mechanism's size [m] (span of its joint origins at home).
         end_effectors: frames whose placements FK returns by default.
+        singular_rcond: reciprocal condition of the passive block below which an answer is
+            singular (default 1e-6; a model whose loops are near-singular by design, such
+            as Cassie's knee springs, may set it lower, and says why).
     """
 
     def __init__(
@@ -75,6 +78,7 @@ class Mechanism:
         respect_limits: bool = True,
         end_effectors: Sequence[str] | None = None,
         scale: float | None = None,
+        singular_rcond: float = SINGULAR_RCOND,
     ):
         self.name = name
         self.model = model
@@ -88,6 +92,9 @@ class Mechanism:
         self.urdf_xml = urdf_xml
         self.tolerance = _relative_tolerance(tolerance)
         self.respect_limits = bool(respect_limits)
+        self.singular_rcond = finite_scalar(
+            singular_rcond, "singular_rcond", low=0.0, high=1e-1, low_open=True
+        )
         self.q0 = np.array(q0, dtype=float)
         self.q0.setflags(write=False)
         model.referenceConfigurations["home"] = self.q0.copy()
@@ -358,13 +365,22 @@ class Mechanism:
         return out
 
     def wrap(self, q: np.ndarray) -> np.ndarray:
-        """q with every revolute whose range spans a full turn brought into that range
-        (the same pose: a revolute's angle only matters modulo 2 pi)."""
+        """q with every passive revolute whose range spans a full turn brought back into
+        that range when it left it (the same pose: a revolute's angle only matters modulo
+        2 pi). Values inside their range are left untouched."""
         idx, _, lo = self._full_turns
         if idx.size == 0:
             return q
+        values = q[idx]
+        hi = self.model.upperPositionLimit[idx]
+        below, above = values < lo, values > hi
+        if not (below.any() or above.any()):
+            return q
         out = np.array(q, dtype=float)
-        out[idx] = lo + np.mod(out[idx] - lo, 2.0 * math.pi)
+        turn = 2.0 * math.pi
+        shift = np.where(below, turn * np.ceil((lo - values) / turn), 0.0)
+        shift = np.where(above, -turn * np.ceil((values - hi) / turn), shift)
+        out[idx] = values + shift
         return out
 
     def within_limits(self, q: np.ndarray, slack: float = LIMIT_SLACK) -> bool:

@@ -11,6 +11,12 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
+from ..core.io.example_robots import (
+    EXAMPLE_ROBOTS,
+    list_example_robots,
+    load_example_robot,
+    load_sdf,
+)
 from ..core.io.loader import load_text, read_folder
 from ..core.io.sidecar import LoopSidecar
 from ..core.mechanism import DEFAULT_TOLERANCE, Mechanism
@@ -65,10 +71,12 @@ def load(
     trust: bool = False,
     package_dirs: Sequence[str | Path] = (),
 ) -> Mechanism:
-    """Load a registered model by name, or any folder holding robot.urdf + robot.yaml.
+    """Load a registered model by name, a model folder (robot.urdf + robot.yaml), an SDF
+    file with loop joints, or a closed-loop robot of example-robot-data by name.
 
     Args:
-        name_or_folder: a name of :func:`list_models` or a model folder.
+        name_or_folder: a name of :func:`list_models` or :func:`list_example_robots`, a
+            model folder, or an ``.sdf`` file.
         tolerance: closure tolerance relative to the mechanism's size (CAD-rounded models
             whose loops close only to ~1e-7 of their size need ~1e-6).
         respect_limits: solutions must keep every joint within its URDF limits.
@@ -86,10 +94,21 @@ def load(
             is_folder = Path(name_or_folder).is_dir()
         except (TypeError, ValueError, OSError):  # not a path, or one the OS refuses
             is_folder = False
+        if not is_folder and _is_sdf(name_or_folder):
+            return load_sdf(
+                name_or_folder,
+                tolerance=tolerance,
+                respect_limits=respect_limits,
+                trust=trust,
+                package_dirs=package_dirs,
+            )
+        if not is_folder and key in EXAMPLE_ROBOTS:
+            return load_example_robot(key)
         if not is_folder:
             shown = key if len(key) <= 200 else key[:197] + "..."
             raise UnknownNameError(
-                f"unknown model {shown!r}: not a registered name ({', '.join(list_models())}) "
+                f"unknown model {shown!r}: not a registered name ({', '.join(list_models())}), "
+                f"not an example robot ({', '.join(list_example_robots())}), not an .sdf file "
                 "and not a folder holding robot.urdf + robot.yaml"
             )
         folder = Path(name_or_folder)
@@ -97,6 +116,14 @@ def load(
     return _load(
         text, sidecar, folder.name, folder, tolerance, respect_limits, mimic, trust, package_dirs
     )
+
+
+def _is_sdf(path: object) -> bool:
+    try:
+        p = Path(path)  # type: ignore[arg-type]
+        return p.suffix.lower() == ".sdf" and p.is_file()
+    except (TypeError, ValueError, OSError):
+        return False
 
 
 def _load(

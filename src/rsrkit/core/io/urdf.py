@@ -232,8 +232,13 @@ def _shape_problems(item) -> list[str]:
             except (TypeError, ValueError):
                 out.append(f"{shape} {attr} {v!r} is not a number")
                 continue
-            if not np.all(np.isfinite(x)) or np.any(x < 0):
-                shown = [float(a) for a in np.atleast_1d(x)][:3]
+            shown = [float(a) for a in np.atleast_1d(x)][:3]
+            if shape == "mesh" and attr == "scale":
+                # A negative scale mirrors the mesh (left/right parts): valid; zero or
+                # non-finite would flatten or break it.
+                if not np.all(np.isfinite(x)) or np.any(x == 0):
+                    out.append(f"mesh scale {shown}: factors must be finite and non-zero")
+            elif not np.all(np.isfinite(x)) or np.any(x < 0):
                 out.append(f"{shape} {attr} {shown}: sizes must be finite and >= 0")
     return out
 

@@ -161,6 +161,13 @@ class LoopSolver:
             kinds += ["p"] if c.type == "3d" else ["p", "r"]
         self._block_is_position = np.array([k == "p" for k in kinds], dtype=bool)
         self._position_rows = np.repeat(self._block_is_position, 3)
+        # 6d loops: (first row, extracted data) for the exact Jacobian of their log6 error.
+        self._frame_loops = []
+        row = 0
+        for c, e in zip(self.closures, self._errors, strict=True):
+            if c.type == "6d":
+                self._frame_loops.append((row, e))
+            row += c.rows
         self._metrics: dict[bytes, np.ndarray] = {}
         self._kkt = (
             pin.ConstraintCholeskyDecomposition(
@@ -201,9 +208,17 @@ class LoopSolver:
     def _current_loop_jacobian(self) -> np.ndarray:
         if not self.closures:
             return np.zeros((0, self.model.nv))
-        return pin.getConstraintsJacobian(
+        J = pin.getConstraintsJacobian(
             self.model, self.data, self.constraint_models, self.constraint_datas
         )
+        # Pinocchio's frame-anchor Jacobian is the relative velocity of the two frames,
+        # the derivative of log6(c1M^-1 c2M) only where the loop is closed; the exact one
+        # is Jlog6(M) Ad(M^-1) J (checked against finite differences in the tests), which
+        # keeps Newton quadratic from open starts.
+        for row, e in self._frame_loops:
+            M = e.c1Mc2
+            J[row : row + 6] = pin.Jlog6(M) @ M.inverse().toActionMatrix() @ J[row : row + 6]
+        return J
 
     def _current_jacobian(self) -> np.ndarray:
         """Constraint Jacobian from the joint Jacobians and loop data already in ``data``."""

@@ -42,7 +42,8 @@ __all__ = [
 #: ``mode=ANY`` accepts any closed configuration (still within limits when respected).
 ANY = "any"
 #: Below this reciprocal condition of the passive block, the motors no longer determine
-#: the passive joints: a forward (type II) singularity.
+#: the passive joints: a forward (type II) singularity (the default of
+#: ``Mechanism.singular_rcond``).
 SINGULAR_RCOND = 1e-6
 #: Below this conditioning the closure is tightened in proportion (the pose error grows
 #: like residual / rcond), down to the floating-point floor (relative).
@@ -281,7 +282,7 @@ def _judge(
     elif requested is None and guess is not None and _jump(mech, guess, q) > JUMP_LIMIT:
         problem = "branch"
         detail = f"the solve moved {_jump(mech, guess, q):.3g} away from its prediction"
-    elif check_singularity and base.rcond < SINGULAR_RCOND:
+    elif check_singularity and base.rcond < mech.singular_rcond:
         problem, detail = "singular", f"reciprocal condition {base.rcond:.2e}"
     return _Judged(result, mode, within, base.rcond, base.tangent, base.sign, problem, detail)
 
@@ -439,12 +440,12 @@ def _failure(mech, target, failures, iterations, names, raise_on_failure, tol):
 
 
 def _check_regular(mech: Mechanism, target: np.ndarray, judged: _Judged) -> None:
-    if judged.rcond >= SINGULAR_RCOND:
+    if judged.rcond >= mech.singular_rcond:
         return
     legs = _singular_loops(mech, judged.result.jacobian)
     raise SingularityError(
         f"{mech.name} is singular at motors {_fmt(target)}: the motors no longer determine "
-        f"the passive joints (reciprocal condition {judged.rcond:.2e} < {SINGULAR_RCOND:g}); "
+        f"the passive joints (reciprocal condition {judged.rcond:.2e} < {mech.singular_rcond:g}); "
         f"{mech.describe_loops(legs)}",
         judged.rcond,
         legs,
@@ -463,7 +464,8 @@ def _singular_loops(mech: Mechanism, jacobian: np.ndarray) -> tuple[int, ...]:
         return ()
     U, s, _ = np.linalg.svd(Jp, full_matrices=True)
     rank = max(mech.passive.rank, 1)
-    lost = [k for k in range(min(rank, s.size)) if s[k] < SINGULAR_RCOND * s[0]] or [rank - 1]
+    lost = [k for k in range(min(rank, s.size)) if s[k] < mech.singular_rcond * s[0]]
+    lost = lost or [rank - 1]
     weights = np.linalg.norm(U[:, lost], axis=1)
     per_loop, start = [], 0
     for c in mech.closures:

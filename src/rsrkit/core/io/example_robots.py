@@ -1,0 +1,180 @@
+"""SDF models with loops, and example-robot-data's closed-loop robots (Cassie).
+
+The pip build of Pinocchio has no SDF parser; :func:`load_sdf` converts an SDF model
+(:mod:`rsrkit.core.io.sdf`) to a URDF tree plus loop closures in memory and loads that.
+:func:`load_example_robot` does so for the closed-loop models that example-robot-data
+ships (its files are found in the installed package), with the motors, load options
+and notes each needs.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from ...errors import ModelFormatError, UnknownNameError
+from ..mechanism import DEFAULT_TOLERANCE, Mechanism
+from .loader import load_text
+from .sdf import CASSIE_MOTORS, SdfConversion, read_sdf, with_motors
+from .sidecar import LoopSidecar
+
+__all__ = [
+    "EXAMPLE_ROBOTS",
+    "ExampleRobot",
+    "example_robot_data_dir",
+    "list_example_robots",
+    "load_example_robot",
+    "load_sdf",
+    "sidecar_of",
+]
+
+
+@dataclass(frozen=True)
+class ExampleRobot:
+    """One closed-loop model of example-robot-data.
+
+    Attributes:
+        path: the SDF file, relative to example-robot-data's ``robots`` folder.
+        motors: the actuated joints (SDF files carry no actuator information).
+        tolerance: closure tolerance relative to the robot's size.
+        respect_limits: whether solutions keep the joint limits.
+        singular_rcond: singularity threshold of the forward kinematics.
+        end_effectors: the frames FK reports by default.
+        note: what is special about the model.
+    """
+
+    path: str
+    motors: tuple[str, ...]
+    end_effectors: tuple[str, ...] = ()
+    tolerance: float = DEFAULT_TOLERANCE
+    respect_limits: bool = True
+    singular_rcond: float = 1e-6
+    note: str = ""
+
+
+#: Closed-loop models of example-robot-data 6.0, by name.
+EXAMPLE_ROBOTS: dict[str, ExampleRobot] = {
+    "cassie": ExampleRobot(
+        "cassie_description/robots/cassie.sdf",
+        CASSIE_MOTORS,
+        ("left-foot", "right-foot"),
+        singular_rcond=1e-8,
+        note="knee, tarsus and foot linkages closed by SDF loop joints; each knee-spring loop "
+        "(a slider and two revolutes) sits 5 digits from a singular position, so the "
+        "passive block's reciprocal condition is about 1e-7 at every pose: the "
+        "singularity threshold is 1e-8 for this model",
+    ),
+    "cassie_v2": ExampleRobot(
+        "cassie_description/robots/cassie_v2.sdf",
+        CASSIE_MOTORS,
+        ("left-foot", "right-foot"),
+        tolerance=1e-10,
+        respect_limits=False,
+        note="pitch-rod and plantar-rod loops; the planar loops closed by ball joints have "
+        "redundant rows that the file's 5-digit axes leave consistent only to about 1e-11 "
+        "of the size (tolerance 1e-10), and the SDF's reference pose puts the foot motors "
+        "at 0, outside their limits (limits not enforced)",
+    ),
+    "cassie_wo_gearbox_spring": ExampleRobot(
+        "cassie_description/robots/cassie_wo_gearbox_spring.sdf",
+        CASSIE_MOTORS,
+        ("left-foot", "right-foot"),
+        note="no gearbox rotors and no springs: tarsus and plantar loops",
+    ),
+}
+
+
+def example_robot_data_dir() -> Path:
+    """The installed example-robot-data ``robots`` folder (ModelFormatError if absent)."""
+    import pinocchio
+
+    base = Path(pinocchio.__file__).resolve()
+    for parent in base.parents:
+        candidate = parent / "cmeel.prefix" / "share" / "example-robot-data" / "robots"
+        if candidate.is_dir():
+            return candidate
+    env = os.environ.get("EXAMPLE_ROBOT_DATA_MODEL_DIR")
+    if env and Path(env).is_dir():
+        return Path(env)
+    raise ModelFormatError(
+        "example-robot-data is not installed: pip install example-robot-data (a dependency "
+        "of rsrkit), or set EXAMPLE_ROBOT_DATA_MODEL_DIR to its robots folder"
+    )
+
+
+def list_example_robots() -> list[str]:
+    """Names accepted by :func:`load_example_robot`."""
+    return sorted(EXAMPLE_ROBOTS)
+
+
+def load_example_robot(name: str) -> Mechanism:
+    """A closed-loop robot of example-robot-data, loaded with its loops and motors.
+
+    Args:
+        name: one of :func:`list_example_robots` (``"cassie"``, ...).
+    """
+    entry = EXAMPLE_ROBOTS.get(name) if isinstance(name, str) else None
+    if entry is None:
+        raise UnknownNameError(
+            f"unknown example robot {name!r}; valid: {', '.join(list_example_robots())}"
+        )
+    root = example_robot_data_dir()
+    mech = load_sdf(
+        root / entry.path,
+        motors=entry.motors,
+        name=name,
+        tolerance=entry.tolerance,
+        respect_limits=entry.respect_limits,
+        package_dirs=[root],
+    )
+    mech.singular_rcond = entry.singular_rcond
+    if entry.end_effectors:
+        mech.end_effectors = mech.check_frames(entry.end_effectors)
+    return mech
+
+
+def load_sdf(
+    path: str | os.PathLike,
+    *,
+    motors: Sequence[str] = (),
+    model_name: str | None = None,
+    name: str | None = None,
+    tolerance: float = DEFAULT_TOLERANCE,
+    respect_limits: bool = True,
+    trust: bool = False,
+    package_dirs: Sequence[str | os.PathLike] = (),
+) -> Mechanism:
+    """Load an SDF model with its loop joints as a Mechanism (no files written).
+
+    Args:
+        path: the ``.sdf`` file.
+        motors: the actuated joints (SDF files usually carry none).
+        model_name: which ``<model>`` when the file holds several.
+        name: the mechanism's name (default: the SDF file's stem).
+        tolerance, respect_limits, trust, package_dirs: as :func:`rsrkit.load`.
+    """
+    path = Path(path)
+    conv = read_sdf(path, model_name, package_dirs=package_dirs, trust=trust)
+    if motors:
+        conv = with_motors(conv, motors)
+    return load_text(
+        conv.urdf_xml,
+        sidecar_of(conv),
+        name=name or path.stem,
+        package_dir=path.parent,
+        tolerance=tolerance,
+        respect_limits=respect_limits,
+        trust=trust,
+        package_dirs=[str(p) for p in package_dirs],
+    )
+
+
+def sidecar_of(conv: SdfConversion) -> LoopSidecar:
+    """The loop sidecar of a conversion (loops, their types, the motors)."""
+    return LoopSidecar(
+        closed_loop=tuple((a, b) for a, b, _ in conv.loops),
+        types=tuple(kind for _, _, kind in conv.loops),
+        motors=tuple(conv.motors),
+    )

@@ -1,0 +1,106 @@
+"""example-robot-data's Cassie, loaded with its SDF loop joints from a fresh install.
+
+References: tests/reference/ (loop residuals from Pinocchio's frame placements, with no
+rsrkit code) on the converted folder, and the hand count of the mobility by Grübler with
+each loop's order (tests/test_sdf.py states it: nv - sum of the loops' orders).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import rsrkit
+from rsrkit.cli import main
+from rsrkit.core.io.convert import convert
+from rsrkit.core.io.example_robots import example_robot_data_dir
+
+from .reference import load_reference, loop_residual, motor_values
+
+#: Mobility with the motors free, counted by hand in tests/test_sdf.py (nv minus each
+#: loop's order, redundant rows of planar loops added back): cassie.sdf 20, cassie_v2 12.
+HAND_MOBILITY = {"cassie": 20, "cassie_v2": 12}
+
+
+@pytest.fixture(scope="module")
+def cassie():
+    return rsrkit.load_example_robot("cassie")
+
+
+@pytest.fixture(scope="module")
+def cassie_folder(tmp_path_factory):
+    out = tmp_path_factory.mktemp("cassie") / "cassie"
+    convert("cassie", out)
+    return out
+
+
+def test_the_names_are_listed_and_unknown_ones_say_which_exist():
+    assert "cassie" in rsrkit.list_example_robots()
+    with pytest.raises(rsrkit.UnknownNameError, match="cassie"):
+        rsrkit.load_example_robot("cassy")
+
+
+def test_cassies_loops_close_at_its_reference_pose(cassie, cassie_folder):
+    ref = load_reference(cassie_folder)
+    assert ref.model.nq == cassie.nq
+    assert len(cassie.closures) == 6
+    assert np.abs(loop_residual(ref, cassie.q0)).max() < 1e-9
+
+
+@pytest.mark.parametrize("name", sorted(HAND_MOBILITY))
+def test_mobility_matches_the_hand_count(name):
+    assert rsrkit.load_example_robot(name).dof().mobility == HAND_MOBILITY[name]
+
+
+def test_fk_near_home_is_rechecked_by_the_reference(cassie, cassie_folder):
+    ref = load_reference(cassie_folder)
+    home = cassie.motor_values(cassie.q0)
+    lo, hi = cassie.motor_bounds
+    rng = np.random.default_rng(5)
+    answered = 0
+    for _ in range(8):
+        motors = np.clip(home + rng.uniform(-0.05, 0.05, home.size), lo, hi)
+        sol = cassie.forward_kinematics(motors)
+        answered += 1
+        assert np.abs(loop_residual(ref, sol.q)).max() < 1e-9
+        np.testing.assert_allclose(motor_values(ref, sol.q), motors, atol=1e-10)
+        assert set(sol.frames) == {"left-foot", "right-foot"}
+    assert answered == 8
+
+
+def test_ik_brings_both_feet_to_targets(cassie):
+    home = cassie.motor_values(cassie.q0)
+    lo, hi = cassie.motor_bounds
+    sol = cassie.forward_kinematics(np.clip(home + 0.03, lo, hi))
+    goal = {f: sol.frames[f].translation for f in ("left-foot", "right-foot")}
+    ik = cassie.inverse_kinematics(goal)
+    data = cassie.model.createData()
+    pin.framesForwardKinematics(cassie.model, data, ik.q)
+    for frame, target in goal.items():
+        reached = data.oMf[cassie.model.getFrameId(frame)].translation
+        assert np.linalg.norm(reached - target) < 1e-8
+
+
+def test_load_reads_an_sdf_file_and_the_example_name(cassie):
+    root = example_robot_data_dir()
+    direct = rsrkit.load(root / "cassie_description/robots/cassie.sdf")
+    assert direct.nq == cassie.nq and len(direct.closures) == len(cassie.closures)
+    assert rsrkit.load("cassie").nq == cassie.nq
+
+
+def test_convert_writes_a_folder_every_command_loads(tmp_path, capsys, cassie):
+    out = tmp_path / "cassie"
+    assert main(["convert", "cassie", str(out)]) == 0
+    again = rsrkit.load(out)
+    assert again.nq == cassie.nq and again.actuation.motors == cassie.actuation.motors
+    assert main(["convert", "cassie", str(out)]) == 2  # not over an existing folder
+    assert "--force" in capsys.readouterr().err
+
+
+def test_the_viewer_page_of_cassie_carries_its_meshes(tmp_path, capsys):
+    page = tmp_path / "cassie.html"
+    assert main(["export-html", "--model", "cassie", "--out", str(page)]) == 0
+    text = page.read_text()
+    assert page.stat().st_size > 1_000_000  # the STL meshes are embedded
+    assert "meshcat" in text.lower()
