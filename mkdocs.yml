@@ -12,9 +12,18 @@ theme:
 nav:
   - Home: index.md
   - Guide:
+      - Using rsrkit: usage.md
+      - The command line: cli.md
       - Architecture: architecture.md
       - The 3-RSR mechanisms: mechanisms.md
       - Closing the loops (FK, IK): solvers.md
+      - Degrees of freedom: dof.md
+      - Motion and dynamics: motion.md
+      - Design synthesis: design.md
+      - Viewing: viewing.md
+      - A second opinion (MuJoCo): second_opinion.md
+      - MuJoCo agreement: mujoco_agreement.md
+      - Measured: measured.md
       - The extended-URDF sidecar: extended_urdf.md
       - Robot corpus: robot_corpus.md
       - Comparison with other tools: comparison.md
