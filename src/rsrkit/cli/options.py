@@ -12,6 +12,7 @@ import argparse
 import contextlib
 import math
 import re
+import sys
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -464,7 +465,7 @@ def shown_configurations(args: argparse.Namespace, mech: Mechanism):
         q = mech.q0 if beta is None else closed_configuration(mech, beta)
         frames = sweep_inputs(mech, centre=beta) if args.animate else None
         return q, frames
-    from ..core.analysis.motor_sweep import follow, motor_sweep
+    from ..core.analysis.motor_sweep import followed_sweep
 
     if args.beta is not None or args.beta2 is not None:
         raise ParameterError("with --model give the motor values with --motors (name_mot order)")
@@ -474,7 +475,14 @@ def shown_configurations(args: argparse.Namespace, mech: Mechanism):
     q = mech.q0 if motors is None else mech.forward_kinematics(motors, q0=mech.q0).q
     frames = None
     if args.animate:
-        frames = [sol.q for sol in follow(mech, motor_sweep(mech, centre=motors))]
+        _, solutions, scale = followed_sweep(mech, centre=motors)
+        frames = [sol.q for sol in solutions]
+        if scale < 1.0:
+            print(
+                f"{mech.name}: the motor sweep was scaled by {scale:g} to stay where forward "
+                "kinematics answers (joint limits, assembly mode)",
+                file=sys.stderr,
+            )
     return q, frames
 
 

@@ -5,10 +5,11 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 
 import numpy as np
 
-from ..core.analysis.motor_sweep import follow, motor_sweep
+from ..core.analysis.motor_sweep import followed_sweep
 from ..core.analysis.workspace import reachable_cloud
 from ..core.mechanism import Mechanism
 from ..core.solve.conditioning import passive_singular_values
@@ -114,8 +115,13 @@ def _model_figure(kind: str, mech: Mechanism, args: argparse.Namespace):
         frame = args.frame[0] if args.frame else None
         return plot_cloud(reachable_cloud(mech, frame, samples, seed=args.seed), **size)
     names = mech.check_frames(args.frame) if args.frame else mech.end_effectors
-    motors = motor_sweep(mech, frames=args.frames)
-    solutions = follow(mech, motors, names)
+    motors, solutions, scale = followed_sweep(mech, frames=args.frames, names=names)
+    if scale < 1.0:
+        print(
+            f"{mech.name}: the motor sweep was scaled by {scale:g} to stay where forward "
+            "kinematics answers (joint limits, assembly mode)",
+            file=sys.stderr,
+        )
     s = np.linspace(0.0, 2.0 * math.pi, len(solutions))
     xlabel = "sweep phase s [rad]"
     if kind == "pose":

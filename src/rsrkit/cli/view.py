@@ -12,6 +12,7 @@ from .options import (
     add_input_arguments,
     add_mechanism_arguments,
     add_model_arguments,
+    add_motor_arguments,
     add_screw_arguments,
     mechanism,
     screw_axes,
@@ -26,13 +27,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_mechanism_arguments(parser)
     add_model_arguments(parser)
     add_input_arguments(parser)
-    parser.add_argument(
-        "--motors",
-        type=float,
-        nargs="+",
-        metavar="V",
-        help="--model: motor values in name_mot order [rad or m; deg with --deg]",
-    )
+    add_motor_arguments(parser, deg=False)  # --deg comes with the 3-RSR inputs
     parser.add_argument(
         "--animate",
         action="store_true",

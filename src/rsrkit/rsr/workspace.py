@@ -54,6 +54,7 @@ import pinocchio as pin
 from ..errors import ParameterError
 from ..limits import MAX_HEIGHT_BANDS
 from . import closed_form, collisions
+from .closed_form_jacobian import rotation_vectors
 from .collisions import stack_primitives
 from .layout import LEGS_PER_LAYER, radial, tangent
 from .parameters import LayerParameters
@@ -140,12 +141,12 @@ class Classification:
     @property
     def task(self) -> np.ndarray:
         """(n, 3) z [m], rx, ry [rad] of the top platform (rotation vector components)."""
-        return np.column_stack([self.position[:, 2], _log3(self.rotation)[:, :2]])
+        return np.column_stack([self.position[:, 2], rotation_vectors(self.rotation)[:, :2]])
 
     @property
     def tilt(self) -> np.ndarray:
         """(n,) rotation angle of the top platform [rad]."""
-        return np.linalg.norm(_log3(self.rotation), axis=1)
+        return np.linalg.norm(rotation_vectors(self.rotation), axis=1)
 
     def counts(self) -> dict[str, int]:
         return {name: int(np.count_nonzero(self.label == k)) for k, name in enumerate(LABELS)}
@@ -284,25 +285,6 @@ def _subset(poses: closed_form.StackPoses, keep: np.ndarray) -> closed_form.Stac
         return closed_form.PlatformPoses(pl.position[keep], pl.rotation[keep])
 
     return closed_form.StackPoses(layers=(), platforms=tuple(cut(pl) for pl in poses.platforms))
-
-
-def _log3(rotation: np.ndarray) -> np.ndarray:
-    """Rotation vectors of (n, 3, 3) rotations (NaN rows stay NaN)."""
-    axis = 0.5 * np.stack(
-        [
-            rotation[:, 2, 1] - rotation[:, 1, 2],
-            rotation[:, 0, 2] - rotation[:, 2, 0],
-            rotation[:, 1, 0] - rotation[:, 0, 1],
-        ],
-        axis=1,
-    )
-    sin = np.linalg.norm(axis, axis=1)
-    cos = 0.5 * (np.trace(rotation, axis1=1, axis2=2) - 1.0)
-    angle = np.arctan2(sin, cos)
-    scale = np.where(sin > 1e-12, angle / np.where(sin > 1e-12, sin, 1.0), 1.0)
-    out = axis * scale[:, None]
-    # near pi the skew part vanishes; the family never gets there (tilts < pi)
-    return out
 
 
 # --------------------------------------------------------------------------- the sweep

@@ -23,7 +23,7 @@ if TYPE_CHECKING:
     from ..mechanism import Mechanism
     from ..solve.forward import ForwardSolution
 
-__all__ = ["SWEEP_FRACTION", "follow", "motor_sweep"]
+__all__ = ["SWEEP_FRACTION", "follow", "followed_sweep", "motor_sweep"]
 
 #: Share of the room between home and the nearer motor limit that the sweep uses.
 SWEEP_FRACTION = 0.3
@@ -40,14 +40,16 @@ def motor_sweep(
     frames: int = 121,
     fraction: float = SWEEP_FRACTION,
     centre: np.ndarray | None = None,
+    scale: float = 1.0,
 ) -> np.ndarray:
-    """(frames, motors) motor values [rad or m] of the closed sweep (module docstring)."""
+    """(frames, motors) motor values [rad or m] of the closed sweep (module docstring),
+    every amplitude multiplied by ``scale``."""
     frames = integer(frames, "frames", low=2, high=MAX_PLOT_FRAMES)
     home = mech.motor_values(mech.q0) if centre is None else mech.motor_vector(centre)
     lo, hi, limited = mech.motor_limits
     room = np.where(limited, np.minimum(home - lo, hi - home), np.inf)
     default = np.where(_is_angle(mech), _UNLIMITED_ANGLE, _UNLIMITED_LENGTH * mech.scale)
-    amplitude = np.where(np.isfinite(room), fraction * np.maximum(room, 0.0), default)
+    amplitude = scale * np.where(np.isfinite(room), fraction * np.maximum(room, 0.0), default)
     m = home.size
     s = np.linspace(0.0, 2.0 * math.pi, frames)[:, None]
     phase = 2.0 * math.pi * np.arange(m)[None, :] / max(m, 1)
@@ -78,3 +80,29 @@ def follow(
         out.append(sol)
         previous = sol
     return out
+
+
+def followed_sweep(
+    mech: Mechanism,
+    frames: int = 121,
+    centre: np.ndarray | None = None,
+    names: tuple[str, ...] | None = None,
+    attempts: int = 4,
+) -> tuple[np.ndarray, list[ForwardSolution], float]:
+    """:func:`motor_sweep` closed by :func:`follow`, its amplitude halved (up to
+    ``attempts`` times) when the path leaves what forward kinematics can reach (the joint
+    limits, the designed mode): (motors, solutions, amplitude scale used, 1 = full).
+
+    Raises:
+        ConvergenceError: even the smallest sweep could not be followed.
+    """
+    scale = 1.0
+    for attempt in range(attempts + 1):
+        motors = motor_sweep(mech, frames, centre=centre, scale=scale)
+        try:
+            return motors, follow(mech, motors, names), scale
+        except ConvergenceError:
+            if attempt == attempts:
+                raise
+            scale *= 0.5
+    raise AssertionError("unreachable")

@@ -301,15 +301,21 @@ def _home(model, closures, couplings, sidecar, where, tolerance, respect_limits)
     )
 
 
-def _mid_range(model: pin.Model, q: np.ndarray) -> np.ndarray:
-    out = q.copy()
+def _limited_joints(model: pin.Model):
+    """(name, idx_q, idx_v, lower, upper) of every one-dof joint with a finite range."""
     for j in range(1, model.njoints):
         joint = model.joints[j]
         if joint.nq == 1:
             lo = model.lowerPositionLimit[joint.idx_q]
             hi = model.upperPositionLimit[joint.idx_q]
             if lo < hi and np.isfinite(lo) and np.isfinite(hi):
-                out[joint.idx_q] = 0.5 * (lo + hi)
+                yield model.names[j], joint.idx_q, joint.idx_v, lo, hi
+
+
+def _mid_range(model: pin.Model, q: np.ndarray) -> np.ndarray:
+    out = q.copy()
+    for _, iq, _, lo, hi in _limited_joints(model):
+        out[iq] = 0.5 * (lo + hi)
     return out
 
 
@@ -350,16 +356,9 @@ def _worst_loop(solver: LoopSolver, q: np.ndarray, closures) -> str:
 
 
 def _outside_limits(model: pin.Model, q: np.ndarray) -> str:
-    for j in range(1, model.njoints):
-        joint = model.joints[j]
-        if joint.nq != 1:
-            continue
-        lo = model.lowerPositionLimit[joint.idx_q]
-        hi = model.upperPositionLimit[joint.idx_q]
-        if lo < hi and np.isfinite(lo) and np.isfinite(hi):
-            v = q[joint.idx_q]
-            if v < lo - LIMIT_SLACK or v > hi + LIMIT_SLACK:
-                return f"joint {model.names[j]} = {v:.6g} outside [{lo:.6g}, {hi:.6g}]"
+    for name, iq, _, lo, hi in _limited_joints(model):
+        if q[iq] < lo - LIMIT_SLACK or q[iq] > hi + LIMIT_SLACK:
+            return f"joint {name} = {q[iq]:.6g} outside [{lo:.6g}, {hi:.6g}]"
     return ""
 
 
@@ -367,16 +366,11 @@ def _clip_to_limits(model: pin.Model, q: np.ndarray) -> tuple[np.ndarray, HeldJo
     """q with every one-dof joint clipped into its limits, and those clipped as held."""
     out = q.copy()
     iq, iv = [], []
-    for j in range(1, model.njoints):
-        joint = model.joints[j]
-        if joint.nq == 1:
-            lo = model.lowerPositionLimit[joint.idx_q]
-            hi = model.upperPositionLimit[joint.idx_q]
-            if lo < hi and np.isfinite(lo) and np.isfinite(hi):
-                value = min(max(q[joint.idx_q], lo), hi)
-                if value != q[joint.idx_q]:
-                    iq.append(joint.idx_q)
-                    iv.append(joint.idx_v)
-                out[joint.idx_q] = value
+    for _, i, v, lo, hi in _limited_joints(model):
+        value = min(max(q[i], lo), hi)
+        if value != q[i]:
+            iq.append(i)
+            iv.append(v)
+        out[i] = value
     held = HeldJoints(np.array(iq, dtype=int), np.array(iv, dtype=int), out[iq])
     return out, held

@@ -303,19 +303,7 @@ class LoopSolver:
             J = self._current_jacobian()
             r = np.concatenate([e, c]) if c.size else e
             dv[passive_v] = -step_solver(weight * J[:, passive_v], weight[:, 0] * r)
-            alpha = 1.0
-            while True:
-                q_try = pin.integrate(model, q, dv if alpha == 1.0 else alpha * dv)
-                q_try[held.idx_q] = held.values
-                e_try, c_try = self._evaluate(q_try)
-                merit_try = self._merit(e_try, c_try, scale)
-                if (
-                    merit_try < merit * (1.0 - self.ARMIJO * alpha)
-                    or merit_try == 0.0
-                    or alpha < self.MIN_STEP
-                ):
-                    break
-                alpha *= 0.5
+            q_try, e_try, c_try, merit_try = self._line_search(q, dv, held, merit, scale)
             if not merit_try < merit and not self.is_closed(e_try, c_try, tol):
                 break  # no progress: at the floating-point floor or stuck
             q, e, c, merit = q_try, e_try, c_try, merit_try
@@ -368,23 +356,27 @@ class LoopSolver:
                 S = C @ forces[nc:, :]
                 nu = np.asarray(eigenpy.PartialPivLU(S).solve(-c - C @ step[nc:]))
                 step = step + forces @ nu.reshape(-1)
-            dq = step[nc:]
-            alpha = 1.0
-            while True:
-                q_try = pin.integrate(model, q, dq if alpha == 1.0 else alpha * dq)
-                q_try[idx_q] = values  # held joints moved by ~1e-12 of the step: back
-                e_try, c_try = self._evaluate(q_try)
-                merit_try = self._merit(e_try, c_try, scale)
-                if (
-                    merit_try < merit * (1.0 - self.ARMIJO * alpha)
-                    or merit_try == 0.0
-                    or alpha < self.MIN_STEP
-                ):
-                    break
-                alpha *= 0.5
-            q, e, c, merit = q_try, e_try, c_try, merit_try
+            # held joints moved by ~1e-12 of the step: the line search puts them back
+            q, e, c, merit = self._line_search(q, step[nc:], held, merit, scale)
             y = step[:nc]
         return self._result(q, e, c, it, tol)
+
+    def _line_search(self, q, dv, held: HeldJoints, merit: float, scale: float):
+        """Backtracking on the merit from q along dv (Armijo, halving down to MIN_STEP),
+        the held joints reset at every trial: (q, loop errors, couplings, merit)."""
+        alpha = 1.0
+        while True:
+            q_try = pin.integrate(self.model, q, dv if alpha == 1.0 else alpha * dv)
+            q_try[held.idx_q] = held.values
+            e_try, c_try = self._evaluate(q_try)
+            merit_try = self._merit(e_try, c_try, scale)
+            if (
+                merit_try < merit * (1.0 - self.ARMIJO * alpha)
+                or merit_try == 0.0
+                or alpha < self.MIN_STEP
+            ):
+                return q_try, e_try, c_try, merit_try
+            alpha *= 0.5
 
     def _result(self, q, e, c, iterations: int, tol: ClosureTolerance) -> ClosureResult:
         gap, angle = self.errors(e, c)
