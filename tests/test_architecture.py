@@ -35,7 +35,7 @@ def test_import_layering_contracts_hold():
         [_tool("lint-imports")], cwd=ROOT, capture_output=True, text=True, timeout=300
     )
     assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-2000:]
-    assert "broken" not in run.stdout.split("Contracts:")[-1].split("\n")[0]
+    assert "BROKEN" not in run.stdout and " 0 broken" in run.stdout
 
 
 def _public_modules():

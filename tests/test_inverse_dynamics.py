@@ -267,7 +267,7 @@ def test_bad_states_and_unbalanced_loads_raise_named_errors(robots):
 
 
 def test_a_forward_singularity_is_refused():
-    """paper_eq9: the three knees meet on the axis at beta* = acos(R / l) (DESIGN.md)."""
+    """paper_eq9: the three knees meet on the axis at beta* = acos(R / l) (docs/mechanisms.md)."""
     p = rsrkit.PAPER_EQ9
     mech = rsrkit.build(p, layers=1)
     star = np.arccos(p.base_radius / p.link_length)

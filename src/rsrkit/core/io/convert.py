@@ -9,13 +9,13 @@ the mesh files they reference inside the folder. The output folder is replaced w
 from __future__ import annotations
 
 import os
-import shutil
 from pathlib import Path
 
-from ..._atomic import OutputError, atomic_folder, write_text
+from ..._atomic import OutputError
 from ...errors import ModelFormatError
 from .example_robots import EXAMPLE_ROBOTS, example_robot_data_dir, sidecar_of
-from .loader import SIDECAR_FILE, URDF_FILE, read_folder
+from .folder import write_model_folder
+from .loader import SIDECAR_FILE, read_folder
 from .sdf import read_sdf, with_motors
 
 __all__ = ["convert"]
@@ -42,15 +42,15 @@ def convert(source: str | os.PathLike, out: str | os.PathLike, *, force: bool = 
         entry = EXAMPLE_ROBOTS[key]
         root = example_robot_data_dir()
         conv = with_motors(read_sdf(root / entry.path, package_dirs=[root]), entry.motors)
-        return _write(out, conv.urdf_xml, sidecar_of(conv).to_yaml(), [])
+        return write_model_folder(out, conv.urdf_xml, sidecar_of(conv).to_yaml())
     if path.suffix.lower() == ".sdf" and path.is_file():
         conv = read_sdf(path)
-        return _write(out, conv.urdf_xml, sidecar_of(conv).to_yaml(), [])
+        return write_model_folder(out, conv.urdf_xml, sidecar_of(conv).to_yaml())
     if path.is_dir():
         text, _, folder = read_folder(path)
         files = _referenced_files(text, folder)
         sidecar_text = (folder / SIDECAR_FILE).read_text(encoding="utf-8")
-        return _write(out, text, sidecar_text, files, folder)
+        return write_model_folder(out, text, sidecar_text, [(folder / f, f) for f in files])
     raise ModelFormatError(
         f"cannot convert {key!r}: not an .sdf file, a model folder or an example robot "
         f"({', '.join(sorted(EXAMPLE_ROBOTS))})"
@@ -72,14 +72,3 @@ def _referenced_files(urdf_xml: str, folder: Path) -> list[Path]:
         if candidate.is_file() and folder.resolve() in candidate.parents:
             out.append(candidate.relative_to(folder.resolve()))
     return sorted(set(out))
-
-
-def _write(out: Path, urdf_xml: str, sidecar_yaml: str, files, folder: Path | None = None):
-    with atomic_folder(out) as staging:
-        write_text(staging / URDF_FILE, urdf_xml)
-        write_text(staging / SIDECAR_FILE, sidecar_yaml)
-        for rel in files:
-            target = staging / rel
-            target.parent.mkdir(parents=True, exist_ok=True)
-            shutil.copyfile(folder / rel, target)
-    return out

@@ -18,7 +18,7 @@ from typing import Protocol
 from ..._atomic import OutputError, atomic_folder
 from .loader import SIDECAR_FILE, URDF_FILE
 
-__all__ = ["ModelFiles", "model_folders", "write_models"]
+__all__ = ["ModelFiles", "model_folders", "write_model_folder", "write_models"]
 
 
 class ModelFiles(Protocol):
@@ -82,3 +82,23 @@ def write_models(
             (folder / URDF_FILE).write_text(m.urdf_xml, encoding="utf-8")
             (folder / SIDECAR_FILE).write_text(m.sidecar.to_yaml(), encoding="utf-8")
     return [out / name for name in names]
+
+
+def write_model_folder(
+    folder: str | Path,
+    urdf_xml: str,
+    sidecar_yaml: str,
+    files: Sequence[tuple[Path, Path]] = (),
+) -> Path:
+    """Write one model folder (robot.urdf, robot.yaml and ``files``, pairs of (source,
+    path inside the folder)), replacing ``folder`` whole; returns it."""
+    from ..._atomic import write_text
+
+    with atomic_folder(folder) as staging:
+        write_text(staging / URDF_FILE, urdf_xml)
+        write_text(staging / SIDECAR_FILE, sidecar_yaml)
+        for source, rel in files:
+            target = staging / rel
+            target.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(source, target)
+    return Path(folder)

@@ -2,7 +2,7 @@
 
 The folder comes from the same generator as the committed models
 (:func:`rsrkit.rsr.generator.generate`) and is written all-or-nothing by
-:func:`rsrkit.core.io.folder.write_models` (staged, then moved into place).
+:func:`rsrkit.core.io.folder.write_model_folder` (staged, then swapped in whole).
 """
 
 from __future__ import annotations
@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import replace
 from pathlib import Path
 
-from ...core.io.folder import write_models
+from ...core.io.folder import write_model_folder
 from ...errors import ParameterError
 from ..generator import generate
 from ..parameters import PAPER, LayerParameters
@@ -36,4 +36,4 @@ def export_design(
     if not folder.name or folder.name in (".", ".."):
         raise ParameterError(f"give the model folder a name, got {str(folder)!r}")
     model = replace(generate(candidate.design(template)), name=folder.name)
-    return write_models([model], folder.parent if str(folder.parent) else Path("."))[0]
+    return write_model_folder(folder, model.urdf_xml, model.sidecar.to_yaml())
