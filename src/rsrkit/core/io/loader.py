@@ -17,6 +17,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
+import coal
 import numpy as np
 import pinocchio as pin
 from lxml import etree
@@ -151,9 +152,16 @@ def load_text(
         )
     dirs = [str(p) for p in roots.packages]
     geoms = []
+    # One mesh cache for both geometry models: a mesh that is both visual and collision
+    # geometry (the common case) is read and turned into a BVH once, not twice.
+    meshes = coal.CachedMeshLoader()
     for kind in (pin.GeometryType.VISUAL, pin.GeometryType.COLLISION):
         try:
-            geoms.append(pin.buildGeomFromUrdfString(model, geometry_xml, kind, package_dirs=dirs))
+            geoms.append(
+                pin.buildGeomFromUrdfString(
+                    model, geometry_xml, kind, package_dirs=dirs, mesh_loader=meshes
+                )
+            )
         except (RuntimeError, ValueError, OSError) as exc:
             raise ModelFormatError(f"{where}: cannot load the {kind} geometry: {exc}") from None
     visual, collision = geoms
