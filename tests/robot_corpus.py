@@ -103,7 +103,10 @@ _KEEP: list[tempfile.TemporaryDirectory] = []
 
 def motor_samples(mech: rsrkit.Mechanism, count: int, amplitude: float = 0.05, seed: int = 0):
     """Home, then ``count`` motor settings within ``amplitude`` [rad, or mechanism sizes
-    for prismatic motors] of it (inside the motor limits when the mechanism respects them)."""
+    for prismatic motors] of it (inside the motor limits when the mechanism respects them).
+
+    An offset that would cross a limit is mirrored back inside it, not clipped: the
+    grippers' home sits on a limit (0), where clipping would hand back home itself."""
     rng = np.random.default_rng(seed)
     home = mech.motor_values(mech.q0)
     lo, hi, limited = mech.motor_limits
@@ -111,6 +114,8 @@ def motor_samples(mech: rsrkit.Mechanism, count: int, amplitude: float = 0.05, s
     for _ in range(count):
         m = home + rng.uniform(-amplitude, amplitude, home.size) * mech.motor_units
         if mech.respect_limits:
+            m = np.where(limited & (m < lo), 2.0 * lo - m, m)
+            m = np.where(limited & (m > hi), 2.0 * hi - m, m)
             m = np.where(limited, np.clip(m, lo, hi), m)
         out.append(m)
     return out

@@ -11,6 +11,7 @@ docs/mujoco_agreement.md has the measured figures (benchmarks/mujoco_agreement.p
 
 from __future__ import annotations
 
+import shutil
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -20,6 +21,7 @@ import pytest
 
 import rsrkit
 from rsrkit.cli import main
+from rsrkit.core.dynamics.inverse_dynamics import gravity_compensation
 from rsrkit.core.io.loader import load_text
 from rsrkit.core.io.sidecar import LoopSidecar
 from rsrkit.interop.mjcf import MjcfSettings, export_mjcf, joint_layout, mjcf_xml, write_mjcf
@@ -36,13 +38,23 @@ from rsrkit.interop.mujoco_check import (  # noqa: E402
 )
 
 #: The issue asks for 1e-6 m "where MuJoCo's soft constraints allow"; every robot here
-#: settles within 1e-12 m (docs/mujoco_agreement.md), so the tests hold it to 1e-9 m.
+#: settles within 1e-11 m (docs/mujoco_agreement.md), so the tests hold it to 1e-9 m.
 POSITION_TOL = 1e-9  # [m]
 ROTATION_TOL = 1e-8  # [rad]
 #: Holding torques: MuJoCo's soft loops stretch under the load (1e-7 to 7e-5 relative).
 HOLDING_TOL = 5e-4
-#: Robots whose idle freedoms carry no gravity load, so that the motors can hold them.
-HOLDABLE = tuple(r for r in ROBOTS if r not in ("wl16_like", "cassie"))
+#: Robots whose motors cannot hold them against gravity: gravity loads a freedom no motor
+#: drives (rsrkit's statics has no equilibrium: UnderactuatedError naming these joints),
+#: so MuJoCo's servos hold no pose to compare; in MuJoCo the idle freedoms swing (wl16_like,
+#: disney_like: still moving after 20 s), rest on their joint limits (robotiq_2f85's
+#: followers, the spring freedoms of the real gripper) or on the springs (cassie).
+UNHOLDABLE = {
+    "wl16_like": "foot_part_axis_1_6_rev2",
+    "disney_like": "free_universal4",
+    "robotiq_2f85": "left_follower_joint",
+    "cassie": "achilles-spring-joint",
+}
+HOLDABLE = tuple(r for r in ROBOTS if r not in UNHOLDABLE)
 
 
 @pytest.fixture(scope="module")
@@ -63,7 +75,8 @@ def _open_configuration(mech, rng) -> np.ndarray:
 
 def _qvel_to_v(model, mech, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
     """Pinocchio's v for a MuJoCo qvel (hinges and slides one to one; a floating joint's
-    slides are along its home axes and its ball's rate is in the body frame)."""
+    slides are along its home axes; a ball's rate, alone or a floating joint's, is in the
+    body frame)."""
     v = np.zeros(mech.nv)
     for jm in joint_layout(mech):
         joint = mech.model.joints[jm.joint]
@@ -77,8 +90,13 @@ def _qvel_to_v(model, mech, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
             omega = qvel[dofs[3] : dofs[3] + 3]
             # M(q) = M0 (Trans(s) Rot(Rb)): local linear velocity (R0 Rb)^T R0 sdot
             v[joint.idx_v : joint.idx_v + 6] = np.concatenate([Rb.T @ rate, omega])
+        elif jm.kind == "ball":
+            # the body is written turned by the home rotation R0 and the ball turns it by
+            # R0^T R: MuJoCo's body frame is Pinocchio's joint frame, and both rates are
+            # the angular velocity in it
+            v[joint.idx_v : joint.idx_v + 3] = qvel[dofs[0] : dofs[0] + 3]
         else:
-            pytest.skip(f"no velocity map for {jm.kind} joints in this test")
+            pytest.fail(f"no velocity map for {jm.kind} joints in this test")
     return v
 
 
@@ -100,7 +118,7 @@ def test_mujoco_kinematics_and_inertia_are_pinocchios(robots, kinematic, name):
     for _ in range(2):
         q = _open_configuration(mech, rng)
         data.qpos[:] = qpos_from_configuration(heavy, mech, q)
-        np.testing.assert_allclose(configuration_from_qpos(heavy, mech, data.qpos), q, atol=1e-12)
+        _assert_same_configuration(mech, configuration_from_qpos(heavy, mech, data.qpos), q)
         data.qvel[:] = rng.standard_normal(heavy.nv)
         mujoco.mj_forward(heavy, data)
         compared = 0
@@ -128,6 +146,20 @@ def test_mujoco_kinematics_and_inertia_are_pinocchios(robots, kinematic, name):
             np.testing.assert_allclose(data.qfrc_bias, g, atol=1e-10 * scale)
 
 
+def _assert_same_configuration(mech, q1: np.ndarray, q2: np.ndarray) -> None:
+    """Same joint positions (a quaternion and its opposite are the same rotation: compare on
+    the configuration manifold, not entry by entry)."""
+    np.testing.assert_allclose(pin.difference(mech.model, q1, q2), 0.0, atol=1e-12)
+
+
+def _displacement(mech, q1: np.ndarray, q2: np.ndarray) -> float:
+    """Largest distance a frame of the model moves between q1 and q2 [m] (every frame: an
+    end effector on a joint axis does not move when the joint turns)."""
+    names = [f.name for f in mech.model.frames]
+    a, b = mech.frame_placements(q1, names), mech.frame_placements(q2, names)
+    return max(float(np.linalg.norm(a[n].translation - b[n].translation)) for n in names)
+
+
 def _merged(mech) -> int:
     """Massless links between one-dof joints are not MuJoCo bodies."""
     from rsrkit.interop.mjcf import _hosts
@@ -153,11 +185,7 @@ def test_mujoco_settles_where_rsrkit_fk_puts_every_body(robots, kinematic, name,
     if sample:  # the check can fail: the robot really moved away from home
         fk_home = mech.forward_kinematics(motor_samples(mech, 0)[0])
         fk = mech.forward_kinematics(motors)
-        moved = max(
-            np.linalg.norm(fk.frames[f].translation - fk_home.frames[f].translation)
-            for f in fk.frames
-        )
-        assert moved > 1e-4 * mech.scale
+        assert _displacement(mech, fk.q, fk_home.q) > 1e-4 * mech.scale
 
 
 @pytest.mark.parametrize("name", HOLDABLE)
@@ -172,14 +200,32 @@ def test_servo_forces_holding_a_pose_are_rsrkits_gravity_compensation(robots, na
     assert h.relative_error < HOLDING_TOL
 
 
+@pytest.mark.parametrize("name", [r for r in ROBOTS if r in UNHOLDABLE])
+def test_robots_whose_motors_cannot_hold_them_are_named_by_rsrkits_statics(robots, name):
+    """The documented exception to the holding test: at the same pose, no motor torques
+    balance gravity (the load left on an idle freedom is not round-off)."""
+    mech = robots[name]
+    fk = mech.forward_kinematics(motor_samples(mech, 1, seed=3)[1])
+    with pytest.raises(rsrkit.UnderactuatedError) as caught:
+        gravity_compensation(mech, fk.q)
+    assert any(UNHOLDABLE[name] in joint for joint in caught.value.joints)
+    scale = np.abs(gravity_compensation(mech, fk.q, raise_on_failure=False).tree_torque).max()
+    assert caught.value.residual > 1e-6 * scale
+
+
 def test_meshes_are_copied_beside_the_xml_and_only_those_referenced(robots, tmp_path):
-    mech = robots["5bar_linkage"]
+    # the corpus folder holds only the meshes its URDF uses: add one it does not use, so
+    # that a folder listing would be caught
+    model_dir = tmp_path / "five"
+    shutil.copytree(robots["5bar_linkage"].source, model_dir)
+    shutil.copy(model_dir / "rod.stl", model_dir / "unused.stl")
+    mech = rsrkit.load(model_dir)
     path = write_mjcf(mech, tmp_path / "out" / "five.xml")
     folder = tmp_path / "out" / "five_meshes"
     referenced = {g.meshPath for g in mech.visual_model.geometryObjects}
     copied = sorted(p.name for p in folder.iterdir())
     assert copied == sorted({p.rsplit("/", 1)[-1] for p in referenced})
-    assert len(list(mech.source.glob("*.stl"))) > len(copied)  # not a folder listing
+    assert "unused.stl" not in copied and "rod.stl" in copied
     model = mujoco.MjModel.from_xml_path(str(path))
     assert model.nmesh == len(copied)
     for name in copied:
@@ -191,6 +237,40 @@ def test_meshes_are_copied_beside_the_xml_and_only_those_referenced(robots, tmp_
     assert {m.get("file") for m in ET.fromstring(mjcf_xml(mech)).iter("mesh")} == resolved
     bare = export_mjcf(mech, meshes="none")
     assert not ET.fromstring(bare.xml).findall(".//mesh") and "left out" in bare.notes[0]
+
+
+def test_every_corpus_folder_exports_with_only_meshes_from_inside_it(robots):
+    """``meshes='copy'`` reads nothing outside a model's folder (the loader confines the
+    URDF's meshes to it, the exporter checks again): each asset is a file in the folder."""
+    folders = {n: m for n, m in robots.items() if m.source is not None and n != "cassie"}
+    assert len(folders) >= 20
+    for name, mech in folders.items():
+        export = export_mjcf(mech, meshes="copy")
+        root = mech.source.resolve()
+        for asset in export.meshes:
+            assert root in asset.source.parents, (name, asset.source)
+            assert asset.source.is_file() and "/" not in asset.file
+
+
+def test_cli_exports_the_corpus_robots_that_need_load_options(tmp_path, capsys):
+    """robotiq_2f85's CAD-rounded loops need --tolerance; true_talos_2_legs lists mimicking
+    joints as motors (--no-mimic) and closes outside its limits (--ignore-limits)."""
+    from .robot_corpus import ROBOTS_DIR
+
+    robotiq = ["export-mjcf", "--model", str(ROBOTS_DIR / "robotiq_2f85")]
+    assert main([*robotiq, "--out", str(tmp_path / "r.xml")]) == 2
+    assert "do not close" in capsys.readouterr().err
+    assert main([*robotiq, "--tolerance", "1e-9", "--out", str(tmp_path / "r.xml")]) == 0
+    model = mujoco.MjModel.from_xml_path(str(tmp_path / "r.xml"))
+    assert model.nu == 2 and model.neq == 2 and model.nmesh > 0
+    talos = ["export-mjcf", "--model", str(ROBOTS_DIR / "true_talos_2_legs")]
+    out = str(tmp_path / "t.xml")
+    assert main([*talos, "--ignore-limits", "--no-mimic", "--out", out]) == 0
+    assert mujoco.MjModel.from_xml_path(out).nu == 44
+    capsys.readouterr()
+    assert main([*robotiq, "--tolerance", "-1", "--out", str(tmp_path / "r.xml")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "tolerance = -1.0" in err
 
 
 def test_meshes_outside_the_model_folder_need_a_trusted_root(robots, tmp_path):

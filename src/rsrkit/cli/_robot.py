@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import argparse
 
-from ..core.mechanism import Mechanism
+from ..core.mechanism import DEFAULT_TOLERANCE, Mechanism
 from ..errors import ParameterError
 from ..rsr.registry import load
 from .options import add_mechanism_arguments, mechanism
@@ -17,7 +17,8 @@ __all__ = ["add_robot_arguments", "robot"]
 
 
 def add_robot_arguments(parser: argparse.ArgumentParser) -> None:
-    """--model FOLDER [--ignore-limits], or the 3-RSR stack arguments."""
+    """--model FOLDER [--ignore-limits] [--tolerance REL] [--no-mimic], or the 3-RSR stack
+    arguments."""
     add_mechanism_arguments(parser)
     group = parser.add_argument_group("any robot")
     group.add_argument("--model", metavar="FOLDER", help="any folder with robot.urdf + robot.yaml")
@@ -27,13 +28,32 @@ def add_robot_arguments(parser: argparse.ArgumentParser) -> None:
         help="with --model: load with respect_limits=False (for models that close only "
         "outside their URDF limits, such as example-robot-data's Cassie)",
     )
+    group.add_argument(
+        "--tolerance",
+        type=float,
+        default=None,
+        metavar="REL",
+        help=f"with --model: loop-closure tolerance relative to the robot's size (default "
+        f"{DEFAULT_TOLERANCE:g}; CAD-rounded loops need more, robotiq_2f85 1e-9)",
+    )
+    group.add_argument(
+        "--no-mimic",
+        action="store_true",
+        help="with --model: ignore the URDF's <mimic> tags, as Gepetto's loader does (for "
+        "models that list mimicking joints as motors, such as true_talos_2_legs)",
+    )
 
 
 def robot(args: argparse.Namespace) -> Mechanism:
     """The mechanism the arguments name (a folder, or a registered or built stack)."""
     if args.model is None:
-        if args.ignore_limits:
-            raise ParameterError("--ignore-limits goes with --model FOLDER")
+        for flag, given in (
+            ("--ignore-limits", args.ignore_limits),
+            ("--tolerance", args.tolerance is not None),
+            ("--no-mimic", args.no_mimic),
+        ):
+            if given:
+                raise ParameterError(f"{flag} goes with --model FOLDER")
         return mechanism(args)
     given = [
         f"--{name.replace('_', '-')}"
@@ -42,4 +62,10 @@ def robot(args: argparse.Namespace) -> Mechanism:
     ] + (["--uncoupled"] if args.uncoupled else [])
     if given:
         raise ParameterError(f"--model FOLDER cannot be combined with {', '.join(given)}")
-    return load(args.model, respect_limits=not args.ignore_limits)
+    tolerance = DEFAULT_TOLERANCE if args.tolerance is None else args.tolerance
+    return load(
+        args.model,
+        tolerance=tolerance,
+        respect_limits=not args.ignore_limits,
+        mimic=not args.no_mimic,
+    )

@@ -101,6 +101,12 @@ class MjcfSettings:
         joint_limits: write the URDF joint limits (None: when the mechanism respects them).
         force_limits: limit each servo's force to the URDF effort (when the URDF gives one).
         contacts: write the collision geometry with contacts enabled (default off).
+        solver_tolerance: MuJoCo's early-termination threshold of its constraint solver
+            (``<option tolerance>``, relative cost improvement). MuJoCo's default 1e-8 leaves
+            force residuals that keep light links on stiff loops trembling for ever (the
+            0.016 kg rods of digit_like_2legs at 1e-6 rad/s, reachy_mini's at 1e-5), so
+            nothing ever comes to rest; 1e-14 lets them settle to 1e-12 rad/s at the same
+            cost per step (at rest the warm-started Newton solver needs one iteration).
     """
 
     gravity: bool = True
@@ -117,6 +123,7 @@ class MjcfSettings:
     joint_limits: bool | None = None
     force_limits: bool = True
     contacts: bool = False
+    solver_tolerance: float = 1e-14
 
     def __post_init__(self) -> None:
         for name in ("timestep", "servo_frequency", "servo_damping_ratio"):
@@ -130,7 +137,7 @@ class MjcfSettings:
                 raise ParameterError(f"{name} must be None or a finite number >= 0, got {value!r}")
         if self.servo_kp is not None and not self.servo_kp > 0:
             raise ParameterError(f"servo_kp must be None or > 0, got {self.servo_kp!r}")
-        for name in ("damping_rate",):
+        for name in ("damping_rate", "solver_tolerance"):
             value = getattr(self, name)
             if not (_is_number(value) and value >= 0):
                 raise ParameterError(f"{name} must be a finite number >= 0, got {value!r}")
@@ -382,6 +389,7 @@ def export_mjcf(
         timestep=_fmt(settings.timestep),
         gravity=_num(gravity),
         integrator="implicitfast",
+        tolerance=_fmt(settings.solver_tolerance),
     )
     default = ET.SubElement(root, "default")
     ET.SubElement(default, "geom", contype="0", conaffinity="0")

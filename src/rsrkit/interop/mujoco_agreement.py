@@ -11,10 +11,16 @@ with soft loop constraints. Two comparisons:
   frames the motors do fix are those of rsrkit's FK from home (same assembly branch).
 - :func:`holding` (gravity on): at rest the servos' forces balance gravity; compare
   MuJoCo's actuator forces with rsrkit's gravity compensation at the pose MuJoCo holds.
+  A pose that is still creeping when the time runs out counts as held when it is
+  quasi-static: every velocity- or acceleration-dependent force below
+  :data:`QUASI_STATIC` of the servo forces (reachy_mini's rods turn about their own axes
+  at 8e-5 rad/s under a 5e-11 N m gravity torque, their centres of mass being a hair off
+  those axes: an overdamped pendulum with a time constant of minutes).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,7 +37,7 @@ from .mujoco_check import (
     settle,
 )
 
-__all__ = ["HoldingTorques", "MujocoAgreement", "agreement", "holding"]
+__all__ = ["QUASI_STATIC", "HoldingTorques", "MujocoAgreement", "agreement", "holding"]
 
 #: Settings of the kinematic comparison: zero gravity, servos not force-limited (an
 #: effort limit only slows the motion down, and the Gepetto models' 1 N m placeholders
@@ -39,6 +45,10 @@ __all__ = ["HoldingTorques", "MujocoAgreement", "agreement", "holding"]
 KINEMATIC = MjcfSettings(gravity=False, force_limits=False)
 #: Settings of the holding comparison (gravity on, no force limit).
 HOLDING = MjcfSettings(gravity=True, force_limits=False)
+#: A pose still moving at the end of the budget is held when its dynamic forces (inertial,
+#: Coriolis, damping) stay below this fraction of the largest servo force: they then change
+#: the holding torques by no more than that (500 times below the tests' tolerance).
+QUASI_STATIC = 1e-6
 #: A frame counts as fixed by the motors when the idle motions move it by less than this
 #: [m per unit idle motion, or rad].
 _FIXED = 1e-9
@@ -89,6 +99,9 @@ class HoldingTorques:
         rsrkit: (motors,) rsrkit's gravity compensation at MuJoCo's rest pose [N m or N].
         relative_error: max |mujoco - rsrkit| / max |rsrkit|.
         q: the closed configuration compared (rsrkit's, from MuJoCo's rest pose).
+        settled: MuJoCo came to rest (every joint velocity below the settling threshold);
+            False: the pose was quasi-static (``dynamic_ratio`` <= :data:`QUASI_STATIC`).
+        dynamic_ratio: MuJoCo's dynamic forces at the end over its largest servo force.
     """
 
     robot: str
@@ -96,6 +109,8 @@ class HoldingTorques:
     rsrkit: np.ndarray
     relative_error: float
     q: np.ndarray
+    settled: bool
+    dynamic_ratio: float
 
 
 def _frames(model, data) -> dict[str, tuple[np.ndarray, np.ndarray]]:
@@ -204,7 +219,9 @@ def holding(
     with gravity (default: exported with :data:`HOLDING`)."""
     model = load_model(mjcf_xml(mech, HOLDING, meshes="none")) if model is None else model
     target = mech.motor_vector(motors)
-    rest = settle(model, target, ramp=ramp, max_duration=max_duration)
+    rest = settle(model, target, ramp=ramp, max_duration=max_duration, static_tol=QUASI_STATIC)
+    force = float(np.abs(rest.actuator_force).max(initial=0.0))
+    ratio = rest.dynamic_force / force if force > 0.0 else math.inf
     q_mj = configuration_from_qpos(model, mech, rest.qpos)
     # MuJoCo's soft loops leave its rest pose open by ~1e-10 of the size: close it to 1e-9
     held = mech.forward_kinematics(mech.motor_values(q_mj), q0=q_mj, tol=1e-9)
@@ -212,4 +229,4 @@ def holding(
     theirs = rest.actuator_force
     scale = float(np.abs(ours).max(initial=0.0))
     error = float(np.abs(theirs - ours).max(initial=0.0)) / scale if scale > 0 else 0.0
-    return HoldingTorques(mech.name, theirs, ours, error, held.q)
+    return HoldingTorques(mech.name, theirs, ours, error, held.q, rest.settled, ratio)

@@ -79,6 +79,10 @@ class SettledPose:
             gap component [m] or a coupling error [rad]).
         settled: max_velocity <= the requested velocity before the time ran out.
         actuator_force: (actuators,) the servos' forces at the end [N m or N].
+        dynamic_force: largest generalized force at the end that is not a static one [N m
+            or N]: per degree of freedom |M qacc| + |h(q, v) - h(q, 0)| (Coriolis and
+            centrifugal) + |joint damping v|, and each servo's |kv v|. Where it is small
+            against ``actuator_force`` the pose is quasi-static even if not ``settled``.
     """
 
     platforms: tuple[pin.SE3, ...]
@@ -89,6 +93,7 @@ class SettledPose:
     constraint_residual: float
     settled: bool
     actuator_force: np.ndarray
+    dynamic_force: float
 
 
 def platform_bodies(model) -> tuple[str, ...]:
@@ -111,6 +116,7 @@ def settle(
     velocity_tol: float = SETTLED_VELOCITY,
     max_duration: float = MAX_DURATION,
     raise_on_failure: bool = True,
+    static_tol: float | None = None,
 ) -> SettledPose:
     """Start from the ``home`` keyframe, move the servo targets to ``targets`` and
     simulate until rest.
@@ -128,6 +134,10 @@ def settle(
         velocity_tol: rest = every |qvel| below this, checked after the ramp.
         max_duration: simulated-time budget after the ramp [s].
         raise_on_failure: raise ConvergenceError when the budget runs out first.
+        static_tol: also stop when the pose is quasi-static, its ``dynamic_force`` at most
+            this fraction of the largest servo force (None: wait for rest). For statics
+            only: a slow creep of an idle freedom (an overdamped pendulum) may take minutes
+            to die out while the forces that hold the pose are already fixed.
     """
     mujoco = _mujoco()
     try:
@@ -148,6 +158,10 @@ def settle(
         )
     if not (isinstance(ramp, (int, float)) and math.isfinite(ramp) and ramp >= 0):
         raise ParameterError(f"ramp must be a duration >= 0 [s], got {ramp!r}")
+    if static_tol is not None and not (
+        isinstance(static_tol, (int, float)) and math.isfinite(static_tol) and static_tol >= 0
+    ):
+        raise ParameterError(f"static_tol must be None or a fraction >= 0, got {static_tol!r}")
     data = mujoco.MjData(model)
     mujoco.mj_resetDataKeyframe(model, data, 0)
     start = data.ctrl.copy()
@@ -157,7 +171,7 @@ def settle(
         mujoco.mj_step(model, data)
     data.ctrl[:] = ctrl
     limit = math.ceil(max_duration / model.opt.timestep)
-    steps, speed = 0, math.inf
+    steps, speed, static = 0, math.inf, False
     while steps < limit:
         mujoco.mj_step(model, data, nstep=CHECK_EVERY)
         steps += CHECK_EVERY
@@ -166,12 +180,25 @@ def settle(
             break
         if speed <= velocity_tol:
             break
+        if static_tol is not None:
+            mujoco.mj_forward(model, data)
+            static = _quasi_static(model, data, static_tol)
+            if static:
+                break
     mujoco.mj_forward(model, data)
     settled = speed <= velocity_tol
-    if not settled and raise_on_failure:
+    if not (settled or static) and raise_on_failure:
         raise ConvergenceError(
             f"MuJoCo did not come to rest within {max_duration:g} s (largest joint velocity "
-            f"{speed:.3g} > {velocity_tol:g})",
+            f"{speed:.3g} > {velocity_tol:g}"
+            + (
+                ""
+                if static_tol is None
+                else f"; dynamic forces {_dynamic_force(model, data):.3g} against servo forces "
+                f"{np.abs(data.actuator_force).max(initial=0.0):.3g}: not quasi-static to "
+                f"{static_tol:g} either"
+            )
+            + ")",
             speed,
             steps,
         )
@@ -190,7 +217,28 @@ def settle(
         constraint_residual=float(np.abs(equality_rows).max()) if data.ne else 0.0,
         settled=settled,
         actuator_force=data.actuator_force.copy(),
+        dynamic_force=_dynamic_force(model, data) if math.isfinite(speed) else math.inf,
     )
+
+
+def _quasi_static(model, data, fraction: float) -> bool:
+    force = float(np.abs(data.actuator_force).max(initial=0.0))
+    return force > 0.0 and _dynamic_force(model, data) <= fraction * force
+
+
+def _dynamic_force(model, data) -> float:
+    """SettledPose.dynamic_force of the current state (kinematics and qacc up to date)."""
+    mujoco = _mujoco()
+    inertial = np.zeros(model.nv)
+    mujoco.mj_mulM(model, data, inertial, data.qacc)
+    still = mujoco.MjData(model)
+    still.qpos[:] = data.qpos
+    still.ctrl[:] = data.ctrl
+    mujoco.mj_forward(model, still)
+    coriolis = data.qfrc_bias - still.qfrc_bias
+    per_dof = np.abs(inertial) + np.abs(coriolis) + np.abs(model.dof_damping * data.qvel)
+    servo = np.abs(model.actuator_biasprm[:, 2] * data.actuator_velocity)
+    return float(max(per_dof.max(initial=0.0), servo.max(initial=0.0)))
 
 
 def _joint_values(model, mech: Mechanism, qpos: np.ndarray) -> dict[str, np.ndarray]:

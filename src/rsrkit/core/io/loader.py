@@ -21,6 +21,7 @@ import numpy as np
 import pinocchio as pin
 from lxml import etree
 
+from ..._validate import positive
 from ...errors import ConvergenceError, ModelFormatError
 from ...limits import MAX_NV, MAX_SIDECAR_BYTES, MAX_URDF_BYTES
 from ..loops import Actuation, JointCoupling, make_loop_closures
@@ -131,6 +132,7 @@ def load_text(
     Meshes are resolved from ``package_dir`` and ``package_dirs`` by the rule of
     :mod:`rsrkit.core.io.resources` (``trust=True``: from anywhere).
     """
+    tolerance = positive(tolerance, "tolerance", "relative to the mechanism's size")
     where = str(source / URDF_FILE) if source is not None else "<urdf>"
     roots = ResourceRoots.of_model(package_dir, package_dirs, trust=trust)
     urdf = parse_urdf(urdf_xml, where)
