@@ -14,6 +14,7 @@ import rsrkit
 from rsrkit.cli import main
 
 from .conftest import ROOT
+from .test_plots import assert_not_blank, png_size
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
@@ -54,11 +55,15 @@ def test_demo_reports_the_three_models(tmp_path):
     assert "nv 12, loop rows 9" in result.stdout
     assert "nv 24, loop rows 18" in result.stdout
     written = [line.strip() for line in result.stdout.splitlines() if str(tmp_path) in line]
-    names = {p.rsplit("/", 1)[-1] for p in written}
-    assert {"rsr_double.html", "rsr_double_error.png"} <= names
-    for path in written:
-        if path.endswith((".html", ".png")):
-            assert (tmp_path / path.rsplit("/", 1)[-1]).stat().st_size > 10_000
+    paths = [tmp_path / p.rsplit("/", 1)[-1] for p in written if p.endswith((".html", ".png"))]
+    assert [p.name for p in paths] == [
+        "rsr_double.html",
+        *(f"rsr_double_{kind}.png" for kind in ("pose", "singular", "workspace", "error")),
+    ]
+    assert "new MeshCat.Viewer" in paths[0].read_text()
+    for png in paths[1:]:  # the demo's plots are the real thing: full size, not blank
+        assert png_size(png) == (900, 600)
+        assert_not_blank(png)
 
 
 def test_fk_json_schema():

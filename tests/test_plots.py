@@ -1,4 +1,5 @@
-"""``rsrkit plot`` and the plot functions write real PNGs of the asked size, not blank."""
+"""``rsrkit plot`` and the plot functions write real PNGs of the asked size, not blank (the
+demo's plots are checked with the same helpers in test_cli)."""
 
 from __future__ import annotations
 
@@ -9,14 +10,13 @@ import pytest
 from PIL import Image
 
 from rsrkit.cli import main
-from rsrkit.demo_outputs import write_demo_outputs
 from rsrkit.errors import ParameterError
 from rsrkit.viz.plots import plot_error, save_png
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
-def _png_size(path) -> tuple[int, int]:
+def png_size(path) -> tuple[int, int]:
     """(width, height) from the PNG header, read without an image library."""
     data = path.read_bytes()
     assert data[:8] == PNG_SIGNATURE
@@ -24,7 +24,7 @@ def _png_size(path) -> tuple[int, int]:
     return struct.unpack(">II", data[16:24])
 
 
-def _assert_not_blank(path) -> None:
+def assert_not_blank(path) -> None:
     pixels = np.asarray(Image.open(path).convert("RGB"), dtype=int)
     ink = (pixels < 200).any(axis=-1).mean()  # lines, text, images
     colours = len(np.unique(pixels.reshape(-1, 3), axis=0))
@@ -42,8 +42,8 @@ def _assert_not_blank(path) -> None:
 def test_plot_command_writes_a_png_of_the_requested_size(kind, extra, tmp_path):
     out = tmp_path / f"{kind}.png"
     assert main(["plot", kind, "--out", str(out), "--width", "640", "--height", "420", *extra]) == 0
-    assert _png_size(out) == (640, 420)
-    _assert_not_blank(out)
+    assert png_size(out) == (640, 420)
+    assert_not_blank(out)
 
 
 def test_plot_command_rejects_a_span_outside_the_workspace_plot(tmp_path, capsys):
@@ -60,19 +60,9 @@ def test_error_plot_draws_the_absolute_difference(tmp_path):
     np.testing.assert_allclose(lines[0].get_ydata(), np.maximum(1e-9 * x, 1e-18), rtol=1e-6)
     np.testing.assert_allclose(lines[1].get_ydata(), 3e-12, rtol=1e-3)
     out = save_png(fig, tmp_path / "error.png")
-    assert _png_size(out) == (900, 600)
-    _assert_not_blank(out)
+    assert png_size(out) == (900, 600)
+    assert_not_blank(out)
     with pytest.raises(ParameterError, match="same shape"):
         plot_error(x, reference, numerical[:, :1])
     with pytest.raises(ParameterError, match="width must be a whole number of pixels"):
         plot_error(x, reference, numerical, width=10)
-
-
-def test_demo_outputs_are_a_page_and_four_plots(tmp_path):
-    paths = write_demo_outputs(tmp_path / "out")
-    assert [p.suffix for p in paths] == [".html", ".png", ".png", ".png", ".png"]
-    assert all(p.parent == tmp_path / "out" and p.stat().st_size > 0 for p in paths)
-    assert "new MeshCat.Viewer" in paths[0].read_text()
-    for png in paths[1:]:
-        assert _png_size(png) == (900, 600)
-        _assert_not_blank(png)
