@@ -1,0 +1,742 @@
+// fk_engine.hpp -- the happy path of rsrkit's closed-loop forward kinematics, in C++.
+//
+// Header-only, on the pip wheel's libpinocchio. The Python extension (fk_module.cpp) and
+// the standalone benchmark (benchmarks/native/fk_limit.cpp) both run this code. It is a
+// line-by-line transcription of rsrkit/core/solve/forward.py (prediction, the reduced
+// Newton corrector LoopSolver.solve_reduced, _judge, _polish, _recheck, the conditioning
+// and the closed-loop tangent of conditioning.py); docs/solvers.md states the contract.
+// Anything but the happy path returns a status and Python runs its own solver, so the
+// behaviour (continuation, error messages) stays the Python one.
+//
+// Units as in Python: q in Pinocchio's configuration space, v in its tangent space, loop
+// gaps in metres, rotations and couplings in radians; tolerances are absolute here (the
+// caller scales them by the mechanism's size).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include "pinocchio/algorithm/frames.hpp"
+#include "pinocchio/algorithm/jacobian.hpp"
+#include "pinocchio/algorithm/joint-configuration.hpp"
+#include "pinocchio/algorithm/kinematics.hpp"
+#include "pinocchio/multibody.hpp"
+#include "pinocchio/spatial.hpp"
+
+namespace rsrkit_native {
+
+using Eigen::Index;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using pinocchio::Data;
+using pinocchio::Model;
+using pinocchio::Motion;
+using pinocchio::SE3;
+using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using IndexVector = std::vector<Index>;
+
+// Constants of forward.py / closure.py / conditioning.py (same names, same values).
+constexpr double SINGULAR_RCOND = 1e-6;
+constexpr double POLISH_RCOND = 1e-2;
+constexpr double CLOSURE_FLOOR = 1e-15;
+constexpr double JUMP_LIMIT = 0.5;
+constexpr double ARMIJO = 1e-4;
+constexpr double MIN_STEP = 1e-3;
+constexpr double LU_RCOND_FLOOR = 1e-6;
+constexpr double STEP_DAMPING = 1e-8;
+constexpr double LIMIT_SLACK = 1e-9;
+constexpr double MOTOR_RECHECK = 1e-10;
+constexpr int POLISH_ITERATIONS = 3;
+
+// Requested assembly mode: the start's branch (robots without a classifier), any, or a
+// mode of the family's test (1: inside, the designed mode; 2: outside).
+enum Requested : int { START_BRANCH = -1, ANY = 0, INSIDE = 1, OUTSIDE = 2 };
+// Mode of a configuration: 0 unclassified (no test), 1 inside, 2 outside.
+
+// Why the native path handed the call back to Python (0: it did not).
+enum Status : int {
+  OK = 0,
+  BAD_INPUT = 1,    // motors not finite, off their limits, or a malformed start
+  NOT_CONVERGED = 2,
+  MODE = 3,
+  LIMITS = 4,
+  BRANCH = 5,
+  SINGULAR = 6,     // near-singular answer (judge or final check)
+  RECHECK = 7,      // the answer failed its re-check from scratch (Python reports it)
+  NO_PREDICTION = 8 // unused by the engine; reserved for callers
+};
+
+struct Loop {
+  int joint_a = 0, joint_b = 0;
+  SE3 placement_a = SE3::Identity(), placement_b = SE3::Identity();
+  bool six = false;  // false: 3d point anchor; true: 6d frame anchor
+};
+
+struct Coupling {
+  Index follower_q = 0, follower_v = 0, leader_q = 0, leader_v = 0;
+  double multiplier = 1.0, offset = 0.0;
+};
+
+// Everything fixed per mechanism (Python computes it once; see native/__init__.py).
+struct Spec {
+  std::vector<Loop> loops;
+  std::vector<Coupling> couplings;
+  IndexVector motor_q;                  // q indices of the motor values (2 per continuous)
+  IndexVector motor_v;                  // v index per motor
+  std::vector<char> motor_continuous;   // per motor
+  VectorXd motor_units;                 // per motor: 1 (rotary) or the scale (prismatic)
+  VectorXd motor_lo, motor_hi;          // per motor limits ...
+  std::vector<char> motor_limited;      // ... and whether they apply (respect_limits)
+  IndexVector passive_v;                // increasing
+  bool square = true;                   // rows == passive == generic rank
+  Index rank = 0;                       // generic rank of the passive block
+  double scale = 1.0;                   // the mechanism's size [m]
+  IndexVector wrap_q, wrap_v;           // full-turn passive revolutes
+  VectorXd wrap_lo;
+  IndexVector limit_q;                  // one-dof joints with a finite range
+  VectorXd limit_lo, limit_hi;
+  bool respect_limits = true;
+  VectorXd velocity_units;              // nv
+  bool has_mode_test = false;           // inside iff cos(q[a] + q[b]) >= mode_cos for all
+  IndexVector mode_a, mode_b;
+  double mode_cos = 1.0;
+  bool branch_sign = false;             // no classifier: keep the passive block's orientation
+  VectorXd q_home;
+  MatrixXd home_tangent;                // nv x motors
+  int home_sign = 0;
+};
+
+// One call's request (Python fills it from forward_kinematics' arguments).
+struct Request {
+  const double *motors = nullptr;       // raw motor values, checked here
+  const double *start_q = nullptr;      // nullptr: home
+  const double *start_tangent = nullptr;  // row-major nv x motors; nullptr: analyse start
+  int start_sign = 0;
+  const double *last_step = nullptr;    // previous solve's motor step (warm chains)
+  const double *last_correction = nullptr;  // nv
+  const double *guess = nullptr;        // a family's prediction (replaces the first-order one)
+  int requested = START_BRANCH;
+  double tol_length = 0.0, tol_angle = 0.0;
+  int max_iter = 30;
+  bool check_singularity = true;
+  bool keep_correction = false;         // a warm start: return last_step / last_correction
+};
+
+struct Tolerance {
+  double length, angle;
+};
+
+// A corrector result (ClosureResult) with its checks (_Judged).
+struct Judged {
+  double gap = 0.0, angle = 0.0;
+  int iterations = 0;
+  bool converged = false;
+  int mode = 0;
+  bool within = true;
+  double rcond = 0.0;
+  int sign = 0;
+  int problem = OK;
+  double residual() const { return std::max(gap, angle); }
+};
+
+// Per-thread mutable state: Pinocchio's Data and every buffer of a solve.
+struct Workspace {
+  Data data;
+  VectorXd q, q_try, r, r_try, dv, dv_alpha, dvp, held, target, step, predicted;
+  VectorXd q_guess, q_best, q_start, col_norm, tmp_v, rb, values;
+  MatrixXd J, Jw, Jp, Jm, T, tangent, best_tangent, start_tangent, X;
+  Eigen::PartialPivLU<MatrixXd> lu;
+  Eigen::JacobiSVD<MatrixXd> svd;
+  // Outputs of the last successful solve (w.q, w.tangent hold the answer).
+  VectorXd out_step, out_correction;
+  Judged out;
+
+  explicit Workspace(const Model &model) : data(model) {}
+};
+
+class Engine {
+ public:
+  Model model;
+  Spec spec;
+  Index nq, nv, nm, np, rows, loop_rows;
+  VectorXd row_weight;            // 1/scale on loop position rows, 1 elsewhere
+  std::vector<char> position_row;  // per loop row
+  std::vector<std::vector<char>> support;  // per joint: which v columns move it
+  std::mutex mutex;               // guards `shared` (the single-call workspace)
+  Workspace shared;
+
+  Engine(const Model &model_, Spec spec_)
+      : model(model_), spec(std::move(spec_)), shared(model) {
+    nq = model.nq;
+    nv = model.nv;
+    nm = (Index)spec.motor_v.size();
+    np = (Index)spec.passive_v.size();
+    loop_rows = 0;
+    for (const auto &l : spec.loops) {
+      if (l.joint_a < 0 || l.joint_a >= model.njoints || l.joint_b < 0 ||
+          l.joint_b >= model.njoints)
+        throw std::invalid_argument("a loop names a joint id outside the model");
+      for (int k = 0; k < (l.six ? 6 : 3); ++k) position_row.push_back(!l.six || k < 3);
+      loop_rows += l.six ? 6 : 3;
+    }
+    rows = loop_rows + (Index)spec.couplings.size();
+    row_weight = VectorXd::Ones(rows);
+    const double inv = 1.0 / spec.scale;
+    for (Index i = 0; i < loop_rows; ++i)
+      if (position_row[i]) row_weight[i] = inv;
+    check_indices();
+    support.assign(model.njoints, std::vector<char>(nv, 0));
+    for (int j = 1; j < model.njoints; ++j)
+      for (Index c = 0; c < nv; ++c) support[j][c] = model.sparsity_pattern_vector[j][c];
+    prepare(shared);
+  }
+
+  void prepare(Workspace &w) const {
+    w.q.resize(nq);
+    w.q_try.resize(nq);
+    w.q_guess.resize(nq);
+    w.q_best.resize(nq);
+    w.q_start.resize(nq);
+    w.r.resize(rows);
+    w.r_try.resize(rows);
+    w.dv.setZero(nv);
+    w.dv_alpha.setZero(nv);
+    w.tmp_v.setZero(nv);
+    w.rb.resize(rows);
+    w.values.resize(nm);
+    w.dvp.resize(np);
+    w.held.resize((Index)spec.motor_q.size());
+    w.target.resize(nm);
+    w.step.resize(nm);
+    w.predicted.resize(nv);
+    w.J.setZero(rows, nv);
+    w.Jw.setZero(rows, nv);
+    w.Jp.resize(rows, np);
+    w.Jm.resize(rows, nm);
+    w.T.resize(np, nm);
+    w.tangent.setZero(nv, nm);
+    w.best_tangent.setZero(nv, nm);
+    w.start_tangent.setZero(nv, nm);
+    w.col_norm.resize(np);
+    w.out_step.resize(nm);
+    w.out_correction.resize(nv);
+  }
+
+  // -- residuals and Jacobians (LoopSolver._loop_errors, getConstraintsJacobian) ----------
+  static SE3 anchor(const Data &data, int joint, const SE3 &placement) {
+    return joint > 0 ? SE3(data.oMi[joint] * placement) : placement;
+  }
+
+  // Residuals at `qc`, whose forward kinematics is in `data` (loops, then couplings).
+  void residuals(const Data &data, const VectorXd &qc, VectorXd &out) const {
+    Index row = 0;
+    for (const auto &l : spec.loops) {
+      const SE3 oMc1 = anchor(data, l.joint_a, l.placement_a);
+      const SE3 oMc2 = anchor(data, l.joint_b, l.placement_b);
+      const SE3 c1Mc2 = oMc1.actInv(oMc2);
+      if (!l.six) {
+        out.segment<3>(row) = c1Mc2.translation();
+        row += 3;
+      } else {
+        out.segment<6>(row) = pinocchio::log6(c1Mc2).toVector();
+        row += 6;
+      }
+    }
+    for (const auto &c : spec.couplings)
+      out[row++] = qc[c.follower_q] - c.multiplier * qc[c.leader_q] - c.offset;
+  }
+
+  // (largest loop gap [m], largest 6d rotation or coupling error [rad]) of a residual.
+  void errors(const VectorXd &res, double &gap, double &angle) const {
+    gap = angle = 0.0;
+    for (Index row = 0; row < loop_rows; row += 3) {
+      const double n = std::sqrt(res[row] * res[row] + res[row + 1] * res[row + 1] +
+                                 res[row + 2] * res[row + 2]);
+      if (position_row[row])
+        gap = std::max(gap, n);
+      else
+        angle = std::max(angle, n);
+    }
+    for (Index row = loop_rows; row < rows; ++row) angle = std::max(angle, std::abs(res[row]));
+  }
+
+  bool closed(const VectorXd &res, const Tolerance &tol) const {
+    double gap, angle;
+    errors(res, gap, angle);
+    return gap <= tol.length && angle <= tol.angle;
+  }
+
+  // Squared residual with position rows in units of the mechanism's size (_merit).
+  double merit(const VectorXd &res) const {
+    double m = 0.0;
+    for (Index i = 0; i < loop_rows; ++i) {
+      const double s = position_row[i] ? res[i] / spec.scale : res[i];
+      m += s * s;
+    }
+    double c = 0.0;
+    for (Index i = loop_rows; i < rows; ++i) c += res[i] * res[i];
+    return m + c;
+  }
+
+  // d(residual)/dv from the joint Jacobians in `data` (after computeJointJacobians).
+  void jacobian(const Data &data, MatrixXd &J) const {
+    Index row = 0;
+    for (const auto &l : spec.loops) {
+      const SE3 oMc1 = anchor(data, l.joint_a, l.placement_a);
+      const SE3 oMc2 = anchor(data, l.joint_b, l.placement_b);
+      const SE3 c1Mc2 = oMc1.actInv(oMc2);
+      const std::vector<char> &s1 = support[l.joint_a];
+      const std::vector<char> &s2 = support[l.joint_b];
+      if (!l.six) {
+        const Eigen::Vector3d pe = c1Mc2.translation();
+        for (Index jj = 0; jj < nv; ++jj) {
+          auto col = J.col(jj).segment<3>(row);
+          col.setZero();
+          if (!(s1[jj] || s2[jj])) continue;
+          const pinocchio::MotionRef<const Data::Matrix6x::ConstColXpr> Jcol(data.J.col(jj));
+          if (s1[jj]) {
+            const Motion local(oMc1.actInv(Jcol));
+            col.noalias() -= local.linear();
+            col.noalias() += -local.angular().cross(pe);
+          }
+          if (s2[jj]) {
+            const Motion local(oMc2.actInv(Jcol));
+            col += c1Mc2.rotation() * local.linear();
+          }
+        }
+        row += 3;
+      } else {
+        for (Index jj = 0; jj < nv; ++jj) {
+          auto col = J.col(jj).segment<6>(row);
+          if (s1[jj] == s2[jj]) {
+            col.setZero();
+            continue;
+          }
+          const pinocchio::MotionRef<const Data::Matrix6x::ConstColXpr> Jcol(data.J.col(jj));
+          const Motion local(oMc1.actInv(Jcol));
+          if (s1[jj])
+            col = -local.toVector();
+          else
+            col = local.toVector();
+        }
+        row += 6;
+      }
+    }
+    for (const auto &c : spec.couplings) {
+      J.row(row).setZero();
+      J(row, c.follower_v) += 1.0;
+      J(row, c.leader_v) -= c.multiplier;
+      ++row;
+    }
+  }
+
+  // -- the passive block's solve (conditioning.py: _lu_solve, _damped) --------------------
+  void damped(Workspace &w, const MatrixXd &A, const VectorXd &b, Index rank,
+              VectorXd &x) const {
+    x.setZero(A.cols());
+    if (A.size() == 0) return;
+    w.svd.compute(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const VectorXd &s = w.svd.singularValues();
+    const Index k = std::min<Index>(rank, s.size());
+    if (k == 0 || !(s[0] > 0.0)) return;
+    const double lambda = (STEP_DAMPING * s[0]) * (STEP_DAMPING * s[0]);
+    VectorXd coef = w.svd.matrixU().leftCols(k).transpose() * b;
+    for (Index i = 0; i < k; ++i) coef[i] *= s[i] / (s[i] * s[i] + lambda);
+    x.noalias() = w.svd.matrixV().leftCols(k) * coef;
+  }
+
+  void step_solve(Workspace &w, const MatrixXd &A, const VectorXd &b, VectorXd &x) const {
+    if (spec.square) {
+      w.lu.compute(A);
+      if (w.lu.rcond() > LU_RCOND_FLOOR) {
+        x.noalias() = w.lu.solve(b);
+        return;
+      }
+      damped(w, A, b, A.cols(), x);
+      return;
+    }
+    damped(w, A, b, spec.rank, x);
+  }
+
+  // -- the reduced Newton corrector (LoopSolver.solve_reduced) ----------------------------
+  // From q_guess, motors held at w.held; leaves the answer in w.q, its residual in w.r and
+  // its Jacobian in w.J (rows x nv). Returns (gap, angle, iterations, converged).
+  Judged correct(Workspace &w, const VectorXd &q_from, const Tolerance &tol,
+                 int max_iter) const {
+    Data &data = w.data;
+    w.q = q_from;
+    set_held(w, w.q);
+    pinocchio::forwardKinematics(model, data, w.q);
+    residuals(data, w.q, w.r);
+    double m = merit(w.r);
+    int it = 0;
+    while (!closed(w.r, tol) && it < max_iter) {
+      ++it;
+      pinocchio::computeJointJacobians(model, data);
+      jacobian(data, w.J);
+      for (Index k = 0; k < np; ++k)
+        w.Jp.col(k) = w.J.col(spec.passive_v[k]).cwiseProduct(row_weight);
+      w.rb = w.r.cwiseProduct(row_weight);
+      step_solve(w, w.Jp, w.rb, w.dvp);
+      w.dv.setZero();
+      for (Index k = 0; k < np; ++k) w.dv[spec.passive_v[k]] = -w.dvp[k];
+      double alpha = 1.0, m_try = 0.0;
+      while (true) {
+        if (alpha == 1.0)
+          w.dv_alpha = w.dv;
+        else
+          w.dv_alpha = alpha * w.dv;
+        pinocchio::integrate(model, w.q, w.dv_alpha, w.q_try);
+        set_held(w, w.q_try);
+        pinocchio::forwardKinematics(model, data, w.q_try);
+        residuals(data, w.q_try, w.r_try);
+        m_try = merit(w.r_try);
+        if (m_try < m * (1.0 - ARMIJO * alpha) || m_try == 0.0 || alpha < MIN_STEP) break;
+        alpha *= 0.5;
+      }
+      if (!(m_try < m) && !closed(w.r_try, tol)) {
+        // No progress: Python keeps q but its Jacobian is the trial's; unconverged anyway.
+        Judged j;
+        errors(w.r, j.gap, j.angle);
+        j.iterations = it;
+        j.converged = false;
+        return j;
+      }
+      w.q.swap(w.q_try);
+      w.r.swap(w.r_try);
+      m = m_try;
+    }
+    Judged j;
+    errors(w.r, j.gap, j.angle);
+    j.iterations = it;
+    j.converged = j.gap <= tol.length && j.angle <= tol.angle;
+    // The Jacobian at the answer (data holds its forward kinematics).
+    pinocchio::computeJointJacobians(model, data);
+    jacobian(data, w.J);
+    wrap(w.q);
+    return j;
+  }
+
+  void set_held(const Workspace &w, VectorXd &q) const {
+    for (size_t k = 0; k < spec.motor_q.size(); ++k) q[spec.motor_q[k]] = w.held[(Index)k];
+  }
+
+  // Mechanism.wrap: full-turn revolutes into their range (np.mod semantics).
+  void wrap(VectorXd &q) const {
+    for (size_t k = 0; k < spec.wrap_q.size(); ++k) {
+      const double lo = spec.wrap_lo[(Index)k];
+      q[spec.wrap_q[k]] = lo + py_mod(q[spec.wrap_q[k]] - lo, 2.0 * M_PI);
+    }
+  }
+
+  static double py_mod(double a, double b) {
+    double m = std::fmod(a, b);
+    if (m != 0.0) {
+      if ((b < 0) != (m < 0)) m += b;
+    } else {
+      m = std::copysign(0.0, b);
+    }
+    return m;
+  }
+
+  static double wrap_angle(double x) { return std::atan2(std::sin(x), std::cos(x)); }
+
+  // -- conditioning and tangent (analyse_passive, passive_sign) ---------------------------
+  // From w.J at q: rcond, sign, and the tangent dv/dmotors into `tangent` (nv x motors).
+  void analyse(Workspace &w, MatrixXd &tangent, double &rcond, int &sign) const {
+    tangent.setZero(nv, nm);
+    for (Index k = 0; k < nm; ++k) tangent(spec.motor_v[k], k) = 1.0;
+    sign = 0;
+    if (np == 0) {
+      rcond = 1.0;
+      return;
+    }
+    w.Jw = row_weight.asDiagonal() * w.J;
+    for (Index k = 0; k < nm; ++k) w.Jm.col(k) = w.Jw.col(spec.motor_v[k]);
+    for (Index k = 0; k < np; ++k) {
+      const double n = std::sqrt(w.Jw.col(spec.passive_v[k]).squaredNorm());
+      w.col_norm[k] = n > 0.0 ? n : 1.0;
+      w.Jp.col(k) = w.Jw.col(spec.passive_v[k]) / w.col_norm[k];
+    }
+    if (spec.square) {
+      w.lu.compute(w.Jp);
+      rcond = w.lu.rcond();
+      if (spec.branch_sign) {
+        const double det = w.lu.determinant();
+        sign = det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);
+      }
+      if (!(rcond > 0.0)) {
+        rcond = 0.0;
+        return;
+      }
+      w.T.noalias() = w.lu.solve(w.Jm);
+      for (Index k = 0; k < np; ++k)
+        tangent.row(spec.passive_v[k]) = -w.T.row(k) / w.col_norm[k];
+      return;
+    }
+    w.svd.compute(w.Jp, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const VectorXd &s = w.svd.singularValues();
+    const Index k = spec.rank;
+    if (k == 0 || !(s[0] > 0.0)) {
+      rcond = k == 0 ? 1.0 : 0.0;
+      return;
+    }
+    rcond = s[k - 1] / s[0];
+    if (rcond > 0.0) {
+      MatrixXd coef = w.svd.matrixU().leftCols(k).transpose() * w.Jm;
+      for (Index i = 0; i < k; ++i) coef.row(i) /= s[i];
+      w.T.noalias() = w.svd.matrixV().leftCols(k) * coef;
+      for (Index i = 0; i < np; ++i)
+        tangent.row(spec.passive_v[i]) = -w.T.row(i) / w.col_norm[i];
+    }
+  }
+
+  int mode_of(const VectorXd &q) const {
+    if (!spec.has_mode_test) return 0;
+    double lowest = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < spec.mode_a.size(); ++k)
+      lowest = std::min(lowest, std::cos(q[spec.mode_a[k]] + q[spec.mode_b[k]]));
+    return lowest >= spec.mode_cos ? INSIDE : OUTSIDE;
+  }
+
+  bool within_limits(const VectorXd &q) const {
+    for (size_t k = 0; k < spec.limit_q.size(); ++k) {
+      const double x = q[spec.limit_q[k]];
+      if (!(x >= spec.limit_lo[(Index)k] - LIMIT_SLACK && x <= spec.limit_hi[(Index)k] + LIMIT_SLACK))
+        return false;
+    }
+    return true;
+  }
+
+  // Largest coordinate of the correction from guess to q [rad, sizes] (_jump).
+  double jump(Workspace &w, const VectorXd &guess, const VectorXd &q) const {
+    pinocchio::difference(model, guess, q, w.tmp_v);
+    for (size_t k = 0; k < spec.wrap_v.size(); ++k)
+      w.tmp_v[spec.wrap_v[k]] = wrap_angle(w.tmp_v[spec.wrap_v[k]]);
+    double worst = 0.0;
+    for (Index i = 0; i < nv; ++i) worst = std::max(worst, std::abs(w.tmp_v[i]) / spec.velocity_units[i]);
+    return worst;
+  }
+
+  // _judge: the checks of one corrector result, in Python's order.
+  void judge(Workspace &w, Judged &j, int requested, int start_sign, bool check_singularity,
+             const VectorXd *guess, MatrixXd &tangent) const {
+    analyse(w, tangent, j.rcond, j.sign);
+    j.mode = mode_of(w.q);
+    j.within = within_limits(w.q);
+    j.problem = OK;
+    if (!j.converged)
+      j.problem = NOT_CONVERGED;
+    else if (requested > ANY && j.mode != requested)
+      j.problem = MODE;
+    else if (spec.respect_limits && !j.within)
+      j.problem = LIMITS;
+    else if (requested == START_BRANCH && start_sign && j.sign && j.sign != start_sign)
+      j.problem = BRANCH;
+    else if (requested == START_BRANCH && guess != nullptr && jump(w, *guess, w.q) > JUMP_LIMIT)
+      j.problem = BRANCH;
+    else if (check_singularity && j.rcond < SINGULAR_RCOND)
+      j.problem = SINGULAR;
+  }
+
+  // -- input checks (Mechanism.motor_vector) -----------------------------------------------
+  bool check_motors(const double *motors, VectorXd &target) const {
+    for (Index k = 0; k < nm; ++k) {
+      const double b = motors[k];
+      if (!std::isfinite(b)) return false;
+      if (spec.motor_limited[k]) {
+        const double slack = LIMIT_SLACK * spec.motor_units[k];
+        if (b < spec.motor_lo[k] - slack || b > spec.motor_hi[k] + slack) return false;
+        target[k] = std::min(std::max(b, spec.motor_lo[k]), spec.motor_hi[k]);
+      } else {
+        target[k] = b;
+      }
+    }
+    return true;
+  }
+
+  void motor_values(const VectorXd &q, VectorXd &out) const {
+    Index iq = 0;
+    for (Index k = 0; k < nm; ++k) {
+      if (spec.motor_continuous[k]) {
+        out[k] = std::atan2(q[spec.motor_q[iq + 1]], q[spec.motor_q[iq]]);
+        iq += 2;
+      } else {
+        out[k] = q[spec.motor_q[iq]];
+        iq += 1;
+      }
+    }
+  }
+
+  void held_values(const VectorXd &target, VectorXd &held) const {
+    Index iq = 0;
+    for (Index k = 0; k < nm; ++k) {
+      if (spec.motor_continuous[k]) {
+        held[iq++] = std::cos(target[k]);
+        held[iq++] = std::sin(target[k]);
+      } else {
+        held[iq++] = target[k];
+      }
+    }
+  }
+
+  // -- one forward-kinematics call (forward.forward_kinematics, happy path) ---------------
+  int solve(Workspace &w, const Request &req) const {
+    if (!check_motors(req.motors, w.target)) return BAD_INPUT;
+    const Tolerance tol{req.tol_length, req.tol_angle};
+    int start_sign;
+    if (req.start_q == nullptr) {
+      w.q_start = spec.q_home;
+      w.start_tangent = spec.home_tangent;
+      start_sign = spec.home_sign;
+    } else {
+      w.q_start = Eigen::Map<const VectorXd>(req.start_q, nq);
+      if (!w.q_start.allFinite()) return BAD_INPUT;
+      if (req.start_tangent != nullptr) {
+        w.start_tangent = Eigen::Map<const RowMatrixXd>(req.start_tangent, nv, nm);
+        start_sign = req.start_sign;
+      } else {  // a raw configuration: its tangent and orientation (_analyse)
+        pinocchio::computeJointJacobians(model, w.data, w.q_start);
+        jacobian(w.data, w.J);
+        double rc;
+        analyse(w, w.start_tangent, rc, start_sign);
+      }
+    }
+    motor_values(w.q_start, w.step);
+    w.step = w.target - w.step;
+    w.predicted.noalias() = w.start_tangent * w.step;
+    if (req.guess != nullptr) {
+      w.q_guess = Eigen::Map<const VectorXd>(req.guess, nq);
+      if (!w.q_guess.allFinite()) return BAD_INPUT;
+    } else {
+      w.dv_alpha = w.predicted;
+      if (req.last_step != nullptr && req.last_correction != nullptr) curvature(w, req);
+      pinocchio::integrate(model, w.q_start, w.dv_alpha, w.q_guess);
+    }
+    held_values(w.target, w.held);
+    Judged j = correct(w, w.q_guess, tol, req.max_iter);
+    judge(w, j, req.requested, start_sign, req.check_singularity, &w.q_guess, w.tangent);
+    w.out = j;
+    if (j.problem != OK) return j.problem;
+    polish(w, j, tol, req.requested, start_sign);
+    if (!recheck(w, tol, req.requested)) return RECHECK;
+    if (req.check_singularity && j.rcond < SINGULAR_RCOND) return SINGULAR;
+    w.out = j;
+    if (req.keep_correction) {
+      w.out_step = w.step;
+      pinocchio::difference(model, w.q_start, w.q, w.out_correction);
+      w.out_correction -= w.predicted;
+    }
+    return OK;
+  }
+
+  // _curvature: the previous step's correction scaled by (|step| / |last step|)^2.
+  void curvature(Workspace &w, const Request &req) const {
+    const Eigen::Map<const VectorXd> last(req.last_step, nm);
+    const double n_last = std::sqrt(last.dot(last)), n_step = std::sqrt(w.step.dot(w.step));
+    if (n_last == 0.0 || n_step == 0.0 || last.dot(w.step) < 0.9 * n_last * n_step) return;
+    const double ratio = n_step / n_last;
+    if (!(ratio < 2.0)) return;
+    w.dv_alpha += Eigen::Map<const VectorXd>(req.last_correction, nv) * (ratio * ratio);
+  }
+
+  // _polish: tighten the closure of an ill-conditioned answer in proportion.
+  void polish(Workspace &w, Judged &j, const Tolerance &tol, int requested,
+              int start_sign) const {
+    if (!(0.0 < j.rcond && j.rcond < POLISH_RCOND)) return;
+    const double factor = j.rcond / POLISH_RCOND;
+    const Tolerance tighter{std::max(tol.length * factor, CLOSURE_FLOOR * spec.scale),
+                            std::max(tol.angle * factor, CLOSURE_FLOOR)};
+    if (j.gap <= tighter.length && j.angle <= tighter.angle) return;
+    w.q_best = w.q;
+    w.best_tangent = w.tangent;
+    const Judged before = j;
+    Judged p = correct(w, w.q_best, tighter, POLISH_ITERATIONS);
+    const bool keep = p.residual() >= before.residual() ||
+                      !(p.gap <= tol.length && p.angle <= tol.angle);
+    if (!keep) {
+      p.converged = true;
+      judge(w, p, requested, start_sign, false, nullptr, w.tangent);
+      if (p.problem == OK) {
+        p.iterations = before.iterations + p.iterations;
+        j = p;
+        return;
+      }
+    }
+    w.q = w.q_best;  // keep the answer before the polish
+    w.tangent = w.best_tangent;
+    j.iterations = before.iterations + p.iterations;
+  }
+
+  // _recheck: the answer once more from scratch (leaves its forward kinematics in data).
+  bool recheck(Workspace &w, const Tolerance &tol, int requested) const {
+    pinocchio::forwardKinematics(model, w.data, w.q);
+    residuals(w.data, w.q, w.r_try);
+    if (!closed(w.r_try, tol)) return false;
+    VectorXd &values = w.values;
+    motor_values(w.q, values);
+    double worst = 0.0, unit = 0.0;
+    for (Index k = 0; k < nm; ++k) {
+      double off = values[k] - w.target[k];
+      if (spec.motor_continuous[k]) off = wrap_angle(off);
+      worst = std::max(worst, std::abs(off));
+      unit = std::max(unit, spec.motor_units[k]);
+    }
+    if (nm && worst > MOTOR_RECHECK * unit) return false;
+    if (requested > ANY && mode_of(w.q) != requested) return false;
+    if (spec.respect_limits && !within_limits(w.q)) return false;
+    return true;
+  }
+
+  // World placement of a frame at the last answer (data holds its kinematics).
+  SE3 frame_placement(Workspace &w, Index frame) const {
+    return pinocchio::updateFramePlacement(model, w.data, (pinocchio::FrameIndex)frame);
+  }
+
+ private:
+  void check_indices() const {
+    auto in = [](Index i, Index n) { return i >= 0 && i < n; };
+    for (auto i : spec.motor_q)
+      if (!in(i, nq)) throw std::invalid_argument("motor q index outside the model");
+    for (auto i : spec.motor_v)
+      if (!in(i, nv)) throw std::invalid_argument("motor v index outside the model");
+    for (auto i : spec.passive_v)
+      if (!in(i, nv)) throw std::invalid_argument("passive v index outside the model");
+    for (const auto &c : spec.couplings)
+      if (!in(c.follower_q, nq) || !in(c.leader_q, nq) || !in(c.follower_v, nv) ||
+          !in(c.leader_v, nv))
+        throw std::invalid_argument("coupling index outside the model");
+    for (auto i : spec.wrap_q)
+      if (!in(i, nq)) throw std::invalid_argument("wrap index outside the model");
+    for (auto i : spec.wrap_v)
+      if (!in(i, nv)) throw std::invalid_argument("wrap index outside the model");
+    for (auto i : spec.limit_q)
+      if (!in(i, nq)) throw std::invalid_argument("limit index outside the model");
+    for (auto i : spec.mode_a)
+      if (!in(i, nq)) throw std::invalid_argument("mode index outside the model");
+    for (auto i : spec.mode_b)
+      if (!in(i, nq)) throw std::invalid_argument("mode index outside the model");
+    if (spec.mode_a.size() != spec.mode_b.size())
+      throw std::invalid_argument("mode pairs differ in length");
+    if (spec.q_home.size() != nq || spec.home_tangent.rows() != nv ||
+        spec.home_tangent.cols() != nm || spec.velocity_units.size() != nv)
+      throw std::invalid_argument("home configuration or tangent of the wrong shape");
+    if ((Index)spec.motor_continuous.size() != nm || spec.motor_units.size() != nm ||
+        spec.motor_lo.size() != nm || spec.motor_hi.size() != nm ||
+        (Index)spec.motor_limited.size() != nm)
+      throw std::invalid_argument("motor arrays of the wrong length");
+    if (!(spec.scale > 0.0)) throw std::invalid_argument("scale must be positive");
+  }
+};
+
+}  // namespace rsrkit_native

@@ -1,0 +1,356 @@
+// fk_module.cpp -- Python bindings (pybind11) of the native forward-kinematics engine.
+//
+// The pin.Model is taken from Pinocchio's own Python object (boost.python's converter
+// registry, which pinocchio's bindings fill) and copied, so the engine sees exactly the
+// model rsrkit built, joint replacements included. Frame placements go back as pin.SE3
+// objects through the same registry. Solves release the GIL: threads run batches in
+// parallel, each with its own Workspace.
+#include "fk_engine.hpp"
+
+// boost.python after Pinocchio (its MPL configuration must come first).
+#include <boost/python/extract.hpp>
+#include <boost/python/object.hpp>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <optional>
+
+namespace py = pybind11;
+using namespace rsrkit_native;
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+const double *data_of(const std::optional<Array> &a, py::ssize_t size, const char *name) {
+  if (!a) return nullptr;
+  if (a->size() != size)
+    throw std::invalid_argument(std::string(name) + " has " + std::to_string(a->size()) +
+                                " entries, expected " + std::to_string(size));
+  return a->data();
+}
+
+VectorXd vector_of(const py::dict &d, const char *key) {
+  Array a = d[key].cast<Array>();
+  return Eigen::Map<const VectorXd>(a.data(), a.size());
+}
+
+IndexVector indices_of(const py::dict &d, const char *key) {
+  std::vector<long long> v = d[key].cast<std::vector<long long>>();
+  return IndexVector(v.begin(), v.end());
+}
+
+std::vector<char> flags_of(const py::dict &d, const char *key) {
+  std::vector<bool> v = d[key].cast<std::vector<bool>>();
+  return std::vector<char>(v.begin(), v.end());
+}
+
+SE3 se3_of(const py::handle &h) {
+  Array a = py::reinterpret_borrow<py::object>(h).cast<Array>();
+  if (a.size() != 16) throw std::invalid_argument("a placement must be a 4 x 4 matrix");
+  Eigen::Matrix4d m = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(a.data());
+  return SE3(m);
+}
+
+Spec spec_of(const py::dict &d) {
+  Spec s;
+  for (const auto &item : d["loops"].cast<py::list>()) {
+    py::tuple t = item.cast<py::tuple>();
+    Loop l;
+    l.joint_a = t[0].cast<int>();
+    l.placement_a = se3_of(t[1]);
+    l.joint_b = t[2].cast<int>();
+    l.placement_b = se3_of(t[3]);
+    l.six = t[4].cast<bool>();
+    s.loops.push_back(l);
+  }
+  for (const auto &item : d["couplings"].cast<py::list>()) {
+    py::tuple t = item.cast<py::tuple>();
+    Coupling c;
+    c.follower_q = t[0].cast<Index>();
+    c.follower_v = t[1].cast<Index>();
+    c.leader_q = t[2].cast<Index>();
+    c.leader_v = t[3].cast<Index>();
+    c.multiplier = t[4].cast<double>();
+    c.offset = t[5].cast<double>();
+    s.couplings.push_back(c);
+  }
+  s.motor_q = indices_of(d, "motor_q");
+  s.motor_v = indices_of(d, "motor_v");
+  s.motor_continuous = flags_of(d, "motor_continuous");
+  s.motor_units = vector_of(d, "motor_units");
+  s.motor_lo = vector_of(d, "motor_lo");
+  s.motor_hi = vector_of(d, "motor_hi");
+  s.motor_limited = flags_of(d, "motor_limited");
+  s.passive_v = indices_of(d, "passive_v");
+  s.square = d["square"].cast<bool>();
+  s.rank = d["rank"].cast<Index>();
+  s.scale = d["scale"].cast<double>();
+  s.wrap_q = indices_of(d, "wrap_q");
+  s.wrap_v = indices_of(d, "wrap_v");
+  s.wrap_lo = vector_of(d, "wrap_lo");
+  s.limit_q = indices_of(d, "limit_q");
+  s.limit_lo = vector_of(d, "limit_lo");
+  s.limit_hi = vector_of(d, "limit_hi");
+  s.respect_limits = d["respect_limits"].cast<bool>();
+  s.velocity_units = vector_of(d, "velocity_units");
+  s.has_mode_test = d["has_mode_test"].cast<bool>();
+  s.mode_a = indices_of(d, "mode_a");
+  s.mode_b = indices_of(d, "mode_b");
+  s.mode_cos = d["mode_cos"].cast<double>();
+  s.branch_sign = d["branch_sign"].cast<bool>();
+  s.q_home = vector_of(d, "q_home");
+  Array T = d["home_tangent"].cast<Array>();
+  if (T.ndim() != 2) throw std::invalid_argument("home_tangent must be 2-D");
+  s.home_tangent = Eigen::Map<const RowMatrixXd>(T.data(), T.shape(0), T.shape(1));
+  s.home_sign = d["home_sign"].cast<int>();
+  return s;
+}
+
+py::object to_python(const SE3 &M) {
+  boost::python::object o(M);  // pin.SE3, through Pinocchio's registered converter
+  return py::reinterpret_steal<py::object>(boost::python::incref(o.ptr()));
+}
+
+py::array_t<double> copy_vector(const VectorXd &v) {
+  py::array_t<double> a(v.size());
+  std::copy(v.data(), v.data() + v.size(), a.mutable_data());
+  return a;
+}
+
+py::array_t<double> copy_matrix(const MatrixXd &m) {
+  py::array_t<double> a({m.rows(), m.cols()});
+  Eigen::Map<RowMatrixXd>(a.mutable_data(), m.rows(), m.cols()) = m;
+  return a;
+}
+
+std::vector<Index> frame_ids(const Engine &e, const std::vector<long long> &frames) {
+  std::vector<Index> out;
+  for (long long f : frames) {
+    if (f < 0 || f >= (long long)e.model.nframes)
+      throw std::invalid_argument("frame id outside the model");
+    out.push_back((Index)f);
+  }
+  return out;
+}
+
+struct Options {
+  int requested;
+  double tol_length, tol_angle;
+  int max_iter;
+  bool check_singularity;
+};
+
+// One call on the engine's shared workspace (mutex-guarded, GIL released while solving).
+py::object solve(Engine &e, const Array &motors, const std::optional<Array> &start_q,
+                 const std::optional<Array> &start_tangent, int start_sign,
+                 const std::optional<Array> &last_step,
+                 const std::optional<Array> &last_correction, const std::optional<Array> &guess,
+                 int requested, double tol_length, double tol_angle, int max_iter,
+                 bool check_singularity, bool keep_correction,
+                 const std::vector<long long> &frames) {
+  Request r;
+  r.motors = data_of(motors, e.nm, "motors");
+  r.start_q = data_of(start_q, e.nq, "start_q");
+  r.start_tangent = data_of(start_tangent, e.nv * e.nm, "start_tangent");
+  r.start_sign = start_sign;
+  r.last_step = data_of(last_step, e.nm, "last_step");
+  r.last_correction = data_of(last_correction, e.nv, "last_correction");
+  r.guess = data_of(guess, e.nq, "guess");
+  r.requested = requested;
+  r.tol_length = tol_length;
+  r.tol_angle = tol_angle;
+  r.max_iter = max_iter;
+  r.check_singularity = check_singularity;
+  r.keep_correction = keep_correction;
+  const std::vector<Index> ids = frame_ids(e, frames);
+  std::unique_lock<std::mutex> lock(e.mutex, std::defer_lock);
+  int status;
+  std::vector<SE3> placements;
+  {
+    py::gil_scoped_release release;
+    lock.lock();
+    status = e.solve(e.shared, r);
+    if (status == OK)
+      for (Index f : ids) placements.push_back(e.frame_placement(e.shared, f));
+  }
+  Workspace &w = e.shared;
+  if (status != OK) {
+    const int iterations = w.out.iterations;
+    lock.unlock();
+    return py::make_tuple(status, iterations);
+  }
+  py::list placed;
+  for (const SE3 &M : placements) placed.append(to_python(M));
+  py::object step = py::none(), correction = py::none();
+  if (keep_correction) {
+    step = copy_vector(w.out_step);
+    correction = copy_vector(w.out_correction);
+  }
+  py::tuple out = py::make_tuple(status, copy_vector(w.q), copy_vector(w.target), w.out.residual(), w.out.iterations,
+                                 w.out.mode, w.out.within, w.out.rcond, copy_matrix(w.tangent),
+                                 w.out.sign, step, correction, placed);
+  lock.unlock();
+  return out;
+}
+
+// Many rows in one call, on a workspace of its own (threads may call it concurrently).
+// warm: each row starts from the previous row's answer, and the call stops at the first
+// row that leaves the happy path (its index is returned with the chain's state, so that
+// Python can solve that row and resume). Independent rows all start from the given start
+// (or guesses[i]); failed rows are marked and the call goes on.
+py::tuple solve_batch(Engine &e, const Array &motors, const std::optional<Array> &start_q,
+                      const std::optional<Array> &start_tangent, int start_sign,
+                      const std::optional<Array> &last_step,
+                      const std::optional<Array> &last_correction,
+                      const std::optional<Array> &guesses, bool warm, int requested,
+                      double tol_length, double tol_angle, int max_iter,
+                      bool check_singularity, const std::vector<long long> &frames,
+                      py::array_t<double, py::array::c_style> q_out,
+                      py::array_t<double, py::array::c_style> residual_out,
+                      py::array_t<int, py::array::c_style> iterations_out,
+                      py::array_t<int, py::array::c_style> status_out,
+                      py::array_t<int, py::array::c_style> mode_out,
+                      py::array_t<bool, py::array::c_style> within_out,
+                      py::array_t<double, py::array::c_style> rcond_out,
+                      py::array_t<double, py::array::c_style> frames_out,
+                      std::optional<py::array_t<double, py::array::c_style>> tangent_out,
+                      py::ssize_t first, py::ssize_t last) {
+  if (motors.ndim() != 2 || motors.shape(1) != e.nm)
+    throw std::invalid_argument("motors must be (rows, motors)");
+  const py::ssize_t n = motors.shape(0);
+  if (first < 0 || last > n || first > last) throw std::invalid_argument("bad row range");
+  const std::vector<Index> ids = frame_ids(e, frames);
+  const py::ssize_t k = (py::ssize_t)ids.size();
+  auto need = [n](const py::array &a, py::ssize_t per_row, const char *name) {
+    if (a.size() != n * per_row)
+      throw std::invalid_argument(std::string(name) + " has the wrong size");
+  };
+  need(q_out, e.nq, "q_out");
+  need(residual_out, 1, "residual_out");
+  need(iterations_out, 1, "iterations_out");
+  need(status_out, 1, "status_out");
+  need(mode_out, 1, "mode_out");
+  need(within_out, 1, "within_out");
+  need(rcond_out, 1, "rcond_out");
+  need(frames_out, k * 12, "frames_out");
+  if (tangent_out) need(*tangent_out, e.nv * e.nm, "tangent_out");
+  if (guesses) need(*guesses, e.nq, "guesses");
+  const double *start = data_of(start_q, e.nq, "start_q");
+  const double *tangent0 = data_of(start_tangent, e.nv * e.nm, "start_tangent");
+  const double *step0 = data_of(last_step, e.nm, "last_step");
+  const double *corr0 = data_of(last_correction, e.nv, "last_correction");
+  double *Q = q_out.mutable_data();
+  double *res = residual_out.mutable_data();
+  int *its = iterations_out.mutable_data();
+  int *st = status_out.mutable_data();
+  int *md = mode_out.mutable_data();
+  bool *wi = within_out.mutable_data();
+  double *rc = rcond_out.mutable_data();
+  double *F = frames_out.mutable_data();
+  double *TT = tangent_out ? tangent_out->mutable_data() : nullptr;
+  const double *M = motors.data();
+  const double *G = guesses ? guesses->data() : nullptr;
+
+  Workspace w(e.model);
+  e.prepare(w);
+  VectorXd chain_q(e.nq), chain_step(e.nm), chain_corr(e.nv);
+  RowMatrixXd chain_T(e.nv, e.nm);
+  int chain_sign = start_sign;
+  bool chained = false;  // the chain's state comes from a row solved here
+  py::ssize_t stop = last;
+  {
+    py::gil_scoped_release release;
+    for (py::ssize_t i = first; i < last; ++i) {
+      Request r;
+      r.motors = M + i * e.nm;
+      r.requested = requested;
+      r.tol_length = tol_length;
+      r.tol_angle = tol_angle;
+      r.max_iter = max_iter;
+      r.check_singularity = check_singularity;
+      r.keep_correction = warm;
+      if (warm && chained) {
+        r.start_q = chain_q.data();
+        r.start_tangent = chain_T.data();
+        r.start_sign = chain_sign;
+        r.last_step = chain_step.data();
+        r.last_correction = chain_corr.data();
+      } else {
+        r.start_q = start;
+        r.start_tangent = tangent0;
+        r.start_sign = start_sign;
+        r.last_step = step0;
+        r.last_correction = corr0;
+        r.guess = G ? G + i * e.nq : nullptr;
+      }
+      const int status = e.solve(w, r);
+      st[i] = status;
+      its[i] = w.out.iterations;
+      if (status != OK) {
+        if (warm) {
+          stop = i;
+          break;
+        }
+        continue;
+      }
+      Eigen::Map<VectorXd>(Q + i * e.nq, e.nq) = w.q;
+      res[i] = w.out.residual();
+      md[i] = w.out.mode;
+      wi[i] = w.out.within;
+      rc[i] = w.out.rcond;
+      for (py::ssize_t f = 0; f < k; ++f) {
+        const SE3 &P = e.frame_placement(w, ids[(size_t)f]);
+        double *out = F + (i * k + f) * 12;
+        for (int a = 0; a < 3; ++a) out[a] = P.translation()[a];
+        Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out + 3) = P.rotation();
+      }
+      if (TT) Eigen::Map<RowMatrixXd>(TT + i * e.nv * e.nm, e.nv, e.nm) = w.tangent;
+      if (warm) {
+        chain_q = w.q;
+        chain_T = w.tangent;
+        chain_sign = w.out.sign;
+        chain_step = w.out_step;
+        chain_corr = w.out_correction;
+        chained = true;
+      }
+    }
+  }
+  if (!chained) return py::make_tuple(stop, py::none());
+  RowMatrixXd Tc = chain_T;
+  py::array_t<double> T({e.nv, e.nm});
+  std::copy(Tc.data(), Tc.data() + Tc.size(), T.mutable_data());
+  return py::make_tuple(stop, py::make_tuple(copy_vector(chain_q), T, chain_sign,
+                                             copy_vector(chain_step), copy_vector(chain_corr)));
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_fk_engine, m) {
+  m.doc() = "rsrkit's native forward-kinematics engine (see rsrkit.core.solve.native)";
+  m.attr("PINOCCHIO_VERSION") = PINOCCHIO_VERSION;
+  m.attr("EIGEN_VERSION") = std::to_string(EIGEN_WORLD_VERSION) + "." +
+                            std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                            std::to_string(EIGEN_MINOR_VERSION);
+  m.attr("ABI") = 1;  // bumped whenever the Python-side calling convention changes
+  py::class_<Engine, std::shared_ptr<Engine>>(m, "Engine")
+      .def(py::init([](py::handle model, const py::dict &spec) {
+             boost::python::extract<const Model &> ex(model.ptr());
+             if (!ex.check()) throw std::invalid_argument("model must be a pin.Model");
+             return std::make_shared<Engine>(ex(), spec_of(spec));
+           }),
+           py::arg("model"), py::arg("spec"))
+      .def_readonly("nq", &Engine::nq)
+      .def_readonly("nv", &Engine::nv)
+      .def_readonly("motors", &Engine::nm)
+      .def_readonly("rows", &Engine::rows)
+      .def("solve", &solve, py::arg("motors"), py::arg("start_q"), py::arg("start_tangent"),
+           py::arg("start_sign"), py::arg("last_step"), py::arg("last_correction"),
+           py::arg("guess"), py::arg("requested"), py::arg("tol_length"), py::arg("tol_angle"),
+           py::arg("max_iter"), py::arg("check_singularity"), py::arg("keep_correction"),
+           py::arg("frames"))
+      .def("solve_batch", &solve_batch);
+}
