@@ -9,6 +9,7 @@ SI and radians throughout.
 from .core.mechanism import Mechanism
 from .core.solve.forward import ForwardSolution
 from .core.solve.inverse import FrameTarget, InverseSolution
+from .core.solve.native import native_status
 from .errors import (
     AssemblyModeError,
     ConvergenceError,
@@ -49,5 +50,6 @@ __all__ = [
     "list_models",
     "load",
     "models_dir",
+    "native_status",
     "preset",
 ]

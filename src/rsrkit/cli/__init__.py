@@ -35,6 +35,11 @@ def build_parser() -> argparse.ArgumentParser:
         prog="rsrkit",
         description="3-RSR parallel mechanisms on Pinocchio: models, kinematics, DOF analysis.",
     )
+    from .. import __version__, native_status
+
+    parser.add_argument(
+        "--version", action="version", version=f"rsrkit {__version__}; {native_status()}"
+    )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name in SUBCOMMANDS:
         module = import_module(f"{__name__}.{name}")

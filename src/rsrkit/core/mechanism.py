@@ -19,10 +19,12 @@ from .loops import (
     LoopClosure,
     rigid_constraint_models,
 )
+from .solve.batch import ForwardBatch, forward_kinematics_batch
 from .solve.closure import ClosureTolerance, HeldJoints, LoopSolver
 from .solve.conditioning import PassiveAnalysis, PassiveStructure, analyse_passive, passive_rank
 from .solve.forward import ForwardSolution, forward_kinematics
 from .solve.inverse import FrameTarget, InverseSolution, inverse_kinematics
+from .solve.native import ModePairs
 
 __all__ = ["DEFAULT_TOLERANCE", "LIMIT_SLACK", "UNCLASSIFIED", "Mechanism", "size_of"]
 
@@ -143,7 +145,11 @@ class Mechanism:
         """The same mechanism with its own ``data`` and solver workspace (for threads)."""
         clone = object.__new__(type(self))
         clone.__dict__.update(
-            {k: v for k, v in self.__dict__.items() if k not in ("data", "solver")}
+            {
+                k: v
+                for k, v in self.__dict__.items()
+                if k not in ("data", "solver", "_native_engine")  # the engine: built anew
+            }
         )
         clone.data = self.model.createData()
         clone.solver = LoopSolver(self.model, self.closures, self.couplings, clone.data)
@@ -164,9 +170,27 @@ class Mechanism:
         """Assembly mode of a closed configuration (``unclassified`` without a classifier)."""
         return UNCLASSIFIED
 
+    @property
+    def mode_pairs(self) -> ModePairs | None:
+        """The classifier as data, when it is an angle-sum test (the native solver's
+        judge uses it); None without a classifier or for one of another kind."""
+        return None
+
     def predict(self, motors: np.ndarray) -> np.ndarray | None:
         """A configuration near the requested mode's closed one (closed form), or None."""
         return None
+
+    def predict_many(self, motor_rows: np.ndarray) -> np.ndarray | None:
+        """:meth:`predict` of each row, (N, nq) with NaN rows where it gives none; None when
+        the mechanism has no predictor (a family may vectorise it)."""
+        if type(self).predict is Mechanism.predict:
+            return None
+        out = np.full((len(motor_rows), self.nq), np.nan)
+        for i, motors in enumerate(motor_rows):
+            guess = self.predict(np.asarray(motors, dtype=float))
+            if guess is not None:
+                out[i] = guess
+        return out
 
     def describe_loops(self, loops: Sequence[int]) -> str:
         """How error messages name loops (1-based indices into :attr:`closures`)."""
@@ -527,6 +551,37 @@ class Mechanism:
             raise_on_failure=raise_on_failure,
             check_singularity=check_singularity,
             predict=predict,
+        )
+
+    def forward_kinematics_batch(
+        self,
+        motor_rows: Sequence[Sequence[float]] | np.ndarray,
+        *,
+        warm: bool = True,
+        q0: np.ndarray | ForwardSolution | None = None,
+        frames: Sequence[str] | None = None,
+        mode: str | None = None,
+        tol: float | None = None,
+        max_iter: int = 30,
+        check_singularity: bool = True,
+        predict: bool = True,
+        threads: int | None = None,
+    ) -> ForwardBatch:
+        """Forward kinematics of many motor vectors (rows [rad or m]) in one call: a
+        trajectory warm-chained (``warm=True``) or independent samples spread over the
+        cores. See :func:`rsrkit.core.solve.batch.forward_kinematics_batch`."""
+        return forward_kinematics_batch(
+            self,
+            motor_rows,
+            warm=warm,
+            q0=q0,
+            frames=frames,
+            mode=mode,
+            tol=tol,
+            max_iter=max_iter,
+            check_singularity=check_singularity,
+            predict=predict,
+            threads=threads,
         )
 
     def inverse_kinematics(

@@ -16,6 +16,7 @@ import pinocchio as pin
 
 from ..core.mechanism import Mechanism
 from ..core.solve.forward import ForwardSolution
+from ..core.solve.native import ModePairs
 from ..errors import ParameterError, RsrkitError
 from .closed_form import design_poses
 from .layout import stack_names
@@ -72,6 +73,9 @@ class StackSolution(ForwardSolution):
         return self.platforms[-1]
 
 
+_FIELDS = tuple(f.name for f in fields(ForwardSolution))
+
+
 class Stack(Mechanism):
     """A stack of 3-RSR layers (the paper's single and double layer, or N layers).
 
@@ -112,6 +116,19 @@ class Stack(Mechanism):
         aligned = np.cos(q[self.layer_passive_q] + q[self.layer_input_q]).min() >= _COS_TOLERANCE
         return DESIGNED if aligned else OTHER
 
+    @property
+    def mode_pairs(self) -> ModePairs | None:
+        """The mirror test as data (platform-side revolute, input) index pairs."""
+        if not self.classifiable:
+            return None
+        return ModePairs(
+            self.layer_passive_q.reshape(-1),
+            self.layer_input_q.reshape(-1),
+            MODE_TOLERANCE,
+            DESIGNED,
+            OTHER,
+        )
+
     def predict(self, motors: np.ndarray) -> np.ndarray | None:
         """The designed-mode configuration from the closed form (equal radii only)."""
         if not self.classifiable:
@@ -134,6 +151,41 @@ class Stack(Mechanism):
             local = (parent * model.jointPlacements[joint]).inverse() * world[joint]
             idx = model.joints[joint].idx_q
             q[idx : idx + 7] = pin.SE3ToXYZQUAT(local)
+        return q
+
+    def predict_many(self, motor_rows: np.ndarray) -> np.ndarray | None:
+        """:meth:`predict` of every row at once, (N, nq): the closed form vectorised over
+        the batch (rows without a prediction, a degenerate knee triangle, are NaN)."""
+        if not self.classifiable:
+            return None
+        motors = np.atleast_2d(np.asarray(motor_rows, dtype=float))
+        try:
+            poses = design_poses(self.design, motors)
+        except RsrkitError:  # some row is degenerate: row by row
+            return super().predict_many(motors)
+        model = self.model
+        q = np.tile(np.asarray(self.q0, dtype=float), (len(motors), 1))
+        eye = np.broadcast_to(np.eye(3), (len(motors), 3, 3))
+        world = {0: (eye, np.zeros((len(motors), 3)))}  # joint id -> world (R, p)
+        for k, layer in enumerate(self.layers):
+            beta = motors[:, :3] if self.design.coupled else motors[:, 3 * k : 3 * (k + 1)]
+            q[:, list(layer.input_q)] = beta
+            q[:, list(layer.passive_q)] = -beta
+            frame = model.frames[layer.platform_frame].placement
+            platform = poses.platforms[k]
+            R = platform.rotation @ frame.rotation.T
+            p = platform.position - R @ frame.translation
+            joint = layer.platform_joint
+            world[joint] = (R, p)
+            parent_R, parent_p = world[model.parents[joint]]
+            placement = model.jointPlacements[joint]
+            M_R = parent_R @ placement.rotation
+            M_p = parent_p + parent_R @ placement.translation
+            local_R = np.swapaxes(M_R, 1, 2) @ R
+            local_p = np.einsum("nji,nj->ni", M_R, p - M_p)
+            idx = model.joints[joint].idx_q
+            q[:, idx : idx + 3] = local_p
+            q[:, idx + 3 : idx + 7] = _quaternions(local_R)
         return q
 
     def describe_loops(self, loops: Sequence[int]) -> str:
@@ -187,16 +239,23 @@ class Stack(Mechanism):
         """Close the loops with the motors at ``motors`` (the paper's beta) [rad];
         ``beta2``: the upper layer's inputs of an uncoupled double. Other keyword
         arguments as :meth:`Mechanism.forward_kinematics`."""
-        sol = super().forward_kinematics(self.inputs(motors, beta2), **options)
+        if beta2 is not None or self._needs_beta2(motors):
+            motors = self.inputs(motors, beta2)
+        # else forward_kinematics checks the motors (on the native path too)
+        sol = super().forward_kinematics(motors, **options)
         frames = sol.frames
         if all(n in frames for n in self.platform_names):
             platforms = tuple(frames[n] for n in self.platform_names)
         else:
             platforms = tuple(self.frame_placements(sol.q, self.platform_names).values())
-        return StackSolution(
-            **{f.name: getattr(sol, f.name) for f in fields(ForwardSolution)},
-            platforms=platforms,
-        )
+        return StackSolution(**{f: getattr(sol, f) for f in _FIELDS}, platforms=platforms)
+
+    def _needs_beta2(self, motors) -> bool:
+        """Three values for an uncoupled double: :meth:`inputs` explains beta2."""
+        if self.design.layers != 2:
+            return False
+        n = motors.size if isinstance(motors, np.ndarray) else np.size(motors)
+        return 2 * n == len(self.actuation.motors)
 
     def height_tilt_ik(
         self, height: float, rx: float, ry: float, branch: str = "inward", **options
@@ -206,6 +265,36 @@ class Stack(Mechanism):
         from .kinematics import height_tilt_ik
 
         return height_tilt_ik(self, height, rx, ry, branch=branch, **options)
+
+
+def _quaternions(R: np.ndarray) -> np.ndarray:
+    """(N, 4) unit quaternions (x, y, z, w) of (N, 3, 3) rotations, by Eigen's algorithm
+    (the one behind ``pin.SE3ToXYZQUAT``, so that the signs agree)."""
+    out = np.empty((R.shape[0], 4))
+    trace = R[:, 0, 0] + R[:, 1, 1] + R[:, 2, 2]
+    pos = trace > 0.0
+    t = np.sqrt(trace[pos] + 1.0)
+    out[pos, 3] = 0.5 * t
+    t = 0.5 / t
+    Rp = R[pos]
+    out[pos, 0] = (Rp[:, 2, 1] - Rp[:, 1, 2]) * t
+    out[pos, 1] = (Rp[:, 0, 2] - Rp[:, 2, 0]) * t
+    out[pos, 2] = (Rp[:, 1, 0] - Rp[:, 0, 1]) * t
+    for n in np.flatnonzero(~pos):
+        m = R[n]
+        i = 0
+        if m[1, 1] > m[0, 0]:
+            i = 1
+        if m[2, 2] > m[i, i]:
+            i = 2
+        j, k = (i + 1) % 3, (i + 2) % 3
+        t = np.sqrt(m[i, i] - m[j, j] - m[k, k] + 1.0)
+        out[n, i] = 0.5 * t
+        t = 0.5 / t
+        out[n, 3] = (m[k, j] - m[j, k]) * t
+        out[n, j] = (m[j, i] + m[i, j]) * t
+        out[n, k] = (m[k, i] + m[i, k]) * t
+    return out
 
 
 def _layers(model: pin.Model, design: StackDesign) -> tuple[LayerIndex, ...]:

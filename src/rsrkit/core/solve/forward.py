@@ -25,6 +25,7 @@ import numpy as np
 import pinocchio as pin
 
 from ...errors import AssemblyModeError, ConvergenceError, ParameterError, SingularityError
+from . import native
 from .closure import ClosureResult, ClosureTolerance
 from .conditioning import analyse_passive
 
@@ -153,6 +154,9 @@ def forward_kinematics(
         check_singularity: raise SingularityError when the answer is (nearly) singular.
         predict: on a cold start, use the family's closed-form prediction when it has one.
     """
+    fast = native.solve(mech, motors, q0, frames, mode, tol, max_iter, check_singularity, predict)
+    if fast is not None:  # the compiled happy path (rsrkit.core.solve.native); else Python
+        return fast
     target = mech.motor_vector(motors)
     requested = _requested_mode(mech, mode)
     tolerance = ClosureTolerance.relative(mech.check_tolerance(tol), mech.scale)

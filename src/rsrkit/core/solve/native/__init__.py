@@ -1,0 +1,389 @@
+"""Forward kinematics at C++ speed: the compiled happy path, with Python as the reference.
+
+The extension ``_fk_engine`` (``fk_engine.hpp``, built at install time by the repository's
+``hatch_build.py``) runs one whole forward-kinematics call of
+:func:`rsrkit.core.solve.forward.forward_kinematics` when nothing unusual happens: the
+prediction, the reduced Newton corrector, the checks (mode, limits, branch, singularity),
+the polish, the re-check from scratch, the conditioning and tangent, and the frame
+placements. On anything else (bad input, a failed check, continuation needed) it hands
+the call back and the Python solver runs exactly as it would have, so results and errors
+are the Python ones. ``tests/test_native.py`` checks that both give the same answers.
+
+The engine lives on the mechanism (one per :class:`~rsrkit.core.mechanism.Mechanism`,
+rebuilt by ``copy()``); single calls share its workspace under a lock, batches get their
+own, and solves release the GIL. ``RSRKIT_NATIVE=0`` turns it off; when it cannot be
+loaded, rsrkit says so once on stderr and runs the Python path (:func:`native_status`).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import importlib
+import os
+import sys
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import pinocchio as pin  # first: loads libpinocchio_default, which the extension links
+
+if TYPE_CHECKING:
+    from ...mechanism import Mechanism
+    from ..forward import ForwardSolution
+
+__all__ = [
+    "ABI",
+    "ModePairs",
+    "available",
+    "engine_of",
+    "native_status",
+    "python_only",
+    "solve",
+]
+
+#: Calling convention of the extension this Python code expects.
+ABI = 1
+_HERE = Path(__file__).resolve().parent
+_REQUESTED = {None: -1}  # see _requested
+
+
+@dataclass(frozen=True)
+class ModePairs:
+    """A family's mode test as data, for the native judge: a configuration is in the
+    ``inside`` mode when cos(q[first[k]] + q[second[k]]) >= cos(tolerance) for every k
+    (e.g. the 3-RSR mirror mode: each platform-side revolute at minus its input), else
+    in the ``outside`` mode.
+
+    Attributes:
+        first, second: q indices (int arrays of equal length).
+        tolerance: largest |q[first] + q[second]| (mod 2 pi) still inside [rad].
+        inside, outside: the two mode names.
+    """
+
+    first: np.ndarray
+    second: np.ndarray
+    tolerance: float
+    inside: str
+    outside: str
+
+    def mode(self, q: np.ndarray) -> str:
+        """The mode of q by this test."""
+        aligned = np.cos(q[self.first] + q[self.second]).min() >= np.cos(self.tolerance)
+        return self.inside if aligned else self.outside
+
+
+def _load(
+    environ: dict[str, str] | os._Environ = os.environ,
+    importer: Callable[[str], Any] = importlib.import_module,
+) -> tuple[Any, str]:
+    """(extension module or None, one-line status)."""
+    if environ.get("RSRKIT_NATIVE", "1") == "0":
+        return None, "disabled by RSRKIT_NATIVE=0"
+    record = _HERE / "BUILD_STATUS"
+    built = record.read_text().strip() if record.exists() else "no build record"
+    try:
+        module = importer(f"{__name__}._fk_engine")
+    except ImportError as exc:
+        if built.startswith("not built"):
+            return None, built
+        return None, f"the compiled module does not load ({exc}); {built}"
+    if getattr(module, "ABI", None) != ABI:
+        return None, "the compiled module is from another rsrkit version: reinstall rsrkit"
+    if module.PINOCCHIO_VERSION != pin.__version__:
+        return None, (
+            f"built against pinocchio {module.PINOCCHIO_VERSION}, running {pin.__version__}: "
+            "reinstall rsrkit to rebuild it"
+        )
+    return module, f"native C++ forward kinematics (pinocchio {module.PINOCCHIO_VERSION})"
+
+
+_module, _status = _load()
+_enabled = True
+_told = False
+
+
+def available() -> bool:
+    """Whether the native engine is loaded and enabled."""
+    return _module is not None and _enabled
+
+
+def native_status() -> str:
+    """One line: which forward-kinematics path runs, and why."""
+    if _module is None:
+        return f"pure-Python forward kinematics: {_status}"
+    if not _enabled:
+        return "pure-Python forward kinematics: native engine disabled (python_only)"
+    return _status
+
+
+def _tell_once() -> None:
+    global _told
+    if not _told and _module is None and not _status.startswith("disabled"):
+        _told = True
+        print(f"rsrkit: {native_status()}", file=sys.stderr)
+
+
+@contextlib.contextmanager
+def python_only() -> Iterator[None]:
+    """Run forward kinematics on the pure-Python path inside the block (tests, benchmarks;
+    not thread-safe)."""
+    global _enabled
+    before, _enabled = _enabled, False
+    try:
+        yield
+    finally:
+        _enabled = before
+
+
+# -- the engine of a mechanism ------------------------------------------------------------
+@dataclass(frozen=True)
+class _Engine:
+    """The compiled engine of one mechanism and what the Python side needs around it."""
+
+    core: Any
+    motors: int
+    nq: int
+    nv: int
+    modes: tuple[str, ...]  # mode code -> name (0: unclassified)
+    requested: dict  # requested mode name or None -> code
+    default_frames: tuple[str, ...]
+    default_ids: list[int]
+    has_predictor: bool
+    idle: int
+    frame_ids: dict  # frames tuple -> ids (checked names)
+
+
+def engine_of(mech: Mechanism) -> _Engine | None:
+    """The mechanism's engine (built on first use, cached on it), or None when the native
+    path is off or the mechanism has a mode classifier the engine cannot express."""
+    if not available():
+        _tell_once()
+        return None
+    engine = mech.__dict__.get("_native_engine", False)
+    if engine is False:
+        engine = _build(mech)
+        mech.__dict__["_native_engine"] = engine
+    return engine
+
+
+def _spec(mech: Mechanism) -> dict:
+    """Everything the engine holds fixed for one mechanism (fk_engine.hpp's Spec)."""
+    pairs = mech.mode_pairs
+    passive = mech.passive
+    lo, hi, limited = mech.motor_limits
+    wrap_q, wrap_v, wrap_lo = mech._full_turns
+    limit_q, limit_lo, limit_hi = mech.joint_limits
+    spec = {
+        "loops": [
+            (
+                c.joint_a,
+                c.placement_a.homogeneous,
+                c.joint_b,
+                c.placement_b.homogeneous,
+                c.rows == 6,
+            )
+            for c in mech.closures
+        ],
+        "couplings": [
+            (c.follower_q, c.follower_v, c.leader_q, c.leader_v, c.multiplier, c.offset)
+            for c in mech.couplings
+        ],
+        "motor_q": [int(i) for i in mech.motor_q],
+        "motor_v": [int(i) for i in mech.motor_v],
+        "motor_continuous": [bool(c) for c in mech.continuous_motors],
+        "motor_units": np.asarray(mech.motor_units, dtype=float),
+        "motor_lo": np.where(limited, lo, -np.inf),
+        "motor_hi": np.where(limited, hi, np.inf),
+        "motor_limited": [bool(x) and mech.respect_limits for x in limited],
+        "passive_v": [int(i) for i in passive.passive_v],
+        "square": bool(passive.square),
+        "rank": int(passive.rank),
+        "scale": float(mech.scale),
+        "wrap_q": [int(i) for i in wrap_q],
+        "wrap_v": [int(i) for i in wrap_v],
+        "wrap_lo": np.asarray(wrap_lo, dtype=float),
+        "limit_q": [int(i) for i in limit_q],
+        "limit_lo": np.asarray(limit_lo, dtype=float),
+        "limit_hi": np.asarray(limit_hi, dtype=float),
+        "respect_limits": bool(mech.respect_limits),
+        "velocity_units": np.asarray(mech.velocity_units, dtype=float),
+        "has_mode_test": pairs is not None,
+        "mode_a": [] if pairs is None else [int(i) for i in pairs.first],
+        "mode_b": [] if pairs is None else [int(i) for i in pairs.second],
+        "mode_cos": 1.0 if pairs is None else float(np.cos(pairs.tolerance)),
+        "branch_sign": mech.designed_mode is None,
+        "q_home": np.asarray(mech.q0, dtype=float),
+        "home_tangent": np.ascontiguousarray(mech.home_analysis.tangent),
+        "home_sign": int(mech.home_sign),
+    }
+    return spec
+
+
+def _build(mech: Mechanism) -> _Engine | None:
+    from ...mechanism import UNCLASSIFIED, Mechanism
+
+    pairs = mech.mode_pairs
+    if mech.designed_mode is not None and pairs is None:
+        return None  # a classifier that is not given as data
+    passive = mech.passive
+    if passive.passive_v.size == 0 or mech.solver.rows == 0:
+        return None
+    core = _module.Engine(mech.model, _spec(mech))
+    if pairs is None:
+        modes: tuple[str, ...] = (UNCLASSIFIED,)
+        requested = {None: -1, "any": 0}
+    else:
+        modes = (UNCLASSIFIED, pairs.inside, pairs.outside)
+        requested = {None: 1, "any": 0, pairs.inside: 1, pairs.outside: 2}
+        if mech.designed_mode != pairs.inside:
+            requested[None] = 2 if mech.designed_mode == pairs.outside else -2
+    names = tuple(mech.end_effectors)
+    return _Engine(
+        core=core,
+        motors=len(mech.actuation.motors),
+        nq=mech.nq,
+        nv=mech.nv,
+        modes=modes,
+        requested=requested,
+        default_frames=names,
+        default_ids=[mech.model.getFrameId(n) for n in names],
+        has_predictor=type(mech).predict is not Mechanism.predict,
+        idle=int(passive.idle),
+        frame_ids={},
+    )
+
+
+# -- one call -----------------------------------------------------------------------------
+def _frames(mech: Mechanism, engine: _Engine, frames) -> tuple[tuple[str, ...], list[int]]:
+    if frames is None:
+        return engine.default_frames, engine.default_ids
+    key = frames if isinstance(frames, (tuple, str)) else tuple(frames)
+    ids = engine.frame_ids.get(key)
+    if ids is None:
+        names = mech.check_frames(frames)  # raises the Python path's error
+        ids = engine.frame_ids[key] = (names, [mech.model.getFrameId(n) for n in names])
+    return ids
+
+
+def _motor_array(motors: object, n: int) -> np.ndarray | None:
+    if type(motors) is np.ndarray and motors.dtype == np.float64 and motors.shape == (n,):
+        return motors
+    if isinstance(motors, (str, bytes)) or hasattr(motors, "keys"):
+        return None
+    try:
+        out = np.asarray(motors, dtype=float).reshape(-1)
+    except (TypeError, ValueError, OverflowError):
+        return None
+    return out if out.size == n else None
+
+
+def solve(
+    mech: Mechanism,
+    motors: object,
+    q0: object,
+    frames,
+    mode: str | None,
+    tol: float | None,
+    max_iter: object,
+    check_singularity: bool,
+    predict: bool,
+) -> ForwardSolution | None:
+    """forward_kinematics on the native path, or None to run the Python path (which then
+    raises the errors of bad arguments). Same arguments as ``forward_kinematics``."""
+    engine = engine_of(mech)
+    if engine is None:
+        return None
+    code = engine.requested.get(mode) if isinstance(mode, str) or mode is None else None
+    if code is None or code < -1:
+        return None
+    if type(max_iter) is not int or max_iter < 1:
+        return None
+    values = _motor_array(motors, engine.motors)
+    if values is None:
+        return None
+    relative = mech.tolerance if tol is None else mech.check_tolerance(tol)
+    names, ids = _frames(mech, engine, frames)
+    start_q = start_tangent = last_step = last_correction = guess = None
+    start_sign, warm = 0, False
+    forward = _forward_module()
+    if q0 is None:
+        if predict and engine.has_predictor:
+            values = mech.motor_vector(values)  # the Python path's checks come first
+            guess = mech.predict(values)
+            if guess is not None:
+                guess = np.asarray(guess, dtype=float)
+    elif isinstance(q0, forward.ForwardSolution):
+        start_q, start_tangent, start_sign = q0.q, q0.tangent, q0.sign
+        last_step, last_correction, warm = q0.last_step, q0.last_correction, True
+        if start_q.shape != (engine.nq,) or start_tangent.shape != (engine.nv, engine.motors):
+            return None
+    else:
+        try:
+            start_q = np.asarray(q0, dtype=float)
+        except (TypeError, ValueError, OverflowError):
+            return None
+        if start_q.shape != (engine.nq,):
+            return None
+    out = engine.core.solve(
+        values,
+        start_q,
+        start_tangent,
+        start_sign,
+        last_step,
+        last_correction,
+        guess,
+        code,
+        relative * mech.scale,
+        relative,
+        max_iter,
+        bool(check_singularity),
+        warm,
+        ids,
+    )
+    if len(out) == 2:  # (status, iterations): the Python path takes over
+        return None
+    (
+        _,
+        q,
+        target,
+        residual,
+        iterations,
+        mode_code,
+        within,
+        rcond,
+        tangent,
+        sign,
+        step,
+        corr,
+        placed,
+    ) = out
+    return forward.ForwardSolution(
+        q=q,
+        motors=target,
+        frames=dict(zip(names, placed, strict=True)),
+        residual=residual,
+        iterations=iterations,
+        converged=True,
+        mode=engine.modes[mode_code],
+        within_limits=within,
+        rcond=rcond,
+        tangent=tangent,
+        idle=engine.idle,
+        sign=sign,
+        last_step=step,
+        last_correction=corr,
+    )
+
+
+_forward = None
+
+
+def _forward_module():
+    global _forward
+    if _forward is None:
+        from .. import forward as _f
+
+        _forward = _f
+    return _forward
