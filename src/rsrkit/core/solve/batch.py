@@ -1,0 +1,407 @@
+"""Forward kinematics of many motor vectors in one call.
+
+Two uses: a trajectory (``warm=True``: each row starts from the previous row's answer,
+with its tangent and second-order predictor, exactly as a loop of single calls with
+``q0=previous`` would), and independent samples (``warm=False``: each row starts like a
+cold single call, from ``q0`` or home, or from the family's prediction; the rows are
+spread over threads, each running the native engine without the GIL).
+
+Every row is solved and re-checked like a single :func:`forward_kinematics` call: rows
+the native engine cannot finish (a failed check, continuation needed) go through the
+Python solver, and a row that fails there too is returned with ``converged=False`` and
+its reason instead of raising, so that one bad row does not lose the others.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pinocchio as pin
+
+from ..._validate import brief
+from ...errors import ParameterError, RsrkitError
+from . import native
+from .forward import ForwardSolution, _positive_int, _requested_mode, forward_kinematics
+
+if TYPE_CHECKING:
+    from ..mechanism import Mechanism
+
+#: Mode of rows without a classifier (rsrkit.core.mechanism.UNCLASSIFIED).
+UNCLASSIFIED = "unclassified"
+
+__all__ = ["ForwardBatch", "forward_kinematics_batch"]
+
+#: Rows per native call of an independent batch (a thread takes one chunk at a time).
+_CHUNK = 256
+
+
+@dataclass(frozen=True)
+class ForwardBatch:
+    """Forward kinematics of N motor vectors.
+
+    Attributes:
+        motors: (N, motors) the requested motor values [rad or m].
+        q: (N, nq) closed configurations (for a failed row: the last iterate).
+        residual: (N,) largest loop gap [m], 6d rotation or coupling error [rad].
+        iterations: (N,) Newton iterations per row (continuation included).
+        converged: (N,) every check passed.
+        mode: (N,) index into ``modes`` of each row's assembly mode.
+        modes: mode names (``modes[mode[i]]`` is row i's mode).
+        within_limits: (N,) every one-dof joint within its URDF limits.
+        rcond: (N,) reciprocal condition of the passive block.
+        frames: names of the frames whose placements are returned.
+        positions: (N, frames, 3) frame origins in the world [m].
+        rotations: (N, frames, 3, 3) frame orientations in the world.
+        reasons: why each failed row failed, by row index (empty when all converged).
+        native_rows: rows the native engine solved (the others ran in Python).
+    """
+
+    motors: np.ndarray
+    q: np.ndarray
+    residual: np.ndarray
+    iterations: np.ndarray
+    converged: np.ndarray
+    mode: np.ndarray
+    modes: tuple[str, ...]
+    within_limits: np.ndarray
+    rcond: np.ndarray
+    frames: tuple[str, ...]
+    positions: np.ndarray
+    rotations: np.ndarray
+    reasons: dict[int, str]
+    native_rows: int
+
+    def __len__(self) -> int:
+        return int(self.q.shape[0])
+
+    def placement(self, row: int, frame: str) -> pin.SE3:
+        """World placement of ``frame`` at row ``row``."""
+        k = self.frames.index(frame)
+        return pin.SE3(self.rotations[row, k], self.positions[row, k])
+
+
+def forward_kinematics_batch(
+    mech: Mechanism,
+    motor_rows: Sequence[Sequence[float]] | np.ndarray,
+    *,
+    warm: bool = True,
+    q0: np.ndarray | ForwardSolution | None = None,
+    frames: Sequence[str] | None = None,
+    mode: str | None = None,
+    tol: float | None = None,
+    max_iter: int = 30,
+    check_singularity: bool = True,
+    predict: bool = True,
+    threads: int | None = None,
+) -> ForwardBatch:
+    """Close the loops for each row of ``motor_rows``.
+
+    Args:
+        mech: the mechanism.
+        motor_rows: (N, motors) motor values [rad or m], ``name_mot`` order.
+        warm: chain the rows (a trajectory: row i starts from row i-1's answer, or from
+            the last converged one) instead of solving them independently.
+        q0: start of the first row (warm) or of every row (independent), as in
+            :func:`forward_kinematics`; default home (or the family's prediction).
+        frames: frames whose placements to return (default ``mech.end_effectors``).
+        mode, tol, max_iter, check_singularity, predict: as in :func:`forward_kinematics`.
+        threads: worker threads of an independent batch (default: the CPU count; 1 runs
+            in the calling thread). A warm chain is sequential.
+
+    Returns:
+        A :class:`ForwardBatch`; rows that fail carry ``converged=False`` and a reason.
+
+    Raises:
+        ParameterError: ``motor_rows`` is not an (N, motors) array of finite values within
+            the motor limits (the message names the first bad row), or a bad option.
+    """
+    rows = _rows(mech, motor_rows)
+    names = mech.end_effectors if frames is None else mech.check_frames(frames)
+    workers = _threads(threads)
+    _requested_mode(mech, mode)  # bad options raise here, not once per row
+    relative = mech.check_tolerance(tol)
+    _positive_int(max_iter, "max_iter")
+    if q0 is not None and not isinstance(q0, ForwardSolution):
+        q0 = mech.check_configuration(q0, "q0")
+    options = {
+        "mode": mode,
+        "tol": tol,
+        "max_iter": max_iter,
+        "check_singularity": check_singularity,
+        "predict": predict,
+    }
+    out = _Out(mech, rows.shape[0], len(names))
+    engine = native.engine_of(mech)
+    code = None if engine is None else engine.requested.get(mode)
+    if engine is None or code is None or code < -1:
+        state = q0
+        for i, motors in enumerate(rows):
+            sol = _python_row(mech, motors, state, names, options)
+            out.put(i, sol)
+            if warm and isinstance(sol, ForwardSolution) and sol.converged:
+                state = sol
+        return out.result(mech, engine, rows, names, native_rows=0)
+    call = _Native(
+        mech, engine, rows, [mech.model.getFrameId(n) for n in names], code, relative, options, out
+    )
+    if warm:
+        solved = _warm_chain(call, q0, names)
+    else:
+        solved = _independent(call, q0, names, workers)
+    return out.result(mech, engine, rows, names, native_rows=solved)
+
+
+# -- pieces ---------------------------------------------------------------------------------
+def _rows(mech: Mechanism, motor_rows: object) -> np.ndarray:
+    m = len(mech.actuation.motors)
+    try:
+        rows = np.array(motor_rows, dtype=float, ndmin=2)
+    except (TypeError, ValueError, OverflowError):
+        raise ParameterError(
+            f"motor_rows must be an (N, {m}) array of motor values, got {brief(motor_rows)}"
+        ) from None
+    if rows.ndim != 2 or rows.shape[1] != m:
+        raise ParameterError(
+            f"motor_rows must have shape (N, {m}) for the motors "
+            f"{', '.join(mech.actuation.motors)}; got shape {rows.shape}"
+        )
+    bad = ~np.isfinite(rows).all(axis=1)
+    if mech.respect_limits:
+        lo, hi, limited = mech.motor_limits
+        slack = 1e-9 * mech.motor_units
+        bad |= (limited & ((rows < lo - slack) | (rows > hi + slack))).any(axis=1)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        try:
+            mech.motor_vector(rows[i])
+        except ParameterError as exc:
+            raise ParameterError(f"motor_rows[{i}]: {exc}") from None
+    return np.ascontiguousarray(rows)
+
+
+def _threads(threads: object) -> int:
+    if threads is None:
+        return max(1, os.cpu_count() or 1)
+    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
+        raise ParameterError(f"threads must be a positive integer, got {threads!r}")
+    return int(threads)
+
+
+def _python_row(mech, motors, start, names, options) -> ForwardSolution | str:
+    """One row as a single call (native first, then Python); a named error becomes the
+    row's reason."""
+    try:
+        return forward_kinematics(
+            mech, motors, q0=start, frames=names, raise_on_failure=False, **options
+        )
+    except RsrkitError as exc:
+        return f"{type(exc).__name__}: {exc}"
+
+
+@dataclass
+class _Native:
+    """One batch's call arguments of the native engine."""
+
+    mech: Mechanism
+    engine: object
+    rows: np.ndarray
+    ids: list[int]
+    code: int
+    relative: float
+    options: dict
+    out: _Out
+
+    def run(self, start, guesses, warm: bool, first: int, last: int):
+        """engine.solve_batch on rows [first, last) from ``start`` (a ForwardSolution, a
+        configuration or None for home)."""
+        start_q = tangent = step = correction = None
+        sign = 0
+        if isinstance(start, ForwardSolution):
+            start_q, tangent, sign = start.q, start.tangent, start.sign
+            step, correction = start.last_step, start.last_correction
+        elif start is not None:
+            start_q = start
+        return self.engine.core.solve_batch(
+            self.rows,
+            start_q,
+            tangent,
+            sign,
+            step,
+            correction,
+            guesses,
+            warm,
+            self.code,
+            self.relative * self.mech.scale,
+            self.relative,
+            self.options["max_iter"],
+            bool(self.options["check_singularity"]),
+            self.ids,
+            *self.out.native_buffers(),
+            None,
+            first,
+            last,
+        )
+
+
+def _warm_chain(call: _Native, q0, names) -> int:
+    """Rows in order, each from the previous answer; rows the engine hands back are solved
+    by single calls and the chain resumes after them."""
+    mech, rows, out = call.mech, call.rows, call.out
+    n, i, solved = rows.shape[0], 0, 0
+    state = q0
+    if not isinstance(q0, ForwardSolution) and n:
+        # A chain's first row starts cold (home, the family's prediction or q0): one call.
+        sol = _python_row(mech, rows[0], q0, names, call.options)
+        out.put(0, sol)
+        if isinstance(sol, ForwardSolution) and sol.converged:
+            state = sol
+        i = 1
+    while i < n:
+        stop, chain = call.run(state, None, True, i, n)
+        out.native_done(i, stop)
+        solved += stop - i
+        if chain is not None:
+            state = _chain_state(*chain, rows[stop - 1])
+        if stop >= n:
+            break
+        sol = _python_row(mech, rows[stop], state, names, call.options)
+        out.put(stop, sol)
+        if isinstance(sol, ForwardSolution) and sol.converged:
+            state = sol
+        i = stop + 1
+    return solved
+
+
+def _chain_state(q, tangent, sign, step, correction, motors) -> ForwardSolution:
+    """What a warm start needs of the last row the engine solved."""
+    return ForwardSolution(
+        q=q,
+        motors=motors,
+        frames={},
+        residual=0.0,
+        iterations=0,
+        converged=True,
+        mode="",
+        within_limits=True,
+        rcond=1.0,
+        tangent=tangent,
+        sign=int(sign),
+        last_step=step,
+        last_correction=correction,
+    )
+
+
+def _independent(call: _Native, q0, names, workers: int) -> int:
+    """Every row from the same start (or its own prediction), in chunks over threads;
+    rows the engine hands back are solved by single calls."""
+    mech, rows, out = call.mech, call.rows, call.out
+    n = rows.shape[0]
+    guesses = _predictions(mech, rows) if q0 is None and call.options["predict"] else None
+    spans = [(a, min(a + _CHUNK, n)) for a in range(0, n, _CHUNK)]
+
+    def run(span: tuple[int, int]) -> None:
+        call.run(q0, guesses, False, *span)
+
+    if workers == 1 or len(spans) <= 1:
+        for span in spans:
+            run(span)
+    else:
+        with ThreadPoolExecutor(max_workers=min(workers, len(spans))) as pool:
+            list(pool.map(run, spans))
+    done = out.status == 0
+    out.converged[done] = True
+    for i in np.flatnonzero(~done):
+        out.put(int(i), _python_row(mech, rows[i], q0, names, call.options))
+    return int(done.sum())
+
+
+def _predictions(mech: Mechanism, rows: np.ndarray) -> np.ndarray | None:
+    """The family's cold predictions of every row ((N, nq)); None when it has none. A row
+    whose prediction fails gets NaN, which makes the engine hand it back."""
+    many = mech.predict_many(rows)
+    if many is None:
+        return None
+    return np.ascontiguousarray(many, dtype=float)
+
+
+class _Out:
+    """The output arrays, filled by the engine (native rows) or by single calls."""
+
+    def __init__(self, mech: Mechanism, n: int, k: int):
+        self.q = np.zeros((n, mech.nq))
+        self.residual = np.full(n, np.nan)
+        self.iterations = np.zeros(n, dtype=np.int32)
+        self.status = np.full(n, -1, dtype=np.int32)
+        self.mode = np.zeros(n, dtype=np.int32)
+        self.within = np.zeros(n, dtype=bool)
+        self.rcond = np.full(n, np.nan)
+        self.placements = np.full((n, k, 12), np.nan)
+        self.converged = np.zeros(n, dtype=bool)
+        self.names: dict[int, str] = {}  # mode names of rows solved by single calls
+        self.reasons: dict[int, str] = {}
+
+    def native_buffers(self) -> tuple[np.ndarray, ...]:
+        return (
+            self.q,
+            self.residual,
+            self.iterations,
+            self.status,
+            self.mode,
+            self.within,
+            self.rcond,
+            self.placements,
+        )
+
+    def native_done(self, first: int, stop: int) -> None:
+        self.converged[first:stop] = True
+
+    def put(self, i: int, sol: ForwardSolution | str) -> None:
+        """Row i from a single call (or the named error it raised)."""
+        self.status[i] = -1
+        if isinstance(sol, str):
+            self.q[i] = np.nan
+            self.converged[i] = False
+            self.reasons[i] = sol
+            self.names[i] = ""
+            return
+        self.q[i] = sol.q
+        self.residual[i] = sol.residual
+        self.iterations[i] = sol.iterations
+        self.within[i] = sol.within_limits
+        self.rcond[i] = sol.rcond
+        self.converged[i] = sol.converged
+        self.names[i] = sol.mode
+        for f, placement in enumerate(sol.frames.values()):
+            self.placements[i, f, :3] = placement.translation
+            self.placements[i, f, 3:] = placement.rotation.reshape(-1)
+        if not sol.converged:
+            self.reasons[i] = sol.reason
+
+    def result(self, mech: Mechanism, engine, rows, names, native_rows: int) -> ForwardBatch:
+        modes = list(engine.modes) if engine is not None else [UNCLASSIFIED, *mech.assembly_modes]
+        for i, name in self.names.items():
+            if name and name not in modes:
+                modes.append(name)
+            self.mode[i] = modes.index(name) if name else 0
+        n, k = self.q.shape[0], len(names)
+        return ForwardBatch(
+            motors=rows,
+            q=self.q,
+            residual=self.residual,
+            iterations=self.iterations.astype(int),
+            converged=self.converged,
+            mode=self.mode.astype(int),
+            modes=tuple(modes),
+            within_limits=self.within,
+            rcond=self.rcond,
+            frames=tuple(names),
+            positions=self.placements[:, :, :3].copy(),
+            rotations=self.placements[:, :, 3:].reshape(n, k, 3, 3).copy(),
+            reasons=dict(sorted(self.reasons.items())),
+            native_rows=native_rows,
+        )
