@@ -1,0 +1,309 @@
+"""The native forward-kinematics engine gives the Python solver's answers, and its absence
+is survivable.
+
+The reference is rsrkit's pure-Python solver (``native.python_only()``), which the
+reliability sweeps check against independent references: on seeded cold, warm and
+q0-array sweeps of 3-RSR stacks and corpus robots, every call the engine finishes must
+return the Python path's configuration (to 1e-12 in radians and mechanism sizes), mode,
+iteration count, conditioning, tangent and frames, and the engine must finish most
+calls (else the comparison would be empty). Calls it hands back run the Python path by
+construction. The batch must equal a loop of single calls; with ``RSRKIT_NATIVE=0`` or
+without the compiled module rsrkit says so in one line and still solves.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import threading
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import rsrkit
+from rsrkit.core.solve import native
+
+ROBOTS = Path(__file__).resolve().parent / "data" / "robots"
+needs_native = pytest.mark.skipif(
+    not native.available(), reason=f"no native engine: {native.native_status()}"
+)
+
+
+def _stack(name: str) -> rsrkit.Mechanism:
+    if name == "eq9_double":
+        return rsrkit.build(rsrkit.PAPER_EQ9, layers=2)
+    if name == "three_layers":
+        return rsrkit.build(rsrkit.PAPER, layers=3)
+    return rsrkit.load(name)
+
+
+#: (mechanism, motor spread of the cold sweep [rad or sizes], samples)
+CASES = {
+    "rsr_single": (lambda: rsrkit.load("rsr_single"), 0.3, 40),
+    "rsr_double": (lambda: rsrkit.load("rsr_double"), 0.3, 30),
+    "rsr_double_uncoupled": (lambda: rsrkit.load("rsr_double_uncoupled"), 0.2, 20),
+    "eq9_double": (lambda: _stack("eq9_double"), 0.3, 30),
+    "three_layers": (lambda: _stack("three_layers"), 0.2, 15),
+    "5bar_linkage": (lambda: rsrkit.load(ROBOTS / "5bar_linkage"), 0.1, 20),
+    "digit_like_2legs": (lambda: rsrkit.load(ROBOTS / "digit_like_2legs"), 0.05, 8),
+    "cassie_like": (lambda: rsrkit.load(ROBOTS / "cassie_like"), 0.05, 10),
+    "robot_delta": (lambda: rsrkit.load(ROBOTS / "robot_delta"), 0.1, 15),
+    "drake_four_bar": (lambda: rsrkit.load(ROBOTS / "drake_four_bar"), 0.3, 15),
+}
+
+
+@pytest.fixture(scope="module")
+def mechanisms():
+    return {}
+
+
+def _mech(mechanisms, name):
+    if name not in mechanisms:
+        mechanisms[name] = CASES[name][0]()
+    return mechanisms[name]
+
+
+def _python(mech, motors, **options):
+    """The Python path's answer, or the type of the error it raises."""
+    with native.python_only():
+        try:
+            return mech.forward_kinematics(motors, **options)
+        except rsrkit.RsrkitError as exc:
+            return type(exc)
+
+
+def _native(mech, motors, q0=None, predict=True, frames=None, mode=None, check=True):
+    return native.solve(mech, motors, q0, frames, mode, None, 30, check, predict)
+
+
+def _same(mech, fast, slow, where: str) -> None:
+    """The engine's answer equals the Python one."""
+    assert not isinstance(slow, type), f"{where}: Python refused ({slow.__name__}), native solved"
+    dq = pin.difference(mech.model, slow.q, fast.q) / mech.velocity_units
+    assert np.max(np.abs(dq)) <= 1e-12, f"{where}: q differs by {np.max(np.abs(dq)):.3g}"
+    np.testing.assert_array_equal(fast.motors, slow.motors)
+    assert fast.mode == slow.mode and fast.converged and slow.converged, where
+    assert fast.iterations == slow.iterations, where
+    assert fast.within_limits == slow.within_limits and fast.sign == slow.sign, where
+    assert fast.idle == slow.idle, where
+    if abs(fast.rcond - slow.rcond) > 1e-9 * max(1.0, slow.rcond):
+        # The LU's rcond is Hager's estimate, which depends on the pivot order, and equal
+        # pivots (the 3-RSR's symmetric poses) may be taken in either order: both must then
+        # be valid estimates of the exact 1-norm rcond (never below it, within 3x).
+        exact = _exact_rcond(mech, slow.q)
+        for rcond in (fast.rcond, slow.rcond):
+            assert exact * (1 - 1e-9) <= rcond <= 3 * exact, f"{where}: rcond {rcond} vs {exact}"
+    np.testing.assert_allclose(fast.tangent, slow.tangent, rtol=0, atol=1e-9, err_msg=where)
+    assert fast.residual <= mech.tolerance * mech.scale
+    assert list(fast.frames) == list(slow.frames), where
+    for name, M in slow.frames.items():
+        err = pin.log6(M.actInv(fast.frames[name])).vector
+        assert np.max(np.abs(err[:3])) / mech.scale <= 1e-11, where
+        assert np.max(np.abs(err[3:])) <= 1e-11, where
+    if slow.last_correction is None:
+        assert fast.last_correction is None, where
+    else:
+        np.testing.assert_allclose(fast.last_step, slow.last_step, atol=1e-15, err_msg=where)
+        np.testing.assert_allclose(
+            fast.last_correction, slow.last_correction, atol=1e-11, err_msg=where
+        )
+
+
+def _exact_rcond(mech, q) -> float:
+    """1 / (|A|_1 |A^-1|_1) of the square passive block with unit columns at q."""
+    J = mech.solver.constraint_jacobian(q) * mech.row_weights[:, None]
+    A = J[:, mech.passive.passive_v]
+    A = A / np.linalg.norm(A, axis=0)
+    assert mech.passive.square
+    return float(1.0 / (np.linalg.norm(A, 1) * np.linalg.norm(np.linalg.inv(A), 1)))
+
+
+def _home_motors(mech) -> np.ndarray:
+    return mech.motor_values(mech.q0)
+
+
+def _cold_motors(mech, spread, samples, seed):
+    rng = np.random.default_rng(seed)
+    lo, hi = mech.motor_bounds
+    steps = rng.uniform(-spread, spread, (samples, len(mech.actuation.motors)))
+    return np.clip(_home_motors(mech) + steps * mech.motor_units, lo, hi)
+
+
+@needs_native
+@pytest.mark.parametrize("name", list(CASES))
+def test_the_engine_returns_the_python_answer_on_seeded_sweeps(mechanisms, name):
+    mech = _mech(mechanisms, name)
+    _, spread, samples = CASES[name]
+    finished = total = 0
+    # cold (with and without the family's prediction) and from a configuration array
+    for k, motors in enumerate(_cold_motors(mech, spread, samples, seed=7)):
+        for options in ({}, {"predict": False}, {"q0": mech.q0.copy()}):
+            total += 1
+            fast = _native(mech, motors, **options)
+            if fast is None:
+                continue
+            finished += 1
+            _same(mech, fast, _python(mech, motors, **options), f"{name} cold #{k} {options}")
+    # warm along a path (the second-order predictor engaged), from each path's solutions
+    rng = np.random.default_rng(11)
+    lo, hi = mech.motor_bounds
+    direction = rng.normal(size=len(mech.actuation.motors))
+    direction *= 0.004 / np.linalg.norm(direction)
+    start = _python(mech, _home_motors(mech))
+    assert not isinstance(start, type)
+    previous = start
+    for k in range(12):
+        motors = np.clip(previous.motors + direction * mech.motor_units * (1 + 0.1 * k), lo, hi)
+        slow = _python(mech, motors, q0=previous)
+        fast = _native(mech, motors, q0=previous)
+        total += 1
+        if fast is not None:
+            finished += 1
+            _same(mech, fast, slow, f"{name} warm step {k}")
+        if isinstance(slow, type):
+            break
+        previous = slow
+    assert finished >= 0.8 * total, f"{name}: the engine finished only {finished}/{total} calls"
+
+
+@needs_native
+def test_the_engine_hands_back_what_it_cannot_finish_and_the_answer_stays_pythons():
+    """Inputs the Python path refuses or solves by continuation: the engine never returns
+    an answer there (a refusal stays the Python error, a continuation the Python answer)."""
+    eq9 = _stack("eq9_double")
+    beta = [0.4044598249906142, 1.0143430597395557, 0.23891763521930776]  # needs continuation
+    slow = _python(eq9, beta, predict=False)
+    fast = _native(eq9, beta, predict=False)
+    if fast is not None:
+        _same(eq9, fast, slow, "eq9 continuation input")
+    assert fast is None or not isinstance(slow, type)
+    single = rsrkit.load("rsr_single")
+    _, hi, _ = single.motor_limits
+    # outside the limits, NaN: handed back, and the full call raises the Python error
+    for bad in ([np.nan, 0.7, 0.7], [hi[0] + 0.1, 0.7, 0.7]):
+        assert _native(single, bad, predict=False) is None
+        with pytest.raises(rsrkit.ParameterError):
+            single.forward_kinematics(bad)
+    # a forward singularity: refused by both (paper_eq9's knee crossing, beta* = 55.04 deg)
+    eq9_single = rsrkit.build(rsrkit.PAPER_EQ9, layers=1)
+    star = float(np.arccos(rsrkit.PAPER_EQ9.base_radius / rsrkit.PAPER_EQ9.link_length))
+    assert _native(eq9_single, [star] * 3) is None
+    with pytest.raises(rsrkit.RsrkitError):
+        eq9_single.forward_kinematics([star] * 3)
+    # mode="any" and frames= are honoured
+    motors = _home_motors(single) + 0.1
+    fast = _native(single, motors, mode="any", frames=("l1_platform",))
+    slow = _python(single, motors, mode="any", frames=("l1_platform",))
+    _same(single, fast, slow, "mode=any, frames")
+
+
+@needs_native
+def test_the_batch_equals_a_loop_of_single_calls():
+    for mech in (rsrkit.load("rsr_double"), rsrkit.load(ROBOTS / "digit_like_2legs")):
+        home = _home_motors(mech)
+        t = np.linspace(0.0, 1.0, 40)[:, None]
+        rng = np.random.default_rng(3)
+        path = home + 0.05 * np.sin(2 * np.pi * t + rng.uniform(0, 6, home.size)) * mech.motor_units
+        lo, hi = mech.motor_bounds
+        path = np.clip(path, lo, hi)
+        batch = mech.forward_kinematics_batch(path, warm=True)
+        assert batch.native_rows >= 0.9 * (len(path) - 1)
+        previous = None
+        for i, motors in enumerate(path):
+            single = mech.forward_kinematics(motors, q0=previous)
+            dq = pin.difference(mech.model, single.q, batch.q[i]) / mech.velocity_units
+            assert np.max(np.abs(dq)) <= 1e-12, f"{mech.name} warm row {i}"
+            assert batch.converged[i] and batch.iterations[i] == single.iterations
+            assert batch.modes[batch.mode[i]] == single.mode
+            for name, M in single.frames.items():
+                assert np.allclose(batch.placement(i, name).homogeneous, M.homogeneous, atol=1e-12)
+            previous = single
+        cold = mech.forward_kinematics_batch(path, warm=False, threads=2)
+        for i, motors in enumerate(path):
+            single = mech.forward_kinematics(motors)
+            dq = pin.difference(mech.model, single.q, cold.q[i]) / mech.velocity_units
+            assert np.max(np.abs(dq)) <= 1e-12, f"{mech.name} independent row {i}"
+            assert cold.iterations[i] == single.iterations and cold.converged[i]
+
+
+def test_a_batch_reports_failed_rows_and_refuses_bad_rows():
+    eq9 = rsrkit.build(rsrkit.PAPER_EQ9, layers=1)
+    star = float(np.arccos(rsrkit.PAPER_EQ9.base_radius / rsrkit.PAPER_EQ9.link_length))
+    rows = [[1.2, 1.25, 1.3], [star, star, star], [1.3, 1.3, 1.25]]
+    batch = eq9.forward_kinematics_batch(rows, warm=False, threads=1)
+    assert list(batch.converged) == [True, False, True]
+    assert list(batch.reasons) == [1] and "singular" in batch.reasons[1].lower()
+    single = rsrkit.load("rsr_single")
+    with pytest.raises(rsrkit.ParameterError, match=r"motor_rows\[1\]"):
+        single.forward_kinematics_batch([[0.7, 0.7, 0.7], [0.7, np.nan, 0.7]])
+    with pytest.raises(rsrkit.ParameterError, match="shape"):
+        single.forward_kinematics_batch([[0.7, 0.7]])
+    with pytest.raises(rsrkit.ParameterError, match="threads"):
+        single.forward_kinematics_batch([[0.7, 0.7, 0.7]], threads=0)
+    with pytest.raises(rsrkit.ParameterError, match="mode"):
+        single.forward_kinematics_batch([[0.7, 0.7, 0.7]], mode="sideways")
+
+
+@needs_native
+def test_copies_get_their_own_engine_and_threads_agree():
+    mech = rsrkit.load("rsr_single")
+    mech.forward_kinematics(_home_motors(mech))
+    twin = mech.copy()
+    assert native.engine_of(twin) is not native.engine_of(mech)
+    motors = _cold_motors(mech, 0.3, 40, seed=5)
+    expected = [mech.forward_kinematics(m).q for m in motors]
+    results: dict[int, list] = {}
+
+    def work(k: int, target) -> None:
+        results[k] = [target.forward_kinematics(m).q for m in motors]
+
+    threads = [threading.Thread(target=work, args=(k, m)) for k, m in enumerate((mech, twin, mech))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for k in range(3):
+        np.testing.assert_array_equal(np.array(results[k]), np.array(expected))
+
+
+def test_without_the_engine_rsrkit_says_so_once_and_solves_in_python(capsys):
+    def missing(name):
+        raise ImportError(f"No module named {name!r}")
+
+    module, status = native._load({}, missing)
+    assert module is None and "does not load" in status
+    module, status = native._load({"RSRKIT_NATIVE": "0"})
+    assert module is None and status == "disabled by RSRKIT_NATIVE=0"
+    code = (
+        "import numpy as np, rsrkit; from rsrkit.core.solve import native; "
+        "print(native.native_status()); m = rsrkit.load('rsr_single'); "
+        "s = m.forward_kinematics([0.7, 0.8, 0.9]); print(s.converged, s.mode); "
+        "print(repr(m.forward_kinematics_batch([[0.7, 0.8, 0.9]] * 3).native_rows))"
+    )
+    env = {**os.environ, "RSRKIT_NATIVE": "0"}
+    done = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
+    )
+    lines = done.stdout.splitlines()
+    assert lines == [
+        "pure-Python forward kinematics: disabled by RSRKIT_NATIVE=0",
+        "True designed",
+        "0",
+    ]
+    assert done.stderr == ""
+    assert rsrkit.native_status() == native.native_status()
+
+
+def test_the_fallback_notice_is_one_line_on_stderr_at_the_first_solve(monkeypatch, capsys):
+    monkeypatch.setattr(native, "_module", None)
+    monkeypatch.setattr(native, "_status", "not built: g++ failed: no compiler")
+    monkeypatch.setattr(native, "_told", False)
+    mech = rsrkit.load("rsr_single")
+    a = mech.forward_kinematics([0.7, 0.8, 0.9])
+    b = mech.forward_kinematics([0.7, 0.8, 0.95])
+    err = capsys.readouterr().err
+    assert err == "rsrkit: pure-Python forward kinematics: not built: g++ failed: no compiler\n"
+    assert a.converged and b.converged
