@@ -9,7 +9,7 @@ and the paper's conveniences (``beta2`` for an uncoupled double, height/tilt IK)
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
@@ -73,9 +73,6 @@ class StackSolution(ForwardSolution):
         return self.platforms[-1]
 
 
-_FIELDS = tuple(f.name for f in fields(ForwardSolution))
-
-
 class Stack(Mechanism):
     """A stack of 3-RSR layers (the paper's single and double layer, or N layers).
 
@@ -93,6 +90,7 @@ class Stack(Mechanism):
         self.layers = layers
         self.layer_input_q = np.array([la.input_q for la in layers], dtype=int).reshape(-1, 3)
         self.layer_passive_q = np.array([la.passive_q for la in layers], dtype=int).reshape(-1, 3)
+        self._platform_names = tuple(layer.platform for layer in layers)
 
     # -- family hooks ---------------------------------------------------------------------
     @property
@@ -199,7 +197,7 @@ class Stack(Mechanism):
     @property
     def platform_names(self) -> tuple[str, ...]:
         """Platform links bottom to top."""
-        return tuple(layer.platform for layer in self.layers)
+        return self._platform_names
 
     def platform_poses(self, q: np.ndarray) -> list[pin.SE3]:
         """World poses of the platforms, bottom to top, at configuration q."""
@@ -243,12 +241,17 @@ class Stack(Mechanism):
             motors = self.inputs(motors, beta2)
         # else forward_kinematics checks the motors (on the native path too)
         sol = super().forward_kinematics(motors, **options)
-        frames = sol.frames
-        if all(n in frames for n in self.platform_names):
-            platforms = tuple(frames[n] for n in self.platform_names)
+        frames, names = sol.frames, self._platform_names
+        if all(n in frames for n in names):
+            platforms = tuple(frames[n] for n in names)
         else:
-            platforms = tuple(self.frame_placements(sol.q, self.platform_names).values())
-        return StackSolution(**{f: getattr(sol, f) for f in _FIELDS}, platforms=platforms)
+            platforms = tuple(self.frame_placements(sol.q, names).values())
+        # The same fields plus the platforms, without running the dataclass __init__ of
+        # 16 fields a second time (this is the hot path of warm forward kinematics).
+        out = object.__new__(StackSolution)
+        out.__dict__.update(sol.__dict__)
+        out.__dict__["platforms"] = platforms
+        return out
 
     def _needs_beta2(self, motors) -> bool:
         """Three values for an uncoupled double: :meth:`inputs` explains beta2."""
