@@ -307,3 +307,28 @@ def test_the_fallback_notice_is_one_line_on_stderr_at_the_first_solve(monkeypatc
     err = capsys.readouterr().err
     assert err == "rsrkit: pure-Python forward kinematics: not built: g++ failed: no compiler\n"
     assert a.converged and b.converged
+
+
+def test_the_mode_test_as_data_is_the_stacks_classifier():
+    """Mechanism.mode_pairs (what the engine judges with) against Stack.assembly_mode."""
+    rng = np.random.default_rng(2)
+    for mech in (rsrkit.load("rsr_double"), _stack("three_layers")):
+        pairs = mech.mode_pairs
+        sol = mech.forward_kinematics(_home_motors(mech) + 0.1)
+        for k in range(50):
+            q = sol.q.copy()
+            if k % 2:
+                q[pairs.first[k % pairs.first.size]] += rng.choice([1e-7, 1e-5, 2 * np.pi])
+            assert pairs.mode(q) == mech.assembly_mode(q)
+    assert rsrkit.load(ROBOTS / "robot_delta").mode_pairs is None
+
+
+def test_the_version_line_names_the_forward_kinematics_path(capsys):
+    from rsrkit.cli import main
+
+    with pytest.raises(SystemExit) as done:
+        main(["--version"])
+    assert done.value.code == 0
+    assert (
+        capsys.readouterr().out.strip() == f"rsrkit {rsrkit.__version__}; {native.native_status()}"
+    )
