@@ -15,7 +15,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..core.mechanism import Mechanism
-from ..core.solve.forward import ForwardSolution
+from ..core.solve.forward import ForwardSolution, forward_kinematics
 from ..core.solve.native import ModePairs
 from ..errors import ParameterError, RsrkitError
 from .closed_form import design_poses
@@ -240,7 +240,7 @@ class Stack(Mechanism):
         if beta2 is not None or self._needs_beta2(motors):
             motors = self.inputs(motors, beta2)
         # else forward_kinematics checks the motors (on the native path too)
-        sol = super().forward_kinematics(motors, **options)
+        sol = forward_kinematics(self, motors, **options)
         frames, names = sol.frames, self._platform_names
         if all(n in frames for n in names):
             platforms = tuple(frames[n] for n in names)

@@ -138,7 +138,7 @@ def forward_kinematics_batch(
     out = _Out(mech, rows.shape[0], len(names))
     engine = native.engine_of(mech)
     code = None if engine is None else engine.requested.get(mode)
-    if engine is None or code is None or code < -1:
+    if engine is None or code is None:
         state = q0
         for i, motors in enumerate(rows):
             sol = _python_row(mech, motors, state, names, options)

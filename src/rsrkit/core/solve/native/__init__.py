@@ -44,7 +44,7 @@ __all__ = [
 ]
 
 #: Calling convention of the extension this Python code expects.
-ABI = 1
+ABI = 2
 _HERE = Path(__file__).resolve().parent
 _REQUESTED = {None: -1}  # see _requested
 
@@ -237,8 +237,9 @@ def _build(mech: Mechanism) -> _Engine | None:
     else:
         modes = (UNCLASSIFIED, pairs.inside, pairs.outside)
         requested = {None: 1, "any": 0, pairs.inside: 1, pairs.outside: 2}
-        if mech.designed_mode != pairs.inside:
-            requested[None] = 2 if mech.designed_mode == pairs.outside else -2
+        if mech.designed_mode not in (pairs.inside, pairs.outside):
+            return None  # the designed mode is not one the test names
+        requested[None] = 1 if mech.designed_mode == pairs.inside else 2
     names = tuple(mech.end_effectors)
     return _Engine(
         core=core,
@@ -257,26 +258,12 @@ def _build(mech: Mechanism) -> _Engine | None:
 
 # -- one call -----------------------------------------------------------------------------
 def _frames(mech: Mechanism, engine: _Engine, frames) -> tuple[tuple[str, ...], list[int]]:
-    if frames is None:
-        return engine.default_frames, engine.default_ids
     key = frames if isinstance(frames, (tuple, str)) else tuple(frames)
     ids = engine.frame_ids.get(key)
     if ids is None:
         names = mech.check_frames(frames)  # raises the Python path's error
         ids = engine.frame_ids[key] = (names, [mech.model.getFrameId(n) for n in names])
     return ids
-
-
-def _motor_array(motors: object, n: int) -> np.ndarray | None:
-    if type(motors) is np.ndarray and motors.dtype == np.float64 and motors.shape == (n,):
-        return motors
-    if isinstance(motors, (str, bytes)) or hasattr(motors, "keys"):
-        return None
-    try:
-        out = np.asarray(motors, dtype=float).reshape(-1)
-    except (TypeError, ValueError, OverflowError):
-        return None
-    return out if out.size == n else None
 
 
 def solve(
@@ -292,73 +279,68 @@ def solve(
 ) -> ForwardSolution | None:
     """forward_kinematics on the native path, or None to run the Python path (which then
     raises the errors of bad arguments). Same arguments as ``forward_kinematics``."""
-    engine = engine_of(mech)
-    if engine is None:
+    if _module is None or not _enabled:
+        _tell_once()
         return None
-    code = engine.requested.get(mode) if isinstance(mode, str) or mode is None else None
-    if code is None or code < -1:
+    engine = mech.__dict__.get("_native_engine", False)
+    if engine is False:
+        engine = engine_of(mech)
+    if engine is None or max_iter.__class__ is not int:
         return None
-    if type(max_iter) is not int or max_iter < 1:
+    try:
+        code = engine.requested[mode]
+    except (KeyError, TypeError):
         return None
-    values = _motor_array(motors, engine.motors)
-    if values is None:
-        return None
-    relative = mech.tolerance if tol is None else mech.check_tolerance(tol)
-    names, ids = _frames(mech, engine, frames)
+    if motors.__class__ is not np.ndarray or motors.dtype != np.float64:
+        if isinstance(motors, (str, bytes)) or hasattr(motors, "keys"):
+            return None
+        try:  # the conversion Mechanism.motor_vector makes
+            motors = np.asarray(motors, dtype=float)
+        except (TypeError, ValueError, OverflowError):
+            return None
+    tol_angle = mech.tolerance if tol is None else mech.check_tolerance(tol)
+    tol_length = tol_angle * mech.scale
+    names, ids = (
+        (engine.default_frames, engine.default_ids)
+        if frames is None
+        else _frames(mech, engine, frames)
+    )
+    forward = _forward or _forward_module()
     start_q = start_tangent = last_step = last_correction = guess = None
     start_sign, warm = 0, False
-    forward = _forward_module()
     if q0 is None:
         if predict and engine.has_predictor:
-            values = mech.motor_vector(values)  # the Python path's checks come first
-            guess = mech.predict(values)
-            if guess is not None:
-                guess = np.asarray(guess, dtype=float)
+            motors = mech.motor_vector(motors)  # the Python path's checks come first
+            guess = mech.predict(motors)
     elif isinstance(q0, forward.ForwardSolution):
         start_q, start_tangent, start_sign = q0.q, q0.tangent, q0.sign
         last_step, last_correction, warm = q0.last_step, q0.last_correction, True
-        if start_q.shape != (engine.nq,) or start_tangent.shape != (engine.nv, engine.motors):
-            return None
     else:
-        try:
-            start_q = np.asarray(q0, dtype=float)
-        except (TypeError, ValueError, OverflowError):
-            return None
-        if start_q.shape != (engine.nq,):
-            return None
-    out = engine.core.solve(
-        values,
-        start_q,
-        start_tangent,
-        start_sign,
-        last_step,
-        last_correction,
-        guess,
-        code,
-        relative * mech.scale,
-        relative,
-        max_iter,
-        bool(check_singularity),
-        warm,
-        ids,
-    )
-    if len(out) == 2:  # (status, iterations): the Python path takes over
+        start_q = q0
+    try:
+        out = engine.core.solve(
+            motors,
+            start_q,
+            start_tangent,
+            start_sign,
+            last_step,
+            last_correction,
+            guess,
+            code,
+            tol_length,
+            tol_angle,
+            max_iter,
+            bool(check_singularity),
+            warm,
+            ids,
+        )
+    except (TypeError, ValueError):  # e.g. q0 not numbers: the Python path says what is wrong
         return None
-    (
-        _,
-        q,
-        target,
-        residual,
-        iterations,
-        mode_code,
-        within,
-        rcond,
-        tangent,
-        sign,
-        step,
-        corr,
-        placed,
-    ) = out
+    if out.__class__ is int:  # a status: the Python path takes over
+        return None
+    q, target, residual, iterations, mode_code, within, rcond, tangent, sign, step, corr, placed = (
+        out
+    )
     return forward.ForwardSolution(
         q=q,
         motors=target,

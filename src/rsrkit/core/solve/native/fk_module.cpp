@@ -144,7 +144,12 @@ struct Options {
   bool check_singularity;
 };
 
+bool fits(const std::optional<Array> &a, py::ssize_t size) { return !a || a->size() == size; }
+
+const double *ptr(const std::optional<Array> &a) { return a ? a->data() : nullptr; }
+
 // One call on the engine's shared workspace (mutex-guarded, GIL released while solving).
+// Returns the status (an int) when Python must take over, else the answer as a tuple.
 py::object solve(Engine &e, const Array &motors, const std::optional<Array> &start_q,
                  const std::optional<Array> &start_tangent, int start_sign,
                  const std::optional<Array> &last_step,
@@ -152,14 +157,18 @@ py::object solve(Engine &e, const Array &motors, const std::optional<Array> &sta
                  int requested, double tol_length, double tol_angle, int max_iter,
                  bool check_singularity, bool keep_correction,
                  const std::vector<long long> &frames) {
+  if (motors.size() != e.nm || !fits(start_q, e.nq) || !fits(start_tangent, e.nv * e.nm) ||
+      !fits(last_step, e.nm) || !fits(last_correction, e.nv) || !fits(guess, e.nq) ||
+      max_iter < 1)
+    return py::int_((int)BAD_INPUT);
   Request r;
-  r.motors = data_of(motors, e.nm, "motors");
-  r.start_q = data_of(start_q, e.nq, "start_q");
-  r.start_tangent = data_of(start_tangent, e.nv * e.nm, "start_tangent");
+  r.motors = motors.data();
+  r.start_q = ptr(start_q);
+  r.start_tangent = ptr(start_tangent);
   r.start_sign = start_sign;
-  r.last_step = data_of(last_step, e.nm, "last_step");
-  r.last_correction = data_of(last_correction, e.nv, "last_correction");
-  r.guess = data_of(guess, e.nq, "guess");
+  r.last_step = ptr(last_step);
+  r.last_correction = ptr(last_correction);
+  r.guess = ptr(guess);
   r.requested = requested;
   r.tol_length = tol_length;
   r.tol_angle = tol_angle;
@@ -177,12 +186,8 @@ py::object solve(Engine &e, const Array &motors, const std::optional<Array> &sta
     if (status == OK)
       for (Index f : ids) placements.push_back(e.frame_placement(e.shared, f));
   }
+  if (status != OK) return py::int_(status);
   Workspace &w = e.shared;
-  if (status != OK) {
-    const int iterations = w.out.iterations;
-    lock.unlock();
-    return py::make_tuple(status, iterations);
-  }
   py::list placed;
   for (const SE3 &M : placements) placed.append(to_python(M));
   py::object step = py::none(), correction = py::none();
@@ -190,10 +195,9 @@ py::object solve(Engine &e, const Array &motors, const std::optional<Array> &sta
     step = copy_vector(w.out_step);
     correction = copy_vector(w.out_correction);
   }
-  py::tuple out = py::make_tuple(status, copy_vector(w.q), copy_vector(w.target), w.out.residual(), w.out.iterations,
-                                 w.out.mode, w.out.within, w.out.rcond, copy_matrix(w.tangent),
-                                 w.out.sign, step, correction, placed);
-  lock.unlock();
+  py::tuple out = py::make_tuple(copy_vector(w.q), copy_vector(w.target), w.out.residual(),
+                                 w.out.iterations, w.out.mode, w.out.within, w.out.rcond,
+                                 copy_matrix(w.tangent), w.out.sign, step, correction, placed);
   return out;
 }
 
@@ -335,7 +339,7 @@ PYBIND11_MODULE(_fk_engine, m) {
   m.attr("EIGEN_VERSION") = std::to_string(EIGEN_WORLD_VERSION) + "." +
                             std::to_string(EIGEN_MAJOR_VERSION) + "." +
                             std::to_string(EIGEN_MINOR_VERSION);
-  m.attr("ABI") = 1;  // bumped whenever the Python-side calling convention changes
+  m.attr("ABI") = 2;  // bumped whenever the Python-side calling convention changes
   py::class_<Engine, std::shared_ptr<Engine>>(m, "Engine")
       .def(py::init([](py::handle model, const py::dict &spec) {
              boost::python::extract<const Model &> ex(model.ptr());
