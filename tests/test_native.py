@@ -332,3 +332,20 @@ def test_the_version_line_names_the_forward_kinematics_path(capsys):
     assert (
         capsys.readouterr().out.strip() == f"rsrkit {rsrkit.__version__}; {native.native_status()}"
     )
+
+
+@needs_native
+def test_the_native_solution_is_a_complete_forward_solution():
+    from dataclasses import fields
+
+    from rsrkit.core.solve.forward import ForwardSolution
+
+    mech = rsrkit.load("rsr_single")
+    fast = _native(mech, _home_motors(mech) + 0.1)
+    assert fast is not None and type(fast) is ForwardSolution
+    values = {f.name: getattr(fast, f.name) for f in fields(ForwardSolution)}
+    assert set(fast.__dict__) == set(values)
+    rebuilt = ForwardSolution(**values)
+    for name, value in values.items():
+        other = getattr(rebuilt, name)
+        assert other is value or (isinstance(value, np.ndarray) and np.array_equal(other, value))

@@ -341,7 +341,8 @@ def solve(
     q, target, residual, iterations, mode_code, within, rcond, tangent, sign, step, corr, placed = (
         out
     )
-    return forward.ForwardSolution(
+    return _frozen(
+        forward.ForwardSolution,
         q=q,
         motors=target,
         frames=dict(zip(names, placed, strict=True)),
@@ -353,10 +354,21 @@ def solve(
         rcond=rcond,
         tangent=tangent,
         idle=engine.idle,
+        reason="",
         sign=sign,
         last_step=step,
         last_correction=corr,
     )
+
+
+def _frozen(cls, **values):
+    """An instance of the frozen dataclass ``cls`` with every field given, without its
+    generated ``__init__`` (which only assigns them, and costs 2 us of the 10 a warm
+    native call spends in Python); tests/test_native.py checks it equals the constructed
+    one and covers every field."""
+    out = object.__new__(cls)
+    out.__dict__.update(values)
+    return out
 
 
 _forward = None
