@@ -24,6 +24,8 @@ import time
 from pathlib import Path
 
 NATIVE = Path("src") / "rsrkit" / "core" / "solve" / "native"
+#: The 3-RSR family's C++ (its cold-start prediction), compiled into the same module.
+FAMILY = Path("src") / "rsrkit" / "rsr" / "native"
 SOURCE = "fk_module.cpp"
 MODULE = "_fk_engine"
 STATUS = "BUILD_STATUS"
@@ -101,6 +103,8 @@ def compile_command(output: Path) -> tuple[list[str], str]:
         "-fvisibility=hidden",
         *DEFINES,
         *[f"-isystem{p}" for p in includes],
+        f"-I{output.parent}",
+        f"-I{output.parent.parents[2] / 'rsr' / 'native'}",
         f"-isystem{pybind11.get_include()}",
         f"-isystem{sysconfig.get_paths()['include']}",
         str(output.parent / SOURCE),

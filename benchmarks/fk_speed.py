@@ -15,8 +15,8 @@ prediction, and without it along the home tangent) and warm (along a Lissajous p
 previous solution as warm start), and for a 12-motor legged robot near home
 (digit_like_2legs); then the batched throughput. Ratios are against the C++ limit. Each
 figure is the smallest median over ``--rounds`` interleaved rounds (contention only adds).
-The C++ limit of the "cold, predicted" case is handed the predictions (its time excludes
-them); rsrkit's includes Python's prediction.
+Cold, predicted: the 3-RSR family's closed-form prediction, which both run in C++
+(rsrkit/rsr/native/mirror_prediction.hpp); the Python path runs rsrkit.rsr.closed_form.
 """
 
 from __future__ import annotations
@@ -41,6 +41,7 @@ from rsrkit.core.solve import native
 ROOT = Path(__file__).resolve().parents[1]
 LIMIT_SOURCE = ROOT / "benchmarks" / "native" / "fk_limit.cpp"
 ENGINE_DIR = ROOT / "src" / "rsrkit" / "core" / "solve" / "native"
+FAMILY_DIR = ROOT / "src" / "rsrkit" / "rsr" / "native"
 DIGIT = ROOT / "tests" / "data" / "robots" / "digit_like_2legs"
 
 
@@ -56,7 +57,7 @@ def build_limit(out_dir: Path) -> tuple[Path | None, str]:
         sys.path.pop(0)
     out_dir.mkdir(parents=True, exist_ok=True)
     program = out_dir / "fk_limit"
-    sources = (LIMIT_SOURCE, ENGINE_DIR / "fk_engine.hpp")
+    sources = (LIMIT_SOURCE, ENGINE_DIR / "fk_engine.hpp", FAMILY_DIR / "mirror_prediction.hpp")
     if program.exists() and all(program.stat().st_mtime > s.stat().st_mtime for s in sources):
         return program, ""
     try:
@@ -93,6 +94,17 @@ def _spec_lines(mech) -> list[str]:
         lines.append(f"loop {ja} {a} {jb} {b} {int(six)}")
     for c in spec.pop("couplings"):
         lines.append("coupling " + " ".join(repr(float(x)) for x in c))
+    predictor = spec.pop("predictor")
+    if predictor is not None:  # the 3-RSR family's compiled prediction
+        p = predictor
+        lines.append(
+            f"predictor {p['base_radius']!r} {p['link_length']!r} {p['triangle_tolerance']!r} "
+            f"{int(p['coupled'])} " + " ".join(map(repr, p["radial"].ravel().tolist()))
+        )
+        for layer in p["layers"]:
+            numbers = [*layer["input_q"], *layer["passive_q"], layer["joint"], layer["parent"]]
+            numbers += [layer["idx_q"], *layer["frame"].ravel(), *layer["joint_placement"].ravel()]
+            lines.append("predictor_layer " + " ".join(repr(float(x)) for x in numbers))
     for key, value in spec.items():
         # C++ streams do not read "inf": the largest double stands for it
         flat = np.clip(np.asarray(value, dtype=float).ravel(), -1.0e308, 1.0e308)
@@ -111,12 +123,12 @@ def run_limit(program: Path, mech, cases: dict[str, dict], rounds: int, work: Pa
     for name, case in cases.items():
         code = engine.requested[None]
         lines.append(
-            f"case {name} {int(case['warm'])} {code} {relative * mech.scale!r} {relative!r}"
+            f"case {name} {int(case['warm'])} {code} {relative * mech.scale!r} {relative!r} "
+            f"{int(case.get('predict', False))}"
         )
-        for k, motors in enumerate(case["motors"]):
+        for motors in case["motors"]:
             lines.append("m " + " ".join(map(repr, motors.tolist())))
-            if case.get("guesses") is not None:
-                lines.append("g " + " ".join(map(repr, case["guesses"][k].tolist())))
+
     case_file.write_text("\n".join(lines) + "\n")
     done = subprocess.run(
         [str(program), str(model_file), str(spec_file), str(case_file), str(rounds)],
@@ -280,13 +292,12 @@ def main() -> None:
         cold, path = _cases(mech, args.samples, args.steps, spread, amplitude, seed=0)
         mech.forward_kinematics(cold[0])
         mj = MujocoProjection(mech) if hasattr(mech, "design") else None
-        predicted = mech.predict_many(cold)
         cases = {
-            "cold_predicted": {"warm": False, "motors": cold, "guesses": predicted},
+            "cold_predicted": {"warm": False, "motors": cold, "predict": True},
             "cold_tangent": {"warm": False, "motors": cold},
             "warm": {"warm": True, "motors": path},
         }
-        if predicted is None:
+        if mech.native_predictor is None:
             del cases["cold_predicted"]
         rows = _time_rounds(mech, mj, cases, cold, path, args)
         limit = run_limit(program, mech, cases, args.rounds, work) if program else {}

@@ -349,3 +349,24 @@ def test_the_native_solution_is_a_complete_forward_solution():
     for name, value in values.items():
         other = getattr(rebuilt, name)
         assert other is value or (isinstance(value, np.ndarray) and np.array_equal(other, value))
+
+
+@needs_native
+@pytest.mark.parametrize(
+    "name", ["rsr_single", "rsr_double", "rsr_double_uncoupled", "eq9_double", "three_layers"]
+)
+def test_the_compiled_prediction_is_the_stacks_closed_form(mechanisms, name):
+    """rsrkit/rsr/native/mirror_prediction.hpp against Stack.predict (rsrkit.rsr.closed_form)."""
+    mech = _mech(mechanisms, name)
+    core = native.engine_of(mech).core
+    for motors in _cold_motors(mech, 0.5, 30, seed=4):
+        expected, got = mech.predict(motors), core.predict(motors)
+        assert (expected is None) == (got is None)
+        if got is not None:
+            dq = pin.difference(mech.model, expected, got) / mech.velocity_units
+            assert np.max(np.abs(dq)) <= 1e-12
+            np.testing.assert_allclose(got, expected, rtol=0, atol=1e-12)  # same quaternion sign
+    eq9 = rsrkit.build(rsrkit.PAPER_EQ9, layers=1)
+    star = float(np.arccos(rsrkit.PAPER_EQ9.base_radius / rsrkit.PAPER_EQ9.link_length))
+    assert eq9.predict(np.full(3, star)) is None
+    assert native.engine_of(eq9).core.predict(np.full(3, star)) is None

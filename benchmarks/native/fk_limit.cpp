@@ -10,6 +10,7 @@
 //
 // usage: fk_limit MODEL.bin SPEC.txt CASES.txt ROUNDS
 #include "fk_engine.hpp"
+#include "mirror_prediction.hpp"
 #include "pinocchio/serialization.hpp"
 
 #include <chrono>
@@ -27,6 +28,7 @@ std::map<std::string, std::vector<double>> read_spec(const std::string &path, Sp
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open " + path);
   std::map<std::string, std::vector<double>> fields;
+  std::shared_ptr<MirrorStackPrediction> predictor;
   std::string line;
   while (std::getline(in, line)) {
     std::istringstream ss(line);
@@ -45,6 +47,28 @@ std::map<std::string, std::vector<double>> read_spec(const std::string &path, Sp
       l.placement_b = SE3(B);
       l.six = values[34] != 0.0;
       spec.loops.push_back(l);
+    } else if (key == "predictor") {
+      auto p = std::make_shared<MirrorStackPrediction>();
+      p->R = values[0];
+      p->l = values[1];
+      p->triangle_tolerance = values[2];
+      p->coupled = values[3] != 0.0;
+      p->U = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&values[4]);
+      predictor = p;
+    } else if (key == "predictor_layer") {
+      MirrorLayer m;
+      for (int i = 0; i < 3; ++i) {
+        m.input_q[i] = (Index)values[i];
+        m.passive_q[i] = (Index)values[3 + i];
+      }
+      m.joint = (int)values[6];
+      m.parent = (int)values[7];
+      m.idx_q = (Index)values[8];
+      Eigen::Matrix4d F = Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(&values[9]);
+      Eigen::Matrix4d P = Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(&values[25]);
+      m.frame_inverse = SE3(F).inverse();
+      m.joint_placement = SE3(P);
+      predictor->layers.push_back(m);
     } else if (key == "coupling") {
       Coupling c;
       c.follower_q = (Index)values[0];
@@ -102,15 +126,16 @@ std::map<std::string, std::vector<double>> read_spec(const std::string &path, Sp
   const VectorXd T = vec("home_tangent");
   spec.home_tangent = Eigen::Map<const RowMatrixXd>(T.data(), T.size() / nm, nm);
   spec.home_sign = (int)scalar("home_sign");
+  spec.predictor = predictor;
   return fields;
 }
 
 struct Case {
   std::string name;
-  bool warm = false;
+  bool warm = false, predict = false;
   int requested = 1;
   double tol_length = 0, tol_angle = 0;
-  std::vector<std::vector<double>> motors, guesses;
+  std::vector<std::vector<double>> motors;
 };
 
 std::vector<Case> read_cases(const std::string &path) {
@@ -124,19 +149,17 @@ std::vector<Case> read_cases(const std::string &path) {
     if (!(ss >> key)) continue;
     if (key == "case") {
       Case c;
-      int warm;
-      ss >> c.name >> warm >> c.requested >> c.tol_length >> c.tol_angle;
+      int warm, predict;
+      ss >> c.name >> warm >> c.requested >> c.tol_length >> c.tol_angle >> predict;
       c.warm = warm != 0;
+      c.predict = predict != 0;
       cases.push_back(c);
       continue;
     }
     std::vector<double> values;
     double x;
     while (ss >> x) values.push_back(x);
-    if (key == "m")
-      cases.back().motors.push_back(values);
-    else if (key == "g")
-      cases.back().guesses.push_back(values);
+    if (key == "m") cases.back().motors.push_back(values);
   }
   return cases;
 }
@@ -187,7 +210,7 @@ int main(int argc, char **argv) {
           r.last_step = step.data();
           r.last_correction = corr.data();
         }
-        if (!c.guesses.empty() && !(c.warm && chained)) r.guess = c.guesses[i].data();
+        r.predict = c.predict;
         const auto t0 = clock::now();
         const int status = engine.solve(w, r);
         if (status == OK && c.warm) {  // the state a warm start carries (Python: the solution)

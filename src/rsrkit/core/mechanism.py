@@ -180,6 +180,12 @@ class Mechanism:
         """A configuration near the requested mode's closed one (closed form), or None."""
         return None
 
+    @property
+    def native_predictor(self) -> dict | None:
+        """:meth:`predict` as data for the native engine (a family's compiled prediction,
+        rsrkit/rsr/native/), or None: the engine then calls :meth:`predict` in Python."""
+        return None
+
     def predict_many(self, motor_rows: np.ndarray) -> np.ndarray | None:
         """:meth:`predict` of each row, (N, nq) with NaN rows where it gives none; None when
         the mechanism has no predictor (a family may vectorise it)."""

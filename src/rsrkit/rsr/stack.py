@@ -18,8 +18,8 @@ from ..core.mechanism import Mechanism
 from ..core.solve.forward import ForwardSolution, forward_kinematics
 from ..core.solve.native import ModePairs
 from ..errors import ParameterError, RsrkitError
-from .closed_form import design_poses
-from .layout import stack_names
+from .closed_form import KNEE_TRIANGLE_TOLERANCE, design_poses
+from .layout import radial, stack_names
 from .parameters import StackDesign
 
 __all__ = ["DESIGNED", "MODE_TOLERANCE", "OTHER", "LayerIndex", "Stack", "StackSolution"]
@@ -150,6 +150,38 @@ class Stack(Mechanism):
             idx = model.joints[joint].idx_q
             q[idx : idx + 7] = pin.SE3ToXYZQUAT(local)
         return q
+
+    @property
+    def native_predictor(self) -> dict | None:
+        """:meth:`predict` for the native engine (rsrkit/rsr/native/mirror_prediction.hpp,
+        the same closed form in C++), equal radii only."""
+        if not self.classifiable:
+            return None
+        model = self.model
+        layers = []
+        for layer in self.layers:
+            joint = layer.platform_joint
+            layers.append(
+                {
+                    "input_q": [int(i) for i in layer.input_q],
+                    "passive_q": [int(i) for i in layer.passive_q],
+                    "joint": int(joint),
+                    "parent": int(model.parents[joint]),
+                    "idx_q": int(model.joints[joint].idx_q),
+                    "frame": model.frames[layer.platform_frame].placement.homogeneous,
+                    "joint_placement": model.jointPlacements[joint].homogeneous,
+                }
+            )
+        p = self.design.layer
+        return {
+            "kind": "mirror_stack",
+            "base_radius": float(p.base_radius),
+            "link_length": float(p.link_length),
+            "triangle_tolerance": float(KNEE_TRIANGLE_TOLERANCE),
+            "coupled": bool(self.design.coupled or self.design.layers == 1),
+            "radial": np.array([radial(i) for i in range(3)], dtype=float),
+            "layers": layers,
+        }
 
     def predict_many(self, motor_rows: np.ndarray) -> np.ndarray | None:
         """:meth:`predict` of every row at once, (N, nq): the closed form vectorised over

@@ -216,7 +216,7 @@ class _Native:
     options: dict
     out: _Out
 
-    def run(self, start, guesses, warm: bool, first: int, last: int):
+    def run(self, start, guesses, warm: bool, first: int, last: int, predict: bool = False):
         """engine.solve_batch on rows [first, last) from ``start`` (a ForwardSolution, a
         configuration or None for home)."""
         start_q = tangent = step = correction = None
@@ -234,6 +234,7 @@ class _Native:
             step,
             correction,
             guesses,
+            predict,
             warm,
             self.code,
             self.relative * self.mech.scale,
@@ -301,11 +302,13 @@ def _independent(call: _Native, q0, names, workers: int) -> int:
     rows the engine hands back are solved by single calls."""
     mech, rows, out = call.mech, call.rows, call.out
     n = rows.shape[0]
-    guesses = _predictions(mech, rows) if q0 is None and call.options["predict"] else None
+    cold = q0 is None and bool(call.options["predict"])
+    seed = cold and call.engine.native_predictor  # the engine predicts each row itself
+    guesses = _predictions(mech, rows) if cold and not seed else None
     spans = [(a, min(a + _CHUNK, n)) for a in range(0, n, _CHUNK)]
 
     def run(span: tuple[int, int]) -> None:
-        call.run(q0, guesses, False, *span)
+        call.run(q0, guesses, False, *span, predict=seed)
 
     if workers == 1 or len(spans) <= 1:
         for span in spans:

@@ -44,7 +44,7 @@ __all__ = [
 ]
 
 #: Calling convention of the extension this Python code expects.
-ABI = 2
+ABI = 3
 _HERE = Path(__file__).resolve().parent
 _REQUESTED = {None: -1}  # see _requested
 
@@ -150,7 +150,8 @@ class _Engine:
     requested: dict  # requested mode name or None -> code
     default_frames: tuple[str, ...]
     default_ids: list[int]
-    has_predictor: bool
+    has_predictor: bool  # a Python predict() (when not compiled)
+    native_predictor: bool  # the family's prediction runs in the engine
     idle: int
     frame_ids: dict  # frames tuple -> ids (checked names)
 
@@ -217,6 +218,7 @@ def _spec(mech: Mechanism) -> dict:
         "q_home": np.asarray(mech.q0, dtype=float),
         "home_tangent": np.ascontiguousarray(mech.home_analysis.tangent),
         "home_sign": int(mech.home_sign),
+        "predictor": mech.native_predictor,
     }
     return spec
 
@@ -251,6 +253,7 @@ def _build(mech: Mechanism) -> _Engine | None:
         default_frames=names,
         default_ids=[mech.model.getFrameId(n) for n in names],
         has_predictor=type(mech).predict is not Mechanism.predict,
+        native_predictor=mech.native_predictor is not None,
         idle=int(passive.idle),
         frame_ids={},
     )
@@ -307,9 +310,11 @@ def solve(
     )
     forward = _forward or _forward_module()
     start_q = start_tangent = last_step = last_correction = guess = None
-    start_sign, warm = 0, False
-    if q0 is None:
-        if predict and engine.has_predictor:
+    start_sign, warm, seed = 0, False, False
+    if q0 is None and predict:
+        if engine.native_predictor:
+            seed = True
+        elif engine.has_predictor:
             motors = mech.motor_vector(motors)  # the Python path's checks come first
             guess = mech.predict(motors)
     elif isinstance(q0, forward.ForwardSolution):
@@ -326,6 +331,7 @@ def solve(
             last_step,
             last_correction,
             guess,
+            seed,
             code,
             tol_length,
             tol_angle,

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -87,6 +88,13 @@ struct Coupling {
   double multiplier = 1.0, offset = 0.0;
 };
 
+// A family's cold-start prediction (Mechanism.predict): q at the motors, near the
+// requested mode's closed configuration; false when it has none for these motors.
+struct Predictor {
+  virtual ~Predictor() = default;
+  virtual bool predict(const Eigen::VectorXd &motors, Eigen::VectorXd &q) const = 0;
+};
+
 // Everything fixed per mechanism (Python computes it once; see native/__init__.py).
 struct Spec {
   std::vector<Loop> loops;
@@ -114,6 +122,7 @@ struct Spec {
   VectorXd q_home;
   MatrixXd home_tangent;                // nv x motors
   int home_sign = 0;
+  std::shared_ptr<const Predictor> predictor;  // the family's, or none
 };
 
 // One call's request (Python fills it from forward_kinematics' arguments).
@@ -125,6 +134,7 @@ struct Request {
   const double *last_step = nullptr;    // previous solve's motor step (warm chains)
   const double *last_correction = nullptr;  // nv
   const double *guess = nullptr;        // a family's prediction (replaces the first-order one)
+  bool predict = false;                 // cold start: use spec.predictor when there is one
   int requested = START_BRANCH;
   double tol_length = 0.0, tol_angle = 0.0;
   int max_iter = 30;
@@ -615,10 +625,16 @@ class Engine {
     motor_values(w.q_start, w.step);
     w.step = w.target - w.step;
     w.predicted.noalias() = w.start_tangent * w.step;
+    bool seeded = false;  // by the family's prediction
     if (req.guess != nullptr) {
       w.q_guess = Eigen::Map<const VectorXd>(req.guess, nq);
       if (!w.q_guess.allFinite()) return BAD_INPUT;
-    } else {
+      seeded = true;
+    } else if (req.predict && req.start_q == nullptr && spec.predictor) {
+      w.q_guess = spec.q_home;
+      seeded = spec.predictor->predict(w.target, w.q_guess) && w.q_guess.allFinite();
+    }
+    if (!seeded) {
       w.dv_alpha = w.predicted;
       if (req.last_step != nullptr && req.last_correction != nullptr) curvature(w, req);
       pinocchio::integrate(model, w.q_start, w.dv_alpha, w.q_guess);

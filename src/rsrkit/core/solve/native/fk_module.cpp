@@ -6,6 +6,7 @@
 // objects through the same registry. Solves release the GIL: threads run batches in
 // parallel, each with its own Workspace.
 #include "fk_engine.hpp"
+#include "mirror_prediction.hpp"  // rsrkit/rsr/native: the 3-RSR family's prediction
 
 // boost.python after Pinocchio (its MPL configuration must come first).
 #include <boost/python/extract.hpp>
@@ -53,6 +54,39 @@ SE3 se3_of(const py::handle &h) {
   if (a.size() != 16) throw std::invalid_argument("a placement must be a 4 x 4 matrix");
   Eigen::Matrix4d m = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(a.data());
   return SE3(m);
+}
+
+// A family's prediction from Mechanism.native_predictor (only the 3-RSR mirror stack).
+std::shared_ptr<const Predictor> predictor_of(const py::dict &d) {
+  const std::string kind = d["kind"].cast<std::string>();
+  if (kind != "mirror_stack") throw std::invalid_argument("unknown predictor " + kind);
+  auto p = std::make_shared<MirrorStackPrediction>();
+  p->R = d["base_radius"].cast<double>();
+  p->l = d["link_length"].cast<double>();
+  p->triangle_tolerance = d["triangle_tolerance"].cast<double>();
+  p->coupled = d["coupled"].cast<bool>();
+  Array U = d["radial"].cast<Array>();
+  if (U.size() != 9) throw std::invalid_argument("radial must be 3 x 3");
+  p->U = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(U.data());
+  for (const auto &item : d["layers"].cast<py::list>()) {
+    py::dict layer = item.cast<py::dict>();
+    MirrorLayer m;
+    const auto input = layer["input_q"].cast<std::vector<long long>>();
+    const auto passive = layer["passive_q"].cast<std::vector<long long>>();
+    if (input.size() != 3 || passive.size() != 3)
+      throw std::invalid_argument("a layer has three inputs and three passive revolutes");
+    for (int i = 0; i < 3; ++i) {
+      m.input_q[i] = (Index)input[i];
+      m.passive_q[i] = (Index)passive[i];
+    }
+    m.joint = layer["joint"].cast<int>();
+    m.parent = layer["parent"].cast<int>();
+    m.idx_q = layer["idx_q"].cast<Index>();
+    m.frame_inverse = se3_of(layer["frame"]).inverse();
+    m.joint_placement = se3_of(layer["joint_placement"]);
+    p->layers.push_back(m);
+  }
+  return p;
 }
 
 Spec spec_of(const py::dict &d) {
@@ -107,6 +141,8 @@ Spec spec_of(const py::dict &d) {
   if (T.ndim() != 2) throw std::invalid_argument("home_tangent must be 2-D");
   s.home_tangent = Eigen::Map<const RowMatrixXd>(T.data(), T.shape(0), T.shape(1));
   s.home_sign = d["home_sign"].cast<int>();
+  if (d.contains("predictor") && !d["predictor"].is_none())
+    s.predictor = predictor_of(d["predictor"].cast<py::dict>());
   return s;
 }
 
@@ -154,7 +190,7 @@ py::object solve(Engine &e, const Array &motors, const std::optional<Array> &sta
                  const std::optional<Array> &start_tangent, int start_sign,
                  const std::optional<Array> &last_step,
                  const std::optional<Array> &last_correction, const std::optional<Array> &guess,
-                 int requested, double tol_length, double tol_angle, int max_iter,
+                 bool predict, int requested, double tol_length, double tol_angle, int max_iter,
                  bool check_singularity, bool keep_correction,
                  const std::vector<long long> &frames) {
   if (motors.size() != e.nm || !fits(start_q, e.nq) || !fits(start_tangent, e.nv * e.nm) ||
@@ -169,6 +205,7 @@ py::object solve(Engine &e, const Array &motors, const std::optional<Array> &sta
   r.last_step = ptr(last_step);
   r.last_correction = ptr(last_correction);
   r.guess = ptr(guess);
+  r.predict = predict;
   r.requested = requested;
   r.tol_length = tol_length;
   r.tol_angle = tol_angle;
@@ -210,7 +247,8 @@ py::tuple solve_batch(Engine &e, const Array &motors, const std::optional<Array>
                       const std::optional<Array> &start_tangent, int start_sign,
                       const std::optional<Array> &last_step,
                       const std::optional<Array> &last_correction,
-                      const std::optional<Array> &guesses, bool warm, int requested,
+                      const std::optional<Array> &guesses, bool predict, bool warm,
+                      int requested,
                       double tol_length, double tol_angle, int max_iter,
                       bool check_singularity, const std::vector<long long> &frames,
                       py::array_t<double, py::array::c_style> q_out,
@@ -290,6 +328,7 @@ py::tuple solve_batch(Engine &e, const Array &motors, const std::optional<Array>
         r.last_step = step0;
         r.last_correction = corr0;
         r.guess = G ? G + i * e.nq : nullptr;
+        r.predict = predict;
       }
       const int status = e.solve(w, r);
       st[i] = status;
@@ -339,7 +378,7 @@ PYBIND11_MODULE(_fk_engine, m) {
   m.attr("EIGEN_VERSION") = std::to_string(EIGEN_WORLD_VERSION) + "." +
                             std::to_string(EIGEN_MAJOR_VERSION) + "." +
                             std::to_string(EIGEN_MINOR_VERSION);
-  m.attr("ABI") = 2;  // bumped whenever the Python-side calling convention changes
+  m.attr("ABI") = 3;  // bumped whenever the Python-side calling convention changes
   py::class_<Engine, std::shared_ptr<Engine>>(m, "Engine")
       .def(py::init([](py::handle model, const py::dict &spec) {
              boost::python::extract<const Model &> ex(model.ptr());
@@ -353,8 +392,19 @@ PYBIND11_MODULE(_fk_engine, m) {
       .def_readonly("rows", &Engine::rows)
       .def("solve", &solve, py::arg("motors"), py::arg("start_q"), py::arg("start_tangent"),
            py::arg("start_sign"), py::arg("last_step"), py::arg("last_correction"),
-           py::arg("guess"), py::arg("requested"), py::arg("tol_length"), py::arg("tol_angle"),
+           py::arg("guess"), py::arg("predict"), py::arg("requested"), py::arg("tol_length"),
+           py::arg("tol_angle"),
            py::arg("max_iter"), py::arg("check_singularity"), py::arg("keep_correction"),
            py::arg("frames"))
-      .def("solve_batch", &solve_batch);
+      .def("solve_batch", &solve_batch)
+      .def(
+          "predict",
+          [](const Engine &e, const Array &motors) -> py::object {
+            if (!e.spec.predictor || motors.size() != e.nm) return py::none();
+            VectorXd q = e.spec.q_home;
+            const VectorXd m = Eigen::Map<const VectorXd>(motors.data(), e.nm);
+            if (!e.spec.predictor->predict(m, q)) return py::none();
+            return copy_vector(q);
+          },
+          py::arg("motors"), "The family's compiled prediction at these motors, or None.");
 }
