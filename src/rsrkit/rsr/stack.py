@@ -273,11 +273,11 @@ class Stack(Mechanism):
             motors = self.inputs(motors, beta2)
         # else forward_kinematics checks the motors (on the native path too)
         sol = forward_kinematics(self, motors, **options)
-        frames, names = sol.frames, self._platform_names
-        if all(n in frames for n in names):
-            platforms = tuple(frames[n] for n in names)
-        else:
-            platforms = tuple(self.frame_placements(sol.q, names).values())
+        frames = sol.frames
+        try:
+            platforms = tuple([frames[n] for n in self._platform_names])
+        except KeyError:  # other frames were requested
+            platforms = tuple(self.frame_placements(sol.q, self._platform_names).values())
         # The same fields plus the platforms, without running the dataclass __init__ of
         # 16 fields a second time (this is the hot path of warm forward kinematics).
         out = object.__new__(StackSolution)

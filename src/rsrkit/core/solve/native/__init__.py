@@ -44,7 +44,7 @@ __all__ = [
 ]
 
 #: Calling convention of the extension this Python code expects.
-ABI = 3
+ABI = 4
 _HERE = Path(__file__).resolve().parent
 _REQUESTED = {None: -1}  # see _requested
 
@@ -232,7 +232,6 @@ def _build(mech: Mechanism) -> _Engine | None:
     passive = mech.passive
     if passive.passive_v.size == 0 or mech.solver.rows == 0:
         return None
-    core = _module.Engine(mech.model, _spec(mech))
     if pairs is None:
         modes: tuple[str, ...] = (UNCLASSIFIED,)
         requested = {None: -1, "any": 0}
@@ -242,6 +241,7 @@ def _build(mech: Mechanism) -> _Engine | None:
         if mech.designed_mode not in (pairs.inside, pairs.outside):
             return None  # the designed mode is not one the test names
         requested[None] = 1 if mech.designed_mode == pairs.inside else 2
+    core = _module.Engine(mech.model, _spec(mech), modes, int(passive.idle))
     names = tuple(mech.end_effectors)
     return _Engine(
         core=core,
@@ -338,43 +338,19 @@ def solve(
             max_iter,
             bool(check_singularity),
             warm,
+            names,
             ids,
         )
     except (TypeError, ValueError):  # e.g. q0 not numbers: the Python path says what is wrong
         return None
     if out.__class__ is int:  # a status: the Python path takes over
         return None
-    q, target, residual, iterations, mode_code, within, rcond, tangent, sign, step, corr, placed = (
-        out
-    )
-    return _frozen(
-        forward.ForwardSolution,
-        q=q,
-        motors=target,
-        frames=dict(zip(names, placed, strict=True)),
-        residual=residual,
-        iterations=iterations,
-        converged=True,
-        mode=engine.modes[mode_code],
-        within_limits=within,
-        rcond=rcond,
-        tangent=tangent,
-        idle=engine.idle,
-        reason="",
-        sign=sign,
-        last_step=step,
-        last_correction=corr,
-    )
-
-
-def _frozen(cls, **values):
-    """An instance of the frozen dataclass ``cls`` with every field given, without its
-    generated ``__init__`` (which only assigns them, and costs 2 us of the 10 a warm
-    native call spends in Python); tests/test_native.py checks it equals the constructed
-    one and covers every field."""
-    out = object.__new__(cls)
-    out.__dict__.update(values)
-    return out
+    # ``out`` holds every field of a ForwardSolution (its __dict__), built by the engine:
+    # the dataclass __init__ would only assign them again (2 of the ~10 us a warm native
+    # call spends in Python). tests/test_native.py checks the result is complete.
+    solution = object.__new__(forward.ForwardSolution)
+    object.__setattr__(solution, "__dict__", out)
+    return solution
 
 
 _forward = None

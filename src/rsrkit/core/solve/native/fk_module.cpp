@@ -184,14 +184,23 @@ bool fits(const std::optional<Array> &a, py::ssize_t size) { return !a || a->siz
 
 const double *ptr(const std::optional<Array> &a) { return a ? a->data() : nullptr; }
 
+// The engine as Python holds it: with the names a ForwardSolution carries.
+struct PyEngine : Engine {
+  py::tuple modes;  // mode code -> name
+  py::int_ idle;    // passive freedoms the motors do not fix
+  PyEngine(const Model &model, Spec spec, py::tuple modes_, py::int_ idle_)
+      : Engine(model, std::move(spec)), modes(std::move(modes_)), idle(std::move(idle_)) {}
+};
+
 // One call on the engine's shared workspace (mutex-guarded, GIL released while solving).
-// Returns the status (an int) when Python must take over, else the answer as a tuple.
-py::object solve(Engine &e, const Array &motors, const std::optional<Array> &start_q,
+// Returns the status (an int) when Python must take over, else the fields of the
+// ForwardSolution as a dict (its __dict__: every field, so Python skips the dataclass init).
+py::object solve(PyEngine &e, const Array &motors, const std::optional<Array> &start_q,
                  const std::optional<Array> &start_tangent, int start_sign,
                  const std::optional<Array> &last_step,
                  const std::optional<Array> &last_correction, const std::optional<Array> &guess,
                  bool predict, int requested, double tol_length, double tol_angle, int max_iter,
-                 bool check_singularity, bool keep_correction,
+                 bool check_singularity, bool keep_correction, const py::tuple &names,
                  const std::vector<long long> &frames) {
   if (motors.size() != e.nm || !fits(start_q, e.nq) || !fits(start_tangent, e.nv * e.nm) ||
       !fits(last_step, e.nm) || !fits(last_correction, e.nv) || !fits(guess, e.nq) ||
@@ -224,17 +233,36 @@ py::object solve(Engine &e, const Array &motors, const std::optional<Array> &sta
       for (Index f : ids) placements.push_back(e.frame_placement(e.shared, f));
   }
   if (status != OK) return py::int_(status);
+  if ((size_t)names.size() != ids.size()) throw std::invalid_argument("names and frames differ");
   Workspace &w = e.shared;
-  py::list placed;
-  for (const SE3 &M : placements) placed.append(to_python(M));
-  py::object step = py::none(), correction = py::none();
+  static const py::str k_q("q"), k_motors("motors"), k_frames("frames"), k_residual("residual"),
+      k_iterations("iterations"), k_converged("converged"), k_mode("mode"),
+      k_within("within_limits"), k_rcond("rcond"), k_tangent("tangent"), k_idle("idle"),
+      k_reason("reason"), k_sign("sign"), k_step("last_step"), k_corr("last_correction"),
+      empty("");
+  py::dict placed;
+  for (size_t f = 0; f < placements.size(); ++f) placed[names[f]] = to_python(placements[f]);
+  py::dict out;
+  out[k_q] = copy_vector(w.q);
+  out[k_motors] = copy_vector(w.target);
+  out[k_frames] = placed;
+  out[k_residual] = w.out.residual();
+  out[k_iterations] = w.out.iterations;
+  out[k_converged] = true;
+  out[k_mode] = e.modes[(size_t)w.out.mode];
+  out[k_within] = w.out.within;
+  out[k_rcond] = w.out.rcond;
+  out[k_tangent] = copy_matrix(w.tangent);
+  out[k_idle] = e.idle;
+  out[k_reason] = empty;
+  out[k_sign] = w.out.sign;
   if (keep_correction) {
-    step = copy_vector(w.out_step);
-    correction = copy_vector(w.out_correction);
+    out[k_step] = copy_vector(w.out_step);
+    out[k_corr] = copy_vector(w.out_correction);
+  } else {
+    out[k_step] = py::none();
+    out[k_corr] = py::none();
   }
-  py::tuple out = py::make_tuple(copy_vector(w.q), copy_vector(w.target), w.out.residual(),
-                                 w.out.iterations, w.out.mode, w.out.within, w.out.rcond,
-                                 copy_matrix(w.tangent), w.out.sign, step, correction, placed);
   return out;
 }
 
@@ -243,7 +271,7 @@ py::object solve(Engine &e, const Array &motors, const std::optional<Array> &sta
 // row that leaves the happy path (its index is returned with the chain's state, so that
 // Python can solve that row and resume). Independent rows all start from the given start
 // (or guesses[i]); failed rows are marked and the call goes on.
-py::tuple solve_batch(Engine &e, const Array &motors, const std::optional<Array> &start_q,
+py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Array> &start_q,
                       const std::optional<Array> &start_tangent, int start_sign,
                       const std::optional<Array> &last_step,
                       const std::optional<Array> &last_correction,
@@ -378,14 +406,17 @@ PYBIND11_MODULE(_fk_engine, m) {
   m.attr("EIGEN_VERSION") = std::to_string(EIGEN_WORLD_VERSION) + "." +
                             std::to_string(EIGEN_MAJOR_VERSION) + "." +
                             std::to_string(EIGEN_MINOR_VERSION);
-  m.attr("ABI") = 3;  // bumped whenever the Python-side calling convention changes
-  py::class_<Engine, std::shared_ptr<Engine>>(m, "Engine")
-      .def(py::init([](py::handle model, const py::dict &spec) {
+  m.attr("ABI") = 4;  // bumped whenever the Python-side calling convention changes
+  py::class_<PyEngine, std::shared_ptr<PyEngine>>(m, "Engine")
+      .def(py::init([](py::handle model, const py::dict &spec, py::tuple modes, py::int_ idle) {
              boost::python::extract<const Model &> ex(model.ptr());
              if (!ex.check()) throw std::invalid_argument("model must be a pin.Model");
-             return std::make_shared<Engine>(ex(), spec_of(spec));
+             auto e = std::make_shared<PyEngine>(ex(), spec_of(spec), modes, idle);
+             if ((size_t)modes.size() < (e->spec.has_mode_test ? 3 : 1))
+               throw std::invalid_argument("modes must name every mode code");
+             return e;
            }),
-           py::arg("model"), py::arg("spec"))
+           py::arg("model"), py::arg("spec"), py::arg("modes"), py::arg("idle"))
       .def_readonly("nq", &Engine::nq)
       .def_readonly("nv", &Engine::nv)
       .def_readonly("motors", &Engine::nm)
@@ -395,11 +426,11 @@ PYBIND11_MODULE(_fk_engine, m) {
            py::arg("guess"), py::arg("predict"), py::arg("requested"), py::arg("tol_length"),
            py::arg("tol_angle"),
            py::arg("max_iter"), py::arg("check_singularity"), py::arg("keep_correction"),
-           py::arg("frames"))
+           py::arg("names"), py::arg("frames"))
       .def("solve_batch", &solve_batch)
       .def(
           "predict",
-          [](const Engine &e, const Array &motors) -> py::object {
+          [](const PyEngine &e, const Array &motors) -> py::object {
             if (!e.spec.predictor || motors.size() != e.nm) return py::none();
             VectorXd q = e.spec.q_home;
             const VectorXd m = Eigen::Map<const VectorXd>(motors.data(), e.nm);
