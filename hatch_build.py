@@ -139,7 +139,8 @@ def build(native_dir: Path) -> str:
                     (ln for ln in done.stderr.splitlines() if "error" in ln.lower()),
                     done.stderr.strip()[:200],
                 )
-                raise RuntimeError(f"{command[0]} failed: {first.strip()[:200]} (log: {log})")
+                why = f"{command[0]} exited with {done.returncode}: {first.strip()[:200]}"
+                raise RuntimeError(f"{why} (log: {log})")
             status = f"built against pinocchio {version} in {time.monotonic() - start:.0f} s"
         except (RuntimeError, OSError) as exc:
             status = f"not built: {exc}"

@@ -30,15 +30,23 @@ SUBCOMMANDS = (
 )
 
 
+class _Version(argparse.Action):
+    """``--version``: one unwrapped line (argparse's own action wraps it at 80 columns)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from .. import __version__, native_status
+
+        print(f"rsrkit {__version__}; {native_status()}")
+        parser.exit()
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="rsrkit",
         description="3-RSR parallel mechanisms on Pinocchio: models, kinematics, DOF analysis.",
     )
-    from .. import __version__, native_status
-
     parser.add_argument(
-        "--version", action="version", version=f"rsrkit {__version__}; {native_status()}"
+        "--version", action=_Version, nargs=0, help="the version and the forward-kinematics path"
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name in SUBCOMMANDS:
