@@ -224,8 +224,9 @@ def _cases(mech, samples: int, steps: int, spread: float, amplitude: float, seed
     return cold, path
 
 
-def _time_rounds(mech, mj, cases, cold, path, args) -> dict[str, dict[str, list[float]]]:
-    """{case: {solver: [median us of each round]}} for rsrkit, Python and MuJoCo."""
+def _time_rounds(mech, mj, cases, cold, path, args, limit) -> dict[str, dict[str, list[float]]]:
+    """{case: {solver: [median us of each round]}} for rsrkit, Python, MuJoCo and the C++
+    limit (``limit()``: one round of the C++ program), the rounds interleaved."""
     rows: dict[str, dict[str, list[float]]] = {c: {} for c in cases}
     few = max(20, args.samples // 4)
 
@@ -233,6 +234,10 @@ def _time_rounds(mech, mj, cases, cold, path, args) -> dict[str, dict[str, list[
         return mech.forward_kinematics(motors, q0=state, **options)
 
     for _ in range(args.rounds):
+        for case, (us, iterations, finished, n) in limit().items():
+            rows[case].setdefault("limit", []).append(us)
+            rows[case]["iterations"] = [iterations]
+            rows[case]["finished"] = [finished / n]
         for case in cases:
             r = rows[case]
             if case == "warm":
@@ -299,15 +304,13 @@ def main() -> None:
         }
         if mech.native_predictor is None:
             del cases["cold_predicted"]
-        rows = _time_rounds(mech, mj, cases, cold, path, args)
-        limit = run_limit(program, mech, cases, args.rounds, work) if program else {}
+
+        def limit(mech=mech, cases=cases):
+            return run_limit(program, mech, cases, 1, work) if program else {}
+
+        rows = _time_rounds(mech, mj, cases, cold, path, args, limit)
         for case in cases:
-            entry = {k: min(v) for k, v in rows[case].items()}
-            if case in limit:
-                entry["limit"] = limit[case][0]
-                entry["iterations"] = limit[case][1]
-                entry["finished"] = limit[case][2] / limit[case][3]
-            table[(label, case)] = entry
+            table[(label, case)] = {k: min(v) for k, v in rows[case].items()}
 
     print("\nus per solve (median; ratio to the C++ limit in brackets)")
     columns = ("C++ limit", "rsrkit", "MuJoCo proj.", "Python path")
