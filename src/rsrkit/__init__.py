@@ -6,6 +6,7 @@ Layers (``docs/architecture.md``): :mod:`rsrkit.core` works on any closed-loop r
 SI and radians throughout.
 """
 
+from .core.io.example_robots import list_example_robots, load_example_robot, load_sdf
 from .core.mechanism import Mechanism
 from .core.solve.forward import ForwardSolution
 from .core.solve.inverse import FrameTarget, InverseSolution
@@ -17,6 +18,7 @@ from .errors import (
     ParameterError,
     RsrkitError,
     SingularityError,
+    UnderactuatedError,
     UnknownNameError,
     UnreachableError,
 )
@@ -44,11 +46,15 @@ __all__ = [
     "Stack",
     "StackDesign",
     "StackSolution",
+    "UnderactuatedError",
     "UnknownNameError",
     "UnreachableError",
     "build",
+    "list_example_robots",
     "list_models",
     "load",
+    "load_example_robot",
+    "load_sdf",
     "models_dir",
     "native_status",
     "preset",

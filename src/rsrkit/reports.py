@@ -12,9 +12,12 @@ from collections.abc import Sequence
 import numpy as np
 
 from .core.analysis.mobility import MobilityReport
+from .core.dynamics.inverse_dynamics import ClosedChainForces
 from .core.dynamics.simulation import SimulationSettings
+from .core.dynamics.tracking import TrackingReport
 from .core.mechanism import Mechanism
 from .interop.second_opinion import agreement
+from .rsr.design.search import SearchResult
 from .rsr.dof import StackDof
 from .rsr.experiment import SimulationResult, run_experiment
 from .rsr.parameters import PAPER, LayerParameters
@@ -23,10 +26,13 @@ from .rsr.trajectory import TrajectoryReading
 from .rsr.workspace import WorkspaceReport, workspace_by_layers
 
 __all__ = [
+    "design_report",
     "dof_report",
     "format_dof_by_layers",
     "format_reports",
     "second_opinion_report",
+    "torques_report",
+    "tracking_summary",
     "trajectory_summary",
     "workspace_comparison",
 ]
@@ -198,3 +204,113 @@ def trajectory_summary(
             + (f"; {r.saturated_steps} steps saturated" if r.saturated_steps else ""),
         ]
     )
+
+
+def torques_report(
+    mech: Mechanism,
+    motors: Sequence[np.ndarray],
+    forces: Sequence[ClosedChainForces],
+    *,
+    moving: bool = False,
+    payload: str = "",
+) -> str:
+    """``rsrkit torques``: per pose, the motor values, torques and the loop forces (SI)."""
+    names = mech.actuation.motors
+    what = "torques along the motion" if moving else "gravity compensation"
+    lines = [f"{mech.name}: {what}" + (f", payload {payload}" if payload else "")]
+    width = max(len(n) for n in names)
+    for k, (m, f) in enumerate(zip(motors, forces, strict=True)):
+        if len(motors) > 1:
+            lines.append(f"  pose {k}:")
+        for name, value, tau in zip(names, m, f.torque, strict=True):
+            lines.append(f"    {name:<{width}}  {value:+.6f}  torque {tau:+.6e} N m")
+        loads = [float(np.linalg.norm(v[:3])) for v in f.loop_forces]
+        if loads:
+            k_max = int(np.argmax(loads))
+            lines.append(
+                f"    loops: largest force {loads[k_max]:.4e} N at {mech.closures[k_max].name}"
+                + (
+                    f" ({f.indeterminate} indeterminate combination(s), minimum norm)"
+                    if f.indeterminate
+                    else ""
+                )
+            )
+        if f.idle_acceleration.size:
+            lines.append(
+                f"    idle freedoms accelerate at up to "
+                f"{float(np.abs(f.idle_acceleration).max()):.3e} rad/s^2"
+            )
+        if not f.torque_unique:
+            lines.append("    the motors are redundant: minimum-norm torques")
+    return "\n".join(lines)
+
+
+def tracking_summary(report: TrackingReport, source: str = "") -> str:
+    """A few lines on a simulated run of any mechanism against its motor reference."""
+    r = report
+    j = r.to_json()
+    s = r.settings
+    lines = [
+        f"{r.mechanism}: {source + ': ' if source else ''}simulated {r.duration:g} s in "
+        f"{r.steps} steps of {s.dt * 1e3:g} ms ({s.stabilization} drift handling, "
+        f"{s.feedforward} feedforward), {j['wall_time']:.2f} s wall clock",
+        f"  motor tracking error {j['max_motor_error']:.2e} rad or m; loop drift per step "
+        f"{j['max_loop_drift']:.2e} m, after projection {j['max_loop_residual']:.2e} m",
+    ]
+    if r.frame is not None:
+        rot = j["max_rotation_error"]
+        tail = "" if rot is None else f", rotation {rot:.2e} rad"
+        lines.append(
+            f"  {r.frame} to its target: {j['max_frame_error'] * 1e3:.3e} mm at most{tail}"
+        )
+    torques = ", ".join(f"{t:.3g}" for t in j["max_torque"])
+    lines.append(
+        f"  largest motor efforts [N m or N]: {torques}; saturated steps {j['saturated_steps']}"
+    )
+    return "\n".join(lines)
+
+
+def _design_value(value: float, unit: str) -> str:
+    """An objective value for people: angles in deg, lengths in mm, volumes in mm deg^2."""
+    if unit == "rad":
+        return f"{math.degrees(value):8.2f} deg"
+    if unit == "m":
+        return f"{value * 1e3:8.2f} mm"
+    if unit == "m rad^2":
+        return f"{value * 1e3 * math.degrees(1.0) ** 2:9.4g} mm deg^2"
+    if unit == "m^3":
+        return f"{value * 1e6:8.2f} cm^3"
+    return f"{value:9.4g} {unit}"
+
+
+def design_report(result: SearchResult, rows: int = 20) -> str:
+    """The Pareto front as a table (best first on the first objective) and the paper's
+    designs on the same objectives; dimensions in mm, angles in deg."""
+    specs = result.settings.objectives
+    head = f"{'':16s} {'layers':>6s} {'R [mm]':>8s} {'l [mm]':>8s}  " + "  ".join(
+        f"{o.key} ({'max' if o.maximise else 'min'})" for o in specs
+    )
+    feasible = sum(e.feasible for e in result.evaluations)
+    lines = [
+        f"design search: {len(result.evaluations)} designs evaluated ({feasible} feasible), "
+        f"{result.settings.samples} Monte Carlo samples each, margin {result.settings.margin:g}, "
+        f"seed {result.seed}, {result.runner}, {result.seconds:.1f} s",
+        f"Pareto front ({len(result.front)} designs):",
+        head,
+    ]
+
+    def row(name, e):
+        c = e.candidate
+        start = f"{name:16s} {c.layers:6d} {c.base_radius * 1e3:8.2f} {c.link_length * 1e3:8.2f}  "
+        if not e.feasible:
+            return start + e.reason
+        return start + "  ".join(_design_value(e.values[o.key], o.unit) for o in specs)
+
+    for k, e in enumerate(result.front[:rows]):
+        lines.append(row(f"#{k + 1}", e))
+    if len(result.front) > rows:
+        lines.append(f"... {len(result.front) - rows} more")
+    if result.baselines:
+        lines.append("the paper's designs on the same objectives (outside the space's limits too):")
+        lines += [row(name, e) for name, e in result.baselines]
+    return "\n".join(lines)

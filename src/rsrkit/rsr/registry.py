@@ -8,8 +8,15 @@ folder; folders whose sidecar carries an rsrkit 3-RSR design record load as a
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 
+from ..core.io.example_robots import (
+    EXAMPLE_ROBOTS,
+    list_example_robots,
+    load_example_robot,
+    load_sdf,
+)
 from ..core.io.loader import load_text, read_folder
 from ..core.io.sidecar import LoopSidecar
 from ..core.mechanism import DEFAULT_TOLERANCE, Mechanism
@@ -61,15 +68,23 @@ def load(
     tolerance: float = DEFAULT_TOLERANCE,
     respect_limits: bool = True,
     mimic: bool = True,
+    trust: bool = False,
+    package_dirs: Sequence[str | Path] = (),
 ) -> Mechanism:
-    """Load a registered model by name, or any folder holding robot.urdf + robot.yaml.
+    """Load a registered model by name, a model folder (robot.urdf + robot.yaml), an SDF
+    file with loop joints, or a closed-loop robot of example-robot-data by name.
 
     Args:
-        name_or_folder: a name of :func:`list_models` or a model folder.
+        name_or_folder: a name of :func:`list_models` or :func:`list_example_robots`, a
+            model folder, or an ``.sdf`` file.
         tolerance: closure tolerance relative to the mechanism's size (CAD-rounded models
             whose loops close only to ~1e-7 of their size need ~1e-6).
         respect_limits: solutions must keep every joint within its URDF limits.
         mimic: honour URDF ``<mimic>`` tags as couplings (Gepetto's loader ignores them).
+        trust: read the model's meshes and textures from anywhere; by default only
+            files inside the folder, ``package_dirs`` and example-robot-data's robots are
+            read (:mod:`rsrkit.core.io.resources`).
+        package_dirs: further folders the model's meshes may come from.
     """
     key = str(name_or_folder)
     if key in MODELS:
@@ -79,18 +94,49 @@ def load(
             is_folder = Path(name_or_folder).is_dir()
         except (TypeError, ValueError, OSError):  # not a path, or one the OS refuses
             is_folder = False
+        if not is_folder and _is_sdf(name_or_folder):
+            return load_sdf(
+                name_or_folder,
+                tolerance=tolerance,
+                respect_limits=respect_limits,
+                trust=trust,
+                package_dirs=package_dirs,
+            )
+        if not is_folder and key in EXAMPLE_ROBOTS:
+            return load_example_robot(key)
         if not is_folder:
             shown = key if len(key) <= 200 else key[:197] + "..."
             raise UnknownNameError(
-                f"unknown model {shown!r}: not a registered name ({', '.join(list_models())}) "
+                f"unknown model {shown!r}: not a registered name ({', '.join(list_models())}), "
+                f"not an example robot ({', '.join(list_example_robots())}), not an .sdf file "
                 "and not a folder holding robot.urdf + robot.yaml"
             )
         folder = Path(name_or_folder)
     text, sidecar, folder = read_folder(folder)
-    return _load(text, sidecar, folder.name, folder, tolerance, respect_limits, mimic)
+    return _load(
+        text, sidecar, folder.name, folder, tolerance, respect_limits, mimic, trust, package_dirs
+    )
 
 
-def _load(text, sidecar, name, folder, tolerance, respect_limits, mimic=True) -> Mechanism:
+def _is_sdf(path: object) -> bool:
+    try:
+        p = Path(path)  # type: ignore[arg-type]
+        return p.suffix.lower() == ".sdf" and p.is_file()
+    except (TypeError, ValueError, OSError):
+        return False
+
+
+def _load(
+    text,
+    sidecar,
+    name,
+    folder,
+    tolerance,
+    respect_limits,
+    mimic=True,
+    trust=False,
+    package_dirs=(),
+) -> Mechanism:
     where = str(folder / "robot.yaml") if folder is not None else "<robot.yaml>"
     design = design_of(sidecar, where)
     options = {
@@ -100,6 +146,8 @@ def _load(text, sidecar, name, folder, tolerance, respect_limits, mimic=True) ->
         "tolerance": tolerance,
         "respect_limits": respect_limits,
         "mimic": mimic,
+        "trust": trust,
+        "package_dirs": package_dirs,
     }
     if design is None:
         return load_text(text, sidecar, **options)

@@ -9,11 +9,14 @@ page's animation (if any) starts on load and loops.
 from __future__ import annotations
 
 import html
+import os
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
+from .._atomic import OutputError, write_text
+from .._compat.meshcat import DEFAULT_HOST
 from ..core.analysis.screw_axes import ScrewAxis
 from ..core.mechanism import Mechanism
 from ..errors import ParameterError
@@ -36,18 +39,20 @@ def page_html(
     screws: Sequence[ScrewAxis] = (),
     fps: int = FPS,
     title: str | None = None,
+    host: str = DEFAULT_HOST,
+    frame_screws: Sequence[Sequence[ScrewAxis]] | None = None,
 ) -> str:
     """The page's HTML text (see :func:`export_html` for the arguments)."""
     frames = list(configurations) if configurations is not None else []
     if q is None:
         q = frames[0] if frames else mech.q0
-    with MechanismViewer(mech) as viewer:
+    with MechanismViewer(mech, host=host) as viewer:
         viewer.display(q)
         viewer.frame(frames or [q])
         if screws:
             viewer.show_screws(screws)
         if frames:
-            viewer.play(frames, fps=fps)
+            viewer.play(frames, fps=fps, screws=frame_screws)
         text = viewer.static_html()
     heading = html.escape(title if title is not None else f"rsrkit: {mech.name}")
     return text.replace("<title>MeshCat</title>", f"<title>{heading}</title>", 1)
@@ -62,6 +67,8 @@ def export_html(
     screws: Sequence[ScrewAxis] = (),
     fps: int = FPS,
     title: str | None = None,
+    host: str = DEFAULT_HOST,
+    frame_screws: Sequence[Sequence[ScrewAxis]] | None = None,
 ) -> Path:
     """Write one offline HTML page showing ``mech``.
 
@@ -74,17 +81,33 @@ def export_html(
         screws: screw axes to draw (world frame).
         fps: key frames per second of the animation.
         title: page title (default ``rsrkit: <name>``).
+        host: address of the meshcat server that builds the page, while it runs.
+        frame_screws: with ``configurations``, the screw axes at each of them (world
+            frame): the animation moves them with the pose.
 
     Returns:
         The path written.
     """
     path = Path(path)
-    if path.is_dir():
-        raise ParameterError(f"--out {str(path)!r} is a folder; give a file name such as page.html")
-    text = page_html(mech, q, configurations, screws=screws, fps=fps, title=title)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(text, encoding="utf-8")
-    return path
+    if path.is_dir() or str(path).endswith("/"):
+        raise ParameterError(f"{str(path)!r} is a folder; give a file name such as page.html")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"cannot write {path}: {exc.strerror}") from None
+    if not os.access(path.parent, os.W_OK):  # before the slow page build
+        raise OutputError(f"cannot write {path}: the folder {path.parent} is not writable")
+    text = page_html(
+        mech,
+        q,
+        configurations,
+        screws=screws,
+        fps=fps,
+        title=title,
+        host=host,
+        frame_screws=frame_screws,
+    )
+    return write_text(path, text)
 
 
 def notebook_view(

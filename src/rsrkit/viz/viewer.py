@@ -6,8 +6,9 @@
     >>> v.play(rsrkit.sweep.sweep_inputs(v.mech))           # the browser loops the clip
     >>> v.close()                                           # stops the server
 
-The server is a subprocess on 127.0.0.1 (zmq for commands, HTTP + websocket for
-browsers); :meth:`MechanismViewer.close` (or leaving a ``with`` block) stops it.
+The server is a subprocess listening on 127.0.0.1 only, unless told otherwise (zmq for
+commands, HTTP + websocket for browsers); :meth:`MechanismViewer.close` (or leaving a
+``with`` block) stops it, and it exits by itself when this process dies.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from .._compat import meshcat as meshcat_compat
 from ..core.analysis.screw_axes import ScrewAxis
 from ..core.mechanism import Mechanism
 from .animation import FPS, build_animation
+from .legend import legend_entries, legend_html
 from .scene import MechanismScene
 
 __all__ = [
@@ -38,9 +40,15 @@ class MechanismViewer:
         url: the page to open in a browser (http://127.0.0.1:<port>/static/).
     """
 
-    def __init__(self, mech: Mechanism, triads: bool = True, knees: bool = True):
+    def __init__(
+        self,
+        mech: Mechanism,
+        triads: bool = True,
+        knees: bool = True,
+        host: str = meshcat_compat.DEFAULT_HOST,
+    ):
         self.mech = mech
-        self._vis = meshcat_compat.start_visualizer()
+        self._vis = meshcat_compat.start_visualizer(host)
         try:
             self.scene = MechanismScene(mech, self._vis, triads=triads, knees=knees)
         except BaseException:
@@ -48,6 +56,12 @@ class MechanismViewer:
             raise
         self.url: str = self._vis.url()
         self._closed = False
+        self._markers = {"triads": triads, "knees": knees, "screws": False}
+        self._show_legend()
+
+    def _show_legend(self) -> None:
+        entries = legend_entries(self.mech, **self._markers)
+        meshcat_compat.set_legend(self._vis, legend_html(entries))
 
     @property
     def server_pid(self) -> int | None:
@@ -65,12 +79,16 @@ class MechanismViewer:
     def show_screws(self, axes: Sequence[ScrewAxis]) -> None:
         """Draw screw axes (world frame), replacing the ones drawn before."""
         self.scene.show_screws(axes)
+        if self._markers["screws"] != bool(axes):
+            self._markers["screws"] = bool(axes)
+            self._show_legend()
 
     def play(
         self,
         configurations: Sequence[np.ndarray],
         fps: int = FPS,
         repetitions: float = math.inf,
+        screws: Sequence[Sequence[ScrewAxis]] | None = None,
     ) -> None:
         """Hand the trajectory to the browser as an animation that it plays and loops.
 
@@ -78,8 +96,12 @@ class MechanismViewer:
             configurations: one configuration (nq) per key frame.
             fps: key frames per second.
             repetitions: how many times to play it (``math.inf``: loop forever).
+            screws: the screw axes at each configuration (world frame), drawn so that
+                they follow the pose; None keeps the axes drawn before, fixed.
         """
-        animation = build_animation(self.scene, configurations, fps)
+        if screws is not None:
+            self.show_screws(_every_axis(self.scene, screws))
+        animation = build_animation(self.scene, configurations, fps, screws)
         self._vis.set_animation(animation, play=True, repetitions=repetitions)
 
     def static_html(self) -> str:
@@ -99,6 +121,16 @@ class MechanismViewer:
         self.close()
 
 
+def _every_axis(scene, screws: Sequence[Sequence[ScrewAxis]]) -> list[ScrewAxis]:
+    """Each axis of a per-frame list once (its first occurrence), so that every node an
+    animation moves exists."""
+    seen: dict[str, ScrewAxis] = {}
+    for axes in screws:
+        for path, axis in zip(scene.screw_transforms(axes), axes, strict=True):
+            seen.setdefault(path, axis)
+    return list(seen.values())
+
+
 def show(
     mech: Mechanism,
     q: np.ndarray | None = None,
@@ -106,6 +138,7 @@ def show(
     screws: Sequence[ScrewAxis] = (),
     triads: bool = True,
     knees: bool = True,
+    host: str = meshcat_compat.DEFAULT_HOST,
 ) -> MechanismViewer:
     """Start a live viewer showing ``mech`` at q (default: its closed home configuration).
 
@@ -115,12 +148,13 @@ def show(
         screws: screw axes to draw (world frame), e.g. from the DOF analysis.
         triads: draw the world and platform frames.
         knees: mark the loop-closure points (the spherical joints).
+        host: address the server listens on (default 127.0.0.1: this machine only).
 
     Returns:
         The viewer; call ``close()`` (or use it in a ``with`` block) to stop the server.
     """
     q = mech.q0 if q is None else np.asarray(q, dtype=float)
-    viewer = MechanismViewer(mech, triads=triads, knees=knees)
+    viewer = MechanismViewer(mech, triads=triads, knees=knees, host=host)
     try:
         viewer.display(q)
         viewer.frame([q])

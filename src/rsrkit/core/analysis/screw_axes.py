@@ -5,20 +5,17 @@ analysis produces twists and wrenches; :meth:`ScrewAxis.from_motion` and
 :meth:`ScrewAxis.from_force` turn a Pinocchio ``Motion`` / ``Force`` expressed in the
 world frame into its axis. Files of axes (YAML or JSON, a list of mappings with
 ``point``, ``direction``, ``kind`` and optional ``pitch`` and ``name``) are read by
-:func:`read_screw_axes`.
+:func:`rsrkit.core.io.screw_file.read_screw_axes`.
 """
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
-import yaml
 
 from ...errors import ParameterError
 
@@ -26,7 +23,6 @@ __all__ = [
     "KINDS",
     "ScrewAxis",
     "as_screw_axes",
-    "read_screw_axes",
     "screw_axes_from_data",
 ]
 
@@ -142,20 +138,6 @@ def screw_axes_from_data(entries: object, source: str = "screw axes") -> list[Sc
         except ParameterError as exc:
             raise ParameterError(f"{source}: entry {k}: {exc}") from None
     return out
-
-
-def read_screw_axes(path: str | Path) -> list[ScrewAxis]:
-    """Screw axes from a YAML or JSON file holding a list of mappings."""
-    path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise ParameterError(f"cannot read screw axes from {str(path)!r}: {exc.strerror}") from None
-    try:
-        data = json.loads(text) if path.suffix == ".json" else yaml.safe_load(text)
-    except (json.JSONDecodeError, yaml.YAMLError) as exc:
-        raise ParameterError(f"{path}: not valid YAML/JSON: {exc}") from None
-    return screw_axes_from_data(data, str(path))
 
 
 def as_screw_axes(axes: Sequence[ScrewAxis]) -> tuple[ScrewAxis, ...]:

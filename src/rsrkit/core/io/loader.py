@@ -4,24 +4,33 @@ Works for rsrkit's own models and for any folder in the extended-URDF format of
 Gepetto's example-parallel-robots (``docs/extended_urdf.md``). A family (such as the
 3-RSR stacks of :mod:`rsrkit.rsr`) passes its own ``factory`` to get its Mechanism
 subclass from the same pieces.
+
+Hostile folders: meshes and textures must lie in the folder or a declared package root
+(:mod:`rsrkit.core.io.resources`, ``trust=True`` to lift that), and the sizes of
+:mod:`rsrkit.limits` hold: robot.urdf <= 32 MiB, robot.yaml <= 1 MiB (depth <= 32, no
+aliases), <= 5000 links and joints, nv <= 200 (Pinocchio's Data takes up to 64 nv^3 bytes).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
+import coal
 import numpy as np
 import pinocchio as pin
+from lxml import etree
 
 from ...errors import ConvergenceError, ModelFormatError
+from ...limits import MAX_NV, MAX_SIDECAR_BYTES, MAX_URDF_BYTES
 from ..loops import Actuation, JointCoupling, make_loop_closures
 from ..mechanism import DEFAULT_TOLERANCE, LIMIT_SLACK, Mechanism, size_of
 from ..solve.closure import ClosureTolerance, HeldJoints, LoopSolver
 from .replace import replace_joints
+from .resources import ResourceRoots, confine_urdf_resources
 from .sidecar import LoopSidecar, read_sidecar
-from .urdf import ONE_DOF_TYPES, check_urdf, decode_urdf, parse_urdf
+from .urdf import ONE_DOF_TYPES, check_urdf, decode_urdf, parse_urdf, parse_xml
 
 __all__ = ["SIDECAR_FILE", "URDF_FILE", "load_folder", "load_text", "read_folder"]
 
@@ -46,12 +55,21 @@ def read_folder(folder: str | Path) -> tuple[str, LoopSidecar, Path]:
         )
     urdf_path = folder / URDF_FILE
     yaml_path = folder / SIDECAR_FILE
-    for path in (urdf_path, yaml_path):
+    for path, limit in ((urdf_path, MAX_URDF_BYTES), (yaml_path, MAX_SIDECAR_BYTES)):
         if not path.is_file():
             raise ModelFormatError(
                 f"{path}: missing; a model folder holds {URDF_FILE} and {SIDECAR_FILE}"
             )
-    text = decode_urdf(urdf_path.read_bytes(), str(urdf_path))
+        size = path.stat().st_size
+        if size > limit:
+            raise ModelFormatError(
+                f"{path}: {size} bytes, above the limit of {limit} (rsrkit.limits)"
+            )
+    try:
+        raw = urdf_path.read_bytes()
+    except OSError as exc:
+        raise ModelFormatError(f"{urdf_path}: cannot read: {exc.strerror}") from None
+    text = decode_urdf(raw, str(urdf_path))
     return text, read_sidecar(yaml_path), folder
 
 
@@ -62,6 +80,8 @@ def load_folder(
     respect_limits: bool = True,
     mimic: bool = True,
     factory: Callable[..., Mechanism] = Mechanism,
+    trust: bool = False,
+    package_dirs: Sequence[str | Path] = (),
 ) -> Mechanism:
     """Load ``folder/robot.urdf`` with its loops from ``folder/robot.yaml``.
 
@@ -72,6 +92,9 @@ def load_folder(
         respect_limits: solutions must keep every joint within its URDF limits.
         mimic: honour URDF ``<mimic>`` tags as couplings (Gepetto's loader ignores them).
         factory: the Mechanism class (or a callable with its keyword arguments).
+        trust: read meshes and textures from anywhere (default: only from the folder,
+            ``package_dirs`` and example-robot-data's robots).
+        package_dirs: further folders meshes may come from (``package://`` roots).
     """
     text, sidecar, folder = read_folder(folder)
     return load_text(
@@ -84,6 +107,8 @@ def load_folder(
         respect_limits=respect_limits,
         mimic=mimic,
         factory=factory,
+        trust=trust,
+        package_dirs=package_dirs,
     )
 
 
@@ -99,20 +124,44 @@ def load_text(
     mimic: bool = True,
     factory: Callable[..., Mechanism] = Mechanism,
     extra: dict[str, Any] | None = None,
+    trust: bool = False,
+    package_dirs: Sequence[str | Path] = (),
 ) -> Mechanism:
-    """Build a Mechanism from URDF text and a parsed sidecar (no files needed)."""
+    """Build a Mechanism from URDF text and a parsed sidecar (no files needed).
+
+    Meshes are resolved from ``package_dir`` and ``package_dirs`` by the rule of
+    :mod:`rsrkit.core.io.resources` (``trust=True``: from anywhere).
+    """
     where = str(source / URDF_FILE) if source is not None else "<urdf>"
+    roots = ResourceRoots.of_model(package_dir, package_dirs, trust=trust)
     urdf = parse_urdf(urdf_xml, where)
     check_urdf(urdf, where)
+    tree = parse_xml(urdf_xml, where)
+    geometry_xml = urdf_xml
+    if confine_urdf_resources(tree, roots, where):
+        geometry_xml = etree.tostring(tree, encoding="unicode")
     try:
         model = pin.buildModelFromXML(urdf_xml, False)
     except (RuntimeError, ValueError) as exc:
         raise ModelFormatError(f"{where}: Pinocchio cannot build the model: {exc}") from None
-    dirs = [str(package_dir)] if package_dir is not None else []
+    if model.nv > MAX_NV:
+        raise ModelFormatError(
+            f"{where}: {model.nv} velocity coordinates, above the limit of {MAX_NV} "
+            f"(rsrkit.limits.MAX_NV: Pinocchio's Data would take up to "
+            f"{64 * model.nv**3 / 2**30:.1f} GiB)"
+        )
+    dirs = [str(p) for p in roots.packages]
     geoms = []
+    # One mesh cache for both geometry models: a mesh that is both visual and collision
+    # geometry (the common case) is read and turned into a BVH once, not twice.
+    meshes = coal.CachedMeshLoader()
     for kind in (pin.GeometryType.VISUAL, pin.GeometryType.COLLISION):
         try:
-            geoms.append(pin.buildGeomFromUrdfString(model, urdf_xml, kind, package_dirs=dirs))
+            geoms.append(
+                pin.buildGeomFromUrdfString(
+                    model, geometry_xml, kind, package_dirs=dirs, mesh_loader=meshes
+                )
+            )
         except (RuntimeError, ValueError, OSError) as exc:
             raise ModelFormatError(f"{where}: cannot load the {kind} geometry: {exc}") from None
     visual, collision = geoms
@@ -260,15 +309,21 @@ def _home(model, closures, couplings, sidecar, where, tolerance, respect_limits)
     )
 
 
-def _mid_range(model: pin.Model, q: np.ndarray) -> np.ndarray:
-    out = q.copy()
+def _limited_joints(model: pin.Model):
+    """(name, idx_q, idx_v, lower, upper) of every one-dof joint with a finite range."""
     for j in range(1, model.njoints):
         joint = model.joints[j]
         if joint.nq == 1:
             lo = model.lowerPositionLimit[joint.idx_q]
             hi = model.upperPositionLimit[joint.idx_q]
             if lo < hi and np.isfinite(lo) and np.isfinite(hi):
-                out[joint.idx_q] = 0.5 * (lo + hi)
+                yield model.names[j], joint.idx_q, joint.idx_v, lo, hi
+
+
+def _mid_range(model: pin.Model, q: np.ndarray) -> np.ndarray:
+    out = q.copy()
+    for _, iq, _, lo, hi in _limited_joints(model):
+        out[iq] = 0.5 * (lo + hi)
     return out
 
 
@@ -309,16 +364,9 @@ def _worst_loop(solver: LoopSolver, q: np.ndarray, closures) -> str:
 
 
 def _outside_limits(model: pin.Model, q: np.ndarray) -> str:
-    for j in range(1, model.njoints):
-        joint = model.joints[j]
-        if joint.nq != 1:
-            continue
-        lo = model.lowerPositionLimit[joint.idx_q]
-        hi = model.upperPositionLimit[joint.idx_q]
-        if lo < hi and np.isfinite(lo) and np.isfinite(hi):
-            v = q[joint.idx_q]
-            if v < lo - LIMIT_SLACK or v > hi + LIMIT_SLACK:
-                return f"joint {model.names[j]} = {v:.6g} outside [{lo:.6g}, {hi:.6g}]"
+    for name, iq, _, lo, hi in _limited_joints(model):
+        if q[iq] < lo - LIMIT_SLACK or q[iq] > hi + LIMIT_SLACK:
+            return f"joint {name} = {q[iq]:.6g} outside [{lo:.6g}, {hi:.6g}]"
     return ""
 
 
@@ -326,16 +374,11 @@ def _clip_to_limits(model: pin.Model, q: np.ndarray) -> tuple[np.ndarray, HeldJo
     """q with every one-dof joint clipped into its limits, and those clipped as held."""
     out = q.copy()
     iq, iv = [], []
-    for j in range(1, model.njoints):
-        joint = model.joints[j]
-        if joint.nq == 1:
-            lo = model.lowerPositionLimit[joint.idx_q]
-            hi = model.upperPositionLimit[joint.idx_q]
-            if lo < hi and np.isfinite(lo) and np.isfinite(hi):
-                value = min(max(q[joint.idx_q], lo), hi)
-                if value != q[joint.idx_q]:
-                    iq.append(joint.idx_q)
-                    iv.append(joint.idx_v)
-                out[joint.idx_q] = value
+    for _, i, v, lo, hi in _limited_joints(model):
+        value = min(max(q[i], lo), hi)
+        if value != q[i]:
+            iq.append(i)
+            iv.append(v)
+        out[i] = value
     held = HeldJoints(np.array(iq, dtype=int), np.array(iv, dtype=int), out[iq])
     return out, held
