@@ -52,6 +52,9 @@ CASES = {
     "cassie_like": (lambda: rsrkit.load(ROBOTS / "cassie_like"), 0.05, 10),
     "robot_delta": (lambda: rsrkit.load(ROBOTS / "robot_delta"), 0.1, 15),
     "drake_four_bar": (lambda: rsrkit.load(ROBOTS / "drake_four_bar"), 0.3, 15),
+    # 6d loops (the exact Jacobian of log6)
+    "5bar_linkage_iso6d": (lambda: rsrkit.load(ROBOTS / "5bar_linkage_iso6d"), 0.1, 20),
+    "digit_like_2legs_6D": (lambda: rsrkit.load(ROBOTS / "digit_like_2legs_6D"), 0.05, 8),
 }
 
 
@@ -198,6 +201,34 @@ def test_the_engine_hands_back_what_it_cannot_finish_and_the_answer_stays_python
     fast = _native(single, motors, mode="any", frames=("l1_platform",))
     slow = _python(single, motors, mode="any", frames=("l1_platform",))
     _same(single, fast, slow, "mode=any, frames")
+
+
+@needs_native
+def test_the_engine_uses_the_models_own_singularity_threshold():
+    """Cassie's knee-spring loops keep the passive block at rcond ~1.3e-7 everywhere, so the
+    model sets 1e-8: the engine must solve it (not refuse it as singular at the default
+    1e-6), and its answers are the Python ones. q and the tangent are not compared to
+    1e-12 here: along the near-singular spring direction two closures to the floating-point
+    floor differ by round-off over 1e-7 (up to 6e-11); what is compared is what the
+    conditioning does not blur: closure, motors, iterations, conditioning and the feet."""
+    cassie = rsrkit.load_example_robot("cassie")
+    assert cassie.singular_rcond < 1e-6
+    for k, motors in enumerate(_cold_motors(cassie, 0.05, 6, seed=7)):
+        fast, slow = _native(cassie, motors), _python(cassie, motors)
+        assert fast is not None, f"cassie #{k}: handed back"
+        assert not isinstance(slow, type), f"cassie #{k}: Python refused ({slow.__name__})"
+        assert cassie.singular_rcond <= fast.rcond < 1e-6
+        # the smallest singular value of a block conditioned 1e7, at two q that differ by
+        # round-off over 1e-7: equal to 1e-6 of itself (seen: 4e-8)
+        assert abs(fast.rcond - slow.rcond) <= 1e-6 * slow.rcond, f"cassie #{k}"
+        assert fast.iterations == slow.iterations and fast.mode == slow.mode
+        loop = cassie.solver.loop_residual(fast.q)  # re-checked by the Python solver's residual
+        assert np.max(np.abs(loop)) <= cassie.tolerance * cassie.scale
+        np.testing.assert_allclose(cassie.motor_values(fast.q), slow.motors, rtol=0, atol=1e-12)
+        for name, M in slow.frames.items():
+            err = pin.log6(M.actInv(fast.frames[name])).vector
+            assert np.max(np.abs(err[:3])) / cassie.scale <= 1e-11, f"cassie #{k} {name}"
+            assert np.max(np.abs(err[3:])) <= 1e-11, f"cassie #{k} {name}"
 
 
 @needs_native

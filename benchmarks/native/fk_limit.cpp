@@ -111,6 +111,7 @@ std::map<std::string, std::vector<double>> read_spec(const std::string &path, Sp
   spec.wrap_q = idx("wrap_q");
   spec.wrap_v = idx("wrap_v");
   spec.wrap_lo = vec("wrap_lo");
+  spec.singular_rcond = scalar("singular_rcond");
   spec.limit_q = idx("limit_q");
   spec.limit_lo = vec("limit_lo");
   spec.limit_hi = vec("limit_hi");

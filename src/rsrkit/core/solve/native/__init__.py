@@ -44,7 +44,7 @@ __all__ = [
 ]
 
 #: Calling convention of the extension this Python code expects.
-ABI = 4
+ABI = 5
 _HERE = Path(__file__).resolve().parent
 _REQUESTED = {None: -1}  # see _requested
 
@@ -205,6 +205,7 @@ def _spec(mech: Mechanism) -> dict:
         "wrap_q": [int(i) for i in wrap_q],
         "wrap_v": [int(i) for i in wrap_v],
         "wrap_lo": np.asarray(wrap_lo, dtype=float),
+        "singular_rcond": float(mech.singular_rcond),
         "limit_q": [int(i) for i in limit_q],
         "limit_lo": np.asarray(limit_lo, dtype=float),
         "limit_hi": np.asarray(limit_hi, dtype=float),

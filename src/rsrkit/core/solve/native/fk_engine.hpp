@@ -46,8 +46,8 @@ using pinocchio::SE3;
 using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using IndexVector = std::vector<Index>;
 
-// Constants of forward.py / closure.py / conditioning.py (same names, same values).
-constexpr double SINGULAR_RCOND = 1e-6;
+// Constants of forward.py / closure.py / conditioning.py (same names, same values; the
+// singularity threshold is the mechanism's, Spec::singular_rcond).
 constexpr double POLISH_RCOND = 1e-2;
 constexpr double CLOSURE_FLOOR = 1e-15;
 constexpr double JUMP_LIMIT = 0.5;
@@ -110,7 +110,8 @@ struct Spec {
   Index rank = 0;                       // generic rank of the passive block
   double scale = 1.0;                   // the mechanism's size [m]
   IndexVector wrap_q, wrap_v;           // full-turn passive revolutes
-  VectorXd wrap_lo;
+  VectorXd wrap_lo;                     // their lower limits (the upper ones: the model's)
+  double singular_rcond = 1e-6;         // Mechanism.singular_rcond
   IndexVector limit_q;                  // one-dof joints with a finite range
   VectorXd limit_lo, limit_hi;
   bool respect_limits = true;
@@ -326,6 +327,10 @@ class Engine {
         }
         row += 3;
       } else {
+        // The exact derivative of log6(c1Mc2) (LoopSolver._current_loop_jacobian):
+        // Jlog6(c1Mc2) times the relative velocity of the two frames in frame c2.
+        Eigen::Matrix<double, 6, 6> Jlog;
+        pinocchio::Jlog6(c1Mc2, Jlog);
         for (Index jj = 0; jj < nv; ++jj) {
           auto col = J.col(jj).segment<6>(row);
           if (s1[jj] == s2[jj]) {
@@ -333,11 +338,11 @@ class Engine {
             continue;
           }
           const pinocchio::MotionRef<const Data::Matrix6x::ConstColXpr> Jcol(data.J.col(jj));
-          const Motion local(oMc1.actInv(Jcol));
+          const Motion local(oMc2.actInv(Jcol));
           if (s1[jj])
-            col = -local.toVector();
+            col.noalias() = -(Jlog * local.toVector());
           else
-            col = local.toVector();
+            col.noalias() = Jlog * local.toVector();
         }
         row += 6;
       }
@@ -441,22 +446,19 @@ class Engine {
     for (size_t k = 0; k < spec.motor_q.size(); ++k) q[spec.motor_q[k]] = w.held[(Index)k];
   }
 
-  // Mechanism.wrap: full-turn revolutes into their range (np.mod semantics).
+  // Mechanism.wrap: a full-turn revolute that left its range is brought back by whole
+  // turns; values inside their range are left untouched.
   void wrap(VectorXd &q) const {
+    const double turn = 2.0 * M_PI;
     for (size_t k = 0; k < spec.wrap_q.size(); ++k) {
-      const double lo = spec.wrap_lo[(Index)k];
-      q[spec.wrap_q[k]] = lo + py_mod(q[spec.wrap_q[k]] - lo, 2.0 * M_PI);
+      const Index i = spec.wrap_q[k];
+      const double lo = spec.wrap_lo[(Index)k], hi = model.upperPositionLimit[i];
+      const double x = q[i];
+      if (x < lo)
+        q[i] = x + turn * std::ceil((lo - x) / turn);
+      else if (x > hi)
+        q[i] = x - turn * std::ceil((x - hi) / turn);
     }
-  }
-
-  static double py_mod(double a, double b) {
-    double m = std::fmod(a, b);
-    if (m != 0.0) {
-      if ((b < 0) != (m < 0)) m += b;
-    } else {
-      m = std::copysign(0.0, b);
-    }
-    return m;
   }
 
   static double wrap_angle(double x) { return std::atan2(std::sin(x), std::cos(x)); }
@@ -555,7 +557,7 @@ class Engine {
       j.problem = BRANCH;
     else if (requested == START_BRANCH && guess != nullptr && jump(w, *guess, w.q) > JUMP_LIMIT)
       j.problem = BRANCH;
-    else if (check_singularity && j.rcond < SINGULAR_RCOND)
+    else if (check_singularity && j.rcond < spec.singular_rcond)
       j.problem = SINGULAR;
   }
 
@@ -646,7 +648,7 @@ class Engine {
     if (j.problem != OK) return j.problem;
     polish(w, j, tol, req.requested, start_sign);
     if (!recheck(w, tol, req.requested)) return RECHECK;
-    if (req.check_singularity && j.rcond < SINGULAR_RCOND) return SINGULAR;
+    if (req.check_singularity && j.rcond < spec.singular_rcond) return SINGULAR;
     w.out = j;
     if (req.keep_correction) {
       w.out_step = w.step;
@@ -752,6 +754,7 @@ class Engine {
         (Index)spec.motor_limited.size() != nm)
       throw std::invalid_argument("motor arrays of the wrong length");
     if (!(spec.scale > 0.0)) throw std::invalid_argument("scale must be positive");
+    if (!(spec.singular_rcond > 0.0)) throw std::invalid_argument("singular_rcond must be positive");
   }
 };
 

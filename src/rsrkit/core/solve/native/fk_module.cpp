@@ -126,6 +126,7 @@ Spec spec_of(const py::dict &d) {
   s.wrap_q = indices_of(d, "wrap_q");
   s.wrap_v = indices_of(d, "wrap_v");
   s.wrap_lo = vector_of(d, "wrap_lo");
+  s.singular_rcond = d["singular_rcond"].cast<double>();
   s.limit_q = indices_of(d, "limit_q");
   s.limit_lo = vector_of(d, "limit_lo");
   s.limit_hi = vector_of(d, "limit_hi");
@@ -406,7 +407,7 @@ PYBIND11_MODULE(_fk_engine, m) {
   m.attr("EIGEN_VERSION") = std::to_string(EIGEN_WORLD_VERSION) + "." +
                             std::to_string(EIGEN_MAJOR_VERSION) + "." +
                             std::to_string(EIGEN_MINOR_VERSION);
-  m.attr("ABI") = 4;  // bumped whenever the Python-side calling convention changes
+  m.attr("ABI") = 5;  // bumped whenever the Python-side calling convention changes
   py::class_<PyEngine, std::shared_ptr<PyEngine>>(m, "Engine")
       .def(py::init([](py::handle model, const py::dict &spec, py::tuple modes, py::int_ idle) {
              boost::python::extract<const Model &> ex(model.ptr());
