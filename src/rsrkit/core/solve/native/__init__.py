@@ -224,20 +224,27 @@ def _spec(mech: Mechanism) -> dict:
     return spec
 
 
-def _build(mech: Mechanism) -> _Engine | None:
-    from ...mechanism import UNCLASSIFIED, Mechanism
+def _overrides_predict(mech: Mechanism) -> bool:
+    """Whether the mechanism's family defines its own ``predict`` (the base class's returns
+    None; found by the method resolution order, as core.solve may not import the
+    mechanism module)."""
+    owners = [cls for cls in type(mech).__mro__ if "predict" in cls.__dict__]
+    return len(owners) > 1 and owners[0] is not owners[-1]
 
+
+def _build(mech: Mechanism) -> _Engine | None:
     pairs = mech.mode_pairs
     if mech.designed_mode is not None and pairs is None:
         return None  # a classifier that is not given as data
     passive = mech.passive
     if passive.passive_v.size == 0 or mech.solver.rows == 0:
         return None
+    unclassified = mech.assembly_mode(mech.q0) if pairs is None else "unclassified"
     if pairs is None:
-        modes: tuple[str, ...] = (UNCLASSIFIED,)
+        modes: tuple[str, ...] = (unclassified,)
         requested = {None: -1, "any": 0}
     else:
-        modes = (UNCLASSIFIED, pairs.inside, pairs.outside)
+        modes = (unclassified, pairs.inside, pairs.outside)  # code 0: never returned
         requested = {None: 1, "any": 0, pairs.inside: 1, pairs.outside: 2}
         if mech.designed_mode not in (pairs.inside, pairs.outside):
             return None  # the designed mode is not one the test names
@@ -253,7 +260,7 @@ def _build(mech: Mechanism) -> _Engine | None:
         requested=requested,
         default_frames=names,
         default_ids=[mech.model.getFrameId(n) for n in names],
-        has_predictor=type(mech).predict is not Mechanism.predict,
+        has_predictor=_overrides_predict(mech),
         native_predictor=mech.native_predictor is not None,
         idle=int(passive.idle),
         frame_ids={},
