@@ -141,7 +141,10 @@ def test_version(capsys):
     with pytest.raises(SystemExit) as info:
         main(["--version"])
     assert info.value.code == 0
-    assert capsys.readouterr().out.strip() == f"rsrkit {rsrkit.__version__}"
+    # the version, then which forward-kinematics path runs (tests/test_native.py)
+    assert (
+        capsys.readouterr().out.strip() == f"rsrkit {rsrkit.__version__}; {rsrkit.native_status()}"
+    )
 
 
 def test_a_closed_pipe_is_no_traceback():
