@@ -17,6 +17,7 @@ nav:
       - Architecture: architecture.md
       - The 3-RSR mechanisms: mechanisms.md
       - Closing the loops (FK, IK): solvers.md
+      - Native forward kinematics: native.md
       - Degrees of freedom: dof.md
       - Motion and dynamics: motion.md
       - Design synthesis: design.md

@@ -10,6 +10,7 @@ from .core.io.example_robots import list_example_robots, load_example_robot, loa
 from .core.mechanism import Mechanism
 from .core.solve.forward import ForwardSolution
 from .core.solve.inverse import FrameTarget, InverseSolution
+from .core.solve.native import native_status
 from .errors import (
     AssemblyModeError,
     ConvergenceError,
@@ -55,5 +56,6 @@ __all__ = [
     "load_example_robot",
     "load_sdf",
     "models_dir",
+    "native_status",
     "preset",
 ]

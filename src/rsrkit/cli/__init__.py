@@ -48,13 +48,25 @@ SUBCOMMANDS = (
 _NUMPY_SCALAR = re.compile(r"np\.(?:float|int|uint|bool_?)\d*\(([^()]*)\)")
 
 
+class _Version(argparse.Action):
+    """``--version``: one unwrapped line (argparse's own action wraps it at 80 columns)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from .. import native_status
+
+        print(f"rsrkit {__version__}; {native_status()}")
+        parser.exit()
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = Parser(
         prog="rsrkit",
         description="Closed-loop mechanisms on Pinocchio (the 3-RSR stacks of the paper, and "
         "any robot.urdf + robot.yaml folder): models, kinematics, DOF analysis, motion.",
     )
-    parser.add_argument("--version", action="version", version=f"rsrkit {__version__}")
+    parser.add_argument(
+        "--version", action=_Version, nargs=0, help="the version and the forward-kinematics path"
+    )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name in SUBCOMMANDS:
         module = import_module(f"{__name__}.{name}")

@@ -1,0 +1,442 @@
+// fk_module.cpp -- Python bindings (pybind11) of the native forward-kinematics engine.
+//
+// The pin.Model is taken from Pinocchio's own Python object (boost.python's converter
+// registry, which pinocchio's bindings fill) and copied, so the engine sees exactly the
+// model rsrkit built, joint replacements included. Frame placements go back as pin.SE3
+// objects through the same registry. Solves release the GIL: threads run batches in
+// parallel, each with its own Workspace.
+#include "fk_engine.hpp"
+#include "mirror_prediction.hpp"  // rsrkit/rsr/native: the 3-RSR family's prediction
+
+// boost.python after Pinocchio (its MPL configuration must come first).
+#include <boost/python/extract.hpp>
+#include <boost/python/object.hpp>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <optional>
+
+namespace py = pybind11;
+using namespace rsrkit_native;
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+const double *data_of(const std::optional<Array> &a, py::ssize_t size, const char *name) {
+  if (!a) return nullptr;
+  if (a->size() != size)
+    throw std::invalid_argument(std::string(name) + " has " + std::to_string(a->size()) +
+                                " entries, expected " + std::to_string(size));
+  return a->data();
+}
+
+VectorXd vector_of(const py::dict &d, const char *key) {
+  Array a = d[key].cast<Array>();
+  return Eigen::Map<const VectorXd>(a.data(), a.size());
+}
+
+IndexVector indices_of(const py::dict &d, const char *key) {
+  std::vector<long long> v = d[key].cast<std::vector<long long>>();
+  return IndexVector(v.begin(), v.end());
+}
+
+std::vector<char> flags_of(const py::dict &d, const char *key) {
+  std::vector<bool> v = d[key].cast<std::vector<bool>>();
+  return std::vector<char>(v.begin(), v.end());
+}
+
+SE3 se3_of(const py::handle &h) {
+  Array a = py::reinterpret_borrow<py::object>(h).cast<Array>();
+  if (a.size() != 16) throw std::invalid_argument("a placement must be a 4 x 4 matrix");
+  Eigen::Matrix4d m = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(a.data());
+  return SE3(m);
+}
+
+// A family's prediction from Mechanism.native_predictor (only the 3-RSR mirror stack).
+std::shared_ptr<const Predictor> predictor_of(const py::dict &d) {
+  const std::string kind = d["kind"].cast<std::string>();
+  if (kind != "mirror_stack") throw std::invalid_argument("unknown predictor " + kind);
+  auto p = std::make_shared<MirrorStackPrediction>();
+  p->R = d["base_radius"].cast<double>();
+  p->l = d["link_length"].cast<double>();
+  p->triangle_tolerance = d["triangle_tolerance"].cast<double>();
+  p->coupled = d["coupled"].cast<bool>();
+  Array U = d["radial"].cast<Array>();
+  if (U.size() != 9) throw std::invalid_argument("radial must be 3 x 3");
+  p->U = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(U.data());
+  for (const auto &item : d["layers"].cast<py::list>()) {
+    py::dict layer = item.cast<py::dict>();
+    MirrorLayer m;
+    const auto input = layer["input_q"].cast<std::vector<long long>>();
+    const auto passive = layer["passive_q"].cast<std::vector<long long>>();
+    if (input.size() != 3 || passive.size() != 3)
+      throw std::invalid_argument("a layer has three inputs and three passive revolutes");
+    for (int i = 0; i < 3; ++i) {
+      m.input_q[i] = (Index)input[i];
+      m.passive_q[i] = (Index)passive[i];
+    }
+    m.joint = layer["joint"].cast<int>();
+    m.parent = layer["parent"].cast<int>();
+    m.idx_q = layer["idx_q"].cast<Index>();
+    m.frame_inverse = se3_of(layer["frame"]).inverse();
+    m.joint_placement = se3_of(layer["joint_placement"]);
+    p->layers.push_back(m);
+  }
+  return p;
+}
+
+Spec spec_of(const py::dict &d) {
+  Spec s;
+  for (const auto &item : d["loops"].cast<py::list>()) {
+    py::tuple t = item.cast<py::tuple>();
+    Loop l;
+    l.joint_a = t[0].cast<int>();
+    l.placement_a = se3_of(t[1]);
+    l.joint_b = t[2].cast<int>();
+    l.placement_b = se3_of(t[3]);
+    l.six = t[4].cast<bool>();
+    s.loops.push_back(l);
+  }
+  for (const auto &item : d["couplings"].cast<py::list>()) {
+    py::tuple t = item.cast<py::tuple>();
+    Coupling c;
+    c.follower_q = t[0].cast<Index>();
+    c.follower_v = t[1].cast<Index>();
+    c.leader_q = t[2].cast<Index>();
+    c.leader_v = t[3].cast<Index>();
+    c.multiplier = t[4].cast<double>();
+    c.offset = t[5].cast<double>();
+    s.couplings.push_back(c);
+  }
+  s.motor_q = indices_of(d, "motor_q");
+  s.motor_v = indices_of(d, "motor_v");
+  s.motor_continuous = flags_of(d, "motor_continuous");
+  s.motor_units = vector_of(d, "motor_units");
+  s.motor_lo = vector_of(d, "motor_lo");
+  s.motor_hi = vector_of(d, "motor_hi");
+  s.motor_limited = flags_of(d, "motor_limited");
+  s.passive_v = indices_of(d, "passive_v");
+  s.square = d["square"].cast<bool>();
+  s.rank = d["rank"].cast<Index>();
+  s.scale = d["scale"].cast<double>();
+  s.wrap_q = indices_of(d, "wrap_q");
+  s.wrap_v = indices_of(d, "wrap_v");
+  s.wrap_lo = vector_of(d, "wrap_lo");
+  s.singular_rcond = d["singular_rcond"].cast<double>();
+  s.limit_q = indices_of(d, "limit_q");
+  s.limit_lo = vector_of(d, "limit_lo");
+  s.limit_hi = vector_of(d, "limit_hi");
+  s.respect_limits = d["respect_limits"].cast<bool>();
+  s.velocity_units = vector_of(d, "velocity_units");
+  s.has_mode_test = d["has_mode_test"].cast<bool>();
+  s.mode_a = indices_of(d, "mode_a");
+  s.mode_b = indices_of(d, "mode_b");
+  s.mode_cos = d["mode_cos"].cast<double>();
+  s.branch_sign = d["branch_sign"].cast<bool>();
+  s.q_home = vector_of(d, "q_home");
+  Array T = d["home_tangent"].cast<Array>();
+  if (T.ndim() != 2) throw std::invalid_argument("home_tangent must be 2-D");
+  s.home_tangent = Eigen::Map<const RowMatrixXd>(T.data(), T.shape(0), T.shape(1));
+  s.home_sign = d["home_sign"].cast<int>();
+  if (d.contains("predictor") && !d["predictor"].is_none())
+    s.predictor = predictor_of(d["predictor"].cast<py::dict>());
+  return s;
+}
+
+py::object to_python(const SE3 &M) {
+  boost::python::object o(M);  // pin.SE3, through Pinocchio's registered converter
+  return py::reinterpret_steal<py::object>(boost::python::incref(o.ptr()));
+}
+
+py::array_t<double> copy_vector(const VectorXd &v) {
+  py::array_t<double> a(v.size());
+  std::copy(v.data(), v.data() + v.size(), a.mutable_data());
+  return a;
+}
+
+py::array_t<double> copy_matrix(const MatrixXd &m) {
+  py::array_t<double> a({m.rows(), m.cols()});
+  Eigen::Map<RowMatrixXd>(a.mutable_data(), m.rows(), m.cols()) = m;
+  return a;
+}
+
+std::vector<Index> frame_ids(const Engine &e, const std::vector<long long> &frames) {
+  std::vector<Index> out;
+  for (long long f : frames) {
+    if (f < 0 || f >= (long long)e.model.nframes)
+      throw std::invalid_argument("frame id outside the model");
+    out.push_back((Index)f);
+  }
+  return out;
+}
+
+struct Options {
+  int requested;
+  double tol_length, tol_angle;
+  int max_iter;
+  bool check_singularity;
+};
+
+bool fits(const std::optional<Array> &a, py::ssize_t size) { return !a || a->size() == size; }
+
+const double *ptr(const std::optional<Array> &a) { return a ? a->data() : nullptr; }
+
+// The engine as Python holds it: with the names a ForwardSolution carries.
+struct PyEngine : Engine {
+  py::tuple modes;  // mode code -> name
+  py::int_ idle;    // passive freedoms the motors do not fix
+  PyEngine(const Model &model, Spec spec, py::tuple modes_, py::int_ idle_)
+      : Engine(model, std::move(spec)), modes(std::move(modes_)), idle(std::move(idle_)) {}
+};
+
+// One call on the engine's shared workspace (mutex-guarded, GIL released while solving).
+// Returns the status (an int) when Python must take over, else the fields of the
+// ForwardSolution as a dict (its __dict__: every field, so Python skips the dataclass init).
+py::object solve(PyEngine &e, const Array &motors, const std::optional<Array> &start_q,
+                 const std::optional<Array> &start_tangent, int start_sign,
+                 const std::optional<Array> &last_step,
+                 const std::optional<Array> &last_correction, const std::optional<Array> &guess,
+                 bool predict, int requested, double tol_length, double tol_angle, int max_iter,
+                 bool check_singularity, bool keep_correction, const py::tuple &names,
+                 const std::vector<long long> &frames) {
+  if (motors.size() != e.nm || !fits(start_q, e.nq) || !fits(start_tangent, e.nv * e.nm) ||
+      !fits(last_step, e.nm) || !fits(last_correction, e.nv) || !fits(guess, e.nq) ||
+      max_iter < 1)
+    return py::int_((int)BAD_INPUT);
+  Request r;
+  r.motors = motors.data();
+  r.start_q = ptr(start_q);
+  r.start_tangent = ptr(start_tangent);
+  r.start_sign = start_sign;
+  r.last_step = ptr(last_step);
+  r.last_correction = ptr(last_correction);
+  r.guess = ptr(guess);
+  r.predict = predict;
+  r.requested = requested;
+  r.tol_length = tol_length;
+  r.tol_angle = tol_angle;
+  r.max_iter = max_iter;
+  r.check_singularity = check_singularity;
+  r.keep_correction = keep_correction;
+  const std::vector<Index> ids = frame_ids(e, frames);
+  std::unique_lock<std::mutex> lock(e.mutex, std::defer_lock);
+  int status;
+  std::vector<SE3> placements;
+  {
+    py::gil_scoped_release release;
+    lock.lock();
+    status = e.solve(e.shared, r);
+    if (status == OK)
+      for (Index f : ids) placements.push_back(e.frame_placement(e.shared, f));
+  }
+  if (status != OK) return py::int_(status);
+  if ((size_t)names.size() != ids.size()) throw std::invalid_argument("names and frames differ");
+  Workspace &w = e.shared;
+  static const py::str k_q("q"), k_motors("motors"), k_frames("frames"), k_residual("residual"),
+      k_iterations("iterations"), k_converged("converged"), k_mode("mode"),
+      k_within("within_limits"), k_rcond("rcond"), k_tangent("tangent"), k_idle("idle"),
+      k_reason("reason"), k_sign("sign"), k_step("last_step"), k_corr("last_correction"),
+      empty("");
+  py::dict placed;
+  for (size_t f = 0; f < placements.size(); ++f) placed[names[f]] = to_python(placements[f]);
+  py::dict out;
+  out[k_q] = copy_vector(w.q);
+  out[k_motors] = copy_vector(w.target);
+  out[k_frames] = placed;
+  out[k_residual] = w.out.residual();
+  out[k_iterations] = w.out.iterations;
+  out[k_converged] = true;
+  out[k_mode] = e.modes[(size_t)w.out.mode];
+  out[k_within] = w.out.within;
+  out[k_rcond] = w.out.rcond;
+  out[k_tangent] = copy_matrix(w.tangent);
+  out[k_idle] = e.idle;
+  out[k_reason] = empty;
+  out[k_sign] = w.out.sign;
+  if (keep_correction) {
+    out[k_step] = copy_vector(w.out_step);
+    out[k_corr] = copy_vector(w.out_correction);
+  } else {
+    out[k_step] = py::none();
+    out[k_corr] = py::none();
+  }
+  return out;
+}
+
+// Many rows in one call, on a workspace of its own (threads may call it concurrently).
+// warm: each row starts from the previous row's answer, and the call stops at the first
+// row that leaves the happy path (its index is returned with the chain's state, so that
+// Python can solve that row and resume). Independent rows all start from the given start
+// (or guesses[i]); failed rows are marked and the call goes on.
+py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Array> &start_q,
+                      const std::optional<Array> &start_tangent, int start_sign,
+                      const std::optional<Array> &last_step,
+                      const std::optional<Array> &last_correction,
+                      const std::optional<Array> &guesses, bool predict, bool warm,
+                      int requested,
+                      double tol_length, double tol_angle, int max_iter,
+                      bool check_singularity, const std::vector<long long> &frames,
+                      py::array_t<double, py::array::c_style> q_out,
+                      py::array_t<double, py::array::c_style> residual_out,
+                      py::array_t<int, py::array::c_style> iterations_out,
+                      py::array_t<int, py::array::c_style> status_out,
+                      py::array_t<int, py::array::c_style> mode_out,
+                      py::array_t<bool, py::array::c_style> within_out,
+                      py::array_t<double, py::array::c_style> rcond_out,
+                      py::array_t<double, py::array::c_style> frames_out,
+                      std::optional<py::array_t<double, py::array::c_style>> tangent_out,
+                      py::ssize_t first, py::ssize_t last) {
+  if (motors.ndim() != 2 || motors.shape(1) != e.nm)
+    throw std::invalid_argument("motors must be (rows, motors)");
+  const py::ssize_t n = motors.shape(0);
+  if (first < 0 || last > n || first > last) throw std::invalid_argument("bad row range");
+  const std::vector<Index> ids = frame_ids(e, frames);
+  const py::ssize_t k = (py::ssize_t)ids.size();
+  auto need = [n](const py::array &a, py::ssize_t per_row, const char *name) {
+    if (a.size() != n * per_row)
+      throw std::invalid_argument(std::string(name) + " has the wrong size");
+  };
+  need(q_out, e.nq, "q_out");
+  need(residual_out, 1, "residual_out");
+  need(iterations_out, 1, "iterations_out");
+  need(status_out, 1, "status_out");
+  need(mode_out, 1, "mode_out");
+  need(within_out, 1, "within_out");
+  need(rcond_out, 1, "rcond_out");
+  need(frames_out, k * 12, "frames_out");
+  if (tangent_out) need(*tangent_out, e.nv * e.nm, "tangent_out");
+  if (guesses) need(*guesses, e.nq, "guesses");
+  const double *start = data_of(start_q, e.nq, "start_q");
+  const double *tangent0 = data_of(start_tangent, e.nv * e.nm, "start_tangent");
+  const double *step0 = data_of(last_step, e.nm, "last_step");
+  const double *corr0 = data_of(last_correction, e.nv, "last_correction");
+  double *Q = q_out.mutable_data();
+  double *res = residual_out.mutable_data();
+  int *its = iterations_out.mutable_data();
+  int *st = status_out.mutable_data();
+  int *md = mode_out.mutable_data();
+  bool *wi = within_out.mutable_data();
+  double *rc = rcond_out.mutable_data();
+  double *F = frames_out.mutable_data();
+  double *TT = tangent_out ? tangent_out->mutable_data() : nullptr;
+  const double *M = motors.data();
+  const double *G = guesses ? guesses->data() : nullptr;
+
+  Workspace w(e.model);
+  e.prepare(w);
+  VectorXd chain_q(e.nq), chain_step(e.nm), chain_corr(e.nv);
+  RowMatrixXd chain_T(e.nv, e.nm);
+  int chain_sign = start_sign;
+  bool chained = false;  // the chain's state comes from a row solved here
+  py::ssize_t stop = last;
+  {
+    py::gil_scoped_release release;
+    for (py::ssize_t i = first; i < last; ++i) {
+      Request r;
+      r.motors = M + i * e.nm;
+      r.requested = requested;
+      r.tol_length = tol_length;
+      r.tol_angle = tol_angle;
+      r.max_iter = max_iter;
+      r.check_singularity = check_singularity;
+      r.keep_correction = warm;
+      if (warm && chained) {
+        r.start_q = chain_q.data();
+        r.start_tangent = chain_T.data();
+        r.start_sign = chain_sign;
+        r.last_step = chain_step.data();
+        r.last_correction = chain_corr.data();
+      } else {
+        r.start_q = start;
+        r.start_tangent = tangent0;
+        r.start_sign = start_sign;
+        r.last_step = step0;
+        r.last_correction = corr0;
+        r.guess = G ? G + i * e.nq : nullptr;
+        r.predict = predict;
+      }
+      const int status = e.solve(w, r);
+      st[i] = status;
+      its[i] = w.out.iterations;
+      if (status != OK) {
+        if (warm) {
+          stop = i;
+          break;
+        }
+        continue;
+      }
+      Eigen::Map<VectorXd>(Q + i * e.nq, e.nq) = w.q;
+      res[i] = w.out.residual();
+      md[i] = w.out.mode;
+      wi[i] = w.out.within;
+      rc[i] = w.out.rcond;
+      for (py::ssize_t f = 0; f < k; ++f) {
+        const SE3 &P = e.frame_placement(w, ids[(size_t)f]);
+        double *out = F + (i * k + f) * 12;
+        for (int a = 0; a < 3; ++a) out[a] = P.translation()[a];
+        Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out + 3) = P.rotation();
+      }
+      if (TT) Eigen::Map<RowMatrixXd>(TT + i * e.nv * e.nm, e.nv, e.nm) = w.tangent;
+      if (warm) {
+        chain_q = w.q;
+        chain_T = w.tangent;
+        chain_sign = w.out.sign;
+        chain_step = w.out_step;
+        chain_corr = w.out_correction;
+        chained = true;
+      }
+    }
+  }
+  if (!chained) return py::make_tuple(stop, py::none());
+  RowMatrixXd Tc = chain_T;
+  py::array_t<double> T({e.nv, e.nm});
+  std::copy(Tc.data(), Tc.data() + Tc.size(), T.mutable_data());
+  return py::make_tuple(stop, py::make_tuple(copy_vector(chain_q), T, chain_sign,
+                                             copy_vector(chain_step), copy_vector(chain_corr)));
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_fk_engine, m) {
+  m.doc() = "rsrkit's native forward-kinematics engine (see rsrkit.core.solve.native)";
+  m.attr("PINOCCHIO_VERSION") = PINOCCHIO_VERSION;
+  m.attr("EIGEN_VERSION") = std::to_string(EIGEN_WORLD_VERSION) + "." +
+                            std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                            std::to_string(EIGEN_MINOR_VERSION);
+  m.attr("ABI") = 5;  // bumped whenever the Python-side calling convention changes
+  py::class_<PyEngine, std::shared_ptr<PyEngine>>(m, "Engine")
+      .def(py::init([](py::handle model, const py::dict &spec, py::tuple modes, py::int_ idle) {
+             boost::python::extract<const Model &> ex(model.ptr());
+             if (!ex.check()) throw std::invalid_argument("model must be a pin.Model");
+             auto e = std::make_shared<PyEngine>(ex(), spec_of(spec), modes, idle);
+             if ((size_t)modes.size() < (e->spec.has_mode_test ? 3 : 1))
+               throw std::invalid_argument("modes must name every mode code");
+             return e;
+           }),
+           py::arg("model"), py::arg("spec"), py::arg("modes"), py::arg("idle"))
+      .def_readonly("nq", &Engine::nq)
+      .def_readonly("nv", &Engine::nv)
+      .def_readonly("motors", &Engine::nm)
+      .def_readonly("rows", &Engine::rows)
+      .def("solve", &solve, py::arg("motors"), py::arg("start_q"), py::arg("start_tangent"),
+           py::arg("start_sign"), py::arg("last_step"), py::arg("last_correction"),
+           py::arg("guess"), py::arg("predict"), py::arg("requested"), py::arg("tol_length"),
+           py::arg("tol_angle"),
+           py::arg("max_iter"), py::arg("check_singularity"), py::arg("keep_correction"),
+           py::arg("names"), py::arg("frames"))
+      .def("solve_batch", &solve_batch)
+      .def(
+          "predict",
+          [](const PyEngine &e, const Array &motors) -> py::object {
+            if (!e.spec.predictor || motors.size() != e.nm) return py::none();
+            VectorXd q = e.spec.q_home;
+            const VectorXd m = Eigen::Map<const VectorXd>(motors.data(), e.nm);
+            if (!e.spec.predictor->predict(m, q)) return py::none();
+            return copy_vector(q);
+          },
+          py::arg("motors"), "The family's compiled prediction at these motors, or None.");
+}
