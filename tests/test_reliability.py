@@ -23,7 +23,7 @@ import rsrkit
 from rsrkit.cli import main
 
 from . import rsr_reference as rr
-from .reference import load_reference, loop_residual, motor_values
+from .reference import close_loops, load_reference, loop_residual, motor_values
 from .robot_corpus import CORPUS_OPTIONS, CORPUS_REFUSED
 
 SAMPLES = int(os.environ.get("RSRKIT_SWEEP_SAMPLES", "30"))
@@ -232,9 +232,11 @@ def _same_coordinates(ref, mech) -> bool:
 
 def test_corpus_fk_near_home_has_no_wrong_answer(corpus_mechs):
     """Random motor offsets within +-0.05 rad (or sizes) of home; every answer re-checked by
-    the reference: loops closed from Pinocchio's frame placements, motors as requested."""
+    the reference: loops closed from Pinocchio's frame placements, motors as requested; every
+    "did not converge" re-checked too: the reference cannot close the loops there either."""
     rng = np.random.default_rng(20261216)
     answered = asked = 0
+    refused_reachable: list[tuple[str, float]] = []
     for name, mech in corpus_mechs.items():
         ref = load_reference(CORPUS / name)
         assert _same_coordinates(ref, mech), name
@@ -246,6 +248,16 @@ def test_corpus_fk_near_home_has_no_wrong_answer(corpus_mechs):
             asked += 1
             try:
                 sol = mech.forward_kinematics(motors)
+            except rsrkit.ConvergenceError:
+                # a refusal must be honest: the reference's least squares (8 restarts) finds
+                # no closure inside the joint limits at these motors either
+                ref_close = close_loops(ref, motors, q0=mech.q0, tol=1e-9 * mech.scale)
+                reachable = ref_close.success and (
+                    mech.within_limits(ref_close.q) or not mech.respect_limits
+                )
+                if reachable:
+                    refused_reachable.append((name, ref_close.residual))
+                continue
             except rsrkit.RsrkitError:
                 continue
             answered += 1
@@ -254,6 +266,7 @@ def test_corpus_fk_near_home_has_no_wrong_answer(corpus_mechs):
             np.testing.assert_allclose(motor_values(ref, sol.q), motors, atol=1e-10)
             assert mech.within_limits(sol.q) or not mech.respect_limits
     assert answered >= 0.95 * asked, f"answered {answered} of {asked}"
+    assert len(refused_reachable) <= 0.01 * asked, refused_reachable
 
 
 def test_corpus_ik_round_trips_on_an_end_effector(corpus_mechs):
