@@ -270,7 +270,8 @@ def test_cli_exports_the_corpus_robots_that_need_load_options(tmp_path, capsys):
     capsys.readouterr()
     assert main([*robotiq, "--tolerance", "-1", "--out", str(tmp_path / "r.xml")]) == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "tolerance = -1.0" in err
+    assert err.count("\n") == 1 and "tolerance must be a finite positive number" in err
+    assert "got -1.0" in err
 
 
 def test_meshes_outside_the_model_folder_need_a_trusted_root(robots, tmp_path):

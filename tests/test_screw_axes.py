@@ -66,7 +66,7 @@ def test_bad_axes_are_refused_with_the_valid_values():
         ScrewAxis([0, 0, 0], [1, 0, 0], "force")
     with pytest.raises(ParameterError, match="non-zero"):
         ScrewAxis([0, 0, 0], [0, 0, 0])
-    with pytest.raises(ParameterError, match="point must be three numbers"):
+    with pytest.raises(ParameterError, match=r"point \(x, y, z\) must have 3 entries"):
         ScrewAxis([0, 0], [1, 0, 0])
     with pytest.raises(ParameterError, match="pitch must be a number"):
         ScrewAxis([0, 0, 0], [1, 0, 0], pitch="steep")

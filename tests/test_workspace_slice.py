@@ -48,11 +48,13 @@ def test_slice_matches_the_mirror_construction_at_every_closed_point(name, reque
 
 
 def test_slice_rejects_bad_arguments(single):
-    with pytest.raises(ParameterError, match="span must be a positive angle"):
+    with pytest.raises(
+        ParameterError, match=r"span must be a finite positive number \[rad\], got -0.1"
+    ):
         workspace_slice(single, span=-0.1)
     with pytest.raises(ParameterError, match="samples must be an integer >= 2"):
         workspace_slice(single, samples=1)
-    with pytest.raises(ParameterError, match="centre must hold 3 inputs"):
+    with pytest.raises(ParameterError, match="centre must have 3 entries"):
         workspace_slice(single, centre=np.zeros(2))
 
 

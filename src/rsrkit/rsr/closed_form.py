@@ -51,6 +51,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from .._validate import boolean, finite_array, integer, rows
 from ..errors import ParameterError, SingularityError, UnreachableError
 from .layout import LEGS_PER_LAYER, radial
 from .parameters import LayerParameters, StackDesign
@@ -256,7 +257,7 @@ def knee_points(beta: np.ndarray, params: LayerParameters) -> np.ndarray:
         (N, 3, 3) array; ``[n, i]`` is C_{i+1} of sample n in the base frame [m].
     """
     _check_params(params)
-    return _knees(_as_inputs("beta", beta), params.base_radius, params.link_length)
+    return _knees(rows(beta, "beta", LEGS_PER_LAYER, "rad"), params.base_radius, params.link_length)
 
 
 def layer_pose(beta: np.ndarray, params: LayerParameters) -> LayerPose:
@@ -275,7 +276,7 @@ def layer_pose(beta: np.ndarray, params: LayerParameters) -> LayerPose:
             :data:`KNEE_TRIANGLE_TOLERANCE`); names the legs and how close [m].
     """
     _check_params(params)
-    return _layer_pose(_as_inputs("beta", beta), params)
+    return _layer_pose(rows(beta, "beta", LEGS_PER_LAYER, "rad"), params)
 
 
 def rotation_eq27(delta: np.ndarray, theta: np.ndarray) -> np.ndarray:
@@ -345,10 +346,10 @@ def stack_poses(
         Every layer's relative pose and every platform's world pose, bottom to top.
     """
     _check_params(params)
-    _check_layers(layers)
-    _check_coupled(coupled)
+    integer(layers, "layers", low=1)
+    boolean(coupled, "coupled")
     if coupled:
-        one = _layer_pose(_as_inputs("beta", beta), params)
+        one = _layer_pose(rows(beta, "beta", LEGS_PER_LAYER, "rad"), params)
         rel = (one,) * layers
     else:
         rel = tuple(_layer_pose(b, params) for b in _as_layer_inputs(beta, layers))
@@ -402,7 +403,7 @@ def family_pose(
     Returns:
         (N,) batch of poses in the base frame.
     """
-    _check_layers(layers)
+    integer(layers, "layers", low=1)
     z, rx, ry = _as_targets(z, rx, ry)
     return _family(z, rx, ry, layers)[1]
 
@@ -413,7 +414,7 @@ def family_layer(
     """Each layer of a coupled stack whose top platform is at (z, rx, ry) (as
     :func:`family_pose`): its knee-plane normal n, (N, 3), and its centre distance s,
     (N,) [m]; the layer's platform sits at s n in the frame below."""
-    _check_layers(layers)
+    integer(layers, "layers", low=1)
     z, rx, ry = _as_targets(z, rx, ry)
     layer = _family(z, rx, ry, layers)[0]
     return layer.normal, layer.center_distance
@@ -437,7 +438,7 @@ def project_to_family(
     Returns:
         The reading and the offsets, each of shape (N,).
     """
-    _check_layers(layers)
+    integer(layers, "layers", low=1)
     position, rotation = _as_poses(target)
     zaxis = rotation[:, :, 2]
     tilt = np.arccos(np.clip(zaxis[:, 2], -1.0, 1.0))
@@ -524,10 +525,10 @@ def inverse_kinematics(
             and the distance from the plane to the circle [m].
     """
     _check_params(params)
-    _check_layers(layers)
+    integer(layers, "layers", low=1)
     if branch not in BRANCHES:
         raise ParameterError(f"unknown branch {branch!r}; valid branches: {', '.join(BRANCHES)}")
-    _check_coupled(coupled)
+    boolean(coupled, "coupled")
     if not coupled and layers > 1:
         raise ParameterError(
             f"the top pose of an uncoupled {layers}-layer stack does not determine its "
@@ -816,41 +817,9 @@ def _check_params(params: LayerParameters) -> None:
         )
 
 
-def _check_coupled(coupled: object) -> None:
-    if not isinstance(coupled, (bool, np.bool_)):
-        raise ParameterError(f"coupled must be True or False, got {coupled!r}")
-
-
-def _check_layers(layers: int) -> None:
-    if isinstance(layers, bool) or not isinstance(layers, (int, np.integer)) or layers < 1:
-        raise ParameterError(f"layers must be an integer >= 1, got {layers!r}")
-
-
-def _as_array(name: str, value: object) -> np.ndarray:
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise ParameterError(f"{name} must be numbers, got {value!r}") from None
-    if not np.all(np.isfinite(arr)):
-        bad = arr[~np.isfinite(arr)].ravel()[0]
-        raise ParameterError(f"{name} must be finite, got {bad!r} in {name}")
-    return arr
-
-
-def _as_inputs(name: str, value: object) -> np.ndarray:
-    arr = _as_array(name, value)
-    if arr.ndim == 1 and arr.shape[0] == LEGS_PER_LAYER:
-        return arr[None, :]
-    if arr.ndim == 2 and arr.shape[1] == LEGS_PER_LAYER and arr.shape[0] > 0:
-        return arr
-    raise ParameterError(
-        f"{name} must have shape (3,) or (N, 3) (one angle per leg [rad]), got shape {arr.shape}"
-    )
-
-
 def _as_layer_inputs(beta: object, layers: int) -> list[np.ndarray]:
     if isinstance(beta, np.ndarray) or not isinstance(beta, Sequence):
-        arr = _as_array("beta", beta)
+        arr = finite_array(beta, "beta", unit="rad")
         if arr.ndim not in (2, 3) or arr.shape[0] != layers:
             raise ParameterError(
                 f"an uncoupled {layers}-layer stack takes beta of shape ({layers}, N, 3) or "
@@ -864,11 +833,11 @@ def _as_layer_inputs(beta: object, layers: int) -> list[np.ndarray]:
                 f"an uncoupled {layers}-layer stack takes {layers} input arrays (one per "
                 f"layer), got {len(items)}"
             )
-    return [_as_inputs(f"beta of layer {n + 1}", b) for n, b in enumerate(items)]
+    return [rows(b, f"beta of layer {n + 1}", LEGS_PER_LAYER, "rad") for n, b in enumerate(items)]
 
 
 def _as_targets(z: object, rx: object, ry: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    arrays = [_as_array(name, v) for name, v in (("z", z), ("rx", rx), ("ry", ry))]
+    arrays = [finite_array(v, name) for name, v in (("z", z), ("rx", rx), ("ry", ry))]
     for name, arr in zip(("z", "rx", "ry"), arrays, strict=True):
         if arr.ndim > 1:
             raise ParameterError(f"{name} must be a scalar or of shape (N,), got shape {arr.shape}")
@@ -890,7 +859,7 @@ def _as_poses(target: object) -> tuple[np.ndarray, np.ndarray]:
         position = np.array([t.translation for t in target])
         rotation = np.array([t.rotation for t in target])
     else:
-        arr = _as_array("target", target)
+        arr = finite_array(target, "target")
         if arr.ndim == 2:
             arr = arr[None]
         if arr.ndim != 3 or arr.shape[1:] != (4, 4):
@@ -899,8 +868,8 @@ def _as_poses(target: object) -> tuple[np.ndarray, np.ndarray]:
                 f"homogeneous matrices, got shape {arr.shape}"
             )
         position, rotation = arr[:, :3, 3], arr[:, :3, :3]
-    _as_array("target", position)
-    _as_array("target", rotation)
+    finite_array(position, "target")
+    finite_array(rotation, "target")
     error = np.abs(np.einsum("nji,njk->nik", rotation, rotation) - np.eye(3)).max(axis=(1, 2))
     if np.any(error > 1e-9) or np.any(np.linalg.det(rotation) < 0.0):
         bad = int(np.argmax((error > 1e-9) | (np.linalg.det(rotation) < 0.0)))

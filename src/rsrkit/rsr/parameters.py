@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields, replace
 
-from .._validate import brief
+from .._validate import boolean, finite_scalar, integer, interval, positive
 from ..errors import ParameterError, UnknownNameError
 from ..limits import MAX_LAYERS
 
@@ -23,32 +23,18 @@ __all__ = [
 ]
 
 
-def _check_positive(name: str, value: float) -> None:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ParameterError(f"{name} must be a number in metres/SI units, got {value!r}")
-    if not _finite(value) or value <= 0.0:
-        raise ParameterError(f"{name} must be a finite positive number, got {value!r}")
-
-
-def _finite(value: int | float) -> bool:
-    """math.isfinite that says False for ints beyond the float range."""
-    try:
-        return math.isfinite(value)
-    except OverflowError:
-        return False
-
-
-def _check_interval(name: str, interval: tuple[float, float]) -> None:
-    try:
-        lower, upper = (float(v) for v in interval)
-    except (TypeError, ValueError, OverflowError):
-        raise ParameterError(
-            f"{name} must be a pair (lower, upper) in rad, got {interval!r}"
-        ) from None
-    if not (math.isfinite(lower) and math.isfinite(upper)) or lower >= upper:
-        raise ParameterError(
-            f"{name} must be finite with lower < upper [rad], got ({lower!r}, {upper!r})"
-        )
+#: Unit of each positive dimension of :class:`LayerParameters`, for error messages.
+_UNITS = {
+    "base_radius": "m",
+    "link_length": "m",
+    "platform_radius": "m",
+    "link_radius": "m",
+    "knee_radius": "m",
+    "platform_thickness": "m",
+    "density": "kg/m^3",
+    "effort": "N m",
+    "velocity": "rad/s",
+}
 
 
 @dataclass(frozen=True)
@@ -89,30 +75,13 @@ class LayerParameters:
     def __post_init__(self) -> None:
         if self.platform_radius is None:
             object.__setattr__(self, "platform_radius", self.base_radius)
-        for name in (
-            "base_radius",
-            "link_length",
-            "platform_radius",
-            "link_radius",
-            "knee_radius",
-            "platform_thickness",
-            "density",
-            "effort",
-            "velocity",
-        ):
-            _check_positive(name, getattr(self, name))
-        _check_interval("input_limits", self.input_limits)
-        _check_interval("passive_limits", self.passive_limits)
-        object.__setattr__(self, "input_limits", tuple(float(v) for v in self.input_limits))
-        object.__setattr__(self, "passive_limits", tuple(float(v) for v in self.passive_limits))
-        if (
-            isinstance(self.home_input, bool)
-            or not isinstance(self.home_input, (int, float))
-            or not _finite(self.home_input)
-        ):
-            raise ParameterError(
-                f"home_input must be a finite angle [rad], got {self.home_input!r}"
-            )
+        for name, unit in _UNITS.items():
+            positive(getattr(self, name), name, unit)
+        object.__setattr__(self, "input_limits", interval(self.input_limits, "input_limits", "rad"))
+        object.__setattr__(
+            self, "passive_limits", interval(self.passive_limits, "passive_limits", "rad")
+        )
+        finite_scalar(self.home_input, "home_input", "rad")
 
         R, Rp, l = self.base_radius, self.platform_radius, self.link_length
         if 2.0 * l <= abs(R - Rp):
@@ -239,18 +208,15 @@ class StackDesign:
     def __post_init__(self) -> None:
         if not isinstance(self.layer, LayerParameters):
             raise ParameterError(f"layer must be LayerParameters, got {type(self.layer).__name__}")
-        if (
-            isinstance(self.layers, bool)
-            or not isinstance(self.layers, int)
-            or not 1 <= self.layers <= MAX_LAYERS
-        ):
+        try:
+            layers = integer(self.layers, "layers", low=1, high=MAX_LAYERS)
+        except ParameterError as exc:
             raise ParameterError(
-                f"layers must be an integer in [1, {MAX_LAYERS}], got {brief(self.layers)} "
-                "(rsrkit.limits.MAX_LAYERS: Pinocchio's Data grows as nv^3, with 12 velocity "
-                "coordinates a layer)"
-            )
-        if not isinstance(self.coupled, bool):
-            raise ParameterError(f"coupled must be True or False, got {self.coupled!r}")
+                f"{exc} (rsrkit.limits.MAX_LAYERS: Pinocchio's Data grows as nv^3, with 12 "
+                "velocity coordinates a layer)"
+            ) from None
+        object.__setattr__(self, "layers", layers)
+        object.__setattr__(self, "coupled", boolean(self.coupled, "coupled"))
         if self.layers > 1 and not self.layer.equal_radii:
             raise ParameterError(
                 f"stacking needs platform_radius == base_radius (the upper layer's base is the "

@@ -20,6 +20,7 @@ import math
 
 import numpy as np
 
+from .._validate import finite_scalar, finite_vector, integer
 from ..errors import ConvergenceError, ParameterError, SingularityError
 from .layout import LEG_AZIMUTHS
 from .stack import Stack
@@ -29,10 +30,10 @@ __all__ = [
     "SWEEP_FRAMES",
     "SWEEP_HEAVE",
     "SWEEP_TILT",
+    "centre_inputs",
     "closed_configuration",
     "closed_configurations",
     "home_inputs",
-    "input_array",
     "sweep_input_values",
     "sweep_inputs",
 ]
@@ -51,16 +52,11 @@ def home_inputs(mech: Stack) -> np.ndarray:
     return np.array(mech.motor_values(mech.q0), dtype=float)
 
 
-def _is_real(value: object) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool)
-
-
-def input_array(name: str, value: object) -> np.ndarray:
-    """``value`` as a float array of input angles [rad], or ParameterError naming ``name``."""
-    try:
-        return np.asarray(value, dtype=float)
-    except (TypeError, ValueError, OverflowError):
-        raise ParameterError(f"{name} must be input angles in rad, got {value!r}") from None
+def centre_inputs(mech: Stack, centre: object = None) -> np.ndarray:
+    """The motor vector a sweep moves around [rad]: ``centre`` checked, or the home inputs."""
+    if centre is None:
+        return home_inputs(mech)
+    return finite_vector(centre, "centre", len(mech.actuation.motors), "rad")
 
 
 def sweep_input_values(
@@ -81,15 +77,11 @@ def sweep_input_values(
     """
     if not isinstance(mech, Stack):
         raise ParameterError(f"the built-in sweep needs a 3-RSR stack; {mech.name} is not one")
-    if isinstance(frames, bool) or not isinstance(frames, int) or frames < 2:
-        raise ParameterError(f"frames must be an integer >= 2, got {frames!r}")
-    for name, value in (("tilt", tilt), ("heave", heave)):
-        if not (_is_real(value) and math.isfinite(value)):
-            raise ParameterError(f"{name} amplitude must be a finite angle in rad, got {value!r}")
-    centre = home_inputs(mech) if centre is None else input_array("centre", centre)
+    frames = integer(frames, "frames", low=2)
+    tilt = finite_scalar(tilt, "tilt amplitude", "rad")
+    heave = finite_scalar(heave, "heave amplitude", "rad")
+    centre = centre_inputs(mech, centre)
     n = len(mech.actuation.motors)
-    if centre.shape != (n,):
-        raise ParameterError(f"centre must hold {n} inputs, got shape {centre.shape}")
     s = np.linspace(0.0, 2.0 * math.pi, frames)[:, None]
     azimuth = np.tile(np.array(LEG_AZIMUTHS), n // 3)[None, :]
     return centre[None, :] + tilt * np.cos(s - azimuth) + heave * np.sin(2.0 * s)

@@ -49,6 +49,7 @@ from typing import Literal
 import numpy as np
 from numpy.polynomial import Polynomial
 
+from .._validate import finite_scalar, finite_vector, integer, one_of, positive
 from ..errors import ConvergenceError, ParameterError, SingularityError, UnreachableError
 from . import closed_form
 from .kinematics import TaskSolution, top_task, top_task_jacobian
@@ -153,22 +154,11 @@ class TrajectoryReading:
     duration: float = PAPER_DURATION
 
     def __post_init__(self) -> None:
-        if self.tilt_after not in TILT_AFTER:
-            raise ParameterError(
-                f"tilt_after {self.tilt_after!r} is not one of {', '.join(TILT_AFTER)}"
-            )
-        for name in ("tilt_azimuth", "height_scale", "tilt_scale", "duration"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)):
-                raise ParameterError(f"{name} must be a number, got {value!r}")
-            if not math.isfinite(value):
-                raise ParameterError(f"{name} must be finite, got {value!r}")
-        if self.height_scale <= 0.0:
-            raise ParameterError(f"height_scale must be > 0, got {self.height_scale!r}")
-        if not 0.0 < self.duration <= PAPER_DURATION:
-            raise ParameterError(
-                f"duration must be in (0, {PAPER_DURATION:g}] s, got {self.duration!r}"
-            )
+        one_of(self.tilt_after, "tilt_after", TILT_AFTER)
+        finite_scalar(self.tilt_azimuth, "tilt_azimuth", "rad")
+        finite_scalar(self.tilt_scale, "tilt_scale")
+        positive(self.height_scale, "height_scale")
+        positive(self.duration, "duration", "s", high=PAPER_DURATION)
         if self.blend is not None:
             gap = PAPER_BREAKPOINTS[1] - PAPER_BREAKPOINTS[0]
             if (
@@ -196,9 +186,7 @@ class TrajectoryReading:
     @classmethod
     def for_layers(cls, layers: int, **options) -> TrajectoryReading:
         """Heights and tilts scaled by layers / 2 (each layer moves as in the paper's double)."""
-        if isinstance(layers, bool) or not isinstance(layers, (int, np.integer)) or layers < 1:
-            raise ParameterError(f"layers must be an integer >= 1, got {layers!r}")
-        scale = layers / PAPER_LAYERS
+        scale = integer(layers, "layers", low=1) / PAPER_LAYERS
         options.setdefault("height_scale", scale)
         options.setdefault("tilt_scale", scale)
         return cls(**options)
@@ -346,9 +334,7 @@ def sample(reading: TrajectoryReading, times, side: Literal["left", "right"] = "
         side: at a breakpoint, the piece on its ``left`` (the paper's intervals,
             0 <= t <= 5, 5 < t <= 10, ...) or on its ``right``.
     """
-    t = np.atleast_1d(np.asarray(times, dtype=float))
-    if t.ndim != 1 or not np.all(np.isfinite(t)):
-        raise ParameterError(f"times must be finite numbers [s], got {times!r}")
+    t = finite_vector(times, "times", unit="s")
     if t.size and (t.min() < 0.0 or t.max() > reading.duration):
         bad = t[(t < 0.0) | (t > reading.duration)][0]
         raise ParameterError(

@@ -14,10 +14,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._validate import integer, positive
 from ..errors import ParameterError, RsrkitError
 from .platform_pose import tilt_azimuth
 from .stack import OTHER, Stack
-from .sweep import home_inputs, input_array
+from .sweep import centre_inputs
 
 __all__ = [
     "SLICE_SAMPLES",
@@ -68,16 +69,9 @@ def workspace_slice(
     """
     if not isinstance(mech, Stack):
         raise ParameterError(f"a workspace slice needs a 3-RSR stack; {mech.name} is not one")
-    real = isinstance(span, (int, float)) and not isinstance(span, bool)
-    if not (real and math.isfinite(span) and span > 0.0):
-        raise ParameterError(f"span must be a positive angle in rad, got {span!r}")
-    if isinstance(samples, bool) or not isinstance(samples, int) or samples < 2:
-        raise ParameterError(f"samples must be an integer >= 2, got {samples!r}")
-    centre = home_inputs(mech) if centre is None else input_array("centre", centre)
-    if centre.shape != (len(mech.actuation.motors),):
-        raise ParameterError(
-            f"centre must hold {len(mech.actuation.motors)} inputs, got shape {centre.shape}"
-        )
+    span = positive(span, "span", "rad")
+    samples = integer(samples, "samples", low=2)
+    centre = centre_inputs(mech, centre)
     beta1 = centre[0] + np.linspace(-span, span, samples)
     beta2 = centre[1] + np.linspace(-span, span, samples)
     height = np.full((samples, samples), np.nan)

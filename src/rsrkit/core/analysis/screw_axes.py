@@ -17,6 +17,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from ..._validate import direction as unit_vector
+from ..._validate import finite_vector, one_of
 from ...errors import ParameterError
 
 __all__ = [
@@ -33,16 +35,6 @@ KINDS = ("twist", "wrench")
 #: Below this norm [rad/s or N] a twist or wrench has no finite axis (pure translation
 #: or pure couple) or is zero.
 _ZERO = 1e-12
-
-
-def _vector3(name: str, value: object) -> np.ndarray:
-    try:
-        v = np.asarray(value, dtype=float).reshape(3)
-    except (TypeError, ValueError):
-        raise ParameterError(f"{name} must be three numbers (x, y, z), got {value!r}") from None
-    if not np.all(np.isfinite(v)):
-        raise ParameterError(f"{name} must be finite, got {value!r}")
-    return v
 
 
 @dataclass(frozen=True)
@@ -65,13 +57,9 @@ class ScrewAxis:
     name: str = ""
 
     def __post_init__(self) -> None:
-        point = _vector3("point", self.point)
-        direction = _vector3("direction", self.direction)
-        norm = float(np.linalg.norm(direction))
-        if norm < _ZERO:
-            raise ParameterError(f"direction must be a non-zero vector, got {self.direction!r}")
-        if self.kind not in KINDS:
-            raise ParameterError(f"kind must be one of {', '.join(KINDS)}, got {self.kind!r}")
+        point = finite_vector(self.point, "point (x, y, z)", 3, "m")
+        direction = unit_vector(self.direction, "direction")
+        one_of(self.kind, "kind", KINDS)
         try:
             pitch = float(self.pitch)
         except (TypeError, ValueError):
@@ -79,7 +67,7 @@ class ScrewAxis:
         if math.isnan(pitch):
             raise ParameterError("pitch must be a number in m/rad or inf, got nan")
         object.__setattr__(self, "point", point)
-        object.__setattr__(self, "direction", direction / norm)
+        object.__setattr__(self, "direction", direction)
         object.__setattr__(self, "pitch", abs(pitch) if math.isinf(pitch) else pitch)
 
     @property

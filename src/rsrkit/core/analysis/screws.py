@@ -31,6 +31,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from ..._validate import direction as unit_vector
+from ..._validate import finite_array, finite_vector, one_of
 from ...errors import ParameterError
 
 __all__ = [
@@ -95,45 +97,34 @@ def plucker_to_wrench(screw: np.ndarray) -> np.ndarray:
 
 
 # -- elementary screws ------------------------------------------------------------------
-def _unit(direction: Sequence[float], what: str) -> np.ndarray:
-    d = np.asarray(direction, dtype=float).reshape(-1)
-    n = float(np.linalg.norm(d)) if d.shape == (3,) else 0.0
-    if d.shape != (3,) or not math.isfinite(n) or n <= PURE_TOL:
-        raise ParameterError(f"{what} must be a finite nonzero 3-vector, got {direction!r}")
-    return d / n
-
-
 def _at(point: Sequence[float]) -> pin.SE3:
-    p = np.asarray(point, dtype=float).reshape(-1)
-    if p.shape != (3,) or not np.all(np.isfinite(p)):
-        raise ParameterError(f"point must be a finite 3-vector [m], got {point!r}")
-    return pin.SE3(np.eye(3), p)
+    return pin.SE3(np.eye(3), finite_vector(point, "point", 3, "m"))
 
 
 def rotation_twist(direction: Sequence[float], point: Sequence[float]) -> pin.Motion:
     """Unit twist of a rotation about the line (point [m], direction): pitch 0."""
-    return _at(point).act(pin.Motion(np.zeros(3), _unit(direction, "direction")))
+    return _at(point).act(pin.Motion(np.zeros(3), unit_vector(direction)))
 
 
 def translation_twist(direction: Sequence[float]) -> pin.Motion:
     """Unit twist of a translation along ``direction``: infinite pitch."""
-    return pin.Motion(_unit(direction, "direction"), np.zeros(3))
+    return pin.Motion(unit_vector(direction), np.zeros(3))
 
 
 def screw_twist(direction: Sequence[float], point: Sequence[float], pitch: float) -> pin.Motion:
     """Unit twist about the line (point, direction) with ``pitch`` [m/rad]."""
-    s = _unit(direction, "direction")
+    s = unit_vector(direction)
     return _at(point).act(pin.Motion(pitch * s, s))
 
 
 def force_wrench(direction: Sequence[float], point: Sequence[float]) -> pin.Force:
     """Unit force along the line (point [m], direction): a zero-pitch wrench."""
-    return _at(point).act(pin.Force(_unit(direction, "direction"), np.zeros(3)))
+    return _at(point).act(pin.Force(unit_vector(direction), np.zeros(3)))
 
 
 def couple_wrench(direction: Sequence[float]) -> pin.Force:
     """Unit couple (pure moment) about ``direction``: infinite pitch."""
-    return pin.Force(np.zeros(3), _unit(direction, "direction"))
+    return pin.Force(np.zeros(3), unit_vector(direction))
 
 
 def reciprocal_product(twist: pin.Motion, wrench: pin.Force) -> float:
@@ -183,12 +174,10 @@ def screw_geometry(
     elif isinstance(vector, pin.Force):
         kind, x = WRENCH, vector.vector
     else:
-        x = np.asarray(vector, dtype=float).reshape(-1)
-    if kind not in KINDS:
-        raise ParameterError(f"screw kind must be one of {KINDS}, got {kind!r}")
-    if x.shape != (6,) or not np.all(np.isfinite(x)):
-        raise ParameterError(f"a screw is a finite 6-vector, got {vector!r}")
-    c = np.asarray(reference, dtype=float)
+        x = vector
+    one_of(kind, "screw kind", KINDS)
+    x = finite_vector(x, "a screw (6-vector)", 6)
+    c = finite_vector(reference, "reference", 3, "m")
     # "direction" part and "moment about the origin" part.
     if kind == TWIST:
         d, m = x[3:6], x[0:3]
@@ -264,15 +253,11 @@ class ScrewSystem:
     labels: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
-        a = np.asarray(self.matrix, dtype=float)
-        if a.ndim == 1 and a.size == 6:
-            a = a.reshape(6, 1)
-        if a.ndim != 2 or a.shape[0] != 6 or not np.all(np.isfinite(a)):
-            raise ParameterError(
-                f"a screw system is a finite 6 x k matrix, got shape {np.shape(self.matrix)}"
-            )
-        if self.kind not in KINDS:
-            raise ParameterError(f"screw system kind must be one of {KINDS}, got {self.kind!r}")
+        a = self.matrix
+        if np.ndim(a) == 1 and np.size(a) == 6:
+            a = np.reshape(a, (6, 1))
+        a = finite_array(a, "a screw system (6 x k matrix)", (6, "k"))
+        one_of(self.kind, "screw system kind", KINDS)
         if self.labels and len(self.labels) != a.shape[1]:
             raise ParameterError(
                 f"{len(self.labels)} labels for {a.shape[1]} screws; give one per column"
