@@ -69,14 +69,8 @@ from rsrkit.core.io.sdf import (
 )
 from rsrkit.errors import ModelFormatError
 
-CASSIE_DIR = (
-    Path(pin.__file__).resolve().parents[4]
-    / "share"
-    / "example-robot-data"
-    / "robots"
-    / "cassie_description"
-    / "robots"
-)
+from .robot_corpus import CASSIE_DIR
+
 pytestmark = pytest.mark.skipif(
     not CASSIE_DIR.is_dir(), reason=f"example-robot-data's Cassie not found at {CASSIE_DIR}"
 )

@@ -17,6 +17,7 @@ from pathlib import Path
 from ...errors import ModelFormatError, UnknownNameError
 from ..mechanism import DEFAULT_TOLERANCE, Mechanism
 from .loader import load_text
+from .resources import example_robot_data_robots
 from .sdf import CASSIE_MOTORS, SdfConversion, read_sdf, with_motors
 from .sidecar import LoopSidecar
 
@@ -88,13 +89,9 @@ EXAMPLE_ROBOTS: dict[str, ExampleRobot] = {
 
 def example_robot_data_dir() -> Path:
     """The installed example-robot-data ``robots`` folder (ModelFormatError if absent)."""
-    import pinocchio
-
-    base = Path(pinocchio.__file__).resolve()
-    for parent in base.parents:
-        candidate = parent / "cmeel.prefix" / "share" / "example-robot-data" / "robots"
-        if candidate.is_dir():
-            return candidate
+    installed = example_robot_data_robots()
+    if installed is not None:
+        return installed
     env = os.environ.get("EXAMPLE_ROBOT_DATA_MODEL_DIR")
     if env and Path(env).is_dir():
         return Path(env)

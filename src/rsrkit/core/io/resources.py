@@ -50,9 +50,13 @@ def example_robot_data_robots() -> Path | None:
         import pinocchio as pin
     except ImportError:  # pragma: no cover - pin is a dependency
         return None
-    # pin lives in <prefix>/lib/pythonX.Y/site-packages/pinocchio/__init__.py
-    folder = Path(pin.__file__).resolve().parents[4] / "share" / "example-robot-data" / "robots"
-    return folder if folder.is_dir() else None
+    # pin lives in <prefix>/lib/pythonX.Y/site-packages/pinocchio/__init__.py, where <prefix>
+    # is the environment (conda) or site-packages/cmeel.prefix (the pip wheels)
+    base = Path(pin.__file__).resolve()
+    share = Path("share") / "example-robot-data" / "robots"
+    candidates = [base.parents[4] / share]
+    candidates += [parent / "cmeel.prefix" / share for parent in base.parents]
+    return next((folder for folder in candidates if folder.is_dir()), None)
 
 
 def _real(path: Path) -> Path:
