@@ -171,10 +171,13 @@ def settle(
         mujoco.mj_step(model, data)
     data.ctrl[:] = ctrl
     limit = math.ceil(max_duration / model.opt.timestep)
+    still = mujoco.MjData(model)  # the current pose at rest (velocity-dependent forces)
     steps, speed, static = 0, math.inf, False
+    dynamic = None  # dynamic force of the current state, once computed
     while steps < limit:
         mujoco.mj_step(model, data, nstep=CHECK_EVERY)
         steps += CHECK_EVERY
+        dynamic = None
         speed = float(np.abs(data.qvel).max())
         if not math.isfinite(speed):
             break
@@ -182,10 +185,14 @@ def settle(
             break
         if static_tol is not None:
             mujoco.mj_forward(model, data)
-            static = _quasi_static(model, data, static_tol)
+            dynamic = _dynamic_force(model, data, still)
+            force = float(np.abs(data.actuator_force).max(initial=0.0))
+            static = force > 0.0 and dynamic <= static_tol * force
             if static:
                 break
     mujoco.mj_forward(model, data)
+    if dynamic is None:
+        dynamic = _dynamic_force(model, data, still) if math.isfinite(speed) else math.inf
     settled = speed <= velocity_tol
     if not (settled or static) and raise_on_failure:
         raise ConvergenceError(
@@ -194,7 +201,7 @@ def settle(
             + (
                 ""
                 if static_tol is None
-                else f"; dynamic forces {_dynamic_force(model, data):.3g} against servo forces "
+                else f"; dynamic forces {dynamic:.3g} against servo forces "
                 f"{np.abs(data.actuator_force).max(initial=0.0):.3g}: not quasi-static to "
                 f"{static_tol:g} either"
             )
@@ -217,22 +224,18 @@ def settle(
         constraint_residual=float(np.abs(equality_rows).max()) if data.ne else 0.0,
         settled=settled,
         actuator_force=data.actuator_force.copy(),
-        dynamic_force=_dynamic_force(model, data) if math.isfinite(speed) else math.inf,
+        dynamic_force=dynamic,
     )
 
 
-def _quasi_static(model, data, fraction: float) -> bool:
-    force = float(np.abs(data.actuator_force).max(initial=0.0))
-    return force > 0.0 and _dynamic_force(model, data) <= fraction * force
-
-
-def _dynamic_force(model, data) -> float:
-    """SettledPose.dynamic_force of the current state (kinematics and qacc up to date)."""
+def _dynamic_force(model, data, still) -> float:
+    """SettledPose.dynamic_force of the current state (kinematics and qacc up to date);
+    ``still``: scratch MjData, set to the same pose at zero velocity."""
     mujoco = _mujoco()
     inertial = np.zeros(model.nv)
     mujoco.mj_mulM(model, data, inertial, data.qacc)
-    still = mujoco.MjData(model)
     still.qpos[:] = data.qpos
+    still.qvel[:] = 0.0
     still.ctrl[:] = data.ctrl
     mujoco.mj_forward(model, still)
     coriolis = data.qfrc_bias - still.qfrc_bias
