@@ -22,7 +22,7 @@ from rsrkit.errors import ParameterError
 from rsrkit.rsr.design.evaluate import EvaluationSettings, evaluate
 from rsrkit.rsr.design.objectives import parse_objective
 from rsrkit.rsr.design.search import BASELINES, dask_client, search
-from rsrkit.rsr.design.space import DesignSpace, Envelope, check_candidate, home_envelope
+from rsrkit.rsr.design.space import DesignSpace, Envelope, check_candidate
 
 
 def main() -> None:
@@ -33,7 +33,7 @@ def main() -> None:
     parser.add_argument("--search", type=int, default=0, metavar="N")
     args = parser.parse_args()
     paper = dict(BASELINES)["paper double"]
-    envelope = Envelope(*home_envelope(paper, paper.parameters()))
+    envelope = Envelope.of(paper)
     space = DesignSpace((0.02, 0.08), (0.02, 0.08), (1, 2, 3, 4), envelope)
     objectives = (parse_objective("volume"), parse_objective("tilt@0.06"))
     settings = EvaluationSettings(space, objectives, samples=args.samples)

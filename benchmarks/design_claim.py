@@ -18,7 +18,7 @@ from rsrkit.reports import design_report
 from rsrkit.rsr.design.evaluate import EvaluationSettings
 from rsrkit.rsr.design.objectives import parse_objective
 from rsrkit.rsr.design.search import BASELINES, dask_client, search
-from rsrkit.rsr.design.space import DesignSpace, Envelope, home_envelope
+from rsrkit.rsr.design.space import DesignSpace, Envelope
 from rsrkit.rsr.design.verify import check_volume_claim
 
 
@@ -30,7 +30,7 @@ def main() -> None:
     parser.add_argument("--serial", action="store_true")
     args = parser.parse_args()
     paper = dict(BASELINES)["paper double"]
-    envelope = Envelope(*home_envelope(paper, paper.parameters()))
+    envelope = Envelope.of(paper)
     space = DesignSpace((0.02, 0.08), (0.02, 0.08), (1, 2, 3, 4), envelope)
     objectives = (parse_objective("volume"), parse_objective("tilt@0.06"))
     settings = EvaluationSettings(space, objectives, samples=args.samples)

@@ -11,7 +11,7 @@ from ..reports import design_report
 from ..rsr.design.evaluate import EvaluationSettings
 from ..rsr.design.objectives import OBJECTIVES, parse_objective
 from ..rsr.design.search import dask_client, search
-from ..rsr.design.space import MAX_LAYERS, Candidate, DesignSpace, Envelope, home_envelope
+from ..rsr.design.space import MAX_LAYERS, Candidate, DesignSpace, Envelope
 from ..rsr.parameters import PAPER
 
 NAME = "design"
@@ -35,13 +35,13 @@ JSON_KEYS = (
 )
 
 
-def _paper_double_envelope() -> tuple[float, float]:
-    c = Candidate(PAPER.base_radius, PAPER.link_length, 2)
-    return home_envelope(c, c.parameters())
+def _paper_double_envelope() -> Envelope:
+    return Envelope.of(Candidate(PAPER.base_radius, PAPER.link_length, 2))
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    radius, height = _paper_double_envelope()
+    paper = _paper_double_envelope()
+    radius, height = paper.radius, paper.height
     kinds = "; ".join(
         f"{k.name} [{k.unit}] ({'max' if k.maximise else 'min'})" for k in OBJECTIVES.values()
     )
@@ -126,7 +126,7 @@ def layer_counts(spec: str) -> tuple[int, ...]:
 
 
 def run(args: argparse.Namespace) -> int:
-    envelope = Envelope(*(args.envelope or _paper_double_envelope()))
+    envelope = Envelope(*args.envelope) if args.envelope else _paper_double_envelope()
     space = DesignSpace(
         base_radius=tuple(args.base_radius),
         link_length=tuple(args.link_length),

@@ -54,6 +54,12 @@ class Envelope:
         finite_scalar(self.radius, "envelope radius", "m", low=0.0, low_open=True)
         finite_scalar(self.height, "envelope height", "m", low=0.0, low_open=True)
 
+    @classmethod
+    def of(cls, candidate: Candidate) -> Envelope:
+        """The room ``candidate`` takes at home (:func:`home_envelope`), e.g. the paper's
+        double layer's as the envelope of a search."""
+        return cls(*home_envelope(candidate, candidate.parameters()))
+
 
 @dataclass(frozen=True)
 class Candidate:
