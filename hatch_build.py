@@ -1,15 +1,22 @@
-"""Hatch build hook: compile rsrkit's native forward-kinematics engine, or fall back.
+"""Hatch build hook: compile rsrkit's native modules, or fall back to Python.
 
 hatchling runs it for ``pip install .`` and ``pip install -e .`` (the wheel target). It
-compiles ``src/rsrkit/core/solve/native/fk_module.cpp`` with one ``g++`` command against
-the pip wheels' Pinocchio (headers and ``libpinocchio_default``), Boost.Python, Eigen
-(``cmeel-eigen``) and pybind11, and puts the module next to its source. It never fails
-the install: on any error it prints one line and records the reason in
-``native/BUILD_STATUS``, and rsrkit runs its pure-Python solver and says so
-(``rsrkit.native_status()``). ``RSRKIT_BUILD_NATIVE=0`` skips the build.
+compiles, with one ``g++`` command each (run side by side), and puts each module next to
+its source:
 
-Run it by hand (``python hatch_build.py``) to rebuild the module in place for the
-interpreter that runs it, e.g. after editing the C++ in an editable install.
+- the forward-kinematics engine, ``src/rsrkit/core/solve/native/fk_module.cpp``, against
+  the pip wheels' Pinocchio (headers and ``libpinocchio_default``), Boost.Python, Eigen
+  (``cmeel-eigen``) and pybind11;
+- the 3-RSR family's batch kernels, ``src/rsrkit/rsr/native/kernels_module.cpp``
+  (closed form, workspace labels, design measurements), against Eigen and pybind11 only.
+
+It never fails the install: on any error it prints one line and records the reason in
+the module's ``BUILD_STATUS``, and rsrkit runs the pure-Python code and says so
+(``rsrkit.native_status()``, ``rsrkit.rsr.native.kernels_status()``).
+``RSRKIT_BUILD_NATIVE=0`` skips both builds.
+
+Run it by hand (``python hatch_build.py [fk|kernels]``) to rebuild the modules in place
+for the interpreter that runs it, e.g. after editing the C++ in an editable install.
 """
 
 from __future__ import annotations
@@ -24,10 +31,13 @@ import time
 from pathlib import Path
 
 NATIVE = Path("src") / "rsrkit" / "core" / "solve" / "native"
-#: The 3-RSR family's C++ (its cold-start prediction), compiled into the same module.
+#: The 3-RSR family's C++: its cold-start prediction (compiled into the FK engine) and
+#: its batch kernels (a module of their own).
 FAMILY = Path("src") / "rsrkit" / "rsr" / "native"
 SOURCE = "fk_module.cpp"
 MODULE = "_fk_engine"
+KERNELS_SOURCE = "kernels_module.cpp"
+KERNELS_MODULE = "_kernels"
 STATUS = "BUILD_STATUS"
 #: The compile definitions of the wheel's CMake targets (pinocchioTargets.cmake), which
 #: fix the layout of Pinocchio's types; no -march: the library is baseline x86-64, and
@@ -70,8 +80,8 @@ def _pinocchio_version(include: Path) -> str:
 
 
 def compile_command(output: Path) -> tuple[list[str], str]:
-    """The g++ command that builds the module at ``output``, and the Pinocchio version
-    it builds against."""
+    """The g++ command that builds the FK engine at ``output``, and what it builds against
+    (``pinocchio X.Y.Z``)."""
     compiler = os.environ.get("CXX", "g++")
     if shutil.which(compiler) is None:
         raise RuntimeError(f"no C++ compiler ({compiler!r} is not on PATH)")
@@ -116,36 +126,96 @@ def compile_command(output: Path) -> tuple[list[str], str]:
         "-lpinocchio_default",
         f"-l{boost_python}",
     ]
-    return command, _pinocchio_version(pin_prefix / "include")
+    return command, f"pinocchio {_pinocchio_version(pin_prefix / 'include')}"
 
 
-def build(native_dir: Path) -> str:
-    """Compile the module into ``native_dir``; return the status line (never raises)."""
+def kernels_command(output: Path) -> tuple[list[str], str]:
+    """The g++ command that builds the 3-RSR kernels at ``output`` (Eigen, pybind11)."""
+    compiler = os.environ.get("CXX", "g++")
+    if shutil.which(compiler) is None:
+        raise RuntimeError(f"no C++ compiler ({compiler!r} is not on PATH)")
+    try:
+        import pybind11
+    except ImportError as exc:
+        raise RuntimeError("pybind11 is not installed in the build environment") from exc
+    eigen_prefix = _find(_prefixes(), "include/eigen3/Eigen/Core")
+    command = [
+        compiler,
+        "-std=c++17",
+        "-O3",
+        "-fno-math-errno",  # lets sin and cos of one angle share a sincos call
+        "-pthread",
+        "-fPIC",
+        "-shared",
+        "-fvisibility=hidden",
+        "-DNDEBUG",
+        f"-isystem{eigen_prefix / 'include' / 'eigen3'}",
+        f"-isystem{pybind11.get_include()}",
+        f"-isystem{sysconfig.get_paths()['include']}",
+        str(output.parent / KERNELS_SOURCE),
+        "-o",
+        str(output),
+    ]
+    return command, "Eigen and pybind11"
+
+
+#: What to build: name -> (folder under the project root, module name, command builder).
+TARGETS = {
+    "fk": (NATIVE, MODULE, compile_command),
+    "kernels": (FAMILY, KERNELS_MODULE, kernels_command),
+}
+
+
+def _start(native_dir: Path, module: str, command_of) -> tuple[Path, object, float]:
+    """Remove the old module and start its compiler (or record why not)."""
     suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
-    output = native_dir / f"{MODULE}{suffix}"
-    for old in native_dir.glob(f"{MODULE}*.so"):
+    output = native_dir / f"{module}{suffix}"
+    for old in native_dir.glob(f"{module}*.so"):
         old.unlink()
-    log = native_dir / "BUILD_LOG"
     if os.environ.get("RSRKIT_BUILD_NATIVE", "1") == "0":
-        status = "not built: RSRKIT_BUILD_NATIVE=0 at install time"
+        return output, "not built: RSRKIT_BUILD_NATIVE=0 at install time", 0.0
+    try:
+        command, against = command_of(output)
+        process = subprocess.Popen(
+            command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+        )
+    except (RuntimeError, OSError) as exc:
+        return output, f"not built: {exc}", 0.0
+    return output, (process, command, against), time.monotonic()
+
+
+def _finish(native_dir: Path, started) -> str:
+    """Wait for one compiler; write BUILD_LOG and BUILD_STATUS; return the status line."""
+    _, job, start = started
+    if isinstance(job, str):
+        status = job
     else:
-        start = time.monotonic()
-        try:
-            command, version = compile_command(output)
-            done = subprocess.run(command, capture_output=True, text=True, check=False)
-            log.write_text(shlex.join(command) + "\n" + done.stdout + done.stderr)
-            if done.returncode != 0:
-                first = next(
-                    (ln for ln in done.stderr.splitlines() if "error" in ln.lower()),
-                    done.stderr.strip()[:200],
-                )
-                why = f"{command[0]} exited with {done.returncode}: {first.strip()[:200]}"
-                raise RuntimeError(f"{why} (log: {log})")
-            status = f"built against pinocchio {version} in {time.monotonic() - start:.0f} s"
-        except (RuntimeError, OSError) as exc:
-            status = f"not built: {exc}"
+        process, command, against = job
+        out, err = process.communicate()
+        log = native_dir / "BUILD_LOG"
+        log.write_text(shlex.join(command) + "\n" + out + err)
+        if process.returncode != 0:
+            first = next(
+                (ln for ln in err.splitlines() if "error" in ln.lower()), err.strip()[:200]
+            )
+            status = (
+                f"not built: {command[0]} exited with {process.returncode}: "
+                f"{first.strip()[:200]} (log: {log})"
+            )
+        else:
+            status = f"built against {against} in {time.monotonic() - start:.0f} s"
     (native_dir / STATUS).write_text(status + "\n")
     return status
+
+
+def build(root: Path, names: tuple[str, ...] = tuple(TARGETS)) -> dict[str, str]:
+    """Compile the modules ``names`` under the project ``root`` side by side; return each
+    one's status line (never raises)."""
+    started = {}
+    for name in names:
+        folder, module, command_of = TARGETS[name]
+        started[name] = (root / folder, _start(root / folder, module, command_of))
+    return {name: _finish(folder, job) for name, (folder, job) in started.items()}
 
 
 try:
@@ -162,12 +232,19 @@ class NativeBuildHook(BuildHookInterface):  # type: ignore[misc,valid-type]
     def initialize(self, version: str, build_data: dict) -> None:
         if self.target_name != "wheel":
             return
-        status = build(Path(self.root) / NATIVE)
-        print(f"rsrkit: native forward kinematics {status}", file=sys.stderr)
-        if status.startswith("built"):
+        statuses = build(Path(self.root))
+        labels = {"fk": "native forward kinematics", "kernels": "native 3-RSR kernels"}
+        for name, status in statuses.items():
+            print(f"rsrkit: {labels[name]} {status}", file=sys.stderr)
+        if any(status.startswith("built") for status in statuses.values()):
             build_data["pure_python"] = False
             build_data["infer_tag"] = True
 
 
 if __name__ == "__main__":
-    print(build(Path(__file__).resolve().parent / NATIVE))
+    chosen = tuple(sys.argv[1:]) or tuple(TARGETS)
+    unknown = [n for n in chosen if n not in TARGETS]
+    if unknown:
+        sys.exit(f"unknown target(s) {unknown}; valid: {', '.join(TARGETS)}")
+    for name, status in build(Path(__file__).resolve().parent, chosen).items():
+        print(f"{name}: {status}")

@@ -35,7 +35,7 @@ def _exhaustive(poses, knees, params) -> np.ndarray:
     layers = len(poses.platforms)
     start, end, radius, _, centres, normals = collisions._points(poses, knees, params)
     R, h = params.base_radius, 0.5 * params.platform_thickness
-    cap_a, cap_b, disc_part, disc_index, ground = collisions._pairs(layers)
+    cap_a, cap_b, disc_part, disc_index, ground = collisions.pair_tables(layers)
     hit = (np.minimum(start[ground, 2], end[ground, 2]) - radius[ground, None] < -h).any(axis=0)
     up = np.array([0.0, 0.0, 1.0])[:, None]
     for k in range(1, layers + 1):

@@ -53,6 +53,7 @@ import pinocchio as pin
 
 from .._validate import boolean, finite_array, integer, rows
 from ..errors import ParameterError, SingularityError, UnreachableError
+from . import native
 from .layout import LEGS_PER_LAYER, radial
 from .parameters import LayerParameters, StackDesign
 
@@ -358,6 +359,15 @@ def stack_poses(
             raise ParameterError(
                 f"uncoupled layers must have the same batch size N, got {[len(r) for r in rel]}"
             )
+    module = native.kernels()
+    if module is not None and layers > 1:  # the C++ port of the products below
+        position, rotation = module.chain(
+            np.stack([r.position for r in rel]),
+            np.stack([r.rotation for r in rel]),
+            native.threads_for(len(rel[0])),
+        )
+        platforms = [PlatformPoses(position[k], rotation[k]) for k in range(layers)]
+        return StackPoses(layers=rel, platforms=tuple(platforms))
     platforms = [PlatformPoses(rel[0].position, rel[0].rotation)]
     for r in rel[1:]:
         platforms.append(platforms[-1].compose(r))
@@ -687,6 +697,26 @@ def _layer_pose(beta: np.ndarray, params: LayerParameters) -> LayerPose:
     # component by component on (N,) arrays: a few dozen element-wise numpy operations,
     # no cross/einsum/stack (the batch throughput is set by memory traffic)
     R, l = params.base_radius, params.link_length
+    module = native.kernels()
+    if module is not None:  # the C++ port of what follows (rsrkit.rsr.native)
+        knees, mkp, d, normal, position, rotation, degenerate = module.layer_poses(
+            beta, _U, R, l, KNEE_TRIANGLE_TOLERANCE, native.threads_for(len(beta))
+        )
+        if degenerate.any():
+            _check_knee_triangle(knees, mkp, l)
+        return LayerPose(
+            position=position,
+            rotation=rotation,
+            beta=beta,
+            knees=knees,
+            passive=-beta,
+            normal=normal,
+            m=mkp[:, 0],
+            k=mkp[:, 1],
+            p=mkp[:, 2],
+            d=d,
+            center_distance=2.0 * d,
+        )
     n_samples = beta.shape[0]
     lz = l * np.sin(beta)  # (N, 3) knee heights
     rho = R - l * np.cos(beta)  # (N, 3) radial coordinate of each knee

@@ -16,7 +16,7 @@ from typing import NamedTuple
 import numpy as np
 import pinocchio as pin
 
-from . import closed_form
+from . import closed_form, native
 from .layout import LEGS_PER_LAYER, radial
 from .parameters import LayerParameters, StackDesign
 
@@ -25,6 +25,7 @@ __all__ = ["PlatformPose", "design_pose", "stack_pose"]
 _UX = tuple(float(radial(i)[0]) for i in range(LEGS_PER_LAYER))
 _UY = tuple(float(radial(i)[1]) for i in range(LEGS_PER_LAYER))
 _TOL = closed_form.KNEE_TRIANGLE_TOLERANCE
+_LAYOUT = np.array([radial(i) for i in range(LEGS_PER_LAYER)])
 
 Rows = tuple[tuple[float, float, float], tuple[float, float, float], tuple[float, float, float]]
 
@@ -73,6 +74,12 @@ def stack_pose(
     ):
         return _vectorised(beta, params, layers, coupled)
     R, l = params.base_radius, params.link_length
+    module = native.kernels()
+    if module is not None:  # the C++ port of what follows (rsrkit.rsr.native)
+        poses = module.one_pose(values, _LAYOUT, R, l, _TOL, layers, coupled)
+        if poses is None:
+            return _vectorised(beta, params, layers, coupled)
+        return tuple(PlatformPose(p, r) for p, r in poses)
     first = _layer(values[0], values[1], values[2], R, l)
     if first is None:
         return _vectorised(beta, params, layers, coupled)

@@ -27,7 +27,16 @@ from .closed_form import StackPoses
 from .layout import LEGS_PER_LAYER, radial
 from .parameters import LayerParameters
 
-__all__ = ["KINDS", "attached", "colliding", "shares_joint", "stack_primitives"]
+__all__ = [
+    "KINDS",
+    "attached",
+    "colliding",
+    "pair_tables",
+    "part_sizes",
+    "parts",
+    "shares_joint",
+    "stack_primitives",
+]
 
 #: Parts of a leg: the lower rod (base revolute to knee), the knee sphere (on the lower
 #: link), the upper rod (knee to platform revolute).
@@ -63,7 +72,9 @@ def attached(part: tuple[str, int, int], disc: int) -> bool:
 
 
 @functools.cache
-def _parts(layers: int) -> tuple[tuple[str, int, int], ...]:
+def parts(layers: int) -> tuple[tuple[str, int, int], ...]:
+    """Every part (kind, layer, leg) of a stack of ``layers`` layers, in the order of the
+    pair tables: layer 1 first, legs 0-2, kinds as in :data:`KINDS`."""
     return tuple(
         (kind, layer, leg)
         for layer in range(1, layers + 1)
@@ -73,16 +84,18 @@ def _parts(layers: int) -> tuple[tuple[str, int, int], ...]:
 
 
 @functools.cache
-def _pairs(layers: int):
-    """Index tables of the tested pairs: capsule pairs, capsule-disc pairs, ground parts."""
-    parts = _parts(layers)
+def pair_tables(layers: int):
+    """Index tables (into :func:`parts`) of the tested pairs: capsule pairs (two arrays),
+    capsule-disc pairs (part, disc; disc 0 = base) and the parts tested against the
+    mounting surface."""
+    every = parts(layers)
     caps = [
         (a, b)
-        for (a, pa), (b, pb) in itertools.combinations(enumerate(parts), 2)
+        for (a, pa), (b, pb) in itertools.combinations(enumerate(every), 2)
         if not shares_joint(pa, pb)
     ]
-    discs = [(a, k) for a, pa in enumerate(parts) for k in range(layers + 1) if not attached(pa, k)]
-    ground = [a for a, pa in enumerate(parts) if _body(pa)[:2] != ("lower", 1)]
+    discs = [(a, k) for a, pa in enumerate(every) for k in range(layers + 1) if not attached(pa, k)]
+    ground = [a for a, pa in enumerate(every) if _body(pa)[:2] != ("lower", 1)]
     as_array = functools.partial(np.array, dtype=np.intp)
     return (
         as_array([a for a, _ in caps]),
@@ -109,12 +122,10 @@ def _points(poses: StackPoses, knees: np.ndarray, params: LayerParameters):
     anchors = positions[:, None] + np.einsum("fijn,aj->fain", rotations, anchor_local)
     knee_local = knees.transpose(1, 2, 0)  # (legs, 3, n)
     world_knees = positions[:-1, None] + np.einsum("fijn,ajn->fain", rotations[:-1], knee_local)
-    parts = _parts(layers)
-    start = np.empty((len(parts), 3, n))
-    end = np.empty((len(parts), 3, n))
-    radius = np.empty(len(parts))
-    half = np.empty(len(parts))
-    for p, (kind, layer, leg) in enumerate(parts):
+    every = parts(layers)
+    start = np.empty((len(every), 3, n))
+    end = np.empty((len(every), 3, n))
+    for p, (kind, layer, leg) in enumerate(every):
         c = world_knees[layer - 1, leg]
         if kind == "lower":
             start[p], end[p] = anchors[layer - 1, leg], c
@@ -122,10 +133,20 @@ def _points(poses: StackPoses, knees: np.ndarray, params: LayerParameters):
             start[p], end[p] = c, anchors[layer, leg]
         else:
             start[p], end[p] = c, c
-        radius[p] = params.knee_radius if kind == "knee" else params.link_radius
-        half[p] = 0.0 if kind == "knee" else 0.5 * params.link_length
+    radius, half = part_sizes(every, params)
     normals = rotations[:, :, 2]  # (discs, 3, n): each frame's z axis
     return start, end, radius, half, positions, normals
+
+
+def part_sizes(
+    every: tuple[tuple[str, int, int], ...], params: LayerParameters
+) -> tuple[np.ndarray, np.ndarray]:
+    """Radius of each part's capsule, and half its rod's length (0 for a knee) [m]."""
+    radius = np.array(
+        [params.knee_radius if k == "knee" else params.link_radius for k, *_ in every]
+    )
+    half = np.array([0.0 if k == "knee" else 0.5 * params.link_length for k, *_ in every])
+    return radius, half
 
 
 def stack_primitives(poses: StackPoses, knees: np.ndarray, params: LayerParameters):
@@ -143,8 +164,8 @@ def stack_primitives(poses: StackPoses, knees: np.ndarray, params: LayerParamete
         discs: list of ((n, 3) centre, (n, 3) unit normal), base first.
     """
     start, end, radius, _, centres, normals = _points(poses, knees, params)
-    parts = _parts(len(poses.platforms))
-    capsules = {part: (start[p].T, end[p].T, float(radius[p])) for p, part in enumerate(parts)}
+    every = parts(len(poses.platforms))
+    capsules = {part: (start[p].T, end[p].T, float(radius[p])) for p, part in enumerate(every)}
     return capsules, [(c.T, nrm.T) for c, nrm in zip(centres, normals, strict=True)]
 
 
@@ -161,7 +182,7 @@ def colliding(poses: StackPoses, knees: np.ndarray, params: LayerParameters) -> 
     R, h = params.base_radius, 0.5 * params.platform_thickness
     n = knees.shape[0]
     hit = np.zeros(n, dtype=bool)
-    cap_a, cap_b, disc_part, disc_index, ground = _pairs(layers)
+    cap_a, cap_b, disc_part, disc_index, ground = pair_tables(layers)
 
     # the mounting surface under the base (z = -h): only the first layer's lower links
     # start at the base; nothing else may reach below it
@@ -176,18 +197,18 @@ def colliding(poses: StackPoses, knees: np.ndarray, params: LayerParameters) -> 
     reach = half + radius
     disc_reach = math.hypot(R, h)
     for k in range(layers + 1):  # parts against disc k: screened by its slab and sphere
-        parts = disc_part[disc_index == k]
+        facing = disc_part[disc_index == k]
         c, nrm = centres[k], normals[k]
-        u0 = _dot_rows(start[parts] - c, nrm)
-        u1 = _dot_rows(end[parts] - c, nrm)
-        slab = (h + radius[parts])[:, None]
+        u0 = _dot_rows(start[facing] - c, nrm)
+        u1 = _dot_rows(end[facing] - c, nrm)
+        slab = (h + radius[facing])[:, None]
         near = ~(((u0 > slab) & (u1 > slab)) | ((u0 < -slab) & (u1 < -slab)))
-        g = middle[parts] - c
-        near &= (g * g).sum(axis=1) <= ((reach[parts] + disc_reach) ** 2)[:, None]
+        g = middle[facing] - c
+        near &= (g * g).sum(axis=1) <= ((reach[facing] + disc_reach) ** 2)[:, None]
         near &= ~hit
         q, s = np.nonzero(near)
         if q.size:
-            pp = parts[q]
+            pp = facing[q]
             touch = _capsule_meets_disc(
                 start[pp, :, s].T, end[pp, :, s].T, radius[pp], c[:, s], nrm[:, s], R, h
             )

@@ -53,7 +53,7 @@ import pinocchio as pin
 
 from ..errors import ParameterError
 from ..limits import MAX_HEIGHT_BANDS
-from . import closed_form, collisions
+from . import closed_form, collisions, native
 from .closed_form_jacobian import rotation_vectors
 from .collisions import stack_primitives
 from .layout import LEGS_PER_LAYER, radial, tangent
@@ -164,6 +164,9 @@ def classify(beta, params: LayerParameters, layers: int = 1) -> Classification:
     if isinstance(layers, bool) or not isinstance(layers, (int, np.integer)) or layers < 1:
         raise ParameterError(f"layers must be an integer >= 1, got {layers!r}")
     beta = np.atleast_2d(np.asarray(beta, dtype=float))
+    kernel = native.coupled_stack(params, int(layers))
+    if kernel is not None:  # the C++ port of what follows (rsrkit.rsr.native)
+        return Classification(beta, *kernel.classify(beta, threads=native.threads_for(len(beta))))
     n = beta.shape[0]
     R, l = params.base_radius, params.link_length
     label = np.full(n, CLOSED, dtype=np.int8)
@@ -220,6 +223,15 @@ def closed_samples(beta: np.ndarray, params: LayerParameters, layers: int = 1) -
         layers: number of coupled layers.
     """
     beta = np.atleast_2d(np.asarray(beta, dtype=float))
+    kernel = native.coupled_stack(params, int(layers))
+    if kernel is not None:  # the C++ port of classify (rsrkit.rsr.native)
+        label, position, rotation, _, _ = kernel.classify(
+            beta, closed_only=True, threads=native.threads_for(len(beta))
+        )
+        closed = label == CLOSED
+        position[~closed] = np.nan
+        rotation[~closed] = np.nan
+        return ClosedSamples(closed, position, rotation)
     n = beta.shape[0]
     R, l = params.base_radius, params.link_length
     position = np.full((n, 3), np.nan)

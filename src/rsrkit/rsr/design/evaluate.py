@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ...errors import ParameterError, RsrkitError
-from .. import closed_form
+from .. import closed_form, native
 from .. import workspace as ws
 from ..closed_form import family_layer
 from ..closed_form_jacobian import (
@@ -47,6 +47,8 @@ __all__ = ["Evaluation", "EvaluationSettings", "Reach", "evaluate", "monte_carlo
 
 #: A re-computed pose farther than this (relative to l) from its target is not counted.
 TASK_TOLERANCE = 1e-9
+#: ... nor one whose rotation vector (rx, ry) is farther than this from the target's [rad].
+ROTATION_TOLERANCE = 1e-7
 
 
 @dataclass(frozen=True)
@@ -230,6 +232,11 @@ def _measure(beta, task, params, layers, margin, payload):
     """Rows of ``beta`` (k, 3) that reach their ``task`` (k, 3) with the margin, with
     their dexterity and torque; None when no row does."""
     l = params.link_length
+    kernel = native.coupled_stack(params, layers)
+    if kernel is not None:  # the C++ port of what follows (rsrkit.rsr.native)
+        load = None if payload is None else np.asarray(payload[:4], dtype=float)
+        ok, dex, tau = kernel.measure(beta, task, margin, TASK_TOLERANCE, ROTATION_TOLERANCE, load)
+        return (np.flatnonzero(ok), dex[ok], tau[ok]) if ok.any() else None
     knees = closed_form.knee_points(beta, params)
     rows = np.flatnonzero(ws.knee_triangle_height(knees) / l >= ws.KNEE_HEIGHT_TOLERANCE)
     if rows.size == 0:
@@ -249,7 +256,7 @@ def _measure(beta, task, params, layers, margin, payload):
     rv = np.full((rows.size, 3), np.inf)
     rv[ok] = rotation_vectors(found.rotation[ok])
     ok &= np.abs(found.position[:, 2] - task[rows, 0]) < TASK_TOLERANCE * l
-    ok &= np.abs(rv[:, :2] - task[rows, 1:]).max(axis=1) < 1e-7
+    ok &= np.abs(rv[:, :2] - task[rows, 1:]).max(axis=1) < ROTATION_TOLERANCE
     if not ok.any():
         return None
     if payload is not None:

@@ -1,0 +1,164 @@
+"""The 3-RSR family's batch kernels in C++, with the numpy code as the reference.
+
+The extension ``_kernels`` (``stack_kernels.hpp``, built at install time by the
+repository's ``hatch_build.py``, Eigen and pybind11 only) runs, one sample at a time, the
+closed form of a mirror layer (:func:`rsrkit.rsr.closed_form.layer_pose`), the
+composition of stacked platforms, the workspace classification
+(:func:`rsrkit.rsr.workspace.classify`: knee triangle, leg conditioning, crossed legs,
+collisions) and the design measurement of
+:mod:`rsrkit.rsr.design.evaluate` (closed-loop Jacobian, margin, re-check, torques).
+Each kernel is a port of the numpy function it replaces, with the same formulas,
+thresholds and order of tests; ``tests/test_rsr_kernels.py`` checks that both give the
+same labels and numbers on seeded sweeps. The geometry the kernels need (the legs'
+radial and tangent vectors, the thresholds, the collision pair tables) is passed from
+the Python modules that define it.
+
+Large batches (from :data:`PARALLEL_FROM` samples) are split over the machine's cores
+with one thread each; ``RSRKIT_THREADS=N`` sets the count (1: serial, e.g. inside a
+process pool that already fills the cores). ``RSRKIT_NATIVE=0`` turns the kernels off
+(as it does the native forward kinematics); :func:`python_only` does so inside a block;
+:func:`kernels_status` says which path runs.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import functools
+import importlib
+import os
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = [
+    "ABI",
+    "PARALLEL_FROM",
+    "available",
+    "coupled_stack",
+    "kernels",
+    "kernels_status",
+    "python_only",
+    "threads_for",
+]
+
+#: Calling convention of the extension this Python code expects.
+ABI = 1
+_HERE = Path(__file__).resolve().parent
+#: Batches of at least this many samples run on several threads (:func:`threads_for`).
+PARALLEL_FROM = 16_384
+
+
+def _load(
+    environ: dict[str, str] | os._Environ = os.environ,
+    importer: Callable[[str], Any] = importlib.import_module,
+) -> tuple[Any, str]:
+    """(extension module or None, one-line status)."""
+    if environ.get("RSRKIT_NATIVE", "1") == "0":
+        return None, "disabled by RSRKIT_NATIVE=0"
+    record = _HERE / "BUILD_STATUS"
+    built = record.read_text().strip() if record.exists() else "no build record"
+    try:
+        module = importer(f"{__name__}._kernels")
+    except ImportError as exc:
+        if built.startswith("not built"):
+            return None, built
+        return None, f"the compiled module does not load ({exc}); {built}"
+    if getattr(module, "ABI", None) != ABI:
+        return None, "the compiled module is from another rsrkit version: reinstall rsrkit"
+    return module, "native C++ 3-RSR kernels"
+
+
+_module, _status = _load()
+_enabled = True
+
+
+def available() -> bool:
+    """Whether the kernels are loaded and enabled."""
+    return _module is not None and _enabled
+
+
+def kernels() -> Any:
+    """The extension module, or None when the numpy path runs."""
+    return _module if _enabled else None
+
+
+def kernels_status() -> str:
+    """One line: which path the 3-RSR closed form, workspace and design use, and why."""
+    if _module is None:
+        return f"numpy 3-RSR closed form and workspace: {_status}"
+    if not _enabled:
+        return "numpy 3-RSR closed form and workspace: kernels disabled (python_only)"
+    return _status
+
+
+def threads_for(samples: int, environ: dict[str, str] | os._Environ = os.environ) -> int:
+    """Threads for a batch of ``samples``: 1 below :data:`PARALLEL_FROM`, else
+    ``RSRKIT_THREADS`` or the number of cores."""
+    if samples < PARALLEL_FROM:
+        return 1
+    text = environ.get("RSRKIT_THREADS", "")
+    if text:
+        try:
+            count = int(text)
+        except ValueError:
+            count = 0
+        if count < 1:
+            from ...errors import ParameterError
+
+            raise ParameterError(f"RSRKIT_THREADS must be an integer >= 1, got {text!r}")
+        return count
+    return os.cpu_count() or 1
+
+
+@contextlib.contextmanager
+def python_only() -> Iterator[None]:
+    """Run the numpy reference inside the block (tests, benchmarks; not thread-safe)."""
+    global _enabled
+    before, _enabled = _enabled, False
+    try:
+        yield
+    finally:
+        _enabled = before
+
+
+def coupled_stack(params: Any, layers: int) -> Any:
+    """The kernels' model of a coupled stack of ``layers`` layers of ``params``
+    (:class:`rsrkit.rsr.parameters.LayerParameters`), or None when the numpy path runs."""
+    return _coupled_stack(params, layers) if available() else None
+
+
+@functools.lru_cache(maxsize=64)
+def _coupled_stack(params: Any, layers: int) -> Any:
+    module = _module
+    # imported here: the family's modules import this one
+    from .. import closed_form, collisions
+    from .. import workspace as ws
+    from ..layout import LEGS_PER_LAYER, radial, tangent
+
+    parts = collisions.parts(layers)
+    radius, half = collisions.part_sizes(parts, params)
+    table = np.array(
+        [
+            (collisions.KINDS.index(kind), layer, leg, r, s)
+            for (kind, layer, leg), r, s in zip(parts, radius, half, strict=True)
+        ],
+        dtype=float,
+    )
+    cap_a, cap_b, disc_part, disc_index, ground = collisions.pair_tables(layers)
+    return module.CoupledStack(
+        R=params.base_radius,
+        l=params.link_length,
+        h=0.5 * params.platform_thickness,
+        layers=layers,
+        U=np.array([radial(i) for i in range(LEGS_PER_LAYER)]),
+        T=np.array([tangent(i) for i in range(LEGS_PER_LAYER)]),
+        thresholds=np.array(
+            [closed_form.KNEE_TRIANGLE_TOLERANCE, ws.KNEE_HEIGHT_TOLERANCE, ws.CONDITION_TOLERANCE]
+        ),
+        parts=table,
+        caps=np.column_stack([cap_a, cap_b]).reshape(-1, 2),
+        discs=np.column_stack([disc_part, disc_index]).reshape(-1, 2),
+        ground=ground,
+    )

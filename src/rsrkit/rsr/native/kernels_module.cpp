@@ -1,0 +1,280 @@
+// kernels_module.cpp -- Python bindings of stack_kernels.hpp: the module rsrkit.rsr.native._kernels.
+//
+// Built by hatch_build.py (Eigen and pybind11 only, no Pinocchio). Every function takes
+// C-contiguous float64 arrays whose shapes the Python side (rsrkit.rsr.native) has
+// checked, and returns new arrays; the loops run without the GIL.
+#include "stack_kernels.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace py = pybind11;
+using namespace rsrkit_rsr;
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using IntArray = py::array_t<long long, py::array::c_style | py::array::forcecast>;
+
+// Run body(begin, end) on `threads` contiguous slices of [0, n) (threads <= 1: inline).
+template <class Body>
+void parallel_for(py::ssize_t n, int threads, const Body &body) {
+  const py::ssize_t slices = std::max<py::ssize_t>(1, std::min<py::ssize_t>(threads, n));
+  if (slices == 1) {
+    body(py::ssize_t(0), n);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (py::ssize_t t = 1; t < slices; ++t)
+    pool.emplace_back(body, n * t / slices, n * (t + 1) / slices);
+  body(py::ssize_t(0), n / slices);
+  for (auto &worker : pool) worker.join();
+}
+
+void require(bool ok, const std::string &what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+Layout layout_of(const Array &U, const Array &T) {
+  require(U.ndim() == 2 && U.shape(0) == 3 && U.shape(1) == 3, "U must be (3, 3)");
+  require(T.ndim() == 2 && T.shape(0) == 3 && T.shape(1) == 3, "T must be (3, 3)");
+  Layout lay;
+  for (int i = 0; i < 3; ++i) {
+    lay.U[i] = Vec3(U.at(i, 0), U.at(i, 1), U.at(i, 2));
+    lay.T[i] = Vec3(T.at(i, 0), T.at(i, 1), T.at(i, 2));
+  }
+  return lay;
+}
+
+py::ssize_t rows_of(const Array &a, py::ssize_t cols, const char *name) {
+  require(a.ndim() == 2 && a.shape(1) == cols,
+          std::string(name) + " must have shape (n, " + std::to_string(cols) + ")");
+  return a.shape(0);
+}
+
+void put_pose(const Pose &pose, double *p, double *r) {
+  for (int i = 0; i < 3; ++i) {
+    p[i] = pose.p(i);
+    for (int j = 0; j < 3; ++j) r[3 * i + j] = pose.R(i, j);
+  }
+}
+
+CoupledStack make_stack(double R, double l, double h, int layers, const Array &U, const Array &T,
+                        const Array &thresholds, const Array &parts, const IntArray &caps,
+                        const IntArray &discs, const IntArray &ground) {
+  require(layers >= 1, "layers must be >= 1");
+  require(thresholds.size() == 3, "thresholds must be (triangle, knee_height, condition)");
+  require(parts.ndim() == 2 && parts.shape(1) == 5, "parts must be (n, 5)");
+  require(caps.ndim() == 2 && caps.shape(1) == 2, "caps must be (n, 2)");
+  require(discs.ndim() == 2 && discs.shape(1) == 2, "discs must be (n, 2)");
+  CoupledStack st;
+  st.R = R;
+  st.l = l;
+  st.h = h;
+  st.layers = layers;
+  st.lay = layout_of(U, T);
+  st.th = {thresholds.at(0), thresholds.at(1), thresholds.at(2)};
+  const auto np = parts.shape(0);
+  for (py::ssize_t q = 0; q < np; ++q) {
+    Part part{static_cast<int>(parts.at(q, 0)), static_cast<int>(parts.at(q, 1)),
+              static_cast<int>(parts.at(q, 2)), parts.at(q, 3), parts.at(q, 4)};
+    require(part.kind >= 0 && part.kind <= 2 && part.layer >= 1 && part.layer <= layers &&
+                part.leg >= 0 && part.leg <= 2,
+            "bad part " + std::to_string(q));
+    st.cm.parts.push_back(part);
+  }
+  auto index = [&](long long v, long long size) {
+    require(v >= 0 && v < size, "index out of range");
+    return static_cast<int>(v);
+  };
+  for (py::ssize_t k = 0; k < caps.shape(0); ++k)
+    st.cm.caps.push_back({index(caps.at(k, 0), np), index(caps.at(k, 1), np)});
+  for (py::ssize_t k = 0; k < discs.shape(0); ++k)
+    st.cm.discs.push_back({index(discs.at(k, 0), np), index(discs.at(k, 1), layers + 1)});
+  for (py::ssize_t k = 0; k < ground.size(); ++k) st.cm.ground.push_back(index(ground.data()[k], np));
+  return st;
+}
+
+py::tuple classify(const CoupledStack &st, const Array &beta, bool closed_only, int threads) {
+  const auto n = rows_of(beta, 3, "beta");
+  py::array_t<std::int8_t> label(n);
+  py::array_t<double> position({n, py::ssize_t(3)}), rotation({n, py::ssize_t(3), py::ssize_t(3)});
+  py::array_t<double> height(n), condition(n);
+  const double *b = beta.data();
+  auto *lab = label.mutable_data();
+  double *pos = position.mutable_data(), *rot = rotation.mutable_data();
+  double *hgt = height.mutable_data(), *cond = condition.mutable_data();
+  {
+    py::gil_scoped_release release;
+    parallel_for(n, threads, [&](py::ssize_t begin, py::ssize_t end) {
+      Scratch scratch;
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      for (py::ssize_t k = begin; k < end; ++k) {
+        const Sample s = st.classify(b + 3 * k, scratch, closed_only);
+        lab[k] = s.label;
+        hgt[k] = s.knee_height;
+        cond[k] = s.condition;
+        if (s.posed) {
+          put_pose(s.top, pos + 3 * k, rot + 9 * k);
+        } else {
+          std::fill(pos + 3 * k, pos + 3 * k + 3, nan);
+          std::fill(rot + 9 * k, rot + 9 * k + 9, nan);
+        }
+      }
+    });
+  }
+  return py::make_tuple(label, position, rotation, height, condition);
+}
+
+py::tuple measure_all(const CoupledStack &st, const Array &beta, const Array &task, double margin,
+                      double height_tolerance, double rotation_tolerance, py::object payload) {
+  const auto n = rows_of(beta, 3, "beta");
+  require(rows_of(task, 3, "task") == n, "task and beta must have the same rows");
+  MeasureSettings ms;
+  ms.margin = margin;
+  ms.height_tolerance = height_tolerance;
+  ms.rotation_tolerance = rotation_tolerance;
+  if (!payload.is_none()) {
+    const Array p = payload.cast<Array>();
+    require(p.size() == 4, "payload must be (mass, x, y, z)");
+    ms.payload = {true, p.at(0), Vec3(p.at(1), p.at(2), p.at(3))};
+  }
+  py::array_t<bool> ok(n);
+  py::array_t<double> dexterity(n), torque(n);
+  const double *b = beta.data(), *t = task.data();
+  bool *o = ok.mutable_data();
+  double *dex = dexterity.mutable_data(), *tau = torque.mutable_data();
+  {
+    py::gil_scoped_release release;
+    Scratch scratch;
+    for (py::ssize_t k = 0; k < n; ++k) {
+      const Measure m = measure(st, b + 3 * k, t + 3 * k, ms, scratch);
+      o[k] = m.ok;
+      dex[k] = m.dexterity;
+      tau[k] = m.torque;
+    }
+  }
+  return py::make_tuple(ok, dexterity, torque);
+}
+
+py::tuple layer_poses(const Array &beta, const Array &U, double R, double l, double triangle,
+                      int threads) {
+  const auto n = rows_of(beta, 3, "beta");
+  const Layout lay = layout_of(U, U);
+  const py::ssize_t three = 3;
+  py::array_t<double> knees({n, three, three}), mkp({n, three}), d(n), normal({n, three});
+  py::array_t<double> position({n, three}), rotation({n, three, three});
+  py::array_t<bool> degenerate(n);
+  const double *b = beta.data();
+  double *kn = knees.mutable_data(), *mk = mkp.mutable_data(), *dd = d.mutable_data();
+  double *nr = normal.mutable_data(), *pos = position.mutable_data();
+  double *rot = rotation.mutable_data();
+  bool *deg = degenerate.mutable_data();
+  {
+    py::gil_scoped_release release;
+    parallel_for(n, threads, [&](py::ssize_t begin, py::ssize_t end) {
+      LayerState s;
+      for (py::ssize_t k = begin; k < end; ++k) {
+        layer_state(b + 3 * k, R, l, triangle, lay, s);
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 3; ++j) kn[9 * k + 3 * i + j] = s.knees[i](j);
+          mk[3 * k + i] = s.mkp(i);
+          nr[3 * k + i] = s.normal(i);
+        }
+        dd[k] = s.d;
+        put_pose(s.pose, pos + 3 * k, rot + 9 * k);
+        deg[k] = s.degenerate;
+      }
+    });
+  }
+  return py::make_tuple(knees, mkp, d, normal, position, rotation, degenerate);
+}
+
+// Cumulative products of L layers' relative poses, (L, n, 3) and (L, n, 3, 3): T_1, T_1 T_2, ...
+py::tuple chain(const Array &position, const Array &rotation, int threads) {
+  require(position.ndim() == 3 && position.shape(2) == 3, "position must be (L, n, 3)");
+  const auto L = position.shape(0), n = position.shape(1);
+  require(rotation.ndim() == 4 && rotation.shape(0) == L && rotation.shape(1) == n &&
+              rotation.shape(2) == 3 && rotation.shape(3) == 3,
+          "rotation must be (L, n, 3, 3)");
+  py::array_t<double> out_p({L, n, py::ssize_t(3)}), out_r({L, n, py::ssize_t(3), py::ssize_t(3)});
+  const double *p = position.data(), *r = rotation.data();
+  double *op = out_p.mutable_data(), *orr = out_r.mutable_data();
+  {
+    py::gil_scoped_release release;
+    parallel_for(n, threads, [&](py::ssize_t begin, py::ssize_t end) {
+      for (py::ssize_t k = begin; k < end; ++k) {
+        Pose acc;
+        for (py::ssize_t f = 0; f < L; ++f) {
+          const std::size_t at = static_cast<std::size_t>(f * n + k);
+          Pose rel;
+          rel.p = Vec3(p[3 * at], p[3 * at + 1], p[3 * at + 2]);
+          rel.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r + 9 * at);
+          acc = f == 0 ? rel : compose(acc, rel);
+          put_pose(acc, op + 3 * at, orr + 9 * at);
+        }
+      }
+    });
+  }
+  return py::make_tuple(out_p, out_r);
+}
+
+// Every platform of a stack for one input vector (3 values, or 3 per layer when
+// uncoupled): a tuple of (position 3-tuple, rotation rows) per platform, or None when a
+// knee triangle is degenerate (the caller raises the closed form's error).
+py::object one_pose(const std::vector<double> &beta, const Array &U, double R, double l,
+                    double triangle, int layers, bool coupled) {
+  require(layers >= 1, "layers must be >= 1");
+  require(beta.size() == static_cast<std::size_t>(coupled ? 3 : 3 * layers), "bad input count");
+  const Layout lay = layout_of(U, U);
+  LayerState s;
+  layer_state(beta.data(), R, l, triangle, lay, s);
+  if (s.degenerate) return py::none();
+  const Pose first = s.pose;
+  Pose acc = first;
+  py::tuple out(layers);
+  for (int k = 0; k < layers; ++k) {
+    if (k > 0) {
+      if (coupled) {
+        acc = compose(acc, first);
+      } else {
+        layer_state(beta.data() + 3 * k, R, l, triangle, lay, s);
+        if (s.degenerate) return py::none();
+        acc = compose(acc, s.pose);
+      }
+    }
+    const auto &p = acc.p;
+    const auto &r = acc.R;
+    out[k] = py::make_tuple(py::make_tuple(p(0), p(1), p(2)),
+                            py::make_tuple(py::make_tuple(r(0, 0), r(0, 1), r(0, 2)),
+                                           py::make_tuple(r(1, 0), r(1, 1), r(1, 2)),
+                                           py::make_tuple(r(2, 0), r(2, 1), r(2, 2))));
+  }
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_kernels, m) {
+  m.doc() = "rsrkit's native 3-RSR batch kernels (see rsrkit.rsr.native)";
+  m.attr("ABI") = 1;  // bumped whenever the Python-side calling convention changes
+  py::class_<CoupledStack>(m, "CoupledStack")
+      .def(py::init(&make_stack), py::arg("R"), py::arg("l"), py::arg("h"), py::arg("layers"),
+           py::arg("U"), py::arg("T"), py::arg("thresholds"), py::arg("parts"), py::arg("caps"),
+           py::arg("discs"), py::arg("ground"))
+      .def("classify", &classify, py::arg("beta"), py::arg("closed_only") = false,
+           py::arg("threads") = 1)
+      .def("measure", &measure_all, py::arg("beta"), py::arg("task"), py::arg("margin"),
+           py::arg("height_tolerance"), py::arg("rotation_tolerance"), py::arg("payload"));
+  m.def("layer_poses", &layer_poses, py::arg("beta"), py::arg("U"), py::arg("R"), py::arg("l"),
+        py::arg("triangle"), py::arg("threads") = 1);
+  m.def("chain", &chain, py::arg("position"), py::arg("rotation"), py::arg("threads") = 1);
+  m.def("one_pose", &one_pose, py::arg("beta"), py::arg("U"), py::arg("R"), py::arg("l"),
+        py::arg("triangle"), py::arg("layers"), py::arg("coupled"));
+}
