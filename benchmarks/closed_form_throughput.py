@@ -2,11 +2,12 @@
 
 Run: python benchmarks/closed_form_throughput.py [N]
 
-- One pose: the vectorised form on a (3,) input against the math-module path
-  (:mod:`rsrkit.rsr.closed_form_scalar`), single and coupled double; the target of issue
-  15 is <= 6 us per pose.
+- One pose: :func:`rsrkit.rsr.closed_form_scalar.stack_pose` (the native kernel), its
+  math-module path, and the vectorised form on a (3,) input, single and coupled double;
+  the target of issue 15 is <= 6 us per pose.
 - Batches of N random inputs (best of five): single layer, coupled double, uncoupled
-  double, and the closed-form IK; the target is >= 4e6 poses/s.
+  double, and the closed-form IK, with the native kernels (threads: rsrkit.rsr.native)
+  against the numpy reference; the target is >= 4e6 poses/s.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ import pinocchio as pin
 import rsrkit
 from rsrkit.rsr import closed_form as cf
 from rsrkit.rsr import closed_form_scalar as cs
+from rsrkit.rsr import native
 
 
 def _best(fn, repeats: int = 5, inner: int = 1) -> float:
@@ -37,14 +39,21 @@ def main(n: int) -> None:
     rng = np.random.default_rng(0)
     params = rsrkit.PAPER
     print(f"numpy {np.__version__}, {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}")
+    print(
+        f"3-RSR kernels: {native.kernels_status()}, {native.threads_for(n)} thread(s) for N = {n}"
+    )
     one = np.array([0.7, 0.8, 0.9])
     listed = [0.7, 0.8, 0.9]
     for layers in (1, 2):
         vec = _best(lambda n=layers: cf.stack_poses(one, params, layers=n), inner=500)
         fast = _best(lambda n=layers: cs.stack_pose(listed, params, n), inner=5000)
+        with native.python_only():
+            vec_numpy = _best(lambda n=layers: cf.stack_poses(one, params, layers=n), inner=500)
+            math_path = _best(lambda n=layers: cs.stack_pose(listed, params, n), inner=5000)
         print(
-            f"one pose, {layers} layer(s): vectorised {vec * 1e6:7.1f} us, math module "
-            f"{fast * 1e6:5.2f} us: {vec / fast:5.1f}x (target <= 6 us)"
+            f"one pose, {layers} layer(s): {fast * 1e6:5.2f} us (target <= 6 us); math module "
+            f"{math_path * 1e6:5.2f} us: {math_path / fast:4.1f}x; vectorised "
+            f"{vec * 1e6:6.1f} us (numpy {vec_numpy * 1e6:6.1f} us)"
         )
     beta = rng.uniform(0.45, 1.0, (n, 3))
     beta2 = rng.uniform(0.45, 1.0, (n, 3))
@@ -62,9 +71,12 @@ def main(n: int) -> None:
     print(f"batch N = {n}")
     for name, fn in cases.items():
         seconds = _best(fn)
+        with native.python_only():
+            numpy_seconds = _best(fn)
         print(
-            f"{name:22s} {seconds * 1e3:8.2f} ms  {n / seconds:12.3e} poses/s "
-            f"({n / seconds / 4e6:.2f}x the 4e6 target)"
+            f"{name:22s} {seconds * 1e3:8.2f} ms  {n / seconds:10.3e} poses/s "
+            f"({n / seconds / 4e6:.2f}x the 4e6 target); numpy {n / numpy_seconds:10.3e} "
+            f"poses/s: {numpy_seconds / seconds:4.1f}x"
         )
 
 

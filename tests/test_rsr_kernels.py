@@ -150,6 +150,56 @@ def test_a_degenerate_knee_triangle_raises_the_numpy_error():
     assert str(fast.value) == str(ref.value)
 
 
+@needs_kernels
+@pytest.mark.parametrize("layers", [1, 2, 3])
+def test_family_and_inverse_kinematics_give_the_numpy_numbers(layers):
+    params = rsrkit.PAPER
+    rng = np.random.default_rng(layers)
+    z = rng.uniform(0.01, 0.08 * layers, 3000)
+    rx, ry = rng.uniform(-0.4, 0.4, (2, 3000))
+    fast = closed_form.family_pose(z, rx, ry, layers)
+    fast_layer = closed_form.family_layer(z, rx, ry, layers)
+    with native.python_only():
+        ref = closed_form.family_pose(z, rx, ry, layers)
+        ref_layer = closed_form.family_layer(z, rx, ry, layers)
+    # rounding: the products of N layers are taken in another order
+    np.testing.assert_allclose(fast.position, ref.position, rtol=0, atol=5e-15 * layers)
+    np.testing.assert_allclose(fast.rotation, ref.rotation, rtol=0, atol=1e-14 * layers)
+    for a, b in zip(fast_layer, ref_layer, strict=True):
+        np.testing.assert_allclose(a, b, rtol=0, atol=5e-15 * layers)
+    # reachable targets: the top poses of random inputs, solved on both branches
+    top = closed_form.stack_poses(rng.uniform(0.5, 1.2, (3000, 3)), params, layers=layers).top
+    rv = np.array([closed_form.pin.log3(r) for r in top.rotation])
+    for branch in closed_form.BRANCHES:
+        fast = closed_form.inverse_kinematics(
+            top.position[:, 2], rv[:, 0], rv[:, 1], params, layers, branch
+        )
+        with native.python_only():
+            ref = closed_form.inverse_kinematics(
+                top.position[:, 2], rv[:, 0], rv[:, 1], params, layers, branch
+            )
+        np.testing.assert_allclose(fast.beta, ref.beta, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(fast.knees, ref.knees, rtol=0, atol=1e-13)
+        np.testing.assert_allclose(fast.top.position, ref.top.position, rtol=0, atol=5e-15 * layers)
+
+
+@needs_kernels
+def test_family_and_inverse_kinematics_raise_the_numpy_errors():
+    params = rsrkit.PAPER
+    cases = [
+        ((0.05, 4.0, 0.0), 1),  # tilt above pi
+        ((0.5, 0.0, 0.0), 1),  # far above the reach of the legs
+        ((-0.05, 0.0, 0.0), 1),  # below the base, level: no member
+    ]
+    for (z, rx, ry), layers in cases:
+        with pytest.raises(rsrkit.RsrkitError) as fast:
+            closed_form.inverse_kinematics([0.05, z], [0.0, rx], [0.0, ry], params, layers)
+        with native.python_only(), pytest.raises(rsrkit.RsrkitError) as ref:
+            closed_form.inverse_kinematics([0.05, z], [0.0, rx], [0.0, ry], params, layers)
+        assert type(fast.value) is type(ref.value) and str(fast.value) == str(ref.value)
+        assert "sample 1" in str(fast.value)
+
+
 def _candidates(space: DesignSpace, count: int) -> list:
     rng = np.random.default_rng(0)
     found = []

@@ -361,11 +361,13 @@ def stack_poses(
             )
     module = native.kernels()
     if module is not None and layers > 1:  # the C++ port of the products below
-        position, rotation = module.chain(
-            np.stack([r.position for r in rel]),
-            np.stack([r.rotation for r in rel]),
-            native.threads_for(len(rel[0])),
-        )
+        threads = native.threads_for(len(rel[0]))
+        if coupled:
+            position, rotation = module.power(rel[0].position, rel[0].rotation, layers, threads)
+        else:
+            position, rotation = module.chain(
+                np.stack([r.position for r in rel]), np.stack([r.rotation for r in rel]), threads
+            )
         platforms = [PlatformPoses(position[k], rotation[k]) for k in range(layers)]
         return StackPoses(layers=rel, platforms=tuple(platforms))
     platforms = [PlatformPoses(rel[0].position, rel[0].rotation)]
@@ -548,6 +550,20 @@ def inverse_kinematics(
     z, rx, ry = _as_targets(z, rx, ry)
     layer, top = _family(z, rx, ry, layers)
     R, l = params.base_radius, params.link_length
+    module = native.kernels()
+    if module is not None:  # the C++ port of what follows; on a miss numpy names it
+        status, beta, knees = module.leg_inputs(
+            layer.normal,
+            layer.center_distance,
+            _U,
+            R,
+            l,
+            branch == "outward",
+            REACH_TOLERANCE,
+            native.threads_for(len(z)),
+        )
+        if not status.any():
+            return ClosedFormInverse(beta=beta, branch=branch, knees=knees, layer=layer, top=top)
 
     n = layer.normal
     s = layer.center_distance
@@ -618,6 +634,16 @@ class _FamilyLayer(PlatformPoses):
 def _family(
     z: np.ndarray, rx: np.ndarray, ry: np.ndarray, layers: int
 ) -> tuple[_FamilyLayer, PlatformPoses]:
+    module = native.kernels()
+    if module is not None:  # the C++ port of what follows; on a miss numpy names it
+        status, n, rot1, s, top_position, top_rotation = module.family(
+            z, rx, ry, layers, native.threads_for(len(z))
+        )
+        if not status.any():
+            layer = _FamilyLayer(
+                position=s[:, None] * n, rotation=rot1, normal=n, center_distance=s
+            )
+            return layer, PlatformPoses(top_position, top_rotation)
     theta = np.hypot(rx, ry)
     if np.any(theta >= np.pi):
         bad = int(np.argmax(theta >= np.pi))

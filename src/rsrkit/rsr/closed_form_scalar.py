@@ -63,6 +63,20 @@ def stack_pose(
         layers: number of layers >= 1.
         coupled: every layer has the bottom layer's inputs (the paper's double layer).
     """
+    module = native.kernels()
+    if (
+        module is not None
+        and type(params) is LayerParameters
+        and params.equal_radii
+        and type(layers) is int
+        and type(coupled) is bool
+    ):  # the C++ port of what follows (rsrkit.rsr.native); None: the numpy path decides
+        poses = module.one_pose(
+            beta, _LAYOUT, params.base_radius, params.link_length, _TOL, layers, coupled
+        )
+        if poses is not None:
+            return tuple(PlatformPose(p, r) for p, r in poses)
+        return _vectorised(beta, params, layers, coupled)
     values = _floats(beta, 3 if coupled else 3 * layers)
     if (
         values is None
@@ -74,12 +88,6 @@ def stack_pose(
     ):
         return _vectorised(beta, params, layers, coupled)
     R, l = params.base_radius, params.link_length
-    module = native.kernels()
-    if module is not None:  # the C++ port of what follows (rsrkit.rsr.native)
-        poses = module.one_pose(values, _LAYOUT, R, l, _TOL, layers, coupled)
-        if poses is None:
-            return _vectorised(beta, params, layers, coupled)
-        return tuple(PlatformPose(p, r) for p, r in poses)
     first = _layer(values[0], values[1], values[2], R, l)
     if first is None:
         return _vectorised(beta, params, layers, coupled)

@@ -184,6 +184,16 @@ def reach(
     """Reachability with the margin of (m, 3) targets (z [m], rx, ry [rad]) (module
     docstring); ``payload`` = (mass [kg], x, y, z [m]) for the torques."""
     task = np.atleast_2d(np.asarray(task, dtype=float))
+    kernel = native.coupled_stack(params, layers)
+    if kernel is not None:  # the C++ port of what follows (rsrkit.rsr.native)
+        lo, hi = params.input_limits
+        load = None if payload is None else np.asarray(payload[:4], dtype=float)
+        failed, reached, beta, dex, tau = kernel.reach(
+            task, lo, hi, closed_form.REACH_TOLERANCE, margin, TASK_TOLERANCE,
+            ROTATION_TOLERANCE, load,
+        )  # fmt: skip
+        if not failed:  # else a target has no family member: numpy raises for it below
+            return Reach(reached, beta[reached], dex[reached], tau[reached])
     m = task.shape[0]
     reached = np.zeros(m, dtype=bool)
     beta_of = np.full((m, 3), np.nan)

@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -132,10 +133,8 @@ py::tuple classify(const CoupledStack &st, const Array &beta, bool closed_only, 
   return py::make_tuple(label, position, rotation, height, condition);
 }
 
-py::tuple measure_all(const CoupledStack &st, const Array &beta, const Array &task, double margin,
-                      double height_tolerance, double rotation_tolerance, py::object payload) {
-  const auto n = rows_of(beta, 3, "beta");
-  require(rows_of(task, 3, "task") == n, "task and beta must have the same rows");
+MeasureSettings measure_settings(double margin, double height_tolerance,
+                                double rotation_tolerance, const py::object &payload) {
   MeasureSettings ms;
   ms.margin = margin;
   ms.height_tolerance = height_tolerance;
@@ -145,6 +144,15 @@ py::tuple measure_all(const CoupledStack &st, const Array &beta, const Array &ta
     require(p.size() == 4, "payload must be (mass, x, y, z)");
     ms.payload = {true, p.at(0), Vec3(p.at(1), p.at(2), p.at(3))};
   }
+  return ms;
+}
+
+py::tuple measure_all(const CoupledStack &st, const Array &beta, const Array &task, double margin,
+                      double height_tolerance, double rotation_tolerance, py::object payload) {
+  const auto n = rows_of(beta, 3, "beta");
+  require(rows_of(task, 3, "task") == n, "task and beta must have the same rows");
+  const MeasureSettings ms =
+      measure_settings(margin, height_tolerance, rotation_tolerance, payload);
   py::array_t<bool> ok(n);
   py::array_t<double> dexterity(n), torque(n);
   const double *b = beta.data(), *t = task.data();
@@ -225,13 +233,52 @@ py::tuple chain(const Array &position, const Array &rotation, int threads) {
   return py::make_tuple(out_p, out_r);
 }
 
-// Every platform of a stack for one input vector (3 values, or 3 per layer when
-// uncoupled): a tuple of (position 3-tuple, rotation rows) per platform, or None when a
-// knee triangle is degenerate (the caller raises the closed form's error).
-py::object one_pose(const std::vector<double> &beta, const Array &U, double R, double l,
-                    double triangle, int layers, bool coupled) {
+// Powers T, T^2, ..., T^L of (n,) poses T (a coupled stack's platforms): (L, n, 3), (L, n, 3, 3).
+py::tuple power(const Array &position, const Array &rotation, int layers, int threads) {
+  const auto n = rows_of(position, 3, "position");
   require(layers >= 1, "layers must be >= 1");
-  require(beta.size() == static_cast<std::size_t>(coupled ? 3 : 3 * layers), "bad input count");
+  require(rotation.ndim() == 3 && rotation.shape(0) == n && rotation.shape(1) == 3 &&
+              rotation.shape(2) == 3,
+          "rotation must be (n, 3, 3)");
+  const py::ssize_t L = layers, three = 3;
+  py::array_t<double> out_p({L, n, three}), out_r({L, n, three, three});
+  const double *p = position.data(), *r = rotation.data();
+  double *op = out_p.mutable_data(), *orr = out_r.mutable_data();
+  {
+    py::gil_scoped_release release;
+    parallel_for(n, threads, [&](py::ssize_t begin, py::ssize_t end) {
+      for (py::ssize_t k = begin; k < end; ++k) {
+        Pose one;
+        one.p = Vec3(p[3 * k], p[3 * k + 1], p[3 * k + 2]);
+        one.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r + 9 * k);
+        Pose acc = one;
+        for (py::ssize_t f = 0; f < L; ++f) {
+          if (f > 0) acc = compose(acc, one);
+          const std::size_t at = static_cast<std::size_t>(f * n + k);
+          put_pose(acc, op + 3 * at, orr + 9 * at);
+        }
+      }
+    });
+  }
+  return py::make_tuple(out_p, out_r);
+}
+
+// Every platform of a stack for one input vector (3 values, or 3 per layer when
+// uncoupled): a tuple of (position 3-tuple, rotation rows) per platform, or None when
+// the values are not that many finite numbers or a knee triangle is degenerate (the
+// caller then takes the numpy path, which raises the error that names the problem).
+py::object one_pose(const py::handle &values, const Array &U, double R, double l,
+                    double triangle, int layers, bool coupled) {
+  const std::size_t count = coupled ? 3 : 3 * static_cast<std::size_t>(std::max(layers, 1));
+  std::vector<double> beta;
+  if (!py::isinstance<py::sequence>(values) || py::len(values) != count || layers < 1)
+    return py::none();
+  for (const auto &v : values) {
+    if (!PyFloat_Check(v.ptr()) && !PyLong_Check(v.ptr())) return py::none();
+    const double x = v.cast<double>();
+    if (!std::isfinite(x)) return py::none();
+    beta.push_back(x);
+  }
   const Layout lay = layout_of(U, U);
   LayerState s;
   layer_state(beta.data(), R, l, triangle, lay, s);
@@ -259,6 +306,99 @@ py::object one_pose(const std::vector<double> &beta, const Array &U, double R, d
   return out;
 }
 
+// closed_form._family for (n,) targets: status (0 ok, 1 tilt >= pi, 2 no member), each
+// layer's normal, rotation and centre distance, and the top platform's pose.
+py::tuple family(const Array &z, const Array &rx, const Array &ry, int layers, int threads) {
+  require(layers >= 1, "layers must be >= 1");
+  const auto n = z.size();
+  require(rx.size() == n && ry.size() == n, "z, rx, ry must have the same length");
+  const py::ssize_t three = 3;
+  py::array_t<std::int8_t> status(n);
+  py::array_t<double> normal({n, three}), rot1({n, three, three}), s(n);
+  py::array_t<double> top_p({n, three}), top_r({n, three, three});
+  const double *zz = z.data(), *xx = rx.data(), *yy = ry.data();
+  auto *st = status.mutable_data();
+  double *nr = normal.mutable_data(), *r1 = rot1.mutable_data(), *ss = s.mutable_data();
+  double *tp = top_p.mutable_data(), *tr = top_r.mutable_data();
+  {
+    py::gil_scoped_release release;
+    parallel_for(n, threads, [&](py::ssize_t begin, py::ssize_t end) {
+      for (py::ssize_t k = begin; k < end; ++k) {
+        const FamilyMember m = family_member(zz[k], xx[k], yy[k], layers);
+        st[k] = m.status;
+        ss[k] = m.s;
+        put_pose(Pose{m.normal, m.rot1}, nr + 3 * k, r1 + 9 * k);
+        put_pose(m.top, tp + 3 * k, tr + 9 * k);
+      }
+    });
+  }
+  return py::make_tuple(status, normal, rot1, s, top_p, top_r);
+}
+
+// The inputs of closed_form.inverse_kinematics from each target's family member: status
+// (0 ok, 3 a leg misses the knee plane), inputs (n, 3) and knees (n, 3, 3).
+py::tuple leg_inputs_all(const Array &normal, const Array &s, const Array &U, double R, double l,
+                         bool outward, double reach_tolerance, int threads) {
+  const auto n = rows_of(normal, 3, "normal");
+  require(s.size() == n, "s must have one value per normal");
+  const Layout lay = layout_of(U, U);
+  const py::ssize_t three = 3;
+  py::array_t<std::int8_t> status(n);
+  py::array_t<double> beta({n, three}), knees({n, three, three});
+  const double *nn = normal.data(), *sv = s.data();
+  auto *st = status.mutable_data();
+  double *b = beta.mutable_data(), *kn = knees.mutable_data();
+  {
+    py::gil_scoped_release release;
+    parallel_for(n, threads, [&](py::ssize_t begin, py::ssize_t end) {
+      std::array<Vec3, 3> k3;
+      for (py::ssize_t k = begin; k < end; ++k) {
+        const Vec3 nk(nn[3 * k], nn[3 * k + 1], nn[3 * k + 2]);
+        const bool ok = leg_inputs(nk, sv[k], R, l, outward, reach_tolerance, lay, b + 3 * k);
+        st[k] = ok ? kOk : kUnreachable;
+        if (!ok) std::fill(b + 3 * k, b + 3 * k + 3, std::numeric_limits<double>::quiet_NaN());
+        knee_points(b + 3 * k, R, l, lay, k3);
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) kn[9 * k + 3 * i + j] = k3[i](j);
+      }
+    });
+  }
+  return py::make_tuple(status, beta, knees);
+}
+
+// design.evaluate.reach over (m, 3) targets: (family_failed, reached, beta, dexterity,
+// torque); family_failed: some target has no family member (numpy raises for it).
+py::tuple reach_all(const CoupledStack &st, const Array &task, double lo, double hi,
+                    double reach_tolerance, double margin, double height_tolerance,
+                    double rotation_tolerance, py::object payload, int threads) {
+  const auto n = rows_of(task, 3, "task");
+  MeasureSettings ms = measure_settings(margin, height_tolerance, rotation_tolerance, payload);
+  py::array_t<bool> reached(n);
+  py::array_t<double> beta({n, py::ssize_t(3)}), dexterity(n), torque(n);
+  const double *t = task.data();
+  bool *r = reached.mutable_data();
+  double *b = beta.mutable_data(), *dex = dexterity.mutable_data(), *tau = torque.mutable_data();
+  std::atomic<bool> failed{false};
+  {
+    py::gil_scoped_release release;
+    parallel_for(n, threads, [&](py::ssize_t begin, py::ssize_t end) {
+      Scratch scratch;
+      bool any = false;
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      for (py::ssize_t k = begin; k < end; ++k) {
+        const Reached one = reach_target(st, t + 3 * k, lo, hi, reach_tolerance, ms, scratch);
+        any |= one.family_failed;
+        r[k] = one.reached;
+        for (int i = 0; i < 3; ++i) b[3 * k + i] = one.reached ? one.beta[i] : nan;
+        dex[k] = one.measure.dexterity;
+        tau[k] = one.measure.torque;
+      }
+      if (any) failed = true;
+    });
+  }
+  return py::make_tuple(failed.load(), reached, beta, dexterity, torque);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_kernels, m) {
@@ -271,9 +411,18 @@ PYBIND11_MODULE(_kernels, m) {
       .def("classify", &classify, py::arg("beta"), py::arg("closed_only") = false,
            py::arg("threads") = 1)
       .def("measure", &measure_all, py::arg("beta"), py::arg("task"), py::arg("margin"),
-           py::arg("height_tolerance"), py::arg("rotation_tolerance"), py::arg("payload"));
+           py::arg("height_tolerance"), py::arg("rotation_tolerance"), py::arg("payload"))
+      .def("reach", &reach_all, py::arg("task"), py::arg("lo"), py::arg("hi"),
+           py::arg("reach_tolerance"), py::arg("margin"), py::arg("height_tolerance"),
+           py::arg("rotation_tolerance"), py::arg("payload"), py::arg("threads") = 1);
   m.def("layer_poses", &layer_poses, py::arg("beta"), py::arg("U"), py::arg("R"), py::arg("l"),
         py::arg("triangle"), py::arg("threads") = 1);
+  m.def("family", &family, py::arg("z"), py::arg("rx"), py::arg("ry"), py::arg("layers"),
+        py::arg("threads") = 1);
+  m.def("leg_inputs", &leg_inputs_all, py::arg("normal"), py::arg("s"), py::arg("U"), py::arg("R"),
+        py::arg("l"), py::arg("outward"), py::arg("reach_tolerance"), py::arg("threads") = 1);
+  m.def("power", &power, py::arg("position"), py::arg("rotation"), py::arg("layers"),
+        py::arg("threads") = 1);
   m.def("chain", &chain, py::arg("position"), py::arg("rotation"), py::arg("threads") = 1);
   m.def("one_pose", &one_pose, py::arg("beta"), py::arg("U"), py::arg("R"), py::arg("l"),
         py::arg("triangle"), py::arg("layers"), py::arg("coupled"));

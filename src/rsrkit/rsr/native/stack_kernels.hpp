@@ -483,4 +483,141 @@ inline Measure measure(const CoupledStack &st, const double *beta, const double 
   return out;
 }
 
+// ---------------------------------------------------------------- the pose family, the IK
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::int8_t kOk = 0, kTiltTooLarge = 1, kNoMember = 2, kUnreachable = 3;
+
+struct FamilyMember {  // closed_form._family for one target
+  std::int8_t status = kOk;
+  Vec3 normal = Vec3::Zero();
+  Mat3 rot1 = Mat3::Identity();
+  double s = 0.0;  // centre distance of each layer
+  Pose top;
+};
+
+// Each layer turns by theta_1 with N theta_1 = theta (mod 2 pi), the smallest |theta_1|
+// first, then the others; the first member with every centre distance > 0 is taken.
+inline FamilyMember family_member(double z, double rx, double ry, int layers) {
+  FamilyMember out;
+  const double theta = std::sqrt(rx * rx + ry * ry);
+  if (theta >= kPi) {
+    out.status = kTiltTooLarge;
+    return out;
+  }
+  // the axis (rx, ry, 0) / theta = (-sin delta, cos delta, 0), delta = 0 when level
+  const double cd = theta > 0.0 ? ry / theta : 1.0, sd = theta > 0.0 ? -rx / theta : 0.0;
+  // turns k in -N..N ordered by (|k|, k)
+  for (int mag = 0; mag <= layers; ++mag) {
+    for (int sign = -1; sign <= 1; sign += 2) {
+      if (mag == 0 && sign == 1) continue;
+      const int k = sign * mag;
+      const double theta1 = (theta + 2.0 * kPi * k) / layers;
+      if (!(std::abs(theta1) < kPi)) continue;
+      const double phi = 0.5 * theta1, sphi = std::sin(phi);
+      const Vec3 n(sphi * cd, sphi * sd, std::cos(phi));
+      const Mat3 rot1 = mirror_rotation(n);
+      Vec3 direction = n, total = n;
+      for (int j = 1; j < layers; ++j) {
+        direction = rot1 * direction;
+        total += direction;
+      }
+      const double s = z / total.z();
+      if (!(s > 0.0)) continue;
+      out.normal = n;
+      out.rot1 = rot1;
+      out.s = s;
+      const Pose layer{s * n, rot1};
+      out.top = layer;
+      for (int j = 1; j < layers; ++j) out.top = compose(out.top, layer);
+      return out;
+    }
+  }
+  out.status = kNoMember;
+  return out;
+}
+
+inline double wrap_angle(double angle) {  // closed_form._wrap: (-pi, pi]
+  double m = std::fmod(kPi - angle, 2.0 * kPi);
+  if (m < 0.0) m += 2.0 * kPi;
+  return kPi - m;
+}
+
+// closed_form.inverse_kinematics after _family: each leg's root on the chosen branch;
+// false when a leg's circle misses the knee plane by more than reach_tolerance l.
+inline bool leg_inputs(const Vec3 &n, double s, double R, double l, bool outward,
+                       double reach_tolerance, const Layout &lay, double *beta) {
+  for (int i = 0; i < 3; ++i) {
+    const double nu = n.dot(lay.U[i]);
+    const double a = -l * nu, b = l * n.z(), c = 0.5 * s - R * nu;
+    const double r = std::hypot(a, b);
+    if (std::abs(c) - r > reach_tolerance * l) return false;
+    const double psi = std::atan2(b, a);
+    const double alpha = std::acos(std::clamp(c / r, -1.0, 1.0));
+    const double r0 = wrap_angle(psi + alpha), r1 = wrap_angle(psi - alpha);
+    const bool first_inward = std::cos(r0) >= std::cos(r1);
+    beta[i] = (first_inward != outward) ? r0 : r1;
+  }
+  return true;
+}
+
+// workspace.leg_roots for one leg: both inputs that put its knee in the plane n . x = s/2,
+// moved up by 2 pi when below the lower input limit; false when the leg misses it.
+inline bool leg_roots(const Vec3 &n, double s, double R, double l, double reach_tolerance,
+                      double lower_limit, const Vec3 &u, double roots[2]) {
+  const double nu = n.dot(u);
+  const double a = -l * nu, b = l * n.z(), c = 0.5 * s - R * nu;
+  const double ratio = c / std::hypot(a, b);
+  if (!(std::abs(ratio) <= 1.0 + reach_tolerance)) return false;
+  const double psi = std::atan2(b, a);
+  const double alpha = std::acos(std::clamp(ratio, -1.0, 1.0));
+  roots[0] = wrap_angle(psi + alpha);
+  roots[1] = wrap_angle(psi - alpha);
+  for (int j = 0; j < 2; ++j)
+    if (roots[j] < lower_limit) roots[j] += 2.0 * kPi;
+  return true;
+}
+
+struct Reached {  // design.evaluate.reach for one target
+  bool family_failed = false;  // no family member: the caller's numpy path raises
+  bool reached = false;
+  double beta[3] = {0.0, 0.0, 0.0};
+  Measure measure;
+};
+
+// design.evaluate.reach for one target (z, rx, ry): the first of the 8 designed-mode
+// input sets (roots in itertools.product order) within [lo, hi] that passes measure().
+inline Reached reach_target(const CoupledStack &st, const double *task, double lo, double hi,
+                            double reach_tolerance, const MeasureSettings &ms,
+                            Scratch &scratch) {
+  Reached out;
+  if (!(task[0] > 0.0 && std::hypot(task[1], task[2]) < kPi)) return out;
+  const FamilyMember member = family_member(task[0], task[1], task[2], st.layers);
+  if (member.status != kOk) {
+    out.family_failed = true;
+    return out;
+  }
+  double roots[3][2];
+  for (int i = 0; i < 3; ++i)
+    if (!leg_roots(member.normal, member.s, st.R, st.l, reach_tolerance, lo, st.lay.U[i],
+                   roots[i]))
+      return out;
+  for (int pick = 0; pick < 8; ++pick) {
+    double beta[3];
+    bool valid = true;
+    for (int i = 0; i < 3; ++i) {
+      beta[i] = roots[i][(pick >> (2 - i)) & 1];
+      valid &= std::isfinite(beta[i]) && beta[i] >= lo && beta[i] <= hi;
+    }
+    if (!valid) continue;
+    const Measure m = measure(st, beta, task, ms, scratch);
+    if (m.ok) {
+      out.reached = true;
+      std::copy(beta, beta + 3, out.beta);
+      out.measure = m;
+      return out;
+    }
+  }
+  return out;
+}
+
 }  // namespace rsrkit_rsr
