@@ -17,6 +17,7 @@ import pytest
 
 import rsrkit
 from rsrkit.cli import main
+from rsrkit.rsr.native import kernels_status
 
 from .conftest import EXTERNAL_DIR
 
@@ -141,9 +142,11 @@ def test_version(capsys):
     with pytest.raises(SystemExit) as info:
         main(["--version"])
     assert info.value.code == 0
-    # the version, then which forward-kinematics path runs (tests/test_native.py)
+    # the version, then which forward-kinematics and 3-RSR kernel paths run
+    # (tests/test_native.py, tests/test_rsr_kernels.py)
     assert (
-        capsys.readouterr().out.strip() == f"rsrkit {rsrkit.__version__}; {rsrkit.native_status()}"
+        capsys.readouterr().out.strip()
+        == f"rsrkit {rsrkit.__version__}; {rsrkit.native_status()}; {kernels_status()}"
     )
 
 

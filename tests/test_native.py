@@ -360,9 +360,8 @@ def test_the_version_line_names_the_forward_kinematics_path(capsys):
     with pytest.raises(SystemExit) as done:
         main(["--version"])
     assert done.value.code == 0
-    assert (
-        capsys.readouterr().out.strip() == f"rsrkit {rsrkit.__version__}; {native.native_status()}"
-    )
+    line = capsys.readouterr().out.strip()
+    assert line.startswith(f"rsrkit {rsrkit.__version__}; {native.native_status()}; ")
 
 
 @needs_native

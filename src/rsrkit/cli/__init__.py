@@ -53,8 +53,9 @@ class _Version(argparse.Action):
 
     def __call__(self, parser, namespace, values, option_string=None):
         from .. import native_status
+        from ..rsr.native import kernels_status
 
-        print(f"rsrkit {__version__}; {native_status()}")
+        print(f"rsrkit {__version__}; {native_status()}; {kernels_status()}")
         parser.exit()
 
 
