@@ -18,6 +18,7 @@ nav:
       - The 3-RSR mechanisms: mechanisms.md
       - Closing the loops (FK, IK): solvers.md
       - Native forward kinematics: native.md
+      - Native 3-RSR kernels: kernels.md
       - Degrees of freedom: dof.md
       - Motion and dynamics: motion.md
       - Design synthesis: design.md

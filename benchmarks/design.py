@@ -19,9 +19,9 @@ import time
 import numpy as np
 
 from rsrkit.errors import ParameterError
-from rsrkit.rsr.design.evaluate import EvaluationSettings, evaluate
+from rsrkit.rsr.design.evaluate import EvaluationSettings, evaluate, evaluate_all
 from rsrkit.rsr.design.objectives import parse_objective
-from rsrkit.rsr.design.search import BASELINES, dask_client, search
+from rsrkit.rsr.design.search import BASELINES, TASKS_PER_WORKER, dask_client, search
 from rsrkit.rsr.design.space import DesignSpace, Envelope, check_candidate
 
 
@@ -60,10 +60,16 @@ def main() -> None:
         # workers up, with rsrkit imported and warm
         client.gather(client.map(evaluate, candidates[:2], [settings] * 2, [0] * 2, pure=False))
         tick = time.perf_counter()
-        futures = client.map(
-            evaluate, candidates, [settings] * len(candidates), [0] * len(candidates), pure=False
+        # as the search sends them: a few runs of candidates per worker
+        count = min(len(candidates), TASKS_PER_WORKER * args.workers)
+        chunks = [candidates[k::count] for k in range(count)]
+        futures = client.map(evaluate_all, chunks, [settings] * count, [0] * count, pure=False)
+        found = dict(
+            pair
+            for chunk, done in zip(chunks, client.gather(futures), strict=True)
+            for pair in zip(chunk, done, strict=True)
         )
-        clustered = client.gather(futures)
+        clustered = [found[c] for c in candidates]
         t_cluster = time.perf_counter() - tick
         same = clustered == serial
         print(

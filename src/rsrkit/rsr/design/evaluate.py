@@ -43,7 +43,15 @@ from ..parameters import LayerParameters
 from .objectives import ObjectiveSpec
 from .space import Candidate, DesignSpace, check_candidate, home_envelope
 
-__all__ = ["Evaluation", "EvaluationSettings", "Reach", "evaluate", "monte_carlo_targets", "reach"]
+__all__ = [
+    "Evaluation",
+    "EvaluationSettings",
+    "Reach",
+    "evaluate",
+    "evaluate_all",
+    "monte_carlo_targets",
+    "reach",
+]
 
 #: A re-computed pose farther than this (relative to l) from its target is not counted.
 TASK_TOLERANCE = 1e-9
@@ -310,6 +318,13 @@ def evaluate(candidate: Candidate, settings: EvaluationSettings, seed: int) -> E
         candidate, True, "", values, errors, reached, settings.samples, home,
         time.perf_counter() - tick,
     )  # fmt: skip
+
+
+def evaluate_all(
+    candidates: list[Candidate], settings: EvaluationSettings, seed: int
+) -> list[Evaluation]:
+    """:func:`evaluate` of each candidate, in order (one Dask task of a search)."""
+    return [evaluate(c, settings, seed) for c in candidates]
 
 
 def _objectives(candidate, params, settings, seed, home):

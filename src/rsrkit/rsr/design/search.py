@@ -29,11 +29,12 @@ import numpy as np
 
 from ...errors import ParameterError, RsrkitError
 from ..parameters import PAPER, PAPER_EQ9
-from .evaluate import Evaluation, EvaluationSettings, evaluate
+from .evaluate import Evaluation, EvaluationSettings, evaluate, evaluate_all
 from .space import Candidate
 
 __all__ = [
     "BASELINES",
+    "TASKS_PER_WORKER",
     "SearchResult",
     "dask_client",
     "pareto_front",
@@ -131,6 +132,10 @@ def _order(e: Evaluation) -> tuple:
     return (c.layers, c.base_radius, c.link_length)
 
 
+#: Tasks sent per Dask worker in each NSGA-II generation (load balance against overhead).
+TASKS_PER_WORKER = 4
+
+
 class _Batch:
     """Evaluates candidates serially or on a Dask client, with a cache and a progress bar."""
 
@@ -151,26 +156,31 @@ class _Batch:
                 self.cache[c] = evaluate(c, self.settings, self.seed)
                 self._tick()
         elif new:
+            # a few tasks per worker (each a run of candidates): one task per candidate
+            # would cost the scheduler about as much as an evaluation; the settings are
+            # sent to the workers once per batch
+            workers = max(1, len(self.client.scheduler_info()["workers"]))
+            count = min(len(new), TASKS_PER_WORKER * workers)
+            chunks = [new[k::count] for k in range(count)]
+            settings = self.client.scatter(self.settings, broadcast=True)
             futures = self.client.map(
-                evaluate,
-                new,
-                [self.settings] * len(new),
-                [self.seed] * len(new),
-                pure=False,
+                evaluate_all, chunks, [settings] * count, [self.seed] * count, pure=False
             )
             if self.on_submit is not None:
                 self.on_submit(futures)
             from dask.distributed import as_completed
 
-            for _ in as_completed(futures):
-                self._tick()
-            for c, f in zip(new, futures, strict=True):
-                self.cache[c] = f.result()
+            for future in as_completed(futures):
+                self._tick(len(chunks[futures.index(future)]))
+            found = {}
+            for chunk, future in zip(chunks, futures, strict=True):
+                found.update(zip(chunk, future.result(), strict=True))
+            self.cache.update((c, found[c]) for c in new)  # in the order first asked
         return [self.cache[c] for c in candidates]
 
-    def _tick(self) -> None:
+    def _tick(self, count: int = 1) -> None:
         if self.bar is not None:
-            self.bar.update(1)
+            self.bar.update(count)
 
     def close(self) -> None:
         if self.bar is not None:
