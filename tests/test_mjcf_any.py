@@ -270,7 +270,12 @@ def test_cli_exports_the_corpus_robots_that_need_load_options(tmp_path, capsys):
     capsys.readouterr()
     assert main([*robotiq, "--tolerance", "-1", "--out", str(tmp_path / "r.xml")]) == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "tolerance must be a finite positive number" in err
+    assert (
+        err.count("\n") == 1
+        and "tolerance (relative to the mechanism's size) must be a finite number in "
+        "[1e-15, 0.01], got -1"
+        in err
+    )
     assert "got -1.0" in err
 
 

@@ -26,7 +26,14 @@ from .solve.forward import SINGULAR_RCOND, ForwardSolution, forward_kinematics
 from .solve.inverse import FrameTarget, InverseSolution, inverse_kinematics
 from .solve.native import ModePairs
 
-__all__ = ["DEFAULT_TOLERANCE", "LIMIT_SLACK", "UNCLASSIFIED", "Mechanism", "size_of"]
+__all__ = [
+    "DEFAULT_TOLERANCE",
+    "LIMIT_SLACK",
+    "UNCLASSIFIED",
+    "Mechanism",
+    "relative_tolerance",
+    "size_of",
+]
 
 #: Default closure tolerance, relative to the mechanism's size (1e-12 m at 0.1 m).
 DEFAULT_TOLERANCE = 1e-11
@@ -92,7 +99,7 @@ class Mechanism:
         self.actuation = actuation
         self.source = source
         self.urdf_xml = urdf_xml
-        self.tolerance = _relative_tolerance(tolerance)
+        self.tolerance = relative_tolerance(tolerance)
         self.respect_limits = bool(respect_limits)
         self.singular_rcond = finite_scalar(
             singular_rcond, "singular_rcond", low=0.0, high=1e-1, low_open=True
@@ -453,7 +460,7 @@ class Mechanism:
 
     def check_tolerance(self, tol: float | None) -> float:
         """A relative closure tolerance (None: :attr:`tolerance`)."""
-        return self.tolerance if tol is None else _relative_tolerance(tol)
+        return self.tolerance if tol is None else relative_tolerance(tol)
 
     def check_frames(self, frames: Sequence[str]) -> tuple[str, ...]:
         """Frame names, each checked to exist."""
@@ -643,7 +650,8 @@ class Mechanism:
         return viz
 
 
-def _relative_tolerance(tol: object) -> float:
+def relative_tolerance(tol: object) -> float:
+    """A closure tolerance relative to the mechanism's size, checked: in [1e-15, 1e-2]."""
     return finite_scalar(tol, "tolerance (relative to the mechanism's size)", low=1e-15, high=1e-2)
 
 

@@ -22,11 +22,10 @@ import numpy as np
 import pinocchio as pin
 from lxml import etree
 
-from ..._validate import positive
 from ...errors import ConvergenceError, ModelFormatError
 from ...limits import MAX_NV, MAX_SIDECAR_BYTES, MAX_URDF_BYTES
 from ..loops import Actuation, JointCoupling, make_loop_closures
-from ..mechanism import DEFAULT_TOLERANCE, LIMIT_SLACK, Mechanism, size_of
+from ..mechanism import DEFAULT_TOLERANCE, LIMIT_SLACK, Mechanism, relative_tolerance, size_of
 from ..solve.closure import ClosureTolerance, HeldJoints, LoopSolver
 from .replace import replace_joints
 from .resources import ResourceRoots, confine_urdf_resources
@@ -133,7 +132,7 @@ def load_text(
     Meshes are resolved from ``package_dir`` and ``package_dirs`` by the rule of
     :mod:`rsrkit.core.io.resources` (``trust=True``: from anywhere).
     """
-    tolerance = positive(tolerance, "tolerance", "relative to the mechanism's size")
+    tolerance = relative_tolerance(tolerance)  # before the home solve, with the Mechanism's range
     where = str(source / URDF_FILE) if source is not None else "<urdf>"
     roots = ResourceRoots.of_model(package_dir, package_dirs, trust=trust)
     urdf = parse_urdf(urdf_xml, where)
