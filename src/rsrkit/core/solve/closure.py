@@ -22,6 +22,7 @@ mechanism's size, so that one relative tolerance serves a 1 mm and a 10 m design
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -161,6 +162,9 @@ class LoopSolver:
             kinds += ["p"] if c.type == "3d" else ["p", "r"]
         self._block_is_position = np.array([k == "p" for k in kinds], dtype=bool)
         self._position_rows = np.repeat(self._block_is_position, 3)
+        every = bool(self._block_is_position.all())
+        self._position_blocks = None if every else np.flatnonzero(self._block_is_position)
+        self._rotation_blocks = None if every else np.flatnonzero(~self._block_is_position)
         # 6d loops: (first row, extracted data) for the exact Jacobian of their log6 error.
         self._frame_loops = []
         row = 0
@@ -225,6 +229,12 @@ class LoopSolver:
         J = self._current_loop_jacobian()
         return np.vstack([J, self.coupling_matrix]) if self.couplings else J
 
+    def linearize(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(loop errors, coupling residuals, constraint Jacobian (rows, nv)) at q, from one
+        pass of Pinocchio's joint Jacobians."""
+        e, c = self._evaluate(q)
+        return e, c, self._current_jacobian()
+
     def _evaluate(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Loop and coupling residuals at q, with the joint Jacobians left in ``data``."""
         pin.computeJointJacobians(self.model, self.data, q)
@@ -234,11 +244,15 @@ class LoopSolver:
         """(largest loop gap [m], largest 6d rotation or coupling error [rad])."""
         gap = angle = 0.0
         if e.size:
-            blocks = np.sqrt((e.reshape(-1, 3) ** 2).sum(axis=1))
-            if self._block_is_position.any():
-                gap = float(blocks[self._block_is_position].max())
-            if not self._block_is_position.all():
-                angle = float(blocks[~self._block_is_position].max())
+            b = e.reshape(-1, 3)
+            squares = (b * b).sum(axis=1)  # sqrt of the largest: the largest norm, exactly
+            if self._position_blocks is None:
+                gap = math.sqrt(squares.max())
+            else:
+                if self._position_blocks.size:
+                    gap = math.sqrt(squares[self._position_blocks].max())
+                if self._rotation_blocks.size:
+                    angle = math.sqrt(squares[self._rotation_blocks].max())
         if c.size:
             angle = max(angle, float(np.abs(c).max()))
         return gap, angle
