@@ -35,6 +35,7 @@ import time
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
 
+import eigenpy
 import numpy as np
 import pinocchio as pin
 
@@ -42,6 +43,7 @@ from ...errors import ConvergenceError, ParameterError
 from ...limits import MAX_SIMULATION_STEPS
 from ..solve.closure import ClosureTolerance
 from ..solve.conditioning import closed_loop_tangent
+from .projection import PROJECTION_PATHS, StateProjection
 
 if TYPE_CHECKING:
     from ..mechanism import Mechanism
@@ -82,6 +84,10 @@ class SimulationSettings:
         proximal_accuracy, proximal_mu, proximal_max_iter: ``pin.ProximalSettings`` of
             ``constraintDynamics``.
         saturate: clip the motor torques at the model's effort limits.
+        projection: ``light`` (reduced Newton on the passive joints, the full path as
+            fallback) or ``full`` (the proximal closure solve and the conditioned
+            tangent at every step): the same states to round-off
+            (:mod:`rsrkit.core.dynamics.projection`).
     """
 
     dt: float = 1e-3
@@ -94,6 +100,7 @@ class SimulationSettings:
     proximal_mu: float = 1e-12
     proximal_max_iter: int = 10
     saturate: bool = True
+    projection: str = "light"
 
     def __post_init__(self) -> None:
         for name in ("dt", "bandwidth", "damping_ratio", "baumgarte", "proximal_accuracy"):
@@ -111,6 +118,10 @@ class SimulationSettings:
         if self.feedforward not in FEEDFORWARD:
             raise ParameterError(
                 f"feedforward {self.feedforward!r} is not one of {', '.join(FEEDFORWARD)}"
+            )
+        if self.projection not in PROJECTION_PATHS:
+            raise ParameterError(
+                f"projection {self.projection!r} is not one of {', '.join(PROJECTION_PATHS)}"
             )
         if self.stabilization not in STABILIZATION:
             raise ParameterError(
@@ -170,9 +181,11 @@ class ConstrainedDynamics:
         X = self.data.constraint_chol.solve(self._directions)[self.loop_rows :]
         Xm, Xg = X[:, :nm], X[:, nm:]
         if Xg.shape[1]:
-            S = self.G @ Xg
-            a = a + Xg @ np.linalg.solve(S, self._coupling_target(q, v) - self.G @ a)
-            Xm = Xm - Xg @ np.linalg.solve(S, self.G @ Xm)
+            rhs = np.column_stack([self._coupling_target(q, v) - self.G @ a, self.G @ Xm])
+            # coupling forces: those of the free acceleration, then those of each torque
+            mu = _solve_small(self.G @ Xg, rhs)
+            a = a + Xg @ mu[:, 0]
+            Xm = Xm - Xg @ mu[:, 1:]
         return a, Xm
 
     def acceleration(self, q: np.ndarray, v: np.ndarray, motor_torque: np.ndarray) -> np.ndarray:
@@ -211,6 +224,7 @@ class MotorTrack:
         loop_residual: (n,) the same after the projection (= loop_drift without it).
         saturated_steps: steps where a motor torque was clipped.
         wall_time: wall-clock time of the integration [s].
+        projection_fallbacks: steps where the light projection gave way to the full one.
     """
 
     time: np.ndarray
@@ -221,6 +235,12 @@ class MotorTrack:
     loop_residual: np.ndarray
     saturated_steps: int
     wall_time: float
+    projection_fallbacks: int = 0
+
+
+def _solve_small(A: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """A x = b by Eigen's LU (a few us where numpy's solve takes tens), shaped as b."""
+    return np.asarray(eigenpy.PartialPivLU(A).solve(b)).reshape(b.shape)
 
 
 def _motor_reference(reference: MotorReference, times: np.ndarray, settings: SimulationSettings):
@@ -300,7 +320,12 @@ def track(
     mv = mech.motor_v
     limit = mech.model.effortLimit[mv]
     limit = np.where(limit > 0.0, limit, np.inf) if settings.saturate else np.full(mv.size, np.inf)
-    projection = ClosureTolerance.relative(PROJECTION_TOLERANCE, mech.scale)
+    projector = StateProjection(
+        mech,
+        ClosureTolerance.relative(PROJECTION_TOLERANCE, mech.scale),
+        PROJECTION_ACCEPT * mech.scale,
+        settings.projection,
+    )
 
     # initial state: passive velocities from the motors'
     q = q.copy()
@@ -317,11 +342,11 @@ def track(
         a_free, response = dynamics.motor_response(q, v)
         motors = mech.motor_values(q)
         wanted = a_ref[k] + kd * (v_ref[k] - v[mv]) + kp * (ref[k] - motors)
-        tau = np.linalg.solve(response[mv], wanted - a_free[mv])
-        clipped = np.clip(tau, -limit, limit)
-        saturated += bool(np.any(clipped != tau))
-        a = dynamics.acceleration(q, v, clipped)
-        v = v + dt * a
+        tau = _solve_small(response[mv], wanted - a_free[mv])
+        clipped = np.minimum(np.maximum(tau, -limit), limit)
+        saturated += bool((clipped != tau).any())
+        # the constrained dynamics is linear in the torques: a = a(0) + (d a / d tau) tau
+        v = v + dt * (a_free + response @ clipped)
         if not np.isfinite(v).all():
             raise ConvergenceError(
                 f"the simulation of {mech.name} diverged at t = {times[k + 1]:.4f} s (non-finite "
@@ -330,23 +355,13 @@ def track(
                 k + 1,
             )
         q = pin.integrate(mech.model, q, dt * v)
-        drift[k + 1] = mech.loop_residual(q)
         if settings.uses_projection:
-            closed = solver.solve(q, mech.held(mech.motor_values(q)), projection, max_iter=10)
-            if not closed.converged and closed.residual > PROJECTION_ACCEPT * mech.scale:
-                raise ConvergenceError(
-                    f"the projection of {mech.name} onto the closed loops failed at t = "
-                    f"{times[k + 1]:.4f} s (residual {closed.residual:.3g}; a singular "
-                    "configuration?)",
-                    closed.residual,
-                    closed.iterations,
-                )
-            q = closed.q
-            v = closed_loop_tangent(mech, closed.jacobian) @ v[mv]
-            residual[k + 1] = closed.residual
+            state = projector.project(q, v[mv], float(times[k + 1]))
+            q, v = state.q, state.v
+            drift[k + 1], residual[k + 1] = state.drift, state.residual
         else:
-            residual[k + 1] = drift[k + 1]
+            drift[k + 1] = residual[k + 1] = solver.max_error(q)
         qs[k + 1] = q
         torque[k] = clipped
     wall = time.perf_counter() - tick
-    return MotorTrack(times, qs, ref, torque, drift, residual, saturated, wall)
+    return MotorTrack(times, qs, ref, torque, drift, residual, saturated, wall, projector.fallbacks)

@@ -1,0 +1,170 @@
+"""The per-step projection of a simulated state onto the closed loops, motors held.
+
+After each integration step the simulation closes the loops with the motors at their
+values and sets the passive velocities from the motors' through the closed-loop tangent
+dv_p = -J_p^-1 J_m dv_m. Two paths give the same state to round-off:
+
+- ``full``: the proximal closure solve (:meth:`LoopSolver.solve`) and
+  :func:`~rsrkit.core.solve.conditioning.analyse_passive`; any mechanism.
+- ``light``: for a square passive block only, reduced Newton on the passive joints from
+  the (nearly closed) state, one LU of the passive block per iterate, the last one
+  reused for the velocity. It returns only what it has checked: loops closed within the
+  projection tolerance after at most :data:`LIGHT_ITERATIONS` steps, each correction
+  small (:data:`LIGHT_MAX_STEP`: the state was nearly closed) and the final LU well
+  conditioned (:data:`~rsrkit.core.solve.conditioning.LU_RCOND_FLOOR`). Otherwise the
+  full path runs from the same state, and raises a ConvergenceError or
+  SingularityError naming the time when it fails too.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import eigenpy
+import numpy as np
+import pinocchio as pin
+
+from ...errors import ConvergenceError, ParameterError, SingularityError
+from ..solve.closure import ClosureTolerance
+from ..solve.conditioning import LU_RCOND_FLOOR, analyse_passive
+
+if TYPE_CHECKING:
+    from ..mechanism import Mechanism
+
+__all__ = [
+    "LIGHT_ITERATIONS",
+    "LIGHT_MAX_STEP",
+    "PROJECTION_PATHS",
+    "ProjectedState",
+    "StateProjection",
+]
+
+PROJECTION_PATHS = ("light", "full")
+#: Newton steps the light path may take before it gives way to the full path (one is
+#: enough from the ~1e-10 m drift of a 1 ms step).
+LIGHT_ITERATIONS = 3
+#: Largest correction of one light step, in radians and in units of the mechanism's size
+#: for translations: beyond it the state was not nearly closed and the full path runs.
+LIGHT_MAX_STEP = 1e-4
+
+
+@dataclass(frozen=True, eq=False)
+class ProjectedState:
+    """A state closed by the projection.
+
+    Attributes:
+        q: closed configuration (nq), motors at their values.
+        v: velocity (nv): the motors' unchanged, the passive joints' from the tangent.
+        drift: largest loop gap [m], 6d-loop rotation or coupling error [rad] before.
+        residual: the same after.
+        iterations: Newton iterations done.
+        path: ``light`` or ``full`` (the one that produced the state).
+    """
+
+    q: np.ndarray
+    v: np.ndarray
+    drift: float
+    residual: float
+    iterations: int
+    path: str
+
+
+class StateProjection:
+    """Closes (q, v) onto the loops with the motors held (module docstring).
+
+    Args:
+        mech: the simulated mechanism (its solver's data is used: one per thread).
+        tolerance: closure tolerance of the projection.
+        accept: largest residual [m or rad] accepted when the full solve stops at its
+            floating-point floor short of ``tolerance``.
+        path: ``light`` (full path as fallback) or ``full`` only.
+    """
+
+    def __init__(
+        self, mech: Mechanism, tolerance: ClosureTolerance, accept: float, path: str = "light"
+    ):
+        if path not in PROJECTION_PATHS:
+            raise ParameterError(
+                f"projection path {path!r} is not one of {', '.join(PROJECTION_PATHS)}"
+            )
+        self.mech = mech
+        self.tolerance = tolerance
+        self.accept = accept
+        structure = mech.passive
+        self.uses_light = path == "light" and structure.square and structure.passive_v.size > 0
+        self._motor_v, self._passive_v = structure.motor_v, structure.passive_v
+        self._weights = mech.row_weights
+        # step limit per velocity coordinate: radians, or the mechanism's size
+        self._max_step = LIGHT_MAX_STEP * mech.velocity_units[self._passive_v]
+        self.fallbacks = 0
+
+    def project(self, q: np.ndarray, v_motors: np.ndarray, time: float) -> ProjectedState:
+        """Close the integrated state (q, motor velocities v_motors) reached at ``time`` [s]
+        (named in errors): the light path when it applies and succeeds, else the full."""
+        if self.uses_light:
+            state = self.light(q, v_motors)
+            if state is not None:
+                return state
+            self.fallbacks += 1
+        return self.full(q, v_motors, time)
+
+    def light(self, q: np.ndarray, v_motors: np.ndarray) -> ProjectedState | None:
+        """The light path, or None where it cannot vouch for its answer."""
+        mech, solver = self.mech, self.mech.solver
+        passive, motor_v, w = self._passive_v, self._motor_v, self._weights
+        length, angle = self.tolerance.length, self.tolerance.angle
+        held = mech.held(mech.motor_values(q))
+        q = np.array(q, dtype=float, copy=True)
+        q[held.idx_q] = held.values
+        e, c, J = solver.linearize(q)
+        gap, rot = solver.errors(e, c)
+        drift = max(gap, rot)
+        dv = np.zeros(mech.nv)
+        it = 0
+        while True:
+            Jw = J * w[:, None]
+            lu = eigenpy.PartialPivLU(Jw[:, passive])
+            if gap <= length and rot <= angle:
+                break
+            if it == LIGHT_ITERATIONS:
+                return None
+            it += 1
+            r = np.concatenate([e, c]) if c.size else e
+            step = np.asarray(lu.solve(w * r)).reshape(passive.size)
+            if not (np.abs(step) <= self._max_step).all():  # also catches NaN
+                return None
+            dv[passive] = -step
+            q = pin.integrate(mech.model, q, dv)
+            q[held.idx_q] = held.values
+            e, c, J = solver.linearize(q)
+            gap, rot = solver.errors(e, c)
+        if not lu.rcond() > LU_RCOND_FLOOR:
+            return None
+        v = np.zeros(mech.nv)
+        v[motor_v] = v_motors
+        v[passive] = -np.asarray(lu.solve(Jw[:, motor_v] @ v_motors)).reshape(passive.size)
+        return ProjectedState(q, v, drift, max(gap, rot), it, "light")
+
+    def full(self, q: np.ndarray, v_motors: np.ndarray, time: float) -> ProjectedState:
+        """The proximal closure solve and the conditioned tangent (any mechanism)."""
+        mech, solver = self.mech, self.mech.solver
+        drift = solver.max_error(q)
+        closed = solver.solve(q, mech.held(mech.motor_values(q)), self.tolerance, max_iter=10)
+        if not closed.converged and closed.residual > self.accept:
+            raise ConvergenceError(
+                f"the projection of {mech.name} onto the closed loops failed at t = "
+                f"{time:.4f} s (residual {closed.residual:.3g}; a singular configuration?)",
+                closed.residual,
+                closed.iterations,
+            )
+        weighted = closed.jacobian * self._weights[:, None]
+        analysis = analyse_passive(mech.passive, weighted, mech.nv)
+        if not analysis.rcond > 0.0:
+            raise SingularityError(
+                f"the passive joints of {mech.name} are singular at t = {time:.4f} s (the "
+                "motors no longer fix them: the simulation cannot go on)",
+                analysis.rcond,
+            )
+        v = analysis.tangent @ v_motors
+        return ProjectedState(closed.q, v, drift, closed.residual, closed.iterations, "full")
