@@ -149,6 +149,8 @@ class LoopSolver:
         # of the same C++ objects, and the extracted datas whose error fields stay live.
         self._pairs = list(zip(self.constraint_models, self.constraint_datas, strict=True))
         self._errors = [cd.extract() for cd in self.constraint_datas]
+        # their error fields as numpy views on Pinocchio's memory, live across calc calls
+        self._error_views = [e.constraint_position_error for e in self._errors]
         self.loop_rows = sum(c.rows for c in self.closures)
         self.rows = self.loop_rows + len(self.couplings)
         self.coupling_matrix = coupling_matrix(model.nv, self.couplings)
@@ -193,7 +195,7 @@ class LoopSolver:
             cm.calc(model, data, cd)
         if not self._errors:
             return np.zeros(0)
-        return np.concatenate([e.constraint_position_error for e in self._errors])
+        return np.concatenate(self._error_views)
 
     def coupling_residual(self, q: np.ndarray) -> np.ndarray:
         """q_f - m q_l - offset for each coupling [rad or m]."""
@@ -227,7 +229,7 @@ class LoopSolver:
     def _current_jacobian(self) -> np.ndarray:
         """Constraint Jacobian from the joint Jacobians and loop data already in ``data``."""
         J = self._current_loop_jacobian()
-        return np.vstack([J, self.coupling_matrix]) if self.couplings else J
+        return np.concatenate((J, self.coupling_matrix)) if self.couplings else J
 
     def linearize(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(loop errors, coupling residuals, constraint Jacobian (rows, nv)) at q, from one
@@ -244,17 +246,19 @@ class LoopSolver:
         """(largest loop gap [m], largest 6d rotation or coupling error [rad])."""
         gap = angle = 0.0
         if e.size:
+            # the ufuncs' own reductions (the ndarray methods add a few us of wrappers);
+            # the sqrt of the largest square is the largest norm, exactly
             b = e.reshape(-1, 3)
-            squares = (b * b).sum(axis=1)  # sqrt of the largest: the largest norm, exactly
+            squares = np.add.reduce(b * b, axis=1)
             if self._position_blocks is None:
-                gap = math.sqrt(squares.max())
+                gap = math.sqrt(np.maximum.reduce(squares))
             else:
                 if self._position_blocks.size:
-                    gap = math.sqrt(squares[self._position_blocks].max())
+                    gap = math.sqrt(np.maximum.reduce(squares[self._position_blocks]))
                 if self._rotation_blocks.size:
-                    angle = math.sqrt(squares[self._rotation_blocks].max())
+                    angle = math.sqrt(np.maximum.reduce(squares[self._rotation_blocks]))
         if c.size:
-            angle = max(angle, float(np.abs(c).max()))
+            angle = max(angle, float(np.maximum.reduce(np.abs(c))))
         return gap, angle
 
     def worst(self, e: np.ndarray, c: np.ndarray) -> float:
