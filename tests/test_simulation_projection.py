@@ -102,9 +102,7 @@ def test_a_state_far_from_closed_falls_back_to_the_full_projection(double):
     assert double.loop_residual(state.q) < 1e-13 * double.scale
 
 
-def test_an_ill_conditioned_passive_block_falls_back_to_the_full_projection(
-    double, monkeypatch
-):
+def test_an_ill_conditioned_passive_block_falls_back_to_the_full_projection(double, monkeypatch):
     """Where the final LU's condition is below the floor the light path does not answer
     (here the floor raised above any condition: every LU counts as near singular)."""
     from rsrkit.core.dynamics import projection

@@ -50,6 +50,8 @@ class SimulationResult:
         loop_residual: (n,) the same after the projection (= loop_drift without it).
         saturated_steps: steps where a motor torque was clipped.
         wall_time: wall-clock time of the integration [s].
+        projection_time: the part of it spent in the per-step projection [s].
+        projection_fallbacks: steps where the light projection gave way to the full one.
     """
 
     mechanism: str
@@ -70,6 +72,8 @@ class SimulationResult:
     loop_residual: np.ndarray
     saturated_steps: int
     wall_time: float
+    projection_time: float = 0.0
+    projection_fallbacks: int = 0
 
     @property
     def steps(self) -> int:
@@ -188,6 +192,8 @@ def _compare(mech, inputs, settings, run):
         loop_residual=residual,
         saturated_steps=saturated,
         wall_time=wall,
+        projection_time=run.projection_time,
+        projection_fallbacks=run.projection_fallbacks,
     )
 
 

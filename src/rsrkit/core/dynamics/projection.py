@@ -93,10 +93,14 @@ class StateProjection:
         self.accept = accept
         structure = mech.passive
         self.uses_light = path == "light" and structure.square and structure.passive_v.size > 0
-        self._motor_v, self._passive_v = structure.motor_v, structure.passive_v
-        self._weights = mech.row_weights
+        self._passive, self._motors = _columns(structure.passive_v), _columns(structure.motor_v)
+        self._size = structure.passive_v.size
+        # one-dof motors keep their q entries exactly through a step with zero motor
+        # velocity; continuous ones (cos, sin) are reset to the held values at every step
+        self._continuous = bool(mech.continuous_motors.any())
+        self._weights = mech.row_weights[:, None]
         # step limit per velocity coordinate: radians, or the mechanism's size
-        self._max_step = LIGHT_MAX_STEP * mech.velocity_units[self._passive_v]
+        self._max_step = LIGHT_MAX_STEP * mech.velocity_units[structure.passive_v]
         self.fallbacks = 0
 
     def project(self, q: np.ndarray, v_motors: np.ndarray, time: float) -> ProjectedState:
@@ -112,38 +116,39 @@ class StateProjection:
     def light(self, q: np.ndarray, v_motors: np.ndarray) -> ProjectedState | None:
         """The light path, or None where it cannot vouch for its answer."""
         mech, solver = self.mech, self.mech.solver
-        passive, motor_v, w = self._passive_v, self._motor_v, self._weights
+        passive, motors, w, size = self._passive, self._motors, self._weights, self._size
         length, angle = self.tolerance.length, self.tolerance.angle
-        held = mech.held(mech.motor_values(q))
-        q = np.array(q, dtype=float, copy=True)
-        q[held.idx_q] = held.values
+        held = mech.held(mech.motor_values(q)) if self._continuous else None
+        if held is not None:
+            q = np.array(q, dtype=float, copy=True)
+            q[held.idx_q] = held.values
         e, c, J = solver.linearize(q)
         gap, rot = solver.errors(e, c)
         drift = max(gap, rot)
         dv = np.zeros(mech.nv)
         it = 0
         while True:
-            Jw = J * w[:, None]
-            lu = eigenpy.PartialPivLU(Jw[:, passive])
+            lu = eigenpy.PartialPivLU(J[:, passive] * w)
             if gap <= length and rot <= angle:
                 break
             if it == LIGHT_ITERATIONS:
                 return None
             it += 1
-            r = np.concatenate([e, c]) if c.size else e
-            step = np.asarray(lu.solve(w * r)).reshape(passive.size)
+            r = np.concatenate((e, c)) if c.size else e
+            step = np.asarray(lu.solve(w[:, 0] * r)).reshape(size)
             if not (np.abs(step) <= self._max_step).all():  # also catches NaN
                 return None
             dv[passive] = -step
             q = pin.integrate(mech.model, q, dv)
-            q[held.idx_q] = held.values
+            if held is not None:
+                q[held.idx_q] = held.values
             e, c, J = solver.linearize(q)
             gap, rot = solver.errors(e, c)
         if not lu.rcond() > LU_RCOND_FLOOR:
             return None
         v = np.zeros(mech.nv)
-        v[motor_v] = v_motors
-        v[passive] = -np.asarray(lu.solve(Jw[:, motor_v] @ v_motors)).reshape(passive.size)
+        v[motors] = v_motors
+        v[passive] = -np.asarray(lu.solve((J[:, motors] * w) @ v_motors)).reshape(size)
         return ProjectedState(q, v, drift, max(gap, rot), it, "light")
 
     def full(self, q: np.ndarray, v_motors: np.ndarray, time: float) -> ProjectedState:
@@ -158,7 +163,7 @@ class StateProjection:
                 closed.residual,
                 closed.iterations,
             )
-        weighted = closed.jacobian * self._weights[:, None]
+        weighted = closed.jacobian * self._weights
         analysis = analyse_passive(mech.passive, weighted, mech.nv)
         if not analysis.rcond > 0.0:
             raise SingularityError(
@@ -168,3 +173,10 @@ class StateProjection:
             )
         v = analysis.tangent @ v_motors
         return ProjectedState(closed.q, v, drift, closed.residual, closed.iterations, "full")
+
+
+def _columns(index: np.ndarray) -> slice | np.ndarray:
+    """A run of consecutive indices as a slice (a view, no copy), else the indices."""
+    if index.size and np.array_equal(index, np.arange(index[0], index[0] + index.size)):
+        return slice(int(index[0]), int(index[0]) + index.size)
+    return index

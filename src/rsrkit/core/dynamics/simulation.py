@@ -43,7 +43,7 @@ from ...errors import ConvergenceError, ParameterError
 from ...limits import MAX_SIMULATION_STEPS
 from ..solve.closure import ClosureTolerance
 from ..solve.conditioning import closed_loop_tangent
-from .projection import PROJECTION_PATHS, StateProjection
+from .projection import PROJECTION_PATHS, StateProjection, _columns
 
 if TYPE_CHECKING:
     from ..mechanism import Mechanism
@@ -181,9 +181,12 @@ class ConstrainedDynamics:
         X = self.data.constraint_chol.solve(self._directions)[self.loop_rows :]
         Xm, Xg = X[:, :nm], X[:, nm:]
         if Xg.shape[1]:
-            rhs = np.column_stack([self._coupling_target(q, v) - self.G @ a, self.G @ Xm])
+            GX = self.G @ X
+            rhs = np.concatenate(
+                ((self._coupling_target(q, v) - self.G @ a)[:, None], GX[:, :nm]), 1
+            )
             # coupling forces: those of the free acceleration, then those of each torque
-            mu = _solve_small(self.G @ Xg, rhs)
+            mu = _solve_small(GX[:, nm:], rhs)
             a = a + Xg @ mu[:, 0]
             Xm = Xm - Xg @ mu[:, 1:]
         return a, Xm
@@ -225,6 +228,7 @@ class MotorTrack:
         saturated_steps: steps where a motor torque was clipped.
         wall_time: wall-clock time of the integration [s].
         projection_fallbacks: steps where the light projection gave way to the full one.
+        projection_time: wall-clock time spent in the per-step projection [s].
     """
 
     time: np.ndarray
@@ -236,6 +240,7 @@ class MotorTrack:
     saturated_steps: int
     wall_time: float
     projection_fallbacks: int = 0
+    projection_time: float = 0.0
 
 
 def _solve_small(A: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -317,9 +322,11 @@ def track(
     kd = 2.0 * settings.damping_ratio * settings.bandwidth
     dynamics = ConstrainedDynamics(mech, settings)
     solver = mech.solver
-    mv = mech.motor_v
+    mv = _columns(mech.motor_v)  # a slice when the motors are consecutive: views, no copies
     limit = mech.model.effortLimit[mv]
-    limit = np.where(limit > 0.0, limit, np.inf) if settings.saturate else np.full(mv.size, np.inf)
+    limit = (
+        np.where(limit > 0.0, limit, np.inf) if settings.saturate else np.full(limit.size, np.inf)
+    )
     projector = StateProjection(
         mech,
         ClosureTolerance.relative(PROJECTION_TOLERANCE, mech.scale),
@@ -331,12 +338,13 @@ def track(
     q = q.copy()
     v = closed_loop_tangent(mech, solver.constraint_jacobian(q)) @ v_ref[0]
     qs = np.empty((steps + 1, mech.model.nq))
-    torque = np.empty((steps, mv.size))
+    torque = np.empty((steps, mech.motor_v.size))
     drift = np.empty(steps + 1)
     residual = np.empty(steps + 1)
     qs[0] = q
     drift[0] = residual[0] = mech.loop_residual(q)
     saturated = 0
+    projecting = 0.0
     tick = time.perf_counter()
     for k in _steps(steps, progress, mech.name):
         a_free, response = dynamics.motor_response(q, v)
@@ -356,7 +364,9 @@ def track(
             )
         q = pin.integrate(mech.model, q, dt * v)
         if settings.uses_projection:
+            start = time.perf_counter()
             state = projector.project(q, v[mv], float(times[k + 1]))
+            projecting += time.perf_counter() - start
             q, v = state.q, state.v
             drift[k + 1], residual[k + 1] = state.drift, state.residual
         else:
@@ -364,4 +374,6 @@ def track(
         qs[k + 1] = q
         torque[k] = clipped
     wall = time.perf_counter() - tick
-    return MotorTrack(times, qs, ref, torque, drift, residual, saturated, wall, projector.fallbacks)
+    return MotorTrack(
+        times, qs, ref, torque, drift, residual, saturated, wall, projector.fallbacks, projecting
+    )
