@@ -3,11 +3,15 @@
 Run: python benchmarks/trajectory.py [--dt S] [--layers N ...]
 
 For each stack (default: single and the paper's double), the paper's full 15 s
-trajectory (smoothed reading, C2 blends of 0.5 s) is run twice: inputs by numerical IK
-on 10 ms knots, then Pinocchio's constraintDynamics at the time step dt (default 1 ms).
-Printed: IK time, integration wall time, the real-time factor (target of issue 6: > 1,
-i.e. 15 s simulated in < 15 s), steps, and the largest theory-vs-simulation errors and
-loop drift, for each drift handling (projection + Baumgarte, Baumgarte only).
+trajectory (smoothed reading, C2 blends of 0.5 s) is run: inputs by numerical IK on
+10 ms knots, then Pinocchio's constraintDynamics at the time step dt (default 1 ms).
+Printed: IK time, integration wall time, the real-time factor (target: 3, i.e. 15 s
+simulated in 5 s), steps, and the largest theory-vs-simulation errors and loop drift,
+for each drift handling: projection + Baumgarte with the light projection (the default)
+and, in the same process, with the full one (proximal closure solve and conditioned
+tangent at every step), then Baumgarte only. Last line per stack: the projection's wall
+time per step, light against full, their ratio, and the largest difference between the
+two runs' configurations (they agree to round-off).
 """
 
 from __future__ import annotations
@@ -16,10 +20,14 @@ import argparse
 import math
 import platform
 
+import numpy as np
+
 import rsrkit
 from rsrkit.core.dynamics.simulation import SimulationSettings
 from rsrkit.rsr.experiment import simulate
 from rsrkit.rsr.trajectory import TrajectoryReading, input_trajectory
+
+RUNS = (("both", "light"), ("both", "full"), ("baumgarte", "light"))
 
 
 def main() -> None:
@@ -39,15 +47,29 @@ def main() -> None:
             f"  IK: {inputs.knot_time.size} knots in {inputs.solve_time:.2f} s "
             f"({inputs.iterations.mean():.2f} Newton steps per knot)"
         )
-        for stabilization in ("both", "baumgarte"):
-            r = simulate(mech, inputs, SimulationSettings(dt=args.dt, stabilization=stabilization))
+        runs = {}
+        for stabilization, projection in RUNS:
+            settings = SimulationSettings(
+                dt=args.dt, stabilization=stabilization, projection=projection
+            )
+            r = runs[stabilization, projection] = simulate(mech, inputs, settings)
+            label = f"{stabilization} ({projection})" if stabilization == "both" else stabilization
             print(
-                f"  {stabilization:9s}: {r.duration:g} s simulated in {r.wall_time:.2f} s "
-                f"wall clock ({r.steps} steps of {args.dt * 1e3:g} ms): real-time factor "
+                f"  {label:12s}: {r.duration:g} s simulated in {r.wall_time:.2f} s wall clock "
+                f"({r.steps} steps of {args.dt * 1e3:g} ms): real-time factor "
                 f"{r.real_time_factor:.2f}; errors {r.max_position_error:.1e} m, "
                 f"{math.degrees(r.max_tilt_error):.1e} deg; loop drift "
                 f"{r.max_loop_drift:.1e} m; torques up to {r.max_torque.max() * 1e3:.1f} mN m"
+                + (f"; {r.projection_fallbacks} fallbacks" if projection == "light" else "")
             )
+        light, full = runs["both", "light"], runs["both", "full"]
+        per_light = light.projection_time / light.steps
+        per_full = full.projection_time / full.steps
+        print(
+            f"  projection per step: light {per_light * 1e6:.0f} us, full {per_full * 1e6:.0f} "
+            f"us ({per_full / per_light:.1f}x); whole run {full.wall_time / light.wall_time:.2f}x "
+            f"faster; configurations differ by {np.abs(light.q - full.q).max():.1e} at most"
+        )
 
 
 if __name__ == "__main__":
