@@ -133,3 +133,21 @@ def test_an_unknown_projection_path_is_a_parameter_error(double):
         SimulationSettings(projection="fast")
     with pytest.raises(ParameterError, match="light, full"):
         _projector(double, "fast")
+
+
+def test_a_singular_passive_block_raises_a_singularity_error_naming_the_time(double, monkeypatch):
+    """Where the passive block is singular the motors no longer fix the passive velocities:
+    a named error, not passive velocities set to zero (the block reported exactly singular
+    here, at a state that the light path cannot take either)."""
+    from rsrkit.core.dynamics import projection
+    from rsrkit.core.solve.conditioning import PassiveAnalysis
+    from rsrkit.errors import SingularityError
+
+    def singular(structure, weighted_jacobian, nv):
+        return PassiveAnalysis(0.0, np.zeros((nv, structure.motor_v.size)))
+
+    monkeypatch.setattr(projection, "analyse_passive", singular)
+    monkeypatch.setattr(projection, "LU_RCOND_FLOOR", 1.1)
+    fk = double.forward_kinematics(np.radians([40.0, 45.0, 52.0]))
+    with pytest.raises(SingularityError, match=r"rsr_double are singular at t = 0\.7500 s"):
+        _projector(double).project(fk.q, np.ones(3), 0.75)
