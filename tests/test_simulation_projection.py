@@ -14,6 +14,7 @@ from rsrkit.core.dynamics.projection import LIGHT_MAX_STEP, StateProjection
 from rsrkit.core.dynamics.simulation import (
     PROJECTION_ACCEPT,
     PROJECTION_TOLERANCE,
+    ConstrainedDynamics,
     SimulationSettings,
     track,
 )
@@ -70,6 +71,27 @@ def test_the_light_and_full_projections_simulate_the_same_states(name, request):
     np.testing.assert_allclose(light.loop_drift, full.loop_drift, rtol=1e-6, atol=1e-16)
     tol = ClosureTolerance.relative(PROJECTION_TOLERANCE, mech.scale)
     assert light.loop_residual[1:].max() <= max(tol.length, tol.angle)
+
+
+@pytest.mark.parametrize("name", ["double", "five_bar"])
+def test_the_step_acceleration_from_the_motor_response_is_constraint_dynamics(name, request):
+    """track() applies a(0) + X tau with X the converged response (the dynamics is linear
+    in the torques) instead of a second constraintDynamics call: the same acceleration to
+    round-off, at torques as strong as gravity (the regularised response the controller
+    inverts is off by 1e-12 relative on the double layer, 1e-10 on the light 5-bar)."""
+    mech = request.getfixturevalue(name)
+    dynamics = ConstrainedDynamics(mech, SimulationSettings())
+    rng = np.random.default_rng(1)
+    n = mech.motor_v.size
+    fk = mech.forward_kinematics(mech.motor_values(mech.q0) + 0.05 * rng.standard_normal(n))
+    v = fk.tangent @ rng.standard_normal(n)
+    a0, _, response = dynamics.responses(fk.q, v)
+    size = np.abs(a0).max() / np.abs(response).max()  # torques as strong as gravity's
+    for _ in range(3):
+        tau = size * rng.standard_normal(n)
+        a = dynamics.acceleration(fk.q, v, tau)
+        assert np.abs(response @ tau).max() > 1e-2 * np.abs(a).max()  # the torques matter
+        np.testing.assert_allclose(a0 + response @ tau, a, rtol=0, atol=1e-12 * np.abs(a).max())
 
 
 def test_one_light_projection_is_the_full_one(double):

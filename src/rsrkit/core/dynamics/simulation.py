@@ -16,8 +16,9 @@ dynamics of loops plus couplings (a transmission without compliance).
 Integration: semi-implicit Euler, v += dt a, q = integrate(q, dt v). Drift: Baumgarte
 gains on the loop and coupling accelerations, and (default) a projection after every
 step that closes the loops with the motors held and sets the passive velocities from
-the motor velocities through the closed-loop tangent. The loop drift reported is
-measured before the projection.
+the motor velocities through the closed-loop tangent (:mod:`.projection`: a light
+reduced-Newton path with the full proximal one as fallback, the same states to
+round-off). The loop drift reported is measured before the projection.
 
 Controller (computed torque): the motor torques that give the motors the acceleration
 a_ff + Kd (v_ref - v) + Kp (ref - q), solved through the same response matrices. With
@@ -25,7 +26,9 @@ a_ff + Kd (v_ref - v) + Kp (ref - q), solved through the same response matrices.
 difference and the second central difference of the reference on the simulation grid
 (the only ones that make the semi-implicit Euler step land on it); with
 ``"continuous"`` they are the analytic derivatives, which leaves a lag of about dt v / 2.
-Torques are clipped at the URDF effort limits.
+Torques are clipped at the URDF effort limits. The step's acceleration is a(0) + X tau
+with X the converged response (the constrained dynamics is linear in the torques;
+:meth:`ConstrainedDynamics.responses`), so each step runs ``constraintDynamics`` once.
 """
 
 from __future__ import annotations
@@ -163,6 +166,8 @@ class ConstrainedDynamics:
         self._directions[self.loop_rows + mech.motor_v, np.arange(nm)] = 1.0
         self._directions[self.loop_rows :, nm:] = self.G.T
         self._tau = np.zeros(nv)
+        self.mu = settings.proximal_mu
+        self._shift = np.zeros((self.loop_rows + nv, nm))  # [multipliers; 0] of the torques
 
     def _solve(self, q, v, tau):
         a = pin.constraintDynamics(
@@ -176,20 +181,37 @@ class ConstrainedDynamics:
 
     def motor_response(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(a at zero motor torque, d a / d tau_motors) with loops and couplings enforced."""
+        a, response, _ = self.responses(q, v)
+        return a, response
+
+    def responses(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(a at zero motor torque, d a / d tau_motors, the same converged).
+
+        The second is the response of the mu-regularised KKT factorisation (what the
+        computed-torque controller inverts); ``constraintDynamics`` iterates that system
+        to the unregularised solution, and one such proximal step on the response gives
+        the third (its error is then of order (mu / Delassus)^2): a + converged @ tau is
+        :meth:`acceleration` under tau to round-off, without a second dynamics call.
+        """
         nm = self.mech.motor_v.size
         a = self._solve(q, v, self._tau)
-        X = self.data.constraint_chol.solve(self._directions)[self.loop_rows :]
+        chol, rows = self.data.constraint_chol, self.loop_rows
+        Z = chol.solve(self._directions)
+        self._shift[:rows] = Z[:rows, :nm]
+        X = Z[rows:]
         Xm, Xg = X[:, :nm], X[:, nm:]
+        Xc = chol.solve(self._directions[:, :nm] - self.mu * self._shift)[rows:]
         if Xg.shape[1]:
-            GX = self.G @ X
+            G = self.G
             rhs = np.concatenate(
-                ((self._coupling_target(q, v) - self.G @ a)[:, None], GX[:, :nm]), 1
+                ((self._coupling_target(q, v) - G @ a)[:, None], G @ Xm, G @ Xc), 1
             )
             # coupling forces: those of the free acceleration, then those of each torque
-            mu = _solve_small(GX[:, nm:], rhs)
+            mu = _solve_small(G @ Xg, rhs)
             a = a + Xg @ mu[:, 0]
-            Xm = Xm - Xg @ mu[:, 1:]
-        return a, Xm
+            Xm = Xm - Xg @ mu[:, 1 : 1 + nm]
+            Xc = Xc - Xg @ mu[:, 1 + nm :]
+        return a, Xm, Xc
 
     def acceleration(self, q: np.ndarray, v: np.ndarray, motor_torque: np.ndarray) -> np.ndarray:
         """Joint accelerations [Pinocchio tangent space] under the given motor torques [N m]."""
@@ -347,14 +369,14 @@ def track(
     projecting = 0.0
     tick = time.perf_counter()
     for k in _steps(steps, progress, mech.name):
-        a_free, response = dynamics.motor_response(q, v)
+        a_free, response, converged = dynamics.responses(q, v)
         motors = mech.motor_values(q)
         wanted = a_ref[k] + kd * (v_ref[k] - v[mv]) + kp * (ref[k] - motors)
         tau = _solve_small(response[mv], wanted - a_free[mv])
         clipped = np.minimum(np.maximum(tau, -limit), limit)
         saturated += bool((clipped != tau).any())
         # the constrained dynamics is linear in the torques: a = a(0) + (d a / d tau) tau
-        v = v + dt * (a_free + response @ clipped)
+        v = v + dt * (a_free + converged @ clipped)
         if not np.isfinite(v).all():
             raise ConvergenceError(
                 f"the simulation of {mech.name} diverged at t = {times[k + 1]:.4f} s (non-finite "
