@@ -9,9 +9,11 @@ Printed: IK time, integration wall time, the real-time factor (target: 3, i.e. 1
 simulated in 5 s), steps, and the largest theory-vs-simulation errors and loop drift,
 for each drift handling: projection + Baumgarte with the light projection (the default)
 and, in the same process, with the full one (proximal closure solve and conditioned
-tangent at every step), then Baumgarte only. Last line per stack: the projection's wall
-time per step, light against full, their ratio, and the largest difference between the
-two runs' configurations (they agree to round-off).
+tangent at every step), then Baumgarte only. Last two lines per stack: the projection's
+wall time per step in the two runs, their ratio and the largest difference between the
+runs' configurations (they agree to round-off); then the two projections called
+alternately on the run's states drifted by 1e-9 (a ratio that load changes during the
+runs do not skew).
 """
 
 from __future__ import annotations
@@ -19,11 +21,19 @@ from __future__ import annotations
 import argparse
 import math
 import platform
+import time
 
 import numpy as np
+import pinocchio as pin
 
 import rsrkit
-from rsrkit.core.dynamics.simulation import SimulationSettings
+from rsrkit.core.dynamics.projection import StateProjection
+from rsrkit.core.dynamics.simulation import (
+    PROJECTION_ACCEPT,
+    PROJECTION_TOLERANCE,
+    SimulationSettings,
+)
+from rsrkit.core.solve.closure import ClosureTolerance
 from rsrkit.rsr.experiment import simulate
 from rsrkit.rsr.trajectory import TrajectoryReading, input_trajectory
 
@@ -70,6 +80,29 @@ def main() -> None:
             f"us ({per_full / per_light:.1f}x); whole run {full.wall_time / light.wall_time:.2f}x "
             f"faster; configurations differ by {np.abs(light.q - full.q).max():.1e} at most"
         )
+        per_light, per_full = _interleaved(mech, light.q[:: max(1, light.steps // 1000)])
+        print(
+            f"  projection interleaved on the run's states, drifted by 1e-9: light "
+            f"{per_light * 1e6:.0f} us, full {per_full * 1e6:.0f} us ({per_full / per_light:.1f}x)"
+        )
+
+
+def _interleaved(mech, states: np.ndarray) -> tuple[float, float]:
+    """Seconds per projection, light and full called alternately on the same drifted
+    states (so that a change of machine load hits both alike)."""
+    tol = ClosureTolerance.relative(PROJECTION_TOLERANCE, mech.scale)
+    light = StateProjection(mech, tol, PROJECTION_ACCEPT * mech.scale, "light")
+    full = StateProjection(mech, tol, PROJECTION_ACCEPT * mech.scale, "full")
+    rng = np.random.default_rng(0)
+    drifted = [pin.integrate(mech.model, q, 1e-9 * rng.standard_normal(mech.nv)) for q in states]
+    v_motors = np.ones(mech.motor_v.size)
+    spent = {"light": 0.0, "full": 0.0}
+    for q in drifted:
+        for name, projector in (("light", light), ("full", full)):
+            start = time.perf_counter()
+            projector.project(q, v_motors, 0.0)
+            spent[name] += time.perf_counter() - start
+    return spent["light"] / len(drifted), spent["full"] / len(drifted)
 
 
 if __name__ == "__main__":
