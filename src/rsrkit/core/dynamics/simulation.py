@@ -16,8 +16,9 @@ dynamics of loops plus couplings (a transmission without compliance).
 Integration: semi-implicit Euler, v += dt a, q = integrate(q, dt v). Drift: Baumgarte
 gains on the loop and coupling accelerations, and (default) a projection after every
 step that closes the loops with the motors held and sets the passive velocities from
-the motor velocities through the closed-loop tangent. The loop drift reported is
-measured before the projection.
+the motor velocities through the closed-loop tangent (:mod:`.projection`: a light
+reduced-Newton path with the full proximal one as fallback, the same states to
+round-off). The loop drift reported is measured before the projection.
 
 Controller (computed torque): the motor torques that give the motors the acceleration
 a_ff + Kd (v_ref - v) + Kp (ref - q), solved through the same response matrices. With
@@ -25,7 +26,9 @@ a_ff + Kd (v_ref - v) + Kp (ref - q), solved through the same response matrices.
 difference and the second central difference of the reference on the simulation grid
 (the only ones that make the semi-implicit Euler step land on it); with
 ``"continuous"`` they are the analytic derivatives, which leaves a lag of about dt v / 2.
-Torques are clipped at the URDF effort limits.
+Torques are clipped at the URDF effort limits. The step's acceleration is a(0) + X tau
+with X the converged response (the constrained dynamics is linear in the torques;
+:meth:`ConstrainedDynamics.responses`), so each step runs ``constraintDynamics`` once.
 """
 
 from __future__ import annotations
@@ -35,6 +38,7 @@ import time
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
 
+import eigenpy
 import numpy as np
 import pinocchio as pin
 
@@ -42,6 +46,7 @@ from ...errors import ConvergenceError, ParameterError
 from ...limits import MAX_SIMULATION_STEPS
 from ..solve.closure import ClosureTolerance
 from ..solve.conditioning import closed_loop_tangent
+from .projection import PROJECTION_PATHS, StateProjection, _columns
 
 if TYPE_CHECKING:
     from ..mechanism import Mechanism
@@ -82,6 +87,10 @@ class SimulationSettings:
         proximal_accuracy, proximal_mu, proximal_max_iter: ``pin.ProximalSettings`` of
             ``constraintDynamics``.
         saturate: clip the motor torques at the model's effort limits.
+        projection: ``light`` (reduced Newton on the passive joints, the full path as
+            fallback) or ``full`` (the proximal closure solve and the conditioned
+            tangent at every step): the same states to round-off
+            (:mod:`rsrkit.core.dynamics.projection`).
     """
 
     dt: float = 1e-3
@@ -94,6 +103,7 @@ class SimulationSettings:
     proximal_mu: float = 1e-12
     proximal_max_iter: int = 10
     saturate: bool = True
+    projection: str = "light"
 
     def __post_init__(self) -> None:
         for name in ("dt", "bandwidth", "damping_ratio", "baumgarte", "proximal_accuracy"):
@@ -111,6 +121,10 @@ class SimulationSettings:
         if self.feedforward not in FEEDFORWARD:
             raise ParameterError(
                 f"feedforward {self.feedforward!r} is not one of {', '.join(FEEDFORWARD)}"
+            )
+        if self.projection not in PROJECTION_PATHS:
+            raise ParameterError(
+                f"projection {self.projection!r} is not one of {', '.join(PROJECTION_PATHS)}"
             )
         if self.stabilization not in STABILIZATION:
             raise ParameterError(
@@ -152,6 +166,8 @@ class ConstrainedDynamics:
         self._directions[self.loop_rows + mech.motor_v, np.arange(nm)] = 1.0
         self._directions[self.loop_rows :, nm:] = self.G.T
         self._tau = np.zeros(nv)
+        self.mu = settings.proximal_mu
+        self._shift = np.zeros((self.loop_rows + nv, nm))  # [multipliers; 0] of the torques
 
     def _solve(self, q, v, tau):
         a = pin.constraintDynamics(
@@ -165,15 +181,37 @@ class ConstrainedDynamics:
 
     def motor_response(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(a at zero motor torque, d a / d tau_motors) with loops and couplings enforced."""
+        a, response, _ = self.responses(q, v)
+        return a, response
+
+    def responses(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(a at zero motor torque, d a / d tau_motors, the same converged).
+
+        The second is the response of the mu-regularised KKT factorisation (what the
+        computed-torque controller inverts); ``constraintDynamics`` iterates that system
+        to the unregularised solution, and one such proximal step on the response gives
+        the third (its error is then of order (mu / Delassus)^2): a + converged @ tau is
+        :meth:`acceleration` under tau to round-off, without a second dynamics call.
+        """
         nm = self.mech.motor_v.size
         a = self._solve(q, v, self._tau)
-        X = self.data.constraint_chol.solve(self._directions)[self.loop_rows :]
+        chol, rows = self.data.constraint_chol, self.loop_rows
+        Z = chol.solve(self._directions)
+        self._shift[:rows] = Z[:rows, :nm]
+        X = Z[rows:]
         Xm, Xg = X[:, :nm], X[:, nm:]
+        Xc = chol.solve(self._directions[:, :nm] - self.mu * self._shift)[rows:]
         if Xg.shape[1]:
-            S = self.G @ Xg
-            a = a + Xg @ np.linalg.solve(S, self._coupling_target(q, v) - self.G @ a)
-            Xm = Xm - Xg @ np.linalg.solve(S, self.G @ Xm)
-        return a, Xm
+            G = self.G
+            rhs = np.concatenate(
+                ((self._coupling_target(q, v) - G @ a)[:, None], G @ Xm, G @ Xc), 1
+            )
+            # coupling forces: those of the free acceleration, then those of each torque
+            mu = _solve_small(G @ Xg, rhs)
+            a = a + Xg @ mu[:, 0]
+            Xm = Xm - Xg @ mu[:, 1 : 1 + nm]
+            Xc = Xc - Xg @ mu[:, 1 + nm :]
+        return a, Xm, Xc
 
     def acceleration(self, q: np.ndarray, v: np.ndarray, motor_torque: np.ndarray) -> np.ndarray:
         """Joint accelerations [Pinocchio tangent space] under the given motor torques [N m]."""
@@ -211,6 +249,8 @@ class MotorTrack:
         loop_residual: (n,) the same after the projection (= loop_drift without it).
         saturated_steps: steps where a motor torque was clipped.
         wall_time: wall-clock time of the integration [s].
+        projection_fallbacks: steps where the light projection gave way to the full one.
+        projection_time: wall-clock time spent in the per-step projection [s].
     """
 
     time: np.ndarray
@@ -221,6 +261,13 @@ class MotorTrack:
     loop_residual: np.ndarray
     saturated_steps: int
     wall_time: float
+    projection_fallbacks: int = 0
+    projection_time: float = 0.0
+
+
+def _solve_small(A: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """A x = b by Eigen's LU (a few us where numpy's solve takes tens), shaped as b."""
+    return np.asarray(eigenpy.PartialPivLU(A).solve(b)).reshape(b.shape)
 
 
 def _motor_reference(reference: MotorReference, times: np.ndarray, settings: SimulationSettings):
@@ -297,31 +344,39 @@ def track(
     kd = 2.0 * settings.damping_ratio * settings.bandwidth
     dynamics = ConstrainedDynamics(mech, settings)
     solver = mech.solver
-    mv = mech.motor_v
+    mv = _columns(mech.motor_v)  # a slice when the motors are consecutive: views, no copies
     limit = mech.model.effortLimit[mv]
-    limit = np.where(limit > 0.0, limit, np.inf) if settings.saturate else np.full(mv.size, np.inf)
-    projection = ClosureTolerance.relative(PROJECTION_TOLERANCE, mech.scale)
+    limit = (
+        np.where(limit > 0.0, limit, np.inf) if settings.saturate else np.full(limit.size, np.inf)
+    )
+    projector = StateProjection(
+        mech,
+        ClosureTolerance.relative(PROJECTION_TOLERANCE, mech.scale),
+        PROJECTION_ACCEPT * mech.scale,
+        settings.projection,
+    )
 
     # initial state: passive velocities from the motors'
     q = q.copy()
     v = closed_loop_tangent(mech, solver.constraint_jacobian(q)) @ v_ref[0]
     qs = np.empty((steps + 1, mech.model.nq))
-    torque = np.empty((steps, mv.size))
+    torque = np.empty((steps, mech.motor_v.size))
     drift = np.empty(steps + 1)
     residual = np.empty(steps + 1)
     qs[0] = q
     drift[0] = residual[0] = mech.loop_residual(q)
     saturated = 0
+    projecting = 0.0
     tick = time.perf_counter()
     for k in _steps(steps, progress, mech.name):
-        a_free, response = dynamics.motor_response(q, v)
+        a_free, response, converged = dynamics.responses(q, v)
         motors = mech.motor_values(q)
         wanted = a_ref[k] + kd * (v_ref[k] - v[mv]) + kp * (ref[k] - motors)
-        tau = np.linalg.solve(response[mv], wanted - a_free[mv])
-        clipped = np.clip(tau, -limit, limit)
-        saturated += bool(np.any(clipped != tau))
-        a = dynamics.acceleration(q, v, clipped)
-        v = v + dt * a
+        tau = _solve_small(response[mv], wanted - a_free[mv])
+        clipped = np.minimum(np.maximum(tau, -limit), limit)
+        saturated += bool((clipped != tau).any())
+        # the constrained dynamics is linear in the torques: a = a(0) + (d a / d tau) tau
+        v = v + dt * (a_free + converged @ clipped)
         if not np.isfinite(v).all():
             raise ConvergenceError(
                 f"the simulation of {mech.name} diverged at t = {times[k + 1]:.4f} s (non-finite "
@@ -330,23 +385,17 @@ def track(
                 k + 1,
             )
         q = pin.integrate(mech.model, q, dt * v)
-        drift[k + 1] = mech.loop_residual(q)
         if settings.uses_projection:
-            closed = solver.solve(q, mech.held(mech.motor_values(q)), projection, max_iter=10)
-            if not closed.converged and closed.residual > PROJECTION_ACCEPT * mech.scale:
-                raise ConvergenceError(
-                    f"the projection of {mech.name} onto the closed loops failed at t = "
-                    f"{times[k + 1]:.4f} s (residual {closed.residual:.3g}; a singular "
-                    "configuration?)",
-                    closed.residual,
-                    closed.iterations,
-                )
-            q = closed.q
-            v = closed_loop_tangent(mech, closed.jacobian) @ v[mv]
-            residual[k + 1] = closed.residual
+            start = time.perf_counter()
+            state = projector.project(q, v[mv], float(times[k + 1]))
+            projecting += time.perf_counter() - start
+            q, v = state.q, state.v
+            drift[k + 1], residual[k + 1] = state.drift, state.residual
         else:
-            residual[k + 1] = drift[k + 1]
+            drift[k + 1] = residual[k + 1] = solver.max_error(q)
         qs[k + 1] = q
         torque[k] = clipped
     wall = time.perf_counter() - tick
-    return MotorTrack(times, qs, ref, torque, drift, residual, saturated, wall)
+    return MotorTrack(
+        times, qs, ref, torque, drift, residual, saturated, wall, projector.fallbacks, projecting
+    )
