@@ -21,7 +21,13 @@ from .loops import (
 )
 from .solve.batch import ForwardBatch, forward_kinematics_batch
 from .solve.closure import ClosureTolerance, HeldJoints, LoopSolver
-from .solve.conditioning import PassiveAnalysis, PassiveStructure, analyse_passive, passive_rank
+from .solve.conditioning import (
+    PassiveAnalysis,
+    PassiveStructure,
+    analyse_passive,
+    passive_blocks,
+    passive_rank,
+)
 from .solve.forward import SINGULAR_RCOND, ForwardSolution, forward_kinematics
 from .solve.inverse import FrameTarget, InverseSolution, inverse_kinematics
 from .solve.native import ModePairs
@@ -509,13 +515,37 @@ class Mechanism:
         lo, hi = self.motor_bounds
         home = self.motor_values(self.q0)
         tol = ClosureTolerance.relative(1e-10, self.scale)
+        pattern = self._structural_pattern()
+        covered = _within_pattern(self._weighted_jacobian(self.q0), pattern)
         for _ in range(3):
             step = rng.uniform(-_GENERIC_STEP, _GENERIC_STEP, home.size) * self.motor_units
             motors = np.clip(home + step, lo, hi)
             closed = self.solver.solve(self.q0, self.held(motors), tol, max_iter=50)
             if closed.converged:
-                rank = max(rank, passive_rank(self._weighted_jacobian(closed.q), passive_v))
-        return PassiveStructure(self.motor_v, passive_v, rows, rank)
+                weighted = self._weighted_jacobian(closed.q)
+                rank = max(rank, passive_rank(weighted, passive_v))
+                covered = covered and _within_pattern(weighted, pattern)
+        square = rows == passive_v.size == rank
+        # The blocks come from the structure; the sampled Jacobians only confirm it.
+        blocks = passive_blocks(pattern[:, passive_v]) if square and covered else ()
+        return PassiveStructure(self.motor_v, passive_v, rows, rank, blocks)
+
+    def _structural_pattern(self) -> np.ndarray:
+        """(rows, nv) bool: the constraint Jacobian entries that can be nonzero: a loop row
+        depends on the joints that move one anchor but not the other (a joint moving both
+        moves the loop rigidly, which leaves its gap unchanged), a coupling row on its two
+        joints."""
+        pattern = np.zeros((self.solver.rows, self.nv), dtype=bool)
+        moves = self.model.sparsity_pattern_vector
+        row = 0
+        for c in self.closures:
+            a, b = np.asarray(moves[c.joint_a], bool), np.asarray(moves[c.joint_b], bool)
+            pattern[row : row + c.rows] = a ^ b
+            row += c.rows
+        for k in self.couplings:
+            pattern[row, [k.follower_v, k.leader_v]] = True
+            row += 1
+        return pattern
 
     @cached_property
     def step_solver(self):
@@ -641,6 +671,12 @@ class Mechanism:
         if open_browser:
             viz.viewer.open()
         return viz
+
+
+def _within_pattern(jacobian: np.ndarray, pattern: np.ndarray) -> bool:
+    """Whether a Jacobian has nothing but round-off outside a structural pattern."""
+    outside = np.abs(jacobian[~pattern])
+    return not outside.size or float(outside.max()) <= 1e-12 * float(np.abs(jacobian).max())
 
 
 def _relative_tolerance(tol: object) -> float:

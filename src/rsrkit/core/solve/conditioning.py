@@ -18,6 +18,7 @@ the mechanism's size, which makes it independent of units and of the design's si
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -32,6 +33,7 @@ __all__ = [
     "PassiveStructure",
     "analyse_passive",
     "closed_loop_tangent",
+    "passive_blocks",
     "passive_rank",
     "passive_singular_values",
 ]
@@ -49,12 +51,18 @@ class PassiveStructure:
         passive_v: v indices of every other joint (increasing).
         rows: constraint rows (loops, then couplings).
         rank: generic rank of the passive block.
+        blocks: when the square passive block splits into independent square blocks
+            (rows of one never touch another's columns, e.g. the legs of a robot and the
+            separate loops of one leg), each as (constraint rows, positions in
+            ``passive_v``); empty when it does not split. The LU then factorises the
+            blocks one by one (:func:`passive_blocks`).
     """
 
     motor_v: np.ndarray
     passive_v: np.ndarray
     rows: int
     rank: int
+    blocks: tuple[tuple[np.ndarray, np.ndarray], ...] = ()
 
     @property
     def idle(self) -> int:
@@ -74,6 +82,13 @@ class PassiveStructure:
     def step_solver(self) -> Callable[[np.ndarray, np.ndarray], np.ndarray]:
         """``solve(J_p, r) -> dv_p`` with J_p dv_p = r: LU when square, else the
         minimum-norm least-squares solution truncated at the generic rank."""
+        if self.square and self.blocks:
+            blocks = self.blocks
+
+            def solve_blocks(Jp: np.ndarray, r: np.ndarray) -> np.ndarray:
+                return _block_lu_solve(Jp, r, blocks)
+
+            return solve_blocks
         if self.square:
             return _lu_solve
         rank = self.rank
@@ -100,6 +115,61 @@ def _lu_solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
     lu = eigenpy.PartialPivLU(A)
     if lu.rcond() > LU_RCOND_FLOOR:
         return np.asarray(lu.solve(b)).reshape(b.shape)
+    return _damped(A, b, A.shape[1])
+
+
+def passive_blocks(pattern: np.ndarray) -> tuple[tuple[np.ndarray, np.ndarray], ...]:
+    """Independent square blocks of a square passive block from its structural pattern
+    ((rows, passive) bool: the entries that can be nonzero): the connected sets of rows and
+    columns sharing an entry, ordered by first row, as (rows, columns). Empty when there is
+    only one, or when one is not square (the block is then singular anyway)."""
+    n_rows, n_cols = pattern.shape
+    parent = list(range(n_rows + n_cols))  # union-find over rows, then columns
+
+    def root(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for i, j in zip(*np.nonzero(pattern), strict=True):
+        a, b = root(int(i)), root(n_rows + int(j))
+        if a != b:
+            parent[max(a, b)] = min(a, b)
+    groups: dict[int, tuple[list[int], list[int]]] = {}
+    for i in range(n_rows + n_cols):
+        rows, cols = groups.setdefault(root(i), ([], []))
+        (rows if i < n_rows else cols).append(i if i < n_rows else i - n_rows)
+    blocks = sorted(groups.values(), key=lambda g: g[0][0] if g[0] else n_rows)
+    if len(blocks) < 2 or any(len(r) != len(c) or not r for r, c in blocks):
+        return ()
+    return tuple((np.array(r, dtype=int), np.array(c, dtype=int)) for r, c in blocks)
+
+
+def _factor_blocks(A: np.ndarray, blocks) -> tuple[list, float]:
+    """The LU of each block of A, and the reciprocal condition of A: in the 1-norm a
+    block-diagonal matrix has |A| = max_k |A_k| and |A^-1| = max_k |A_k^-1|, so
+    rcond = min_k(rcond_k |A_k|) / max_k |A_k| (each rcond_k the LU's estimate)."""
+    lus, low, high = [], math.inf, 0.0
+    for rows, cols in blocks:
+        block = A[np.ix_(rows, cols)]
+        norm = float(np.abs(block).sum(axis=0).max())
+        lu = eigenpy.PartialPivLU(block)
+        value = float(lu.rcond()) * norm
+        low = min(low, value if value >= 0.0 else 0.0)
+        high = max(high, norm)
+        lus.append(lu)
+    return lus, (low / high if high > 0.0 and low > 0.0 else 0.0)
+
+
+def _block_lu_solve(A: np.ndarray, b: np.ndarray, blocks) -> np.ndarray:
+    """_lu_solve block by block (the same floor on the whole block's rcond)."""
+    lus, rcond = _factor_blocks(A, blocks)
+    if rcond > LU_RCOND_FLOOR:
+        x = np.empty((A.shape[1], *b.shape[1:]))
+        for lu, (rows, cols) in zip(lus, blocks, strict=True):
+            x[cols] = np.asarray(lu.solve(b[rows])).reshape((cols.size, *b.shape[1:]))
+        return x
     return _damped(A, b, A.shape[1])
 
 
@@ -159,6 +229,14 @@ def analyse_passive(
     if passive.size == 0:
         return PassiveAnalysis(1.0, T)
     Js, scale = _unit_columns(Jp)
+    if structure.square and structure.blocks:
+        lus, rcond = _factor_blocks(Js, structure.blocks)
+        if not rcond > 0.0:
+            return PassiveAnalysis(0.0, T)
+        for lu, (rows, cols) in zip(lus, structure.blocks, strict=True):
+            X = np.asarray(lu.solve(Jm[rows])).reshape(cols.size, Jm.shape[1])
+            T[passive[cols], :] = -X / scale[cols, None]
+        return PassiveAnalysis(rcond, T)
     if structure.square:
         lu = eigenpy.PartialPivLU(Js)
         rcond = float(lu.rcond())

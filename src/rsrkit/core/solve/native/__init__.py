@@ -199,6 +199,7 @@ def _spec(mech: Mechanism) -> dict:
         "motor_hi": np.where(limited, hi, np.inf),
         "motor_limited": [bool(x) and mech.respect_limits for x in limited],
         "passive_v": [int(i) for i in passive.passive_v],
+        "blocks": [([int(i) for i in r], [int(j) for j in c]) for r, c in passive.blocks],
         "square": bool(passive.square),
         "rank": int(passive.rank),
         "scale": float(mech.scale),

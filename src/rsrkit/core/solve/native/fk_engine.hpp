@@ -83,6 +83,13 @@ struct Loop {
   bool six = false;  // false: 3d point anchor; true: 6d frame anchor
 };
 
+// An independent square sub-block of a square passive block (PassiveStructure.blocks):
+// constraint rows and passive columns (positions in passive_v) that no other block's
+// rows or columns touch.
+struct Block {
+  IndexVector rows, cols;
+};
+
 struct Coupling {
   Index follower_q = 0, follower_v = 0, leader_q = 0, leader_v = 0;
   double multiplier = 1.0, offset = 0.0;
@@ -106,6 +113,7 @@ struct Spec {
   VectorXd motor_lo, motor_hi;          // per motor limits ...
   std::vector<char> motor_limited;      // ... and whether they apply (respect_limits)
   IndexVector passive_v;                // increasing
+  std::vector<Block> blocks;            // square block-diagonal structure (empty: one block)
   bool square = true;                   // rows == passive == generic rank
   Index rank = 0;                       // generic rank of the passive block
   double scale = 1.0;                   // the mechanism's size [m]
@@ -160,6 +168,13 @@ struct Judged {
   double residual() const { return std::max(gap, angle); }
 };
 
+// One block's factorisation and buffers.
+struct BlockWork {
+  MatrixXd A, B, X;
+  VectorXd b, x;
+  Eigen::PartialPivLU<MatrixXd> lu;
+};
+
 // Per-thread mutable state: Pinocchio's Data and every buffer of a solve.
 struct Workspace {
   Data data;
@@ -168,6 +183,7 @@ struct Workspace {
   MatrixXd J, Jw, Jp, Jm, T, tangent, best_tangent, start_tangent, X;
   Eigen::PartialPivLU<MatrixXd> lu;
   Eigen::JacobiSVD<MatrixXd> svd;
+  std::vector<BlockWork> blocks;  // per Spec::blocks
   // Outputs of the last successful solve (w.q, w.tangent hold the answer).
   VectorXd out_step, out_correction;
   Judged out;
@@ -183,6 +199,7 @@ class Engine {
   VectorXd row_weight;            // 1/scale on loop position rows, 1 elsewhere
   std::vector<char> position_row;  // per loop row
   std::vector<std::vector<char>> support;  // per joint: which v columns move it
+  int block_parity = 1;           // sign of the row and column permutations to blocks
   std::mutex mutex;               // guards `shared` (the single-call workspace)
   Workspace shared;
 
@@ -206,6 +223,7 @@ class Engine {
     for (Index i = 0; i < loop_rows; ++i)
       if (position_row[i]) row_weight[i] = inv;
     check_indices();
+    block_parity = check_blocks();
     support.assign(model.njoints, std::vector<char>(nv, 0));
     for (int j = 1; j < model.njoints; ++j)
       for (Index c = 0; c < nv; ++c) support[j][c] = model.sparsity_pattern_vector[j][c];
@@ -241,6 +259,17 @@ class Engine {
     w.col_norm.resize(np);
     w.out_step.resize(nm);
     w.out_correction.resize(nv);
+    w.blocks.resize(spec.blocks.size());
+    for (size_t k = 0; k < spec.blocks.size(); ++k) {
+      const Index n = (Index)spec.blocks[k].rows.size();
+      BlockWork &b = w.blocks[k];
+      b.A.resize(n, n);
+      b.B.resize(n, nm);
+      b.X.resize(n, nm);
+      b.b.resize(n);
+      b.x.resize(n);
+      b.lu = Eigen::PartialPivLU<MatrixXd>(n);
+    }
   }
 
   // -- residuals and Jacobians (LoopSolver._loop_errors, getConstraintsJacobian) ----------
@@ -370,7 +399,46 @@ class Engine {
     x.noalias() = w.svd.matrixV().leftCols(k) * coef;
   }
 
+  // The blocks of A (rows x passive) factorised; the reciprocal condition of the whole
+  // (conditioning.py: _block_rcond): in the 1-norm a block-diagonal matrix has
+  // |A| = max_k |A_k| and |A^-1| = max_k |A_k^-1|, so rcond = min_k(rcond_k |A_k|) / max_k |A_k|.
+  double factor_blocks(Workspace &w, const MatrixXd &A) const {
+    double low = std::numeric_limits<double>::infinity(), high = 0.0;
+    for (size_t k = 0; k < spec.blocks.size(); ++k) {
+      const Block &s = spec.blocks[k];
+      BlockWork &b = w.blocks[k];
+      const Index n = (Index)s.rows.size();
+      for (Index j = 0; j < n; ++j)
+        for (Index i = 0; i < n; ++i) b.A(i, j) = A(s.rows[(size_t)i], s.cols[(size_t)j]);
+      const double norm = b.A.cwiseAbs().colwise().sum().maxCoeff();
+      b.lu.compute(b.A);
+      low = std::min(low, b.lu.rcond() * norm);
+      high = std::max(high, norm);
+    }
+    return high > 0.0 && low > 0.0 ? low / high : 0.0;
+  }
+
+  // x = A^-1 b by the factorised blocks (x: passive positions).
+  void solve_blocks(Workspace &w, const VectorXd &b, VectorXd &x) const {
+    for (size_t k = 0; k < spec.blocks.size(); ++k) {
+      const Block &s = spec.blocks[k];
+      BlockWork &bw = w.blocks[k];
+      for (size_t i = 0; i < s.rows.size(); ++i) bw.b[(Index)i] = b[s.rows[i]];
+      bw.x.noalias() = bw.lu.solve(bw.b);
+      for (size_t j = 0; j < s.cols.size(); ++j) x[s.cols[j]] = bw.x[(Index)j];
+    }
+  }
+
   void step_solve(Workspace &w, const MatrixXd &A, const VectorXd &b, VectorXd &x) const {
+    if (spec.square && !spec.blocks.empty()) {
+      if (factor_blocks(w, A) > LU_RCOND_FLOOR) {
+        x.resize(A.cols());
+        solve_blocks(w, b, x);
+        return;
+      }
+      damped(w, A, b, A.cols(), x);
+      return;
+    }
     if (spec.square) {
       w.lu.compute(A);
       if (w.lu.rcond() > LU_RCOND_FLOOR) {
@@ -479,6 +547,32 @@ class Engine {
       const double n = std::sqrt(w.Jw.col(spec.passive_v[k]).squaredNorm());
       w.col_norm[k] = n > 0.0 ? n : 1.0;
       w.Jp.col(k) = w.Jw.col(spec.passive_v[k]) / w.col_norm[k];
+    }
+    if (spec.square && !spec.blocks.empty()) {
+      rcond = factor_blocks(w, w.Jp);
+      if (spec.branch_sign) {
+        int s = block_parity;
+        for (auto &b : w.blocks) {
+          const double det = b.lu.determinant();
+          s *= det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);
+        }
+        sign = s;
+      }
+      if (!(rcond > 0.0)) {
+        rcond = 0.0;
+        return;
+      }
+      for (size_t k = 0; k < spec.blocks.size(); ++k) {
+        const Block &s = spec.blocks[k];
+        BlockWork &b = w.blocks[k];
+        for (size_t i = 0; i < s.rows.size(); ++i) b.B.row((Index)i) = w.Jm.row(s.rows[i]);
+        b.X.noalias() = b.lu.solve(b.B);
+        for (size_t j = 0; j < s.cols.size(); ++j) {
+          const Index c = s.cols[j];
+          tangent.row(spec.passive_v[c]) = -b.X.row((Index)j) / w.col_norm[c];
+        }
+      }
+      return;
     }
     if (spec.square) {
       w.lu.compute(w.Jp);
@@ -722,6 +816,41 @@ class Engine {
   }
 
  private:
+  // The blocks must partition the rows and the passive columns into square pieces; the
+  // sign of the permutation that puts them on the diagonal (det A = parity prod det A_k).
+  int check_blocks() const {
+    if (spec.blocks.empty()) return 1;
+    if (!spec.square) throw std::invalid_argument("blocks of a passive block that is not square");
+    IndexVector row_order, col_order;
+    for (const auto &b : spec.blocks) {
+      if (b.rows.size() != b.cols.size() || b.rows.empty())
+        throw std::invalid_argument("a passive block that is not square");
+      row_order.insert(row_order.end(), b.rows.begin(), b.rows.end());
+      col_order.insert(col_order.end(), b.cols.begin(), b.cols.end());
+    }
+    auto parity = [](const IndexVector &p, Index n) {
+      if ((Index)p.size() != n) throw std::invalid_argument("blocks do not cover the passive block");
+      std::vector<char> seen((size_t)n, 0);
+      for (Index i : p) {
+        if (i < 0 || i >= n || seen[(size_t)i]) throw std::invalid_argument("blocks overlap");
+        seen[(size_t)i] = 1;
+      }
+      int sign = 1;
+      std::vector<char> done((size_t)n, 0);
+      for (Index i = 0; i < n; ++i) {
+        if (done[(size_t)i]) continue;
+        Index length = 0;
+        for (Index j = i; !done[(size_t)j]; j = p[(size_t)j]) {
+          done[(size_t)j] = 1;
+          ++length;
+        }
+        if (length % 2 == 0) sign = -sign;
+      }
+      return sign;
+    };
+    return parity(row_order, rows) * parity(col_order, np);
+  }
+
   void check_indices() const {
     auto in = [](Index i, Index n) { return i >= 0 && i < n; };
     for (auto i : spec.motor_q)

@@ -120,6 +120,15 @@ Spec spec_of(const py::dict &d) {
   s.motor_hi = vector_of(d, "motor_hi");
   s.motor_limited = flags_of(d, "motor_limited");
   s.passive_v = indices_of(d, "passive_v");
+  for (const auto &item : d["blocks"].cast<py::list>()) {
+    py::tuple t = item.cast<py::tuple>();
+    Block b;
+    const auto rows = t[0].cast<std::vector<long long>>();
+    const auto cols = t[1].cast<std::vector<long long>>();
+    b.rows.assign(rows.begin(), rows.end());
+    b.cols.assign(cols.begin(), cols.end());
+    s.blocks.push_back(b);
+  }
   s.square = d["square"].cast<bool>();
   s.rank = d["rank"].cast<Index>();
   s.scale = d["scale"].cast<double>();
