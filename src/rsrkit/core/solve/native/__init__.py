@@ -4,10 +4,10 @@ The extension ``_fk_engine`` (``fk_engine.hpp``, built at install time by the re
 ``hatch_build.py``) runs one whole forward-kinematics call of
 :func:`rsrkit.core.solve.forward.forward_kinematics` when nothing unusual happens: the
 prediction, the reduced Newton corrector, the checks (mode, limits, branch, singularity),
-the polish, the re-check from scratch, the conditioning and tangent, and the frame
-placements. On anything else (bad input, a failed check, continuation needed) it hands
-the call back and the Python solver runs exactly as it would have, so results and errors
-are the Python ones. ``tests/test_native.py`` checks that both give the same answers.
+the continuation along the motor path when the first solve fails them, the polish, the
+re-check from scratch, the conditioning and tangent, and the frame placements. On
+anything else (bad input, a call that fails) it hands the call back and the Python solver
+runs exactly as it would have, so results and errors are the Python ones. ``tests/test_native.py`` checks that both give the same answers.
 
 The engine lives on the mechanism (one per :class:`~rsrkit.core.mechanism.Mechanism`,
 rebuilt by ``copy()``); single calls share its workspace under a lock, batches get their

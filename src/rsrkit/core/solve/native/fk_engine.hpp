@@ -3,10 +3,11 @@
 // Header-only, on the pip wheel's libpinocchio. The Python extension (fk_module.cpp) and
 // the standalone benchmark (benchmarks/native/fk_limit.cpp) both run this code. It is a
 // line-by-line transcription of rsrkit/core/solve/forward.py (prediction, the reduced
-// Newton corrector LoopSolver.solve_reduced, _judge, _polish, _recheck, the conditioning
-// and the closed-loop tangent of conditioning.py); docs/solvers.md states the contract.
-// Anything but the happy path returns a status and Python runs its own solver, so the
-// behaviour (continuation, error messages) stays the Python one.
+// Newton corrector LoopSolver.solve_reduced, _judge, the continuation along the motor
+// path, _polish, _recheck, the conditioning and the closed-loop tangent of
+// conditioning.py); docs/solvers.md states the contract. A call that fails (or bad input)
+// returns a status and Python runs its own solver, so failures and their error messages
+// stay the Python ones.
 //
 // Units as in Python: q in Pinocchio's configuration space, v in its tangent space, loop
 // gaps in metres, rotations and couplings in radians; tolerances are absolute here (the
@@ -58,6 +59,9 @@ constexpr double STEP_DAMPING = 1e-8;
 constexpr double LIMIT_SLACK = 1e-9;
 constexpr double MOTOR_RECHECK = 1e-10;
 constexpr int POLISH_ITERATIONS = 3;
+constexpr double CONTINUATION_STEP = 0.2;
+constexpr int MAX_HALVINGS = 12;
+constexpr double PATH_TOLERANCE = 1e-9;
 
 // Requested assembly mode: the start's branch (robots without a classifier), any, or a
 // mode of the family's test (1: inside, the designed mode; 2: outside).
@@ -184,6 +188,9 @@ struct Workspace {
   Eigen::PartialPivLU<MatrixXd> lu;
   Eigen::JacobiSVD<MatrixXd> svd;
   std::vector<BlockWork> blocks;  // per Spec::blocks
+  // Continuation: the last accepted point of the path and the step being tried.
+  VectorXd path_q, path_guess, path_held0, path_goal, path_values;
+  MatrixXd path_tangent;
   // Outputs of the last successful solve (w.q, w.tangent hold the answer).
   VectorXd out_step, out_correction;
   Judged out;
@@ -259,6 +266,12 @@ class Engine {
     w.col_norm.resize(np);
     w.out_step.resize(nm);
     w.out_correction.resize(nv);
+    w.path_q.resize(nq);
+    w.path_guess.resize(nq);
+    w.path_held0.resize(nm);
+    w.path_goal.resize(nm);
+    w.path_values.resize(nm);
+    w.path_tangent.setZero(nv, nm);
     w.blocks.resize(spec.blocks.size());
     for (size_t k = 0; k < spec.blocks.size(); ++k) {
       const Index n = (Index)spec.blocks[k].rows.size();
@@ -739,7 +752,31 @@ class Engine {
     Judged j = correct(w, w.q_guess, tol, req.max_iter);
     judge(w, j, req.requested, start_sign, req.check_singularity, &w.q_guess, w.tangent);
     w.out = j;
-    if (j.problem != OK) return j.problem;
+    if (j.problem != OK) {
+      // Continuation along the straight motor path from the start, then from home
+      // (forward.py: the origins that are in the requested mode and within limits).
+      int iterations = j.iterations;
+      bool found = false;
+      for (int o = 0; o < 2 && !found; ++o) {
+        const bool home = o == 1;
+        if (home && req.start_q == nullptr) break;
+        const VectorXd &origin = home ? spec.q_home : w.q_start;
+        if (!start_acceptable(origin, req.requested)) continue;
+        int spent = 0;
+        Judged c = continuation(w, origin, tol, req.max_iter, req.requested,
+                                home ? spec.home_sign : start_sign, req.check_singularity,
+                                spent);
+        iterations += spent;
+        if (c.problem == OK) {
+          j = c;
+          found = true;
+        } else {
+          w.out = c;
+        }
+      }
+      if (!found) return w.out.problem;  // Python runs it again and reports the failure
+      j.iterations = iterations;
+    }
     polish(w, j, tol, req.requested, start_sign);
     if (!recheck(w, tol, req.requested)) return RECHECK;
     if (req.check_singularity && j.rcond < spec.singular_rcond) return SINGULAR;
@@ -750,6 +787,63 @@ class Engine {
       w.out_correction -= w.predicted;
     }
     return OK;
+  }
+
+  // _start_acceptable: a continuation may start here.
+  bool start_acceptable(const VectorXd &q, int requested) const {
+    if (requested > ANY && mode_of(q) != requested) return false;
+    return !spec.respect_limits || within_limits(q);
+  }
+
+  // _continuation: follow the straight motor path from `origin` to w.target, predicting
+  // each step along the closed-loop tangent, correcting it, and halving a step that fails
+  // (changes mode, leaves the limits, comes near a singularity). On success the answer is
+  // in w.q, w.tangent and w.J (as after correct and judge); `spent`: iterations.
+  Judged continuation(Workspace &w, const VectorXd &origin, const Tolerance &tol, int max_iter,
+                      int requested, int sign, bool check_singularity, int &spent) const {
+    const Tolerance path_tol{PATH_TOLERANCE * spec.scale, PATH_TOLERANCE};
+    motor_values(origin, w.path_held0);
+    held_values(w.path_held0, w.held);
+    Judged current = correct(w, origin, path_tol, max_iter);
+    judge(w, current, requested, sign, true, nullptr, w.tangent);
+    spent = current.iterations;
+    if (current.problem != OK) return current;
+    w.path_q = w.q;
+    w.path_tangent = w.tangent;
+    double span = 0.0;
+    for (Index k = 0; k < nm; ++k)
+      span = std::max(span, std::abs(w.target[k] - w.path_held0[k]) / spec.motor_units[k]);
+    const double widest = span == 0.0 ? 1.0 : CONTINUATION_STEP / span;
+    double h = std::min(1.0, widest), s = 0.0;
+    int halvings = 0;
+    while (true) {
+      const double s_next = std::min(1.0, s + h);
+      const bool last = s_next >= 1.0;
+      w.path_goal = w.path_held0 + (w.target - w.path_held0) * s_next;
+      motor_values(w.path_q, w.path_values);
+      w.path_values = w.path_goal - w.path_values;
+      w.dv_alpha.noalias() = w.path_tangent * w.path_values;
+      pinocchio::integrate(model, w.path_q, w.dv_alpha, w.path_guess);
+      held_values(w.path_goal, w.held);
+      Judged step = correct(w, w.path_guess, last ? tol : path_tol, max_iter);
+      spent += step.iterations;
+      // Intermediate steps must stay regular even when the caller does not check.
+      judge(w, step, requested, sign, check_singularity || !last, &w.path_guess, w.tangent);
+      if (step.problem != OK) {
+        if (++halvings > MAX_HALVINGS) return step;
+        h *= 0.5;
+        continue;
+      }
+      halvings = std::max(0, halvings - 1);
+      if (last) {
+        held_values(w.target, w.held);
+        return step;
+      }
+      s = s_next;
+      w.path_q = w.q;
+      w.path_tangent = w.tangent;
+      h = std::min(2.0 * h, widest);
+    }
   }
 
   // _curvature: the previous step's correction scaled by (|step| / |last step|)^2.
