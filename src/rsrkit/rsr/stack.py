@@ -15,7 +15,8 @@ import numpy as np
 import pinocchio as pin
 
 from ..core.mechanism import Mechanism
-from ..core.solve.forward import ForwardSolution, forward_kinematics
+from ..core.solve import native
+from ..core.solve.forward import ForwardSolution, python_forward_kinematics
 from ..core.solve.native import ModePairs
 from ..errors import ParameterError, RsrkitError
 from .closed_form import KNEE_TRIANGLE_TOLERANCE, design_poses
@@ -92,6 +93,8 @@ class Stack(Mechanism):
         self.layer_input_q = np.array([la.input_q for la in layers], dtype=int).reshape(-1, 3)
         self.layer_passive_q = np.array([la.passive_q for la in layers], dtype=int).reshape(-1, 3)
         self._platform_names = tuple(layer.platform for layer in layers)
+        #: an uncoupled double, whose motors may be given as beta and beta2
+        self._beta2_split = design.layers == 2 and len(self.actuation.motors) % 2 == 0
 
     # -- family hooks ---------------------------------------------------------------------
     @property
@@ -265,15 +268,42 @@ class Stack(Mechanism):
         self,
         motors: Sequence[float] | np.ndarray,
         beta2: Sequence[float] | np.ndarray | None = None,
-        **options,
+        *,
+        q0: np.ndarray | ForwardSolution | None = None,
+        frames: Sequence[str] | None = None,
+        mode: str | None = None,
+        tol: float | None = None,
+        max_iter: int = 30,
+        raise_on_failure: bool = True,
+        check_singularity: bool = True,
+        predict: bool = True,
     ) -> StackSolution:
         """Close the loops with the motors at ``motors`` (the paper's beta) [rad];
         ``beta2``: the upper layer's inputs of an uncoupled double. Other keyword
         arguments as :meth:`Mechanism.forward_kinematics`."""
-        if beta2 is not None or self._needs_beta2(motors):
+        if beta2 is not None or (self._beta2_split and self._needs_beta2(motors)):
             motors = self.inputs(motors, beta2)
-        # else forward_kinematics checks the motors (on the native path too)
-        sol = forward_kinematics(self, motors, **options)
+        # else forward_kinematics checks the motors (on the native path too). The engine
+        # builds the StackSolution itself, platforms included (this is the hot path of
+        # warm forward kinematics).
+        result = self.__dict__.get("_native_result") or self._native_result_of()
+        sol = native.solve(
+            self, motors, q0, frames, mode, tol, max_iter, check_singularity, predict, result
+        )
+        if sol is not None:
+            return sol
+        sol = python_forward_kinematics(
+            self,
+            motors,
+            q0,
+            frames,
+            mode,
+            tol,
+            max_iter,
+            raise_on_failure,
+            check_singularity,
+            predict,
+        )
         frames = sol.frames
         try:
             platforms = tuple([frames[n] for n in self._platform_names])
@@ -285,6 +315,12 @@ class Stack(Mechanism):
         out.__dict__.update(sol.__dict__)
         out.__dict__["platforms"] = platforms
         return out
+
+    def _native_result_of(self) -> tuple:
+        """What the native engine returns for this stack: StackSolution with its platforms."""
+        ids = [self.model.getFrameId(n) for n in self._platform_names]
+        self.__dict__["_native_result"] = result = (StackSolution, (("platforms", ids),))
+        return result
 
     def _needs_beta2(self, motors) -> bool:
         """Three values for an uncoupled double: :meth:`inputs` explains beta2."""

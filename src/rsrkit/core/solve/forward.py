@@ -158,6 +158,25 @@ def forward_kinematics(
     fast = native.solve(mech, motors, q0, frames, mode, tol, max_iter, check_singularity, predict)
     if fast is not None:  # the compiled happy path (rsrkit.core.solve.native); else Python
         return fast
+    return python_forward_kinematics(
+        mech, motors, q0, frames, mode, tol, max_iter, raise_on_failure, check_singularity, predict
+    )
+
+
+def python_forward_kinematics(
+    mech: Mechanism,
+    motors: Sequence[float] | np.ndarray,
+    q0: np.ndarray | ForwardSolution | None,
+    frames: Sequence[str] | None,
+    mode: str | None,
+    tol: float | None,
+    max_iter: int,
+    raise_on_failure: bool,
+    check_singularity: bool,
+    predict: bool,
+) -> ForwardSolution:
+    """:func:`forward_kinematics` on the pure-Python path (the reference; the arguments
+    positional): for callers that tried the native engine already."""
     target = mech.motor_vector(motors)
     requested = _requested_mode(mech, mode)
     tolerance = ClosureTolerance.relative(mech.check_tolerance(tol), mech.scale)

@@ -7,7 +7,8 @@ prediction, the reduced Newton corrector, the checks (mode, limits, branch, sing
 the continuation along the motor path when the first solve fails them, the polish, the
 re-check from scratch, the conditioning and tangent, and the frame placements. On
 anything else (bad input, a call that fails) it hands the call back and the Python solver
-runs exactly as it would have, so results and errors are the Python ones. ``tests/test_native.py`` checks that both give the same answers.
+runs exactly as it would have, so results and errors are the Python ones.
+``tests/test_native.py`` checks that both give the same answers.
 
 The engine lives on the mechanism (one per :class:`~rsrkit.core.mechanism.Mechanism`,
 rebuilt by ``copy()``); single calls share its workspace under a lock, batches get their
@@ -44,8 +45,9 @@ __all__ = [
 ]
 
 #: Calling convention of the extension this Python code expects.
-ABI = 5
+ABI = 6
 _HERE = Path(__file__).resolve().parent
+_FLOAT64 = np.dtype(np.float64)
 _REQUESTED = {None: -1}  # see _requested
 
 
@@ -153,7 +155,8 @@ class _Engine:
     has_predictor: bool  # a Python predict() (when not compiled)
     native_predictor: bool  # the family's prediction runs in the engine
     idle: int
-    frame_ids: dict  # frames tuple -> ids (checked names)
+    frame_ids: dict  # frames tuple -> (names, ids) (checked names)
+    result: tuple  # (ForwardSolution, ()): the class of answers and its extra fields
 
 
 def engine_of(mech: Mechanism) -> _Engine | None:
@@ -250,8 +253,9 @@ def _build(mech: Mechanism) -> _Engine | None:
         if mech.designed_mode not in (pairs.inside, pairs.outside):
             return None  # the designed mode is not one the test names
         requested[None] = 1 if mech.designed_mode == pairs.inside else 2
-    core = _module.Engine(mech.model, _spec(mech), modes, int(passive.idle))
     names = tuple(mech.end_effectors)
+    ids = [mech.model.getFrameId(n) for n in names]
+    core = _module.Engine(mech.model, _spec(mech), modes, int(passive.idle), names, ids)
     return _Engine(
         core=core,
         motors=len(mech.actuation.motors),
@@ -260,11 +264,12 @@ def _build(mech: Mechanism) -> _Engine | None:
         modes=modes,
         requested=requested,
         default_frames=names,
-        default_ids=[mech.model.getFrameId(n) for n in names],
+        default_ids=ids,
         has_predictor=_overrides_predict(mech),
         native_predictor=mech.native_predictor is not None,
         idle=int(passive.idle),
         frame_ids={},
+        result=(_forward_module().ForwardSolution, ()),
     )
 
 
@@ -273,7 +278,7 @@ def _frames(mech: Mechanism, engine: _Engine, frames) -> tuple[tuple[str, ...], 
     key = frames if isinstance(frames, (tuple, str)) else tuple(frames)
     ids = engine.frame_ids.get(key)
     if ids is None:
-        names = mech.check_frames(frames)  # raises the Python path's error
+        names = tuple(mech.check_frames(frames))  # raises the Python path's error
         ids = engine.frame_ids[key] = (names, [mech.model.getFrameId(n) for n in names])
     return ids
 
@@ -288,9 +293,13 @@ def solve(
     max_iter: object,
     check_singularity: bool,
     predict: bool,
+    result: tuple | None = None,
 ) -> ForwardSolution | None:
     """forward_kinematics on the native path, or None to run the Python path (which then
-    raises the errors of bad arguments). Same arguments as ``forward_kinematics``."""
+    raises the errors of bad arguments). Same arguments as ``forward_kinematics``, plus
+    ``result``: (class, ((field, frame ids), ...)), a ForwardSolution subclass to return
+    and its extra fields holding tuples of frame placements (a 3-RSR stack's platforms);
+    default a plain ForwardSolution."""
     if _module is None or not _enabled:
         _tell_once()
         return None
@@ -303,7 +312,9 @@ def solve(
         code = engine.requested[mode]
     except (KeyError, TypeError):
         return None
-    if motors.__class__ is not np.ndarray or motors.dtype != np.float64:
+    if motors.__class__ is not np.ndarray or (
+        motors.dtype is not _FLOAT64 and motors.dtype != _FLOAT64
+    ):
         if isinstance(motors, (str, bytes)) or hasattr(motors, "keys"):
             return None
         try:  # the conversion Mechanism.motor_vector makes
@@ -311,55 +322,38 @@ def solve(
         except (TypeError, ValueError, OverflowError):
             return None
     tol_angle = mech.tolerance if tol is None else mech.check_tolerance(tol)
-    tol_length = tol_angle * mech.scale
-    names, ids = (
-        (engine.default_frames, engine.default_ids)
-        if frames is None
-        else _frames(mech, engine, frames)
-    )
-    forward = _forward or _forward_module()
-    start_q = start_tangent = last_step = last_correction = guess = None
-    start_sign, warm, seed = 0, False, False
-    if q0 is None and predict:
-        if engine.native_predictor:
-            seed = True
-        elif engine.has_predictor:
-            motors = mech.motor_vector(motors)  # the Python path's checks come first
-            guess = mech.predict(motors)
-    elif isinstance(q0, forward.ForwardSolution):
-        start_q, start_tangent, start_sign = q0.q, q0.tangent, q0.sign
-        last_step, last_correction, warm = q0.last_step, q0.last_correction, True
+    framing = None if frames is None else _frames(mech, engine, frames)
+    guess, seed, kind = None, False, 0
+    if q0 is None:
+        if predict:
+            if engine.native_predictor:
+                seed = True
+            elif engine.has_predictor:
+                motors = mech.motor_vector(motors)  # the Python path's checks come first
+                guess = mech.predict(motors)
     else:
-        start_q = q0
+        kind = 2 if isinstance(q0, (_forward or _forward_module()).ForwardSolution) else 1
     try:
         out = engine.core.solve(
             motors,
-            start_q,
-            start_tangent,
-            start_sign,
-            last_step,
-            last_correction,
+            q0,
+            kind,
             guess,
             seed,
             code,
-            tol_length,
             tol_angle,
             max_iter,
             bool(check_singularity),
-            warm,
-            names,
-            ids,
+            framing,
+            engine.result if result is None else result,
         )
     except (TypeError, ValueError):  # e.g. q0 not numbers: the Python path says what is wrong
         return None
     if out.__class__ is int:  # a status: the Python path takes over
         return None
-    # ``out`` holds every field of a ForwardSolution (its __dict__), built by the engine:
-    # the dataclass __init__ would only assign them again (2 of the ~10 us a warm native
-    # call spends in Python). tests/test_native.py checks the result is complete.
-    solution = object.__new__(forward.ForwardSolution)
-    object.__setattr__(solution, "__dict__", out)
-    return solution
+    # ``out`` is a ForwardSolution (or ``result``'s class) whose __dict__ the engine filled
+    # with every field: tests/test_native.py checks that it is complete.
+    return out
 
 
 _forward = None

@@ -183,55 +183,119 @@ std::vector<Index> frame_ids(const Engine &e, const std::vector<long long> &fram
   return out;
 }
 
-struct Options {
-  int requested;
-  double tol_length, tol_angle;
-  int max_iter;
-  bool check_singularity;
-};
-
-bool fits(const std::optional<Array> &a, py::ssize_t size) { return !a || a->size() == size; }
-
-const double *ptr(const std::optional<Array> &a) { return a ? a->data() : nullptr; }
-
 // The engine as Python holds it: with the names a ForwardSolution carries.
 struct PyEngine : Engine {
-  py::tuple modes;  // mode code -> name
-  py::int_ idle;    // passive freedoms the motors do not fix
-  PyEngine(const Model &model, Spec spec, py::tuple modes_, py::int_ idle_)
-      : Engine(model, std::move(spec)), modes(std::move(modes_)), idle(std::move(idle_)) {}
+  py::tuple modes;          // mode code -> name
+  py::int_ idle;            // passive freedoms the motors do not fix
+  py::tuple default_names;  // the mechanism's end effectors ...
+  std::vector<Index> default_ids;  // ... and their frame ids
+  PyEngine(const Model &model, Spec spec, py::tuple modes_, py::int_ idle_, py::tuple names,
+           const std::vector<long long> &ids)
+      : Engine(model, std::move(spec)), modes(std::move(modes_)), idle(std::move(idle_)),
+        default_names(std::move(names)) {
+    default_ids = frame_ids(*this, ids);
+    if ((size_t)default_names.size() != default_ids.size())
+      throw std::invalid_argument("names and frames differ");
+  }
 };
 
+// A float64 vector of exactly `size` entries from any array-like (nullptr: refused, or
+// None when allowed); `keep` holds the converted array alive.
+const double *numbers(py::handle h, Index size, py::object &keep) {
+  if (h.is_none()) return nullptr;
+  Array a = Array::ensure(h);  // the same array when it already is one (else a copy)
+  if (!a) throw std::invalid_argument("not an array of numbers");
+  if (a.size() != size) throw std::invalid_argument("an array of the wrong size");
+  keep = a;
+  return a.data();
+}
+
+PyObject *interned(const char *name) {
+  PyObject *s = PyUnicode_InternFromString(name);
+  if (s == nullptr) throw py::error_already_set();
+  return s;  // kept for the life of the module
+}
+
 // One call on the engine's shared workspace (mutex-guarded, GIL released while solving).
-// Returns the status (an int) when Python must take over, else the fields of the
-// ForwardSolution as a dict (its __dict__: every field, so Python skips the dataclass init).
-py::object solve(PyEngine &e, const Array &motors, const std::optional<Array> &start_q,
-                 const std::optional<Array> &start_tangent, int start_sign,
-                 const std::optional<Array> &last_step,
-                 const std::optional<Array> &last_correction, const std::optional<Array> &guess,
-                 bool predict, int requested, double tol_length, double tol_angle, int max_iter,
-                 bool check_singularity, bool keep_correction, const py::tuple &names,
-                 const std::vector<long long> &frames) {
-  if (motors.size() != e.nm || !fits(start_q, e.nq) || !fits(start_tangent, e.nv * e.nm) ||
-      !fits(last_step, e.nm) || !fits(last_correction, e.nv) || !fits(guess, e.nq) ||
-      max_iter < 1)
-    return py::int_((int)BAD_INPUT);
+// start: None (home), a configuration (kind 1) or a ForwardSolution (kind 2, its q, tangent,
+// sign and predictor state); frames: None (the end effectors) or (names, ids); result:
+// (class, groups), groups ((field, frame ids), ...) naming extra fields that hold tuples
+// of placements (a 3-RSR stack's platforms). Returns the status (an int) when Python must
+// take over, else an instance of the class holding every field (its __dict__, built here:
+// the dataclass __init__ would only assign them again).
+py::object solve(PyEngine &e, py::handle motors, py::handle start, int kind, py::handle guess,
+                 bool predict, int requested, double tol_angle, int max_iter,
+                 bool check_singularity, py::handle frames, py::handle result) {
+  static PyObject *k_q = interned("q"), *k_motors = interned("motors"),
+                  *k_frames = interned("frames"), *k_residual = interned("residual"),
+                  *k_iterations = interned("iterations"), *k_converged = interned("converged"),
+                  *k_mode = interned("mode"), *k_within = interned("within_limits"),
+                  *k_rcond = interned("rcond"), *k_tangent = interned("tangent"),
+                  *k_idle = interned("idle"), *k_reason = interned("reason"),
+                  *k_sign = interned("sign"), *k_step = interned("last_step"),
+                  *k_corr = interned("last_correction"), *empty = interned("");
+  if (max_iter < 1) return py::int_((int)BAD_INPUT);
+  py::object keep_m, keep_q, keep_t, keep_s, keep_c, keep_g;
   Request r;
-  r.motors = motors.data();
-  r.start_q = ptr(start_q);
-  r.start_tangent = ptr(start_tangent);
-  r.start_sign = start_sign;
-  r.last_step = ptr(last_step);
-  r.last_correction = ptr(last_correction);
-  r.guess = ptr(guess);
+  const bool warm = kind == 2;
+  try {
+    r.motors = numbers(motors, e.nm, keep_m);
+    if (r.motors == nullptr) return py::int_((int)BAD_INPUT);
+    if (kind == 1) {
+      r.start_q = numbers(start, e.nq, keep_q);
+    } else if (warm) {  // the fields of a ForwardSolution
+      PyObject *got = PyObject_GenericGetDict(start.ptr(), nullptr);
+      if (got == nullptr) {
+        PyErr_Clear();
+        return py::int_((int)BAD_INPUT);
+      }
+      const py::object dict = py::reinterpret_steal<py::object>(got);
+      PyObject *d = dict.ptr();
+      auto field = [d](PyObject *key) {
+        PyObject *v = PyDict_GetItem(d, key);  // borrowed
+        if (v == nullptr) throw std::invalid_argument("not a forward solution");
+        return py::handle(v);
+      };
+      r.start_q = numbers(field(k_q), e.nq, keep_q);
+      r.start_tangent = numbers(field(k_tangent), e.nv * e.nm, keep_t);
+      r.start_sign = field(k_sign).cast<int>();
+      r.last_step = numbers(field(k_step), e.nm, keep_s);
+      r.last_correction = numbers(field(k_corr), e.nv, keep_c);
+      if (r.start_q == nullptr || r.start_tangent == nullptr) return py::int_((int)BAD_INPUT);
+    }
+    r.guess = numbers(guess, e.nq, keep_g);
+  } catch (const std::invalid_argument &) {
+    return py::int_((int)BAD_INPUT);
+  } catch (const py::cast_error &) {
+    return py::int_((int)BAD_INPUT);
+  }
   r.predict = predict;
   r.requested = requested;
-  r.tol_length = tol_length;
+  r.tol_length = tol_angle * e.spec.scale;
   r.tol_angle = tol_angle;
   r.max_iter = max_iter;
   r.check_singularity = check_singularity;
-  r.keep_correction = keep_correction;
-  const std::vector<Index> ids = frame_ids(e, frames);
+  r.keep_correction = warm;
+  // The frames asked for, then each group's (placements computed once per frame id).
+  py::tuple names = e.default_names;
+  std::vector<Index> ids_storage;
+  const std::vector<Index> *ids = &e.default_ids;
+  if (!frames.is_none()) {
+    py::tuple t = py::reinterpret_borrow<py::tuple>(frames);
+    names = t[0].cast<py::tuple>();
+    ids_storage = frame_ids(e, t[1].cast<std::vector<long long>>());
+    ids = &ids_storage;
+    if ((size_t)names.size() != ids->size()) throw std::invalid_argument("names and frames differ");
+  }
+  py::tuple rt = py::reinterpret_borrow<py::tuple>(result);
+  py::tuple groups = rt[1].cast<py::tuple>();
+  std::vector<Index> wanted(*ids);
+  std::vector<std::pair<py::object, std::vector<Index>>> group_ids;
+  for (const auto &g : groups) {
+    py::tuple gt = g.cast<py::tuple>();
+    group_ids.emplace_back(gt[0], frame_ids(e, gt[1].cast<std::vector<long long>>()));
+    wanted.insert(wanted.end(), group_ids.back().second.begin(), group_ids.back().second.end());
+  }
   std::unique_lock<std::mutex> lock(e.mutex, std::defer_lock);
   int status;
   std::vector<SE3> placements;
@@ -240,40 +304,62 @@ py::object solve(PyEngine &e, const Array &motors, const std::optional<Array> &s
     lock.lock();
     status = e.solve(e.shared, r);
     if (status == OK)
-      for (Index f : ids) placements.push_back(e.frame_placement(e.shared, f));
+      for (Index f : wanted) placements.push_back(e.frame_placement(e.shared, f));
   }
   if (status != OK) return py::int_(status);
-  if ((size_t)names.size() != ids.size()) throw std::invalid_argument("names and frames differ");
   Workspace &w = e.shared;
-  static const py::str k_q("q"), k_motors("motors"), k_frames("frames"), k_residual("residual"),
-      k_iterations("iterations"), k_converged("converged"), k_mode("mode"),
-      k_within("within_limits"), k_rcond("rcond"), k_tangent("tangent"), k_idle("idle"),
-      k_reason("reason"), k_sign("sign"), k_step("last_step"), k_corr("last_correction"),
-      empty("");
+  std::vector<py::object> placed_objects;  // one pin.SE3 per distinct frame id
+  std::vector<Index> placed_ids;
+  auto placement_of = [&](size_t k) -> py::object {
+    const Index f = wanted[k];
+    for (size_t i = 0; i < placed_ids.size(); ++i)
+      if (placed_ids[i] == f) return placed_objects[i];
+    placed_ids.push_back(f);
+    placed_objects.push_back(to_python(placements[k]));
+    return placed_objects.back();
+  };
   py::dict placed;
-  for (size_t f = 0; f < placements.size(); ++f) placed[names[f]] = to_python(placements[f]);
+  size_t k = 0;
+  for (; k < ids->size(); ++k) placed[names[k]] = placement_of(k);
   py::dict out;
-  out[k_q] = copy_vector(w.q);
-  out[k_motors] = copy_vector(w.target);
-  out[k_frames] = placed;
-  out[k_residual] = w.out.residual();
-  out[k_iterations] = w.out.iterations;
-  out[k_converged] = true;
-  out[k_mode] = e.modes[(size_t)w.out.mode];
-  out[k_within] = w.out.within;
-  out[k_rcond] = w.out.rcond;
-  out[k_tangent] = copy_matrix(w.tangent);
-  out[k_idle] = e.idle;
-  out[k_reason] = empty;
-  out[k_sign] = w.out.sign;
-  if (keep_correction) {
-    out[k_step] = copy_vector(w.out_step);
-    out[k_corr] = copy_vector(w.out_correction);
+  PyObject *o = out.ptr();
+  auto set = [o](PyObject *key, py::object value) {
+    if (PyDict_SetItem(o, key, value.ptr()) != 0) throw py::error_already_set();
+  };
+  set(k_q, copy_vector(w.q));
+  set(k_motors, copy_vector(w.target));
+  set(k_frames, placed);
+  set(k_residual, py::float_(w.out.residual()));
+  set(k_iterations, py::int_(w.out.iterations));
+  set(k_converged, py::bool_(true));
+  set(k_mode, e.modes[(size_t)w.out.mode]);
+  set(k_within, py::bool_(w.out.within));
+  set(k_rcond, py::float_(w.out.rcond));
+  set(k_tangent, copy_matrix(w.tangent));
+  set(k_idle, e.idle);
+  set(k_reason, py::reinterpret_borrow<py::object>(empty));
+  set(k_sign, py::int_(w.out.sign));
+  if (warm) {
+    set(k_step, copy_vector(w.out_step));
+    set(k_corr, copy_vector(w.out_correction));
   } else {
-    out[k_step] = py::none();
-    out[k_corr] = py::none();
+    set(k_step, py::none());
+    set(k_corr, py::none());
   }
-  return out;
+  for (const auto &g : group_ids) {
+    py::tuple values(g.second.size());
+    for (size_t i = 0; i < g.second.size(); ++i, ++k) values[i] = placement_of(k);
+    if (PyDict_SetItem(o, g.first.ptr(), values.ptr()) != 0) throw py::error_already_set();
+  }
+  // object.__new__(cls) with this __dict__ (a frozen dataclass: no __setattr__).
+  PyTypeObject *cls = (PyTypeObject *)rt[0].ptr();
+  if (!PyType_Check(rt[0].ptr())) throw std::invalid_argument("result must name a class");
+  static PyObject *no_args = PyTuple_New(0);
+  PyObject *instance = PyBaseObject_Type.tp_new(cls, no_args, nullptr);
+  if (instance == nullptr) throw py::error_already_set();
+  py::object solution = py::reinterpret_steal<py::object>(instance);
+  if (PyObject_GenericSetDict(instance, o, nullptr) != 0) throw py::error_already_set();
+  return solution;
 }
 
 // Many rows in one call, on a workspace of its own (threads may call it concurrently).
@@ -416,27 +502,24 @@ PYBIND11_MODULE(_fk_engine, m) {
   m.attr("EIGEN_VERSION") = std::to_string(EIGEN_WORLD_VERSION) + "." +
                             std::to_string(EIGEN_MAJOR_VERSION) + "." +
                             std::to_string(EIGEN_MINOR_VERSION);
-  m.attr("ABI") = 5;  // bumped whenever the Python-side calling convention changes
+  m.attr("ABI") = 6;  // bumped whenever the Python-side calling convention changes
   py::class_<PyEngine, std::shared_ptr<PyEngine>>(m, "Engine")
-      .def(py::init([](py::handle model, const py::dict &spec, py::tuple modes, py::int_ idle) {
+      .def(py::init([](py::handle model, const py::dict &spec, py::tuple modes, py::int_ idle,
+                       py::tuple names, const std::vector<long long> &ids) {
              boost::python::extract<const Model &> ex(model.ptr());
              if (!ex.check()) throw std::invalid_argument("model must be a pin.Model");
-             auto e = std::make_shared<PyEngine>(ex(), spec_of(spec), modes, idle);
+             auto e = std::make_shared<PyEngine>(ex(), spec_of(spec), modes, idle, names, ids);
              if ((size_t)modes.size() < (e->spec.has_mode_test ? 3 : 1))
                throw std::invalid_argument("modes must name every mode code");
              return e;
            }),
-           py::arg("model"), py::arg("spec"), py::arg("modes"), py::arg("idle"))
+           py::arg("model"), py::arg("spec"), py::arg("modes"), py::arg("idle"),
+           py::arg("names"), py::arg("frames"))
       .def_readonly("nq", &Engine::nq)
       .def_readonly("nv", &Engine::nv)
       .def_readonly("motors", &Engine::nm)
       .def_readonly("rows", &Engine::rows)
-      .def("solve", &solve, py::arg("motors"), py::arg("start_q"), py::arg("start_tangent"),
-           py::arg("start_sign"), py::arg("last_step"), py::arg("last_correction"),
-           py::arg("guess"), py::arg("predict"), py::arg("requested"), py::arg("tol_length"),
-           py::arg("tol_angle"),
-           py::arg("max_iter"), py::arg("check_singularity"), py::arg("keep_correction"),
-           py::arg("names"), py::arg("frames"))
+      .def("solve", &solve)
       .def("solve_batch", &solve_batch)
       .def(
           "predict",
