@@ -94,6 +94,8 @@ def _spec_lines(mech) -> list[str]:
         lines.append(f"loop {ja} {a} {jb} {b} {int(six)}")
     for c in spec.pop("couplings"):
         lines.append("coupling " + " ".join(repr(float(x)) for x in c))
+    for rows, cols in spec.pop("blocks"):  # the passive block's independent blocks
+        lines.append(f"block {len(rows)} " + " ".join(str(i) for i in [*rows, *cols]))
     predictor = spec.pop("predictor")
     if predictor is not None:  # the 3-RSR family's compiled prediction
         p = predictor

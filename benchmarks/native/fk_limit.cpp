@@ -69,6 +69,14 @@ std::map<std::string, std::vector<double>> read_spec(const std::string &path, Sp
       m.frame_inverse = SE3(F).inverse();
       m.joint_placement = SE3(P);
       predictor->layers.push_back(m);
+    } else if (key == "block") {
+      Block b;
+      const size_t n = (size_t)values[0];
+      for (size_t i = 0; i < n; ++i) {
+        b.rows.push_back((Index)values[1 + i]);
+        b.cols.push_back((Index)values[1 + n + i]);
+      }
+      spec.blocks.push_back(b);
     } else if (key == "coupling") {
       Coupling c;
       c.follower_q = (Index)values[0];
