@@ -95,6 +95,9 @@ class Stack(Mechanism):
         self._platform_names = tuple(layer.platform for layer in layers)
         #: an uncoupled double, whose motors may be given as beta and beta2
         self._beta2_split = design.layers == 2 and len(self.actuation.motors) % 2 == 0
+        #: what the native engine returns: a StackSolution, its platforms' placements too
+        platform_ids = [self.model.getFrameId(n) for n in self._platform_names]
+        self._native_result = (StackSolution, (("platforms", platform_ids),))
 
     # -- family hooks ---------------------------------------------------------------------
     @property
@@ -286,9 +289,17 @@ class Stack(Mechanism):
         # else forward_kinematics checks the motors (on the native path too). The engine
         # builds the StackSolution itself, platforms included (this is the hot path of
         # warm forward kinematics).
-        result = self.__dict__.get("_native_result") or self._native_result_of()
         sol = native.solve(
-            self, motors, q0, frames, mode, tol, max_iter, check_singularity, predict, result
+            self,
+            motors,
+            q0,
+            frames,
+            mode,
+            tol,
+            max_iter,
+            check_singularity,
+            predict,
+            self._native_result,
         )
         if sol is not None:
             return sol
@@ -315,12 +326,6 @@ class Stack(Mechanism):
         out.__dict__.update(sol.__dict__)
         out.__dict__["platforms"] = platforms
         return out
-
-    def _native_result_of(self) -> tuple:
-        """What the native engine returns for this stack: StackSolution with its platforms."""
-        ids = [self.model.getFrameId(n) for n in self._platform_names]
-        self.__dict__["_native_result"] = result = (StackSolution, (("platforms", ids),))
-        return result
 
     def _needs_beta2(self, motors) -> bool:
         """Three values for an uncoupled double: :meth:`inputs` explains beta2."""

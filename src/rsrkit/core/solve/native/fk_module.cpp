@@ -189,6 +189,9 @@ struct PyEngine : Engine {
   py::int_ idle;            // passive freedoms the motors do not fix
   py::tuple default_names;  // the mechanism's end effectors ...
   std::vector<Index> default_ids;  // ... and their frame ids
+  // The last `result` argument of solve, parsed (guarded by the mutex).
+  py::object result, result_class;
+  std::vector<std::pair<py::object, std::vector<Index>>> groups;
   PyEngine(const Model &model, Spec spec, py::tuple modes_, py::int_ idle_, py::tuple names,
            const std::vector<long long> &ids)
       : Engine(model, std::move(spec)), modes(std::move(modes_)), idle(std::move(idle_)),
@@ -287,40 +290,41 @@ py::object solve(PyEngine &e, py::handle motors, py::handle start, int kind, py:
     ids = &ids_storage;
     if ((size_t)names.size() != ids->size()) throw std::invalid_argument("names and frames differ");
   }
-  py::tuple rt = py::reinterpret_borrow<py::tuple>(result);
-  py::tuple groups = rt[1].cast<py::tuple>();
-  std::vector<Index> wanted(*ids);
-  std::vector<std::pair<py::object, std::vector<Index>>> group_ids;
-  for (const auto &g : groups) {
-    py::tuple gt = g.cast<py::tuple>();
-    group_ids.emplace_back(gt[0], frame_ids(e, gt[1].cast<std::vector<long long>>()));
-    wanted.insert(wanted.end(), group_ids.back().second.begin(), group_ids.back().second.end());
-  }
+  // The lock is held until the answer is copied out of the shared workspace (threads
+  // waiting for it have released the GIL).
   std::unique_lock<std::mutex> lock(e.mutex, std::defer_lock);
   int status;
-  std::vector<SE3> placements;
   {
     py::gil_scoped_release release;
     lock.lock();
     status = e.solve(e.shared, r);
-    if (status == OK)
-      for (Index f : wanted) placements.push_back(e.frame_placement(e.shared, f));
   }
   if (status != OK) return py::int_(status);
   Workspace &w = e.shared;
+  if (result.ptr() != e.result.ptr()) {  // a new (class, groups): checked once (under the lock)
+    py::tuple rt = py::reinterpret_borrow<py::tuple>(result);
+    if (rt.size() != 2 || !PyType_Check(rt[0].ptr()))
+      throw std::invalid_argument("result must be (class, groups)");
+    std::vector<std::pair<py::object, std::vector<Index>>> groups;
+    for (const auto &g : rt[1].cast<py::tuple>()) {
+      py::tuple gt = g.cast<py::tuple>();
+      groups.emplace_back(gt[0], frame_ids(e, gt[1].cast<std::vector<long long>>()));
+    }
+    e.groups = std::move(groups);
+    e.result_class = rt[0];
+    e.result = py::reinterpret_borrow<py::object>(result);
+  }
   std::vector<py::object> placed_objects;  // one pin.SE3 per distinct frame id
   std::vector<Index> placed_ids;
-  auto placement_of = [&](size_t k) -> py::object {
-    const Index f = wanted[k];
+  auto placement_of = [&](Index f) -> py::object {
     for (size_t i = 0; i < placed_ids.size(); ++i)
       if (placed_ids[i] == f) return placed_objects[i];
     placed_ids.push_back(f);
-    placed_objects.push_back(to_python(placements[k]));
+    placed_objects.push_back(to_python(e.frame_placement(w, f)));
     return placed_objects.back();
   };
   py::dict placed;
-  size_t k = 0;
-  for (; k < ids->size(); ++k) placed[names[k]] = placement_of(k);
+  for (size_t k = 0; k < ids->size(); ++k) placed[names[k]] = placement_of((*ids)[k]);
   py::dict out;
   PyObject *o = out.ptr();
   auto set = [o](PyObject *key, py::object value) {
@@ -346,14 +350,13 @@ py::object solve(PyEngine &e, py::handle motors, py::handle start, int kind, py:
     set(k_step, py::none());
     set(k_corr, py::none());
   }
-  for (const auto &g : group_ids) {
+  for (const auto &g : e.groups) {
     py::tuple values(g.second.size());
-    for (size_t i = 0; i < g.second.size(); ++i, ++k) values[i] = placement_of(k);
+    for (size_t i = 0; i < g.second.size(); ++i) values[i] = placement_of(g.second[i]);
     if (PyDict_SetItem(o, g.first.ptr(), values.ptr()) != 0) throw py::error_already_set();
   }
   // object.__new__(cls) with this __dict__ (a frozen dataclass: no __setattr__).
-  PyTypeObject *cls = (PyTypeObject *)rt[0].ptr();
-  if (!PyType_Check(rt[0].ptr())) throw std::invalid_argument("result must name a class");
+  PyTypeObject *cls = (PyTypeObject *)e.result_class.ptr();
   static PyObject *no_args = PyTuple_New(0);
   PyObject *instance = PyBaseObject_Type.tp_new(cls, no_args, nullptr);
   if (instance == nullptr) throw py::error_already_set();
