@@ -725,7 +725,7 @@ def _layer_pose(beta: np.ndarray, params: LayerParameters) -> LayerPose:
     R, l = params.base_radius, params.link_length
     module = native.kernels()
     if module is not None:  # the C++ port of what follows (rsrkit.rsr.native)
-        knees, mkp, d, normal, position, rotation, degenerate = module.layer_poses(
+        knees, mkp, d, normal, position, rotation, degenerate, passive, twice = module.layer_poses(
             beta, _U, R, l, KNEE_TRIANGLE_TOLERANCE, native.threads_for(len(beta))
         )
         if degenerate.any():
@@ -735,13 +735,13 @@ def _layer_pose(beta: np.ndarray, params: LayerParameters) -> LayerPose:
             rotation=rotation,
             beta=beta,
             knees=knees,
-            passive=-beta,
+            passive=passive,
             normal=normal,
             m=mkp[:, 0],
             k=mkp[:, 1],
             p=mkp[:, 2],
             d=d,
-            center_distance=2.0 * d,
+            center_distance=twice,
         )
     n_samples = beta.shape[0]
     lz = l * np.sin(beta)  # (N, 3) knee heights

@@ -44,7 +44,7 @@ __all__ = [
 ]
 
 #: Calling convention of the extension this Python code expects.
-ABI = 1
+ABI = 2
 _HERE = Path(__file__).resolve().parent
 #: Batches of at least this many samples run on several threads (:func:`threads_for`).
 PARALLEL_FROM = 16_384

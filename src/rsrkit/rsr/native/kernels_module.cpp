@@ -178,11 +178,13 @@ py::tuple layer_poses(const Array &beta, const Array &U, double R, double l, dou
   const py::ssize_t three = 3;
   py::array_t<double> knees({n, three, three}), mkp({n, three}), d(n), normal({n, three});
   py::array_t<double> position({n, three}), rotation({n, three, three});
+  py::array_t<double> passive({n, three}), center(n);
   py::array_t<bool> degenerate(n);
   const double *b = beta.data();
   double *kn = knees.mutable_data(), *mk = mkp.mutable_data(), *dd = d.mutable_data();
   double *nr = normal.mutable_data(), *pos = position.mutable_data();
-  double *rot = rotation.mutable_data();
+  double *rot = rotation.mutable_data(), *pas = passive.mutable_data();
+  double *cen = center.mutable_data();
   bool *deg = degenerate.mutable_data();
   {
     py::gil_scoped_release release;
@@ -194,14 +196,16 @@ py::tuple layer_poses(const Array &beta, const Array &U, double R, double l, dou
           for (int j = 0; j < 3; ++j) kn[9 * k + 3 * i + j] = s.knees[i](j);
           mk[3 * k + i] = s.mkp(i);
           nr[3 * k + i] = s.normal(i);
+          pas[3 * k + i] = -b[3 * k + i];  // the mirror mode's passive joints
         }
         dd[k] = s.d;
+        cen[k] = 2.0 * s.d;
         put_pose(s.pose, pos + 3 * k, rot + 9 * k);
         deg[k] = s.degenerate;
       }
     });
   }
-  return py::make_tuple(knees, mkp, d, normal, position, rotation, degenerate);
+  return py::make_tuple(knees, mkp, d, normal, position, rotation, degenerate, passive, center);
 }
 
 // Cumulative products of L layers' relative poses, (L, n, 3) and (L, n, 3, 3): T_1, T_1 T_2, ...
@@ -403,7 +407,7 @@ py::tuple reach_all(const CoupledStack &st, const Array &task, double lo, double
 
 PYBIND11_MODULE(_kernels, m) {
   m.doc() = "rsrkit's native 3-RSR batch kernels (see rsrkit.rsr.native)";
-  m.attr("ABI") = 1;  // bumped whenever the Python-side calling convention changes
+  m.attr("ABI") = 2;  // bumped whenever the Python-side calling convention changes
   py::class_<CoupledStack>(m, "CoupledStack")
       .def(py::init(&make_stack), py::arg("R"), py::arg("l"), py::arg("h"), py::arg("layers"),
            py::arg("U"), py::arg("T"), py::arg("thresholds"), py::arg("parts"), py::arg("caps"),
