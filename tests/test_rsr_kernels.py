@@ -264,3 +264,25 @@ def test_thread_count_comes_from_the_environment():
             ParameterError, match=f"RSRKIT_THREADS must be an integer >= 1, got '{bad}'"
         ):
             native.threads_for(native.PARALLEL_FROM, {"RSRKIT_THREADS": bad})
+
+
+@needs_kernels
+def test_pooled_results_never_share_memory():
+    """Large results come from a pool of reused buffers: a live result must never be
+    overwritten by a later one, whatever was freed in between."""
+    params = rsrkit.PAPER
+    rng = np.random.default_rng(9)
+    batches = [rng.uniform(0.5, 1.2, (60_000, 3)) for _ in range(4)]
+    first = closed_form.layer_pose(batches[0], params)
+    kept = first.rotation.copy()
+    second = closed_form.layer_pose(batches[1], params)
+    del second
+    third = closed_form.layer_pose(batches[2], params)  # may reuse the second's buffers
+    fourth = closed_form.stack_poses(batches[3], params, layers=2)
+    np.testing.assert_array_equal(first.rotation, kept)
+    assert not np.shares_memory(first.rotation, third.rotation)
+    assert not np.shares_memory(third.position, fourth.top.position)
+    with native.python_only():
+        ref = closed_form.layer_pose(batches[2], params)
+    np.testing.assert_allclose(third.rotation, ref.rotation, rtol=0, atol=1e-15)
+    assert first.rotation.flags.writeable and first.rotation.flags.c_contiguous

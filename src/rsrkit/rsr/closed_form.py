@@ -366,7 +366,7 @@ def stack_poses(
             position, rotation = module.power(rel[0].position, rel[0].rotation, layers, threads)
         else:
             position, rotation = module.chain(
-                np.stack([r.position for r in rel]), np.stack([r.rotation for r in rel]), threads
+                [r.position for r in rel], [r.rotation for r in rel], threads
             )
         platforms = [PlatformPoses(position[k], rotation[k]) for k in range(layers)]
         return StackPoses(layers=rel, platforms=tuple(platforms))
@@ -636,13 +636,11 @@ def _family(
 ) -> tuple[_FamilyLayer, PlatformPoses]:
     module = native.kernels()
     if module is not None:  # the C++ port of what follows; on a miss numpy names it
-        status, n, rot1, s, top_position, top_rotation = module.family(
+        status, n, rot1, s, top_position, top_rotation, position = module.family(
             z, rx, ry, layers, native.threads_for(len(z))
         )
         if not status.any():
-            layer = _FamilyLayer(
-                position=s[:, None] * n, rotation=rot1, normal=n, center_distance=s
-            )
+            layer = _FamilyLayer(position=position, rotation=rot1, normal=n, center_distance=s)
             return layer, PlatformPoses(top_position, top_rotation)
     theta = np.hypot(rx, ry)
     if np.any(theta >= np.pi):

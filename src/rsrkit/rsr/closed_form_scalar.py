@@ -25,7 +25,6 @@ __all__ = ["PlatformPose", "design_pose", "stack_pose"]
 _UX = tuple(float(radial(i)[0]) for i in range(LEGS_PER_LAYER))
 _UY = tuple(float(radial(i)[1]) for i in range(LEGS_PER_LAYER))
 _TOL = closed_form.KNEE_TRIANGLE_TOLERANCE
-_LAYOUT = np.array([radial(i) for i in range(LEGS_PER_LAYER)])
 
 Rows = tuple[tuple[float, float, float], tuple[float, float, float], tuple[float, float, float]]
 
@@ -63,19 +62,16 @@ def stack_pose(
         layers: number of layers >= 1.
         coupled: every layer has the bottom layer's inputs (the paper's double layer).
     """
-    module = native.kernels()
     if (
-        module is not None
-        and type(params) is LayerParameters
-        and params.equal_radii
+        type(params) is LayerParameters
         and type(layers) is int
         and type(coupled) is bool
+        and (layer := native.one_layer(params)) is not None
+        and params.equal_radii
     ):  # the C++ port of what follows (rsrkit.rsr.native); None: the numpy path decides
-        poses = module.one_pose(
-            beta, _LAYOUT, params.base_radius, params.link_length, _TOL, layers, coupled
-        )
+        poses = layer.pose(beta, layers, coupled)
         if poses is not None:
-            return tuple(PlatformPose(p, r) for p, r in poses)
+            return tuple(map(PlatformPose._make, poses))
         return _vectorised(beta, params, layers, coupled)
     values = _floats(beta, 3 if coupled else 3 * layers)
     if (

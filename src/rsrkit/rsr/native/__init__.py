@@ -39,12 +39,13 @@ __all__ = [
     "coupled_stack",
     "kernels",
     "kernels_status",
+    "one_layer",
     "python_only",
     "threads_for",
 ]
 
 #: Calling convention of the extension this Python code expects.
-ABI = 2
+ABI = 4
 _HERE = Path(__file__).resolve().parent
 #: Batches of at least this many samples run on several threads (:func:`threads_for`).
 PARALLEL_FROM = 16_384
@@ -121,6 +122,25 @@ def python_only() -> Iterator[None]:
         yield
     finally:
         _enabled = before
+
+
+def one_layer(params: Any) -> Any:
+    """The kernels' model of one layer of ``params`` for single poses, or None when the
+    numpy path runs."""
+    return _one_layer(params) if available() else None
+
+
+@functools.lru_cache(maxsize=64)
+def _one_layer(params: Any) -> Any:
+    from .. import closed_form
+    from ..layout import LEGS_PER_LAYER, radial
+
+    return _module.OneLayer(
+        np.array([radial(i) for i in range(LEGS_PER_LAYER)]),
+        params.base_radius,
+        params.link_length,
+        closed_form.KNEE_TRIANGLE_TOLERANCE,
+    )
 
 
 def coupled_stack(params: Any, layers: int) -> Any:

@@ -10,6 +10,10 @@
 #include <pybind11/stl.h>
 
 #include <atomic>
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -36,6 +40,71 @@ void parallel_for(py::ssize_t n, int threads, const Body &body) {
     pool.emplace_back(body, n * t / slices, n * (t + 1) / slices);
   body(py::ssize_t(0), n / slices);
   for (auto &worker : pool) worker.join();
+}
+
+// Output arrays of at least kPoolFrom bytes come from a pool of buffers that earlier
+// results gave back: numpy (through malloc) would map fresh pages for every large result,
+// and on this kind of machine the page faults cost more than the kernels (a batch of 10^5
+// single-layer poses: 12 ms computed into warm memory, 33 ms into fresh). At most
+// kPoolHeld bytes are kept; larger or surplus buffers are freed at once.
+class BufferPool {
+ public:
+  static constexpr std::size_t kPoolFrom = std::size_t(1) << 20;
+  static constexpr std::size_t kPoolHeld = std::size_t(128) << 20;
+  static constexpr std::size_t kHeader = 64;  // the size, and the data 64-byte aligned
+
+  void *take(std::size_t bytes) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      auto it = free_.find(bytes);
+      if (it != free_.end() && !it->second.empty()) {
+        char *block = it->second.back();
+        it->second.pop_back();
+        held_ -= bytes;
+        return block + kHeader;
+      }
+    }
+    char *block = static_cast<char *>(std::aligned_alloc(kHeader, kHeader + round_up(bytes)));
+    if (block == nullptr) throw std::bad_alloc();
+    *reinterpret_cast<std::size_t *>(block) = bytes;
+    return block + kHeader;
+  }
+
+  void give(void *data) {
+    char *block = static_cast<char *>(data) - kHeader;
+    const std::size_t bytes = *reinterpret_cast<std::size_t *>(block);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (held_ + bytes <= kPoolHeld) {
+        free_[bytes].push_back(block);
+        held_ += bytes;
+        return;
+      }
+    }
+    std::free(block);
+  }
+
+ private:
+  static std::size_t round_up(std::size_t bytes) { return (bytes + kHeader - 1) / kHeader * kHeader; }
+  std::mutex mutex_;
+  std::map<std::size_t, std::vector<char *>> free_;
+  std::size_t held_ = 0;
+};
+
+BufferPool &pool() {
+  static BufferPool *instance = new BufferPool();  // never destroyed: arrays may outlive exit
+  return *instance;
+}
+
+template <class T>
+py::array_t<T> output(std::vector<py::ssize_t> shape) {
+  std::size_t count = 1;
+  for (auto extent : shape) count *= static_cast<std::size_t>(extent);
+  const std::size_t bytes = count * sizeof(T);
+  if (bytes < BufferPool::kPoolFrom) return py::array_t<T>(shape);
+  void *data = pool().take(bytes);
+  py::capsule owner(data, [](void *p) { pool().give(p); });
+  return py::array_t<T>(shape, static_cast<T *>(data), owner);
 }
 
 void require(bool ok, const std::string &what) {
@@ -104,9 +173,11 @@ CoupledStack make_stack(double R, double l, double h, int layers, const Array &U
 
 py::tuple classify(const CoupledStack &st, const Array &beta, bool closed_only, int threads) {
   const auto n = rows_of(beta, 3, "beta");
-  py::array_t<std::int8_t> label(n);
-  py::array_t<double> position({n, py::ssize_t(3)}), rotation({n, py::ssize_t(3), py::ssize_t(3)});
-  py::array_t<double> height(n), condition(n);
+  auto label = output<std::int8_t>({n});
+  auto position = output<double>({n, py::ssize_t(3)});
+  auto rotation = output<double>({n, py::ssize_t(3), py::ssize_t(3)});
+  auto height = output<double>({n});
+  auto condition = output<double>({n});
   const double *b = beta.data();
   auto *lab = label.mutable_data();
   double *pos = position.mutable_data(), *rot = rotation.mutable_data();
@@ -153,8 +224,9 @@ py::tuple measure_all(const CoupledStack &st, const Array &beta, const Array &ta
   require(rows_of(task, 3, "task") == n, "task and beta must have the same rows");
   const MeasureSettings ms =
       measure_settings(margin, height_tolerance, rotation_tolerance, payload);
-  py::array_t<bool> ok(n);
-  py::array_t<double> dexterity(n), torque(n);
+  auto ok = output<bool>({n});
+  auto dexterity = output<double>({n});
+  auto torque = output<double>({n});
   const double *b = beta.data(), *t = task.data();
   bool *o = ok.mutable_data();
   double *dex = dexterity.mutable_data(), *tau = torque.mutable_data();
@@ -176,10 +248,15 @@ py::tuple layer_poses(const Array &beta, const Array &U, double R, double l, dou
   const auto n = rows_of(beta, 3, "beta");
   const Layout lay = layout_of(U, U);
   const py::ssize_t three = 3;
-  py::array_t<double> knees({n, three, three}), mkp({n, three}), d(n), normal({n, three});
-  py::array_t<double> position({n, three}), rotation({n, three, three});
-  py::array_t<double> passive({n, three}), center(n);
-  py::array_t<bool> degenerate(n);
+  auto knees = output<double>({n, three, three});
+  auto mkp = output<double>({n, three});
+  auto d = output<double>({n});
+  auto normal = output<double>({n, three});
+  auto position = output<double>({n, three});
+  auto rotation = output<double>({n, three, three});
+  auto passive = output<double>({n, three});
+  auto center = output<double>({n});
+  auto degenerate = output<bool>({n});
   const double *b = beta.data();
   double *kn = knees.mutable_data(), *mk = mkp.mutable_data(), *dd = d.mutable_data();
   double *nr = normal.mutable_data(), *pos = position.mutable_data();
@@ -208,15 +285,24 @@ py::tuple layer_poses(const Array &beta, const Array &U, double R, double l, dou
   return py::make_tuple(knees, mkp, d, normal, position, rotation, degenerate, passive, center);
 }
 
-// Cumulative products of L layers' relative poses, (L, n, 3) and (L, n, 3, 3): T_1, T_1 T_2, ...
-py::tuple chain(const Array &position, const Array &rotation, int threads) {
-  require(position.ndim() == 3 && position.shape(2) == 3, "position must be (L, n, 3)");
-  const auto L = position.shape(0), n = position.shape(1);
-  require(rotation.ndim() == 4 && rotation.shape(0) == L && rotation.shape(1) == n &&
-              rotation.shape(2) == 3 && rotation.shape(3) == 3,
-          "rotation must be (L, n, 3, 3)");
-  py::array_t<double> out_p({L, n, py::ssize_t(3)}), out_r({L, n, py::ssize_t(3), py::ssize_t(3)});
-  const double *p = position.data(), *r = rotation.data();
+// Cumulative products of L layers' relative poses, L arrays (n, 3) and (n, 3, 3):
+// T_1, T_1 T_2, ... as (L, n, 3) and (L, n, 3, 3).
+py::tuple chain(const std::vector<Array> &position, const std::vector<Array> &rotation,
+                int threads) {
+  const auto L = static_cast<py::ssize_t>(position.size());
+  require(L >= 1 && rotation.size() == position.size(), "one position and rotation per layer");
+  const auto n = rows_of(position[0], 3, "position");
+  std::vector<const double *> p(L), r(L);
+  for (py::ssize_t f = 0; f < L; ++f) {
+    require(rows_of(position[f], 3, "position") == n, "every layer needs n poses");
+    require(rotation[f].ndim() == 3 && rotation[f].shape(0) == n && rotation[f].shape(1) == 3 &&
+                rotation[f].shape(2) == 3,
+            "rotation must be (n, 3, 3) per layer");
+    p[f] = position[f].data();
+    r[f] = rotation[f].data();
+  }
+  auto out_p = output<double>({L, n, py::ssize_t(3)});
+  auto out_r = output<double>({L, n, py::ssize_t(3), py::ssize_t(3)});
   double *op = out_p.mutable_data(), *orr = out_r.mutable_data();
   {
     py::gil_scoped_release release;
@@ -224,11 +310,11 @@ py::tuple chain(const Array &position, const Array &rotation, int threads) {
       for (py::ssize_t k = begin; k < end; ++k) {
         Pose acc;
         for (py::ssize_t f = 0; f < L; ++f) {
-          const std::size_t at = static_cast<std::size_t>(f * n + k);
           Pose rel;
-          rel.p = Vec3(p[3 * at], p[3 * at + 1], p[3 * at + 2]);
-          rel.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r + 9 * at);
+          rel.p = Vec3(p[f][3 * k], p[f][3 * k + 1], p[f][3 * k + 2]);
+          rel.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r[f] + 9 * k);
           acc = f == 0 ? rel : compose(acc, rel);
+          const std::size_t at = static_cast<std::size_t>(f * n + k);
           put_pose(acc, op + 3 * at, orr + 9 * at);
         }
       }
@@ -245,7 +331,8 @@ py::tuple power(const Array &position, const Array &rotation, int layers, int th
               rotation.shape(2) == 3,
           "rotation must be (n, 3, 3)");
   const py::ssize_t L = layers, three = 3;
-  py::array_t<double> out_p({L, n, three}), out_r({L, n, three, three});
+  auto out_p = output<double>({L, n, three});
+  auto out_r = output<double>({L, n, three, three});
   const double *p = position.data(), *r = rotation.data();
   double *op = out_p.mutable_data(), *orr = out_r.mutable_data();
   {
@@ -267,25 +354,55 @@ py::tuple power(const Array &position, const Array &rotation, int layers, int th
   return py::make_tuple(out_p, out_r);
 }
 
+// One layer's geometry for single poses (rsrkit.rsr.closed_form_scalar), built once per
+// design so that a call converts nothing but its inputs.
+struct OneLayer {
+  Layout lay;
+  double R = 0.0, l = 0.0, triangle = 1e-6;
+};
+
+PyObject *pose_tuple(const Pose &pose) {  // ((x, y, z), (row 0, row 1, row 2)), new reference
+  PyObject *position = PyTuple_New(3), *rows = PyTuple_New(3);
+  for (int i = 0; i < 3; ++i) {
+    PyTuple_SET_ITEM(position, i, PyFloat_FromDouble(pose.p(i)));
+    PyObject *row = PyTuple_New(3);
+    for (int j = 0; j < 3; ++j) PyTuple_SET_ITEM(row, j, PyFloat_FromDouble(pose.R(i, j)));
+    PyTuple_SET_ITEM(rows, i, row);
+  }
+  PyObject *out = PyTuple_New(2);
+  PyTuple_SET_ITEM(out, 0, position);
+  PyTuple_SET_ITEM(out, 1, rows);
+  return out;
+}
+
 // Every platform of a stack for one input vector (3 values, or 3 per layer when
 // uncoupled): a tuple of (position 3-tuple, rotation rows) per platform, or None when
 // the values are not that many finite numbers or a knee triangle is degenerate (the
 // caller then takes the numpy path, which raises the error that names the problem).
-py::object one_pose(const py::handle &values, const Array &U, double R, double l,
-                    double triangle, int layers, bool coupled) {
-  const std::size_t count = coupled ? 3 : 3 * static_cast<std::size_t>(std::max(layers, 1));
-  std::vector<double> beta;
-  if (!py::isinstance<py::sequence>(values) || py::len(values) != count || layers < 1)
+py::object one_pose(const OneLayer &g, const py::handle &values, int layers, bool coupled) {
+  if (layers < 1) return py::none();
+  const Py_ssize_t count = coupled ? 3 : 3 * static_cast<Py_ssize_t>(layers);
+  PyObject *seq = PySequence_Fast(values.ptr(), "");
+  if (seq == nullptr) {
+    PyErr_Clear();
     return py::none();
-  for (const auto &v : values) {
-    if (!PyFloat_Check(v.ptr()) && !PyLong_Check(v.ptr())) return py::none();
-    const double x = v.cast<double>();
-    if (!std::isfinite(x)) return py::none();
-    beta.push_back(x);
   }
-  const Layout lay = layout_of(U, U);
+  py::object owned = py::reinterpret_steal<py::object>(seq);
+  if (PySequence_Fast_GET_SIZE(seq) != count) return py::none();
+  std::vector<double> beta(static_cast<std::size_t>(count));
+  PyObject **items = PySequence_Fast_ITEMS(seq);
+  for (Py_ssize_t k = 0; k < count; ++k) {
+    if (!PyFloat_Check(items[k]) && !PyLong_Check(items[k])) return py::none();
+    const double x = PyFloat_AsDouble(items[k]);
+    if (x == -1.0 && PyErr_Occurred()) {
+      PyErr_Clear();
+      return py::none();
+    }
+    if (!std::isfinite(x)) return py::none();
+    beta[static_cast<std::size_t>(k)] = x;
+  }
   LayerState s;
-  layer_state(beta.data(), R, l, triangle, lay, s);
+  layer_state(beta.data(), g.R, g.l, g.triangle, g.lay, s);
   if (s.degenerate) return py::none();
   const Pose first = s.pose;
   Pose acc = first;
@@ -295,35 +412,36 @@ py::object one_pose(const py::handle &values, const Array &U, double R, double l
       if (coupled) {
         acc = compose(acc, first);
       } else {
-        layer_state(beta.data() + 3 * k, R, l, triangle, lay, s);
+        layer_state(beta.data() + 3 * k, g.R, g.l, g.triangle, g.lay, s);
         if (s.degenerate) return py::none();
         acc = compose(acc, s.pose);
       }
     }
-    const auto &p = acc.p;
-    const auto &r = acc.R;
-    out[k] = py::make_tuple(py::make_tuple(p(0), p(1), p(2)),
-                            py::make_tuple(py::make_tuple(r(0, 0), r(0, 1), r(0, 2)),
-                                           py::make_tuple(r(1, 0), r(1, 1), r(1, 2)),
-                                           py::make_tuple(r(2, 0), r(2, 1), r(2, 2))));
+    PyTuple_SET_ITEM(out.ptr(), k, pose_tuple(acc));
   }
   return out;
 }
 
 // closed_form._family for (n,) targets: status (0 ok, 1 tilt >= pi, 2 no member), each
-// layer's normal, rotation and centre distance, and the top platform's pose.
+// layer's normal, rotation and centre distance, the top platform's pose, and each
+// layer's platform position s n.
 py::tuple family(const Array &z, const Array &rx, const Array &ry, int layers, int threads) {
   require(layers >= 1, "layers must be >= 1");
   const auto n = z.size();
   require(rx.size() == n && ry.size() == n, "z, rx, ry must have the same length");
   const py::ssize_t three = 3;
-  py::array_t<std::int8_t> status(n);
-  py::array_t<double> normal({n, three}), rot1({n, three, three}), s(n);
-  py::array_t<double> top_p({n, three}), top_r({n, three, three});
+  auto status = output<std::int8_t>({n});
+  auto normal = output<double>({n, three});
+  auto rot1 = output<double>({n, three, three});
+  auto s = output<double>({n});
+  auto top_p = output<double>({n, three});
+  auto top_r = output<double>({n, three, three});
+  auto layer_p = output<double>({n, three});
   const double *zz = z.data(), *xx = rx.data(), *yy = ry.data();
   auto *st = status.mutable_data();
   double *nr = normal.mutable_data(), *r1 = rot1.mutable_data(), *ss = s.mutable_data();
   double *tp = top_p.mutable_data(), *tr = top_r.mutable_data();
+  double *lp = layer_p.mutable_data();
   {
     py::gil_scoped_release release;
     parallel_for(n, threads, [&](py::ssize_t begin, py::ssize_t end) {
@@ -333,10 +451,11 @@ py::tuple family(const Array &z, const Array &rx, const Array &ry, int layers, i
         ss[k] = m.s;
         put_pose(Pose{m.normal, m.rot1}, nr + 3 * k, r1 + 9 * k);
         put_pose(m.top, tp + 3 * k, tr + 9 * k);
+        for (int i = 0; i < 3; ++i) lp[3 * k + i] = m.s * m.normal(i);
       }
     });
   }
-  return py::make_tuple(status, normal, rot1, s, top_p, top_r);
+  return py::make_tuple(status, normal, rot1, s, top_p, top_r, layer_p);
 }
 
 // The inputs of closed_form.inverse_kinematics from each target's family member: status
@@ -347,8 +466,9 @@ py::tuple leg_inputs_all(const Array &normal, const Array &s, const Array &U, do
   require(s.size() == n, "s must have one value per normal");
   const Layout lay = layout_of(U, U);
   const py::ssize_t three = 3;
-  py::array_t<std::int8_t> status(n);
-  py::array_t<double> beta({n, three}), knees({n, three, three});
+  auto status = output<std::int8_t>({n});
+  auto beta = output<double>({n, three});
+  auto knees = output<double>({n, three, three});
   const double *nn = normal.data(), *sv = s.data();
   auto *st = status.mutable_data();
   double *b = beta.mutable_data(), *kn = knees.mutable_data();
@@ -377,8 +497,10 @@ py::tuple reach_all(const CoupledStack &st, const Array &task, double lo, double
                     double rotation_tolerance, py::object payload, int threads) {
   const auto n = rows_of(task, 3, "task");
   MeasureSettings ms = measure_settings(margin, height_tolerance, rotation_tolerance, payload);
-  py::array_t<bool> reached(n);
-  py::array_t<double> beta({n, py::ssize_t(3)}), dexterity(n), torque(n);
+  auto reached = output<bool>({n});
+  auto beta = output<double>({n, py::ssize_t(3)});
+  auto dexterity = output<double>({n});
+  auto torque = output<double>({n});
   const double *t = task.data();
   bool *r = reached.mutable_data();
   double *b = beta.mutable_data(), *dex = dexterity.mutable_data(), *tau = torque.mutable_data();
@@ -407,7 +529,7 @@ py::tuple reach_all(const CoupledStack &st, const Array &task, double lo, double
 
 PYBIND11_MODULE(_kernels, m) {
   m.doc() = "rsrkit's native 3-RSR batch kernels (see rsrkit.rsr.native)";
-  m.attr("ABI") = 2;  // bumped whenever the Python-side calling convention changes
+  m.attr("ABI") = 4;  // bumped whenever the Python-side calling convention changes
   py::class_<CoupledStack>(m, "CoupledStack")
       .def(py::init(&make_stack), py::arg("R"), py::arg("l"), py::arg("h"), py::arg("layers"),
            py::arg("U"), py::arg("T"), py::arg("thresholds"), py::arg("parts"), py::arg("caps"),
@@ -428,6 +550,10 @@ PYBIND11_MODULE(_kernels, m) {
   m.def("power", &power, py::arg("position"), py::arg("rotation"), py::arg("layers"),
         py::arg("threads") = 1);
   m.def("chain", &chain, py::arg("position"), py::arg("rotation"), py::arg("threads") = 1);
-  m.def("one_pose", &one_pose, py::arg("beta"), py::arg("U"), py::arg("R"), py::arg("l"),
-        py::arg("triangle"), py::arg("layers"), py::arg("coupled"));
+  py::class_<OneLayer>(m, "OneLayer")
+      .def(py::init([](const Array &U, double R, double l, double triangle) {
+             return OneLayer{layout_of(U, U), R, l, triangle};
+           }),
+           py::arg("U"), py::arg("R"), py::arg("l"), py::arg("triangle"))
+      .def("pose", &one_pose, py::arg("beta"), py::arg("layers"), py::arg("coupled"));
 }
