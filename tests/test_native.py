@@ -174,8 +174,9 @@ def test_the_engine_returns_the_python_answer_on_seeded_sweeps(mechanisms, name)
 
 @needs_native
 def test_the_engine_hands_back_what_it_cannot_finish_and_the_answer_stays_pythons():
-    """Inputs the Python path refuses or solves by continuation: the engine never returns
-    an answer there (a refusal stays the Python error, a continuation the Python answer)."""
+    """Inputs the Python path refuses or solves by continuation: a refusal is handed back
+    and stays the Python error; a continuation the engine finishes itself (it runs the
+    continuation in C++) must be the Python answer, else it is handed back too."""
     eq9 = _stack("eq9_double")
     beta = [0.4044598249906142, 1.0143430597395557, 0.23891763521930776]  # needs continuation
     slow = _python(eq9, beta, predict=False)

@@ -38,6 +38,7 @@ __all__ = [
     "SINGULAR_RCOND",
     "ForwardSolution",
     "forward_kinematics",
+    "python_forward_kinematics",
 ]
 
 #: ``mode=ANY`` accepts any closed configuration (still within limits when respected).
