@@ -32,6 +32,8 @@ from typing import Any
 
 import numpy as np
 
+from ..._native import load_extension
+
 __all__ = [
     "ABI",
     "PARALLEL_FROM",
@@ -56,19 +58,8 @@ def _load(
     importer: Callable[[str], Any] = importlib.import_module,
 ) -> tuple[Any, str]:
     """(extension module or None, one-line status)."""
-    if environ.get("RSRKIT_NATIVE", "1") == "0":
-        return None, "disabled by RSRKIT_NATIVE=0"
-    record = _HERE / "BUILD_STATUS"
-    built = record.read_text().strip() if record.exists() else "no build record"
-    try:
-        module = importer(f"{__name__}._kernels")
-    except ImportError as exc:
-        if built.startswith("not built"):
-            return None, built
-        return None, f"the compiled module does not load ({exc}); {built}"
-    if getattr(module, "ABI", None) != ABI:
-        return None, "the compiled module is from another rsrkit version: reinstall rsrkit"
-    return module, "native C++ 3-RSR kernels"
+    module, why = load_extension(f"{__name__}._kernels", _HERE, ABI, environ, importer)
+    return (module, "native C++ 3-RSR kernels") if module is not None else (None, why)
 
 
 _module, _status = _load()

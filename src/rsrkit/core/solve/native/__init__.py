@@ -30,6 +30,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import pinocchio as pin  # first: loads libpinocchio_default, which the extension links
 
+from ...._native import load_extension
+
 if TYPE_CHECKING:
     from ...mechanism import Mechanism
     from ..forward import ForwardSolution
@@ -81,18 +83,9 @@ def _load(
     importer: Callable[[str], Any] = importlib.import_module,
 ) -> tuple[Any, str]:
     """(extension module or None, one-line status)."""
-    if environ.get("RSRKIT_NATIVE", "1") == "0":
-        return None, "disabled by RSRKIT_NATIVE=0"
-    record = _HERE / "BUILD_STATUS"
-    built = record.read_text().strip() if record.exists() else "no build record"
-    try:
-        module = importer(f"{__name__}._fk_engine")
-    except ImportError as exc:
-        if built.startswith("not built"):
-            return None, built
-        return None, f"the compiled module does not load ({exc}); {built}"
-    if getattr(module, "ABI", None) != ABI:
-        return None, "the compiled module is from another rsrkit version: reinstall rsrkit"
+    module, why = load_extension(f"{__name__}._fk_engine", _HERE, ABI, environ, importer)
+    if module is None:
+        return None, why
     if module.PINOCCHIO_VERSION != pin.__version__:
         return None, (
             f"built against pinocchio {module.PINOCCHIO_VERSION}, running {pin.__version__}: "
