@@ -79,9 +79,8 @@ def _pinocchio_version(include: Path) -> str:
     return "unknown"
 
 
-def compile_command(output: Path) -> tuple[list[str], str]:
-    """The g++ command that builds the FK engine at ``output``, and what it builds against
-    (``pinocchio X.Y.Z``)."""
+def _compiler_and_pybind11() -> tuple[str, str]:
+    """The C++ compiler (``$CXX`` or g++) and pybind11's include folder, or why not."""
     compiler = os.environ.get("CXX", "g++")
     if shutil.which(compiler) is None:
         raise RuntimeError(f"no C++ compiler ({compiler!r} is not on PATH)")
@@ -89,6 +88,13 @@ def compile_command(output: Path) -> tuple[list[str], str]:
         import pybind11
     except ImportError as exc:
         raise RuntimeError("pybind11 is not installed in the build environment") from exc
+    return compiler, pybind11.get_include()
+
+
+def compile_command(output: Path) -> tuple[list[str], str]:
+    """The g++ command that builds the FK engine at ``output``, and what it builds against
+    (``pinocchio X.Y.Z``)."""
+    compiler, pybind11_include = _compiler_and_pybind11()
     prefixes = _prefixes()
     pin_prefix = _find(prefixes, "include/pinocchio/config.hpp")
     eigen_prefix = _find(prefixes, "include/eigen3/Eigen/Core")
@@ -115,7 +121,7 @@ def compile_command(output: Path) -> tuple[list[str], str]:
         *[f"-isystem{p}" for p in includes],
         f"-I{output.parent}",
         f"-I{output.parent.parents[2] / 'rsr' / 'native'}",
-        f"-isystem{pybind11.get_include()}",
+        f"-isystem{pybind11_include}",
         f"-isystem{sysconfig.get_paths()['include']}",
         str(output.parent / SOURCE),
         "-o",
@@ -131,13 +137,7 @@ def compile_command(output: Path) -> tuple[list[str], str]:
 
 def kernels_command(output: Path) -> tuple[list[str], str]:
     """The g++ command that builds the 3-RSR kernels at ``output`` (Eigen, pybind11)."""
-    compiler = os.environ.get("CXX", "g++")
-    if shutil.which(compiler) is None:
-        raise RuntimeError(f"no C++ compiler ({compiler!r} is not on PATH)")
-    try:
-        import pybind11
-    except ImportError as exc:
-        raise RuntimeError("pybind11 is not installed in the build environment") from exc
+    compiler, pybind11_include = _compiler_and_pybind11()
     eigen_prefix = _find(_prefixes(), "include/eigen3/Eigen/Core")
     command = [
         compiler,
@@ -150,7 +150,7 @@ def kernels_command(output: Path) -> tuple[list[str], str]:
         "-fvisibility=hidden",
         "-DNDEBUG",
         f"-isystem{eigen_prefix / 'include' / 'eigen3'}",
-        f"-isystem{pybind11.get_include()}",
+        f"-isystem{pybind11_include}",
         f"-isystem{sysconfig.get_paths()['include']}",
         str(output.parent / KERNELS_SOURCE),
         "-o",
