@@ -111,13 +111,16 @@ void require(bool ok, const std::string &what) {
   if (!ok) throw std::invalid_argument(what);
 }
 
-Layout layout_of(const Array &U, const Array &T) {
+// The legs' radial unit vectors (rows of U), and their tangents (rows of T) when given:
+// the closed form and the prediction use only the radial ones.
+Layout layout_of(const Array &U, const Array *T = nullptr) {
   require(U.ndim() == 2 && U.shape(0) == 3 && U.shape(1) == 3, "U must be (3, 3)");
-  require(T.ndim() == 2 && T.shape(0) == 3 && T.shape(1) == 3, "T must be (3, 3)");
+  require(T == nullptr || (T->ndim() == 2 && T->shape(0) == 3 && T->shape(1) == 3),
+          "T must be (3, 3)");
   Layout lay;
   for (int i = 0; i < 3; ++i) {
     lay.U[i] = Vec3(U.at(i, 0), U.at(i, 1), U.at(i, 2));
-    lay.T[i] = Vec3(T.at(i, 0), T.at(i, 1), T.at(i, 2));
+    if (T != nullptr) lay.T[i] = Vec3(T->at(i, 0), T->at(i, 1), T->at(i, 2));
   }
   return lay;
 }
@@ -148,7 +151,7 @@ CoupledStack make_stack(double R, double l, double h, int layers, const Array &U
   st.l = l;
   st.h = h;
   st.layers = layers;
-  st.lay = layout_of(U, T);
+  st.lay = layout_of(U, &T);
   st.th = {thresholds.at(0), thresholds.at(1), thresholds.at(2)};
   const auto np = parts.shape(0);
   for (py::ssize_t q = 0; q < np; ++q) {
@@ -246,7 +249,7 @@ py::tuple measure_all(const CoupledStack &st, const Array &beta, const Array &ta
 py::tuple layer_poses(const Array &beta, const Array &U, double R, double l, double triangle,
                       int threads) {
   const auto n = rows_of(beta, 3, "beta");
-  const Layout lay = layout_of(U, U);
+  const Layout lay = layout_of(U);
   const py::ssize_t three = 3;
   auto knees = output<double>({n, three, three});
   auto mkp = output<double>({n, three});
@@ -464,7 +467,7 @@ py::tuple leg_inputs_all(const Array &normal, const Array &s, const Array &U, do
                          bool outward, double reach_tolerance, int threads) {
   const auto n = rows_of(normal, 3, "normal");
   require(s.size() == n, "s must have one value per normal");
-  const Layout lay = layout_of(U, U);
+  const Layout lay = layout_of(U);
   const py::ssize_t three = 3;
   auto status = output<std::int8_t>({n});
   auto beta = output<double>({n, three});
@@ -552,7 +555,7 @@ PYBIND11_MODULE(_kernels, m) {
   m.def("chain", &chain, py::arg("position"), py::arg("rotation"), py::arg("threads") = 1);
   py::class_<OneLayer>(m, "OneLayer")
       .def(py::init([](const Array &U, double R, double l, double triangle) {
-             return OneLayer{layout_of(U, U), R, l, triangle};
+             return OneLayer{layout_of(U), R, l, triangle};
            }),
            py::arg("U"), py::arg("R"), py::arg("l"), py::arg("triangle"))
       .def("pose", &one_pose, py::arg("beta"), py::arg("layers"), py::arg("coupled"));

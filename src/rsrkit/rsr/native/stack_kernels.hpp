@@ -71,10 +71,9 @@ inline Mat3 mirror_rotation(const Vec3 &n) {
   return rot;
 }
 
-// closed_form._layer_pose; `triangle_tolerance` is KNEE_TRIANGLE_TOLERANCE (times l here).
-inline void layer_state(const double *beta, double R, double l, double triangle_tolerance,
-                        const Layout &lay, LayerState &out) {
-  knee_points(beta, R, l, lay, out.knees);
+// closed_form._layer_pose from the knees already in ``out``; `triangle_tolerance` is
+// KNEE_TRIANGLE_TOLERANCE (times l here).
+inline void mirror_layer(double l, double triangle_tolerance, LayerState &out) {
   const Vec3 &c1 = out.knees[0];
   const Vec3 a = out.knees[1] - c1, b = out.knees[2] - c1, c = b - a;
   Vec3 mkp(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(),
@@ -89,6 +88,13 @@ inline void layer_state(const double *beta, double R, double l, double triangle_
   out.d = out.normal.dot(c1);
   out.pose.p = (2.0 * out.d) * out.normal;
   out.pose.R = mirror_rotation(out.normal);
+}
+
+// closed_form._layer_pose: the knees, then the mirror layer.
+inline void layer_state(const double *beta, double R, double l, double triangle_tolerance,
+                        const Layout &lay, LayerState &out) {
+  knee_points(beta, R, l, lay, out.knees);
+  mirror_layer(l, triangle_tolerance, out);
 }
 
 // workspace.knee_triangle_height: |C1C2 x C1C3| / longest side [m].
@@ -294,13 +300,24 @@ struct CoupledStack {
   // only "closed or not" is asked, so the cheap tests run first and the conditioning
   // (a 6 x 6 eigenvalue problem) last; the labels of other samples may then differ.
   Sample classify(const double *beta, Scratch &w, bool closed_only = false) const {
+    knee_points(beta, R, l, lay, w.layer.knees);
+    const double height = knee_triangle_height(w.layer.knees) / l;
+    if (height < th.knee_height) {  // singular, condition 0, no pose
+      Sample s;
+      s.knee_height = height;
+      return s;
+    }
+    mirror_layer(l, th.triangle, w.layer);
+    return classify_posed(beta, height, w, closed_only);
+  }
+
+  // The rest of classify, once w.layer holds the sample's (non-degenerate) layer.
+  Sample classify_posed(const double *beta, double knee_height, Scratch &w,
+                        bool closed_only) const {
     Sample s;
-    LayerState &layer = w.layer;
+    s.knee_height = knee_height;
+    const LayerState &layer = w.layer;
     std::vector<Pose> &frames = w.frames;
-    knee_points(beta, R, l, lay, layer.knees);
-    s.knee_height = knee_triangle_height(layer.knees) / l;
-    if (s.knee_height < th.knee_height) return s;  // singular, condition 0, no pose
-    layer_state(beta, R, l, th.triangle, lay, layer);
     frames.resize(layers + 1);
     frames[0] = Pose();
     frames[1] = layer.pose;
@@ -461,8 +478,9 @@ inline Measure measure(const CoupledStack &st, const double *beta, const double 
   Measure out;
   LayerState &layer = scratch.layer;
   knee_points(beta, st.R, st.l, st.lay, layer.knees);
-  if (knee_triangle_height(layer.knees) / st.l < st.th.knee_height) return out;
-  layer_state(beta, st.R, st.l, st.th.triangle, st.lay, layer);
+  const double knee_height = knee_triangle_height(layer.knees) / st.l;
+  if (knee_height < st.th.knee_height) return out;
+  mirror_layer(st.l, st.th.triangle, layer);
   const StackJacobian jac = stack_jacobian(beta, layer, st.l, st.layers, st.lay);
   Mat3 J = task_jacobian(jac);
   J.row(0) /= st.l;
@@ -470,7 +488,7 @@ inline Measure measure(const CoupledStack &st, const double *beta, const double 
   const auto &w = solver.eigenvalues();  // ascending
   const double smin = std::sqrt(std::max(w(0), 0.0)), smax = std::sqrt(std::max(w(2), 0.0));
   if (!(smin >= ms.margin && smax * ms.margin <= 1.0)) return out;
-  const Sample s = st.classify(beta, scratch, true);
+  const Sample s = st.classify_posed(beta, knee_height, scratch, true);  // layer computed
   if (s.label != kClosed) return out;
   const Vec3 rv = rotation_vector(s.top.R);
   const bool on_target = std::abs(s.top.p.z() - task[0]) < ms.height_tolerance * st.l &&
