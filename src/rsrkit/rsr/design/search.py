@@ -170,8 +170,9 @@ class _Batch:
                 self.on_submit(futures)
             from dask.distributed import as_completed
 
+            sizes = {future.key: len(chunk) for future, chunk in zip(futures, chunks, strict=True)}
             for future in as_completed(futures):
-                self._tick(len(chunks[futures.index(future)]))
+                self._tick(sizes[future.key])
             found = {}
             for chunk, future in zip(chunks, futures, strict=True):
                 found.update(zip(chunk, future.result(), strict=True))
