@@ -34,6 +34,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from _timing import median_us
 
 import rsrkit
 from rsrkit.core.solve import native
@@ -192,13 +193,6 @@ class MujocoProjection:
 
 
 # -- timing ----------------------------------------------------------------------------------
-def _median_us(fn, items) -> float:
-    times = []
-    for item in items:
-        start = time.perf_counter()
-        fn(item)
-        times.append(time.perf_counter() - start)
-    return statistics.median(times) * 1e6
 
 
 def _warm_us(solve, path) -> float:
@@ -253,14 +247,14 @@ def _time_rounds(mech, mj, cases, cold, path, args, limit) -> dict[str, dict[str
                 continue
             predict = case == "cold_predicted"
             r.setdefault("rsrkit", []).append(
-                _median_us(lambda m, p=predict: fk(m, predict=p), cold)
+                median_us(lambda m, p=predict: fk(m, predict=p), cold)
             )
             with native.python_only():
                 r.setdefault("python", []).append(
-                    _median_us(lambda m, p=predict: fk(m, predict=p), cold[:few])
+                    median_us(lambda m, p=predict: fk(m, predict=p), cold[:few])
                 )
             if mj is not None:
-                r.setdefault("mujoco", []).append(_median_us(mj.solve, cold))
+                r.setdefault("mujoco", []).append(median_us(mj.solve, cold))
     return rows
 
 

@@ -23,19 +23,11 @@ import statistics
 import time
 
 import numpy as np
+from _timing import median_us
 
 import rsrkit
 from rsrkit.rsr import closed_form
 from rsrkit.rsr.leg_equations import solve_legs_least_squares
-
-
-def _median_us(fn, items) -> float:
-    times = []
-    for item in items:
-        start = time.perf_counter()
-        fn(item)
-        times.append(time.perf_counter() - start)
-    return statistics.median(times) * 1e6
 
 
 def _trajectory(home: float, steps: int = 400) -> np.ndarray:
@@ -67,16 +59,16 @@ def main() -> None:
         mech.forward_kinematics(cold[0])
 
     rows: dict[str, float] = {}
-    rows["pinocchio FK cold, single"] = _median_us(single.forward_kinematics, cold)
-    rows["pinocchio FK cold, double"] = _median_us(double.forward_kinematics, cold)
+    rows["pinocchio FK cold, single"] = median_us(single.forward_kinematics, cold)
+    rows["pinocchio FK cold, double"] = median_us(double.forward_kinematics, cold)
     warm_single, it_single = _warm_us(single, path)
     warm_double, it_double = _warm_us(double, path)
     rows["pinocchio FK warm, single"] = warm_single
     rows["pinocchio FK warm, double"] = warm_double
-    rows["closed form, one pose, single"] = _median_us(
+    rows["closed form, one pose, single"] = median_us(
         lambda b: closed_form.layer_pose(b, params), cold
     )
-    rows["closed form, one pose, double"] = _median_us(
+    rows["closed form, one pose, double"] = median_us(
         lambda b: closed_form.stack_poses(b, params, layers=2), cold
     )
     batch = params.home_input + rng.uniform(-0.3, 0.3, (100_000, 3))
@@ -89,7 +81,7 @@ def main() -> None:
         name = "single" if layers == 1 else "double"
         rows[f"closed form, batch 1e5, {name} (per pose)"] = best / batch.shape[0] * 1e6
     few = cold[: max(20, args.samples // 10)]
-    rows["scipy least_squares, single"] = _median_us(
+    rows["scipy least_squares, single"] = median_us(
         lambda b: solve_legs_least_squares(b, params), few
     )
 
