@@ -8,7 +8,9 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import signal
+import time
 
 import numpy as np
 import pinocchio as pin
@@ -25,6 +27,7 @@ from rsrkit.rsr.closed_form_jacobian import (
     stack_jacobian,
     task_jacobian,
 )
+from rsrkit.rsr.design import search as search_module
 from rsrkit.rsr.design.evaluate import (
     EvaluationSettings,
     evaluate,
@@ -33,7 +36,7 @@ from rsrkit.rsr.design.evaluate import (
     tilt_cone,
 )
 from rsrkit.rsr.design.export import export_design
-from rsrkit.rsr.design.objectives import parse_objective
+from rsrkit.rsr.design.objectives import OBJECTIVES, parse_objective
 from rsrkit.rsr.design.search import dask_client, pareto_front, search
 from rsrkit.rsr.design.space import (
     Candidate,
@@ -43,7 +46,7 @@ from rsrkit.rsr.design.space import (
     home_envelope,
 )
 
-PAPER = rsrkit.PAPER
+PAPER, PAPER_EQ9 = rsrkit.PAPER, rsrkit.PAPER_EQ9
 PAPER_DOUBLE = Candidate(PAPER.base_radius, PAPER.link_length, 2)
 
 
@@ -138,19 +141,33 @@ def test_holding_torques_are_the_virtual_work_of_the_payload():
 
 
 def test_candidates_are_rejected_with_the_reason():
-    space = _settings().space
-    assert check_candidate(space, PAPER_DOUBLE).base_radius == PAPER.base_radius
+    wide = DesignSpace((0.005, 0.07), (0.005, 0.07), (1, 2), _paper_envelope())
+    settings = EvaluationSettings(wide, (parse_objective("volume"),), samples=600)
+    assert check_candidate(wide, PAPER_DOUBLE).base_radius == PAPER.base_radius
     cases = [
         (Candidate(0.06, 0.03, 2), "does not fit the envelope"),
         (Candidate(0.02, 0.005, 1), "cannot be built"),  # link thinner than its radius allows
         (Candidate(0.01, 0.008, 1), "home pose is colliding"),  # knee spheres touch
-        (Candidate(0.04, 0.03, 3), "space allows"),
+        (Candidate(0.04, 0.03, 3), "space allows [1, 2]"),
+        (Candidate(0.04, 0.08, 1), "l = 0.08 m is not in [0.005, 0.07] m"),
+        (Candidate(0.004, 0.03, 1), "R = 0.004 m is not in [0.005, 0.07] m"),
     ]
     for candidate, words in cases:
-        with pytest.raises(ParameterError, match=words):
-            check_candidate(space, candidate)
-        e = evaluate(candidate, _settings(), seed=0)
+        with pytest.raises(ParameterError, match=re.escape(words)):
+            check_candidate(wide, candidate)
+        e = evaluate(candidate, settings, seed=0)
         assert not e.feasible and words in e.reason and e.values == {}
+
+
+def test_encode_is_the_inverse_of_decode_on_the_grid():
+    space = _settings(layers=(1, 2, 4)).space
+    rng = np.random.default_rng(4)
+    for x in rng.uniform(0.0, 1.0, (50, 3)):
+        c = space.decode(x)
+        assert space.decode(space.encode(c)) == c
+    assert space.decode(space.encode(PAPER_DOUBLE)) == PAPER_DOUBLE
+    with pytest.raises(ParameterError, match="space allows"):
+        space.encode(Candidate(0.04, 0.03, 3))
 
 
 @pytest.mark.parametrize(
@@ -277,7 +294,6 @@ def _small_search(client=None, on_submit=None):
         seed=11,
         population=8,
         client=client,
-        baselines=False,
         on_submit=on_submit,
     )
 
@@ -292,25 +308,141 @@ def test_same_seed_same_front_serially_and_on_a_local_cluster(cluster_client, se
     clustered = _small_search(cluster_client)
     assert serial_search.front and serial_search.front == clustered.front
     assert serial_search.evaluations == clustered.evaluations
+    assert serial_search.baselines == clustered.baselines
+    assert any(e.feasible for _, e in clustered.baselines)  # the baselines seeded both runs
     assert clustered.runner.startswith("tcp://127.0.0.1:")
 
 
-def test_the_search_completes_when_a_worker_is_killed_mid_run(cluster_client, serial_search):
-    before = cluster_client.run(os.getpid)
+#: Generous limit [s] on waiting for a worker's signal; a hang fails, a slow machine does not.
+_PATIENCE = 300.0
+
+
+def test_the_search_completes_when_a_worker_is_killed_mid_run(
+    cluster_client, serial_search, tmp_path, monkeypatch
+):
+    """The worker that evaluates the paper's double layer signals through a file that it
+    has started and waits; the test kills it then. Dask re-runs that run of candidates on
+    another worker and the search gives the serial front. Events, not timing, decide
+    each step."""
+    claim, started, log = tmp_path / "claim", tmp_path / "started", tmp_path / "log"
+    real = search_module.evaluate_all
+    watched = PAPER_DOUBLE
+
+    def evaluate_all(candidates, settings, seed):  # runs on the workers (cloudpickled)
+        if watched in candidates:
+            with open(log, "a") as f:
+                f.write(f"{os.getpid()}\n")
+            try:
+                os.close(os.open(claim, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+            except FileExistsError:
+                pass  # the re-run after the kill: evaluate
+            else:  # the first run: say so, then wait to be killed
+                (tmp_path / "started.tmp").write_text(str(os.getpid()))
+                os.replace(tmp_path / "started.tmp", started)
+                time.sleep(_PATIENCE)
+        return real(candidates, settings, seed)
+
+    monkeypatch.setattr(search_module, "evaluate_all", evaluate_all)
+    workers = set(cluster_client.run(os.getpid).values())
     killed = []
 
-    def kill_one(futures):
-        if len(killed) == 0 and len(futures) >= 4:  # a batch in flight, not the last
-            pid = sorted(before.values())[0]
-            os.kill(pid, signal.SIGKILL)
-            killed.append(pid)
+    def kill_when_started(futures):
+        if killed:
+            return
+        deadline = time.monotonic() + _PATIENCE
+        while not started.exists():
+            if time.monotonic() > deadline:
+                pytest.fail(f"no worker started the run of {watched} in {_PATIENCE} s")
+            time.sleep(0.02)
+        pid = int(started.read_text())
+        assert pid in workers
+        os.kill(pid, signal.SIGKILL)
+        killed.append(pid)
 
-    clustered = _small_search(cluster_client, on_submit=kill_one)
-    assert killed, "a worker was killed while a batch was in flight"
-    after = cluster_client.run(os.getpid)
-    assert killed[0] not in after.values()
+    clustered = _small_search(cluster_client, on_submit=kill_when_started)
+    runs = [int(line) for line in log.read_text().split()]
+    assert killed and runs[0] == killed[0]  # killed while evaluating the watched run
+    assert len(runs) == 2 and runs[1] != killed[0]  # and evaluated once more, elsewhere
     assert clustered.front == serial_search.front
     assert clustered.evaluations == serial_search.evaluations
+    assert clustered.baselines == serial_search.baselines
+
+
+# --------------------------------------------------------------------------- the baselines
+
+#: Arguments of the objectives that need them, for the tests of every objective.
+_ARGUMENTS = {"tilt": "@0.06", "torque": "@0.5,0.01,0,0.02"}
+
+
+def _every_objective() -> list[str]:
+    keys = []
+    for kind in OBJECTIVES.values():
+        assert kind.required == 0 or kind.name in _ARGUMENTS, f"give {kind.name} arguments"
+        keys.append(kind.name + (_ARGUMENTS.get(kind.name, "") if kind.required else ""))
+    return keys
+
+
+def _assert_baselines_do_not_beat_the_front(result) -> None:
+    """Every feasible baseline is on the front or dominated by (or equal to) a design of
+    the front, and was measured exactly as a candidate is (same settings and targets)."""
+    specs = result.settings.objectives
+
+    def minimised(e):
+        return [o.minimised(e.values[o.key]) for o in specs]
+
+    for name, b in result.baselines:
+        assert b == evaluate(b.candidate, result.settings, result.seed), name
+        if not b.feasible:
+            continue
+        assert b in result.evaluations
+        covered = [
+            e
+            for e in result.front
+            if all(x <= y for x, y in zip(minimised(e), minimised(b), strict=True))
+        ]
+        assert covered, f"{name} {b.values} beats the front"
+
+
+@pytest.mark.parametrize("budget", [2, 100, 300])
+@pytest.mark.parametrize(
+    "objectives", [[k] for k in _every_objective()] + [_every_objective()], ids="+".join
+)
+def test_no_feasible_baseline_beats_the_front(objectives, budget):
+    space = DesignSpace((0.02, 0.08), (0.02, 0.08), (1, 2, 3, 4), _paper_envelope())
+    specs = tuple(parse_objective(o) for o in objectives)
+    result = search(EvaluationSettings(space, specs, samples=400), budget, seed=budget)
+    feasible = {name for name, e in result.baselines if e.feasible}
+    # the paper's designs inside its double layer's envelope; eq. (9)'s links do not fit
+    assert feasible == {"paper single", "paper double"}
+    _assert_baselines_do_not_beat_the_front(result)
+
+
+def test_baselines_outside_the_space_are_infeasible_with_the_reason():
+    envelope = Envelope.of(Candidate(PAPER_EQ9.base_radius, PAPER_EQ9.link_length, 2))
+    space = DesignSpace((0.03, 0.08), (0.03, 0.06), (2,), envelope)
+    result = search(EvaluationSettings(space, (parse_objective("volume"),), samples=400), 20)
+    reasons = {name: e.reason for name, e in result.baselines}
+    assert "the space allows [2]" in reasons["paper single"]
+    assert "l = 0.07848 m is not in [0.03, 0.06] m" in reasons["paper_eq9 double"]
+    assert reasons["paper double"] == ""
+    _assert_baselines_do_not_beat_the_front(result)
+
+
+def test_the_cli_front_is_not_beaten_by_the_baselines_it_prints(capsys):
+    """The case of issue 20: the front's best volume was below the paper's double."""
+    args = ["design", "--layers", "2", "--objective", "volume", "--budget", "100"]
+    assert main([*args, "--samples", "2000", "--serial", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    base = {b["name"]: b for b in out["baselines"]}
+    assert base["paper double"]["feasible"]
+    assert "does not fit the envelope" in base["paper_eq9 double"]["reason"]
+    assert not base["paper single"]["feasible"] and not base["paper_eq9 single"]["feasible"]
+    best = max(e["objectives"]["volume"] for e in out["front"])
+    assert best >= base["paper double"]["objectives"]["volume"]
+    # the printed baseline is the candidate's own evaluation
+    space = DesignSpace((0.02, 0.08), (0.02, 0.08), (2,), _paper_envelope())
+    own = evaluate(PAPER_DOUBLE, EvaluationSettings(space, (parse_objective("volume"),), 2000), 0)
+    assert base["paper double"]["objectives"] == own.values
 
 
 # --------------------------------------------------------------------------- export, CLI
@@ -350,12 +482,38 @@ def test_cli_json_plot_and_export(tmp_path, capsys):
     [
         (["--objective", "speed"], "unknown objective"),
         (["--layers", "0..9"], "layer counts"),
-        (["--envelope", "0.05", "-1"], "envelope height"),
-        (["--budget", "1"], "budget"),
+        (["--layers", "1..99999999999999999999"], "integers in 1..4"),
+        (["--layers", "3..1"], "A <= B"),
+        (["--envelope", "0.05", "-1"], "--envelope H -1 m"),
+        (["--envelope", "nan", "0.1"], "--envelope R must be a finite number"),
+        (["--budget", "1"], "--budget 1 is outside [2, 100000]"),
+        (["--budget", "9" * 20], f"--budget {'9' * 20} is outside [2, 100000]"),
+        (["--budget", "1e308"], "--budget 1e+308 is outside [2, 100000]"),
+        (["--samples", "0"], "--samples 0 is outside [1, 1000000]"),
+        (["--samples", "1e7"], "--samples 10000000 is outside [1, 1000000]"),
+        (["--seed", "-1"], "--seed -1 is outside [0, 4294967295]"),
+        (["--seed", "1e20"], "is outside [0, 4294967295]"),
+        (["--workers", "0"], "--workers 0 is outside [1, 32]"),
+        (["--workers", "100000"], "--workers 100000 is outside [1, 32]"),
+        (["--margin", "nan"], "--margin nan is outside [0, 1)"),
+        (["--margin", "inf"], "--margin inf is outside [0, 1)"),
+        (["--margin", "-0.1"], "--margin -0.1 is outside [0, 1)"),
+        (["--margin", "1"], "--margin 1.0 is outside [0, 1)"),
+        (["--base-radius", "0.02", "1e308"], "--base-radius 1e+308 m is outside (0, 10]"),
+        (["--base-radius", "-0", "0.05"], "--base-radius -0 m is outside (0, 10]"),
+        (["--link-length", "nan", "0.05"], "--link-length must be a finite number"),
+        (["--link-length", "0.05", "0.02"], "lower <= upper"),
+        (["--objective", "tilt@1e308"], "height must be in (0, 100] m"),
+        (["--objective", "torque@1e308"], "mass must be in (0, 1e+06] kg"),
+        (["--objective", "torque@1,1e308"], "within 100 m"),
+        (["--objective", "tilt@nan"], "finite"),
         (["--pick", "span"], "--pick"),
     ],
 )
 def test_cli_errors_are_one_line(extra, words, capsys):
+    """Refused before any work (the budget, serial, used to hang): one line, exit 2."""
+    tick = time.perf_counter()
     assert main(["design", "--serial", "--budget", "4", "--samples", "10", *extra]) == 2
+    assert time.perf_counter() - tick < 30.0  # a hang fails here, a slow machine does not
     err = capsys.readouterr().err.strip()
     assert "\n" not in err and words in err and "Traceback" not in err

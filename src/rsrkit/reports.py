@@ -311,6 +311,6 @@ def design_report(result: SearchResult, rows: int = 20) -> str:
     if len(result.front) > rows:
         lines.append(f"... {len(result.front) - rows} more")
     if result.baselines:
-        lines.append("the paper's designs on the same objectives (outside the space's limits too):")
+        lines.append("the paper's designs, candidates of the search (or why not):")
         lines += [row(name, e) for name, e in result.baselines]
     return "\n".join(lines)

@@ -8,11 +8,12 @@ import sys
 
 from ..errors import ParameterError
 from ..reports import design_report
-from ..rsr.design.evaluate import EvaluationSettings
+from ..rsr.design.evaluate import MAX_SAMPLES, EvaluationSettings
 from ..rsr.design.objectives import OBJECTIVES, parse_objective
-from ..rsr.design.search import dask_client, search
-from ..rsr.design.space import MAX_LAYERS, Candidate, DesignSpace, Envelope
+from ..rsr.design.search import MAX_BUDGET, MAX_SEED, MAX_WORKERS, dask_client, search
+from ..rsr.design.space import MAX_DIMENSION, MAX_LAYERS, Candidate, DesignSpace, Envelope
 from ..rsr.parameters import PAPER
+from .options import check_count, check_number, count
 
 NAME = "design"
 HELP = "design synthesis: the Pareto front of R, l and layer count for chosen objectives"
@@ -67,9 +68,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help=f"largest radius and height at home [m] (default the paper's double: "
         f"{radius:.4f} {height:.4f})",
     )
-    parser.add_argument("--budget", type=int, default=200, metavar="N", help="designs (200)")
     parser.add_argument(
-        "--samples", type=int, default=10_000, metavar="N", help="Monte Carlo samples per design"
+        "--budget",
+        type=count,
+        default=200,
+        metavar="N",
+        help=f"designs asked by NSGA-II, 2..{MAX_BUDGET} (200; the paper's 4 come on top)",
+    )
+    parser.add_argument(
+        "--samples",
+        type=count,
+        default=10_000,
+        metavar="N",
+        help=f"Monte Carlo samples per design, 1..{MAX_SAMPLES} (10000)",
     )
     parser.add_argument(
         "--base-radius",
@@ -77,7 +88,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=float,
         default=(0.02, 0.08),
         metavar=("LO", "HI"),
-        help="bounds of R [m] (0.02 0.08)",
+        help=f"bounds of R [m], in (0, {MAX_DIMENSION:g}] (0.02 0.08)",
     )
     parser.add_argument(
         "--link-length",
@@ -85,19 +96,27 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=float,
         default=(0.02, 0.08),
         metavar=("LO", "HI"),
-        help="bounds of l [m] (0.02 0.08)",
+        help=f"bounds of l [m], in (0, {MAX_DIMENSION:g}] (0.02 0.08)",
     )
     parser.add_argument(
-        "--margin", type=float, default=0.1, help="conditioning margin of the Jacobian (0.1)"
+        "--margin",
+        type=float,
+        default=0.1,
+        help="conditioning margin of the Jacobian, in [0, 1) (0.1)",
     )
-    parser.add_argument("--seed", type=int, default=0, help="seed of the search and samples")
+    parser.add_argument(
+        "--seed", type=count, default=0, help=f"seed of the search and samples, 0..{MAX_SEED} (0)"
+    )
     runner = parser.add_mutually_exclusive_group()
     runner.add_argument(
         "--scheduler", metavar="ADDR", help="a running Dask scheduler tcp://HOST:PORT"
     )
     runner.add_argument("--serial", action="store_true", help="evaluate in this process, no Dask")
     parser.add_argument(
-        "--workers", type=int, metavar="N", help="local cluster workers (default: one per core)"
+        "--workers",
+        type=count,
+        metavar="N",
+        help=f"local cluster workers, 1..{MAX_WORKERS} (default: one per core)",
     )
     parser.add_argument("--json", action="store_true", help="print a JSON object (SI units)")
     parser.add_argument("--plot", metavar="FILE.png", help="write the Pareto front")
@@ -108,24 +127,42 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def layer_counts(spec: str) -> tuple[int, ...]:
-    """Layer counts from ``N``, ``A..B`` or ``A,B,...``."""
+    """Layer counts from ``N``, ``A..B`` or ``A,B,...``, each in 1..MAX_LAYERS."""
     text = str(spec).strip()
-    try:
-        if ".." in text:
-            a, b = (int(v) for v in text.split("..", 1))
-            counts = tuple(range(a, b + 1))
-        else:
-            counts = tuple(int(v) for v in text.split(","))
-    except ValueError:
-        raise ParameterError(
-            f"--layers {spec!r}: give N, A..B or A,B,... with integers in 1..{MAX_LAYERS}"
-        ) from None
-    if not counts or any(not 1 <= n <= MAX_LAYERS for n in counts):
+    bad = ParameterError(
+        f"--layers {spec!r}: give N, A..B or A,B,... with integers in 1..{MAX_LAYERS}"
+    )
+    parts = text.split("..", 1) if ".." in text else text.split(",")
+    if not all(p.strip().isascii() and p.strip().isdigit() and len(p.strip()) <= 3 for p in parts):
+        raise bad
+    values = [int(p) for p in parts]
+    if any(not 1 <= n <= MAX_LAYERS for n in values):
         raise ParameterError(f"--layers {spec!r}: layer counts must be in 1..{MAX_LAYERS}")
-    return counts
+    if ".." in text:
+        if values[0] > values[1]:
+            raise ParameterError(f"--layers {spec!r}: A..B needs A <= B")
+        return tuple(range(values[0], values[1] + 1))
+    return tuple(values)
+
+
+def _check_numbers(args: argparse.Namespace) -> None:
+    """Every count and number in its documented range, before anything is computed."""
+    check_count(args.budget, "--budget", 2, MAX_BUDGET)
+    check_count(args.samples, "--samples", 1, MAX_SAMPLES)
+    check_count(args.seed, "--seed", 0, MAX_SEED)
+    if args.workers is not None:
+        check_count(args.workers, "--workers", 1, MAX_WORKERS)
+    if not 0.0 <= args.margin < 1.0:  # NaN too
+        raise ParameterError(f"--margin {args.margin!r} is outside [0, 1)")
+    for flag, pair in (("--base-radius", args.base_radius), ("--link-length", args.link_length)):
+        for value in pair:
+            check_number(value, flag, "m", low=0.0, low_open=True, high=MAX_DIMENSION)
+    for flag, value in zip(("--envelope R", "--envelope H"), args.envelope or (), strict=False):
+        check_number(value, flag, "m", low=0.0, low_open=True)
 
 
 def run(args: argparse.Namespace) -> int:
+    _check_numbers(args)
     envelope = Envelope(*args.envelope) if args.envelope else _paper_double_envelope()
     space = DesignSpace(
         base_radius=tuple(args.base_radius),
@@ -134,8 +171,6 @@ def run(args: argparse.Namespace) -> int:
         envelope=envelope,
     )
     objectives = tuple(parse_objective(text) for text in (args.objective or ["volume"]))
-    if isinstance(args.samples, int) and args.samples < 1:
-        raise ParameterError(f"--samples must be >= 1, got {args.samples}")
     settings = EvaluationSettings(space, objectives, samples=args.samples, margin=args.margin)
     if args.pick is not None and args.pick not in [o.key for o in objectives]:
         raise ParameterError(

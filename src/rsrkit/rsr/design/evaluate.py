@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..._validate import integer
 from ...errors import ParameterError, RsrkitError
 from .. import closed_form, native
 from .. import workspace as ws
@@ -44,6 +45,7 @@ from .objectives import ObjectiveSpec
 from .space import Candidate, DesignSpace, check_candidate, home_envelope
 
 __all__ = [
+    "MAX_SAMPLES",
     "Evaluation",
     "EvaluationSettings",
     "Reach",
@@ -57,6 +59,12 @@ __all__ = [
 TASK_TOLERANCE = 1e-9
 #: ... nor one whose rotation vector (rx, ry) is farther than this from the target's [rad].
 ROTATION_TOLERANCE = 1e-7
+#: Most Monte Carlo samples per candidate (about 0.2 KB of memory each during an
+#: evaluation, and 1.2 ms per 1 000 on one core: 10^6 is 1.2 s a candidate).
+MAX_SAMPLES = 1_000_000
+#: Most tilt directions of ``tilt@Z`` and heights of ``span`` (each is a batch of targets).
+MAX_AZIMUTHS = 360
+MAX_SPAN_POINTS = 100_000
 
 
 @dataclass(frozen=True)
@@ -72,9 +80,6 @@ class EvaluationSettings:
         azimuths: tilt directions scanned by ``tilt@Z`` (axes from 30 to 90 deg, see
             :func:`tilt_cone`).
         span_points: heights scanned by ``span``.
-        enforce_space: reject candidates outside the space's layer counts or envelope
-            (False for the paper's baselines, which are measured wherever they are).
-        box_height: top of the Monte Carlo box [m]; None: :attr:`height_max` of the space.
     """
 
     space: DesignSpace
@@ -84,8 +89,6 @@ class EvaluationSettings:
     tilt_step: float = math.radians(1.0)
     azimuths: int = 7
     span_points: int = 400
-    enforce_space: bool = True
-    box_height: float | None = None
 
     def __post_init__(self) -> None:
         if not self.objectives:
@@ -93,10 +96,12 @@ class EvaluationSettings:
         keys = [o.key for o in self.objectives]
         if len(set(keys)) != len(keys):
             raise ParameterError(f"objectives repeat: {keys}")
-        for name in ("samples", "azimuths", "span_points"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-                raise ParameterError(f"{name} must be an integer >= 1, got {value!r}")
+        for name, high in (
+            ("samples", MAX_SAMPLES),
+            ("azimuths", MAX_AZIMUTHS),
+            ("span_points", MAX_SPAN_POINTS),
+        ):
+            integer(getattr(self, name), name, low=1, high=high)
         if not (isinstance(self.margin, (int, float)) and 0.0 <= self.margin < 1.0):
             raise ParameterError(f"margin must be in [0, 1), got {self.margin!r}")
         if not (isinstance(self.tilt_step, (int, float)) and 0.0 < self.tilt_step < 0.5):
@@ -104,14 +109,9 @@ class EvaluationSettings:
 
     @property
     def height_max(self) -> float:
-        """Top of the Monte Carlo box [m]: ``box_height``, or the highest pose a design of
-        the space can reach: 2 N l, and at most H / sin(home input) for designs in the
-        envelope."""
-        if self.box_height is not None:
-            return float(self.box_height)
+        """Top of the Monte Carlo box [m]: the highest pose a design of the space can
+        reach: 2 N l, and at most H / sin(home input) for designs in the envelope."""
         top = 2.0 * max(self.space.layers) * self.space.link_length[1]
-        if not self.enforce_space:
-            return top
         # a design that fits the envelope has N 2 l sin(home) <= H at home, with its home
         # input in [template's, pi/2), so no pose of it rises above H / sin(template's)
         home = self.space.template.home_input
@@ -307,8 +307,13 @@ def evaluate(candidate: Candidate, settings: EvaluationSettings, seed: int) -> E
             home = home_envelope(candidate, candidate.parameters(settings.space.template))
         except ParameterError:
             pass  # check_candidate says why
-        params = check_candidate(settings.space, candidate, settings.enforce_space)
+        params = check_candidate(settings.space, candidate)
         values, errors, reached = _objectives(candidate, params, settings, seed, home)
+        wrong = {k: v for k, v in values.items() if not math.isfinite(v)}
+        if wrong:
+            raise ParameterError(
+                f"design {candidate.as_dict()}: objectives {wrong} are not finite numbers"
+            )
     except RsrkitError as exc:
         return Evaluation(
             candidate, False, str(exc), {}, {}, 0, settings.samples, home,

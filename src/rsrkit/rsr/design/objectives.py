@@ -6,13 +6,15 @@ Written ``name`` or ``name@arguments`` (arguments in SI units, comma separated):
   platform with a conditioning margin (see :mod:`rsrkit.rsr.design.evaluate`), by Monte
   Carlo in a box shared by every design of the search.
 - ``tilt@Z`` [rad], maximised: the largest tilt the top platform reaches in every
-  direction at height Z [m] (a tilt cone, each direction scanned from level).
+  direction at height Z [m], 0 < Z <= :data:`MAX_HEIGHT` (a tilt cone, each direction
+  scanned from level).
 - ``span`` [m], maximised: the longest interval of heights reached by level poses.
 - ``dexterity`` [-], maximised: the mean inverse condition number of the closed-loop
   Jacobian d(z / l, rx, ry)/d(beta) over the reachable set.
 - ``torque@M[,X,Y,Z]`` [N m], minimised: the largest motor torque that holds a payload of
   mass M [kg] with its centre at (X, Y, Z) [m] in the top platform frame (default 0),
-  over the reachable set, from the closed-chain statics tau = J^T w.
+  over the reachable set, from the closed-chain statics tau = J^T w; 0 < M <=
+  :data:`MAX_MASS`, |X|, |Y|, |Z| <= :data:`MAX_OFFSET`.
 - ``size`` [m^3], minimised: the volume pi r^2 h of the cylinder the design fills at home.
 """
 
@@ -23,7 +25,22 @@ from dataclasses import dataclass
 
 from ...errors import ParameterError, UnknownNameError
 
-__all__ = ["OBJECTIVES", "ObjectiveKind", "ObjectiveSpec", "parse_objective"]
+__all__ = [
+    "MAX_HEIGHT",
+    "MAX_MASS",
+    "MAX_OFFSET",
+    "OBJECTIVES",
+    "ObjectiveKind",
+    "ObjectiveSpec",
+    "parse_objective",
+]
+
+#: Largest height of ``tilt@Z`` [m] (a stack of 4 layers of 10 m links stands 80 m tall).
+MAX_HEIGHT = 100.0
+#: Largest payload mass of ``torque@M`` [kg] (the torques stay far from overflow).
+MAX_MASS = 1e6
+#: Largest |X|, |Y|, |Z| of the payload's centre of ``torque@M,X,Y,Z`` [m].
+MAX_OFFSET = 100.0
 
 
 @dataclass(frozen=True)
@@ -128,10 +145,17 @@ def parse_objective(text: str) -> ObjectiveSpec:
         )
     if not all(math.isfinite(v) for v in values):
         raise ParameterError(f"objective {text!r}: arguments must be finite")
-    if name == "tilt" and values[0] <= 0.0:
-        raise ParameterError(f"objective {text!r}: the height must be > 0 m")
-    if name == "torque" and values[0] <= 0.0:
-        raise ParameterError(f"objective {text!r}: the payload mass must be > 0 kg")
+    if name == "tilt" and not 0.0 < values[0] <= MAX_HEIGHT:
+        raise ParameterError(f"objective {text!r}: the height must be in (0, {MAX_HEIGHT:g}] m")
+    if name == "torque" and not 0.0 < values[0] <= MAX_MASS:
+        raise ParameterError(
+            f"objective {text!r}: the payload mass must be in (0, {MAX_MASS:g}] kg"
+        )
+    if name == "torque" and any(abs(v) > MAX_OFFSET for v in values[1:]):
+        raise ParameterError(
+            f"objective {text!r}: the payload's centre must lie within {MAX_OFFSET:g} m of "
+            "the top platform in x, y and z"
+        )
     if name == "torque":
         values += [0.0] * (4 - len(values))
     return ObjectiveSpec(kind, tuple(values))

@@ -9,6 +9,13 @@ seed): the same seed gives the same front serially, on a local cluster or on a r
 one, whatever the order in which workers answer and even when a worker dies (Dask
 re-runs its tasks elsewhere).
 
+The paper's designs (:data:`BASELINES`) are candidates of the search: each is evaluated
+first, with the same settings and Monte Carlo targets as every other candidate, and the
+feasible ones seed NSGA-II's first population. A baseline outside the space (a layer
+count it does not allow, R or l outside its bounds, a home pose outside the envelope) is
+infeasible, with the reason. So every feasible baseline is on the front or dominated by
+(or equal to) a design of the front.
+
 The front is the set of feasible evaluated candidates that no other feasible candidate
 dominates (all objectives at least as good, one better), best first on the first
 objective; candidates with equal objective values count once (the one with fewer layers,
@@ -23,10 +30,11 @@ import math
 import os
 import time
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
+from ..._validate import integer
 from ...errors import ParameterError, RsrkitError
 from ..parameters import PAPER, PAPER_EQ9
 from .evaluate import Evaluation, EvaluationSettings, evaluate, evaluate_all
@@ -34,6 +42,10 @@ from .space import Candidate
 
 __all__ = [
     "BASELINES",
+    "MAX_BUDGET",
+    "MAX_POPULATION",
+    "MAX_SEED",
+    "MAX_WORKERS",
     "TASKS_PER_WORKER",
     "SearchResult",
     "dask_client",
@@ -58,9 +70,11 @@ class SearchResult:
         settings: how candidates were measured.
         seed: the seed of the search and of the Monte Carlo targets.
         budget: candidate evaluations the search was allowed.
-        evaluations: every distinct candidate evaluated, in the order first asked.
-        front: the Pareto front (module docstring).
-        baselines: (name, evaluation) of the paper's designs on the same settings.
+        evaluations: every distinct candidate evaluated, in the order first asked (the
+            baselines first).
+        front: the Pareto front of the evaluations (module docstring).
+        baselines: (name, evaluation) of the paper's designs, candidates like the others
+            (module docstring).
         runner: "serial" or the Dask scheduler's address.
         seconds: wall-clock time of the search [s].
     """
@@ -131,6 +145,16 @@ def _order(e: Evaluation) -> tuple:
     c = e.candidate
     return (c.layers, c.base_radius, c.link_length)
 
+
+#: Most candidate evaluations a search may ask (about 12 ms each with 10^4 samples on one
+#: core: 10^5 is 20 minutes on one core).
+MAX_BUDGET = 100_000
+#: Largest seed (NumPy's legacy generator, which pymoo seeds, takes 32 bits).
+MAX_SEED = 2**32 - 1
+#: Largest NSGA-II population.
+MAX_POPULATION = 10_000
+#: Most processes of a local cluster (each holds its own interpreter, about 150 MB).
+MAX_WORKERS = 32
 
 #: Tasks sent per Dask worker in each NSGA-II generation (load balance against overhead).
 TASKS_PER_WORKER = 4
@@ -203,23 +227,26 @@ def search(
 
     Args:
         settings: the space, objectives and measurement settings.
-        budget: candidate evaluations asked by NSGA-II (repeats are answered from a cache;
-            the last generation is completed, so up to a population more may be asked).
-        seed: seed of NSGA-II and of the Monte Carlo targets.
+        budget: candidate evaluations asked by NSGA-II, 2 to :data:`MAX_BUDGET` (repeats
+            are answered from a cache; the last generation is completed, so up to a
+            population more may be asked; the baselines come on top).
+        seed: seed of NSGA-II and of the Monte Carlo targets, 0 to :data:`MAX_SEED`.
         client: a ``dask.distributed.Client`` (None: evaluate in this process).
-        population: NSGA-II population size (default: about sqrt(budget), 8 to 64).
+        population: NSGA-II population size, 2 to :data:`MAX_POPULATION` (default:
+            about sqrt(budget), 8 to 64; never more than the budget).
         progress: show a tqdm progress bar of the evaluations.
-        baselines: also evaluate the paper's designs (:data:`BASELINES`).
+        baselines: make the paper's designs (:data:`BASELINES`) candidates of the search
+            (module docstring).
         on_submit: called with the futures of each batch sent to Dask (tests use it).
     """
     from pymoo.algorithms.moo.nsga2 import NSGA2
     from pymoo.core.problem import Problem
     from pymoo.optimize import minimize
 
-    if isinstance(budget, bool) or not isinstance(budget, int) or budget < 2:
-        raise ParameterError(f"budget must be an integer >= 2 (designs), got {budget!r}")
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise ParameterError(f"seed must be an integer >= 0, got {seed!r}")
+    integer(budget, "budget (designs)", low=2, high=MAX_BUDGET)
+    integer(seed, "seed", low=0, high=MAX_SEED)
+    if population is not None:
+        integer(population, "population", low=2, high=MAX_POPULATION)
     size = population or int(min(64, max(8, round(math.sqrt(budget)))))
     size = min(size, budget)
     space, objectives = settings.space, settings.objectives
@@ -242,16 +269,20 @@ def search(
             out["G"] = np.array([[0.0 if e.feasible else 1.0] for e in found])
 
     try:
+        named = BASELINES if baselines else ()
+        base = batch([c for _, c in named])
+        options = {}
+        seeds = [space.encode(e.candidate) for e in base if e.feasible][:size]
+        if seeds:  # the feasible baselines, then uniform random points as pymoo draws them
+            fill = np.random.default_rng(seed).random((size - len(seeds), space.dimensions))
+            options["sampling"] = np.vstack([*seeds, fill]) if len(fill) else np.array(seeds)
         minimize(
             _Problem(),
-            NSGA2(pop_size=size, eliminate_duplicates=True),
+            NSGA2(pop_size=size, eliminate_duplicates=True, **options),
             ("n_eval", budget),
             seed=seed,
             verbose=False,
         )
-        names = [name for name, _ in BASELINES] if baselines else []
-        base = [evaluate(c, _baseline_settings(settings, c), seed) for _, c in BASELINES]
-        base = base if baselines else []
     finally:
         batch.close()
     evaluations = tuple(batch.cache.values())
@@ -261,24 +292,18 @@ def search(
         budget=budget,
         evaluations=evaluations,
         front=pareto_front(evaluations, settings),
-        baselines=tuple(zip(names, base, strict=True)),
+        baselines=tuple((name, e) for (name, _), e in zip(named, base, strict=True)),
         runner="serial" if client is None else str(client.scheduler.address),
         seconds=time.perf_counter() - tick,
     )
 
 
-def _baseline_settings(settings: EvaluationSettings, candidate: Candidate) -> EvaluationSettings:
-    """The search's settings without the space's limits (layer count, envelope), with the
-    Monte Carlo box raised if the baseline could reach above it."""
-    top = 2.0 * candidate.layers * candidate.link_length
-    return replace(settings, enforce_space=False, box_height=max(settings.height_max, top))
-
-
 @contextlib.contextmanager
 def dask_client(scheduler: str | None = None, workers: int | None = None) -> Iterator:
     """A ``dask.distributed`` client: on the running scheduler at ``scheduler``
-    (``tcp://HOST:PORT``), or on a local cluster of ``workers`` processes (default: one
-    per core) bound to 127.0.0.1. The local cluster is shut down on exit."""
+    (``tcp://HOST:PORT``), or on a local cluster of ``workers`` processes, 1 to
+    :data:`MAX_WORKERS` (default: one per core), bound to 127.0.0.1. The local cluster
+    is shut down on exit."""
     try:
         from dask.distributed import Client, LocalCluster
     except ImportError:  # pragma: no cover - dask is a dependency
@@ -295,9 +320,10 @@ def dask_client(scheduler: str | None = None, workers: int | None = None) -> Ite
         finally:
             client.close()
         return
-    count = workers if workers is not None else (os.cpu_count() or 1)
-    if isinstance(count, bool) or not isinstance(count, int) or count < 1:
-        raise ParameterError(f"workers must be an integer >= 1, got {workers!r}")
+    if workers is None:
+        count = min(os.cpu_count() or 1, MAX_WORKERS)
+    else:
+        count = integer(workers, "workers (local cluster processes)", low=1, high=MAX_WORKERS)
     import dask
 
     # Dask sets MALLOC_TRIM_THRESHOLD_ in its workers, which fixes glibc's mmap threshold

@@ -7,9 +7,10 @@ frees them is refused (ParameterError) rather than evaluated wrongly. Everything
 and knee radii, plate thickness, input limits) comes from a template
 :class:`~rsrkit.rsr.parameters.LayerParameters`.
 
-Rejected, with the reason: dimensions LayerParameters refuses, a home pose outside the
-envelope (largest radius and height at home), a home pose that is singular, has crossed
-legs or whose primitives collide.
+Rejected, with the reason: dimensions or a layer count outside the space's bounds,
+dimensions LayerParameters refuses, a home pose outside the envelope (largest radius and
+height at home), a home pose that is singular, has crossed legs or whose primitives
+collide. The same check applies to every candidate, the paper's baselines included.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from ..parameters import PAPER, LayerParameters, StackDesign
 from ..workspace import LABELS, classify
 
 __all__ = [
+    "MAX_DIMENSION",
     "MAX_LAYERS",
     "Candidate",
     "DesignSpace",
@@ -36,6 +38,9 @@ __all__ = [
 
 #: Largest layer count of the design space.
 MAX_LAYERS = 4
+#: Largest bound of R and l [m] (the template's links and knees are millimetres thick;
+#: the command line's --base-radius and --link-length stop at the same 10 m).
+MAX_DIMENSION = 10.0
 
 
 @dataclass(frozen=True)
@@ -134,8 +139,10 @@ class DesignSpace:
                 raise ParameterError(
                     f"{name} bounds must be a pair (lower, upper) in m, got {bounds!r}"
                 ) from None
-            finite_scalar(lo, f"{name} lower bound", "m", low=0.0, low_open=True)
-            finite_scalar(hi, f"{name} upper bound", "m", low=0.0, low_open=True)
+            for which, v in (("lower", lo), ("upper", hi)):
+                finite_scalar(
+                    v, f"{name} {which} bound", "m", low=0.0, high=MAX_DIMENSION, low_open=True
+                )
             if lo > hi:
                 raise ParameterError(f"{name} bounds must have lower <= upper, got ({lo}, {hi}) m")
             object.__setattr__(self, name, (lo, hi))
@@ -171,6 +178,31 @@ class DesignSpace:
             layers=self.layers[slot],
         )
 
+    def encode(self, candidate: Candidate) -> np.ndarray:
+        """Unit-cube coordinates that :meth:`decode` maps to ``candidate`` (up to its
+        rounding to 0.01 mm); ParameterError when it lies outside the bounds."""
+        outside = self.outside(candidate)
+        if outside:
+            raise ParameterError(f"design {candidate.as_dict()} {outside}")
+        (r0, r1), (l0, l1) = self.base_radius, self.link_length
+        return np.array(
+            [
+                (candidate.base_radius - r0) / (r1 - r0) if r1 > r0 else 0.0,
+                (candidate.link_length - l0) / (l1 - l0) if l1 > l0 else 0.0,
+                (self.layers.index(candidate.layers) + 0.5) / len(self.layers),
+            ]
+        )
+
+    def outside(self, candidate: Candidate) -> str:
+        """Why ``candidate`` lies outside the bounds and layer counts, or ""."""
+        if candidate.layers not in self.layers:
+            return f"has {candidate.layers} layers; the space allows {list(self.layers)}"
+        for name, value in (("R", candidate.base_radius), ("l", candidate.link_length)):
+            lo, hi = self.base_radius if name == "R" else self.link_length
+            if not lo <= value <= hi:
+                return f"lies outside the space: {name} = {value:g} m is not in [{lo:g}, {hi:g}] m"
+        return ""
+
     def as_dict(self) -> dict[str, object]:
         return {
             "base_radius": list(self.base_radius),
@@ -195,27 +227,23 @@ def home_envelope(candidate: Candidate, params: LayerParameters) -> tuple[float,
     return radius, top + 0.5 * params.platform_thickness
 
 
-def check_candidate(
-    space: DesignSpace, candidate: Candidate, enforce_space: bool = True
-) -> LayerParameters:
+def check_candidate(space: DesignSpace, candidate: Candidate) -> LayerParameters:
     """The candidate's layer parameters, or ParameterError naming why it is rejected.
 
-    Rejected: dimensions LayerParameters refuses, a home pose that is singular, crossed or
-    colliding, and (with ``enforce_space``) a layer count outside the space or a home pose
-    outside the envelope.
+    Rejected: a layer count or dimensions outside the space (:meth:`DesignSpace.outside`),
+    dimensions LayerParameters refuses, a home pose outside the envelope, and a home pose
+    that is singular, crossed or colliding.
     """
-    if enforce_space and candidate.layers not in space.layers:
-        raise ParameterError(
-            f"design {candidate.as_dict()} has {candidate.layers} layers; the space allows "
-            f"{list(space.layers)}"
-        )
+    outside = space.outside(candidate)
+    if outside:
+        raise ParameterError(f"design {candidate.as_dict()} {outside}")
     try:
         params = candidate.parameters(space.template)
     except ParameterError as exc:
         raise ParameterError(f"design {candidate.as_dict()} cannot be built: {exc}") from None
     radius, height = home_envelope(candidate, params)
     env = space.envelope
-    if enforce_space and (radius > env.radius or height > env.height):
+    if radius > env.radius or height > env.height:
         raise ParameterError(
             f"design {candidate.as_dict()} does not fit the envelope at home: radius "
             f"{radius:.6g} m (largest {env.radius:.6g} m), height {height:.6g} m (largest "
