@@ -18,7 +18,7 @@ import pytest
 
 import rsrkit
 from rsrkit.cli import main
-from rsrkit.errors import ParameterError, SingularityError, UnknownNameError
+from rsrkit.errors import ParameterError, RsrkitError, SingularityError, UnknownNameError
 from rsrkit.rsr import closed_form
 from rsrkit.rsr import workspace as ws
 from rsrkit.rsr.closed_form_jacobian import (
@@ -366,6 +366,15 @@ def test_the_search_completes_when_a_worker_is_killed_mid_run(
     assert clustered.front == serial_search.front
     assert clustered.evaluations == serial_search.evaluations
     assert clustered.baselines == serial_search.baselines
+
+
+def test_a_failing_worker_task_is_one_rsrkit_error(cluster_client, monkeypatch):
+    def evaluate_all(candidates, settings, seed):  # runs on the workers (cloudpickled)
+        raise ModuleNotFoundError("No module named 'rsrkit'")
+
+    monkeypatch.setattr(search_module, "evaluate_all", evaluate_all)
+    with pytest.raises(RsrkitError, match="ModuleNotFoundError: No module named 'rsrkit'"):
+        _small_search(cluster_client)
 
 
 # --------------------------------------------------------------------------- the baselines

@@ -199,7 +199,7 @@ class _Batch:
                 self._tick(sizes[future.key])
             found = {}
             for chunk, future in zip(chunks, futures, strict=True):
-                found.update(zip(chunk, future.result(), strict=True))
+                found.update(zip(chunk, _result(future), strict=True))
             self.cache.update((c, found[c]) for c in new)  # in the order first asked
         return [self.cache[c] for c in candidates]
 
@@ -210,6 +210,19 @@ class _Batch:
     def close(self) -> None:
         if self.bar is not None:
             self.bar.close()
+
+
+def _result(future) -> list[Evaluation]:
+    """The evaluations of one Dask task. An evaluation reports a rejected candidate in its
+    result, so any exception here is the cluster's (a worker killed more often than Dask
+    allows, a worker without rsrkit): one RsrkitError naming it."""
+    try:
+        return future.result()
+    except Exception as exc:
+        raise RsrkitError(
+            f"a Dask task of the design search failed ({type(exc).__name__}: {exc}); the "
+            "workers need the same rsrkit as this process, or run with --serial"
+        ) from None
 
 
 def search(
