@@ -517,6 +517,9 @@ def test_cli_json_plot_and_export(tmp_path, capsys):
         (["--objective", "torque@1,1e308"], "within 100 m"),
         (["--objective", "tilt@nan"], "finite"),
         (["--pick", "span"], "--pick"),
+        (["--plot", ""], "--plot '' is a folder"),
+        (["--plot", "front.svg"], "ending in .png"),
+        (["--export", ""], "--export '': give the model folder a name"),
     ],
 )
 def test_cli_errors_are_one_line(extra, words, capsys):
@@ -526,3 +529,12 @@ def test_cli_errors_are_one_line(extra, words, capsys):
     assert time.perf_counter() - tick < 30.0  # a hang fails here, a slow machine does not
     err = capsys.readouterr().err.strip()
     assert "\n" not in err and words in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("flag, name", [("--plot", "a" * 300 + ".png"), ("--export", "a" * 300)])
+def test_cli_an_output_the_system_refuses_is_one_line(flag, name, tmp_path, capsys):
+    args = ["design", "--serial", "--budget", "4", "--samples", "200", flag, str(tmp_path / name)]
+    assert main(args) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and f"cannot write {flag}" in err and "File name too long" in err
+    assert list(tmp_path.iterdir()) == []

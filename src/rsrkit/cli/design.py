@@ -3,17 +3,21 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
+from collections.abc import Iterator
+from pathlib import Path
 
-from ..errors import ParameterError
+from .._validate import brief
+from ..errors import ParameterError, RsrkitError
 from ..reports import design_report
 from ..rsr.design.evaluate import MAX_SAMPLES, EvaluationSettings
 from ..rsr.design.objectives import OBJECTIVES, parse_objective
 from ..rsr.design.search import MAX_BUDGET, MAX_SEED, MAX_WORKERS, dask_client, search
 from ..rsr.design.space import MAX_DIMENSION, MAX_LAYERS, Candidate, DesignSpace, Envelope
 from ..rsr.parameters import PAPER
-from .options import check_count, check_number, count
+from .options import check_count, check_number, count, output_path
 
 NAME = "design"
 HELP = "design synthesis: the Pareto front of R, l and layer count for chosen objectives"
@@ -161,8 +165,29 @@ def _check_numbers(args: argparse.Namespace) -> None:
         check_number(value, flag, "m", low=0.0, low_open=True)
 
 
+def _check_outputs(args: argparse.Namespace) -> None:
+    """Output names are checked before the search, not after it."""
+    if args.plot is not None:
+        with _writing("--plot", args.plot):
+            output_path(args.plot, "--plot", (".png",))
+    if args.export is not None and Path(args.export).name in ("", ".", ".."):
+        raise ParameterError(f"--export {brief(args.export)}: give the model folder a name")
+
+
+@contextlib.contextmanager
+def _writing(flag: str, path: str) -> Iterator[None]:
+    """An OS refusal to write ``path`` (a name too long, a read-only disk) as one line."""
+    try:
+        yield
+    except RsrkitError:
+        raise
+    except OSError as exc:
+        raise ParameterError(f"cannot write {flag} {brief(path)}: {exc.strerror or exc}") from None
+
+
 def run(args: argparse.Namespace) -> int:
     _check_numbers(args)
+    _check_outputs(args)
     envelope = Envelope(*args.envelope) if args.envelope else _paper_double_envelope()
     space = DesignSpace(
         base_radius=tuple(args.base_radius),
@@ -183,15 +208,17 @@ def run(args: argparse.Namespace) -> int:
         with dask_client(args.scheduler, args.workers) as client:
             result = search(settings, args.budget, seed=args.seed, client=client, progress=progress)
     exported = None
-    if args.export:
+    if args.export is not None:
         from ..rsr.design.export import export_design
 
         best = result.best(args.pick)
-        exported = str(export_design(best.candidate, args.export, space.template))
-    if args.plot:
+        with _writing("--export", args.export):
+            exported = str(export_design(best.candidate, args.export, space.template))
+    if args.plot is not None:
         from ..viz.design_plots import plot_front
 
-        plot_front(result, args.plot)
+        with _writing("--plot", args.plot):
+            plot_front(result, args.plot)
     if args.json:
         out = result.to_json()
         out["exported"] = exported
@@ -205,6 +232,6 @@ def run(args: argparse.Namespace) -> int:
             f"line: --layers {c.layers} --base-radius {c.base_radius:g} --link-length "
             f"{c.link_length:g}, or rsrkit dof --model {exported}"
         )
-    if args.plot:
+    if args.plot is not None:
         print(f"plot written to {args.plot}")
     return 0
