@@ -149,7 +149,7 @@ def _order(e: Evaluation) -> tuple:
 #: Most candidate evaluations a search may ask (about 12 ms each with 10^4 samples on one
 #: core: 10^5 is 20 minutes on one core).
 MAX_BUDGET = 100_000
-#: Largest seed (NumPy's legacy generator, which pymoo seeds, takes 32 bits).
+#: Largest seed (32 bits: plenty to tell runs apart, and exact in every JSON reader).
 MAX_SEED = 2**32 - 1
 #: Largest NSGA-II population.
 MAX_POPULATION = 10_000
@@ -283,12 +283,14 @@ def search(
 
     try:
         named = BASELINES if baselines else ()
-        base = batch([c for _, c in named])
+        measured = batch([c for _, c in named])  # first, so that they are candidates
         options = {}
-        seeds = [space.encode(e.candidate) for e in base if e.feasible][:size]
-        if seeds:  # the feasible baselines, then uniform random points as pymoo draws them
-            fill = np.random.default_rng(seed).random((size - len(seeds), space.dimensions))
-            options["sampling"] = np.vstack([*seeds, fill]) if len(fill) else np.array(seeds)
+        seeds = [space.encode(e.candidate) for e in measured if e.feasible][:size]
+        if seeds:  # the feasible baselines, then uniform random points (pymoo's default);
+            # their stream is not the Monte Carlo targets' (default_rng(seed))
+            rng = np.random.default_rng((seed, 1))
+            fill = rng.random((size - len(seeds), space.dimensions))
+            options["sampling"] = np.vstack([np.array(seeds), fill])
         minimize(
             _Problem(),
             NSGA2(pop_size=size, eliminate_duplicates=True, **options),
@@ -305,7 +307,7 @@ def search(
         budget=budget,
         evaluations=evaluations,
         front=pareto_front(evaluations, settings),
-        baselines=tuple((name, e) for (name, _), e in zip(named, base, strict=True)),
+        baselines=tuple((name, e) for (name, _), e in zip(named, measured, strict=True)),
         runner="serial" if client is None else str(client.scheduler.address),
         seconds=time.perf_counter() - tick,
     )

@@ -196,7 +196,8 @@ class DesignSpace:
     def outside(self, candidate: Candidate) -> str:
         """Why ``candidate`` lies outside the bounds and layer counts, or ""."""
         if candidate.layers not in self.layers:
-            return f"has {candidate.layers} layers; the space allows {list(self.layers)}"
+            n = candidate.layers
+            return f"has {n} layer{'s' * (n != 1)}; the space allows {list(self.layers)}"
         for name, value in (("R", candidate.base_radius), ("l", candidate.link_length)):
             lo, hi = self.base_radius if name == "R" else self.link_length
             if not lo <= value <= hi:
