@@ -59,8 +59,8 @@ __all__ = [
 TASK_TOLERANCE = 1e-9
 #: ... nor one whose rotation vector (rx, ry) is farther than this from the target's [rad].
 ROTATION_TOLERANCE = 1e-7
-#: Most Monte Carlo samples per candidate (about 0.2 KB of memory each during an
-#: evaluation, and 1.2 ms per 1 000 on one core: 10^6 is 1.2 s a candidate).
+#: Most Monte Carlo samples per candidate (measured: 10^6 samples of volume, dexterity
+#: and torque take 5 s and 64 MB for one candidate on the 2-core machine under load).
 MAX_SAMPLES = 1_000_000
 #: Most tilt directions of ``tilt@Z`` and heights of ``span`` (each is a batch of targets).
 MAX_AZIMUTHS = 360
