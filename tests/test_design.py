@@ -500,6 +500,7 @@ def test_cli_json_plot_and_export(tmp_path, capsys):
         (["--budget", "1e308"], "--budget 1e+308 is outside [2, 100000]"),
         (["--samples", "0"], "--samples 0 is outside [1, 1000000]"),
         (["--samples", "1e7"], "--samples 10000000 is outside [1, 1000000]"),
+        (["--budget", "1e5", "--samples", "1e6"], "1e+11 Monte Carlo targets, above the limit"),
         (["--seed", "-1"], "--seed -1 is outside [0, 4294967295]"),
         (["--seed", "1e20"], "is outside [0, 4294967295]"),
         (["--workers", "0"], "--workers 0 is outside [1, 32]"),

@@ -14,7 +14,14 @@ from ..errors import ParameterError, RsrkitError
 from ..reports import design_report
 from ..rsr.design.evaluate import MAX_SAMPLES, EvaluationSettings
 from ..rsr.design.objectives import OBJECTIVES, parse_objective
-from ..rsr.design.search import MAX_BUDGET, MAX_SEED, MAX_WORKERS, dask_client, search
+from ..rsr.design.search import (
+    MAX_BUDGET,
+    MAX_SEED,
+    MAX_WORKERS,
+    check_work,
+    dask_client,
+    search,
+)
 from ..rsr.design.space import MAX_DIMENSION, MAX_LAYERS, Candidate, DesignSpace, Envelope
 from ..rsr.parameters import PAPER
 from .options import check_count, check_number, count, output_path
@@ -153,6 +160,7 @@ def _check_numbers(args: argparse.Namespace) -> None:
     """Every count and number in its documented range, before anything is computed."""
     check_count(args.budget, "--budget", 2, MAX_BUDGET)
     check_count(args.samples, "--samples", 1, MAX_SAMPLES)
+    check_work(args.budget, args.samples)
     check_count(args.seed, "--seed", 0, MAX_SEED)
     if args.workers is not None:
         check_count(args.workers, "--workers", 1, MAX_WORKERS)

@@ -45,9 +45,11 @@ __all__ = [
     "MAX_BUDGET",
     "MAX_POPULATION",
     "MAX_SEED",
+    "MAX_TARGETS",
     "MAX_WORKERS",
     "TASKS_PER_WORKER",
     "SearchResult",
+    "check_work",
     "dask_client",
     "pareto_front",
     "search",
@@ -149,6 +151,9 @@ def _order(e: Evaluation) -> tuple:
 #: Most candidate evaluations a search may ask (about 12 ms each with 10^4 samples on one
 #: core: 10^5 is 20 minutes on one core).
 MAX_BUDGET = 100_000
+#: Most Monte Carlo targets of a whole search, budget x samples (10^5 designs of 10^4
+#: samples: about 20 minutes on one core).
+MAX_TARGETS = 10**9
 #: Largest seed (32 bits: plenty to tell runs apart, and exact in every JSON reader).
 MAX_SEED = 2**32 - 1
 #: Largest NSGA-II population.
@@ -212,6 +217,17 @@ class _Batch:
             self.bar.close()
 
 
+def check_work(budget: int, samples: int) -> None:
+    """ParameterError when ``budget`` designs of ``samples`` Monte Carlo targets each
+    exceed :data:`MAX_TARGETS`."""
+    if budget * samples > MAX_TARGETS:
+        raise ParameterError(
+            f"a search of {budget} designs x {samples} samples draws {budget * samples:.3g} "
+            f"Monte Carlo targets, above the limit of {MAX_TARGETS:.0e} (about 20 minutes on "
+            "one core): give fewer designs or samples"
+        )
+
+
 def _result(future) -> list[Evaluation]:
     """The evaluations of one Dask task. An evaluation reports a rejected candidate in its
     result, so any exception here is the cluster's (a worker killed more often than Dask
@@ -240,7 +256,8 @@ def search(
 
     Args:
         settings: the space, objectives and measurement settings.
-        budget: candidate evaluations asked by NSGA-II, 2 to :data:`MAX_BUDGET` (repeats
+        budget: candidate evaluations asked by NSGA-II, 2 to :data:`MAX_BUDGET`, and
+            budget x samples at most :data:`MAX_TARGETS` (repeats
             are answered from a cache; the last generation is completed, so up to a
             population more may be asked; the baselines come on top).
         seed: seed of NSGA-II and of the Monte Carlo targets, 0 to :data:`MAX_SEED`.
@@ -260,6 +277,7 @@ def search(
     integer(seed, "seed", low=0, high=MAX_SEED)
     if population is not None:
         integer(population, "population", low=2, high=MAX_POPULATION)
+    check_work(budget, settings.samples)
     size = population or int(min(64, max(8, round(math.sqrt(budget)))))
     size = min(size, budget)
     space, objectives = settings.space, settings.objectives
