@@ -1,7 +1,8 @@
 """Design synthesis: the Jacobian and statics against finite differences and Pinocchio, the
 design space's rejections, reachability against the workspace module and Pinocchio, the
 tilt scan against a full-circle scan, reproducible fronts serially and on Dask (a worker
-killed mid-run included), the exported folder, the command line."""
+killed mid-run included), no feasible baseline beating the front (every objective, small
+and large budgets), the exported folder, the command line and its limits."""
 
 from __future__ import annotations
 
