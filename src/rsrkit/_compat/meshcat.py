@@ -41,6 +41,8 @@ import meshcat.visualizer
 import numpy as np
 import pinocchio as pin
 
+from .._hosts import DEFAULT_HOST, check_host
+
 __all__ = [
     "CAMERA_FOV_DEG",
     "CAMERA_NODE",
@@ -60,9 +62,6 @@ CAMERA_NODE = "/Cameras/default/rotated/<object>"
 #: Vertical field of view of meshcat's default perspective camera [deg].
 CAMERA_FOV_DEG = 75.0
 
-
-#: Address the servers listen on unless told otherwise.
-DEFAULT_HOST = "127.0.0.1"
 #: How long the server may take to print its URLs [s].
 SERVER_START_TIMEOUT = 60.0
 _SERVER_SCRIPT = Path(__file__).with_name("meshcat_server.py")
@@ -76,9 +75,13 @@ def start_visualizer(host: str = DEFAULT_HOST) -> meshcat.Visualizer:
     """A meshcat Visualizer on a fresh server subprocess listening on ``host`` only.
 
     The server exits with this process (whatever kills it); its stdout and stderr are
-    drained so that it never blocks on a full pipe.
+    drained so that it never blocks on a full pipe. It answers only requests for its
+    own address (:mod:`rsrkit._hosts`).
+
+    Raises:
+        ParameterError: ``host`` is not an address to listen on (:func:`check_host`).
     """
-    proc = _start_server(host)
+    proc = _start_server(check_host(host))
     try:
         zmq_url, web_url = _read_urls(proc)
         with contextlib.redirect_stdout(io.StringIO()):  # ViewerWindow prints the URL

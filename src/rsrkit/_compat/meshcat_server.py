@@ -18,6 +18,14 @@ Why not meshcat's own server module:
   (``--pdeathsig``), the kernel also sends it SIGTERM when the parent dies
   (``prctl(PR_SET_PDEATHSIG)``; not from other threads, because the kernel counts the
   death of the starting *thread* as the parent's);
+- its pages and its websocket answer any ``Host`` and any page's ``Origin``, so a page
+  whose name is rebound to 127.0.0.1 could read and drive the viewer (DNS rebinding).
+  Here every request passes :mod:`rsrkit._hosts`'s rule (the explorer's too) or gets
+  403;
+- a malformed websocket message (not JSON, nested too deeply, a reply to no capture)
+  raises in its handler, which logs a traceback and drops the socket. Here it is
+  answered with an error message (JSON text) and the socket goes on; a zmq request
+  that fails is answered ``error: ...`` so that the requester is not left waiting;
 - a ``legend`` command sets an HTML fragment (a colour legend) that is added to the
   page it serves and to the static page it builds.
 """
@@ -25,10 +33,14 @@ Why not meshcat's own server module:
 from __future__ import annotations
 
 import argparse
+import binascii
 import ctypes
+import importlib.util
+import json
 import os
 import signal
 import sys
+from pathlib import Path
 
 import tornado.ioloop
 import tornado.web
@@ -41,6 +53,18 @@ from meshcat.servers.zmqserver import (
 )
 
 __all__ = ["LEGEND_MARK", "PARENT_POLL_MS", "main", "with_legend"]
+
+
+def _load_hosts():
+    """rsrkit._hosts, loaded by path: importing it by name would import rsrkit first."""
+    path = Path(__file__).resolve().parents[1] / "_hosts.py"
+    spec = importlib.util.spec_from_file_location("_rsrkit_hosts", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+_hosts = _load_hosts()
 
 #: How often the server checks that its parent is alive [ms].
 PARENT_POLL_MS = 200
@@ -79,19 +103,54 @@ def with_legend(page: str, legend: str) -> str:
     return page.replace(LEGEND_MARK, legend + LEGEND_MARK, 1) if legend else page
 
 
+class _Socket(WebSocketHandler):
+    """meshcat's websocket, answering a malformed message instead of dropping the page.
+
+    The only message a page sends is its reply to ``capture_image``:
+    ``{"data": "data:image/png;base64,..."}``, forwarded to the zmq requester.
+    """
+
+    def on_message(self, message) -> None:
+        problem = self.bridge.take_image(message)
+        if problem is not None:
+            self.write_message(json.dumps({"type": "error", "message": problem}))
+
+
+def _image(message) -> bytes:
+    """The image bytes of a page's capture reply; ValueError saying what is wrong."""
+    try:
+        data = json.loads(message)
+    except RecursionError:
+        raise ValueError("message nested too deeply") from None
+    except ValueError:
+        raise ValueError("message is not JSON") from None
+    if not isinstance(data, dict) or not isinstance(data.get("data"), str):
+        raise ValueError('message must be a JSON object {"data": "data:<mime>;base64,..."}')
+    _, sep, code = data["data"].partition(",")
+    if not sep:
+        raise ValueError('"data" must be a data URL ("data:<mime>;base64,...")')
+    try:
+        return binascii.a2b_base64(code.encode("ascii"), strict_mode=True)
+    except (binascii.Error, UnicodeEncodeError):
+        raise ValueError('"data" is not valid base64') from None
+
+
 class _Bridge(ZMQWebSocketBridge):
-    """The bridge with its web server bound to ``host`` and a legend in its pages.
+    """The bridge with its web server bound to ``host``, the host rule on every request
+    and a legend in its pages.
 
     Besides meshcat's commands it answers ``legend`` (second frame: the HTML fragment).
     """
 
     def __init__(self, host: str):
         self.legend = ""
+        self.captures = 0  # capture_image requests waiting for a page's reply
         super().__init__(host=host)
+        self.app.port = self.fileserver_port  # before the loop serves anything
 
     def make_app(self) -> tornado.web.Application:
         # meshcat's three routes, with its page served through _IndexHandler.
-        app = tornado.web.Application(
+        app = _hosts.GuardedApplication(
             [
                 (r"/static/(?:index\.html)?", _IndexHandler, {"bridge": self}),
                 (
@@ -99,16 +158,40 @@ class _Bridge(ZMQWebSocketBridge):
                     StaticFileHandlerNoCache,
                     {"path": VIEWER_ROOT, "default_filename": VIEWER_HTML},
                 ),
-                (r"/", WebSocketHandler, {"bridge": self}),
-            ]
+                (r"/", _Socket, {"bridge": self}),
+            ],
+            listen=self.host,
         )
         # The upstream bridge calls app.listen(port), which binds every interface.
         listen = app.listen
         app.listen = lambda port, **kwargs: listen(port, address=self.host, **kwargs)
         return app
 
+    def take_image(self, message) -> str | None:
+        """Forward a page's capture reply to the zmq requester; the problem, if any."""
+        if not self.captures:
+            return "no image was asked for (the only message a page sends is a capture reply)"
+        try:
+            image = _image(message)
+        except ValueError as exc:
+            return str(exc)
+        self.captures -= 1
+        self.zmq_stream.send(image)
+        return None
+
     def handle_zmq(self, frames) -> None:
+        try:
+            self._handle_zmq(frames)
+        except Exception as exc:  # a malformed request: answer it, or the requester waits
+            try:
+                self.zmq_socket.send(f"error: {type(exc).__name__}: {exc}".encode())
+            except Exception:  # already answered (the zmq socket is in the wrong state)
+                pass
+
+    def _handle_zmq(self, frames) -> None:
         command = bytes(frames[0])
+        if command == b"capture_image":
+            self.captures = 1  # one zmq request at a time: at most one reply to forward
         if command == b"legend":
             self.legend = bytes(frames[1]).decode("utf-8") if len(frames) > 1 else ""
             self.zmq_socket.send(b"ok")

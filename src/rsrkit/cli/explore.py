@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import signal
 import sys
 
 from .options import add_host_argument, add_mechanism_arguments, add_model_arguments, mechanism
@@ -24,23 +23,21 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_host_argument(parser)
 
 
-def _stop(signum: int, _frame) -> None:
-    raise SystemExit(128 + signum)
-
-
 def run(args: argparse.Namespace) -> int:
+    from .._hosts import check_host, exposure_warning
     from ..viz.explorer import ExplorerServer  # meshcat and tornado on use: faster CLI start
 
+    host = check_host(args.host)  # before the model loads: a bad host fails at once
     mech = mechanism(args)
-    server = ExplorerServer(mech, host=args.host, port=args.port)
-    # SIGTERM and SIGHUP end the server like Ctrl-C does: the port is released on the way.
-    previous = {s: signal.signal(s, _stop) for s in (signal.SIGTERM, signal.SIGHUP)}
+    server = ExplorerServer(mech, host=host, port=args.port)
     try:
+        warning = exposure_warning(host)
+        if warning:
+            print(f"rsrkit explore: {warning}", file=sys.stderr, flush=True)
         print(f"{mech.name}: {server.url}", flush=True)
         print("serving; press Ctrl-C to stop", file=sys.stderr, flush=True)
-        server.serve()
+        # Ctrl-C (130), SIGTERM and SIGHUP (128 + signal) stop it, even during a solve.
+        signum = server.serve()
     finally:
         server.stop()
-        for s, handler in previous.items():
-            signal.signal(s, handler)
-    return 0
+    return 0 if signum is None else 128 + signum

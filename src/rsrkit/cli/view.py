@@ -46,8 +46,10 @@ def _stop(signum: int, _frame) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from .._hosts import check_host, exposure_warning
     from ..viz.viewer import show  # meshcat is imported on use: the CLI starts faster
 
+    host = check_host(args.host)  # before the model loads: a bad host fails at once
     mech = mechanism(args)
     q, frames = shown_configurations(args, mech)
     screws = screw_axes(args, mech, q)
@@ -57,8 +59,11 @@ def run(args: argparse.Namespace) -> int:
     # SIGTERM and SIGHUP (the terminal closed) end the process like Ctrl-C does, through
     # the finally block below; the server also exits by itself if this process is killed.
     previous = {s: signal.signal(s, _stop) for s in (signal.SIGTERM, signal.SIGHUP)}
-    viewer = show(mech, q, screws=screws, triads=markers, knees=markers, host=args.host)
+    viewer = show(mech, q, screws=screws, triads=markers, knees=markers, host=host)
     try:
+        warning = exposure_warning(host)
+        if warning:
+            print(f"rsrkit view: {warning}", file=sys.stderr, flush=True)
         if frames is not None:
             viewer.frame(frames)
             viewer.play(frames, screws=per_frame)

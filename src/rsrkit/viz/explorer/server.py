@@ -1,6 +1,7 @@
 """The explorer's web server: one page with the controls beside meshcat's 3D view.
 
-One tornado server in this process, bound to one address (127.0.0.1 by default), serves
+One tornado server in this process, bound to one address (127.0.0.1 by default; any
+request whose Host or Origin is not that address gets 403, see :mod:`rsrkit._hosts`), serves
 the page, meshcat's viewer JavaScript (from the meshcat package) and one websocket per
 page. Over the websocket the page sends requests as JSON (motor values, a task, a frame
 target, toggles) and receives the readouts as JSON and the scene as meshcat's own binary
@@ -18,6 +19,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import json
+import signal
 import threading
 from concurrent.futures import Future, ThreadPoolExecutor
 from importlib import resources
@@ -28,11 +30,13 @@ import tornado.netutil
 import tornado.web
 import tornado.websocket
 from meshcat.servers.zmqserver import VIEWER_ROOT
+from tornado.log import app_log
 
-from ..._compat.meshcat import DEFAULT_HOST
+from ..._hosts import DEFAULT_HOST, GuardedApplication, check_host
 from ...core.mechanism import Mechanism
 from ...errors import ParameterError, RsrkitError
 from ..legend import legend_entries, legend_html
+from . import requests
 from .channel import SceneChannel, visualizer
 from .session import ExplorerSession
 
@@ -40,6 +44,10 @@ __all__ = ["ANALYSIS_DELAY", "ExplorerServer"]
 
 #: Quiet time [s] after the last accepted pose before the analysis runs.
 ANALYSIS_DELAY = 0.15
+#: Signals that stop :meth:`ExplorerServer.serve` (run from the main thread).
+_STOP_SIGNALS = tuple(
+    getattr(signal, n) for n in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, n)
+)
 
 
 def _asset(name: str) -> str:
@@ -60,6 +68,7 @@ class ExplorerServer:
     def __init__(self, mech: Mechanism, host: str = DEFAULT_HOST, port: int = 0):
         if isinstance(port, bool) or not isinstance(port, int) or not 0 <= port <= 65535:
             raise ParameterError(f"port must be an integer in [0, 65535], got {port!r}")
+        host = check_host(host)
         self.channel = SceneChannel()
         self.session = ExplorerSession(mech, visualizer(self.channel))
         try:
@@ -79,16 +88,46 @@ class ExplorerServer:
         self._thread: threading.Thread | None = None
         self._ready = threading.Event()
         self._analysis_timer = None
+        self._answering = False  # a request is being answered (solved) on the loop
+        self._signalled: list[int] = []
         self._analysis_running = False
         self._analysis_dirty = False
 
     # -- running ------------------------------------------------------------------------------
-    def serve(self) -> None:
-        """Serve in this thread until :meth:`stop` (or Ctrl-C, which propagates)."""
+    def serve(self) -> int | None:
+        """Serve in this thread until :meth:`stop` or a signal.
+
+        From the main thread, SIGINT (Ctrl-C), SIGTERM and SIGHUP stop the server at once,
+        also in the middle of a request (which is abandoned), and release the port; then
+        Ctrl-C raises KeyboardInterrupt and the others are returned.
+
+        Returns:
+            The number of the signal that stopped the server, None after :meth:`stop`.
+        """
+        caught: list[int] = []
+
+        def on_signal(signum: int, _frame) -> None:
+            caught.append(signum)
+            self._call(self._stop_serving)
+            if self._answering:  # a solve holds the loop: abandon it
+                raise KeyboardInterrupt
+
+        main = threading.current_thread() is threading.main_thread()
+        previous = {s: signal.signal(s, on_signal) for s in _STOP_SIGNALS} if main else {}
+        self._signalled = caught
         try:
             asyncio.run(self._main())
         finally:
+            for signum, handler in previous.items():
+                signal.signal(signum, handler)
             self._close_sockets()
+        if caught and caught[0] == signal.SIGINT:
+            raise KeyboardInterrupt
+        return caught[0] if caught else None
+
+    def _stop_serving(self) -> None:
+        if self._stopped is not None:
+            self._stopped.set()
 
     def start(self) -> ExplorerServer:
         """Serve from a background (daemon) thread; returns once the server listens."""
@@ -117,7 +156,9 @@ class ExplorerServer:
     async def _main(self) -> None:
         self._loop = asyncio.get_running_loop()
         self._stopped = asyncio.Event()
-        app = tornado.web.Application(
+        if self._signalled:  # a signal came before the loop ran
+            self._stopped.set()
+        app = GuardedApplication(
             [
                 (r"/", _Page, {"server": self, "page": "explorer.html"}),
                 (r"/view", _Page, {"server": self, "page": "view.html"}),
@@ -126,6 +167,8 @@ class ExplorerServer:
                 (r"/state", _State, {"server": self}),
                 (r"/ws", _Socket, {"server": self}),
             ],
+            listen=self.host,
+            port=self.port,
             websocket_max_message_size=1 << 20,
         )
         http = tornado.httpserver.HTTPServer(app)
@@ -149,7 +192,10 @@ class ExplorerServer:
     # -- requests (on the loop) ------------------------------------------------------------
     def handle(self, client: _Socket, message: dict) -> None:
         """Answer one page's request (on the loop)."""
-        reply = self._answer(message)
+        try:
+            reply = self._answer(message)
+        except KeyboardInterrupt:  # a signal stopped the server during the solve
+            return
         if reply["type"] == "state":
             self._broadcast_state(reply, client)
         elif reply["type"] != "none":
@@ -175,35 +221,43 @@ class ExplorerServer:
         return done.result(timeout)
 
     def _answer(self, message: dict) -> dict:
+        self._answering = True
+        try:
+            return self._reply(message)
+        finally:
+            self._answering = False
+
+    def _reply(self, message: dict) -> dict:
         op = message.get("op")
         session = self.session
         reply_to = message.get("id")
         try:
             if op == "motors":
-                readout = session.move_motors(message.get("values"))
+                readout = session.move_motors(requests.numbers(message, "values"))
             elif op == "task":
-                readout = session.move_task(
-                    _number(message, "z"), _number(message, "rx"), _number(message, "ry")
-                )
+                z, rx, ry = (requests.number(message, key) for key in ("z", "rx", "ry"))
+                readout = session.move_task(z, rx, ry)
             elif op == "target":
-                readout = session.move_target(str(message.get("frame")), message.get("position"))
+                frame = requests.name(message, "frame")
+                readout = session.move_target(frame, requests.numbers(message, "position", 3))
             elif op == "toggle":
-                self._toggle(str(message.get("name")), bool(message.get("on")))
+                self._toggle(requests.name(message, "name"), requests.flag(message, "on"))
                 readout = session.readout
             elif op == "cloud_frame":
-                session.cloud_frame = session.mech.check_frames([str(message.get("frame"))])[0]
+                frame = requests.name(message, "frame")
+                session.cloud_frame = session.mech.check_frames([frame])[0]
                 return {"type": "none"}
             elif op == "where":
-                frame = session.mech.check_frames([str(message.get("frame"))])[0]
+                frame = session.mech.check_frames([requests.name(message, "frame")])[0]
                 place = session.mech.frame_placements(session.readout.q, [frame])[frame]
                 return {"type": "where", "frame": frame, "position": place.translation.tolist()}
             else:
                 raise ParameterError(
-                    f"unknown request {op!r}; requests: motors, task, target, toggle, "
-                    "cloud_frame, where"
+                    f"unknown request {requests.name(message, 'op')!r}; requests: motors, "
+                    "task, target, toggle, cloud_frame, where"
                 )
         except RsrkitError as exc:
-            return {"type": "error", "id": reply_to, "message": str(exc)}
+            return _error(exc, reply_to)
         if readout.ok and op != "toggle":
             self._schedule_analysis(ANALYSIS_DELAY)
         return {"type": "state", **readout.as_json(), "id": reply_to}
@@ -295,11 +349,8 @@ class ExplorerServer:
         return legend_html(entries)
 
 
-def _number(message: dict, key: str) -> float:
-    value = message.get(key)
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ParameterError(f"{key} must be a number, got {value!r}")
-    return float(value)
+def _error(exc: BaseException | str, reply_to=None) -> dict:
+    return {"type": "error", "id": reply_to, "message": str(exc)}
 
 
 class _Page(tornado.web.RequestHandler):
@@ -348,14 +399,17 @@ class _Socket(tornado.websocket.WebSocketHandler):
         self.server.hello(self)
 
     def on_message(self, message) -> None:
+        """Answer one request; whatever it holds, the socket goes on serving."""
+        request = None
         try:
-            request = json.loads(message)
-            if not isinstance(request, dict):
-                raise ValueError
-        except ValueError:
-            self.send_json({"type": "error", "id": None, "message": "requests are JSON objects"})
-            return
-        self.server.handle(self, request)
+            request = requests.parse_request(message)
+            self.server.handle(self, request)
+        except RsrkitError as exc:  # a malformed request
+            self.send_json(_error(exc, None if request is None else request.get("id")))
+        except Exception as exc:  # a bug: logged once, answered, and the page goes on
+            app_log.error("explorer request failed: %.200r", message, exc_info=True)
+            reply_to = None if request is None else request.get("id")
+            self.send_json(_error(f"internal error: {type(exc).__name__}: {exc}", reply_to))
 
     def on_close(self) -> None:
         self.server.goodbye(self)

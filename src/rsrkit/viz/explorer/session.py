@@ -38,6 +38,7 @@ __all__ = [
     "CLOUD_SAMPLES",
     "NEAR_RATIO",
     "NEAR_RCOND",
+    "TARGET_REACH",
     "Analysis",
     "ExplorerSession",
     "MotorControl",
@@ -60,6 +61,10 @@ CLOUD_BUDGET = 4.0
 FRAMING_STEP = 0.3
 #: Range [rad] of a slider for a motor without URDF limits, around its home value.
 UNLIMITED_RANGE = math.pi
+#: A frame target farther than this many mechanism sizes (:attr:`Mechanism.scale`) from
+#: the frame's current place is refused before any solve: nothing reaches it, and a
+#: solver sent towards it would spend its whole budget first.
+TARGET_REACH = 100.0
 
 
 @dataclass(frozen=True)
@@ -310,19 +315,28 @@ class ExplorerSession:
         return self._accept(answer.forward, "task")
 
     def move_target(self, frame: str, position) -> Readout:
-        """Bring ``frame``'s origin to ``position`` (x, y, z) [m, world]."""
+        """Bring ``frame``'s origin to ``position`` (x, y, z) [m, world], at most
+        :data:`TARGET_REACH` mechanism sizes from where it is."""
         self._started = time.perf_counter()
         try:
             self.mech.check_frames([frame])
             point = np.asarray(position, dtype=float).reshape(3)
             if not np.all(np.isfinite(point)):
                 raise ParameterError(f"target position must be finite, got {point.tolist()}")
-        except (TypeError, ValueError):
+            here = self.mech.frame_placements(self._last.q, [frame])[frame].translation
+            reach = TARGET_REACH * self.mech.scale
+            if math.hypot(*(point - here)) > reach:  # hypot: no overflow at 1e308
+                raise ParameterError(
+                    f"target position {point.tolist()} m is more than {reach:.3g} m "
+                    f"({TARGET_REACH:g} mechanism sizes) from {frame}'s place "
+                    f"{np.round(here, 6).tolist()}: out of reach"
+                )
+        except RsrkitError as exc:
+            return self._refuse("target", exc)
+        except (TypeError, ValueError, OverflowError):
             return self._refuse(
                 "target", ParameterError(f"target position must be 3 numbers, got {position!r}")
             )
-        except RsrkitError as exc:
-            return self._refuse("target", exc)
         try:
             answer = self.mech.inverse_kinematics({frame: point}, q0=self._last)
         except RsrkitError as exc:
