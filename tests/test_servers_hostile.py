@@ -354,8 +354,9 @@ def test_ctrl_c_stops_the_explorer_promptly_after_hostile_messages():
         ("no.such.host.invalid", "'no.such.host.invalid' is not an IP address"),
         ("h" * 300, "(300 characters) is not an IP address"),
         ("10.255.255.1", "cannot listen on host '10.255.255.1'"),
+        ("224.0.0.1", "'224.0.0.1' is a multicast address"),
     ],
-    ids=["empty", "256.1.1.1", "unknown-name", "300-chars", "not-this-machine"],
+    ids=["empty", "256.1.1.1", "unknown-name", "300-chars", "not-this-machine", "multicast"],
 )
 def test_bad_host_is_one_line_exit_2_at_once(command, host, words, capsys):
     started = time.perf_counter()
@@ -363,6 +364,12 @@ def test_bad_host_is_one_line_exit_2_at_once(command, host, words, capsys):
     assert time.perf_counter() - started < 2.0
     lines = capsys.readouterr().err.strip().splitlines()
     assert len(lines) == 1 and words in lines[0], lines
+
+
+def test_view_refuses_ipv6_which_its_meshcat_server_cannot_serve(capsys):
+    assert main(["view", "--mechanism", "single", "--host", "::1"]) == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and "'::1' is an IPv6 address" in lines[0], lines
 
 
 def test_api_refuses_a_bad_host_before_starting_anything(double):

@@ -80,9 +80,11 @@ def host_problem(host: object) -> str | None:
     if host == "localhost":
         return None
     try:
-        ipaddress.ip_address(_literal(host))
+        ip = ipaddress.ip_address(_literal(host))
     except ValueError:
         return f"host {_shown(host)} is not an IP address (names are not looked up); {valid}"
+    if ip.is_multicast:
+        return f"host {_shown(host)} is a multicast address; {valid}"
     return None
 
 

@@ -42,12 +42,14 @@ import numpy as np
 import pinocchio as pin
 
 from .._hosts import DEFAULT_HOST, check_host
+from ..errors import ParameterError, RsrkitError
 
 __all__ = [
     "CAMERA_FOV_DEG",
     "CAMERA_NODE",
     "DEFAULT_HOST",
     "SERVER_START_TIMEOUT",
+    "check_viewer_host",
     "pinocchio_visualizer",
     "server_pid",
     "set_camera",
@@ -79,9 +81,10 @@ def start_visualizer(host: str = DEFAULT_HOST) -> meshcat.Visualizer:
     own address (:mod:`rsrkit._hosts`).
 
     Raises:
-        ParameterError: ``host`` is not an address to listen on (:func:`check_host`).
+        ParameterError: ``host`` is refused by :func:`check_viewer_host`.
+        RsrkitError: the server did not start (with its last line of output).
     """
-    proc = _start_server(check_host(host))
+    proc = _start_server(check_viewer_host(host))
     try:
         zmq_url, web_url = _read_urls(proc)
         with contextlib.redirect_stdout(io.StringIO()):  # ViewerWindow prints the URL
@@ -97,6 +100,22 @@ def start_visualizer(host: str = DEFAULT_HOST) -> meshcat.Visualizer:
     for stream in (proc.stdout, proc.stderr):
         threading.Thread(target=_drain, args=(stream,), daemon=True).start()
     return meshcat.Visualizer(window=window)
+
+
+def check_viewer_host(host: object) -> str:
+    """``host`` as the viewer's server listens on it: :func:`rsrkit._hosts.check_host`,
+    and IPv4 (meshcat's zmq bridge binds IPv4 only).
+
+    Raises:
+        ParameterError: naming ``host``.
+    """
+    host = check_host(host)
+    if ":" in host:
+        raise ParameterError(
+            f"host {host!r} is an IPv6 address, and meshcat's viewer server listens on IPv4 "
+            "only: give 127.0.0.1 (the default), localhost, or 0.0.0.0 (every interface)"
+        )
+    return host
 
 
 def _start_server(host: str) -> subprocess.Popen:
@@ -119,10 +138,9 @@ def _read_urls(proc: subprocess.Popen) -> tuple[str, str]:
     if "web_url" not in found:
         proc.kill()
         _, err = proc.communicate(timeout=10)
-        raise RuntimeError(
-            "the meshcat server did not start: "
-            + (err.decode("utf-8", "replace").strip() or "no output")
-        )
+        lines = err.decode("utf-8", "replace").strip().splitlines()
+        last = lines[-1] if lines else "no output"
+        raise RsrkitError(f"the meshcat server did not start: {last}")
     return found["zmq_url"], found["web_url"]
 
 

@@ -46,10 +46,11 @@ def _stop(signum: int, _frame) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from .._hosts import check_host, exposure_warning
+    from .._compat.meshcat import check_viewer_host
+    from .._hosts import exposure_warning
     from ..viz.viewer import show  # meshcat is imported on use: the CLI starts faster
 
-    host = check_host(args.host)  # before the model loads: a bad host fails at once
+    host = check_viewer_host(args.host)  # before the model loads: a bad host fails at once
     mech = mechanism(args)
     q, frames = shown_configurations(args, mech)
     screws = screw_axes(args, mech, q)
