@@ -261,12 +261,52 @@ def test_viewer_answers_malformed_messages_and_the_socket_goes_on():
     try:
         port = int(re.search(r":(\d+)/", vis.url()).group(1))
         replies = asyncio.run(_viewer_session(port))
-        # The zmq side still works after them.
-        assert vis.window.zmq_url and vis.url().startswith("http://127.0.0.1:")
+        # A malformed zmq request is answered too, and the next one still works.
+        socket = vis.window.zmq_socket
+        socket.send_multipart([b"\xff\xfe"])
+        assert socket.recv().startswith(b"error: UnicodeDecodeError")
+        socket.send_multipart([b"set_transform", b"/a"])  # 2 frames of 3
+        assert socket.recv().startswith(b"error")
+        socket.send(b"url")
+        assert socket.recv().decode() == vis.url()
     finally:
         meshcat_compat.stop_server(vis)
     assert [r["type"] for r in replies] == ["error"] * 4
     assert all("no image was asked for" in r["message"] for r in replies)
+
+
+async def _capture_session(port: int, zmq_socket) -> tuple[list[dict], bytes]:
+    """A page asked for an image (over zmq) answers junk first, then the image."""
+    socket = await _connect(port, "/", {})
+    try:
+
+        def capture() -> bytes:
+            zmq_socket.send_multipart([b"capture_image", b"", b"asked"])
+            return zmq_socket.recv()
+
+        image = asyncio.get_running_loop().run_in_executor(None, capture)
+        while await asyncio.wait_for(socket.read_message(), TIMEOUT) != b"asked":
+            pass  # the scene first
+        errors = []
+        for junk in ("[" * 100_000, '{"data": "data:image/png;base64,@@"}'):
+            socket.write_message(junk)
+            errors.append(json.loads(await asyncio.wait_for(socket.read_message(), TIMEOUT)))
+        socket.write_message(json.dumps({"data": "data:image/png;base64,aGVsbG8="}))
+        return errors, await asyncio.wait_for(image, TIMEOUT)
+    finally:
+        socket.close()
+
+
+def test_viewer_forwards_a_capture_after_malformed_replies_on_the_same_socket():
+    vis = meshcat_compat.start_visualizer()
+    try:
+        port = int(re.search(r":(\d+)/", vis.url()).group(1))
+        errors, image = asyncio.run(_capture_session(port, vis.window.zmq_socket))
+    finally:
+        meshcat_compat.stop_server(vis)
+    messages = [e["message"] for e in errors]
+    assert messages == ["message nested too deeply", '"data" is not valid base64']
+    assert image == b"hello"
 
 
 def test_viewer_capture_reply_is_checked():
@@ -433,3 +473,32 @@ def test_a_signal_during_a_solve_stops_serve_at_once(double, monkeypatch):
         # The port was released: no listener (the closed connection may be in TIME_WAIT).
         probe.setsockopt(socket_module.SOL_SOCKET, socket_module.SO_REUSEADDR, 1)
         probe.bind(("127.0.0.1", server.port))
+
+
+def test_explore_on_every_interface_only_when_named_and_warned(monkeypatch, capsys):
+    """``explore --host 0.0.0.0`` in this process: it listens on 0.0.0.0, warns in one
+    line, and SIGTERM ends it with 128 + 15."""
+    import os
+    import threading
+
+    listening: list[tuple] = []
+    serve = ExplorerServer.serve
+
+    def serve_then_terminate(server):
+        def terminate() -> None:
+            if server._ready.wait(TIMEOUT):
+                listening.extend(s.getsockname()[:2] for s in server._sockets)
+                os.kill(os.getpid(), signal.SIGTERM)
+
+        threading.Thread(target=terminate, daemon=True).start()
+        return serve(server)
+
+    monkeypatch.setattr(ExplorerServer, "serve", serve_then_terminate)
+    assert main(["explore", "--mechanism", "single", "--host", "0.0.0.0"]) == 128 + signal.SIGTERM
+    assert [address for address, _ in listening] == ["0.0.0.0"]
+    err = capsys.readouterr().err.splitlines()
+    warnings = [line for line in err if "warning" in line]
+    assert warnings == [
+        "rsrkit explore: warning: listening on every interface (--host 0.0.0.0): anyone who "
+        "can reach this machine on that port can read and drive the server"
+    ]
