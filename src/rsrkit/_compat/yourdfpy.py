@@ -5,13 +5,17 @@ yourdfpy's ``URDF._write_joint`` never writes the ``<mimic>`` tag (upstream issu
 ``write_urdf_xml`` writes through a subclass that appends the tag, and always gives
 multiplier and offset (yourdfpy's ``Mimic`` defaults them to None, which it would write
 as the string "None"). ``write_xml_string`` also returns bytes and breaks when given
-options, so the serialisation is done here with lxml directly.
+options, so the serialisation is done here with lxml directly, after every number of
+the tree is put in rsrkit's canonical form (:mod:`rsrkit._canonical`: yourdfpy writes
+``str`` of each float, whose last digits depend on the CPU that computed it).
 """
 
 from __future__ import annotations
 
 import yourdfpy
 from lxml import etree
+
+from .._canonical import canonical_urdf
 
 __all__ = [
     "write_urdf_xml",
@@ -39,8 +43,10 @@ class _URDFWritingMimic(yourdfpy.URDF):
 
 
 def write_urdf_xml(robot: yourdfpy.Robot) -> str:
-    """Serialise a yourdfpy ``Robot`` to URDF XML text, mimic tags included."""
+    """Serialise a yourdfpy ``Robot`` to URDF XML text, mimic tags included, numbers in
+    the canonical form (:func:`rsrkit._canonical.canonical_urdf`)."""
     urdf = _URDFWritingMimic(robot=robot, build_scene_graph=False, load_meshes=False)
     tree = urdf.write_xml()
+    canonical_urdf(tree.getroot())
     text = etree.tostring(tree, pretty_print=True, xml_declaration=True, encoding="utf-8")
     return text.decode("utf-8")

@@ -18,6 +18,7 @@ import numpy as np
 import pinocchio as pin
 import yourdfpy as yd
 
+from .._canonical import canonical_angle
 from .._compat.yourdfpy import write_urdf_xml
 from ..core.io.sidecar import LoopSidecar
 from .bodies import Primitive, body_inertia, disc, lower_link, upper_link
@@ -189,8 +190,9 @@ def build_robot(design: StackDesign) -> tuple[yd.Robot, LoopSidecar]:
                     )
                 )
             loops.append((leg.frame_a, leg.frame_b))
-            home_q[leg.input_joint] = p.home_input
-            home_q[leg.passive_joint] = home.passive_angle
+            # as robot.yaml writes them, so that a built model equals the loaded folder
+            home_q[leg.input_joint] = canonical_angle(p.home_input)
+            home_q[leg.passive_joint] = canonical_angle(home.passive_angle)
 
     robot = yd.Robot(name=design.name, links=links, joints=joints, materials=materials)
     sidecar = LoopSidecar(

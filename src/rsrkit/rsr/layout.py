@@ -40,22 +40,28 @@ LEG_AZIMUTHS: tuple[float, float, float] = (0.0, 2.0 * math.pi / 3.0, 4.0 * math
 LEGS_PER_LAYER = 3
 BASE_LINK = "base"
 
+# (cos a_i, sin a_i), exact up to the correctly rounded sqrt: a libm cos/sin of 2 pi / 3
+# differs between CPUs in its last bit, and the generated files must not.
+_HALF_SQRT3 = math.sqrt(3.0) / 2.0
+_AZIMUTH_COS_SIN = ((1.0, 0.0), (-0.5, _HALF_SQRT3), (-0.5, -_HALF_SQRT3))
+
 
 def radial(leg: int) -> np.ndarray:
     """u_i, the unit radial vector of leg ``leg`` (0-based) in its layer's frame."""
-    a = LEG_AZIMUTHS[leg]
-    return np.array([math.cos(a), math.sin(a), 0.0])
+    c, s = _AZIMUTH_COS_SIN[leg]
+    return np.array([c, s, 0.0])
 
 
 def tangent(leg: int) -> np.ndarray:
     """t_i = z x u_i, the revolute axis direction of leg ``leg`` (0-based)."""
-    a = LEG_AZIMUTHS[leg]
-    return np.array([-math.sin(a), math.cos(a), 0.0])
+    c, s = _AZIMUTH_COS_SIN[leg]
+    return np.array([-s, c, 0.0])
 
 
 def anchor_placement(leg: int, radius: float) -> pin.SE3:
     """Frame of a leg's revolute in its platform frame: at ``radius`` u_i, y axis = t_i."""
-    return pin.SE3(pin.utils.rotate("z", LEG_AZIMUTHS[leg]), radius * radial(leg))
+    u, t = radial(leg), tangent(leg)
+    return pin.SE3(np.column_stack([u, t, (0.0, 0.0, 1.0)]), radius * u)
 
 
 @dataclass(frozen=True)

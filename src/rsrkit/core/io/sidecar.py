@@ -9,6 +9,10 @@ Matteis, Mansard, 2025), so their loader and ours read the same folder:
 
 rsrkit adds one key of its own, ``rsrkit``, holding the design (layer parameters,
 number of layers, coupling) and the designed home configuration; other tools ignore it.
+
+Numbers (:mod:`rsrkit._canonical`): the design record holds the parameters exactly as
+given (their ``repr`` is the same on every platform, and the folder reproduces its design
+bit for bit); the home configuration is computed, and is written on the 1e-12 grid.
 """
 
 from __future__ import annotations
@@ -19,6 +23,7 @@ from pathlib import Path
 
 import yaml
 
+from ..._canonical import canonical_angle
 from ..._validate import brief
 from ...errors import ModelFormatError
 from ...limits import MAX_SIDECAR_BYTES, MAX_YAML_DEPTH, MAX_YAML_NODES
@@ -72,12 +77,23 @@ class LoopSidecar:
         text = "\n".join(lines) + "\n"
         extra = {}
         if self.design is not None:
-            extra["design"] = self.design
+            extra["design"] = _exact(self.design)
         if self.home is not None:
-            extra["home"] = {k: float(v) for k, v in self.home.items()}
+            extra["home"] = {k: canonical_angle(v) for k, v in self.home.items()}
         if extra:
             text += yaml.safe_dump({"rsrkit": extra}, sort_keys=False, default_flow_style=False)
         return text
+
+
+def _exact(value):
+    """The design record as given, floats exact, -0 written as 0."""
+    if isinstance(value, dict):
+        return {k: _exact(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_exact(v) for v in value]
+    if isinstance(value, float):
+        return float(value) + 0.0  # -0.0 + 0.0 is +0.0; every other float is unchanged
+    return value
 
 
 def _yaml_problem(exc: yaml.YAMLError) -> str:

@@ -1,0 +1,266 @@
+"""The canonical form of the numbers in every file rsrkit generates.
+
+A computed number carries the last bits of whichever libm or SIMD code path computed it
+(NumPy picks its loops by CPU, ``numpy.show_runtime()``), so its full ``repr`` differs
+between machines by an ulp or two. Generated files (URDF, robot.yaml, MJCF, the URDF of
+the SDF converter, JSON) therefore hold every computed number in this form, the same on
+every CPU and platform:
+
+1. **Round on a decimal grid**, exactly (in :class:`decimal.Decimal`, half to even):
+
+   - *angles and unit-scale numbers* (rad, multipliers, colours, unit vectors,
+     quaternions, mesh scales): on the absolute grid ``10**ANGLE_EXPONENT`` = 1e-12;
+   - *quantities with a scale* (lengths, masses, inertias, efforts, ...): to
+     ``SIGNIFICANT_DIGITS`` = 12 significant digits of their *group* (the three numbers
+     of an ``xyz``, the six of an inertia tensor, a limit pair, a single scalar), i.e.
+     on the grid ``10**(e - 11)`` where ``10**e`` is the decade of the group's largest
+     magnitude; the grid is never finer than that of the file's largest number of the
+     same kind ``FLOOR_DECADES`` = 3 decades down, so the rounding noise of a computed
+     zero (1e-17 m in a 0.05 m mechanism) is written as 0.
+
+   The decade of a magnitude x is that of ``x * DECADE_MARGIN`` (1.000001): a scale
+   computed as 0.09999999999999999 on one machine and 0.1 on another picks the same
+   grid. Every grid keeps at most 15 significant digits.
+2. **Values below the grid are 0, and -0 is 0.**
+3. **Text**: the shortest decimal of the rounded value, built from the rounded
+   ``Decimal`` (Python's ``repr`` of ``float(decimal)``, which gives back the same
+   digits since they are at most 15), never from a float product that adds bits back.
+
+What it costs: a length moves by at most half a grid step, 5e-12 of its group's scale
+(below the default closure tolerance of 1e-11 of the mechanism's size), an angle by
+5e-13 rad. A one-ulp change of a computed value changes its text only when the value
+lies within an ulp of the middle of a grid step (about one value in 10 000); the tests
+(``tests/test_canonical_numbers.py``) move every number of the committed models by one
+ulp and check the bytes.
+
+Inputs the user gave (the design record of robot.yaml) are exact already: their
+``repr`` is the same on every platform, and they are written as given (:func:`exact_text`)
+so that a folder reproduces its design bit for bit.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable, Sequence
+from decimal import ROUND_HALF_EVEN, Decimal
+
+__all__ = [
+    "ANGLE_EXPONENT",
+    "DECADE_MARGIN",
+    "FLOOR_DECADES",
+    "SIGNIFICANT_DIGITS",
+    "UNIT_KINDS",
+    "canonical_angle",
+    "canonical_groups",
+    "canonical_json",
+    "canonical_urdf",
+    "canonical_xml",
+    "decade",
+    "exact_text",
+    "number_text",
+    "quantize",
+]
+
+#: Significant digits of a quantity with a scale, relative to its group's decade.
+SIGNIFICANT_DIGITS = 12
+#: Angles and unit-scale numbers sit on the absolute grid 10**ANGLE_EXPONENT.
+ANGLE_EXPONENT = -12
+#: A group's grid is at most this many decades finer than its kind's largest in the file.
+FLOOR_DECADES = 3
+#: Magnitudes are scaled by this factor before their decade is taken.
+DECADE_MARGIN = Decimal("1.000001")
+#: Kinds rounded on the absolute angle grid; every other kind is rounded to its group.
+UNIT_KINDS = frozenset({"angle", "unit"})
+
+_MAX_DIGITS = 15  # a decimal of at most 15 digits survives float() and repr() unchanged
+
+
+def decade(x: float) -> int | None:
+    """e with 10**e <= |x| * DECADE_MARGIN < 10**(e + 1), exact; None for 0."""
+    if x == 0.0:
+        return None
+    return (abs(Decimal(x)) * DECADE_MARGIN).adjusted()
+
+
+def quantize(x: float, exponent: int) -> float:
+    """``x`` rounded (half to even, exactly) to a multiple of 10**exponent, at most 15
+    significant digits; values below the grid become +0.0."""
+    if not math.isfinite(x):
+        raise ValueError(f"only finite numbers have a canonical form, got {x!r}")
+    if x == 0.0:
+        return 0.0
+    top = decade(x)
+    exponent = max(exponent, top - (_MAX_DIGITS - 1))  # type: ignore[operator]
+    rounded = Decimal(x).quantize(Decimal(1).scaleb(exponent), rounding=ROUND_HALF_EVEN)
+    return float(rounded) if rounded else 0.0
+
+
+def number_text(x: float) -> str:
+    """The text of a rounded number (:func:`quantize`): shortest decimal, 0 for -0."""
+    return "0.0" if x == 0.0 else repr(float(x))
+
+
+def exact_text(x: float) -> str:
+    """The text of an input given by the user, exact (``repr``), 0 for -0."""
+    return number_text(float(x))
+
+
+def canonical_angle(x: float) -> float:
+    """An angle [rad] (or any unit-scale number) on the grid 10**ANGLE_EXPONENT."""
+    return quantize(float(x), ANGLE_EXPONENT)
+
+
+def _group_decade(values: Iterable[float]) -> int | None:
+    decades = [d for d in (decade(v) for v in values) if d is not None]
+    return max(decades) if decades else None
+
+
+def canonical_groups(groups: Sequence[tuple[str, Sequence[float]]]) -> list[list[float]]:
+    """Round every group ``(kind, values)`` of one file (module docstring, rule 1).
+
+    ``kind`` names the quantity (``"angle"``, ``"unit"``, ``"length"``, ``"mass"``,
+    ``"inertia"``, ...): groups of a kind in :data:`UNIT_KINDS` go on the absolute grid,
+    the others to 12 significant digits of their group, floored by the kind's largest
+    number in the file. Returns the rounded values, group by group.
+    """
+    floors: dict[str, int] = {}
+    for kind, values in groups:
+        d = _group_decade(values)
+        if kind not in UNIT_KINDS and d is not None:
+            floors[kind] = max(floors.get(kind, d), d)
+    out = []
+    for kind, values in groups:
+        if kind in UNIT_KINDS:
+            out.append([canonical_angle(v) for v in values])
+            continue
+        d = _group_decade(values)
+        if d is None:
+            out.append([0.0 for _ in values])
+            continue
+        exponent = max(d, floors[kind] - FLOOR_DECADES) - (SIGNIFICANT_DIGITS - 1)
+        out.append([quantize(float(v), exponent) for v in values])
+    return out
+
+
+def canonical_json(value: object) -> object:
+    """A JSON-ready copy of ``value`` whose floats are canonical: each list of numbers is
+    one group (12 significant digits of its largest), a lone float its own group; non-
+    finite floats are kept (JSON writes them as NaN/Infinity)."""
+    if isinstance(value, bool) or value is None or isinstance(value, (int, str)):
+        return value
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            return value
+        return canonical_groups([("number", [value])])[0][0]
+    if isinstance(value, dict):
+        return {k: canonical_json(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        items = list(value)
+        if items and all(
+            isinstance(v, float) and not isinstance(v, bool) and math.isfinite(v) for v in items
+        ):
+            return canonical_groups([("number", items)])[0]
+        return [canonical_json(v) for v in items]
+    try:  # NumPy scalars and arrays
+        return canonical_json(value.tolist())  # type: ignore[attr-defined]
+    except AttributeError:
+        return value
+
+
+#: ``kind_of(parent, element, attribute)`` -> (kind, group name) of a numeric attribute,
+#: or None for an attribute that is not a number of the file.
+KindOf = Callable[[object, object, str], "tuple[str, str] | None"]
+
+
+def canonical_xml(root, kind_of: KindOf) -> None:
+    """Rewrite, in place, every numeric attribute of an XML tree (lxml or ElementTree)
+    in the canonical form; ``kind_of`` says which attributes are numbers, their kind and
+    their group inside their element (attributes of one element with the same group
+    name form one group). Attributes that do not parse as finite numbers are left."""
+    found: list[tuple[object, str, int]] = []  # element, attribute, number of values
+    groups: dict[tuple[int, str], tuple[str, list[float], list[int]]] = {}
+    stack = [(None, root)]
+    while stack:
+        parent, element = stack.pop()
+        stack.extend((element, child) for child in reversed(list(element)))
+        for attribute, text in element.attrib.items():
+            kind = kind_of(parent, element, attribute)
+            if kind is None:
+                continue
+            try:
+                values = [float(t) for t in str(text).split()]
+            except ValueError:
+                continue
+            if not values or not all(math.isfinite(v) for v in values):
+                continue
+            key = (id(element), kind[1])
+            entry = groups.setdefault(key, (kind[0], [], []))
+            entry[2].append(len(found))
+            entry[1].extend(values)
+            found.append((element, attribute, len(values)))
+    ordered = list(groups.values())
+    rounded = canonical_groups([(kind, values) for kind, values, _ in ordered])
+    for (_, _, members), values in zip(ordered, rounded, strict=True):
+        start = 0
+        for index in members:
+            element, attribute, count = found[index]
+            text = " ".join(number_text(v) for v in values[start : start + count])
+            element.set(attribute, text)  # type: ignore[attr-defined]
+            start += count
+
+
+def _tag(element) -> str:
+    tag = element.tag
+    return tag if isinstance(tag, str) else ""
+
+
+_URDF_KINDS: dict[tuple[str, str], tuple[str, str]] = {
+    ("origin", "xyz"): ("length", "xyz"),
+    ("origin", "rpy"): ("angle", "rpy"),
+    ("axis", "xyz"): ("unit", "axis"),
+    ("mass", "value"): ("mass", "mass"),
+    **{("inertia", a): ("inertia", "tensor") for a in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")},
+    ("box", "size"): ("length", "size"),
+    ("cylinder", "radius"): ("length", "radius"),
+    ("cylinder", "length"): ("length", "length"),
+    ("capsule", "radius"): ("length", "radius"),
+    ("capsule", "length"): ("length", "length"),
+    ("sphere", "radius"): ("length", "radius"),
+    ("mesh", "scale"): ("unit", "scale"),
+    ("color", "rgba"): ("unit", "rgba"),
+    ("limit", "effort"): ("effort", "effort"),
+    ("limit", "velocity"): ("velocity", "velocity"),
+    ("mimic", "multiplier"): ("unit", "multiplier"),
+    ("dynamics", "damping"): ("damping", "damping"),
+    ("dynamics", "friction"): ("friction", "friction"),
+    ("safety_controller", "k_position"): ("k_position", "k_position"),
+    ("safety_controller", "k_velocity"): ("k_velocity", "k_velocity"),
+}
+#: Attributes in the joint's own unit (rad for revolute and continuous, m for prismatic).
+_URDF_JOINT_VALUES: dict[tuple[str, str], str] = {
+    ("limit", "lower"): "range",
+    ("limit", "upper"): "range",
+    ("mimic", "offset"): "offset",
+    ("safety_controller", "soft_lower_limit"): "soft",
+    ("safety_controller", "soft_upper_limit"): "soft",
+    ("calibration", "rising"): "rising",
+    ("calibration", "falling"): "falling",
+}
+
+
+def _urdf_kind(parent, element, attribute: str) -> tuple[str, str] | None:
+    key = (_tag(element), attribute)
+    if key in _URDF_KINDS:
+        return _URDF_KINDS[key]
+    group = _URDF_JOINT_VALUES.get(key)
+    if group is None or parent is None or _tag(parent) != "joint":
+        return None
+    return ("length" if parent.get("type") == "prismatic" else "angle", group)
+
+
+def canonical_urdf(root) -> None:
+    """Rewrite the numbers of a URDF tree (lxml or ElementTree) in place, canonically:
+    lengths (``xyz``, radii, sizes, prismatic limits) to 12 digits of their group floored
+    by the model's largest length; rpy, revolute limits, axes, colours and multipliers on
+    the 1e-12 grid; each inertia tensor, mass, effort and velocity to 12 digits."""
+    canonical_xml(root, _urdf_kind)
