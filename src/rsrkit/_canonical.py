@@ -8,8 +8,10 @@ every CPU and platform:
 
 1. **Round on a decimal grid**, exactly (in :class:`decimal.Decimal`, half to even):
 
-   - *angles and unit-scale numbers* (rad, multipliers, colours, unit vectors,
-     quaternions, mesh scales): on the absolute grid ``10**ANGLE_EXPONENT`` = 1e-12;
+   - *angles and unit-scale numbers* (rad, multipliers, colours, unit vectors, mesh
+     scales): on the absolute grid ``10**ANGLE_EXPONENT`` = 1e-12; quaternions (MJCF)
+     on 1e-13 (``ABSOLUTE_EXPONENTS``), since rounding one turns its frame by up to
+     sqrt(3) times the grid and MuJoCo composes them along the body tree;
    - *quantities with a scale* (lengths, masses, inertias, efforts, ...): to
      ``SIGNIFICANT_DIGITS`` = 12 significant digits of their *group* (the three numbers
      of an ``xyz``, the six of an inertia tensor, a limit pair, a single scalar), i.e.
@@ -45,11 +47,11 @@ from collections.abc import Callable, Iterable, Sequence
 from decimal import ROUND_HALF_EVEN, Decimal
 
 __all__ = [
+    "ABSOLUTE_EXPONENTS",
     "ANGLE_EXPONENT",
     "DECADE_MARGIN",
     "FLOOR_DECADES",
     "SIGNIFICANT_DIGITS",
-    "UNIT_KINDS",
     "canonical_angle",
     "canonical_groups",
     "canonical_json",
@@ -69,8 +71,8 @@ ANGLE_EXPONENT = -12
 FLOOR_DECADES = 3
 #: Magnitudes are scaled by this factor before their decade is taken.
 DECADE_MARGIN = Decimal("1.000001")
-#: Kinds rounded on the absolute angle grid; every other kind is rounded to its group.
-UNIT_KINDS = frozenset({"angle", "unit"})
+#: Kinds rounded on an absolute grid 10**exponent; every other kind is rounded to its group.
+ABSOLUTE_EXPONENTS = {"angle": ANGLE_EXPONENT, "unit": ANGLE_EXPONENT, "quaternion": -13}
 
 _MAX_DIGITS = 15  # a decimal of at most 15 digits survives float() and repr() unchanged
 
@@ -119,19 +121,19 @@ def canonical_groups(groups: Sequence[tuple[str, Sequence[float]]]) -> list[list
     """Round every group ``(kind, values)`` of one file (module docstring, rule 1).
 
     ``kind`` names the quantity (``"angle"``, ``"unit"``, ``"length"``, ``"mass"``,
-    ``"inertia"``, ...): groups of a kind in :data:`UNIT_KINDS` go on the absolute grid,
+    ``"inertia"``, ...): groups of a kind in :data:`ABSOLUTE_EXPONENTS` go on its grid,
     the others to 12 significant digits of their group, floored by the kind's largest
     number in the file. Returns the rounded values, group by group.
     """
     floors: dict[str, int] = {}
     for kind, values in groups:
         d = _group_decade(values)
-        if kind not in UNIT_KINDS and d is not None:
+        if kind not in ABSOLUTE_EXPONENTS and d is not None:
             floors[kind] = max(floors.get(kind, d), d)
     out = []
     for kind, values in groups:
-        if kind in UNIT_KINDS:
-            out.append([canonical_angle(v) for v in values])
+        if kind in ABSOLUTE_EXPONENTS:
+            out.append([quantize(float(v), ABSOLUTE_EXPONENTS[kind]) for v in values])
             continue
         d = _group_decade(values)
         if d is None:
@@ -172,23 +174,24 @@ def canonical_json(value: object) -> object:
 KindOf = Callable[[object, object, str], "tuple[str, str] | None"]
 
 
-def canonical_xml(root, kind_of: KindOf) -> None:
+def canonical_xml(root, kind_of: KindOf, text: Callable[[float], str] = number_text) -> None:
     """Rewrite, in place, every numeric attribute of an XML tree (lxml or ElementTree)
     in the canonical form; ``kind_of`` says which attributes are numbers, their kind and
     their group inside their element (attributes of one element with the same group
-    name form one group). Attributes that do not parse as finite numbers are left."""
+    name form one group); ``text`` writes one rounded number (default
+    :func:`number_text`). Attributes that do not parse as finite numbers are left."""
     found: list[tuple[object, str, int]] = []  # element, attribute, number of values
     groups: dict[tuple[int, str], tuple[str, list[float], list[int]]] = {}
     stack = [(None, root)]
     while stack:
         parent, element = stack.pop()
         stack.extend((element, child) for child in reversed(list(element)))
-        for attribute, text in element.attrib.items():
+        for attribute, raw in element.attrib.items():
             kind = kind_of(parent, element, attribute)
             if kind is None:
                 continue
             try:
-                values = [float(t) for t in str(text).split()]
+                values = [float(t) for t in str(raw).split()]
             except ValueError:
                 continue
             if not values or not all(math.isfinite(v) for v in values):
@@ -204,8 +207,8 @@ def canonical_xml(root, kind_of: KindOf) -> None:
         start = 0
         for index in members:
             element, attribute, count = found[index]
-            text = " ".join(number_text(v) for v in values[start : start + count])
-            element.set(attribute, text)  # type: ignore[attr-defined]
+            written = " ".join(text(v) for v in values[start : start + count])
+            element.set(attribute, written)  # type: ignore[attr-defined]
             start += count
 
 

@@ -28,7 +28,9 @@ Pinocchio tree, geometry, loops, couplings and motors), with :mod:`xml.etree.Ele
 
 Contacts are off by default (``contype = conaffinity = 0``): the links of a closed chain
 touch at their joints by construction. The keyframe ``home`` holds qpos0 and the home
-motor targets.
+motor targets. Numbers are in rsrkit's canonical form (:mod:`rsrkit._canonical`: lengths
+to 12 significant digits, joint values on a 1e-12 grid, quaternions on 1e-13), so the same
+mechanism gives the same bytes on every CPU.
 """
 
 from __future__ import annotations
@@ -44,6 +46,7 @@ import numpy as np
 import pinocchio as pin
 
 from .._atomic import OutputError, write_text
+from .._canonical import canonical_xml
 from ..core.mechanism import Mechanism
 from ..errors import ModelFormatError, ParameterError
 from ..rsr.layout import stack_names
@@ -213,6 +216,8 @@ class MjcfExport:
 
 
 def _fmt(value: float) -> str:
+    """One number, MJCF style (no trailing ".0"); full precision until :func:`_canonical`
+    rounds the finished tree."""
     text = repr(float(value))
     return text[:-2] if text.endswith(".0") else text
 
@@ -220,6 +225,37 @@ def _fmt(value: float) -> str:
 def _num(values) -> str:
     """Space-separated numbers at full double precision (shortest round-trip form)."""
     return " ".join(_fmt(v) for v in np.atleast_1d(np.asarray(values, dtype=float)))
+
+
+# Kind of each number attribute of the MJCF rsrkit writes (rsrkit._canonical): lengths
+# and inertias to 12 digits of their group, joint values, quaternions, axes and other
+# unit-scale numbers on the 1e-12 grid; attributes not listed are left as written.
+_MJCF_KINDS: dict[str, str] = {
+    "pos": "length",
+    "size": "length",
+    "anchor": "length",
+    "fullinertia": "inertia",
+    "mass": "mass",
+    "quat": "quaternion",
+    **dict.fromkeys(
+        ("axis", "rgba", "scale", "solimp", "relpose", "polycoef", "qpos", "ctrl"), "unit"
+    ),
+    **dict.fromkeys(("ref", "range", "ctrlrange"), "unit"),
+    **{k: k for k in ("timestep", "gravity", "tolerance", "solref", "damping", "armature")},
+    **{k: k for k in ("kp", "kv", "forcerange")},
+}
+
+
+def _mjcf_kind(parent, element, attribute: str) -> tuple[str, str] | None:
+    if element.tag == "light":
+        return None
+    kind = _MJCF_KINDS.get(attribute)
+    return None if kind is None else (kind, attribute)
+
+
+def _canonical(root: ET.Element) -> None:
+    """Every number of the tree in rsrkit's canonical form: the same bytes on every CPU."""
+    canonical_xml(root, _mjcf_kind, text=_fmt)
 
 
 def _quat_wxyz(rotation: np.ndarray) -> np.ndarray:
@@ -505,6 +541,7 @@ def export_mjcf(
             "joint limits not written (the mechanism does not respect them: it was loaded "
             "with respect_limits=False)"
         )
+    _canonical(root)
     tree = ET.ElementTree(root)
     ET.indent(tree, space="  ")
     text = "<?xml version='1.0' encoding='utf-8'?>\n"
