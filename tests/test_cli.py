@@ -14,6 +14,7 @@ import rsrkit
 from rsrkit.cli import main
 
 from .conftest import ROOT
+from .file_numbers import value_changes
 from .test_plots import assert_not_blank, png_size
 
 
@@ -26,8 +27,10 @@ def run(*args: str) -> subprocess.CompletedProcess:
 def test_generate_reproduces_the_committed_folders(tmp_path):
     assert main(["generate", "--out", str(tmp_path)]) == 0
     for name in ("rsr_single", "rsr_double", "rsr_double_uncoupled"):
-        for f in ("robot.urdf", "robot.yaml"):
-            assert (tmp_path / name / f).read_bytes() == (ROOT / "urdf" / name / f).read_bytes()
+        for f, kind in (("robot.urdf", "xml"), ("robot.yaml", "yaml")):
+            new, committed = tmp_path / name / f, ROOT / "urdf" / name / f
+            assert value_changes(committed.read_text(), new.read_text(), kind) == [], f"{name}/{f}"
+            assert new.read_bytes() == committed.read_bytes()
 
 
 def test_generate_with_custom_dimensions(tmp_path):

@@ -16,6 +16,7 @@ from rsrkit.rsr.layout import LEG_AZIMUTHS
 from rsrkit.rsr.registry import MODELS
 
 from .conftest import ROOT
+from .file_numbers import value_changes
 
 
 @pytest.mark.parametrize(
@@ -75,11 +76,16 @@ def test_coupling_matches_the_mimic_tags(double):
 
 @pytest.mark.parametrize("name", sorted(MODELS))
 def test_committed_files_are_fresh(name):
-    """urdf/<name>/ is byte for byte what the generator writes now."""
+    """urdf/<name>/ is byte for byte what the generator writes now; a difference is first
+    reported value by value (which number moved, by how much)."""
     g = generate(MODELS[name])
     folder = ROOT / "urdf" / name
-    assert (folder / "robot.urdf").read_text(encoding="utf-8") == g.urdf_xml
-    assert (folder / "robot.yaml").read_text(encoding="utf-8") == g.sidecar.to_yaml()
+    urdf = (folder / "robot.urdf").read_text(encoding="utf-8")
+    sidecar = (folder / "robot.yaml").read_text(encoding="utf-8")
+    assert value_changes(urdf, g.urdf_xml) == []
+    assert value_changes(sidecar, g.sidecar.to_yaml(), kind="yaml") == []
+    assert urdf == g.urdf_xml
+    assert sidecar == g.sidecar.to_yaml()
 
 
 def test_generator_is_deterministic():

@@ -258,12 +258,15 @@ def _urdf_kind(parent, element, attribute: str) -> tuple[str, str] | None:
     group = _URDF_JOINT_VALUES.get(key)
     if group is None or parent is None or _tag(parent) != "joint":
         return None
-    return ("length" if parent.get("type") == "prismatic" else "angle", group)
+    # a prismatic range is its own kind: a "no limit" of 1e16 m must not set the grid of
+    # the geometry's lengths
+    return ("travel" if parent.get("type") == "prismatic" else "angle", group)
 
 
 def canonical_urdf(root) -> None:
     """Rewrite the numbers of a URDF tree (lxml or ElementTree) in place, canonically:
-    lengths (``xyz``, radii, sizes, prismatic limits) to 12 digits of their group floored
-    by the model's largest length; rpy, revolute limits, axes, colours and multipliers on
-    the 1e-12 grid; each inertia tensor, mass, effort and velocity to 12 digits."""
+    lengths (``xyz``, radii, sizes) to 12 digits of their group floored by the model's
+    largest length, prismatic ranges likewise among themselves; rpy, revolute limits,
+    axes, colours and multipliers on the 1e-12 grid; each inertia tensor, mass, effort
+    and velocity to 12 digits."""
     canonical_xml(root, _urdf_kind)
