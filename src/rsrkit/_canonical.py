@@ -2,9 +2,8 @@
 
 A computed number carries the last bits of whichever libm or SIMD code path computed it
 (NumPy picks its loops by CPU, ``numpy.show_runtime()``), so its full ``repr`` differs
-between machines by an ulp or two. Generated files (URDF, robot.yaml, MJCF, the URDF of
-the SDF converter, JSON) therefore hold every computed number in this form, the same on
-every CPU and platform:
+between machines by an ulp or two. Generated files (URDF, robot.yaml, MJCF) therefore
+hold every computed number in this form, the same on every CPU and platform:
 
 1. **Round on a decimal grid**, exactly (in :class:`decimal.Decimal`, half to even):
 
@@ -36,8 +35,8 @@ lies within an ulp of the middle of a grid step (about one value in 10 000); the
 ulp and check the bytes.
 
 Inputs the user gave (the design record of robot.yaml) are exact already: their
-``repr`` is the same on every platform, and they are written as given (:func:`exact_text`)
-so that a folder reproduces its design bit for bit.
+``repr`` is the same on every platform, and they are written as given
+(:mod:`rsrkit.core.io.sidecar`) so that a folder reproduces its design bit for bit.
 """
 
 from __future__ import annotations
@@ -52,13 +51,12 @@ __all__ = [
     "DECADE_MARGIN",
     "FLOOR_DECADES",
     "SIGNIFICANT_DIGITS",
+    "KindOf",
     "canonical_angle",
     "canonical_groups",
-    "canonical_json",
     "canonical_urdf",
     "canonical_xml",
     "decade",
-    "exact_text",
     "number_text",
     "quantize",
 ]
@@ -102,11 +100,6 @@ def number_text(x: float) -> str:
     return "0.0" if x == 0.0 else repr(float(x))
 
 
-def exact_text(x: float) -> str:
-    """The text of an input given by the user, exact (``repr``), 0 for -0."""
-    return number_text(float(x))
-
-
 def canonical_angle(x: float) -> float:
     """An angle [rad] (or any unit-scale number) on the grid 10**ANGLE_EXPONENT."""
     return quantize(float(x), ANGLE_EXPONENT)
@@ -142,31 +135,6 @@ def canonical_groups(groups: Sequence[tuple[str, Sequence[float]]]) -> list[list
         exponent = max(d, floors[kind] - FLOOR_DECADES) - (SIGNIFICANT_DIGITS - 1)
         out.append([quantize(float(v), exponent) for v in values])
     return out
-
-
-def canonical_json(value: object) -> object:
-    """A JSON-ready copy of ``value`` whose floats are canonical: each list of numbers is
-    one group (12 significant digits of its largest), a lone float its own group; non-
-    finite floats are kept (JSON writes them as NaN/Infinity)."""
-    if isinstance(value, bool) or value is None or isinstance(value, (int, str)):
-        return value
-    if isinstance(value, float):
-        if not math.isfinite(value):
-            return value
-        return canonical_groups([("number", [value])])[0][0]
-    if isinstance(value, dict):
-        return {k: canonical_json(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        items = list(value)
-        if items and all(
-            isinstance(v, float) and not isinstance(v, bool) and math.isfinite(v) for v in items
-        ):
-            return canonical_groups([("number", items)])[0]
-        return [canonical_json(v) for v in items]
-    try:  # NumPy scalars and arrays
-        return canonical_json(value.tolist())  # type: ignore[attr-defined]
-    except AttributeError:
-        return value
 
 
 #: ``kind_of(parent, element, attribute)`` -> (kind, group name) of a numeric attribute,
