@@ -19,6 +19,7 @@ from hypothesis import strategies as st
 
 import rsrkit
 import rsrkit._compat.yourdfpy as urdf_writer
+import rsrkit.interop.mjcf as mjcf
 import rsrkit.rsr.generator as generator
 from rsrkit._canonical import (
     ANGLE_EXPONENT,
@@ -253,3 +254,29 @@ def test_value_changes_name_the_value_and_how_far_it_moved():
     assert moved != committed
     (line,) = value_changes(committed, moved)
     assert "@rpy" in line and "-2.094395102393" in line and "moved by 1e-12" in line
+
+
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_one_ulp_on_every_number_of_the_mjcf_leaves_its_bytes(name):
+    """The MJCF export is computed from Pinocchio's kinematics at home (Eigen, libm, BLAS):
+    moving each of its numbers by one ulp before the rounding changes nothing."""
+    mech = rsrkit.load(name)
+    reference = mjcf.export_mjcf(mech).xml
+    rounding = mjcf._canonical
+
+    for direction in (math.inf, -math.inf):
+
+        def shifted(root, direction=direction):
+            for element in root.iter():
+                for attribute, text in element.attrib.items():
+                    if mjcf._mjcf_kind(None, element, attribute) is not None:
+                        moved = (
+                            repr(float(np.nextafter(float(v), direction))) for v in text.split()
+                        )
+                        element.set(attribute, " ".join(moved))
+            rounding(root)
+
+        with mock.patch.object(mjcf, "_canonical", shifted):
+            moved = mjcf.export_mjcf(mech).xml
+        assert value_changes(reference, moved) == [], direction
+        assert moved == reference
