@@ -227,14 +227,15 @@ def test_generate_with_numpys_simd_paths_off_writes_the_committed_bytes(tmp_path
     env = {**os.environ, "NPY_DISABLE_CPU_FEATURES": " ".join(features)}
     code = (
         "import sys\n"
-        "from numpy._core import _multiarray_umath as u\n"
-        f"assert not any(u.__cpu_features__.get(f) for f in {features!r}), 'SIMD still on'\n"
+        "from tests.test_canonical_numbers import _simd_features\n"
+        "assert not _simd_features(), 'SIMD still on'\n"
         "from rsrkit.cli import main\n"
         "sys.exit(main(['generate', '--out', sys.argv[1]]))\n"
     )
     result = subprocess.run(
         [sys.executable, "-c", code, str(tmp_path)],
         env=env,
+        cwd=ROOT,
         capture_output=True,
         text=True,
         timeout=300,
@@ -245,6 +246,29 @@ def test_generate_with_numpys_simd_paths_off_writes_the_committed_bytes(tmp_path
             new, committed = tmp_path / name / f, ROOT / "urdf" / name / f
             assert value_changes(committed.read_text(), new.read_text(), kind) == [], (name, f)
             assert new.read_bytes() == committed.read_bytes(), (name, f)
+
+
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_the_committed_files_are_in_the_canonical_form(name):
+    """Rounding the committed URDF's numbers again changes no byte (the form is a fixed
+    point), and no number has more digits than its grid gives (12 significant digits, 13
+    for an angle above 1 rad on the 1e-12 grid) or a minus zero."""
+    from lxml import etree
+
+    path = ROOT / "urdf" / name / "robot.urdf"
+    tree = etree.parse(str(path))
+    canonical_urdf(tree.getroot())
+    text = etree.tostring(tree, pretty_print=True, xml_declaration=True, encoding="utf-8")
+    assert text == path.read_bytes()
+    for element in tree.iter():
+        for value in element.attrib.values():
+            for token in value.split():
+                try:
+                    float(token)
+                except ValueError:
+                    continue
+                assert not token.startswith("-0.0") or float(token) != 0.0, token
+                assert _significant_digits(token) <= SIGNIFICANT_DIGITS + 1, token
 
 
 def test_value_changes_name_the_value_and_how_far_it_moved():
