@@ -224,7 +224,13 @@ def test_generate_with_numpys_simd_paths_off_writes_the_committed_bytes(tmp_path
     features = _simd_features()
     if not features:
         pytest.skip("this CPU runs NumPy's baseline code only: there is no other path to force")
-    env = {**os.environ, "NPY_DISABLE_CPU_FEATURES": " ".join(features)}
+    # and glibc's libm off its FMA/AVX2 variants (on an AMD EPYC, 316 of 600 000 random
+    # sin, cos, atan2 values differ by one ulp between them); other C libraries ignore it
+    env = {
+        **os.environ,
+        "NPY_DISABLE_CPU_FEATURES": " ".join(features),
+        "GLIBC_TUNABLES": "glibc.cpu.hwcaps=-AVX2,-FMA,-AVX,-FMA4",
+    }
     code = (
         "import sys\n"
         "from tests.test_canonical_numbers import _simd_features\n"
