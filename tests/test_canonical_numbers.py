@@ -95,7 +95,8 @@ def test_a_group_keeps_12_digits_of_its_largest(values):
     (rounded,) = canonical_groups([("length", values)])
     top = max(abs(v) for v in values)
     for v, r in zip(values, rounded, strict=True):
-        assert abs(r - v) <= 0.5e-11 * top * 10 + 4 * np.spacing(top)  # 12 digits of the decade
+        # half a step of 10**(decade - 11): at most 5e-12 of the group's largest (the docs)
+        assert abs(r - v) <= 5e-12 * top * (1 + 1e-6) + 4 * np.spacing(top)
         assert _significant_digits(number_text(r)) <= SIGNIFICANT_DIGITS + 1
 
 
