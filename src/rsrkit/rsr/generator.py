@@ -7,6 +7,10 @@ cut at its knee, and the knee frames ``closedloop<k>_A`` (lower link) and
 sidecar. In a coupled stack, each upper layer's input revolute mimics the output
 revolute of the layer below with multiplier -1, so that its input equals the lower
 input in the designed (mirror) assembly mode.
+
+Every number is written in rsrkit's canonical form (:mod:`rsrkit._canonical`), so a
+design gives the same bytes on every CPU; the sidecar's home values are rounded here
+already, so that a model built in memory equals the folder loaded from disk.
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ import numpy as np
 import pinocchio as pin
 import yourdfpy as yd
 
+from .._canonical import canonical_angle
 from .._compat.yourdfpy import write_urdf_xml
 from ..core.io.sidecar import LoopSidecar
 from .bodies import Primitive, body_inertia, disc, lower_link, upper_link
@@ -189,8 +194,9 @@ def build_robot(design: StackDesign) -> tuple[yd.Robot, LoopSidecar]:
                     )
                 )
             loops.append((leg.frame_a, leg.frame_b))
-            home_q[leg.input_joint] = p.home_input
-            home_q[leg.passive_joint] = home.passive_angle
+            # as robot.yaml writes them, so that a built model equals the loaded folder
+            home_q[leg.input_joint] = canonical_angle(p.home_input)
+            home_q[leg.passive_joint] = canonical_angle(home.passive_angle)
 
     robot = yd.Robot(name=design.name, links=links, joints=joints, materials=materials)
     sidecar = LoopSidecar(
