@@ -270,7 +270,8 @@ def test_nan_or_negative_shapes_are_refused(tmp_path, shape):
     urdf = folder / "robot.urdf"
     visual = f"<visual><geometry>{shape}</geometry></visual>"
     urdf.write_text(urdf.read_text().replace('<link name="base">', f'<link name="base">{visual}'))
-    with pytest.raises(ModelFormatError, match="sizes must be finite and >= 0"):
+    # NaN and inf are not numbers urdfdom reads; negative ones are read but impossible
+    with pytest.raises(ModelFormatError, match=r"sizes must be finite and >= 0|finite decimal"):
         rsrkit.load(folder)
 
 

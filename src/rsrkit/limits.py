@@ -20,8 +20,10 @@ __all__ = [
     "MAX_SIDECAR_BYTES",
     "MAX_SIMULATION_STEPS",
     "MAX_SLICE_SAMPLES",
+    "MAX_TREE_DEPTH",
     "MAX_URDF_BYTES",
     "MAX_WORKSPACE_SAMPLES",
+    "MAX_XML_ATTRIBUTES",
     "MAX_YAML_DEPTH",
     "MAX_YAML_NODES",
 ]
@@ -36,6 +38,14 @@ MAX_YAML_DEPTH = 32
 MAX_YAML_NODES = 100_000
 #: Most links (and joints) of a URDF.
 MAX_LINKS = 5_000
+#: Deepest kinematic tree of a URDF (joints from the root to a leaf). Pinocchio 4.1's URDF
+#: parser recurses once per level, about 2.2 KB of C stack each (measured: a chain of 3 700
+#: links overflows the 8 MiB main-thread stack with a segmentation fault, 500 overflow a
+#: 1 MiB one); 1 000 levels take about 2.2 MB. Real robots need well under 100.
+MAX_TREE_DEPTH = 1_000
+#: Most attributes of one XML element (URDF, SDF, Collada). URDF elements have at most
+#: 7; Pinocchio's parser is quadratic in them (20 000 take 1.2 s, 200 000 minutes).
+MAX_XML_ATTRIBUTES = 256
 #: Most velocity coordinates of a model. Pinocchio 4.1's ``Data`` grows as nv^3: 40 to 64
 #: nv^3 bytes (measured, benchmarks/hostile_inputs.py: nv 100 -> 37 MiB resident and 68 MB
 #: peak, nv 200 -> 0.5 GB peak, nv 600 -> 13 GB), so this keeps one ``Data`` under

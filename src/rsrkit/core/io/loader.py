@@ -30,7 +30,8 @@ from ..solve.closure import ClosureTolerance, HeldJoints, LoopSolver
 from .replace import replace_joints
 from .resources import ResourceRoots, confine_urdf_resources
 from .sidecar import LoopSidecar, read_sidecar
-from .urdf import ONE_DOF_TYPES, check_urdf, decode_urdf, parse_urdf, parse_xml
+from .urdf import ONE_DOF_TYPES, check_urdf, decode_urdf, parse_xml, robot_of
+from .xml_input import read_bounded
 
 __all__ = ["SIDECAR_FILE", "URDF_FILE", "load_folder", "load_text", "read_folder"]
 
@@ -65,10 +66,7 @@ def read_folder(folder: str | Path) -> tuple[str, LoopSidecar, Path]:
             raise ModelFormatError(
                 f"{path}: {size} bytes, above the limit of {limit} (rsrkit.limits)"
             )
-    try:
-        raw = urdf_path.read_bytes()
-    except OSError as exc:
-        raise ModelFormatError(f"{urdf_path}: cannot read: {exc.strerror}") from None
+    raw = read_bounded(urdf_path, MAX_URDF_BYTES, "URDF")
     text = decode_urdf(raw, str(urdf_path))
     return text, read_sidecar(yaml_path), folder
 
@@ -135,14 +133,15 @@ def load_text(
     tolerance = relative_tolerance(tolerance)  # before the home solve, with the Mechanism's range
     where = str(source / URDF_FILE) if source is not None else "<urdf>"
     roots = ResourceRoots.of_model(package_dir, package_dirs, trust=trust)
-    urdf = parse_urdf(urdf_xml, where)
-    check_urdf(urdf, where)
     tree = parse_xml(urdf_xml, where)
-    geometry_xml = urdf_xml
-    if confine_urdf_resources(tree, roots, where):
-        geometry_xml = etree.tostring(tree, encoding="unicode")
+    urdf = robot_of(tree, where)
+    check_urdf(urdf, where)
+    confine_urdf_resources(tree, roots, where)
+    # Pinocchio reads the tree that was checked, as lxml writes it: attribute values
+    # normalised (a tab in an attribute is a space to lxml, not to urdfdom), comments gone.
+    checked_xml = etree.tostring(tree, encoding="unicode")
     try:
-        model = pin.buildModelFromXML(urdf_xml, False)
+        model = pin.buildModelFromXML(checked_xml, False)
     except (RuntimeError, ValueError) as exc:
         raise ModelFormatError(f"{where}: Pinocchio cannot build the model: {exc}") from None
     if model.nv > MAX_NV:
@@ -160,7 +159,7 @@ def load_text(
         try:
             geoms.append(
                 pin.buildGeomFromUrdfString(
-                    model, geometry_xml, kind, package_dirs=dirs, mesh_loader=meshes
+                    model, checked_xml, kind, package_dirs=dirs, mesh_loader=meshes
                 )
             )
         except (RuntimeError, ValueError, OSError) as exc:

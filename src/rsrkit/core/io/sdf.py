@@ -119,7 +119,10 @@ import numpy as np
 
 from ..._atomic import OutputError, write_text
 from ...errors import ModelFormatError
+from ...limits import MAX_URDF_BYTES
 from .resources import ResourceRoots
+from .urdf_values import inertia_problem, largest_moment, limits_problem, read_number
+from .xml_input import read_xml_file
 
 __all__ = [
     "CASSIE_MOTORS",
@@ -311,12 +314,8 @@ class _Reader:
         return ModelFormatError(f"{self.source}: {where}: {what}")
 
     def floats(self, elem: ET.Element, where: str, count: int, expect: str) -> list[float]:
-        text = (elem.text or "").split()
-        try:
-            values = [float(t) for t in text]
-        except ValueError:
-            values = None
-        if values is None or len(values) != count or not all(math.isfinite(v) for v in values):
+        values = [read_number(t) for t in (elem.text or "").split()]
+        if len(values) != count or None in values:
             raise self.error(
                 where, f"{(elem.text or '').strip()!r} is not valid; expected {expect}"
             )
@@ -672,12 +671,7 @@ class _Converter:
         for var in _URI_ENV:
             declared.extend(Path(p) for p in os.environ.get(var, "").split(os.pathsep) if p)
         self.resources = ResourceRoots.of_model(path.resolve().parent, declared, trust=trust)
-        try:
-            root = ET.parse(path).getroot()
-        except ET.ParseError as exc:
-            raise ModelFormatError(f"{self.source}: not well-formed XML ({exc})") from None
-        except OSError as exc:
-            raise ModelFormatError(f"{path}: cannot read ({exc.strerror})") from None
+        root = read_xml_file(path, MAX_URDF_BYTES, "SDF file")
         if root.tag != "sdf":
             raise ModelFormatError(
                 f"{self.source}: root element <{root.tag}>; an SDF file starts with "
@@ -694,6 +688,7 @@ class _Converter:
         self.default_inertia: list[str] = []
         self.skipped: list[str] = []
         self.unresolved: list[str] = []
+        self.inertias: list[tuple[str, float, np.ndarray]] = []  # (where, mass, inertia)
 
     # -- graph --------------------------------------------------------------------------------
 
@@ -826,6 +821,9 @@ class _Converter:
         hi = self.rd.scalar(lim, "upper", where, _NO_LIMIT)
         effort = self.rd.scalar(lim, "effort", where, -1.0)
         velocity = self.rd.scalar(lim, "velocity", where, -1.0)
+        problem = limits_problem(lo, hi)
+        if problem:
+            raise self.rd.error(where, problem)
         effort = _NO_LIMIT if effort < 0 else effort
         velocity = _NO_LIMIT if velocity < 0 else velocity
         return (lo, hi, effort, velocity), lo > -_NO_LIMIT or hi < _NO_LIMIT
@@ -913,6 +911,7 @@ class _Converter:
             self.frame_link(urdf, b, j.child, _I4)
             loops.append((a, b, "6d"))
 
+        self.check_inertias()
         couplings = self.gearboxes(tree, loop_joints, XJ, P)
         motors = self.transmissions(urdf)
         self.final_notes(m, copies)
@@ -929,6 +928,15 @@ class _Converter:
             loop_joints=tuple(j.name for j in loop_joints),
             source=str(self.path),
         )
+
+    def check_inertias(self) -> None:
+        """Refuse the first physically impossible inertia (the rule of
+        :func:`~rsrkit.core.io.urdf_values.inertia_problem`, up to the model's scale)."""
+        scale = max((largest_moment(I) for _, _, I in self.inertias), default=0.0)
+        for where, mass, I in self.inertias:
+            problem = inertia_problem(mass, I, scale)
+            if problem:
+                raise self.rd.error(where, problem)
 
     def frame_link(self, urdf: _Urdf, name: str, parent: str, origin: np.ndarray) -> None:
         urdf.link(name)
@@ -1046,6 +1054,8 @@ class _Converter:
                 ]
             )
             T_i = P.in_link(inertial, f"<inertial> of {where}", src.get("name"))
+            if inertia_of is None:
+                self.inertias.append((f"<inertial> of {where}", mass, I))
         el = ET.SubElement(out, "inertial")
         _origin(el, T_i)
         ET.SubElement(el, "mass", value=_num(mass / share))

@@ -3,9 +3,12 @@
 yourdfpy's ``validate()`` only checks that fields are present (a joint naming a
 missing child passes) and urdfdom's messages are terse, so the tree is checked here:
 one root link, every joint's parent and child exist, no link has two parents, no
-cycle, finite numbers, known joint types, and mimic tags that name an existing
-one-degree-of-freedom joint other than their own. Problems are collected and reported
-together, each naming the element at fault.
+cycle, a tree at most :data:`~rsrkit.limits.MAX_TREE_DEPTH` deep (Pinocchio's parser
+recurses per level and crashes past a few thousand), numbers that urdfdom reads as rsrkit
+does (:mod:`rsrkit.core.io.urdf_values`: where it cannot read one it silently drops the
+element), physical inertias and limits in order, known joint types, and mimic tags that
+name an existing one-degree-of-freedom joint other than their own. Problems are collected
+and reported together, each naming the element at fault.
 """
 
 from __future__ import annotations
@@ -19,7 +22,9 @@ import yourdfpy
 from lxml import etree
 
 from ...errors import ModelFormatError
-from ...limits import MAX_LINKS, MAX_URDF_BYTES
+from ...limits import MAX_LINKS, MAX_TREE_DEPTH, MAX_URDF_BYTES
+from .urdf_values import inertia_problem, largest_moment, limits_problem, number_problems
+from .xml_input import parse_xml_bytes
 
 __all__ = [
     "JOINT_TYPES",
@@ -28,6 +33,7 @@ __all__ = [
     "decode_urdf",
     "parse_urdf",
     "parse_xml",
+    "robot_of",
     "tree_problems",
 ]
 
@@ -58,11 +64,10 @@ def decode_urdf(raw: bytes, source: str) -> str:
 def parse_xml(text: str, source: str):
     """Parse URDF text strictly into an lxml element (the ``<robot>`` root).
 
-    Refused: malformed XML, a root other than ``<robot>``, more than
-    :data:`~rsrkit.limits.MAX_LINKS` links or joints, and any DOCTYPE with entity
-    declarations: lxml would expand them where urdfdom (Pinocchio's parser) does not, so
-    the two would read different robots (an inertial written ``&m;`` is silently dropped
-    by urdfdom), and external entities would read other files.
+    The XML rule of :mod:`rsrkit.core.io.xml_input` (no DOCTYPE or entities, bounded
+    attributes), then refused: a root other than ``<robot>``, more than
+    :data:`~rsrkit.limits.MAX_LINKS` links or joints, and any number that urdfdom would
+    read differently from rsrkit or drop (:func:`~rsrkit.core.io.urdf_values.number_problems`).
     """
     raw = text.encode("utf-8")
     if len(raw) > MAX_URDF_BYTES:
@@ -70,21 +75,7 @@ def parse_xml(text: str, source: str):
             f"{source}: {len(raw)} bytes, above the limit of {MAX_URDF_BYTES} "
             "(rsrkit.limits.MAX_URDF_BYTES)"
         )
-    parser = etree.XMLParser(
-        remove_blank_text=True, resolve_entities=False, no_network=True, load_dtd=False
-    )
-    try:
-        root = etree.fromstring(raw, parser=parser)
-    except etree.XMLSyntaxError as exc:
-        raise ModelFormatError(f"{source}: not well-formed XML: {_brief(str(exc))}") from None
-    docinfo = root.getroottree().docinfo
-    if docinfo.internalDTD is not None or docinfo.doctype or docinfo.system_url:
-        raise ModelFormatError(
-            f"{source}: has a <!DOCTYPE> (entity declarations); URDF parsers disagree on "
-            "entities (urdfdom does not expand them), so write the values out instead"
-        )
-    if any(isinstance(e, etree._Entity) for e in root.iter()):
-        raise ModelFormatError(f"{source}: uses an XML entity reference; write the value out")
+    root = parse_xml_bytes(raw, source)
     if root.tag != "robot":
         raise ModelFormatError(
             f"{source}: the root element is <{_brief(str(root.tag))}>, expected <robot>"
@@ -96,18 +87,23 @@ def parse_xml(text: str, source: str):
                 f"{source}: {count} <{tag}> elements, above the limit of {MAX_LINKS} "
                 "(rsrkit.limits.MAX_LINKS)"
             )
+    _raise_problems(number_problems(root), source)
     return root
 
 
-def parse_urdf(text: str, source: str) -> yourdfpy.URDF:
-    """Parse URDF text strictly (XML errors are errors) into yourdfpy's data model."""
-    root = parse_xml(text, source)
+def robot_of(root, source: str) -> yourdfpy.URDF:
+    """yourdfpy's data model of a URDF tree parsed by :func:`parse_xml`."""
     raw = etree.tostring(root)
     try:
         urdf = yourdfpy.URDF.load(io.BytesIO(raw), build_scene_graph=False, load_meshes=False)
     except Exception as exc:  # yourdfpy raises bare ValueError/TypeError on bad numbers
         raise ModelFormatError(f"{source}: cannot parse the URDF: {_brief(str(exc))}") from None
     return urdf
+
+
+def parse_urdf(text: str, source: str) -> yourdfpy.URDF:
+    """Parse URDF text strictly (XML errors are errors) into yourdfpy's data model."""
+    return robot_of(parse_xml(text, source), source)
 
 
 def _brief(text: str, limit: int = 300) -> str:
@@ -155,6 +151,10 @@ def tree_problems(robot: yourdfpy.Robot) -> list[str]:
                 v = getattr(j.limit, attr)
                 if v is not None and not math.isfinite(v):
                     problems.append(f"joint {j.name!r} has a non-finite limit {attr}={v!r}")
+            if j.type in ("revolute", "prismatic"):
+                problem = limits_problem(j.limit.lower, j.limit.upper)
+                if problem:
+                    problems.append(f"joint {j.name!r}: {problem}")
         if j.mimic is not None:
             leader = joint_by_name.get(j.mimic.joint)
             if leader is None:
@@ -176,6 +176,10 @@ def tree_problems(robot: yourdfpy.Robot) -> list[str]:
                 v = getattr(j.mimic, attr)
                 if v is not None and not math.isfinite(v):
                     problems.append(f"joint {j.name!r} has a non-finite mimic {attr}={v!r}")
+    scale = max(
+        (largest_moment(link.inertial.inertia) for link in robot.links if _has_inertia(link)),
+        default=0.0,
+    )
     for link in robot.links:
         for kind, items in (("visual", link.visuals), ("collision", link.collisions)):
             for item in items:
@@ -186,10 +190,11 @@ def tree_problems(robot: yourdfpy.Robot) -> list[str]:
                 ]
         if link.inertial is not None:
             inertial = link.inertial
-            if inertial.mass is not None and not (
-                math.isfinite(inertial.mass) and inertial.mass >= 0
-            ):
-                problems.append(f"link {link.name!r} has mass {inertial.mass!r}; expected >= 0")
+            mass = 0.0 if inertial.mass is None else inertial.mass
+            inertia = np.zeros((3, 3)) if inertial.inertia is None else inertial.inertia
+            problem = inertia_problem(mass, inertia, scale)
+            if problem:
+                problems.append(f"link {link.name!r} has {problem}")
             if inertial.origin is not None and not np.all(np.isfinite(inertial.origin)):
                 problems.append(f"link {link.name!r} has a non-finite inertial origin")
     roots = [n for n in links if n not in parent_of]
@@ -200,8 +205,41 @@ def tree_problems(robot: yourdfpy.Robot) -> list[str]:
             f"{len(roots)} root links {sorted(roots)}; a URDF tree has exactly one (join the "
             "others with a joint)"
         )
-    problems += _cycle_problems(robot, parent_of, joint_by_name)
+    cycles = _cycle_problems(robot, parent_of, joint_by_name)
+    problems += cycles
+    if not cycles:
+        depth, leaf = _deepest(parent_of, joint_by_name)
+        if depth > MAX_TREE_DEPTH:
+            problems.append(
+                f"the tree is {depth} joints deep (root to link {leaf!r}), above the limit of "
+                f"{MAX_TREE_DEPTH} (rsrkit.limits.MAX_TREE_DEPTH: Pinocchio's parser would "
+                "overflow its stack)"
+            )
     return problems
+
+
+def _deepest(parent_of, joint_by_name) -> tuple[int, str | None]:
+    """(joints from the root to the deepest link, that link) of a tree without cycles;
+    linear in the links (each link's depth is found once)."""
+    depth: dict[str, int] = {}
+    best, leaf = 0, None
+    for start in parent_of:
+        path: list[str] = []
+        link = start
+        while link in parent_of and link not in depth:
+            path.append(link)
+            link = joint_by_name[parent_of[link]].parent
+        d = depth.get(link, 0)
+        for walked in reversed(path):
+            d += 1
+            depth[walked] = d
+        if path and depth[start] > best:
+            best, leaf = depth[start], start
+    return best, leaf
+
+
+def _has_inertia(link) -> bool:
+    return link.inertial is not None and link.inertial.inertia is not None
 
 
 def _shape_problems(item) -> list[str]:
@@ -277,7 +315,10 @@ def _cycle_problems(robot, parent_of, joint_by_name) -> list[str]:
 
 def check_urdf(urdf: yourdfpy.URDF, source: str) -> None:
     """Raise ModelFormatError listing every structural problem of the parsed URDF."""
-    problems = tree_problems(urdf.robot)
+    _raise_problems(tree_problems(urdf.robot), source)
+
+
+def _raise_problems(problems: list[str], source: str) -> None:
     if problems:
         shown = problems[:_SHOWN_PROBLEMS]
         more = len(problems) - len(shown)
