@@ -40,9 +40,10 @@ MAX_YAML_NODES = 100_000
 MAX_LINKS = 5_000
 #: Deepest kinematic tree of a URDF (joints from the root to a leaf). Pinocchio 4.1's URDF
 #: parser recurses once per level, about 2.2 KB of C stack each (measured: a chain of 3 700
-#: links overflows the 8 MiB main-thread stack with a segmentation fault, 500 overflow a
-#: 1 MiB one); 1 000 levels take about 2.2 MB. Real robots need well under 100.
-MAX_TREE_DEPTH = 1_000
+#: links overflows the 8 MiB main-thread stack with a segmentation fault, 1 000 a 2 MiB
+#: one, 500 a 1 MiB one); 500 levels take about 1.1 MB. Real robots need well under 100
+#: (a 16-layer 3-RSR stack: 18).
+MAX_TREE_DEPTH = 500
 #: Most attributes of one XML element (URDF, SDF, Collada). URDF elements have at most
 #: 7; Pinocchio's parser is quadratic in them (20 000 take 1.2 s, 200 000 minutes).
 MAX_XML_ATTRIBUTES = 256
@@ -53,8 +54,13 @@ MAX_XML_ATTRIBUTES = 256
 MAX_NV = 200
 #: Most layers of a generated 3-RSR stack (12 velocity coordinates per layer).
 MAX_LAYERS = MAX_NV // 12
-#: Largest mesh or texture file a model may name [bytes]; meshes end up in pages.
-MAX_RESOURCE_BYTES = 256 * 2**20
+#: Largest mesh or texture file a model may name [bytes]. Pinocchio loads every mesh
+#: into coal with an OBBRSS tree, about 15 bytes of memory per byte of a binary STL
+#: (measured: a 20 MB STL sphere adds 308 MB and 8 s to a load, a 50 MB one 0.8-1.1 GB
+#: and 40 s), and pages embed the bytes; example-robot-data's largest mesh is 28.8 MB
+#: (go1's trunk.dae, a text format: fewer triangles per byte). So one mesh costs at most
+#: about 0.5 GB.
+MAX_RESOURCE_BYTES = 32 * 2**20
 #: Most samples of a workspace sweep (memory ~0.3 KB per sample).
 MAX_WORKSPACE_SAMPLES = 10_000_000
 #: Most height bands of a workspace report.

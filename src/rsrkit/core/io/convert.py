@@ -1,9 +1,17 @@
 """Write a robot back out as a model folder: ``robot.urdf`` + ``robot.yaml``.
 
 From an SDF file (or one of example-robot-data's closed-loop robots), the converted URDF
-tree and its loop sidecar; from a model folder, a checked copy of its two files and of
-the mesh files they reference inside the folder. The output folder is replaced whole
-(:func:`rsrkit._atomic.atomic_folder`), so a kill leaves the old folder or the new one.
+tree and its loop sidecar; from a model folder, a checked copy of its two files. The
+output folder is replaced whole (:func:`rsrkit._atomic.atomic_folder`), so a kill leaves
+the old folder or the new one.
+
+Mesh files go with the model, so that the written folder loads on its own: every mesh
+(and the textures a Collada mesh names) is resolved by the loader's rule
+(:mod:`rsrkit.core.io.resources`: the source's folder, its package roots,
+example-robot-data's robots) and copied into the folder, its reference rewritten to the
+copy's relative path; meshes of example-robot-data's installed robots, a root every
+loader trusts, stay where they are. A reference outside those roots, or one that names
+no file (``package://../x.stl``, a missing file), is refused, naming it.
 """
 
 from __future__ import annotations
@@ -11,14 +19,23 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from lxml import etree
+
 from ..._atomic import OutputError
 from ...errors import ModelFormatError
+from ...limits import MAX_SIDECAR_BYTES
 from .example_robots import EXAMPLE_ROBOTS, example_robot_data_dir, sidecar_of
+from .files import read_bounded
 from .folder import write_model_folder
-from .loader import SIDECAR_FILE, read_folder
-from .sdf import read_sdf, with_motors
+from .loader import SIDECAR_FILE, URDF_FILE, read_folder
+from .resources import ResourceRoots, dae_textures, example_robot_data_robots
+from .sdf import SdfConversion, read_sdf, with_motors
+from .urdf import check_urdf, parse_xml, robot_of
 
 __all__ = ["convert"]
+
+#: Where meshes from outside the source's own folder are copied, inside the output.
+MESH_FOLDER = "meshes"
 
 
 def convert(source: str | os.PathLike, out: str | os.PathLike, *, force: bool = False) -> Path:
@@ -42,33 +59,86 @@ def convert(source: str | os.PathLike, out: str | os.PathLike, *, force: bool = 
         entry = EXAMPLE_ROBOTS[key]
         root = example_robot_data_dir()
         conv = with_motors(read_sdf(root / entry.path, package_dirs=[root]), entry.motors)
-        return write_model_folder(out, conv.urdf_xml, sidecar_of(conv).to_yaml())
+        return _write_sdf(conv, out)
     if path.suffix.lower() == ".sdf" and path.is_file():
-        conv = read_sdf(path)
-        return write_model_folder(out, conv.urdf_xml, sidecar_of(conv).to_yaml())
+        return _write_sdf(read_sdf(path), out)
     if path.is_dir():
         text, _, folder = read_folder(path)
-        files = _referenced_files(text, folder)
-        sidecar_text = (folder / SIDECAR_FILE).read_text(encoding="utf-8")
-        return write_model_folder(out, text, sidecar_text, [(folder / f, f) for f in files])
+        roots = ResourceRoots.of_model(folder)
+        urdf_xml, files = _bundle(text, roots, f"{folder / URDF_FILE}")
+        sidecar_raw = read_bounded(folder / SIDECAR_FILE, MAX_SIDECAR_BYTES, "robot.yaml")
+        sidecar_text = sidecar_raw.decode("utf-8")  # read_folder checked it is UTF-8
+        return write_model_folder(out, urdf_xml, sidecar_text, files)
     raise ModelFormatError(
         f"cannot convert {key!r}: not an .sdf file, a model folder or an example robot "
         f"({', '.join(sorted(EXAMPLE_ROBOTS))})"
     )
 
 
-def _referenced_files(urdf_xml: str, folder: Path) -> list[Path]:
-    """Mesh files the URDF names by a relative path inside ``folder``."""
-    import xml.etree.ElementTree as ET
+def _write_sdf(conv: SdfConversion, out: Path) -> Path:
+    roots = conv.resources or ResourceRoots.of_model(Path(conv.source).parent)
+    urdf_xml, files = _bundle(conv.urdf_xml, roots, conv.source or "<sdf>")
+    return write_model_folder(out, urdf_xml, sidecar_of(conv).to_yaml(), files)
 
-    out = []
-    for mesh in ET.fromstring(urdf_xml).iter("mesh"):
-        name = mesh.get("filename", "")
-        if name.startswith("package://"):
-            name = name[len("package://") :].lstrip("/")
-        if not name or name.startswith(("/", "file:")) or "://" in name:
+
+def _bundle(urdf_xml: str, roots: ResourceRoots, where: str) -> tuple[str, list[tuple[Path, Path]]]:
+    """(URDF text with its mesh references pointing at the copies, [(file, path inside the
+    output)]): the URDF checked as loading checks it, every mesh and texture located by
+    the resources rule; the text is returned unchanged when no reference moves."""
+    tree = parse_xml(urdf_xml, where)
+    check_urdf(robot_of(tree, where), where)
+    shared = example_robot_data_robots()
+    shared = shared.resolve() if shared is not None else None
+    home = roots.folder.resolve() if roots.folder is not None else None
+    copies: dict[Path, Path] = {}  # real source file -> path inside the output
+    changed = False
+    for element in tree.iter("mesh", "texture"):
+        name = element.get("filename")
+        if name is None:
             continue
-        candidate = (folder / name).resolve()
-        if candidate.is_file() and folder.resolve() in candidate.parents:
-            out.append(candidate.relative_to(folder.resolve()))
-    return sorted(set(out))
+        found = roots.locate(name, f"{where}: <{element.tag} filename={name!r}>")
+        if shared is not None and found.is_relative_to(shared):
+            if name != str(found):
+                element.set("filename", str(found))
+                changed = True
+            continue
+        rel = _place(found, home, copies)
+        if found.suffix.lower() == ".dae":
+            for texture in dae_textures(found, roots, f"{where}: {name!r}"):
+                _place_beside(texture, found, rel, copies, where)
+        if name != rel.as_posix():
+            element.set("filename", rel.as_posix())
+            changed = True
+    text = urdf_xml
+    if changed:
+        etree.indent(tree, space="  ")
+        text = etree.tostring(tree, encoding="unicode") + "\n"
+    return text, sorted(((src, rel) for src, rel in copies.items()), key=lambda p: str(p[1]))
+
+
+def _place(found: Path, home: Path | None, copies: dict[Path, Path]) -> Path:
+    """Where ``found`` goes inside the output: its path relative to the source's folder
+    when it lies there, else ``meshes/<name>`` (numbered when the name is taken)."""
+    if found in copies:
+        return copies[found]
+    if home is not None and found.is_relative_to(home):
+        rel = found.relative_to(home)
+    else:
+        rel = Path(MESH_FOLDER) / found.name
+        taken = set(copies.values())
+        k = 1
+        while rel in taken:
+            rel = Path(MESH_FOLDER) / f"{found.stem}_{k}{found.suffix}"
+            k += 1
+    copies[found] = rel
+    return rel
+
+
+def _place_beside(texture: Path, mesh: Path, mesh_rel: Path, copies, where: str) -> None:
+    """Copy a Collada texture to the same place relative to the mesh's copy."""
+    if not texture.is_relative_to(mesh.parent):
+        raise ModelFormatError(
+            f"{where}: the texture {texture} of {mesh.name} lies outside the mesh's folder; "
+            "a copy of the mesh could not find it: move it beside the mesh"
+        )
+    copies.setdefault(texture, mesh_rel.parent / texture.relative_to(mesh.parent))

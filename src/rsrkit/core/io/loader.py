@@ -27,11 +27,11 @@ from ...limits import MAX_NV, MAX_SIDECAR_BYTES, MAX_URDF_BYTES
 from ..loops import Actuation, JointCoupling, make_loop_closures
 from ..mechanism import DEFAULT_TOLERANCE, LIMIT_SLACK, Mechanism, relative_tolerance, size_of
 from ..solve.closure import ClosureTolerance, HeldJoints, LoopSolver
+from .files import read_bounded
 from .replace import replace_joints
 from .resources import ResourceRoots, confine_urdf_resources
 from .sidecar import LoopSidecar, read_sidecar
 from .urdf import ONE_DOF_TYPES, check_urdf, decode_urdf, parse_xml, robot_of
-from .xml_input import read_bounded
 
 __all__ = ["SIDECAR_FILE", "URDF_FILE", "load_folder", "load_text", "read_folder"]
 
@@ -174,6 +174,9 @@ def load_text(
     couplings = _couplings(model, urdf, where) if mimic else ()
     _check_motors_not_coupled(actuation, couplings, yaml_where)
     q0 = _home(model, closures, couplings, sidecar, yaml_where, tolerance, respect_limits)
+    # The Mechanism's scale, measured here while no other pin.Data is alive (the
+    # Mechanism would measure it beside its own Data, two at once)
+    options = {"scale": size_of(model, q0), **(extra or {})}
     return factory(
         name=name or urdf.robot.name,
         model=model,
@@ -187,7 +190,7 @@ def load_text(
         urdf_xml=urdf_xml,
         tolerance=tolerance,
         respect_limits=respect_limits,
-        **(extra or {}),
+        **options,
     )
 
 
@@ -266,8 +269,10 @@ def _home(model, closures, couplings, sidecar, where, tolerance, respect_limits)
         for name, value in sidecar.home.items():
             joint = _joint(model, name, where, "home joint")
             first[joint.idx_q] = value
-    solver = LoopSolver(model, closures, couplings)
+    # size_of builds a pin.Data of its own (32 nv^3 bytes: 0.26 GB at nv 199): before
+    # the solver's, so that the two are never alive at once
     scale = size_of(model, first)
+    solver = LoopSolver(model, closures, couplings)
     tol = ClosureTolerance.relative(tolerance, scale)
     rng = np.random.default_rng(0)
     starts = [first, _mid_range(model, first)]

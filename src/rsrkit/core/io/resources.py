@@ -23,13 +23,13 @@ folder rule for models the user trusts (files must still exist and fit
 from __future__ import annotations
 
 import os
-import xml.etree.ElementTree as ET
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
 from ...errors import ModelFormatError
 from ...limits import MAX_RESOURCE_BYTES
+from .xml_input import read_xml_file
 
 __all__ = [
     "ResourceRoots",
@@ -179,11 +179,11 @@ def dae_textures(dae: Path, roots: ResourceRoots, where: str) -> list[Path]:
     """The texture images a Collada file names (``library_images``' ``init_from``), each
     checked by the same rule; the viewer embeds them in pages."""
     try:
-        tree = ET.parse(dae)
-    except (ET.ParseError, OSError, RecursionError) as exc:
-        raise ModelFormatError(f"{where}: {dae} is not a readable Collada file ({exc})") from None
+        root = read_xml_file(dae, MAX_RESOURCE_BYTES, "Collada file", huge_text=True)
+    except ModelFormatError as exc:
+        raise ModelFormatError(f"{where}: not a readable Collada file: {exc}") from None
     out = []
-    for lib in tree.getroot().iter():
+    for lib in root.iter():
         if not str(lib.tag).endswith("library_images"):
             continue
         for e in lib.iter():

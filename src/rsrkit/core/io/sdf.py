@@ -188,6 +188,8 @@ class SdfConversion:
             whose two angles are carried by tree joints: ``q[output] = factor * q[input]``.
         loop_joints: the SDF joints that close the loops, in the order of ``loops``.
         source: the SDF file read.
+        resources: the roots its mesh files were checked against (its folder, the
+            package and Gazebo resource paths, example-robot-data), or None.
     """
 
     urdf_xml: str
@@ -198,6 +200,7 @@ class SdfConversion:
     couplings: tuple[tuple[str, str, str, float], ...] = ()
     loop_joints: tuple[str, ...] = ()
     source: str = ""
+    resources: ResourceRoots | None = None
 
     def sidecar_yaml(self) -> str:
         """The robot.yaml text: closed_loop, type, name_mot (flow lists; JSON is YAML)."""
@@ -927,6 +930,7 @@ class _Converter:
             couplings=couplings,
             loop_joints=tuple(j.name for j in loop_joints),
             source=str(self.path),
+            resources=self.resources,
         )
 
     def check_inertias(self) -> None:

@@ -22,6 +22,7 @@ import yaml
 from ..._validate import brief
 from ...errors import ModelFormatError
 from ...limits import MAX_SIDECAR_BYTES, MAX_YAML_DEPTH, MAX_YAML_NODES
+from .files import read_bounded
 
 __all__ = [
     "LOOP_TYPES",
@@ -270,10 +271,7 @@ def _replacements(content: dict, source: str) -> tuple[tuple[str, ...], tuple[st
 def read_sidecar(path: str | Path) -> LoopSidecar:
     """Read and parse a robot.yaml file."""
     path = Path(path)
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise ModelFormatError(f"{path}: cannot read the loop sidecar: {exc.strerror}") from None
+    raw = read_bounded(path, MAX_SIDECAR_BYTES, "loop sidecar")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:

@@ -2,10 +2,10 @@
 physically possible.
 
 urdfdom (Pinocchio's URDF parser) reads a number with ``std::istringstream`` and, where
-it cannot, drops the element holding it with only a line on stderr: an ``<inertial>``
-whose ``ixx`` is ``nan``, ``inf``, ``1e999``, ``1_0`` or `` 0.1 `` (spaces), or that lacks
-its ``<mass>`` or one of the six inertia attributes, is dropped and the link loads
-massless, while Python's ``float`` (yourdfpy, rsrkit's checks) reads the value. So
+it cannot, drops what holds it with only a line on stderr: an ``<inertia>`` whose ``ixx``
+is ``nan``, ``inf``, ``1e999``, ``1_0`` or `` 0.1 `` (spaces), or that lacks one of its
+six values, loads as a zero tensor, a ``<mass>`` like that loses the whole inertial (mass
+and centre of mass), while Python's ``float`` (yourdfpy, rsrkit's checks) reads the value. So
 :func:`number_problems` requires every number attribute urdfdom reads to be a plain
 decimal (``[+-]digits[.digits][e[+-]digits]``), finite, not underflowing to zero, with
 the count the tag needs (3 for ``xyz``, 4 for ``rgba``...), and inertials to be complete.

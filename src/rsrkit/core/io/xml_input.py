@@ -1,7 +1,6 @@
 """Every XML file rsrkit reads (URDF, SDF, Collada) is read and parsed here, by one rule.
 
-- The file is read up to a size limit (a larger file, or a special file such as
-  ``/proc/self/pagemap`` whose size says 0, is refused without reading it all).
+- The file is read up to a size limit (:func:`~rsrkit.core.io.files.read_bounded`).
 - Entities are neither expanded nor fetched, and any ``<!DOCTYPE>`` is refused: the URDF
   parsers disagree on entities (urdfdom does not expand them, so an inertial written
   ``&m;`` is silently dropped by Pinocchio), external entities would read other files,
@@ -24,37 +23,18 @@ from lxml import etree
 
 from ...errors import ModelFormatError
 from ...limits import MAX_XML_ATTRIBUTES
+from .files import read_bounded
 
-__all__ = ["parse_xml_bytes", "read_bounded", "read_xml_file"]
+__all__ = ["parse_xml_bytes", "read_xml_file"]
 
-#: lxml appends "(<string>, line N)" or "(file, line N)" to its messages.
-_LXML_TAIL = re.compile(r"\s*\([^()]*, line \d+\)\s*$")
-
-
-def read_bounded(path: Path, limit: int, what: str = "file") -> bytes:
-    """The bytes of ``path``, refused (ModelFormatError) above ``limit`` bytes.
-
-    Reads at most ``limit + 1`` bytes, so a file that grows, or a special file whose
-    reported size is 0, cannot make it read without end.
-    """
-    try:
-        with open(path, "rb") as f:
-            raw = f.read(limit + 1)
-    except OSError as exc:
-        shown = f" (a symbolic link to {_target(path)})" if path.is_symlink() else ""
-        raise ModelFormatError(f"{path}{shown}: cannot read the {what}: {exc.strerror}") from None
-    if len(raw) > limit:
-        raise ModelFormatError(
-            f"{path}: more than {limit} bytes, above the limit for a {what} (rsrkit.limits)"
-        )
-    return raw
-
-
-def _target(path: Path) -> str:
-    try:
-        return str(path.resolve())
-    except (OSError, RuntimeError):
-        return "a path that does not resolve"
+#: lxml ends its messages with ", line N, column M" and "(<string>, line N)".
+_LXML_TAIL = re.compile(r"(?:,? line \d+, column \d+)?\s*(?:\([^()]*, line \d+\))?\s*$")
+#: What may precede a <!DOCTYPE>: a byte-order mark, blanks, the XML declaration, comments.
+_PROLOG = re.compile(rb"\A(?:\xef\xbb\xbf)?(?:\s+|<\?.*?\?>|<!--.*?-->)*", re.S)
+_DOCTYPE_REFUSED = (
+    "has a <!DOCTYPE> (entity declarations); XML parsers disagree on entities (urdfdom "
+    "does not expand them), so write the values out instead"
+)
 
 
 def parse_xml_bytes(raw: bytes, source: str, *, huge_text: bool = False) -> etree._Element:
@@ -66,6 +46,8 @@ def parse_xml_bytes(raw: bytes, source: str, *, huge_text: bool = False) -> etre
         huge_text: allow text nodes above libxml2's 10 MB (large Collada meshes hold
             their vertices in one text node).
     """
+    if raw[_PROLOG.match(raw).end() :].startswith(b"<!DOCTYPE"):
+        raise ModelFormatError(f"{source}: {_DOCTYPE_REFUSED}")  # before it can expand
     parser = etree.XMLParser(
         resolve_entities=False,
         no_network=True,
@@ -78,7 +60,9 @@ def parse_xml_bytes(raw: bytes, source: str, *, huge_text: bool = False) -> etre
     try:
         root = etree.fromstring(raw, parser=parser)
     except etree.XMLSyntaxError as exc:
-        where = f"line {exc.lineno}: " if exc.lineno else ""
+        line, column = exc.position if exc.position else (exc.lineno, None)
+        where = f"line {line}, column {column}: " if line and column else ""
+        where = where or (f"line {line}: " if line else "")
         what = _LXML_TAIL.sub("", str(exc.msg or exc))
         raise ModelFormatError(f"{source}: {where}not well-formed XML: {_brief(what)}") from None
     except ValueError as exc:  # lxml: e.g. bytes that are not a document at all
@@ -87,10 +71,7 @@ def parse_xml_bytes(raw: bytes, source: str, *, huge_text: bool = False) -> etre
         raise ModelFormatError(f"{source}: an empty XML document")
     docinfo = root.getroottree().docinfo
     if docinfo.internalDTD is not None or docinfo.doctype or docinfo.system_url:
-        raise ModelFormatError(
-            f"{source}: has a <!DOCTYPE> (entity declarations); XML parsers disagree on "
-            "entities (urdfdom does not expand them), so write the values out instead"
-        )
+        raise ModelFormatError(f"{source}: {_DOCTYPE_REFUSED}")
     for element in root.iter():
         if isinstance(element, etree._Entity):
             raise ModelFormatError(
