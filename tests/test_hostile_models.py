@@ -334,3 +334,32 @@ def test_convert_copies_the_sdf_meshes_and_the_folder_loads_on_its_own(tmp_path)
     mech = rsrkit.load(out)
     paths = [Path(g.meshPath) for g in mech.visual_model.geometryObjects if g.meshPath]
     assert paths == [(out / "meshes" / "part.stl").resolve()]
+
+
+def test_convert_of_a_folder_refuses_a_mesh_outside_it(tmp_path):
+    """The copy would name a file it does not hold (the old converter left it out)."""
+    (tmp_path / "outside.stl").write_bytes(STL)
+    shape = '<visual><geometry><mesh filename="../outside.stl"/></geometry></visual>'
+    folder = _folder(tmp_path, '<link name="crank">', f'<link name="crank">{shape}')
+    with pytest.raises(ModelFormatError, match=r"'\.\./outside\.stl'.*outside the model's"):
+        convert(folder, tmp_path / "out")
+    assert not (tmp_path / "out").exists()
+
+
+def test_convert_of_a_folder_takes_its_meshes_and_textures_along(tmp_path):
+    from .test_hostile_files import COLLADA
+
+    shape = (
+        '<visual><geometry><mesh filename="package://model/parts/part.dae"/></geometry></visual>'
+    )
+    folder = _folder(tmp_path, '<link name="crank">', f'<link name="crank">{shape}')
+    (folder / "parts").mkdir()
+    (folder / "parts" / "part.dae").write_text(COLLADA.format(texture="skin.png"))
+    (folder / "parts" / "skin.png").write_bytes(b"\x89PNG")
+    out = convert(folder, tmp_path / "out")
+    assert 'filename="parts/part.dae"' in (out / "robot.urdf").read_text()
+    assert (out / "parts" / "skin.png").read_bytes() == b"\x89PNG"
+    shutil.rmtree(folder)
+    mech = rsrkit.load(out)
+    paths = [Path(g.meshPath) for g in mech.visual_model.geometryObjects if g.meshPath]
+    assert paths == [(out / "parts" / "part.dae").resolve()]

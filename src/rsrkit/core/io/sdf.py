@@ -6,7 +6,9 @@ kinematic tree plus the loops that the tree leaves open, in the "extended URDF" 
 Gepetto's example-parallel-robots: each loop is a pair of frames (URDF links hung on fixed
 joints, which Pinocchio turns into frames) and a type, ``'3d'`` (the two frame origins
 coincide: a ball joint) or ``'6d'`` (the two frames coincide: a weld). :func:`write_model_folder`
-writes ``robot.urdf`` + ``robot.yaml`` from it. The SDF is read with ``xml.etree`` only.
+writes ``robot.urdf`` + ``robot.yaml`` from it. The SDF is read by the one XML rule of
+:mod:`rsrkit.core.io.xml_input` (no DOCTYPE, bounded size); the URDF is written with
+``xml.etree``.
 
 Spanning tree
 -------------
@@ -100,7 +102,9 @@ symlink out) is refused unless ``trust=True``.
 
 Not supported (ModelFormatError naming the element): ``screw`` joints and unknown types,
 nested ``<model>`` and ``<include>`` in the model, joints whose parent or child is missing,
-unparsable numbers or poses, relative_to cycles. Plugins, sensors, springs
+unparsable or non-finite numbers or poses, relative_to cycles, and what
+:mod:`rsrkit.core.io.urdf_values` calls impossible: a negative mass, an inertia tensor that
+is not positive semi-definite, a lower limit above the upper one. Plugins, sensors, springs
 (``spring_stiffness``) and geometry other than mesh/box/cylinder/sphere are left out with a note.
 """
 
