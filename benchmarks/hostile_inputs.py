@@ -8,7 +8,11 @@ Prints:
   a list), next to the old algorithm (a copy of it below) measured on the same tree, and the ratio;
 - the resident memory of one ``model.createData()`` for a chain of N revolute joints (each
   in a fresh subprocess), and its ratio to 64 nv^3 bytes: the measured growth behind
-  ``rsrkit.limits.MAX_NV``.
+  ``rsrkit.limits.MAX_NV``;
+- the peak memory (maxrss) of ``rsrkit.load`` of such a chain, above that of ``import
+  rsrkit`` (``--load-nv``; nv 199: 765 MB before the loader built one pin.Data at a time,
+  about 510 MB after: one Data is 32 nv^3 bytes and Pinocchio's constructor doubles it
+  for a moment).
 """
 
 from __future__ import annotations
@@ -42,6 +46,33 @@ print(rss() - before)
 """
 
 
+_LOAD = """
+import resource, sys, tempfile
+from pathlib import Path
+import rsrkit
+
+def peak():
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+
+n = int(sys.argv[1])
+inertia = '<inertial><mass value="0.1"/><inertia ixx="1e-3" ixy="0" ixz="0" iyy="1e-3" '
+inertia += 'iyz="0" izz="1e-3"/></inertial>'
+links = "".join(f'<link name="l{i}">{inertia}</link>' for i in range(n + 1))
+joints = "".join(
+    f'<joint name="j{i}" type="revolute"><parent link="l{i}"/><child link="l{i + 1}"/>'
+    '<origin xyz="0 0 0.01"/><axis xyz="0 1 0"/>'
+    '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>'
+    for i in range(n)
+)
+folder = Path(tempfile.mkdtemp())
+(folder / "robot.urdf").write_text(f'<robot name="r">{links}{joints}</robot>')
+(folder / "robot.yaml").write_text("closed_loop: []\\ntype: []\\nname_mot: [j0]\\n")
+before = peak()
+rsrkit.load(folder)
+print(peak() - before)
+"""
+
+
 def _cycle(n: int) -> str:
     links = "".join(f'<link name="l{i}"/>' for i in range(n + 1))
     joints = "".join(
@@ -70,6 +101,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--links", type=int, nargs="+", default=[250, 500, 1000])
     parser.add_argument("--nv", type=int, nargs="+", default=[50, 100, 150])
+    parser.add_argument("--load-nv", type=int, nargs="*", default=[100])
     args = parser.parse_args()
     print("URDF cycle check (one cycle through N links)")
     for n in args.links:
@@ -90,6 +122,13 @@ def main() -> None:
         )
         used = int(out.stdout.strip())
         print(f"  nv = {nv:4d}: {used / 2**20:8.1f} MiB, {used / (64 * nv**3):.2f} x 64 nv^3 bytes")
+    print("Peak memory of rsrkit.load of a chain of nv revolute joints, above import rsrkit")
+    for nv in args.load_nv:
+        out = subprocess.run(
+            [sys.executable, "-c", _LOAD, str(nv)], capture_output=True, text=True, check=True
+        )
+        used = int(out.stdout.strip())
+        print(f"  nv = {nv:4d}: {used / 2**20:8.1f} MiB, {used / (32 * nv**3):.2f} x 32 nv^3 bytes")
 
 
 if __name__ == "__main__":

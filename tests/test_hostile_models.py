@@ -124,6 +124,21 @@ def test_rounding_noise_in_an_inertia_loads(tmp_path):
     assert _crank(mech.model).mass == pytest.approx(0.02)
 
 
+@pytest.mark.parametrize(
+    ("old", "new", "fragment"),
+    [
+        ('<robot name="fourbar">', "<robot>", "<robot> has no name="),
+        ('<joint name="rocker_joint" type="revolute">', "<joint>", "<joint> number 2 (line"),
+        ('<child link="coupler"/>', "<child/>", "joint 'coupler_joint' has no <child link=...>"),
+    ],
+)
+def test_a_missing_name_is_named_not_a_key_error(tmp_path, old, new, fragment):
+    """yourdfpy raised a bare KeyError ('name') for these (example-robot-data's ur3.urdf)."""
+    with pytest.raises(ModelFormatError) as info:
+        rsrkit.load(_folder(tmp_path, old, new))
+    assert fragment in str(info.value)
+
+
 def _sdf(tmp_path: Path, inertia: str = "", limit: str = "", mesh: str = "") -> Path:
     """A two-link SDF (a revolute joint), with the given inertia, limits and mesh."""
     inertia = inertia or "<ixx>1e-4</ixx><iyy>1e-4</iyy><izz>1e-4</izz>"

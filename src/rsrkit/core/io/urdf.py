@@ -87,8 +87,26 @@ def parse_xml(text: str, source: str):
                 f"{source}: {count} <{tag}> elements, above the limit of {MAX_LINKS} "
                 "(rsrkit.limits.MAX_LINKS)"
             )
-    _raise_problems(number_problems(root), source)
+    _raise_problems(_missing_names(root) + number_problems(root), source)
     return root
+
+
+def _missing_names(root) -> list[str]:
+    """Attributes without which urdfdom refuses the file (and yourdfpy raises a KeyError)."""
+    problems = [] if root.get("name") else ["<robot> has no name= (URDF requires one)"]
+    for kind, required in (("link", ("name",)), ("joint", ("name", "type"))):
+        for k, element in enumerate(root.iterchildren(kind)):
+            for attribute in required:
+                if element.get(attribute) is None:
+                    who = element.get("name")
+                    shown = f"{kind} {who!r}" if who else f"<{kind}> number {k + 1}"
+                    problems.append(f"{shown} (line {element.sourceline}) has no {attribute}=")
+    for joint in root.iterchildren("joint"):
+        for end in ("parent", "child"):
+            element = joint.find(end)
+            if element is None or element.get("link") is None:
+                problems.append(f"joint {joint.get('name')!r} has no <{end} link=...>")
+    return problems
 
 
 def robot_of(root, source: str) -> yourdfpy.URDF:
