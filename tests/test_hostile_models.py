@@ -209,14 +209,14 @@ def _chain(joints: int) -> str:
 @pytest.fixture(scope="module")
 def parser_bombs(tmp_path_factory) -> dict[str, tuple[list[str], list[str]]]:
     """folder -> (exit codes, stderr lines) of fk, export-mjcf and export-html on a chain of
-    4 000 links (under MAX_LINKS: Pinocchio's recursive parser died with SIGSEGV) and on a
+    5 000 links (MAX_LINKS: Pinocchio's recursive parser died with SIGSEGV) and on a
     link with 200 000 attributes (minutes in Pinocchio's quadratic parser), in one
     subprocess so that a regression cannot kill pytest."""
     tmp = tmp_path_factory.mktemp("bombs")
     attributes = " ".join(f'a{i}="1"' for i in range(200_000))
     text = (VALID / "robot.urdf").read_text()
     text = text.replace('<link name="base">', f'<link name="base" {attributes}>', 1)
-    folders = [_write_model(tmp / "chain", _chain(4000)), _write_model(tmp / "attributes", text)]
+    folders = [_write_model(tmp / "chain", _chain(4999)), _write_model(tmp / "attributes", text)]
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)}
     done = subprocess.run(
         [sys.executable, "-c", _HOSTILE, *map(str, folders)],
@@ -232,12 +232,12 @@ def parser_bombs(tmp_path_factory) -> dict[str, tuple[list[str], list[str]]]:
     return {"chain": (codes[:9], lines[:3]), "attributes": (codes[9:], lines[3:])}
 
 
-def test_a_4000_link_chain_is_refused_before_pinocchio_overflows(parser_bombs):
+def test_a_5000_link_chain_is_refused_before_pinocchio_overflows(parser_bombs):
     codes, lines = parser_bombs["chain"]
     assert codes == ["chain", "fk", "2", "chain", "export-mjcf", "2", "chain", "export-html", "2"]
     assert len(lines) == 3
     for line in lines:
-        assert "the tree is 4000 joints deep (root to link 'l4000'), above the limit of " in line
+        assert "the tree is 4999 joints deep (root to link 'l4999'), above the limit of " in line
         assert str(MAX_TREE_DEPTH) in line
 
 

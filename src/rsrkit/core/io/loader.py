@@ -8,7 +8,9 @@ subclass from the same pieces.
 Hostile folders: meshes and textures must lie in the folder or a declared package root
 (:mod:`rsrkit.core.io.resources`, ``trust=True`` to lift that), and the sizes of
 :mod:`rsrkit.limits` hold: robot.urdf <= 32 MiB, robot.yaml <= 1 MiB (depth <= 32, no
-aliases), <= 5000 links and joints, nv <= 200 (Pinocchio's Data takes up to 64 nv^3 bytes).
+aliases), <= 5000 links and joints, a tree <= 500 joints deep, <= 256 attributes per
+element, nv <= 200 (Pinocchio's Data takes up to 64 nv^3 bytes), all checked before
+Pinocchio parses the file, which is then given the tree rsrkit checked.
 """
 
 from __future__ import annotations
