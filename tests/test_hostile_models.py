@@ -378,3 +378,25 @@ def test_convert_of_a_folder_takes_its_meshes_and_textures_along(tmp_path):
     mech = rsrkit.load(out)
     paths = [Path(g.meshPath) for g in mech.visual_model.geometryObjects if g.meshPath]
     assert paths == [(out / "parts" / "part.dae").resolve()]
+
+
+# -- 6. memory: the meshes of a model have a budget --------------------------------------------
+def test_meshes_above_the_model_budget_are_refused_before_pinocchio_loads_them(
+    tmp_path, monkeypatch
+):
+    """Each mesh costs about 15 bytes of memory per byte in coal: the sum is bounded (the
+    limit lowered here to two small STL files, as the real one is 128 MiB)."""
+    from rsrkit.core.io import loader
+
+    shapes = "".join(
+        f'<visual><geometry><mesh filename="part{k}.stl"/></geometry></visual>' for k in (1, 2)
+    )
+    folder = _folder(tmp_path, '<link name="crank">', f'<link name="crank">{shapes}')
+    for k in (1, 2):
+        (folder / f"part{k}.stl").write_bytes(STL + b" " * k)
+    rsrkit.load(folder)  # within the real budget
+    monkeypatch.setattr(loader, "MAX_MODEL_MESH_BYTES", 2 * len(STL))
+    with pytest.raises(ModelFormatError, match="its 2 mesh files hold") as info:
+        rsrkit.load(folder)
+    assert f"{2 * len(STL) + 3} bytes, above the limit of {2 * len(STL)}" in str(info.value)
+    assert "part2.stl" in str(info.value)

@@ -14,6 +14,7 @@ __all__ = [
     "MAX_HEIGHT_BANDS",
     "MAX_LAYERS",
     "MAX_LINKS",
+    "MAX_MODEL_MESH_BYTES",
     "MAX_NV",
     "MAX_PLOT_FRAMES",
     "MAX_RESOURCE_BYTES",
@@ -61,6 +62,10 @@ MAX_LAYERS = MAX_NV // 12
 #: (go1's trunk.dae, a text format: fewer triangles per byte). So one mesh costs at most
 #: about 0.5 GB.
 MAX_RESOURCE_BYTES = 32 * 2**20
+#: Most bytes of all the distinct mesh files of one model together (the same cost, summed:
+#: about 2 GB of memory at the limit for binary STL). example-robot-data's largest total
+#: is 64 MB (b1-z1, Collada).
+MAX_MODEL_MESH_BYTES = 128 * 2**20
 #: Most samples of a workspace sweep (memory ~0.3 KB per sample).
 MAX_WORKSPACE_SAMPLES = 10_000_000
 #: Most height bands of a workspace report.

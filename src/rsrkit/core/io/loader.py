@@ -25,7 +25,7 @@ import pinocchio as pin
 from lxml import etree
 
 from ...errors import ConvergenceError, ModelFormatError
-from ...limits import MAX_NV, MAX_SIDECAR_BYTES, MAX_URDF_BYTES
+from ...limits import MAX_MODEL_MESH_BYTES, MAX_NV, MAX_SIDECAR_BYTES, MAX_URDF_BYTES
 from ..loops import Actuation, JointCoupling, make_loop_closures
 from ..mechanism import DEFAULT_TOLERANCE, LIMIT_SLACK, Mechanism, relative_tolerance, size_of
 from ..solve.closure import ClosureTolerance, HeldJoints, LoopSolver
@@ -139,6 +139,7 @@ def load_text(
     urdf = robot_of(tree, where)
     check_urdf(urdf, where)
     confine_urdf_resources(tree, roots, where)
+    _check_mesh_bytes(tree, where)
     # Pinocchio reads the tree that was checked, as lxml writes it: attribute values
     # normalised (a tab in an attribute is a space to lxml, not to urdfdom), comments gone.
     checked_xml = etree.tostring(tree, encoding="unicode")
@@ -194,6 +195,25 @@ def load_text(
         respect_limits=respect_limits,
         **options,
     )
+
+
+def _check_mesh_bytes(tree, where: str) -> None:
+    """Refuse a model whose distinct mesh files (already resolved to real paths) add up to
+    more than :data:`~rsrkit.limits.MAX_MODEL_MESH_BYTES`: Pinocchio would build a
+    collision tree of each (about 15 bytes of memory per byte of STL)."""
+    sizes = {}
+    for element in tree.iter("mesh"):
+        path = Path(element.get("filename", ""))
+        if path not in sizes and path.is_file():
+            sizes[path] = path.stat().st_size
+    total = sum(sizes.values())
+    if total > MAX_MODEL_MESH_BYTES:
+        largest = sorted(sizes, key=sizes.get, reverse=True)[:3]
+        shown = ", ".join(f"{p.name} ({sizes[p]} bytes)" for p in largest)
+        raise ModelFormatError(
+            f"{where}: its {len(sizes)} mesh files hold {total} bytes, above the limit of "
+            f"{MAX_MODEL_MESH_BYTES} (rsrkit.limits.MAX_MODEL_MESH_BYTES); the largest: {shown}"
+        )
 
 
 def _joint(model: pin.Model, name: str, where: str, what: str, nq: tuple[int, ...] = (1,)):
