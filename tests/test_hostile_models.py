@@ -61,7 +61,7 @@ def test_an_inertia_urdfdom_cannot_read_is_refused_naming_link_and_value(tmp_pat
     with pytest.raises(ModelFormatError) as info:
         rsrkit.load(folder)
     message = str(info.value)
-    assert f"link 'crank': <inertia ixx='{value}'>" in message
+    assert f"link 'crank': <inertia ixx='{value}'> (line 16)" in message
     assert "not a finite decimal number" in message and "\n" not in message
 
 
@@ -94,7 +94,7 @@ def test_torques_of_a_nan_inertia_exit_2_with_one_line(tmp_path, capsys):
     [
         ('<mass value="0.02"/>', "", "<inertial> has no <mass>"),
         (CRANK_INERTIA, "", "<inertial> has no <inertia>"),
-        ('izz="1e-7"/>', "/>", "<inertia> has no izz="),
+        ('izz="1e-7"/>', "/>", "<inertia> (line 16) has no izz="),
         ('<origin xyz="0 0 0.025"', '<origin xyz="0 0"', "holds 2 values, expected 3"),
     ],
 )

@@ -139,8 +139,8 @@ def _element_problems(kind, name, path, element, attributes) -> list[str]:
     for attribute in _REQUIRED.get(path, ()):
         if element.get(attribute) is None:
             out.append(
-                f"{kind} {name!r}: <{tag}> has no {attribute}=; urdfdom would drop the whole "
-                f"<{path.split('/')[0]}>"
+                f"{kind} {name!r}: <{tag}> (line {element.sourceline}) has no {attribute}=; "
+                f"urdfdom would drop the whole <{path.split('/')[0]}>"
             )
     for attribute, count in attributes.items():
         text = element.get(attribute)
@@ -149,8 +149,9 @@ def _element_problems(kind, name, path, element, attributes) -> list[str]:
         problem = _attribute_problem(text, count)
         if problem:
             out.append(
-                f"{kind} {name!r}: <{tag} {attribute}={_brief(text)!r}>: {problem} "
-                "(urdfdom, Pinocchio's URDF parser, cannot read it)"
+                f"{kind} {name!r}: <{tag} {attribute}={_brief(text)!r}> (line "
+                f"{element.sourceline}): {problem} (urdfdom, Pinocchio's URDF parser, cannot "
+                "read it)"
             )
     return out
 
