@@ -14,14 +14,17 @@ __all__ = [
     "MAX_HEIGHT_BANDS",
     "MAX_LAYERS",
     "MAX_LINKS",
+    "MAX_MODEL_MESH_BYTES",
     "MAX_NV",
     "MAX_PLOT_FRAMES",
     "MAX_RESOURCE_BYTES",
     "MAX_SIDECAR_BYTES",
     "MAX_SIMULATION_STEPS",
     "MAX_SLICE_SAMPLES",
+    "MAX_TREE_DEPTH",
     "MAX_URDF_BYTES",
     "MAX_WORKSPACE_SAMPLES",
+    "MAX_XML_ATTRIBUTES",
     "MAX_YAML_DEPTH",
     "MAX_YAML_NODES",
 ]
@@ -36,6 +39,15 @@ MAX_YAML_DEPTH = 32
 MAX_YAML_NODES = 100_000
 #: Most links (and joints) of a URDF.
 MAX_LINKS = 5_000
+#: Deepest kinematic tree of a URDF (joints from the root to a leaf). Pinocchio 4.1's URDF
+#: parser recurses once per level, about 2.2 KB of C stack each (measured: a chain of 3 700
+#: links overflows the 8 MiB main-thread stack with a segmentation fault, 1 000 a 2 MiB
+#: one, 500 a 1 MiB one); 500 levels take about 1.1 MB. Real robots need well under 100
+#: (a 16-layer 3-RSR stack: 18).
+MAX_TREE_DEPTH = 500
+#: Most attributes of one XML element (URDF, SDF, Collada). URDF elements have at most
+#: 7; Pinocchio's parser is quadratic in them (20 000 take 1.2 s, 200 000 minutes).
+MAX_XML_ATTRIBUTES = 256
 #: Most velocity coordinates of a model. Pinocchio 4.1's ``Data`` grows as nv^3: 40 to 64
 #: nv^3 bytes (measured, benchmarks/hostile_inputs.py: nv 100 -> 37 MiB resident and 68 MB
 #: peak, nv 200 -> 0.5 GB peak, nv 600 -> 13 GB), so this keeps one ``Data`` under
@@ -43,8 +55,17 @@ MAX_LINKS = 5_000
 MAX_NV = 200
 #: Most layers of a generated 3-RSR stack (12 velocity coordinates per layer).
 MAX_LAYERS = MAX_NV // 12
-#: Largest mesh or texture file a model may name [bytes]; meshes end up in pages.
-MAX_RESOURCE_BYTES = 256 * 2**20
+#: Largest mesh or texture file a model may name [bytes]. Pinocchio loads every mesh
+#: into coal with an OBBRSS tree, about 15 bytes of memory per byte of a binary STL
+#: (measured: a 20 MB STL sphere adds 308 MB and 8 s to a load, a 50 MB one 0.8-1.1 GB
+#: and 40 s), and pages embed the bytes; example-robot-data's largest mesh is 28.8 MB
+#: (go1's trunk.dae, a text format: fewer triangles per byte). So one mesh costs at most
+#: about 0.5 GB.
+MAX_RESOURCE_BYTES = 32 * 2**20
+#: Most bytes of all the distinct mesh files of one model together (the same cost, summed:
+#: about 2 GB of memory at the limit for binary STL). example-robot-data's largest total
+#: is 64 MB (b1-z1, Collada).
+MAX_MODEL_MESH_BYTES = 128 * 2**20
 #: Most samples of a workspace sweep (memory ~0.3 KB per sample).
 MAX_WORKSPACE_SAMPLES = 10_000_000
 #: Most height bands of a workspace report.

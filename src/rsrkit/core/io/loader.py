@@ -8,7 +8,9 @@ subclass from the same pieces.
 Hostile folders: meshes and textures must lie in the folder or a declared package root
 (:mod:`rsrkit.core.io.resources`, ``trust=True`` to lift that), and the sizes of
 :mod:`rsrkit.limits` hold: robot.urdf <= 32 MiB, robot.yaml <= 1 MiB (depth <= 32, no
-aliases), <= 5000 links and joints, nv <= 200 (Pinocchio's Data takes up to 64 nv^3 bytes).
+aliases), <= 5000 links and joints, a tree <= 500 joints deep, <= 256 attributes per
+element, nv <= 200 (Pinocchio's Data takes up to 64 nv^3 bytes), all checked before
+Pinocchio parses the file, which is then given the tree rsrkit checked.
 """
 
 from __future__ import annotations
@@ -23,14 +25,15 @@ import pinocchio as pin
 from lxml import etree
 
 from ...errors import ConvergenceError, ModelFormatError
-from ...limits import MAX_NV, MAX_SIDECAR_BYTES, MAX_URDF_BYTES
+from ...limits import MAX_MODEL_MESH_BYTES, MAX_NV, MAX_SIDECAR_BYTES, MAX_URDF_BYTES
 from ..loops import Actuation, JointCoupling, make_loop_closures
 from ..mechanism import DEFAULT_TOLERANCE, LIMIT_SLACK, Mechanism, relative_tolerance, size_of
 from ..solve.closure import ClosureTolerance, HeldJoints, LoopSolver
+from .files import read_bounded
 from .replace import replace_joints
 from .resources import ResourceRoots, confine_urdf_resources
 from .sidecar import LoopSidecar, read_sidecar
-from .urdf import ONE_DOF_TYPES, check_urdf, decode_urdf, parse_urdf, parse_xml
+from .urdf import ONE_DOF_TYPES, check_urdf, decode_urdf, parse_xml, robot_of
 
 __all__ = ["SIDECAR_FILE", "URDF_FILE", "load_folder", "load_text", "read_folder"]
 
@@ -65,10 +68,7 @@ def read_folder(folder: str | Path) -> tuple[str, LoopSidecar, Path]:
             raise ModelFormatError(
                 f"{path}: {size} bytes, above the limit of {limit} (rsrkit.limits)"
             )
-    try:
-        raw = urdf_path.read_bytes()
-    except OSError as exc:
-        raise ModelFormatError(f"{urdf_path}: cannot read: {exc.strerror}") from None
+    raw = read_bounded(urdf_path, MAX_URDF_BYTES, "URDF")
     text = decode_urdf(raw, str(urdf_path))
     return text, read_sidecar(yaml_path), folder
 
@@ -135,14 +135,16 @@ def load_text(
     tolerance = relative_tolerance(tolerance)  # before the home solve, with the Mechanism's range
     where = str(source / URDF_FILE) if source is not None else "<urdf>"
     roots = ResourceRoots.of_model(package_dir, package_dirs, trust=trust)
-    urdf = parse_urdf(urdf_xml, where)
-    check_urdf(urdf, where)
     tree = parse_xml(urdf_xml, where)
-    geometry_xml = urdf_xml
-    if confine_urdf_resources(tree, roots, where):
-        geometry_xml = etree.tostring(tree, encoding="unicode")
+    urdf = robot_of(tree, where)
+    check_urdf(urdf, where)
+    confine_urdf_resources(tree, roots, where)
+    _check_mesh_bytes(tree, where)
+    # Pinocchio reads the tree that was checked, as lxml writes it: attribute values
+    # normalised (a tab in an attribute is a space to lxml, not to urdfdom), comments gone.
+    checked_xml = etree.tostring(tree, encoding="unicode")
     try:
-        model = pin.buildModelFromXML(urdf_xml, False)
+        model = pin.buildModelFromXML(checked_xml, False)
     except (RuntimeError, ValueError) as exc:
         raise ModelFormatError(f"{where}: Pinocchio cannot build the model: {exc}") from None
     if model.nv > MAX_NV:
@@ -160,7 +162,7 @@ def load_text(
         try:
             geoms.append(
                 pin.buildGeomFromUrdfString(
-                    model, geometry_xml, kind, package_dirs=dirs, mesh_loader=meshes
+                    model, checked_xml, kind, package_dirs=dirs, mesh_loader=meshes
                 )
             )
         except (RuntimeError, ValueError, OSError) as exc:
@@ -175,6 +177,9 @@ def load_text(
     couplings = _couplings(model, urdf, where) if mimic else ()
     _check_motors_not_coupled(actuation, couplings, yaml_where)
     q0 = _home(model, closures, couplings, sidecar, yaml_where, tolerance, respect_limits)
+    # The Mechanism's scale, measured here while no other pin.Data is alive (the
+    # Mechanism would measure it beside its own Data, two at once)
+    options = {"scale": size_of(model, q0), **(extra or {})}
     return factory(
         name=name or urdf.robot.name,
         model=model,
@@ -188,8 +193,27 @@ def load_text(
         urdf_xml=urdf_xml,
         tolerance=tolerance,
         respect_limits=respect_limits,
-        **(extra or {}),
+        **options,
     )
+
+
+def _check_mesh_bytes(tree, where: str) -> None:
+    """Refuse a model whose distinct mesh files (already resolved to real paths) add up to
+    more than :data:`~rsrkit.limits.MAX_MODEL_MESH_BYTES`: Pinocchio would build a
+    collision tree of each (about 15 bytes of memory per byte of STL)."""
+    sizes = {}
+    for element in tree.iter("mesh"):
+        path = Path(element.get("filename", ""))
+        if path not in sizes and path.is_file():
+            sizes[path] = path.stat().st_size
+    total = sum(sizes.values())
+    if total > MAX_MODEL_MESH_BYTES:
+        largest = sorted(sizes, key=sizes.get, reverse=True)[:3]
+        shown = ", ".join(f"{p.name} ({sizes[p]} bytes)" for p in largest)
+        raise ModelFormatError(
+            f"{where}: its {len(sizes)} mesh files hold {total} bytes, above the limit of "
+            f"{MAX_MODEL_MESH_BYTES} (rsrkit.limits.MAX_MODEL_MESH_BYTES); the largest: {shown}"
+        )
 
 
 def _joint(model: pin.Model, name: str, where: str, what: str, nq: tuple[int, ...] = (1,)):
@@ -267,8 +291,10 @@ def _home(model, closures, couplings, sidecar, where, tolerance, respect_limits)
         for name, value in sidecar.home.items():
             joint = _joint(model, name, where, "home joint")
             first[joint.idx_q] = value
-    solver = LoopSolver(model, closures, couplings)
+    # size_of builds a pin.Data of its own (32 nv^3 bytes: 0.26 GB at nv 199): before
+    # the solver's, so that the two are never alive at once
     scale = size_of(model, first)
+    solver = LoopSolver(model, closures, couplings)
     tol = ClosureTolerance.relative(tolerance, scale)
     rng = np.random.default_rng(0)
     starts = [first, _mid_range(model, first)]

@@ -6,7 +6,9 @@ kinematic tree plus the loops that the tree leaves open, in the "extended URDF" 
 Gepetto's example-parallel-robots: each loop is a pair of frames (URDF links hung on fixed
 joints, which Pinocchio turns into frames) and a type, ``'3d'`` (the two frame origins
 coincide: a ball joint) or ``'6d'`` (the two frames coincide: a weld). :func:`write_model_folder`
-writes ``robot.urdf`` + ``robot.yaml`` from it. The SDF is read with ``xml.etree`` only.
+writes ``robot.urdf`` + ``robot.yaml`` from it. The SDF is read by the one XML rule of
+:mod:`rsrkit.core.io.xml_input` (no DOCTYPE, bounded size); the URDF is written with
+``xml.etree``.
 
 Spanning tree
 -------------
@@ -100,7 +102,9 @@ symlink out) is refused unless ``trust=True``.
 
 Not supported (ModelFormatError naming the element): ``screw`` joints and unknown types,
 nested ``<model>`` and ``<include>`` in the model, joints whose parent or child is missing,
-unparsable numbers or poses, relative_to cycles. Plugins, sensors, springs
+unparsable or non-finite numbers or poses, relative_to cycles, and what
+:mod:`rsrkit.core.io.urdf_values` calls impossible: a negative mass, an inertia tensor that
+is not positive semi-definite, a lower limit above the upper one. Plugins, sensors, springs
 (``spring_stiffness``) and geometry other than mesh/box/cylinder/sphere are left out with a note.
 """
 
@@ -119,7 +123,10 @@ import numpy as np
 
 from ..._atomic import OutputError, write_text
 from ...errors import ModelFormatError
+from ...limits import MAX_URDF_BYTES
 from .resources import ResourceRoots
+from .urdf_values import inertia_problem, largest_moment, limits_problem, read_number
+from .xml_input import read_xml_file
 
 __all__ = [
     "CASSIE_MOTORS",
@@ -185,6 +192,8 @@ class SdfConversion:
             whose two angles are carried by tree joints: ``q[output] = factor * q[input]``.
         loop_joints: the SDF joints that close the loops, in the order of ``loops``.
         source: the SDF file read.
+        resources: the roots its mesh files were checked against (its folder, the
+            package and Gazebo resource paths, example-robot-data), or None.
     """
 
     urdf_xml: str
@@ -195,6 +204,7 @@ class SdfConversion:
     couplings: tuple[tuple[str, str, str, float], ...] = ()
     loop_joints: tuple[str, ...] = ()
     source: str = ""
+    resources: ResourceRoots | None = None
 
     def sidecar_yaml(self) -> str:
         """The robot.yaml text: closed_loop, type, name_mot (flow lists; JSON is YAML)."""
@@ -311,12 +321,8 @@ class _Reader:
         return ModelFormatError(f"{self.source}: {where}: {what}")
 
     def floats(self, elem: ET.Element, where: str, count: int, expect: str) -> list[float]:
-        text = (elem.text or "").split()
-        try:
-            values = [float(t) for t in text]
-        except ValueError:
-            values = None
-        if values is None or len(values) != count or not all(math.isfinite(v) for v in values):
+        values = [read_number(t) for t in (elem.text or "").split()]
+        if len(values) != count or None in values:
             raise self.error(
                 where, f"{(elem.text or '').strip()!r} is not valid; expected {expect}"
             )
@@ -672,12 +678,7 @@ class _Converter:
         for var in _URI_ENV:
             declared.extend(Path(p) for p in os.environ.get(var, "").split(os.pathsep) if p)
         self.resources = ResourceRoots.of_model(path.resolve().parent, declared, trust=trust)
-        try:
-            root = ET.parse(path).getroot()
-        except ET.ParseError as exc:
-            raise ModelFormatError(f"{self.source}: not well-formed XML ({exc})") from None
-        except OSError as exc:
-            raise ModelFormatError(f"{path}: cannot read ({exc.strerror})") from None
+        root = read_xml_file(path, MAX_URDF_BYTES, "SDF file")
         if root.tag != "sdf":
             raise ModelFormatError(
                 f"{self.source}: root element <{root.tag}>; an SDF file starts with "
@@ -694,6 +695,7 @@ class _Converter:
         self.default_inertia: list[str] = []
         self.skipped: list[str] = []
         self.unresolved: list[str] = []
+        self.inertias: list[tuple[str, float, np.ndarray]] = []  # (where, mass, inertia)
 
     # -- graph --------------------------------------------------------------------------------
 
@@ -826,6 +828,9 @@ class _Converter:
         hi = self.rd.scalar(lim, "upper", where, _NO_LIMIT)
         effort = self.rd.scalar(lim, "effort", where, -1.0)
         velocity = self.rd.scalar(lim, "velocity", where, -1.0)
+        problem = limits_problem(lo, hi)
+        if problem:
+            raise self.rd.error(where, problem)
         effort = _NO_LIMIT if effort < 0 else effort
         velocity = _NO_LIMIT if velocity < 0 else velocity
         return (lo, hi, effort, velocity), lo > -_NO_LIMIT or hi < _NO_LIMIT
@@ -913,6 +918,7 @@ class _Converter:
             self.frame_link(urdf, b, j.child, _I4)
             loops.append((a, b, "6d"))
 
+        self.check_inertias()
         couplings = self.gearboxes(tree, loop_joints, XJ, P)
         motors = self.transmissions(urdf)
         self.final_notes(m, copies)
@@ -928,7 +934,17 @@ class _Converter:
             couplings=couplings,
             loop_joints=tuple(j.name for j in loop_joints),
             source=str(self.path),
+            resources=self.resources,
         )
+
+    def check_inertias(self) -> None:
+        """Refuse the first physically impossible inertia (the rule of
+        :func:`~rsrkit.core.io.urdf_values.inertia_problem`, up to the model's scale)."""
+        scale = max((largest_moment(I) for _, _, I in self.inertias), default=0.0)
+        for where, mass, I in self.inertias:
+            problem = inertia_problem(mass, I, scale)
+            if problem:
+                raise self.rd.error(where, problem)
 
     def frame_link(self, urdf: _Urdf, name: str, parent: str, origin: np.ndarray) -> None:
         urdf.link(name)
@@ -1046,6 +1062,8 @@ class _Converter:
                 ]
             )
             T_i = P.in_link(inertial, f"<inertial> of {where}", src.get("name"))
+            if inertia_of is None:
+                self.inertias.append((f"<inertial> of {where}", mass, I))
         el = ET.SubElement(out, "inertial")
         _origin(el, T_i)
         ET.SubElement(el, "mass", value=_num(mass / share))
