@@ -279,15 +279,26 @@ def test_cli_exports_the_corpus_robots_that_need_load_options(tmp_path, capsys):
     assert "got -1.0" in err
 
 
-def test_meshes_outside_the_model_folder_need_a_trusted_root(robots, tmp_path):
-    """The converted Cassie's meshes live in example-robot-data, not in its folder."""
+def test_meshes_follow_the_loaders_rule_and_resource_roots_widen_it(robots, tmp_path):
+    """The converted Cassie's meshes live in example-robot-data, a root the loader trusts,
+    so they are copied as the viewers show them (tests/test_resource_rule.py); a mesh
+    outside every root of the model is refused unless ``resource_roots`` names its folder."""
     from .robot_corpus import CASSIE_DIR
 
     mech = robots["cassie"]
+    path = write_mjcf(mech, tmp_path / "c.xml")
+    assert mujoco.MjModel.from_xml_path(str(path)).nmesh > 0
+    moved = tmp_path / "elsewhere"
+    shutil.copytree(CASSIE_DIR.parent / "meshes", moved)
+    clone = mech.copy()
+    clone.visual_model = mech.visual_model.copy()
+    for g in clone.visual_model.geometryObjects:
+        if g.meshPath.endswith(".stl"):
+            g.meshPath = str(moved / Path(g.meshPath).name)
     with pytest.raises(rsrkit.ModelFormatError, match="outside the model's folder"):
-        write_mjcf(mech, tmp_path / "c.xml")
-    assert not (tmp_path / "c.xml").exists()
-    path = write_mjcf(mech, tmp_path / "c.xml", resource_roots=[CASSIE_DIR.parent])
+        write_mjcf(clone, tmp_path / "d.xml")
+    assert not (tmp_path / "d.xml").exists()
+    path = write_mjcf(clone, tmp_path / "d.xml", resource_roots=[moved])
     assert mujoco.MjModel.from_xml_path(str(path)).nmesh > 0
 
 

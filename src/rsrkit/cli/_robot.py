@@ -17,11 +17,17 @@ __all__ = ["add_robot_arguments", "robot"]
 
 
 def add_robot_arguments(parser: argparse.ArgumentParser) -> None:
-    """--model FOLDER [--ignore-limits] [--tolerance REL] [--no-mimic], or the 3-RSR stack
-    arguments."""
+    """--model FOLDER [--trust-resources] [--ignore-limits] [--tolerance REL] [--no-mimic],
+    or the 3-RSR stack arguments."""
     add_mechanism_arguments(parser)
     group = parser.add_argument_group("any robot")
     group.add_argument("--model", metavar="FOLDER", help="any folder with robot.urdf + robot.yaml")
+    group.add_argument(
+        "--trust-resources",
+        action="store_true",
+        help="with --model: read the model's meshes and textures from outside its folder "
+        "(trusted models only), as the other commands' --trust-resources",
+    )
     group.add_argument(
         "--ignore-limits",
         action="store_true",
@@ -48,6 +54,7 @@ def robot(args: argparse.Namespace) -> Mechanism:
     """The mechanism the arguments name (a folder, or a registered or built stack)."""
     if args.model is None:
         for flag, given in (
+            ("--trust-resources", args.trust_resources),
             ("--ignore-limits", args.ignore_limits),
             ("--tolerance", args.tolerance is not None),
             ("--no-mimic", args.no_mimic),
@@ -68,4 +75,5 @@ def robot(args: argparse.Namespace) -> Mechanism:
         tolerance=tolerance,
         respect_limits=not args.ignore_limits,
         mimic=not args.no_mimic,
+        trust=args.trust_resources,
     )

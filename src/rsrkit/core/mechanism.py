@@ -6,6 +6,7 @@ import math
 from collections.abc import Mapping, Sequence
 from functools import cached_property
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
@@ -31,6 +32,9 @@ from .solve.conditioning import (
 from .solve.forward import SINGULAR_RCOND, ForwardSolution, forward_kinematics
 from .solve.inverse import FrameTarget, InverseSolution, inverse_kinematics
 from .solve.native import ModePairs
+
+if TYPE_CHECKING:  # the loader above this module builds them
+    from .io.resources import ResourceRoots
 
 __all__ = [
     "DEFAULT_TOLERANCE",
@@ -66,6 +70,10 @@ class Mechanism:
         couplings: joint couplings (URDF ``<mimic>`` tags) as constraint rows.
         actuation: the motors (``name_mot``), in order.
         source: folder the model was read from (None when built in memory).
+        resources: the folders its meshes and textures may be read from
+            (:class:`~rsrkit.core.io.resources.ResourceRoots`, recorded by the loader and
+            applied by every command that reads them again); None for a mechanism built
+            directly from Pinocchio objects, whose geometry is the caller's own.
         urdf_xml: the URDF text the model was built from.
         tolerance: closure tolerance relative to :attr:`scale`.
         respect_limits: whether solutions must keep every joint within its URDF limits.
@@ -94,6 +102,7 @@ class Mechanism:
         end_effectors: Sequence[str] | None = None,
         scale: float | None = None,
         singular_rcond: float = SINGULAR_RCOND,
+        resources: ResourceRoots | None = None,
     ):
         self.name = name
         self.model = model
@@ -104,6 +113,7 @@ class Mechanism:
         self.couplings = tuple(couplings)
         self.actuation = actuation
         self.source = source
+        self.resources = resources
         self.urdf_xml = urdf_xml
         self.tolerance = relative_tolerance(tolerance)
         self.respect_limits = bool(respect_limits)
@@ -673,6 +683,8 @@ class Mechanism:
         from .._compat.meshcat import pinocchio_visualizer
 
         q = self.q0 if q is None else self.check_configuration(q)
+        if self.resources is not None:  # the loader's rule (rsrkit.core.io.resources)
+            self.resources.check_geometry(self.visual_model, self.collision_model, where=self.name)
         viz = pinocchio_visualizer(self.model, self.collision_model, self.visual_model)
         viz.display(q)
         if open_browser:

@@ -44,6 +44,7 @@ import numpy as np
 import pinocchio as pin
 
 from .._atomic import OutputError, write_text
+from ..core.io.resources import resources_of
 from ..core.mechanism import Mechanism
 from ..errors import ModelFormatError, ParameterError
 from ..rsr.layout import stack_names
@@ -319,11 +320,18 @@ def _geom(body: ET.Element, obj, name: str, plan: MeshPlan, collision: bool) -> 
     return None
 
 
+def _geometry_models(mech: Mechanism, settings: MjcfSettings):
+    """(geometry model, is collision) of what the MJCF holds."""
+    models = [(mech.visual_model, False)]
+    return [*models, (mech.collision_model, True)] if settings.contacts else models
+
+
 def _mesh_geometry(mech: Mechanism, settings: MjcfSettings):
-    objects = [(o, False) for o in mech.visual_model.geometryObjects]
-    if settings.contacts:
-        objects += [(o, True) for o in mech.collision_model.geometryObjects]
-    return objects
+    return [
+        (o, collision)
+        for model, collision in _geometry_models(mech, settings)
+        for o in model.geometryObjects
+    ]
 
 
 def export_mjcf(
@@ -342,7 +350,8 @@ def export_mjcf(
         meshes: ``reference`` (absolute paths of the files the model loaded), ``copy``
             (file names inside ``mesh_dir``, see :func:`write_mjcf`) or ``none``.
         mesh_dir: the mesh folder, relative to the XML (``copy`` only).
-        resource_roots: folders besides the model's own whose meshes may be copied.
+        resource_roots: folders besides the model's own roots (``mech.resources``) whose
+            meshes may be read.
 
     Raises:
         ModelFormatError: a joint without an MJCF counterpart, or an unusable mesh.
@@ -360,7 +369,9 @@ def export_mjcf(
     maps = joint_maps(model, q_ref, free_at_root=names[0] == "world")
     by_joint = {jm.joint: jm for jm in maps}
     objects = _mesh_geometry(mech, settings)
-    roots = ([mech.source] if mech.source is not None else []) + list(resource_roots)
+    roots = resources_of(mech).widened(resource_roots)
+    if meshes != "none":  # the loader's rule, as every reader of the model's files applies it
+        roots.check_geometry(*(m for m, _ in _geometry_models(mech, settings)), where=mech.name)
     plan = plan_meshes(
         ((o.meshPath, o.meshScale) for o, _ in objects if _is_mesh(o)), meshes, roots
     )

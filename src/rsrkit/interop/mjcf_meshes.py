@@ -1,10 +1,11 @@
 """The mesh files an MJCF export needs: which, under which names, from where, copied how.
 
 Only the files that the loaded model's visual (and, with contacts, collision) geometry
-references are considered, never a folder listing. A file is read only when it lies (after
-resolving symbolic links) inside an allowed root: the model's folder, plus the roots the
-caller trusts (for example example-robot-data's installed robots folder for a converted
-Cassie). MuJoCo reads STL, OBJ and MSH meshes; geometry in other formats is left out of the
+references are considered, never a folder listing. Which files may be read (or referenced
+for MuJoCo to read) is the loader's rule, on the roots the model was loaded with
+(:meth:`rsrkit.core.io.resources.ResourceRoots.check`: its folder, its package roots,
+example-robot-data's installed robots, or anywhere for a trusted model), plus any roots
+the caller adds. MuJoCo reads STL, OBJ and MSH meshes; geometry in other formats is left out of the
 MJCF with a note (the inertias are written explicitly, so no mass is lost).
 """
 
@@ -16,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .._atomic import OutputError, write_bytes
+from ..core.io.resources import ResourceRoots
 from ..errors import ModelFormatError, ParameterError
 
 __all__ = [
@@ -80,28 +82,23 @@ def _scale(scale: Sequence[float]) -> tuple[float, float, float]:
     return (s[0], s[1], s[2])
 
 
-def _inside(path: Path, roots: Iterable[Path]) -> bool:
-    return any(path == root or root in path.parents for root in roots)
-
-
 def plan_meshes(
     meshes: Iterable[tuple[str, Sequence[float]]],
     mode: str,
-    roots: Sequence[str | os.PathLike],
+    roots: ResourceRoots,
 ) -> MeshPlan:
     """Assets for the (mesh path, scale) pairs the geometry references.
 
     Args:
         meshes: each mesh geometry's file path (as Pinocchio resolved it) and scale.
         mode: one of :data:`MESH_MODES`.
-        roots: folders whose files may be read (the model's folder and trusted roots).
+        roots: where the model's files may come from (``rsrkit.core.io.resources``).
 
     Raises:
-        ModelFormatError: a referenced mesh is missing, not a file, or outside every root.
+        ModelFormatError: a referenced mesh is missing, not a file, or refused by the rule.
     """
     if mode not in MESH_MODES:
         raise ParameterError(f"meshes must be one of {', '.join(MESH_MODES)}, got {mode!r}")
-    allowed = [Path(r).resolve() for r in roots]
     assets: list[MeshAsset] = []
     by_key: dict[tuple[str, tuple[float, float, float]], str] = {}
     files: dict[str, str] = {}  # resolved source -> file name inside the mesh folder
@@ -114,15 +111,7 @@ def plan_meshes(
         key = (str(source), _scale(scale))
         if key in by_key:
             continue
-        if not source.is_file():
-            raise ModelFormatError(f"mesh {path} is not a file; the model references it")
-        if mode == "copy" and not _inside(source, allowed):
-            shown = ", ".join(str(r) for r in allowed) or "(none: the model was built in memory)"
-            raise ModelFormatError(
-                f"mesh {source} lies outside the model's folder and the trusted roots ({shown}); "
-                "trust its folder (resource_roots / --resource-root DIR) or export with "
-                "meshes='reference'"
-            )
+        source = roots.check(source, path, "MJCF export: mesh")
         if mode == "copy":
             file = files.get(str(source))
             if file is None:

@@ -1,7 +1,9 @@
 """The meshcat scene of a mechanism: its bodies (through Pinocchio), markers and camera.
 
 Bodies are loaded and placed by ``pinocchio.visualize.MeshcatVisualizer`` under
-``/meshcat/rsrkit/visuals``; the markers of :mod:`rsrkit.markers` sit beside them.
+``/meshcat/rsrkit/visuals``, after their mesh files pass the loader's rule
+(:func:`rsrkit.core.io.resources.resources_of`: the same for every command); the
+markers of :mod:`rsrkit.markers` sit beside them.
 :meth:`MechanismScene.transforms` gives the world pose of every moving node at a
 configuration, which is what an animation key frame holds.
 """
@@ -19,6 +21,7 @@ from pinocchio.visualize.meshcat_visualizer import applyScalingOnHomegeneousTran
 
 from .._compat import meshcat as meshcat_compat
 from ..core.analysis.screw_axes import ScrewAxis, as_screw_axes
+from ..core.io.resources import resources_of
 from ..core.mechanism import Mechanism
 from ..errors import ParameterError
 from .markers import SceneMarkers, draw_screw_axes, floor_grid, screw_node, screw_pose
@@ -93,6 +96,7 @@ class MechanismScene:
     def __init__(
         self, mech: Mechanism, vis: meshcat.Visualizer, triads: bool = True, knees: bool = True
     ):
+        resources_of(mech).check_geometry(mech.visual_model, where=mech.name)
         self.mech = mech
         self.vis = vis
         self.size = mechanism_size(mech)

@@ -188,6 +188,7 @@ def load_text(
         urdf_xml=urdf_xml,
         tolerance=tolerance,
         respect_limits=respect_limits,
+        resources=roots,
         **(extra or {}),
     )
 

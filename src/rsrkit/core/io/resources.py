@@ -18,6 +18,15 @@ package itself or NAME is empty, ``PATH`` under a package root). Anything else
 (``http://``, ``model://`` left unresolved...) is refused. ``trust=True`` lifts the
 folder rule for models the user trusts (files must still exist and fit
 :data:`~rsrkit.limits.MAX_RESOURCE_BYTES`). Hard links are not detected.
+
+The loader resolves every file a URDF names by this rule and hands the roots to the
+Mechanism (``Mechanism.resources``); everything that reads a loaded model's files again
+(the meshcat scene of ``explore``, ``view`` and ``export-html``, ``Mechanism.show``, the
+MJCF export) checks them with :meth:`ResourceRoots.check_geometry` on those same roots, so
+a model is accepted or refused alike by every command. A model built in memory from
+converted SDF (example-robot-data's Cassie) carries the SDF's folder and its package
+roots. A Mechanism built directly from Pinocchio objects (no file read by rsrkit) has no
+roots: its geometry is the caller's own (:func:`resources_of`).
 """
 
 from __future__ import annotations
@@ -25,17 +34,24 @@ from __future__ import annotations
 import os
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from ...errors import ModelFormatError
 from ...limits import MAX_RESOURCE_BYTES
+
+if TYPE_CHECKING:
+    import pinocchio as pin
+
+    from ..mechanism import Mechanism
 
 __all__ = [
     "ResourceRoots",
     "confine_urdf_resources",
     "dae_textures",
     "example_robot_data_robots",
+    "resources_of",
 ]
 
 _TRUST_HINT = (
@@ -102,6 +118,36 @@ class ResourceRoots:
         if erd is not None:
             roots.append(_real(erd))
         return cls(base, packages, tuple(roots), trust)
+
+    @classmethod
+    def callers(cls) -> ResourceRoots:
+        """The roots of geometry built by the caller's own code (no file named by a model):
+        every existing file is accepted."""
+        return cls(None, (), (), trust=True)
+
+    def widened(self, roots: Iterable[str | os.PathLike]) -> ResourceRoots:
+        """These roots plus ``roots`` (folders the caller trusts besides the model's)."""
+        if isinstance(roots, (str, bytes, os.PathLike)):
+            roots = [roots]
+        extra = tuple(_real(Path(r)) for r in roots)
+        return replace(self, roots=self.roots + extra) if extra else self
+
+    def check_geometry(self, *models: pin.GeometryModel, where: str) -> tuple[Path, ...]:
+        """The real paths of every mesh file the geometry models read (a Collada file's
+        textures included), each checked by :meth:`check`; ModelFormatError naming the
+        geometry object for the first one refused."""
+        out: list[Path] = []
+        for model in models:
+            for obj in model.geometryObjects:
+                name = obj.meshPath
+                if not (name and _is_mesh(obj)):
+                    continue
+                here = f"{where}: geometry {obj.name!r}"
+                path = self.check(Path(name), name, here)
+                if path.suffix.lower() == ".dae":
+                    out += dae_textures(path, self, here)
+                out.append(path)
+        return tuple(out)
 
     def allows(self, path: Path) -> bool:
         """Whether the real path of ``path`` lies inside one of the roots."""
@@ -173,6 +219,19 @@ class ResourceRoots:
             raise ModelFormatError(f"{where}: {uri!r} needs a package root; give package_dirs")
         tried = ", ".join(str(c) for c in candidates[:6])
         raise ModelFormatError(f"{where}: {uri!r} not found (looked for {tried})")
+
+
+def resources_of(mech: Mechanism) -> ResourceRoots:
+    """The roots a mechanism's files may come from: those it was loaded with, or, for one
+    built directly from Pinocchio objects, :meth:`ResourceRoots.callers`."""
+    roots = getattr(mech, "resources", None)
+    return roots if isinstance(roots, ResourceRoots) else ResourceRoots.callers()
+
+
+def _is_mesh(obj) -> bool:
+    """Whether a geometry object is a mesh (read from ``meshPath``), not a primitive."""
+    kind = type(obj.geometry).__name__
+    return kind.startswith("BVHModel") or kind.startswith("Convex")
 
 
 def dae_textures(dae: Path, roots: ResourceRoots, where: str) -> list[Path]:
