@@ -1,0 +1,396 @@
+"""Every documented command line and Python block runs as written (issue 20).
+
+The documents are README.md and docs/**/*.md. From their fenced code blocks this test
+takes every line that starts with ``rsrkit `` (a trailing backslash continues it) and
+every ``python`` block, and runs each from a fresh working directory in which the
+repository's data folders (``tests/``, ``urdf/``, ``examples/``...) are symbolic links, so
+that the paths a newcomer types from the repository root resolve, and every output file
+lands in that directory (an output path leading into the repository fails the test).
+
+- A command line runs in this process through ``rsrkit.cli.main`` (what the ``rsrkit``
+  script calls) and must exit 0 and write the files its ``--out``/``--plot``/``--html``/
+  ``--export`` options name.
+- ``rsrkit explore`` and ``rsrkit view`` lines serve until stopped: each is started as
+  written (the ``rsrkit`` script, on its default loopback address and port), must print
+  its URL and answer an HTTP request there, then gets SIGINT (Ctrl-C) and must exit with
+  130 and no traceback, free its port, and leave no process behind.
+- The Python blocks of one document run in order in one fresh interpreter (as a reader
+  pastes them into one session), each block compiled under its document's name and line
+  numbers, so a traceback points into the document; the interpreter must leave no
+  process behind (``Mechanism.show`` starts a meshcat server).
+
+Excluded, and only these: the README's first block (the install and ``python -m
+pytest``), which CI runs as written (``.ci/run``); running the test suite from inside
+itself would recurse. Inline ``rsrkit ...`` spans in the prose are synopses (``M``, ``F``,
+``[...]``): they are checked to name existing subcommands and options, not run.
+
+Each line or block is one test, named ``FILE:LINE``, so a failure says where.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import select
+import shlex
+import shutil
+import signal
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.parse
+import urllib.request
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+from rsrkit.cli import build_parser, main
+
+ROOT = Path(__file__).resolve().parents[1]
+DOCUMENTS = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]
+#: (document, block number counted from 1) -> why it is not run here.
+EXCLUDED = {
+    ("README.md", 1): "the install + test-suite commands; CI (.ci/run) runs them as written",
+}
+#: Folders of the repository a documented line may read, linked into the working folder.
+LINKED = ("tests", "urdf", "examples", "notebooks", "benchmarks")
+#: Options whose value is a file or folder the command writes.
+OUTPUT_OPTIONS = ("--out", "--plot", "--html", "--export")
+#: Commands that serve until stopped.
+SERVERS = ("explore", "view")
+SERVE_TIMEOUT = 90.0  # s until a server prints its URL (model loading included)
+_FENCE = re.compile(r"^(\s*)(`{3,}|~{3,})\s*([\w+-]*)")
+_COMMAND = re.compile(r"^\s*(?:\$\s+)?rsrkit(?:\s|$)")
+_EMBEDDED = re.compile(r"(?:&&|\|\||;|\|)\s*rsrkit\s")
+_INLINE = re.compile(r"`(rsrkit [^`]+)`")
+
+
+@dataclass(frozen=True)
+class Block:
+    """One fenced code block: its document (relative), number, info string and lines."""
+
+    doc: str
+    number: int
+    info: str
+    start: int  # line number of its first content line
+    lines: tuple[str, ...]
+
+    @property
+    def is_python(self) -> bool:
+        return self.info.lower() in ("python", "py", "python3")
+
+
+@dataclass(frozen=True)
+class Command:
+    """One documented ``rsrkit`` command line (continuation lines joined)."""
+
+    doc: str
+    line: int
+    text: str
+
+    @property
+    def argv(self) -> list[str]:
+        words = shlex.split(self.text.replace("\\\n", " "), comments=True)
+        if words[0] == "$":
+            words = words[1:]
+        return words[1:]  # after "rsrkit"
+
+    @property
+    def id(self) -> str:
+        return f"{self.doc}:{self.line}"
+
+
+def blocks(path: Path) -> list[Block]:
+    """The fenced code blocks of a Markdown file, in order."""
+    doc = str(path.relative_to(ROOT))
+    out, current, fence = [], None, ""
+    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        m = _FENCE.match(line)
+        if current is None and m:
+            current, fence = (m.group(3), number + 1, []), m.group(2)
+        elif current is not None and line.strip().startswith(fence[0] * len(fence)):
+            info, start, lines = current
+            out.append(Block(doc, len(out) + 1, info, start, tuple(lines)))
+            current = None
+        elif current is not None:
+            current[2].append(line)
+    assert current is None, f"{doc}: a code block opened at line {current[1] - 1} never closes"
+    return out
+
+
+def _runnable(block: Block) -> bool:
+    return (block.doc, block.number) not in EXCLUDED
+
+
+def commands(path: Path) -> list[Command]:
+    """The ``rsrkit`` command lines of a document's (non-Python) code blocks."""
+    out = []
+    for block in filter(_runnable, blocks(path)):
+        if block.is_python:
+            continue
+        k = 0
+        while k < len(block.lines):
+            first, text = k, block.lines[k]
+            while text.rstrip().endswith("\\") and k + 1 < len(block.lines):
+                k += 1
+                text = text.rstrip() + "\n" + block.lines[k]
+            if _COMMAND.match(text):
+                out.append(Command(block.doc, block.start + first, text.strip()))
+            k += 1
+    return out
+
+
+def python_blocks(path: Path) -> list[Block]:
+    return [b for b in blocks(path) if b.is_python and _runnable(b)]
+
+
+ALL_COMMANDS = [c for path in DOCUMENTS for c in commands(path)]
+PYTHON_DOCS = [path for path in DOCUMENTS if python_blocks(path)]
+ALL_BLOCKS = [b for path in PYTHON_DOCS for b in python_blocks(path)]
+
+
+# -- the extraction cannot pass by finding nothing --------------------------------------------
+def test_the_extractor_finds_the_documented_lines():
+    readme = [c for c in ALL_COMMANDS if c.doc == "README.md"]
+    assert len(readme) >= 3, readme
+    assert len([b for b in ALL_BLOCKS if b.doc == "README.md"]) >= 1
+    assert len(ALL_COMMANDS) >= 12 and len(ALL_BLOCKS) >= 4, (ALL_COMMANDS, ALL_BLOCKS)
+    assert {c.argv[0] for c in ALL_COMMANDS} >= {"explore", "view", "export-mjcf", "dof"}
+    # the excluded block is the one CI runs, and still what .ci/run expects
+    first = blocks(ROOT / "README.md")[0]
+    assert [line for line in first.lines if line.strip()] == [
+        'python -m pip install -e ".[dev]" && rsrkit demo',
+        "python -m pytest",
+    ]
+
+
+def test_no_documented_rsrkit_command_hides_inside_another_line():
+    """A command chained after another (``cd x && rsrkit ...``) would not be run here:
+    documents give each on its own line."""
+    hidden = [
+        f"{b.doc}:{b.start + k}: {line}"
+        for path in DOCUMENTS
+        for b in filter(_runnable, blocks(path))
+        if not b.is_python
+        for k, line in enumerate(b.lines)
+        if _EMBEDDED.search(line) and not _COMMAND.match(line)
+    ]
+    assert not hidden, hidden
+
+
+def _subcommands() -> dict[str, set[str]]:
+    parser = build_parser()
+    action = next(a for a in parser._actions if a.dest == "command")
+    return {
+        name: {s for a in sub._actions for s in a.option_strings}
+        for name, sub in action.choices.items()
+    }
+
+
+def test_inline_synopses_name_existing_subcommands_and_options():
+    """The prose's ``rsrkit COMMAND ...`` spans are synopses, not run: each names a real
+    subcommand, and every ``--option`` it shows exists on it."""
+    known = _subcommands()
+    wrong, checked = [], 0
+    for path in DOCUMENTS:
+        for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+            for span in _INLINE.findall(line):
+                words = span.split()
+                where = f"{path.relative_to(ROOT)}:{number}: `{span}`"
+                checked += 1
+                if words[1] in ("--version", "COMMAND"):
+                    continue
+                if words[1] not in known:
+                    wrong.append(f"{where}: no subcommand {words[1]!r}")
+                    continue
+                options = set(re.findall(r"(?<![\w-])--[a-z][a-z0-9-]*", span))
+                wrong += [f"{where}: {words[1]} has no {o}" for o in options - known[words[1]]]
+    assert checked >= 20, checked
+    assert not wrong, "\n".join(wrong)
+
+
+# -- running them -------------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory) -> Path:
+    """A fresh folder where the repository's data folders are links: the repository root
+    as a newcomer sees it, minus the files a command could overwrite."""
+    folder = tmp_path_factory.mktemp("docs")
+    for name in LINKED:
+        if (ROOT / name).exists():
+            (folder / name).symlink_to(ROOT / name, target_is_directory=True)
+    return folder
+
+
+def _outputs(command: Command, workdir: Path) -> list[Path]:
+    argv, out = command.argv, []
+    for k, word in enumerate(argv[:-1]):
+        if word in OUTPUT_OPTIONS:
+            target = workdir / argv[k + 1]
+            assert target.resolve().is_relative_to(workdir.resolve()), (
+                f"{command.id}: {word} {argv[k + 1]} writes into the repository"
+            )
+            out.append(target)
+    return out
+
+
+def _session_processes(sid: int) -> list[int]:
+    """Processes still in session ``sid`` (Linux /proc; empty elsewhere)."""
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except (OSError, IndexError):
+            continue
+        if int(fields[3]) == sid and int(stat.parent.name) != sid:
+            found.append(int(stat.parent.name))
+    return found
+
+
+def _no_process_left(sid: int, what: str) -> None:
+    deadline = time.monotonic() + 10.0
+    while (left := _session_processes(sid)) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    for pid in left:  # ours: started in the session this test created
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    assert not left, f"{what} left processes behind: {left}"
+
+
+def _rsrkit() -> str:
+    found = shutil.which("rsrkit") or str(Path(sys.executable).with_name("rsrkit"))
+    if not Path(found).exists():
+        pytest.fail("the rsrkit script is not installed: pip install -e '.[dev]'")
+    return found
+
+
+def _env() -> dict[str, str]:
+    return {**os.environ, "MPLBACKEND": "Agg", "PYTHONUNBUFFERED": "1"}
+
+
+def _answers(url: str) -> int:
+    with urllib.request.urlopen(url, timeout=10) as reply:
+        reply.read()
+        return reply.status
+
+
+def _serve_and_stop(command: Command, workdir: Path) -> None:
+    proc = subprocess.Popen(
+        [_rsrkit(), *command.argv],
+        cwd=workdir,
+        env=_env(),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
+    try:
+        deadline, printed, url = time.monotonic() + SERVE_TIMEOUT, "", None
+        while url is None and time.monotonic() < deadline and proc.poll() is None:
+            ready, _, _ = select.select([proc.stdout], [], [], 0.5)
+            if ready:
+                printed += proc.stdout.readline()
+                m = re.search(r"https?://\S+", printed)
+                url = m.group(0) if m else None
+        assert url, f"{command.id}: no URL printed (exit {proc.poll()}): {printed!r}"
+        host = urllib.parse.urlsplit(url).hostname
+        assert host == "127.0.0.1", f"{command.id}: serves on {host}, not loopback"
+        assert _answers(url) == 200
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    assert proc.returncode == 130, f"{command.id}: exit {proc.returncode} after SIGINT: {err}"
+    assert "Traceback" not in err, err
+    with pytest.raises((urllib.error.URLError, ConnectionError)):
+        _answers(url)  # the port is free again
+    _no_process_left(proc.pid, command.id)
+
+
+@pytest.mark.parametrize("command", ALL_COMMANDS, ids=lambda c: c.id)
+def test_a_documented_command_runs(command, workdir, monkeypatch, capsys):
+    if command.argv[0] in SERVERS:
+        _serve_and_stop(command, workdir)
+        return
+    outputs = _outputs(command, workdir)
+    monkeypatch.chdir(workdir)
+    code = main(command.argv)
+    out, err = capsys.readouterr()
+    assert code == 0, f"{command.id}: `{command.text}` exited {code}: {err[-2000:]}"
+    missing = [str(p.relative_to(workdir)) for p in outputs if not p.exists()]
+    assert not missing, f"{command.id}: did not write {missing}; printed {out[-1000:]}"
+
+
+#: Runs the blocks it reads as JSON on stdin in one namespace, one JSON line per block
+#: into the file named by argv[1].
+_RUNNER = r"""
+import json, linecache, sys, traceback
+blocks = json.load(sys.stdin)
+namespace = {"__name__": "__main__"}
+with open(sys.argv[1], "w") as report:
+    for doc, start, source in blocks:
+        text = "\n" * (start - 1) + source + "\n"
+        linecache.cache[doc] = (len(text), None, text.splitlines(True), doc)  # for tracebacks
+        try:
+            exec(compile(text, doc, "exec"), namespace)
+            result = ""
+        except BaseException:
+            result = traceback.format_exc()
+        report.write(json.dumps(result) + "\n")
+        report.flush()
+"""
+
+
+@pytest.fixture(scope="module")
+def python_sessions(workdir) -> dict[str, list[str]]:
+    """Each document's Python blocks run in order in one fresh interpreter: per block,
+    "" or its traceback (computed once per document, when first asked)."""
+    cache: dict[str, list[str]] = {}
+
+    def run(doc: str) -> list[str]:
+        if doc not in cache:
+            todo = python_blocks(ROOT / doc)
+            report = workdir / f"{doc.replace('/', '_')}.results"
+            proc = subprocess.Popen(
+                [sys.executable, "-c", _RUNNER, str(report)],
+                cwd=workdir,
+                env=_env(),
+                stdin=subprocess.PIPE,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.PIPE,
+                text=True,
+                start_new_session=True,
+            )
+            try:
+                source = [(b.doc, b.start, "\n".join(b.lines)) for b in todo]
+                _, err = proc.communicate(json.dumps(source), timeout=600)
+            finally:
+                if proc.poll() is None:
+                    proc.kill()
+                    proc.communicate()
+            _no_process_left(proc.pid, f"the Python blocks of {doc}")
+            results = [json.loads(line) for line in report.read_text().splitlines()]
+            assert len(results) == len(todo), f"{doc}: the interpreter died: {err[-3000:]}"
+            cache[doc] = results
+        return cache[doc]
+
+    return run
+
+
+@pytest.mark.parametrize("block", ALL_BLOCKS, ids=lambda b: f"{b.doc}:{b.start}")
+def test_a_documented_python_block_runs(block, python_sessions):
+    mine = python_blocks(ROOT / block.doc)
+    results = python_sessions(block.doc)
+    k = mine.index(block)
+    earlier = [f"{b.doc}:{b.start}" for b, r in zip(mine[:k], results[:k], strict=True) if r]
+    assert not results[k], (
+        f"{block.doc}:{block.start} fails"
+        + (f" (after earlier blocks failed: {earlier})" if earlier else "")
+        + f":\n{results[k]}"
+    )
