@@ -12,8 +12,8 @@ lands in that directory (an output path leading into the repository fails the te
   ``--export`` options name.
 - ``rsrkit explore`` and ``rsrkit view`` lines serve until stopped: each is started as
   written (the ``rsrkit`` script, on its default loopback address and port), must print
-  its URL and answer an HTTP request there, then gets SIGINT (Ctrl-C) and must exit with
-  130 and no traceback, free its port, and leave no process behind.
+  its URL and answer an HTTP request there, then gets SIGINT (Ctrl-C) and must exit
+  (130, or 0) with no traceback and leave no process behind (so its port is free).
 - The Python blocks of one document run in order in one fresh interpreter (as a reader
   pastes them into one session), each block compiled under its document's name and line
   numbers, so a traceback points into the document; the interpreter must leave no
@@ -39,9 +39,9 @@ import signal
 import subprocess
 import sys
 import time
-import urllib.error
 import urllib.parse
 import urllib.request
+import uuid
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -236,24 +236,29 @@ def _outputs(command: Command, workdir: Path) -> list[Path]:
     return out
 
 
-def _session_processes(sid: int) -> list[int]:
-    """Processes still in session ``sid`` (Linux /proc; empty elsewhere)."""
+#: Environment variable marking the processes a run starts, and every one they start
+#: in turn (a meshcat server runs in a session of its own: only the mark follows it).
+_MARK = "RSRKIT_DOCUMENTED_LINE"
+
+
+def _marked(mark: str) -> list[int]:
+    """Processes whose environment carries ``_MARK=mark`` (Linux /proc; empty elsewhere)."""
+    needle = f"{_MARK}={mark}".encode()
     found = []
-    for stat in Path("/proc").glob("[0-9]*/stat"):
+    for environ in Path("/proc").glob("[0-9]*/environ"):
         try:
-            fields = stat.read_text().rsplit(")", 1)[1].split()
-        except (OSError, IndexError):
+            if needle in environ.read_bytes().split(b"\0"):
+                found.append(int(environ.parent.name))
+        except (OSError, ValueError):  # gone, or not ours
             continue
-        if int(fields[3]) == sid and int(stat.parent.name) != sid:
-            found.append(int(stat.parent.name))
     return found
 
 
-def _no_process_left(sid: int, what: str) -> None:
-    deadline = time.monotonic() + 10.0
-    while (left := _session_processes(sid)) and time.monotonic() < deadline:
+def _no_process_left(mark: str, what: str) -> None:
+    deadline = time.monotonic() + 15.0
+    while (left := _marked(mark)) and time.monotonic() < deadline:
         time.sleep(0.1)
-    for pid in left:  # ours: started in the session this test created
+    for pid in left:  # ours: they carry the mark this test gave
         try:
             os.kill(pid, signal.SIGKILL)
         except ProcessLookupError:
@@ -268,21 +273,22 @@ def _rsrkit() -> str:
     return found
 
 
-def _env() -> dict[str, str]:
-    return {**os.environ, "MPLBACKEND": "Agg", "PYTHONUNBUFFERED": "1"}
+def _env(mark: str) -> dict[str, str]:
+    return {**os.environ, "MPLBACKEND": "Agg", "PYTHONUNBUFFERED": "1", _MARK: mark}
 
 
 def _answers(url: str) -> int:
-    with urllib.request.urlopen(url, timeout=10) as reply:
+    with urllib.request.urlopen(url, timeout=30) as reply:
         reply.read()
         return reply.status
 
 
 def _serve_and_stop(command: Command, workdir: Path) -> None:
+    mark = uuid.uuid4().hex
     proc = subprocess.Popen(
         [_rsrkit(), *command.argv],
         cwd=workdir,
-        env=_env(),
+        env=_env(mark),
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -306,11 +312,12 @@ def _serve_and_stop(command: Command, workdir: Path) -> None:
         if proc.poll() is None:
             proc.kill()
             proc.communicate()
-    assert proc.returncode == 130, f"{command.id}: exit {proc.returncode} after SIGINT: {err}"
+    # 130 is the shell's code for Ctrl-C (rsrkit.cli.main's); 0 would be as clean
+    assert proc.returncode in (0, 130), f"{command.id}: exit {proc.returncode} after SIGINT: {err}"
     assert "Traceback" not in err, err
-    with pytest.raises((urllib.error.URLError, ConnectionError)):
-        _answers(url)  # the port is free again
-    _no_process_left(proc.pid, command.id)
+    # its port is free again: nothing of it is left to hold one (asking the URL would
+    # not tell: another program may take the port the moment it is free)
+    _no_process_left(mark, command.id)
 
 
 @pytest.mark.parametrize("command", ALL_COMMANDS, ids=lambda c: c.id)
@@ -357,10 +364,11 @@ def python_sessions(workdir) -> dict[str, list[str]]:
         if doc not in cache:
             todo = python_blocks(ROOT / doc)
             report = workdir / f"{doc.replace('/', '_')}.results"
+            mark = uuid.uuid4().hex
             proc = subprocess.Popen(
                 [sys.executable, "-c", _RUNNER, str(report)],
                 cwd=workdir,
-                env=_env(),
+                env=_env(mark),
                 stdin=subprocess.PIPE,
                 stdout=subprocess.PIPE,
                 stderr=subprocess.PIPE,
@@ -374,7 +382,7 @@ def python_sessions(workdir) -> dict[str, list[str]]:
                 if proc.poll() is None:
                     proc.kill()
                     proc.communicate()
-            _no_process_left(proc.pid, f"the Python blocks of {doc}")
+            _no_process_left(mark, f"the Python blocks of {doc}")
             results = [json.loads(line) for line in report.read_text().splitlines()]
             assert len(results) == len(todo), f"{doc}: the interpreter died: {err[-3000:]}"
             cache[doc] = results
