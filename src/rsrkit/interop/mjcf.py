@@ -44,7 +44,7 @@ import numpy as np
 import pinocchio as pin
 
 from .._atomic import OutputError, write_text
-from ..core.io.resources import resources_of
+from ..core.io.resources import is_mesh, resources_of
 from ..core.mechanism import Mechanism
 from ..errors import ModelFormatError, ParameterError
 from ..rsr.layout import stack_names
@@ -287,16 +287,11 @@ _PRIMITIVES = {
 }
 
 
-def _is_mesh(obj) -> bool:
-    kind = type(obj.geometry).__name__
-    return kind.startswith("BVHModel") or kind == "Convex" or kind.startswith("Convex")
-
-
 def _geom(body: ET.Element, obj, name: str, plan: MeshPlan, collision: bool) -> str | None:
     """Write one geometry object; returns a note when it cannot be written."""
     kind = type(obj.geometry).__name__
     attrs: dict[str, str] = {"name": name}
-    if _is_mesh(obj):
+    if is_mesh(obj):
         asset = plan.asset_for(obj.meshPath, obj.meshScale)
         if asset is None:
             return None  # counted in the plan's skipped list
@@ -372,9 +367,7 @@ def export_mjcf(
     roots = resources_of(mech).widened(resource_roots)
     if meshes != "none":  # the loader's rule, as every reader of the model's files applies it
         roots.check_geometry(*(m for m, _ in _geometry_models(mech, settings)), where=mech.name)
-    plan = plan_meshes(
-        ((o.meshPath, o.meshScale) for o, _ in objects if _is_mesh(o)), meshes, roots
-    )
+    plan = plan_meshes(((o.meshPath, o.meshScale) for o, _ in objects if is_mesh(o)), meshes, roots)
     limits = mech.respect_limits if settings.joint_limits is None else settings.joint_limits
     gains = servo_gains(
         mech,

@@ -5,8 +5,8 @@ references are considered, never a folder listing. Which files may be read (or r
 for MuJoCo to read) is the loader's rule, on the roots the model was loaded with
 (:meth:`rsrkit.core.io.resources.ResourceRoots.check`: its folder, its package roots,
 example-robot-data's installed robots, or anywhere for a trusted model), plus any roots
-the caller adds. MuJoCo reads STL, OBJ and MSH meshes; geometry in other formats is left out of the
-MJCF with a note (the inertias are written explicitly, so no mass is lost).
+the caller adds. MuJoCo reads STL, OBJ and MSH meshes; geometry in other formats is left
+out of the MJCF with a note (the inertias are written explicitly, so no mass is lost).
 """
 
 from __future__ import annotations

@@ -51,6 +51,7 @@ __all__ = [
     "confine_urdf_resources",
     "dae_textures",
     "example_robot_data_robots",
+    "is_mesh",
     "resources_of",
 ]
 
@@ -140,7 +141,7 @@ class ResourceRoots:
         for model in models:
             for obj in model.geometryObjects:
                 name = obj.meshPath
-                if not (name and _is_mesh(obj)):
+                if not (name and is_mesh(obj)):
                     continue
                 here = f"{where}: geometry {obj.name!r}"
                 path = self.check(Path(name), name, here)
@@ -228,7 +229,7 @@ def resources_of(mech: Mechanism) -> ResourceRoots:
     return roots if isinstance(roots, ResourceRoots) else ResourceRoots.callers()
 
 
-def _is_mesh(obj) -> bool:
+def is_mesh(obj: pin.GeometryObject) -> bool:
     """Whether a geometry object is a mesh (read from ``meshPath``), not a primitive."""
     kind = type(obj.geometry).__name__
     return kind.startswith("BVHModel") or kind.startswith("Convex")
