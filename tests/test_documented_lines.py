@@ -29,6 +29,7 @@ Each line or block is one test, named ``FILE:LINE``, so a failure says where.
 
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 import re
@@ -354,39 +355,52 @@ with open(sys.argv[1], "w") as report:
 """
 
 
+def _run_blocks(doc: str, workdir: Path, report: Path) -> None:
+    """Run a document's Python blocks in one fresh interpreter in ``workdir``; write one
+    JSON line per block to ``report`` ("" or the traceback)."""
+    todo = python_blocks(ROOT / doc)
+    partial = report.with_suffix(".partial")
+    mark = uuid.uuid4().hex
+    proc = subprocess.Popen(
+        [sys.executable, "-c", _RUNNER, str(partial)],
+        cwd=workdir,
+        env=_env(mark),
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
+    try:
+        source = [(b.doc, b.start, "\n".join(b.lines)) for b in todo]
+        _, err = proc.communicate(json.dumps(source), timeout=600)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            _, err = proc.communicate()
+    results = partial.read_text().splitlines() if partial.exists() else []
+    died = json.dumps(f"the interpreter died (exit {proc.returncode}): {err[-3000:]}")
+    results += [died] * (len(todo) - len(results))
+    partial.write_text("".join(line + "\n" for line in results))
+    partial.replace(report)
+    _no_process_left(mark, f"the Python blocks of {doc}")
+
+
 @pytest.fixture(scope="module")
-def python_sessions(workdir) -> dict[str, list[str]]:
-    """Each document's Python blocks run in order in one fresh interpreter: per block,
-    "" or its traceback (computed once per document, when first asked)."""
-    cache: dict[str, list[str]] = {}
+def python_sessions(workdir, tmp_path_factory):
+    """Each document's Python blocks, run once per test run (by whichever pytest-xdist
+    worker asks first; the others wait and read): per block, "" or its traceback."""
+    base = tmp_path_factory.getbasetemp()
+    shared = base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
 
     def run(doc: str) -> list[str]:
-        if doc not in cache:
-            todo = python_blocks(ROOT / doc)
-            report = workdir / f"{doc.replace('/', '_')}.results"
-            mark = uuid.uuid4().hex
-            proc = subprocess.Popen(
-                [sys.executable, "-c", _RUNNER, str(report)],
-                cwd=workdir,
-                env=_env(mark),
-                stdin=subprocess.PIPE,
-                stdout=subprocess.PIPE,
-                stderr=subprocess.PIPE,
-                text=True,
-                start_new_session=True,
-            )
-            try:
-                source = [(b.doc, b.start, "\n".join(b.lines)) for b in todo]
-                _, err = proc.communicate(json.dumps(source), timeout=600)
-            finally:
-                if proc.poll() is None:
-                    proc.kill()
-                    proc.communicate()
-            _no_process_left(mark, f"the Python blocks of {doc}")
-            results = [json.loads(line) for line in report.read_text().splitlines()]
-            assert len(results) == len(todo), f"{doc}: the interpreter died: {err[-3000:]}"
-            cache[doc] = results
-        return cache[doc]
+        name = doc.replace("/", "_")
+        report = shared / f"documented-{name}.results"
+        with open(shared / f"documented-{name}.lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            if not report.exists():
+                _run_blocks(doc, workdir, report)
+        return [json.loads(line) for line in report.read_text().splitlines()]
 
     return run
 
