@@ -16,6 +16,7 @@ from .options import (
     check_motor_limits,
     degrees_noted,
     mechanism,
+    typed_motors,
 )
 
 NAME = "dof"
@@ -63,13 +64,16 @@ def run(args: argparse.Namespace) -> int:
         raise ParameterError("--beta2 goes with --beta (the lower layer's inputs)")
     q = None
     if beta is not None:
-        if uncoupled_double and beta2 is None and len(beta) == 3:
-            beta2 = beta
-        if beta2 is None:
-            check_motor_limits(mech, beta, args.deg, "--beta")
+        if not isinstance(mech, Stack):
+            motors = typed_motors(mech, args.beta, args.deg, "--beta")
+        else:
+            if uncoupled_double and beta2 is None and len(beta) == 3:
+                beta2 = beta
+            check_motor_limits(mech, beta + (beta2 or []), args.deg, "--beta")
+            motors = mech.inputs(beta, beta2)
         # A singular configuration is worth analysing: the report says it is singular.
         with degrees_noted(args, "--beta", args.beta + (args.beta2 or [])):
-            q = mech.forward_kinematics(beta, beta2, check_singularity=False).q
+            q = mech.forward_kinematics(motors, check_singularity=False).q
     report = mobility(mech, q, platform=args.platform)
     if args.json:
         print(json.dumps(report.as_dict(), indent=2))

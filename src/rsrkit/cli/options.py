@@ -246,6 +246,7 @@ def motor_inputs(args: argparse.Namespace, mech: Mechanism) -> np.ndarray | None
         if beta2 is not None:
             raise ParameterError("--beta2 goes with --beta (the bottom layer's inputs)")
         return None
+    check_motor_limits(mech, beta + (beta2 or []), args.deg, "--beta")
     return mech.inputs(beta, beta2)
 
 
@@ -384,12 +385,28 @@ def check_motor_limits(mech: Mechanism, values: Sequence[float], degrees: bool, 
         check_number(float(v), f"{flag} value {k + 1} ({names[k]})", str(unit[k]))
     lo, hi, limited = mech.motor_limits
     slack = 1e-9
-    for k in np.flatnonzero(limited & ((si < lo - slack) | (si > hi + slack))):
+    outside = limited & ((si < lo - slack) | (si > hi + slack))
+    for k in np.flatnonzero(outside):
         s = scale[k]
         raise ParameterError(
             f"{flag}: {names[k]} = {typed[k]:g} {unit[k]} is outside its limits "
-            f"[{lo[k] / s:.6g}, {hi[k] / s:.6g}] {unit[k]}"
+            f"[{lo[k] / s:.6g}, {hi[k] / s:.6g}] {unit[k]}{_degrees_hint(mech, si, degrees)}"
         )
+
+
+def _degrees_hint(mech: Mechanism, si: np.ndarray, degrees: bool) -> str:
+    """ "; in degrees they would be in range: add --deg" when reading the angular values
+    as degrees puts every motor within its limits (and only then)."""
+    if degrees:
+        return ""
+    angular = motor_kinds(mech)
+    as_degrees = np.where(angular, np.radians(si), si)
+    lo, hi, limited = mech.motor_limits
+    slack = 1e-9
+    outside = limited & ((as_degrees < lo - slack) | (as_degrees > hi + slack))
+    if not angular.any() or outside.any():
+        return ""
+    return "; read as degrees every value is within its limits: add --deg"
 
 
 def motor_values(args: argparse.Namespace, mech: Mechanism) -> np.ndarray | None:
@@ -398,16 +415,22 @@ def motor_values(args: argparse.Namespace, mech: Mechanism) -> np.ndarray | None
     values = getattr(args, "motors", None)
     if values is None:
         return None
+    return typed_motors(mech, values, bool(getattr(args, "deg", False)), "--motors")
+
+
+def typed_motors(mech: Mechanism, values: Sequence[float], degrees: bool, flag: str) -> np.ndarray:
+    """The motor vector [SI] of values typed after ``flag`` in ``name_mot`` order (degrees
+    for the angular motors with --deg, prismatic ones in m), checked against the number of
+    motors and their limits with messages in the units typed."""
     names = mech.actuation.motors
     if len(values) != len(names):
         raise ParameterError(
-            f"--motors: {mech.name} has {len(names)} motors ({', '.join(names)}), got "
+            f"{flag}: {mech.name} has {len(names)} motors ({', '.join(names)}), got "
             f"{len(values)} value(s)"
         )
-    degrees = bool(getattr(args, "deg", False))
     _, scale = _units(mech, degrees)
     si = np.array(values, dtype=float) * scale
-    check_motor_limits(mech, si, degrees, "--motors")
+    check_motor_limits(mech, si, degrees, flag)
     return si
 
 
