@@ -1,9 +1,13 @@
 """Atomic file output: a reader sees the old file or the new one, never a mix.
 
 Every file rsrkit writes (pages, plots, JSON, model files) goes through these helpers:
-the content is written to a temporary file in the destination's folder, flushed to
-disk, then moved over the destination with ``os.replace`` (atomic on POSIX). A failure
-or a kill at any moment leaves the previous file untouched and no stray temporary.
+the content is written to a temporary file ``.<name>.rsrkit-tmp-<pid>-<random>`` in the
+destination's folder, flushed to disk, then moved over the destination with
+``os.replace`` (atomic on POSIX). A failure leaves the previous file untouched and no
+temporary; a kill (``kill -9``) leaves the previous file and its writer's temporary,
+which the next write to the same file removes (its owner's process is gone). Before any
+work, :func:`check_target` says why a path cannot be written (a name too long, a parent
+that is a file, a special file, a folder that refuses new files).
 
 Folders (a set of model folders) are replaced whole by :func:`atomic_folder`:
 
@@ -28,7 +32,9 @@ import ctypes
 import errno
 import fcntl
 import os
+import re
 import shutil
+import stat
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -36,28 +42,162 @@ from typing import IO
 
 from .errors import RsrkitError
 
-__all__ = ["OutputError", "atomic_folder", "atomic_output", "write_bytes", "write_text"]
+__all__ = [
+    "NAME_MAX",
+    "PATH_MAX",
+    "OutputError",
+    "atomic_folder",
+    "atomic_output",
+    "check_target",
+    "remove_stale_temporaries",
+    "temporary_prefix",
+    "write_bytes",
+    "write_text",
+]
+
+#: Longest file name (one path component) Linux file systems accept [bytes].
+NAME_MAX = 255
+#: Longest path the kernel accepts [bytes].
+PATH_MAX = 4096
+#: What marks rsrkit's temporaries: ``.<name>.rsrkit-tmp-<pid>-<random>``.
+_TMP_TAG = ".rsrkit-tmp-"
 
 
 class OutputError(RsrkitError, OSError):
     """An output file cannot be written (missing folder, no permission, disk full)."""
 
 
+def temporary_prefix(path: Path) -> str:
+    """The name prefix of this process's temporaries for ``path`` (the pid marks the owner)."""
+    return f".{path.name}{_TMP_TAG}{os.getpid()}-"
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OverflowError, ValueError):
+        return pid > 0  # someone else's live process (or a pid the system cannot hold)
+    return True
+
+
+def remove_stale_temporaries(path: str | Path) -> list[Path]:
+    """Remove the temporaries of ``path`` whose writer's process is gone (a killed run);
+    returns the removed paths. Temporaries of live processes are left alone."""
+    path = Path(path)
+    folder = path.parent if str(path.parent) else Path(".")
+    pattern = re.compile(re.escape(f".{path.name}{_TMP_TAG}") + r"(\d+)-")
+    removed = []
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return removed
+    for entry in entries:
+        match = pattern.match(entry.name)
+        if match is None or _alive(int(match.group(1))):
+            continue
+        with contextlib.suppress(OSError):
+            os.unlink(entry.path)
+            removed.append(Path(entry.path))
+    return removed
+
+
+def _name_problem(text: str) -> str | None:
+    """Why the path ``text`` cannot name a file on Linux, or None."""
+    if not text:
+        return "an empty name"
+    if "\0" in text:
+        return "the name holds a NUL character"
+    try:
+        raw = os.fsencode(text)
+    except UnicodeError:
+        return "the name cannot be encoded for the file system"
+    if len(raw) >= PATH_MAX:
+        return f"the path has {len(raw)} bytes; the system takes fewer than {PATH_MAX}"
+    for part in raw.split(b"/"):
+        if len(part) > NAME_MAX:
+            return (
+                f"a name in it has {len(part)} bytes; file systems take at most {NAME_MAX} per name"
+            )
+    return None
+
+
+def _probe(folder: Path) -> None:
+    """Create and remove a temporary in ``folder``: OutputError when that fails."""
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".probe{_TMP_TAG}{os.getpid()}-", dir=folder)
+    except OSError as exc:
+        raise OutputError(f"cannot create files in {folder}: {exc.strerror}") from None
+    os.close(fd)
+    with contextlib.suppress(OSError):
+        os.unlink(tmp)
+
+
+def check_target(path: str | Path, *, folder: bool = False) -> Path:
+    """``path`` as a Path when a file (``folder=False``) or a folder of files can be
+    written there, else OutputError with the reason alone (callers name the value).
+
+    Checks, before any work: the name is valid (length, NUL); an existing target is a
+    regular file (not a folder, a device or a pipe) or, for ``folder``, a folder; the
+    nearest existing parent is a folder in which a file can be created (a probe file is
+    created and removed: permissions, read-only file systems, /proc).
+    """
+    text = os.fspath(path)
+    problem = _name_problem(text)
+    if problem:
+        raise OutputError(problem)
+    target = Path(text)
+    try:
+        mode = os.stat(target).st_mode
+    except FileNotFoundError:
+        mode = None
+    except NotADirectoryError:
+        raise OutputError("a folder on its path is a file") from None
+    except OSError as exc:
+        raise OutputError(exc.strerror or str(exc)) from None
+    if mode is not None:
+        if folder and not stat.S_ISDIR(mode):
+            raise OutputError("it exists and is not a folder")
+        if not folder and stat.S_ISDIR(mode):
+            raise OutputError("it is a folder; give a file name")
+        if not folder and not stat.S_ISREG(mode):
+            raise OutputError("it is a special file (a device, pipe or socket), not a file")
+    parent = target if folder and mode is not None else target.parent
+    parent = Path(os.path.abspath(parent))
+    while not parent.exists():
+        parent = parent.parent
+    if not parent.is_dir():
+        raise OutputError(f"{parent} is a file, not a folder")
+    _probe(parent)
+    return target
+
+
 @contextlib.contextmanager
 def atomic_output(path: str | Path, mode: str = "wb") -> Iterator[IO]:
-    """Open a temporary file beside ``path``; on success it replaces ``path``.
+    """Open a temporary file beside ``path``; on success it replaces ``path``. The
+    temporaries of killed writers of ``path`` are removed first.
 
     Raises:
         OutputError: the folder does not exist or cannot be written, or the write failed.
     """
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
-    if path.is_dir():
-        raise OutputError(f"{path} is a folder; give a file name (for example {path / 'out'})")
-    if not folder.is_dir():
-        raise OutputError(f"cannot write {path}: the folder {folder} does not exist")
+    problem = _name_problem(str(path))
+    if problem:
+        raise OutputError(f"cannot write {str(path)[:80]!r}: {problem}")
     try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
+        if path.is_dir():
+            raise OutputError(f"{path} is a folder; give a file name (for example {path / 'out'})")
+        if not folder.is_dir():
+            raise OutputError(f"cannot write {path}: the folder {folder} does not exist")
+    except OSError as exc:
+        if isinstance(exc, OutputError):
+            raise
+        raise OutputError(f"cannot write {path}: {exc.strerror or exc}") from None
+    remove_stale_temporaries(path)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=temporary_prefix(path), dir=folder)
     except OSError as exc:
         raise OutputError(f"cannot write {path}: {exc.strerror}") from None
     try:
