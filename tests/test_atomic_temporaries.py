@@ -106,7 +106,7 @@ def test_check_target_says_why_a_path_cannot_be_written(tmp_path, path, folder, 
 
 def test_check_target_refuses_a_file_where_a_folder_is_on_the_path(tmp_path):
     (tmp_path / "file").write_text("x")
-    with pytest.raises(OutputError, match="a folder on its path is a file"):
+    with pytest.raises(OutputError, match="file, not a folder"):
         check_target(tmp_path / "file" / "out.html")
     with pytest.raises(OutputError, match="is a folder"):
         check_target(tmp_path)

@@ -71,3 +71,119 @@ def test_no_degree_hint_when_degrees_would_not_fit_either(capsys):
     # with --deg the values are degrees already: no hint either
     line = _one_error(capsys, ["fk", "--beta", "400", "45", "50", "--deg"])
     assert "400 deg is outside" in line and "add --deg" not in line
+
+
+# -- outputs: writable, and never one of the command's inputs -----------------------------------
+from rsrkit.cli import build_parser  # noqa: E402
+from rsrkit.cli.outputs import INPUTS, OUTPUTS  # noqa: E402
+
+#: Positional arguments a command needs before its options.
+_POSITIONAL = {"plot": ["pose"]}
+
+
+def _model_copy(tmp_path: Path) -> Path:
+    import shutil
+
+    folder = tmp_path / "M"
+    shutil.copytree(rsrkit.models_dir() / "rsr_single", folder)
+    return folder
+
+
+def _over_an_input(command: str, dest: str, folder: Path) -> list[str] | None:
+    """argv whose ``dest`` names one of the command's own inputs (None: it reads none)."""
+    output = OUTPUTS[(command, dest)]
+    if command == "convert":
+        return ["convert", str(folder), str(folder), "--force"]
+    options = {a.dest for a in _subparsers()[command]._actions}
+    if "model" not in options:
+        return None
+    target = folder / "robot.urdf"
+    if output.suffixes:  # a name with the right ending that is the model's URDF
+        target = folder / f"robot{output.suffixes[0]}"
+        target.symlink_to("robot.urdf")
+    flag = f"--{dest.replace('_', '-')}"
+    return [command, *_POSITIONAL.get(command, []), "--model", str(folder), flag, str(target)]
+
+
+def _subparsers() -> dict[str, object]:
+    parser = build_parser()
+    (sub,) = [a for a in parser._actions if a.dest == "command"]
+    return dict(sub.choices)
+
+
+@pytest.mark.parametrize("command, dest", sorted(OUTPUTS))
+def test_no_command_writes_over_its_own_inputs(capsys, tmp_path, command, dest):
+    folder = _model_copy(tmp_path)
+    before = {p.name: p.read_bytes() for p in folder.iterdir()}
+    argv = _over_an_input(command, dest, folder)
+    if argv is None:  # the command reads no file, so there is nothing to write over
+        options = {a.dest for a in _subparsers()[command]._actions}
+        assert not options & set(INPUTS) and "mechanism" not in options
+        return
+    line = _one_error(capsys, argv)
+    assert "would write over" in line and "an input of this command" in line
+    assert {p.name: p.read_bytes() for p in folder.iterdir() if p.suffix in (".urdf", ".yaml")} == {
+        k: v for k, v in before.items() if k.endswith((".urdf", ".yaml"))
+    }
+
+
+def test_export_mjcf_over_the_urdf_or_yaml_is_refused_and_a_new_name_is_written(capsys, tmp_path):
+    folder = _model_copy(tmp_path)
+    urdf = (folder / "robot.urdf").read_bytes()
+    for name in ("robot.urdf", "robot.yaml", "./robot.urdf"):
+        argv = ["export-mjcf", "--model", str(folder), "--out", f"{folder}/{name}"]
+        assert "would write over" in _one_error(capsys, argv)
+    assert (folder / "robot.urdf").read_bytes() == urdf
+    assert main(["export-mjcf", "--model", str(folder), "--out", str(folder / "robot.xml")]) == 0
+    assert b"<mujoco" in (folder / "robot.xml").read_bytes()
+    assert (folder / "robot.urdf").read_bytes() == urdf
+
+
+def test_the_shipped_models_are_inputs_of_the_3rsr_commands(capsys, tmp_path, monkeypatch):
+    import shutil
+
+    import rsrkit.rsr.registry as registry
+
+    shipped = tmp_path / "urdf"
+    for name in registry.MODELS:
+        shutil.copytree(rsrkit.models_dir() / name, shipped / name)
+    monkeypatch.setattr(registry, "models_dir", lambda: shipped)
+    urdf = shipped / "rsr_double" / "robot.urdf"
+    before = urdf.read_bytes()
+    line = _one_error(capsys, ["export-mjcf", "--mechanism", "double", "--out", str(urdf)])
+    assert "registered model rsr_double" in line and urdf.read_bytes() == before
+
+
+def test_every_path_option_is_listed_as_an_output_or_an_input():
+    path_like = {"FILE", "DIR", "FOLDER", "PATH", "CSV", "IN", "OUT"}
+    missing = []
+    for command, sub in _subparsers().items():
+        for action in sub._actions:
+            metavar = str(action.metavar or "").split(".")[0]
+            if metavar in path_like and (command, action.dest) not in OUTPUTS:
+                if action.dest not in INPUTS:
+                    missing.append(f"{command} {action.dest}")
+    assert missing == []
+    assert all(_subparsers()[c] for c, _ in OUTPUTS)  # every listed command exists
+
+
+@pytest.mark.parametrize(
+    "argv, words",
+    [
+        (["demo", "--out", "/proc/forbidden"], "cannot create files in /proc"),
+        (["demo", "--out", "/dev/full"], "not a folder"),
+        (["export-html", "--out", "a" * 300 + ".html"], "at most 255"),
+        (["generate", "--out", "a" * 300], "at most 255"),
+        (["plot", "pose", "--out", "a" * 300 + ".png"], "at most 255"),
+        (["trajectory", "--plot", "a" * 300 + ".png"], "at most 255"),
+        (["export-mjcf", "--out", "/dev/full"], "special file"),
+        (["plot", "workspace", "--out", "w.png", "--span", "1e308"], "--span 1e+308 rad"),
+    ],
+)
+def test_outputs_that_cannot_be_written_are_one_line_before_any_work(
+    capsys, tmp_path, monkeypatch, argv, words
+):
+    monkeypatch.chdir(tmp_path)
+    line = _one_error(capsys, argv)
+    assert words in line
+    assert list(tmp_path.iterdir()) == []

@@ -153,7 +153,8 @@ def check_target(path: str | Path, *, folder: bool = False) -> Path:
     except FileNotFoundError:
         mode = None
     except NotADirectoryError:
-        raise OutputError("a folder on its path is a file") from None
+        blocker = next((p for p in target.parents if p.is_file()), target.parent)
+        raise OutputError(f"{blocker} is a file, not a folder") from None
     except OSError as exc:
         raise OutputError(exc.strerror or str(exc)) from None
     if mode is not None:

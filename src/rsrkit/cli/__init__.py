@@ -4,7 +4,9 @@ Each subcommand module defines ``NAME``, ``HELP``, ``add_arguments(parser)`` and
 ``run(args) -> int``. Errors are reported as one line on stderr with a non-zero exit
 code (2 for bad input), never as a traceback: rsrkit's own errors, and also the ones a
 hostile value can still provoke deeper down (an overflow, a recursion limit, memory),
-which are named as internal limits. A closed output pipe (``rsrkit demo | head -1``) ends
+which are named as internal limits. Every output option is checked before the command
+runs (:mod:`rsrkit.cli.outputs`: writable, never one of the command's inputs). A closed
+output pipe (``rsrkit demo | head -1``) ends
 the command quietly. Usage errors print the subcommand's own usage.
 """
 
@@ -23,6 +25,7 @@ from .. import __version__
 from ..errors import RsrkitError
 from ..limits import MAX_ERROR_CHARS
 from .options import Parser
+from .outputs import check_outputs
 
 #: Subcommand modules, in the order ``rsrkit --help`` lists them.
 SUBCOMMANDS = (
@@ -111,6 +114,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args._parser.error(f"unrecognized arguments: {' '.join(extra)}")
     command = args.command
     try:
+        check_outputs(args)  # before any work: writable, and none of the command's inputs
         code = int(args._run(args) or 0)
         sys.stdout.flush()  # a closed pipe shows here, not at the interpreter's exit
         return code

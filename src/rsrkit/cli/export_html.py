@@ -12,7 +12,6 @@ from .options import (
     add_motor_arguments,
     add_screw_arguments,
     mechanism,
-    output_path,
     screw_axes,
     shown_configurations,
 )
@@ -40,7 +39,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from ..viz.html_export import export_html  # meshcat is imported on use: faster CLI start
 
-    output_path(args.out, "--out", (".html", ".htm"))
     mech = mechanism(args)
     q, frames = shown_configurations(args, mech)
     screws = screw_axes(args, mech, q)

@@ -14,11 +14,9 @@ import math
 import re
 import sys
 from collections.abc import Sequence
-from pathlib import Path
 
 import numpy as np
 
-from .._validate import brief
 from ..core.mechanism import Mechanism
 from ..errors import ParameterError, RsrkitError
 from ..limits import MAX_LAYERS
@@ -458,21 +456,6 @@ def model_label(args: argparse.Namespace, mech: Mechanism) -> str:
 def is_stack(mech: Mechanism) -> bool:
     """Whether ``mech`` is a 3-RSR stack (the --mechanism forms apply)."""
     return isinstance(mech, Stack)
-
-
-def output_path(path: str, flag: str, suffixes: Sequence[str]) -> Path:
-    """An output file path for ``flag``: not a folder, with one of ``suffixes``."""
-    out = Path(path)
-    if out.is_dir() or path.endswith(("/", "\\")):
-        raise ParameterError(
-            f"{flag} {brief(path)} is a folder; give a file name such as "
-            f"{out / ('out' + suffixes[0])}"
-        )
-    if out.suffix.lower() not in suffixes:
-        raise ParameterError(
-            f"{flag} {brief(path)}: give a file name ending in {' or '.join(suffixes)}"
-        )
-    return out
 
 
 def shown_configurations(args: argparse.Namespace, mech: Mechanism):

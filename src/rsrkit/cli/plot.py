@@ -22,7 +22,6 @@ from ..rsr.workspace_slice import SLICE_SAMPLES, SLICE_SPAN, workspace_slice
 from ..viz.plots import (
     HEIGHT,
     WIDTH,
-    figure_format,
     plot_pose,
     plot_singular_values,
     plot_workspace,
@@ -85,7 +84,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--span",
         type=float,
         metavar="A",
-        help=f"workspace: half-width of the grid [rad, or deg with --deg] "
+        help=f"workspace: half-width of the grid [rad, or deg with --deg], at most pi "
         f"(default {math.degrees(SLICE_SPAN):g} deg)",
     )
     parser.add_argument(
@@ -155,7 +154,8 @@ def figure(kind: str, mech: Mechanism, args: argparse.Namespace):
         samples = SLICE_SAMPLES if args.samples is None else args.samples
         check_count(samples, "--samples", 2, MAX_SLICE_SAMPLES)
         span = SLICE_SPAN if args.span is None else args.span
-        check_number(span, "--span", "deg" if args.deg else "rad", low=0.0, low_open=True)
+        top = 180.0 if args.deg and args.span is not None else math.pi  # a motor's whole turn
+        check_number(span, "--span", "deg" if args.deg else "rad", low=0.0, high=top, low_open=True)
         span = math.radians(span) if args.deg and args.span is not None else span
         ws = workspace_slice(mech, span=span, samples=samples, centre=centre)
         return plot_workspace(ws, title=f"{mech.name}: workspace slice (top platform)", **size)
@@ -177,7 +177,6 @@ def figure(kind: str, mech: Mechanism, args: argparse.Namespace):
 
 
 def run(args: argparse.Namespace) -> int:
-    figure_format(args.out)  # a bad file name fails before the work
     mech = mechanism(args)
     print(save_figure(figure(args.kind, mech, args), args.out))
     return 0

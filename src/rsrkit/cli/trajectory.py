@@ -140,17 +140,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--html", metavar="FILE.html", help="write a meshcat animation page")
 
 
-def _check_outputs(args: argparse.Namespace) -> None:
-    """Output names are checked before the simulation, not after it."""
-    from ..viz.plots import figure_format
-    from .options import output_path
-
-    if args.plot:
-        figure_format(args.plot)
-    if args.html:
-        output_path(args.html, "--html", (".html", ".htm"))
-
-
 def _settings(args: argparse.Namespace, window: float | None) -> SimulationSettings:
     dt = check_number(args.dt, "--dt", "s", low=0.0, high=0.05, low_open=True)
     if window is not None:
@@ -177,7 +166,6 @@ def _run_model(args: argparse.Namespace) -> int:
         raise ParameterError("--model needs --csv PATH (time + motors, or time + x, y, z)")
     if args.scale_to_design:
         raise ParameterError("--scale-to-design scales the paper's trajectory (3-RSR only)")
-    _check_outputs(args)
     mech = mechanism(args)
     table = read_trajectory_csv(args.csv, mech.actuation.motors)
     settings = _settings(args, float(table.time[-1] - table.time[0]))
@@ -282,7 +270,6 @@ def run(args: argparse.Namespace) -> int:
         return _run_model(args)
     if args.csv is not None or args.frame is not None:
         raise ParameterError("--csv and --frame go with --model FOLDER")
-    _check_outputs(args)
     start = check_number(args.start, "--start", "s", low=0.0, high=PAPER_DURATION)
     stop = PAPER_DURATION if args.stop is None else args.stop
     stop = check_number(stop, "--stop", "s", low=start, high=PAPER_DURATION, low_open=True)

@@ -145,10 +145,6 @@ def _run_model(args: argparse.Namespace) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.plot:
-        from ..viz.plots import figure_format
-
-        figure_format(args.plot)
     check_count(args.seed, "--seed", 0, 2**32 - 1)
     if uses_model(args):
         return _run_model(args)
