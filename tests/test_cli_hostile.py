@@ -164,13 +164,15 @@ def test_a_closed_pipe_is_no_traceback():
     assert proc.returncode in (0, 141)
 
 
-def test_usage_errors_show_the_subcommands_usage(capsys):
-    for argv in (["fk", "--nope"], ["workspace", "--samples"]):
+def test_usage_errors_are_one_line_pointing_at_the_subcommands_help(capsys):
+    for argv, words in ((["fk", "--nope"], "--nope"), (["workspace", "--samples"], "--samples")):
         with pytest.raises(SystemExit) as info:
             main(argv)
         assert info.value.code == 2
         err = capsys.readouterr().err
-        assert err.startswith(f"usage: rsrkit {argv[0]}") and "Traceback" not in err
+        assert err.count("\n") == 1 and "Traceback" not in err
+        assert err.startswith(f"rsrkit {argv[0]}: error: ") and words in err
+        assert err.endswith(f"(see rsrkit {argv[0]} --help)\n")
 
 
 # -- --model on every command, and the issue-12 JSON contracts ------------------------------

@@ -49,6 +49,7 @@ __all__ = [
     "atomic_folder",
     "atomic_output",
     "check_target",
+    "path_problem",
     "remove_stale_temporaries",
     "temporary_prefix",
     "write_bytes",
@@ -103,7 +104,7 @@ def remove_stale_temporaries(path: str | Path) -> list[Path]:
     return removed
 
 
-def _name_problem(text: str) -> str | None:
+def path_problem(text: str) -> str | None:
     """Why the path ``text`` cannot name a file on Linux, or None."""
     if not text:
         return "an empty name"
@@ -144,7 +145,7 @@ def check_target(path: str | Path, *, folder: bool = False) -> Path:
     created and removed: permissions, read-only file systems, /proc).
     """
     text = os.fspath(path)
-    problem = _name_problem(text)
+    problem = path_problem(text)
     if problem:
         raise OutputError(problem)
     target = Path(text)
@@ -184,7 +185,7 @@ def atomic_output(path: str | Path, mode: str = "wb") -> Iterator[IO]:
     """
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
-    problem = _name_problem(str(path))
+    problem = path_problem(str(path))
     if problem:
         raise OutputError(f"cannot write {str(path)[:80]!r}: {problem}")
     try:

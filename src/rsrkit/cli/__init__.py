@@ -7,7 +7,7 @@ hostile value can still provoke deeper down (an overflow, a recursion limit, mem
 which are named as internal limits. Every output option is checked before the command
 runs (:mod:`rsrkit.cli.outputs`: writable, never one of the command's inputs). A closed
 output pipe (``rsrkit demo | head -1``) ends
-the command quietly. Usage errors print the subcommand's own usage.
+the command quietly. Usage errors are one line too, pointing at the subcommand's ``--help``.
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ from .. import __version__
 from ..errors import RsrkitError
 from ..limits import MAX_ERROR_CHARS
 from .options import Parser
-from .outputs import check_outputs
+from .outputs import check_paths
 
 #: Subcommand modules, in the order ``rsrkit --help`` lists them.
 SUBCOMMANDS = (
@@ -114,7 +114,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args._parser.error(f"unrecognized arguments: {' '.join(extra)}")
     command = args.command
     try:
-        check_outputs(args)  # before any work: writable, and none of the command's inputs
+        check_paths(args)  # before any work: readable inputs; outputs writable, not inputs
         code = int(args._run(args) or 0)
         sys.stdout.flush()  # a closed pipe shows here, not at the interpreter's exit
         return code

@@ -6,7 +6,13 @@ import argparse
 import signal
 import sys
 
-from .options import add_host_argument, add_mechanism_arguments, add_model_arguments, mechanism
+from .options import (
+    add_host_argument,
+    add_mechanism_arguments,
+    add_model_arguments,
+    check_count,
+    mechanism,
+)
 
 NAME = "explore"
 HELP = (
@@ -19,7 +25,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_mechanism_arguments(parser)
     add_model_arguments(parser)
     parser.add_argument(
-        "--port", type=int, default=0, metavar="P", help="port to listen on (default: any free)"
+        "--port",
+        type=int,
+        default=0,
+        metavar="P",
+        help="port to listen on, 0..65535 (default 0: any free)",
     )
     add_host_argument(parser)
 
@@ -31,6 +41,7 @@ def _stop(signum: int, _frame) -> None:
 def run(args: argparse.Namespace) -> int:
     from ..viz.explorer import ExplorerServer  # meshcat and tornado on use: faster CLI start
 
+    check_count(args.port, "--port", 0, 65535)
     mech = mechanism(args)
     server = ExplorerServer(mech, host=args.host, port=args.port)
     # SIGTERM and SIGHUP end the server like Ctrl-C does: the port is released on the way.

@@ -30,12 +30,18 @@ _NEGATIVE = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-inf$|^-infinity$"
 
 class Parser(argparse.ArgumentParser):
     """argparse that reads ``--rx -1e-05`` as a value (argparse's own matcher misses the
-    exponent form and says "expected one argument")."""
+    exponent form and says "expected one argument") and reports a usage error on one line."""
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
         self._negative_number_matcher = _NEGATIVE
         self._has_negative_number_optionals = []
+
+    def error(self, message: str):
+        """A usage error as one line naming the value, pointing at ``--help`` (argparse's
+        own prints the whole usage first)."""
+        line = " ".join(str(message).split())
+        self.exit(2, f"{self.prog}: error: {line} (see {self.prog} --help)\n")
 
 
 def count(text: str) -> int:
@@ -163,6 +169,10 @@ def mechanism(args: argparse.Namespace) -> Mechanism:
     (registered paper models) or built (other dimensions, N layers)."""
     if getattr(args, "model", None) is not None:
         return load_model(args)
+    if getattr(args, "tolerance", None) is not None:
+        raise ParameterError(
+            "--tolerance goes with --model FOLDER (the 3-RSR models close exactly)"
+        )
     design = stack_design(args)
     for name, registered in MODELS.items():
         if registered == design:

@@ -13,11 +13,12 @@ from __future__ import annotations
 
 import argparse
 import os
+import stat
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
-from .._atomic import OutputError, check_target
+from .._atomic import OutputError, check_target, path_problem
 from .._validate import brief
 from ..errors import ParameterError
 
@@ -25,7 +26,9 @@ __all__ = [
     "INPUTS",
     "OUTPUTS",
     "Output",
+    "check_inputs",
     "check_outputs",
+    "check_paths",
     "input_paths",
     "refuse_inputs",
 ]
@@ -165,6 +168,41 @@ def refuse_inputs(flag: str, path: Path, output: Output, inputs: Iterable[_Input
                 f"{flag} {brief(str(path))} would write over {source.what}, an input of "
                 "this command: give another output"
             )
+
+
+def check_paths(args: argparse.Namespace) -> None:
+    """:func:`check_inputs` then :func:`check_outputs`: every path option, before any work."""
+    check_inputs(args)
+    check_outputs(args)
+
+
+def check_inputs(args: argparse.Namespace) -> None:
+    """Every input option names something that can be read: a valid name; for a file
+    option an existing regular file (not a folder, a device such as /dev/full, a pipe);
+    for a folder option an existing folder. Model names are left to the loader."""
+    for dest, kind in INPUTS.items():
+        values = getattr(args, dest, None)
+        if values is None:
+            continue
+        flag = "IN" if dest == "source" else f"--{dest.replace('_', '-')}"
+        for value in values if isinstance(values, list) else [values]:
+            text = str(value)
+            problem = path_problem(text)
+            if problem:
+                raise ParameterError(f"{flag} {brief(text)}: cannot read it: {problem}")
+            if kind == "model":
+                continue
+            try:
+                mode = os.stat(text).st_mode
+            except OSError as exc:
+                raise ParameterError(
+                    f"{flag} {brief(text)}: cannot read it: {exc.strerror}"
+                ) from None
+            if kind == "file" and not stat.S_ISREG(mode):
+                what = "a folder" if stat.S_ISDIR(mode) else "a device, pipe or socket"
+                raise ParameterError(f"{flag} {brief(text)} is {what}; give a file")
+            if kind == "tree" and not stat.S_ISDIR(mode):
+                raise ParameterError(f"{flag} {brief(text)} is not a folder")
 
 
 def check_outputs(args: argparse.Namespace) -> None:

@@ -53,6 +53,9 @@ KINDS = {
 }
 #: Default samples of the reachable cloud of --model workspace plots.
 CLOUD_SAMPLES = 1000
+#: Smallest and largest --width / --height [px] (a 10 000 px square PNG is ~400 MB in
+#: memory while drawn).
+MIN_PIXELS, MAX_PIXELS = 100, 10_000
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -65,8 +68,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="FILE",
         help="figure to write; the extension names the format (.png, .svg, .pdf)",
     )
-    parser.add_argument("--width", type=count, default=WIDTH, metavar="PX", help="image width")
-    parser.add_argument("--height", type=count, default=HEIGHT, metavar="PX", help="image height")
+    parser.add_argument(
+        "--width",
+        type=count,
+        default=WIDTH,
+        metavar="PX",
+        help=f"image width ({MIN_PIXELS}..{MAX_PIXELS}, default {WIDTH})",
+    )
+    parser.add_argument(
+        "--height",
+        type=count,
+        default=HEIGHT,
+        metavar="PX",
+        help=f"image height ({MIN_PIXELS}..{MAX_PIXELS}, default {HEIGHT})",
+    )
     add_mechanism_arguments(parser)
     add_model_arguments(parser)
     add_input_arguments(parser)
@@ -94,7 +109,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help=f"workspace: grid size per input (default {SLICE_SAMPLES}, at most "
         f"{MAX_SLICE_SAMPLES}); --model: motor samples (default {CLOUD_SAMPLES})",
     )
-    parser.add_argument("--seed", type=count, default=0, help="--model workspace: random seed")
+    parser.add_argument(
+        "--seed", type=count, default=0, help="--model workspace: random seed (0..2^63-1)"
+    )
 
 
 def _model_figure(kind: str, mech: Mechanism, args: argparse.Namespace):
@@ -143,6 +160,13 @@ def _model_figure(kind: str, mech: Mechanism, args: argparse.Namespace):
 def figure(kind: str, mech: Mechanism, args: argparse.Namespace):
     """The figure of ``kind`` for ``mech`` with the options in ``args``."""
     check_count(args.frames, "--frames", 2, MAX_PLOT_FRAMES)
+    check_count(args.width, "--width", MIN_PIXELS, MAX_PIXELS)
+    check_count(args.height, "--height", MIN_PIXELS, MAX_PIXELS)
+    check_count(args.seed, "--seed", 0, 2**63 - 1)
+    if kind != "workspace":
+        for flag, value in (("--samples", args.samples), ("--span", args.span)):
+            if value is not None:
+                raise ParameterError(f"{flag} applies to the workspace plot only")
     if uses_model(args):
         return _model_figure(kind, mech, args)
     if args.frame is not None:

@@ -11,6 +11,7 @@ from ..limits import MAX_HEIGHT_BANDS, MAX_WORKSPACE_SAMPLES
 from ..reports import format_reports
 from ..rsr.workspace import BAND_WIDTH, METHODS, workspace_of
 from .options import (
+    MAX_DIMENSION,
     add_mechanism_arguments,
     add_model_arguments,
     check_count,
@@ -77,7 +78,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=count, default=0, help="random seed (>= 0)")
     parser.add_argument("--frame", metavar="NAME", help="--model: the frame whose reach is sampled")
     parser.add_argument(
-        "--band", type=float, default=BAND_WIDTH, metavar="M", help="height band width [m]"
+        "--band",
+        type=float,
+        default=BAND_WIDTH,
+        metavar="M",
+        help=f"height band width [m], at most {MAX_DIMENSION:g}",
     )
     parser.add_argument(
         "--volume-points",
@@ -162,7 +167,7 @@ def run(args: argparse.Namespace) -> int:
                 f"= {n}; give at least 27 samples (3 per input)"
             )
     check_count(args.volume_points, "--volume-points", 0, MAX_WORKSPACE_SAMPLES)
-    check_number(args.band, "--band", "m", low=0.0, low_open=True)
+    check_number(args.band, "--band", "m", low=0.0, high=MAX_DIMENSION, low_open=True)
     mech = mechanism(args)
     height = 2.0 * mech.design.layers * mech.design.layer.link_length  # a bound on the heights
     if height / args.band > MAX_HEIGHT_BANDS:
