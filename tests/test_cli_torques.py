@@ -117,9 +117,8 @@ def test_bad_arguments_give_one_line(capsys, tmp_path):
     assert "has 2 motors" in _error(capsys, "--model", str(DELTA), "--motors", "0.1")
     assert "cannot be combined" in _error(capsys, "--model", str(DELTA), "--mechanism", "single")
     assert "--ignore-limits goes with --model" in _error(capsys, "--ignore-limits")
-    assert "cannot read the pose file" in _error(
-        capsys, "--mechanism", "single", "--pose-file", str(tmp_path / "none.csv")
-    )
+    missing = _error(capsys, "--mechanism", "single", "--pose-file", str(tmp_path / "none.csv"))
+    assert "--pose-file" in missing and "none.csv" in missing and "No such file" in missing
     err = _error(capsys, "--model", str(GEPETTO / "wl16_like"))
     assert "cannot balance" in err and "no motor drives" in err
 

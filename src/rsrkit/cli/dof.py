@@ -34,7 +34,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=float,
         nargs="+",
         metavar="B",
-        help="motor values (3 per input layer) [rad, or deg with --deg]; default: home",
+        help="motor values: 3 per input layer of a 3-RSR, or every motor in name_mot order "
+        "with --model [rad or m; deg with --deg for revolute motors]; default: home",
     )
     parser.add_argument(
         "--beta2",

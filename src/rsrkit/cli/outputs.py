@@ -157,11 +157,9 @@ def refuse_inputs(flag: str, path: Path, output: Output, inputs: Iterable[_Input
     of the files read; a folder replaced whole neither holds nor lies inside a folder or
     file read. ParameterError naming the flag, the value and the input otherwise."""
     for source in inputs:
-        if output.kind == "file":
-            hit = not source.tree and _same(path, source.path)
-        elif output.kind == "folder":
+        if output.kind == "folder":
             hit = _within(source.path, path) or (source.tree and _within(path, source.path))
-        else:
+        else:  # a file, or a folder files are written into: not a file read
             hit = not source.tree and _same(path, source.path)
         if hit:
             raise ParameterError(
