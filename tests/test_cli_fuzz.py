@@ -142,7 +142,7 @@ def _stand_ins(monkeypatch) -> None:
     import rsrkit.cli.design as design
     import rsrkit.cli.options as options
     import rsrkit.cli.plot as plot
-    import rsrkit.viz.explorer as explorer
+    import rsrkit.viz.explorer.server as explorer_server
     import rsrkit.viz.html_export as html_export
     import rsrkit.viz.viewer as viewer
     from rsrkit.rsr.registry import MODELS, load
@@ -168,7 +168,8 @@ def _stand_ins(monkeypatch) -> None:
         monkeypatch.setattr(plot, name, went_on)
     monkeypatch.setattr(html_export, "export_html", went_on)
 
-    monkeypatch.setattr(explorer, "ExplorerServer", went_on)
+    # the explorer checks its port, then binds: the stand-in takes the place of the bind
+    monkeypatch.setattr(explorer_server.tornado.netutil, "bind_sockets", went_on)
     monkeypatch.setattr(viewer, "show", went_on)
     monkeypatch.setattr(design, "search", went_on)
     monkeypatch.setattr(design, "dask_client", went_on)

@@ -6,13 +6,7 @@ import argparse
 import signal
 import sys
 
-from .options import (
-    add_host_argument,
-    add_mechanism_arguments,
-    add_model_arguments,
-    check_count,
-    mechanism,
-)
+from .options import add_host_argument, add_mechanism_arguments, add_model_arguments, mechanism
 
 NAME = "explore"
 HELP = (
@@ -41,7 +35,6 @@ def _stop(signum: int, _frame) -> None:
 def run(args: argparse.Namespace) -> int:
     from ..viz.explorer import ExplorerServer  # meshcat and tornado on use: faster CLI start
 
-    check_count(args.port, "--port", 0, 65535)
     mech = mechanism(args)
     server = ExplorerServer(mech, host=args.host, port=args.port)
     # SIGTERM and SIGHUP end the server like Ctrl-C does: the port is released on the way.
