@@ -391,6 +391,8 @@ def check_motor_limits(mech: Mechanism, values: Sequence[float], degrees: bool, 
     typed = si / scale
     for k, v in enumerate(typed):
         check_number(float(v), f"{flag} value {k + 1} ({names[k]})", str(unit[k]))
+    if not mech.respect_limits:  # loaded with the limits lifted (--ignore-limits)
+        return
     lo, hi, limited = mech.motor_limits
     slack = 1e-9
     outside = limited & ((si < lo - slack) | (si > hi + slack))

@@ -19,6 +19,7 @@ from ..core.mechanism import Mechanism
 from ..errors import ParameterError
 from ..reports import torques_report
 from ._robot import add_robot_arguments, robot
+from .options import typed_motors
 
 NAME = "torques"
 HELP = (
@@ -165,7 +166,9 @@ def run(args: argparse.Namespace) -> int:
         motors, velocity, acceleration = read_pose_file(args.pose_file, mech, args.deg)
     else:
         home = mech.motor_values(mech.q0)
-        given = home if args.motors is None else _angular(mech, np.array(args.motors), args.deg)
+        given = (
+            home if args.motors is None else typed_motors(mech, args.motors, args.deg, "--motors")
+        )
         motors = given.reshape(1, -1)
         velocity = acceleration = np.zeros_like(motors)
     if motors.shape[1] != len(mech.actuation.motors):

@@ -89,7 +89,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=count,
         default=20_000,
         metavar="N",
-        help="Monte Carlo points of the volume (0: skip)",
+        help=f"Monte Carlo points of the volume (0: skip; at most {MAX_WORKSPACE_SAMPLES:.0e})",
     )
     parser.add_argument("--json", action="store_true", help="print a JSON object (SI units)")
     parser.add_argument(
