@@ -18,7 +18,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_mechanism_arguments(parser)
     add_model_arguments(parser)
     parser.add_argument(
-        "--port", type=int, default=0, metavar="P", help="port to listen on (default: any free)"
+        "--port",
+        type=int,
+        default=0,
+        metavar="P",
+        help="port to listen on, 0..65535 (default 0: any free)",
     )
     add_host_argument(parser)
 

@@ -14,11 +14,9 @@ import math
 import re
 import sys
 from collections.abc import Sequence
-from pathlib import Path
 
 import numpy as np
 
-from .._validate import brief
 from ..core.mechanism import Mechanism
 from ..errors import ParameterError, RsrkitError
 from ..limits import MAX_LAYERS
@@ -32,12 +30,18 @@ _NEGATIVE = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-inf$|^-infinity$"
 
 class Parser(argparse.ArgumentParser):
     """argparse that reads ``--rx -1e-05`` as a value (argparse's own matcher misses the
-    exponent form and says "expected one argument")."""
+    exponent form and says "expected one argument") and reports a usage error on one line."""
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
         self._negative_number_matcher = _NEGATIVE
         self._has_negative_number_optionals = []
+
+    def error(self, message: str):
+        """A usage error as one line naming the value, pointing at ``--help`` (argparse's
+        own prints the whole usage first)."""
+        line = " ".join(str(message).split())
+        self.exit(2, f"{self.prog}: error: {line} (see {self.prog} --help)\n")
 
 
 def count(text: str) -> int:
@@ -165,6 +169,10 @@ def mechanism(args: argparse.Namespace) -> Mechanism:
     (registered paper models) or built (other dimensions, N layers)."""
     if getattr(args, "model", None) is not None:
         return load_model(args)
+    if getattr(args, "tolerance", None) is not None:
+        raise ParameterError(
+            "--tolerance goes with --model FOLDER (the 3-RSR models close exactly)"
+        )
     design = stack_design(args)
     for name, registered in MODELS.items():
         if registered == design:
@@ -246,6 +254,7 @@ def motor_inputs(args: argparse.Namespace, mech: Mechanism) -> np.ndarray | None
         if beta2 is not None:
             raise ParameterError("--beta2 goes with --beta (the bottom layer's inputs)")
         return None
+    check_motor_limits(mech, beta + (beta2 or []), args.deg, "--beta")
     return mech.inputs(beta, beta2)
 
 
@@ -382,14 +391,32 @@ def check_motor_limits(mech: Mechanism, values: Sequence[float], degrees: bool, 
     typed = si / scale
     for k, v in enumerate(typed):
         check_number(float(v), f"{flag} value {k + 1} ({names[k]})", str(unit[k]))
+    if not mech.respect_limits:  # loaded with the limits lifted (--ignore-limits)
+        return
     lo, hi, limited = mech.motor_limits
     slack = 1e-9
-    for k in np.flatnonzero(limited & ((si < lo - slack) | (si > hi + slack))):
+    outside = limited & ((si < lo - slack) | (si > hi + slack))
+    for k in np.flatnonzero(outside):
         s = scale[k]
         raise ParameterError(
             f"{flag}: {names[k]} = {typed[k]:g} {unit[k]} is outside its limits "
-            f"[{lo[k] / s:.6g}, {hi[k] / s:.6g}] {unit[k]}"
+            f"[{lo[k] / s:.6g}, {hi[k] / s:.6g}] {unit[k]}{_degrees_hint(mech, si, degrees)}"
         )
+
+
+def _degrees_hint(mech: Mechanism, si: np.ndarray, degrees: bool) -> str:
+    """ "; in degrees they would be in range: add --deg" when reading the angular values
+    as degrees puts every motor within its limits (and only then)."""
+    if degrees:
+        return ""
+    angular = motor_kinds(mech)
+    as_degrees = np.where(angular, np.radians(si), si)
+    lo, hi, limited = mech.motor_limits
+    slack = 1e-9
+    outside = limited & ((as_degrees < lo - slack) | (as_degrees > hi + slack))
+    if not angular.any() or outside.any():
+        return ""
+    return "; read as degrees every value is within its limits: add --deg"
 
 
 def motor_values(args: argparse.Namespace, mech: Mechanism) -> np.ndarray | None:
@@ -398,16 +425,22 @@ def motor_values(args: argparse.Namespace, mech: Mechanism) -> np.ndarray | None
     values = getattr(args, "motors", None)
     if values is None:
         return None
+    return typed_motors(mech, values, bool(getattr(args, "deg", False)), "--motors")
+
+
+def typed_motors(mech: Mechanism, values: Sequence[float], degrees: bool, flag: str) -> np.ndarray:
+    """The motor vector [SI] of values typed after ``flag`` in ``name_mot`` order (degrees
+    for the angular motors with --deg, prismatic ones in m), checked against the number of
+    motors and their limits with messages in the units typed."""
     names = mech.actuation.motors
     if len(values) != len(names):
         raise ParameterError(
-            f"--motors: {mech.name} has {len(names)} motors ({', '.join(names)}), got "
+            f"{flag}: {mech.name} has {len(names)} motors ({', '.join(names)}), got "
             f"{len(values)} value(s)"
         )
-    degrees = bool(getattr(args, "deg", False))
     _, scale = _units(mech, degrees)
     si = np.array(values, dtype=float) * scale
-    check_motor_limits(mech, si, degrees, "--motors")
+    check_motor_limits(mech, si, degrees, flag)
     return si
 
 
@@ -435,21 +468,6 @@ def model_label(args: argparse.Namespace, mech: Mechanism) -> str:
 def is_stack(mech: Mechanism) -> bool:
     """Whether ``mech`` is a 3-RSR stack (the --mechanism forms apply)."""
     return isinstance(mech, Stack)
-
-
-def output_path(path: str, flag: str, suffixes: Sequence[str]) -> Path:
-    """An output file path for ``flag``: not a folder, with one of ``suffixes``."""
-    out = Path(path)
-    if out.is_dir() or path.endswith(("/", "\\")):
-        raise ParameterError(
-            f"{flag} {brief(path)} is a folder; give a file name such as "
-            f"{out / ('out' + suffixes[0])}"
-        )
-    if out.suffix.lower() not in suffixes:
-        raise ParameterError(
-            f"{flag} {brief(path)}: give a file name ending in {' or '.join(suffixes)}"
-        )
-    return out
 
 
 def shown_configurations(args: argparse.Namespace, mech: Mechanism):
