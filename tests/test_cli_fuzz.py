@@ -65,19 +65,9 @@ BASE = {
     "convert": ["{models}/rsr_single", "{tmp}/converted"],
 }
 
-#: (command, option) pairs owned by another helper, left out here: the host a server
-#: listens on (helper `servers`; export-html starts a meshcat server for its page).
-OWNED_ELSEWHERE = {("view", "--host"), ("explore", "--host"), ("export-html", "--host")}
-
-_DESIGN = "helper design owns cli/design.py: a huge count reaches the search uncapped"
-#: Known open cases, each with its owner: (command, option, value) -> reason.
-KNOWN_OPEN: dict[tuple[str, str, str], str] = {
-    ("design", option, "99999999999999999999"): _DESIGN
-    for option in ("--budget", "--samples", "--seed", "--workers")
-} | {
-    ("design", option, "1e308"): "helper design owns cli/design.py: 1e308 m is not refused"
-    for option in ("--envelope", "--base-radius", "--link-length")
-}
+#: Known open cases, each with its reason: (command, option, value) -> reason (none now:
+#: an entry here is an xfail(strict=True), so a fixed case fails until it is removed).
+KNOWN_OPEN: dict[tuple[str, str, str], str] = {}
 
 
 def _subcommands() -> dict[str, argparse.ArgumentParser]:
@@ -105,8 +95,6 @@ def _cases() -> list[tuple[str, str, str]]:
         assert command in BASE, f"new subcommand {command}: give it a cheap base command line"
         for action in _options(parser) + _positionals(parser):
             name = action.option_strings[0] if action.option_strings else action.dest
-            if (command, name) in OWNED_ELSEWHERE:
-                continue
             for value in _hostile(action):
                 out.append((command, name, value))
     return out

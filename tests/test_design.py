@@ -519,9 +519,10 @@ def test_cli_json_plot_and_export(tmp_path, capsys):
         (["--objective", "torque@1,1e308"], "within 100 m"),
         (["--objective", "tilt@nan"], "finite"),
         (["--pick", "span"], "--pick"),
-        (["--plot", ""], "--plot '' is a folder"),
-        (["--plot", "front.svg"], "ending in .png"),
-        (["--export", ""], "--export '': give the model folder a name"),
+        (["--plot", ""], "--plot '': give a file name ending in .png or .svg or .pdf"),
+        (["--plot", "front.txt"], "ending in .png or .svg or .pdf"),
+        (["--export", ""], "--export '': cannot write it: an empty name"),
+        (["--envelope", "1e308", "0.1"], "--envelope R 1e+308"),
     ],
 )
 def test_cli_errors_are_one_line(extra, words, capsys):
@@ -538,5 +539,5 @@ def test_cli_an_output_the_system_refuses_is_one_line(flag, name, tmp_path, caps
     args = ["design", "--serial", "--budget", "4", "--samples", "200", flag, str(tmp_path / name)]
     assert main(args) == 2
     err = capsys.readouterr().err.strip()
-    assert "\n" not in err and f"cannot write {flag}" in err and "File name too long" in err
+    assert "\n" not in err and f"{flag} " in err and "file systems take at most 255 per name" in err
     assert list(tmp_path.iterdir()) == []

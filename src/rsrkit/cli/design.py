@@ -24,7 +24,7 @@ from ..rsr.design.search import (
 )
 from ..rsr.design.space import MAX_DIMENSION, MAX_LAYERS, Candidate, DesignSpace, Envelope
 from ..rsr.parameters import PAPER
-from .options import check_count, check_number, count, output_path
+from .options import check_count, check_number, count
 
 NAME = "design"
 HELP = "design synthesis: the Pareto front of R, l and layer count for chosen objectives"
@@ -170,14 +170,12 @@ def _check_numbers(args: argparse.Namespace) -> None:
         for value in pair:
             check_number(value, flag, "m", low=0.0, low_open=True, high=MAX_DIMENSION)
     for flag, value in zip(("--envelope R", "--envelope H"), args.envelope or (), strict=False):
-        check_number(value, flag, "m", low=0.0, low_open=True)
+        check_number(value, flag, "m", low=0.0, low_open=True, high=MAX_DIMENSION)
 
 
 def _check_outputs(args: argparse.Namespace) -> None:
-    """Output names are checked before the search, not after it."""
-    if args.plot is not None:
-        with _writing("--plot", args.plot):
-            output_path(args.plot, "--plot", (".png",))
+    """The export's folder name is checked before the search, not after it (the names'
+    writability and the inputs rule: :mod:`rsrkit.cli.outputs`, before the command runs)."""
     if args.export is not None and Path(args.export).name in ("", ".", ".."):
         raise ParameterError(f"--export {brief(args.export)}: give the model folder a name")
 

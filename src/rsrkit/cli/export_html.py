@@ -37,8 +37,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from .._compat.meshcat import check_viewer_host
     from ..viz.html_export import export_html  # meshcat is imported on use: faster CLI start
 
+    check_viewer_host(args.host)  # the page's meshcat server: a bad host fails before loading
     mech = mechanism(args)
     q, frames = shown_configurations(args, mech)
     screws = screw_axes(args, mech, q)

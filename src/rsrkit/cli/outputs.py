@@ -229,4 +229,7 @@ def check_outputs(args: argparse.Namespace) -> None:
             raise ParameterError(f"{flag} {brief(text)}: cannot write it: {exc}") from None
         if inputs is None:
             inputs = input_paths(args)
-        refuse_inputs(flag, path, output, inputs)
+        # A folder replaced whole never replaces a shipped model, input or not (design
+        # --export urdf/rsr_single replaced it silently).
+        shipped = list(_registered_inputs()) if output.kind == "folder" else []
+        refuse_inputs(flag, path, output, [*inputs, *shipped])
