@@ -9,6 +9,8 @@ from __future__ import annotations
 __all__ = [
     "AssemblyModeError",
     "ConvergenceError",
+    "JointLimitError",
+    "LimitError",
     "ModelFormatError",
     "ParameterError",
     "RsrkitError",
@@ -25,6 +27,30 @@ class RsrkitError(Exception):
 
 class ParameterError(RsrkitError, ValueError):
     """A dimension, limit or option is impossible (zero, negative, NaN, out of range)."""
+
+
+class LimitError(ParameterError):
+    """A motor value outside its URDF limits (beyond the tolerance
+    :data:`rsrkit.limits.LIMIT_TOLERANCE`).
+
+    Attributes:
+        joint: the motor joint's name.
+        index: its position in ``name_mot``.
+        value: the value given [rad or m].
+        lower, upper: its limits [rad or m].
+        excess: how far outside them the value lies [rad or m].
+    """
+
+    def __init__(
+        self, message: str, joint: str, index: int, value: float, lower: float, upper: float
+    ):
+        super().__init__(message)
+        self.joint = joint
+        self.index = index
+        self.value = value
+        self.lower = lower
+        self.upper = upper
+        self.excess = max(lower - value, value - upper, 0.0)
 
 
 class UnknownNameError(RsrkitError, LookupError):
@@ -58,12 +84,14 @@ class SingularityError(RsrkitError):
     Attributes:
         measure: the smallest singular value (or distance) that triggered the error.
         legs: the legs (1-based, bottom layer first) involved, when known.
+        q: the configuration (nq) the measure was taken at, when known.
     """
 
-    def __init__(self, message: str, measure: float, legs: tuple[int, ...] = ()):
+    def __init__(self, message: str, measure: float, legs: tuple[int, ...] = (), q: object = None):
         super().__init__(message)
         self.measure = measure
         self.legs = legs
+        self.q = q
 
 
 class UnderactuatedError(RsrkitError):
@@ -100,12 +128,44 @@ class AssemblyModeError(RsrkitError):
     within the joint limits), and no singularity-free path to it was found.
 
     Attributes:
-        requested: the mode asked for (``designed``, or ``limits`` for robots without a
-            mode classifier).
+        requested: the mode asked for (a mode name such as ``designed``, ``any``, or
+            ``branch`` for robots without a mode classifier: the start's branch).
         reached: the mode of the closed configuration that was found.
+        q: that configuration (nq), when known.
     """
 
-    def __init__(self, message: str, requested: str, reached: str):
+    def __init__(self, message: str, requested: str, reached: str, q: object = None):
         super().__init__(message)
         self.requested = requested
         self.reached = reached
+        self.q = q
+
+
+class JointLimitError(AssemblyModeError):
+    """The loops close at the inputs (in the requested mode), but only with a joint
+    outside its URDF limits, and no path within them was found.
+
+    Attributes (besides ``requested``, ``reached`` and ``q``, the configuration found):
+        joint: the joint furthest outside its limits at ``q``.
+        value: its value there [rad or m].
+        lower, upper: its limits [rad or m].
+        excess: how far outside them it lies [rad or m].
+    """
+
+    def __init__(
+        self,
+        message: str,
+        requested: str,
+        reached: str,
+        joint: str,
+        value: float,
+        lower: float,
+        upper: float,
+        q: object = None,
+    ):
+        super().__init__(message, requested, reached, q)
+        self.joint = joint
+        self.value = value
+        self.lower = lower
+        self.upper = upper
+        self.excess = max(lower - value, value - upper, 0.0)

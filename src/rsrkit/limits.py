@@ -8,12 +8,14 @@ it is.
 from __future__ import annotations
 
 __all__ = [
+    "LIMIT_TOLERANCE",
     "MAX_CSV_BYTES",
     "MAX_CSV_ROWS",
     "MAX_ERROR_CHARS",
     "MAX_HEIGHT_BANDS",
     "MAX_LAYERS",
     "MAX_LINKS",
+    "MAX_MAGNITUDE",
     "MAX_NV",
     "MAX_PLOT_FRAMES",
     "MAX_RESOURCE_BYTES",
@@ -63,3 +65,15 @@ MAX_CSV_ROWS = 1_000_000
 MAX_CSV_BYTES = 256 * 2**20
 #: Longest error message printed by the command line [characters].
 MAX_ERROR_CHARS = 2_000
+#: How far a joint or motor value may lie outside its URDF limits and still count as
+#: within [rad, or mechanism sizes for prismatic joints]: a motor value up to this far out
+#: is taken as on the limit (clamped), further out it is refused; a solution's joints must
+#: be within their limits to this tolerance. It equals the tolerance to which a solution's
+#: motors match the request (docs/solvers.md), so clamping never moves a motor further.
+LIMIT_TOLERANCE = 1e-10
+#: Largest magnitude of a joint coordinate or motor value [rad, or mechanism sizes for
+#: translations]: 2^10 = 1024 (163 turns). A double's spacing there is 2.3e-13 of a unit,
+#: 40 times below the default closure tolerance (1e-11); further out the loops could not
+#: be closed to it. Beyond it a warm start's revolutes that wrap (a full-turn range or no
+#: limits) are reduced modulo 2 pi; any other value is refused, naming it.
+MAX_MAGNITUDE = 1024.0

@@ -11,7 +11,8 @@ import numpy as np
 import pinocchio as pin
 
 from .._validate import brief, finite_scalar
-from ..errors import ParameterError, UnknownNameError
+from ..errors import LimitError, ParameterError, UnknownNameError
+from ..limits import LIMIT_TOLERANCE, MAX_MAGNITUDE
 from .analysis.mobility import MobilityReport, mobility
 from .loops import (
     Actuation,
@@ -44,8 +45,8 @@ __all__ = [
 #: Default closure tolerance, relative to the mechanism's size (1e-12 m at 0.1 m).
 DEFAULT_TOLERANCE = 1e-11
 #: Joint values this far outside their URDF limits still count as within [rad, or
-#: mechanism sizes for prismatic joints].
-LIMIT_SLACK = 1e-9
+#: mechanism sizes for prismatic joints]: :data:`rsrkit.limits.LIMIT_TOLERANCE`.
+LIMIT_SLACK = LIMIT_TOLERANCE
 #: Mode of every configuration of a mechanism without a mode classifier.
 UNCLASSIFIED = "unclassified"
 #: Motor offsets [rad or sizes] of the closed samples that fix the generic rank.
@@ -348,6 +349,16 @@ class Mechanism:
             )
         if not np.all(np.isfinite(b)):
             raise ParameterError(f"motor values must be finite, got {brief(b)}")
+        bound = MAX_MAGNITUDE * self.motor_units
+        huge = np.abs(b) > bound
+        if huge.any():
+            k = int(np.flatnonzero(huge)[0])
+            unit = "rad" if self.motor_units[k] == 1.0 else "m"
+            turn = " (give it modulo 2 pi)" if self.continuous_motors[k] else ""
+            raise ParameterError(
+                f"motor {names[k]} = {float(b[k])!r} {unit} must lie within "
+                f"+-{float(bound[k]):.6g} {unit}{turn}"
+            )
         if not self.respect_limits:  # solutions may leave the limits: so may the motors
             return b
         lo, hi, limited = self.motor_limits
@@ -355,9 +366,17 @@ class Mechanism:
         bad = limited & ((b < lo - slack) | (b > hi + slack))
         if bad.any():
             k = int(np.flatnonzero(bad)[0])
-            raise ParameterError(
-                f"motor {names[k]} = {float(b[k])!r} is outside its limits [{lo[k]:.6g}, "
-                f"{hi[k]:.6g}] (load with respect_limits=False to lift the URDF limits)"
+            value = float(b[k])
+            excess = max(lo[k] - value, value - hi[k])
+            raise LimitError(
+                f"motor {names[k]} = {value!r} is outside its limits [{lo[k]:.6g}, "
+                f"{hi[k]:.6g}] by {excess:.3g} (tolerance {float(slack[k]):g}; load with "
+                "respect_limits=False to lift the URDF limits)",
+                names[k],
+                k,
+                value,
+                float(lo[k]),
+                float(hi[k]),
             )
         return np.clip(b, np.where(limited, lo, -np.inf), np.where(limited, hi, np.inf))
 
@@ -420,10 +439,8 @@ class Mechanism:
         if not (below.any() or above.any()):
             return q
         out = np.array(q, dtype=float)
-        turn = 2.0 * math.pi
-        shift = np.where(below, turn * np.ceil((lo - values) / turn), 0.0)
-        shift = np.where(above, -turn * np.ceil((values - hi) / turn), shift)
-        out[idx] = values + shift
+        moved = below | above
+        out[idx[moved]] = _reduced(values[moved], lo[moved])
         return out
 
     def within_limits(self, q: np.ndarray, slack: float = LIMIT_SLACK) -> bool:
@@ -434,24 +451,42 @@ class Mechanism:
 
     def limit_violation(self, q: np.ndarray) -> str:
         """The joint furthest outside its limits at q, as text ('' when none is)."""
+        worst = self.worst_limit(q)
+        if worst is None:
+            return ""
+        joint, value, lo, hi = worst
+        excess = max(lo - value, value - hi)
+        return (
+            f"joint {joint} = {value:.6g} is outside its limits [{lo:.6g}, {hi:.6g}] by "
+            f"{excess:.3g} (tolerance {LIMIT_SLACK:g})"
+        )
+
+    def worst_limit(self, q: np.ndarray) -> tuple[str, float, float, float] | None:
+        """(joint, value, lower, upper) of the one-dof joint furthest outside its limits at
+        q beyond :data:`LIMIT_SLACK` [rad or m], or None when every joint is within."""
         idx, lo, hi = self.joint_limits
         if idx.size == 0:
-            return ""
+            return None
         values = q[idx]
         excess = np.maximum(lo - values, values - hi)
         k = int(np.argmax(excess))
-        if excess[k] <= LIMIT_SLACK:
-            return ""
+        if not excess[k] > LIMIT_SLACK:
+            return None
         joint = next(
             n
             for j, n in zip(self.model.joints[1:], list(self.model.names)[1:], strict=True)
             if j.idx_q == idx[k] and j.nq == 1
         )
-        return f"joint {joint} = {values[k]:.6g} is outside its limits [{lo[k]:.6g}, {hi[k]:.6g}]"
+        return joint, float(values[k]), float(lo[k]), float(hi[k])
 
     # -- configurations and frames ---------------------------------------------------------
     def check_configuration(self, q: object, name: str = "q") -> np.ndarray:
-        """``q`` as a finite float array of shape (nq,); ParameterError otherwise."""
+        """``q`` as a finite float array of shape (nq,) of sane magnitudes; ParameterError
+        otherwise. Angles and translations must lie within :data:`MAX_MAGNITUDE` (rad, or
+        sizes :attr:`scale`); beyond it a revolute that wraps (a full-turn range, or none)
+        is reduced modulo 2 pi into its range. The (cos, sin) pairs of continuous joints and
+        the quaternions are normalized (their norm must lie within a factor MAX_MAGNITUDE of
+        1). A new array is returned when anything changed."""
         try:
             out = np.asarray(q, dtype=float)
         except (TypeError, ValueError, OverflowError):
@@ -462,7 +497,95 @@ class Mechanism:
             raise ParameterError(f"{name} must have nq = {self.nq} entries, got shape {out.shape}")
         if not np.all(np.isfinite(out)):
             raise ParameterError(f"{name} must be finite, got {brief(out)}")
+        return self._sane_magnitudes(out, name)
+
+    @cached_property
+    def _coordinates(
+        self,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple[tuple[int, int], ...]]:
+        """How the magnitudes of q are checked: (q indices with a magnitude bound, their
+        bounds [rad or m], which of them wrap (revolutes with a full-turn range or none),
+        (start, length) of each unit-norm part (continuous joints' cos/sin, quaternions))."""
+        idx, bound, wraps, units = [], [], [], []
+        length = MAX_MAGNITUDE * self.scale
+        lower, upper = self.model.lowerPositionLimit, self.model.upperPositionLimit
+        for joint in self.model.joints[1:]:
+            kind, i, nq = joint.shortname(), joint.idx_q, joint.nq
+            if "FreeFlyer" in kind:
+                idx += range(i, i + 3)
+                bound += [length] * 3
+                wraps += [False] * 3
+                units.append((i + 3, 4))
+            elif "Planar" in kind:
+                idx += [i, i + 1]
+                bound += [length] * 2
+                wraps += [False] * 2
+                units.append((i + 2, 2))
+            elif "Translation" in kind or "Prismatic" in kind or kind.startswith("JointModelP"):
+                idx += range(i, i + nq)
+                bound += [length] * nq
+                wraps += [False] * nq
+            elif ("Spherical" in kind and nq == 4) or (nq == 2 and joint.nv == 1):
+                units.append((i, nq))
+            elif "Composite" not in kind and nq == joint.nv:  # angles
+                for k in range(i, i + nq):
+                    a, b = lower[k], upper[k]
+                    full = math.isfinite(a) and math.isfinite(b) and b - a >= 2.0 * math.pi - 1e-9
+                    limited = a < b and math.isfinite(a) and math.isfinite(b)
+                    idx.append(k)
+                    bound.append(MAX_MAGNITUDE)
+                    wraps.append(nq == 1 and (full or not limited))
+        return (
+            np.array(idx, dtype=int),
+            np.array(bound, dtype=float),
+            np.array(wraps, dtype=bool),
+            tuple(units),
+        )
+
+    def _sane_magnitudes(self, q: np.ndarray, name: str) -> np.ndarray:
+        idx, bound, wraps, units = self._coordinates
+        out = q
+        huge = np.abs(q[idx]) > bound
+        if huge.any():
+            refused = huge & ~wraps
+            if refused.any():
+                k = int(np.flatnonzero(refused)[0])
+                unit = "rad" if bound[k] == MAX_MAGNITUDE else "m"
+                size = (
+                    f" ({MAX_MAGNITUDE:g} times the size {self.scale:.3g} m)" if unit == "m" else ""
+                )
+                raise ParameterError(
+                    f"{name}[{int(idx[k])}] (joint {self._joint_of_q(int(idx[k]))}) = "
+                    f"{float(q[idx[k]])!r} {unit} must lie within +-{float(bound[k]):.6g} "
+                    f"{unit}{size}: beyond it only revolutes that wrap are reduced modulo 2 pi"
+                )
+            out = np.array(q, dtype=float)
+            turned = idx[huge]
+            lo = self.model.lowerPositionLimit[turned]
+            limited = np.isfinite(lo) & (lo < self.model.upperPositionLimit[turned])
+            out[turned] = _reduced(out[turned], np.where(limited, lo, -math.pi))
+        for start, n in units:
+            norm = math.sqrt(float(out[start : start + n] @ out[start : start + n]))
+            if abs(norm - 1.0) <= 1e-9:
+                continue
+            if not 1.0 / MAX_MAGNITUDE <= norm <= MAX_MAGNITUDE:
+                what = "(cos, sin)" if n == 2 else "quaternion"
+                raise ParameterError(
+                    f"{name}[{start}:{start + n}] (joint {self._joint_of_q(start)}, a {what}) "
+                    f"has norm {norm:.3g}; it must be a unit vector (norms within a factor "
+                    f"{MAX_MAGNITUDE:g} of 1 are normalized)"
+                )
+            if out is q:
+                out = np.array(q, dtype=float)
+            out[start : start + n] /= norm
         return out
+
+    def _joint_of_q(self, i: int) -> str:
+        """Name of the joint that q[i] belongs to."""
+        for joint, name in zip(self.model.joints[1:], list(self.model.names)[1:], strict=True):
+            if joint.idx_q <= i < joint.idx_q + joint.nq:
+                return name
+        return "?"
 
     def check_tolerance(self, tol: float | None) -> float:
         """A relative closure tolerance (None: :attr:`tolerance`)."""
@@ -678,6 +801,14 @@ class Mechanism:
         if open_browser:
             viz.viewer.open()
         return viz
+
+
+def _reduced(angles: np.ndarray, lower: np.ndarray) -> np.ndarray:
+    """Angles [rad] brought into [lower, lower + 2 pi) modulo 2 pi, exactly: through their
+    sine and cosine (whose argument reduction is exact), not by subtracting a float 2 pi
+    times the number of turns, which is off by about 2e-16 rad per turn."""
+    angle = np.arctan2(np.sin(angles), np.cos(angles))
+    return lower + np.mod(angle - lower, 2.0 * math.pi)
 
 
 def _within_pattern(jacobian: np.ndarray, pattern: np.ndarray) -> bool:

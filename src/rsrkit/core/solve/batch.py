@@ -25,6 +25,7 @@ import pinocchio as pin
 
 from ..._validate import brief
 from ...errors import ParameterError, RsrkitError
+from ...limits import LIMIT_TOLERANCE, MAX_MAGNITUDE
 from . import native
 from .forward import ForwardSolution, _positive_int, _requested_mode, forward_kinematics
 
@@ -170,17 +171,20 @@ def _rows(mech: Mechanism, motor_rows: object) -> np.ndarray:
             f"motor_rows must have shape (N, {m}) for the motors "
             f"{', '.join(mech.actuation.motors)}; got shape {rows.shape}"
         )
+    # Mechanism.motor_vector's rules, vectorised: it names the first bad row's problem.
     bad = ~np.isfinite(rows).all(axis=1)
+    bad |= (np.abs(rows) > MAX_MAGNITUDE * mech.motor_units).any(axis=1)
     if mech.respect_limits:
         lo, hi, limited = mech.motor_limits
-        slack = 1e-9 * mech.motor_units
+        slack = LIMIT_TOLERANCE * mech.motor_units
         bad |= (limited & ((rows < lo - slack) | (rows > hi + slack))).any(axis=1)
     if bad.any():
         i = int(np.flatnonzero(bad)[0])
         try:
             mech.motor_vector(rows[i])
-        except ParameterError as exc:
-            raise ParameterError(f"motor_rows[{i}]: {exc}") from None
+        except ParameterError as exc:  # the same error (a LimitError keeps its data)
+            exc.args = (f"motor_rows[{i}]: {exc}", *exc.args[1:])
+            raise exc from None
     return np.ascontiguousarray(rows)
 
 

@@ -24,7 +24,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
-from ...errors import AssemblyModeError, ConvergenceError, ParameterError, SingularityError
+from ...errors import (
+    AssemblyModeError,
+    ConvergenceError,
+    JointLimitError,
+    ParameterError,
+    SingularityError,
+)
 from . import native
 from .closure import ClosureResult, ClosureTolerance
 from .conditioning import analyse_passive
@@ -120,6 +126,7 @@ class _Judged:
     sign: int
     problem: str  # "" when acceptable; else converge | mode | limits | branch | singular
     detail: str = ""
+    at_target: bool = True  # False: a continuation step short of the requested motors
 
     @property
     def ok(self) -> bool:
@@ -179,6 +186,40 @@ def python_forward_kinematics(
     """:func:`forward_kinematics` on the pure-Python path (the reference; the arguments
     positional): for callers that tried the native engine already."""
     target = mech.motor_vector(motors)
+    try:
+        return _solve(
+            mech,
+            target,
+            q0,
+            frames,
+            mode,
+            tol,
+            max_iter,
+            raise_on_failure,
+            check_singularity,
+            predict,
+        )
+    except np.linalg.LinAlgError as exc:  # an SVD or LU that failed: a singular solve
+        raise SingularityError(
+            f"forward kinematics of {mech.name} at motors {_fmt(target)}: a linear solve of the "
+            f"constraint Jacobian failed ({exc}): it is singular (or not finite) on the way",
+            0.0,
+        ) from None
+
+
+def _solve(
+    mech: Mechanism,
+    target: np.ndarray,
+    q0: np.ndarray | ForwardSolution | None,
+    frames: Sequence[str] | None,
+    mode: str | None,
+    tol: float | None,
+    max_iter: int,
+    raise_on_failure: bool,
+    check_singularity: bool,
+    predict: bool,
+) -> ForwardSolution:
+    """python_forward_kinematics after the motors' check."""
     requested = _requested_mode(mech, mode)
     tolerance = ClosureTolerance.relative(mech.check_tolerance(tol), mech.scale)
     max_iter = _positive_int(max_iter, "max_iter")
@@ -208,15 +249,17 @@ def python_forward_kinematics(
             origins.append(mech.q0)
         for origin in origins:
             sign = start_sign if origin is start else mech.home_sign
+            label = "home" if origin is mech.q0 or q0 is None else "the start"
             judged, spent = _continuation(
-                mech, origin, target, tolerance, max_iter, requested, sign, check_singularity
+                mech, origin, target, tolerance, max_iter, requested, sign, check_singularity, label
             )
             iterations += spent
             if judged.ok:
                 break
             failures.append(judged)
     if not judged.ok:
-        return _failure(mech, target, failures, iterations, names, raise_on_failure, tolerance)
+        asked = _Asked(requested, check_singularity, max_iter, mech.assembly_mode(start))
+        return _failure(mech, target, failures, iterations, names, raise_on_failure, asked)
     judged, spent = _polish(mech, judged, target, tolerance, requested, start_sign)
     iterations += spent
     _recheck(mech, judged, target, tolerance, requested)
@@ -307,7 +350,8 @@ def _judge(
         problem = "branch"
         detail = f"the solve moved {_jump(mech, guess, q):.3g} away from its prediction"
     elif check_singularity and base.rcond < mech.singular_rcond:
-        problem, detail = "singular", f"reciprocal condition {base.rcond:.2e}"
+        problem = "singular"
+        detail = f"reciprocal condition {base.rcond:.2e} < {mech.singular_rcond:g}"
     return _Judged(result, mode, within, base.rcond, base.tangent, base.sign, problem, detail)
 
 
@@ -332,17 +376,19 @@ def _continuation(
     requested: str | None,
     sign: int,
     check_singularity: bool,
+    label: str = "the start",
 ) -> tuple[_Judged, int]:
-    """Follow the straight motor path from ``origin`` to ``target``: predict each step
-    along the closed-loop tangent, correct it, and halve a step that fails, changes
-    mode, leaves the limits or comes near a singularity. Only a result at ``target``
-    itself is ever returned as acceptable."""
+    """Follow the straight motor path from ``origin`` (called ``label`` in messages) to
+    ``target``: predict each step along the closed-loop tangent, correct it, and halve a
+    step that fails, changes mode, leaves the limits or comes near a singularity. Only a
+    result at ``target`` itself is ever returned as acceptable."""
     held0 = mech.motor_values(origin)
     path_tol = ClosureTolerance.relative(PATH_TOLERANCE, tol.scale)
     current = _judge(mech, _correct(mech, origin, held0, path_tol, max_iter), requested, sign, True)
     spent = current.result.iterations
     if not current.ok:
-        return current, spent
+        detail = f"continuation from {label} could not start there: {current.detail}"
+        return replace(current, detail=detail, at_target=False), spent
     span = float(np.max(np.abs(target - held0) / mech.motor_units)) if target.size else 0.0
     h = 1.0 if span == 0.0 else min(1.0, CONTINUATION_STEP / span)
     s, halvings = 0.0, 0
@@ -360,10 +406,10 @@ def _continuation(
             halvings += 1
             if halvings > MAX_HALVINGS:
                 detail = (
-                    f"continuation stalled at {100.0 * s:.4g} % of the motor path from the "
-                    f"start: {judged.detail}"
+                    f"continuation from {label} stalled at {100.0 * s:.4g} % of the motor "
+                    f"path: {judged.detail}"
                 )
-                return replace(judged, detail=detail), spent
+                return replace(judged, detail=detail, at_target=last), spent
             h *= 0.5
             continue
         halvings = max(0, halvings - 1)
@@ -416,51 +462,129 @@ def _recheck(mech, judged: _Judged, target, tol: ClosureTolerance, requested) ->
         )
 
 
-def _failure(mech, target, failures, iterations, names, raise_on_failure, tol):
-    """Raise the named error of the most informative failure, or return it unconverged."""
-    order = {"mode": 0, "branch": 1, "limits": 2, "singular": 3, "converge": 4}
-    worst = min(failures, key=lambda j: order[j.problem])
-    reasons = "; ".join(dict.fromkeys(f"{j.problem}: {j.detail}" for j in failures))
+#: Which failure names the cause when several attempts failed. At the requested motors:
+#: the closed configuration that passed the most checks (in _judge's order, a singular one
+#: passed every other), since its failure is what stands between them and an answer.
+_PASSED = {"mode": 0, "limits": 1, "branch": 2, "singular": 3}
+#: Else, the way the motor paths failed, most specific first.
+_ORDER = {"mode": 0, "branch": 1, "limits": 2, "singular": 3, "converge": 4}
+
+
+@dataclass(frozen=True)
+class _Asked:
+    """What the caller asked of a failed solve, for the advice of its error."""
+
+    mode: str | None  # the requested mode (None: the start's branch)
+    check_singularity: bool
+    max_iter: int
+    start_mode: str  # the assembly mode of the start
+
+
+def _failure(mech, target, failures, iterations, names, raise_on_failure, asked: _Asked):
+    """Raise the named error of the real cause, or return it unconverged.
+
+    The cause is a property of the requested motors when an attempt closed the loops
+    there (its mode, a joint limit, the conditioning); only when none did is it the way a
+    motor path failed. The advice is only what applies to the call as it was made."""
+    requested = asked.mode
+    closed = [j for j in failures if j.at_target and j.problem != "converge"]
+    if closed:
+        worst = max(closed, key=lambda j: _PASSED[j.problem])
+    else:
+        worst = min(failures, key=lambda j: _ORDER[j.problem])
+    reasons = "; ".join(dict.fromkeys(_attempt(j) for j in failures))
     where = f"forward kinematics of {mech.name} at motors {_fmt(target)}"
-    if raise_on_failure:
-        if worst.problem in ("mode", "branch", "limits"):
-            requested = mech.designed_mode or ("limits" if worst.problem == "limits" else "branch")
-            raise AssemblyModeError(
-                f"{where}: the loops close, but not in the requested mode ({requested}) and "
-                f"no singularity-free motor path from the start reaches it ({reasons}); "
-                "pass mode='any' to accept any closed configuration",
-                requested,
-                worst.mode,
-            )
-        if worst.problem == "singular":
-            legs = _singular_loops(mech, worst.result.jacobian)
-            raise SingularityError(
-                f"{where} is singular: the motors no longer determine the passive joints "
-                f"({reasons}); {mech.describe_loops(legs)}",
-                worst.rcond,
-                legs,
-            )
-        raise ConvergenceError(
-            f"{where} did not converge ({reasons}); the motors may be outside the workspace",
-            worst.result.residual,
-            iterations,
+    if not raise_on_failure:
+        q = worst.result.q
+        return ForwardSolution(
+            q=q,
+            motors=target,
+            frames=mech.frame_placements(q, names),
+            residual=worst.result.residual,
+            iterations=iterations,
+            converged=False,
+            mode=worst.mode,
+            within_limits=worst.within,
+            rcond=worst.rcond,
+            tangent=worst.tangent,
+            idle=mech.passive.idle,
+            reason=reasons,
+            sign=worst.sign,
         )
     q = worst.result.q
-    return ForwardSolution(
-        q=q,
-        motors=target,
-        frames=mech.frame_placements(q, names),
-        residual=worst.result.residual,
-        iterations=iterations,
-        converged=False,
-        mode=worst.mode,
-        within_limits=worst.within,
-        rcond=worst.rcond,
-        tangent=worst.tangent,
-        idle=mech.passive.idle,
-        reason=reasons,
-        sign=worst.sign,
+    if worst.problem == "mode":
+        if len(failures) > 1:  # a motor path was followed
+            path = "and no singularity-free motor path from the start reaches it"
+        else:
+            path = (
+                f"and the start is in the {asked.start_mode} mode, so no motor path within the "
+                f"{requested} mode was followed (a q0 in the {requested} mode gives one)"
+            )
+        raise AssemblyModeError(
+            f"{where}: the loops close in the {worst.mode} assembly mode, not the requested "
+            f"{requested}, {path} ({reasons}); pass mode='any' to accept the {worst.mode} one",
+            requested,
+            worst.mode,
+            q,
+        )
+    if worst.problem == "branch":
+        raise AssemblyModeError(
+            f"{where}: the loops close only off the start's branch, and no singularity-free "
+            f"motor path from the start stays on it ({reasons}); pass mode='any' to accept "
+            "any closed configuration, or a q0 on the branch wanted",
+            "branch",
+            worst.mode,
+            q,
+        )
+    if worst.problem == "limits":
+        joint, value, lower, upper = mech.worst_limit(q)
+        found = (
+            "the loops close there only with a joint outside its limits"
+            if worst.at_target
+            else "no closed configuration within the joint limits was found"
+        )
+        raise JointLimitError(
+            f"{where}: {found} ({reasons}); load with respect_limits=False to lift the URDF limits",
+            _mode_name(requested),
+            worst.mode,
+            joint,
+            value,
+            lower,
+            upper,
+            q,
+        )
+    if worst.problem == "singular":
+        legs = _singular_loops(mech, worst.result.jacobian)
+        if worst.at_target:
+            what = f"{where} is singular: the motors no longer determine the passive joints"
+            advice = (
+                "; check_singularity=False returns it anyway" if asked.check_singularity else ""
+            )
+        else:
+            what = f"{where}: every motor path from the start runs into a singularity"
+            advice = ""
+        raise SingularityError(
+            f"{what} ({reasons}); {mech.describe_loops(legs)}{advice}",
+            worst.rcond,
+            legs,
+            q,
+        )
+    raise ConvergenceError(
+        f"{where}: no closed configuration was found ({reasons}); the motors may be outside "
+        f"the workspace, or need more than max_iter={asked.max_iter} iterations per solve",
+        worst.result.residual,
+        iterations,
     )
+
+
+def _attempt(judged: _Judged) -> str:
+    """One failed attempt as text: its problem and detail."""
+    return f"{judged.problem}: {judged.detail}"
+
+
+def _mode_name(requested: str | None) -> str:
+    """The requested mode as AssemblyModeError.requested names it."""
+    return "branch" if requested is None else requested
 
 
 def _check_regular(mech: Mechanism, target: np.ndarray, judged: _Judged) -> None:
@@ -470,9 +594,10 @@ def _check_regular(mech: Mechanism, target: np.ndarray, judged: _Judged) -> None
     raise SingularityError(
         f"{mech.name} is singular at motors {_fmt(target)}: the motors no longer determine "
         f"the passive joints (reciprocal condition {judged.rcond:.2e} < {mech.singular_rcond:g}); "
-        f"{mech.describe_loops(legs)}",
+        f"{mech.describe_loops(legs)}; check_singularity=False returns it anyway",
         judged.rcond,
         legs,
+        judged.result.q,
     )
 
 

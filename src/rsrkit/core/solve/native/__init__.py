@@ -31,6 +31,8 @@ import numpy as np
 import pinocchio as pin  # first: loads libpinocchio_default, which the extension links
 
 from ...._native import load_extension
+from ....errors import ParameterError
+from ....limits import LIMIT_TOLERANCE, MAX_MAGNITUDE
 
 if TYPE_CHECKING:
     from ...mechanism import Mechanism
@@ -47,7 +49,7 @@ __all__ = [
 ]
 
 #: Calling convention of the extension this Python code expects.
-ABI = 6
+ABI = 7
 _HERE = Path(__file__).resolve().parent
 _FLOAT64 = np.dtype(np.float64)
 _REQUESTED = {None: -1}  # see _requested
@@ -194,6 +196,8 @@ def _spec(mech: Mechanism) -> dict:
         "motor_lo": np.where(limited, lo, -np.inf),
         "motor_hi": np.where(limited, hi, np.inf),
         "motor_limited": [bool(x) and mech.respect_limits for x in limited],
+        "motor_bound": MAX_MAGNITUDE * np.asarray(mech.motor_units, dtype=float),
+        "limit_slack": float(LIMIT_TOLERANCE),
         "passive_v": [int(i) for i in passive.passive_v],
         "blocks": [([int(i) for i in r], [int(j) for j in c]) for r, c in passive.blocks],
         "square": bool(passive.square),
@@ -326,6 +330,11 @@ def solve(
                 guess = mech.predict(motors)
     else:
         kind = 2 if isinstance(q0, (_forward or _forward_module()).ForwardSolution) else 1
+        if kind == 1:  # a raw configuration: the Python path's magnitude rules first
+            try:
+                q0 = mech.check_configuration(q0, "q0")
+            except ParameterError:
+                return None  # the Python path raises it
     try:
         out = engine.core.solve(
             motors,

@@ -48,7 +48,8 @@ using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen:
 using IndexVector = std::vector<Index>;
 
 // Constants of forward.py / closure.py / conditioning.py (same names, same values; the
-// singularity threshold is the mechanism's, Spec::singular_rcond).
+// singularity threshold is the mechanism's, Spec::singular_rcond, and the limit tolerance
+// and motor magnitudes come from rsrkit.limits through the Spec).
 constexpr double POLISH_RCOND = 1e-2;
 constexpr double CLOSURE_FLOOR = 1e-15;
 constexpr double JUMP_LIMIT = 0.5;
@@ -56,7 +57,6 @@ constexpr double ARMIJO = 1e-4;
 constexpr double MIN_STEP = 1e-3;
 constexpr double LU_RCOND_FLOOR = 1e-6;
 constexpr double STEP_DAMPING = 1e-8;
-constexpr double LIMIT_SLACK = 1e-9;
 constexpr double MOTOR_RECHECK = 1e-10;
 constexpr int POLISH_ITERATIONS = 3;
 constexpr double CONTINUATION_STEP = 0.2;
@@ -116,6 +116,8 @@ struct Spec {
   VectorXd motor_units;                 // per motor: 1 (rotary) or the scale (prismatic)
   VectorXd motor_lo, motor_hi;          // per motor limits ...
   std::vector<char> motor_limited;      // ... and whether they apply (respect_limits)
+  VectorXd motor_bound;                 // per motor: largest |value| (rsrkit.limits.MAX_MAGNITUDE)
+  double limit_slack = 1e-10;           // rsrkit.limits.LIMIT_TOLERANCE [rad or sizes]
   IndexVector passive_v;                // increasing
   std::vector<Block> blocks;            // square block-diagonal structure (empty: one block)
   bool square = true;                   // rows == passive == generic rank
@@ -631,7 +633,8 @@ class Engine {
   bool within_limits(const VectorXd &q) const {
     for (size_t k = 0; k < spec.limit_q.size(); ++k) {
       const double x = q[spec.limit_q[k]];
-      if (!(x >= spec.limit_lo[(Index)k] - LIMIT_SLACK && x <= spec.limit_hi[(Index)k] + LIMIT_SLACK))
+      if (!(x >= spec.limit_lo[(Index)k] - spec.limit_slack &&
+            x <= spec.limit_hi[(Index)k] + spec.limit_slack))
         return false;
     }
     return true;
@@ -672,9 +675,9 @@ class Engine {
   bool check_motors(const double *motors, VectorXd &target) const {
     for (Index k = 0; k < nm; ++k) {
       const double b = motors[k];
-      if (!std::isfinite(b)) return false;
+      if (!std::isfinite(b) || std::abs(b) > spec.motor_bound[k]) return false;
       if (spec.motor_limited[k]) {
-        const double slack = LIMIT_SLACK * spec.motor_units[k];
+        const double slack = spec.limit_slack * spec.motor_units[k];
         if (b < spec.motor_lo[k] - slack || b > spec.motor_hi[k] + slack) return false;
         target[k] = std::min(std::max(b, spec.motor_lo[k]), spec.motor_hi[k]);
       } else {
@@ -974,10 +977,11 @@ class Engine {
       throw std::invalid_argument("home configuration or tangent of the wrong shape");
     if ((Index)spec.motor_continuous.size() != nm || spec.motor_units.size() != nm ||
         spec.motor_lo.size() != nm || spec.motor_hi.size() != nm ||
-        (Index)spec.motor_limited.size() != nm)
+        (Index)spec.motor_limited.size() != nm || spec.motor_bound.size() != nm)
       throw std::invalid_argument("motor arrays of the wrong length");
     if (!(spec.scale > 0.0)) throw std::invalid_argument("scale must be positive");
     if (!(spec.singular_rcond > 0.0)) throw std::invalid_argument("singular_rcond must be positive");
+    if (!(spec.limit_slack >= 0.0)) throw std::invalid_argument("limit_slack must be >= 0");
   }
 };
 

@@ -119,6 +119,8 @@ Spec spec_of(const py::dict &d) {
   s.motor_lo = vector_of(d, "motor_lo");
   s.motor_hi = vector_of(d, "motor_hi");
   s.motor_limited = flags_of(d, "motor_limited");
+  s.motor_bound = vector_of(d, "motor_bound");
+  s.limit_slack = d["limit_slack"].cast<double>();
   s.passive_v = indices_of(d, "passive_v");
   for (const auto &item : d["blocks"].cast<py::list>()) {
     py::tuple t = item.cast<py::tuple>();
@@ -505,7 +507,7 @@ PYBIND11_MODULE(_fk_engine, m) {
   m.attr("EIGEN_VERSION") = std::to_string(EIGEN_WORLD_VERSION) + "." +
                             std::to_string(EIGEN_MAJOR_VERSION) + "." +
                             std::to_string(EIGEN_MINOR_VERSION);
-  m.attr("ABI") = 6;  // bumped whenever the Python-side calling convention changes
+  m.attr("ABI") = 7;  // bumped whenever the Python-side calling convention changes
   py::class_<PyEngine, std::shared_ptr<PyEngine>>(m, "Engine")
       .def(py::init([](py::handle model, const py::dict &spec, py::tuple modes, py::int_ idle,
                        py::tuple names, const std::vector<long long> &ids) {
