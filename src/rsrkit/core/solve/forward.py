@@ -543,6 +543,11 @@ def _failure(mech, target, failures, iterations, names, raise_on_failure, asked:
             if worst.at_target
             else "no closed configuration within the joint limits was found"
         )
+        if worst.rcond < mech.singular_rcond:  # its joints are known to about tol / rcond
+            found += (
+                f", at a near-singular configuration (reciprocal condition {worst.rcond:.2e} < "
+                f"{mech.singular_rcond:g})"
+            )
         raise JointLimitError(
             f"{where}: {found} ({reasons}); load with respect_limits=False to lift the URDF limits",
             _mode_name(requested),
@@ -561,7 +566,10 @@ def _failure(mech, target, failures, iterations, names, raise_on_failure, asked:
                 "; check_singularity=False returns it anyway" if asked.check_singularity else ""
             )
         else:
-            what = f"{where}: every motor path from the start runs into a singularity"
+            what = (
+                f"{where}: no closed configuration was found there, and continuation along "
+                "the motor path ran into a singularity"
+            )
             advice = ""
         raise SingularityError(
             f"{what} ({reasons}); {mech.describe_loops(legs)}{advice}",

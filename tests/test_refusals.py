@@ -1,0 +1,449 @@
+"""Forward kinematics refuses with its real cause and only advice that applies, and every
+input has a bounded magnitude (issue 20).
+
+Each cause (singularity, joint limit, assembly mode, no closure) is triggered by a case
+made for it, and its message and data are checked against plain Pinocchio: the loop
+gaps from the world placements of the loop frames, the joint values and URDF limits read
+from the model, and the conditioning of the passive block from central finite
+differences of those placements (tests/rsr_reference.py measures regularity the same
+way). The seeded sweep at the end checks every refusal and every answer of random motor
+sets the same way.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import rsrkit
+from rsrkit.core.solve import native
+from rsrkit.errors import (
+    AssemblyModeError,
+    JointLimitError,
+    LimitError,
+    ParameterError,
+    SingularityError,
+)
+from rsrkit.limits import LIMIT_TOLERANCE, MAX_MAGNITUDE
+
+from . import rsr_reference as rr
+
+DOCS = Path(__file__).resolve().parents[1] / "docs"
+
+
+@pytest.fixture(scope="module")
+def single():
+    return rsrkit.load("rsr_single")
+
+
+@pytest.fixture(scope="module")
+def double():
+    return rsrkit.load("rsr_double")
+
+
+@pytest.fixture(params=["native", "python"])
+def path(request):
+    """Both forward-kinematics paths: the native engine (when built) and pure Python."""
+    if request.param == "native":
+        if not native.available():
+            pytest.skip(native.native_status())
+        yield "native"
+    else:
+        with native.python_only():
+            yield "python"
+
+
+# -- plain Pinocchio: the independent checks ------------------------------------------------
+def _gaps(mech, q: np.ndarray) -> np.ndarray:
+    """Distance between the two frames of each loop at q [m] (the rsr loops are 3d)."""
+    data = mech.model.createData()
+    pin.framesForwardKinematics(mech.model, data, q)
+    ids = [
+        (mech.model.getFrameId(c.frame_a), mech.model.getFrameId(c.frame_b)) for c in mech.closures
+    ]
+    return np.array(
+        [np.linalg.norm(data.oMf[a].translation - data.oMf[b].translation) for a, b in ids]
+    )
+
+
+def _coupling_errors(mech, q: np.ndarray) -> np.ndarray:
+    return np.array(
+        [q[c.follower_q] - c.multiplier * q[c.leader_q] - c.offset for c in mech.couplings]
+    )
+
+
+def _value(mech, q: np.ndarray, joint: str) -> float:
+    return float(q[mech.model.joints[mech.model.getJointId(joint)].idx_q])
+
+
+def _limits(mech, joint: str) -> tuple[float, float]:
+    iq = mech.model.joints[mech.model.getJointId(joint)].idx_q
+    return float(mech.model.lowerPositionLimit[iq]), float(mech.model.upperPositionLimit[iq])
+
+
+def _worst_outside(mech, q: np.ndarray) -> float:
+    """How far the one-dof joint furthest outside its URDF limits is [rad]."""
+    worst = 0.0
+    for joint in mech.model.joints[1:]:
+        if joint.nq != 1:
+            continue
+        lo = mech.model.lowerPositionLimit[joint.idx_q]
+        hi = mech.model.upperPositionLimit[joint.idx_q]
+        if np.isfinite(lo) and np.isfinite(hi) and lo < hi:
+            worst = max(worst, lo - q[joint.idx_q], q[joint.idx_q] - hi)
+    return worst
+
+
+def _rcond(mech, q: np.ndarray) -> tuple[float, int]:
+    """(sigma_min / sigma_max, size) of d(loop gap vectors / size, couplings)/d(passive v)
+    with unit columns, by central finite differences of the loop frames' placements."""
+    model = mech.model
+    motor_v = {model.joints[model.getJointId(n)].idx_v for n in mech.actuation.motors}
+    passive = [k for k in range(model.nv) if k not in motor_v]
+    data = model.createData()
+    ids = [(model.getFrameId(c.frame_a), model.getFrameId(c.frame_b)) for c in mech.closures]
+
+    def residual(x):
+        pin.framesForwardKinematics(model, data, x)
+        gaps = [(data.oMf[a].translation - data.oMf[b].translation) / mech.scale for a, b in ids]
+        return np.concatenate([*gaps, _coupling_errors(mech, x)])
+
+    h = 1e-6
+    J = np.empty((3 * len(ids) + len(mech.couplings), len(passive)))
+    for c, k in enumerate(passive):
+        dv = np.zeros(model.nv)
+        dv[k] = h
+        J[:, c] = (
+            residual(pin.integrate(model, q, dv)) - residual(pin.integrate(model, q, -dv))
+        ) / (2 * h)
+    J /= np.linalg.norm(J, axis=0)
+    s = np.linalg.svd(J, compute_uv=False)
+    return float(s[-1] / s[0]), len(passive)
+
+
+def _assert_singular(mech, q: np.ndarray) -> None:
+    """rsrkit's measure is the LU's 1-norm estimate (never below the true 1-norm reciprocal
+    condition), which bounds the 2-norm one: below the threshold means sigma_min /
+    sigma_max below size x threshold."""
+    ratio, n = _rcond(mech, q)
+    assert ratio < n * mech.singular_rcond, (ratio, n)
+
+
+def _assert_closed(mech, q: np.ndarray, tol: float = 1e-8) -> None:
+    assert _gaps(mech, q).max() <= tol * mech.scale
+    if mech.couplings:
+        assert np.abs(_coupling_errors(mech, q)).max() <= tol
+
+
+def _top(mech, q: np.ndarray) -> pin.SE3:
+    data = mech.model.createData()
+    pin.framesForwardKinematics(mech.model, data, q)
+    return data.oMf[mech.model.getFrameId(mech.platform_names[-1])]
+
+
+def _mirror(mech, motors) -> rr.Reference:
+    """The designed (mirror) configuration, built without rsrkit's solvers."""
+    layer = mech.design.layer
+    return rr.reference(
+        mech.model,
+        rr.loops_of(mech),
+        layer.base_radius,
+        layer.link_length,
+        motors,
+        mech.design.layers,
+        mech.design.coupled,
+        mech.scale,
+    )
+
+
+def _in_designed_mode(mech, q: np.ndarray, motors) -> bool:
+    ref = _mirror(mech, motors)
+    return rr.pose_error(_top(mech, q), ref.top, mech.scale) <= 1e-6
+
+
+# -- each cause, from a case made for it ------------------------------------------------------
+@pytest.mark.parametrize("mode", ["any", None])
+def test_a_singularity_is_named_with_its_conditioning_not_as_a_mode(double, path, mode):
+    """rsr_double at motors (0, 0, 0): the loops close there, within the limits, at a forward
+    singularity; a motor path from home misses l2_input_2's limit by 1.2e-9 rad. It said
+    "not in the requested mode (designed) ... pass mode='any'", even for mode='any'."""
+    with pytest.raises(SingularityError) as info:
+        double.forward_kinematics([0.0, 0.0, 0.0], mode=mode)
+    exc, text = info.value, str(info.value)
+    assert "is singular" in text and "reciprocal condition" in text
+    assert "mode='any'" not in text and "requested" not in text
+    assert re.search(
+        r"joint l2_input_\d = -1\.2\d*e-09 is outside its limits \[0, 3\.14159\] by 1\.2", text
+    )
+    assert "check_singularity=False" in text  # the advice given, and it applies:
+    _assert_closed(double, exc.q)
+    assert _worst_outside(double, exc.q) <= LIMIT_TOLERANCE
+    assert exc.measure < double.singular_rcond
+    _assert_singular(double, exc.q)
+    sol = double.forward_kinematics([0.0, 0.0, 0.0], mode=mode, check_singularity=False)
+    _assert_closed(double, sol.q)
+    assert sol.rcond < double.singular_rcond
+
+
+def test_a_singular_motor_path_without_the_check_gives_no_advice_to_turn_it_off(double, path):
+    """rsr_double at (0, 0, 1.60658) with check_singularity=False: the solve from the start
+    does not close the loops and continuation stalls at a singularity (intermediate steps
+    must stay regular even when the caller does not check): the refusal says so, and does
+    not advise check_singularity=False, which was passed."""
+    with pytest.raises(SingularityError) as info:
+        double.forward_kinematics([0.0, 0.0, 1.60657914], check_singularity=False, q0=double.q0)
+    exc, text = info.value, str(info.value)
+    assert "no closed configuration was found there" in text and "ran into a singularity" in text
+    assert "check_singularity=False" not in text and "mode='any'" not in text
+    _assert_closed(double, exc.q, 1e-7)  # a continuation step, closed to its path tolerance
+    _assert_singular(double, exc.q)
+
+
+@pytest.fixture(scope="module")
+def narrow(tmp_path_factory):
+    """rsr_single with l1_passive_1 limited to [-2, pi]: the designed mode has
+    l1_passive_1 = -input_1, so inputs above 2 rad put it outside."""
+    folder = tmp_path_factory.mktemp("narrow") / "rsr_narrow"
+    shutil.copytree(rsrkit.models_dir() / "rsr_single", folder)
+    urdf = (folder / "robot.urdf").read_text()
+    pattern = r'(<joint name="l1_passive_1".*?lower=")[^"]+(")'
+    changed = re.sub(pattern, r"\g<1>-2.0\g<2>", urdf, count=1, flags=re.S)
+    assert changed != urdf
+    (folder / "robot.urdf").write_text(changed)
+    return folder
+
+
+@pytest.mark.parametrize("mode", ["any", None])
+def test_a_joint_limit_is_named_with_the_joint_and_the_excess(narrow, path, mode):
+    mech = rsrkit.load(narrow)
+    assert _limits(mech, "l1_passive_1") == (-2.0, np.pi)
+    with pytest.raises(JointLimitError) as info:
+        mech.forward_kinematics([2.5, 1.0, 1.0], mode=mode)
+    exc, text = info.value, str(info.value)
+    assert (exc.joint, exc.lower, exc.upper) == ("l1_passive_1", -2.0, np.pi)
+    assert exc.value == pytest.approx(-2.5, abs=1e-9) and exc.excess == pytest.approx(0.5, abs=1e-9)
+    assert _value(mech, exc.q, "l1_passive_1") == exc.value  # at the configuration found
+    _assert_closed(mech, exc.q)
+    assert exc.requested == ("any" if mode == "any" else "designed")
+    assert "joint l1_passive_1 = -2.5 is outside its limits [-2, 3.14159] by 0.5" in text
+    assert "mode='any'" not in text and "singular" not in text
+    assert "respect_limits=False" in text  # the advice given, and it applies:
+    lifted = rsrkit.load(narrow, respect_limits=False).forward_kinematics(
+        [2.5, 1.0, 1.0], mode=mode
+    )
+    assert _value(mech, lifted.q, "l1_passive_1") == pytest.approx(-2.5, abs=1e-9)
+
+
+def test_a_mode_refusal_names_the_mode_asked_for_and_the_one_found(single, path):
+    motors = [1.0, 1.2, 0.8]
+    with pytest.raises(AssemblyModeError) as info:
+        single.forward_kinematics(motors, mode="other")
+    exc, text = info.value, str(info.value)
+    assert not isinstance(exc, JointLimitError)
+    assert (exc.requested, exc.reached) == ("other", "designed")
+    assert "in the designed assembly mode, not the requested other" in text
+    assert "the start is in the designed mode" in text  # why no path was followed
+    _assert_closed(single, exc.q)
+    assert _in_designed_mode(single, exc.q, motors)  # it really is the designed one
+    assert "mode='any' to accept the designed one" in text  # the advice, and it applies:
+    sol = single.forward_kinematics(motors, mode="any")
+    assert sol.mode == "designed" and _in_designed_mode(single, sol.q, motors)
+
+
+# -- limits: one tolerance, the documented one -------------------------------------------------
+def test_the_documented_limit_tolerance_is_the_code_s():
+    text = (DOCS / "solvers.md").read_text()
+    assert f"`rsrkit.limits.LIMIT_TOLERANCE` = {LIMIT_TOLERANCE:g} rad" in text
+    assert f"`rsrkit.limits.MAX_MAGNITUDE` = {MAX_MAGNITUDE:g} rad" in text
+    assert "(to 1e-10 rad" in text and LIMIT_TOLERANCE == 1e-10  # the motors' re-check
+
+
+@pytest.mark.parametrize("side", ["lower", "upper"])
+def test_motors_just_inside_the_tolerance_are_clamped_just_outside_refused(single, path, side):
+    lo, hi, _ = single.motor_limits
+    edge = lo[0] if side == "lower" else hi[0]
+    out = -1.0 if side == "lower" else 1.0
+    inside = np.array([edge + out * 0.9 * LIMIT_TOLERANCE, 1.0, 1.0])
+    sol = single.forward_kinematics(inside, check_singularity=False)
+    assert sol.motors[0] == edge  # clamped onto the limit
+    assert _value(single, sol.q, "l1_input_1") == edge
+    _assert_closed(single, sol.q)
+    outside = np.array([edge + out * 1.1 * LIMIT_TOLERANCE, 1.0, 1.0])
+    with pytest.raises(LimitError) as info:
+        single.forward_kinematics(outside, check_singularity=False)
+    exc = info.value
+    assert (exc.joint, exc.index, exc.value) == ("l1_input_1", 0, outside[0])
+    assert (exc.lower, exc.upper) == (lo[0], hi[0])
+    assert exc.excess == pytest.approx(1.1 * LIMIT_TOLERANCE, rel=1e-3)
+    assert "l1_input_1" in str(exc) and "outside its limits" in str(exc)
+    with pytest.raises(LimitError, match=r"motor_rows\[1\]: motor l1_input_1"):
+        single.forward_kinematics_batch([inside, outside], warm=False)
+    batch = single.forward_kinematics_batch([inside], warm=False, check_singularity=False)
+    assert batch.converged[0] and batch.q[0, 0] == edge
+
+
+def test_a_limit_error_keeps_the_data_in_degrees_typed_without_deg(single):
+    """`rsrkit fk --beta 40 45 50` (degrees typed as radians): the error carries what the
+    command line needs to suggest --deg."""
+    with pytest.raises(LimitError) as info:
+        single.forward_kinematics([40.0, 45.0, 50.0])
+    exc = info.value
+    assert isinstance(exc, ParameterError)
+    assert (exc.joint, exc.index, exc.value, exc.lower, exc.upper) == (
+        "l1_input_1",
+        0,
+        40.0,
+        0.0,
+        np.pi,
+    )
+    assert exc.lower <= np.radians(40.0) <= exc.upper
+
+
+# -- magnitudes: a named error, never numpy's --------------------------------------------------
+@pytest.mark.parametrize("value", [1e20, 1e8, 1e300, -2e3])
+def test_an_absurd_warm_start_is_refused_naming_the_value(double, path, value):
+    q0 = np.full(double.nq, value)
+    shown = re.escape(repr(value))
+    with pytest.raises(
+        ParameterError,
+        match=rf"q0\[0\] \(joint l1_input_1\) = {shown} rad must lie within \+-1024 rad",
+    ):
+        double.forward_kinematics([1.0, 1.0, 1.0], q0=q0)
+    with pytest.raises(ParameterError, match=r"q0\[0\]"):
+        double.forward_kinematics_batch([[1.0, 1.0, 1.0]] * 3, q0=q0, warm=False)
+    with pytest.raises(ParameterError, match=r"q0\[0\]"):
+        double.forward_kinematics_batch([[1.0, 1.0, 1.0]] * 3, q0=q0, warm=True)
+
+
+def test_wrapping_revolutes_of_a_warm_start_are_reduced_and_translations_refused(double, path):
+    cold = double.forward_kinematics([1.0, 0.7, 1.3])
+    iq = [double.model.joints[double.model.getJointId(f"l1_passive_{i}")].idx_q for i in (1, 2, 3)]
+    assert all(
+        _limits(double, f"l1_passive_{i}") == (-np.pi, np.pi) for i in (1, 2, 3)
+    )  # a full turn
+    q0 = double.q0.copy()
+    q0[iq] = q0[iq] + 2.0 * np.pi * np.array([1e17, -3e15, 7e12])
+    warm = double.forward_kinematics([1.0, 0.7, 1.3], q0=q0)
+    np.testing.assert_allclose(
+        _top(double, warm.q).homogeneous, _top(double, cold.q).homogeneous, atol=1e-12
+    )
+    _assert_closed(double, warm.q)
+    platform = double.model.joints[double.model.getJointId("l1_platform_joint")].idx_q
+    q0 = double.q0.copy()
+    q0[platform] = 1e6
+    with pytest.raises(
+        ParameterError,
+        match=rf"q0\[{platform}\] \(joint l1_platform_joint\) = 1000000.0 m must lie within",
+    ):
+        double.forward_kinematics([1.0, 0.7, 1.3], q0=q0)
+    q0 = double.q0.copy()
+    q0[platform + 3 : platform + 7] *= 3.0  # a quaternion of norm 3: normalized
+    again = double.forward_kinematics([1.0, 0.7, 1.3], q0=q0)
+    np.testing.assert_allclose(again.q, cold.q, atol=1e-9)
+    q0[platform + 3 : platform + 7] *= 1e20
+    with pytest.raises(
+        ParameterError, match=r"joint l1_platform_joint, a quaternion\) has norm 3e\+20"
+    ):
+        double.forward_kinematics([1.0, 0.7, 1.3], q0=q0)
+
+
+@pytest.mark.parametrize("value", [1e20, 1e8, -1025.0])
+def test_motors_of_absurd_magnitude_are_refused_where_the_limits_are_lifted(path, value):
+    mech = rsrkit.load("rsr_single", respect_limits=False)
+    with pytest.raises(
+        ParameterError,
+        match=rf"motor l1_input_1 = {re.escape(repr(value))} rad must lie within \+-1024 rad",
+    ):
+        mech.forward_kinematics([value, 1.0, 1.0], mode="any")
+    with pytest.raises(ParameterError, match=r"motor_rows\[1\]: motor l1_input_1"):
+        mech.forward_kinematics_batch([[1.0, 1.0, 1.0], [value, 1.0, 1.0]], mode="any")
+    sol = mech.forward_kinematics([100.0, 1.0, 1.0], mode="any")  # large but sane
+    _assert_closed(mech, sol.q)
+    assert _value(mech, sol.q, "l1_input_1") == 100.0
+
+
+def test_a_failed_linear_solve_becomes_a_singularity_error(single):
+    mech = single.copy()
+
+    def failing(Jp, r):
+        raise np.linalg.LinAlgError("SVD did not converge")
+
+    mech.__dict__["step_solver"] = failing
+    with (
+        native.python_only(),
+        pytest.raises(
+            SingularityError,
+            match="a linear solve of the constraint Jacobian failed \\(SVD did not converge\\)",
+        ),
+    ):
+        mech.forward_kinematics([1.0, 1.1, 0.9], predict=False)
+
+
+# -- the seeded sweep ---------------------------------------------------------------------------
+def _sample(rng, lo, hi):
+    """Motor sets within the limits, a third of the values on or near a limit (where the
+    3-RSR legs are singular), so that both answers and refusals occur."""
+    uniform = rng.uniform(lo, hi)
+    edge = np.where(rng.random(lo.size) < 0.5, lo, hi)
+    near = edge + np.where(edge == lo, 1.0, -1.0) * 10.0 ** rng.uniform(-9, -1, lo.size)
+    pick = rng.integers(0, 6, lo.size)
+    return np.where(pick == 0, edge, np.where(pick == 1, near, uniform))
+
+
+#: (samples, fewest answers, singular and limit refusals expected) per swept model.
+SWEPT = {"rsr_single": (100, 100, 10, 0), "rsr_double": (100, 100, 10, 0), "narrow": (40, 20, 3, 5)}
+
+
+@pytest.mark.parametrize("name", sorted(SWEPT))
+def test_every_refusal_of_a_seeded_sweep_states_a_cause_that_holds(name, request):
+    """Random motor sets, each solved with mode='any' and mode='designed' (100 on each
+    preset, 40 on rsr_single with l1_passive_1 limited to [-2, pi]): every refusal's cause
+    checked at the configuration it names, every answer re-checked with plain Pinocchio."""
+    mech = rsrkit.load(request.getfixturevalue("narrow") if name == "narrow" else name)
+    samples, answers, singular, limits = SWEPT[name]
+    lo, hi, _ = mech.motor_limits
+    rng = np.random.default_rng(sorted(SWEPT).index(name) + 20)
+    seen = {"answer": 0, "singular": 0, "limits": 0}
+    for _ in range(samples):
+        motors = _sample(rng, lo, hi)
+        for mode in ("any", "designed"):
+            try:
+                sol = mech.forward_kinematics(motors, mode=mode)
+            except SingularityError as exc:
+                text = str(exc)
+                assert "mode='any'" not in text and "requested" not in text, text
+                _assert_closed(mech, exc.q, 1e-8 if "is singular" in text else 1e-7)
+                _assert_singular(mech, exc.q)
+                seen["singular"] += 1
+                continue
+            except JointLimitError as exc:
+                text = str(exc)
+                assert exc.requested == mode and "mode='any'" not in text, text
+                assert _value(mech, exc.q, exc.joint) == exc.value
+                assert (exc.lower, exc.upper) == _limits(mech, exc.joint)
+                assert max(exc.lower - exc.value, exc.value - exc.upper) > LIMIT_TOLERANCE
+                seen["limits"] += 1
+                continue
+            except AssemblyModeError as exc:
+                assert mode == "designed" and exc.requested == "designed", str(exc)
+                assert exc.reached != "designed" and not _in_designed_mode(mech, exc.q, motors)
+                continue
+            # any other error fails the test: no refusal here may be left unexplained
+            seen["answer"] += 1
+            assert sol.converged and np.array_equal(sol.motors, np.clip(motors, lo, hi))
+            assert np.abs(mech.motor_values(sol.q) - motors).max() <= 1e-10
+            _assert_closed(mech, sol.q, 1e-10)
+            assert _worst_outside(mech, sol.q) <= LIMIT_TOLERANCE
+            if sol.mode == "designed":
+                ref = _mirror(mech, motors)
+                tol = min(rr.POSE_TOL / max(min(ref.rcond, 1.0), 1e-12), rr.MAX_TOL)
+                assert rr.pose_error(_top(mech, sol.q), ref.top, mech.scale) <= tol
+            else:
+                assert mode == "any"
+    assert seen["answer"] >= answers and seen["singular"] >= singular, seen
+    assert seen["limits"] >= limits, seen
