@@ -29,7 +29,7 @@ from rsrkit.errors import (
     ParameterError,
     SingularityError,
 )
-from rsrkit.limits import LIMIT_TOLERANCE, MAX_MAGNITUDE
+from rsrkit.limits import LIMIT_TOLERANCE, MAX_MAGNITUDE, MAX_SOLVER_ITERATIONS
 
 from . import rsr_reference as rr
 
@@ -447,3 +447,15 @@ def test_every_refusal_of_a_seeded_sweep_states_a_cause_that_holds(name, request
                 assert mode == "any"
     assert seen["answer"] >= answers and seen["singular"] >= singular, seen
     assert seen["limits"] >= limits, seen
+
+
+@pytest.mark.parametrize("budget", [0, 10**12, MAX_SOLVER_ITERATIONS + 1, True, 2.5])
+def test_an_iteration_budget_is_bounded(single, path, budget):
+    with pytest.raises(
+        ParameterError, match=rf"max_iter must be an integer in \[1, {MAX_SOLVER_ITERATIONS}\]"
+    ):
+        single.forward_kinematics([1.0, 1.0, 1.0], max_iter=budget)
+    with pytest.raises(ParameterError, match="max_iter must be an integer"):
+        single.forward_kinematics_batch([[1.0, 1.0, 1.0]], max_iter=budget)
+    sol = single.forward_kinematics([1.0, 1.0, 1.0], max_iter=MAX_SOLVER_ITERATIONS)
+    _assert_closed(single, sol.q)

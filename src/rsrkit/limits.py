@@ -22,6 +22,7 @@ __all__ = [
     "MAX_SIDECAR_BYTES",
     "MAX_SIMULATION_STEPS",
     "MAX_SLICE_SAMPLES",
+    "MAX_SOLVER_ITERATIONS",
     "MAX_URDF_BYTES",
     "MAX_WORKSPACE_SAMPLES",
     "MAX_YAML_DEPTH",
@@ -77,3 +78,7 @@ LIMIT_TOLERANCE = 1e-10
 #: be closed to it. Beyond it a warm start's revolutes that wrap (a full-turn range or no
 #: limits) are reduced modulo 2 pi; any other value is refused, naming it.
 MAX_MAGNITUDE = 1024.0
+#: Largest iteration budget of one corrector solve (``max_iter``): the default is 30 and
+#: Newton converges in under 10 where it converges at all; a continuation runs at most
+#: (motor span / 0.2 rad) steps of this budget each, which this keeps bounded.
+MAX_SOLVER_ITERATIONS = 10_000

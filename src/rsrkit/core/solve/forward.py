@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
+from ..._validate import brief
 from ...errors import (
     AssemblyModeError,
     ConvergenceError,
@@ -31,6 +32,7 @@ from ...errors import (
     ParameterError,
     SingularityError,
 )
+from ...limits import MAX_SOLVER_ITERATIONS
 from . import native
 from .closure import ClosureResult, ClosureTolerance
 from .conditioning import analyse_passive
@@ -288,8 +290,15 @@ def _solve(
 
 # -- pieces ------------------------------------------------------------------------------
 def _positive_int(value: object, name: str) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
-        raise ParameterError(f"{name} must be a positive integer, got {value!r}")
+    """An iteration budget: an integer in [1, MAX_SOLVER_ITERATIONS]."""
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, (int, np.integer))
+        or not 1 <= value <= MAX_SOLVER_ITERATIONS
+    ):
+        raise ParameterError(
+            f"{name} must be an integer in [1, {MAX_SOLVER_ITERATIONS}], got {brief(value, 30)}"
+        )
     return int(value)
 
 
@@ -512,26 +521,39 @@ def _failure(mech, target, failures, iterations, names, raise_on_failure, asked:
             sign=worst.sign,
         )
     q = worst.result.q
+    unclosed = (
+        f"{where}: no closed configuration was found there, and continuation along the motor path"
+    )
     if worst.problem == "mode":
-        if len(failures) > 1:  # a motor path was followed
-            path = "and no singularity-free motor path from the start reaches it"
+        if not worst.at_target:
+            what = f"{unclosed} left the {requested} mode (for the {worst.mode} one)"
+        elif len(failures) > 1:  # a motor path was followed
+            what = (
+                f"{where}: the loops close in the {worst.mode} assembly mode, not the requested "
+                f"{requested}, and no singularity-free motor path from the start reaches it"
+            )
         else:
-            path = (
-                f"and the start is in the {asked.start_mode} mode, so no motor path within the "
-                f"{requested} mode was followed (a q0 in the {requested} mode gives one)"
+            what = (
+                f"{where}: the loops close in the {worst.mode} assembly mode, not the requested "
+                f"{requested}, and the start is in the {asked.start_mode} mode, so no motor path "
+                f"within the {requested} mode was followed (a q0 in the {requested} mode gives one)"
             )
         raise AssemblyModeError(
-            f"{where}: the loops close in the {worst.mode} assembly mode, not the requested "
-            f"{requested}, {path} ({reasons}); pass mode='any' to accept the {worst.mode} one",
+            f"{what} ({reasons}); pass mode='any' to accept the {worst.mode} one",
             requested,
             worst.mode,
             q,
         )
     if worst.problem == "branch":
-        raise AssemblyModeError(
+        what = (
             f"{where}: the loops close only off the start's branch, and no singularity-free "
-            f"motor path from the start stays on it ({reasons}); pass mode='any' to accept "
-            "any closed configuration, or a q0 on the branch wanted",
+            "motor path from the start stays on it"
+            if worst.at_target
+            else f"{unclosed} left the start's branch"
+        )
+        raise AssemblyModeError(
+            f"{what} ({reasons}); pass mode='any' to accept any closed configuration, or a q0 "
+            "on the branch wanted",
             "branch",
             worst.mode,
             q,
@@ -566,11 +588,7 @@ def _failure(mech, target, failures, iterations, names, raise_on_failure, asked:
                 "; check_singularity=False returns it anyway" if asked.check_singularity else ""
             )
         else:
-            what = (
-                f"{where}: no closed configuration was found there, and continuation along "
-                "the motor path ran into a singularity"
-            )
-            advice = ""
+            what, advice = f"{unclosed} ran into a singularity", ""
         raise SingularityError(
             f"{what} ({reasons}); {mech.describe_loops(legs)}{advice}",
             worst.rcond,

@@ -32,7 +32,7 @@ import pinocchio as pin  # first: loads libpinocchio_default, which the extensio
 
 from ...._native import load_extension
 from ....errors import ParameterError
-from ....limits import LIMIT_TOLERANCE, MAX_MAGNITUDE
+from ....limits import LIMIT_TOLERANCE, MAX_MAGNITUDE, MAX_SOLVER_ITERATIONS
 
 if TYPE_CHECKING:
     from ...mechanism import Mechanism
@@ -303,8 +303,8 @@ def solve(
     engine = mech.__dict__.get("_native_engine", False)
     if engine is False:
         engine = engine_of(mech)
-    if engine is None or max_iter.__class__ is not int:
-        return None
+    if engine is None or max_iter.__class__ is not int or max_iter > MAX_SOLVER_ITERATIONS:
+        return None  # the Python path names a bad budget
     try:
         code = engine.requested[mode]
     except (KeyError, TypeError):
