@@ -24,6 +24,7 @@ import rsrkit
 from rsrkit.core.solve import native
 from rsrkit.errors import (
     AssemblyModeError,
+    ConvergenceError,
     JointLimitError,
     LimitError,
     ParameterError,
@@ -253,6 +254,44 @@ def test_a_mode_refusal_names_the_mode_asked_for_and_the_one_found(single, path)
     assert "mode='any' to accept the designed one" in text  # the advice, and it applies:
     sol = single.forward_kinematics(motors, mode="any")
     assert sol.mode == "designed" and _in_designed_mode(single, sol.q, motors)
+
+
+ROBOTS = Path(__file__).resolve().parent / "data" / "robots"
+
+
+def test_a_branch_refusal_names_the_start_s_branch(path):
+    """drake_four_bar (no mode classifier): at 3.75 rad the solve from home jumps to the
+    other branch of the closure; the refusal says so (not a mode it was never asked for)
+    and its advice, mode='any', applies."""
+    mech = rsrkit.load(ROBOTS / "drake_four_bar")
+    assert mech.designed_mode is None
+    with pytest.raises(AssemblyModeError) as info:
+        mech.forward_kinematics([3.7501190580207493])
+    exc, text = info.value, str(info.value)
+    assert exc.requested == "branch" and not isinstance(exc, JointLimitError)
+    assert "the loops close only off the start's branch" in text
+    assert "designed" not in text and "is singular" not in text
+    _assert_closed(mech, exc.q)
+    sol = mech.forward_kinematics([3.7501190580207493], mode="any")
+    _assert_closed(mech, sol.q)
+
+
+def test_motors_outside_the_workspace_are_a_convergence_error(path):
+    """5bar_linkage at (0.787, -1.347): the independent reference's least squares cannot
+    close the loops either (residual 0.17 m)."""
+    from .reference import close_loops, load_reference
+
+    mech = rsrkit.load(ROBOTS / "5bar_linkage")
+    motors = np.array([0.7872636217464033, -1.3467732152344607])
+    with pytest.raises(ConvergenceError) as info:
+        mech.forward_kinematics(motors, mode="any")
+    text = str(info.value)
+    assert "no closed configuration was found" in text and "outside the workspace" in text
+    assert "mode='any'" not in text and "respect_limits" not in text
+    ref = close_loops(
+        load_reference(ROBOTS / "5bar_linkage"), motors, q0=mech.q0, tol=1e-9 * mech.scale
+    )
+    assert not ref.success and ref.residual > 0.1
 
 
 # -- limits: one tolerance, the documented one -------------------------------------------------
