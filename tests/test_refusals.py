@@ -458,6 +458,8 @@ def test_every_refusal_of_a_seeded_sweep_states_a_cause_that_holds(name, request
                 assert "mode='any'" not in text and "requested" not in text, text
                 _assert_closed(mech, exc.q, 1e-8 if "is singular" in text else 1e-7)
                 _assert_singular(mech, exc.q)
+                if "misses a joint limit" in text:  # the configuration found, outside a limit
+                    assert _worst_outside(mech, exc.q) > LIMIT_TOLERANCE
                 seen["singular"] += 1
                 continue
             except JointLimitError as exc:

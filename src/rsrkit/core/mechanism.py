@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
 
@@ -500,59 +501,53 @@ class Mechanism:
         return self._sane_magnitudes(out, name)
 
     @cached_property
-    def _coordinates(
-        self,
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple[tuple[int, int], ...]]:
-        """How the magnitudes of q are checked: (q indices with a magnitude bound, their
-        bounds [rad or m], which of them wrap (revolutes with a full-turn range or none),
-        (start, length) of each unit-norm part (continuous joints' cos/sin, quaternions))."""
-        idx, bound, wraps, units = [], [], [], []
-        length = MAX_MAGNITUDE * self.scale
+    def _coordinates(self) -> _Coordinates:
+        """How the magnitudes of q are checked (:meth:`check_configuration`)."""
+        idx, length, wraps, units = [], [], [], []
         lower, upper = self.model.lowerPositionLimit, self.model.upperPositionLimit
         for joint in self.model.joints[1:]:
             kind, i, nq = joint.shortname(), joint.idx_q, joint.nq
-            if "FreeFlyer" in kind:
-                idx += range(i, i + 3)
-                bound += [length] * 3
-                wraps += [False] * 3
-                units.append((i + 3, 4))
-            elif "Planar" in kind:
-                idx += [i, i + 1]
-                bound += [length] * 2
-                wraps += [False] * 2
-                units.append((i + 2, 2))
+            if "FreeFlyer" in kind or "Planar" in kind:
+                n = 3 if "FreeFlyer" in kind else 2
+                idx += range(i, i + n)
+                length += [True] * n
+                wraps += [False] * n
+                units.append((i + n, nq - n))
             elif "Translation" in kind or "Prismatic" in kind or kind.startswith("JointModelP"):
                 idx += range(i, i + nq)
-                bound += [length] * nq
+                length += [True] * nq
                 wraps += [False] * nq
             elif ("Spherical" in kind and nq == 4) or (nq == 2 and joint.nv == 1):
                 units.append((i, nq))
             elif "Composite" not in kind and nq == joint.nv:  # angles
                 for k in range(i, i + nq):
                     a, b = lower[k], upper[k]
-                    full = math.isfinite(a) and math.isfinite(b) and b - a >= 2.0 * math.pi - 1e-9
                     limited = a < b and math.isfinite(a) and math.isfinite(b)
+                    full = limited and b - a >= 2.0 * math.pi - 1e-9
                     idx.append(k)
-                    bound.append(MAX_MAGNITUDE)
+                    length.append(False)
                     wraps.append(nq == 1 and (full or not limited))
-        return (
+        is_length = np.array(length, dtype=bool)
+        return _Coordinates(
             np.array(idx, dtype=int),
-            np.array(bound, dtype=float),
+            np.where(is_length, MAX_MAGNITUDE * self.scale, MAX_MAGNITUDE),
+            is_length,
             np.array(wraps, dtype=bool),
             tuple(units),
         )
 
     def _sane_magnitudes(self, q: np.ndarray, name: str) -> np.ndarray:
-        idx, bound, wraps, units = self._coordinates
+        c = self._coordinates
+        idx, bound = c.idx, c.bound
         out = q
         huge = np.abs(q[idx]) > bound
         if huge.any():
-            refused = huge & ~wraps
+            refused = huge & ~c.wraps
             if refused.any():
                 k = int(np.flatnonzero(refused)[0])
-                unit = "rad" if bound[k] == MAX_MAGNITUDE else "m"
+                unit = "m" if c.length[k] else "rad"
                 size = (
-                    f" ({MAX_MAGNITUDE:g} times the size {self.scale:.3g} m)" if unit == "m" else ""
+                    f" ({MAX_MAGNITUDE:g} times the size {self.scale:.3g} m)" if c.length[k] else ""
                 )
                 raise ParameterError(
                     f"{name}[{int(idx[k])}] (joint {self._joint_of_q(int(idx[k]))}) = "
@@ -564,7 +559,7 @@ class Mechanism:
             lo = self.model.lowerPositionLimit[turned]
             limited = np.isfinite(lo) & (lo < self.model.upperPositionLimit[turned])
             out[turned] = _reduced(out[turned], np.where(limited, lo, -math.pi))
-        for start, n in units:
+        for start, n in c.units:
             norm = math.sqrt(float(out[start : start + n] @ out[start : start + n]))
             if abs(norm - 1.0) <= 1e-9:
                 continue
@@ -801,6 +796,26 @@ class Mechanism:
         if open_browser:
             viz.viewer.open()
         return viz
+
+
+@dataclass(frozen=True)
+class _Coordinates:
+    """The coordinates of q whose magnitude is bounded, and the unit-norm parts.
+
+    Attributes:
+        idx: q indices of angles and translations.
+        bound: their largest magnitude [rad, or m for translations].
+        length: which are translations.
+        wraps: which are revolutes that wrap (a full-turn range, or none).
+        units: (start, length) of each unit-norm part (a continuous joint's cos/sin, a
+            quaternion).
+    """
+
+    idx: np.ndarray
+    bound: np.ndarray
+    length: np.ndarray
+    wraps: np.ndarray
+    units: tuple[tuple[int, int], ...]
 
 
 def _reduced(angles: np.ndarray, lower: np.ndarray) -> np.ndarray:

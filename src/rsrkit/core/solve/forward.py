@@ -498,9 +498,10 @@ def _failure(mech, target, failures, iterations, names, raise_on_failure, asked:
     requested = asked.mode
     closed = [j for j in failures if j.at_target and j.problem != "converge"]
     if closed:
-        worst = max(closed, key=lambda j: _PASSED[j.problem])
+        worst = max(closed, key=lambda j: _PASSED[_cause(mech, j, asked)])
     else:
         worst = min(failures, key=lambda j: _ORDER[j.problem])
+    cause = _cause(mech, worst, asked)
     reasons = "; ".join(dict.fromkeys(_attempt(j) for j in failures))
     where = f"forward kinematics of {mech.name} at motors {_fmt(target)}"
     if not raise_on_failure:
@@ -524,7 +525,7 @@ def _failure(mech, target, failures, iterations, names, raise_on_failure, asked:
     unclosed = (
         f"{where}: no closed configuration was found there, and continuation along the motor path"
     )
-    if worst.problem == "mode":
+    if cause == "mode":
         if not worst.at_target:
             what = f"{unclosed} left the {requested} mode (for the {worst.mode} one)"
         elif len(failures) > 1:  # a motor path was followed
@@ -544,7 +545,7 @@ def _failure(mech, target, failures, iterations, names, raise_on_failure, asked:
             worst.mode,
             q,
         )
-    if worst.problem == "branch":
+    if cause == "branch":
         what = (
             f"{where}: the loops close only off the start's branch, and no singularity-free "
             "motor path from the start stays on it"
@@ -558,7 +559,7 @@ def _failure(mech, target, failures, iterations, names, raise_on_failure, asked:
             worst.mode,
             q,
         )
-    if worst.problem == "limits":
+    if cause == "limits":
         joint, value, lower, upper = mech.worst_limit(q)
         found = (
             "the loops close there only with a joint outside its limits"
@@ -580,13 +581,17 @@ def _failure(mech, target, failures, iterations, names, raise_on_failure, asked:
             upper,
             q,
         )
-    if worst.problem == "singular":
+    if cause == "singular":
         legs = _singular_loops(mech, worst.result.jacobian)
         if worst.at_target:
             what = f"{where} is singular: the motors no longer determine the passive joints"
-            advice = (
-                "; check_singularity=False returns it anyway" if asked.check_singularity else ""
-            )
+            if worst.problem == "limits":  # and its joints are known only to about tol / rcond
+                what += (
+                    f" (reciprocal condition {worst.rcond:.2e} < {mech.singular_rcond:g}), and the "
+                    f"configuration found there misses a joint limit: {mech.limit_violation(q)}"
+                )
+            returned = asked.check_singularity and worst.problem == "singular"
+            advice = "; check_singularity=False returns it anyway" if returned else ""
         else:
             what, advice = f"{unclosed} ran into a singularity", ""
         raise SingularityError(
@@ -601,6 +606,21 @@ def _failure(mech, target, failures, iterations, names, raise_on_failure, asked:
         worst.result.residual,
         iterations,
     )
+
+
+def _cause(mech: Mechanism, judged: _Judged, asked: _Asked) -> str:
+    """The check that stands between an attempt and an answer: its problem, except that a
+    configuration outside a limit counts as singular when it is singular too and the
+    singularity check is on (it would fail that check within the limits as well, and
+    there its passive joints are determined only to about the tolerance / rcond, as
+    rsr_double's at motors (0, 0, 0), 1.2e-9 rad past a limit)."""
+    if (
+        judged.problem == "limits"
+        and asked.check_singularity
+        and judged.rcond < mech.singular_rcond
+    ):
+        return "singular"
+    return judged.problem
 
 
 def _attempt(judged: _Judged) -> str:
