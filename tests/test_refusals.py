@@ -191,6 +191,21 @@ def test_a_singularity_is_named_with_its_conditioning_not_as_a_mode(double, path
     assert sol.rcond < double.singular_rcond
 
 
+def test_a_limit_missed_at_a_singularity_is_named_as_the_singularity(double, path):
+    """From a warm start, the only closed configuration rsr_double finds at (0, 0, 0) lies
+    1.2e-9 rad past l2_input_2's lower limit, at a singularity: the refusal names both,
+    and does not advise check_singularity=False, which alone would not return it."""
+    warm = double.forward_kinematics([1.0, 0.5, 0.2])
+    with pytest.raises(SingularityError) as info:
+        double.forward_kinematics([0.0, 0.0, 0.0], q0=warm)
+    exc, text = info.value, str(info.value)
+    assert "is singular" in text and "misses a joint limit: joint l2_input_" in text
+    assert "check_singularity=False" not in text and "mode='any'" not in text
+    _assert_closed(double, exc.q)
+    assert LIMIT_TOLERANCE < _worst_outside(double, exc.q) < 1e-8
+    _assert_singular(double, exc.q)
+
+
 def test_a_singular_motor_path_without_the_check_gives_no_advice_to_turn_it_off(double, path):
     """rsr_double at (0, 0, 1.60658) with check_singularity=False: the solve from the start
     does not close the loops and continuation stalls at a singularity (intermediate steps
