@@ -211,13 +211,21 @@ def test_a_singular_motor_path_without_the_check_gives_no_advice_to_turn_it_off(
     does not close the loops and continuation stalls at a singularity (intermediate steps
     must stay regular even when the caller does not check): the refusal says so, and does
     not advise check_singularity=False, which was passed."""
+    motors = [0.0, 0.0, 1.60657914]
     with pytest.raises(SingularityError) as info:
-        double.forward_kinematics([0.0, 0.0, 1.60657914], check_singularity=False, q0=double.q0)
+        double.forward_kinematics(motors, check_singularity=False, q0=double.q0, predict=False)
     exc, text = info.value, str(info.value)
     assert "no closed configuration was found there" in text and "ran into a singularity" in text
     assert "check_singularity=False" not in text and "mode='any'" not in text
     _assert_closed(double, exc.q, 1e-7)  # a continuation step, closed to its path tolerance
     _assert_singular(double, exc.q)
+    # with the family's prediction (the default) the warm call falls back on it: an answer
+    sol = double.forward_kinematics(motors, check_singularity=False, q0=double.q0)
+    _assert_closed(double, sol.q, 1e-10)
+    assert (
+        _in_designed_mode(double, sol.q, motors)
+        and _worst_outside(double, sol.q) <= LIMIT_TOLERANCE
+    )
 
 
 @pytest.fixture(scope="module")
@@ -307,6 +315,24 @@ def test_motors_outside_the_workspace_are_a_convergence_error(path):
         load_reference(ROBOTS / "5bar_linkage"), motors, q0=mech.q0, tol=1e-9 * mech.scale
     )
     assert not ref.success and ref.residual > 0.1
+
+
+def test_a_warm_start_whose_paths_fail_falls_back_on_the_cold_prediction(path):
+    """rsr_double with the limits lifted, motors tens of radians from home: the motor path
+    from a warm start at home stalls at 18 % (it crosses the legs' singularities), which
+    was refused as 'outside the workspace'; the cold call reaches it, and so does the warm
+    call now, through the family's prediction, to the same pose."""
+    mech = rsrkit.load("rsr_double", respect_limits=False)
+    motors = [33.44829838933358, 41.979176732120955, 81.4455439604544]
+    with pytest.raises(ConvergenceError, match=r"stalled at 18\.11 %"):
+        mech.forward_kinematics(motors, q0=mech.q0, mode="any", predict=False)
+    cold = mech.forward_kinematics(motors, mode="any")
+    warm = mech.forward_kinematics(motors, q0=mech.q0, mode="any")
+    _assert_closed(mech, warm.q)
+    assert warm.mode == cold.mode == "designed"
+    np.testing.assert_allclose(
+        _top(mech, warm.q).homogeneous, _top(mech, cold.q).homogeneous, atol=1e-12
+    )
 
 
 # -- limits: one tolerance, the documented one -------------------------------------------------

@@ -12,7 +12,8 @@ How the answer is found (``docs/solvers.md``): a first-order prediction from the
 along its closed-loop tangent (or the family's closed-form prediction for a cold start),
 corrected by the reduced Newton solve; when that lands outside the requested mode or
 fails, continuation along the straight motor path from the start (then from home),
-halving steps that fail, change mode or come near a singularity.
+halving steps that fail, change mode or come near a singularity; after a warm start
+that fails, the family's closed-form prediction.
 """
 
 from __future__ import annotations
@@ -163,7 +164,8 @@ def forward_kinematics(
         max_iter: iteration budget of one corrector solve.
         raise_on_failure: raise a named error instead of returning ``converged=False``.
         check_singularity: raise SingularityError when the answer is (nearly) singular.
-        predict: on a cold start, use the family's closed-form prediction when it has one.
+        predict: on a cold start, use the family's closed-form prediction when it has one
+            (and try it after a warm start that fails).
     """
     fast = native.solve(mech, motors, q0, frames, mode, tol, max_iter, check_singularity, predict)
     if fast is not None:  # the compiled happy path (rsrkit.core.solve.native); else Python
@@ -259,6 +261,17 @@ def _solve(
             if judged.ok:
                 break
             failures.append(judged)
+    if not judged.ok and q0 is not None and predict:
+        # A warm start that led nowhere (its paths crossed singularities): the family's
+        # closed-form prediction, as a cold call would start.
+        cold = mech.predict(target)
+        if cold is not None:
+            result = _correct(mech, cold, target, tolerance, max_iter)
+            judged = _judge(mech, result, requested, mech.home_sign, check_singularity, cold)
+            iterations += result.iterations
+            if not judged.ok:
+                detail = f"the solve from the closed-form prediction: {judged.detail}"
+                failures.append(replace(judged, detail=detail))
     if not judged.ok:
         asked = _Asked(requested, check_singularity, max_iter, mech.assembly_mode(start))
         return _failure(mech, target, failures, iterations, names, raise_on_failure, asked)
