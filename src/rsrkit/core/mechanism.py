@@ -496,6 +496,13 @@ class Mechanism:
             ) from None
         if out.shape != (self.nq,):
             raise ParameterError(f"{name} must have nq = {self.nq} entries, got shape {out.shape}")
+        c = self._coordinates
+        # the common case in two vector operations (NaN fails the comparison)
+        if (np.abs(out) <= c.q_bound).all() and (
+            c.unit_starts.size == 0
+            or (np.abs(np.add.reduceat(out[c.unit_idx] ** 2, c.unit_starts) - 1.0) <= 2e-9).all()
+        ):
+            return out
         if not np.all(np.isfinite(out)):
             raise ParameterError(f"{name} must be finite, got {brief(out)}")
         return self._sane_magnitudes(out, name)
@@ -528,12 +535,23 @@ class Mechanism:
                     length.append(False)
                     wraps.append(nq == 1 and (full or not limited))
         is_length = np.array(length, dtype=bool)
+        idx_array = np.array(idx, dtype=int)
+        bound = np.where(is_length, MAX_MAGNITUDE * self.scale, MAX_MAGNITUDE)
+        q_bound = np.full(self.nq, np.finfo(float).max)  # other coordinates: finite
+        q_bound[idx_array] = bound
+        for start, n in units:  # a unit part's entries, within its largest norm
+            q_bound[start : start + n] = 1.0
+        unit_idx = [k for start, n in units for k in range(start, start + n)]
+        unit_starts = np.cumsum([0] + [n for _, n in units[:-1]]) if units else []
         return _Coordinates(
-            np.array(idx, dtype=int),
-            np.where(is_length, MAX_MAGNITUDE * self.scale, MAX_MAGNITUDE),
+            idx_array,
+            bound,
             is_length,
             np.array(wraps, dtype=bool),
             tuple(units),
+            q_bound,
+            np.array(unit_idx, dtype=int),
+            np.array(unit_starts, dtype=int),
         )
 
     def _sane_magnitudes(self, q: np.ndarray, name: str) -> np.ndarray:
@@ -809,6 +827,9 @@ class _Coordinates:
         wraps: which are revolutes that wrap (a full-turn range, or none).
         units: (start, length) of each unit-norm part (a continuous joint's cos/sin, a
             quaternion).
+        q_bound: (nq,) the fast path's bound of every entry (a unit part's: 1).
+        unit_idx, unit_starts: the unit parts' q indices, and where each part starts
+            among them (for ``np.add.reduceat``).
     """
 
     idx: np.ndarray
@@ -816,6 +837,9 @@ class _Coordinates:
     length: np.ndarray
     wraps: np.ndarray
     units: tuple[tuple[int, int], ...]
+    q_bound: np.ndarray
+    unit_idx: np.ndarray
+    unit_starts: np.ndarray
 
 
 def _reduced(angles: np.ndarray, lower: np.ndarray) -> np.ndarray:
