@@ -277,6 +277,9 @@ def test_a_mode_refusal_names_the_mode_asked_for_and_the_one_found(single, path)
     assert "mode='any' to accept the designed one" in text  # the advice, and it applies:
     sol = single.forward_kinematics(motors, mode="any")
     assert sol.mode == "designed" and _in_designed_mode(single, sol.q, motors)
+    warm = single.forward_kinematics([1.0, 1.0, 1.0])  # a warm start in the designed mode
+    with pytest.raises(AssemblyModeError, match="the start is in the designed mode, so no motor"):
+        single.forward_kinematics(motors, mode="other", q0=warm)
 
 
 ROBOTS = Path(__file__).resolve().parent / "data" / "robots"

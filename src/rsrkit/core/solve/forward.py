@@ -247,6 +247,7 @@ def _solve(
     judged = _judge(mech, first, requested, start_sign, check_singularity, guess)
     iterations = judged.result.iterations
     failures = [judged]
+    origins: list[np.ndarray] = []
     if not judged.ok:
         origins = [start] if _start_acceptable(mech, start, requested) else []
         if q0 is not None and _start_acceptable(mech, mech.q0, requested):
@@ -261,9 +262,9 @@ def _solve(
             if judged.ok:
                 break
             failures.append(judged)
-    if not judged.ok and q0 is not None and predict:
+    if not judged.ok and q0 is not None and predict and requested in (ANY, mech.designed_mode):
         # A warm start that led nowhere (its paths crossed singularities): the family's
-        # closed-form prediction, as a cold call would start.
+        # closed-form prediction (of its designed mode), as a cold call would start.
         cold = mech.predict(target)
         if cold is not None:
             result = _correct(mech, cold, target, tolerance, max_iter)
@@ -273,7 +274,9 @@ def _solve(
                 detail = f"the solve from the closed-form prediction: {judged.detail}"
                 failures.append(replace(judged, detail=detail))
     if not judged.ok:
-        asked = _Asked(requested, check_singularity, max_iter, mech.assembly_mode(start))
+        asked = _Asked(
+            requested, check_singularity, max_iter, mech.assembly_mode(start), len(origins)
+        )
         return _failure(mech, target, failures, iterations, names, raise_on_failure, asked)
     judged, spent = _polish(mech, judged, target, tolerance, requested, start_sign)
     iterations += spent
@@ -500,6 +503,7 @@ class _Asked:
     check_singularity: bool
     max_iter: int
     start_mode: str  # the assembly mode of the start
+    paths: int  # motor paths followed (continuations)
 
 
 def _failure(mech, target, failures, iterations, names, raise_on_failure, asked: _Asked):
@@ -541,7 +545,7 @@ def _failure(mech, target, failures, iterations, names, raise_on_failure, asked:
     if cause == "mode":
         if not worst.at_target:
             what = f"{unclosed} left the {requested} mode (for the {worst.mode} one)"
-        elif len(failures) > 1:  # a motor path was followed
+        elif asked.paths:
             what = (
                 f"{where}: the loops close in the {worst.mode} assembly mode, not the requested "
                 f"{requested}, and no singularity-free motor path from the start reaches it"
