@@ -544,3 +544,29 @@ def test_an_iteration_budget_is_bounded(single, path, budget):
         single.forward_kinematics_batch([[1.0, 1.0, 1.0]], max_iter=budget)
     sol = single.forward_kinematics([1.0, 1.0, 1.0], max_iter=MAX_SOLVER_ITERATIONS)
     _assert_closed(single, sol.q)
+
+
+def test_the_reported_line_with_rsrkit_native_0_gives_a_named_error():
+    """The issue's reproduction as written, in a process with RSRKIT_NATIVE=0 (the other
+    tests switch the engine off in-process): a ParameterError, not numpy's LinAlgError."""
+    import os
+    import subprocess
+    import sys
+
+    code = (
+        "import numpy as np, rsrkit\n"
+        "m = rsrkit.load('rsr_double')\n"
+        "try:\n"
+        "    m.forward_kinematics([1, 1, 1], q0=np.full(m.nq, 1e20))\n"
+        "except rsrkit.RsrkitError as exc:\n"
+        "    print(type(exc).__name__, exc)\n"
+        "print(rsrkit.native_status())\n"
+    )
+    env = {**os.environ, "RSRKIT_NATIVE": "0"}
+    out = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120
+    )
+    assert out.returncode == 0, out.stderr
+    first, status = out.stdout.splitlines()[:2]
+    assert first.startswith("ParameterError q0[0] (joint l1_input_1) = 1e+20 rad must lie within")
+    assert status.startswith("pure-Python forward kinematics") and "Traceback" not in out.stderr
