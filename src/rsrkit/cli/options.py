@@ -19,7 +19,7 @@ import numpy as np
 
 from ..core.mechanism import Mechanism
 from ..errors import ParameterError, RsrkitError
-from ..limits import MAX_LAYERS
+from ..limits import LIMIT_TOLERANCE, MAX_LAYERS
 from ..rsr.parameters import PRESETS, LayerParameters, StackDesign, preset
 from ..rsr.registry import MODELS, build, load
 from ..rsr.stack import Stack
@@ -394,7 +394,7 @@ def check_motor_limits(mech: Mechanism, values: Sequence[float], degrees: bool, 
     if not mech.respect_limits:  # loaded with the limits lifted (--ignore-limits)
         return
     lo, hi, limited = mech.motor_limits
-    slack = 1e-9
+    slack = LIMIT_TOLERANCE  # the solver's own: what the CLI lets through, it accepts
     outside = limited & ((si < lo - slack) | (si > hi + slack))
     for k in np.flatnonzero(outside):
         s = scale[k]
@@ -412,7 +412,7 @@ def _degrees_hint(mech: Mechanism, si: np.ndarray, degrees: bool) -> str:
     angular = motor_kinds(mech)
     as_degrees = np.where(angular, np.radians(si), si)
     lo, hi, limited = mech.motor_limits
-    slack = 1e-9
+    slack = LIMIT_TOLERANCE  # the solver's own: what the CLI lets through, it accepts
     outside = limited & ((as_degrees < lo - slack) | (as_degrees > hi + slack))
     if not angular.any() or outside.any():
         return ""

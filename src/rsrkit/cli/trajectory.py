@@ -9,7 +9,7 @@ import math
 
 from ..core.dynamics.simulation import SimulationSettings
 from ..errors import ParameterError
-from ..limits import MAX_SIMULATION_STEPS
+from ..limits import LIMIT_TOLERANCE, MAX_SIMULATION_STEPS
 from ..reports import trajectory_summary
 from ..rsr.experiment import run_experiment
 from ..rsr.parameters import PAPER
@@ -183,8 +183,9 @@ def _run_model(args: argparse.Namespace) -> int:
         for k, name in enumerate(mech.actuation.motors):
             lo, hi, limited = (a[k] for a in mech.motor_limits)
             column = table.values[:, k]
-            if limited and (column.min() < lo - 1e-9 or column.max() > hi + 1e-9):
-                row = int(next(i for i, v in enumerate(column) if v < lo - 1e-9 or v > hi + 1e-9))
+            tol = LIMIT_TOLERANCE
+            if limited and (column.min() < lo - tol or column.max() > hi + tol):
+                row = int(next(i for i, v in enumerate(column) if v < lo - tol or v > hi + tol))
                 raise ParameterError(
                     f"{args.csv}: {name} = {column[row]:g} at t = {table.time[row]:g} s is "
                     f"outside its limits [{lo:g}, {hi:g}]"

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -12,7 +13,8 @@ import numpy as np
 import pinocchio as pin
 
 from .._validate import brief, finite_scalar
-from ..errors import ParameterError, UnknownNameError
+from ..errors import LimitError, ParameterError, UnknownNameError
+from ..limits import LIMIT_TOLERANCE, MAX_MAGNITUDE
 from .analysis.mobility import MobilityReport, mobility
 from .loops import (
     Actuation,
@@ -48,8 +50,8 @@ __all__ = [
 #: Default closure tolerance, relative to the mechanism's size (1e-12 m at 0.1 m).
 DEFAULT_TOLERANCE = 1e-11
 #: Joint values this far outside their URDF limits still count as within [rad, or
-#: mechanism sizes for prismatic joints].
-LIMIT_SLACK = 1e-9
+#: mechanism sizes for prismatic joints]: :data:`rsrkit.limits.LIMIT_TOLERANCE`.
+LIMIT_SLACK = LIMIT_TOLERANCE
 #: Mode of every configuration of a mechanism without a mode classifier.
 UNCLASSIFIED = "unclassified"
 #: Motor offsets [rad or sizes] of the closed samples that fix the generic rank.
@@ -358,6 +360,16 @@ class Mechanism:
             )
         if not np.all(np.isfinite(b)):
             raise ParameterError(f"motor values must be finite, got {brief(b)}")
+        bound = MAX_MAGNITUDE * self.motor_units
+        huge = np.abs(b) > bound
+        if huge.any():
+            k = int(np.flatnonzero(huge)[0])
+            unit = "rad" if self.motor_units[k] == 1.0 else "m"
+            turn = " (give it modulo 2 pi)" if self.continuous_motors[k] else ""
+            raise ParameterError(
+                f"motor {names[k]} = {float(b[k])!r} {unit} must lie within "
+                f"+-{float(bound[k]):.6g} {unit}{turn}"
+            )
         if not self.respect_limits:  # solutions may leave the limits: so may the motors
             return b
         lo, hi, limited = self.motor_limits
@@ -365,9 +377,17 @@ class Mechanism:
         bad = limited & ((b < lo - slack) | (b > hi + slack))
         if bad.any():
             k = int(np.flatnonzero(bad)[0])
-            raise ParameterError(
-                f"motor {names[k]} = {float(b[k])!r} is outside its limits [{lo[k]:.6g}, "
-                f"{hi[k]:.6g}] (load with respect_limits=False to lift the URDF limits)"
+            value = float(b[k])
+            excess = max(lo[k] - value, value - hi[k])
+            raise LimitError(
+                f"motor {names[k]} = {value!r} is outside its limits [{lo[k]:.6g}, "
+                f"{hi[k]:.6g}] by {excess:.3g} (tolerance {float(slack[k]):g}; load with "
+                "respect_limits=False to lift the URDF limits)",
+                names[k],
+                k,
+                value,
+                float(lo[k]),
+                float(hi[k]),
             )
         return np.clip(b, np.where(limited, lo, -np.inf), np.where(limited, hi, np.inf))
 
@@ -430,10 +450,8 @@ class Mechanism:
         if not (below.any() or above.any()):
             return q
         out = np.array(q, dtype=float)
-        turn = 2.0 * math.pi
-        shift = np.where(below, turn * np.ceil((lo - values) / turn), 0.0)
-        shift = np.where(above, -turn * np.ceil((values - hi) / turn), shift)
-        out[idx] = values + shift
+        moved = below | above
+        out[idx[moved]] = _reduced(values[moved], lo[moved])
         return out
 
     def within_limits(self, q: np.ndarray, slack: float = LIMIT_SLACK) -> bool:
@@ -444,24 +462,42 @@ class Mechanism:
 
     def limit_violation(self, q: np.ndarray) -> str:
         """The joint furthest outside its limits at q, as text ('' when none is)."""
+        worst = self.worst_limit(q)
+        if worst is None:
+            return ""
+        joint, value, lo, hi = worst
+        excess = max(lo - value, value - hi)
+        return (
+            f"joint {joint} = {value:.6g} is outside its limits [{lo:.6g}, {hi:.6g}] by "
+            f"{excess:.3g} (tolerance {LIMIT_SLACK:g})"
+        )
+
+    def worst_limit(self, q: np.ndarray) -> tuple[str, float, float, float] | None:
+        """(joint, value, lower, upper) of the one-dof joint furthest outside its limits at
+        q beyond :data:`LIMIT_SLACK` [rad or m], or None when every joint is within."""
         idx, lo, hi = self.joint_limits
         if idx.size == 0:
-            return ""
+            return None
         values = q[idx]
         excess = np.maximum(lo - values, values - hi)
         k = int(np.argmax(excess))
-        if excess[k] <= LIMIT_SLACK:
-            return ""
+        if not excess[k] > LIMIT_SLACK:
+            return None
         joint = next(
             n
             for j, n in zip(self.model.joints[1:], list(self.model.names)[1:], strict=True)
             if j.idx_q == idx[k] and j.nq == 1
         )
-        return f"joint {joint} = {values[k]:.6g} is outside its limits [{lo[k]:.6g}, {hi[k]:.6g}]"
+        return joint, float(values[k]), float(lo[k]), float(hi[k])
 
     # -- configurations and frames ---------------------------------------------------------
     def check_configuration(self, q: object, name: str = "q") -> np.ndarray:
-        """``q`` as a finite float array of shape (nq,); ParameterError otherwise."""
+        """``q`` as a finite float array of shape (nq,) of sane magnitudes; ParameterError
+        otherwise. Angles and translations must lie within :data:`MAX_MAGNITUDE` (rad, or
+        sizes :attr:`scale`); beyond it a revolute that wraps (a full-turn range, or none)
+        is reduced modulo 2 pi into its range. The (cos, sin) pairs of continuous joints and
+        the quaternions are normalized (their norm must lie within a factor MAX_MAGNITUDE of
+        1). A new array is returned when anything changed."""
         try:
             out = np.asarray(q, dtype=float)
         except (TypeError, ValueError, OverflowError):
@@ -470,9 +506,109 @@ class Mechanism:
             ) from None
         if out.shape != (self.nq,):
             raise ParameterError(f"{name} must have nq = {self.nq} entries, got shape {out.shape}")
+        c = self._coordinates
+        # the common case in two vector operations (NaN fails the comparison)
+        if (np.abs(out) <= c.q_bound).all() and (
+            c.unit_starts.size == 0
+            or (np.abs(np.add.reduceat(out[c.unit_idx] ** 2, c.unit_starts) - 1.0) <= 2e-9).all()
+        ):
+            return out
         if not np.all(np.isfinite(out)):
             raise ParameterError(f"{name} must be finite, got {brief(out)}")
+        return self._sane_magnitudes(out, name)
+
+    @cached_property
+    def _coordinates(self) -> _Coordinates:
+        """How the magnitudes of q are checked (:meth:`check_configuration`)."""
+        idx, length, wraps, units = [], [], [], []
+        lower, upper = self.model.lowerPositionLimit, self.model.upperPositionLimit
+        for joint in self.model.joints[1:]:
+            kind, i, nq = joint.shortname(), joint.idx_q, joint.nq
+            if "FreeFlyer" in kind or "Planar" in kind:
+                n = 3 if "FreeFlyer" in kind else 2
+                idx += range(i, i + n)
+                length += [True] * n
+                wraps += [False] * n
+                units.append((i + n, nq - n))
+            elif "Translation" in kind or "Prismatic" in kind or kind.startswith("JointModelP"):
+                idx += range(i, i + nq)
+                length += [True] * nq
+                wraps += [False] * nq
+            elif ("Spherical" in kind and nq == 4) or (nq == 2 and joint.nv == 1):
+                units.append((i, nq))
+            elif "Composite" not in kind and nq == joint.nv:  # angles
+                for k in range(i, i + nq):
+                    a, b = lower[k], upper[k]
+                    limited = a < b and math.isfinite(a) and math.isfinite(b)
+                    full = limited and b - a >= 2.0 * math.pi - 1e-9
+                    idx.append(k)
+                    length.append(False)
+                    wraps.append(nq == 1 and (full or not limited))
+        is_length = np.array(length, dtype=bool)
+        idx_array = np.array(idx, dtype=int)
+        bound = np.where(is_length, MAX_MAGNITUDE * self.scale, MAX_MAGNITUDE)
+        q_bound = np.full(self.nq, np.finfo(float).max)  # other coordinates: finite
+        q_bound[idx_array] = bound
+        for start, n in units:  # a unit part's entries, within its largest norm
+            q_bound[start : start + n] = 1.0
+        unit_idx = [k for start, n in units for k in range(start, start + n)]
+        unit_starts = np.cumsum([0] + [n for _, n in units[:-1]]) if units else []
+        return _Coordinates(
+            idx_array,
+            bound,
+            is_length,
+            np.array(wraps, dtype=bool),
+            tuple(units),
+            q_bound,
+            np.array(unit_idx, dtype=int),
+            np.array(unit_starts, dtype=int),
+        )
+
+    def _sane_magnitudes(self, q: np.ndarray, name: str) -> np.ndarray:
+        c = self._coordinates
+        idx, bound = c.idx, c.bound
+        out = q
+        huge = np.abs(q[idx]) > bound
+        if huge.any():
+            refused = huge & ~c.wraps
+            if refused.any():
+                k = int(np.flatnonzero(refused)[0])
+                unit = "m" if c.length[k] else "rad"
+                size = (
+                    f" ({MAX_MAGNITUDE:g} times the size {self.scale:.3g} m)" if c.length[k] else ""
+                )
+                raise ParameterError(
+                    f"{name}[{int(idx[k])}] (joint {self._joint_of_q(int(idx[k]))}) = "
+                    f"{float(q[idx[k]])!r} {unit} must lie within +-{float(bound[k]):.6g} "
+                    f"{unit}{size}: beyond it only revolutes that wrap are reduced modulo 2 pi"
+                )
+            out = np.array(q, dtype=float)
+            turned = idx[huge]
+            lo = self.model.lowerPositionLimit[turned]
+            limited = np.isfinite(lo) & (lo < self.model.upperPositionLimit[turned])
+            out[turned] = _reduced(out[turned], np.where(limited, lo, -math.pi))
+        for start, n in c.units:
+            norm = math.sqrt(float(out[start : start + n] @ out[start : start + n]))
+            if abs(norm - 1.0) <= 1e-9:
+                continue
+            if not 1.0 / MAX_MAGNITUDE <= norm <= MAX_MAGNITUDE:
+                what = "(cos, sin)" if n == 2 else "quaternion"
+                raise ParameterError(
+                    f"{name}[{start}:{start + n}] (joint {self._joint_of_q(start)}, a {what}) "
+                    f"has norm {norm:.3g}; it must be a unit vector (norms within a factor "
+                    f"{MAX_MAGNITUDE:g} of 1 are normalized)"
+                )
+            if out is q:
+                out = np.array(q, dtype=float)
+            out[start : start + n] /= norm
         return out
+
+    def _joint_of_q(self, i: int) -> str:
+        """Name of the joint that q[i] belongs to."""
+        for joint, name in zip(self.model.joints[1:], list(self.model.names)[1:], strict=True):
+            if joint.idx_q <= i < joint.idx_q + joint.nq:
+                return name
+        return "?"
 
     def check_tolerance(self, tol: float | None) -> float:
         """A relative closure tolerance (None: :attr:`tolerance`)."""
@@ -690,6 +826,40 @@ class Mechanism:
         if open_browser:
             viz.viewer.open()
         return viz
+
+
+@dataclass(frozen=True)
+class _Coordinates:
+    """The coordinates of q whose magnitude is bounded, and the unit-norm parts.
+
+    Attributes:
+        idx: q indices of angles and translations.
+        bound: their largest magnitude [rad, or m for translations].
+        length: which are translations.
+        wraps: which are revolutes that wrap (a full-turn range, or none).
+        units: (start, length) of each unit-norm part (a continuous joint's cos/sin, a
+            quaternion).
+        q_bound: (nq,) the fast path's bound of every entry (a unit part's: 1).
+        unit_idx, unit_starts: the unit parts' q indices, and where each part starts
+            among them (for ``np.add.reduceat``).
+    """
+
+    idx: np.ndarray
+    bound: np.ndarray
+    length: np.ndarray
+    wraps: np.ndarray
+    units: tuple[tuple[int, int], ...]
+    q_bound: np.ndarray
+    unit_idx: np.ndarray
+    unit_starts: np.ndarray
+
+
+def _reduced(angles: np.ndarray, lower: np.ndarray) -> np.ndarray:
+    """Angles [rad] brought into [lower, lower + 2 pi) modulo 2 pi, exactly: through their
+    sine and cosine (whose argument reduction is exact), not by subtracting a float 2 pi
+    times the number of turns, which is off by about 2e-16 rad per turn."""
+    angle = np.arctan2(np.sin(angles), np.cos(angles))
+    return lower + np.mod(angle - lower, 2.0 * math.pi)
 
 
 def _within_pattern(jacobian: np.ndarray, pattern: np.ndarray) -> bool:

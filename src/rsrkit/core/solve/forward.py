@@ -12,7 +12,8 @@ How the answer is found (``docs/solvers.md``): a first-order prediction from the
 along its closed-loop tangent (or the family's closed-form prediction for a cold start),
 corrected by the reduced Newton solve; when that lands outside the requested mode or
 fails, continuation along the straight motor path from the start (then from home),
-halving steps that fail, change mode or come near a singularity.
+halving steps that fail, change mode or come near a singularity; after a warm start
+that fails, the family's closed-form prediction.
 """
 
 from __future__ import annotations
@@ -24,7 +25,15 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
-from ...errors import AssemblyModeError, ConvergenceError, ParameterError, SingularityError
+from ..._validate import brief
+from ...errors import (
+    AssemblyModeError,
+    ConvergenceError,
+    JointLimitError,
+    ParameterError,
+    SingularityError,
+)
+from ...limits import MAX_SOLVER_ITERATIONS
 from . import native
 from .closure import ClosureResult, ClosureTolerance
 from .conditioning import analyse_passive
@@ -120,6 +129,7 @@ class _Judged:
     sign: int
     problem: str  # "" when acceptable; else converge | mode | limits | branch | singular
     detail: str = ""
+    at_target: bool = True  # False: a continuation step short of the requested motors
 
     @property
     def ok(self) -> bool:
@@ -154,7 +164,8 @@ def forward_kinematics(
         max_iter: iteration budget of one corrector solve.
         raise_on_failure: raise a named error instead of returning ``converged=False``.
         check_singularity: raise SingularityError when the answer is (nearly) singular.
-        predict: on a cold start, use the family's closed-form prediction when it has one.
+        predict: on a cold start, use the family's closed-form prediction when it has one
+            (and try it after a warm start that fails).
     """
     fast = native.solve(mech, motors, q0, frames, mode, tol, max_iter, check_singularity, predict)
     if fast is not None:  # the compiled happy path (rsrkit.core.solve.native); else Python
@@ -179,6 +190,40 @@ def python_forward_kinematics(
     """:func:`forward_kinematics` on the pure-Python path (the reference; the arguments
     positional): for callers that tried the native engine already."""
     target = mech.motor_vector(motors)
+    try:
+        return _solve(
+            mech,
+            target,
+            q0,
+            frames,
+            mode,
+            tol,
+            max_iter,
+            raise_on_failure,
+            check_singularity,
+            predict,
+        )
+    except np.linalg.LinAlgError as exc:  # an SVD or LU that failed: a singular solve
+        raise SingularityError(
+            f"forward kinematics of {mech.name} at motors {_fmt(target)}: a linear solve of the "
+            f"constraint Jacobian failed ({exc}): it is singular (or not finite) on the way",
+            0.0,
+        ) from None
+
+
+def _solve(
+    mech: Mechanism,
+    target: np.ndarray,
+    q0: np.ndarray | ForwardSolution | None,
+    frames: Sequence[str] | None,
+    mode: str | None,
+    tol: float | None,
+    max_iter: int,
+    raise_on_failure: bool,
+    check_singularity: bool,
+    predict: bool,
+) -> ForwardSolution:
+    """python_forward_kinematics after the motors' check."""
     requested = _requested_mode(mech, mode)
     tolerance = ClosureTolerance.relative(mech.check_tolerance(tol), mech.scale)
     max_iter = _positive_int(max_iter, "max_iter")
@@ -202,21 +247,37 @@ def python_forward_kinematics(
     judged = _judge(mech, first, requested, start_sign, check_singularity, guess)
     iterations = judged.result.iterations
     failures = [judged]
+    origins: list[np.ndarray] = []
     if not judged.ok:
         origins = [start] if _start_acceptable(mech, start, requested) else []
         if q0 is not None and _start_acceptable(mech, mech.q0, requested):
             origins.append(mech.q0)
         for origin in origins:
             sign = start_sign if origin is start else mech.home_sign
+            label = "home" if origin is mech.q0 or q0 is None else "the start"
             judged, spent = _continuation(
-                mech, origin, target, tolerance, max_iter, requested, sign, check_singularity
+                mech, origin, target, tolerance, max_iter, requested, sign, check_singularity, label
             )
             iterations += spent
             if judged.ok:
                 break
             failures.append(judged)
+    if not judged.ok and q0 is not None and predict and requested in (ANY, mech.designed_mode):
+        # A warm start that led nowhere (its paths crossed singularities): the family's
+        # closed-form prediction (of its designed mode), as a cold call would start.
+        cold = mech.predict(target)
+        if cold is not None:
+            result = _correct(mech, cold, target, tolerance, max_iter)
+            judged = _judge(mech, result, requested, mech.home_sign, check_singularity, cold)
+            iterations += result.iterations
+            if not judged.ok:
+                detail = f"the solve from the closed-form prediction: {judged.detail}"
+                failures.append(replace(judged, detail=detail))
     if not judged.ok:
-        return _failure(mech, target, failures, iterations, names, raise_on_failure, tolerance)
+        asked = _Asked(
+            requested, check_singularity, max_iter, mech.assembly_mode(start), len(origins)
+        )
+        return _failure(mech, target, failures, iterations, names, raise_on_failure, asked)
     judged, spent = _polish(mech, judged, target, tolerance, requested, start_sign)
     iterations += spent
     _recheck(mech, judged, target, tolerance, requested)
@@ -245,8 +306,15 @@ def python_forward_kinematics(
 
 # -- pieces ------------------------------------------------------------------------------
 def _positive_int(value: object, name: str) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
-        raise ParameterError(f"{name} must be a positive integer, got {value!r}")
+    """An iteration budget: an integer in [1, MAX_SOLVER_ITERATIONS]."""
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, (int, np.integer))
+        or not 1 <= value <= MAX_SOLVER_ITERATIONS
+    ):
+        raise ParameterError(
+            f"{name} must be an integer in [1, {MAX_SOLVER_ITERATIONS}], got {brief(value, 30)}"
+        )
     return int(value)
 
 
@@ -307,7 +375,8 @@ def _judge(
         problem = "branch"
         detail = f"the solve moved {_jump(mech, guess, q):.3g} away from its prediction"
     elif check_singularity and base.rcond < mech.singular_rcond:
-        problem, detail = "singular", f"reciprocal condition {base.rcond:.2e}"
+        problem = "singular"
+        detail = f"reciprocal condition {base.rcond:.2e} < {mech.singular_rcond:g}"
     return _Judged(result, mode, within, base.rcond, base.tangent, base.sign, problem, detail)
 
 
@@ -332,17 +401,19 @@ def _continuation(
     requested: str | None,
     sign: int,
     check_singularity: bool,
+    label: str = "the start",
 ) -> tuple[_Judged, int]:
-    """Follow the straight motor path from ``origin`` to ``target``: predict each step
-    along the closed-loop tangent, correct it, and halve a step that fails, changes
-    mode, leaves the limits or comes near a singularity. Only a result at ``target``
-    itself is ever returned as acceptable."""
+    """Follow the straight motor path from ``origin`` (called ``label`` in messages) to
+    ``target``: predict each step along the closed-loop tangent, correct it, and halve a
+    step that fails, changes mode, leaves the limits or comes near a singularity. Only a
+    result at ``target`` itself is ever returned as acceptable."""
     held0 = mech.motor_values(origin)
     path_tol = ClosureTolerance.relative(PATH_TOLERANCE, tol.scale)
     current = _judge(mech, _correct(mech, origin, held0, path_tol, max_iter), requested, sign, True)
     spent = current.result.iterations
     if not current.ok:
-        return current, spent
+        detail = f"continuation from {label} could not start there: {current.detail}"
+        return replace(current, detail=detail, at_target=False), spent
     span = float(np.max(np.abs(target - held0) / mech.motor_units)) if target.size else 0.0
     h = 1.0 if span == 0.0 else min(1.0, CONTINUATION_STEP / span)
     s, halvings = 0.0, 0
@@ -360,10 +431,10 @@ def _continuation(
             halvings += 1
             if halvings > MAX_HALVINGS:
                 detail = (
-                    f"continuation stalled at {100.0 * s:.4g} % of the motor path from the "
-                    f"start: {judged.detail}"
+                    f"continuation from {label} stalled at {100.0 * s:.4g} % of the motor "
+                    f"path: {judged.detail}"
                 )
-                return replace(judged, detail=detail), spent
+                return replace(judged, detail=detail, at_target=last), spent
             h *= 0.5
             continue
         halvings = max(0, halvings - 1)
@@ -416,51 +487,167 @@ def _recheck(mech, judged: _Judged, target, tol: ClosureTolerance, requested) ->
         )
 
 
-def _failure(mech, target, failures, iterations, names, raise_on_failure, tol):
-    """Raise the named error of the most informative failure, or return it unconverged."""
-    order = {"mode": 0, "branch": 1, "limits": 2, "singular": 3, "converge": 4}
-    worst = min(failures, key=lambda j: order[j.problem])
-    reasons = "; ".join(dict.fromkeys(f"{j.problem}: {j.detail}" for j in failures))
+#: Which failure names the cause when several attempts failed. At the requested motors:
+#: the closed configuration that passed the most checks (in _judge's order, a singular one
+#: passed every other), since its failure is what stands between them and an answer.
+_PASSED = {"mode": 0, "limits": 1, "branch": 2, "singular": 3}
+#: Else, the way the motor paths failed, most specific first.
+_ORDER = {"mode": 0, "branch": 1, "limits": 2, "singular": 3, "converge": 4}
+
+
+@dataclass(frozen=True)
+class _Asked:
+    """What the caller asked of a failed solve, for the advice of its error."""
+
+    mode: str | None  # the requested mode (None: the start's branch)
+    check_singularity: bool
+    max_iter: int
+    start_mode: str  # the assembly mode of the start
+    paths: int  # motor paths followed (continuations)
+
+
+def _failure(mech, target, failures, iterations, names, raise_on_failure, asked: _Asked):
+    """Raise the named error of the real cause, or return it unconverged.
+
+    The cause is a property of the requested motors when an attempt closed the loops
+    there (its mode, a joint limit, the conditioning); only when none did is it the way a
+    motor path failed. The advice is only what applies to the call as it was made."""
+    requested = asked.mode
+    closed = [j for j in failures if j.at_target and j.problem != "converge"]
+    if closed:
+        worst = max(closed, key=lambda j: _PASSED[_cause(mech, j, asked)])
+    else:
+        worst = min(failures, key=lambda j: _ORDER[j.problem])
+    cause = _cause(mech, worst, asked)
+    reasons = "; ".join(dict.fromkeys(_attempt(j) for j in failures))
     where = f"forward kinematics of {mech.name} at motors {_fmt(target)}"
-    if raise_on_failure:
-        if worst.problem in ("mode", "branch", "limits"):
-            requested = mech.designed_mode or ("limits" if worst.problem == "limits" else "branch")
-            raise AssemblyModeError(
-                f"{where}: the loops close, but not in the requested mode ({requested}) and "
-                f"no singularity-free motor path from the start reaches it ({reasons}); "
-                "pass mode='any' to accept any closed configuration",
-                requested,
-                worst.mode,
-            )
-        if worst.problem == "singular":
-            legs = _singular_loops(mech, worst.result.jacobian)
-            raise SingularityError(
-                f"{where} is singular: the motors no longer determine the passive joints "
-                f"({reasons}); {mech.describe_loops(legs)}",
-                worst.rcond,
-                legs,
-            )
-        raise ConvergenceError(
-            f"{where} did not converge ({reasons}); the motors may be outside the workspace",
-            worst.result.residual,
-            iterations,
+    if not raise_on_failure:
+        q = worst.result.q
+        return ForwardSolution(
+            q=q,
+            motors=target,
+            frames=mech.frame_placements(q, names),
+            residual=worst.result.residual,
+            iterations=iterations,
+            converged=False,
+            mode=worst.mode,
+            within_limits=worst.within,
+            rcond=worst.rcond,
+            tangent=worst.tangent,
+            idle=mech.passive.idle,
+            reason=reasons,
+            sign=worst.sign,
         )
     q = worst.result.q
-    return ForwardSolution(
-        q=q,
-        motors=target,
-        frames=mech.frame_placements(q, names),
-        residual=worst.result.residual,
-        iterations=iterations,
-        converged=False,
-        mode=worst.mode,
-        within_limits=worst.within,
-        rcond=worst.rcond,
-        tangent=worst.tangent,
-        idle=mech.passive.idle,
-        reason=reasons,
-        sign=worst.sign,
+    unclosed = (
+        f"{where}: no closed configuration was found there, and continuation along the motor path"
     )
+    if cause == "mode":
+        if not worst.at_target:
+            what = f"{unclosed} left the {requested} mode (for the {worst.mode} one)"
+        elif asked.paths:
+            what = (
+                f"{where}: the loops close in the {worst.mode} assembly mode, not the requested "
+                f"{requested}, and no singularity-free motor path from the start reaches it"
+            )
+        else:
+            what = (
+                f"{where}: the loops close in the {worst.mode} assembly mode, not the requested "
+                f"{requested}, and the start is in the {asked.start_mode} mode, so no motor path "
+                f"within the {requested} mode was followed (a q0 in the {requested} mode gives one)"
+            )
+        raise AssemblyModeError(
+            f"{what} ({reasons}); pass mode='any' to accept the {worst.mode} one",
+            requested,
+            worst.mode,
+            q,
+        )
+    if cause == "branch":
+        what = (
+            f"{where}: the loops close only off the start's branch, and no singularity-free "
+            "motor path from the start stays on it"
+            if worst.at_target
+            else f"{unclosed} left the start's branch"
+        )
+        raise AssemblyModeError(
+            f"{what} ({reasons}); pass mode='any' to accept any closed configuration, or a q0 "
+            "on the branch wanted",
+            "branch",
+            worst.mode,
+            q,
+        )
+    if cause == "limits":
+        joint, value, lower, upper = mech.worst_limit(q)
+        found = (
+            "the loops close there only with a joint outside its limits"
+            if worst.at_target
+            else "no closed configuration within the joint limits was found"
+        )
+        if worst.rcond < mech.singular_rcond:  # its joints are known to about tol / rcond
+            found += (
+                f", at a near-singular configuration (reciprocal condition {worst.rcond:.2e} < "
+                f"{mech.singular_rcond:g})"
+            )
+        raise JointLimitError(
+            f"{where}: {found} ({reasons}); load with respect_limits=False to lift the URDF limits",
+            _mode_name(requested),
+            worst.mode,
+            joint,
+            value,
+            lower,
+            upper,
+            q,
+        )
+    if cause == "singular":
+        legs = _singular_loops(mech, worst.result.jacobian)
+        if worst.at_target:
+            what = f"{where} is singular: the motors no longer determine the passive joints"
+            if worst.problem == "limits":  # and its joints are known only to about tol / rcond
+                what += (
+                    f" (reciprocal condition {worst.rcond:.2e} < {mech.singular_rcond:g}), and the "
+                    f"configuration found there misses a joint limit: {mech.limit_violation(q)}"
+                )
+            returned = asked.check_singularity and worst.problem == "singular"
+            advice = "; check_singularity=False returns it anyway" if returned else ""
+        else:
+            what, advice = f"{unclosed} ran into a singularity", ""
+        raise SingularityError(
+            f"{what} ({reasons}); {mech.describe_loops(legs)}{advice}",
+            worst.rcond,
+            legs,
+            q,
+        )
+    raise ConvergenceError(
+        f"{where}: no closed configuration was found ({reasons}); the motors may be outside "
+        f"the workspace, or need more than max_iter={asked.max_iter} iterations per solve",
+        worst.result.residual,
+        iterations,
+    )
+
+
+def _cause(mech: Mechanism, judged: _Judged, asked: _Asked) -> str:
+    """The check that stands between an attempt and an answer: its problem, except that a
+    configuration outside a limit counts as singular when it is singular too and the
+    singularity check is on (it would fail that check within the limits as well, and
+    there its passive joints are determined only to about the tolerance / rcond, as
+    rsr_double's at motors (0, 0, 0), 1.2e-9 rad past a limit)."""
+    if (
+        judged.problem == "limits"
+        and asked.check_singularity
+        and judged.rcond < mech.singular_rcond
+    ):
+        return "singular"
+    return judged.problem
+
+
+def _attempt(judged: _Judged) -> str:
+    """One failed attempt as text: its problem and detail."""
+    return f"{judged.problem}: {judged.detail}"
+
+
+def _mode_name(requested: str | None) -> str:
+    """The requested mode as AssemblyModeError.requested names it."""
+    return "branch" if requested is None else requested
 
 
 def _check_regular(mech: Mechanism, target: np.ndarray, judged: _Judged) -> None:
@@ -470,9 +657,10 @@ def _check_regular(mech: Mechanism, target: np.ndarray, judged: _Judged) -> None
     raise SingularityError(
         f"{mech.name} is singular at motors {_fmt(target)}: the motors no longer determine "
         f"the passive joints (reciprocal condition {judged.rcond:.2e} < {mech.singular_rcond:g}); "
-        f"{mech.describe_loops(legs)}",
+        f"{mech.describe_loops(legs)}; check_singularity=False returns it anyway",
         judged.rcond,
         legs,
+        judged.result.q,
     )
 
 

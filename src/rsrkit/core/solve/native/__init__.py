@@ -31,6 +31,8 @@ import numpy as np
 import pinocchio as pin  # first: loads libpinocchio_default, which the extension links
 
 from ...._native import load_extension
+from ....errors import ParameterError
+from ....limits import LIMIT_TOLERANCE, MAX_MAGNITUDE, MAX_SOLVER_ITERATIONS
 
 if TYPE_CHECKING:
     from ...mechanism import Mechanism
@@ -47,7 +49,7 @@ __all__ = [
 ]
 
 #: Calling convention of the extension this Python code expects.
-ABI = 6
+ABI = 7
 _HERE = Path(__file__).resolve().parent
 _FLOAT64 = np.dtype(np.float64)
 _REQUESTED = {None: -1}  # see _requested
@@ -194,6 +196,8 @@ def _spec(mech: Mechanism) -> dict:
         "motor_lo": np.where(limited, lo, -np.inf),
         "motor_hi": np.where(limited, hi, np.inf),
         "motor_limited": [bool(x) and mech.respect_limits for x in limited],
+        "motor_bound": MAX_MAGNITUDE * np.asarray(mech.motor_units, dtype=float),
+        "limit_slack": float(LIMIT_TOLERANCE),
         "passive_v": [int(i) for i in passive.passive_v],
         "blocks": [([int(i) for i in r], [int(j) for j in c]) for r, c in passive.blocks],
         "square": bool(passive.square),
@@ -299,8 +303,8 @@ def solve(
     engine = mech.__dict__.get("_native_engine", False)
     if engine is False:
         engine = engine_of(mech)
-    if engine is None or max_iter.__class__ is not int:
-        return None
+    if engine is None or max_iter.__class__ is not int or max_iter > MAX_SOLVER_ITERATIONS:
+        return None  # the Python path names a bad budget
     try:
         code = engine.requested[mode]
     except (KeyError, TypeError):
@@ -326,6 +330,11 @@ def solve(
                 guess = mech.predict(motors)
     else:
         kind = 2 if isinstance(q0, (_forward or _forward_module()).ForwardSolution) else 1
+        if kind == 1:  # a raw configuration: the Python path's magnitude rules first
+            try:
+                q0 = mech.check_configuration(q0, "q0")
+            except ParameterError:
+                return None  # the Python path raises it
     try:
         out = engine.core.solve(
             motors,
