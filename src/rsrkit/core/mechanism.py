@@ -218,6 +218,11 @@ class Mechanism:
                 out[i] = guess
         return out
 
+    def ik_seeds(self, targets: Sequence[FrameTarget]) -> list[np.ndarray]:
+        """Motor values [rad or m] near answers of frame IK to ``targets`` (a family's
+        closed form): starts of the IK's multi-start; empty without one."""
+        return []
+
     def describe_loops(self, loops: Sequence[int]) -> str:
         """How error messages name loops (1-based indices into :attr:`closures`)."""
         return f"loops involved: {list(loops)}"

@@ -1,4 +1,5 @@
-"""Height/tilt inverse kinematics of a coupled 3-RSR stack, and its task map.
+"""Height/tilt inverse kinematics of a coupled 3-RSR stack, its task map, and the
+closed-form starts it gives the generic frame IK (:func:`frame_ik_seeds`).
 
 The task of the family is (z, rx, ry): the height of the top platform and the
 horizontal components of its rotation vector (world frame); x, y and the vertical
@@ -13,7 +14,9 @@ requested branch and within the task tolerance; anything else raises.
 
 from __future__ import annotations
 
+import itertools
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,6 +24,7 @@ import pinocchio as pin
 
 from .._validate import brief
 from ..core.solve.forward import ForwardSolution
+from ..core.solve.inverse import FrameTarget
 from ..errors import ParameterError, RsrkitError, SingularityError, UnreachableError
 from . import closed_form
 from .stack import Stack, StackSolution
@@ -28,6 +32,7 @@ from .stack import Stack, StackSolution
 __all__ = [
     "BRANCHES",
     "TaskSolution",
+    "frame_ik_seeds",
     "height_tilt_ik",
     "leg_branches",
     "pose_ik",
@@ -390,3 +395,70 @@ def pose_ik(
             max(position_off, rotation_off),
         )
     return ik
+
+
+#: Each leg on either root of its leg equation: all inward, all outward, then mixed.
+_LEG_ROOTS = sorted(itertools.product((0, 1), repeat=3), key=lambda pick: (len(set(pick)), pick))
+
+
+def frame_ik_seeds(stack: Stack, targets: Sequence[FrameTarget]) -> list[np.ndarray]:
+    """Inputs [rad] that put platforms at frame targets by the closed form: the starts
+    the 3-RSR family gives :func:`rsrkit.core.solve.inverse.inverse_kinematics`.
+
+    For each target on the platform of layer k of a coupled stack with equal radii,
+    platform k moves like the top of a k-layer stack: its (z, rx, ry) is read from the
+    target (a full pose: :func:`~rsrkit.rsr.closed_form.project_to_family`; a position:
+    the family's centre lies in the tilt's vertical plane at half the tilt from z), and
+    the closed form gives each leg's two roots: 8 input sets (every combination, all
+    inward first), wrapped into the motor limits. Starts only: the IK solves and checks
+    from them, and a target the closed form cannot read gives none.
+    """
+    if not stack.classifiable or (stack.design.layers > 1 and not stack.design.coupled):
+        return []
+    layer_of = {layer.platform_frame: layer.layer for layer in stack.layers}
+    seeds: list[np.ndarray] = []
+    for target in targets:
+        k = layer_of.get(stack.model.getFrameId(target.frame))
+        if k is not None:
+            seeds += _leg_root_inputs(stack, _family_task(stack, target, k), k)
+    return seeds
+
+
+def _family_task(stack: Stack, target: FrameTarget, k: int) -> tuple[float, float, float]:
+    """(z [m], rx, ry [rad]) of the family member nearest a target of platform k."""
+    if target.rotation is None:
+        x, y, z = (float(v) for v in target.position)
+        theta = 2.0 * math.atan2(math.hypot(x, y), z)
+        if theta >= math.pi:  # the same rotation, turned the other way (a top below O)
+            theta -= 2.0 * math.pi
+        delta = math.atan2(y, x)
+        return z, -theta * math.sin(delta), theta * math.cos(delta)
+    position = target.position
+    if position is None:  # a rotation only: at home's height
+        position = stack.platform_poses(stack.q0)[k - 1].translation
+    try:
+        read = closed_form.project_to_family(pin.SE3(target.rotation, position), layers=k)
+    except RsrkitError:  # upside down
+        return math.nan, 0.0, 0.0
+    return float(read.height[0]), float(read.rx[0]), float(read.ry[0])
+
+
+def _leg_root_inputs(stack: Stack, task: tuple[float, float, float], k: int) -> list[np.ndarray]:
+    if not all(math.isfinite(v) for v in task):
+        return []
+    roots = []
+    for branch in BRANCHES:
+        try:
+            roots.append(
+                closed_form.inverse_kinematics(
+                    *task, stack.design.layer, layers=k, branch=branch
+                ).beta[0]
+            )
+        except RsrkitError:  # the knee plane misses a leg, or the tilt is too large
+            return []
+    lo, _, limited = (a[:3] for a in stack.motor_limits)
+    out = []
+    for pick in _LEG_ROOTS:
+        beta = np.where(np.array(pick) == 0, roots[0], roots[1])
+        out.append(np.where(limited, lo + np.mod(beta - lo, 2.0 * math.pi), beta))
+    return out

@@ -17,6 +17,7 @@ import pinocchio as pin
 from ..core.mechanism import Mechanism
 from ..core.solve import native
 from ..core.solve.forward import ForwardSolution, python_forward_kinematics
+from ..core.solve.inverse import FrameTarget
 from ..core.solve.native import ModePairs
 from ..errors import ParameterError, RsrkitError
 from .closed_form import KNEE_TRIANGLE_TOLERANCE, design_poses
@@ -224,6 +225,13 @@ class Stack(Mechanism):
             q[:, idx : idx + 3] = local_p
             q[:, idx + 3 : idx + 7] = _quaternions(local_R)
         return q
+
+    def ik_seeds(self, targets: Sequence[FrameTarget]) -> list[np.ndarray]:
+        """Inputs [rad] from the height/tilt closed form for targets on platforms (equal
+        radii, coupled); see :func:`rsrkit.rsr.kinematics.frame_ik_seeds`."""
+        from .kinematics import frame_ik_seeds
+
+        return frame_ik_seeds(self, targets)
 
     def describe_loops(self, loops: Sequence[int]) -> str:
         """Loop k of a stack is leg ((k - 1) mod 3) + 1 of layer ((k - 1) // 3) + 1."""

@@ -7,7 +7,20 @@ started, so that every iterate (and the answer) is a forward-kinematics solution
 requested assembly mode, within the joint limits. A backtracking line search keeps the
 task error decreasing; when the iteration stalls far from the target, continuation
 along the straight task path (positions interpolated, rotations along the geodesic)
-from the start is tried. A target that cannot be met raises
+from the start is tried.
+
+One local solve can end in a least-squares minimum that is not the target (a full pose
+of a three-motor mechanism has several), so the search is multi-start and
+deterministic: the given start (``q0``, or home), the family's closed-form starts
+(:meth:`~rsrkit.core.mechanism.Mechanism.ik_seeds`) and then seeded spread motor
+settings, each ranked by its task error (ties at the target: the nearest to the start
+in motor space first). Without ``q0``, home is ranked with the closed-form starts; with
+it, ``q0`` goes first. The work is capped (at most :data:`MAX_STARTS` starts of at most
+``max_iter`` Newton steps each, continuation included), and a target position farther
+from the world origin than any closed configuration can put its frame
+(:func:`~rsrkit.core.solve.reach.frame_reach`) is refused at once. Every answer is
+solved once more by forward kinematics (loops, limits, mode, regularity) and checked
+against the target; a target that cannot be met raises
 :class:`~rsrkit.errors.UnreachableError` saying how far the closest reached pose is.
 """
 
@@ -20,14 +33,23 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
-from ..._validate import brief, finite_vector
-from ...errors import ParameterError, RsrkitError, UnreachableError
-from .forward import ForwardSolution, forward_kinematics
+from ..._validate import brief, finite_vector, integer
+from ...errors import ParameterError, RsrkitError, SingularityError, UnreachableError
+from . import native
+from .closure import ClosureTolerance
+from .forward import ANY, ForwardSolution, forward_kinematics
+from .reach import frame_reach
 
 if TYPE_CHECKING:
     from ..mechanism import Mechanism
 
-__all__ = ["FrameTarget", "InverseSolution", "inverse_kinematics"]
+__all__ = [
+    "MAX_ITER_LIMIT",
+    "MAX_STARTS",
+    "FrameTarget",
+    "InverseSolution",
+    "inverse_kinematics",
+]
 
 #: Damping (squared, relative to the largest squared singular value) and largest motor
 #: change per step [rad, or sizes for prismatic motors].
@@ -36,6 +58,25 @@ STEP_LIMIT = 0.2
 #: Continuation: largest task change per step [sizes for positions, rad for rotations].
 PATH_STEP = 0.2
 MAX_HALVINGS = 8
+#: Multi-start: starts tried at most (the given one included), spread motor settings
+#: ranked (seeded: the same ones on every call), and the task error (relative) below
+#: which candidates count as at the target, the nearest to the start first.
+MAX_STARTS = 8
+SPREAD_SAMPLES = 16
+SPREAD_SEED = 20261223
+AT_TARGET = 1e-6
+#: Largest ``max_iter`` (Newton steps per start): the work of one call is bounded.
+MAX_ITER_LIMIT = 1000
+#: A start whose squared task error has not halved in STALL_STEPS Newton steps has
+#: stalled (in a least-squares minimum, or crawling along the workspace's boundary): the
+#: next start is tried instead.
+STALL_STEPS = 6
+#: Corrector iterations of a line-search trial's FK (more: it needed continuation), and
+#: of the careful search's test of a trial.
+TRIAL_ITERATIONS = 30
+TEST_ITERATIONS = 10
+#: Slack of the reach test, relative to the mechanism's size.
+REACH_SLACK = 1e-9
 
 
 @dataclass(frozen=True)
@@ -114,6 +155,10 @@ def _targets(mech: Mechanism, targets: object) -> tuple[FrameTarget, ...]:
     for frame, value in targets.items():
         mech.check_frames([frame])
         target = FrameTarget.of(frame, value)
+        if target.frame != frame:
+            raise ParameterError(f"the target given for {frame} is a FrameTarget of {target.frame}")
+        if target.position is not None:
+            finite_vector(target.position, f"target position of {frame}", 3, "m")
         if target.rotation is not None:
             R = np.asarray(target.rotation, dtype=float)
             if (
@@ -129,30 +174,67 @@ def _targets(mech: Mechanism, targets: object) -> tuple[FrameTarget, ...]:
     return tuple(out)
 
 
-def _task(mech: Mechanism, q: np.ndarray, targets: Sequence[FrameTarget]):
-    """(error, Jacobian d error/dv, position error [m], rotation error [rad]) at q, with
-    position rows divided by the mechanism's size."""
+def _check_reach(mech: Mechanism, goal: Sequence[FrameTarget]) -> None:
+    """UnreachableError, at once, for a target position farther from the world origin
+    than any closed configuration puts its frame."""
+    frames = [t.frame for t in goal if t.position is not None]
+    if not frames:
+        return
+    bound = frame_reach(mech, frames)
+    for t in goal:
+        if t.position is None:
+            continue
+        biggest = float(np.max(np.abs(t.position)))  # |p| without overflow for 1e308
+        distance = biggest * float(np.linalg.norm(t.position / biggest)) if biggest else 0.0
+        if distance > bound[t.frame] + REACH_SLACK * mech.scale:
+            raise UnreachableError(
+                f"{mech.name} cannot bring {t.frame} to {brief(t.position.tolist())}: that is "
+                f"{distance:.6g} m from the world origin, and no closed configuration puts "
+                f"{t.frame} farther than {bound[t.frame]:.6g} m from it (the link lengths on "
+                "its shortest path from the base)",
+                distance - bound[t.frame],
+            )
+
+
+def _errors(mech: Mechanism, goal: Sequence[FrameTarget], *, jacobian: bool):
+    """(error, Jacobian d error/dv or None, position error [m], rotation error [rad]) at
+    the configuration ``mech.data`` holds (placements, and joint Jacobians when asked),
+    with position rows divided by the mechanism's size."""
     model, data = mech.model, mech.data
-    pin.computeJointJacobians(model, data, q)
-    pin.updateFramePlacements(model, data)
     rows, jac = [], []
     worst_p = worst_r = 0.0
-    for t in targets:
+    for t in goal:
         fid = model.getFrameId(t.frame)
         pose = data.oMf[fid]
-        J = pin.getFrameJacobian(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
+        J = pin.getFrameJacobian(model, data, fid, pin.LOCAL_WORLD_ALIGNED) if jacobian else None
         if t.position is not None:
             e = pose.translation - t.position
             worst_p = max(worst_p, float(np.linalg.norm(e)))
             rows.append(e / mech.scale)
-            jac.append(J[0:3] / mech.scale)
+            if J is not None:
+                jac.append(J[0:3] / mech.scale)
         if t.rotation is not None:
             R_err = pose.rotation @ t.rotation.T
             e = pin.log3(R_err)
             worst_r = max(worst_r, float(np.linalg.norm(e)))
             rows.append(e)
-            jac.append(pin.Jlog3(R_err) @ R_err.T @ J[3:6])
-    return np.concatenate(rows), np.vstack(jac), worst_p, worst_r
+            if J is not None:
+                jac.append(pin.Jlog3(R_err) @ R_err.T @ J[3:6])
+    return np.concatenate(rows), (np.vstack(jac) if jacobian else None), worst_p, worst_r
+
+
+def _task(mech: Mechanism, q: np.ndarray, goal: Sequence[FrameTarget]):
+    """(error, Jacobian d error/dv, position error [m], rotation error [rad]) at q."""
+    pin.computeJointJacobians(mech.model, mech.data, q)
+    pin.updateFramePlacements(mech.model, mech.data)
+    return _errors(mech, goal, jacobian=True)
+
+
+def _task_error(mech: Mechanism, q: np.ndarray, goal: Sequence[FrameTarget]):
+    """(position error [m], rotation error [rad]) at q."""
+    pin.framesForwardKinematics(mech.model, mech.data, q)
+    _, _, p_err, r_err = _errors(mech, goal, jacobian=False)
+    return p_err, r_err
 
 
 def inverse_kinematics(
@@ -170,19 +252,25 @@ def inverse_kinematics(
         mech: the mechanism.
         targets: ``{frame: pin.SE3}`` (full pose), ``{frame: (x, y, z)}`` (position [m,
             world]) or ``{frame: FrameTarget}``; several frames at once for legged robots.
-        q0: start (a closed configuration or ForwardSolution); default home.
+        q0: start (a closed configuration or ForwardSolution), tried first; default home,
+            ranked with the family's closed-form starts.
         mode: assembly mode of the answer (default the mechanism's designed mode).
         tol: task tolerance, relative to the mechanism's size for positions, in rad for
             rotations.
-        max_iter: Newton steps.
+        max_iter: Newton steps per start (continuation included), 1 to
+            :data:`MAX_ITER_LIMIT`; at most :data:`MAX_STARTS` starts are tried.
 
     Raises:
-        UnreachableError: the closest pose reached is further than ``tol``; the message
+        UnreachableError: the target position is beyond the frame's reach (at once), or
+            the closest pose found from every start is further than ``tol``; the message
             and ``shortfall`` say by how much.
+        SingularityError: the target is met only at a singular configuration.
     """
     goal = _targets(mech, targets)
     if not (isinstance(tol, (int, float)) and 0 < tol < 1):
         raise ParameterError(f"tol must be a number in (0, 1), got {brief(tol)}")
+    max_iter = integer(max_iter, "max_iter", low=1, high=MAX_ITER_LIMIT)
+    _check_reach(mech, goal)
     start = forward_kinematics(
         mech,
         mech.motor_values(mech.q0) if q0 is None else _motors_of(mech, q0),
@@ -190,23 +278,14 @@ def inverse_kinematics(
         mode=mode,
         check_singularity=False,
     )
-    attempt = _newton(mech, start, goal, tol, max_iter, mode)
-    if not attempt.reached:
-        attempt = _continuation(mech, start, goal, tol, max_iter, mode, attempt)
-    if not attempt.reached:
-        raise UnreachableError(
-            f"{mech.name} cannot bring {', '.join(t.frame for t in goal)} to the target: the "
-            f"closest pose found is {attempt.position_error:.3g} m and "
-            f"{attempt.rotation_error:.3g} rad away after {attempt.iterations} steps (the "
-            "target may be outside the workspace, or need more freedoms than the motors "
-            "give)",
-            max(attempt.position_error / mech.scale, attempt.rotation_error),
-        )
-    fk = attempt.fk
-    # The answer is a forward-kinematics solution; check it is a regular one.
-    fk = forward_kinematics(mech, fk.motors, q0=fk, mode=mode)
-    _, _, p_err, r_err = _task(mech, fk.q, goal)
-    return InverseSolution(fk.motors, fk, goal, p_err, r_err, attempt.iterations)
+    search = _Search(mech, goal, tol, max_iter, mode)
+    for candidate in _starts(search, start, given=q0 is not None):
+        answer = search.run(candidate)
+        if answer is not None:
+            return answer
+        if search.starts >= MAX_STARTS:
+            break
+    raise search.refusal()
 
 
 def _motors_of(mech: Mechanism, q0: object) -> np.ndarray:
@@ -220,40 +299,190 @@ class _Attempt:
     fk: ForwardSolution
     position_error: float
     rotation_error: float
-    iterations: int
     reached: bool
+
+
+class _Budget:
+    """Newton steps left to one start (its continuation included), and whether line-search
+    trials are tested by one corrector solve before their forward kinematics (once a
+    trial needed more than a corrector's work, or failed: the search is near a boundary
+    of the workspace, where an FK's continuation makes every trial costly)."""
+
+    __slots__ = ("careful", "left")
+
+    def __init__(self):
+        self.left = 0
+        self.careful = False
+
+
+class _Search:
+    """The multi-start: runs starts, keeps the closest pose, re-checks answers."""
+
+    def __init__(self, mech: Mechanism, goal, tol: float, max_iter: int, mode):
+        self.mech, self.goal, self.tol, self.max_iter, self.mode = mech, goal, tol, max_iter, mode
+        self.starts = 0
+        self.steps = 0
+        self.tried: list[np.ndarray] = []
+        self.best: _Attempt | None = None
+        self.singular: SingularityError | None = None
+        self.budget = _Budget()
+
+    def misfit(self, p_err: float, r_err: float) -> float:
+        """Task error relative to the mechanism's size (positions) and in rad."""
+        return max(p_err / self.mech.scale, r_err)
+
+    def seen(self, motors: np.ndarray) -> bool:
+        """Whether a start with (nearly) these motors was run already."""
+        units = self.mech.motor_units
+        return any(float(np.max(np.abs(motors - m) / units)) < 1e-9 for m in self.tried)
+
+    def run(self, start: ForwardSolution) -> InverseSolution | None:
+        """Newton (then continuation) from ``start``; the checked answer, or None."""
+        mech, goal, tol, mode = self.mech, self.goal, self.tol, self.mode
+        self.starts += 1
+        self.tried.append(start.motors)
+        budget = self.budget
+        budget.left = self.max_iter
+        attempt = _newton(mech, start, goal, tol, budget, mode)
+        if not attempt.reached and budget.left and self.starts == 1:
+            attempt = _continuation(mech, start, goal, tol, budget, mode, attempt)
+        self.steps += self.max_iter - budget.left
+        if attempt.reached:
+            answer = self._checked(attempt)
+            if answer is not None:
+                return answer
+        if self.best is None or self.misfit(
+            attempt.position_error, attempt.rotation_error
+        ) < self.misfit(self.best.position_error, self.best.rotation_error):
+            self.best = attempt
+        return None
+
+    def _checked(self, attempt: _Attempt) -> InverseSolution | None:
+        """The answer solved once more by forward kinematics (loops, limits, mode, and
+        regularity) and measured against the target; None when a check fails."""
+        mech = self.mech
+        try:
+            fk = forward_kinematics(mech, attempt.fk.motors, q0=attempt.fk, mode=self.mode)
+        except SingularityError as exc:
+            self.singular = self.singular or exc
+            return None
+        except RsrkitError:
+            return None
+        p_err, r_err = _task_error(mech, fk.q, self.goal)
+        if p_err > self.tol * mech.scale or r_err > self.tol:
+            return None
+        return InverseSolution(fk.motors, fk, self.goal, p_err, r_err, self.steps)
+
+    def refusal(self) -> RsrkitError:
+        """The error to raise when no start gave an answer."""
+        if self.singular is not None:
+            return SingularityError(
+                f"{self.mech.name} meets the target only at a singular configuration: "
+                f"{self.singular}",
+                self.singular.measure,
+                self.singular.legs,
+            )
+        best = self.best
+        return UnreachableError(
+            f"{self.mech.name} cannot bring {', '.join(t.frame for t in self.goal)} to the "
+            f"target: the closest pose found from {self.starts} starts is "
+            f"{best.position_error:.3g} m and {best.rotation_error:.3g} rad away after "
+            f"{self.steps} steps (the target may be outside the workspace, or need more "
+            "freedoms than the motors give)",
+            self.misfit(best.position_error, best.rotation_error),
+        )
+
+
+def _starts(search: _Search, start: ForwardSolution, *, given: bool):
+    """The starts of the multi-start, in order (see the module's docstring)."""
+    mech = search.mech
+    lo, hi = mech.motor_bounds
+    seeds = [np.clip(np.asarray(m, dtype=float), lo, hi) for m in mech.ik_seeds(search.goal)]
+    family = _ranked(search, start, [_closed(search, m, start) for m in seeds])
+    if given:
+        yield start
+        yield from (c for c in family if not search.seen(c.motors))
+    else:
+        yield from (
+            c for c in _ranked(search, start, [start, *family]) if not search.seen(c.motors)
+        )
+    spread = [_closed(search, m, start) for m in _spread(mech, start)]
+    yield from (c for c in _ranked(search, start, spread) if not search.seen(c.motors))
+
+
+def _closed(search: _Search, motors: np.ndarray, start: ForwardSolution) -> ForwardSolution | None:
+    """FK of a candidate start (None when it does not close): cold when the family's
+    classifier and closed-form prediction give the requested mode, else continued from
+    the given start (which keeps a robot without a classifier on the start's branch). A
+    candidate is only a start: the native engine's refusal is taken as it is."""
+    mech = search.mech
+    cold = mech.designed_mode is not None and search.mode in (None, mech.designed_mode)
+    q0 = None if cold else start
+    if native.engine_of(mech) is not None:
+        return native.solve(mech, motors, q0, None, search.mode, None, 30, False, True)
+    try:
+        return forward_kinematics(mech, motors, q0=q0, mode=search.mode, check_singularity=False)
+    except RsrkitError:
+        return None
+
+
+def _ranked(search: _Search, start: ForwardSolution, candidates) -> list[ForwardSolution]:
+    """Closed candidates by task error; those at the target by motor distance to start."""
+    units = search.mech.motor_units
+    keyed = []
+    for fk in candidates:
+        if fk is None:
+            continue
+        misfit = search.misfit(*_task_error(search.mech, fk.q, search.goal))
+        distance = float(np.max(np.abs(fk.motors - start.motors) / units))
+        keyed.append(((misfit if misfit > AT_TARGET else 0.0, distance), len(keyed), fk))
+    return [fk for _, _, fk in sorted(keyed)]
+
+
+def _spread(mech: Mechanism, start: ForwardSolution) -> np.ndarray:
+    """(SPREAD_SAMPLES, motors) seeded motor settings: points drawn uniformly within the
+    motor limits (within half a turn, or one size, of the start where a motor has none),
+    taken 1/8, 1/4, 1/2 and all of the way from the start (robots that assemble only
+    near home get near starts too)."""
+    lo, hi = mech.motor_bounds
+    rng = np.random.default_rng(SPREAD_SEED)
+    u = rng.uniform(0.0, 1.0, (SPREAD_SAMPLES, lo.size))
+    bounded = np.isfinite(lo) & np.isfinite(hi)
+    half = np.where(mech.motor_units == 1.0, np.pi, mech.motor_units)
+    low = np.where(bounded, lo, start.motors - half)
+    high = np.where(bounded, hi, start.motors + half)
+    fraction = np.array([0.125, 0.25, 0.5, 1.0])[np.arange(SPREAD_SAMPLES) % 4, None]
+    return np.clip(start.motors + fraction * (low + u * (high - low) - start.motors), lo, hi)
 
 
 def _merit(e: np.ndarray) -> float:
     return float(e @ e)
 
 
-def _newton(mech, start: ForwardSolution, goal, tol: float, max_iter: int, mode) -> _Attempt:
+def _newton(mech, start: ForwardSolution, goal, tol: float, budget: _Budget, mode) -> _Attempt:
     lo, hi = mech.motor_bounds
     fk = start
     e, A, p_err, r_err = _task(mech, fk.q, goal)
     merit = _merit(e)
-    it = 0
+    history = [merit]
     while True:
         if p_err <= tol * mech.scale and r_err <= tol:
-            return _Attempt(fk, p_err, r_err, it, True)
-        if it >= max_iter:
-            return _Attempt(fk, p_err, r_err, it, False)
-        it += 1
+            return _Attempt(fk, p_err, r_err, True)
+        if budget.left <= 0:
+            return _Attempt(fk, p_err, r_err, False)
+        budget.left -= 1
         G = A @ fk.tangent  # d task / d motors
         s0 = float(np.linalg.norm(G, 2)) if G.size else 0.0
         damping = DAMPING * max(s0 * s0, 1e-30)
         step = -np.linalg.solve(G.T @ G + damping * np.eye(G.shape[1]), G.T @ e)
         biggest = float(np.max(np.abs(step) / mech.motor_units)) if step.size else 0.0
+        if not np.isfinite(biggest):
+            return _Attempt(fk, p_err, r_err, False)
         if biggest > STEP_LIMIT:
             step *= STEP_LIMIT / biggest
         alpha, accepted = 1.0, None
         while alpha >= 1.0 / 64.0:
-            motors = np.clip(fk.motors + alpha * step, lo, hi)
-            try:
-                trial = forward_kinematics(mech, motors, q0=fk, mode=mode, check_singularity=False)
-            except RsrkitError:
-                trial = None
+            trial = _trial(mech, np.clip(fk.motors + alpha * step, lo, hi), fk, mode, budget)
             if trial is not None:
                 e_t, A_t, p_t, r_t = _task(mech, trial.q, goal)
                 if _merit(e_t) < merit:
@@ -262,14 +491,64 @@ def _newton(mech, start: ForwardSolution, goal, tol: float, max_iter: int, mode)
             alpha *= 0.5
         if accepted is None:
             # No decrease: a least-squares minimum (unreachable target) or a stall.
-            return _Attempt(fk, p_err, r_err, it, p_err <= tol * mech.scale and r_err <= tol)
+            return _Attempt(fk, p_err, r_err, False)
         fk, e, A, p_err, r_err = accepted
         merit = _merit(e)
+        history.append(merit)
+        if len(history) > STALL_STEPS and merit > 0.5 * history[-1 - STALL_STEPS]:
+            return _Attempt(fk, p_err, r_err, False)
 
 
-def _continuation(mech, start, goal, tol, max_iter, mode, failed: _Attempt) -> _Attempt:
+def _trial(
+    mech, motors: np.ndarray, fk: ForwardSolution, mode, budget: _Budget
+) -> ForwardSolution | None:
+    """FK of a line-search trial warm-started from ``fk``, or None when it fails. A failure
+    only shortens the step, so the native engine's refusal is taken as it is (the Python
+    path would run the whole continuation again), and a careful search first tests that
+    one corrector solve closes the loops (:func:`_closes_nearby`); every answer is
+    re-solved in full."""
+    if budget.careful and not _closes_nearby(mech, motors, fk, mode):
+        return None
+    if native.engine_of(mech) is not None:
+        trial = native.solve(mech, motors, fk, None, mode, None, TRIAL_ITERATIONS, False, True)
+    else:
+        try:
+            trial = forward_kinematics(
+                mech, motors, q0=fk, mode=mode, max_iter=TRIAL_ITERATIONS, check_singularity=False
+            )
+        except RsrkitError:
+            trial = None
+    if trial is None or trial.iterations > TRIAL_ITERATIONS:
+        budget.careful = True
+    return trial
+
+
+def _closes_nearby(mech, motors: np.ndarray, fk: ForwardSolution, mode) -> bool:
+    """Whether one corrector solve from the prediction along ``fk``'s tangent closes the
+    loops at ``motors`` in the requested mode and within the limits (what an FK does
+    before it falls back on continuation)."""
+    guess = pin.integrate(mech.model, fk.q, fk.tangent @ (motors - fk.motors))
+    closed = mech.solver.solve_reduced(
+        guess,
+        mech.held(motors),
+        mech.passive.passive_v,
+        mech.step_solver,
+        ClosureTolerance.relative(mech.tolerance, mech.scale),
+        TEST_ITERATIONS,
+    )
+    if not closed.converged:
+        return False
+    q = mech.wrap(closed.q)
+    requested = mech.designed_mode if mode is None else mode
+    if requested not in (None, ANY) and mech.assembly_mode(q) != requested:
+        return False
+    return not mech.respect_limits or mech.within_limits(q)
+
+
+def _continuation(mech, start, goal, tol, budget: _Budget, mode, failed: _Attempt) -> _Attempt:
     """Newton along the straight task path from the start's frame poses to the targets,
-    halving a step that fails."""
+    halving a step that fails; at most the budget's steps (a path longer than that, in
+    steps of PATH_STEP, is not tried)."""
     here = mech.frame_placements(start.q, [t.frame for t in goal])
     origins = [here[t.frame] for t in goal]
     span = 0.0
@@ -278,28 +557,28 @@ def _continuation(mech, start, goal, tol, max_iter, mode, failed: _Attempt) -> _
             span = max(span, float(np.linalg.norm(t.position - pose.translation)) / mech.scale)
         if t.rotation is not None:
             span = max(span, float(np.linalg.norm(pin.log3(pose.rotation.T @ t.rotation))))
-    if span <= PATH_STEP:
+    if span <= PATH_STEP or span / PATH_STEP > budget.left:
         return failed
     h = PATH_STEP / span
-    s, fk, spent, halvings = 0.0, start, failed.iterations, 0
-    best = failed
-    while True:
+    s, fk, halvings = 0.0, start, 0
+    while budget.left > 0:
         s_next = min(1.0, s + h)
         last = s_next >= 1.0
         step_goal = tuple(
             _interpolate(t, pose, s_next) for t, pose in zip(goal, origins, strict=True)
         )
-        attempt = _newton(mech, fk, step_goal, tol if last else 1e-6, max_iter, mode)
-        spent += attempt.iterations
+        budget.left -= 1  # every path step counts, even one met at once
+        attempt = _newton(mech, fk, step_goal, tol if last else 1e-6, budget, mode)
         if not attempt.reached:
             halvings += 1
             if halvings > MAX_HALVINGS:
-                return _Attempt(best.fk, best.position_error, best.rotation_error, spent, False)
+                break
             h *= 0.5
             continue
         if last:
-            return _Attempt(attempt.fk, attempt.position_error, attempt.rotation_error, spent, True)
+            return attempt
         s, fk = s_next, attempt.fk
+    return failed
 
 
 def _interpolate(target: FrameTarget, pose: pin.SE3, s: float) -> FrameTarget:
