@@ -325,3 +325,72 @@ def sweep_ik(mech, params, layers: int, samples: int, seed: int) -> Tally:
         else:
             tally.add("right_regular" if regular else "right_near")
     return tally
+
+
+def sweep_frame_ik(mech, params, layers: int, samples: int, seed: int, *, full: bool) -> Tally:
+    """Frame IK of the top platform, from home, to targets made by the reference at random
+    inputs within the motor limits: the full pose (``full``) or its position. Each answer
+    is re-checked here: Pinocchio placements of its q (loops closed, target met), its
+    inputs in q and within the motor limits, every one-dof joint within its limits, and
+    the designed (mirror) configuration at its inputs (the requested mode)."""
+    import rsrkit
+
+    rng = np.random.default_rng(seed)
+    model = mech.model
+    data = model.createData()
+    lo, hi, _ = mech.motor_limits
+    loops = loops_of(mech)
+    R, l = params.base_radius, params.link_length
+    frame = mech.platform
+    fid = model.getFrameId(frame)
+    ids = _joint_ids(model, layers)
+    inputs = [model.joints[j].idx_q for layer in ids for j in layer["inputs"]]
+    one_dof = [j for j in model.joints[1:] if j.nq == 1]
+    q_lo = np.array([model.lowerPositionLimit[j.idx_q] for j in one_dof])
+    q_hi = np.array([model.upperPositionLimit[j.idx_q] for j in one_dof])
+
+    def placement(q) -> pin.SE3:
+        pin.framesForwardKinematics(model, data, q)
+        return data.oMf[fid].copy()
+
+    def within(q) -> bool:
+        values = np.array([q[j.idx_q] for j in one_dof])
+        return bool(np.all(values >= q_lo - 1e-9) and np.all(values <= q_hi + 1e-9))
+
+    tally = Tally()
+    for _ in range(samples):
+        motors = rng.uniform(lo, hi)
+        ref = reference(model, loops, R, l, motors, layers, True, mech.scale)
+        if not within(ref.q):
+            continue  # the designed configuration leaves a joint's limits: not a target
+        goal = placement(ref.q)
+        regular = ref.rcond >= REGULAR_RCOND
+        try:
+            ik = mech.inverse_kinematics({frame: goal if full else goal.translation.copy()})
+        except rsrkit.RsrkitError as exc:
+            tally.add("refused_regular" if regular else "refused_near", (list(motors), repr(exc)))
+            continue
+        reached = placement(ik.q)
+        gap = float(_gaps(model, data, ik.q, loops).max())
+        missed = float(np.linalg.norm(reached.translation - goal.translation)) / mech.scale
+        if full:
+            missed = max(
+                missed, float(np.linalg.norm(pin.log3(reached.rotation.T @ goal.rotation)))
+            )
+        mirror = reference(model, loops, R, l, ik.motors, layers, True, mech.scale)
+        mode_off = pose_error(reached, placement(mirror.q), mech.scale)
+        tol = min(POSE_TOL / max(min(mirror.rcond, 1.0), 1e-12), MAX_TOL)
+        ok = (
+            gap <= 1e-9 * mech.scale
+            and missed <= 1e-8
+            and mode_off <= tol
+            and np.allclose(ik.q[inputs], np.tile(ik.motors, layers), atol=1e-12)
+            and np.all(ik.motors >= lo - 1e-10)
+            and np.all(ik.motors <= hi + 1e-10)
+            and within(ik.q)
+        )
+        if ok:
+            tally.add("right_regular" if regular else "right_near")
+        else:
+            tally.add("wrong", (list(motors), gap, missed, mode_off, ref.rcond))
+    return tally
