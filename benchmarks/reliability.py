@@ -1,11 +1,14 @@
 """The reliability sweeps of tests/test_reliability.py at full size: thousands of seeded
 inputs per mechanism against the independent references, with a table of outcomes.
 
-    python benchmarks/reliability.py [--samples N] [--corpus-samples M]
+    python benchmarks/reliability.py [--samples N] [--corpus-samples M] [--ik-samples K]
+    python benchmarks/reliability.py --only frame-ik   # the frame-IK sweeps alone
 
 Every answer rsrkit returns is compared with tests/rsr_reference.py (3-RSR stacks) or
 tests/reference/ (the public corpus); "wrong" must be 0 everywhere, "refused regular" is
-the share of regular, reachable inputs that rsrkit refused.
+the share of regular, reachable inputs that rsrkit refused. The frame-IK part also
+times hostile targets: the slowest call [s of CPU] over targets drawn in the ball of
+each frame's reach bound (mostly outside the workspace) and one far beyond it.
 """
 
 from __future__ import annotations
@@ -92,13 +95,81 @@ def corpus(samples: int) -> None:
     print(f"corpus: {answered} of {total} answered ({100 * answered / max(total, 1):.1f} %)")
 
 
+def frame_ik(samples: int) -> None:
+    print(
+        f"\nFrame IK from home to targets of random inputs ({samples} full poses, "
+        f"{2 * samples} positions per stack; seeded)"
+    )
+    print(
+        f"{'mechanism':18s} {'target':9s} {'cases':>6s} {'right':>6s} {'wrong':>6s} "
+        f"{'refused regular':>16s} {'s':>6s}"
+    )
+    for label, mech in (
+        ("rsr_double", rsrkit.load("rsr_double")),
+        ("3-layer stack", rsrkit.build(rsrkit.PAPER, layers=3)),
+    ):
+        layers = mech.design.layers
+        for full, n, seed in ((True, samples, 21), (False, 2 * samples, 22)):
+            tick = time.process_time()
+            t = rr.sweep_frame_ik(mech, mech.design.layer, layers, n, seed, full=full)
+            c = t.counts
+            print(
+                f"{label:18s} {'pose' if full else 'position':9s} {t.total:6d} "
+                f"{c['right_regular'] + c['right_near']:6d} {c['wrong']:6d} "
+                f"{c['refused_regular']:8d} ({100 * t.refusal_rate():5.2f} %) "
+                f"{time.process_time() - tick:6.1f}"
+            )
+            for case in (t.wrong + t.refused_regular)[:3]:
+                print("   ", case)
+        hostile_targets(label, mech)
+
+
+def hostile_targets(label: str, mech, count: int = 40) -> None:
+    """The slowest IK call [s of CPU] over targets in the reach bound's ball."""
+    import pinocchio as pin
+
+    from rsrkit.core.solve.reach import frame_reach
+
+    frame = mech.platform
+    bound = frame_reach(mech, [frame])[frame]
+    rng = np.random.default_rng(23)
+    slowest = {"position": 0.0, "pose": 0.0}
+    for _ in range(count):
+        d = rng.normal(size=3)
+        p = d / np.linalg.norm(d) * bound * rng.uniform() ** (1 / 3)
+        for kind, target in (("position", p), ("pose", pin.SE3(pin.exp3(rng.normal(size=3)), p))):
+            tick = time.process_time()
+            try:
+                mech.inverse_kinematics({frame: target})
+            except rsrkit.RsrkitError:
+                pass
+            slowest[kind] = max(slowest[kind], time.process_time() - tick)
+    tick = time.process_time()
+    try:
+        mech.inverse_kinematics({frame: (1e308, 0.0, 0.06)})
+    except rsrkit.UnreachableError:
+        pass
+    far = time.process_time() - tick
+    print(
+        f"{label:18s} hostile: slowest of {count} targets in the reach ball "
+        f"{slowest['position']:.2f} s (position), {slowest['pose']:.2f} s (pose); "
+        f"(1e308, 0, 0.06): {far:.4f} s"
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--samples", type=int, default=2000)
     parser.add_argument("--corpus-samples", type=int, default=200)
+    parser.add_argument("--ik-samples", type=int, default=750)
+    parser.add_argument("--only", choices=("stacks", "corpus", "frame-ik"))
     args = parser.parse_args()
-    stacks(args.samples)
-    corpus(args.corpus_samples)
+    if args.only in (None, "stacks"):
+        stacks(args.samples)
+    if args.only in (None, "corpus"):
+        corpus(args.corpus_samples)
+    if args.only in (None, "frame-ik"):
+        frame_ik(args.ik_samples)
 
 
 if __name__ == "__main__":
