@@ -70,7 +70,7 @@ MAX_ITER_LIMIT = 1000
 #: A start whose squared task error has not halved in STALL_STEPS Newton steps has
 #: stalled (in a least-squares minimum, or crawling along the workspace's boundary): the
 #: next start is tried instead.
-STALL_STEPS = 6
+STALL_STEPS = 15
 #: Corrector iterations of a line-search trial's FK (more: it needed continuation), and
 #: of the careful search's test of a trial.
 TRIAL_ITERATIONS = 30
@@ -419,7 +419,9 @@ def _closed(search: _Search, motors: np.ndarray, start: ForwardSolution) -> Forw
     cold = mech.designed_mode is not None and search.mode in (None, mech.designed_mode)
     q0 = None if cold else start
     if native.engine_of(mech) is not None:
-        return native.solve(mech, motors, q0, None, search.mode, None, 30, False, True)
+        return native.solve(
+            mech, motors, q0, None, search.mode, None, TRIAL_ITERATIONS, False, True
+        )
     try:
         return forward_kinematics(mech, motors, q0=q0, mode=search.mode, check_singularity=False)
     except RsrkitError:
