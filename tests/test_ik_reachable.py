@@ -87,6 +87,20 @@ def test_frame_ik_meets_regular_targets_of_random_inputs(
     assert tally.refusal_rate() < 0.01, f"{tally}: {tally.refused_regular[:1]}"
 
 
+def test_a_given_start_is_tried_first_so_a_dragged_target_keeps_its_branch(double):
+    """With q0, the answer continues from it: a target moved a little from q0's pose is
+    met by inputs next to q0's (not by another leg-root combination of the closed form,
+    which gives the same pose), as the explorer's drag and frame paths need."""
+    rng = np.random.default_rng(37)
+    lo, hi, _ = double.motor_limits
+    for _ in range(20):
+        beta = rng.uniform(lo + 0.05, hi - 0.05)
+        here = double.forward_kinematics(beta)
+        moved = double.forward_kinematics(beta + 0.01).platforms[-1]
+        ik = double.inverse_kinematics({"l2_platform": moved}, q0=here)
+        np.testing.assert_allclose(ik.motors, beta + 0.01, atol=1e-7)
+
+
 def _passive_rcond(ref, q: np.ndarray, rank: int) -> float:
     """Reciprocal condition of the reference's passive block (unit columns) at q, over
     its generic rank (robots with idle freedoms have a lower one than their columns)."""
