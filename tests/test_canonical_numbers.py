@@ -9,6 +9,7 @@ import math
 import os
 import subprocess
 import sys
+import xml.etree.ElementTree as ET
 from decimal import Decimal
 from unittest import mock
 
@@ -101,10 +102,14 @@ def test_a_group_keeps_12_digits_of_its_largest(values):
 
 
 def test_angles_sit_on_the_absolute_grid():
-    assert number_text(canonical_angle(-2.0943951023931957)) == "-2.094395102393"
-    assert number_text(canonical_angle(-2.094395102393196)) == "-2.094395102393"
-    assert number_text(canonical_angle(math.pi)) == "3.14159265359"
-    assert abs(canonical_angle(math.pi) - math.pi) <= 0.5 * 10.0**ANGLE_EXPONENT
+    # the two machines' -2 pi / 3 (an ulp apart) are written as the constant
+    assert number_text(canonical_angle(-2.0943951023931957)) == "-2.0943951023931953"
+    assert number_text(canonical_angle(-2.094395102393196)) == "-2.0943951023931953"
+    assert number_text(canonical_angle(math.pi)) == "3.141592653589793"
+    assert number_text(canonical_angle(1.2345678901234567)) == "1.234567890123"
+    assert (
+        abs(canonical_angle(1.2345678901234567) - 1.2345678901234567) <= 0.5 * 10.0**ANGLE_EXPONENT
+    )
     assert number_text(canonical_angle(-0.0)) == "0.0"
     assert number_text(canonical_angle(6.123233995736766e-17)) == "0.0"  # cos(pi / 2)
 
@@ -259,7 +264,7 @@ def test_generate_with_numpys_simd_paths_off_writes_the_committed_bytes(tmp_path
 def test_the_committed_files_are_in_the_canonical_form(name):
     """Rounding the committed URDF's numbers again changes no byte (the form is a fixed
     point), and no number has more digits than its grid gives (12 significant digits, 13
-    for an angle above 1 rad on the 1e-12 grid) or a minus zero."""
+    for an angle above 1 rad on the 1e-12 grid, 17 for the constants k pi / 12) or a minus zero."""
     from lxml import etree
 
     path = ROOT / "urdf" / name / "robot.urdf"
@@ -275,16 +280,18 @@ def test_the_committed_files_are_in_the_canonical_form(name):
                 except ValueError:
                     continue
                 assert not token.startswith("-0.0") or float(token) != 0.0, token
-                assert _significant_digits(token) <= SIGNIFICANT_DIGITS + 1, token
+                exact_angle = any(float(token) == k * math.pi / 12 for k in range(-48, 49))
+                assert exact_angle or _significant_digits(token) <= SIGNIFICANT_DIGITS + 1, token
 
 
 def test_value_changes_name_the_value_and_how_far_it_moved():
     """The comparison the freshness tests use reports the moved number, not just "differs"."""
     committed = (ROOT / "urdf" / "rsr_single" / "robot.urdf").read_text()
-    moved = committed.replace('rpy="0.0 0.0 -2.094395102393"', 'rpy="0.0 0.0 -2.094395102394"', 1)
-    assert moved != committed
+    old = 'rpy="0.0 0.0 -2.0943951023931953"'
+    moved = committed.replace(old, 'rpy="0.0 0.0 -2.0943951023941953"', 1)
+    assert old in committed and moved != committed
     (line,) = value_changes(committed, moved)
-    assert "@rpy" in line and "-2.094395102393" in line and "moved by 1e-12" in line
+    assert "@rpy" in line and "-2.0943951023931953" in line and "moved by 1e-12" in line
 
 
 @pytest.mark.parametrize("name", sorted(MODELS))
@@ -311,3 +318,30 @@ def test_one_ulp_on_every_number_of_the_mjcf_leaves_its_bytes(name):
             moved = mjcf.export_mjcf(mech).xml
         assert value_changes(reference, moved) == [], direction
         assert moved == reference
+
+
+@pytest.mark.parametrize("k", [-48, -8, -3, -1, 1, 2, 3, 6, 8, 12, 24, 48])
+def test_an_angle_near_a_multiple_of_pi_over_12_is_that_constant(k):
+    """The angles of the mechanisms (pi, -2 pi / 3, pi / 4, ...) are written as the double
+    a reader compares with, from any of its neighbours a libm may return; an angle
+    2e-12 rad away from the multiple is not snapped."""
+    exact = k * math.pi / 12
+    for ulps in range(-4, 5):
+        x = exact
+        for _ in range(abs(ulps)):
+            x = np.nextafter(x, math.inf if ulps > 0 else -math.inf)
+        assert canonical_angle(float(x)) == exact
+    assert canonical_angle(exact + 2e-12) != exact
+    assert abs(canonical_angle(exact + 2e-12) - (exact + 2e-12)) <= 5e-13
+
+
+def test_the_committed_revolute_limits_are_exactly_pi():
+    """The shipped models' passive revolutes span [-pi, pi] and the inputs [0, pi], as
+    the design says, exactly (a full turn is recognised by comparing with pi)."""
+    root = ET.parse(ROOT / "urdf" / "rsr_double" / "robot.urdf").getroot()
+    for joint in root.iter("joint"):
+        limit = joint.find("limit")
+        if joint.get("type") != "revolute" or limit is None:
+            continue
+        lower, upper = float(limit.get("lower")), float(limit.get("upper"))
+        assert (lower, upper) in ((0.0, math.pi), (-math.pi, math.pi)), joint.get("name")

@@ -22,6 +22,10 @@ hold every computed number in this form, the same on every CPU and platform:
    The decade of a magnitude x is that of ``x * DECADE_MARGIN`` (1.000001): a scale
    computed as 0.09999999999999999 on one machine and 0.1 on another picks the same
    grid. Every grid keeps at most 15 significant digits.
+   An angle that rounds as a multiple k pi / 12 (|k| <= 48) is written as the
+   double nearest that multiple (``3.141592653589793``, ``-2.0943951023931953``): the
+   constant a reader compares with, computed by IEEE arithmetic on pi, the same on every
+   CPU.
 2. **Values below the grid are 0, and -0 is 0.**
 3. **Text**: the shortest decimal of the rounded value, built from the rounded
    ``Decimal`` (Python's ``repr`` of ``float(decimal)``, which gives back the same
@@ -50,6 +54,8 @@ __all__ = [
     "ANGLE_EXPONENT",
     "DECADE_MARGIN",
     "FLOOR_DECADES",
+    "PI_DIVISOR",
+    "PI_MULTIPLES",
     "SIGNIFICANT_DIGITS",
     "KindOf",
     "canonical_angle",
@@ -100,9 +106,28 @@ def number_text(x: float) -> str:
     return "0.0" if x == 0.0 else repr(float(x))
 
 
+#: Multiples k pi / PI_DIVISOR, |k| <= PI_MULTIPLES, that an angle is written as exactly.
+PI_DIVISOR = 12
+PI_MULTIPLES = 4 * PI_DIVISOR
+
+
+def _pi_multiple(rounded: float) -> float:
+    """The double nearest k pi / 12 when the rounded angle is that multiple's own
+    rounding (so pi, -2 pi / 3 and pi / 2 are written as the constants a reader compares
+    with: ``3.141592653589793``), else the rounded angle. It depends only on the rounded
+    value: it keeps the grid's bytes on every CPU. k pi / 12 is IEEE arithmetic on the
+    constant pi, the same double everywhere."""
+    k = round(rounded * PI_DIVISOR / math.pi)
+    if k == 0 or abs(k) > PI_MULTIPLES:
+        return rounded
+    exact = k * math.pi / PI_DIVISOR
+    return exact if quantize(exact, ANGLE_EXPONENT) == rounded else rounded
+
+
 def canonical_angle(x: float) -> float:
-    """An angle [rad] (or any unit-scale number) on the grid 10**ANGLE_EXPONENT."""
-    return quantize(float(x), ANGLE_EXPONENT)
+    """An angle [rad] on the grid 10**ANGLE_EXPONENT, or the exact multiple of pi / 12
+    it rounds as (module docstring, rule 1)."""
+    return _pi_multiple(quantize(float(x), ANGLE_EXPONENT))
 
 
 def _group_decade(values: Iterable[float]) -> int | None:
@@ -125,6 +150,9 @@ def canonical_groups(groups: Sequence[tuple[str, Sequence[float]]]) -> list[list
             floors[kind] = max(floors.get(kind, d), d)
     out = []
     for kind, values in groups:
+        if kind == "angle":
+            out.append([canonical_angle(v) for v in values])
+            continue
         if kind in ABSOLUTE_EXPONENTS:
             out.append([quantize(float(v), ABSOLUTE_EXPONENTS[kind]) for v in values])
             continue

@@ -50,14 +50,14 @@
       <geometry>
         <cylinder radius="0.0048" length="0.012"/>
       </geometry>
-      <origin xyz="0.0 0.0 0.0" rpy="-1.570796326795 0.0 0.0"/>
+      <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0"/>
       <material name="layer1"/>
     </visual>
     <visual name="l1_lower_1_link1">
       <geometry>
         <cylinder radius="0.003" length="0.03924"/>
       </geometry>
-      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.570796326795 0.0"/>
+      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.5707963267948966 0.0"/>
       <material name="layer1"/>
     </visual>
     <visual name="l1_lower_1_knee2">
@@ -71,13 +71,13 @@
       <geometry>
         <cylinder radius="0.0048" length="0.012"/>
       </geometry>
-      <origin xyz="0.0 0.0 0.0" rpy="-1.570796326795 0.0 0.0"/>
+      <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0"/>
     </collision>
     <collision name="l1_lower_1_link1">
       <geometry>
         <cylinder radius="0.003" length="0.03924"/>
       </geometry>
-      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.570796326795 0.0"/>
+      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.5707963267948966 0.0"/>
     </collision>
     <collision name="l1_lower_1_knee2">
       <geometry>
@@ -96,27 +96,27 @@
       <geometry>
         <cylinder radius="0.0048" length="0.012"/>
       </geometry>
-      <origin xyz="0.0 0.0 0.0" rpy="-1.570796326795 0.0 0.0"/>
+      <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0"/>
       <material name="layer1"/>
     </visual>
     <visual name="l1_upper_1_link1">
       <geometry>
         <cylinder radius="0.003" length="0.03924"/>
       </geometry>
-      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.570796326795 0.0"/>
+      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.5707963267948966 0.0"/>
       <material name="layer1"/>
     </visual>
     <collision name="l1_upper_1_hub0">
       <geometry>
         <cylinder radius="0.0048" length="0.012"/>
       </geometry>
-      <origin xyz="0.0 0.0 0.0" rpy="-1.570796326795 0.0 0.0"/>
+      <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0"/>
     </collision>
     <collision name="l1_upper_1_link1">
       <geometry>
         <cylinder radius="0.003" length="0.03924"/>
       </geometry>
-      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.570796326795 0.0"/>
+      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.5707963267948966 0.0"/>
     </collision>
   </link>
   <link name="closedloop1_A"/>
@@ -131,14 +131,14 @@
       <geometry>
         <cylinder radius="0.0048" length="0.012"/>
       </geometry>
-      <origin xyz="0.0 0.0 0.0" rpy="-1.570796326795 0.0 0.0"/>
+      <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0"/>
       <material name="layer1"/>
     </visual>
     <visual name="l1_lower_2_link1">
       <geometry>
         <cylinder radius="0.003" length="0.03924"/>
       </geometry>
-      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.570796326795 0.0"/>
+      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.5707963267948966 0.0"/>
       <material name="layer1"/>
     </visual>
     <visual name="l1_lower_2_knee2">
@@ -152,13 +152,13 @@
       <geometry>
         <cylinder radius="0.0048" length="0.012"/>
       </geometry>
-      <origin xyz="0.0 0.0 0.0" rpy="-1.570796326795 0.0 0.0"/>
+      <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0"/>
     </collision>
     <collision name="l1_lower_2_link1">
       <geometry>
         <cylinder radius="0.003" length="0.03924"/>
       </geometry>
-      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.570796326795 0.0"/>
+      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.5707963267948966 0.0"/>
     </collision>
     <collision name="l1_lower_2_knee2">
       <geometry>
@@ -177,27 +177,27 @@
       <geometry>
         <cylinder radius="0.0048" length="0.012"/>
       </geometry>
-      <origin xyz="0.0 0.0 0.0" rpy="-1.570796326795 0.0 0.0"/>
+      <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0"/>
       <material name="layer1"/>
     </visual>
     <visual name="l1_upper_2_link1">
       <geometry>
         <cylinder radius="0.003" length="0.03924"/>
       </geometry>
-      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.570796326795 0.0"/>
+      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.5707963267948966 0.0"/>
       <material name="layer1"/>
     </visual>
     <collision name="l1_upper_2_hub0">
       <geometry>
         <cylinder radius="0.0048" length="0.012"/>
       </geometry>
-      <origin xyz="0.0 0.0 0.0" rpy="-1.570796326795 0.0 0.0"/>
+      <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0"/>
     </collision>
     <collision name="l1_upper_2_link1">
       <geometry>
         <cylinder radius="0.003" length="0.03924"/>
       </geometry>
-      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.570796326795 0.0"/>
+      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.5707963267948966 0.0"/>
     </collision>
   </link>
   <link name="closedloop2_A"/>
@@ -212,14 +212,14 @@
       <geometry>
         <cylinder radius="0.0048" length="0.012"/>
       </geometry>
-      <origin xyz="0.0 0.0 0.0" rpy="-1.570796326795 0.0 0.0"/>
+      <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0"/>
       <material name="layer1"/>
     </visual>
     <visual name="l1_lower_3_link1">
       <geometry>
         <cylinder radius="0.003" length="0.03924"/>
       </geometry>
-      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.570796326795 0.0"/>
+      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.5707963267948966 0.0"/>
       <material name="layer1"/>
     </visual>
     <visual name="l1_lower_3_knee2">
@@ -233,13 +233,13 @@
       <geometry>
         <cylinder radius="0.0048" length="0.012"/>
       </geometry>
-      <origin xyz="0.0 0.0 0.0" rpy="-1.570796326795 0.0 0.0"/>
+      <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0"/>
     </collision>
     <collision name="l1_lower_3_link1">
       <geometry>
         <cylinder radius="0.003" length="0.03924"/>
       </geometry>
-      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.570796326795 0.0"/>
+      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.5707963267948966 0.0"/>
     </collision>
     <collision name="l1_lower_3_knee2">
       <geometry>
@@ -258,27 +258,27 @@
       <geometry>
         <cylinder radius="0.0048" length="0.012"/>
       </geometry>
-      <origin xyz="0.0 0.0 0.0" rpy="-1.570796326795 0.0 0.0"/>
+      <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0"/>
       <material name="layer1"/>
     </visual>
     <visual name="l1_upper_3_link1">
       <geometry>
         <cylinder radius="0.003" length="0.03924"/>
       </geometry>
-      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.570796326795 0.0"/>
+      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.5707963267948966 0.0"/>
       <material name="layer1"/>
     </visual>
     <collision name="l1_upper_3_hub0">
       <geometry>
         <cylinder radius="0.0048" length="0.012"/>
       </geometry>
-      <origin xyz="0.0 0.0 0.0" rpy="-1.570796326795 0.0 0.0"/>
+      <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0"/>
     </collision>
     <collision name="l1_upper_3_link1">
       <geometry>
         <cylinder radius="0.003" length="0.03924"/>
       </geometry>
-      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.570796326795 0.0"/>
+      <origin xyz="-0.01962 0.0 0.0" rpy="0.0 1.5707963267948966 0.0"/>
     </collision>
   </link>
   <link name="closedloop3_A"/>
@@ -293,14 +293,14 @@
     <child link="l1_lower_1"/>
     <origin xyz="0.04497 0.0 0.0" rpy="0.0 0.0 0.0"/>
     <axis xyz="0.0 1.0 0.0"/>
-    <limit effort="5.0" velocity="10.0" lower="0.0" upper="3.14159265359"/>
+    <limit effort="5.0" velocity="10.0" lower="0.0" upper="3.141592653589793"/>
   </joint>
   <joint name="l1_passive_1" type="revolute">
     <parent link="l1_platform"/>
     <child link="l1_upper_1"/>
     <origin xyz="0.04497 0.0 0.0" rpy="0.0 0.0 0.0"/>
     <axis xyz="0.0 1.0 0.0"/>
-    <limit effort="5.0" velocity="10.0" lower="-3.14159265359" upper="3.14159265359"/>
+    <limit effort="5.0" velocity="10.0" lower="-3.141592653589793" upper="3.141592653589793"/>
   </joint>
   <joint name="closedloop1_A_fixed" type="fixed">
     <parent link="l1_lower_1"/>
@@ -315,16 +315,16 @@
   <joint name="l1_input_2" type="revolute">
     <parent link="base"/>
     <child link="l1_lower_2"/>
-    <origin xyz="-0.022485 0.0389451624082 0.0" rpy="0.0 0.0 2.094395102393"/>
+    <origin xyz="-0.022485 0.0389451624082 0.0" rpy="0.0 0.0 2.0943951023931953"/>
     <axis xyz="0.0 1.0 0.0"/>
-    <limit effort="5.0" velocity="10.0" lower="0.0" upper="3.14159265359"/>
+    <limit effort="5.0" velocity="10.0" lower="0.0" upper="3.141592653589793"/>
   </joint>
   <joint name="l1_passive_2" type="revolute">
     <parent link="l1_platform"/>
     <child link="l1_upper_2"/>
-    <origin xyz="-0.022485 0.0389451624082 0.0" rpy="0.0 0.0 2.094395102393"/>
+    <origin xyz="-0.022485 0.0389451624082 0.0" rpy="0.0 0.0 2.0943951023931953"/>
     <axis xyz="0.0 1.0 0.0"/>
-    <limit effort="5.0" velocity="10.0" lower="-3.14159265359" upper="3.14159265359"/>
+    <limit effort="5.0" velocity="10.0" lower="-3.141592653589793" upper="3.141592653589793"/>
   </joint>
   <joint name="closedloop2_A_fixed" type="fixed">
     <parent link="l1_lower_2"/>
@@ -339,16 +339,16 @@
   <joint name="l1_input_3" type="revolute">
     <parent link="base"/>
     <child link="l1_lower_3"/>
-    <origin xyz="-0.022485 -0.0389451624082 0.0" rpy="0.0 0.0 -2.094395102393"/>
+    <origin xyz="-0.022485 -0.0389451624082 0.0" rpy="0.0 0.0 -2.0943951023931953"/>
     <axis xyz="0.0 1.0 0.0"/>
-    <limit effort="5.0" velocity="10.0" lower="0.0" upper="3.14159265359"/>
+    <limit effort="5.0" velocity="10.0" lower="0.0" upper="3.141592653589793"/>
   </joint>
   <joint name="l1_passive_3" type="revolute">
     <parent link="l1_platform"/>
     <child link="l1_upper_3"/>
-    <origin xyz="-0.022485 -0.0389451624082 0.0" rpy="0.0 0.0 -2.094395102393"/>
+    <origin xyz="-0.022485 -0.0389451624082 0.0" rpy="0.0 0.0 -2.0943951023931953"/>
     <axis xyz="0.0 1.0 0.0"/>
-    <limit effort="5.0" velocity="10.0" lower="-3.14159265359" upper="3.14159265359"/>
+    <limit effort="5.0" velocity="10.0" lower="-3.141592653589793" upper="3.141592653589793"/>
   </joint>
   <joint name="closedloop3_A_fixed" type="fixed">
     <parent link="l1_lower_3"/>
