@@ -186,14 +186,14 @@ class _Batch:
                 self._tick()
         elif new:
             # a few tasks per worker (each a run of candidates): one task per candidate
-            # would cost the scheduler about as much as an evaluation; the settings are
-            # sent to the workers once per batch
+            # would cost the scheduler about as much as an evaluation. The settings (under
+            # 1 KB) travel inside each task: scattered data lives on workers, and a worker
+            # killed mid-run took it along ("lost dependencies", the search then failed)
             workers = max(1, len(self.client.scheduler_info()["workers"]))
             count = min(len(new), TASKS_PER_WORKER * workers)
             chunks = [new[k::count] for k in range(count)]
-            settings = self.client.scatter(self.settings, broadcast=True)
             futures = self.client.map(
-                evaluate_all, chunks, [settings] * count, [self.seed] * count, pure=False
+                evaluate_all, chunks, [self.settings] * count, [self.seed] * count, pure=False
             )
             if self.on_submit is not None:
                 self.on_submit(futures)
