@@ -400,3 +400,27 @@ def test_meshes_above_the_model_budget_are_refused_before_pinocchio_loads_them(
         rsrkit.load(folder)
     assert f"{2 * len(STL) + 3} bytes, above the limit of {2 * len(STL)}" in str(info.value)
     assert "part2.stl" in str(info.value)
+
+
+@pytest.mark.parametrize("which", ["source", "out"])
+def test_convert_names_a_path_the_system_cannot_take(which, tmp_path):
+    """rsrkit.convert with a 300-byte name raised the OS's OSError; now the named error."""
+    from rsrkit._atomic import OutputError
+    from rsrkit.core.io.convert import convert
+    from rsrkit.errors import ModelFormatError
+
+    long = str(tmp_path / ("a" * 300))
+    source, out = (long, tmp_path / "out") if which == "source" else ("cassie", long)
+    error = ModelFormatError if which == "source" else OutputError
+    with pytest.raises(error, match="a name in it has 300 bytes"):
+        convert(source, out)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_screw_file_that_never_ends_is_refused_at_the_limit():
+    """/dev/zero reports size 0 and never ends: read_screw_axes read it until memory ran out."""
+    from rsrkit.core.io.screw_file import read_screw_axes
+    from rsrkit.errors import ParameterError
+
+    with pytest.raises(ParameterError, match="above the limit for a screw file"):
+        read_screw_axes("/dev/zero")

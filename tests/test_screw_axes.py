@@ -88,5 +88,5 @@ def test_axes_are_read_from_yaml_and_json(tmp_path):
     bad.write_text("- {point: [0, 0, 0], dir: [1, 0, 0]}\n")
     with pytest.raises(ParameterError, match=r"entry 0 has unknown keys \['dir'\]"):
         read_screw_axes(bad)
-    with pytest.raises(ParameterError, match="cannot read screw axes"):
+    with pytest.raises(ParameterError, match="cannot read the screw file: No such file"):
         read_screw_axes(tmp_path / "missing.yaml")

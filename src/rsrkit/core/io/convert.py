@@ -21,7 +21,7 @@ from pathlib import Path
 
 from lxml import etree
 
-from ..._atomic import OutputError
+from ..._atomic import OutputError, path_problem
 from ...errors import ModelFormatError
 from ...limits import MAX_SIDECAR_BYTES
 from .example_robots import EXAMPLE_ROBOTS, example_robot_data_dir, sidecar_of
@@ -48,6 +48,11 @@ def convert(source: str | os.PathLike, out: str | os.PathLike, *, force: bool = 
             ``force``).
         force: replace an existing folder.
     """
+    for text, error in ((str(source), ModelFormatError), (str(out), OutputError)):
+        problem = path_problem(text)  # before any probe: the OS would raise OSError
+        if problem:
+            what = "cannot convert" if error is ModelFormatError else "cannot write"
+            raise error(f"{what} {text[:80]!r}{'...' if len(text) > 80 else ''}: {problem}")
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise OutputError(f"{out} exists and is not a folder")

@@ -10,6 +10,7 @@ import yaml
 from ...errors import ModelFormatError, ParameterError
 from ...limits import MAX_SIDECAR_BYTES
 from ..analysis.screw_axes import ScrewAxis, screw_axes_from_data
+from .files import read_bounded
 from .sidecar import safe_yaml
 
 __all__ = ["read_screw_axes"]
@@ -19,14 +20,10 @@ def read_screw_axes(path: str | Path) -> list[ScrewAxis]:
     """Screw axes from a YAML or JSON file holding a list of mappings."""
     path = Path(path)
     try:
-        size = path.stat().st_size
-        if size > MAX_SIDECAR_BYTES:
-            raise ParameterError(
-                f"{path}: {size} bytes, above the limit of {MAX_SIDECAR_BYTES} for a screw file"
-            )
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ParameterError(f"cannot read screw axes from {str(path)!r}: {exc.strerror}") from None
+        # at most the limit is read: a device such as /dev/full (size 0) never ends
+        text = read_bounded(path, MAX_SIDECAR_BYTES, "screw file").decode("utf-8")
+    except ModelFormatError as exc:
+        raise ParameterError(str(exc)) from None
     except UnicodeDecodeError as exc:
         raise ParameterError(f"{path}: not UTF-8 text (byte {exc.start})") from None
     try:
