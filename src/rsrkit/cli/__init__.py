@@ -24,6 +24,7 @@ import numpy as np
 from .. import __version__
 from ..errors import RsrkitError
 from ..limits import MAX_ERROR_CHARS
+from .advice import for_command_line
 from .options import Parser
 from .outputs import check_paths
 
@@ -119,7 +120,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         sys.stdout.flush()  # a closed pipe shows here, not at the interpreter's exit
         return code
     except RsrkitError as exc:
-        return _report(command, str(exc))
+        return _report(command, for_command_line(str(exc), args))
     except BrokenPipeError:
         return _quiet_pipe()
     except KeyboardInterrupt:
