@@ -397,7 +397,9 @@ def test_with_motors_and_write_model_folder(tmp_path):
     assert conv.motors == CASSIE_MOTORS and len(CASSIE_MOTORS) == 10
     folder = write_model_folder(conv, tmp_path / "cassie")
     assert sorted(p.name for p in folder.iterdir()) == ["robot.urdf", "robot.yaml"]
-    assert (folder / "robot.urdf").read_text(encoding="utf-8") == conv.urdf_xml
+    # the file holds the canonical form (tests/test_sdf_written.py checks its geometry)
+    written = (folder / "robot.urdf").read_text(encoding="utf-8")
+    assert written == conv.written_urdf_xml() != conv.urdf_xml
     lines = dict(line.split(": ", 1) for line in (folder / "robot.yaml").read_text().splitlines())
     assert json.loads(lines["closed_loop"]) == [[a, b] for a, b, _ in conv.loops]
     assert json.loads(lines["type"]) == [t for *_, t in conv.loops]

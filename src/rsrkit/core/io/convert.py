@@ -1,7 +1,8 @@
 """Write a robot back out as a model folder: ``robot.urdf`` + ``robot.yaml``.
 
 From an SDF file (or one of example-robot-data's closed-loop robots), the converted URDF
-tree and its loop sidecar; from a model folder, a checked copy of its two files. The
+tree, its numbers in the canonical form of :mod:`rsrkit._canonical` (the same bytes on
+every CPU), and its loop sidecar; from a model folder, a checked copy of its two files. The
 output folder is replaced whole (:func:`rsrkit._atomic.atomic_folder`), so a kill leaves
 the old folder or the new one.
 
@@ -82,7 +83,7 @@ def convert(source: str | os.PathLike, out: str | os.PathLike, *, force: bool = 
 
 def _write_sdf(conv: SdfConversion, out: Path) -> Path:
     roots = conv.resources or ResourceRoots.of_model(Path(conv.source).parent)
-    urdf_xml, files = _bundle(conv.urdf_xml, roots, conv.source or "<sdf>")
+    urdf_xml, files = _bundle(conv.written_urdf_xml(), roots, conv.source or "<sdf>")
     return write_model_folder(out, urdf_xml, sidecar_of(conv).to_yaml(), files)
 
 

@@ -6,7 +6,8 @@ kinematic tree plus the loops that the tree leaves open, in the "extended URDF" 
 Gepetto's example-parallel-robots: each loop is a pair of frames (URDF links hung on fixed
 joints, which Pinocchio turns into frames) and a type, ``'3d'`` (the two frame origins
 coincide: a ball joint) or ``'6d'`` (the two frames coincide: a weld). :func:`write_model_folder`
-writes ``robot.urdf`` + ``robot.yaml`` from it. The SDF is read by the one XML rule of
+writes ``robot.urdf`` + ``robot.yaml`` from it, the URDF's numbers in the canonical form of
+:mod:`rsrkit._canonical` (the same bytes on every CPU). The SDF is read by the one XML rule of
 :mod:`rsrkit.core.io.xml_input` (no DOCTYPE, bounded size); the URDF is written with
 ``xml.etree``.
 
@@ -122,6 +123,7 @@ from pathlib import Path
 import numpy as np
 
 from ..._atomic import OutputError, write_text
+from ..._canonical import canonical_urdf
 from ...errors import ModelFormatError
 from ...limits import MAX_URDF_BYTES
 from .resources import ResourceRoots
@@ -179,7 +181,8 @@ class SdfConversion:
 
     Attributes:
         urdf_xml: the URDF text (links with inertials, visuals, collisions; the loop frames
-            as fixed-joint links).
+            as fixed-joint links), every computed number as its exact double; the files
+            hold :meth:`written_urdf_xml`.
         loops: ``(frame_a, frame_b, type)`` per loop joint, type ``'3d'`` or ``'6d'``;
             frame_a is on the loop joint's side.
         motors: actuated joints, from ``<transmission>`` elements if the SDF has any, else
@@ -205,6 +208,15 @@ class SdfConversion:
     loop_joints: tuple[str, ...] = ()
     source: str = ""
     resources: ResourceRoots | None = None
+
+    def written_urdf_xml(self) -> str:
+        """The robot.urdf text of the written folder: :attr:`urdf_xml` with every number
+        in the canonical form of :mod:`rsrkit._canonical` (the same bytes on every CPU;
+        each number within half a grid step of the computed one: 5e-12 of its group's
+        scale for a length, 5e-13 rad for an angle)."""
+        root = ET.fromstring(self.urdf_xml)
+        canonical_urdf(root)
+        return _xml_text(root)
 
     def sidecar_yaml(self) -> str:
         """The robot.yaml text: closed_loop, type, name_mot (flow lists; JSON is YAML)."""
@@ -296,13 +308,20 @@ _I4 = np.eye(4)
 # parsing helpers
 
 
-def _num(text: str) -> str:
-    x = float(text) + 0.0  # no "-0.0"
-    return repr(x)
+def _num(x: float) -> str:
+    """A number of the in-memory URDF: its full ``repr`` (no "-0.0"), the exact double
+    computed, so that the conversion keeps its construction (loops closed to 1e-14 at
+    the reference pose); the written file rounds it (:meth:`SdfConversion.written_urdf_xml`)."""
+    return repr(float(x) + 0.0)
 
 
 def _vec(values: Iterable[float]) -> str:
     return " ".join(_num(v) for v in values)
+
+
+def _xml_text(root: ET.Element) -> str:
+    ET.indent(root)
+    return ET.tostring(root, encoding="unicode") + "\n"
 
 
 def _desc(elem: ET.Element) -> str:
@@ -640,7 +659,7 @@ class _Urdf:
         ET.SubElement(j, "parent", link=parent)
         ET.SubElement(j, "child", link=child)
         if axis is not None:
-            ET.SubElement(j, "axis", xyz=_clean(axis))
+            ET.SubElement(j, "axis", xyz=_vec(axis))
         if limit is not None:
             lo, hi, effort, velocity = limit
             attrs = {"effort": _num(effort), "velocity": _num(velocity)}
@@ -653,14 +672,8 @@ class _Urdf:
             self.dof_joints.append(name)
 
 
-def _clean(values: Iterable[float]) -> str:
-    """Placement numbers rounded to 1e-15 (m or rad): drops the round-off of composing
-    poses (1.000000000139778e-06 -> 1e-06), far below the 1e-9 m loop tolerance."""
-    return _vec(round(float(v), 15) for v in values)
-
-
 def _origin(parent: ET.Element, T: np.ndarray) -> None:
-    ET.SubElement(parent, "origin", xyz=_clean(T[:3, 3]), rpy=_clean(_matrix_rpy(T[:3, :3])))
+    ET.SubElement(parent, "origin", xyz=_vec(T[:3, 3]), rpy=_vec(_matrix_rpy(T[:3, :3])))
 
 
 class _Converter:
@@ -922,8 +935,7 @@ class _Converter:
         couplings = self.gearboxes(tree, loop_joints, XJ, P)
         motors = self.transmissions(urdf)
         self.final_notes(m, copies)
-        ET.indent(urdf.robot)
-        xml = ET.tostring(urdf.robot, encoding="unicode") + "\n"
+        xml = _xml_text(urdf.robot)
         reference = {n: 0.0 for n in urdf.dof_joints}
         return SdfConversion(
             urdf_xml=xml,
@@ -1340,6 +1352,6 @@ def write_model_folder(conv: SdfConversion, folder: str | os.PathLike) -> Path:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise OutputError(f"cannot create {out}: {exc.strerror}") from None
-    for name, text in ((URDF_FILE, conv.urdf_xml), (SIDECAR_FILE, conv.sidecar_yaml())):
+    for name, text in ((URDF_FILE, conv.written_urdf_xml()), (SIDECAR_FILE, conv.sidecar_yaml())):
         write_text(out / name, text)
     return out
