@@ -234,12 +234,7 @@ def test_convert_with_numpys_simd_paths_off_writes_the_same_bytes(tmp_path):
     assert result.returncode == 0, result.stderr
     for which, source in sources.items():
         assert main(["convert", source, str(tmp_path / f"on_{which}")]) == 0
-        for f in ("robot.urdf", "robot.yaml"):
+        for f, kind in (("robot.urdf", "xml"), ("robot.yaml", "yaml")):
             new, normal = tmp_path / f"off_{which}" / f, tmp_path / f"on_{which}" / f
-            assert (
-                value_changes(
-                    normal.read_text(), new.read_text(), "xml" if f.endswith("urdf") else "yaml"
-                )
-                == []
-            ), (which, f)
+            assert value_changes(normal.read_text(), new.read_text(), kind) == [], (which, f)
             assert new.read_bytes() == normal.read_bytes(), (which, f)
