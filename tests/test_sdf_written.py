@@ -121,7 +121,8 @@ def test_written_links_sit_at_their_sdf_poses_to_the_canonical_resolution(name, 
         dr = float(np.linalg.norm(pin.log3(want.rotation.T @ got.rotation)))
         assert dp <= bound_p[link] and dr <= bound_r[link], (link, dp, dr, bound_p[link])
         worst = max(worst, dp)
-    assert worst > 0.0  # the rounding is there: the written file is not the computed one
+    # the rounding is there (1.04e-12 m measured): the computed poses sit within 1e-15 m
+    assert worst > 1e-14
     # the loops, open in the written file by at most the two sides' bounds
     dp, dr = b.gaps(b.q_of(dict(conv.reference_q)))
     frames = [f for a, c, _ in conv.loops for f in (a, c)]
