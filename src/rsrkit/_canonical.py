@@ -33,8 +33,9 @@ hold every computed number in this form, the same on every CPU and platform:
 
 What it costs: a length moves by at most half a grid step, 5e-12 of its group's scale
 (below the default closure tolerance of 1e-11 of the mechanism's size), an angle by
-5e-13 rad. A one-ulp change of a computed value changes its text only when the value
-lies within an ulp of the middle of a grid step (about one value in 10 000); the tests
+5e-13 rad (1e-12 when it is written as the multiple of pi / 12 it rounds as). A one-ulp
+change of a computed value changes its text only when the value lies within an ulp of the
+middle of a grid step (about one value in 10 000); the tests
 (``tests/test_canonical_numbers.py``) move every number of the committed models by one
 ulp and check the bytes.
 
