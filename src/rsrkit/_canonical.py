@@ -41,10 +41,23 @@ ulp and check the bytes.
 Inputs the user gave (the design record of robot.yaml) are exact already: their
 ``repr`` is the same on every platform, and they are written as given
 (:mod:`rsrkit.core.io.sidecar`) so that a folder reproduces its design bit for bit.
+
+**JSON** (what the command line prints with ``--json``, :func:`canonical_json`): there is
+no group nor kind to round to, so every finite float is written to
+``SIGNIFICANT_DIGITS`` = 12 significant digits *of itself* (:func:`canonical_number`: the
+grid ``10**(decade(x) - 11)``, exact, half to even, -0 as 0, text as in rule 3); a
+rotation entry of -5.4e-12 next to 1.0 keeps its 12 digits, within 5e-12 of its own
+magnitude. Integers, booleans, strings and null are written as given; NaN and infinity
+as Python's :mod:`json` writes them (``NaN``, ``Infinity``). The limit: a computed value
+at the level of rounding noise (a loop residual of 1e-15, a zero computed as 3e-17) is
+itself machine-dependent, and 12 digits of it are too; the rounding removes the last-bit
+differences of ordinary values (about one value in 10 000 lies within an ulp of the
+middle of a step and may still flip).
 """
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Callable, Iterable, Sequence
 from decimal import ROUND_HALF_EVEN, Decimal
@@ -60,6 +73,8 @@ __all__ = [
     "KindOf",
     "canonical_angle",
     "canonical_groups",
+    "canonical_json",
+    "canonical_number",
     "canonical_urdf",
     "canonical_xml",
     "decade",
@@ -266,3 +281,36 @@ def canonical_urdf(root) -> None:
     axes, colours and multipliers on the 1e-12 grid; each inertia tensor, mass, effort
     and velocity to 12 digits."""
     canonical_xml(root, _urdf_kind)
+
+
+# ------------------------------------------------------------------------------------------
+# JSON (the command line's --json): every float to 12 significant digits of itself
+
+
+def canonical_number(x: float) -> float:
+    """``x`` to ``SIGNIFICANT_DIGITS`` significant digits of its own magnitude, exactly
+    (half to even), -0 as +0 (module docstring, JSON); finite numbers only."""
+    x = float(x)
+    top = decade(x)
+    if top is None:
+        return 0.0
+    return quantize(x, top - (SIGNIFICANT_DIGITS - 1))
+
+
+def _canonical_value(value: object) -> object:
+    """The JSON value with every finite float canonical; other leaves as they are."""
+    if isinstance(value, float):  # numpy.float64 included; bool and int are not floats
+        return canonical_number(value) if math.isfinite(value) else value
+    if isinstance(value, dict):
+        return {_canonical_value(k): _canonical_value(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_canonical_value(v) for v in value]
+    return value
+
+
+def canonical_json(value: object, **json_options) -> str:
+    """``json.dumps(value, **json_options)`` with every finite float of ``value`` (in its
+    dicts, lists and tuples, keys included) written in the canonical form: 12 significant
+    digits of itself (module docstring, JSON). NaN and infinity go to :mod:`json` as
+    they are."""
+    return json.dumps(_canonical_value(value), **json_options)
