@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 import rsrkit
+from rsrkit._canonical import canonical_json
 from rsrkit.cli import main
 from rsrkit.core.dynamics.inverse_dynamics import (
     Payload,
@@ -61,7 +62,8 @@ def test_motors_in_degrees_and_a_payload_on_any_model(capsys):
     fk = mech.forward_kinematics(np.radians([-3.0, 9.0]))
     expected = gravity_compensation(mech, fk.q, payloads=[Payload("effector", 0.01, (0, 0, 0.01))])
     (pose,) = out["poses"]
-    np.testing.assert_allclose(pose["motors"], np.radians([-3.0, 9.0]), rtol=1e-15)
+    # echoed exactly in the canonical form of --json (12 significant digits of each number)
+    assert pose["motors"] == json.loads(canonical_json(np.radians([-3.0, 9.0]).tolist()))
     np.testing.assert_allclose(pose["torque"], expected.torque, rtol=1e-10)
     assert out["payload"] == {"mass": 0.01, "frame": "effector", "offset": [0.0, 0.0, 0.01]}
     assert out["angles_in"] == "deg"

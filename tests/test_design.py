@@ -18,6 +18,7 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
+from rsrkit._canonical import canonical_json
 from rsrkit.cli import main
 from rsrkit.errors import ParameterError, RsrkitError, SingularityError, UnknownNameError
 from rsrkit.rsr import closed_form
@@ -452,7 +453,8 @@ def test_the_cli_front_is_not_beaten_by_the_baselines_it_prints(capsys):
     # the printed baseline is the candidate's own evaluation
     space = DesignSpace((0.02, 0.08), (0.02, 0.08), (2,), _paper_envelope())
     own = evaluate(PAPER_DOUBLE, EvaluationSettings(space, (parse_objective("volume"),), 2000), 0)
-    assert base["paper double"]["objectives"] == own.values
+    # exactly, in the canonical form of --json (12 significant digits of each number)
+    assert base["paper double"]["objectives"] == json.loads(canonical_json(own.values))
 
 
 # --------------------------------------------------------------------------- export, CLI

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import json
 import sys
 from collections.abc import Iterator
 from pathlib import Path
 
+from .._canonical import canonical_json
 from .._validate import brief
 from ..errors import ParameterError, RsrkitError
 from ..reports import design_report
@@ -228,7 +228,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         out = result.to_json()
         out["exported"] = exported
-        print(json.dumps({key: out[key] for key in JSON_KEYS}))
+        print(canonical_json({key: out[key] for key in JSON_KEYS}))
         return 0
     print(design_report(result))
     if exported:

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import argparse
-import json
 
+from .._canonical import canonical_json
 from ..core.analysis.mobility import mobility
 from ..errors import ParameterError
 from ..reports import dof_report
@@ -77,7 +77,7 @@ def run(args: argparse.Namespace) -> int:
             q = mech.forward_kinematics(motors, check_singularity=False).q
     report = mobility(mech, q, platform=args.platform)
     if args.json:
-        print(json.dumps(report.as_dict(), indent=2))
+        print(canonical_json(report.as_dict(), indent=2))
     else:
         print(dof_report(report))
     return 0

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import argparse
-import json
 
+from .._canonical import canonical_json
 from ..interop.mjcf import MjcfSettings, export_mjcf, mesh_folder, write_export
 from ..interop.mjcf_meshes import MESH_MODES
 from ._robot import add_robot_arguments, robot
@@ -59,7 +59,7 @@ def run(args: argparse.Namespace) -> int:
     path = write_export(export, args.out)
     if args.json:
         print(
-            json.dumps(
+            canonical_json(
                 {
                     "model": mech.name,
                     "path": str(path),

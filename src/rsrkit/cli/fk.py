@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
 
 import numpy as np
 
+from .._canonical import canonical_json
 from ..errors import ParameterError
 from ..rsr.stack import Stack
 from .options import (
@@ -72,7 +72,7 @@ def _run_model(args: argparse.Namespace) -> int:
         sol = mech.forward_kinematics(motors, q0=mech.q0, frames=frames)
     if args.json:
         print(
-            json.dumps(
+            canonical_json(
                 {
                     "model": model_label(args, mech),
                     "motors": [float(v) for v in sol.motors],
@@ -124,7 +124,7 @@ def run(args: argparse.Namespace) -> int:
         sol = mech.forward_kinematics(beta, beta2)
     if args.json:
         print(
-            json.dumps(
+            canonical_json(
                 {
                     "mechanism": mechanism_label(args),
                     "beta": [float(b) for b in sol.beta],

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
 
 import numpy as np
 import pinocchio as pin
 
+from .._canonical import canonical_json
 from ..errors import ParameterError
 from ..rsr.stack import Stack
 from .options import (
@@ -97,7 +97,7 @@ def _run_model(args: argparse.Namespace) -> int:
     sol = mech.inverse_kinematics({frame: _target(args)}, q0=mech.q0)
     if args.json:
         print(
-            json.dumps(
+            canonical_json(
                 {
                     "motors": [float(v) for v in sol.motors],
                     "motor_names": list(mech.actuation.motors),
@@ -140,7 +140,7 @@ def run(args: argparse.Namespace) -> int:
     ik = mech.height_tilt_ik(args.height, rx, ry, branch=args.branch)
     if args.json:
         print(
-            json.dumps(
+            canonical_json(
                 {
                     "mechanism": mechanism_label(args),
                     "beta": [float(b) for b in ik.beta],

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import argparse
 import csv
-import json
 from pathlib import Path
 
 import numpy as np
 
+from .._canonical import canonical_json
 from ..core.dynamics.inverse_dynamics import (
     IDLE,
     Payload,
@@ -187,7 +187,8 @@ def run(args: argparse.Namespace) -> int:
             inverse_dynamics(mech, state.q, state.v, state.a, payloads=payloads, idle=idle)
         )
     if args.json:
-        print(json.dumps(_json(mech, motors, velocity, acceleration, forces, payloads, args, idle)))
+        out = _json(mech, motors, velocity, acceleration, forces, payloads, args, idle)
+        print(canonical_json(out))
         return 0
     label = ""
     if payloads:

@@ -4,9 +4,9 @@ or any model folder following a CSV of motor values or of a frame target (--mode
 from __future__ import annotations
 
 import argparse
-import json
 import math
 
+from .._canonical import canonical_json
 from ..core.dynamics.simulation import SimulationSettings
 from ..errors import ParameterError
 from ..limits import LIMIT_TOLERANCE, MAX_SIMULATION_STEPS
@@ -223,7 +223,7 @@ def _run_model(args: argparse.Namespace) -> int:
     out = report.to_json()
     if args.json:
         out.update(model=model_label(args, mech), csv=str(args.csv), kind=table.kind)
-        print(json.dumps({key: out[key] for key in MODEL_JSON_KEYS}))
+        print(canonical_json({key: out[key] for key in MODEL_JSON_KEYS}))
     else:
         print(tracking_summary(report, str(args.csv)))
         for label, name in ((args.plot, "plot"), (args.html, "animation")):
@@ -306,7 +306,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         out = result.to_json()
         out["mechanism"] = mechanism_label(args)
-        print(json.dumps({key: out[key] for key in JSON_KEYS}))
+        print(canonical_json({key: out[key] for key in JSON_KEYS}))
         return 0
     print(trajectory_summary(result=result))
     if note:

@@ -4,8 +4,8 @@ coupled 3-RSR stack in closed form; any model folder by sampling its motors)."""
 from __future__ import annotations
 
 import argparse
-import json
 
+from .._canonical import canonical_json
 from ..errors import ParameterError
 from ..limits import MAX_HEIGHT_BANDS, MAX_WORKSPACE_SAMPLES
 from ..reports import format_reports
@@ -126,7 +126,7 @@ def _run_model(args: argparse.Namespace) -> int:
     if args.json:
         out = cloud.to_json()
         out["model"] = model_label(args, mech)
-        print(json.dumps({key: out[key] for key in MODEL_JSON_KEYS}))
+        print(canonical_json({key: out[key] for key in MODEL_JSON_KEYS}))
         return 0
     units = {0: "", 1: "m", 2: "m^2", 3: "m^3"}[cloud.dimension]
     lo, hi = cloud.bounds
@@ -190,7 +190,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         out = report.to_json()
         out["mechanism"] = mechanism_label(args)
-        print(json.dumps({key: out[key] for key in JSON_KEYS}))
+        print(canonical_json({key: out[key] for key in JSON_KEYS}))
         return 0
     print(format_reports([report]))
     print(f"  classified: {report.counts}; {report.elapsed:.2f} s")
