@@ -46,13 +46,15 @@ Inputs the user gave (the design record of robot.yaml) are exact already: their
 no group nor kind to round to, so every finite float is written to
 ``SIGNIFICANT_DIGITS`` = 12 significant digits *of itself* (:func:`canonical_number`: the
 grid ``10**(decade(x) - 11)``, exact, half to even, -0 as 0, text as in rule 3); a
-rotation entry of -5.4e-12 next to 1.0 keeps its 12 digits, within 5e-12 of its own
-magnitude. Integers, booleans, strings and null are written as given; NaN and infinity
-as Python's :mod:`json` writes them (``NaN``, ``Infinity``). The limit: a computed value
-at the level of rounding noise (a loop residual of 1e-15, a zero computed as 3e-17) is
-itself machine-dependent, and 12 digits of it are too; the rounding removes the last-bit
-differences of ordinary values (about one value in 10 000 lies within an ulp of the
-middle of a step and may still flip).
+rotation entry of -5.4e-12 next to 1.0 keeps its 12 digits; each number moves by at most
+5e-12 of its own magnitude. Integers, booleans, strings and null are written as given;
+NaN and infinity as Python's :mod:`json` writes them (``NaN``, ``Infinity``). The limit:
+a computed value at the level of rounding noise (a loop residual of 1e-15, a zero
+computed as 3e-17) is itself machine-dependent, and 12 digits of it are too; the
+rounding removes the last-bit differences of ordinary values (about one value in 10 000
+lies within an ulp of the middle of a step and may still flip).
+``tests/test_canonical_json.py`` moves every number of real commands' output by one ulp,
+and reruns them with NumPy's SIMD paths off.
 """
 
 from __future__ import annotations
