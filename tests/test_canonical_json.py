@@ -10,10 +10,7 @@ import contextlib
 import io
 import json
 import math
-import os
 import re
-import subprocess
-import sys
 from decimal import Decimal
 from unittest import mock
 
@@ -32,8 +29,7 @@ from rsrkit.cli import main
 from rsrkit.core.analysis.mobility import mobility
 from rsrkit.core.dynamics.inverse_dynamics import closed_loop_motion, inverse_dynamics
 
-from .conftest import ROOT
-from .test_canonical_numbers import _simd_features
+from .simd_off import run_simd_off, simd_features
 
 FK = ("fk", "--mechanism", "double", "--beta", "40", "45", "50", "--deg", "--json")
 IK = ("ik", "--mechanism", "double", "--height", "0.1", "--rx", "10", "--ry", "5", "--deg")
@@ -207,34 +203,18 @@ def test_dof_prints_the_canonical_form_of_the_api_values(capsys):
 def test_numpys_simd_paths_off_print_the_same_bytes(capsys):
     """The way it fails: the same commands with NumPy's SIMD targets and glibc's FMA/AVX2
     libm variants off (as tests/test_canonical_numbers.py does for the generator)."""
-    features = _simd_features()
-    if not features:
+    if not simd_features():  # before the commands run here
         pytest.skip("this CPU runs NumPy's baseline code only: there is no other path to force")
     expected = {}
     for name, (_, argv) in sorted(COMMANDS.items()):
         assert main(list(argv)) == 0
         expected[name] = capsys.readouterr().out
-    env = {
-        **os.environ,
-        "NPY_DISABLE_CPU_FEATURES": " ".join(features),
-        "GLIBC_TUNABLES": "glibc.cpu.hwcaps=-AVX2,-FMA,-AVX,-FMA4",
-    }
     code = (
-        "import json, sys\n"
-        "from tests.test_canonical_numbers import _simd_features\n"
-        "assert not _simd_features(), 'SIMD still on'\n"
+        "import json\n"
         "from tests.test_canonical_json import COMMANDS, _command_output\n"
         "print(json.dumps({n: _command_output(a) for n, (_, a) in COMMANDS.items()}))\n"
     )
-    result = subprocess.run(
-        [sys.executable, "-c", code],
-        env=env,
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
-    assert result.returncode == 0, result.stderr
+    result = run_simd_off(code)
     printed = json.loads(result.stdout.splitlines()[-1])
     for name in sorted(COMMANDS):
         assert printed[name] == expected[name], name

@@ -6,9 +6,6 @@ with NumPy's SIMD code paths turned off."""
 from __future__ import annotations
 
 import math
-import os
-import subprocess
-import sys
 import xml.etree.ElementTree as ET
 from decimal import Decimal
 from unittest import mock
@@ -36,6 +33,7 @@ from rsrkit.rsr.registry import MODELS
 
 from .conftest import ROOT
 from .file_numbers import value_changes
+from .simd_off import run_simd_off
 
 #: The committed models and a few others: 1 mm and 10 m scales, three layers.
 DESIGNS = {
@@ -217,42 +215,10 @@ def test_the_shift_reaches_the_numbers():
     assert len(value_changes(reference.urdf_xml, raw)) > 100
 
 
-def _simd_features() -> list[str]:
-    """NumPy's dispatched SIMD targets that this CPU runs (numpy.show_runtime: "found")."""
-    try:
-        from numpy._core import _multiarray_umath as umath
-    except ImportError:  # NumPy 1.x
-        from numpy.core import _multiarray_umath as umath  # type: ignore[no-redef]
-    return [f for f in umath.__cpu_dispatch__ if umath.__cpu_features__.get(f)]
-
-
 def test_generate_with_numpys_simd_paths_off_writes_the_committed_bytes(tmp_path):
-    features = _simd_features()
-    if not features:
-        pytest.skip("this CPU runs NumPy's baseline code only: there is no other path to force")
-    # and glibc's libm off its FMA/AVX2 variants (on an AMD EPYC, 316 of 600 000 random
-    # sin, cos, atan2 values differ by one ulp between them); other C libraries ignore it
-    env = {
-        **os.environ,
-        "NPY_DISABLE_CPU_FEATURES": " ".join(features),
-        "GLIBC_TUNABLES": "glibc.cpu.hwcaps=-AVX2,-FMA,-AVX,-FMA4",
-    }
-    code = (
-        "import sys\n"
-        "from tests.test_canonical_numbers import _simd_features\n"
-        "assert not _simd_features(), 'SIMD still on'\n"
-        "from rsrkit.cli import main\n"
-        "sys.exit(main(['generate', '--out', sys.argv[1]]))\n"
-    )
-    result = subprocess.run(
-        [sys.executable, "-c", code, str(tmp_path)],
-        env=env,
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
-    assert result.returncode == 0, result.stderr
+    code = "import sys\nfrom rsrkit.cli import main\n"
+    code += "sys.exit(main(['generate', '--out', sys.argv[1]]))"
+    run_simd_off(code, str(tmp_path))
     for name in sorted(MODELS):
         for f, kind in (("robot.urdf", "xml"), ("robot.yaml", "yaml")):
             new, committed = tmp_path / name / f, ROOT / "urdf" / name / f

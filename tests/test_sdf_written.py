@@ -22,9 +22,6 @@ below 1e-22 m).
 from __future__ import annotations
 
 import math
-import os
-import subprocess
-import sys
 import xml.etree.ElementTree as ET
 from dataclasses import replace
 from unittest import mock
@@ -39,11 +36,10 @@ from rsrkit.cli import main
 from rsrkit.core.io.convert import convert
 from rsrkit.core.io.sdf import read_sdf
 
-from .conftest import ROOT
 from .file_numbers import value_changes
 from .reference import load_reference, loop_residual
 from .robot_corpus import CASSIE_DIR
-from .test_canonical_numbers import _simd_features
+from .simd_off import run_simd_off
 from .test_sdf import CASES, MIXED, Built, _sdf_pose
 
 pytestmark = pytest.mark.skipif(
@@ -206,33 +202,15 @@ def test_the_shift_reaches_the_numbers(tmp_path):
 
 
 def test_convert_with_numpys_simd_paths_off_writes_the_same_bytes(tmp_path):
-    features = _simd_features()
-    if not features:
-        pytest.skip("this CPU runs NumPy's baseline code only: there is no other path to force")
     sources = _sources(tmp_path)
-    env = {  # as tests/test_canonical_numbers.py: NumPy's dispatch and glibc's libm variants
-        **os.environ,
-        "NPY_DISABLE_CPU_FEATURES": " ".join(features),
-        "GLIBC_TUNABLES": "glibc.cpu.hwcaps=-AVX2,-FMA,-AVX,-FMA4",
-    }
     code = (
         "import sys\n"
-        "from tests.test_canonical_numbers import _simd_features\n"
-        "assert not _simd_features(), 'SIMD still on'\n"
         "from rsrkit.cli import main\n"
         "for source, out in zip(sys.argv[1::2], sys.argv[2::2]):\n"
         "    assert main(['convert', source, out]) == 0, source\n"
     )
     argv = [a for which, s in sources.items() for a in (s, str(tmp_path / f"off_{which}"))]
-    result = subprocess.run(
-        [sys.executable, "-c", code, *argv],
-        env=env,
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
-    assert result.returncode == 0, result.stderr
+    run_simd_off(code, *argv)
     for which, source in sources.items():
         assert main(["convert", source, str(tmp_path / f"on_{which}")]) == 0
         for f, kind in (("robot.urdf", "xml"), ("robot.yaml", "yaml")):
