@@ -154,6 +154,25 @@ def test_the_shipped_models_are_inputs_of_the_3rsr_commands(capsys, tmp_path, mo
     assert "registered model rsr_double" in line and urdf.read_bytes() == before
 
 
+def test_a_folder_output_never_replaces_a_shipped_model(capsys, tmp_path, monkeypatch):
+    """design --export urdf/rsr_single replaced the shipped folder although design reads
+    none of them: a folder replaced whole is refused on a shipped model, for any command."""
+    import shutil
+
+    import rsrkit.rsr.registry as registry
+
+    shipped = tmp_path / "urdf"
+    for name in registry.MODELS:
+        shutil.copytree(rsrkit.models_dir() / name, shipped / name)
+    monkeypatch.setattr(registry, "models_dir", lambda: shipped)
+    folder = shipped / "rsr_single"
+    before = {p.name: p.read_bytes() for p in folder.iterdir()}
+    argv = ["design", "--serial", "--budget", "2", "--samples", "10", "--export", str(folder)]
+    line = _one_error(capsys, argv)
+    assert "registered model rsr_single, shipped with rsrkit" in line
+    assert {p.name: p.read_bytes() for p in folder.iterdir()} == before
+
+
 def test_every_path_option_is_listed_as_an_output_or_an_input():
     path_like = {"FILE", "DIR", "FOLDER", "PATH", "CSV", "IN", "OUT"}
     missing = []

@@ -15,7 +15,7 @@ import argparse
 import os
 import stat
 from collections.abc import Iterable, Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from .._atomic import OutputError, check_target, path_problem
@@ -86,6 +86,7 @@ class _Input:
     path: Path
     what: str  # for the message: "the model's robot.urdf", "--csv"
     tree: bool  # a folder whose files are read
+    role: str = "an input of this command"  # why it must not be replaced
 
 
 def _model_inputs(value: str, flag: str) -> Iterator[_Input]:
@@ -114,21 +115,27 @@ def _registered_inputs() -> Iterator[_Input]:
         yield from _model_inputs(name, "the registered model")
 
 
-def input_paths(args: argparse.Namespace) -> list[_Input]:
-    """What the command of ``args`` reads (see :data:`INPUTS`)."""
-    found: list[_Input] = []
+def _given_inputs(args: argparse.Namespace) -> Iterator[tuple[str, str, object]]:
+    """(flag, kind, value) of every input option given to the command of ``args``."""
     for dest, kind in INPUTS.items():
         values = getattr(args, dest, None)
         if values is None:
             continue
         flag = "IN" if dest == "source" else f"--{dest.replace('_', '-')}"
         for value in values if isinstance(values, list) else [values]:
-            if not isinstance(value, str) or not value:
-                continue
-            if kind == "model":
-                found += _model_inputs(value, flag)
-            else:
-                found.append(_Input(Path(value), f"{flag} {value}", kind == "tree"))
+            yield flag, kind, value
+
+
+def input_paths(args: argparse.Namespace) -> list[_Input]:
+    """What the command of ``args`` reads (see :data:`INPUTS`)."""
+    found: list[_Input] = []
+    for flag, kind, value in _given_inputs(args):
+        if not isinstance(value, str) or not value:
+            continue
+        if kind == "model":
+            found += _model_inputs(value, flag)
+        else:
+            found.append(_Input(Path(value), f"{flag} {value}", kind == "tree"))
     if hasattr(args, "mechanism") and getattr(args, "model", None) is None:
         found += _registered_inputs()
     return found
@@ -163,8 +170,8 @@ def refuse_inputs(flag: str, path: Path, output: Output, inputs: Iterable[_Input
             hit = not source.tree and _same(path, source.path)
         if hit:
             raise ParameterError(
-                f"{flag} {brief(str(path))} would write over {source.what}, an input of "
-                "this command: give another output"
+                f"{flag} {brief(str(path))} would write over {source.what}, {source.role}: "
+                "give another output"
             )
 
 
@@ -178,29 +185,22 @@ def check_inputs(args: argparse.Namespace) -> None:
     """Every input option names something that can be read: a valid name; for a file
     option an existing regular file (not a folder, a device such as /dev/full, a pipe);
     for a folder option an existing folder. Model names are left to the loader."""
-    for dest, kind in INPUTS.items():
-        values = getattr(args, dest, None)
-        if values is None:
+    for flag, kind, value in _given_inputs(args):
+        text = str(value)
+        problem = path_problem(text)
+        if problem:
+            raise ParameterError(f"{flag} {brief(text)}: cannot read it: {problem}")
+        if kind == "model":
             continue
-        flag = "IN" if dest == "source" else f"--{dest.replace('_', '-')}"
-        for value in values if isinstance(values, list) else [values]:
-            text = str(value)
-            problem = path_problem(text)
-            if problem:
-                raise ParameterError(f"{flag} {brief(text)}: cannot read it: {problem}")
-            if kind == "model":
-                continue
-            try:
-                mode = os.stat(text).st_mode
-            except OSError as exc:
-                raise ParameterError(
-                    f"{flag} {brief(text)}: cannot read it: {exc.strerror}"
-                ) from None
-            if kind == "file" and not stat.S_ISREG(mode):
-                what = "a folder" if stat.S_ISDIR(mode) else "a device, pipe or socket"
-                raise ParameterError(f"{flag} {brief(text)} is {what}; give a file")
-            if kind == "tree" and not stat.S_ISDIR(mode):
-                raise ParameterError(f"{flag} {brief(text)} is not a folder")
+        try:
+            mode = os.stat(text).st_mode
+        except OSError as exc:
+            raise ParameterError(f"{flag} {brief(text)}: cannot read it: {exc.strerror}") from None
+        if kind == "file" and not stat.S_ISREG(mode):
+            what = "a folder" if stat.S_ISDIR(mode) else "a device, pipe or socket"
+            raise ParameterError(f"{flag} {brief(text)} is {what}; give a file")
+        if kind == "tree" and not stat.S_ISDIR(mode):
+            raise ParameterError(f"{flag} {brief(text)} is not a folder")
 
 
 def check_outputs(args: argparse.Namespace) -> None:
@@ -231,5 +231,9 @@ def check_outputs(args: argparse.Namespace) -> None:
             inputs = input_paths(args)
         # A folder replaced whole never replaces a shipped model, input or not (design
         # --export urdf/rsr_single replaced it silently).
-        shipped = list(_registered_inputs()) if output.kind == "folder" else []
+        shipped = (
+            [replace(i, role="shipped with rsrkit") for i in _registered_inputs()]
+            if output.kind == "folder"
+            else []
+        )
         refuse_inputs(flag, path, output, [*inputs, *shipped])
