@@ -112,6 +112,8 @@ std::map<std::string, std::vector<double>> read_spec(const std::string &path, Sp
   spec.motor_lo = vec("motor_lo");
   spec.motor_hi = vec("motor_hi");
   spec.motor_limited = flags("motor_limited");
+  spec.motor_bound = vec("motor_bound");
+  spec.limit_slack = scalar("limit_slack");
   spec.passive_v = idx("passive_v");
   spec.square = scalar("square") != 0.0;
   spec.rank = (Index)scalar("rank");
