@@ -18,7 +18,8 @@ that fails, the family's closed-form prediction.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import contextlib
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
@@ -190,118 +191,107 @@ def python_forward_kinematics(
     """:func:`forward_kinematics` on the pure-Python path (the reference; the arguments
     positional): for callers that tried the native engine already."""
     target = mech.motor_vector(motors)
-    try:
-        return _solve(
-            mech,
-            target,
-            q0,
-            frames,
-            mode,
-            tol,
-            max_iter,
-            raise_on_failure,
-            check_singularity,
-            predict,
+    with _singular_solves(mech, target):
+        requested = _requested_mode(mech, mode)
+        tolerance = ClosureTolerance.relative(mech.check_tolerance(tol), mech.scale)
+        max_iter = _positive_int(max_iter, "max_iter")
+        names = mech.end_effectors if frames is None else mech.check_frames(frames)
+        previous = q0 if isinstance(q0, ForwardSolution) else None
+        if q0 is None:
+            start, start_tangent, start_sign = mech.q0, mech.home_analysis.tangent, mech.home_sign
+        elif previous is not None:
+            start, start_tangent, start_sign = previous.q, previous.tangent, previous.sign
+        else:
+            start = mech.check_configuration(q0, "q0")
+            judged_start = _analyse(mech, start)
+            start_tangent, start_sign = judged_start.tangent, judged_start.sign
+        step = target - mech.motor_values(start)
+        predicted = start_tangent @ step
+        guess = pin.integrate(mech.model, start, predicted + _curvature(previous, step))
+        prediction = mech.predict(target) if q0 is None and predict else None
+        if prediction is not None:
+            guess = prediction
+        first = _correct(mech, guess, target, tolerance, max_iter)
+        judged = _judge(mech, first, requested, start_sign, check_singularity, guess)
+        iterations = judged.result.iterations
+        failures = [judged]
+        origins: list[np.ndarray] = []
+        if not judged.ok:
+            origins = [start] if _start_acceptable(mech, start, requested) else []
+            if q0 is not None and _start_acceptable(mech, mech.q0, requested):
+                origins.append(mech.q0)
+            for origin in origins:
+                sign = start_sign if origin is start else mech.home_sign
+                label = "home" if origin is mech.q0 or q0 is None else "the start"
+                judged, spent = _continuation(
+                    mech,
+                    origin,
+                    target,
+                    tolerance,
+                    max_iter,
+                    requested,
+                    sign,
+                    check_singularity,
+                    label,
+                )
+                iterations += spent
+                if judged.ok:
+                    break
+                failures.append(judged)
+        if not judged.ok and q0 is not None and predict and requested in (ANY, mech.designed_mode):
+            # A warm start that led nowhere (its paths crossed singularities): the family's
+            # closed-form prediction (of its designed mode), as a cold call would start.
+            cold = mech.predict(target)
+            if cold is not None:
+                result = _correct(mech, cold, target, tolerance, max_iter)
+                judged = _judge(mech, result, requested, mech.home_sign, check_singularity, cold)
+                iterations += result.iterations
+                if not judged.ok:
+                    detail = f"the solve from the closed-form prediction: {judged.detail}"
+                    failures.append(replace(judged, detail=detail))
+        if not judged.ok:
+            asked = _Asked(
+                requested, check_singularity, max_iter, mech.assembly_mode(start), len(origins)
+            )
+            return _failure(mech, target, failures, iterations, names, raise_on_failure, asked)
+        judged, spent = _polish(mech, judged, target, tolerance, requested, start_sign)
+        iterations += spent
+        _recheck(mech, judged, target, tolerance, requested)
+        if check_singularity:
+            _check_regular(mech, target, judged)
+        correction = None
+        if previous is not None:
+            correction = pin.difference(mech.model, start, judged.result.q) - predicted
+        return ForwardSolution(
+            q=judged.result.q,
+            motors=target,
+            frames=mech.frame_placements(judged.result.q, names, updated=True),
+            residual=judged.result.residual,
+            iterations=iterations,
+            converged=True,
+            mode=judged.mode,
+            within_limits=judged.within,
+            rcond=judged.rcond,
+            tangent=judged.tangent,
+            idle=mech.passive.idle,
+            sign=judged.sign,
+            last_step=step if correction is not None else None,
+            last_correction=correction,
         )
-    except np.linalg.LinAlgError as exc:  # an SVD or LU that failed: a singular solve
+
+
+@contextlib.contextmanager
+def _singular_solves(mech: Mechanism, target: np.ndarray) -> Iterator[None]:
+    """An SVD or LU of numpy that failed (``LinAlgError``) is a singular solve: raised as
+    SingularityError naming the motors, never as numpy's error."""
+    try:
+        yield
+    except np.linalg.LinAlgError as exc:
         raise SingularityError(
             f"forward kinematics of {mech.name} at motors {_fmt(target)}: a linear solve of the "
             f"constraint Jacobian failed ({exc}): it is singular (or not finite) on the way",
             0.0,
         ) from None
-
-
-def _solve(
-    mech: Mechanism,
-    target: np.ndarray,
-    q0: np.ndarray | ForwardSolution | None,
-    frames: Sequence[str] | None,
-    mode: str | None,
-    tol: float | None,
-    max_iter: int,
-    raise_on_failure: bool,
-    check_singularity: bool,
-    predict: bool,
-) -> ForwardSolution:
-    """python_forward_kinematics after the motors' check."""
-    requested = _requested_mode(mech, mode)
-    tolerance = ClosureTolerance.relative(mech.check_tolerance(tol), mech.scale)
-    max_iter = _positive_int(max_iter, "max_iter")
-    names = mech.end_effectors if frames is None else mech.check_frames(frames)
-    previous = q0 if isinstance(q0, ForwardSolution) else None
-    if q0 is None:
-        start, start_tangent, start_sign = mech.q0, mech.home_analysis.tangent, mech.home_sign
-    elif previous is not None:
-        start, start_tangent, start_sign = previous.q, previous.tangent, previous.sign
-    else:
-        start = mech.check_configuration(q0, "q0")
-        judged_start = _analyse(mech, start)
-        start_tangent, start_sign = judged_start.tangent, judged_start.sign
-    step = target - mech.motor_values(start)
-    predicted = start_tangent @ step
-    guess = pin.integrate(mech.model, start, predicted + _curvature(previous, step))
-    prediction = mech.predict(target) if q0 is None and predict else None
-    if prediction is not None:
-        guess = prediction
-    first = _correct(mech, guess, target, tolerance, max_iter)
-    judged = _judge(mech, first, requested, start_sign, check_singularity, guess)
-    iterations = judged.result.iterations
-    failures = [judged]
-    origins: list[np.ndarray] = []
-    if not judged.ok:
-        origins = [start] if _start_acceptable(mech, start, requested) else []
-        if q0 is not None and _start_acceptable(mech, mech.q0, requested):
-            origins.append(mech.q0)
-        for origin in origins:
-            sign = start_sign if origin is start else mech.home_sign
-            label = "home" if origin is mech.q0 or q0 is None else "the start"
-            judged, spent = _continuation(
-                mech, origin, target, tolerance, max_iter, requested, sign, check_singularity, label
-            )
-            iterations += spent
-            if judged.ok:
-                break
-            failures.append(judged)
-    if not judged.ok and q0 is not None and predict and requested in (ANY, mech.designed_mode):
-        # A warm start that led nowhere (its paths crossed singularities): the family's
-        # closed-form prediction (of its designed mode), as a cold call would start.
-        cold = mech.predict(target)
-        if cold is not None:
-            result = _correct(mech, cold, target, tolerance, max_iter)
-            judged = _judge(mech, result, requested, mech.home_sign, check_singularity, cold)
-            iterations += result.iterations
-            if not judged.ok:
-                detail = f"the solve from the closed-form prediction: {judged.detail}"
-                failures.append(replace(judged, detail=detail))
-    if not judged.ok:
-        asked = _Asked(
-            requested, check_singularity, max_iter, mech.assembly_mode(start), len(origins)
-        )
-        return _failure(mech, target, failures, iterations, names, raise_on_failure, asked)
-    judged, spent = _polish(mech, judged, target, tolerance, requested, start_sign)
-    iterations += spent
-    _recheck(mech, judged, target, tolerance, requested)
-    if check_singularity:
-        _check_regular(mech, target, judged)
-    correction = None
-    if previous is not None:
-        correction = pin.difference(mech.model, start, judged.result.q) - predicted
-    return ForwardSolution(
-        q=judged.result.q,
-        motors=target,
-        frames=mech.frame_placements(judged.result.q, names, updated=True),
-        residual=judged.result.residual,
-        iterations=iterations,
-        converged=True,
-        mode=judged.mode,
-        within_limits=judged.within,
-        rcond=judged.rcond,
-        tangent=judged.tangent,
-        idle=mech.passive.idle,
-        sign=judged.sign,
-        last_step=step if correction is not None else None,
-        last_correction=correction,
-    )
 
 
 # -- pieces ------------------------------------------------------------------------------
