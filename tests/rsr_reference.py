@@ -106,12 +106,24 @@ def _gaps(model, data, q, loops) -> np.ndarray:
     )
 
 
+def central_differences(model, q: np.ndarray, residual, columns, h: float = 1e-6) -> np.ndarray:
+    """d residual / d v[columns] at q by central differences taken with pin.integrate."""
+    cols = []
+    for k in columns:
+        dv = np.zeros(model.nv)
+        dv[k] = h
+        cols.append(
+            (residual(pin.integrate(model, q, dv)) - residual(pin.integrate(model, q, -dv)))
+            / (2 * h)
+        )
+    return np.column_stack(cols)
+
+
 def _rcond(model, data, q, loops, ids, scale: float) -> float:
     """Reciprocal condition of d(loop gap vectors)/d(passive v), unit columns, by central
     finite differences of the world positions of the loop frames."""
     motors_v = [model.joints[j].idx_v for layer in ids for j in layer["inputs"]]
     passive = [k for k in range(model.nv) if k not in motors_v]
-    h = 1e-6
 
     def residual(x):
         pin.framesForwardKinematics(model, data, x)
@@ -119,18 +131,9 @@ def _rcond(model, data, q, loops, ids, scale: float) -> float:
             [(data.oMf[a].translation - data.oMf[b].translation) / scale for a, b in loops]
         )
 
-    J = np.empty((3 * len(loops), len(passive)))
-    for c, k in enumerate(passive):
-        dv = np.zeros(model.nv)
-        dv[k] = h
-        J[:, c] = (
-            residual(pin.integrate(model, q, dv)) - residual(pin.integrate(model, q, -dv))
-        ) / (2 * h)
+    J = central_differences(model, q, residual, passive)
     norms = np.linalg.norm(J, axis=0)
     s = np.linalg.svd(J / np.where(norms > 0, norms, 1.0), compute_uv=False)
-    if J.shape[0] != J.shape[1]:
-        return float(s[-1] / s[0])
-    # the coupling rows of a coupled stack remove as many passive columns as they add rows
     return float(s[-1] / s[0])
 
 

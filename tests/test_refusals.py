@@ -114,14 +114,7 @@ def _rcond(mech, q: np.ndarray) -> tuple[float, int]:
         gaps = [(data.oMf[a].translation - data.oMf[b].translation) / mech.scale for a, b in ids]
         return np.concatenate([*gaps, _coupling_errors(mech, x)])
 
-    h = 1e-6
-    J = np.empty((3 * len(ids) + len(mech.couplings), len(passive)))
-    for c, k in enumerate(passive):
-        dv = np.zeros(model.nv)
-        dv[k] = h
-        J[:, c] = (
-            residual(pin.integrate(model, q, dv)) - residual(pin.integrate(model, q, -dv))
-        ) / (2 * h)
+    J = rr.central_differences(model, q, residual, passive)
     J /= np.linalg.norm(J, axis=0)
     s = np.linalg.svd(J, compute_uv=False)
     return float(s[-1] / s[0]), len(passive)
