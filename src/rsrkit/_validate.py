@@ -19,6 +19,7 @@ __all__ = [
     "MAX_MESSAGE",
     "boolean",
     "brief",
+    "clip",
     "direction",
     "finite_array",
     "finite_scalar",
@@ -45,6 +46,11 @@ def brief(value: object, limit: int = MAX_MESSAGE) -> str:
         text = repr(value)
     except Exception:  # a hostile __repr__ must not hide the real error
         text = f"<{type(value).__name__}>"
+    return clip(text, limit)
+
+
+def clip(text: str, limit: int = MAX_MESSAGE) -> str:
+    """``text`` cut to ``limit`` characters, "..." marking the cut."""
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 

@@ -21,6 +21,7 @@ import numpy as np
 import yourdfpy
 from lxml import etree
 
+from ..._validate import clip
 from ...errors import ModelFormatError
 from ...limits import MAX_LINKS, MAX_TREE_DEPTH, MAX_URDF_BYTES
 from .urdf_values import inertia_problem, largest_moment, limits_problem, number_problems
@@ -78,7 +79,7 @@ def parse_xml(text: str, source: str):
     root = parse_xml_bytes(raw, source)
     if root.tag != "robot":
         raise ModelFormatError(
-            f"{source}: the root element is <{_brief(str(root.tag))}>, expected <robot>"
+            f"{source}: the root element is <{clip(str(root.tag), 300)}>, expected <robot>"
         )
     for tag in ("link", "joint"):
         count = sum(1 for _ in root.iter(tag))
@@ -115,17 +116,13 @@ def robot_of(root, source: str) -> yourdfpy.URDF:
     try:
         urdf = yourdfpy.URDF.load(io.BytesIO(raw), build_scene_graph=False, load_meshes=False)
     except Exception as exc:  # yourdfpy raises bare ValueError/TypeError on bad numbers
-        raise ModelFormatError(f"{source}: cannot parse the URDF: {_brief(str(exc))}") from None
+        raise ModelFormatError(f"{source}: cannot parse the URDF: {clip(str(exc), 300)}") from None
     return urdf
 
 
 def parse_urdf(text: str, source: str) -> yourdfpy.URDF:
     """Parse URDF text strictly (XML errors are errors) into yourdfpy's data model."""
     return robot_of(parse_xml(text, source), source)
-
-
-def _brief(text: str, limit: int = 300) -> str:
-    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 def tree_problems(robot: yourdfpy.Robot) -> list[str]:

@@ -31,6 +31,8 @@ import sys
 
 import numpy as np
 
+from ..._validate import clip
+
 __all__ = [
     "INERTIA_RTOL",
     "inertia_problem",
@@ -104,7 +106,7 @@ def _attribute_problem(text: str, count: int) -> str:
         return f"holds {len(pieces)} values, expected {count}"
     bad = [p for p in pieces if read_number(p) is None]
     if bad:
-        return f"{_brief(bad[0])!r} is not a finite decimal number"
+        return f"{clip(bad[0], 60)!r} is not a finite decimal number"
     return ""
 
 
@@ -149,7 +151,7 @@ def _element_problems(kind, name, path, element, attributes) -> list[str]:
         problem = _attribute_problem(text, count)
         if problem:
             out.append(
-                f"{kind} {name!r}: <{tag} {attribute}={_brief(text)!r}> (line "
+                f"{kind} {name!r}: <{tag} {attribute}={clip(text, 60)!r}> (line "
                 f"{element.sourceline}): {problem} (urdfdom, Pinocchio's URDF parser, cannot "
                 "read it)"
             )
@@ -197,7 +199,3 @@ def _shown(values: np.ndarray) -> str:
         names = ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")
         return "(" + ", ".join(f"{n}={v:.6g}" for n, v in zip(names, flat, strict=True)) + ")"
     return "(" + ", ".join(f"{v:.6g}" for v in flat) + ")"
-
-
-def _brief(text: str, limit: int = 60) -> str:
-    return text if len(text) <= limit else text[: limit - 3] + "..."

@@ -21,6 +21,7 @@ from pathlib import Path
 
 from lxml import etree
 
+from ..._validate import clip
 from ...errors import ModelFormatError
 from ...limits import MAX_XML_ATTRIBUTES
 from .files import read_bounded
@@ -64,9 +65,9 @@ def parse_xml_bytes(raw: bytes, source: str, *, huge_text: bool = False) -> etre
         where = f"line {line}, column {column}: " if line and column else ""
         where = where or (f"line {line}: " if line else "")
         what = _LXML_TAIL.sub("", str(exc.msg or exc))
-        raise ModelFormatError(f"{source}: {where}not well-formed XML: {_brief(what)}") from None
+        raise ModelFormatError(f"{source}: {where}not well-formed XML: {clip(what, 300)}") from None
     except ValueError as exc:  # lxml: e.g. bytes that are not a document at all
-        raise ModelFormatError(f"{source}: not an XML document: {_brief(str(exc))}") from None
+        raise ModelFormatError(f"{source}: not an XML document: {clip(str(exc), 300)}") from None
     if root is None:
         raise ModelFormatError(f"{source}: an empty XML document")
     docinfo = root.getroottree().docinfo
@@ -76,11 +77,11 @@ def parse_xml_bytes(raw: bytes, source: str, *, huge_text: bool = False) -> etre
         if isinstance(element, etree._Entity):
             raise ModelFormatError(
                 f"{source}: line {element.sourceline}: uses the XML entity reference "
-                f"{_brief(element.text or '')}; write the value out"
+                f"{clip(element.text or '', 300)}; write the value out"
             )
         if len(element.attrib) > MAX_XML_ATTRIBUTES:
             raise ModelFormatError(
-                f"{source}: line {element.sourceline}: <{_brief(str(element.tag), 60)}> has "
+                f"{source}: line {element.sourceline}: <{clip(str(element.tag), 60)}> has "
                 f"{len(element.attrib)} attributes, above the limit of {MAX_XML_ATTRIBUTES} "
                 "(rsrkit.limits.MAX_XML_ATTRIBUTES)"
             )
@@ -92,7 +93,3 @@ def read_xml_file(
 ) -> etree._Element:
     """:func:`read_bounded` then :func:`parse_xml_bytes`; messages name ``path``."""
     return parse_xml_bytes(read_bounded(path, limit, what), str(path), huge_text=huge_text)
-
-
-def _brief(text: str, limit: int = 300) -> str:
-    return text if len(text) <= limit else text[: limit - 3] + "..."
