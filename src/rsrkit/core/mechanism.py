@@ -449,7 +449,7 @@ class Mechanism:
         self,
         motor_rows: Sequence[Sequence[float]] | np.ndarray,
         *,
-        warm: bool = True,
+        warm: bool | None = None,
         q0: np.ndarray | ForwardSolution | None = None,
         frames: Sequence[str] | None = None,
         mode: str | None = None,
@@ -461,7 +461,8 @@ class Mechanism:
     ) -> ForwardBatch:
         """Forward kinematics of many motor vectors (rows [rad or m]) in one call: a
         trajectory warm-chained (``warm=True``) or independent samples spread over the
-        cores. See [`rsrkit.core.solve.batch.forward_kinematics_batch`][]."""
+        cores (``warm=False``); by default the faster of the two for these rows. See
+        [`rsrkit.core.solve.batch.forward_kinematics_batch`][]."""
         options = FKOptions(q0, frames, mode, tol, max_iter, False, check_singularity, predict)
         return forward_kinematics_batch(
             self.closed_loop, motor_rows, options, warm=warm, threads=threads

@@ -4,7 +4,8 @@ Two uses: a trajectory (``warm=True``: each row starts from the previous row's a
 with its tangent and second-order predictor, exactly as a loop of single calls with
 ``q0=previous`` would), and independent samples (``warm=False``: each row starts like a
 cold single call, from ``q0`` or home, or from the family's prediction; the rows are
-spread over threads, each running the native engine without the GIL).
+spread over threads, each running the native engine without the GIL). By default
+(``warm=None``) the batch picks the faster start itself ([`choose_start`][]).
 
 Every row is solved and re-checked like a single [`forward_kinematics`][] call: rows
 the native engine cannot finish (a failed check, continuation needed) go through the
@@ -37,10 +38,16 @@ if TYPE_CHECKING:
     from ..model.closed_loop import ClosedLoopModel
 
 
-__all__ = ["ForwardBatch", "forward_kinematics_batch"]
+__all__ = ["PATH_STEP", "ForwardBatch", "choose_start", "forward_kinematics_batch"]
 
-#: Rows per native call of an independent batch (a thread takes one chunk at a time).
+#: Most rows per native call of an independent batch (a thread takes one chunk at a time;
+#: smaller batches are cut into a few chunks per thread so that every thread gets work).
 _CHUNK = 256
+
+#: The largest motor step between consecutive rows [rad, or m per model scale] for which
+#: the rows count as a path: a warm start then needs one or two Newton steps, fewer than a
+#: cold start from home.
+PATH_STEP = 0.05
 
 
 @dataclass(frozen=True)
@@ -62,6 +69,7 @@ class ForwardBatch:
         rotations: (N, frames, 3, 3) frame orientations in the world.
         reasons: why each failed row failed, by row index (empty when all converged).
         native_rows: rows the native engine solved (the others ran in Python).
+        warm: whether the rows were chained (``True``) or solved independently.
     """
 
     motors: np.ndarray
@@ -78,6 +86,7 @@ class ForwardBatch:
     rotations: np.ndarray
     reasons: dict[int, str]
     native_rows: int
+    warm: bool = False
 
     def __len__(self) -> int:
         return int(self.q.shape[0])
@@ -93,7 +102,7 @@ def forward_kinematics_batch(
     motor_rows: Sequence[Sequence[float]] | np.ndarray,
     options: FKOptions = DEFAULT_OPTIONS,
     *,
-    warm: bool = True,
+    warm: bool | None = None,
     threads: int | None = None,
 ) -> ForwardBatch:
     """Close the loops for each row of ``motor_rows``.
@@ -105,7 +114,8 @@ def forward_kinematics_batch(
             every row (independent), default home (or the family's prediction);
             ``raise_on_failure`` is not used: a row that fails is reported, not raised.
         warm: chain the rows (a trajectory: row i starts from row i-1's answer, or from
-            the last converged one) instead of solving them independently.
+            the last converged one) instead of solving them independently; None (the
+            default) lets [`choose_start`][] pick.
         threads: worker threads of an independent batch (default: the CPU count; 1 runs
             in the calling thread). A warm chain is sequential.
 
@@ -125,6 +135,8 @@ def forward_kinematics_batch(
     _positive_int(options.max_iter, "max_iter")
     if q0 is not None and not isinstance(q0, ForwardSolution):
         q0 = check_configuration(cl, q0, "q0")
+    if warm is None:
+        warm = choose_start(cl, rows, options)
     # each row as a single call that reports its failure instead of raising
     single = options._replace(q0=None, frames=names, raise_on_failure=False)
     out = _Out(cl, rows.shape[0], len(names))
@@ -137,7 +149,7 @@ def forward_kinematics_batch(
             out.put(i, sol)
             if warm and isinstance(sol, ForwardSolution) and sol.converged:
                 state = sol
-        return out.result(cl, engine, rows, names, native_rows=0)
+        return out.result(cl, engine, rows, names, native_rows=0, warm=warm)
     call = _Native(
         cl, engine, rows, [cl.model.getFrameId(n) for n in names], code, relative, single, out
     )
@@ -145,7 +157,27 @@ def forward_kinematics_batch(
         solved = _warm_chain(call, q0)
     else:
         solved = _independent(call, q0, workers)
-    return out.result(cl, engine, rows, names, native_rows=solved)
+    return out.result(cl, engine, rows, names, native_rows=solved, warm=warm)
+
+
+def choose_start(
+    cl: ClosedLoopModel, rows: np.ndarray, options: FKOptions = DEFAULT_OPTIONS
+) -> bool:
+    """Whether a batch of ``rows`` ((N, motors) [rad or m]) is solved faster warm-chained.
+
+    A model whose family predicts each row (``options.predict`` and no ``q0``) is solved
+    independently: the prediction is closer than the previous row and needs no chain.
+    Otherwise the rows are chained when they form a path, every motor moving at most
+    [`PATH_STEP`][] (times the motor's unit scale) from one row to the next; scattered
+    rows are solved independently, each from ``q0`` or home, over the cores.
+    """
+    if len(rows) < 2:
+        return False
+    predicts = cl.family.predict is not None or cl.family.predict_many is not None
+    if options.q0 is None and options.predict and predicts:
+        return False
+    steps = np.abs(np.diff(rows, axis=0)) / cl.motors.units
+    return bool(steps.max() <= PATH_STEP)
 
 
 # -- pieces ---------------------------------------------------------------------------------
@@ -313,7 +345,8 @@ def _independent(call: _Native, q0, workers: int) -> int:
     cold = q0 is None and bool(call.options.predict)
     seed = cold and call.engine.native_predictor  # the engine predicts each row itself
     guesses = _predictions(cl, rows) if cold and not seed else None
-    spans = [(a, min(a + _CHUNK, n)) for a in range(0, n, _CHUNK)]
+    chunk = max(1, min(_CHUNK, -(-n // (4 * workers))))
+    spans = [(a, min(a + chunk, n)) for a in range(0, n, chunk)]
 
     def run(span: tuple[int, int]) -> None:
         call.run(q0, guesses, False, *span, predict=seed)
@@ -393,7 +426,9 @@ class _Out:
         if not sol.converged:
             self.reasons[i] = sol.reason
 
-    def result(self, cl: ClosedLoopModel, engine, rows, names, native_rows: int) -> ForwardBatch:
+    def result(
+        self, cl: ClosedLoopModel, engine, rows, names, native_rows: int, warm: bool
+    ) -> ForwardBatch:
         modes = (
             list(engine.modes) if engine is not None else [UNCLASSIFIED, *cl.family.assembly_modes]
         )
@@ -417,4 +452,5 @@ class _Out:
             rotations=self.placements[:, :, 3:].reshape(n, k, 3, 3).copy(),
             reasons=dict(sorted(self.reasons.items())),
             native_rows=native_rows,
+            warm=warm,
         )

@@ -1,0 +1,117 @@
+"""Batched forward kinematics against a loop of single calls, and its scaling with threads.
+
+Issue 23's claim: ``forward_kinematics_batch`` picks the fast start itself (the family's
+prediction, or a warm chain only when the rows are a path), runs natively with the GIL
+released, scales with the cores (>= 1.8x on 2), and beats a Python loop of single calls
+by >= 4x. All figures are measured side by side in one run (best of ``--rounds``); the
+machine's load is printed beside them, as the ratios move with it.
+
+    python benchmarks/batch_speed.py [--rows 5000] [--rounds 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+
+import rsrkit
+
+ROBOTS = Path(__file__).resolve().parents[1] / "tests" / "data" / "robots"
+
+
+def _best(fn, rounds: int) -> float:
+    best = math.inf
+    for _ in range(rounds):
+        start = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def _rows(mech: rsrkit.Mechanism, n: int, spread: float, seed: int) -> np.ndarray:
+    home = mech.motor_values(mech.q0)
+    rng = np.random.default_rng(seed)
+    rows = home + rng.uniform(-spread, spread, (n, home.size)) * mech.motor_units
+    lo, hi = mech.motor_bounds
+    return np.clip(rows, lo, hi)
+
+
+def _path(mech: rsrkit.Mechanism, n: int, amplitude: float) -> np.ndarray:
+    home = mech.motor_values(mech.q0)
+    t = np.linspace(0.0, 1.0, n)[:, None]
+    phase = np.linspace(0.0, 2.0, home.size)
+    rows = home + amplitude * np.sin(2 * np.pi * t + phase) * mech.motor_units
+    lo, hi = mech.motor_bounds
+    return np.clip(rows, lo, hi)
+
+
+def measure(
+    label: str, mech: rsrkit.Mechanism, rows: np.ndarray, rounds: int, path: bool = False
+) -> None:
+    """The loop of single calls chains a path (``q0`` the previous answer), as a user would."""
+    n = len(rows)
+    single_rows = rows[: max(1, n // 10)]  # the Python loop is slow: a tenth of the rows
+
+    def loop() -> None:
+        previous = None
+        for motors in single_rows:
+            sol = mech.forward_kinematics(motors, q0=previous, raise_on_failure=False)
+            previous = sol if path and sol.converged else None
+
+    per_single = _best(loop, rounds) / len(single_rows)
+    results = {}
+    for name, options in (
+        ("default (its own choice)", {}),
+        ("default, 1 thread", {"threads": 1}),
+        ("default, 2 threads", {"threads": 2}),
+        ("warm=True (a chain)", {"warm": True, "threads": 1}),
+    ):
+        out = mech.forward_kinematics_batch(rows, **options)
+        seconds = _best(lambda o=options: mech.forward_kinematics_batch(rows, **o), rounds)
+        results[name] = (n / seconds, out)
+    print(f"\n{label}: {n} rows, nv {mech.model.nv}")
+    print(f"  {'loop of single calls':34s} {1 / per_single:10.0f} /s")
+    for name, (rate, out) in results.items():
+        chosen = "warm chain" if out.warm else "independent"
+        print(
+            f"  {name:34s} {rate:10.0f} /s  {rate * per_single:5.1f}x the loop  "
+            f"({chosen}, {out.native_rows}/{n} native, {int(out.converged.sum())} converged)"
+        )
+    one, two = results["default, 1 thread"][0], results["default, 2 threads"][0]
+    print(f"  2 threads / 1 thread: {two / one:.2f}x  (cores: {os.cpu_count()})")
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rows", type=int, default=5000)
+    parser.add_argument("--rounds", type=int, default=3)
+    args = parser.parse_args(argv)
+    print(rsrkit.native_status())
+    print(f"load average: {open('/proc/loadavg').read().split()[:3]}")
+    double = rsrkit.load("rsr_double")
+    measure(
+        "double layer, random rows (+-0.3 rad)",
+        double,
+        _rows(double, args.rows, 0.3, 1),
+        args.rounds,
+    )
+    digit = rsrkit.load(ROBOTS / "digit_like_2legs")
+    measure(
+        "digit_like_2legs, random rows (+-0.1)",
+        digit,
+        _rows(digit, args.rows // 5, 0.1, 2),
+        args.rounds,
+    )
+    measure(
+        "digit_like_2legs, a path", digit, _path(digit, args.rows // 5, 0.1), args.rounds, path=True
+    )
+    print(f"load average: {open('/proc/loadavg').read().split()[:3]}")
+
+
+if __name__ == "__main__":
+    main()
