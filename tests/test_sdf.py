@@ -559,11 +559,8 @@ def test_model_uri_resolution(tmp_path, monkeypatch):
     monkeypatch.delenv("GAZEBO_MODEL_PATH")
     for var in ("GZ_SIM_RESOURCE_PATH", "IGN_GAZEBO_RESOURCE_PATH", "SDF_PATH"):
         monkeypatch.delenv(var, raising=False)
-    conv = read_sdf(path)
-    assert ET.fromstring(conv.urdf_xml).find(".//mesh").get("filename") == (
-        "model://mymodel/meshes/m.stl"
-    )
-    assert any("not resolved" in n for n in conv.notes)
+    with pytest.raises(ModelFormatError, match="'mymodel' on GZ_SIM_RESOURCE_PATH"):
+        read_sdf(path)
 
 
 MIXED = """<?xml version="1.0"?>

@@ -19,8 +19,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--force", action="store_true", help="replace OUT when it exists and is not empty"
     )
+    parser.add_argument(
+        "--motors",
+        metavar="J1,J2,...",
+        help="the actuated joints to write (name_mot), replacing what IN says (an SDF's "
+        "transmissions and Gazebo joint-controller plugins, a sidecar's name_mot)",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
-    print(convert(args.source, args.out, force=args.force))
+    motors = None
+    if args.motors is not None:
+        motors = [m.strip() for m in args.motors.split(",") if m.strip()]
+    print(convert(args.source, args.out, force=args.force, motors=motors))
     return 0

@@ -18,8 +18,12 @@ no file (``package://../x.stl``, a missing file), is refused, naming it.
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 
+import coal
+import yaml
 from lxml import etree
 
 from ..._atomic import OutputError, path_problem
@@ -39,6 +43,7 @@ from .formats import EXAMPLE, MJCF, SDF, SIDECAR_FILE, URDF_FILE, model_source
 from .loader import read_folder
 from .resources import ResourceRoots, dae_textures, example_robot_data_robots
 from .sdf import SdfConversion, read_sdf, with_motors
+from .sidecar import LoopSidecar, parse_sidecar, safe_yaml
 from .urdf import check_urdf, parse_xml, robot_of
 
 __all__ = ["convert"]
@@ -47,7 +52,13 @@ __all__ = ["convert"]
 MESH_FOLDER = "meshes"
 
 
-def convert(source: str | os.PathLike, out: str | os.PathLike, *, force: bool = False) -> Path:
+def convert(
+    source: str | os.PathLike,
+    out: str | os.PathLike,
+    *,
+    force: bool = False,
+    motors: Sequence[str] | None = None,
+) -> Path:
     """Write ``source`` (a model folder, an ``.sdf`` file or an example-robot-data name) as
     the model folder ``out``; returns ``out``.
 
@@ -56,6 +67,9 @@ def convert(source: str | os.PathLike, out: str | os.PathLike, *, force: bool = 
         out: the folder to write (replaced whole; an existing non-empty folder only with
             ``force``).
         force: replace an existing folder.
+        motors: the actuated joints to write (``name_mot``), replacing what the source
+            says (an SDF's transmissions and actuating plugins, a sidecar's ``name_mot``);
+            each must be a one-dof joint of the written URDF.
     """
     for text, error in ((str(source), ModelFormatError), (str(out), OutputError)):
         problem = path_problem(text)  # before any probe: the OS would raise OSError
@@ -72,31 +86,81 @@ def convert(source: str | os.PathLike, out: str | os.PathLike, *, force: bool = 
         text, sidecar, path = read_example_tree(found.name)
         roots = ResourceRoots.of_model(path.parent, tree_package_dirs())
         urdf_xml, files = _bundle(text, roots, str(path))
+        sidecar = _with_motors(sidecar, urdf_xml, motors, str(path))
         return write_model_folder(out, urdf_xml, sidecar.to_yaml(), files)
     if found.kind == EXAMPLE:
         entry = EXAMPLE_ROBOTS[found.name]
         root = example_robot_data_dir()
-        conv = with_motors(read_sdf(root / entry.path, package_dirs=[root]), entry.motors)
-        return _write_sdf(conv, out)
+        conv = read_sdf(root / entry.path, package_dirs=[root])
+        return _write_sdf(with_motors(conv, entry.motors if motors is None else motors), out)
     if found.kind == MJCF:
         raise ModelFormatError(
             f"{found.name}: an MJCF file is not converted to a model folder yet; every "
             "command reads it directly (--model robot.xml)"
         )
     if found.kind == SDF:
-        return _write_sdf(read_sdf(found.local_path()), out)
+        conv = read_sdf(found.local_path())
+        return _write_sdf(conv if motors is None else with_motors(conv, motors), out)
     text, _, folder = read_folder(found.local_path())
     roots = ResourceRoots.of_model(folder)
     urdf_xml, files = _bundle(text, roots, f"{folder / URDF_FILE}")
     sidecar_raw = read_bounded(folder / SIDECAR_FILE, MAX_SIDECAR_BYTES, "robot.yaml")
     sidecar_text = sidecar_raw.decode("utf-8")  # read_folder checked it is UTF-8
+    if motors is not None:  # the file's other keys kept as they are
+        where = str(folder / SIDECAR_FILE)
+        _with_motors(parse_sidecar(sidecar_text, where), urdf_xml, motors, where)
+        content = safe_yaml(sidecar_text, where)
+        content["name_mot"] = list(motors)
+        sidecar_text = yaml.safe_dump(content, sort_keys=False, default_flow_style=None)
     return write_model_folder(out, urdf_xml, sidecar_text, files)
+
+
+def _with_motors(
+    sidecar: LoopSidecar, urdf_xml: str, motors: Sequence[str] | None, where: str
+) -> LoopSidecar:
+    """``sidecar`` with ``motors`` as its ``name_mot`` (None: unchanged), each checked to be a
+    one-dof joint of the URDF text."""
+    if motors is None:
+        return sidecar
+    dof = [
+        j.get("name")
+        for j in parse_xml(urdf_xml, where).findall("joint")
+        if j.get("type") not in ("fixed", "floating", "planar")
+    ]
+    unknown = [m for m in motors if m not in dof]
+    if unknown:
+        raise ModelFormatError(
+            f"{where}: motors {unknown} are not one-dof joints of the URDF; valid: {', '.join(dof)}"
+        )
+    if len(set(motors)) != len(motors):
+        raise ModelFormatError(f"motors list a joint twice: {list(motors)}")
+    return replace(sidecar, motors=tuple(motors))
 
 
 def _write_sdf(conv: SdfConversion, out: Path) -> Path:
     roots = conv.resources or ResourceRoots.of_model(Path(conv.source).parent)
     urdf_xml, files = _bundle(conv.written_urdf_xml(), roots, conv.source or "<sdf>")
     return write_model_folder(out, urdf_xml, sidecar_of(conv).to_yaml(), files)
+
+
+def _check_meshes(meshes: list[Path], where: str) -> None:
+    """Every mesh to be copied can be read (a file that is there but that no loader reads
+    is refused now, naming it, not by every later command)."""
+    loader = coal.MeshLoader()
+    for source in meshes:
+        try:
+            loader.load(str(source))
+        except (RuntimeError, ValueError, OSError) as exc:
+            lines = [ln.strip() for ln in str(exc).splitlines()]
+            reason = [
+                ln
+                for ln in lines
+                if ln
+                and not ln.startswith(("From file", "in function", "at line", "message:", "Hint:"))
+            ]
+            raise ModelFormatError(
+                f"{where}: the mesh {source} cannot be read ({'; '.join(reason) or exc})"
+            ) from None
 
 
 def _bundle(urdf_xml: str, roots: ResourceRoots, where: str) -> tuple[str, list[tuple[Path, Path]]]:
@@ -109,6 +173,7 @@ def _bundle(urdf_xml: str, roots: ResourceRoots, where: str) -> tuple[str, list[
     shared = shared.resolve() if shared is not None else None
     home = roots.folder.resolve() if roots.folder is not None else None
     copies: dict[Path, Path] = {}  # real source file -> path inside the output
+    meshes: set[Path] = set()  # the copied files that are meshes (not textures)
     changed = False
     for element in tree.iter("mesh", "texture"):
         name = element.get("filename")
@@ -121,6 +186,8 @@ def _bundle(urdf_xml: str, roots: ResourceRoots, where: str) -> tuple[str, list[
                 changed = True
             continue
         rel = _place(found, home, copies)
+        if element.tag == "mesh":
+            meshes.add(found)
         if found.suffix.lower() == ".dae":
             for texture in dae_textures(found, roots, f"{where}: {name!r}"):
                 _place_beside(texture, found, rel, copies, where)
@@ -131,7 +198,9 @@ def _bundle(urdf_xml: str, roots: ResourceRoots, where: str) -> tuple[str, list[
     if changed:
         etree.indent(tree, space="  ")
         text = etree.tostring(tree, encoding="unicode") + "\n"
-    return text, sorted(((src, rel) for src, rel in copies.items()), key=lambda p: str(p[1]))
+    files = sorted(((src, rel) for src, rel in copies.items()), key=lambda p: str(p[1]))
+    _check_meshes(sorted(meshes), where)
+    return text, files
 
 
 def _place(found: Path, home: Path | None, copies: dict[Path, Path]) -> Path:

@@ -55,7 +55,7 @@ from ....errors import ModelFormatError
 from ..formats import SIDECAR_FILE, URDF_FILE
 from ..resources import ResourceRoots
 from ..urdf_values import inertia_problem, largest_moment
-from .couplings import gearbox_couplings, transmission_motors
+from .couplings import gearbox_couplings, plugin_motors, transmission_motors
 from .emit import Emitter, UrdfTree, xml_text
 from .frames import Placements
 from .meshes import MeshPaths, mesh_roots
@@ -88,9 +88,11 @@ class SdfConversion:
             hold [`written_urdf_xml`][].
         loops: ``(frame_a, frame_b, type)`` per loop joint, type ``'3d'`` or ``'6d'``;
             frame_a is on the loop joint's side.
-        motors: actuated joints, from ``<transmission>`` elements if the SDF has any, else
-            empty (see [`with_motors`][], and [`rsrkit.core.io.known_robots`][] for the
-            motors of robots whose files name none).
+        motors: actuated joints, from ``<transmission>`` elements and Gazebo's
+            joint-actuating plugins (``JointPositionController``, ``JointController``,
+            ``ApplyJointForce``, ``JointTrajectoryController``) if the SDF has any, else
+            empty (see [`with_motors`][], ``rsrkit convert --motors``, and
+            [`rsrkit.core.io.known_robots`][] for the motors of robots whose files name none).
         reference_q: joint name -> value [rad or m] of the SDF's reference pose, for every
             one-dof URDF joint (all zeros: SDF defines joint zero at the link poses; a
             ``continuous`` joint's value is its angle, stored by Pinocchio as cos, sin).
@@ -169,6 +171,7 @@ def read_sdf(
     _check_inertias(rd, emitter.inertias)
     couplings = gearbox_couplings(rd, m, [*spanning.tree, *spanning.loops], XJ, P, notes.notes)
     motors = transmission_motors(rd, m, urdf.dof_joints)
+    motors += tuple(j for j in plugin_motors(rd, m, urdf.dof_joints) if j not in motors)
     return SdfConversion(
         urdf_xml=xml_text(urdf.robot),
         loops=tuple(loops),

@@ -1,5 +1,5 @@
-"""What an SDF model says about its actuation: ``gearbox`` couplings and
-``<transmission>`` motors.
+"""What an SDF model says about its actuation: ``gearbox`` couplings, and the motors its
+``<transmission>`` elements and Gazebo joint-actuating plugins name.
 
 ``gearbox`` joints (Cassie's ``*-joint``, between a motor rotor ``*-reference`` and the
 output link) are not loops: SDF defines them as the coupling ``theta_child = -ratio *
@@ -22,7 +22,24 @@ from .frames import Placements
 from .joints import joint_axis
 from .reader import SdfJoint, SdfModel, SdfReader, describe
 
-__all__ = ["Coupling", "gearbox_couplings", "transmission_motors"]
+__all__ = [
+    "ACTUATING_PLUGINS",
+    "Coupling",
+    "gearbox_couplings",
+    "plugin_motors",
+    "transmission_motors",
+]
+
+#: Gazebo systems that drive the joints named by their ``<joint_name>`` children (Gazebo Sim
+#: ``gz-sim-*-system`` / ``gz::sim::systems::*``, Ignition ``ignition-gazebo-*-system``),
+#: as lower-case letters only; a plugin whose ``filename`` or ``name`` contains one of them
+#: names motors. Others that list joints (the joint-state publisher) drive nothing.
+ACTUATING_PLUGINS = (
+    "jointpositioncontroller",
+    "jointcontroller",
+    "applyjointforce",
+    "jointtrajectorycontroller",
+)
 
 #: (gearbox joint, input joint, output joint, factor): ``q[output] = factor * q[input]``.
 Coupling = tuple[str, str, str, float]
@@ -92,6 +109,32 @@ def transmission_motors(rd: SdfReader, m: SdfModel, dof_joints: Sequence[str]) -
             if name not in dof_joints:
                 raise rd.error(
                     describe(t), f"drives {name!r}, not a one-dof joint of the converted model"
+                )
+            if name not in motors:
+                motors.append(name)
+    return tuple(motors)
+
+
+def plugin_motors(rd: SdfReader, m: SdfModel, dof_joints: Sequence[str]) -> tuple[str, ...]:
+    """The joints that the model's actuating Gazebo plugins ([`ACTUATING_PLUGINS`][]) name
+    in ``<joint_name>``, in file order; each must be one of ``dof_joints``. A name may carry
+    the model's scope (``model::joint``)."""
+    motors: list[str] = []
+    for plugin in m.elem.iter("plugin"):
+        kind = "".join(
+            c
+            for c in f"{plugin.get('filename', '')} {plugin.get('name', '')}".lower()
+            if c.isalpha()
+        )
+        if not any(a in kind for a in ACTUATING_PLUGINS):
+            continue
+        for j in plugin.iter("joint_name"):
+            name = (j.text or "").strip()
+            if name.startswith(f"{m.name}::"):
+                name = name[len(m.name) + 2 :]
+            if name not in dof_joints:
+                raise rd.error(
+                    describe(plugin), f"drives {name!r}, not a one-dof joint of the converted model"
                 )
             if name not in motors:
                 motors.append(name)

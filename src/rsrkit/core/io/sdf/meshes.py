@@ -8,7 +8,9 @@ the SDF's folder; ``file://`` is stripped; ``model://NAME/rest`` is looked up as
 above the SDF (a folder named ``NAME`` gives ``folder/rest``, a folder holding ``NAME``
 gives ``folder/NAME/rest``); Cassie's
 ``model://example-robot-data/robots/cassie_description/meshes/*.stl`` resolve that way to
-the installed package. ``package://`` and unresolved URIs are kept as written, with a note.
+the installed package. A ``model://`` URI found nowhere is refused, saying where it was
+looked for (as Gazebo would not load the model either); ``package://`` and other URIs
+are kept as written, with a note.
 Every resolved path must then pass the loader's rule ([`rsrkit.core.io.resources`][]):
 allowed roots are the SDF's folder, the resource paths above and ``package_dirs``, and
 example-robot-data's robots folder; a path outside them (``../``, an absolute path, a
@@ -21,6 +23,7 @@ import os
 from collections.abc import Sequence
 from pathlib import Path
 
+from ....errors import ModelFormatError
 from ..resources import ResourceRoots
 
 __all__ = ["URI_ENV", "MeshPaths", "mesh_roots"]
@@ -79,8 +82,10 @@ class MeshPaths:
                     return folder / tail
                 if (folder / name / tail).is_file():
                     return folder / name / tail
-            self.unresolved.append(f"{uri} ({where})")
-            return None
+            raise ModelFormatError(
+                f"{self.source}: {where}: {uri!r} was not found: put the folder that holds "
+                f"{name!r} on GZ_SIM_RESOURCE_PATH or GAZEBO_MODEL_PATH, or beside the SDF"
+            )
         if "://" in uri:
             self.unresolved.append(f"{uri} ({where})")
             return None
