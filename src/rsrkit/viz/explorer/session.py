@@ -28,19 +28,20 @@ import meshcat.geometry as mg
 import numpy as np
 import pinocchio as pin
 
+from ...core.analysis.singularity import KINDS, SingularityMeasures, forward_jacobian
 from ...core.mechanism import Mechanism
+from ...core.solve import structure
 from ...core.solve.forward import ANY, SINGULAR_RCOND, ForwardSolution
 from ...errors import ParameterError, RsrkitError, UnknownNameError
 from ...rsr.stack import Stack
 from ..legend import CLOUD_COLOUR
 from ..scene import ROOT, MechanismScene
 from .channel import SceneChannel
-from .wording import ANY_MODE, LIMITS, SINGULAR_MEANING, for_page
+from .wording import ANY_MODE, LIMITS, SINGULAR_MEANING, for_page, singularity_note
 
 __all__ = [
     "CLOUD_SAMPLES",
-    "NEAR_RATIO",
-    "NEAR_RCOND",
+    "NEAR_FACTOR",
     "TARGET_REACH",
     "Analysis",
     "ExplorerSession",
@@ -49,11 +50,10 @@ __all__ = [
     "TaskControl",
 ]
 
-#: Below this conditioning of the passive block the readout warns of a nearby forward
-#: singularity (the solver refuses below ``SINGULAR_RCOND``).
-NEAR_RCOND = 1e-3
-#: Below this ratio sigma_min / generic sigma_1 of a measure, the analysis warns.
-NEAR_RATIO = 1e-3
+#: One rule for the readout's conditioning and the analysis' ratios: below the model's own
+#: ``singular_rcond`` a pose is ``singular`` (the solver refuses it), below ``NEAR_FACTOR``
+#: times that it is ``near`` a singularity (1e-3 for the default threshold 1e-6).
+NEAR_FACTOR = 1e3
 #: Samples of the workspace cloud, the largest motor step between two of them [rad, or
 #: mechanism sizes for prismatic motors], and the time the walk may take [s] (robots
 #: whose solves often fail stop early with fewer points).
@@ -107,7 +107,8 @@ class Readout:
         residual: largest loop gap [m] or coupling / 6d rotation error [rad] at ``q``.
         mode: assembly mode of ``q``.
         rcond: conditioning of the passive block at ``q`` (0 at a forward singularity).
-        band: ``regular``, ``near`` (rcond < NEAR_RCOND) or ``singular``.
+        band: ``singular`` (rcond below the model's ``singular_rcond``), ``near`` (below
+            ``NEAR_FACTOR`` times that) or ``regular``.
         task: (z [m], rx, ry [rad]) of a 3-RSR stack's top platform, else None.
         elapsed: time spent on the request (solve, checks, scene commands) [s].
         summary: the refusal in the page's words, and what to do there (empty when ok).
@@ -173,13 +174,20 @@ class Analysis:
         sigma_min: {constraint, forward, inverse}: smallest generic singular value.
         ratio: the same divided by its generic largest one (0 at a singularity).
         singular: the singular kinds here.
-        band: ``regular``, ``near`` (some ratio < NEAR_RATIO) or ``singular``.
+        band: ``singular`` (some ratio below ``threshold``), ``near`` (below
+            ``NEAR_FACTOR * threshold``) or ``regular``.
         screws: the screw axes drawn when the screw toggle is on (free motions and, for
             3-RSR stacks, the legs' constraint wrenches).
         message: why the analysis failed (empty otherwise).
         end_effectors: {end effector: (DOF, motion type)} of each end effector.
         at_home: the pose analysed is the robot's home (its model's own pose).
+        threshold: the model's singularity threshold (its ``singular_rcond``).
+        flagged: the kinds whose ratio is ``near`` or ``singular``.
+        moving: the joints (motors, for ``inverse``) of the nearly lost motions of the
+            flagged kinds, smallest singular value first.
         meaning: what each singular kind means, in the page's words.
+        note: the band in the page's words (what it means, whether it is the robot's
+            home, what to do); empty when regular.
     """
 
     pose: int
@@ -196,10 +204,27 @@ class Analysis:
     message: str = ""
     end_effectors: dict[str, tuple[int, str]] = field(default_factory=dict)
     at_home: bool = False
+    threshold: float = SINGULAR_RCOND
+    flagged: tuple[str, ...] = ()
+    moving: tuple[str, ...] = ()
 
     @property
     def meaning(self) -> dict[str, str]:
         return {k: SINGULAR_MEANING[k] for k in self.singular}
+
+    @property
+    def note(self) -> str:
+        if not self.flagged:
+            return ""
+        return singularity_note(
+            self.band,
+            self.flagged,
+            min(self.ratio[k] for k in self.flagged),
+            self.threshold,
+            at_home=self.at_home,
+            near_factor=NEAR_FACTOR,
+            moving=self.moving,
+        )
 
     def as_json(self) -> dict:
         def finite(x: float) -> float | None:
@@ -220,7 +245,11 @@ class Analysis:
             "message": self.message,
             "end_effectors": {k: list(v) for k, v in self.end_effectors.items()},
             "at_home": self.at_home,
+            "threshold": self.threshold,
+            "flagged": list(self.flagged),
+            "moving": list(self.moving),
             "meaning": self.meaning,
+            "note": self.note,
         }
 
 
@@ -452,18 +481,16 @@ class ExplorerSession:
                     for name in mine.end_effectors
                     if name != report.platform.name
                 }
+                measures = report.singularity
+                threshold = mech.singular_rcond
+                ratio = {k: measures[k].ratio for k in KINDS}
+                flagged = tuple(k for k in KINDS if _band(ratio[k], threshold) != "regular")
+                moving = _nearly_lost(mech, readout.q, report.platform.name, measures, flagged)
             except RsrkitError as exc:
                 return Analysis(pose=readout.pose, message=str(exc))
         each = {name: (r.platform_dof, r.motion_type) for name, r in others.items()}
         each[report.platform.name] = (report.platform_dof, report.motion_type)
         at_home = bool(np.array_equal(readout.q, self._home.q))
-        measures = report.singularity
-        ratio = {k: measures[k].ratio for k in ("constraint", "forward", "inverse")}
-        band = (
-            "singular"
-            if measures.types
-            else ("near" if min(ratio.values()) < NEAR_RATIO else "regular")
-        )
         return Analysis(
             pose=readout.pose,
             mobility=report.mobility,
@@ -474,10 +501,13 @@ class ExplorerSession:
             sigma_min=dict(measures.sigma_min),
             ratio=ratio,
             singular=tuple(measures.types),
-            band=band,
+            band=_band(min(ratio.values()), threshold),
             screws=screws,
             end_effectors={name: each[name] for name in mine.end_effectors if name in each},
             at_home=at_home,
+            threshold=threshold,
+            flagged=flagged,
+            moving=moving,
         )
 
     def apply_analysis(self, analysis: Analysis) -> bool:
@@ -556,7 +586,7 @@ class ExplorerSession:
             residual=float(sol.residual),
             mode=sol.mode,
             rcond=float(sol.rcond),
-            band=_band(sol.rcond),
+            band=_band(sol.rcond, self.mech.singular_rcond),
             task=_task(self.mech, sol.q),
             elapsed=time.perf_counter() - self._started,
         )
@@ -608,10 +638,62 @@ def _is_prismatic(shortname: str) -> bool:
     return kind.startswith("P") and not kind.startswith("Planar")
 
 
-def _band(rcond: float) -> str:
-    if rcond < SINGULAR_RCOND:
+def _band(value: float, threshold: float) -> str:
+    """``singular`` below the model's threshold (the solver's own rule), ``near`` below
+    ``NEAR_FACTOR`` times it, else ``regular``."""
+    if value < threshold:
         return "singular"
-    return "near" if rcond < NEAR_RCOND else "regular"
+    return "near" if value < NEAR_FACTOR * threshold else "regular"
+
+
+#: The joints named for one nearly lost motion: those moving at least this fraction of
+#: its largest joint rate, at most ``MOVING_SHOWN`` in all.
+MOVING_SHARE = 0.3
+MOVING_SHOWN = 8
+
+
+def _nearly_lost(
+    mech: Mechanism,
+    q: np.ndarray,
+    platform: str,
+    measures: SingularityMeasures,
+    kinds: tuple[str, ...],
+) -> tuple[str, ...]:
+    """The joints of the motions whose singular values of the flagged measures are below
+    the near limit: right singular vectors of the constraint Jacobian (``constraint``),
+    of its passive columns (``forward``; idle motions are in its null space, so its
+    nonzero singular values are the forward measure's) or of the forward velocity map
+    (``inverse``, over the motors), smallest singular value first."""
+    cl = mech.closed_loop
+    model = mech.model
+    owner = {
+        model.joints[j].idx_v + k: model.names[j]
+        for j in range(1, model.njoints)
+        for k in range(model.joints[j].nv)
+    }
+    J = cl.solver.constraint_jacobian(q)
+    passive = list(structure.passive(cl).passive_v)
+    columns = {
+        "constraint": (J, [owner[i] for i in range(model.nv)]),
+        "forward": (J[:, passive], [owner[i] for i in passive]),
+        "inverse": (forward_jacobian(cl, q, platform), list(cl.actuation.motors)),
+    }
+    names: list[str] = []
+    for kind in kinds:
+        matrix, labels = columns[kind]
+        measure = measures[kind]
+        _, s, vt = np.linalg.svd(matrix)
+        limit = NEAR_FACTOR * measure.threshold * measure.scale
+        for k in range(min(measure.expected_rank, s.size) - 1, -1, -1):
+            if s[k] >= limit:
+                break
+            v = np.abs(vt[k])
+            for i in np.argsort(-v):
+                if v[i] < MOVING_SHARE * v.max():
+                    break
+                if labels[i] not in names:
+                    names.append(labels[i])
+    return tuple(names[:MOVING_SHOWN])
 
 
 def _has_task(mech: Mechanism) -> TypeGuard[Stack]:

@@ -191,6 +191,8 @@ def readout_html(state: dict, analysis: dict | None) -> str:
             f"{k} {'-' if v is None else f'{v:.2e}'}" for k, v in analysis["sigma_min"].items()
         )
         rows.append(("sigma_min", f"{sigma} ({analysis['band']})"))
+        if analysis.get("note"):
+            rows.append(("singularity", analysis["note"]))
     cells = "".join(
         f"<tr><td style='color:#555;padding-right:6px'>{html.escape(k)}</td>"
         f"<td>{html.escape(v)}</td></tr>"

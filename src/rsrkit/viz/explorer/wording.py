@@ -27,7 +27,14 @@ from ...errors import (
     UnreachableError,
 )
 
-__all__ = ["ANY_MODE", "LIMITS", "SINGULAR_MEANING", "Refusal", "for_page"]
+__all__ = [
+    "ANY_MODE",
+    "LIMITS",
+    "SINGULAR_MEANING",
+    "Refusal",
+    "for_page",
+    "singularity_note",
+]
 
 #: The page's toggles that do what the API advice says.
 ANY_MODE = "any_mode"
@@ -35,13 +42,64 @@ LIMITS = "limits"
 
 #: What each singularity flag of the analysis means, in the page's words.
 SINGULAR_MEANING = {
-    "constraint": "the loops' Jacobian loses rank here (the loop constraints are "
+    "constraint": "the loops' Jacobian loses rank (the loop constraints are "
     "dependent, and the loops may let the mechanism move)",
-    "forward": "the passive block loses rank here (with the motors held, the passive "
+    "forward": "the passive block loses rank (with the motors held, the passive "
     "joints are not held: the forward kinematics may branch)",
-    "inverse": "the end effector's velocity map loses rank here (some motor motion "
+    "inverse": "the end effector's velocity map loses rank (some motor motion "
     "leaves the end effector still)",
 }
+
+
+def singularity_note(
+    band: str,
+    kinds: tuple[str, ...],
+    ratio: float,
+    threshold: float,
+    *,
+    at_home: bool,
+    near_factor: float,
+    moving: tuple[str, ...] = (),
+) -> str:
+    """A ``near`` or ``singular`` band of the analysis in the page's words: what it means,
+    whether the pose is the robot's own home, and what the user can do (empty when
+    ``regular``).
+
+    Args:
+        band: ``regular``, ``near`` or ``singular``.
+        kinds: the measures flagged (``constraint``, ``forward``, ``inverse``).
+        ratio: the smallest of their ratios sigma_r / generic sigma_1.
+        threshold: the model's singularity threshold (its ``singular_rcond``).
+        near_factor: ``near`` is a ratio below ``near_factor * threshold``.
+        at_home: the pose is the robot's home (its model's own pose).
+        moving: the joints of the nearly lost motions, smallest singular value first.
+    """
+    if band == "regular" or not kinds:
+        return ""
+    which = "; ".join(f"{k}: {SINGULAR_MEANING[k]}" for k in kinds)
+    if band == "singular":
+        said = (
+            f"Singular ({', '.join(kinds)}): the smallest ratio is {ratio:.1e}, below this "
+            f"model's threshold {threshold:.0e} ({which})."
+        )
+    else:
+        said = (
+            f"Near a singularity ({', '.join(kinds)}): the smallest ratio is {ratio:.1e}, "
+            f"within a factor {near_factor:.0f} of this model's threshold {threshold:.0e} "
+            f"(at the singularity itself, {which})."
+        )
+    if moving:
+        said += f" The joints in the near-singular motion: {', '.join(moving)}."
+    if at_home:
+        return (
+            f"{said} This is the robot's home, the pose its model gives: the flag comes "
+            "with the model, not from a request. Move the motors to see whether it lifts; "
+            "if it stays at every pose, the model is built this way, and the explorer "
+            "goes on solving (it refuses a pose only below the threshold)."
+        )
+    if band == "singular":
+        return f"{said} Move the motors back a little to leave it."
+    return f"{said} The solver refuses a pose only below the threshold; move away to lift it."
 
 
 @dataclass(frozen=True)

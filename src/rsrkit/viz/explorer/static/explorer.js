@@ -347,7 +347,6 @@ function showAnalysis(a) {
     : a.band === "near" ? "near a singularity" : `singular: ${a.singular.join(", ")}`;
   band.className = `band-${a.band}`;
   const meaning = document.getElementById("band-meaning");
-  const kinds = Object.entries(a.meaning).map(([k, v]) => `${k}: ${v}`).join("; ");
-  meaning.textContent = kinds && (a.at_home ? `at home (the model's own pose): ${kinds}` : kinds);
-  meaning.hidden = !meaning.textContent;
+  meaning.textContent = a.note;  // what the band means, at home or not, and what to do
+  meaning.hidden = !a.note;
 }
