@@ -34,7 +34,7 @@ def _public_module_names() -> list[str]:
     names = ["rsrkit"]
     for info in pkgutil.walk_packages(rsrkit.__path__, "rsrkit."):
         parts = info.name.split(".")
-        if any(p.startswith("_") for p in parts) or parts[1] == "cli":
+        if any(p.startswith("_") for p in parts) or (parts[1] == "cli" and len(parts) > 2):
             continue
         names.append(info.name)
     return sorted(names)
@@ -67,8 +67,11 @@ def test_the_walk_finds_the_modules_the_guides_use():
         "rsrkit.core.io.example_robots",
         "rsrkit.limits",
         "rsrkit.rsr.dof",
+        "rsrkit.cli",  # main(argv), the command line in-process
     ]:
         assert name in PUBLIC
+    # The subcommand modules are the command line's plumbing, documented in docs/cli.md.
+    assert not [name for name in PUBLIC if name.startswith("rsrkit.cli.")]
     assert len(PUBLIC) >= 100, len(PUBLIC)
 
 

@@ -7,8 +7,9 @@ mkdocs calls ``on_files`` (``hooks:`` in mkdocs.yml): it adds one page per packa
 re-exports (``rsrkit.load``, ``rsrkit.core.Mechanism``) follow its block in a table,
 linked to where they are documented, with their one-line summaries. The rule for
 "public" is the one tests/test_architecture.py checks: no part of the path starts with
-``_``, no ``__main__``, and not the command line (``rsrkit.cli``, documented as commands
-in docs/cli.md).
+``_``, no ``__main__``, and of the command line only its Python entry ``rsrkit.cli``
+(``main(argv)``, which tests and scripts call in-process); its subcommand modules are
+the argparse plumbing, documented as commands in docs/cli.md.
 
 Everything here reads the sources (``ast``), nothing imports rsrkit: the build does not
 depend on the compiled modules, and tests/test_api_reference.py compares the result with
@@ -43,8 +44,8 @@ PAGES: dict[str, tuple[str, tuple[str, ...]]] = {
     "viz.explorer.md": ("The explorer (rsrkit.viz.explorer)", ("rsrkit.viz.explorer",)),
     "interop.md": ("Other engines (rsrkit.interop)", ("rsrkit.interop",)),
     "reports.md": (
-        "Reports, limits and the demo",
-        ("rsrkit.reports", "rsrkit.limits", "rsrkit.demo", "rsrkit.demo_outputs"),
+        "Reports, limits, the demo and the command line",
+        ("rsrkit.reports", "rsrkit.limits", "rsrkit.demo", "rsrkit.demo_outputs", "rsrkit.cli"),
     ),
 }
 
@@ -78,7 +79,7 @@ def is_public(name: str) -> bool:
     return (
         parts[0] == PACKAGE
         and not any(p.startswith("_") for p in parts[1:])
-        and parts[:2] != [PACKAGE, "cli"]
+        and not (len(parts) > 2 and parts[1] == "cli")  # rsrkit.cli itself is public
     )
 
 

@@ -5,9 +5,12 @@ Each subcommand module defines ``NAME``, ``HELP``, ``add_arguments(parser)`` and
 code (2 for bad input), never as a traceback: rsrkit's own errors, and also the ones a
 hostile value can still provoke deeper down (an overflow, a recursion limit, memory),
 which are named as internal limits. Every output option is checked before the command
-runs (:mod:`rsrkit.cli.outputs`: writable, never one of the command's inputs). A closed
+runs (``rsrkit.cli.outputs``: writable, never one of the command's inputs). A closed
 output pipe (``rsrkit demo | head -1``) ends
 the command quietly. Usage errors are one line too, pointing at the subcommand's ``--help``.
+
+From Python, ``main(["dof", "--mechanism", "double", "--json"])`` runs a command in this
+process and returns its exit code, as the ``rsrkit`` command would exit.
 """
 
 from __future__ import annotations
@@ -28,6 +31,8 @@ from .advice import for_command_line
 from .options import Parser
 from .outputs import check_paths
 from .progress import for_command
+
+__all__ = ["SUBCOMMANDS", "build_parser", "main"]
 
 #: Subcommand modules, in the order ``rsrkit --help`` lists them.
 SUBCOMMANDS = (
@@ -65,6 +70,7 @@ class _Version(argparse.Action):
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The ``rsrkit`` argument parser, one subparser per module of ``SUBCOMMANDS``."""
     parser = Parser(
         prog="rsrkit",
         description="Closed-loop mechanisms on Pinocchio (the 3-RSR stacks of the paper, and "
@@ -110,6 +116,13 @@ def _quiet_pipe() -> int:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line ``argv`` (default ``sys.argv[1:]``) in this process.
+
+    Returns:
+        The exit code: 0 on success, 2 for bad input (one line on stderr, never a
+        traceback), 130 on Ctrl-C, 141 when stdout's reader went away. A usage error
+        and ``--help`` leave through argparse's ``SystemExit`` (code 2, and 0).
+    """
     parser = build_parser()
     args, extra = parser.parse_known_args(argv)
     if extra:  # reported by the subcommand, with its own usage

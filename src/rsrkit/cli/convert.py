@@ -6,6 +6,8 @@ import argparse
 
 from ..core.io.convert import convert
 
+__all__ = ["HELP", "NAME", "add_arguments", "run"]
+
 NAME = "convert"
 HELP = (
     "write an .sdf file with loop joints, an example-robot-data robot (cassie, ...) or a "

@@ -6,6 +6,8 @@ import argparse
 
 from ..demo import run_demo
 
+__all__ = ["HELP", "NAME", "add_arguments", "run"]
+
 NAME = "demo"
 HELP = "build the single, double and uncoupled double 3-RSR, solve them and report"
 

@@ -25,6 +25,8 @@ from ..rsr.design.space import MAX_DIMENSION, MAX_LAYERS, Candidate, DesignSpace
 from ..rsr.parameters import PAPER
 from .options import check_count, check_number, count
 
+__all__ = ["HELP", "JSON_KEYS", "NAME", "add_arguments", "layer_counts", "run"]
+
 NAME = "design"
 HELP = "design synthesis: the Pareto front of R, l and layer count for chosen objectives"
 

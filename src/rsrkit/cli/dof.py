@@ -13,6 +13,8 @@ from ._robot import mechanism
 from .motors import check_motor_limits, typed_motors
 from .options import add_mechanism_arguments, add_model_arguments, angles, degrees_noted
 
+__all__ = ["HELP", "NAME", "add_arguments", "run"]
+
 NAME = "dof"
 HELP = (
     "mobility, platform DOF and motion type, free motions, Grübler count and singularity "

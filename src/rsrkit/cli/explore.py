@@ -8,6 +8,8 @@ import sys
 from ._robot import mechanism
 from .options import add_host_argument, add_mechanism_arguments, add_model_arguments
 
+__all__ = ["HELP", "NAME", "add_arguments", "run"]
+
 NAME = "explore"
 HELP = (
     "serve an interactive explorer (motor and task sliders, live closed-loop solve, "

@@ -15,6 +15,8 @@ from .options import (
     add_screw_arguments,
 )
 
+__all__ = ["HELP", "NAME", "add_arguments", "run"]
+
 NAME = "export-html"
 HELP = "write a self-contained HTML page (no server needed) showing the mechanism"
 

@@ -9,6 +9,8 @@ from ..interop.mjcf import MjcfSettings, export_mjcf, mesh_folder, write_export
 from ..interop.mjcf_meshes import MESH_MODES
 from ._robot import add_robot_arguments, robot
 
+__all__ = ["HELP", "NAME", "add_arguments", "run"]
+
 NAME = "export-mjcf"
 HELP = (
     "write a robot as MuJoCo MJCF (loops as connect/weld equalities, couplings as joint "

@@ -21,6 +21,8 @@ from .options import (
 )
 from .poses import format_frames, format_platforms, frames_json, platforms_json
 
+__all__ = ["HELP", "NAME", "add_arguments", "run"]
+
 NAME = "fk"
 HELP = "forward kinematics: frame (platform) poses for given motor values"
 

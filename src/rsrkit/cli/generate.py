@@ -15,6 +15,8 @@ from ..rsr.registry import MODELS, design_of, models_dir
 from ._robot import layer_parameters
 from .options import add_dimension_arguments, check_count, count
 
+__all__ = ["HELP", "NAME", "add_arguments", "run"]
+
 NAME = "generate"
 HELP = (
     "write rsr_single, rsr_double and rsr_double_uncoupled (or one N-layer stack) as "

@@ -15,6 +15,8 @@ from ._robot import mechanism, mechanism_label
 from .options import add_mechanism_arguments, add_model_arguments, check_number, uses_model
 from .poses import format_frames, format_platforms, frames_json, platforms_json
 
+__all__ = ["HELP", "NAME", "add_arguments", "run"]
+
 NAME = "ik"
 HELP = (
     "inverse kinematics: motor values for a frame target (--model), or for a top-platform "

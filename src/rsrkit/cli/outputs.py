@@ -23,8 +23,10 @@ from .._validate import brief
 from ..errors import ParameterError
 
 __all__ = [
+    "FIGURE",
     "INPUTS",
     "OUTPUTS",
+    "PAGE",
     "Output",
     "check_inputs",
     "check_outputs",

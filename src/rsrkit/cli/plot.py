@@ -39,6 +39,18 @@ from .options import (
     uses_model,
 )
 
+__all__ = [
+    "CLOUD_SAMPLES",
+    "HELP",
+    "KINDS",
+    "MAX_PIXELS",
+    "MIN_PIXELS",
+    "NAME",
+    "add_arguments",
+    "figure",
+    "run",
+]
+
 NAME = "plot"
 HELP = "plot the platform pose or the singular values along the sweep, or a workspace"
 

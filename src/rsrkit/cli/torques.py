@@ -238,4 +238,14 @@ def _json(mech, motors, velocity, acceleration, forces, payloads, args, idle) ->
     }
 
 
-__all__ = ["ACCELERATION", "HELP", "MAX_BYTES", "MAX_ROWS", "NAME", "VELOCITY", "read_pose_file"]
+__all__ = [
+    "ACCELERATION",
+    "HELP",
+    "MAX_BYTES",
+    "MAX_ROWS",
+    "NAME",
+    "VELOCITY",
+    "add_arguments",
+    "read_pose_file",
+    "run",
+]

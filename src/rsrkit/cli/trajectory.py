@@ -24,6 +24,18 @@ from ..rsr.trajectory import (
 from ._robot import mechanism, mechanism_label, model_label, stack
 from .options import add_mechanism_arguments, add_model_arguments, check_number, uses_model
 
+__all__ = [
+    "FAILED_RUN",
+    "HELP",
+    "JSON_KEYS",
+    "MIN_BLEND",
+    "MIN_STEPS",
+    "MODEL_JSON_KEYS",
+    "NAME",
+    "add_arguments",
+    "run",
+]
+
 NAME = "trajectory"
 HELP = (
     "the paper's trajectory (eqs. 41-43): theory vs simulated top-platform path; or any "

@@ -18,6 +18,8 @@ from .options import (
     add_screw_arguments,
 )
 
+__all__ = ["HELP", "NAME", "add_arguments", "run"]
+
 NAME = "view"
 HELP = "start a meshcat viewer (127.0.0.1 unless --host), print its URL and serve until Ctrl-C"
 

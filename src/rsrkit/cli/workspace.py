@@ -21,6 +21,8 @@ from .options import (
     uses_model,
 )
 
+__all__ = ["HELP", "JSON_KEYS", "MODEL_JSON_KEYS", "MODEL_SAMPLES", "NAME", "add_arguments", "run"]
+
 NAME = "workspace"
 HELP = (
     "reachable workspace: heights, tilts and volume of a coupled 3-RSR stack, or the "
