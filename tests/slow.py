@@ -76,6 +76,7 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_bad_pose_files_give_one_line",
     ),
     "test_corpus_reference.py": ("test_corpus_robot",),
+    "test_convert_progress.py": ("test_the_command_shows_its_stages_on_a_terminal_only",),
     "test_design.py": (
         "test_a_failing_worker_task_is_one_rsrkit_error",  # a local Dask cluster
         "test_no_feasible_baseline_beats_the_front",
@@ -91,6 +92,10 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_load_reads_an_sdf_file_and_the_example_name",
         "test_mobility_matches_the_hand_count",
         "test_the_viewer_page_of_cassie_carries_its_meshes",
+    ),
+    "test_explorer_cassie_home.py": (  # Cassie loaded, its explorer session built
+        "test_the_knee_spring_loop_is_near_singular_in_any_units",
+        "test_the_session_flags_it_at_home_in_the_page_s_words",
     ),
     "test_finite_screws.py": ("test_triangle_product_is_se3_composition_s1_first",),
     "test_fk_vs_closed_form.py": (

@@ -13,16 +13,23 @@ example-robot-data's robots) and copied into the folder, its reference rewritten
 copy's relative path; meshes of example-robot-data's installed robots, a root every
 loader trusts, stay where they are. A reference outside those roots, or one that names
 no file (``package://../x.stl``, a missing file), is refused, naming it.
+
+The work goes in four stages (read, checked, meshes, written); a long conversion shows
+them as a progress bar by the rule of ``rsrkit._progress`` (on a terminal, quiet in a
+pipe).
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 from lxml import etree
 
 from ..._atomic import OutputError, path_problem
+from ..._progress import bar
 from ...errors import ModelFormatError
 from ...limits import MAX_SIDECAR_BYTES
 from .example_robots import (
@@ -35,7 +42,7 @@ from .example_robots import (
 )
 from .files import read_bounded
 from .folder import write_model_folder
-from .formats import EXAMPLE, MJCF, SDF, SIDECAR_FILE, URDF_FILE, model_source
+from .formats import EXAMPLE, MJCF, SDF, SIDECAR_FILE, URDF_FILE, ModelSource, model_source
 from .loader import read_folder
 from .resources import ResourceRoots, dae_textures, example_robot_data_robots
 from .sdf import SdfConversion, read_sdf, with_motors
@@ -45,9 +52,20 @@ __all__ = ["convert"]
 
 #: Where meshes from outside the source's own folder are copied, inside the output.
 MESH_FOLDER = "meshes"
+#: The stages a progress bar counts, each named once it is done.
+STAGES = ("read", "checked", "meshes", "written")
+
+#: Marks a stage done (its name, from ``STAGES``).
+_Stage = Callable[[str], None]
 
 
-def convert(source: str | os.PathLike, out: str | os.PathLike, *, force: bool = False) -> Path:
+def convert(
+    source: str | os.PathLike,
+    out: str | os.PathLike,
+    *,
+    force: bool = False,
+    progress: bool | None = None,
+) -> Path:
     """Write ``source`` (a model folder, an ``.sdf`` file or an example-robot-data name) as
     the model folder ``out``; returns ``out``.
 
@@ -56,6 +74,8 @@ def convert(source: str | os.PathLike, out: str | os.PathLike, *, force: bool = 
         out: the folder to write (replaced whole; an existing non-empty folder only with
             ``force``).
         force: replace an existing folder.
+        progress: a bar over the stages on stderr (None: the rule of ``rsrkit._progress``,
+            a bar on a terminal once the work lasts half a second).
     """
     for text, error in ((str(source), ModelFormatError), (str(out), OutputError)):
         problem = path_problem(text)  # before any probe: the OS would raise OSError
@@ -68,43 +88,73 @@ def convert(source: str | os.PathLike, out: str | os.PathLike, *, force: bool = 
     if out.is_dir() and any(out.iterdir()) and not force:
         raise OutputError(f"{out} exists and is not empty; pass --force to replace it")
     found = model_source(source)
+    with _stages(progress, f"converting {Path(found.name).name}") as stage:
+        written = _convert(found, out, stage)
+        stage("written")
+        return written
+
+
+def _convert(found: ModelSource, out: Path, stage: _Stage) -> Path:
     if found.kind == EXAMPLE and found.name in EXAMPLE_TREES:
         text, sidecar, path = read_example_tree(found.name)
+        stage("read")
         roots = ResourceRoots.of_model(path.parent, tree_package_dirs())
-        urdf_xml, files = _bundle(text, roots, str(path))
+        urdf_xml, files = _bundle(text, roots, str(path), stage)
         return write_model_folder(out, urdf_xml, sidecar.to_yaml(), files)
     if found.kind == EXAMPLE:
         entry = EXAMPLE_ROBOTS[found.name]
         root = example_robot_data_dir()
         conv = with_motors(read_sdf(root / entry.path, package_dirs=[root]), entry.motors)
-        return _write_sdf(conv, out)
+        return _write_sdf(conv, out, stage)
     if found.kind == MJCF:
         raise ModelFormatError(
             f"{found.name}: an MJCF file is not converted to a model folder yet; every "
             "command reads it directly (--model robot.xml)"
         )
     if found.kind == SDF:
-        return _write_sdf(read_sdf(found.local_path()), out)
+        return _write_sdf(read_sdf(found.local_path()), out, stage)
     text, _, folder = read_folder(found.local_path())
+    stage("read")
     roots = ResourceRoots.of_model(folder)
-    urdf_xml, files = _bundle(text, roots, f"{folder / URDF_FILE}")
+    urdf_xml, files = _bundle(text, roots, f"{folder / URDF_FILE}", stage)
     sidecar_raw = read_bounded(folder / SIDECAR_FILE, MAX_SIDECAR_BYTES, "robot.yaml")
     sidecar_text = sidecar_raw.decode("utf-8")  # read_folder checked it is UTF-8
     return write_model_folder(out, urdf_xml, sidecar_text, files)
 
 
-def _write_sdf(conv: SdfConversion, out: Path) -> Path:
+@contextlib.contextmanager
+def _stages(progress: bool | None, label: str) -> Iterator[_Stage]:
+    """A function that marks a stage of ``STAGES`` done, on a bar when one shows."""
+    shown = bar(total=len(STAGES), progress=progress, desc=label, unit="stage")
+
+    def done(name: str) -> None:
+        if shown is not None:
+            shown.set_postfix_str(name, refresh=False)
+            shown.update()
+
+    try:
+        yield done
+    finally:
+        if shown is not None:
+            shown.close()
+
+
+def _write_sdf(conv: SdfConversion, out: Path, stage: _Stage) -> Path:
+    stage("read")
     roots = conv.resources or ResourceRoots.of_model(Path(conv.source).parent)
-    urdf_xml, files = _bundle(conv.written_urdf_xml(), roots, conv.source or "<sdf>")
+    urdf_xml, files = _bundle(conv.written_urdf_xml(), roots, conv.source or "<sdf>", stage)
     return write_model_folder(out, urdf_xml, sidecar_of(conv).to_yaml(), files)
 
 
-def _bundle(urdf_xml: str, roots: ResourceRoots, where: str) -> tuple[str, list[tuple[Path, Path]]]:
+def _bundle(
+    urdf_xml: str, roots: ResourceRoots, where: str, stage: _Stage
+) -> tuple[str, list[tuple[Path, Path]]]:
     """(URDF text with its mesh references pointing at the copies, [(file, path inside the
     output)]): the URDF checked as loading checks it, every mesh and texture located by
     the resources rule; the text is returned unchanged when no reference moves."""
     tree = parse_xml(urdf_xml, where)
     check_urdf(robot_of(tree, where), where)
+    stage("checked")
     shared = example_robot_data_robots()
     shared = shared.resolve() if shared is not None else None
     home = roots.folder.resolve() if roots.folder is not None else None
@@ -127,6 +177,7 @@ def _bundle(urdf_xml: str, roots: ResourceRoots, where: str) -> tuple[str, list[
         if name != rel.as_posix():
             element.set("filename", rel.as_posix())
             changed = True
+    stage("meshes")
     text = urdf_xml
     if changed:
         etree.indent(tree, space="  ")
