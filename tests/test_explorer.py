@@ -276,11 +276,14 @@ def test_a_typed_value_beyond_a_limit_is_clamped_and_said_and_each_tab_is_its_ow
     assert "-170.00° is outside its limits [0.00, 180.00]°" in note
     assert "clamped to the limit 0.00°" in note
     assert page.input_value("#motor-0-value") == "0.00"
-    # The rates: this solve counted in the last second, then no more.
-    rates = headless.wait_for(page, "() => explorer.rates", None, lambda r: r and r["solves"] >= 1)
+    # The rates: this solve counted in its second (the peak: on a loaded machine the page
+    # may be looked at after that second), then no more.
+    rates = headless.wait_for(
+        page, "() => explorer.rates", None, lambda r: r and r["peak"]["solves"] >= 1
+    )
     shown = page.inner_text("#rates")
-    assert re.match(r"[1-9]\d* solves/s; view \d+ updates/s, \d+ frames/s", shown), shown
-    assert rates["updates"] >= 1  # the scene commands of that pose
+    assert re.match(r"\d+ solves/s; view \d+ updates/s, \d+ frames/s", shown), shown
+    assert rates["peak"]["updates"] >= 1  # the scene commands of that pose
     headless.wait_for(page, "() => explorer.rates.solves", None, lambda n: n == 0)
     assert page.inner_text("#rates").startswith("0 solves/s")
     # A second tab: a session of its own, at home, not this tab's pose.

@@ -38,6 +38,7 @@ function startExplorer(pane, withControls, mirror) {
       ex.batches += 1;
       ex.batchTimes.push(t0);
       ex.applyMs += performance.now() - t0;  // time spent applying scene commands
+      countRates(ex, withControls);
       return;
     }
     const msg = JSON.parse(event.data);
@@ -48,7 +49,10 @@ function startExplorer(pane, withControls, mirror) {
     } else if (msg.type === "state") {
       ex.state = msg;
       ex.states += 1;
-      if (msg.request !== "home") ex.solveTimes.push(performance.now());
+      if (msg.request !== "home") {
+        ex.solveTimes.push(performance.now());
+        countRates(ex, withControls);
+      }
       if (withControls) showState(ex, msg);
       if (ex.inflight !== null && msg.id === ex.inflight) { ex.inflight = null; pump(ex); }
     } else if (msg.type === "analysis") {
@@ -97,19 +101,29 @@ function showTabNote(note) {
 function startRates(ex, withControls) {
   const frame = (t) => { ex.frameTimes.push(t); requestAnimationFrame(frame); };
   requestAnimationFrame(frame);
-  setInterval(() => {
-    const now = performance.now();
-    const recent = (times) => {
-      while (times.length && times[0] < now - RATE_WINDOW) times.shift();
-      return times.length * 1000 / RATE_WINDOW;
-    };
-    ex.rates = { solves: recent(ex.solveTimes), updates: recent(ex.batchTimes), fps: recent(ex.frameTimes) };
-    const node = document.getElementById("rates");
-    if (withControls && node) {
-      node.textContent = `${ex.rates.solves.toFixed(0)} solves/s; view ` +
-        `${ex.rates.updates.toFixed(0)} updates/s, ${ex.rates.fps.toFixed(0)} frames/s`;
-    }
-  }, 250);
+  setInterval(() => countRates(ex, withControls), 250);
+}
+
+//: Count the solves, scene updates and frames of the last RATE_WINDOW, and show them.
+//: Called every 250 ms and at each solve and update, so that the highest rates so far
+//: (`peak`) count every one even when the timer runs late on a loaded machine.
+function countRates(ex, withControls) {
+  const now = performance.now();
+  const recent = (times) => {
+    while (times.length && times[0] < now - RATE_WINDOW) times.shift();
+    return times.length * 1000 / RATE_WINDOW;
+  };
+  const solves = recent(ex.solveTimes), updates = recent(ex.batchTimes);
+  const peak = ex.rates ? ex.rates.peak : { solves: 0, updates: 0 };
+  ex.rates = {
+    solves: solves, updates: updates, fps: recent(ex.frameTimes),
+    peak: { solves: Math.max(peak.solves, solves), updates: Math.max(peak.updates, updates) },
+  };
+  const node = document.getElementById("rates");
+  if (withControls && node) {
+    node.textContent = `${ex.rates.solves.toFixed(0)} solves/s; view ` +
+      `${ex.rates.updates.toFixed(0)} updates/s, ${ex.rates.fps.toFixed(0)} frames/s`;
+  }
 }
 
 // -- requests: one in flight, the latest pending one wins ------------------------------
