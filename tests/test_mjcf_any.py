@@ -397,8 +397,8 @@ def test_a_floating_root_becomes_a_freejoint_and_other_joints_are_refused():
         '<link name="ground"><inertial><mass value="1"/>',
         '<link name="ground"><inertial><mass value="0"/>',
     )
-    with pytest.raises(rsrkit.ModelFormatError, match=r"ground.*no mass"):
-        mjcf_xml(load_text(massless, sidecar, name="massless"))
+    notes = export_mjcf(load_text(massless, sidecar, name="massless")).notes
+    assert any("without a usable inertia (ground)" in n for n in notes)  # mjcf_inertia
 
 
 def test_cli_exports_any_model_folder(robots, tmp_path, capsys):

@@ -11,6 +11,7 @@ Each case below gives one model to all of them and expects the same answer from 
 from __future__ import annotations
 
 import shutil
+import struct
 from pathlib import Path
 
 import pytest
@@ -25,9 +26,15 @@ from rsrkit.viz.html_export import export_html
 from rsrkit.viz.scene import MechanismScene
 
 from .conftest import DATA
-from .test_hostile_files import STL, _with_mesh
+from .test_hostile_files import _with_mesh
 
 VALID = DATA / "broken" / "valid"
+#: A 1 cm tetrahedron as a binary STL (MuJoCo reads no ASCII STL, nor fewer than 4
+#: vertices, and export-mjcf loads its file in MuJoCo before writing it).
+_CORNERS = ((0, 0, 0), (0.01, 0, 0), (0, 0.01, 0), (0, 0, 0.01))
+STL = bytes(80) + struct.pack("<I", 4)
+for _face in ((0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)):
+    STL += struct.pack("<12fH", 0, 0, 0, *(c for k in _face for c in _CORNERS[k]), 0)
 
 
 def _consumers(mech, tmp_path: Path):

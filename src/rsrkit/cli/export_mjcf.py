@@ -5,14 +5,16 @@ from __future__ import annotations
 import argparse
 
 from .._canonical import canonical_json
-from ..interop.mjcf import MjcfSettings, export_mjcf, mesh_folder, write_export
+from ..interop.mjcf import MjcfSettings, check_export, export_mjcf, mesh_folder, write_export
 from ..interop.mjcf_meshes import MESH_MODES
+from ..interop.mjcf_validation import ExportCheck
 from ._robot import add_robot_arguments, robot
 
 NAME = "export-mjcf"
 HELP = (
     "write a robot as MuJoCo MJCF (loops as connect/weld equalities, couplings as joint "
-    "equalities, motors as position servos, meshes copied beside the file)"
+    "equalities, motors as position servos, meshes copied beside the file), once MuJoCo "
+    "has loaded it, stepped it and held its loops"
 )
 
 
@@ -43,6 +45,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         action="store_true",
         help="do not limit the servo forces to the URDF efforts",
     )
+    parser.add_argument(
+        "--no-check",
+        action="store_true",
+        help="write the file without loading it in MuJoCo first (by default MuJoCo must load "
+        "it, step it from home and hold its loops, or nothing is written)",
+    )
     parser.add_argument("--json", action="store_true", help="print a JSON object")
 
 
@@ -56,7 +64,11 @@ def run(args: argparse.Namespace) -> int:
         mesh_dir=mesh_folder(args.out),
         resource_roots=args.resource_root,
     )
-    path = write_export(export, args.out)
+    check = None if args.no_check else check_export(export)
+    path = write_export(export, args.out, check=False)
+    notes = list(export.notes)
+    if check is None:
+        notes.append("not checked in MuJoCo (--no-check)")
     if args.json:
         print(
             canonical_json(
@@ -67,12 +79,25 @@ def run(args: argparse.Namespace) -> int:
                     "motors": list(mech.actuation.motors),
                     "kp": [float(v) for v in export.gains.kp],
                     "kv": [float(v) for v in export.gains.kv],
-                    "notes": list(export.notes),
+                    "notes": notes,
+                    "check": None if check is None else _check_json(check),
                 }
             )
         )
         return 0
     print(path)
-    for note in export.notes:
+    for note in notes:
         print(f"note: {note}")
     return 0
+
+
+def _check_json(check: ExportCheck) -> dict[str, float | int]:
+    """What MuJoCo made of the file (``--json``)."""
+    return {
+        "steps": check.steps,
+        "time": check.time,
+        "equalities": check.equalities,
+        "initial_violation": check.initial_violation,
+        "violation": check.violation,
+        "tolerance": check.tolerance,
+    }

@@ -24,7 +24,12 @@ Pinocchio tree, geometry, loops, couplings and motors), with ``xml.etree.Element
   from the URDF effort;
 - joint limits are written when the mechanism respects them (a robot loaded with
   ``respect_limits=False`` closes outside them, where MuJoCo would push it back);
-- meshes are copied into a folder beside the XML, or referenced ([`mjcf_meshes`][]).
+- meshes are copied into a folder beside the XML, or referenced ([`mjcf_meshes`][]);
+- bodies whose inertia MuJoCo refuses (no mass, a point mass) get MuJoCo's
+  ``boundmass``/``boundinertia``, with a note naming them ([`mjcf_inertia`][]).
+
+[`write_mjcf`][] and [`write_export`][] write the file only once MuJoCo has compiled it,
+stepped it from home and held its loops ([`check_export`][], [`mjcf_validation`][]).
 
 Contacts are off by default (``contype = conaffinity = 0``): the links of a closed chain
 touch at their joints by construction. The keyframe ``home`` holds qpos0 and the home
@@ -52,15 +57,18 @@ from ..core.mechanism import Mechanism
 from ..errors import ModelFormatError, ParameterError
 from ..rsr.layout import stack_names
 from ..rsr.parameters import StackDesign
+from .mjcf_inertia import BOUND_FRACTION, inertia_bounds, unusable, violates_triangle
 from .mjcf_joints import FLOATING_BALL, FLOATING_SLIDES, JointMap, joint_maps, qpos_values
 from .mjcf_meshes import MESH_MODES, MeshAsset, MeshPlan, copy_meshes, plan_meshes
 from .mjcf_servos import ServoGains, joint_damping, servo_gains
+from .mjcf_validation import ExportCheck, check_mjcf
 
 __all__ = [
     "PLATFORM_BALL",
     "PLATFORM_SLIDES",
     "MjcfExport",
     "MjcfSettings",
+    "check_export",
     "export_mjcf",
     "joint_layout",
     "mesh_folder",
@@ -206,6 +214,8 @@ class MjcfExport:
         gains: the position servos' gains.
         meshes: the mesh assets (files to copy for ``meshes='copy'``).
         notes: what was left out or approximated, one sentence each.
+        robot: the mechanism's name.
+        mesh_dir: the mesh folder the XML names, relative to it (``copy`` only).
     """
 
     xml: str
@@ -214,6 +224,8 @@ class MjcfExport:
     gains: ServoGains
     meshes: tuple[MeshAsset, ...]
     notes: tuple[str, ...]
+    robot: str = ""
+    mesh_dir: str | None = None
 
 
 def _fmt(value: float) -> str:
@@ -459,7 +471,8 @@ def export_mjcf(
     chains: dict[int, list[int]] = {}
     for j in range(1, model.njoints):
         chains.setdefault(host[j], []).append(j)
-    unbalanced = []
+    unbalanced: list[str] = []
+    moving: dict[str, pin.Inertia] = {}  # written moving bodies
     for j in range(1, model.njoints):
         if host[j] != j:
             continue  # written in the body of the joint it is merged into
@@ -473,21 +486,27 @@ def export_mjcf(
             # joint k's frame in the body's (a merged massless parent's joint sits above it)
             frame = pin.SE3.Identity() if k == j else data.oMi[j].actInv(data.oMi[k])
             _joint(body, model, by_joint[k], frame, q_ref, damping, motor_dofs, settings, limits)
-        if model.inertias[j].mass <= 0.0:
-            raise ModelFormatError(
-                f"link {names[j]!r} moves (joint {model.names[j]!r}) but has no mass; MuJoCo "
-                "refuses moving bodies without mass and inertia: give it an <inertial>"
-            )
         _inertial(body, model.inertias[j])
-        if _violates_triangle(model.inertias[j]):
+        moving[names[j]] = model.inertias[j]
+        if violates_triangle(model.inertias[j]) and not unusable(model.inertias[j]):
             unbalanced.append(names[j])
         bodies[j] = body
+    bounds = inertia_bounds(moving, mech.name)
+    if bounds is not None:
+        compiler.set("boundmass", _fmt(bounds.mass))
+        compiler.set("boundinertia", _fmt(bounds.inertia))
+        unusable_bodies = [n for n, i in moving.items() if unusable(i)]
+        notes.append(
+            f"bodies without a usable inertia ({_listed(unusable_bodies)}): MuJoCo's "
+            f"boundmass={bounds.mass:g} kg and boundinertia={bounds.inertia:g} kg m^2 "
+            f"({BOUND_FRACTION:g} of the heaviest body, rounded down) raise "
+            f"{_listed(list(bounds.raised))}"
+        )
     if unbalanced:
         compiler.set("balanceinertia", "true")
         notes.append(
             "inertias that violate the triangle inequality (MuJoCo refuses them) were "
-            f"balanced by MuJoCo's balanceinertia: {', '.join(unbalanced[:8])}"
-            + (", ..." if len(unbalanced) > 8 else "")
+            f"balanced by MuJoCo's balanceinertia: {_listed(unbalanced)}"
         )
     for k, (obj, collision) in enumerate(objects):
         name = obj.name + ("_collision" if collision else "")
@@ -550,7 +569,8 @@ def export_mjcf(
     ET.indent(tree, space="  ")
     text = "<?xml version='1.0' encoding='utf-8'?>\n"
     text += ET.tostring(root, encoding="unicode") + "\n"
-    return MjcfExport(text, q_ref, maps, gains, plan.assets, tuple(notes))
+    folder = (mesh_dir or "meshes") if meshes == "copy" and plan.assets else None
+    return MjcfExport(text, q_ref, maps, gains, plan.assets, tuple(notes), mech.name, folder)
 
 
 def _joint(body, model, jm: JointMap, frame, q_ref, damping, motor_dofs, settings, limits) -> None:
@@ -629,12 +649,9 @@ def _hosts(mech: Mechanism, maps: tuple[JointMap, ...]) -> list[int]:
     return host
 
 
-def _violates_triangle(inertia: pin.Inertia) -> bool:
-    """Principal moments that break A + B >= C (MuJoCo's check, relative 1e-12)."""
-    if inertia.mass <= 0.0:
-        return False
-    moments = np.sort(np.linalg.eigvalsh(np.asarray(inertia.inertia)))
-    return bool(moments[0] + moments[1] < moments[2] * (1.0 - 1e-12))
+def _listed(names: list[str]) -> str:
+    """At most 8 names, comma-separated."""
+    return ", ".join(names[:8]) + (", ..." if len(names) > 8 else "")
 
 
 def _sites(model: pin.Model, names: list[str], bodies: dict[int, ET.Element]) -> None:
@@ -722,8 +739,9 @@ def write_mjcf(
     resource_roots: Sequence[str | os.PathLike] = (),
 ) -> Path:
     """Write the MJCF to ``path`` (parent folders created) and, with ``meshes='copy'``,
-    the mesh files the model references into ``<stem>_meshes/`` beside it; every file is
-    written atomically. Returns the XML's path."""
+    the mesh files the model references into ``<stem>_meshes/`` beside it, once MuJoCo has
+    loaded and stepped it ([`check_export`][]); every file is written atomically, none
+    when the check fails. Returns the XML's path."""
     mech = _mechanism(source)
     if meshes not in MESH_MODES:
         raise ParameterError(f"meshes must be one of {', '.join(MESH_MODES)}, got {meshes!r}")
@@ -733,9 +751,27 @@ def write_mjcf(
     return write_export(export, path)
 
 
-def write_export(export: MjcfExport, path: str | Path) -> Path:
+def check_export(export: MjcfExport) -> ExportCheck:
+    """Load an [`export_mjcf`][] result in MuJoCo (with the mesh files it will be written
+    with), step it from home and check that its loops hold
+    ([`rsrkit.interop.mjcf_validation`][]); MjcfRefusedError says why not."""
+    assets = {}
+    for a in export.meshes:
+        if not Path(a.file).is_absolute():
+            try:
+                assets[f"{export.mesh_dir}/{a.file}"] = a.source.read_bytes()
+            except OSError as exc:
+                raise ModelFormatError(f"cannot read mesh {a.source}: {exc.strerror}") from None
+    return check_mjcf(export.xml, assets, name=export.robot or "the model")
+
+
+def write_export(export: MjcfExport, path: str | Path, *, check: bool = True) -> Path:
     """Write an [`export_mjcf`][] result to ``path`` with its mesh files (those of a
-    ``copy`` export, into ``<stem>_meshes/``, the folder it was exported for)."""
+    ``copy`` export, into ``<stem>_meshes/``, the folder it was exported for), after
+    [`check_export`][] (``check=False``: written unchecked). Nothing is written when the
+    check fails."""
+    if check:
+        check_export(export)
     path = Path(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)

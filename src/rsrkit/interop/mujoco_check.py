@@ -21,6 +21,7 @@ from ..core.mechanism import Mechanism
 from ..errors import ConvergenceError, ParameterError, RsrkitError
 from .mjcf import joint_layout
 from .mjcf_joints import configuration_from_values, qpos_values
+from .mjcf_validation import mujoco_module
 
 __all__ = [
     "CHECK_EVERY",
@@ -45,19 +46,9 @@ MAX_DURATION = 20.0
 RAMP_DURATION = 0.5
 
 
-def _mujoco():
-    try:
-        import mujoco
-    except ImportError:
-        raise RsrkitError(
-            "MuJoCo is not installed; install the optional extra: pip install 'rsrkit[mujoco]'"
-        ) from None
-    return mujoco
-
-
 def load_model(xml: str):
     """Compile MJCF text into a ``mujoco.MjModel``; compile errors raise RsrkitError."""
-    mujoco = _mujoco()
+    mujoco = mujoco_module()
     try:
         return mujoco.MjModel.from_xml_string(xml)
     except ValueError as exc:
@@ -99,7 +90,7 @@ class SettledPose:
 def platform_bodies(model) -> tuple[str, ...]:
     """Names of the platform bodies of a 3-RSR stack's MJCF (``*_platform``), bottom to top
     (tree order); empty for other robots."""
-    mujoco = _mujoco()
+    mujoco = mujoco_module()
     names = []
     for b in range(model.nbody):
         name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b)
@@ -139,7 +130,7 @@ def settle(
             only: a slow creep of an idle freedom (an overdamped pendulum) may take minutes
             to die out while the forces that hold the pose are already fixed.
     """
-    mujoco = _mujoco()
+    mujoco = mujoco_module()
     try:
         ctrl = np.asarray(targets, dtype=float).reshape(-1)
     except (TypeError, ValueError):
@@ -231,7 +222,7 @@ def settle(
 def _dynamic_force(model, data, still) -> float:
     """SettledPose.dynamic_force of the current state (kinematics and qacc up to date);
     ``still``: scratch MjData, set to the same pose at zero velocity."""
-    mujoco = _mujoco()
+    mujoco = mujoco_module()
     inertial = np.zeros(model.nv)
     mujoco.mj_mulM(model, data, inertial, data.qacc)
     still.qpos[:] = data.qpos
@@ -245,7 +236,7 @@ def _dynamic_force(model, data, still) -> float:
 
 
 def _joint_values(model, mech: Mechanism, qpos: np.ndarray) -> dict[str, np.ndarray]:
-    mujoco = _mujoco()
+    mujoco = mujoco_module()
     out = {}
     for jm in joint_layout(mech):
         for name in jm.mjcf_names:
@@ -261,7 +252,7 @@ def _joint_values(model, mech: Mechanism, qpos: np.ndarray) -> dict[str, np.ndar
 def qpos_from_configuration(model, mech: Mechanism, q: np.ndarray) -> np.ndarray:
     """MuJoCo qpos of ``mech``'s MJCF export for the rsrkit configuration ``q``
     ([`rsrkit.interop.mjcf_joints`][] gives the rules per joint type)."""
-    mujoco = _mujoco()
+    mujoco = mujoco_module()
     q = mech.check_configuration(q)
     qpos = model.qpos0.copy()
     for jm in joint_layout(mech):

@@ -1,0 +1,152 @@
+"""MuJoCo loads an MJCF export, steps it, and its loops hold: checked before the file is written.
+
+[`check_mjcf`][] gives the MJCF text (with its mesh files) to MuJoCo's own model compiler
+(``mujoco.MjSpec.from_string(...).compile()``): whatever MuJoCo refuses (an inertia
+without positive eigenvalues, a mesh it cannot read) is refused here, in one line that
+quotes MuJoCo. It then starts from the ``home`` keyframe (the closed home, servos at their
+home targets), takes [`CHECK_STEPS`][] steps and measures the equality constraints: every
+loop (``connect``: the distance between the two points [m]; ``weld``: the same plus the
+rotation error) and every coupling (``joint``: [rad or m]). The export holds when the
+simulation stays finite, MuJoCo raises no instability warning, and the largest violation is
+at most [`LOOP_TOLERANCE`][].
+
+Why that tolerance: MuJoCo's loops are soft constraints (``solref`` 1 ms, ``solimp``
+0.9999, [`rsrkit.interop.mjcf.MjcfSettings`][]): under gravity they stretch in proportion to
+the load they carry, during the first steps more than at rest (the servos take the load).
+On the 24 robots of the test corpus the violation after 100 steps from home is at most
+6.7e-6 m with gravity (old_digit_like_2legs' light rods) and below 2e-14 m without
+(docs/mujoco_agreement.md has the figures). A loop that does not hold (a 1e-9 kg coupler
+carrying a 20 kg four-bar, an inertia that makes the step unstable) opens by millimetres
+or diverges within those steps; 1e-4 m lies between the two, 15 times above the corpus.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ModelFormatError, RsrkitError
+
+__all__ = [
+    "CHECK_STEPS",
+    "LOOP_TOLERANCE",
+    "ExportCheck",
+    "MjcfRefusedError",
+    "check_mjcf",
+    "compile_mjcf",
+    "mujoco_module",
+]
+
+#: Steps simulated from home before the loops are measured (0.05 s at the default 0.5 ms).
+CHECK_STEPS = 100
+#: Largest equality-constraint violation after those steps [m, or rad for couplings and
+#: weld rotations] (module docstring: why this value).
+LOOP_TOLERANCE = 1e-4
+
+
+class MjcfRefusedError(ModelFormatError):
+    """MuJoCo refuses an MJCF export, or its loops do not hold when it is stepped."""
+
+
+@dataclass(frozen=True)
+class ExportCheck:
+    """What MuJoCo made of an MJCF export.
+
+    Attributes:
+        steps: steps simulated from the ``home`` keyframe.
+        time: simulated time [s].
+        initial_violation: largest equality-constraint violation at home [m or rad].
+        violation: largest equality-constraint violation after the steps [m or rad].
+        tolerance: the violation allowed ([`LOOP_TOLERANCE`][]).
+        equalities: number of equality constraints (loops and couplings).
+    """
+
+    steps: int
+    time: float
+    initial_violation: float
+    violation: float
+    tolerance: float
+    equalities: int
+
+
+def mujoco_module():
+    """The ``mujoco`` module; RsrkitError with the install line when it is missing."""
+    try:
+        import mujoco
+    except ImportError:
+        raise RsrkitError(
+            "MuJoCo is not installed; install the optional extra: pip install 'rsrkit[mujoco]'"
+        ) from None
+    return mujoco
+
+
+def compile_mjcf(xml: str, assets: Mapping[str, bytes] | None = None):
+    """Compile MJCF text with MuJoCo's model compiler (``MjSpec``) into an ``MjModel``.
+
+    ``assets``: file contents by the name the MJCF gives (``meshdir/file``), for files not
+    yet on disk. Raises MjcfRefusedError quoting MuJoCo's message on one line."""
+    mujoco = mujoco_module()
+    try:
+        spec = mujoco.MjSpec.from_string(xml, assets=dict(assets or {}))
+        return spec.compile()
+    except ValueError as exc:
+        message = "; ".join(line.strip() for line in str(exc).splitlines() if line.strip())
+        raise MjcfRefusedError(f"MuJoCo cannot compile the MJCF: {message}") from None
+
+
+def _violation(mujoco, model, data) -> float:
+    mujoco.mj_forward(model, data)
+    rows = data.efc_pos[: data.ne]
+    return float(np.abs(rows).max()) if data.ne else 0.0
+
+
+def check_mjcf(
+    xml: str,
+    assets: Mapping[str, bytes] | None = None,
+    *,
+    name: str = "the model",
+    steps: int = CHECK_STEPS,
+    tolerance: float = LOOP_TOLERANCE,
+) -> ExportCheck:
+    """Compile ``xml`` in MuJoCo, step it from its ``home`` keyframe and check that its
+    equality constraints hold (module docstring).
+
+    Raises:
+        MjcfRefusedError: MuJoCo refuses the file, the simulation blows up, or a loop or
+            coupling opens by more than ``tolerance`` (``name`` is the robot, for the
+            message).
+    """
+    mujoco = mujoco_module()
+    model = compile_mjcf(xml, assets)
+    data = mujoco.MjData(model)
+    if model.nkey:
+        mujoco.mj_resetDataKeyframe(model, data, 0)
+    initial = _violation(mujoco, model, data)
+    mujoco.mj_step(model, data, nstep=steps)
+    unstable = int(data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number)
+    violation = _violation(mujoco, model, data)
+    finite = bool(np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel)))
+    if unstable or not finite or not math.isfinite(violation):
+        raise MjcfRefusedError(
+            f"MuJoCo loads the MJCF of {name} but its simulation diverges within {steps} "
+            f"steps from home (an inertia or a constraint it cannot integrate)"
+        )
+    if violation > tolerance:
+        row = int(np.argmax(np.abs(data.efc_pos[: data.ne])))
+        equality = int(data.efc_id[row])
+        label = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_EQUALITY, equality) or str(equality)
+        raise MjcfRefusedError(
+            f"the loops of {name} do not hold in MuJoCo: equality {label!r} opens by "
+            f"{violation:.3g} (m or rad) after {steps} steps from home, more than {tolerance:g}"
+        )
+    return ExportCheck(
+        steps=steps,
+        time=float(data.time),
+        initial_violation=initial,
+        violation=violation,
+        tolerance=tolerance,
+        equalities=int(model.neq),
+    )
