@@ -114,6 +114,11 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_frame_ik_meets_regular_targets_on_a_robot_we_did_not_write",
     ),
     "test_mjcf.py": ("test_cli_writes_the_same_file_as_the_api",),
+    "test_mjcf_export_checked.py": (
+        "test_a_massless_coupler_and_a_point_mass_crank_load_with_mujocos_bounds",
+        "test_a_loop_mujoco_cannot_hold_is_refused_in_one_line_and_nothing_written",
+        "test_corpus_robots_we_did_not_write_load_step_and_hold_their_loops",
+    ),
     "test_mobility.py": ("test_dof_as_a_function_of_the_number_of_layers",),
     "test_native.py": (
         "test_the_engine_returns_the_python_answer_on_seeded_sweeps",
