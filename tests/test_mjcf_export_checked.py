@@ -14,7 +14,7 @@ and the loop gaps are measured here from MuJoCo's body poses (the two points of 
 - three corpus robots we did not write (Pollen's Reachy Mini, Drake's strandbeest,
   Menagerie's Robotiq 2F-85) load, step 100 steps and hold their loops to
   ``LOOP_TOLERANCE`` (MuJoCo's loops are soft: they stretch under load, by 5e-9 m to
-  2.5e-7 m on these three; rsrkit.interop.mjcf_validation says why 1e-4 m).
+  2.5e-7 m on these three; rsrkit.interop.mjcf_validation says why 1e-3 m).
 """
 
 from __future__ import annotations
@@ -22,6 +22,7 @@ from __future__ import annotations
 import json
 import re
 import shutil
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -127,7 +128,7 @@ def test_a_loop_mujoco_cannot_hold_is_refused_in_one_line_and_nothing_written(tm
     out = tmp_path / "out" / "four_bar.xml"
     code, err = _export(capsys, folder, out)
     assert code == 2 and err.count("\n") == 1, err
-    assert "loops of four_bar do not hold in MuJoCo" in err and "more than 0.0001" in err
+    assert "loops of four_bar do not hold in MuJoCo" in err and "more than 0.001" in err
     assert not out.parent.exists()
     # in zero gravity nothing loads the loop: the same model holds, and is written
     code, report = _export(capsys, folder, out, "--no-gravity")
@@ -151,6 +152,16 @@ def test_a_model_without_any_usable_inertia_is_refused_naming_a_body(tmp_path, c
     assert code == 2 and err.count("\n") == 1
     assert "no moving body of four_bar has a usable mass and inertia (e.g. 'A')" in err
     assert not out.exists() and list(tmp_path.iterdir()) == [folder]
+
+
+def test_without_mujoco_export_mjcf_refuses_unless_told_not_to_check(tmp_path, capsys, monkeypatch):
+    monkeypatch.setitem(sys.modules, "mujoco", None)  # import mujoco raises ImportError
+    out = tmp_path / "four_bar.xml"
+    code, err = _export(capsys, FOUR_BAR, out)
+    assert code == 2 and err.count("\n") == 1 and not out.exists()
+    assert "MuJoCo is not installed" in err and "--no-check" in err
+    code, report = _export(capsys, FOUR_BAR, out, "--no-check")
+    assert code == 0 and report["check"] is None and out.is_file()
 
 
 def test_what_mujoco_refuses_to_compile_is_one_line_quoting_mujoco():

@@ -7,7 +7,7 @@ import argparse
 from .._canonical import canonical_json
 from ..interop.mjcf import MjcfSettings, check_export, export_mjcf, mesh_folder, write_export
 from ..interop.mjcf_meshes import MESH_MODES
-from ..interop.mjcf_validation import ExportCheck
+from ..interop.mjcf_validation import ExportCheck, mujoco_module
 from ._robot import add_robot_arguments, robot
 
 NAME = "export-mjcf"
@@ -64,7 +64,10 @@ def run(args: argparse.Namespace) -> int:
         mesh_dir=mesh_folder(args.out),
         resource_roots=args.resource_root,
     )
-    check = None if args.no_check else check_export(export)
+    check = None
+    if not args.no_check:
+        mujoco_module(", or write the file unchecked with --no-check")
+        check = check_export(export)
     path = write_export(export, args.out, check=False)
     notes = list(export.notes)
     if check is None:

@@ -14,10 +14,14 @@ Why that tolerance: MuJoCo's loops are soft constraints (``solref`` 1 ms, ``soli
 0.9999, [`rsrkit.interop.mjcf.MjcfSettings`][]): under gravity they stretch in proportion to
 the load they carry, during the first steps more than at rest (the servos take the load).
 On the 24 robots of the test corpus the violation after 100 steps from home is at most
-6.7e-6 m with gravity (old_digit_like_2legs' light rods) and below 2e-14 m without
-(docs/mujoco_agreement.md has the figures). A loop that does not hold (a 1e-9 kg coupler
-carrying a 20 kg four-bar, an inertia that makes the step unstable) opens by millimetres
-or diverges within those steps; 1e-4 m lies between the two, 15 times above the corpus.
+6.7e-6 m with gravity (old_digit_like_2legs' light rods) and below 2e-14 without; Cassie as
+``rsrkit.load("cassie")`` builds it (example-robot-data's loops, whose legs fall: no motor
+holds the springs) stretches its welds by 8.3e-5 during the first 0.04 s, then by 9e-6
+(docs/mujoco_agreement.md has the figures). A loop that does not hold lets its links fall:
+in the 0.05 s of the check they drop by up to g t^2 / 2 = 12 mm (a four-bar whose 1e-9 kg
+coupler cannot carry the links opens by 8 mm). 1e-3 lies between the two, 12 times above
+the largest stretch seen and 8 times below that fall. Without gravity nothing loads the
+loops from rest, and the check is that MuJoCo compiles the file and steps it stably.
 """
 
 from __future__ import annotations
@@ -44,7 +48,7 @@ __all__ = [
 CHECK_STEPS = 100
 #: Largest equality-constraint violation after those steps [m, or rad for couplings and
 #: weld rotations] (module docstring: why this value).
-LOOP_TOLERANCE = 1e-4
+LOOP_TOLERANCE = 1e-3
 
 
 class MjcfRefusedError(ModelFormatError):
@@ -72,13 +76,15 @@ class ExportCheck:
     equalities: int
 
 
-def mujoco_module():
-    """The ``mujoco`` module; RsrkitError with the install line when it is missing."""
+def mujoco_module(advice: str = ""):
+    """The ``mujoco`` module; RsrkitError with the install line (and ``advice``, a
+    caller's other way out) when it is missing."""
     try:
         import mujoco
     except ImportError:
         raise RsrkitError(
             "MuJoCo is not installed; install the optional extra: pip install 'rsrkit[mujoco]'"
+            + advice
         ) from None
     return mujoco
 
@@ -126,7 +132,14 @@ def check_mjcf(
         mujoco.mj_resetDataKeyframe(model, data, 0)
     initial = _violation(mujoco, model, data)
     mujoco.mj_step(model, data, nstep=steps)
-    unstable = int(data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number)
+    unstable = sum(  # MuJoCo resets the state on these: a finite qpos proves nothing
+        int(data.warning[w].number)
+        for w in (
+            mujoco.mjtWarning.mjWARN_BADQACC,
+            mujoco.mjtWarning.mjWARN_BADQPOS,
+            mujoco.mjtWarning.mjWARN_BADQVEL,
+        )
+    )
     violation = _violation(mujoco, model, data)
     finite = bool(np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel)))
     if unstable or not finite or not math.isfinite(violation):
