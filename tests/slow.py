@@ -118,6 +118,7 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_a_massless_coupler_and_a_point_mass_crank_load_with_mujocos_bounds",
         "test_a_loop_mujoco_cannot_hold_is_refused_in_one_line_and_nothing_written",
         "test_corpus_robots_we_did_not_write_load_step_and_hold_their_loops",
+        "test_every_corpus_robot_passes_the_check_and_needs_no_bounds",
     ),
     "test_mobility.py": ("test_dof_as_a_function_of_the_number_of_layers",),
     "test_native.py": (

@@ -29,9 +29,10 @@ import numpy as np
 import pytest
 
 from rsrkit.cli import main
+from rsrkit.interop.mjcf import MjcfSettings, check_export, export_mjcf
 from rsrkit.interop.mjcf_validation import CHECK_STEPS, LOOP_TOLERANCE, MjcfRefusedError, check_mjcf
 
-from .robot_corpus import ROBOTS_DIR
+from .robot_corpus import ROBOTS, ROBOTS_DIR, corpus
 
 mujoco = pytest.importorskip("mujoco", reason="MuJoCo is not installed (it is in [dev])")
 
@@ -186,3 +187,19 @@ def test_corpus_robots_we_did_not_write_load_step_and_hold_their_loops(tmp_path,
     assert report["check"]["violation"] < LOOP_TOLERANCE
     assert not any("boundmass" in n for n in report["notes"])
     assert "boundmass" not in out.read_text()
+
+
+def test_every_corpus_robot_passes_the_check_and_needs_no_bounds():
+    """The figures of docs/mujoco_agreement.md: every loop of the corpus stretches by at
+    most 6.7e-6 m after the check's 100 steps with gravity (< 1e-13 without), 150 times
+    within the tolerance, and no body needs MuJoCo's inertia bounds (the exports of usable
+    models are what they were)."""
+    worst = {}
+    for name, mech in corpus().items():
+        for gravity in (True, False):
+            export = export_mjcf(mech, MjcfSettings(gravity=gravity), meshes="none")
+            assert 'boundmass="' not in export.xml, name
+            worst[name, gravity] = check_export(export).violation
+    assert len(worst) == 2 * len(ROBOTS)
+    assert max(v for (_, g), v in worst.items() if g) < 1e-5
+    assert max(v for (_, g), v in worst.items() if not g) < 1e-13

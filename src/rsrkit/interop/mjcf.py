@@ -714,7 +714,8 @@ def mjcf_xml(
     resource_roots: Sequence[str | os.PathLike] = (),
 ) -> str:
     """The MJCF text of a mechanism (or of a 3-RSR design: its registered or built
-    stack); meshes referenced by absolute path unless ``meshes='none'``."""
+    stack); meshes referenced by absolute path unless ``meshes='none'``. Not checked in
+    MuJoCo ([`write_mjcf`][] checks before it writes; [`check_export`][] on demand)."""
     return export_mjcf(
         _mechanism(source), settings, meshes=meshes, resource_roots=resource_roots
     ).xml

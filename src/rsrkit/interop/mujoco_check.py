@@ -18,10 +18,10 @@ import numpy as np
 import pinocchio as pin
 
 from ..core.mechanism import Mechanism
-from ..errors import ConvergenceError, ParameterError, RsrkitError
+from ..errors import ConvergenceError, ParameterError
 from .mjcf import joint_layout
 from .mjcf_joints import configuration_from_values, qpos_values
-from .mjcf_validation import mujoco_module
+from .mjcf_validation import compile_mjcf, mujoco_module
 
 __all__ = [
     "CHECK_EVERY",
@@ -47,12 +47,9 @@ RAMP_DURATION = 0.5
 
 
 def load_model(xml: str):
-    """Compile MJCF text into a ``mujoco.MjModel``; compile errors raise RsrkitError."""
-    mujoco = mujoco_module()
-    try:
-        return mujoco.MjModel.from_xml_string(xml)
-    except ValueError as exc:
-        raise RsrkitError(f"MuJoCo cannot compile the MJCF: {exc}") from None
+    """Compile MJCF text into a ``mujoco.MjModel`` (MuJoCo's compiler, as the export's
+    check runs it); compile errors raise MjcfRefusedError, an RsrkitError."""
+    return compile_mjcf(xml)
 
 
 @dataclass(frozen=True)
