@@ -31,6 +31,11 @@ Pinocchio tree, geometry, loops, couplings and motors), with ``xml.etree.Element
 [`write_mjcf`][] and [`write_export`][] write the file only once MuJoCo has compiled it,
 stepped it from home and held its loops ([`check_export`][], [`mjcf_validation`][]).
 
+The text is written with ElementTree, not with MuJoCo's ``MjSpec.to_xml``: MuJoCo 4.2's
+writer keeps 6 significant digits (a body at x = 0.123456789012 m is written 0.123457,
+2e-7 m off), far above the 1e-9 m to which MuJoCo's settled poses meet rsrkit's; MjSpec
+compiles the finished text for the check.
+
 Contacts are off by default (``contype = conaffinity = 0``): the links of a closed chain
 touch at their joints by construction. The keyframe ``home`` holds qpos0 and the home
 motor targets. Numbers are in rsrkit's canonical form (``rsrkit._canonical``: lengths
