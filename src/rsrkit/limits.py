@@ -8,6 +8,7 @@ it is.
 from __future__ import annotations
 
 __all__ = [
+    "FULL_TURN_TOLERANCE",
     "LIMIT_TOLERANCE",
     "MAX_CSV_BYTES",
     "MAX_CSV_ROWS",
@@ -93,6 +94,12 @@ MAX_ERROR_CHARS = 2_000
 #: be within their limits to this tolerance. It equals the tolerance to which a solution's
 #: motors match the request (docs/solvers.md), so clamping never moves a motor further.
 LIMIT_TOLERANCE = 1e-10
+#: How far short of 2 pi a revolute's range may span and still be a full turn [rad]: CAD
+#: exports write pi with 4 to 6 digits (+-3.14159 spans 2 pi - 5.3e-6, +-3.1415 spans
+#: 2 pi - 1.9e-4), and no designed stop leaves a gap of 0.06 degrees. A full turn's angle
+#: only matters modulo 2 pi: its range is no limit, it only chooses the representative
+#: ([`rsrkit.core.model.limits.wrap`][]).
+FULL_TURN_TOLERANCE = 1e-3
 #: Largest magnitude of a joint coordinate or motor value [rad, or mechanism sizes for
 #: translations]: 2^10 = 1024 (163 turns). A double's spacing there is 2.3e-13 of a unit,
 #: 40 times below the default closure tolerance (1e-11); further out the loops could not

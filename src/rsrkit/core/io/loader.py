@@ -27,6 +27,7 @@ from ...errors import ConvergenceError, ModelFormatError
 from ...limits import MAX_MODEL_MESH_BYTES, MAX_NV, MAX_SIDECAR_BYTES, MAX_URDF_BYTES
 from ..loops import Actuation, JointCoupling, LoopClosure, make_loop_closures
 from ..mechanism import DEFAULT_TOLERANCE, LIMIT_SLACK, Mechanism, relative_tolerance, size_of
+from ..model.limits import spans_full_turn
 from ..solve.closure import ClosureResult, ClosureTolerance, HeldJoints, LoopSolver
 from .files import read_bounded
 from .formats import SIDECAR_FILE, URDF_FILE
@@ -389,13 +390,15 @@ def _home(model, closures, couplings, home, where, tolerance, respect_limits) ->
 
 
 def _limited_joints(model: pin.Model):
-    """(name, idx_q, idx_v, lower, upper) of every one-dof joint with a finite range."""
+    """(name, idx_q, idx_v, lower, upper) of every one-dof joint with a finite range that
+    limits the pose (a revolute's full turn does not: core.model.limits)."""
     for j in range(1, model.njoints):
         joint = model.joints[j]
         if joint.nq == 1:
             lo = model.lowerPositionLimit[joint.idx_q]
             hi = model.upperPositionLimit[joint.idx_q]
-            if lo < hi and np.isfinite(lo) and np.isfinite(hi):
+            turn = not joint.shortname().startswith("JointModelP") and spans_full_turn(lo, hi)
+            if lo < hi and np.isfinite(lo) and np.isfinite(hi) and not turn:
                 yield model.names[j], joint.idx_q, joint.idx_v, lo, hi
 
 

@@ -19,7 +19,7 @@ from .configuration import (
     velocity_units,
 )
 from .family import GENERIC, Family
-from .limits import FullTurns, JointLimits, full_turns, joint_limits
+from .limits import FullTurns, JointLimits, full_turns, joint_limits, wrap
 from .motors import MotorMap, motor_map
 
 if TYPE_CHECKING:
@@ -134,17 +134,16 @@ def closed_loop_model(
             f"{name} has no moving joint (nv = 0): it is one rigid body, with nothing to "
             "solve or analyse"
         )
-    home = np.array(q0, dtype=float)
-    home.setflags(write=False)
     respect = bool(respect_limits)
     scale = float(scale)
-    return ClosedLoopModel(
+    turns = full_turns(model, actuation, couplings)
+    cl = ClosedLoopModel(
         name=name,
         model=model,
         closures=tuple(closures),
         couplings=tuple(couplings),
         actuation=actuation,
-        q0=home,
+        q0=np.array(q0, dtype=float),
         scale=scale,
         tolerance=relative_tolerance(tolerance),
         respect_limits=respect,
@@ -155,11 +154,14 @@ def closed_loop_model(
         solver=solver,
         data=solver.data,
         motors=motor_map(model, actuation, scale, respect),
-        joint_limits=joint_limits(model),
-        full_turns=full_turns(model, actuation, couplings),
+        joint_limits=joint_limits(model, turns),
+        full_turns=turns,
         coordinates=coordinates(model, scale),
         velocity_units=velocity_units(model, scale),
     )
+    home = np.array(wrap(cl, cl.q0), dtype=float)  # the home's representative
+    home.setflags(write=False)
+    return replace(cl, q0=home)
 
 
 class HasClosedLoop(Protocol):

@@ -13,7 +13,7 @@ import pinocchio as pin
 from ..._validate import brief, finite_scalar
 from ...errors import ParameterError, UnknownNameError
 from ...limits import MAX_MAGNITUDE
-from .limits import reduced
+from .limits import reduced, spans_full_turn
 
 if TYPE_CHECKING:
     from .closed_loop import ClosedLoopModel
@@ -83,7 +83,7 @@ def coordinates(model: pin.Model, scale: float) -> Coordinates:
             for k in range(i, i + nq):
                 a, b = lower[k], upper[k]
                 limited = a < b and math.isfinite(a) and math.isfinite(b)
-                full = limited and b - a >= 2.0 * math.pi - 1e-9
+                full = limited and spans_full_turn(a, b)
                 idx.append(k)
                 length.append(False)
                 wraps.append(nq == 1 and (full or not limited))

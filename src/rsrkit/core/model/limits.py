@@ -1,4 +1,14 @@
-"""Joint limits of a closed-loop model, and the revolutes that wrap modulo 2 pi."""
+"""Joint limits of a closed-loop model, and the revolutes that wrap modulo 2 pi.
+
+The full-turn rule, in one place: a passive revolute whose range spans at least
+2 pi - [`FULL_TURN_TOLERANCE`][rsrkit.limits.FULL_TURN_TOLERANCE] ([`spans_full_turn`][])
+is solved modulo 2 pi. Its range is no limit (no limits check looks at it, so a valid pose
+is never refused for its representative); it only chooses the representative
+([`wrap`][]): a value within [lower, upper] is kept, one below is brought up into
+[lower, lower + 2 pi), one above down into [upper - 2 pi, upper). So a returned angle lies
+within [lower - gap, upper + gap], gap = 2 pi - span (0 for a span of 2 pi or more, at
+most the tolerance for a CAD-rounded +-3.14159). The native engine applies the same rule
+(fk_engine.hpp's wrap)."""
 
 from __future__ import annotations
 
@@ -10,7 +20,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
-from ...limits import LIMIT_TOLERANCE
+from ...limits import FULL_TURN_TOLERANCE, LIMIT_TOLERANCE
 from ..loops import Actuation, JointCoupling
 
 if TYPE_CHECKING:
@@ -23,6 +33,7 @@ __all__ = [
     "joint_limits",
     "limit_violation",
     "reduced",
+    "spans_full_turn",
     "within_limits",
     "worst_limit",
     "wrap",
@@ -32,7 +43,8 @@ __all__ = [
 
 @dataclass(frozen=True)
 class JointLimits:
-    """The one-dof joints whose URDF gives a finite range.
+    """The one-dof joints whose URDF gives a finite range that limits the pose (every
+    one but the full turns, whose range only chooses a representative).
 
     Attributes:
         q: their q indices (int array).
@@ -59,11 +71,23 @@ class FullTurns:
     lower: np.ndarray
 
 
-def joint_limits(model: pin.Model) -> JointLimits:
-    """The finite ranges of ``model``'s one-dof joints."""
+def spans_full_turn(lower: float, upper: float) -> bool:
+    """True when a revolute's range [lower, upper] [rad] spans a full turn, up to
+    [`FULL_TURN_TOLERANCE`][rsrkit.limits.FULL_TURN_TOLERANCE]: the one test of the
+    full-turn rule."""
+    return (
+        math.isfinite(lower)
+        and math.isfinite(upper)
+        and upper - lower >= 2.0 * math.pi - FULL_TURN_TOLERANCE
+    )
+
+
+def joint_limits(model: pin.Model, turns: FullTurns | None = None) -> JointLimits:
+    """The finite ranges of ``model``'s one-dof joints, but those of ``turns``."""
     idx, lo, hi = [], [], []
+    skip = set() if turns is None else {int(i) for i in turns.q}
     for joint in model.joints[1:]:
-        if joint.nq == 1:
+        if joint.nq == 1 and joint.idx_q not in skip:
             a = model.lowerPositionLimit[joint.idx_q]
             b = model.upperPositionLimit[joint.idx_q]
             if a < b and math.isfinite(a) and math.isfinite(b):
@@ -89,7 +113,7 @@ def full_turns(
             continue
         a = model.lowerPositionLimit[joint.idx_q]
         b = model.upperPositionLimit[joint.idx_q]
-        if math.isfinite(a) and math.isfinite(b) and b - a >= 2.0 * math.pi - 1e-9:
+        if spans_full_turn(a, b):
             iq.append(joint.idx_q)
             iv.append(joint.idx_v)
             lo.append(a)
@@ -115,9 +139,11 @@ def wrap_velocity(cl: ClosedLoopModel, dv: np.ndarray) -> np.ndarray:
 
 
 def wrap(cl: ClosedLoopModel, q: np.ndarray) -> np.ndarray:
-    """q with every passive revolute whose range spans a full turn brought back into
-    that range when it left it (the same pose: a revolute's angle only matters modulo
-    2 pi). Values inside their range are left untouched."""
+    """q with every full-turn revolute that left its range [lower, upper] brought back
+    by whole turns (the same pose: its angle only matters modulo 2 pi): one below into
+    [lower, lower + 2 pi), one above into [upper - 2 pi, upper). Values inside their range
+    are left untouched; a range short of 2 pi by a CAD rounding leaves the value within
+    that gap of its range (the module's rule)."""
     turns = cl.full_turns
     idx, lo = turns.q, turns.lower
     if idx.size == 0:
@@ -128,8 +154,9 @@ def wrap(cl: ClosedLoopModel, q: np.ndarray) -> np.ndarray:
     if not (below.any() or above.any()):
         return q
     out = np.array(q, dtype=float)
-    moved = below | above
-    out[idx[moved]] = reduced(values[moved], lo[moved])
+    out[idx[below]] = reduced(values[below], lo[below])
+    top = reduced(values[above], hi[above] - 2.0 * math.pi)
+    out[idx[above]] = np.where(top >= hi[above], top - 2.0 * math.pi, top)
     return out
 
 

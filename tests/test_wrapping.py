@@ -1,0 +1,95 @@
+"""The full-turn rule (core.model.limits): a revolute whose range spans 2 pi up to
+FULL_TURN_TOLERANCE is solved modulo 2 pi, its answers returned wrapped, never refused for
+their representative. Checked on reachy_mini (21 expanded ball-joint revolutes of range
+[-pi, pi]) with its limits rounded as a CAD export writes them (+-3.14159: 5.3e-6 short of
+a full turn); every answer re-checked by plain Pinocchio on the rounded URDF."""
+
+from __future__ import annotations
+
+import math
+import shutil
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import rsrkit
+from rsrkit.core.model.limits import spans_full_turn
+from rsrkit.limits import FULL_TURN_TOLERANCE
+
+from .conftest import ROOT
+
+REACHY = ROOT / "tests" / "data" / "robots" / "reachy_mini"
+PI_CAD = 3.14159  # pi as a CAD export writes it
+
+
+@pytest.fixture(scope="module")
+def cad_reachy(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("reachy_cad") / "reachy_cad"
+    shutil.copytree(REACHY, folder)
+    urdf = folder / "robot.urdf"
+    text = urdf.read_text()
+    assert text.count("3.141592653589793") == 46  # the 23 ranges this test rounds
+    urdf.write_text(text.replace("3.141592653589793", str(PI_CAD)))
+    return rsrkit.load(folder), folder / "robot.urdf"
+
+
+def test_the_rule_counts_cad_rounded_and_refuses_short_ranges():
+    assert spans_full_turn(-math.pi, math.pi)
+    assert spans_full_turn(-PI_CAD, PI_CAD)  # 5.3e-6 short
+    assert spans_full_turn(-3.1415, 3.1415)  # 1.9e-4 short
+    assert not spans_full_turn(-3.14, 3.14)  # 3.2e-3 short: a real stop
+    assert not spans_full_turn(-math.inf, math.inf)  # no range: continuous, not this rule
+    assert not spans_full_turn(0.0, 2.0 * math.pi - 2 * FULL_TURN_TOLERANCE)
+
+
+def _plain_check(model: pin.Model, urdf, q: np.ndarray, motors: np.ndarray, mech) -> None:
+    """The answer re-checked with plain Pinocchio on the rounded URDF: the closing frames
+    meet, the motors are at their request, every joint is within its range or (a full
+    turn) within the rounding gap of it, and the placements are those of the same q
+    with any full turn moved by 2 pi."""
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, q)
+    for k in range(1, 6):
+        a = data.oMf[model.getFrameId(f"closing_{k}_1")].translation
+        b = data.oMf[model.getFrameId(f"closing_{k}_2")].translation
+        assert np.linalg.norm(a - b) < 1e-9
+    for name, value in zip(mech.actuation.motors, motors, strict=True):
+        assert abs(q[model.joints[model.getJointId(name)].idx_q] - value) < 1e-10
+    turned = q.copy()
+    for j in range(1, model.njoints):
+        i = model.joints[j].idx_q
+        lo, hi = model.lowerPositionLimit[i], model.upperPositionLimit[i]
+        slack = 1e-10
+        if hi - lo > 6.0:  # a full turn: within the rounding gap of its range
+            slack = max(0.0, 2 * math.pi - (hi - lo))
+            turned[i] += 2 * math.pi * (1 if q[i] < 0 else -1)
+        assert lo - slack <= q[i] <= hi + slack, model.names[j]
+    other = model.createData()
+    pin.framesForwardKinematics(model, other, turned)
+    for f in range(model.nframes):
+        assert np.allclose(data.oMf[f].homogeneous, other.oMf[f].homogeneous, atol=1e-12)
+
+
+def test_seeded_fk_and_ik_sweep_returns_wrapped_answers(cad_reachy):
+    mech, urdf = cad_reachy
+    cl = mech.closed_loop
+    assert cl.full_turns.q.size == 21  # the expanded ball joints count as full turns
+    assert not set(cl.full_turns.q) & set(cl.joint_limits.q)  # their range is no limit
+    model = pin.buildModelFromUrdf(str(urdf))
+    home = mech.motor_values(mech.q0)
+    rng = np.random.default_rng(7)
+    lo, hi = cl.motors.lower, cl.motors.upper
+    platform = mech.end_effectors[0]
+    for k in range(12):  # forward_kinematics raises on a refusal: none may come
+        motors = np.clip(home + rng.uniform(-0.4, 0.4, home.size), lo, hi)
+        fk = mech.forward_kinematics(motors, q0=mech.q0, frames=[platform])
+        assert fk.within_limits
+        _plain_check(model, urdf, fk.q, motors, mech)
+        if k % 4 == 0:  # IK from home to the pose FK found
+            ik = mech.inverse_kinematics({platform: fk.frames[platform]}, q0=mech.q0)
+            _plain_check(model, urdf, ik.q, ik.motors, mech)
+            data = model.createData()
+            pin.framesForwardKinematics(model, data, ik.q)
+            reached = data.oMf[model.getFrameId(platform)]
+            assert np.allclose(reached.homogeneous, fk.frames[platform].homogeneous, atol=1e-8)
