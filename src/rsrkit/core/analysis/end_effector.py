@@ -1,7 +1,7 @@
 """Which body of a closed-loop model is "the platform" whose motion the analysis reports.
 
-The rule, in order:
-1. the frame named by the caller (``platform=``);
+The rule, in order (one place: [`choose_platform`][]; every report says which rule chose):
+1. the frame named by the caller (``platform=``, ``--platform``);
 2. the mechanism's own platform (its family's ``platform`` frame);
 3. the mechanism's last end effector, when its author named them
    (``ClosedLoopModel.end_effectors_given``: Cassie's feet, the right foot); the report
@@ -9,8 +9,13 @@ The rule, in order:
    found by [`default_end_effectors`][] do not count: they come from the rules below;
 4. the first frame whose name is in [`END_EFFECTOR_NAMES`][] (the names used by
    Gepetto's example-parallel-robots and most URDFs: effector, end_effector, ee, tool,
-   platform, foot);
-5. otherwise the body of the deepest joint of the tree (most joints between it and
+   tcp, platform, foot), in that order of the names;
+5. the body the loops meet: the deepest body-carrying joint that lies on the cycles of
+   the most loop closures, when two or more share it (a Stewart platform's six legs, a
+   delta's three arms, the ankle loops of a foot), and its body;
+6. the first body frame whose name starts or ends with one of those names joined by ``_``
+   (``foot_left``, ``left_foot``, ``hand_r``, ``tool0``), off the loop-cut bodies;
+7. otherwise the body of the deepest joint of the tree (most joints between it and
    the root) that carries a link and no loop-closure frame, the last such joint in the
    model's order on ties. The loop frames sit on the bodies where a loop is cut (the halves of
    a rod, the pin of a welded pair), which spin freely and are not end effectors.
@@ -18,6 +23,7 @@ The rule, in order:
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 import pinocchio as pin
@@ -33,8 +39,11 @@ __all__ = [
 ]
 
 
-#: Frame names taken as the end effector when the caller names none (rule 4).
-END_EFFECTOR_NAMES = ("effector", "end_effector", "ee", "tool", "platform", "foot")
+#: Frame names taken as the end effector when the caller names none (rules 4 and 6).
+END_EFFECTOR_NAMES = ("effector", "end_effector", "ee", "tool", "tcp", "platform", "foot", "hand")
+_WORDS = "|".join(END_EFFECTOR_NAMES)
+#: Rule 6: one of those names, then digits or ``_...``; or ``..._`` then the name (digits).
+_NAMED = re.compile(rf"^(?:(?:{_WORDS})(?:\d+|_.+)|.+_(?:{_WORDS})\d*)$")
 
 
 @dataclass(frozen=True)
@@ -80,21 +89,69 @@ def choose_platform(mechanism: ModelLike, platform: str | None = None) -> Platfo
     # Joints that carry a body (a link of the URDF), not the massless first revolute of a
     # universal joint that a sidecar replacement inserted.
     carries_body = {f.parentJoint for f in model.frames if f.type == pin.FrameType.BODY}
+    met = _loops_meet(cl, carries_body)
+    if met is not None:
+        joint, loops = met
+        fid = _body_frame(model, joint)
+        return PlatformChoice(
+            fid,
+            model.frames[fid].name,
+            f"the body where {loops} of the {len(cl.closures)} loops meet",
+        )
+    for fid, frame in enumerate(model.frames):
+        if (
+            frame.type == pin.FrameType.BODY
+            and frame.parentJoint not in loop_joints
+            and _NAMED.match(frame.name.lower())
+        ):
+            return PlatformChoice(fid, frame.name, "first body named like an end effector")
     depth = [0] * model.njoints
     best, best_depth = 0, -1
     for j in range(1, model.njoints):
         depth[j] = depth[model.parents[j]] + 1
         if j not in loop_joints and j in carries_body and depth[j] >= best_depth:
             best, best_depth = j, depth[j]
-    for fid, frame in enumerate(model.frames):
-        if frame.type == pin.FrameType.BODY and frame.parentJoint == best:
-            return PlatformChoice(
-                fid, frame.name, "body of the deepest joint without a loop-closure frame"
-            )
-    name = model.names[best]
+    fid = _body_frame(model, best)
+    if model.frames[fid].type == pin.FrameType.BODY:
+        return PlatformChoice(
+            fid, model.frames[fid].name, "body of the deepest joint without a loop-closure frame"
+        )
     return PlatformChoice(
-        model.getFrameId(name), name, "frame of the deepest joint without a loop-closure frame"
+        fid, model.frames[fid].name, "frame of the deepest joint without a loop-closure frame"
     )
+
+
+def _body_frame(model: pin.Model, joint: int) -> int:
+    """The first body frame on ``joint`` (else the joint's own frame)."""
+    for fid, frame in enumerate(model.frames):
+        if frame.type == pin.FrameType.BODY and frame.parentJoint == joint:
+            return fid
+    return model.getFrameId(model.names[joint])
+
+
+def _loops_meet(cl, carries_body: set[int]) -> tuple[int, int] | None:
+    """(joint, loops): the deepest body-carrying joint on the cycles of the most loop
+    closures, when at least two share it (rule 5), else None. A loop's cycle is the tree
+    path between its two joints: the joints above one of them and not the other."""
+    model = cl.model
+
+    def chain(j: int) -> set[int]:
+        out = set()
+        while j > 0:
+            out.add(j)
+            j = model.parents[j]
+        return out
+
+    count: dict[int, int] = {}
+    for c in cl.closures:
+        for j in chain(c.joint_a) ^ chain(c.joint_b):
+            count[j] = count.get(j, 0) + 1
+    shared = {j: n for j, n in count.items() if j in carries_body}
+    if not shared or max(shared.values()) < 2:
+        return None
+    top = max(shared.values())
+    joint = max((j for j, n in shared.items() if n == top), key=lambda j: (len(chain(j)), j))
+    return joint, top
 
 
 def default_end_effectors(mechanism: ModelLike) -> tuple[str, ...]:
