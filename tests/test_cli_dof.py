@@ -26,6 +26,10 @@ KEYS = {
     "grubler",
     "sigma_min",
     "singular",
+    "platform",
+    "end_effectors",
+    "mobility_within_tolerance",
+    "warnings",
 }
 
 

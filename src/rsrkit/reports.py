@@ -56,6 +56,14 @@ def dof_report(report: MobilityReport) -> str:
         f"  actuation {'ok' if r.actuation_ok else 'NOT ok'}: with the motors held the "
         f"platform keeps {r.motor_locked_dof} DOF",
     ]
+    if r.end_effectors:
+        lines.insert(1, f"  end effectors: {', '.join(r.end_effectors)}")
+    if r.near is not None:
+        lines.append(
+            f"  mobility within the relative tolerance {r.near.tolerance:.3g}: "
+            f"{r.near.mobility}" + (" (the same)" if r.near.mobility == r.mobility else "")
+        )
+    lines += [f"  WARNING: {w}" for w in r.warnings]
     for m in r.free_motions:
         if m.point is None:  # a translation
             lines.append(f"    translation along {_vec(m.axis)}")

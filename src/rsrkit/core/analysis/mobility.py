@@ -53,13 +53,16 @@ from .singularity import SingularityMeasures, platform_jacobian, singularity_mea
 __all__ = [
     "CLOSED_TOLERANCE",
     "MOTION_TOL",
+    "NEAR_RANK_TOL",
     "FreeMotion",
     "GrublerCount",
     "MobilityReport",
+    "NearMobility",
     "ParasiticMotion",
     "free_motions",
     "grubler_count",
     "mobility",
+    "near_mobility",
     "parasitic_motion",
     "platform_twist_system",
 ]
@@ -70,6 +73,12 @@ __all__ = [
 #: accepts more: a CAD-rounded model loaded with ``tolerance=1e-6`` is analysed where its
 #: forward kinematics closes it.
 CLOSED_TOLERANCE = 1e-8
+#: Relative singular value of the constraint Jacobian below which a constraint direction
+#: counts as redundant "within tolerance" (unless the model's closure tolerance, relative
+#: to its size, is looser): published models round rpy to 5 digits (1.57075 for pi / 2,
+#: 4.6e-5 rad off) and coordinates to 6-8, so a planar loop read as spatial keeps singular
+#: values of 1e-5 of the largest that the exact rank (``RANK_TOL`` = 1e-9) counts.
+NEAR_RANK_TOL = 1e-4
 #: Angular parts of a platform twist basis below this (rad/s per unit twist) count as
 #: zero when the free motions are labelled: a twist that rotates by less is reported as
 #: a translation. Far above round-off (1e-13 here) and far below any designed rotation.
@@ -168,6 +177,37 @@ class ParasiticMotion:
     rate: float
 
 
+@dataclass(frozen=True)
+class NearMobility:
+    """The mobility within a geometric tolerance: the constraint Jacobian's singular
+    values below ``tolerance`` times the largest count as zero.
+
+    Attributes:
+        tolerance: that relative tolerance ([`NEAR_RANK_TOL`][], or the model's looser
+            closure tolerance).
+        mobility: nv - the rank within it (>= the exact mobility).
+        singular_values: the relative singular values between the exact rank's tolerance
+            and this one (the gap: counted by the exact rank, not within tolerance),
+            largest first.
+        directions: for each of them, the joints that move most along the
+            near-admissible motion (its right singular vector), largest first.
+    """
+
+    tolerance: float
+    mobility: int
+    singular_values: tuple[float, ...]
+    directions: tuple[tuple[str, ...], ...]
+
+    def as_dict(self) -> dict[str, object]:
+        """The JSON record (``mobility_within_tolerance`` of ``rsrkit dof --json``)."""
+        return {
+            "tolerance": self.tolerance,
+            "mobility": self.mobility,
+            "singular_values": list(self.singular_values),
+            "directions": [list(d) for d in self.directions],
+        }
+
+
 @dataclass(frozen=True, eq=False)
 class MobilityReport:
     """The degree-of-freedom analysis of a mechanism at one closed configuration.
@@ -194,6 +234,9 @@ class MobilityReport:
         grubler: the Grübler-Kutzbach count.
         singularity: forward, inverse and constraint measures.
         parasitic: parasitic motion since the home configuration.
+        end_effectors: every end effector of the mechanism (its own or the default rule's).
+        near: the mobility within a geometric tolerance ([`NearMobility`][]).
+        warnings: one line each: the exact and the tolerance mobility differ.
     """
 
     name: str
@@ -217,6 +260,9 @@ class MobilityReport:
     grubler: GrublerCount
     singularity: SingularityMeasures
     parasitic: ParasiticMotion
+    end_effectors: tuple[str, ...] = ()
+    near: NearMobility | None = None
+    warnings: tuple[str, ...] = ()
 
     def as_dict(self) -> dict[str, object]:
         """The JSON record of ``rsrkit dof --json`` (exactly these keys).
@@ -225,9 +271,15 @@ class MobilityReport:
         translation); ``grubler``: {count (spatial), bodies, joints, freedoms, couplings,
         loop_orders, order_count, reason}; ``sigma_min``: {constraint, forward, inverse}
         (see [`rsrkit.core.analysis.singularity`][]); ``singular``: the singular kinds, []
-        when regular.
+        when regular; ``platform``: {name, rule}; ``end_effectors``: every end effector;
+        ``mobility_within_tolerance``: [`NearMobility.as_dict`][]; ``warnings``: lines.
         """
+        near = None if self.near is None else self.near.as_dict()
         return {
+            "platform": {"name": self.platform.name, "rule": self.platform.rule},
+            "end_effectors": list(self.end_effectors),
+            "mobility_within_tolerance": near,
+            "warnings": list(self.warnings),
             "nv": self.nv,
             "constraint_rows": self.constraint_rows,
             "constraint_rank": self.constraint_rank,
@@ -514,6 +566,16 @@ def mobility(
     pin.framesForwardKinematics(model, data, q)
     centre = data.oMf[choice.frame_id].translation
     motions, kind = free_motions(platform_twists, centre)
+    near = near_mobility(cl, J, tol)
+    warnings: tuple[str, ...] = ()
+    if near.mobility != mob:
+        warnings = (
+            f"mobility {mob} exactly, {near.mobility} within the relative tolerance "
+            f"{near.tolerance:.3g}: {len(near.singular_values)} constraint direction(s) "
+            f"redundant only within it (singular values "
+            f"{', '.join(f'{v:.3g}' for v in near.singular_values)} of the largest; motions of "
+            f"{'; '.join(', '.join(d) for d in near.directions)}), as CAD-rounded models give",
+        )
     return MobilityReport(
         name=cl.name,
         q=q,
@@ -536,4 +598,39 @@ def mobility(
         grubler=grubler_count(cl, q, mob),
         singularity=singularity_measures(cl, q, platform),
         parasitic=parasitic_motion(cl, q, None, platform),
+        end_effectors=tuple(cl.end_effectors),
+        near=near,
+        warnings=warnings,
+    )
+
+
+def near_mobility(cl: ClosedLoopModel, J: np.ndarray, tol: float = RANK_TOL) -> NearMobility:
+    """The mobility of ``cl`` within a geometric tolerance from its constraint Jacobian J
+    (rows x nv) at a closed q: the relative tolerance is [`NEAR_RANK_TOL`][] or the
+    model's closure tolerance, the looser; ``tol``: the exact rank's."""
+    near_tol = max(NEAR_RANK_TOL, float(cl.tolerance), tol)
+    nv = J.shape[1]
+    if J.shape[0] == 0:
+        return NearMobility(near_tol, nv, (), ())
+    _, s, vt = np.linalg.svd(J, full_matrices=True)
+    top = max(1.0, float(s[0]))
+    rel = s / top
+    exact = int(np.count_nonzero(rel > tol))
+    within = int(np.count_nonzero(rel > near_tol))
+    names = list(cl.model.names)
+    owner = {}
+    for j in range(1, cl.model.njoints):
+        joint = cl.model.joints[j]
+        for k in range(joint.idx_v, joint.idx_v + joint.nv):
+            owner[k] = names[j]
+    directions = []
+    for k in range(within, exact):
+        v = np.abs(vt[k])
+        order = [int(i) for i in np.argsort(-v, kind="stable") if v[i] >= 0.25 * v.max()]
+        directions.append(tuple(dict.fromkeys(owner[i] for i in order[:4])))
+    return NearMobility(
+        near_tol,
+        nv - within,
+        tuple(float(x) for x in rel[within:exact]),
+        tuple(directions),
     )
