@@ -14,8 +14,8 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-from rsrkit.cli import main
-from rsrkit.core.analysis.mobility import NEAR_RANK_TOL
+from rsrkit._canonical import canonical_json
+from rsrkit.core.analysis.mobility import NEAR_RANK_TOL, near_mobility
 from rsrkit.reports import dof_report
 
 HALF_PI_CAD = "1.57075"
@@ -83,7 +83,7 @@ def _svd_rank(folder, q: np.ndarray, tol: float) -> int:
     return int(np.count_nonzero(s > tol * max(1.0, s[0])))
 
 
-def test_exact_and_tolerance_mobility_differ_and_the_report_warns(four_bar, capsys):
+def test_exact_and_tolerance_mobility_differ_and_the_report_warns(four_bar):
     mech = rsrkit.load(four_bar)
     r = mech.dof()
     nv = mech.model.nv
@@ -96,10 +96,18 @@ def test_exact_and_tolerance_mobility_differ_and_the_report_warns(four_bar, caps
     assert near.directions[0]  # the joints of the near-admissible motion, named
     assert len(r.warnings) == 1 and "mobility 0 exactly, 1 within" in r.warnings[0]
     assert "WARNING: mobility 0 exactly, 1 within" in dof_report(r)
-    assert main(["dof", "--model", str(four_bar), "--json"]) == 0
-    d = json.loads(capsys.readouterr().out)
+    d = json.loads(canonical_json(r.as_dict()))  # what dof --json prints
     assert d["mobility"] == 0 and d["mobility_within_tolerance"]["mobility"] == 1
     assert d["warnings"] == list(r.warnings)
+
+
+def test_the_closure_tolerance_reaches_the_rank_decision(four_bar):
+    """load(tolerance=) (the command line's --tolerance) sets the tolerance of the rank
+    decision when looser than NEAR_RANK_TOL."""
+    for tol, expected in ((1e-3, 1e-3), (1e-6, NEAR_RANK_TOL)):
+        cl = rsrkit.load(four_bar, tolerance=tol).closed_loop
+        near = near_mobility(cl, cl.solver.constraint_jacobian(cl.q0))
+        assert near.tolerance == expected and near.mobility == 1
 
 
 def test_the_exact_model_has_no_warning(tmp_path, four_bar):

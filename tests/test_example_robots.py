@@ -103,13 +103,15 @@ def test_the_table_settings_are_given_at_construction(cassie):
 def test_the_dof_report_takes_the_given_feet_as_platform(cassie):
     """Cassie's table names its feet: the report takes the last one, the right foot, which
     its five right-leg motors (hip roll, yaw, pitch, knee, foot) hold in 5 DOF. The same
-    file loaded without the table's end effectors keeps the default rule's platform."""
+    file loaded without the table's end effectors gets the default rule's platform: the
+    body where two of a leg's three loops meet, the right shin."""
     r = cassie.dof()
     assert r.platform.name == EXAMPLE_ROBOTS["cassie"].end_effectors[-1] == "right-foot"
     right_motors = [m for m in EXAMPLE_ROBOTS["cassie"].motors if m.startswith("right-")]
     assert r.platform_dof == len(right_motors) == 5 and r.actuation_ok
     plain = rsrkit.load(example_robot_data_dir() / EXAMPLE_ROBOTS["cassie"].path)
-    assert plain.dof().platform.name == "right-foot-crank"
+    default = plain.dof().platform
+    assert default.name == "right-shin" and "2 of the 6 loops meet" in default.rule
 
 
 def test_convert_writes_a_folder_every_command_loads(tmp_path, capsys, cassie):

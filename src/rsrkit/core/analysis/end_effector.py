@@ -10,11 +10,12 @@ The rule, in order (one place: [`choose_platform`][]; every report says which ru
 4. the first frame whose name is in [`END_EFFECTOR_NAMES`][] (the names used by
    Gepetto's example-parallel-robots and most URDFs: effector, end_effector, ee, tool,
    tcp, platform, foot), in that order of the names;
-5. the body the loops meet: the deepest body-carrying joint that lies on the cycles of
-   the most loop closures, when two or more share it (a Stewart platform's six legs, a
-   delta's three arms, the ankle loops of a foot), and its body;
+5. the body the loops meet: the deepest body-carrying joint, not a motor, that lies on
+   the cycles of the most loop closures, when two or more share it (a Stewart platform's six legs, a
+   delta's three arms, the ankle loops of a foot), and its body (the one named like an
+   end effector when several links are welded to that joint);
 6. the first body frame whose name starts or ends with one of those names joined by ``_``
-   (``foot_left``, ``left_foot``, ``hand_r``, ``tool0``), off the loop-cut bodies;
+   or ``-`` (``foot_left``, ``left-foot``, ``hand_r``, ``tool0``), off the loop-cut bodies;
 7. otherwise the body of the deepest joint of the tree (most joints between it and
    the root) that carries a link and no loop-closure frame, the last such joint in the
    model's order on ties. The loop frames sit on the bodies where a loop is cut (the halves of
@@ -24,6 +25,7 @@ The rule, in order (one place: [`choose_platform`][]; every report says which ru
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import pinocchio as pin
@@ -42,8 +44,9 @@ __all__ = [
 #: Frame names taken as the end effector when the caller names none (rules 4 and 6).
 END_EFFECTOR_NAMES = ("effector", "end_effector", "ee", "tool", "tcp", "platform", "foot", "hand")
 _WORDS = "|".join(END_EFFECTOR_NAMES)
-#: Rule 6: one of those names, then digits or ``_...``; or ``..._`` then the name (digits).
-_NAMED = re.compile(rf"^(?:(?:{_WORDS})(?:\d+|_.+)|.+_(?:{_WORDS})\d*)$")
+#: Rule 6: one of those names, then digits or ``_...`` / ``-...``; or ``..._`` / ``...-``
+#: then the name (and digits).
+_NAMED = re.compile(rf"^(?:(?:{_WORDS})(?:\d+|[_-].+)|.+[_-](?:{_WORDS})\d*)$")
 
 
 @dataclass(frozen=True)
@@ -92,7 +95,8 @@ def choose_platform(mechanism: ModelLike, platform: str | None = None) -> Platfo
     met = _loops_meet(cl, carries_body)
     if met is not None:
         joint, loops = met
-        fid = _body_frame(model, joint)
+        anchors = [c.frame_a for c in cl.closures] + [c.frame_b for c in cl.closures]
+        fid = _body_frame(model, joint, anchors)
         return PlatformChoice(
             fid,
             model.frames[fid].name,
@@ -121,18 +125,43 @@ def choose_platform(mechanism: ModelLike, platform: str | None = None) -> Platfo
     )
 
 
-def _body_frame(model: pin.Model, joint: int) -> int:
-    """The first body frame on ``joint`` (else the joint's own frame)."""
-    for fid, frame in enumerate(model.frames):
-        if frame.type == pin.FrameType.BODY and frame.parentJoint == joint:
+def _body_frame(model: pin.Model, joint: int, anchors: Sequence[str] = ()) -> int:
+    """The body frame on ``joint`` named like an end effector; else the one most of the
+    loop frames ``anchors`` hang from (a platform welded to its joint's link, the anchors
+    welded to it); else its first (the joint's child link); else the joint's own frame."""
+    bodies = [
+        fid
+        for fid, frame in enumerate(model.frames)
+        if frame.type == pin.FrameType.BODY and frame.parentJoint == joint
+    ]
+    for fid in bodies:
+        name = model.frames[fid].name.lower()
+        if name in END_EFFECTOR_NAMES or _NAMED.match(name):
             return fid
-    return model.getFrameId(model.names[joint])
+    if not bodies:
+        return model.getFrameId(model.names[joint])
+    held = dict.fromkeys(bodies, 0)
+    for name in anchors:
+        fid = model.getFrameId(name)
+        if model.frames[fid].parentJoint != joint:
+            continue
+        for _ in range(model.nframes):  # up the welded frames to the nearest other body
+            parent = model.frames[fid].parentFrame
+            if parent == fid or model.frames[parent].parentJoint != joint:
+                break
+            fid = parent
+            if fid in held:
+                held[fid] += 1
+                break
+    return max(bodies, key=lambda fid: (held[fid], -fid))
 
 
 def _loops_meet(cl, carries_body: set[int]) -> tuple[int, int] | None:
-    """(joint, loops): the deepest body-carrying joint on the cycles of the most loop
-    closures, when at least two share it (rule 5), else None. A loop's cycle is the tree
-    path between its two joints: the joints above one of them and not the other."""
+    """(joint, loops): the deepest body-carrying joint that no motor drives on the cycles
+    of the most loop closures, when at least two share it (rule 5), else None (a motor's
+    link, such as a crank all the legs hang from, is an input, not the platform). A
+    loop's cycle is the tree path between its two joints: the joints above one of them
+    and not the other."""
     model = cl.model
 
     def chain(j: int) -> set[int]:
@@ -146,7 +175,9 @@ def _loops_meet(cl, carries_body: set[int]) -> tuple[int, int] | None:
     for c in cl.closures:
         for j in chain(c.joint_a) ^ chain(c.joint_b):
             count[j] = count.get(j, 0) + 1
-    shared = {j: n for j, n in count.items() if j in carries_body}
+    motor_v = set(cl.actuation.idx_v)
+    driven = {j for j in range(1, model.njoints) if model.joints[j].idx_v in motor_v}
+    shared = {j: n for j, n in count.items() if j in carries_body and j not in driven}
     if not shared or max(shared.values()) < 2:
         return None
     top = max(shared.values())
