@@ -93,3 +93,37 @@ def test_seeded_fk_and_ik_sweep_returns_wrapped_answers(cad_reachy):
             pin.framesForwardKinematics(model, data, ik.q)
             reached = data.oMf[model.getFrameId(platform)]
             assert np.allclose(reached.homogeneous, fk.frames[platform].homogeneous, atol=1e-8)
+
+
+def test_a_representative_outside_the_range_is_wrapped_not_refused(cad_reachy):
+    """The issue's two values on a +-3.14159 ball-triple revolute: -8.4666 comes back as
+    -8.4666 + 2 pi and 3.15285 as 3.15285 - 2 pi; a value in the 5.3e-6 rounding gap
+    (3.1415910) comes back a turn lower, within the gap below the range; the limits
+    check and plain Pinocchio agree that each is the same pose."""
+    mech, urdf = cad_reachy
+    cl = mech.closed_loop
+    i = int(cl.full_turns.q[0])
+    model = pin.buildModelFromUrdf(str(urdf))
+    for value, expected in ((-8.4666, -8.4666 + 2 * math.pi), (3.15285, 3.15285 - 2 * math.pi)):
+        q = mech.q0.copy()
+        q[i] = value
+        out = mech.wrap(q)
+        assert out[i] == pytest.approx(expected, abs=1e-12)
+        assert -PI_CAD <= out[i] <= PI_CAD and mech.within_limits(out)
+        a, b = model.createData(), model.createData()
+        pin.framesForwardKinematics(model, a, q)
+        pin.framesForwardKinematics(model, b, out)
+        for f in range(model.nframes):
+            assert np.allclose(a.oMf[f].homogeneous, b.oMf[f].homogeneous, atol=1e-12)
+    q = mech.q0.copy()
+    q[i] = 3.1415910  # in the gap (PI_CAD, -PI_CAD + 2 pi): above the range, moved a turn
+    gap = 2 * math.pi - 2 * PI_CAD
+    assert mech.within_limits(q)
+    assert mech.wrap(q)[i] == pytest.approx(q[i] - 2 * math.pi, abs=1e-12)
+    assert -PI_CAD - gap <= mech.wrap(q)[i] < -PI_CAD  # within the gap of the range
+    # a warm start a whole turn away gives the same answer, wrapped
+    motors = mech.motor_values(mech.q0)
+    start = mech.q0.copy()
+    start[cl.full_turns.q] -= 2 * math.pi
+    fk = mech.forward_kinematics(motors, q0=start)
+    assert np.allclose(fk.q, mech.q0, atol=1e-9)
