@@ -363,7 +363,8 @@ class Mechanism:
     joint_limits = _FromModel(
         lambda cl: (cl.joint_limits.q, cl.joint_limits.lower, cl.joint_limits.upper)
     )
-    """(idx_q, lower, upper) of the one-dof joints whose URDF gives a finite range."""
+    """(idx_q, lower, upper) of the one-dof joints whose URDF gives a finite range that
+    limits the pose (not the full turns: [`rsrkit.core.model.limits`][])."""
 
     def wrap_velocity(self, dv: np.ndarray) -> np.ndarray:
         """A tangent-space difference with full-turn revolutes' entries in (-pi, pi]."""

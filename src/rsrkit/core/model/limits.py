@@ -58,8 +58,9 @@ class JointLimits:
 
 @dataclass(frozen=True)
 class FullTurns:
-    """Passive revolutes whose range spans a full turn or more (their angle only matters
-    modulo 2 pi; motors and coupled joints keep their values: their rows are linear in q).
+    """Passive revolutes whose range spans a full turn ([`spans_full_turn`][]: their
+    angle only matters modulo 2 pi; motors and coupled joints keep their values: their
+    rows are linear in q).
 
     Attributes:
         q, v: their q and v indices (int arrays).
