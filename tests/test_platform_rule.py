@@ -18,7 +18,7 @@ import pytest
 
 import rsrkit
 from rsrkit.cli import main
-from rsrkit.core.analysis.end_effector import _NAMED
+from rsrkit.core.analysis.end_effector import named_like_end_effector
 
 from .conftest import ROOT
 
@@ -132,9 +132,10 @@ def _twist_rank(urdf, q, pairs, platform: str, rows: int) -> tuple[int, int]:
 
 def test_the_names_rule():
     for name in ("foot_left", "left_foot", "left-foot", "hand_r", "tool0", "ee_link", "tcp_1"):
-        assert _NAMED.match(name), name
-    for name in ("foot", "footprint", "knee", "handle", "toolbar"):
-        assert not _NAMED.match(name), name
+        assert named_like_end_effector(name), name
+    # a part of a foot or of a platform is not one
+    for name in ("footprint", "knee", "handle", "toolbar", "right-foot-crank", "foot_part_int1_6"):
+        assert not named_like_end_effector(name), name
 
 
 @pytest.fixture(scope="module")

@@ -10,12 +10,14 @@ The rule, in order (one place: [`choose_platform`][]; every report says which ru
 4. the first frame whose name is in [`END_EFFECTOR_NAMES`][] (the names used by
    Gepetto's example-parallel-robots and most URDFs: effector, end_effector, ee, tool,
    tcp, platform, foot), in that order of the names;
-5. the body the loops meet: the deepest body-carrying joint, not a motor, that lies on
+5. the first body frame whose name starts or ends with one of those names joined by ``_``
+   or ``-`` (``foot_left``, ``left-foot``, ``hand_r``, ``tool0``), off the loop-cut bodies:
+   an author's name says more than the structure (a legged robot's loops meet in its
+   shins, and its feet are what it moves);
+6. the body the loops meet: the deepest body-carrying joint, not a motor, that lies on
    the cycles of the most loop closures, when two or more share it (a Stewart platform's six legs, a
    delta's three arms, the ankle loops of a foot), and its body (the one named like an
    end effector when several links are welded to that joint);
-6. the first body frame whose name starts or ends with one of those names joined by ``_``
-   or ``-`` (``foot_left``, ``left-foot``, ``hand_r``, ``tool0``), off the loop-cut bodies;
 7. otherwise the body of the deepest joint of the tree (most joints between it and
    the root) that carries a link and no loop-closure frame, the last such joint in the
    model's order on ties. The loop frames sit on the bodies where a loop is cut (the halves of
@@ -38,15 +40,27 @@ __all__ = [
     "PlatformChoice",
     "choose_platform",
     "default_end_effectors",
+    "named_like_end_effector",
 ]
 
 
-#: Frame names taken as the end effector when the caller names none (rules 4 and 6).
+#: Frame names taken as the end effector when the caller names none (rules 4 and 5).
 END_EFFECTOR_NAMES = ("effector", "end_effector", "ee", "tool", "tcp", "platform", "foot", "hand")
-_WORDS = "|".join(END_EFFECTOR_NAMES)
-#: Rule 6: one of those names, then digits or ``_...`` / ``-...``; or ``..._`` / ``...-``
-#: then the name (and digits).
-_NAMED = re.compile(rf"^(?:(?:{_WORDS})(?:\d+|[_-].+)|.+[_-](?:{_WORDS})\d*)$")
+#: Rule 5's words that say which one of several, or what kind of frame: left out of a name
+#: before it is compared with the end-effector names (``left-foot``, ``tool0_link``).
+_NEUTRAL = frozenset(
+    "left right l r front rear back hind fl fr rl rr hl hr lf rf lh rh link frame".split()
+)
+
+
+def named_like_end_effector(name: str) -> bool:
+    """Rule 5: ``name``, split at ``_`` and ``-`` and without side and kind words
+    (left/right/front/hind/fl/.../link/frame), is one end-effector name, digits allowed
+    (``foot_left``, ``left-foot``, ``hand_r``, ``tool0``, ``ee_link``); ``right-foot-crank``
+    and ``foot_part_int1`` are not."""
+    words = [w for w in re.split(r"[_-]+", name.lower()) if w and w not in _NEUTRAL]
+    words = [w for w in words if not w.isdigit()]
+    return len(words) == 1 and re.sub(r"\d+$", "", words[0]) in END_EFFECTOR_NAMES
 
 
 @dataclass(frozen=True)
@@ -89,6 +103,13 @@ def choose_platform(mechanism: ModelLike, platform: str | None = None) -> Platfo
                 model.getFrameId(name), name, f"frame named {name!r} (end-effector names)"
             )
     loop_joints = {c.joint_a for c in cl.closures} | {c.joint_b for c in cl.closures}
+    for fid, frame in enumerate(model.frames):
+        if (
+            frame.type == pin.FrameType.BODY
+            and frame.parentJoint not in loop_joints
+            and named_like_end_effector(frame.name)
+        ):
+            return PlatformChoice(fid, frame.name, "first body named like an end effector")
     # Joints that carry a body (a link of the URDF), not the massless first revolute of a
     # universal joint that a sidecar replacement inserted.
     carries_body = {f.parentJoint for f in model.frames if f.type == pin.FrameType.BODY}
@@ -102,13 +123,6 @@ def choose_platform(mechanism: ModelLike, platform: str | None = None) -> Platfo
             model.frames[fid].name,
             f"the body where {loops} of the {len(cl.closures)} loops meet",
         )
-    for fid, frame in enumerate(model.frames):
-        if (
-            frame.type == pin.FrameType.BODY
-            and frame.parentJoint not in loop_joints
-            and _NAMED.match(frame.name.lower())
-        ):
-            return PlatformChoice(fid, frame.name, "first body named like an end effector")
     depth = [0] * model.njoints
     best, best_depth = 0, -1
     for j in range(1, model.njoints):
@@ -136,7 +150,7 @@ def _body_frame(model: pin.Model, joint: int, anchors: Sequence[str] = ()) -> in
     ]
     for fid in bodies:
         name = model.frames[fid].name.lower()
-        if name in END_EFFECTOR_NAMES or _NAMED.match(name):
+        if name in END_EFFECTOR_NAMES or named_like_end_effector(name):
             return fid
     if not bodies:
         return model.getFrameId(model.names[joint])
