@@ -52,7 +52,7 @@ def _path(mech: rsrkit.Mechanism, n: int, amplitude: float) -> np.ndarray:
 
 def measure(
     label: str, mech: rsrkit.Mechanism, rows: np.ndarray, rounds: int, path: bool = False
-) -> None:
+) -> dict[str, float]:
     """The loop of single calls chains a path (``q0`` the previous answer), as a user would."""
     n = len(rows)
     single_rows = rows[: max(1, n // 10)]  # the Python loop is slow: a tenth of the rows
@@ -84,6 +84,41 @@ def measure(
         )
     one, two = results["default, 1 thread"][0], results["default, 2 threads"][0]
     print(f"  2 threads / 1 thread: {two / one:.2f}x  (cores: {os.cpu_count()})")
+    rates = {name: rate for name, (rate, _) in results.items()}
+    rates["loop"] = 1 / per_single
+    return rates
+
+
+def claims(quick: bool = True) -> list[dict]:
+    """Issue 23's batch claims, measured on the double layer's random rows (see
+    benchmarks/measured.py): scaling with 2 threads, and the batch against the loop."""
+    double = rsrkit.load("rsr_double")
+    rows = _rows(double, 2000 if quick else 5000, 0.3, 1)
+    r = measure("double layer, random rows (+-0.3 rad)", double, rows, 2 if quick else 3)
+    scaling = r["default, 2 threads"] / r["default, 1 thread"]
+    versus = r["default (its own choice)"] / r["loop"]
+    best = max(r["default, 1 thread"], r["default, 2 threads"], r["warm=True (a chain)"])
+    picked = r["default (its own choice)"] / best
+    return [
+        {
+            "claim": "FK batch, 2 threads / 1 thread (double layer)",
+            "figure": f"{scaling:.2f}x",
+            "target": ">= 1.8x",
+            "met": scaling >= 1.8,
+        },
+        {
+            "claim": "FK batch / loop of single calls (double layer, random rows)",
+            "figure": f"{versus:.1f}x",
+            "target": ">= 4x",
+            "met": versus >= 4.0,
+        },
+        {
+            "claim": "FK batch default / best explicit start",
+            "figure": f"{picked:.2f}",
+            "target": ">= 0.9",
+            "met": picked >= 0.9,
+        },
+    ]
 
 
 def main(argv: list[str] | None = None) -> None:

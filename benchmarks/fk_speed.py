@@ -349,5 +349,31 @@ def batch_throughput(mech, args) -> None:
         )
 
 
+def claims(quick: bool = True) -> list[dict]:
+    """Issue 23's "warm FK at the closed form's cost" (see benchmarks/measured.py): a
+    predicted (cold) and a warm FK call from Python, re-check included, against one
+    closed-form pose of the same layer count (``Stack.predict``, the native kernels)."""
+    out = []
+    samples, steps = (100, 200) if quick else (400, 1000)
+    for layers, label in ((1, "single"), (2, "double")):
+        mech = rsrkit.load("rsr_single" if layers == 1 else "rsr_double")
+        cold, path = _cases(mech, samples, steps, 0.3, 0.15, 3)
+        predict, solve = mech.predict, mech.forward_kinematics
+        pose = min(median_us(predict, [cold[0]] * 2000) for _ in range(3))
+        predicted = min(median_us(solve, cold) for _ in range(3))
+        warm = min(_warm_us(lambda m, st, f=solve: f(m, q0=st), path) for _ in range(3))
+        for case, us in (("predicted", predicted), ("warm", warm)):
+            ratio = us / pose
+            out.append(
+                {
+                    "claim": f"{case} FK call / one closed-form pose ({label} layer)",
+                    "figure": f"{ratio:.1f}x ({us:.1f} / {pose:.1f} us)",
+                    "target": "<= 2x",
+                    "met": ratio <= 2.0,
+                }
+            )
+    return out
+
+
 if __name__ == "__main__":
     main()

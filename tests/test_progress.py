@@ -146,6 +146,22 @@ def test_quick_work_leaves_no_bar_and_slow_work_draws_one(monkeypatch):
     assert "quick" not in stream.getvalue() and "slow: " in stream.getvalue()
 
 
+def _read_all(fd: int, until: str, timeout: float = 10.0) -> str:
+    """What the pseudo-terminal's other end has received, read until ``until`` shows or
+    nothing more comes (a loaded machine delivers the last writes late)."""
+    import select
+
+    text, deadline = "", time.monotonic() + timeout
+    while until not in text and time.monotonic() < deadline:
+        ready, _, _ = select.select([fd], [], [], 0.5)
+        if not ready:
+            if text:
+                break
+            continue
+        text += os.read(fd, 65536).decode()
+    return text
+
+
 def test_a_terminal_without_a_size_still_gets_a_bar(monkeypatch):
     """A fresh pseudo-terminal reports 0 x 0 (as under `script`, where the issue's run
     showed no bar): tqdm alone draws nothing there; the bar gets 80 x 24."""
@@ -158,8 +174,7 @@ def test_a_terminal_without_a_size_still_gets_a_bar(monkeypatch):
                 pass
             stream.flush()
             monkeypatch.undo()
-        os.set_blocking(master, False)
-        drawn = os.read(master, 65536).decode()
+        drawn = _read_all(master, until="sized: 100%")
     finally:
         os.close(slave)
         os.close(master)
