@@ -40,6 +40,7 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_kill_9_in_the_middle_of_a_write_then_a_new_run_leaves_only_the_file",
     ),
     "test_broken_corpus.py": ("test_broken_folder_gives_its_error_and_changes_nothing",),
+    "test_calibration_corpus.py": ("test_calibration_recovers_a_perturbed_corpus_robot",),
     "test_canonical_json.py": (
         "test_numpys_simd_paths_off_print_the_same_bytes",
         "test_the_text_reads_back_within_5e_12_of_the_value",

@@ -37,6 +37,7 @@ from .errors import (
     RsrkitError,
     SingularityError,
     UnderactuatedError,
+    UnidentifiableError,
     UnknownNameError,
     UnreachableError,
 )
@@ -65,6 +66,7 @@ __all__ = [
     "StackDesign",
     "StackSolution",
     "UnderactuatedError",
+    "UnidentifiableError",
     "UnknownNameError",
     "UnreachableError",
     "build",

@@ -11,11 +11,13 @@ __all__ = [
     "ConvergenceError",
     "JointLimitError",
     "LimitError",
+    "MeasurementError",
     "ModelFormatError",
     "ParameterError",
     "RsrkitError",
     "SingularityError",
     "UnderactuatedError",
+    "UnidentifiableError",
     "UnknownNameError",
     "UnreachableError",
 ]
@@ -58,6 +60,34 @@ class UnknownNameError(RsrkitError, LookupError):
 
     def __str__(self) -> str:  # LookupError would quote the message
         return str(self.args[0]) if self.args else ""
+
+
+class MeasurementError(ParameterError):
+    """A calibration measurement file or row that cannot be used (the message names the
+    file, the row and the column).
+
+    Attributes:
+        row: the file's line number (1 = the header), 0 when the file as a whole is bad.
+    """
+
+    def __init__(self, message: str, row: int = 0):
+        super().__init__(message)
+        self.row = row
+
+
+class UnidentifiableError(RsrkitError):
+    """Calibration parameters that the measurements cannot tell apart.
+
+    Attributes:
+        groups: each a tuple of parameter names whose combination the data do not see.
+        singular_values: the scaled identification Jacobian's singular values, relative
+            to the largest.
+    """
+
+    def __init__(self, message: str, groups: tuple[tuple[str, ...], ...], singular_values=()):
+        super().__init__(message)
+        self.groups = groups
+        self.singular_values = singular_values
 
 
 class ModelFormatError(RsrkitError):

@@ -43,6 +43,7 @@ __all__ = [
     "motor_offsets",
     "placement_steps",
     "placements",
+    "with_tree",
 ]
 
 #: How a direction's twist acts on a placement.
@@ -273,11 +274,12 @@ def apply(model: ModelLike, parameters: ParameterSet, values: np.ndarray) -> Clo
     found by forward kinematics from the nominal home."""
     cl = _closed_loop(model)
     tree = placements(cl.model, parameters, values)
-    return _rebuilt(cl, tree)
+    return with_tree(cl, tree)
 
 
-def _rebuilt(cl: ClosedLoopModel, tree: pin.Model) -> ClosedLoopModel:
-    """``cl`` over the tree ``tree`` (same joints, other placements), home re-closed."""
+def with_tree(cl: ClosedLoopModel, tree: pin.Model) -> ClosedLoopModel:
+    """``cl`` over ``tree`` (``cl.model`` with other joint placements): a new model, its
+    home re-closed by forward kinematics from ``cl``'s home at the same motor values."""
     solver = LoopSolver(tree, cl.closures, cl.couplings, tree.createData())
     first = closed_loop_model(
         name=cl.name,

@@ -1,0 +1,550 @@
+"""Identification: the parameter values that bring the model onto the measurements.
+
+The problem (``p`` the parameters, ``q_i`` the closed configuration of pose i):
+
+    min_p  sum_i || W_i (y(q_i, p) - y_i) ||^2   with  c(q_i, p) = 0, motors(q_i) = m_i,
+
+``y`` the measured frame's origin (and rotation, ``log3(R R_measured^T)``) [m, rad,
+world], ``c`` the loop closures and couplings, ``W_i`` the row weights (1/sigma when
+the file gives sigma; rotation rows count ``rotation_scale`` metres per radian).
+Levenberg-Marquardt on ``p``; every evaluation closes the loops by rsrkit's forward
+kinematics, warm-started from the pose's previous solution (the first pass pose to
+pose). The derivatives come from Pinocchio, no finite differences:
+
+- a parameter moves joint j's placement along a twist; every body of j's subtree
+  moves with the world twist ``Ad(oMi[parent(j)] prefix) twist``
+  ([`PlacementStep`][rsrkit.core.calibration.parameters.PlacementStep]), which gives the
+  direct derivatives ``dy/dp`` and ``dc/dp`` (both sides of each loop);
+- the configuration follows by the implicit function theorem with the motors held:
+  ``dq_passive/dp = -pinv(dc/dq_passive) dc/dp``, from the joint Jacobians
+  (``pin.computeJointJacobians``), so ``dy/dp + dy/dq dq/dp`` is the identification
+  Jacobian.
+
+The report ([`CalibrationResult`][]): values, standard errors (covariance from the
+weighted Jacobian and the residual variance, or from sigma), the singular values of the
+column-scaled Jacobian and the parameter groups they cannot tell apart (refused with
+[`UnidentifiableError`][] unless ``CalibrationOptions(unidentifiable="project")``: the
+fit then moves only the combinations the data determine), the residuals before and
+after, and the calibrated model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pinocchio as pin
+
+from ...errors import ConvergenceError, ParameterError, RsrkitError, UnidentifiableError
+from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
+from ..model.configuration import check_frames
+from ..solve.forward import ForwardSolution, forward_kinematics
+from ..solve.options import FKOptions
+from .measurements import Measurements
+from .parameters import ParameterSet, PlacementStep, placement_steps, placements, with_tree
+
+__all__ = [
+    "UNIDENTIFIABLE_CHOICES",
+    "CalibrationOptions",
+    "CalibrationResult",
+    "calibrate",
+    "identification_jacobian",
+]
+
+#: What to do with parameter groups the data cannot tell apart.
+UNIDENTIFIABLE_CHOICES = ("refuse", "project")
+#: Share of a null direction above which a parameter belongs to its group.
+_GROUP_SHARE = 0.1
+
+
+@dataclass(frozen=True)
+class CalibrationOptions:
+    """How to identify.
+
+    Attributes:
+        max_iter: Levenberg-Marquardt iterations at most.
+        tol: stop when a step lowers (or would lower, to first order) the cost by less
+            than ``tol`` of it.
+        rcond: a singular value of the column-scaled identification Jacobian below
+            ``rcond`` of the largest marks a combination the data cannot determine.
+        unidentifiable: ``refuse`` (raise UnidentifiableError naming the groups) or
+            ``project`` (fit only the determined combinations; the others stay at 0 and
+            their standard errors are NaN).
+        rotation_scale: metres per radian of the rotation rows of full-pose
+            measurements (None: the model's size).
+    """
+
+    max_iter: int = 50
+    tol: float = 1e-9
+    rcond: float = 1e-6
+    unidentifiable: str = "refuse"
+    rotation_scale: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.unidentifiable not in UNIDENTIFIABLE_CHOICES:
+            raise ParameterError(
+                f"unidentifiable={self.unidentifiable!r}; valid: "
+                f"{', '.join(UNIDENTIFIABLE_CHOICES)}"
+            )
+        if not (isinstance(self.max_iter, int) and self.max_iter >= 1):
+            raise ParameterError(f"max_iter must be an integer >= 1, got {self.max_iter!r}")
+        for name in ("tol", "rcond"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and 0.0 < value < 1.0):
+                raise ParameterError(f"{name} must lie in (0, 1), got {value!r}")
+        scale = self.rotation_scale
+        if scale is not None and not (np.isfinite(scale) and scale > 0.0):
+            raise ParameterError(f"rotation_scale must be > 0 [m/rad], got {scale!r}")
+
+
+@dataclass(frozen=True, eq=False)
+class CalibrationResult:
+    """What a calibration found (arrays read-only).
+
+    Attributes:
+        names, units: the parameters, in order.
+        values: identified values [m or rad] (0 = the nominal model).
+        standard_errors: one standard deviation of each value [m or rad] (NaN for
+            parameters of ``unidentifiable`` groups in a projected fit).
+        covariance: (P, P) covariance of the values.
+        singular_values: of the column-scaled, weighted identification Jacobian,
+            relative to the largest, descending.
+        unidentifiable: groups of parameters the data cannot tell apart (empty when all
+            are determined).
+        residuals_before, residuals_after: (n, 3 or 6) model minus measurement of each
+            row: origin [m] (and rotation, log3(R R_measured^T) [rad]).
+        rms_before, rms_after: RMS of the origin coordinates [m].
+        max_before, max_after: largest origin distance of a row [m].
+        iterations: Levenberg-Marquardt iterations spent.
+        calibrated: the model with the identified values.
+        parameters: the parameter set.
+        measurements: the data.
+        nominal: the model calibrated.
+    """
+
+    names: tuple[str, ...]
+    units: tuple[str, ...]
+    values: np.ndarray
+    standard_errors: np.ndarray
+    covariance: np.ndarray
+    singular_values: np.ndarray
+    unidentifiable: tuple[tuple[str, ...], ...]
+    residuals_before: np.ndarray
+    residuals_after: np.ndarray
+    rms_before: float
+    rms_after: float
+    max_before: float
+    max_after: float
+    iterations: int
+    calibrated: ClosedLoopModel
+    parameters: ParameterSet
+    measurements: Measurements
+    nominal: object = field(repr=False, default=None)
+
+    def value(self, name: str) -> float:
+        """The identified value of parameter ``name`` [m or rad]."""
+        return float(self.values[self.names.index(name)])
+
+
+# -- derivatives -------------------------------------------------------------------------
+def _world_twist(model: pin.Model, data: pin.Data, step: PlacementStep) -> np.ndarray:
+    """(6,) world twist (linear at the world origin, angular) of one placement step."""
+    parent = model.parents[step.joint]
+    frame = data.oMi[parent] * step.prefix
+    return np.array(frame.act(pin.Motion(step.twist)).vector)
+
+
+def _at_point(twists: np.ndarray, point: np.ndarray) -> np.ndarray:
+    """Rows 0..2 of world twists (6, k) as velocities of ``point`` (3, k)."""
+    return twists[:3] - np.cross(point, twists[3:].T).T
+
+
+@dataclass(frozen=True)
+class _Layout:
+    """The pieces of one model the pose Jacobians need (ids, subtree masks)."""
+
+    frame_id: int
+    frame_joint: int
+    passive_v: np.ndarray
+    steps: tuple[PlacementStep, ...]
+    count: int
+
+
+def _layout(cl: ClosedLoopModel, parameters: ParameterSet, values, frame: str) -> _Layout:
+    _, steps = placement_steps(cl.model, parameters, values)
+    fid = cl.model.getFrameId(frame)
+    motor_v = set(int(v) for v in cl.motors.v)
+    passive_v = np.array([v for v in range(cl.nv) if v not in motor_v], dtype=int)
+    return _Layout(fid, cl.model.frames[fid].parentJoint, passive_v, tuple(steps), len(parameters))
+
+
+def _moves(model: pin.Model, joint: int, body_joint: int) -> bool:
+    """Whether a change of ``joint``'s placement moves the body of ``body_joint``."""
+    return joint in model.supports[body_joint]
+
+
+def _pose_jacobian(
+    cl: ClosedLoopModel, data: pin.Data, q: np.ndarray, layout: _Layout, pose: bool
+) -> tuple[np.ndarray, pin.SE3]:
+    """(3 or 6, P) identification Jacobian of one closed pose (origin rows, then world
+    angular rows), and the frame's placement."""
+    model = cl.model
+    pin.computeJointJacobians(model, data, q)
+    pin.updateFramePlacements(model, data)
+    steps = layout.steps
+    world = np.array([_world_twist(model, data, s) for s in steps]).T.reshape(6, len(steps))
+
+    def param_block(body_joint: int) -> np.ndarray:
+        out = np.zeros((6, layout.count))
+        for k, s in enumerate(steps):
+            if _moves(model, s.joint, body_joint):
+                out[:, s.parameter] += world[:, k]
+        return out
+
+    def joint_jacobian(body_joint: int) -> np.ndarray:
+        return pin.getJointJacobian(model, data, body_joint, pin.ReferenceFrame.WORLD)
+
+    rows_q, rows_p = [], []
+    inv = 1.0 / cl.scale
+    for c in cl.closures:
+        point = (data.oMi[c.joint_b] * c.placement_b).translation
+        dq = joint_jacobian(c.joint_b) - joint_jacobian(c.joint_a)
+        dp = param_block(c.joint_b) - param_block(c.joint_a)
+        rows_q.append(_at_point(dq, point) * inv)
+        rows_p.append(_at_point(dp, point) * inv)
+        if c.type == "6d":
+            rows_q.append(dq[3:])
+            rows_p.append(dp[3:])
+    for coupling in cl.couplings:
+        row = np.zeros((1, cl.nv))
+        row[0, coupling.follower_v] += 1.0
+        row[0, coupling.leader_v] -= coupling.multiplier
+        rows_q.append(row)
+        rows_p.append(np.zeros((1, layout.count)))
+    placement = data.oMf[layout.frame_id]
+    yq6 = pin.getFrameJacobian(model, data, layout.frame_id, pin.ReferenceFrame.WORLD)
+    yp6 = param_block(layout.frame_joint)
+    point = placement.translation
+    yq = _at_point(yq6, point)
+    yp = _at_point(yp6, point)
+    if pose:
+        yq = np.vstack([yq, yq6[3:]])
+        yp = np.vstack([yp, yp6[3:]])
+    if rows_q:
+        cq = np.vstack(rows_q)[:, layout.passive_v]
+        cp = np.vstack(rows_p)
+        dq_dp = -np.linalg.pinv(cq, rcond=1e-10) @ cp
+        total = yp + yq[:, layout.passive_v] @ dq_dp
+    else:
+        total = yp
+    return total, placement
+
+
+# -- forward kinematics of the data ------------------------------------------------------
+def _solve_poses(
+    cl: ClosedLoopModel, readings: np.ndarray, frame: str, starts: list | None
+) -> list[ForwardSolution]:
+    """Closed solutions at every reading: from ``starts`` (one per pose), else chained
+    pose to pose from home."""
+    out: list[ForwardSolution] = []
+    previous: object = cl.q0
+    for i, motors in enumerate(readings):
+        start = starts[i] if starts is not None else previous
+        sol = forward_kinematics(cl, motors, FKOptions(q0=start, frames=(frame,)))
+        out.append(sol)
+        previous = sol
+    return out
+
+
+def _solve_poses_checked(cl, measurements: Measurements, starts) -> list[ForwardSolution]:
+    try:
+        return _solve_poses(cl, measurements.readings, measurements.frame, starts)
+    except RsrkitError as exc:
+        raise ConvergenceError(
+            f"calibration of {cl.name}: the model does not close at a measured motor reading "
+            f"({exc})",
+            float("nan"),
+            0,
+        ) from None
+
+
+def identification_jacobian(
+    model: ModelLike,
+    parameters: ParameterSet,
+    readings: object,
+    frame: str,
+    *,
+    pose: bool = False,
+    values: object = None,
+) -> np.ndarray:
+    """(3n or 6n, P) derivative of the measured coordinates of every pose with respect to
+    the parameters (at ``values``, default 0): per pose the frame's origin [m, world], and
+    with ``pose`` its world angular displacement [rad] (the derivative of
+    ``log3(R R0^T)`` at R = R0)."""
+    cl = closed_loop_of(model)
+    frame = check_frames(cl, [frame])[0]
+    vals = np.zeros(len(parameters)) if values is None else np.asarray(values, dtype=float)
+    current = cl if not np.any(vals) else with_tree(cl, placements(cl.model, parameters, vals))
+    layout = _layout(cl, parameters, vals, frame)
+    rows = np.atleast_2d(np.asarray(readings, dtype=float))
+    sols = _solve_poses(current, rows, frame, None)
+    data = current.model.createData()
+    return np.vstack([_pose_jacobian(current, data, s.q, layout, pose)[0] for s in sols])
+
+
+# -- the fit -----------------------------------------------------------------------------
+@dataclass
+class _Evaluation:
+    values: np.ndarray
+    model: ClosedLoopModel
+    solutions: list[ForwardSolution]
+    residuals: np.ndarray  # (n, 3 or 6) model - measured
+    weighted: np.ndarray  # (rows,)
+    cost: float
+    jacobian: np.ndarray | None = None  # weighted (rows, P)
+
+
+def _weights(measurements: Measurements, rotation_scale: float) -> np.ndarray:
+    """(n, 3 or 6) row weights."""
+    n = measurements.poses
+    sigma = measurements.sigma
+    w = np.ones((n, 3)) if sigma is None else 1.0 / sigma
+    if measurements.full_pose:
+        rot = rotation_scale * (np.ones((n, 1)) if sigma is None else w.mean(axis=1, keepdims=True))
+        w = np.hstack([w, np.repeat(rot, 3, axis=1)])
+    return w
+
+
+def _residuals(sols: list[ForwardSolution], measurements: Measurements) -> np.ndarray:
+    frame = measurements.frame
+    out = np.zeros(measurements.targets.shape)
+    for i, sol in enumerate(sols):
+        placement = sol.frames[frame]
+        out[i, :3] = placement.translation - measurements.targets[i, :3]
+        if measurements.full_pose:
+            measured = pin.exp3(measurements.targets[i, 3:])
+            out[i, 3:] = pin.log3(placement.rotation @ measured.T)
+    return out
+
+
+def _evaluate(nominal, parameters, values, measurements, weights, starts) -> _Evaluation:
+    model = (
+        nominal
+        if not np.any(values)
+        else with_tree(nominal, placements(nominal.model, parameters, values))
+    )
+    sols = _solve_poses_checked(model, measurements, starts)
+    res = _residuals(sols, measurements)
+    weighted = (res * weights).reshape(-1)
+    return _Evaluation(values, model, sols, res, weighted, float(weighted @ weighted))
+
+
+def _jacobian(nominal, parameters, ev: _Evaluation, measurements, weights) -> np.ndarray:
+    layout = _layout(nominal, parameters, ev.values, measurements.frame)
+    data = ev.model.model.createData()
+    blocks = []
+    pose = measurements.full_pose
+    for i, sol in enumerate(ev.solutions):
+        jac, placement = _pose_jacobian(ev.model, data, sol.q, layout, pose)
+        if pose:  # d log3(R R_m^T) = Jlog3(X) X^T omega, X = R R_m^T
+            x = placement.rotation @ pin.exp3(measurements.targets[i, 3:]).T
+            jac[3:] = pin.Jlog3(x) @ x.T @ jac[3:]
+        blocks.append(jac * weights[i][:, None])
+    return np.vstack(blocks)
+
+
+def _groups(
+    vt: np.ndarray, null: np.ndarray, names: tuple[str, ...]
+) -> tuple[tuple[str, ...], ...]:
+    """Parameter groups of the null directions (rows of vt), overlapping ones merged."""
+    sets: list[set[int]] = []
+    for k in null:
+        v = np.abs(vt[k]) / np.abs(vt[k]).max()
+        members = set(int(i) for i in np.flatnonzero(v >= _GROUP_SHARE))
+        for s in [s for s in sets if s & members]:
+            members |= s
+            sets.remove(s)
+        sets.append(members)
+    return tuple(tuple(names[i] for i in sorted(s)) for s in sorted(sets, key=min))
+
+
+def _identifiability(jac: np.ndarray, names, units: np.ndarray, rcond: float):
+    """(relative singular values, groups, column norms, V^T, null rows) of the
+    column-scaled Jacobian. A column whose effect (per metre, or per radian at the
+    model's size ``units``) is below ``rcond`` of the largest one's is a group of its own:
+    the data do not see that parameter (its scaled column would be rounding noise)."""
+    norms = np.linalg.norm(jac, axis=0)
+    effect = norms / units
+    dead = (
+        np.flatnonzero(effect <= rcond * effect.max())
+        if effect.max() > 0
+        else np.arange(norms.size)
+    )
+    safe = np.where(norms > 0.0, norms, 1.0)
+    scaled = jac / safe
+    scaled[:, dead] = 0.0
+    _, s, vt = np.linalg.svd(scaled, full_matrices=False)
+    relative = s / s[0] if s.size and s[0] > 0 else np.zeros_like(s)
+    null = np.flatnonzero(relative < rcond)
+    seen = np.ones(norms.size, dtype=bool)
+    seen[dead] = False
+    # null directions of the seen parameters (the dead ones have null directions of their own)
+    live = np.array([k for k in null if np.abs(vt[k][seen]).sum() > 0.5], dtype=int)
+    groups = [tuple(n for n in g if seen[names.index(n)]) for g in _groups(vt, live, names)]
+    groups = [g for g in groups if g] + [(names[i],) for i in dead]
+    return relative, tuple(groups), norms, vt, null
+
+
+def _refuse(cl, groups, relative, rcond: float) -> None:
+    shown = "; ".join("{" + ", ".join(g) + "}" for g in groups)
+    raise UnidentifiableError(
+        f"calibration of {cl.name}: the measurements cannot tell these parameters apart: "
+        f"{shown} (singular values of the scaled identification Jacobian below {rcond:g} of "
+        "the largest); leave one parameter of each group out, measure more varied poses, or "
+        "fit only what the data determine (unidentifiable='project', --project)",
+        groups,
+        tuple(float(v) for v in relative),
+    )
+
+
+def _step(jac: np.ndarray, r: np.ndarray, lam: float, keep: np.ndarray | None) -> np.ndarray:
+    """The Levenberg-Marquardt step (column-scaled), restricted to the span of ``keep``
+    (rows of V^T of the scaled Jacobian) when given."""
+    norms = np.linalg.norm(jac, axis=0)
+    safe = np.where(norms > 0.0, norms, 1.0)
+    js = jac / safe
+    if keep is not None:
+        js = js @ keep.T
+    a = js.T @ js
+    a[np.diag_indices_from(a)] += lam * np.maximum(np.diag(a), 1e-30)
+    step = -np.linalg.solve(a, js.T @ r)
+    if keep is not None:
+        step = keep.T @ step
+    return step / safe
+
+
+def calibrate(
+    model: ModelLike,
+    measurements: Measurements,
+    parameters: ParameterSet,
+    options: CalibrationOptions = CalibrationOptions(),
+) -> CalibrationResult:
+    """Identify ``parameters`` from ``measurements`` (module docstring).
+
+    Raises:
+        UnidentifiableError: the data cannot tell some parameters apart (named in groups)
+            and ``options.unidentifiable`` is ``refuse``.
+        ConvergenceError: the model does not close at a reading, or the fit diverges.
+    """
+    cl = closed_loop_of(model)
+    parameters.check(cl.model)
+    if tuple(measurements.motors) != tuple(cl.actuation.motors):
+        raise ParameterError(
+            f"the measurements are of motors {', '.join(measurements.motors)}; {cl.name} has "
+            f"{', '.join(cl.actuation.motors)}"
+        )
+    rows = measurements.targets.size
+    if rows < len(parameters):
+        raise UnidentifiableError(
+            f"calibration of {cl.name}: {rows} measured coordinates cannot determine "
+            f"{len(parameters)} parameters; measure at least {len(parameters)} coordinates",
+            (parameters.names,),
+        )
+    scale = cl.scale if options.rotation_scale is None else options.rotation_scale
+    weights = _weights(measurements, scale)
+    zero = np.zeros(len(parameters))
+    units = np.array([cl.scale if u == "rad" else 1.0 for u in parameters.units])
+    first = _evaluate(cl, parameters, zero, measurements, weights, None)
+    first.jacobian = _jacobian(cl, parameters, first, measurements, weights)
+    relative, groups, _, vt, null = _identifiability(
+        first.jacobian, parameters.names, units, options.rcond
+    )
+    keep = None
+    if groups:
+        if options.unidentifiable == "refuse":
+            _refuse(cl, groups, relative, options.rcond)
+        keep = np.delete(vt, null, axis=0)
+    current, lam, iterations = first, 1e-3, 0
+    for iterations in range(1, options.max_iter + 1):  # noqa: B007 (reported)
+        assert current.jacobian is not None
+        step = _step(current.jacobian, current.weighted, lam, keep)
+        predicted = current.weighted + current.jacobian @ step
+        if current.cost - float(predicted @ predicted) <= options.tol * current.cost:
+            break  # the linear model promises nothing more: converged
+        trial_values = current.values + step
+        try:
+            trial = _evaluate(
+                cl, parameters, trial_values, measurements, weights, current.solutions
+            )
+        except ConvergenceError:
+            lam *= 10.0
+            if lam > 1e12:
+                break
+            continue
+        if trial.cost <= current.cost:
+            decrease = current.cost - trial.cost
+            trial.jacobian = _jacobian(cl, parameters, trial, measurements, weights)
+            current, lam = trial, max(lam / 10.0, 1e-12)
+            if decrease <= options.tol * max(current.cost, 1e-300) or not np.any(step):
+                break
+        else:
+            lam *= 10.0
+            if lam > 1e12:
+                break
+    return _result(cl, parameters, measurements, first, current, iterations, options, units)
+
+
+def _result(cl, parameters, measurements, first, current, iterations, options, units):
+    jac = current.jacobian
+    relative, groups, norms, _, _ = _identifiability(jac, parameters.names, units, options.rcond)
+    safe = np.where(norms > 0.0, norms, 1.0)
+    _, s, vt_s = np.linalg.svd(jac / safe, full_matrices=False)
+    keep = s > options.rcond * s[0]
+    inv = (vt_s[keep].T / s[keep] ** 2) @ vt_s[keep]
+    cov_scaled = inv / np.outer(safe, safe)
+    dof = current.weighted.size - int(keep.sum())
+    if measurements.sigma is None:
+        variance = current.cost / dof if dof > 0 else np.nan
+        cov = cov_scaled * variance
+    else:
+        cov = cov_scaled
+    se = np.sqrt(np.clip(np.diag(cov), 0.0, None))
+    for g in groups:
+        for name in g:
+            se[parameters.names.index(name)] = np.nan
+    calibrated = (
+        current.model
+        if current.model is not cl
+        else with_tree(cl, placements(cl.model, parameters, current.values))
+    )
+    arrays = [current.values, se, cov, relative, first.residuals, current.residuals]
+    for a in arrays:
+        a.setflags(write=False)
+    return CalibrationResult(
+        names=parameters.names,
+        units=parameters.units,
+        values=arrays[0],
+        standard_errors=arrays[1],
+        covariance=arrays[2],
+        singular_values=arrays[3],
+        unidentifiable=groups,
+        residuals_before=arrays[4],
+        residuals_after=arrays[5],
+        rms_before=_rms(first.residuals),
+        rms_after=_rms(current.residuals),
+        max_before=_max(first.residuals),
+        max_after=_max(current.residuals),
+        iterations=iterations,
+        calibrated=calibrated,
+        parameters=parameters,
+        measurements=measurements,
+        nominal=cl,
+    )
+
+
+def _rms(res: np.ndarray) -> float:
+    return float(np.sqrt(np.mean(res[:, :3] ** 2)))
+
+
+def _max(res: np.ndarray) -> float:
+    return float(np.linalg.norm(res[:, :3], axis=1).max())
