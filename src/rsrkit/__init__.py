@@ -24,6 +24,7 @@ Examples:
     '2R1T'
 """
 
+from .core.calibration import calibrate
 from .core.io.example_robots import list_example_robots, load_example_robot, load_sdf
 from .core.mechanism import Mechanism
 from .core.solve.forward import ForwardSolution
@@ -70,6 +71,7 @@ __all__ = [
     "UnknownNameError",
     "UnreachableError",
     "build",
+    "calibrate",
     "list_example_robots",
     "list_models",
     "load",

@@ -66,6 +66,7 @@ OUTPUTS: dict[tuple[str, str], Output] = {
     ("design", "plot"): Output("file", FIGURE),
     ("design", "export"): Output("folder"),
     ("convert", "out"): Output("folder"),
+    ("calibrate", "out"): Output("folder"),
 }
 
 #: Every option that names what a command reads: dest -> ``model`` (a model name, folder
@@ -75,6 +76,7 @@ INPUTS: dict[str, str] = {
     "model": "model",
     "source": "model",
     "csv": "file",
+    "measurements": "file",
     "screws_file": "file",
     "pose_file": "file",
     "resource_root": "tree",

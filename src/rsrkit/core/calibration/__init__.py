@@ -5,3 +5,39 @@ placements along twists), [`measurements`][rsrkit.core.calibration.measurements]
 what was measured, [`identify`][rsrkit.core.calibration.identify] fits the one to the
 other on the closed-loop forward kinematics and reports how well the data determine it.
 """
+
+from .identify import (
+    CalibrationOptions,
+    CalibrationResult,
+    calibrate,
+    identification_jacobian,
+)
+from .measurements import Measurements, measurements, read_measurements
+from .output import write_calibrated
+from .parameters import (
+    Parameter,
+    ParameterSet,
+    PlacementDirection,
+    apply,
+    joint_placements,
+    motor_offsets,
+    parameter_set,
+)
+
+__all__ = [
+    "CalibrationOptions",
+    "CalibrationResult",
+    "Measurements",
+    "Parameter",
+    "ParameterSet",
+    "PlacementDirection",
+    "apply",
+    "calibrate",
+    "identification_jacobian",
+    "joint_placements",
+    "measurements",
+    "motor_offsets",
+    "parameter_set",
+    "read_measurements",
+    "write_calibrated",
+]

@@ -30,6 +30,8 @@ after, and the calibrated model.
 
 from __future__ import annotations
 
+import os
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -40,10 +42,18 @@ from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..model.configuration import check_frames
 from ..solve.forward import ForwardSolution, forward_kinematics
 from ..solve.options import FKOptions
-from .measurements import Measurements
-from .parameters import ParameterSet, PlacementStep, placement_steps, placements, with_tree
+from .measurements import Measurements, read_measurements
+from .parameters import (
+    ParameterSet,
+    PlacementStep,
+    parameter_set,
+    placement_steps,
+    placements,
+    with_tree,
+)
 
 __all__ = [
+    "DEFAULT_OPTIONS",
     "UNIDENTIFIABLE_CHOICES",
     "CalibrationOptions",
     "CalibrationResult",
@@ -97,6 +107,10 @@ class CalibrationOptions:
             raise ParameterError(f"rotation_scale must be > 0 [m/rad], got {scale!r}")
 
 
+#: The options of a call that gives none.
+DEFAULT_OPTIONS = CalibrationOptions()
+
+
 @dataclass(frozen=True, eq=False)
 class CalibrationResult:
     """What a calibration found (arrays read-only).
@@ -119,7 +133,9 @@ class CalibrationResult:
         calibrated: the model with the identified values.
         parameters: the parameter set.
         measurements: the data.
-        nominal: the model calibrated.
+        nominal: the model calibrated, as given (a mechanism facade keeps its URDF text
+            and source folder, for
+            [`write_calibrated`][rsrkit.core.calibration.output.write_calibrated]).
     """
 
     names: tuple[str, ...]
@@ -425,18 +441,42 @@ def _step(jac: np.ndarray, r: np.ndarray, lam: float, keep: np.ndarray | None) -
 
 def calibrate(
     model: ModelLike,
-    measurements: Measurements,
-    parameters: ParameterSet,
-    options: CalibrationOptions = CalibrationOptions(),
+    measurements: Measurements | str | os.PathLike,
+    parameters: ParameterSet | str = "motors",
+    options: CalibrationOptions = DEFAULT_OPTIONS,
+    *,
+    joints: Sequence[str] | None = None,
+    frame: str | None = None,
 ) -> CalibrationResult:
     """Identify ``parameters`` from ``measurements`` (module docstring).
+
+    Args:
+        model: the nominal model (a loaded mechanism, or its closed-loop model).
+        measurements: the data, or the path of a measurement CSV
+            ([`read_measurements`][rsrkit.core.calibration.measurements.read_measurements],
+            ``frame`` the measured frame).
+        parameters: a parameter set, or its name
+            ([`parameter_set`][rsrkit.core.calibration.parameters.parameter_set]: ``motors``,
+            ``joints`` of ``joints``, a family's set, joined by ``+``).
+        options: [`CalibrationOptions`][].
 
     Raises:
         UnidentifiableError: the data cannot tell some parameters apart (named in groups)
             and ``options.unidentifiable`` is ``refuse``.
-        ConvergenceError: the model does not close at a reading, or the fit diverges.
+        MeasurementError: a bad measurement file or row.
+        ConvergenceError: the model does not close at a reading.
     """
     cl = closed_loop_of(model)
+    if not isinstance(measurements, Measurements):
+        measurements = read_measurements(measurements, cl, frame)
+    elif frame is not None and frame != measurements.frame:
+        raise ParameterError(
+            f"frame {frame!r} given, but the measurements are of {measurements.frame!r}"
+        )
+    if not isinstance(parameters, ParameterSet):
+        parameters = parameter_set(model, parameters, joints)
+    elif joints is not None:
+        raise ParameterError("joints go with a parameter set name (parameters='joints')")
     parameters.check(cl.model)
     if tuple(measurements.motors) != tuple(cl.actuation.motors):
         raise ParameterError(
@@ -491,10 +531,10 @@ def calibrate(
             lam *= 10.0
             if lam > 1e12:
                 break
-    return _result(cl, parameters, measurements, first, current, iterations, options, units)
+    return _result(model, cl, parameters, measurements, first, current, iterations, options, units)
 
 
-def _result(cl, parameters, measurements, first, current, iterations, options, units):
+def _result(given, cl, parameters, measurements, first, current, iterations, options, units):
     jac = current.jacobian
     relative, groups, norms, _, _ = _identifiability(jac, parameters.names, units, options.rcond)
     safe = np.where(norms > 0.0, norms, 1.0)
@@ -538,7 +578,7 @@ def _result(cl, parameters, measurements, first, current, iterations, options, u
         calibrated=calibrated,
         parameters=parameters,
         measurements=measurements,
-        nominal=cl,
+        nominal=given,
     )
 
 

@@ -33,6 +33,7 @@ from ..solve.options import FKOptions
 
 __all__ = [
     "FRAMES",
+    "GENERIC_SETS",
     "UNITS",
     "Parameter",
     "ParameterSet",
@@ -41,6 +42,7 @@ __all__ = [
     "apply",
     "joint_placements",
     "motor_offsets",
+    "parameter_set",
     "placement_steps",
     "placements",
     "with_tree",
@@ -266,6 +268,40 @@ def placements(model: pin.Model, parameters: ParameterSet, values: np.ndarray) -
     for jid, placement in enumerate(placement_steps(model, parameters, values)[0]):
         new.jointPlacements[jid] = placement
     return new
+
+
+#: The parameter sets of any robot (a family may add its own, ``Family.calibration_sets``).
+GENERIC_SETS = ("motors", "joints")
+
+
+def parameter_set(
+    model: ModelLike, name: str = "motors", joints: Sequence[str] | None = None
+) -> ParameterSet:
+    """The parameter set called ``name``: ``motors`` ([`motor_offsets`][]), ``joints``
+    ([`joint_placements`][] of ``joints``, default all), a set of the model's family
+    (``Family.calibration_sets``), or several joined by ``+`` (``motors+joints``)."""
+    cl = _closed_loop(model)
+    family = cl.family
+    valid = GENERIC_SETS + tuple(family.calibration_sets)
+    out: ParameterSet | None = None
+    for part in str(name).split("+"):
+        part = part.strip()
+        if part == "motors":
+            found = motor_offsets(cl)
+        elif part == "joints":
+            found = joint_placements(cl, joints)
+        elif part in family.calibration_sets and family.calibration_parameters is not None:
+            found = family.calibration_parameters(model, part)
+        else:
+            raise UnknownNameError(
+                f"parameter set {part!r} is not one of {', '.join(valid)} (for {cl.name}; "
+                "join several with +)"
+            )
+        out = found if out is None else out + found
+    if joints is not None and "joints" not in str(name).split("+"):
+        raise ParameterError("--joints goes with the parameter set 'joints'")
+    assert out is not None
+    return out
 
 
 def apply(model: ModelLike, parameters: ParameterSet, values: np.ndarray) -> ClosedLoopModel:

@@ -74,6 +74,10 @@ class Family:
         solution: (ForwardSolution subclass, ((field, frame ids), ...)): the class of the
             family's forward-kinematics answers and its extra fields, tuples of frame
             placements (e.g. a family's platforms); None: a plain ForwardSolution.
+        calibration_sets: names of the family's calibration parameter sets (beside the
+            generic ``motors`` and ``joints``).
+        calibration_parameters: (model, set name) -> the ``ParameterSet`` of that name
+            ([`rsrkit.core.calibration.parameters`][]); None without family sets.
     """
 
     name: str = "generic"
@@ -88,6 +92,8 @@ class Family:
     describe_loops: Callable[[Sequence[int]], str] = _loops
     platform: str | None = None
     solution: tuple | None = None
+    calibration_sets: tuple[str, ...] = ()
+    calibration_parameters: Callable[[Any, str], Any] | None = None
 
     def assembly_mode(self, q: np.ndarray) -> str:
         """Assembly mode of a closed configuration (``unclassified`` without a classifier)."""

@@ -1,0 +1,126 @@
+"""The calibrated model as a model folder: the URDF with the identified joint origins.
+
+Only ``<origin>`` elements of the joints the parameters moved change; every other byte
+of the URDF is kept. A joint's new origin is O' = O P^-1 P' (O the URDF origin, P and
+P' its Pinocchio placement before and after: P = F O, F the fixed joints between the
+joint and its parent joint). Numbers are written with 12 significant digits (1e-13 m
+on a robot of 0.1 m, far below any measurement), never a float's last bits. The
+folder is written atomically, with the source folder's sidecar (or the one given) and
+its other files (meshes), so every command loads it.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+from lxml import etree
+
+from ...errors import ModelFormatError, ParameterError
+from ..io.folder import write_model_folder
+from ..io.formats import SIDECAR_FILE, URDF_FILE
+from ..model.closed_loop import closed_loop_of
+from .identify import CalibrationResult
+
+__all__ = ["calibrated_urdf", "write_calibrated"]
+
+#: Significant digits of the written origins.
+DIGITS = 12
+#: Files of a source folder copied beside the calibrated URDF at most [bytes in all].
+MAX_COPIED_BYTES = 256 * 2**20
+
+
+def _number(value: float) -> str:
+    text = f"{float(value):.{DIGITS}g}"
+    return "0" if float(text) == 0.0 else text
+
+
+def _numbers(element, name: str) -> np.ndarray:
+    text = element.get(name) if element is not None else None
+    if not text:
+        return np.zeros(3)
+    return np.array([float(v) for v in text.split()])
+
+
+def calibrated_urdf(urdf_xml: str, nominal: pin.Model, calibrated: pin.Model) -> str:
+    """``urdf_xml`` with the origins of the joints whose placement differs between the
+    trees ``nominal`` and ``calibrated`` rewritten (module docstring)."""
+    root = etree.fromstring(urdf_xml.encode("utf-8"))
+    joints = {j.get("name"): j for j in root.iterchildren("joint")}
+    for jid in range(1, nominal.njoints):
+        before, after = nominal.jointPlacements[jid], calibrated.jointPlacements[jid]
+        if before.isApprox(after, 1e-15):
+            continue
+        name = nominal.names[jid]
+        joint = joints.get(name)
+        if joint is None and name.endswith("_A"):  # a sidecar's UJOINT: its first revolute
+            joint = joints.get(name[:-2])
+        if joint is None:
+            raise ParameterError(
+                f"joint {name!r} has no URDF joint of that name to write its calibrated "
+                "origin to (it is made by the sidecar's joint replacements); calibrate the "
+                "URDF joint it replaces"
+            )
+        origin = joint.find("origin")
+        if origin is None:
+            origin = etree.SubElement(joint, "origin")
+        old = pin.SE3(pin.rpy.rpyToMatrix(_numbers(origin, "rpy")), _numbers(origin, "xyz"))
+        new = old * before.inverse() * after
+        origin.set("xyz", " ".join(_number(v) for v in new.translation))
+        origin.set("rpy", " ".join(_number(v) for v in pin.rpy.matrixToRpy(new.rotation)))
+    text = etree.tostring(root, encoding="unicode")
+    return '<?xml version="1.0"?>\n' + text + ("\n" if not text.endswith("\n") else "")
+
+
+def _source_files(source: Path) -> list[tuple[Path, Path]]:
+    files, total = [], 0
+    for path in sorted(source.rglob("*")):
+        if not path.is_file() or path.is_symlink():
+            continue
+        rel = path.relative_to(source)
+        if rel.as_posix() in (URDF_FILE, SIDECAR_FILE) or rel.parts[0].startswith("."):
+            continue
+        total += path.stat().st_size
+        if total > MAX_COPIED_BYTES:
+            raise ParameterError(
+                f"{source}: more than {MAX_COPIED_BYTES} bytes of files beside the model; "
+                "copy its meshes yourself"
+            )
+        files.append((path, rel))
+    return files
+
+
+def write_calibrated(
+    result: CalibrationResult, folder: str | Path, sidecar_yaml: str | None = None
+) -> Path:
+    """Write the calibrated model to ``folder`` (``robot.urdf`` + ``robot.yaml``, and the
+    source folder's other files), replacing it atomically; returns it.
+
+    ``sidecar_yaml``: the loop sidecar's text (None: the source folder's ``robot.yaml``).
+    The model calibrated must be a loaded mechanism (its URDF text is rewritten).
+    """
+    mech: Any = result.nominal
+    urdf_xml = getattr(mech, "urdf_xml", "")
+    source = getattr(mech, "source", None)
+    where = getattr(mech, "name", "the model")
+    if not urdf_xml:
+        raise ParameterError(
+            f"{where} carries no URDF text (calibrate a loaded mechanism to write a folder)"
+        )
+    files: list[tuple[Path, Path]] = []
+    if source is not None and Path(source).is_dir():
+        source = Path(source)
+        if sidecar_yaml is None:
+            sidecar_yaml = (source / SIDECAR_FILE).read_text(encoding="utf-8")
+        files = _source_files(source)
+    if sidecar_yaml is None:
+        raise ModelFormatError(
+            f"{where} was not loaded from a model folder: give its sidecar text (sidecar_yaml)"
+        )
+    text = calibrated_urdf(urdf_xml, closed_loop_of(mech).model, result.calibrated.model)
+    target = Path(folder)
+    if target.exists() and not target.is_dir():
+        raise ParameterError(f"{target} is a file; --out names a folder")
+    return write_model_folder(target, text, sidecar_yaml, files)
