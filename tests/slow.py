@@ -40,6 +40,9 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_kill_9_in_the_middle_of_a_write_then_a_new_run_leaves_only_the_file",
     ),
     "test_broken_corpus.py": ("test_broken_folder_gives_its_error_and_changes_nothing",),
+    "test_calibration_core.py": (
+        "test_the_identification_jacobian_is_the_derivative_of_re_solved_forward_kinematics",
+    ),
     "test_calibration_corpus.py": ("test_calibration_recovers_a_perturbed_corpus_robot",),
     "test_canonical_json.py": (
         "test_numpys_simd_paths_off_print_the_same_bytes",

@@ -11,6 +11,7 @@ its other files (meshes), so every command loads it.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any
 
@@ -49,6 +50,7 @@ def calibrated_urdf(urdf_xml: str, nominal: pin.Model, calibrated: pin.Model) ->
     trees ``nominal`` and ``calibrated`` rewritten (module docstring)."""
     root = etree.fromstring(urdf_xml.encode("utf-8"))
     joints = {j.get("name"): j for j in root.iterchildren("joint")}
+    edits: list[tuple[etree._Element, str, str]] = []
     for jid in range(1, nominal.njoints):
         before, after = nominal.jointPlacements[jid], calibrated.jointPlacements[jid]
         if before.isApprox(after, 1e-15):
@@ -68,10 +70,42 @@ def calibrated_urdf(urdf_xml: str, nominal: pin.Model, calibrated: pin.Model) ->
             origin = etree.SubElement(joint, "origin")
         old = pin.SE3(pin.rpy.rpyToMatrix(_numbers(origin, "rpy")), _numbers(origin, "xyz"))
         new = old * before.inverse() * after
-        origin.set("xyz", " ".join(_number(v) for v in new.translation))
-        origin.set("rpy", " ".join(_number(v) for v in pin.rpy.matrixToRpy(new.rotation)))
-    text = etree.tostring(root, encoding="unicode")
-    return '<?xml version="1.0"?>\n' + text + ("\n" if not text.endswith("\n") else "")
+        xyz = " ".join(_number(v) for v in new.translation)
+        rpy = " ".join(_number(v) for v in pin.rpy.matrixToRpy(new.rotation))
+        origin.set("xyz", xyz)
+        origin.set("rpy", rpy)
+        edits.append((origin, xyz, rpy))
+    in_place = _edited_in_place(urdf_xml, edits)
+    if in_place is not None:
+        return in_place
+    text = etree.tostring(root, encoding="unicode")  # an origin added, or one on many lines
+    return '<?xml version="1.0"?>\n' + text + "\n"
+
+
+_ORIGIN_TAG = re.compile(r"<origin\b[^>]*>")
+
+
+def _edited_in_place(urdf_xml: str, edits) -> str | None:
+    """The text with each edited ``<origin>`` tag's xyz and rpy replaced where it stands
+    (every other byte kept); None when a tag is not alone on its line of the text."""
+    lines = urdf_xml.splitlines(keepends=True)
+    for origin, xyz, rpy in edits:
+        line = (origin.sourceline or 0) - 1
+        if not 0 <= line < len(lines):
+            return None
+        tags = _ORIGIN_TAG.findall(lines[line])
+        if len(tags) != 1:
+            return None
+        tag = tags[0]
+        new = tag
+        for name, value in (("xyz", xyz), ("rpy", rpy)):
+            attribute = re.compile(rf"\b{name}\s*=\s*(\"[^\"]*\"|'[^']*')")
+            if attribute.search(new):
+                new = attribute.sub(f'{name}="{value}"', new, count=1)
+            else:
+                new = new.replace("<origin", f'<origin {name}="{value}"', 1)
+        lines[line] = lines[line].replace(tag, new, 1)
+    return "".join(lines)
 
 
 def _source_files(source: Path) -> list[tuple[Path, Path]]:

@@ -1,0 +1,210 @@
+"""The calibration core's pieces, each against an independent computation.
+
+- the identification Jacobian (Pinocchio's joint Jacobians through the implicit function
+  theorem) against central differences of forward kinematics re-solved on models with
+  the parameters moved;
+- ``apply`` against the robot loaded from URDF text whose joint origins were edited
+  (tests/reference/calibration.py);
+- the measurement file's refusals, each naming its row;
+- the written calibrated folder: only the moved origins change, it loads, and it fits
+  the data it was calibrated from with parameters at zero.
+"""
+
+from __future__ import annotations
+
+import shutil
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import rsrkit
+from rsrkit.core.calibration import (
+    Parameter,
+    ParameterSet,
+    PlacementDirection,
+    apply,
+    calibrate,
+    identification_jacobian,
+    joint_placements,
+    motor_offsets,
+    read_measurements,
+    write_calibrated,
+)
+from rsrkit.core.solve.forward import forward_kinematics
+from rsrkit.core.solve.options import FKOptions
+from rsrkit.errors import MeasurementError
+
+from .reference.calibration import Perturbation, perturb_urdf, simulate, write_csv
+from .robot_corpus import ROBOTS_DIR
+
+FIVE_BAR = ROBOTS_DIR / "5bar_linkage_iso3d"
+CASSIE = ROBOTS_DIR / "cassie_like"
+
+
+def _odd_set() -> ParameterSet:
+    """A parameter moving two joints at once, and a rotation in the parent's frame (a
+    twist off the joint origin): the composition rules beyond the builders'."""
+    twist = np.array([0.02, -0.01, 0.03, 0.3, -0.2, 0.5])
+    return ParameterSet(
+        (
+            Parameter(
+                "both",
+                "m",
+                (
+                    PlacementDirection("motor_knee", np.array([1.0, 0, 0, 0, 0, 0]), "local"),
+                    PlacementDirection("free_knee", np.array([0, 1.0, 0, 0, 0, 0]), "parent"),
+                ),
+            ),
+            Parameter("screw", "rad", (PlacementDirection("motor_knee", twist, "parent"),)),
+        )
+    )
+
+
+def test_the_identification_jacobian_is_the_derivative_of_re_solved_forward_kinematics():
+    """Origin rows and world angular rows (full-pose measurements) alike."""
+    pose = True
+    mech = rsrkit.load(CASSIE)
+    params = motor_offsets(mech) + joint_placements(mech, ["motor_knee", "free_knee"]) + _odd_set()
+    values = np.random.default_rng(0).normal(0.0, 2e-3, len(params))
+    readings = mech.motor_values(mech.q0)[None] + np.array([[0.05, -0.04, 0.03, 0.06, -0.05]])
+    frame = "foot"
+    jac = identification_jacobian(mech, params, readings, frame, pose=pose, values=values)
+    h = 1e-6
+    fd = np.zeros_like(jac)
+    for k in range(len(params)):
+        ends = []
+        for sign in (1.0, -1.0):
+            moved = values.copy()
+            moved[k] += sign * h
+            cl = apply(mech, params, moved)
+            sol = forward_kinematics(cl, readings[0], FKOptions(q0=cl.q0, frames=(frame,)))
+            ends.append(sol.frames[frame])
+        fd[:3, k] = (ends[0].translation - ends[1].translation) / (2 * h)
+        if pose:  # world angular velocity: log3(R+ R-^T) / 2h
+            fd[3:, k] = pin.log3(ends[0].rotation @ ends[1].rotation.T) / (2 * h)
+    assert np.abs(jac - fd).max() < 1e-6 * max(1.0, np.abs(fd).max())
+    assert np.abs(fd).max() > 0.1  # the parameters do move the frame
+
+
+def _euler_xyz(w: np.ndarray) -> np.ndarray:
+    """(a, b, c) with Rx(a) Ry(b) Rz(c) = exp(w): the rotations rx, ry, rz of
+    joint_placements, applied in that order, that make a rotation vector's rotation."""
+    m = pin.exp3(w)
+    b = np.arcsin(np.clip(m[0, 2], -1.0, 1.0))
+    a = np.arctan2(-m[1, 2], m[2, 2])
+    c = np.arctan2(-m[0, 1], m[0, 0])
+    return np.array([a, b, c])
+
+
+def test_apply_is_the_robot_with_its_urdf_joint_origins_edited(tmp_path):
+    mech = rsrkit.load(FIVE_BAR)
+    move, turn = np.array([3e-4, -2e-4, 1e-4]), np.array([4e-3, -3e-3, 2e-3])
+    edits = [
+        Perturbation("mot1", offset=0.012),
+        Perturbation("free2", translation=tuple(move), rotation=tuple(turn)),
+    ]
+    folder = tmp_path / "edited"
+    shutil.copytree(FIVE_BAR, folder)  # the meshes
+    text = (FIVE_BAR / "robot.urdf").read_text(encoding="utf-8")
+    (folder / "robot.urdf").write_text(perturb_urdf(text, edits), encoding="utf-8")
+    (folder / "robot.yaml").write_text((FIVE_BAR / "robot.yaml").read_text(), encoding="utf-8")
+    edited = rsrkit.load(folder)
+    params = motor_offsets(mech) + joint_placements(mech, ["free2"])
+    values = np.concatenate([[0.0, 0.012], move, _euler_xyz(turn)])  # mot2, mot1, free2
+    assert params.names[:2] == ("mot2.offset", "mot1.offset")
+    applied = apply(mech, params, values)
+    for jid in range(1, mech.model.njoints):
+        got, want = applied.model.jointPlacements[jid], edited.model.jointPlacements[jid]
+        assert np.abs(got.homogeneous - want.homogeneous).max() < 1e-12, mech.model.names[jid]
+    assert mech.model.jointPlacements[1].isApprox(rsrkit.load(FIVE_BAR).model.jointPlacements[1])
+    # the new home is closed, at the nominal home's motor values
+    assert applied.solver.max_error(applied.q0) < 1e-12
+    np.testing.assert_allclose(applied.q0[applied.motors.q], mech.q0[mech.closed_loop.motors.q])
+
+
+def _table(tmp_path, header: str, *rows: str):
+    path = tmp_path / "data.csv"
+    path.write_text("\n".join([header, *rows]) + "\n", encoding="utf-8")
+    return path
+
+
+@pytest.mark.parametrize(
+    ("header", "rows", "row", "words"),
+    [
+        ("mot2,mot1,x,y,z", ["0,0,0,0,0", "0.1,nan,0,0,0"], 3, "column mot1: nan is not finite"),
+        ("mot2,mot1,x,y,z", ["0,0,0,0,0", "0,0,0,0"], 3, "row 3 has 4 values"),
+        ("mot2,mot1,x,y,z", ["0,0,0,zero,0"], 2, "column y: 'zero' is not a number"),
+        ("mot2,motor9,x,y,z", ["0,0,0,0,0"], 1, "'motor9' is neither a motor (mot2, mot1)"),
+        ("mot2,x,y,z", ["0,0,0,0"], 1, "columns missing: mot1"),
+        ("mot2,mot1,x,y,z,rx", ["0,0,0,0,0,0"], 1, "rx, ry, rz go together"),
+        ("mot2,mot1,x,y,z,sx,sy,sz", ["0,0,0,0,0,1e-5,0,1e-5"], 2, "column sy: 0.0 is not a"),
+    ],
+)
+def test_a_bad_measurement_row_is_refused_with_its_row_number(tmp_path, header, rows, row, words):
+    mech = rsrkit.load(FIVE_BAR)
+    with pytest.raises(MeasurementError) as caught:
+        read_measurements(_table(tmp_path, header, *rows), mech)
+    assert caught.value.row == row
+    assert words in str(caught.value)
+    assert f"row {row}" in str(caught.value) or row == 1
+
+
+def test_a_reading_outside_a_motors_limits_is_refused_with_its_row(tmp_path):
+    mech = rsrkit.load(ROBOTS_DIR / "reachy_mini")
+    motors = ",".join(mech.actuation.motors)
+    inside = ",".join(["0"] * len(mech.actuation.motors))
+    outside = ",".join(["0", "1.5"] + ["0"] * (len(mech.actuation.motors) - 2))  # > 1.39626
+    path = _table(tmp_path, f"{motors},x,y,z", f"{inside},0,0,0", f"{outside},0,0,0")
+    with pytest.raises(MeasurementError, match=r"row 3, column stewart_1: reading 1.5 is "):
+        read_measurements(path, mech)
+
+
+@pytest.fixture(scope="module")
+def measured(tmp_path_factory):
+    """12 poses of the five-bar with its motor zeros off by 12 and -8 mrad (the
+    independent reference), 10 um noise, as a CSV."""
+    mech = rsrkit.load(FIVE_BAR)
+    home = mech.motor_values(mech.q0)
+    t = np.arange(12)[:, None] / 12
+    readings = home + 0.3 * np.sin(2 * np.pi * np.array([1, 2]) * t + np.array([0.3, 1.1]))
+    text = perturb_urdf(
+        (FIVE_BAR / "robot.urdf").read_text(encoding="utf-8"),
+        [Perturbation("mot1", offset=0.012), Perturbation("mot2", offset=-0.008)],
+    )
+    sim = simulate(
+        text, (FIVE_BAR / "robot.yaml").read_text(), readings, "effector", mech.q0, 1e-5, 0
+    )
+    return mech, write_csv(tmp_path_factory.mktemp("cal") / "data.csv", sim)
+
+
+def test_the_written_calibrated_folder_loads_and_fits_its_data_at_zero(measured, tmp_path):
+    mech, csv_path = measured
+    result = calibrate(mech, csv_path, "motors")
+    assert abs(result.value("mot1.offset") - 0.012) < 3 * result.standard_errors[1]
+    folder = write_calibrated(result, tmp_path / "calibrated")
+    written = (folder / "robot.urdf").read_text(encoding="utf-8")
+    original = (FIVE_BAR / "robot.urdf").read_text(encoding="utf-8")
+    changed = [
+        a for a, b in zip(written.splitlines(), original.splitlines(), strict=False) if a != b
+    ]
+    assert len(changed) == 2 and all("<origin" in line for line in changed), changed
+    assert (folder / "part_1.stl").is_file()  # its meshes came along
+    again = rsrkit.load(folder)
+    refit = calibrate(again, csv_path, "motors")
+    assert np.abs(refit.values).max() < 1e-3 * refit.standard_errors.min()
+    assert refit.rms_before == pytest.approx(result.rms_after, rel=1e-6)
+
+
+def test_sigma_columns_weigh_the_rows(measured, tmp_path):
+    mech, csv_path = measured
+    lines = csv_path.read_text(encoding="utf-8").splitlines()
+    weighed = [lines[0] + ",sx,sy,sz"] + [line + ",1e-5,1e-5,1e-5" for line in lines[1:]]
+    path = tmp_path / "sigma.csv"
+    path.write_text("\n".join(weighed) + "\n", encoding="utf-8")
+    plain, given = calibrate(mech, csv_path), calibrate(mech, path)
+    np.testing.assert_allclose(given.values, plain.values, rtol=1e-6)
+    # with sigma the covariance comes from sigma, not from the residual variance
+    ratio = given.standard_errors / plain.standard_errors
+    sigma_hat = np.sqrt(np.sum(plain.residuals_after**2) / (plain.residuals_after.size - 2))
+    np.testing.assert_allclose(ratio, 1e-5 / sigma_hat, rtol=1e-6)
