@@ -70,7 +70,10 @@ def test_a_bad_row_is_one_line_naming_it(data_csv, tmp_path, capsys):
 @pytest.mark.parametrize(
     ("extra", "words"),
     [
-        (["--parameters", "links"], "parameter set 'links' is not one of motors, joints"),
+        (
+            ["--parameters", "links"],
+            "parameters 'links': not a parameter set of 5bar_linkage_iso3d; valid: motors, joints",
+        ),
         (["--parameters", "joints", "--joints", "elbow"], "--joints 'elbow' is not a joint"),
         (["--joints", "free2"], "--joints goes with the parameter set 'joints'"),
         (["--frame", "nowhere"], "nowhere"),

@@ -63,6 +63,12 @@ BASE = {
     "export-mjcf": ["--out", "{tmp}/m.xml"],
     "torques": [],
     "convert": ["{models}/rsr_single", "{tmp}/converted"],
+    "calibrate": [
+        "--model",
+        str(Path(__file__).parent / "data" / "robots" / "5bar_linkage_iso3d"),
+        "--measurements",
+        str(Path(__file__).parent / "data" / "calibration" / "five_bar.csv"),
+    ],
 }
 
 #: Known open cases, each with its reason: (command, option, value) -> reason (none now:

@@ -19,6 +19,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -175,7 +176,9 @@ def _columns(header: list[str], motors: tuple[str, ...], source: str) -> dict[st
     return {name: i for i, name in enumerate(names)}
 
 
-def read_measurements(path: str | Path, model: ModelLike, frame: str | None = None) -> Measurements:
+def read_measurements(
+    path: str | os.PathLike, model: ModelLike, frame: str | None = None
+) -> Measurements:
     """Read and check a measurement CSV for ``model`` (the module docstring gives the
     format); ``frame`` is the measured frame (None: the platform, else the model's first
     end effector)."""

@@ -294,8 +294,8 @@ def parameter_set(
             found = family.calibration_parameters(model, part)
         else:
             raise UnknownNameError(
-                f"parameter set {part!r} is not one of {', '.join(valid)} (for {cl.name}; "
-                "join several with +)"
+                f"parameters {part!r}: not a parameter set of {cl.name}; valid: "
+                f"{', '.join(valid)} (join several with +)"
             )
         out = found if out is None else out + found
     if joints is not None and "joints" not in str(name).split("+"):
@@ -344,7 +344,7 @@ def _values(parameters: ParameterSet, values: object) -> np.ndarray:
     if arr.shape != (len(parameters),) or not np.all(np.isfinite(arr)):
         raise ParameterError(
             f"{len(parameters)} finite parameter values expected ({', '.join(parameters.names)}); "
-            f"got {np.shape(values)}"
+            f"got {arr.size} (or a value that is not finite)"
         )
     return arr
 
