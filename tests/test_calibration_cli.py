@@ -91,3 +91,7 @@ def test_bad_input_is_one_line_and_exit_2(data_csv, extra, words, capsys):
 def test_a_missing_measurement_file_is_one_line(tmp_path, capsys):
     args = ["calibrate", "--model", str(FIVE_BAR), "--measurements", str(tmp_path / "none.csv")]
     assert "none.csv" in _fails(args, capsys)
+
+
+def test_no_measurements_is_one_line(capsys):
+    assert "--measurements CSV" in _fails(["calibrate", "--model", str(FIVE_BAR)], capsys)

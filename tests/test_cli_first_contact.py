@@ -94,6 +94,16 @@ def _over_an_input(command: str, dest: str, folder: Path) -> list[str] | None:
     output = OUTPUTS[(command, dest)]
     if command == "convert":
         return ["convert", str(folder), str(folder), "--force"]
+    if command == "calibrate":  # its --out is a model folder: the model's own
+        return [
+            "calibrate",
+            "--model",
+            str(folder),
+            "--measurements",
+            "m.csv",
+            "--out",
+            str(folder),
+        ]
     options = {a.dest for a in _subparsers()[command]._actions}
     if "model" not in options:
         return None

@@ -9,6 +9,7 @@ import numpy as np
 from .._canonical import canonical_json
 from ..core.calibration import CalibrationOptions, calibrate, read_measurements, write_calibrated
 from ..core.calibration.parameters import GENERIC_SETS
+from ..errors import ParameterError
 from ._robot import mechanism, model_label
 from .options import add_mechanism_arguments, add_model_arguments
 
@@ -24,7 +25,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_model_arguments(parser)
     parser.add_argument(
         "--measurements",
-        required=True,
         metavar="CSV",
         help="measurement CSV: a column per motor [rad or m], x, y, z [m, base frame] "
         "(optionally rx, ry, rz [rad] and sx, sy, sz [m]); docs/calibration.md",
@@ -56,6 +56,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.measurements is None:
+        raise ParameterError(
+            "give the measurements with --measurements CSV (a column per motor, then x, y, z; "
+            "docs/calibration.md)"
+        )
     mech = mechanism(args)
     data = read_measurements(args.measurements, mech, args.frame)
     options = CalibrationOptions(unidentifiable="project" if args.project else "refuse")
