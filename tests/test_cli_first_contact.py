@@ -100,7 +100,7 @@ def _over_an_input(command: str, dest: str, folder: Path) -> list[str] | None:
             "--model",
             str(folder),
             "--measurements",
-            "m.csv",
+            str(folder / "robot.yaml"),
             "--out",
             str(folder),
         ]
