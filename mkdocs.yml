@@ -22,6 +22,7 @@ nav:
       - Degrees of freedom: dof.md
       - Motion and dynamics: motion.md
       - Design synthesis: design.md
+      - Calibration: calibration.md
       - Viewing: viewing.md
       - A second opinion (MuJoCo): second_opinion.md
       - MuJoCo agreement: mujoco_agreement.md
@@ -41,6 +42,7 @@ nav:
           - Dynamics: api/core.dynamics.md
           - Files and robots: api/core.io.md
           - SDF conversion: api/core.io.sdf.md
+          - Calibration: api/core.calibration.md
       - 3-RSR family:
           - Stacks, kinematics, workspace: api/rsr.md
           - Design synthesis: api/rsr.design.md

@@ -37,6 +37,7 @@ PAGES: dict[str, tuple[str, tuple[str, ...]]] = {
     "core.dynamics.md": ("Dynamics (rsrkit.core.dynamics)", ("rsrkit.core.dynamics",)),
     "core.io.md": ("Files and robots (rsrkit.core.io)", ("rsrkit.core.io",)),
     "core.io.sdf.md": ("SDF conversion (rsrkit.core.io.sdf)", ("rsrkit.core.io.sdf",)),
+    "core.calibration.md": ("Calibration (rsrkit.core.calibration)", ("rsrkit.core.calibration",)),
     "rsr.md": ("The 3-RSR family (rsrkit.rsr)", ("rsrkit.rsr",)),
     "rsr.design.md": ("Design synthesis (rsrkit.rsr.design)", ("rsrkit.rsr.design",)),
     "viz.md": ("Viewing and plots (rsrkit.viz)", ("rsrkit.viz",)),
