@@ -171,32 +171,48 @@ def _world_twist(model: pin.Model, data: pin.Data, step: PlacementStep) -> np.nd
 
 
 def _at_point(twists: np.ndarray, point: np.ndarray) -> np.ndarray:
-    """Rows 0..2 of world twists (6, k) as velocities of ``point`` (3, k)."""
-    return twists[:3] - np.cross(point, twists[3:].T).T
+    """Rows 0..2 of world twists (6, k) as velocities of ``point``: v + w x p (3, k)."""
+    px, py, pz = point
+    skew = np.array([[0.0, -pz, py], [pz, 0.0, -px], [-py, px, 0.0]])
+    return twists[:3] - skew @ twists[3:]
 
 
 @dataclass(frozen=True)
 class _Layout:
-    """The pieces of one model the pose Jacobians need (ids, subtree masks)."""
+    """The pieces of one model the pose Jacobians need.
+
+    Attributes:
+        frame_id, frame_joint: the measured frame and its parent joint.
+        passive_v: v indices of the passive joints.
+        steps: one placement step per direction.
+        moves: body joint -> (steps, P) 0/1 matrix: which steps move that body, and the
+            parameter each belongs to (for the loop frames' and the measured frame's).
+    """
 
     frame_id: int
     frame_joint: int
     passive_v: np.ndarray
     steps: tuple[PlacementStep, ...]
-    count: int
+    moves: dict[int, np.ndarray]
 
 
 def _layout(cl: ClosedLoopModel, parameters: ParameterSet, values, frame: str) -> _Layout:
-    _, steps = placement_steps(cl.model, parameters, values)
-    fid = cl.model.getFrameId(frame)
+    model = cl.model
+    _, steps = placement_steps(model, parameters, values)
+    fid = model.getFrameId(frame)
     motor_v = set(int(v) for v in cl.motors.v)
     passive_v = np.array([v for v in range(cl.nv) if v not in motor_v], dtype=int)
-    return _Layout(fid, cl.model.frames[fid].parentJoint, passive_v, tuple(steps), len(parameters))
-
-
-def _moves(model: pin.Model, joint: int, body_joint: int) -> bool:
-    """Whether a change of ``joint``'s placement moves the body of ``body_joint``."""
-    return joint in model.supports[body_joint]
+    frame_joint = model.frames[fid].parentJoint
+    bodies = {frame_joint} | {c.joint_a for c in cl.closures} | {c.joint_b for c in cl.closures}
+    moves = {}
+    for body in bodies:
+        support = set(model.supports[body])  # the joints whose placement moves the body
+        matrix = np.zeros((len(steps), len(parameters)))
+        for k, step in enumerate(steps):
+            if step.joint in support:
+                matrix[k, step.parameter] = 1.0
+        moves[body] = matrix
+    return _Layout(fid, frame_joint, passive_v, tuple(steps), moves)
 
 
 def _pose_jacobian(
@@ -208,14 +224,11 @@ def _pose_jacobian(
     pin.computeJointJacobians(model, data, q)
     pin.updateFramePlacements(model, data)
     steps = layout.steps
+    count = layout.moves[layout.frame_joint].shape[1]
     world = np.array([_world_twist(model, data, s) for s in steps]).T.reshape(6, len(steps))
 
     def param_block(body_joint: int) -> np.ndarray:
-        out = np.zeros((6, layout.count))
-        for k, s in enumerate(steps):
-            if _moves(model, s.joint, body_joint):
-                out[:, s.parameter] += world[:, k]
-        return out
+        return world @ layout.moves[body_joint]
 
     def joint_jacobian(body_joint: int) -> np.ndarray:
         return pin.getJointJacobian(model, data, body_joint, pin.ReferenceFrame.WORLD)
@@ -236,7 +249,7 @@ def _pose_jacobian(
         row[0, coupling.follower_v] += 1.0
         row[0, coupling.leader_v] -= coupling.multiplier
         rows_q.append(row)
-        rows_p.append(np.zeros((1, layout.count)))
+        rows_p.append(np.zeros((1, count)))
     placement = data.oMf[layout.frame_id]
     yq6 = pin.getFrameJacobian(model, data, layout.frame_id, pin.ReferenceFrame.WORLD)
     yp6 = param_block(layout.frame_joint)
@@ -249,11 +262,22 @@ def _pose_jacobian(
     if rows_q:
         cq = np.vstack(rows_q)[:, layout.passive_v]
         cp = np.vstack(rows_p)
-        dq_dp = -np.linalg.pinv(cq, rcond=1e-10) @ cp
+        dq_dp = -_solve_passive(cq, cp)
         total = yp + yq[:, layout.passive_v] @ dq_dp
     else:
         total = yp
     return total, placement
+
+
+def _solve_passive(cq: np.ndarray, cp: np.ndarray) -> np.ndarray:
+    """cq^+ cp: an LU solve when the passive block is square (forward kinematics has
+    checked it regular), else the least-squares pseudo-inverse (redundant loop rows)."""
+    if cq.shape[0] == cq.shape[1]:
+        try:
+            return np.linalg.solve(cq, cp)
+        except np.linalg.LinAlgError:
+            pass
+    return np.linalg.pinv(cq, rcond=1e-10) @ cp
 
 
 # -- forward kinematics of the data ------------------------------------------------------

@@ -315,7 +315,10 @@ def apply(model: ModelLike, parameters: ParameterSet, values: np.ndarray) -> Clo
 
 def with_tree(cl: ClosedLoopModel, tree: pin.Model) -> ClosedLoopModel:
     """``cl`` over ``tree`` (``cl.model`` with other joint placements): a new model, its
-    home re-closed by forward kinematics from ``cl``'s home at the same motor values."""
+    home re-closed by forward kinematics from ``cl``'s home at the same motor values,
+    its family's plug-ins those the family gives for the new placements
+    (``Family.for_placements``: by default none of those made for the nominal geometry,
+    such as an assembly-mode classifier)."""
     solver = LoopSolver(tree, cl.closures, cl.couplings, tree.createData())
     first = closed_loop_model(
         name=cl.name,
@@ -330,7 +333,7 @@ def with_tree(cl: ClosedLoopModel, tree: pin.Model) -> ClosedLoopModel:
         respect_limits=cl.respect_limits,
         singular_rcond=cl.singular_rcond,
         end_effectors=cl.end_effectors,
-        family=cl.family,
+        family=cl.family.for_placements(tree),
     )
     sol = forward_kinematics(first, motor_values(cl, cl.q0), FKOptions(q0=cl.q0, mode="any"))
     home = np.array(sol.q, dtype=float)

@@ -11,7 +11,7 @@ forward-kinematics answers. Every field has a neutral default: a robot without a
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -78,6 +78,9 @@ class Family:
             generic ``motors`` and ``joints``).
         calibration_parameters: (model, set name) -> the ``ParameterSet`` of that name
             ([`rsrkit.core.calibration.parameters`][]); None without family sets.
+        recalibrated: (family, pin.Model with other joint placements) -> the family of
+            that model; None: [`without_geometry`][Family.without_geometry] (a classifier,
+            predictor or seeds made for the nominal geometry would be wrong for it).
     """
 
     name: str = "generic"
@@ -94,6 +97,30 @@ class Family:
     solution: tuple | None = None
     calibration_sets: tuple[str, ...] = ()
     calibration_parameters: Callable[[Any, str], Any] | None = None
+    recalibrated: Callable[[Family, Any], Family] | None = None
+
+    def without_geometry(self) -> Family:
+        """This family without the plug-ins made for its nominal geometry (the mode
+        classifier, the predictors, the IK seeds): what a model with other joint
+        placements can still use (its forward kinematics stays on the start's branch)."""
+        return replace(
+            self,
+            designed_mode=None,
+            assembly_modes=(),
+            classify=None,
+            mode_pairs=None,
+            predict=None,
+            predict_many=None,
+            native_predictor=None,
+            ik_seeds=None,
+        )
+
+    def for_placements(self, model: Any) -> Family:
+        """The family of ``model``, this family's tree with other joint placements
+        (``recalibrated``, else [`without_geometry`][Family.without_geometry])."""
+        if self.recalibrated is not None:
+            return self.recalibrated(self, model)
+        return self.without_geometry()
 
     def assembly_mode(self, q: np.ndarray) -> str:
         """Assembly mode of a closed configuration (``unclassified`` without a classifier)."""
