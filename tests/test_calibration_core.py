@@ -208,3 +208,75 @@ def test_sigma_columns_weigh_the_rows(measured, tmp_path):
     ratio = given.standard_errors / plain.standard_errors
     sigma_hat = np.sqrt(np.sum(plain.residuals_after**2) / (plain.residuals_after.size - 2))
     np.testing.assert_allclose(ratio, 1e-5 / sigma_hat, rtol=1e-6)
+
+
+def test_full_pose_measurements_recover_joint_placements_and_offsets(tmp_path):
+    """Rotation vectors beside the points: the rotation rows (log3(R R_m^T), weighted
+    by the model's size) join the fit, and every value lies within 3 standard errors."""
+    mech = rsrkit.load(FIVE_BAR)
+    edits = [
+        Perturbation("mot1", offset=0.01),
+        Perturbation("mot2", offset=-0.007),
+        Perturbation("free2", translation=(4e-4, -3e-4, 0.0), rotation=(3e-3, -2e-3, 0.0)),
+    ]
+    text = perturb_urdf((FIVE_BAR / "robot.urdf").read_text(encoding="utf-8"), edits)
+    home = mech.motor_values(mech.q0)
+    t = np.arange(16)[:, None] / 16
+    readings = home + 0.3 * np.sin(2 * np.pi * np.array([1, 2]) * t + np.array([0.3, 1.1]))
+    noise = 1e-5
+    sim = simulate(
+        text,
+        (FIVE_BAR / "robot.yaml").read_text(),
+        readings,
+        "effector",
+        mech.q0,
+        noise,
+        4,
+        rotation_noise=noise / mech.scale,
+    )
+    data = read_measurements(write_csv(tmp_path / "pose.csv", sim, pose=True), mech)
+    assert data.full_pose
+    params = ParameterSet(
+        motor_offsets(mech).parameters
+        + tuple(p for p in joint_placements(mech, ["free2"]).parameters if p.name[-2:] != "rz")
+    )
+    result = calibrate(mech, data, params)
+    truth = dict(
+        zip(
+            params.names,
+            [-0.007, 0.01, 4e-4, -3e-4, 0.0, *_euler_xyz(np.array([3e-3, -2e-3, 0.0]))[:2]],
+            strict=True,
+        )
+    )
+    z = (result.values - np.array([truth[n] for n in result.names])) / result.standard_errors
+    assert np.abs(z).max() < 3.0, dict(zip(result.names, np.round(z, 2), strict=True))
+    assert result.residuals_after.shape == (16, 6)
+    assert np.sqrt(np.mean(result.residuals_after[:, 3:] ** 2)) < 1.2 * noise / mech.scale
+
+
+def test_a_model_with_moved_placements_drops_the_nominal_geometrys_plug_ins():
+    """A mode classifier or predictor made for the nominal geometry would refuse or
+    mislead the calibrated model: by default it goes; a family's own rule replaces it."""
+    from rsrkit.core.model.family import Family
+    from rsrkit.core.solve.structure import changed
+
+    mech = rsrkit.load(FIVE_BAR)
+    family = Family(
+        name="toy",
+        designed_mode="up",
+        assembly_modes=("up", "down"),
+        classify=lambda q: "up",
+        predict=lambda motors: None,
+        platform="effector",
+    )
+    nominal = changed(mech.closed_loop, family=family)
+    params = motor_offsets(mech)
+    moved = apply(nominal, params, [0.01, 0.0])
+    assert moved.family.classify is None and moved.family.predict is None
+    assert moved.family.designed_mode is None and moved.family.platform == "effector"
+    assert moved.family.name == "toy"
+    own = Family(name="own")
+    keeping = changed(
+        mech.closed_loop, family=Family(name="toy", recalibrated=lambda fam, tree: own)
+    )
+    assert apply(keeping, params, [0.01, 0.0]).family is own

@@ -109,13 +109,15 @@ def perturb_urdf(urdf_xml: str, perturbations: list[Perturbation]) -> str:
 @dataclass
 class Simulated:
     """Simulated measurements: readings (n, motors) [rad], points (n, 3) [m, world]
-    with noise, exact (n, 3) without, and the reference configurations (n, nq)."""
+    with noise, exact (n, 3) without, the reference configurations (n, nq), and the
+    frame's rotation vectors (n, 3) [rad, world] with noise (``rotation_noise``)."""
 
     motors: list[str]
     readings: np.ndarray
     points: np.ndarray
     exact: np.ndarray
     q: np.ndarray = field(repr=False)
+    rotations: np.ndarray | None = None
 
 
 def simulate(
@@ -126,6 +128,7 @@ def simulate(
     start: np.ndarray,
     noise: float,
     seed: int,
+    rotation_noise: float = 0.0,
 ) -> Simulated:
     """The frame's origin at each motor reading of the robot ``urdf_xml`` + ``sidecar_yaml``
     (loops closed by the closure reference, pose to pose from ``start``, a configuration
@@ -137,28 +140,36 @@ def simulate(
         ref = load_reference(folder)
     fid = ref.model.getFrameId(frame)
     q = np.array(start, dtype=float)
-    points, configurations = [], []
+    points, configurations, rotations = [], [], []
     for motors in readings:
         closure = close_loops(ref, motors, q0=set_motors(ref, q, motors), tol=1e-11)
         assert closure.success, f"the reference does not close at {motors}: {closure.residual}"
         q = closure.q
         pin.framesForwardKinematics(ref.model, ref.data, q)
         points.append(ref.data.oMf[fid].translation.copy())
+        rotations.append(ref.data.oMf[fid].rotation.copy())
         configurations.append(q.copy())
     exact = np.array(points)
     rng = np.random.default_rng(seed)
     noisy = exact + rng.normal(0.0, noise, exact.shape)
+    turned = [pin.log3(r @ _rotation(rng.normal(0.0, rotation_noise, 3))) for r in rotations]
+    readings = np.array(readings, dtype=float)
     return Simulated(
-        list(ref.motors), np.array(readings, float), noisy, exact, np.array(configurations)
+        list(ref.motors), readings, noisy, exact, np.array(configurations), np.array(turned)
     )
 
 
-def write_csv(path: Path, sim: Simulated, sigma: float | None = None) -> Path:
-    """The measurement CSV: motor columns, x, y, z (and sx, sy, sz = ``sigma``)."""
+def write_csv(path: Path, sim: Simulated, sigma: float | None = None, pose: bool = False) -> Path:
+    """The measurement CSV: motor columns, x, y, z (``pose``: and rx, ry, rz), and
+    sx, sy, sz = ``sigma``."""
     with open(path, "w", newline="", encoding="utf-8") as stream:
         out = csv.writer(stream)
-        out.writerow(sim.motors + ["x", "y", "z"] + (["sx", "sy", "sz"] if sigma else []))
-        for reading, point in zip(sim.readings, sim.points, strict=True):
+        header = sim.motors + ["x", "y", "z"] + (["rx", "ry", "rz"] if pose else [])
+        out.writerow(header + (["sx", "sy", "sz"] if sigma else []))
+        for k, (reading, point) in enumerate(zip(sim.readings, sim.points, strict=True)):
             row = [repr(float(v)) for v in reading] + [repr(float(v)) for v in point]
+            if pose:
+                assert sim.rotations is not None
+                row += [repr(float(v)) for v in sim.rotations[k]]
             out.writerow(row + ([repr(sigma)] * 3 if sigma else []))
     return path
