@@ -12,7 +12,7 @@ from .identify import (
     calibrate,
     identification_jacobian,
 )
-from .measurements import Measurements, measurements, read_measurements
+from .measurements import Measurements, from_arrays, read_measurements
 from .output import write_calibrated
 from .parameters import (
     Parameter,
@@ -33,9 +33,9 @@ __all__ = [
     "PlacementDirection",
     "apply",
     "calibrate",
+    "from_arrays",
     "identification_jacobian",
     "joint_placements",
-    "measurements",
     "motor_offsets",
     "parameter_set",
     "read_measurements",

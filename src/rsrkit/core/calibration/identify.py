@@ -367,30 +367,41 @@ def _residuals(sols: list[ForwardSolution], measurements: Measurements) -> np.nd
     return out
 
 
-def _evaluate(nominal, parameters, values, measurements, weights, starts) -> _Evaluation:
-    model = (
-        nominal
-        if not np.any(values)
-        else with_tree(nominal, placements(nominal.model, parameters, values))
-    )
-    sols = _solve_poses_checked(model, measurements, starts)
-    res = _residuals(sols, measurements)
-    weighted = (res * weights).reshape(-1)
-    return _Evaluation(values, model, sols, res, weighted, float(weighted @ weighted))
+@dataclass(frozen=True)
+class _Problem:
+    """One calibration's least squares: the nominal model, what moves, what was measured
+    and how the rows weigh."""
 
+    nominal: ClosedLoopModel
+    parameters: ParameterSet
+    measurements: Measurements
+    weights: np.ndarray  # (n, 3 or 6)
 
-def _jacobian(nominal, parameters, ev: _Evaluation, measurements, weights) -> np.ndarray:
-    layout = _layout(nominal, parameters, ev.values, measurements.frame)
-    data = ev.model.model.createData()
-    blocks = []
-    pose = measurements.full_pose
-    for i, sol in enumerate(ev.solutions):
-        jac, placement = _pose_jacobian(ev.model, data, sol.q, layout, pose)
-        if pose:  # d log3(R R_m^T) = Jlog3(X) X^T omega, X = R R_m^T
-            x = placement.rotation @ pin.exp3(measurements.targets[i, 3:]).T
-            jac[3:] = pin.Jlog3(x) @ x.T @ jac[3:]
-        blocks.append(jac * weights[i][:, None])
-    return np.vstack(blocks)
+    def evaluate(self, values: np.ndarray, starts: list | None = None) -> _Evaluation:
+        """The model at ``values`` closed at every reading (from ``starts``, else pose to
+        pose from home), and its weighted residuals."""
+        nominal, parameters = self.nominal, self.parameters
+        moved = placements(nominal.model, parameters, values)
+        model = with_tree(nominal, moved) if np.any(values) else nominal
+        sols = _solve_poses_checked(model, self.measurements, starts)
+        res = _residuals(sols, self.measurements)
+        weighted = (res * self.weights).reshape(-1)
+        return _Evaluation(values, model, sols, res, weighted, float(weighted @ weighted))
+
+    def jacobian(self, ev: _Evaluation) -> np.ndarray:
+        """The weighted identification Jacobian (rows, P) at ``ev``."""
+        measurements, weights = self.measurements, self.weights
+        layout = _layout(self.nominal, self.parameters, ev.values, measurements.frame)
+        data = ev.model.model.createData()
+        blocks = []
+        pose = measurements.full_pose
+        for i, sol in enumerate(ev.solutions):
+            jac, placement = _pose_jacobian(ev.model, data, sol.q, layout, pose)
+            if pose:  # d log3(R R_m^T) = Jlog3(X) X^T omega, X = R R_m^T
+                x = placement.rotation @ pin.exp3(measurements.targets[i, 3:]).T
+                jac[3:] = pin.Jlog3(x) @ x.T @ jac[3:]
+            blocks.append(jac * weights[i][:, None])
+        return np.vstack(blocks)
 
 
 def _groups(
@@ -463,6 +474,48 @@ def _step(jac: np.ndarray, r: np.ndarray, lam: float, keep: np.ndarray | None) -
     return step / safe
 
 
+#: Levenberg-Marquardt damping: start, and the largest before a step counts as none.
+_DAMPING, _MAX_DAMPING = 1e-3, 1e12
+
+
+def _levenberg_marquardt(
+    problem: _Problem, first: _Evaluation, keep: np.ndarray | None, options: CalibrationOptions
+) -> tuple[_Evaluation, int]:
+    """(the converged evaluation, iterations) from ``first``, steps within the span of
+    ``keep`` (rows of V^T) when given. Converged: the linear model promises less than
+    ``tol`` of the cost, a step lowers it by less, or no damped step lowers it at all
+    (a minimum to rounding); ConvergenceError when ``max_iter`` runs out first."""
+    current, lam = first, _DAMPING
+    for iteration in range(1, options.max_iter + 1):
+        jac = current.jacobian
+        assert jac is not None  # every accepted evaluation gets its Jacobian
+        step = _step(jac, current.weighted, lam, keep)
+        predicted = current.weighted + jac @ step
+        if current.cost - float(predicted @ predicted) <= options.tol * current.cost:
+            return current, iteration
+        try:
+            trial = problem.evaluate(current.values + step, current.solutions)
+        except ConvergenceError:  # a step too far for the loops to close: damp it
+            trial = None
+        if trial is None or trial.cost > current.cost:
+            lam *= 10.0
+            if lam > _MAX_DAMPING:
+                return current, iteration
+            continue
+        decrease = current.cost - trial.cost
+        trial.jacobian = problem.jacobian(trial)
+        current, lam = trial, max(lam / 10.0, 1e-12)
+        if decrease <= options.tol * current.cost:
+            return current, iteration
+    raise ConvergenceError(
+        f"calibration of {problem.nominal.name}: not converged after {options.max_iter} "
+        f"iterations (cost {current.cost:.3g}); raise max_iter, or check the data for "
+        "outliers",
+        float(np.sqrt(current.cost)),
+        options.max_iter,
+    )
+
+
 def calibrate(
     model: ModelLike,
     measurements: Measurements | str | os.PathLike,
@@ -518,8 +571,9 @@ def calibrate(
     weights = _weights(measurements, scale)
     zero = np.zeros(len(parameters))
     units = np.array([cl.scale if u == "rad" else 1.0 for u in parameters.units])
-    first = _evaluate(cl, parameters, zero, measurements, weights, None)
-    first.jacobian = _jacobian(cl, parameters, first, measurements, weights)
+    problem = _Problem(cl, parameters, measurements, weights)
+    first = problem.evaluate(zero)
+    first.jacobian = problem.jacobian(first)
     relative, groups, _, vt, null = _identifiability(
         first.jacobian, parameters.names, units, options.rcond
     )
@@ -528,33 +582,7 @@ def calibrate(
         if options.unidentifiable == "refuse":
             _refuse(cl, groups, relative, options.rcond)
         keep = np.delete(vt, null, axis=0)
-    current, lam, iterations = first, 1e-3, 0
-    for iterations in range(1, options.max_iter + 1):  # noqa: B007 (reported)
-        assert current.jacobian is not None
-        step = _step(current.jacobian, current.weighted, lam, keep)
-        predicted = current.weighted + current.jacobian @ step
-        if current.cost - float(predicted @ predicted) <= options.tol * current.cost:
-            break  # the linear model promises nothing more: converged
-        trial_values = current.values + step
-        try:
-            trial = _evaluate(
-                cl, parameters, trial_values, measurements, weights, current.solutions
-            )
-        except ConvergenceError:
-            lam *= 10.0
-            if lam > 1e12:
-                break
-            continue
-        if trial.cost <= current.cost:
-            decrease = current.cost - trial.cost
-            trial.jacobian = _jacobian(cl, parameters, trial, measurements, weights)
-            current, lam = trial, max(lam / 10.0, 1e-12)
-            if decrease <= options.tol * max(current.cost, 1e-300) or not np.any(step):
-                break
-        else:
-            lam *= 10.0
-            if lam > 1e12:
-                break
+    current, iterations = _levenberg_marquardt(problem, first, keep, options)
     return _result(model, cl, parameters, measurements, first, current, iterations, options, units)
 
 

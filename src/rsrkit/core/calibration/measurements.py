@@ -37,7 +37,7 @@ __all__ = [
     "ROTATION_COLUMNS",
     "SIGMA_COLUMNS",
     "Measurements",
-    "measurements",
+    "from_arrays",
     "read_measurements",
 ]
 
@@ -85,7 +85,7 @@ def _default_frame(cl) -> str:
     return choose_platform(cl).name
 
 
-def measurements(
+def from_arrays(
     model: ModelLike,
     readings: object,
     targets: object,

@@ -283,25 +283,23 @@ def parameter_set(
     cl = _closed_loop(model)
     family = cl.family
     valid = GENERIC_SETS + tuple(family.calibration_sets)
-    out: ParameterSet | None = None
-    for part in str(name).split("+"):
-        part = part.strip()
+    parts = [part.strip() for part in str(name).split("+")]
+    if joints is not None and "joints" not in parts:
+        raise ParameterError("--joints goes with the parameter set 'joints'")
+    found = []
+    for part in parts:
         if part == "motors":
-            found = motor_offsets(cl)
+            found.append(motor_offsets(cl))
         elif part == "joints":
-            found = joint_placements(cl, joints)
+            found.append(joint_placements(cl, joints))
         elif part in family.calibration_sets and family.calibration_parameters is not None:
-            found = family.calibration_parameters(model, part)
+            found.append(family.calibration_parameters(model, part))
         else:
             raise UnknownNameError(
                 f"parameters {part!r}: not a parameter set of {cl.name}; valid: "
                 f"{', '.join(valid)} (join several with +)"
             )
-        out = found if out is None else out + found
-    if joints is not None and "joints" not in str(name).split("+"):
-        raise ParameterError("--joints goes with the parameter set 'joints'")
-    assert out is not None
-    return out
+    return ParameterSet(tuple(p for s in found for p in s.parameters))
 
 
 def apply(model: ModelLike, parameters: ParameterSet, values: np.ndarray) -> ClosedLoopModel:
