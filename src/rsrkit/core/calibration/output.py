@@ -12,6 +12,7 @@ its other files (meshes), so every command loads it.
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -22,6 +23,7 @@ from lxml import etree
 from ...errors import ModelFormatError, ParameterError
 from ..io.folder import write_model_folder
 from ..io.formats import SIDECAR_FILE, URDF_FILE
+from ..io.sidecar import parse_sidecar
 from ..model.closed_loop import closed_loop_of
 from .identify import CalibrationResult
 
@@ -126,14 +128,27 @@ def _source_files(source: Path) -> list[tuple[Path, Path]]:
     return files
 
 
+def _without_design(sidecar_yaml: str, where: str) -> str:
+    """The sidecar without a family's design record (``rsrkit.design``): the record
+    describes the nominal geometry, and a folder that carried it would load as that
+    design (its classifier and predictor refusing the calibrated one). A sidecar
+    without one is kept byte for byte."""
+    sidecar = parse_sidecar(sidecar_yaml, f"{where} robot.yaml")
+    if sidecar.design is None:
+        return sidecar_yaml
+    return replace(sidecar, design=None).to_yaml()
+
+
 def write_calibrated(
     result: CalibrationResult, folder: str | Path, sidecar_yaml: str | None = None
 ) -> Path:
     """Write the calibrated model to ``folder`` (``robot.urdf`` + ``robot.yaml``, and the
     source folder's other files), replacing it atomically; returns it.
 
-    ``sidecar_yaml``: the loop sidecar's text (None: the source folder's ``robot.yaml``).
-    The model calibrated must be a loaded mechanism (its URDF text is rewritten).
+    ``sidecar_yaml``: the loop sidecar's text (None: the source folder's ``robot.yaml``),
+    written without a family's design record: the calibrated folder loads as a model of
+    its own (its forward kinematics follows the start's branch). The model calibrated
+    must be a loaded mechanism (its URDF text is rewritten).
     """
     mech: Any = result.nominal
     urdf_xml = getattr(mech, "urdf_xml", "")
@@ -153,6 +168,7 @@ def write_calibrated(
         raise ModelFormatError(
             f"{where} was not loaded from a model folder: give its sidecar text (sidecar_yaml)"
         )
+    sidecar_yaml = _without_design(sidecar_yaml, where)
     text = calibrated_urdf(urdf_xml, closed_loop_of(mech).model, result.calibrated.model)
     target = Path(folder)
     if target.exists() and not target.is_dir():
