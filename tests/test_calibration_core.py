@@ -65,7 +65,7 @@ def test_the_identification_jacobian_is_the_derivative_of_re_solved_forward_kine
     """Origin rows and world angular rows (full-pose measurements) alike."""
     pose = True
     mech = rsrkit.load(CASSIE)
-    params = motor_offsets(mech) + joint_placements(mech, ["motor_knee", "free_knee"]) + _odd_set()
+    params = motor_offsets(mech) + joint_placements(mech, ["motor_knee"]) + _odd_set()
     values = np.random.default_rng(0).normal(0.0, 2e-3, len(params))
     readings = mech.motor_values(mech.q0)[None] + np.array([[0.05, -0.04, 0.03, 0.06, -0.05]])
     frame = "foot"

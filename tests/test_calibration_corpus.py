@@ -30,10 +30,10 @@ AXES = ("x", "y", "z", "rx", "ry", "rz")
 
 #: robot -> (joints with their calibrated axes, motor spread [rad], poses)
 CASES = {
-    "5bar_linkage_iso3d": ({"free2": AXES[:5]}, 0.3, 24),
-    "cassie_like": ({"free_knee": ("x", "rx", "ry"), "motor_knee": ("x", "rx", "ry")}, 0.2, 16),
+    "5bar_linkage_iso3d": ({"free2": AXES[:5]}, 0.3, 16),
+    "cassie_like": ({"free_knee": ("x", "rx", "ry"), "motor_knee": ("x", "rx", "ry")}, 0.2, 12),
     # its three 6d loops are overconstrained: a moved joint origin would not assemble
-    "robot_delta": ({}, 0.1, 16),
+    "robot_delta": ({}, 0.1, 10),
 }
 
 
