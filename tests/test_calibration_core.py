@@ -97,6 +97,11 @@ def _euler_xyz(w: np.ndarray) -> np.ndarray:
     return np.array([a, b, c])
 
 
+def _turns(a: float, b: float) -> np.ndarray:
+    """The rotation vector of a turn a about x, then b about y (rx, ry in order)."""
+    return pin.log3(pin.exp3(np.array([a, 0, 0])) @ pin.exp3(np.array([0, b, 0])))
+
+
 def test_apply_is_the_robot_with_its_urdf_joint_origins_edited(tmp_path):
     mech = rsrkit.load(FIVE_BAR)
     move, turn = np.array([3e-4, -2e-4, 1e-4]), np.array([4e-3, -3e-3, 2e-3])
@@ -217,7 +222,7 @@ def test_full_pose_measurements_recover_joint_placements_and_offsets(tmp_path):
     edits = [
         Perturbation("mot1", offset=0.01),
         Perturbation("mot2", offset=-0.007),
-        Perturbation("free2", translation=(4e-4, -3e-4, 0.0), rotation=(3e-3, -2e-3, 0.0)),
+        Perturbation("free2", translation=(4e-4, -3e-4, 0.0), rotation=tuple(_turns(3e-3, -2e-3))),
     ]
     text = perturb_urdf((FIVE_BAR / "robot.urdf").read_text(encoding="utf-8"), edits)
     home = mech.motor_values(mech.q0)
@@ -244,7 +249,7 @@ def test_full_pose_measurements_recover_joint_placements_and_offsets(tmp_path):
     truth = dict(
         zip(
             params.names,
-            [-0.007, 0.01, 4e-4, -3e-4, 0.0, *_euler_xyz(np.array([3e-3, -2e-3, 0.0]))[:2]],
+            [-0.007, 0.01, 4e-4, -3e-4, 0.0, 3e-3, -2e-3],
             strict=True,
         )
     )

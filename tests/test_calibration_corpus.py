@@ -86,7 +86,11 @@ def test_calibration_recovers_a_perturbed_corpus_robot(name, tmp_path):
     for joint, axes in joints.items():
         move = rng.normal(0.0, 5e-4, 3) * [a in axes for a in AXES[:3]]
         turn = rng.normal(0.0, 5e-3, 3) * [a in axes for a in AXES[3:]]
-        perturbations.append(Perturbation(joint, tuple(move), tuple(turn)))
+        # turns about x, then y, then z (the parameters' order), as one rotation vector
+        w = pin.log3(
+            pin.exp3(turn * [1, 0, 0]) @ pin.exp3(turn * [0, 1, 0]) @ pin.exp3(turn * [0, 0, 1])
+        )
+        perturbations.append(Perturbation(joint, tuple(move), tuple(w)))
         truth.update({f"{joint}.{a}": float(v) for a, v in zip(AXES, [*move, *turn], strict=True)})
     readings = _path(mech, spread, poses, rng)
     frame = mech.end_effectors[0]
