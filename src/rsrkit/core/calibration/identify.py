@@ -33,6 +33,7 @@ from __future__ import annotations
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -419,9 +420,18 @@ def _groups(
     return tuple(tuple(names[i] for i in sorted(s)) for s in sorted(sets, key=min))
 
 
-def _identifiability(jac: np.ndarray, names, units: np.ndarray, rcond: float):
-    """(relative singular values, groups, column norms, V^T, null rows) of the
-    column-scaled Jacobian. A column whose effect (per metre, or per radian at the
+class _Identifiability(NamedTuple):
+    singular: np.ndarray  # of the column-scaled Jacobian, unseen columns zeroed
+    relative: np.ndarray  # singular / its largest
+    groups: tuple[tuple[str, ...], ...]
+    norms: np.ndarray  # column norms of the Jacobian
+    vt: np.ndarray  # right singular vectors (rows)
+    null: np.ndarray  # rows of vt the data do not see
+
+
+def _identifiability(jac: np.ndarray, names, units: np.ndarray, rcond: float) -> _Identifiability:
+    """The singular values and vectors of the column-scaled Jacobian, and the groups of
+    parameters its null directions name. A column whose effect (per metre, or per radian at the
     model's size ``units``) is below ``rcond`` of the largest one's is a group of its own:
     the data do not see that parameter (its scaled column would be rounding noise)."""
     norms = np.linalg.norm(jac, axis=0)
@@ -443,7 +453,7 @@ def _identifiability(jac: np.ndarray, names, units: np.ndarray, rcond: float):
     live = np.array([k for k in null if np.abs(vt[k][seen]).sum() > 0.5], dtype=int)
     groups = [tuple(n for n in g if seen[names.index(n)]) for g in _groups(vt, live, names)]
     groups = [g for g in groups if g] + [(names[i],) for i in dead]
-    return relative, tuple(groups), norms, vt, null
+    return _Identifiability(s, relative, tuple(groups), norms, vt, null)
 
 
 def _refuse(cl, groups, relative, rcond: float) -> None:
@@ -574,9 +584,8 @@ def calibrate(
     problem = _Problem(cl, parameters, measurements, weights)
     first = problem.evaluate(zero)
     first.jacobian = problem.jacobian(first)
-    relative, groups, _, vt, null = _identifiability(
-        first.jacobian, parameters.names, units, options.rcond
-    )
+    seen = _identifiability(first.jacobian, parameters.names, units, options.rcond)
+    relative, groups, vt, null = seen.relative, seen.groups, seen.vt, seen.null
     keep = None
     if groups:
         if options.unidentifiable == "refuse":
@@ -588,11 +597,12 @@ def calibrate(
 
 def _result(given, cl, parameters, measurements, first, current, iterations, options, units):
     jac = current.jacobian
-    relative, groups, norms, _, _ = _identifiability(jac, parameters.names, units, options.rcond)
+    seen = _identifiability(jac, parameters.names, units, options.rcond)
+    relative, groups, norms = seen.relative, seen.groups, seen.norms
     safe = np.where(norms > 0.0, norms, 1.0)
-    _, s, vt_s = np.linalg.svd(jac / safe, full_matrices=False)
-    keep = s > options.rcond * s[0]
-    inv = (vt_s[keep].T / s[keep] ** 2) @ vt_s[keep]
+    keep = np.ones(relative.size, dtype=bool)
+    keep[seen.null] = False  # the combinations the data do not see (and unseen parameters)
+    inv = (seen.vt[keep].T / seen.singular[keep] ** 2) @ seen.vt[keep]
     cov_scaled = inv / np.outer(safe, safe)
     dof = current.weighted.size - int(keep.sum())
     if measurements.sigma is None:
