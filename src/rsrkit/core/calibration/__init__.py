@@ -3,15 +3,14 @@
 [`parameters`][rsrkit.core.calibration.parameters] says what may change (joint
 placements along twists), [`measurements`][rsrkit.core.calibration.measurements] reads
 what was measured, [`identify`][rsrkit.core.calibration.identify] fits the one to the
-other on the closed-loop forward kinematics and reports how well the data determine it.
+other on the closed-loop forward kinematics (derivatives:
+[`derivatives`][rsrkit.core.calibration.derivatives]) and reports how well the data
+determine it ([`identifiability`][rsrkit.core.calibration.identifiability]);
+[`output`][rsrkit.core.calibration.output] writes the calibrated model folder.
 """
 
-from .identify import (
-    CalibrationOptions,
-    CalibrationResult,
-    calibrate,
-    identification_jacobian,
-)
+from .derivatives import identification_jacobian
+from .identify import CalibrationOptions, CalibrationResult, calibrate
 from .measurements import Measurements, from_arrays, read_measurements
 from .output import write_calibrated
 from .parameters import (

@@ -9,16 +9,8 @@ world], ``c`` the loop closures and couplings, ``W_i`` the row weights (1/sigma 
 the file gives sigma; rotation rows count ``rotation_scale`` metres per radian).
 Levenberg-Marquardt on ``p``; every evaluation closes the loops by rsrkit's forward
 kinematics, warm-started from the pose's previous solution (the first pass pose to
-pose). The derivatives come from Pinocchio, no finite differences:
-
-- a parameter moves joint j's placement along a twist; every body of j's subtree
-  moves with the world twist ``Ad(oMi[parent(j)] prefix) twist``
-  ([`PlacementStep`][rsrkit.core.calibration.parameters.PlacementStep]), which gives the
-  direct derivatives ``dy/dp`` and ``dc/dp`` (both sides of each loop);
-- the configuration follows by the implicit function theorem with the motors held:
-  ``dq_passive/dp = -pinv(dc/dq_passive) dc/dp``, from the joint Jacobians
-  (``pin.computeJointJacobians``), so ``dy/dp + dy/dq dq/dp`` is the identification
-  Jacobian.
+pose), and the identification Jacobian comes from Pinocchio through the implicit
+function theorem ([`rsrkit.core.calibration.derivatives`][]), no finite differences.
 
 The report ([`CalibrationResult`][]): values, standard errors (covariance from the
 weighted Jacobian and the residual variance, or from sigma), the singular values of the
@@ -33,25 +25,17 @@ from __future__ import annotations
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
 
-from ...errors import ConvergenceError, ParameterError, RsrkitError, UnidentifiableError
+from ...errors import ConvergenceError, ParameterError, UnidentifiableError
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
-from ..model.configuration import check_frames
-from ..solve.forward import ForwardSolution, forward_kinematics
-from ..solve.options import FKOptions
+from ..solve.forward import ForwardSolution
+from .derivatives import layout, pose_jacobian, solve_poses
+from .identifiability import identifiability, refuse
 from .measurements import Measurements, read_measurements
-from .parameters import (
-    ParameterSet,
-    PlacementStep,
-    parameter_set,
-    placement_steps,
-    placements,
-    with_tree,
-)
+from .parameters import ParameterSet, parameter_set, placements, with_tree
 
 __all__ = [
     "DEFAULT_OPTIONS",
@@ -59,13 +43,10 @@ __all__ = [
     "CalibrationOptions",
     "CalibrationResult",
     "calibrate",
-    "identification_jacobian",
 ]
 
 #: What to do with parameter groups the data cannot tell apart.
 UNIDENTIFIABLE_CHOICES = ("refuse", "project")
-#: Share of a null direction above which a parameter belongs to its group.
-_GROUP_SHARE = 0.1
 
 
 @dataclass(frozen=True)
@@ -163,176 +144,6 @@ class CalibrationResult:
         return float(self.values[self.names.index(name)])
 
 
-# -- derivatives -------------------------------------------------------------------------
-def _world_twist(model: pin.Model, data: pin.Data, step: PlacementStep) -> np.ndarray:
-    """(6,) world twist (linear at the world origin, angular) of one placement step."""
-    parent = model.parents[step.joint]
-    frame = data.oMi[parent] * step.prefix
-    return np.array(frame.act(pin.Motion(step.twist)).vector)
-
-
-def _at_point(twists: np.ndarray, point: np.ndarray) -> np.ndarray:
-    """Rows 0..2 of world twists (6, k) as velocities of ``point``: v + w x p (3, k)."""
-    px, py, pz = point
-    skew = np.array([[0.0, -pz, py], [pz, 0.0, -px], [-py, px, 0.0]])
-    return twists[:3] - skew @ twists[3:]
-
-
-@dataclass(frozen=True)
-class _Layout:
-    """The pieces of one model the pose Jacobians need.
-
-    Attributes:
-        frame_id, frame_joint: the measured frame and its parent joint.
-        passive_v: v indices of the passive joints.
-        steps: one placement step per direction.
-        moves: body joint -> (steps, P) 0/1 matrix: which steps move that body, and the
-            parameter each belongs to (for the loop frames' and the measured frame's).
-    """
-
-    frame_id: int
-    frame_joint: int
-    passive_v: np.ndarray
-    steps: tuple[PlacementStep, ...]
-    moves: dict[int, np.ndarray]
-
-
-def _layout(cl: ClosedLoopModel, parameters: ParameterSet, values, frame: str) -> _Layout:
-    model = cl.model
-    _, steps = placement_steps(model, parameters, values)
-    fid = model.getFrameId(frame)
-    motor_v = set(int(v) for v in cl.motors.v)
-    passive_v = np.array([v for v in range(cl.nv) if v not in motor_v], dtype=int)
-    frame_joint = model.frames[fid].parentJoint
-    bodies = {frame_joint} | {c.joint_a for c in cl.closures} | {c.joint_b for c in cl.closures}
-    moves = {}
-    for body in bodies:
-        support = set(model.supports[body])  # the joints whose placement moves the body
-        matrix = np.zeros((len(steps), len(parameters)))
-        for k, step in enumerate(steps):
-            if step.joint in support:
-                matrix[k, step.parameter] = 1.0
-        moves[body] = matrix
-    return _Layout(fid, frame_joint, passive_v, tuple(steps), moves)
-
-
-def _pose_jacobian(
-    cl: ClosedLoopModel, data: pin.Data, q: np.ndarray, layout: _Layout, pose: bool
-) -> tuple[np.ndarray, pin.SE3]:
-    """(3 or 6, P) identification Jacobian of one closed pose (origin rows, then world
-    angular rows), and the frame's placement."""
-    model = cl.model
-    pin.computeJointJacobians(model, data, q)
-    pin.updateFramePlacements(model, data)
-    steps = layout.steps
-    count = layout.moves[layout.frame_joint].shape[1]
-    world = np.array([_world_twist(model, data, s) for s in steps]).T.reshape(6, len(steps))
-
-    def param_block(body_joint: int) -> np.ndarray:
-        return world @ layout.moves[body_joint]
-
-    def joint_jacobian(body_joint: int) -> np.ndarray:
-        return pin.getJointJacobian(model, data, body_joint, pin.ReferenceFrame.WORLD)
-
-    rows_q, rows_p = [], []
-    inv = 1.0 / cl.scale
-    for c in cl.closures:
-        point = (data.oMi[c.joint_b] * c.placement_b).translation
-        dq = joint_jacobian(c.joint_b) - joint_jacobian(c.joint_a)
-        dp = param_block(c.joint_b) - param_block(c.joint_a)
-        rows_q.append(_at_point(dq, point) * inv)
-        rows_p.append(_at_point(dp, point) * inv)
-        if c.type == "6d":
-            rows_q.append(dq[3:])
-            rows_p.append(dp[3:])
-    for coupling in cl.couplings:
-        row = np.zeros((1, cl.nv))
-        row[0, coupling.follower_v] += 1.0
-        row[0, coupling.leader_v] -= coupling.multiplier
-        rows_q.append(row)
-        rows_p.append(np.zeros((1, count)))
-    placement = data.oMf[layout.frame_id]
-    yq6 = pin.getFrameJacobian(model, data, layout.frame_id, pin.ReferenceFrame.WORLD)
-    yp6 = param_block(layout.frame_joint)
-    point = placement.translation
-    yq = _at_point(yq6, point)
-    yp = _at_point(yp6, point)
-    if pose:
-        yq = np.vstack([yq, yq6[3:]])
-        yp = np.vstack([yp, yp6[3:]])
-    if rows_q:
-        cq = np.vstack(rows_q)[:, layout.passive_v]
-        cp = np.vstack(rows_p)
-        dq_dp = -_solve_passive(cq, cp)
-        total = yp + yq[:, layout.passive_v] @ dq_dp
-    else:
-        total = yp
-    return total, placement
-
-
-def _solve_passive(cq: np.ndarray, cp: np.ndarray) -> np.ndarray:
-    """cq^+ cp: an LU solve when the passive block is square (forward kinematics has
-    checked it regular), else the least-squares pseudo-inverse (redundant loop rows)."""
-    if cq.shape[0] == cq.shape[1]:
-        try:
-            return np.linalg.solve(cq, cp)
-        except np.linalg.LinAlgError:
-            pass
-    return np.linalg.pinv(cq, rcond=1e-10) @ cp
-
-
-# -- forward kinematics of the data ------------------------------------------------------
-def _solve_poses(
-    cl: ClosedLoopModel, readings: np.ndarray, frame: str, starts: list | None
-) -> list[ForwardSolution]:
-    """Closed solutions at every reading: from ``starts`` (one per pose), else chained
-    pose to pose from home."""
-    out: list[ForwardSolution] = []
-    previous: object = cl.q0
-    for i, motors in enumerate(readings):
-        start = starts[i] if starts is not None else previous
-        sol = forward_kinematics(cl, motors, FKOptions(q0=start, frames=(frame,)))
-        out.append(sol)
-        previous = sol
-    return out
-
-
-def _solve_poses_checked(cl, measurements: Measurements, starts) -> list[ForwardSolution]:
-    try:
-        return _solve_poses(cl, measurements.readings, measurements.frame, starts)
-    except RsrkitError as exc:
-        raise ConvergenceError(
-            f"calibration of {cl.name}: the model does not close at a measured motor reading "
-            f"({exc})",
-            float("nan"),
-            0,
-        ) from None
-
-
-def identification_jacobian(
-    model: ModelLike,
-    parameters: ParameterSet,
-    readings: object,
-    frame: str,
-    *,
-    pose: bool = False,
-    values: object = None,
-) -> np.ndarray:
-    """(3n or 6n, P) derivative of the measured coordinates of every pose with respect to
-    the parameters (at ``values``, default 0): per pose the frame's origin [m, world], and
-    with ``pose`` its world angular displacement [rad] (the derivative of
-    ``log3(R R0^T)`` at R = R0)."""
-    cl = closed_loop_of(model)
-    frame = check_frames(cl, [frame])[0]
-    vals = np.zeros(len(parameters)) if values is None else np.asarray(values, dtype=float)
-    current = cl if not np.any(vals) else with_tree(cl, placements(cl.model, parameters, vals))
-    layout = _layout(cl, parameters, vals, frame)
-    rows = np.atleast_2d(np.asarray(readings, dtype=float))
-    sols = _solve_poses(current, rows, frame, None)
-    data = current.model.createData()
-    return np.vstack([_pose_jacobian(current, data, s.q, layout, pose)[0] for s in sols])
-
-
 # -- the fit -----------------------------------------------------------------------------
 @dataclass
 class _Evaluation:
@@ -384,7 +195,7 @@ class _Problem:
         nominal, parameters = self.nominal, self.parameters
         moved = placements(nominal.model, parameters, values)
         model = with_tree(nominal, moved) if np.any(values) else nominal
-        sols = _solve_poses_checked(model, self.measurements, starts)
+        sols = solve_poses(model, self.measurements, starts)
         res = _residuals(sols, self.measurements)
         weighted = (res * self.weights).reshape(-1)
         return _Evaluation(values, model, sols, res, weighted, float(weighted @ weighted))
@@ -392,80 +203,17 @@ class _Problem:
     def jacobian(self, ev: _Evaluation) -> np.ndarray:
         """The weighted identification Jacobian (rows, P) at ``ev``."""
         measurements, weights = self.measurements, self.weights
-        layout = _layout(self.nominal, self.parameters, ev.values, measurements.frame)
+        where = layout(self.nominal, self.parameters, ev.values, measurements.frame)
         data = ev.model.model.createData()
         blocks = []
         pose = measurements.full_pose
         for i, sol in enumerate(ev.solutions):
-            jac, placement = _pose_jacobian(ev.model, data, sol.q, layout, pose)
+            jac, placement = pose_jacobian(ev.model, data, sol.q, where, pose)
             if pose:  # d log3(R R_m^T) = Jlog3(X) X^T omega, X = R R_m^T
                 x = placement.rotation @ pin.exp3(measurements.targets[i, 3:]).T
                 jac[3:] = pin.Jlog3(x) @ x.T @ jac[3:]
             blocks.append(jac * weights[i][:, None])
         return np.vstack(blocks)
-
-
-def _groups(
-    vt: np.ndarray, null: np.ndarray, names: tuple[str, ...]
-) -> tuple[tuple[str, ...], ...]:
-    """Parameter groups of the null directions (rows of vt), overlapping ones merged."""
-    sets: list[set[int]] = []
-    for k in null:
-        v = np.abs(vt[k]) / np.abs(vt[k]).max()
-        members = set(int(i) for i in np.flatnonzero(v >= _GROUP_SHARE))
-        for s in [s for s in sets if s & members]:
-            members |= s
-            sets.remove(s)
-        sets.append(members)
-    return tuple(tuple(names[i] for i in sorted(s)) for s in sorted(sets, key=min))
-
-
-class _Identifiability(NamedTuple):
-    singular: np.ndarray  # of the column-scaled Jacobian, unseen columns zeroed
-    relative: np.ndarray  # singular / its largest
-    groups: tuple[tuple[str, ...], ...]
-    norms: np.ndarray  # column norms of the Jacobian
-    vt: np.ndarray  # right singular vectors (rows)
-    null: np.ndarray  # rows of vt the data do not see
-
-
-def _identifiability(jac: np.ndarray, names, units: np.ndarray, rcond: float) -> _Identifiability:
-    """The singular values and vectors of the column-scaled Jacobian, and the groups of
-    parameters its null directions name. A column whose effect (per metre, or per radian at the
-    model's size ``units``) is below ``rcond`` of the largest one's is a group of its own:
-    the data do not see that parameter (its scaled column would be rounding noise)."""
-    norms = np.linalg.norm(jac, axis=0)
-    effect = norms / units
-    dead = (
-        np.flatnonzero(effect <= rcond * effect.max())
-        if effect.max() > 0
-        else np.arange(norms.size)
-    )
-    safe = np.where(norms > 0.0, norms, 1.0)
-    scaled = jac / safe
-    scaled[:, dead] = 0.0
-    _, s, vt = np.linalg.svd(scaled, full_matrices=False)
-    relative = s / s[0] if s.size and s[0] > 0 else np.zeros_like(s)
-    null = np.flatnonzero(relative < rcond)
-    seen = np.ones(norms.size, dtype=bool)
-    seen[dead] = False
-    # null directions of the seen parameters (the dead ones have null directions of their own)
-    live = np.array([k for k in null if np.abs(vt[k][seen]).sum() > 0.5], dtype=int)
-    groups = [tuple(n for n in g if seen[names.index(n)]) for g in _groups(vt, live, names)]
-    groups = [g for g in groups if g] + [(names[i],) for i in dead]
-    return _Identifiability(s, relative, tuple(groups), norms, vt, null)
-
-
-def _refuse(cl, groups, relative, rcond: float) -> None:
-    shown = "; ".join("{" + ", ".join(g) + "}" for g in groups)
-    raise UnidentifiableError(
-        f"calibration of {cl.name}: the measurements cannot tell these parameters apart: "
-        f"{shown} (singular values of the scaled identification Jacobian below {rcond:g} of "
-        "the largest); leave one parameter of each group out, measure more varied poses, or "
-        "fit only what the data determine (unidentifiable='project', --project)",
-        groups,
-        tuple(float(v) for v in relative),
-    )
 
 
 def _step(jac: np.ndarray, r: np.ndarray, lam: float, keep: np.ndarray | None) -> np.ndarray:
@@ -584,12 +332,12 @@ def calibrate(
     problem = _Problem(cl, parameters, measurements, weights)
     first = problem.evaluate(zero)
     first.jacobian = problem.jacobian(first)
-    seen = _identifiability(first.jacobian, parameters.names, units, options.rcond)
+    seen = identifiability(first.jacobian, parameters.names, units, options.rcond)
     relative, groups, vt, null = seen.relative, seen.groups, seen.vt, seen.null
     keep = None
     if groups:
         if options.unidentifiable == "refuse":
-            _refuse(cl, groups, relative, options.rcond)
+            refuse(cl, groups, relative, options.rcond)
         keep = np.delete(vt, null, axis=0)
     current, iterations = _levenberg_marquardt(problem, first, keep, options)
     return _result(model, cl, parameters, measurements, first, current, iterations, options, units)
@@ -597,7 +345,7 @@ def calibrate(
 
 def _result(given, cl, parameters, measurements, first, current, iterations, options, units):
     jac = current.jacobian
-    seen = _identifiability(jac, parameters.names, units, options.rcond)
+    seen = identifiability(jac, parameters.names, units, options.rcond)
     relative, groups, norms = seen.relative, seen.groups, seen.norms
     safe = np.where(norms > 0.0, norms, 1.0)
     keep = np.ones(relative.size, dtype=bool)

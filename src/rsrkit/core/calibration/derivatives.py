@@ -1,0 +1,197 @@
+"""The identification Jacobian: derivatives of the measured frame with respect to joint
+placement parameters, through the closed loops, from Pinocchio's joint Jacobians.
+
+A parameter moves joint j's placement along a twist; every body of j's subtree moves with
+the world twist ``Ad(oMi[parent(j)] prefix) twist``
+([`PlacementStep`][rsrkit.core.calibration.parameters.PlacementStep]): the direct
+derivatives of the measured frame and of both sides of each loop. The passive joints
+follow by the implicit function theorem with the motors held,
+``dq_passive/dp = -pinv(dc/dq_passive) dc/dp``, so the identification Jacobian is
+``dy/dp + dy/dq dq/dp``. No finite differences.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from ...errors import ConvergenceError, RsrkitError
+from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
+from ..model.configuration import check_frames
+from ..solve.forward import ForwardSolution, forward_kinematics
+from ..solve.options import FKOptions
+from .measurements import Measurements
+from .parameters import ParameterSet, PlacementStep, placement_steps, placements, with_tree
+
+__all__ = ["Layout", "identification_jacobian", "layout", "pose_jacobian", "solve_poses"]
+
+
+def _world_twist(model: pin.Model, data: pin.Data, step: PlacementStep) -> np.ndarray:
+    """(6,) world twist (linear at the world origin, angular) of one placement step."""
+    parent = model.parents[step.joint]
+    frame = data.oMi[parent] * step.prefix
+    return np.array(frame.act(pin.Motion(step.twist)).vector)
+
+
+def _at_point(twists: np.ndarray, point: np.ndarray) -> np.ndarray:
+    """Rows 0..2 of world twists (6, k) as velocities of ``point``: v + w x p (3, k)."""
+    px, py, pz = point
+    skew = np.array([[0.0, -pz, py], [pz, 0.0, -px], [-py, px, 0.0]])
+    return twists[:3] - skew @ twists[3:]
+
+
+@dataclass(frozen=True)
+class Layout:
+    """The pieces of one model the pose Jacobians need ([`layout`][]).
+
+    Attributes:
+        frame_id, frame_joint: the measured frame and its parent joint.
+        passive_v: v indices of the passive joints.
+        steps: one placement step per direction.
+        moves: body joint -> (steps, P) 0/1 matrix: which steps move that body, and the
+            parameter each belongs to (for the loop frames' and the measured frame's).
+    """
+
+    frame_id: int
+    frame_joint: int
+    passive_v: np.ndarray
+    steps: tuple[PlacementStep, ...]
+    moves: dict[int, np.ndarray]
+
+
+def layout(cl: ClosedLoopModel, parameters: ParameterSet, values, frame: str) -> Layout:
+    model = cl.model
+    _, steps = placement_steps(model, parameters, values)
+    fid = model.getFrameId(frame)
+    motor_v = set(int(v) for v in cl.motors.v)
+    passive_v = np.array([v for v in range(cl.nv) if v not in motor_v], dtype=int)
+    frame_joint = model.frames[fid].parentJoint
+    bodies = {frame_joint} | {c.joint_a for c in cl.closures} | {c.joint_b for c in cl.closures}
+    moves = {}
+    for body in bodies:
+        support = set(model.supports[body])  # the joints whose placement moves the body
+        matrix = np.zeros((len(steps), len(parameters)))
+        for k, step in enumerate(steps):
+            if step.joint in support:
+                matrix[k, step.parameter] = 1.0
+        moves[body] = matrix
+    return Layout(fid, frame_joint, passive_v, tuple(steps), moves)
+
+
+def pose_jacobian(
+    cl: ClosedLoopModel, data: pin.Data, q: np.ndarray, where: Layout, pose: bool
+) -> tuple[np.ndarray, pin.SE3]:
+    """(3 or 6, P) identification Jacobian of one closed pose (origin rows, then world
+    angular rows), and the frame's placement."""
+    model = cl.model
+    pin.computeJointJacobians(model, data, q)
+    pin.updateFramePlacements(model, data)
+    steps = where.steps
+    count = where.moves[where.frame_joint].shape[1]
+    world = np.array([_world_twist(model, data, s) for s in steps]).T.reshape(6, len(steps))
+
+    def param_block(body_joint: int) -> np.ndarray:
+        return world @ where.moves[body_joint]
+
+    def joint_jacobian(body_joint: int) -> np.ndarray:
+        return pin.getJointJacobian(model, data, body_joint, pin.ReferenceFrame.WORLD)
+
+    rows_q, rows_p = [], []
+    inv = 1.0 / cl.scale
+    for c in cl.closures:
+        point = (data.oMi[c.joint_b] * c.placement_b).translation
+        dq = joint_jacobian(c.joint_b) - joint_jacobian(c.joint_a)
+        dp = param_block(c.joint_b) - param_block(c.joint_a)
+        rows_q.append(_at_point(dq, point) * inv)
+        rows_p.append(_at_point(dp, point) * inv)
+        if c.type == "6d":
+            rows_q.append(dq[3:])
+            rows_p.append(dp[3:])
+    for coupling in cl.couplings:
+        row = np.zeros((1, cl.nv))
+        row[0, coupling.follower_v] += 1.0
+        row[0, coupling.leader_v] -= coupling.multiplier
+        rows_q.append(row)
+        rows_p.append(np.zeros((1, count)))
+    placement = data.oMf[where.frame_id]
+    yq6 = pin.getFrameJacobian(model, data, where.frame_id, pin.ReferenceFrame.WORLD)
+    yp6 = param_block(where.frame_joint)
+    point = placement.translation
+    yq = _at_point(yq6, point)
+    yp = _at_point(yp6, point)
+    if pose:
+        yq = np.vstack([yq, yq6[3:]])
+        yp = np.vstack([yp, yp6[3:]])
+    if rows_q:
+        cq = np.vstack(rows_q)[:, where.passive_v]
+        cp = np.vstack(rows_p)
+        dq_dp = -_solve_passive(cq, cp)
+        total = yp + yq[:, where.passive_v] @ dq_dp
+    else:
+        total = yp
+    return total, placement
+
+
+def _solve_passive(cq: np.ndarray, cp: np.ndarray) -> np.ndarray:
+    """cq^+ cp: an LU solve when the passive block is square (forward kinematics has
+    checked it regular), else the least-squares pseudo-inverse (redundant loop rows)."""
+    if cq.shape[0] == cq.shape[1]:
+        try:
+            return np.linalg.solve(cq, cp)
+        except np.linalg.LinAlgError:
+            pass
+    return np.linalg.pinv(cq, rcond=1e-10) @ cp
+
+
+# -- forward kinematics of the data ------------------------------------------------------
+def _chained(
+    cl: ClosedLoopModel, readings: np.ndarray, frame: str, starts: list | None
+) -> list[ForwardSolution]:
+    """Closed solutions at every reading: from ``starts`` (one per pose), else chained
+    pose to pose from home."""
+    out: list[ForwardSolution] = []
+    previous: object = cl.q0
+    for i, motors in enumerate(readings):
+        start = starts[i] if starts is not None else previous
+        sol = forward_kinematics(cl, motors, FKOptions(q0=start, frames=(frame,)))
+        out.append(sol)
+        previous = sol
+    return out
+
+
+def solve_poses(cl, measurements: Measurements, starts) -> list[ForwardSolution]:
+    try:
+        return _chained(cl, measurements.readings, measurements.frame, starts)
+    except RsrkitError as exc:
+        raise ConvergenceError(
+            f"calibration of {cl.name}: the model does not close at a measured motor reading "
+            f"({exc})",
+            float("nan"),
+            0,
+        ) from None
+
+
+def identification_jacobian(
+    model: ModelLike,
+    parameters: ParameterSet,
+    readings: object,
+    frame: str,
+    *,
+    pose: bool = False,
+    values: object = None,
+) -> np.ndarray:
+    """(3n or 6n, P) derivative of the measured coordinates of every pose with respect to
+    the parameters (at ``values``, default 0): per pose the frame's origin [m, world], and
+    with ``pose`` its world angular displacement [rad] (the derivative of
+    ``log3(R R0^T)`` at R = R0)."""
+    cl = closed_loop_of(model)
+    frame = check_frames(cl, [frame])[0]
+    vals = np.zeros(len(parameters)) if values is None else np.asarray(values, dtype=float)
+    current = cl if not np.any(vals) else with_tree(cl, placements(cl.model, parameters, vals))
+    where = layout(cl, parameters, vals, frame)
+    rows = np.atleast_2d(np.asarray(readings, dtype=float))
+    sols = _chained(current, rows, frame, None)
+    data = current.model.createData()
+    return np.vstack([pose_jacobian(current, data, s.q, where, pose)[0] for s in sols])
