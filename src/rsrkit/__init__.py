@@ -24,6 +24,7 @@ Examples:
     '2R1T'
 """
 
+from .core.calibration import calibrate
 from .core.io.example_robots import list_example_robots, load_example_robot, load_sdf
 from .core.mechanism import Mechanism
 from .core.solve.forward import ForwardSolution
@@ -37,6 +38,7 @@ from .errors import (
     RsrkitError,
     SingularityError,
     UnderactuatedError,
+    UnidentifiableError,
     UnknownNameError,
     UnreachableError,
 )
@@ -65,9 +67,11 @@ __all__ = [
     "StackDesign",
     "StackSolution",
     "UnderactuatedError",
+    "UnidentifiableError",
     "UnknownNameError",
     "UnreachableError",
     "build",
+    "calibrate",
     "list_example_robots",
     "list_models",
     "load",

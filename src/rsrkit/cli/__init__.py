@@ -51,6 +51,7 @@ SUBCOMMANDS = (
     "export_mjcf",
     "torques",
     "convert",
+    "calibrate",
 )
 
 

@@ -68,6 +68,7 @@ OUTPUTS: dict[tuple[str, str], Output] = {
     ("design", "plot"): Output("file", FIGURE),
     ("design", "export"): Output("folder"),
     ("convert", "out"): Output("folder"),
+    ("calibrate", "out"): Output("folder"),
 }
 
 #: Every option that names what a command reads: dest -> ``model`` (a model name, folder
@@ -77,6 +78,7 @@ INPUTS: dict[str, str] = {
     "model": "model",
     "source": "model",
     "csv": "file",
+    "measurements": "file",
     "screws_file": "file",
     "pose_file": "file",
     "resource_root": "tree",

@@ -11,7 +11,7 @@ forward-kinematics answers. Every field has a neutral default: a robot without a
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -74,6 +74,13 @@ class Family:
         solution: (ForwardSolution subclass, ((field, frame ids), ...)): the class of the
             family's forward-kinematics answers and its extra fields, tuples of frame
             placements (e.g. a family's platforms); None: a plain ForwardSolution.
+        calibration_sets: names of the family's calibration parameter sets (beside the
+            generic ``motors`` and ``joints``).
+        calibration_parameters: (model, set name) -> the ``ParameterSet`` of that name
+            ([`rsrkit.core.calibration.parameters`][]); None without family sets.
+        recalibrated: (family, pin.Model with other joint placements) -> the family of
+            that model; None: [`without_geometry`][Family.without_geometry] (a classifier,
+            predictor or seeds made for the nominal geometry would be wrong for it).
     """
 
     name: str = "generic"
@@ -88,6 +95,32 @@ class Family:
     describe_loops: Callable[[Sequence[int]], str] = _loops
     platform: str | None = None
     solution: tuple | None = None
+    calibration_sets: tuple[str, ...] = ()
+    calibration_parameters: Callable[[Any, str], Any] | None = None
+    recalibrated: Callable[[Family, Any], Family] | None = None
+
+    def without_geometry(self) -> Family:
+        """This family without the plug-ins made for its nominal geometry (the mode
+        classifier, the predictors, the IK seeds): what a model with other joint
+        placements can still use (its forward kinematics stays on the start's branch)."""
+        return replace(
+            self,
+            designed_mode=None,
+            assembly_modes=(),
+            classify=None,
+            mode_pairs=None,
+            predict=None,
+            predict_many=None,
+            native_predictor=None,
+            ik_seeds=None,
+        )
+
+    def for_placements(self, model: Any) -> Family:
+        """The family of ``model``, this family's tree with other joint placements
+        (``recalibrated``, else [`without_geometry`][Family.without_geometry])."""
+        if self.recalibrated is not None:
+            return self.recalibrated(self, model)
+        return self.without_geometry()
 
     def assembly_mode(self, q: np.ndarray) -> str:
         """Assembly mode of a closed configuration (``unclassified`` without a classifier)."""
