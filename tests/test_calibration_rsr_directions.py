@@ -17,6 +17,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+import rsrkit
 from rsrkit.rsr.calibration import (
     CALIBRATION_SETS,
     calibration_parameters,
@@ -171,3 +172,43 @@ def test_an_unknown_set_is_named():
         UnknownNameError, match=r"unknown 3-RSR parameter set 'motors'.*design, legs"
     ):
         calibration_parameters(StackDesign(PAPER), "motors")
+
+
+def test_applied_leg_deviations_are_the_independent_geometry():
+    """rsrkit's model with per-leg deviations applied (the core's ``apply``, in the order
+    of the set) closes where the independent per-leg reference does: the directions and
+    their order are the natural geometry (a leg at radius R + dr and azimuth a_i + da, its
+    zero turned, its platform revolute at R_p + dr_p), coupled inputs included."""
+    from rsrkit.core.calibration.parameters import ParameterSet, apply
+    from rsrkit.core.solve.forward import forward_kinematics
+    from rsrkit.core.solve.options import FKOptions
+
+    from .rsr_calibration_reference import TrueStack
+
+    mech = rsrkit.build(PAPER, layers=2)
+    # the link lengths move knee frames, which the core's apply does not move yet
+    params = ParameterSet(
+        tuple(p for p in leg_parameters(mech.design).parameters if "link" not in p.name)
+    )
+    rng = np.random.default_rng(7)
+    values = {
+        p.name: rng.normal(0.0, 5e-4 if p.unit == "m" else math.radians(0.3))
+        for p in params.parameters
+    }
+    cl = apply(mech, params, np.array([values[n] for n in params.names]))
+    truth = TrueStack.nominal(PAPER.base_radius, PAPER.link_length, 2).perturbed(values)
+    start = cl.q0
+    for motors in (np.full(3, PAPER.home_input), np.array([0.9, 0.7, 0.8])):
+        sol = forward_kinematics(cl, motors, FKOptions(q0=start, mode="any"))
+        start = sol.q
+        platforms = truth.platform_poses(motors)
+        for name, (R, p) in zip(("l1_platform", "l2_platform"), platforms, strict=True):
+            top = _frame(cl, sol.q, name)
+            assert np.abs(top.translation - p).max() < 1e-12
+            assert np.abs(top.rotation - R).max() < 1e-11
+
+
+def _frame(cl, q, name: str) -> pin.SE3:
+    data = cl.model.createData()
+    pin.framesForwardKinematics(cl.model, data, q)
+    return data.oMf[cl.model.getFrameId(name)]

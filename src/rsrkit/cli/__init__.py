@@ -46,6 +46,7 @@ SUBCOMMANDS = (
     "export_mjcf",
     "torques",
     "convert",
+    "calibrate_plan",
 )
 
 

@@ -66,6 +66,7 @@ OUTPUTS: dict[tuple[str, str], Output] = {
     ("design", "plot"): Output("file", FIGURE),
     ("design", "export"): Output("folder"),
     ("convert", "out"): Output("folder"),
+    ("calibrate-plan", "out"): Output("file", (".csv",)),
 }
 
 #: Every option that names what a command reads: dest -> ``model`` (a model name, folder

@@ -1,0 +1,83 @@
+"""Experiment design: the planned poses are reachable, regular and more informative than
+random ones.
+
+Claims: every planned pose closes (rsrkit's forward kinematics, and the independent
+per-leg reference of tests/rsr_calibration_reference.py at the same motors gives the same
+platform pose), lies within the motor limits and away from forward singularities; the
+plan's O1 observability index beats that of as many random reachable poses (seeded); O1
+is the formula of Borm and Menq on a hand-made Jacobian; the CLI writes the plan as a CSV
+whose header names the motors, and refuses bad input in one line.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import rsrkit
+from rsrkit.cli import main
+from rsrkit.core.calibration.parameters import ParameterSet
+from rsrkit.core.calibration.plan import MIN_RCOND, calibration_plan, observability
+from rsrkit.rsr.calibration import leg_parameters
+
+from .rsr_calibration_reference import TrueStack
+
+
+def _no_links(parameters: ParameterSet) -> ParameterSet:
+    # the link lengths move knee frames (fixed joints), which the core's parameter
+    # model does not move yet: the plan is tested on the joint-placement parameters
+    return ParameterSet(tuple(p for p in parameters.parameters if "link" not in p.name))
+
+
+def test_observability_is_the_geometric_mean_of_the_singular_values():
+    J = np.diag([4.0, 1.0, 0.25])
+    J = np.vstack([J, np.zeros((1, 3))])
+    assert observability(J) == pytest.approx(1.0 / 2.0, rel=1e-12)  # (4*1*0.25)^(1/3)/sqrt(4)
+    assert observability(np.zeros((4, 3))) == 0.0
+    assert observability(np.ones((2, 3))) == 0.0  # fewer rows than parameters
+
+
+def test_the_plan_beats_random_poses_and_every_pose_closes():
+    mech = rsrkit.build(rsrkit.PAPER, layers=1)
+    params = _no_links(leg_parameters(mech.design))
+    plan = calibration_plan(mech, 8, params, full_pose=True, seed=3, candidates=40)
+    assert plan.motors.shape == (8, 3)
+    assert plan.parameters == params.names and plan.undetermined == 0
+    assert plan.index > 1.2 * plan.random_index > 0.0
+    lo, hi = np.zeros(3), np.full(3, np.pi)
+    reference = TrueStack.nominal(rsrkit.PAPER.base_radius, rsrkit.PAPER.link_length, 1)
+    for row, rcond in zip(plan.motors, plan.rcond, strict=True):
+        assert np.all((row >= lo) & (row <= hi))
+        sol = mech.forward_kinematics(row)
+        assert sol.converged and sol.rcond >= MIN_RCOND and rcond == pytest.approx(sol.rcond)
+        R, p = reference.platform_poses(row)[-1]
+        top = sol.frames["l1_platform"]
+        assert np.abs(top.translation - p).max() < 1e-10
+        assert np.abs(top.rotation - R).max() < 1e-9
+    again = calibration_plan(mech, 8, params, full_pose=True, seed=3, candidates=40)
+    assert np.array_equal(again.motors, plan.motors)  # seeded
+
+
+def test_cli_writes_the_plan_as_csv(tmp_path, capsys):
+    out = tmp_path / "plan.csv"
+    argv = ["calibrate-plan", "--mechanism", "single", "--poses", "4", "--candidates", "30"]
+    assert main([*argv, "--out", str(out)]) == 0
+    lines = out.read_text().splitlines()
+    assert lines[0] == "l1_input_1,l1_input_2,l1_input_3"
+    rows = np.array([[float(v) for v in line.split(",")] for line in lines[1:]])
+    assert rows.shape == (4, 3)
+    assert "observability O1: plan" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--poses", "0"], "--poses 0 is outside [1, 10000]"),
+        (["--poses", "3", "--parameters", "motors"], "--parameters 'motors'; valid sets"),
+        (["--poses", "3", "--out", "plan.txt"], "give a file name ending in .csv"),
+    ],
+)
+def test_cli_refuses_bad_input_in_one_line(extra, message, capsys):
+    assert main(["calibrate-plan", "--mechanism", "single", *extra]) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and "\n" not in err
