@@ -63,6 +63,7 @@ BASE = {
     "export-mjcf": ["--out", "{tmp}/m.xml"],
     "torques": [],
     "convert": ["{models}/rsr_single", "{tmp}/converted"],
+    "calibrate-plan": ["--poses", "1", "--candidates", "4"],
 }
 
 #: Known open cases, each with its reason: (command, option, value) -> reason (none now:

@@ -41,7 +41,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--full-pose", action="store_true", help="poses are measured (default: points x, y, z)"
     )
-    parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    parser.add_argument("--seed", type=count, default=0, help="random seed >= 0 (default 0)")
     parser.add_argument(
         "--candidates", type=count, metavar="N", help="random settings to choose from (10 K)"
     )
@@ -76,6 +76,7 @@ def run(args: argparse.Namespace) -> int:
         if args.candidates is None
         else check_count(args.candidates, "--candidates", 1, 100_000)
     )
+    seed = check_count(args.seed, "--seed", 0, 2**64 - 1)
     params = parameter_set(mech, args.parameters)
     plan = calibration_plan(
         mech,
@@ -83,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
         params,
         frame=args.frame,
         full_pose=args.full_pose,
-        seed=args.seed,
+        seed=seed,
         candidates=candidates,
     )
     if args.out is not None:

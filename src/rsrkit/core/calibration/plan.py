@@ -24,6 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..._validate import integer
 from ...errors import ParameterError
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..model.motors import motor_map
@@ -37,6 +38,8 @@ __all__ = ["CalibrationPlan", "calibration_plan", "observability"]
 #: Poses closer to a forward singularity than this (reciprocal condition of the passive
 #: block) are not proposed.
 MIN_RCOND = 1e-3
+#: Largest seed (numpy's generators take any non-negative integer; this keeps it a uint64).
+_MAX_SEED = 2**64 - 1
 #: Central-difference step of the identification Jacobian [m or rad of a parameter].
 _STEP = 1e-6
 #: A combination of parameters whose singular value (scaled columns) is below this
@@ -194,12 +197,12 @@ def calibration_plan(
     ``candidates`` random settings are drawn (default 10 poses, at least 100), seeded.
     """
     cl = closed_loop_of(model)
-    if isinstance(poses, bool) or not isinstance(poses, (int, np.integer)) or poses < 1:
-        raise ParameterError(f"poses {poses!r} must be a whole number >= 1")
+    poses = integer(poses, "poses", low=1)
+    seed = integer(seed, "seed", low=0, high=_MAX_SEED)
     params = motor_offsets(cl) if parameters is None else parameters
     params.check(cl.model)
     name = _frame(cl, frame)
-    draw = max(10 * int(poses), 100) if candidates is None else int(candidates)
+    draw = max(10 * poses, 100) if candidates is None else integer(candidates, "candidates", low=1)
     rng = np.random.default_rng(seed)
     motors, q, rcond = _candidates(cl, draw, rng, name, min_rcond)
     if len(motors) < poses:
