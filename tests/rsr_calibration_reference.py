@@ -22,6 +22,10 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.spatial.transform import Rotation
 
+class Unclosed(Exception):
+    """The legs cannot close at these inputs (out of the truth's workspace)."""
+
+
 DIMENSIONS = ("base_radius", "base_angle", "lower_link", "upper_link", "zero", "platform_radius")
 
 
@@ -138,6 +142,6 @@ def _layer(legs, betas, R0, p0):
     sol = least_squares(residual, x0, method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15)
     gap = float(np.abs(residual(sol.x)).max())
     if gap > 1e-12:
-        raise AssertionError(f"reference layer did not close: gap {gap:.3g} m")
+        raise Unclosed(f"reference layer did not close: gap {gap:.3g} m")
     R = Rotation.from_rotvec(sol.x[3:6]).as_matrix() @ Rg
     return R, sol.x[:3], sol.x[6:]
