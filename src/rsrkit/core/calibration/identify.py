@@ -250,7 +250,10 @@ def _solve_poses(
     previous: object = cl.q0
     for i, motors in enumerate(readings):
         start = starts[i] if starts is not None else previous
-        sol = forward_kinematics(cl, motors, FKOptions(q0=start, frames=(frame,)))
+        # from the previous fit's solutions, mode "any": a perturbed model leaves the
+        # family's exact mode test (the 3-RSR's mirror), and that start keeps the branch
+        mode = None if starts is None else "any"
+        sol = forward_kinematics(cl, motors, FKOptions(q0=start, frames=(frame,), mode=mode))
         out.append(sol)
         previous = sol
     return out
