@@ -58,6 +58,10 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_fk_uncoupled_needs_beta2_and_beta2_needs_uncoupled",
         "test_ik_json_round_trips_through_fk",
     ),
+    "test_calibration_rsr.py": (
+        "test_design_deviations_are_identified_to_the_noise",
+        "test_per_leg_deviations_are_identified_to_the_noise",
+    ),
     "test_cli_dof.py": ("test_error_from_the_installed_entry_point_has_no_traceback",),
     "test_cli_fuzz.py": ("test_hostile_value",),
     "test_cli_hostile.py": (
