@@ -22,6 +22,7 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.spatial.transform import Rotation
 
+
 class Unclosed(Exception):
     """The legs cannot close at these inputs (out of the truth's workspace)."""
 

@@ -13,9 +13,9 @@ of the chosen rows' stacked Jacobian (singular values s, m rows; Borm and Menq 1
 Sun and Hollerbach 2008). The plan reports its O1 next to that of as many random
 candidates (same seed), so a lab sees what the design gains.
 
-The Jacobian is taken by central differences of the closed-loop forward kinematics of
-[`apply`][rsrkit.core.calibration.parameters.apply]'s models (a one-off design
-computation, each perturbed model closed from the nominal configuration).
+The Jacobian is the calibration's own
+([`identification_jacobian`][rsrkit.core.calibration.identify.identification_jacobian]:
+Pinocchio's derivatives through the closed loops), at the nominal model.
 """
 
 from __future__ import annotations
@@ -29,9 +29,9 @@ from ...errors import ParameterError
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..model.motors import motor_map
 from ..solve.batch import forward_kinematics_batch
-from ..solve.forward import forward_kinematics
 from ..solve.options import FKOptions
-from .parameters import ParameterSet, apply, motor_offsets
+from .identify import identification_jacobian
+from .parameters import ParameterSet, motor_offsets
 
 __all__ = ["CalibrationPlan", "calibration_plan", "observability"]
 
@@ -40,8 +40,6 @@ __all__ = ["CalibrationPlan", "calibration_plan", "observability"]
 MIN_RCOND = 1e-3
 #: Largest seed (numpy's generators take any non-negative integer; this keeps it a uint64).
 _MAX_SEED = 2**64 - 1
-#: Central-difference step of the identification Jacobian [m or rad of a parameter].
-_STEP = 1e-6
 #: A combination of parameters whose singular value (scaled columns) is below this
 #: fraction of the largest is one no candidate determines: left out of the index.
 _RANK_TOL = 1e-7
@@ -112,68 +110,44 @@ def _frame(cl: ClosedLoopModel, frame: str | None) -> str:
 
 
 def _candidates(cl: ClosedLoopModel, count: int, rng, frame: str, min_rcond: float):
-    """(motors, q, rcond) of reachable, regular random settings."""
+    """(motors, rcond) of reachable, regular random settings."""
     m = motor_map(cl.model, cl.actuation, 1.0, True)
     lo = np.where(m.limited, m.lower, -np.pi)
     hi = np.where(m.limited, m.upper, np.pi)
     rows = lo + (hi - lo) * rng.random((count, len(lo)))
     batch = forward_kinematics_batch(cl, rows, FKOptions(frames=[frame]), warm=False)
     ok = batch.converged & batch.within_limits & (batch.rcond >= min_rcond)
-    return rows[ok], batch.q[ok], batch.rcond[ok]
-
-
-def _measure(cl: ClosedLoopModel, motors, q, frame: str, full_pose: bool) -> np.ndarray:
-    """(rows * 3 or 6,) the frame's origins (and rotation vectors) at each setting."""
-    import pinocchio as pin
-
-    out = []
-    for row, start in zip(motors, q, strict=True):
-        opts = FKOptions(q0=start, frames=[frame], mode="any", predict=False)
-        M = forward_kinematics(cl, row, opts).frames[frame]
-        out.append(
-            np.concatenate([M.translation, pin.log3(M.rotation)]) if full_pose else M.translation
-        )
-    return np.concatenate(out)
-
-
-def _jacobian(cl, parameters: ParameterSet, motors, q, frame: str, full_pose: bool) -> np.ndarray:
-    """(rows * 3 or 6, parameters) identification Jacobian by central differences."""
-    n = len(parameters)
-    columns = []
-    for j in range(n):
-        step = np.zeros(n)
-        step[j] = _STEP
-        plus = _measure(apply(cl, parameters, step), motors, q, frame, full_pose)
-        minus = _measure(apply(cl, parameters, -step), motors, q, frame, full_pose)
-        columns.append((plus - minus) / (2.0 * _STEP))
-    return np.column_stack(columns)
+    return rows[ok], batch.rcond[ok]
 
 
 def _greedy(blocks: np.ndarray, k: int) -> list[int]:
     """Indices of k blocks (each (m, r)) maximising log det of their information matrix:
-    greedy from a small ridge, then exchange passes until none improves."""
+    greedy from a small ridge, then exchange passes (each slot swapped for the best
+    candidate) until none improves."""
     count, _, r = blocks.shape
-    info = [b.T @ b for b in blocks]
-    ridge = 1e-9 * np.trace(sum(info)) / max(count, 1) * np.eye(r)
+    info = np.einsum("nmi,nmj->nij", blocks, blocks)
+    M = 1e-9 * np.trace(info.sum(axis=0)) / max(count, 1) * np.eye(r)
 
-    def logdet(chosen):
-        sign, value = np.linalg.slogdet(ridge + sum((info[i] for i in chosen), np.zeros((r, r))))
-        return value if sign > 0 else -np.inf
+    def best(base: np.ndarray, taken: list[int]) -> tuple[int, float]:
+        sign, value = np.linalg.slogdet(base[None] + info)
+        value = np.where(sign > 0, value, -np.inf)
+        value[taken] = -np.inf
+        i = int(np.argmax(value))
+        return i, float(value[i])
 
     chosen: list[int] = []
     for _ in range(k):
-        rest = [i for i in range(count) if i not in chosen]
-        chosen.append(max(rest, key=lambda i: logdet([*chosen, i])))
-    for _ in range(5):
-        best, improved = logdet(chosen), False
+        i, _value = best(M, chosen)
+        chosen.append(i)
+        M = M + info[i]
+    current = float(np.linalg.slogdet(M)[1])
+    for _ in range(10):
+        improved = False
         for slot in range(k):
-            for i in range(count):
-                if i in chosen:
-                    continue
-                trial = [*chosen[:slot], i, *chosen[slot + 1 :]]
-                value = logdet(trial)
-                if value > best + 1e-12:
-                    chosen, best, improved = trial, value, True
+            without = M - info[chosen[slot]]
+            i, value = best(without, chosen)
+            if value > current + 1e-12:
+                chosen[slot], M, current, improved = i, without + info[i], value, True
         if not improved:
             break
     return chosen
@@ -204,14 +178,14 @@ def calibration_plan(
     name = _frame(cl, frame)
     draw = max(10 * poses, 100) if candidates is None else integer(candidates, "candidates", low=1)
     rng = np.random.default_rng(seed)
-    motors, q, rcond = _candidates(cl, draw, rng, name, min_rcond)
+    motors, rcond = _candidates(cl, draw, rng, name, min_rcond)
     if len(motors) < poses:
         raise ParameterError(
             f"only {len(motors)} of {draw} random motor settings of {cl.name} close with "
             f"a reciprocal condition >= {min_rcond:g}; ask for at most {len(motors)} poses "
             "or draw more candidates"
         )
-    J = _jacobian(cl, params, motors, q, name, full_pose)
+    J = identification_jacobian(cl, params, motors, name, pose=full_pose)
     scale = np.linalg.norm(J, axis=0)
     scale[scale == 0.0] = 1.0
     Js = J / scale
