@@ -1,0 +1,106 @@
+"""Calibration timing: the paper's double layer identified from 200 measured poses (not a
+test; the claims are checked in tests/test_calibration_rsr.py).
+
+Run: python benchmarks/calibration.py [--poses N] [--set legs|design] [--full-pose]
+
+A double layer perturbed like a manufactured one (per-leg radii and link lengths off by
+0.1-1 mm, angles and motor zeros by 0.1-0.5 deg; the parameters the core moves, see
+docs/calibration.md) is measured at N random reachable poses with 10 um of noise (its
+own forward kinematics: this times rsrkit, the independent truth is the tests'). Printed:
+the calibration's wall time (target: a few seconds) and its parts, as separate calls of
+the same work: closing the N poses on the nominal model, one identification Jacobian,
+and the rest (the Levenberg-Marquardt iterations and the report); then the iterations,
+the RMS residual before and after and the largest error of a value in standard errors.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import time
+
+import numpy as np
+
+import rsrkit
+from rsrkit.core.calibration.identify import calibrate, identification_jacobian
+from rsrkit.core.calibration.measurements import measurements
+from rsrkit.core.calibration.parameters import ParameterSet, apply
+from rsrkit.core.solve.batch import forward_kinematics_batch
+from rsrkit.core.solve.options import FKOptions
+from rsrkit.rsr.calibration import calibration_parameters
+
+NOISE = 10e-6
+
+
+def _moved_by_the_core(parameters: ParameterSet) -> ParameterSet:
+    return ParameterSet(tuple(p for p in parameters.parameters if "link" not in p.name))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--poses", type=int, default=200)
+    parser.add_argument("--set", default="legs", choices=("legs", "design"))
+    parser.add_argument("--full-pose", action="store_true")
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args()
+
+    mech = rsrkit.build(rsrkit.PAPER, layers=2)
+    params = _moved_by_the_core(calibration_parameters(mech.design, args.set))
+    rng = np.random.default_rng(args.seed)
+    truth = np.array(
+        [
+            rng.choice([-1.0, 1.0])
+            * (rng.uniform(0.1e-3, 1e-3) if u == "m" else math.radians(rng.uniform(0.1, 0.5)))
+            for u in params.units
+        ]
+    )
+    real = apply(mech, params, truth)
+    frame = "l2_platform"
+    # random readings around home where the nominal model is regular and the built one
+    # closes (a lab measures where the mechanism moves)
+    drawn = rsrkit.PAPER.home_input + rng.uniform(-0.25, 0.25, (3 * args.poses, 3))
+    nominal = mech.forward_kinematics_batch(drawn, warm=False)
+    built = forward_kinematics_batch(real, drawn, FKOptions(frames=[frame], mode="any"), warm=False)
+    usable = np.flatnonzero(nominal.converged & (nominal.rcond > 1e-3) & built.converged)
+    if len(usable) < args.poses:
+        raise SystemExit(f"only {len(usable)} of {len(drawn)} drawn poses are usable")
+    rows = usable[: args.poses]
+    readings = drawn[rows]
+    if args.full_pose:
+        import pinocchio as pin
+
+        poses = [built.placement(int(i), frame) for i in rows]
+        targets = np.array([np.r_[M.translation, pin.log3(M.rotation)] for M in poses])
+        targets[:, :3] += rng.normal(0.0, NOISE, (args.poses, 3))
+    else:
+        targets = built.positions[rows, 0] + rng.normal(0.0, NOISE, (args.poses, 3))
+    data = measurements(mech, readings, targets, frame=frame)
+
+    start = time.perf_counter()
+    result = calibrate(mech, data, params)
+    total = time.perf_counter() - start
+
+    start = time.perf_counter()
+    mech.forward_kinematics_batch(readings, frames=[frame], warm=False)
+    closing = time.perf_counter() - start
+    start = time.perf_counter()
+    identification_jacobian(mech, params, readings, frame, pose=args.full_pose)
+    jacobian = time.perf_counter() - start
+
+    z = np.abs(result.values - truth) / result.standard_errors
+    print(
+        f"rsr_double, {args.poses} poses ({'poses' if args.full_pose else 'points'}), "
+        f"{len(params)} parameters ({args.set}), noise {NOISE * 1e6:g} um"
+    )
+    print(f"calibration: {total:.2f} s, {result.iterations} iterations")
+    print(f"  close the poses once (nominal): {closing * 1e3:.0f} ms")
+    print(f"  one identification Jacobian:    {jacobian * 1e3:.0f} ms")
+    print(f"  per iteration (all of it):      {total / max(result.iterations, 1) * 1e3:.0f} ms")
+    print(
+        f"RMS before {result.rms_before * 1e6:.1f} um, after {result.rms_after * 1e6:.2f} um; "
+        f"largest |value - truth| {z.max():.2f} standard errors"
+    )
+
+
+if __name__ == "__main__":
+    main()
