@@ -27,7 +27,7 @@ MAX_RUN_NOTEBOOK_BYTES = 500_000
 
 
 def test_there_are_notebooks_and_they_are_committed_without_outputs():
-    assert [p.name[:2] for p in NOTEBOOKS] == ["01", "02", "03", "04", "05"][: len(NOTEBOOKS)]
+    assert [p.name[:2] for p in NOTEBOOKS] == ["01", "02", "03", "04", "05", "06"][: len(NOTEBOOKS)]
     assert len(NOTEBOOKS) >= 2
     for path in NOTEBOOKS:
         nb = nbformat.read(path, as_version=4)
