@@ -4,8 +4,8 @@ test; the claims are checked in tests/test_calibration_rsr.py).
 Run: python benchmarks/calibration.py [--poses N] [--set legs|design] [--full-pose]
 
 A double layer perturbed like a manufactured one (per-leg radii and link lengths off by
-0.1-1 mm, angles and motor zeros by 0.1-0.5 deg; the parameters the core moves, see
-docs/calibration.md) is measured at N random reachable poses with 10 um of noise (its
+0.1-1 mm, angles and motor zeros by 0.1-0.5 deg; the link lengths are not in the sets
+yet, see docs/calibration.md) is measured at N random reachable poses with 10 um of noise (its
 own forward kinematics: this times rsrkit, the independent truth is the tests'). Printed:
 the calibration's wall time (target: a few seconds) and its parts, as separate calls of
 the same work: closing the N poses on the nominal model, one identification Jacobian,
@@ -24,16 +24,12 @@ import numpy as np
 import rsrkit
 from rsrkit.core.calibration.identify import calibrate, identification_jacobian
 from rsrkit.core.calibration.measurements import measurements
-from rsrkit.core.calibration.parameters import ParameterSet, apply
+from rsrkit.core.calibration.parameters import apply
 from rsrkit.core.solve.batch import forward_kinematics_batch
 from rsrkit.core.solve.options import FKOptions
 from rsrkit.rsr.calibration import calibration_parameters
 
 NOISE = 10e-6
-
-
-def _moved_by_the_core(parameters: ParameterSet) -> ParameterSet:
-    return ParameterSet(tuple(p for p in parameters.parameters if "link" not in p.name))
 
 
 def main() -> None:
@@ -45,7 +41,7 @@ def main() -> None:
     args = parser.parse_args()
 
     mech = rsrkit.build(rsrkit.PAPER, layers=2)
-    params = _moved_by_the_core(calibration_parameters(mech.design, args.set))
+    params = calibration_parameters(mech.design, args.set)
     rng = np.random.default_rng(args.seed)
     truth = np.array(
         [

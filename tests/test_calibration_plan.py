@@ -16,17 +16,10 @@ import pytest
 
 import rsrkit
 from rsrkit.cli import main
-from rsrkit.core.calibration.parameters import ParameterSet
 from rsrkit.core.calibration.plan import MIN_RCOND, calibration_plan, observability
 from rsrkit.rsr.calibration import leg_parameters
 
 from .rsr_calibration_reference import TrueStack
-
-
-def _no_links(parameters: ParameterSet) -> ParameterSet:
-    # the link lengths move knee frames (fixed joints), which the core's parameter
-    # model does not move yet: the plan is tested on the joint-placement parameters
-    return ParameterSet(tuple(p for p in parameters.parameters if "link" not in p.name))
 
 
 def test_observability_is_the_geometric_mean_of_the_singular_values():
@@ -39,7 +32,7 @@ def test_observability_is_the_geometric_mean_of_the_singular_values():
 
 def test_the_plan_beats_random_poses_and_every_pose_closes():
     mech = rsrkit.build(rsrkit.PAPER, layers=1)
-    params = _no_links(leg_parameters(mech.design))
+    params = leg_parameters(mech.design)
     plan = calibration_plan(mech, 8, params, full_pose=True, seed=3, candidates=40)
     assert plan.motors.shape == (8, 3)
     assert plan.parameters == params.names and plan.undetermined == 0
@@ -73,7 +66,7 @@ def test_cli_writes_the_plan_as_csv(tmp_path, capsys):
     ("extra", "message"),
     [
         (["--poses", "0"], "--poses 0 is outside [1, 10000]"),
-        (["--poses", "3", "--parameters", "motors"], "--parameters 'motors'; valid sets"),
+        (["--poses", "3", "--parameters", "offsets"], "parameters 'offsets': not a parameter set"),
         (["--poses", "3", "--out", "plan.txt"], "give a file name ending in .csv"),
     ],
 )

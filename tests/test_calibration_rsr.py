@@ -30,12 +30,6 @@ NOISE = 10e-6  # [m], per coordinate
 P = rsrkit.PAPER
 
 
-def _joint_parameters(parameters: ParameterSet) -> ParameterSet:
-    # the link lengths move the knee frames (fixed joints): not a joint placement the
-    # core's parameter model moves yet (see docs/calibration.md)
-    return ParameterSet(tuple(p for p in parameters.parameters if "link" not in p.name))
-
-
 def _manufactured(parameters: ParameterSet, rng) -> dict[str, float]:
     """Deviations of 0.1-1 mm and 0.1-0.5 deg, random signs."""
     out = {}
@@ -84,7 +78,7 @@ def _check(result, truth_values: dict[str, float]) -> None:
 @pytest.mark.parametrize(("layers", "rows", "seed"), [(1, 60, 11), (2, 80, 12)])
 def test_per_leg_deviations_are_identified_to_the_noise(layers, rows, seed):
     mech = rsrkit.build(P, layers=layers)
-    params = _joint_parameters(leg_parameters(mech.design))
+    params = leg_parameters(mech.design)
     rng = np.random.default_rng(seed)
     truth_values = _manufactured(params, rng)
     truth = TrueStack.nominal(P.base_radius, P.link_length, layers).perturbed(truth_values)
@@ -96,7 +90,7 @@ def test_per_leg_deviations_are_identified_to_the_noise(layers, rows, seed):
 def test_design_deviations_are_identified_to_the_noise():
     """Every leg of a layer off by the same amounts: the design set finds them."""
     mech = rsrkit.build(P, layers=2)
-    params = _joint_parameters(design_parameters(mech.design))
+    params = design_parameters(mech.design)
     rng = np.random.default_rng(5)
     truth_values = _manufactured(params, rng)
     per_leg = {}
@@ -111,8 +105,8 @@ def test_design_deviations_are_identified_to_the_noise():
 
 def test_a_design_parameter_next_to_its_legs_is_named_unidentifiable():
     mech = rsrkit.build(P, layers=1)
-    legs = _joint_parameters(leg_parameters(mech.design))
-    design = _joint_parameters(design_parameters(mech.design))
+    legs = leg_parameters(mech.design)
+    design = design_parameters(mech.design)
     rng = np.random.default_rng(3)
     truth = TrueStack.nominal(P.base_radius, P.link_length, 1)
     readings, points = _simulate(mech, truth, 30, rng)

@@ -18,6 +18,7 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
+from rsrkit.core.calibration.parameters import parameter_set
 from rsrkit.rsr.calibration import (
     CALIBRATION_SETS,
     calibration_parameters,
@@ -83,7 +84,7 @@ def test_design_directions_are_what_the_generator_does(layers, changes, steps):
         k: (v if k == "platform_radius" else getattr(PAPER, k) + v) for k, v in changes.items()
     }
     after = StackDesign(PAPER.with_(**values), layers=layers)
-    predicted = _moved(_placements(before), design_parameters(before), steps)
+    predicted = _moved(_placements(before), design_parameters(before, links=True), steps)
     # pure translations (radii along u_i, knees along -x): exact up to rounding
     assert _gap(predicted, _placements(after)) < 1e-15
     # and the step is seen: without it the placements differ by h
@@ -101,8 +102,8 @@ def test_a_design_parameter_is_the_sum_of_its_legs(layers):
             ("link_length", ("lower_link", "upper_link")),
         ):
             legs = {f"l{n}_leg{i}_{d}": H for i in (1, 2, 3) for d in leg_dims}
-            a = _moved(placements, design_parameters(design), {f"l{n}_{dim}": H})
-            b = _moved(placements, leg_parameters(design), legs)
+            a = _moved(placements, design_parameters(design, links=True), {f"l{n}_{dim}": H})
+            b = _moved(placements, leg_parameters(design, links=True), legs)
             assert _gap(a, b) < 1e-15
 
 
@@ -152,17 +153,25 @@ def test_zero_offset_is_the_input_angle_shifted():
 def test_sets_name_every_leg_once():
     design = StackDesign(PAPER, layers=2)
     assert CALIBRATION_SETS == ("design", "legs")
-    names = [p.name for p in calibration_parameters(design, "legs").parameters]
+    names = [p.name for p in calibration_parameters(design, "legs", links=True).parameters]
     assert len(names) == len(set(names)) == 2 * 3 * 6
-    names = [p.name for p in calibration_parameters(design, "design").parameters]
+    names = [p.name for p in calibration_parameters(design, "design", links=True).parameters]
     assert names == [
         f"l{n}_{d}" for n in (1, 2) for d in ("base_radius", "link_length", "platform_radius")
     ]
     # every direction names a joint of the generated URDF
     joints = set(_placements(design))
     for set_name in CALIBRATION_SETS:
-        for p in calibration_parameters(design, set_name).parameters:
+        for p in calibration_parameters(design, set_name, links=True).parameters:
             assert {d.joint for d in p.directions} <= joints
+    # without the links, every direction moves a joint of the loaded model (what the
+    # calibration core moves), and the family hands these sets to the core
+    mech = rsrkit.build(PAPER, layers=2)
+    for set_name in CALIBRATION_SETS:
+        params = parameter_set(mech, set_name)
+        assert params.names == calibration_parameters(design, set_name).names
+        assert not any("link" in n for n in params.names)
+        params.check(mech.model)
 
 
 def test_an_unknown_set_is_named():
@@ -179,17 +188,14 @@ def test_applied_leg_deviations_are_the_independent_geometry():
     of the set) closes where the independent per-leg reference does: the directions and
     their order are the natural geometry (a leg at radius R + dr and azimuth a_i + da, its
     zero turned, its platform revolute at R_p + dr_p), coupled inputs included."""
-    from rsrkit.core.calibration.parameters import ParameterSet, apply
+    from rsrkit.core.calibration.parameters import apply
     from rsrkit.core.solve.forward import forward_kinematics
     from rsrkit.core.solve.options import FKOptions
 
     from .rsr_calibration_reference import TrueStack
 
     mech = rsrkit.build(PAPER, layers=2)
-    # the link lengths move knee frames, which the core's apply does not move yet
-    params = ParameterSet(
-        tuple(p for p in leg_parameters(mech.design).parameters if "link" not in p.name)
-    )
+    params = leg_parameters(mech.design)  # the link lengths: the test above
     rng = np.random.default_rng(7)
     values = {
         p.name: rng.normal(0.0, 5e-4 if p.unit == "m" else math.radians(0.3))

@@ -8,23 +8,16 @@ import io
 
 from .._atomic import write_text
 from .._canonical import canonical_json
-from ..core.calibration.parameters import ParameterSet, motor_offsets
+from ..core.calibration.parameters import parameter_set
 from ..core.calibration.plan import CalibrationPlan, calibration_plan
-from ..core.mechanism import Mechanism
-from ..errors import UnknownNameError
-from ..rsr.calibration import CALIBRATION_SETS, calibration_parameters
-from ..rsr.stack import Stack
 from ._robot import add_robot_arguments, robot
-from .options import check_count, count
+from .options import check_count, check_number, count
 
 NAME = "calibrate-plan"
 HELP = (
     "propose K reachable, regular motor settings that maximise the identifiability of a "
     "calibration's parameters (O1 observability index), against K random ones"
 )
-
-#: Sets every robot has; a 3-RSR stack also has its family's (rsrkit.rsr.calibration).
-GENERIC_SETS = ("offsets",)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -33,10 +26,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--parameters",
         metavar="SET",
-        default=None,
-        help="parameter set: offsets (the motors' zero offsets, any robot; the default), or "
-        f"a 3-RSR stack's {', '.join(CALIBRATION_SETS)}",
+        default="motors",
+        help="parameter set, as calibrate's: motors (the motors' zero offsets, the default), "
+        "joints (every joint placement, or --joints), a family's (a 3-RSR stack's design, "
+        "legs), several joined by +",
     )
+    parser.add_argument("--joints", nargs="+", metavar="JOINT", help="with --parameters joints")
     parser.add_argument("--frame", metavar="FRAME", help="measured frame (default: the platform)")
     parser.add_argument(
         "--full-pose", action="store_true", help="poses are measured (default: points x, y, z)"
@@ -45,18 +40,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--candidates", type=count, metavar="N", help="random settings to choose from (10 K)"
     )
+    parser.add_argument(
+        "--spread",
+        type=float,
+        metavar="RAD",
+        help="draw within this much of the home motors [rad or m] (default: the whole limits)",
+    )
     parser.add_argument("--out", metavar="PLAN.csv", help="write the motor settings as CSV")
     parser.add_argument("--json", action="store_true", help="print the plan as JSON")
-
-
-def parameter_set(mech: Mechanism, name: str | None) -> ParameterSet:
-    """The set ``name`` of ``mech`` (see --parameters)."""
-    if name is None or name == "offsets":
-        return motor_offsets(mech)
-    if isinstance(mech, Stack) and name in CALIBRATION_SETS:
-        return calibration_parameters(mech.design, name)
-    valid = GENERIC_SETS + (CALIBRATION_SETS if isinstance(mech, Stack) else ())
-    raise UnknownNameError(f"--parameters {name!r}; valid sets for {mech.name}: {', '.join(valid)}")
 
 
 def plan_csv(plan: CalibrationPlan) -> str:
@@ -77,7 +68,7 @@ def run(args: argparse.Namespace) -> int:
         else check_count(args.candidates, "--candidates", 1, 100_000)
     )
     seed = check_count(args.seed, "--seed", 0, 2**64 - 1)
-    params = parameter_set(mech, args.parameters)
+    params = parameter_set(mech, args.parameters, args.joints)
     plan = calibration_plan(
         mech,
         poses,
@@ -86,6 +77,9 @@ def run(args: argparse.Namespace) -> int:
         full_pose=args.full_pose,
         seed=seed,
         candidates=candidates,
+        spread=None
+        if args.spread is None
+        else check_number(args.spread, "--spread", "rad", low=0.0, low_open=True),
     )
     if args.out is not None:
         write_text(args.out, plan_csv(plan))

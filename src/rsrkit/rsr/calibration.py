@@ -3,13 +3,19 @@
 Two sets (docs/calibration.md), both per layer n (prefix ``l<n>_``, as the joints):
 
 - ``design``: the layer's ``base_radius`` (its three input revolutes, on the base or,
-  above layer 1, on the platform below), ``link_length`` (both links of every leg: the
-  six knee frames) and ``platform_radius`` (its three platform-side revolutes);
+  above layer 1, on the platform below) and ``platform_radius`` (its three
+  platform-side revolutes); with ``links=True`` also ``link_length`` (both links of
+  every leg: the six knee frames);
 - ``legs``: per leg i its deviations, ``leg<i>_base_radius`` and ``leg<i>_base_angle``
   (the input revolute moved along u_i, and rotated about the layer base's z axis),
-  ``leg<i>_lower_link`` and ``leg<i>_upper_link`` (the knee frames), ``leg<i>_zero``
-  (the input's zero offset: the motor's, or above layer 1 in a coupled stack the
-  coupling's) and ``leg<i>_platform_radius``.
+  ``leg<i>_zero`` (the input's zero offset: the motor's, or above layer 1 in a coupled
+  stack the coupling's) and ``leg<i>_platform_radius``; with ``links=True`` also
+  ``leg<i>_lower_link`` and ``leg<i>_upper_link`` (the knee frames).
+
+The link lengths move the knee frames, which hang from fixed URDF joints
+(``closedloop<k>_A_fixed``, ``_B_fixed``): Pinocchio makes them frames, not joints, and
+the calibration core moves joint placements only, so the sets the family hands the core
+leave them out (``links=False``) until the core moves fixed-joint frames too.
 
 Every direction is what the generator ([`rsrkit.rsr.generator`][]) does to the joint
 placements when that dimension changes (tests/test_calibration_rsr_directions.py checks it
@@ -70,26 +76,30 @@ def _layers(design: StackDesign) -> tuple[LayerNames, ...]:
     return stack_names(design.layers)
 
 
-def design_parameters(design: StackDesign) -> ParameterSet:
-    """Per layer: ``base_radius`` [m], ``link_length`` [m] and ``platform_radius`` [m]."""
+def design_parameters(design: StackDesign, *, links: bool = False) -> ParameterSet:
+    """Per layer: ``base_radius`` [m], (``links``) ``link_length`` [m] and
+    ``platform_radius`` [m]."""
     out: list[Parameter] = []
     for layer in _layers(design):
         p = layer.platform_link.removesuffix("platform")
         legs = list(enumerate(layer.legs))
         knees = [d for _, leg in legs for d in (_knee(leg.frame_a), _knee(leg.frame_b))]
-        out += [
-            Parameter(f"{p}base_radius", "m", tuple(_base_radius(leg, i) for i, leg in legs)),
-            Parameter(f"{p}link_length", "m", tuple(knees)),
+        out.append(
+            Parameter(f"{p}base_radius", "m", tuple(_base_radius(leg, i) for i, leg in legs))
+        )
+        if links:
+            out.append(Parameter(f"{p}link_length", "m", tuple(knees)))
+        out.append(
             Parameter(
                 f"{p}platform_radius", "m", tuple(_platform_radius(leg, i) for i, leg in legs)
-            ),
-        ]
+            )
+        )
     return ParameterSet(tuple(out))
 
 
-def leg_parameters(design: StackDesign) -> ParameterSet:
-    """Per leg of every layer: its base radius and angle, both link lengths, the input's
-    zero offset and its platform radius [m, rad]."""
+def leg_parameters(design: StackDesign, *, links: bool = False) -> ParameterSet:
+    """Per leg of every layer: its base radius and angle, (``links``) both link lengths,
+    the input's zero offset and its platform radius [m, rad]."""
     out: list[Parameter] = []
     for layer in _layers(design):
         p = layer.platform_link.removesuffix("platform")
@@ -98,20 +108,25 @@ def leg_parameters(design: StackDesign) -> ParameterSet:
             out += [
                 Parameter(f"{q}base_radius", "m", (_base_radius(leg, i),)),
                 Parameter(f"{q}base_angle", "rad", (_base_angle(leg),)),
-                Parameter(f"{q}lower_link", "m", (_knee(leg.frame_a),)),
-                Parameter(f"{q}upper_link", "m", (_knee(leg.frame_b),)),
+            ]
+            if links:
+                out += [
+                    Parameter(f"{q}lower_link", "m", (_knee(leg.frame_a),)),
+                    Parameter(f"{q}upper_link", "m", (_knee(leg.frame_b),)),
+                ]
+            out += [
                 Parameter(f"{q}zero", "rad", (_zero(leg),)),
                 Parameter(f"{q}platform_radius", "m", (_platform_radius(leg, i),)),
             ]
     return ParameterSet(tuple(out))
 
 
-def calibration_parameters(design: StackDesign, name: str) -> ParameterSet:
+def calibration_parameters(design: StackDesign, name: str, *, links: bool = False) -> ParameterSet:
     """The parameter set ``name`` (one of [`CALIBRATION_SETS`][]) of a stack."""
     if name == "design":
-        return design_parameters(design)
+        return design_parameters(design, links=links)
     if name == "legs":
-        return leg_parameters(design)
+        return leg_parameters(design, links=links)
     raise UnknownNameError(
         f"unknown 3-RSR parameter set {name!r}; valid sets: {', '.join(CALIBRATION_SETS)}"
     )

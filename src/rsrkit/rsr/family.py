@@ -24,6 +24,7 @@ from ..core.solve.forward import ForwardSolution
 from ..core.solve.inverse import FrameTarget
 from ..errors import RsrkitError
 from . import native as kernels
+from .calibration import CALIBRATION_SETS, calibration_parameters
 from .closed_form import design_poses
 from .layout import stack_names
 from .parameters import StackDesign
@@ -289,6 +290,8 @@ def stack_family(stack: MirrorStack) -> Family:
         describe_loops=_describe_legs,
         platform=stack.layers[-1].platform,
         solution=(StackSolution, (("platforms", platform_ids),)),
+        calibration_sets=CALIBRATION_SETS,
+        calibration_parameters=lambda _model, name: calibration_parameters(stack.design, name),
     )
 
 

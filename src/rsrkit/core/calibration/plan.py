@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..._validate import integer
+from ..._validate import integer, positive
 from ...errors import ParameterError
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..model.motors import motor_map
@@ -109,11 +109,17 @@ def _frame(cl: ClosedLoopModel, frame: str | None) -> str:
     return frame
 
 
-def _candidates(cl: ClosedLoopModel, count: int, rng, frame: str, min_rcond: float):
-    """(motors, rcond) of reachable, regular random settings."""
+def _candidates(
+    cl: ClosedLoopModel, count: int, rng, frame: str, min_rcond: float, spread: float | None
+):
+    """(motors, rcond) of reachable, regular random settings (within ``spread`` of the
+    home motors when given)."""
     m = motor_map(cl.model, cl.actuation, 1.0, True)
     lo = np.where(m.limited, m.lower, -np.pi)
     hi = np.where(m.limited, m.upper, np.pi)
+    if spread is not None:
+        home = cl.q0[list(cl.actuation.idx_q)]
+        lo, hi = np.maximum(lo, home - spread), np.minimum(hi, home + spread)
     rows = lo + (hi - lo) * rng.random((count, len(lo)))
     batch = forward_kinematics_batch(cl, rows, FKOptions(frames=[frame]), warm=False)
     ok = batch.converged & batch.within_limits & (batch.rcond >= min_rcond)
@@ -163,12 +169,15 @@ def calibration_plan(
     seed: int = 0,
     candidates: int | None = None,
     min_rcond: float = MIN_RCOND,
+    spread: float | None = None,
 ) -> CalibrationPlan:
     """``poses`` reachable, regular motor settings that maximise the O1 observability of
     ``parameters`` (default: the motors' zero offsets) measured at ``frame`` (default:
     the family's platform, else the first end effector), points or (``full_pose``) poses.
 
-    ``candidates`` random settings are drawn (default 10 poses, at least 100), seeded.
+    ``candidates`` random settings are drawn (default 10 poses, at least 100), seeded,
+    within the motor limits or (``spread`` [rad or m]) within that much of the home
+    motors: where the built mechanism surely moves (its workspace is not the drawing's).
     """
     cl = closed_loop_of(model)
     poses = integer(poses, "poses", low=1)
@@ -178,7 +187,9 @@ def calibration_plan(
     name = _frame(cl, frame)
     draw = max(10 * poses, 100) if candidates is None else integer(candidates, "candidates", low=1)
     rng = np.random.default_rng(seed)
-    motors, rcond = _candidates(cl, draw, rng, name, min_rcond)
+    if spread is not None:
+        spread = positive(spread, "spread", "rad or m")
+    motors, rcond = _candidates(cl, draw, rng, name, min_rcond, spread)
     if len(motors) < poses:
         raise ParameterError(
             f"only {len(motors)} of {draw} random motor settings of {cl.name} close with "
