@@ -51,6 +51,13 @@ def test_the_plan_beats_random_poses_and_every_pose_closes():
     assert np.array_equal(again.motors, plan.motors)  # seeded
 
 
+def test_a_spread_keeps_the_poses_near_home():
+    mech = rsrkit.build(rsrkit.PAPER, layers=2)
+    plan = calibration_plan(mech, 5, seed=2, candidates=30, spread=0.1)
+    assert np.abs(plan.motors - rsrkit.PAPER.home_input).max() <= 0.1
+    assert plan.parameters == ("l1_input_1.offset", "l1_input_2.offset", "l1_input_3.offset")
+
+
 def test_cli_writes_the_plan_as_csv(tmp_path, capsys):
     out = tmp_path / "plan.csv"
     argv = ["calibrate-plan", "--mechanism", "single", "--poses", "4", "--candidates", "30"]
@@ -65,7 +72,9 @@ def test_cli_writes_the_plan_as_csv(tmp_path, capsys):
 @pytest.mark.parametrize(
     ("extra", "message"),
     [
+        ([], "--poses K is required"),
         (["--poses", "0"], "--poses 0 is outside [1, 10000]"),
+        (["--poses", "3", "--spread", "7"], "--spread 7 rad or m is outside (0, 6.28319]"),
         (["--poses", "3", "--parameters", "offsets"], "parameters 'offsets': not a parameter set"),
         (["--poses", "3", "--out", "plan.txt"], "give a file name ending in .csv"),
     ],

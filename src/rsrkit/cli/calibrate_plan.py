@@ -5,11 +5,13 @@ from __future__ import annotations
 
 import argparse
 import io
+import math
 
 from .._atomic import write_text
 from .._canonical import canonical_json
 from ..core.calibration.parameters import parameter_set
 from ..core.calibration.plan import CalibrationPlan, calibration_plan
+from ..errors import ParameterError
 from ._robot import add_robot_arguments, robot
 from .options import check_count, check_number, count
 
@@ -19,10 +21,14 @@ HELP = (
     "calibration's parameters (O1 observability index), against K random ones"
 )
 
+#: Largest --spread [rad or m]: beyond a turn a revolute motor's range is all of it.
+MAX_SPREAD = 2.0 * math.pi
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_robot_arguments(parser)
-    parser.add_argument("--poses", type=count, required=True, metavar="K", help="poses to plan")
+    # required, refused in run (after the output checks, as calibrate's --measurements)
+    parser.add_argument("--poses", type=count, metavar="K", help="poses to plan (required)")
     parser.add_argument(
         "--parameters",
         metavar="SET",
@@ -60,6 +66,8 @@ def plan_csv(plan: CalibrationPlan) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.poses is None:
+        raise ParameterError("--poses K is required: how many poses to plan")
     mech = robot(args)
     poses = check_count(args.poses, "--poses", 1, 10_000)
     candidates = (
@@ -79,7 +87,9 @@ def run(args: argparse.Namespace) -> int:
         candidates=candidates,
         spread=None
         if args.spread is None
-        else check_number(args.spread, "--spread", "rad", low=0.0, low_open=True),
+        else check_number(
+            args.spread, "--spread", "rad or m", low=0.0, low_open=True, high=MAX_SPREAD
+        ),
     )
     if args.out is not None:
         write_text(args.out, plan_csv(plan))
