@@ -16,6 +16,7 @@ import pytest
 
 import rsrkit
 from rsrkit.cli import main
+from rsrkit.core.calibration.measurements import read_measurements
 from rsrkit.core.calibration.plan import MIN_RCOND, calibration_plan, observability
 from rsrkit.rsr.calibration import leg_parameters
 
@@ -67,6 +68,16 @@ def test_cli_writes_the_plan_as_csv(tmp_path, capsys):
     rows = np.array([[float(v) for v in line.split(",")] for line in lines[1:]])
     assert rows.shape == (4, 3)
     assert "observability O1: plan" in capsys.readouterr().out
+    # the lab appends the measured x, y, z: the file is then calibrate's input
+    mech = rsrkit.build(rsrkit.PAPER, layers=1)
+    measured = tmp_path / "measured.csv"
+    rows_out = [lines[0] + ",x,y,z"]
+    for line, row in zip(lines[1:], rows, strict=True):
+        p = mech.forward_kinematics(row).frames["l1_platform"].translation
+        rows_out.append(line + "," + ",".join(repr(float(v)) for v in p))
+    measured.write_text("\n".join(rows_out) + "\n")
+    data = read_measurements(measured, mech)
+    assert np.array_equal(data.readings, rows) and data.frame == "l1_platform"
 
 
 @pytest.mark.parametrize(
@@ -74,6 +85,7 @@ def test_cli_writes_the_plan_as_csv(tmp_path, capsys):
     [
         ([], "--poses K is required"),
         (["--poses", "0"], "--poses 0 is outside [1, 10000]"),
+        (["--poses", "3", "--parameters", "legs"], "3 poses give 9 measured coordinates for 12"),
         (["--poses", "3", "--spread", "7"], "--spread 7 rad or m is outside (0, 6.28319]"),
         (["--poses", "3", "--parameters", "offsets"], "parameters 'offsets': not a parameter set"),
         (["--poses", "3", "--out", "plan.txt"], "give a file name ending in .csv"),

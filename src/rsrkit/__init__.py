@@ -24,7 +24,7 @@ Examples:
     '2R1T'
 """
 
-from .core.calibration import calibrate
+from .core.calibration import calibrate, calibration_plan
 from .core.io.example_robots import list_example_robots, load_example_robot, load_sdf
 from .core.mechanism import Mechanism
 from .core.solve.forward import ForwardSolution
@@ -72,6 +72,7 @@ __all__ = [
     "UnreachableError",
     "build",
     "calibrate",
+    "calibration_plan",
     "list_example_robots",
     "list_models",
     "load",

@@ -3,7 +3,8 @@
 [`parameters`][rsrkit.core.calibration.parameters] says what may change (joint
 placements along twists), [`measurements`][rsrkit.core.calibration.measurements] reads
 what was measured, [`identify`][rsrkit.core.calibration.identify] fits the one to the
-other on the closed-loop forward kinematics and reports how well the data determine it.
+other on the closed-loop forward kinematics and reports how well the data determine it;
+[`plan`][rsrkit.core.calibration.plan] proposes where to measure.
 """
 
 from .identify import (
@@ -23,9 +24,11 @@ from .parameters import (
     motor_offsets,
     parameter_set,
 )
+from .plan import CalibrationPlan, calibration_plan, observability
 
 __all__ = [
     "CalibrationOptions",
+    "CalibrationPlan",
     "CalibrationResult",
     "Measurements",
     "Parameter",
@@ -33,10 +36,12 @@ __all__ = [
     "PlacementDirection",
     "apply",
     "calibrate",
+    "calibration_plan",
     "identification_jacobian",
     "joint_placements",
     "measurements",
     "motor_offsets",
+    "observability",
     "parameter_set",
     "read_measurements",
     "write_calibrated",

@@ -31,7 +31,7 @@ from ..model.motors import motor_map
 from ..solve.batch import forward_kinematics_batch
 from ..solve.options import FKOptions
 from .identify import identification_jacobian
-from .parameters import ParameterSet, motor_offsets
+from .parameters import ParameterSet, parameter_set
 
 __all__ = ["CalibrationPlan", "calibration_plan", "observability"]
 
@@ -162,7 +162,7 @@ def _greedy(blocks: np.ndarray, k: int) -> list[int]:
 def calibration_plan(
     model: ModelLike,
     poses: int,
-    parameters: ParameterSet | None = None,
+    parameters: ParameterSet | str = "motors",
     *,
     frame: str | None = None,
     full_pose: bool = False,
@@ -172,7 +172,9 @@ def calibration_plan(
     spread: float | None = None,
 ) -> CalibrationPlan:
     """``poses`` reachable, regular motor settings that maximise the O1 observability of
-    ``parameters`` (default: the motors' zero offsets) measured at ``frame`` (default:
+    ``parameters`` (a set, or its name as
+    [`parameter_set`][rsrkit.core.calibration.parameters.parameter_set] takes it;
+    default: the motors' zero offsets) measured at ``frame`` (default:
     the family's platform, else the first end effector), points or (``full_pose``) poses.
 
     ``candidates`` random settings are drawn (default 10 poses, at least 100), seeded,
@@ -182,9 +184,16 @@ def calibration_plan(
     cl = closed_loop_of(model)
     poses = integer(poses, "poses", low=1)
     seed = integer(seed, "seed", low=0, high=_MAX_SEED)
-    params = motor_offsets(cl) if parameters is None else parameters
+    params = parameter_set(cl, parameters) if isinstance(parameters, str) else parameters
     params.check(cl.model)
     name = _frame(cl, frame)
+    per_pose = 6 if full_pose else 3
+    if poses * per_pose < len(params):
+        need = -(-len(params) // per_pose)
+        raise ParameterError(
+            f"{poses} poses give {poses * per_pose} measured coordinates for "
+            f"{len(params)} parameters: plan at least {need} poses"
+        )
     draw = max(10 * poses, 100) if candidates is None else integer(candidates, "candidates", low=1)
     rng = np.random.default_rng(seed)
     if spread is not None:
