@@ -267,7 +267,7 @@ def _solve_poses(
     for i, motors in enumerate(readings):
         start = starts[i] if starts is not None else previous
         # from the previous fit's solutions, mode "any": a perturbed model leaves the
-        # family's exact mode test (an exact mirror, say), and that start keeps the branch
+        # family's exact mode test, and that start keeps the branch
         mode = None if starts is None else "any"
         sol = forward_kinematics(cl, motors, FKOptions(q0=start, frames=(frame,), mode=mode))
         out.append(sol)
