@@ -23,7 +23,7 @@ import numpy as np
 
 import rsrkit
 from rsrkit.core.calibration.identify import calibrate, identification_jacobian
-from rsrkit.core.calibration.measurements import measurements
+from rsrkit.core.calibration.measurements import from_arrays
 from rsrkit.core.calibration.parameters import apply
 from rsrkit.core.solve.batch import forward_kinematics_batch
 from rsrkit.core.solve.options import FKOptions
@@ -70,7 +70,7 @@ def main() -> None:
         targets[:, :3] += rng.normal(0.0, NOISE, (args.poses, 3))
     else:
         targets = built.positions[rows, 0] + rng.normal(0.0, NOISE, (args.poses, 3))
-    data = measurements(mech, readings, targets, frame=frame)
+    data = from_arrays(mech, readings, targets, frame=frame)
 
     start = time.perf_counter()
     result = calibrate(mech, data, params)

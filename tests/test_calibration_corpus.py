@@ -30,10 +30,10 @@ AXES = ("x", "y", "z", "rx", "ry", "rz")
 
 #: robot -> (joints with their calibrated axes, motor spread [rad], poses)
 CASES = {
-    "5bar_linkage_iso3d": ({"free2": AXES[:5]}, 0.3, 24),
-    "cassie_like": ({"free_knee": ("x", "rx", "ry"), "motor_knee": ("x", "rx", "ry")}, 0.2, 16),
+    "5bar_linkage_iso3d": ({"free2": AXES[:5]}, 0.3, 16),
+    "cassie_like": ({"free_knee": ("x", "rx", "ry"), "motor_knee": ("x", "rx", "ry")}, 0.2, 12),
     # its three 6d loops are overconstrained: a moved joint origin would not assemble
-    "robot_delta": ({}, 0.1, 16),
+    "robot_delta": ({}, 0.1, 10),
 }
 
 
@@ -86,7 +86,11 @@ def test_calibration_recovers_a_perturbed_corpus_robot(name, tmp_path):
     for joint, axes in joints.items():
         move = rng.normal(0.0, 5e-4, 3) * [a in axes for a in AXES[:3]]
         turn = rng.normal(0.0, 5e-3, 3) * [a in axes for a in AXES[3:]]
-        perturbations.append(Perturbation(joint, tuple(move), tuple(turn)))
+        # turns about x, then y, then z (the parameters' order), as one rotation vector
+        w = pin.log3(
+            pin.exp3(turn * [1, 0, 0]) @ pin.exp3(turn * [0, 1, 0]) @ pin.exp3(turn * [0, 0, 1])
+        )
+        perturbations.append(Perturbation(joint, tuple(move), tuple(w)))
         truth.update({f"{joint}.{a}": float(v) for a, v in zip(AXES, [*move, *turn], strict=True)})
     readings = _path(mech, spread, poses, rng)
     frame = mech.end_effectors[0]

@@ -19,7 +19,7 @@ import pytest
 
 import rsrkit
 from rsrkit.core.calibration.identify import CalibrationOptions, calibrate
-from rsrkit.core.calibration.measurements import measurements
+from rsrkit.core.calibration.measurements import from_arrays
 from rsrkit.core.calibration.parameters import ParameterSet
 from rsrkit.errors import UnidentifiableError
 from rsrkit.rsr.calibration import design_parameters, leg_parameters
@@ -83,7 +83,7 @@ def test_per_leg_deviations_are_identified_to_the_noise(layers, rows, seed):
     truth_values = _manufactured(params, rng)
     truth = TrueStack.nominal(P.base_radius, P.link_length, layers).perturbed(truth_values)
     readings, points = _simulate(mech, truth, rows, rng)
-    data = measurements(mech, readings, points, frame=f"l{layers}_platform")
+    data = from_arrays(mech, readings, points, frame=f"l{layers}_platform")
     _check(calibrate(mech, data, params), truth_values)
 
 
@@ -99,7 +99,7 @@ def test_design_deviations_are_identified_to_the_noise():
         per_leg.update({f"{layer}_leg{i}_{dim}": value for i in (1, 2, 3)})
     truth = TrueStack.nominal(P.base_radius, P.link_length, 2).perturbed(per_leg)
     readings, points = _simulate(mech, truth, 40, rng)
-    data = measurements(mech, readings, points, frame="l2_platform")
+    data = from_arrays(mech, readings, points, frame="l2_platform")
     _check(calibrate(mech, data, params), truth_values)
 
 
@@ -110,7 +110,7 @@ def test_a_design_parameter_next_to_its_legs_is_named_unidentifiable():
     rng = np.random.default_rng(3)
     truth = TrueStack.nominal(P.base_radius, P.link_length, 1)
     readings, points = _simulate(mech, truth, 30, rng)
-    data = measurements(mech, readings, points, frame="l1_platform")
+    data = from_arrays(mech, readings, points, frame="l1_platform")
     with pytest.raises(UnidentifiableError) as info:
         calibrate(mech, data, legs + design, CalibrationOptions())
     groups = [set(g) for g in info.value.groups]

@@ -13,7 +13,7 @@ from .identify import (
     calibrate,
     identification_jacobian,
 )
-from .measurements import Measurements, measurements, read_measurements
+from .measurements import Measurements, from_arrays, read_measurements
 from .output import write_calibrated
 from .parameters import (
     Parameter,
@@ -37,9 +37,9 @@ __all__ = [
     "apply",
     "calibrate",
     "calibration_plan",
+    "from_arrays",
     "identification_jacobian",
     "joint_placements",
-    "measurements",
     "motor_offsets",
     "observability",
     "parameter_set",

@@ -283,25 +283,23 @@ def parameter_set(
     cl = _closed_loop(model)
     family = cl.family
     valid = GENERIC_SETS + tuple(family.calibration_sets)
-    out: ParameterSet | None = None
-    for part in str(name).split("+"):
-        part = part.strip()
+    parts = [part.strip() for part in str(name).split("+")]
+    if joints is not None and "joints" not in parts:
+        raise ParameterError("--joints goes with the parameter set 'joints'")
+    found = []
+    for part in parts:
         if part == "motors":
-            found = motor_offsets(cl)
+            found.append(motor_offsets(cl))
         elif part == "joints":
-            found = joint_placements(cl, joints)
+            found.append(joint_placements(cl, joints))
         elif part in family.calibration_sets and family.calibration_parameters is not None:
-            found = family.calibration_parameters(model, part)
+            found.append(family.calibration_parameters(model, part))
         else:
             raise UnknownNameError(
                 f"parameters {part!r}: not a parameter set of {cl.name}; valid: "
                 f"{', '.join(valid)} (join several with +)"
             )
-        out = found if out is None else out + found
-    if joints is not None and "joints" not in str(name).split("+"):
-        raise ParameterError("--joints goes with the parameter set 'joints'")
-    assert out is not None
-    return out
+    return ParameterSet(tuple(p for s in found for p in s.parameters))
 
 
 def apply(model: ModelLike, parameters: ParameterSet, values: np.ndarray) -> ClosedLoopModel:
@@ -315,7 +313,10 @@ def apply(model: ModelLike, parameters: ParameterSet, values: np.ndarray) -> Clo
 
 def with_tree(cl: ClosedLoopModel, tree: pin.Model) -> ClosedLoopModel:
     """``cl`` over ``tree`` (``cl.model`` with other joint placements): a new model, its
-    home re-closed by forward kinematics from ``cl``'s home at the same motor values."""
+    home re-closed by forward kinematics from ``cl``'s home at the same motor values,
+    its family's plug-ins those the family gives for the new placements
+    (``Family.for_placements``: by default none of those made for the nominal geometry,
+    such as an assembly-mode classifier)."""
     solver = LoopSolver(tree, cl.closures, cl.couplings, tree.createData())
     first = closed_loop_model(
         name=cl.name,
@@ -330,7 +331,7 @@ def with_tree(cl: ClosedLoopModel, tree: pin.Model) -> ClosedLoopModel:
         respect_limits=cl.respect_limits,
         singular_rcond=cl.singular_rcond,
         end_effectors=cl.end_effectors,
-        family=cl.family,
+        family=cl.family.for_placements(tree),
     )
     sol = forward_kinematics(first, motor_values(cl, cl.q0), FKOptions(q0=cl.q0, mode="any"))
     home = np.array(sol.q, dtype=float)
