@@ -14,7 +14,7 @@ Sun and Hollerbach 2008). The plan reports its O1 next to that of as many random
 candidates (same seed), so a lab sees what the design gains.
 
 The Jacobian is the calibration's own
-([`identification_jacobian`][rsrkit.core.calibration.identify.identification_jacobian]:
+([`identification_jacobian`][rsrkit.core.calibration.derivatives.identification_jacobian]:
 Pinocchio's derivatives through the closed loops), at the nominal model.
 """
 
@@ -30,7 +30,7 @@ from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..model.motors import motor_map
 from ..solve.batch import forward_kinematics_batch
 from ..solve.options import FKOptions
-from .identify import identification_jacobian
+from .derivatives import identification_jacobian
 from .parameters import ParameterSet, parameter_set
 
 __all__ = ["CalibrationPlan", "calibration_plan", "observability"]
