@@ -22,7 +22,7 @@ import time
 import numpy as np
 
 import rsrkit
-from rsrkit.core.calibration.identify import calibrate, identification_jacobian
+from rsrkit.core.calibration import calibrate, identification_jacobian
 from rsrkit.core.calibration.measurements import from_arrays
 from rsrkit.core.calibration.parameters import apply
 from rsrkit.core.solve.batch import forward_kinematics_batch
