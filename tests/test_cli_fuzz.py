@@ -69,6 +69,7 @@ BASE = {
         "--measurements",
         str(Path(__file__).parent / "data" / "calibration" / "five_bar.csv"),
     ],
+    "calibrate-plan": ["--poses", "1", "--candidates", "4"],
 }
 
 #: Known open cases, each with its reason: (command, option, value) -> reason (none now:

@@ -52,6 +52,7 @@ SUBCOMMANDS = (
     "torques",
     "convert",
     "calibrate",
+    "calibrate_plan",
 )
 
 

@@ -69,6 +69,7 @@ OUTPUTS: dict[tuple[str, str], Output] = {
     ("design", "export"): Output("folder"),
     ("convert", "out"): Output("folder"),
     ("calibrate", "out"): Output("folder"),
+    ("calibrate-plan", "out"): Output("file", (".csv",)),
 }
 
 #: Every option that names what a command reads: dest -> ``model`` (a model name, folder

@@ -6,7 +6,8 @@ what was measured, [`identify`][rsrkit.core.calibration.identify] fits the one t
 other on the closed-loop forward kinematics (derivatives:
 [`derivatives`][rsrkit.core.calibration.derivatives]) and reports how well the data
 determine it ([`identifiability`][rsrkit.core.calibration.identifiability]);
-[`output`][rsrkit.core.calibration.output] writes the calibrated model folder.
+[`output`][rsrkit.core.calibration.output] writes the calibrated model folder;
+[`plan`][rsrkit.core.calibration.plan] proposes where to measure.
 """
 
 from .derivatives import identification_jacobian
@@ -22,9 +23,11 @@ from .parameters import (
     motor_offsets,
     parameter_set,
 )
+from .plan import CalibrationPlan, calibration_plan, observability
 
 __all__ = [
     "CalibrationOptions",
+    "CalibrationPlan",
     "CalibrationResult",
     "Measurements",
     "Parameter",
@@ -32,10 +35,12 @@ __all__ = [
     "PlacementDirection",
     "apply",
     "calibrate",
+    "calibration_plan",
     "from_arrays",
     "identification_jacobian",
     "joint_placements",
     "motor_offsets",
+    "observability",
     "parameter_set",
     "read_measurements",
     "write_calibrated",
