@@ -2,9 +2,12 @@
 mechanism and dimension options, or any model (``--model``: a folder, an .sdf file, a
 registered or example robot's name, as :func:`rsrkit.core.io.formats.model_source` reads it).
 
-``export-mjcf`` and ``torques`` take the wider ``--model`` group of
-:func:`add_robot_arguments` (``--ignore-limits``, ``--no-mimic``); the other commands take
-:func:`rsrkit.cli.options.add_model_arguments`. Either way a model and the 3-RSR design
+Every robot-taking command has the same robot options
+(:func:`rsrkit.cli.options.add_model_arguments`) and gets its mechanism from
+[`mechanism`][]: the model loaded as ``--tolerance``, ``--no-mimic``, ``--ignore-limits``
+and ``--trust-resources`` say (options of a model only, refused without one), then
+``--home``, ``--platform`` and ``--mode`` applied to it (any robot); what the loader and
+the home search decided is said on stderr, one line each. A model and the 3-RSR design
 options are never combined.
 """
 
@@ -12,24 +15,30 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
+from dataclasses import replace
 
-from ..core.mechanism import DEFAULT_TOLERANCE, Mechanism
+from ..core.mechanism import Mechanism
+from ..core.solve.forward import ANY
+from ..core.solve.structure import changed
 from ..errors import ParameterError
 from ..limits import MAX_LAYERS
 from ..rsr.parameters import LayerParameters, StackDesign, preset
 from ..rsr.registry import MODELS, build, load, load_stack
 from ..rsr.stack import Stack
+from .motors import typed_motors
 from .options import (
     MAX_DIMENSION,
     MECHANISMS,
     add_mechanism_arguments,
+    add_model_arguments,
     check_count,
-    check_number,
     uses_model,
 )
 
 __all__ = [
     "add_robot_arguments",
+    "apply_settings",
     "as_stack",
     "is_stack",
     "layer_parameters",
@@ -100,10 +109,67 @@ def stack_design(args: argparse.Namespace) -> StackDesign:
 
 def mechanism(args: argparse.Namespace) -> Mechanism:
     """The model folder of --model, or the 3-RSR design of the mechanism arguments: loaded
-    (registered paper models) or built (other dimensions, N layers)."""
-    if getattr(args, "model", None) is not None:
-        return load_model(args)
-    return stack(args)
+    (registered paper models) or built (other dimensions, N layers); then --home,
+    --platform and --mode applied, and what was decided said on stderr."""
+    mech = load_model(args) if getattr(args, "model", None) is not None else stack(args)
+    return apply_settings(args, mech)
+
+
+def apply_settings(args: argparse.Namespace, mech: Mechanism) -> Mechanism:
+    """``mech`` with --home, --platform and --mode applied (each when given), after the
+    loader's notes and the home search's choice (when it left the model's own start) are
+    printed on stderr, one line each."""
+    for note in mech.load_notes:
+        print(note, file=sys.stderr)
+    home = getattr(args, "home", None)
+    if home is not None:
+        _set_home(args, mech, home)
+    choice = mech.home_choice
+    if choice is not None and (home is not None or not choice.default):
+        print(choice.line(mech.name), file=sys.stderr)
+    platform = getattr(args, "platform", None)
+    if platform is not None:
+        mech.end_effectors = (platform,)
+    mode = getattr(args, "mode", None)
+    if mode is not None:
+        _set_mode(mech, mode)
+    return mech
+
+
+def _set_home(args: argparse.Namespace, mech: Mechanism, values: list[str]) -> None:
+    """--home V ... (motor values, --deg aware) or --home NAME (a named configuration)."""
+    numbers = []
+    for text in values:
+        try:
+            numbers.append(float(text))
+        except ValueError:
+            break
+    if len(numbers) == len(values):
+        motors = typed_motors(mech, numbers, bool(getattr(args, "deg", False)), "--home")
+        mech.rehome(motors=motors)
+        return
+    if len(values) != 1:
+        raise ParameterError(
+            f"--home takes motor values (numbers) or one configuration name, got "
+            f"{' '.join(values)!r}"
+        )
+    mech.rehome(name=values[0])
+
+
+def _set_mode(mech: Mechanism, mode: str) -> None:
+    """Forward kinematics of ``mech`` returns the assembly mode ``mode`` (or any mode)."""
+    valid = (*mech.assembly_modes, ANY)
+    if mode not in valid:
+        shown = ", ".join(valid)
+        raise ParameterError(f"--mode {mode!r} is not an assembly mode of {mech.name}: {shown}")
+    cl = mech.closed_loop
+    if mode == cl.family.designed_mode:
+        return
+    # The family's predictor aims at its designed mode: another mode is solved without it.
+    family = replace(
+        cl.family, designed_mode=mode, predict=None, predict_many=None, native_predictor=None
+    )
+    mech.closed_loop = changed(cl, family=family)
 
 
 def stack(args: argparse.Namespace) -> Stack:
@@ -113,6 +179,9 @@ def stack(args: argparse.Namespace) -> Stack:
         raise ParameterError(
             "--tolerance goes with --model FOLDER (the 3-RSR models close exactly)"
         )
+    for flag in ("trust_resources", "no_mimic", "ignore_limits"):
+        if getattr(args, flag, False):
+            raise ParameterError(f"--{flag.replace('_', '-')} goes with --model FOLDER")
     design = stack_design(args)
     for name, registered in MODELS.items():
         if registered == design:
@@ -132,14 +201,17 @@ def as_stack(mech: Mechanism) -> Stack:
 
 
 def load_model(args: argparse.Namespace) -> Mechanism:
-    """The mechanism of --model, refusing 3-RSR design flags given with it."""
+    """The mechanism of --model as loaded (--tolerance, --no-mimic, --ignore-limits,
+    --trust-resources), refusing 3-RSR design flags given with it; no setting applied."""
     _refuse_design_flags(args)
-    trust = bool(getattr(args, "trust_resources", False))
-    tolerance = getattr(args, "tolerance", None)
-    if tolerance is None:
-        return load(args.model, trust=trust)
-    checked = check_number(tolerance, "--tolerance", "", low=0.0, high=1e-2, low_open=True)
-    return load(args.model, tolerance=checked, trust=trust)
+    options: dict = {
+        "trust": bool(getattr(args, "trust_resources", False)),
+        "respect_limits": not getattr(args, "ignore_limits", False),
+        "mimic": not getattr(args, "no_mimic", False),
+    }
+    if getattr(args, "tolerance", None) is not None:  # checked by the core's one rule
+        options["tolerance"] = args.tolerance
+    return load(args.model, **options)
 
 
 def mechanism_label(args: argparse.Namespace) -> str:
@@ -162,57 +234,12 @@ def is_stack(mech: Mechanism) -> bool:
 
 
 def add_robot_arguments(parser: argparse.ArgumentParser) -> None:
-    """--model FOLDER [--trust-resources] [--ignore-limits] [--tolerance REL] [--no-mimic],
-    or the 3-RSR stack arguments."""
+    """The 3-RSR stack arguments and the robot options of every command."""
     add_mechanism_arguments(parser)
-    group = parser.add_argument_group("any robot")
-    group.add_argument("--model", metavar="FOLDER", help="any folder with robot.urdf + robot.yaml")
-    group.add_argument(
-        "--trust-resources",
-        action="store_true",
-        help="with --model: read the model's meshes and textures from outside its folder "
-        "(trusted models only), as the other commands' --trust-resources",
-    )
-    group.add_argument(
-        "--ignore-limits",
-        action="store_true",
-        help="with --model: load with respect_limits=False (for models that close only "
-        "outside their URDF limits, such as example-robot-data's Cassie)",
-    )
-    group.add_argument(
-        "--tolerance",
-        type=float,
-        default=None,
-        metavar="REL",
-        help=f"with --model: loop-closure tolerance relative to the robot's size (default "
-        f"{DEFAULT_TOLERANCE:g}; CAD-rounded loops need more, robotiq_2f85 1e-9)",
-    )
-    group.add_argument(
-        "--no-mimic",
-        action="store_true",
-        help="with --model: ignore the URDF's <mimic> tags, as Gepetto's loader does (for "
-        "models that list mimicking joints as motors, such as true_talos_2_legs)",
-    )
+    add_model_arguments(parser)
 
 
 def robot(args: argparse.Namespace) -> Mechanism:
-    """The mechanism the arguments name (a folder, or a registered or built stack)."""
-    if args.model is None:
-        for flag, given in (
-            ("--trust-resources", args.trust_resources),
-            ("--ignore-limits", args.ignore_limits),
-            ("--tolerance", args.tolerance is not None),
-            ("--no-mimic", args.no_mimic),
-        ):
-            if given:
-                raise ParameterError(f"{flag} goes with --model FOLDER")
-        return mechanism(args)
-    _refuse_design_flags(args)
-    tolerance = DEFAULT_TOLERANCE if args.tolerance is None else args.tolerance
-    return load(
-        args.model,
-        tolerance=tolerance,
-        respect_limits=not args.ignore_limits,
-        mimic=not args.no_mimic,
-        trust=args.trust_resources,
-    )
+    """The mechanism the arguments name (a folder, or a registered or built stack), with
+    its settings applied: [`mechanism`][]."""
+    return mechanism(args)

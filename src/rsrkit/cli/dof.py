@@ -39,9 +39,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="upper-layer inputs of the uncoupled double (default: the same as --beta)",
     )
     parser.add_argument("--deg", action="store_true", help="--beta/--beta2 are in degrees")
-    parser.add_argument(
-        "--platform", metavar="FRAME", help="frame taken as the platform (default: see docs)"
-    )
     parser.add_argument("--json", action="store_true", help="print the report as JSON")
 
 

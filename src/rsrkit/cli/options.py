@@ -25,6 +25,7 @@ from ..rsr.parameters import PRESETS
 __all__ = [
     "MAX_DIMENSION",
     "MECHANISMS",
+    "ROBOT_FLAGS",
     "Parser",
     "add_dimension_arguments",
     "add_frame_arguments",
@@ -189,27 +190,76 @@ def add_screw_arguments(parser: argparse.ArgumentParser) -> None:
 # -- any model folder --------------------------------------------------------------------------
 
 
+#: The robot options every robot-taking command has ([`add_model_arguments`][]), as
+#: argparse dests: the test of the command line checks each command against this list.
+ROBOT_FLAGS = (
+    "model",
+    "mode",
+    "tolerance",
+    "home",
+    "platform",
+    "no_mimic",
+    "ignore_limits",
+    "trust_resources",
+)
+
+
 def add_model_arguments(parser: argparse.ArgumentParser) -> None:
-    """--model FOLDER [--trust-resources] [--tolerance REL]."""
+    """The robot options of every command: --model FOLDER [--trust-resources]
+    [--tolerance REL] [--no-mimic] [--ignore-limits] (how a model is loaded) and
+    [--home V.../NAME] [--platform FRAME] [--mode NAME] (settings of any robot, the
+    3-RSR stacks included)."""
     group = parser.add_argument_group("any closed-loop robot")
     group.add_argument(
         "--model",
         metavar="FOLDER",
-        help="a model folder (robot.urdf + robot.yaml) or a registered name; replaces "
-        "--mechanism/--layers and the dimensions",
+        help="a model folder (robot.urdf + robot.yaml), an .sdf or MJCF .xml file, or a "
+        "registered or example-robot-data name; replaces --mechanism/--layers and the "
+        "dimensions",
     )
     group.add_argument(
         "--trust-resources",
         action="store_true",
-        help="read the model's meshes and textures from outside its folder (trusted models "
-        "only: their bytes end up in pages)",
+        help="with --model: read the model's meshes and textures from outside its folder "
+        "(trusted models only: their bytes end up in pages)",
     )
     group.add_argument(
         "--tolerance",
         type=float,
         metavar="REL",
-        help="loop-closure tolerance relative to the model's size (default 1e-11; "
-        "CAD-rounded models may need 1e-6)",
+        help="with --model: loop-closure tolerance relative to the model's size (default "
+        "1e-11; CAD-rounded models may need 1e-6)",
+    )
+    group.add_argument(
+        "--no-mimic",
+        action="store_true",
+        help="with --model: ignore every URDF <mimic> tag, as Gepetto's loader does (a tag "
+        "on a joint that robot.yaml lists as a motor is ignored anyway)",
+    )
+    group.add_argument(
+        "--ignore-limits",
+        action="store_true",
+        help="with --model: load with respect_limits=False (for models that close only "
+        "outside their URDF limits, such as example-robot-data's Cassie)",
+    )
+    group.add_argument(
+        "--home",
+        nargs="+",
+        metavar="V|NAME",
+        help="the home configuration to start from: motor values in name_mot order [rad or "
+        "m; deg with the command's --deg], or a named configuration (neutral, or one of the "
+        "model's own); default: found by the home search (docs/usage.md)",
+    )
+    group.add_argument(
+        "--platform",
+        metavar="FRAME",
+        help="the frame taken as the platform / end effector (default: the model's rule)",
+    )
+    group.add_argument(
+        "--mode",
+        metavar="NAME",
+        help="the assembly mode forward kinematics returns: one of the mechanism's modes, "
+        "or 'any' (default: the designed mode, or the home's branch)",
     )
 
 

@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Generic, TypeVar, overload
 import numpy as np
 import pinocchio as pin
 
-from ..errors import RsrkitError
+from ..errors import ParameterError, RsrkitError
 from ..limits import LIMIT_TOLERANCE
 from .analysis.end_effector import default_end_effectors
 from .analysis.mobility import MobilityReport, mobility
@@ -37,7 +37,7 @@ from .model import (
 )
 from .model.configuration import check_singular_rcond, relative_tolerance, size_of
 from .model.motors import motor_map
-from .solve import structure
+from .solve import home, structure
 from .solve.batch import ForwardBatch, forward_kinematics_batch
 from .solve.closure import LoopSolver
 from .solve.forward import SINGULAR_RCOND, ForwardSolution, forward_kinematics
@@ -46,6 +46,7 @@ from .solve.options import FKOptions
 
 if TYPE_CHECKING:  # the loader above this module builds them
     from .io.resources import ResourceRoots
+    from .solve.home import HomeChoice
 
 __all__ = [
     "DEFAULT_TOLERANCE",
@@ -110,7 +111,15 @@ class Mechanism:
             applied by every command that reads them again); None for a mechanism built
             directly from Pinocchio objects, whose geometry is the caller's own.
         urdf_xml: the URDF text the model was built from.
+        home_choice: which start of the home search gave ``q0`` and why
+            ([`HomeChoice`][rsrkit.core.solve.home.HomeChoice]; None when the
+            mechanism was built with its ``q0``).
+        load_notes: lines the loader says about what it decided (e.g. mimic tags
+            ignored on motors); commands print them on stderr.
     """
+
+    home_choice: HomeChoice | None = None
+    load_notes: tuple[str, ...] = ()
 
     def __init__(
         self,
@@ -288,6 +297,24 @@ class Mechanism:
         robot = pin.RobotWrapper(self.model, self.collision_model, self.visual_model)
         robot.q0 = self.q0.copy()
         return robot
+
+    def rehome(
+        self, motors: Sequence[float] | np.ndarray | None = None, *, name: str | None = None
+    ) -> None:
+        """Move the home [`q0`][] to a closed configuration inside the limits with the
+        motors at ``motors`` [rad or m, ``name_mot`` order], or to the named
+        configuration ``name`` closed (``neutral``, or one of the model's
+        ``referenceConfigurations``); [`home_choice`][] says which and whether it is
+        regular. See [`rsrkit.core.solve.home`][]."""
+        cl = self.closed_loop
+        if (motors is None) == (name is None):
+            raise ParameterError("rehome takes motor values or a configuration name (one of them)")
+        if motors is not None:
+            q, choice = home.home_at_motors(cl, self.motor_vector(motors))
+        else:
+            q, choice = home.home_named(cl, str(name))
+        self.closed_loop = home.rehomed(cl, q)
+        self.home_choice = choice
 
     def copy(self) -> Mechanism:
         """The same mechanism with its own ``data`` and solver workspace (for threads)."""

@@ -23,11 +23,12 @@ import numpy as np
 import pinocchio as pin
 from lxml import etree
 
-from ...errors import ConvergenceError, ModelFormatError
+from ...errors import ModelFormatError
 from ...limits import MAX_MODEL_MESH_BYTES, MAX_NV, MAX_SIDECAR_BYTES, MAX_URDF_BYTES
 from ..loops import Actuation, JointCoupling, LoopClosure, make_loop_closures
-from ..mechanism import DEFAULT_TOLERANCE, LIMIT_SLACK, Mechanism, relative_tolerance, size_of
-from ..solve.closure import ClosureResult, ClosureTolerance, HeldJoints, LoopSolver
+from ..mechanism import DEFAULT_TOLERANCE, Mechanism, relative_tolerance, size_of
+from ..solve.forward import SINGULAR_RCOND
+from ..solve.home import HomeChoice, HomeProblem, find_home, home_starts
 from .files import read_bounded
 from .formats import SIDECAR_FILE, URDF_FILE
 from .replace import replace_joints
@@ -95,7 +96,9 @@ def load_folder(
         tolerance: closure tolerance relative to the mechanism's size (CAD-rounded
             models whose loops close only to ~1e-7 of their size need ~1e-6).
         respect_limits: solutions must keep every joint within its URDF limits.
-        mimic: honour URDF ``<mimic>`` tags as couplings (Gepetto's loader ignores them).
+        mimic: honour URDF ``<mimic>`` tags as couplings (Gepetto's loader ignores them);
+            a tag on a joint that robot.yaml lists as a motor is ignored either way (the
+            motor wins; ``Mechanism.load_notes`` says so).
         factory: the Mechanism class (or a callable with its keyword arguments).
         trust: read meshes and textures from anywhere (default: only from the folder,
             ``package_dirs`` and example-robot-data's robots).
@@ -179,7 +182,9 @@ def load_text(
     )
     closures = make_loop_closures(model, sidecar.closed_loop, sidecar.types, yaml_where)
     actuation = motor_actuation(model, sidecar.motors, yaml_where)
-    couplings = _couplings(model, urdf, where) if mimic else ()
+    couplings, notes = _motors_win(
+        _couplings(model, urdf, where) if mimic else (), actuation, yaml_where
+    )
     return assemble(
         model,
         (visual, collision),
@@ -196,7 +201,29 @@ def load_text(
         factory=factory,
         extra=extra,
         resources=roots,
+        notes=notes,
     )
+
+
+def _motors_win(
+    couplings: tuple[JointCoupling, ...], actuation: Actuation, where: str
+) -> tuple[tuple[JointCoupling, ...], tuple[str, ...]]:
+    """The URDF's couplings without those whose follower robot.yaml lists as a motor, and
+    the one line saying so. The sidecar's actuation wins over a ``<mimic>`` tag on the
+    same joint, as in Gepetto's loader (which reads no mimic tag): a driven joint
+    cannot also follow another."""
+    motors = set(actuation.motors)
+    dropped = [c for c in couplings if c.follower in motors]
+    if not dropped:
+        return couplings, ()
+    pairs = ", ".join(f"{c.follower} (mimics {c.leader})" for c in dropped[:6])
+    more = f" and {len(dropped) - 6} more" if len(dropped) > 6 else ""
+    note = (
+        f"{where}: name_mot drives joints the URDF marks <mimic>: {pairs}{more}; the "
+        "motors win and those mimic tags are ignored (as Gepetto's loader does; "
+        "--no-mimic / mimic=False ignores every mimic tag)"
+    )
+    return tuple(c for c in couplings if c.follower not in motors), (note,)
 
 
 def assemble(
@@ -216,6 +243,7 @@ def assemble(
     factory: Callable[..., Mechanism] = Mechanism,
     extra: dict[str, Any] | None = None,
     resources: ResourceRoots | None = None,
+    notes: Sequence[str] = (),
 ) -> Mechanism:
     """The one way every reader (URDF, SDF, MJCF) makes a Mechanism from Pinocchio's
     model and rsrkit's loops: motors checked against the couplings, a closed home inside
@@ -225,11 +253,14 @@ def assemble(
     tolerance = relative_tolerance(tolerance)
     visual, collision = geometry
     _check_motors_not_coupled(actuation, couplings, where)
-    q0 = _home(model, closures, couplings, home, where, tolerance, respect_limits)
+    rcond = (extra or {}).get("singular_rcond", SINGULAR_RCOND)
+    q0, choice = _home(
+        model, closures, couplings, actuation, home, where, tolerance, respect_limits, rcond
+    )
     # The Mechanism's scale, measured here while no other pin.Data is alive (the
     # Mechanism would measure it beside its own Data, two at once)
     options = {"scale": size_of(model, q0), **(extra or {})}
-    return factory(
+    mech = factory(
         name=name,
         model=model,
         visual_model=visual,
@@ -245,6 +276,9 @@ def assemble(
         resources=resources,
         **options,
     )
+    mech.home_choice = choice
+    mech.load_notes = tuple(notes)
+    return mech
 
 
 def _check_mesh_bytes(tree, where: str) -> None:
@@ -316,10 +350,6 @@ def _couplings(model: pin.Model, urdf, where: str) -> tuple[JointCoupling, ...]:
     return tuple(out)
 
 
-#: Extra starting points tried when the loops do not close from the home/neutral one.
-HOME_RETRIES = 4
-
-
 def _check_motors_not_coupled(actuation: Actuation, couplings, where: str) -> None:
     followers = {c.follower: c.leader for c in couplings}
     both = [m for m in actuation.motors if m in followers]
@@ -333,10 +363,20 @@ def _check_motors_not_coupled(actuation: Actuation, couplings, where: str) -> No
         )
 
 
-def _home(model, closures, couplings, home, where, tolerance, respect_limits) -> np.ndarray:
-    """A closed configuration within the joint limits: the loops closed with every joint
-    free from the sidecar's home (or the neutral configuration), then, if that fails,
-    from the middle of the joint ranges and from a few seeded random configurations."""
+def _home(
+    model: pin.Model,
+    closures: Sequence[LoopClosure],
+    couplings: Sequence[JointCoupling],
+    actuation: Actuation,
+    home: dict[str, float] | None,
+    where: str,
+    tolerance: float,
+    respect_limits: bool,
+    singular_rcond: float,
+) -> tuple[np.ndarray, HomeChoice]:
+    """A closed, regular configuration within the joint limits, and which start gave it
+    ([`rsrkit.core.solve.home`][]): from the sidecar's home (or the neutral
+    configuration), the neutral, clipped and mid-range starts, then a seeded multi-start."""
     first = pin.neutral(model)
     if home is not None:
         for name, value in home.items():
@@ -345,119 +385,15 @@ def _home(model, closures, couplings, home, where, tolerance, respect_limits) ->
     # size_of builds a pin.Data of its own (32 nv^3 bytes: 0.26 GB at nv 199): before
     # the solver's, so that the two are never alive at once
     scale = size_of(model, first)
-    solver = LoopSolver(model, closures, couplings)
-    tol = ClosureTolerance.relative(tolerance, scale)
-    rng = np.random.default_rng(0)
-    starts = [first, _mid_range(model, first)]
-    starts += [_random_configuration(model, rng) for _ in range(HOME_RETRIES)]
-    failed: list[ClosureResult] = []  # the last result from each start that did not close
-    outside = ""
-    for start in starts:
-        result = solver.solve(start, HeldJoints.none(), tol, max_iter=200)
-        if respect_limits and result.converged and not outside:
-            outside = _outside_limits(model, result.q)
-        for attempt in range(6):  # closed outside the limits: pull the joints back in
-            if not (respect_limits and result.converged and _outside_limits(model, result.q)):
-                break
-            clipped, held = _clip_to_limits(model, result.q)
-            if attempt % 2:  # every other round, hold the offenders at their limits first
-                result = solver.solve(clipped, held, tol, 200)
-                clipped = result.q
-            result = solver.solve(clipped, HeldJoints.none(), tol, 200)
-        if result.converged and not (respect_limits and _outside_limits(model, result.q)):
-            return result.q
-        failed.append(result)
-    best = min(failed, key=lambda r: r.residual)  # the first of the smallest
-    origin = "home" if home else "neutral"
-    if outside:
-        raise ConvergenceError(
-            f"{where}: the loops close from the {origin} configuration only outside the joint "
-            f"limits ({outside}); give a home inside them in robot.yaml (rsrkit: home:), or "
-            "load with respect_limits=False",
-            0.0,
-            best.iterations,
-        )
-    raise ConvergenceError(
-        f"{where}: the loops do not close from the {origin} configuration (nor from "
-        f"{len(starts) - 1} other starts): {_worst_loop(solver, best.q, closures)} "
-        f"after {best.iterations} iterations, above the tolerance {tol.length:.3g} m / "
-        f"{tol.angle:.3g} rad (load(..., tolerance=...) relative to the size {scale:.3g} m; "
-        "CAD-rounded models may need 1e-6)",
-        best.residual,
-        best.iterations,
+    problem = HomeProblem(
+        model,
+        tuple(closures),
+        tuple(couplings),
+        actuation,
+        scale,
+        tolerance,
+        respect_limits,
+        singular_rcond,
     )
-
-
-def _limited_joints(model: pin.Model):
-    """(name, idx_q, idx_v, lower, upper) of every one-dof joint with a finite range."""
-    for j in range(1, model.njoints):
-        joint = model.joints[j]
-        if joint.nq == 1:
-            lo = model.lowerPositionLimit[joint.idx_q]
-            hi = model.upperPositionLimit[joint.idx_q]
-            if lo < hi and np.isfinite(lo) and np.isfinite(hi):
-                yield model.names[j], joint.idx_q, joint.idx_v, lo, hi
-
-
-def _mid_range(model: pin.Model, q: np.ndarray) -> np.ndarray:
-    out = q.copy()
-    for _, iq, _, lo, hi in _limited_joints(model):
-        out[iq] = 0.5 * (lo + hi)
-    return out
-
-
-def _random_configuration(model: pin.Model, rng: np.random.Generator) -> np.ndarray:
-    """Seeded random configuration: one-dof joints within their limits (or +-pi), ball
-    and free-flyer rotations uniform, translations at neutral."""
-    q = pin.neutral(model)
-    for j in range(1, model.njoints):
-        joint = model.joints[j]
-        i, kind = joint.idx_q, joint.shortname()
-        if joint.nq == 1:
-            lo = model.lowerPositionLimit[i]
-            hi = model.upperPositionLimit[i]
-            finite = lo < hi and np.isfinite(lo) and np.isfinite(hi)
-            q[i] = rng.uniform(lo, hi) if finite else rng.uniform(-np.pi, np.pi)
-        elif joint.nq == 2:  # continuous: cos, sin
-            a = rng.uniform(-np.pi, np.pi)
-            q[i : i + 2] = (np.cos(a), np.sin(a))
-        elif "Spherical" in kind and joint.nq == 4:
-            quat = rng.normal(size=4)
-            q[i : i + 4] = quat / np.linalg.norm(quat)
-        elif "FreeFlyer" in kind:
-            quat = rng.normal(size=4)
-            q[i + 3 : i + 7] = quat / np.linalg.norm(quat)
-    return q
-
-
-def _worst_loop(solver: LoopSolver, q: np.ndarray, closures) -> str:
-    if not closures:
-        return f"coupling error {solver.max_error(q):.3g}"
-    e = solver.loop_residual(q)
-    gaps, start = [], 0
-    for c in closures:
-        gaps.append(float(np.linalg.norm(e[start : start + 3])))
-        start += c.rows
-    k = int(np.argmax(gaps))
-    return f"largest loop gap {gaps[k]:.3g} m at {closures[k].name}"
-
-
-def _outside_limits(model: pin.Model, q: np.ndarray) -> str:
-    for name, iq, _, lo, hi in _limited_joints(model):
-        if q[iq] < lo - LIMIT_SLACK or q[iq] > hi + LIMIT_SLACK:
-            return f"joint {name} = {q[iq]:.6g} outside [{lo:.6g}, {hi:.6g}]"
-    return ""
-
-
-def _clip_to_limits(model: pin.Model, q: np.ndarray) -> tuple[np.ndarray, HeldJoints]:
-    """q with every one-dof joint clipped into its limits, and those clipped as held."""
-    out = q.copy()
-    iq, iv = [], []
-    for _, i, v, lo, hi in _limited_joints(model):
-        value = min(max(q[i], lo), hi)
-        if value != q[i]:
-            iq.append(i)
-            iv.append(v)
-        out[i] = value
-    held = HeldJoints(np.array(iq, dtype=int), np.array(iv, dtype=int), out[iq])
-    return out, held
+    starts = home_starts(model, first, "home" if home else "neutral")
+    return find_home(problem, starts, where)
