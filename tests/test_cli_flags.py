@@ -139,3 +139,22 @@ def test_mode_is_checked_and_reaches_a_3rsr_stack(capsys):
     assert main(["dof", "--mode", "sideways"]) == 2
     err = capsys.readouterr().err
     assert "--mode 'sideways' is not an assembly mode" in err and err.count("\n") == 1
+
+
+@pytest.mark.parametrize("command", [["dof"], ["fk", "--beta", "1", "1", "1"], ["view"]])
+def test_home_platform_and_mode_reach_a_3rsr_stack(command, monkeypatch):
+    seen = []
+    settle = _robot.apply_settings
+
+    def ready(args, mech):
+        seen.append(settle(args, mech))
+        raise _Ready
+
+    monkeypatch.setattr(_robot, "apply_settings", ready)
+    home = ["--home", "1.2", "1.25", "1.3", "--platform", "l1_platform", "--mode", "any"]
+    with pytest.raises(_Ready):
+        main([*command, *home])
+    (mech,) = seen
+    np.testing.assert_allclose(mech.motor_values(mech.q0), [1.2, 1.25, 1.3], atol=1e-12)
+    assert mech.loop_residual(mech.q0) < 1e-12
+    assert mech.end_effectors == ("l1_platform",) and mech.designed_mode == "any"

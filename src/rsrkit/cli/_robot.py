@@ -111,8 +111,9 @@ def mechanism(args: argparse.Namespace) -> Mechanism:
     """The model folder of --model, or the 3-RSR design of the mechanism arguments: loaded
     (registered paper models) or built (other dimensions, N layers); then --home,
     --platform and --mode applied, and what was decided said on stderr."""
-    mech = load_model(args) if getattr(args, "model", None) is not None else stack(args)
-    return apply_settings(args, mech)
+    if getattr(args, "model", None) is None:
+        return stack(args)
+    return apply_settings(args, load_model(args))
 
 
 def apply_settings(args: argparse.Namespace, mech: Mechanism) -> Mechanism:
@@ -144,6 +145,8 @@ def _set_home(args: argparse.Namespace, mech: Mechanism, values: list[str]) -> N
             numbers.append(float(text))
         except ValueError:
             break
+        if not math.isfinite(numbers[-1]):
+            raise ParameterError(f"--home {text!r} is not a finite motor value [rad or m]")
     if len(numbers) == len(values):
         motors = typed_motors(mech, numbers, bool(getattr(args, "deg", False)), "--home")
         mech.rehome(motors=motors)
@@ -174,7 +177,21 @@ def _set_mode(mech: Mechanism, mode: str) -> None:
 
 def stack(args: argparse.Namespace) -> Stack:
     """The 3-RSR design of the mechanism arguments (no --model): loaded (registered paper
-    models) or built (other dimensions, N layers)."""
+    models) or built (other dimensions, N layers), with --home, --platform and --mode
+    applied."""
+    design = _checked_design(args)
+    for name, registered in MODELS.items():
+        if registered == design:
+            found = load_stack(name)
+            break
+    else:
+        found = build(design.layer, layers=design.layers, coupled=design.coupled)
+    apply_settings(args, found)
+    return found
+
+
+def _checked_design(args: argparse.Namespace) -> StackDesign:
+    """The StackDesign asked for, refusing the options of a model (no --model given)."""
     if getattr(args, "tolerance", None) is not None:
         raise ParameterError(
             "--tolerance goes with --model FOLDER (the 3-RSR models close exactly)"
@@ -182,11 +199,7 @@ def stack(args: argparse.Namespace) -> Stack:
     for flag in ("trust_resources", "no_mimic", "ignore_limits"):
         if getattr(args, flag, False):
             raise ParameterError(f"--{flag.replace('_', '-')} goes with --model FOLDER")
-    design = stack_design(args)
-    for name, registered in MODELS.items():
-        if registered == design:
-            return load_stack(name)
-    return build(design.layer, layers=design.layers, coupled=design.coupled)
+    return stack_design(args)
 
 
 def as_stack(mech: Mechanism) -> Stack:
