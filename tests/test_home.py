@@ -133,6 +133,24 @@ def test_home_by_name_reaches_the_singular_neutral(five_bar, capsys):
     assert "singular" in err and "Traceback" not in err
 
 
+def test_home_by_a_configuration_named_in_robot_yaml(tmp_path, reference, capsys):
+    """rsrkit.configurations in robot.yaml names starts; --home NAME closes the nearest
+    (every joint free): both knees bent the same way, the tips meeting above the base."""
+    folder = write_five_bar(tmp_path / "named")
+    with (folder / "robot.yaml").open("a") as f:
+        f.write("rsrkit:\n  configurations:\n")
+        f.write("    up: {mot_l: 1.0, knee_l: -1.6, mot_r: -1.0, knee_r: 1.6}\n")
+    assert main(["fk", "--model", str(folder), "--json", "--home", "up"]) == 0
+    out, err = capsys.readouterr()
+    q = np.array(json.loads(out)["q"])
+    gap, J = _gap_and_jacobian(reference, q)
+    assert gap < 1e-10 and _rank(J[:, _columns(reference, KNEES)]) == 2
+    assert np.max(np.abs(q - [1.0, -1.6, -1.0, 1.6])) < 0.5  # closed beside its start
+    assert "'up' configuration start" in err
+    assert main(["dof", "--model", str(folder), "--home", "down"]) == 2
+    assert "'down' is not a configuration of named: home, neutral, up" in capsys.readouterr().err
+
+
 @pytest.mark.parametrize(
     ("home", "words"),
     [

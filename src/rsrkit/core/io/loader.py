@@ -181,6 +181,7 @@ def load_text(
         model, (visual, collision), sidecar.joint_names, sidecar.joint_types, yaml_where
     )
     closures = make_loop_closures(model, sidecar.closed_loop, sidecar.types, yaml_where)
+    _name_configurations(model, sidecar.configurations, yaml_where)
     actuation = motor_actuation(model, sidecar.motors, yaml_where)
     couplings, notes = _motors_win(
         _couplings(model, urdf, where) if mimic else (), actuation, yaml_where
@@ -203,6 +204,19 @@ def load_text(
         resources=roots,
         notes=notes,
     )
+
+
+def _name_configurations(
+    model: pin.Model, configurations: dict[str, dict[str, float]], where: str
+) -> None:
+    """robot.yaml's named configurations (joint values over the neutral one) as
+    ``model.referenceConfigurations``, where ``--home NAME`` finds them."""
+    for name, values in configurations.items():
+        q = pin.neutral(model)
+        for joint_name, value in values.items():
+            joint = _joint(model, joint_name, where, f"joint of configuration {name!r}")
+            q[joint.idx_q] = value
+        model.referenceConfigurations[name] = q
 
 
 def _motors_win(

@@ -55,6 +55,10 @@ class LoopSidecar:
             the file does not give one.
         joint_names, joint_types: URDF joints to replace and by what (``joint_name`` /
             ``joint_type``: SPHERICAL, FIXED, UJOINT_AB; see rsrkit.core.io.replace).
+        configurations: named configurations (``rsrkit.configurations``), name ->
+            joint name -> value [rad or m], the others at neutral: starts the command
+            line's ``--home NAME`` closes (the loader puts them in
+            ``model.referenceConfigurations``).
     """
 
     closed_loop: tuple[tuple[str, str], ...]
@@ -64,6 +68,7 @@ class LoopSidecar:
     home: dict[str, float] | None = field(default=None)
     joint_names: tuple[str, ...] = ()
     joint_types: tuple[str, ...] = ()
+    configurations: dict[str, dict[str, float]] = field(default_factory=dict)
 
     def to_yaml(self) -> str:
         """The YAML text, deterministic (same sidecar, same bytes)."""
@@ -81,6 +86,11 @@ class LoopSidecar:
             extra["design"] = _exact(self.design)
         if self.home is not None:
             extra["home"] = {k: canonical_angle(v) for k, v in self.home.items()}
+        if self.configurations:
+            extra["configurations"] = {
+                name: {k: canonical_angle(v) for k, v in values.items()}
+                for name, values in self.configurations.items()
+            }
         if extra:
             text += yaml.safe_dump({"rsrkit": extra}, sort_keys=False, default_flow_style=False)
         return text
@@ -246,6 +256,7 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
     if len(set(motors_raw)) != len(motors_raw):
         raise ModelFormatError(f"{source}: name_mot lists a joint twice: {brief(motors_raw)}")
     design = home = None
+    configurations: dict[str, dict[str, float]] = {}
     ours = content.get("rsrkit")
     if ours is not None:
         if not isinstance(ours, dict):
@@ -253,18 +264,47 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
         design = ours.get("design")
         home_raw = ours.get("home")
         if home_raw is not None:
-            if not isinstance(home_raw, dict):
-                raise ModelFormatError(f"{source}: rsrkit.home must map joint names to values")
-            home = {}
-            for name, value in home_raw.items():
-                if not isinstance(value, (int, float)) or not math.isfinite(value):
-                    raise ModelFormatError(
-                        f"{source}: rsrkit.home[{brief(name)}] = {brief(value)} is not a finite "
-                        "number"
-                    )
-                home[str(name)] = float(value)
+            home = _joint_values(home_raw, source, "rsrkit.home")
+        configurations = _configurations(ours.get("configurations"), source)
     names, kinds = _replacements(content, source)
-    return LoopSidecar(tuple(loops), tuple(types), tuple(motors_raw), design, home, names, kinds)
+    return LoopSidecar(
+        tuple(loops), tuple(types), tuple(motors_raw), design, home, names, kinds, configurations
+    )
+
+
+#: Configuration names the command line gives a meaning of its own.
+_RESERVED = ("home", "neutral")
+
+
+def _joint_values(raw, source: str, key: str) -> dict[str, float]:
+    """joint name -> finite value [rad or m] of a mapping of robot.yaml (``key`` names it)."""
+    if not isinstance(raw, dict):
+        raise ModelFormatError(f"{source}: {key} must map joint names to values")
+    values = {}
+    for name, value in raw.items():
+        if not isinstance(value, (int, float)) or not math.isfinite(value):
+            raise ModelFormatError(
+                f"{source}: {key}[{brief(name)}] = {brief(value)} is not a finite number"
+            )
+        values[str(name)] = float(value)
+    return values
+
+
+def _configurations(raw, source: str) -> dict[str, dict[str, float]]:
+    """rsrkit.configurations: name -> joint values (none when absent)."""
+    if raw is None:
+        return {}
+    if not isinstance(raw, dict):
+        raise ModelFormatError(f"{source}: rsrkit.configurations must map names to joint values")
+    out = {}
+    for name, values in raw.items():
+        if not isinstance(name, str) or not name or name in _RESERVED:
+            raise ModelFormatError(
+                f"{source}: rsrkit.configurations has the name {brief(name)}; give a "
+                f"non-empty name other than {', '.join(_RESERVED)}"
+            )
+        out[name] = _joint_values(values, source, f"rsrkit.configurations.{name}")
+    return out
 
 
 def _replacements(content: dict, source: str) -> tuple[tuple[str, ...], tuple[str, ...]]:

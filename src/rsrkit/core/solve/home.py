@@ -424,7 +424,7 @@ def home_named(cl: ClosedLoopModel, name: str) -> tuple[np.ndarray, HomeChoice]:
             "(or give motor values)"
         )
     q, choice = find_home(home_problem(cl), [(f"{name!r} configuration", known[name])], cl.name)
-    return q, replace(choice, asked=f"near the {name!r} configuration", default=True)
+    return q, replace(choice, default=True)
 
 
 def rehomed(cl: ClosedLoopModel, q: np.ndarray) -> ClosedLoopModel:
