@@ -55,7 +55,7 @@ class LoopSidecar:
             the file does not give one.
         joint_names, joint_types: URDF joints to replace and by what (``joint_name`` /
             ``joint_type``: SPHERICAL, FIXED, UJOINT_AB; see rsrkit.core.io.replace).
-        configurations: named configurations (``rsrkit.configurations``), name ->
+        configurations: named configurations (``configurations`` under the ``rsrkit`` key), name ->
             joint name -> value [rad or m], the others at neutral: starts the command
             line's ``--home NAME`` closes (the loader puts them in
             ``model.referenceConfigurations``).
@@ -291,7 +291,7 @@ def _joint_values(raw, source: str, key: str) -> dict[str, float]:
 
 
 def _configurations(raw, source: str) -> dict[str, dict[str, float]]:
-    """rsrkit.configurations: name -> joint values (none when absent)."""
+    """The ``configurations`` of the ``rsrkit`` key: name -> joint values (none when absent)."""
     if raw is None:
         return {}
     if not isinstance(raw, dict):
