@@ -12,11 +12,12 @@ limits when it closes outside them, and accepted only when it is
 
 The starts, in order: the sidecar's home (when it gives one, else the neutral
 configuration), the middle of the ranges, the neutral configuration, each clipped into
-the limits, then a seeded multi-start
-(configurations spread over the ranges, then small offsets from the first start). When
-no start is regular the first closed one inside the limits is kept and
-[`HomeChoice`][] says it is singular (forward kinematics refuses there; ``--home`` starts
-elsewhere). The choice is recorded on the mechanism (``Mechanism.home_choice``).
+the limits, then a seeded multi-start (configurations spread over the ranges, then small
+offsets from the first start). When no start is regular the first closed one inside the
+limits is kept and [`HomeChoice`][] says it is singular (forward kinematics refuses
+there; ``--home`` starts elsewhere). The choice is recorded on the mechanism
+(``Mechanism.home_choice``); [`home_at_motors`][] and [`home_named`][] find another home
+for a loaded model (``Mechanism.rehome``).
 """
 
 from __future__ import annotations
@@ -142,9 +143,11 @@ def home_starts(
 ) -> Iterator[tuple[str, np.ndarray]]:
     """(name, q) of the starts in order: ``first``, the mid-range one (``first`` with each
     limited joint at the middle of its range), the neutral configuration (when ``first``
-    is not it), each clipped into the limits, then the
-    seeded multi-start: [`HOME_RETRIES`][] configurations spread over the ranges and
-    [`NEAR_RETRIES`][] near ``first``. Starts equal to an earlier one are skipped."""
+    is not it), each clipped into the limits, then the seeded multi-start:
+    [`HOME_RETRIES`][] configurations spread over the ranges and [`NEAR_RETRIES`][] near
+    ``first``. Starts equal to an earlier one are skipped. The first two and the spread
+    starts are those of the loader before the search checked regularity, in its order,
+    so that a model's home stays where it was whenever that one is regular."""
     neutral = pin.neutral(model)
     named = [(first_name, first)]
     if not np.array_equal(first, neutral):
