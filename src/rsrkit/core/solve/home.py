@@ -277,9 +277,12 @@ def _regular_at(problem: HomeProblem, solver: LoopSolver, q: np.ndarray) -> tupl
     if problem.model.nv == 0:
         return True, 1.0
     cl = _candidate_model(problem, solver, q)
+    structure = passive(cl)
+    if structure.rank == min(structure.rows, structure.passive_v.size):
+        return regular(cl, q)  # full rank: no sample can show more
     tol = ClosureTolerance.relative(1e-10, problem.scale)
     rng = np.random.default_rng(20261224)
-    passive_v = passive(cl).passive_v
+    passive_v = structure.passive_v
     rank = 0
     for _ in range(2):
         step = rng.uniform(-_PROBE, _PROBE, cl.nv) * cl.velocity_units
