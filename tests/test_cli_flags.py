@@ -64,6 +64,8 @@ _OUT = {"export-html": "out.html", "export-mjcf": "out.xml", "plot": "out.png"}
 _BEFORE = {
     "ik": ["--frame", "end_l", "--position", "0", "0.2", "0"],
     "trajectory": ["--csv", "{csv}"],
+    "calibrate": ["--measurements", "{csv}"],  # read once the robot is ready
+    "calibrate-plan": ["--poses", "3"],
 }
 
 

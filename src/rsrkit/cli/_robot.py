@@ -21,7 +21,7 @@ from dataclasses import replace
 from ..core.mechanism import Mechanism
 from ..core.solve.forward import ANY
 from ..core.solve.structure import changed
-from ..errors import ParameterError
+from ..errors import ParameterError, UnknownNameError
 from ..limits import MAX_LAYERS
 from ..rsr.parameters import LayerParameters, StackDesign, preset
 from ..rsr.registry import MODELS, build, load, load_stack
@@ -130,7 +130,10 @@ def apply_settings(args: argparse.Namespace, mech: Mechanism) -> Mechanism:
         print(choice.line(mech.name), file=sys.stderr)
     platform = getattr(args, "platform", None)
     if platform is not None:
-        mech.end_effectors = (platform,)
+        try:
+            mech.end_effectors = (platform,)
+        except UnknownNameError as exc:
+            raise UnknownNameError(f"--platform {platform!r}: {exc}") from None
     mode = getattr(args, "mode", None)
     if mode is not None:
         _set_mode(mech, mode)
