@@ -69,6 +69,16 @@ rsrkit_module(_fk_engine
   OPTIONS -O2
   AGAINST pinocchio)
 
+# The simulation loop: Pinocchio's constraint dynamics and the forward-kinematics engine's
+# loop residuals and Jacobian (fk_engine.hpp), Boost.Python.
+rsrkit_module(_sim_engine
+  DIR src/rsrkit/core/dynamics/native
+  SOURCES sim_module.cpp
+  INCLUDES src/rsrkit/core/solve/native
+  LIBS pinocchio::pinocchio_default rsrkit_boost_python
+  OPTIONS -O2
+  AGAINST pinocchio)
+
 # The 3-RSR family's batch kernels: Eigen and pybind11 only.
 rsrkit_module(_kernels
   DIR src/rsrkit/rsr/native

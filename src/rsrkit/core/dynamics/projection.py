@@ -79,6 +79,12 @@ class StateProjection:
         accept: largest residual [m or rad] accepted when the full solve stops at its
             floating-point floor short of ``tolerance``.
         path: ``light`` (full path as fallback) or ``full`` only.
+
+    Attributes:
+        block: the passive structure of the mechanism.
+        max_step: (passive,) the light path's largest correction per passive velocity
+            coordinate ([`LIGHT_MAX_STEP`][] in radians or the mechanism's size).
+        fallbacks: steps where the light path gave way to the full one.
     """
 
     def __init__(
@@ -92,7 +98,7 @@ class StateProjection:
         self.cl = cl
         self.tolerance = tolerance
         self.accept = accept
-        block = self._block = structure.passive(cl)
+        block = self.block = structure.passive(cl)
         self.uses_light = path == "light" and block.square and block.passive_v.size > 0
         self._passive, self._motors = _columns(block.passive_v), _columns(block.motor_v)
         self._size = block.passive_v.size
@@ -101,7 +107,7 @@ class StateProjection:
         self._continuous = bool(cl.motors.continuous.any())
         self._weights = structure.row_weights(cl)[:, None]
         # step limit per velocity coordinate: radians, or the mechanism's size
-        self._max_step = LIGHT_MAX_STEP * cl.velocity_units[block.passive_v]
+        self.max_step = LIGHT_MAX_STEP * cl.velocity_units[block.passive_v]
         self.fallbacks = 0
 
     def project(self, q: np.ndarray, v_motors: np.ndarray, time: float) -> ProjectedState:
@@ -137,7 +143,7 @@ class StateProjection:
             it += 1
             r = np.concatenate((e, c)) if c.size else e
             step = np.asarray(lu.solve(w[:, 0] * r)).reshape(size)
-            if not (np.abs(step) <= self._max_step).all():  # also catches NaN
+            if not (np.abs(step) <= self.max_step).all():  # also catches NaN
                 return None
             dv[passive] = -step
             q = pin.integrate(cl.model, q, dv)
@@ -166,7 +172,7 @@ class StateProjection:
                 closed.iterations,
             )
         weighted = closed.jacobian * self._weights
-        analysis = analyse_passive(self._block, weighted, cl.nv)
+        analysis = analyse_passive(self.block, weighted, cl.nv)
         if not analysis.rcond > 0.0:
             raise SingularityError(
                 f"the passive joints of {cl.name} are singular at t = {time:.4f} s (the "

@@ -29,6 +29,12 @@ difference and the second central difference of the reference on the simulation 
 Torques are clipped at the URDF effort limits. The step's acceleration is a(0) + X tau
 with X the converged response (the constrained dynamics is linear in the torques;
 [`ConstrainedDynamics.responses`][]), so each step runs ``constraintDynamics`` once.
+
+The steps run in C++ when the compiled loop is there and takes the run
+([`rsrkit.core.dynamics.native`][]: the same step, Pinocchio's ``constraintDynamics`` on
+the same constraint models, the light projection); a step it cannot vouch for is redone
+here, and this Python loop stays the reference (``RSRKIT_NATIVE=0``, or
+``native.python_only()``, runs it alone).
 """
 
 from __future__ import annotations
@@ -51,6 +57,7 @@ from ..model.configuration import check_configuration
 from ..model.motors import motor_values
 from ..solve.closure import ClosureTolerance
 from ..solve.conditioning import closed_loop_tangent
+from . import native as native_loop
 from .projection import PROJECTION_PATHS, StateProjection, _columns
 
 __all__ = [
@@ -260,6 +267,8 @@ class MotorTrack:
         wall_time: wall-clock time of the integration [s].
         projection_fallbacks: steps where the light projection gave way to the full one.
         projection_time: wall-clock time spent in the per-step projection [s].
+        native_steps: steps taken by the compiled loop ([`rsrkit.core.dynamics.native`][]);
+            the others ran in Python.
     """
 
     time: np.ndarray
@@ -272,6 +281,7 @@ class MotorTrack:
     wall_time: float
     projection_fallbacks: int = 0
     projection_time: float = 0.0
+    native_steps: int = 0
 
 
 def _solve_small(A: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -297,15 +307,17 @@ def _motor_reference(reference: MotorReference, times: np.ndarray, settings: Sim
 
 #: Steps above which a run shows a progress bar on a terminal (about 3 s).
 PROGRESS_STEPS = 1000
+#: Steps of one call of the compiled loop (between two updates of the bar).
+NATIVE_CHUNK = 1000
 
 
-def _steps(steps: int, progress: bool | None, label: str):
+def _steps(count: int, progress: bool | None, label: str, long: bool, unit: str = "step"):
     return bar(
-        range(steps),
+        range(count),
         progress=progress,
-        long=steps > PROGRESS_STEPS,
+        long=long,
         desc=f"simulating {label}",
-        unit="step",
+        unit=unit,
         leave=False,
     )
 
@@ -379,8 +391,11 @@ def track(
     drift[0] = residual[0] = cl.solver.max_error(q)
     saturated = 0
     projecting = 0.0
-    tick = time.perf_counter()
-    for k in _steps(steps, progress, cl.name):
+    native_steps = 0
+
+    def python_step(k: int, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Step k on the Python path: the state at k + 1, written into the run's arrays."""
+        nonlocal saturated, projecting
         a_free, response, converged = dynamics.responses(q, v)
         motors = motor_values(cl, q)
         wanted = a_ref[k] + kd * (v_ref[k] - v[mv]) + kp * (ref[k] - motors)
@@ -407,7 +422,46 @@ def track(
             drift[k + 1] = residual[k + 1] = solver.max_error(q)
         qs[k + 1] = q
         torque[k] = clipped
+        return q, v
+
+    native = native_loop.simulator(dynamics, projector, settings, (kp, kd), limit)
+    tick = time.perf_counter()
+    if native is None:
+        for k in _steps(steps, progress, cl.name, steps > PROGRESS_STEPS):
+            q, v = python_step(k, q, v)
+    else:
+        # the compiled loop in chunks (a progress bar, Ctrl-C between them); a step it
+        # cannot vouch for is redone by Python (its fallback or its error), then it goes on
+        ref, v_ref, a_ref = (np.ascontiguousarray(x, dtype=float) for x in (ref, v_ref, a_ref))
+        q, v = np.array(q, dtype=float), np.array(v, dtype=float)
+        long = steps > PROGRESS_STEPS
+        chunks = _steps(-(-steps // NATIVE_CHUNK), progress, cl.name, long, f"{NATIVE_CHUNK} steps")
+        k = 0
+        for _ in chunks:
+            end = min(k + NATIVE_CHUNK, steps)
+            while k < end:
+                before = k
+                k, stop, clipped_steps, seconds = native.run(
+                    k, end, q, v, ref, v_ref, a_ref, qs, torque, drift, residual
+                )
+                saturated += clipped_steps
+                projecting += seconds
+                native_steps += k - before
+                if stop != native_loop.DONE:
+                    q, v = python_step(k, q, v)
+                    q, v = np.array(q, dtype=float), np.array(v, dtype=float)
+                    k += 1
     wall = time.perf_counter() - tick
     return MotorTrack(
-        times, qs, ref, torque, drift, residual, saturated, wall, projector.fallbacks, projecting
+        times,
+        qs,
+        ref,
+        torque,
+        drift,
+        residual,
+        saturated,
+        wall,
+        projector.fallbacks,
+        projecting,
+        native_steps,
     )

@@ -1,0 +1,178 @@
+"""The simulation loop at C++ speed: the compiled happy path, with Python as the reference.
+
+The extension ``_sim_engine`` (``sim_engine.hpp``, built at install time by the
+repository's ``CMakeLists.txt`` next to the forward-kinematics engine) runs the steps of
+[`rsrkit.core.dynamics.simulation.track`][] in C++ with the GIL released: Pinocchio's
+``constraintDynamics`` on the very ``RigidConstraintModel`` list Python built, the
+coupling Schur complement on its KKT factorisation, the computed-torque controller, the
+semi-implicit Euler step and the light projection (the loop residuals and exact Jacobian
+of the forward-kinematics engine, fk_engine.hpp). Where the light projection cannot
+vouch for a step, the velocity is not finite or Pinocchio raises, the run stops before
+that step and Python redoes it on its own path (the full projection, its errors).
+``tests/test_simulation_native.py`` checks that both give the same trajectory.
+
+Runs the loop does not hold go to Python whole: the ``full`` projection, a passive block
+that is not square (the light path does not apply), motors whose velocity columns are
+not the passive structure's. ``RSRKIT_NATIVE=0`` turns it off; when it cannot be loaded,
+[`native_status`][] says why and Python runs.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pinocchio as pin  # first: loads libpinocchio_default, which the extension links
+
+from ...._native import header_abi, load_extension
+
+__all__ = ["ABI", "DONE", "available", "native_status", "python_only", "refusal", "simulator"]
+
+_HERE = Path(__file__).resolve().parent
+#: Calling convention of the extension this Python code expects (sim_abi.hpp's number).
+ABI = header_abi(_HERE / "sim_abi.hpp", "RSRKIT_SIM_ENGINE_ABI")
+
+
+def _load(
+    environ: dict[str, str] | os._Environ = os.environ,
+    importer: Callable[[str], Any] | None = None,
+) -> tuple[Any, str]:
+    """(extension module or None, one-line status)."""
+    kwargs = {} if importer is None else {"importer": importer}
+    module, why = load_extension(f"{__name__}._sim_engine", _HERE, ABI, environ, **kwargs)
+    if module is None:
+        return None, why
+    if module.PINOCCHIO_VERSION != pin.__version__:
+        return None, (
+            f"built against pinocchio {module.PINOCCHIO_VERSION}, running {pin.__version__}: "
+            "reinstall rsrkit to rebuild it"
+        )
+    return module, f"native C++ simulation loop (pinocchio {module.PINOCCHIO_VERSION})"
+
+
+_module, _status = _load()
+_enabled = True
+
+
+def available() -> bool:
+    """Whether the native loop is loaded and enabled."""
+    return _module is not None and _enabled
+
+
+def native_status() -> str:
+    """One line: which simulation loop runs, and why."""
+    if _module is None:
+        return f"pure-Python simulation loop: {_status}"
+    if not _enabled:
+        return "pure-Python simulation loop: native loop disabled (python_only)"
+    return _status
+
+
+@contextlib.contextmanager
+def python_only() -> Iterator[None]:
+    """Run simulations on the pure-Python loop inside the block (tests, benchmarks; not
+    thread-safe)."""
+    global _enabled
+    before, _enabled = _enabled, False
+    try:
+        yield
+    finally:
+        _enabled = before
+
+
+#: Why the run stopped before a step (the extension's codes): 0 it did not.
+DONE = 0
+
+
+def refusal(dynamics: Any, projector: Any, settings: Any) -> str | None:
+    """Why the compiled loop does not take this run (None: it does); module docstring.
+
+    Args:
+        dynamics: the run's ``ConstrainedDynamics``.
+        projector: the run's ``StateProjection``.
+        settings: the run's ``SimulationSettings``.
+    """
+    if not available():
+        return native_status()
+    cl = dynamics.cl
+    block = projector.block
+    if settings.uses_projection and settings.projection != "light":
+        return "the full projection runs in Python"
+    if cl.solver.rows == 0:
+        return "no loop or coupling to hold"
+    if not (block.square and block.passive_v.size == cl.solver.rows):
+        return (
+            f"its passive block is not square ({block.passive_v.size} passive freedoms, "
+            f"{cl.solver.rows} loop and coupling rows): the light projection does not apply"
+        )
+    if not np.array_equal(block.motor_v, cl.motors.v):
+        return "the motors' velocity columns are not the passive structure's"
+    return None
+
+
+def simulator(
+    dynamics: Any,
+    projector: Any,
+    settings: Any,
+    gains: tuple[float, float],
+    limit: np.ndarray,
+) -> Any | None:
+    """The compiled loop for one run, or None when Python runs it ([`refusal`][]).
+
+    Args:
+        dynamics: the run's ``ConstrainedDynamics`` (its model, constraint models, G).
+        projector: the run's ``StateProjection`` (tolerance, light-path step limits).
+        settings: the run's ``SimulationSettings``.
+        gains: (Kp [1/s^2], Kd [1/s]) of the motors' tracking.
+        limit: (motors,) torque limits [N m or N] (inf: none).
+    """
+    if refusal(dynamics, projector, settings) is not None:
+        return None
+    cl = dynamics.cl
+    block = projector.block
+    project = bool(settings.uses_projection)
+    m = cl.motors
+    setup = {
+        "dt": float(settings.dt),
+        "kp": float(gains[0]),
+        "kd": float(gains[1]),
+        "loop_kp": float(dynamics.kp),
+        "loop_kd": float(dynamics.kd),
+        "mu": float(settings.proximal_mu),
+        "accuracy": float(settings.proximal_accuracy),
+        "max_iter": int(settings.proximal_max_iter),
+        "project": project,
+        "tol_length": float(projector.tolerance.length),
+        "tol_angle": float(projector.tolerance.angle),
+        "G": np.asarray(dynamics.G, dtype=float).reshape(-1, cl.nv),
+        "limit": np.asarray(limit, dtype=float),
+        "max_step": np.asarray(projector.max_step, dtype=float),
+    }
+    return _module.Simulator(
+        cl.model,
+        dynamics.constraints,
+        [
+            (
+                c.joint_a,
+                c.placement_a.homogeneous,
+                c.joint_b,
+                c.placement_b.homogeneous,
+                c.rows == 6,
+            )
+            for c in cl.closures
+        ],
+        [
+            (c.follower_q, c.follower_v, c.leader_q, c.leader_v, c.multiplier, c.offset)
+            for c in cl.couplings
+        ],
+        [int(i) for i in m.q],
+        [int(i) for i in m.v],
+        [bool(c) for c in m.continuous],
+        [int(i) for i in block.passive_v],
+        float(cl.scale),
+        setup,
+    )

@@ -1,0 +1,7 @@
+// sim_abi.hpp -- the calling convention between rsrkit.core.dynamics.native (Python) and
+// its compiled module _sim_engine (sim_module.cpp): the Simulator's constructor and run
+// arguments. Bump the number whenever either side changes; the Python side reads it from
+// this file (rsrkit._native.header_abi) and refuses a module built with another number.
+#pragma once
+
+#define RSRKIT_SIM_ENGINE_ABI 1

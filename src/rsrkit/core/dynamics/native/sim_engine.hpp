@@ -1,0 +1,307 @@
+// sim_engine.hpp -- the time loop of rsrkit.core.dynamics.simulation.track, in C++.
+//
+// A line-by-line transcription of the Python step (simulation.py and projection.py's
+// light path), on the pip wheel's libpinocchio:
+//   1. Pinocchio's constraintDynamics (ProximalSettings, the loops as the very
+//      RigidConstraintModels Python built, Baumgarte corrected) at zero motor torque, and
+//      the motor and coupling responses from one solveInPlace on the KKT factorisation it
+//      leaves in data.constraint_chol; couplings by the Schur complement of simulation.py.
+//   2. The computed-torque controller, the clip at the effort limits, semi-implicit Euler.
+//   3. The light projection: reduced Newton on the passive joints with the motors held,
+//      the loop residuals and exact Jacobian of the forward-kinematics engine
+//      (fk_engine.hpp: Engine::residuals, Engine::jacobian), then the passive velocities
+//      from the closed-loop tangent.
+// Whatever the light path cannot vouch for (a correction too large, too many iterations,
+// an ill-conditioned passive block), a non-finite velocity or an exception of Pinocchio
+// stops the run before that step: Python redoes the step on its own path (the full
+// projection, its errors), so failures and their messages stay the Python ones.
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "fk_engine.hpp"
+
+#include "pinocchio/algorithm/constrained-dynamics.hpp"
+#include "pinocchio/algorithm/contact-info.hpp"
+#include "pinocchio/algorithm/joint-configuration.hpp"
+#include "pinocchio/algorithm/proximal.hpp"
+
+namespace rsrkit_sim {
+
+using rsrkit_native::Index;
+using rsrkit_native::IndexVector;
+using rsrkit_native::MatrixXd;
+using rsrkit_native::VectorXd;
+using Model = pinocchio::Model;
+using Data = pinocchio::Data;
+using ConstraintModel = pinocchio::RigidConstraintModel;
+using ConstraintData = pinocchio::RigidConstraintData;
+// the containers of Pinocchio's Python bindings (pin.StdVec_RigidConstraintModel)
+using ConstraintModels = std::vector<ConstraintModel>;
+using ConstraintDatas = std::vector<ConstraintData>;
+
+// projection.py's constants (same names, same values).
+constexpr int LIGHT_ITERATIONS = 3;
+constexpr double LU_RCOND_FLOOR = 1e-6;
+
+// Why a run stopped before its last step (0: it did not).
+enum Stop : int { DONE = 0, DIVERGED = 1, PROJECTION = 2, PINOCCHIO = 3 };
+
+// What stays fixed through a run (Python computes it once: dynamics/native/__init__.py).
+struct Setup {
+  double dt = 1e-3;
+  double kp = 0.0, kd = 0.0;           // the motors' tracking gains
+  double loop_kp = 0.0, loop_kd = 0.0; // the couplings' Baumgarte gains (the loops': in
+                                       // their constraint models)
+  double mu = 1e-12, accuracy = 1e-12;  // ProximalSettings
+  int max_iter = 10;
+  bool project = true;                 // the light projection after every step
+  double tol_length = 0.0, tol_angle = 0.0;  // its closure tolerance (absolute)
+  MatrixXd G;                          // coupling rows (couplings x nv)
+  VectorXd limit;                      // per motor: effort limit (inf: none)
+  VectorXd max_step;                   // per passive v: LIGHT_MAX_STEP in its units
+};
+
+// Result of run(): where it stopped and what it counted.
+struct Outcome {
+  Index reached = 0;  // the run holds states 0 .. reached
+  int stop = DONE;
+  Index saturated = 0;
+  double projection_seconds = 0.0;
+};
+
+class Simulator {
+ public:
+  rsrkit_native::Engine kin;  // loops, couplings, motors (residuals and Jacobian)
+  ConstraintModels constraints;
+  ConstraintDatas constraint_datas;
+  Setup setup;
+  Index nq, nv, nm, np, ng, loop_rows;
+  IndexVector motor_v, passive_v;
+  bool continuous = false;
+  Data dyn, kinematics;  // one for the dynamics, one for the projection's Jacobians
+  pinocchio::ProximalSettings prox;
+  // buffers
+  VectorXd tau0, a, v_step, q_try, dq, r, wr, step, motors, held, wanted, tau, clipped, v_start;
+  MatrixXd directions, Z, shift, Xm, Xg, Xc, Rm, J, Jp, Jm, GXg, rhs, mu_c;
+  Eigen::PartialPivLU<MatrixXd> lu_tau, lu_p, lu_g;
+
+  Simulator(const Model &model, rsrkit_native::Spec spec, const ConstraintModels &cms,
+            Setup s)
+      : kin(model, std::move(spec)), constraints(cms), setup(std::move(s)), dyn(model),
+        kinematics(model), prox(setup.accuracy, setup.mu, setup.max_iter) {
+    nq = model.nq;
+    nv = model.nv;
+    nm = kin.nm;
+    np = kin.np;
+    loop_rows = 0;
+    for (const auto &cm : constraints) {
+      constraint_datas.push_back(ConstraintData(cm));
+      loop_rows += cm.residualSize();
+    }
+    if (loop_rows != kin.loop_rows)
+      throw std::invalid_argument("the constraint models and the loops differ in rows");
+    ng = (Index)kin.spec.couplings.size();
+    if (setup.G.rows() != ng || setup.G.cols() != nv)
+      throw std::invalid_argument("G must be couplings x nv");
+    if (setup.limit.size() != nm) throw std::invalid_argument("limit must have one per motor");
+    if (setup.max_step.size() != np)
+      throw std::invalid_argument("max_step must have one per passive velocity");
+    if (kin.rows != np) throw std::invalid_argument("the passive block must be square");
+    motor_v = kin.spec.motor_v;
+    passive_v = kin.spec.passive_v;
+    for (char c : kin.spec.motor_continuous) continuous = continuous || c;
+    pinocchio::initConstraintDynamics(model, dyn, constraints, constraint_datas);
+    const Index kkt = loop_rows + nv;
+    tau0.setZero(nv);
+    a.resize(nv);
+    v_step.resize(nv);
+    q_try.resize(nq);
+    dq.setZero(nv);
+    r.resize(kin.rows);
+    wr.resize(kin.rows);
+    step.resize(np);
+    motors.resize(nm);
+    held.resize((Index)kin.spec.motor_q.size());
+    wanted.resize(nm);
+    tau.resize(nm);
+    clipped.resize(nm);
+    v_start.resize(nv);
+    // generalized-force directions: unit motor torques, then coupling forces G^T
+    directions.setZero(kkt, nm + ng);
+    for (Index k = 0; k < nm; ++k) directions(loop_rows + motor_v[k], k) = 1.0;
+    if (ng) directions.bottomRightCorner(nv, ng) = setup.G.transpose();
+    Z.resize(kkt, nm + ng);
+    shift.setZero(kkt, nm);
+    Xc.resize(kkt, nm);
+    Rm.resize(nm, nm);
+    J.setZero(kin.rows, nv);
+    Jp.resize(kin.rows, np);
+    Jm.resize(kin.rows, nm);
+    GXg.resize(ng, ng);
+    rhs.resize(ng, 1 + 2 * nm);
+    mu_c.resize(ng, 1 + 2 * nm);
+  }
+
+  // The motor values of q (atan2 of cos, sin for continuous motors).
+  void motor_values(const VectorXd &q) { kin.motor_values(q, motors); }
+
+  void hold(VectorXd &q) {
+    if (!continuous) return;
+    kin.motor_values(q, motors);
+    kin.held_values(motors, held);
+    for (Index i = 0; i < held.size(); ++i) q[kin.spec.motor_q[i]] = held[i];
+  }
+
+  // Residuals and exact constraint Jacobian at q (LoopSolver.linearize).
+  void linearize(const VectorXd &q) {
+    pinocchio::computeJointJacobians(kin.model, kinematics, q);
+    kin.residuals(kinematics, q, r);
+    kin.jacobian(kinematics, J);
+  }
+
+  void errors(double &gap, double &angle) const { kin.errors(r, gap, angle); }
+
+  // (a at zero motor torque in `a`, the regularised response Xm, the converged one Xc):
+  // ConstrainedDynamics.responses.
+  void responses(const VectorXd &q, const VectorXd &v) {
+    a = pinocchio::constraintDynamics(kin.model, dyn, q, v, tau0, constraints,
+                                      constraint_datas, prox);
+    Z = directions;
+    dyn.constraint_chol.solveInPlace(Z);
+    shift.topRows(loop_rows) = Z.topLeftCorner(loop_rows, nm);
+    Xm = Z.bottomLeftCorner(nv, nm);
+    Xc = directions.leftCols(nm) - setup.mu * shift;
+    dyn.constraint_chol.solveInPlace(Xc);
+    if (ng) {
+      Xg = Z.bottomRightCorner(nv, ng);
+      const auto Xcv = Xc.bottomRows(nv);
+      // desired G a: zero coupling acceleration with the Baumgarte correction
+      VectorXd target = -setup.loop_kd * (setup.G * v);
+      Index i = 0;
+      for (const auto &c : kin.spec.couplings)
+        target[i++] -= setup.loop_kp * (q[c.follower_q] - c.multiplier * q[c.leader_q] - c.offset);
+      rhs.col(0) = target - setup.G * a;
+      rhs.middleCols(1, nm).noalias() = setup.G * Xm;
+      rhs.rightCols(nm).noalias() = setup.G * Xcv;
+      GXg.noalias() = setup.G * Xg;
+      lu_g.compute(GXg);
+      mu_c = lu_g.solve(rhs);
+      a.noalias() += Xg * mu_c.col(0);
+      Xm.noalias() -= Xg * mu_c.middleCols(1, nm);
+      Xc.bottomRows(nv).noalias() -= Xg * mu_c.rightCols(nm);
+    }
+  }
+
+  // The light projection of (q, v) in place; false where it cannot vouch for its answer.
+  bool project(VectorXd &q, VectorXd &v, double &drift, double &residual) {
+    const VectorXd &w = kin.row_weight;
+    hold(q);
+    linearize(q);
+    double gap, angle;
+    errors(gap, angle);
+    drift = std::max(gap, angle);
+    int it = 0;
+    while (true) {
+      for (Index c = 0; c < np; ++c) Jp.col(c) = J.col(passive_v[c]).cwiseProduct(w);
+      lu_p.compute(Jp);
+      if (gap <= setup.tol_length && angle <= setup.tol_angle) break;
+      if (it == LIGHT_ITERATIONS) return false;
+      ++it;
+      wr = w.cwiseProduct(r);
+      step = lu_p.solve(wr);
+      for (Index c = 0; c < np; ++c)
+        if (!(std::abs(step[c]) <= setup.max_step[c])) return false;  // also NaN
+      dq.setZero();
+      for (Index c = 0; c < np; ++c) dq[passive_v[c]] = -step[c];
+      pinocchio::integrate(kin.model, q, dq, q_try);
+      q = q_try;
+      hold(q);
+      linearize(q);
+      errors(gap, angle);
+    }
+    if (!(lu_p.rcond() > LU_RCOND_FLOOR)) return false;
+    for (Index c = 0; c < nm; ++c) Jm.col(c) = J.col(motor_v[c]).cwiseProduct(w);
+    VectorXd vm(nm);
+    for (Index c = 0; c < nm; ++c) vm[c] = v[motor_v[c]];
+    v.setZero();
+    for (Index c = 0; c < nm; ++c) v[motor_v[c]] = vm[c];
+    step = -lu_p.solve(Jm * vm);
+    for (Index c = 0; c < np; ++c) v[passive_v[c]] = step[c];
+    residual = std::max(gap, angle);
+    return true;
+  }
+
+  // Steps k0 .. k1 - 1 from (q, v) at step k0 (q, v updated in place). Row-major outputs:
+  // qs (steps + 1, nq), torque (steps, nm), drift and residual (steps + 1); references
+  // ref, v_ref, a_ref (steps + 1, nm).
+  Outcome run(Index k0, Index k1, VectorXd &q, VectorXd &v, const double *ref,
+              const double *v_ref, const double *a_ref, double *qs, double *torque,
+              double *drift, double *residual) {
+    using clock = std::chrono::steady_clock;
+    Outcome out;
+    out.reached = k0;
+    VectorXd q_next(nq);
+    for (Index k = k0; k < k1; ++k) {
+      try {
+        responses(q, v);
+      } catch (const std::exception &) {
+        out.stop = PINOCCHIO;
+        return out;
+      }
+      motor_values(q);
+      for (Index m = 0; m < nm; ++m) {
+        const Index i = k * nm + m;
+        wanted[m] = a_ref[i] + setup.kd * (v_ref[i] - v[motor_v[m]]) +
+                    setup.kp * (ref[i] - motors[m]) - a[motor_v[m]];
+        for (Index c = 0; c < nm; ++c) Rm(m, c) = Xm(motor_v[m], c);
+      }
+      lu_tau.compute(Rm);
+      tau = lu_tau.solve(wanted);
+      bool clip = false;
+      for (Index m = 0; m < nm; ++m) {
+        clipped[m] = std::min(std::max(tau[m], -setup.limit[m]), setup.limit[m]);
+        clip = clip || clipped[m] != tau[m];
+      }
+      v_start = v;
+      // the constrained dynamics is linear in the torques: a = a(0) + (d a / d tau) tau
+      v.noalias() += setup.dt * (a + Xc.bottomRows(nv) * clipped);
+      if (!v.allFinite()) {
+        v = v_start;
+        out.stop = DIVERGED;
+        return out;
+      }
+      v_step = setup.dt * v;
+      pinocchio::integrate(kin.model, q, v_step, q_next);
+      double d = 0.0, res = 0.0;
+      if (setup.project) {
+        const auto tick = clock::now();
+        const bool ok = project(q_next, v, d, res);
+        out.projection_seconds += std::chrono::duration<double>(clock::now() - tick).count();
+        if (!ok) {
+          v = v_start;
+          out.stop = PROJECTION;
+          return out;
+        }
+      } else {
+        pinocchio::forwardKinematics(kin.model, kinematics, q_next);
+        kin.residuals(kinematics, q_next, r);
+        double gap, angle;
+        errors(gap, angle);
+        d = res = std::max(gap, angle);
+      }
+      q = q_next;
+      out.saturated += clip;
+      std::copy(q.data(), q.data() + nq, qs + (k + 1) * nq);
+      std::copy(clipped.data(), clipped.data() + nm, torque + k * nm);
+      drift[k + 1] = d;
+      residual[k + 1] = res;
+      out.reached = k + 1;
+    }
+    return out;
+  }
+};
+
+}  // namespace rsrkit_sim

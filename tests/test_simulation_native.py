@@ -1,0 +1,148 @@
+"""The compiled simulation loop against the Python one and against Pinocchio itself.
+
+Both loops run the same steps (rsrkit.core.dynamics.native): the same trajectory to
+round-off, loops closed after every projection; a step the compiled light projection
+declines is redone by Python (its full path). The independent reference is Pinocchio's
+own ``constraintDynamics`` stepped by hand on the same model with the torques the run
+applied, projected by least squares as tests/test_pinocchio_dynamics.py does.
+"""
+
+from __future__ import annotations
+
+import contextlib
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import rsrkit
+from rsrkit.core.dynamics import native, projection
+from rsrkit.core.dynamics.simulation import SimulationSettings, track
+from rsrkit.core.solve.conditioning import closed_loop_tangent
+from rsrkit.rsr.trajectory import TrajectoryReading, input_trajectory
+
+needs_native = pytest.mark.skipif(not native.available(), reason=native.native_status())
+
+
+@pytest.fixture(scope="module")
+def double_window(double):
+    """The double layer through the tilt's start (coupled layers), 0.15 s."""
+    return input_trajectory(double, TrajectoryReading.smoothed(), start=4.9, stop=5.05)
+
+
+@pytest.fixture(scope="module")
+def cassie():
+    return rsrkit.load_example_robot("cassie")
+
+
+@pytest.fixture(scope="module")
+def single_window(single):
+    return input_trajectory(single, TrajectoryReading.smoothed(layers=1), start=4.9, stop=5.05)
+
+
+def _both(mech, inputs, settings=None):
+    fast = track(mech, inputs, inputs.q[0], settings)
+    with native.python_only():
+        slow = track(mech, inputs, inputs.q[0], settings)
+    return fast, slow
+
+
+def _same(fast, slow, scale):
+    assert fast.q.shape == slow.q.shape
+    np.testing.assert_allclose(fast.q, slow.q, rtol=0, atol=1e-11)
+    np.testing.assert_allclose(fast.torque, slow.torque, rtol=1e-8, atol=1e-9 * scale)
+    np.testing.assert_allclose(fast.loop_drift, slow.loop_drift, rtol=1e-3, atol=1e-15)
+    assert fast.saturated_steps == slow.saturated_steps
+    assert fast.projection_fallbacks == slow.projection_fallbacks
+    assert slow.native_steps == 0
+
+
+@needs_native
+@pytest.mark.parametrize("name", ["single", "double"])
+def test_the_compiled_loop_runs_the_python_loop_s_trajectory(name, request):
+    mech = request.getfixturevalue(name)
+    inputs = request.getfixturevalue(f"{name}_window")
+    fast, slow = _both(mech, inputs)
+    _same(fast, slow, np.abs(slow.torque).max())
+    assert fast.loop_drift.max() < 1e-9  # m, one 1 ms step before the projection
+    assert fast.loop_residual.max() < 1e-13 * mech.closed_loop.scale * 10
+    assert fast.projection_fallbacks == 0
+    assert fast.native_steps == fast.torque.shape[0]  # every step in C++
+
+
+@needs_native
+def test_the_compiled_loop_holds_the_loops_without_projection(double, double_window):
+    fast, slow = _both(double, double_window, SimulationSettings(stabilization="baumgarte"))
+    _same(fast, slow, np.abs(slow.torque).max())
+    assert (fast.loop_drift == fast.loop_residual).all()
+
+
+@needs_native
+def test_a_step_the_light_projection_declines_is_redone_by_python(
+    double, double_window, monkeypatch
+):
+    # a step limit below every correction: the light path declines every step, the
+    # compiled loop stops before each and Python's full projection takes it
+    monkeypatch.setattr(projection, "LIGHT_MAX_STEP", 1e-16)
+    fast, slow = _both(double, double_window)
+    assert slow.projection_fallbacks == fast.projection_fallbacks == fast.torque.shape[0]
+    assert fast.native_steps == 0
+    _same(fast, slow, np.abs(slow.torque).max())
+
+
+@pytest.mark.parametrize("loop", ["native", "python"])
+def test_each_loop_agrees_with_pinocchio_s_constraint_dynamics(loop, single, single_window):
+    """Every step replayed by Pinocchio's own constraintDynamics (the single layer has no
+    couplings: its loops are the whole mechanism). The motors are never projected, so
+    the run's motor velocities and accelerations are its motor-angle differences
+    (semi-implicit Euler); the passive velocities are the closed-loop tangent's."""
+    dt = 1e-3
+    if loop == "native" and not native.available():
+        pytest.skip(native.native_status())
+    with native.python_only() if loop == "python" else contextlib.nullcontext():
+        run = track(single, single_window, single_window.q[0], SimulationSettings(dt=dt))
+    assert (run.native_steps > 0) == (loop == "native")
+    model = single.model
+    data = model.createData()
+    w = SimulationSettings().baumgarte
+    models = single.rigid_constraint_models((w * w, 2.0 * w))
+    datas = pin.StdVec_RigidConstraintData()
+    for cm in models:
+        datas.append(cm.createData())
+    pin.initConstraintDynamics(model, data, models, datas)
+    prox = pin.ProximalSettings(1e-12, 1e-12, 50)
+    mq, mv = single.motor_q, single.motor_v
+    v_motors = np.diff(run.q[:, mq], axis=0) / dt  # v_m after each step
+    a_motors = np.diff(v_motors, axis=0) / dt
+    worst, scale = 0.0, np.abs(a_motors).max()
+    for k in range(1, run.torque.shape[0]):
+        q = run.q[k]
+        v = closed_loop_tangent(single, single.solver.constraint_jacobian(q)) @ v_motors[k - 1]
+        tau = np.zeros(model.nv)
+        tau[mv] = run.torque[k]
+        a = np.array(pin.constraintDynamics(model, data, q, v, tau, models, datas, prox))
+        worst = max(worst, np.abs(a[mv] - a_motors[k - 1]).max())
+    assert scale > 0.1  # rad/s^2: the motors do accelerate along this window
+    assert worst < 1e-7 * scale  # measured 3.5e-10 x: the round-off of the differences
+
+
+def test_a_run_the_compiled_loop_does_not_hold_is_refused_in_one_line(cassie):
+    """Cassie's passive block has idle freedoms (32 passive, 30 rows): no light path."""
+    from rsrkit.core.dynamics.projection import StateProjection
+    from rsrkit.core.dynamics.simulation import ConstrainedDynamics
+    from rsrkit.core.solve.closure import ClosureTolerance
+
+    settings = SimulationSettings()
+    dynamics = ConstrainedDynamics(cassie, settings)
+    projector = StateProjection(cassie, ClosureTolerance.relative(1e-13, cassie.scale), 1e-11)
+    why = native.refusal(dynamics, projector, settings)
+    if native.available():
+        assert why == (
+            "its passive block is not square (32 passive freedoms, 30 loop and coupling "
+            "rows): the light projection does not apply"
+        )
+    else:
+        assert why == native.native_status()
+    with native.python_only():
+        assert native.refusal(dynamics, projector, settings) == native.native_status()
+        assert not native.available()
