@@ -76,7 +76,7 @@ rsrkit_module(_sim_engine
   SOURCES sim_module.cpp
   INCLUDES src/rsrkit/core/solve/native
   LIBS pinocchio::pinocchio_default rsrkit_boost_python
-  OPTIONS -O2
+  OPTIONS -O3 -fno-math-errno
   AGAINST pinocchio)
 
 # The 3-RSR family's batch kernels: Eigen and pybind11 only.

@@ -17,14 +17,17 @@ rsrkit's before its projection (the drift of one step) and after it; MuJoCo's so
 equality constraints are never projected.
 
 single and double follow a window of the paper's trajectory (smoothed reading) from
-``--start``; cassie (example-robot-data) holds its motors at home. Ratios are printed,
-never asserted; the machine's load is printed before and after (other jobs share it).
+``--start``; cassie (example-robot-data) holds its motors at home. Times are CPU
+seconds of this process (``time.process_time``: what another job on the core does not
+add), the smallest of ``--rounds`` runs, with the wall clock beside rsrkit's. Ratios are
+printed, never asserted; the machine's load is printed before and after.
 """
 
 from __future__ import annotations
 
 import argparse
 import contextlib
+import functools
 import os
 import platform
 import time
@@ -68,9 +71,38 @@ def _case(name: str, start: float, duration: float):
     return mech, spline_reference(times, np.vstack([home, home])), mech.q0
 
 
-def _mujoco(mech, reference, q_start, dt: float, steps: int):
-    """(us per step with the servo targets set each step, us per bare mj_step,
-    largest loop error of MuJoCo's states) or a reason string."""
+def _cpu(run, rounds: int):
+    """(smallest CPU time of ``rounds`` calls [s], the last call's result)."""
+    best, out = float("inf"), None
+    for _ in range(rounds):
+        tick = time.process_time()
+        out = run()
+        best = min(best, time.process_time() - tick)
+    return best, out
+
+
+def _refusal(mech, settings) -> str | None:
+    """Why the compiled loop does not take this robot's run (None: it does)."""
+    from rsrkit.core.dynamics.projection import StateProjection
+    from rsrkit.core.dynamics.simulation import (
+        PROJECTION_ACCEPT,
+        PROJECTION_TOLERANCE,
+        ConstrainedDynamics,
+    )
+    from rsrkit.core.solve.closure import ClosureTolerance
+
+    projector = StateProjection(
+        mech,
+        ClosureTolerance.relative(PROJECTION_TOLERANCE, mech.scale),
+        PROJECTION_ACCEPT * mech.scale,
+        settings.projection,
+    )
+    return native.refusal(ConstrainedDynamics(mech, settings), projector, settings)
+
+
+def _mujoco(mech, reference, q_start, dt: float, steps: int, rounds: int):
+    """(CPU s per step with the servo targets set each step, per bare mj_step, largest
+    loop error of MuJoCo's states) or a reason string."""
     try:
         export = export_mjcf(mech, MjcfSettings(timestep=dt, force_limits=False), meshes="none")
         model = load_model(export.xml)
@@ -94,17 +126,19 @@ def _mujoco(mech, reference, q_start, dt: float, steps: int):
         data.qpos[:] = qpos0
         mujoco.mj_forward(model, data)
 
-    reset()
-    tick = time.perf_counter()
-    for k in range(steps):
-        data.ctrl[:] = ctrl[k + 1]
-        mujoco.mj_step(model, data)
-    fed = (time.perf_counter() - tick) / steps
-    reset()
-    data.ctrl[:] = ctrl[0]
-    tick = time.perf_counter()
-    mujoco.mj_step(model, data, nstep=steps)
-    bare = (time.perf_counter() - tick) / steps
+    def fed_run():
+        reset()
+        for k in range(steps):
+            data.ctrl[:] = ctrl[k + 1]
+            mujoco.mj_step(model, data)
+
+    def bare_run():
+        reset()
+        data.ctrl[:] = ctrl[0]
+        mujoco.mj_step(model, data, nstep=steps)
+
+    fed = _cpu(fed_run, rounds)[0] / steps
+    bare = _cpu(bare_run, rounds)[0] / steps
     reset()
     drift = 0.0
     every = max(1, steps // 200)
@@ -122,6 +156,7 @@ def main() -> None:
     parser.add_argument("--dt", type=float, default=5e-4, help="time step [s]")
     parser.add_argument("--duration", type=float, default=1.0, help="simulated time [s]")
     parser.add_argument("--start", type=float, default=4.5, help="trajectory window start [s]")
+    parser.add_argument("--rounds", type=int, default=3, help="timed runs; the least CPU wins")
     parser.add_argument(
         "--robots", nargs="+", default=["single", "double", "cassie"], help="robots"
     )
@@ -140,40 +175,45 @@ def main() -> None:
             f"{len(cl.couplings)} couplings, {cl.motors.v.size} motors), dt {args.dt * 1e3:g} ms, "
             f"{args.duration:g} s simulated:"
         )
-        runs = {}
+        runs, cpu = {}, {}
+        why = _refusal(mech, settings)
         for label in ("native", "python"):
-            if label == "native" and not native.available():
-                print("  rsrkit native: not available")
+            if label == "native" and why is not None:
+                print(f"  rsrkit native: not taken ({why}): the Python loop runs")
                 continue
             context = native.python_only() if label == "python" else contextlib.nullcontext()
             with context:
-                r = track(mech, reference, q_start, settings, progress=False)
+                cpu[label], r = _cpu(
+                    functools.partial(track, mech, reference, q_start, settings, progress=False),
+                    args.rounds,
+                )
             runs[label] = r
             steps = r.torque.shape[0]
             print(
-                f"  rsrkit {label:6s}: {r.wall_time / steps * 1e6:8.1f} us/step "
-                f"(projection {r.projection_time / steps * 1e6:.1f} us, "
-                f"{r.projection_fallbacks} fallbacks); loop drift {r.loop_drift.max():.1e} "
-                f"before the projection, {r.loop_residual.max():.1e} after"
+                f"  rsrkit {label:6s}: {cpu[label] / steps * 1e6:8.1f} us/step CPU "
+                f"({r.wall_time / steps * 1e6:.1f} wall; projection "
+                f"{r.projection_time / steps * 1e6:.1f} wall, {r.projection_fallbacks} "
+                f"fallbacks, {r.native_steps} steps native); loop drift "
+                f"{r.loop_drift.max():.1e} before the projection, {r.loop_residual.max():.1e} after"
             )
         if "native" in runs and "python" in runs:
             a, b = runs["native"], runs["python"]
             print(
-                f"  native vs python: {b.wall_time / a.wall_time:.1f}x faster; "
+                f"  native vs python: {cpu['python'] / cpu['native']:.1f}x less CPU; "
                 f"largest configuration difference {np.abs(a.q - b.q).max():.1e}"
             )
         steps = next(iter(runs.values())).torque.shape[0]
-        found = _mujoco(mech, reference, q_start, args.dt, steps)
+        found = _mujoco(mech, reference, q_start, args.dt, steps, args.rounds)
         if isinstance(found, str):
             print(f"  MuJoCo: {found}")
             continue
         fed, bare, drift = found
         print(
-            f"  MuJoCo mj_step: {fed * 1e6:8.1f} us/step with the targets set from Python, "
-            f"{bare * 1e6:.1f} us bare; loop drift {drift:.1e}"
+            f"  MuJoCo mj_step: {fed * 1e6:8.1f} us/step CPU with the targets set from "
+            f"Python, {bare * 1e6:.1f} us bare; loop drift {drift:.1e}"
         )
         for label, r in runs.items():
-            per = r.wall_time / r.torque.shape[0]
+            per = cpu[label] / r.torque.shape[0]
             print(
                 f"  rsrkit {label} / MuJoCo: {per / fed:.2f}x the fed step, {per / bare:.2f}x "
                 "the bare one"

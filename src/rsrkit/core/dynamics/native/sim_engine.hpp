@@ -84,7 +84,7 @@ class Simulator {
   Data dyn, kinematics;  // one for the dynamics, one for the projection's Jacobians
   pinocchio::ProximalSettings prox;
   // buffers
-  VectorXd tau0, a, v_step, q_try, dq, r, wr, step, motors, held, wanted, tau, clipped, v_start;
+  VectorXd tau0, a, v_step, q_try, dq, target, vm, r, wr, step, motors, held, wanted, tau, clipped, v_start;
   MatrixXd directions, Z, shift, Xm, Xg, Xc, Rm, J, Jp, Jm, GXg, rhs, mu_c;
   Eigen::PartialPivLU<MatrixXd> lu_tau, lu_p, lu_g;
 
@@ -119,6 +119,8 @@ class Simulator {
     a.resize(nv);
     v_step.resize(nv);
     q_try.resize(nq);
+    target.resize(ng);
+    vm.resize(nm);
     dq.setZero(nv);
     r.resize(kin.rows);
     wr.resize(kin.rows);
@@ -179,11 +181,12 @@ class Simulator {
       Xg = Z.bottomRightCorner(nv, ng);
       const auto Xcv = Xc.bottomRows(nv);
       // desired G a: zero coupling acceleration with the Baumgarte correction
-      VectorXd target = -setup.loop_kd * (setup.G * v);
+      target.noalias() = -setup.loop_kd * (setup.G * v);
       Index i = 0;
       for (const auto &c : kin.spec.couplings)
         target[i++] -= setup.loop_kp * (q[c.follower_q] - c.multiplier * q[c.leader_q] - c.offset);
-      rhs.col(0) = target - setup.G * a;
+      rhs.col(0) = target;
+      rhs.col(0).noalias() -= setup.G * a;
       rhs.middleCols(1, nm).noalias() = setup.G * Xm;
       rhs.rightCols(nm).noalias() = setup.G * Xcv;
       GXg.noalias() = setup.G * Xg;
@@ -224,12 +227,12 @@ class Simulator {
     }
     if (!(lu_p.rcond() > LU_RCOND_FLOOR)) return false;
     for (Index c = 0; c < nm; ++c) Jm.col(c) = J.col(motor_v[c]).cwiseProduct(w);
-    VectorXd vm(nm);
     for (Index c = 0; c < nm; ++c) vm[c] = v[motor_v[c]];
     v.setZero();
     for (Index c = 0; c < nm; ++c) v[motor_v[c]] = vm[c];
-    step = -lu_p.solve(Jm * vm);
-    for (Index c = 0; c < np; ++c) v[passive_v[c]] = step[c];
+    wr.noalias() = Jm * vm;
+    step = lu_p.solve(wr);
+    for (Index c = 0; c < np; ++c) v[passive_v[c]] = -step[c];
     residual = std::max(gap, angle);
     return true;
   }
