@@ -145,7 +145,10 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_written_loops_close_after_rsrkits_solve_at_home",
     ),
     "test_servers_hostile.py": ("test_ctrl_c_stops_the_explorer_promptly_after_hostile_messages",),
-    "test_simulation_native.py": ("test_the_compiled_loop_runs_the_python_loop_s_trajectory",),
+    "test_simulation_native.py": (
+        "test_the_compiled_loop_runs_other_robots_as_python_does",
+        "test_the_compiled_loop_runs_the_python_loop_s_trajectory",
+    ),
     "test_trajectory_csv.py": ("test_a_motor_csv_is_simulated_and_tracked",),
     "test_view_cli.py": (
         "test_server_dies_with_its_parent",

@@ -17,9 +17,12 @@ import pytest
 
 import rsrkit
 from rsrkit.core.dynamics import native, projection
+from rsrkit.core.dynamics.reference import spline_reference
 from rsrkit.core.dynamics.simulation import SimulationSettings, track
 from rsrkit.core.solve.conditioning import closed_loop_tangent
 from rsrkit.rsr.trajectory import TrajectoryReading, input_trajectory
+
+from .robot_corpus import load_robot
 
 needs_native = pytest.mark.skipif(not native.available(), reason=native.native_status())
 
@@ -40,10 +43,11 @@ def single_window(single):
     return input_trajectory(single, TrajectoryReading.smoothed(layers=1), start=4.9, stop=5.05)
 
 
-def _both(mech, inputs, settings=None):
-    fast = track(mech, inputs, inputs.q[0], settings)
+def _both(mech, reference, settings=None, start=None):
+    start = reference.q[0] if start is None else start
+    fast = track(mech, reference, start, settings)
     with native.python_only():
-        slow = track(mech, inputs, inputs.q[0], settings)
+        slow = track(mech, reference, start, settings)
     return fast, slow
 
 
@@ -68,6 +72,22 @@ def test_the_compiled_loop_runs_the_python_loop_s_trajectory(name, request):
     assert fast.loop_residual.max() < 1e-13 * mech.closed_loop.scale * 10
     assert fast.projection_fallbacks == 0
     assert fast.native_steps == fast.torque.shape[0]  # every step in C++
+
+
+@needs_native
+@pytest.mark.parametrize("name", ["5bar_linkage_iso6d", "digit_like_2legs"])
+def test_the_compiled_loop_runs_other_robots_as_python_does(name, tmp_path):
+    """A 6d loop (the frame-anchor rows, Jlog6) and a 12-motor robot whose passive block
+    splits into independent blocks, each moved off home by its motors for 50 ms."""
+    mech = load_robot(name, tmp_path)
+    home = mech.motor_values(mech.q0)
+    offset = np.random.default_rng(3).uniform(-0.05, 0.05, home.size)
+    reference = spline_reference([0.0, 0.05], np.vstack([home, home + offset]))
+    fast, slow = _both(mech, reference, start=mech.q0)
+    _same(fast, slow, np.abs(slow.torque).max())
+    assert fast.native_steps == fast.torque.shape[0] == 50
+    assert np.abs(fast.q[-1] - fast.q[0]).max() > 1e-3  # it moved
+    assert fast.loop_residual.max() < 1e-12 * mech.scale
 
 
 @needs_native

@@ -135,7 +135,6 @@ def simulator(
     cl = dynamics.cl
     block = projector.block
     project = bool(settings.uses_projection)
-    m = cl.motors
     setup = {
         "dt": float(settings.dt),
         "kp": float(gains[0]),
@@ -152,6 +151,15 @@ def simulator(
         "limit": np.asarray(limit, dtype=float),
         "max_step": np.asarray(projector.max_step, dtype=float),
     }
+    try:
+        return _build(cl, dynamics, block, setup)
+    except (TypeError, ValueError):  # a model the loop cannot hold: Python runs it
+        return None
+
+
+def _build(cl: Any, dynamics: Any, block: Any, setup: dict) -> Any:
+    """The extension's Simulator: the model, the loops' constraint models and kinematics."""
+    m = cl.motors
     return _module.Simulator(
         cl.model,
         dynamics.constraints,

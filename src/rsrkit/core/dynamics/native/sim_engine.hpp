@@ -150,10 +150,14 @@ class Simulator {
   // The motor values of q (atan2 of cos, sin for continuous motors).
   void motor_values(const VectorXd &q) { kin.motor_values(q, motors); }
 
-  void hold(VectorXd &q) {
-    if (!continuous) return;
+  // Continuous motors (cos, sin) are reset to the values held at the step's start
+  // (structure.held of projection.py's light path), computed once per projection.
+  void compute_held(const VectorXd &q) {
     kin.motor_values(q, motors);
     kin.held_values(motors, held);
+  }
+
+  void hold(VectorXd &q) const {
     for (Index i = 0; i < held.size(); ++i) q[kin.spec.motor_q[i]] = held[i];
   }
 
@@ -201,7 +205,10 @@ class Simulator {
   // The light projection of (q, v) in place; false where it cannot vouch for its answer.
   bool project(VectorXd &q, VectorXd &v, double &drift, double &residual) {
     const VectorXd &w = kin.row_weight;
-    hold(q);
+    if (continuous) {
+      compute_held(q);
+      hold(q);
+    }
     linearize(q);
     double gap, angle;
     errors(gap, angle);
@@ -221,7 +228,7 @@ class Simulator {
       for (Index c = 0; c < np; ++c) dq[passive_v[c]] = -step[c];
       pinocchio::integrate(kin.model, q, dq, q_try);
       q = q_try;
-      hold(q);
+      if (continuous) hold(q);
       linearize(q);
       errors(gap, angle);
     }
