@@ -17,7 +17,8 @@ rsrkit's before its projection (the drift of one step) and after it; MuJoCo's so
 equality constraints are never projected.
 
 single and double follow a window of the paper's trajectory (smoothed reading) from
-``--start``; cassie (example-robot-data) holds its motors at home. Times are CPU
+``--start``; cassie (example-robot-data) and any robot of tests/robot_corpus.py (e.g.
+digit_like_2legs, 12 motors) hold their motors at home, under gravity. Times are CPU
 seconds of this process (``time.process_time``: what another job on the core does not
 add), the smallest of ``--rounds`` runs, with the wall clock beside rsrkit's. Ratios are
 printed, never asserted; the machine's load is printed before and after.
@@ -30,7 +31,10 @@ import contextlib
 import functools
 import os
 import platform
+import sys
+import tempfile
 import time
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -47,6 +51,8 @@ from rsrkit.interop.mujoco_check import (
     qpos_from_configuration,
 )
 from rsrkit.rsr.trajectory import TrajectoryReading, input_trajectory
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def _load() -> str:
@@ -65,7 +71,13 @@ def _case(name: str, start: float, duration: float):
         reading = TrajectoryReading.smoothed(layers=layers)
         inputs = input_trajectory(mech, reading, start=start, stop=start + duration)
         return mech, inputs, inputs.q[0]
-    mech = rsrkit.load_example_robot(name)
+    if name == "cassie":
+        mech = rsrkit.load_example_robot(name)
+    else:  # a robot of the test corpus
+        sys.path.insert(0, str(ROOT))
+        from tests.robot_corpus import load_robot
+
+        mech = load_robot(name, Path(tempfile.mkdtemp()))
     home = mech.motor_values(mech.q0)
     times = np.array([0.0, duration])
     return mech, spline_reference(times, np.vstack([home, home])), mech.q0
@@ -182,11 +194,17 @@ def main() -> None:
                 print(f"  rsrkit native: not taken ({why}): the Python loop runs")
                 continue
             context = native.python_only() if label == "python" else contextlib.nullcontext()
-            with context:
-                cpu[label], r = _cpu(
-                    functools.partial(track, mech, reference, q_start, settings, progress=False),
-                    args.rounds,
-                )
+            try:
+                with context:
+                    cpu[label], r = _cpu(
+                        functools.partial(
+                            track, mech, reference, q_start, settings, progress=False
+                        ),
+                        args.rounds,
+                    )
+            except RsrkitError as exc:  # the same on both loops (a singular configuration)
+                print(f"  rsrkit {label}: {exc}")
+                continue
             runs[label] = r
             steps = r.torque.shape[0]
             print(
@@ -202,6 +220,8 @@ def main() -> None:
                 f"  native vs python: {cpu['python'] / cpu['native']:.1f}x less CPU; "
                 f"largest configuration difference {np.abs(a.q - b.q).max():.1e}"
             )
+        if not runs:
+            continue
         steps = next(iter(runs.values())).torque.shape[0]
         found = _mujoco(mech, reference, q_start, args.dt, steps, args.rounds)
         if isinstance(found, str):
