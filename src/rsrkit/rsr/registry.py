@@ -179,8 +179,13 @@ def load(
             trust=trust,
             package_dirs=package_dirs,
         )
-    if source.kind == EXAMPLE:
-        return load_example_robot(source.name)
+    if source.kind == EXAMPLE:  # the robot's own needs unless the caller asked otherwise
+        return load_example_robot(
+            source.name,
+            tolerance=None if tolerance == DEFAULT_TOLERANCE else tolerance,
+            respect_limits=None if respect_limits else False,
+            trust=trust,
+        )
     text, sidecar, folder = read_folder(source.local_path())
     return _load(
         text, sidecar, folder.name, folder, tolerance, respect_limits, mimic, trust, package_dirs

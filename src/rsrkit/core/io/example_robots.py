@@ -68,13 +68,22 @@ def list_example_robots() -> list[str]:
     return sorted({*EXAMPLE_ROBOTS, *EXAMPLE_TREES})
 
 
-def load_example_robot(name: str) -> Mechanism:
+def load_example_robot(
+    name: str,
+    *,
+    tolerance: float | None = None,
+    respect_limits: bool | None = None,
+    trust: bool = False,
+) -> Mechanism:
     """A robot of example-robot-data by its name there, loaded with its loops and motors.
 
     Args:
         name: one of [`list_example_robots`][] (``"cassie"``, ``"ur5"``, ``"talos"``, ...);
             a tree is loaded with its root fixed and every one-DOF joint a motor
             (the module docstring).
+        tolerance, respect_limits: as ``rsrkit.load``; None: what the robot needs (its
+            entry in [`rsrkit.core.io.known_robots`][], else the defaults).
+        trust: as ``rsrkit.load``.
     """
     known = isinstance(name, str) and (name in EXAMPLE_ROBOTS or name in EXAMPLE_TREES)
     if not known:
@@ -84,6 +93,7 @@ def load_example_robot(name: str) -> Mechanism:
     root = example_robot_data_dir()
     if name in EXAMPLE_TREES:
         text, sidecar, path = read_example_tree(name)
+        given = {} if tolerance is None else {"tolerance": tolerance}
         return load_text(
             text,
             sidecar,
@@ -91,14 +101,18 @@ def load_example_robot(name: str) -> Mechanism:
             package_dir=path.parent,
             package_dirs=tree_package_dirs(),
             mimic=False,
+            respect_limits=True if respect_limits is None else respect_limits,
+            trust=trust,
+            **given,
         )
     entry = EXAMPLE_ROBOTS[name]
     return load_sdf(
         root / entry.path,
         motors=entry.motors,
         name=name,
-        tolerance=entry.tolerance,
-        respect_limits=entry.respect_limits,
+        tolerance=entry.tolerance if tolerance is None else tolerance,
+        respect_limits=entry.respect_limits if respect_limits is None else respect_limits,
+        trust=trust,
         package_dirs=[root],
         singular_rcond=entry.singular_rcond,
         end_effectors=entry.end_effectors or None,
