@@ -44,6 +44,7 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_the_identification_jacobian_is_the_derivative_of_re_solved_forward_kinematics",
     ),
     "test_calibration_corpus.py": ("test_calibration_recovers_a_perturbed_corpus_robot",),
+    "test_example_options.py": ("test_cassie_keeps_its_needs_unless_asked",),
     "test_canonical_json.py": (
         "test_numpys_simd_paths_off_print_the_same_bytes",
         "test_the_text_reads_back_within_5e_12_of_the_value",
