@@ -128,7 +128,7 @@ def test_a_loop_mujoco_cannot_hold_is_refused_in_one_line_and_nothing_written(tm
     folder = _four_bar(tmp_path, coupler=feather)
     out = tmp_path / "out" / "four_bar.xml"
     code, err = _export(capsys, folder, out)
-    assert code == 2 and err.count("\n") == 1, err
+    assert code == 2 and len(_error_lines(err)) == 1, err
     assert "loops of four_bar do not hold in MuJoCo" in err and "more than 0.001" in err
     assert not out.parent.exists()
     # in zero gravity nothing loads the loop: the same model holds, and is written
@@ -144,13 +144,19 @@ def test_a_loop_mujoco_cannot_hold_is_refused_in_one_line_and_nothing_written(tm
     assert gaps.max() > 1e-3  # what the check refused: the loop opens by millimetres
 
 
+def _error_lines(err: str) -> list[str]:
+    """The error lines of stderr (the loader's notes, such as the home search's choice for
+    a four-bar whose neutral does not close, are not errors)."""
+    return [line for line in err.splitlines() if ": error: " in line]
+
+
 def test_a_model_without_any_usable_inertia_is_refused_naming_a_body(tmp_path, capsys):
     folder = _four_bar(tmp_path)
     text = (folder / "robot.urdf").read_text()
     (folder / "robot.urdf").write_text(_INERTIAL.sub("", text))
     out = tmp_path / "none.xml"
     code, err = _export(capsys, folder, out)
-    assert code == 2 and err.count("\n") == 1
+    assert code == 2 and len(_error_lines(err)) == 1, err
     assert "no moving body of four_bar has a usable mass and inertia (e.g. 'A')" in err
     assert not out.exists() and list(tmp_path.iterdir()) == [folder]
 
@@ -159,7 +165,7 @@ def test_without_mujoco_export_mjcf_refuses_unless_told_not_to_check(tmp_path, c
     monkeypatch.setitem(sys.modules, "mujoco", None)  # import mujoco raises ImportError
     out = tmp_path / "four_bar.xml"
     code, err = _export(capsys, FOUR_BAR, out)
-    assert code == 2 and err.count("\n") == 1 and not out.exists()
+    assert code == 2 and len(_error_lines(err)) == 1 and not out.exists(), err
     assert "MuJoCo is not installed" in err and "--no-check" in err
     code, report = _export(capsys, FOUR_BAR, out, "--no-check")
     assert code == 0 and report["check"] is None and out.is_file()

@@ -13,6 +13,8 @@ from ..errors import ParameterError
 from ._robot import mechanism, model_label
 from .options import add_mechanism_arguments, add_model_arguments
 
+__all__ = ["HELP", "NAME", "add_arguments", "run"]
+
 NAME = "calibrate"
 HELP = (
     "identify motor zero offsets and joint placements (any robot) or a family's design "

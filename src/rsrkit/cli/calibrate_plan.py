@@ -15,6 +15,8 @@ from ..errors import ParameterError
 from ._robot import add_robot_arguments, robot
 from .options import check_count, check_number, count
 
+__all__ = ["HELP", "MAX_SPREAD", "NAME", "add_arguments", "plan_csv", "run"]
+
 NAME = "calibrate-plan"
 HELP = (
     "propose K reachable, regular motor settings that maximise the identifiability of a "

@@ -96,12 +96,10 @@ class HomeChoice:
             else f"singular, reciprocal condition {self.rcond:.2e}: forward kinematics "
             "refuses here, give another with --home"
         )
-        tail = f" ({why})" if why else ""
+        tail = f"; not taken: {why}" if why else ""
         asked = f" {self.asked}," if self.asked else ""
-        return (
-            f"{name}: home{asked} closed from the {self.start} start inside the limits, "
-            f"{state}{tail}"
-        )
+        start = self.start if self.start.endswith("start") else f"{self.start} start"
+        return f"{name}: home{asked} closed from the {start}, inside the limits, {state}{tail}"
 
 
 @dataclass(frozen=True)
