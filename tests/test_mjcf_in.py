@@ -237,8 +237,13 @@ def test_meshes_are_read_only_from_the_model_folder(tmp_path, four_bar):
         rsrkit.load(folder / "robot.xml")
 
 
-def test_convert_refuses_an_mjcf_file_in_one_line(four_bar, tmp_path, capsys):
-    assert main(["convert", str(four_bar), str(tmp_path / "out")]) == 2
-    err = capsys.readouterr().err.strip()
-    assert len(err.splitlines()) == 1 and "not converted to a model folder yet" in err
-    assert not (tmp_path / "out").exists()
+def test_convert_writes_an_mjcf_file_as_a_model_folder(four_bar, tmp_path):
+    """The written folder is the four-bar (tests/test_mjcf_convert.py checks it against MuJoCo)."""
+    assert main(["convert", str(four_bar), str(tmp_path / "out")]) == 0
+    again = rsrkit.load(tmp_path / "out")
+    sol = again.forward_kinematics(np.array([0.25]))
+    model = again.closed_loop.model
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, sol.q)
+    b = data.oMf[model.getFrameId("mjcf_connect0_b")].translation
+    np.testing.assert_allclose(b[:2], _closed_form(0.25), atol=1e-9)

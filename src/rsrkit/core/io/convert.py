@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import tempfile
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import replace
 from pathlib import Path
@@ -46,11 +47,13 @@ from .example_robots import (
 from .files import read_bounded
 from .folder import write_model_folder
 from .formats import EXAMPLE, MJCF, SDF, SIDECAR_FILE, URDF_FILE, ModelSource, model_source
-from .loader import read_folder
+from .loader import load_folder, read_folder
+from .mjcf import composite_parts, load_mjcf
 from .resources import ResourceRoots, dae_textures, example_robot_data_robots
 from .sdf import SdfConversion, read_sdf, with_motors
 from .sidecar import LoopSidecar, parse_sidecar, safe_yaml
 from .urdf import check_urdf, parse_xml, robot_of
+from .urdf_writer import check_same_mechanism, mechanism_folder_text, with_notes
 
 __all__ = ["convert"]
 
@@ -117,10 +120,7 @@ def _convert(found: ModelSource, out: Path, stage: _Stage, motors: Sequence[str]
         conv = with_motors(conv, entry.motors if motors is None else motors)
         return _write_sdf(conv, out, stage)
     if found.kind == MJCF:
-        raise ModelFormatError(
-            f"{found.name}: an MJCF file is not converted to a model folder yet; every "
-            "command reads it directly (--model robot.xml)"
-        )
+        return _write_mjcf(found.local_path(), out, stage, motors)
     if found.kind == SDF:
         conv = read_sdf(found.local_path())
         return _write_sdf(conv if motors is None else with_motors(conv, motors), out, stage)
@@ -183,6 +183,29 @@ def _write_sdf(conv: SdfConversion, out: Path, stage: _Stage) -> Path:
     roots = conv.resources or ResourceRoots.of_model(Path(conv.source).parent)
     urdf_xml, files = _bundle(conv.written_urdf_xml(), roots, conv.source or "<sdf>", stage)
     return write_model_folder(out, urdf_xml, sidecar_of(conv).to_yaml(), files)
+
+
+def _write_mjcf(path: Path, out: Path, stage: _Stage, motors: Sequence[str] | None) -> Path:
+    """An MJCF file as a model folder: loaded ([`load_mjcf`][rsrkit.core.io.mjcf.load_mjcf]),
+    written by [`mechanism_folder_text`][rsrkit.core.io.urdf_writer.mechanism_folder_text]
+    (a body's several joints named as in the file), its meshes bundled, and the folder
+    loaded again and checked to be the same mechanism
+    ([`check_same_mechanism`][rsrkit.core.io.urdf_writer.check_same_mechanism]) before
+    ``out`` is written; with ``motors``, the folder with them must load too."""
+    where = str(path)
+    source = load_mjcf(path)
+    written = mechanism_folder_text(source, part_names=composite_parts(path), where=where)
+    stage("read")
+    roots = source.resources or ResourceRoots.of_model(path.parent)
+    urdf_xml, files = _bundle(written.urdf_xml, roots, where, stage)
+    urdf_xml = with_notes(urdf_xml, written.notes)  # the bundled tree lost the comment
+    sidecar = _with_motors(written.sidecar, urdf_xml, motors, where)
+    with tempfile.TemporaryDirectory(prefix="rsrkit-convert-") as tmp:
+        staged = write_model_folder(Path(tmp) / "a", urdf_xml, written.sidecar.to_yaml(), files)
+        check_same_mechanism(source, load_folder(staged), where)
+        if motors is not None:
+            load_folder(write_model_folder(Path(tmp) / "b", urdf_xml, sidecar.to_yaml(), files))
+    return write_model_folder(out, urdf_xml, sidecar.to_yaml(), files)
 
 
 def _check_meshes(meshes: list[Path], where: str) -> None:

@@ -47,7 +47,7 @@ from .loader import assemble, motor_actuation
 from .resources import ResourceRoots
 from .xml_input import read_xml_file
 
-__all__ = ["load_mjcf"]
+__all__ = ["composite_parts", "load_mjcf"]
 
 #: Elements whose ``file`` attribute names a file, and the compiler folder it is relative to.
 _FILE_ELEMENTS = {
@@ -118,6 +118,18 @@ def load_mjcf(
         respect_limits=respect_limits,
         resources=roots,
     )
+
+
+def composite_parts(path: str | os.PathLike) -> dict[str, list[str]]:
+    """The joints of each body with several, by the name Pinocchio's parser gives the one
+    composite joint it makes of them (``Composite_<first joint>``), in the file's order."""
+    root = read_xml_file(Path(path), MAX_URDF_BYTES, "MJCF file")
+    parts: dict[str, list[str]] = {}
+    for body in root.iter("body"):
+        names = [j.get("name", "") for j in body.iterfind("joint")]
+        if len(names) > 1 and all(names):
+            parts[f"Composite_{names[0]}"] = names
+    return parts
 
 
 #: The ``<equality>`` elements read: loops (by Pinocchio) and couplings (here).

@@ -1,0 +1,465 @@
+"""Any loaded Mechanism written as a model folder's text: ``robot.urdf`` + ``robot.yaml``.
+
+[`mechanism_folder_text`][] reads only what a Mechanism holds (its Pinocchio ``model``,
+``visual_model`` / ``collision_model``, ``closures``, ``couplings``, ``actuation`` and
+home ``q0``), so it writes a robot whatever format it was read from (an MJCF file, a model
+built in code, a calibrated model); [`check_same_mechanism`][] then proves the written
+folder is the same mechanism. The rules:
+
+- **Links are joint frames.** One URDF link per Pinocchio joint, at the joint's frame:
+  named after a BODY frame of that joint at the identity (the body coincides with the
+  joint), else ``<joint>_link`` (the root: ``root_link``). Every other BODY or OP_FRAME
+  frame (an MJCF body offset from its joint, a site, a loop frame) is a link on a fixed
+  joint at its placement, so every frame name survives, as a BODY frame; each fixed
+  joint is named after the source's FIXED_JOINT frame when there is one, else
+  ``<frame>_fixed``; generated names never repeat a name of the source.
+- **Joints.** RX/RY/RZ and unaligned revolutes are ``revolute``, PX/PY/PZ and unaligned
+  prismatics ``prismatic``, a continuous joint (cos, sin) ``continuous``, a free flyer
+  ``floating``, a planar joint ``planar``; a spherical joint is a placeholder revolute that
+  the sidecar replaces (``joint_name`` / ``joint_type: SPHERICAL``, the same placement
+  and the same q); a composite joint (Pinocchio's MJCF body with several joints) is a
+  chain of its parts through massless links (``part_names`` names them, default
+  ``<joint>_<k>``), the body on the last. Other joint types are refused, naming them.
+- **Limits.** A range that is not finite (an MJCF hinge or slide without ``range``) is
+  written as +-``NO_LIMIT`` = 1e16 (URDF has no infinity; a revolute's range then spans a
+  full turn and is solved modulo 2 pi, a motor's is never reached); an effort or
+  velocity limit that is not finite as 0 (URDF's "none": rsrkit's simulation and MJCF
+  export read 0 as no limit).
+- **Inertia**: ``model.inertias[j]`` (mass, centre of mass in the joint frame, inertia about
+  it in the joint frame's axes) on the joint's link; couplings as ``<mimic>`` on the
+  follower; motors as ``name_mot``; loops in ``closed_loop`` / ``type``; the home
+  ``q0`` of every one-dof joint as ``rsrkit.home``.
+- **Geometry**: boxes, spheres, cylinders and meshes (their files as the geometry names
+  them, for the caller to bundle) on the joint's link at their placement; URDF has no
+  capsule (Pinocchio's URDF parser refuses the element) nor ellipsoid: a capsule is
+  written as the cylinder that holds it (its radius, length + 2 radius), other shapes
+  are left out; each such change is one line of ``notes`` and of a comment atop the URDF.
+
+Numbers are in the canonical form of ``rsrkit._canonical``: lengths within 5e-12 of
+their group's scale, angles within 5e-13 rad.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from ..._canonical import canonical_urdf
+from ...errors import ModelFormatError
+from ..mechanism import Mechanism
+from .sdf.rigid import matrix_rpy
+from .sidecar import LoopSidecar
+
+__all__ = [
+    "NO_LIMIT",
+    "SAME_TOLERANCE",
+    "WrittenMechanism",
+    "check_same_mechanism",
+    "mechanism_folder_text",
+    "with_notes",
+]
+
+#: The range written for a joint without one [rad or m] (URDF has no infinity).
+NO_LIMIT = 1e16
+#: Largest difference of a frame's world placement between a mechanism and its written
+#: folder, relative to the mechanism's scale (positions) or in rad (rotation matrices).
+SAME_TOLERANCE = 1e-9
+
+_AXES = {"X": (1.0, 0.0, 0.0), "Y": (0.0, 1.0, 0.0), "Z": (0.0, 0.0, 1.0)}
+_KEPT_FRAMES = (pin.FrameType.BODY, pin.FrameType.OP_FRAME)
+
+
+@dataclass(frozen=True)
+class WrittenMechanism:
+    """A mechanism as a model folder's text.
+
+    Attributes:
+        urdf_xml: the robot.urdf text (mesh ``filename`` as the geometry names its file).
+        sidecar: the robot.yaml contents.
+        notes: what the URDF could not say and how it was written, one line each.
+        q_slices: URDF joint name -> (q index in the source model, nq), every moving joint
+            (a composite's parts cut from its q).
+    """
+
+    urdf_xml: str
+    sidecar: LoopSidecar
+    notes: tuple[str, ...]
+    q_slices: dict[str, tuple[int, int]]
+
+
+def _num(x: float) -> str:
+    return repr(float(x) + 0.0)
+
+
+def _vec(values) -> str:
+    return " ".join(_num(v) for v in values)
+
+
+def _origin(parent: ET.Element, placement: pin.SE3) -> None:
+    rpy = matrix_rpy(np.asarray(placement.rotation))
+    ET.SubElement(parent, "origin", xyz=_vec(placement.translation), rpy=_vec(rpy))
+
+
+class _Names:
+    """Fresh names that repeat no name of the source nor one already given."""
+
+    def __init__(self, taken: set[str]):
+        self.taken = set(taken)
+
+    def fresh(self, base: str) -> str:
+        name, k = base, 1
+        while name in self.taken:
+            name = f"{base}_{k}"
+            k += 1
+        self.taken.add(name)
+        return name
+
+
+def _one_dof(joint, where: str, name: str) -> tuple[str, tuple[float, ...]]:
+    """(URDF type, axis) of a Pinocchio joint model that URDF says directly."""
+    kind = joint.shortname()
+    for prefix, urdf in (("JointModelR", "revolute"), ("JointModelP", "prismatic")):
+        if kind in (f"{prefix}{a}" for a in "XYZ"):
+            return urdf, _AXES[kind[-1]]
+    if kind == "JointModelRevoluteUnaligned":
+        return "revolute", tuple(joint.extract().axis)
+    if kind == "JointModelPrismaticUnaligned":
+        return "prismatic", tuple(joint.extract().axis)
+    if kind in (f"JointModelRUB{a}" for a in "XYZ"):
+        return "continuous", _AXES[kind[-1]]
+    if kind == "JointModelRevoluteUnboundedUnaligned":
+        return "continuous", tuple(joint.extract().axis)
+    if kind == "JointModelFreeFlyer":
+        return "floating", ()
+    if kind == "JointModelPlanar":
+        return "planar", ()
+    if kind == "JointModelSpherical":
+        return "spherical", ()
+    raise ModelFormatError(
+        f"{where}: joint {name!r} is a {kind} joint, which a URDF cannot hold (written: "
+        "revolute, prismatic, continuous, floating, planar, spherical and composites of them)"
+    )
+
+
+def _inertial(link: ET.Element, inertia: pin.Inertia) -> None:
+    if inertia.mass == 0.0 and not np.any(inertia.inertia):
+        return
+    element = ET.SubElement(link, "inertial")
+    ET.SubElement(element, "origin", xyz=_vec(inertia.lever), rpy="0 0 0")
+    ET.SubElement(element, "mass", value=_num(inertia.mass))
+    I = np.asarray(inertia.inertia)
+    ET.SubElement(
+        element,
+        "inertia",
+        ixx=_num(I[0, 0]),
+        ixy=_num(I[0, 1]),
+        ixz=_num(I[0, 2]),
+        iyy=_num(I[1, 1]),
+        iyz=_num(I[1, 2]),
+        izz=_num(I[2, 2]),
+    )
+
+
+def _shape(obj: pin.GeometryObject, notes: list[str]) -> ET.Element | None:
+    """The URDF ``<geometry>`` of a geometry object (None: left out, noted)."""
+    geometry = obj.geometry
+    kind = type(geometry).__name__
+    made = ET.Element("geometry")
+    if kind == "Box":
+        ET.SubElement(made, "box", size=_vec(2.0 * np.asarray(geometry.halfSide)))
+    elif kind == "Sphere":
+        ET.SubElement(made, "sphere", radius=_num(geometry.radius))
+    elif kind == "Cylinder":
+        length = 2.0 * geometry.halfLength
+        ET.SubElement(made, "cylinder", radius=_num(geometry.radius), length=_num(length))
+    elif kind == "Capsule":
+        length = 2.0 * geometry.halfLength + 2.0 * geometry.radius
+        ET.SubElement(made, "cylinder", radius=_num(geometry.radius), length=_num(length))
+        notes.append(
+            f"capsule {obj.name} written as the cylinder that holds it (URDF has no capsule)"
+        )
+    elif kind.startswith(("BVHModel", "Convex")) and obj.meshPath:
+        attrs = {"filename": obj.meshPath}
+        scale = np.asarray(obj.meshScale)
+        if not np.allclose(scale, 1.0, rtol=0.0, atol=0.0):
+            attrs["scale"] = _vec(scale)
+        ET.SubElement(made, "mesh", attrs)
+    else:
+        notes.append(f"{kind.lower()} {obj.name} left out (URDF has no such shape)")
+        return None
+    return made
+
+
+def _geometry(
+    links: dict[int, ET.Element], geometry: pin.GeometryModel, tag: str, notes: list[str]
+) -> None:
+    for obj in geometry.geometryObjects:
+        shape = _shape(obj, notes if tag == "visual" else [])
+        if shape is None:
+            continue
+        element = ET.SubElement(links[obj.parentJoint], tag)
+        _origin(element, obj.placement)
+        element.append(shape)
+        if tag == "visual" and obj.overrideMaterial is False:
+            color = np.asarray(obj.meshColor)
+            material = ET.SubElement(element, "material", name=f"{obj.name}_material")
+            ET.SubElement(material, "color", rgba=_vec(np.clip(color, 0.0, 1.0)))
+
+
+def _joint_frame(model: pin.Model, j: int) -> int:
+    for i, frame in enumerate(model.frames):
+        if frame.type == pin.FrameType.JOINT and frame.parentJoint == j:
+            return i
+    return 0
+
+
+def mechanism_folder_text(
+    mech: Mechanism,
+    *,
+    name: str | None = None,
+    part_names: Mapping[str, Sequence[str]] | None = None,
+    where: str = "<mechanism>",
+) -> WrittenMechanism:
+    """The robot.urdf text and robot.yaml contents of ``mech`` (module docstring).
+
+    Args:
+        mech: any loaded mechanism.
+        name: the URDF robot's name (default: the mechanism's).
+        part_names: composite joint name -> the names of its parts (default
+            ``<joint>_<k>``), e.g. the MJCF joints of one body.
+        where: names the source in error messages.
+    """
+    model = mech.model
+    frames = list(model.frames)
+    names = _Names({f.name for f in frames} | set(model.names))
+    notes: list[str] = []
+    robot = ET.Element("robot", name=name or mech.name)
+    links: dict[int, ET.Element] = {}  # joint id -> its link
+    link_names: dict[int, str] = {}
+    used: set[int] = set()  # frames written as joint links
+    for j in range(model.njoints):
+        jf = _joint_frame(model, j)
+        body = next(
+            (
+                i
+                for i, f in enumerate(frames)
+                if f.type == pin.FrameType.BODY
+                and f.parentJoint == j
+                and (f.parentFrame == jf or j == 0)
+                and f.placement.isIdentity(0.0)
+                and i not in used
+            ),
+            None,
+        )
+        if body is not None:
+            used.add(body)
+            link_names[j] = frames[body].name
+        else:
+            link_names[j] = names.fresh("root_link" if j == 0 else f"{model.names[j]}_link")
+        links[j] = ET.SubElement(robot, "link", name=link_names[j])
+        _inertial(links[j], model.inertias[j])
+    followers = {c.follower: c for c in mech.couplings}
+    replaced: list[str] = []
+    q_slices: dict[str, tuple[int, int]] = {}
+    home: dict[str, float] = {}
+    q0 = np.asarray(mech.q0)
+    for j in range(1, model.njoints):
+        joint = model.joints[j]
+        jname = model.names[j]
+        if joint.shortname() == "JointModelComposite":
+            parts = joint.extract()
+            given = list((part_names or {}).get(jname, ()))
+            count = len(parts.joints)
+            part = given if len(given) == count else [f"{jname}_{k}" for k in range(count)]
+            chain = [(part[k], parts.joints[k], parts.jointPlacements[k]) for k in range(count)]
+            chain[0] = (chain[0][0], chain[0][1], model.jointPlacements[j] * chain[0][2])
+        else:
+            chain = [(jname, joint, model.jointPlacements[j])]
+        parent = link_names[model.parents[j]]
+        offset_q = offset_v = 0
+        for k, (pname, pjoint, placement) in enumerate(chain):
+            child = link_names[j] if k == len(chain) - 1 else names.fresh(f"{pname}_link")
+            if k != len(chain) - 1:
+                ET.SubElement(robot, "link", name=child)
+            kind, axis = _one_dof(pjoint, where, pname)
+            iq, iv = joint.idx_q + offset_q, joint.idx_v + offset_v
+            q_slices[pname] = (iq, pjoint.nq)
+            offset_q, offset_v = offset_q + pjoint.nq, offset_v + pjoint.nv
+            element = ET.SubElement(
+                robot, "joint", name=pname, type="revolute" if kind == "spherical" else kind
+            )
+            _origin(element, placement)
+            ET.SubElement(element, "parent", link=parent)
+            ET.SubElement(element, "child", link=child)
+            if axis:
+                ET.SubElement(element, "axis", xyz=_vec(axis))
+            if kind == "spherical":
+                replaced.append(pname)
+                ET.SubElement(
+                    element,
+                    "limit",
+                    lower=_num(-math.pi),
+                    upper=_num(math.pi),
+                    effort="0",
+                    velocity="0",
+                )
+            elif kind in ("revolute", "prismatic", "continuous"):
+                lo, hi = model.lowerPositionLimit[iq], model.upperPositionLimit[iq]
+                effort, velocity = model.effortLimit[iv], model.velocityLimit[iv]
+                attrs = {
+                    "effort": _num(effort if math.isfinite(effort) else 0.0),
+                    "velocity": _num(velocity if math.isfinite(velocity) else 0.0),
+                }
+                if kind != "continuous":
+                    if not (math.isfinite(lo) and math.isfinite(hi)):
+                        notes.append(f"joint {pname} has no range: written as +-{NO_LIMIT:g}")
+                        lo, hi = max(lo, -NO_LIMIT), min(hi, NO_LIMIT)
+                    attrs = {"lower": _num(lo), "upper": _num(hi), **attrs}
+                    home[pname] = float(q0[iq])
+                ET.SubElement(element, "limit", attrs)
+                coupling = followers.get(pname)
+                if coupling is not None:
+                    ET.SubElement(
+                        element,
+                        "mimic",
+                        joint=coupling.leader,
+                        multiplier=_num(coupling.multiplier),
+                        offset=_num(coupling.offset),
+                    )
+            parent = child
+    _frame_links(robot, model, frames, used, link_names, names)
+    _geometry(links, mech.visual_model, "visual", notes)
+    _geometry(links, mech.collision_model, "collision", [])
+    canonical_urdf(robot)
+    ET.indent(robot, space="  ")
+    text = with_notes(ET.tostring(robot, encoding="unicode") + "\n", notes)
+    sidecar = LoopSidecar(
+        closed_loop=tuple((c.frame_a, c.frame_b) for c in mech.closures),
+        types=tuple(c.type for c in mech.closures),
+        motors=tuple(mech.actuation.motors),
+        home=home or None,
+        joint_names=tuple(replaced),
+        joint_types=("SPHERICAL",) * len(replaced),
+    )
+    return WrittenMechanism(text, sidecar, tuple(notes), q_slices)
+
+
+def with_notes(urdf_xml: str, notes: Sequence[str]) -> str:
+    """``urdf_xml`` with ``notes`` in a comment above it (unchanged when there are none or it
+    has them)."""
+    if not notes or urdf_xml.startswith("<!-- rsrkit:"):
+        return urdf_xml
+    lines = "".join(f"  {n.replace('--', '-')}\n" for n in notes)
+    return f"<!-- rsrkit: what this URDF could not say as the source did:\n{lines}-->\n{urdf_xml}"
+
+
+def _frame_links(robot, model, frames, used, link_names, names: _Names) -> None:
+    """Every BODY and OP_FRAME frame not written as a joint's link: a link on a fixed joint
+    (named after the source's FIXED_JOINT frame above it when there is one)."""
+    fixed_taken: set[int] = set()
+    for i, frame in enumerate(frames):
+        if frame.type not in _KEPT_FRAMES or i in used:
+            continue
+        parent = frames[frame.parentFrame] if frame.parentFrame < len(frames) else None
+        if (
+            parent is not None
+            and parent.type == pin.FrameType.FIXED_JOINT
+            and frame.parentFrame not in fixed_taken
+            and parent.name != "universe"
+            and parent.parentJoint == frame.parentJoint
+            and parent.placement.isApprox(frame.placement, 0.0)
+        ):
+            fixed_taken.add(frame.parentFrame)
+            jname = parent.name
+        else:
+            jname = names.fresh(f"{frame.name}_fixed")
+        ET.SubElement(robot, "link", name=frame.name)
+        element = ET.SubElement(robot, "joint", name=jname, type="fixed")
+        _origin(element, frame.placement)
+        ET.SubElement(element, "parent", link=link_names[frame.parentJoint])
+        ET.SubElement(element, "child", link=frame.name)
+
+
+#: Seeded motor settings checked besides the home.
+CHECK_SETTINGS = 3
+#: Each seeded setting moves the motors from home by up to this [rad, or times the scale in m].
+CHECK_STEP = 0.05
+
+
+def _frames_compared(mech: Mechanism) -> list[str]:
+    return [f.name for f in mech.model.frames if f.type in _KEPT_FRAMES]
+
+
+def check_same_mechanism(source: Mechanism, written: Mechanism, where: str, seed: int = 0) -> int:
+    """Raise ModelFormatError unless ``written`` (a folder written from ``source``) has
+    the same motors, loops and couplings and puts every BODY and OP_FRAME frame of
+    ``source`` (by name) at the same world placement, to [`SAME_TOLERANCE`][] of the
+    scale, at the home motors and at ``CHECK_SETTINGS`` seeded ones near it (the FK of
+    each, solved separately). Returns the number of motor settings compared."""
+    if tuple(written.actuation.motors) != tuple(source.actuation.motors):
+        raise ModelFormatError(
+            f"{where}: the written folder's motors {list(written.actuation.motors)} are not "
+            f"the source's {list(source.actuation.motors)}"
+        )
+    loops = [(c.frame_a, c.frame_b, c.type) for c in source.closures]
+    if [(c.frame_a, c.frame_b, c.type) for c in written.closures] != loops:
+        raise ModelFormatError(f"{where}: the written folder's loops are not the source's")
+    couplings = sorted((c.follower, c.leader, c.multiplier, c.offset) for c in source.couplings)
+    again = sorted((c.follower, c.leader, c.multiplier, c.offset) for c in written.couplings)
+    if len(again) != len(couplings) or any(
+        a[:2] != b[:2] or abs(a[2] - b[2]) > 1e-12 or abs(a[3] - b[3]) > 1e-12
+        for a, b in zip(couplings, again, strict=True)
+    ):
+        raise ModelFormatError(f"{where}: the written folder's couplings are not the source's")
+    names = _frames_compared(source)
+    model = written.model
+    missing = [n for n in names if not model.existFrame(n, pin.FrameType.BODY)]
+    if missing:
+        raise ModelFormatError(f"{where}: the written folder has no frame {', '.join(missing[:5])}")
+    rng = np.random.default_rng(seed)
+    home = source.motor_values(source.q0)
+    settings = [home]
+    kinds = [
+        source.model.joints[source.model.getJointId(m)].shortname() for m in source.actuation.motors
+    ]
+    sliding = [k.startswith("JointModelP") for k in kinds]
+    step = CHECK_STEP * np.where(sliding, source.scale, 1.0)
+    settings += [home + step * rng.uniform(-1.0, 1.0, home.size) for _ in range(CHECK_SETTINGS)]
+    ids_a = [
+        next(i for i, f in enumerate(source.model.frames) if f.name == n and f.type in _KEPT_FRAMES)
+        for n in names
+    ]
+    ids_b = [model.getFrameId(n, pin.FrameType.BODY) for n in names]
+    compared = 0
+    for motors in settings:
+        a = source.forward_kinematics(motors, raise_on_failure=False)
+        if not a.converged:
+            continue
+        b = written.forward_kinematics(motors, raise_on_failure=False)
+        if not b.converged:
+            raise ModelFormatError(
+                f"{where}: the written folder's FK does not close at motors "
+                f"{np.round(motors, 6).tolist()}, where the source's does"
+            )
+        da, db = source.model.createData(), model.createData()
+        pin.framesForwardKinematics(source.model, da, a.q)
+        pin.framesForwardKinematics(model, db, b.q)
+        for n, ia, ib in zip(names, ids_a, ids_b, strict=True):
+            pa, pb = da.oMf[ia], db.oMf[ib]
+            gap = np.abs(pa.translation - pb.translation).max() / source.scale
+            turn = np.abs(pa.rotation - pb.rotation).max()
+            if not (gap <= SAME_TOLERANCE and turn <= SAME_TOLERANCE):
+                raise ModelFormatError(
+                    f"{where}: frame {n} of the written folder is {gap:.3g} of the scale and "
+                    f"{turn:.3g} rad from the source's at motors "
+                    f"{np.round(motors, 6).tolist()}; nothing written"
+                )
+        compared += 1
+    if compared == 0:
+        raise ModelFormatError(f"{where}: the source's FK closes at none of the checked motors")
+    return compared

@@ -1,0 +1,196 @@
+"""MJCF to a model folder: ``rsrkit convert robot.xml OUT`` writes the mechanism Pinocchio
+read from the file (``rsrkit.core.io.urdf_writer``), and the folder is checked against
+independent references: MuJoCo's own kinematics of the source file (body and site poses,
+``mj_kinematics``, its equality rows for the loop) at the joint values rsrkit solved from
+the written folder, and plain ``pin.buildModelFromUrdf`` of the written URDF."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import rsrkit
+from rsrkit.cli import main
+from rsrkit.core.io import convert as convert_module
+
+from .test_mjcf_in import FOUR_BAR
+
+mujoco = pytest.importorskip("mujoco")
+
+# A tetrahedron, the mesh of the ball's body.
+MESH = "v 0 0 0\nv 0.02 0 0\nv 0 0.02 0\nv 0 0 0.02\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n"
+
+# A body with two hinges (one composite joint in Pinocchio), a joint offset from its body
+# (pos), an unaligned slide, a ball, sites (one turned), a joint equality (coupling), an
+# unlimited hinge, a mesh, a capsule; motors slide and j1.
+RICH = """<mujoco model="rich">
+  <compiler angle="radian" meshdir="assets"/>
+  <asset><mesh name="tet" file="tet.obj" scale="1 2 1"/></asset>
+  <worldbody>
+    <body name="base">
+      <geom type="box" size="0.02 0.03 0.01" mass="1"/>
+      <body name="arm" pos="0.05 0 0.01" euler="0.1 0.2 0.3">
+        <joint name="arm_a" type="hinge" axis="0 0 1" range="-2 2" pos="0.01 0 0"/>
+        <joint name="arm_b" type="hinge" axis="1 1 0" range="-1 1.5"/>
+        <geom type="capsule" fromto="0 0 0 0.1 0 0" size="0.01" mass="0.2"/>
+        <site name="arm_tip" pos="0.1 0 0" quat="0 1 0 0"/>
+        <body name="slider" pos="0.1 0 0">
+          <joint name="slide" type="slide" axis="0.3 0.4 0" range="-0.05 0.05"/>
+          <geom type="cylinder" size="0.01 0.02" mass="0.1" pos="0.01 0 0"/>
+          <body name="ballb" pos="0.02 0.01 0" quat="0.8 0 0.6 0">
+            <joint name="ball" type="ball" pos="0.005 0 0"/>
+            <geom type="mesh" mesh="tet" mass="0.05"/>
+            <site name="ball_site" pos="0 0.03 0.01"/>
+          </body>
+        </body>
+      </body>
+      <body name="other" pos="0 0.1 0">
+        <joint name="j1" type="hinge" axis="0 1 0"/>
+        <geom type="sphere" size="0.01" mass="0.1"/>
+        <body name="other2" pos="0 0.05 0">
+          <joint name="j2" type="hinge" axis="0 1 0" range="-1 1"/>
+          <geom type="sphere" size="0.01" mass="0.1"/>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <equality><joint joint1="j2" joint2="j1" polycoef="0.1 -0.5 0 0 0"/></equality>
+  <actuator><motor joint="slide"/><motor joint="j1"/></actuator>
+</mujoco>
+"""
+
+
+@pytest.fixture(scope="module")
+def sources(tmp_path_factory):
+    root = tmp_path_factory.mktemp("mjcf_convert")
+    (root / "assets").mkdir()
+    (root / "assets" / "tet.obj").write_text(MESH)
+    (root / "fourbar.xml").write_text(FOUR_BAR)
+    (root / "rich.xml").write_text(RICH)
+    return root
+
+
+def _mujoco_q(m, mech: rsrkit.Mechanism, q: np.ndarray) -> np.ndarray:
+    """MuJoCo's qpos of rsrkit's q, joint by joint by name (a ball: w first)."""
+    model = mech.closed_loop.model
+    qpos = np.zeros(m.nq)
+    for k in range(m.njnt):
+        joint = model.joints[model.getJointId(m.joint(k).name)]
+        adr = m.jnt_qposadr[k]
+        if m.jnt_type[k] == mujoco.mjtJoint.mjJNT_BALL:
+            x, y, z, w = q[joint.idx_q : joint.idx_q + 4]
+            qpos[adr : adr + 4] = (w, x, y, z)
+        else:
+            qpos[adr] = q[joint.idx_q]
+    return qpos
+
+
+def _named_poses(m, d):
+    """{name: (position, rotation)} of MuJoCo's bodies (the world left out) and sites."""
+    out = {m.body(b).name: (d.xpos[b], d.xmat[b].reshape(3, 3)) for b in range(1, m.nbody)}
+    for s in range(m.nsite):
+        out[m.site(s).name] = (d.site_xpos[s], d.site_xmat[s].reshape(3, 3))
+    return out
+
+
+def _check_against_mujoco(path, folder, settings) -> int:
+    mech = rsrkit.load(folder)
+    m = mujoco.MjModel.from_xml_path(str(path))
+    d = mujoco.MjData(m)
+    model = mech.closed_loop.model
+    data = model.createData()
+    for motors in settings:
+        sol = mech.forward_kinematics(np.array(motors))
+        d.qpos[:] = _mujoco_q(m, mech, sol.q)
+        mujoco.mj_forward(m, d)
+        pin.framesForwardKinematics(model, data, sol.q)
+        poses = _named_poses(m, d)
+        for name, (x, R) in poses.items():
+            frame = data.oMf[model.getFrameId(name, pin.FrameType.BODY)]
+            np.testing.assert_allclose(frame.translation, x, atol=1e-9, err_msg=name)
+            np.testing.assert_allclose(frame.rotation, R, atol=1e-9, err_msg=name)
+        rows = d.efc_type == mujoco.mjtConstraint.mjCNSTR_EQUALITY
+        np.testing.assert_allclose(d.efc_pos[rows], 0.0, atol=1e-9)  # MuJoCo's loop holds
+    return len(poses)
+
+
+def test_four_bar_converts_to_the_same_mechanism(sources, tmp_path):
+    out = tmp_path / "fourbar"
+    assert main(["convert", str(sources / "fourbar.xml"), str(out)]) == 0
+    mech = rsrkit.load(out)
+    assert mech.closed_loop.actuation.motors == ("crank_joint",)
+    assert [(c.frame_a, c.frame_b, c.type) for c in mech.closed_loop.closures] == [
+        ("mjcf_connect0_a", "mjcf_connect0_b", "3d")
+    ]
+    assert mech.dof().mobility == 1
+    count = _check_against_mujoco(sources / "fourbar.xml", out, [[-0.6], [0.0], [0.25], [0.7]])
+    assert count == 4  # base, crank, coupler, rocker
+
+
+def test_rich_body_tree_converts_to_the_same_mechanism(sources, tmp_path):
+    out = tmp_path / "rich"
+    assert main(["convert", str(sources / "rich.xml"), str(out)]) == 0
+    assert (out / "assets" / "tet.obj").read_text() == MESH  # the mesh went with the model
+    mech = rsrkit.load(out)
+    model = mech.closed_loop.model
+    assert mech.closed_loop.actuation.motors == ("slide", "j1")
+    (c,) = mech.closed_loop.couplings
+    assert (c.follower, c.leader, c.multiplier, c.offset) == ("j2", "j1", -0.5, 0.1)
+    assert model.joints[model.getJointId("ball")].shortname() == "JointModelSpherical"
+    assert model.names[model.parents[model.getJointId("arm_b")]] == "arm_a"  # the composite
+    count = _check_against_mujoco(
+        sources / "rich.xml", out, [[0.0, 0.0], [0.03, -0.7], [-0.04, -1.7], [0.01, 2.1]]
+    )
+    assert count == 8  # 6 bodies, 2 sites
+    text = (out / "robot.urdf").read_text()
+    assert "capsule" in text.split("-->")[0]  # the note atop the URDF
+
+
+def test_plain_pinocchio_reads_the_written_urdf_as_mujoco_does(sources, tmp_path):
+    """The written URDF alone (the ball a revolute placeholder, here at 0: the identity),
+    by Pinocchio's URDF parser, at seeded joint values, against MuJoCo at the same ones."""
+    out = tmp_path / "rich"
+    assert main(["convert", str(sources / "rich.xml"), str(out)]) == 0
+    model = pin.buildModelFromUrdf(str(out / "robot.urdf"))
+    data = model.createData()
+    m = mujoco.MjModel.from_xml_path(str(sources / "rich.xml"))
+    d = mujoco.MjData(m)
+    rng = np.random.default_rng(3)
+    for _ in range(3):
+        q = pin.neutral(model)
+        for k in range(m.njnt):
+            adr = m.jnt_qposadr[k]
+            if m.jnt_type[k] == mujoco.mjtJoint.mjJNT_BALL:
+                d.qpos[adr : adr + 4] = (1.0, 0.0, 0.0, 0.0)
+                continue
+            lo, hi = m.jnt_range[k] if m.jnt_limited[k] else (-3.0, 3.0)
+            d.qpos[adr] = rng.uniform(lo, hi)
+            q[model.joints[model.getJointId(m.joint(k).name)].idx_q] = d.qpos[adr]
+        mujoco.mj_kinematics(m, d)
+        pin.framesForwardKinematics(model, data, q)
+        for name, (x, R) in _named_poses(m, d).items():
+            frame = data.oMf[model.getFrameId(name, pin.FrameType.BODY)]
+            np.testing.assert_allclose(frame.translation, x, atol=1e-9, err_msg=name)
+            np.testing.assert_allclose(frame.rotation, R, atol=1e-9, err_msg=name)
+
+
+def test_a_folder_that_is_not_the_same_mechanism_is_refused(sources, tmp_path, monkeypatch, capsys):
+    """The written folder is loaded again and checked: a URDF whose joint moved by 1 um
+    (about 3e-6 of the four-bar's scale) is refused in one line, nothing written."""
+    real = convert_module.mechanism_folder_text
+
+    def shifted(mech, **options):
+        written = real(mech, **options)
+        urdf = written.urdf_xml.replace(
+            '<origin xyz="0.3 0.0 0.0"', '<origin xyz="0.300001 0.0 0.0"'
+        )
+        assert urdf != written.urdf_xml
+        return type(written)(urdf, written.sidecar, written.notes, written.q_slices)
+
+    monkeypatch.setattr(convert_module, "mechanism_folder_text", shifted)
+    out = tmp_path / "out"
+    assert main(["convert", str(sources / "fourbar.xml"), str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "of the written folder is" in err, err
+    assert not out.exists()
