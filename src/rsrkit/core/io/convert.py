@@ -202,7 +202,7 @@ def _write_mjcf(path: Path, out: Path, stage: _Stage, motors: Sequence[str] | No
     sidecar = _with_motors(written.sidecar, urdf_xml, motors, where)
     with tempfile.TemporaryDirectory(prefix="rsrkit-convert-") as tmp:
         staged = write_model_folder(Path(tmp) / "a", urdf_xml, written.sidecar.to_yaml(), files)
-        check_same_mechanism(source, load_folder(staged), where)
+        check_same_mechanism(source, load_folder(staged), written.q_slices, where)
         if motors is not None:
             load_folder(write_model_folder(Path(tmp) / "b", urdf_xml, sidecar.to_yaml(), files))
     return write_model_folder(out, urdf_xml, sidecar.to_yaml(), files)

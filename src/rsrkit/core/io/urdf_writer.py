@@ -50,7 +50,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..._canonical import canonical_urdf
-from ...errors import ModelFormatError
+from ...errors import ModelFormatError, RsrkitError
 from ..mechanism import Mechanism
 from .sdf.rigid import matrix_rpy
 from .sidecar import LoopSidecar
@@ -60,6 +60,7 @@ __all__ = [
     "SAME_TOLERANCE",
     "WrittenMechanism",
     "check_same_mechanism",
+    "mapped_configuration",
     "mechanism_folder_text",
     "with_notes",
 ]
@@ -395,12 +396,35 @@ def _frames_compared(mech: Mechanism) -> list[str]:
     return [f.name for f in mech.model.frames if f.type in _KEPT_FRAMES]
 
 
-def check_same_mechanism(source: Mechanism, written: Mechanism, where: str, seed: int = 0) -> int:
-    """Raise ModelFormatError unless ``written`` (a folder written from ``source``) has
-    the same motors, loops and couplings and puts every BODY and OP_FRAME frame of
-    ``source`` (by name) at the same world placement, to [`SAME_TOLERANCE`][] of the
-    scale, at the home motors and at ``CHECK_SETTINGS`` seeded ones near it (the FK of
-    each, solved separately). Returns the number of motor settings compared."""
+def mapped_configuration(
+    source_q: np.ndarray, written: pin.Model, q_slices: Mapping[str, tuple[int, int]]
+) -> np.ndarray:
+    """The written model's configuration of a source configuration: each joint's values
+    by its name in ``q_slices`` ([`WrittenMechanism.q_slices`][])."""
+    q = pin.neutral(written)
+    for j in range(1, written.njoints):
+        start, nq = q_slices[written.names[j]]
+        joint = written.joints[j]
+        q[joint.idx_q : joint.idx_q + joint.nq] = source_q[start : start + nq]
+    return q
+
+
+def check_same_mechanism(
+    source: Mechanism,
+    written: Mechanism,
+    q_slices: Mapping[str, tuple[int, int]],
+    where: str,
+    seed: int = 0,
+) -> int:
+    """Raise ModelFormatError unless ``written`` (loaded from the folder written from
+    ``source``) has the same motors, loops and couplings, and at the source's closed
+    configuration for its home motors and for ``CHECK_SETTINGS`` seeded motor settings
+    near them (moved by up to ``CHECK_STEP`` rad, or that times the scale for a slide),
+    mapped joint by joint (``q_slices``): every BODY and OP_FRAME frame of ``source`` is a
+    BODY frame of ``written`` at the same world placement to [`SAME_TOLERANCE`][] (of
+    the scale, and in rad), the written loops hold, and ``written``'s own FK from there
+    closes. Settings where the source's FK fails are skipped; returns how many were
+    compared (at least one, else an error)."""
     if tuple(written.actuation.motors) != tuple(source.actuation.motors):
         raise ModelFormatError(
             f"{where}: the written folder's motors {list(written.actuation.motors)} are not "
@@ -421,34 +445,31 @@ def check_same_mechanism(source: Mechanism, written: Mechanism, where: str, seed
     missing = [n for n in names if not model.existFrame(n, pin.FrameType.BODY)]
     if missing:
         raise ModelFormatError(f"{where}: the written folder has no frame {', '.join(missing[:5])}")
-    rng = np.random.default_rng(seed)
-    home = source.motor_values(source.q0)
-    settings = [home]
-    kinds = [
-        source.model.joints[source.model.getJointId(m)].shortname() for m in source.actuation.motors
-    ]
-    sliding = [k.startswith("JointModelP") for k in kinds]
-    step = CHECK_STEP * np.where(sliding, source.scale, 1.0)
-    settings += [home + step * rng.uniform(-1.0, 1.0, home.size) for _ in range(CHECK_SETTINGS)]
     ids_a = [
         next(i for i, f in enumerate(source.model.frames) if f.name == n and f.type in _KEPT_FRAMES)
         for n in names
     ]
     ids_b = [model.getFrameId(n, pin.FrameType.BODY) for n in names]
+    rng = np.random.default_rng(seed)
+    home = source.motor_values(source.q0)
+    kinds = [
+        source.model.joints[source.model.getJointId(m)].shortname() for m in source.actuation.motors
+    ]
+    step = CHECK_STEP * np.where([k.startswith("JointModelP") for k in kinds], source.scale, 1.0)
+    settings = [home] + [
+        home + step * rng.uniform(-1.0, 1.0, home.size) for _ in range(CHECK_SETTINGS)
+    ]
+    da, db = source.model.createData(), model.createData()
     compared = 0
     for motors in settings:
-        a = source.forward_kinematics(motors, raise_on_failure=False)
-        if not a.converged:
-            continue
-        b = written.forward_kinematics(motors, raise_on_failure=False)
-        if not b.converged:
-            raise ModelFormatError(
-                f"{where}: the written folder's FK does not close at motors "
-                f"{np.round(motors, 6).tolist()}, where the source's does"
-            )
-        da, db = source.model.createData(), model.createData()
-        pin.framesForwardKinematics(source.model, da, a.q)
-        pin.framesForwardKinematics(model, db, b.q)
+        shown = np.round(motors, 6).tolist()
+        try:
+            solved = source.forward_kinematics(motors)
+        except RsrkitError:
+            continue  # not a setting of the source: nothing to compare
+        q = mapped_configuration(solved.q, model, q_slices)
+        pin.framesForwardKinematics(source.model, da, solved.q)
+        pin.framesForwardKinematics(model, db, q)
         for n, ia, ib in zip(names, ids_a, ids_b, strict=True):
             pa, pb = da.oMf[ia], db.oMf[ib]
             gap = np.abs(pa.translation - pb.translation).max() / source.scale
@@ -456,9 +477,21 @@ def check_same_mechanism(source: Mechanism, written: Mechanism, where: str, seed
             if not (gap <= SAME_TOLERANCE and turn <= SAME_TOLERANCE):
                 raise ModelFormatError(
                     f"{where}: frame {n} of the written folder is {gap:.3g} of the scale and "
-                    f"{turn:.3g} rad from the source's at motors "
-                    f"{np.round(motors, 6).tolist()}; nothing written"
+                    f"{turn:.3g} rad from the source's at motors {shown}; nothing written"
                 )
+        residual = written.loop_residual(q)
+        if not residual <= SAME_TOLERANCE * max(source.scale, 1.0):  # m and rad rows
+            raise ModelFormatError(
+                f"{where}: the written folder's loops are {residual:.3g} open at the "
+                f"source's configuration for motors {shown}; nothing written"
+            )
+        try:
+            written.forward_kinematics(motors, q0=q)
+        except RsrkitError as exc:
+            raise ModelFormatError(
+                f"{where}: the written folder's FK fails at motors {shown}, where the "
+                f"source's closes ({exc}); nothing written"
+            ) from None
         compared += 1
     if compared == 0:
         raise ModelFormatError(f"{where}: the source's FK closes at none of the checked motors")
