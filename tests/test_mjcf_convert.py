@@ -6,9 +6,12 @@ the written folder, and plain ``pin.buildModelFromUrdf`` of the written URDF."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pinocchio as pin
 import pytest
+import yaml
 
 import rsrkit
 from rsrkit.cli import main
@@ -17,6 +20,8 @@ from rsrkit.core.io import convert as convert_module
 from .test_mjcf_in import FOUR_BAR
 
 mujoco = pytest.importorskip("mujoco")
+
+DATA = Path(__file__).parent / "data" / "robots"
 
 # A tetrahedron, the mesh of the ball's body.
 MESH = "v 0 0 0\nv 0.02 0 0\nv 0 0.02 0\nv 0 0 0.02\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n"
@@ -194,3 +199,56 @@ def test_a_folder_that_is_not_the_same_mechanism_is_refused(sources, tmp_path, m
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "of the written folder is" in err, err
     assert not out.exists()
+
+
+def test_the_writer_is_generic_a_urdf_folder_round_trips(tmp_path):
+    """A corpus folder with SPHERICAL and UJOINT replacements and loops, written again by
+    the generic writer: plain Pinocchio reads both URDFs with every source BODY frame at the
+    same world placement at seeded joint values (the replaced joints at 0: the identity in
+    both), and the written folder passes the writer's own check (its meshes left where they
+    are: the writer names them, convert bundles them)."""
+    from rsrkit.core.io.folder import write_model_folder
+    from rsrkit.core.io.urdf_writer import check_same_mechanism, mechanism_folder_text
+
+    source = DATA / "digit_like_2legs"
+    mech = rsrkit.load(source)
+    written = mechanism_folder_text(mech)
+    spherical, universal = replaced_joints(source)
+    assert set(written.sidecar.joint_names) == spherical  # a UJOINT is two revolutes now
+    folder = write_model_folder(tmp_path / "again", written.urdf_xml, written.sidecar.to_yaml())
+    assert (
+        check_same_mechanism(
+            mech, rsrkit.load(folder, package_dirs=[source]), written.q_slices, "digit"
+        )
+        >= 3
+    )
+    a = pin.buildModelFromUrdf(str(source / "robot.urdf"))
+    b = pin.buildModelFromUrdf(str(folder / "robot.urdf"))
+    da, db = a.createData(), b.createData()
+    rng = np.random.default_rng(5)
+    replaced = spherical | universal  # in b: placeholders or <name>_A/_B, at neutral 0
+    for _ in range(3):
+        qa, qb = pin.neutral(a), pin.neutral(b)
+        for j in range(1, a.njoints):
+            name = a.names[j]
+            if name in replaced:
+                continue
+            value = rng.uniform(-1.0, 1.0)
+            qa[a.joints[j].idx_q] = value
+            qb[b.joints[b.getJointId(name)].idx_q] = value
+        pin.framesForwardKinematics(a, da, qa)
+        pin.framesForwardKinematics(b, db, qb)
+        bodies = [f.name for f in a.frames if f.type == pin.FrameType.BODY]
+        assert len(bodies) > 20
+        for name in bodies:
+            pa = da.oMf[a.getFrameId(name, pin.FrameType.BODY)]
+            pb = db.oMf[b.getFrameId(name, pin.FrameType.BODY)]
+            np.testing.assert_allclose(pb.translation, pa.translation, atol=1e-9, err_msg=name)
+            np.testing.assert_allclose(pb.rotation, pa.rotation, atol=1e-9, err_msg=name)
+
+
+def replaced_joints(folder: Path) -> tuple[set[str], set[str]]:
+    """The joints the source's robot.yaml makes spherical and universal (plain YAML)."""
+    content = yaml.safe_load((folder / "robot.yaml").read_text())
+    pairs = list(zip(content["joint_name"], content["joint_type"], strict=True))
+    return {n for n, t in pairs if t == "SPHERICAL"}, {n for n, t in pairs if "UJOINT" in t}
