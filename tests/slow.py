@@ -119,6 +119,7 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_frame_ik_meets_regular_targets_on_a_robot_we_did_not_write",
     ),
     "test_mjcf.py": ("test_cli_writes_the_same_file_as_the_api",),
+    "test_mjcf_convert.py": ("test_the_writer_is_generic_a_urdf_folder_round_trips",),
     "test_mjcf_export_checked.py": (
         "test_a_massless_coupler_and_a_point_mass_crank_load_with_mujocos_bounds",
         "test_a_loop_mujoco_cannot_hold_is_refused_in_one_line_and_nothing_written",

@@ -17,7 +17,7 @@ import rsrkit
 from rsrkit.cli import main
 from rsrkit.core.io import convert as convert_module
 
-from .test_mjcf_in import FOUR_BAR
+from .test_mjcf_in import FOUR_BAR, WELDED
 
 mujoco = pytest.importorskip("mujoco")
 
@@ -73,6 +73,7 @@ def sources(tmp_path_factory):
     (root / "assets" / "tet.obj").write_text(MESH)
     (root / "fourbar.xml").write_text(FOUR_BAR)
     (root / "rich.xml").write_text(RICH)
+    (root / "welded.xml").write_text(WELDED)
     return root
 
 
@@ -133,6 +134,14 @@ def test_four_bar_converts_to_the_same_mechanism(sources, tmp_path):
     assert count == 4  # base, crank, coupler, rocker
 
 
+def test_a_weld_converts_to_a_6d_loop_that_mujoco_holds(sources, tmp_path):
+    out = tmp_path / "welded"
+    assert main(["convert", str(sources / "welded.xml"), str(out)]) == 0
+    (loop,) = rsrkit.load(out).closed_loop.closures
+    assert (loop.frame_a, loop.frame_b, loop.type) == ("mjcf_weld0_a", "mjcf_weld0_b", "6d")
+    assert _check_against_mujoco(sources / "welded.xml", out, [[-0.04], [-0.02], [0.01]]) == 5
+
+
 def test_rich_body_tree_converts_to_the_same_mechanism(sources, tmp_path):
     out = tmp_path / "rich"
     assert main(["convert", str(sources / "rich.xml"), str(out)]) == 0
@@ -150,6 +159,18 @@ def test_rich_body_tree_converts_to_the_same_mechanism(sources, tmp_path):
     assert count == 8  # 6 bodies, 2 sites
     text = (out / "robot.urdf").read_text()
     assert "capsule" in text.split("-->")[0]  # the note atop the URDF
+
+
+def test_a_joint_of_a_several_joint_body_can_be_a_motor_once_converted(sources, tmp_path):
+    """In the file, arm_a is one part of Pinocchio's composite joint (no motor can name it);
+    in the written folder it is a joint of its own: --motors may name it."""
+    out = tmp_path / "rich"
+    assert main(["convert", str(sources / "rich.xml"), str(out), "--motors", "arm_a,j1"]) == 0
+    mech = rsrkit.load(out)
+    assert mech.closed_loop.actuation.motors == ("arm_a", "j1")
+    sol = mech.forward_kinematics(np.array([0.4, 0.3]))
+    model = mech.closed_loop.model
+    assert sol.q[model.joints[model.getJointId("arm_a")].idx_q] == pytest.approx(0.4, abs=1e-12)
 
 
 def test_plain_pinocchio_reads_the_written_urdf_as_mujoco_does(sources, tmp_path):
@@ -252,3 +273,24 @@ def replaced_joints(folder: Path) -> tuple[set[str], set[str]]:
     content = yaml.safe_load((folder / "robot.yaml").read_text())
     pairs = list(zip(content["joint_name"], content["joint_type"], strict=True))
     return {n for n, t in pairs if t == "SPHERICAL"}, {n for n, t in pairs if "UJOINT" in t}
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ('<body name="base" pos="0 0 0.1">', "has no joint and pos='0 0 0.1', a pose"),
+        ('<body name="base" euler="0 0.2 0">', "has no joint and euler='0 0.2 0', a pose"),
+        ('<body name="x"/><body name="base">', "is a second top-level body"),
+    ],
+)
+def test_what_pinocchio_would_misplace_is_refused_in_one_line(tmp_path, capsys, change, message):
+    """MuJoCo puts these bodies where the file says; Pinocchio's MJCF parser would not (a
+    jointless root's pose dropped, a second top-level body lost): refused, not loaded
+    wrong, and convert writes nothing."""
+    path = tmp_path / "moved.xml"
+    path.write_text(FOUR_BAR.replace('<body name="base">', change, 1))
+    out = tmp_path / "out"
+    assert main(["convert", str(path), str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and message in err, err
+    assert not out.exists()

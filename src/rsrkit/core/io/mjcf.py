@@ -84,6 +84,7 @@ def load_mjcf(
             f"{where}: the root element is <{root.tag}>, not <mujoco>; not an MJCF file"
         )
     _check_equalities(root, where)
+    _check_worldbody(root, where)
     roots = ResourceRoots.of_model(path.parent, package_dirs, trust=trust)
     _check_files(root, roots, path.parent, where)
     try:
@@ -130,6 +131,53 @@ def composite_parts(path: str | os.PathLike) -> dict[str, list[str]]:
         if len(names) > 1 and all(names):
             parts[f"Composite_{names[0]}"] = names
     return parts
+
+
+#: A body's pose attributes, and the value of each that leaves the body where its parent is.
+_IDENTITY_POSE = {
+    "pos": (0.0, 0.0, 0.0),
+    "quat": (1.0, 0.0, 0.0, 0.0),
+    "euler": (0.0, 0.0, 0.0),
+    "xyaxes": (1.0, 0.0, 0.0, 0.0, 1.0, 0.0),
+    "zaxis": (0.0, 0.0, 1.0),
+}
+
+
+def _check_worldbody(root: etree._Element, where: str) -> None:
+    """Refuse what Pinocchio 4.1's MJCF parser would silently misplace: it reads only the
+    first body of the ``<worldbody>`` (a second one and its subtree are lost), and when
+    that body has no joint it drops the body's pose (every frame would be off by it)."""
+    bodies = [b for w in root.iterfind("worldbody") for b in w.iterfind("body")]
+    if len(bodies) > 1:
+        second = bodies[1]
+        raise ModelFormatError(
+            f"{where}: line {second.sourceline}: <body name={second.get('name')!r}> is a second "
+            "top-level body of <worldbody>, which Pinocchio's MJCF parser does not read (it "
+            "and its subtree would be lost); put it inside the first body"
+        )
+    if not bodies or bodies[0].find("joint") is not None or bodies[0].find("freejoint") is not None:
+        return
+    body = bodies[0]
+    for key, identity in _IDENTITY_POSE.items():
+        text = body.get(key)
+        if text is None:
+            continue
+        try:
+            values = tuple(float(v) for v in text.split())
+        except ValueError:
+            values = ()
+        if values != identity:
+            raise ModelFormatError(
+                f"{where}: line {body.sourceline}: the top-level <body name={body.get('name')!r}> "
+                f"has no joint and {key}={text!r}, a pose Pinocchio's MJCF parser drops (every "
+                "frame would be off by it); put that pose on its child bodies instead"
+            )
+    if body.get("axisangle") is not None:
+        raise ModelFormatError(
+            f"{where}: line {body.sourceline}: the top-level <body name={body.get('name')!r}> "
+            "has no joint and an axisangle, a pose Pinocchio's MJCF parser drops (every frame "
+            "would be off by it); put that pose on its child bodies instead"
+        )
 
 
 #: The ``<equality>`` elements read: loops (by Pinocchio) and couplings (here).

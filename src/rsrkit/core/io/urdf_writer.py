@@ -28,7 +28,9 @@ folder is the same mechanism. The rules:
 - **Inertia**: ``model.inertias[j]`` (mass, centre of mass in the joint frame, inertia about
   it in the joint frame's axes) on the joint's link; couplings as ``<mimic>`` on the
   follower; motors as ``name_mot``; loops in ``closed_loop`` / ``type``; the home
-  ``q0`` of every one-dof joint as ``rsrkit.home``.
+  ``q0`` of every one-dof joint as the sidecar's home (its ``rsrkit`` key); joint damping
+  and dry friction as ``<dynamics>`` (rotor inertia and armature have no URDF tag: left
+  out).
 - **Geometry**: boxes, spheres, cylinders and meshes (their files as the geometry names
   them, for the caller to bundle) on the joint's link at their placement; URDF has no
   capsule (Pinocchio's URDF parser refuses the element) nor ellipsoid: a capsule is
@@ -323,6 +325,11 @@ def mechanism_folder_text(
                     attrs = {"lower": _num(lo), "upper": _num(hi), **attrs}
                     home[pname] = float(q0[iq])
                 ET.SubElement(element, "limit", attrs)
+                damping, friction = model.damping[iv], model.friction[iv]
+                if damping or friction:
+                    ET.SubElement(
+                        element, "dynamics", damping=_num(damping), friction=_num(friction)
+                    )
                 coupling = followers.get(pname)
                 if coupling is not None:
                     ET.SubElement(
