@@ -2,9 +2,11 @@
 
 From an SDF file (or one of example-robot-data's closed-loop robots), the converted URDF
 tree, its numbers in the canonical form of ``rsrkit._canonical`` (the same bytes on
-every CPU), and its loop sidecar; from a model folder, a checked copy of its two files. The
-output folder is replaced whole (``rsrkit._atomic.atomic_folder``), so a kill leaves
-the old folder or the new one.
+every CPU), and its loop sidecar; from an MJCF file, the mechanism Pinocchio reads from
+it, by the generic writer ([`rsrkit.core.io.urdf_writer`][]), the written folder loaded
+again and checked to be the same mechanism before it is written; from a model folder, a
+checked copy of its two files. The output folder is replaced whole
+(``rsrkit._atomic.atomic_folder``), so a kill leaves the old folder or the new one.
 
 Mesh files go with the model, so that the written folder loads on its own: every mesh
 (and the textures a Collada mesh names) is resolved by the loader's rule
@@ -74,8 +76,8 @@ def convert(
     motors: Sequence[str] | None = None,
     progress: bool | None = None,
 ) -> Path:
-    """Write ``source`` (a model folder, an ``.sdf`` file or an example-robot-data name) as
-    the model folder ``out``; returns ``out``.
+    """Write ``source`` (a model folder, an ``.sdf`` or MJCF ``.xml`` file or an
+    example-robot-data name) as the model folder ``out``; returns ``out``.
 
     Args:
         source: what to convert ([`rsrkit.core.io.formats.model_source`][] decides which).
