@@ -142,9 +142,10 @@ def test_a_weld_converts_to_a_6d_loop_that_mujoco_holds(sources, tmp_path):
     assert _check_against_mujoco(sources / "welded.xml", out, [[-0.04], [-0.02], [0.01]]) == 5
 
 
-def test_rich_body_tree_converts_to_the_same_mechanism(sources, tmp_path):
+def test_rich_body_tree_converts_to_the_same_mechanism(sources, tmp_path, monkeypatch):
     out = tmp_path / "rich"
-    assert main(["convert", str(sources / "rich.xml"), str(out)]) == 0
+    monkeypatch.chdir(sources.parent)  # a relative path: the mesh is found all the same
+    assert main(["convert", f"{sources.name}/rich.xml", str(out)]) == 0
     assert (out / "assets" / "tet.obj").read_text() == MESH  # the mesh went with the model
     mech = rsrkit.load(out)
     model = mech.closed_loop.model

@@ -87,8 +87,11 @@ def load_mjcf(
     _check_worldbody(root, where)
     roots = ResourceRoots.of_model(path.parent, package_dirs, trust=trust)
     _check_files(root, roots, path.parent, where)
+    # Pinocchio names the meshes' files relative to the path it is given: an absolute one,
+    # so that they are found whatever the working folder is later
+    absolute = str(path.resolve())
     try:
-        model, points, frames = pin.buildModelAndConstraintsFromMJCF(str(path))
+        model, points, frames = pin.buildModelAndConstraintsFromMJCF(absolute)
     except (RuntimeError, ValueError) as exc:
         raise ModelFormatError(f"{where}: Pinocchio cannot build the model: {exc}") from None
     if model.nv > MAX_NV:
@@ -99,7 +102,7 @@ def load_mjcf(
     geometry = []
     for kind in (pin.GeometryType.VISUAL, pin.GeometryType.COLLISION):
         try:
-            geometry.append(pin.buildGeomFromMJCF(model, str(path), kind))
+            geometry.append(pin.buildGeomFromMJCF(model, absolute, kind))
         except (RuntimeError, ValueError, OSError) as exc:
             raise ModelFormatError(f"{where}: cannot load the {kind} geometry: {exc}") from None
     _rename_joint_frames(model)
