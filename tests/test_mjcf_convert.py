@@ -230,7 +230,8 @@ def test_the_writer_is_generic_a_urdf_folder_round_trips(tmp_path):
     both), and the written folder passes the writer's own check (its meshes left where they
     are: the writer names them, convert bundles them)."""
     from rsrkit.core.io.folder import write_model_folder
-    from rsrkit.core.io.urdf_writer import check_same_mechanism, mechanism_folder_text
+    from rsrkit.core.io.mechanism_check import check_same_mechanism
+    from rsrkit.core.io.urdf_writer import mechanism_folder_text
 
     source = DATA / "digit_like_2legs"
     mech = rsrkit.load(source)

@@ -50,12 +50,13 @@ from .files import read_bounded
 from .folder import write_model_folder
 from .formats import EXAMPLE, MJCF, SDF, SIDECAR_FILE, URDF_FILE, ModelSource, model_source
 from .loader import load_folder, read_folder
+from .mechanism_check import check_same_mechanism
 from .mjcf import composite_parts, load_mjcf
 from .resources import ResourceRoots, dae_textures, example_robot_data_robots
 from .sdf import SdfConversion, read_sdf, with_motors
 from .sidecar import LoopSidecar, parse_sidecar, safe_yaml
 from .urdf import check_urdf, parse_xml, robot_of
-from .urdf_writer import check_same_mechanism, mechanism_folder_text, with_notes
+from .urdf_writer import mechanism_folder_text, with_notes
 
 __all__ = ["convert"]
 
@@ -192,7 +193,7 @@ def _write_mjcf(path: Path, out: Path, stage: _Stage, motors: Sequence[str] | No
     written by [`mechanism_folder_text`][rsrkit.core.io.urdf_writer.mechanism_folder_text]
     (a body's several joints named as in the file), its meshes bundled, and the folder
     loaded again and checked to be the same mechanism
-    ([`check_same_mechanism`][rsrkit.core.io.urdf_writer.check_same_mechanism]) before
+    ([`check_same_mechanism`][rsrkit.core.io.mechanism_check.check_same_mechanism]) before
     ``out`` is written; with ``motors``, the folder with them must load too."""
     where = str(path)
     source = load_mjcf(path)

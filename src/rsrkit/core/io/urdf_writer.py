@@ -3,8 +3,9 @@
 [`mechanism_folder_text`][] reads only what a Mechanism holds (its Pinocchio ``model``,
 ``visual_model`` / ``collision_model``, ``closures``, ``couplings``, ``actuation`` and
 home ``q0``), so it writes a robot whatever format it was read from (an MJCF file, a model
-built in code, a calibrated model); [`check_same_mechanism`][] then proves the written
-folder is the same mechanism. The rules:
+built in code, a calibrated model);
+[`check_same_mechanism`][rsrkit.core.io.mechanism_check.check_same_mechanism] then proves
+the written folder is the same mechanism. The rules:
 
 - **Links are joint frames.** One URDF link per Pinocchio joint, at the joint's frame:
   named after a BODY frame of that joint at the identity (the body coincides with the
@@ -47,31 +48,26 @@ import math
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pinocchio as pin
 
 from ..._canonical import canonical_urdf
-from ...errors import ModelFormatError, RsrkitError
+from ...errors import ModelFormatError
 from ..mechanism import Mechanism
 from .sdf.rigid import matrix_rpy
 from .sidecar import LoopSidecar
 
 __all__ = [
     "NO_LIMIT",
-    "SAME_TOLERANCE",
     "WrittenMechanism",
-    "check_same_mechanism",
-    "mapped_configuration",
     "mechanism_folder_text",
     "with_notes",
 ]
 
 #: The range written for a joint without one [rad or m] (URDF has no infinity).
 NO_LIMIT = 1e16
-#: Largest difference of a frame's world placement between a mechanism and its written
-#: folder, relative to the mechanism's scale (positions) or in rad (rotation matrices).
-SAME_TOLERANCE = 1e-9
 
 _AXES = {"X": (1.0, 0.0, 0.0), "Y": (0.0, 1.0, 0.0), "Z": (0.0, 0.0, 1.0)}
 _KEPT_FRAMES = (pin.FrameType.BODY, pin.FrameType.OP_FRAME)
@@ -221,6 +217,158 @@ def _joint_frame(model: pin.Model, j: int) -> int:
     return 0
 
 
+#: One URDF joint of a Pinocchio joint: (name, joint model, placement in the parent link).
+_Step = tuple[str, Any, pin.SE3]
+
+
+class _Writer:
+    """The URDF tree of one mechanism, built part by part (module docstring)."""
+
+    def __init__(self, mech: Mechanism, name: str, where: str):
+        self.mech = mech
+        self.model = mech.model
+        self.frames = list(self.model.frames)
+        self.where = where
+        self.names = _Names({f.name for f in self.frames} | set(self.model.names))
+        self.notes: list[str] = []
+        self.robot = ET.Element("robot", name=name)
+        self.links: dict[int, ET.Element] = {}  # joint id -> its link
+        self.link_names: dict[int, str] = {}
+        self.used: set[int] = set()  # frames written as joint links
+        self.replaced: list[str] = []  # spherical joints (sidecar replacements)
+        self.q_slices: dict[str, tuple[int, int]] = {}
+        self.home: dict[str, float] = {}
+        self.followers = {c.follower: c for c in mech.couplings}
+
+    def joint_links(self) -> None:
+        """One link per joint, named after a BODY frame at the joint frame when one is."""
+        model, frames = self.model, self.frames
+        for j in range(model.njoints):
+            jf = _joint_frame(model, j)
+            body = next(
+                (
+                    i
+                    for i, f in enumerate(frames)
+                    if f.type == pin.FrameType.BODY
+                    and f.parentJoint == j
+                    and (f.parentFrame == jf or j == 0)
+                    and f.placement.isIdentity(0.0)
+                    and i not in self.used
+                ),
+                None,
+            )
+            if body is not None:
+                self.used.add(body)
+                self.link_names[j] = frames[body].name
+            else:
+                base = "root_link" if j == 0 else f"{model.names[j]}_link"
+                self.link_names[j] = self.names.fresh(base)
+            self.links[j] = ET.SubElement(self.robot, "link", name=self.link_names[j])
+            _inertial(self.links[j], model.inertias[j])
+
+    def chain(self, j: int, part_names: Mapping[str, Sequence[str]]) -> list[_Step]:
+        """The URDF joints of joint ``j``: itself, or a composite's parts in order."""
+        model, joint, jname = self.model, self.model.joints[j], self.model.names[j]
+        if joint.shortname() != "JointModelComposite":
+            return [(jname, joint, model.jointPlacements[j])]
+        parts = joint.extract()
+        count = len(parts.joints)
+        given = list(part_names.get(jname, ()))
+        part = given if len(given) == count else [f"{jname}_{k}" for k in range(count)]
+        steps = [(part[k], parts.joints[k], parts.jointPlacements[k]) for k in range(count)]
+        steps[0] = (part[0], parts.joints[0], model.jointPlacements[j] * steps[0][2])
+        return steps
+
+    def joints(self, part_names: Mapping[str, Sequence[str]]) -> None:
+        model = self.model
+        for j in range(1, model.njoints):
+            steps = self.chain(j, part_names)
+            parent = self.link_names[model.parents[j]]
+            iq, iv = model.joints[j].idx_q, model.joints[j].idx_v
+            for k, step in enumerate(steps):
+                last = k == len(steps) - 1
+                child = self.link_names[j] if last else self.names.fresh(f"{step[0]}_link")
+                if not last:
+                    ET.SubElement(self.robot, "link", name=child)
+                self.joint(step, parent, child, iq, iv)
+                iq, iv = iq + step[1].nq, iv + step[1].nv
+                parent = child
+
+    def joint(self, step: _Step, parent: str, child: str, iq: int, iv: int) -> None:
+        """One URDF joint (q index ``iq``, v index ``iv`` in the source model)."""
+        name, jmodel, placement = step
+        model = self.model
+        kind, axis = _one_dof(jmodel, self.where, name)
+        self.q_slices[name] = (iq, jmodel.nq)
+        element = ET.SubElement(
+            self.robot, "joint", name=name, type="revolute" if kind == "spherical" else kind
+        )
+        _origin(element, placement)
+        ET.SubElement(element, "parent", link=parent)
+        ET.SubElement(element, "child", link=child)
+        if axis:
+            ET.SubElement(element, "axis", xyz=_vec(axis))
+        if kind == "spherical":  # a placeholder the sidecar replaces
+            self.replaced.append(name)
+            pi = _num(math.pi)
+            ET.SubElement(element, "limit", lower=f"-{pi}", upper=pi, effort="0", velocity="0")
+            return
+        if kind not in ("revolute", "prismatic", "continuous"):
+            return
+        effort, velocity = model.effortLimit[iv], model.velocityLimit[iv]
+        attrs = {
+            "effort": _num(effort if math.isfinite(effort) else 0.0),
+            "velocity": _num(velocity if math.isfinite(velocity) else 0.0),
+        }
+        if kind != "continuous":
+            lo, hi = model.lowerPositionLimit[iq], model.upperPositionLimit[iq]
+            if not (math.isfinite(lo) and math.isfinite(hi)):
+                self.notes.append(f"joint {name} has no range: written as +-{NO_LIMIT:g}")
+                lo, hi = max(lo, -NO_LIMIT), min(hi, NO_LIMIT)
+            attrs = {"lower": _num(lo), "upper": _num(hi), **attrs}
+            self.home[name] = float(np.asarray(self.mech.q0)[iq])
+        ET.SubElement(element, "limit", attrs)
+        damping, friction = model.damping[iv], model.friction[iv]
+        if damping or friction:
+            ET.SubElement(element, "dynamics", damping=_num(damping), friction=_num(friction))
+        coupling = self.followers.get(name)
+        if coupling is not None:
+            ET.SubElement(
+                element,
+                "mimic",
+                joint=coupling.leader,
+                multiplier=_num(coupling.multiplier),
+                offset=_num(coupling.offset),
+            )
+
+    def frame_links(self) -> None:
+        """Every BODY and OP_FRAME frame not written as a joint's link: a link on a fixed
+        joint (named after the source's FIXED_JOINT frame above it when there is one)."""
+        frames = self.frames
+        fixed_taken: set[int] = set()
+        for i, frame in enumerate(frames):
+            if frame.type not in _KEPT_FRAMES or i in self.used:
+                continue
+            parent = frames[frame.parentFrame] if frame.parentFrame < len(frames) else None
+            if (
+                parent is not None
+                and parent.type == pin.FrameType.FIXED_JOINT
+                and frame.parentFrame not in fixed_taken
+                and parent.name != "universe"
+                and parent.parentJoint == frame.parentJoint
+                and parent.placement.isApprox(frame.placement, 0.0)
+            ):
+                fixed_taken.add(frame.parentFrame)
+                jname = parent.name
+            else:
+                jname = self.names.fresh(f"{frame.name}_fixed")
+            ET.SubElement(self.robot, "link", name=frame.name)
+            element = ET.SubElement(self.robot, "joint", name=jname, type="fixed")
+            _origin(element, frame.placement)
+            ET.SubElement(element, "parent", link=self.link_names[frame.parentJoint])
+            ET.SubElement(element, "child", link=frame.name)
+
+
 def mechanism_folder_text(
     mech: Mechanism,
     *,
@@ -234,127 +382,28 @@ def mechanism_folder_text(
         mech: any loaded mechanism.
         name: the URDF robot's name (default: the mechanism's).
         part_names: composite joint name -> the names of its parts (default
-            ``<joint>_<k>``), e.g. the MJCF joints of one body.
+            ``<joint>_<k>``), e.g. the MJCF joints of one body
+            ([`composite_parts`][rsrkit.core.io.mjcf.composite_parts]).
         where: names the source in error messages.
     """
-    model = mech.model
-    frames = list(model.frames)
-    names = _Names({f.name for f in frames} | set(model.names))
-    notes: list[str] = []
-    robot = ET.Element("robot", name=name or mech.name)
-    links: dict[int, ET.Element] = {}  # joint id -> its link
-    link_names: dict[int, str] = {}
-    used: set[int] = set()  # frames written as joint links
-    for j in range(model.njoints):
-        jf = _joint_frame(model, j)
-        body = next(
-            (
-                i
-                for i, f in enumerate(frames)
-                if f.type == pin.FrameType.BODY
-                and f.parentJoint == j
-                and (f.parentFrame == jf or j == 0)
-                and f.placement.isIdentity(0.0)
-                and i not in used
-            ),
-            None,
-        )
-        if body is not None:
-            used.add(body)
-            link_names[j] = frames[body].name
-        else:
-            link_names[j] = names.fresh("root_link" if j == 0 else f"{model.names[j]}_link")
-        links[j] = ET.SubElement(robot, "link", name=link_names[j])
-        _inertial(links[j], model.inertias[j])
-    followers = {c.follower: c for c in mech.couplings}
-    replaced: list[str] = []
-    q_slices: dict[str, tuple[int, int]] = {}
-    home: dict[str, float] = {}
-    q0 = np.asarray(mech.q0)
-    for j in range(1, model.njoints):
-        joint = model.joints[j]
-        jname = model.names[j]
-        if joint.shortname() == "JointModelComposite":
-            parts = joint.extract()
-            given = list((part_names or {}).get(jname, ()))
-            count = len(parts.joints)
-            part = given if len(given) == count else [f"{jname}_{k}" for k in range(count)]
-            chain = [(part[k], parts.joints[k], parts.jointPlacements[k]) for k in range(count)]
-            chain[0] = (chain[0][0], chain[0][1], model.jointPlacements[j] * chain[0][2])
-        else:
-            chain = [(jname, joint, model.jointPlacements[j])]
-        parent = link_names[model.parents[j]]
-        offset_q = offset_v = 0
-        for k, (pname, pjoint, placement) in enumerate(chain):
-            child = link_names[j] if k == len(chain) - 1 else names.fresh(f"{pname}_link")
-            if k != len(chain) - 1:
-                ET.SubElement(robot, "link", name=child)
-            kind, axis = _one_dof(pjoint, where, pname)
-            iq, iv = joint.idx_q + offset_q, joint.idx_v + offset_v
-            q_slices[pname] = (iq, pjoint.nq)
-            offset_q, offset_v = offset_q + pjoint.nq, offset_v + pjoint.nv
-            element = ET.SubElement(
-                robot, "joint", name=pname, type="revolute" if kind == "spherical" else kind
-            )
-            _origin(element, placement)
-            ET.SubElement(element, "parent", link=parent)
-            ET.SubElement(element, "child", link=child)
-            if axis:
-                ET.SubElement(element, "axis", xyz=_vec(axis))
-            if kind == "spherical":
-                replaced.append(pname)
-                ET.SubElement(
-                    element,
-                    "limit",
-                    lower=_num(-math.pi),
-                    upper=_num(math.pi),
-                    effort="0",
-                    velocity="0",
-                )
-            elif kind in ("revolute", "prismatic", "continuous"):
-                lo, hi = model.lowerPositionLimit[iq], model.upperPositionLimit[iq]
-                effort, velocity = model.effortLimit[iv], model.velocityLimit[iv]
-                attrs = {
-                    "effort": _num(effort if math.isfinite(effort) else 0.0),
-                    "velocity": _num(velocity if math.isfinite(velocity) else 0.0),
-                }
-                if kind != "continuous":
-                    if not (math.isfinite(lo) and math.isfinite(hi)):
-                        notes.append(f"joint {pname} has no range: written as +-{NO_LIMIT:g}")
-                        lo, hi = max(lo, -NO_LIMIT), min(hi, NO_LIMIT)
-                    attrs = {"lower": _num(lo), "upper": _num(hi), **attrs}
-                    home[pname] = float(q0[iq])
-                ET.SubElement(element, "limit", attrs)
-                damping, friction = model.damping[iv], model.friction[iv]
-                if damping or friction:
-                    ET.SubElement(
-                        element, "dynamics", damping=_num(damping), friction=_num(friction)
-                    )
-                coupling = followers.get(pname)
-                if coupling is not None:
-                    ET.SubElement(
-                        element,
-                        "mimic",
-                        joint=coupling.leader,
-                        multiplier=_num(coupling.multiplier),
-                        offset=_num(coupling.offset),
-                    )
-            parent = child
-    _frame_links(robot, model, frames, used, link_names, names)
-    _geometry(links, mech.visual_model, "visual", notes)
-    _geometry(links, mech.collision_model, "collision", [])
-    canonical_urdf(robot)
-    ET.indent(robot, space="  ")
-    text = with_notes(ET.tostring(robot, encoding="unicode") + "\n", notes)
+    w = _Writer(mech, name or mech.name, where)
+    w.joint_links()
+    w.joints(part_names or {})
+    w.frame_links()
+    _geometry(w.links, mech.visual_model, "visual", w.notes)
+    _geometry(w.links, mech.collision_model, "collision", [])
+    canonical_urdf(w.robot)
+    ET.indent(w.robot, space="  ")
+    text = with_notes(ET.tostring(w.robot, encoding="unicode") + "\n", w.notes)
     sidecar = LoopSidecar(
         closed_loop=tuple((c.frame_a, c.frame_b) for c in mech.closures),
         types=tuple(c.type for c in mech.closures),
         motors=tuple(mech.actuation.motors),
-        home=home or None,
-        joint_names=tuple(replaced),
-        joint_types=("SPHERICAL",) * len(replaced),
+        home=w.home or None,
+        joint_names=tuple(w.replaced),
+        joint_types=("SPHERICAL",) * len(w.replaced),
     )
-    return WrittenMechanism(text, sidecar, tuple(notes), q_slices)
+    return WrittenMechanism(text, sidecar, tuple(w.notes), w.q_slices)
 
 
 def with_notes(urdf_xml: str, notes: Sequence[str]) -> str:
@@ -364,142 +413,3 @@ def with_notes(urdf_xml: str, notes: Sequence[str]) -> str:
         return urdf_xml
     lines = "".join(f"  {n.replace('--', '-')}\n" for n in notes)
     return f"<!-- rsrkit: what this URDF could not say as the source did:\n{lines}-->\n{urdf_xml}"
-
-
-def _frame_links(robot, model, frames, used, link_names, names: _Names) -> None:
-    """Every BODY and OP_FRAME frame not written as a joint's link: a link on a fixed joint
-    (named after the source's FIXED_JOINT frame above it when there is one)."""
-    fixed_taken: set[int] = set()
-    for i, frame in enumerate(frames):
-        if frame.type not in _KEPT_FRAMES or i in used:
-            continue
-        parent = frames[frame.parentFrame] if frame.parentFrame < len(frames) else None
-        if (
-            parent is not None
-            and parent.type == pin.FrameType.FIXED_JOINT
-            and frame.parentFrame not in fixed_taken
-            and parent.name != "universe"
-            and parent.parentJoint == frame.parentJoint
-            and parent.placement.isApprox(frame.placement, 0.0)
-        ):
-            fixed_taken.add(frame.parentFrame)
-            jname = parent.name
-        else:
-            jname = names.fresh(f"{frame.name}_fixed")
-        ET.SubElement(robot, "link", name=frame.name)
-        element = ET.SubElement(robot, "joint", name=jname, type="fixed")
-        _origin(element, frame.placement)
-        ET.SubElement(element, "parent", link=link_names[frame.parentJoint])
-        ET.SubElement(element, "child", link=frame.name)
-
-
-#: Seeded motor settings checked besides the home.
-CHECK_SETTINGS = 3
-#: Each seeded setting moves the motors from home by up to this [rad, or times the scale in m].
-CHECK_STEP = 0.05
-
-
-def _frames_compared(mech: Mechanism) -> list[str]:
-    return [f.name for f in mech.model.frames if f.type in _KEPT_FRAMES]
-
-
-def mapped_configuration(
-    source_q: np.ndarray, written: pin.Model, q_slices: Mapping[str, tuple[int, int]]
-) -> np.ndarray:
-    """The written model's configuration of a source configuration: each joint's values
-    by its name in ``q_slices`` ([`WrittenMechanism.q_slices`][])."""
-    q = pin.neutral(written)
-    for j in range(1, written.njoints):
-        start, nq = q_slices[written.names[j]]
-        joint = written.joints[j]
-        q[joint.idx_q : joint.idx_q + joint.nq] = source_q[start : start + nq]
-    return q
-
-
-def check_same_mechanism(
-    source: Mechanism,
-    written: Mechanism,
-    q_slices: Mapping[str, tuple[int, int]],
-    where: str,
-    seed: int = 0,
-) -> int:
-    """Raise ModelFormatError unless ``written`` (loaded from the folder written from
-    ``source``) has the same motors, loops and couplings, and at the source's closed
-    configuration for its home motors and for ``CHECK_SETTINGS`` seeded motor settings
-    near them (moved by up to ``CHECK_STEP`` rad, or that times the scale for a slide),
-    mapped joint by joint (``q_slices``): every BODY and OP_FRAME frame of ``source`` is a
-    BODY frame of ``written`` at the same world placement to [`SAME_TOLERANCE`][] (of
-    the scale, and in rad), the written loops hold, and ``written``'s own FK from there
-    closes. Settings where the source's FK fails are skipped; returns how many were
-    compared (at least one, else an error)."""
-    if tuple(written.actuation.motors) != tuple(source.actuation.motors):
-        raise ModelFormatError(
-            f"{where}: the written folder's motors {list(written.actuation.motors)} are not "
-            f"the source's {list(source.actuation.motors)}"
-        )
-    loops = [(c.frame_a, c.frame_b, c.type) for c in source.closures]
-    if [(c.frame_a, c.frame_b, c.type) for c in written.closures] != loops:
-        raise ModelFormatError(f"{where}: the written folder's loops are not the source's")
-    couplings = sorted((c.follower, c.leader, c.multiplier, c.offset) for c in source.couplings)
-    again = sorted((c.follower, c.leader, c.multiplier, c.offset) for c in written.couplings)
-    if len(again) != len(couplings) or any(
-        a[:2] != b[:2] or abs(a[2] - b[2]) > 1e-12 or abs(a[3] - b[3]) > 1e-12
-        for a, b in zip(couplings, again, strict=True)
-    ):
-        raise ModelFormatError(f"{where}: the written folder's couplings are not the source's")
-    names = _frames_compared(source)
-    model = written.model
-    missing = [n for n in names if not model.existFrame(n, pin.FrameType.BODY)]
-    if missing:
-        raise ModelFormatError(f"{where}: the written folder has no frame {', '.join(missing[:5])}")
-    ids_a = [
-        next(i for i, f in enumerate(source.model.frames) if f.name == n and f.type in _KEPT_FRAMES)
-        for n in names
-    ]
-    ids_b = [model.getFrameId(n, pin.FrameType.BODY) for n in names]
-    rng = np.random.default_rng(seed)
-    home = source.motor_values(source.q0)
-    kinds = [
-        source.model.joints[source.model.getJointId(m)].shortname() for m in source.actuation.motors
-    ]
-    step = CHECK_STEP * np.where([k.startswith("JointModelP") for k in kinds], source.scale, 1.0)
-    settings = [home] + [
-        home + step * rng.uniform(-1.0, 1.0, home.size) for _ in range(CHECK_SETTINGS)
-    ]
-    da, db = source.model.createData(), model.createData()
-    compared = 0
-    for motors in settings:
-        shown = np.round(motors, 6).tolist()
-        try:
-            solved = source.forward_kinematics(motors)
-        except RsrkitError:
-            continue  # not a setting of the source: nothing to compare
-        q = mapped_configuration(solved.q, model, q_slices)
-        pin.framesForwardKinematics(source.model, da, solved.q)
-        pin.framesForwardKinematics(model, db, q)
-        for n, ia, ib in zip(names, ids_a, ids_b, strict=True):
-            pa, pb = da.oMf[ia], db.oMf[ib]
-            gap = np.abs(pa.translation - pb.translation).max() / source.scale
-            turn = np.abs(pa.rotation - pb.rotation).max()
-            if not (gap <= SAME_TOLERANCE and turn <= SAME_TOLERANCE):
-                raise ModelFormatError(
-                    f"{where}: frame {n} of the written folder is {gap:.3g} of the scale and "
-                    f"{turn:.3g} rad from the source's at motors {shown}; nothing written"
-                )
-        residual = written.loop_residual(q)
-        if not residual <= SAME_TOLERANCE * max(source.scale, 1.0):  # m and rad rows
-            raise ModelFormatError(
-                f"{where}: the written folder's loops are {residual:.3g} open at the "
-                f"source's configuration for motors {shown}; nothing written"
-            )
-        try:
-            written.forward_kinematics(motors, q0=q)
-        except RsrkitError as exc:
-            raise ModelFormatError(
-                f"{where}: the written folder's FK fails at motors {shown}, where the "
-                f"source's closes ({exc}); nothing written"
-            ) from None
-        compared += 1
-    if compared == 0:
-        raise ModelFormatError(f"{where}: the source's FK closes at none of the checked motors")
-    return compared
