@@ -296,3 +296,30 @@ def test_what_pinocchio_would_misplace_is_refused_in_one_line(tmp_path, capsys, 
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and message in err, err
     assert not out.exists()
+
+
+def test_a_joint_urdf_cannot_hold_is_refused_naming_it():
+    """A helical joint (Pinocchio's JointModelHZ: a screw) has no URDF type: the writer
+    refuses it in one line, naming the joint and what it writes."""
+    from rsrkit.core.io.loader import assemble, motor_actuation
+    from rsrkit.core.io.urdf_writer import mechanism_folder_text
+    from rsrkit.errors import ModelFormatError
+
+    model = pin.Model()
+    screw = model.addJoint(0, pin.JointModelHZ(0.01), pin.SE3.Identity(), "screw")
+    model.appendBodyToJoint(screw, pin.Inertia.FromSphere(1.0, 0.1), pin.SE3.Identity())
+    model.addFrame(pin.Frame("nut", screw, 0, pin.SE3.Identity(), pin.FrameType.BODY))
+    model.lowerPositionLimit = np.array([-1.0])
+    model.upperPositionLimit = np.array([1.0])
+    mech = assemble(
+        model,
+        (pin.GeometryModel(), pin.GeometryModel()),
+        (),
+        (),
+        motor_actuation(model, ["screw"], "<test>"),
+        name="screw",
+        where="<test>",
+    )
+    with pytest.raises(ModelFormatError, match=r"joint 'screw' is a JointModelHZ joint") as err:
+        mechanism_folder_text(mech, where="screw.xml")
+    assert len(str(err.value).splitlines()) == 1 and "revolute, prismatic" in str(err.value)
