@@ -132,6 +132,10 @@ def test_four_bar_converts_to_the_same_mechanism(sources, tmp_path):
     assert mech.dof().mobility == 1
     count = _check_against_mujoco(sources / "fourbar.xml", out, [[-0.6], [0.0], [0.25], [0.7]])
     assert count == 4  # base, crank, coupler, rocker
+    # the body and the joint "rocker" share a name: said atop the URDF, refused when named
+    assert "links rocker are named like joints" in (out / "robot.urdf").read_text()
+    with pytest.raises(rsrkit.errors.ParameterError, match="2 frames named 'rocker'"):
+        mech.check_frames(["rocker"])
 
 
 def test_a_weld_converts_to_a_6d_loop_that_mujoco_holds(sources, tmp_path):

@@ -36,7 +36,10 @@ the written folder is the same mechanism. The rules:
   them, for the caller to bundle) on the joint's link at their placement; URDF has no
   capsule (Pinocchio's URDF parser refuses the element) nor ellipsoid: a capsule is
   written as the cylinder that holds it (its radius, length + 2 radius), other shapes
-  are left out; each such change is one line of ``notes`` and of a comment atop the URDF.
+  are left out. A body named like a joint (MJCF allows it; its joint's frame was renamed
+  ``<name>_joint`` by the MJCF reader) keeps its name, so the URDF has a link and a joint
+  of one name, and Pinocchio two frames of it, which commands refuse as ambiguous. Each
+  such change is one line of ``notes`` and of a comment atop the URDF.
 
 Numbers are in the canonical form of ``rsrkit._canonical``: lengths within 5e-12 of
 their group's scale, angles within 5e-13 rad.
@@ -390,6 +393,12 @@ def mechanism_folder_text(
     w.joint_links()
     w.joints(part_names or {})
     w.frame_links()
+    shared = sorted(set(w.q_slices) & {f.name for f in w.frames if f.type in _KEPT_FRAMES})
+    if shared:  # URDF lets a link and a joint share a name; Pinocchio makes two frames of it
+        w.notes.append(
+            f"links {', '.join(shared)} are named like joints: two frames of each name (a "
+            "JOINT and a BODY frame), which commands refuse as ambiguous"
+        )
     _geometry(w.links, mech.visual_model, "visual", w.notes)
     _geometry(w.links, mech.collision_model, "collision", [])
     canonical_urdf(w.robot)
