@@ -327,3 +327,26 @@ def test_a_joint_urdf_cannot_hold_is_refused_naming_it():
     with pytest.raises(ModelFormatError, match=r"joint 'screw' is a JointModelHZ joint") as err:
         mechanism_folder_text(mech, where="screw.xml")
     assert len(str(err.value).splitlines()) == 1 and "revolute, prismatic" in str(err.value)
+
+
+def test_one_ulp_on_every_number_of_the_source_leaves_the_written_bytes(sources, tmp_path):
+    """The written URDF's numbers are canonical (rsrkit._canonical): every number of the
+    MJCF moved by one ulp, the written robot.urdf and robot.yaml are the same bytes."""
+    import re
+
+    def nudged(match: re.Match) -> str:
+        value = float(match.group(0))
+        return repr(float(np.nextafter(value, np.inf))) if value else match.group(0)
+
+    moved = tmp_path / "moved"
+    moved.mkdir()
+    (moved / "assets").mkdir()
+    (moved / "assets" / "tet.obj").write_text(MESH)
+    head, body = RICH.split("<worldbody>")
+    body = re.sub(r"(?<![\w.])-?\d+\.?\d*(?:e-?\d+)?", nudged, body)
+    assert body != RICH.split("<worldbody>")[1]
+    (moved / "rich.xml").write_text(head + "<worldbody>" + body)
+    for name, source in (("a", sources / "rich.xml"), ("b", moved / "rich.xml")):
+        assert main(["convert", str(source), str(tmp_path / name)]) == 0
+    for file in ("robot.urdf", "robot.yaml"):
+        assert (tmp_path / "a" / file).read_bytes() == (tmp_path / "b" / file).read_bytes()
