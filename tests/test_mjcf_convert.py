@@ -178,6 +178,14 @@ def test_a_joint_of_a_several_joint_body_can_be_a_motor_once_converted(sources, 
     assert sol.q[model.joints[model.getJointId("arm_a")].idx_q] == pytest.approx(0.4, abs=1e-12)
 
 
+def test_motors_the_written_folder_would_refuse_are_refused_naming_out(sources, tmp_path, capsys):
+    out = tmp_path / "rich"
+    assert main(["convert", str(sources / "rich.xml"), str(out), "--motors", "j2,slide"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and f"{out}/robot.yaml: name_mot lists joints" in err, err
+    assert err.endswith("nothing written") and not out.exists()
+
+
 def test_plain_pinocchio_reads_the_written_urdf_as_mujoco_does(sources, tmp_path):
     """The written URDF alone (the ball a revolute placeholder, here at 0: the identity),
     by Pinocchio's URDF parser, at seeded joint values, against MuJoCo at the same ones."""

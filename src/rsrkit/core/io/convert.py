@@ -36,8 +36,9 @@ from lxml import etree
 
 from ..._atomic import OutputError, path_problem
 from ..._progress import bar
-from ...errors import ModelFormatError
+from ...errors import ModelFormatError, RsrkitError
 from ...limits import MAX_SIDECAR_BYTES
+from ..mechanism import Mechanism
 from .example_robots import (
     EXAMPLE_ROBOTS,
     EXAMPLE_TREES,
@@ -205,10 +206,21 @@ def _write_mjcf(path: Path, out: Path, stage: _Stage, motors: Sequence[str] | No
     sidecar = _with_motors(written.sidecar, urdf_xml, motors, where)
     with tempfile.TemporaryDirectory(prefix="rsrkit-convert-") as tmp:
         staged = write_model_folder(Path(tmp) / "a", urdf_xml, written.sidecar.to_yaml(), files)
-        check_same_mechanism(source, load_folder(staged), written.q_slices, where)
+        check_same_mechanism(source, _load_as(staged, out), written.q_slices, where)
         if motors is not None:
-            load_folder(write_model_folder(Path(tmp) / "b", urdf_xml, sidecar.to_yaml(), files))
+            final = write_model_folder(Path(tmp) / "b", urdf_xml, sidecar.to_yaml(), files)
+            _load_as(final, out)
     return write_model_folder(out, urdf_xml, sidecar.to_yaml(), files)
+
+
+def _load_as(staged: Path, out: Path) -> Mechanism:
+    """The folder staged for ``out``, loaded; its errors name ``out`` (the folder the user
+    asked for, not the staging one) and say that nothing was written."""
+    try:
+        return load_folder(staged)
+    except RsrkitError as exc:
+        text = str(exc).replace(str(staged), str(out))
+        raise ModelFormatError(f"{text}; nothing written") from None
 
 
 def _check_meshes(meshes: list[Path], where: str) -> None:
