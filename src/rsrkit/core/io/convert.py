@@ -2,9 +2,11 @@
 
 From an SDF file (or one of example-robot-data's closed-loop robots), the converted URDF
 tree, its numbers in the canonical form of ``rsrkit._canonical`` (the same bytes on
-every CPU), and its loop sidecar; from a model folder, a checked copy of its two files. The
-output folder is replaced whole (``rsrkit._atomic.atomic_folder``), so a kill leaves
-the old folder or the new one.
+every CPU), and its loop sidecar; from an MJCF file, the mechanism Pinocchio reads from
+it, by the generic writer ([`rsrkit.core.io.urdf_writer`][]), the written folder loaded
+again and checked to be the same mechanism before it is written; from a model folder, a
+checked copy of its two files. The output folder is replaced whole
+(``rsrkit._atomic.atomic_folder``), so a kill leaves the old folder or the new one.
 
 Mesh files go with the model, so that the written folder loads on its own: every mesh
 (and the textures a Collada mesh names) is resolved by the loader's rule
@@ -23,6 +25,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import tempfile
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import replace
 from pathlib import Path
@@ -33,8 +36,9 @@ from lxml import etree
 
 from ..._atomic import OutputError, path_problem
 from ..._progress import bar
-from ...errors import ModelFormatError
+from ...errors import ModelFormatError, RsrkitError
 from ...limits import MAX_SIDECAR_BYTES
+from ..mechanism import Mechanism
 from .example_robots import (
     EXAMPLE_ROBOTS,
     EXAMPLE_TREES,
@@ -46,11 +50,14 @@ from .example_robots import (
 from .files import read_bounded
 from .folder import write_model_folder
 from .formats import EXAMPLE, MJCF, SDF, SIDECAR_FILE, URDF_FILE, ModelSource, model_source
-from .loader import read_folder
+from .loader import load_folder, read_folder
+from .mechanism_check import check_same_mechanism
+from .mjcf import composite_parts, load_mjcf
 from .resources import ResourceRoots, dae_textures, example_robot_data_robots
 from .sdf import SdfConversion, read_sdf, with_motors
 from .sidecar import LoopSidecar, parse_sidecar, safe_yaml
 from .urdf import check_urdf, parse_xml, robot_of
+from .urdf_writer import mechanism_folder_text, with_notes
 
 __all__ = ["convert"]
 
@@ -71,8 +78,8 @@ def convert(
     motors: Sequence[str] | None = None,
     progress: bool | None = None,
 ) -> Path:
-    """Write ``source`` (a model folder, an ``.sdf`` file or an example-robot-data name) as
-    the model folder ``out``; returns ``out``.
+    """Write ``source`` (a model folder, an ``.sdf`` or MJCF ``.xml`` file or an
+    example-robot-data name) as the model folder ``out``; returns ``out``.
 
     Args:
         source: what to convert ([`rsrkit.core.io.formats.model_source`][] decides which).
@@ -117,10 +124,7 @@ def _convert(found: ModelSource, out: Path, stage: _Stage, motors: Sequence[str]
         conv = with_motors(conv, entry.motors if motors is None else motors)
         return _write_sdf(conv, out, stage)
     if found.kind == MJCF:
-        raise ModelFormatError(
-            f"{found.name}: an MJCF file is not converted to a model folder yet; every "
-            "command reads it directly (--model robot.xml)"
-        )
+        return _write_mjcf(found.local_path(), out, stage, motors)
     if found.kind == SDF:
         conv = read_sdf(found.local_path())
         return _write_sdf(conv if motors is None else with_motors(conv, motors), out, stage)
@@ -183,6 +187,40 @@ def _write_sdf(conv: SdfConversion, out: Path, stage: _Stage) -> Path:
     roots = conv.resources or ResourceRoots.of_model(Path(conv.source).parent)
     urdf_xml, files = _bundle(conv.written_urdf_xml(), roots, conv.source or "<sdf>", stage)
     return write_model_folder(out, urdf_xml, sidecar_of(conv).to_yaml(), files)
+
+
+def _write_mjcf(path: Path, out: Path, stage: _Stage, motors: Sequence[str] | None) -> Path:
+    """An MJCF file as a model folder: loaded ([`load_mjcf`][rsrkit.core.io.mjcf.load_mjcf]),
+    written by [`mechanism_folder_text`][rsrkit.core.io.urdf_writer.mechanism_folder_text]
+    (a body's several joints named as in the file), its meshes bundled, and the folder
+    loaded again and checked to be the same mechanism
+    ([`check_same_mechanism`][rsrkit.core.io.mechanism_check.check_same_mechanism]) before
+    ``out`` is written; with ``motors``, the folder with them must load too."""
+    where = str(path)
+    source = load_mjcf(path)
+    written = mechanism_folder_text(source, part_names=composite_parts(path), where=where)
+    stage("read")
+    roots = source.resources or ResourceRoots.of_model(path.parent)
+    urdf_xml, files = _bundle(written.urdf_xml, roots, where, stage)
+    urdf_xml = with_notes(urdf_xml, written.notes)  # the bundled tree lost the comment
+    sidecar = _with_motors(written.sidecar, urdf_xml, motors, where)
+    with tempfile.TemporaryDirectory(prefix="rsrkit-convert-") as tmp:
+        staged = write_model_folder(Path(tmp) / "a", urdf_xml, written.sidecar.to_yaml(), files)
+        check_same_mechanism(source, _load_as(staged, out), written.q_slices, where)
+        if motors is not None:
+            final = write_model_folder(Path(tmp) / "b", urdf_xml, sidecar.to_yaml(), files)
+            _load_as(final, out)
+    return write_model_folder(out, urdf_xml, sidecar.to_yaml(), files)
+
+
+def _load_as(staged: Path, out: Path) -> Mechanism:
+    """The folder staged for ``out``, loaded; its errors name ``out`` (the folder the user
+    asked for, not the staging one) and say that nothing was written."""
+    try:
+        return load_folder(staged)
+    except RsrkitError as exc:
+        text = str(exc).replace(str(staged), str(out))
+        raise ModelFormatError(f"{text}; nothing written") from None
 
 
 def _check_meshes(meshes: list[Path], where: str) -> None:

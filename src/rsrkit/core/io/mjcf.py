@@ -47,7 +47,7 @@ from .loader import assemble, motor_actuation
 from .resources import ResourceRoots
 from .xml_input import read_xml_file
 
-__all__ = ["load_mjcf"]
+__all__ = ["composite_parts", "load_mjcf"]
 
 #: Elements whose ``file`` attribute names a file, and the compiler folder it is relative to.
 _FILE_ELEMENTS = {
@@ -84,10 +84,14 @@ def load_mjcf(
             f"{where}: the root element is <{root.tag}>, not <mujoco>; not an MJCF file"
         )
     _check_equalities(root, where)
+    _check_worldbody(root, where)
     roots = ResourceRoots.of_model(path.parent, package_dirs, trust=trust)
     _check_files(root, roots, path.parent, where)
+    # Pinocchio names the meshes' files relative to the path it is given: an absolute one,
+    # so that they are found whatever the working folder is later
+    absolute = str(path.resolve())
     try:
-        model, points, frames = pin.buildModelAndConstraintsFromMJCF(str(path))
+        model, points, frames = pin.buildModelAndConstraintsFromMJCF(absolute)
     except (RuntimeError, ValueError) as exc:
         raise ModelFormatError(f"{where}: Pinocchio cannot build the model: {exc}") from None
     if model.nv > MAX_NV:
@@ -98,7 +102,7 @@ def load_mjcf(
     geometry = []
     for kind in (pin.GeometryType.VISUAL, pin.GeometryType.COLLISION):
         try:
-            geometry.append(pin.buildGeomFromMJCF(model, str(path), kind))
+            geometry.append(pin.buildGeomFromMJCF(model, absolute, kind))
         except (RuntimeError, ValueError, OSError) as exc:
             raise ModelFormatError(f"{where}: cannot load the {kind} geometry: {exc}") from None
     _rename_joint_frames(model)
@@ -118,6 +122,65 @@ def load_mjcf(
         respect_limits=respect_limits,
         resources=roots,
     )
+
+
+def composite_parts(path: str | os.PathLike) -> dict[str, list[str]]:
+    """The joints of each body with several, by the name Pinocchio's parser gives the one
+    composite joint it makes of them (``Composite_<first joint>``), in the file's order."""
+    root = read_xml_file(Path(path), MAX_URDF_BYTES, "MJCF file")
+    parts: dict[str, list[str]] = {}
+    for body in root.iter("body"):
+        names = [j.get("name", "") for j in body.iterfind("joint")]
+        if len(names) > 1 and all(names):
+            parts[f"Composite_{names[0]}"] = names
+    return parts
+
+
+#: A body's pose attributes, and the value of each that leaves the body where its parent is.
+_IDENTITY_POSE = {
+    "pos": (0.0, 0.0, 0.0),
+    "quat": (1.0, 0.0, 0.0, 0.0),
+    "euler": (0.0, 0.0, 0.0),
+    "xyaxes": (1.0, 0.0, 0.0, 0.0, 1.0, 0.0),
+    "zaxis": (0.0, 0.0, 1.0),
+}
+
+
+def _check_worldbody(root: etree._Element, where: str) -> None:
+    """Refuse what Pinocchio 4.1's MJCF parser would silently misplace: it reads only the
+    first body of the ``<worldbody>`` (a second one and its subtree are lost), and when
+    that body has no joint it drops the body's pose (every frame would be off by it)."""
+    bodies = [b for w in root.iterfind("worldbody") for b in w.iterfind("body")]
+    if len(bodies) > 1:
+        second = bodies[1]
+        raise ModelFormatError(
+            f"{where}: line {second.sourceline}: <body name={second.get('name')!r}> is a second "
+            "top-level body of <worldbody>, which Pinocchio's MJCF parser does not read (it "
+            "and its subtree would be lost); put it inside the first body"
+        )
+    if not bodies or bodies[0].find("joint") is not None or bodies[0].find("freejoint") is not None:
+        return
+    body = bodies[0]
+    for key, identity in _IDENTITY_POSE.items():
+        text = body.get(key)
+        if text is None:
+            continue
+        try:
+            values = tuple(float(v) for v in text.split())
+        except ValueError:
+            values = ()
+        if values != identity:
+            raise ModelFormatError(
+                f"{where}: line {body.sourceline}: the top-level <body name={body.get('name')!r}> "
+                f"has no joint and {key}={text!r}, a pose Pinocchio's MJCF parser drops (every "
+                "frame would be off by it); put that pose on its child bodies instead"
+            )
+    if body.get("axisangle") is not None:
+        raise ModelFormatError(
+            f"{where}: line {body.sourceline}: the top-level <body name={body.get('name')!r}> "
+            "has no joint and an axisangle, a pose Pinocchio's MJCF parser drops (every frame "
+            "would be off by it); put that pose on its child bodies instead"
+        )
 
 
 #: The ``<equality>`` elements read: loops (by Pinocchio) and couplings (here).
