@@ -178,12 +178,16 @@ def test_a_joint_of_a_several_joint_body_can_be_a_motor_once_converted(sources, 
     assert sol.q[model.joints[model.getJointId("arm_a")].idx_q] == pytest.approx(0.4, abs=1e-12)
 
 
-def test_motors_the_written_folder_would_refuse_are_refused_naming_out(sources, tmp_path, capsys):
+def test_a_coupled_joint_named_a_motor_becomes_one_and_the_folder_says_so(sources, tmp_path):
+    """``--motors`` naming a joint the MJCF couples: the written folder's motors win over
+    its mimic tag, as the loader treats every URDF (one note says so); the folder is
+    checked like every conversion, so its frames are the file's."""
     out = tmp_path / "rich"
-    assert main(["convert", str(sources / "rich.xml"), str(out), "--motors", "j2,slide"]) == 2
-    err = capsys.readouterr().err.strip()
-    assert len(err.splitlines()) == 1 and f"{out}/robot.yaml: name_mot lists joints" in err, err
-    assert err.endswith("nothing written") and not out.exists()
+    assert main(["convert", str(sources / "rich.xml"), str(out), "--motors", "j2,slide"]) == 0
+    mech = rsrkit.load(out)
+    assert tuple(mech.actuation.motors) == ("j2", "slide")
+    assert any("mimic" in note for note in mech.load_notes), mech.load_notes
+    assert not any(c.follower == "slide" for c in mech.couplings)
 
 
 def test_plain_pinocchio_reads_the_written_urdf_as_mujoco_does(sources, tmp_path):
