@@ -87,6 +87,12 @@ EXPECTED = {
         nq=86, nv=73, loops="36x3d", mob=1, idle=0, home="held", seed="mid_limits"
     ),
     "reachy_mini": dict(nq=30, nv=30, loops="5x3d", mob=15, idle=6, home="held"),
+    # CAD-rounded rpy (1.57075 for pi/2): the five-bar legs are planar only to 9e-5 rad,
+    # so the exact rank reads them as spatial (4); within a relative tolerance of 1e-3
+    # (singular values 5e-5 of the largest) they are planar again (8).
+    "pybullet_minitaur": dict(
+        nq=24, nv=16, loops="4x3d", mob=4, idle=0, home="free", gap=5e-6, mob_tol=(1e-3, 8)
+    ),
 }
 
 CLOSED = 1e-10  # max |residual| [m, rad] that counts as closed
@@ -160,11 +166,15 @@ def test_corpus_robot(name):
     mob = mobility(ref, closure.q)
     assert mob.gap_ratio > 1e4, f"{name}: rank not clearly separated ({mob.gap_ratio:.3g})"
     assert (mob.mobility, mob.idle) == (exp["mob"], exp["idle"])
+    if "mob_tol" in exp:  # the mobility within a geometric tolerance (CAD rounding)
+        rtol, expected = exp["mob_tol"]
+        assert mobility(ref, closure.q, rtol=rtol).mobility == expected
 
 
 def _doc_table() -> dict[str, list[str]]:
     rows = {}
-    for line in DOC.read_text(encoding="utf-8").splitlines():
+    text = DOC.read_text(encoding="utf-8").split("\n## MJCF robots")[0]  # the first table
+    for line in text.splitlines():
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
         if len(cells) > 8 and cells[0].startswith("`") and cells[0].endswith("`"):
             rows[cells[0].strip("`")] = cells

@@ -479,3 +479,171 @@ def mobility(ref: Reference, q: np.ndarray, rtol: float = 1e-7) -> Mobility:
         s,
         ratio,
     )
+
+
+# --------------------------------------------------------------------------- MJCF (MuJoCo)
+#
+# MJCF files are read by MuJoCo itself, not by Pinocchio's MJCF parser (which rsrkit
+# uses): the loops are MuJoCo's own equality constraints (``connect`` 3 rows, ``weld``
+# 6, ``joint`` 1: a coupling), their residual is MuJoCo's ``efc_pos`` and their
+# Jacobian MuJoCo's analytic ``efc_J`` rows of type ``mjCNSTR_EQUALITY``. Contacts,
+# joint limits and friction loss are disabled so that only equality rows remain.
+
+
+@dataclass
+class MjcfReference:
+    """An MJCF file as MuJoCo compiles it (no rsrkit, no Pinocchio)."""
+
+    path: Path
+    model: object  # mujoco.MjModel
+    data: object  # mujoco.MjData
+    #: joints driven by a joint actuator (``trntype == mjTRN_JOINT``), in actuator order
+    motors: list[str]
+    motor_idx_v: list[int]
+    passive_idx_v: list[int]
+    #: equality kinds in file order: "connect", "weld" or "joint"
+    equalities: list[str]
+
+    @property
+    def nq(self) -> int:
+        return int(self.model.nq)
+
+    @property
+    def nv(self) -> int:
+        return int(self.model.nv)
+
+    def neutral(self) -> np.ndarray:
+        """MuJoCo's reference configuration ``qpos0``."""
+        return np.array(self.model.qpos0, dtype=float)
+
+
+def load_mjcf_reference(path: str | Path) -> MjcfReference:
+    """Compile ``path`` with MuJoCo, contacts, limits and friction loss disabled."""
+    import mujoco
+
+    path = Path(path)
+    model = mujoco.MjModel.from_xml_path(str(path))
+    flags = mujoco.mjtDisableBit
+    model.opt.disableflags |= flags.mjDSBL_CONTACT | flags.mjDSBL_LIMIT | flags.mjDSBL_FRICTIONLOSS
+    model.opt.jacobian = mujoco.mjtJacobian.mjJAC_DENSE
+    kinds = {
+        int(mujoco.mjtEq.mjEQ_CONNECT): "connect",
+        int(mujoco.mjtEq.mjEQ_WELD): "weld",
+        int(mujoco.mjtEq.mjEQ_JOINT): "joint",
+    }
+    equalities = []
+    for k in range(model.neq):
+        kind = int(model.eq_type[k])
+        if kind not in kinds:
+            raise UnsupportedFeature(f"equality {k} of type {kind}")
+        if not model.eq_active0[k]:
+            raise UnsupportedFeature(f"equality {k} is inactive")
+        equalities.append(kinds[kind])
+    motors, motor_idx_v = [], []
+    for a in range(model.nu):
+        if int(model.actuator_trntype[a]) != int(mujoco.mjtTrn.mjTRN_JOINT):
+            continue
+        joint = int(model.actuator_trnid[a, 0])
+        hinge, slide = int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE)
+        if int(model.jnt_type[joint]) not in (hinge, slide):
+            raise UnsupportedFeature(f"actuator {a} drives a multi-dof joint")
+        motors.append(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, joint))
+        motor_idx_v.append(int(model.jnt_dofadr[joint]))
+    passive = [i for i in range(model.nv) if i not in set(motor_idx_v)]
+    return MjcfReference(
+        path, model, mujoco.MjData(model), motors, motor_idx_v, passive, equalities
+    )
+
+
+def _mj_rows(ref: MjcfReference, qpos: np.ndarray) -> np.ndarray:
+    import mujoco
+
+    ref.data.qpos[:] = qpos
+    ref.data.qvel[:] = 0.0
+    mujoco.mj_forward(ref.model, ref.data)
+    rows = np.flatnonzero(
+        ref.data.efc_type[: ref.data.nefc] == mujoco.mjtConstraint.mjCNSTR_EQUALITY
+    )
+    expected = sum({"connect": 3, "weld": 6, "joint": 1}[k] for k in ref.equalities)
+    if rows.size != expected:
+        raise UnsupportedFeature(f"{rows.size} equality rows, expected {expected}")
+    return rows
+
+
+def mjcf_residual(ref: MjcfReference, qpos: np.ndarray) -> np.ndarray:
+    """MuJoCo's equality residuals (``efc_pos``) at ``qpos`` [m, rad]."""
+    rows = _mj_rows(ref, qpos)
+    return np.array(ref.data.efc_pos[rows], dtype=float)
+
+
+def mjcf_jacobian(ref: MjcfReference, qpos: np.ndarray) -> np.ndarray:
+    """MuJoCo's analytic equality Jacobian (``efc_J`` rows) at ``qpos``, nv columns."""
+    rows = _mj_rows(ref, qpos)
+    nv = ref.nv
+    return np.array(ref.data.efc_J[: ref.data.nefc * nv]).reshape(-1, nv)[rows].copy()
+
+
+def _mj_integrate(ref: MjcfReference, qpos: np.ndarray, dv: np.ndarray) -> np.ndarray:
+    import mujoco
+
+    out = np.array(qpos, dtype=float)
+    mujoco.mj_integratePos(ref.model, out, np.asarray(dv, dtype=float), 1.0)
+    return out
+
+
+def mjcf_close(
+    ref: MjcfReference,
+    qpos0: np.ndarray | None = None,
+    free_motors: bool = False,
+    tol: float = 1e-10,
+) -> Closure:
+    """Close MuJoCo's equalities from ``qpos0`` (default ``qpos0`` of the model), the
+    motor joints held (or free with ``free_motors``), by ``least_squares`` on tangent
+    offsets integrated with ``mj_integratePos``."""
+    base = ref.neutral() if qpos0 is None else np.asarray(qpos0, dtype=float)
+    idx = np.arange(ref.nv) if free_motors else np.array(ref.passive_idx_v, dtype=int)
+
+    def point(x):
+        dv = np.zeros(ref.nv)
+        dv[idx] = x
+        return _mj_integrate(ref, base, dv)
+
+    def jac(x):
+        return mjcf_jacobian(ref, point(x))[:, idx]
+
+    r0 = mjcf_residual(ref, base)
+    if r0.size == 0 or np.max(np.abs(r0)) < tol:
+        res = float(np.max(np.abs(r0))) if r0.size else 0.0
+        return Closure(base, res, res < tol, 1)
+    sol = least_squares(
+        lambda x: mjcf_residual(ref, point(x)),
+        np.zeros(idx.size),
+        jac=jac,
+        method="trf",
+        xtol=1e-15,
+        ftol=1e-15,
+        gtol=1e-15,
+        max_nfev=100 * (idx.size + 1),
+    )
+    q = point(sol.x)
+    res = float(np.max(np.abs(mjcf_residual(ref, q))))
+    return Closure(q, res, res < tol, int(sol.nfev))
+
+
+def mjcf_mobility(ref: MjcfReference, qpos: np.ndarray, rtol: float = 1e-7) -> Mobility:
+    """Numerical mobility at a closed ``qpos`` from MuJoCo's analytic equality Jacobian."""
+    jac = mjcf_jacobian(ref, qpos)
+    rank, s = _rank(jac, rtol)
+    passive = ref.passive_idx_v
+    rank_p, _ = _rank(jac[:, passive], rtol)
+    ratio = float(s[rank - 1] / max(s[rank], 1e-300)) if 0 < rank < s.size else math.inf
+    return Mobility(
+        ref.nv,
+        jac.shape[0],
+        rank,
+        ref.nv - rank,
+        len(passive) - rank_p,
+        jac.shape[0] - rank,
+        s,
+        ratio,
+    )
