@@ -8,7 +8,14 @@
   -0.61]). ``cassie.sdf`` is not in the list: its knee-spring loop is shaky (singular
   value 2.8e-7 of the largest, tests/test_sdf.py), so forward kinematics refuses every
   motor setting as singular (reciprocal condition 1.25e-7 < 1e-6);
-- every folder under ``tests/data/robots/`` that holds ``robot.urdf`` and ``robot.yaml``.
+- every folder under ``tests/data/robots/`` that holds ``robot.urdf`` and ``robot.yaml``,
+  except the ones of :data:`FULL_ONLY`.
+
+:data:`ROBOTS` is the per-commit list the any-robot tests iterate over. :data:`ALL_ROBOTS`
+adds the robots of :data:`FULL_ONLY` (folders added after those tests' numbers were set)
+and the MJCF files of ``tests/data/robots_mjcf/`` (read by rsrkit as published): the
+benchmarks (benchmarks/corpus_end_to_end.py, benchmarks/reliability.py) take the full
+list; :data:`MJCF_ROBOTS` names every MJCF robot, whether rsrkit loads it or not.
 
 Add a robot by adding a folder there, or a line to :data:`EXTRA`.
 """
@@ -28,6 +35,7 @@ import rsrkit
 DATA = Path(__file__).resolve().parent / "data"
 GEPETTO = DATA / "example-parallel-robots" / "robots"
 ROBOTS_DIR = DATA / "robots"
+MJCF_DIR = DATA / "robots_mjcf"
 CASSIE_DIR = (
     Path(pin.__file__).resolve().parents[4]
     / "share"
@@ -49,6 +57,8 @@ CORPUS_REFUSED = {
     "kangaroo_like_2legs": (rsrkit.ConvergenceError, "do not close"),
 }
 GEPETTO_ROBOTS = ("5bar_linkage", "cassie_like", "digit_like", "robot_delta", "wl16_like")
+#: Folders of tests/data/robots/ in ALL_ROBOTS only (not in the per-commit ROBOTS).
+FULL_ONLY = ("pybullet_minitaur",)
 
 
 def _cassie(workdir: Path) -> rsrkit.Mechanism:
@@ -70,14 +80,37 @@ def _folders() -> dict[str, Path]:
     out = {name: GEPETTO / name for name in GEPETTO_ROBOTS}
     if ROBOTS_DIR.is_dir():
         for folder in sorted(ROBOTS_DIR.iterdir()):
-            if folder.name in CORPUS_REFUSED:
+            if folder.name in CORPUS_REFUSED or folder.name in FULL_ONLY:
                 continue
             if (folder / "robot.urdf").is_file() and (folder / "robot.yaml").is_file():
                 out[folder.name] = folder
     return out
 
 
+def _mjcf_files() -> dict[str, Path]:
+    """name -> the one ``.xml`` of each tests/data/robots_mjcf/<name>/ folder."""
+    out = {}
+    if MJCF_DIR.is_dir():
+        for folder in sorted(MJCF_DIR.iterdir()):
+            files = sorted(folder.glob("*.xml")) if folder.is_dir() else []
+            if len(files) == 1:
+                out[folder.name] = files[0]
+    return out
+
+
 ROBOTS: tuple[str, ...] = (*REGISTERED, *_folders(), *EXTRA)
+MJCF_ROBOTS: tuple[str, ...] = tuple(_mjcf_files())
+ALL_ROBOTS: tuple[str, ...] = (*ROBOTS, *FULL_ONLY, *MJCF_ROBOTS)
+
+
+def model_path(name: str) -> Path | None:
+    """The file or folder ``rsrkit ... --model`` takes for ``name`` (None: registered
+    names and converted models, which have no file of their own)."""
+    if name in MJCF_ROBOTS:
+        return _mjcf_files()[name]
+    if name in FULL_ONLY or name in CORPUS_REFUSED:
+        return ROBOTS_DIR / name
+    return _folders().get(name)
 
 
 def load_robot(name: str, workdir: Path) -> rsrkit.Mechanism:
@@ -86,7 +119,10 @@ def load_robot(name: str, workdir: Path) -> rsrkit.Mechanism:
         return rsrkit.load(name)
     if name in EXTRA:
         return EXTRA[name](workdir)
-    return rsrkit.load(_folders()[name], **CORPUS_OPTIONS.get(name, {}))
+    path = model_path(name)
+    if path is None:
+        raise KeyError(f"{name!r} is not a corpus robot")
+    return rsrkit.load(path, **CORPUS_OPTIONS.get(name, {}))
 
 
 @functools.cache
