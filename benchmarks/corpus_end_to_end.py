@@ -10,11 +10,12 @@ command in a subprocess, as a user would (or, with ``--in-process``, the same
 
 - ``dof --json``: the mobility must equal the hand count of docs/robot_corpus.md
   (``EXPECTED`` of tests/test_corpus_reference.py / tests/test_corpus_mjcf.py);
-- ``fk --json`` at home and with every motor moved by 0.03 (rad or m, mirrored inside
-  its limits): the returned configuration is re-checked by the independent reference
-  (tests/reference/closure.py: plain Pinocchio loop residuals for URDF folders, MuJoCo's
-  own equality residuals for MJCF files, the qpos quaternions reordered), loops closed to
-  1e-6 of the robot's size and the motors where they were asked to be;
+- ``fk --json`` at home and with every motor moved by +0.03 (rad or m; by -0.03 for a
+  motor that +0.03 takes past a limit): the returned configuration is re-checked by the
+  independent reference (tests/reference/closure.py: plain Pinocchio loop residuals for
+  URDF folders, MuJoCo's own equality residuals for MJCF files, the qpos quaternions
+  reordered), loops closed to 1e-6 of the robot's size and the motors where they were
+  asked to be;
 - ``ik --json`` to the pose fk returned for the perturbed motors (reachable by
   construction; the returned configuration re-checked: loops closed, frame on target) and
   to that position moved by 100 m (unreachable unless the robot has a free base: a clean
@@ -240,10 +241,6 @@ def _mobility(name: str) -> int | None:
     return OTHER_MOBILITY.get(name)
 
 
-def _moved(motors: list[float]) -> list[float]:
-    return [m + STEP * (1 if k % 2 == 0 else -1) for k, m in enumerate(motors)]
-
-
 def _explore(model: list[str], timeout: float) -> str:
     env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
     proc = subprocess.Popen(
@@ -325,10 +322,19 @@ def robot_row(name: str, workdir: Path, timeout: float, explore: bool) -> dict[s
         row["fk home"] = _check_fk(chk, home, None)
     moved = None
     if home is not None and home["motors"]:
-        motors = _moved(home["motors"])
-        rc, out, err = _run(
-            ["fk", "--json", *model, "--motors", *[repr(m) for m in motors]], timeout
-        )
+        signs = [1.0] * len(home["motors"])
+        for _ in range(len(signs) + 1):  # +STEP; -STEP for a motor + takes past a limit
+            motors = [m + sign * STEP for m, sign in zip(home["motors"], signs, strict=True)]
+            rc, out, err = _run(
+                ["fk", "--json", *model, "--motors", *[repr(m) for m in motors]], timeout
+            )
+            past = re.search(r"(\S+) = \S+ \S+ is outside its limits", err + out)
+            if rc == 0 or past is None or past.group(1) not in home["motor_names"]:
+                break
+            k = home["motor_names"].index(past.group(1))
+            if signs[k] < 0:
+                break
+            signs[k] = -1.0
         if rc != 0:
             row["fk moved"] = _reason(rc, out, err)
         else:
