@@ -392,7 +392,7 @@ def _short(cell: str) -> str:
 def render(rows: dict[str, dict[str, str]], seconds: float) -> str:
     """The Markdown table (short cells), the counts and every refusal/failure in full."""
     lines = ["| robot | " + " | ".join(COMMANDS) + " |", "| --- " * (len(COMMANDS) + 1) + "|"]
-    counts: dict[str, int] = {"ok": 0, "refused": 0, "WRONG": 0, "-": 0}
+    counts: dict[str, int] = {"ok": 0, "ok*": 0, "refused": 0, "WRONG": 0, "-": 0}
     details = []
     for name, row in rows.items():
         cells = []
@@ -400,6 +400,7 @@ def render(rows: dict[str, dict[str, str]], seconds: float) -> str:
             cell = row[cmd]
             kind = _short(cell)
             kind = "refused" if kind.startswith("convert refused") else kind
+            kind = "ok*" if kind == "ok" and "unchecked" in cell else kind
             counts[kind] = counts.get(kind, 0) + 1
             cells.append(kind)
             if kind in ("refused", "WRONG"):
@@ -410,7 +411,8 @@ def render(rows: dict[str, dict[str, str]], seconds: float) -> str:
         "",
         f"{len(rows)} robots x {len(COMMANDS)} commands = {total} cells: "
         + ", ".join(f"{v} {k}" for k, v in counts.items())
-        + f"; {seconds:.0f} s.",
+        + f"; {seconds:.0f} s. ok* = answered, but the reference could not re-check it "
+        "(its configuration layout differs from rsrkit's).",
         "",
         *details,
     ]

@@ -105,7 +105,8 @@ def test_mjcf_robot(name):
 
 def _doc_rows() -> dict[str, list[str]]:
     rows = {}
-    for line in DOC.read_text(encoding="utf-8").splitlines():
+    section = DOC.read_text(encoding="utf-8").split("\n## MJCF robots")[1].split("\n## ")[0]
+    for line in section.splitlines():
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
         if len(cells) > 7 and cells[0].startswith("`menagerie_"):
             rows[cells[0].strip("`")] = cells
