@@ -76,6 +76,7 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_bad_pose_files_give_one_line",
     ),
     "test_corpus_mjcf.py": ("test_mjcf_robot",),
+    "test_corpus_rsrkit.py": ("test_new_corpus_robot_loads_right_or_refuses_in_one_line",),
     "test_corpus_reference.py": ("test_corpus_robot",),
     "test_convert_progress.py": ("test_the_command_shows_its_stages_on_a_terminal_only",),
     "test_design.py": (
