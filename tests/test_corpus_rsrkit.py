@@ -26,6 +26,8 @@ LOADS_TODAY = (
     "menagerie_agility_cassie",
     "menagerie_agilex_piper",
     "menagerie_pal_talos",
+    "menagerie_i2rt_yam",  # an actuator on joint1 of a joint equality: it leads it
+    "menagerie_arx_l5",
 )
 
 
@@ -46,3 +48,34 @@ def test_new_corpus_robot_loads_right_or_refuses_in_one_line(name):
         assert path.name in text, text
         return
     assert mobility(mech).mobility == _hand_count(name)
+
+
+@pytest.mark.parametrize("name", ["menagerie_i2rt_yam", "menagerie_arx_l5"])
+def test_a_driven_joint1_leads_its_equality_as_mujoco_holds_it(name):
+    """The gripper's actuator drives joint1 of the fingers' joint equality: rsrkit reads
+    the equality with the driven finger leading, and its answer satisfies MuJoCo's own
+    equality (efc_pos) with the finger where it was asked to be."""
+    import mujoco
+    import numpy as np
+
+    from .reference.closure import load_mjcf_reference, mjcf_residual
+
+    path = model_path(name)
+    mech = rsrkit.load(path)
+    ref = load_mjcf_reference(path)
+    (coupling,) = mech.couplings
+    assert coupling.leader in mech.actuation.motors
+    motors = mech.motor_values(mech.q0)
+    k = list(mech.actuation.motors).index(coupling.leader)
+    lo, hi = mech.motor_bounds
+    motors[k] = lo[k] + 0.3 * (hi[k] - lo[k])
+    sol = mech.forward_kinematics(motors)
+    qpos = ref.model.qpos0.copy()
+    model = mech.model
+    for j in range(1, model.njoints):
+        adr = ref.model.jnt_qposadr[
+            mujoco.mj_name2id(ref.model, mujoco.mjtObj.mjOBJ_JOINT, model.names[j])
+        ]
+        qpos[adr] = sol.q[model.joints[j].idx_q]
+    assert np.max(np.abs(mjcf_residual(ref, qpos))) < 1e-12
+    assert sol.q[model.joints[model.getJointId(coupling.leader)].idx_q] == motors[k]

@@ -20,7 +20,8 @@ inactive one, is refused: Pinocchio would drop the first and enforce the second)
   is ``c0 + ref1 - c1 ref2`` (``ref`` in the compiler's angle unit, degrees by default);
   a ``ref`` set by a ``<default>`` class is not resolved here and is refused;
 - ``<actuator>``: the joints the ``motor``, ``position``, ``velocity``, ``general`` (any
-  actuator element with ``joint=``) drive are the motors, in the file's order; an actuator
+  actuator element with ``joint=``) drive are the motors, in the file's order (a driven
+  ``joint1`` of a joint equality leads it: ``joint2 = (joint1 - c0) / c1``); an actuator
   on a tendon, site or body is refused (rsrkit's motors are joints).
 
 Files the model names (``<include>``, meshes, textures, height fields, in included files
@@ -107,8 +108,9 @@ def load_mjcf(
             raise ModelFormatError(f"{where}: cannot load the {kind} geometry: {exc}") from None
     _rename_joint_frames(model)
     closures = _closures(model, points, frames, where)
-    couplings = _couplings(model, root, where)
-    actuation = motor_actuation(model, _motors(root, where), where)
+    motors = _motors(root, where)
+    couplings = _driven_leaders(_couplings(model, root, where), motors, where)
+    actuation = motor_actuation(model, motors, where)
     return assemble(
         model,
         (geometry[0], geometry[1]),
@@ -342,6 +344,53 @@ def _couplings(model: pin.Model, root: etree._Element, where: str) -> tuple[Join
                 leader_q=lead.idx_q,
                 leader_v=lead.idx_v,
             )
+        )
+    return tuple(out)
+
+
+def _driven_leaders(
+    couplings: tuple[JointCoupling, ...], motors: Sequence[str], where: str
+) -> tuple[JointCoupling, ...]:
+    """The couplings with every driven joint as the leader: MuJoCo lets an actuator drive
+    ``joint1`` of a joint equality (a gripper's second finger follows the driven one,
+    whichever side of the equality it is written on); rsrkit's motors lead their
+    couplings, so ``joint1 = c0 + c1 joint2`` is read as ``joint2 = (joint1 - c0) / c1``
+    there, the same constraint. Refused: both joints driven, a zero ``c1``, or a joint
+    that would then follow two others."""
+    driven = set(motors)
+    out = []
+    for c in couplings:
+        if c.follower not in driven:
+            out.append(c)
+            continue
+        pair = f"<equality><joint joint1={c.follower!r} joint2={c.leader!r}>"
+        if c.leader in driven:
+            raise ModelFormatError(
+                f"{where}: {pair} couples two joints that actuators both drive; a joint "
+                "cannot be driven and coupled"
+            )
+        if c.multiplier == 0.0:
+            raise ModelFormatError(
+                f"{where}: {pair} fixes the driven joint {c.follower!r} (polycoef c1 = 0)"
+            )
+        out.append(
+            JointCoupling(
+                follower=c.leader,
+                leader=c.follower,
+                multiplier=1.0 / c.multiplier,
+                offset=-c.offset / c.multiplier,
+                follower_q=c.leader_q,
+                follower_v=c.leader_v,
+                leader_q=c.follower_q,
+                leader_v=c.follower_v,
+            )
+        )
+    followers = [c.follower for c in out]
+    twice = sorted({f for f in followers if followers.count(f) > 1})
+    if twice:
+        raise ModelFormatError(
+            f"{where}: joint equalities make {twice[0]!r} follow two joints (once the driven "
+            "joints lead their couplings); rsrkit couples a joint to one leader"
         )
     return tuple(out)
 
