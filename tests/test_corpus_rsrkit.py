@@ -28,6 +28,11 @@ LOADS_TODAY = (
     "menagerie_pal_talos",
     "menagerie_i2rt_yam",  # an actuator on joint1 of a joint equality: it leads it
     "menagerie_arx_l5",
+    # an actuator on a fixed tendon over coupled fingers drives the finger the other follows
+    "menagerie_franka_hand",
+    "menagerie_robotiq_2f85",
+    "menagerie_robotiq_2f85_v4",
+    "menagerie_xarm7_hand",
 )
 
 
@@ -50,11 +55,15 @@ def test_new_corpus_robot_loads_right_or_refuses_in_one_line(name):
     assert mobility(mech).mobility == _hand_count(name)
 
 
-@pytest.mark.parametrize("name", ["menagerie_i2rt_yam", "menagerie_arx_l5"])
-def test_a_driven_joint1_leads_its_equality_as_mujoco_holds_it(name):
-    """The gripper's actuator drives joint1 of the fingers' joint equality: rsrkit reads
-    the equality with the driven finger leading, and its answer satisfies MuJoCo's own
-    equality (efc_pos) with the finger where it was asked to be."""
+@pytest.mark.parametrize(
+    "name",
+    ["menagerie_i2rt_yam", "menagerie_arx_l5", "menagerie_franka_hand"],
+)
+def test_a_driven_finger_leads_its_equality_as_mujoco_holds_it(name):
+    """The gripper's actuator drives joint1 of the fingers' joint equality (YAM, ARX L5)
+    or a fixed tendon over both fingers (Franka): rsrkit drives the finger the
+    other follows, and its answer satisfies MuJoCo's own equalities (efc_pos: the
+    coupling and the grippers' loops) with that finger where it was asked to be."""
     import mujoco
     import numpy as np
 

@@ -294,24 +294,25 @@ def replaced_joints(folder: Path) -> tuple[set[str], set[str]]:
 
 
 @pytest.mark.parametrize(
-    ("change", "message"),
+    "change",
     [
-        ('<body name="base" pos="0 0 0.1">', "has no joint and pos='0 0 0.1', a pose"),
-        ('<body name="base" euler="0 0.2 0">', "has no joint and euler='0 0.2 0', a pose"),
-        ('<body name="x"/><body name="base">', "is a second top-level body"),
+        '<body name="base" pos="0 0 0.1">',
+        '<body name="base" euler="0 0.2 0">',
+        '<body name="x" pos="0.5 0 0"><geom type="sphere" size="0.01" mass="0.1"/></body>'
+        '<body name="base">',
     ],
 )
-def test_what_pinocchio_would_misplace_is_refused_in_one_line(tmp_path, capsys, change, message):
-    """MuJoCo puts these bodies where the file says; Pinocchio's MJCF parser would not (a
-    jointless root's pose dropped, a second top-level body lost): refused, not loaded
-    wrong, and convert writes nothing."""
+def test_what_pinocchio_alone_would_misplace_is_read_where_mujoco_puts_it(tmp_path, change):
+    """A jointless root's pose (Pinocchio's MJCF parser drops it) and a second top-level
+    body (it reads only the first): rsrkit hands Pinocchio a copy with every top-level
+    body inside one jointless body at the origin, so that every body (the second one
+    too) sits where MuJoCo puts it, after conversion too."""
     path = tmp_path / "moved.xml"
     path.write_text(FOUR_BAR.replace('<body name="base">', change, 1))
     out = tmp_path / "out"
-    assert main(["convert", str(path), str(out)]) == 2
-    err = capsys.readouterr().err.strip()
-    assert len(err.splitlines()) == 1 and message in err, err
-    assert not out.exists()
+    assert main(["convert", str(path), str(out)]) == 0
+    count = _check_against_mujoco(path, out, [[-0.4], [0.0], [0.5]])
+    assert count == (5 if 'name="x"' in change else 4)
 
 
 def test_a_joint_urdf_cannot_hold_is_refused_naming_it():

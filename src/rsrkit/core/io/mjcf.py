@@ -32,9 +32,12 @@ and the meshes are held to the size limit of a model folder's.
 
 from __future__ import annotations
 
+import contextlib
+import copy as copy_module
 import math
 import os
-from collections.abc import Sequence
+import tempfile
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 import pinocchio as pin
@@ -85,31 +88,31 @@ def load_mjcf(
             f"{where}: the root element is <{root.tag}>, not <mujoco>; not an MJCF file"
         )
     _check_equalities(root, where)
-    _check_worldbody(root, where)
     roots = ResourceRoots.of_model(path.parent, package_dirs, trust=trust)
     _check_files(root, roots, path.parent, where)
     # Pinocchio names the meshes' files relative to the path it is given: an absolute one,
     # so that they are found whatever the working folder is later
-    absolute = str(path.resolve())
-    try:
-        model, points, frames = pin.buildModelAndConstraintsFromMJCF(absolute)
-    except (RuntimeError, ValueError) as exc:
-        raise ModelFormatError(f"{where}: Pinocchio cannot build the model: {exc}") from None
-    if model.nv > MAX_NV:
-        raise ModelFormatError(
-            f"{where}: {model.nv} velocity coordinates, above the limit of {MAX_NV} "
-            "(rsrkit.limits.MAX_NV)"
-        )
-    geometry = []
-    for kind in (pin.GeometryType.VISUAL, pin.GeometryType.COLLISION):
+    with _readable_by_pinocchio(root, path) as readable:
         try:
-            geometry.append(pin.buildGeomFromMJCF(model, absolute, kind))
-        except (RuntimeError, ValueError, OSError) as exc:
-            raise ModelFormatError(f"{where}: cannot load the {kind} geometry: {exc}") from None
+            model, points, frames = pin.buildModelAndConstraintsFromMJCF(readable)
+        except (RuntimeError, ValueError) as exc:
+            raise ModelFormatError(f"{where}: Pinocchio cannot build the model: {exc}") from None
+        if model.nv > MAX_NV:
+            raise ModelFormatError(
+                f"{where}: {model.nv} velocity coordinates, above the limit of {MAX_NV} "
+                "(rsrkit.limits.MAX_NV)"
+            )
+        geometry = []
+        for kind in (pin.GeometryType.VISUAL, pin.GeometryType.COLLISION):
+            try:
+                geometry.append(pin.buildGeomFromMJCF(model, readable, kind))
+            except (RuntimeError, ValueError, OSError) as exc:
+                raise ModelFormatError(f"{where}: cannot load the {kind} geometry: {exc}") from None
     _rename_joint_frames(model)
     closures = _closures(model, points, frames, where)
-    motors = _motors(root, where)
-    couplings = _driven_leaders(_couplings(model, root, where), motors, where)
+    written = _couplings(model, root, where)
+    motors = _motors(root, where, written)
+    couplings = _driven_leaders(written, motors, where)
     actuation = motor_actuation(model, motors, where)
     return assemble(
         model,
@@ -148,21 +151,22 @@ _IDENTITY_POSE = {
 }
 
 
-def _check_worldbody(root: etree._Element, where: str) -> None:
-    """Refuse what Pinocchio 4.1's MJCF parser would silently misplace: it reads only the
-    first body of the ``<worldbody>`` (a second one and its subtree are lost), and when
-    that body has no joint it drops the body's pose (every frame would be off by it)."""
+#: The body that holds every top-level body of a ``<worldbody>`` in the copy Pinocchio reads.
+WORLD_BODY = "rsrkit_worldbody"
+
+
+def _misread_worldbody(root: etree._Element) -> bool:
+    """Whether Pinocchio 4.1's MJCF parser would misplace the ``<worldbody>``: it reads
+    only the first top-level body (a second one and its subtree are lost), and when that
+    body has no joint it drops the body's pose (every frame would be off by it)."""
     bodies = [b for w in root.iterfind("worldbody") for b in w.iterfind("body")]
     if len(bodies) > 1:
-        second = bodies[1]
-        raise ModelFormatError(
-            f"{where}: line {second.sourceline}: <body name={second.get('name')!r}> is a second "
-            "top-level body of <worldbody>, which Pinocchio's MJCF parser does not read (it "
-            "and its subtree would be lost); put it inside the first body"
-        )
+        return True
     if not bodies or bodies[0].find("joint") is not None or bodies[0].find("freejoint") is not None:
-        return
+        return False
     body = bodies[0]
+    if body.get("axisangle") is not None:
+        return True
     for key, identity in _IDENTITY_POSE.items():
         text = body.get(key)
         if text is None:
@@ -170,19 +174,47 @@ def _check_worldbody(root: etree._Element, where: str) -> None:
         try:
             values = tuple(float(v) for v in text.split())
         except ValueError:
-            values = ()
+            return True  # MuJoCo's own parser gives the real error; Pinocchio reads a copy
         if values != identity:
-            raise ModelFormatError(
-                f"{where}: line {body.sourceline}: the top-level <body name={body.get('name')!r}> "
-                f"has no joint and {key}={text!r}, a pose Pinocchio's MJCF parser drops (every "
-                "frame would be off by it); put that pose on its child bodies instead"
-            )
-    if body.get("axisangle") is not None:
-        raise ModelFormatError(
-            f"{where}: line {body.sourceline}: the top-level <body name={body.get('name')!r}> "
-            "has no joint and an axisangle, a pose Pinocchio's MJCF parser drops (every frame "
-            "would be off by it); put that pose on its child bodies instead"
-        )
+            return True
+    return False
+
+
+@contextlib.contextmanager
+def _readable_by_pinocchio(root: etree._Element, path: Path) -> Iterator[str]:
+    """The MJCF file to hand Pinocchio: ``path`` itself, or, when its parser would misplace
+    the ``<worldbody>`` ([`_misread_worldbody`][]), a copy in a temporary folder where
+    every top-level body sits in one jointless body at the origin ([`WORLD_BODY`][]):
+    Pinocchio then drops only that identity pose and reads every original body with its
+    pose. The copy names the compiler's asset folders and the included files by absolute
+    paths, so that it finds what the original finds. (Pinocchio 4.1 limitation, worked
+    around here only.)"""
+    if not _misread_worldbody(root):
+        yield str(path.resolve())
+        return
+    copy = copy_module.deepcopy(root)
+    for world in copy.iterfind("worldbody"):
+        bodies = list(world.iterfind("body"))
+        if not bodies:
+            continue
+        holder = etree.Element("body", name=WORLD_BODY)
+        bodies[0].addprevious(holder)
+        for body in bodies:
+            holder.append(body)
+    folder = path.resolve().parent
+    compilers = list(copy.iterfind("compiler")) or [etree.SubElement(copy, "compiler")]
+    asset = next((c.get("assetdir") for c in reversed(compilers) if c.get("assetdir")), "")
+    for key in ("meshdir", "texturedir"):
+        given = next((c.get(key) for c in reversed(compilers) if c.get(key)), None)
+        for c in compilers:
+            c.set(key, str(folder / (given if given is not None else asset)))
+    for include in copy.iter("include"):
+        if include.get("file"):
+            include.set("file", str(folder / include.get("file")))
+    with tempfile.TemporaryDirectory(prefix="rsrkit-mjcf-") as tmp:
+        target = Path(tmp) / path.name
+        target.write_bytes(etree.tostring(copy))
+        yield str(target)
 
 
 #: The ``<equality>`` elements read: loops (by Pinocchio) and couplings (here).
@@ -409,19 +441,19 @@ def _ref(root: etree._Element, name: str, degrees: bool, line: str) -> float:
     return math.radians(value) if degrees and hinge else value
 
 
-def _motors(root: etree._Element, where: str) -> list[str]:
-    """The joints of the ``<actuator>`` elements, in the file's order (each once)."""
+def _motors(root: etree._Element, where: str, couplings: Sequence[JointCoupling] = ()) -> list[str]:
+    """The joints of the ``<actuator>`` elements, in the file's order (each once); an
+    actuator on a fixed tendon drives the one joint of the tendon that the others follow
+    ([`_tendon_joint`][])."""
     motors: list[str] = []
     for section in root.iterfind("actuator"):
         for element in section:
             joint = element.get("joint") or element.get("jointinparent")
+            if joint is None and element.get("tendon"):
+                joint = _tendon_joint(root, element, couplings, where)
             if joint is None:
                 target = next(
-                    (
-                        f"{k} {element.get(k)!r}"
-                        for k in ("tendon", "site", "body")
-                        if element.get(k)
-                    ),
+                    (f"{k} {element.get(k)!r}" for k in ("site", "body") if element.get(k)),
                     "nothing",
                 )
                 raise ModelFormatError(
@@ -431,3 +463,32 @@ def _motors(root: etree._Element, where: str) -> list[str]:
             if joint not in motors:
                 motors.append(joint)
     return motors
+
+
+def _tendon_joint(
+    root: etree._Element, actuator: etree._Element, couplings: Sequence[JointCoupling], where: str
+) -> str:
+    """The joint an actuator on a ``<fixed>`` tendon drives: the tendon's one joint that
+    every other joint of it follows by a joint equality (a gripper's ``split`` tendon over
+    two coupled fingers). Its length is then a fixed multiple of that joint's value, and
+    the motor is the joint (its value [rad or m], not the tendon's length). Anything else
+    (a spatial tendon, joints the equalities leave independent) is refused."""
+    name = actuator.get("tendon")
+    line = f"{where}: line {actuator.sourceline}: <actuator><{actuator.tag}> drives tendon {name!r}"
+    fixed = next((t for t in root.iterfind("tendon/fixed") if t.get("name") == name), None)
+    if fixed is None:
+        raise ModelFormatError(
+            f"{line}, not a <fixed> tendon of joints; rsrkit's motors are joints"
+        )
+    joints = [j.get("joint") for j in fixed.iterfind("joint")]
+    follows = {c.follower: c.leader for c in couplings} | {c.leader: c.follower for c in couplings}
+    led = [j for j in joints if all(k == j or follows.get(k) == j for k in joints)]
+    if len(led) > 1:  # two joints coupled both ways round: the one the file writes as joint2
+        followers = {c.follower for c in couplings}
+        led = [j for j in led if j not in followers]
+    if len(led) != 1:
+        raise ModelFormatError(
+            f"{line}, whose joints {joints} are not all coupled to one of them by joint "
+            "equalities; rsrkit's motors are joints"
+        )
+    return str(led[0])
