@@ -20,6 +20,7 @@
 #include <limits>
 #include <mutex>
 #include <stdexcept>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,7 @@
 #include "pinocchio/multibody.hpp"
 #include "pinocchio/spatial.hpp"
 
+#include "banded_lu.hpp"
 #include "predictor.hpp"
 
 namespace rsrkit_native {
@@ -171,15 +173,17 @@ struct Judged {
 // One block's factorisation and buffers.
 struct BlockWork {
   MatrixXd A, B, X;
-  VectorXd b, x;
+  VectorXd b, x, t;  // t: a vector in band order
   Eigen::PartialPivLU<MatrixXd> lu;
+  BandedLU band;  // a block factorised as a band (Engine::banded)
 };
 
 // Per-thread mutable state: Pinocchio's Data and every buffer of a solve.
 struct Workspace {
   Data data;
   VectorXd q, q_try, r, r_try, dv, dv_alpha, dvp, held, target, step, predicted;
-  VectorXd q_guess, q_best, q_start, col_norm, tmp_v, rb, values;
+  VectorXd q_guess, q_best, q_start, col_norm, tmp_v, rb, values, unit_scale;
+  VectorXd est_v, est_sign, est_old;  // the band's condition estimate
   MatrixXd J, Jw, Jp, Jm, T, tangent, best_tangent, start_tangent, X;
   Eigen::PartialPivLU<MatrixXd> lu;
   Eigen::JacobiSVD<MatrixXd> svd;
@@ -202,6 +206,15 @@ class Engine {
   VectorXd row_weight;            // 1/scale on loop position rows, 1 elsewhere
   std::vector<char> position_row;  // per loop row
   std::vector<std::vector<char>> support;  // per joint: which v columns move it
+  std::vector<IndexVector> loop_cols;  // per loop: the v columns its rows depend on
+  std::vector<IndexVector> col_rows;   // per v column: the rows that depend on it
+  // The square passive block's pieces: Spec::blocks, or the whole block as one piece
+  // when it is factorised as a band; each with its band ordering (plans) and whether it
+  // is factorised as a band (banded; else by a dense LU).
+  std::vector<Block> blocks;
+  std::vector<BandPlan> plans;
+  std::vector<char> banded;
+  bool pattern_path = false;      // some piece is a band: pieces filled from the pattern
   int block_parity = 1;           // sign of the row and column permutations to blocks
   std::mutex mutex;               // guards `shared` (the single-call workspace)
   Workspace shared;
@@ -230,6 +243,7 @@ class Engine {
     support.assign(model.njoints, std::vector<char>(nv, 0));
     for (int j = 1; j < model.njoints; ++j)
       for (Index c = 0; c < nv; ++c) support[j][c] = model.sparsity_pattern_vector[j][c];
+    plan_pattern();
     prepare(shared);
   }
 
@@ -268,16 +282,19 @@ class Engine {
     w.path_goal.resize(nm);
     w.path_values.resize(nm);
     w.path_tangent.setZero(nv, nm);
-    w.blocks.resize(spec.blocks.size());
-    for (size_t k = 0; k < spec.blocks.size(); ++k) {
-      const Index n = (Index)spec.blocks[k].rows.size();
+    w.unit_scale.setOnes(np);
+    w.blocks.resize(blocks.size());
+    for (size_t k = 0; k < blocks.size(); ++k) {
+      const Index n = (Index)blocks[k].rows.size();
       BlockWork &b = w.blocks[k];
-      b.A.resize(n, n);
+      b.A.setZero(n, n);
       b.B.resize(n, nm);
       b.X.resize(n, nm);
       b.b.resize(n);
       b.x.resize(n);
+      b.t.resize(n);
       b.lu = Eigen::PartialPivLU<MatrixXd>(n);
+      if (pattern_path && banded[k]) b.band.resize(n, plans[k].kl, plans[k].ku);
     }
   }
 
@@ -338,55 +355,50 @@ class Engine {
   }
 
   // d(residual)/dv from the joint Jacobians in `data` (after computeJointJacobians).
+  // Only the entries of the structural pattern are written (the rest stays the zero that
+  // prepare() set): a joint that moves both anchors moves the loop rigidly.
   void jacobian(const Data &data, MatrixXd &J) const {
     Index row = 0;
-    for (const auto &l : spec.loops) {
+    for (size_t li = 0; li < spec.loops.size(); ++li) {
+      const Loop &l = spec.loops[li];
       const SE3 oMc1 = anchor(data, l.joint_a, l.placement_a);
       const SE3 oMc2 = anchor(data, l.joint_b, l.placement_b);
-      const SE3 c1Mc2 = oMc1.actInv(oMc2);
       const std::vector<char> &s1 = support[l.joint_a];
       const std::vector<char> &s2 = support[l.joint_b];
       if (!l.six) {
-        const Eigen::Vector3d pe = c1Mc2.translation();
-        for (Index jj = 0; jj < nv; ++jj) {
-          auto col = J.col(jj).segment<3>(row);
-          col.setZero();
-          if (!(s1[jj] || s2[jj])) continue;
-          const pinocchio::MotionRef<const Data::Matrix6x::ConstColXpr> Jcol(data.J.col(jj));
-          if (s1[jj]) {
-            const Motion local(oMc1.actInv(Jcol));
-            col.noalias() -= local.linear();
-            col.noalias() += -local.angular().cross(pe);
-          }
-          if (s2[jj]) {
-            const Motion local(oMc2.actInv(Jcol));
-            col += c1Mc2.rotation() * local.linear();
-          }
+        // d/dv of R1^T (p2 - p1): -R1^T (v + w x p2) for a joint moving anchor 1 alone,
+        // +R1^T (v + w x p2) for one moving anchor 2 alone ((v, w): its world twist).
+        const Eigen::Matrix3d R1t = oMc1.rotation().transpose();
+        const Eigen::Vector3d p2 = oMc2.translation();
+        for (Index jj : loop_cols[li]) {
+          const auto Jcol = data.J.col(jj);
+          const Eigen::Vector3d point = Jcol.head<3>() + Jcol.tail<3>().cross(p2);
+          if (s1[jj])
+            J.col(jj).segment<3>(row).noalias() = -(R1t * point);
+          else
+            J.col(jj).segment<3>(row).noalias() = R1t * point;
         }
         row += 3;
       } else {
         // The exact derivative of log6(c1Mc2) (LoopSolver._current_loop_jacobian):
         // Jlog6(c1Mc2) times the relative velocity of the two frames in frame c2.
+        const SE3 c1Mc2 = oMc1.actInv(oMc2);
         Eigen::Matrix<double, 6, 6> Jlog;
         pinocchio::Jlog6(c1Mc2, Jlog);
-        for (Index jj = 0; jj < nv; ++jj) {
+        const Eigen::Matrix<double, 6, 6> M = Jlog * oMc2.inverse().toActionMatrix();
+        for (Index jj : loop_cols[li]) {
           auto col = J.col(jj).segment<6>(row);
-          if (s1[jj] == s2[jj]) {
-            col.setZero();
-            continue;
-          }
-          const pinocchio::MotionRef<const Data::Matrix6x::ConstColXpr> Jcol(data.J.col(jj));
-          const Motion local(oMc2.actInv(Jcol));
           if (s1[jj])
-            col.noalias() = -(Jlog * local.toVector());
+            col.noalias() = -(M * data.J.col(jj));
           else
-            col.noalias() = Jlog * local.toVector();
+            col.noalias() = M * data.J.col(jj);
         }
         row += 6;
       }
     }
     for (const auto &c : spec.couplings) {
-      J.row(row).setZero();
+      J(row, c.follower_v) = 0.0;
+      J(row, c.leader_v) = 0.0;
       J(row, c.follower_v) += 1.0;
       J(row, c.leader_v) -= c.multiplier;
       ++row;
@@ -413,8 +425,8 @@ class Engine {
   // |A| = max_k |A_k| and |A^-1| = max_k |A_k^-1|, so rcond = min_k(rcond_k |A_k|) / max_k |A_k|.
   double factor_blocks(Workspace &w, const MatrixXd &A) const {
     double low = std::numeric_limits<double>::infinity(), high = 0.0;
-    for (size_t k = 0; k < spec.blocks.size(); ++k) {
-      const Block &s = spec.blocks[k];
+    for (size_t k = 0; k < blocks.size(); ++k) {
+      const Block &s = blocks[k];
       BlockWork &b = w.blocks[k];
       const Index n = (Index)s.rows.size();
       for (Index j = 0; j < n; ++j)
@@ -429,8 +441,8 @@ class Engine {
 
   // x = A^-1 b by the factorised blocks (x: passive positions).
   void solve_blocks(Workspace &w, const VectorXd &b, VectorXd &x) const {
-    for (size_t k = 0; k < spec.blocks.size(); ++k) {
-      const Block &s = spec.blocks[k];
+    for (size_t k = 0; k < blocks.size(); ++k) {
+      const Block &s = blocks[k];
       BlockWork &bw = w.blocks[k];
       for (size_t i = 0; i < s.rows.size(); ++i) bw.b[(Index)i] = b[s.rows[i]];
       bw.x.noalias() = bw.lu.solve(bw.b);
@@ -439,7 +451,7 @@ class Engine {
   }
 
   void step_solve(Workspace &w, const MatrixXd &A, const VectorXd &b, VectorXd &x) const {
-    if (spec.square && !spec.blocks.empty()) {
+    if (spec.square && !blocks.empty()) {
       if (factor_blocks(w, A) > LU_RCOND_FLOOR) {
         x.resize(A.cols());
         solve_blocks(w, b, x);
@@ -460,6 +472,261 @@ class Engine {
     damped(w, A, b, spec.rank, x);
   }
 
+  // -- the passive block from its structural pattern (large blocks: banded_lu.hpp) --------
+  // Entry (row i, passive k) of the weighted passive block over `scale`, for the pieces:
+  // J(i, passive_v[k]) row_weight[i] / scale[k], read only where the pattern allows it.
+  // Factorises every piece; returns the reciprocal condition of the whole in the 1-norm
+  // (as factor_blocks: min_k(rcond_k |A_k|) / max_k |A_k|, each rcond_k the dense LU's
+  // estimate, for a band the same estimator over the band's solves).
+  double factor_pattern(Workspace &w, const VectorXd &scale) const {
+    double low = std::numeric_limits<double>::infinity(), high = 0.0;
+    for (size_t k = 0; k < blocks.size(); ++k) {
+      const Block &s = blocks[k];
+      const BandPlan &p = plans[k];
+      BlockWork &b = w.blocks[k];
+      const bool band = banded[k];
+      if (band)
+        b.band.clear();
+      else
+        b.A.setZero();
+      double norm = 0.0;
+      for (Index c = 0; c < p.n; ++c) {
+        const Index local = p.col_order[(size_t)c], kp = s.cols[(size_t)local];
+        const Index v = spec.passive_v[kp];
+        const double d = scale[kp];
+        double sum = 0.0;
+        for (const auto &e : p.entries[(size_t)c]) {
+          const Index row = s.rows[(size_t)e.second];
+          const double x = w.J(row, v) * row_weight[row] / d;
+          sum += std::abs(x);
+          if (band)
+            b.band.at(e.first, c) = x;
+          else
+            b.A(e.second, local) = x;
+        }
+        norm = std::max(norm, sum);
+      }
+      double rc;
+      if (!band) {
+        b.lu.compute(b.A);
+        rc = b.lu.rcond();
+      } else {
+        b.band.factor();
+        rc = band_rcond(w, k, norm);
+      }
+      const double value = rc * norm;
+      low = std::min(low, value >= 0.0 ? value : 0.0);
+      high = std::max(high, norm);
+    }
+    return high > 0.0 && low > 0.0 ? low / high : 0.0;
+  }
+
+  // PartialPivLU::rcond of piece k from its band (Eigen's rcond_estimate_helper), the
+  // estimator run in the piece's own row and column order.
+  double band_rcond(Workspace &w, size_t k, double norm) const {
+    const BandPlan &p = plans[k];
+    BlockWork &b = w.blocks[k];
+    if (p.n == 0) return std::numeric_limits<double>::infinity();
+    if (norm == 0.0 || !b.band.regular()) return 0.0;
+    if (p.n == 1) return 1.0;
+    auto solve = [&](VectorXd &v) {  // local rows -> local columns
+      for (Index i = 0; i < p.n; ++i) b.t[i] = v[p.row_order[(size_t)i]];
+      b.band.solve(b.t);
+      for (Index c = 0; c < p.n; ++c) v[p.col_order[(size_t)c]] = b.t[c];
+    };
+    auto solve_t = [&](VectorXd &v) {  // local columns -> local rows
+      for (Index c = 0; c < p.n; ++c) b.t[c] = v[p.col_order[(size_t)c]];
+      b.band.solve_transpose(b.t);
+      for (Index i = 0; i < p.n; ++i) v[p.row_order[(size_t)i]] = b.t[i];
+    };
+    const double inverse = inverse_norm1_estimate(p.n, solve, solve_t, w.est_v, w.est_sign,
+                                                  w.est_old);
+    return inverse == 0.0 ? 0.0 : (1.0 / inverse) / norm;
+  }
+
+  // x = A^-1 b by the factorised pieces (b: weighted rows, x: passive positions).
+  void solve_pattern(Workspace &w, const VectorXd &rhs, VectorXd &x) const {
+    for (size_t k = 0; k < blocks.size(); ++k) {
+      const Block &s = blocks[k];
+      BlockWork &b = w.blocks[k];
+      if (!banded[k]) {
+        for (size_t i = 0; i < s.rows.size(); ++i) b.b[(Index)i] = rhs[s.rows[i]];
+        b.x.noalias() = b.lu.solve(b.b);
+        for (size_t j = 0; j < s.cols.size(); ++j) x[s.cols[j]] = b.x[(Index)j];
+        continue;
+      }
+      const BandPlan &p = plans[k];
+      for (Index i = 0; i < p.n; ++i) b.t[i] = rhs[s.rows[(size_t)p.row_order[(size_t)i]]];
+      b.band.solve(b.t);
+      for (Index c = 0; c < p.n; ++c) x[s.cols[(size_t)p.col_order[(size_t)c]]] = b.t[c];
+    }
+  }
+
+  // step_solve from the pattern: the pieces' LU, else (near a singularity) the damped
+  // step of the dense weighted block.
+  void step_solve_pattern(Workspace &w, const VectorXd &rhs, VectorXd &x) const {
+    x.resize(np);
+    if (factor_pattern(w, w.unit_scale) > LU_RCOND_FLOOR) {
+      solve_pattern(w, rhs, x);
+      return;
+    }
+    for (Index k = 0; k < np; ++k)
+      w.Jp.col(k) = w.J.col(spec.passive_v[k]).cwiseProduct(row_weight);
+    damped(w, w.Jp, rhs, np, x);
+  }
+
+  // analyse() from the pattern: unit columns, the pieces' LU, their orientation, the tangent.
+  void analyse_pattern(Workspace &w, MatrixXd &tangent, double &rcond, int &sign) const {
+    for (Index k = 0; k < nm; ++k)
+      w.Jm.col(k) = w.J.col(spec.motor_v[k]).cwiseProduct(row_weight);
+    for (Index k = 0; k < np; ++k) {
+      const Index v = spec.passive_v[k];
+      double sum = 0.0;
+      for (Index row : col_rows[v]) {
+        const double x = w.J(row, v) * row_weight[row];
+        sum += x * x;
+      }
+      const double n = std::sqrt(sum);
+      w.col_norm[k] = n > 0.0 ? n : 1.0;
+    }
+    rcond = factor_pattern(w, w.col_norm);
+    if (spec.branch_sign) {
+      int s = block_parity;
+      for (size_t k = 0; k < blocks.size(); ++k) {
+        BlockWork &b = w.blocks[k];
+        if (banded[k]) {
+          s *= plans[k].parity * b.band.determinant_sign();
+        } else {
+          const double det = b.lu.determinant();
+          s *= det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);
+        }
+      }
+      sign = s;
+    }
+    if (!(rcond > 0.0)) {
+      rcond = 0.0;
+      return;
+    }
+    for (size_t k = 0; k < blocks.size(); ++k) {
+      const Block &s = blocks[k];
+      BlockWork &b = w.blocks[k];
+      if (!banded[k]) {
+        for (size_t i = 0; i < s.rows.size(); ++i) b.B.row((Index)i) = w.Jm.row(s.rows[i]);
+        b.X.noalias() = b.lu.solve(b.B);
+        for (size_t j = 0; j < s.cols.size(); ++j) {
+          const Index c = s.cols[j];
+          tangent.row(spec.passive_v[c]) = -b.X.row((Index)j) / w.col_norm[c];
+        }
+        continue;
+      }
+      const BandPlan &p = plans[k];
+      for (Index m = 0; m < nm; ++m) {
+        for (Index i = 0; i < p.n; ++i) b.t[i] = w.Jm(s.rows[(size_t)p.row_order[(size_t)i]], m);
+        b.band.solve(b.t);
+        for (Index c = 0; c < p.n; ++c) {
+          const Index kp = s.cols[(size_t)p.col_order[(size_t)c]];
+          tangent(spec.passive_v[kp], m) = -b.t[c] / w.col_norm[kp];
+        }
+      }
+    }
+  }
+
+  // The structural pattern (loop_cols, col_rows) and how the square passive block is
+  // factorised: its pieces (Spec::blocks, or the whole), each as a band when that is
+  // cheaper than a dense LU. RSRKIT_NATIVE_BAND=always / never overrides the choice
+  // (tests compare the two).
+  void plan_pattern() {
+    loop_cols.assign(spec.loops.size(), {});
+    col_rows.assign((size_t)nv, {});
+    std::vector<IndexVector> row_cols((size_t)rows);
+    Index row = 0;
+    for (size_t li = 0; li < spec.loops.size(); ++li) {
+      const Loop &l = spec.loops[li];
+      const Index dim = l.six ? 6 : 3;
+      for (Index c = 0; c < nv; ++c)
+        if (support[l.joint_a][c] != support[l.joint_b][c]) loop_cols[li].push_back(c);
+      for (Index i = row; i < row + dim; ++i) row_cols[(size_t)i] = loop_cols[li];
+      row += dim;
+    }
+    for (const auto &c : spec.couplings) {
+      row_cols[(size_t)row] = {c.follower_v};
+      if (c.leader_v != c.follower_v) row_cols[(size_t)row].push_back(c.leader_v);
+      ++row;
+    }
+    for (Index i = 0; i < rows; ++i)
+      for (Index c : row_cols[(size_t)i]) col_rows[(size_t)c].push_back(i);
+    blocks = spec.blocks;
+    if (!spec.square || np == 0) return;
+    const char *env = std::getenv("RSRKIT_NATIVE_BAND");
+    const std::string choice = env ? env : "";
+    if (choice == "never") return;
+    const bool whole = blocks.empty();
+    if (whole) {
+      Block b;
+      for (Index i = 0; i < rows; ++i) b.rows.push_back(i);
+      for (Index k = 0; k < np; ++k) b.cols.push_back(k);
+      blocks.push_back(b);
+    }
+    IndexVector passive_pos((size_t)nv, -1);
+    for (Index k = 0; k < np; ++k) passive_pos[(size_t)spec.passive_v[k]] = k;
+    bool any = false;
+    for (const Block &b : blocks) {
+      IndexVector local((size_t)np, -1);
+      for (size_t j = 0; j < b.cols.size(); ++j) local[(size_t)b.cols[j]] = (Index)j;
+      std::vector<IndexVector> pattern(b.rows.size());
+      bool inside = true;  // the piece's rows touch only its own columns
+      for (size_t i = 0; i < b.rows.size(); ++i)
+        for (Index c : row_cols[(size_t)b.rows[i]]) {
+          const Index kp = passive_pos[(size_t)c];
+          if (kp < 0) continue;  // a motor column
+          if (local[(size_t)kp] < 0) inside = false;
+          else pattern[i].push_back(local[(size_t)kp]);
+        }
+      if (!inside) {  // the blocks do not match the pattern: keep the dense path
+        blocks = spec.blocks;
+        plans.clear();
+        banded.clear();
+        return;
+      }
+      plans.push_back(band_order(pattern));
+      const bool band = choice == "always" || cheaper_as_band(plans.back());
+      banded.push_back(band);
+      any = any || band;
+    }
+    if (!any) {  // every piece dense: the plain path (no pattern fill)
+      blocks = spec.blocks;
+      plans.clear();
+      banded.clear();
+      return;
+    }
+    pattern_path = true;
+    if (whole) block_parity = 1;
+  }
+
+  // How the passive block is factorised, in words (tests and benchmarks read it):
+  // "svd" (not square), "dense" (one LU), or its pieces as "dense N" / "band N kl KL ku KU".
+  std::string factorisation() const {
+    if (!spec.square) return "svd";
+    if (blocks.empty()) return "dense";
+    std::string out;
+    for (size_t k = 0; k < blocks.size(); ++k) {
+      if (k) out += ", ";
+      const std::string n = std::to_string(blocks[k].rows.size());
+      out += pattern_path && banded[k] ? "band " + n + " kl " + std::to_string(plans[k].kl) +
+                                             " ku " + std::to_string(plans[k].ku)
+                                       : "dense " + n;
+    }
+    return out;
+  }
+
+  // A band LU costs about n (kl + 1)(kl + ku + 1) multiply-adds, a dense one n^3 / 3 at
+  // several times the rate (blocked, vectorised): the band only where it wins clearly.
+  static bool cheaper_as_band(const BandPlan &p) {
+    const double n = (double)p.n;
+    const double band = n * (double)(p.kl + 1) * (double)(p.kl + p.ku + 1);
+    return p.n >= 32 && 8.0 * band < n * n * n;
+  }
+
   // -- the reduced Newton corrector (LoopSolver.solve_reduced) ----------------------------
   // From q_guess, motors held at w.held; leaves the answer in w.q, its residual in w.r and
   // its Jacobian in w.J (rows x nv). Returns (gap, angle, iterations, converged).
@@ -476,10 +743,14 @@ class Engine {
       ++it;
       pinocchio::computeJointJacobians(model, data);
       jacobian(data, w.J);
-      for (Index k = 0; k < np; ++k)
-        w.Jp.col(k) = w.J.col(spec.passive_v[k]).cwiseProduct(row_weight);
       w.rb = w.r.cwiseProduct(row_weight);
-      step_solve(w, w.Jp, w.rb, w.dvp);
+      if (pattern_path) {
+        step_solve_pattern(w, w.rb, w.dvp);
+      } else {
+        for (Index k = 0; k < np; ++k)
+          w.Jp.col(k) = w.J.col(spec.passive_v[k]).cwiseProduct(row_weight);
+        step_solve(w, w.Jp, w.rb, w.dvp);
+      }
       w.dv.setZero();
       for (Index k = 0; k < np; ++k) w.dv[spec.passive_v[k]] = -w.dvp[k];
       double alpha = 1.0, m_try = 0.0;
@@ -550,6 +821,10 @@ class Engine {
       rcond = 1.0;
       return;
     }
+    if (pattern_path) {
+      analyse_pattern(w, tangent, rcond, sign);
+      return;
+    }
     w.Jw = row_weight.asDiagonal() * w.J;
     for (Index k = 0; k < nm; ++k) w.Jm.col(k) = w.Jw.col(spec.motor_v[k]);
     for (Index k = 0; k < np; ++k) {
@@ -557,7 +832,7 @@ class Engine {
       w.col_norm[k] = n > 0.0 ? n : 1.0;
       w.Jp.col(k) = w.Jw.col(spec.passive_v[k]) / w.col_norm[k];
     }
-    if (spec.square && !spec.blocks.empty()) {
+    if (spec.square && !blocks.empty()) {
       rcond = factor_blocks(w, w.Jp);
       if (spec.branch_sign) {
         int s = block_parity;
@@ -571,8 +846,8 @@ class Engine {
         rcond = 0.0;
         return;
       }
-      for (size_t k = 0; k < spec.blocks.size(); ++k) {
-        const Block &s = spec.blocks[k];
+      for (size_t k = 0; k < blocks.size(); ++k) {
+        const Block &s = blocks[k];
         BlockWork &b = w.blocks[k];
         for (size_t i = 0; i < s.rows.size(); ++i) b.B.row((Index)i) = w.Jm.row(s.rows[i]);
         b.X.noalias() = b.lu.solve(b.B);

@@ -681,6 +681,7 @@ unknown, left out or of the wrong type raises TypeError.)");
       .def_readonly("nv", &Engine::nv)
       .def_readonly("motors", &Engine::nm)
       .def_readonly("rows", &Engine::rows)
+      .def_property_readonly("factorisation", &Engine::factorisation)
       .def("solve", &solve)
       .def("solve_batch", &solve_batch)
       .def(
