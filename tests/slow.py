@@ -109,6 +109,10 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_animated_page_is_self_contained",
         "test_pages_carry_a_legend_of_their_colours",
     ),
+    "test_fk_scaling.py": (
+        "test_the_band_engine_refuses_where_the_dense_one_does",
+        "test_the_band_engine_returns_the_dense_answers_and_refusals",
+    ),
     "test_ik_reachable.py": (
         "test_frame_ik_meets_regular_targets_of_random_inputs",
         "test_frame_ik_meets_regular_targets_on_a_robot_we_did_not_write",

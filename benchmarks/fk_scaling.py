@@ -1,0 +1,194 @@
+"""How forward kinematics scales with the robot, side by side in one run (issue 23; not a test).
+
+Run: python benchmarks/fk_scaling.py [--layers 1 2 4 8 16] [--steps N] [--rounds N] [--no-limit]
+
+Prints, per robot, the median wall-clock us per warm FK call (along a Lissajous motor
+path, each call warm-started from the previous solution) and per cold call (from home,
+the default options: the 3-RSR family's closed-form prediction where there is one), and
+the same per loop, for
+
+- N-layer 3-RSR stacks (``rsrkit.build(PAPER, layers=N)``, what ``rsrkit generate
+  --layers N`` writes), with the ratio of the 16-layer (the largest asked) to the 2-layer;
+- example-robot-data's Cassie (``rsrkit.load("cassie")``: nv 42, 10 motors, 6d loops) and
+  the corpus's largest robots (tests/robot_corpus.py, by nv);
+- beside each, the C++ limit: the same engine (fk_engine.hpp) in a standalone program
+  with no Python in the loop (benchmarks/native/fk_limit.cpp, built as fk_speed.py builds
+  it; ``--no-limit`` skips it), and for the stacks the engine with its band factorisation
+  turned off (``RSRKIT_NATIVE_BAND=never``: the dense LU it replaced), so the gain is
+  measured in the same run.
+
+Each figure is the smallest median over ``--rounds`` rounds, the robots interleaved in
+every round (contention from other processes only adds). The load average is printed at
+the start and at the end: absolute numbers move with it, the ratios much less.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import platform
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+import rsrkit
+from rsrkit.core.solve import native
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+from tests.robot_corpus import load_robot  # noqa: E402
+
+#: The corpus's largest robots by nv (tests/robot_corpus.py; strandbeest nv 73, 36 loops).
+LARGEST = ("drake_strandbeest", "old_digit_like_2legs", "true_talos_2_legs")
+
+
+def _path(mech, steps: int, amplitude: float) -> np.ndarray:
+    """A smooth motor path through home (each motor its own frequency and phase)."""
+    home = mech.motor_values(mech.q0)
+    t = np.linspace(0.0, 2.0 * math.pi, steps)[:, None]
+    k = np.arange(home.size)[None, :]
+    lo, hi = mech.motor_bounds
+    return np.clip(home + amplitude * np.sin((1 + k % 3) * t + 0.7 * k), lo, hi)
+
+
+def _warm_us(mech, path: np.ndarray) -> float:
+    sol = mech.forward_kinematics(path[0])
+    times = []
+    for motors in path[1:]:
+        start = time.perf_counter()
+        sol = mech.forward_kinematics(motors, q0=sol)
+        times.append(time.perf_counter() - start)
+    return statistics.median(times) * 1e6
+
+
+def _cold_us(mech, samples: np.ndarray) -> float:
+    times = []
+    for motors in samples:
+        start = time.perf_counter()
+        mech.forward_kinematics(motors)
+        times.append(time.perf_counter() - start)
+    return statistics.median(times) * 1e6
+
+
+def _dense(mech):
+    """The same mechanism with the engine's band factorisation off (the dense LU)."""
+    os.environ["RSRKIT_NATIVE_BAND"] = "never"
+    try:
+        copy = mech.copy()  # a new workspace, hence a new engine built now
+        native.engine_of(copy)
+    finally:
+        del os.environ["RSRKIT_NATIVE_BAND"]
+    return copy
+
+
+def _limit(program, mech, path, cold, rounds, work) -> dict[str, float]:
+    from fk_speed import run_limit
+
+    cases = {
+        "warm": {"warm": True, "motors": path},
+        "cold": {"warm": False, "predict": True, "motors": cold},
+    }
+    out = run_limit(program, mech, cases, rounds, work)
+    return {name: us for name, (us, _, finished, n) in out.items() if finished == n}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--layers", type=int, nargs="+", default=[1, 2, 4, 8, 16])
+    parser.add_argument("--steps", type=int, default=200, help="warm path steps")
+    parser.add_argument("--rounds", type=int, default=3, help="interleaved rounds")
+    parser.add_argument("--no-limit", action="store_true", help="skip the C++ limit")
+    args = parser.parse_args()
+    print(
+        f"rsrkit {rsrkit.__version__}, Python {platform.python_version()}, {platform.machine()}, "
+        f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f} at start"
+    )
+    print(native.native_status())
+    if not native.available():
+        print("the native engine is not available: nothing to measure")
+        return
+    robots: dict[str, object] = {}
+    dense: dict[str, object] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for n in args.layers:
+            robots[f"{n}-layer"] = mech = rsrkit.build(rsrkit.PAPER, layers=n)
+            dense[f"{n}-layer"] = _dense(mech)
+        robots["cassie"] = rsrkit.load("cassie")
+        for name in LARGEST:
+            robots[name] = load_robot(name, Path(tmp))
+        rng = np.random.default_rng(0)
+        paths, colds = {}, {}
+        for name, mech in robots.items():
+            paths[name] = _path(mech, args.steps, 0.05)
+            home = mech.motor_values(mech.q0)
+            lo, hi = mech.motor_bounds
+            spread = rng.uniform(-0.05, 0.05, (max(20, args.steps // 4), home.size))
+            colds[name] = np.clip(home + spread * mech.motor_units, lo, hi)
+        limits: dict[str, dict[str, list[float]]] = {}
+        program = None
+        if not args.no_limit:
+            from fk_speed import build_limit
+
+            program, why = build_limit(ROOT / "build" / "fk-limit")
+            if program is None:
+                print(f"C++ limit skipped: {why}")
+        rows: dict[str, dict[str, list[float]]] = {name: {} for name in robots}
+        for _ in range(args.rounds):
+            for name, mech in robots.items():
+                r = rows[name]
+                r.setdefault("warm", []).append(_warm_us(mech, paths[name]))
+                r.setdefault("cold", []).append(_cold_us(mech, colds[name]))
+                if name in dense:
+                    r.setdefault("dense warm", []).append(_warm_us(dense[name], paths[name]))
+                if program is not None:
+                    got = _limit(program, mech, paths[name], colds[name], 1, Path(tmp))
+                    for case, us in got.items():
+                        limits.setdefault(name, {}).setdefault(case, []).append(us)
+    best = {name: {k: min(v) for k, v in r.items()} for name, r in rows.items()}
+    best_limit = {name: {k: min(v) for k, v in r.items()} for name, r in limits.items()}
+    print(
+        "\nmedian us per FK call (smallest over rounds), per loop in brackets; C++ limit: the "
+        "same engine without Python; dense: the engine with RSRKIT_NATIVE_BAND=never"
+    )
+    print(
+        f"{'robot':22} {'nv':>4} {'loops':>5} {'warm':>16} {'cold':>16} {'C++ warm':>9} "
+        f"{'C++ cold':>9} {'dense warm':>10}"
+    )
+    for name, mech in robots.items():
+        b, lim = best[name], best_limit.get(name, {})
+        loops = len(mech.closed_loop.closures)
+        cells = [
+            f"{b['warm']:7.1f} [{b['warm'] / loops:6.2f}]",
+            f"{b['cold']:7.1f} [{b['cold'] / loops:6.2f}]",
+            f"{lim['warm']:9.1f}" if "warm" in lim else f"{'n/a':>9}",
+            f"{lim['cold']:9.1f}" if "cold" in lim else f"{'n/a':>9}",
+            f"{b['dense warm']:10.1f}" if "dense warm" in b else f"{'':>10}",
+        ]
+        print(f"{name:22} {mech.nv:4d} {loops:5d} " + " ".join(cells))
+    largest = f"{max(args.layers)}-layer"
+    if "2-layer" in best and largest != "2-layer":
+        warm = best[largest]["warm"] / best["2-layer"]["warm"]
+        cold = best[largest]["cold"] / best["2-layer"]["cold"]
+        dense_ratio = best[largest]["dense warm"] / best["2-layer"]["dense warm"]
+        print(
+            f"\n{largest} / 2-layer: warm {warm:.1f}x, cold {cold:.1f}x (target: within 10x); "
+            f"with the dense LU: warm {dense_ratio:.1f}x"
+        )
+    if "warm" in best_limit.get("cassie", {}):
+        ratio = best["cassie"]["warm"] / best_limit["cassie"]["warm"]
+        cold = best["cassie"]["cold"] / best_limit["cassie"]["cold"]
+        print(
+            f"cassie against the C++ limit: warm {ratio:.2f}x, cold {cold:.2f}x (target: "
+            "within 1.5x)"
+        )
+    print(f"load average {os.getloadavg()[0]:.2f} at the end")
+
+
+if __name__ == "__main__":
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    main()

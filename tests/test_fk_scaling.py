@@ -1,0 +1,140 @@
+"""The native engine's band factorisation of large passive blocks (fk_engine.hpp,
+banded_lu.hpp) gives the dense LU's answers and refusals.
+
+An N-layer stack's passive block is one connected sparse block (each layer's loops touch
+its own joints, the couplings the layer below): the engine orders it into a narrow band
+and factorises that instead of the dense block. ``RSRKIT_NATIVE_BAND=always`` forces the
+band on every size (by default only blocks where it is clearly cheaper, from about eight
+layers), ``never`` keeps the dense LU. On seeded random motors of 1- to 8-layer stacks,
+cold and warm, the band engine must return the pure-Python (dense) path's configuration,
+iterations, conditioning, tangent and frames (tests/test_native.py's comparison), refuse
+exactly where it refuses, and agree with the dense engine.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import rsrkit
+from rsrkit.core.solve import native
+from tests.test_native import _exact_rcond, _native, _python, _same, needs_native
+
+LAYERS = (1, 2, 3, 5, 8)
+
+
+@pytest.fixture(scope="module")
+def stacks():
+    return {}
+
+
+def _engine(stacks, layers: int, choice: str, monkeypatch, params=rsrkit.PAPER):
+    """The ``layers``-layer stack over a workspace of its own whose engine was built with
+    RSRKIT_NATIVE_BAND=choice."""
+    key = (layers, params)
+    if key not in stacks:
+        stacks[key] = rsrkit.build(params, layers=layers)
+    monkeypatch.setenv("RSRKIT_NATIVE_BAND", choice)
+    copy = stacks[key].copy()
+    engine = native.engine_of(copy)
+    monkeypatch.delenv("RSRKIT_NATIVE_BAND")
+    assert engine is not None
+    return copy
+
+
+def _outcome(mech, motors, **options):
+    """The public call's answer, or the type of the error it raises."""
+    try:
+        return mech.forward_kinematics(motors, **options)
+    except rsrkit.RsrkitError as exc:
+        return type(exc)
+
+
+@needs_native
+@pytest.mark.parametrize("layers", LAYERS)
+def test_the_band_engine_returns_the_dense_answers_and_refusals(stacks, layers, monkeypatch):
+    band = _engine(stacks, layers, "always", monkeypatch)
+    dense = _engine(stacks, layers, "never", monkeypatch)
+    pieces = native.engine_of(band).core.factorisation
+    assert pieces.startswith("band"), pieces
+    assert native.engine_of(dense).core.factorisation == "dense"
+    rng = np.random.default_rng(layers)
+    home = band.motor_values(band.q0)
+    lo, hi = band.motor_bounds
+    finished = 0
+    samples = 8 if layers < 8 else 4  # the Python reference costs ~10 ms a call at 8 layers
+    for k, motors in enumerate(
+        np.clip(home + rng.uniform(-0.4, 0.4, (samples, home.size)), lo, hi)
+    ):
+        for options in ({}, {"predict": False}):
+            where = f"{layers} layers #{k} {options}"
+            fast = _native(band, motors, **options)
+            if fast is not None:
+                finished += 1
+                _same(band, fast, _python(band, motors, **options), where)
+            _same_outcome(band, dense, motors, where, **options)
+    assert finished >= samples, f"{layers} layers: the band engine finished {finished} calls"
+    # warm along a path, from the Python path's previous solutions
+    previous = _python(band, home)
+    direction = rng.normal(size=home.size)
+    direction *= 0.01 / np.linalg.norm(direction)
+    for k in range(6):
+        motors = np.clip(previous.motors + direction * (1 + 0.2 * k), lo, hi)
+        slow = _python(band, motors, q0=previous)
+        fast = _native(band, motors, q0=previous)
+        assert fast is not None, f"{layers} layers warm step {k}: handed back"
+        _same(band, fast, slow, f"{layers} layers warm step {k}")
+        previous = slow
+
+
+def _same_outcome(band, dense, motors, where, **options) -> bool:
+    """The public call refuses exactly where the dense engine does, with its error, and
+    otherwise returns its configuration; True when both refused."""
+    got, want = _outcome(band, motors, **options), _outcome(dense, motors, **options)
+    if isinstance(want, type):
+        assert got is want, f"{where}: {got} where the dense engine raised {want.__name__}"
+        return True
+    assert not isinstance(got, type), f"{where}: raised {got.__name__}, the dense engine solved"
+    dq = np.max(np.abs(got.q - want.q))
+    assert dq <= 1e-12, f"{where}: q differs from the dense engine by {dq:.3g}"
+    if abs(got.rcond - want.rcond) > 1e-9 * want.rcond:
+        # Eigen's rcond estimate may take another path at a symmetric pose (equal entries
+        # of A^-1 ones, whose signs round-off picks): both must be valid estimates of the
+        # exact 1-norm rcond (never below it, within 3x), as in tests/test_native.py.
+        exact = _exact_rcond(dense, want.q)
+        for rcond in (got.rcond, want.rcond):
+            assert exact * (1 - 1e-9) <= rcond <= 3 * exact, f"{where}: rcond {rcond} vs {exact}"
+    return False
+
+
+@needs_native
+@pytest.mark.parametrize("layers", (1, 2, 3))
+def test_the_band_engine_refuses_where_the_dense_one_does(stacks, layers, monkeypatch):
+    """Around paper_eq9's knee singularity (every layer's knees cross at beta* = 55.04 deg
+    with equal motors): refused at beta*, solved away from it, the same on both sides of
+    the threshold on both engines."""
+    params = rsrkit.PAPER_EQ9
+    band = _engine(stacks, layers, "always", monkeypatch, params)
+    dense = _engine(stacks, layers, "never", monkeypatch, params)
+    star = float(np.arccos(params.base_radius / params.link_length))
+    refused = solved = 0
+    for offset in (0.0, 1e-7, -1e-6, 1e-3, -0.05):
+        both = _same_outcome(band, dense, np.full(3, star + offset), f"{layers} layers {offset}")
+        refused += both
+        solved += not both
+    assert refused >= 1 and solved >= 1, (refused, solved)
+
+
+@needs_native
+def test_large_stacks_choose_the_band_and_small_ones_the_dense_lu(stacks, monkeypatch):
+    """By default (no RSRKIT_NATIVE_BAND) the band is taken where it is cheaper: the
+    8-layer stack's 93 x 93 block, not the 2-layer's 21 x 21 one; the band is narrow."""
+    monkeypatch.delenv("RSRKIT_NATIVE_BAND", raising=False)
+    for layers in (2, 8):
+        if (layers, rsrkit.PAPER) not in stacks:
+            stacks[layers, rsrkit.PAPER] = rsrkit.build(rsrkit.PAPER, layers=layers)
+    assert native.engine_of(stacks[2, rsrkit.PAPER].copy()).core.factorisation == "dense"
+    pieces = native.engine_of(stacks[8, rsrkit.PAPER].copy()).core.factorisation.split()
+    assert pieces[:2] == ["band", "93"], pieces
+    kl, ku = int(pieces[3]), int(pieces[5])
+    assert kl + ku <= 24, pieces  # two layers' worth of columns at most
