@@ -14,11 +14,12 @@ exactly where it refuses, and agree with the dense engine.
 from __future__ import annotations
 
 import numpy as np
+import pinocchio as pin
 import pytest
 
 import rsrkit
 from rsrkit.core.solve import native
-from tests.test_native import _exact_rcond, _native, _python, _same, needs_native
+from tests.test_native import ROBOTS, _exact_rcond, _native, _python, _same, needs_native
 
 LAYERS = (1, 2, 3, 5, 8)
 
@@ -138,3 +139,57 @@ def test_large_stacks_choose_the_band_and_small_ones_the_dense_lu(stacks, monkey
     assert pieces[:2] == ["band", "93"], pieces
     kl, ku = int(pieces[3]), int(pieces[5])
     assert kl + ku <= 24, pieces  # two layers' worth of columns at most
+
+
+def _close(mech, fast, slow, where: str) -> None:
+    """tests/test_native.py's comparison, the configuration and tangent to what the
+    conditioning determines: a block with reciprocal condition rcond fixes the passive
+    joints only to about round-off / rcond (Cassie's knee springs: rcond 1.2e-7, where two
+    valid solves differ by up to 6e-12, the dense engine's as much as the pieces')."""
+    if slow.rcond >= 1e-4:
+        _same(mech, fast, slow, where)
+        return
+    assert not isinstance(slow, type), f"{where}: Python refused ({slow.__name__}), native solved"
+    dq = np.max(np.abs(pin.difference(mech.model, slow.q, fast.q) / mech.velocity_units))
+    assert dq <= 1e-15 / slow.rcond, f"{where}: q differs by {dq:.3g} (rcond {slow.rcond:.3g})"
+    assert fast.iterations == slow.iterations and fast.mode == slow.mode, where
+    assert abs(fast.rcond - slow.rcond) <= 1e-6 * slow.rcond, where  # at q known to 1e-15 / rcond
+    dt = np.max(np.abs(fast.tangent - slow.tangent))
+    assert dt <= 1e-15 / slow.rcond**2, f"{where}: tangent differs by {dt:.3g}"
+    assert fast.residual <= mech.tolerance * mech.scale, where
+
+
+@needs_native
+@pytest.mark.parametrize("name", ["cassie", "old_digit_like_2legs"])
+def test_a_block_that_is_not_square_is_decomposed_piece_by_piece(name, monkeypatch):
+    """Cassie's 30 x 32 passive block (idle springs, redundant rows) splits into its legs'
+    loops and ten empty columns: the engine takes the SVD of each piece, the union of
+    theirs being the whole block's, and must return the Python path's (one SVD's)
+    answers, conditioning and tangents, cold and warm."""
+    if name == "cassie":
+        mech = rsrkit.load("cassie")
+    else:
+        mech = rsrkit.load(ROBOTS / name)
+    monkeypatch.delenv("RSRKIT_NATIVE_BAND", raising=False)
+    pieces = native.engine_of(mech).core.factorisation
+    assert pieces.startswith("svd of"), pieces
+    rng = np.random.default_rng(5)
+    home = mech.motor_values(mech.q0)
+    lo, hi = mech.motor_bounds
+    finished = 0
+    for k, motors in enumerate(np.clip(home + rng.uniform(-0.05, 0.05, (5, home.size)), lo, hi)):
+        fast = _native(mech, motors, predict=False)
+        if fast is not None:
+            finished += 1
+            _close(mech, fast, _python(mech, motors, predict=False), f"{name} cold #{k}")
+    assert finished >= 4, f"{name}: the engine finished {finished} of 5 calls"
+    previous = _python(mech, home)
+    direction = rng.normal(size=home.size)
+    direction *= 0.01 / np.linalg.norm(direction)
+    for k in range(4):
+        motors = np.clip(previous.motors + direction, lo, hi)
+        slow = _python(mech, motors, q0=previous)
+        fast = _native(mech, motors, q0=previous)
+        assert fast is not None, f"{name} warm step {k}: handed back"
+        _close(mech, fast, slow, f"{name} warm step {k}")
+        previous = slow

@@ -176,6 +176,14 @@ struct BlockWork {
   VectorXd b, x, t;  // t: a vector in band order
   Eigen::PartialPivLU<MatrixXd> lu;
   BandedLU band;  // a block factorised as a band (Engine::banded)
+  Eigen::JacobiSVD<MatrixXd> svd;  // a piece of a block that is not square
+};
+
+// One singular value of a piece (Engine::svd_pieces): its value, piece and index there.
+struct PieceValue {
+  double s;
+  size_t piece;
+  Index i;
 };
 
 // Per-thread mutable state: Pinocchio's Data and every buffer of a solve.
@@ -188,6 +196,8 @@ struct Workspace {
   Eigen::PartialPivLU<MatrixXd> lu;
   Eigen::JacobiSVD<MatrixXd> svd;
   std::vector<BlockWork> blocks;  // per Spec::blocks
+  std::vector<BlockWork> pieces;  // per Engine::svd_pieces
+  std::vector<PieceValue> values_desc;  // the pieces' singular values, largest first
   // Continuation: the last accepted point of the path and the step being tried.
   VectorXd path_q, path_guess, path_held0, path_goal, path_values;
   MatrixXd path_tangent;
@@ -215,6 +225,10 @@ class Engine {
   std::vector<BandPlan> plans;
   std::vector<char> banded;
   bool pattern_path = false;      // some piece is a band: pieces filled from the pattern
+  // A passive block that is not square, split into its independent pieces (rows, passive
+  // positions; the columns no row touches and the rows that touch no passive column left
+  // out): its SVD is the union of theirs. Empty: one SVD of the whole block.
+  std::vector<Block> svd_pieces;
   int block_parity = 1;           // sign of the row and column permutations to blocks
   std::mutex mutex;               // guards `shared` (the single-call workspace)
   Workspace shared;
@@ -283,6 +297,10 @@ class Engine {
     w.path_values.resize(nm);
     w.path_tangent.setZero(nv, nm);
     w.unit_scale.setOnes(np);
+    w.pieces.resize(svd_pieces.size());
+    for (size_t k = 0; k < svd_pieces.size(); ++k)
+      w.pieces[k].A.setZero((Index)svd_pieces[k].rows.size(), (Index)svd_pieces[k].cols.size());
+    w.values_desc.reserve((size_t)np);
     w.blocks.resize(blocks.size());
     for (size_t k = 0; k < blocks.size(); ++k) {
       const Index n = (Index)blocks[k].rows.size();
@@ -656,10 +674,15 @@ class Engine {
     for (Index i = 0; i < rows; ++i)
       for (Index c : row_cols[(size_t)i]) col_rows[(size_t)c].push_back(i);
     blocks = spec.blocks;
-    if (!spec.square || np == 0) return;
     const char *env = std::getenv("RSRKIT_NATIVE_BAND");
     const std::string choice = env ? env : "";
-    if (choice == "never") return;
+    if (choice == "never" || np == 0) return;
+    IndexVector passive_pos((size_t)nv, -1);
+    for (Index k = 0; k < np; ++k) passive_pos[(size_t)spec.passive_v[k]] = k;
+    if (!spec.square) {
+      plan_svd_pieces(row_cols, passive_pos);
+      return;
+    }
     const bool whole = blocks.empty();
     if (whole) {
       Block b;
@@ -667,8 +690,6 @@ class Engine {
       for (Index k = 0; k < np; ++k) b.cols.push_back(k);
       blocks.push_back(b);
     }
-    IndexVector passive_pos((size_t)nv, -1);
-    for (Index k = 0; k < np; ++k) passive_pos[(size_t)spec.passive_v[k]] = k;
     bool any = false;
     for (const Block &b : blocks) {
       IndexVector local((size_t)np, -1);
@@ -703,10 +724,132 @@ class Engine {
     if (whole) block_parity = 1;
   }
 
+  // The connected pieces of a passive block that is not square (union-find over rows and
+  // passive columns sharing a pattern entry); kept when they are smaller than the whole.
+  void plan_svd_pieces(const std::vector<IndexVector> &row_cols, const IndexVector &passive_pos) {
+    std::vector<Index> parent((size_t)(rows + np));
+    for (size_t i = 0; i < parent.size(); ++i) parent[i] = (Index)i;
+    auto root = [&](Index i) {
+      while (parent[(size_t)i] != i) i = parent[(size_t)i] = parent[(size_t)parent[(size_t)i]];
+      return i;
+    };
+    for (Index i = 0; i < rows; ++i)
+      for (Index c : row_cols[(size_t)i]) {
+        const Index kp = passive_pos[(size_t)c];
+        if (kp < 0) continue;
+        const Index a = root(i), b = root(rows + kp);
+        if (a != b) parent[(size_t)std::max(a, b)] = std::min(a, b);
+      }
+    std::vector<Block> found;
+    std::vector<Index> slot((size_t)(rows + np), -1);
+    for (Index n = 0; n < rows + np; ++n) {
+      const Index r = root(n);
+      if (slot[(size_t)r] < 0) {
+        slot[(size_t)r] = (Index)found.size();
+        found.emplace_back();
+      }
+      Block &b = found[(size_t)slot[(size_t)r]];
+      (n < rows ? b.rows : b.cols).push_back(n < rows ? n : n - rows);
+    }
+    Index covered_rows = 0, covered_cols = 0;
+    for (const Block &b : found)
+      if (!b.rows.empty() && !b.cols.empty()) {
+        svd_pieces.push_back(b);
+        covered_rows += (Index)b.rows.size();
+        covered_cols += (Index)b.cols.size();
+      }
+    if (svd_pieces.size() == 1 && covered_rows == rows && covered_cols == np) svd_pieces.clear();
+  }
+
+  // The SVD of every piece of the weighted passive block over `scale` (as factor_pattern
+  // reads it), and all their singular values, largest first.
+  void decompose_pieces(Workspace &w, const VectorXd &scale) const {
+    w.values_desc.clear();
+    for (size_t k = 0; k < svd_pieces.size(); ++k) {
+      const Block &p = svd_pieces[k];
+      BlockWork &b = w.pieces[k];
+      for (size_t j = 0; j < p.cols.size(); ++j) {
+        const Index kp = p.cols[j], v = spec.passive_v[kp];
+        for (size_t i = 0; i < p.rows.size(); ++i) {
+          const Index row = p.rows[i];
+          b.A((Index)i, (Index)j) = w.J(row, v) * row_weight[row] / scale[kp];
+        }
+      }
+      b.svd.compute(b.A, Eigen::ComputeThinU | Eigen::ComputeThinV);
+      const VectorXd &sv = b.svd.singularValues();
+      for (Index i = 0; i < sv.size(); ++i) w.values_desc.push_back({sv[i], k, i});
+    }
+    std::stable_sort(w.values_desc.begin(), w.values_desc.end(),
+                     [](const PieceValue &a, const PieceValue &b) { return a.s > b.s; });
+  }
+
+  // damped() of the whole block from its pieces: the `rank` largest singular values of
+  // the whole are the largest of the union of the pieces'.
+  void damped_pieces(Workspace &w, const VectorXd &rhs, Index rank, VectorXd &x) const {
+    x.setZero(np);
+    decompose_pieces(w, w.unit_scale);
+    const Index k = std::min<Index>(rank, (Index)w.values_desc.size());
+    if (k == 0 || !(w.values_desc[0].s > 0.0)) return;
+    const double s0 = w.values_desc[0].s;
+    const double lambda = (STEP_DAMPING * s0) * (STEP_DAMPING * s0);
+    for (Index t = 0; t < k; ++t) {
+      const PieceValue &e = w.values_desc[(size_t)t];
+      const Block &p = svd_pieces[e.piece];
+      const BlockWork &b = w.pieces[e.piece];
+      const auto u = b.svd.matrixU().col(e.i);
+      double coef = 0.0;
+      for (size_t i = 0; i < p.rows.size(); ++i) coef += u[(Index)i] * rhs[p.rows[i]];
+      coef *= e.s / (e.s * e.s + lambda);
+      const auto v = b.svd.matrixV().col(e.i);
+      for (size_t j = 0; j < p.cols.size(); ++j) x[p.cols[j]] += coef * v[(Index)j];
+    }
+  }
+
+  // analyse() of a block that is not square from its pieces: sigma_r / sigma_1 of the
+  // whole and the minimum-norm tangent at the generic rank r.
+  void analyse_pieces(Workspace &w, MatrixXd &tangent, double &rcond) const {
+    for (Index k = 0; k < nm; ++k)
+      w.Jm.col(k) = w.J.col(spec.motor_v[k]).cwiseProduct(row_weight);
+    for (Index k = 0; k < np; ++k) {
+      const Index v = spec.passive_v[k];
+      double sum = 0.0;
+      for (Index row : col_rows[v]) {
+        const double x = w.J(row, v) * row_weight[row];
+        sum += x * x;
+      }
+      const double n = std::sqrt(sum);
+      w.col_norm[k] = n > 0.0 ? n : 1.0;
+    }
+    decompose_pieces(w, w.col_norm);
+    const Index k = spec.rank;
+    if (k == 0 || w.values_desc.empty() || !(w.values_desc[0].s > 0.0)) {
+      rcond = k == 0 ? 1.0 : 0.0;
+      return;
+    }
+    const double sk = k <= (Index)w.values_desc.size() ? w.values_desc[(size_t)(k - 1)].s : 0.0;
+    rcond = sk / w.values_desc[0].s;
+    if (!(rcond > 0.0)) return;
+    for (Index t = 0; t < k; ++t) {
+      const PieceValue &e = w.values_desc[(size_t)t];
+      const Block &p = svd_pieces[e.piece];
+      const BlockWork &b = w.pieces[e.piece];
+      const auto u = b.svd.matrixU().col(e.i);
+      const auto v = b.svd.matrixV().col(e.i);
+      Eigen::RowVectorXd coef = Eigen::RowVectorXd::Zero(nm);
+      for (size_t i = 0; i < p.rows.size(); ++i) coef += u[(Index)i] * w.Jm.row(p.rows[i]);
+      coef /= e.s;
+      for (size_t j = 0; j < p.cols.size(); ++j) {
+        const Index kp = p.cols[j];
+        tangent.row(spec.passive_v[kp]) -= (v[(Index)j] / w.col_norm[kp]) * coef;
+      }
+    }
+  }
+
   // How the passive block is factorised, in words (tests and benchmarks read it):
   // "svd" (not square), "dense" (one LU), or its pieces as "dense N" / "band N kl KL ku KU".
   std::string factorisation() const {
-    if (!spec.square) return "svd";
+    if (!spec.square)
+      return svd_pieces.empty() ? "svd" : "svd of " + std::to_string(svd_pieces.size()) + " pieces";
     if (blocks.empty()) return "dense";
     std::string out;
     for (size_t k = 0; k < blocks.size(); ++k) {
@@ -746,6 +889,8 @@ class Engine {
       w.rb = w.r.cwiseProduct(row_weight);
       if (pattern_path) {
         step_solve_pattern(w, w.rb, w.dvp);
+      } else if (!svd_pieces.empty()) {
+        damped_pieces(w, w.rb, spec.rank, w.dvp);
       } else {
         for (Index k = 0; k < np; ++k)
           w.Jp.col(k) = w.J.col(spec.passive_v[k]).cwiseProduct(row_weight);
@@ -823,6 +968,10 @@ class Engine {
     }
     if (pattern_path) {
       analyse_pattern(w, tangent, rcond, sign);
+      return;
+    }
+    if (!svd_pieces.empty()) {
+      analyse_pieces(w, tangent, rcond);
       return;
     }
     w.Jw = row_weight.asDiagonal() * w.J;
