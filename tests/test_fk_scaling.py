@@ -160,7 +160,7 @@ def _close(mech, fast, slow, where: str) -> None:
 
 
 @needs_native
-@pytest.mark.parametrize("name", ["cassie", "old_digit_like_2legs"])
+@pytest.mark.parametrize("name", ["cassie", "old_digit_like_2legs", "drake_strandbeest"])
 def test_a_block_that_is_not_square_is_decomposed_piece_by_piece(name, monkeypatch):
     """Cassie's 30 x 32 passive block (idle springs, redundant rows) splits into its legs'
     loops and ten empty columns: the engine takes the SVD of each piece, the union of
