@@ -1,15 +1,15 @@
-"""The native engine's band factorisation of large passive blocks (fk_engine.hpp,
-banded_lu.hpp) gives the dense LU's answers and refusals.
+"""The native engine's band factorisation of square passive blocks (fk_engine.hpp,
+banded_lu.hpp) and its piece-by-piece SVD of blocks that are not square give the dense
+answers and refusals.
 
 An N-layer stack's passive block is one connected sparse block (each layer's loops touch
 its own joints, the couplings the layer below): the engine orders it into a narrow band
-and factorises that instead of the dense block. ``RSRKIT_NATIVE_BAND=always`` forces the
-band on every size (by default only blocks where it is clearly cheaper, from about eight
-layers), ``never`` keeps the dense LU. On seeded random motors of 1- to 8-layer stacks,
-cold and warm, the band engine must return the pure-Python (dense) path's configuration,
-iterations, conditioning, tangent and frames (tests/test_native.py's comparison), refuse
-exactly where it refuses, and agree with the dense engine.
-"""
+and factorises that instead of the dense block (the default for every square piece;
+``RSRKIT_NATIVE_BAND=never`` keeps the dense LU, ``always`` forces the band). On seeded
+random motors of 1- to 8-layer stacks, cold and warm, the band engine must return the
+pure-Python (dense) path's configuration, iterations, conditioning, tangent and frames
+(tests/test_native.py's comparison), refuse exactly where it refuses, and agree with the
+dense engine."""
 
 from __future__ import annotations
 
@@ -127,18 +127,18 @@ def test_the_band_engine_refuses_where_the_dense_one_does(stacks, layers, monkey
 
 
 @needs_native
-def test_large_stacks_choose_the_band_and_small_ones_the_dense_lu(stacks, monkeypatch):
-    """By default (no RSRKIT_NATIVE_BAND) the band is taken where it is cheaper: the
-    8-layer stack's 93 x 93 block, not the 2-layer's 21 x 21 one; the band is narrow."""
+def test_by_default_square_blocks_are_bands_and_the_band_is_narrow(stacks, monkeypatch):
+    """Without RSRKIT_NATIVE_BAND every square piece is a band (faster than the dense LU
+    from the 1-layer stack up, docs/native.md); an 8-layer stack's 93 x 93 block has a
+    band of two layers' worth of columns at most, the same as a 2-layer's."""
     monkeypatch.delenv("RSRKIT_NATIVE_BAND", raising=False)
     for layers in (2, 8):
         if (layers, rsrkit.PAPER) not in stacks:
             stacks[layers, rsrkit.PAPER] = rsrkit.build(rsrkit.PAPER, layers=layers)
-    assert native.engine_of(stacks[2, rsrkit.PAPER].copy()).core.factorisation == "dense"
-    pieces = native.engine_of(stacks[8, rsrkit.PAPER].copy()).core.factorisation.split()
-    assert pieces[:2] == ["band", "93"], pieces
-    kl, ku = int(pieces[3]), int(pieces[5])
-    assert kl + ku <= 24, pieces  # two layers' worth of columns at most
+        pieces = native.engine_of(stacks[layers, rsrkit.PAPER].copy()).core.factorisation.split()
+        assert pieces[:2] == ["band", str(12 * layers - 3)], pieces
+        kl, ku = int(pieces[3]), int(pieces[5])
+        assert kl + ku <= 24, pieces
 
 
 def _close(mech, fast, slow, where: str) -> None:

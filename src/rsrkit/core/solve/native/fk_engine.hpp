@@ -862,13 +862,12 @@ class Engine {
     return out;
   }
 
-  // A band LU costs about n (kl + 1)(kl + ku + 1) multiply-adds, a dense one n^3 / 3 at
-  // several times the rate (blocked, vectorised): the band only where it wins clearly.
-  static bool cheaper_as_band(const BandPlan &p) {
-    const double n = (double)p.n;
-    const double band = n * (double)(p.kl + 1) * (double)(p.kl + p.ku + 1);
-    return p.n >= 32 && 8.0 * band < n * n * n;
-  }
+  // Every square piece of two or more rows is factorised as a band: measured faster than
+  // the dense LU from the 1-layer stack's 9 x 9 block up (19.9 against 23.1 us a warm
+  // call, 2 layers 24.6 against 32.6), since the fill reads only the pattern's entries and
+  // no step copies the whole rows x nv Jacobian; from 4 layers on the band's
+  // n kl (kl + ku) operations also beat the dense n^3 / 3.
+  static bool cheaper_as_band(const BandPlan &p) { return p.n >= 2; }
 
   // -- the reduced Newton corrector (LoopSolver.solve_reduced) ----------------------------
   // From q_guess, motors held at w.held; leaves the answer in w.q, its residual in w.r and
