@@ -43,7 +43,10 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
     "test_calibration_core.py": (
         "test_the_identification_jacobian_is_the_derivative_of_re_solved_forward_kinematics",
     ),
-    "test_calibration_corpus.py": ("test_calibration_recovers_a_perturbed_corpus_robot",),
+    "test_calibration_corpus.py": (
+        "test_calibration_recovers_a_perturbed_corpus_robot",
+        "test_fixed_joint_origins_are_recovered",
+    ),
     "test_canonical_json.py": (
         "test_numpys_simd_paths_off_print_the_same_bytes",
         "test_the_text_reads_back_within_5e_12_of_the_value",
@@ -64,6 +67,7 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
     "test_calibration_rsr.py": (
         "test_design_deviations_are_identified_to_the_noise",
         "test_per_leg_deviations_are_identified_to_the_noise",
+        "test_poses_over_the_full_motor_range_calibrate_in_few_iterations",
     ),
     "test_cli_dof.py": ("test_error_from_the_installed_entry_point_has_no_traceback",),
     "test_cli_fuzz.py": ("test_hostile_value",),

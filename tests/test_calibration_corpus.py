@@ -18,6 +18,7 @@ import pytest
 import rsrkit
 from rsrkit.core.calibration.identify import calibrate
 from rsrkit.core.calibration.measurements import read_measurements
+from rsrkit.core.calibration.output import write_calibrated
 from rsrkit.core.calibration.parameters import ParameterSet, joint_placements, motor_offsets
 from rsrkit.core.solve.forward import forward_kinematics
 from rsrkit.core.solve.options import FKOptions
@@ -72,10 +73,37 @@ def _path(mech, spread: float, poses: int, rng) -> np.ndarray:
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_calibration_recovers_a_perturbed_corpus_robot(name, tmp_path):
     joints, spread, poses = CASES[name]
-    folder = ROBOTS_DIR / name
-    mech = rsrkit.load(folder)
+    mech = rsrkit.load(ROBOTS_DIR / name)
     for joint in joints:
         _joint_origin_is_placement(mech, joint)
+    _recovers(name, joints, spread, poses, tmp_path)
+
+
+def test_fixed_joint_origins_are_recovered(tmp_path):
+    """Fixed URDF joints are frames in Pinocchio: the five-bar's measured frame
+    ``effector`` hangs from ``effector_frame``, one side of its loop from
+    ``closedloop3D_1B_frame``; their origins (xyz + d in the parent link's axes, as the
+    reference edits them) come back within 3 standard errors."""
+    joints = {"effector_frame": AXES[:3], "closedloop3D_1B_frame": ("y",)}
+    mech = rsrkit.load(ROBOTS_DIR / "5bar_linkage_iso3d")
+    assert all(not mech.model.existJointName(j) for j in joints)  # frames, not joints
+    result = _recovers("5bar_linkage_iso3d", joints, 0.3, 16, tmp_path)
+    assert set(result.names) >= {"effector_frame.z", "closedloop3D_1B_frame.y"}
+    # the written folder carries the moved fixed-joint origins: it loads as the calibrated model
+    written = rsrkit.load(write_calibrated(result, tmp_path / "calibrated"))
+    for frame in ("effector", "closedloop3D_1B"):
+        got = written.model.frames[written.model.getFrameId(frame)].placement
+        want = result.calibrated.model.frames[result.calibrated.model.getFrameId(frame)].placement
+        assert np.abs(got.homogeneous - want.homogeneous).max() < 1e-11
+        nominal = mech.model.frames[mech.model.getFrameId(frame)].placement
+        assert np.abs(got.translation - nominal.translation).max() > 1e-5
+
+
+def _recovers(name, joints, spread, poses, tmp_path):
+    """Perturb robot ``name`` (its motors' zeros, the axes ``joints`` of those joints),
+    measure it with the reference, calibrate and check the truth and the residual."""
+    folder = ROBOTS_DIR / name
+    mech = rsrkit.load(folder)
     rng = np.random.default_rng(7)
     truth: dict[str, float] = {}
     perturbations = []
@@ -115,6 +143,7 @@ def test_calibration_recovers_a_perturbed_corpus_robot(name, tmp_path):
         start = forward_kinematics(result.calibrated, reading, FKOptions(q0=start, frames=(frame,)))
         after.append(start.frames[frame].translation)
     assert np.abs(np.array(after) - sim.exact).max() < 5 * NOISE
+    return result
 
 
 def test_a_parameter_the_measured_frame_does_not_see_is_named(tmp_path):

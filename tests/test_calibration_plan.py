@@ -85,7 +85,7 @@ def test_cli_writes_the_plan_as_csv(tmp_path, capsys):
     [
         ([], "--poses K is required"),
         (["--poses", "0"], "--poses 0 is outside [1, 10000]"),
-        (["--poses", "3", "--parameters", "legs"], "3 poses give 9 measured coordinates for 12"),
+        (["--poses", "3", "--parameters", "legs"], "3 poses give 9 measured coordinates for 18"),
         (["--poses", "3", "--spread", "7"], "--spread 7 rad or m is outside (0, 6.28319]"),
         (["--poses", "3", "--parameters", "offsets"], "parameters 'offsets': not a parameter set"),
         (["--poses", "3", "--out", "plan.txt"], "give a file name ending in .csv"),

@@ -21,7 +21,7 @@ import rsrkit
 from rsrkit.core.calibration.identify import CalibrationOptions, calibrate
 from rsrkit.core.calibration.measurements import from_arrays
 from rsrkit.core.calibration.parameters import ParameterSet
-from rsrkit.errors import UnidentifiableError
+from rsrkit.errors import ConvergenceError, UnidentifiableError
 from rsrkit.rsr.calibration import design_parameters, leg_parameters
 
 from .rsr_calibration_reference import TrueStack, Unclosed
@@ -96,7 +96,8 @@ def test_design_deviations_are_identified_to_the_noise():
     per_leg = {}
     for name, value in truth_values.items():
         layer, dim = name.split("_", 1)
-        per_leg.update({f"{layer}_leg{i}_{dim}": value for i in (1, 2, 3)})
+        dims = ("lower_link", "upper_link") if dim == "link_length" else (dim,)
+        per_leg.update({f"{layer}_leg{i}_{d}": value for i in (1, 2, 3) for d in dims})
     truth = TrueStack.nominal(P.base_radius, P.link_length, 2).perturbed(per_leg)
     readings, points = _simulate(mech, truth, 40, rng)
     data = from_arrays(mech, readings, points, frame="l2_platform")
@@ -122,3 +123,52 @@ def test_a_design_parameter_next_to_its_legs_is_named_unidentifiable():
     }
     assert any(expected <= g for g in groups), groups
     assert "l1_base_radius" in str(info.value)
+
+
+def test_poses_over_the_full_motor_range_calibrate_in_few_iterations():
+    """Readings drawn over the double layer's whole motor range [0, pi]^3 (regular for the
+    nominal model, closed by the truth on the nominal's branch): trial models that do not
+    close, or close only past a nominal joint limit, do not stall the fit."""
+    mech = rsrkit.build(P, layers=2)
+    params = leg_parameters(mech.design)
+    rng = np.random.default_rng(12)
+    truth_values = _manufactured(params, rng)
+    truth = TrueStack.nominal(P.base_radius, P.link_length, 2).perturbed(truth_values)
+    lower, upper = mech.motor_bounds
+    readings, points = [], []
+    while len(readings) < 80:
+        reading = rng.uniform(lower, upper)
+        nominal = mech.forward_kinematics(reading, raise_on_failure=False)
+        if not nominal.converged or nominal.rcond < REGULAR:
+            continue
+        try:
+            top = truth.platform_poses(reading)[-1][1]
+        except Unclosed:
+            continue
+        if np.linalg.norm(top - nominal.frames["l2_platform"].translation) > 5e-3:
+            continue  # the built mechanism on another branch: not the one measured
+        readings.append(reading)
+        points.append(top)
+    spread = np.ptp(np.array(readings), axis=0)
+    assert np.all(spread > 0.8 * (upper - lower))  # the whole range, not a patch near home
+    points = np.array(points) + rng.normal(0.0, NOISE, (80, 3))
+    data = from_arrays(mech, np.array(readings), points, frame="l2_platform")
+    result = calibrate(mech, data, params, CalibrationOptions(max_iter=15))
+    _check(result, truth_values)
+    assert result.iterations <= 15
+
+
+def test_a_reading_the_nominal_model_cannot_close_is_named_by_its_row():
+    mech = rsrkit.build(P, layers=1)
+    rng = np.random.default_rng(4)
+    readings = P.home_input + rng.uniform(-0.1, 0.1, (6, 3))
+    lower, upper = mech.motor_bounds
+    while True:  # a reading within the motor limits where the loops cannot close
+        bad = rng.uniform(lower, upper)
+        if not mech.forward_kinematics(bad, raise_on_failure=False).converged:
+            break
+    readings[3] = bad
+    points = np.zeros((6, 3))
+    data = from_arrays(mech, readings, points, frame="l1_platform")
+    with pytest.raises(ConvergenceError, match=r"nominal model does not close .* row 3 \(line 5\)"):
+        calibrate(mech, data, leg_parameters(mech.design, links=False))

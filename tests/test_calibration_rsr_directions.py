@@ -164,13 +164,13 @@ def test_sets_name_every_leg_once():
     for set_name in CALIBRATION_SETS:
         for p in calibration_parameters(design, set_name, links=True).parameters:
             assert {d.joint for d in p.directions} <= joints
-    # without the links, every direction moves a joint of the loaded model (what the
-    # calibration core moves), and the family hands these sets to the core
+    # the family hands these sets, links included, to the core, and every direction
+    # moves a joint or a fixed joint (a knee frame) of the loaded model
     mech = rsrkit.build(PAPER, layers=2)
     for set_name in CALIBRATION_SETS:
         params = parameter_set(mech, set_name)
-        assert params.names == calibration_parameters(design, set_name).names
-        assert not any("link" in n for n in params.names)
+        assert params.names == calibration_parameters(design, set_name, links=True).names
+        assert sum("link" in n for n in params.names) == (12 if set_name == "legs" else 2)
         params.check(mech.model)
 
 
@@ -195,7 +195,7 @@ def test_applied_leg_deviations_are_the_independent_geometry():
     from .rsr_calibration_reference import TrueStack
 
     mech = rsrkit.build(PAPER, layers=2)
-    params = leg_parameters(mech.design)  # the link lengths: the test above
+    params = leg_parameters(mech.design)  # the link lengths moved as fixed-joint frames
     rng = np.random.default_rng(7)
     values = {
         p.name: rng.normal(0.0, 5e-4 if p.unit == "m" else math.radians(0.3))
@@ -205,7 +205,7 @@ def test_applied_leg_deviations_are_the_independent_geometry():
     truth = TrueStack.nominal(PAPER.base_radius, PAPER.link_length, 2).perturbed(values)
     start = cl.q0
     for motors in (np.full(3, PAPER.home_input), np.array([0.9, 0.7, 0.8])):
-        sol = forward_kinematics(cl, motors, FKOptions(q0=start, mode="any"))
+        sol = forward_kinematics(cl, motors, FKOptions(q0=start, mode="any", tol=1e-13))
         start = sol.q
         platforms = truth.platform_poses(motors)
         for name, (R, p) in zip(("l1_platform", "l2_platform"), platforms, strict=True):

@@ -3,19 +3,18 @@
 Two sets (docs/calibration.md), both per layer n (prefix ``l<n>_``, as the joints):
 
 - ``design``: the layer's ``base_radius`` (its three input revolutes, on the base or,
-  above layer 1, on the platform below) and ``platform_radius`` (its three
-  platform-side revolutes); with ``links=True`` also ``link_length`` (both links of
-  every leg: the six knee frames);
+  above layer 1, on the platform below), ``link_length`` (both links of every leg: the
+  six knee frames) and ``platform_radius`` (its three platform-side revolutes);
 - ``legs``: per leg i its deviations, ``leg<i>_base_radius`` and ``leg<i>_base_angle``
   (the input revolute moved along u_i, and rotated about the layer base's z axis),
+  ``leg<i>_lower_link`` and ``leg<i>_upper_link`` (its knee frames),
   ``leg<i>_zero`` (the input's zero offset: the motor's, or above layer 1 in a coupled
-  stack the coupling's) and ``leg<i>_platform_radius``; with ``links=True`` also
-  ``leg<i>_lower_link`` and ``leg<i>_upper_link`` (the knee frames).
+  stack the coupling's) and ``leg<i>_platform_radius``.
 
 The link lengths move the knee frames, which hang from fixed URDF joints
-(``closedloop<k>_A_fixed``, ``_B_fixed``): Pinocchio makes them frames, not joints, and
-the calibration core moves joint placements only, so the sets the family hands the core
-leave them out (``links=False``) until the core moves fixed-joint frames too.
+(``closedloop<k>_A_fixed``, ``_B_fixed``): Pinocchio makes them frames, and the
+calibration core moves such a fixed joint's origin as it does a joint's
+([`rsrkit.core.calibration.parameters`][]). ``links=False`` leaves them out.
 
 Every direction is what the generator ([`rsrkit.rsr.generator`][]) does to the joint
 placements when that dimension changes (tests/test_calibration_rsr_directions.py checks it
@@ -76,8 +75,8 @@ def _layers(design: StackDesign) -> tuple[LayerNames, ...]:
     return stack_names(design.layers)
 
 
-def design_parameters(design: StackDesign, *, links: bool = False) -> ParameterSet:
-    """Per layer: ``base_radius`` [m], (``links``) ``link_length`` [m] and
+def design_parameters(design: StackDesign, *, links: bool = True) -> ParameterSet:
+    """Per layer: ``base_radius`` [m], ``link_length`` [m] (unless not ``links``) and
     ``platform_radius`` [m]."""
     out: list[Parameter] = []
     for layer in _layers(design):
@@ -97,9 +96,9 @@ def design_parameters(design: StackDesign, *, links: bool = False) -> ParameterS
     return ParameterSet(tuple(out))
 
 
-def leg_parameters(design: StackDesign, *, links: bool = False) -> ParameterSet:
-    """Per leg of every layer: its base radius and angle, (``links``) both link lengths,
-    the input's zero offset and its platform radius [m, rad]."""
+def leg_parameters(design: StackDesign, *, links: bool = True) -> ParameterSet:
+    """Per leg of every layer: its base radius and angle, both link lengths (unless not
+    ``links``), the input's zero offset and its platform radius [m, rad]."""
     out: list[Parameter] = []
     for layer in _layers(design):
         p = layer.platform_link.removesuffix("platform")
@@ -121,7 +120,7 @@ def leg_parameters(design: StackDesign, *, links: bool = False) -> ParameterSet:
     return ParameterSet(tuple(out))
 
 
-def calibration_parameters(design: StackDesign, name: str, *, links: bool = False) -> ParameterSet:
+def calibration_parameters(design: StackDesign, name: str, *, links: bool = True) -> ParameterSet:
     """The parameter set ``name`` (one of [`CALIBRATION_SETS`][]) of a stack."""
     if name == "design":
         return design_parameters(design, links=links)

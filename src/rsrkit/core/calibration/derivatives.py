@@ -3,8 +3,10 @@ placement parameters, through the closed loops, from Pinocchio's joint Jacobians
 
 A parameter moves joint j's placement along a twist; every body of j's subtree moves with
 the world twist ``Ad(oMi[parent(j)] prefix) twist``
-([`PlacementStep`][rsrkit.core.calibration.parameters.PlacementStep]): the direct
-derivatives of the measured frame and of both sides of each loop. The passive joints
+([`PlacementStep`][rsrkit.core.calibration.parameters.PlacementStep]); a fixed joint's
+(a frame's) twist moves only the frames and joints that hang from it, such as one side
+of a loop or the measured frame: the direct derivatives of the measured frame and of
+both sides of each loop. The passive joints
 follow by the implicit function theorem with the motors held,
 ``dq_passive/dp = -pinv(dc/dq_passive) dc/dp``, so the identification Jacobian is
 ``dy/dp + dy/dq dq/dp``. No finite differences.
@@ -12,7 +14,9 @@ follow by the implicit function theorem with the motors held,
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -22,16 +26,22 @@ from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..model.configuration import check_frames
 from ..solve.forward import ForwardSolution, forward_kinematics
 from ..solve.options import FKOptions
-from .measurements import Measurements
 from .parameters import ParameterSet, PlacementStep, placement_steps, placements, with_tree
 
-__all__ = ["Layout", "identification_jacobian", "layout", "pose_jacobian", "solve_poses"]
+__all__ = [
+    "Closed",
+    "Layout",
+    "close_poses",
+    "identification_jacobian",
+    "layout",
+    "pose_jacobian",
+    "unclosed_error",
+]
 
 
 def _world_twist(model: pin.Model, data: pin.Data, step: PlacementStep) -> np.ndarray:
     """(6,) world twist (linear at the world origin, angular) of one placement step."""
-    parent = model.parents[step.joint]
-    frame = data.oMi[parent] * step.prefix
+    frame = data.oMi[step.base] * step.prefix
     return np.array(frame.act(pin.Motion(step.twist)).vector)
 
 
@@ -50,8 +60,8 @@ class Layout:
         frame_id, frame_joint: the measured frame and its parent joint.
         passive_v: v indices of the passive joints.
         steps: one placement step per direction.
-        moves: body joint -> (steps, P) 0/1 matrix: which steps move that body, and the
-            parameter each belongs to (for the loop frames' and the measured frame's).
+        moves: frame id -> (steps, P) 0/1 matrix: which steps move that frame, and the
+            parameter each belongs to (for the loop frames and the measured frame).
     """
 
     frame_id: int
@@ -63,20 +73,19 @@ class Layout:
 
 def layout(cl: ClosedLoopModel, parameters: ParameterSet, values, frame: str) -> Layout:
     model = cl.model
-    _, steps = placement_steps(model, parameters, values)
+    steps = placement_steps(model, parameters, values).steps
     fid = model.getFrameId(frame)
     motor_v = set(int(v) for v in cl.motors.v)
     passive_v = np.array([v for v in range(cl.nv) if v not in motor_v], dtype=int)
     frame_joint = model.frames[fid].parentJoint
-    bodies = {frame_joint} | {c.joint_a for c in cl.closures} | {c.joint_b for c in cl.closures}
+    anchors = {fid} | {model.getFrameId(n) for c in cl.closures for n in (c.frame_a, c.frame_b)}
     moves = {}
-    for body in bodies:
-        support = set(model.supports[body])  # the joints whose placement moves the body
+    for anchor in anchors:
         matrix = np.zeros((len(steps), len(parameters)))
         for k, step in enumerate(steps):
-            if step.joint in support:
+            if step.moves(model, anchor):
                 matrix[k, step.parameter] = 1.0
-        moves[body] = matrix
+        moves[anchor] = matrix
     return Layout(fid, frame_joint, passive_v, tuple(steps), moves)
 
 
@@ -89,11 +98,11 @@ def pose_jacobian(
     pin.computeJointJacobians(model, data, q)
     pin.updateFramePlacements(model, data)
     steps = where.steps
-    count = where.moves[where.frame_joint].shape[1]
+    count = where.moves[where.frame_id].shape[1]
     world = np.array([_world_twist(model, data, s) for s in steps]).T.reshape(6, len(steps))
 
-    def param_block(body_joint: int) -> np.ndarray:
-        return world @ where.moves[body_joint]
+    def param_block(frame: int) -> np.ndarray:
+        return world @ where.moves[frame]
 
     def joint_jacobian(body_joint: int) -> np.ndarray:
         return pin.getJointJacobian(model, data, body_joint, pin.ReferenceFrame.WORLD)
@@ -103,7 +112,7 @@ def pose_jacobian(
     for c in cl.closures:
         point = (data.oMi[c.joint_b] * c.placement_b).translation
         dq = joint_jacobian(c.joint_b) - joint_jacobian(c.joint_a)
-        dp = param_block(c.joint_b) - param_block(c.joint_a)
+        dp = param_block(model.getFrameId(c.frame_b)) - param_block(model.getFrameId(c.frame_a))
         rows_q.append(_at_point(dq, point) * inv)
         rows_p.append(_at_point(dp, point) * inv)
         if c.type == "6d":
@@ -117,7 +126,7 @@ def pose_jacobian(
         rows_p.append(np.zeros((1, count)))
     placement = data.oMf[where.frame_id]
     yq6 = pin.getFrameJacobian(model, data, where.frame_id, pin.ReferenceFrame.WORLD)
-    yp6 = param_block(where.frame_joint)
+    yp6 = param_block(where.frame_id)
     point = placement.translation
     yq = _at_point(yq6, point)
     yp = _at_point(yp6, point)
@@ -146,31 +155,54 @@ def _solve_passive(cq: np.ndarray, cp: np.ndarray) -> np.ndarray:
 
 
 # -- forward kinematics of the data ------------------------------------------------------
-def _chained(
-    cl: ClosedLoopModel, readings: np.ndarray, frame: str, starts: list | None
-) -> list[ForwardSolution]:
-    """Closed solutions at every reading: from ``starts`` (one per pose), else chained
-    pose to pose from home."""
-    out: list[ForwardSolution] = []
+class Closed(NamedTuple):
+    """The poses of one model at the measured readings ([`close_poses`][])."""
+
+    solutions: list[ForwardSolution | None]  # None where the model does not close
+    failures: list[tuple[int, str]]  # (row, why) of the poses that did not close
+
+
+def close_poses(
+    cl: ClosedLoopModel,
+    readings: np.ndarray,
+    frame: str,
+    starts: Sequence[ForwardSolution | None] | None = None,
+    *,
+    stop: bool = False,
+) -> Closed:
+    """Closed solutions at every reading: pose i from ``starts[i]`` (the same pose of a
+    nearby model), else chained pose to pose from home; ``stop``: return at the first pose
+    that does not close."""
+    out: list[ForwardSolution | None] = []
+    failures: list[tuple[int, str]] = []
     previous: object = cl.q0
     for i, motors in enumerate(readings):
         start = starts[i] if starts is not None else previous
-        sol = forward_kinematics(cl, motors, FKOptions(q0=start, frames=(frame,)))
+        try:
+            sol = forward_kinematics(cl, motors, FKOptions(q0=start, frames=(frame,)))
+        except RsrkitError as exc:
+            failures.append((i, str(exc)))
+            out.append(None)
+            if stop:
+                break
+            continue
         out.append(sol)
         previous = sol
-    return out
+    return Closed(out, failures)
 
 
-def solve_poses(cl, measurements: Measurements, starts) -> list[ForwardSolution]:
-    try:
-        return _chained(cl, measurements.readings, measurements.frame, starts)
-    except RsrkitError as exc:
-        raise ConvergenceError(
-            f"calibration of {cl.name}: the model does not close at a measured motor reading "
-            f"({exc})",
-            float("nan"),
-            0,
-        ) from None
+def unclosed_error(cl: ClosedLoopModel, failures: list[tuple[int, str]]) -> ConvergenceError:
+    """The error of a nominal model that does not close at some measured readings,
+    naming the rows (row 0 is line 2 of a measurement file)."""
+    rows = ", ".join(f"{i} (line {i + 2})" for i, _ in failures[:10])
+    more = f" and {len(failures) - 10} more" if len(failures) > 10 else ""
+    return ConvergenceError(
+        f"calibration of {cl.name}: the nominal model does not close at the motor readings "
+        f"of row {rows}{more} ({failures[0][1]}); leave those rows out, or check that they "
+        "are the model's motors in its units",
+        float("nan"),
+        0,
+    )
 
 
 def identification_jacobian(
@@ -192,6 +224,9 @@ def identification_jacobian(
     current = cl if not np.any(vals) else with_tree(cl, placements(cl.model, parameters, vals))
     where = layout(cl, parameters, vals, frame)
     rows = np.atleast_2d(np.asarray(readings, dtype=float))
-    sols = _chained(current, rows, frame, None)
+    closed = close_poses(current, rows, frame)
+    if closed.failures:
+        raise unclosed_error(current, closed.failures)
     data = current.model.createData()
+    sols = [s for s in closed.solutions if s is not None]
     return np.vstack([pose_jacobian(current, data, s.q, where, pose)[0] for s in sols])

@@ -32,7 +32,7 @@ import pinocchio as pin
 from ...errors import ConvergenceError, ParameterError, UnidentifiableError
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..solve.forward import ForwardSolution
-from .derivatives import layout, pose_jacobian, solve_poses
+from .derivatives import close_poses, layout, pose_jacobian, unclosed_error
 from .identifiability import identifiability, refuse
 from .measurements import Measurements, read_measurements
 from .parameters import ParameterSet, parameter_set, placements, with_tree
@@ -189,13 +189,31 @@ class _Problem:
     measurements: Measurements
     weights: np.ndarray  # (n, 3 or 6)
 
-    def evaluate(self, values: np.ndarray, starts: list | None = None) -> _Evaluation:
-        """The model at ``values`` closed at every reading (from ``starts``, else pose to
-        pose from home), and its weighted residuals."""
+    def evaluate(self, values: np.ndarray, starts: list | None = None) -> _Evaluation | None:
+        """The model at ``values`` closed at every reading and its weighted residuals:
+        the nominal model from home, pose to pose (ConvergenceError naming the rows it
+        does not close at); a trial model pose by pose from ``starts`` (the poses of the
+        current iterate), None when it does not close at some pose (a rejected step).
+        Trial models close without the joint limits: a limit bounds the motion, not the
+        geometry, and a built mechanism that was measured at a reading reached it."""
         nominal, parameters = self.nominal, self.parameters
-        moved = placements(nominal.model, parameters, values)
-        model = with_tree(nominal, moved) if np.any(values) else nominal
-        sols = solve_poses(model, self.measurements, starts)
+        if starts is None:
+            model = nominal
+        else:
+            moved = placements(nominal.model, parameters, values)
+            model = with_tree(nominal, moved, respect_limits=False)
+        closed = close_poses(
+            model,
+            self.measurements.readings,
+            self.measurements.frame,
+            starts,
+            stop=starts is not None,
+        )
+        if closed.failures:
+            if starts is None:
+                raise unclosed_error(model, closed.failures)
+            return None
+        sols = [s for s in closed.solutions if s is not None]
         res = _residuals(sols, self.measurements)
         weighted = (res * self.weights).reshape(-1)
         return _Evaluation(values, model, sols, res, weighted, float(weighted @ weighted))
@@ -243,7 +261,7 @@ def _levenberg_marquardt(
     ``keep`` (rows of V^T) when given. Converged: the linear model promises less than
     ``tol`` of the cost, a step lowers it by less, or no damped step lowers it at all
     (a minimum to rounding); ConvergenceError when ``max_iter`` runs out first."""
-    current, lam = first, _DAMPING
+    current, lam, refused = first, _DAMPING, False
     for iteration in range(1, options.max_iter + 1):
         jac = current.jacobian
         assert jac is not None  # every accepted evaluation gets its Jacobian
@@ -251,18 +269,19 @@ def _levenberg_marquardt(
         predicted = current.weighted + jac @ step
         if current.cost - float(predicted @ predicted) <= options.tol * current.cost:
             return current, iteration
-        try:
-            trial = problem.evaluate(current.values + step, current.solutions)
-        except ConvergenceError:  # a step too far for the loops to close: damp it
-            trial = None
+        # a trial model that does not close at some pose is a step too far: damp it
+        trial = problem.evaluate(current.values + step, current.solutions)
         if trial is None or trial.cost > current.cost:
             lam *= 10.0
+            refused = trial is None
             if lam > _MAX_DAMPING:
                 return current, iteration
             continue
         decrease = current.cost - trial.cost
         trial.jacobian = problem.jacobian(trial)
-        current, lam = trial, max(lam / 10.0, 1e-12)
+        # after a step that did not close, keep the damping that made one close
+        current, lam = trial, lam if refused else max(lam / 10.0, 1e-12)
+        refused = False
         if decrease <= options.tol * current.cost:
             return current, iteration
     raise ConvergenceError(
@@ -331,6 +350,7 @@ def calibrate(
     units = np.array([cl.scale if u == "rad" else 1.0 for u in parameters.units])
     problem = _Problem(cl, parameters, measurements, weights)
     first = problem.evaluate(zero)
+    assert first is not None  # the nominal model raises where it does not close
     first.jacobian = problem.jacobian(first)
     seen = identifiability(first.jacobian, parameters.names, units, options.rcond)
     relative, groups, vt, null = seen.relative, seen.groups, seen.vt, seen.null
@@ -362,11 +382,7 @@ def _result(given, cl, parameters, measurements, first, current, iterations, opt
     for g in groups:
         for name in g:
             se[parameters.names.index(name)] = np.nan
-    calibrated = (
-        current.model
-        if current.model is not cl
-        else with_tree(cl, placements(cl.model, parameters, current.values))
-    )
+    calibrated = with_tree(cl, placements(cl.model, parameters, current.values))
     arrays = [current.values, se, cov, relative, first.residuals, current.residuals]
     for a in arrays:
         a.setflags(write=False)

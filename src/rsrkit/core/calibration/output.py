@@ -1,10 +1,11 @@
 """The calibrated model as a model folder: the URDF with the identified joint origins.
 
-Only ``<origin>`` elements of the joints the parameters moved change; every other byte
-of the URDF is kept. A joint's new origin is O' = O P^-1 P' (O the URDF origin, P and
-P' its Pinocchio placement before and after: P = F O, F the fixed joints between the
-joint and its parent joint). Numbers are written with 12 significant digits (1e-13 m
-on a robot of 0.1 m, far below any measurement), never a float's last bits. The
+Only ``<origin>`` elements of the joints and fixed joints the parameters moved change;
+every other byte of the URDF is kept. A joint's new origin is O' = O P^-1 P' (O the URDF
+origin, P and P' its origin as Pinocchio holds it before and after: its joint placement,
+or a fixed joint's frame placement, relative to the frame of its parent link). Numbers
+are written with 12 significant digits (1e-13 m on a robot of 0.1 m, far below any
+measurement), never a float's last bits. The
 folder is written atomically, with the source folder's sidecar (or the one given) and
 its other files (meshes), so every command loads it.
 """
@@ -47,17 +48,36 @@ def _numbers(element, name: str) -> np.ndarray:
     return np.array([float(v) for v in text.split()])
 
 
+def _origins(model: pin.Model) -> dict[str, tuple[pin.SE3, str]]:
+    """URDF joint name -> (its origin in the parent link's frame, as Pinocchio holds it;
+    the Pinocchio name) of every joint and fixed joint of the tree."""
+    frames = model.frames
+    out = {}
+    for jid in range(1, model.njoints):
+        name = model.names[jid]
+        fid = model.getFrameId(name, pin.FrameType.JOINT)
+        link = (
+            frames[frames[fid].parentFrame].placement if fid < len(frames) else pin.SE3.Identity()
+        )
+        out[name] = (link.inverse() * model.jointPlacements[jid], name)
+    for fid, frame in enumerate(frames):
+        if fid and frame.type == pin.FrameType.FIXED_JOINT:
+            link = frames[frame.parentFrame].placement
+            out.setdefault(frame.name, (link.inverse() * frame.placement, frame.name))
+    return out
+
+
 def calibrated_urdf(urdf_xml: str, nominal: pin.Model, calibrated: pin.Model) -> str:
-    """``urdf_xml`` with the origins of the joints whose placement differs between the
-    trees ``nominal`` and ``calibrated`` rewritten (module docstring)."""
+    """``urdf_xml`` with the origins of the joints and fixed joints whose origin differs
+    between the trees ``nominal`` and ``calibrated`` rewritten (module docstring)."""
     root = etree.fromstring(urdf_xml.encode("utf-8"))
     joints = {j.get("name"): j for j in root.iterchildren("joint")}
     edits: list[tuple[etree._Element, str, str]] = []
-    for jid in range(1, nominal.njoints):
-        before, after = nominal.jointPlacements[jid], calibrated.jointPlacements[jid]
+    after_all = _origins(calibrated)
+    for key, (before, name) in _origins(nominal).items():
+        after = after_all[key][0]
         if before.isApprox(after, 1e-15):
             continue
-        name = nominal.names[jid]
         joint = joints.get(name)
         if joint is None and name.endswith("_A"):  # a sidecar's UJOINT: its first revolute
             joint = joints.get(name[:-2])

@@ -1,11 +1,14 @@
-"""Calibration parameters: every one is a change of joint placements.
+"""Calibration parameters: every one is a change of URDF joint origins.
 
-A parameter moves one or more joint placements (Pinocchio's ``model.jointPlacements``,
-the URDF's joint origins) along fixed twists: with value ``a``, each of its
+A parameter moves one or more placements along fixed twists: a joint's (Pinocchio's
+``model.jointPlacements``) or a fixed URDF joint's, which Pinocchio makes a frame
+(``FrameType.FIXED_JOINT``: its origin, and with it every frame and joint that hangs
+from it, such as a loop's frame or the measured one). With value ``a``, each of its
 [`PlacementDirection`][] does
 
 - ``frame="parent"``: placement <- exp6(a twist) placement (the twist in the parent
-  joint's frame: a translation along the parent's axes moves the URDF origin's ``xyz``);
+  joint's frame, for a fixed joint in its parent link's frame: a translation along the
+  parent's axes moves the URDF origin's ``xyz``);
 - ``frame="local"``: placement <- placement exp6(a twist) (the twist in the joint's own
   frame, about its origin).
 
@@ -20,11 +23,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
 
 from ...errors import ParameterError, UnknownNameError
+from ..loops import LoopClosure
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_model, closed_loop_of
 from ..model.motors import motor_values
 from ..solve.closure import LoopSolver
@@ -39,6 +44,7 @@ __all__ = [
     "ParameterSet",
     "PlacementDirection",
     "PlacementStep",
+    "Placements",
     "apply",
     "joint_placements",
     "motor_offsets",
@@ -69,7 +75,8 @@ class PlacementDirection:
     """One joint placement moved along a twist per unit of the parameter.
 
     Attributes:
-        joint: the joint's name in the model.
+        joint: the joint's name in the model, or a fixed URDF joint's (a frame of type
+            ``FIXED_JOINT``).
         twist: (6,) twist (linear [m per unit], angular [rad per unit]), Pinocchio's
             order; read-only.
         frame: ``parent`` (exp6(a twist) placement) or ``local`` (placement exp6(a twist)).
@@ -147,14 +154,47 @@ class ParameterSet:
         return ParameterSet(self.parameters + other.parameters)
 
     def check(self, model: pin.Model) -> None:
-        """Every direction names a joint of ``model`` (UnknownNameError otherwise)."""
+        """Every direction names a joint or a fixed joint of ``model`` (UnknownNameError
+        otherwise)."""
         for p in self.parameters:
             for d in p.directions:
-                if not model.existJointName(d.joint) or model.getJointId(d.joint) == 0:
+                if _target(model, d.joint) is None:
                     raise UnknownNameError(
-                        f"parameter {p.name!r} moves joint {d.joint!r}, which is not a joint "
-                        f"of the model; joints: {', '.join(list(model.names)[1:][:20])}"
+                        f"parameter {p.name!r} moves joint {d.joint!r}, which is neither a "
+                        "joint nor a fixed joint of the model; joints: "
+                        f"{', '.join(list(model.names)[1:][:20])}"
                     )
+
+
+def _target(model: pin.Model, name: str) -> tuple[str, int] | None:
+    """("joint", id) or ("frame", id) of the joint or fixed joint ``name``; None if neither."""
+    if model.existJointName(name) and model.getJointId(name) != 0:
+        return "joint", int(model.getJointId(name))
+    if model.existFrame(name, pin.FrameType.FIXED_JOINT):
+        fid = int(model.getFrameId(name, pin.FrameType.FIXED_JOINT))
+        if fid != 0:
+            return "frame", fid
+    return None
+
+
+def _hangs_from(model: pin.Model, fid: int) -> tuple[frozenset[int], frozenset[int]]:
+    """(frames, joints) whose placement the fixed-joint frame ``fid`` carries: the frames
+    of its parent joint below it (itself included), and the joints whose URDF parent link
+    is one of them."""
+    joint = model.frames[fid].parentJoint
+    frames, joints = {fid}, set()
+    for x, f in enumerate(model.frames):
+        cur = f.parentFrame if f.type == pin.FrameType.JOINT else x
+        seen = 0
+        while cur != 0 and model.frames[cur].parentJoint == joint and seen < len(model.frames):
+            if cur == fid:
+                if f.type == pin.FrameType.JOINT:
+                    joints.add(int(f.parentJoint))
+                else:
+                    frames.add(x)
+                break
+            cur, seen = model.frames[cur].parentFrame, seen + 1
+    return frozenset(frames), frozenset(joints)
 
 
 def _joint_subspace(model: pin.Model, jid: int) -> np.ndarray:
@@ -179,18 +219,20 @@ def motor_offsets(model: ModelLike) -> ParameterSet:
 
 
 def joint_placements(model: ModelLike, joints: Sequence[str] | None = None) -> ParameterSet:
-    """Six parameters per joint (default: every joint of the tree): ``<joint>.x/.y/.z``
-    translate its origin along the parent's axes [m], ``<joint>.rx/.ry/.rz`` rotate it
-    about its own axes [rad]."""
+    """Six parameters per joint (default: every joint of the tree; a fixed URDF joint, a
+    frame of Pinocchio's, when named): ``<joint>.x/.y/.z`` translate its origin along
+    the parent's axes [m], ``<joint>.rx/.ry/.rz`` rotate it about its own axes [rad]."""
     cl = _closed_loop(model)
     names = list(cl.model.names)[1:] if joints is None else list(joints)
     if not names:
         raise ParameterError("no joint named for the joint placement parameters")
     for name in names:
-        if not cl.model.existJointName(name) or cl.model.getJointId(name) == 0:
+        if _target(cl.model, name) is None:
+            fixed = [f.name for f in cl.model.frames[1:] if f.type == pin.FrameType.FIXED_JOINT]
             raise UnknownNameError(
                 f"--joints {name!r} is not a joint of {cl.name}; joints: "
-                f"{', '.join(list(cl.model.names)[1:][:20])}"
+                f"{', '.join(list(cl.model.names)[1:][:20])}; fixed joints: "
+                f"{', '.join(fixed[:20]) or '(none)'}"
             )
     out = [
         Parameter(f"{name}.{axis}", unit, (PlacementDirection(name, np.array(tw), frame),))
@@ -202,71 +244,126 @@ def joint_placements(model: ModelLike, joints: Sequence[str] | None = None) -> P
 
 @dataclass(frozen=True)
 class PlacementStep:
-    """Where one direction acts, for its derivative: d placement_j / d a = the twist
-    acting at ``prefix`` (a placement in the parent joint's frame), i.e. the world twist
-    Ad(oMi[parent] prefix) twist moves every body of the joint's subtree.
+    """Where one direction acts, for its derivative: d/da of everything it moves is the
+    twist acting at ``prefix`` (a placement in joint ``base``'s frame), i.e. the world
+    twist Ad(oMi[base] prefix) twist.
 
     Attributes:
         parameter: index of the parameter in its set.
-        joint: joint id.
+        base: the joint whose frame ``prefix`` is given in (a moved joint's parent, a
+            moved fixed joint's parent joint).
         twist: the direction's twist.
-        prefix: placement (in the parent joint's frame) the twist is expressed in.
+        prefix: placement (in joint ``base``'s frame) the twist is expressed in.
+        joints: the joints whose subtrees it moves.
+        frames: the frames it moves on their joint (a fixed joint's frames; empty for a
+            joint's direction, whose frames move with the joint).
     """
 
     parameter: int
-    joint: int
+    base: int
     twist: np.ndarray
     prefix: pin.SE3
+    joints: frozenset[int]
+    frames: frozenset[int] = frozenset()
+
+    def moves(self, model: pin.Model, frame: int) -> bool:
+        """Whether the step moves frame ``frame`` (an id of ``model``)."""
+        if frame in self.frames:
+            return True
+        support = model.supports[model.frames[frame].parentJoint]
+        return any(j in self.joints for j in support)
 
 
-def placement_steps(
-    model: pin.Model, parameters: ParameterSet, values: np.ndarray
-) -> tuple[list[pin.SE3], list[PlacementStep]]:
-    """(new joint placements, one [`PlacementStep`][] per direction) of ``parameters`` at
-    ``values`` applied to ``model``'s placements (in the order of the module docstring)."""
+class Placements(NamedTuple):
+    """A model's placements at some parameter values ([`placement_steps`][])."""
+
+    joints: list[pin.SE3]  # every joint placement (model.jointPlacements)
+    frames: list[pin.SE3]  # every frame placement (model.frames[k].placement)
+    steps: list[PlacementStep]  # one per direction, in order
+
+
+def _product(factors: Sequence[pin.SE3], left: bool) -> pin.SE3:
+    """f_n ... f_1 (``left``: each later factor on the left) or f_1 ... f_n."""
+    out = pin.SE3.Identity()
+    for f in factors:
+        out = f * out if left else out * f
+    return out
+
+
+def placement_steps(model: pin.Model, parameters: ParameterSet, values: np.ndarray) -> Placements:
+    """The placements of ``parameters`` at ``values`` applied to ``model``, and one
+    [`PlacementStep`][] per direction (in the order of the module docstring; a fixed
+    joint's frames before the joints, ancestors first)."""
     parameters.check(model)
     values = _values(parameters, values)
-    left: dict[int, list[pin.SE3]] = {}  # joint -> parent-frame factors, in order
-    right: dict[int, list[pin.SE3]] = {}  # joint -> local factors, in order
-    order: list[tuple[int, int, PlacementDirection, int]] = []  # (param, joint, dir, slot)
+    left: dict[tuple[str, int], list[pin.SE3]] = {}  # target -> parent-frame factors
+    right: dict[tuple[str, int], list[pin.SE3]] = {}  # target -> local factors
+    order: list[tuple[int, tuple[str, int], PlacementDirection, int]] = []
     for k, (p, a) in enumerate(zip(parameters.parameters, values, strict=True)):
         for d in p.directions:
-            jid = model.getJointId(d.joint)
-            factor = pin.exp6(pin.Motion(a * d.twist))
+            target = _target(model, d.joint)
+            assert target is not None  # checked above
             side = left if d.frame == "parent" else right
-            side.setdefault(jid, []).append(factor)
-            order.append((k, jid, d, len(side[jid]) - 1))
-    placements = [pin.SE3(m) for m in model.jointPlacements]
-    for jid in set(left) | set(right):
-        lhs = pin.SE3.Identity()
-        for f in left.get(jid, []):
-            lhs = f * lhs
-        rhs = pin.SE3.Identity()
-        for f in right.get(jid, []):
-            rhs = rhs * f
-        placements[jid] = lhs * model.jointPlacements[jid] * rhs
+            side.setdefault(target, []).append(pin.exp6(pin.Motion(a * d.twist)))
+            order.append((k, target, d, len(side[target]) - 1))
+    joints = [pin.SE3(m) for m in model.jointPlacements]
+    frames = [pin.SE3(f.placement) for f in model.frames]
+    carried = [pin.SE3.Identity() for _ in joints]  # what moved fixed joints did to a joint
+    frame_base: dict[int, pin.SE3] = {}  # moved fixed joint -> its parent frame's placement
+    hangs: dict[int, tuple[frozenset[int], frozenset[int]]] = {}
+    for kind, fid in sorted(t for t in set(left) | set(right) if t[0] == "frame"):
+        parent = model.frames[fid].parentFrame
+        origin = model.frames[parent].placement.inverse() * model.frames[fid].placement
+        frame_base[fid] = pin.SE3(frames[parent])
+        target = (kind, fid)
+        moved = frames[parent] * _product(left.get(target, []), True) * origin
+        moved = moved * _product(right.get(target, []), False)
+        delta = moved * frames[fid].inverse()
+        hangs[fid] = _hangs_from(model, fid)
+        for x in hangs[fid][0]:
+            frames[x] = delta * frames[x]
+        for j in hangs[fid][1]:
+            carried[j] = delta * carried[j]
+    for kind, jid in set(left) | set(right):
+        if kind == "joint":
+            target = (kind, jid)
+            lhs = _product(left.get(target, []), True)
+            joints[jid] = lhs * model.jointPlacements[jid] * _product(right.get(target, []), False)
+    for jid in range(1, model.njoints):
+        joints[jid] = carried[jid] * joints[jid]
     steps = []
-    for k, jid, d, slot in order:
-        if d.frame == "parent":
-            prefix = pin.SE3.Identity()
-            for f in left[jid][slot + 1 :]:
-                prefix = f * prefix
+    for k, (kind, tid), d, slot in order:
+        lefts = left.get((kind, tid), [])
+        rights = right.get((kind, tid), [])
+        if kind == "frame":
+            parent = model.frames[tid].parentFrame
+            base = frame_base[tid]
+            nominal = model.frames[parent].placement.inverse() * model.frames[tid].placement
+            owner = int(model.frames[tid].parentJoint)
+            moved_frames, moved_joints = hangs[tid]
         else:
-            lhs = pin.SE3.Identity()
-            for f in left.get(jid, []):
-                lhs = f * lhs
-            prefix = lhs * model.jointPlacements[jid]
-            for f in right[jid][: slot + 1]:
-                prefix = prefix * f
-        steps.append(PlacementStep(k, jid, d.twist, prefix))
-    return placements, steps
+            base = carried[tid]
+            nominal = model.jointPlacements[tid]
+            owner = int(model.parents[tid])
+            moved_frames, moved_joints = frozenset(), frozenset({tid})
+        if d.frame == "parent":
+            prefix = base * _product(lefts[slot + 1 :], True)
+        else:
+            prefix = base * _product(lefts, True) * nominal * _product(rights[: slot + 1], False)
+        steps.append(PlacementStep(k, owner, d.twist, prefix, moved_joints, moved_frames))
+    return Placements(joints, frames, steps)
 
 
 def placements(model: pin.Model, parameters: ParameterSet, values: np.ndarray) -> pin.Model:
-    """A copy of ``model`` with the joint placements of ``parameters`` at ``values``."""
+    """A copy of ``model`` with the joint and frame placements of ``parameters`` at
+    ``values``."""
     new = pin.Model(model)
-    for jid, placement in enumerate(placement_steps(model, parameters, values)[0]):
+    moved = placement_steps(model, parameters, values)
+    for jid, placement in enumerate(moved.joints):
         new.jointPlacements[jid] = placement
+    for fid, placement in enumerate(moved.frames):
+        if not placement.isApprox(model.frames[fid].placement, 0.0):
+            new.frames[fid].placement = placement
     return new
 
 
@@ -311,24 +408,27 @@ def apply(model: ModelLike, parameters: ParameterSet, values: np.ndarray) -> Clo
     return with_tree(cl, tree)
 
 
-def with_tree(cl: ClosedLoopModel, tree: pin.Model) -> ClosedLoopModel:
-    """``cl`` over ``tree`` (``cl.model`` with other joint placements): a new model, its
-    home re-closed by forward kinematics from ``cl``'s home at the same motor values,
-    its family's plug-ins those the family gives for the new placements
+def with_tree(
+    cl: ClosedLoopModel, tree: pin.Model, *, respect_limits: bool | None = None
+) -> ClosedLoopModel:
+    """``cl`` over ``tree`` (``cl.model`` with other joint and frame placements): a new
+    model, its home re-closed by forward kinematics from ``cl``'s home at the same motor
+    values, its family's plug-ins those the family gives for the new placements
     (``Family.for_placements``: by default none of those made for the nominal geometry,
-    such as an assembly-mode classifier)."""
-    solver = LoopSolver(tree, cl.closures, cl.couplings, tree.createData())
+    such as an assembly-mode classifier); ``respect_limits`` None: ``cl``'s."""
+    closures = tuple(_anchored(c, tree) for c in cl.closures)
+    solver = LoopSolver(tree, closures, cl.couplings, tree.createData())
     first = closed_loop_model(
         name=cl.name,
         model=tree,
-        closures=cl.closures,
+        closures=closures,
         couplings=cl.couplings,
         actuation=cl.actuation,
         q0=cl.q0,
         scale=cl.scale,
         solver=solver,
         tolerance=cl.tolerance,
-        respect_limits=cl.respect_limits,
+        respect_limits=cl.respect_limits if respect_limits is None else respect_limits,
         singular_rcond=cl.singular_rcond,
         end_effectors=cl.end_effectors,
         family=cl.family.for_placements(tree),
@@ -338,6 +438,16 @@ def with_tree(cl: ClosedLoopModel, tree: pin.Model) -> ClosedLoopModel:
     home.setflags(write=False)
     tree.referenceConfigurations["home"] = home.copy()
     return replace(first, q0=home, end_effectors_given=cl.end_effectors_given)
+
+
+def _anchored(closure: LoopClosure, tree: pin.Model) -> LoopClosure:
+    """``closure`` with its frames' placements read from ``tree`` (a moved fixed joint
+    moves them)."""
+    a = tree.frames[tree.getFrameId(closure.frame_a)].placement
+    b = tree.frames[tree.getFrameId(closure.frame_b)].placement
+    if a.isApprox(closure.placement_a, 0.0) and b.isApprox(closure.placement_b, 0.0):
+        return closure
+    return replace(closure, placement_a=a.copy(), placement_b=b.copy())
 
 
 def _values(parameters: ParameterSet, values: object) -> np.ndarray:
