@@ -20,16 +20,20 @@ import math
 import time
 
 import numpy as np
+import pinocchio as pin
 
 import rsrkit
 from rsrkit.core.calibration import calibrate, identification_jacobian
 from rsrkit.core.calibration.measurements import from_arrays
 from rsrkit.core.calibration.parameters import apply
-from rsrkit.core.solve.batch import forward_kinematics_batch
+from rsrkit.core.solve.forward import forward_kinematics
 from rsrkit.core.solve.options import FKOptions
 from rsrkit.rsr.calibration import calibration_parameters
 
 NOISE = 10e-6
+#: Poses are measured where the nominal model is this far from a forward singularity
+#: (reciprocal condition of its passive block), as a plan would choose them (the tests' rule).
+REGULAR = 1e-2
 
 
 def main() -> None:
@@ -38,6 +42,9 @@ def main() -> None:
     parser.add_argument("--set", default="legs", choices=("legs", "design"))
     parser.add_argument("--full-pose", action="store_true")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--spread", type=float, default=np.pi, help="of the motors about home [rad]"
+    )
     args = parser.parse_args()
 
     mech = rsrkit.build(rsrkit.PAPER, layers=2)
@@ -53,23 +60,29 @@ def main() -> None:
     real = apply(mech, params, truth)
     frame = "l2_platform"
     # random readings around home where the nominal model is regular and the built one
-    # closes (a lab measures where the mechanism moves)
-    drawn = rsrkit.PAPER.home_input + rng.uniform(-0.25, 0.25, (3 * args.poses, 3))
+    # closes on the nominal's branch (a lab measures where its mechanism moves)
+    lower, upper = mech.motor_bounds
+    home = rsrkit.PAPER.home_input
+    lower, upper = np.maximum(lower, home - args.spread), np.minimum(upper, home + args.spread)
+    drawn = rng.uniform(lower, upper, (10 * args.poses, 3))
     nominal = mech.forward_kinematics_batch(drawn, warm=False)
-    built = forward_kinematics_batch(real, drawn, FKOptions(frames=[frame], mode="any"), warm=False)
-    usable = np.flatnonzero(nominal.converged & (nominal.rcond > 1e-3) & built.converged)
-    if len(usable) < args.poses:
-        raise SystemExit(f"only {len(usable)} of {len(drawn)} drawn poses are usable")
-    rows = usable[: args.poses]
-    readings = drawn[rows]
-    if args.full_pose:
-        import pinocchio as pin
-
-        poses = [built.placement(int(i), frame) for i in rows]
-        targets = np.array([np.r_[M.translation, pin.log3(M.rotation)] for M in poses])
-        targets[:, :3] += rng.normal(0.0, NOISE, (args.poses, 3))
-    else:
-        targets = built.positions[rows, 0] + rng.normal(0.0, NOISE, (args.poses, 3))
+    poses = []
+    for i in np.flatnonzero(nominal.converged & (nominal.rcond > REGULAR)):
+        start = nominal.q[i]
+        built = forward_kinematics(
+            real, drawn[i], FKOptions(q0=start, frames=(frame,), mode="any", raise_on_failure=False)
+        )
+        if built.converged:
+            poses.append((i, built.frames[frame]))
+        if len(poses) == args.poses:
+            break
+    if len(poses) < args.poses:
+        raise SystemExit(f"only {len(poses)} of {len(drawn)} drawn poses are usable")
+    readings = drawn[[i for i, _ in poses]]
+    targets = np.array([np.r_[M.translation, pin.log3(M.rotation)] for _, M in poses])
+    targets[:, :3] += rng.normal(0.0, NOISE, (args.poses, 3))
+    if not args.full_pose:
+        targets = targets[:, :3]
     data = from_arrays(mech, readings, targets, frame=frame)
 
     start = time.perf_counter()

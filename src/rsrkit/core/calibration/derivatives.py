@@ -39,10 +39,13 @@ __all__ = [
 ]
 
 
-def _world_twist(model: pin.Model, data: pin.Data, step: PlacementStep) -> np.ndarray:
-    """(6,) world twist (linear at the world origin, angular) of one placement step."""
-    frame = data.oMi[step.base] * step.prefix
-    return np.array(frame.act(pin.Motion(step.twist)).vector)
+def _world_twists(data: pin.Data, where: Layout) -> np.ndarray:
+    """(6, steps) world twists (linear at the world origin, angular) of the placement
+    steps: Ad(oMi[base]) of each step's twist in its base joint's frame."""
+    world = np.empty((6, len(where.steps)))
+    for base, columns, local in where.bases:
+        world[:, columns] = data.oMi[base].action @ local
+    return world
 
 
 def _at_point(twists: np.ndarray, point: np.ndarray) -> np.ndarray:
@@ -62,6 +65,8 @@ class Layout:
         steps: one placement step per direction.
         moves: frame id -> (steps, P) 0/1 matrix: which steps move that frame, and the
             parameter each belongs to (for the loop frames and the measured frame).
+        bases: per base joint of the steps: (its id, the steps' columns, (6, k) their
+            twists in its frame, Ad(prefix) twist).
     """
 
     frame_id: int
@@ -69,6 +74,7 @@ class Layout:
     passive_v: np.ndarray
     steps: tuple[PlacementStep, ...]
     moves: dict[int, np.ndarray]
+    bases: tuple[tuple[int, np.ndarray, np.ndarray], ...] = ()
 
 
 def layout(cl: ClosedLoopModel, parameters: ParameterSet, values, frame: str) -> Layout:
@@ -86,7 +92,12 @@ def layout(cl: ClosedLoopModel, parameters: ParameterSet, values, frame: str) ->
             if step.moves(model, anchor):
                 matrix[k, step.parameter] = 1.0
         moves[anchor] = matrix
-    return Layout(fid, frame_joint, passive_v, tuple(steps), moves)
+    bases = []
+    for base in sorted({s.base for s in steps}):
+        columns = np.array([k for k, s in enumerate(steps) if s.base == base], dtype=int)
+        local = np.array([steps[k].prefix.action @ steps[k].twist for k in columns]).T
+        bases.append((base, columns, local.reshape(6, -1)))
+    return Layout(fid, frame_joint, passive_v, tuple(steps), moves, tuple(bases))
 
 
 def pose_jacobian(
@@ -97,9 +108,8 @@ def pose_jacobian(
     model = cl.model
     pin.computeJointJacobians(model, data, q)
     pin.updateFramePlacements(model, data)
-    steps = where.steps
     count = where.moves[where.frame_id].shape[1]
-    world = np.array([_world_twist(model, data, s) for s in steps]).T.reshape(6, len(steps))
+    world = _world_twists(data, where)
 
     def param_block(frame: int) -> np.ndarray:
         return world @ where.moves[frame]

@@ -201,7 +201,7 @@ class _Problem:
             model = nominal
         else:
             moved = placements(nominal.model, parameters, values)
-            model = with_tree(nominal, moved, respect_limits=False)
+            model = with_tree(nominal, moved, respect_limits=False, close_home=False)
         closed = close_poses(
             model,
             self.measurements.readings,

@@ -409,11 +409,16 @@ def apply(model: ModelLike, parameters: ParameterSet, values: np.ndarray) -> Clo
 
 
 def with_tree(
-    cl: ClosedLoopModel, tree: pin.Model, *, respect_limits: bool | None = None
+    cl: ClosedLoopModel,
+    tree: pin.Model,
+    *,
+    respect_limits: bool | None = None,
+    close_home: bool = True,
 ) -> ClosedLoopModel:
     """``cl`` over ``tree`` (``cl.model`` with other joint and frame placements): a new
     model, its home re-closed by forward kinematics from ``cl``'s home at the same motor
-    values, its family's plug-ins those the family gives for the new placements
+    values (not ``close_home``: ``cl``'s home kept, for a model only solved from given
+    starts), its family's plug-ins those the family gives for the new placements
     (``Family.for_placements``: by default none of those made for the nominal geometry,
     such as an assembly-mode classifier); ``respect_limits`` None: ``cl``'s."""
     closures = tuple(_anchored(c, tree) for c in cl.closures)
@@ -433,6 +438,8 @@ def with_tree(
         end_effectors=cl.end_effectors,
         family=cl.family.for_placements(tree),
     )
+    if not close_home:
+        return replace(first, end_effectors_given=cl.end_effectors_given)
     sol = forward_kinematics(first, motor_values(cl, cl.q0), FKOptions(q0=cl.q0, mode="any"))
     home = np.array(sol.q, dtype=float)
     home.setflags(write=False)
