@@ -22,6 +22,7 @@ import numpy as np
 import pinocchio as pin
 
 from ...errors import ConvergenceError, RsrkitError
+from ..loops import coupling_matrix
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..model.configuration import check_frames
 from ..solve.forward import ForwardSolution, forward_kinematics
@@ -67,6 +68,9 @@ class Layout:
             parameter each belongs to (for the loop frames and the measured frame).
         bases: per base joint of the steps: (its id, the steps' columns, (6, k) their
             twists in its frame, Ad(prefix) twist).
+        loops: per loop, moves[frame_b] - moves[frame_a] (what moves one side against
+            the other).
+        coupling_rows: (couplings, nv) d(coupling residuals)/dv.
     """
 
     frame_id: int
@@ -75,6 +79,8 @@ class Layout:
     steps: tuple[PlacementStep, ...]
     moves: dict[int, np.ndarray]
     bases: tuple[tuple[int, np.ndarray, np.ndarray], ...] = ()
+    loops: tuple[np.ndarray, ...] = ()
+    coupling_rows: np.ndarray | None = None
 
 
 def layout(cl: ClosedLoopModel, parameters: ParameterSet, values, frame: str) -> Layout:
@@ -97,7 +103,11 @@ def layout(cl: ClosedLoopModel, parameters: ParameterSet, values, frame: str) ->
         columns = np.array([k for k, s in enumerate(steps) if s.base == base], dtype=int)
         local = np.array([steps[k].prefix.action @ steps[k].twist for k in columns]).T
         bases.append((base, columns, local.reshape(6, -1)))
-    return Layout(fid, frame_joint, passive_v, tuple(steps), moves, tuple(bases))
+    loops = tuple(
+        moves[model.getFrameId(c.frame_b)] - moves[model.getFrameId(c.frame_a)] for c in cl.closures
+    )
+    rows = coupling_matrix(cl.nv, cl.couplings)
+    return Layout(fid, frame_joint, passive_v, tuple(steps), moves, tuple(bases), loops, rows)
 
 
 def pose_jacobian(
@@ -107,36 +117,28 @@ def pose_jacobian(
     angular rows), and the frame's placement."""
     model = cl.model
     pin.computeJointJacobians(model, data, q)
-    pin.updateFramePlacements(model, data)
-    count = where.moves[where.frame_id].shape[1]
+    pin.updateFramePlacement(model, data, where.frame_id)
     world = _world_twists(data, where)
-
-    def param_block(frame: int) -> np.ndarray:
-        return world @ where.moves[frame]
-
-    def joint_jacobian(body_joint: int) -> np.ndarray:
-        return pin.getJointJacobian(model, data, body_joint, pin.ReferenceFrame.WORLD)
-
+    world_t = pin.ReferenceFrame.WORLD
     rows_q, rows_p = [], []
     inv = 1.0 / cl.scale
-    for c in cl.closures:
+    for c, moved in zip(cl.closures, where.loops, strict=True):
         point = (data.oMi[c.joint_b] * c.placement_b).translation
-        dq = joint_jacobian(c.joint_b) - joint_jacobian(c.joint_a)
-        dp = param_block(model.getFrameId(c.frame_b)) - param_block(model.getFrameId(c.frame_a))
+        dq = pin.getJointJacobian(model, data, c.joint_b, world_t)
+        dq -= pin.getJointJacobian(model, data, c.joint_a, world_t)
+        dp = world @ moved
         rows_q.append(_at_point(dq, point) * inv)
         rows_p.append(_at_point(dp, point) * inv)
         if c.type == "6d":
             rows_q.append(dq[3:])
             rows_p.append(dp[3:])
-    for coupling in cl.couplings:
-        row = np.zeros((1, cl.nv))
-        row[0, coupling.follower_v] += 1.0
-        row[0, coupling.leader_v] -= coupling.multiplier
-        rows_q.append(row)
-        rows_p.append(np.zeros((1, count)))
+    if cl.couplings:
+        assert where.coupling_rows is not None
+        rows_q.append(where.coupling_rows)
+        rows_p.append(np.zeros((len(cl.couplings), where.moves[where.frame_id].shape[1])))
     placement = data.oMf[where.frame_id]
     yq6 = pin.getFrameJacobian(model, data, where.frame_id, pin.ReferenceFrame.WORLD)
-    yp6 = param_block(where.frame_id)
+    yp6 = world @ where.moves[where.frame_id]
     point = placement.translation
     yq = _at_point(yq6, point)
     yp = _at_point(yp6, point)
