@@ -285,3 +285,56 @@ def test_a_model_with_moved_placements_drops_the_nominal_geometrys_plug_ins():
         mech.closed_loop, family=Family(name="toy", recalibrated=lambda fam, tree: own)
     )
     assert apply(keeping, params, [0.01, 0.0]).family is own
+
+
+def _chain_urdf(dx: float) -> str:
+    """A serial chain with a fixed joint ``f`` between two revolutes (its origin's x moved
+    by ``dx``) and a fixed joint ``g`` to the tip."""
+    limit = '<limit lower="-3" upper="3" effort="1" velocity="1"/>'
+    return f"""<robot name="chain">
+<link name="base"/><link name="l1"/><link name="l2"/><link name="l3"/><link name="tip"/>
+<joint name="j1" type="revolute"><parent link="base"/><child link="l1"/>
+<origin xyz="0 0 0.1" rpy="0 0 0"/><axis xyz="0 0 1"/>{limit}</joint>
+<joint name="f" type="fixed"><parent link="l1"/><child link="l2"/>
+<origin xyz="{0.2 + dx!r} 0.05 0" rpy="0.1 0.3 0"/></joint>
+<joint name="j2" type="revolute"><parent link="l2"/><child link="l3"/>
+<origin xyz="0.1 0 0.02" rpy="0 0.2 0"/><axis xyz="0 1 0"/>{limit}</joint>
+<joint name="g" type="fixed"><parent link="l3"/><child link="tip"/>
+<origin xyz="0.3 0 0" rpy="0 0 0"/></joint>
+</robot>"""
+
+
+def test_a_fixed_joint_carries_what_hangs_from_it_and_is_written_back():
+    """Moving fixed joint ``f`` (a frame in Pinocchio) moves the joint ``j2`` and the
+    frames below it as Pinocchio's own parse of the URDF with f's xyz + d does; the
+    written URDF changes only f's origin."""
+    from rsrkit.core.calibration.output import calibrated_urdf
+    from rsrkit.core.calibration.parameters import placements
+
+    nominal = pin.buildModelFromXML(_chain_urdf(0.0))
+    truth = pin.buildModelFromXML(_chain_urdf(1e-3))
+    x = Parameter("f.x", "m", (PlacementDirection("f", np.array([1.0, 0, 0, 0, 0, 0]), "parent"),))
+    moved = placements(nominal, ParameterSet((x,)), np.array([1e-3]))
+    q = np.array([0.3, -0.4])
+    tips = []
+    for model in (
+        truth,
+        moved,
+        pin.buildModelFromXML(calibrated_urdf(_chain_urdf(0.0), nominal, moved)),
+    ):
+        data = model.createData()
+        pin.framesForwardKinematics(model, data, q)
+        tips.append(data.oMf[model.getFrameId("tip")].homogeneous)
+    assert np.abs(tips[1] - tips[0]).max() < 1e-15
+    assert np.abs(tips[2] - tips[0]).max() < 1e-12
+    assert np.linalg.norm(tips[0][:3, 3] - _tip(nominal, q)) > 5e-4  # the move was seen
+    text = calibrated_urdf(_chain_urdf(0.0), nominal, moved)
+    lines = zip(text.splitlines(), _chain_urdf(0.0).splitlines(), strict=True)
+    changed = [a for a, b in lines if a != b]
+    assert len(changed) == 1 and 'xyz="0.201 0.05 0"' in changed[0], changed
+
+
+def _tip(model, q) -> np.ndarray:
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, q)
+    return data.oMf[model.getFrameId("tip")].translation

@@ -5,9 +5,9 @@ every other byte of the URDF is kept. A joint's new origin is O' = O P^-1 P' (O 
 origin, P and P' its origin as Pinocchio holds it before and after: its joint placement,
 or a fixed joint's frame placement, relative to the frame of its parent link). Numbers
 are written with 12 significant digits (1e-13 m on a robot of 0.1 m, far below any
-measurement), never a float's last bits. The
-folder is written atomically, with the source folder's sidecar (or the one given) and
-its other files (meshes), so every command loads it.
+measurement; a coordinate below 1e-13 as 0), never a float's last bits. The folder is
+written atomically, with the source folder's sidecar (or the one given) and its other
+files (meshes), so every command loads it.
 """
 
 from __future__ import annotations
@@ -36,9 +36,14 @@ DIGITS = 12
 MAX_COPIED_BYTES = 256 * 2**20
 
 
+#: Below this an origin's coordinate is rounding of the placement algebra, written as 0
+#: [m for xyz, rad for rpy]: far below any measurement.
+ZERO = 1e-13
+
+
 def _number(value: float) -> str:
     text = f"{float(value):.{DIGITS}g}"
-    return "0" if float(text) == 0.0 else text
+    return "0" if abs(float(text)) < ZERO else text
 
 
 def _numbers(element, name: str) -> np.ndarray:
