@@ -162,11 +162,8 @@ def test_a_reading_the_nominal_model_cannot_close_is_named_by_its_row():
     mech = rsrkit.build(P, layers=1)
     rng = np.random.default_rng(4)
     readings = P.home_input + rng.uniform(-0.1, 0.1, (6, 3))
-    lower, upper = mech.motor_bounds
-    while True:  # a reading within the motor limits where the loops cannot close
-        bad = rng.uniform(lower, upper)
-        if not mech.forward_kinematics(bad, raise_on_failure=False).converged:
-            break
+    bad = np.array([0.0, 3.1, 0.0])  # within the motor limits [0, pi]; the legs cannot meet
+    assert not mech.forward_kinematics(bad, raise_on_failure=False).converged
     readings[3] = bad
     points = np.zeros((6, 3))
     data = from_arrays(mech, readings, points, frame="l1_platform")
