@@ -22,9 +22,11 @@ import pinocchio as pin
 from lxml import etree
 
 from ...errors import ModelFormatError, ParameterError
+from ..io.convert import write_mechanism
 from ..io.folder import write_model_folder
 from ..io.formats import SIDECAR_FILE, URDF_FILE
 from ..io.sidecar import parse_sidecar
+from ..mechanism import Mechanism
 from ..model.closed_loop import closed_loop_of
 from .identify import CalibrationResult
 
@@ -164,6 +166,27 @@ def _without_design(sidecar_yaml: str, where: str) -> str:
     return replace(sidecar, design=None).to_yaml()
 
 
+def _calibrated_mechanism(result: CalibrationResult, nominal: Any) -> Mechanism:
+    """The calibrated model as a mechanism with the nominal's geometry (each geometry
+    object keeps its placement on its joint) and load settings."""
+    cal = result.calibrated
+    return Mechanism(
+        name=cal.name,
+        model=cal.model,
+        visual_model=nominal.visual_model,
+        collision_model=nominal.collision_model,
+        closures=cal.closures,
+        couplings=cal.couplings,
+        actuation=cal.actuation,
+        q0=cal.q0,
+        source=nominal.source,
+        tolerance=cal.tolerance,
+        respect_limits=cal.respect_limits,
+        singular_rcond=cal.singular_rcond,
+        resources=nominal.resources,
+    )
+
+
 def write_calibrated(
     result: CalibrationResult, folder: str | Path, sidecar_yaml: str | None = None
 ) -> Path:
@@ -172,17 +195,27 @@ def write_calibrated(
 
     ``sidecar_yaml``: the loop sidecar's text (None: the source folder's ``robot.yaml``),
     written without a family's design record: the calibrated folder loads as a model of
-    its own (its forward kinematics follows the start's branch). The model calibrated
-    must be a loaded mechanism (its URDF text is rewritten).
+    its own (its forward kinematics follows the start's branch). A mechanism read from a
+    model folder keeps its files, only the moved origins rewritten; any other loaded
+    mechanism (MJCF, SDF, built in memory) is written whole by
+    [`write_mechanism`][rsrkit.core.io.convert.write_mechanism], reloaded and checked
+    before ``folder`` is written (its geometry objects keep their placements on their
+    joints).
     """
     mech: Any = result.nominal
     urdf_xml = getattr(mech, "urdf_xml", "")
     source = getattr(mech, "source", None)
     where = getattr(mech, "name", "the model")
-    if not urdf_xml:
+    if not hasattr(mech, "visual_model"):
         raise ParameterError(
-            f"{where} carries no URDF text (calibrate a loaded mechanism to write a folder)"
+            f"{where} is a bare model (calibrate a loaded mechanism to write a folder)"
         )
+    folder_source = (
+        source is not None and Path(source).is_dir() and (Path(source) / SIDECAR_FILE).is_file()
+    )
+    if not urdf_xml or (sidecar_yaml is None and not folder_source):
+        # read from MJCF, SDF or built in memory: the calibrated model written whole
+        return write_mechanism(_calibrated_mechanism(result, mech), folder)
     files: list[tuple[Path, Path]] = []
     if source is not None and Path(source).is_dir():
         source = Path(source)

@@ -26,7 +26,7 @@ from __future__ import annotations
 import contextlib
 import os
 import tempfile
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import replace
 from pathlib import Path
 
@@ -59,7 +59,7 @@ from .sidecar import LoopSidecar, parse_sidecar, safe_yaml
 from .urdf import check_urdf, parse_xml, robot_of
 from .urdf_writer import mechanism_folder_text, with_notes
 
-__all__ = ["convert"]
+__all__ = ["convert", "write_mechanism"]
 
 #: Where meshes from outside the source's own folder are copied, inside the output.
 MESH_FOLDER = "meshes"
@@ -190,23 +190,41 @@ def _write_sdf(conv: SdfConversion, out: Path, stage: _Stage) -> Path:
 
 
 def _write_mjcf(path: Path, out: Path, stage: _Stage, motors: Sequence[str] | None) -> Path:
-    """An MJCF file as a model folder: loaded ([`load_mjcf`][rsrkit.core.io.mjcf.load_mjcf]),
-    written by [`mechanism_folder_text`][rsrkit.core.io.urdf_writer.mechanism_folder_text]
-    (a body's several joints named as in the file), its meshes bundled, and the folder
-    loaded again and checked to be the same mechanism
-    ([`check_same_mechanism`][rsrkit.core.io.mechanism_check.check_same_mechanism]) before
-    ``out`` is written; with ``motors``, the folder with them must load too."""
-    where = str(path)
+    """An MJCF file as a model folder: loaded ([`load_mjcf`][rsrkit.core.io.mjcf.load_mjcf])
+    and written by [`write_mechanism`][] (a body's several joints named as in the file)."""
     source = load_mjcf(path)
-    written = mechanism_folder_text(source, part_names=composite_parts(path), where=where)
     stage("read")
-    roots = source.resources or ResourceRoots.of_model(path.parent)
+    parts = composite_parts(path)
+    return write_mechanism(source, out, part_names=parts, motors=motors, stage=stage)
+
+
+def write_mechanism(
+    mech: Mechanism,
+    out: str | os.PathLike,
+    *,
+    part_names: Mapping[str, Sequence[str]] | None = None,
+    motors: Sequence[str] | None = None,
+    stage: _Stage | None = None,
+) -> Path:
+    """Any loaded mechanism as the model folder ``out``: written by
+    [`mechanism_folder_text`][rsrkit.core.io.urdf_writer.mechanism_folder_text], its meshes
+    bundled, and the folder loaded again and checked to be the same mechanism
+    ([`check_same_mechanism`][rsrkit.core.io.mechanism_check.check_same_mechanism]) before
+    ``out`` is written (replaced whole); with ``motors``, the folder with them must load
+    too. Returns ``out``."""
+    out = Path(out)
+    stage = stage or (lambda name: None)
+    where = str(mech.source or mech.name)
+    written = mechanism_folder_text(mech, part_names=part_names, where=where)
+    roots = mech.resources or ResourceRoots.of_model(
+        Path(mech.source) if mech.source is not None else None
+    )
     urdf_xml, files = _bundle(written.urdf_xml, roots, where, stage)
     urdf_xml = with_notes(urdf_xml, written.notes)  # the bundled tree lost the comment
     sidecar = _with_motors(written.sidecar, urdf_xml, motors, where)
     with tempfile.TemporaryDirectory(prefix="rsrkit-convert-") as tmp:
         staged = write_model_folder(Path(tmp) / "a", urdf_xml, written.sidecar.to_yaml(), files)
-        check_same_mechanism(source, _load_as(staged, out), written.q_slices, where)
+        check_same_mechanism(mech, _load_as(staged, out), written.q_slices, where)
         if motors is not None:
             final = write_model_folder(Path(tmp) / "b", urdf_xml, sidecar.to_yaml(), files)
             _load_as(final, out)
