@@ -93,7 +93,6 @@ def load_example_robot(
     root = example_robot_data_dir()
     if name in EXAMPLE_TREES:
         text, sidecar, path = read_example_tree(name)
-        given = {} if tolerance is None else {"tolerance": tolerance}
         return load_text(
             text,
             sidecar,
@@ -103,7 +102,7 @@ def load_example_robot(
             mimic=False,
             respect_limits=True if respect_limits is None else respect_limits,
             trust=trust,
-            **given,
+            tolerance=DEFAULT_TOLERANCE if tolerance is None else tolerance,
         )
     entry = EXAMPLE_ROBOTS[name]
     return load_sdf(
