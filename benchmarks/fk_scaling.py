@@ -189,6 +189,63 @@ def main() -> None:
     print(f"load average {os.getloadavg()[0]:.2f} at the end")
 
 
+def claims(quick: bool = True) -> list[dict]:
+    """Issue 23's scaling claims (see benchmarks/measured.py): warm FK of the 16-layer
+    stack against the 2-layer, and Cassie against the C++ limit (the same engine, no
+    Python), measured side by side."""
+    steps, rounds = (60, 2) if quick else (200, 3)
+    stacks = {n: rsrkit.build(rsrkit.PAPER, layers=n) for n in (2, 16)}
+    warm = {
+        n: min(_warm_us(m, _path(m, steps, 0.1)) for _ in range(rounds)) for n, m in stacks.items()
+    }
+    ratio = warm[16] / warm[2]
+    out = [
+        {
+            "claim": "warm FK, 16-layer / 2-layer stack",
+            "figure": f"{ratio:.1f}x ({warm[16]:.0f} / {warm[2]:.0f} us)",
+            "target": "<= 10x",
+            "met": ratio <= 10.0,
+        }
+    ]
+    cassie = rsrkit.load("cassie")
+    path = _path(cassie, steps, 0.05)
+    ours = min(_warm_us(cassie, path) for _ in range(rounds))
+    from fk_speed import build_limit
+
+    program, why = build_limit(ROOT / "build" / "fk-limit")
+    if program is None:
+        out.append(
+            {
+                "claim": "Cassie warm FK / C++ limit",
+                "figure": f"no limit: {why}",
+                "target": "<= 1.5x",
+                "met": None,
+            }
+        )
+        return out
+    with tempfile.TemporaryDirectory() as tmp:
+        limit = _limit(program, cassie, path, path[:20], rounds, Path(tmp)).get("warm")
+    if limit is None:
+        out.append(
+            {
+                "claim": "Cassie warm FK / C++ limit",
+                "figure": "the limit did not finish",
+                "target": "<= 1.5x",
+                "met": None,
+            }
+        )
+        return out
+    out.append(
+        {
+            "claim": "Cassie warm FK / C++ limit (same engine, no Python)",
+            "figure": f"{ours / limit:.2f}x ({ours:.0f} / {limit:.0f} us)",
+            "target": "<= 1.5x",
+            "met": ours / limit <= 1.5,
+        }
+    )
+    return out
+
+
 if __name__ == "__main__":
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     main()
