@@ -163,6 +163,143 @@ def _mujoco(mech, reference, q_start, dt: float, steps: int, rounds: int):
     return fed, bare, drift
 
 
+def measure(
+    name: str,
+    dt: float,
+    duration: float,
+    start: float = 4.5,
+    rounds: int = 3,
+    loops: tuple[str, ...] = ("native", "python"),
+    echo=print,
+) -> dict:
+    """One robot side by side: rsrkit's ``loops`` and MuJoCo, ``echo`` printing each line.
+
+    Returns a dict with, per rsrkit loop that ran, ``<loop>`` (CPU s per step) and
+    ``<loop> drift`` (largest loop error before the projection) [m or rad]; ``ran``: the
+    loop that took the run (``python`` where the compiled loop refuses it); ``mujoco``
+    (CPU s per fed mj_step), ``mujoco bare`` and ``mujoco drift`` when MuJoCo ran.
+    """
+    settings = SimulationSettings(dt=dt)
+    mech, reference, q_start = _case(name, start, duration)
+    cl = mech.closed_loop
+    echo(
+        f"\n{mech.name} (nq {cl.nq}, nv {cl.nv}, {len(cl.closures)} loops, "
+        f"{len(cl.couplings)} couplings, {cl.motors.v.size} motors), dt {dt * 1e3:g} ms, "
+        f"{duration:g} s simulated:"
+    )
+    runs, cpu, out = {}, {}, {}
+    why = _refusal(mech, settings)
+    for label in loops:
+        if label == "native" and why is not None:
+            echo(f"  rsrkit native: not taken ({why}): the Python loop runs")
+            continue
+        context = native.python_only() if label == "python" else contextlib.nullcontext()
+        try:
+            with context:
+                cpu[label], r = _cpu(
+                    functools.partial(track, mech, reference, q_start, settings, progress=False),
+                    rounds,
+                )
+        except RsrkitError as exc:  # the same on both loops (a singular configuration)
+            echo(f"  rsrkit {label}: {exc}")
+            continue
+        runs[label] = r
+        steps = r.torque.shape[0]
+        out[label] = cpu[label] / steps
+        out[f"{label} drift"] = float(r.loop_drift.max())
+        echo(
+            f"  rsrkit {label:6s}: {cpu[label] / steps * 1e6:8.1f} us/step CPU "
+            f"({r.wall_time / steps * 1e6:.1f} wall; projection "
+            f"{r.projection_time / steps * 1e6:.1f} wall, {r.projection_fallbacks} "
+            f"fallbacks, {r.native_steps} steps native); loop drift "
+            f"{r.loop_drift.max():.1e} before the projection, {r.loop_residual.max():.1e} after"
+        )
+    if "native" in runs and "python" in runs:
+        a, b = runs["native"], runs["python"]
+        echo(
+            f"  native vs python: {cpu['python'] / cpu['native']:.1f}x less CPU; "
+            f"largest configuration difference {np.abs(a.q - b.q).max():.1e}"
+        )
+    if not runs:
+        return out
+    out["ran"] = "native" if "native" in runs else "python"
+    steps = next(iter(runs.values())).torque.shape[0]
+    found = _mujoco(mech, reference, q_start, dt, steps, rounds)
+    if isinstance(found, str):
+        echo(f"  MuJoCo: {found}")
+        return out
+    fed, bare, drift = found
+    out.update({"mujoco": fed, "mujoco bare": bare, "mujoco drift": drift})
+    echo(
+        f"  MuJoCo mj_step: {fed * 1e6:8.1f} us/step CPU with the targets set from "
+        f"Python, {bare * 1e6:.1f} us bare; loop drift {drift:.1e}"
+    )
+    for label, r in runs.items():
+        per = cpu[label] / r.torque.shape[0]
+        echo(
+            f"  rsrkit {label} / MuJoCo: {per / fed:.2f}x the fed step, {per / bare:.2f}x "
+            "the bare one"
+        )
+    return out
+
+
+def claims(quick: bool = True) -> list[dict]:
+    """Issue 23's simulation claims (see benchmarks/measured.py), at the MJCF export's
+    0.5 ms step: the double layer's step against MuJoCo's, both loop drifts over 1 s of
+    the paper's trajectory, and Cassie's step against MuJoCo's (0.1 s quick, 1 s full)."""
+    dt, rounds = 5e-4, 2 if quick else 3
+    silent = lambda *_: None  # noqa: E731
+    double = measure("double", dt, 1.0, rounds=rounds, loops=("native",), echo=silent)
+    cassie = measure(
+        "cassie",
+        dt,
+        0.1 if quick else 1.0,
+        rounds=1 if quick else 2,
+        loops=("native",),
+        echo=silent,
+    )
+    rows = []
+    ran = double.get("ran")
+    if ran is None or "mujoco" not in double:
+        rows.append(
+            {"claim": "double layer step", "figure": "did not run", "target": "", "met": None}
+        )
+        return rows
+    ratio = double[ran] / double["mujoco"]
+    rows.append(
+        {
+            "claim": f"double layer step ({ran} loop) / MuJoCo mj_step (same dt)",
+            "figure": f"{ratio:.2f}x ({double[ran] * 1e6:.1f} vs {double['mujoco'] * 1e6:.1f} us)",
+            "target": "<= 1x",
+            "met": ratio <= 1.0,
+        }
+    )
+    drift = double[f"{ran} drift"]
+    rows.append(
+        {
+            "claim": "loop drift after 1 s (rsrkit vs MuJoCo)",
+            "figure": f"{drift:.1e} vs {double['mujoco drift']:.1e} m",
+            "target": "< 1e-9 m",
+            "met": drift < 1e-9,
+        }
+    )
+    ran = cassie.get("ran")
+    if ran is not None and "mujoco" in cassie:
+        ratio = cassie[ran] / cassie["mujoco"]
+        figure = f"{ratio:.1f}x ({cassie[ran] * 1e6:.0f} vs {cassie['mujoco'] * 1e6:.1f} us)"
+    else:
+        ratio, figure = None, "did not run"
+    rows.append(
+        {
+            "claim": f"Cassie step ({ran or 'no'} loop) / MuJoCo mj_step (same dt)",
+            "figure": figure,
+            "target": "printed beside MuJoCo's",
+            "met": None,
+        }
+    )
+    return rows
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--dt", type=float, default=5e-4, help="time step [s]")
@@ -178,66 +315,8 @@ def main() -> None:
         f"python {platform.python_version()}, mujoco {mujoco.__version__}; load {_load()}"
     )
     print(f"rsrkit: {native.native_status()}")
-    settings = SimulationSettings(dt=args.dt)
     for name in args.robots:
-        mech, reference, q_start = _case(name, args.start, args.duration)
-        cl = mech.closed_loop
-        print(
-            f"\n{mech.name} (nq {cl.nq}, nv {cl.nv}, {len(cl.closures)} loops, "
-            f"{len(cl.couplings)} couplings, {cl.motors.v.size} motors), dt {args.dt * 1e3:g} ms, "
-            f"{args.duration:g} s simulated:"
-        )
-        runs, cpu = {}, {}
-        why = _refusal(mech, settings)
-        for label in ("native", "python"):
-            if label == "native" and why is not None:
-                print(f"  rsrkit native: not taken ({why}): the Python loop runs")
-                continue
-            context = native.python_only() if label == "python" else contextlib.nullcontext()
-            try:
-                with context:
-                    cpu[label], r = _cpu(
-                        functools.partial(
-                            track, mech, reference, q_start, settings, progress=False
-                        ),
-                        args.rounds,
-                    )
-            except RsrkitError as exc:  # the same on both loops (a singular configuration)
-                print(f"  rsrkit {label}: {exc}")
-                continue
-            runs[label] = r
-            steps = r.torque.shape[0]
-            print(
-                f"  rsrkit {label:6s}: {cpu[label] / steps * 1e6:8.1f} us/step CPU "
-                f"({r.wall_time / steps * 1e6:.1f} wall; projection "
-                f"{r.projection_time / steps * 1e6:.1f} wall, {r.projection_fallbacks} "
-                f"fallbacks, {r.native_steps} steps native); loop drift "
-                f"{r.loop_drift.max():.1e} before the projection, {r.loop_residual.max():.1e} after"
-            )
-        if "native" in runs and "python" in runs:
-            a, b = runs["native"], runs["python"]
-            print(
-                f"  native vs python: {cpu['python'] / cpu['native']:.1f}x less CPU; "
-                f"largest configuration difference {np.abs(a.q - b.q).max():.1e}"
-            )
-        if not runs:
-            continue
-        steps = next(iter(runs.values())).torque.shape[0]
-        found = _mujoco(mech, reference, q_start, args.dt, steps, args.rounds)
-        if isinstance(found, str):
-            print(f"  MuJoCo: {found}")
-            continue
-        fed, bare, drift = found
-        print(
-            f"  MuJoCo mj_step: {fed * 1e6:8.1f} us/step CPU with the targets set from "
-            f"Python, {bare * 1e6:.1f} us bare; loop drift {drift:.1e}"
-        )
-        for label, r in runs.items():
-            per = cpu[label] / r.torque.shape[0]
-            print(
-                f"  rsrkit {label} / MuJoCo: {per / fed:.2f}x the fed step, {per / bare:.2f}x "
-                "the bare one"
-            )
+        measure(name, args.dt, args.duration, args.start, args.rounds)
     print(f"\nload after: {_load()}")
 
 

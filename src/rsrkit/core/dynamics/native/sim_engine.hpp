@@ -11,6 +11,15 @@
 //      the loop residuals and exact Jacobian of the forward-kinematics engine
 //      (fk_engine.hpp: Engine::residuals, Engine::jacobian), then the passive velocities
 //      from the closed-loop tangent.
+// Step 1 has a faster twin, the reduced dynamics (reduced.py is its Python reference):
+// on loops that are all 3d (with any couplings) and a square passive block, the
+// accelerations a = T a_m + s on the closed-loop tangent T = [I; -J_p^-1 J_m] of the
+// projection's factorised Jacobian, s the passive accelerations that meet Pinocchio's
+// Baumgarte-corrected loop acceleration (its CONTACT_3D drift terms), and the motors'
+// from T^T M T a_m = tau_m - T^T (h + M s) (M from crba, h from nonLinearEffects): the
+// same accelerations as constraintDynamics to ~1e-12 relative, in a third of its time.
+// It runs on the projected states only (with the projection off, constraintDynamics);
+// where the factorisation is ill-conditioned that step goes through constraintDynamics.
 // Whatever the light path cannot vouch for (a correction too large, too many iterations,
 // an ill-conditioned passive block), a non-finite velocity or an exception of Pinocchio
 // stops the run before that step: Python redoes the step on its own path (the full
@@ -24,6 +33,8 @@
 #include "fk_engine.hpp"
 
 #include "pinocchio/algorithm/constrained-dynamics.hpp"
+#include "pinocchio/algorithm/crba.hpp"
+#include "pinocchio/algorithm/rnea.hpp"
 #include "pinocchio/algorithm/contact-info.hpp"
 #include "pinocchio/algorithm/joint-configuration.hpp"
 #include "pinocchio/algorithm/proximal.hpp"
@@ -58,6 +69,7 @@ struct Setup {
   double mu = 1e-12, accuracy = 1e-12;  // ProximalSettings
   int max_iter = 10;
   bool project = true;                 // the light projection after every step
+  bool reduced = true;                 // the reduced dynamics where it applies
   double tol_length = 0.0, tol_angle = 0.0;  // its closure tolerance (absolute)
   MatrixXd G;                          // coupling rows (couplings x nv)
   VectorXd limit;                      // per motor: effort limit (inf: none)
@@ -82,16 +94,23 @@ class Simulator {
   IndexVector motor_v, passive_v;
   bool continuous = false;
   Data dyn, kinematics;  // one for the dynamics, one for the projection's Jacobians
+  Data red;              // the reduced dynamics' crba and nonLinearEffects
+  bool use_reduced = false;  // every loop 3d and setup.reduced
+  bool factorised = false;   // J, lu_p hold the Jacobian at the current q
+  Index reduced_steps = 0;
   pinocchio::ProximalSettings prox;
   // buffers
   VectorXd tau0, a, v_step, q_try, dq, target, vm, r, wr, step, motors, held, wanted, tau, clipped, v_start;
   MatrixXd directions, Z, shift, Xm, Xg, Xc, Rm, J, Jp, Jm, GXg, rhs, mu_c;
+  MatrixXd T, MT, Mr, Mrinv;  // reduced dynamics
+  VectorXd b, s_acc, hs, am;
+  Eigen::LLT<MatrixXd> llt_r;
   Eigen::PartialPivLU<MatrixXd> lu_tau, lu_p, lu_g;
 
   Simulator(const Model &model, rsrkit_native::Spec spec, const ConstraintModels &cms,
             Setup s)
       : kin(model, std::move(spec)), constraints(cms), setup(std::move(s)), dyn(model),
-        kinematics(model), prox(setup.accuracy, setup.mu, setup.max_iter) {
+        kinematics(model), red(model), prox(setup.accuracy, setup.mu, setup.max_iter) {
     nq = model.nq;
     nv = model.nv;
     nm = kin.nm;
@@ -114,6 +133,20 @@ class Simulator {
     passive_v = kin.spec.passive_v;
     for (char c : kin.spec.motor_continuous) continuous = continuous || c;
     pinocchio::initConstraintDynamics(model, dyn, constraints, constraint_datas);
+    // on the closed states of the projection only: off them (Baumgarte alone, drift ~1e-9)
+    // its tangent, the FK engine's, and Pinocchio's constraint rows differ by O(drift)
+    use_reduced = setup.reduced && setup.project;
+    for (const auto &cm : constraints)
+      use_reduced = use_reduced && cm.type == pinocchio::CONTACT_3D;
+    T.setZero(nv, nm);
+    for (Index k = 0; k < nm; ++k) T(motor_v[k], k) = 1.0;
+    MT.resize(nv, nm);
+    Mr.resize(nm, nm);
+    Mrinv.resize(nm, nm);
+    b.resize(kin.rows);
+    s_acc.setZero(nv);
+    hs.resize(nv);
+    am.resize(nm);
     const Index kkt = loop_rows + nv;
     tau0.setZero(nv);
     a.resize(nv);
@@ -173,6 +206,99 @@ class Simulator {
   // (a at zero motor torque in `a`, the regularised response Xm, the converged one Xc):
   // ConstrainedDynamics.responses.
   void responses(const VectorXd &q, const VectorXd &v) {
+    if (use_reduced) {
+      if (!factorised) {
+        linearize(q);
+        factorise();
+      }
+      if (lu_p.rcond() > LU_RCOND_FLOOR) {
+        reduced_responses(q, v);
+        ++reduced_steps;
+        return;
+      }
+    }
+    kkt_responses(q, v);
+  }
+
+  // The weighted passive block of J and its LU.
+  void factorise() {
+    const VectorXd &w = kin.row_weight;
+    for (Index c = 0; c < np; ++c) Jp.col(c) = J.col(passive_v[c]).cwiseProduct(w);
+    lu_p.compute(Jp);
+  }
+
+  // The reduced dynamics (file comment; reduced.py): J and lu_p at q, the forward
+  // kinematics of q in `kinematics`. Leaves a, Xm and Xc (both the exact response).
+  void reduced_responses(const VectorXd &q, const VectorXd &v) {
+    const Model &model = kin.model;
+    pinocchio::crba(model, red, q);
+    red.M.triangularView<Eigen::StrictlyLower>() = red.M.transpose().triangularView<Eigen::StrictlyLower>();
+    pinocchio::nonLinearEffects(model, red, q, v);
+    const Eigen::Vector3d g = model.gravity.linear();
+    // the right-hand side of J a = b: loops (Pinocchio's CONTACT_3D, J ~ -its Jacobian)
+    Index row = 0;
+    for (const auto &cm : constraints) {
+      Eigen::Vector3d p[2], vl[2], al[2];
+      Eigen::Matrix3d R[2];
+      const Index joints[2] = {(Index)cm.joint1_id, (Index)cm.joint2_id};
+      const pinocchio::SE3 *places[2] = {&cm.joint1_placement, &cm.joint2_placement};
+      for (int e = 0; e < 2; ++e) {
+        const Index j = joints[e];
+        const pinocchio::SE3 &Mc = *places[e];
+        if (j == 0) {
+          R[e] = Mc.rotation();
+          p[e] = Mc.translation();
+          vl[e].setZero();
+          al[e].setZero();
+          continue;
+        }
+        const pinocchio::SE3 oMc = kinematics.oMi[j] * Mc;
+        R[e] = oMc.rotation();
+        p[e] = oMc.translation();
+        // nonLinearEffects' a_gf carries gravity: a = a_gf - oMi^-1 (-g)
+        pinocchio::Motion aj = red.a_gf[j];
+        aj.linear() += kinematics.oMi[j].rotation().transpose() * g;
+        const pinocchio::Motion vc = Mc.actInv(red.v[j]);
+        const pinocchio::Motion ac = Mc.actInv(aj);
+        vl[e] = vc.linear();
+        al[e] = ac.linear() + vc.angular().cross(vc.linear());
+      }
+      const Eigen::Matrix3d R12 = R[0].transpose() * R[1];
+      const Eigen::Vector3d r3 = R[0].transpose() * (p[1] - p[0]);
+      const Eigen::Vector3d vel_err = vl[0] - R12 * vl[1];
+      const Eigen::Vector3d gamma = al[0] - R12 * al[1];
+      const auto &bg = cm.m_baumgarte_parameters;
+      b.segment<3>(row) = gamma + bg.Kd * vel_err - bg.Kp * r3;
+      row += 3;
+    }
+    if (ng) {
+      b.segment(row, ng).noalias() = -setup.loop_kd * (setup.G * v);
+      Index i = 0;
+      for (const auto &c : kin.spec.couplings)
+        b[row + i++] -= setup.loop_kp * (q[c.follower_q] - c.multiplier * q[c.leader_q] - c.offset);
+    }
+    const VectorXd &w = kin.row_weight;
+    for (Index c = 0; c < nm; ++c) Jm.col(c) = J.col(motor_v[c]).cwiseProduct(w);
+    wr = w.cwiseProduct(b);
+    step = lu_p.solve(wr);
+    for (Index c = 0; c < np; ++c) s_acc[passive_v[c]] = step[c];
+    const MatrixXd Tp = lu_p.solve(Jm);
+    for (Index c = 0; c < np; ++c) T.row(passive_v[c]) = -Tp.row(c);
+    MT.noalias() = red.M * T;
+    Mr.noalias() = T.transpose() * MT;
+    hs = red.nle;
+    hs.noalias() += red.M * s_acc;
+    am.noalias() = -(T.transpose() * hs);
+    llt_r.compute(Mr);
+    Mrinv = llt_r.solve(MatrixXd::Identity(nm, nm));
+    Xm.noalias() = T * Mrinv;
+    a = s_acc;
+    a.noalias() += Xm * am;
+    Xc.bottomRows(nv) = Xm;
+  }
+
+  // The KKT path: Pinocchio's constraintDynamics and the coupling Schur complement.
+  void kkt_responses(const VectorXd &q, const VectorXd &v) {
     a = pinocchio::constraintDynamics(kin.model, dyn, q, v, tau0, constraints,
                                       constraint_datas, prox);
     Z = directions;
@@ -215,8 +341,7 @@ class Simulator {
     drift = std::max(gap, angle);
     int it = 0;
     while (true) {
-      for (Index c = 0; c < np; ++c) Jp.col(c) = J.col(passive_v[c]).cwiseProduct(w);
-      lu_p.compute(Jp);
+      factorise();
       if (gap <= setup.tol_length && angle <= setup.tol_angle) break;
       if (it == LIGHT_ITERATIONS) return false;
       ++it;
@@ -233,6 +358,7 @@ class Simulator {
       errors(gap, angle);
     }
     if (!(lu_p.rcond() > LU_RCOND_FLOOR)) return false;
+    factorised = true;  // J and lu_p are those of the projected q
     for (Index c = 0; c < nm; ++c) Jm.col(c) = J.col(motor_v[c]).cwiseProduct(w);
     for (Index c = 0; c < nm; ++c) vm[c] = v[motor_v[c]];
     v.setZero();
@@ -254,6 +380,7 @@ class Simulator {
     Outcome out;
     out.reached = k0;
     VectorXd q_next(nq);
+    factorised = false;  // q comes from outside
     for (Index k = k0; k < k1; ++k) {
       try {
         responses(q, v);
@@ -285,6 +412,7 @@ class Simulator {
       }
       v_step = setup.dt * v;
       pinocchio::integrate(kin.model, q, v_step, q_next);
+      factorised = false;
       double d = 0.0, res = 0.0;
       if (setup.project) {
         const auto tick = clock::now();

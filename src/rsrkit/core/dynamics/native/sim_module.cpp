@@ -94,6 +94,7 @@ std::unique_ptr<Simulator> make(py::handle model, py::handle constraints,
   s.accuracy = setup["accuracy"].cast<double>();
   s.max_iter = setup["max_iter"].cast<int>();
   s.project = setup["project"].cast<bool>();
+  if (setup.contains("reduced")) s.reduced = setup["reduced"].cast<bool>();
   s.tol_length = setup["tol_length"].cast<double>();
   s.tol_angle = setup["tol_angle"].cast<double>();
   s.G = setup["G"].cast<MatrixXd>();
@@ -145,6 +146,10 @@ PYBIND11_MODULE(_sim_engine, m) {
            py::arg("setup"))
       .def_readonly("nq", &Simulator::nq)
       .def_readonly("nv", &Simulator::nv)
+      .def_readonly("reduced", &Simulator::use_reduced,
+                    "whether the reduced dynamics replaces constraintDynamics (3d loops)")
+      .def_readonly("reduced_steps", &Simulator::reduced_steps,
+                    "steps whose accelerations came from the reduced dynamics")
       .def("run", &run,
            "Steps k0 .. k1 - 1 from (q, v), both updated in place; writes rows k0 + 1 .. of "
            "qs, drift, residual and k0 .. of torque. Returns (reached, stop, saturated, "
