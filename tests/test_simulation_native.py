@@ -166,3 +166,54 @@ def test_a_run_the_compiled_loop_does_not_hold_is_refused_in_one_line(cassie):
     with native.python_only():
         assert native.refusal(dynamics, projector, settings) == native.native_status()
         assert not native.available()
+
+
+@pytest.mark.parametrize("name", ["single", "double"])
+def test_the_reduced_dynamics_is_pinocchio_s_constraint_dynamics_on_closed_states(name, request):
+    """The reduced dynamics (reduced.py, the compiled step's fast path) against
+    constraintDynamics with the coupling Schur complement, on states the projection
+    closed, the motors moving at arbitrary velocities (the passive joints on the tangent)."""
+    from rsrkit.core.dynamics.reduced import reduced_responses
+    from rsrkit.core.dynamics.simulation import ConstrainedDynamics
+
+    mech = request.getfixturevalue(name)
+    inputs = request.getfixturevalue(f"{name}_window")
+    with native.python_only():
+        run = track(mech, inputs, inputs.q[0])
+    dynamics = ConstrainedDynamics(mech, SimulationSettings())
+    rng = np.random.default_rng(7)
+    for k in (1, 60, 150):
+        q = run.q[k]
+        v = closed_loop_tangent(mech, mech.solver.constraint_jacobian(q)) @ rng.uniform(
+            -2.0, 2.0, mech.motor_v.size
+        )
+        a, _, converged = dynamics.responses(q, v)
+        a_red, response = reduced_responses(
+            mech, dynamics.constraints, q, v, (dynamics.kp, dynamics.kd)
+        )
+        assert np.abs(a).max() > 1.0  # m/s^2, rad/s^2: gravity and the motion
+        # measured <= 1e-13 and 8e-13 relative (the response: constraintDynamics' mu = 1e-12)
+        assert np.abs(a_red - a).max() < 1e-10 * np.abs(a).max()
+        assert np.abs(response - converged).max() < 1e-10 * np.abs(converged).max()
+
+
+@needs_native
+def test_the_compiled_loop_takes_the_reduced_dynamics_on_3d_loops_only(
+    double, double_window, tmp_path, monkeypatch
+):
+    built = []
+    make = native.simulator
+
+    def spy(*args):
+        built.append(make(*args))
+        return built[-1]
+
+    monkeypatch.setattr(native, "simulator", spy)
+    run = track(double, double_window, double_window.q[0])
+    assert built[-1].reduced and built[-1].reduced_steps == run.native_steps == 150
+    track(double, double_window, double_window.q[0], SimulationSettings(stabilization="baumgarte"))
+    assert not built[-1].reduced  # unprojected states: constraintDynamics
+    iso6d = load_robot("5bar_linkage_iso6d", tmp_path)
+    home = iso6d.motor_values(iso6d.q0)
+    track(iso6d, spline_reference([0.0, 0.005], np.vstack([home, home + 0.01])), iso6d.q0)
+    assert not built[-1].reduced  # a 6d loop: constraintDynamics
