@@ -96,13 +96,15 @@ class Simulator {
   Data dyn, kinematics;  // one for the dynamics, one for the projection's Jacobians
   Data red;              // the reduced dynamics' crba and nonLinearEffects
   bool use_reduced = false;  // every loop 3d and setup.reduced
-  bool factorised = false;   // J, lu_p hold the Jacobian at the current q
+  bool factorised = false;   // J, lu_p, rcond_p, Tp hold the Jacobian at the current q
+  bool tangent = false;      // Tp = J_p^-1 J_m at the current q (weighted rows)
+  double rcond_p = 0.0;
   Index reduced_steps = 0;
   pinocchio::ProximalSettings prox;
   // buffers
   VectorXd tau0, a, v_step, q_try, dq, target, vm, r, wr, step, motors, held, wanted, tau, clipped, v_start;
   MatrixXd directions, Z, shift, Xm, Xg, Xc, Rm, J, Jp, Jm, GXg, rhs, mu_c;
-  MatrixXd T, MT, Mr, Mrinv;  // reduced dynamics
+  MatrixXd T, MT, Mr, Mrinv, Tp;  // reduced dynamics
   VectorXd b, s_acc, hs, am;
   Eigen::LLT<MatrixXd> llt_r;
   Eigen::PartialPivLU<MatrixXd> lu_tau, lu_p, lu_g;
@@ -210,8 +212,9 @@ class Simulator {
       if (!factorised) {
         linearize(q);
         factorise();
+        rcond_p = lu_p.rcond();
       }
-      if (lu_p.rcond() > LU_RCOND_FLOOR) {
+      if (rcond_p > LU_RCOND_FLOOR) {
         reduced_responses(q, v);
         ++reduced_steps;
         return;
@@ -225,6 +228,16 @@ class Simulator {
     const VectorXd &w = kin.row_weight;
     for (Index c = 0; c < np; ++c) Jp.col(c) = J.col(passive_v[c]).cwiseProduct(w);
     lu_p.compute(Jp);
+    tangent = false;
+  }
+
+  // Tp = J_p^-1 J_m (weighted rows) from the current factorisation, once per q.
+  void passive_tangent() {
+    if (tangent) return;
+    const VectorXd &w = kin.row_weight;
+    for (Index c = 0; c < nm; ++c) Jm.col(c) = J.col(motor_v[c]).cwiseProduct(w);
+    Tp = lu_p.solve(Jm);
+    tangent = true;
   }
 
   // The reduced dynamics (file comment; reduced.py): J and lu_p at q, the forward
@@ -277,12 +290,10 @@ class Simulator {
       for (const auto &c : kin.spec.couplings)
         b[row + i++] -= setup.loop_kp * (q[c.follower_q] - c.multiplier * q[c.leader_q] - c.offset);
     }
-    const VectorXd &w = kin.row_weight;
-    for (Index c = 0; c < nm; ++c) Jm.col(c) = J.col(motor_v[c]).cwiseProduct(w);
-    wr = w.cwiseProduct(b);
+    wr = kin.row_weight.cwiseProduct(b);
     step = lu_p.solve(wr);
     for (Index c = 0; c < np; ++c) s_acc[passive_v[c]] = step[c];
-    const MatrixXd Tp = lu_p.solve(Jm);
+    passive_tangent();
     for (Index c = 0; c < np; ++c) T.row(passive_v[c]) = -Tp.row(c);
     MT.noalias() = red.M * T;
     Mr.noalias() = T.transpose() * MT;
@@ -357,14 +368,14 @@ class Simulator {
       linearize(q);
       errors(gap, angle);
     }
-    if (!(lu_p.rcond() > LU_RCOND_FLOOR)) return false;
-    factorised = true;  // J and lu_p are those of the projected q
-    for (Index c = 0; c < nm; ++c) Jm.col(c) = J.col(motor_v[c]).cwiseProduct(w);
+    rcond_p = lu_p.rcond();
+    if (!(rcond_p > LU_RCOND_FLOOR)) return false;
+    factorised = true;  // J, lu_p and rcond_p are those of the projected q
+    passive_tangent();  // the next step's reduced dynamics reuses it
     for (Index c = 0; c < nm; ++c) vm[c] = v[motor_v[c]];
     v.setZero();
     for (Index c = 0; c < nm; ++c) v[motor_v[c]] = vm[c];
-    wr.noalias() = Jm * vm;
-    step = lu_p.solve(wr);
+    step.noalias() = Tp * vm;
     for (Index c = 0; c < np; ++c) v[passive_v[c]] = -step[c];
     residual = std::max(gap, angle);
     return true;
