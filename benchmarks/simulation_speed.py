@@ -174,9 +174,10 @@ def measure(
 ) -> dict:
     """One robot side by side: rsrkit's ``loops`` and MuJoCo, ``echo`` printing each line.
 
-    Returns a dict with, per rsrkit loop that ran, ``<loop>`` (CPU s per step) and
-    ``<loop> drift`` (largest loop error before the projection) [m or rad]; ``ran``: the
-    loop that took the run (``python`` where the compiled loop refuses it); ``mujoco``
+    Returns a dict with, per rsrkit loop that ran, ``<loop>`` (CPU s per step),
+    ``<loop> drift`` and ``<loop> residual`` (largest loop error before and after the
+    projection) [m or rad]; ``ran``: the loop that took the run (``python`` where the
+    compiled loop refuses it, which then runs in its place); ``mujoco``
     (CPU s per fed mj_step), ``mujoco bare`` and ``mujoco drift`` when MuJoCo ran.
     """
     settings = SimulationSettings(dt=dt)
@@ -189,10 +190,13 @@ def measure(
     )
     runs, cpu, out = {}, {}, {}
     why = _refusal(mech, settings)
-    for label in loops:
-        if label == "native" and why is not None:
-            echo(f"  rsrkit native: not taken ({why}): the Python loop runs")
-            continue
+    labels = list(loops)
+    if "native" in labels and why is not None:
+        echo(f"  rsrkit native: not taken ({why}): the Python loop runs")
+        labels.remove("native")
+        if "python" not in labels:
+            labels.append("python")
+    for label in labels:
         context = native.python_only() if label == "python" else contextlib.nullcontext()
         try:
             with context:
@@ -207,6 +211,7 @@ def measure(
         steps = r.torque.shape[0]
         out[label] = cpu[label] / steps
         out[f"{label} drift"] = float(r.loop_drift.max())
+        out[f"{label} residual"] = float(r.loop_residual.max())
         echo(
             f"  rsrkit {label:6s}: {cpu[label] / steps * 1e6:8.1f} us/step CPU "
             f"({r.wall_time / steps * 1e6:.1f} wall; projection "
@@ -278,7 +283,10 @@ def claims(quick: bool = True) -> list[dict]:
     rows.append(
         {
             "claim": "loop drift after 1 s (rsrkit vs MuJoCo)",
-            "figure": f"{drift:.1e} vs {double['mujoco drift']:.1e} m",
+            "figure": (
+                f"{drift:.1e} m per step before the projection ({double[f'{ran} residual']:.0e}"
+                f" after) vs MuJoCo's {double['mujoco drift']:.1e} m"
+            ),
             "target": "< 1e-9 m",
             "met": drift < 1e-9,
         }
