@@ -41,7 +41,7 @@ def _anchor(model, data, joint: int, placement: pin.SE3):
 
 def reduced_responses(
     mechanism: ModelLike,
-    constraints,
+    constraints: pin.StdVec_RigidConstraintModel,
     q: np.ndarray,
     v: np.ndarray,
     coupling_gains: tuple[float, float],
