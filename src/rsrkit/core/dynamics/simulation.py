@@ -31,8 +31,10 @@ with X the converged response (the constrained dynamics is linear in the torques
 [`ConstrainedDynamics.responses`][]), so each step runs ``constraintDynamics`` once.
 
 The steps run in C++ when the compiled loop is there and takes the run
-([`rsrkit.core.dynamics.native`][]: the same step, Pinocchio's ``constraintDynamics`` on
-the same constraint models, the light projection); a step it cannot vouch for is redone
+([`rsrkit.core.dynamics.native`][]: the same step, its accelerations from Pinocchio's
+``constraintDynamics`` on the same constraint models or, on projected 3d loops, from the
+reduced dynamics that agrees with it to ~1e-13 ([`rsrkit.core.dynamics.reduced`][]), the
+light projection); a step it cannot vouch for is redone
 here, and this Python loop stays the reference (``RSRKIT_NATIVE=0``, or
 ``native.python_only()``, runs it alone).
 """

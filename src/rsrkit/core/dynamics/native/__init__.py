@@ -6,7 +6,11 @@ repository's ``CMakeLists.txt`` next to the forward-kinematics engine) runs the 
 ``constraintDynamics`` on the very ``RigidConstraintModel`` list Python built, the
 coupling Schur complement on its KKT factorisation, the computed-torque controller, the
 semi-implicit Euler step and the light projection (the loop residuals and exact Jacobian
-of the forward-kinematics engine, fk_engine.hpp). Where the light projection cannot
+of the forward-kinematics engine, fk_engine.hpp). On projected runs whose loops are all
+3d the accelerations come instead from the reduced dynamics on the projection's
+closed-loop tangent ([`rsrkit.core.dynamics.reduced`][] is its Python reference: the same
+accelerations as ``constraintDynamics`` to ~1e-13, without the KKT factorisation).
+Where the light projection cannot
 vouch for a step, the velocity is not finite or Pinocchio raises, the run stops before
 that step and Python redoes it on its own path (the full projection, its errors).
 ``tests/test_simulation_native.py`` checks that both give the same trajectory.
