@@ -8,6 +8,10 @@
 //      leaves in data.constraint_chol; couplings by the Schur complement of simulation.py.
 //   2. The computed-torque controller, the clip at the effort limits, semi-implicit Euler.
 //   3. The light projection: reduced Newton on the passive joints with the motors held,
+//      its first steps (chords) on the previous state's factorisation where that closes
+//      the loops (one step drifts ~1e-10: the previous Jacobian is close enough), the
+//      exact Jacobian then at the closed state; else Newton from the integrated state as
+//      projection.py does (the same closed configuration within the tolerance),
 //      the loop residuals and exact Jacobian of the forward-kinematics engine
 //      (fk_engine.hpp: Engine::residuals, Engine::jacobian), then the passive velocities
 //      from the closed-loop tangent.
@@ -100,12 +104,13 @@ class Simulator {
   bool tangent = false;      // Tp = J_p^-1 J_m at the current q (weighted rows)
   double rcond_p = 0.0;
   Index reduced_steps = 0;
+  bool chord_lu = false;  // lu_p is the previous state's: the projection starts by chords
   pinocchio::ProximalSettings prox;
   // buffers
   VectorXd tau0, a, v_step, q_try, dq, target, vm, r, wr, step, motors, held, wanted, tau, clipped, v_start;
   MatrixXd directions, Z, shift, Xm, Xg, Xc, Rm, J, Jp, Jm, GXg, rhs, mu_c;
   MatrixXd T, MT, Mr, Mrinv, Tp;  // reduced dynamics
-  VectorXd b, s_acc, hs, am;
+  VectorXd b, s_acc, hs, am, q_entry;
   Eigen::LLT<MatrixXd> llt_r;
   Eigen::PartialPivLU<MatrixXd> lu_tau, lu_p, lu_g;
 
@@ -339,6 +344,35 @@ class Simulator {
     }
   }
 
+  // Chord iterations for the projection: reduced Newton steps on the previous state's
+  // factorisation (lu_p), residuals only, from the integrated state q (updated in place;
+  // drift: its error). True when they closed the loops within the tolerance in at most
+  // LIGHT_ITERATIONS small steps; the exact Jacobian is then taken at the closed q.
+  bool chord(VectorXd &q, double &drift) {
+    const VectorXd &w = kin.row_weight;
+    pinocchio::forwardKinematics(kin.model, kinematics, q);
+    kin.residuals(kinematics, q, r);
+    double gap, angle;
+    errors(gap, angle);
+    drift = std::max(gap, angle);
+    for (int it = 0; !(gap <= setup.tol_length && angle <= setup.tol_angle); ++it) {
+      if (it == LIGHT_ITERATIONS) return false;
+      wr = w.cwiseProduct(r);
+      step = lu_p.solve(wr);
+      for (Index c = 0; c < np; ++c)
+        if (!(std::abs(step[c]) <= setup.max_step[c])) return false;  // also NaN
+      dq.setZero();
+      for (Index c = 0; c < np; ++c) dq[passive_v[c]] = -step[c];
+      pinocchio::integrate(kin.model, q, dq, q_try);
+      q = q_try;
+      if (continuous) hold(q);
+      pinocchio::forwardKinematics(kin.model, kinematics, q);
+      kin.residuals(kinematics, q, r);
+      errors(gap, angle);
+    }
+    return true;
+  }
+
   // The light projection of (q, v) in place; false where it cannot vouch for its answer.
   bool project(VectorXd &q, VectorXd &v, double &drift, double &residual) {
     const VectorXd &w = kin.row_weight;
@@ -346,10 +380,16 @@ class Simulator {
       compute_held(q);
       hold(q);
     }
-    linearize(q);
     double gap, angle;
+    bool chorded = false;
+    if (chord_lu) {
+      q_entry = q;
+      chorded = chord(q, drift);
+      if (!chorded) q = q_entry;  // Newton from the integrated state, as Python does
+    }
+    linearize(q);
     errors(gap, angle);
-    drift = std::max(gap, angle);
+    if (!chorded) drift = std::max(gap, angle);
     int it = 0;
     while (true) {
       factorise();
@@ -391,7 +431,7 @@ class Simulator {
     Outcome out;
     out.reached = k0;
     VectorXd q_next(nq);
-    factorised = false;  // q comes from outside
+    factorised = chord_lu = false;  // q comes from outside
     for (Index k = k0; k < k1; ++k) {
       try {
         responses(q, v);
@@ -423,6 +463,7 @@ class Simulator {
       }
       v_step = setup.dt * v;
       pinocchio::integrate(kin.model, q, v_step, q_next);
+      chord_lu = factorised;  // the projection may start on this state's factorisation
       factorised = false;
       double d = 0.0, res = 0.0;
       if (setup.project) {
