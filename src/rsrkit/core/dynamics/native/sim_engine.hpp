@@ -347,7 +347,8 @@ class Simulator {
   // Chord iterations for the projection: reduced Newton steps on the previous state's
   // factorisation (lu_p), residuals only, from the integrated state q (updated in place;
   // drift: its error). True when they closed the loops within the tolerance in at most
-  // LIGHT_ITERATIONS small steps; the exact Jacobian is then taken at the closed q.
+  // LIGHT_ITERATIONS small steps (and one more); the exact Jacobian is then taken at the
+  // closed q.
   bool chord(VectorXd &q, double &drift) {
     const VectorXd &w = kin.row_weight;
     pinocchio::forwardKinematics(kin.model, kinematics, q);
@@ -355,8 +356,15 @@ class Simulator {
     double gap, angle;
     errors(gap, angle);
     drift = std::max(gap, angle);
-    for (int it = 0; !(gap <= setup.tol_length && angle <= setup.tol_angle); ++it) {
-      if (it == LIGHT_ITERATIONS) return false;
+    // until closed, then one step more: a chord converges linearly, and the extra step
+    // takes the loops from just inside the tolerance to round-off, as Newton's last does
+    int closed_steps = 0;
+    for (int it = 0; closed_steps < 2; ++it) {
+      const bool closed = gap <= setup.tol_length && angle <= setup.tol_angle;
+      if (closed) ++closed_steps;
+      else if (closed_steps) return false;  // the extra step opened them again
+      if (closed_steps == 2) break;
+      if (it == LIGHT_ITERATIONS + 1) return false;
       wr = w.cwiseProduct(r);
       step = lu_p.solve(wr);
       for (Index c = 0; c < np; ++c)
