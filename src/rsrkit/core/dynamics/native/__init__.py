@@ -9,7 +9,10 @@ semi-implicit Euler step and the light projection (the loop residuals and exact 
 of the forward-kinematics engine, fk_engine.hpp). On projected runs whose loops are all
 3d the accelerations come instead from the reduced dynamics on the projection's
 closed-loop tangent ([`rsrkit.core.dynamics.reduced`][] is its Python reference: the same
-accelerations as ``constraintDynamics`` to ~1e-13, without the KKT factorisation).
+accelerations as ``constraintDynamics`` to ~1e-13, without the KKT factorisation), and
+the light projection starts with chord steps on the previous state's factorisation
+(Newton from the integrated state, as Python, where they do not close the loops: the
+same closed configuration).
 Where the light projection cannot
 vouch for a step, the velocity is not finite or Pinocchio raises, the run stops before
 that step and Python redoes it on its own path (the full projection, its errors).
