@@ -198,7 +198,7 @@ def test_the_reduced_dynamics_is_pinocchio_s_constraint_dynamics_on_closed_state
 
 
 @needs_native
-def test_the_compiled_loop_takes_the_reduced_dynamics_on_3d_loops_only(
+def test_the_compiled_loop_takes_the_reduced_dynamics_and_chords_on_3d_loops_only(
     double, double_window, tmp_path, monkeypatch
 ):
     built = []
@@ -211,6 +211,9 @@ def test_the_compiled_loop_takes_the_reduced_dynamics_on_3d_loops_only(
     monkeypatch.setattr(native, "simulator", spy)
     run = track(double, double_window, double_window.q[0])
     assert built[-1].reduced and built[-1].reduced_steps == run.native_steps == 150
+    # the projections closed by chord steps on the previous factorisation (measured 149 of
+    # 150; Newton from the integrated state took the other, as the Python loop does)
+    assert built[-1].chord_steps >= 140
     track(double, double_window, double_window.q[0], SimulationSettings(stabilization="baumgarte"))
     assert not built[-1].reduced  # unprojected states: constraintDynamics
     iso6d = load_robot("5bar_linkage_iso6d", tmp_path)

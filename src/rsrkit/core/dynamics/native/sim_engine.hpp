@@ -105,6 +105,7 @@ class Simulator {
   double rcond_p = 0.0;
   Index reduced_steps = 0;
   bool chord_lu = false;  // lu_p is the previous state's: the projection starts by chords
+  Index chord_steps = 0;  // projections the chords closed
   pinocchio::ProximalSettings prox;
   // buffers
   VectorXd tau0, a, v_step, q_try, dq, target, vm, r, wr, step, motors, held, wanted, tau, clipped, v_start;
@@ -393,6 +394,7 @@ class Simulator {
     if (chord_lu) {
       q_entry = q;
       chorded = chord(q, drift);
+      chord_steps += chorded;
       if (!chorded) q = q_entry;  // Newton from the integrated state, as Python does
     }
     linearize(q);

@@ -150,6 +150,8 @@ PYBIND11_MODULE(_sim_engine, m) {
                     "whether the reduced dynamics replaces constraintDynamics (3d loops)")
       .def_readonly("reduced_steps", &Simulator::reduced_steps,
                     "steps whose accelerations came from the reduced dynamics")
+      .def_readonly("chord_steps", &Simulator::chord_steps,
+                    "projections closed by chord steps on the previous factorisation")
       .def("run", &run,
            "Steps k0 .. k1 - 1 from (q, v), both updated in place; writes rows k0 + 1 .. of "
            "qs, drift, residual and k0 .. of torque. Returns (reached, stop, saturated, "
