@@ -8,9 +8,22 @@
 //      leaves in data.constraint_chol; couplings by the Schur complement of simulation.py.
 //   2. The computed-torque controller, the clip at the effort limits, semi-implicit Euler.
 //   3. The light projection: reduced Newton on the passive joints with the motors held,
+//      its first steps (chords) on the previous state's factorisation where that closes
+//      the loops (one step drifts ~1e-10: the previous Jacobian is close enough), the
+//      exact Jacobian then at the closed state; else Newton from the integrated state as
+//      projection.py does (the same closed configuration within the tolerance),
 //      the loop residuals and exact Jacobian of the forward-kinematics engine
 //      (fk_engine.hpp: Engine::residuals, Engine::jacobian), then the passive velocities
 //      from the closed-loop tangent.
+// Step 1 has a faster twin, the reduced dynamics (reduced.py is its Python reference):
+// on loops that are all 3d (with any couplings) and a square passive block, the
+// accelerations a = T a_m + s on the closed-loop tangent T = [I; -J_p^-1 J_m] of the
+// projection's factorised Jacobian, s the passive accelerations that meet Pinocchio's
+// Baumgarte-corrected loop acceleration (its CONTACT_3D drift terms), and the motors'
+// from T^T M T a_m = tau_m - T^T (h + M s) (M from crba, h from nonLinearEffects): the
+// same accelerations as constraintDynamics to ~1e-12 relative, in a third of its time.
+// It runs on the projected states only (with the projection off, constraintDynamics);
+// where the factorisation is ill-conditioned that step goes through constraintDynamics.
 // Whatever the light path cannot vouch for (a correction too large, too many iterations,
 // an ill-conditioned passive block), a non-finite velocity or an exception of Pinocchio
 // stops the run before that step: Python redoes the step on its own path (the full
@@ -24,6 +37,8 @@
 #include "fk_engine.hpp"
 
 #include "pinocchio/algorithm/constrained-dynamics.hpp"
+#include "pinocchio/algorithm/crba.hpp"
+#include "pinocchio/algorithm/rnea.hpp"
 #include "pinocchio/algorithm/contact-info.hpp"
 #include "pinocchio/algorithm/joint-configuration.hpp"
 #include "pinocchio/algorithm/proximal.hpp"
@@ -58,6 +73,7 @@ struct Setup {
   double mu = 1e-12, accuracy = 1e-12;  // ProximalSettings
   int max_iter = 10;
   bool project = true;                 // the light projection after every step
+  bool reduced = true;                 // the reduced dynamics where it applies
   double tol_length = 0.0, tol_angle = 0.0;  // its closure tolerance (absolute)
   MatrixXd G;                          // coupling rows (couplings x nv)
   VectorXd limit;                      // per motor: effort limit (inf: none)
@@ -82,16 +98,27 @@ class Simulator {
   IndexVector motor_v, passive_v;
   bool continuous = false;
   Data dyn, kinematics;  // one for the dynamics, one for the projection's Jacobians
+  Data red;              // the reduced dynamics' crba and nonLinearEffects
+  bool use_reduced = false;  // every loop 3d and setup.reduced
+  bool factorised = false;   // J, lu_p, rcond_p, Tp hold the Jacobian at the current q
+  bool tangent = false;      // Tp = J_p^-1 J_m at the current q (weighted rows)
+  double rcond_p = 0.0;
+  Index reduced_steps = 0;
+  bool chord_lu = false;  // lu_p is the previous state's: the projection starts by chords
+  Index chord_steps = 0;  // projections the chords closed
   pinocchio::ProximalSettings prox;
   // buffers
   VectorXd tau0, a, v_step, q_try, dq, target, vm, r, wr, step, motors, held, wanted, tau, clipped, v_start;
   MatrixXd directions, Z, shift, Xm, Xg, Xc, Rm, J, Jp, Jm, GXg, rhs, mu_c;
+  MatrixXd T, MT, Mr, Mrinv, Tp;  // reduced dynamics
+  VectorXd b, s_acc, hs, am, q_entry;
+  Eigen::LLT<MatrixXd> llt_r;
   Eigen::PartialPivLU<MatrixXd> lu_tau, lu_p, lu_g;
 
   Simulator(const Model &model, rsrkit_native::Spec spec, const ConstraintModels &cms,
             Setup s)
       : kin(model, std::move(spec)), constraints(cms), setup(std::move(s)), dyn(model),
-        kinematics(model), prox(setup.accuracy, setup.mu, setup.max_iter) {
+        kinematics(model), red(model), prox(setup.accuracy, setup.mu, setup.max_iter) {
     nq = model.nq;
     nv = model.nv;
     nm = kin.nm;
@@ -114,6 +141,20 @@ class Simulator {
     passive_v = kin.spec.passive_v;
     for (char c : kin.spec.motor_continuous) continuous = continuous || c;
     pinocchio::initConstraintDynamics(model, dyn, constraints, constraint_datas);
+    // on the closed states of the projection only: off them (Baumgarte alone, drift ~1e-9)
+    // its tangent, the FK engine's, and Pinocchio's constraint rows differ by O(drift)
+    use_reduced = setup.reduced && setup.project;
+    for (const auto &cm : constraints)
+      use_reduced = use_reduced && cm.type == pinocchio::CONTACT_3D;
+    T.setZero(nv, nm);
+    for (Index k = 0; k < nm; ++k) T(motor_v[k], k) = 1.0;
+    MT.resize(nv, nm);
+    Mr.resize(nm, nm);
+    Mrinv.resize(nm, nm);
+    b.resize(kin.rows);
+    s_acc.setZero(nv);
+    hs.resize(nv);
+    am.resize(nm);
     const Index kkt = loop_rows + nv;
     tau0.setZero(nv);
     a.resize(nv);
@@ -173,6 +214,108 @@ class Simulator {
   // (a at zero motor torque in `a`, the regularised response Xm, the converged one Xc):
   // ConstrainedDynamics.responses.
   void responses(const VectorXd &q, const VectorXd &v) {
+    if (use_reduced) {
+      if (!factorised) {
+        linearize(q);
+        factorise();
+        rcond_p = lu_p.rcond();
+      }
+      if (rcond_p > LU_RCOND_FLOOR) {
+        reduced_responses(q, v);
+        ++reduced_steps;
+        return;
+      }
+    }
+    kkt_responses(q, v);
+  }
+
+  // The weighted passive block of J and its LU.
+  void factorise() {
+    const VectorXd &w = kin.row_weight;
+    for (Index c = 0; c < np; ++c) Jp.col(c) = J.col(passive_v[c]).cwiseProduct(w);
+    lu_p.compute(Jp);
+    tangent = false;
+  }
+
+  // Tp = J_p^-1 J_m (weighted rows) from the current factorisation, once per q.
+  void passive_tangent() {
+    if (tangent) return;
+    const VectorXd &w = kin.row_weight;
+    for (Index c = 0; c < nm; ++c) Jm.col(c) = J.col(motor_v[c]).cwiseProduct(w);
+    Tp = lu_p.solve(Jm);
+    tangent = true;
+  }
+
+  // The reduced dynamics (file comment; reduced.py): J and lu_p at q, the forward
+  // kinematics of q in `kinematics`. Leaves a, Xm and Xc (both the exact response).
+  void reduced_responses(const VectorXd &q, const VectorXd &v) {
+    const Model &model = kin.model;
+    pinocchio::crba(model, red, q);
+    red.M.triangularView<Eigen::StrictlyLower>() = red.M.transpose().triangularView<Eigen::StrictlyLower>();
+    pinocchio::nonLinearEffects(model, red, q, v);
+    const Eigen::Vector3d g = model.gravity.linear();
+    // the right-hand side of J a = b: loops (Pinocchio's CONTACT_3D, J ~ -its Jacobian)
+    Index row = 0;
+    for (const auto &cm : constraints) {
+      Eigen::Vector3d p[2], vl[2], al[2];
+      Eigen::Matrix3d R[2];
+      const Index joints[2] = {(Index)cm.joint1_id, (Index)cm.joint2_id};
+      const pinocchio::SE3 *places[2] = {&cm.joint1_placement, &cm.joint2_placement};
+      for (int e = 0; e < 2; ++e) {
+        const Index j = joints[e];
+        const pinocchio::SE3 &Mc = *places[e];
+        if (j == 0) {
+          R[e] = Mc.rotation();
+          p[e] = Mc.translation();
+          vl[e].setZero();
+          al[e].setZero();
+          continue;
+        }
+        const pinocchio::SE3 oMc = kinematics.oMi[j] * Mc;
+        R[e] = oMc.rotation();
+        p[e] = oMc.translation();
+        // nonLinearEffects' a_gf carries gravity: a = a_gf - oMi^-1 (-g)
+        pinocchio::Motion aj = red.a_gf[j];
+        aj.linear() += kinematics.oMi[j].rotation().transpose() * g;
+        const pinocchio::Motion vc = Mc.actInv(red.v[j]);
+        const pinocchio::Motion ac = Mc.actInv(aj);
+        vl[e] = vc.linear();
+        al[e] = ac.linear() + vc.angular().cross(vc.linear());
+      }
+      const Eigen::Matrix3d R12 = R[0].transpose() * R[1];
+      const Eigen::Vector3d r3 = R[0].transpose() * (p[1] - p[0]);
+      const Eigen::Vector3d vel_err = vl[0] - R12 * vl[1];
+      const Eigen::Vector3d gamma = al[0] - R12 * al[1];
+      const auto &bg = cm.m_baumgarte_parameters;
+      b.segment<3>(row) = gamma + bg.Kd * vel_err - bg.Kp * r3;
+      row += 3;
+    }
+    if (ng) {
+      b.segment(row, ng).noalias() = -setup.loop_kd * (setup.G * v);
+      Index i = 0;
+      for (const auto &c : kin.spec.couplings)
+        b[row + i++] -= setup.loop_kp * (q[c.follower_q] - c.multiplier * q[c.leader_q] - c.offset);
+    }
+    wr = kin.row_weight.cwiseProduct(b);
+    step = lu_p.solve(wr);
+    for (Index c = 0; c < np; ++c) s_acc[passive_v[c]] = step[c];
+    passive_tangent();
+    for (Index c = 0; c < np; ++c) T.row(passive_v[c]) = -Tp.row(c);
+    MT.noalias() = red.M * T;
+    Mr.noalias() = T.transpose() * MT;
+    hs = red.nle;
+    hs.noalias() += red.M * s_acc;
+    am.noalias() = -(T.transpose() * hs);
+    llt_r.compute(Mr);
+    Mrinv = llt_r.solve(MatrixXd::Identity(nm, nm));
+    Xm.noalias() = T * Mrinv;
+    a = s_acc;
+    a.noalias() += Xm * am;
+    Xc.bottomRows(nv) = Xm;
+  }
+
+  // The KKT path: Pinocchio's constraintDynamics and the coupling Schur complement.
+  void kkt_responses(const VectorXd &q, const VectorXd &v) {
     a = pinocchio::constraintDynamics(kin.model, dyn, q, v, tau0, constraints,
                                       constraint_datas, prox);
     Z = directions;
@@ -202,6 +345,43 @@ class Simulator {
     }
   }
 
+  // Chord iterations for the projection: reduced Newton steps on the previous state's
+  // factorisation (lu_p), residuals only, from the integrated state q (updated in place;
+  // drift: its error). True when they closed the loops within the tolerance in at most
+  // LIGHT_ITERATIONS small steps (and one more); the exact Jacobian is then taken at the
+  // closed q.
+  bool chord(VectorXd &q, double &drift) {
+    const VectorXd &w = kin.row_weight;
+    pinocchio::forwardKinematics(kin.model, kinematics, q);
+    kin.residuals(kinematics, q, r);
+    double gap, angle;
+    errors(gap, angle);
+    drift = std::max(gap, angle);
+    // until closed, then one step more: a chord converges linearly, and the extra step
+    // takes the loops from just inside the tolerance to round-off, as Newton's last does
+    int closed_steps = 0;
+    for (int it = 0; closed_steps < 2; ++it) {
+      const bool closed = gap <= setup.tol_length && angle <= setup.tol_angle;
+      if (closed) ++closed_steps;
+      else if (closed_steps) return false;  // the extra step opened them again
+      if (closed_steps == 2) break;
+      if (it == LIGHT_ITERATIONS + 1) return false;
+      wr = w.cwiseProduct(r);
+      step = lu_p.solve(wr);
+      for (Index c = 0; c < np; ++c)
+        if (!(std::abs(step[c]) <= setup.max_step[c])) return false;  // also NaN
+      dq.setZero();
+      for (Index c = 0; c < np; ++c) dq[passive_v[c]] = -step[c];
+      pinocchio::integrate(kin.model, q, dq, q_try);
+      q = q_try;
+      if (continuous) hold(q);
+      pinocchio::forwardKinematics(kin.model, kinematics, q);
+      kin.residuals(kinematics, q, r);
+      errors(gap, angle);
+    }
+    return true;
+  }
+
   // The light projection of (q, v) in place; false where it cannot vouch for its answer.
   bool project(VectorXd &q, VectorXd &v, double &drift, double &residual) {
     const VectorXd &w = kin.row_weight;
@@ -209,14 +389,20 @@ class Simulator {
       compute_held(q);
       hold(q);
     }
-    linearize(q);
     double gap, angle;
+    bool chorded = false;
+    if (chord_lu) {
+      q_entry = q;
+      chorded = chord(q, drift);
+      chord_steps += chorded;
+      if (!chorded) q = q_entry;  // Newton from the integrated state, as Python does
+    }
+    linearize(q);
     errors(gap, angle);
-    drift = std::max(gap, angle);
+    if (!chorded) drift = std::max(gap, angle);
     int it = 0;
     while (true) {
-      for (Index c = 0; c < np; ++c) Jp.col(c) = J.col(passive_v[c]).cwiseProduct(w);
-      lu_p.compute(Jp);
+      factorise();
       if (gap <= setup.tol_length && angle <= setup.tol_angle) break;
       if (it == LIGHT_ITERATIONS) return false;
       ++it;
@@ -232,13 +418,14 @@ class Simulator {
       linearize(q);
       errors(gap, angle);
     }
-    if (!(lu_p.rcond() > LU_RCOND_FLOOR)) return false;
-    for (Index c = 0; c < nm; ++c) Jm.col(c) = J.col(motor_v[c]).cwiseProduct(w);
+    rcond_p = lu_p.rcond();
+    if (!(rcond_p > LU_RCOND_FLOOR)) return false;
+    factorised = true;  // J, lu_p and rcond_p are those of the projected q
+    passive_tangent();  // the next step's reduced dynamics reuses it
     for (Index c = 0; c < nm; ++c) vm[c] = v[motor_v[c]];
     v.setZero();
     for (Index c = 0; c < nm; ++c) v[motor_v[c]] = vm[c];
-    wr.noalias() = Jm * vm;
-    step = lu_p.solve(wr);
+    step.noalias() = Tp * vm;
     for (Index c = 0; c < np; ++c) v[passive_v[c]] = -step[c];
     residual = std::max(gap, angle);
     return true;
@@ -254,6 +441,7 @@ class Simulator {
     Outcome out;
     out.reached = k0;
     VectorXd q_next(nq);
+    factorised = chord_lu = false;  // q comes from outside
     for (Index k = k0; k < k1; ++k) {
       try {
         responses(q, v);
@@ -285,6 +473,8 @@ class Simulator {
       }
       v_step = setup.dt * v;
       pinocchio::integrate(kin.model, q, v_step, q_next);
+      chord_lu = factorised;  // the projection may start on this state's factorisation
+      factorised = false;
       double d = 0.0, res = 0.0;
       if (setup.project) {
         const auto tick = clock::now();
