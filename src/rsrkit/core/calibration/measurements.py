@@ -17,7 +17,6 @@ file, the row (its line number, 1 = the header) and the column.
 from __future__ import annotations
 
 import csv
-import io
 import math
 import os
 from dataclasses import dataclass
@@ -27,8 +26,9 @@ import numpy as np
 
 from ..._validate import brief
 from ...errors import MeasurementError
-from ...limits import LIMIT_TOLERANCE, MAX_CSV_BYTES, MAX_CSV_ROWS
+from ...limits import LIMIT_TOLERANCE, MAX_CSV_ROWS
 from ..analysis.end_effector import choose_platform
+from ..io.files import read_csv
 from ..model.closed_loop import ModelLike, closed_loop_of
 from ..model.configuration import check_frames
 
@@ -185,29 +185,7 @@ def read_measurements(
     cl = closed_loop_of(model)
     path = Path(path)
     source = str(path)
-    try:
-        if not path.is_file():
-            raise MeasurementError(f"{source}: not a file")
-        size = path.stat().st_size
-        if size > MAX_CSV_BYTES:
-            raise MeasurementError(
-                f"{source}: {size} bytes, above the limit of {MAX_CSV_BYTES} "
-                "(rsrkit.limits.MAX_CSV_BYTES)"
-            )
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise MeasurementError(f"{source}: cannot read: {exc.strerror}") from None
-    try:
-        text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise MeasurementError(f"{source}: not UTF-8 text (byte {exc.start})") from None
-    rows = csv.reader(io.StringIO(text))
-    try:
-        header = next(rows)
-    except StopIteration:
-        raise MeasurementError(f"{source}: empty file; expected a header line") from None
-    except csv.Error as exc:
-        raise MeasurementError(f"{source}: not CSV: {exc}") from None
+    header, rows = read_csv(path, MeasurementError)
     motors = tuple(cl.actuation.motors)
     where = _columns(header, motors, source)
     pose = "rx" in where

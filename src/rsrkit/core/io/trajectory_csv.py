@@ -16,7 +16,6 @@ the file, the row and the column.
 from __future__ import annotations
 
 import csv
-import io
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -26,7 +25,8 @@ import numpy as np
 
 from ..._validate import brief
 from ...errors import ModelFormatError
-from ...limits import MAX_CSV_BYTES, MAX_CSV_ROWS
+from ...limits import MAX_CSV_ROWS
+from .files import read_csv
 
 __all__ = ["FRAME_COLUMNS", "TrajectoryTable", "read_trajectory_csv"]
 
@@ -80,29 +80,7 @@ def read_trajectory_csv(path: str | Path, motors: Sequence[str]) -> TrajectoryTa
     """Read and check a trajectory CSV for a mechanism with ``motors`` (module docstring)."""
     path = Path(path)
     source = str(path)
-    try:
-        size = path.stat().st_size
-        if not path.is_file():
-            raise ModelFormatError(f"{source}: not a file")
-        if size > MAX_CSV_BYTES:
-            raise ModelFormatError(
-                f"{source}: {size} bytes, above the limit of {MAX_CSV_BYTES} "
-                "(rsrkit.limits.MAX_CSV_BYTES)"
-            )
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise ModelFormatError(f"{source}: cannot read: {exc.strerror}") from None
-    try:
-        text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise ModelFormatError(f"{source}: not UTF-8 text (byte {exc.start})") from None
-    rows = csv.reader(io.StringIO(text))
-    try:
-        header = next(rows)
-    except StopIteration:
-        raise ModelFormatError(f"{source}: empty file; expected a header line") from None
-    except csv.Error as exc:
-        raise ModelFormatError(f"{source}: not CSV: {exc}") from None
+    header, rows = read_csv(path)
     kind, columns = _header(header, motors, source)
     width = len(columns) + 1
     data: list[list[float]] = []
