@@ -342,6 +342,20 @@ def test_a_module_of_another_calling_convention_is_refused(tmp_path):
     assert header_abi(tmp_path / "missing.hpp", "RSRKIT_FK_ENGINE_ABI") is None
 
 
+def test_a_module_built_against_another_pinocchio_is_refused():
+    """One rule in rsrkit._native for every compiled module that links Pinocchio."""
+    from rsrkit.core.dynamics import native as sim_native
+
+    for loader, abi in ((native, native.ABI), (sim_native, sim_native.ABI)):
+        other = type("Other", (), {"ABI": abi, "PINOCCHIO_VERSION": "0.0.1"})
+        module, status = loader._load({}, lambda name, m=other: m)
+        assert module is None
+        assert status == (
+            f"built against pinocchio 0.0.1, running {pin.__version__}: "
+            "reinstall rsrkit to rebuild it"
+        )
+
+
 def test_without_the_engine_rsrkit_says_so_once_and_solves_in_python(capsys):
     def missing(name):
         raise ImportError(f"No module named {name!r}")

@@ -4,9 +4,11 @@ The build (``CMakeLists.txt``, run by scikit-build-core at install time) puts ea
 next to its Python package with one line in that folder's ``BUILD_STATUS``: how it was
 built, or why not (a pure-Python install without a compiler, ``RSRKIT_BUILD_NATIVE=0``).
 A module is used when ``RSRKIT_NATIVE`` is not ``0``, it imports, and its ``ABI``
-(calling convention) is the one the Python side expects; otherwise the caller runs its
-Python code, and the status line says why. The expected number is written once, in a
-header the module is compiled with (:func:`header_abi`).
+(calling convention) is the one the Python side expects, and a module linked against
+Pinocchio (it says which version in ``PINOCCHIO_VERSION``) was built against the one that
+runs; otherwise the caller runs its Python code, and the status line says why. The
+expected number is written once, in a header the module is compiled with
+(:func:`header_abi`).
 """
 
 from __future__ import annotations
@@ -55,4 +57,13 @@ def load_extension(
         return None, "the calling-convention header is missing: reinstall rsrkit"
     if getattr(module, "ABI", None) != abi:
         return None, "the compiled module is from another rsrkit version: reinstall rsrkit"
+    built_with = getattr(module, "PINOCCHIO_VERSION", None)
+    if built_with is not None:
+        import pinocchio  # loaded already by every caller (the module links its library)
+
+        if built_with != pinocchio.__version__:
+            return None, (
+                f"built against pinocchio {built_with}, running {pinocchio.__version__}: "
+                "reinstall rsrkit to rebuild it"
+            )
     return module, ""

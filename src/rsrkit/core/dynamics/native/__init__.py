@@ -27,13 +27,14 @@ not the passive structure's. ``RSRKIT_NATIVE=0`` turns it off; when it cannot be
 from __future__ import annotations
 
 import contextlib
+import importlib
 import os
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pinocchio as pin  # first: loads libpinocchio_default, which the extension links
+import pinocchio  # noqa: F401  (first: loads libpinocchio_default, which the extension links)
 
 from ...._native import header_abi, load_extension
 
@@ -46,18 +47,12 @@ ABI = header_abi(_HERE / "sim_abi.hpp", "RSRKIT_SIM_ENGINE_ABI")
 
 def _load(
     environ: dict[str, str] | os._Environ = os.environ,
-    importer: Callable[[str], Any] | None = None,
+    importer: Callable[[str], Any] = importlib.import_module,
 ) -> tuple[Any, str]:
     """(extension module or None, one-line status)."""
-    kwargs = {} if importer is None else {"importer": importer}
-    module, why = load_extension(f"{__name__}._sim_engine", _HERE, ABI, environ, **kwargs)
+    module, why = load_extension(f"{__name__}._sim_engine", _HERE, ABI, environ, importer)
     if module is None:
         return None, why
-    if module.PINOCCHIO_VERSION != pin.__version__:
-        return None, (
-            f"built against pinocchio {module.PINOCCHIO_VERSION}, running {pin.__version__}: "
-            "reinstall rsrkit to rebuild it"
-        )
     return module, f"native C++ simulation loop (pinocchio {module.PINOCCHIO_VERSION})"
 
 

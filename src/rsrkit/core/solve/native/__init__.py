@@ -32,7 +32,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import pinocchio as pin  # first: loads libpinocchio_default, which the extension links
+import pinocchio  # noqa: F401  (first: loads libpinocchio_default, which the extension links)
 
 from ...._native import header_abi, load_extension
 from ....errors import ParameterError
@@ -73,11 +73,6 @@ def _load(
     module, why = load_extension(f"{__name__}._fk_engine", _HERE, ABI, environ, importer)
     if module is None:
         return None, why
-    if module.PINOCCHIO_VERSION != pin.__version__:
-        return None, (
-            f"built against pinocchio {module.PINOCCHIO_VERSION}, running {pin.__version__}: "
-            "reinstall rsrkit to rebuild it"
-        )
     return module, f"native C++ forward kinematics (pinocchio {module.PINOCCHIO_VERSION})"
 
 
