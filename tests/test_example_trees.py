@@ -155,14 +155,17 @@ def test_the_mjcf_export_of_solo12_has_pinocchios_kinematics(tmp_path):
     assert worst < 1e-9
 
 
-def test_a_frame_name_shared_by_two_frames_is_refused_in_one_line(capsys):
-    """b1_z1 names a fixed joint and its child body alike: Pinocchio's getFrameId cannot
-    choose, so naming it is a one-line refusal (exit 2), not a traceback."""
+def test_a_frame_name_shared_by_a_fixed_joint_and_its_body_is_answered(capsys):
+    """b1_z1 names a fixed joint and its child body alike: Pinocchio's getFrameId(name)
+    raises, yet the two frames are one place, so naming it answers with that place."""
     mech = rsrkit.load("b1_z1")
-    shared = [f for f in mech.model.frames if f.name == "gripperStator"]
+    shared = [i for i, f in enumerate(mech.model.frames) if f.name == "gripperStator"]
     assert len(shared) == 2  # the premise, read from the model itself
-    with pytest.raises(rsrkit.errors.ParameterError, match="2 frames named 'gripperStator'"):
-        mech.forward_kinematics(mech.motor_values(mech.q0), frames=["gripperStator"])
-    assert main(["fk", "--model", "b1_z1", "--frame", "gripperStator"]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "frames named 'gripperStator'" in err[0]
+    sol = mech.forward_kinematics(mech.motor_values(mech.q0), frames=["gripperStator"])
+    data = mech.model.createData()
+    pin.framesForwardKinematics(mech.model, data, sol.q)
+    for i in shared:
+        err = np.abs(sol.frames["gripperStator"].homogeneous - data.oMf[i].homogeneous).max()
+        assert err < 1e-12
+    assert main(["fk", "--model", "b1_z1", "--frame", "gripperStator"]) == 0
+    assert "gripperStator" in capsys.readouterr().out

@@ -22,6 +22,7 @@ from .test_mjcf_in import FOUR_BAR, WELDED
 mujoco = pytest.importorskip("mujoco")
 
 DATA = Path(__file__).parent / "data" / "robots"
+MJCF_DATA = Path(__file__).parent / "data" / "robots_mjcf"
 
 # A tetrahedron, the mesh of the ball's body.
 MESH = "v 0 0 0\nv 0.02 0 0\nv 0 0.02 0\nv 0 0 0.02\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n"
@@ -132,10 +133,37 @@ def test_four_bar_converts_to_the_same_mechanism(sources, tmp_path):
     assert mech.dof().mobility == 1
     count = _check_against_mujoco(sources / "fourbar.xml", out, [[-0.6], [0.0], [0.25], [0.7]])
     assert count == 4  # base, crank, coupler, rocker
-    # the body and the joint "rocker" share a name: said atop the URDF, refused when named
-    assert "links rocker are named like joints" in (out / "robot.urdf").read_text()
-    with pytest.raises(rsrkit.errors.ParameterError, match="2 frames named 'rocker'"):
-        mech.check_frames(["rocker"])
+    # the body and the joint "rocker" share a name: two frames at one place, either answers
+    model = mech.model
+    shared = [i for i, f in enumerate(model.frames) if f.name == "rocker"]
+    assert len(shared) == 2  # the premise, read from the model itself
+    q = mech.forward_kinematics([0.25]).q
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, q)
+    (placement,) = mech.frame_placements(q, ["rocker"]).values()
+    for i in shared:
+        assert np.abs(placement.homogeneous - data.oMf[i].homogeneous).max() < 1e-15
+
+
+def test_menagerie_cassie_converts_and_its_shared_frame_names_are_answered(tmp_path, capsys):
+    """Menagerie's Cassie names bodies like their joints ("right-foot-crank", its default
+    end effector): once converted, each such name is a JOINT and a BODY frame at one
+    place, and FK of the converted robot answers there, as plain Pinocchio puts both."""
+    source = MJCF_DATA / "menagerie_agility_cassie" / "cassie.xml"
+    out = tmp_path / "cassie"
+    assert main(["convert", str(source), str(out)]) == 0
+    mech = rsrkit.load(out)
+    name = mech.closed_loop.end_effectors[-1]
+    shared = [i for i, f in enumerate(mech.model.frames) if f.name == name]
+    assert len(shared) == 2  # the premise, read from the model itself
+    sol = mech.forward_kinematics(mech.motor_values(mech.q0))
+    data = mech.model.createData()
+    pin.framesForwardKinematics(mech.model, data, sol.q)
+    for i in shared:
+        assert np.abs(sol.frames[name].homogeneous - data.oMf[i].homogeneous).max() < 1e-12
+    capsys.readouterr()
+    assert main(["fk", "--model", str(out)]) == 0
+    assert name in capsys.readouterr().out
 
 
 def test_a_weld_converts_to_a_6d_loop_that_mujoco_holds(sources, tmp_path):

@@ -21,6 +21,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import ModelFormatError, ParameterError
+from .frames import frame_id
 
 __all__ = [
     "LOOP_ROWS",
@@ -120,8 +121,8 @@ def make_loop_closures(
                     f"{source}: loop frame {name!r} does not exist in the URDF; frames with "
                     f"'closedloop' in their name: {_similar_frames(model)}"
                 )
-        fa = model.frames[model.getFrameId(a)]
-        fb = model.frames[model.getFrameId(b)]
+        fa = model.frames[frame_id(model, a)]
+        fb = model.frames[frame_id(model, b)]
         if fa.parentJoint == fb.parentJoint:
             raise ModelFormatError(
                 f"{source}: loop {a}-{b} joins two frames of the same body (joint "

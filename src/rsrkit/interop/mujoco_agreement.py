@@ -27,6 +27,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..core.dynamics.inverse_dynamics import gravity_compensation
+from ..core.frames import frame_id
 from ..core.mechanism import Mechanism
 from .mjcf import MjcfSettings, mjcf_xml
 from .mujoco_check import (
@@ -147,7 +148,7 @@ def _fixed_frames(mech: Mechanism, q: np.ndarray, names) -> list[str]:
     out = []
     for name in names:
         Jf = pin.getFrameJacobian(
-            mech.model, data, mech.model.getFrameId(name), pin.ReferenceFrame.LOCAL
+            mech.model, data, frame_id(mech.model, name), pin.ReferenceFrame.LOCAL
         )
         if np.abs(Jf @ N).max() <= _FIXED:
             out.append(name)

@@ -46,6 +46,7 @@ from ..core.analysis.screws import (
     joint_twists,
     spherical_twists,
 )
+from ..core.frames import frame_id
 from ..errors import ParameterError, SingularityError
 from .layout import stack_names
 from .stack import Stack
@@ -189,7 +190,7 @@ def analyse_branch(mech: Stack, q: np.ndarray, layer: int, leg: int) -> BranchAn
     model, data = mech.model, mech.model.createData()
     pin.framesForwardKinematics(model, data, q)
     names = stack_names(len(mech.layers))[layer - 1].legs[leg - 1]
-    knee = data.oMf[model.getFrameId(names.frame_a)].translation.copy()
+    knee = data.oMf[frame_id(model, names.frame_a)].translation.copy()
     first = joint_twists(model, data, q, [names.input_joint])
     last = joint_twists(model, data, q, [names.passive_joint])
     last = ScrewSystem(-last.matrix, last.kind, last.frame, last.labels)

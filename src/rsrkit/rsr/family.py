@@ -17,6 +17,7 @@ from functools import cached_property
 import numpy as np
 import pinocchio as pin
 
+from ..core.frames import frame_id
 from ..core.loops import Actuation
 from ..core.model import Family, ModePairs
 from ..core.model.motors import motor_map
@@ -274,7 +275,7 @@ def stack_family(stack: MirrorStack) -> Family:
             DESIGNED,
             OTHER,
         )
-    platform_ids = [stack.model.getFrameId(layer.platform) for layer in stack.layers]
+    platform_ids = [frame_id(stack.model, layer.platform) for layer in stack.layers]
     return Family(
         name="rsr",
         designed_mode=DESIGNED if classifiable else None,

@@ -24,6 +24,7 @@ import numpy as np
 import pinocchio as pin
 
 from .._validate import brief
+from ..core.frames import frame_id
 from ..core.solve.forward import ForwardSolution
 from ..core.solve.inverse import FrameTarget
 from ..errors import ParameterError, RsrkitError, SingularityError, UnreachableError
@@ -421,7 +422,7 @@ def frame_ik_seeds(stack: MirrorStack, targets: Sequence[FrameTarget]) -> list[n
     layer_of = {layer.platform_frame: layer.layer for layer in stack.layers}
     seeds: list[np.ndarray] = []
     for target in targets:
-        k = layer_of.get(stack.model.getFrameId(target.frame))
+        k = layer_of.get(frame_id(stack.model, target.frame))
         if k is not None:
             seeds += _leg_root_inputs(stack, _family_task(stack, target, k), k)
     return seeds

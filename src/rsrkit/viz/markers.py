@@ -18,6 +18,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..core.analysis.screw_axes import ScrewAxis
+from ..core.frames import frame_id
 from ..core.mechanism import Mechanism
 
 __all__ = [
@@ -98,10 +99,10 @@ class SceneMarkers:
             # Not "<root>/frames": Pinocchio's visualizer owns that group and hides it.
             markers.append(FrameMarker(f"{root}/triads/world", 0, True))
             for name in mech.end_effectors:
-                markers.append(FrameMarker(f"{root}/triads/{name}", model.getFrameId(name), True))
+                markers.append(FrameMarker(f"{root}/triads/{name}", frame_id(model, name), True))
         if knees:
             for k, closure in enumerate(mech.closures, start=1):
-                frame = model.getFrameId(closure.frame_a)
+                frame = frame_id(model, closure.frame_a)
                 markers.append(FrameMarker(f"{root}/knees/knee{k}", frame, False))
         self.markers: tuple[FrameMarker, ...] = tuple(markers)
 

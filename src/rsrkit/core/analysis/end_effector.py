@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import pinocchio as pin
 
-from ...errors import UnknownNameError
+from ..frames import frame_id
 from ..model.closed_loop import ModelLike, closed_loop_of
 
 __all__ = [
@@ -84,23 +84,19 @@ def choose_platform(mechanism: ModelLike, platform: str | None = None) -> Platfo
     cl = closed_loop_of(mechanism)
     model = cl.model
     if platform is not None:
-        if not isinstance(platform, str) or not model.existFrame(platform):
-            names = sorted({f.name for f in model.frames})
-            raise UnknownNameError(
-                f"{cl.name} has no frame {platform!r}; frames: {', '.join(names)}"
-            )
-        fid = model.getFrameId(platform)
-        return PlatformChoice(fid, platform, "frame named by the caller")
+        return PlatformChoice(
+            frame_id(model, platform, cl.name), platform, "frame named by the caller"
+        )
     if cl.platform is not None:
         name = cl.platform
-        return PlatformChoice(model.getFrameId(name), name, "the mechanism's platform")
+        return PlatformChoice(frame_id(model, name), name, "the mechanism's platform")
     if cl.end_effectors_given and cl.end_effectors:
         name = cl.end_effectors[-1]
-        return PlatformChoice(model.getFrameId(name), name, "the mechanism's last end effector")
+        return PlatformChoice(frame_id(model, name), name, "the mechanism's last end effector")
     for name in END_EFFECTOR_NAMES:
         if model.existFrame(name):
             return PlatformChoice(
-                model.getFrameId(name), name, f"frame named {name!r} (end-effector names)"
+                frame_id(model, name), name, f"frame named {name!r} (end-effector names)"
             )
     loop_joints = {c.joint_a for c in cl.closures} | {c.joint_b for c in cl.closures}
     for fid, frame in enumerate(model.frames):
@@ -153,10 +149,10 @@ def _body_frame(model: pin.Model, joint: int, anchors: Sequence[str] = ()) -> in
         if name in END_EFFECTOR_NAMES or named_like_end_effector(name):
             return fid
     if not bodies:
-        return model.getFrameId(model.names[joint])
+        return model.getFrameId(model.names[joint], pin.FrameType.JOINT)
     held = dict.fromkeys(bodies, 0)
     for name in anchors:
-        fid = model.getFrameId(name)
+        fid = frame_id(model, name)
         if model.frames[fid].parentJoint != joint:
             continue
         for _ in range(model.nframes):  # up the welded frames to the nearest other body

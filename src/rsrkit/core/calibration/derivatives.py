@@ -22,6 +22,7 @@ import numpy as np
 import pinocchio as pin
 
 from ...errors import ConvergenceError, RsrkitError
+from ..frames import frame_id
 from ..loops import coupling_matrix
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..model.configuration import check_frames
@@ -86,11 +87,11 @@ class Layout:
 def layout(cl: ClosedLoopModel, parameters: ParameterSet, values, frame: str) -> Layout:
     model = cl.model
     steps = placement_steps(model, parameters, values).steps
-    fid = model.getFrameId(frame)
+    fid = frame_id(model, frame)
     motor_v = set(int(v) for v in cl.motors.v)
     passive_v = np.array([v for v in range(cl.nv) if v not in motor_v], dtype=int)
     frame_joint = model.frames[fid].parentJoint
-    anchors = {fid} | {model.getFrameId(n) for c in cl.closures for n in (c.frame_a, c.frame_b)}
+    anchors = {fid} | {frame_id(model, n) for c in cl.closures for n in (c.frame_a, c.frame_b)}
     moves = {}
     for anchor in anchors:
         matrix = np.zeros((len(steps), len(parameters)))
@@ -104,7 +105,7 @@ def layout(cl: ClosedLoopModel, parameters: ParameterSet, values, frame: str) ->
         local = np.array([steps[k].prefix.action @ steps[k].twist for k in columns]).T
         bases.append((base, columns, local.reshape(6, -1)))
     loops = tuple(
-        moves[model.getFrameId(c.frame_b)] - moves[model.getFrameId(c.frame_a)] for c in cl.closures
+        moves[frame_id(model, c.frame_b)] - moves[frame_id(model, c.frame_a)] for c in cl.closures
     )
     rows = coupling_matrix(cl.nv, cl.couplings)
     return Layout(fid, frame_joint, passive_v, tuple(steps), moves, tuple(bases), loops, rows)

@@ -29,6 +29,7 @@ import numpy as np
 import pinocchio as pin
 
 from ...errors import ParameterError, UnknownNameError
+from ..frames import frame_id
 from ..loops import LoopClosure
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_model, closed_loop_of
 from ..model.motors import motor_values
@@ -450,8 +451,8 @@ def with_tree(
 def _anchored(closure: LoopClosure, tree: pin.Model) -> LoopClosure:
     """``closure`` with its frames' placements read from ``tree`` (a moved fixed joint
     moves them)."""
-    a = tree.frames[tree.getFrameId(closure.frame_a)].placement
-    b = tree.frames[tree.getFrameId(closure.frame_b)].placement
+    a = tree.frames[frame_id(tree, closure.frame_a)].placement
+    b = tree.frames[frame_id(tree, closure.frame_b)].placement
     if a.isApprox(closure.placement_a, 0.0) and b.isApprox(closure.placement_b, 0.0):
         return closure
     return replace(closure, placement_a=a.copy(), placement_b=b.copy())

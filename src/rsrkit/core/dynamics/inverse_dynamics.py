@@ -37,6 +37,7 @@ import pinocchio as pin
 
 from ..._validate import brief, finite_scalar, finite_vector
 from ...errors import ParameterError, SingularityError, UnderactuatedError
+from ..frames import frame_id
 from ..loops import constraint_datas
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..model.configuration import check_configuration, check_frames
@@ -197,7 +198,7 @@ def _with_payloads(cl: ClosedLoopModel, payloads: Sequence[Payload]) -> pin.Mode
     model = pin.Model(cl.model)
     for p in payloads:
         (name,) = check_frames(cl, [p.frame])
-        frame = model.frames[model.getFrameId(name)]
+        frame = model.frames[frame_id(model, name)]
         lever = frame.placement.act(np.asarray(p.offset))
         point = pin.Inertia(p.mass, lever, np.zeros((3, 3)))
         model.inertias[frame.parentJoint] = model.inertias[frame.parentJoint] + point

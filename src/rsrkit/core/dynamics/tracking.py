@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
+from ..frames import frame_id
 from ..model.closed_loop import ModelLike, closed_loop_of
 from ..model.motors import motor_values
 from ..solve.forward import forward_kinematics
@@ -107,7 +108,7 @@ def track_reference(
     motor_error = np.abs(motors - run.reference).max(axis=1)
     frame_error = rotation_error = None
     if frame is not None and targets is not None and target_time is not None:
-        fid = cl.model.getFrameId(frame)
+        fid = frame_id(cl.model, frame)
         data = cl.model.createData()
         picks = np.clip(np.searchsorted(run.time, target_time), 0, run.time.size - 1)
         before = np.clip(picks - 1, 0, run.time.size - 1)

@@ -11,8 +11,9 @@ import numpy as np
 import pinocchio as pin
 
 from ..._validate import brief, finite_scalar
-from ...errors import ParameterError, UnknownNameError
+from ...errors import ParameterError
 from ...limits import MAX_MAGNITUDE
+from ..frames import frame_id
 from .limits import reduced, spans_full_turn
 
 if TYPE_CHECKING:
@@ -212,24 +213,12 @@ def check_tolerance(cl: ClosedLoopModel, tol: float | None) -> float:
 
 
 def check_frames(cl: ClosedLoopModel, frames: Sequence[str] | str) -> tuple[str, ...]:
-    """Frame names, each checked to exist."""
+    """Frame names, each checked to name one frame ([`frame_id`][])."""
     if isinstance(frames, str):
         frames = (frames,)
-    out = []
-    model = cl.model
     for name in frames:
-        if not isinstance(name, str) or not model.existFrame(name):
-            known = sorted({f.name for f in model.frames})
-            shown = ", ".join(known[:40]) + (", ..." if len(known) > 40 else "")
-            raise UnknownNameError(f"{cl.name} has no frame {brief(name)}; frames: {shown}")
-        kinds = [str(f.type).rsplit(".", 1)[-1] for f in model.frames if f.name == name]
-        if len(kinds) > 1:  # Pinocchio's getFrameId(name) cannot choose among them
-            raise ParameterError(
-                f"{cl.name} has {len(kinds)} frames named {name!r} ({', '.join(kinds)}): a "
-                "frame must be named by a unique name; name another frame of that body"
-            )
-        out.append(name)
-    return tuple(out)
+        frame_id(cl.model, name, cl.name)
+    return tuple(frames)
 
 
 def frame_placements(
@@ -241,8 +230,7 @@ def frame_placements(
     if not updated:
         pin.forwardKinematics(model, data, q)
     return {
-        name: pin.updateFramePlacement(model, data, model.getFrameId(name)).copy()
-        for name in frames
+        name: pin.updateFramePlacement(model, data, frame_id(model, name)).copy() for name in frames
     }
 
 

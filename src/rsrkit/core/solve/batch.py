@@ -27,6 +27,7 @@ import pinocchio as pin
 from ..._validate import brief
 from ...errors import ParameterError, RsrkitError
 from ...limits import LIMIT_TOLERANCE, MAX_MAGNITUDE
+from ..frames import frame_id
 from ..model.configuration import check_configuration, check_frames, check_tolerance
 from ..model.family import UNCLASSIFIED
 from ..model.motors import motor_vector
@@ -151,7 +152,7 @@ def forward_kinematics_batch(
                 state = sol
         return out.result(cl, engine, rows, names, native_rows=0, warm=warm)
     call = _Native(
-        cl, engine, rows, [cl.model.getFrameId(n) for n in names], code, relative, single, out
+        cl, engine, rows, [frame_id(cl.model, n) for n in names], code, relative, single, out
     )
     if warm:
         solved = _warm_chain(call, q0)

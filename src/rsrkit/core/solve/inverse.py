@@ -35,6 +35,7 @@ import pinocchio as pin
 
 from ..._validate import brief, finite_vector, integer
 from ...errors import ParameterError, RsrkitError, SingularityError, UnreachableError
+from ..frames import frame_id
 from ..model.configuration import check_configuration, check_frames, frame_placements
 from ..model.limits import within_limits, wrap
 from ..model.motors import motor_values
@@ -209,7 +210,7 @@ def _errors(cl: ClosedLoopModel, goal: Sequence[FrameTarget], *, jacobian: bool)
     rows, jac = [], []
     worst_p = worst_r = 0.0
     for t in goal:
-        fid = model.getFrameId(t.frame)
+        fid = frame_id(model, t.frame)
         pose = data.oMf[fid]
         J = pin.getFrameJacobian(model, data, fid, pin.LOCAL_WORLD_ALIGNED) if jacobian else None
         if t.position is not None:

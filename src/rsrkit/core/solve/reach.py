@@ -18,6 +18,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..frames import frame_id
+
 if TYPE_CHECKING:
     from ..model.closed_loop import ClosedLoopModel
 
@@ -82,7 +84,7 @@ def frame_reach(cl: ClosedLoopModel, frames: list[str] | tuple[str, ...]) -> dic
     reach = joint_reach(cl)
     out = {}
     for name in frames:
-        frame = cl.model.frames[cl.model.getFrameId(name)]
+        frame = cl.model.frames[frame_id(cl.model, name)]
         out[name] = float(reach[frame.parentJoint]) + float(
             np.linalg.norm(frame.placement.translation)
         )

@@ -37,6 +37,7 @@ import pinocchio  # noqa: F401  (first: loads libpinocchio_default, which the ex
 from ...._native import header_abi, load_extension
 from ....errors import ParameterError
 from ....limits import LIMIT_TOLERANCE, MAX_MAGNITUDE, MAX_SOLVER_ITERATIONS
+from ...frames import frame_id
 from ...model.closed_loop import ClosedLoopModel
 from ...model.configuration import check_configuration, check_frames, check_tolerance
 from ...model.family import ModePairs
@@ -238,7 +239,7 @@ def _build(cl: ClosedLoopModel) -> Engine | None:
             return None  # the designed mode is not one the test names
         requested[None] = 1 if family.designed_mode == pairs.inside else 2
     names = tuple(cl.end_effectors)
-    ids = [cl.model.getFrameId(n) for n in names]
+    ids = [frame_id(cl.model, n) for n in names]
     core = _module.Engine(cl.model, _spec(cl), modes, int(passive.idle), names, ids)
     return Engine(
         core=core,
@@ -262,7 +263,7 @@ def _frames(cl: ClosedLoopModel, engine: Engine, frames) -> tuple[tuple[str, ...
     ids = engine.frame_ids.get(key)
     if ids is None:
         names = tuple(check_frames(cl, frames))  # raises the Python path's error
-        ids = engine.frame_ids[key] = (names, [cl.model.getFrameId(n) for n in names])
+        ids = engine.frame_ids[key] = (names, [frame_id(cl.model, n) for n in names])
     return ids
 
 
