@@ -21,6 +21,7 @@ below 1e-22 m).
 
 from __future__ import annotations
 
+import contextlib
 import math
 import xml.etree.ElementTree as ET
 from dataclasses import replace
@@ -33,6 +34,7 @@ import pytest
 import rsrkit
 import rsrkit.core.io.sdf as sdf
 import rsrkit.core.io.sdf.emit as emit
+import rsrkit.core.io.urdf_elements as elements
 from rsrkit.cli import main
 from rsrkit.core.io.convert import convert
 from rsrkit.core.io.sdf import read_sdf
@@ -163,11 +165,12 @@ ZERO_NOISE = float(np.spacing(0.1))
 
 
 def _shifted(direction: float):
-    """Patches for the SDF emitter's number writers: every nonzero number one ulp toward
+    """Patches for the number writers of the SDF emitter and of the URDF elements it
+    writes with: every nonzero number one ulp toward
     ``direction``, and every zero of a pose, axis, size or colour (what ``vec`` writes)
     replaced by ZERO_NOISE of that sign. Zeros written alone (a joint's friction, a
     limit) are the SDF's exact inputs and stay 0."""
-    real_num, real_vec = emit.num, emit.vec
+    real_num, real_vec = elements.num, elements.vec
     sign = math.copysign(1.0, direction)
 
     def num(x):
@@ -177,7 +180,10 @@ def _shifted(direction: float):
     def vec(values):
         return real_vec([float(v) if v else sign * ZERO_NOISE for v in values])
 
-    return mock.patch.multiple(emit, num=num, vec=vec)
+    stack = contextlib.ExitStack()
+    for module in (emit, elements):
+        stack.enter_context(mock.patch.multiple(module, num=num, vec=vec))
+    return stack
 
 
 @pytest.mark.parametrize("which", ["cassie", "mixed"])

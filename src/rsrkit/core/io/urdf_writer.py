@@ -59,8 +59,8 @@ import pinocchio as pin
 from ..._canonical import canonical_urdf
 from ...errors import ModelFormatError
 from ..mechanism import Mechanism
-from .sdf.rigid import matrix_rpy
 from .sidecar import LoopSidecar
+from .urdf_elements import num, vec, write_inertial, write_origin
 
 __all__ = [
     "NO_LIMIT",
@@ -92,19 +92,6 @@ class WrittenMechanism:
     sidecar: LoopSidecar
     notes: tuple[str, ...]
     q_slices: dict[str, tuple[int, int]]
-
-
-def _num(x: float) -> str:
-    return repr(float(x) + 0.0)
-
-
-def _vec(values) -> str:
-    return " ".join(_num(v) for v in values)
-
-
-def _origin(parent: ET.Element, placement: pin.SE3) -> None:
-    rpy = matrix_rpy(np.asarray(placement.rotation))
-    ET.SubElement(parent, "origin", xyz=_vec(placement.translation), rpy=_vec(rpy))
 
 
 class _Names:
@@ -149,22 +136,12 @@ def _one_dof(joint, where: str, name: str) -> tuple[str, tuple[float, ...]]:
 
 
 def _inertial(link: ET.Element, inertia: pin.Inertia) -> None:
+    """The link's ``<inertial>``, none for a massless body without inertia (a frame)."""
     if inertia.mass == 0.0 and not np.any(inertia.inertia):
         return
-    element = ET.SubElement(link, "inertial")
-    ET.SubElement(element, "origin", xyz=_vec(inertia.lever), rpy="0 0 0")
-    ET.SubElement(element, "mass", value=_num(inertia.mass))
-    I = np.asarray(inertia.inertia)
-    ET.SubElement(
-        element,
-        "inertia",
-        ixx=_num(I[0, 0]),
-        ixy=_num(I[0, 1]),
-        ixz=_num(I[0, 2]),
-        iyy=_num(I[1, 1]),
-        iyz=_num(I[1, 2]),
-        izz=_num(I[2, 2]),
-    )
+    T = np.eye(4)
+    T[:3, 3] = inertia.lever
+    write_inertial(link, T, inertia.mass, np.asarray(inertia.inertia))
 
 
 def _shape(obj: pin.GeometryObject, notes: list[str]) -> ET.Element | None:
@@ -173,15 +150,15 @@ def _shape(obj: pin.GeometryObject, notes: list[str]) -> ET.Element | None:
     kind = type(geometry).__name__
     made = ET.Element("geometry")
     if kind == "Box":
-        ET.SubElement(made, "box", size=_vec(2.0 * np.asarray(geometry.halfSide)))
+        ET.SubElement(made, "box", size=vec(2.0 * np.asarray(geometry.halfSide)))
     elif kind == "Sphere":
-        ET.SubElement(made, "sphere", radius=_num(geometry.radius))
+        ET.SubElement(made, "sphere", radius=num(geometry.radius))
     elif kind == "Cylinder":
         length = 2.0 * geometry.halfLength
-        ET.SubElement(made, "cylinder", radius=_num(geometry.radius), length=_num(length))
+        ET.SubElement(made, "cylinder", radius=num(geometry.radius), length=num(length))
     elif kind == "Capsule":
         length = 2.0 * geometry.halfLength + 2.0 * geometry.radius
-        ET.SubElement(made, "cylinder", radius=_num(geometry.radius), length=_num(length))
+        ET.SubElement(made, "cylinder", radius=num(geometry.radius), length=num(length))
         notes.append(
             f"capsule {obj.name} written as the cylinder that holds it (URDF has no capsule)"
         )
@@ -189,7 +166,7 @@ def _shape(obj: pin.GeometryObject, notes: list[str]) -> ET.Element | None:
         attrs = {"filename": obj.meshPath}
         scale = np.asarray(obj.meshScale)
         if not np.allclose(scale, 1.0, rtol=0.0, atol=0.0):
-            attrs["scale"] = _vec(scale)
+            attrs["scale"] = vec(scale)
         ET.SubElement(made, "mesh", attrs)
     else:
         notes.append(f"{kind.lower()} {obj.name} left out (URDF has no such shape)")
@@ -205,12 +182,12 @@ def _geometry(
         if shape is None:
             continue
         element = ET.SubElement(links[obj.parentJoint], tag)
-        _origin(element, obj.placement)
+        write_origin(element, obj.placement.homogeneous)
         element.append(shape)
         if tag == "visual" and obj.overrideMaterial is False:
             color = np.asarray(obj.meshColor)
             material = ET.SubElement(element, "material", name=f"{obj.name}_material")
-            ET.SubElement(material, "color", rgba=_vec(np.clip(color, 0.0, 1.0)))
+            ET.SubElement(material, "color", rgba=vec(np.clip(color, 0.0, 1.0)))
 
 
 def _joint_frame(model: pin.Model, j: int) -> int:
@@ -306,42 +283,42 @@ class _Writer:
         element = ET.SubElement(
             self.robot, "joint", name=name, type="revolute" if kind == "spherical" else kind
         )
-        _origin(element, placement)
+        write_origin(element, placement.homogeneous)
         ET.SubElement(element, "parent", link=parent)
         ET.SubElement(element, "child", link=child)
         if axis:
-            ET.SubElement(element, "axis", xyz=_vec(axis))
+            ET.SubElement(element, "axis", xyz=vec(axis))
         if kind == "spherical":  # a placeholder the sidecar replaces
             self.replaced.append(name)
-            pi = _num(math.pi)
+            pi = num(math.pi)
             ET.SubElement(element, "limit", lower=f"-{pi}", upper=pi, effort="0", velocity="0")
             return
         if kind not in ("revolute", "prismatic", "continuous"):
             return
         effort, velocity = model.effortLimit[iv], model.velocityLimit[iv]
         attrs = {
-            "effort": _num(effort if math.isfinite(effort) else 0.0),
-            "velocity": _num(velocity if math.isfinite(velocity) else 0.0),
+            "effort": num(effort if math.isfinite(effort) else 0.0),
+            "velocity": num(velocity if math.isfinite(velocity) else 0.0),
         }
         if kind != "continuous":
             lo, hi = model.lowerPositionLimit[iq], model.upperPositionLimit[iq]
             if not (math.isfinite(lo) and math.isfinite(hi)):
                 self.notes.append(f"joint {name} has no range: written as +-{NO_LIMIT:g}")
                 lo, hi = max(lo, -NO_LIMIT), min(hi, NO_LIMIT)
-            attrs = {"lower": _num(lo), "upper": _num(hi), **attrs}
+            attrs = {"lower": num(lo), "upper": num(hi), **attrs}
             self.home[name] = float(np.asarray(self.mech.q0)[iq])
         ET.SubElement(element, "limit", attrs)
         damping, friction = model.damping[iv], model.friction[iv]
         if damping or friction:
-            ET.SubElement(element, "dynamics", damping=_num(damping), friction=_num(friction))
+            ET.SubElement(element, "dynamics", damping=num(damping), friction=num(friction))
         coupling = self.followers.get(name)
         if coupling is not None:
             ET.SubElement(
                 element,
                 "mimic",
                 joint=coupling.leader,
-                multiplier=_num(coupling.multiplier),
-                offset=_num(coupling.offset),
+                multiplier=num(coupling.multiplier),
+                offset=num(coupling.offset),
             )
 
     def frame_links(self) -> None:
@@ -367,7 +344,7 @@ class _Writer:
                 jname = self.names.fresh(f"{frame.name}_fixed")
             ET.SubElement(self.robot, "link", name=frame.name)
             element = ET.SubElement(self.robot, "joint", name=jname, type="fixed")
-            _origin(element, frame.placement)
+            write_origin(element, frame.placement.homogeneous)
             ET.SubElement(element, "parent", link=self.link_names[frame.parentJoint])
             ET.SubElement(element, "child", link=frame.name)
 
@@ -393,12 +370,6 @@ def mechanism_folder_text(
     w.joint_links()
     w.joints(part_names or {})
     w.frame_links()
-    shared = sorted(set(w.q_slices) & {f.name for f in w.frames if f.type in _KEPT_FRAMES})
-    if shared:  # URDF lets a link and a joint share a name; Pinocchio makes two frames of it
-        w.notes.append(
-            f"links {', '.join(shared)} are named like joints: two frames of each name (a "
-            "JOINT and a BODY frame), which commands refuse as ambiguous"
-        )
     _geometry(w.links, mech.visual_model, "visual", w.notes)
     _geometry(w.links, mech.collision_model, "collision", [])
     canonical_urdf(w.robot)

@@ -20,33 +20,21 @@ file rounds them ([`rsrkit.core.io.sdf.conversion.SdfConversion.written_urdf_xml
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
-from collections.abc import Iterable
 
 import numpy as np
 
+from ..urdf_elements import num, vec, write_inertial, write_origin
 from .frames import Placements
 from .joints import NO_LIMIT, Limit, joint_axis, joint_dynamics, joint_limits
 from .meshes import MeshPaths
 from .notes import ConversionNotes
 from .reader import SdfJoint, SdfModel, SdfReader, describe
-from .rigid import I4, matrix_rpy, relative
+from .rigid import I4, relative
 
-__all__ = ["Emitter", "UrdfTree", "num", "vec", "write_origin", "xml_text"]
+__all__ = ["Emitter", "UrdfTree", "xml_text"]
 
 #: Below this a translation difference is taken as zero [m].
 _TOL = 1e-12
-
-
-def num(x: float) -> str:
-    """A number of the in-memory URDF: its full ``repr`` (no "-0.0"), the exact double
-    computed, so that the conversion keeps its construction (loops closed to 1e-14 at
-    the reference pose); the written file rounds it ([`SdfConversion.written_urdf_xml`][])."""
-    return repr(float(x) + 0.0)
-
-
-def vec(values: Iterable[float]) -> str:
-    """Numbers of the in-memory URDF, each by [`num`][], separated by spaces."""
-    return " ".join(num(v) for v in values)
 
 
 def xml_text(root: ET.Element) -> str:
@@ -105,11 +93,6 @@ class UrdfTree:
             ET.SubElement(j, "dynamics", damping=num(dynamics[0]), friction=num(dynamics[1]))
         if jtype in ("revolute", "prismatic", "continuous"):
             self.dof_joints.append(name)
-
-
-def write_origin(parent: ET.Element, T: np.ndarray) -> None:
-    """An ``<origin>`` child of ``parent`` holding the transform T (xyz, rpy)."""
-    ET.SubElement(parent, "origin", xyz=vec(T[:3, 3]), rpy=vec(matrix_rpy(T[:3, :3])))
 
 
 class Emitter:
@@ -253,20 +236,7 @@ class Emitter:
             T_i = P.in_link(inertial, f"<inertial> of {where}", src_name)
             if inertia_of is None:
                 self.inertias.append((f"<inertial> of {where}", mass, I))
-        el = ET.SubElement(out, "inertial")
-        write_origin(el, T_i)
-        ET.SubElement(el, "mass", value=num(mass / share))
-        I = I / share
-        ET.SubElement(
-            el,
-            "inertia",
-            ixx=num(I[0, 0]),
-            ixy=num(I[0, 1]),
-            ixz=num(I[0, 2]),
-            iyy=num(I[1, 1]),
-            iyz=num(I[1, 2]),
-            izz=num(I[2, 2]),
-        )
+        write_inertial(out, T_i, mass / share, I / share)
         if not geometry:
             return
         for kind in ("visual", "collision"):
