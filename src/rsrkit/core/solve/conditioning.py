@@ -191,8 +191,13 @@ def _damped(A: np.ndarray, b: np.ndarray, rank: int) -> np.ndarray:
 
 
 def _unit_columns(J: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """J with unit columns, and the column norms divided out. A column below RANK_TOL of
+    the largest is round-off of a zero column (a free base moves both anchors of every
+    loop; a hinge that moves neither), left unscaled: scaled to unit norm it would add a
+    spurious rank and a spurious direction to every solve."""
     norms = np.sqrt(np.einsum("ij,ij->j", J, J))
-    scale = np.where(norms > 0.0, norms, 1.0)
+    top = float(norms.max()) if norms.size else 0.0
+    scale = np.where(norms > RANK_TOL * top, norms, 1.0) if top > 0.0 else np.ones_like(norms)
     return J / scale, scale
 
 

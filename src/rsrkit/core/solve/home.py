@@ -41,6 +41,7 @@ from .structure import passive, weighted_jacobian
 
 __all__ = [
     "HOME_RETRIES",
+    "LIMIT_MARGIN",
     "NEAR_RETRIES",
     "HomeChoice",
     "HomeProblem",
@@ -59,6 +60,9 @@ HOME_RETRIES = 4
 NEAR_RETRIES = 2
 #: Largest offset [rad, or sizes for prismatic joints] of the near starts.
 _NEAR = 0.3
+#: A searched home is moved out of this fraction of each joint's range along its limits,
+#: as far as the loops allow.
+LIMIT_MARGIN = 0.05
 #: Free-joint offsets [rad] of the closed samples that fix the generic rank at a candidate.
 _PROBE = 0.05
 
@@ -75,9 +79,11 @@ class HomeChoice:
         regular: whether ``rcond`` is at least the model's ``singular_rcond``.
         rejected: (start, why) of each earlier start that was not taken.
         default: whether the start is the one a model is expected to use (its own home
-            or neutral, or the one asked for) and it was regular.
+            or neutral, or the one asked for), regular and not moved off the limits.
         asked: what was asked for, when not the model's own home (e.g. the motor values
             held: ``at motors (0.1, 0.2) [rad or m]``); '' otherwise.
+        moved: the joints the home was moved off their limits, and how far [rad or m]
+            (the start closed outside them and was pulled back onto them); '' otherwise.
     """
 
     start: str
@@ -86,6 +92,7 @@ class HomeChoice:
     rejected: tuple[tuple[str, str], ...] = ()
     default: bool = True
     asked: str = ""
+    moved: str = ""
 
     def line(self, name: str) -> str:
         """One line saying which start was taken and why (for a command's stderr)."""
@@ -96,7 +103,8 @@ class HomeChoice:
             else f"singular, reciprocal condition {self.rcond:.2e}: forward kinematics "
             "refuses here, give another with --home"
         )
-        tail = f"; not taken: {why}" if why else ""
+        tail = f"; moved off the limits it closed on: {self.moved}" if self.moved else ""
+        tail += f"; not taken: {why}" if why else ""
         asked = f" {self.asked}," if self.asked else ""
         start = self.start if self.start.endswith("start") else f"{self.start} start"
         return f"{name}: home{asked} closed from the {start}, inside the limits, {state}{tail}"
@@ -197,7 +205,11 @@ def find_home(
             continue
         ok, rcond = _regular_at(problem, solver, result.q)
         if ok:
-            return result.q, HomeChoice(name, rcond, True, tuple(rejected), not rejected)
+            q, moved = result.q, ""
+            if off:  # pulled back onto the limits it closed outside of: moved off them
+                q, rcond, moved = _off_limits(problem, solver, q, held, tol, rcond)
+            default = not rejected and not moved
+            return q, HomeChoice(name, rcond, True, tuple(rejected), default, moved=moved)
         if singular is None:
             singular = (result.q, HomeChoice(name, rcond, False, tuple(rejected), False))
         rejected.append((name, f"singular (reciprocal condition {rcond:.2e})"))
@@ -249,6 +261,64 @@ def _close_inside(
             clipped = solver.solve(clipped, both, tol, 200).q
         result = solver.solve(clipped, held, tol, 200)
     return result, outside
+
+
+def _limit_deficit(model: pin.Model, q: np.ndarray, held: HeldJoints) -> np.ndarray:
+    """Per velocity coordinate, how far each free limited joint of q lies inside the band
+    of [`LIMIT_MARGIN`][] of its range along its limits (the move that takes it out)."""
+    out = np.zeros(model.nv)
+    for _, iq, iv, lo, hi in _limited_joints(model):
+        band = LIMIT_MARGIN * (hi - lo)
+        out[iv] = max(lo + band - q[iq], 0.0) + min(hi - band - q[iq], 0.0)
+    out[held.idx_v] = 0.0
+    return out
+
+
+def _off_limits(
+    problem: HomeProblem,
+    solver: LoopSolver,
+    q: np.ndarray,
+    held: HeldJoints,
+    tol: ClosureTolerance,
+    rcond: float,
+) -> tuple[np.ndarray, float, str]:
+    """q moved along the closed set (the held joints kept) out of the band of
+    [`LIMIT_MARGIN`][] of each joint's range along its limits, as far as the loops
+    allow: a home on a limit leaves forward kinematics one way out only. Each step is
+    the least-squares move in the null space of the loop Jacobian, closed again; a step
+    that does not close inside the limits, regular and further from them is not taken.
+    Returns the home, its rcond (``rcond``, q's, when q is returned unmoved) and the
+    joints moved, with how far ('' when none)."""
+    model = problem.model
+    free = np.setdiff1d(np.arange(model.nv), held.idx_v)
+    best, best_rcond = q, rcond
+    before = _limit_deficit(model, q, held)
+    for _ in range(4):
+        want = _limit_deficit(model, best, held)
+        if not want.any():
+            break
+        _, s, Vt = np.linalg.svd(solver.constraint_jacobian(best)[:, free])
+        rank = int(np.count_nonzero(s > 1e-8 * s[0])) if s.size and s[0] > 0.0 else 0
+        null = Vt[rank:].T
+        step = np.zeros(model.nv)
+        step[free] = null @ (null.T @ want[free])
+        moved = solver.solve(pin.integrate(model, best, step), held, tol, 200)
+        if not moved.converged or _outside_limits(model, moved.q):
+            break
+        if not np.abs(_limit_deficit(model, moved.q, held)).sum() < np.abs(want).sum():
+            break
+        ok, rcond = _regular_at(problem, solver, moved.q)
+        if not ok:
+            break
+        best, best_rcond = moved.q, rcond
+    if best is q:
+        return q, rcond, ""
+    shifts = [
+        f"{name} by {abs(best[iq] - q[iq]):.3g}"
+        for name, iq, iv, _, _ in _limited_joints(model)
+        if before[iv] and best[iq] != q[iq]
+    ]
+    return best, best_rcond, ", ".join(shifts)
 
 
 def _merge_held(held: HeldJoints, more: HeldJoints) -> HeldJoints:
