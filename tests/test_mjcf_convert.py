@@ -145,7 +145,7 @@ def test_four_bar_converts_to_the_same_mechanism(sources, tmp_path):
         assert np.abs(placement.homogeneous - data.oMf[i].homogeneous).max() < 1e-15
 
 
-def test_menagerie_cassie_converts_and_its_shared_frame_names_are_answered(tmp_path, capsys):
+def test_menagerie_cassie_converts_keeping_its_home_and_answers_shared_names(tmp_path, capsys):
     """Menagerie's Cassie names bodies like their joints ("right-foot-crank", its default
     end effector): once converted, each such name is a JOINT and a BODY frame at one
     place, and FK of the converted robot answers there, as plain Pinocchio puts both."""
@@ -153,6 +153,19 @@ def test_menagerie_cassie_converts_and_its_shared_frame_names_are_answered(tmp_p
     out = tmp_path / "cassie"
     assert main(["convert", str(source), str(out)]) == 0
     mech = rsrkit.load(out)
+    # the home is kept, ball joints and the free base included: every body where it was
+    source_mech = rsrkit.load(source)
+    assert mech.home_choice.start == "home" and mech.home_choice.default
+    datas = []
+    for m in (source_mech, mech):
+        datas.append(m.model.createData())
+        pin.framesForwardKinematics(m.model, datas[-1], m.q0)
+    bodies = [f.name for f in source_mech.model.frames if f.type == pin.FrameType.BODY]
+    assert len(bodies) > 20
+    for body in bodies:
+        a = datas[0].oMf[source_mech.model.getFrameId(body, pin.FrameType.BODY)]
+        b = datas[1].oMf[mech.model.getFrameId(body, pin.FrameType.BODY)]
+        assert np.abs(a.homogeneous - b.homogeneous).max() < 1e-9, body
     name = mech.closed_loop.end_effectors[-1]
     shared = [i for i, f in enumerate(mech.model.frames) if f.name == name]
     assert len(shared) == 2  # the premise, read from the model itself

@@ -14,7 +14,7 @@ Pinocchio parses the file, which is then given the tree rsrkit checked.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -33,7 +33,7 @@ from .files import read_bounded
 from .formats import SIDECAR_FILE, URDF_FILE
 from .replace import replace_joints
 from .resources import ResourceRoots, confine_urdf_resources
-from .sidecar import LoopSidecar, read_sidecar
+from .sidecar import JointValue, LoopSidecar, read_sidecar
 from .urdf import ONE_DOF_TYPES, check_urdf, decode_urdf, parse_xml, robot_of
 
 __all__ = [
@@ -44,6 +44,7 @@ __all__ = [
     "load_text",
     "motor_actuation",
     "read_folder",
+    "set_joint_value",
 ]
 
 #: Pinocchio joints with one degree of freedom that can be motors (continuous joints,
@@ -207,15 +208,14 @@ def load_text(
 
 
 def _name_configurations(
-    model: pin.Model, configurations: dict[str, dict[str, float]], where: str
+    model: pin.Model, configurations: Mapping[str, Mapping[str, JointValue]], where: str
 ) -> None:
     """robot.yaml's named configurations (joint values over the neutral one) as
     ``model.referenceConfigurations``, where ``--home NAME`` finds them."""
     for name, values in configurations.items():
         q = pin.neutral(model)
         for joint_name, value in values.items():
-            joint = _joint(model, joint_name, where, f"joint of configuration {name!r}")
-            q[joint.idx_q] = value
+            set_joint_value(model, q, joint_name, value, where, f"joint of configuration {name!r}")
         model.referenceConfigurations[name] = q
 
 
@@ -249,7 +249,7 @@ def assemble(
     *,
     name: str,
     where: str,
-    home: dict[str, float] | None = None,
+    home: Mapping[str, JointValue] | None = None,
     source: Path | None = None,
     urdf_xml: str = "",
     tolerance: float = DEFAULT_TOLERANCE,
@@ -312,6 +312,44 @@ def _check_mesh_bytes(tree, where: str) -> None:
             f"{where}: its {len(sizes)} mesh files hold {total} bytes, above the limit of "
             f"{MAX_MODEL_MESH_BYTES} (rsrkit.limits.MAX_MODEL_MESH_BYTES); the largest: {shown}"
         )
+
+
+#: How far from unit norm a written quaternion may be (it is written on the 1e-12 grid).
+_UNIT_TOLERANCE = 1e-9
+
+
+def set_joint_value(
+    model: pin.Model, q: np.ndarray, name: str, value: JointValue, where: str, what: str
+) -> None:
+    """Set joint ``name``'s coordinates in q (in place) to a robot.yaml value: a number for
+    a one-dof joint [rad or m; a continuous joint's angle], or the joint's nq Pinocchio
+    coordinates (quaternions x y z w, normalised when within 1e-9 of unit norm)."""
+    if not model.existJointName(name):
+        _joint(model, name, where, what)  # raises, listing the joints
+    joint = model.joints[model.getJointId(name)]
+    iq, nq = joint.idx_q, joint.nq
+    if not isinstance(value, tuple) and (joint.nv != 1 or nq not in _MOTOR_NQ):
+        raise ModelFormatError(
+            f"{where}: {what} {name!r} is a {joint.shortname()} joint of {nq} coordinates; "
+            "give them as a list (quaternions x y z w)"
+        )
+    if not isinstance(value, tuple):
+        q[iq : iq + nq] = (value,) if nq == 1 else (np.cos(value), np.sin(value))
+        return
+    if len(value) != nq:
+        raise ModelFormatError(
+            f"{where}: {what} {name!r} is a {joint.shortname()} joint of {nq} coordinates; "
+            f"it was given {len(value)}"
+        )
+    given = q.copy()
+    given[iq : iq + nq] = value
+    unit = pin.normalize(model, given)
+    if np.abs(unit - given).max() > _UNIT_TOLERANCE:
+        raise ModelFormatError(
+            f"{where}: {what} {name!r} = {list(value)} is not a valid {joint.shortname()} "
+            "configuration (a quaternion of unit norm, x y z w, is expected)"
+        )
+    q[iq : iq + nq] = unit[iq : iq + nq]
 
 
 def _joint(model: pin.Model, name: str, where: str, what: str, nq: tuple[int, ...] = (1,)):
@@ -382,7 +420,7 @@ def _home(
     closures: Sequence[LoopClosure],
     couplings: Sequence[JointCoupling],
     actuation: Actuation,
-    home: dict[str, float] | None,
+    home: Mapping[str, JointValue] | None,
     where: str,
     tolerance: float,
     respect_limits: bool,
@@ -392,10 +430,8 @@ def _home(
     ([`rsrkit.core.solve.home`][]): from the sidecar's home (or the neutral
     configuration), the neutral, clipped and mid-range starts, then a seeded multi-start."""
     first = pin.neutral(model)
-    if home is not None:
-        for name, value in home.items():
-            joint = _joint(model, name, where, "home joint")
-            first[joint.idx_q] = value
+    for name, value in (home or {}).items():
+        set_joint_value(model, first, name, value, where, "home joint")
     # size_of builds a pin.Data of its own (32 nv^3 bytes: 0.26 GB at nv 199): before
     # the solver's, so that the two are never alive at once
     scale = size_of(model, first)

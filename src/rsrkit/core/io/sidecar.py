@@ -18,6 +18,7 @@ bit for bit); the home configuration is computed, and is written on the 1e-12 gr
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -31,11 +32,23 @@ from .files import read_bounded
 
 __all__ = [
     "LOOP_TYPES",
+    "JointValue",
     "LoopSidecar",
     "parse_sidecar",
     "read_sidecar",
     "safe_yaml",
 ]
+
+
+#: A joint's value in robot.yaml: one number, or the joint's Pinocchio coordinates.
+JointValue = float | tuple[float, ...]
+
+
+def _canonical_value(value: JointValue) -> float | list[float]:
+    """A joint value on the written grid ([`canonical_angle`][])."""
+    if isinstance(value, tuple):
+        return [canonical_angle(v) for v in value]
+    return canonical_angle(value)
 
 
 #: Loop types and the constraint each one means.
@@ -51,12 +64,14 @@ class LoopSidecar:
         types: "3d" or "6d" per loop (lower case).
         motors: names of the actuated joints (``name_mot``).
         design: rsrkit's design record (``rsrkit.design``), None for other robots.
-        home: designed home configuration, joint name -> value [rad or m]; None when
-            the file does not give one.
+        home: designed home configuration, joint name -> value: a number for a
+            one-dof joint [rad or m; a continuous joint's angle], the joint's Pinocchio
+            coordinates for any other (a spherical joint's quaternion x y z w, a free
+            flyer's position [m] and quaternion); None when the file does not give one.
         joint_names, joint_types: URDF joints to replace and by what (``joint_name`` /
             ``joint_type``: SPHERICAL, FIXED, UJOINT_AB; see rsrkit.core.io.replace).
         configurations: named configurations (``configurations`` under the ``rsrkit`` key), name ->
-            joint name -> value [rad or m], the others at neutral: starts the command
+            joint name -> value as in ``home``, the others at neutral: starts the command
             line's ``--home NAME`` closes (the loader puts them in
             ``model.referenceConfigurations``).
     """
@@ -65,10 +80,10 @@ class LoopSidecar:
     types: tuple[str, ...]
     motors: tuple[str, ...]
     design: dict | None = None
-    home: dict[str, float] | None = field(default=None)
+    home: Mapping[str, JointValue] | None = field(default=None)
     joint_names: tuple[str, ...] = ()
     joint_types: tuple[str, ...] = ()
-    configurations: dict[str, dict[str, float]] = field(default_factory=dict)
+    configurations: Mapping[str, Mapping[str, JointValue]] = field(default_factory=dict)
 
     def to_yaml(self) -> str:
         """The YAML text, deterministic (same sidecar, same bytes)."""
@@ -85,10 +100,10 @@ class LoopSidecar:
         if self.design is not None:
             extra["design"] = _exact(self.design)
         if self.home is not None:
-            extra["home"] = {k: canonical_angle(v) for k, v in self.home.items()}
+            extra["home"] = {k: _canonical_value(v) for k, v in self.home.items()}
         if self.configurations:
             extra["configurations"] = {
-                name: {k: canonical_angle(v) for k, v in values.items()}
+                name: {k: _canonical_value(v) for k, v in values.items()}
                 for name, values in self.configurations.items()
             }
         if extra:
@@ -256,7 +271,7 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
     if len(set(motors_raw)) != len(motors_raw):
         raise ModelFormatError(f"{source}: name_mot lists a joint twice: {brief(motors_raw)}")
     design = home = None
-    configurations: dict[str, dict[str, float]] = {}
+    configurations: dict[str, dict[str, JointValue]] = {}
     ours = content.get("rsrkit")
     if ours is not None:
         if not isinstance(ours, dict):
@@ -276,21 +291,27 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
 _RESERVED = ("home", "neutral")
 
 
-def _joint_values(raw, source: str, key: str) -> dict[str, float]:
-    """joint name -> finite value [rad or m] of a mapping of robot.yaml (``key`` names it)."""
+def _joint_values(raw, source: str, key: str) -> dict[str, JointValue]:
+    """joint name -> value of a mapping of robot.yaml (``key`` names it): a finite number,
+    or a list of finite numbers (a multi-coordinate joint's Pinocchio coordinates)."""
     if not isinstance(raw, dict):
         raise ModelFormatError(f"{source}: {key} must map joint names to values")
-    values = {}
+    values: dict[str, JointValue] = {}
     for name, value in raw.items():
-        if not isinstance(value, (int, float)) or not math.isfinite(value):
+        items = value if isinstance(value, list) and value else [value]
+        if not all(
+            isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+            for v in items
+        ):
             raise ModelFormatError(
-                f"{source}: {key}[{brief(name)}] = {brief(value)} is not a finite number"
+                f"{source}: {key}[{brief(name)}] = {brief(value)} is not a finite number "
+                "or a list of them"
             )
-        values[str(name)] = float(value)
+        values[str(name)] = tuple(map(float, items)) if isinstance(value, list) else float(value)
     return values
 
 
-def _configurations(raw, source: str) -> dict[str, dict[str, float]]:
+def _configurations(raw, source: str) -> dict[str, dict[str, JointValue]]:
     """The ``configurations`` of the ``rsrkit`` key: name -> joint values (none when absent)."""
     if raw is None:
         return {}

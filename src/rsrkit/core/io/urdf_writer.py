@@ -29,7 +29,9 @@ the written folder is the same mechanism. The rules:
 - **Inertia**: ``model.inertias[j]`` (mass, centre of mass in the joint frame, inertia about
   it in the joint frame's axes) on the joint's link; couplings as ``<mimic>`` on the
   follower; motors as ``name_mot``; loops in ``closed_loop`` / ``type``; the home
-  ``q0`` of every one-dof joint as the sidecar's home (its ``rsrkit`` key); joint damping
+  ``q0`` of every joint as the sidecar's home (its ``rsrkit`` key: a number for a one-dof
+  joint, a continuous joint's angle, the coordinates of a spherical or free joint, its
+  quaternion x y z w); joint damping
   and dry friction as ``<dynamics>`` (rotor inertia and armature have no URDF tag: left
   out).
 - **Geometry**: boxes, spheres, cylinders and meshes (their files as the geometry names
@@ -59,7 +61,7 @@ import pinocchio as pin
 from ..._canonical import canonical_urdf
 from ...errors import ModelFormatError
 from ..mechanism import Mechanism
-from .sidecar import LoopSidecar
+from .sidecar import JointValue, LoopSidecar
 from .urdf_elements import num, vec, write_inertial, write_origin
 
 __all__ = [
@@ -133,6 +135,16 @@ def _one_dof(joint, where: str, name: str) -> tuple[str, tuple[float, ...]]:
         f"{where}: joint {name!r} is a {kind} joint, which a URDF cannot hold (written: "
         "revolute, prismatic, continuous, floating, planar, spherical and composites of them)"
     )
+
+
+def _home_value(kind: str, q: np.ndarray) -> JointValue:
+    """A joint's home in robot.yaml (sidecar.JointValue): its one coordinate, a continuous
+    joint's angle, or the joint's coordinates (a quaternion's x y z w)."""
+    if q.size == 1:
+        return float(q[0])
+    if kind == "continuous":
+        return math.atan2(float(q[1]), float(q[0]))
+    return tuple(float(v) for v in q)
 
 
 def _inertial(link: ET.Element, inertia: pin.Inertia) -> None:
@@ -217,7 +229,7 @@ class _Writer:
         self.used: set[int] = set()  # frames written as joint links
         self.replaced: list[str] = []  # spherical joints (sidecar replacements)
         self.q_slices: dict[str, tuple[int, int]] = {}
-        self.home: dict[str, float] = {}
+        self.home: dict[str, JointValue] = {}
         self.followers = {c.follower: c for c in mech.couplings}
 
     def joint_links(self) -> None:
@@ -280,6 +292,7 @@ class _Writer:
         model = self.model
         kind, axis = _one_dof(jmodel, self.where, name)
         self.q_slices[name] = (iq, jmodel.nq)
+        self.home[name] = _home_value(kind, np.asarray(self.mech.q0)[iq : iq + jmodel.nq])
         element = ET.SubElement(
             self.robot, "joint", name=name, type="revolute" if kind == "spherical" else kind
         )
@@ -306,7 +319,6 @@ class _Writer:
                 self.notes.append(f"joint {name} has no range: written as +-{NO_LIMIT:g}")
                 lo, hi = max(lo, -NO_LIMIT), min(hi, NO_LIMIT)
             attrs = {"lower": num(lo), "upper": num(hi), **attrs}
-            self.home[name] = float(np.asarray(self.mech.q0)[iq])
         ET.SubElement(element, "limit", attrs)
         damping, friction = model.damping[iv], model.friction[iv]
         if damping or friction:
