@@ -53,17 +53,19 @@ def _path(mech: rsrkit.Mechanism, n: int, amplitude: float) -> np.ndarray:
 def measure(
     label: str, mech: rsrkit.Mechanism, rows: np.ndarray, rounds: int, path: bool = False
 ) -> dict[str, float]:
-    """The loop of single calls chains a path (``q0`` the previous answer), as a user would."""
+    """The loop of single calls chains a path (``q0`` the previous answer), as a user would,
+    over the same rows as the batch: a row that fails (a singular pose, refused after a
+    continuation) costs both the same milliseconds, which a subset of the rows would
+    give to the batch alone."""
     n = len(rows)
-    single_rows = rows[: max(1, n // 10)]  # the Python loop is slow: a tenth of the rows
 
     def loop() -> None:
         previous = None
-        for motors in single_rows:
+        for motors in rows:
             sol = mech.forward_kinematics(motors, q0=previous, raise_on_failure=False)
             previous = sol if path and sol.converged else None
 
-    per_single = _best(loop, rounds) / len(single_rows)
+    per_single = _best(loop, rounds) / n
     results = {}
     for name, options in (
         ("default (its own choice)", {}),
