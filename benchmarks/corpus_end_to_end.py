@@ -9,7 +9,9 @@ command in a subprocess, as a user would (or, with ``--in-process``, the same
 ``rsrkit.cli.main`` in this process), with no edit of the robot's files:
 
 - ``dof --json``: the mobility must equal the hand count of docs/robot_corpus.md
-  (``EXPECTED`` of tests/test_corpus_reference.py / tests/test_corpus_mjcf.py);
+  (``EXPECTED`` of tests/test_corpus_reference.py / tests/test_corpus_mjcf.py; for a
+  CAD-rounded model, the mobility within its stated tolerance, with a warning that the
+  exact one differs);
 - ``fk --json`` at home and with every motor moved by +0.03 (rad or m; by -0.03 for a
   motor that +0.03 takes past a limit): the returned configuration is re-checked by the
   independent reference (tests/reference/closure.py: plain Pinocchio loop residuals for
@@ -57,7 +59,6 @@ from tests.reference.closure import load_mjcf_reference, mjcf_residual  # noqa: 
 from tests.robot_corpus import (  # noqa: E402
     ALL_ROBOTS,
     CASSIE_DIR,
-    CORPUS_OPTIONS,
     EXTRA,
     MJCF_ROBOTS,
     REGISTERED,
@@ -296,18 +297,20 @@ def robot_row(name: str, workdir: Path, timeout: float, explore: bool) -> dict[s
                 return row
     else:
         path = model_path(name)
-    model = ["--model", str(path)]
-    options = CORPUS_OPTIONS.get(name, {})
-    if "tolerance" in options:
-        model += ["--tolerance", str(options["tolerance"])]
+    model = ["--model", str(path)]  # no flag: a CAD-rounded model picks its tolerance
     chk = Checker(name, path if name not in EXTRA else None)
 
     rc, out, err = _run(["dof", "--json", *model], timeout)
     if rc == 0:
-        mob, expected = json.loads(out)["mobility"], _mobility(name)
+        doc = json.loads(out)
+        mob, expected = doc["mobility"], _mobility(name)
+        # a CAD-rounded model: the hand count within the stated tolerance, with a warning
+        # that the exact rank differs (docs/dof.md)
+        near = doc["mobility_within_tolerance"]["mobility"]
+        warned = near == expected and mob != near and bool(doc["warnings"])
         row["dof"] = (
             "ok"
-            if expected is None or mob == expected
+            if expected is None or mob == expected or warned
             else f"WRONG: mobility {mob}, hand count {expected}"
         )
     else:

@@ -17,6 +17,7 @@ from rsrkit.core.analysis.mobility import mobility
 from rsrkit.errors import RsrkitError
 
 from .robot_corpus import FULL_ONLY, MJCF_ROBOTS, model_path
+from .test_corpus_mjcf import CLOSED
 from .test_corpus_mjcf import EXPECTED as MJCF_EXPECTED
 from .test_corpus_reference import EXPECTED as URDF_EXPECTED
 
@@ -33,12 +34,22 @@ LOADS_TODAY = (
     "menagerie_robotiq_2f85",
     "menagerie_robotiq_2f85_v4",
     "menagerie_xarm7_hand",
+    # CAD rounding: its loops close to 1.2e-8 m only, at the tolerance the loader picks
+    "menagerie_toddlerbot_2xc",
 )
 
 
-def _hand_count(name: str) -> int:
+def _hand_count(name: str) -> tuple[int, int, bool]:
+    """(exact mobility, mobility within tolerance, whether the exact one is pinned), as
+    the references confirm them: both the hand count, but for a CAD-rounded model. The
+    minitaur's exact rank reads its legs spatial (``mob_tol``); a model whose loops close
+    only to a rounding floor (``closes``) has near-zero singular values whose exact count
+    depends on the scaling of its rows (the references disagree there), so only the
+    mobility within tolerance is pinned."""
     exp = URDF_EXPECTED.get(name) or MJCF_EXPECTED[name]
-    return exp["mob"]
+    if "mob_tol" in exp:
+        return exp["mob"], exp["mob_tol"][1], True
+    return exp["mob"], exp["mob"], exp.get("closes", CLOSED) <= CLOSED
 
 
 @pytest.mark.parametrize("name", [*FULL_ONLY, *MJCF_ROBOTS])
@@ -52,7 +63,13 @@ def test_new_corpus_robot_loads_right_or_refuses_in_one_line(name):
         assert "\n" not in text.strip(), text
         assert path.name in text, text
         return
-    assert mobility(mech).mobility == _hand_count(name)
+    report = mobility(mech)
+    exact, within, pinned = _hand_count(name)
+    assert report.near.mobility == within
+    if pinned:
+        assert report.mobility == exact
+    assert report.mobility <= report.near.mobility
+    assert bool(report.warnings) == (report.mobility != report.near.mobility)
 
 
 @pytest.mark.parametrize(

@@ -253,12 +253,17 @@ def test_every_corpus_folder_exports_with_only_meshes_from_inside_it(robots):
 
 
 def test_cli_exports_the_corpus_robots_that_need_load_options(tmp_path, capsys):
-    """robotiq_2f85's CAD-rounded loops need --tolerance; true_talos_2_legs lists mimicking
-    joints as motors (--no-mimic) and closes outside its limits (--ignore-limits)."""
+    """robotiq_2f85's CAD-rounded loops close only above the default tolerance: loaded a
+    decade above their floor, said in one line, or at the --tolerance given;
+    true_talos_2_legs lists mimicking joints as motors (--no-mimic) and closes outside
+    its limits (--ignore-limits)."""
     from .robot_corpus import ROBOTS_DIR
 
     robotiq = ["export-mjcf", "--model", str(ROBOTS_DIR / "robotiq_2f85")]
-    assert main([*robotiq, "--out", str(tmp_path / "r.xml")]) == 2
+    assert main([*robotiq, "--out", str(tmp_path / "r.xml")]) == 0
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "(CAD-rounded coordinates)" in err[0]
+    assert main([*robotiq, "--tolerance", "1e-12", "--out", str(tmp_path / "r.xml")]) == 2
     assert "do not close" in capsys.readouterr().err
     assert main([*robotiq, "--tolerance", "1e-9", "--out", str(tmp_path / "r.xml")]) == 0
     model = mujoco.MjModel.from_xml_path(str(tmp_path / "r.xml"))

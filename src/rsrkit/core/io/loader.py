@@ -14,7 +14,9 @@ Pinocchio parses the file, which is then given the tree rsrkit checked.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping, Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -23,7 +25,7 @@ import numpy as np
 import pinocchio as pin
 from lxml import etree
 
-from ...errors import ModelFormatError
+from ...errors import ConvergenceError, ModelFormatError
 from ...limits import MAX_MODEL_MESH_BYTES, MAX_NV, MAX_SIDECAR_BYTES, MAX_URDF_BYTES
 from ..loops import Actuation, JointCoupling, LoopClosure, make_loop_closures
 from ..mechanism import DEFAULT_TOLERANCE, Mechanism, relative_tolerance, size_of
@@ -37,6 +39,7 @@ from .sidecar import JointValue, LoopSidecar, read_sidecar
 from .urdf import ONE_DOF_TYPES, check_urdf, decode_urdf, parse_xml, robot_of
 
 __all__ = [
+    "CAD_FLOOR",
     "SIDECAR_FILE",
     "URDF_FILE",
     "assemble",
@@ -268,7 +271,7 @@ def assemble(
     visual, collision = geometry
     _check_motors_not_coupled(actuation, couplings, where)
     rcond = (extra or {}).get("singular_rcond", SINGULAR_RCOND)
-    q0, choice = _home(
+    q0, choice, tolerance = _home(
         model, closures, couplings, actuation, home, where, tolerance, respect_limits, rcond
     )
     # The Mechanism's scale, measured here while no other pin.Data is alive (the
@@ -425,10 +428,13 @@ def _home(
     tolerance: float,
     respect_limits: bool,
     singular_rcond: float,
-) -> tuple[np.ndarray, HomeChoice]:
-    """A closed, regular configuration within the joint limits, and which start gave it
+) -> tuple[np.ndarray, HomeChoice, float]:
+    """A closed, regular configuration within the joint limits, which start gave it
     ([`rsrkit.core.solve.home`][]): from the sidecar's home (or the neutral
-    configuration), the neutral, clipped and mid-range starts, then a seeded multi-start."""
+    configuration), the neutral, clipped and mid-range starts, then a seeded multi-start;
+    and the closure tolerance it holds to: ``tolerance``, or for a CAD-rounded model
+    loaded at the default one whose loops close from no start, the one
+    [`_cad_tolerance`][] gives (the choice says so)."""
     first = pin.neutral(model)
     for name, value in (home or {}).items():
         set_joint_value(model, first, name, value, where, "home joint")
@@ -446,4 +452,43 @@ def _home(
         singular_rcond,
     )
     starts = home_starts(model, first, "home" if home else "neutral")
-    return find_home(problem, starts, where)
+    try:
+        q, choice = find_home(problem, starts, where)
+        return q, choice, tolerance
+    except ConvergenceError as exc:
+        loose = _cad_tolerance(exc, scale, tolerance)
+        if loose is None:
+            raise
+        floor = exc.residual
+    # CAD rounding: the loops close to the same small floor from every start
+    q, choice = find_home(
+        replace(problem, tolerance=loose),
+        home_starts(model, first, "home" if home else "neutral"),
+        where,
+    )
+    note = (
+        f"the loops close only to {floor:.3g} m from every start at the default "
+        f"tolerance (CAD-rounded coordinates): closure tolerance {loose:g} of the size "
+        "used (--tolerance to choose another)"
+    )
+    return q, replace(choice, default=False, loosened=note), loose
+
+
+#: The largest residual floor, relative to the mechanism's size, taken as CAD rounding
+#: (6-8 significant digits in a published model): above it a model whose loops do not
+#: close at the default tolerance is refused, saying so.
+CAD_FLOOR = 1e-6
+
+
+def _cad_tolerance(exc: ConvergenceError, scale: float, tolerance: float) -> float | None:
+    """The closure tolerance a home search that failed with ``exc`` at the default
+    ``tolerance`` is retried with: a decade above the residual floor's decade, when the
+    floor (the smallest residual any start reached) is at most CAD_FLOOR of the size;
+    None otherwise (another tolerance was asked for, the starts closed outside the
+    limits, or the floor is too large to be rounding)."""
+    if tolerance != DEFAULT_TOLERANCE or not exc.residual > 0.0 or not scale > 0.0:
+        return None
+    floor = exc.residual / scale
+    if not floor <= CAD_FLOOR:
+        return None
+    return float(10.0 ** (math.ceil(math.log10(floor)) + 1))

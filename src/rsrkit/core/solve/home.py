@@ -84,6 +84,8 @@ class HomeChoice:
             held: ``at motors (0.1, 0.2) [rad or m]``); '' otherwise.
         moved: the joints the home was moved off their limits, and how far [rad or m]
             (the start closed outside them and was pulled back onto them); '' otherwise.
+        loosened: why the closure tolerance is not the one asked for (a CAD-rounded
+            model's loops close from no start at the default one); '' otherwise.
     """
 
     start: str
@@ -93,6 +95,7 @@ class HomeChoice:
     default: bool = True
     asked: str = ""
     moved: str = ""
+    loosened: str = ""
 
     def line(self, name: str) -> str:
         """One line saying which start was taken and why (for a command's stderr)."""
@@ -105,6 +108,7 @@ class HomeChoice:
         )
         tail = f"; moved off the limits it closed on: {self.moved}" if self.moved else ""
         tail += f"; not taken: {why}" if why else ""
+        tail += f"; {self.loosened}" if self.loosened else ""
         asked = f" {self.asked}," if self.asked else ""
         start = self.start if self.start.endswith("start") else f"{self.start} start"
         return f"{name}: home{asked} closed from the {start}, inside the limits, {state}{tail}"
