@@ -727,3 +727,31 @@ def test_written_folder_is_not_left_half_written(tmp_path, monkeypatch):
         write_model_folder(with_motors(conv, ["ja"]), folder)
     assert (folder / "robot.yaml").read_text() == before
     assert sorted(p.name for p in folder.iterdir()) == ["robot.urdf", "robot.yaml"]
+
+
+# ---------------------------------------------------------------------------------------------
+# a number followed by a mark (daniel-s-ingram/stewart writes sphere radii as 0.1")
+
+
+def test_a_number_followed_by_a_mark_is_read_as_sdformat_reads_it(tmp_path):
+    """SDFormat parses a one-number element with ``std::istringstream >> double``: the
+    leading number is taken and the rest ignored, so Gazebo loads ``<mass>0.5"</mass>``
+    as 0.5. rsrkit reads the same value and says so in a note."""
+    text = _four_bar_16()
+    old = '<link name="b"><pose>0 0 1 0.4 0.5 0</pose><inertial><mass>0.5</mass>'
+    assert old in text
+    conv = read_sdf(_write(tmp_path, text.replace(old, old.replace("0.5</mass>", '0.5"</mass>'))))
+    plain = read_sdf(_write(tmp_path, text, "plain.sdf"))
+    assert conv.urdf_xml == plain.urdf_xml
+    (note,) = [n for n in conv.notes if "read as SDFormat reads them" in n]
+    assert "<mass> of <inertial> of <link name='b'>: '0.5\"' read as 0.5" in note
+    assert not any("read as SDFormat" in n for n in plain.notes)
+
+
+@pytest.mark.parametrize("bad", ["0.5e", "0.5.1", "0.5 1", "mm0.5", "0.5-2"])
+def test_a_mark_that_would_change_the_number_is_still_refused(tmp_path, bad):
+    text = _four_bar_16()
+    old = '<link name="b"><pose>0 0 1 0.4 0.5 0</pose><inertial><mass>0.5</mass>'
+    new = old.replace("0.5</mass>", f"{bad}</mass>")
+    with pytest.raises(ModelFormatError, match="expected one finite number"):
+        read_sdf(_write(tmp_path, text.replace(old, new)))

@@ -168,6 +168,11 @@ def read_sdf(
     notes = ConversionNotes()
     emitter = Emitter(rd, m, notes, MeshPaths(path, resources, notes.unresolved))
     urdf, loops, copies = _emit(emitter, spanning, P, X, XJ)
+    if rd.leading:
+        notes.notes.append(
+            "numbers followed by a mark are read as SDFormat reads them (the leading "
+            f"number, the mark ignored): {'; '.join(rd.leading)}"
+        )
     _check_inertias(rd, emitter.inertias)
     couplings = gearbox_couplings(rd, m, [*spanning.tree, *spanning.loops], XJ, P, notes.notes)
     motors = transmission_motors(rd, m, urdf.dof_joints)

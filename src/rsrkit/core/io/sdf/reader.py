@@ -8,11 +8,18 @@ file and the element and says what would be valid.
 Not supported (ModelFormatError naming the element): ``screw`` joints and unknown types,
 nested ``<model>`` and ``<include>`` in the model, joints whose parent or child is missing,
 unparsable or non-finite numbers or poses.
+
+A one-number element whose number is followed by a mark (``<radius>0.1"</radius>``) is
+read as SDFormat reads it: ``std::istringstream >> double`` takes the leading number and
+ignores the rest, so Gazebo loads such a model. The value and the ignored text are
+collected in [`SdfReader.leading`][] for the conversion's notes. A mark that would change
+the number (``1.5e``, ``1.2.3``, a second number) is still refused.
 """
 
 from __future__ import annotations
 
 import math
+import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
@@ -59,12 +66,22 @@ def describe(elem: ET.Element) -> str:
     return f"<{elem.tag} name='{name}'>" if name is not None else f"<{elem.tag}>"
 
 
+#: A decimal number followed by a mark that cannot continue it (module docstring).
+_LEADING = re.compile(r"([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)([^\s\d.eE+-]\S*)")
+
+
 class SdfReader:
-    """Number/pose parsing with messages that name the file and the element."""
+    """Number/pose parsing with messages that name the file and the element.
+
+    Attributes:
+        leading: ``<tag> of where: 'text' read as value`` for each one-number element read
+            as SDFormat reads it, its leading number (module docstring).
+    """
 
     def __init__(self, source: str, version: tuple[int, int]):
         self.source = source
         self.version = version
+        self.leading: list[str] = []
 
     def error(self, where: str, what: str) -> ModelFormatError:
         return ModelFormatError(f"{self.source}: {where}: {what}")
@@ -89,7 +106,14 @@ class SdfReader:
         elem = parent.find(tag)
         if elem is None:
             return default
-        return self.floats(elem, f"<{tag}> of {where}", 1, "one finite number")[0]
+        here = f"<{tag}> of {where}"
+        text = (elem.text or "").strip()
+        lead = _LEADING.fullmatch(text)
+        value = read_number(lead.group(1)) if lead else None
+        if value is None:
+            return self.floats(elem, here, 1, "one finite number")[0]
+        self.leading.append(f"{here}: {text!r} read as {lead.group(1)}")
+        return value
 
     def pose(self, owner: ET.Element, where: str) -> tuple[np.ndarray, str | None]:
         """The owner's ``<pose>`` as (transform, relative_to or None for the default)."""
