@@ -4,7 +4,8 @@
                                            [--timeout S] [--out FILE.md]
 
 For every robot of tests/robot_corpus.py's ``ALL_ROBOTS`` (the per-commit list, the
-folders added since, the MJCF files of tests/data/robots_mjcf/) this runs the ``rsrkit``
+folders added since, the MJCF files of tests/data/robots_mjcf/, the SDF files of
+tests/data/robots_sdf/, converted first by ``rsrkit convert``) this runs the ``rsrkit``
 command in a subprocess, as a user would (or, with ``--in-process``, the same
 ``rsrkit.cli.main`` in this process), with no edit of the robot's files:
 
@@ -61,10 +62,13 @@ from tests.robot_corpus import (  # noqa: E402
     EXTRA,
     MJCF_ROBOTS,
     REGISTERED,
+    SDF_ROBOTS,
     model_path,
+    sdf_file,
 )
 from tests.test_corpus_mjcf import EXPECTED as MJCF_EXPECTED  # noqa: E402
 from tests.test_corpus_reference import EXPECTED as URDF_EXPECTED  # noqa: E402
+from tests.test_corpus_sdf import EXPECTED as SDF_EXPECTED  # noqa: E402
 
 COMMANDS = ("dof", "fk home", "fk moved", "ik reach", "ik far", "export-mjcf", "explore")
 STEP = 0.03  # motor offset of "fk moved" [rad or m]
@@ -238,6 +242,8 @@ def _mobility(name: str) -> int | None:
         return URDF_EXPECTED[name]["mob"]
     if name in MJCF_EXPECTED:
         return MJCF_EXPECTED[name]["mob"]
+    if name in SDF_EXPECTED:
+        return SDF_EXPECTED[name]["mob"]
     return OTHER_MOBILITY.get(name)
 
 
@@ -291,6 +297,16 @@ def robot_row(name: str, workdir: Path, timeout: float, explore: bool) -> dict[s
         path = workdir / name
         if not path.is_dir():
             rc, out, err = _run(["convert", str(CASSIE_DIR / "cassie_v2.sdf"), str(path)], timeout)
+            if rc != 0:
+                row["dof"] = "convert " + _reason(rc, out, err)
+                return row
+    elif name in SDF_ROBOTS:  # a Gazebo SDF file, converted by the command line
+        path = workdir / name
+        if not path.is_dir():
+            motors = ",".join(SDF_ROBOTS[name][1])
+            rc, out, err = _run(
+                ["convert", str(sdf_file(name)), str(path), "--motors", motors], timeout
+            )
             if rc != 0:
                 row["dof"] = "convert " + _reason(rc, out, err)
                 return row

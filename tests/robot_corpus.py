@@ -12,10 +12,12 @@
   except the ones of :data:`FULL_ONLY`.
 
 :data:`ROBOTS` is the per-commit list the any-robot tests iterate over. :data:`ALL_ROBOTS`
-adds the robots of :data:`FULL_ONLY` (folders added after those tests' numbers were set)
-and the MJCF files of ``tests/data/robots_mjcf/`` (read by rsrkit as published): the
-benchmarks (benchmarks/corpus_end_to_end.py, benchmarks/reliability.py) take the full
-list; :data:`MJCF_ROBOTS` names every MJCF robot, whether rsrkit loads it or not.
+adds the robots of :data:`FULL_ONLY` (folders added after those tests' numbers were set),
+the MJCF files of ``tests/data/robots_mjcf/`` (read by rsrkit as published) and the
+Gazebo SDF files of :data:`SDF_ROBOTS` (``tests/data/robots_sdf/``, converted by
+``rsrkit convert`` with the motors listed there): the benchmarks
+(benchmarks/corpus_end_to_end.py, benchmarks/reliability.py) take the full list;
+:data:`MJCF_ROBOTS` names every MJCF robot, whether rsrkit loads it or not.
 
 Add a robot by adding a folder there, or a line to :data:`EXTRA`.
 """
@@ -36,6 +38,7 @@ DATA = Path(__file__).resolve().parent / "data"
 GEPETTO = DATA / "example-parallel-robots" / "robots"
 ROBOTS_DIR = DATA / "robots"
 MJCF_DIR = DATA / "robots_mjcf"
+SDF_DIR = DATA / "robots_sdf"
 CASSIE_DIR = (
     Path(pin.__file__).resolve().parents[4]
     / "share"
@@ -70,6 +73,29 @@ def _cassie(workdir: Path) -> rsrkit.Mechanism:
     return rsrkit.load(folder, respect_limits=False)
 
 
+#: name -> (SDF file under SDF_DIR, the motors ``rsrkit convert --motors`` is given: the
+#: file names none; each SOURCE.md says where they come from).
+SDF_ROBOTS: dict[str, tuple[str, tuple[str, ...]]] = {
+    "ingram_stewart": (
+        "ingram_stewart/stewart/model.sdf",
+        tuple(f"piston{k}_prismatic_joint" for k in range(1, 7)),
+    ),
+}
+
+
+def sdf_file(name: str) -> Path:
+    """The SDF file of the SDF corpus robot ``name``."""
+    return SDF_DIR / SDF_ROBOTS[name][0]
+
+
+def convert_sdf(name: str, workdir: Path) -> Path:
+    """The model folder of the SDF corpus robot ``name``, converted into ``workdir``."""
+    from rsrkit.core.io.sdf import read_sdf, with_motors, write_model_folder
+
+    conv = with_motors(read_sdf(sdf_file(name)), SDF_ROBOTS[name][1])
+    return write_model_folder(conv, workdir / name)
+
+
 #: name -> loader(workdir) for robots that are not plain folders.
 EXTRA: dict[str, Callable[[Path], rsrkit.Mechanism]] = {}
 if CASSIE_DIR.is_dir():
@@ -100,7 +126,7 @@ def _mjcf_files() -> dict[str, Path]:
 
 ROBOTS: tuple[str, ...] = (*REGISTERED, *_folders(), *EXTRA)
 MJCF_ROBOTS: tuple[str, ...] = tuple(_mjcf_files())
-ALL_ROBOTS: tuple[str, ...] = (*ROBOTS, *FULL_ONLY, *MJCF_ROBOTS)
+ALL_ROBOTS: tuple[str, ...] = (*ROBOTS, *FULL_ONLY, *MJCF_ROBOTS, *SDF_ROBOTS)
 
 
 def model_path(name: str) -> Path | None:
@@ -119,6 +145,8 @@ def load_robot(name: str, workdir: Path) -> rsrkit.Mechanism:
         return rsrkit.load(name)
     if name in EXTRA:
         return EXTRA[name](workdir)
+    if name in SDF_ROBOTS:
+        return rsrkit.load(convert_sdf(name, workdir), **CORPUS_OPTIONS.get(name, {}))
     path = model_path(name)
     if path is None:
         raise KeyError(f"{name!r} is not a corpus robot")
