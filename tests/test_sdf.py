@@ -748,7 +748,7 @@ def test_a_number_followed_by_a_mark_is_read_as_sdformat_reads_it(tmp_path):
     assert not any("read as SDFormat" in n for n in plain.notes)
 
 
-@pytest.mark.parametrize("bad", ["0.5e", "0.5.1", "0.5 1", "mm0.5", "0.5-2"])
+@pytest.mark.parametrize("bad", ["0.5e", "0.5.1", "0.5 1", "mm0.5", "0.5-2", "0.5mm", "1_0"])
 def test_a_mark_that_would_change_the_number_is_still_refused(tmp_path, bad):
     text = _four_bar_16()
     old = '<link name="b"><pose>0 0 1 0.4 0.5 0</pose><inertial><mass>0.5</mass>'

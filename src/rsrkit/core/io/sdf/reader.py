@@ -12,8 +12,9 @@ unparsable or non-finite numbers or poses.
 A one-number element whose number is followed by a mark (``<radius>0.1"</radius>``) is
 read as SDFormat reads it: ``std::istringstream >> double`` takes the leading number and
 ignores the rest, so Gazebo loads such a model. The value and the ignored text are
-collected in [`SdfReader.leading`][] for the conversion's notes. A mark that would change
-the number (``1.5e``, ``1.2.3``, a second number) is still refused.
+collected in [`SdfReader.leading`][] for the conversion's notes. Only marks without
+letters, digits or ``_`` are read so: a unit (``0.1mm``), a mark that would change the
+number (``1.5e``, ``1.2.3``, ``1_0``) or a second number is still refused.
 """
 
 from __future__ import annotations
@@ -66,8 +67,8 @@ def describe(elem: ET.Element) -> str:
     return f"<{elem.tag} name='{name}'>" if name is not None else f"<{elem.tag}>"
 
 
-#: A decimal number followed by a mark that cannot continue it (module docstring).
-_LEADING = re.compile(r"([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)([^\s\d.eE+-]\S*)")
+#: A decimal number followed by a mark: no letter, digit or ``_`` (module docstring).
+_LEADING = re.compile(r"([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)([^\w\s.+-][^\w\s]*)")
 
 
 class SdfReader:
