@@ -110,10 +110,11 @@ class SdfReader:
         here = f"<{tag}> of {where}"
         text = (elem.text or "").strip()
         lead = _LEADING.fullmatch(text)
-        value = read_number(lead.group(1)) if lead else None
+        number = lead.group(1) if lead else ""
+        value = read_number(number) if number else None
         if value is None:
             return self.floats(elem, here, 1, "one finite number")[0]
-        self.leading.append(f"{here}: {text!r} read as {lead.group(1)}")
+        self.leading.append(f"{here}: {text!r} read as {number}")
         return value
 
     def pose(self, owner: ET.Element, where: str) -> tuple[np.ndarray, str | None]:
