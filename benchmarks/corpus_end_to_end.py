@@ -15,8 +15,10 @@ command in a subprocess, as a user would (or, with ``--in-process``, the same
   motor that +0.03 takes past a limit): the returned configuration is re-checked by the
   independent reference (tests/reference/closure.py: plain Pinocchio loop residuals for
   URDF folders, MuJoCo's own equality residuals for MJCF files, the qpos quaternions
-  reordered), loops closed to 1e-6 of the robot's size and the motors where they were
-  asked to be;
+  reordered; for SDF files also tests/reference/sdf_joints.py: every joint of the
+  original SDF doing only what its type allows, the links posed by plain Pinocchio from
+  the converted URDF), loops closed to 1e-6 of the robot's size and the motors where they
+  were asked to be;
 - ``ik --json`` to the pose fk returned for the perturbed motors (reachable by
   construction; the returned configuration re-checked: loops closed, frame on target) and
   to that position moved by 100 m (unreachable unless the robot has a free base: a clean
@@ -55,6 +57,7 @@ sys.path.insert(0, str(ROOT))
 
 from tests.reference import load_reference, loop_residual  # noqa: E402
 from tests.reference.closure import load_mjcf_reference, mjcf_residual  # noqa: E402
+from tests.reference.sdf_joints import joint_errors, read_sdf_ref  # noqa: E402
 from tests.robot_corpus import (  # noqa: E402
     ALL_ROBOTS,
     CASSIE_DIR,
@@ -137,7 +140,7 @@ class Checker:
     """The independent reference of one robot (None: nothing to re-check against)."""
 
     def __init__(self, name: str, model_arg: Path | None):
-        self.kind, self.ref, self.scale = None, None, 1.0
+        self.kind, self.ref, self.scale, self.sdf = None, None, 1.0, None
         if model_arg is None:
             return
         try:
@@ -146,8 +149,27 @@ class Checker:
                 self.scale = max(float(self.ref.model.stat.extent), 1e-3)
             else:
                 self.kind, self.ref = "urdf", load_reference(model_arg)
+            if name in SDF_ROBOTS:  # the original file's joints, too
+                self.sdf = read_sdf_ref(sdf_file(name))
         except Exception as exc:
             self.kind, self.note = None, f"reference cannot read it: {exc}"
+
+    def _sdf_errors(self, q: np.ndarray) -> dict[str, tuple[float, float]]:
+        data = self.ref.model.createData()
+        pin.framesForwardKinematics(self.ref.model, data, q)
+        poses = {
+            f.name: data.oMf[k]
+            for k, f in enumerate(self.ref.model.frames)
+            if f.type == pin.FrameType.BODY
+        }
+        return joint_errors(self.sdf, poses)
+
+    def motor_error(self, q: list[float], names: list[str], motors: list[float]) -> float:
+        """max |SDF displacement - asked| of the motors (0 without an SDF reference)."""
+        if self.sdf is None:
+            return 0.0
+        errors = self._sdf_errors(np.asarray(q, dtype=float))
+        return max(abs(errors[n][1] - m) for n, m in zip(names, motors, strict=True))
 
     def free_base(self) -> bool:
         if self.kind == "mjcf":
@@ -178,6 +200,8 @@ class Checker:
             r = mjcf_residual(self.ref, self._mj_qpos(q))
         else:
             r = loop_residual(self.ref, q)
+        if self.sdf is not None:
+            r = np.concatenate([r, [e for e, _ in self._sdf_errors(q).values()]])
         return float(np.max(np.abs(r))) / self.scale if r.size else 0.0
 
     def frame(self, q: list[float], name: str) -> np.ndarray | None:
@@ -205,6 +229,8 @@ def _check_fk(chk: Checker, doc: dict, motors: list[float] | None) -> str:
         return f"WRONG: loops open by {res:.2g} in the reference"
     if motors is not None and np.max(np.abs(np.subtract(doc["motors"], motors))) > 1e-6:
         return "WRONG: motors not where asked"
+    if motors is not None and chk.motor_error(doc["q"], doc["motor_names"], motors) > 1e-6:
+        return "WRONG: motors not where asked in the SDF's joints"
     return "ok"
 
 

@@ -7,12 +7,14 @@ tests/reference/sdf_joints.py (every link a free body, every SDF joint its forbi
 relative twists: no tree, no cut, no rsrkit code); forward kinematics at moved motors
 returns a configuration in which, read with plain Pinocchio from the written URDF, every
 SDF joint of the original file does only what its type allows and every motor sits where
-it was asked; the default platform is the moving platform. ``EXPECTED`` is the doc's
-table; a test keeps the two equal.
+it was asked; the default platform is the moving platform; every command runs on it from
+the command line (dof, fk, ik to a reachable and an unreachable target, export-mjcf),
+each answer re-checked. ``EXPECTED`` is the doc's table; a test keeps the two equal.
 """
 
 from __future__ import annotations
 
+import json
 import re
 import shutil
 import subprocess
@@ -24,6 +26,8 @@ import pytest
 
 import rsrkit
 from rsrkit.cli import main as cli_main
+from tests.reference import load_reference, loop_residual
+from tests.reference.closure import load_mjcf_reference, mjcf_residual
 from tests.reference.sdf_joints import joint_errors, mobility, read_sdf_ref
 from tests.robot_corpus import SDF_ROBOTS, convert_sdf, sdf_file
 
@@ -93,6 +97,9 @@ def test_fk_at_moved_motors_closes_every_sdf_joint(robot):
         errors = joint_errors(ref, poses)
         assert set(errors) == {j.name for j in ref.joints}
         assert max(e for e, _ in errors.values()) < 1e-9
+        # and the written folder's own loops (plain Pinocchio): the copies the conversion
+        # makes of a loop joint's child stay welded to it
+        assert np.max(np.abs(loop_residual(load_reference(folder), fk.q))) < 1e-9
         moved = [errors[m][1] for m in mech.actuation.motors]
         np.testing.assert_allclose(moved, motors, atol=1e-9)
         # the reference's rank at that configuration, too
@@ -134,3 +141,33 @@ def test_doc_table_matches_expected():
         assert cells[3] == exp["loops"]
         assert cells[5].endswith(f"= {exp['mob']}")
         assert cells[6] == str(exp["mob"]) and cells[7] == str(exp["idle"])
+
+
+def test_every_command_from_the_command_line(robot, tmp_path, capsys):
+    """dof, fk at moved motors, ik to that pose and to one 100 m away, export-mjcf: each
+    answer re-checked by the references, the refusal one line."""
+    name, folder, mech, ref = robot
+    model = ["--model", str(folder)]
+    platform = EXPECTED[name]["platform"]
+    assert cli_main(["dof", "--json", *model]) == 0
+    assert json.loads(capsys.readouterr().out)["mobility"] == EXPECTED[name]["mob"]
+    motors = mech.motor_values(mech.q0) + MOVED
+    assert cli_main(["fk", "--json", *model, "--motors", *[repr(float(m)) for m in motors]]) == 0
+    pose = json.loads(capsys.readouterr().out)["frames"][platform]
+    target = ["--frame", platform, "--position", *map(repr, pose["position"])]
+    rot = [repr(v) for row in pose["rotation"] for v in row]
+    assert cli_main(["ik", "--json", *model, *target, "--rotation", *rot]) == 0
+    q = np.array(json.loads(capsys.readouterr().out)["q"])
+    poses = _link_poses(folder, q)
+    assert max(e for e, _ in joint_errors(ref, poses).values()) < 1e-9
+    np.testing.assert_allclose(poses[platform].translation, pose["position"], atol=1e-9)
+    np.testing.assert_allclose(poses[platform].rotation, pose["rotation"], atol=1e-9)
+    far = ["--frame", platform, "--position", *[repr(v + 100.0) for v in pose["position"]]]
+    assert cli_main(["ik", *model, *far]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "cannot bring" in err
+    xml = tmp_path / f"{name}.xml"
+    assert cli_main(["export-mjcf", *model, "--out", str(xml), "--meshes", "none"]) == 0
+    mj = load_mjcf_reference(xml)
+    assert mj.equalities  # the six loops, as welds
+    assert np.max(np.abs(mjcf_residual(mj, mj.neutral()))) < 1e-9
