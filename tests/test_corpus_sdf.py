@@ -66,6 +66,9 @@ def test_convert_from_the_command_line(tmp_path, capsys):
             cli_main(["convert", str(sdf_file(name)), str(out), "--motors", ",".join(motors)]) == 0
         )
         assert (out / "robot.urdf").is_file() and (out / "robot.yaml").is_file()
+        # the conversion's notes head the written URDF (here: the 0.1" radii)
+        head = (out / "robot.urdf").read_text(encoding="utf-8").split("-->", 1)[0]
+        assert head.startswith("<!-- rsrkit:") and "read as SDFormat reads them" in head
         mech = rsrkit.load(out)
         assert tuple(mech.actuation.motors) == motors
         assert (mech.model.nq, mech.model.nv) == (EXPECTED[name]["nq"], EXPECTED[name]["nv"])

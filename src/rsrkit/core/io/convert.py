@@ -2,7 +2,8 @@
 
 From an SDF file (or one of example-robot-data's closed-loop robots), the converted URDF
 tree, its numbers in the canonical form of ``rsrkit._canonical`` (the same bytes on
-every CPU), and its loop sidecar; from an MJCF file, the mechanism Pinocchio reads from
+every CPU) under a comment holding the conversion's notes (what the URDF could not say
+as the SDF did), and its loop sidecar; from an MJCF file, the mechanism Pinocchio reads from
 it, by the generic writer ([`rsrkit.core.io.urdf_writer`][]), the written folder loaded
 again and checked to be the same mechanism before it is written; from a model folder, a
 checked copy of its two files. The output folder is replaced whole
@@ -186,6 +187,7 @@ def _write_sdf(conv: SdfConversion, out: Path, stage: _Stage) -> Path:
     stage("read")
     roots = conv.resources or ResourceRoots.of_model(Path(conv.source).parent)
     urdf_xml, files = _bundle(conv.written_urdf_xml(), roots, conv.source or "<sdf>", stage)
+    urdf_xml = with_notes(urdf_xml, conv.notes)  # what the URDF could not say as the SDF did
     return write_model_folder(out, urdf_xml, sidecar_of(conv).to_yaml(), files)
 
 
