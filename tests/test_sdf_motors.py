@@ -119,3 +119,16 @@ def test_a_model_uri_that_cannot_be_found_is_refused_at_convert_time(tmp_path, c
     mesh = ET.parse(out / "robot.urdf").getroot().find(".//mesh").get("filename")
     assert (out / mesh).is_file()
     assert main(["dof", "--model", str(out)]) == 0
+
+
+def test_an_actuating_plugin_that_names_no_joint_is_said_in_a_note(tmp_path):
+    """daniel-s-ingram/stewart's ``libjoint_controller.so`` drives the model's joints in
+    file order, as many as it is sent values: no motor can be read from the file, and the
+    conversion says so instead of writing an empty name_mot silently."""
+    path = _sdf(tmp_path, '<plugin name="joint_controller" filename="libjoint_controller.so"/>')
+    conv = read_sdf(path)
+    assert conv.motors == ()
+    (note,) = [n for n in conv.notes if "name no joint" in n]
+    assert "['joint_controller']" in note and "--motors" in note
+    named = read_sdf(_sdf(tmp_path, POSITION.format("ja")))
+    assert named.motors == ("ja",) and not any("name no joint" in n for n in named.notes)

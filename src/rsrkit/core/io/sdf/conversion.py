@@ -55,7 +55,7 @@ from ....errors import ModelFormatError
 from ..formats import SIDECAR_FILE, URDF_FILE
 from ..resources import ResourceRoots
 from ..urdf_values import inertia_problem, largest_moment
-from .couplings import gearbox_couplings, plugin_motors, transmission_motors
+from .couplings import gearbox_couplings, plugin_motors, silent_actuators, transmission_motors
 from .emit import Emitter, UrdfTree, xml_text
 from .frames import Placements
 from .meshes import MeshPaths, mesh_roots
@@ -177,6 +177,12 @@ def read_sdf(
     couplings = gearbox_couplings(rd, m, [*spanning.tree, *spanning.loops], XJ, P, notes.notes)
     motors = transmission_motors(rd, m, urdf.dof_joints)
     motors += tuple(j for j in plugin_motors(rd, m, urdf.dof_joints) if j not in motors)
+    silent = silent_actuators(m)
+    if silent:
+        notes.notes.append(
+            f"actuating plugins {list(silent)} name no joint (no <joint_name>): the file "
+            "does not say which joints they drive (rsrkit convert --motors names them)"
+        )
     return SdfConversion(
         urdf_xml=xml_text(urdf.robot),
         loops=tuple(loops),

@@ -9,11 +9,16 @@ link: three coaxial revolutes in a loop, one useful constraint row out of six, t
 lost. Here they are left out of the URDF and recorded as ``q[output] = factor * q[input]``
 between the two tree joints that carry the angles; the rotors stay as free revolute joints
 (their inertia is real).
+
+An actuating plugin without ``<joint_name>`` (a controller that drives the model's joints
+in file order, as many as it is sent values) names no motor: [`silent_actuators`][] lists
+it for a note, and the motors come from ``rsrkit convert --motors``.
 """
 
 from __future__ import annotations
 
 import math
+import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 
 import numpy as np
@@ -27,6 +32,7 @@ __all__ = [
     "Coupling",
     "gearbox_couplings",
     "plugin_motors",
+    "silent_actuators",
     "transmission_motors",
 ]
 
@@ -115,18 +121,31 @@ def transmission_motors(rd: SdfReader, m: SdfModel, dof_joints: Sequence[str]) -
     return tuple(motors)
 
 
+def _actuating(plugin: ET.Element) -> bool:
+    kind = "".join(
+        c for c in f"{plugin.get('filename', '')} {plugin.get('name', '')}".lower() if c.isalpha()
+    )
+    return any(a in kind for a in ACTUATING_PLUGINS)
+
+
+def silent_actuators(m: SdfModel) -> tuple[str, ...]:
+    """The actuating plugins of ``m`` that name no joint (no ``<joint_name>``: e.g. a
+    controller that drives the model's joints in file order, as many as it is sent
+    values): the file does not say which joints are motors."""
+    return tuple(
+        p.get("name") or p.get("filename") or "?"
+        for p in m.elem.iter("plugin")
+        if _actuating(p) and p.find(".//joint_name") is None
+    )
+
+
 def plugin_motors(rd: SdfReader, m: SdfModel, dof_joints: Sequence[str]) -> tuple[str, ...]:
     """The joints that the model's actuating Gazebo plugins ([`ACTUATING_PLUGINS`][]) name
     in ``<joint_name>``, in file order; each must be one of ``dof_joints``. A name may carry
     the model's scope (``model::joint``)."""
     motors: list[str] = []
     for plugin in m.elem.iter("plugin"):
-        kind = "".join(
-            c
-            for c in f"{plugin.get('filename', '')} {plugin.get('name', '')}".lower()
-            if c.isalpha()
-        )
-        if not any(a in kind for a in ACTUATING_PLUGINS):
+        if not _actuating(plugin):
             continue
         for j in plugin.iter("joint_name"):
             name = (j.text or "").strip()
