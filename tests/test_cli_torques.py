@@ -22,7 +22,7 @@ from rsrkit.core.dynamics.inverse_dynamics import (
     inverse_dynamics,
 )
 
-from .robot_corpus import GEPETTO
+from .robot_corpus import GEPETTO, convert_sdf
 
 DELTA = GEPETTO / "robot_delta"
 
@@ -134,3 +134,20 @@ def test_export_mjcf_json(capsys, tmp_path):
     assert data["path"] == str(out) and data["motors"] == list(mech.actuation.motors)
     assert sorted(data["meshes"]) == sorted(p.name for p in (tmp_path / "five_meshes").iterdir())
     assert len(data["kp"]) == len(data["kv"]) == 2 and min(data["kp"]) > 0
+
+
+def test_a_prismatic_motor_reports_a_force_in_newtons(capsys, tmp_path):
+    """The 6-UPS platform ingram_stewart (converted from its SDF) has six prismatic motors:
+    their efforts are forces [N], not torques [N m]; the numbers are the JSON's."""
+    folder = convert_sdf("ingram_stewart", tmp_path)
+    out = _run(capsys, "--model", str(folder))
+    assert main(["torques", "--model", str(folder)]) == 0
+    lines = [
+        ln
+        for ln in capsys.readouterr().out.splitlines()
+        if ln.strip().startswith(tuple(out["motor_names"]))
+    ]
+    assert len(lines) == len(out["motor_names"]) == 6
+    for line, force in zip(lines, out["poses"][0]["torque"], strict=True):
+        assert line.endswith(" N") and "force" in line and "torque" not in line
+        assert float(line.split("force")[1].split()[0]) == pytest.approx(force, rel=1e-6)

@@ -15,6 +15,7 @@ from .core.analysis.mobility import MobilityReport
 from .core.dynamics.inverse_dynamics import ClosedChainForces
 from .core.dynamics.simulation import SimulationSettings
 from .core.dynamics.tracking import TrackingReport
+from .core.loops import angular_motors
 from .core.mechanism import Mechanism
 from .errors import ModelFormatError
 from .interop.second_opinion import agreement
@@ -229,14 +230,18 @@ def torques_report(
 ) -> str:
     """``rsrkit torques``: per pose, the motor values, torques and the loop forces (SI)."""
     names = mech.actuation.motors
+    effort = [
+        "torque {:+.6e} N m" if a else "force {:+.6e} N"
+        for a in angular_motors(mech.model, mech.actuation)
+    ]
     what = "torques along the motion" if moving else "gravity compensation"
     lines = [f"{mech.name}: {what}" + (f", payload {payload}" if payload else "")]
     width = max(len(n) for n in names)
     for k, (m, f) in enumerate(zip(motors, forces, strict=True)):
         if len(motors) > 1:
             lines.append(f"  pose {k}:")
-        for name, value, tau in zip(names, m, f.torque, strict=True):
-            lines.append(f"    {name:<{width}}  {value:+.6f}  torque {tau:+.6e} N m")
+        for name, value, tau, unit in zip(names, m, f.torque, effort, strict=True):
+            lines.append(f"    {name:<{width}}  {value:+.6f}  " + unit.format(tau))
         loads = [float(np.linalg.norm(v[:3])) for v in f.loop_forces]
         if loads:
             k_max = int(np.argmax(loads))

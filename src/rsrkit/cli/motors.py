@@ -10,6 +10,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ..core.loops import angular_motors
 from ..core.mechanism import Mechanism
 from ..errors import ParameterError
 from ..limits import LIMIT_TOLERANCE
@@ -21,11 +22,7 @@ __all__ = ["check_motor_limits", "motor_inputs", "motor_kinds", "motor_values", 
 
 def motor_kinds(mech: Mechanism) -> np.ndarray:
     """(motors,) True for angular motors (revolute, continuous), False for prismatic."""
-    out = []
-    for name in mech.actuation.motors:
-        kind = mech.model.joints[mech.model.getJointId(name)].shortname()
-        out.append(not ("Prismatic" in kind or kind.startswith("JointModelP")))
-    return np.array(out, dtype=bool)
+    return angular_motors(mech.model, mech.actuation)
 
 
 def _units(mech: Mechanism, degrees: bool) -> tuple[np.ndarray, np.ndarray]:

@@ -28,10 +28,12 @@ __all__ = [
     "Actuation",
     "JointCoupling",
     "LoopClosure",
+    "angular_motors",
     "constraint_datas",
     "constraint_models",
     "coupling_matrix",
     "expand_configuration",
+    "is_prismatic",
     "make_loop_closures",
     "mimic_model",
     "reduce_configuration",
@@ -103,6 +105,22 @@ class Actuation:
     motors: tuple[str, ...]
     idx_q: tuple[int, ...]
     idx_v: tuple[int, ...]
+
+
+def is_prismatic(joint: pin.JointModel) -> bool:
+    """A prismatic joint (``PX``, ``PY``, ``PZ``, ``PrismaticUnaligned``): its value is a
+    length [m] and its effort a force [N], where a revolute's are an angle and a torque."""
+    kind = joint.shortname().removeprefix("JointModel")
+    return kind.startswith("P") and not kind.startswith("Planar")
+
+
+def angular_motors(model: pin.Model, actuation: Actuation) -> np.ndarray:
+    """(motors,) True for the angular motors (revolute, continuous), False for the
+    prismatic ones, in ``actuation.motors`` order."""
+    return np.array(
+        [not is_prismatic(model.joints[model.getJointId(n)]) for n in actuation.motors],
+        dtype=bool,
+    )
 
 
 def make_loop_closures(

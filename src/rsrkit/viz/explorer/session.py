@@ -29,6 +29,7 @@ import numpy as np
 import pinocchio as pin
 
 from ...core.analysis.singularity import KINDS, SingularityMeasures, forward_jacobian
+from ...core.loops import is_prismatic
 from ...core.mechanism import Mechanism
 from ...core.solve import structure
 from ...core.solve.forward import ANY, SINGULAR_RCOND, ForwardSolution
@@ -629,13 +630,8 @@ class ExplorerSession:
         return frozenset(
             name
             for joint, name in zip(model.joints[1:], list(model.names)[1:], strict=True)
-            if _is_prismatic(joint.shortname())
+            if is_prismatic(joint)
         )
-
-
-def _is_prismatic(shortname: str) -> bool:
-    kind = shortname.removeprefix("JointModel")
-    return kind.startswith("P") and not kind.startswith("Planar")
 
 
 def _band(value: float, threshold: float) -> str:
