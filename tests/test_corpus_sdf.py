@@ -174,3 +174,21 @@ def test_every_command_from_the_command_line(robot, tmp_path, capsys):
     mj = load_mjcf_reference(xml)
     assert mj.equalities  # the six loops, as welds
     assert np.max(np.abs(mjcf_residual(mj, mj.neutral()))) < 1e-9
+
+
+def test_the_platform_is_found_by_its_loops_not_only_by_its_name(tmp_path):
+    """Renamed so that no rule of names applies, the moving platform is still chosen: the
+    body where the six legs' loops meet (issue 22, item 4)."""
+    from rsrkit.core.io.sdf import read_sdf, with_motors, write_model_folder
+
+    for name, (_rel, motors) in SDF_ROBOTS.items():
+        platform = EXPECTED[name]["platform"]
+        text = sdf_file(name).read_text(encoding="utf-8").replace(platform, "top_plate")
+        renamed = tmp_path / name / "model.sdf"
+        renamed.parent.mkdir()
+        renamed.write_text(text, encoding="utf-8")
+        folder = write_model_folder(
+            with_motors(read_sdf(renamed), motors), tmp_path / f"{name}_out"
+        )
+        choice = rsrkit.load(folder).dof().platform
+        assert choice.name == "top_plate" and "loops meet" in choice.rule
