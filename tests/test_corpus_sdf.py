@@ -29,7 +29,7 @@ from rsrkit.cli import main as cli_main
 from tests.reference import load_reference, loop_residual
 from tests.reference.closure import load_mjcf_reference, mjcf_residual
 from tests.reference.sdf_joints import joint_errors, mobility, read_sdf_ref
-from tests.robot_corpus import SDF_ROBOTS, convert_sdf, sdf_file
+from tests.robot_corpus import SDF_DIR, SDF_ROBOTS, convert_sdf, sdf_file
 
 ROOT = Path(__file__).resolve().parents[1]
 DOC = ROOT / "docs" / "robot_corpus.md"
@@ -192,3 +192,12 @@ def test_the_platform_is_found_by_its_loops_not_only_by_its_name(tmp_path):
         )
         choice = rsrkit.load(folder).dof().platform
         assert choice.name == "top_plate" and "loops meet" in choice.rule
+
+
+def test_every_sdf_folder_is_registered_with_its_licence_and_source():
+    folders = {p.name for p in SDF_DIR.iterdir() if p.is_dir()}
+    assert folders == set(SDF_ROBOTS) == set(EXPECTED)
+    for name in SDF_ROBOTS:
+        for required in ("SOURCE.md", "LICENSE"):
+            assert (SDF_DIR / name / required).is_file(), f"{name}/{required}"
+        assert sdf_file(name).is_file() and (sdf_file(name).parent / "model.config").is_file()
