@@ -32,7 +32,13 @@ from ..model.configuration import check_configuration, check_frames, check_toler
 from ..model.family import UNCLASSIFIED
 from ..model.motors import motor_vector
 from . import native
-from .forward import ForwardSolution, _positive_int, _requested_mode, forward_kinematics
+from .forward import (
+    ForwardSolution,
+    _positive_int,
+    _requested_mode,
+    forward_kinematics,
+    python_forward_kinematics,
+)
 from .options import DEFAULT_OPTIONS, FKOptions
 
 if TYPE_CHECKING:
@@ -220,11 +226,19 @@ def _threads(threads: object) -> int:
     return int(threads)
 
 
-def _python_row(cl, motors, start, single: FKOptions) -> ForwardSolution | str:
-    """One row as a single call from ``start`` (native first, then Python); a named error
-    becomes the row's reason."""
+#: Engine statuses (fk_engine.hpp's Status) of a row whose whole native solve, its
+#: continuations included, failed: a single call from the same start would repeat it.
+_SOLVE_FAILED = (2, 3, 4, 5, 6, 7)
+
+
+def _python_row(cl, motors, start, single: FKOptions, status: int = 0) -> ForwardSolution | str:
+    """One row as a single call from ``start``: native first, then Python, unless the
+    batch's engine already failed the same request (``status``, [`_SOLVE_FAILED`][]),
+    when the Python solver runs (and reports the failure) alone; a named error becomes
+    the row's reason."""
+    solve = python_forward_kinematics if status in _SOLVE_FAILED else forward_kinematics
     try:
-        return forward_kinematics(cl, motors, single._replace(q0=start))
+        return solve(cl, motors, single._replace(q0=start))
     except RsrkitError as exc:
         return f"{type(exc).__name__}: {exc}"
 
@@ -299,7 +313,7 @@ def _warm_chain(call: _Native, q0) -> int:
             state = _chain_state(*chain, rows[stop - 1])
         if stop >= n:
             break
-        sol = _python_row(cl, rows[stop], state, call.options)
+        sol = _python_row(cl, rows[stop], state, call.options, int(out.status[stop]))
         out.put(stop, sol)
         if isinstance(sol, ForwardSolution) and sol.converged:
             state = sol
@@ -361,7 +375,7 @@ def _independent(call: _Native, q0, workers: int) -> int:
     done = out.status == 0
     out.converged[done] = True
     for i in np.flatnonzero(~done):
-        out.put(int(i), _python_row(cl, rows[i], q0, call.options))
+        out.put(int(i), _python_row(cl, rows[i], q0, call.options, int(out.status[i])))
     return int(done.sum())
 
 
