@@ -36,6 +36,9 @@ LOADS_TODAY = (
     "menagerie_xarm7_hand",
     # CAD rounding: its loops close to 1.2e-8 m only, at the tolerance the loader picks
     "menagerie_toddlerbot_2xc",
+    # joint equalities and motors on joints of several-joint bodies (composites, split)
+    "menagerie_iit_softfoot",
+    "menagerie_stanford_tidybot",
 )
 
 

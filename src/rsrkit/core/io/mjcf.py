@@ -24,6 +24,10 @@ inactive one, is refused: Pinocchio would drop the first and enforce the second)
   ``joint1`` of a joint equality leads it: ``joint2 = (joint1 - c0) / c1``); an actuator
   on a tendon, site or body is refused (rsrkit's motors are joints).
 
+A body with several joints, which Pinocchio's parser makes one composite joint, is split
+into a chain of one-dof joints named as the file names them ([`rsrkit.core.io.composite`][]):
+they can then be motors and couplings, as MuJoCo's actuators and equalities make them.
+
 Files the model names (``<include>``, meshes, textures, height fields, in included files
 too) are located by the resources rule ([`rsrkit.core.io.resources`][]: inside the file's
 folder and ``package_dirs``, anywhere with ``trust``) before Pinocchio reads any of them,
@@ -47,6 +51,7 @@ from ...errors import ModelFormatError
 from ...limits import MAX_MODEL_MESH_BYTES, MAX_NV, MAX_URDF_BYTES
 from ..loops import JointCoupling, LoopClosure, make_loop_closures
 from ..mechanism import DEFAULT_TOLERANCE, Mechanism
+from .composite import split_composites
 from .loader import assemble, motor_actuation
 from .resources import ResourceRoots
 from .xml_input import read_xml_file
@@ -108,8 +113,9 @@ def load_mjcf(
                 geometry.append(pin.buildGeomFromMJCF(model, readable, kind))
             except (RuntimeError, ValueError, OSError) as exc:
                 raise ModelFormatError(f"{where}: cannot load the {kind} geometry: {exc}") from None
+    model, joint_of = split_composites(model, geometry, _composite_parts(root))
     _rename_joint_frames(model)
-    closures = _closures(model, points, frames, where)
+    closures = _closures(model, points, frames, joint_of, where)
     written = _couplings(model, root, where)
     motors = _motors(root, where, written)
     couplings = _driven_leaders(written, motors, where)
@@ -132,7 +138,10 @@ def load_mjcf(
 def composite_parts(path: str | os.PathLike) -> dict[str, list[str]]:
     """The joints of each body with several, by the name Pinocchio's parser gives the one
     composite joint it makes of them (``Composite_<first joint>``), in the file's order."""
-    root = read_xml_file(Path(path), MAX_URDF_BYTES, "MJCF file")
+    return _composite_parts(read_xml_file(Path(path), MAX_URDF_BYTES, "MJCF file"))
+
+
+def _composite_parts(root: etree._Element) -> dict[str, list[str]]:
     parts: dict[str, list[str]] = {}
     for body in root.iter("body"):
         names = [j.get("name", "") for j in body.iterfind("joint")]
@@ -182,25 +191,28 @@ def _misread_worldbody(root: etree._Element) -> bool:
 
 @contextlib.contextmanager
 def _readable_by_pinocchio(root: etree._Element, path: Path) -> Iterator[str]:
-    """The MJCF file to hand Pinocchio: ``path`` itself, or, when its parser would misplace
-    the ``<worldbody>`` ([`_misread_worldbody`][]), a copy in a temporary folder where
-    every top-level body sits in one jointless body at the origin ([`WORLD_BODY`][]):
-    Pinocchio then drops only that identity pose and reads every original body with its
-    pose. The copy names the compiler's asset folders and the included files by absolute
-    paths, so that it finds what the original finds. (Pinocchio 4.1 limitation, worked
-    around here only.)"""
-    if not _misread_worldbody(root):
+    """The MJCF file to hand Pinocchio: ``path`` itself, or a copy in a temporary folder
+    with what Pinocchio 4.1's parser would misread written out (its limitations, worked
+    around here only):
+
+    - when it would misplace the ``<worldbody>`` ([`_misread_worldbody`][]), every
+      top-level body sits in one jointless body at the origin ([`WORLD_BODY`][]):
+      Pinocchio then drops only that identity pose and reads every original body with
+      its pose;
+    - a joint's ``pos`` that a ``<default>`` class sets, which Pinocchio ignores (the
+      joint would turn about its body's origin: Menagerie's Robotiq 2F-85 followers,
+      5.6 mm off at 0.3 rad), is written on the joint ([`_write_default_joint_pos`][]).
+
+    The copy names the compiler's asset folders and the included files by absolute
+    paths, so that it finds what the original finds."""
+    copy = copy_module.deepcopy(root)
+    changed = _write_default_joint_pos(copy)
+    if _misread_worldbody(root):
+        _hold_worldbody(copy)
+        changed = True
+    if not changed:
         yield str(path.resolve())
         return
-    copy = copy_module.deepcopy(root)
-    for world in copy.iterfind("worldbody"):
-        bodies = list(world.iterfind("body"))
-        if not bodies:
-            continue
-        holder = etree.Element("body", name=WORLD_BODY)
-        bodies[0].addprevious(holder)
-        for body in bodies:
-            holder.append(body)
     folder = path.resolve().parent
     compilers = list(copy.iterfind("compiler")) or [etree.SubElement(copy, "compiler")]
     asset = next((c.get("assetdir") for c in reversed(compilers) if c.get("assetdir")), "")
@@ -215,6 +227,56 @@ def _readable_by_pinocchio(root: etree._Element, path: Path) -> Iterator[str]:
         target = Path(tmp) / path.name
         target.write_bytes(etree.tostring(copy))
         yield str(target)
+
+
+def _hold_worldbody(root: etree._Element) -> None:
+    """Every top-level body of each ``<worldbody>`` moved into one [`WORLD_BODY`][]."""
+    for world in root.iterfind("worldbody"):
+        bodies = list(world.iterfind("body"))
+        if not bodies:
+            continue
+        holder = etree.Element("body", name=WORLD_BODY)
+        bodies[0].addprevious(holder)
+        for body in bodies:
+            holder.append(body)
+
+
+def _write_default_joint_pos(root: etree._Element) -> bool:
+    """Write on every ``<joint>`` of the bodies without a ``pos`` of its own the one its
+    ``<default>`` class gives, by MuJoCo's rule (the joint's ``class``, else the nearest
+    enclosing body's ``childclass``, else ``main``; a nested class inherits its parent's
+    value); whether any was written. Classes of included files are not resolved."""
+    given: dict[str, str | None] = {}
+
+    def classes(default: etree._Element, inherited: str | None) -> None:
+        joint = default.find("joint")
+        own = joint.get("pos") if joint is not None else None
+        value = own if own is not None else inherited
+        given[default.get("class", "main")] = value
+        for child in default.iterfind("default"):
+            classes(child, value)
+
+    for top in root.iterfind("default"):
+        classes(top, None)
+    if not any(given.values()):
+        return False
+    changed = False
+
+    def bodies(body: etree._Element, childclass: str | None) -> None:
+        nonlocal changed
+        childclass = body.get("childclass", childclass)
+        for joint in body.iterfind("joint"):
+            pos = given.get(joint.get("class", childclass or "main"))
+            if joint.get("pos") is None and pos is not None:
+                joint.set("pos", pos)
+                changed = True
+        for child in body.iterfind("body"):
+            bodies(child, childclass)
+
+    for world in root.iterfind("worldbody"):
+        for body in world.iterfind("body"):
+            bodies(body, None)
+    return changed
 
 
 #: The ``<equality>`` elements read: loops (by Pinocchio) and couplings (here).
@@ -279,15 +341,18 @@ def _check_files(
     return total
 
 
-def _closures(model: pin.Model, points, frames, where: str) -> tuple[LoopClosure, ...]:
-    """The anchors as named frames of ``model`` (added to it) and their LoopClosures."""
+def _closures(
+    model: pin.Model, points, frames, joint_of: Sequence[int], where: str
+) -> tuple[LoopClosure, ...]:
+    """The anchors as named frames of ``model`` (added to it) and their LoopClosures
+    (``joint_of``: the joint of ``model`` of each joint id the anchors name)."""
     pairs, types = [], []
     for kind, anchors, loop in (("connect", points, "3d"), ("weld", frames, "6d")):
         for k, anchor in enumerate(anchors):
             names = (f"mjcf_{kind}{k}_a", f"mjcf_{kind}{k}_b")
             ends = (
-                (anchor.joint1_id, anchor.joint1_placement),
-                (anchor.joint2_id, anchor.joint2_placement),
+                (joint_of[anchor.joint1_id], anchor.joint1_placement),
+                (joint_of[anchor.joint2_id], anchor.joint2_placement),
             )
             for frame, (joint, placement) in zip(names, ends, strict=True):
                 parent = _joint_frame(model, joint)

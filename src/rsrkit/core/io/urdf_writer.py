@@ -53,7 +53,6 @@ import math
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 import pinocchio as pin
@@ -61,6 +60,7 @@ import pinocchio as pin
 from ..._canonical import canonical_urdf
 from ...errors import ModelFormatError
 from ..mechanism import Mechanism
+from .composite import Step, composite_chain
 from .sidecar import JointValue, LoopSidecar
 from .urdf_elements import num, vec, write_inertial, write_origin
 
@@ -209,10 +209,6 @@ def _joint_frame(model: pin.Model, j: int) -> int:
     return 0
 
 
-#: One URDF joint of a Pinocchio joint: (name, joint model, placement in the parent link).
-_Step = tuple[str, Any, pin.SE3]
-
-
 class _Writer:
     """The URDF tree of one mechanism, built part by part (module docstring)."""
 
@@ -258,23 +254,10 @@ class _Writer:
             self.links[j] = ET.SubElement(self.robot, "link", name=self.link_names[j])
             _inertial(self.links[j], model.inertias[j])
 
-    def chain(self, j: int, part_names: Mapping[str, Sequence[str]]) -> list[_Step]:
-        """The URDF joints of joint ``j``: itself, or a composite's parts in order."""
-        model, joint, jname = self.model, self.model.joints[j], self.model.names[j]
-        if joint.shortname() != "JointModelComposite":
-            return [(jname, joint, model.jointPlacements[j])]
-        parts = joint.extract()
-        count = len(parts.joints)
-        given = list(part_names.get(jname, ()))
-        part = given if len(given) == count else [f"{jname}_{k}" for k in range(count)]
-        steps = [(part[k], parts.joints[k], parts.jointPlacements[k]) for k in range(count)]
-        steps[0] = (part[0], parts.joints[0], model.jointPlacements[j] * steps[0][2])
-        return steps
-
     def joints(self, part_names: Mapping[str, Sequence[str]]) -> None:
         model = self.model
         for j in range(1, model.njoints):
-            steps = self.chain(j, part_names)
+            steps = composite_chain(model, j, part_names)
             parent = self.link_names[model.parents[j]]
             iq, iv = model.joints[j].idx_q, model.joints[j].idx_v
             for k, step in enumerate(steps):
@@ -286,7 +269,7 @@ class _Writer:
                 iq, iv = iq + step[1].nq, iv + step[1].nv
                 parent = child
 
-    def joint(self, step: _Step, parent: str, child: str, iq: int, iv: int) -> None:
+    def joint(self, step: Step, parent: str, child: str, iq: int, iv: int) -> None:
         """One URDF joint (q index ``iq``, v index ``iv`` in the source model)."""
         name, jmodel, placement = step
         model = self.model
