@@ -26,7 +26,8 @@ command in a subprocess, as a user would (or, with ``--in-process``, the same
   to that position moved by 100 m (unreachable unless the robot has a free base: a clean
   refusal is the right answer there);
 - ``export-mjcf``: MuJoCo must load the file, and its loops (equality residuals) must
-  hold at its ``qpos0`` and after 200 steps;
+  hold at its ``qpos0`` (1e-6 of the size) and after 200 steps (the exporter's own
+  bound, ``LOOP_TOLERANCE`` [m]: soft loops stretch under the load they carry);
 - ``explore`` (always a subprocess) on a free port of 127.0.0.1 (--port 0, the URL read
   from its output): one GET of the page, then the server is stopped (by the process id
   this script started).
@@ -57,6 +58,7 @@ import pinocchio as pin
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from rsrkit.interop.mjcf_validation import LOOP_TOLERANCE  # noqa: E402
 from tests.reference import load_reference, loop_residual  # noqa: E402
 from tests.reference.closure import load_mjcf_reference, mjcf_residual  # noqa: E402
 from tests.reference.sdf_joints import joint_errors, read_sdf_ref  # noqa: E402
@@ -246,6 +248,10 @@ def _check_mjcf_file(path: Path) -> str:
     if not ref.equalities:
         return "ok (no loops to hold)"
     start = float(np.max(np.abs(mjcf_residual(ref, ref.neutral())))) / scale
+    # after the steps: MuJoCo's soft loops stretch under the load they carry (an
+    # unactuated robot falling: up to 1.1e-3 m in IIT SoftFoot's first 0.025 s, then
+    # settling), so the bound is the exporter's own, in metres (why that value:
+    # rsrkit.interop.mjcf_validation), not a fraction of the size
     model = mujoco.MjModel.from_xml_path(str(path))
     data = mujoco.MjData(model)
     mujoco.mj_resetData(model, data)
@@ -253,10 +259,10 @@ def _check_mjcf_file(path: Path) -> str:
         mujoco.mj_resetDataKeyframe(model, data, 0)
     for _ in range(200):
         mujoco.mj_step(model, data)
-    after = float(np.max(np.abs(mjcf_residual(ref, np.array(data.qpos))))) / scale
+    after = float(np.max(np.abs(mjcf_residual(ref, np.array(data.qpos)))))
     if not np.all(np.isfinite(data.qpos)):
         return "WRONG: the export diverges in MuJoCo"
-    if start > 1e-6 or after > 1e-3:
+    if start > 1e-6 or after > LOOP_TOLERANCE:
         return f"WRONG: loops open in MuJoCo ({start:.2g} at qpos0, {after:.2g} after 200 steps)"
     return "ok"
 

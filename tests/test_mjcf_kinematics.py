@@ -69,3 +69,100 @@ def test_bodies_are_where_mujoco_puts_them(name):
             placement = data.oMf[model.getFrameId(body, pin.FrameType.BODY)]
             assert np.abs(placement.translation - d.xpos[b]).max() < 1e-9, body
             assert np.abs(placement.rotation - d.xmat[b].reshape(3, 3)).max() < 1e-9, body
+
+
+def _mujoco_connects(m, d) -> list[tuple[np.ndarray, np.ndarray]]:
+    """World positions of both ends of every connect equality, as MuJoCo computes them."""
+    ends = []
+    for k in range(m.neq):
+        if m.eq_type[k] != mujoco.mjtEq.mjEQ_CONNECT:
+            continue
+        one, two = m.eq_obj1id[k], m.eq_obj2id[k]
+        if m.eq_objtype[k] == mujoco.mjtObj.mjOBJ_SITE:
+            ends.append((d.site_xpos[one].copy(), d.site_xpos[two].copy()))
+            continue
+        a = d.xpos[one] + d.xmat[one].reshape(3, 3) @ m.eq_data[k, 0:3]
+        b = d.xpos[two] + d.xmat[two].reshape(3, 3) @ m.eq_data[k, 3:6]
+        ends.append((a, b))
+    return ends
+
+
+@pytest.mark.parametrize("name", MJCF_ROBOTS)
+def test_loop_anchors_are_where_mujoco_puts_them(name):
+    """Each end of every connect, at seeded configurations where the loops are open: a
+    connect's anchor is in body1's frame (Pinocchio 4.1 reads it in body1's joint frame,
+    which differs for a joint with a pos or a jointless body1)."""
+    path = model_path(name)
+    try:
+        mech = rsrkit.load(path)
+    except RsrkitError:
+        pytest.skip("refused at load (tests/test_corpus_rsrkit.py checks the refusal)")
+    m = mujoco.MjModel.from_xml_path(str(path))
+    d = mujoco.MjData(m)
+    model, data = mech.model, mech.model.createData()
+    ours = [c for c in mech.closures if c.frame_a.startswith("mjcf_connect")]
+    rng = np.random.default_rng(6)
+    for _ in range(3):
+        q = seeded_configuration(model, rng)
+        d.qpos[:] = _qpos(m, mech, q)
+        mujoco.mj_kinematics(m, d)
+        theirs = _mujoco_connects(m, d)
+        assert len(theirs) == len(ours)
+        pin.framesForwardKinematics(model, data, q)
+        for closure in ours:
+            a = data.oMf[model.getFrameId(closure.frame_a)].translation
+            b = data.oMf[model.getFrameId(closure.frame_b)].translation
+            gaps = [max(np.abs(a - x).max(), np.abs(b - y).max()) for x, y in theirs]
+            assert min(gaps) < 1e-9, (closure.frame_a, min(gaps))
+
+
+#: A connect whose body1 has no joint of its own (welded to ``arm``, offset and turned)
+#: and whose other end's joint has a pos: the two cases Pinocchio 4.1 misreads.
+OFFSET_CONNECT = """<mujoco model="offset_connect">
+  <compiler angle="radian"/>
+  <worldbody>
+    <body name="base">
+      <geom type="sphere" size="0.01" mass="1"/>
+      <body name="arm">
+        <joint name="crank" type="hinge" axis="0 0 1" pos="0 0.02 0"/>
+        <geom type="capsule" fromto="0 0 0 0.1 0 0" size="0.005" mass="0.1"/>
+        <body name="tip" pos="0.1 0 0" euler="0 0 0.5">
+          <geom type="sphere" size="0.005" mass="0.01"/>
+        </body>
+      </body>
+      <body name="rocker" pos="0.1 0.15 0">
+        <joint name="pivot" type="hinge" axis="0 0 1" pos="0.01 0 0"/>
+        <geom type="capsule" fromto="0 0 0 0 -0.15 0" size="0.005" mass="0.1"/>
+        <body name="link" pos="0 -0.15 0">
+          <joint name="knee" type="hinge" axis="0 0 1"/>
+          <geom type="capsule" fromto="0 0 0 0 0.05 0" size="0.005" mass="0.1"/>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <equality>
+    <connect body1="tip" body2="link" anchor="0.02 0 0"/>
+  </equality>
+  <actuator><motor joint="crank"/></actuator>
+</mujoco>
+"""
+
+
+def test_a_connect_on_a_jointless_offset_body_is_read_where_mujoco_has_it(tmp_path):
+    path = tmp_path / "offset_connect.xml"
+    path.write_text(OFFSET_CONNECT)
+    m = mujoco.MjModel.from_xml_path(str(path))
+    d = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, d)
+    (expected,) = _mujoco_connects(m, d)
+    mech = rsrkit.load(path)
+    (closure,) = mech.closures
+    data = mech.model.createData()
+    pin.framesForwardKinematics(mech.model, data, pin.neutral(mech.model))
+    a = data.oMf[mech.model.getFrameId(closure.frame_a)].translation
+    assert np.abs(a - expected[0]).max() < 1e-12
+    sol = mech.forward_kinematics(mech.motor_values(mech.q0) + 0.03)  # a moved closed pose
+    d.qpos[:] = _qpos(m, mech, sol.q)
+    mujoco.mj_kinematics(m, d)
+    ((x, y),) = _mujoco_connects(m, d)
+    assert np.abs(x - y).max() < 1e-12  # MuJoCo finds the loop rsrkit closed, closed

@@ -2,11 +2,16 @@
 
 ``pin.buildModelAndConstraintsFromMJCF`` builds the kinematic tree and the loop
 constraints of the file's ``<equality>``: a ``connect`` is a point anchor (a 3d loop), a
-``weld`` a frame anchor (a 6d loop). Each anchor's two placements become two frames of the
-model (``mjcf_connect<k>_a`` / ``_b``, ``mjcf_weld<k>_a`` / ``_b``, k counting each kind from
-0 in Pinocchio's order), so that the loops are named like every other loop of rsrkit. A
-joint's frame whose name is also a body's is renamed ``<name>_joint`` (frame names are
-then unique; joint names are unchanged).
+``weld`` a frame anchor (a 6d loop). Two of its misreadings are mended here, each in one
+named function: a joint ``pos`` given by a ``<default>`` class
+([`_write_default_joint_pos`][]) and a connect's anchor read in body1's joint frame
+instead of body1's frame ([`_connect_anchors`][]).
+
+Each anchor's two placements become two frames of the model (``mjcf_connect<k>_a`` /
+``_b``, ``mjcf_weld<k>_a`` / ``_b``, k counting each kind from 0 in Pinocchio's order), so
+that the loops are named like every other loop of rsrkit. A joint's frame whose name is
+also a body's is renamed ``<name>_joint`` (frame names are then unique; joint names are
+unchanged).
 
 What Pinocchio leaves out is read here from the XML (an equality of another kind, or an
 inactive one, is refused: Pinocchio would drop the first and enforce the second):
@@ -43,7 +48,9 @@ import os
 import tempfile
 from collections.abc import Iterator, Sequence
 from pathlib import Path
+from typing import NamedTuple
 
+import numpy as np
 import pinocchio as pin
 from lxml import etree
 
@@ -115,6 +122,7 @@ def load_mjcf(
                 raise ModelFormatError(f"{where}: cannot load the {kind} geometry: {exc}") from None
     model, joint_of = split_composites(model, geometry, _composite_parts(root))
     _rename_joint_frames(model)
+    points = _connect_anchors(root, model, points, joint_of, where)
     closures = _closures(model, points, frames, joint_of, where)
     written = _couplings(model, root, where)
     motors = _motors(root, where, written)
@@ -339,6 +347,64 @@ def _check_files(
                 "(rsrkit.limits.MAX_MODEL_MESH_BYTES)"
             )
     return total
+
+
+class _Anchor(NamedTuple):
+    """The two ends of an equality: joint ids (of the parser's model) and placements."""
+
+    joint1_id: int
+    joint1_placement: pin.SE3
+    joint2_id: int
+    joint2_placement: pin.SE3
+
+
+def _connect_anchors(
+    root: etree._Element, model: pin.Model, points, joint_of: Sequence[int], where: str
+) -> list[_Anchor]:
+    """The ``<connect body1 anchor>`` equalities where MuJoCo puts them. Pinocchio 4.1
+    places the anchor in body1's joint frame, where MuJoCo places it in body1's own
+    frame: they differ when the joint has a ``pos`` or body1 has no joint of its own (a
+    body welded to its parent, offset and turned). Here the first end is body1's frame
+    times the anchor, and the second is moved with it by the relative placement of the
+    two joints at which Pinocchio closed the loop (its reference configuration). Each of
+    Pinocchio's anchors is matched to its element by the two joints and the anchor it
+    read (Pinocchio does not keep the file's order); a site-form connect is Pinocchio's.
+    Worked around here only."""
+    connects = [c for eq in root.iterfind("equality") for c in eq.iterfind("connect")]
+    if len(connects) != len(points):
+        raise ModelFormatError(
+            f"{where}: {len(connects)} <connect> equalities in the file, {len(points)} read "
+            "by Pinocchio (an <include>d equality is not supported)"
+        )
+    by_ends: dict[tuple[int, int], list[tuple[np.ndarray, pin.SE3]]] = {}
+    for element in connects:
+        bodies = (element.get("body1"), element.get("body2"))
+        if None in bodies:
+            continue  # a site-form connect: Pinocchio's anchors
+        frames = [model.frames[model.getFrameId(b, pin.FrameType.BODY)] for b in bodies]
+        anchor = np.array([float(v) for v in element.get("anchor", "0 0 0").split()])
+        key = (frames[0].parentJoint, frames[1].parentJoint)
+        by_ends.setdefault(key, []).append((anchor, frames[0].placement))
+    out = []
+    for point in points:
+        first, second = point.joint1_placement, point.joint2_placement
+        key = (joint_of[point.joint1_id], joint_of[point.joint2_id])
+        match = [
+            body
+            for anchor, body in by_ends.get(key, ())
+            if np.allclose(anchor, first.translation, rtol=0.0, atol=1e-12)
+        ]
+        if len(match) == 1:
+            corrected = match[0] * pin.SE3(np.eye(3), first.translation)
+            second = second * first.inverse() * corrected
+            first = corrected
+        elif key in by_ends:
+            raise ModelFormatError(
+                f"{where}: {len(match)} <connect> elements match the equality Pinocchio read "
+                f"between joints {model.names[key[0]]!r} and {model.names[key[1]]!r}"
+            )
+        out.append(_Anchor(point.joint1_id, first, point.joint2_id, second))
+    return out
 
 
 def _closures(
