@@ -13,7 +13,7 @@ import pytest
 
 import rsrkit
 from rsrkit.cli import main
-from rsrkit.core.io.loader import CAD_FLOOR
+from rsrkit.core.solve.home import CAD_FLOOR
 from rsrkit.errors import ConvergenceError
 
 from .reference.closure import load_mjcf_reference, mjcf_residual
@@ -60,6 +60,13 @@ def test_its_answers_hold_mujocos_equalities_to_that_tolerance(toddlerbot):
 def test_a_tolerance_asked_for_is_kept_and_the_refusal_says_what_loads_it():
     with pytest.raises(ConvergenceError, match="CAD-rounded models may need 1e-6"):
         rsrkit.load(TODDLERBOT, tolerance=1e-10)
+
+
+def test_an_open_loop_is_refused_as_no_rounding():
+    """Gepetto's kangaroo_like: its loops miss by 8 cm, no tolerance helps."""
+    folder = Path(__file__).parent / "data" / "robots" / "kangaroo_like"
+    with pytest.raises(ConvergenceError, match="is no rounding: the loop's frames do not meet"):
+        rsrkit.load(folder)
 
 
 def test_the_command_line_says_it_in_one_line(capsys):

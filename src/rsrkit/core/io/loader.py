@@ -30,7 +30,7 @@ from ...limits import MAX_MODEL_MESH_BYTES, MAX_NV, MAX_SIDECAR_BYTES, MAX_URDF_
 from ..loops import Actuation, JointCoupling, LoopClosure, make_loop_closures
 from ..mechanism import DEFAULT_TOLERANCE, Mechanism, relative_tolerance, size_of
 from ..solve.forward import SINGULAR_RCOND
-from ..solve.home import HomeChoice, HomeProblem, find_home, home_starts
+from ..solve.home import CAD_FLOOR, HomeChoice, HomeProblem, find_home, home_starts
 from .files import read_bounded
 from .formats import SIDECAR_FILE, URDF_FILE
 from .replace import replace_joints
@@ -39,7 +39,6 @@ from .sidecar import JointValue, LoopSidecar, read_sidecar
 from .urdf import ONE_DOF_TYPES, check_urdf, decode_urdf, parse_xml, robot_of
 
 __all__ = [
-    "CAD_FLOOR",
     "SIDECAR_FILE",
     "URDF_FILE",
     "assemble",
@@ -472,12 +471,6 @@ def _home(
         "used (--tolerance to choose another)"
     )
     return q, replace(choice, default=False, loosened=note), loose
-
-
-#: The largest residual floor, relative to the mechanism's size, taken as CAD rounding
-#: (6-8 significant digits in a published model): above it a model whose loops do not
-#: close at the default tolerance is refused, saying so.
-CAD_FLOOR = 1e-6
 
 
 def _cad_tolerance(exc: ConvergenceError, scale: float, tolerance: float) -> float | None:

@@ -40,6 +40,7 @@ from .structure import held as held_motors
 from .structure import passive, weighted_jacobian
 
 __all__ = [
+    "CAD_FLOOR",
     "HOME_RETRIES",
     "LIMIT_MARGIN",
     "NEAR_RETRIES",
@@ -60,6 +61,11 @@ HOME_RETRIES = 4
 NEAR_RETRIES = 2
 #: Largest offset [rad, or sizes for prismatic joints] of the near starts.
 _NEAR = 0.3
+#: The largest residual floor, relative to the mechanism's size, taken as CAD rounding
+#: (6-8 significant digits in a published model): a model whose loops close from no
+#: start but all to a floor at most this is loaded above it (rsrkit.core.io.loader),
+#: and a refusal suggests a tolerance only below it.
+CAD_FLOOR = 1e-6
 #: A searched home is moved out of this fraction of each joint's range along its limits,
 #: as far as the loops allow.
 LIMIT_MARGIN = 0.05
@@ -237,12 +243,19 @@ def find_home(
             best.residual,
             best.iterations,
         )
+    rounding = best.residual <= CAD_FLOOR * problem.scale  # else the geometry is open
+    advice = (
+        "; CAD-rounded models may need 1e-6"
+        if rounding
+        else f"; a gap of {best.residual / problem.scale:.2g} of the size is no rounding: "
+        "the loop's frames do not meet"
+    )
     raise ConvergenceError(
         f"{where}: the loops do not close from the {first_name} configuration (nor from "
         f"{tried - 1} other starts): {_worst_loop(solver, best.q, problem.closures)} "
         f"after {best.iterations} iterations, above the tolerance {tol.length:.3g} m / "
         f"{tol.angle:.3g} rad (load(..., tolerance=...) relative to the size "
-        f"{problem.scale:.3g} m; CAD-rounded models may need 1e-6)",
+        f"{problem.scale:.3g} m{advice})",
         best.residual,
         best.iterations,
     )
