@@ -46,15 +46,21 @@ def seeded_configuration(model: pin.Model, rng: np.random.Generator) -> np.ndarr
     return q
 
 
-@pytest.mark.parametrize("name", MJCF_ROBOTS)
-def test_bodies_are_where_mujoco_puts_them(name):
+def _loaded(name: str):
+    """(rsrkit's mechanism, MuJoCo's model and data) of a corpus MJCF file; a skip when
+    rsrkit refuses it."""
     path = model_path(name)
     try:
         mech = rsrkit.load(path)
     except RsrkitError:
         pytest.skip("refused at load (tests/test_corpus_rsrkit.py checks the refusal)")
     m = mujoco.MjModel.from_xml_path(str(path))
-    d = mujoco.MjData(m)
+    return mech, m, mujoco.MjData(m)
+
+
+@pytest.mark.parametrize("name", MJCF_ROBOTS)
+def test_bodies_are_where_mujoco_puts_them(name):
+    mech, m, d = _loaded(name)
     model, data = mech.model, mech.model.createData()
     rng = np.random.default_rng(5)
     for _ in range(3):
@@ -92,13 +98,7 @@ def test_loop_anchors_are_where_mujoco_puts_them(name):
     """Each end of every connect, at seeded configurations where the loops are open: a
     connect's anchor is in body1's frame (Pinocchio 4.1 reads it in body1's joint frame,
     which differs for a joint with a pos or a jointless body1)."""
-    path = model_path(name)
-    try:
-        mech = rsrkit.load(path)
-    except RsrkitError:
-        pytest.skip("refused at load (tests/test_corpus_rsrkit.py checks the refusal)")
-    m = mujoco.MjModel.from_xml_path(str(path))
-    d = mujoco.MjData(m)
+    mech, m, d = _loaded(name)
     model, data = mech.model, mech.model.createData()
     ours = [c for c in mech.closures if c.frame_a.startswith("mjcf_connect")]
     rng = np.random.default_rng(6)

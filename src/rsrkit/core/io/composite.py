@@ -17,6 +17,8 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pinocchio as pin
 
+from .replace import Q_ARRAYS, V_ARRAYS
+
 __all__ = ["Step", "composite_chain", "split_composites"]
 
 #: One joint of a chain: its name, its one-dof joint model and its placement in the
@@ -76,28 +78,11 @@ def split_composites(
     return out, joint_of
 
 
-#: The per-coordinate vectors of a Pinocchio 4.1 model (length nq: the position limits
-#: and their margin; nv: the rest), the same coordinates in the same order after a split.
-_JOINT_VECTORS = (
-    "lowerPositionLimit",
-    "upperPositionLimit",
-    "positionLimitMargin",
-    "lowerEffortLimit",
-    "upperEffortLimit",
-    "lowerVelocityLimit",
-    "upperVelocityLimit",
-    "lowerDryFrictionLimit",
-    "upperDryFrictionLimit",
-    "damping",
-    "armature",
-    "rotorInertia",
-    "rotorGearRatio",
-)
-
-
 def _copy_joint_vectors(model: pin.Model, out: pin.Model) -> None:
-    """``model``'s per-coordinate vectors ([`_JOINT_VECTORS`][]) onto ``out``."""
-    for attr in _JOINT_VECTORS:
+    """``model``'s per-coordinate arrays ([`Q_ARRAYS`][rsrkit.core.io.replace.Q_ARRAYS],
+    [`V_ARRAYS`][rsrkit.core.io.replace.V_ARRAYS]) onto ``out``, whose coordinates are the
+    same in the same order."""
+    for attr in (*Q_ARRAYS, *V_ARRAYS):
         setattr(out, attr, np.asarray(getattr(model, attr)).copy())
 
 

@@ -26,7 +26,7 @@ import pinocchio as pin
 
 from ...errors import ModelFormatError
 
-__all__ = ["JOINT_TYPES", "replace_joints"]
+__all__ = ["JOINT_TYPES", "Q_ARRAYS", "V_ARRAYS", "replace_joints"]
 
 _AXES = {"X": pin.JointModelRX, "Y": pin.JointModelRY, "Z": pin.JointModelRZ}
 #: Replacement types understood (UJOINT_ with two distinct axes).
@@ -35,9 +35,10 @@ JOINT_TYPES = (
     "FIXED",
     *tuple(f"UJOINT_{a}{b}" for a in "XYZ" for b in "XYZ" if a != b),
 )
-#: Per-configuration and per-velocity arrays of pin.Model copied joint by joint.
-_Q_ARRAYS = ("lowerPositionLimit", "upperPositionLimit", "positionLimitMargin")
-_V_ARRAYS = (
+#: The per-configuration (length nq) and per-velocity (nv) arrays of a Pinocchio 4.1 model
+#: (limits, margins, friction, damping, armature, rotor data; some names alias others).
+Q_ARRAYS = ("lowerPositionLimit", "upperPositionLimit", "positionLimitMargin")
+V_ARRAYS = (
     "effortLimit",
     "velocityLimit",
     "lowerEffortLimit",
@@ -188,12 +189,12 @@ def _rebuild(model: pin.Model, geometry, swapped: dict[str, str]):
 
 def _copy_limits(old: pin.Model, j: int, new: pin.Model, jid: int) -> None:
     a, b = old.joints[j], new.joints[jid]
-    for attr in _Q_ARRAYS:
+    for attr in Q_ARRAYS:
         if hasattr(old, attr):
             values = getattr(new, attr)
             values[b.idx_q : b.idx_q + b.nq] = getattr(old, attr)[a.idx_q : a.idx_q + a.nq]
             setattr(new, attr, values)
-    for attr in _V_ARRAYS:
+    for attr in V_ARRAYS:
         if hasattr(old, attr):
             values = getattr(new, attr)
             values[b.idx_v : b.idx_v + b.nv] = getattr(old, attr)[a.idx_v : a.idx_v + a.nv]
