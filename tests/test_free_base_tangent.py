@@ -62,3 +62,18 @@ def test_fk_of_a_floating_robot_follows_its_motors_off_home(offset):
     sol = mech.forward_kinematics(motors)
     assert np.abs(mjcf_residual(ref, _qpos(ref, mech, sol.q))).max() < 1e-9
     assert np.abs(mech.motor_values(sol.q) - motors).max() < 1e-12
+
+
+def test_the_native_engine_returns_the_same_tangent():
+    """The compiled engine scales the passive columns by the same rule: its solution's
+    tangent is the Python reference's (it held a 1.2e9 entry for a rod's spin, a column
+    of 1e-17, scaled to unit norm)."""
+    from rsrkit.core.solve import native
+
+    mech = rsrkit.load(CASSIE)
+    if native.engine_of(mech) is None:
+        pytest.skip(f"no native engine: {native.native_status()}")
+    sol = mech.forward_kinematics(mech.motor_values(mech.q0) + 0.01)
+    jacobian = mech.closed_loop.solver.constraint_jacobian(sol.q)
+    reference = closed_loop_tangent(mech, jacobian)
+    assert np.abs(sol.tangent - reference).max() < 1e-12

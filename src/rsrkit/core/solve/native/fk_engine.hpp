@@ -60,6 +60,7 @@ constexpr double ARMIJO = 1e-4;
 constexpr double MIN_STEP = 1e-3;
 constexpr double LU_RCOND_FLOOR = 1e-6;
 constexpr double STEP_DAMPING = 1e-8;
+constexpr double RANK_TOL = 1e-8;  // conditioning.RANK_TOL
 constexpr double MOTOR_RECHECK = 1e-10;
 constexpr int POLISH_ITERATIONS = 3;
 constexpr double CONTINUATION_STEP = 0.2;
@@ -594,9 +595,19 @@ class Engine {
   }
 
   // analyse() from the pattern: unit columns, the pieces' LU, their orientation, the tangent.
-  void analyse_pattern(Workspace &w, MatrixXd &tangent, double &rcond, int &sign) const {
-    for (Index k = 0; k < nm; ++k)
-      w.Jm.col(k) = w.J.col(spec.motor_v[k]).cwiseProduct(row_weight);
+  // conditioning.py's _unit_columns: each passive column's scale is its norm, but a
+  // column below RANK_TOL of the largest is round-off of a zero column (a free base moves
+  // both anchors of every loop; a rod spinning about its own axis moves neither), left
+  // unscaled: scaled to unit norm it would add a spurious direction (a 1e9 tangent).
+  static void unit_scale(VectorXd &norms) {
+    const double top = norms.size() ? norms.maxCoeff() : 0.0;
+    for (Index k = 0; k < norms.size(); ++k)
+      if (!(top > 0.0 && norms[k] > RANK_TOL * top)) norms[k] = 1.0;
+  }
+
+  // The weighted passive columns' norms, through the Jacobian's structural pattern, as
+  // scales (unit_scale).
+  void pattern_column_norms(Workspace &w) const {
     for (Index k = 0; k < np; ++k) {
       const Index v = spec.passive_v[k];
       double sum = 0.0;
@@ -604,9 +615,15 @@ class Engine {
         const double x = w.J(row, v) * row_weight[row];
         sum += x * x;
       }
-      const double n = std::sqrt(sum);
-      w.col_norm[k] = n > 0.0 ? n : 1.0;
+      w.col_norm[k] = std::sqrt(sum);
     }
+    unit_scale(w.col_norm);
+  }
+
+  void analyse_pattern(Workspace &w, MatrixXd &tangent, double &rcond, int &sign) const {
+    for (Index k = 0; k < nm; ++k)
+      w.Jm.col(k) = w.J.col(spec.motor_v[k]).cwiseProduct(row_weight);
+    pattern_column_norms(w);
     rcond = factor_pattern(w, w.col_norm);
     if (spec.branch_sign) {
       int s = block_parity;
@@ -810,16 +827,7 @@ class Engine {
   void analyse_pieces(Workspace &w, MatrixXd &tangent, double &rcond) const {
     for (Index k = 0; k < nm; ++k)
       w.Jm.col(k) = w.J.col(spec.motor_v[k]).cwiseProduct(row_weight);
-    for (Index k = 0; k < np; ++k) {
-      const Index v = spec.passive_v[k];
-      double sum = 0.0;
-      for (Index row : col_rows[v]) {
-        const double x = w.J(row, v) * row_weight[row];
-        sum += x * x;
-      }
-      const double n = std::sqrt(sum);
-      w.col_norm[k] = n > 0.0 ? n : 1.0;
-    }
+    pattern_column_norms(w);
     decompose_pieces(w, w.col_norm);
     const Index k = spec.rank;
     if (k == 0 || w.values_desc.empty() || !(w.values_desc[0].s > 0.0)) {
@@ -975,11 +983,9 @@ class Engine {
     }
     w.Jw = row_weight.asDiagonal() * w.J;
     for (Index k = 0; k < nm; ++k) w.Jm.col(k) = w.Jw.col(spec.motor_v[k]);
-    for (Index k = 0; k < np; ++k) {
-      const double n = std::sqrt(w.Jw.col(spec.passive_v[k]).squaredNorm());
-      w.col_norm[k] = n > 0.0 ? n : 1.0;
-      w.Jp.col(k) = w.Jw.col(spec.passive_v[k]) / w.col_norm[k];
-    }
+    for (Index k = 0; k < np; ++k) w.col_norm[k] = w.Jw.col(spec.passive_v[k]).norm();
+    unit_scale(w.col_norm);
+    for (Index k = 0; k < np; ++k) w.Jp.col(k) = w.Jw.col(spec.passive_v[k]) / w.col_norm[k];
     if (spec.square && !blocks.empty()) {
       rcond = factor_blocks(w, w.Jp);
       if (spec.branch_sign) {
