@@ -29,6 +29,7 @@ from rsrkit.core.solve.options import FKOptions
 from rsrkit.rsr import native as rsr_native
 
 ROBOTS = Path(__file__).resolve().parent / "data" / "robots"
+MJCF = Path(__file__).resolve().parent / "data" / "robots_mjcf"
 needs_native = pytest.mark.skipif(
     not native.available(), reason=f"no native engine: {native.native_status()}"
 )
@@ -57,6 +58,17 @@ CASES = {
     # 6d loops (the exact Jacobian of log6)
     "5bar_linkage_iso6d": (lambda: rsrkit.load(ROBOTS / "5bar_linkage_iso6d"), 0.1, 20),
     "digit_like_2legs_6D": (lambda: rsrkit.load(ROBOTS / "digit_like_2legs_6D"), 0.05, 8),
+    # a floating base and rods spinning about their axes (columns of round-off size)
+    "menagerie_cassie": (
+        lambda: rsrkit.load(MJCF / "menagerie_agility_cassie" / "cassie.xml"),
+        0.02,
+        6,
+    ),
+    "menagerie_robotiq_2f85": (
+        lambda: rsrkit.load(MJCF / "menagerie_robotiq_2f85" / "2f85.xml"),
+        0.05,
+        8,
+    ),
 }
 
 
