@@ -102,7 +102,11 @@ class Simulator {
   bool use_reduced = false;  // every loop 3d and setup.reduced
   bool factorised = false;   // J, lu_p, rcond_p, Tp hold the Jacobian at the current q
   bool tangent = false;      // Tp = J_p^-1 J_m at the current q (weighted rows)
-  double rcond_p = 0.0;
+  double rcond_p = 0.0;      // a lower bound of Jp's reciprocal condition number (rcond_lower)
+  // rcond_lower's reference block: Jp at a past state and the exact 1-norm of its inverse
+  MatrixXd J_ref, inv_ref;
+  double inv_ref_norm = INFINITY;
+  Index rcond_refreshes = 0;
   Index reduced_steps = 0;
   bool chord_lu = false;  // lu_p is the previous state's: the projection starts by chords
   Index chord_steps = 0;  // projections the chords closed
@@ -111,7 +115,7 @@ class Simulator {
   VectorXd tau0, a, v_step, q_try, dq, target, vm, r, wr, step, motors, held, wanted, tau, clipped, v_start;
   MatrixXd directions, Z, shift, Xm, Xg, Xc, Rm, J, Jp, Jm, GXg, rhs, mu_c;
   MatrixXd T, MT, Mr, Mrinv, Tp;  // reduced dynamics
-  VectorXd b, s_acc, hs, am, q_entry;
+  VectorXd b, s_acc, hs, am, q_entry, a_tau;
   Eigen::LLT<MatrixXd> llt_r;
   Eigen::PartialPivLU<MatrixXd> lu_tau, lu_p, lu_g;
 
@@ -172,6 +176,9 @@ class Simulator {
     tau.resize(nm);
     clipped.resize(nm);
     v_start.resize(nv);
+    a_tau.resize(nv);
+    Tp.resize(np, nm);
+    Xm.resize(nv, nm);
     // generalized-force directions: unit motor torques, then coupling forces G^T
     directions.setZero(kkt, nm + ng);
     for (Index k = 0; k < nm; ++k) directions(loop_rows + motor_v[k], k) = 1.0;
@@ -218,7 +225,7 @@ class Simulator {
       if (!factorised) {
         linearize(q);
         factorise();
-        rcond_p = lu_p.rcond();
+        rcond_p = rcond_lower();
       }
       if (rcond_p > LU_RCOND_FLOOR) {
         reduced_responses(q, v);
@@ -237,12 +244,50 @@ class Simulator {
     tangent = false;
   }
 
+  // A lower bound of the reciprocal condition number 1 / (|Jp|_1 |Jp^-1|_1) of the factorised
+  // weighted passive block, what the light path compares with LU_RCOND_FLOOR (Python takes
+  // Eigen's estimate, lu.rcond(), which is an upper bound of it: a block this accepts, the
+  // estimate accepts too). Exact at a reference block J0 (the 1-norm of its inverse, from
+  // the LU), and from there by the perturbation bound |Jp^-1| <= |J0^-1| / (1 - delta),
+  // delta = |J0^-1| |Jp - J0| < 1: a few hundred flops a step instead of the estimate's
+  // half-dozen solves; the reference moves to the current block when the bound no longer
+  // clears the floor (every ~200 steps of the double layer at 0.5 ms).
+  double rcond_lower() {
+    const double norm = l1_norm(Jp);
+    if (J_ref.rows() == Jp.rows()) {
+      double diff = 0.0;
+      for (Index c = 0; c < Jp.cols(); ++c)
+        diff = std::max(diff, (Jp.col(c) - J_ref.col(c)).cwiseAbs().sum());
+      const double delta = inv_ref_norm * diff;
+      if (delta < 1.0) {
+        const double bound = (1.0 - delta) / (norm * inv_ref_norm);
+        if (bound > LU_RCOND_FLOOR) return bound;
+      }
+    }
+    J_ref = Jp;
+    inv_ref = lu_p.inverse();
+    inv_ref_norm = l1_norm(inv_ref);
+    ++rcond_refreshes;
+    if (!std::isfinite(inv_ref_norm)) {
+      J_ref.resize(0, 0);
+      return 0.0;
+    }
+    return 1.0 / (norm * inv_ref_norm);
+  }
+
+  static double l1_norm(const MatrixXd &A) {
+    double n = 0.0;
+    for (Index c = 0; c < A.cols(); ++c) n = std::max(n, A.col(c).cwiseAbs().sum());
+    return n;
+  }
+
   // Tp = J_p^-1 J_m (weighted rows) from the current factorisation, once per q.
   void passive_tangent() {
     if (tangent) return;
     const VectorXd &w = kin.row_weight;
     for (Index c = 0; c < nm; ++c) Jm.col(c) = J.col(motor_v[c]).cwiseProduct(w);
-    Tp = lu_p.solve(Jm);
+    // column by column: Eigen's triangular solves on a vector (level 2) allocate nothing
+    for (Index c = 0; c < nm; ++c) Tp.col(c) = lu_p.solve(Jm.col(c));
     tangent = true;
   }
 
@@ -301,14 +346,17 @@ class Simulator {
     for (Index c = 0; c < np; ++c) s_acc[passive_v[c]] = step[c];
     passive_tangent();
     for (Index c = 0; c < np; ++c) T.row(passive_v[c]) = -Tp.row(c);
-    MT.noalias() = red.M * T;
-    Mr.noalias() = T.transpose() * MT;
+    // products of a few columns: level 2 or coefficient-wise (Eigen's level-3 products
+    // allocate their blocking space at every call)
+    for (Index c = 0; c < nm; ++c) MT.col(c).noalias() = red.M * T.col(c);
+    Mr.noalias() = T.transpose().lazyProduct(MT);
     hs = red.nle;
     hs.noalias() += red.M * s_acc;
     am.noalias() = -(T.transpose() * hs);
     llt_r.compute(Mr);
-    Mrinv = llt_r.solve(MatrixXd::Identity(nm, nm));
-    Xm.noalias() = T * Mrinv;
+    Mrinv.setIdentity();
+    llt_r.solveInPlace(Mrinv);
+    Xm.noalias() = T.lazyProduct(Mrinv);
     a = s_acc;
     a.noalias() += Xm * am;
     Xc.bottomRows(nv) = Xm;
@@ -349,7 +397,8 @@ class Simulator {
   // factorisation (lu_p), residuals only, from the integrated state q (updated in place;
   // drift: its error). True when they closed the loops within the tolerance in at most
   // LIGHT_ITERATIONS small steps (and one more); the exact Jacobian is then taken at the
-  // closed q.
+  // closed q, whose forward kinematics and residuals (in kinematics, r) the chord leaves: the
+  // frame Jacobians of that q are added to them (jacobians) instead of a fresh linearize.
   bool chord(VectorXd &q, double &drift) {
     const VectorXd &w = kin.row_weight;
     pinocchio::forwardKinematics(kin.model, kinematics, q);
@@ -382,6 +431,12 @@ class Simulator {
     return true;
   }
 
+  // The exact Jacobian at the q whose forward kinematics and residuals chord() left.
+  void linearize_chorded() {
+    pinocchio::computeJointJacobians(kin.model, kinematics);
+    kin.jacobian(kinematics, J);
+  }
+
   // The light projection of (q, v) in place; false where it cannot vouch for its answer.
   bool project(VectorXd &q, VectorXd &v, double &drift, double &residual) {
     const VectorXd &w = kin.row_weight;
@@ -397,7 +452,10 @@ class Simulator {
       chord_steps += chorded;
       if (!chorded) q = q_entry;  // Newton from the integrated state, as Python does
     }
-    linearize(q);
+    if (chorded)
+      linearize_chorded();
+    else
+      linearize(q);
     errors(gap, angle);
     if (!chorded) drift = std::max(gap, angle);
     int it = 0;
@@ -418,7 +476,7 @@ class Simulator {
       linearize(q);
       errors(gap, angle);
     }
-    rcond_p = lu_p.rcond();
+    rcond_p = rcond_lower();
     if (!(rcond_p > LU_RCOND_FLOOR)) return false;
     factorised = true;  // J, lu_p and rcond_p are those of the projected q
     passive_tangent();  // the next step's reduced dynamics reuses it
@@ -465,7 +523,8 @@ class Simulator {
       }
       v_start = v;
       // the constrained dynamics is linear in the torques: a = a(0) + (d a / d tau) tau
-      v.noalias() += setup.dt * (a + Xc.bottomRows(nv) * clipped);
+      a_tau.noalias() = Xc.bottomRows(nv) * clipped;
+      v.noalias() += setup.dt * (a + a_tau);
       if (!v.allFinite()) {
         v = v_start;
         out.stop = DIVERGED;
