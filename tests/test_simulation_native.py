@@ -220,3 +220,34 @@ def test_the_compiled_loop_takes_the_reduced_dynamics_and_chords_on_3d_loops_onl
     home = iso6d.motor_values(iso6d.q0)
     track(iso6d, spline_reference([0.0, 0.005], np.vstack([home, home + 0.01])), iso6d.q0)
     assert not built[-1].reduced  # a 6d loop: constraintDynamics
+
+
+@needs_native
+def test_the_compiled_light_path_bounds_the_passive_block_s_condition_from_below(
+    double, double_window, monkeypatch
+):
+    """Its conditioning check is a lower bound of the exact reciprocal 1-norm condition
+    number of the weighted passive block (numpy's inverse at the last state), close enough
+    to it to clear the floor, recomputed exactly only now and then."""
+    from rsrkit.core.solve import structure
+    from rsrkit.core.solve.conditioning import LU_RCOND_FLOOR
+
+    built = []
+    make = native.simulator
+
+    def spy(*args):
+        built.append(make(*args))
+        return built[-1]
+
+    monkeypatch.setattr(native, "simulator", spy)
+    run = track(double, double_window, double_window.q[0])
+    cl = double.closed_loop
+    block = structure.passive(cl)
+    weighted = cl.solver.constraint_jacobian(run.q[-1]) * structure.row_weights(cl)[:, None]
+    Jp = weighted[:, block.passive_v]
+    exact = 1.0 / (np.abs(Jp).sum(0).max() * np.abs(np.linalg.inv(Jp)).sum(0).max())
+    sim = built[-1]
+    assert LU_RCOND_FLOOR < sim.rcond <= exact * (1 + 1e-9)
+    assert sim.rcond > 0.1 * exact  # measured 0.5 (the bound after a few steps)
+    # measured 25 exact evaluations in 150 steps of 1 ms through the tilt's start
+    assert 1 <= sim.rcond_refreshes < run.native_steps / 3

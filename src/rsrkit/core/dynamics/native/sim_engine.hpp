@@ -105,6 +105,7 @@ class Simulator {
   double rcond_p = 0.0;      // a lower bound of Jp's reciprocal condition number (rcond_lower)
   // rcond_lower's reference block: Jp at a past state and the exact 1-norm of its inverse
   MatrixXd J_ref, inv_ref;
+  VectorXd inv_ref_cols;
   double inv_ref_norm = INFINITY;
   Index rcond_refreshes = 0;
   Index reduced_steps = 0;
@@ -249,16 +250,17 @@ class Simulator {
   // Eigen's estimate, lu.rcond(), which is an upper bound of it: a block this accepts, the
   // estimate accepts too). Exact at a reference block J0 (the 1-norm of its inverse, from
   // the LU), and from there by the perturbation bound |Jp^-1| <= |J0^-1| / (1 - delta),
-  // delta = |J0^-1| |Jp - J0| < 1: a few hundred flops a step instead of the estimate's
-  // half-dozen solves; the reference moves to the current block when the bound no longer
-  // clears the floor (every ~200 steps of the double layer at 0.5 ms).
+  // delta = max_j c^T |Jp - J0| e_j >= |J0^-1 (Jp - J0)|_1 (c: the column sums of |J0^-1|)
+  // while delta < 1: one pass over the block a step instead of the estimate's half-dozen
+  // solves; the reference moves to the current block when the bound no longer clears the
+  // floor (every ~20 steps of the double layer at 0.5 ms).
   double rcond_lower() {
     const double norm = l1_norm(Jp);
     if (J_ref.rows() == Jp.rows()) {
       double diff = 0.0;
       for (Index c = 0; c < Jp.cols(); ++c)
-        diff = std::max(diff, (Jp.col(c) - J_ref.col(c)).cwiseAbs().sum());
-      const double delta = inv_ref_norm * diff;
+        diff = std::max(diff, (Jp.col(c) - J_ref.col(c)).cwiseAbs().dot(inv_ref_cols));
+      const double delta = diff;
       if (delta < 1.0) {
         const double bound = (1.0 - delta) / (norm * inv_ref_norm);
         if (bound > LU_RCOND_FLOOR) return bound;
@@ -266,7 +268,8 @@ class Simulator {
     }
     J_ref = Jp;
     inv_ref = lu_p.inverse();
-    inv_ref_norm = l1_norm(inv_ref);
+    inv_ref_cols = inv_ref.cwiseAbs().colwise().sum().transpose();
+    inv_ref_norm = inv_ref_cols.maxCoeff();
     ++rcond_refreshes;
     if (!std::isfinite(inv_ref_norm)) {
       J_ref.resize(0, 0);

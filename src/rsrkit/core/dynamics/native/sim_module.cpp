@@ -152,6 +152,11 @@ PYBIND11_MODULE(_sim_engine, m) {
                     "steps whose accelerations came from the reduced dynamics")
       .def_readonly("chord_steps", &Simulator::chord_steps,
                     "projections closed by chord steps on the previous factorisation")
+      .def_readonly("rcond", &Simulator::rcond_p,
+                    "the last projected state's lower bound of the weighted passive block's "
+                    "reciprocal 1-norm condition number (the light path's check)")
+      .def_readonly("rcond_refreshes", &Simulator::rcond_refreshes,
+                    "states where that bound was computed exactly (its reference moved)")
       .def("run", &run,
            "Steps k0 .. k1 - 1 from (q, v), both updated in place; writes rows k0 + 1 .. of "
            "qs, drift, residual and k0 .. of torque. Returns (reached, stop, saturated, "
