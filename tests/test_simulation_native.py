@@ -251,3 +251,30 @@ def test_the_compiled_light_path_bounds_the_passive_block_s_condition_from_below
     assert sim.rcond > 0.1 * exact  # measured 0.5 (the bound after a few steps)
     # measured 25 exact evaluations in 150 steps of 1 ms through the tilt's start
     assert 1 <= sim.rcond_refreshes < run.native_steps / 3
+
+
+@needs_native
+def test_the_compiled_loop_factorises_the_passive_block_in_block_triangular_form(
+    single, single_window, double, double_window, tmp_path, monkeypatch
+):
+    """The double layer's 21 x 21 passive block splits into layer 1's loops (9), its three
+    couplings (1 each) and layer 2's loops (9), each touching only the columns of the
+    blocks before it; a 12-motor robot into its legs' pieces; the single layer stays one
+    dense LU. The trajectories stay the Python loop's (the tests above)."""
+    built = []
+    make = native.simulator
+
+    def spy(*args):
+        built.append(make(*args))
+        return built[-1]
+
+    monkeypatch.setattr(native, "simulator", spy)
+    track(double, double_window, double_window.q[0])
+    assert built[-1].passive_blocks == [9, 1, 1, 1, 9]
+    digit = load_robot("digit_like_2legs", tmp_path)
+    home = digit.motor_values(digit.q0)
+    track(digit, spline_reference([0.0, 0.005], np.vstack([home, home])), digit.q0)
+    assert sorted(built[-1].passive_blocks) == [6, 6, 12, 12]
+    assert sum(built[-1].passive_blocks) == digit.closed_loop.solver.rows
+    track(single, single_window, single_window.q[0])
+    assert built[-1].passive_blocks == []  # one irreducible 9 x 9 block: the dense LU

@@ -1,7 +1,8 @@
 // sim_abi.hpp -- the calling convention between rsrkit.core.dynamics.native (Python) and
 // its compiled module _sim_engine (sim_module.cpp): the Simulator's constructor and run
 // arguments and the attributes Python reads (2: reduced, reduced_steps, chord_steps and
-// the setup key "reduced"; 3: rcond, rcond_refreshes). Bump the number whenever either side changes; the Python side reads it from
+// the setup key "reduced"; 3: rcond, rcond_refreshes,
+// passive_blocks). Bump the number whenever either side changes; the Python side reads it from
 // this file (rsrkit._native.header_abi) and refuses a module built with another number.
 #pragma once
 

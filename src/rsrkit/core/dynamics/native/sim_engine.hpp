@@ -30,8 +30,10 @@
 // projection, its errors), so failures and their messages stay the Python ones.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "fk_engine.hpp"
@@ -119,6 +121,19 @@ class Simulator {
   VectorXd b, s_acc, hs, am, q_entry, a_tau;
   Eigen::LLT<MatrixXd> llt_r;
   Eigen::PartialPivLU<MatrixXd> lu_tau, lu_p, lu_g;
+  // The passive block in block lower-triangular form (setup_triangular_blocks): its rows
+  // and columns permuted so that each diagonal block is square and touches, beside its
+  // own columns, only those of the blocks before it (for the double layer: layer 1's
+  // loops 9 x 9, the three couplings 1 x 1, layer 2's loops 9 x 9, instead of 21 x 21).
+  // Factorised block by block and solved forward: the same solution as the dense LU to
+  // round-off, a fraction of its work.
+  struct DiagonalBlock {
+    IndexVector rows, cols, prior;  // rows of J; its passive columns; earlier ones it touches
+    MatrixXd D, O;                  // Jp(rows, cols) and Jp(rows, prior)
+    VectorXd t, x, xp;
+    Eigen::PartialPivLU<MatrixXd> lu;
+  };
+  std::vector<DiagonalBlock> diagonal;  // empty: one dense LU (lu_p)
 
   Simulator(const Model &model, rsrkit_native::Spec spec, const ConstraintModels &cms,
             Setup s)
@@ -145,6 +160,7 @@ class Simulator {
     motor_v = kin.spec.motor_v;
     passive_v = kin.spec.passive_v;
     for (char c : kin.spec.motor_continuous) continuous = continuous || c;
+    setup_triangular_blocks();
     pinocchio::initConstraintDynamics(model, dyn, constraints, constraint_datas);
     // on the closed states of the projection only: off them (Baumgarte alone, drift ~1e-9)
     // its tangent, the FK engine's, and Pinocchio's constraint rows differ by O(drift)
@@ -196,6 +212,140 @@ class Simulator {
     mu_c.resize(ng, 1 + 2 * nm);
   }
 
+  // The block lower-triangular form of the passive block from its structural pattern (the
+  // FK engine's loop_cols and the coupling rows; J is exactly zero off it): a perfect
+  // matching of rows to passive columns (augmenting paths), then the strongly connected
+  // components (Tarjan) of the rows' graph i -> j where row i touches row j's column,
+  // which Tarjan emits with every component after those it reaches. Left empty (the
+  // dense LU) when there is no perfect matching or only one component.
+  void setup_triangular_blocks() {
+    diagonal.clear();
+    const Index n = kin.rows;
+    if (n != np || n == 0) return;
+    IndexVector pos(nv, -1);
+    for (Index c = 0; c < np; ++c) pos[passive_v[c]] = c;
+    std::vector<IndexVector> row_cols(n);
+    Index row = 0;
+    for (size_t li = 0; li < kin.spec.loops.size(); ++li) {
+      const Index dim = kin.spec.loops[li].six ? 6 : 3;
+      for (Index i = row; i < row + dim; ++i)
+        for (Index c : kin.loop_cols[li])
+          if (pos[c] >= 0) row_cols[i].push_back(pos[c]);
+      row += dim;
+    }
+    for (const auto &c : kin.spec.couplings) {
+      for (Index v : {c.follower_v, c.leader_v})
+        if (pos[v] >= 0 && std::find(row_cols[row].begin(), row_cols[row].end(), pos[v]) ==
+                               row_cols[row].end())
+          row_cols[row].push_back(pos[v]);
+      ++row;
+    }
+    // perfect matching (Kuhn's augmenting paths)
+    IndexVector col_row(n, -1), row_col(n, -1);
+    std::vector<char> seen;
+    std::function<bool(Index)> augment = [&](Index i) {
+      for (Index c : row_cols[i]) {
+        if (seen[c]) continue;
+        seen[c] = 1;
+        if (col_row[c] < 0 || augment(col_row[c])) {
+          col_row[c] = i;
+          row_col[i] = c;
+          return true;
+        }
+      }
+      return false;
+    };
+    for (Index i = 0; i < n; ++i) {
+      seen.assign(n, 0);
+      if (!augment(i)) return;
+    }
+    // strongly connected components of i -> col_row[c], c in row_cols[i] (Tarjan)
+    IndexVector index(n, -1), low(n, 0), stack;
+    std::vector<char> on_stack(n, 0);
+    std::vector<IndexVector> components;
+    Index counter = 0;
+    std::function<void(Index)> visit = [&](Index i) {
+      index[i] = low[i] = counter++;
+      stack.push_back(i);
+      on_stack[i] = 1;
+      for (Index c : row_cols[i]) {
+        const Index j = col_row[c];
+        if (index[j] < 0) {
+          visit(j);
+          low[i] = std::min(low[i], low[j]);
+        } else if (on_stack[j]) {
+          low[i] = std::min(low[i], index[j]);
+        }
+      }
+      if (low[i] == index[i]) {
+        IndexVector comp;
+        Index j;
+        do {
+          j = stack.back();
+          stack.pop_back();
+          on_stack[j] = 0;
+          comp.push_back(j);
+        } while (j != i);
+        std::sort(comp.begin(), comp.end());
+        components.push_back(comp);
+      }
+    };
+    for (Index i = 0; i < n; ++i)
+      if (index[i] < 0) visit(i);
+    if (components.size() < 2) return;
+    IndexVector block_of_col(n, -1);
+    for (size_t k = 0; k < components.size(); ++k)
+      for (Index i : components[k]) block_of_col[row_col[i]] = (Index)k;
+    for (size_t k = 0; k < components.size(); ++k) {
+      DiagonalBlock b;
+      b.rows = components[k];
+      std::vector<char> prior(n, 0);
+      for (Index i : b.rows) {
+        b.cols.push_back(row_col[i]);
+        for (Index c : row_cols[i]) {
+          if (block_of_col[c] > (Index)k) {  // cannot happen (Tarjan's order): keep dense
+            diagonal.clear();
+            return;
+          }
+          if (block_of_col[c] < (Index)k) prior[c] = 1;
+        }
+      }
+      std::sort(b.cols.begin(), b.cols.end());
+      for (Index c = 0; c < n; ++c)
+        if (prior[c]) b.prior.push_back(c);
+      const Index m = (Index)b.rows.size(), e = (Index)b.prior.size();
+      b.D.resize(m, m);
+      b.O.resize(m, e);
+      b.t.resize(m);
+      b.x.resize(m);
+      b.xp.resize(e);
+      b.lu = Eigen::PartialPivLU<MatrixXd>(m);
+      diagonal.push_back(std::move(b));
+    }
+  }
+
+  // x = Jp^-1 rhs (weighted rows -> passive positions) on the current factorisation.
+  template <typename Rhs, typename Out>
+  void solve_passive(const Rhs &rhs, Out &&x) {
+    if (diagonal.empty()) {
+      x = lu_p.solve(rhs);
+      return;
+    }
+    for (auto &b : diagonal) {
+      for (size_t i = 0; i < b.rows.size(); ++i) b.t[(Index)i] = rhs[b.rows[i]];
+      if (b.prior.size()) {
+        for (size_t j = 0; j < b.prior.size(); ++j) b.xp[(Index)j] = x[b.prior[j]];
+        b.t.noalias() -= b.O * b.xp;
+      }
+      if (b.rows.size() == 1) {  // a coupling row: its follower
+        x[b.cols[0]] = b.t[0] / b.D(0, 0);
+        continue;
+      }
+      b.x = b.lu.solve(b.t);
+      for (size_t j = 0; j < b.cols.size(); ++j) x[b.cols[j]] = b.x[(Index)j];
+    }
+  }
+
   // The motor values of q (atan2 of cos, sin for continuous motors).
   void motor_values(const VectorXd &q) { kin.motor_values(q, motors); }
 
@@ -239,10 +389,22 @@ class Simulator {
 
   // The weighted passive block of J and its LU.
   void factorise() {
+    tangent = false;
     const VectorXd &w = kin.row_weight;
     for (Index c = 0; c < np; ++c) Jp.col(c) = J.col(passive_v[c]).cwiseProduct(w);
-    lu_p.compute(Jp);
-    tangent = false;
+    if (diagonal.empty()) {
+      lu_p.compute(Jp);
+      return;
+    }
+    for (auto &b : diagonal) {
+      for (size_t j = 0; j < b.cols.size(); ++j)
+        for (size_t i = 0; i < b.rows.size(); ++i)
+          b.D((Index)i, (Index)j) = Jp(b.rows[i], b.cols[j]);
+      for (size_t j = 0; j < b.prior.size(); ++j)
+        for (size_t i = 0; i < b.rows.size(); ++i)
+          b.O((Index)i, (Index)j) = Jp(b.rows[i], b.prior[j]);
+      if (b.rows.size() > 1) b.lu.compute(b.D);
+    }
   }
 
   // A lower bound of the reciprocal condition number 1 / (|Jp|_1 |Jp^-1|_1) of the factorised
@@ -255,18 +417,28 @@ class Simulator {
   // solves; the reference moves to the current block when the bound no longer clears the
   // floor (every ~20 steps of the double layer at 0.5 ms).
   double rcond_lower() {
-    const double norm = l1_norm(Jp);
     if (J_ref.rows() == Jp.rows()) {
-      double diff = 0.0;
-      for (Index c = 0; c < Jp.cols(); ++c)
-        diff = std::max(diff, (Jp.col(c) - J_ref.col(c)).cwiseAbs().dot(inv_ref_cols));
-      const double delta = diff;
+      // one pass: |Jp|_1 and delta
+      const Index n = Jp.rows();
+      const double *a = Jp.data(), *a0 = J_ref.data(), *cw = inv_ref_cols.data();
+      double norm = 0.0, delta = 0.0;
+      for (Index c = 0; c < Jp.cols(); ++c, a += n, a0 += n) {
+        double s = 0.0, d = 0.0;
+        for (Index i = 0; i < n; ++i) {
+          s += std::abs(a[i]);
+          d += std::abs(a[i] - a0[i]) * cw[i];
+        }
+        norm = std::max(norm, s);
+        delta = std::max(delta, d);
+      }
       if (delta < 1.0) {
         const double bound = (1.0 - delta) / (norm * inv_ref_norm);
         if (bound > LU_RCOND_FLOOR) return bound;
       }
     }
+    const double norm = l1_norm(Jp);
     J_ref = Jp;
+    if (!diagonal.empty()) lu_p.compute(Jp);  // the dense LU, for this reference only
     inv_ref = lu_p.inverse();
     inv_ref_cols = inv_ref.cwiseAbs().colwise().sum().transpose();
     inv_ref_norm = inv_ref_cols.maxCoeff();
@@ -290,7 +462,7 @@ class Simulator {
     const VectorXd &w = kin.row_weight;
     for (Index c = 0; c < nm; ++c) Jm.col(c) = J.col(motor_v[c]).cwiseProduct(w);
     // column by column: Eigen's triangular solves on a vector (level 2) allocate nothing
-    for (Index c = 0; c < nm; ++c) Tp.col(c) = lu_p.solve(Jm.col(c));
+    for (Index c = 0; c < nm; ++c) solve_passive(Jm.col(c), Tp.col(c));
     tangent = true;
   }
 
@@ -345,7 +517,7 @@ class Simulator {
         b[row + i++] -= setup.loop_kp * (q[c.follower_q] - c.multiplier * q[c.leader_q] - c.offset);
     }
     wr = kin.row_weight.cwiseProduct(b);
-    step = lu_p.solve(wr);
+    solve_passive(wr, step);
     for (Index c = 0; c < np; ++c) s_acc[passive_v[c]] = step[c];
     passive_tangent();
     for (Index c = 0; c < np; ++c) T.row(passive_v[c]) = -Tp.row(c);
@@ -419,7 +591,7 @@ class Simulator {
       if (closed_steps == 2) break;
       if (it == LIGHT_ITERATIONS + 1) return false;
       wr = w.cwiseProduct(r);
-      step = lu_p.solve(wr);
+      solve_passive(wr, step);
       for (Index c = 0; c < np; ++c)
         if (!(std::abs(step[c]) <= setup.max_step[c])) return false;  // also NaN
       dq.setZero();
@@ -468,7 +640,7 @@ class Simulator {
       if (it == LIGHT_ITERATIONS) return false;
       ++it;
       wr = w.cwiseProduct(r);
-      step = lu_p.solve(wr);
+      solve_passive(wr, step);
       for (Index c = 0; c < np; ++c)
         if (!(std::abs(step[c]) <= setup.max_step[c])) return false;  // also NaN
       dq.setZero();

@@ -157,6 +157,15 @@ PYBIND11_MODULE(_sim_engine, m) {
                     "reciprocal 1-norm condition number (the light path's check)")
       .def_readonly("rcond_refreshes", &Simulator::rcond_refreshes,
                     "states where that bound was computed exactly (its reference moved)")
+      .def_property_readonly(
+          "passive_blocks",
+          [](const Simulator &s) {
+            std::vector<long long> sizes;
+            for (const auto &b : s.diagonal) sizes.push_back((long long)b.rows.size());
+            return sizes;
+          },
+          "sizes of the passive block's diagonal blocks in its block-triangular form, in "
+          "solve order (empty: one dense LU)")
       .def("run", &run,
            "Steps k0 .. k1 - 1 from (q, v), both updated in place; writes rows k0 + 1 .. of "
            "qs, drift, residual and k0 .. of torque. Returns (reached, stop, saturated, "
