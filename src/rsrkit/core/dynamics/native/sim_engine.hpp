@@ -134,6 +134,9 @@ class Simulator {
     Eigen::PartialPivLU<MatrixXd> lu;
   };
   std::vector<DiagonalBlock> diagonal;  // empty: one dense LU (lu_p)
+  // The structural pattern of Jp by column (its rows that can be nonzero; J is exactly zero
+  // elsewhere): what rcond_lower reads. Empty: read the whole block.
+  std::vector<IndexVector> pattern;
 
   Simulator(const Model &model, rsrkit_native::Spec spec, const ConstraintModels &cms,
             Setup s)
@@ -220,6 +223,7 @@ class Simulator {
   // dense LU) when there is no perfect matching or only one component.
   void setup_triangular_blocks() {
     diagonal.clear();
+    pattern.clear();
     const Index n = kin.rows;
     if (n != np || n == 0) return;
     IndexVector pos(nv, -1);
@@ -240,6 +244,9 @@ class Simulator {
           row_cols[row].push_back(pos[v]);
       ++row;
     }
+    pattern.assign(n, {});
+    for (Index i = 0; i < n; ++i)
+      for (Index c : row_cols[i]) pattern[c].push_back(i);
     // perfect matching (Kuhn's augmenting paths)
     IndexVector col_row(n, -1), row_col(n, -1);
     std::vector<char> seen;
@@ -332,14 +339,16 @@ class Simulator {
       return;
     }
     for (auto &b : diagonal) {
+      if (b.rows.size() == 1) {  // a single row (a coupling): its column by a division
+        double t = rhs[b.rows[0]];
+        for (size_t j = 0; j < b.prior.size(); ++j) t -= b.O(0, (Index)j) * x[b.prior[j]];
+        x[b.cols[0]] = t / b.D(0, 0);
+        continue;
+      }
       for (size_t i = 0; i < b.rows.size(); ++i) b.t[(Index)i] = rhs[b.rows[i]];
       if (b.prior.size()) {
         for (size_t j = 0; j < b.prior.size(); ++j) b.xp[(Index)j] = x[b.prior[j]];
         b.t.noalias() -= b.O * b.xp;
-      }
-      if (b.rows.size() == 1) {  // a coupling row: its follower
-        x[b.cols[0]] = b.t[0] / b.D(0, 0);
-        continue;
       }
       b.x = b.lu.solve(b.t);
       for (size_t j = 0; j < b.cols.size(); ++j) x[b.cols[j]] = b.x[(Index)j];
@@ -418,15 +427,23 @@ class Simulator {
   // floor (every ~20 steps of the double layer at 0.5 ms).
   double rcond_lower() {
     if (J_ref.rows() == Jp.rows()) {
-      // one pass: |Jp|_1 and delta
+      // one pass over the pattern (or the whole block): |Jp|_1 and delta
       const Index n = Jp.rows();
       const double *a = Jp.data(), *a0 = J_ref.data(), *cw = inv_ref_cols.data();
+      const bool sparse = (Index)pattern.size() == Jp.cols();
       double norm = 0.0, delta = 0.0;
       for (Index c = 0; c < Jp.cols(); ++c, a += n, a0 += n) {
         double s = 0.0, d = 0.0;
-        for (Index i = 0; i < n; ++i) {
-          s += std::abs(a[i]);
-          d += std::abs(a[i] - a0[i]) * cw[i];
+        if (sparse) {
+          for (Index i : pattern[c]) {
+            s += std::abs(a[i]);
+            d += std::abs(a[i] - a0[i]) * cw[i];
+          }
+        } else {
+          for (Index i = 0; i < n; ++i) {
+            s += std::abs(a[i]);
+            d += std::abs(a[i] - a0[i]) * cw[i];
+          }
         }
         norm = std::max(norm, s);
         delta = std::max(delta, d);
