@@ -10,6 +10,7 @@ applied, projected by least squares as tests/test_pinocchio_dynamics.py does.
 from __future__ import annotations
 
 import contextlib
+import weakref
 
 import numpy as np
 import pinocchio as pin
@@ -41,6 +42,21 @@ def cassie():
 @pytest.fixture(scope="module")
 def single_window(single):
     return input_trajectory(single, TrajectoryReading.smoothed(layers=1), start=4.9, stop=5.05)
+
+
+@pytest.fixture
+def built_simulators(monkeypatch):
+    """The compiled loops the runs of a test build, none borrowed from earlier tests."""
+    built = []
+    make = native.simulator
+
+    def spy(*args):
+        built.append(make(*args))
+        return built[-1]
+
+    monkeypatch.setattr(native, "simulator", spy)
+    monkeypatch.setattr(native, "_IDLE", weakref.WeakKeyDictionary())
+    return built
 
 
 def _both(mech, reference, settings=None, start=None):
@@ -199,16 +215,9 @@ def test_the_reduced_dynamics_is_pinocchio_s_constraint_dynamics_on_closed_state
 
 @needs_native
 def test_the_compiled_loop_takes_the_reduced_dynamics_and_chords_on_3d_loops_only(
-    double, double_window, tmp_path, monkeypatch
+    double, double_window, tmp_path, built_simulators
 ):
-    built = []
-    make = native.simulator
-
-    def spy(*args):
-        built.append(make(*args))
-        return built[-1]
-
-    monkeypatch.setattr(native, "simulator", spy)
+    built = built_simulators
     run = track(double, double_window, double_window.q[0])
     assert built[-1].reduced and built[-1].reduced_steps == run.native_steps == 150
     # the projections closed by chord steps on the previous factorisation (measured 149 of
@@ -224,7 +233,7 @@ def test_the_compiled_loop_takes_the_reduced_dynamics_and_chords_on_3d_loops_onl
 
 @needs_native
 def test_the_compiled_light_path_bounds_the_passive_block_s_condition_from_below(
-    double, double_window, monkeypatch
+    double, double_window, built_simulators
 ):
     """Its conditioning check is a lower bound of the exact reciprocal 1-norm condition
     number of the weighted passive block (numpy's inverse at the last state), close enough
@@ -232,14 +241,7 @@ def test_the_compiled_light_path_bounds_the_passive_block_s_condition_from_below
     from rsrkit.core.solve import structure
     from rsrkit.core.solve.conditioning import LU_RCOND_FLOOR
 
-    built = []
-    make = native.simulator
-
-    def spy(*args):
-        built.append(make(*args))
-        return built[-1]
-
-    monkeypatch.setattr(native, "simulator", spy)
+    built = built_simulators
     run = track(double, double_window, double_window.q[0])
     cl = double.closed_loop
     block = structure.passive(cl)
@@ -255,20 +257,13 @@ def test_the_compiled_light_path_bounds_the_passive_block_s_condition_from_below
 
 @needs_native
 def test_the_compiled_loop_factorises_the_passive_block_in_block_triangular_form(
-    single, single_window, double, double_window, tmp_path, monkeypatch
+    single, single_window, double, double_window, tmp_path, built_simulators
 ):
     """The double layer's 21 x 21 passive block splits into layer 1's loops (9), its three
     couplings (1 each) and layer 2's loops (9), each touching only the columns of the
     blocks before it; a 12-motor robot into its legs' pieces; the single layer stays one
     dense LU. The trajectories stay the Python loop's (the tests above)."""
-    built = []
-    make = native.simulator
-
-    def spy(*args):
-        built.append(make(*args))
-        return built[-1]
-
-    monkeypatch.setattr(native, "simulator", spy)
+    built = built_simulators
     track(double, double_window, double_window.q[0])
     assert built[-1].passive_blocks == [9, 1, 1, 1, 9]
     digit = load_robot("digit_like_2legs", tmp_path)
@@ -278,3 +273,23 @@ def test_the_compiled_loop_factorises_the_passive_block_in_block_triangular_form
     assert sum(built[-1].passive_blocks) == digit.closed_loop.solver.rows
     track(single, single_window, single_window.q[0])
     assert built[-1].passive_blocks == []  # one irreducible 9 x 9 block: the dense LU
+
+
+@needs_native
+def test_a_second_run_reuses_the_first_run_s_compiled_loop_and_its_states(
+    double, double_window, built_simulators
+):
+    """The compiled loop of a run that ended goes back to a pool and the next run with the
+    same settings takes it (no rebuild): the same states to the last bit, its counters
+    those of the new run; with the native loop off, nothing is borrowed."""
+    first = track(double, double_window, double_window.q[0])
+    second = track(double, double_window, double_window.q[0])
+    assert len(built_simulators) == 1
+    assert np.array_equal(first.q, second.q) and np.array_equal(first.torque, second.torque)
+    assert built_simulators[0].reduced_steps == second.native_steps == 150
+    track(double, double_window, double_window.q[0], SimulationSettings(bandwidth=20.0))
+    assert len(built_simulators) == 2  # other settings: another loop
+    with native.python_only():
+        assert native.borrow(double.closed_loop, object()) is None
+        slow = track(double, double_window, double_window.q[0])
+    assert slow.native_steps == 0 and built_simulators[-1] is None  # not borrowed: refused

@@ -368,7 +368,6 @@ def track(
     ref, v_ref, a_ref = _motor_reference(reference, times, settings)
     kp = settings.bandwidth**2
     kd = 2.0 * settings.damping_ratio * settings.bandwidth
-    dynamics = ConstrainedDynamics(cl, settings)
     solver = cl.solver
     mv = _columns(cl.motors.v)  # a slice when the motors are consecutive: views, no copies
     limit = cl.model.effortLimit[mv]
@@ -381,6 +380,23 @@ def track(
         PROJECTION_ACCEPT * cl.scale,
         settings.projection,
     )
+    # the compiled loop and its dynamics, reused from an earlier run that held the same
+    # (native.borrow), else built
+    key = (
+        settings,
+        kp,
+        kd,
+        limit.tobytes(),
+        projector.max_step.tobytes(),
+        projector.tolerance.length,
+        projector.tolerance.angle,
+    )
+    pooled = native_loop.borrow(cl, key)
+    if pooled is not None:
+        dynamics, native = pooled
+    else:
+        dynamics = ConstrainedDynamics(cl, settings)
+        native = native_loop.simulator(dynamics, projector, settings, (kp, kd), limit)
 
     # initial state: passive velocities from the motors'
     q = q.copy()
@@ -426,7 +442,6 @@ def track(
         torque[k] = clipped
         return q, v
 
-    native = native_loop.simulator(dynamics, projector, settings, (kp, kd), limit)
     tick = time.perf_counter()
     if native is None:
         for k in _steps(steps, progress, cl.name, steps > PROGRESS_STEPS):
@@ -453,6 +468,7 @@ def track(
                     q, v = python_step(k, q, v)
                     q, v = np.array(q, dtype=float), np.array(v, dtype=float)
                     k += 1
+        native_loop.give_back(cl, key, (dynamics, native))  # a run that ended (no error)
     wall = time.perf_counter() - tick
     return MotorTrack(
         times,

@@ -29,6 +29,7 @@ from __future__ import annotations
 import contextlib
 import importlib
 import os
+import weakref
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
@@ -38,7 +39,17 @@ import pinocchio  # noqa: F401  (first: loads libpinocchio_default, which the ex
 
 from ...._native import header_abi, load_extension
 
-__all__ = ["ABI", "DONE", "available", "native_status", "python_only", "refusal", "simulator"]
+__all__ = [
+    "ABI",
+    "DONE",
+    "available",
+    "borrow",
+    "give_back",
+    "native_status",
+    "python_only",
+    "refusal",
+    "simulator",
+]
 
 _HERE = Path(__file__).resolve().parent
 #: Calling convention of the extension this Python code expects (sim_abi.hpp's number).
@@ -157,6 +168,31 @@ def simulator(
         return _build(cl, dynamics, block, setup)
     except (TypeError, ValueError):  # a model the loop cannot hold: Python runs it
         return None
+
+
+#: Compiled loops idle between runs, per closed-loop model and the key of what they hold
+#: fixed ([`borrow`][]): building one (the model's copy, Pinocchio's data, the passive
+#: block's structure) costs a few hundred microseconds, a tenth of a one-second run.
+_IDLE: weakref.WeakKeyDictionary[Any, dict[Any, list]] = weakref.WeakKeyDictionary()
+
+
+def borrow(cl: Any, key: Any) -> Any | None:
+    """An idle (dynamics, simulator) pair given back for ``cl`` under ``key``, taken out of
+    the pool (so two threads never share one), or None: none idle, or the native loop off.
+
+    Args:
+        cl: the run's closed-loop model.
+        key: everything the pair holds fixed (settings, gains, limits, tolerances), hashable.
+    """
+    if not available():
+        return None
+    idle = _IDLE.get(cl, {}).get(key)
+    return idle.pop() if idle else None
+
+
+def give_back(cl: Any, key: Any, pair: Any) -> None:
+    """Return a (dynamics, simulator) pair after its run, for the next [`borrow`][]."""
+    _IDLE.setdefault(cl, {}).setdefault(key, []).append(pair)
 
 
 def _build(cl: Any, dynamics: Any, block: Any, setup: dict) -> Any:

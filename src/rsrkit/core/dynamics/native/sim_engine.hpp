@@ -692,6 +692,7 @@ class Simulator {
     out.reached = k0;
     VectorXd q_next(nq);
     factorised = chord_lu = false;  // q comes from outside
+    if (k0 == 0) reduced_steps = chord_steps = rcond_refreshes = 0;  // a new run
     for (Index k = k0; k < k1; ++k) {
       try {
         responses(q, v);

@@ -149,14 +149,15 @@ PYBIND11_MODULE(_sim_engine, m) {
       .def_readonly("reduced", &Simulator::use_reduced,
                     "whether the reduced dynamics replaces constraintDynamics (3d loops)")
       .def_readonly("reduced_steps", &Simulator::reduced_steps,
-                    "steps whose accelerations came from the reduced dynamics")
+                    "steps of the run (since its step 0) whose accelerations came from the reduced "
+                    "dynamics")
       .def_readonly("chord_steps", &Simulator::chord_steps,
-                    "projections closed by chord steps on the previous factorisation")
+                    "projections of the run closed by chord steps on the previous factorisation")
       .def_readonly("rcond", &Simulator::rcond_p,
                     "the last projected state's lower bound of the weighted passive block's "
                     "reciprocal 1-norm condition number (the light path's check)")
       .def_readonly("rcond_refreshes", &Simulator::rcond_refreshes,
-                    "states where that bound was computed exactly (its reference moved)")
+                    "states of the run where that bound was computed exactly (its reference moved)")
       .def_property_readonly(
           "passive_blocks",
           [](const Simulator &s) {
