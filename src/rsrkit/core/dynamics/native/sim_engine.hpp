@@ -117,7 +117,8 @@ class Simulator {
   // buffers
   VectorXd tau0, a, v_step, q_try, dq, target, vm, r, wr, step, motors, held, wanted, tau, clipped, v_start;
   MatrixXd directions, Z, shift, Xm, Xg, Xc, Rm, J, Jp, Jm, GXg, rhs, mu_c;
-  MatrixXd T, MT, Mr, Mrinv, Tp;  // reduced dynamics
+  MatrixXd T, MT, Mr, Mrinv, Tp, I_m;  // reduced dynamics
+  bool reduced_step = false;  // this step's responses are the reduced dynamics'
   VectorXd b, s_acc, hs, am, q_entry, a_tau;
   Eigen::LLT<MatrixXd> llt_r;
   Eigen::PartialPivLU<MatrixXd> lu_tau, lu_p, lu_g;
@@ -175,6 +176,7 @@ class Simulator {
     MT.resize(nv, nm);
     Mr.resize(nm, nm);
     Mrinv.resize(nm, nm);
+    I_m.setIdentity(nm, nm);
     b.resize(kin.rows);
     s_acc.setZero(nv);
     hs.resize(nv);
@@ -381,6 +383,7 @@ class Simulator {
   // (a at zero motor torque in `a`, the regularised response Xm, the converged one Xc):
   // ConstrainedDynamics.responses.
   void responses(const VectorXd &q, const VectorXd &v) {
+    reduced_step = false;
     if (use_reduced) {
       if (!factorised) {
         linearize(q);
@@ -390,6 +393,7 @@ class Simulator {
       if (rcond_p > LU_RCOND_FLOOR) {
         reduced_responses(q, v);
         ++reduced_steps;
+        reduced_step = true;
         return;
       }
     }
@@ -546,8 +550,8 @@ class Simulator {
     hs.noalias() += red.M * s_acc;
     am.noalias() = -(T.transpose() * hs);
     llt_r.compute(Mr);
-    Mrinv.setIdentity();
-    llt_r.solveInPlace(Mrinv);
+    // column by column (a vector solve allocates nothing; a matrix one its blocking space)
+    for (Index c = 0; c < nm; ++c) Mrinv.col(c) = llt_r.solve(I_m.col(c));
     Xm.noalias() = T.lazyProduct(Mrinv);
     a = s_acc;
     a.noalias() += Xm * am;
@@ -707,8 +711,12 @@ class Simulator {
                     setup.kp * (ref[i] - motors[m]) - a[motor_v[m]];
         for (Index c = 0; c < nm; ++c) Rm(m, c) = Xm(motor_v[m], c);
       }
-      lu_tau.compute(Rm);
-      tau = lu_tau.solve(wanted);
+      if (reduced_step) {
+        tau.noalias() = Mr * wanted;  // Rm = Xm's motor rows = Mr^-1 (T's are the identity)
+      } else {
+        lu_tau.compute(Rm);
+        tau = lu_tau.solve(wanted);
+      }
       bool clip = false;
       for (Index m = 0; m < nm; ++m) {
         clipped[m] = std::min(std::max(tau[m], -setup.limit[m]), setup.limit[m]);
