@@ -18,6 +18,9 @@ vouch for a step, the velocity is not finite or Pinocchio raises, the run stops 
 that step and Python redoes it on its own path (the full projection, its errors).
 ``tests/test_simulation_native.py`` checks that both give the same trajectory.
 
+A run's loop (and the run's dynamics) goes back to a pool after the run ([`give_back`][])
+and the next run with the same settings takes it ([`borrow`][]) instead of building it.
+
 Runs the loop does not hold go to Python whole: the ``full`` projection, a passive block
 that is not square (the light path does not apply), motors whose velocity columns are
 not the passive structure's. ``RSRKIT_NATIVE=0`` turns it off; when it cannot be loaded,

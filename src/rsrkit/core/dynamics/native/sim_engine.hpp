@@ -14,7 +14,9 @@
 //      projection.py does (the same closed configuration within the tolerance),
 //      the loop residuals and exact Jacobian of the forward-kinematics engine
 //      (fk_engine.hpp: Engine::residuals, Engine::jacobian), then the passive velocities
-//      from the closed-loop tangent.
+//      from the closed-loop tangent. The passive block is factorised in its block
+//      lower-triangular form (setup_triangular_blocks) and its conditioning checked by a
+//      lower bound of its reciprocal condition number (rcond_lower); no allocation.
 // Step 1 has a faster twin, the reduced dynamics (reduced.py is its Python reference):
 // on loops that are all 3d (with any couplings) and a square passive block, the
 // accelerations a = T a_m + s on the closed-loop tangent T = [I; -J_p^-1 J_m] of the
