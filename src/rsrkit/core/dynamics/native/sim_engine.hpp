@@ -14,7 +14,9 @@
 //      projection.py does (the same closed configuration within the tolerance),
 //      the loop residuals and exact Jacobian of the forward-kinematics engine
 //      (fk_engine.hpp: Engine::residuals, Engine::jacobian), then the passive velocities
-//      from the closed-loop tangent.
+//      from the closed-loop tangent. The passive block is factorised in its block
+//      lower-triangular form (setup_triangular_blocks) and its conditioning checked by a
+//      lower bound of its reciprocal condition number (rcond_lower); no allocation.
 // Step 1 has a faster twin, the reduced dynamics (reduced.py is its Python reference):
 // on loops that are all 3d (with any couplings) and a square passive block, the
 // accelerations a = T a_m + s on the closed-loop tangent T = [I; -J_p^-1 J_m] of the
@@ -30,8 +32,10 @@
 // projection, its errors), so failures and their messages stay the Python ones.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "fk_engine.hpp"
@@ -102,7 +106,12 @@ class Simulator {
   bool use_reduced = false;  // every loop 3d and setup.reduced
   bool factorised = false;   // J, lu_p, rcond_p, Tp hold the Jacobian at the current q
   bool tangent = false;      // Tp = J_p^-1 J_m at the current q (weighted rows)
-  double rcond_p = 0.0;
+  double rcond_p = 0.0;      // a lower bound of Jp's reciprocal condition number (rcond_lower)
+  // rcond_lower's reference block: Jp at a past state and the exact 1-norm of its inverse
+  MatrixXd J_ref, inv_ref;
+  VectorXd inv_ref_cols;
+  double inv_ref_norm = INFINITY;
+  Index rcond_refreshes = 0;
   Index reduced_steps = 0;
   bool chord_lu = false;  // lu_p is the previous state's: the projection starts by chords
   Index chord_steps = 0;  // projections the chords closed
@@ -110,10 +119,27 @@ class Simulator {
   // buffers
   VectorXd tau0, a, v_step, q_try, dq, target, vm, r, wr, step, motors, held, wanted, tau, clipped, v_start;
   MatrixXd directions, Z, shift, Xm, Xg, Xc, Rm, J, Jp, Jm, GXg, rhs, mu_c;
-  MatrixXd T, MT, Mr, Mrinv, Tp;  // reduced dynamics
-  VectorXd b, s_acc, hs, am, q_entry;
+  MatrixXd T, MT, Mr, Mrinv, Tp, I_m;  // reduced dynamics
+  bool reduced_step = false;  // this step's responses are the reduced dynamics'
+  VectorXd b, s_acc, hs, am, q_entry, a_tau;
   Eigen::LLT<MatrixXd> llt_r;
   Eigen::PartialPivLU<MatrixXd> lu_tau, lu_p, lu_g;
+  // The passive block in block lower-triangular form (setup_triangular_blocks): its rows
+  // and columns permuted so that each diagonal block is square and touches, beside its
+  // own columns, only those of the blocks before it (for the double layer: layer 1's
+  // loops 9 x 9, the three couplings 1 x 1, layer 2's loops 9 x 9, instead of 21 x 21).
+  // Factorised block by block and solved forward: the same solution as the dense LU to
+  // round-off, a fraction of its work.
+  struct DiagonalBlock {
+    IndexVector rows, cols, prior;  // rows of J; its passive columns; earlier ones it touches
+    MatrixXd D, O;                  // Jp(rows, cols) and Jp(rows, prior)
+    VectorXd t, x, xp;
+    Eigen::PartialPivLU<MatrixXd> lu;
+  };
+  std::vector<DiagonalBlock> diagonal;  // empty: one dense LU (lu_p)
+  // The structural pattern of Jp by column (its rows that can be nonzero; J is exactly zero
+  // elsewhere): what rcond_lower reads. Empty: read the whole block.
+  std::vector<IndexVector> pattern;
 
   Simulator(const Model &model, rsrkit_native::Spec spec, const ConstraintModels &cms,
             Setup s)
@@ -140,6 +166,7 @@ class Simulator {
     motor_v = kin.spec.motor_v;
     passive_v = kin.spec.passive_v;
     for (char c : kin.spec.motor_continuous) continuous = continuous || c;
+    setup_triangular_blocks();
     pinocchio::initConstraintDynamics(model, dyn, constraints, constraint_datas);
     // on the closed states of the projection only: off them (Baumgarte alone, drift ~1e-9)
     // its tangent, the FK engine's, and Pinocchio's constraint rows differ by O(drift)
@@ -151,6 +178,7 @@ class Simulator {
     MT.resize(nv, nm);
     Mr.resize(nm, nm);
     Mrinv.resize(nm, nm);
+    I_m.setIdentity(nm, nm);
     b.resize(kin.rows);
     s_acc.setZero(nv);
     hs.resize(nv);
@@ -172,6 +200,9 @@ class Simulator {
     tau.resize(nm);
     clipped.resize(nm);
     v_start.resize(nv);
+    a_tau.resize(nv);
+    Tp.resize(np, nm);
+    Xm.resize(nv, nm);
     // generalized-force directions: unit motor torques, then coupling forces G^T
     directions.setZero(kkt, nm + ng);
     for (Index k = 0; k < nm; ++k) directions(loop_rows + motor_v[k], k) = 1.0;
@@ -186,6 +217,146 @@ class Simulator {
     GXg.resize(ng, ng);
     rhs.resize(ng, 1 + 2 * nm);
     mu_c.resize(ng, 1 + 2 * nm);
+  }
+
+  // The block lower-triangular form of the passive block from its structural pattern (the
+  // FK engine's loop_cols and the coupling rows; J is exactly zero off it): a perfect
+  // matching of rows to passive columns (augmenting paths), then the strongly connected
+  // components (Tarjan) of the rows' graph i -> j where row i touches row j's column,
+  // which Tarjan emits with every component after those it reaches. Left empty (the
+  // dense LU) when there is no perfect matching or only one component.
+  void setup_triangular_blocks() {
+    diagonal.clear();
+    pattern.clear();
+    const Index n = kin.rows;
+    if (n != np || n == 0) return;
+    IndexVector pos(nv, -1);
+    for (Index c = 0; c < np; ++c) pos[passive_v[c]] = c;
+    std::vector<IndexVector> row_cols(n);
+    Index row = 0;
+    for (size_t li = 0; li < kin.spec.loops.size(); ++li) {
+      const Index dim = kin.spec.loops[li].six ? 6 : 3;
+      for (Index i = row; i < row + dim; ++i)
+        for (Index c : kin.loop_cols[li])
+          if (pos[c] >= 0) row_cols[i].push_back(pos[c]);
+      row += dim;
+    }
+    for (const auto &c : kin.spec.couplings) {
+      for (Index v : {c.follower_v, c.leader_v})
+        if (pos[v] >= 0 && std::find(row_cols[row].begin(), row_cols[row].end(), pos[v]) ==
+                               row_cols[row].end())
+          row_cols[row].push_back(pos[v]);
+      ++row;
+    }
+    pattern.assign(n, {});
+    for (Index i = 0; i < n; ++i)
+      for (Index c : row_cols[i]) pattern[c].push_back(i);
+    // perfect matching (Kuhn's augmenting paths)
+    IndexVector col_row(n, -1), row_col(n, -1);
+    std::vector<char> seen;
+    std::function<bool(Index)> augment = [&](Index i) {
+      for (Index c : row_cols[i]) {
+        if (seen[c]) continue;
+        seen[c] = 1;
+        if (col_row[c] < 0 || augment(col_row[c])) {
+          col_row[c] = i;
+          row_col[i] = c;
+          return true;
+        }
+      }
+      return false;
+    };
+    for (Index i = 0; i < n; ++i) {
+      seen.assign(n, 0);
+      if (!augment(i)) return;
+    }
+    // strongly connected components of i -> col_row[c], c in row_cols[i] (Tarjan)
+    IndexVector index(n, -1), low(n, 0), stack;
+    std::vector<char> on_stack(n, 0);
+    std::vector<IndexVector> components;
+    Index counter = 0;
+    std::function<void(Index)> visit = [&](Index i) {
+      index[i] = low[i] = counter++;
+      stack.push_back(i);
+      on_stack[i] = 1;
+      for (Index c : row_cols[i]) {
+        const Index j = col_row[c];
+        if (index[j] < 0) {
+          visit(j);
+          low[i] = std::min(low[i], low[j]);
+        } else if (on_stack[j]) {
+          low[i] = std::min(low[i], index[j]);
+        }
+      }
+      if (low[i] == index[i]) {
+        IndexVector comp;
+        Index j;
+        do {
+          j = stack.back();
+          stack.pop_back();
+          on_stack[j] = 0;
+          comp.push_back(j);
+        } while (j != i);
+        std::sort(comp.begin(), comp.end());
+        components.push_back(comp);
+      }
+    };
+    for (Index i = 0; i < n; ++i)
+      if (index[i] < 0) visit(i);
+    if (components.size() < 2) return;
+    IndexVector block_of_col(n, -1);
+    for (size_t k = 0; k < components.size(); ++k)
+      for (Index i : components[k]) block_of_col[row_col[i]] = (Index)k;
+    for (size_t k = 0; k < components.size(); ++k) {
+      DiagonalBlock b;
+      b.rows = components[k];
+      std::vector<char> prior(n, 0);
+      for (Index i : b.rows) {
+        b.cols.push_back(row_col[i]);
+        for (Index c : row_cols[i]) {
+          if (block_of_col[c] > (Index)k) {  // cannot happen (Tarjan's order): keep dense
+            diagonal.clear();
+            return;
+          }
+          if (block_of_col[c] < (Index)k) prior[c] = 1;
+        }
+      }
+      std::sort(b.cols.begin(), b.cols.end());
+      for (Index c = 0; c < n; ++c)
+        if (prior[c]) b.prior.push_back(c);
+      const Index m = (Index)b.rows.size(), e = (Index)b.prior.size();
+      b.D.resize(m, m);
+      b.O.resize(m, e);
+      b.t.resize(m);
+      b.x.resize(m);
+      b.xp.resize(e);
+      b.lu = Eigen::PartialPivLU<MatrixXd>(m);
+      diagonal.push_back(std::move(b));
+    }
+  }
+
+  // x = Jp^-1 rhs (weighted rows -> passive positions) on the current factorisation.
+  template <typename Rhs, typename Out>
+  void solve_passive(const Rhs &rhs, Out &&x) {
+    if (diagonal.empty()) {
+      x = lu_p.solve(rhs);
+      return;
+    }
+    for (auto &b : diagonal) {
+      if (b.rows.size() == 1) {  // a single row (a coupling): its column by a division
+        double t = rhs[b.rows[0]];
+        for (size_t j = 0; j < b.prior.size(); ++j) t -= b.O(0, (Index)j) * x[b.prior[j]];
+        x[b.cols[0]] = t / b.D(0, 0);
+        continue;
+      }
+      for (size_t i = 0; i < b.rows.size(); ++i) b.t[(Index)i] = rhs[b.rows[i]];
+      if (b.prior.size()) {
+        for (size_t j = 0; j < b.prior.size(); ++j) b.xp[(Index)j] = x[b.prior[j]];
+        b.t.noalias() -= b.O * b.xp;
+      }
+      b.x = b.lu.solve(b.t);
+      for (size_t j = 0; j < b.cols.size(); ++j) x[b.cols[j]] = b.x[(Index)j];
+    }
   }
 
   // The motor values of q (atan2 of cos, sin for continuous motors).
@@ -214,15 +385,17 @@ class Simulator {
   // (a at zero motor torque in `a`, the regularised response Xm, the converged one Xc):
   // ConstrainedDynamics.responses.
   void responses(const VectorXd &q, const VectorXd &v) {
+    reduced_step = false;
     if (use_reduced) {
       if (!factorised) {
         linearize(q);
         factorise();
-        rcond_p = lu_p.rcond();
+        rcond_p = rcond_lower();
       }
       if (rcond_p > LU_RCOND_FLOOR) {
         reduced_responses(q, v);
         ++reduced_steps;
+        reduced_step = true;
         return;
       }
     }
@@ -231,10 +404,79 @@ class Simulator {
 
   // The weighted passive block of J and its LU.
   void factorise() {
+    tangent = false;
     const VectorXd &w = kin.row_weight;
     for (Index c = 0; c < np; ++c) Jp.col(c) = J.col(passive_v[c]).cwiseProduct(w);
-    lu_p.compute(Jp);
-    tangent = false;
+    if (diagonal.empty()) {
+      lu_p.compute(Jp);
+      return;
+    }
+    for (auto &b : diagonal) {
+      for (size_t j = 0; j < b.cols.size(); ++j)
+        for (size_t i = 0; i < b.rows.size(); ++i)
+          b.D((Index)i, (Index)j) = Jp(b.rows[i], b.cols[j]);
+      for (size_t j = 0; j < b.prior.size(); ++j)
+        for (size_t i = 0; i < b.rows.size(); ++i)
+          b.O((Index)i, (Index)j) = Jp(b.rows[i], b.prior[j]);
+      if (b.rows.size() > 1) b.lu.compute(b.D);
+    }
+  }
+
+  // A lower bound of the reciprocal condition number 1 / (|Jp|_1 |Jp^-1|_1) of the factorised
+  // weighted passive block, what the light path compares with LU_RCOND_FLOOR (Python takes
+  // Eigen's estimate, lu.rcond(), which is an upper bound of it: a block this accepts, the
+  // estimate accepts too). Exact at a reference block J0 (the 1-norm of its inverse, from
+  // the LU), and from there by the perturbation bound |Jp^-1| <= |J0^-1| / (1 - delta),
+  // delta = max_j c^T |Jp - J0| e_j >= |J0^-1 (Jp - J0)|_1 (c: the column sums of |J0^-1|)
+  // while delta < 1: one pass over the block a step instead of the estimate's half-dozen
+  // solves; the reference moves to the current block when the bound no longer clears the
+  // floor (every ~20 steps of the double layer at 0.5 ms).
+  double rcond_lower() {
+    if (J_ref.rows() == Jp.rows()) {
+      // one pass over the pattern (or the whole block): |Jp|_1 and delta
+      const Index n = Jp.rows();
+      const double *a = Jp.data(), *a0 = J_ref.data(), *cw = inv_ref_cols.data();
+      const bool sparse = (Index)pattern.size() == Jp.cols();
+      double norm = 0.0, delta = 0.0;
+      for (Index c = 0; c < Jp.cols(); ++c, a += n, a0 += n) {
+        double s = 0.0, d = 0.0;
+        if (sparse) {
+          for (Index i : pattern[c]) {
+            s += std::abs(a[i]);
+            d += std::abs(a[i] - a0[i]) * cw[i];
+          }
+        } else {
+          for (Index i = 0; i < n; ++i) {
+            s += std::abs(a[i]);
+            d += std::abs(a[i] - a0[i]) * cw[i];
+          }
+        }
+        norm = std::max(norm, s);
+        delta = std::max(delta, d);
+      }
+      if (delta < 1.0) {
+        const double bound = (1.0 - delta) / (norm * inv_ref_norm);
+        if (bound > LU_RCOND_FLOOR) return bound;
+      }
+    }
+    const double norm = l1_norm(Jp);
+    J_ref = Jp;
+    if (!diagonal.empty()) lu_p.compute(Jp);  // the dense LU, for this reference only
+    inv_ref = lu_p.inverse();
+    inv_ref_cols = inv_ref.cwiseAbs().colwise().sum().transpose();
+    inv_ref_norm = inv_ref_cols.maxCoeff();
+    ++rcond_refreshes;
+    if (!std::isfinite(inv_ref_norm)) {
+      J_ref.resize(0, 0);
+      return 0.0;
+    }
+    return 1.0 / (norm * inv_ref_norm);
+  }
+
+  static double l1_norm(const MatrixXd &A) {
+    double n = 0.0;
+    for (Index c = 0; c < A.cols(); ++c) n = std::max(n, A.col(c).cwiseAbs().sum());
+    return n;
   }
 
   // Tp = J_p^-1 J_m (weighted rows) from the current factorisation, once per q.
@@ -242,7 +484,8 @@ class Simulator {
     if (tangent) return;
     const VectorXd &w = kin.row_weight;
     for (Index c = 0; c < nm; ++c) Jm.col(c) = J.col(motor_v[c]).cwiseProduct(w);
-    Tp = lu_p.solve(Jm);
+    // column by column: Eigen's triangular solves on a vector (level 2) allocate nothing
+    for (Index c = 0; c < nm; ++c) solve_passive(Jm.col(c), Tp.col(c));
     tangent = true;
   }
 
@@ -297,18 +540,21 @@ class Simulator {
         b[row + i++] -= setup.loop_kp * (q[c.follower_q] - c.multiplier * q[c.leader_q] - c.offset);
     }
     wr = kin.row_weight.cwiseProduct(b);
-    step = lu_p.solve(wr);
+    solve_passive(wr, step);
     for (Index c = 0; c < np; ++c) s_acc[passive_v[c]] = step[c];
     passive_tangent();
     for (Index c = 0; c < np; ++c) T.row(passive_v[c]) = -Tp.row(c);
-    MT.noalias() = red.M * T;
-    Mr.noalias() = T.transpose() * MT;
+    // products of a few columns: level 2 or coefficient-wise (Eigen's level-3 products
+    // allocate their blocking space at every call)
+    for (Index c = 0; c < nm; ++c) MT.col(c).noalias() = red.M * T.col(c);
+    Mr.noalias() = T.transpose().lazyProduct(MT);
     hs = red.nle;
     hs.noalias() += red.M * s_acc;
     am.noalias() = -(T.transpose() * hs);
     llt_r.compute(Mr);
-    Mrinv = llt_r.solve(MatrixXd::Identity(nm, nm));
-    Xm.noalias() = T * Mrinv;
+    // column by column (a vector solve allocates nothing; a matrix one its blocking space)
+    for (Index c = 0; c < nm; ++c) Mrinv.col(c) = llt_r.solve(I_m.col(c));
+    Xm.noalias() = T.lazyProduct(Mrinv);
     a = s_acc;
     a.noalias() += Xm * am;
     Xc.bottomRows(nv) = Xm;
@@ -349,7 +595,8 @@ class Simulator {
   // factorisation (lu_p), residuals only, from the integrated state q (updated in place;
   // drift: its error). True when they closed the loops within the tolerance in at most
   // LIGHT_ITERATIONS small steps (and one more); the exact Jacobian is then taken at the
-  // closed q.
+  // closed q, whose forward kinematics and residuals (in kinematics, r) the chord leaves: the
+  // frame Jacobians of that q are added to them (jacobians) instead of a fresh linearize.
   bool chord(VectorXd &q, double &drift) {
     const VectorXd &w = kin.row_weight;
     pinocchio::forwardKinematics(kin.model, kinematics, q);
@@ -367,7 +614,7 @@ class Simulator {
       if (closed_steps == 2) break;
       if (it == LIGHT_ITERATIONS + 1) return false;
       wr = w.cwiseProduct(r);
-      step = lu_p.solve(wr);
+      solve_passive(wr, step);
       for (Index c = 0; c < np; ++c)
         if (!(std::abs(step[c]) <= setup.max_step[c])) return false;  // also NaN
       dq.setZero();
@@ -380,6 +627,12 @@ class Simulator {
       errors(gap, angle);
     }
     return true;
+  }
+
+  // The exact Jacobian at the q whose forward kinematics and residuals chord() left.
+  void linearize_chorded() {
+    pinocchio::computeJointJacobians(kin.model, kinematics);
+    kin.jacobian(kinematics, J);
   }
 
   // The light projection of (q, v) in place; false where it cannot vouch for its answer.
@@ -397,7 +650,10 @@ class Simulator {
       chord_steps += chorded;
       if (!chorded) q = q_entry;  // Newton from the integrated state, as Python does
     }
-    linearize(q);
+    if (chorded)
+      linearize_chorded();
+    else
+      linearize(q);
     errors(gap, angle);
     if (!chorded) drift = std::max(gap, angle);
     int it = 0;
@@ -407,7 +663,7 @@ class Simulator {
       if (it == LIGHT_ITERATIONS) return false;
       ++it;
       wr = w.cwiseProduct(r);
-      step = lu_p.solve(wr);
+      solve_passive(wr, step);
       for (Index c = 0; c < np; ++c)
         if (!(std::abs(step[c]) <= setup.max_step[c])) return false;  // also NaN
       dq.setZero();
@@ -418,7 +674,7 @@ class Simulator {
       linearize(q);
       errors(gap, angle);
     }
-    rcond_p = lu_p.rcond();
+    rcond_p = rcond_lower();
     if (!(rcond_p > LU_RCOND_FLOOR)) return false;
     factorised = true;  // J, lu_p and rcond_p are those of the projected q
     passive_tangent();  // the next step's reduced dynamics reuses it
@@ -442,6 +698,7 @@ class Simulator {
     out.reached = k0;
     VectorXd q_next(nq);
     factorised = chord_lu = false;  // q comes from outside
+    if (k0 == 0) reduced_steps = chord_steps = rcond_refreshes = 0;  // a new run
     for (Index k = k0; k < k1; ++k) {
       try {
         responses(q, v);
@@ -456,8 +713,12 @@ class Simulator {
                     setup.kp * (ref[i] - motors[m]) - a[motor_v[m]];
         for (Index c = 0; c < nm; ++c) Rm(m, c) = Xm(motor_v[m], c);
       }
-      lu_tau.compute(Rm);
-      tau = lu_tau.solve(wanted);
+      if (reduced_step) {
+        tau.noalias() = Mr * wanted;  // Rm = Xm's motor rows = Mr^-1 (T's are the identity)
+      } else {
+        lu_tau.compute(Rm);
+        tau = lu_tau.solve(wanted);
+      }
       bool clip = false;
       for (Index m = 0; m < nm; ++m) {
         clipped[m] = std::min(std::max(tau[m], -setup.limit[m]), setup.limit[m]);
@@ -465,7 +726,8 @@ class Simulator {
       }
       v_start = v;
       // the constrained dynamics is linear in the torques: a = a(0) + (d a / d tau) tau
-      v.noalias() += setup.dt * (a + Xc.bottomRows(nv) * clipped);
+      a_tau.noalias() = Xc.bottomRows(nv) * clipped;
+      v.noalias() += setup.dt * (a + a_tau);
       if (!v.allFinite()) {
         v = v_start;
         out.stop = DIVERGED;
