@@ -166,3 +166,40 @@ def test_a_connect_on_a_jointless_offset_body_is_read_where_mujoco_has_it(tmp_pa
     mujoco.mj_kinematics(m, d)
     ((x, y),) = _mujoco_connects(m, d)
     assert np.abs(x - y).max() < 1e-12  # MuJoCo finds the loop rsrkit closed, closed
+
+
+def test_a_default_joint_pos_reaches_the_joints_of_included_files(tmp_path):
+    """A class's joint pos applies to the bodies an <include> brings in (MuJoCo inserts
+    the file's text): there too the joint turns about it, where MuJoCo turns it."""
+    (tmp_path / "arm.xml").write_text(
+        """<mujocoinclude>
+  <body name="arm">
+    <joint name="shoulder" type="hinge" class="offset"/>
+    <geom type="capsule" fromto="0 0 0 0.1 0 0" size="0.005" mass="0.1"/>
+    <body name="hand" pos="0.1 0 0"><geom type="sphere" size="0.01" mass="0.1"/></body>
+  </body>
+</mujocoinclude>
+"""
+    )
+    path = tmp_path / "main.xml"
+    path.write_text(
+        """<mujoco model="included">
+  <default><default class="offset"><joint axis="0 0 1" pos="0 0.03 0"/></default></default>
+  <worldbody><body name="base"><geom type="sphere" size="0.01" mass="1"/>
+    <include file="arm.xml"/>
+  </body></worldbody>
+  <actuator><motor joint="shoulder"/></actuator>
+</mujoco>
+"""
+    )
+    mech = rsrkit.load(path)
+    m = mujoco.MjModel.from_xml_path(str(path))
+    d = mujoco.MjData(m)
+    q = np.array([0.7])
+    d.qpos[:] = q
+    mujoco.mj_kinematics(m, d)
+    data = mech.model.createData()
+    pin.framesForwardKinematics(mech.model, data, q)
+    hand = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "hand")
+    placement = data.oMf[mech.model.getFrameId("hand", pin.FrameType.BODY)]
+    assert np.abs(placement.translation - d.xpos[hand]).max() < 1e-12

@@ -209,11 +209,14 @@ def _readable_by_pinocchio(root: etree._Element, path: Path) -> Iterator[str]:
       its pose;
     - a joint's ``pos`` that a ``<default>`` class sets, which Pinocchio ignores (the
       joint would turn about its body's origin: Menagerie's Robotiq 2F-85 followers,
-      5.6 mm off at 0.3 rad), is written on the joint ([`_write_default_joint_pos`][]).
+      5.6 mm off at 0.3 rad), is written on the joint ([`_write_default_joint_pos`][]),
+      the ``<include>``d files inlined first so that their joints get it too.
 
     The copy names the compiler's asset folders and the included files by absolute
     paths, so that it finds what the original finds."""
     copy = copy_module.deepcopy(root)
+    if _default_joint_pos(copy):  # joints of included files take the classes too
+        _inline_includes(copy, path.resolve().parent)
     changed = _write_default_joint_pos(copy)
     if _misread_worldbody(root):
         _hold_worldbody(copy)
@@ -249,11 +252,10 @@ def _hold_worldbody(root: etree._Element) -> None:
             holder.append(body)
 
 
-def _write_default_joint_pos(root: etree._Element) -> bool:
-    """Write on every ``<joint>`` of the bodies without a ``pos`` of its own the one its
-    ``<default>`` class gives, by MuJoCo's rule (the joint's ``class``, else the nearest
-    enclosing body's ``childclass``, else ``main``; a nested class inherits its parent's
-    value); whether any was written. Classes of included files are not resolved."""
+def _default_joint_pos(root: etree._Element) -> dict[str, str | None]:
+    """The joint ``pos`` each ``<default>`` class of ``root`` gives (a nested class
+    inherits its parent's), by class name (``main`` for the top one); empty when none
+    gives one."""
     given: dict[str, str | None] = {}
 
     def classes(default: etree._Element, inherited: str | None) -> None:
@@ -266,7 +268,33 @@ def _write_default_joint_pos(root: etree._Element) -> bool:
 
     for top in root.iterfind("default"):
         classes(top, None)
-    if not any(given.values()):
+    return given if any(given.values()) else {}
+
+
+def _inline_includes(root: etree._Element, folder: Path) -> None:
+    """Every ``<include>`` of ``root`` replaced by the children of the file it names (as
+    MuJoCo reads it: a textual insertion, the path relative to the main file's ``folder``;
+    the files were located by the resources rule before), nested ones too."""
+    for _ in range(MAX_INCLUDE_DEPTH + 1):
+        includes = list(root.iter("include"))
+        if not includes:
+            return
+        for include in includes:
+            child = read_xml_file(folder / include.get("file", ""), MAX_URDF_BYTES, "MJCF file")
+            parent = include.getparent()
+            at = parent.index(include)
+            parent.remove(include)
+            for k, element in enumerate(child):
+                parent.insert(at + k, copy_module.deepcopy(element))
+
+
+def _write_default_joint_pos(root: etree._Element) -> bool:
+    """Write on every ``<joint>`` of the bodies without a ``pos`` of its own the one its
+    ``<default>`` class gives, by MuJoCo's rule (the joint's ``class``, else the nearest
+    enclosing body's ``childclass``, else ``main``; a nested class inherits its parent's
+    value); whether any was written."""
+    given = _default_joint_pos(root)
+    if not given:
         return False
     changed = False
 
