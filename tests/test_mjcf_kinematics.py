@@ -203,3 +203,17 @@ def test_a_default_joint_pos_reaches_the_joints_of_included_files(tmp_path):
     hand = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "hand")
     placement = data.oMf[mech.model.getFrameId("hand", pin.FrameType.BODY)]
     assert np.abs(placement.translation - d.xpos[hand]).max() < 1e-12
+
+
+@pytest.mark.parametrize("anchor", ["0.02 0", "0.02 0 nan", "a b c", "0.02 0 0 5"])
+def test_a_malformed_connect_anchor_is_refused_in_one_line(anchor, tmp_path, capsys):
+    """Pinocchio 4.1 reads a short or malformed anchor without a word; rsrkit names it."""
+    from rsrkit.cli import main
+
+    path = tmp_path / "bad.xml"
+    path.write_text(OFFSET_CONNECT.replace('anchor="0.02 0 0"', f'anchor="{anchor}"'))
+    with pytest.raises(rsrkit.ModelFormatError, match="must hold 3 finite numbers"):
+        rsrkit.load(path)
+    assert main(["dof", "--model", str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and f"<connect anchor={anchor!r}>" in err[0]
