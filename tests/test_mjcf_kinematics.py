@@ -217,3 +217,26 @@ def test_a_malformed_connect_anchor_is_refused_in_one_line(anchor, tmp_path, cap
     assert main(["dof", "--model", str(path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and f"<connect anchor={anchor!r}>" in err[0]
+
+
+@pytest.mark.parametrize(
+    "old, new, named",
+    [
+        ('pos="0 0.02 0"/>', 'pos="0 0.02"/>', "<joint pos='0 0.02'>"),
+        ('axis="0 0 1" pos="0 0.02 0"', 'axis="0 0 x" pos="0 0.02 0"', "<joint axis='0 0 x'>"),
+        ('euler="0 0 0.5"', 'euler="0 0.5"', "<body euler='0 0.5'>"),
+        ('size="0.01" mass="1"', 'size="0.01" mass="1 2"', "<geom mass='1 2'>"),
+    ],
+)
+def test_a_malformed_number_pinocchio_would_take_is_refused_naming_it(old, new, named, tmp_path):
+    """MuJoCo refuses these files; Pinocchio 4.1 reads them without a word."""
+    assert old in OFFSET_CONNECT  # the premise: the valid file holds the value replaced
+    path = tmp_path / "bad.xml"
+    path.write_text(OFFSET_CONNECT.replace(old, new, 1))
+    with pytest.raises(rsrkit.ModelFormatError, match="must hold"):
+        rsrkit.load(path)
+    with pytest.raises(rsrkit.ModelFormatError) as caught:
+        rsrkit.load(path)
+    assert named in str(caught.value)
+    with pytest.raises(ValueError):  # MuJoCo's own parser refuses the file too
+        mujoco.MjModel.from_xml_path(str(path))

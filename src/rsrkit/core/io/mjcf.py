@@ -100,6 +100,7 @@ def load_mjcf(
             f"{where}: the root element is <{root.tag}>, not <mujoco>; not an MJCF file"
         )
     _check_equalities(root, where)
+    _check_numbers(root, where)
     roots = ResourceRoots.of_model(path.parent, package_dirs, trust=trust)
     _check_files(root, roots, path.parent, where)
     # Pinocchio names the meshes' files relative to the path it is given: an absolute one,
@@ -313,6 +314,71 @@ def _write_default_joint_pos(root: etree._Element) -> bool:
         for body in world.iterfind("body"):
             bodies(body, None)
     return changed
+
+
+#: The numeric attributes of the elements Pinocchio's parser reads, and how many numbers
+#: each holds (a range: MuJoCo's sizes take 1 to 3). MuJoCo refuses any other count or a
+#: word; Pinocchio 4.1 reads it without a word (a joint ``pos="a b c"`` loads).
+_NUMBERS: dict[str, dict[str, tuple[int, int]]] = {
+    "body": {
+        "pos": (3, 3),
+        "quat": (4, 4),
+        "euler": (3, 3),
+        "axisangle": (4, 4),
+        "xyaxes": (6, 6),
+        "zaxis": (3, 3),
+    },
+    "joint": {
+        "pos": (3, 3),
+        "axis": (3, 3),
+        "range": (2, 2),
+        "ref": (1, 1),
+        "springref": (1, 1),
+        "damping": (1, 1),
+        "armature": (1, 1),
+        "frictionloss": (1, 1),
+        "stiffness": (1, 1),
+    },
+    "inertial": {
+        "pos": (3, 3),
+        "quat": (4, 4),
+        "mass": (1, 1),
+        "diaginertia": (3, 3),
+        "fullinertia": (6, 6),
+    },
+    "site": {"pos": (3, 3), "quat": (4, 4), "euler": (3, 3)},
+    "geom": {
+        "pos": (3, 3),
+        "quat": (4, 4),
+        "euler": (3, 3),
+        "size": (1, 3),
+        "mass": (1, 1),
+        "fromto": (6, 6),
+    },
+    "connect": {"anchor": (3, 3)},
+    "weld": {"anchor": (3, 3), "relpose": (7, 7)},
+}
+
+
+def _check_numbers(root: etree._Element, where: str) -> None:
+    """Refuse, naming the element and the value, a numeric attribute (``_NUMBERS``, in
+    the bodies and in the ``<default>`` classes) that is not its count of finite numbers."""
+    for tag, attributes in _NUMBERS.items():
+        for element in root.iter(tag):
+            for attr, (low, high) in attributes.items():
+                text = element.get(attr)
+                if text is None:
+                    continue
+                try:
+                    values = [float(v) for v in text.split()]
+                except ValueError:
+                    values = []
+                if not (low <= len(values) <= high and all(map(math.isfinite, values))):
+                    count = f"{low}" if low == high else f"{low} to {high}"
+                    raise ModelFormatError(
+                        f"{where}: line {element.sourceline}: <{tag} {attr}={text!r}> must hold "
+                        f"{count} finite numbers"
+                    )
 
 
 #: The ``<equality>`` elements read: loops (by Pinocchio) and couplings (here).
