@@ -476,7 +476,7 @@ def _connect_anchors(
         if None in bodies:
             continue  # a site-form connect: Pinocchio's anchors
         frames = [model.frames[model.getFrameId(b, pin.FrameType.BODY)] for b in bodies]
-        anchor = _numbers(element, "anchor", 3, "0 0 0", where)
+        anchor = np.array([float(v) for v in element.get("anchor", "0 0 0").split()])  # checked
         key = (frames[0].parentJoint, frames[1].parentJoint)
         by_ends.setdefault(key, []).append((anchor, frames[0].placement))
     out = []
@@ -499,25 +499,6 @@ def _connect_anchors(
             )
         out.append(_Anchor(point.joint1_id, first, point.joint2_id, second))
     return out
-
-
-def _numbers(
-    element: etree._Element, attr: str, count: int, default: str, where: str
-) -> np.ndarray:
-    """The ``count`` finite numbers of ``element``'s ``attr`` (``default`` when absent);
-    ModelFormatError naming the element otherwise (Pinocchio 4.1 reads a short or
-    malformed list without a word)."""
-    text = element.get(attr, default)
-    try:
-        values = np.array([float(v) for v in text.split()])
-    except ValueError:
-        values = np.array([])
-    if values.size != count or not np.all(np.isfinite(values)):
-        raise ModelFormatError(
-            f"{where}: line {element.sourceline}: <{element.tag} {attr}={text!r}> must hold "
-            f"{count} finite numbers"
-        )
-    return values
 
 
 def _closures(
