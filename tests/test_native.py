@@ -366,8 +366,8 @@ def test_a_module_of_another_calling_convention_is_refused(tmp_path):
 
     header = Path(native.__file__).parent / "engine_abi.hpp"
     assert native.ABI == header_abi(header, "RSRKIT_FK_ENGINE_ABI") > 0
-    if native._module is not None:
-        assert native._module.ABI == native.ABI  # the number the module was compiled with
+    if native._switch.module is not None:
+        assert native._switch.module.ABI == native.ABI  # the number the module was compiled with
     stale = type("Stale", (), {"ABI": native.ABI - 1, "PINOCCHIO_VERSION": pin.__version__})
     module, status = native._load({}, lambda name: stale)
     assert module is None
@@ -418,8 +418,8 @@ def test_without_the_engine_rsrkit_says_so_once_and_solves_in_python(capsys):
 
 
 def test_the_fallback_notice_is_one_line_on_stderr_at_the_first_solve(monkeypatch, capsys):
-    monkeypatch.setattr(native, "_module", None)
-    monkeypatch.setattr(native, "_status", "not built: g++ failed: no compiler")
+    monkeypatch.setattr(native._switch, "module", None)
+    monkeypatch.setattr(native._switch, "status", "not built: g++ failed: no compiler")
     monkeypatch.setattr(native, "_told", False)
     mech = rsrkit.load("rsr_single")
     a = mech.forward_kinematics([0.7, 0.8, 0.9])

@@ -13,14 +13,15 @@ expected number is written once, in a header the module is compiled with
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import os
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
-__all__ = ["header_abi", "load_extension"]
+__all__ = ["NativeSwitch", "header_abi", "load_extension"]
 
 
 def header_abi(header: Path, macro: str) -> int | None:
@@ -67,3 +68,34 @@ def load_extension(
                 "reinstall rsrkit to rebuild it"
             )
     return module, ""
+
+
+class NativeSwitch:
+    """A compiled extension as loaded (``module``: None when it did not load, ``status``:
+    the one-line reason or its version line) and whether it is in use: the one switch
+    of every native path (forward kinematics, the simulation loop, the 3-RSR kernels)."""
+
+    def __init__(self, module: Any, status: str):
+        self.module, self.status, self.enabled = module, status, True
+
+    def available(self) -> bool:
+        """Whether the extension is loaded and enabled."""
+        return self.module is not None and self.enabled
+
+    def line(self, fallback: str, disabled: str) -> str:
+        """One line: ``status`` when the extension runs, else ``fallback`` (the Python
+        path's name) and why (``disabled``: what ``python_only`` made of it)."""
+        if self.module is None:
+            return f"{fallback}: {self.status}"
+        if not self.enabled:
+            return f"{fallback}: {disabled}"
+        return self.status
+
+    @contextlib.contextmanager
+    def python_only(self) -> Iterator[None]:
+        """The extension off inside the block (tests, benchmarks; not thread-safe)."""
+        before, self.enabled = self.enabled, False
+        try:
+            yield
+        finally:
+            self.enabled = before

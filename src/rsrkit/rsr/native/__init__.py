@@ -29,13 +29,13 @@ import contextlib
 import functools
 import importlib
 import os
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from ..._native import header_abi, load_extension
+from ..._native import NativeSwitch, header_abi, load_extension
 
 __all__ = [
     "ABI",
@@ -66,27 +66,22 @@ def _load(
     return (module, "native C++ 3-RSR kernels") if module is not None else (None, why)
 
 
-_module, _status = _load()
-_enabled = True
+_switch = NativeSwitch(*_load())
 
 
 def available() -> bool:
     """Whether the kernels are loaded and enabled."""
-    return _module is not None and _enabled
+    return _switch.available()
 
 
 def kernels() -> Any:
     """The extension module, or None when the numpy path runs."""
-    return _module if _enabled else None
+    return _switch.module if _switch.enabled else None
 
 
 def kernels_status() -> str:
     """One line: which path the 3-RSR closed form, workspace and design use, and why."""
-    if _module is None:
-        return f"numpy 3-RSR closed form and workspace: {_status}"
-    if not _enabled:
-        return "numpy 3-RSR closed form and workspace: kernels disabled (python_only)"
-    return _status
+    return _switch.line("numpy 3-RSR closed form and workspace", "kernels disabled (python_only)")
 
 
 def threads_for(samples: int, environ: dict[str, str] | os._Environ = os.environ) -> int:
@@ -108,15 +103,9 @@ def threads_for(samples: int, environ: dict[str, str] | os._Environ = os.environ
     return os.cpu_count() or 1
 
 
-@contextlib.contextmanager
-def python_only() -> Iterator[None]:
+def python_only() -> contextlib.AbstractContextManager[None]:
     """Run the numpy reference inside the block (tests, benchmarks; not thread-safe)."""
-    global _enabled
-    before, _enabled = _enabled, False
-    try:
-        yield
-    finally:
-        _enabled = before
+    return _switch.python_only()
 
 
 def prediction(stack: Any) -> Any:
@@ -124,7 +113,7 @@ def prediction(stack: Any) -> Any:
     [`Stack`][] with equal radii), or None when the numpy path runs.
     Its ``predict(motors, q_home)`` is the predicted configuration or None (a degenerate
     knee triangle), and ``capsule()`` the native engine's handle on it."""
-    return _module.StackPrediction(**prediction_arguments(stack)) if available() else None
+    return _switch.module.StackPrediction(**prediction_arguments(stack)) if available() else None
 
 
 def prediction_arguments(stack: Any) -> dict[str, Any]:
@@ -171,7 +160,7 @@ def coupled_stack(params: Any, layers: int) -> Any:
 
 @functools.lru_cache(maxsize=64)
 def _coupled_stack(params: Any, layers: int) -> Any:
-    module = _module
+    module = _switch.module
     # imported here: the family's modules import this one
     from .. import closed_form, collisions
     from .. import workspace as ws

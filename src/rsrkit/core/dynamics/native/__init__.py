@@ -33,14 +33,14 @@ import contextlib
 import importlib
 import os
 import weakref
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pinocchio  # noqa: F401  (first: loads libpinocchio_default, which the extension links)
 
-from ...._native import header_abi, load_extension
+from ...._native import NativeSwitch, header_abi, load_extension
 
 __all__ = [
     "ABI",
@@ -70,34 +70,23 @@ def _load(
     return module, f"native C++ simulation loop (pinocchio {module.PINOCCHIO_VERSION})"
 
 
-_module, _status = _load()
-_enabled = True
+_switch = NativeSwitch(*_load())
 
 
 def available() -> bool:
     """Whether the native loop is loaded and enabled."""
-    return _module is not None and _enabled
+    return _switch.available()
 
 
 def native_status() -> str:
     """One line: which simulation loop runs, and why."""
-    if _module is None:
-        return f"pure-Python simulation loop: {_status}"
-    if not _enabled:
-        return "pure-Python simulation loop: native loop disabled (python_only)"
-    return _status
+    return _switch.line("pure-Python simulation loop", "native loop disabled (python_only)")
 
 
-@contextlib.contextmanager
-def python_only() -> Iterator[None]:
+def python_only() -> contextlib.AbstractContextManager[None]:
     """Run simulations on the pure-Python loop inside the block (tests, benchmarks; not
     thread-safe)."""
-    global _enabled
-    before, _enabled = _enabled, False
-    try:
-        yield
-    finally:
-        _enabled = before
+    return _switch.python_only()
 
 
 #: Why the run stopped before a step (the extension's codes): 0 it did not.
@@ -201,7 +190,7 @@ def give_back(cl: Any, key: Any, pair: Any) -> None:
 def _build(cl: Any, dynamics: Any, block: Any, setup: dict) -> Any:
     """The extension's Simulator: the model, the loops' constraint models and kinematics."""
     m = cl.motors
-    return _module.Simulator(
+    return _switch.module.Simulator(
         cl.model,
         dynamics.constraints,
         [

@@ -26,7 +26,7 @@ import importlib
 import os
 import sys
 import weakref
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -34,7 +34,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import pinocchio  # noqa: F401  (first: loads libpinocchio_default, which the extension links)
 
-from ...._native import header_abi, load_extension
+from ...._native import NativeSwitch, header_abi, load_extension
 from ....errors import ParameterError
 from ....limits import LIMIT_TOLERANCE, MAX_MAGNITUDE, MAX_SOLVER_ITERATIONS
 from ...frames import frame_id
@@ -77,42 +77,31 @@ def _load(
     return module, f"native C++ forward kinematics (pinocchio {module.PINOCCHIO_VERSION})"
 
 
-_module, _status = _load()
-_enabled = True
+_switch = NativeSwitch(*_load())
 _told = False
 
 
 def available() -> bool:
     """Whether the native engine is loaded and enabled."""
-    return _module is not None and _enabled
+    return _switch.available()
 
 
 def native_status() -> str:
     """One line: which forward-kinematics path runs, and why."""
-    if _module is None:
-        return f"pure-Python forward kinematics: {_status}"
-    if not _enabled:
-        return "pure-Python forward kinematics: native engine disabled (python_only)"
-    return _status
+    return _switch.line("pure-Python forward kinematics", "native engine disabled (python_only)")
 
 
 def _tell_once() -> None:
     global _told
-    if not _told and _module is None and not _status.startswith("disabled"):
+    if not _told and _switch.module is None and not _switch.status.startswith("disabled"):
         _told = True
         print(f"rsrkit: {native_status()}", file=sys.stderr)
 
 
-@contextlib.contextmanager
-def python_only() -> Iterator[None]:
+def python_only() -> contextlib.AbstractContextManager[None]:
     """Run forward kinematics on the pure-Python path inside the block (tests, benchmarks;
     not thread-safe)."""
-    global _enabled
-    before, _enabled = _enabled, False
-    try:
-        yield
-    finally:
-        _enabled = before
+    return _switch.python_only()
 
 
 # -- the engine of a mechanism ------------------------------------------------------------
@@ -170,7 +159,7 @@ def _spec(cl: ClosedLoopModel | Any) -> Any:
     lo, hi, limited = m.lower, m.upper, m.limited
     turns = cl.full_turns
     limits = cl.joint_limits
-    return _module.EngineSpec(
+    return _switch.module.EngineSpec(
         loops=[
             (
                 c.joint_a,
@@ -240,7 +229,7 @@ def _build(cl: ClosedLoopModel) -> Engine | None:
         requested[None] = 1 if family.designed_mode == pairs.inside else 2
     names = tuple(cl.end_effectors)
     ids = [frame_id(cl.model, n) for n in names]
-    core = _module.Engine(cl.model, _spec(cl), modes, int(passive.idle), names, ids)
+    core = _switch.module.Engine(cl.model, _spec(cl), modes, int(passive.idle), names, ids)
     return Engine(
         core=core,
         motors=len(cl.actuation.motors),
@@ -278,7 +267,7 @@ def solve(
     ``result`` is (class, ((field, frame ids), ...)), a ForwardSolution subclass to return
     and its extra fields holding tuples of frame placements (e.g. a family's platforms);
     default a plain ForwardSolution."""
-    if _module is None or not _enabled:
+    if _switch.module is None or not _switch.enabled:
         _tell_once()
         return None
     engine = _ENGINES.get(cl, _UNBUILT)
