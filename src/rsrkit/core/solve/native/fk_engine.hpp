@@ -625,27 +625,38 @@ class Engine {
       w.Jm.col(k) = w.J.col(spec.motor_v[k]).cwiseProduct(row_weight);
     pattern_column_norms(w);
     rcond = factor_pattern(w, w.col_norm);
-    if (spec.branch_sign) {
-      int s = block_parity;
-      for (size_t k = 0; k < blocks.size(); ++k) {
-        BlockWork &b = w.blocks[k];
-        if (banded[k]) {
-          s *= plans[k].parity * b.band.determinant_sign();
-        } else {
-          const double det = b.lu.determinant();
-          s *= det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);
-        }
-      }
-      sign = s;
-    }
+    if (spec.branch_sign) sign = blocks_sign(w);
     if (!(rcond > 0.0)) {
       rcond = 0.0;
       return;
     }
+    blocks_tangent(w, tangent);
+  }
+
+  // The orientation of the factorised square blocks (the passive block's sign): their
+  // determinants' signs and the permutations' parity.
+  int blocks_sign(const Workspace &w) const {
+    int s = block_parity;
+    for (size_t k = 0; k < blocks.size(); ++k) {
+      const BlockWork &b = w.blocks[k];
+      if (pattern_path && banded[k]) {
+        s *= plans[k].parity * b.band.determinant_sign();
+      } else {
+        const double det = b.lu.determinant();
+        s *= det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);
+      }
+    }
+    return s;
+  }
+
+  // dq_passive/d(motors) = -Jp^-1 Jm block by block on the factorised square blocks (a
+  // band's solve column by column), in the joints' own units (divided by the column
+  // scales).
+  void blocks_tangent(Workspace &w, MatrixXd &tangent) const {
     for (size_t k = 0; k < blocks.size(); ++k) {
       const Block &s = blocks[k];
       BlockWork &b = w.blocks[k];
-      if (!banded[k]) {
+      if (!(pattern_path && banded[k])) {
         for (size_t i = 0; i < s.rows.size(); ++i) b.B.row((Index)i) = w.Jm.row(s.rows[i]);
         b.X.noalias() = b.lu.solve(b.B);
         for (size_t j = 0; j < s.cols.size(); ++j) {
@@ -988,28 +999,12 @@ class Engine {
     for (Index k = 0; k < np; ++k) w.Jp.col(k) = w.Jw.col(spec.passive_v[k]) / w.col_norm[k];
     if (spec.square && !blocks.empty()) {
       rcond = factor_blocks(w, w.Jp);
-      if (spec.branch_sign) {
-        int s = block_parity;
-        for (auto &b : w.blocks) {
-          const double det = b.lu.determinant();
-          s *= det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);
-        }
-        sign = s;
-      }
+      if (spec.branch_sign) sign = blocks_sign(w);
       if (!(rcond > 0.0)) {
         rcond = 0.0;
         return;
       }
-      for (size_t k = 0; k < blocks.size(); ++k) {
-        const Block &s = blocks[k];
-        BlockWork &b = w.blocks[k];
-        for (size_t i = 0; i < s.rows.size(); ++i) b.B.row((Index)i) = w.Jm.row(s.rows[i]);
-        b.X.noalias() = b.lu.solve(b.B);
-        for (size_t j = 0; j < s.cols.size(); ++j) {
-          const Index c = s.cols[j];
-          tangent.row(spec.passive_v[c]) = -b.X.row((Index)j) / w.col_norm[c];
-        }
-      }
+      blocks_tangent(w, tangent);
       return;
     }
     if (spec.square) {
