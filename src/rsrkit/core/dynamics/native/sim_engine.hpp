@@ -598,7 +598,6 @@ class Simulator {
   // closed q, whose forward kinematics and residuals (in kinematics, r) the chord leaves: the
   // frame Jacobians of that q are added to them (jacobians) instead of a fresh linearize.
   bool chord(VectorXd &q, double &drift) {
-    const VectorXd &w = kin.row_weight;
     pinocchio::forwardKinematics(kin.model, kinematics, q);
     kin.residuals(kinematics, q, r);
     double gap, angle;
@@ -613,19 +612,27 @@ class Simulator {
       else if (closed_steps) return false;  // the extra step opened them again
       if (closed_steps == 2) break;
       if (it == LIGHT_ITERATIONS + 1) return false;
-      wr = w.cwiseProduct(r);
-      solve_passive(wr, step);
-      for (Index c = 0; c < np; ++c)
-        if (!(std::abs(step[c]) <= setup.max_step[c])) return false;  // also NaN
-      dq.setZero();
-      for (Index c = 0; c < np; ++c) dq[passive_v[c]] = -step[c];
-      pinocchio::integrate(kin.model, q, dq, q_try);
-      q = q_try;
-      if (continuous) hold(q);
+      if (!passive_step(q)) return false;
       pinocchio::forwardKinematics(kin.model, kinematics, q);
       kin.residuals(kinematics, q, r);
       errors(gap, angle);
     }
+    return true;
+  }
+
+  // One Newton (or chord) step of the passive joints on the current factorisation and
+  // residuals r: q moved in place (the held joints kept); false, q untouched, when a
+  // step exceeds its bound (max_step) or is not finite.
+  bool passive_step(VectorXd &q) {
+    wr = kin.row_weight.cwiseProduct(r);
+    solve_passive(wr, step);
+    for (Index c = 0; c < np; ++c)
+      if (!(std::abs(step[c]) <= setup.max_step[c])) return false;  // also NaN
+    dq.setZero();
+    for (Index c = 0; c < np; ++c) dq[passive_v[c]] = -step[c];
+    pinocchio::integrate(kin.model, q, dq, q_try);
+    q = q_try;
+    if (continuous) hold(q);
     return true;
   }
 
@@ -637,7 +644,6 @@ class Simulator {
 
   // The light projection of (q, v) in place; false where it cannot vouch for its answer.
   bool project(VectorXd &q, VectorXd &v, double &drift, double &residual) {
-    const VectorXd &w = kin.row_weight;
     if (continuous) {
       compute_held(q);
       hold(q);
@@ -662,15 +668,7 @@ class Simulator {
       if (gap <= setup.tol_length && angle <= setup.tol_angle) break;
       if (it == LIGHT_ITERATIONS) return false;
       ++it;
-      wr = w.cwiseProduct(r);
-      solve_passive(wr, step);
-      for (Index c = 0; c < np; ++c)
-        if (!(std::abs(step[c]) <= setup.max_step[c])) return false;  // also NaN
-      dq.setZero();
-      for (Index c = 0; c < np; ++c) dq[passive_v[c]] = -step[c];
-      pinocchio::integrate(kin.model, q, dq, q_try);
-      q = q_try;
-      if (continuous) hold(q);
+      if (!passive_step(q)) return false;
       linearize(q);
       errors(gap, angle);
     }
