@@ -27,7 +27,6 @@ from __future__ import annotations
 import argparse
 import math
 import os
-import platform
 import statistics
 import sys
 import tempfile
@@ -35,6 +34,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from _timing import fk_engine_header
 
 import rsrkit
 from rsrkit.core.solve import native
@@ -104,13 +104,7 @@ def main() -> None:
     parser.add_argument("--rounds", type=int, default=3, help="interleaved rounds")
     parser.add_argument("--no-limit", action="store_true", help="skip the C++ limit")
     args = parser.parse_args()
-    print(
-        f"rsrkit {rsrkit.__version__}, Python {platform.python_version()}, {platform.machine()}, "
-        f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f} at start"
-    )
-    print(native.native_status())
-    if not native.available():
-        print("the native engine is not available: nothing to measure")
+    if not fk_engine_header("measure"):
         return
     robots: dict[str, object] = {}
     dense: dict[str, object] = {}

@@ -25,7 +25,6 @@ from __future__ import annotations
 import argparse
 import math
 import os
-import platform
 import shutil
 import statistics
 import subprocess
@@ -35,7 +34,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from _timing import median_us
+from _timing import fk_engine_header, median_us
 
 import rsrkit
 from rsrkit.core.solve import native
@@ -252,13 +251,7 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=1000, help="warm path steps")
     parser.add_argument("--rounds", type=int, default=5, help="interleaved rounds")
     args = parser.parse_args()
-    print(
-        f"rsrkit {rsrkit.__version__}, Python {platform.python_version()}, {platform.machine()}, "
-        f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f} at start"
-    )
-    print(native.native_status())
-    if not native.available():
-        print("the native engine is not available: nothing to compare")
+    if not fk_engine_header("compare"):
         return
     work = Path(tempfile.mkdtemp(prefix="rsrkit-fk-"))
     program, why = (
