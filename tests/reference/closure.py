@@ -461,24 +461,17 @@ class Mobility:
 
 def mobility(ref: Reference, q: np.ndarray, rtol: float = 1e-7) -> Mobility:
     """Numerical mobility at a closed configuration ``q``."""
-    jac = constraint_jacobian(ref, q)
+    return _mobility_of(constraint_jacobian(ref, q), ref.passive_idx_v, rtol)
+
+
+def _mobility_of(jac: np.ndarray, passive, rtol: float) -> Mobility:
+    """Mobility from a constraint Jacobian (rows x nv) and the passive columns."""
     rank, s = _rank(jac, rtol)
-    passive = ref.passive_idx_v
     rank_p, _ = _rank(jac[:, passive], rtol)
-    if 0 < rank < s.size:
-        ratio = float(s[rank - 1] / max(s[rank], 1e-300))
-    else:
-        ratio = math.inf
-    return Mobility(
-        ref.nv,
-        jac.shape[0],
-        rank,
-        ref.nv - rank,
-        len(passive) - rank_p,
-        jac.shape[0] - rank,
-        s,
-        ratio,
-    )
+    ratio = float(s[rank - 1] / max(s[rank], 1e-300)) if 0 < rank < s.size else math.inf
+    nv = jac.shape[1]
+    rows = jac.shape[0]
+    return Mobility(nv, rows, rank, nv - rank, len(passive) - rank_p, rows - rank, s, ratio)
 
 
 # --------------------------------------------------------------------------- MJCF (MuJoCo)
@@ -632,18 +625,4 @@ def mjcf_close(
 
 def mjcf_mobility(ref: MjcfReference, qpos: np.ndarray, rtol: float = 1e-7) -> Mobility:
     """Numerical mobility at a closed ``qpos`` from MuJoCo's analytic equality Jacobian."""
-    jac = mjcf_jacobian(ref, qpos)
-    rank, s = _rank(jac, rtol)
-    passive = ref.passive_idx_v
-    rank_p, _ = _rank(jac[:, passive], rtol)
-    ratio = float(s[rank - 1] / max(s[rank], 1e-300)) if 0 < rank < s.size else math.inf
-    return Mobility(
-        ref.nv,
-        jac.shape[0],
-        rank,
-        ref.nv - rank,
-        len(passive) - rank_p,
-        jac.shape[0] - rank,
-        s,
-        ratio,
-    )
+    return _mobility_of(mjcf_jacobian(ref, qpos), ref.passive_idx_v, rtol)
