@@ -53,6 +53,20 @@ class _Ready(BaseException):
     """Raised where a command's mechanism is ready (a BaseException: main lets it pass)."""
 
 
+def _stop_once_settled(monkeypatch) -> list:
+    """The settled mechanisms of a command, which stops (_Ready) as soon as the robot
+    options are applied: the list fills as the command runs."""
+    seen = []
+    settle = _robot.apply_settings
+
+    def ready(args, mech):
+        seen.append(settle(args, mech))
+        raise _Ready
+
+    monkeypatch.setattr(_robot, "apply_settings", ready)
+    return seen
+
+
 @pytest.fixture(scope="module")
 def five_bar(tmp_path_factory):
     return write_five_bar(tmp_path_factory.mktemp("flags") / "five_bar_flat")
@@ -83,14 +97,7 @@ def _required(parser: argparse.ArgumentParser, command: str, tmp_path) -> list[s
 
 @pytest.mark.parametrize("command", sorted(_robot_commands()))
 def test_each_option_reaches_the_model(command, five_bar, tmp_path, monkeypatch):
-    seen = []
-    settle = _robot.apply_settings
-
-    def ready(args, mech):
-        seen.append(settle(args, mech))
-        raise _Ready
-
-    monkeypatch.setattr(_robot, "apply_settings", ready)
+    seen = _stop_once_settled(monkeypatch)
     parser = _robot_commands()[command]
     csv = tmp_path / "motors.csv"
     csv.write_text("t,mot_l,mot_r\n0,0.8,-0.7\n1,0.81,-0.7\n")
@@ -145,14 +152,7 @@ def test_mode_is_checked_and_reaches_a_3rsr_stack(capsys):
 
 @pytest.mark.parametrize("command", [["dof"], ["fk", "--beta", "1", "1", "1"], ["view"]])
 def test_home_platform_and_mode_reach_a_3rsr_stack(command, monkeypatch):
-    seen = []
-    settle = _robot.apply_settings
-
-    def ready(args, mech):
-        seen.append(settle(args, mech))
-        raise _Ready
-
-    monkeypatch.setattr(_robot, "apply_settings", ready)
+    seen = _stop_once_settled(monkeypatch)
     home = ["--home", "1.2", "1.25", "1.3", "--platform", "l1_platform", "--mode", "any"]
     with pytest.raises(_Ready):
         main([*command, *home])
