@@ -215,17 +215,17 @@ def _readable_by_pinocchio(root: etree._Element, path: Path) -> Iterator[str]:
 
     The copy names the compiler's asset folders and the included files by absolute
     paths, so that it finds what the original finds."""
-    copy = copy_module.deepcopy(root)
-    if _default_joint_pos(copy):  # joints of included files take the classes too
-        _inline_includes(copy, path.resolve().parent)
-    changed = _write_default_joint_pos(copy)
-    if _misread_worldbody(root):
+    classes, misread = bool(_default_joint_pos(root)), _misread_worldbody(root)
+    folder = path.resolve().parent
+    copy = copy_module.deepcopy(root) if classes or misread else root
+    if classes:  # the joints of included files take the classes too
+        _inline_includes(copy, folder)
+    changed = classes and _write_default_joint_pos(copy)
+    if misread:
         _hold_worldbody(copy)
-        changed = True
-    if not changed:
+    if not (changed or misread):
         yield str(path.resolve())
         return
-    folder = path.resolve().parent
     compilers = list(copy.iterfind("compiler")) or [etree.SubElement(copy, "compiler")]
     asset = next((c.get("assetdir") for c in reversed(compilers) if c.get("assetdir")), "")
     for key in ("meshdir", "texturedir"):
