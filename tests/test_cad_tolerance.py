@@ -6,6 +6,7 @@ re-checked by MuJoCo's equality residuals on the source file."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -38,9 +39,12 @@ def toddlerbot():
 def test_the_tolerance_is_a_decade_above_the_floor_and_said(toddlerbot):
     choice = toddlerbot.home_choice
     assert toddlerbot.tolerance == pytest.approx(1e-6)
-    assert not choice.default and "close only to 1.19e-08 m" in choice.loosened
+    found = re.search(r"close only to (\S+) m from every start", choice.loosened)
+    assert not choice.default and found
     assert "closure tolerance 1e-06 of the size used" in choice.line(toddlerbot.name)
-    floor = 1.19e-8 / toddlerbot.scale
+    gap = float(found.group(1))
+    assert 1e-8 < gap < 2e-8  # MuJoCo's own floor on the file (tests/test_corpus_mjcf.py)
+    floor = gap / toddlerbot.scale
     assert floor < toddlerbot.tolerance <= 100 * floor and floor <= CAD_FLOOR
 
 

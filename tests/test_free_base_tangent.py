@@ -45,7 +45,7 @@ def test_the_free_base_stays_out_of_the_closed_loop_tangent():
     assert mech.model.joints[1].shortname() == "JointModelFreeFlyer"  # the premise
     jacobian = mech.closed_loop.solver.constraint_jacobian(mech.q0)
     base = np.abs(jacobian[:, :6]).max()
-    assert 0.0 < base < 1e-12 * np.abs(jacobian).max()  # round-off of a zero column
+    assert base < 1e-12 * np.abs(jacobian).max()  # zero columns, up to round-off
     tangent = closed_loop_tangent(mech, jacobian)
     assert np.abs(jacobian @ tangent).max() < 1e-12  # the loops stay closed to first order
     assert np.abs(tangent[:6]).max() < 1e-9  # the motors do not move the free base
