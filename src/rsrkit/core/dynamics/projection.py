@@ -29,7 +29,7 @@ from ..model.closed_loop import ModelLike, closed_loop_of
 from ..model.motors import motor_values
 from ..solve import structure
 from ..solve.closure import ClosureTolerance
-from ..solve.conditioning import LU_RCOND_FLOOR, analyse_passive
+from ..solve.conditioning import LU_RCOND_FLOOR, analyse_passive, lu_rcond
 
 __all__ = [
     "LIGHT_ITERATIONS",
@@ -135,7 +135,8 @@ class StateProjection:
         dv = np.zeros(cl.nv)
         it = 0
         while True:
-            lu = eigenpy.PartialPivLU(J[:, passive] * w)
+            block = J[:, passive] * w
+            lu = eigenpy.PartialPivLU(block)
             if gap <= length and rot <= angle:
                 break
             if it == LIGHT_ITERATIONS:
@@ -151,7 +152,7 @@ class StateProjection:
                 q[held.idx_q] = held.values
             e, c, J = solver.linearize(q)
             gap, rot = solver.errors(e, c)
-        if not lu.rcond() > LU_RCOND_FLOOR:
+        if not lu_rcond(lu, block) > LU_RCOND_FLOOR:
             return None
         v = np.zeros(cl.nv)
         v[motors] = v_motors

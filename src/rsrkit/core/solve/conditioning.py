@@ -36,6 +36,7 @@ __all__ = [
     "PassiveStructure",
     "analyse_passive",
     "closed_loop_tangent",
+    "lu_rcond",
     "passive_blocks",
     "passive_rank",
     "passive_singular_values",
@@ -111,12 +112,42 @@ LU_RCOND_FLOOR = 1e-6
 STEP_DAMPING = 1e-8
 
 
+def lu_rcond(lu: eigenpy.PartialPivLU, A: np.ndarray) -> float:
+    """Reciprocal condition 1 / (|A|_1 |A^-1|_1) of the n x n matrix A that ``lu``
+    factorises: Eigen's estimate, made safe (the native engine's lu_rcond is the same rule).
+
+    Eigen estimates |A^-1|_1 by solving with the factors and returns any number once a
+    pivot is zero or not finite (0.13 for the double layer's 21 x 21 passive block of
+    rank 19 at motors (0.83, 0, 0), whose solves are NaN): such a factorisation gives 0.
+    The estimate is an upper bound of the true value (a lower bound of |A^-1|_1); the
+    pivots give another one, which catches a tiny pivot that the estimate's right-hand
+    sides miss: with partial pivoting L is unit lower triangular with |l_ij| <= 1, so
+    sigma_min(A) <= |L|_2 min|u_jj| and rcond <= n sqrt((n + 1) / 2) min|u_jj| / |A|_1.
+    The smaller of the two is still never below the true value.
+    """
+    pivots = np.abs(np.diagonal(lu.matrixLU()))
+    if not pivots.size:
+        return 1.0
+    smallest, norm = float(pivots.min()), _norm1(A)
+    if not (smallest > 0.0 and math.isfinite(float(pivots.max())) and norm > 0.0):
+        return 0.0  # a zero or NaN pivot (NaN > 0 is False), or an infinite one
+    n = pivots.size
+    bound = n * math.sqrt((n + 1) / 2.0) * smallest / norm
+    estimate = float(lu.rcond())
+    return min(estimate, bound) if estimate >= 0.0 else 0.0
+
+
+def _norm1(A: np.ndarray) -> float:
+    """The 1-norm of A (largest column sum of |a_ij|)."""
+    return float(np.abs(A).sum(axis=0).max()) if A.size else 0.0
+
+
 def _lu_solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
     # Eigen's LU through eigenpy (Pinocchio's binding layer): a few us where numpy takes
     # tens. Its solve returns a 1 x 1 system's answer as (1, 1) and a one-column
     # right-hand side as a vector: reshape to what was asked.
     lu = eigenpy.PartialPivLU(A)
-    if lu.rcond() > LU_RCOND_FLOOR:
+    if lu_rcond(lu, A) > LU_RCOND_FLOOR:
         return np.asarray(lu.solve(b)).reshape(b.shape)
     return _damped(A, b, A.shape[1])
 
@@ -152,13 +183,13 @@ def passive_blocks(pattern: np.ndarray) -> tuple[tuple[np.ndarray, np.ndarray], 
 def _factor_blocks(A: np.ndarray, blocks) -> tuple[list, float]:
     """The LU of each block of A, and the reciprocal condition of A: in the 1-norm a
     block-diagonal matrix has |A| = max_k |A_k| and |A^-1| = max_k |A_k^-1|, so
-    rcond = min_k(rcond_k |A_k|) / max_k |A_k| (each rcond_k the LU's estimate)."""
+    rcond = min_k(rcond_k |A_k|) / max_k |A_k| (each rcond_k the LU's, [`lu_rcond`][])."""
     lus, low, high = [], math.inf, 0.0
     for rows, cols in blocks:
         block = A[np.ix_(rows, cols)]
-        norm = float(np.abs(block).sum(axis=0).max())
+        norm = _norm1(block)
         lu = eigenpy.PartialPivLU(block)
-        value = float(lu.rcond()) * norm
+        value = lu_rcond(lu, block) * norm
         low = min(low, value if value >= 0.0 else 0.0)
         high = max(high, norm)
         lus.append(lu)
@@ -247,7 +278,7 @@ def analyse_passive(
         return PassiveAnalysis(rcond, T)
     if structure.square:
         lu = eigenpy.PartialPivLU(Js)
-        rcond = float(lu.rcond())
+        rcond = lu_rcond(lu, Js)
         if not rcond > 0.0:  # exactly singular (or NaN)
             return PassiveAnalysis(0.0, T)
         T[passive, :] = -np.asarray(lu.solve(Jm)).reshape(Jm.shape) / scale[:, None]

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -259,6 +260,35 @@ class BandedLU {
   bool regular_ = true;
   Index swaps_ = 0;
 };
+
+// conditioning.py's lu_rcond: the reciprocal condition 1 / (|A|_1 |A^-1|_1) reported for an
+// LU of an n x n matrix A of 1-norm `norm`, from the LU's estimate and its pivots
+// (`pivot(j)`: u_jj). Eigen's estimate solves with the factors and returns any number once
+// a pivot is zero or not finite: such a factorisation gives 0. Otherwise the smaller of the
+// estimate and the pivots' bound n sqrt((n + 1) / 2) min|u_jj| / |A|_1 (with partial
+// pivoting |l_ij| <= 1, so sigma_min(A) <= |L|_2 min|u_jj|): both are upper bounds of the
+// true value, and the bound catches a tiny pivot that the estimate's right-hand sides miss.
+template <class Pivot>
+inline double lu_rcond(double estimate, Eigen::Index n, const Pivot &pivot, double norm) {
+  if (n == 0) return 1.0;
+  double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double u = std::abs(pivot(j));
+    if (!(u > 0.0)) return 0.0;  // zero or NaN
+    smallest = std::min(smallest, u);
+    largest = std::max(largest, u);
+  }
+  if (!std::isfinite(largest) || !(norm > 0.0)) return 0.0;
+  const double bound = (double)n * std::sqrt(((double)n + 1.0) / 2.0) * smallest / norm;
+  return estimate >= 0.0 ? std::min(estimate, bound) : 0.0;
+}
+
+// lu_rcond of Eigen's PartialPivLU of A (its estimate, lu.rcond()).
+template <class LU>
+inline double dense_rcond(const LU &lu, double norm) {
+  const auto &m = lu.matrixLU();
+  return lu_rcond(lu.rcond(), m.rows(), [&](Eigen::Index j) { return m(j, j); }, norm);
+}
 
 // Eigen's estimate of |A^-1|_1 (internal::rcond_invmatrix_L1_norm_estimate, step for
 // step) from `solve(v)`: v = A^-1 v and `solve_t(v)`: v = A^-T v, for an n x n A.

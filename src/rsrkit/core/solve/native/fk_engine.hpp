@@ -452,7 +452,7 @@ class Engine {
         for (Index i = 0; i < n; ++i) b.A(i, j) = A(s.rows[(size_t)i], s.cols[(size_t)j]);
       const double norm = b.A.cwiseAbs().colwise().sum().maxCoeff();
       b.lu.compute(b.A);
-      low = std::min(low, b.lu.rcond() * norm);
+      low = std::min(low, dense_rcond(b.lu, norm) * norm);
       high = std::max(high, norm);
     }
     return high > 0.0 && low > 0.0 ? low / high : 0.0;
@@ -481,7 +481,7 @@ class Engine {
     }
     if (spec.square) {
       w.lu.compute(A);
-      if (w.lu.rcond() > LU_RCOND_FLOOR) {
+      if (dense_rcond(w.lu, A.cwiseAbs().colwise().sum().maxCoeff()) > LU_RCOND_FLOOR) {
         x.noalias() = w.lu.solve(b);
         return;
       }
@@ -528,7 +528,7 @@ class Engine {
       double rc;
       if (!band) {
         b.lu.compute(b.A);
-        rc = b.lu.rcond();
+        rc = dense_rcond(b.lu, norm);
       } else {
         b.band.factor();
         rc = band_rcond(w, k, norm);
@@ -560,7 +560,8 @@ class Engine {
     };
     const double inverse = inverse_norm1_estimate(p.n, solve, solve_t, w.est_v, w.est_sign,
                                                   w.est_old);
-    return inverse == 0.0 ? 0.0 : (1.0 / inverse) / norm;
+    const double estimate = inverse == 0.0 ? 0.0 : (1.0 / inverse) / norm;
+    return lu_rcond(estimate, p.n, [&](Index j) { return b.band.at(j, j); }, norm);
   }
 
   // x = A^-1 b by the factorised pieces (b: weighted rows, x: passive positions).
@@ -1009,7 +1010,7 @@ class Engine {
     }
     if (spec.square) {
       w.lu.compute(w.Jp);
-      rcond = w.lu.rcond();
+      rcond = dense_rcond(w.lu, w.Jp.cwiseAbs().colwise().sum().maxCoeff());
       if (spec.branch_sign) {
         const double det = w.lu.determinant();
         sign = det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);
