@@ -53,6 +53,17 @@ def _alive(pid: int) -> bool:
     return stat.rsplit(")", 1)[1].split()[0] != "Z"
 
 
+def _started(pid: int) -> float:
+    """When ``pid`` started [s since boot] (/proc/PID/stat field 22, in clock ticks)."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return int(fields[19]) / os.sysconf("SC_CLK_TCK")
+
+
+def _uptime() -> float:
+    """Now [s since boot], on _started's clock."""
+    return float(Path("/proc/uptime").read_text().split()[0])
+
+
 def _get(url: str) -> tuple[int, str]:
     with urllib.request.urlopen(url, timeout=5) as response:
         return response.status, response.read().decode("utf-8", "replace")
@@ -64,6 +75,24 @@ def _refused(url: str) -> bool:
     except (urllib.error.URLError, ConnectionError, OSError):
         return True
     return False
+
+
+def _nothing_left_on(url: str, since: float) -> bool:
+    """No process started before ``since`` (_uptime()) answers at ``url``. The suite runs
+    on every core: once a server is gone another test's new meshcat server may take the
+    freed port, and only a listener older than the stop can be the one left behind."""
+    if _refused(url):
+        return True
+    port = int(url.rsplit(":", 1)[1].split("/")[0])
+    started = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            with contextlib.suppress(OSError):  # a process that ended meanwhile
+                if any(p == port for _, p in _listening(int(entry.name))):
+                    started.append(_started(int(entry.name)))
+    if not started:  # the listener ended meanwhile
+        return _refused(url)
+    return all(t >= since for t in started)
 
 
 def _start_view(*args: str) -> tuple[subprocess.Popen, str]:
@@ -101,6 +130,7 @@ def test_view_answers_on_its_url_and_stops_without_leaving_a_server(signum, exit
         assert status == 200 and "MeshCat" in body
         servers = _children(proc.pid)
         assert servers, "the meshcat server should be a child of rsrkit view"
+        stopped = _uptime()
         proc.send_signal(signum)
         assert proc.wait(timeout=20) == exit_code
     finally:
@@ -113,7 +143,7 @@ def test_view_answers_on_its_url_and_stops_without_leaving_a_server(signum, exit
     while any(_alive(pid) for pid in servers) and time.monotonic() < deadline:
         time.sleep(0.05)
     assert not any(_alive(pid) for pid in servers)
-    assert _refused(url)
+    assert _nothing_left_on(url, stopped)
 
 
 def test_view_rejects_bad_inputs_in_one_line():
@@ -227,6 +257,7 @@ def test_server_dies_with_its_parent(signum):
         assert line, parent.stderr.read()
         server, url = int(line[0]), line[1]
         assert _alive(server) and _get(url)[0] == 200
+        stopped = _uptime()
         parent.send_signal(signum)  # neither signal lets the parent run any cleanup
         parent.wait(timeout=20)
     finally:
@@ -239,4 +270,4 @@ def test_server_dies_with_its_parent(signum):
     while _alive(server) and time.monotonic() < deadline:
         time.sleep(0.05)
     assert not _alive(server)
-    assert _refused(url)
+    assert _nothing_left_on(url, stopped)
