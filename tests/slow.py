@@ -135,7 +135,7 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
     "test_fk_scaling.py": (
         "test_a_block_that_is_not_square_is_decomposed_piece_by_piece",
         "test_the_band_engine_refuses_where_the_dense_one_does",
-        "test_the_band_engine_returns_the_dense_answers_and_refusals",
+        "test_the_sparse_engines_return_the_dense_answers_and_refusals",
     ),
     "test_ik_reachable.py": (
         "test_frame_ik_meets_regular_targets_of_random_inputs",

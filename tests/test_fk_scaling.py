@@ -1,15 +1,16 @@
-"""The native engine's band factorisation of square passive blocks (fk_engine.hpp,
-banded_lu.hpp) and its piece-by-piece SVD of blocks that are not square give the dense
-answers and refusals.
+"""The native engine's sparse factorisations of square passive blocks (fk_engine.hpp:
+block_triangular.hpp, banded_lu.hpp) and its piece-by-piece SVD of blocks that are not
+square give the dense answers and refusals.
 
 An N-layer stack's passive block is one connected sparse block (each layer's loops touch
-its own joints, the couplings the layer below): the engine orders it into a narrow band
-and factorises that instead of the dense block (the default for every square piece;
-``RSRKIT_NATIVE_BAND=never`` keeps the dense LU, ``always`` forces the band). On seeded
-random motors of 1- to 8-layer stacks, cold and warm, the band engine must return the
-pure-Python (dense) path's configuration, iterations, conditioning, tangent and frames
-(tests/test_native.py's comparison), refuse exactly where it refuses, and agree with the
-dense engine."""
+its own joints, the couplings the layer below): by default the engine factorises it in
+block lower-triangular form (each layer's 9 x 9 loops and its couplings' 1 x 1 rows, in
+order); a square piece that does not split is ordered into a narrow band.
+``RSRKIT_NATIVE_BAND=always`` forces the band, ``never`` the dense LU. On seeded random
+motors of 1- to 8-layer stacks, cold and warm, the triangular and the band engines must
+return the pure-Python (dense) path's configuration, iterations, conditioning, tangent
+and frames (tests/test_native.py's comparison), refuse exactly where it refuses, and
+agree with the dense engine."""
 
 from __future__ import annotations
 
@@ -31,14 +32,16 @@ def stacks():
 
 def _engine(stacks, layers: int, choice: str, monkeypatch, params=rsrkit.PAPER):
     """The ``layers``-layer stack over a workspace of its own whose engine was built with
-    RSRKIT_NATIVE_BAND=choice."""
+    RSRKIT_NATIVE_BAND=choice (unset for "default")."""
     key = (layers, params)
     if key not in stacks:
         stacks[key] = rsrkit.build(params, layers=layers)
-    monkeypatch.setenv("RSRKIT_NATIVE_BAND", choice)
+    monkeypatch.delenv("RSRKIT_NATIVE_BAND", raising=False)
+    if choice != "default":
+        monkeypatch.setenv("RSRKIT_NATIVE_BAND", choice)
     copy = stacks[key].copy()
     engine = native.engine_of(copy)
-    monkeypatch.delenv("RSRKIT_NATIVE_BAND")
+    monkeypatch.delenv("RSRKIT_NATIVE_BAND", raising=False)
     assert engine is not None
     return copy
 
@@ -53,11 +56,16 @@ def _outcome(mech, motors, **options):
 
 @needs_native
 @pytest.mark.parametrize("layers", LAYERS)
-def test_the_band_engine_returns_the_dense_answers_and_refusals(stacks, layers, monkeypatch):
-    band = _engine(stacks, layers, "always", monkeypatch)
+@pytest.mark.parametrize(("choice", "kind"), [("always", "band"), ("default", "triangular")])
+def test_the_sparse_engines_return_the_dense_answers_and_refusals(
+    stacks, layers, choice, kind, monkeypatch
+):
+    band = _engine(stacks, layers, choice, monkeypatch)
     dense = _engine(stacks, layers, "never", monkeypatch)
     pieces = native.engine_of(band).core.factorisation
-    assert pieces.startswith("band"), pieces
+    if layers == 1 and kind == "triangular":  # one layer's 9 x 9 loops do not split
+        kind = "band"
+    assert pieces.startswith(kind), pieces
     assert native.engine_of(dense).core.factorisation == "dense"
     rng = np.random.default_rng(layers)
     home = band.motor_values(band.q0)
@@ -127,15 +135,18 @@ def test_the_band_engine_refuses_where_the_dense_one_does(stacks, layers, monkey
 
 
 @needs_native
-def test_by_default_square_blocks_are_bands_and_the_band_is_narrow(stacks, monkeypatch):
-    """Without RSRKIT_NATIVE_BAND every square piece is a band (faster than the dense LU
-    from the 1-layer stack up, docs/native.md); an 8-layer stack's 93 x 93 block has a
-    band of two layers' worth of columns at most, the same as a 2-layer's."""
-    monkeypatch.delenv("RSRKIT_NATIVE_BAND", raising=False)
+def test_a_stack_splits_into_its_layers_and_the_band_is_narrow(stacks, monkeypatch):
+    """By default an N-layer stack's (12 N - 3)-square block is factorised as N 9 x 9 blocks
+    (each layer's loops) and 3 (N - 1) 1 x 1 (the couplings), in solve order: linear in N.
+    Forced to a band, an 8-layer stack's 93 x 93 block has a band of two layers' worth of
+    columns at most, the same as a 2-layer's."""
     for layers in (2, 8):
-        if (layers, rsrkit.PAPER) not in stacks:
-            stacks[layers, rsrkit.PAPER] = rsrkit.build(rsrkit.PAPER, layers=layers)
-        pieces = native.engine_of(stacks[layers, rsrkit.PAPER].copy()).core.factorisation.split()
+        default = _engine(stacks, layers, "default", monkeypatch)
+        pieces = native.engine_of(default).core.factorisation
+        sizes = ", ".join(["9"] + ["1, 1, 1, 9"] * (layers - 1))
+        assert pieces == f"triangular {12 * layers - 3} ({sizes})", pieces
+        band = _engine(stacks, layers, "always", monkeypatch)
+        pieces = native.engine_of(band).core.factorisation.split()
         assert pieces[:2] == ["band", str(12 * layers - 3)], pieces
         kl, ku = int(pieces[3]), int(pieces[5])
         assert kl + ku <= 24, pieces

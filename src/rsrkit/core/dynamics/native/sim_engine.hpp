@@ -35,7 +35,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <functional>
 #include <vector>
 
 #include "fk_engine.hpp"
@@ -220,11 +219,9 @@ class Simulator {
   }
 
   // The block lower-triangular form of the passive block from its structural pattern (the
-  // FK engine's loop_cols and the coupling rows; J is exactly zero off it): a perfect
-  // matching of rows to passive columns (augmenting paths), then the strongly connected
-  // components (Tarjan) of the rows' graph i -> j where row i touches row j's column,
-  // which Tarjan emits with every component after those it reaches. Left empty (the
-  // dense LU) when there is no perfect matching or only one component.
+  // FK engine's loop_cols and the coupling rows; J is exactly zero off it), by
+  // block_triangular.hpp's triangular_order. Left empty (the dense LU) when there is no
+  // perfect matching or only one component.
   void setup_triangular_blocks() {
     diagonal.clear();
     pattern.clear();
@@ -251,79 +248,12 @@ class Simulator {
     pattern.assign(n, {});
     for (Index i = 0; i < n; ++i)
       for (Index c : row_cols[i]) pattern[c].push_back(i);
-    // perfect matching (Kuhn's augmenting paths)
-    IndexVector col_row(n, -1), row_col(n, -1);
-    std::vector<char> seen;
-    std::function<bool(Index)> augment = [&](Index i) {
-      for (Index c : row_cols[i]) {
-        if (seen[c]) continue;
-        seen[c] = 1;
-        if (col_row[c] < 0 || augment(col_row[c])) {
-          col_row[c] = i;
-          row_col[i] = c;
-          return true;
-        }
-      }
-      return false;
-    };
-    for (Index i = 0; i < n; ++i) {
-      seen.assign(n, 0);
-      if (!augment(i)) return;
-    }
-    // strongly connected components of i -> col_row[c], c in row_cols[i] (Tarjan)
-    IndexVector index(n, -1), low(n, 0), stack;
-    std::vector<char> on_stack(n, 0);
-    std::vector<IndexVector> components;
-    Index counter = 0;
-    std::function<void(Index)> visit = [&](Index i) {
-      index[i] = low[i] = counter++;
-      stack.push_back(i);
-      on_stack[i] = 1;
-      for (Index c : row_cols[i]) {
-        const Index j = col_row[c];
-        if (index[j] < 0) {
-          visit(j);
-          low[i] = std::min(low[i], low[j]);
-        } else if (on_stack[j]) {
-          low[i] = std::min(low[i], index[j]);
-        }
-      }
-      if (low[i] == index[i]) {
-        IndexVector comp;
-        Index j;
-        do {
-          j = stack.back();
-          stack.pop_back();
-          on_stack[j] = 0;
-          comp.push_back(j);
-        } while (j != i);
-        std::sort(comp.begin(), comp.end());
-        components.push_back(comp);
-      }
-    };
-    for (Index i = 0; i < n; ++i)
-      if (index[i] < 0) visit(i);
-    if (components.size() < 2) return;
-    IndexVector block_of_col(n, -1);
-    for (size_t k = 0; k < components.size(); ++k)
-      for (Index i : components[k]) block_of_col[row_col[i]] = (Index)k;
-    for (size_t k = 0; k < components.size(); ++k) {
+    const rsrkit_native::TriangularPlan plan = rsrkit_native::triangular_order(row_cols);
+    for (const auto &d : plan.blocks) {
       DiagonalBlock b;
-      b.rows = components[k];
-      std::vector<char> prior(n, 0);
-      for (Index i : b.rows) {
-        b.cols.push_back(row_col[i]);
-        for (Index c : row_cols[i]) {
-          if (block_of_col[c] > (Index)k) {  // cannot happen (Tarjan's order): keep dense
-            diagonal.clear();
-            return;
-          }
-          if (block_of_col[c] < (Index)k) prior[c] = 1;
-        }
-      }
-      std::sort(b.cols.begin(), b.cols.end());
-      for (Index c = 0; c < n; ++c)
-        if (prior[c]) b.prior.push_back(c);
+      b.rows = d.rows;
+      b.cols = d.cols;
+      b.prior = d.prior;
       const Index m = (Index)b.rows.size(), e = (Index)b.prior.size();
       b.D.resize(m, m);
       b.O.resize(m, e);

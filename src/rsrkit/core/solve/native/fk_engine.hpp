@@ -36,6 +36,7 @@
 #include "pinocchio/spatial.hpp"
 
 #include "banded_lu.hpp"
+#include "block_triangular.hpp"
 #include "predictor.hpp"
 
 namespace rsrkit_native {
@@ -177,6 +178,7 @@ struct BlockWork {
   VectorXd b, x, t;  // t: a vector in band order
   Eigen::PartialPivLU<MatrixXd> lu;
   BandedLU band;  // a block factorised as a band (Engine::banded)
+  TriangularLU tri;  // a block factorised block-triangular (Engine::triangular)
   Eigen::JacobiSVD<MatrixXd> svd;  // a piece of a block that is not square
 };
 
@@ -220,12 +222,14 @@ class Engine {
   std::vector<IndexVector> loop_cols;  // per loop: the v columns its rows depend on
   std::vector<IndexVector> col_rows;   // per v column: the rows that depend on it
   // The square passive block's pieces: Spec::blocks, or the whole block as one piece
-  // when it is factorised as a band; each with its band ordering (plans) and whether it
-  // is factorised as a band (banded; else by a dense LU).
+  // when it is factorised from its pattern; each with its band ordering (plans, whose
+  // entries also give its column sums), its block lower-triangular form (tplans), and how
+  // it is factorised: in that form (triangular), as a band (banded), else by a dense LU.
   std::vector<Block> blocks;
   std::vector<BandPlan> plans;
-  std::vector<char> banded;
-  bool pattern_path = false;      // some piece is a band: pieces filled from the pattern
+  std::vector<TriangularPlan> tplans;
+  std::vector<char> banded, triangular;
+  bool pattern_path = false;      // some piece is a band or triangular: filled from the pattern
   // A passive block that is not square, split into its independent pieces (rows, passive
   // positions; the columns no row touches and the rows that touch no passive column left
   // out): its SVD is the union of theirs. Empty: one SVD of the whole block.
@@ -314,6 +318,7 @@ class Engine {
       b.t.resize(n);
       b.lu = Eigen::PartialPivLU<MatrixXd>(n);
       if (pattern_path && banded[k]) b.band.resize(n, plans[k].kl, plans[k].ku);
+      if (pattern_path && triangular[k]) b.tri.resize(tplans[k]);
     }
   }
 
@@ -503,10 +508,10 @@ class Engine {
       const Block &s = blocks[k];
       const BandPlan &p = plans[k];
       BlockWork &b = w.blocks[k];
-      const bool band = banded[k];
+      const bool band = banded[k], tri = triangular[k];
       if (band)
         b.band.clear();
-      else
+      else if (!tri)
         b.A.setZero();
       double norm = 0.0;
       for (Index c = 0; c < p.n; ++c) {
@@ -520,13 +525,19 @@ class Engine {
           sum += std::abs(x);
           if (band)
             b.band.at(e.first, c) = x;
-          else
+          else if (!tri)
             b.A(e.second, local) = x;
         }
         norm = std::max(norm, sum);
       }
       double rc;
-      if (!band) {
+      if (tri) {  // J is exactly zero off the pattern: read the blocks from it
+        b.tri.factor(tplans[k], [&](Index i, Index j) {
+          const Index row = s.rows[(size_t)i], kp = s.cols[(size_t)j];
+          return w.J(row, spec.passive_v[kp]) * row_weight[row] / scale[kp];
+        });
+        rc = b.tri.rcond(tplans[k], norm, w.est_v, w.est_sign, w.est_old);
+      } else if (!band) {
         b.lu.compute(b.A);
         rc = dense_rcond(b.lu, norm);
       } else {
@@ -569,6 +580,12 @@ class Engine {
     for (size_t k = 0; k < blocks.size(); ++k) {
       const Block &s = blocks[k];
       BlockWork &b = w.blocks[k];
+      if (triangular[k]) {
+        for (size_t i = 0; i < s.rows.size(); ++i) b.t[(Index)i] = rhs[s.rows[i]];
+        b.tri.solve(tplans[k], b.t);
+        for (size_t j = 0; j < s.cols.size(); ++j) x[s.cols[j]] = b.t[(Index)j];
+        continue;
+      }
       if (!banded[k]) {
         for (size_t i = 0; i < s.rows.size(); ++i) b.b[(Index)i] = rhs[s.rows[i]];
         b.x.noalias() = b.lu.solve(b.b);
@@ -640,7 +657,9 @@ class Engine {
     int s = block_parity;
     for (size_t k = 0; k < blocks.size(); ++k) {
       const BlockWork &b = w.blocks[k];
-      if (pattern_path && banded[k]) {
+      if (pattern_path && triangular[k]) {
+        s *= b.tri.determinant_sign(tplans[k]);
+      } else if (pattern_path && banded[k]) {
         s *= plans[k].parity * b.band.determinant_sign();
       } else {
         const double det = b.lu.determinant();
@@ -657,6 +676,17 @@ class Engine {
     for (size_t k = 0; k < blocks.size(); ++k) {
       const Block &s = blocks[k];
       BlockWork &b = w.blocks[k];
+      if (pattern_path && triangular[k]) {
+        for (Index m = 0; m < nm; ++m) {
+          for (size_t i = 0; i < s.rows.size(); ++i) b.t[(Index)i] = w.Jm(s.rows[i], m);
+          b.tri.solve(tplans[k], b.t);
+          for (size_t j = 0; j < s.cols.size(); ++j) {
+            const Index c = s.cols[j];
+            tangent(spec.passive_v[c], m) = -b.t[(Index)j] / w.col_norm[c];
+          }
+        }
+        continue;
+      }
       if (!(pattern_path && banded[k])) {
         for (size_t i = 0; i < s.rows.size(); ++i) b.B.row((Index)i) = w.Jm.row(s.rows[i]);
         b.X.noalias() = b.lu.solve(b.B);
@@ -679,9 +709,10 @@ class Engine {
   }
 
   // The structural pattern (loop_cols, col_rows) and how the square passive block is
-  // factorised: its pieces (Spec::blocks, or the whole), each as a band when that is
-  // cheaper than a dense LU. RSRKIT_NATIVE_BAND=always / never overrides the choice
-  // (tests compare the two).
+  // factorised: its pieces (Spec::blocks, or the whole), each in block lower-triangular
+  // form when its pattern splits (block_triangular.hpp: the double layer's 21 x 21 as
+  // 9, 1, 1, 1, 9), else as a band from two rows up. RSRKIT_NATIVE_BAND=always forces the
+  // band, =never the dense LU (tests compare the three).
   void plan_pattern() {
     loop_cols.assign(spec.loops.size(), {});
     col_rows.assign((size_t)nv, {});
@@ -735,18 +766,25 @@ class Engine {
       if (!inside) {  // the blocks do not match the pattern: keep the dense path
         blocks = spec.blocks;
         plans.clear();
+        tplans.clear();
         banded.clear();
+        triangular.clear();
         return;
       }
       plans.push_back(band_order(pattern));
-      const bool band = choice == "always" || cheaper_as_band(plans.back());
+      tplans.push_back(triangular_order(pattern));
+      const bool tri = choice != "always" && !tplans.back().blocks.empty();
+      const bool band = !tri && (choice == "always" || cheaper_as_band(plans.back()));
+      triangular.push_back(tri);
       banded.push_back(band);
-      any = any || band;
+      any = any || band || tri;
     }
     if (!any) {  // every piece dense: the plain path (no pattern fill)
       blocks = spec.blocks;
       plans.clear();
+      tplans.clear();
       banded.clear();
+      triangular.clear();
       return;
     }
     pattern_path = true;
@@ -866,7 +904,8 @@ class Engine {
   }
 
   // How the passive block is factorised, in words (tests and benchmarks read it):
-  // "svd" (not square), "dense" (one LU), or its pieces as "dense N" / "band N kl KL ku KU".
+  // "svd" (not square), "dense" (one LU), or its pieces as "dense N" / "band N kl KL ku KU"
+  // / "triangular N (sizes of its diagonal blocks)".
   std::string factorisation() const {
     if (!spec.square)
       return svd_pieces.empty() ? "svd" : "svd of " + std::to_string(svd_pieces.size()) + " pieces";
@@ -875,9 +914,13 @@ class Engine {
     for (size_t k = 0; k < blocks.size(); ++k) {
       if (k) out += ", ";
       const std::string n = std::to_string(blocks[k].rows.size());
-      out += pattern_path && banded[k] ? "band " + n + " kl " + std::to_string(plans[k].kl) +
-                                             " ku " + std::to_string(plans[k].ku)
-                                       : "dense " + n;
+      if (pattern_path && triangular[k])
+        out += "triangular " + n + " (" + tplans[k].sizes() + ")";
+      else if (pattern_path && banded[k])
+        out += "band " + n + " kl " + std::to_string(plans[k].kl) + " ku " +
+               std::to_string(plans[k].ku);
+      else
+        out += "dense " + n;
     }
     return out;
   }
