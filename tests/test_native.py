@@ -298,8 +298,9 @@ def test_a_batch_reports_failed_rows_and_refuses_bad_rows():
 @pytest.mark.parametrize("warm", [False, True])
 def test_a_row_the_batch_engine_failed_is_not_solved_natively_again(warm, monkeypatch):
     """The batch engine runs a row's whole native solve, continuations included; a row it
-    hands back with a solve failure goes to the Python solver alone (a single native call
-    from the same start would repeat the same work) and its failure is reported."""
+    refuses is not solved again (a single native call from the same start would repeat
+    the same work): an independent batch reports the engine's last attempt, a warm chain
+    the Python solver's failure. A single call refuses it too."""
     eq9 = rsrkit.build(rsrkit.PAPER_EQ9, layers=1)
     star = float(np.arccos(rsrkit.PAPER_EQ9.base_radius / rsrkit.PAPER_EQ9.link_length))
     rows = [[1.2, 1.25, 1.3], [star, star, star], [1.3, 1.3, 1.25]]
@@ -308,8 +309,11 @@ def test_a_row_the_batch_engine_failed_is_not_solved_natively_again(warm, monkey
     monkeypatch.setattr(native, "solve", lambda *a, **k: calls.append(a[1]) or real(*a, **k))
     batch = eq9.forward_kinematics_batch(rows, warm=warm, threads=1)
     assert list(batch.converged) == [True, False, True]
-    assert batch.reasons[1].startswith("singular: ") and "continuation" in batch.reasons[1]
+    assert batch.reasons[1].startswith("singular: reciprocal condition ")
+    assert ("continuation" if warm else "the last attempt of the native solve") in batch.reasons[1]
     assert not any(np.array_equal(np.asarray(m, dtype=float), rows[1]) for m in calls)
+    with pytest.raises(rsrkit.SingularityError):
+        eq9.forward_kinematics(rows[1])
     for i in (0, 2):  # the rows around it: the single calls' answers
         single = eq9.forward_kinematics(rows[i])
         assert np.abs(pin.difference(eq9.model, single.q, batch.q[i])).max() < 1e-12

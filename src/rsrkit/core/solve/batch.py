@@ -7,10 +7,14 @@ cold single call, from ``q0`` or home, or from the family's prediction; the rows
 spread over threads, each running the native engine without the GIL). By default
 (``warm=None``) the batch picks the faster start itself ([`choose_start`][]).
 
-Every row is solved and re-checked like a single [`forward_kinematics`][] call: rows
-the native engine cannot finish (a failed check, continuation needed) go through the
-Python solver, and a row that fails there too is returned with ``converged=False`` and
-its reason instead of raising, so that one bad row does not lose the others.
+Every row is solved and re-checked like a single [`forward_kinematics`][] call, and a row
+that fails is returned with ``converged=False`` and its reason instead of raising, so that
+one bad row does not lose the others. A row of an independent batch that the native
+engine refuses after its whole solve (the continuation along the motor path included:
+no convergence, another assembly mode, a joint limit, a branch change, a singularity) is
+reported from the engine's last attempt; tests/test_batch_refusals.py checks on seeded
+sweeps that the Python solver refuses every such row too. The other rows the engine
+hands back (a failed re-check, a warm chain's failed row) go through the Python solver.
 """
 
 from __future__ import annotations
@@ -30,6 +34,7 @@ from ...limits import LIMIT_TOLERANCE, MAX_MAGNITUDE
 from ..frames import frame_id
 from ..model.configuration import check_configuration, check_frames, check_tolerance
 from ..model.family import UNCLASSIFIED
+from ..model.limits import limit_violation
 from ..model.motors import motor_vector
 from . import native
 from .forward import (
@@ -230,6 +235,10 @@ def _threads(threads: object) -> int:
 #: continuations included, failed: a single call from the same start would repeat it.
 _SOLVE_FAILED = (2, 3, 4, 5, 6, 7)
 
+#: Those of them that an independent batch reports from the engine's last attempt, as the
+#: problem forward.py's checks name.
+_REFUSED = {2: "converge", 3: "mode", 4: "limits", 5: "branch", 6: "singular"}
+
 
 def _python_row(cl, motors, start, single: FKOptions, status: int = 0) -> ForwardSolution | str:
     """One row as a single call from ``start``: native first, then Python, unless the
@@ -375,8 +384,40 @@ def _independent(call: _Native, q0, workers: int) -> int:
     done = out.status == 0
     out.converged[done] = True
     for i in np.flatnonzero(~done):
-        out.put(int(i), _python_row(cl, rows[i], q0, call.options, int(out.status[i])))
+        status = int(out.status[i])
+        if status in _REFUSED:
+            singular = bool(call.options.check_singularity)
+            out.reasons[int(i)] = _refusal(cl, call.engine, out, int(i), status, singular)
+        else:
+            out.put(int(i), _python_row(cl, rows[i], q0, call.options, status))
     return int(done.sum())
+
+
+def _refusal(
+    cl: ClosedLoopModel, engine, out: _Out, i: int, status: int, check_singularity: bool
+) -> str:
+    """Why the engine refused row i (status in [`_REFUSED`][]), from its last attempt's
+    iterate and checks, in forward.py's words (and its rule: a configuration outside a
+    limit that is singular too counts as singular when the singularity check is on)."""
+    problem = _REFUSED[status]
+    rcond = float(out.rcond[i])
+    if problem == "limits" and check_singularity and rcond < cl.singular_rcond:
+        return (
+            f"singular: reciprocal condition {rcond:.2e} < {cl.singular_rcond:g}, and the "
+            f"configuration found misses a joint limit: {limit_violation(cl, out.q[i])} "
+            "(the last attempt of the native solve)"
+        )
+    if problem == "converge":
+        detail = f"loop residual {out.residual[i]:.3g} after {out.iterations[i]} iterations"
+    elif problem == "mode":
+        detail = f"reached the {engine.modes[int(out.mode[i])]} assembly mode"
+    elif problem == "limits":
+        detail = limit_violation(cl, out.q[i])
+    elif problem == "branch":
+        detail = "left the start's branch (crossed a singularity, or jumped from its prediction)"
+    else:
+        detail = f"reciprocal condition {rcond:.2e} < {cl.singular_rcond:g}"
+    return f"{problem}: {detail} (the last attempt of the native solve)"
 
 
 def _predictions(cl: ClosedLoopModel, rows: np.ndarray) -> np.ndarray | None:

@@ -1241,7 +1241,10 @@ class Engine {
           w.out = c;
         }
       }
-      if (!found) return w.out.problem;  // Python runs it again and reports the failure
+      if (!found) {  // the last attempt's checks, with every attempt's iterations
+        w.out.iterations = iterations;
+        return w.out.problem;
+      }
       j.iterations = iterations;
     }
     polish(w, j, tol, req.requested, start_sign);

@@ -605,6 +605,12 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
       const int status = e.solve(w, r);
       st[i] = status;
       its[i] = w.out.iterations;
+      // A failed row keeps its last attempt's iterate and checks (batch.py reports them).
+      Eigen::Map<VectorXd>(Q + i * e.nq, e.nq) = w.q;
+      res[i] = w.out.residual();
+      md[i] = w.out.mode;
+      wi[i] = w.out.within;
+      rc[i] = w.out.rcond;
       if (status != OK) {
         if (warm) {
           stop = i;
@@ -612,11 +618,6 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
         }
         continue;
       }
-      Eigen::Map<VectorXd>(Q + i * e.nq, e.nq) = w.q;
-      res[i] = w.out.residual();
-      md[i] = w.out.mode;
-      wi[i] = w.out.within;
-      rc[i] = w.out.rcond;
       for (py::ssize_t f = 0; f < k; ++f) {
         const SE3 &P = e.frame_placement(w, ids[(size_t)f]);
         double *out = F + (i * k + f) * 12;
