@@ -54,9 +54,10 @@ def measure(
     label: str, mech: rsrkit.Mechanism, rows: np.ndarray, rounds: int, path: bool = False
 ) -> dict[str, float]:
     """The loop of single calls chains a path (``q0`` the previous answer), as a user would,
-    over the same rows as the batch: a row that fails (a singular pose, refused after a
-    continuation) costs both the same milliseconds, which a subset of the rows would
-    give to the batch alone."""
+    over the same rows as the batch. A row that fails (a singular pose, refused after a
+    continuation) costs both the native solve's continuation; the single call then runs
+    the Python solver for its error's full report (5-50 ms), where an independent batch
+    reports the engine's last attempt (tests/test_batch_refusals.py)."""
     n = len(rows)
 
     def loop() -> None:
