@@ -13,9 +13,10 @@ the same per loop, for
   the corpus's largest robots (tests/robot_corpus.py, by nv);
 - beside each, the C++ limit: the same engine (fk_engine.hpp) in a standalone program
   with no Python in the loop (benchmarks/native/fk_limit.cpp, built as fk_speed.py builds
-  it; ``--no-limit`` skips it), and for the stacks the engine with its band factorisation
-  turned off (``RSRKIT_NATIVE_BAND=never``: the dense LU it replaced), so the gain is
-  measured in the same run.
+  it; ``--no-limit`` skips it), and for the stacks the engine with its sparse
+  factorisation turned off (``RSRKIT_NATIVE_BAND=never``: the dense LU) and with the band
+  instead of the default block-triangular form (``RSRKIT_NATIVE_BAND=always``), so both
+  gains are measured in the same run.
 
 Each figure is the smallest median over ``--rounds`` rounds, the robots interleaved in
 every round (contention from other processes only adds). The load average is printed at
@@ -75,9 +76,10 @@ def _cold_us(mech, samples: np.ndarray) -> float:
     return statistics.median(times) * 1e6
 
 
-def _dense(mech):
-    """The same mechanism with the engine's band factorisation off (the dense LU)."""
-    os.environ["RSRKIT_NATIVE_BAND"] = "never"
+def _forced(mech, choice: str):
+    """The same mechanism whose engine was built with RSRKIT_NATIVE_BAND=choice ("never":
+    the dense LU, "always": the band)."""
+    os.environ["RSRKIT_NATIVE_BAND"] = choice
     try:
         copy = mech.copy()  # a new workspace, hence a new engine built now
         native.engine_of(copy)
@@ -107,11 +109,12 @@ def main() -> None:
     if not fk_engine_header("measure"):
         return
     robots: dict[str, object] = {}
-    dense: dict[str, object] = {}
+    forced: dict[str, dict[str, object]] = {"dense warm": {}, "band warm": {}}
     with tempfile.TemporaryDirectory() as tmp:
         for n in args.layers:
             robots[f"{n}-layer"] = mech = rsrkit.build(rsrkit.PAPER, layers=n)
-            dense[f"{n}-layer"] = _dense(mech)
+            forced["dense warm"][f"{n}-layer"] = _forced(mech, "never")
+            forced["band warm"][f"{n}-layer"] = _forced(mech, "always")
         robots["cassie"] = rsrkit.load("cassie")
         for name in LARGEST:
             robots[name] = load_robot(name, Path(tmp))
@@ -137,8 +140,9 @@ def main() -> None:
                 r = rows[name]
                 r.setdefault("warm", []).append(_warm_us(mech, paths[name]))
                 r.setdefault("cold", []).append(_cold_us(mech, colds[name]))
-                if name in dense:
-                    r.setdefault("dense warm", []).append(_warm_us(dense[name], paths[name]))
+                for column, copies in forced.items():
+                    if name in copies:
+                        r.setdefault(column, []).append(_warm_us(copies[name], paths[name]))
                 if program is not None:
                     got = _limit(program, mech, paths[name], colds[name], 1, Path(tmp))
                     for case, us in got.items():
@@ -147,11 +151,12 @@ def main() -> None:
     best_limit = {name: {k: min(v) for k, v in r.items()} for name, r in limits.items()}
     print(
         "\nmedian us per FK call (smallest over rounds), per loop in brackets; C++ limit: the "
-        "same engine without Python; dense: the engine with RSRKIT_NATIVE_BAND=never"
+        "same engine without Python; dense, band: the engine with RSRKIT_NATIVE_BAND=never, "
+        "=always"
     )
     print(
         f"{'robot':22} {'nv':>4} {'loops':>5} {'warm':>16} {'cold':>16} {'C++ warm':>9} "
-        f"{'C++ cold':>9} {'dense warm':>10}"
+        f"{'C++ cold':>9} {'dense warm':>10} {'band warm':>10}"
     )
     for name, mech in robots.items():
         b, lim = best[name], best_limit.get(name, {})
@@ -162,6 +167,7 @@ def main() -> None:
             f"{lim['warm']:9.1f}" if "warm" in lim else f"{'n/a':>9}",
             f"{lim['cold']:9.1f}" if "cold" in lim else f"{'n/a':>9}",
             f"{b['dense warm']:10.1f}" if "dense warm" in b else f"{'':>10}",
+            f"{b['band warm']:10.1f}" if "band warm" in b else f"{'':>10}",
         ]
         print(f"{name:22} {mech.nv:4d} {loops:5d} " + " ".join(cells))
     largest = f"{max(args.layers)}-layer"
@@ -169,9 +175,10 @@ def main() -> None:
         warm = best[largest]["warm"] / best["2-layer"]["warm"]
         cold = best[largest]["cold"] / best["2-layer"]["cold"]
         dense_ratio = best[largest]["dense warm"] / best["2-layer"]["dense warm"]
+        band_ratio = best[largest]["band warm"] / best["2-layer"]["band warm"]
         print(
             f"\n{largest} / 2-layer: warm {warm:.1f}x, cold {cold:.1f}x (target: within 10x); "
-            f"with the dense LU: warm {dense_ratio:.1f}x"
+            f"with the dense LU: warm {dense_ratio:.1f}x; with the band: warm {band_ratio:.1f}x"
         )
     if "warm" in best_limit.get("cassie", {}):
         ratio = best["cassie"]["warm"] / best_limit["cassie"]["warm"]

@@ -143,6 +143,7 @@ class BandedLU {
     ku_ = ku;
     ab_.setZero(2 * kl + ku + 1, n);
     piv_.assign((size_t)n, 0);
+    inv_.assign((size_t)n, 0.0);
   }
   void clear() { ab_.setZero(); }
   double &at(Index i, Index j) { return ab_(kv_ + i - j, j); }
@@ -176,9 +177,9 @@ class BandedLU {
         for (Index c = j; c <= ju; ++c) std::swap(at(j, c), at(j + p, c));
       }
       if (km == 0) continue;
-      const double pivot = at(j, j);
-      double *lower = &at(j + 1, j);  // contiguous: rows j+1..j+km of column j
-      for (Index i = 0; i < km; ++i) lower[i] /= pivot;
+      const double scale = 1.0 / at(j, j);  // as dgbtf2: a multiplication per entry
+      double *lower = &at(j + 1, j);          // contiguous: rows j+1..j+km of column j
+      for (Index i = 0; i < km; ++i) lower[i] *= scale;
       for (Index c = j + 1; c <= ju; ++c) {
         const double u = at(j, c);
         if (u == 0.0) continue;
@@ -186,6 +187,7 @@ class BandedLU {
         for (Index i = 0; i < km; ++i) target[i] -= lower[i] * u;
       }
     }
+    for (Index j = 0; j < n_; ++j) inv_[(size_t)j] = 1.0 / at(j, j);
     return regular_;
   }
 
@@ -208,7 +210,7 @@ class BandedLU {
     }
     for (Index j = n_ - 1; j >= 0; --j) {
       const double *__restrict col = ab + j * ld;
-      x[j] /= col[kv_];
+      x[j] *= inv_[(size_t)j];
       const double xj = x[j];
       if (xj == 0.0) continue;
       const Index top = std::max<Index>(0, j - kv_), m = j - top;
@@ -231,7 +233,7 @@ class BandedLU {
       const double *__restrict y = x + top;
       double s = 0.0;
       for (Index i = 0; i < m; ++i) s += u[i] * y[i];
-      x[j] = (x[j] - s) / col[kv_];
+      x[j] = (x[j] - s) * inv_[(size_t)j];
     }
     for (Index j = n_ - 1; j >= 0; --j) {
       const Index km = std::min(kl_, n_ - 1 - j);
@@ -257,6 +259,7 @@ class BandedLU {
   Index n_ = 0, kl_ = 0, ku_ = 0, kv_ = 0;
   Eigen::MatrixXd ab_;
   std::vector<Index> piv_;
+  std::vector<double> inv_;  // 1 / u_jj: the solves multiply (a division per row is slow)
   bool regular_ = true;
   Index swaps_ = 0;
 };

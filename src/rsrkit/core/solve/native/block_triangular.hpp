@@ -155,28 +155,35 @@ class TriangularLU {
       Factor &f = f_[k];
       f.O.setZero(m, e);
       f.t.resize(m);
-      f.xp.resize(e);
       f.lu.resize(m, m - 1, m - 1);
     }
     x_.resize(plan.n);
     z_.resize(plan.n);
+    pivots_.resize(plan.n);
   }
 
   // Factorise the block whose entry (local row i, local column j) is entry(i, j), read on
   // the diagonal blocks and their prior columns only (the pattern is zero elsewhere).
   template <class Entry>
   void factor(const TriangularPlan &plan, const Entry &entry) {
+    Index at = 0;  // the block's first pivot
     for (size_t k = 0; k < plan.blocks.size(); ++k) {
       const TriangularPlan::Diagonal &b = plan.blocks[k];
       Factor &f = f_[k];
+      for (size_t j = 0; j < b.prior.size(); ++j)
+        for (size_t i = 0; i < b.rows.size(); ++i)
+          f.O((Index)i, (Index)j) = entry(b.rows[i], b.prior[j]);
+      const Index m = (Index)b.rows.size();
+      if (m == 1) {  // its entry is its pivot (the LU of a 1 x 1 block)
+        pivots_[at++] = f.lu.at(0, 0) = entry(b.rows[0], b.cols[0]);
+        continue;
+      }
       f.lu.clear();
       for (size_t j = 0; j < b.cols.size(); ++j)
         for (size_t i = 0; i < b.rows.size(); ++i)
           f.lu.at((Index)i, (Index)j) = entry(b.rows[i], b.cols[j]);
-      for (size_t j = 0; j < b.prior.size(); ++j)
-        for (size_t i = 0; i < b.rows.size(); ++i)
-          f.O((Index)i, (Index)j) = entry(b.rows[i], b.prior[j]);
       f.lu.factor();
+      for (Index j = 0; j < m; ++j) pivots_[at++] = f.lu.at(j, j);
     }
   }
 
@@ -186,13 +193,19 @@ class TriangularLU {
     for (size_t k = 0; k < plan.blocks.size(); ++k) {
       const TriangularPlan::Diagonal &b = plan.blocks[k];
       Factor &f = f_[k];
-      for (size_t i = 0; i < b.rows.size(); ++i) f.t[(Index)i] = v[b.rows[i]];
-      if (!b.prior.empty()) {
-        for (size_t j = 0; j < b.prior.size(); ++j) f.xp[(Index)j] = x_[b.prior[j]];
-        f.t.noalias() -= f.O * f.xp;
+      const Index m = (Index)b.rows.size();
+      double *t = f.t.data();
+      for (Index i = 0; i < m; ++i) t[i] = v[b.rows[(size_t)i]];
+      for (size_t j = 0; j < b.prior.size(); ++j) {  // t -= O x(prior), column by column
+        const double xj = x_[b.prior[j]];
+        const double *o = f.O.data() + (Index)j * m;
+        for (Index i = 0; i < m; ++i) t[i] -= o[i] * xj;
       }
-      f.lu.solve(f.t);
-      for (size_t j = 0; j < b.cols.size(); ++j) x_[b.cols[j]] = f.t[(Index)j];
+      if (m == 1)  // a single row (a coupling): its column by a division
+        t[0] /= f.lu.at(0, 0);
+      else
+        f.lu.solve(f.t);
+      for (Index j = 0; j < m; ++j) x_[b.cols[(size_t)j]] = t[j];
     }
     for (Index i = 0; i < plan.n; ++i) v[i] = x_[i];
   }
@@ -204,12 +217,19 @@ class TriangularLU {
     for (size_t k = plan.blocks.size(); k-- > 0;) {
       const TriangularPlan::Diagonal &b = plan.blocks[k];
       Factor &f = f_[k];
-      for (size_t j = 0; j < b.cols.size(); ++j) f.t[(Index)j] = x_[b.cols[j]];
-      f.lu.solve_transpose(f.t);
-      for (size_t i = 0; i < b.rows.size(); ++i) z_[b.rows[i]] = f.t[(Index)i];
-      if (!b.prior.empty()) {
-        f.xp.noalias() = f.O.transpose() * f.t;
-        for (size_t j = 0; j < b.prior.size(); ++j) x_[b.prior[j]] -= f.xp[(Index)j];
+      const Index m = (Index)b.rows.size();
+      double *t = f.t.data();
+      for (Index j = 0; j < m; ++j) t[j] = x_[b.cols[(size_t)j]];
+      if (m == 1)
+        t[0] /= f.lu.at(0, 0);
+      else
+        f.lu.solve_transpose(f.t);
+      for (Index i = 0; i < m; ++i) z_[b.rows[(size_t)i]] = t[i];
+      for (size_t j = 0; j < b.prior.size(); ++j) {  // x(prior) -= O^T y, column by column
+        const double *o = f.O.data() + (Index)j * m;
+        double sum = 0.0;
+        for (Index i = 0; i < m; ++i) sum += o[i] * t[i];
+        x_[b.prior[j]] -= sum;
       }
     }
     for (Index i = 0; i < plan.n; ++i) v[i] = z_[i];
@@ -223,18 +243,24 @@ class TriangularLU {
     if (plan.n == 0) return 1.0;
     if (!(norm > 0.0)) return 0.0;
     for (Index j = 0; j < plan.n; ++j)  // a zero or NaN pivot: singular, before any solve
-      if (!(std::abs(pivot(plan, j)) > 0.0)) return 0.0;
+      if (!(std::abs(pivots_[j]) > 0.0)) return 0.0;
     const double inverse = inverse_norm1_estimate(
         plan.n, [&](VectorXd &x) { solve(plan, x); }, [&](VectorXd &x) { solve_transpose(plan, x); },
         v, sign, old_sign);
     const double estimate = inverse == 0.0 ? 0.0 : (1.0 / inverse) / norm;
-    return lu_rcond(estimate, plan.n, [&](Index j) { return pivot(plan, j); }, norm);
+    return lu_rcond(estimate, plan.n, [&](Index j) { return pivots_[j]; }, norm);
   }
 
   // Sign of det(A): the diagonal blocks' determinants and the permutations' parity.
   int determinant_sign(const TriangularPlan &plan) const {
     int s = plan.parity;
-    for (const Factor &f : f_) s *= f.lu.determinant_sign();
+    for (size_t k = 0; k < f_.size(); ++k) {
+      const BandedLU &lu = f_[k].lu;
+      if (plan.blocks[k].rows.size() == 1)  // not factorised: its entry
+        s *= lu.at(0, 0) > 0.0 ? 1 : (lu.at(0, 0) < 0.0 ? -1 : 0);
+      else
+        s *= lu.determinant_sign();
+    }
     return s;
   }
 
@@ -242,21 +268,12 @@ class TriangularLU {
   struct Factor {
     BandedLU lu;  // A(rows, cols), at full width
     MatrixXd O;   // A(rows, prior)
-    VectorXd t, xp;
+    VectorXd t;
   };
 
-  // The j-th pivot over the blocks in order (u_jj of each block's LU).
-  double pivot(const TriangularPlan &plan, Index j) const {
-    for (size_t k = 0; k < plan.blocks.size(); ++k) {
-      const Index m = (Index)plan.blocks[k].rows.size();
-      if (j < m) return f_[k].lu.at(j, j);
-      j -= m;
-    }
-    return 0.0;
-  }
-
   std::vector<Factor> f_;
-  VectorXd x_, z_;  // the solves' columns and rows
+  VectorXd x_, z_;   // the solves' columns and rows
+  VectorXd pivots_;  // u_jj of the blocks' LUs, in block order
 };
 
 }  // namespace rsrkit_native
