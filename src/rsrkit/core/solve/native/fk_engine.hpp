@@ -197,7 +197,10 @@ struct Workspace {
   VectorXd est_v, est_sign, est_old;  // the band's condition estimate
   MatrixXd J, Jw, Jp, Jm, T, tangent, best_tangent, start_tangent, X;
   Eigen::PartialPivLU<MatrixXd> lu;
-  Eigen::JacobiSVD<MatrixXd> svd;
+  // The damped step's and a non-square block's SVD: divide and conquer (as numpy's gesdd,
+  // the Python path's); on the double layer's 21 x 21 block it takes three quarters of
+  // JacobiSVD's time (a singular row's 93 damped steps: 7.1 against 9.5 ms).
+  Eigen::BDCSVD<MatrixXd> svd;
   std::vector<BlockWork> blocks;  // per Spec::blocks
   std::vector<BlockWork> pieces;  // per Engine::svd_pieces
   std::vector<PieceValue> values_desc;  // the pieces' singular values, largest first
