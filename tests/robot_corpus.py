@@ -61,7 +61,10 @@ CORPUS_REFUSED = {
 }
 GEPETTO_ROBOTS = ("5bar_linkage", "cassie_like", "digit_like", "robot_delta", "wl16_like")
 #: Folders of tests/data/robots/ in ALL_ROBOTS only (not in the per-commit ROBOTS).
-FULL_ONLY = ("pybullet_minitaur",)
+#: icube_pantograph: only its two motors carry inertials as published, so the per-commit
+#: dynamics tests (MuJoCo settling, gravity compensation, an export needing no mass bound)
+#: do not apply; tests/test_corpus_reference.py and the benchmarks take it.
+FULL_ONLY = ("pybullet_minitaur", "icube_pantograph")
 
 
 def _cassie(workdir: Path) -> rsrkit.Mechanism:

@@ -87,6 +87,7 @@ EXPECTED = {
         nq=86, nv=73, loops="36x3d", mob=1, idle=0, home="held", seed="mid_limits"
     ),
     "reachy_mini": dict(nq=30, nv=30, loops="5x3d", mob=15, idle=6, home="held"),
+    "icube_pantograph": dict(nq=5, nv=5, loops="1x3d", mob=3, idle=1, home="held"),
     # CAD-rounded rpy (1.57075 for pi/2): the five-bar legs are planar only to 9e-5 rad,
     # so the exact rank reads them as spatial (4); within a relative tolerance of 1e-3
     # (singular values 5e-5 of the largest) they are planar again (8).

@@ -18,7 +18,7 @@ import pytest
 
 import rsrkit
 from rsrkit.cli import main
-from rsrkit.core.analysis.end_effector import named_like_end_effector
+from rsrkit.core.analysis.end_effector import choose_platform, named_like_end_effector
 
 from .conftest import ROOT
 
@@ -133,6 +133,8 @@ def _twist_rank(urdf, q, pairs, platform: str, rows: int) -> tuple[int, int]:
 def test_the_names_rule():
     for name in ("foot_left", "left_foot", "left-foot", "hand_r", "tool0", "ee_link", "tcp_1"):
         assert named_like_end_effector(name), name
+    for name in ("panto_tool0", "panda_hand"):  # a robot's prefix before the name
+        assert named_like_end_effector(name), name
     # a part of a foot or of a platform is not one
     for name in ("footprint", "knee", "handle", "toolbar", "right-foot-crank", "foot_part_int1_6"):
         assert not named_like_end_effector(name), name
@@ -198,3 +200,21 @@ def test_the_corpus_stewart_without_its_foot_name_keeps_its_platform(tmp_path):
     assert (r.mobility, r.platform_dof, r.motion_type, r.idle_motions) == (12, 6, "3R3T", 6)
     pairs = [(c.frame_a, c.frame_b) for c in mech.closed_loop.closures]
     assert _twist_rank(urdf, r.q, pairs, "plate_part", 6) == (12, 6)
+
+
+def test_a_five_bars_default_is_its_tool_point_where_the_loop_is_cut():
+    """ICube's haptic pantograph (tests/data/robots/icube_pantograph): one loop, cut at
+    ``panto_tool0``, the tool point where the two arms meet; no other body is named like an
+    end effector. Its origin moves in the plane as the five-bar's two motors say (the
+    reference: the tool point of the closed-form five-bar, from the arms' lengths)."""
+    mech = rsrkit.load(ROOT / "tests" / "data" / "robots" / "icube_pantograph")
+    choice = choose_platform(mech)
+    assert choice.name == "panto_tool0" and "loop is cut" in choice.rule
+    a1, a5 = 0.4, -0.3
+    sol = mech.forward_kinematics([a1, a5])
+    tool = sol.frames["panto_tool0"].translation
+    p2 = np.array([0.1 * np.cos(a1), 0.1 * np.sin(a1)])  # left elbow (P1 at the origin)
+    p4 = np.array([0.085 + 0.1 * np.cos(a5), 0.1 * np.sin(a5)])  # right elbow
+    assert abs(np.linalg.norm(tool[:2] - p2) - 0.165) < 1e-9
+    assert abs(np.linalg.norm(tool[:2] - p4) - 0.165) < 1e-9
+    assert abs(tool[2]) < 1e-12

@@ -11,9 +11,10 @@ The rule, in order (one place: [`choose_platform`][]; every report says which ru
    Gepetto's example-parallel-robots and most URDFs: effector, end_effector, ee, tool,
    tcp, platform, foot), in that order of the names;
 5. the first body frame whose name starts or ends with one of those names joined by ``_``
-   or ``-`` (``foot_left``, ``left-foot``, ``hand_r``, ``tool0``), off the loop-cut bodies:
-   an author's name says more than the structure (a legged robot's loops meet in its
-   shins, and its feet are what it moves);
+   or ``-`` (``foot_left``, ``left-foot``, ``hand_r``, ``tool0``, ``panto_tool0``), off
+   the loop-cut bodies: an author's name says more than the structure (a legged robot's
+   loops meet in its shins, and its feet are what it moves); on a robot of one loop, a
+   loop-cut body so named when no other is (a five-bar's tool point, where its arms meet);
 6. the body the loops meet: the deepest body-carrying joint, not a motor, that lies on
    the cycles of the most loop closures, when two or more share it (a Stewart platform's six legs, a
    delta's three arms, the ankle loops of a foot), and its body (the one named like an
@@ -55,12 +56,13 @@ _NEUTRAL = frozenset(
 
 def named_like_end_effector(name: str) -> bool:
     """Rule 5: ``name``, split at ``_`` and ``-`` and without side and kind words
-    (left/right/front/hind/fl/.../link/frame), is one end-effector name, digits allowed
-    (``foot_left``, ``left-foot``, ``hand_r``, ``tool0``, ``ee_link``); ``right-foot-crank``
+    (left/right/front/hind/fl/.../link/frame), is one end-effector name, digits allowed,
+    or two words ending with one (a robot's prefix: ``panto_tool0``, ``panda_hand``):
+    ``foot_left``, ``left-foot``, ``hand_r``, ``tool0``, ``ee_link``; ``right-foot-crank``
     and ``foot_part_int1`` are not."""
     words = [w for w in re.split(r"[_-]+", name.lower()) if w and w not in _NEUTRAL]
     words = [w for w in words if not w.isdigit()]
-    return len(words) == 1 and re.sub(r"\d+$", "", words[0]) in END_EFFECTOR_NAMES
+    return 1 <= len(words) <= 2 and re.sub(r"\d+$", "", words[-1]) in END_EFFECTOR_NAMES
 
 
 @dataclass(frozen=True)
@@ -99,13 +101,23 @@ def choose_platform(mechanism: ModelLike, platform: str | None = None) -> Platfo
                 frame_id(model, name), name, f"frame named {name!r} (end-effector names)"
             )
     loop_joints = {c.joint_a for c in cl.closures} | {c.joint_b for c in cl.closures}
-    for fid, frame in enumerate(model.frames):
-        if (
-            frame.type == pin.FrameType.BODY
-            and frame.parentJoint not in loop_joints
-            and named_like_end_effector(frame.name)
-        ):
-            return PlatformChoice(fid, frame.name, "first body named like an end effector")
+    named = [
+        fid
+        for fid, frame in enumerate(model.frames)
+        if frame.type == pin.FrameType.BODY and named_like_end_effector(frame.name)
+    ]
+    for fid in named:
+        if model.frames[fid].parentJoint not in loop_joints:
+            return PlatformChoice(
+                fid, model.frames[fid].name, "first body named like an end effector"
+            )
+    if named and len(cl.closures) == 1:
+        # One loop cut at a body its author named like an end effector: the tool point of
+        # a five-bar (a haptic pantograph's tool0), where the two arms meet.
+        fid = named[0]
+        return PlatformChoice(
+            fid, model.frames[fid].name, "the body named like an end effector where the loop is cut"
+        )
     # Joints that carry a body (a link of the URDF), not the massless first revolute of a
     # universal joint that a sidecar replacement inserted.
     carries_body = {f.parentJoint for f in model.frames if f.type == pin.FrameType.BODY}
