@@ -127,15 +127,11 @@ class Simulator {
   // and columns permuted so that each diagonal block is square and touches, beside its
   // own columns, only those of the blocks before it (for the double layer: layer 1's
   // loops 9 x 9, the three couplings 1 x 1, layer 2's loops 9 x 9, instead of 21 x 21).
-  // Factorised block by block and solved forward: the same solution as the dense LU to
-  // round-off, a fraction of its work.
-  struct DiagonalBlock {
-    IndexVector rows, cols, prior;  // rows of J; its passive columns; earlier ones it touches
-    MatrixXd D, O;                  // Jp(rows, cols) and Jp(rows, prior)
-    VectorXd t, x, xp;
-    Eigen::PartialPivLU<MatrixXd> lu;
-  };
-  std::vector<DiagonalBlock> diagonal;  // empty: one dense LU (lu_p)
+  // Factorised block by block and solved forward (block_triangular.hpp, the FK engine's):
+  // the same solution as the dense LU to round-off, a fraction of its work.
+  rsrkit_native::TriangularPlan triangular;  // no blocks: one dense LU (lu_p)
+  rsrkit_native::TriangularLU triangular_lu;
+  VectorXd triangular_v;  // a solve's right-hand side, then its answer
   // The structural pattern of Jp by column (its rows that can be nonzero; J is exactly zero
   // elsewhere): what rcond_lower reads. Empty: read the whole block.
   std::vector<IndexVector> pattern;
@@ -223,7 +219,7 @@ class Simulator {
   // block_triangular.hpp's triangular_order. Left empty (the dense LU) when there is no
   // perfect matching or only one component.
   void setup_triangular_blocks() {
-    diagonal.clear();
+    triangular = rsrkit_native::TriangularPlan{};
     pattern.clear();
     const Index n = kin.rows;
     if (n != np || n == 0) return;
@@ -248,45 +244,21 @@ class Simulator {
     pattern.assign(n, {});
     for (Index i = 0; i < n; ++i)
       for (Index c : row_cols[i]) pattern[c].push_back(i);
-    const rsrkit_native::TriangularPlan plan = rsrkit_native::triangular_order(row_cols);
-    for (const auto &d : plan.blocks) {
-      DiagonalBlock b;
-      b.rows = d.rows;
-      b.cols = d.cols;
-      b.prior = d.prior;
-      const Index m = (Index)b.rows.size(), e = (Index)b.prior.size();
-      b.D.resize(m, m);
-      b.O.resize(m, e);
-      b.t.resize(m);
-      b.x.resize(m);
-      b.xp.resize(e);
-      b.lu = Eigen::PartialPivLU<MatrixXd>(m);
-      diagonal.push_back(std::move(b));
-    }
+    triangular = rsrkit_native::triangular_order(row_cols);
+    triangular_lu.resize(triangular);
+    triangular_v.resize(n);
   }
 
   // x = Jp^-1 rhs (weighted rows -> passive positions) on the current factorisation.
   template <typename Rhs, typename Out>
   void solve_passive(const Rhs &rhs, Out &&x) {
-    if (diagonal.empty()) {
+    if (triangular.blocks.empty()) {
       x = lu_p.solve(rhs);
       return;
     }
-    for (auto &b : diagonal) {
-      if (b.rows.size() == 1) {  // a single row (a coupling): its column by a division
-        double t = rhs[b.rows[0]];
-        for (size_t j = 0; j < b.prior.size(); ++j) t -= b.O(0, (Index)j) * x[b.prior[j]];
-        x[b.cols[0]] = t / b.D(0, 0);
-        continue;
-      }
-      for (size_t i = 0; i < b.rows.size(); ++i) b.t[(Index)i] = rhs[b.rows[i]];
-      if (b.prior.size()) {
-        for (size_t j = 0; j < b.prior.size(); ++j) b.xp[(Index)j] = x[b.prior[j]];
-        b.t.noalias() -= b.O * b.xp;
-      }
-      b.x = b.lu.solve(b.t);
-      for (size_t j = 0; j < b.cols.size(); ++j) x[b.cols[j]] = b.x[(Index)j];
-    }
+    triangular_v = rhs;
+    triangular_lu.solve(triangular, triangular_v);
+    x = triangular_v;
   }
 
   // The motor values of q (atan2 of cos, sin for continuous motors).
@@ -337,19 +309,11 @@ class Simulator {
     tangent = false;
     const VectorXd &w = kin.row_weight;
     for (Index c = 0; c < np; ++c) Jp.col(c) = J.col(passive_v[c]).cwiseProduct(w);
-    if (diagonal.empty()) {
+    if (triangular.blocks.empty()) {
       lu_p.compute(Jp);
       return;
     }
-    for (auto &b : diagonal) {
-      for (size_t j = 0; j < b.cols.size(); ++j)
-        for (size_t i = 0; i < b.rows.size(); ++i)
-          b.D((Index)i, (Index)j) = Jp(b.rows[i], b.cols[j]);
-      for (size_t j = 0; j < b.prior.size(); ++j)
-        for (size_t i = 0; i < b.rows.size(); ++i)
-          b.O((Index)i, (Index)j) = Jp(b.rows[i], b.prior[j]);
-      if (b.rows.size() > 1) b.lu.compute(b.D);
-    }
+    triangular_lu.factor(triangular, [&](Index i, Index j) { return Jp(i, j); });
   }
 
   // A lower bound of the reciprocal condition number 1 / (|Jp|_1 |Jp^-1|_1) of the factorised
@@ -391,7 +355,7 @@ class Simulator {
     }
     const double norm = l1_norm(Jp);
     J_ref = Jp;
-    if (!diagonal.empty()) lu_p.compute(Jp);  // the dense LU, for this reference only
+    if (!triangular.blocks.empty()) lu_p.compute(Jp);  // the dense LU, for this reference only
     inv_ref = lu_p.inverse();
     inv_ref_cols = inv_ref.cwiseAbs().colwise().sum().transpose();
     inv_ref_norm = inv_ref_cols.maxCoeff();

@@ -162,7 +162,7 @@ PYBIND11_MODULE(_sim_engine, m) {
           "passive_blocks",
           [](const Simulator &s) {
             std::vector<long long> sizes;
-            for (const auto &b : s.diagonal) sizes.push_back((long long)b.rows.size());
+            for (const auto &b : s.triangular.blocks) sizes.push_back((long long)b.rows.size());
             return sizes;
           },
           "sizes of the passive block's diagonal blocks in its block-triangular form, in "
