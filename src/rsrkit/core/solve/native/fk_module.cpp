@@ -337,6 +337,10 @@ struct PyEngine : Engine {
   py::object result, result_class;
   std::vector<std::pair<py::object, std::vector<Index>>> groups;
   py::object predictor;  // the capsule that owns spec.predictor
+  // Batch workspaces kept between calls: a Workspace (Pinocchio's Data and every buffer)
+  // costs ~20 us to build, a row ~5 us to solve, and a batch builds one per chunk.
+  std::mutex pool_mutex;
+  std::vector<std::unique_ptr<Workspace>> pool;
   PyEngine(const Model &model, const PySpec &spec, py::tuple modes_, py::int_ idle_,
            py::tuple names, const std::vector<long long> &ids)
       : Engine(model, spec.spec), modes(std::move(modes_)), idle(std::move(idle_)),
@@ -569,8 +573,27 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
   const double *M = motors.data();
   const double *G = guesses ? guesses->data() : nullptr;
 
-  Workspace w(e.model);
-  e.prepare(w);
+  std::unique_ptr<Workspace> taken;
+  {
+    std::lock_guard<std::mutex> lock(e.pool_mutex);
+    if (!e.pool.empty()) {
+      taken = std::move(e.pool.back());
+      e.pool.pop_back();
+    }
+  }
+  if (!taken) {
+    taken = std::make_unique<Workspace>(e.model);
+    e.prepare(*taken);
+  }
+  struct GiveBack {  // to the pool however the call ends (a few per thread at most)
+    PyEngine &e;
+    std::unique_ptr<Workspace> &w;
+    ~GiveBack() {
+      std::lock_guard<std::mutex> lock(e.pool_mutex);
+      if (e.pool.size() < 8) e.pool.push_back(std::move(w));
+    }
+  } give_back{e, taken};
+  Workspace &w = *taken;
   VectorXd chain_q(e.nq), chain_step(e.nm), chain_corr(e.nv);
   RowMatrixXd chain_T(e.nv, e.nm);
   int chain_sign = start_sign;
