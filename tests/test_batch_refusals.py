@@ -69,3 +69,15 @@ def test_the_sweeps_meet_refusals():
         )
         counts.append(int((~mech.forward_kinematics_batch(rows, threads=1).converged).sum()))
     assert min(counts) >= 5, counts
+
+
+def test_from_a_given_start_a_refused_row_goes_to_the_python_solver():
+    """With ``q0`` the Python solver tries one start more than the engine (the family's
+    closed-form prediction), so the batch runs it on a row the engine refused: the row's
+    reason is the single call's from the same start."""
+    mech = _mechanism("rsr_double")
+    rows = np.array([(0.8284264207917627, 0.0, 0.0), (0.7, 0.8, 0.9)])  # singular, regular
+    batch = mech.forward_kinematics_batch(rows, warm=False, threads=1, q0=mech.q0)
+    assert batch.converged.tolist() == [False, True]
+    single = mech.forward_kinematics(rows[0], q0=mech.q0, raise_on_failure=False)
+    assert batch.reasons[0] == single.reason and not single.converged

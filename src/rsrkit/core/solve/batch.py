@@ -9,8 +9,8 @@ spread over threads, each running the native engine without the GIL). By default
 
 Every row is solved and re-checked like a single [`forward_kinematics`][] call, and a row
 that fails is returned with ``converged=False`` and its reason instead of raising, so that
-one bad row does not lose the others. A row of an independent batch that the native
-engine refuses after its whole solve (the continuation along the motor path included:
+one bad row does not lose the others. A row of an independent batch without ``q0`` that
+the native engine refuses after its whole solve (the continuation along the motor path included:
 no convergence, another assembly mode, a joint limit, a branch change, a singularity) is
 reported from the engine's last attempt; tests/test_batch_refusals.py checks on seeded
 sweeps that the Python solver refuses every such row too. The other rows the engine
@@ -383,9 +383,12 @@ def _independent(call: _Native, q0, workers: int) -> int:
             list(pool.map(run, spans))
     done = out.status == 0
     out.converged[done] = True
+    # From a given q0 the Python solver has one attempt more than the engine (the family's
+    # closed-form prediction, forward.py), so only a cold row's refusal is the engine's.
+    trusted = q0 is None
     for i in np.flatnonzero(~done):
         status = int(out.status[i])
-        if status in _REFUSED:
+        if trusted and status in _REFUSED:
             singular = bool(call.options.check_singularity)
             out.reasons[int(i)] = _refusal(cl, call.engine, out, int(i), status, singular)
         else:
