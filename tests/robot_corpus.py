@@ -83,6 +83,10 @@ SDF_ROBOTS: dict[str, tuple[str, tuple[str, ...]]] = {
         "ingram_stewart/stewart/model.sdf",
         tuple(f"piston{k}_prismatic_joint" for k in range(1, 7)),
     ),
+    "archirob_delta": (
+        "archirob_delta/delta_robot/model.sdf",
+        tuple(f"proximal_link_{k}_joint" for k in (1, 3, 5)),
+    ),
 }
 
 

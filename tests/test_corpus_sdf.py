@@ -35,13 +35,38 @@ ROOT = Path(__file__).resolve().parents[1]
 DOC = ROOT / "docs" / "robot_corpus.md"
 
 #: name -> root link, tree size nq/nv of the written URDF, loops, hand-count mobility
-#: (``mob``), freedoms left with the motors locked (``idle``), the moving platform.
+#: (``mob``), freedoms left with the motors locked (``idle``: they do not move the
+#: platform, a rod's spin), the moving platform, its
+#: freedoms and their kind, the motor offsets of the moved pose, and a fragment of the
+#: conversion's notes.
 EXPECTED = {
     "ingram_stewart": dict(
-        root="base_link", nq=43, nv=42, loops="6x6d", mob=6, idle=0, platform="platform_link"
+        root="base_link",
+        nq=43,
+        nv=42,
+        loops="6x6d",
+        mob=6,
+        idle=0,
+        platform="platform_link",
+        platform_dof=6,
+        motion="3R3T",
+        moved=0.01 * np.arange(1, 7),  # piston extensions [m]: lengths 0.01..0.06 m
+        note="read as SDFormat reads them",  # the 0.1" radii
+    ),
+    "archirob_delta": dict(
+        root="base_link",
+        nq=24,
+        nv=24,
+        loops="5x3d",
+        mob=9,
+        idle=6,  # the six rods' spins
+        platform="platform_link",
+        platform_dof=3,
+        motion="0R3T",
+        moved=np.array([0.05, -0.03, 0.02]),  # crank angles [rad]
+        note="ball joints in the tree",
     ),
 }
-MOVED = 0.01 * np.arange(1, 7)  # piston extensions [m]: lengths 0.01..0.06 m
 
 
 @pytest.fixture(scope="module", params=sorted(SDF_ROBOTS))
@@ -68,7 +93,7 @@ def test_convert_from_the_command_line(tmp_path, capsys):
         assert (out / "robot.urdf").is_file() and (out / "robot.yaml").is_file()
         # the conversion's notes head the written URDF (here: the 0.1" radii)
         head = (out / "robot.urdf").read_text(encoding="utf-8").split("-->", 1)[0]
-        assert head.startswith("<!-- rsrkit:") and "read as SDFormat reads them" in head
+        assert head.startswith("<!-- rsrkit:") and EXPECTED[name]["note"] in head
         mech = rsrkit.load(out)
         assert tuple(mech.actuation.motors) == motors
         assert (mech.model.nq, mech.model.nv) == (EXPECTED[name]["nq"], EXPECTED[name]["nv"])
@@ -80,7 +105,8 @@ def test_mobility_is_the_hand_count_and_the_reference_rank(robot):
     rank_mob, s = mobility(ref)
     assert s[-1] > 1e-6 * s[0]  # a clear rank: no near-dependent joint rows
     assert report.mobility == rank_mob == EXPECTED[name]["mob"]
-    assert report.motor_locked_dof == EXPECTED[name]["idle"]
+    assert report.idle_motions == EXPECTED[name]["idle"]
+    assert report.motor_locked_dof == 0  # the motors hold the platform
     assert report.near is None or report.near.mobility == report.mobility
 
 
@@ -88,13 +114,14 @@ def test_default_platform_is_the_moving_platform(robot):
     name, _, mech, _ = robot
     report = mech.dof()
     assert report.platform.name == EXPECTED[name]["platform"]
-    assert report.platform_dof == 6 and report.motion_type == "3R3T"
+    assert report.platform_dof == EXPECTED[name]["platform_dof"]
+    assert report.motion_type == EXPECTED[name]["motion"]
 
 
 def test_fk_at_moved_motors_closes_every_sdf_joint(robot):
     name, folder, mech, ref = robot
     home = mech.motor_values(mech.q0)
-    for motors in (home, home + MOVED):
+    for motors in (home, home + EXPECTED[name]["moved"]):
         fk = mech.forward_kinematics(motors)
         poses = _link_poses(folder, fk.q)
         errors = joint_errors(ref, poses)
@@ -154,7 +181,7 @@ def test_every_command_from_the_command_line(robot, tmp_path, capsys):
     platform = EXPECTED[name]["platform"]
     assert cli_main(["dof", "--json", *model]) == 0
     assert json.loads(capsys.readouterr().out)["mobility"] == EXPECTED[name]["mob"]
-    motors = mech.motor_values(mech.q0) + MOVED
+    motors = mech.motor_values(mech.q0) + EXPECTED[name]["moved"]
     assert cli_main(["fk", "--json", *model, "--motors", *[repr(float(m)) for m in motors]]) == 0
     pose = json.loads(capsys.readouterr().out)["frames"][platform]
     target = ["--frame", platform, "--position", *map(repr, pose["position"])]
@@ -172,7 +199,7 @@ def test_every_command_from_the_command_line(robot, tmp_path, capsys):
     xml = tmp_path / f"{name}.xml"
     assert cli_main(["export-mjcf", *model, "--out", str(xml), "--meshes", "none"]) == 0
     mj = load_mjcf_reference(xml)
-    assert mj.equalities  # the six loops, as welds
+    assert mj.equalities  # the loops, as welds or connects
     assert np.max(np.abs(mjcf_residual(mj, mj.neutral()))) < 1e-9
 
 

@@ -1,9 +1,11 @@
 """Independent reference for Gazebo SDF models with loops (no rsrkit code).
 
-Reads an SDF file's links and joints as SDFormat 1.5-1.6 defines them, without cutting
+Reads an SDF file's links and joints as SDFormat 1.4-1.6 defines them, without cutting
 anything: a link ``<pose>`` is in the model frame, a joint ``<pose>`` in its child link's
-frame, an axis ``<xyz>`` in the joint frame (``use_parent_model_frame`` false), and the
-model's poses are its assembled reference configuration (the parent side of every joint
+frame, an axis ``<xyz>`` in the joint frame, or in the model frame where
+``use_parent_model_frame`` is true, which SDFormat's conversion from 1.4 sets on every
+axis of a 1.4 file (its axes are in the model frame); the model's poses are its assembled
+reference configuration (the parent side of every joint
 is where the child's joint frame is there). Two checks follow from that alone:
 
 - :func:`joint_errors`: given world poses of every link (from any model of the robot),
@@ -74,21 +76,26 @@ def _pose(owner: ET.Element) -> pin.SE3:
     return pin.SE3(pin.rpy.rpyToMatrix(*v[3:]), v[:3])
 
 
-def _axis(elem: ET.Element | None) -> np.ndarray:
+def _axis(elem: ET.Element | None, joint_in_model: pin.SE3, version: str) -> np.ndarray:
+    """The unit axis of ``elem`` in the joint frame (``joint_in_model``: that frame in
+    the model's)."""
     if elem is None:
         raise UnsupportedFeature("a joint without its <axis>")
-    if (elem.findtext("use_parent_model_frame") or "").strip().lower() in ("1", "true"):
-        raise UnsupportedFeature("use_parent_model_frame")
     u = _numbers(elem.find("xyz"), 3)
-    return u / np.linalg.norm(u)
+    u = u / np.linalg.norm(u)
+    flag = (elem.findtext("use_parent_model_frame") or "").strip().lower() in ("1", "true")
+    if version == "1.4" or flag:
+        return joint_in_model.rotation.T @ u
+    return u
 
 
 def read_sdf_ref(path: str | Path, root: str | None = None) -> SdfRef:
     """The one ``<model>`` of the SDF file ``path`` (``root``: the fixed link, by default
     the first one)."""
     sdf = ET.parse(path).getroot()
-    if sdf.get("version") not in ("1.5", "1.6"):
-        raise UnsupportedFeature(f"SDF version {sdf.get('version')}")
+    version = sdf.get("version")
+    if version not in ("1.4", "1.5", "1.6"):
+        raise UnsupportedFeature(f"SDF version {version}")
     (model,) = sdf.findall("model")
     links = {e.get("name").strip(): _pose(e) for e in model.findall("link")}
     joints = []
@@ -100,10 +107,11 @@ def read_sdf_ref(path: str | Path, root: str | None = None) -> SdfRef:
         in_child = _pose(e)
         in_parent = links[parent].actInv(links[child].act(in_child))
         axes = []
+        joint_in_model = links[child].act(in_child)
         if kind in ("revolute", "prismatic", "revolute2"):
-            axes.append(_axis(e.find("axis")))
+            axes.append(_axis(e.find("axis"), joint_in_model, version))
         if kind == "revolute2":
-            axes.append(_axis(e.find("axis2")))
+            axes.append(_axis(e.find("axis2"), joint_in_model, version))
         joints.append(
             SdfJointRef(e.get("name").strip(), kind, parent, child, in_child, in_parent, axes)
         )
