@@ -34,12 +34,12 @@ from ...limits import LIMIT_TOLERANCE, MAX_MAGNITUDE
 from ..frames import frame_id
 from ..model.configuration import check_configuration, check_frames, check_tolerance
 from ..model.family import UNCLASSIFIED
-from ..model.limits import limit_violation
 from ..model.motors import motor_vector
 from . import native
 from .forward import (
     ForwardSolution,
     _positive_int,
+    _problem_detail,
     _requested_mode,
     forward_kinematics,
     python_forward_kinematics,
@@ -403,23 +403,18 @@ def _refusal(
     iterate and checks, in forward.py's words (and its rule: a configuration outside a
     limit that is singular too counts as singular when the singularity check is on)."""
     problem = _REFUSED[status]
-    rcond = float(out.rcond[i])
+    q, rcond = out.q[i], float(out.rcond[i])
+    facts = (q, float(out.residual[i]), int(out.iterations[i]), engine.modes[int(out.mode[i])])
     if problem == "limits" and check_singularity and rcond < cl.singular_rcond:
-        return (
-            f"singular: reciprocal condition {rcond:.2e} < {cl.singular_rcond:g}, and the "
-            f"configuration found misses a joint limit: {limit_violation(cl, out.q[i])} "
-            "(the last attempt of the native solve)"
+        detail = (
+            f"{_problem_detail(cl, 'singular', *facts, rcond)}, and the configuration found "
+            f"misses a joint limit: {_problem_detail(cl, 'limits', *facts, rcond)}"
         )
-    if problem == "converge":
-        detail = f"loop residual {out.residual[i]:.3g} after {out.iterations[i]} iterations"
-    elif problem == "mode":
-        detail = f"reached the {engine.modes[int(out.mode[i])]} assembly mode"
-    elif problem == "limits":
-        detail = limit_violation(cl, out.q[i])
-    elif problem == "branch":
+        problem = "singular"
+    elif problem == "branch":  # the engine does not say which of forward.py's two
         detail = "left the start's branch (crossed a singularity, or jumped from its prediction)"
     else:
-        detail = f"reciprocal condition {rcond:.2e} < {cl.singular_rcond:g}"
+        detail = _problem_detail(cl, problem, *facts, rcond)
     return f"{problem}: {detail} (the last attempt of the native solve)"
 
 

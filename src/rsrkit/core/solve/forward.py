@@ -388,11 +388,10 @@ def _judge(
     problem, detail = "", ""
     if not result.converged:
         problem = "converge"
-        detail = f"loop residual {result.residual:.3g} after {result.iterations} iterations"
     elif requested not in (None, ANY) and mode != requested:
-        problem, detail = "mode", f"reached the {mode} assembly mode"
+        problem = "mode"
     elif cl.respect_limits and not within:
-        problem, detail = "limits", limit_violation(cl, q)
+        problem = "limits"
     elif requested is None and start_sign and base.sign and base.sign != start_sign:
         problem, detail = "branch", "crossed a singularity (the passive block changed orientation)"
     elif requested is None and guess is not None and _jump(cl, guess, q) > JUMP_LIMIT:
@@ -400,8 +399,35 @@ def _judge(
         detail = f"the solve moved {_jump(cl, guess, q):.3g} away from its prediction"
     elif check_singularity and base.rcond < cl.singular_rcond:
         problem = "singular"
-        detail = f"reciprocal condition {base.rcond:.2e} < {cl.singular_rcond:g}"
+    if problem and not detail:
+        detail = _problem_detail(
+            cl, problem, q, result.residual, result.iterations, mode, base.rcond
+        )
     return _Judged(result, mode, within, base.rcond, base.tangent, base.sign, problem, detail)
+
+
+def _problem_detail(
+    cl: ClosedLoopModel,
+    problem: str,
+    q: np.ndarray,
+    residual: float,
+    iterations: int,
+    mode: str,
+    rcond: float,
+) -> str:
+    """What an attempt that ended at ``q`` ran into, in words, for the checks ``converge``
+    (its residual [m or rad] after ``iterations``), ``mode`` (the assembly mode it
+    reached), ``limits`` (the joint furthest outside its limits) and ``singular`` (its
+    reciprocal condition ``rcond``): the wording of every refusal, native or not."""
+    if problem == "converge":
+        return f"loop residual {residual:.3g} after {iterations} iterations"
+    if problem == "mode":
+        return f"reached the {mode} assembly mode"
+    if problem == "limits":
+        return limit_violation(cl, q)
+    if problem == "singular":
+        return f"reciprocal condition {rcond:.2e} < {cl.singular_rcond:g}"
+    raise ValueError(f"no detail for the problem {problem!r}")
 
 
 def _jump(cl: ClosedLoopModel, guess: np.ndarray, q: np.ndarray) -> float:
