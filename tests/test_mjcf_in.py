@@ -247,3 +247,48 @@ def test_convert_writes_an_mjcf_file_as_a_model_folder(four_bar, tmp_path):
     pin.framesForwardKinematics(model, data, sol.q)
     b = data.oMf[model.getFrameId("mjcf_connect0_b")].translation
     np.testing.assert_allclose(b[:2], _closed_form(0.25), atol=1e-9)
+
+
+_TENDON_HAND = """<mujoco><worldbody>
+  <body name="l1"><joint name="j1" axis="0 0 1"/><geom type="sphere" size="0.01" mass="0.1"/>
+    <site name="s1" pos="0.05 0 0"/>
+    <body name="l2" pos="0.1 0 0"><joint name="j2" axis="0 0 1"/>
+      <geom type="sphere" size="0.01" mass="0.1"/><site name="s2" pos="0.05 0 0"/>
+    </body></body></worldbody>
+  <tendon><spatial name="pull"><site site="s1"/><site site="s2"/></spatial></tendon>
+  <actuator><position joint="j1"/><position tendon="pull"/><motor site="s2" gear="0 0 1 0 0 0"/>
+  </actuator></mujoco>"""
+
+
+def test_actuators_that_drive_no_joint_are_left_out_in_one_note(tmp_path):
+    """A spatial tendon's or a site's actuator moves no joint of its own: the robot loads
+    with its joint motors, and one note names the others (rsrkit's motors are joints)."""
+    path = tmp_path / "hand.xml"
+    path.write_text(_TENDON_HAND)
+    mech = rsrkit.load(path)
+    assert list(mech.actuation.motors) == ["j1"]
+    (note,) = mech.load_notes
+    assert "2 actuator(s) drive no joint" in note
+    assert "spatial tendon 'pull'" in note and "site 's2'" in note
+    sol = mech.forward_kinematics(np.array([0.3]))
+    assert abs(sol.q[0] - 0.3) < 1e-12  # the motor, where asked; j2 passive (no loop)
+
+
+def test_an_actuator_that_drives_nothing_is_refused(tmp_path):
+    path = tmp_path / "bad.xml"
+    path.write_text(_TENDON_HAND.replace('<motor site="s2" gear="0 0 1 0 0 0"/>', "<motor/>"))
+    with pytest.raises(ModelFormatError, match="drives nothing"):
+        rsrkit.load(path)
+
+
+def test_the_aero_hand_loads_with_its_joint_motor():
+    """Menagerie's Aero hand drives six spatial tendons and one joint (the thumb's
+    abduction): it loads with that motor, and its mobility is the hand count of
+    docs/robot_corpus.md (11: 16 hinges, five pip-dip couplings)."""
+    from tests.test_corpus_mjcf import EXPECTED, MJCF
+
+    exp = EXPECTED["menagerie_aero_hand"]
+    mech = rsrkit.load(MJCF / "menagerie_aero_hand" / exp["file"])
+    assert len(mech.actuation.motors) == 1
+    assert "6 actuator(s) drive no joint" in mech.load_notes[0]
+    assert mech.dof().mobility == exp["mob"]

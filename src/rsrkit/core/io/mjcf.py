@@ -126,7 +126,7 @@ def load_mjcf(
     points = _connect_anchors(root, model, points, joint_of, where)
     closures = _closures(model, points, frames, joint_of, where)
     written = _couplings(model, root, where)
-    motors = _motors(root, where, written)
+    motors, notes = _motors(root, where, written)
     couplings = _driven_leaders(written, motors, where)
     actuation = motor_actuation(model, motors, where)
     return assemble(
@@ -141,6 +141,7 @@ def load_mjcf(
         tolerance=tolerance,
         respect_limits=respect_limits,
         resources=roots,
+        notes=notes,
     )
 
 
@@ -666,28 +667,50 @@ def _ref(root: etree._Element, name: str, degrees: bool, line: str) -> float:
     return math.radians(value) if degrees and hinge else value
 
 
-def _motors(root: etree._Element, where: str, couplings: Sequence[JointCoupling] = ()) -> list[str]:
-    """The joints of the ``<actuator>`` elements, in the file's order (each once); an
-    actuator on a fixed tendon drives the one joint of the tendon that the others follow
-    ([`_tendon_joint`][])."""
+def _motors(
+    root: etree._Element, where: str, couplings: Sequence[JointCoupling] = ()
+) -> tuple[list[str], tuple[str, ...]]:
+    """The joints of the ``<actuator>`` elements, in the file's order (each once), and the
+    note naming those left out. An actuator on a fixed tendon drives the one joint of the
+    tendon that the others follow ([`_tendon_joint`][]); one that MuJoCo drives through a
+    spatial tendon, a site or a body moves no joint of its own: rsrkit's motors are
+    joints, so it is left out, and the robot loads with its joint motors (its kinematics,
+    loops and couplings are the file's; those freedoms are passive)."""
     motors: list[str] = []
+    left_out: list[str] = []
     for section in root.iterfind("actuator"):
         for element in section:
             joint = element.get("joint") or element.get("jointinparent")
             if joint is None and element.get("tendon"):
+                name = element.get("tendon")
+                if any(t.get("name") == name for t in root.iterfind("tendon/spatial")):
+                    left_out.append(f"<{element.tag}> on spatial tendon {name!r}")
+                    continue
                 joint = _tendon_joint(root, element, couplings, where)
             if joint is None:
                 target = next(
                     (f"{k} {element.get(k)!r}" for k in ("site", "body") if element.get(k)),
-                    "nothing",
+                    None,
                 )
-                raise ModelFormatError(
-                    f"{where}: line {element.sourceline}: <actuator><{element.tag}> drives "
-                    f"{target}; rsrkit's motors are joints (joint=...)"
-                )
+                if target is None:
+                    raise ModelFormatError(
+                        f"{where}: line {element.sourceline}: <actuator><{element.tag}> "
+                        "drives nothing (no joint, tendon, site or body)"
+                    )
+                left_out.append(f"<{element.tag}> on {target}")
+                continue
             if joint not in motors:
                 motors.append(joint)
-    return motors
+    if not left_out:
+        return motors, ()
+    shown = ", ".join(left_out[:4]) + (
+        f" and {len(left_out) - 4} more" if len(left_out) > 4 else ""
+    )
+    note = (
+        f"{where}: {len(left_out)} actuator(s) drive no joint ({shown}): rsrkit's motors are "
+        f"joints, so they are left out; the motors are the {len(motors)} joint actuator(s)"
+    )
+    return motors, (note,)
 
 
 def _tendon_joint(
@@ -702,9 +725,7 @@ def _tendon_joint(
     line = f"{where}: line {actuator.sourceline}: <actuator><{actuator.tag}> drives tendon {name!r}"
     fixed = next((t for t in root.iterfind("tendon/fixed") if t.get("name") == name), None)
     if fixed is None:
-        raise ModelFormatError(
-            f"{line}, not a <fixed> tendon of joints; rsrkit's motors are joints"
-        )
+        raise ModelFormatError(f"{line}, which is not a tendon of the file")
     joints = [j.get("joint") for j in fixed.iterfind("joint")]
     follows = {c.follower: c.leader for c in couplings} | {c.leader: c.follower for c in couplings}
     led = [j for j in joints if all(k == j or follows.get(k) == j for k in joints)]
