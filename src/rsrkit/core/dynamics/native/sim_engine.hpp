@@ -215,35 +215,21 @@ class Simulator {
   }
 
   // The block lower-triangular form of the passive block from its structural pattern (the
-  // FK engine's loop_cols and the coupling rows; J is exactly zero off it), by
-  // block_triangular.hpp's triangular_order. Left empty (the dense LU) when there is no
-  // perfect matching or only one component.
+  // FK engine's col_rows: J is exactly zero off it), by block_triangular.hpp's
+  // triangular_order. Left empty (the dense LU) when there is no perfect matching or only
+  // one component.
   void setup_triangular_blocks() {
     triangular = rsrkit_native::TriangularPlan{};
     pattern.clear();
     const Index n = kin.rows;
     if (n != np || n == 0) return;
-    IndexVector pos(nv, -1);
-    for (Index c = 0; c < np; ++c) pos[passive_v[c]] = c;
     std::vector<IndexVector> row_cols(n);
-    Index row = 0;
-    for (size_t li = 0; li < kin.spec.loops.size(); ++li) {
-      const Index dim = kin.spec.loops[li].six ? 6 : 3;
-      for (Index i = row; i < row + dim; ++i)
-        for (Index c : kin.loop_cols[li])
-          if (pos[c] >= 0) row_cols[i].push_back(pos[c]);
-      row += dim;
-    }
-    for (const auto &c : kin.spec.couplings) {
-      for (Index v : {c.follower_v, c.leader_v})
-        if (pos[v] >= 0 && std::find(row_cols[row].begin(), row_cols[row].end(), pos[v]) ==
-                               row_cols[row].end())
-          row_cols[row].push_back(pos[v]);
-      ++row;
-    }
     pattern.assign(n, {});
-    for (Index i = 0; i < n; ++i)
-      for (Index c : row_cols[i]) pattern[c].push_back(i);
+    for (Index c = 0; c < np; ++c)
+      for (Index i : kin.col_rows[passive_v[c]]) {
+        pattern[c].push_back(i);
+        row_cols[i].push_back(c);
+      }
     triangular = rsrkit_native::triangular_order(row_cols);
     triangular_lu.resize(triangular);
     triangular_v.resize(n);
