@@ -339,7 +339,7 @@ class Simulator {
         if (bound > LU_RCOND_FLOOR) return bound;
       }
     }
-    const double norm = l1_norm(Jp);
+    const double norm = rsrkit_native::l1_norm(Jp);
     J_ref = Jp;
     if (!triangular.blocks.empty()) lu_p.compute(Jp);  // the dense LU, for this reference only
     inv_ref = lu_p.inverse();
@@ -353,11 +353,6 @@ class Simulator {
     return 1.0 / (norm * inv_ref_norm);
   }
 
-  static double l1_norm(const MatrixXd &A) {
-    double n = 0.0;
-    for (Index c = 0; c < A.cols(); ++c) n = std::max(n, A.col(c).cwiseAbs().sum());
-    return n;
-  }
 
   // Tp = J_p^-1 J_m (weighted rows) from the current factorisation, once per q.
   void passive_tangent() {

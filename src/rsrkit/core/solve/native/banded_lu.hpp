@@ -264,6 +264,18 @@ class BandedLU {
   Index swaps_ = 0;
 };
 
+// The 1-norm of A, its largest column sum of |a_ij| (no temporary: the engines' loops
+// allocate nothing).
+template <class Matrix>
+inline double l1_norm(const Matrix &A) {
+  double n = 0.0;
+  for (Eigen::Index c = 0; c < A.cols(); ++c) n = std::max(n, A.col(c).cwiseAbs().sum());
+  return n;
+}
+
+// The sign of x: 1, -1, or 0 (zero or NaN), as of a determinant.
+inline int sign_of(double x) { return x > 0.0 ? 1 : (x < 0.0 ? -1 : 0); }
+
 // conditioning.py's lu_rcond: the reciprocal condition 1 / (|A|_1 |A^-1|_1) reported for an
 // LU of an n x n matrix A of 1-norm `norm`, from the LU's estimate and its pivots
 // (`pivot(j)`: u_jj). Eigen's estimate solves with the factors and returns any number once

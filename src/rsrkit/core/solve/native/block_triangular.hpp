@@ -257,7 +257,7 @@ class TriangularLU {
     for (size_t k = 0; k < f_.size(); ++k) {
       const BandedLU &lu = f_[k].lu;
       if (plan.blocks[k].rows.size() == 1)  // not factorised: its entry
-        s *= lu.at(0, 0) > 0.0 ? 1 : (lu.at(0, 0) < 0.0 ? -1 : 0);
+        s *= sign_of(lu.at(0, 0));
       else
         s *= lu.determinant_sign();
     }

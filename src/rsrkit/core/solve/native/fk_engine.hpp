@@ -458,7 +458,7 @@ class Engine {
       const Index n = (Index)s.rows.size();
       for (Index j = 0; j < n; ++j)
         for (Index i = 0; i < n; ++i) b.A(i, j) = A(s.rows[(size_t)i], s.cols[(size_t)j]);
-      const double norm = b.A.cwiseAbs().colwise().sum().maxCoeff();
+      const double norm = l1_norm(b.A);
       b.lu.compute(b.A);
       low = std::min(low, dense_rcond(b.lu, norm) * norm);
       high = std::max(high, norm);
@@ -489,7 +489,7 @@ class Engine {
     }
     if (spec.square) {
       w.lu.compute(A);
-      if (dense_rcond(w.lu, A.cwiseAbs().colwise().sum().maxCoeff()) > LU_RCOND_FLOOR) {
+      if (dense_rcond(w.lu, l1_norm(A)) > LU_RCOND_FLOOR) {
         x.noalias() = w.lu.solve(b);
         return;
       }
@@ -665,8 +665,7 @@ class Engine {
       } else if (pattern_path && banded[k]) {
         s *= plans[k].parity * b.band.determinant_sign();
       } else {
-        const double det = b.lu.determinant();
-        s *= det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);
+        s *= sign_of(b.lu.determinant());
       }
     }
     return s;
@@ -1056,11 +1055,8 @@ class Engine {
     }
     if (spec.square) {
       w.lu.compute(w.Jp);
-      rcond = dense_rcond(w.lu, w.Jp.cwiseAbs().colwise().sum().maxCoeff());
-      if (spec.branch_sign) {
-        const double det = w.lu.determinant();
-        sign = det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);
-      }
+      rcond = dense_rcond(w.lu, l1_norm(w.Jp));
+      if (spec.branch_sign) sign = sign_of(w.lu.determinant());
       if (!(rcond > 0.0)) {
         rcond = 0.0;
         return;
