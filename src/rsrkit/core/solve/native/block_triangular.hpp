@@ -160,31 +160,36 @@ class TriangularLU {
     x_.resize(plan.n);
     z_.resize(plan.n);
     pivots_.resize(plan.n);
+    colsum_.resize(plan.n);
   }
 
   // Factorise the block whose entry (local row i, local column j) is entry(i, j), read on
-  // the diagonal blocks and their prior columns only (the pattern is zero elsewhere).
+  // the diagonal blocks and their prior columns only (the pattern is zero elsewhere), and
+  // return its 1-norm (the largest column sum of |entries|, summed as they are read).
   template <class Entry>
-  void factor(const TriangularPlan &plan, const Entry &entry) {
+  double factor(const TriangularPlan &plan, const Entry &entry) {
+    colsum_.setZero();
     Index at = 0;  // the block's first pivot
     for (size_t k = 0; k < plan.blocks.size(); ++k) {
       const TriangularPlan::Diagonal &b = plan.blocks[k];
       Factor &f = f_[k];
       for (size_t j = 0; j < b.prior.size(); ++j)
         for (size_t i = 0; i < b.rows.size(); ++i)
-          f.O((Index)i, (Index)j) = entry(b.rows[i], b.prior[j]);
+          colsum_[b.prior[j]] += std::abs(f.O((Index)i, (Index)j) = entry(b.rows[i], b.prior[j]));
       const Index m = (Index)b.rows.size();
       if (m == 1) {  // its entry is its pivot (the LU of a 1 x 1 block)
         pivots_[at++] = f.lu.at(0, 0) = entry(b.rows[0], b.cols[0]);
+        colsum_[b.cols[0]] += std::abs(pivots_[at - 1]);
         continue;
       }
       f.lu.clear();
       for (size_t j = 0; j < b.cols.size(); ++j)
         for (size_t i = 0; i < b.rows.size(); ++i)
-          f.lu.at((Index)i, (Index)j) = entry(b.rows[i], b.cols[j]);
+          colsum_[b.cols[j]] += std::abs(f.lu.at((Index)i, (Index)j) = entry(b.rows[i], b.cols[j]));
       f.lu.factor();
       for (Index j = 0; j < m; ++j) pivots_[at++] = f.lu.at(j, j);
     }
+    return plan.n ? colsum_.maxCoeff() : 0.0;
   }
 
   // v = A^-1 v in place (v: local rows in, local columns out).
@@ -274,6 +279,7 @@ class TriangularLU {
   std::vector<Factor> f_;
   VectorXd x_, z_;   // the solves' columns and rows
   VectorXd pivots_;  // u_jj of the blocks' LUs, in block order
+  VectorXd colsum_;  // the factorised block's column sums of |a_ij|
 };
 
 }  // namespace rsrkit_native

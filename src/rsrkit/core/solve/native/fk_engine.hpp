@@ -511,41 +511,42 @@ class Engine {
       const Block &s = blocks[k];
       const BandPlan &p = plans[k];
       BlockWork &b = w.blocks[k];
-      const bool band = banded[k], tri = triangular[k];
-      if (band)
-        b.band.clear();
-      else if (!tri)
-        b.A.setZero();
-      double norm = 0.0;
-      for (Index c = 0; c < p.n; ++c) {
-        const Index local = p.col_order[(size_t)c], kp = s.cols[(size_t)local];
-        const Index v = spec.passive_v[kp];
-        const double d = scale[kp];
-        double sum = 0.0;
-        for (const auto &e : p.entries[(size_t)c]) {
-          const Index row = s.rows[(size_t)e.second];
-          const double x = w.J(row, v) * row_weight[row] / d;
-          sum += std::abs(x);
-          if (band)
-            b.band.at(e.first, c) = x;
-          else if (!tri)
-            b.A(e.second, local) = x;
-        }
-        norm = std::max(norm, sum);
-      }
-      double rc;
-      if (tri) {  // J is exactly zero off the pattern: read the blocks from it
-        b.tri.factor(tplans[k], [&](Index i, Index j) {
+      const bool band = banded[k];
+      double norm = 0.0, rc;
+      if (triangular[k]) {  // J is exactly zero off the pattern: read the blocks from it
+        norm = b.tri.factor(tplans[k], [&](Index i, Index j) {
           const Index row = s.rows[(size_t)i], kp = s.cols[(size_t)j];
           return w.J(row, spec.passive_v[kp]) * row_weight[row] / scale[kp];
         });
         rc = b.tri.rcond(tplans[k], norm, w.est_v, w.est_sign, w.est_old);
-      } else if (!band) {
-        b.lu.compute(b.A);
-        rc = dense_rcond(b.lu, norm);
       } else {
-        b.band.factor();
-        rc = band_rcond(w, k, norm);
+        if (band)
+          b.band.clear();
+        else
+          b.A.setZero();
+        for (Index c = 0; c < p.n; ++c) {
+          const Index local = p.col_order[(size_t)c], kp = s.cols[(size_t)local];
+          const Index v = spec.passive_v[kp];
+          const double d = scale[kp];
+          double sum = 0.0;
+          for (const auto &e : p.entries[(size_t)c]) {
+            const Index row = s.rows[(size_t)e.second];
+            const double x = w.J(row, v) * row_weight[row] / d;
+            sum += std::abs(x);
+            if (band)
+              b.band.at(e.first, c) = x;
+            else
+              b.A(e.second, local) = x;
+          }
+          norm = std::max(norm, sum);
+        }
+        if (band) {
+          b.band.factor();
+          rc = band_rcond(w, k, norm);
+        } else {
+          b.lu.compute(b.A);
+          rc = dense_rcond(b.lu, norm);
+        }
       }
       const double value = rc * norm;
       low = std::min(low, value >= 0.0 ? value : 0.0);
