@@ -38,6 +38,7 @@ from ..model.motors import motor_vector
 from . import native
 from .forward import (
     ForwardSolution,
+    _cause_of,
     _positive_int,
     _problem_detail,
     _requested_mode,
@@ -232,12 +233,12 @@ def _threads(threads: object) -> int:
 
 
 #: Engine statuses (fk_engine.hpp's Status) of a row whose whole native solve, its
-#: continuations included, failed: a single call from the same start would repeat it.
-_SOLVE_FAILED = (2, 3, 4, 5, 6, 7)
-
-#: Those of them that an independent batch reports from the engine's last attempt, as the
-#: problem forward.py's checks name.
+#: continuations included, ran into one of forward.py's checks (named as it names them):
+#: an independent batch reports those from the engine's last attempt.
 _REFUSED = {2: "converge", 3: "mode", 4: "limits", 5: "branch", 6: "singular"}
+
+#: Those, and a failed re-check (7): a single call from the same start would repeat it.
+_SOLVE_FAILED = (*_REFUSED, 7)
 
 
 def _python_row(cl, motors, start, single: FKOptions, status: int = 0) -> ForwardSolution | str:
@@ -402,15 +403,15 @@ def _refusal(
     """Why the engine refused row i (status in [`_REFUSED`][]), from its last attempt's
     iterate and checks, in forward.py's words (and its rule: a configuration outside a
     limit that is singular too counts as singular when the singularity check is on)."""
-    problem = _REFUSED[status]
+    checked = _REFUSED[status]
     q, rcond = out.q[i], float(out.rcond[i])
     facts = (q, float(out.residual[i]), int(out.iterations[i]), engine.modes[int(out.mode[i])])
-    if problem == "limits" and check_singularity and rcond < cl.singular_rcond:
+    problem = _cause_of(cl, checked, rcond, check_singularity)
+    if problem != checked:  # a limit missed at a singular configuration
         detail = (
             f"{_problem_detail(cl, 'singular', *facts, rcond)}, and the configuration found "
             f"misses a joint limit: {_problem_detail(cl, 'limits', *facts, rcond)}"
         )
-        problem = "singular"
     elif problem == "branch":  # the engine does not say which of forward.py's two
         detail = "left the start's branch (crossed a singularity, or jumped from its prediction)"
     else:

@@ -684,14 +684,19 @@ def _failure(cl, target, failures, iterations, names, raise_on_failure, asked: _
 
 
 def _cause(cl: ClosedLoopModel, judged: _Judged, asked: _Asked) -> str:
-    """The check that stands between an attempt and an answer: its problem, except that a
-    configuration outside a limit counts as singular when it is singular too and the
-    singularity check is on (it would fail that check within the limits as well, and
-    there its passive joints are determined only to about the tolerance / rcond: a
-    mechanism singular at its home motors may be found there 1e-9 rad past a limit)."""
-    if judged.problem == "limits" and asked.check_singularity and judged.rcond < cl.singular_rcond:
+    """The check that stands between an attempt and an answer ([`_cause_of`][])."""
+    return _cause_of(cl, judged.problem, judged.rcond, asked.check_singularity)
+
+
+def _cause_of(cl: ClosedLoopModel, problem: str, rcond: float, check_singularity: bool) -> str:
+    """An attempt's ``problem``, except that a configuration outside a limit counts as
+    singular when it is singular too (reciprocal condition ``rcond``) and the singularity
+    check is on (it would fail that check within the limits as well, and there its passive
+    joints are determined only to about the tolerance / rcond: a mechanism singular at
+    its home motors may be found there 1e-9 rad past a limit)."""
+    if problem == "limits" and check_singularity and rcond < cl.singular_rcond:
         return "singular"
-    return judged.problem
+    return problem
 
 
 def _attempt(judged: _Judged) -> str:
