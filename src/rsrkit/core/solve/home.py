@@ -328,8 +328,8 @@ def _off_limits(
         if not ok:
             break
         best, best_rcond = moved.q, rcond
-    if best is q:
-        return q, rcond, ""
+    if best is q:  # (rcond may hold a rejected step's; best_rcond is q's)
+        return q, best_rcond, ""
     shifts = [
         f"{name} by {abs(best[iq] - q[iq]):.3g}"
         for name, iq, iv, _, _ in _limited_joints(model)
