@@ -34,7 +34,7 @@ from ..loops import Actuation, JointCoupling, LoopClosure
 from ..model.closed_loop import ClosedLoopModel, closed_loop_model
 from ..model.limits import spans_full_turn
 from .closure import ClosureResult, ClosureTolerance, HeldJoints, LoopSolver
-from .conditioning import analyse_passive, passive_rank
+from .conditioning import RANK_TOL, analyse_passive, passive_rank
 from .forward import SINGULAR_RCOND
 from .structure import held as held_motors
 from .structure import passive, weighted_jacobian
@@ -315,7 +315,7 @@ def _off_limits(
         if not want.any():
             break
         _, s, Vt = np.linalg.svd(solver.constraint_jacobian(best)[:, free])
-        rank = int(np.count_nonzero(s > 1e-8 * s[0])) if s.size and s[0] > 0.0 else 0
+        rank = int(np.count_nonzero(s > RANK_TOL * s[0])) if s.size and s[0] > 0.0 else 0
         null = Vt[rank:].T
         step = np.zeros(model.nv)
         step[free] = null @ (null.T @ want[free])
