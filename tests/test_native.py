@@ -320,6 +320,36 @@ def test_a_row_the_batch_engine_failed_is_not_solved_natively_again(warm, monkey
 
 
 @needs_native
+@pytest.mark.parametrize("robot", ["rsr_double", "digit_like_2legs"])
+def test_an_independent_batch_gives_the_same_rows_on_any_number_of_threads(robot):
+    """The engine spreads an independent batch's rows over its own threads, each taking
+    the next rows from a shared counter: every row, failed ones (singular poses mixed in)
+    included, must come out exactly as on one thread, also while another Python thread
+    runs a batch of the same engine."""
+    mech = rsrkit.load(robot if robot.startswith("rsr") else ROBOTS / robot)
+    rows = _cold_motors(mech, 0.3 if robot.startswith("rsr") else 0.1, 300, seed=8)
+    if robot == "rsr_double":  # two legs flat in the base plane: refused as singular
+        rows[::37] = [0.8284, 0.0, 0.0]
+    serial = mech.forward_kinematics_batch(rows, warm=False, threads=1)
+    if robot == "rsr_double":
+        assert not serial.converged[::37].any() and serial.converged.sum() >= 250
+    others: dict[int, object] = {}
+
+    def work(k: int) -> None:
+        others[k] = mech.forward_kinematics_batch(rows, warm=False, threads=3)
+
+    side = threading.Thread(target=work, args=(0,))
+    side.start()
+    others[1] = mech.forward_kinematics_batch(rows, warm=False, threads=2)
+    side.join()
+    for batch in others.values():
+        for field in ("q", "residual", "iterations", "converged", "mode", "rcond", "positions"):
+            np.testing.assert_array_equal(getattr(batch, field), getattr(serial, field), field)
+        assert batch.reasons == serial.reasons
+        assert batch.native_rows == serial.native_rows
+
+
+@needs_native
 def test_copies_get_their_own_engine_and_threads_agree():
     mech = rsrkit.load("rsr_single")
     mech.forward_kinematics(_home_motors(mech))

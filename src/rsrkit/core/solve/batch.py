@@ -4,7 +4,7 @@ Two uses: a trajectory (``warm=True``: each row starts from the previous row's a
 with its tangent and second-order predictor, exactly as a loop of single calls with
 ``q0=previous`` would), and independent samples (``warm=False``: each row starts like a
 cold single call, from ``q0`` or home, or from the family's prediction; the rows are
-spread over threads, each running the native engine without the GIL). By default
+spread over the native engine's threads, the GIL released). By default
 (``warm=None``) the batch picks the faster start itself ([`choose_start`][]).
 
 Every row is solved and re-checked like a single [`forward_kinematics`][] call, and a row
@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import os
 from collections.abc import Sequence
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -52,10 +51,6 @@ if TYPE_CHECKING:
 
 
 __all__ = ["PATH_STEP", "ForwardBatch", "choose_start", "forward_kinematics_batch"]
-
-#: Most rows per native call of an independent batch (a thread takes one chunk at a time;
-#: smaller batches are cut into a few chunks per thread so that every thread gets work).
-_CHUNK = 256
 
 #: The largest motor step between consecutive rows [rad, or m per model scale] for which
 #: the rows count as a path: a warm start then needs one or two Newton steps, fewer than a
@@ -267,11 +262,18 @@ class _Native:
     out: _Out
 
     def run(
-        self, start, guesses, warm: bool, first: int, last: int, predict: bool = False
+        self,
+        start,
+        guesses,
+        warm: bool,
+        first: int,
+        last: int,
+        predict: bool = False,
+        threads: int = 1,
     ) -> tuple[int, _Chain | None]:
         """engine.solve_batch on rows [first, last) from ``start`` (a ForwardSolution, a
-        configuration or None for home): (the first row not solved, the last solved row's
-        state when ``warm``, else None)."""
+        configuration or None for home), independent rows over ``threads`` native threads:
+        (the first row not solved, the last solved row's state when ``warm``, else None)."""
         start_q = tangent = step = correction = None
         sign = 0
         if isinstance(start, ForwardSolution):
@@ -299,6 +301,7 @@ class _Native:
             None,
             first,
             last,
+            threads,
         )
 
 
@@ -363,25 +366,15 @@ def _chain_state(
 
 
 def _independent(call: _Native, q0, workers: int) -> int:
-    """Every row from the same start (or its own prediction), in chunks over threads;
-    rows the engine hands back are solved by single calls."""
+    """Every row from the same start (or its own prediction), over ``workers`` native
+    threads (each takes the next few rows as it finishes, so a slow row holds up one
+    thread only); rows the engine hands back are solved by single calls."""
     cl, rows, out = call.cl, call.rows, call.out
     n = rows.shape[0]
     cold = q0 is None and bool(call.options.predict)
     seed = cold and call.engine.native_predictor  # the engine predicts each row itself
     guesses = _predictions(cl, rows) if cold and not seed else None
-    chunk = max(1, min(_CHUNK, -(-n // (4 * workers))))
-    spans = [(a, min(a + chunk, n)) for a in range(0, n, chunk)]
-
-    def run(span: tuple[int, int]) -> None:
-        call.run(q0, guesses, False, *span, predict=seed)
-
-    if workers == 1 or len(spans) <= 1:
-        for span in spans:
-            run(span)
-    else:
-        with ThreadPoolExecutor(max_workers=min(workers, len(spans))) as pool:
-            list(pool.map(run, spans))
+    call.run(q0, guesses, False, 0, n, predict=seed, threads=workers)
     done = out.status == 0
     out.converged[done] = True
     # From a given q0 the Python solver has one attempt more than the engine (the family's

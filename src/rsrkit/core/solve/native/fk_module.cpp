@@ -19,9 +19,13 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <atomic>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <thread>
 
 namespace py = pybind11;
 using namespace rsrkit_native;
@@ -337,8 +341,7 @@ struct PyEngine : Engine {
   py::object result, result_class;
   std::vector<std::pair<py::object, std::vector<Index>>> groups;
   py::object predictor;  // the capsule that owns spec.predictor
-  // Batch workspaces kept between calls: a Workspace (Pinocchio's Data and every buffer)
-  // costs ~20 us to build, a row ~5 us to solve, and a batch builds one per chunk.
+  // Batch workspaces kept between calls (take_workspaces).
   std::mutex pool_mutex;
   std::vector<std::unique_ptr<Workspace>> pool;
   PyEngine(const Model &model, const PySpec &spec, py::tuple modes_, py::int_ idle_,
@@ -514,11 +517,60 @@ py::object solve(PyEngine &e, py::handle motors, py::handle start, int kind, py:
   return solution;
 }
 
-// Many rows in one call, on a workspace of its own (threads may call it concurrently).
-// warm: each row starts from the previous row's answer, and the call stops at the first
-// row that leaves the happy path (its index is returned with the chain's state, so that
-// Python can solve that row and resume). Independent rows all start from the given start
-// (or guesses[i]); failed rows are marked and the call goes on.
+// A batch's threads: at most kMaxThreads, each on a Workspace of the engine's pool (a
+// Workspace, Pinocchio's Data and every buffer, costs ~20 us to build, a row ~5 us to
+// solve); the pool keeps up to kPoolHeld between calls. Workers take kRowsPerTake rows at
+// a time from a shared counter; a thread (~30 us to start) gets kRowsPerThread rows or
+// more.
+constexpr py::ssize_t kMaxThreads = 64;
+constexpr py::ssize_t kRowsPerThread = 16;
+constexpr size_t kPoolHeld = 8;
+constexpr py::ssize_t kRowsPerTake = 4;
+
+std::vector<std::unique_ptr<Workspace>> take_workspaces(PyEngine &e, int count) {
+  std::vector<std::unique_ptr<Workspace>> out;
+  {
+    std::lock_guard<std::mutex> lock(e.pool_mutex);
+    while ((int)out.size() < count && !e.pool.empty()) {
+      out.push_back(std::move(e.pool.back()));
+      e.pool.pop_back();
+    }
+  }
+  while ((int)out.size() < count) {
+    out.push_back(std::make_unique<Workspace>(e.model));
+    e.prepare(*out.back());
+  }
+  return out;
+}
+
+// work(workspace) on every workspace at once: the calling thread takes the first, one
+// std::thread each of the others; the first exception any of them throws is rethrown
+// once all have joined.
+template <class Work>
+void run_workers(std::vector<std::unique_ptr<Workspace>> &ws, const Work &work) {
+  std::vector<std::exception_ptr> failed(ws.size());
+  auto guarded = [&](size_t t) {
+    try {
+      work(*ws[t]);
+    } catch (...) {
+      failed[t] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(ws.size());
+  for (size_t t = 1; t < ws.size(); ++t) pool.emplace_back(guarded, t);
+  guarded(0);
+  for (auto &worker : pool) worker.join();
+  for (auto &f : failed)
+    if (f) std::rethrow_exception(f);
+}
+
+// Rows [first, last) in one call, on workspaces of its own (Python threads may call it
+// concurrently). warm: each row starts from the previous row's answer, on one thread, and
+// the call stops at the first row that leaves the happy path (its index is returned with
+// the chain's state, so that Python can solve that row and resume). Independent rows all
+// start from the given start (or guesses[i]) and are spread over `threads` threads, the
+// GIL released; failed rows are marked and the call goes on.
 py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Array> &start_q,
                       const std::optional<Array> &start_tangent, int start_sign,
                       const std::optional<Array> &last_step,
@@ -536,7 +588,7 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
                       py::array_t<double, py::array::c_style> rcond_out,
                       py::array_t<double, py::array::c_style> frames_out,
                       std::optional<py::array_t<double, py::array::c_style>> tangent_out,
-                      py::ssize_t first, py::ssize_t last) {
+                      py::ssize_t first, py::ssize_t last, py::ssize_t threads) {
   if (motors.ndim() != 2 || motors.shape(1) != e.nm)
     throw std::invalid_argument("motors must be (rows, motors)");
   const py::ssize_t n = motors.shape(0);
@@ -573,90 +625,101 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
   const double *M = motors.data();
   const double *G = guesses ? guesses->data() : nullptr;
 
-  std::unique_ptr<Workspace> taken;
-  {
-    std::lock_guard<std::mutex> lock(e.pool_mutex);
-    if (!e.pool.empty()) {
-      taken = std::move(e.pool.back());
-      e.pool.pop_back();
-    }
-  }
-  if (!taken) {
-    taken = std::make_unique<Workspace>(e.model);
-    e.prepare(*taken);
-  }
-  struct GiveBack {  // to the pool however the call ends (a few per thread at most)
+  // Each thread solves on a workspace of the pool (or a new one); the pool keeps what
+  // the call took, up to kPoolHeld.
+  const py::ssize_t useful = std::max<py::ssize_t>(1, (last - first) / kRowsPerThread);
+  const int workers = warm ? 1 : (int)std::clamp<py::ssize_t>(std::min(threads, useful), 1, kMaxThreads);
+  std::vector<std::unique_ptr<Workspace>> taken = take_workspaces(e, workers);
+  struct GiveBack {  // to the pool however the call ends
     PyEngine &e;
-    std::unique_ptr<Workspace> &w;
+    std::vector<std::unique_ptr<Workspace>> &ws;
     ~GiveBack() {
       std::lock_guard<std::mutex> lock(e.pool_mutex);
-      if (e.pool.size() < 8) e.pool.push_back(std::move(w));
+      for (auto &w : ws)
+        if (e.pool.size() < kPoolHeld) e.pool.push_back(std::move(w));
     }
   } give_back{e, taken};
-  Workspace &w = *taken;
+
   VectorXd chain_q(e.nq), chain_step(e.nm), chain_corr(e.nv);
   RowMatrixXd chain_T(e.nv, e.nm);
   int chain_sign = start_sign;
   bool chained = false;  // the chain's state comes from a row solved here
   py::ssize_t stop = last;
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = first; i < last; ++i) {
-      Request r;
-      r.motors = M + i * e.nm;
-      r.requested = requested;
-      r.tol_length = tol_length;
-      r.tol_angle = tol_angle;
-      r.max_iter = max_iter;
-      r.check_singularity = check_singularity;
-      r.keep_correction = warm;
-      if (warm && chained) {
-        r.start_q = chain_q.data();
-        r.start_tangent = chain_T.data();
-        r.start_sign = chain_sign;
-        r.last_step = chain_step.data();
-        r.last_correction = chain_corr.data();
-      } else {
-        r.start_q = start;
-        r.start_tangent = tangent0;
-        r.start_sign = start_sign;
-        r.last_step = step0;
-        r.last_correction = corr0;
-        r.guess = G ? G + i * e.nq : nullptr;
-        r.predict = predict;
-      }
-      const int status = e.solve(w, r);
-      st[i] = status;
-      its[i] = w.out.iterations;
-      // A failed row keeps its last attempt's iterate and checks (batch.py reports them).
-      Eigen::Map<VectorXd>(Q + i * e.nq, e.nq) = w.q;
-      res[i] = w.out.residual();
-      md[i] = w.out.mode;
-      wi[i] = w.out.within;
-      rc[i] = w.out.rcond;
-      if (status != OK) {
-        if (warm) {
-          stop = i;
-          break;
-        }
-        continue;
-      }
-      for (py::ssize_t f = 0; f < k; ++f) {
-        const SE3 &P = e.frame_placement(w, ids[(size_t)f]);
-        double *out = F + (i * k + f) * 12;
-        for (int a = 0; a < 3; ++a) out[a] = P.translation()[a];
-        Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out + 3) = P.rotation();
-      }
-      if (TT) Eigen::Map<RowMatrixXd>(TT + i * e.nv * e.nm, e.nv, e.nm) = w.tangent;
-      if (warm) {
-        chain_q = w.q;
-        chain_T = w.tangent;
-        chain_sign = w.out.sign;
-        chain_step = w.out_step;
-        chain_corr = w.out_correction;
-        chained = true;
-      }
+
+  // Row i from the call's start (or its guess), or, warm, from the chain's state; writes
+  // the row's outputs and returns its status.
+  auto solve_row = [&](Workspace &w, py::ssize_t i, const Request &from) {
+    Request r = from;
+    r.motors = M + i * e.nm;
+    if (G && !chained) r.guess = G + i * e.nq;  // (a warm chain has no guesses)
+    const int status = e.solve(w, r);
+    st[i] = status;
+    its[i] = w.out.iterations;
+    // A failed row keeps its last attempt's iterate and checks (batch.py reports them).
+    Eigen::Map<VectorXd>(Q + i * e.nq, e.nq) = w.q;
+    res[i] = w.out.residual();
+    md[i] = w.out.mode;
+    wi[i] = w.out.within;
+    rc[i] = w.out.rcond;
+    if (status != OK) return status;
+    for (py::ssize_t f = 0; f < k; ++f) {
+      const SE3 &P = e.frame_placement(w, ids[(size_t)f]);
+      double *out = F + (i * k + f) * 12;
+      for (int a = 0; a < 3; ++a) out[a] = P.translation()[a];
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out + 3) = P.rotation();
     }
+    if (TT) Eigen::Map<RowMatrixXd>(TT + i * e.nv * e.nm, e.nv, e.nm) = w.tangent;
+    return status;
+  };
+  Request given;
+  given.requested = requested;
+  given.tol_length = tol_length;
+  given.tol_angle = tol_angle;
+  given.max_iter = max_iter;
+  given.check_singularity = check_singularity;
+  given.keep_correction = warm;
+  given.start_q = start;
+  given.start_tangent = tangent0;
+  given.start_sign = start_sign;
+  given.last_step = step0;
+  given.last_correction = corr0;
+  given.predict = predict;
+
+  if (warm) {
+    py::gil_scoped_release release;
+    Workspace &w = *taken[0];
+    Request from = given;
+    for (py::ssize_t i = first; i < last; ++i) {
+      if (solve_row(w, i, from) != OK) {
+        stop = i;
+        break;
+      }
+      chain_q = w.q;
+      chain_T = w.tangent;
+      chain_sign = w.out.sign;
+      chain_step = w.out_step;
+      chain_corr = w.out_correction;
+      chained = true;
+      from.start_q = chain_q.data();
+      from.start_tangent = chain_T.data();
+      from.start_sign = chain_sign;
+      from.last_step = chain_step.data();
+      from.last_correction = chain_corr.data();
+      from.predict = false;
+    }
+  } else {
+    // Independent rows: every worker takes the next kRowsPerTake rows until none is left,
+    // so that a slow row (a continuation, a damped solve) holds up one worker only.
+    py::gil_scoped_release release;
+    std::atomic<py::ssize_t> next{first};
+    auto work = [&](Workspace &w) {
+      for (;;) {
+        const py::ssize_t a = next.fetch_add(kRowsPerTake, std::memory_order_relaxed);
+        if (a >= last) return;
+        for (py::ssize_t i = a; i < std::min(last, a + kRowsPerTake); ++i) solve_row(w, i, given);
+      }
+    };
+    run_workers(taken, work);
   }
   if (!chained) return py::make_tuple(stop, py::none());
   RowMatrixXd Tc = chain_T;
