@@ -153,6 +153,8 @@ struct Request {
   int max_iter = 30;
   bool check_singularity = true;
   bool keep_correction = false;         // a warm start: return last_step / last_correction
+  bool answer_tangent = true;           // false: w.tangent of the answer is not wanted (a
+                                        // batch that returns none); not computed then
 };
 
 struct Tolerance {
@@ -642,7 +644,8 @@ class Engine {
     unit_scale(w.col_norm);
   }
 
-  void analyse_pattern(Workspace &w, MatrixXd &tangent, double &rcond, int &sign) const {
+  void analyse_pattern(Workspace &w, MatrixXd &tangent, double &rcond, int &sign,
+                       bool with_tangent) const {
     for (Index k = 0; k < nm; ++k)
       w.Jm.col(k) = w.J.col(spec.motor_v[k]).cwiseProduct(row_weight);
     pattern_column_norms(w);
@@ -652,7 +655,7 @@ class Engine {
       rcond = 0.0;
       return;
     }
-    blocks_tangent(w, tangent);
+    if (with_tangent) blocks_tangent(w, tangent);
   }
 
   // The orientation of the factorised square blocks (the passive block's sign): their
@@ -1022,8 +1025,10 @@ class Engine {
   static double wrap_angle(double x) { return std::atan2(std::sin(x), std::cos(x)); }
 
   // -- conditioning and tangent (analyse_passive, passive_sign) ---------------------------
-  // From w.J at q: rcond, sign, and the tangent dv/dmotors into `tangent` (nv x motors).
-  void analyse(Workspace &w, MatrixXd &tangent, double &rcond, int &sign) const {
+  // From w.J at q: rcond, sign, and the tangent dv/dmotors into `tangent` (nv x motors;
+  // with_tangent false: a square block's tangent is skipped, `tangent` holds no answer).
+  void analyse(Workspace &w, MatrixXd &tangent, double &rcond, int &sign,
+               bool with_tangent = true) const {
     tangent.setZero(nv, nm);
     for (Index k = 0; k < nm; ++k) tangent(spec.motor_v[k], k) = 1.0;
     sign = 0;
@@ -1032,7 +1037,7 @@ class Engine {
       return;
     }
     if (pattern_path) {
-      analyse_pattern(w, tangent, rcond, sign);
+      analyse_pattern(w, tangent, rcond, sign, with_tangent);
       return;
     }
     if (!svd_pieces.empty()) {
@@ -1051,7 +1056,7 @@ class Engine {
         rcond = 0.0;
         return;
       }
-      blocks_tangent(w, tangent);
+      if (with_tangent) blocks_tangent(w, tangent);
       return;
     }
     if (spec.square) {
@@ -1062,6 +1067,7 @@ class Engine {
         rcond = 0.0;
         return;
       }
+      if (!with_tangent) return;
       w.T.noalias() = w.lu.solve(w.Jm);
       for (Index k = 0; k < np; ++k)
         tangent.row(spec.passive_v[k]) = -w.T.row(k) / w.col_norm[k];
@@ -1114,8 +1120,8 @@ class Engine {
 
   // _judge: the checks of one corrector result, in Python's order.
   void judge(Workspace &w, Judged &j, int requested, int start_sign, bool check_singularity,
-             const VectorXd *guess, MatrixXd &tangent) const {
-    analyse(w, tangent, j.rcond, j.sign);
+             const VectorXd *guess, MatrixXd &tangent, bool with_tangent = true) const {
+    analyse(w, tangent, j.rcond, j.sign, with_tangent);
     j.mode = mode_of(w.q);
     j.within = within_limits(w.q);
     j.problem = OK;
@@ -1217,7 +1223,8 @@ class Engine {
     }
     held_values(w.target, w.held);
     Judged j = correct(w, w.q_guess, tol, req.max_iter);
-    judge(w, j, req.requested, start_sign, req.check_singularity, &w.q_guess, w.tangent);
+    judge(w, j, req.requested, start_sign, req.check_singularity, &w.q_guess, w.tangent,
+          req.answer_tangent);
     w.out = j;
     if (j.problem != OK) {
       // Continuation along the straight motor path from the start, then from home
@@ -1247,7 +1254,7 @@ class Engine {
       }
       j.iterations = iterations;
     }
-    polish(w, j, tol, req.requested, start_sign);
+    polish(w, j, tol, req.requested, start_sign, req.answer_tangent);
     if (!recheck(w, tol, req.requested)) return RECHECK;
     if (req.check_singularity && j.rcond < spec.singular_rcond) return SINGULAR;
     w.out = j;
@@ -1327,8 +1334,8 @@ class Engine {
   }
 
   // _polish: tighten the closure of an ill-conditioned answer in proportion.
-  void polish(Workspace &w, Judged &j, const Tolerance &tol, int requested,
-              int start_sign) const {
+  void polish(Workspace &w, Judged &j, const Tolerance &tol, int requested, int start_sign,
+              bool with_tangent) const {
     if (!(0.0 < j.rcond && j.rcond < POLISH_RCOND)) return;
     const double factor = j.rcond / POLISH_RCOND;
     const Tolerance tighter{std::max(tol.length * factor, CLOSURE_FLOOR * spec.scale),
@@ -1342,7 +1349,7 @@ class Engine {
                       !(p.gap <= tol.length && p.angle <= tol.angle);
     if (!keep) {
       p.converged = true;
-      judge(w, p, requested, start_sign, false, nullptr, w.tangent);
+      judge(w, p, requested, start_sign, false, nullptr, w.tangent, with_tangent);
       if (p.problem == OK) {
         p.iterations = before.iterations + p.iterations;
         j = p;

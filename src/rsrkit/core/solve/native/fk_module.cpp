@@ -684,6 +684,7 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
   given.last_step = step0;
   given.last_correction = corr0;
   given.predict = predict;
+  given.answer_tangent = warm || TT != nullptr;  // the chain starts from it, or it is returned
 
   if (warm) {
     py::gil_scoped_release release;
