@@ -350,6 +350,33 @@ def test_an_independent_batch_gives_the_same_rows_on_any_number_of_threads(robot
 
 
 @needs_native
+def test_damped_steps_near_a_singularity_give_the_python_answers():
+    """Near the double layer's singular pose (two legs flat in the base plane) the steps
+    from a tangent start or a warm start are damped least squares: the engine's (a QR of
+    the block stacked on sqrt(lambda) I) and the Python solver's (an SVD) must agree on
+    every answer and every failure; their answers to within 1e-9 rad (both close the
+    loops to 1e-10 relative)."""
+    mech = rsrkit.load("rsr_double")
+    rng = np.random.default_rng(4)
+    singular = np.array([0.8284, 0.0, 0.0])
+    damped = 0
+    for spread in (1e-7, 1e-5, 1e-3, 1e-1):
+        for motors in np.abs(singular + rng.normal(0.0, spread, (8, 3))):
+            nearby = mech.forward_kinematics(np.abs(motors + 0.05), check_singularity=False)
+            for start in ({"predict": False}, {"q0": nearby.q}):
+                options = {"check_singularity": False, "raise_on_failure": False, **start}
+                fast = mech.forward_kinematics(motors, **options)
+                with native.python_only():
+                    reference = mech.forward_kinematics(motors, **options)
+                assert fast.converged == reference.converged, (motors, start)
+                damped += fast.iterations >= 10
+                if fast.converged:
+                    dq = pin.difference(mech.model, fast.q, reference.q)
+                    assert np.abs(dq).max() <= 1e-9, (motors, start)
+    assert damped >= 10  # the damped regime was reached
+
+
+@needs_native
 def test_copies_get_their_own_engine_and_threads_agree():
     mech = rsrkit.load("rsr_single")
     mech.forward_kinematics(_home_motors(mech))

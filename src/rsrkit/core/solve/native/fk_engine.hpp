@@ -25,7 +25,9 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include "pinocchio/algorithm/frames.hpp"
@@ -199,10 +201,15 @@ struct Workspace {
   VectorXd est_v, est_sign, est_old;  // the band's condition estimate
   MatrixXd J, Jw, Jp, Jm, T, tangent, best_tangent, start_tangent, X;
   Eigen::PartialPivLU<MatrixXd> lu;
-  // The damped step's and a non-square block's SVD: divide and conquer (as numpy's gesdd,
-  // the Python path's); on the double layer's 21 x 21 block it takes three quarters of
-  // JacobiSVD's time (a singular row's 93 damped steps: 7.1 against 9.5 ms).
+  // A non-square block's SVD, and the damped step's when it truncates the rank: divide and
+  // conquer (as numpy's gesdd, the Python path's), three quarters of JacobiSVD's time.
   Eigen::BDCSVD<MatrixXd> svd;
+  // The damped step of a block with every singular value kept (damped()): A^T A's largest
+  // eigenvalue and the QR of A stacked on sqrt(lambda) I.
+  MatrixXd gram, stacked;
+  VectorXd stacked_rhs;
+  Eigen::SelfAdjointEigenSolver<MatrixXd> gram_eigen;
+  Eigen::HouseholderQR<MatrixXd> stacked_qr;
   std::vector<BlockWork> blocks;  // per Spec::blocks
   std::vector<BlockWork> pieces;  // per Engine::svd_pieces
   std::vector<PieceValue> values_desc;  // the pieces' singular values, largest first
@@ -439,6 +446,10 @@ class Engine {
               VectorXd &x) const {
     x.setZero(A.cols());
     if (A.size() == 0) return;
+    if (rank >= A.cols() && A.rows() >= A.cols()) {
+      tikhonov(w, A, b, x);
+      return;
+    }
     w.svd.compute(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
     const VectorXd &s = w.svd.singularValues();
     const Index k = std::min<Index>(rank, s.size());
@@ -447,6 +458,32 @@ class Engine {
     VectorXd coef = w.svd.matrixU().leftCols(k).transpose() * b;
     for (Index i = 0; i < k; ++i) coef[i] *= s[i] / (s[i] * s[i] + lambda);
     x.noalias() = w.svd.matrixV().leftCols(k) * coef;
+  }
+
+  // damped() keeping every singular value (A: rows >= cols): sum_i v_i s_i / (s_i^2 +
+  // lambda) u_i^T b is the minimiser of |A x - b|^2 + lambda |x|^2, the least-squares
+  // solution of [A; sqrt(lambda) I] x = [b; 0], which a Householder QR gives without an
+  // SVD; s_1^2 is the largest eigenvalue of A^T A (exact to rounding, the top of the
+  // spectrum being well conditioned). On the double layer's 21 x 21 block 18 against
+  // 88 us. Both ways the directions of singular values near sqrt(lambda) carry rounding
+  // errors of order eps s_1 / sqrt(lambda), 1e-8 relative: the same as between two SVDs
+  // (Eigen's and LAPACK's, the Python path's), whose vectors of clustered small singular
+  // values are determined to eps s_1 / gap.
+  void tikhonov(Workspace &w, const MatrixXd &A, const VectorXd &b, VectorXd &x) const {
+    const Index m = A.rows(), n = A.cols();
+    w.gram.noalias() = A.transpose() * A;
+    w.gram_eigen.compute(w.gram, Eigen::EigenvaluesOnly);
+    const double top = w.gram_eigen.eigenvalues()[n - 1];  // ascending
+    if (!(top > 0.0) || w.gram_eigen.info() != Eigen::Success) return;  // A = 0 (or NaN)
+    w.stacked.resize(m + n, n);
+    w.stacked.topRows(m) = A;
+    w.stacked.bottomRows(n).setZero();
+    w.stacked.bottomRows(n).diagonal().setConstant(STEP_DAMPING * std::sqrt(top));
+    w.stacked_rhs.resize(m + n);
+    w.stacked_rhs.head(m) = b;
+    w.stacked_rhs.tail(n).setZero();
+    w.stacked_qr.compute(w.stacked);
+    x.noalias() = w.stacked_qr.solve(w.stacked_rhs);
   }
 
   // The blocks of A (rows x passive) factorised; the reciprocal condition of the whole
