@@ -3,10 +3,10 @@
 Issue 23's claim: ``forward_kinematics_batch`` picks the fast start itself (the family's
 prediction, or a warm chain only when the rows are a path), runs natively with the GIL
 released, scales with the cores (>= 1.8x on 2), and beats a Python loop of single calls
-by >= 4x. All figures are measured side by side in one run (best of ``--rounds``); the
-machine's load is printed beside them, as the ratios move with it.
+by >= 4x. All figures are measured side by side in one run (the least of ``--rounds``
+interleaved rounds); the machine's load is printed beside them, as the ratios move with it.
 
-    python benchmarks/batch_speed.py [--rows 5000] [--rounds 3]
+    python benchmarks/batch_speed.py [--rows 5000] [--rounds 5]
 """
 
 from __future__ import annotations
@@ -22,15 +22,6 @@ import numpy as np
 import rsrkit
 
 ROBOTS = Path(__file__).resolve().parents[1] / "tests" / "data" / "robots"
-
-
-def _best(fn, rounds: int) -> float:
-    best = math.inf
-    for _ in range(rounds):
-        start = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - start)
-    return best
 
 
 def _rows(mech: rsrkit.Mechanism, n: int, spread: float, seed: int) -> np.ndarray:
@@ -66,17 +57,26 @@ def measure(
             sol = mech.forward_kinematics(motors, q0=previous, raise_on_failure=False)
             previous = sol if path and sol.converged else None
 
-    per_single = _best(loop, rounds) / n
-    results = {}
-    for name, options in (
-        ("default (its own choice)", {}),
-        ("default, 1 thread", {"threads": 1}),
-        ("default, 2 threads", {"threads": 2}),
-        ("warm=True (a chain)", {"warm": True, "threads": 1}),
-    ):
-        out = mech.forward_kinematics_batch(rows, **options)
-        seconds = _best(lambda o=options: mech.forward_kinematics_batch(rows, **o), rounds)
-        results[name] = (n / seconds, out)
+    options = {
+        "default (its own choice)": {},
+        "default, 1 thread": {"threads": 1},
+        "default, 2 threads": {"threads": 2},
+        "warm=True (a chain)": {"warm": True, "threads": 1},
+    }
+    outs = {name: mech.forward_kinematics_batch(rows, **o) for name, o in options.items()}
+    # Interleaved rounds, the least time of each (the machine's contention only adds):
+    # every figure sees the same stretches of a shared machine's load.
+    best = dict.fromkeys(["loop", *options], math.inf)
+    for _ in range(rounds):
+        for name in best:
+            start = time.perf_counter()
+            if name == "loop":
+                loop()
+            else:
+                mech.forward_kinematics_batch(rows, **options[name])
+            best[name] = min(best[name], time.perf_counter() - start)
+    per_single = best["loop"] / n
+    results = {name: (n / best[name], outs[name]) for name in options}
     print(f"\n{label}: {n} rows, nv {mech.model.nv}")
     print(f"  {'loop of single calls':34s} {1 / per_single:10.0f} /s")
     for name, (rate, out) in results.items():
@@ -97,7 +97,7 @@ def claims(quick: bool = True) -> list[dict]:
     benchmarks/measured.py): scaling with 2 threads, and the batch against the loop."""
     double = rsrkit.load("rsr_double")
     rows = _rows(double, 2000 if quick else 5000, 0.3, 1)
-    r = measure("double layer, random rows (+-0.3 rad)", double, rows, 2 if quick else 3)
+    r = measure("double layer, random rows (+-0.3 rad)", double, rows, 3 if quick else 7)
     scaling = r["default, 2 threads"] / r["default, 1 thread"]
     versus = r["default (its own choice)"] / r["loop"]
     best = max(r["default, 1 thread"], r["default, 2 threads"], r["warm=True (a chain)"])
@@ -127,7 +127,7 @@ def claims(quick: bool = True) -> list[dict]:
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rows", type=int, default=5000)
-    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--rounds", type=int, default=5)
     args = parser.parse_args(argv)
     print(rsrkit.native_status())
     print(f"load average: {open('/proc/loadavg').read().split()[:3]}")
