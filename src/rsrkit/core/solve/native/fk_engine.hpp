@@ -216,6 +216,10 @@ struct Workspace {
   // Continuation: the last accepted point of the path and the step being tried.
   VectorXd path_q, path_guess, path_held0, path_goal, path_values;
   MatrixXd path_tangent;
+  // The configuration whose forward kinematics `data` holds and whose residual is r, both
+  // computed from scratch by the last correct() (valid: `evaluated`), for recheck().
+  VectorXd q_evaluated;
+  bool evaluated = false;
   // Outputs of the last successful solve (w.q, w.tangent hold the answer).
   VectorXd out_step, out_correction;
   Judged out;
@@ -981,6 +985,7 @@ class Engine {
   Judged correct(Workspace &w, const VectorXd &q_from, const Tolerance &tol,
                  int max_iter) const {
     Data &data = w.data;
+    w.evaluated = false;
     w.q = q_from;
     set_held(w, w.q);
     pinocchio::forwardKinematics(model, data, w.q);
@@ -1036,6 +1041,8 @@ class Engine {
     // The Jacobian at the answer (data holds its forward kinematics).
     pinocchio::computeJointJacobians(model, data);
     jacobian(data, w.J);
+    w.q_evaluated = w.q;
+    w.evaluated = true;
     wrap(w.q);
     return j;
   }
@@ -1399,10 +1406,17 @@ class Engine {
   }
 
   // _recheck: the answer once more from scratch (leaves its forward kinematics in data).
+  // When the last correct() evaluated exactly these values of q (bit for bit: no wrap,
+  // no polish or continuation step since), data and w.r hold their kinematics and
+  // residual, computed from scratch by the same functions, and are taken as they are
+  // (a cold solve closed by its prediction: a double-layer batch row 13 % cheaper).
   bool recheck(Workspace &w, const Tolerance &tol, int requested) const {
-    pinocchio::forwardKinematics(model, w.data, w.q);
-    residuals(w.data, w.q, w.r_try);
-    if (!closed(w.r_try, tol)) return false;
+    const bool evaluated = w.evaluated && w.q == w.q_evaluated;
+    if (!evaluated) {
+      pinocchio::forwardKinematics(model, w.data, w.q);
+      residuals(w.data, w.q, w.r_try);
+    }
+    if (!closed(evaluated ? w.r : w.r_try, tol)) return false;
     VectorXd &values = w.values;
     motor_values(w.q, values);
     double worst = 0.0, unit = 0.0;
