@@ -66,7 +66,10 @@ rsrkit_module(_fk_engine
   DIR src/rsrkit/core/solve/native
   SOURCES fk_module.cpp
   LIBS pinocchio::pinocchio_default rsrkit_boost_python
-  OPTIONS -O2
+  # -O3: its short band-solve loops vectorised, a batch row 5 % fewer instructions and
+  # 4-5 % less time than -O2 (callgrind, and side by side); no errno: sin and cos share a
+  # sincos (IEEE semantics unchanged: no -ffast-math)
+  OPTIONS -O3 -fno-math-errno
   AGAINST pinocchio)
 
 # The simulation loop: Pinocchio's constraint dynamics and the forward-kinematics engine's
