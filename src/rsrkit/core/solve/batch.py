@@ -432,7 +432,8 @@ class _Out:
         self.mode = np.zeros(n, dtype=np.int32)
         self.within = np.zeros(n, dtype=bool)
         self.rcond = np.full(n, np.nan)
-        self.placements = np.full((n, k, 12), np.nan)
+        self.positions = np.full((n, k, 3), np.nan)
+        self.rotations = np.full((n, k, 3, 3), np.nan)
         self.converged = np.zeros(n, dtype=bool)
         self.names: dict[int, str] = {}  # mode names of rows solved by single calls
         self.reasons: dict[int, str] = {}
@@ -446,7 +447,8 @@ class _Out:
             self.mode,
             self.within,
             self.rcond,
-            self.placements,
+            self.positions,
+            self.rotations,
         )
 
     def native_done(self, first: int, stop: int) -> None:
@@ -469,8 +471,8 @@ class _Out:
         self.converged[i] = sol.converged
         self.names[i] = sol.mode
         for f, placement in enumerate(sol.frames.values()):
-            self.placements[i, f, :3] = placement.translation
-            self.placements[i, f, 3:] = placement.rotation.reshape(-1)
+            self.positions[i, f] = placement.translation
+            self.rotations[i, f] = placement.rotation
         if not sol.converged:
             self.reasons[i] = sol.reason
 
@@ -484,7 +486,6 @@ class _Out:
             if name and name not in modes:
                 modes.append(name)
             self.mode[i] = modes.index(name) if name else 0
-        n, k = self.q.shape[0], len(names)
         return ForwardBatch(
             motors=rows,
             q=self.q,
@@ -496,8 +497,8 @@ class _Out:
             within_limits=self.within,
             rcond=self.rcond,
             frames=tuple(names),
-            positions=self.placements[:, :, :3].copy(),
-            rotations=self.placements[:, :, 3:].reshape(n, k, 3, 3).copy(),
+            positions=self.positions,
+            rotations=self.rotations,
             reasons=dict(sorted(self.reasons.items())),
             native_rows=native_rows,
             warm=warm,

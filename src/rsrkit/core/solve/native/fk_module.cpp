@@ -586,7 +586,8 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
                       py::array_t<int, py::array::c_style> mode_out,
                       py::array_t<bool, py::array::c_style> within_out,
                       py::array_t<double, py::array::c_style> rcond_out,
-                      py::array_t<double, py::array::c_style> frames_out,
+                      py::array_t<double, py::array::c_style> positions_out,
+                      py::array_t<double, py::array::c_style> rotations_out,
                       std::optional<py::array_t<double, py::array::c_style>> tangent_out,
                       py::ssize_t first, py::ssize_t last, py::ssize_t threads) {
   if (motors.ndim() != 2 || motors.shape(1) != e.nm)
@@ -606,7 +607,8 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
   need(mode_out, 1, "mode_out");
   need(within_out, 1, "within_out");
   need(rcond_out, 1, "rcond_out");
-  need(frames_out, k * 12, "frames_out");
+  need(positions_out, k * 3, "positions_out");
+  need(rotations_out, k * 9, "rotations_out");
   if (tangent_out) need(*tangent_out, e.nv * e.nm, "tangent_out");
   if (guesses) need(*guesses, e.nq, "guesses");
   const double *start = data_of(start_q, e.nq, "start_q");
@@ -620,7 +622,8 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
   int *md = mode_out.mutable_data();
   bool *wi = within_out.mutable_data();
   double *rc = rcond_out.mutable_data();
-  double *F = frames_out.mutable_data();
+  double *P = positions_out.mutable_data();  // (rows, frames, 3)
+  double *R = rotations_out.mutable_data();  // (rows, frames, 3, 3)
   double *TT = tangent_out ? tangent_out->mutable_data() : nullptr;
   const double *M = motors.data();
   const double *G = guesses ? guesses->data() : nullptr;
@@ -663,10 +666,9 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
     rc[i] = w.out.rcond;
     if (status != OK) return status;
     for (py::ssize_t f = 0; f < k; ++f) {
-      const SE3 &P = e.frame_placement(w, ids[(size_t)f]);
-      double *out = F + (i * k + f) * 12;
-      for (int a = 0; a < 3; ++a) out[a] = P.translation()[a];
-      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out + 3) = P.rotation();
+      const SE3 &X = e.frame_placement(w, ids[(size_t)f]);
+      Eigen::Map<Eigen::Vector3d>(P + (i * k + f) * 3) = X.translation();
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R + (i * k + f) * 9) = X.rotation();
     }
     if (TT) Eigen::Map<RowMatrixXd>(TT + i * e.nv * e.nm, e.nv, e.nm) = w.tangent;
     return status;
