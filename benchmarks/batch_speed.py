@@ -65,16 +65,20 @@ def measure(
     }
     outs = {name: mech.forward_kinematics_batch(rows, **o) for name, o in options.items()}
     # Interleaved rounds, the least time of each (the machine's contention only adds):
-    # every figure sees the same stretches of a shared machine's load.
+    # every figure sees the same stretches of a shared machine's load. Within a round each
+    # runs twice in a row and the second counts too: right after another configuration's
+    # work the caches hold that one's data (the loop's Python objects cost a 2-thread
+    # batch 10-15 %), so each figure is its own steady state, as in repeated use.
     best = dict.fromkeys(["loop", *options], math.inf)
     for _ in range(rounds):
         for name in best:
-            start = time.perf_counter()
-            if name == "loop":
-                loop()
-            else:
-                mech.forward_kinematics_batch(rows, **options[name])
-            best[name] = min(best[name], time.perf_counter() - start)
+            for _ in range(2):
+                start = time.perf_counter()
+                if name == "loop":
+                    loop()
+                else:
+                    mech.forward_kinematics_batch(rows, **options[name])
+                best[name] = min(best[name], time.perf_counter() - start)
     per_single = best["loop"] / n
     results = {name: (n / best[name], outs[name]) for name in options}
     print(f"\n{label}: {n} rows, nv {mech.model.nv}")
@@ -97,7 +101,7 @@ def claims(quick: bool = True) -> list[dict]:
     benchmarks/measured.py): scaling with 2 threads, and the batch against the loop."""
     double = rsrkit.load("rsr_double")
     rows = _rows(double, 2000 if quick else 5000, 0.3, 1)
-    r = measure("double layer, random rows (+-0.3 rad)", double, rows, 3 if quick else 7)
+    r = measure("double layer, random rows (+-0.3 rad)", double, rows, 2 if quick else 5)
     scaling = r["default, 2 threads"] / r["default, 1 thread"]
     versus = r["default (its own choice)"] / r["loop"]
     best = max(r["default, 1 thread"], r["default, 2 threads"], r["warm=True (a chain)"])
