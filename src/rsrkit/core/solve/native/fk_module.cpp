@@ -25,6 +25,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <system_error>
 #include <thread>
 
 namespace py = pybind11;
@@ -544,8 +545,9 @@ std::vector<std::unique_ptr<Workspace>> take_workspaces(PyEngine &e, int count) 
 }
 
 // work(workspace) on every workspace at once: the calling thread takes the first, one
-// std::thread each of the others; the first exception any of them throws is rethrown
-// once all have joined.
+// std::thread each of the others (as many as the system starts: the work is shared out
+// by `work` itself, so fewer threads only take longer); the first exception any of them
+// throws is rethrown once all have joined.
 template <class Work>
 void run_workers(std::vector<std::unique_ptr<Workspace>> &ws, const Work &work) {
   std::vector<std::exception_ptr> failed(ws.size());
@@ -558,7 +560,13 @@ void run_workers(std::vector<std::unique_ptr<Workspace>> &ws, const Work &work) 
   };
   std::vector<std::thread> pool;
   pool.reserve(ws.size());
-  for (size_t t = 1; t < ws.size(); ++t) pool.emplace_back(guarded, t);
+  for (size_t t = 1; t < ws.size(); ++t) {
+    try {
+      pool.emplace_back(guarded, t);
+    } catch (const std::system_error &) {  // no more threads: the started ones and this do it
+      break;
+    }
+  }
   guarded(0);
   for (auto &worker : pool) worker.join();
   for (auto &f : failed)
