@@ -202,13 +202,16 @@ def _rows(cl: ClosedLoopModel, motor_rows: object) -> np.ndarray:
             f"motor_rows must have shape (N, {m}) for the motors "
             f"{', '.join(cl.actuation.motors)}; got shape {rows.shape}"
         )
-    # motor_vector's rules, vectorised: it names the first bad row's problem.
-    bad = ~np.isfinite(rows).all(axis=1)
-    bad |= (np.abs(rows) > MAX_MAGNITUDE * cl.motors.units).any(axis=1)
+    # motor_vector's rules, vectorised (finite, within MAX_MAGNITUDE and, respected, the
+    # limits with their slack) as one interval per motor, which NaN is never inside;
+    # motor_vector names the first bad row's problem.
+    bound = MAX_MAGNITUDE * cl.motors.units
+    low, high = -bound, bound
     if cl.respect_limits:
-        lo, hi, limited = cl.motors.lower, cl.motors.upper, cl.motors.limited
-        slack = LIMIT_TOLERANCE * cl.motors.units
-        bad |= (limited & ((rows < lo - slack) | (rows > hi + slack))).any(axis=1)
+        limited, slack = cl.motors.limited, LIMIT_TOLERANCE * cl.motors.units
+        low = np.where(limited, np.maximum(cl.motors.lower - slack, low), low)
+        high = np.where(limited, np.minimum(cl.motors.upper + slack, high), high)
+    bad = ~((rows >= low) & (rows <= high)).all(axis=1)
     if bad.any():
         i = int(np.flatnonzero(bad)[0])
         try:
