@@ -681,6 +681,15 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
     if (TT) Eigen::Map<RowMatrixXd>(TT + i * e.nv * e.nm, e.nv, e.nm) = w.tangent;
     return status;
   };
+  // Where a row starts: the call's start, or a warm chain's last answer.
+  auto start_from = [](Request &r, const double *q, const double *tangent, int sign,
+                       const double *step, const double *correction) {
+    r.start_q = q;
+    r.start_tangent = tangent;
+    r.start_sign = sign;
+    r.last_step = step;
+    r.last_correction = correction;
+  };
   Request given;
   given.requested = requested;
   given.tol_length = tol_length;
@@ -688,13 +697,9 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
   given.max_iter = max_iter;
   given.check_singularity = check_singularity;
   given.keep_correction = warm;
-  given.start_q = start;
-  given.start_tangent = tangent0;
-  given.start_sign = start_sign;
-  given.last_step = step0;
-  given.last_correction = corr0;
   given.predict = predict;
   given.answer_tangent = warm || TT != nullptr;  // the chain starts from it, or it is returned
+  start_from(given, start, tangent0, start_sign, step0, corr0);
 
   if (warm) {
     py::gil_scoped_release release;
@@ -711,11 +716,8 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
       chain_step = w.out_step;
       chain_corr = w.out_correction;
       chained = true;
-      from.start_q = chain_q.data();
-      from.start_tangent = chain_T.data();
-      from.start_sign = chain_sign;
-      from.last_step = chain_step.data();
-      from.last_correction = chain_corr.data();
+      start_from(from, chain_q.data(), chain_T.data(), chain_sign, chain_step.data(),
+                 chain_corr.data());
       from.predict = false;
     }
   } else {
