@@ -353,7 +353,6 @@ class Simulator {
     return 1.0 / (norm * inv_ref_norm);
   }
 
-
   // Tp = J_p^-1 J_m (weighted rows) from the current factorisation, once per q.
   void passive_tangent() {
     if (tangent) return;

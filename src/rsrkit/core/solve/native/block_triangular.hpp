@@ -24,7 +24,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include "banded_lu.hpp"  // permutation_sign, lu_rcond, inverse_norm1_estimate
 

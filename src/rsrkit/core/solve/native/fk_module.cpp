@@ -639,7 +639,8 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
   // Each thread solves on a workspace of the pool (or a new one); the pool keeps what
   // the call took, up to kPoolHeld.
   const py::ssize_t useful = std::max<py::ssize_t>(1, (last - first) / kRowsPerThread);
-  const int workers = warm ? 1 : (int)std::clamp<py::ssize_t>(std::min(threads, useful), 1, kMaxThreads);
+  const int workers =
+      warm ? 1 : (int)std::clamp<py::ssize_t>(std::min(threads, useful), 1, kMaxThreads);
   std::vector<std::unique_ptr<Workspace>> taken = take_workspaces(e, workers);
   struct GiveBack {  // to the pool however the call ends
     PyEngine &e;
