@@ -162,21 +162,46 @@ def test_each_loop_agrees_with_pinocchio_s_constraint_dynamics(loop, single, sin
     assert worst < 1e-7 * scale  # measured 3.5e-10 x: the round-off of the differences
 
 
+@needs_native
+def test_the_compiled_loop_projects_cassie_as_python_s_full_path(cassie):
+    """Cassie's passive block is not square (32 passive freedoms on 30 rows of rank 22):
+    no light path; the compiled loop's full projection (the proximal closure solve, the
+    minimum-norm tangent) against Python's, its motors moved off home for 50 ms.
+
+    Its soft passive directions (sigma_r / sigma_1 ~ 1e-7) amplify round-off: Python's own
+    run from a start moved by 1e-15 ends 4.7e-10 away, the compiled loop 2.5e-10. A loop
+    that closed the loops by another corrector (the pseudo-inverse's Newton step, closed
+    too) ended 4e-7 away after 100 steps."""
+    home = cassie.motor_values(cassie.q0)
+    offset = np.random.default_rng(3).uniform(-0.05, 0.05, home.size)
+    reference = spline_reference([0.0, 0.05], np.vstack([home, home + offset]))
+    fast, slow = _both(cassie, reference, SimulationSettings(dt=5e-4), start=cassie.q0)
+    assert fast.native_steps == fast.torque.shape[0] == 100
+    assert slow.native_steps == 0
+    assert np.abs(fast.q[-1] - fast.q[0]).max() > 0.05  # rad: it moved
+    np.testing.assert_allclose(fast.q, slow.q, rtol=0, atol=5e-9)
+    np.testing.assert_allclose(
+        fast.torque, slow.torque, rtol=0, atol=1e-8 * np.abs(slow.torque).max()
+    )
+    np.testing.assert_allclose(fast.loop_drift, slow.loop_drift, rtol=0, atol=1e-14)
+    assert fast.loop_residual.max() < 1e-13 * cassie.scale
+
+
 def test_a_run_the_compiled_loop_does_not_hold_is_refused_in_one_line(cassie):
-    """Cassie's passive block has idle freedoms (32 passive, 30 rows): no light path."""
+    """The full projection asked for by name is the reference: it runs in Python."""
     from rsrkit.core.dynamics.projection import StateProjection
     from rsrkit.core.dynamics.simulation import ConstrainedDynamics
     from rsrkit.core.solve.closure import ClosureTolerance
 
-    settings = SimulationSettings()
+    settings = SimulationSettings(projection="full")
     dynamics = ConstrainedDynamics(cassie, settings)
-    projector = StateProjection(cassie, ClosureTolerance.relative(1e-13, cassie.scale), 1e-11)
+    tolerance = ClosureTolerance.relative(1e-13, cassie.scale)
+    projector = StateProjection(cassie, tolerance, 1e-11, "full")
     why = native.refusal(dynamics, projector, settings)
     if native.available():
-        assert why == (
-            "its passive block is not square (32 passive freedoms, 30 loop and coupling "
-            "rows): the light projection does not apply"
-        )
+        assert why == "the full projection runs in Python"
+        light = StateProjection(cassie, tolerance, 1e-11)
+        assert native.refusal(dynamics, light, SimulationSettings()) is None
     else:
         assert why == native.native_status()
     with native.python_only():

@@ -32,6 +32,7 @@ from ..solve.closure import ClosureTolerance
 from ..solve.conditioning import LU_RCOND_FLOOR, analyse_passive, lu_rcond
 
 __all__ = [
+    "FULL_ITERATIONS",
     "LIGHT_ITERATIONS",
     "LIGHT_MAX_STEP",
     "PROJECTION_PATHS",
@@ -43,6 +44,8 @@ PROJECTION_PATHS = ("light", "full")
 #: Newton steps the light path may take before it gives way to the full path (one is
 #: enough from the ~1e-10 m drift of a 1 ms step).
 LIGHT_ITERATIONS = 3
+#: Iteration budget of the full path's closure solve.
+FULL_ITERATIONS = 10
 #: Largest correction of one light step, in radians and in units of the mechanism's size
 #: for translations: beyond it the state was not nearly closed and the full path runs.
 LIGHT_MAX_STEP = 1e-4
@@ -164,7 +167,7 @@ class StateProjection:
         cl, solver = self.cl, self.cl.solver
         drift = solver.max_error(q)
         held = structure.held(cl, motor_values(cl, q))
-        closed = solver.solve(q, held, self.tolerance, max_iter=10)
+        closed = solver.solve(q, held, self.tolerance, max_iter=FULL_ITERATIONS)
         if not closed.converged and closed.residual > self.accept:
             raise ConvergenceError(
                 f"the projection of {cl.name} onto the closed loops failed at t = "

@@ -12,18 +12,21 @@ closed-loop tangent ([`rsrkit.core.dynamics.reduced`][] is its Python reference:
 accelerations as ``constraintDynamics`` to ~1e-13, without the KKT factorisation), and
 the light projection starts with chord steps on the previous state's factorisation
 (Newton from the integrated state, as Python, where they do not close the loops: the
-same closed configuration).
-Where the light projection cannot
-vouch for a step, the velocity is not finite or Pinocchio raises, the run stops before
-that step and Python redoes it on its own path (the full projection, its errors).
-``tests/test_simulation_native.py`` checks that both give the same trajectory.
+same closed configuration). A passive block that is not square (idle freedoms, such as
+Cassie's) has no light path: its projection is the full path's, on the FK engine's own
+corrector and tangent (the minimum-norm Newton step truncated at the generic rank, to
+first order the step of Python's proximal solve; the minimum-norm closed-loop tangent).
+Where the projection cannot vouch for a step, the velocity is not finite or Pinocchio
+raises, the run stops before that step and Python redoes it on its own path (the full
+projection, its errors). ``tests/test_simulation_native.py`` checks that both give the
+same trajectory.
 
 A run's loop (and the run's dynamics) goes back to a pool after the run ([`give_back`][])
 and the next run with the same settings takes it ([`borrow`][]) instead of building it.
 
-Runs the loop does not hold go to Python whole: the ``full`` projection, a passive block
-that is not square (the light path does not apply), motors whose velocity columns are
-not the passive structure's. ``RSRKIT_NATIVE=0`` turns it off; when it cannot be loaded,
+Runs the loop does not hold go to Python whole: the ``full`` projection asked for by
+name (the reference path), motors whose velocity columns are not the passive
+structure's. ``RSRKIT_NATIVE=0`` turns it off; when it cannot be loaded,
 [`native_status`][] says why and Python runs.
 """
 
@@ -109,11 +112,6 @@ def refusal(dynamics: Any, projector: Any, settings: Any) -> str | None:
         return "the full projection runs in Python"
     if cl.solver.rows == 0:
         return "no loop or coupling to hold"
-    if not (block.square and block.passive_v.size == cl.solver.rows):
-        return (
-            f"its passive block is not square ({block.passive_v.size} passive freedoms, "
-            f"{cl.solver.rows} loop and coupling rows): the light projection does not apply"
-        )
     if not np.array_equal(block.motor_v, cl.motors.v):
         return "the motors' velocity columns are not the passive structure's"
     return None
@@ -152,6 +150,8 @@ def simulator(
         "project": project,
         "tol_length": float(projector.tolerance.length),
         "tol_angle": float(projector.tolerance.angle),
+        "accept": float(projector.accept),
+        "singular_rcond": float(cl.singular_rcond),
         "G": np.asarray(dynamics.G, dtype=float).reshape(-1, cl.nv),
         "limit": np.asarray(limit, dtype=float),
         "max_step": np.asarray(projector.max_step, dtype=float),
@@ -211,6 +211,8 @@ def _build(cl: Any, dynamics: Any, block: Any, setup: dict) -> Any:
         [int(i) for i in m.v],
         [bool(c) for c in m.continuous],
         [int(i) for i in block.passive_v],
+        bool(block.square),
+        int(block.rank),
         float(cl.scale),
         setup,
     )

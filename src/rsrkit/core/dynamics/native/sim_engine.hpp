@@ -17,6 +17,11 @@
 //      from the closed-loop tangent. The passive block is factorised in its block
 //      lower-triangular form (setup_triangular_blocks) and its conditioning checked by a
 //      lower bound of its reciprocal condition number (rcond_lower); no allocation.
+//   3'. A passive block that is not square (idle freedoms: Cassie's 32 passive joints on 30
+//      rows of rank 22) has no light path; its projection is projection.py's full path
+//      (project_full): the proximal closure solve with the motors held (proximal.hpp,
+//      LoopSolver.solve's twin), then the minimum-norm closed-loop tangent of the FK
+//      engine (Engine::analyse, analyse_passive's twin) for the passive velocities.
 // Step 1 has a faster twin, the reduced dynamics (reduced.py is its Python reference):
 // on loops that are all 3d (with any couplings) and a square passive block, the
 // accelerations a = T a_m + s on the closed-loop tangent T = [I; -J_p^-1 J_m] of the
@@ -38,6 +43,7 @@
 #include <vector>
 
 #include "fk_engine.hpp"
+#include "proximal.hpp"
 
 #include "pinocchio/algorithm/constrained-dynamics.hpp"
 #include "pinocchio/algorithm/crba.hpp"
@@ -62,6 +68,7 @@ using ConstraintDatas = std::vector<ConstraintData>;
 
 // projection.py's constants (same names, same values).
 constexpr int LIGHT_ITERATIONS = 3;
+constexpr int FULL_ITERATIONS = 10;
 constexpr double LU_RCOND_FLOOR = 1e-6;
 
 // Why a run stopped before its last step (0: it did not).
@@ -75,9 +82,11 @@ struct Setup {
                                        // their constraint models)
   double mu = 1e-12, accuracy = 1e-12;  // ProximalSettings
   int max_iter = 10;
-  bool project = true;                 // the light projection after every step
+  bool project = true;                 // the projection after every step
   bool reduced = true;                 // the reduced dynamics where it applies
   double tol_length = 0.0, tol_angle = 0.0;  // its closure tolerance (absolute)
+  double accept = 0.0;                 // the full path's largest residual accepted when its
+                                       // solve stops short of the tolerance (absolute)
   MatrixXd G;                          // coupling rows (couplings x nv)
   VectorXd limit;                      // per motor: effort limit (inf: none)
   VectorXd max_step;                   // per passive v: LIGHT_MAX_STEP in its units
@@ -100,6 +109,7 @@ class Simulator {
   Index nq, nv, nm, np, ng, loop_rows;
   IndexVector motor_v, passive_v;
   bool continuous = false;
+  bool full = false;  // the passive block is not square: the full projection (project_full)
   Data dyn, kinematics;  // one for the dynamics, one for the projection's Jacobians
   Data red;              // the reduced dynamics' crba and nonLinearEffects
   bool use_reduced = false;  // every loop 3d and setup.reduced
@@ -135,11 +145,16 @@ class Simulator {
   // The structural pattern of Jp by column (its rows that can be nonzero; J is exactly zero
   // elsewhere): what rcond_lower reads. Empty: read the whole block.
   std::vector<IndexVector> pattern;
+  // The full projection's closure solve, and the FK engine's workspace for its tangent.
+  rsrkit_native::ProximalClosure closure;
+  rsrkit_native::Workspace analysis;
+  MatrixXd full_tangent;
 
   Simulator(const Model &model, rsrkit_native::Spec spec, const ConstraintModels &cms,
             Setup s)
       : kin(model, std::move(spec)), constraints(cms), setup(std::move(s)), dyn(model),
-        kinematics(model), red(model), prox(setup.accuracy, setup.mu, setup.max_iter) {
+        kinematics(model), red(model), prox(setup.accuracy, setup.mu, setup.max_iter),
+        closure(kin, kin.spec.motor_v), analysis(model) {
     nq = model.nq;
     nv = model.nv;
     nm = kin.nm;
@@ -157,7 +172,7 @@ class Simulator {
     if (setup.limit.size() != nm) throw std::invalid_argument("limit must have one per motor");
     if (setup.max_step.size() != np)
       throw std::invalid_argument("max_step must have one per passive velocity");
-    if (kin.rows != np) throw std::invalid_argument("the passive block must be square");
+    full = !kin.spec.square || kin.rows != np;
     motor_v = kin.spec.motor_v;
     passive_v = kin.spec.passive_v;
     for (char c : kin.spec.motor_continuous) continuous = continuous || c;
@@ -165,7 +180,7 @@ class Simulator {
     pinocchio::initConstraintDynamics(model, dyn, constraints, constraint_datas);
     // on the closed states of the projection only: off them (Baumgarte alone, drift ~1e-9)
     // its tangent, the FK engine's, and Pinocchio's constraint rows differ by O(drift)
-    use_reduced = setup.reduced && setup.project;
+    use_reduced = setup.reduced && setup.project && !full;
     for (const auto &cm : constraints)
       use_reduced = use_reduced && cm.type == pinocchio::CONTACT_3D;
     T.setZero(nv, nm);
@@ -212,6 +227,8 @@ class Simulator {
     GXg.resize(ng, ng);
     rhs.resize(ng, 1 + 2 * nm);
     mu_c.resize(ng, 1 + 2 * nm);
+    kin.prepare(analysis);
+    full_tangent.setZero(nv, nm);
   }
 
   // The block lower-triangular form of the passive block from its structural pattern (the
@@ -559,6 +576,32 @@ class Simulator {
     return true;
   }
 
+  // The full projection of (q, v) in place (projection.py's full path; file comment, 3'):
+  // false where Python must redo the step (its errors): the solve neither converged nor
+  // stopped within `accept`, or the passive block is near singular (sigma_r / sigma_1 of
+  // the weighted block with unit columns at most the mechanism's singular_rcond, below
+  // which its forward kinematics refuses a pose; Python's path raises only at 0).
+  bool project_full(VectorXd &q, VectorXd &v, double &drift, double &residual) {
+    double gap, angle;
+    pinocchio::forwardKinematics(kin.model, kinematics, q);
+    kin.residuals(kinematics, q, r);
+    errors(gap, angle);
+    drift = std::max(gap, angle);
+    compute_held(q);
+    const rsrkit_native::Judged solved = closure.solve(
+        q, kin.spec.motor_q, held, {setup.tol_length, setup.tol_angle}, FULL_ITERATIONS);
+    if (!solved.converged && !(solved.residual() <= setup.accept)) return false;
+    analysis.J = closure.J;
+    int sign = 0;
+    kin.analyse(analysis, full_tangent, rcond_p, sign);
+    if (!(rcond_p > kin.spec.singular_rcond)) return false;
+    for (Index c = 0; c < nm; ++c) vm[c] = v[motor_v[c]];
+    v.noalias() = full_tangent * vm;
+    q = closure.q;
+    residual = solved.residual();
+    return true;
+  }
+
   // Steps k0 .. k1 - 1 from (q, v) at step k0 (q, v updated in place). Row-major outputs:
   // qs (steps + 1, nq), torque (steps, nm), drift and residual (steps + 1); references
   // ref, v_ref, a_ref (steps + 1, nm).
@@ -612,7 +655,7 @@ class Simulator {
       double d = 0.0, res = 0.0;
       if (setup.project) {
         const auto tick = clock::now();
-        const bool ok = project(q_next, v, d, res);
+        const bool ok = full ? project_full(q_next, v, d, res) : project(q_next, v, d, res);
         out.projection_seconds += std::chrono::duration<double>(clock::now() - tick).count();
         if (!ok) {
           v = v_start;

@@ -55,8 +55,8 @@ std::unique_ptr<Simulator> make(py::handle model, py::handle constraints,
                                 const std::vector<long long> &motor_q,
                                 const std::vector<long long> &motor_v,
                                 const std::vector<bool> &motor_continuous,
-                                const std::vector<long long> &passive_v, double scale,
-                                py::dict setup) {
+                                const std::vector<long long> &passive_v, bool square,
+                                long long rank, double scale, py::dict setup) {
   boost::python::extract<const Model &> ex(model.ptr());
   if (!ex.check()) throw std::invalid_argument("model must be a pin.Model");
   boost::python::extract<const ConstraintModels &> cx(constraints.ptr());
@@ -72,6 +72,9 @@ std::unique_ptr<Simulator> make(py::handle model, py::handle constraints,
   spec.motor_v = indices(motor_v);
   for (bool c : motor_continuous) spec.motor_continuous.push_back(c);
   spec.passive_v = indices(passive_v);
+  spec.square = square;  // not square: the full projection (Engine::correct, analyse)
+  spec.rank = (Index)rank;
+  spec.singular_rcond = setup["singular_rcond"].cast<double>();
   spec.scale = scale;
   // what the forward-kinematics engine checks but the step does not use
   const Index nm = (Index)motor_v.size();
@@ -80,7 +83,6 @@ std::unique_ptr<Simulator> make(py::handle model, py::handle constraints,
   spec.motor_hi = VectorXd::Constant(nm, INFINITY);
   spec.motor_limited.assign((size_t)nm, 0);
   spec.motor_bound = VectorXd::Constant(nm, INFINITY);
-  spec.rank = (Index)passive_v.size();
   spec.velocity_units = VectorXd::Ones(m.nv);
   spec.q_home = pinocchio::neutral(m);
   spec.home_tangent = MatrixXd::Zero(m.nv, nm);
@@ -97,6 +99,7 @@ std::unique_ptr<Simulator> make(py::handle model, py::handle constraints,
   if (setup.contains("reduced")) s.reduced = setup["reduced"].cast<bool>();
   s.tol_length = setup["tol_length"].cast<double>();
   s.tol_angle = setup["tol_angle"].cast<double>();
+  s.accept = setup["accept"].cast<double>();
   s.G = setup["G"].cast<MatrixXd>();
   s.limit = setup["limit"].cast<VectorXd>();
   s.max_step = setup["max_step"].cast<VectorXd>();
@@ -142,10 +145,14 @@ PYBIND11_MODULE(_sim_engine, m) {
   py::class_<Simulator>(m, "Simulator")
       .def(py::init(&make), py::arg("model"), py::arg("constraints"), py::arg("loops"),
            py::arg("couplings"), py::arg("motor_q"), py::arg("motor_v"),
-           py::arg("motor_continuous"), py::arg("passive_v"), py::arg("scale"),
+           py::arg("motor_continuous"), py::arg("passive_v"), py::arg("square"),
+           py::arg("rank"), py::arg("scale"),
            py::arg("setup"))
       .def_readonly("nq", &Simulator::nq)
       .def_readonly("nv", &Simulator::nv)
+      .def_readonly("full", &Simulator::full,
+                    "whether the projection is the full path's (a passive block that is not "
+                    "square: the closure solve and the minimum-norm tangent)")
       .def_readonly("reduced", &Simulator::use_reduced,
                     "whether the reduced dynamics replaces constraintDynamics (3d loops)")
       .def_readonly("reduced_steps", &Simulator::reduced_steps,
@@ -155,7 +162,8 @@ PYBIND11_MODULE(_sim_engine, m) {
                     "projections of the run closed by chord steps on the previous factorisation")
       .def_readonly("rcond", &Simulator::rcond_p,
                     "the last projected state's lower bound of the weighted passive block's "
-                    "reciprocal 1-norm condition number (the light path's check)")
+                    "reciprocal 1-norm condition number (the light path's check), or its "
+                    "sigma_r / sigma_1 (the full path's)")
       .def_readonly("rcond_refreshes", &Simulator::rcond_refreshes,
                     "states of the run where that bound was computed exactly (its reference moved)")
       .def_property_readonly(

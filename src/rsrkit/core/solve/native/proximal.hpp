@@ -1,0 +1,172 @@
+// proximal.hpp -- LoopSolver.solve (closure.py's proximal corrector) in C++, held joints
+// kept: the closure solve of projection.py's full path.
+//
+// Step for step the Python solver: each iteration factors the KKT matrix
+// [[-mu I, J], [J^T, M]] with Pinocchio's ConstraintCholeskyDecomposition for the metric
+// M = diag(RHO on free joints, HELD_WEIGHT on held ones), the constraint models the
+// point and frame anchors of the loops (loops.py's constraint_models, rebuilt here from the
+// same joints and placements), adds the coupling rows exactly by a Schur complement, and
+// moves q along the step by the backtracking line search of the forward-kinematics engine's
+// merit (its residuals are the anchors' position errors: c1Mc2's translation, log6). The
+// step is the minimum-norm one in that metric, so idle freedoms and redundant rows need no
+// special case; on a passive block with soft directions (Cassie's sigma_r / sigma_1 ~
+// 1e-7) the proximal term keeps it from the long Newton step a truncated pseudo-inverse
+// would take: the configuration Python's full path reaches, not another closed one.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "fk_engine.hpp"
+
+#include "pinocchio/algorithm/constraint-cholesky.hpp"
+#include "pinocchio/algorithm/jacobian.hpp"
+#include "pinocchio/constraints.hpp"
+
+namespace rsrkit_native {
+
+class ProximalClosure {
+ public:
+  // LoopSolver's constants (same names, same values).
+  static constexpr double RHO = 1e-3;
+  static constexpr double HELD_WEIGHT = 1e9;
+  static constexpr double MU = 1e-10;
+
+  using ConstraintModels = std::vector<pinocchio::ConstraintModel>;
+  using ConstraintDatas = std::vector<pinocchio::ConstraintData>;
+
+  // The loops of `kin` (its Spec) as anchor constraints on its model; `held_v`: the v
+  // columns of the held joints (the metric's heavy entries).
+  ProximalClosure(const Engine &kin, const IndexVector &held_v) : kin_(kin), data(kin.model) {
+    const Model &model = kin.model;
+    for (const Loop &l : kin.spec.loops) {
+      if (l.six)
+        models_.emplace_back(pinocchio::FrameAnchorConstraintModel(
+            model, (pinocchio::JointIndex)l.joint_a, l.placement_a,
+            (pinocchio::JointIndex)l.joint_b, l.placement_b));
+      else
+        models_.emplace_back(pinocchio::PointAnchorConstraintModel(
+            model, (pinocchio::JointIndex)l.joint_a, l.placement_a,
+            (pinocchio::JointIndex)l.joint_b, l.placement_b));
+      datas_.push_back(models_.back().createData());
+    }
+    nc_ = kin.loop_rows;
+    ng_ = (Index)kin.spec.couplings.size();
+    const Index nv = model.nv;
+    data.M.setZero(nv, nv);
+    data.M.diagonal().setConstant(RHO);
+    for (Index i : held_v) data.M(i, i) = HELD_WEIGHT;
+    C_.setZero(ng_, nv);
+    Index k = 0;
+    for (const Coupling &c : kin.spec.couplings) {
+      C_(k, c.follower_v) += 1.0;
+      C_(k, c.leader_v) -= c.multiplier;
+      ++k;
+    }
+    if (!models_.empty()) kkt_.emplace(model, data, models_, datas_);
+    rhs_.setZero(nc_ + nv, 1 + ng_);
+    rhs_.bottomRightCorner(nv, ng_) = -C_.transpose();
+    y_.setZero(nc_);
+    r.resize(kin.rows);
+    r_try.resize(kin.rows);
+    q.resize(model.nq);
+    q_try.resize(model.nq);
+    dv.resize(nv);
+    dv_alpha.resize(nv);
+    J.setZero(kin.rows, nv);
+  }
+
+  // Close the loops from q0 with the joints at q indices `held_q` fixed at `held`, at most
+  // max_iter iterations: the answer in q, its residual in r and its exact constraint
+  // Jacobian (Engine::jacobian) in J. data holds the answer's joint Jacobians.
+  Judged solve(const VectorXd &q0, const IndexVector &held_q, const VectorXd &held,
+               const Tolerance &tol, int max_iter) {
+    const Model &model = kin_.model;
+    const Index nv = model.nv;
+    q = q0;
+    hold(q, held_q, held);
+    evaluate(q, r);
+    double merit = kin_.merit(r);
+    y_.setZero();
+    int it = 0;
+    while (!kin_.closed(r, tol) && it < max_iter) {
+      ++it;
+      if (kkt_) {
+        kkt_->compute(model, data, models_, datas_, MU);
+        z_ = rhs_;
+        z_.col(0).head(nc_) = -r.head(nc_) - MU * y_;
+        kkt_->solveInPlace(z_);
+      } else {  // couplings only: the metric alone is the KKT matrix
+        z_.setZero(nc_ + nv, 1 + ng_);
+        z_.rightCols(ng_) = rhs_.rightCols(ng_).cwiseQuotient(
+            data.M.diagonal().replicate(1, ng_));
+      }
+      if (ng_) {
+        S_.noalias() = C_ * z_.bottomRightCorner(nv, ng_);
+        nu_ = -r.tail(ng_);
+        nu_.noalias() -= C_ * z_.col(0).tail(nv);
+        lu_.compute(S_);
+        nu_ = lu_.solve(nu_).eval();
+        z_.col(0).noalias() += z_.rightCols(ng_) * nu_;
+      }
+      dv = z_.col(0).tail(nv);
+      merit = line_search(held_q, held, merit);
+      y_ = z_.col(0).head(nc_);
+    }
+    Judged j;
+    kin_.errors(r, j.gap, j.angle);
+    j.iterations = it;
+    j.converged = j.gap <= tol.length && j.angle <= tol.angle;
+    kin_.jacobian(data, J);
+    return j;
+  }
+
+  Data data;  // the metric in data.M (never overwritten: no crba here)
+  VectorXd q, r, r_try, q_try, dv, dv_alpha;
+  MatrixXd J;
+
+ private:
+  static void hold(VectorXd &x, const IndexVector &held_q, const VectorXd &held) {
+    for (Index i = 0; i < held.size(); ++i) x[held_q[i]] = held[i];
+  }
+
+  // LoopSolver._evaluate: residuals at x, the joint Jacobians and anchors left in data.
+  void evaluate(const VectorXd &x, VectorXd &res) {
+    pinocchio::computeJointJacobians(kin_.model, data, x);
+    for (size_t k = 0; k < models_.size(); ++k) models_[k].calc(kin_.model, data, datas_[k]);
+    kin_.residuals(data, x, res);
+  }
+
+  // LoopSolver._line_search from q along dv (Armijo, halving down to MIN_STEP), the held
+  // joints reset at every trial; q, r move to the accepted trial. Returns its merit.
+  double line_search(const IndexVector &held_q, const VectorXd &held, double merit) {
+    double alpha = 1.0;
+    while (true) {
+      if (alpha == 1.0)
+        dv_alpha = dv;
+      else
+        dv_alpha = alpha * dv;
+      pinocchio::integrate(kin_.model, q, dv_alpha, q_try);
+      hold(q_try, held_q, held);
+      evaluate(q_try, r_try);
+      const double m_try = kin_.merit(r_try);
+      if (m_try < merit * (1.0 - ARMIJO * alpha) || m_try == 0.0 || alpha < MIN_STEP) {
+        q.swap(q_try);
+        r.swap(r_try);
+        return m_try;
+      }
+      alpha *= 0.5;
+    }
+  }
+
+  const Engine &kin_;
+  ConstraintModels models_;
+  ConstraintDatas datas_;
+  std::optional<pinocchio::ConstraintCholeskyDecomposition> kkt_;
+  Index nc_ = 0, ng_ = 0;
+  MatrixXd C_, rhs_, z_, S_;
+  VectorXd y_, nu_;
+  Eigen::PartialPivLU<MatrixXd> lu_;
+};
+
+}  // namespace rsrkit_native
