@@ -1,25 +1,28 @@
 // proximal.hpp -- LoopSolver.solve (closure.py's proximal corrector) in C++, held joints
 // kept: the closure solve of projection.py's full path.
 //
-// Step for step the Python solver: each iteration factors the KKT matrix
-// [[-mu I, J], [J^T, M]] with Pinocchio's ConstraintCholeskyDecomposition for the metric
-// M = diag(RHO on free joints, HELD_WEIGHT on held ones), the constraint models the
-// point and frame anchors of the loops (loops.py's constraint_models, rebuilt here from the
-// same joints and placements), adds the coupling rows exactly by a Schur complement, and
-// moves q along the step by the backtracking line search of the forward-kinematics engine's
-// merit (its residuals are the anchors' position errors: c1Mc2's translation, log6). The
-// step is the minimum-norm one in that metric, so idle freedoms and redundant rows need no
-// special case; on a passive block with soft directions (Cassie's sigma_r / sigma_1 ~
-// 1e-7) the proximal term keeps it from the long Newton step a truncated pseudo-inverse
-// would take: the configuration Python's full path reaches, not another closed one.
+// Step for step the Python solver: each iteration solves the KKT system
+// [[-mu I, J], [J^T, M]] (Pinocchio's ConstraintCholeskyDecomposition in Python) for the
+// metric M = diag(RHO on free joints, HELD_WEIGHT on held ones), J the Jacobian of the
+// loops' point and frame anchor constraints (loops.py's constraint_models, rebuilt here from
+// the same joints and placements, Pinocchio's own `jacobian`), adds the coupling rows
+// exactly by a Schur complement, and moves q along the step by the backtracking line
+// search of the forward-kinematics engine's merit (its residuals are the anchors' position
+// errors: c1Mc2's translation, log6). M being diagonal, the KKT solve is its Schur
+// complement: (J M^-1 J^T + mu I) a = J M^-1 r_v - r_c, b = M^-1 (r_v - J^T a), the
+// arithmetic Pinocchio's factorisation does for a diagonal M (its tree part is then the
+// diagonal itself, its Delassus block J M^-1 J^T), without its sparsity bookkeeping: a
+// sixth of its instructions on Cassie. The step is the minimum-norm one in that metric, so
+// idle freedoms and redundant rows need no special case; on a passive block with soft
+// directions (Cassie's sigma_r / sigma_1 ~ 1e-7) the proximal term keeps it from the long
+// Newton step a truncated pseudo-inverse would take: the configuration Python's full path
+// reaches, not another closed one.
 #pragma once
 
-#include <optional>
 #include <vector>
 
 #include "fk_engine.hpp"
 
-#include "pinocchio/algorithm/constraint-cholesky.hpp"
 #include "pinocchio/algorithm/jacobian.hpp"
 #include "pinocchio/constraints.hpp"
 
@@ -63,9 +66,15 @@ class ProximalClosure {
       C_(k, c.leader_v) -= c.multiplier;
       ++k;
     }
-    if (!models_.empty()) kkt_.emplace(model, data, models_, datas_);
-    rhs_.setZero(nc_ + nv, 1 + ng_);
-    rhs_.bottomRightCorner(nv, ng_) = -C_.transpose();
+    m_inv_ = data.M.diagonal().cwiseInverse();
+    Jc_.setZero(nc_, nv);
+    W_.resize(nc_, nv);
+    delassus_.resize(nc_, nc_);
+    forces_v_ = -(m_inv_.asDiagonal() * C_.transpose());  // b of the coupling columns, J = 0
+    a0_.resize(nc_);
+    b0_.resize(nv);
+    af_.resize(nc_, ng_);
+    bf_.resize(nv, ng_);
     y_.setZero(nc_);
     r.resize(kin.rows);
     r_try.resize(kin.rows);
@@ -91,27 +100,19 @@ class ProximalClosure {
     int it = 0;
     while (!kin_.closed(r, tol) && it < max_iter) {
       ++it;
-      if (kkt_) {
-        kkt_->compute(model, data, models_, datas_, MU);
-        z_ = rhs_;
-        z_.col(0).head(nc_) = -r.head(nc_) - MU * y_;
-        kkt_->solveInPlace(z_);
-      } else {  // couplings only: the metric alone is the KKT matrix
-        z_.setZero(nc_ + nv, 1 + ng_);
-        z_.rightCols(ng_) = rhs_.rightCols(ng_).cwiseQuotient(
-            data.M.diagonal().replicate(1, ng_));
-      }
+      schur_step(r.head(nc_));
       if (ng_) {
-        S_.noalias() = C_ * z_.bottomRightCorner(nv, ng_);
+        S_.noalias() = C_ * bf_;
         nu_ = -r.tail(ng_);
-        nu_.noalias() -= C_ * z_.col(0).tail(nv);
+        nu_.noalias() -= C_ * b0_;
         lu_.compute(S_);
         nu_ = lu_.solve(nu_).eval();
-        z_.col(0).noalias() += z_.rightCols(ng_) * nu_;
+        a0_.noalias() += af_ * nu_;
+        b0_.noalias() += bf_ * nu_;
       }
-      dv = z_.col(0).tail(nv);
+      dv = b0_;
       merit = line_search(held_q, held, merit);
-      y_ = z_.col(0).head(nc_);
+      y_ = a0_;
     }
     Judged j;
     kin_.errors(r, j.gap, j.angle);
@@ -128,6 +129,40 @@ class ProximalClosure {
  private:
   static void hold(VectorXd &x, const IndexVector &held_q, const VectorXd &held) {
     for (Index i = 0; i < held.size(); ++i) x[held_q[i]] = held[i];
+  }
+
+  // The KKT solve of one iteration (file comment) at the anchors' state in data: the step
+  // (a0, b0) for the right-hand side (-e - mu y, 0), and (af, bf) for (0, -C^T), the
+  // responses to the coupling forces.
+  template <typename Residual>
+  void schur_step(const Residual &e) {
+    const Model &model = kin_.model;
+    if (nc_ == 0) {  // couplings only: the metric alone is the KKT matrix
+      b0_.setZero();
+      bf_ = forces_v_;
+      return;
+    }
+    Index row = 0;
+    for (size_t k = 0; k < models_.size(); ++k) {
+      const Index n = models_[k].residualSize();
+      models_[k].jacobian(model, data, datas_[k], Jc_.middleRows(row, n));
+      row += n;
+    }
+    W_.noalias() = Jc_ * m_inv_.asDiagonal();
+    delassus_.noalias() = W_ * Jc_.transpose();
+    delassus_.diagonal().array() += MU;
+    llt_.compute(delassus_);
+    a0_ = e + MU * y_;
+    llt_.solveInPlace(a0_);
+    b0_.noalias() = -(Jc_.transpose() * a0_);
+    b0_.array() *= m_inv_.array();
+    if (ng_) {
+      af_.noalias() = W_ * (-C_.transpose());
+      llt_.solveInPlace(af_);
+      bf_ = -C_.transpose();
+      bf_.noalias() -= Jc_.transpose() * af_;
+      bf_ = m_inv_.asDiagonal() * bf_;
+    }
   }
 
   // LoopSolver._evaluate: residuals at x, the joint Jacobians and anchors left in data.
@@ -162,10 +197,10 @@ class ProximalClosure {
   const Engine &kin_;
   ConstraintModels models_;
   ConstraintDatas datas_;
-  std::optional<pinocchio::ConstraintCholeskyDecomposition> kkt_;
   Index nc_ = 0, ng_ = 0;
-  MatrixXd C_, rhs_, z_, S_;
-  VectorXd y_, nu_;
+  VectorXd m_inv_, y_, nu_, a0_, b0_;
+  MatrixXd C_, Jc_, W_, delassus_, forces_v_, af_, bf_, S_;
+  Eigen::LLT<MatrixXd> llt_;
   Eigen::PartialPivLU<MatrixXd> lu_;
 };
 
