@@ -5,8 +5,9 @@ Run: python benchmarks/simulation_speed.py [--dt S] [--duration S] [--robots NAM
 For each robot, measured side by side in one process at the same time step dt (default
 0.5 ms, the MJCF export's default):
 - rsrkit native: ``track`` with the compiled loop (rsrkit.core.dynamics.native):
-  Pinocchio's constraintDynamics, the computed-torque controller and the light
-  projection, per step;
+  Pinocchio's constraintDynamics (or the reduced dynamics on 3d loops), the
+  computed-torque controller and the projection (the light path, or the full one where
+  the passive block is not square, as Cassie's), per step;
 - rsrkit Python: the same run on the Python loop (``native.python_only``);
 - MuJoCo: ``mj_step`` on the MJCF rsrkit exports for the same mechanism (``export_mjcf``,
   timestep dt), its position servos fed the same motor reference every step; the cost
