@@ -187,21 +187,33 @@ def test_the_compiled_loop_projects_cassie_as_python_s_full_path(cassie):
     assert fast.loop_residual.max() < 1e-13 * cassie.scale
 
 
-def test_a_run_the_compiled_loop_does_not_hold_is_refused_in_one_line(cassie):
-    """The full projection asked for by name is the reference: it runs in Python."""
+@needs_native
+@pytest.mark.parametrize("name", ["single", "double"])
+def test_the_compiled_loop_runs_the_full_projection_as_python_does(name, request):
+    """``projection="full"`` in C++ (the proximal closure solve, on the double layer with
+    its three coupling rows by the Schur complement; the minimum-norm tangent) against
+    Python's full path, step for step."""
+    mech = request.getfixturevalue(name)
+    inputs = request.getfixturevalue(f"{name}_window")
+    fast, slow = _both(mech, inputs, SimulationSettings(projection="full"))
+    _same(fast, slow, np.abs(slow.torque).max())
+    assert fast.native_steps == fast.torque.shape[0]
+    assert fast.loop_residual.max() < 1e-13 * mech.closed_loop.scale
+
+
+def test_a_run_the_compiled_loop_does_not_hold_is_refused_in_one_line():
+    """An open chain has no loop to hold: the Python loop runs it, and says why."""
     from rsrkit.core.dynamics.projection import StateProjection
     from rsrkit.core.dynamics.simulation import ConstrainedDynamics
     from rsrkit.core.solve.closure import ClosureTolerance
 
-    settings = SimulationSettings(projection="full")
-    dynamics = ConstrainedDynamics(cassie, settings)
-    tolerance = ClosureTolerance.relative(1e-13, cassie.scale)
-    projector = StateProjection(cassie, tolerance, 1e-11, "full")
+    arm = rsrkit.load_example_robot("ur5")
+    settings = SimulationSettings()
+    dynamics = ConstrainedDynamics(arm, settings)
+    projector = StateProjection(arm, ClosureTolerance.relative(1e-13, arm.scale), 1e-11)
     why = native.refusal(dynamics, projector, settings)
     if native.available():
-        assert why == "the full projection runs in Python"
-        light = StateProjection(cassie, tolerance, 1e-11)
-        assert native.refusal(dynamics, light, SimulationSettings()) is None
+        assert why == "no loop or coupling to hold"
     else:
         assert why == native.native_status()
     with native.python_only():

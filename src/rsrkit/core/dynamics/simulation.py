@@ -34,9 +34,9 @@ The steps run in C++ when the compiled loop is there and takes the run
 ([`rsrkit.core.dynamics.native`][]: the same step, its accelerations from Pinocchio's
 ``constraintDynamics`` on the same constraint models or, on projected 3d loops, from the
 reduced dynamics that agrees with it to ~1e-13 ([`rsrkit.core.dynamics.reduced`][]), the
-light projection); a step it cannot vouch for is redone
-here, and this Python loop stays the reference (``RSRKIT_NATIVE=0``, or
-``native.python_only()``, runs it alone).
+light or the full projection); a step it cannot vouch for is redone here, and this Python
+loop stays the reference (``RSRKIT_NATIVE=0``, or ``native.python_only()``, runs it
+alone).
 """
 
 from __future__ import annotations

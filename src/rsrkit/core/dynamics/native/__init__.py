@@ -13,9 +13,9 @@ accelerations as ``constraintDynamics`` to ~1e-13, without the KKT factorisation
 the light projection starts with chord steps on the previous state's factorisation
 (Newton from the integrated state, as Python, where they do not close the loops: the
 same closed configuration). A passive block that is not square (idle freedoms, such as
-Cassie's) has no light path: its projection is the full path's, on the FK engine's own
-corrector and tangent (the minimum-norm Newton step truncated at the generic rank, to
-first order the step of Python's proximal solve; the minimum-norm closed-loop tangent).
+Cassie's) has no light path: its projection, and that of a run asking for the ``full``
+one, is the full path's in C++ (the proximal closure solve, ``proximal.hpp``, twin of
+``LoopSolver.solve``; the FK engine's minimum-norm closed-loop tangent).
 Where the projection cannot vouch for a step, the velocity is not finite or Pinocchio
 raises, the run stops before that step and Python redoes it on its own path (the full
 projection, its errors). ``tests/test_simulation_native.py`` checks that both give the
@@ -24,10 +24,9 @@ same trajectory.
 A run's loop (and the run's dynamics) goes back to a pool after the run ([`give_back`][])
 and the next run with the same settings takes it ([`borrow`][]) instead of building it.
 
-Runs the loop does not hold go to Python whole: the ``full`` projection asked for by
-name (the reference path), motors whose velocity columns are not the passive
-structure's. ``RSRKIT_NATIVE=0`` turns it off; when it cannot be loaded,
-[`native_status`][] says why and Python runs.
+Runs the loop does not hold go to Python whole: no loop or coupling to hold, motors
+whose velocity columns are not the passive structure's. ``RSRKIT_NATIVE=0`` turns it
+off; when it cannot be loaded, [`native_status`][] says why and Python runs.
 """
 
 from __future__ import annotations
@@ -108,8 +107,6 @@ def refusal(dynamics: Any, projector: Any, settings: Any) -> str | None:
         return native_status()
     cl = dynamics.cl
     block = projector.block
-    if settings.uses_projection and settings.projection != "light":
-        return "the full projection runs in Python"
     if cl.solver.rows == 0:
         return "no loop or coupling to hold"
     if not np.array_equal(block.motor_v, cl.motors.v):
@@ -148,6 +145,7 @@ def simulator(
         "accuracy": float(settings.proximal_accuracy),
         "max_iter": int(settings.proximal_max_iter),
         "project": project,
+        "full": settings.projection == "full",
         "tol_length": float(projector.tolerance.length),
         "tol_angle": float(projector.tolerance.angle),
         "accept": float(projector.accept),

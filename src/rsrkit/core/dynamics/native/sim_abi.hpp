@@ -2,8 +2,8 @@
 // its compiled module _sim_engine (sim_module.cpp): the Simulator's constructor and run
 // arguments and the attributes Python reads (2: reduced, reduced_steps, chord_steps and
 // the setup key "reduced"; 3: rcond, rcond_refreshes, passive_blocks; 4: the
-// constructor's square and rank, the setup keys "accept" and
-// "singular_rcond", full). Bump the number whenever
+// constructor's square and rank, the setup keys "accept",
+// "singular_rcond" and "full", full). Bump the number whenever
 // either side changes; the Python side reads it from this file (rsrkit._native.header_abi)
 // and refuses a module built with another number.
 #pragma once

@@ -18,8 +18,8 @@
 //      lower-triangular form (setup_triangular_blocks) and its conditioning checked by a
 //      lower bound of its reciprocal condition number (rcond_lower); no allocation.
 //   3'. A passive block that is not square (idle freedoms: Cassie's 32 passive joints on 30
-//      rows of rank 22) has no light path; its projection is projection.py's full path
-//      (project_full): the proximal closure solve with the motors held (proximal.hpp,
+//      rows of rank 22) has no light path; its projection, and that of a run asking for
+//      the full projection by name, is projection.py's full path (project_full): the proximal closure solve with the motors held (proximal.hpp,
 //      LoopSolver.solve's twin), then the minimum-norm closed-loop tangent of the FK
 //      engine (Engine::analyse, analyse_passive's twin) for the passive velocities.
 // Step 1 has a faster twin, the reduced dynamics (reduced.py is its Python reference):
@@ -83,6 +83,7 @@ struct Setup {
   double mu = 1e-12, accuracy = 1e-12;  // ProximalSettings
   int max_iter = 10;
   bool project = true;                 // the projection after every step
+  bool full = false;                   // the full projection asked for (else: the light)
   bool reduced = true;                 // the reduced dynamics where it applies
   double tol_length = 0.0, tol_angle = 0.0;  // its closure tolerance (absolute)
   double accept = 0.0;                 // the full path's largest residual accepted when its
@@ -109,7 +110,7 @@ class Simulator {
   Index nq, nv, nm, np, ng, loop_rows;
   IndexVector motor_v, passive_v;
   bool continuous = false;
-  bool full = false;  // the passive block is not square: the full projection (project_full)
+  bool full = false;  // the full projection (project_full): asked for, or no light path
   Data dyn, kinematics;  // one for the dynamics, one for the projection's Jacobians
   Data red;              // the reduced dynamics' crba and nonLinearEffects
   bool use_reduced = false;  // every loop 3d and setup.reduced
@@ -172,7 +173,7 @@ class Simulator {
     if (setup.limit.size() != nm) throw std::invalid_argument("limit must have one per motor");
     if (setup.max_step.size() != np)
       throw std::invalid_argument("max_step must have one per passive velocity");
-    full = !kin.spec.square || kin.rows != np;
+    full = setup.full || !kin.spec.square || kin.rows != np;
     motor_v = kin.spec.motor_v;
     passive_v = kin.spec.passive_v;
     for (char c : kin.spec.motor_continuous) continuous = continuous || c;

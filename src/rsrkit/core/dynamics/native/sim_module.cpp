@@ -97,6 +97,7 @@ std::unique_ptr<Simulator> make(py::handle model, py::handle constraints,
   s.max_iter = setup["max_iter"].cast<int>();
   s.project = setup["project"].cast<bool>();
   if (setup.contains("reduced")) s.reduced = setup["reduced"].cast<bool>();
+  s.full = setup["full"].cast<bool>();
   s.tol_length = setup["tol_length"].cast<double>();
   s.tol_angle = setup["tol_angle"].cast<double>();
   s.accept = setup["accept"].cast<double>();
@@ -151,8 +152,8 @@ PYBIND11_MODULE(_sim_engine, m) {
       .def_readonly("nq", &Simulator::nq)
       .def_readonly("nv", &Simulator::nv)
       .def_readonly("full", &Simulator::full,
-                    "whether the projection is the full path's (a passive block that is not "
-                    "square: the closure solve and the minimum-norm tangent)")
+                    "whether the projection is the full path's (asked for, or a passive block "
+                    "that is not square: the closure solve and the minimum-norm tangent)")
       .def_readonly("reduced", &Simulator::use_reduced,
                     "whether the reduced dynamics replaces constraintDynamics (3d loops)")
       .def_readonly("reduced_steps", &Simulator::reduced_steps,
