@@ -201,6 +201,21 @@ def test_the_compiled_loop_runs_the_full_projection_as_python_does(name, request
     assert fast.loop_residual.max() < 1e-13 * mech.closed_loop.scale
 
 
+@needs_native
+def test_a_step_the_full_projection_cannot_vouch_for_is_redone_by_python():
+    """A singularity threshold above Cassie's sigma_r / sigma_1 (1.3e-7 at home): the
+    compiled full projection declines every step, and Python's takes each one."""
+    cassie = rsrkit.load_example_robot("cassie")
+    cassie.singular_rcond = 1e-3
+    home = cassie.motor_values(cassie.q0)
+    reference = spline_reference([0.0, 0.01], np.vstack([home, home + 0.01]))
+    fast, slow = _both(cassie, reference, SimulationSettings(dt=5e-4), start=cassie.q0)
+    assert fast.native_steps == 0
+    assert fast.torque.shape[0] == 20
+    np.testing.assert_array_equal(fast.q, slow.q)
+    np.testing.assert_array_equal(fast.torque, slow.torque)
+
+
 def test_a_run_the_compiled_loop_does_not_hold_is_refused_in_one_line():
     """An open chain has no loop to hold: the Python loop runs it, and says why."""
     from rsrkit.core.dynamics.projection import StateProjection
