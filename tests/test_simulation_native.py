@@ -91,10 +91,14 @@ def test_the_compiled_loop_runs_the_python_loop_s_trajectory(name, request):
 
 
 @needs_native
-@pytest.mark.parametrize("name", ["5bar_linkage_iso6d", "digit_like_2legs"])
+@pytest.mark.parametrize(
+    "name", ["5bar_linkage_iso6d", "digit_like_2legs", "drake_four_bar", "reachy_mini"]
+)
 def test_the_compiled_loop_runs_other_robots_as_python_does(name, tmp_path):
-    """A 6d loop (the frame-anchor rows, Jlog6) and a 12-motor robot whose passive block
-    splits into independent blocks, each moved off home by its motors for 50 ms."""
+    """A 6d loop (the frame-anchor rows, Jlog6), a 12-motor robot whose passive block
+    splits into independent blocks, and two whose passive blocks are not square (the full
+    projection): Drake's four-bar (one motor: one-column responses) and Reachy Mini's
+    Stewart platform, each moved off home by its motors for 50 ms."""
     mech = load_robot(name, tmp_path)
     home = mech.motor_values(mech.q0)
     offset = np.random.default_rng(3).uniform(-0.05, 0.05, home.size)

@@ -207,11 +207,11 @@ class ConstrainedDynamics:
         nm = self.cl.motors.v.size
         a = self._solve(q, v, self._tau)
         chol, rows = self.data.constraint_chol, self.loop_rows
-        Z = chol.solve(self._directions)
+        Z = _kkt_solve(chol, self._directions)
         self._shift[:rows] = Z[:rows, :nm]
         X = Z[rows:]
         Xm, Xg = X[:, :nm], X[:, nm:]
-        Xc = chol.solve(self._directions[:, :nm] - self.mu * self._shift)[rows:]
+        Xc = _kkt_solve(chol, self._directions[:, :nm] - self.mu * self._shift)[rows:]
         if Xg.shape[1]:
             G = self.G
             rhs = np.concatenate(
@@ -231,9 +231,16 @@ class ConstrainedDynamics:
         a = self._solve(q, v, tau)
         if self.G.shape[0]:
             nm = self.cl.motors.v.size
-            Xg = self.data.constraint_chol.solve(self._directions[:, nm:])[self.loop_rows :]
+            Xg = _kkt_solve(self.data.constraint_chol, self._directions[:, nm:])[self.loop_rows :]
             a = a + Xg @ np.linalg.solve(self.G @ Xg, self._coupling_target(q, v) - self.G @ a)
         return a
+
+
+def _kkt_solve(chol: pin.ConstraintCholeskyDecomposition, B: np.ndarray) -> np.ndarray:
+    """K^-1 B on constraintDynamics' KKT factorisation, with B's shape: the binding hands
+    a one-column B back as a 1-d array (one motor, or one coupling), which the column
+    slicing of the callers would not take."""
+    return np.asarray(chol.solve(B)).reshape(B.shape)
 
 
 class MotorReference(Protocol):
