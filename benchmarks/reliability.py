@@ -3,12 +3,16 @@ inputs per mechanism against the independent references, with a table of outcome
 
     python benchmarks/reliability.py [--samples N] [--corpus-samples M] [--ik-samples K]
     python benchmarks/reliability.py --only frame-ik   # the frame-IK sweeps alone
+    python benchmarks/reliability.py --only simulation # both simulation loops, every robot
 
 Every answer rsrkit returns is compared with tests/rsr_reference.py (3-RSR stacks) or
 tests/reference/ (the public corpus); "wrong" must be 0 everywhere, "refused regular" is
 the share of regular, reachable inputs that rsrkit refused. The frame-IK part also
 times hostile targets: the slowest call [s of CPU] over targets drawn in the ball of
-each frame's reach bound (mostly outside the workspace) and one far beyond it.
+each frame's reach bound (mostly outside the workspace) and one far beyond it. The
+simulation part runs every corpus robot (Cassie among them) for 30 ms on the compiled loop and
+on the Python one, each projection: the largest configuration difference, and the
+largest loop error of the compiled run's states (``solver.max_error``).
 """
 
 from __future__ import annotations
@@ -95,6 +99,49 @@ def corpus(samples: int) -> None:
     print(f"corpus: {answered} of {total} answered ({100 * answered / max(total, 1):.1f} %)")
 
 
+def simulation() -> None:
+    """Both loops on every robot: the same states (Cassie's soft passive directions
+    amplify round-off to ~1e-10), closed within the projection's acceptance."""
+    import tempfile
+
+    from rsrkit.core.dynamics import native
+    from rsrkit.core.dynamics.reference import spline_reference
+    from rsrkit.core.dynamics.simulation import SimulationSettings, projection_accept, track
+    from tests.robot_corpus import ROBOTS, load_robot
+
+    print(
+        "\nSimulation, 30 ms of motor moves (+-0.02 of home), compiled loop vs Python "
+        f"({native.native_status()})"
+    )
+    work = Path(tempfile.mkdtemp())
+    differ = 0
+    for name in ROBOTS:  # the corpus, example-robot-data's Cassie among them
+        mech = rsrkit.load_example_robot(name) if name == "cassie" else load_robot(name, work)
+        if mech.closed_loop.solver.rows == 0:
+            continue
+        home = mech.motor_values(mech.q0)
+        offset = np.random.default_rng(3).uniform(-0.02, 0.02, home.size) * mech.motor_units
+        reference = spline_reference([0.0, 0.03], np.vstack([home, home + offset]))
+        for path in ("light", "full"):
+            settings = SimulationSettings(dt=5e-4, projection=path)
+            try:
+                fast = track(mech, reference, mech.q0, settings)
+                with native.python_only():
+                    slow = track(mech, reference, mech.q0, settings)
+            except rsrkit.RsrkitError as exc:
+                print(f"{name:24s} {path:5s} refused: {exc}")
+                continue
+            gap = np.abs(fast.q - slow.q).max()
+            closed = max(mech.closed_loop.solver.max_error(q) for q in fast.q)
+            bad = gap > 1e-9 or closed > projection_accept(mech)
+            differ += bad
+            print(
+                f"{name:24s} {path:5s} {fast.native_steps:2d}/{fast.torque.shape[0]} compiled, "
+                f"states {gap:.1e} apart, loops {closed:.1e}{'  DIFFER' if bad else ''}"
+            )
+    print(f"simulation: {differ} runs that differ")
+
+
 def frame_ik(samples: int) -> None:
     print(
         f"\nFrame IK from home to targets of random inputs ({samples} full poses, "
@@ -162,7 +209,7 @@ def main() -> None:
     parser.add_argument("--samples", type=int, default=2000)
     parser.add_argument("--corpus-samples", type=int, default=200)
     parser.add_argument("--ik-samples", type=int, default=750)
-    parser.add_argument("--only", choices=("stacks", "corpus", "frame-ik"))
+    parser.add_argument("--only", choices=("stacks", "corpus", "frame-ik", "simulation"))
     args = parser.parse_args()
     if args.only in (None, "stacks"):
         stacks(args.samples)
@@ -170,6 +217,8 @@ def main() -> None:
         corpus(args.corpus_samples)
     if args.only in (None, "frame-ik"):
         frame_ik(args.ik_samples)
+    if args.only in (None, "simulation"):
+        simulation()
 
 
 if __name__ == "__main__":

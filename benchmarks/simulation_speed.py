@@ -98,16 +98,16 @@ def _refusal(mech, settings) -> str | None:
     """Why the compiled loop does not take this robot's run (None: it does)."""
     from rsrkit.core.dynamics.projection import StateProjection
     from rsrkit.core.dynamics.simulation import (
-        PROJECTION_ACCEPT,
         PROJECTION_TOLERANCE,
         ConstrainedDynamics,
+        projection_accept,
     )
     from rsrkit.core.solve.closure import ClosureTolerance
 
     projector = StateProjection(
         mech,
         ClosureTolerance.relative(PROJECTION_TOLERANCE, mech.scale),
-        PROJECTION_ACCEPT * mech.scale,
+        projection_accept(mech),
         settings.projection,
     )
     return native.refusal(ConstrainedDynamics(mech, settings), projector, settings)

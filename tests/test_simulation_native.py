@@ -111,6 +111,25 @@ def test_the_compiled_loop_runs_other_robots_as_python_does(name, tmp_path):
 
 
 @needs_native
+def test_loops_that_close_only_to_a_floor_are_projected_at_the_mechanism_s_tolerance(tmp_path):
+    """Robotiq 2F-85's planar loops are closed in 3d and its URDF rounds their anchors
+    7.1e-12 m out of plane: no motion closes them further. The projection accepts that
+    floor at the mechanism's own closure tolerance (1e-9 relative), and both loops run."""
+    from rsrkit.core.dynamics.simulation import projection_accept
+
+    mech = load_robot("robotiq_2f85", tmp_path)
+    floor = mech.closed_loop.solver.max_error(mech.q0)
+    assert 1e-12 < floor <= projection_accept(mech)
+    home = mech.motor_values(mech.q0)
+    reference = spline_reference([0.0, 0.05], np.vstack([home, home + 0.05]))
+    fast, slow = _both(mech, reference, start=mech.q0)
+    _same(fast, slow, np.abs(slow.torque).max())
+    assert fast.native_steps == fast.torque.shape[0] == 50
+    assert np.abs(fast.q[-1] - fast.q[0]).max() > 1e-2  # it moved
+    assert fast.loop_residual.max() <= projection_accept(mech)
+
+
+@needs_native
 def test_the_compiled_loop_holds_the_loops_without_projection(double, double_window):
     fast, slow = _both(double, double_window, SimulationSettings(stabilization="baumgarte"))
     _same(fast, slow, np.abs(slow.torque).max())

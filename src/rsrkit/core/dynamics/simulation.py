@@ -69,15 +69,26 @@ __all__ = [
     "MotorReference",
     "MotorTrack",
     "SimulationSettings",
+    "projection_accept",
     "track",
 ]
 
 FEEDFORWARD = ("discrete", "continuous")
 STABILIZATION = ("both", "baumgarte", "projection", "none")
 #: Closure tolerance of the projection step, and the largest residual accepted when the
-#: solve stops at its floating-point floor short of it (both relative to the size).
+#: solve stops at its floating-point floor short of it (both relative to the size; the
+#: latter never below the mechanism's own closure tolerance, [`projection_accept`][]).
 PROJECTION_TOLERANCE = 1e-13
 PROJECTION_ACCEPT = 1e-11
+
+
+def projection_accept(mechanism: ModelLike) -> float:
+    """The largest residual [m, rad] the projection accepts where its solve stops short of
+    PROJECTION_TOLERANCE: PROJECTION_ACCEPT, or the mechanism's own closure tolerance when
+    that is looser (a model whose loops close only to a floor, such as planar loops closed
+    in 3d whose anchors the URDF rounds out of plane), relative to its size."""
+    cl = closed_loop_of(mechanism)
+    return max(PROJECTION_ACCEPT, cl.tolerance) * cl.scale
 
 
 @dataclass(frozen=True)
@@ -384,7 +395,7 @@ def track(
     projector = StateProjection(
         cl,
         ClosureTolerance.relative(PROJECTION_TOLERANCE, cl.scale),
-        PROJECTION_ACCEPT * cl.scale,
+        projection_accept(cl),
         settings.projection,
     )
     # the compiled loop and its dynamics, reused from an earlier run that held the same
