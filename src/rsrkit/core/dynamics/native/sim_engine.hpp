@@ -19,9 +19,10 @@
 //      lower bound of its reciprocal condition number (rcond_lower); no allocation.
 //   3'. A passive block that is not square (idle freedoms: Cassie's 32 passive joints on 30
 //      rows of rank 22) has no light path; its projection, and that of a run asking for
-//      the full projection by name, is projection.py's full path (project_full): the proximal closure solve with the motors held (proximal.hpp,
-//      LoopSolver.solve's twin), then the minimum-norm closed-loop tangent of the FK
-//      engine (Engine::analyse, analyse_passive's twin) for the passive velocities.
+//      the full projection by name, is projection.py's full path (project_full): the
+//      proximal closure solve with the motors held (proximal.hpp, LoopSolver.solve's
+//      twin), then the minimum-norm closed-loop tangent of the FK engine
+//      (Engine::analyse, analyse_passive's twin) for the passive velocities.
 // Step 1 has a faster twin, the reduced dynamics (reduced.py is its Python reference):
 // on loops that are all 3d (with any couplings) and a square passive block, the
 // accelerations a = T a_m + s on the closed-loop tangent T = [I; -J_p^-1 J_m] of the
@@ -127,7 +128,8 @@ class Simulator {
   Index chord_steps = 0;  // projections the chords closed
   pinocchio::ProximalSettings prox;
   // buffers
-  VectorXd tau0, a, v_step, q_try, dq, target, vm, r, wr, step, motors, held, wanted, tau, clipped, v_start;
+  VectorXd tau0, a, v_step, q_try, dq, target, vm, r, wr, step, motors, held, wanted, tau,
+      clipped, v_start;
   MatrixXd directions, Z, shift, Xm, Xg, Xc, Rm, J, Jp, Jm, GXg, rhs, mu_c;
   MatrixXd T, MT, Mr, Mrinv, Tp, I_m;  // reduced dynamics
   bool reduced_step = false;  // this step's responses are the reduced dynamics'
@@ -386,7 +388,8 @@ class Simulator {
   void reduced_responses(const VectorXd &q, const VectorXd &v) {
     const Model &model = kin.model;
     pinocchio::crba(model, red, q);
-    red.M.triangularView<Eigen::StrictlyLower>() = red.M.transpose().triangularView<Eigen::StrictlyLower>();
+    red.M.triangularView<Eigen::StrictlyLower>() =
+        red.M.transpose().triangularView<Eigen::StrictlyLower>();
     pinocchio::nonLinearEffects(model, red, q, v);
     const Eigen::Vector3d g = model.gravity.linear();
     // the right-hand side of J a = b: loops (Pinocchio's CONTACT_3D, J ~ -its Jacobian)

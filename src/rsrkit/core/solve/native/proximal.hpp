@@ -1,22 +1,22 @@
 // proximal.hpp -- LoopSolver.solve (closure.py's proximal corrector) in C++, held joints
 // kept: the closure solve of projection.py's full path.
 //
-// Step for step the Python solver: each iteration solves the KKT system
-// [[-mu I, J], [J^T, M]] (Pinocchio's ConstraintCholeskyDecomposition in Python) for the
-// metric M = diag(RHO on free joints, HELD_WEIGHT on held ones), J the Jacobian of the
-// loops' point and frame anchor constraints (loops.py's constraint_models, rebuilt here from
-// the same joints and placements, Pinocchio's own `jacobian`), adds the coupling rows
-// exactly by a Schur complement, and moves q along the step by the backtracking line
-// search of the forward-kinematics engine's merit (its residuals are the anchors' position
-// errors: c1Mc2's translation, log6). M being diagonal, the KKT solve is its Schur
-// complement: (J M^-1 J^T + mu I) a = J M^-1 r_v - r_c, b = M^-1 (r_v - J^T a), the
-// arithmetic Pinocchio's factorisation does for a diagonal M (its tree part is then the
-// diagonal itself, its Delassus block J M^-1 J^T), without its sparsity bookkeeping: a
-// sixth of its instructions on Cassie. The step is the minimum-norm one in that metric, so
-// idle freedoms and redundant rows need no special case; on a passive block with soft
-// directions (Cassie's sigma_r / sigma_1 ~ 1e-7) the proximal term keeps it from the long
-// Newton step a truncated pseudo-inverse would take: the configuration Python's full path
-// reaches, not another closed one.
+// Step for step the Python solver: each iteration solves the KKT system [[-mu I, J], [J^T,
+// M]] (Pinocchio's ConstraintCholeskyDecomposition in Python) for the metric M = diag(RHO
+// on free joints, HELD_WEIGHT on held ones), J the Jacobian of the loops' point and frame
+// anchor constraints (loops.py's constraint_models, rebuilt here from the same joints and
+// placements, Pinocchio's own `jacobian`), adds the coupling rows exactly by a Schur
+// complement, and moves q along the step by the backtracking line search of the forward-
+// kinematics engine's merit (its residuals are the anchors' position errors: c1Mc2's
+// translation, log6). M being diagonal, the KKT solve is its Schur complement: (J M^-1 J^T
+// + mu I) a = J M^-1 r_v - r_c, b = M^-1 (r_v - J^T a), the arithmetic Pinocchio's
+// factorisation does for a diagonal M (its tree part is then the diagonal itself, its
+// Delassus block J M^-1 J^T), without its sparsity bookkeeping (Cassie's projection: 250 k
+// instructions a step, 750 k through the factorisation). The step is the minimum-norm one
+// in that metric, so idle freedoms and redundant rows need no special case; on a passive
+// block with soft directions (Cassie's sigma_r / sigma_1 ~ 1e-7) the proximal term keeps
+// it from the long Newton step a truncated pseudo-inverse would take: the configuration
+// Python's full path reaches, not another closed one.
 #pragma once
 
 #include <vector>
@@ -56,9 +56,9 @@ class ProximalClosure {
     nc_ = kin.loop_rows;
     ng_ = (Index)kin.spec.couplings.size();
     const Index nv = model.nv;
-    data.M.setZero(nv, nv);
-    data.M.diagonal().setConstant(RHO);
-    for (Index i : held_v) data.M(i, i) = HELD_WEIGHT;
+    VectorXd metric = VectorXd::Constant(nv, RHO);
+    for (Index i : held_v) metric[i] = HELD_WEIGHT;
+    m_inv_ = metric.cwiseInverse();
     C_.setZero(ng_, nv);
     Index k = 0;
     for (const Coupling &c : kin.spec.couplings) {
@@ -66,7 +66,6 @@ class ProximalClosure {
       C_(k, c.leader_v) -= c.multiplier;
       ++k;
     }
-    m_inv_ = data.M.diagonal().cwiseInverse();
     Jc_.setZero(nc_, nv);
     W_.resize(nc_, nv);
     delassus_.resize(nc_, nc_);
@@ -122,7 +121,7 @@ class ProximalClosure {
     return j;
   }
 
-  Data data;  // the metric in data.M (never overwritten: no crba here)
+  Data data;  // the kinematics of the last evaluated q (joint Jacobians, anchors)
   VectorXd q, r, r_try, q_try, dv, dv_alpha;
   MatrixXd J;
 
@@ -198,7 +197,7 @@ class ProximalClosure {
   ConstraintModels models_;
   ConstraintDatas datas_;
   Index nc_ = 0, ng_ = 0;
-  VectorXd m_inv_, y_, nu_, a0_, b0_;
+  VectorXd m_inv_, y_, nu_, a0_, b0_;  // m_inv_: the metric's inverse (diagonal)
   MatrixXd C_, Jc_, W_, delassus_, forces_v_, af_, bf_, S_;
   Eigen::LLT<MatrixXd> llt_;
   Eigen::PartialPivLU<MatrixXd> lu_;
