@@ -164,16 +164,15 @@ def _in_designed_mode(mech, q: np.ndarray, motors) -> bool:
 @pytest.mark.parametrize("mode", ["any", None])
 def test_a_singularity_is_named_with_its_conditioning_not_as_a_mode(double, path, mode):
     """rsr_double at motors (0, 0, 0): the loops close there, within the limits, at a forward
-    singularity; a motor path from home misses l2_input_2's limit by 1.2e-9 rad. It said
-    "not in the requested mode (designed) ... pass mode='any'", even for mode='any'."""
+    singularity. It said "not in the requested mode (designed) ... pass mode='any'", even
+    for mode='any'. The closed form's solution being the singular one, no continuation is
+    tried (it could only stall before it): the refusal names that attempt alone."""
     with pytest.raises(SingularityError) as info:
         double.forward_kinematics([0.0, 0.0, 0.0], mode=mode)
     exc, text = info.value, str(info.value)
     assert "is singular" in text and "reciprocal condition" in text
     assert "mode='any'" not in text and "requested" not in text
-    assert re.search(
-        r"joint l2_input_\d = -1\.2\d*e-09 is outside its limits \[0, 3\.14159\] by 1\.2", text
-    )
+    assert "continuation" not in text and "outside its limits" not in text
     assert "check_singularity=False" in text  # the advice given, and it applies:
     _assert_closed(double, exc.q)
     assert _worst_outside(double, exc.q) <= LIMIT_TOLERANCE

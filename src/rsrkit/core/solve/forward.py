@@ -244,6 +244,13 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
             origins = [start] if _start_acceptable(cl, start, requested) else []
             if q0 is not None and _start_acceptable(cl, cl.q0, requested):
                 origins.append(cl.q0)
+            if prediction is not None and judged.problem == "singular":
+                # The family's closed form put this attempt on its mode's solution at these
+                # motors, and that is singular: a continuation in the same mode can only
+                # stall before it, halving its steps near the singularity (on 9 000 seeded
+                # rows of the single and double layers, 807 such attempts, none rescued;
+                # 1.5 ms a row of the double layer). The engine's rule too (fk_engine.hpp).
+                origins = []
             for origin in origins:
                 sign = start_sign if origin is start else home_sign(cl)
                 label = "home" if origin is cl.q0 or q0 is None else "the start"

@@ -1272,10 +1272,13 @@ class Engine {
     w.out = j;
     if (j.problem != OK) {
       // Continuation along the straight motor path from the start, then from home
-      // (forward.py: the origins that are in the requested mode and within limits).
+      // (forward.py: the origins that are in the requested mode and within limits), except
+      // after a singular attempt from the family's prediction (forward.py's rule: the
+      // continuation can only stall before that configuration).
       int iterations = j.iterations;
       bool found = false;
-      for (int o = 0; o < 2 && !found; ++o) {
+      const bool settled = seeded && j.problem == SINGULAR;
+      for (int o = 0; o < 2 && !found && !settled; ++o) {
         const bool home = o == 1;
         if (home && req.start_q == nullptr) break;
         const VectorXd &origin = home ? spec.q_home : w.q_start;
