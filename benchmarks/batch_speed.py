@@ -45,10 +45,11 @@ def measure(
     label: str, mech: rsrkit.Mechanism, rows: np.ndarray, rounds: int, path: bool = False
 ) -> dict[str, float]:
     """The loop of single calls chains a path (``q0`` the previous answer), as a user would,
-    over the same rows as the batch. A row that fails (a singular pose, refused after a
-    continuation) costs both the native solve's continuation; the single call then runs
-    the Python solver for its error's full report (5-50 ms), where an independent batch
-    reports the engine's last attempt (tests/test_batch_refusals.py)."""
+    over the same rows as the batch. A row that fails (a singular pose) costs the chained
+    single call the native solve's continuation, then the Python solver's for its error's
+    full report (5-50 ms); the independent batch starts it cold from the family's
+    prediction, refuses it after that attempt (forward.py: a singular attempt from the
+    prediction gets no continuation) and reports it (tests/test_batch_refusals.py)."""
     n = len(rows)
 
     def loop() -> None:
