@@ -137,16 +137,30 @@ def test_the_compiled_loop_holds_the_loops_without_projection(double, double_win
 
 
 @needs_native
-def test_a_step_the_light_projection_declines_is_redone_by_python(
+def test_a_step_the_light_projection_declines_takes_the_full_one_as_in_python(
     double, double_window, monkeypatch
 ):
-    # a step limit below every correction: the light path declines every step, the
-    # compiled loop stops before each and Python's full projection takes it
+    # a step limit below every correction: the light path declines every step, and the
+    # full projection takes it from the same integrated state, in C++ as in Python
     monkeypatch.setattr(projection, "LIGHT_MAX_STEP", 1e-16)
     fast, slow = _both(double, double_window)
     assert slow.projection_fallbacks == fast.projection_fallbacks == fast.torque.shape[0]
-    assert fast.native_steps == 0
+    assert fast.native_steps == fast.torque.shape[0]
     _same(fast, slow, np.abs(slow.torque).max())
+
+
+@needs_native
+def test_a_step_neither_projection_vouches_for_is_redone_by_python(double_window, monkeypatch):
+    # the light path declines every step, and the full one too (a singularity threshold
+    # above the double layer's conditioning): the compiled loop stops before each step
+    # and Python takes it, falling back from its light path to its full one
+    monkeypatch.setattr(projection, "LIGHT_MAX_STEP", 1e-16)
+    mech = rsrkit.build(rsrkit.PAPER, layers=2)
+    mech.singular_rcond = 0.09
+    fast, slow = _both(mech, double_window)
+    assert slow.projection_fallbacks == fast.projection_fallbacks == fast.torque.shape[0]
+    assert fast.native_steps == 0
+    np.testing.assert_array_equal(fast.q, slow.q)
 
 
 @pytest.mark.parametrize("loop", ["native", "python"])

@@ -476,10 +476,11 @@ def track(
             end = min(k + NATIVE_CHUNK, steps)
             while k < end:
                 before = k
-                k, stop, clipped_steps, seconds = native.run(
+                k, stop, clipped_steps, fallbacks, seconds = native.run(
                     k, end, q, v, ref, v_ref, a_ref, qs, torque, drift, residual
                 )
                 saturated += clipped_steps
+                projector.fallbacks += fallbacks
                 projecting += seconds
                 native_steps += k - before
                 if stop != native_loop.DONE:

@@ -15,11 +15,11 @@ the light projection starts with chord steps on the previous state's factorisati
 same closed configuration). A passive block that is not square (idle freedoms, such as
 Cassie's) has no light path: its projection, and that of a run asking for the ``full``
 one, is the full path's in C++ (the proximal closure solve, ``proximal.hpp``, twin of
-``LoopSolver.solve``; the FK engine's minimum-norm closed-loop tangent).
-Where the projection cannot vouch for a step, the velocity is not finite or Pinocchio
-raises, the run stops before that step and Python redoes it on its own path (the full
-projection, its errors). ``tests/test_simulation_native.py`` checks that both give the
-same trajectory.
+``LoopSolver.solve``; the FK engine's minimum-norm closed-loop tangent); a step the light
+path declines takes the full one, as in Python (a fallback, counted). Where the full
+projection cannot vouch for a step, the velocity is not finite or Pinocchio raises, the
+run stops before that step and Python redoes it on its own path (its errors).
+``tests/test_simulation_native.py`` checks that both give the same trajectory.
 
 A run's loop (and the run's dynamics) goes back to a pool after the run ([`give_back`][])
 and the next run with the same settings takes it ([`borrow`][]) instead of building it.

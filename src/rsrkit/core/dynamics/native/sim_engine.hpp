@@ -32,10 +32,12 @@
 // same accelerations as constraintDynamics to ~1e-12 relative, in a third of its time.
 // It runs on the projected states only (with the projection off, constraintDynamics);
 // where the factorisation is ill-conditioned that step goes through constraintDynamics.
-// Whatever the light path cannot vouch for (a correction too large, too many iterations,
-// an ill-conditioned passive block), a non-finite velocity or an exception of Pinocchio
-// stops the run before that step: Python redoes the step on its own path (the full
-// projection, its errors), so failures and their messages stay the Python ones.
+// A step the light path cannot vouch for (a correction too large, too many iterations, an
+// ill-conditioned passive block) takes the full path from the same integrated state, as
+// projection.py's project does (a fallback, counted). Whatever the full path cannot vouch
+// for, a non-finite velocity or an exception of Pinocchio stops the run before that step:
+// Python redoes the step on its own path, so failures and their messages stay the Python
+// ones.
 #pragma once
 
 #include <algorithm>
@@ -99,6 +101,7 @@ struct Outcome {
   Index reached = 0;  // the run holds states 0 .. reached
   int stop = DONE;
   Index saturated = 0;
+  Index fallbacks = 0;  // steps whose light projection gave way to the full one
   double projection_seconds = 0.0;
 };
 
@@ -615,7 +618,7 @@ class Simulator {
     using clock = std::chrono::steady_clock;
     Outcome out;
     out.reached = k0;
-    VectorXd q_next(nq);
+    VectorXd q_next(nq), q_integrated(nq), v_integrated(nv);
     factorised = chord_lu = false;  // q comes from outside
     if (k0 == 0) reduced_steps = chord_steps = rcond_refreshes = 0;  // a new run
     for (Index k = k0; k < k1; ++k) {
@@ -659,7 +662,21 @@ class Simulator {
       double d = 0.0, res = 0.0;
       if (setup.project) {
         const auto tick = clock::now();
-        const bool ok = full ? project_full(q_next, v, d, res) : project(q_next, v, d, res);
+        bool ok;
+        if (full) {
+          ok = project_full(q_next, v, d, res);
+        } else {
+          q_integrated = q_next;
+          v_integrated = v;
+          ok = project(q_next, v, d, res);
+          if (!ok) {  // projection.py: the full path from the same integrated state
+            q_next = q_integrated;
+            v = v_integrated;
+            factorised = false;
+            ok = project_full(q_next, v, d, res);
+            out.fallbacks += ok;
+          }
+        }
         out.projection_seconds += std::chrono::duration<double>(clock::now() - tick).count();
         if (!ok) {
           v = v_start;

@@ -130,7 +130,7 @@ py::tuple run(Simulator &sim, Index k0, Index k1, Out &q, Out &v, const Out &ref
   }
   Eigen::Map<VectorXd>(qp, nq) = qv;
   Eigen::Map<VectorXd>(vp, nv) = vv;
-  return py::make_tuple(o.reached, o.stop, o.saturated, o.projection_seconds);
+  return py::make_tuple(o.reached, o.stop, o.saturated, o.fallbacks, o.projection_seconds);
 }
 
 }  // namespace
@@ -179,6 +179,7 @@ PYBIND11_MODULE(_sim_engine, m) {
       .def("run", &run,
            "Steps k0 .. k1 - 1 from (q, v), both updated in place; writes rows k0 + 1 .. of "
            "qs, drift, residual and k0 .. of torque. Returns (reached, stop, saturated, "
-           "projection seconds): the run holds states up to `reached`; stop 0 when it got "
-           "to k1, else why it stopped before that step (Python redoes it).");
+           "fallbacks, projection seconds): the run holds states up to `reached`; stop 0 "
+           "when it got to k1, else why it stopped before that step (Python redoes it); "
+           "fallbacks: steps whose light projection gave way to the full one.");
 }
