@@ -280,10 +280,6 @@ class Simulator {
     kin.held_values(motors, held);
   }
 
-  void hold(VectorXd &q) const {
-    for (Index i = 0; i < held.size(); ++i) q[kin.spec.motor_q[i]] = held[i];
-  }
-
   // Residuals and exact constraint Jacobian at q (LoopSolver.linearize).
   void linearize(const VectorXd &q) {
     pinocchio::computeJointJacobians(kin.model, kinematics, q);
@@ -530,7 +526,7 @@ class Simulator {
     for (Index c = 0; c < np; ++c) dq[passive_v[c]] = -step[c];
     pinocchio::integrate(kin.model, q, dq, q_try);
     q = q_try;
-    if (continuous) hold(q);
+    if (continuous) kin.set_held(held, q);
     return true;
   }
 
@@ -544,7 +540,7 @@ class Simulator {
   bool project(VectorXd &q, VectorXd &v, double &drift, double &residual) {
     if (continuous) {
       compute_held(q);
-      hold(q);
+      kin.set_held(held, q);
     }
     double gap, angle;
     bool chorded = false;
@@ -595,8 +591,8 @@ class Simulator {
     errors(gap, angle);
     drift = std::max(gap, angle);
     compute_held(q);
-    const rsrkit_native::Judged solved = closure.solve(
-        q, kin.spec.motor_q, held, {setup.tol_length, setup.tol_angle}, FULL_ITERATIONS);
+    const rsrkit_native::Judged solved =
+        closure.solve(q, held, {setup.tol_length, setup.tol_angle}, FULL_ITERATIONS);
     if (!solved.converged && !(solved.residual() <= setup.accept)) return false;
     analysis.J = closure.J;
     int sign = 0;

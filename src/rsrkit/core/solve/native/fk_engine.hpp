@@ -1008,20 +1008,12 @@ class Engine {
       }
       w.dv.setZero();
       for (Index k = 0; k < np; ++k) w.dv[spec.passive_v[k]] = -w.dvp[k];
-      double alpha = 1.0, m_try = 0.0;
-      while (true) {
-        if (alpha == 1.0)
-          w.dv_alpha = w.dv;
-        else
-          w.dv_alpha = alpha * w.dv;
-        pinocchio::integrate(model, w.q, w.dv_alpha, w.q_try);
-        set_held(w, w.q_try);
-        pinocchio::forwardKinematics(model, data, w.q_try);
-        residuals(data, w.q_try, w.r_try);
-        m_try = merit(w.r_try);
-        if (m_try < m * (1.0 - ARMIJO * alpha) || m_try == 0.0 || alpha < MIN_STEP) break;
-        alpha *= 0.5;
-      }
+      const double m_try = line_search(
+          w.q, w.dv, w.held, m, w.dv_alpha, w.q_try, w.r_try,
+          [&](const VectorXd &x, VectorXd &res) {
+            pinocchio::forwardKinematics(model, data, x);
+            residuals(data, x, res);
+          });
       if (!(m_try < m) && !closed(w.r_try, tol)) {
         // No progress: Python keeps q but its Jacobian is the trial's; unconverged anyway.
         Judged j;
@@ -1047,8 +1039,32 @@ class Engine {
     return j;
   }
 
-  void set_held(const Workspace &w, VectorXd &q) const {
-    for (size_t k = 0; k < spec.motor_q.size(); ++k) q[spec.motor_q[k]] = w.held[(Index)k];
+  void set_held(const Workspace &w, VectorXd &q) const { set_held(w.held, q); }
+
+  // The motors' q entries of q set to `held` (held_values' layout).
+  void set_held(const VectorXd &held, VectorXd &q) const {
+    for (size_t k = 0; k < spec.motor_q.size(); ++k) q[spec.motor_q[k]] = held[(Index)k];
+  }
+
+  // LoopSolver._line_search: backtracking on the merit from q along dv (Armijo, halving
+  // down to MIN_STEP), the motors reset to `held` at every trial, `evaluate(x, res)` the
+  // residual of a trial (and whatever kinematics the caller keeps). Leaves the accepted
+  // trial in q_try, its residual in r_try, and returns its merit.
+  template <class Evaluate>
+  double line_search(const VectorXd &q, const VectorXd &dv, const VectorXd &held, double m,
+                     VectorXd &dv_alpha, VectorXd &q_try, VectorXd &r_try,
+                     const Evaluate &evaluate) const {
+    for (double alpha = 1.0;; alpha *= 0.5) {
+      if (alpha == 1.0)
+        dv_alpha = dv;
+      else
+        dv_alpha = alpha * dv;
+      pinocchio::integrate(model, q, dv_alpha, q_try);
+      set_held(held, q_try);
+      evaluate(q_try, r_try);
+      const double m_try = merit(r_try);
+      if (m_try < m * (1.0 - ARMIJO * alpha) || m_try == 0.0 || alpha < MIN_STEP) return m_try;
+    }
   }
 
   // core.model.limits.wrap: a full-turn revolute that left its range is brought back by whole

@@ -79,20 +79,16 @@ class ProximalClosure {
     r_try.resize(kin.rows);
     q.resize(model.nq);
     q_try.resize(model.nq);
-    dv.resize(nv);
     dv_alpha.resize(nv);
     J.setZero(kin.rows, nv);
   }
 
-  // Close the loops from q0 with the joints at q indices `held_q` fixed at `held`, at most
+  // Close the loops from q0 with the motors held at `held` (held_values' layout), at most
   // max_iter iterations: the answer in q, its residual in r and its exact constraint
   // Jacobian (Engine::jacobian) in J. data holds the answer's joint Jacobians.
-  Judged solve(const VectorXd &q0, const IndexVector &held_q, const VectorXd &held,
-               const Tolerance &tol, int max_iter) {
-    const Model &model = kin_.model;
-    const Index nv = model.nv;
+  Judged solve(const VectorXd &q0, const VectorXd &held, const Tolerance &tol, int max_iter) {
     q = q0;
-    hold(q, held_q, held);
+    kin_.set_held(held, q);
     evaluate(q, r);
     double merit = kin_.merit(r);
     y_.setZero();
@@ -109,8 +105,10 @@ class ProximalClosure {
         a0_.noalias() += af_ * nu_;
         b0_.noalias() += bf_ * nu_;
       }
-      dv = b0_;
-      merit = line_search(held_q, held, merit);
+      merit = kin_.line_search(q, b0_, held, merit, dv_alpha, q_try, r_try,
+                               [&](const VectorXd &x, VectorXd &res) { evaluate(x, res); });
+      q.swap(q_try);
+      r.swap(r_try);
       y_ = a0_;
     }
     Judged j;
@@ -122,14 +120,10 @@ class ProximalClosure {
   }
 
   Data data;  // the kinematics of the last evaluated q (joint Jacobians, anchors)
-  VectorXd q, r, r_try, q_try, dv, dv_alpha;
+  VectorXd q, r, r_try, q_try, dv_alpha;
   MatrixXd J;
 
  private:
-  static void hold(VectorXd &x, const IndexVector &held_q, const VectorXd &held) {
-    for (Index i = 0; i < held.size(); ++i) x[held_q[i]] = held[i];
-  }
-
   // The KKT solve of one iteration (file comment) at the anchors' state in data: the step
   // (a0, b0) for the right-hand side (-e - mu y, 0), and (af, bf) for (0, -C^T), the
   // responses to the coupling forces.
@@ -169,28 +163,6 @@ class ProximalClosure {
     pinocchio::computeJointJacobians(kin_.model, data, x);
     for (size_t k = 0; k < models_.size(); ++k) models_[k].calc(kin_.model, data, datas_[k]);
     kin_.residuals(data, x, res);
-  }
-
-  // LoopSolver._line_search from q along dv (Armijo, halving down to MIN_STEP), the held
-  // joints reset at every trial; q, r move to the accepted trial. Returns its merit.
-  double line_search(const IndexVector &held_q, const VectorXd &held, double merit) {
-    double alpha = 1.0;
-    while (true) {
-      if (alpha == 1.0)
-        dv_alpha = dv;
-      else
-        dv_alpha = alpha * dv;
-      pinocchio::integrate(kin_.model, q, dv_alpha, q_try);
-      hold(q_try, held_q, held);
-      evaluate(q_try, r_try);
-      const double m_try = kin_.merit(r_try);
-      if (m_try < merit * (1.0 - ARMIJO * alpha) || m_try == 0.0 || alpha < MIN_STEP) {
-        q.swap(q_try);
-        r.swap(r_try);
-        return m_try;
-      }
-      alpha *= 0.5;
-    }
   }
 
   const Engine &kin_;
