@@ -57,7 +57,7 @@ from ..loops import rigid_constraint_models
 from ..model.closed_loop import ModelLike, closed_loop_of
 from ..model.configuration import check_configuration
 from ..model.motors import motor_values
-from ..solve.closure import ClosureTolerance
+from ..solve.closure import ClosureTolerance, _kkt_solve
 from ..solve.conditioning import closed_loop_tangent
 from . import native as native_loop
 from .projection import PROJECTION_PATHS, StateProjection, _columns
@@ -245,13 +245,6 @@ class ConstrainedDynamics:
             Xg = _kkt_solve(self.data.constraint_chol, self._directions[:, nm:])[self.loop_rows :]
             a = a + Xg @ np.linalg.solve(self.G @ Xg, self._coupling_target(q, v) - self.G @ a)
         return a
-
-
-def _kkt_solve(chol: pin.ConstraintCholeskyDecomposition, B: np.ndarray) -> np.ndarray:
-    """K^-1 B on constraintDynamics' KKT factorisation, with B's shape: the binding hands
-    a one-column B back as a 1-d array (one motor, or one coupling), which the column
-    slicing of the callers would not take."""
-    return np.asarray(chol.solve(B)).reshape(B.shape)
 
 
 class MotorReference(Protocol):

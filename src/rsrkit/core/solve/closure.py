@@ -373,7 +373,7 @@ class LoopSolver:
             if kkt is not None:
                 kkt.compute(model, data, self.constraint_models, self.constraint_datas, mu)
                 rhs[:nc, 0] = -e - mu * y
-                z = np.asarray(kkt.solve(rhs)).reshape(nc + nv, 1 + ncpl)
+                z = _kkt_solve(kkt, rhs)
                 step, forces = z[:, 0], z[:, 1:]
             else:  # couplings only: the metric alone is the KKT matrix
                 step = np.zeros(nv)
@@ -418,3 +418,11 @@ class LoopSolver:
             diag[held_v] = self.HELD_WEIGHT
             M = self._metrics[key] = np.diag(diag)
         return M
+
+
+def _kkt_solve(chol: pin.ConstraintCholeskyDecomposition, B: np.ndarray) -> np.ndarray:
+    """K^-1 B on a ConstraintCholeskyDecomposition, with B's shape: the binding hands a
+    one-column B back as a 1-d array (the proximal step of loops without couplings; one
+    motor or one coupling in the simulation's responses), which column slicing would not
+    take."""
+    return np.asarray(chol.solve(B)).reshape(B.shape)
