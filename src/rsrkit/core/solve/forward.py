@@ -240,17 +240,16 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
         iterations = judged.result.iterations
         failures = [judged]
         origins: list[np.ndarray] = []
-        if not judged.ok:
+        # The family's closed form put a singular attempt on its mode's solution at these
+        # motors: a continuation in the same mode can only stall before it, halving its
+        # steps near the singularity (on 9 000 seeded rows of the single and double layers,
+        # 807 such attempts, none rescued; 1.5 ms a row of the double layer), so none is
+        # tried. The engine's rule too (fk_engine.hpp).
+        settled = prediction is not None and judged.problem == "singular"
+        if not judged.ok and not settled:
             origins = [start] if _start_acceptable(cl, start, requested) else []
             if q0 is not None and _start_acceptable(cl, cl.q0, requested):
                 origins.append(cl.q0)
-            if prediction is not None and judged.problem == "singular":
-                # The family's closed form put this attempt on its mode's solution at these
-                # motors, and that is singular: a continuation in the same mode can only
-                # stall before it, halving its steps near the singularity (on 9 000 seeded
-                # rows of the single and double layers, 807 such attempts, none rescued;
-                # 1.5 ms a row of the double layer). The engine's rule too (fk_engine.hpp).
-                origins = []
             for origin in origins:
                 sign = start_sign if origin is start else home_sign(cl)
                 label = "home" if origin is cl.q0 or q0 is None else "the start"
