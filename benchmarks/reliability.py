@@ -10,9 +10,10 @@ tests/reference/ (the public corpus); "wrong" must be 0 everywhere, "refused reg
 the share of regular, reachable inputs that rsrkit refused. The frame-IK part also
 times hostile targets: the slowest call [s of CPU] over targets drawn in the ball of
 each frame's reach bound (mostly outside the workspace) and one far beyond it. The
-simulation part runs every corpus robot (Cassie among them) for 30 ms on the compiled loop and
-on the Python one, each projection: the largest configuration difference, and the
-largest loop error of the compiled run's states (``solver.max_error``).
+simulation part runs every corpus robot and example-robot-data's Cassie for 30 ms on
+the compiled loop and on the Python one, each projection: the largest configuration
+difference, and the largest loop error of the compiled run's states
+(``solver.max_error``).
 """
 
 from __future__ import annotations
@@ -115,8 +116,11 @@ def simulation() -> None:
     )
     work = Path(tempfile.mkdtemp())
     differ = 0
-    for name in ROBOTS:  # the corpus, example-robot-data's Cassie among them
-        mech = rsrkit.load_example_robot(name) if name == "cassie" else load_robot(name, work)
+    # the corpus ("cassie": the SDF one of its repository) and example-robot-data's Cassie
+    robots = [(name, lambda name=name: load_robot(name, work)) for name in ROBOTS]
+    robots.append(("cassie (ERD)", lambda: rsrkit.load_example_robot("cassie")))
+    for name, load in robots:
+        mech = load()
         if mech.closed_loop.solver.rows == 0:
             continue
         home = mech.motor_values(mech.q0)
