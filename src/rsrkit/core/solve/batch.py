@@ -150,6 +150,9 @@ def forward_kinematics_batch(
     out = _Out(cl, rows.shape[0], len(names))
     engine = native.engine_of(cl)
     code = None if engine is None else engine.requested.get(options.mode)
+    warm_rows = warm or q0 is not None
+    if code is not None and warm_rows and _python_prediction(cl, engine, code, options):
+        code = None  # the Python path compares its prediction with each warm start's
     if engine is None or code is None:
         state = q0
         for i, motors in enumerate(rows):
@@ -222,6 +225,13 @@ def _rows(cl: ClosedLoopModel, motor_rows: object) -> np.ndarray:
     return np.ascontiguousarray(rows)
 
 
+def _python_prediction(cl: ClosedLoopModel, engine, code: int, options: FKOptions) -> bool:
+    """Whether warm-started rows would take the family's prediction from Python (it has no
+    compiled one), which the engine cannot compare with their first-order predictions."""
+    python_only = cl.family.predict is not None and not engine.native_predictor
+    return python_only and bool(options.predict) and native.closed_form_mode(engine, code)
+
+
 def _threads(threads: object) -> int:
     if threads is None:
         return max(1, os.cpu_count() or 1)
@@ -263,6 +273,13 @@ class _Native:
     relative: float
     options: FKOptions
     out: _Out
+
+    @property
+    def warm_prediction(self) -> bool:
+        """Whether a warm-started row may start from the family's closed form (forward.py:
+        where it agrees with the row's first-order prediction)."""
+        predict = bool(self.options.predict) and self.engine.native_predictor
+        return predict and native.closed_form_mode(self.engine, self.code)
 
     def run(
         self,
@@ -322,7 +339,7 @@ def _warm_chain(call: _Native, q0) -> int:
             state = sol
         i = 1
     while i < n:
-        stop, chain = call.run(state, None, True, i, n)
+        stop, chain = call.run(state, None, True, i, n, predict=call.warm_prediction)
         out.native_done(i, stop)
         solved += stop - i
         if chain is not None:
@@ -377,7 +394,8 @@ def _independent(call: _Native, q0, workers: int) -> int:
     cold = q0 is None and bool(call.options.predict)
     seed = cold and call.engine.native_predictor  # the engine predicts each row itself
     guesses = _predictions(cl, rows) if cold and not seed else None
-    call.run(q0, guesses, False, 0, n, predict=seed, threads=workers)
+    predict = seed if q0 is None else call.warm_prediction
+    call.run(q0, guesses, False, 0, n, predict=predict, threads=workers)
     done = out.status == 0
     out.converged[done] = True
     # From a given q0 the Python solver has one attempt more than the engine (the family's

@@ -9,11 +9,11 @@ respects them. Anything else raises a named error
 with ``raise_on_failure=False``, returns ``converged=False`` with the reason.
 
 How the answer is found (``docs/solvers.md``): a first-order prediction from the start
-along its closed-loop tangent (or the family's closed-form prediction for a cold start),
-corrected by the reduced Newton solve; when that lands outside the requested mode or
-fails, continuation along the straight motor path from the start (then from home),
-halving steps that fail, change mode or come near a singularity; after a warm start
-that fails, the family's closed-form prediction.
+along its closed-loop tangent (or the family's closed-form prediction: for a cold start,
+and for a warm one where the two agree), corrected by the reduced Newton solve; when
+that lands outside the requested mode or fails, continuation along the straight motor
+path from the start (then from home), halving steps that fail, change mode or come near
+a singularity; after a warm start that fails, the family's closed-form prediction.
 """
 
 from __future__ import annotations
@@ -90,6 +90,11 @@ PATH_TOLERANCE = 1e-9
 #: closure, so the answer is found by continuation instead (a guard for robots without
 #: a mode classifier, where the answer could otherwise silently change assembly mode).
 JUMP_LIMIT = 0.5
+#: A warm start's first-order prediction gives way to the family's closed form when the
+#: two agree within this [rad, or mechanism sizes for translations]: the closed form is
+#: then on the start's branch (two branches meet only at a singularity), and a warm call
+#: it closes needs no Newton iteration. Along a trajectory they agree to ~3e-6.
+PREDICTION_AGREEMENT = 1e-2
 
 
 @dataclass(frozen=True)
@@ -232,7 +237,11 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
         step = target - motor_values(cl, start)
         predicted = start_tangent @ step
         guess = pin.integrate(cl.model, start, predicted + _curvature(previous, step))
-        prediction = _predict(cl, target) if q0 is None and predict else None
+        prediction = None
+        if predict and (q0 is None or _closed_form_mode(cl, requested)):
+            prediction = _predict(cl, target)
+            if q0 is not None and not _agrees(cl, guess, prediction):
+                prediction = None  # not the start's branch: the first-order prediction
         if prediction is not None:
             guess = prediction
         first = _correct(cl, guess, target, tolerance, max_iter)
@@ -240,12 +249,12 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
         iterations = judged.result.iterations
         failures = [judged]
         origins: list[np.ndarray] = []
-        # The family's closed form put a singular attempt on its mode's solution at these
+        # The family's closed form put a singular cold attempt on its mode's solution at these
         # motors: a continuation in the same mode can only stall before it, halving its
         # steps near the singularity (on 9 000 seeded rows of the single and double layers,
         # 807 such attempts, none rescued; 1.5 ms a row of the double layer), so none is
         # tried. The engine's rule too (fk_engine.hpp).
-        settled = prediction is not None and judged.problem == "singular"
+        settled = q0 is None and prediction is not None and judged.problem == "singular"
         if not judged.ok and not settled:
             origins = [start] if _start_acceptable(cl, start, requested) else []
             if q0 is not None and _start_acceptable(cl, cl.q0, requested):
@@ -268,16 +277,11 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
                 if judged.ok:
                     break
                 failures.append(judged)
-        if (
-            not judged.ok
-            and q0 is not None
-            and predict
-            and requested in (ANY, cl.family.designed_mode)
-        ):
+        if not judged.ok and q0 is not None and predict and _closed_form_mode(cl, requested):
             # A warm start that led nowhere (its paths crossed singularities): the family's
             # closed-form prediction (of its designed mode), as a cold call would start.
             cold = _predict(cl, target)
-            if cold is not None:
+            if cold is not None and prediction is None:  # (else the first attempt's start)
                 result = _correct(cl, cold, target, tolerance, max_iter)
                 judged = _judge(cl, result, requested, home_sign(cl), check_singularity, cold)
                 iterations += result.iterations
@@ -334,6 +338,23 @@ def _predict(cl: ClosedLoopModel, motors: np.ndarray) -> np.ndarray | None:
     """The family's closed-form prediction at ``motors``, or None."""
     predict = cl.family.predict
     return None if predict is None else predict(motors)
+
+
+def _closed_form_mode(cl: ClosedLoopModel, requested: str | None) -> bool:
+    """Whether the family's closed form, a configuration of its designed mode, may start a
+    warm-started solve in the ``requested`` mode."""
+    return requested in (ANY, cl.family.designed_mode)
+
+
+def _agrees(cl: ClosedLoopModel, first_order: np.ndarray, prediction: np.ndarray | None) -> bool:
+    """Whether the family's closed-form ``prediction`` lies within PREDICTION_AGREEMENT of a
+    warm start's ``first_order`` prediction (the start's branch), so that it can start the
+    solve in its place (the engine's rule too: fk_engine.hpp)."""
+    return (
+        prediction is not None
+        and bool(np.isfinite(prediction).all())
+        and _jump(cl, first_order, prediction) <= PREDICTION_AGREEMENT
+    )
 
 
 def _positive_int(value: object, name: str) -> int:

@@ -53,6 +53,7 @@ __all__ = [
     "Engine",
     "ModePairs",
     "available",
+    "closed_form_mode",
     "engine_of",
     "native_status",
     "python_only",
@@ -309,6 +310,10 @@ def solve(
                 q0 = check_configuration(cl, q0, "q0")
             except ParameterError:
                 return None  # the Python path raises it
+        if options.predict and closed_form_mode(engine, code):
+            if not engine.native_predictor and cl.family.predict is not None:
+                return None  # the Python path compares its prediction with the warm start's
+            seed = engine.native_predictor
     try:
         out = engine.core.solve(
             motors,
@@ -330,6 +335,13 @@ def solve(
     # ``out`` is a ForwardSolution (or ``result``'s class) whose __dict__ the engine filled
     # with every field: tests/test_native.py checks that it is complete.
     return out
+
+
+def closed_form_mode(engine: Engine, code: int) -> bool:
+    """forward.py's ``_closed_form_mode`` on the engine's codes: whether the family's closed
+    form may start a warm-started solve in the requested mode (``code``: ANY, or the
+    designed mode, which a request of None stands for)."""
+    return code == 0 or code == engine.requested[None]
 
 
 _forward = None

@@ -59,6 +59,7 @@ using IndexVector = std::vector<Index>;
 constexpr double POLISH_RCOND = 1e-2;
 constexpr double CLOSURE_FLOOR = 1e-15;
 constexpr double JUMP_LIMIT = 0.5;
+constexpr double PREDICTION_AGREEMENT = 1e-2;
 constexpr double ARMIJO = 1e-4;
 constexpr double MIN_STEP = 1e-3;
 constexpr double LU_RCOND_FLOOR = 1e-6;
@@ -149,7 +150,9 @@ struct Request {
   const double *last_step = nullptr;    // previous solve's motor step (warm chains)
   const double *last_correction = nullptr;  // nv
   const double *guess = nullptr;        // a family's prediction (replaces the first-order one)
-  bool predict = false;                 // cold start: use spec.predictor when there is one
+  bool predict = false;  // use spec.predictor, when there is one: for a cold start, and
+                         // for a warm one where it agrees with the first-order prediction
+                         // (the caller sets it only where the requested mode allows it)
   int requested = START_BRANCH;
   double tol_length = 0.0, tol_angle = 0.0;
   int max_iter = 30;
@@ -1280,6 +1283,7 @@ class Engine {
       w.dv_alpha = w.predicted;
       if (req.last_step != nullptr && req.last_correction != nullptr) curvature(w, req);
       pinocchio::integrate(model, w.q_start, w.dv_alpha, w.q_guess);
+      if (req.predict && req.start_q != nullptr && spec.predictor) closed_form_guess(w);
     }
     held_values(w.target, w.held);
     Judged j = correct(w, w.q_guess, tol, req.max_iter);
@@ -1327,6 +1331,16 @@ class Engine {
       w.out_correction -= w.predicted;
     }
     return OK;
+  }
+
+  // forward.py's _agrees: a warm start's first-order prediction (w.q_guess) gives way to
+  // the family's closed form where the two agree within PREDICTION_AGREEMENT.
+  void closed_form_guess(Workspace &w) const {
+    w.q_try = spec.q_home;
+    if (spec.predictor->predict(spec.predictor->context, w.target.data(), w.q_try.data()) == 0 ||
+        !w.q_try.allFinite())
+      return;
+    if (jump(w, w.q_guess, w.q_try) <= PREDICTION_AGREEMENT) w.q_guess.swap(w.q_try);
   }
 
   // _start_acceptable: a continuation may start here.

@@ -719,7 +719,6 @@ py::tuple solve_batch(PyEngine &e, const Array &motors, const std::optional<Arra
       chained = true;
       start_from(from, chain_q.data(), chain_T.data(), chain_sign, chain_step.data(),
                  chain_corr.data());
-      from.predict = false;
     }
   } else {
     // Independent rows: every worker takes the next kRowsPerTake rows until none is left,
