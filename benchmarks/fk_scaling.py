@@ -92,7 +92,8 @@ def _limit(program, mech, path, cold, rounds, work) -> dict[str, float]:
     from fk_speed import run_limit
 
     cases = {
-        "warm": {"warm": True, "motors": path},
+        # predict, as a Python call: a family's closed form where it agrees (forward.py)
+        "warm": {"warm": True, "predict": True, "motors": path},
         "cold": {"warm": False, "predict": True, "motors": cold},
     }
     out = run_limit(program, mech, cases, rounds, work)

@@ -272,7 +272,8 @@ def main() -> None:
         cases = {
             "cold_predicted": {"warm": False, "motors": cold, "predict": True},
             "cold_tangent": {"warm": False, "motors": cold},
-            "warm": {"warm": True, "motors": path},
+            # predict, as a Python call: a family's closed form where it agrees (forward.py)
+            "warm": {"warm": True, "motors": path, "predict": True},
         }
         if mech.native_predictor is None:
             del cases["cold_predicted"]
