@@ -151,7 +151,12 @@ def forward_kinematics_batch(
     engine = native.engine_of(cl)
     code = None if engine is None else engine.requested.get(options.mode)
     warm_rows = warm or q0 is not None
-    if code is not None and warm_rows and _python_prediction(cl, engine, code, options):
+    warm_predict = (
+        engine is not None
+        and code is not None
+        and native.warm_prediction(cl, engine, code, bool(options.predict))
+    )
+    if warm_rows and warm_predict is None:
         code = None  # the Python path compares its prediction with each warm start's
     if engine is None or code is None:
         state = q0
@@ -162,7 +167,15 @@ def forward_kinematics_batch(
                 state = sol
         return out.result(cl, engine, rows, names, native_rows=0, warm=warm)
     call = _Native(
-        cl, engine, rows, [frame_id(cl.model, n) for n in names], code, relative, single, out
+        cl,
+        engine,
+        rows,
+        [frame_id(cl.model, n) for n in names],
+        code,
+        relative,
+        single,
+        out,
+        warm_prediction=bool(warm_predict),
     )
     if warm:
         solved = _warm_chain(call, q0)
@@ -225,13 +238,6 @@ def _rows(cl: ClosedLoopModel, motor_rows: object) -> np.ndarray:
     return np.ascontiguousarray(rows)
 
 
-def _python_prediction(cl: ClosedLoopModel, engine, code: int, options: FKOptions) -> bool:
-    """Whether warm-started rows would take the family's prediction from Python (it has no
-    compiled one), which the engine cannot compare with their first-order predictions."""
-    python_only = cl.family.predict is not None and not engine.native_predictor
-    return python_only and bool(options.predict) and native.closed_form_mode(engine, code)
-
-
 def _threads(threads: object) -> int:
     if threads is None:
         return max(1, os.cpu_count() or 1)
@@ -273,13 +279,8 @@ class _Native:
     relative: float
     options: FKOptions
     out: _Out
-
-    @property
-    def warm_prediction(self) -> bool:
-        """Whether a warm-started row may start from the family's closed form (forward.py:
-        where it agrees with the row's first-order prediction)."""
-        predict = bool(self.options.predict) and self.engine.native_predictor
-        return predict and native.closed_form_mode(self.engine, self.code)
+    #: a warm-started row may start from the family's closed form (native.warm_prediction)
+    warm_prediction: bool = False
 
     def run(
         self,

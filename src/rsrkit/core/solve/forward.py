@@ -237,13 +237,13 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
         step = target - motor_values(cl, start)
         predicted = start_tangent @ step
         guess = pin.integrate(cl.model, start, predicted + _curvature(previous, step))
-        prediction = None
+        closed_form = None  # the family's prediction, where it may start this solve
         if predict and (q0 is None or _closed_form_mode(cl, requested)):
-            prediction = _predict(cl, target)
-            if q0 is not None and not _agrees(cl, guess, prediction):
-                prediction = None  # not the start's branch: the first-order prediction
-        if prediction is not None:
-            guess = prediction
+            closed_form = _predict(cl, target)
+        # a warm start keeps its first-order prediction unless the two agree (its branch)
+        seeded = closed_form is not None and (q0 is None or _agrees(cl, guess, closed_form))
+        if seeded:
+            guess = closed_form
         first = _correct(cl, guess, target, tolerance, max_iter)
         judged = _judge(cl, first, requested, start_sign, check_singularity, guess)
         iterations = judged.result.iterations
@@ -254,7 +254,7 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
         # steps near the singularity (on 9 000 seeded rows of the single and double layers,
         # 807 such attempts, none rescued; 1.5 ms a row of the double layer), so none is
         # tried. The engine's rule too (fk_engine.hpp).
-        settled = q0 is None and prediction is not None and judged.problem == "singular"
+        settled = q0 is None and seeded and judged.problem == "singular"
         if not judged.ok and not settled:
             origins = [start] if _start_acceptable(cl, start, requested) else []
             if q0 is not None and _start_acceptable(cl, cl.q0, requested):
@@ -277,17 +277,15 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
                 if judged.ok:
                     break
                 failures.append(judged)
-        if not judged.ok and q0 is not None and predict and _closed_form_mode(cl, requested):
+        if not judged.ok and q0 is not None and closed_form is not None and not seeded:
             # A warm start that led nowhere (its paths crossed singularities): the family's
             # closed-form prediction (of its designed mode), as a cold call would start.
-            cold = _predict(cl, target)
-            if cold is not None and prediction is None:  # (else the first attempt's start)
-                result = _correct(cl, cold, target, tolerance, max_iter)
-                judged = _judge(cl, result, requested, home_sign(cl), check_singularity, cold)
-                iterations += result.iterations
-                if not judged.ok:
-                    detail = f"the solve from the closed-form prediction: {judged.detail}"
-                    failures.append(replace(judged, detail=detail))
+            result = _correct(cl, closed_form, target, tolerance, max_iter)
+            judged = _judge(cl, result, requested, home_sign(cl), check_singularity, closed_form)
+            iterations += result.iterations
+            if not judged.ok:
+                detail = f"the solve from the closed-form prediction: {judged.detail}"
+                failures.append(replace(judged, detail=detail))
         if not judged.ok:
             asked = _Asked(
                 requested, check_singularity, max_iter, cl.family.assembly_mode(start), len(origins)

@@ -58,6 +58,7 @@ __all__ = [
     "native_status",
     "python_only",
     "solve",
+    "warm_prediction",
 ]
 
 _HERE = Path(__file__).resolve().parent
@@ -310,10 +311,10 @@ def solve(
                 q0 = check_configuration(cl, q0, "q0")
             except ParameterError:
                 return None  # the Python path raises it
-        if options.predict and closed_form_mode(engine, code):
-            if not engine.native_predictor and cl.family.predict is not None:
-                return None  # the Python path compares its prediction with the warm start's
-            seed = engine.native_predictor
+        warm = warm_prediction(cl, engine, code, bool(options.predict))
+        if warm is None:
+            return None  # the Python path compares its prediction with the warm start's
+        seed = warm
     try:
         out = engine.core.solve(
             motors,
@@ -342,6 +343,17 @@ def closed_form_mode(engine: Engine, code: int) -> bool:
     form may start a warm-started solve in the requested mode (``code``: ANY, or the
     designed mode, which a request of None stands for)."""
     return code == 0 or code == engine.requested[None]
+
+
+def warm_prediction(cl: ClosedLoopModel, engine: Engine, code: int, predict: bool) -> bool | None:
+    """Whether the engine lets the family's closed form start a warm-started solve where it
+    agrees with the start's first-order prediction (forward.py's rule): True or False, or
+    None when only Python can (the family's prediction is not compiled)."""
+    if not (predict and closed_form_mode(engine, code)):
+        return False
+    if engine.native_predictor:
+        return True
+    return None if cl.family.predict is not None else False
 
 
 _forward = None
