@@ -341,6 +341,9 @@ struct PyEngine : Engine {
   // The last `result` argument of solve, parsed (guarded by the mutex).
   py::object result, result_class;
   std::vector<std::pair<py::object, std::vector<Index>>> groups;
+  // The answer's __dict__ keys in order, each None: every answer starts as its copy, sized
+  // for all its fields (filled key by key, a new dict grew twice: ~4k instructions a call).
+  py::dict fields;
   py::object predictor;  // the capsule that owns spec.predictor
   // Batch workspaces kept between calls (take_workspaces).
   std::mutex pool_mutex;
@@ -466,6 +469,14 @@ py::object solve(PyEngine &e, py::handle motors, py::handle start, int kind, py:
     e.groups = std::move(groups);
     e.result_class = rt[0];
     e.result = py::reinterpret_borrow<py::object>(result);
+    py::dict fields;
+    for (PyObject *key : {k_q, k_motors, k_frames, k_residual, k_iterations, k_converged,
+                          k_mode, k_within, k_rcond, k_tangent, k_idle, k_reason, k_sign,
+                          k_step, k_corr})
+      if (PyDict_SetItem(fields.ptr(), key, Py_None) != 0) throw py::error_already_set();
+    for (const auto &g : e.groups)
+      if (PyDict_SetItem(fields.ptr(), g.first.ptr(), Py_None) != 0) throw py::error_already_set();
+    e.fields = std::move(fields);
   }
   std::vector<py::object> placed_objects;  // one pin.SE3 per distinct frame id
   std::vector<Index> placed_ids;
@@ -478,8 +489,9 @@ py::object solve(PyEngine &e, py::handle motors, py::handle start, int kind, py:
   };
   py::dict placed;
   for (size_t k = 0; k < ids->size(); ++k) placed[names[k]] = placement_of((*ids)[k]);
-  py::dict out;
-  PyObject *o = out.ptr();
+  PyObject *o = PyDict_Copy(e.fields.ptr());
+  if (o == nullptr) throw py::error_already_set();
+  const py::object out = py::reinterpret_steal<py::object>(o);
   auto set = [o](PyObject *key, py::object value) {
     if (PyDict_SetItem(o, key, value.ptr()) != 0) throw py::error_already_set();
   };
