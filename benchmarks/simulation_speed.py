@@ -21,8 +21,10 @@ single and double follow a window of the paper's trajectory (smoothed reading) f
 ``--start``; cassie (example-robot-data) and any robot of tests/robot_corpus.py (e.g.
 digit_like_2legs, 12 motors) hold their motors at home, under gravity. Times are CPU
 seconds of this process (``time.process_time``: what another job on the core does not
-add), the smallest of ``--rounds`` runs, with the wall clock beside rsrkit's. Ratios are
-printed, never asserted; the machine's load is printed before and after.
+add), the smallest of ``--rounds`` rounds, each round running every engine once (rsrkit's
+and MuJoCo's interleaved: a machine speeding up during the run favours neither), with the
+wall clock beside rsrkit's. Ratios are printed, never asserted; the machine's load is
+printed before and after.
 """
 
 from __future__ import annotations
@@ -84,14 +86,11 @@ def _case(name: str, start: float, duration: float):
     return mech, spline_reference(times, np.vstack([home, home])), mech.q0
 
 
-def _cpu(run, rounds: int):
-    """(smallest CPU time of ``rounds`` calls [s], the last call's result)."""
-    best, out = float("inf"), None
-    for _ in range(rounds):
-        tick = time.process_time()
-        out = run()
-        best = min(best, time.process_time() - tick)
-    return best, out
+def _cpu(run) -> float:
+    """CPU time of one call of ``run`` [s]."""
+    tick = time.process_time()
+    run()
+    return time.process_time() - tick
 
 
 def _refusal(mech, settings) -> str | None:
@@ -113,9 +112,10 @@ def _refusal(mech, settings) -> str | None:
     return native.refusal(ConstrainedDynamics(mech, settings), projector, settings)
 
 
-def _mujoco(mech, reference, q_start, dt: float, steps: int, rounds: int):
-    """(CPU s per step with the servo targets set each step, per bare mj_step, largest
-    loop error of MuJoCo's states) or a reason string."""
+def _mujoco(mech, reference, q_start, dt: float, steps: int):
+    """MuJoCo's runs of ``steps`` steps: (the run with the servo targets set each step, the
+    bare ``mj_step(nstep=steps)`` run, the largest loop error of the fed run's states), or a
+    reason string."""
     try:
         export = export_mjcf(mech, MjcfSettings(timestep=dt, force_limits=False), meshes="none")
         model = load_model(export.xml)
@@ -150,18 +150,19 @@ def _mujoco(mech, reference, q_start, dt: float, steps: int, rounds: int):
         data.ctrl[:] = ctrl[0]
         mujoco.mj_step(model, data, nstep=steps)
 
-    fed = _cpu(fed_run, rounds)[0] / steps
-    bare = _cpu(bare_run, rounds)[0] / steps
-    reset()
-    drift = 0.0
-    every = max(1, steps // 200)
-    for k in range(steps):
-        data.ctrl[:] = ctrl[k + 1]
-        mujoco.mj_step(model, data)
-        if k % every == every - 1 or k == steps - 1:
-            q = configuration_from_qpos(model, mech, data.qpos)
-            drift = max(drift, mech.solver.max_error(q))
-    return fed, bare, drift
+    def drift() -> float:
+        reset()
+        largest = 0.0
+        every = max(1, steps // 200)
+        for k in range(steps):
+            data.ctrl[:] = ctrl[k + 1]
+            mujoco.mj_step(model, data)
+            if k % every == every - 1 or k == steps - 1:
+                q = configuration_from_qpos(model, mech, data.qpos)
+                largest = max(largest, mech.solver.max_error(q))
+        return largest
+
+    return fed_run, bare_run, drift
 
 
 def measure(
@@ -174,6 +175,11 @@ def measure(
     echo=print,
 ) -> dict:
     """One robot side by side: rsrkit's ``loops`` and MuJoCo, ``echo`` printing each line.
+
+    Every round runs each rsrkit loop and MuJoCo's two runs once, one after another, and
+    each figure is its least CPU time over the rounds: a machine that speeds up or slows
+    down during the process (a cold start, another job) moves them all alike, where
+    measuring one engine's rounds before the other's would favour the later one.
 
     Returns a dict with, per rsrkit loop that ran, ``<loop>`` (CPU s per step),
     ``<loop> drift`` and ``<loop> residual`` (largest loop error before and after the
@@ -189,7 +195,6 @@ def measure(
         f"{len(cl.couplings)} couplings, {cl.motors.v.size} motors), dt {dt * 1e3:g} ms, "
         f"{duration:g} s simulated:"
     )
-    runs, cpu, out = {}, {}, {}
     why = _refusal(mech, settings)
     labels = list(loops)
     if "native" in labels and why is not None:
@@ -197,19 +202,37 @@ def measure(
         labels.remove("native")
         if "python" not in labels:
             labels.append("python")
-    for label in labels:
+
+    def rsrkit_run(label: str):
         context = native.python_only() if label == "python" else contextlib.nullcontext()
+        with context:
+            return track(mech, reference, q_start, settings, progress=False)
+
+    # the first round: each loop's result (and its error, the same on both loops: a
+    # singular configuration), then MuJoCo's runs of as many steps
+    runs, cpu = {}, {}
+    for label in labels:
+        tick = time.process_time()
         try:
-            with context:
-                cpu[label], r = _cpu(
-                    functools.partial(track, mech, reference, q_start, settings, progress=False),
-                    rounds,
-                )
-        except RsrkitError as exc:  # the same on both loops (a singular configuration)
+            runs[label] = rsrkit_run(label)
+        except RsrkitError as exc:
             echo(f"  rsrkit {label}: {exc}")
             continue
-        runs[label] = r
-        steps = r.torque.shape[0]
+        cpu[label] = time.process_time() - tick
+    out: dict = {}
+    if not runs:
+        return out
+    steps = next(iter(runs.values())).torque.shape[0]
+    found = _mujoco(mech, reference, q_start, dt, steps)
+    timed = {label: functools.partial(rsrkit_run, label) for label in runs}
+    if not isinstance(found, str):
+        fed_run, bare_run, drift = found
+        timed.update({"mujoco": fed_run, "mujoco bare": bare_run})
+        cpu.update({"mujoco": _cpu(fed_run), "mujoco bare": _cpu(bare_run)})
+    for _ in range(rounds - 1):
+        for label, run in timed.items():
+            cpu[label] = min(cpu[label], _cpu(run))
+    for label, r in runs.items():
         out[label] = cpu[label] / steps
         out[f"{label} drift"] = float(r.loop_drift.max())
         out[f"{label} residual"] = float(r.loop_residual.max())
@@ -226,22 +249,18 @@ def measure(
             f"  native vs python: {cpu['python'] / cpu['native']:.1f}x less CPU; "
             f"largest configuration difference {np.abs(a.q - b.q).max():.1e}"
         )
-    if not runs:
-        return out
     out["ran"] = "native" if "native" in runs else "python"
-    steps = next(iter(runs.values())).torque.shape[0]
-    found = _mujoco(mech, reference, q_start, dt, steps, rounds)
     if isinstance(found, str):
         echo(f"  MuJoCo: {found}")
         return out
-    fed, bare, drift = found
-    out.update({"mujoco": fed, "mujoco bare": bare, "mujoco drift": drift})
+    fed, bare = cpu["mujoco"] / steps, cpu["mujoco bare"] / steps
+    out.update({"mujoco": fed, "mujoco bare": bare, "mujoco drift": drift()})
     echo(
         f"  MuJoCo mj_step: {fed * 1e6:8.1f} us/step CPU with the targets set from "
-        f"Python, {bare * 1e6:.1f} us bare; loop drift {drift:.1e}"
+        f"Python, {bare * 1e6:.1f} us bare; loop drift {out['mujoco drift']:.1e}"
     )
-    for label, r in runs.items():
-        per = cpu[label] / r.torque.shape[0]
+    for label in runs:
+        per = out[label]
         echo(
             f"  rsrkit {label} / MuJoCo: {per / fed:.2f}x the fed step, {per / bare:.2f}x "
             "the bare one"
