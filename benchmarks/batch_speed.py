@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import multiprocessing
 import os
 import time
 from pathlib import Path
@@ -97,6 +98,50 @@ def measure(
     return rates
 
 
+def _ceiling_worker(name: str, rows: np.ndarray, barrier, connection) -> None:
+    """One process of `process_ceiling`: a one-thread batch of ``rows`` on ``name`` per
+    request, alone or (after ``barrier``) beside the other process; replies its seconds."""
+    mech = rsrkit.load(name)
+    mech.forward_kinematics_batch(rows[:50], threads=1)  # the engine built, caches warm
+    while (request := connection.recv()) is not None:
+        if request == "together":
+            barrier.wait()
+        start = time.perf_counter()
+        mech.forward_kinematics_batch(rows, threads=1)
+        connection.send(time.perf_counter() - start)
+
+
+def process_ceiling(name: str, rows: np.ndarray, rounds: int) -> float:
+    """The machine's own 2-core ceiling for the batch's work: the throughput of two
+    independent processes, each running the one-thread batch of ``rows`` at the same time,
+    over that of one process alone (interleaved rounds, the least time of each). No GIL,
+    no shared memory: what two threads could reach at best on these cores (a VM's two
+    vCPUs may share a physical core)."""
+    spawn = multiprocessing.get_context("spawn")
+    barrier = spawn.Barrier(2)
+    pipes = [spawn.Pipe() for _ in range(2)]
+    workers = [
+        spawn.Process(target=_ceiling_worker, args=(name, rows, barrier, child), daemon=True)
+        for _, child in pipes
+    ]
+    for w in workers:
+        w.start()
+    try:
+        alone = together = math.inf
+        for _ in range(rounds):
+            pipes[0][0].send("alone")
+            alone = min(alone, pipes[0][0].recv())
+            for parent, _ in pipes:
+                parent.send("together")
+            together = min(together, max(parent.recv() for parent, _ in pipes))
+        return 2.0 * alone / together
+    finally:
+        for parent, _ in pipes:
+            parent.send(None)
+        for w in workers:
+            w.join(timeout=30)
+
+
 def claims(quick: bool = True) -> list[dict]:
     """Issue 23's batch claims, measured on the double layer's random rows (see
     benchmarks/measured.py): scaling with 2 threads, and the batch against the loop."""
@@ -104,13 +149,14 @@ def claims(quick: bool = True) -> list[dict]:
     rows = _rows(double, 2000 if quick else 5000, 0.3, 1)
     r = measure("double layer, random rows (+-0.3 rad)", double, rows, 2 if quick else 5)
     scaling = r["default, 2 threads"] / r["default, 1 thread"]
+    ceiling = process_ceiling("rsr_double", rows, 2 if quick else 5)
     versus = r["default (its own choice)"] / r["loop"]
     best = max(r["default, 1 thread"], r["default, 2 threads"], r["warm=True (a chain)"])
     picked = r["default (its own choice)"] / best
     return [
         {
             "claim": "FK batch, 2 threads / 1 thread (double layer)",
-            "figure": f"{scaling:.2f}x",
+            "figure": f"{scaling:.2f}x (two processes: {ceiling:.2f}x, the machine's ceiling)",
             "target": ">= 1.8x",
             "met": scaling >= 1.8,
         },
@@ -137,12 +183,10 @@ def main(argv: list[str] | None = None) -> None:
     print(rsrkit.native_status())
     print(f"load average: {open('/proc/loadavg').read().split()[:3]}")
     double = rsrkit.load("rsr_double")
-    measure(
-        "double layer, random rows (+-0.3 rad)",
-        double,
-        _rows(double, args.rows, 0.3, 1),
-        args.rounds,
-    )
+    rows = _rows(double, args.rows, 0.3, 1)
+    measure("double layer, random rows (+-0.3 rad)", double, rows, args.rounds)
+    ceiling = process_ceiling("rsr_double", rows, args.rounds)
+    print(f"  two processes / one (the machine's ceiling for 2 threads): {ceiling:.2f}x")
     digit = rsrkit.load(ROBOTS / "digit_like_2legs")
     measure(
         "digit_like_2legs, random rows (+-0.1)",
