@@ -488,24 +488,20 @@ class Simulator {
   // Chord iterations for the projection: reduced Newton steps on the previous state's
   // factorisation (lu_p), residuals only, from the integrated state q (updated in place;
   // drift: its error). True when they closed the loops within the tolerance in at most
-  // LIGHT_ITERATIONS small steps (and one more); the exact Jacobian is then taken at the
-  // closed q, whose forward kinematics and residuals (in kinematics, r) the chord leaves: the
-  // frame Jacobians of that q are added to them (jacobians) instead of a fresh linearize.
+  // LIGHT_ITERATIONS small steps, where projection.py's light path stops too (a chord
+  // converges linearly: its closed state lies within the tolerance, ~1e-14 m for the
+  // stacks, where Newton's is at round-off; one step more took it there for 8.5 % of
+  // the double layer's step); the exact Jacobian is then taken at the closed q, whose
+  // forward kinematics and residuals (in kinematics, r) the chord leaves: the frame
+  // Jacobians of that q are added to them (jacobians) instead of a fresh linearize.
   bool chord(VectorXd &q, double &drift) {
     pinocchio::forwardKinematics(kin.model, kinematics, q);
     kin.residuals(kinematics, q, r);
     double gap, angle;
     errors(gap, angle);
     drift = std::max(gap, angle);
-    // until closed, then one step more: a chord converges linearly, and the extra step
-    // takes the loops from just inside the tolerance to round-off, as Newton's last does
-    int closed_steps = 0;
-    for (int it = 0; closed_steps < 2; ++it) {
-      const bool closed = gap <= setup.tol_length && angle <= setup.tol_angle;
-      if (closed) ++closed_steps;
-      else if (closed_steps) return false;  // the extra step opened them again
-      if (closed_steps == 2) break;
-      if (it == LIGHT_ITERATIONS + 1) return false;
+    for (int it = 0; !(gap <= setup.tol_length && angle <= setup.tol_angle); ++it) {
+      if (it == LIGHT_ITERATIONS) return false;
       if (!passive_step(q)) return false;
       pinocchio::forwardKinematics(kin.model, kinematics, q);
       kin.residuals(kinematics, q, r);
