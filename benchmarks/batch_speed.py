@@ -5,6 +5,10 @@ prediction, or a warm chain only when the rows are a path), runs natively with t
 released, scales with the cores (>= 1.8x on 2), and beats a Python loop of single calls
 by >= 4x. All figures are measured side by side in one run (the least of ``--rounds``
 interleaved rounds); the machine's load is printed beside them, as the ratios move with it.
+The thread scaling of the claim comes from rounds of its own (`scaling`), in which two
+spawned processes also run the one-thread batch alone and at once: the machine's own
+2-core ceiling at the same moments (on this VM 1.97-2.02x when the host gives it two
+cores, 1.45-1.56x in other minutes, and the threads' figure follows it).
 
     python benchmarks/batch_speed.py [--rows 5000] [--rounds 5]
 """
@@ -111,12 +115,13 @@ def _ceiling_worker(name: str, rows: np.ndarray, barrier, connection) -> None:
         connection.send(time.perf_counter() - start)
 
 
-def process_ceiling(name: str, rows: np.ndarray, rounds: int) -> float:
-    """The machine's own 2-core ceiling for the batch's work: the throughput of two
-    independent processes, each running the one-thread batch of ``rows`` at the same time,
-    over that of one process alone (interleaved rounds, the least time of each). No GIL,
-    no shared memory: what two threads could reach at best on these cores (a VM's two
-    vCPUs may share a physical core)."""
+def scaling(mech: rsrkit.Mechanism, name: str, rows: np.ndarray, rounds: int):
+    """(2 threads / 1 thread, two processes / one) on the batch of ``rows``, measured in the
+    same interleaved rounds (the least time of each): the batch on 1 then 2 threads in
+    this process, then the one-thread batch in a spawned process alone and in two at once.
+    The second is the machine's own 2-core ceiling for the batch's work (no GIL, no shared
+    memory: what two threads could reach at best on these cores; a VM's two vCPUs may
+    share a physical core or be taken by the host), at the same moments as the first."""
     spawn = multiprocessing.get_context("spawn")
     barrier = spawn.Barrier(2)
     pipes = [spawn.Pipe() for _ in range(2)]
@@ -126,15 +131,23 @@ def process_ceiling(name: str, rows: np.ndarray, rounds: int) -> float:
     ]
     for w in workers:
         w.start()
+    best = dict.fromkeys(("1 thread", "2 threads", "alone", "together"), math.inf)
+
+    def batch(threads: int) -> float:
+        start = time.perf_counter()
+        mech.forward_kinematics_batch(rows, threads=threads)
+        return time.perf_counter() - start
+
     try:
-        alone = together = math.inf
         for _ in range(rounds):
+            best["1 thread"] = min(best["1 thread"], batch(1))
+            best["2 threads"] = min(best["2 threads"], batch(2))
             pipes[0][0].send("alone")
-            alone = min(alone, pipes[0][0].recv())
+            best["alone"] = min(best["alone"], pipes[0][0].recv())
             for parent, _ in pipes:
                 parent.send("together")
-            together = min(together, max(parent.recv() for parent, _ in pipes))
-        return 2.0 * alone / together
+            best["together"] = min(best["together"], max(parent.recv() for parent, _ in pipes))
+        return best["1 thread"] / best["2 threads"], 2.0 * best["alone"] / best["together"]
     finally:
         for parent, _ in pipes:
             parent.send(None)
@@ -148,17 +161,16 @@ def claims(quick: bool = True) -> list[dict]:
     double = rsrkit.load("rsr_double")
     rows = _rows(double, 2000 if quick else 5000, 0.3, 1)
     r = measure("double layer, random rows (+-0.3 rad)", double, rows, 2 if quick else 5)
-    scaling = r["default, 2 threads"] / r["default, 1 thread"]
-    ceiling = process_ceiling("rsr_double", rows, 2 if quick else 5)
+    threads, ceiling = scaling(double, "rsr_double", rows, 3 if quick else 10)
     versus = r["default (its own choice)"] / r["loop"]
     best = max(r["default, 1 thread"], r["default, 2 threads"], r["warm=True (a chain)"])
     picked = r["default (its own choice)"] / best
     return [
         {
             "claim": "FK batch, 2 threads / 1 thread (double layer)",
-            "figure": f"{scaling:.2f}x (two processes: {ceiling:.2f}x, the machine's ceiling)",
+            "figure": f"{threads:.2f}x (two processes: {ceiling:.2f}x, the machine's ceiling)",
             "target": ">= 1.8x",
-            "met": scaling >= 1.8,
+            "met": threads >= 1.8,
         },
         {
             "claim": "FK batch / loop of single calls (double layer, random rows)",
@@ -185,8 +197,11 @@ def main(argv: list[str] | None = None) -> None:
     double = rsrkit.load("rsr_double")
     rows = _rows(double, args.rows, 0.3, 1)
     measure("double layer, random rows (+-0.3 rad)", double, rows, args.rounds)
-    ceiling = process_ceiling("rsr_double", rows, args.rounds)
-    print(f"  two processes / one (the machine's ceiling for 2 threads): {ceiling:.2f}x")
+    threads, ceiling = scaling(double, "rsr_double", rows, 2 * args.rounds)
+    print(
+        f"  in rounds of their own: 2 threads / 1 thread {threads:.2f}x, two processes / one "
+        f"(the machine's ceiling for 2 threads) {ceiling:.2f}x"
+    )
     digit = rsrkit.load(ROBOTS / "digit_like_2legs")
     measure(
         "digit_like_2legs, random rows (+-0.1)",
