@@ -348,9 +348,13 @@ def claims(quick: bool = True) -> list[dict]:
         mech = rsrkit.load("rsr_single" if layers == 1 else "rsr_double")
         cold, path = _cases(mech, samples, steps, 0.3, 0.15, 3)
         predict, solve = mech.predict, mech.forward_kinematics
-        pose = min(median_us(predict, [cold[0]] * 2000) for _ in range(3))
-        predicted = min(median_us(solve, cold) for _ in range(3))
-        warm = min(_warm_us(lambda m, st, f=solve: f(m, q0=st), path) for _ in range(3))
+        # interleaved rounds, the least of each: a machine that changes speed between
+        # seconds (this VM's host does) moves the three alike
+        pose = predicted = warm = math.inf
+        for _ in range(5):
+            pose = min(pose, median_us(predict, [cold[0]] * 2000))
+            predicted = min(predicted, median_us(solve, cold))
+            warm = min(warm, _warm_us(lambda m, st, f=solve: f(m, q0=st), path))
         for case, us in (("predicted", predicted), ("warm", warm)):
             ratio = us / pose
             out.append(
