@@ -16,6 +16,7 @@ cores, 1.45-1.56x in other minutes, and the threads' figure follows it).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import multiprocessing
 import os
@@ -131,6 +132,8 @@ def scaling(mech: rsrkit.Mechanism, name: str, rows: np.ndarray, rounds: int):
     ]
     for w in workers:
         w.start()
+    for _, child in pipes:  # the workers hold their ends: a worker that dies ends recv()
+        child.close()
     best = dict.fromkeys(("1 thread", "2 threads", "alone", "together"), math.inf)
 
     def batch(threads: int) -> float:
@@ -150,7 +153,8 @@ def scaling(mech: rsrkit.Mechanism, name: str, rows: np.ndarray, rounds: int):
         return best["1 thread"] / best["2 threads"], 2.0 * best["alone"] / best["together"]
     finally:
         for parent, _ in pipes:
-            parent.send(None)
+            with contextlib.suppress(OSError):  # a worker that died has closed its end
+                parent.send(None)
         for w in workers:
             w.join(timeout=30)
 
