@@ -377,6 +377,33 @@ def test_damped_steps_near_a_singularity_give_the_python_answers():
 
 
 @needs_native
+def test_alternating_models_each_solve_on_their_own_engine():
+    """native.solve remembers the last model's engine: calls that alternate between models
+    of other sizes must each be solved on their own (checked against the Python path), and
+    the memory must not keep a model alive."""
+    import dataclasses
+    import gc
+    import weakref
+
+    wide = rsrkit.build(dataclasses.replace(rsrkit.PAPER, base_radius=0.06), layers=1)
+    models = (rsrkit.load("rsr_single"), wide, rsrkit.load("rsr_single"))
+    motors = _home_motors(models[0]) + 0.1
+    for _ in range(2):
+        for mech in models:
+            fast = mech.forward_kinematics(motors)
+            with native.python_only():
+                reference = mech.forward_kinematics(motors)
+            dq = pin.difference(mech.model, fast.q, reference.q)
+            assert np.abs(dq).max() <= 1e-9
+    other = wide.forward_kinematics(motors).q
+    assert not np.allclose(models[0].forward_kinematics(motors).q, other)  # two geometries
+    gone = weakref.ref(wide.closed_loop)
+    del wide, models, mech
+    gc.collect()
+    assert gone() is None
+
+
+@needs_native
 def test_copies_get_their_own_engine_and_threads_agree():
     mech = rsrkit.load("rsr_single")
     mech.forward_kinematics(_home_motors(mech))

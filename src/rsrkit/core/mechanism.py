@@ -42,7 +42,7 @@ from .solve.batch import ForwardBatch, forward_kinematics_batch
 from .solve.closure import LoopSolver
 from .solve.forward import SINGULAR_RCOND, ForwardSolution, forward_kinematics
 from .solve.inverse import FrameTarget, InverseSolution, inverse_kinematics
-from .solve.options import FKOptions
+from .solve.options import DEFAULT_OPTIONS, FKOptions
 
 if TYPE_CHECKING:  # the loader above this module builds them
     from .io.resources import ResourceRoots
@@ -467,8 +467,26 @@ class Mechanism:
         See [`rsrkit.core.solve.options.FKOptions`][] for the options and
         [`rsrkit.core.solve.forward.forward_kinematics`][] for the solve.
         """
-        options = FKOptions(
-            q0, frames, mode, tol, max_iter, raise_on_failure, check_singularity, predict
+        # A plain call (every option the default's very value: a loop over poses) takes
+        # DEFAULT_OPTIONS instead of building a named tuple, 0.2 us of a 5 us call.
+        d = DEFAULT_OPTIONS
+        plain = (
+            q0 is None
+            and frames is None
+            and mode is None
+            and tol is None
+            and max_iter.__class__ is int
+            and max_iter == d.max_iter
+            and raise_on_failure is d.raise_on_failure
+            and check_singularity is d.check_singularity
+            and predict is d.predict
+        )
+        options = (
+            DEFAULT_OPTIONS
+            if plain
+            else FKOptions(
+                q0, frames, mode, tol, max_iter, raise_on_failure, check_singularity, predict
+            )
         )
         cl = self.closed_loop
         return forward_kinematics(cl, motors, options, cl.family.solution)

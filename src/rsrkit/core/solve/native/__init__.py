@@ -134,6 +134,10 @@ class _Unbuilt(enum.Enum):
 
 _UNBUILT = _Unbuilt.UNBUILT
 _ENGINES: weakref.WeakKeyDictionary[ClosedLoopModel, Engine | None] = weakref.WeakKeyDictionary()
+# The model of the last solve() and its engine, the model held weakly. A trajectory's calls
+# find their engine here in ~0.05 us, where the WeakKeyDictionary takes ~0.2 us (it makes
+# and hashes a weak reference per call); one tuple, replaced whole (threads read either).
+_LAST: tuple[Callable[[], object], Engine | None] = (lambda: None, None)
 
 
 def engine_of(cl: ClosedLoopModel | Any) -> Engine | None:
@@ -272,9 +276,11 @@ def solve(
     if _switch.module is None or not _switch.enabled:
         _tell_once()
         return None
-    engine = _ENGINES.get(cl, _UNBUILT)
-    if engine is _UNBUILT:
+    global _LAST
+    last, engine = _LAST
+    if last() is not cl:
         engine = engine_of(cl)
+        _LAST = (weakref.ref(cl), engine)
     max_iter = options.max_iter
     if engine is None or max_iter.__class__ is not int or max_iter > MAX_SOLVER_ITERATIONS:
         return None  # the Python path names a bad budget
