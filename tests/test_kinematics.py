@@ -10,7 +10,7 @@ import pytest
 
 import rsrkit
 import rsrkit.rsr.kinematics
-from rsrkit.errors import ParameterError, SingularityError, UnreachableError
+from rsrkit.errors import ParameterError, RsrkitError, SingularityError, UnreachableError
 from rsrkit.rsr.kinematics import top_task
 
 from .conftest import EXTERNAL_ROBOTS
@@ -200,3 +200,40 @@ def test_ik_names_the_leg_whose_input_would_leave_its_limits(single):
         single.height_tilt_ik(z, rx, ry, branch="outward")
     assert info.value.legs == (1,)
     assert 0 < info.value.shortfall < 0.01
+
+
+def test_stack_forward_kinematics_takes_the_mechanism_options():
+    """Stack.forward_kinematics names Mechanism.forward_kinematics's keyword options one by
+    one (and passes them on): the two lists, their defaults and their order must agree, and
+    each option must reach the solve (a bad value of each is refused by its name)."""
+    import inspect
+
+    def keywords(f):
+        return [
+            (p.name, p.default)
+            for p in inspect.signature(f).parameters.values()
+            if p.kind is p.KEYWORD_ONLY
+        ]
+
+    stack, mechanism = rsrkit.Stack.forward_kinematics, rsrkit.Mechanism.forward_kinematics
+    assert keywords(stack) == keywords(mechanism)
+    mech = rsrkit.load("rsr_single")
+    home = mech.motor_values(mech.q0)
+    bad = {
+        "frames": (["no_such_frame"], "no frame 'no_such_frame'"),
+        "mode": ("no_such_mode", "mode 'no_such_mode'"),
+        "tol": (-1.0, "tolerance"),
+        "max_iter": (0, "max_iter"),
+    }
+    for name, (value, message) in bad.items():
+        with pytest.raises(RsrkitError, match=message):
+            mech.forward_kinematics(home, **{name: value})
+    start = mech.forward_kinematics(home + 0.05)
+    warm = mech.forward_kinematics(home + 0.06, q0=start, predict=False)
+    assert warm.last_step is not None  # a warm start's answer (a cold one has none) ...
+    assert warm.iterations >= 1  # ... that Newton closed, not the closed form
+    flat = np.zeros(3)  # the level singularity: refused unless asked not to check
+    with pytest.raises(SingularityError):
+        mech.forward_kinematics(flat)
+    assert not mech.forward_kinematics(flat, raise_on_failure=False).converged
+    assert mech.forward_kinematics(flat, check_singularity=False).converged

@@ -17,6 +17,7 @@ import pinocchio as pin
 
 from ..core.mechanism import Mechanism
 from ..core.model.motors import motor_vector
+from ..core.solve.forward import ForwardSolution
 from ..errors import ParameterError
 from .family import (
     DESIGNED,
@@ -101,16 +102,38 @@ class Stack(Mechanism):
         self,
         motors: Sequence[float] | np.ndarray,
         beta2: Sequence[float] | np.ndarray | None = None,
-        **options,
+        *,
+        q0: np.ndarray | ForwardSolution | None = None,
+        frames: Sequence[str] | None = None,
+        mode: str | None = None,
+        tol: float | None = None,
+        max_iter: int = 30,
+        raise_on_failure: bool = True,
+        check_singularity: bool = True,
+        predict: bool = True,
     ) -> StackSolution:
         """Close the loops with the motors at ``motors`` (the paper's beta) [rad];
-        ``beta2``: the upper layer's inputs of an uncoupled double. Keyword arguments as
-        [`Mechanism.forward_kinematics`][]; the answer carries the platforms' poses."""
+        ``beta2``: the upper layer's inputs of an uncoupled double. The keyword arguments
+        are [`Mechanism.forward_kinematics`][]'s; the answer carries the platforms' poses."""
         if beta2 is not None or (self._beta2_split and self._needs_beta2(motors)):
             motors = self.inputs(motors, beta2)
-        # the family's answer class (stack_family's ``solution``) makes every answer,
-        # converged or not, a StackSolution
-        return cast(StackSolution, super().forward_kinematics(motors, **options))
+        # The options by name rather than **options: a warm call along a trajectory spends
+        # 0.2-0.4 us less (tests/test_kinematics.py keeps the two signatures equal). The
+        # family's answer class (stack_family's ``solution``) makes every answer,
+        # converged or not, a StackSolution.
+        solution = Mechanism.forward_kinematics(
+            self,
+            motors,
+            q0=q0,
+            frames=frames,
+            mode=mode,
+            tol=tol,
+            max_iter=max_iter,
+            raise_on_failure=raise_on_failure,
+            check_singularity=check_singularity,
+            predict=predict,
+        )
+        return cast(StackSolution, solution)
 
     def _needs_beta2(self, motors) -> bool:
         """Three values for an uncoupled double: [`inputs`][] explains beta2."""
