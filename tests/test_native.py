@@ -395,9 +395,9 @@ def test_alternating_models_each_solve_on_their_own_engine():
                 reference = mech.forward_kinematics(motors)
             dq = pin.difference(mech.model, fast.q, reference.q)
             assert np.abs(dq).max() <= 1e-9
-    other = wide.forward_kinematics(motors).q
-    assert not np.allclose(models[0].forward_kinematics(motors).q, other)  # two geometries
-    gone = weakref.ref(wide.closed_loop)
+    paper = models[0].forward_kinematics(motors).q
+    assert not np.allclose(wide.forward_kinematics(motors).q, paper)  # two geometries
+    gone = weakref.ref(wide.closed_loop)  # the last model solved: the one remembered
     del wide, models, mech
     gc.collect()
     assert gone() is None
