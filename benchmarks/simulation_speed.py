@@ -86,11 +86,11 @@ def _case(name: str, start: float, duration: float):
     return mech, spline_reference(times, np.vstack([home, home])), mech.q0
 
 
-def _cpu(run) -> float:
-    """CPU time of one call of ``run`` [s]."""
+def _cpu(run) -> tuple[float, object]:
+    """(CPU time of one call of ``run`` [s], its result)."""
     tick = time.process_time()
-    run()
-    return time.process_time() - tick
+    out = run()
+    return time.process_time() - tick, out
 
 
 def _refusal(mech, settings) -> str | None:
@@ -212,13 +212,10 @@ def measure(
     # singular configuration), then MuJoCo's runs of as many steps
     runs, cpu = {}, {}
     for label in labels:
-        tick = time.process_time()
         try:
-            runs[label] = rsrkit_run(label)
+            cpu[label], runs[label] = _cpu(functools.partial(rsrkit_run, label))
         except RsrkitError as exc:
             echo(f"  rsrkit {label}: {exc}")
-            continue
-        cpu[label] = time.process_time() - tick
     out: dict = {}
     if not runs:
         return out
@@ -228,10 +225,10 @@ def measure(
     if not isinstance(found, str):
         fed_run, bare_run, drift = found
         timed.update({"mujoco": fed_run, "mujoco bare": bare_run})
-        cpu.update({"mujoco": _cpu(fed_run), "mujoco bare": _cpu(bare_run)})
+        cpu.update({"mujoco": _cpu(fed_run)[0], "mujoco bare": _cpu(bare_run)[0]})
     for _ in range(rounds - 1):
         for label, run in timed.items():
-            cpu[label] = min(cpu[label], _cpu(run))
+            cpu[label] = min(cpu[label], _cpu(run)[0])
     for label, r in runs.items():
         out[label] = cpu[label] / steps
         out[f"{label} drift"] = float(r.loop_drift.max())
