@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import ast
 import importlib
+import inspect
 import pkgutil
 import re
 import sys
@@ -188,3 +189,18 @@ def test_every_rsrkit_path_a_docstring_names_exists():
                 if not _resolves(path):
                     wrong.append(f"{module.name} (docstring at line {line}): {path}")
     assert not wrong, "\n".join(wrong)
+
+
+@pytest.mark.parametrize("name", PUBLIC)
+def test_every_public_function_and_class_is_in_all(name):
+    """A function or class a public module defines under a name without an underscore is
+    public: it is in the module's ``__all__`` (hence in the reference)."""
+    module = importlib.import_module(name)
+    defined = [
+        attr
+        for attr, obj in vars(module).items()
+        if not attr.startswith("_")
+        and (inspect.isfunction(obj) or inspect.isclass(obj))
+        and obj.__module__ == name
+    ]
+    assert not set(defined) - set(module.__all__), f"{name}: public but not in __all__"

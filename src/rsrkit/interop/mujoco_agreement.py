@@ -216,7 +216,9 @@ def holding(
     max_duration: float = MAX_DURATION,
 ) -> HoldingTorques:
     """MuJoCo's actuator forces at rest under gravity against rsrkit's gravity compensation
-    at the pose MuJoCo holds (module docstring); ``model``: a compiled export of ``mech``
+    at the pose MuJoCo holds (module docstring); ``motors``: the held motor values [rad,
+    or m for prismatic motors]; ``ramp``: the servos' ramp to them [s]; ``max_duration``:
+    simulated time allowed to come to rest [s]; ``model``: a compiled export of ``mech``
     with gravity (default: exported with ``HOLDING``)."""
     model = load_model(mjcf_xml(mech, HOLDING, meshes="none")) if model is None else model
     target = mech.motor_vector(motors)

@@ -66,7 +66,8 @@ class Primitive:
         return math.pi * self.radius**2 * self.length
 
     def inertia(self, density: float) -> pin.Inertia:
-        """Spatial inertia of the solid primitive, expressed in the body frame."""
+        """Spatial inertia [kg, m, kg m^2] of the solid primitive of ``density``
+        [kg/m^3], expressed in the body frame."""
         mass = density * self.volume
         if self.shape == "sphere":
             local = pin.Inertia.FromSphere(mass, self.radius)
@@ -123,5 +124,6 @@ def upper_link(params: LayerParameters) -> list[Primitive]:
 
 
 def disc(radius: float, params: LayerParameters) -> list[Primitive]:
-    """A base or platform plate of the given radius, centred on the frame origin."""
+    """A base or platform plate of ``radius`` [m] (thickness ``params.platform_thickness``),
+    centred on the frame origin."""
     return [Primitive("cylinder", radius, params.platform_thickness, pin.SE3.Identity(), "disc")]

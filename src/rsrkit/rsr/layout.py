@@ -59,7 +59,8 @@ def tangent(leg: int) -> np.ndarray:
 
 
 def anchor_placement(leg: int, radius: float) -> pin.SE3:
-    """Frame of a leg's revolute in its platform frame: at ``radius`` u_i, y axis = t_i."""
+    """Frame of a leg's revolute in its platform frame: at ``radius`` [m] along u_i, y axis
+    = t_i."""
     u, t = radial(leg), tangent(leg)
     return pin.SE3(np.column_stack([u, t, (0.0, 0.0, 1.0)]), radius * u)
 

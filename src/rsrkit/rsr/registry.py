@@ -116,7 +116,7 @@ def register_family(name: str, entry: FamilyEntry) -> None:
     FAMILIES[name] = entry
 
 
-def family_of(sidecar: LoopSidecar, where: str) -> tuple[str, FamilyEntry, Any] | None:
+def _family_of(sidecar: LoopSidecar, where: str) -> tuple[str, FamilyEntry, Any] | None:
     """(name, entry, design) of the family a sidecar's design record names, or None for a
     sidecar without one."""
     record = sidecar.design
@@ -137,7 +137,7 @@ def family_of(sidecar: LoopSidecar, where: str) -> tuple[str, FamilyEntry, Any] 
 def design_of(sidecar: LoopSidecar, where: str) -> StackDesign | None:
     """The 3-RSR design recorded in a sidecar's ``rsrkit.design``, or None (no record, or
     another family's)."""
-    found = family_of(sidecar, where)
+    found = _family_of(sidecar, where)
     if found is None or found[0] != DEFAULT_FAMILY:
         return None
     return found[2]
@@ -228,7 +228,7 @@ def _load(
     package_dirs=(),
 ) -> Mechanism:
     where = str(folder / "robot.yaml") if folder is not None else "<robot.yaml>"
-    family = family_of(sidecar, where)
+    family = _family_of(sidecar, where)
     options = {
         "name": name,
         "package_dir": folder,

@@ -615,7 +615,9 @@ def reachable_volume(
     *,
     seed: int = 1,
 ) -> WorkspaceVolume:
-    """Monte Carlo volume of the reachable (z, rx, ry) set in the padded box of ``task``."""
+    """Monte Carlo volume [m rad^2] of the reachable (z, rx, ry) set in the padded box of
+    ``task`` ((n, 3) rows of the top platform's height z [m] and tilt (rx, ry) [rad]),
+    from ``points`` samples drawn with ``seed``."""
     lo, hi = task.min(axis=0), task.max(axis=0)
     pad = VOLUME_PADDING * np.maximum(hi - lo, 1e-9)
     lo, hi = lo - pad, hi + pad

@@ -197,8 +197,9 @@ def _helix(pitch: float, length: float, radius: float, colour: int) -> mg.Line:
 
 
 def floor_grid(size: float) -> mg.LineSegments:
-    """A light square grid on the plane z = 0, about ``2 GRID_HALF_WIDTH size`` wide,
-    with cells of a round length (1, 2 or 5 times a power of ten) near ``size / 2``."""
+    """A light square grid on the world plane z = 0, about ``2 GRID_HALF_WIDTH size`` wide
+    (``size``: the scene's size [m]), with cells of a round length (1, 2 or 5 times a
+    power of ten metres) near ``size / 2``."""
     target = size / 2.0
     power = 10.0 ** math.floor(math.log10(target))
     cell = min((m * power for m in (1.0, 2.0, 5.0, 10.0)), key=lambda c: abs(c - target))

@@ -60,6 +60,10 @@ def follow(
 ) -> list[ForwardSolution]:
     """Forward kinematics along a motor path, each solve warm-started from the last.
 
+    ``motors``: (samples, motors) values [rad, or m for prismatic motors], in the order
+    of the mechanism's motors; ``frames``: the frames whose world placements each
+    solution carries (default: the mechanism's end effectors).
+
     Raises:
         ConvergenceError: naming the sample where the path could not be followed.
     """

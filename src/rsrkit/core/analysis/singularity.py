@@ -454,9 +454,10 @@ def scan_inputs(
     base: Sequence[float] | None = None,
     platform: str | None = None,
 ) -> GridScan:
-    """Measures over the grid axes[0] x axes[1] of two motors, the others at ``base``
-    (default: their home values). Rows are swept back and forth so that each solve starts
-    from a neighbour."""
+    """Measures over the grid axes[0] x axes[1] of two motors (indices into the
+    mechanism's motors; the axes' values in rad, or m for prismatic motors), the others
+    at ``base`` (every motor's value, same units; default: their home values). Rows are
+    swept back and forth so that each solve starts from a neighbour."""
     cl = closed_loop_of(mechanism)
     n = len(cl.actuation.motors)
     if len(motors) != 2 or len(set(motors)) != 2 or not all(0 <= m < n for m in motors):

@@ -52,8 +52,10 @@ __all__ = [
     "Reach",
     "evaluate",
     "evaluate_all",
+    "height_span",
     "monte_carlo_targets",
     "reach",
+    "tilt_cone",
 ]
 
 #: A re-computed pose farther than this (relative to l) from its target is not counted.

@@ -142,7 +142,8 @@ class ExplorerServer:
         return self
 
     def stop(self, timeout: float = 10.0) -> None:
-        """Stop serving and release the port (idempotent)."""
+        """Stop serving and release the port (idempotent); waits up to ``timeout`` [s] for
+        the server's thread."""
         loop, stopped = self._loop, self._stopped
         if loop is not None and stopped is not None and not loop.is_closed():
             with contextlib.suppress(RuntimeError):
@@ -278,7 +279,8 @@ class ExplorerServer:
 
     def request(self, message: dict, timeout: float = 60.0) -> dict:
         """Answer a request from another thread (a notebook widget) in tab 0: the reply
-        as JSON. The pages that view tab 0 see the result as if one of them had asked.
+        as JSON, waited for up to ``timeout`` [s]. The pages that view tab 0 see the
+        result as if one of them had asked.
         """
         done: Future = Future()
 

@@ -164,7 +164,7 @@ class ExplorerWidget(widgets.HBox):
             if error
             else ""
         )
-        self.readouts.value = readout_html(self.state, self.analysis)
+        self.readouts.value = _readout_html(self.state, self.analysis)
 
 
 def _shown(value: float, unit: str) -> float:
@@ -175,7 +175,7 @@ def _si(value: float, unit: str) -> float:
     return float(value) / 1000.0 if unit == "m" else math.radians(float(value))
 
 
-def readout_html(state: dict, analysis: dict | None) -> str:
+def _readout_html(state: dict, analysis: dict | None) -> str:
     """The readouts as a small HTML table (poses in mm and degrees)."""
     rows = []
     for name, frame in state["frames"].items():
