@@ -9,7 +9,9 @@ lands in that directory (an output path leading into the repository fails the te
 
 - A command line runs in this process through ``rsrkit.cli.main`` (what the ``rsrkit``
   script calls) and must exit 0 and write the files its ``--out``/``--plot``/``--html``/
-  ``--export`` options name.
+  ``--export`` options name. A ``text`` block right after a block of commands is the
+  output of its last command: that command must print it (numbers to the last digit the
+  document shows, give or take one unit of it, so another CPU's rounding passes).
 - ``rsrkit explore`` and ``rsrkit view`` lines serve until stopped: each is started as
   written (the ``rsrkit`` script, on its default loopback address and port), must print
   its URL and answer an HTTP request there, then gets SIGINT (Ctrl-C) and must exit
@@ -18,11 +20,17 @@ lands in that directory (an output path leading into the repository fails the te
   pastes them into one session), each block compiled under its document's name and line
   numbers, so a traceback points into the document; the interpreter must leave no
   process behind (``Mechanism.show`` starts a meshcat server).
+- A data block (``yaml``, ``json``...) is used as written by the test ``USED_AS_WRITTEN``
+  names (through ``documents.block_of``).
 
-Excluded, and only these: the README's first block (the install and ``python -m
-pytest``), which CI runs as written (``.ci/run``); running the test suite from inside
-itself would recurse. Inline ``rsrkit ...`` spans in the prose are synopses (``M``, ``F``,
-``[...]``): they are checked to name existing subcommands and options, not run.
+Not run, and only these: the blocks of ``EXCLUDED``, each with its reason (the
+installs, which CI runs as written, and a server that is not rsrkit's); and benchmark and
+example scripts (``python benchmarks/NAME.py ...``, in blocks or inline), which take
+minutes and run outside the suite (``benchmarks/measured.py``): each is checked to name
+an existing script and only options its argument parser defines. Inline ``rsrkit ...``
+spans in the prose are synopses (``M``, ``F``, ``[...]``): they are checked to name
+existing subcommands and options, not run. Every other block is checked to hold no
+command line (a diagram, or an output), so nothing documented is skipped unseen.
 
 Each line or block is one test, named ``FILE:LINE``, so a failure says where.
 """
@@ -50,11 +58,24 @@ import pytest
 
 from rsrkit.cli import build_parser, main
 
-ROOT = Path(__file__).resolve().parents[1]
-DOCUMENTS = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]
-#: (document, block number counted from 1) -> why it is not run here.
+from .documents import DOCUMENTS, ROOT, Block, blocks
+
+#: (document, the block's first line) -> why it is not run here.
 EXCLUDED = {
-    ("README.md", 1): "the install + test-suite commands; CI (.ci/run) runs them as written",
+    ("README.md", 'python -m pip install -e ".[dev]" && rsrkit demo'): (
+        "the install + test-suite commands; CI (.ci/run) runs them as written"
+    ),
+    ("README.md", 'python -m pip install -e ".[notebooks]"'): (
+        "an install from the package index (the dev extra, which CI installs, holds the "
+        "notebooks extra) and JupyterLab's server; test_notebooks.py runs the notebooks"
+    ),
+    ("docs/native.md", "python -m pip install -e . --no-build-isolation"): (
+        "an install that rebuilds the native modules; CI's install builds the same ones"
+    ),
+}
+#: (document, the block's first line) -> the test that uses that data block as written.
+USED_AS_WRITTEN = {
+    ("docs/usage.md", "rsrkit:"): "tests/test_home.py",
 }
 #: Folders of the repository a documented line may read, linked into the working folder.
 LINKED = ("tests", "urdf", "examples", "notebooks", "benchmarks")
@@ -63,34 +84,34 @@ OUTPUT_OPTIONS = ("--out", "--plot", "--html", "--export")
 #: Commands that serve until stopped.
 SERVERS = ("explore", "view")
 SERVE_TIMEOUT = 90.0  # s until a server prints its URL (model loading included)
-_FENCE = re.compile(r"^(\s*)(`{3,}|~{3,})\s*([\w+-]*)")
 _COMMAND = re.compile(r"^\s*(?:\$\s+)?rsrkit(?:\s|$)")
 _EMBEDDED = re.compile(r"(?:&&|\|\||;|\|)\s*rsrkit\s")
 _INLINE = re.compile(r"`(rsrkit [^`]+)`")
+#: A script of the repository run with ``python``: checked, not run.
+_SCRIPT = re.compile(r"^\s*(?:\$\s+)?python3? ((?:benchmarks|examples)/[\w/]+\.py)\b(.*)$")
+_INLINE_SCRIPT = re.compile(r"`(python3? (?:benchmarks|examples)/[^`]+)`")
+#: A line a shell would run (what a block that is neither run nor excluded must not hold).
+_SHELL = re.compile(
+    r"^\s*(?:\$\s+)?(?:python3?|pip3?|jupyter|bash|sh|cd|git|conda|uv|mkdocs|pytest|export)\s"
+)
+_DATA = ("yaml", "yml", "json", "toml", "xml", "ini")
+_NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+(?:\.\d+)?|\.\d+)(?:[eE][-+]?\d+)?(?![\w.])")
 
 
-@dataclass(frozen=True)
-class Block:
-    """One fenced code block: its document (relative), number, info string and lines."""
-
-    doc: str
-    number: int
-    info: str
-    start: int  # line number of its first content line
-    lines: tuple[str, ...]
-
-    @property
-    def is_python(self) -> bool:
-        return self.info.lower() in ("python", "py", "python3")
+def _key(block: Block) -> tuple[str, str]:
+    first = next((line.strip() for line in block.lines if line.strip()), "")
+    return block.doc, first
 
 
 @dataclass(frozen=True)
 class Command:
-    """One documented ``rsrkit`` command line (continuation lines joined)."""
+    """One documented ``rsrkit`` command line (continuation lines joined), with the output
+    the document shows for it (a ``text`` block right after its block), if any."""
 
     doc: str
     line: int
     text: str
+    output: Block | None = None
 
     @property
     def argv(self) -> list[str]:
@@ -104,43 +125,47 @@ class Command:
         return f"{self.doc}:{self.line}"
 
 
-def blocks(path: Path) -> list[Block]:
-    """The fenced code blocks of a Markdown file, in order."""
-    doc = str(path.relative_to(ROOT))
-    out, current, fence = [], None, ""
-    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-        m = _FENCE.match(line)
-        if current is None and m:
-            current, fence = (m.group(3), number + 1, []), m.group(2)
-        elif current is not None and line.strip().startswith(fence[0] * len(fence)):
-            info, start, lines = current
-            out.append(Block(doc, len(out) + 1, info, start, tuple(lines)))
-            current = None
-        elif current is not None:
-            current[2].append(line)
-    assert current is None, f"{doc}: a code block opened at line {current[1] - 1} never closes"
+def _runnable(block: Block) -> bool:
+    return _key(block) not in EXCLUDED
+
+
+def _joined(block: Block) -> list[tuple[int, str]]:
+    """(line number, line) of a block, a trailing backslash joining the next line."""
+    out, k = [], 0
+    while k < len(block.lines):
+        first, text = k, block.lines[k]
+        while text.rstrip().endswith("\\") and k + 1 < len(block.lines):
+            k += 1
+            text = text.rstrip() + "\n" + block.lines[k]
+        out.append((block.start + first, text))
+        k += 1
     return out
 
 
-def _runnable(block: Block) -> bool:
-    return (block.doc, block.number) not in EXCLUDED
+def _output_after(found: list[Block], k: int) -> Block | None:
+    """The ``text`` block right after block k (one blank line between), if any."""
+    if k + 1 >= len(found) or found[k + 1].info != "text":
+        return None
+    closing = found[k].start + len(found[k].lines)  # the closing fence's line
+    return found[k + 1] if found[k + 1].start - 1 - closing <= 2 else None
 
 
 def commands(path: Path) -> list[Command]:
     """The ``rsrkit`` command lines of a document's (non-Python) code blocks."""
     out = []
-    for block in filter(_runnable, blocks(path)):
-        if block.is_python:
+    found = blocks(path)
+    for k, block in enumerate(found):
+        if block.is_python or not _runnable(block):
             continue
-        k = 0
-        while k < len(block.lines):
-            first, text = k, block.lines[k]
-            while text.rstrip().endswith("\\") and k + 1 < len(block.lines):
-                k += 1
-                text = text.rstrip() + "\n" + block.lines[k]
-            if _COMMAND.match(text):
-                out.append(Command(block.doc, block.start + first, text.strip()))
-            k += 1
+        mine = [
+            Command(block.doc, line, text.strip())
+            for line, text in _joined(block)
+            if _COMMAND.match(text)
+        ]
+        if mine and (shown := _output_after(found, k)) is not None:
+            last = mine[-1]
+            mine[-1] = Command(last.doc, last.line, last.text, shown)
+        out += mine
     return out
 
 
@@ -182,6 +207,97 @@ def test_no_documented_rsrkit_command_hides_inside_another_line():
     assert not hidden, hidden
 
 
+def test_every_block_is_run_checked_used_or_excluded():
+    """No documented code goes unseen: a block is run (Python, ``rsrkit`` lines), is the
+    output of the commands before it (compared), is a data block a named test uses as
+    written, or is excluded for a stated reason; any other block holds no command line."""
+    unseen, used, keys = [], {}, set()
+    for path in DOCUMENTS:
+        found = blocks(path)
+        outputs = {id(b) for k in range(len(found)) if (b := _output_after(found, k))}
+        for block in found:
+            keys.add(_key(block))
+            if block.is_python or not _runnable(block) or id(block) in outputs:
+                continue
+            if block.info.lower() in _DATA:
+                test = USED_AS_WRITTEN.get(_key(block))
+                if test is None:
+                    unseen.append(f"{block.doc}:{block.start}: a {block.info} block no test uses")
+                else:
+                    used[_key(block)] = test
+                continue
+            for line, text in _joined(block):
+                if _COMMAND.match(text) or _SCRIPT.match(text):
+                    continue  # run, or checked below
+                if _SHELL.match(text):
+                    unseen.append(f"{block.doc}:{line}: {text.strip()!r}: not run, not excluded")
+    assert not unseen, "\n".join(unseen)
+    assert set(EXCLUDED) <= keys and set(USED_AS_WRITTEN) <= keys, "a stale exclusion"
+    assert all(EXCLUDED.values())
+    for (doc, _), test in used.items():  # the test reads the block from the document
+        source = (ROOT / test).read_text(encoding="utf-8")
+        assert doc in source and "block_of(" in source, f"{test} does not read {doc}'s block"
+
+
+def _documented_scripts() -> list[tuple[str, str]]:
+    """(where, the command) of every ``python benchmarks/...`` or ``examples/...`` line
+    and inline span of the documents."""
+    out = []
+    for path in DOCUMENTS:
+        for block in filter(_runnable, blocks(path)):
+            if not block.is_python:
+                lines = _joined(block)
+                out += [(f"{block.doc}:{n}", s.strip()) for n, s in lines if _SCRIPT.match(s)]
+        for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+            out += [(f"{path.relative_to(ROOT)}:{number}", s) for s in _INLINE_SCRIPT.findall(line)]
+    return out
+
+
+def test_documented_scripts_exist_with_their_options():
+    """Benchmark and example runs (minutes each, outside the suite) name a script of the
+    repository and only options its argument parser defines."""
+    found, wrong = _documented_scripts(), []
+    for where, command in found:
+        m = _SCRIPT.match(command)
+        assert m, f"{where}: {command!r}"
+        script = ROOT / m.group(1)
+        if not script.is_file():
+            wrong.append(f"{where}: no {m.group(1)}")
+            continue
+        source = script.read_text(encoding="utf-8")
+        for option in re.findall(r"(?<![\w-])--[a-z][a-z0-9-]*", m.group(2)):
+            if f'"{option}"' not in source:
+                wrong.append(f"{where}: {m.group(1)} defines no {option}")
+    assert len(found) >= 10, found
+    assert not wrong, "\n".join(wrong)
+
+
+def _same_output(printed: str, shown: Block) -> str:
+    """ "" when ``printed`` is the document's ``shown`` output (each number within one unit
+    of the last digit shown), else the first line that differs."""
+    got = [line.rstrip() for line in printed.rstrip("\n").splitlines()]
+    want = [line.rstrip() for line in shown.lines]
+    while want and not want[-1]:
+        want.pop()
+    if len(got) != len(want):
+        return f"{len(got)} lines printed, {len(want)} shown:\n" + "\n".join(got)
+    for k, (a, b) in enumerate(zip(got, want, strict=True)):
+        if _NUMBER.split(a) != _NUMBER.split(b) or len(_NUMBER.findall(a)) != len(
+            _NUMBER.findall(b)
+        ):
+            return f"line {shown.start + k}: printed {a!r}, shown {b!r}"
+        for x, y in zip(_NUMBER.findall(a), _NUMBER.findall(b), strict=True):
+            _, dot, decimals = y.lower().partition("e")[0].partition(".")
+            if not dot and "e" not in y.lower():  # a count: exactly
+                if x != y:
+                    return f"line {shown.start + k}: printed {x} where {y} is shown: {a!r}"
+                continue
+            unit = 10.0 ** (int(y.lower().partition("e")[2] or 0) - len(decimals))
+            if abs(float(x) - float(y)) > unit * (1 + 1e-6):
+                return f"line {shown.start + k}: printed {x} where {y} is shown: {a!r}"
+    return ""
+
+
 def _subcommands() -> dict[str, set[str]]:
     parser = build_parser()
     action = next(a for a in parser._actions if a.dest == "command")
@@ -202,7 +318,7 @@ def test_inline_synopses_name_existing_subcommands_and_options():
                 words = span.split()
                 where = f"{path.relative_to(ROOT)}:{number}: `{span}`"
                 checked += 1
-                if words[1] in ("--version", "COMMAND"):
+                if words[1] in ("--version", "--help", "COMMAND"):
                     continue
                 if words[1] not in known:
                     wrong.append(f"{where}: no subcommand {words[1]!r}")
@@ -333,6 +449,9 @@ def test_a_documented_command_runs(command, workdir, monkeypatch, capsys):
     assert code == 0, f"{command.id}: `{command.text}` exited {code}: {err[-2000:]}"
     missing = [str(p.relative_to(workdir)) for p in outputs if not p.exists()]
     assert not missing, f"{command.id}: did not write {missing}; printed {out[-1000:]}"
+    if command.output is not None:
+        differs = _same_output(out, command.output)
+        assert not differs, f"{command.id}: not the output the document shows: {differs}"
 
 
 #: Runs the blocks it reads as JSON on stdin in one namespace, one JSON line per block

@@ -20,6 +20,7 @@ import pytest
 import rsrkit
 from rsrkit.cli import main
 
+from .documents import block_of
 from .singular_five_bar import five_bar_urdf, write_five_bar
 
 #: Knee (passive) and motor joints of the five-bar, and its loop's frames.
@@ -135,11 +136,11 @@ def test_home_by_name_reaches_the_singular_neutral(five_bar, capsys):
 
 def test_home_by_a_configuration_named_in_robot_yaml(tmp_path, reference, capsys):
     """rsrkit.configurations in robot.yaml names starts; --home NAME closes the nearest
-    (every joint free): both knees bent the same way, the tips meeting above the base."""
+    (every joint free): both knees bent the same way, the tips meeting above the base.
+    The ``rsrkit`` section is docs/usage.md's, as written."""
     folder = write_five_bar(tmp_path / "named")
     with (folder / "robot.yaml").open("a") as f:
-        f.write("rsrkit:\n  configurations:\n")
-        f.write("    up: {mot_l: 1.0, knee_l: -1.6, mot_r: -1.0, knee_r: 1.6}\n")
+        f.write(block_of("docs/usage.md", "yaml", "configurations:").text)
     assert main(["fk", "--model", str(folder), "--json", "--home", "up"]) == 0
     out, err = capsys.readouterr()
     q = np.array(json.loads(out)["q"])
