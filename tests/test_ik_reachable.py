@@ -211,6 +211,38 @@ def test_max_iter_outside_its_range_is_refused(double, max_iter):
         double.inverse_kinematics({"l2_platform": (0.0, 0.0, 0.1)}, max_iter=max_iter)
 
 
+def test_a_frame_target_of_plain_lists_is_met_and_bad_fields_are_named(double):
+    """A FrameTarget whose position and rotation are lists of lists (the reference's pose
+    of the top at known inputs) is taken as float arrays and met; a rotation that is not
+    one, a field of the wrong shape and a frame that is not a name are ParameterErrors
+    naming the field, not Boost.Python's ArgumentError downstream."""
+    p = double.design.layer
+    beta = np.array([0.3, 0.9, 0.6])
+    layers = (double.model, rr.loops_of(double), p.base_radius, p.link_length)
+    top = rr.reference(*layers, beta, 2, True, double.scale).top
+    listed = FrameTarget("l2_platform", top.translation.tolist(), top.rotation.tolist())
+    assert listed.rotation.shape == (3, 3) and listed.position.shape == (3,)
+    ik = double.inverse_kinematics({"l2_platform": listed})
+    reached = rr.reference(*layers, ik.motors, 2, True, double.scale).top
+    assert rr.pose_error(reached, top, double.scale) < 1e-9
+    R = top.rotation.tolist()
+    bad = [
+        (
+            {"rotation": (2.0 * top.rotation).tolist()},
+            r"target rotation of l2_platform must be a rotation matrix",
+        ),
+        ({"rotation": (-top.rotation).tolist()}, r"det -1"),  # a reflection
+        ({"rotation": R[:2]}, r"target rotation of l2_platform must have shape \(3, 3\)"),
+        ({"rotation": [["a"] * 3] * 3}, r"target rotation of l2_platform must be numbers"),
+        ({"position": [0.0, 0.1]}, r"target position of l2_platform must have 3 entries"),
+    ]
+    for fields, message in bad:
+        with pytest.raises(rsrkit.ParameterError, match=message):
+            FrameTarget("l2_platform", **fields)
+    with pytest.raises(rsrkit.ParameterError, match="FrameTarget frame must be a frame name"):
+        FrameTarget(7, top.translation)  # type: ignore[arg-type]
+
+
 def test_a_frame_target_of_another_frame_or_not_finite_is_refused(double):
     with pytest.raises(rsrkit.ParameterError, match="FrameTarget of l1_platform"):
         double.inverse_kinematics({"l2_platform": FrameTarget("l1_platform", np.zeros(3))})

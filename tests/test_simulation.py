@@ -11,7 +11,8 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
-from rsrkit.core.dynamics.simulation import ConstrainedDynamics, SimulationSettings
+from rsrkit.core.dynamics.reference import spline_reference
+from rsrkit.core.dynamics.simulation import ConstrainedDynamics, SimulationSettings, track
 from rsrkit.core.solve.conditioning import closed_loop_tangent
 from rsrkit.errors import ParameterError
 from rsrkit.rsr.experiment import run_experiment, simulate
@@ -163,6 +164,34 @@ def test_bad_settings_are_parameter_errors(options):
 def test_inputs_of_another_mechanism_are_refused(single, blend_inputs):
     with pytest.raises(ParameterError, match="computed for rsr_double"):
         simulate(single, blend_inputs)
+
+
+def test_a_start_that_leaves_the_loops_open_is_refused(double):
+    """track() from Pinocchio's neutral configuration, whose loops are open (measured here
+    with plain Pinocchio: the distance between each loop's two frames), is refused as
+    inverse dynamics refuses such a q, naming the gap; from the closed home it runs."""
+    model = double.model
+    q = pin.neutral(model)
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, q)
+    gap = max(
+        np.linalg.norm(
+            data.oMf[model.getFrameId(c.frame_a)].translation
+            - data.oMf[model.getFrameId(c.frame_b)].translation
+        )
+        for c in double.closures
+    )
+    assert gap > 0.05  # m: the loops are open
+    home = double.motor_values(double.q0)
+    reference = spline_reference([0.0, 0.005], np.vstack([home, home]))
+    settings = SimulationSettings(stabilization="none")
+    with pytest.raises(
+        ParameterError,
+        match=rf"q_start does not close the loops of rsr_double: largest error {gap:.3g} ",
+    ):
+        track(double, reference, q, settings)
+    run = track(double, reference, double.q0, settings)
+    assert run.loop_residual.max() < 1e-9 * double.scale
 
 
 def test_a_three_layer_stack_simulates_too():

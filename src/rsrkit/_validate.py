@@ -29,6 +29,7 @@ __all__ = [
     "interval",
     "one_of",
     "positive",
+    "real_array",
     "rows",
 ]
 
@@ -205,11 +206,23 @@ def interval(value: object, name: str, unit: str = "") -> tuple[float, float]:
     return lower, upper
 
 
+def real_array(value: object) -> np.ndarray:
+    """``np.asarray(value, dtype=float)``, with TypeError for complex values too: numpy
+    casts a complex array or numpy complex scalar to its real part with only a
+    ComplexWarning. Callers turn the TypeError into their ParameterError."""
+    x = np.asarray(value)
+    if x.dtype.kind == "c" or (
+        x.dtype.kind == "O" and any(isinstance(v, (complex, np.complexfloating)) for v in x.flat)
+    ):
+        raise TypeError(f"complex values are not real numbers: {brief(value)}")
+    return np.asarray(x, dtype=float)
+
+
 def _floats(value: object, name: str, wanted: str) -> np.ndarray:
     """``value`` as a float array, or ParameterError "<name> must be <wanted>"."""
     if not isinstance(value, (str, bytes, dict)):
         try:
-            return np.asarray(value, dtype=float)
+            return real_array(value)
         except (TypeError, ValueError, OverflowError):
             pass
     raise ParameterError(f"{name} must be {wanted}, got {brief(value)}")

@@ -40,7 +40,7 @@ from ...errors import ParameterError, SingularityError, UnderactuatedError
 from ..frames import frame_id
 from ..loops import constraint_datas
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
-from ..model.configuration import check_configuration, check_frames
+from ..model.configuration import check_closed, check_configuration, check_frames
 from ..solve import structure
 from ..solve.conditioning import analyse_passive, passive_rank
 from ..solve.forward import SINGULAR_RCOND, ForwardSolution, forward_kinematics
@@ -213,13 +213,7 @@ def _check_state(ws: _Workspace, q, v, a, J: np.ndarray, tol: float) -> None:
     """q closed, v tangent, a consistent, all relative to the sizes involved."""
     cl = ws.cl
     w = structure.row_weights(cl)
-    residual = cl.solver.max_error(q)
-    limit = tol * cl.scale
-    if residual > limit:
-        raise ParameterError(
-            f"q does not close the loops of {cl.name}: largest error {residual:.3g} (m or rad) "
-            f"> {limit:.3g}; close it with forward_kinematics first"
-        )
+    check_closed(cl, q, tol)
     Jw = J * w[:, None]
     size = float(np.linalg.norm(Jw, 2)) if Jw.size else 0.0
     vel = float(np.abs(Jw @ v).max(initial=0.0))

@@ -55,7 +55,7 @@ from ...errors import ConvergenceError, ParameterError
 from ...limits import MAX_SIMULATION_STEPS
 from ..loops import rigid_constraint_models
 from ..model.closed_loop import ModelLike, closed_loop_of
-from ..model.configuration import check_configuration
+from ..model.configuration import check_closed, check_configuration
 from ..model.motors import motor_values
 from ..solve.closure import ClosureTolerance, _kkt_solve
 from ..solve.conditioning import closed_loop_tangent
@@ -80,6 +80,9 @@ STABILIZATION = ("both", "baumgarte", "projection", "none")
 #: latter never below the mechanism's own closure tolerance, [`projection_accept`][]).
 PROJECTION_TOLERANCE = 1e-13
 PROJECTION_ACCEPT = 1e-11
+#: Largest loop or coupling error of ``q_start``, relative to the size: inverse dynamics'
+#: consistency tolerance, or the mechanism's own closure tolerance when that is looser.
+START_TOLERANCE = 1e-8
 
 
 def projection_accept(mechanism: ModelLike) -> float:
@@ -350,7 +353,8 @@ def track(
         mechanism: any loaded mechanism (or its closed-loop model) with 3d/6d loops and
             couplings.
         reference: motor values over time (``start``, ``stop`` [s], ``evaluate``).
-        q_start: closed configuration at ``reference.start`` (nq).
+        q_start: closed configuration at ``reference.start`` (nq), e.g.
+            ``forward_kinematics(...).q``; one that leaves the loops open is refused.
         settings: time step, controller and drift handling.
         progress: a tqdm bar; None shows one on a terminal for runs of more than
             ``PROGRESS_STEPS`` steps (a few seconds).
@@ -361,6 +365,7 @@ def track(
     cl = closed_loop_of(mechanism)
     settings = settings or SimulationSettings()
     q = check_configuration(cl, q_start, "q_start")
+    check_closed(cl, q, max(START_TOLERANCE, cl.tolerance), "q_start")
     dt = settings.dt
     window = float(reference.stop) - float(reference.start)
     if not math.isfinite(window) or window < dt:

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
-from ..._validate import brief
+from ..._validate import brief, real_array
 from ...errors import LimitError, ParameterError
 from ...limits import LIMIT_TOLERANCE, MAX_MAGNITUDE
 from ..loops import Actuation
@@ -125,7 +125,7 @@ def motor_vector(cl: ClosedLoopModel, motors: object) -> np.ndarray:
             f"motors must be {n} numbers ({', '.join(names)}), got {brief(motors)}"
         )
     try:
-        b = np.asarray(motors, dtype=float).reshape(-1)
+        b = real_array(motors).reshape(-1)
     except (TypeError, ValueError, OverflowError):
         raise ParameterError(
             f"motors must be {n} numbers ({', '.join(names)}) in rad or m, got {brief(motors)}"
