@@ -33,8 +33,10 @@ AXES = ("x", "y", "z", "rx", "ry", "rz")
 CASES = {
     "5bar_linkage_iso3d": ({"free2": AXES[:5]}, 0.3, 16),
     "cassie_like": ({"free_knee": ("x", "rx", "ry"), "motor_knee": ("x", "rx", "ry")}, 0.2, 12),
-    # its three 6d loops are overconstrained: a moved joint origin would not assemble
-    "robot_delta": ({}, 0.1, 10),
+    # its three 6d loops are overconstrained: a moved joint origin would not assemble; at
+    # 0.1 rad its path crosses a singularity between poses 3 and 4 (the passive block's
+    # reciprocal condition falls through 0), where forward kinematics rightly stops
+    "robot_delta": ({}, 0.05, 10),
 }
 
 

@@ -146,10 +146,10 @@ def test_a_limit_refusal_says_what_to_untick_and_unticking_it_goes_there(double)
 
 
 def test_a_branch_refusal_offers_the_mode_toggle_which_follows_it():
-    """drake_four_bar at 3.75 rad from home closes only off the start's branch
+    """5bar_linkage_iso3d at (-2.074, -2.146) closes only across a singularity from home
     (tests/test_refusals.py); the page says so and "assembly mode: any" goes there."""
-    mech = rsrkit.load(ROBOTS / "drake_four_bar")
-    motors = [3.7501190580207493]
+    mech = rsrkit.load(ROBOTS / "5bar_linkage_iso3d")
+    motors = [-2.074310087827426, -2.1459648271553395]
     with pytest.raises(AssemblyModeError):
         mech.forward_kinematics(motors)
     session = ExplorerSession(mech.copy(), visualizer(SceneChannel()))

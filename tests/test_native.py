@@ -430,7 +430,7 @@ def test_the_engine_spec_refuses_unknown_missing_and_mistyped_fields():
     mech = rsrkit.load("rsr_single")
     spec = native._spec(mech)
     fields = {name: getattr(spec, name) for name in type(spec).FIELDS}
-    assert len(fields) == 34 and fields["predictor"] is not None  # the family's capsule
+    assert len(fields) == 36 and fields["predictor"] is not None  # the family's capsule
     EngineSpec = type(spec)
     EngineSpec(**fields)  # the values read back build it again
     with pytest.raises(TypeError, match="EngineSpec has no field 'scal'"):

@@ -278,20 +278,44 @@ ROBOTS = Path(__file__).resolve().parent / "data" / "robots"
 
 
 def test_a_branch_refusal_names_the_start_s_branch(path):
-    """drake_four_bar (no mode classifier): at 3.75 rad the solve from home jumps to the
-    other branch of the closure; the refusal says so (not a mode it was never asked for)
-    and its advice, mode='any', applies."""
-    mech = rsrkit.load(ROBOTS / "drake_four_bar")
+    """5bar_linkage_iso3d (no mode classifier): at (-2.074, -2.146) the solve from home
+    closes the loops with the passive block's orientation reversed (across a singularity)
+    and the continuation along the motor path stalls short of the motors; the refusal
+    says so (not a mode it was never asked for) and its advice, mode='any', applies."""
+    mech = rsrkit.load(ROBOTS / "5bar_linkage_iso3d")
     assert mech.designed_mode is None
+    motors = [-2.074310087827426, -2.1459648271553395]
     with pytest.raises(AssemblyModeError) as info:
-        mech.forward_kinematics([3.7501190580207493])
+        mech.forward_kinematics(motors)
     exc, text = info.value, str(info.value)
     assert exc.requested == "branch" and not isinstance(exc, JointLimitError)
-    assert "the loops close only off the start's branch" in text
+    assert "the loops close there only at configurations not confirmed on the start's" in text
+    assert "crossed a singularity" in text and "continuation from home stalled" in text
     assert "designed" not in text and "is singular" not in text
     _assert_closed(mech, exc.q)
-    sol = mech.forward_kinematics([3.7501190580207493], mode="any")
+    sol = mech.forward_kinematics(motors, mode="any")
     _assert_closed(mech, sol.q)
+
+
+def test_a_long_motor_step_keeps_the_start_s_branch(path):
+    """drake_four_bar (no mode classifier, a continuous crank): from home (1.87 rad) to
+    3.75 rad a direct solve jumps to the other branch; the answer is the one 400 small
+    warm steps reach (the crank angle passes pi on the way, where its atan2 wraps)."""
+    mech = rsrkit.load(ROBOTS / "drake_four_bar")
+    target = 3.7501190580207493
+    sol = mech.forward_kinematics([target])
+    _assert_closed(mech, sol.q)
+    chained = None
+    for x in np.linspace(mech.motor_values(mech.q0)[0], target, 401)[1:]:
+        chained = mech.forward_kinematics([x], q0=chained)
+    assert _angle_gap(mech, sol.q, chained.q) < 1e-9
+    again = mech.forward_kinematics([target - 2.0 * np.pi])  # the same crank angle
+    assert _angle_gap(mech, again.q, sol.q) < 1e-9
+
+
+def _angle_gap(mech, q1: np.ndarray, q2: np.ndarray) -> float:
+    """Largest coordinate of q2 - q1 (Pinocchio's difference), angles modulo 2 pi."""
+    return float(np.max(np.abs(np.angle(np.exp(1j * pin.difference(mech.model, q1, q2))))))
 
 
 def test_motors_outside_the_workspace_are_a_convergence_error(path):
@@ -440,6 +464,58 @@ def test_motors_of_absurd_magnitude_are_refused_where_the_limits_are_lifted(path
     sol = mech.forward_kinematics([100.0, 1.0, 1.0], mode="any")  # large but sane
     _assert_closed(mech, sol.q)
     assert _value(mech, sol.q, "l1_input_1") == 100.0
+
+
+# -- complex values: a named error, never cast to their real part -----------------------------
+def _complex(home: np.ndarray, kind: str) -> object:
+    """Motor values with an imaginary part, as numpy would drop it (ComplexWarning only)."""
+    first = complex(home[0], 5.0)
+    return {
+        "complex array": home + 5j,
+        "zero imaginary part": home.astype(complex),
+        "numpy complex in a list": [np.complex128(first), *home[1:]],
+        "python complex in a list": [first, *home[1:]],
+        "object array": np.array([np.complex128(first), *home[1:]], dtype=object),
+    }[kind]
+
+
+COMPLEX = (
+    "complex array",
+    "zero imaginary part",
+    "numpy complex in a list",
+    "python complex in a list",
+    "object array",
+)
+
+
+@pytest.mark.parametrize("kind", COMPLEX)
+def test_complex_values_are_refused_not_cast_to_their_real_part(double, kind):
+    """Motors (one call and a batch's rows), a warm start and a target position with an
+    imaginary part are the ParameterError of values that are not numbers."""
+    home = double.motor_values(double.q0)
+    motors = _complex(home, kind)
+    names = r"\(l1_input_1, l1_input_2, l1_input_3\)"
+    with (
+        native.python_only(),
+        pytest.raises(ParameterError, match=rf"motors must be 3 numbers {names} in rad or m, got"),
+    ):
+        double.forward_kinematics(motors)
+    with pytest.raises(ParameterError, match=r"motor_rows must be an \(N, 3\) array of motor"):
+        double.forward_kinematics_batch([home, motors])
+    q0 = [*_complex(double.q0, kind)]
+    with pytest.raises(ParameterError, match=rf"q0 must be {double.nq} numbers"):
+        double.forward_kinematics(home, q0=q0)
+    position = _complex(np.array([0.0, 0.0, 0.1]), kind)
+    with pytest.raises(ParameterError, match="target position of l2_platform must be a sequence"):
+        double.inverse_kinematics({"l2_platform": position})
+
+
+@pytest.mark.skipif(not native.available(), reason=native.native_status())
+def test_complex_motors_are_refused_on_the_native_path_too(double):
+    """The native path hands complex motors to the Python path, which names them."""
+    home = double.motor_values(double.q0)
+    with pytest.raises(ParameterError, match="motors must be 3 numbers"):
+        double.forward_kinematics(home + 5j)
 
 
 def test_a_failed_linear_solve_becomes_a_singularity_error(single):

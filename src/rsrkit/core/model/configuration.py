@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
-from ..._validate import brief, finite_scalar
+from ..._validate import brief, finite_scalar, real_array
 from ...errors import ParameterError
 from ...limits import MAX_MAGNITUDE
 from ..frames import frame_id
@@ -21,9 +21,11 @@ if TYPE_CHECKING:
 
 __all__ = [
     "Coordinates",
+    "check_closed",
     "check_configuration",
     "check_frames",
     "check_singular_rcond",
+    "check_solution",
     "check_tolerance",
     "coordinates",
     "frame_placements",
@@ -131,7 +133,7 @@ def check_configuration(cl: ClosedLoopModel, q: object, name: str = "q") -> np.n
     1). A new array is returned when anything changed."""
     nq = cl.model.nq
     try:
-        out = np.asarray(q, dtype=float)
+        out = real_array(q)
     except (TypeError, ValueError, OverflowError):
         raise ParameterError(
             f"{name} must be {nq} numbers (a configuration of {cl.name}), got {brief(q)}"
@@ -148,6 +150,32 @@ def check_configuration(cl: ClosedLoopModel, q: object, name: str = "q") -> np.n
     if not np.all(np.isfinite(out)):
         raise ParameterError(f"{name} must be finite, got {brief(out)}")
     return _sane_magnitudes(cl, out, name)
+
+
+def check_solution(cl: ClosedLoopModel, solution: object, name: str = "q0") -> None:
+    """A previous solution (a ``ForwardSolution``) given as ``name`` must be one of this
+    model's: its ``q`` of nq entries, its ``tangent`` nv x motors."""
+    motors = len(cl.actuation.motors)
+    q = np.shape(getattr(solution, "q", ()))
+    tangent = np.shape(getattr(solution, "tangent", ()))
+    if q != (cl.nq,) or tangent != (cl.nv, motors):
+        raise ParameterError(
+            f"{name} is a solution of another mechanism (q of {q[0] if q else 0} coordinates, "
+            f"tangent {'x'.join(map(str, tangent)) or 'none'}); {cl.name} has nq = {cl.nq} and "
+            f"a {cl.nv}x{motors} tangent: pass one of its own solutions, or a configuration"
+        )
+
+
+def check_closed(cl: ClosedLoopModel, q: np.ndarray, tol: float, name: str = "q") -> None:
+    """ParameterError unless the checked configuration ``q`` closes the loops and couplings
+    of ``cl``: its largest error [m or rad] at most ``tol`` (relative) times the size."""
+    residual = cl.solver.max_error(q)
+    limit = tol * cl.scale
+    if residual > limit:
+        raise ParameterError(
+            f"{name} does not close the loops of {cl.name}: largest error {residual:.3g} (m or "
+            f"rad) > {limit:.3g}; close it with forward_kinematics first"
+        )
 
 
 def _sane_magnitudes(cl: ClosedLoopModel, q: np.ndarray, name: str) -> np.ndarray:

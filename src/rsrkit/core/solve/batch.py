@@ -27,11 +27,16 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
-from ..._validate import brief
+from ..._validate import brief, real_array
 from ...errors import ParameterError, RsrkitError
 from ...limits import LIMIT_TOLERANCE, MAX_MAGNITUDE
 from ..frames import frame_id
-from ..model.configuration import check_configuration, check_frames, check_tolerance
+from ..model.configuration import (
+    check_configuration,
+    check_frames,
+    check_solution,
+    check_tolerance,
+)
 from ..model.family import UNCLASSIFIED
 from ..model.motors import motor_vector
 from . import native
@@ -141,7 +146,9 @@ def forward_kinematics_batch(
     _requested_mode(cl, options.mode)  # bad options raise here, not once per row
     relative = check_tolerance(cl, options.tol)
     _positive_int(options.max_iter, "max_iter")
-    if q0 is not None and not isinstance(q0, ForwardSolution):
+    if isinstance(q0, ForwardSolution):
+        check_solution(cl, q0)
+    elif q0 is not None:
         q0 = check_configuration(cl, q0, "q0")
     if warm is None:
         warm = choose_start(cl, rows, options)
@@ -208,7 +215,7 @@ def choose_start(
 def _rows(cl: ClosedLoopModel, motor_rows: object) -> np.ndarray:
     m = len(cl.actuation.motors)
     try:
-        rows = np.array(motor_rows, dtype=float, ndmin=2)
+        rows = np.array(real_array(motor_rows), ndmin=2)
     except (TypeError, ValueError, OverflowError):
         raise ParameterError(
             f"motor_rows must be an (N, {m}) array of motor values, got {brief(motor_rows)}"

@@ -38,6 +38,7 @@ from ...limits import MAX_SOLVER_ITERATIONS
 from ..model.configuration import (
     check_configuration,
     check_frames,
+    check_solution,
     check_tolerance,
     frame_placements,
 )
@@ -80,7 +81,11 @@ SINGULAR_RCOND = 1e-6
 POLISH_RCOND = 1e-2
 CLOSURE_FLOOR = 1e-15
 #: Largest motor change of one continuation step [rad, or mechanism sizes for prismatic
-#: motors], halved on failure at most MAX_HALVINGS times in a row.
+#: motors], halved on failure at most MAX_HALVINGS times in a row. For robots without a
+#: mode classifier it is also the longest motor step over which a direct solve from the
+#: start's tangent is trusted to stay on the start's branch: a longer one is followed by
+#: continuation (a 0.6 rad step of the five-bar from home converged on the other elbow,
+#: 0.1 rad from its prediction: well within JUMP_LIMIT).
 CONTINUATION_STEP = 0.2
 MAX_HALVINGS = 12
 #: Closure tolerance (relative) of intermediate continuation steps.
@@ -229,12 +234,13 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
         if q0 is None:
             start, start_tangent, start_sign = cl.q0, home_analysis(cl).tangent, home_sign(cl)
         elif previous is not None:
+            check_solution(cl, previous)
             start, start_tangent, start_sign = previous.q, previous.tangent, previous.sign
         else:
             start = check_configuration(cl, q0, "q0")
             judged_start = _analyse(cl, start)
             start_tangent, start_sign = judged_start.tangent, judged_start.sign
-        step = target - motor_values(cl, start)
+        step = _wrap(cl, target - motor_values(cl, start))
         predicted = start_tangent @ step
         guess = pin.integrate(cl.model, start, predicted + _curvature(previous, step))
         closed_form = None  # the family's prediction, where it may start this solve
@@ -244,8 +250,10 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
         seeded = closed_form is not None and (q0 is None or _agrees(cl, guess, closed_form))
         if seeded:
             guess = closed_form
+        # without a classifier, only a short step from the start's tangent keeps its branch
+        distant = "" if seeded or requested is not None else _distant(cl, step)
         first = _correct(cl, guess, target, tolerance, max_iter)
-        judged = _judge(cl, first, requested, start_sign, check_singularity, guess)
+        judged = _judge(cl, first, requested, start_sign, check_singularity, guess, distant)
         iterations = judged.result.iterations
         failures = [judged]
         origins: list[np.ndarray] = []
@@ -403,9 +411,11 @@ def _judge(
     start_sign: int,
     check_singularity: bool,
     guess: np.ndarray | None = None,
+    distant: str = "",
 ) -> _Judged:
     """Checks of one corrector result, in the order a user cares about (``guess``: the
-    prediction it started from, for the jump guard)."""
+    prediction it started from, for the jump guard; ``distant``: why its branch cannot be
+    trusted (a motor step too long, _distant), or "")."""
     q = result.q
     base = _analyse(cl, q, result.jacobian)
     mode = cl.family.assembly_mode(q)
@@ -422,6 +432,8 @@ def _judge(
     elif requested is None and guess is not None and _jump(cl, guess, q) > JUMP_LIMIT:
         problem = "branch"
         detail = f"the solve moved {_jump(cl, guess, q):.3g} away from its prediction"
+    elif requested is None and distant:
+        problem, detail = "branch", distant
     elif check_singularity and base.rcond < cl.singular_rcond:
         problem = "singular"
     if problem and not detail:
@@ -455,6 +467,24 @@ def _problem_detail(
     raise ValueError(f"no detail for the problem {problem!r}")
 
 
+def _span(cl: ClosedLoopModel, step: np.ndarray) -> float:
+    """Largest motor change of ``step`` [rad, or sizes for prismatic motors]."""
+    return float(np.max(np.abs(step) / cl.motors.units)) if step.size else 0.0
+
+
+def _distant(cl: ClosedLoopModel, step: np.ndarray) -> str:
+    """Why a direct solve over the motor ``step`` from a start (its tangent's prediction)
+    cannot be trusted to keep the start's branch, or "" when the step is short enough
+    (at most CONTINUATION_STEP): the branch check of robots without a classifier."""
+    span = _span(cl, step)
+    if span <= CONTINUATION_STEP:
+        return ""
+    return (
+        f"a motor step of {span:.3g} from the start, longer than the {CONTINUATION_STEP:g} "
+        "over which a direct solve is trusted to keep its branch"
+    )
+
+
 def _jump(cl: ClosedLoopModel, guess: np.ndarray, q: np.ndarray) -> float:
     """Largest coordinate of the correction from ``guess`` to ``q`` [rad, sizes]."""
     step = wrap_velocity(cl, pin.difference(cl.model, guess, q))
@@ -483,21 +513,23 @@ def _continuation(
     step that fails, changes mode, leaves the limits or comes near a singularity. Only a
     result at ``target`` itself is ever returned as acceptable."""
     held0 = motor_values(cl, origin)
+    path = _wrap(cl, target - held0)  # continuous motors: the shorter way round
     path_tol = ClosureTolerance.relative(PATH_TOLERANCE, tol.scale)
     current = _judge(cl, _correct(cl, origin, held0, path_tol, max_iter), requested, sign, True)
     spent = current.result.iterations
     if not current.ok:
         detail = f"continuation from {label} could not start there: {current.detail}"
         return replace(current, detail=detail, at_target=False), spent
-    span = float(np.max(np.abs(target - held0) / cl.motors.units)) if target.size else 0.0
+    span = _span(cl, path)
     h = 1.0 if span == 0.0 else min(1.0, CONTINUATION_STEP / span)
     s, halvings = 0.0, 0
     while True:
         s_next = min(1.0, s + h)
         last = s_next >= 1.0
-        goal = held0 + (target - held0) * s_next
+        goal = target if last else held0 + path * s_next
         q = current.result.q
-        guess = pin.integrate(cl.model, q, current.tangent @ (goal - motor_values(cl, q)))
+        step = _wrap(cl, goal - motor_values(cl, q))
+        guess = pin.integrate(cl.model, q, current.tangent @ step)
         result = _correct(cl, guess, goal, tol if last else path_tol, max_iter)
         spent += result.iterations
         # Intermediate steps must stay regular even when the caller does not check.
@@ -639,8 +671,8 @@ def _failure(cl, target, failures, iterations, names, raise_on_failure, asked: _
         )
     if cause == "branch":
         what = (
-            f"{where}: the loops close only off the start's branch, and no singularity-free "
-            "motor path from the start stays on it"
+            f"{where}: the loops close there only at configurations not confirmed on the "
+            "start's branch, and no singularity-free motor path from the start stays on it"
             if worst.at_target
             else f"{unclosed} left the start's branch"
         )

@@ -33,10 +33,15 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
-from ..._validate import brief, finite_vector, integer
+from ..._validate import brief, finite_array, finite_vector, integer
 from ...errors import ParameterError, RsrkitError, SingularityError, UnreachableError
 from ..frames import frame_id
-from ..model.configuration import check_configuration, check_frames, frame_placements
+from ..model.configuration import (
+    check_configuration,
+    check_frames,
+    check_solution,
+    frame_placements,
+)
 from ..model.limits import within_limits, wrap
 from ..model.motors import motor_values
 from . import native
@@ -52,6 +57,7 @@ if TYPE_CHECKING:
 __all__ = [
     "MAX_ITER_LIMIT",
     "MAX_STARTS",
+    "ROTATION_TOLERANCE",
     "FrameTarget",
     "InverseSolution",
     "inverse_kinematics",
@@ -83,21 +89,37 @@ TRIAL_ITERATIONS = 30
 TEST_ITERATIONS = 10
 #: Slack of the reach test, relative to the mechanism's size.
 REACH_SLACK = 1e-9
+#: Largest entry of |R^T R - I| of a target rotation [-].
+ROTATION_TOLERANCE = 1e-9
 
 
 @dataclass(frozen=True)
 class FrameTarget:
     """Where one frame should be: a position [m, world], a rotation (3 x 3, world), or both.
 
+    Any array-likes are taken and stored as float arrays; anything else is a
+    ParameterError naming the field.
+
     Attributes:
         frame: frame name.
-        position: (3,) target of the frame's origin, or None.
-        rotation: (3, 3) target orientation, or None.
+        position: (3,) target of the frame's origin [m], or None.
+        rotation: (3, 3) target orientation, or None: a rotation matrix (orthonormal within
+            [`ROTATION_TOLERANCE`][], det +1).
     """
 
     frame: str
     position: np.ndarray | None = None
     rotation: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.frame, str):
+            raise ParameterError(f"FrameTarget frame must be a frame name, got {brief(self.frame)}")
+        if self.position is not None:
+            position = finite_vector(self.position, f"target position of {self.frame}", 3, "m")
+            object.__setattr__(self, "position", position)
+        if self.rotation is not None:
+            rotation = _rotation(self.rotation, f"target rotation of {self.frame}")
+            object.__setattr__(self, "rotation", rotation)
 
     @classmethod
     def of(cls, frame: str, value: object) -> FrameTarget:
@@ -111,6 +133,20 @@ class FrameTarget:
     @property
     def rows(self) -> int:
         return (3 if self.position is not None else 0) + (3 if self.rotation is not None else 0)
+
+
+def _rotation(value: object, name: str) -> np.ndarray:
+    """``value`` as a (3, 3) rotation matrix: finite, orthonormal within
+    ROTATION_TOLERANCE, det +1; ParameterError otherwise."""
+    R = finite_array(value, name, (3, 3))
+    error = float(np.abs(R.T @ R - np.eye(3)).max())
+    det = float(np.linalg.det(R))
+    if error > ROTATION_TOLERANCE or det <= 0.0:
+        raise ParameterError(
+            f"{name} must be a rotation matrix (|R^T R - I| <= {ROTATION_TOLERANCE:g}, det +1), "
+            f"got {brief(R)} (|R^T R - I| = {error:.3g}, det {det:.6g})"
+        )
+    return R
 
 
 @dataclass(frozen=True)
@@ -163,17 +199,6 @@ def _targets(cl: ClosedLoopModel, targets: object) -> tuple[FrameTarget, ...]:
         target = FrameTarget.of(frame, value)
         if target.frame != frame:
             raise ParameterError(f"the target given for {frame} is a FrameTarget of {target.frame}")
-        if target.position is not None:
-            finite_vector(target.position, f"target position of {frame}", 3, "m")
-        if target.rotation is not None:
-            R = np.asarray(target.rotation, dtype=float)
-            if (
-                R.shape != (3, 3)
-                or not np.all(np.isfinite(R))
-                or not np.allclose(R.T @ R, np.eye(3), atol=1e-9)
-                or np.linalg.det(R) <= 0
-            ):
-                raise ParameterError(f"target rotation of {frame} is not a rotation matrix")
         if target.rows == 0:
             raise ParameterError(f"target of {frame} gives neither a position nor a rotation")
         out.append(target)
@@ -300,6 +325,7 @@ def _ik_seeds(cl: ClosedLoopModel, goal: Sequence[FrameTarget]) -> list[np.ndarr
 
 def _motors_of(cl: ClosedLoopModel, q0: object) -> np.ndarray:
     if isinstance(q0, ForwardSolution):
+        check_solution(cl, q0)
         return q0.motors
     return motor_values(cl, check_configuration(cl, q0, "q0"))
 

@@ -33,6 +33,7 @@ __all__ = [
     "held",
     "home_analysis",
     "home_sign",
+    "orientation_basis",
     "own_workspace",
     "passive",
     "passive_sign",
@@ -45,6 +46,12 @@ __all__ = [
 
 #: Motor offsets [rad or sizes] of the closed samples that fix the generic rank.
 _GENERIC_STEP = 0.05
+#: Motor offsets [rad or sizes] of the closed samples that test whether a passive block
+#: that is not square keeps its row and column spaces (orientation_basis).
+_ORIENTATION_STEP = 0.2
+#: How far (relative to its largest singular value) a sample's block may leave home's
+#: row and column spaces for them to count as the same.
+_SAME_SPACES = 1e-8
 
 _STRUCTURES: weakref.WeakKeyDictionary[ClosedLoopModel, Structure] = weakref.WeakKeyDictionary()
 
@@ -92,13 +99,47 @@ def held(cl: ClosedLoopModel, motors: np.ndarray) -> HeldJoints:
 
 
 def passive_sign(cl: ClosedLoopModel, weighted: np.ndarray) -> int:
-    """Sign of det(passive block with unit columns); 0 when it is not square."""
+    """Orientation of the passive block of ``weighted`` (a row-weighted constraint
+    Jacobian): the sign of its determinant when it is square; else the sign of the
+    determinant of its projection U^T Jp V on home's r singular directions
+    ([`orientation_basis`][]), +1 at home, which changes sign only where the projected
+    block is singular (planar loops closed in 6d: exactly where the loops are); 0 for a
+    passive block of rank 0."""
     structure = passive(cl)
-    if not structure.square or structure.passive_v.size == 0:
+    if structure.passive_v.size == 0:
         return 0
     Jp = weighted[:, structure.passive_v]
+    if not structure.square:
+        basis = orientation_basis(cl)
+        if basis is None:
+            return 0
+        ut, v = basis
+        Jp = ut @ Jp @ v
     det = float(eigenpy.PartialPivLU(Jp).determinant())
     return int(np.sign(det))
+
+
+def orientation_basis(cl: ClosedLoopModel) -> tuple[np.ndarray, np.ndarray] | None:
+    """(U_r^T, V_r): the passive block's first r = rank left and right singular vectors
+    at home (row-weighted; r x rows and passive x r), on which [`passive_sign`][] projects
+    a block that is not square; None when it is square, of rank 0, or when its row and
+    column spaces move with the configuration (closed samples within _ORIENTATION_STEP of
+    home leave them). Only fixed spaces make the projection's determinant vanish exactly
+    where the block loses rank: planar loops closed in 6d (whose out-of-plane rows are
+    zero) and idle freedoms along fixed directions keep them; Cassie's springs do not
+    (its projection changed sign 0.016 rad from home, away from any singularity)."""
+    s = structure_of(cl)
+    if s.orientation is None:
+        structure = passive(cl)
+        r = int(structure.rank)
+        if structure.square or r == 0 or structure.passive_v.size == 0:
+            s.orientation = ()
+        else:
+            Jp = weighted_jacobian(cl, cl.q0)[:, structure.passive_v]
+            u, values, vt = np.linalg.svd(Jp, full_matrices=False)
+            ut, v = np.ascontiguousarray(u[:, :r].T), np.ascontiguousarray(vt[:r].T)
+            s.orientation = (ut, v) if _same_spaces(cl, ut, v, values[0]) else ()
+    return s.orientation or None
 
 
 class Structure:
@@ -111,10 +152,19 @@ class Structure:
         passive: generic rank, idle freedoms and redundant rows of the passive block.
         step_solver: the passive block's solve used by the reduced Newton corrector.
         home_analysis: conditioning and closed-loop tangent at home (the cold start).
-        home_sign: orientation of the passive block at home (0 when it is not square).
+        home_sign: orientation of the passive block at home ([`passive_sign`][]).
+        orientation: home's singular directions a block that is not square is projected
+            on for its orientation, () when there are none ([`orientation_basis`][]).
     """
 
-    __slots__ = ("home_analysis", "home_sign", "passive", "row_weights", "step_solver")
+    __slots__ = (
+        "home_analysis",
+        "home_sign",
+        "orientation",
+        "passive",
+        "row_weights",
+        "step_solver",
+    )
 
     def __init__(self) -> None:
         self.row_weights: np.ndarray | None = None
@@ -122,6 +172,7 @@ class Structure:
         self.step_solver: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None
         self.home_analysis: PassiveAnalysis | None = None
         self.home_sign: int | None = None
+        self.orientation: tuple[np.ndarray, np.ndarray] | tuple[()] | None = None
 
 
 def row_weights(cl: ClosedLoopModel) -> np.ndarray:
@@ -162,11 +213,36 @@ def home_analysis(cl: ClosedLoopModel) -> PassiveAnalysis:
 
 
 def home_sign(cl: ClosedLoopModel) -> int:
-    """Orientation of the passive block at home (0 when it is not square)."""
+    """Orientation of the passive block at home ([`passive_sign`][]; +1 for a block that is
+    not square, by construction)."""
     s = structure_of(cl)
     if s.home_sign is None:
         s.home_sign = passive_sign(cl, weighted_jacobian(cl, cl.q0))
     return s.home_sign
+
+
+def _same_spaces(cl: ClosedLoopModel, ut: np.ndarray, v: np.ndarray, largest: float) -> bool:
+    """Whether the passive block keeps home's column space (``ut``'s rows) and row space
+    (``v``'s columns) at three closed samples within _ORIENTATION_STEP of home (seeded);
+    False when none closes."""
+    structure = passive(cl)
+    rng = np.random.default_rng(20261224)
+    lo, hi = cl.motors.bound_lower, cl.motors.bound_upper
+    home = motor_values(cl, cl.q0)
+    tol = ClosureTolerance.relative(1e-10, cl.scale)
+    closed = 0
+    for _ in range(3):
+        step = rng.uniform(-_ORIENTATION_STEP, _ORIENTATION_STEP, home.size) * cl.motors.units
+        sample = cl.solver.solve(cl.q0, held(cl, np.clip(home + step, lo, hi)), tol, max_iter=50)
+        if not sample.converged:
+            continue
+        closed += 1
+        Jp = weighted_jacobian(cl, sample.q)[:, structure.passive_v]
+        off_columns = Jp - ut.T @ (ut @ Jp)
+        off_rows = Jp - (Jp @ v) @ v.T
+        if max(np.abs(off_columns).max(), np.abs(off_rows).max()) > _SAME_SPACES * largest:
+            return False
+    return closed > 0
 
 
 def _passive(cl: ClosedLoopModel) -> PassiveStructure:

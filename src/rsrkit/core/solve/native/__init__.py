@@ -35,6 +35,7 @@ import numpy as np
 import pinocchio  # noqa: F401  (first: loads libpinocchio_default, which the extension links)
 
 from ...._native import NativeSwitch, header_abi, load_extension
+from ...._validate import real_array
 from ....errors import ParameterError
 from ....limits import LIMIT_TOLERANCE, MAX_MAGNITUDE, MAX_SOLVER_ITERATIONS
 from ...frames import frame_id
@@ -211,8 +212,19 @@ def _spec(cl: ClosedLoopModel | Any) -> Any:
         q_home=np.asarray(cl.q0, dtype=float),
         home_tangent=np.ascontiguousarray(structure.home_analysis(cl).tangent),
         home_sign=int(structure.home_sign(cl)),
+        orientation_ut=_orientation(cl)[0],
+        orientation_v=_orientation(cl)[1],
         predictor=family.native_predictor,
     )
+
+
+def _orientation(cl: ClosedLoopModel) -> tuple[np.ndarray, np.ndarray]:
+    """structure.orientation_basis, or empty matrices (rows x 0, passive x 0) without one."""
+    basis = structure.orientation_basis(cl)
+    if basis is not None:
+        return basis
+    passive_count = structure.passive(cl).passive_v.size
+    return np.zeros((0, cl.solver.rows)), np.zeros((passive_count, 0))
 
 
 def _build(cl: ClosedLoopModel) -> Engine | None:
@@ -294,7 +306,7 @@ def solve(
         if isinstance(motors, (str, bytes)) or hasattr(motors, "keys"):
             return None
         try:  # the conversion motor_vector makes
-            motors = np.asarray(motors, dtype=float)
+            motors = real_array(motors)
         except (TypeError, ValueError, OverflowError):
             return None
     tol = options.tol

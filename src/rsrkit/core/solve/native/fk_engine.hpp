@@ -138,6 +138,9 @@ struct Spec {
   VectorXd q_home;
   MatrixXd home_tangent;                // nv x motors
   int home_sign = 0;
+  // A block that is not square: home's singular directions it is projected on for its
+  // orientation (structure.orientation_basis: r x rows and passive x r; empty: none).
+  MatrixXd orientation_ut, orientation_v;
   const rsrkit_predictor *predictor = nullptr;  // a family's (predictor.hpp), or none
 };
 
@@ -204,6 +207,9 @@ struct Workspace {
   VectorXd est_v, est_sign, est_old;  // the band's condition estimate
   MatrixXd J, Jw, Jp, Jm, T, tangent, best_tangent, start_tangent, X;
   Eigen::PartialPivLU<MatrixXd> lu;
+  // The orientation of a block that is not square: Jp V, U^T Jp V and its LU.
+  MatrixXd orient_jv, orient_m;
+  Eigen::PartialPivLU<MatrixXd> orient_lu;
   // A non-square block's SVD, and the damped step's when it truncates the rank: divide and
   // conquer (as numpy's gesdd, the Python path's), three quarters of JacobiSVD's time.
   Eigen::BDCSVD<MatrixXd> svd;
@@ -217,7 +223,7 @@ struct Workspace {
   std::vector<BlockWork> pieces;  // per Engine::svd_pieces
   std::vector<PieceValue> values_desc;  // the pieces' singular values, largest first
   // Continuation: the last accepted point of the path and the step being tried.
-  VectorXd path_q, path_guess, path_held0, path_goal, path_values;
+  VectorXd path_q, path_guess, path_held0, path_goal, path_values, path_span;
   MatrixXd path_tangent;
   // The configuration whose forward kinematics `data` holds and whose residual is r, both
   // computed from scratch by the last correct() (valid: `evaluated`), for recheck().
@@ -319,6 +325,10 @@ class Engine {
     w.path_held0.resize(nm);
     w.path_goal.resize(nm);
     w.path_values.resize(nm);
+    w.path_span.resize(nm);
+    w.orient_jv.resize(rows, spec.orientation_v.cols());
+    w.orient_m.resize(spec.orientation_v.cols(), spec.orientation_v.cols());
+    w.orient_lu = Eigen::PartialPivLU<MatrixXd>(spec.orientation_v.cols());
     w.path_tangent.setZero(nv, nm);
     w.unit_scale.setOnes(np);
     w.pieces.resize(svd_pieces.size());
@@ -924,6 +934,20 @@ class Engine {
 
   // analyse() of a block that is not square from its pieces: sigma_r / sigma_1 of the
   // whole and the minimum-norm tangent at the generic rank r.
+  // structure.passive_sign of a block that is not square: the sign of det(U^T Jp V), Jp
+  // the row-weighted passive columns of w.J; 0 without a basis (rank 0).
+  int orientation_sign(Workspace &w) const {
+    const Index r = spec.orientation_v.cols();
+    if (r == 0) return 0;
+    w.orient_jv.setZero();
+    for (Index k = 0; k < np; ++k)
+      w.orient_jv.noalias() +=
+          w.J.col(spec.passive_v[k]).cwiseProduct(row_weight) * spec.orientation_v.row(k);
+    w.orient_m.noalias() = spec.orientation_ut * w.orient_jv;
+    w.orient_lu.compute(w.orient_m);
+    return sign_of(w.orient_lu.determinant());
+  }
+
   void analyse_pieces(Workspace &w, MatrixXd &tangent, double &rcond) const {
     for (Index k = 0; k < nm; ++k)
       w.Jm.col(k) = w.J.col(spec.motor_v[k]).cwiseProduct(row_weight);
@@ -1103,6 +1127,7 @@ class Engine {
       analyse_pattern(w, tangent, rcond, sign, with_tangent);
       return;
     }
+    if (!spec.square && spec.branch_sign) sign = orientation_sign(w);
     if (!svd_pieces.empty()) {
       analyse_pieces(w, tangent, rcond);
       return;
@@ -1182,8 +1207,11 @@ class Engine {
   }
 
   // _judge: the checks of one corrector result, in Python's order.
+  // `distant`: the motor step from the start is too long to trust a direct solve's branch
+  // (forward.py's _distant).
   void judge(Workspace &w, Judged &j, int requested, int start_sign, bool check_singularity,
-             const VectorXd *guess, MatrixXd &tangent, bool with_tangent = true) const {
+             const VectorXd *guess, MatrixXd &tangent, bool with_tangent = true,
+             bool distant = false) const {
     analyse(w, tangent, j.rcond, j.sign, with_tangent);
     j.mode = mode_of(w.q);
     j.within = within_limits(w.q);
@@ -1197,6 +1225,8 @@ class Engine {
     else if (requested == START_BRANCH && start_sign && j.sign && j.sign != start_sign)
       j.problem = BRANCH;
     else if (requested == START_BRANCH && guess != nullptr && jump(w, *guess, w.q) > JUMP_LIMIT)
+      j.problem = BRANCH;
+    else if (requested == START_BRANCH && distant)
       j.problem = BRANCH;
     else if (check_singularity && j.rcond < spec.singular_rcond)
       j.problem = SINGULAR;
@@ -1229,6 +1259,19 @@ class Engine {
         iq += 1;
       }
     }
+  }
+
+  // Motor differences with the continuous motors' wrapped into (-pi, pi] (forward.py's _wrap).
+  void wrap_motors(VectorXd &difference) const {
+    for (Index k = 0; k < nm; ++k)
+      if (spec.motor_continuous[k]) difference[k] = wrap_angle(difference[k]);
+  }
+
+  // Largest motor change of a step [rad, or sizes for prismatic motors] (forward.py's _span).
+  double motor_span(const VectorXd &step) const {
+    double span = 0.0;
+    for (Index k = 0; k < nm; ++k) span = std::max(span, std::abs(step[k]) / spec.motor_units[k]);
+    return span;
   }
 
   void held_values(const VectorXd &target, VectorXd &held) const {
@@ -1267,6 +1310,7 @@ class Engine {
     }
     motor_values(w.q_start, w.step);
     w.step = w.target - w.step;
+    wrap_motors(w.step);
     w.predicted.noalias() = w.start_tangent * w.step;
     bool seeded = false;  // by the family's prediction
     if (req.guess != nullptr) {
@@ -1279,16 +1323,21 @@ class Engine {
                                        w.q_guess.data()) != 0 &&
                w.q_guess.allFinite();
     }
+    bool closed_form = seeded;  // the guess is the family's closed form (forward.py's seeded)
     if (!seeded) {
       w.dv_alpha = w.predicted;
       if (req.last_step != nullptr && req.last_correction != nullptr) curvature(w, req);
       pinocchio::integrate(model, w.q_start, w.dv_alpha, w.q_guess);
-      if (req.predict && req.start_q != nullptr && spec.predictor) closed_form_guess(w);
+      if (req.predict && req.start_q != nullptr && spec.predictor)
+        closed_form = closed_form_guess(w);
     }
+    // without a classifier, only a short step from the start's tangent keeps its branch
+    const bool distant =
+        req.requested == START_BRANCH && !closed_form && motor_span(w.step) > CONTINUATION_STEP;
     held_values(w.target, w.held);
     Judged j = correct(w, w.q_guess, tol, req.max_iter);
     judge(w, j, req.requested, start_sign, req.check_singularity, &w.q_guess, w.tangent,
-          req.answer_tangent);
+          req.answer_tangent, distant);
     w.out = j;
     if (j.problem != OK) {
       // Continuation along the straight motor path from the start, then from home
@@ -1335,12 +1384,15 @@ class Engine {
 
   // forward.py's _agrees: a warm start's first-order prediction (w.q_guess) gives way to
   // the family's closed form where the two agree within PREDICTION_AGREEMENT.
-  void closed_form_guess(Workspace &w) const {
+  // Returns whether it did.
+  bool closed_form_guess(Workspace &w) const {
     w.q_try = spec.q_home;
     if (spec.predictor->predict(spec.predictor->context, w.target.data(), w.q_try.data()) == 0 ||
         !w.q_try.allFinite())
-      return;
-    if (jump(w, w.q_guess, w.q_try) <= PREDICTION_AGREEMENT) w.q_guess.swap(w.q_try);
+      return false;
+    if (jump(w, w.q_guess, w.q_try) > PREDICTION_AGREEMENT) return false;
+    w.q_guess.swap(w.q_try);
+    return true;
   }
 
   // _start_acceptable: a continuation may start here.
@@ -1357,6 +1409,8 @@ class Engine {
                       int requested, int sign, bool check_singularity, int &spent) const {
     const Tolerance path_tol{PATH_TOLERANCE * spec.scale, PATH_TOLERANCE};
     motor_values(origin, w.path_held0);
+    w.path_span = w.target - w.path_held0;  // continuous motors: the shorter way round
+    wrap_motors(w.path_span);
     held_values(w.path_held0, w.held);
     Judged current = correct(w, origin, path_tol, max_iter);
     judge(w, current, requested, sign, true, nullptr, w.tangent);
@@ -1364,18 +1418,20 @@ class Engine {
     if (current.problem != OK) return current;
     w.path_q = w.q;
     w.path_tangent = w.tangent;
-    double span = 0.0;
-    for (Index k = 0; k < nm; ++k)
-      span = std::max(span, std::abs(w.target[k] - w.path_held0[k]) / spec.motor_units[k]);
+    const double span = motor_span(w.path_span);
     const double widest = span == 0.0 ? 1.0 : CONTINUATION_STEP / span;
     double h = std::min(1.0, widest), s = 0.0;
     int halvings = 0;
     while (true) {
       const double s_next = std::min(1.0, s + h);
       const bool last = s_next >= 1.0;
-      w.path_goal = w.path_held0 + (w.target - w.path_held0) * s_next;
+      if (last)
+        w.path_goal = w.target;
+      else
+        w.path_goal = w.path_held0 + w.path_span * s_next;
       motor_values(w.path_q, w.path_values);
       w.path_values = w.path_goal - w.path_values;
+      wrap_motors(w.path_values);
       w.dv_alpha.noalias() = w.path_tangent * w.path_values;
       pinocchio::integrate(model, w.path_q, w.dv_alpha, w.path_guess);
       held_values(w.path_goal, w.held);

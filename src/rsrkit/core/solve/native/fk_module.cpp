@@ -288,6 +288,8 @@ const std::vector<Field> &spec_fields() {
       field("q_home", &Spec::q_home),
       field("home_tangent", &Spec::home_tangent),
       field("home_sign", &Spec::home_sign),
+      field("orientation_ut", &Spec::orientation_ut),
+      field("orientation_v", &Spec::orientation_v),
       {"predictor",
        [](PySpec &s, py::handle h) {
          s.spec.predictor = h.is_none() ? nullptr : predictor_of(h);
