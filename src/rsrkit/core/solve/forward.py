@@ -122,8 +122,10 @@ class ForwardSolution:
             configuration (a warm start from this solution uses it).
         idle: passive freedoms the motors do not fix (held at their warm-start value).
         reason: why ``converged`` is False (empty otherwise).
-        sign: orientation of the passive block (sign of its determinant, 0 when it is
-            not square): continuation keeps it on robots without a mode classifier.
+        sign: orientation of the passive block (``structure.passive_sign``: the sign of
+            its determinant, or of its projection on home's singular directions when it is
+            not square; 0 when it has none, or the family classifies assembly modes):
+            solves keep it on robots without a mode classifier.
         last_step, last_correction: predictor state of a warm-started solve (the motor
             change from the warm start, and the correction the solve added to the
             first-order prediction); None for a cold solve.
