@@ -86,6 +86,29 @@ def test_a_design_over_a_foreign_urdf_and_deep_yaml_are_one_line(capsys, tmp_pat
     _one_line_error(capsys, ["dof", "--model", str(folder)], "nested deeper")
 
 
+def test_a_design_whose_motors_are_not_its_inputs_is_one_line(capsys, tmp_path):
+    """A 3-RSR folder whose name_mot lists one of the three inputs: every command says the
+    record and the motors disagree (it raised a ValueError from the kernels' prediction),
+    and convert --motors refuses to write such a folder (it wrote one no command loads)."""
+    import shutil
+
+    folder = tmp_path / "one_motor"
+    shutil.copytree(rsrkit.models_dir() / "rsr_single", folder)
+    sidecar = folder / "robot.yaml"
+    lines = sidecar.read_text().splitlines()
+    lines = ["name_mot: [l1_input_1]" if ln.startswith("name_mot:") else ln for ln in lines]
+    sidecar.write_text("\n".join(lines) + "\n")
+    words = ("its motors are l1_input_1", "driven by l1_input_1, l1_input_2, l1_input_3")
+    for command in ("fk", "dof", "torques"):
+        _one_line_error(capsys, [command, "--model", str(folder)], *words)
+    out = tmp_path / "converted"
+    single = str(rsrkit.models_dir() / "rsr_single")
+    _one_line_error(capsys, ["convert", single, str(out), "--motors", "l1_input_1"], *words)
+    assert not out.exists()
+    assert main(["convert", single, str(out), "--motors", "l1_input_1,l1_input_2,l1_input_3"]) == 0
+    assert main(["fk", "--model", str(out)]) == 0
+
+
 @pytest.mark.parametrize(
     "argv",
     [

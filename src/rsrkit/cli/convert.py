@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 
 from ..core.io.convert import convert
+from ..rsr.registry import load
 
 __all__ = ["HELP", "NAME", "add_arguments", "run"]
 
@@ -36,5 +37,6 @@ def run(args: argparse.Namespace) -> int:
     motors = None
     if args.motors is not None:
         motors = [m.strip() for m in args.motors.split(",") if m.strip()]
-    print(convert(args.source, args.out, force=args.force, motors=motors))
+    # rsrkit.load: a folder written with other motors must load as its family too
+    print(convert(args.source, args.out, force=args.force, motors=motors, loader=load))
     return 0

@@ -26,7 +26,7 @@ from .._canonical import canonical_angle
 from .._compat.yourdfpy import write_urdf_xml
 from ..core.io.sidecar import LoopSidecar
 from .bodies import Primitive, body_inertia, disc, lower_link, upper_link
-from .layout import LEGS_PER_LAYER, anchor_placement, level_pose, stack_names
+from .layout import LEGS_PER_LAYER, anchor_placement, level_pose, motor_names, stack_names
 from .parameters import LayerParameters, StackDesign
 
 __all__ = [
@@ -135,7 +135,7 @@ def build_robot(design: StackDesign) -> tuple[yd.Robot, LoopSidecar]:
     materials = [_material("base", BASE_RGBA)]
     links = [_link(names[0].base_link, disc(p.base_radius, p), p, materials[0])]
     joints: list[yd.Joint] = []
-    loops, motors, home_q = [], [], {}
+    loops, home_q = [], {}
     for layer in names:
         link_mat = _material(f"layer{layer.layer}", layer_rgba(layer.layer, "link"))
         plate_mat = _material(f"layer{layer.layer}_platform", layer_rgba(layer.layer, "platform"))
@@ -158,8 +158,6 @@ def build_robot(design: StackDesign) -> tuple[yd.Robot, LoopSidecar]:
                 mimic = yd.Mimic(
                     joint=leader, multiplier=COUPLING_MULTIPLIER, offset=COUPLING_OFFSET
                 )
-            else:
-                motors.append(leg.input_joint)
             links.append(_link(leg.lower_link, lower_link(p), p, link_mat))
             links.append(_link(leg.upper_link, upper_link(p), p, link_mat))
             joints.append(
@@ -203,7 +201,7 @@ def build_robot(design: StackDesign) -> tuple[yd.Robot, LoopSidecar]:
     sidecar = LoopSidecar(
         closed_loop=tuple(loops),
         types=("3d",) * len(loops),
-        motors=tuple(motors),
+        motors=motor_names(design.layers, design.coupled),
         design={
             "layers": design.layers,
             "coupled": design.coupled,

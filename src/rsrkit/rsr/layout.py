@@ -29,6 +29,7 @@ __all__ = [
     "anchor_placement",
     "layer_prefix",
     "level_pose",
+    "motor_names",
     "radial",
     "stack_names",
     "tangent",
@@ -95,6 +96,14 @@ def layer_prefix(layer: int, layers: int) -> str:
     """``l<n>_``, zero-padded so that names sort in layer order for any stack height."""
     width = len(str(layers))
     return f"l{layer:0{width}d}_"
+
+
+def motor_names(layers: int, coupled: bool) -> tuple[str, ...]:
+    """The motors of a stack, in ``name_mot`` order: the bottom layer's three inputs, or,
+    uncoupled, every layer's (the upper layers of a coupled stack follow their couplings)."""
+    names = stack_names(layers)
+    driven = names[:1] if coupled else names
+    return tuple(leg.input_joint for layer in driven for leg in layer.legs)
 
 
 def stack_names(layers: int) -> tuple[LayerNames, ...]:

@@ -244,11 +244,11 @@ def _load(
     name, entry, design = family
     try:
         return load_text(text, sidecar, factory=entry.factory, extra={"design": design}, **options)
-    except (KeyError, RuntimeError, IndexError) as exc:  # names of the design not in the URDF
+    except (KeyError, RuntimeError, IndexError) as exc:  # the design's names or motors
         raise ModelFormatError(
             f"{where}: its rsrkit.design record ({getattr(design, 'name', name)}) does not "
-            f"match the URDF ({exc}); remove the rsrkit key to load the folder as a generic "
-            "robot"
+            f"match the model ({str(exc).strip(chr(39))}); remove the rsrkit key to load the "
+            "folder as a generic robot"
         ) from None
 
 

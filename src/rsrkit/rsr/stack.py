@@ -29,6 +29,7 @@ from .family import (
     layer_indices,
     stack_family,
 )
+from .layout import motor_names
 from .parameters import StackDesign
 
 __all__ = ["DESIGNED", "MODE_TOLERANCE", "OTHER", "LayerIndex", "Stack", "StackSolution"]
@@ -45,6 +46,12 @@ class Stack(Mechanism):
     def __init__(self, *, design: StackDesign, **kwargs):
         model = kwargs["model"]
         layers = layer_indices(model, design)
+        driven = motor_names(design.layers, design.coupled)
+        if tuple(kwargs["actuation"].motors) != driven:  # the loader names the record
+            raise KeyError(
+                f"its motors are {', '.join(kwargs['actuation'].motors) or 'none'}, where the "
+                f"design is driven by {', '.join(driven)}"
+            )
         kwargs.setdefault("end_effectors", tuple(layer.platform for layer in layers))
         home = np.array(kwargs["q0"], dtype=float)
         home.setflags(write=False)

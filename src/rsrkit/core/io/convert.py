@@ -30,6 +30,7 @@ import tempfile
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import coal
 import yaml
@@ -78,6 +79,7 @@ def convert(
     force: bool = False,
     motors: Sequence[str] | None = None,
     progress: bool | None = None,
+    loader: Callable[[Path], object] | None = None,
 ) -> Path:
     """Write ``source`` (a model folder, an ``.sdf`` or MJCF ``.xml`` file or an
     example-robot-data name) as the model folder ``out``; returns ``out``.
@@ -92,6 +94,9 @@ def convert(
             each must be a one-dof joint of the written URDF.
         progress: a bar over the stages on stderr (None: the rule of ``rsrkit._progress``,
             a bar on a terminal once the work lasts half a second).
+        loader: what must load a model folder written with other ``motors`` before ``out``
+            is (default: the generic loader; ``rsrkit.load`` also holds a family's design
+            record to the motors it is driven by).
     """
     for text, error in ((str(source), ModelFormatError), (str(out), OutputError)):
         problem = path_problem(text)  # before any probe: the OS would raise OSError
@@ -105,12 +110,18 @@ def convert(
         raise OutputError(f"{out} exists and is not empty; pass --force to replace it")
     found = model_source(source)
     with _stages(progress, f"converting {Path(found.name).name}") as stage:
-        written = _convert(found, out, stage, motors)
+        written = _convert(found, out, stage, motors, loader or load_folder)
         stage("written")
         return written
 
 
-def _convert(found: ModelSource, out: Path, stage: _Stage, motors: Sequence[str] | None) -> Path:
+def _convert(
+    found: ModelSource,
+    out: Path,
+    stage: _Stage,
+    motors: Sequence[str] | None,
+    loader: Callable[[Path], object],
+) -> Path:
     if found.kind == EXAMPLE and found.name in EXAMPLE_TREES:
         text, sidecar, path = read_example_tree(found.name)
         stage("read")
@@ -141,6 +152,11 @@ def _convert(found: ModelSource, out: Path, stage: _Stage, motors: Sequence[str]
         content = safe_yaml(sidecar_text, where)
         content["name_mot"] = list(motors)
         sidecar_text = yaml.safe_dump(content, sort_keys=False, default_flow_style=None)
+        with tempfile.TemporaryDirectory(prefix="rsrkit-convert-") as tmp:
+            # the folder with other motors must load (e.g. a family's design record
+            # names the motors it is driven by)
+            staged = write_model_folder(Path(tmp) / "a", urdf_xml, sidecar_text, files)
+            _load_as(staged, out, loader)
     return write_model_folder(out, urdf_xml, sidecar_text, files)
 
 
@@ -233,11 +249,11 @@ def write_mechanism(
     return write_model_folder(out, urdf_xml, sidecar.to_yaml(), files)
 
 
-def _load_as(staged: Path, out: Path) -> Mechanism:
-    """The folder staged for ``out``, loaded; its errors name ``out`` (the folder the user
-    asked for, not the staging one) and say that nothing was written."""
+def _load_as(staged: Path, out: Path, loader: Callable[[Path], object] = load_folder) -> Any:
+    """The folder staged for ``out``, loaded (by ``loader``); its errors name ``out`` (the
+    folder the user asked for, not the staging one) and say that nothing was written."""
     try:
-        return load_folder(staged)
+        return loader(staged)
     except RsrkitError as exc:
         text = str(exc).replace(str(staged), str(out))
         raise ModelFormatError(f"{text}; nothing written") from None
