@@ -149,6 +149,22 @@ def test_export_mjcf_over_the_urdf_or_yaml_is_refused_and_a_new_name_is_written(
     assert (folder / "robot.urdf").read_bytes() == urdf
 
 
+def test_a_file_output_over_a_mesh_of_the_model_is_refused(capsys, tmp_path):
+    """The model folder's other files are read too (its meshes): a file output does not
+    replace them (export-mjcf over part_1.stl used to, and the model no longer loaded)."""
+    import shutil
+
+    folder = tmp_path / "five_bar"
+    shutil.copytree(DATA / "robots" / "5bar_linkage_iso3d", folder)
+    mesh = folder / "part_1.stl"
+    before = mesh.read_bytes()
+    argv = ["export-mjcf", "--model", str(folder), "--out", str(mesh)]
+    line = _one_error(capsys, argv)
+    assert "would write over a file of the folder of --model" in line
+    assert mesh.read_bytes() == before
+    assert main(["fk", "--model", str(folder)]) == 0
+
+
 def test_the_shipped_models_are_inputs_of_the_3rsr_commands(capsys, tmp_path, monkeypatch):
     import shutil
 

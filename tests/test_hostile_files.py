@@ -320,3 +320,18 @@ def test_an_oversized_file_is_refused_without_reading_it(tmp_path):
         f.truncate(2 * 2**20)
     with pytest.raises(ModelFormatError, match="above the limit"):
         rsrkit.load(folder)
+
+
+@pytest.mark.parametrize("axis", ["0 0 0", "0 0 1e200", "0 0 1e-200", "nan 0 1", "0 inf 0"])
+def test_a_joint_axis_without_a_direction_is_refused_by_name(tmp_path, axis):
+    """A revolute's axis of no usable length (zero, or one whose squared length overflows
+    or underflows, as Pinocchio normalizes it) is a ModelFormatError naming the joint; a
+    1e200 axis was loaded and gave a wrong mobility (3 for 2) with numpy's warnings."""
+    folder = tmp_path / "five_bar"
+    shutil.copytree(DATA / "robots" / "5bar_linkage_iso3d", folder)
+    urdf = folder / "robot.urdf"
+    text = urdf.read_text()
+    start = text.index('<axis xyz="', text.index('type="revolute"')) + len('<axis xyz="')
+    urdf.write_text(text[:start] + axis + text[text.index('"', start) :])
+    with pytest.raises(ModelFormatError, match=r"joint '\w+'(: <axis| has an invalid axis)"):
+        rsrkit.load(folder)

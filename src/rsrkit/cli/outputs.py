@@ -168,16 +168,21 @@ def _within(inner: Path, outer: Path) -> bool:
 
 def refuse_inputs(flag: str, path: Path, output: Output, inputs: Iterable[_Input]) -> None:
     """The rule: an output never replaces what the command reads. A file output is none
-    of the files read; a folder replaced whole neither holds nor lies inside a folder or
-    file read. ParameterError naming the flag, the value and the input otherwise."""
+    of the files read, nor an existing file of a folder read (a model's mesh); a folder
+    replaced whole neither holds nor lies inside a folder or file read. ParameterError
+    naming the flag, the value and the input otherwise."""
     for source in inputs:
+        what = source.what
         if output.kind == "folder":
             hit = _within(source.path, path) or (source.tree and _within(path, source.path))
-        else:  # a file, or a folder files are written into: not a file read
-            hit = not source.tree and _same(path, source.path)
+        elif source.tree:  # a file over a file of the folder (written into: new files only)
+            hit = output.kind == "file" and path.exists() and _within(path, source.path)
+            what = f"a file of {what}"
+        else:
+            hit = _same(path, source.path)
         if hit:
             raise ParameterError(
-                f"{flag} {brief(str(path))} would write over {source.what}, {source.role}: "
+                f"{flag} {brief(str(path))} would write over {what}, {source.role}: "
                 "give another output"
             )
 

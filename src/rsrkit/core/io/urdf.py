@@ -48,6 +48,13 @@ ONE_DOF_TYPES = ("revolute", "continuous", "prismatic")
 _SHOWN_PROBLEMS = 10
 
 
+def _usable_axis(axis: np.ndarray) -> bool:
+    """Whether an axis has a direction: finite entries whose squared length neither
+    overflows nor underflows (Pinocchio normalizes it through that length)."""
+    with np.errstate(over="ignore", under="ignore"):
+        return bool(np.all(np.isfinite(axis)) and 0.0 < float(axis @ axis) < np.inf)
+
+
 def decode_urdf(raw: bytes, source: str) -> str:
     """URDF bytes -> text; empty, oversized or non-UTF-8 files raise ModelFormatError."""
     if len(raw) > MAX_URDF_BYTES:
@@ -160,12 +167,13 @@ def tree_problems(robot: yourdfpy.Robot) -> list[str]:
         if j.origin is not None and not np.all(np.isfinite(j.origin)):
             problems.append(f"joint {j.name!r} has a non-finite origin (NaN or inf in xyz or rpy)")
         moving = j.type in (*ONE_DOF_TYPES, "planar")
-        if (
-            moving
-            and j.axis is not None
-            and (not np.all(np.isfinite(j.axis)) or np.linalg.norm(j.axis) == 0)
-        ):
-            problems.append(f"joint {j.name!r} has an invalid axis {[float(a) for a in j.axis]}")
+        # the axis is normalized through its squared length: one that overflows (1e200)
+        # or underflows (1e-200) to 0 or inf has no direction Pinocchio can use
+        if moving and j.axis is not None and not _usable_axis(np.asarray(j.axis, dtype=float)):
+            problems.append(
+                f"joint {j.name!r} has an invalid axis {[float(a) for a in j.axis]}: give a "
+                "direction of finite, nonzero length such as 0 0 1"
+            )
         if j.limit is not None:
             for attr in ("lower", "upper", "effort", "velocity"):
                 v = getattr(j.limit, attr)
