@@ -638,3 +638,27 @@ def test_the_reported_line_with_rsrkit_native_0_gives_a_named_error():
     first, status = out.stdout.splitlines()[:2]
     assert first.startswith("ParameterError q0[0] (joint l1_input_1) = 1e+20 rad must lie within")
     assert status.startswith("pure-Python forward kinematics") and "Traceback" not in out.stderr
+
+
+def test_a_solve_stalled_just_above_the_tolerance_says_so_and_what_accepts_it(path):
+    """example-robot-data's cassie_v2 asked for tol=1e-10 (its 5-digit axes close these
+    motors only to 5.5e-10 of its size): the solves stop making progress just above the
+    tolerance, so the message says that and gives the tol that accepts the answer, with
+    no max_iter advice (none used its budget; it said "need more than max_iter=1000");
+    with that tol the call answers, closed. An attempt that used its whole budget does
+    get the max_iter advice."""
+    mech = rsrkit.load("cassie_v2")
+    motors = [0.025146, -0.026421, 0.128085, 0.02098, -0.107134, 0.072319, 0.2608, 0.189416]
+    motors += [-0.140747, -0.253084]
+    with pytest.raises(ConvergenceError) as info:
+        mech.forward_kinematics(motors, tol=1e-10, max_iter=1000)
+    text = str(info.value)
+    assert "every solve stopped making progress there" in text and "max_iter" not in text
+    looser = float(re.search(r"tol=([0-9.e+-]+) accepts it", text).group(1))
+    assert looser == 1e-9
+    sol = mech.forward_kinematics(motors, tol=looser)
+    _assert_closed(mech, sol.q, tol=looser)
+    five_bar = rsrkit.load(ROBOTS / "5bar_linkage")
+    outside = [0.7872636217464033, -1.3467732152344607]  # out of reach (see above)
+    with pytest.raises(ConvergenceError, match=r"or need more than max_iter=1 iterations"):
+        five_bar.forward_kinematics(outside, max_iter=1, mode="any")

@@ -81,12 +81,14 @@ EXAMPLE_ROBOTS: dict[str, ExampleRobot] = {
         "cassie_description/robots/cassie_v2.sdf",
         KNOWN_MOTORS["cassie"],
         ("left-foot", "right-foot"),
-        tolerance=1e-10,
+        tolerance=1e-8,
         respect_limits=False,
         note="pitch-rod and plantar-rod loops; the planar loops closed by ball joints have "
         "redundant rows that the file's 5-digit axes leave consistent only to about 1e-11 "
-        "of the size (tolerance 1e-10), and the SDF's reference pose puts the foot motors "
-        "at 0, outside their limits (limits not enforced)",
+        "of the size at home and to a few 1e-9 within 0.2 rad of it (tolerance 1e-8: at "
+        "1e-10, 34 of 60 seeded motor settings there did not close), and the SDF's "
+        "reference pose puts the foot motors at 0, outside their limits (limits not "
+        "enforced)",
     ),
     "cassie_wo_gearbox_spring": ExampleRobot(
         "cassie_description/robots/cassie_wo_gearbox_spring.sdf",

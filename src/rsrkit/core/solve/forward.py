@@ -229,7 +229,8 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
     target = motor_vector(cl, motors)
     with _singular_solves(cl, target):
         requested = _requested_mode(cl, mode)
-        tolerance = ClosureTolerance.relative(check_tolerance(cl, tol), cl.scale)
+        relative = check_tolerance(cl, tol)
+        tolerance = ClosureTolerance.relative(relative, cl.scale)
         max_iter = _positive_int(max_iter, "max_iter")
         names = cl.end_effectors if frames is None else check_frames(cl, frames)
         previous = q0 if isinstance(q0, ForwardSolution) else None
@@ -297,8 +298,9 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
                 detail = f"the solve from the closed-form prediction: {judged.detail}"
                 failures.append(replace(judged, detail=detail))
         if not judged.ok:
+            start_mode = cl.family.assembly_mode(start)
             asked = _Asked(
-                requested, check_singularity, max_iter, cl.family.assembly_mode(start), len(origins)
+                requested, check_singularity, max_iter, start_mode, len(origins), relative
             )
             return _failure(cl, target, failures, iterations, names, raise_on_failure, asked)
         judged, spent = _polish(cl, judged, target, tolerance, requested, start_sign)
@@ -613,6 +615,7 @@ class _Asked:
     max_iter: int
     start_mode: str  # the assembly mode of the start
     paths: int  # motor paths followed (continuations)
+    tol: float  # the closure tolerance, relative to the mechanism's size
 
 
 def _failure(cl, target, failures, iterations, names, raise_on_failure, asked: _Asked):
@@ -735,10 +738,38 @@ def _failure(cl, target, failures, iterations, names, raise_on_failure, asked: _
             q,
         )
     raise ConvergenceError(
-        f"{where}: no closed configuration was found ({reasons}); the motors may be outside "
-        f"the workspace, or need more than max_iter={asked.max_iter} iterations per solve",
-        worst.result.residual,
-        iterations,
+        f"{where}: {_unconverged(cl, failures, reasons, asked)}", worst.result.residual, iterations
+    )
+
+
+#: A solve that stalls within this factor of the tolerance has closed the loops as far as
+#: the model's numbers allow there (its floor), not failed to find them.
+_FLOOR_FACTOR = 1e3
+
+
+def _unconverged(cl: ClosedLoopModel, failures: list[_Judged], reasons: str, asked: _Asked) -> str:
+    """Why no attempt closed the loops, with the advice that applies: the loops closed to
+    just above the tolerance where every solve stopped making progress (the model's
+    numerical floor there: a looser ``tol``), else the motors' reach, and ``max_iter``
+    only when an attempt used all its iterations."""
+    unclosed = [j for j in failures if j.problem == "converge"]
+    spent = any(j.result.iterations >= asked.max_iter for j in unclosed)
+    # at the requested motors, relative: gaps [m] over the size, angles [rad]
+    best = min(
+        (max(j.result.gap / cl.scale, j.result.angle) for j in unclosed if j.at_target),
+        default=np.inf,
+    )
+    if not spent and best <= _FLOOR_FACTOR * asked.tol:
+        looser = 10.0 ** np.ceil(np.log10(best * 1.01))
+        return (
+            f"the loops close here to a residual of {best:.3g} of the size, above the tolerance "
+            f"{asked.tol:g}, and every solve stopped making progress there ({reasons}): the "
+            f"model's numbers close it no further; tol={looser:g} accepts it"
+        )
+    advice = f", or need more than max_iter={asked.max_iter} iterations per solve" if spent else ""
+    return (
+        f"no closed configuration was found ({reasons}); the motors may be outside the "
+        f"workspace{advice}"
     )
 
 
