@@ -20,6 +20,7 @@ from rsrkit.core.calibration.measurements import read_measurements
 from rsrkit.core.calibration.plan import MIN_RCOND, calibration_plan, observability
 from rsrkit.rsr.calibration import leg_parameters
 
+from .conftest import DATA
 from .rsr_calibration_reference import TrueStack
 
 
@@ -95,3 +96,48 @@ def test_cli_refuses_bad_input_in_one_line(extra, message, capsys):
     assert main(["calibrate-plan", "--mechanism", "single", *extra]) == 2
     err = capsys.readouterr().err.strip()
     assert message in err and "\n" not in err
+
+
+def test_the_plan_csv_has_the_same_bytes_when_the_motors_move_by_an_ulp(tmp_path, capsys):
+    """The CSV holds the canonical form of --json (12 significant digits), not repr: a plan
+    computed one ulp away (another CPU's last bits) writes the same bytes, the numbers
+    --json prints, and calibrate still reads them."""
+    import dataclasses
+    import json
+    from unittest import mock
+
+    import rsrkit.cli.calibrate_plan as plan_cli
+
+    model = str(DATA / "robots" / "5bar_linkage_iso3d")
+    argv = ["calibrate-plan", "--model", model, "--poses", "4", "--candidates", "200"]
+    real = plan_cli.calibration_plan
+    written = []
+    for direction in (-np.inf, np.inf):
+
+        def moved(*args, direction=direction, **kwargs):
+            plan = real(*args, **kwargs)
+            motors = np.nextafter(plan.motors, direction)
+            return dataclasses.replace(plan, motors=motors)
+
+        out = tmp_path / f"plan{len(written)}.csv"
+        with mock.patch.object(plan_cli, "calibration_plan", moved):
+            assert main([*argv, "--out", str(out)]) == 0
+        written.append(out.read_bytes())
+    assert written[0] == written[1]
+    capsys.readouterr()
+    assert main([*argv, "--json"]) == 0
+    printed = json.loads(capsys.readouterr().out)
+    lines = written[0].decode().splitlines()
+    assert lines[0] == ",".join(printed["motors"])
+    assert [line.split(",") for line in lines[1:]] == [
+        [json.dumps(v) for v in row] for row in printed["poses"]
+    ]
+    mech = rsrkit.load(model)
+    rows = np.array([[float(v) for v in line.split(",")] for line in lines[1:]])
+    measured = tmp_path / "measured.csv"
+    text = [lines[0] + ",x,y,z"]
+    for line, row in zip(lines[1:], rows, strict=True):
+        p = mech.forward_kinematics(row).frames[printed["frame"]].translation
+        text.append(line + "," + ",".join(repr(float(v)) for v in p))
+    measured.write_text("\n".join(text) + "\n")
+    assert np.array_equal(read_measurements(measured, mech).readings, rows)

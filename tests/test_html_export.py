@@ -113,3 +113,48 @@ def test_pages_carry_a_legend_of_their_colours(tmp_path, single):
         assert link in colours
     twist = f"#{SCREW_COLOURS['twist']:06x}"
     assert twist not in still and twist in with_screws
+
+
+def test_the_same_page_written_twice_has_the_same_bytes(tmp_path):
+    """meshcat's UUIDs are uuid1() (time and host): the page built here and the one built
+    by another process (other time, other random state) must still be the same bytes."""
+    import subprocess
+    import sys
+
+    argv = ["export-html", "--mechanism", "double", "--out"]
+    here, there = tmp_path / "here.html", tmp_path / "there.html"
+    assert main([*argv, str(here)]) == 0
+    child = subprocess.run(
+        [sys.executable, "-m", "rsrkit", *argv, str(there)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert child.returncode == 0, child.stderr
+    assert here.read_bytes() == there.read_bytes()
+    uuids = [
+        u
+        for c in _commands(here.read_text())
+        if c["type"] == "set_object"
+        for u in re.findall(r"'uuid': '([0-9a-f-]{36})'", str(c["object"]))
+    ]
+    assert uuids and len(set(uuids)) == len(uuids)  # still one per element
+
+
+def test_numbered_uuids_are_scoped_to_a_block():
+    import uuid
+
+    import meshcat.geometry as mg
+
+    from rsrkit._compat.meshcat import deterministic_uuids
+
+    with deterministic_uuids():
+        first = [mg.Box([1, 1, 1]).uuid, mg.MeshLambertMaterial().uuid]
+        with deterministic_uuids():
+            inner = mg.Box([1, 1, 1]).uuid
+        after = mg.Box([1, 1, 1]).uuid
+    with deterministic_uuids():
+        again = [mg.Box([1, 1, 1]).uuid, mg.MeshLambertMaterial().uuid]
+    assert first == again and inner == first[0] and after not in first
+    assert all(uuid.UUID(u).version == 5 for u in [*first, after])
+    assert uuid.UUID(mg.Box([1, 1, 1]).uuid).version == 1  # outside: meshcat's own

@@ -66,3 +66,23 @@ def test_error_plot_draws_the_absolute_difference(tmp_path):
         plot_error(x, reference, numerical[:, :1])
     with pytest.raises(ParameterError, match="width must be a whole number of pixels"):
         plot_error(x, reference, numerical, width=10)
+
+
+@pytest.mark.parametrize("suffix", [".svg", ".pdf"])
+def test_the_same_figure_written_twice_has_the_same_bytes(suffix, tmp_path, monkeypatch):
+    """Two writes at different times (SOURCE_DATE_EPOCH moved, which matplotlib otherwise
+    stamps as the file's date) and with SVG ids salted afresh by default: same bytes, no
+    date in the file, and the caller's svg.hashsalt is left as it was."""
+    import matplotlib
+
+    argv = ["plot", "pose", "--mechanism", "single", "--frames", "11", "--out"]
+    written = []
+    for k, epoch in enumerate(("0", "1700000000")):
+        monkeypatch.setenv("SOURCE_DATE_EPOCH", epoch)
+        out = tmp_path / f"pose{k}{suffix}"
+        assert main([*argv, str(out)]) == 0
+        written.append(out.read_bytes())
+    assert written[0] == written[1]
+    assert b"<dc:date>" not in written[0] and b"/CreationDate" not in written[0]
+    assert b"/ModDate" not in written[0]
+    assert matplotlib.rcParams["svg.hashsalt"] is None

@@ -22,21 +22,31 @@ What is broken, and what we do instead (docs/pinocchio_notes.md, "meshcat 0.3.2"
   :func:`set_camera` moves the scene root instead (the scene is translated so that
   the target lands on that origin, the camera rig is moved back onto it) and places
   the camera through ``/Cameras/default/rotated/<object>``'s ``position`` property.
+- Every geometry, material and object gets ``str(uuid.uuid1())`` (time and host based)
+  when made (``meshcat.geometry.SceneElement.__init__``), and a static page embeds those
+  UUIDs, so the same page written twice differed. Inside :func:`deterministic_uuids`
+  (which ``rsrkit.viz.html_export.page_html`` uses) the UUIDs are numbered instead,
+  from the page's start; elsewhere (the live viewer) meshcat's own are kept.
 """
 
 from __future__ import annotations
 
 import contextlib
+import contextvars
 import io
+import itertools
 import math
 import os
 import re
 import subprocess
 import sys
 import threading
+import uuid
+from collections.abc import Iterator
 from pathlib import Path
 
 import meshcat
+import meshcat.geometry
 import meshcat.visualizer
 import numpy as np
 import pinocchio as pin
@@ -49,7 +59,9 @@ __all__ = [
     "CAMERA_NODE",
     "DEFAULT_HOST",
     "SERVER_START_TIMEOUT",
+    "UUID_NAMESPACE",
     "check_viewer_host",
+    "deterministic_uuids",
     "pinocchio_visualizer",
     "server_pid",
     "set_camera",
@@ -205,6 +217,46 @@ def set_camera(vis: meshcat.Visualizer, eye: np.ndarray, target: np.ndarray) -> 
     vis[CAMERA_NODE].set_property(
         "position", [float(offset[0]), float(offset[2]), float(-offset[1])]
     )
+
+
+# ------------------------------------------------------------------------------------------
+# Library workaround, meshcat 0.3.2: SceneElement UUIDs are uuid1() (time and host), which
+# a static page embeds. Inside deterministic_uuids() they are numbered from the page's start.
+
+#: Namespace of the numbered UUIDs (a fixed, arbitrary UUID).
+UUID_NAMESPACE = uuid.UUID("5b1c3c0e-7f3a-4d2e-9a6b-72736b6b6974")
+#: The UUIDs of the page being built, in the order its elements are made (None: meshcat's).
+_PAGE_UUIDS: contextvars.ContextVar[Iterator[str] | None] = contextvars.ContextVar(
+    "rsrkit_page_uuids", default=None
+)
+_meshcat_element_init = meshcat.geometry.SceneElement.__init__
+
+
+def _element_init(self, *args, **kwargs) -> None:
+    _meshcat_element_init(self, *args, **kwargs)
+    numbered = _PAGE_UUIDS.get()
+    if numbered is not None:
+        self.uuid = next(numbered)
+
+
+if not getattr(meshcat.geometry.SceneElement.__init__, "_rsrkit", False):  # once (reloads)
+    _element_init._rsrkit = True  # type: ignore[attr-defined]
+    meshcat.geometry.SceneElement.__init__ = _element_init
+
+
+@contextlib.contextmanager
+def deterministic_uuids(seed: str = "rsrkit page"):
+    """Inside the block, every meshcat geometry, material and object made in this thread
+    (or asyncio task) gets the UUID ``uuid5(UUID_NAMESPACE, f"{seed}/{n}")``, n = 0, 1,
+    ... in the order they are made, instead of meshcat's ``uuid1()`` (time and host): the
+    same scene built twice, in any process, embeds the same UUIDs. Unique within the block
+    (a page); blocks nest, each numbering from 0."""
+    numbered = (str(uuid.uuid5(UUID_NAMESPACE, f"{seed}/{n}")) for n in itertools.count())
+    token = _PAGE_UUIDS.set(numbered)
+    try:
+        yield
+    finally:
+        _PAGE_UUIDS.reset(token)
 
 
 def pinocchio_visualizer(model: pin.Model, collision_model, visual_model, host: str = DEFAULT_HOST):

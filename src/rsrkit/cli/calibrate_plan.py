@@ -8,7 +8,7 @@ import io
 import math
 
 from .._atomic import write_text
-from .._canonical import canonical_json
+from .._canonical import canonical_json, canonical_number, number_text
 from ..core.calibration.parameters import parameter_set
 from ..core.calibration.plan import CalibrationPlan, calibration_plan
 from ..errors import ParameterError
@@ -54,16 +54,29 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="RAD",
         help="draw within this much of the home motors [rad or m] (default: the whole limits)",
     )
-    parser.add_argument("--out", metavar="PLAN.csv", help="write the motor settings as CSV")
+    parser.add_argument(
+        "--out",
+        metavar="PLAN.csv",
+        help="write the motor settings as CSV: a column per motor [rad, or m for a prismatic "
+        "motor], named as calibrate's --measurements reads them",
+    )
     parser.add_argument("--json", action="store_true", help="print the plan as JSON")
 
 
 def plan_csv(plan: CalibrationPlan) -> str:
-    """The plan's motor settings, one row per pose, columns named as the motors [rad/m]."""
+    """The plan's motor settings, one row per pose, one column per motor [rad, or m for a
+    prismatic motor].
+
+    The header is the motors' names alone, exactly as ``rsrkit calibrate`` reads them
+    (rsrkit.core.calibration.measurements: a column name with a unit would be refused);
+    the units are the measurement format's. Every number is in the canonical form of
+    --json (rsrkit._canonical: 12 significant digits of itself), so the file has the
+    same bytes on every CPU and the same numbers as ``--json``'s ``motors``.
+    """
     out = io.StringIO()
     out.write(",".join(plan.motor_names) + "\n")
     for row in plan.motors:
-        out.write(",".join(repr(float(v)) for v in row) + "\n")
+        out.write(",".join(number_text(canonical_number(v)) for v in row) + "\n")
     return out.getvalue()
 
 

@@ -10,6 +10,7 @@ every input is in SI units and radians.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -84,9 +85,32 @@ def save_figure(fig, path: str | Path, dpi: int = DPI) -> Path:
         path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise OutputError(f"cannot write {path}: {exc.strerror}") from None
-    with atomic_output(path, "wb") as handle:
-        fig.savefig(handle, format=fmt, dpi=dpi)
+    with atomic_output(path, "wb") as handle, _reproducible(fmt) as metadata:
+        fig.savefig(handle, format=fmt, dpi=dpi, metadata=metadata)
     return path
+
+
+#: Fixed salt of the SVG element ids (``svg.hashsalt``); any constant will do.
+_SVG_HASHSALT = "rsrkit"
+
+
+@contextmanager
+def _reproducible(fmt: str):
+    """Library workaround, matplotlib: the same figure written twice gives the same bytes.
+
+    Matplotlib stamps SVG and PDF files with the time they were written (SVG
+    ``<dc:date>``, PDF ``/CreationDate``; the environment's ``SOURCE_DATE_EPOCH``, if
+    set, instead) and, with the rcParam ``svg.hashsalt`` unset, salts every SVG id
+    (clip paths, markers, hatches) with a fresh ``uuid4``. Its documented means are
+    used: the date metadata set to None (not written at all) and a fixed salt, for this
+    call only (the caller's rcParams are left as they are). PNG has no date. Every
+    SVG and PDF rsrkit writes goes through ``save_figure`` (``design_plots.plot_front``
+    writes PNG only). Yields the ``metadata`` for ``savefig``."""
+    import matplotlib
+
+    metadata = {"svg": {"Date": None}, "pdf": {"CreationDate": None, "ModDate": None}}
+    with matplotlib.rc_context({"svg.hashsalt": _SVG_HASHSALT}):
+        yield metadata.get(fmt)
 
 
 def save_png(fig: Figure, path: str | Path) -> Path:
