@@ -111,3 +111,24 @@ def test_check_target_refuses_a_file_where_a_folder_is_on_the_path(tmp_path):
     with pytest.raises(OutputError, match="is a folder"):
         check_target(tmp_path)
     assert list(tmp_path.iterdir()) == [tmp_path / "file"]  # the probe left nothing
+
+
+def test_a_link_stays_a_link_and_what_it_points_to_is_replaced(tmp_path):
+    """An output named through a symbolic link replaces the file or folder the link points
+    to: the link stays, no staging leftover is left beside it (swapping the link's own
+    name left it behind as .link.staging-*, which no later run removed)."""
+    from rsrkit._atomic import atomic_folder, write_text
+
+    real_file, link_file = tmp_path / "real.txt", tmp_path / "link.txt"
+    real_file.write_text("old")
+    link_file.symlink_to(real_file)
+    write_text(link_file, "new")
+    assert link_file.is_symlink() and real_file.read_text() == "new"
+    real_dir, link_dir = tmp_path / "real", tmp_path / "linkdir"
+    real_dir.mkdir()
+    (real_dir / "old.txt").write_text("old")
+    link_dir.symlink_to(real_dir, target_is_directory=True)
+    with atomic_folder(link_dir) as staging:
+        (staging / "new.txt").write_text("new")
+    assert link_dir.is_symlink() and sorted(p.name for p in real_dir.iterdir()) == ["new.txt"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.txt", "linkdir", "real", "real.txt"]

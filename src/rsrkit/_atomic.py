@@ -184,10 +184,11 @@ def atomic_output(path: str | Path, mode: str = "wb") -> Iterator[IO]:
         OutputError: the folder does not exist or cannot be written, or the write failed.
     """
     path = Path(path)
-    folder = path.parent if str(path.parent) else Path(".")
     problem = path_problem(str(path))
     if problem:
         raise OutputError(f"cannot write {str(path)[:80]!r}: {problem}")
+    path = _through_link(path)
+    folder = path.parent if str(path.parent) else Path(".")
     try:
         if path.is_dir():
             raise OutputError(f"{path} is a folder; give a file name (for example {path / 'out'})")
@@ -217,6 +218,16 @@ def atomic_output(path: str | Path, mode: str = "wb") -> Iterator[IO]:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
+
+
+def _through_link(path: Path) -> Path:
+    """The file or folder a symbolic link ``path`` points to (``path`` itself otherwise):
+    what is replaced, so that the link stays a link (swapping the link's own name left the
+    link behind as a staging leftover, and ``--out /dev/stdout`` replaced /dev/stdout)."""
+    try:
+        return Path(os.path.realpath(path)) if path.is_symlink() else path
+    except OSError:
+        return path
 
 
 def _mode_of(path: Path, default: int) -> int:
@@ -286,7 +297,10 @@ def _recover(target: Path) -> None:
         olds[-1].rename(target)  # killed between the two renames: put the old one back
         olds = olds[:-1]
     for leftover in [*olds, *parent.glob(f".{name}.staging-*")]:
-        shutil.rmtree(leftover, ignore_errors=True)
+        if leftover.is_symlink():  # an earlier version's swap of a link's name
+            leftover.unlink(missing_ok=True)
+        else:
+            shutil.rmtree(leftover, ignore_errors=True)
 
 
 @contextlib.contextmanager
@@ -297,7 +311,7 @@ def atomic_folder(target: str | Path) -> Iterator[Path]:
     the staging folder is removed and ``target`` is untouched. Raises OutputError when
     the parent folder cannot be created or written.
     """
-    target = Path(target)
+    target = _through_link(Path(target))
     parent = target.parent if str(target.parent) else Path(".")
     if target.exists() and not target.is_dir():
         raise OutputError(f"{target} exists and is not a folder")
