@@ -123,6 +123,19 @@ def test_convert_writes_a_folder_every_command_loads(tmp_path, capsys, cassie):
     assert "--force" in capsys.readouterr().err
 
 
+def test_a_converted_example_robot_loads_with_its_own_settings(cassie, cassie_folder, capsys):
+    """The folder convert writes records the robot's singularity threshold (rsrkit.
+    singular_rcond: Cassie's knee springs keep its reciprocal condition near 1e-7 at every
+    pose), so it loads as rsrkit.load("cassie") does; before, fk --model on it refused
+    home as singular. An explicit argument still wins over the file's tolerance."""
+    assert "singular_rcond: 1.0e-08" in (cassie_folder / "robot.yaml").read_text()
+    folder = rsrkit.load(cassie_folder)
+    assert folder.closed_loop.singular_rcond == cassie.closed_loop.singular_rcond == 1e-8
+    assert main(["fk", "--model", str(cassie_folder)]) == 0
+    capsys.readouterr()
+    assert rsrkit.load(cassie_folder, tolerance=1e-9).closed_loop.tolerance == 1e-9
+
+
 def test_the_viewer_page_of_cassie_carries_its_meshes(tmp_path, capsys):
     page = tmp_path / "cassie.html"
     assert main(["export-html", "--model", "cassie", "--out", str(page)]) == 0

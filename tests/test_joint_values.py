@@ -86,3 +86,23 @@ def test_the_sidecar_reads_and_writes_lists_on_the_grid():
     assert again.home == sidecar.home
     with pytest.raises(ModelFormatError, match=r"rsrkit.home\['ball'\] = .* is not a finite"):
         parse_sidecar(text.replace("0.6, 0.8]", "0.6, .nan]"), "robot.yaml")
+
+
+def test_a_sidecar_s_own_settings_round_trip_and_are_checked():
+    """rsrkit.tolerance and rsrkit.singular_rcond: read, written back the same, and held
+    to the ranges the loader's arguments have, the key named."""
+    text = "closed_loop: []\ntype: []\nname_mot: []\nrsrkit:\n  tolerance: 1.0e-08\n"
+    text += "  singular_rcond: 1.0e-08\n"
+    sidecar = parse_sidecar(text, "robot.yaml")
+    assert (sidecar.tolerance, sidecar.singular_rcond) == (1e-8, 1e-8)
+    assert parse_sidecar(sidecar.to_yaml(), "robot.yaml") == sidecar
+    assert sidecar.to_yaml() == parse_sidecar(sidecar.to_yaml(), "robot.yaml").to_yaml()
+    for bad, key in (
+        ("tolerance: 1.0e-08", "tolerance: 0.5"),
+        ("singular_rcond: 1.0e-08", "singular_rcond: x"),
+    ):
+        with pytest.raises(ModelFormatError, match=rf"robot.yaml: rsrkit.{key.split(':')[0]}: "):
+            parse_sidecar(text.replace(bad, key), "robot.yaml")
+    plain = parse_sidecar("closed_loop: []\ntype: []\nname_mot: []\n", "robot.yaml")
+    assert plain.tolerance is None and plain.singular_rcond is None
+    assert "rsrkit" not in plain.to_yaml()

@@ -40,7 +40,8 @@ from ..._atomic import OutputError, path_problem
 from ..._progress import bar
 from ...errors import ModelFormatError, RsrkitError
 from ...limits import MAX_SIDECAR_BYTES
-from ..mechanism import Mechanism
+from ..mechanism import DEFAULT_TOLERANCE, Mechanism
+from ..solve.forward import SINGULAR_RCOND
 from .example_robots import (
     EXAMPLE_ROBOTS,
     EXAMPLE_TREES,
@@ -134,7 +135,10 @@ def _convert(
         root = example_robot_data_dir()
         conv = read_sdf(root / entry.path, package_dirs=[root])
         conv = with_motors(conv, entry.motors if motors is None else motors)
-        return _write_sdf(conv, out, stage)
+        # the settings rsrkit.load gives the robot, where they are not the defaults
+        tolerance = entry.tolerance if entry.tolerance != DEFAULT_TOLERANCE else None
+        rcond = entry.singular_rcond if entry.singular_rcond != SINGULAR_RCOND else None
+        return _write_sdf(conv, out, stage, tolerance, rcond)
     if found.kind == MJCF:
         return _write_mjcf(found.local_path(), out, stage, motors)
     if found.kind == SDF:
@@ -199,12 +203,21 @@ def _stages(progress: bool | None, label: str) -> Iterator[_Stage]:
             shown.close()
 
 
-def _write_sdf(conv: SdfConversion, out: Path, stage: _Stage) -> Path:
+def _write_sdf(
+    conv: SdfConversion,
+    out: Path,
+    stage: _Stage,
+    tolerance: float | None = None,
+    singular_rcond: float | None = None,
+) -> Path:
+    """An SDF conversion as a model folder, its sidecar with ``tolerance`` and
+    ``singular_rcond`` (an example robot's own, which the folder then loads with)."""
     stage("read")
     roots = conv.resources or ResourceRoots.of_model(Path(conv.source).parent)
     urdf_xml, files = _bundle(conv.written_urdf_xml(), roots, conv.source or "<sdf>", stage)
     urdf_xml = with_notes(urdf_xml, conv.notes)  # what the URDF could not say as the SDF did
-    return write_model_folder(out, urdf_xml, sidecar_of(conv).to_yaml(), files)
+    sidecar = replace(sidecar_of(conv), tolerance=tolerance, singular_rcond=singular_rcond)
+    return write_model_folder(out, urdf_xml, sidecar.to_yaml(), files)
 
 
 def _write_mjcf(path: Path, out: Path, stage: _Stage, motors: Sequence[str] | None) -> Path:

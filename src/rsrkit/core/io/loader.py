@@ -141,9 +141,15 @@ def load_text(
     """Build a Mechanism from URDF text and a parsed sidecar (no files needed).
 
     Meshes are resolved from ``package_dir`` and ``package_dirs`` by the rule of
-    [`rsrkit.core.io.resources`][] (``trust=True``: from anywhere).
+    [`rsrkit.core.io.resources`][] (``trust=True``: from anywhere). The sidecar's
+    ``rsrkit.tolerance`` stands for a default ``tolerance``, its ``rsrkit.singular_rcond``
+    for a threshold ``extra`` does not give.
     """
+    if sidecar.tolerance is not None and tolerance == DEFAULT_TOLERANCE:  # the model's own
+        tolerance = sidecar.tolerance
     tolerance = relative_tolerance(tolerance)  # before the home solve, with the Mechanism's range
+    if sidecar.singular_rcond is not None and "singular_rcond" not in (extra or {}):
+        extra = {**(extra or {}), "singular_rcond": sidecar.singular_rcond}
     where = str(source / URDF_FILE) if source is not None else "<urdf>"
     roots = ResourceRoots.of_model(package_dir, package_dirs, trust=trust)
     tree = parse_xml(urdf_xml, where)

@@ -26,7 +26,7 @@ import yaml
 
 from ..._canonical import canonical_angle
 from ..._validate import brief
-from ...errors import ModelFormatError
+from ...errors import ModelFormatError, RsrkitError
 from ...limits import MAX_SIDECAR_BYTES, MAX_YAML_DEPTH, MAX_YAML_NODES
 from .files import read_bounded
 
@@ -74,6 +74,11 @@ class LoopSidecar:
             joint name -> value as in ``home``, the others at neutral: starts the command
             line's ``--home NAME`` closes (the loader puts them in
             ``model.referenceConfigurations``).
+        tolerance: the closure tolerance the model needs, relative to its size
+            (``rsrkit.tolerance``; None: the loader's default), e.g. a converted
+            example-robot-data robot's.
+        singular_rcond: its singularity threshold (``rsrkit.singular_rcond``; None: the
+            default).
     """
 
     closed_loop: tuple[tuple[str, str], ...]
@@ -84,6 +89,8 @@ class LoopSidecar:
     joint_names: tuple[str, ...] = ()
     joint_types: tuple[str, ...] = ()
     configurations: Mapping[str, Mapping[str, JointValue]] = field(default_factory=dict)
+    tolerance: float | None = None
+    singular_rcond: float | None = None
 
     def to_yaml(self) -> str:
         """The YAML text, deterministic (same sidecar, same bytes)."""
@@ -101,6 +108,10 @@ class LoopSidecar:
             extra["design"] = _exact(self.design)
         if self.home is not None:
             extra["home"] = {k: _canonical_value(v) for k, v in self.home.items()}
+        for key in ("tolerance", "singular_rcond"):
+            value = getattr(self, key)
+            if value is not None:
+                extra[key] = float(f"{value:.12g}")
         if self.configurations:
             extra["configurations"] = {
                 name: {k: _canonical_value(v) for k, v in values.items()}
@@ -272,6 +283,7 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
         raise ModelFormatError(f"{source}: name_mot lists a joint twice: {brief(motors_raw)}")
     design = home = None
     configurations: dict[str, dict[str, JointValue]] = {}
+    settings: dict[str, float | None] = {"tolerance": None, "singular_rcond": None}
     ours = content.get("rsrkit")
     if ours is not None:
         if not isinstance(ours, dict):
@@ -281,10 +293,34 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
         if home_raw is not None:
             home = _joint_values(home_raw, source, "rsrkit.home")
         configurations = _configurations(ours.get("configurations"), source)
+        settings = {key: _setting(ours, key, source) for key in settings}
     names, kinds = _replacements(content, source)
     return LoopSidecar(
-        tuple(loops), tuple(types), tuple(motors_raw), design, home, names, kinds, configurations
+        tuple(loops),
+        tuple(types),
+        tuple(motors_raw),
+        design,
+        home,
+        names,
+        kinds,
+        configurations,
+        **settings,
     )
+
+
+def _setting(ours: dict, key: str, source: str) -> float | None:
+    """``rsrkit.tolerance`` or ``rsrkit.singular_rcond``, checked by the rule the loader
+    applies to the same argument (None when absent)."""
+    from ..model.configuration import check_singular_rcond, relative_tolerance
+
+    value = ours.get(key)
+    if value is None:
+        return None
+    check = relative_tolerance if key == "tolerance" else check_singular_rcond
+    try:
+        return check(value)
+    except RsrkitError as exc:
+        raise ModelFormatError(f"{source}: rsrkit.{key}: {exc}") from None
 
 
 #: Configuration names the command line gives a meaning of its own.
