@@ -141,9 +141,9 @@ def load_text(
     """Build a Mechanism from URDF text and a parsed sidecar (no files needed).
 
     Meshes are resolved from ``package_dir`` and ``package_dirs`` by the rule of
-    [`rsrkit.core.io.resources`][] (``trust=True``: from anywhere). The sidecar's
-    ``rsrkit.tolerance`` stands for a default ``tolerance``, its ``rsrkit.singular_rcond``
-    for a threshold ``extra`` does not give.
+    [`rsrkit.core.io.resources`][] (``trust=True``: from anywhere). The tolerance under
+    the sidecar's ``rsrkit`` key stands for a default ``tolerance``, its singularity
+    threshold for one ``extra`` does not give.
     """
     if sidecar.tolerance is not None and tolerance == DEFAULT_TOLERANCE:  # the model's own
         tolerance = sidecar.tolerance

@@ -75,9 +75,9 @@ class LoopSidecar:
             line's ``--home NAME`` closes (the loader puts them in
             ``model.referenceConfigurations``).
         tolerance: the closure tolerance the model needs, relative to its size
-            (``rsrkit.tolerance``; None: the loader's default), e.g. a converted
+            (``tolerance`` under the ``rsrkit`` key; None: the loader's default), e.g. a converted
             example-robot-data robot's.
-        singular_rcond: its singularity threshold (``rsrkit.singular_rcond``; None: the
+        singular_rcond: its singularity threshold (``singular_rcond`` under ``rsrkit``; None: the
             default).
     """
 
@@ -309,7 +309,7 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
 
 
 def _setting(ours: dict, key: str, source: str) -> float | None:
-    """``rsrkit.tolerance`` or ``rsrkit.singular_rcond``, checked by the rule the loader
+    """``tolerance`` or ``singular_rcond`` under the ``rsrkit`` key, checked by the rule the loader
     applies to the same argument (None when absent)."""
     from ..model.configuration import check_singular_rcond, relative_tolerance
 
