@@ -68,6 +68,36 @@ def test_a_bad_row_is_one_line_naming_it(data_csv, tmp_path, capsys):
 
 
 @pytest.mark.parametrize(
+    ("cell", "said"),
+    [
+        # float() reads 0.1_2 as 0.12: refused with the file, the row and the column
+        ("0.1_2", "row 5, column mot1: '0.1_2' is not a number"),
+        # a stray CR: said in plain words, not as csv's "universal-newline mode"
+        ("0.1\r", "line 5 holds a carriage return (CR) inside it"),
+    ],
+)
+def test_a_cell_that_is_no_plain_number_is_refused(data_csv, tmp_path, cell, said, capsys):
+    bad = tmp_path / "bad.csv"
+    lines = data_csv.read_text(encoding="utf-8").splitlines()
+    cells = lines[4].split(",")
+    cells[1] = cell
+    lines[4] = ",".join(cells)
+    bad.write_bytes(("\n".join(lines) + "\n").encode())
+    line = _fails(["calibrate", "--model", str(FIVE_BAR), "--measurements", str(bad)], capsys)
+    assert str(bad) in line and said in line and "universal-newline" not in line
+
+
+def test_cr_lf_measurements_are_read(data_csv, tmp_path, capsys):
+    crlf = tmp_path / "crlf.csv"
+    crlf.write_bytes(data_csv.read_bytes().replace(b"\r\n", b"\n").replace(b"\n", b"\r\n"))
+    args = ["calibrate", "--model", str(FIVE_BAR), "--json", "--measurements"]
+    assert main([*args, str(data_csv)]) == 0
+    expected = json.loads(capsys.readouterr().out)
+    assert main([*args, str(crlf)]) == 0
+    assert json.loads(capsys.readouterr().out)["parameters"] == expected["parameters"]
+
+
+@pytest.mark.parametrize(
     ("extra", "words"),
     [
         (

@@ -47,7 +47,8 @@ def test_bad_dimension_is_one_line_on_stderr(tmp_path):
     assert result.returncode == 2
     assert "Traceback" not in result.stderr
     lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1 and "base_radius" in lines[0]
+    # named as the flag typed (the layer's own check names its parameter, base_radius)
+    assert len(lines) == 1 and "--base-radius -1 m is outside (0, 10] m" in lines[0]
 
 
 def test_demo_reports_the_three_models(tmp_path):

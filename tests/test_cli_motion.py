@@ -112,3 +112,121 @@ def test_errors_are_one_line(args, words):
     assert len(lines) == 1, result.stderr
     for word in words:
         assert word in lines[0]
+
+
+def _one_line(capsys, argv: list[str]) -> str:
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "Traceback" not in err, err
+    return err
+
+
+@pytest.fixture()
+def motor_csv(tmp_path):
+    """A short motor trajectory of rsr_single (time, l1_input_1..3)."""
+    path = tmp_path / "t.csv"
+    rows = [f"{t:g},{0.785 + 0.1 * t:.6f},0.785398,0.785398" for t in np.linspace(0, 0.5, 11)]
+    path.write_text("time,l1_input_1,l1_input_2,l1_input_3\n" + "\n".join(rows) + "\n")
+    return path
+
+
+@pytest.mark.parametrize(
+    "extra, said",
+    [
+        (["--stop", "nan"], "--stop"),
+        (["--start", "-5"], "--start"),
+        (["--knot-step", "inf"], "--knot-step"),
+        (["--blend", "nan"], "--blend"),
+        (["--branch", "outward"], "--branch"),
+        (["--reading", "literal"], "--reading"),
+        (["--tilt-after", "zero"], "--tilt-after"),
+        (
+            ["--stop", "nan", "--start", "-5", "--knot-step", "inf", "--blend", "nan"],
+            "--blend, --start, --stop, --knot-step",
+        ),
+    ],
+)
+def test_trajectory_model_refuses_the_paper_options(extra, said, motor_csv, capsys):
+    """With --model the CSV gives the motion: the paper trajectory's options were ignored
+    (exit 0, nan and all); they are refused, by name."""
+    argv = ["trajectory", "--model", "rsr_single", "--csv", str(motor_csv), *extra]
+    err = _one_line(capsys, argv)
+    assert said in err and "with --model the CSV gives the motion" in err
+
+
+@pytest.mark.parametrize(
+    "extra, said",
+    [
+        (["--reading", "literal", "--blend", "nan"], "--blend nan s goes with --reading smoothed"),
+        (["--reading", "literal", "--blend", "0.5"], "--blend 0.5 s goes with --reading smoothed"),
+        (["--blend", "nan"], "--blend must be a finite number in [0.001, 5) s"),
+        (["--blend", "5"], "--blend 5 s is outside [0.001, 5) s"),
+        (["--dt", "0.01"], "--dt 0.01 s is outside (0, 0.01) s"),
+        (["--dt", "nan"], "--dt must be a finite number in (0, 0.01) s"),
+        (["--start", "15"], "--start 15 s is outside [0, 15) s"),
+        (["--stop", "inf"], "--stop must be a finite number in (0, 15] s"),
+        (["--knot-step", "inf"], "--knot-step must be a finite number in [0.001, 1] s"),
+    ],
+)
+def test_trajectory_numbers_are_checked_before_any_work(extra, said, capsys):
+    assert said in _one_line(capsys, ["trajectory", *extra])
+
+
+def test_trajectory_model_dt_is_the_simulators_range(motor_csv, capsys):
+    argv = ["trajectory", "--model", "rsr_single", "--csv", str(motor_csv), "--dt", "0.02"]
+    err = _one_line(capsys, argv)
+    assert "--dt 0.02 s is outside (0, 0.01) s" in err and "bandwidth (" not in err
+
+
+@pytest.mark.parametrize(
+    "extra, said",
+    [
+        (["--band", "nan"], "--band must be a finite number in (0, 10] m"),
+        (
+            ["--volume-points", "99999999999"],
+            "--volume-points 99999999999 is outside [0, 10000000]",
+        ),
+        (["--band", "0.001"], "--band: for the 3-RSR closed-form sweep, not --model"),
+        (["--volume-points", "10"], "--volume-points: for the 3-RSR closed-form sweep"),
+    ],
+)
+def test_workspace_model_refuses_the_sweep_options(extra, said, capsys):
+    """--band and --volume-points do nothing with --model: refused (they were ignored,
+    nan and 1e11 alike)."""
+    assert said in _one_line(capsys, ["workspace", "--model", "rsr_single", *extra])
+
+
+def test_ik_model_refuses_the_branch(capsys):
+    argv = ["ik", "--model", "rsr_single", "--frame", "l1_platform", "--position", "0", "0"]
+    err = _one_line(capsys, [*argv, "0.05", "--branch", "outward"])
+    assert "--branch" in err and "3-RSR form" in err
+    assert main([*argv, "0.05"]) == 0
+    capsys.readouterr()
+
+
+@pytest.mark.parametrize(
+    "row, said",
+    [
+        ("0.5,0.8_1,0.7,0.7", "row 3, column l1_input_1: '0.8_1' is not a number"),
+        ("0.5,0.7\r,0.7,0.7", "line 3 holds a carriage return (CR) inside it"),
+        ("0.5,٠.٧,0.7,0.7", "is not a number"),
+    ],
+)
+def test_trajectory_csv_cells_are_plain_numbers(row, said, tmp_path, capsys):
+    """float() reads 0.8_1 as 0.81 (and Arabic-Indic digits): refused with the file, the
+    row and the column; a stray CR is said in plain words, not as csv's "universal-newline
+    mode"."""
+    path = tmp_path / "t.csv"
+    path.write_bytes(f"time,l1_input_1,l1_input_2,l1_input_3\n0,0.7,0.7,0.7\n{row}\n".encode())
+    err = _one_line(capsys, ["trajectory", "--model", "rsr_single", "--csv", str(path)])
+    assert str(path) in err and said in err and "universal-newline" not in err
+
+
+def test_trajectory_csv_line_ends_of_any_platform(tmp_path, capsys):
+    """CR LF and CR-only files are read as LF files are."""
+    rows = ["time,l1_input_1,l1_input_2,l1_input_3", "0,0.7,0.7,0.7", "0.2,0.71,0.7,0.7"]
+    for end in ("\r\n", "\r"):
+        path = tmp_path / "t.csv"
+        path.write_bytes((end.join(rows) + end).encode())
+        assert main(["trajectory", "--model", "rsr_single", "--csv", str(path), "--json"]) == 0
+        assert json.loads(capsys.readouterr().out)["steps"] == 200

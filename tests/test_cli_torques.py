@@ -96,15 +96,69 @@ def test_a_pose_file_with_velocities_and_accelerations(capsys, tmp_path):
         ("l1_input_1,l1_input_2\n0.7,0.8\n", "missing: ['l1_input_3']"),
         ("l1_input_1,l1_input_2,l1_input_3,knee\n0.7,0.8,0.7,1\n", "unknown: ['knee']"),
         ("l1_input_1,l1_input_2,l1_input_3\n", "no pose"),
-        ("l1_input_1,l1_input_2,l1_input_3\n0.7,nan,0.7\n", "line 2 holds a NaN"),
-        ("l1_input_1,l1_input_2,l1_input_3\n0.7,x,0.7\n", "line 2 holds a value that is not"),
+        (
+            "l1_input_1,l1_input_2,l1_input_3\n0.7,nan,0.7\n",
+            "line 2, column l1_input_2 holds a NaN",
+        ),
+        ("l1_input_1,l1_input_2,l1_input_3\n0.7,x,0.7\n", "line 2, column l1_input_2: 'x' is not"),
+        # float() reads 0.8_1 as 0.81: refused with the line and the column
+        ("l1_input_1,l1_input_2,l1_input_3\n0.8_1,0.7,0.7\n", "line 2, column l1_input_1: '0.8_1'"),
+        # a stray CR: said in plain words, not as csv's "universal-newline mode"
+        ("l1_input_1,l1_input_2,l1_input_3\n0.8,0.7\r,0.7\n", "line 2 holds a carriage return"),
+        # degrees without --deg: the file, the line and the hint (not --ignore-limits)
+        (
+            "l1_input_1,l1_input_2,l1_input_3\n0.7,0.7,0.7\n45,45,45\n",
+            "line 3: l1_input_1 = 45 rad is outside its limits [0, 3.14159] rad; read as degrees "
+            "every value is within its limits (= 0.785398 0.785398 0.785398 rad): add --deg",
+        ),
+        # 1e160 overflowed to "a must be finite, got nan" (velocities) or passed (accelerations)
+        (
+            "l1_input_1,l1_input_2,l1_input_3,v:l1_input_1\n0.7,0.7,0.7,1e160\n",
+            "line 2, column v:l1_input_1: 1e+160 rad/s is outside [-10000, 10000] rad/s",
+        ),
+        (
+            "l1_input_1,l1_input_2,l1_input_3,a:l1_input_1\n0.7,0.7,0.7,1e160\n",
+            "line 2, column a:l1_input_1: 1e+160 rad/s^2 is outside [-1e+08, 1e+08] rad/s^2",
+        ),
         ("l1_input_1,l1_input_2,l1_input_3\n0.7,0.8\n", "line 2 has 2 values"),
     ],
 )
 def test_bad_pose_files_give_one_line(capsys, tmp_path, text, message):
     path = tmp_path / "p.csv"
-    path.write_text(text)
-    assert message in _error(capsys, "--mechanism", "single", "--pose-file", str(path))
+    path.write_bytes(text.encode())
+    err = _error(capsys, "--mechanism", "single", "--pose-file", str(path))
+    assert message in err and "universal-newline" not in err and "--ignore-limits" not in err
+
+
+def test_a_pose_file_value_beyond_the_magnitude_limit_names_its_line(capsys, tmp_path):
+    path = tmp_path / "p.csv"
+    path.write_text("l1_input_1,l1_input_2,l1_input_3\n0.7,0.7,0.7\n1e160,0.7,0.7\n")
+    err = _error(capsys, "--model", "rsr_single", "--ignore-limits", "--pose-file", str(path))
+    assert f"{path}: line 3, column l1_input_1: 1e+160 rad is outside [-1024, 1024] rad" in err
+
+
+def test_pose_files_with_cr_lf_or_cr_line_ends_are_read(capsys, tmp_path):
+    for end in ("\r\n", "\r"):
+        path = tmp_path / "p.csv"
+        path.write_bytes(
+            end.join(["l1_input_1,l1_input_2,l1_input_3", "0.7,0.8,0.75", ""]).encode()
+        )
+        out = _run(capsys, "--mechanism", "single", "--pose-file", str(path))
+        assert out["poses"][0]["motors"] == [0.7, 0.8, 0.75]
+
+
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        (["--payload", "nan"], "--payload nan kg: the payload mass must be in (0, 1e+06] kg"),
+        (["--payload", "1e300"], "--payload 1e+300 kg: the payload mass must be in (0, 1e+06] kg"),
+        (["--payload", "1", "--offset", "1e300", "0", "0"], "--offset X 1e+300 m is outside"),
+        (["--payload", "1", "--offset", "0", "nan", "0"], "--offset Y must be a finite number"),
+    ],
+)
+def test_payload_values_name_the_flag(capsys, extra, message):
+    err = _error(capsys, "--mechanism", "single", "--frame", "l1_platform", *extra)
+    assert message in err
 
 
 def test_bad_arguments_give_one_line(capsys, tmp_path):

@@ -28,7 +28,7 @@ from .. import __version__
 from ..errors import RsrkitError
 from ..limits import MAX_ERROR_CHARS
 from .advice import for_command_line
-from .options import Parser
+from .options import Parser, check_dimensions
 from .outputs import check_paths
 from .progress import for_command
 
@@ -132,6 +132,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     command = args.command
     try:
         check_paths(args)  # before any work: readable inputs; outputs writable, not inputs
+        check_dimensions(args)  # --base-radius / --link-length, named as typed
         with for_command(args):  # progress bars on a terminal, not with --json
             code = int(args._run(args) or 0)
         sys.stdout.flush()  # a closed pipe shows here, not at the interpreter's exit

@@ -9,6 +9,7 @@ from pathlib import Path
 
 from .._canonical import canonical_json
 from .._validate import brief
+from ..core.io.files import csv_number
 from ..errors import ParameterError, RsrkitError
 from ..reports import design_report
 from ..rsr.design.evaluate import MAX_SAMPLES, EvaluationSettings
@@ -56,7 +57,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     paper = _paper_double_envelope()
     radius, height = paper.radius, paper.height
     kinds = "; ".join(
-        f"{k.name} [{k.unit}] ({'max' if k.maximise else 'min'})" for k in OBJECTIVES.values()
+        f"{_written(k)} [{k.unit}] ({'max' if k.maximise else 'min'})" for k in OBJECTIVES.values()
     )
     parser.add_argument(
         "--layers",
@@ -68,8 +69,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--objective",
         action="append",
         metavar="NAME[@ARGS]",
-        help=f"an objective, repeatable (default volume): {kinds}; tilt@HEIGHT_M, "
-        "torque@MASS_KG[,X,Y,Z]",
+        help=f"an objective, repeatable (default volume): {kinds}; arguments in SI units, "
+        f"for example {', '.join(_EXAMPLES.values())}",
     )
     parser.add_argument(
         "--envelope",
@@ -138,6 +139,51 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
 
 
+#: An objective that takes arguments, as written for the examples of the help and errors.
+_EXAMPLES = {"tilt": "tilt@0.05", "torque": "torque@0.1"}
+
+
+def _written(kind) -> str:
+    """How an objective is written on the command line: ``volume``, ``tilt@HEIGHT_M``,
+    ``torque@MASS_KG[,X,Y,Z]`` (required arguments named with their unit)."""
+    if not kind.arguments:
+        return kind.name
+    tokens = []
+    for i, argument in enumerate(kind.arguments):
+        name, _, unit = argument.partition(" ")
+        token = name.upper()
+        if i < kind.required and unit:
+            token += "_" + unit.strip("[]").upper()
+        tokens.append(token)
+    required, optional = tokens[: kind.required], tokens[kind.required :]
+    return f"{kind.name}@{','.join(required)}" + (f"[,{','.join(optional)}]" if optional else "")
+
+
+def _check_objective(text: str) -> None:
+    """An --objective that lacks its arguments, or holds one that is no plain number, as
+    written on the command line (the rest is parse_objective's)."""
+    name, at, rest = str(text).strip().partition("@")
+    kind = OBJECTIVES.get(name)
+    if kind is None:
+        return
+    if kind.required and not rest.strip():
+        needs = ", ".join(kind.arguments[: kind.required])
+        raise ParameterError(
+            f"--objective {text!r} needs its {needs}: write {_written(kind)}, for example "
+            f"{_EXAMPLES.get(name, _written(kind))}"
+        )
+    if not kind.arguments and at:
+        raise ParameterError(f"--objective {text!r}: {name} takes no arguments (write {name})")
+    for part in rest.split(",") if rest else ():
+        try:
+            csv_number(part)
+        except ValueError:
+            raise ParameterError(
+                f"--objective {text!r}: {brief(part.strip())} is not a number (write "
+                f"{_written(kind)} in SI units, for example {_EXAMPLES.get(name, name)})"
+            ) from None
+
+
 def layer_counts(spec: str) -> tuple[int, ...]:
     """Layer counts from ``N``, ``A..B`` or ``A,B,...``, each in 1..MAX_LAYERS."""
     text = str(spec).strip()
@@ -202,6 +248,8 @@ def run(args: argparse.Namespace) -> int:
         layers=layer_counts(args.layers),
         envelope=envelope,
     )
+    for text in args.objective or ():
+        _check_objective(text)
     objectives = tuple(parse_objective(text) for text in (args.objective or ["volume"]))
     settings = EvaluationSettings(space, objectives, samples=args.samples, margin=args.margin)
     if args.pick is not None and args.pick not in [o.key for o in objectives]:

@@ -12,7 +12,13 @@ from .._canonical import canonical_json
 from ..errors import ParameterError
 from ..rsr.stack import Stack
 from ._robot import mechanism, mechanism_label
-from .options import add_mechanism_arguments, add_model_arguments, check_number, uses_model
+from .options import (
+    add_mechanism_arguments,
+    add_model_arguments,
+    check_number,
+    degrees_noted,
+    uses_model,
+)
 from .poses import format_frames, format_platforms, frames_json, platforms_json
 
 __all__ = ["HELP", "NAME", "add_arguments", "run"]
@@ -50,13 +56,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--rx", type=float, default=0.0, help="rotation vector x [rad or deg]")
     parser.add_argument("--ry", type=float, default=0.0, help="rotation vector y [rad or deg]")
-    parser.add_argument("--deg", action="store_true", help="--rx/--ry are in degrees")
+    parser.add_argument(
+        "--deg", action="store_true", help="3-RSR: --rx/--ry (and --home) are in degrees"
+    )
     parser.add_argument(
         "--branch",
         choices=("inward", "outward"),
-        default="inward",
-        help="knees inward (default) or outward",
+        help="3-RSR: knees inward (default) or outward",
     )
+    # --deg is refused with --model: the "add --deg" hint does not apply there
+    parser.set_defaults(_deg_3rsr=True)
     parser.add_argument("--json", action="store_true", help="print a JSON object")
 
 
@@ -78,9 +87,15 @@ def _target(args: argparse.Namespace):
 
 
 def _run_model(args: argparse.Namespace) -> int:
-    if args.height is not None or args.rx != 0.0 or args.ry != 0.0 or args.deg:
+    if (
+        args.height is not None
+        or args.rx != 0.0
+        or args.ry != 0.0
+        or args.deg
+        or args.branch is not None
+    ):
         raise ParameterError(
-            "--height/--rx/--ry/--deg are the 3-RSR form; with --model give "
+            "--height/--rx/--ry/--deg/--branch are the 3-RSR form; with --model give "
             "--frame NAME --position X Y Z [--rotation ...]"
         )
     if args.frame is None or args.position is None:
@@ -123,14 +138,33 @@ def run(args: argparse.Namespace) -> int:
         raise ParameterError(
             "give --height Z [m] (3-RSR), or --model FOLDER --frame NAME --position X Y Z"
         )
-    mech = mechanism(args)
-    if not isinstance(mech, Stack):  # pragma: no cover - the 3-RSR forms build stacks
-        raise ParameterError("--height/--rx/--ry apply to 3-RSR stacks")
+    if args.uncoupled and args.layers != 1:
+        raise ParameterError(
+            "a top-platform target fixes the inputs of a coupled stack only: drop --uncoupled "
+            "(--mechanism single or double, or --layers N)"
+        )
     check_number(args.height, "--height", "m")
     unit = "deg" if args.deg else "rad"
     rx, ry = (check_number(v, f"--{n}", unit) for n, v in (("rx", args.rx), ("ry", args.ry)))
+    half_turn = 180.0 if args.deg else math.pi
+    tilt = math.hypot(rx, ry)
+    if not tilt < half_turn:
+        raise ParameterError(
+            f"--rx {rx:g} --ry {ry:g}: the tilt |(rx, ry)| = {tilt:.6g} {unit} must be below "
+            f"{half_turn:.6g} {unit}"
+            + (
+                "; read as degrees it is below 180 deg: add --deg"
+                if not args.deg and tilt < 180
+                else ""
+            )
+        )
+    mech = mechanism(args)
+    if not isinstance(mech, Stack):  # pragma: no cover - the 3-RSR forms build stacks
+        raise ParameterError("--height/--rx/--ry apply to 3-RSR stacks")
+    typed = [rx, ry]
     rx, ry = (math.radians(v) if args.deg else v for v in (rx, ry))
-    ik = mech.height_tilt_ik(args.height, rx, ry, branch=args.branch)
+    with degrees_noted(args, "--rx --ry", typed):
+        ik = mech.height_tilt_ik(args.height, rx, ry, branch=args.branch or "inward")
     if args.json:
         print(
             canonical_json(

@@ -15,9 +15,16 @@ from ..core.mechanism import Mechanism
 from ..errors import ParameterError
 from ..limits import LIMIT_TOLERANCE
 from ..rsr.stack import Stack
+from .advice import DEGREES_HINT
 from .options import angles, check_number
 
-__all__ = ["check_motor_limits", "motor_inputs", "motor_kinds", "motor_values", "typed_motors"]
+__all__ = [
+    "check_motor_limits",
+    "motor_inputs",
+    "motor_kinds",
+    "motor_values",
+    "typed_motors",
+]
 
 
 def motor_kinds(mech: Mechanism) -> np.ndarray:
@@ -59,8 +66,9 @@ def check_motor_limits(mech: Mechanism, values: Sequence[float], degrees: bool, 
 
 
 def _degrees_hint(mech: Mechanism, si: np.ndarray, degrees: bool) -> str:
-    """ "; in degrees they would be in range: add --deg" when reading the angular values
-    as degrees puts every motor within its limits (and only then)."""
+    """ "; read as degrees every value is within its limits (= ... rad): add --deg" when
+    reading the angular values as degrees puts every motor within its limits (and only
+    then)."""
     if degrees:
         return ""
     angular = motor_kinds(mech)
@@ -70,7 +78,8 @@ def _degrees_hint(mech: Mechanism, si: np.ndarray, degrees: bool) -> str:
     outside = limited & ((as_degrees < lo - slack) | (as_degrees > hi + slack))
     if not angular.any() or outside.any():
         return ""
-    return "; read as degrees every value is within its limits: add --deg"
+    unit = "rad" if angular.all() else "rad or m"
+    return DEGREES_HINT.format(f"= {' '.join(f'{v:.6g}' for v in as_degrees)} {unit}")
 
 
 def motor_values(args: argparse.Namespace, mech: Mechanism) -> np.ndarray | None:

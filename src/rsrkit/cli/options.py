@@ -37,6 +37,7 @@ __all__ = [
     "add_screw_arguments",
     "angles",
     "check_count",
+    "check_dimensions",
     "check_number",
     "count",
     "degrees_noted",
@@ -96,18 +97,27 @@ def check_number(
     low: float | None = None,
     high: float | None = None,
     low_open: bool = False,
+    high_open: bool = False,
+    why: str = "",
 ) -> float:
-    """A finite number within its range, or one ParameterError naming the flag and unit."""
+    """A finite number within its range, or one ParameterError naming the flag, the range
+    and the unit (``why``: what the range comes from, said after it)."""
     where = f" {unit}" if unit else ""
+    because = f" ({why})" if why else ""
+    left = "(" if low_open or low is None else "["
+    right = ")" if high_open or high is None else "]"
+    lo = "-inf" if low is None else f"{low:g}"
+    hi = "inf" if high is None else f"{high:g}"
+    valid = f"{left}{lo}, {hi}{right}{where}"
     if not math.isfinite(value):
-        raise ParameterError(f"{flag} must be a finite number{where}, got {value!r}")
+        if low is None and high is None:
+            unit_shown = f" [{unit}]" if unit else ""
+            raise ParameterError(f"{flag} must be a finite number{unit_shown}, got {value!r}")
+        raise ParameterError(f"{flag} must be a finite number in {valid}{because}, got {value!r}")
     if (low is not None and (value <= low if low_open else value < low)) or (
-        high is not None and value > high
+        high is not None and (value >= high if high_open else value > high)
     ):
-        left = "(" if low_open else "["
-        lo = "-inf" if low is None else f"{low:g}"
-        hi = "inf" if high is None else f"{high:g}"
-        raise ParameterError(f"{flag} {value:g}{where} is outside {left}{lo}, {hi}]")
+        raise ParameterError(f"{flag} {value:g}{where} is outside {valid}{because}")
     return value
 
 
@@ -118,11 +128,75 @@ MECHANISMS = {"single": (1, True), "double": (2, True), "double-uncoupled": (2, 
 
 
 def add_dimension_arguments(parser: argparse.ArgumentParser) -> None:
-    """--preset NAME | --base-radius M --link-length M."""
+    """--preset NAME | --base-radius M --link-length M (checked by [`check_dimensions`][]
+    before the command runs)."""
+    parser.set_defaults(_dimensions=True)
     group = parser.add_argument_group("dimensions (default: the paper preset)")
     group.add_argument("--preset", choices=sorted(PRESETS), help="named parameter set")
     group.add_argument("--base-radius", type=float, metavar="M", help="base radius R [m]")
     group.add_argument("--link-length", type=float, metavar="M", help="each link's length l [m]")
+
+
+def _shortest_link() -> float:
+    """The shortest --link-length [m] the paper preset's link and knee radii allow
+    (exclusive): the links are cylinders of radius link_radius, the knees spheres of
+    radius knee_radius (:class:`rsrkit.rsr.parameters.LayerParameters`)."""
+    paper = PRESETS["paper"]
+    return max(2.0 * paper.link_radius, paper.knee_radius)
+
+
+def check_dimensions(args: argparse.Namespace) -> None:
+    """--base-radius and --link-length in range, refused as one ParameterError naming the
+    flag (the 3-RSR layer's own checks name its parameters, such as link_radius and
+    home_input, which the command line does not have): each finite, positive and at most
+    [`MAX_DIMENSION`][]; the link longer than its fixed radii allow; and the base radius
+    large enough that the home pose is not singular."""
+    if not getattr(args, "_dimensions", False):
+        return
+    R, l = getattr(args, "base_radius", None), getattr(args, "link_length", None)
+    for flag, value in (("--base-radius", R), ("--link-length", l)):
+        if value is not None and value > MAX_DIMENSION:  # inf too
+            raise ParameterError(
+                f"{flag} {value:g} m is above {MAX_DIMENSION:g} m (dimensions are in metres)"
+            )
+    if R is not None:
+        check_number(R, "--base-radius", "m", low=0.0, low_open=True, high=MAX_DIMENSION)
+    if l is not None:
+        shortest = _shortest_link()
+        paper = PRESETS["paper"]
+        check_number(
+            l,
+            "--link-length",
+            "m",
+            low=shortest,
+            low_open=True,
+            high=MAX_DIMENSION,
+            why=f"the links are {paper.link_radius * 1e3:g} mm in radius and the knees "
+            f"{paper.knee_radius * 1e3:g} mm",
+        )
+    if R is None or l is None or getattr(args, "preset", None):
+        return  # the command says what is missing or too much
+    from ._robot import layer_parameters
+
+    def valid(radius: float) -> bool:
+        try:
+            layer_parameters(argparse.Namespace(preset=None, base_radius=radius, link_length=l))
+        except ParameterError:
+            return False
+        return True
+
+    if valid(R) or not valid(l):  # the rest is the layer's own message
+        return
+    lo, hi = R, l  # invalid, valid: the smallest base radius with a regular home pose
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if valid(mid) else (mid, hi)
+    step = 10.0 ** (math.floor(math.log10(hi)) - 2)  # three digits, rounded up
+    least = math.ceil(hi / step) * step
+    raise ParameterError(
+        f"--base-radius {R:g} m is too small for --link-length {l:g} m: the home pose "
+        f"would put the three knees on the axis (singular); give at least {least:.3g} m"
+    )
 
 
 def add_mechanism_arguments(

@@ -10,17 +10,21 @@ import numpy as np
 
 from .._canonical import canonical_json
 from .._progress import bar
+from .._validate import brief
 from ..core.dynamics.inverse_dynamics import (
     IDLE,
     Payload,
     closed_loop_motion,
     inverse_dynamics,
 )
+from ..core.io.files import csv_number, read_csv
 from ..core.mechanism import Mechanism
 from ..errors import ParameterError
+from ..limits import MAX_MAGNITUDE
 from ..reports import torques_report
 from ._robot import add_robot_arguments, robot
-from .motors import typed_motors
+from .motors import check_motor_limits, motor_kinds, typed_motors
+from .options import check_number
 
 NAME = "torques"
 HELP = (
@@ -33,6 +37,14 @@ MAX_ROWS = 100_000
 MAX_BYTES = 50_000_000
 #: Pose-file column prefixes of the motor velocities and accelerations.
 VELOCITY, ACCELERATION = "v:", "a:"
+#: Largest motor velocity [rad/s or m/s] and acceleration [rad/s^2 or m/s^2] of a pose
+#: file: about 95 000 rpm and 10^4 times that per second, beyond any motor; past them the
+#: velocity products of the dynamics lose their digits (1e160 overflows to NaN).
+MAX_SPEED = 1e4
+MAX_ACCELERATION = 1e8
+#: Largest --payload [kg] and |--offset| component [m].
+MAX_PAYLOAD = 1e6
+MAX_OFFSET = 100.0
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -84,6 +96,12 @@ def _payloads(args: argparse.Namespace, mech: Mechanism) -> tuple[Payload, ...]:
         raise ParameterError(
             f"--payload needs --frame NAME (for example one of {', '.join(mech.end_effectors)})"
         )
+    if not 0.0 < args.payload <= MAX_PAYLOAD:  # NaN too
+        raise ParameterError(
+            f"--payload {args.payload:g} kg: the payload mass must be in (0, {MAX_PAYLOAD:g}] kg"
+        )
+    for axis, value in zip("XYZ", args.offset or (), strict=False):
+        check_number(value, f"--offset {axis}", "m", low=-MAX_OFFSET, high=MAX_OFFSET)
     mech.check_frames([args.frame])
     x, y, z = args.offset or (0.0, 0.0, 0.0)  # nargs=3
     return (Payload(args.frame, args.payload, (x, y, z)),)
@@ -93,28 +111,35 @@ def _angular(mech: Mechanism, values: np.ndarray, degrees: bool) -> np.ndarray:
     """Degrees to radians on rotary motors (prismatic motors keep metres)."""
     if not degrees:
         return values
-    rotary = mech.motor_units == 1.0
-    return np.where(rotary, np.radians(values), values)
+    return np.where(motor_kinds(mech), np.radians(values), values)
 
 
 def read_pose_file(path: str | Path, mech: Mechanism, degrees: bool = False):
-    """(motors, velocities, accelerations), each (rows, motors), from a pose CSV."""
+    """(motors, velocities, accelerations), each (rows, motors) in SI, from a pose CSV:
+    every cell a plain number (``0.8_1`` is refused, not read as 0.81), lines ended by LF,
+    CR LF or CR; each value checked where it stands (file, line, column), in the units
+    typed: motors within their limits and ``rsrkit.limits.MAX_MAGNITUDE``, velocities
+    within [`MAX_SPEED`][], accelerations within [`MAX_ACCELERATION`][]."""
     path = Path(path)
     names = list(mech.actuation.motors)
     try:
         size = path.stat().st_size
-        if size > MAX_BYTES:
-            raise ParameterError(f"{path}: {size} bytes, more than the {MAX_BYTES} read")
-        with path.open(newline="", encoding="utf-8") as handle:
-            rows = list(csv.reader(handle))
     except OSError as exc:
         raise ParameterError(f"cannot read the pose file {path}: {exc.strerror}") from None
-    except UnicodeDecodeError:
-        raise ParameterError(f"{path}: not UTF-8 text") from None
-    rows = [r for r in rows if r and any(c.strip() for c in r)]
+    if size > MAX_BYTES:
+        raise ParameterError(f"{path}: {size} bytes, more than the {MAX_BYTES} read")
+    first, rest = read_csv(path, ParameterError)
+    try:  # (line, cells) of the lines that hold something
+        rows = [
+            (line, row)
+            for line, row in enumerate([first, *rest], start=1)
+            if row and any(c.strip() for c in row)
+        ]
+    except csv.Error as exc:
+        raise ParameterError(f"{path}: not CSV: {exc}") from None
     if not rows:
         raise ParameterError(f"{path}: empty; expected a header with {', '.join(names)}")
-    header = [c.strip() for c in rows[0]]
+    header = [c.strip() for c in rows[0][1]]
     known = set(names) | {VELOCITY + n for n in names} | {ACCELERATION + n for n in names}
     unknown = [c for c in header if c not in known]
     missing = [n for n in names if n not in header]
@@ -130,18 +155,25 @@ def read_pose_file(path: str | Path, mech: Mechanism, degrees: bool = False):
         raise ParameterError(f"{path}: a header but no pose")
     if len(body) > MAX_ROWS:
         raise ParameterError(f"{path}: {len(body)} poses, more than the {MAX_ROWS} read")
+    lines = [line for line, _ in body]
     table = np.zeros((len(body), len(header)))
-    for i, row in enumerate(body, start=2):
+    for i, (line, row) in enumerate(body):
         if len(row) != len(header):
             raise ParameterError(
-                f"{path}: line {i} has {len(row)} values, the header {len(header)}"
+                f"{path}: line {line} has {len(row)} values, the header {len(header)}"
             )
-        try:
-            table[i - 2] = [float(c) for c in row]
-        except ValueError:
-            raise ParameterError(f"{path}: line {i} holds a value that is not a number") from None
-        if not np.all(np.isfinite(table[i - 2])):
-            raise ParameterError(f"{path}: line {i} holds a NaN or infinite value")
+        for j, cell in enumerate(row):
+            try:
+                table[i, j] = csv_number(cell)
+            except ValueError:
+                raise ParameterError(
+                    f"{path}: line {line}, column {header[j]}: {brief(cell.strip())} is not a "
+                    "number (write numbers such as 0.81 or -1.2e-3)"
+                ) from None
+            if not np.isfinite(table[i, j]):
+                raise ParameterError(
+                    f"{path}: line {line}, column {header[j]} holds a NaN or infinite value"
+                )
 
     def columns(prefix: str) -> np.ndarray:
         out = np.zeros((len(body), len(names)))
@@ -150,7 +182,42 @@ def read_pose_file(path: str | Path, mech: Mechanism, degrees: bool = False):
                 out[:, k] = table[:, header.index(prefix + n)]
         return np.array([_angular(mech, r, degrees) for r in out])
 
-    return columns(""), columns(VELOCITY), columns(ACCELERATION)
+    motors, velocity, acceleration = columns(""), columns(VELOCITY), columns(ACCELERATION)
+    for i, row in enumerate(motors):
+        where = f"{path}: line {lines[i]}"
+        for k, v in enumerate(row):
+            if abs(v) > MAX_MAGNITUDE:
+                unit, scale = _unit(mech, k, degrees)
+                raise ParameterError(
+                    f"{where}, column {names[k]}: {v / scale:g} {unit} is outside "
+                    f"[-{MAX_MAGNITUDE / scale:g}, {MAX_MAGNITUDE / scale:g}] {unit} "
+                    "(rsrkit.limits.MAX_MAGNITUDE)"
+                )
+        check_motor_limits(mech, row, degrees, where)
+    _check_rates(path, lines, mech, velocity, VELOCITY, MAX_SPEED, degrees, "/s")
+    _check_rates(path, lines, mech, acceleration, ACCELERATION, MAX_ACCELERATION, degrees, "/s^2")
+    return motors, velocity, acceleration
+
+
+def _unit(mech: Mechanism, k: int, degrees: bool) -> tuple[str, float]:
+    """(the unit motor ``k``'s values were typed in, SI per typed unit)."""
+    if not motor_kinds(mech)[k]:
+        return "m", 1.0
+    return ("deg", np.pi / 180.0) if degrees else ("rad", 1.0)
+
+
+def _check_rates(path, lines, mech, values, prefix, limit, degrees, per) -> None:
+    """Velocities or accelerations within +-``limit`` [SI], refused naming the line."""
+    outside = np.abs(values) > limit
+    if not outside.any():
+        return
+    i, k = (int(a[0]) for a in np.nonzero(outside))
+    unit, scale = _unit(mech, k, degrees)
+    name = prefix + mech.actuation.motors[k]
+    raise ParameterError(
+        f"{path}: line {lines[i]}, column {name}: {values[i, k] / scale:g} {unit}{per} is "
+        f"outside [-{limit / scale:g}, {limit / scale:g}] {unit}{per}"
+    )
 
 
 def _progress(items, total: int):
@@ -241,8 +308,12 @@ def _json(mech, motors, velocity, acceleration, forces, payloads, args, idle) ->
 __all__ = [
     "ACCELERATION",
     "HELP",
+    "MAX_ACCELERATION",
     "MAX_BYTES",
+    "MAX_OFFSET",
+    "MAX_PAYLOAD",
     "MAX_ROWS",
+    "MAX_SPEED",
     "NAME",
     "VELOCITY",
     "add_arguments",

@@ -17,6 +17,7 @@ from ..rsr.parameters import PAPER
 from ..rsr.trajectory import (
     DEFAULT_BLEND,
     DEFAULT_KNOT_STEP,
+    PAPER_BREAKPOINTS,
     PAPER_DURATION,
     TILT_AFTER,
     TrajectoryReading,
@@ -47,6 +48,28 @@ MIN_STEPS = 10
 MIN_BLEND = 1e-3
 #: Largest simulated top-platform error accepted as a run (beyond it the run failed) [m].
 FAILED_RUN = 1e-3
+#: Widest blend [s]: the blends around the paper's breakpoints (5 s, 10 s) must not overlap.
+_GAP = PAPER_BREAKPOINTS[1] - PAPER_BREAKPOINTS[0]
+#: The options of the paper's trajectory, refused with --model (argparse dests).
+_PAPER_ONLY = ("reading", "blend", "tilt_after", "branch", "start", "stop", "knot_step")
+
+
+def _dt_range() -> tuple[float, float, str]:
+    """(largest --dt [s], the simulator's own cap [s], why): the motors' tracking bandwidth
+    and the Baumgarte correction must stay below 0.5 / dt for a stable explicit step
+    (:class:`SimulationSettings`, whose defaults the command uses)."""
+    defaults = SimulationSettings()
+    bandwidth, baumgarte = defaults.bandwidth, defaults.baumgarte
+    cap = 0.05  # SimulationSettings refuses dt above it
+    stable = 0.5 / max(bandwidth, baumgarte)
+    why = (
+        f"for a stable step, the controller's {bandwidth:g} rad/s and the loop correction's "
+        f"{baumgarte:g} rad/s must stay below 0.5 / dt"
+    )
+    return min(stable, cap), cap, why
+
+
+_MAX_DT, _DT_CAP, _DT_WHY = _dt_range()
 #: Keys of the --model --json object.
 MODEL_JSON_KEYS = (
     "model",
@@ -103,25 +126,34 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="3-RSR designs other than the paper's: scale the paper's heights by the link "
         "length ratio (default: the paper's heights, unscaled)",
     )
+    # The paper's trajectory only (3-RSR): None when not given, so that --model refuses them.
     parser.add_argument(
         "--reading",
         choices=("smoothed", "literal"),
-        default="smoothed",
-        help="smoothed (C2 blends, default) or literal (the jumps kept)",
+        help="3-RSR: smoothed (C2 blends, default) or literal (the jumps kept)",
     )
     parser.add_argument(
-        "--blend", type=float, default=DEFAULT_BLEND, metavar="S", help="blend width [s]"
+        "--blend",
+        type=float,
+        metavar="S",
+        help=f"3-RSR, smoothed reading: blend width [s], in [{MIN_BLEND:g}, {_GAP:g}) "
+        f"(default {DEFAULT_BLEND:g})",
     )
     parser.add_argument(
         "--tilt-after",
         choices=TILT_AFTER,
-        default="hold",
-        help="after 10 s the tilt is held (default) or back to 0 (the printed 0, a jump)",
+        help="3-RSR: after 10 s the tilt is held (default) or back to 0 (the printed 0, a jump)",
     )
     parser.add_argument(
-        "--branch", choices=("inward", "outward"), default="inward", help="IK branch"
+        "--branch", choices=("inward", "outward"), help="3-RSR: IK branch (default inward)"
     )
-    parser.add_argument("--dt", type=float, default=1e-3, metavar="S", help="time step [s]")
+    parser.add_argument(
+        "--dt",
+        type=float,
+        default=1e-3,
+        metavar="S",
+        help=f"time step [s], in (0, {_MAX_DT:g}) (default 0.001)",
+    )
     parser.add_argument(
         "--stabilization",
         choices=("both", "baumgarte", "projection", "none"),
@@ -134,10 +166,23 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default="discrete",
         help="reference derivatives of the controller (default discrete)",
     )
-    parser.add_argument("--start", type=float, default=0.0, metavar="S", help="window start [s]")
-    parser.add_argument("--stop", type=float, metavar="S", help="window end [s] (default 15)")
     parser.add_argument(
-        "--knot-step", type=float, default=DEFAULT_KNOT_STEP, metavar="S", help="IK knots [s]"
+        "--start",
+        type=float,
+        metavar="S",
+        help=f"3-RSR: window start [s], in [0, {PAPER_DURATION:g}) (default 0)",
+    )
+    parser.add_argument(
+        "--stop",
+        type=float,
+        metavar="S",
+        help=f"3-RSR: window end [s], in (start, {PAPER_DURATION:g}] (default {PAPER_DURATION:g})",
+    )
+    parser.add_argument(
+        "--knot-step",
+        type=float,
+        metavar="S",
+        help=f"3-RSR: IK knots [s], in [max(dt, 1e-4), 1] (default {DEFAULT_KNOT_STEP:g})",
     )
     parser.add_argument("--json", action="store_true", help="print a JSON object (SI units)")
     parser.add_argument(
@@ -147,7 +192,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _settings(args: argparse.Namespace, window: float | None) -> SimulationSettings:
-    dt = check_number(args.dt, "--dt", "s", low=0.0, high=0.05, low_open=True)
+    dt = check_number(
+        args.dt,
+        "--dt",
+        "s",
+        low=0.0,
+        low_open=True,
+        high=_MAX_DT,
+        high_open=_MAX_DT < _DT_CAP,
+        why=_DT_WHY,
+    )
     if window is not None:
         if window < MIN_STEPS * dt:
             raise ParameterError(
@@ -172,6 +226,12 @@ def _run_model(args: argparse.Namespace) -> int:
         raise ParameterError("--model needs --csv PATH (time + motors, or time + x, y, z)")
     if args.scale_to_design:
         raise ParameterError("--scale-to-design scales the paper's trajectory (3-RSR only)")
+    given = [f"--{d.replace('_', '-')}" for d in _PAPER_ONLY if getattr(args, d) is not None]
+    if given:
+        raise ParameterError(
+            f"{', '.join(given)} set the paper's trajectory (3-RSR); with --model the CSV "
+            "gives the motion: drop them"
+        )
     mech = mechanism(args)
     table = read_trajectory_csv(args.csv, mech.actuation.motors)
     settings = _settings(args, float(table.time[-1] - table.time[0]))
@@ -267,8 +327,28 @@ def _reading(args: argparse.Namespace, mech) -> tuple[TrajectoryReading, str]:
         )
     if args.reading == "literal":
         return TrajectoryReading.literal(**options), note
-    check_number(args.blend, "--blend", "s", low=MIN_BLEND)
-    return TrajectoryReading.smoothed(blend=args.blend, **options), note
+    blend = DEFAULT_BLEND if args.blend is None else args.blend
+    return TrajectoryReading.smoothed(blend=blend, **options), note
+
+
+def _check_paper_options(args: argparse.Namespace) -> None:
+    """The paper trajectory's --blend (smoothed reading only) in its range, before work."""
+    if args.blend is None:
+        return
+    if args.reading == "literal":
+        raise ParameterError(
+            f"--blend {args.blend:g} s goes with --reading smoothed; the literal reading keeps "
+            "the jumps (drop --blend)"
+        )
+    check_number(
+        args.blend,
+        "--blend",
+        "s",
+        low=MIN_BLEND,
+        high=_GAP,
+        high_open=True,
+        why="the blends around 5 s and 10 s must not overlap; --reading literal keeps the jumps",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
@@ -276,11 +356,22 @@ def run(args: argparse.Namespace) -> int:
         return _run_model(args)
     if args.csv is not None or args.frame is not None:
         raise ParameterError("--csv and --frame go with --model FOLDER")
-    start = check_number(args.start, "--start", "s", low=0.0, high=PAPER_DURATION)
+    if args.uncoupled and args.layers != 1:
+        raise ParameterError(
+            "the paper's trajectory needs a coupled stack: drop --uncoupled (--mechanism single "
+            "or double, or --layers N)"
+        )
+    _check_paper_options(args)
+    args.reading = args.reading or "smoothed"
+    args.tilt_after = args.tilt_after or "hold"
+    branch = args.branch or "inward"
+    start = 0.0 if args.start is None else args.start
+    start = check_number(start, "--start", "s", low=0.0, high=PAPER_DURATION, high_open=True)
     stop = PAPER_DURATION if args.stop is None else args.stop
     stop = check_number(stop, "--stop", "s", low=start, high=PAPER_DURATION, low_open=True)
     settings = _settings(args, stop - start)
-    knot = check_number(args.knot_step, "--knot-step", "s", low=max(args.dt, 1e-4), high=1.0)
+    knot_step = DEFAULT_KNOT_STEP if args.knot_step is None else args.knot_step
+    knot = check_number(knot_step, "--knot-step", "s", low=max(args.dt, 1e-4), high=1.0)
     mech = stack(args)
     if mech.design.layers > 1 and not mech.design.coupled:
         raise ParameterError("the trajectory needs a coupled stack (drop --uncoupled)")
@@ -289,7 +380,7 @@ def run(args: argparse.Namespace) -> int:
         mech,
         reading,
         settings,
-        branch=args.branch,
+        branch=branch,
         start=start,
         stop=args.stop,
         knot_step=knot,

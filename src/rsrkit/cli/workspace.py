@@ -21,7 +21,16 @@ from .options import (
     uses_model,
 )
 
-__all__ = ["HELP", "JSON_KEYS", "MODEL_JSON_KEYS", "MODEL_SAMPLES", "NAME", "add_arguments", "run"]
+__all__ = [
+    "HELP",
+    "JSON_KEYS",
+    "MODEL_JSON_KEYS",
+    "MODEL_SAMPLES",
+    "NAME",
+    "VOLUME_POINTS",
+    "add_arguments",
+    "run",
+]
 
 NAME = "workspace"
 HELP = (
@@ -30,6 +39,8 @@ HELP = (
 )
 #: Default motor samples of --model.
 MODEL_SAMPLES = 2000
+#: Default Monte Carlo points of the 3-RSR volume.
+VOLUME_POINTS = 20_000
 #: Keys of the --model --json object.
 MODEL_JSON_KEYS = (
     "model",
@@ -80,16 +91,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--band",
         type=float,
-        default=BAND_WIDTH,
         metavar="M",
-        help=f"height band width [m], at most {MAX_DIMENSION:g}",
+        help=f"3-RSR: height band width [m], in (0, {MAX_DIMENSION:g}] (default {BAND_WIDTH:g})",
     )
     parser.add_argument(
         "--volume-points",
         type=count,
-        default=20_000,
         metavar="N",
-        help=f"Monte Carlo points of the volume (0: skip; at most {MAX_WORKSPACE_SAMPLES:.0e})",
+        help=f"3-RSR: Monte Carlo points of the volume, 0..{MAX_WORKSPACE_SAMPLES:.0e} (0: skip; "
+        f"default {VOLUME_POINTS})",
     )
     parser.add_argument("--json", action="store_true", help="print a JSON object (SI units)")
     parser.add_argument(
@@ -103,8 +113,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def _run_model(args: argparse.Namespace) -> int:
     from ..core.analysis.workspace import reachable_cloud
 
-    if args.method is not None:
-        raise ParameterError("--method is for the 3-RSR closed-form sweep, not --model")
+    given = [
+        flag
+        for flag, value in (
+            ("--method", args.method),
+            ("--band", args.band),
+            ("--volume-points", args.volume_points),
+        )
+        if value is not None
+    ]
+    if given:
+        raise ParameterError(
+            f"{', '.join(given)}: for the 3-RSR closed-form sweep, not --model (a model's "
+            "cloud takes --samples, --seed and --frame)"
+        )
     samples = check_count(
         MODEL_SAMPLES if args.samples is None else args.samples,
         "--samples",
@@ -151,10 +173,21 @@ def _run_model(args: argparse.Namespace) -> int:
 
 def run(args: argparse.Namespace) -> int:
     check_count(args.seed, "--seed", 0, 2**32 - 1)
+    if args.volume_points is not None:
+        check_count(args.volume_points, "--volume-points", 0, MAX_WORKSPACE_SAMPLES)
+    if args.band is not None:
+        check_number(args.band, "--band", "m", low=0.0, high=MAX_DIMENSION, low_open=True)
     if uses_model(args):
         return _run_model(args)
     if args.frame is not None:
         raise ParameterError("--frame goes with --model FOLDER")
+    if args.uncoupled and args.layers != 1:
+        raise ParameterError(
+            "this workspace is a coupled stack's: drop --uncoupled (--mechanism single or "
+            "double, or --layers N)"
+        )
+    band = BAND_WIDTH if args.band is None else args.band
+    volume_points = VOLUME_POINTS if args.volume_points is None else args.volume_points
     samples = check_count(
         100_000 if args.samples is None else args.samples, "--samples", 1, MAX_WORKSPACE_SAMPLES
     )
@@ -166,13 +199,11 @@ def run(args: argparse.Namespace) -> int:
                 f"--method grid --samples {samples}: the grid is n^3 with n = round(samples^(1/3)) "
                 f"= {n}; give at least 27 samples (3 per input)"
             )
-    check_count(args.volume_points, "--volume-points", 0, MAX_WORKSPACE_SAMPLES)
-    check_number(args.band, "--band", "m", low=0.0, high=MAX_DIMENSION, low_open=True)
     mech = stack(args)
     height = 2.0 * mech.design.layers * mech.design.layer.link_length  # a bound on the heights
-    if height / args.band > MAX_HEIGHT_BANDS:
+    if height / band > MAX_HEIGHT_BANDS:
         raise ParameterError(
-            f"--band {args.band:g} m would cut the heights (up to {height:.3g} m) into more than "
+            f"--band {band:g} m would cut the heights (up to {height:.3g} m) into more than "
             f"{MAX_HEIGHT_BANDS} bands; give at least {height / MAX_HEIGHT_BANDS:.3g} m"
         )
     report = workspace_of(
@@ -180,8 +211,8 @@ def run(args: argparse.Namespace) -> int:
         samples,
         method=method,
         seed=args.seed,
-        band_width=args.band,
-        volume_points=args.volume_points,
+        band_width=band,
+        volume_points=volume_points,
     )
     if args.plot:
         from ..viz.motion_plots import plot_workspace

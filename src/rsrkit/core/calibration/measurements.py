@@ -28,7 +28,7 @@ from ..._validate import brief
 from ...errors import MeasurementError
 from ...limits import LIMIT_TOLERANCE, MAX_CSV_ROWS
 from ..analysis.end_effector import choose_platform
-from ..io.files import read_csv
+from ..io.files import csv_number, read_csv
 from ..model.closed_loop import ModelLike, closed_loop_of
 from ..model.configuration import check_frames
 
@@ -211,11 +211,11 @@ def read_measurements(
             for name in order:
                 cell = row[where[name]]
                 try:
-                    v = float(cell)
+                    v = csv_number(cell)
                 except ValueError:
                     raise MeasurementError(
                         f"{source}: row {line}, column {name}: {brief(cell.strip())} is not a "
-                        "number",
+                        "number (write numbers such as 0.81 or -1.2e-3)",
                         line,
                     ) from None
                 if not math.isfinite(v):

@@ -1,21 +1,48 @@
-"""Reading an input file within a size limit, in one place; and a CSV table's header.
+"""Reading an input file within a size limit, in one place; a CSV table's header; and
+the numbers of its cells.
 
 At most ``limit + 1`` bytes are read, so a file that grows while it is read, or a
 special file whose reported size is 0 (``/proc/self/pagemap`` holds gigabytes), cannot
-make rsrkit read without end; a failure is one [`ModelFormatError`][].
+make rsrkit read without end; a failure is one [`ModelFormatError`][]. A CSV line ends at
+LF or CR LF, or at CR in a file of CR line ends; a CR inside a line of an LF file is
+refused, naming the line. A cell is a number only as a table writes one
+([`csv_number`][]): Python's ``float`` also takes ``0.8_1`` (as 0.81) and digits of other
+scripts, which no table means.
 """
 
 from __future__ import annotations
 
 import csv
 import io
+import re
 from collections.abc import Iterator
 from pathlib import Path
 
 from ...errors import ModelFormatError, RsrkitError
 from ...limits import MAX_CSV_BYTES
 
-__all__ = ["read_bounded", "read_csv"]
+__all__ = ["csv_number", "read_bounded", "read_csv"]
+
+#: A number as a table writes it: a sign, ASCII digits with one decimal point, an exponent;
+#: or nan / inf / infinity (which the readers refuse as not finite, by name).
+_NUMBER = re.compile(
+    r"[+-]?(?:(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?|inf|infinity|nan)", re.I
+)
+
+
+#: A carriage return that does not start a CR LF.
+_LONE_CR = re.compile(r"\r(?!\n)")
+
+
+def csv_number(cell: str) -> float:
+    """The number a CSV cell holds (spaces around it allowed): ``-1.5``, ``2e-3``, ``.5``;
+    ValueError for anything else, such as ``0.8_1`` (which ``float`` reads as 0.81) or
+    ``0x10``. ``nan`` and ``inf`` are returned as such (the readers refuse them as not
+    finite)."""
+    text = cell.strip()
+    if _NUMBER.fullmatch(text) is None:
+        raise ValueError(f"not a number: {cell!r}")
+    return float(text)
 
 
 def read_bounded(path: Path, limit: int, what: str = "file") -> bytes:
@@ -44,8 +71,9 @@ def read_csv(
     path: Path, error: type[RsrkitError] = ModelFormatError
 ) -> tuple[list[str], Iterator[list[str]]]:
     """(header, the other rows) of the CSV file ``path``: a file of at most
-    ``MAX_CSV_BYTES``, UTF-8 (a byte-order mark allowed), with a header line; anything
-    else is one ``error`` naming the file (the trajectory and measurement tables)."""
+    ``MAX_CSV_BYTES``, UTF-8 (a byte-order mark allowed), with a header line, its lines
+    ended by LF or CR LF (or all by CR); anything else is one ``error`` naming the file (the
+    trajectory, measurement and pose tables)."""
     source = str(path)
     try:
         if not path.is_file():
@@ -63,7 +91,16 @@ def read_csv(
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         raise error(f"{source}: not UTF-8 text (byte {exc.start})") from None
-    rows = csv.reader(io.StringIO(text))
+    stray = _LONE_CR.search(text)
+    if stray is not None and "\n" in text:
+        line = text.count("\n", 0, stray.start()) + 1
+        raise error(
+            f"{source}: line {line} holds a carriage return (CR) inside it, while the other "
+            "lines end with LF: end every line with LF or CR LF"
+        )
+    # newline=None: CR LF, and a lone CR in a file of CR line ends, end a line as LF does
+    # (csv would refuse a CR as a "new-line character seen in unquoted field")
+    rows = csv.reader(io.StringIO(text, newline=None))
     try:
         header = next(rows)
     except StopIteration:

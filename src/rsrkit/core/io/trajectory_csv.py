@@ -26,7 +26,7 @@ import numpy as np
 from ..._validate import brief
 from ...errors import ModelFormatError
 from ...limits import MAX_CSV_ROWS
-from .files import read_csv
+from .files import csv_number, read_csv
 
 __all__ = ["FRAME_COLUMNS", "TrajectoryTable", "read_trajectory_csv"]
 
@@ -99,11 +99,11 @@ def read_trajectory_csv(path: str | Path, motors: Sequence[str]) -> TrajectoryTa
             values = []
             for name, cell in zip(("time", *columns), row, strict=True):
                 try:
-                    v = float(cell)
+                    v = csv_number(cell)
                 except ValueError:
                     raise ModelFormatError(
                         f"{source}: row {line}, column {name}: {brief(cell.strip())} is not a "
-                        "number"
+                        "number (write numbers such as 0.81 or -1.2e-3)"
                     ) from None
                 if not math.isfinite(v):
                     raise ModelFormatError(
