@@ -158,3 +158,22 @@ def test_numbered_uuids_are_scoped_to_a_block():
     assert first == again and inner == first[0] and after not in first
     assert all(uuid.UUID(u).version == 5 for u in [*first, after])
     assert uuid.UUID(mg.Box([1, 1, 1]).uuid).version == 1  # outside: meshcat's own
+
+
+def test_configurations_one_ulp_apart_give_the_same_page(single):
+    """The numbers a page embeds (transforms, properties, animation keys) are on a 1e-12
+    grid: configurations one ulp apart, as another CPU's code paths may compute them,
+    give the same bytes, still and animated (before, every computed float was embedded to
+    its last bit). The grid keeps the pose to 1e-12 m, as the decoded transforms show."""
+    from rsrkit.viz.html_export import page_html
+
+    frames = [single.forward_kinematics([0.7 + 0.02 * k, 0.8, 0.9]).q for k in range(4)]
+    moved = [np.nextafter(q, np.inf) for q in frames]
+    assert all((a != b).any() for a, b in zip(frames, moved, strict=True))
+    assert page_html(single, frames[0]) == page_html(single, moved[0])
+    page = page_html(single, configurations=frames)
+    assert page == page_html(single, configurations=moved)
+    transforms = [c for c in _commands(page) if c.get("type") == "set_transform"]
+    assert transforms and all(
+        abs(x - round(x, 12)) < 1e-15 for c in transforms for x in c["matrix"]
+    )

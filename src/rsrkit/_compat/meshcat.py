@@ -27,6 +27,10 @@ What is broken, and what we do instead (docs/pinocchio_notes.md, "meshcat 0.3.2"
   UUIDs, so the same page written twice differed. Inside :func:`deterministic_uuids`
   (which ``rsrkit.viz.html_export.page_html`` uses) the UUIDs are numbered instead,
   from the page's start; elsewhere (the live viewer) meshcat's own are kept.
+- The commands a static page embeds carry computed floats to their last bit (a
+  transform's matrix, a property, an animation's keys), which another CPU's code paths
+  change; inside :func:`canonical_numbers` (also used by ``page_html``) they are written
+  on a 1e-12 grid.
 """
 
 from __future__ import annotations
@@ -46,11 +50,13 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import meshcat
+import meshcat.commands
 import meshcat.geometry
 import meshcat.visualizer
 import numpy as np
 import pinocchio as pin
 
+from .._canonical import quantize
 from .._hosts import DEFAULT_HOST, check_host
 from ..errors import ParameterError, RsrkitError
 
@@ -58,8 +64,10 @@ __all__ = [
     "CAMERA_FOV_DEG",
     "CAMERA_NODE",
     "DEFAULT_HOST",
+    "PAGE_EXPONENT",
     "SERVER_START_TIMEOUT",
     "UUID_NAMESPACE",
+    "canonical_numbers",
     "check_viewer_host",
     "deterministic_uuids",
     "pinocchio_visualizer",
@@ -257,6 +265,62 @@ def deterministic_uuids(seed: str = "rsrkit page"):
         yield
     finally:
         _PAGE_UUIDS.reset(token)
+
+
+# Library workaround, meshcat 0.3.2: the commands a static page embeds carry every computed
+# float to its last bit (a transform's matrix, a property, an animation's keys), which
+# another CPU's code paths change. Inside canonical_numbers() they are written canonical.
+_PAGE_NUMBERS: contextvars.ContextVar[bool] = contextvars.ContextVar(
+    "rsrkit_page_numbers", default=False
+)
+
+
+#: The grid of the numbers a static page embeds: 1e-12 (metres of a transform, or the
+#: dimensionless entries of a rotation and a quaternion), so that a rotation's zero that
+#: is 1e-16 on one CPU and -2e-16 on another is 0 on both.
+PAGE_EXPONENT = -12
+
+
+def _on_grid(value: object) -> object:
+    """``value`` with every finite float (in dicts, lists and tuples) on the page grid."""
+    if isinstance(value, float):  # numpy.float64 included; bool and int are not floats
+        return quantize(value, PAGE_EXPONENT) if math.isfinite(value) else value
+    if isinstance(value, dict):
+        return {k: _on_grid(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_on_grid(v) for v in value]
+    return value
+
+
+def _canonical_lower(lower):
+    def lowered(self):
+        out = lower(self)
+        return _on_grid(out) if _PAGE_NUMBERS.get() else out
+
+    lowered._rsrkit = True
+    return lowered
+
+
+for _command in (
+    meshcat.commands.SetTransform,
+    meshcat.commands.SetProperty,
+    meshcat.commands.SetAnimation,
+):
+    if not getattr(_command.lower, "_rsrkit", False):  # once (reloads)
+        _command.lower = _canonical_lower(_command.lower)
+
+
+@contextlib.contextmanager
+def canonical_numbers():
+    """Inside the block, the transforms, properties and animations sent to meshcat in
+    this thread (or asyncio task) carry their floats on the grid of ``PAGE_EXPONENT``
+    (``rsrkit._canonical.quantize``): a static page built on another CPU from the same
+    configurations has the same bytes. Geometry buffers (typed arrays) are as given."""
+    token = _PAGE_NUMBERS.set(True)
+    try:
+        yield
+    finally:
+        _PAGE_NUMBERS.reset(token)
 
 
 def pinocchio_visualizer(model: pin.Model, collision_model, visual_model, host: str = DEFAULT_HOST):

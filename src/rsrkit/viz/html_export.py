@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from .._atomic import OutputError, write_text
-from .._compat.meshcat import DEFAULT_HOST, deterministic_uuids
+from .._compat.meshcat import DEFAULT_HOST, canonical_numbers, deterministic_uuids
 from ..core.analysis.screw_axes import ScrewAxis
 from ..core.mechanism import Mechanism
 from ..errors import ParameterError
@@ -46,8 +46,9 @@ def page_html(
     frames = list(configurations) if configurations is not None else []
     if q is None:
         q = frames[0] if frames else mech.q0
-    # meshcat's UUIDs are time-based: numbered per page, the same page has the same bytes
-    with deterministic_uuids(), MechanismViewer(mech, host=host) as viewer:
+    # meshcat's UUIDs are time-based and its numbers carry their last bits: numbered and
+    # canonical per page, the same page has the same bytes on every CPU
+    with deterministic_uuids(), canonical_numbers(), MechanismViewer(mech, host=host) as viewer:
         viewer.display(q)
         viewer.frame(frames or [q])
         if screws:
