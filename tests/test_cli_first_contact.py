@@ -232,3 +232,18 @@ def test_outputs_that_cannot_be_written_are_one_line_before_any_work(
     line = _one_error(capsys, argv)
     assert words in line
     assert list(tmp_path.iterdir()) == []
+
+
+def test_fk_and_ik_print_motors_in_the_same_units(capsys):
+    """ik --model printed its motors in radians ("[rad or m]") where fk --model prints
+    degrees beside its poses in mm and deg: both now print degrees (or mm), and ik's
+    answer to the pose fk printed is fk's motors."""
+    model = str(DATA / "robots" / "5bar_linkage")
+    assert main(["fk", "--model", model, "--motors", "0.1", "0.2", "--json"]) == 0
+    position = json.loads(capsys.readouterr().out)["frames"]["effector"]["position"]
+    assert main(["fk", "--model", model, "--motors", "0.1", "0.2"]) == 0
+    fk_line = capsys.readouterr().out.splitlines()[0]
+    argv = ["ik", "--model", model, "--frame", "effector", "--position", *map(str, position)]
+    assert main(argv) == 0
+    ik_line = capsys.readouterr().out.splitlines()[0]
+    assert fk_line == ik_line == "5bar_linkage: motors (mot1 5.7296 deg, mot2 11.4592 deg)"

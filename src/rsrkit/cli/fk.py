@@ -10,7 +10,7 @@ import numpy as np
 from .._canonical import canonical_json
 from ..errors import ParameterError
 from ._robot import mechanism, mechanism_label, model_label, stack
-from .motors import check_motor_limits, motor_kinds, motor_values
+from .motors import check_motor_limits, motor_text, motor_values
 from .options import (
     add_frame_arguments,
     add_mechanism_arguments,
@@ -81,21 +81,13 @@ def _run_model(args: argparse.Namespace) -> int:
             )
         )
         return 0
-    print(f"{mech.name}: motors ({_motor_text(mech, sol.motors)})")
+    print(f"{mech.name}: motors ({motor_text(mech, sol.motors)})")
     print(format_frames(sol.frames))
     print(
         f"  loop residual {sol.residual:.2e} m after {sol.iterations} iterations, "
         f"{sol.mode} assembly mode, conditioning {sol.rcond:.3g}"
     )
     return 0
-
-
-def _motor_text(mech, motors) -> str:
-    angle = motor_kinds(mech)
-    return ", ".join(
-        f"{name} {math.degrees(v):.4f} deg" if a else f"{name} {v * 1e3:.4f} mm"
-        for name, v, a in zip(mech.actuation.motors, motors, angle, strict=True)
-    )
 
 
 def run(args: argparse.Namespace) -> int:

@@ -12,6 +12,7 @@ from .._canonical import canonical_json
 from ..errors import ParameterError
 from ..rsr.stack import Stack
 from ._robot import mechanism, mechanism_label
+from .motors import motor_text
 from .options import (
     add_mechanism_arguments,
     add_model_arguments,
@@ -117,10 +118,7 @@ def _run_model(args: argparse.Namespace) -> int:
             )
         )
         return 0
-    shown = ", ".join(
-        f"{n} {v:.6g}" for n, v in zip(mech.actuation.motors, sol.motors, strict=True)
-    )
-    print(f"{mech.name}: motors ({shown}) [rad or m]")
+    print(f"{mech.name}: motors ({motor_text(mech, sol.motors)})")
     print(format_frames(sol.frames))
     print(
         f"  loop residual {sol.residual:.2e} m, target error {sol.position_error:.2e} m, "

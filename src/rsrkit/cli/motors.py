@@ -22,6 +22,7 @@ __all__ = [
     "check_motor_limits",
     "motor_inputs",
     "motor_kinds",
+    "motor_text",
     "motor_values",
     "typed_motors",
 ]
@@ -30,6 +31,16 @@ __all__ = [
 def motor_kinds(mech: Mechanism) -> np.ndarray:
     """(motors,) True for angular motors (revolute, continuous), False for prismatic."""
     return angular_motors(mech.model, mech.actuation)
+
+
+def motor_text(mech: Mechanism, motors: Sequence[float] | np.ndarray) -> str:
+    """Motor values [rad or m] as the text output shows them: each named, angles in
+    degrees, translations in millimetres (the units of the poses printed beside them)."""
+    angle = motor_kinds(mech)
+    return ", ".join(
+        f"{name} {math.degrees(v):.4f} deg" if a else f"{name} {v * 1e3:.4f} mm"
+        for name, v, a in zip(mech.actuation.motors, motors, angle, strict=True)
+    )
 
 
 def _units(mech: Mechanism, degrees: bool) -> tuple[np.ndarray, np.ndarray]:
