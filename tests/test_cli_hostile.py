@@ -264,3 +264,22 @@ def test_plot_and_export_take_a_model(capsys, tmp_path):
     assert (
         page.stat().st_size > 10_000 and b"<title>rsrkit: robot_delta</title>" in page.read_bytes()
     )
+
+
+@pytest.mark.parametrize(
+    ("argv", "words"),
+    [
+        (["trajectory", "--dt", "0.00_1"], ["--dt", "'0.00_1' is not a number"]),
+        (["fk", "--beta", "0.1", "0.2", "0x3"], ["--beta", "'0x3' is not a number"]),
+        (["fk", "--layers", "1_0"], ["--layers", "'1_0' is not a whole number"]),
+    ],
+)
+def test_numbers_are_typed_as_a_person_writes_them(capsys, argv, words):
+    """Python's float and int take 0.00_1 (as 0.001), 1_0 (as 10) and int takes 0x3 only
+    with a base; the command line reads numbers by the CSV readers' rule instead."""
+    with pytest.raises(SystemExit) as exited:  # argparse's usage error, exit code 2
+        main(argv)
+    assert exited.value.code == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and all(w in lines[0] for w in words), lines
+    assert main(["fk", "--beta", "0.5", "0.5", "+.5", "--layers", "1e0"]) == 0

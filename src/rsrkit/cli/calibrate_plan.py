@@ -13,7 +13,7 @@ from ..core.calibration.parameters import parameter_set
 from ..core.calibration.plan import CalibrationPlan, calibration_plan
 from ..errors import ParameterError
 from ._robot import add_robot_arguments, robot
-from .options import check_count, check_number, count
+from .options import check_count, check_number, count, number
 
 __all__ = ["HELP", "MAX_SPREAD", "NAME", "add_arguments", "plan_csv", "run"]
 
@@ -50,7 +50,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--spread",
-        type=float,
+        type=number,
         metavar="RAD",
         help="draw within this much of the home motors [rad or m] (default: the whole limits)",
     )

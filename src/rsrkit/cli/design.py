@@ -24,7 +24,7 @@ from ..rsr.design.search import (
 )
 from ..rsr.design.space import MAX_DIMENSION, MAX_LAYERS, Candidate, DesignSpace, Envelope
 from ..rsr.parameters import PAPER
-from .options import check_count, check_number, count
+from .options import check_count, check_number, count, number
 
 __all__ = ["HELP", "JSON_KEYS", "NAME", "add_arguments", "layer_counts", "run"]
 
@@ -75,7 +75,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--envelope",
         nargs=2,
-        type=float,
+        type=number,
         metavar=("R", "H"),
         default=None,
         help=f"largest radius and height at home [m] (default the paper's double: "
@@ -98,7 +98,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--base-radius",
         nargs=2,
-        type=float,
+        type=number,
         default=(0.02, 0.08),
         metavar=("LO", "HI"),
         help=f"bounds of R [m], in (0, {MAX_DIMENSION:g}] (0.02 0.08)",
@@ -106,14 +106,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--link-length",
         nargs=2,
-        type=float,
+        type=number,
         default=(0.02, 0.08),
         metavar=("LO", "HI"),
         help=f"bounds of l [m], in (0, {MAX_DIMENSION:g}] (0.02 0.08)",
     )
     parser.add_argument(
         "--margin",
-        type=float,
+        type=number,
         default=0.1,
         help="conditioning margin of the Jacobian, in [0, 1) (0.1)",
     )

@@ -11,7 +11,7 @@ from ..reports import dof_report
 from ..rsr.stack import Stack
 from ._robot import mechanism
 from .motors import check_motor_limits, typed_motors
-from .options import add_mechanism_arguments, add_model_arguments, angles, degrees_noted
+from .options import add_mechanism_arguments, add_model_arguments, angles, degrees_noted, number
 
 __all__ = ["HELP", "NAME", "add_arguments", "run"]
 
@@ -27,7 +27,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_model_arguments(parser)
     parser.add_argument(
         "--beta",
-        type=float,
+        type=number,
         nargs="+",
         metavar="B",
         help="motor values: 3 per input layer of a 3-RSR, or every motor in name_mot order "
@@ -35,7 +35,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--beta2",
-        type=float,
+        type=number,
         nargs=3,
         metavar="B",
         help="upper-layer inputs of the uncoupled double (default: the same as --beta)",

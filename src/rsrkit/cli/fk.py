@@ -17,6 +17,7 @@ from .options import (
     add_model_arguments,
     angles,
     degrees_noted,
+    number,
     uses_model,
 )
 from .poses import format_frames, format_platforms, frames_json, platforms_json
@@ -33,17 +34,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--beta",
         nargs="+",
-        type=float,
+        type=number,
         metavar="B",
         help="3-RSR: input angles of the (lower) layer [rad, or deg with --deg]; 3N values "
         "for --layers N --uncoupled",
     )
     parser.add_argument(
-        "--beta2", nargs=3, type=float, metavar="B", help="upper layer inputs (double-uncoupled)"
+        "--beta2", nargs=3, type=number, metavar="B", help="upper layer inputs (double-uncoupled)"
     )
     parser.add_argument(
         "--motors",
-        type=float,
+        type=number,
         nargs="+",
         metavar="V",
         help="--model: motor values in name_mot order [rad or m; deg with --deg] "

@@ -18,6 +18,7 @@ from .options import (
     add_model_arguments,
     check_number,
     degrees_noted,
+    number,
     uses_model,
 )
 from .poses import format_frames, format_platforms, frames_json, platforms_json
@@ -37,26 +38,26 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--frame", metavar="NAME", help="--model: the frame to bring to the target")
     parser.add_argument(
         "--position",
-        type=float,
+        type=number,
         nargs=3,
         metavar=("X", "Y", "Z"),
         help="--model: target position of the frame [m, world]",
     )
     parser.add_argument(
         "--rotation",
-        type=float,
+        type=number,
         nargs=9,
         metavar="R",
         help="--model: target rotation, row-major R11 R12 .. R33 (world); default: position only",
     )
     parser.add_argument(
         "--height",
-        type=float,
+        type=number,
         metavar="Z",
         help="3-RSR: height of the top platform centre [m]",
     )
-    parser.add_argument("--rx", type=float, default=0.0, help="rotation vector x [rad or deg]")
-    parser.add_argument("--ry", type=float, default=0.0, help="rotation vector y [rad or deg]")
+    parser.add_argument("--rx", type=number, default=0.0, help="rotation vector x [rad or deg]")
+    parser.add_argument("--ry", type=number, default=0.0, help="rotation vector y [rad or deg]")
     parser.add_argument(
         "--deg", action="store_true", help="3-RSR: --rx/--ry (and --home) are in degrees"
     )

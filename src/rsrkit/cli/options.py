@@ -18,6 +18,7 @@ import math
 import re
 from collections.abc import Sequence
 
+from ..core.io.files import csv_number
 from ..errors import ParameterError, RsrkitError
 from ..limits import MAX_LAYERS
 from ..rsr.parameters import PRESETS
@@ -41,6 +42,7 @@ __all__ = [
     "check_number",
     "count",
     "degrees_noted",
+    "number",
     "uses_model",
 ]
 
@@ -64,19 +66,26 @@ class Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {line} (see {self.prog} --help)\n")
 
 
+def number(text: str) -> float:
+    """An argparse ``type``: a number as a person types one (``-1.5``, ``2e-3``; ``nan``
+    and ``inf`` are left to each flag's range check), not ``0.00_1`` or ``0x10``, which
+    Python's ``float`` and ``int`` would take (``core.io.files.csv_number``'s rule)."""
+    try:
+        return csv_number(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+
+
 def count(text: str) -> int:
     """An argparse ``type``: a whole number, also written ``1e5``; checked later."""
     try:
-        return int(text)
-    except ValueError:
-        pass
-    try:
-        value = float(text)
+        value = csv_number(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
     if not math.isfinite(value) or value != int(value):
         raise argparse.ArgumentTypeError(f"{text!r} is not a whole number")
-    return int(value)
+    stripped = text.strip()
+    return int(stripped) if stripped.lstrip("+-").isdigit() else int(value)
 
 
 def check_count(value: int, flag: str, low: int, high: int | None = None) -> int:
@@ -133,8 +142,8 @@ def add_dimension_arguments(parser: argparse.ArgumentParser) -> None:
     parser.set_defaults(_dimensions=True)
     group = parser.add_argument_group("dimensions (default: the paper preset)")
     group.add_argument("--preset", choices=sorted(PRESETS), help="named parameter set")
-    group.add_argument("--base-radius", type=float, metavar="M", help="base radius R [m]")
-    group.add_argument("--link-length", type=float, metavar="M", help="each link's length l [m]")
+    group.add_argument("--base-radius", type=number, metavar="M", help="base radius R [m]")
+    group.add_argument("--link-length", type=number, metavar="M", help="each link's length l [m]")
 
 
 def _shortest_link() -> float:
@@ -238,10 +247,10 @@ def add_input_arguments(parser: argparse.ArgumentParser) -> None:
     """--beta B1 B2 B3 [--beta2 B1 B2 B3] [--deg]: the motor inputs."""
     group = parser.add_argument_group("inputs (default: the home inputs)")
     group.add_argument(
-        "--beta", type=float, nargs=3, metavar="B", help="inputs of the bottom layer's legs 1-3"
+        "--beta", type=number, nargs=3, metavar="B", help="inputs of the bottom layer's legs 1-3"
     )
     group.add_argument(
-        "--beta2", type=float, nargs=3, metavar="B", help="upper layer's inputs (uncoupled double)"
+        "--beta2", type=number, nargs=3, metavar="B", help="upper layer's inputs (uncoupled double)"
     )
     group.add_argument("--deg", action="store_true", help="--beta/--beta2 are in degrees")
 
@@ -299,7 +308,7 @@ def add_model_arguments(parser: argparse.ArgumentParser) -> None:
     )
     group.add_argument(
         "--tolerance",
-        type=float,
+        type=number,
         metavar="REL",
         help="with --model: loop-closure tolerance relative to the model's size (default "
         "1e-11; CAD-rounded models may need 1e-6)",
@@ -346,7 +355,7 @@ def add_motor_arguments(parser: argparse.ArgumentParser, *, deg: bool = True) ->
     """--motors V ... [--deg]: motor values in name_mot order."""
     parser.add_argument(
         "--motors",
-        type=float,
+        type=number,
         nargs="+",
         metavar="V",
         help="motor values in the model's name_mot order [rad or m; deg with --deg for "

@@ -36,6 +36,7 @@ from .options import (
     check_count,
     check_number,
     count,
+    number,
     uses_model,
 )
 
@@ -108,7 +109,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--span",
-        type=float,
+        type=number,
         metavar="A",
         help=f"workspace: half-width of the grid [rad, or deg with --deg], at most pi "
         f"(default {math.degrees(SLICE_SPAN):g} deg)",

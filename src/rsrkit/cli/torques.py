@@ -24,7 +24,7 @@ from ..limits import MAX_MAGNITUDE
 from ..reports import torques_report
 from ._robot import add_robot_arguments, robot
 from .motors import check_motor_limits, motor_kinds, typed_motors
-from .options import check_number
+from .options import check_number, number
 
 NAME = "torques"
 HELP = (
@@ -52,7 +52,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     poses = parser.add_mutually_exclusive_group()
     poses.add_argument(
         "--motors",
-        type=float,
+        type=number,
         nargs="+",
         metavar="V",
         help="motor values in name_mot order [rad or m; deg with --deg]; default: home",
@@ -68,11 +68,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         action="store_true",
         help="angles in degrees (deg/s, deg/s^2 in the pose file; prismatic motors stay in m)",
     )
-    parser.add_argument("--payload", type=float, metavar="KG", help="a point mass carried ...")
+    parser.add_argument("--payload", type=number, metavar="KG", help="a point mass carried ...")
     parser.add_argument("--frame", metavar="NAME", help="... by this frame (with --payload)")
     parser.add_argument(
         "--offset",
-        type=float,
+        type=number,
         nargs=3,
         metavar=("X", "Y", "Z"),
         help="the payload's centre in the frame's axes [m] (default 0 0 0)",

@@ -23,7 +23,7 @@ from ..rsr.trajectory import (
     TrajectoryReading,
 )
 from ._robot import mechanism, mechanism_label, model_label, stack
-from .options import add_mechanism_arguments, add_model_arguments, check_number, uses_model
+from .options import add_mechanism_arguments, add_model_arguments, check_number, number, uses_model
 
 __all__ = [
     "FAILED_RUN",
@@ -134,7 +134,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--blend",
-        type=float,
+        type=number,
         metavar="S",
         help=f"3-RSR, smoothed reading: blend width [s], in [{MIN_BLEND:g}, {_GAP:g}) "
         f"(default {DEFAULT_BLEND:g})",
@@ -149,7 +149,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--dt",
-        type=float,
+        type=number,
         default=1e-3,
         metavar="S",
         help=f"time step [s], in (0, {_MAX_DT:g}) (default 0.001)",
@@ -168,19 +168,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--start",
-        type=float,
+        type=number,
         metavar="S",
         help=f"3-RSR: window start [s], in [0, {PAPER_DURATION:g}) (default 0)",
     )
     parser.add_argument(
         "--stop",
-        type=float,
+        type=number,
         metavar="S",
         help=f"3-RSR: window end [s], in (start, {PAPER_DURATION:g}] (default {PAPER_DURATION:g})",
     )
     parser.add_argument(
         "--knot-step",
-        type=float,
+        type=number,
         metavar="S",
         help=f"3-RSR: IK knots [s], in [max(dt, 1e-4), 1] (default {DEFAULT_KNOT_STEP:g})",
     )

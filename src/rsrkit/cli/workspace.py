@@ -18,6 +18,7 @@ from .options import (
     check_count,
     check_number,
     count,
+    number,
     uses_model,
 )
 
@@ -90,7 +91,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--frame", metavar="NAME", help="--model: the frame whose reach is sampled")
     parser.add_argument(
         "--band",
-        type=float,
+        type=number,
         metavar="M",
         help=f"3-RSR: height band width [m], in (0, {MAX_DIMENSION:g}] (default {BAND_WIDTH:g})",
     )
