@@ -136,6 +136,22 @@ def test_a_converted_example_robot_loads_with_its_own_settings(cassie, cassie_fo
     assert rsrkit.load(cassie_folder, tolerance=1e-9).closed_loop.tolerance == 1e-9
 
 
+def test_a_converted_cassie_v2_keeps_its_tolerance_and_lifted_limits(tmp_path):
+    """cassie_v2 loads with tolerance 1e-8 and its limits lifted (its reference pose puts
+    the foot motors at 0, outside their ranges): the converted folder records both and
+    loads the same way, its home closing as the name's does."""
+    out = tmp_path / "cassie_v2"
+    convert("cassie_v2", out)
+    text = (out / "robot.yaml").read_text()
+    assert "tolerance: 1.0e-08" in text and "respect_limits: false" in text
+    named, folder = rsrkit.load("cassie_v2"), rsrkit.load(out)
+    for mech in (named, folder):
+        assert mech.closed_loop.tolerance == 1e-8 and mech.closed_loop.respect_limits is False
+    home = named.motor_values(named.q0)
+    assert np.allclose(folder.motor_values(folder.q0), home, atol=1e-9)
+    assert folder.forward_kinematics(home).residual <= 1e-8 * folder.scale
+
+
 def test_the_viewer_page_of_cassie_carries_its_meshes(tmp_path, capsys):
     page = tmp_path / "cassie.html"
     assert main(["export-html", "--model", "cassie", "--out", str(page)]) == 0

@@ -105,4 +105,9 @@ def test_a_sidecar_s_own_settings_round_trip_and_are_checked():
             parse_sidecar(text.replace(bad, key), "robot.yaml")
     plain = parse_sidecar("closed_loop: []\ntype: []\nname_mot: []\n", "robot.yaml")
     assert plain.tolerance is None and plain.singular_rcond is None
-    assert "rsrkit" not in plain.to_yaml()
+    assert plain.respect_limits is None and "rsrkit" not in plain.to_yaml()
+    lifted = parse_sidecar(text + "  respect_limits: false\n", "robot.yaml")
+    assert lifted.respect_limits is False
+    assert parse_sidecar(lifted.to_yaml(), "robot.yaml") == lifted
+    with pytest.raises(ModelFormatError, match=r"rsrkit.respect_limits must be true or false"):
+        parse_sidecar(text + "  respect_limits: 0\n", "robot.yaml")

@@ -138,7 +138,8 @@ def _convert(
         # the settings rsrkit.load gives the robot, where they are not the defaults
         tolerance = entry.tolerance if entry.tolerance != DEFAULT_TOLERANCE else None
         rcond = entry.singular_rcond if entry.singular_rcond != SINGULAR_RCOND else None
-        return _write_sdf(conv, out, stage, tolerance, rcond)
+        limits = None if entry.respect_limits else False
+        return _write_sdf(conv, out, stage, tolerance, rcond, limits)
     if found.kind == MJCF:
         return _write_mjcf(found.local_path(), out, stage, motors)
     if found.kind == SDF:
@@ -209,14 +210,21 @@ def _write_sdf(
     stage: _Stage,
     tolerance: float | None = None,
     singular_rcond: float | None = None,
+    respect_limits: bool | None = None,
 ) -> Path:
-    """An SDF conversion as a model folder, its sidecar with ``tolerance`` and
-    ``singular_rcond`` (an example robot's own, which the folder then loads with)."""
+    """An SDF conversion as a model folder, its sidecar with ``tolerance``,
+    ``singular_rcond`` and ``respect_limits`` (an example robot's own, which the folder
+    then loads with)."""
     stage("read")
     roots = conv.resources or ResourceRoots.of_model(Path(conv.source).parent)
     urdf_xml, files = _bundle(conv.written_urdf_xml(), roots, conv.source or "<sdf>", stage)
     urdf_xml = with_notes(urdf_xml, conv.notes)  # what the URDF could not say as the SDF did
-    sidecar = replace(sidecar_of(conv), tolerance=tolerance, singular_rcond=singular_rcond)
+    sidecar = replace(
+        sidecar_of(conv),
+        tolerance=tolerance,
+        singular_rcond=singular_rcond,
+        respect_limits=respect_limits,
+    )
     return write_model_folder(out, urdf_xml, sidecar.to_yaml(), files)
 
 

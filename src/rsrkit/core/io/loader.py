@@ -143,10 +143,13 @@ def load_text(
     Meshes are resolved from ``package_dir`` and ``package_dirs`` by the rule of
     [`rsrkit.core.io.resources`][] (``trust=True``: from anywhere). The tolerance under
     the sidecar's ``rsrkit`` key stands for a default ``tolerance``, its singularity
-    threshold for one ``extra`` does not give.
+    threshold for one ``extra`` does not give, and its ``respect_limits: false`` lifts the
+    limits (as example-robot-data's cassie_v2 loads).
     """
     if sidecar.tolerance is not None and tolerance == DEFAULT_TOLERANCE:  # the model's own
         tolerance = sidecar.tolerance
+    if sidecar.respect_limits is False:  # the model's own poses leave its limits
+        respect_limits = False
     tolerance = relative_tolerance(tolerance)  # before the home solve, with the Mechanism's range
     if sidecar.singular_rcond is not None and "singular_rcond" not in (extra or {}):
         extra = {**(extra or {}), "singular_rcond": sidecar.singular_rcond}

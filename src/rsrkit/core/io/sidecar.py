@@ -79,6 +79,8 @@ class LoopSidecar:
             example-robot-data robot's.
         singular_rcond: its singularity threshold (``singular_rcond`` under ``rsrkit``; None: the
             default).
+        respect_limits: False when the model's own poses leave its URDF limits (under
+            ``rsrkit``: a converted cassie_v2's reference pose); None: the loader's choice.
     """
 
     closed_loop: tuple[tuple[str, str], ...]
@@ -91,6 +93,7 @@ class LoopSidecar:
     configurations: Mapping[str, Mapping[str, JointValue]] = field(default_factory=dict)
     tolerance: float | None = None
     singular_rcond: float | None = None
+    respect_limits: bool | None = None
 
     def to_yaml(self) -> str:
         """The YAML text, deterministic (same sidecar, same bytes)."""
@@ -112,6 +115,8 @@ class LoopSidecar:
             value = getattr(self, key)
             if value is not None:
                 extra[key] = float(f"{value:.12g}")
+        if self.respect_limits is not None:
+            extra["respect_limits"] = bool(self.respect_limits)
         if self.configurations:
             extra["configurations"] = {
                 name: {k: _canonical_value(v) for k, v in values.items()}
@@ -284,6 +289,7 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
     design = home = None
     configurations: dict[str, dict[str, JointValue]] = {}
     settings: dict[str, float | None] = {"tolerance": None, "singular_rcond": None}
+    limits: bool | None = None
     ours = content.get("rsrkit")
     if ours is not None:
         if not isinstance(ours, dict):
@@ -294,6 +300,11 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
             home = _joint_values(home_raw, source, "rsrkit.home")
         configurations = _configurations(ours.get("configurations"), source)
         settings = {key: _setting(ours, key, source) for key in settings}
+        limits = ours.get("respect_limits")
+        if limits is not None and not isinstance(limits, bool):
+            raise ModelFormatError(
+                f"{source}: rsrkit.respect_limits must be true or false, got {brief(limits)}"
+            )
     names, kinds = _replacements(content, source)
     return LoopSidecar(
         tuple(loops),
@@ -305,6 +316,7 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
         kinds,
         configurations,
         **settings,
+        respect_limits=limits,
     )
 
 
