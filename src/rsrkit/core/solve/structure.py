@@ -9,7 +9,7 @@ it derived already ([`share_structure`][]), which does not depend on the workspa
 from __future__ import annotations
 
 import weakref
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import replace
 from typing import Any
 
@@ -226,23 +226,30 @@ def _same_spaces(cl: ClosedLoopModel, ut: np.ndarray, v: np.ndarray, largest: fl
     (``v``'s columns) at three closed samples within _ORIENTATION_STEP of home (seeded);
     False when none closes."""
     structure = passive(cl)
-    rng = np.random.default_rng(20261224)
-    lo, hi = cl.motors.bound_lower, cl.motors.bound_upper
-    home = motor_values(cl, cl.q0)
-    tol = ClosureTolerance.relative(1e-10, cl.scale)
     closed = 0
-    for _ in range(3):
-        step = rng.uniform(-_ORIENTATION_STEP, _ORIENTATION_STEP, home.size) * cl.motors.units
-        sample = cl.solver.solve(cl.q0, held(cl, np.clip(home + step, lo, hi)), tol, max_iter=50)
-        if not sample.converged:
-            continue
+    for q in _closed_samples(cl, _ORIENTATION_STEP, 20261224):
         closed += 1
-        Jp = weighted_jacobian(cl, sample.q)[:, structure.passive_v]
+        Jp = weighted_jacobian(cl, q)[:, structure.passive_v]
         off_columns = Jp - ut.T @ (ut @ Jp)
         off_rows = Jp - (Jp @ v) @ v.T
         if max(np.abs(off_columns).max(), np.abs(off_rows).max()) > _SAME_SPACES * largest:
             return False
     return closed > 0
+
+
+def _closed_samples(cl: ClosedLoopModel, spread: float, seed: int) -> Iterator[np.ndarray]:
+    """The closed configurations of three seeded motor settings within ``spread`` [rad, or
+    sizes] of home (clipped to the motors' bounds), closed from home; those that do not
+    close are left out."""
+    rng = np.random.default_rng(seed)
+    lo, hi = cl.motors.bound_lower, cl.motors.bound_upper
+    home = motor_values(cl, cl.q0)
+    tol = ClosureTolerance.relative(1e-10, cl.scale)
+    for _ in range(3):
+        step = rng.uniform(-spread, spread, home.size) * cl.motors.units
+        closed = cl.solver.solve(cl.q0, held(cl, np.clip(home + step, lo, hi)), tol, max_iter=50)
+        if closed.converged:
+            yield closed.q
 
 
 def _passive(cl: ClosedLoopModel) -> PassiveStructure:
@@ -252,20 +259,12 @@ def _passive(cl: ClosedLoopModel) -> PassiveStructure:
     rank = passive_rank(weighted_jacobian(cl, cl.q0), passive_v)
     # The rank is lower semicontinuous: its maximum over nearby closed samples is
     # its value almost everywhere (home itself may be special).
-    rng = np.random.default_rng(20260101)
-    lo, hi = cl.motors.bound_lower, cl.motors.bound_upper
-    home = motor_values(cl, cl.q0)
-    tol = ClosureTolerance.relative(1e-10, cl.scale)
     pattern = _structural_pattern(cl)
     covered = _within_pattern(weighted_jacobian(cl, cl.q0), pattern)
-    for _ in range(3):
-        step = rng.uniform(-_GENERIC_STEP, _GENERIC_STEP, home.size) * cl.motors.units
-        motors = np.clip(home + step, lo, hi)
-        closed = cl.solver.solve(cl.q0, held(cl, motors), tol, max_iter=50)
-        if closed.converged:
-            weighted = weighted_jacobian(cl, closed.q)
-            rank = max(rank, passive_rank(weighted, passive_v))
-            covered = covered and _within_pattern(weighted, pattern)
+    for q in _closed_samples(cl, _GENERIC_STEP, 20260101):
+        weighted = weighted_jacobian(cl, q)
+        rank = max(rank, passive_rank(weighted, passive_v))
+        covered = covered and _within_pattern(weighted, pattern)
     square = rows == passive_v.size == rank
     # The blocks come from the structure; the sampled Jacobians only confirm it.
     blocks = passive_blocks(pattern[:, passive_v]) if square and covered else ()

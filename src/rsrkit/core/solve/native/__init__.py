@@ -212,19 +212,19 @@ def _spec(cl: ClosedLoopModel | Any) -> Any:
         q_home=np.asarray(cl.q0, dtype=float),
         home_tangent=np.ascontiguousarray(structure.home_analysis(cl).tangent),
         home_sign=int(structure.home_sign(cl)),
-        orientation_ut=_orientation(cl)[0],
-        orientation_v=_orientation(cl)[1],
+        **_orientation(cl),
         predictor=family.native_predictor,
     )
 
 
-def _orientation(cl: ClosedLoopModel) -> tuple[np.ndarray, np.ndarray]:
-    """structure.orientation_basis, or empty matrices (rows x 0, passive x 0) without one."""
+def _orientation(cl: ClosedLoopModel) -> dict[str, np.ndarray]:
+    """EngineSpec's orientation_ut and orientation_v: structure.orientation_basis, or empty
+    matrices (0 x rows, passive x 0) without one."""
     basis = structure.orientation_basis(cl)
-    if basis is not None:
-        return basis
-    passive_count = structure.passive(cl).passive_v.size
-    return np.zeros((0, cl.solver.rows)), np.zeros((passive_count, 0))
+    if basis is None:
+        passive_count = structure.passive(cl).passive_v.size
+        basis = np.zeros((0, cl.solver.rows)), np.zeros((passive_count, 0))
+    return {"orientation_ut": basis[0], "orientation_v": basis[1]}
 
 
 def _build(cl: ClosedLoopModel) -> Engine | None:
