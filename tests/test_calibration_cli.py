@@ -64,14 +64,14 @@ def test_a_bad_row_is_one_line_naming_it(data_csv, tmp_path, capsys):
     lines[4] = "0.1,nan,0,0,0"
     bad.write_text("\n".join(lines) + "\n", encoding="utf-8")
     line = _fails(["calibrate", "--model", str(FIVE_BAR), "--measurements", str(bad)], capsys)
-    assert "row 5, column mot1: nan is not finite" in line
+    assert "line 5, column mot1: nan is not finite" in line
 
 
 @pytest.mark.parametrize(
     ("cell", "said"),
     [
         # float() reads 0.1_2 as 0.12: refused with the file, the row and the column
-        ("0.1_2", "row 5, column mot1: '0.1_2' is not a number"),
+        ("0.1_2", "line 5, column mot1: '0.1_2' is not a number"),
         # a stray CR: said in plain words, not as csv's "universal-newline mode"
         ("0.1\r", "line 5 holds a carriage return (CR) inside it"),
     ],

@@ -138,7 +138,7 @@ def _table(tmp_path, header: str, *rows: str):
     ("header", "rows", "row", "words"),
     [
         ("mot2,mot1,x,y,z", ["0,0,0,0,0", "0.1,nan,0,0,0"], 3, "column mot1: nan is not finite"),
-        ("mot2,mot1,x,y,z", ["0,0,0,0,0", "0,0,0,0"], 3, "row 3 has 4 values"),
+        ("mot2,mot1,x,y,z", ["0,0,0,0,0", "0,0,0,0"], 3, "line 3 has 4 values"),
         ("mot2,mot1,x,y,z", ["0,0,0,zero,0"], 2, "column y: 'zero' is not a number"),
         ("mot2,motor9,x,y,z", ["0,0,0,0,0"], 1, "'motor9' is neither a motor (mot2, mot1)"),
         ("mot2,x,y,z", ["0,0,0,0"], 1, "columns missing: mot1"),
@@ -152,7 +152,7 @@ def test_a_bad_measurement_row_is_refused_with_its_row_number(tmp_path, header, 
         read_measurements(_table(tmp_path, header, *rows), mech)
     assert caught.value.row == row
     assert words in str(caught.value)
-    assert f"row {row}" in str(caught.value) or row == 1
+    assert f"line {row}" in str(caught.value) or row == 1
 
 
 def test_a_reading_outside_a_motors_limits_is_refused_with_its_row(tmp_path):
@@ -161,7 +161,7 @@ def test_a_reading_outside_a_motors_limits_is_refused_with_its_row(tmp_path):
     inside = ",".join(["0"] * len(mech.actuation.motors))
     outside = ",".join(["0", "1.5"] + ["0"] * (len(mech.actuation.motors) - 2))  # > 1.39626
     path = _table(tmp_path, f"{motors},x,y,z", f"{inside},0,0,0", f"{outside},0,0,0")
-    with pytest.raises(MeasurementError, match=r"row 3, column stewart_1: reading 1.5 is "):
+    with pytest.raises(MeasurementError, match=r"line 3, column stewart_1: reading 1.5 is "):
         read_measurements(path, mech)
 
 

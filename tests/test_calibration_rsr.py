@@ -19,7 +19,7 @@ import pytest
 
 import rsrkit
 from rsrkit.core.calibration.identify import CalibrationOptions, calibrate
-from rsrkit.core.calibration.measurements import from_arrays
+from rsrkit.core.calibration.measurements import from_arrays, read_measurements
 from rsrkit.core.calibration.parameters import ParameterSet
 from rsrkit.errors import ConvergenceError, UnidentifiableError
 from rsrkit.rsr.calibration import design_parameters, leg_parameters
@@ -167,5 +167,24 @@ def test_a_reading_the_nominal_model_cannot_close_is_named_by_its_row():
     readings[3] = bad
     points = np.zeros((6, 3))
     data = from_arrays(mech, readings, points, frame="l1_platform")
-    with pytest.raises(ConvergenceError, match=r"nominal model does not close .* row 3 \(line 5\)"):
+    with pytest.raises(ConvergenceError, match=r"nominal model does not close .* of row 3 \(fo"):
+        calibrate(mech, data, leg_parameters(mech.design, links=False))
+
+
+def test_a_reading_the_nominal_model_cannot_close_is_named_by_its_file_line(tmp_path):
+    """Read from a file, the row is named by the line it is on, blank lines and a quoted
+    cell's line break counted (row 3 is on line 7 here, not 3 + 2)."""
+    mech = rsrkit.build(P, layers=1)
+    rng = np.random.default_rng(4)
+    readings = P.home_input + rng.uniform(-0.1, 0.1, (6, 3))
+    readings[3] = [0.0, 3.1, 0.0]  # within the motor limits [0, pi]; the legs cannot meet
+    header = ",".join(mech.actuation.motors) + ',x,y,"z"'
+    rows = [",".join(repr(float(v)) for v in r) + ",0,0,0" for r in readings]
+    rows[1] = rows[1].replace(",0,0,0", ',0,0,"0\n"')  # a cell that spans two lines
+    text = "\n".join([header, rows[0], "", *rows[1:]]) + "\n"
+    path = tmp_path / "measured.csv"
+    path.write_text(text, encoding="utf-8")
+    data = read_measurements(path, mech, frame="l1_platform")
+    assert data.lines == (2, 4, 6, 7, 8, 9)
+    with pytest.raises(ConvergenceError, match=r"nominal model does not close .* row 3 \(line 7\)"):
         calibrate(mech, data, leg_parameters(mech.design, links=False))

@@ -207,7 +207,7 @@ def test_ik_model_refuses_the_branch(capsys):
 @pytest.mark.parametrize(
     "row, said",
     [
-        ("0.5,0.8_1,0.7,0.7", "row 3, column l1_input_1: '0.8_1' is not a number"),
+        ("0.5,0.8_1,0.7,0.7", "line 3, column l1_input_1: '0.8_1' is not a number"),
         ("0.5,0.7\r,0.7,0.7", "line 3 holds a carriage return (CR) inside it"),
         ("0.5,٠.٧,0.7,0.7", "is not a number"),
     ],

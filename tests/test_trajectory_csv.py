@@ -75,7 +75,7 @@ def test_the_spline_passes_through_the_samples_and_its_derivatives_are_right():
         ("t,mot1_rod1,mot1_rod2\n0,0,0\n1,0,0\n", "first column must be 'time'"),
         ("time,mot1_rod2,mot1_rod1\n0,0,0\n1,0,0\n", "name_mot order"),
         ("time,a,b\n0,0,0\n1,0,0\n", "neither the motors"),
-        ("time,mot1_rod1,mot1_rod2\n0,0,0\n1,0\n", "row 3 has 2 values"),
+        ("time,mot1_rod1,mot1_rod2\n0,0,0\n1,0\n", "line 3 has 2 values"),
         ("time,mot1_rod1,mot1_rod2\n0,0,0\n1,nan,0\n", "column mot1_rod1: nan is not finite"),
         ("time,mot1_rod1,mot1_rod2\n0,0,0\n1,x,0\n", "'x' is not a number"),
         ("time,mot1_rod1,mot1_rod2\n0,0,0\n0,0,0\n", "time must increase strictly"),

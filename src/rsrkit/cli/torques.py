@@ -131,9 +131,7 @@ def read_pose_file(path: str | Path, mech: Mechanism, degrees: bool = False):
     first, rest = read_csv(path, ParameterError)
     try:  # (line, cells) of the lines that hold something
         rows = [
-            (line, row)
-            for line, row in enumerate([first, *rest], start=1)
-            if row and any(c.strip() for c in row)
+            (line, row) for line, row in [(1, first), *rest] if row and any(c.strip() for c in row)
         ]
     except csv.Error as exc:
         raise ParameterError(f"{path}: not CSV: {exc}") from None

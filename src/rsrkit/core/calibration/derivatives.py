@@ -204,10 +204,13 @@ def close_poses(
     return Closed(out, failures)
 
 
-def unclosed_error(cl: ClosedLoopModel, failures: list[tuple[int, str]]) -> ConvergenceError:
+def unclosed_error(
+    cl: ClosedLoopModel, failures: list[tuple[int, str]], lines: Sequence[int] = ()
+) -> ConvergenceError:
     """The error of a nominal model that does not close at some measured readings,
-    naming the rows (row 0 is line 2 of a measurement file)."""
-    rows = ", ".join(f"{i} (line {i + 2})" for i, _ in failures[:10])
+    naming the rows (``readings[i]``: row i) and, given ``lines`` (Measurements.lines),
+    the file line of each."""
+    rows = ", ".join(f"{i} (line {lines[i]})" if lines else str(i) for i, _ in failures[:10])
     more = f" and {len(failures) - 10} more" if len(failures) > 10 else ""
     return ConvergenceError(
         f"calibration of {cl.name}: the nominal model does not close at the motor readings "

@@ -211,7 +211,7 @@ class _Problem:
         )
         if closed.failures:
             if starts is None:
-                raise unclosed_error(model, closed.failures)
+                raise unclosed_error(model, closed.failures, self.measurements.lines)
             return None
         sols = [s for s in closed.solutions if s is not None]
         res = _residuals(sols, self.measurements)

@@ -11,7 +11,8 @@ The CSV format (header row, comma-separated, names exact, columns in any order):
 
 Every value must be a finite number and every motor reading within the motor's limits
 (when the model respects them); anything else raises [`MeasurementError`][] naming the
-file, the row (its line number, 1 = the header) and the column.
+file, its line (1 = the header) and the column; measurements given as arrays are named
+by row (``readings[i]``: row i).
 """
 
 from __future__ import annotations
@@ -58,6 +59,8 @@ class Measurements:
         sigma: (n, 3) standard deviations of the origins [m], or None.
         frame: the measured frame's name.
         source: where they came from (a file name, for messages).
+        lines: the file line of each row (1 = the header), or () when they were not read
+            from a file.
     """
 
     motors: tuple[str, ...]
@@ -66,6 +69,7 @@ class Measurements:
     sigma: np.ndarray | None
     frame: str
     source: str = "<measurements>"
+    lines: tuple[int, ...] = ()
 
     @property
     def poses(self) -> int:
@@ -110,28 +114,29 @@ def from_arrays(
     s = None if sigma is None else np.array(sigma, dtype=float)
     if s is not None and s.shape != (len(r), 3):
         raise MeasurementError(f"{source}: sigma must be ({len(r)}, 3), got {s.shape}")
-    for i in range(len(r)):
-        row = i + 2  # as in a file: line 1 is the header
-        _check_row(cl, r[i], t[i], None if s is None else s[i], source, row)
+    for i in range(len(r)):  # MeasurementError.row: i + 2, as line i + 2 of a file
+        _check_row(cl, r[i], t[i], None if s is None else s[i], f"{source}: row {i}", i + 2)
     for a in (r, t) + (() if s is None else (s,)):
         a.setflags(write=False)
     return Measurements(tuple(cl.actuation.motors), r, t, s, frame, source)
 
 
-def _check_row(cl, reading, target, sigma, source: str, row: int) -> None:
+def _check_row(cl, reading, target, sigma, where: str, row: int) -> None:
+    """Refuse a reading or target that is not finite, a sigma that is not positive, a
+    reading outside its motor's limits; ``where``: the row as messages name it ("FILE: line
+    N" or "SOURCE: row i"), ``row``: MeasurementError's row."""
     names = cl.actuation.motors
     for name, v in zip(names, reading, strict=True):
         if not math.isfinite(v):
-            raise MeasurementError(f"{source}: row {row}, column {name}: {v} is not finite", row)
+            raise MeasurementError(f"{where}, column {name}: {v} is not finite", row)
     for name, v in zip(POINT_COLUMNS + ROTATION_COLUMNS, target, strict=False):
         if not math.isfinite(v):
-            raise MeasurementError(f"{source}: row {row}, column {name}: {v} is not finite", row)
+            raise MeasurementError(f"{where}, column {name}: {v} is not finite", row)
     if sigma is not None:
         for name, v in zip(SIGMA_COLUMNS, sigma, strict=True):
             if not (math.isfinite(v) and v > 0.0):
                 raise MeasurementError(
-                    f"{source}: row {row}, column {name}: {v} is not a positive standard "
-                    "deviation [m]",
+                    f"{where}, column {name}: {v} is not a positive standard deviation [m]",
                     row,
                 )
     lo, hi = cl.motors.bound_lower, cl.motors.bound_upper
@@ -139,7 +144,7 @@ def _check_row(cl, reading, target, sigma, source: str, row: int) -> None:
     for k, (name, v) in enumerate(zip(names, reading, strict=True)):
         if v < lo[k] - slack[k] or v > hi[k] + slack[k]:
             raise MeasurementError(
-                f"{source}: row {row}, column {name}: reading {v:.6g} is outside the motor's "
+                f"{where}, column {name}: reading {v:.6g} is outside the motor's "
                 f"limits [{lo[k]:.6g}, {hi[k]:.6g}]",
                 row,
             )
@@ -195,7 +200,7 @@ def read_measurements(
     table: list[list[float]] = []
     lines: list[int] = []
     try:
-        for line, row in enumerate(rows, start=2):
+        for line, row in rows:
             if not row or all(not c.strip() for c in row):
                 continue
             if len(table) >= MAX_CSV_ROWS:
@@ -204,7 +209,7 @@ def read_measurements(
                 )
             if len(row) != len(where):
                 raise MeasurementError(
-                    f"{source}: row {line} has {len(row)} values; the header has {len(where)}",
+                    f"{source}: line {line} has {len(row)} values; the header has {len(where)}",
                     line,
                 )
             values = []
@@ -214,13 +219,13 @@ def read_measurements(
                     v = csv_number(cell)
                 except ValueError:
                     raise MeasurementError(
-                        f"{source}: row {line}, column {name}: {brief(cell.strip())} is not a "
+                        f"{source}: line {line}, column {name}: {brief(cell.strip())} is not a "
                         "number (write numbers such as 0.81 or -1.2e-3)",
                         line,
                     ) from None
                 if not math.isfinite(v):
                     raise MeasurementError(
-                        f"{source}: row {line}, column {name}: {cell.strip()} is not finite", line
+                        f"{source}: line {line}, column {name}: {cell.strip()} is not finite", line
                     )
                 values.append(v)
             table.append(values)
@@ -235,8 +240,15 @@ def read_measurements(
     readings, targets = data[:, :m], data[:, m : m + width]
     sigma = data[:, m + width :] if with_sigma else None
     for i, line in enumerate(lines):
-        _check_row(cl, readings[i], targets[i], None if sigma is None else sigma[i], source, line)
+        _check_row(
+            cl,
+            readings[i],
+            targets[i],
+            None if sigma is None else sigma[i],
+            f"{source}: line {line}",
+            line,
+        )
     frame = _default_frame(cl) if frame is None else check_frames(cl, [frame])[0]
     for a in (readings, targets) + (() if sigma is None else (sigma,)):
         a.setflags(write=False)
-    return Measurements(motors, readings, targets, sigma, frame, source)
+    return Measurements(motors, readings, targets, sigma, frame, source, tuple(lines))

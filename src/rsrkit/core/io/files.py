@@ -69,11 +69,12 @@ def _target(path: Path) -> str:
 
 def read_csv(
     path: Path, error: type[RsrkitError] = ModelFormatError
-) -> tuple[list[str], Iterator[list[str]]]:
-    """(header, the other rows) of the CSV file ``path``: a file of at most
-    ``MAX_CSV_BYTES``, UTF-8 (a byte-order mark allowed), with a header line, its lines
-    ended by LF or CR LF (or all by CR); anything else is one ``error`` naming the file (the
-    trajectory, measurement and pose tables)."""
+) -> tuple[list[str], Iterator[tuple[int, list[str]]]]:
+    """(header, (line, cells) of the other rows) of the CSV file ``path``: a file of at
+    most ``MAX_CSV_BYTES``, UTF-8 (a byte-order mark allowed), with a header line, its
+    lines ended by LF or CR LF (or all by CR); anything else is one ``error`` naming the
+    file (the trajectory, measurement and pose tables). ``line`` is the file's line where
+    the row starts (1: the header), the number every reader's messages give ("line N")."""
     source = str(path)
     try:
         if not path.is_file():
@@ -107,4 +108,13 @@ def read_csv(
         raise error(f"{source}: empty file; expected a header line") from None
     except csv.Error as exc:
         raise error(f"{source}: not CSV: {exc}") from None
-    return header, rows
+    return header, _numbered(rows)
+
+
+def _numbered(rows) -> Iterator[tuple[int, list[str]]]:
+    """(line where it starts, cells) of each row of a csv reader: its line_num counts the
+    lines read, a quoted cell's line breaks included, where enumerate would count rows."""
+    start = rows.line_num + 1
+    for row in rows:
+        yield start, row
+        start = rows.line_num + 1

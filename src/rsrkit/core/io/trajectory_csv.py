@@ -84,8 +84,9 @@ def read_trajectory_csv(path: str | Path, motors: Sequence[str]) -> TrajectoryTa
     kind, columns = _header(header, motors, source)
     width = len(columns) + 1
     data: list[list[float]] = []
+    lines: list[int] = []  # the file line of each data row
     try:
-        for line, row in enumerate(rows, start=2):
+        for line, row in rows:
             if not row or all(not c.strip() for c in row):
                 continue
             if len(data) >= MAX_CSV_ROWS:
@@ -94,7 +95,7 @@ def read_trajectory_csv(path: str | Path, motors: Sequence[str]) -> TrajectoryTa
                 )
             if len(row) != width:
                 raise ModelFormatError(
-                    f"{source}: row {line} has {len(row)} values; the header has {width}"
+                    f"{source}: line {line} has {len(row)} values; the header has {width}"
                 )
             values = []
             for name, cell in zip(("time", *columns), row, strict=True):
@@ -102,15 +103,16 @@ def read_trajectory_csv(path: str | Path, motors: Sequence[str]) -> TrajectoryTa
                     v = csv_number(cell)
                 except ValueError:
                     raise ModelFormatError(
-                        f"{source}: row {line}, column {name}: {brief(cell.strip())} is not a "
+                        f"{source}: line {line}, column {name}: {brief(cell.strip())} is not a "
                         "number (write numbers such as 0.81 or -1.2e-3)"
                     ) from None
                 if not math.isfinite(v):
                     raise ModelFormatError(
-                        f"{source}: row {line}, column {name}: {cell.strip()} is not finite"
+                        f"{source}: line {line}, column {name}: {cell.strip()} is not finite"
                     )
                 values.append(v)
             data.append(values)
+            lines.append(line)
     except csv.Error as exc:
         raise ModelFormatError(f"{source}: not CSV: {exc}") from None
     if len(data) < 2:
@@ -121,7 +123,7 @@ def read_trajectory_csv(path: str | Path, motors: Sequence[str]) -> TrajectoryTa
     if np.any(steps <= 0.0):
         k = int(np.flatnonzero(steps <= 0.0)[0])
         raise ModelFormatError(
-            f"{source}: time must increase strictly; data rows {k + 1} and {k + 2} have "
+            f"{source}: time must increase strictly; lines {lines[k]} and {lines[k + 1]} have "
             f"{time[k]:g} s and {time[k + 1]:g} s"
         )
     return TrajectoryTable(source, kind, columns, time, table[:, 1:])
