@@ -4,8 +4,11 @@ the README's line, write only into their output folder and stay small."""
 from __future__ import annotations
 
 import html.parser
+import os
 import re
+import shlex
 import shutil
+import subprocess
 import sys
 import tomllib
 from importlib import metadata
@@ -130,3 +133,31 @@ def test_the_installed_front_end_has_its_commands():
     scripts = Path(sys.executable).parent
     for command in ("jupyter-lab", "jupyter-nbconvert"):
         assert (scripts / command).exists() or shutil.which(command), command
+
+
+def test_the_readme_headless_line_runs_as_written(tmp_path):
+    """The README's ``jupyter nbconvert ... --execute`` sentence, run as written from a
+    repository root (a copy of the notebook's folder, so that its output folder lands in
+    tmp_path): it exits 0 and leaves the run notebook where it says, without errors."""
+    if shutil.which("jupyter", path=f"{Path(sys.executable).parent}:") is None:
+        pytest.skip("the notebooks extra is not installed: pip install -e '.[notebooks]'")
+    text = " ".join((ROOT / "README.md").read_text(encoding="utf-8").split())
+    found = re.findall(r"`(jupyter nbconvert [^`]*)`", text)
+    assert len(found) == 1, found
+    argv = shlex.split(found[0])
+    notebook = Path(argv[argv.index("--execute") + 1])
+    out_dir = Path(argv[argv.index("--output-dir") + 1])
+    (tmp_path / notebook.parent).mkdir(parents=True)
+    shutil.copy(ROOT / notebook, tmp_path / notebook)
+    written = out_dir / notebook.name
+    written.unlink(missing_ok=True)
+    scripts = str(Path(sys.executable).parent)
+    env = {**os.environ, "PATH": f"{scripts}{os.pathsep}{os.environ.get('PATH', '')}"}
+    done = subprocess.run(argv, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-2000:]
+    nb = nbformat.read(written, as_version=4)
+    errors = [
+        o for c in nb.cells if c.cell_type == "code" for o in c.outputs if o.output_type == "error"
+    ]
+    assert errors == [] and any(c.get("outputs") for c in nb.cells if c.cell_type == "code")
+    assert (tmp_path / notebook.parent / OUTPUT_FOLDER).is_dir()
