@@ -1,4 +1,5 @@
-"""MuJoCo against rsrkit on every corpus robot: writes docs/mujoco_agreement.md.
+"""MuJoCo against rsrkit on every corpus robot: writes docs/mujoco_agreement.md (its text
+after the generated part is kept).
 
     python benchmarks/mujoco_agreement.py [--samples N] [--out docs/mujoco_agreement.md]
 
@@ -66,6 +67,21 @@ def _row(name: str, mech, samples: int) -> tuple[str, list[str]]:
     return line, notes
 
 
+#: The line that ends the generated part: what follows it in --out is written by hand and
+#: kept as it is.
+KEPT = "<!-- end of the generated part (benchmarks/mujoco_agreement.py keeps what follows) -->"
+
+
+def _kept(out: Path) -> str:
+    """What follows KEPT in the existing file ``out`` (empty when there is none)."""
+    try:
+        text = out.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        return ""
+    _, marker, tail = text.partition(KEPT + "\n")
+    return tail if marker else ""
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--samples", type=int, default=10, help="random motor settings per robot")
@@ -107,7 +123,8 @@ def main() -> None:
             notes += extra
     if notes:
         lines += ["", "Notes:", ""] + [f"- {n}" for n in notes]
-    write_text(args.out, "\n".join(lines) + "\n")
+    lines += ["", KEPT]
+    write_text(args.out, "\n".join(lines) + "\n" + _kept(Path(args.out)))
     print(f"wrote {args.out}")
 
 
