@@ -292,3 +292,101 @@ def test_the_aero_hand_loads_with_its_joint_motor():
     assert len(mech.actuation.motors) == 1
     assert "6 actuator(s) drive no joint" in mech.load_notes[0]
     assert mech.dof().mobility == exp["mob"]
+
+
+# The four-bar with its equality and its actuator in included files (nested: the actuator's
+# file includes the equality's), as Menagerie's ALOHA keeps its actuators in
+# joint_position_actuators.xml.
+_SPLIT = {
+    "robot.xml": FOUR_BAR.replace(
+        FOUR_BAR[FOUR_BAR.index("  <equality>") : FOUR_BAR.index("</mujoco>")],
+        '  <include file="parts/drive.xml"/>\n',
+    ),
+    "parts/drive.xml": '<mujoco>\n  <include file="parts/loop.xml"/>\n'
+    '  <actuator><motor name="m" joint="crank_joint"/></actuator>\n</mujoco>\n',
+    "parts/loop.xml": "<mujoco>\n  <equality>\n"
+    '    <connect name="close" body1="coupler" body2="rocker" anchor="0.32 0.12 0"/>\n'
+    "  </equality>\n</mujoco>\n",
+}
+
+
+def _write(folder, files):
+    for name, text in files.items():
+        (folder / name).parent.mkdir(parents=True, exist_ok=True)
+        (folder / name).write_text(text)
+    return folder / "robot.xml"
+
+
+def test_actuators_and_equalities_of_included_files_are_read_as_mujoco_reads_them(tmp_path):
+    """MuJoCo reads an <include> as its file's text: the loop and the motor of the
+    included files are the model's, as MuJoCo compiles them (its actuator's joint, its
+    equality), and FK closes that loop where the closed form puts it."""
+    mujoco = pytest.importorskip("mujoco")
+    path = _write(tmp_path, _SPLIT)
+    mj = mujoco.MjModel.from_xml_path(str(path))
+    mech = rsrkit.load(path)
+    driven = [mujoco.mj_id2name(mj, mujoco.mjtObj.mjOBJ_JOINT, j) for j in mj.actuator_trnid[:, 0]]
+    assert mech.closed_loop.actuation.motors == tuple(driven) == ("crank_joint",)
+    assert len(mech.closed_loop.closures) == mj.neq == 1
+    assert mech.dof().mobility == mj.nv - mj.neq * 2  # a planar connect removes 2 freedoms
+    sol = mech.forward_kinematics(np.array([0.25]))
+    model = mech.closed_loop.model
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, sol.q)
+    b = data.oMf[model.getFrameId("mjcf_connect0_b")].translation
+    np.testing.assert_allclose(b[:2], _closed_form(0.25), atol=1e-9)
+
+
+def test_a_joint_coupling_of_an_included_file_is_a_coupling(tmp_path):
+    """An included <equality><joint> couples the joints (j2 = 2 j1 here) and an included
+    actuator drives j1: mobility 1, not 2 with no motor."""
+    mujoco = pytest.importorskip("mujoco")
+    arm = """<mujoco model="arm"><worldbody><body name="a">
+  <joint name="j1" axis="0 0 1"/><geom type="capsule" fromto="0 0 0 0.1 0 0" size="0.01"/>
+  <body name="b" pos="0.1 0 0"><joint name="j2" axis="0 0 1"/>
+  <geom type="capsule" fromto="0 0 0 0.1 0 0" size="0.01"/></body></body></worldbody>
+  <include file="extra.xml"/></mujoco>"""
+    extra = """<mujoco><equality><joint joint1="j2" joint2="j1" polycoef="0 2 0 0 0"/>
+  </equality><actuator><position name="m1" joint="j1"/></actuator></mujoco>"""
+    path = tmp_path / "arm.xml"
+    path.write_text(arm)
+    (tmp_path / "extra.xml").write_text(extra)
+    mech = rsrkit.load(path)
+    assert mech.closed_loop.actuation.motors == ("j1",) and mech.dof().mobility == 1
+    sol = mech.forward_kinematics(np.array([0.3]))
+    mj = mujoco.MjModel.from_xml_path(str(path))
+    d = mujoco.MjData(mj)
+    d.qpos[:] = sol.q
+    mujoco.mj_forward(mj, d)
+    assert abs(d.efc_pos[0]) < 1e-12 and abs(sol.q[1] - 0.6) < 1e-12  # MuJoCo's equality holds
+
+
+def test_a_problem_in_an_included_file_names_that_file_and_its_line(tmp_path):
+    files = dict(_SPLIT)
+    files["parts/loop.xml"] = files["parts/loop.xml"].replace(
+        "<connect", '<tendon tendon1="t"/>\n    <connect'
+    )
+    with pytest.raises(
+        ModelFormatError, match=r"parts/loop.xml: line 3: <equality><tendon> is not"
+    ):
+        rsrkit.load(_write(tmp_path, files))
+
+
+def test_a_mesh_of_an_included_file_is_found_in_the_main_files_meshdir(tmp_path):
+    """MuJoCo resolves an included file's mesh against the main file's compiler meshdir."""
+    pytest.importorskip("mujoco")
+    files = dict(_SPLIT)
+    files["robot.xml"] = (
+        files["robot.xml"]
+        .replace(
+            '<compiler angle="radian"/>',
+            '<compiler angle="radian" meshdir="meshes"/>\n  <include file="parts/assets.xml"/>',
+        )
+        .replace('<geom type="box"', '<geom type="mesh" mesh="tri" mass="1"/><geom type="box"')
+    )
+    files["parts/assets.xml"] = '<mujoco><asset><mesh name="tri" file="tri.obj"/></asset></mujoco>'
+    files["meshes/tri.obj"] = (
+        "v 0 0 0\nv 0.01 0 0\nv 0 0.01 0\nv 0 0 0.01\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n"
+    )
+    mech = rsrkit.load(_write(tmp_path, files))
+    assert mech.closed_loop.actuation.motors == ("crank_joint",)

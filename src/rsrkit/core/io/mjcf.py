@@ -33,10 +33,13 @@ A body with several joints, which Pinocchio's parser makes one composite joint, 
 into a chain of one-dof joints named as the file names them ([`rsrkit.core.io.composite`][]):
 they can then be motors and couplings, as MuJoCo's actuators and equalities make them.
 
-Files the model names (``<include>``, meshes, textures, height fields, in included files
-too) are located by the resources rule ([`rsrkit.core.io.resources`][]: inside the file's
-folder and ``package_dirs``, anywhere with ``trust``) before Pinocchio reads any of them,
-and the meshes are held to the size limit of a model folder's.
+An ``<include>`` is read as MuJoCo reads it, as the text of its file
+([`_inline_includes`][]): its actuators, equalities and assets are the model's, and
+messages about them name the included file and its line. Files the model names
+(``<include>``, meshes, textures, height fields, in included files too) are located by
+the resources rule ([`rsrkit.core.io.resources`][]: inside the file's folder and
+``package_dirs``, anywhere with ``trust``) before Pinocchio reads any of them, and the
+meshes are held to the size limit of a model folder's.
 """
 
 from __future__ import annotations
@@ -67,7 +70,6 @@ __all__ = ["composite_parts", "load_mjcf"]
 
 #: Elements whose ``file`` attribute names a file, and the compiler folder it is relative to.
 _FILE_ELEMENTS = {
-    "include": None,
     "mesh": "meshdir",
     "skin": "meshdir",
     "hfield": "assetdir",
@@ -99,13 +101,16 @@ def load_mjcf(
         raise ModelFormatError(
             f"{where}: the root element is <{root.tag}>, not <mujoco>; not an MJCF file"
         )
+    roots = ResourceRoots.of_model(path.parent, package_dirs, trust=trust)
+    # MuJoCo reads an <include> as the text of its file: every reader below (equalities,
+    # couplings, actuators, files) must see the included elements, as MuJoCo does
+    included = _inline_includes(root, roots, path.parent, where)
     _check_equalities(root, where)
     _check_numbers(root, where)
-    roots = ResourceRoots.of_model(path.parent, package_dirs, trust=trust)
     _check_files(root, roots, path.parent, where)
     # Pinocchio names the meshes' files relative to the path it is given: an absolute one,
     # so that they are found whatever the working folder is later
-    with _readable_by_pinocchio(root, path) as readable:
+    with _readable_by_pinocchio(root, path, included) as readable:
         try:
             model, points, frames = pin.buildModelAndConstraintsFromMJCF(readable)
         except (RuntimeError, ValueError) as exc:
@@ -200,10 +205,13 @@ def _misread_worldbody(root: etree._Element) -> bool:
 
 
 @contextlib.contextmanager
-def _readable_by_pinocchio(root: etree._Element, path: Path) -> Iterator[str]:
+def _readable_by_pinocchio(root: etree._Element, path: Path, included: bool) -> Iterator[str]:
     """The MJCF file to hand Pinocchio: ``path`` itself, or a copy in a temporary folder
     with what Pinocchio 4.1's parser would misread written out (its limitations, worked
     around here only):
+
+    - ``<include>``d files (``included``), which it reads only in part (an included
+      ``<equality>``, or the asset of an included mesh, is not found), are inlined;
 
     - when it would misplace the ``<worldbody>`` ([`_misread_worldbody`][]), every
       top-level body sits in one jointless body at the origin ([`WORLD_BODY`][]):
@@ -211,17 +219,15 @@ def _readable_by_pinocchio(root: etree._Element, path: Path) -> Iterator[str]:
       its pose;
     - a joint's ``pos`` that a ``<default>`` class sets, which Pinocchio ignores (the
       joint would turn about its body's origin: Menagerie's Robotiq 2F-85 followers,
-      5.6 mm off at 0.3 rad), is written on the joint ([`_write_default_joint_pos`][]),
-      the ``<include>``d files inlined first so that their joints get it too.
+      5.6 mm off at 0.3 rad), is written on the joint ([`_write_default_joint_pos`][]).
 
-    The copy names the compiler's asset folders and the included files by absolute
-    paths, so that it finds what the original finds."""
+    ``root`` has its includes inlined ([`_inline_includes`][]); the copy names the
+    compiler's asset folders by absolute paths, so that it finds what the original
+    finds, and leaves out the marks of the included elements' files."""
     classes, misread = bool(_default_joint_pos(root)), _misread_worldbody(root)
     folder = path.resolve().parent
-    copy = copy_module.deepcopy(root) if classes or misread else root
-    if classes:  # the joints of included files take the classes too
-        _inline_includes(copy, folder)
-    changed = classes and _write_default_joint_pos(copy)
+    copy = copy_module.deepcopy(root) if classes or misread or included else root
+    changed = bool(classes and _write_default_joint_pos(copy)) or included
     if misread:
         _hold_worldbody(copy)
     if not (changed or misread):
@@ -233,9 +239,8 @@ def _readable_by_pinocchio(root: etree._Element, path: Path) -> Iterator[str]:
         given = next((c.get(key) for c in reversed(compilers) if c.get(key)), None)
         for c in compilers:
             c.set(key, str(folder / (given if given is not None else asset)))
-    for include in copy.iter("include"):
-        if include.get("file"):
-            include.set("file", str(folder / include.get("file")))
+    for element in copy.iter():
+        element.attrib.pop(_XML_BASE, None)
     with tempfile.TemporaryDirectory(prefix="rsrkit-mjcf-") as tmp:
         target = Path(tmp) / path.name
         target.write_bytes(etree.tostring(copy))
@@ -273,21 +278,54 @@ def _default_joint_pos(root: etree._Element) -> dict[str, str | None]:
     return given if any(given.values()) else {}
 
 
-def _inline_includes(root: etree._Element, folder: Path) -> None:
-    """Every ``<include>`` of ``root`` replaced by the children of the file it names (as
-    MuJoCo reads it: a textual insertion, the path relative to the main file's ``folder``;
-    the files were located by the resources rule before), nested ones too."""
-    for _ in range(MAX_INCLUDE_DEPTH + 1):
-        includes = list(root.iter("include"))
-        if not includes:
-            return
+#: xml:base, the attribute that marks an inlined element with the file it came from (as
+#: XInclude does); [`_source`][] reads it for messages.
+_XML_BASE = "{http://www.w3.org/XML/1998/namespace}base"
+
+
+def _inline_includes(root: etree._Element, roots: ResourceRoots, folder: Path, where: str) -> bool:
+    """Every ``<include>`` of ``root`` replaced by the children of the file it names, as
+    MuJoCo reads it (a textual insertion, the path relative to the main file's
+    ``folder``), nested ones too: each file located by the resources rule before it is
+    read, at most [`MAX_INCLUDE_DEPTH`][] deep and [`MAX_URDF_BYTES`][] in all. Each
+    inserted element carries its file in ``xml:base``, so that messages name it. Returns
+    whether there was any."""
+    total, depth = 0, 0
+    while includes := list(root.iter("include")):
         for include in includes:
-            child = read_xml_file(folder / include.get("file", ""), MAX_URDF_BYTES, "MJCF file")
+            line = f"{_source(include, where)}: <include file={include.get('file')!r}>"
+            if depth == MAX_INCLUDE_DEPTH:
+                raise ModelFormatError(
+                    f"{line}: includes nest deeper than {MAX_INCLUDE_DEPTH} files"
+                )
+            found = roots.locate(include.get("file") or "", line, base=folder)
+            total += found.stat().st_size
+            if total > MAX_URDF_BYTES:
+                raise ModelFormatError(
+                    f"{line}: the included files hold more than {MAX_URDF_BYTES} bytes "
+                    "(rsrkit.limits.MAX_URDF_BYTES)"
+                )
+            child = read_xml_file(found, MAX_URDF_BYTES, "MJCF file")
             parent = include.getparent()
             at = parent.index(include)
             parent.remove(include)
-            for k, element in enumerate(child):
-                parent.insert(at + k, copy_module.deepcopy(element))
+            for k, element in enumerate(list(child)):  # moved out of child: a copy of its list
+                if isinstance(element.tag, str):  # not a comment
+                    element.set(_XML_BASE, str(found))
+                parent.insert(at + k, element)
+        depth += 1
+    return depth > 0
+
+
+def _source(element: etree._Element, where: str) -> str:
+    """``FILE: line N`` of ``element``: the included file it came from, else ``where``."""
+    node: etree._Element | None = element
+    while node is not None:
+        base = node.get(_XML_BASE)
+        if base is not None:
+            return f"{base}: line {element.sourceline}"
+        node = node.getparent()
+    return f"{where}: line {element.sourceline}"
 
 
 def _write_default_joint_pos(root: etree._Element) -> bool:
@@ -377,7 +415,7 @@ def _check_numbers(root: etree._Element, where: str) -> None:
                 if not (low <= len(values) <= high and all(map(math.isfinite, values))):
                     count = f"{low}" if low == high else f"{low} to {high}"
                     raise ModelFormatError(
-                        f"{where}: line {element.sourceline}: <{tag} {attr}={text!r}> must hold "
+                        f"{_source(element, where)}: <{tag} {attr}={text!r}> must hold "
                         f"{count} finite numbers"
                     )
 
@@ -391,7 +429,7 @@ def _check_equalities(root: etree._Element, where: str) -> None:
     (tendon, flex, distance) would be lost, an inactive one would still be a loop."""
     for section in root.iterfind("equality"):
         for element in section:
-            line = f"{where}: line {element.sourceline}: <equality><{element.tag}>"
+            line = f"{_source(element, where)}: <equality><{element.tag}>"
             if element.tag not in _EQUALITIES:
                 raise ModelFormatError(
                     f"{line} is not read; rsrkit reads {', '.join(_EQUALITIES)} equalities"
@@ -407,34 +445,26 @@ def _check_equalities(root: etree._Element, where: str) -> None:
 MAX_INCLUDE_DEPTH = 8
 
 
-def _check_files(
-    root: etree._Element, roots: ResourceRoots, folder: Path, where: str, depth: int = 0
-) -> int:
-    """Every file the MJCF names, in included files too, lies where the resources rule
+def _check_files(root: etree._Element, roots: ResourceRoots, folder: Path, where: str) -> int:
+    """Every file the MJCF names (its includes inlined) lies where the resources rule
     allows (Pinocchio reads them itself, so they are checked first), and its meshes add
     up to at most [`MAX_MODEL_MESH_BYTES`][rsrkit.limits.MAX_MODEL_MESH_BYTES]; returns
     their bytes. Paths are relative to the main file's folder (and the compiler's
-    ``meshdir`` / ``texturedir`` / ``assetdir``), as MuJoCo resolves them."""
-    compiler = root.find("compiler")
-    dirs = dict(compiler.attrib) if compiler is not None else {}
+    ``meshdir`` / ``texturedir`` / ``assetdir``, as the last ``<compiler>`` setting each
+    gives them), as MuJoCo resolves them."""
+    dirs: dict[str, str] = {}
+    for compiler in root.iterfind("compiler"):
+        dirs.update(compiler.attrib)
     total = 0
     for element in root.iter(*_FILE_ELEMENTS):
         file = element.get("file")
         if file is None:
             continue
         key = _FILE_ELEMENTS[element.tag]
-        sub = dirs.get(key) if key is not None else None
-        sub = sub if sub is not None else dirs.get("assetdir", "")
-        line = f"{where}: line {element.sourceline}: <{element.tag} file={file!r}>"
-        found = roots.locate(file, line, base=folder / sub if key is not None else folder)
-        if element.tag == "include":
-            if depth >= MAX_INCLUDE_DEPTH:
-                raise ModelFormatError(
-                    f"{line}: includes nest deeper than {MAX_INCLUDE_DEPTH} files"
-                )
-            child = read_xml_file(found, MAX_URDF_BYTES, "MJCF file")
-            total += _check_files(child, roots, folder, str(found), depth + 1)
-        elif element.tag == "mesh":
+        sub = dirs.get(key, dirs.get("assetdir", ""))
+        line = f"{_source(element, where)}: <{element.tag} file={file!r}>"
+        found = roots.locate(file, line, base=folder / sub)
+        if element.tag == "mesh":
             total += found.stat().st_size
         if total > MAX_MODEL_MESH_BYTES:
             raise ModelFormatError(
@@ -469,7 +499,7 @@ def _connect_anchors(
     if len(connects) != len(points):
         raise ModelFormatError(
             f"{where}: {len(connects)} <connect> equalities in the file, {len(points)} read "
-            "by Pinocchio (an <include>d equality is not supported)"
+            "by Pinocchio's MJCF parser"
         )
     by_ends: dict[tuple[int, int], list[tuple[np.ndarray, pin.SE3]]] = {}
     for element in connects:
@@ -564,7 +594,7 @@ def _couplings(model: pin.Model, root: etree._Element, where: str) -> tuple[Join
     default_ref = [j for d in root.iter("default") for j in d.iterfind("joint") if j.get("ref")]
     out = []
     for element in root.iterfind("equality/joint"):
-        line = f"{where}: line {element.sourceline}: <equality><joint>"
+        line = f"{_source(element, where)}: <equality><joint>"
         follower, leader = element.get("joint1"), element.get("joint2")
         if follower is None:
             raise ModelFormatError(f"{line} has no joint1")
@@ -584,8 +614,8 @@ def _couplings(model: pin.Model, root: etree._Element, where: str) -> tuple[Join
             )
         if default_ref:
             raise ModelFormatError(
-                f"{line}: a <default> class sets a joint ref (line "
-                f"{default_ref[0].sourceline}), which the coupling's offset would need; "
+                f"{line}: a <default> class sets a joint ref ({_source(default_ref[0], where)}), "
+                "which the coupling's offset would need; "
                 "write ref on the joints themselves"
             )
         coef += [0.0, 1.0][len(coef) :]
@@ -694,7 +724,7 @@ def _motors(
                 )
                 if target is None:
                     raise ModelFormatError(
-                        f"{where}: line {element.sourceline}: <actuator><{element.tag}> "
+                        f"{_source(element, where)}: <actuator><{element.tag}> "
                         "drives nothing (no joint, tendon, site or body)"
                     )
                 left_out.append(f"<{element.tag}> on {target}")
@@ -722,7 +752,7 @@ def _tendon_joint(
     the motor is the joint (its value [rad or m], not the tendon's length). Anything else
     (a spatial tendon, joints the equalities leave independent) is refused."""
     name = actuator.get("tendon")
-    line = f"{where}: line {actuator.sourceline}: <actuator><{actuator.tag}> drives tendon {name!r}"
+    line = f"{_source(actuator, where)}: <actuator><{actuator.tag}> drives tendon {name!r}"
     fixed = next((t for t in root.iterfind("tendon/fixed") if t.get("name") == name), None)
     if fixed is None:
         raise ModelFormatError(f"{line}, which is not a tendon of the file")
