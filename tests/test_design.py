@@ -20,6 +20,7 @@ import pytest
 import rsrkit
 from rsrkit._canonical import canonical_json
 from rsrkit.cli import main
+from rsrkit.core.dynamics.inverse_dynamics import Payload, gravity_compensation
 from rsrkit.errors import ParameterError, RsrkitError, SingularityError, UnknownNameError
 from rsrkit.rsr import closed_form
 from rsrkit.rsr import workspace as ws
@@ -123,6 +124,23 @@ def test_jacobian_and_holding_torques_agree_with_pinocchio(name, layers):
         np.testing.assert_allclose(
             holding_torques(jac, mass, offset)[0], -(twist.T @ wrench), atol=1e-8
         )
+
+
+@pytest.mark.parametrize("name, layers", [("rsr_single", 1), ("rsr_double", 2)])
+def test_holding_torques_are_rsrkit_torques_of_the_payload(name, layers):
+    """The design's torque objective holds the payload against the gravity of the model
+    (``rsrkit torques``: Pinocchio's rnea with ``model.gravity``): gravity compensation
+    with the payload minus without it. Standard gravity (9.80665) was 0.034 % off."""
+    mech = rsrkit.load(name)
+    frame = mech.model.frames[mech.layers[-1].platform_frame].name
+    mass, offset = 0.1, (0.01, 0.0, 0.02)
+    payload = Payload(frame, mass, offset)
+    for beta in np.random.default_rng(11).uniform(0.55, 1.1, (3, 3)):
+        q = mech.forward_kinematics(beta).q
+        loaded = gravity_compensation(mech, q, payloads=[payload]).torque
+        empty = gravity_compensation(mech, q).torque
+        ours = holding_torques(stack_jacobian(beta, PAPER, layers), mass, np.array(offset))[0]
+        np.testing.assert_allclose(ours, loaded - empty, rtol=1e-9, atol=1e-12)
 
 
 def test_holding_torques_are_the_virtual_work_of_the_payload():

@@ -22,6 +22,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pinocchio as pin
 
 from ..errors import ParameterError
 from . import closed_form
@@ -37,8 +38,10 @@ __all__ = [
     "task_jacobian",
 ]
 
-#: Standard gravity [m/s^2].
-GRAVITY = 9.80665
+#: Gravity [m/s^2]: Pinocchio's (``pin.Model.gravity981``), which every model rsrkit builds
+#: carries, so that these torques are those of ``rsrkit torques`` (standard gravity,
+#: 9.80665, made them 0.034 % smaller).
+GRAVITY = -float(pin.Model.gravity981[2])
 
 _U = np.array([radial(i) for i in range(LEGS_PER_LAYER)])  # (3, 3): u_i as rows
 

@@ -449,7 +449,7 @@ struct Payload {
   Vec3 offset = Vec3::Zero();
 };
 
-constexpr double kGravity = 9.80665;  // closed_form_jacobian.GRAVITY
+constexpr double kGravity = 9.81;  // closed_form_jacobian.GRAVITY: Pinocchio's Model::gravity981
 
 // closed_form_jacobian.holding_torques, reduced to the largest |torque| [N m].
 inline double largest_holding_torque(const StackJacobian &jac, const Payload &payload) {
