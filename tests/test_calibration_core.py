@@ -20,6 +20,7 @@ import pytest
 
 import rsrkit
 from rsrkit.core.calibration import (
+    CalibrationOptions,
     Parameter,
     ParameterSet,
     PlacementDirection,
@@ -181,6 +182,27 @@ def measured(tmp_path_factory):
         text, (FIVE_BAR / "robot.yaml").read_text(), readings, "effector", mech.q0, 1e-5, 0
     )
     return mech, write_csv(tmp_path_factory.mktemp("cal") / "data.csv", sim)
+
+
+def test_exact_measurements_stop_at_forward_kinematics_resolution(tmp_path):
+    """Noise-free data (the perturbed URDF closed by the closure reference): the fit ends
+    at forward kinematics' resolution with the true offsets, in a few Gauss-Newton steps.
+    It used to take 6 to 49 of them here, each moving round-off (relative tests then
+    compare round-off with round-off), and to exhaust the default 50 on other data."""
+    mech = rsrkit.load(FIVE_BAR)
+    home = mech.motor_values(mech.q0)
+    readings = home + np.random.default_rng(2).uniform(-0.3, 0.3, (25, 2))
+    text = perturb_urdf(
+        (FIVE_BAR / "robot.urdf").read_text(encoding="utf-8"),
+        [Perturbation("mot1", offset=0.00011328), Perturbation("mot2", offset=0.00443056)],
+    )
+    yaml_text = (FIVE_BAR / "robot.yaml").read_text()
+    sim = simulate(text, yaml_text, readings, "effector", mech.q0, 0.0, 0)
+    options = CalibrationOptions(max_iter=10)
+    result = calibrate(mech, write_csv(tmp_path / "exact.csv", sim), "motors", options)
+    assert abs(result.value("mot1.offset") - 0.00011328) < 1e-9
+    assert abs(result.value("mot2.offset") - 0.00443056) < 1e-9
+    assert result.rms_after < 1e-9
 
 
 def test_the_written_calibrated_folder_loads_and_fits_its_data_at_zero(measured, tmp_path):

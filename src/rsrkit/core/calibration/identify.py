@@ -189,6 +189,16 @@ class _Problem:
     measurements: Measurements
     weights: np.ndarray  # (n, 3 or 6)
 
+    @property
+    def resolution(self) -> float:
+        """The cost of residuals at forward kinematics' own resolution (the model's
+        tolerance: an angle [rad] for rotation rows, times its scale [m] for positions):
+        a fit at or below it is exact, and a step there only moves round-off."""
+        cl = self.nominal
+        row = np.full(self.weights.shape[1], cl.tolerance)
+        row[:3] *= cl.scale
+        return float(np.sum((self.weights * row) ** 2))
+
     def evaluate(self, values: np.ndarray, starts: list | None = None) -> _Evaluation | None:
         """The model at ``values`` closed at every reading and its weighted residuals:
         the nominal model from home, pose to pose (ConvergenceError naming the rows it
@@ -260,9 +270,14 @@ def _levenberg_marquardt(
     """(the converged evaluation, iterations) from ``first``, steps within the span of
     ``keep`` (rows of V^T) when given. Converged: the linear model promises less than
     ``tol`` of the cost, a step lowers it by less, or no damped step lowers it at all
-    (a minimum to rounding); ConvergenceError when ``max_iter`` runs out first."""
+    (a minimum to rounding), or the cost is within forward kinematics' resolution
+    (exact data: relative tests would then compare round-off with round-off);
+    ConvergenceError when ``max_iter`` runs out first."""
     current, lam, refused = first, _DAMPING, False
+    resolution = problem.resolution
     for iteration in range(1, options.max_iter + 1):
+        if current.cost <= resolution:
+            return current, iteration
         jac = current.jacobian
         assert jac is not None  # every accepted evaluation gets its Jacobian
         step = _step(jac, current.weighted, lam, keep)
