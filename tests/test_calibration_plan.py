@@ -22,6 +22,7 @@ from rsrkit.rsr.calibration import leg_parameters
 
 from .conftest import DATA
 from .rsr_calibration_reference import TrueStack
+from .rsr_collisions import collides, collision_geometry
 
 
 def test_observability_is_the_geometric_mean_of_the_singular_values():
@@ -141,3 +142,31 @@ def test_the_plan_csv_has_the_same_bytes_when_the_motors_move_by_an_ulp(tmp_path
         text.append(line + "," + ",".join(repr(float(v)) for v in p))
     measured.write_text("\n".join(text) + "\n")
     assert np.array_equal(read_measurements(measured, mech).readings, rows)
+
+
+@pytest.mark.parametrize(
+    "name, layers, parameters", [("rsr_single", 1, "design"), ("rsr_double", 2, "motors")]
+)
+def test_planned_poses_are_free_of_collisions_by_coal(name, layers, parameters):
+    """Every planned pose of a 3-RSR stack is one the built mechanism can take: coal finds
+    no collision of its URDF collision geometry there (the reference of rsrkit's
+    primitive test). Seeds 0 to 2 proposed colliding poses (7 of 12 on rsr_single) before
+    the plan used the family's workspace test."""
+    mech = rsrkit.load(name)
+    geometry = collision_geometry(mech, rsrkit.PAPER)
+    checked = 0
+    for seed in range(3):
+        plan = calibration_plan(mech, 12, parameters, seed=seed)
+        assert plan.workspace_checked
+        for motors in plan.motors:
+            assert not collides(mech, geometry, mech.forward_kinematics(motors).q), motors
+            checked += 1
+    assert checked == 36
+
+
+def test_a_plan_without_a_workspace_test_says_its_poses_are_not_checked(capsys):
+    five_bar = str(DATA / "robots" / "5bar_linkage_iso3d")
+    plan = calibration_plan(rsrkit.load(five_bar), 4)
+    assert not plan.workspace_checked and plan.as_dict()["workspace_checked"] is False
+    assert main(["calibrate-plan", "--model", five_bar, "--poses", "4"]) == 0
+    assert "not checked for collisions" in capsys.readouterr().out

@@ -2,18 +2,18 @@
 
 from __future__ import annotations
 
-import itertools
 import math
 
-import coal
 import numpy as np
 import pinocchio as pin
 import pytest
 
 import rsrkit
 from rsrkit.errors import ParameterError, SingularityError
-from rsrkit.rsr import closed_form, collisions
+from rsrkit.rsr import closed_form
 from rsrkit.rsr import workspace as ws
+
+from .rsr_collisions import collision_geometry
 
 PAPER, EQ9 = rsrkit.PAPER, rsrkit.PAPER_EQ9
 
@@ -63,57 +63,10 @@ def test_level_poses_rise_to_2_n_l_sin_beta(layers):
     np.testing.assert_allclose(result.tilt, 0.0, atol=1e-12)
 
 
-def _collision_geometry(mech):
-    """Coal collision pairs of the rods, knee spheres and discs that rsrkit's test
-    covers: pairs of links that share no joint, links against discs they are not
-    jointed to, disc pairs, and everything but the base and the first layer's lower
-    links against the mounting surface, a half-space under the base plate (hubs
-    excluded, as in the primitive test)."""
-    gm = pin.GeometryModel(mech.collision_model)
-    h = 0.5 * PAPER.platform_thickness
-    ground = pin.GeometryObject(
-        "ground_0",
-        0,
-        pin.SE3.Identity(),
-        coal.Halfspace(np.array([0.0, 0.0, 1.0]), -h),  # z <= -h
-    )
-    gm.addGeometryObject(ground)
-
-    def ident(name):
-        link, k = name.rsplit("_", 1)
-        if link == "ground":
-            return ("ground",), "ground"
-        if link == "base":
-            return ("disc", 0), "disc"
-        parts = link.split("_")
-        layer = int(parts[0][1:])
-        if parts[1] == "platform":
-            return ("disc", layer), "disc"
-        return (parts[1], layer, int(parts[2]) - 1), ("hub", "rod", "knee")[int(k)]
-
-    ids = [ident(g.name) for g in gm.geometryObjects]
-    for a, b in itertools.combinations(range(len(ids)), 2):
-        (ia, ra), (ib, rb) = ids[a], ids[b]
-        if "hub" in (ra, rb) or ia == ib:
-            continue
-        if "ground" in (ra, rb):
-            other = ib if ra == "ground" else ia
-            if other == ("disc", 0) or other[:2] == ("lower", 1):
-                continue
-        elif (ia[0] == "disc") != (ib[0] == "disc"):
-            segment, disc = (ib, ia) if ia[0] == "disc" else (ia, ib)
-            if collisions.attached(segment, disc[1]):
-                continue
-        elif ia[0] != "disc" and collisions.shares_joint(ia, ib):
-            continue
-        gm.addCollisionPair(pin.CollisionPair(a, b))
-    return gm, pin.GeometryData(gm)
-
-
 @pytest.mark.parametrize("name, layers, count", [("rsr_single", 1, 120), ("rsr_double", 2, 80)])
 def test_the_primitive_collision_test_is_conservative_against_coal(name, layers, count):
     mech = rsrkit.load(name)
-    gm, gd = _collision_geometry(mech)
+    gm, gd = collision_geometry(mech, PAPER)
     beta = np.random.default_rng(5).uniform(0.05, math.pi - 0.05, size=(count, 3))
     result = ws.classify(beta, PAPER, layers)
     coal = np.zeros(count, dtype=bool)

@@ -116,6 +116,10 @@ def run(args: argparse.Namespace) -> int:
         f"{len(plan.parameters)} parameters ({plan.undetermined} undetermined by any pose)"
     )
     print(f"observability O1: plan {plan.index:.4g}, random poses {plan.random_index:.4g}")
+    if plan.workspace_checked:
+        print("poses inside the workspace by the family's test (no collisions, legs not crossed)")
+    else:
+        print("poses not checked for collisions (the model has no workspace test): check them")
     if args.out is None:
         print(plan_csv(plan), end="")
     return 0

@@ -10,7 +10,7 @@ from its design and model; the core's solvers call its plain functions and never
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -293,7 +293,26 @@ def stack_family(stack: MirrorStack) -> Family:
         solution=(StackSolution, (("platforms", platform_ids),)),
         calibration_sets=CALIBRATION_SETS,
         calibration_parameters=lambda _model, name: calibration_parameters(stack.design, name),
+        outside_workspace=_outside_workspace(stack.design) if classifiable else None,
     )
+
+
+def _outside_workspace(design: StackDesign) -> Callable[[np.ndarray], np.ndarray] | None:
+    """Family.outside_workspace of a coupled stack with equal radii: the rows that
+    [`rsrkit.rsr.workspace.classify`][] does not label ``closed`` (its collision test, the
+    crossed legs and the leg conditioning); None for an uncoupled stack, which it does
+    not classify."""
+    if not design.coupled:
+        return None
+
+    def outside(motor_rows: np.ndarray) -> np.ndarray:
+        from . import workspace
+
+        rows = np.atleast_2d(np.asarray(motor_rows, dtype=float))
+        labels = workspace.classify(rows[:, :3], design.layer, design.layers).label
+        return labels != workspace.CLOSED
+
+    return outside
 
 
 def _quaternions(R: np.ndarray) -> np.ndarray:

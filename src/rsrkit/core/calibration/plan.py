@@ -2,7 +2,9 @@
 
 [`calibration_plan`][] draws reachable, regular motor settings (inside the motor limits,
 forward kinematics closes, the passive block's reciprocal condition at least
-``min_rcond``), computes each one's identification Jacobian (d measured frame / d
+``min_rcond``, and inside the workspace by the family's test when it has one: the 3-RSR
+stacks' collision test and crossed legs; other robots' poses are not checked for
+collisions, which the plan says), computes each one's identification Jacobian (d measured frame / d
 parameters, columns scaled to unit norm over all candidates and restricted to the
 parameter combinations the candidates determine at all), and picks ``poses`` of them by
 a greedy D-optimal choice followed by exchange passes (Fedorov's), maximising
@@ -61,6 +63,9 @@ class CalibrationPlan:
         rcond: (poses,) reciprocal condition of each pose's passive block.
         frame: the measured frame.
         full_pose: True when the rows are poses (6 per pose), False for points (3).
+        workspace_checked: True when the family's workspace test (collisions) kept only
+            settings inside the workspace; False when the model has none, and the poses
+            are not checked for collisions.
     """
 
     motor_names: tuple[str, ...]
@@ -73,6 +78,7 @@ class CalibrationPlan:
     rcond: np.ndarray
     frame: str
     full_pose: bool
+    workspace_checked: bool = False
 
     def as_dict(self) -> dict[str, object]:
         """Plain values for ``--json``."""
@@ -87,6 +93,7 @@ class CalibrationPlan:
             "rcond": self.rcond.tolist(),
             "frame": self.frame,
             "full_pose": self.full_pose,
+            "workspace_checked": self.workspace_checked,
         }
 
 
@@ -113,7 +120,7 @@ def _candidates(
     cl: ClosedLoopModel, count: int, rng, frame: str, min_rcond: float, spread: float | None
 ):
     """(motors, rcond) of reachable, regular random settings (within ``spread`` of the
-    home motors when given)."""
+    home motors when given) inside the workspace by the family's test, if it has one."""
     m = motor_map(cl.model, cl.actuation, 1.0, True)
     lo = np.where(m.limited, m.lower, -np.pi)
     hi = np.where(m.limited, m.upper, np.pi)
@@ -123,6 +130,9 @@ def _candidates(
     rows = lo + (hi - lo) * rng.random((count, len(lo)))
     batch = forward_kinematics_batch(cl, rows, FKOptions(frames=[frame]), warm=False)
     ok = batch.converged & batch.within_limits & (batch.rcond >= min_rcond)
+    outside = cl.family.outside_workspace
+    if outside is not None and ok.any():
+        ok[ok] = ~outside(rows[ok])
     return rows[ok], batch.rcond[ok]
 
 
@@ -199,11 +209,13 @@ def calibration_plan(
     if spread is not None:
         spread = positive(spread, "spread", "rad or m")
     motors, rcond = _candidates(cl, draw, rng, name, min_rcond, spread)
+    checked = cl.family.outside_workspace is not None
     if len(motors) < poses:
+        inside = " inside the workspace" if checked else ""
         raise ParameterError(
-            f"only {len(motors)} of {draw} random motor settings of {cl.name} close with "
-            f"a reciprocal condition >= {min_rcond:g}; ask for at most {len(motors)} poses "
-            "or draw more candidates"
+            f"only {len(motors)} of {draw} random motor settings of {cl.name} close{inside} "
+            f"with a reciprocal condition >= {min_rcond:g}; ask for at most {len(motors)} "
+            "poses or draw more candidates"
         )
     J = identification_jacobian(cl, params, motors, name, pose=full_pose)
     scale = np.linalg.norm(J, axis=0)
@@ -229,4 +241,5 @@ def calibration_plan(
         rcond=rcond[chosen],
         frame=name,
         full_pose=bool(full_pose),
+        workspace_checked=checked,
     )

@@ -81,6 +81,11 @@ class Family:
         recalibrated: (family, pin.Model with other joint placements) -> the family of
             that model; None: [`without_geometry`][Family.without_geometry] (a classifier,
             predictor or seeds made for the nominal geometry would be wrong for it).
+        outside_workspace: (N, motors) motor rows [rad or m] -> (N,) True where the
+            family's workspace test says the built mechanism cannot take the setting
+            although its loops may close there (parts colliding, legs crossed, a
+            singular leg); None: the family has no such test (nothing is known to be
+            outside).
     """
 
     name: str = "generic"
@@ -98,11 +103,13 @@ class Family:
     calibration_sets: tuple[str, ...] = ()
     calibration_parameters: Callable[[Any, str], Any] | None = None
     recalibrated: Callable[[Family, Any], Family] | None = None
+    outside_workspace: Callable[[np.ndarray], np.ndarray] | None = None
 
     def without_geometry(self) -> Family:
         """This family without the plug-ins made for its nominal geometry (the mode
-        classifier, the predictors, the IK seeds): what a model with other joint
-        placements can still use (its forward kinematics stays on the start's branch)."""
+        classifier, the predictors, the IK seeds, the workspace test): what a model with
+        other joint placements can still use (its forward kinematics stays on the
+        start's branch)."""
         return replace(
             self,
             designed_mode=None,
@@ -113,6 +120,7 @@ class Family:
             predict_many=None,
             native_predictor=None,
             ik_seeds=None,
+            outside_workspace=None,
         )
 
     def for_placements(self, model: Any) -> Family:
