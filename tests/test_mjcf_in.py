@@ -390,3 +390,78 @@ def test_a_mesh_of_an_included_file_is_found_in_the_main_files_meshdir(tmp_path)
     )
     mech = rsrkit.load(_write(tmp_path, files))
     assert mech.closed_loop.actuation.motors == ("crank_joint",)
+
+
+def test_a_tendon_over_a_chain_of_coupled_joints_drives_the_chains_leader(tmp_path):
+    """Stretch 3's telescopic arm: a fixed tendon over four slides coupled as a chain (s0 =
+    s1, s1 = s2, s2 = s3), its actuator on the tendon: no joint is coupled to all the
+    others directly. The motor is the joint they all follow, s3; with it held, MuJoCo's
+    equalities hold at rsrkit's FK and the tendon is as long as MuJoCo says."""
+    mujoco = pytest.importorskip("mujoco")
+    bodies = ""
+    for k in range(4):
+        bodies += (
+            f'<body name="b{k}" pos="0 0 {0.1 if k else 0}"><joint name="s{k}" type="slide" '
+            f'axis="1 0 0" range="0 0.2"/><geom type="box" size="0.02 0.02 0.02" mass="0.1"/>'
+        )
+    text = f"""<mujoco model="arm"><worldbody>{bodies}{"</body>" * 4}</worldbody>
+  <equality><joint joint1="s0" joint2="s1"/><joint joint1="s1" joint2="s2"/>
+  <joint joint1="s2" joint2="s3"/></equality>
+  <tendon><fixed name="extend"><joint joint="s0" coef="1"/><joint joint="s1" coef="1"/>
+  <joint joint="s2" coef="1"/><joint joint="s3" coef="1"/></fixed></tendon>
+  <actuator><position name="m" tendon="extend" kp="100"/></actuator></mujoco>"""
+    path = tmp_path / "arm.xml"
+    path.write_text(text)
+    mech = rsrkit.load(path)
+    assert mech.closed_loop.actuation.motors == ("s3",) and mech.dof().mobility == 1
+    sol = mech.forward_kinematics(np.array([0.05]))
+    mj = mujoco.MjModel.from_xml_path(str(path))
+    d = mujoco.MjData(mj)
+    d.qpos[:] = sol.q
+    mujoco.mj_forward(mj, d)
+    np.testing.assert_allclose(d.efc_pos[: mj.neq], 0.0, atol=1e-12)  # the equalities hold
+    assert abs(d.ten_length[0] - 0.2) < 1e-12  # s0 + ... + s3, each at the motor's 0.05
+
+
+_GEOM = '<geom type="sphere" size="0.01" mass="0.1"/>'
+
+
+_SLIDE = '<joint name="s" type="slide" axis="1 0 0" range="-0.1 0.2"/>'
+_CLASS = '<default><default class="sl"><joint type="slide" range="-0.1 0.2"/></default></default>'
+
+
+@pytest.mark.parametrize(
+    "compiler, defaults, joints",
+    [
+        ("", "", _SLIDE),
+        ('<compiler angle="radian"/>', "", _SLIDE),
+        ("", '<default><joint range="-0.1 0.2"/></default>', '<joint name="s" type="slide"/>'),
+        ("", _CLASS, '<joint name="s" class="sl" axis="1 0 0"/>'),
+        ("", "", _SLIDE + '<joint name="h" type="hinge" axis="0 0 1" range="-30 30"/>'),
+        ("", "", '<joint name="s" type="slide" limited="false" range="-0.1 0.2"/>'),
+        ("", "", '<joint name="h" type="hinge" limited="false" range="-30 30"/>'),
+        ("", "", '<joint name="h" type="hinge" limited="true" range="-30 40"/>'),
+        ("", "", '<joint name="h" type="hinge" axis="0 0 1"/>'),
+    ],
+)
+def test_joint_limits_are_the_ones_mujoco_compiles(tmp_path, compiler, defaults, joints):
+    """A slide's range is metres whatever the compiler's angle unit, limited="false" lifts
+    a range, and a default class's range and type count: the model's limits are MuJoCo's
+    (jnt_range where jnt_limited, else none). Pinocchio 4.1 alone reads a slide's range
+    as degrees (0.2 m -> 0.0035 m) and keeps the range of limited="false"."""
+    mujoco = pytest.importorskip("mujoco")
+    first = joints.split('name="')[1].split('"')[0]
+    text = (
+        f'<mujoco model="j">{compiler}{defaults}<worldbody><body name="a">{joints}{_GEOM}'
+        f'</body></worldbody><actuator><motor joint="{first}"/></actuator></mujoco>'
+    )
+    path = tmp_path / "j.xml"
+    path.write_text(text)
+    mj = mujoco.MjModel.from_xml_path(str(path))
+    model = rsrkit.load(path, respect_limits=False).closed_loop.model
+    for j in range(mj.njnt):
+        name = mujoco.mj_id2name(mj, mujoco.mjtObj.mjOBJ_JOINT, j)
+        q = model.joints[model.getJointId(name)].idx_q
+        want = mj.jnt_range[j] if mj.jnt_limited[j] else (-np.inf, np.inf)
+        got = (model.lowerPositionLimit[q], model.upperPositionLimit[q])
+        np.testing.assert_allclose(got, want, rtol=1e-15, err_msg=name)

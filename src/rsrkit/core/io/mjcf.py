@@ -127,6 +127,7 @@ def load_mjcf(
             except (RuntimeError, ValueError, OSError) as exc:
                 raise ModelFormatError(f"{where}: cannot load the {kind} geometry: {exc}") from None
     model, joint_of = split_composites(model, geometry, _composite_parts(root))
+    _mujoco_limits(root, model, where)
     _rename_joint_frames(model)
     points = _connect_anchors(root, model, points, joint_of, where)
     closures = _closures(model, points, frames, joint_of, where)
@@ -260,14 +261,20 @@ def _hold_worldbody(root: etree._Element) -> None:
 
 
 def _default_joint_pos(root: etree._Element) -> dict[str, str | None]:
-    """The joint ``pos`` each ``<default>`` class of ``root`` gives (a nested class
-    inherits its parent's), by class name (``main`` for the top one); empty when none
-    gives one."""
+    """The joint ``pos`` each ``<default>`` class of ``root`` gives, by class name (empty
+    when none gives one)."""
+    given = _class_values(root, "pos")
+    return given if any(given.values()) else {}
+
+
+def _class_values(root: etree._Element, attribute: str) -> dict[str, str | None]:
+    """The joint ``attribute`` each ``<default>`` class of ``root`` gives (a nested class
+    inherits its parent's), by class name (``main`` for the top one)."""
     given: dict[str, str | None] = {}
 
     def classes(default: etree._Element, inherited: str | None) -> None:
         joint = default.find("joint")
-        own = joint.get("pos") if joint is not None else None
+        own = joint.get(attribute) if joint is not None else None
         value = own if own is not None else inherited
         given[default.get("class", "main")] = value
         for child in default.iterfind("default"):
@@ -275,7 +282,34 @@ def _default_joint_pos(root: etree._Element) -> dict[str, str | None]:
 
     for top in root.iterfind("default"):
         classes(top, None)
-    return given if any(given.values()) else {}
+    return given
+
+
+def _joints_with_classes(root: etree._Element) -> Iterator[tuple[etree._Element, str]]:
+    """Every ``<joint>`` of the worldbody's bodies and its class by MuJoCo's rule: the
+    joint's ``class``, else the nearest enclosing body's ``childclass``, else ``main``."""
+
+    def bodies(body: etree._Element, childclass: str | None):
+        childclass = body.get("childclass", childclass)
+        for joint in body.iterfind("joint"):
+            yield joint, joint.get("class", childclass or "main")
+        for child in body.iterfind("body"):
+            yield from bodies(child, childclass)
+
+    for world in root.iterfind("worldbody"):
+        for body in world.iterfind("body"):
+            yield from bodies(body, None)
+
+
+def _joint_attribute(root: etree._Element, attribute: str) -> dict[str, str | None]:
+    """The value of ``attribute`` of every named joint as MuJoCo resolves it (its own, else
+    its class's), by joint name."""
+    given = _class_values(root, attribute)
+    return {
+        joint.get("name", ""): joint.get(attribute, given.get(cls))
+        for joint, cls in _joints_with_classes(root)
+        if joint.get("name")
+    }
 
 
 #: xml:base, the attribute that marks an inlined element with the file it came from (as
@@ -330,29 +364,57 @@ def _source(element: etree._Element, where: str) -> str:
 
 def _write_default_joint_pos(root: etree._Element) -> bool:
     """Write on every ``<joint>`` of the bodies without a ``pos`` of its own the one its
-    ``<default>`` class gives, by MuJoCo's rule (the joint's ``class``, else the nearest
-    enclosing body's ``childclass``, else ``main``; a nested class inherits its parent's
-    value); whether any was written."""
+    ``<default>`` class gives, by MuJoCo's rule ([`_joints_with_classes`][]; a nested
+    class inherits its parent's value); whether any was written."""
     given = _default_joint_pos(root)
-    if not given:
-        return False
     changed = False
-
-    def bodies(body: etree._Element, childclass: str | None) -> None:
-        nonlocal changed
-        childclass = body.get("childclass", childclass)
-        for joint in body.iterfind("joint"):
-            pos = given.get(joint.get("class", childclass or "main"))
-            if joint.get("pos") is None and pos is not None:
-                joint.set("pos", pos)
-                changed = True
-        for child in body.iterfind("body"):
-            bodies(child, childclass)
-
-    for world in root.iterfind("worldbody"):
-        for body in world.iterfind("body"):
-            bodies(body, None)
+    for joint, cls in _joints_with_classes(root):
+        pos = given.get(cls)
+        if joint.get("pos") is None and pos is not None:
+            joint.set("pos", pos)
+            changed = True
     return changed
+
+
+def _degrees(root: etree._Element) -> bool:
+    """Whether the file's angles are in degrees (the last ``<compiler angle>``; MuJoCo's
+    default is degree)."""
+    angles = [c.get("angle") for c in root.iterfind("compiler") if c.get("angle")]
+    return (angles[-1] if angles else "degree") != "radian"
+
+
+def _mujoco_limits(root: etree._Element, model: pin.Model, where: str) -> None:
+    """Give every hinge and slide joint of ``model`` the limits MuJoCo gives it. Pinocchio
+    4.1's parser misreads two cases, worked around here only: a slide's ``range`` under
+    ``angle="degree"`` is converted as if it were an angle (0.2 m became 0.0035 m), and
+    ``limited="false"`` keeps the range as limits. MuJoCo's rule: ``limited`` true, or
+    ``auto`` (the default) with a ``range`` given, bounds the joint by the range (a
+    hinge's in the compiler's angle unit); otherwise it is unbounded."""
+    degrees = _degrees(root)
+    kinds = _joint_attribute(root, "type")
+    ranges = _joint_attribute(root, "range")
+    limited = _joint_attribute(root, "limited")
+    lower, upper = model.lowerPositionLimit.copy(), model.upperPositionLimit.copy()
+    for name, kind in kinds.items():
+        kind = kind or "hinge"
+        if kind not in ("hinge", "slide") or not model.existJointName(name):
+            continue
+        q = model.joints[model.getJointId(name)].idx_q
+        flag = (limited[name] or "auto").strip().lower()
+        text = ranges[name]
+        bounded = flag == "true" or (flag == "auto" and text is not None)
+        try:
+            values = [float(v) for v in text.split()] if bounded and text is not None else []
+        except ValueError:
+            raise ModelFormatError(
+                f"{where}: joint {name!r}: range {text!r} is not two numbers"
+            ) from None
+        if len(values) == 2:
+            scale = math.pi / 180.0 if degrees and kind == "hinge" else 1.0
+            lower[q], upper[q] = values[0] * scale, values[1] * scale
+        else:
+            lower[q], upper[q] = -math.inf, math.inf
+    model.lowerPositionLimit, model.upperPositionLimit = lower, upper
 
 
 #: The numeric attributes of the elements Pinocchio's parser reads, and how many numbers
@@ -589,8 +651,7 @@ def _joint_of(model: pin.Model, name: str, line: str):
 
 
 def _couplings(model: pin.Model, root: etree._Element, where: str) -> tuple[JointCoupling, ...]:
-    angles = [c.get("angle") for c in root.iterfind("compiler") if c.get("angle")]
-    degrees = (angles[-1] if angles else "degree") != "radian"  # MuJoCo's default: degree
+    degrees = _degrees(root)
     default_ref = [j for d in root.iter("default") for j in d.iterfind("joint") if j.get("ref")]
     out = []
     for element in root.iterfind("equality/joint"):
@@ -693,7 +754,7 @@ def _ref(root: etree._Element, name: str, degrees: bool, line: str) -> float:
         value = float(text)
     except ValueError:
         raise ModelFormatError(f"{line}: joint {name!r} has ref={text!r}, not a number") from None
-    hinge = joint.get("type", "hinge") == "hinge"
+    hinge = (_joint_attribute(root, "type").get(name) or "hinge") == "hinge"
     return math.radians(value) if degrees and hinge else value
 
 
@@ -747,10 +808,12 @@ def _tendon_joint(
     root: etree._Element, actuator: etree._Element, couplings: Sequence[JointCoupling], where: str
 ) -> str:
     """The joint an actuator on a ``<fixed>`` tendon drives: the tendon's one joint that
-    every other joint of it follows by a joint equality (a gripper's ``split`` tendon over
-    two coupled fingers). Its length is then a fixed multiple of that joint's value, and
-    the motor is the joint (its value [rad or m], not the tendon's length). Anything else
-    (a spatial tendon, joints the equalities leave independent) is refused."""
+    every other joint of it follows by joint equalities, directly (a gripper's ``split``
+    tendon over two coupled fingers) or through a chain of them (Stretch 3's telescopic
+    arm: l0 = l1, l1 = l2, l2 = l3). Its length is then an affine function of that
+    joint's value, and the motor is the joint (its value [rad or m], not the tendon's
+    length). Anything else (a spatial tendon, joints the equalities leave independent)
+    is refused."""
     name = actuator.get("tendon")
     line = f"{_source(actuator, where)}: <actuator><{actuator.tag}> drives tendon {name!r}"
     fixed = next((t for t in root.iterfind("tendon/fixed") if t.get("name") == name), None)
@@ -763,8 +826,27 @@ def _tendon_joint(
         followers = {c.follower for c in couplings}
         led = [j for j in led if j not in followers]
     if len(led) != 1:
+        led = _chain_leader(joints, couplings)
+    if len(led) != 1:
         raise ModelFormatError(
             f"{line}, whose joints {joints} are not all coupled to one of them by joint "
             "equalities; rsrkit's motors are joints"
         )
     return str(led[0])
+
+
+def _chain_leader(joints: Sequence[str], couplings: Sequence[JointCoupling]) -> list[str]:
+    """[the joint of ``joints`` that each of them follows through a chain of couplings
+    (follower -> leader, to a joint that follows none)], or [] when they do not all lead
+    back to one of them."""
+    leader = {c.follower: c.leader for c in couplings}
+    roots = set()
+    for joint in joints:
+        seen = {joint}
+        while joint in leader:
+            joint = leader[joint]
+            if joint in seen:  # couplings in a cycle: no joint leads
+                return []
+            seen.add(joint)
+        roots.add(joint)
+    return list(roots) if len(roots) == 1 and roots <= set(joints) else []
