@@ -465,3 +465,23 @@ def test_joint_limits_are_the_ones_mujoco_compiles(tmp_path, compiler, defaults,
         want = mj.jnt_range[j] if mj.jnt_limited[j] else (-np.inf, np.inf)
         got = (model.lowerPositionLimit[q], model.upperPositionLimit[q])
         np.testing.assert_allclose(got, want, rtol=1e-15, err_msg=name)
+
+
+@pytest.mark.parametrize(
+    "defaults, geom",
+    [
+        ("", '<geom type="sdf" mesh="m" size="0.1"/>'),
+        ('<default><default class="g"><geom type="hfield"/></default></default>',
+         '<geom class="g" size="0.1"/>'),
+    ],
+)  # fmt: skip
+def test_a_geom_pinocchio_cannot_build_is_named_with_its_line(tmp_path, defaults, geom):
+    """Pinocchio 4.1's parser stops at an sdf or hfield geom with "geomType does not
+    exist": the refusal names the geom's line and type (its class's too)."""
+    text = f"""<mujoco model="g">{defaults}<worldbody><body name="a">
+<joint name="h" axis="0 0 1"/>{_GEOM}
+{geom}</body></worldbody><actuator><motor joint="h"/></actuator></mujoco>"""
+    path = tmp_path / "g.xml"
+    path.write_text(text)
+    with pytest.raises(ModelFormatError, match=r"g.xml: line 3: <geom type='(sdf|hfield)'>"):
+        rsrkit.load(path)

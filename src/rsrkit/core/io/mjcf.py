@@ -107,6 +107,7 @@ def load_mjcf(
     included = _inline_includes(root, roots, path.parent, where)
     _check_equalities(root, where)
     _check_numbers(root, where)
+    _check_geoms(root, where)
     _check_files(root, roots, path.parent, where)
     # Pinocchio names the meshes' files relative to the path it is given: an absolute one,
     # so that they are found whatever the working folder is later
@@ -267,14 +268,16 @@ def _default_joint_pos(root: etree._Element) -> dict[str, str | None]:
     return given if any(given.values()) else {}
 
 
-def _class_values(root: etree._Element, attribute: str) -> dict[str, str | None]:
-    """The joint ``attribute`` each ``<default>`` class of ``root`` gives (a nested class
-    inherits its parent's), by class name (``main`` for the top one)."""
+def _class_values(
+    root: etree._Element, attribute: str, tag: str = "joint"
+) -> dict[str, str | None]:
+    """The ``attribute`` each ``<default>`` class of ``root`` gives its ``tag`` elements (a
+    nested class inherits its parent's), by class name (``main`` for the top one)."""
     given: dict[str, str | None] = {}
 
     def classes(default: etree._Element, inherited: str | None) -> None:
-        joint = default.find("joint")
-        own = joint.get(attribute) if joint is not None else None
+        element = default.find(tag)
+        own = element.get(attribute) if element is not None else None
         value = own if own is not None else inherited
         given[default.get("class", "main")] = value
         for child in default.iterfind("default"):
@@ -285,20 +288,20 @@ def _class_values(root: etree._Element, attribute: str) -> dict[str, str | None]
     return given
 
 
-def _joints_with_classes(root: etree._Element) -> Iterator[tuple[etree._Element, str]]:
-    """Every ``<joint>`` of the worldbody's bodies and its class by MuJoCo's rule: the
-    joint's ``class``, else the nearest enclosing body's ``childclass``, else ``main``."""
+def _with_classes(root: etree._Element, tag: str = "joint") -> Iterator[tuple[etree._Element, str]]:
+    """Every ``tag`` element of the worldbody and its bodies, and its class by MuJoCo's
+    rule: the element's ``class``, else the nearest enclosing body's ``childclass``, else
+    ``main``."""
 
     def bodies(body: etree._Element, childclass: str | None):
         childclass = body.get("childclass", childclass)
-        for joint in body.iterfind("joint"):
-            yield joint, joint.get("class", childclass or "main")
+        for element in body.iterfind(tag):
+            yield element, element.get("class", childclass or "main")
         for child in body.iterfind("body"):
             yield from bodies(child, childclass)
 
     for world in root.iterfind("worldbody"):
-        for body in world.iterfind("body"):
-            yield from bodies(body, None)
+        yield from bodies(world, None)
 
 
 def _joint_attribute(root: etree._Element, attribute: str) -> dict[str, str | None]:
@@ -307,7 +310,7 @@ def _joint_attribute(root: etree._Element, attribute: str) -> dict[str, str | No
     given = _class_values(root, attribute)
     return {
         joint.get("name", ""): joint.get(attribute, given.get(cls))
-        for joint, cls in _joints_with_classes(root)
+        for joint, cls in _with_classes(root)
         if joint.get("name")
     }
 
@@ -364,16 +367,34 @@ def _source(element: etree._Element, where: str) -> str:
 
 def _write_default_joint_pos(root: etree._Element) -> bool:
     """Write on every ``<joint>`` of the bodies without a ``pos`` of its own the one its
-    ``<default>`` class gives, by MuJoCo's rule ([`_joints_with_classes`][]; a nested
+    ``<default>`` class gives, by MuJoCo's rule ([`_with_classes`][]; a nested
     class inherits its parent's value); whether any was written."""
     given = _default_joint_pos(root)
     changed = False
-    for joint, cls in _joints_with_classes(root):
+    for joint, cls in _with_classes(root):
         pos = given.get(cls)
         if joint.get("pos") is None and pos is not None:
             joint.set("pos", pos)
             changed = True
     return changed
+
+
+#: The ``<geom>`` types Pinocchio 4.1's MJCF parser builds (it stops at ``hfield`` and
+#: ``sdf`` with "geomType does not exist", naming neither the geom nor its type).
+_GEOM_TYPES = ("plane", "sphere", "capsule", "ellipsoid", "cylinder", "box", "mesh")
+
+
+def _check_geoms(root: etree._Element, where: str) -> None:
+    """Refuse, naming it, a geom whose type (its own or its class's; ``sphere`` by
+    default) Pinocchio's parser cannot build."""
+    given = _class_values(root, "type", "geom")
+    for geom, cls in _with_classes(root, "geom"):
+        kind = geom.get("type", given.get(cls)) or "sphere"
+        if kind not in _GEOM_TYPES:
+            raise ModelFormatError(
+                f"{_source(geom, where)}: <geom type={kind!r}> cannot be read: Pinocchio's "
+                f"MJCF parser builds {', '.join(_GEOM_TYPES)} geoms"
+            )
 
 
 def _degrees(root: etree._Element) -> bool:
