@@ -141,11 +141,49 @@ COLLADA = """<?xml version="1.0" encoding="utf-8"?>
 """
 
 
-@pytest.mark.parametrize("texture", ["/etc/passwd", "../../secret.png", "file:///etc/passwd"])
+@pytest.mark.parametrize("texture", ["/etc/passwd", "../../secret.png"])
 def test_a_collada_texture_outside_the_folder_is_refused(tmp_path, texture):
     (tmp_path / "secret.png").write_bytes(b"\x89PNG secret")
     folder = _with_mesh(_folder(tmp_path), "part.dae")
     (folder / "part.dae").write_text(COLLADA.format(texture=texture))
+    with pytest.raises(ModelFormatError, match=r"texture of part.dae.*outside"):
+        rsrkit.load(folder)
+
+
+@pytest.mark.parametrize(
+    "texture, words",
+    [
+        # Pinocchio's viewer reads the text as written: "skin.png " is the link below
+        ("skin.png ", "not a plain file path"),
+        (" skin.png", "not a plain file path"),
+        ("file:///etc/passwd", "not a plain file path"),
+    ],
+)
+def test_a_collada_texture_the_viewer_would_read_otherwise_is_refused(tmp_path, texture, words):
+    """What is checked is what Pinocchio's MeshcatVisualizer reads (the text unstripped,
+    from the file's folder): a name with spaces around it, here a link to a file outside,
+    or a URI, is refused, where the check had read it stripped."""
+    (tmp_path / "secret.png").write_bytes(b"\x89PNG secret")
+    folder = _with_mesh(_folder(tmp_path), "part.dae")
+    (folder / "skin.png").write_bytes(b"\x89PNG")
+    (folder / "skin.png ").symlink_to(tmp_path / "secret.png")
+    (folder / "part.dae").write_text(COLLADA.format(texture=texture))
+    with pytest.raises(ModelFormatError, match=rf"texture of part.dae: <init_from> .*{words}"):
+        rsrkit.load(folder)
+
+
+def test_every_init_from_element_the_viewer_reads_is_checked(tmp_path):
+    """Pinocchio's viewer takes every library_images element whose tag contains init_from
+    (an <init_from_backup> too): one naming a file outside is refused."""
+    (tmp_path / "secret.png").write_bytes(b"\x89PNG secret")
+    folder = _with_mesh(_folder(tmp_path), "part.dae")
+    text = COLLADA.format(texture="skin.png").replace(
+        "</image>",
+        f"</image><image id='b'><init_from_backup>{tmp_path / 'secret.png'}"
+        "</init_from_backup></image>",
+    )
+    (folder / "part.dae").write_text(text)
+    (folder / "skin.png").write_bytes(b"\x89PNG")
     with pytest.raises(ModelFormatError, match=r"texture of part.dae.*outside"):
         rsrkit.load(folder)
 

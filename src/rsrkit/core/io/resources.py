@@ -235,23 +235,43 @@ def is_mesh(obj: pin.GeometryObject) -> bool:
     return kind.startswith("BVHModel") or kind.startswith("Convex")
 
 
+#: The Collada 1.4 namespace, the only one Pinocchio's viewer looks for textures in.
+_COLLADA_14 = "{http://www.collada.org/2005/11/COLLADASchema}"
+
+
 def dae_textures(dae: Path, roots: ResourceRoots, where: str) -> list[Path]:
-    """The texture images a Collada file names (``library_images``' ``init_from``), each
-    checked by the same rule; the viewer embeds them in pages."""
+    """The texture images a Collada file names (``library_images``' ``init_from`` and
+    ``ref``), each checked by the same rule; the viewer embeds them in pages.
+
+    Pinocchio's ``MeshcatVisualizer`` reads its own list, which must be the one checked:
+    every element whose tag contains ``init_from`` in the file's first Collada 1.4
+    ``library_images``, its text taken as written (not stripped, no ``file://``), from
+    the file's folder. Such a text that this rule would read otherwise (surrounding
+    spaces, a URI, none) is refused, so that what is checked is what is read."""
     try:
         root = read_xml_file(dae, MAX_RESOURCE_BYTES, "Collada file", huge_text=True)
     except ModelFormatError as exc:
         raise ModelFormatError(f"{where}: not a readable Collada file: {exc}") from None
+    here = f"{where} texture of {dae.name}"
+    read_by_viewer = root.find(_COLLADA_14 + "library_images")
+    for e in read_by_viewer.iter() if read_by_viewer is not None else ():
+        text = e.text
+        if "init_from" in str(e.tag) and (text is None or text != text.strip() or "://" in text):
+            raise ModelFormatError(
+                f"{here}: <{str(e.tag).rsplit('}', 1)[-1]}> {text!r} is not a plain file path: "
+                "Pinocchio's viewer reads it as written, from the file's folder (write the "
+                "path alone, without spaces around it or a scheme)"
+            )
     out = []
     for lib in root.iter():
         if not str(lib.tag).endswith("library_images"):
             continue
         for e in lib.iter():
             tag = str(e.tag)
-            if (tag.endswith("init_from") or tag.endswith("}ref") or tag == "ref") and (
+            if ("init_from" in tag or tag.endswith("}ref") or tag == "ref") and (
                 e.text and e.text.strip()
             ):
-                out.append(roots.locate(e.text, f"{where} texture of {dae.name}", dae.parent))
+                out.append(roots.locate(e.text, here, dae.parent))
     return out
 
 
