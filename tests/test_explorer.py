@@ -299,6 +299,25 @@ def test_a_typed_value_beyond_a_limit_is_clamped_and_said_and_each_tab_is_its_ow
         other.close()
 
 
+@pytest.mark.parametrize("typed", ["", "1e999"])
+def test_a_typed_entry_that_is_no_number_is_put_back_and_not_sent(
+    page, double_explorer, double, typed
+):
+    """Emptying a motor's box (a word typed there reads as empty), or typing 1e999, puts
+    its value back and sends nothing: Number("") is 0, and the page had moved that motor
+    to 0."""
+    _open(page, double_explorer.url, double)
+    start = _state(page)
+    shown = page.input_value("#motor-1-value")
+    page.fill("#motor-1-value", typed)
+    page.press("#motor-1-value", "Tab")
+    assert page.input_value("#motor-1-value") == shown
+    page.wait_for_timeout(300)  # a request would have been answered by now
+    after = _state(page)
+    assert after["seq"] == start["seq"] and after["motors"] == start["motors"]
+    assert page.evaluate("() => explorer.inflight === null && explorer.pending === null")
+
+
 def test_ctrl_c_stops_the_explorer_and_frees_its_port(double_explorer):
     _stop_and_check_gone(double_explorer, signal.SIGINT, 130)
 

@@ -175,3 +175,27 @@ def test_the_analysis_reports_every_end_effector_and_what_a_flag_means(double):
     flagged = replace(moved, singular=("constraint", "forward"))
     assert list(flagged.meaning) == ["constraint", "forward"]
     assert "loops' Jacobian loses rank" in flagged.as_json()["meaning"]["constraint"]
+
+
+@pytest.mark.parametrize("number", ["\u00b2", "1" * 5000, "-1", " 1"])
+def test_a_tab_number_that_is_no_plain_number_is_no_tab(double, number):
+    """``/state?tab=`` and ``/ws?mirror=`` with a superscript digit (str.isdigit accepts
+    it, int() does not) or 5 000 digits (past int's limit): 404 and the page's "no tab"
+    closing message, where the server answered 500 with a traceback."""
+    from urllib.parse import quote
+
+    from tornado.httpclient import AsyncHTTPClient, HTTPClientError
+
+    async def ask(server: ExplorerServer) -> None:
+        with pytest.raises(HTTPClientError) as caught:
+            await AsyncHTTPClient().fetch(
+                f"http://127.0.0.1:{server.port}/state?tab={quote(number)}",
+                request_timeout=TIMEOUT,
+            )
+        assert caught.value.code == 404
+        socket = await _connect(server.port, f"/ws?mirror={quote(number)}")
+        closed = await _next(socket, "closed")
+        assert "no tab" in closed["message"]
+
+    with ExplorerServer(double.copy()) as server:
+        asyncio.run(ask(server))

@@ -503,3 +503,28 @@ def test_explore_on_every_interface_only_when_named_and_warned(monkeypatch, caps
         "rsrkit explore: warning: listening on every interface (--host 0.0.0.0): anyone who "
         "can reach this machine on that port can read and drive the server"
     ]
+
+
+def test_export_html_on_every_interface_warns_like_view_and_explore(monkeypatch, tmp_path, capsys):
+    """``export-html --host 0.0.0.0``: the page's meshcat server gets the checked host and
+    the command warns in one line, as view and explore do (it said nothing). The page
+    builder is replaced here, so that no server listens on every interface."""
+    from rsrkit.viz import html_export
+
+    hosts: list[str] = []
+
+    def record(mech, out, *args, host, **kwargs):
+        hosts.append(host)
+        return out
+
+    monkeypatch.setattr(html_export, "export_html", record)
+    out = tmp_path / "page.html"
+    assert (
+        main(["export-html", "--mechanism", "single", "--out", str(out), "--host", "0.0.0.0"]) == 0
+    )
+    assert hosts == ["0.0.0.0"]
+    warnings = [line for line in capsys.readouterr().err.splitlines() if "warning" in line]
+    assert warnings == [
+        "rsrkit export-html: warning: listening on every interface (--host 0.0.0.0): anyone "
+        "who can reach this machine on that port can read and drive the server"
+    ]

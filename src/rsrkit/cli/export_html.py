@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 
 from ._robot import mechanism
 from .configurations import screw_axes, shown_configurations
@@ -39,9 +40,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from .._compat.meshcat import check_viewer_host
+    from .._hosts import exposure_warning
     from ..viz.html_export import export_html  # meshcat is imported on use: faster CLI start
 
-    check_viewer_host(args.host)  # the page's meshcat server: a bad host fails before loading
+    host = check_viewer_host(args.host)  # the page's meshcat server: a bad host fails first
+    warning = exposure_warning(host)
+    if warning:
+        print(f"rsrkit export-html: {warning}", file=sys.stderr, flush=True)
     mech = mechanism(args)
     q, frames = shown_configurations(args, mech)
     screws = screw_axes(args, mech, q)
@@ -49,9 +54,9 @@ def run(args: argparse.Namespace) -> int:
         # The axes move with the mechanism: computed at every frame of the animation.
         per_frame = [screw_axes(args, mech, f) for f in frames] if screws else None
         path = export_html(
-            mech, args.out, configurations=frames, host=args.host, frame_screws=per_frame
+            mech, args.out, configurations=frames, host=host, frame_screws=per_frame
         )
     else:
-        path = export_html(mech, args.out, q, screws=screws, host=args.host)
+        path = export_html(mech, args.out, q, screws=screws, host=host)
     print(path)
     return 0

@@ -23,6 +23,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import json
+import re
 import signal
 import threading
 from concurrent.futures import Future, ThreadPoolExecutor
@@ -50,6 +51,9 @@ __all__ = ["ANALYSIS_DELAY", "MAX_TABS", "ExplorerServer"]
 ANALYSIS_DELAY = 0.15
 #: Most browser tabs served at once, each with its own session (besides tab 0).
 MAX_TABS = 8
+#: A tab number in a request (``?tab=N``, ``?mirror=N``): ASCII digits, a few of them
+#: (str.isdigit takes "²", and int() refuses it; a 5 000-digit one passes int's limit).
+_TAB_NUMBER = re.compile(r"[0-9]{1,6}")
 #: Signals that stop :meth:`ExplorerServer.serve` (run from the main thread).
 _STOP_SIGNALS = tuple(
     getattr(signal, n) for n in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, n)
@@ -230,7 +234,7 @@ class ExplorerServer:
                 tab = self._open_tab()
                 tab.driver = client
             else:
-                mirrored = self.tabs.get(int(mirror)) if mirror.isdigit() else None
+                mirrored = self.tabs.get(int(mirror)) if _TAB_NUMBER.fullmatch(mirror) else None
                 if mirrored is None:
                     raise ParameterError(
                         f"no tab {mirror!r} to mirror (tabs open: "
@@ -490,7 +494,7 @@ class _State(tornado.web.RequestHandler):
     def get(self) -> None:
         """``/state``: tab 0's readout; ``/state?tab=N``: tab N's."""
         number = self.get_query_argument("tab", "0")
-        tab = self.server.tabs.get(int(number)) if number.isdigit() else None
+        tab = self.server.tabs.get(int(number)) if _TAB_NUMBER.fullmatch(number) else None
         if tab is None:
             raise tornado.web.HTTPError(404, f"no tab {number!r}")
         self.set_header("Cache-Control", "no-store")

@@ -189,8 +189,15 @@ function setShown(s, value) {
 function shownValue(s) { return s.beyond === null ? Number(s.range.value) : s.beyond; }
 
 // A typed value outside a motor's limits: clamped to the limit, and the page says so.
+// An entry that is no finite number (empty, a word, 1e999) puts the shown value back and
+// is not sent: false (Number("") is 0, which would move the motor to 0).
 function typedMotor(ex, k, s, m) {
-  const typed = Number(s.box.value);
+  const text = s.box.value.trim();
+  const typed = Number(text);
+  if (text === "" || !Number.isFinite(typed)) {
+    s.box.value = shownValue(s).toFixed(2);
+    return false;
+  }
   const respected = m.limited && ex.controls.toggles.limits;
   const value = respected ? Math.min(Math.max(typed, s.lo), s.hi) : typed;
   const note = document.getElementById("clamped");
@@ -205,6 +212,7 @@ function typedMotor(ex, k, s, m) {
     note.hidden = true;
   }
   setShown(s, value);
+  return true;
 }
 
 function buildControls(ex, controls) {
@@ -217,7 +225,7 @@ function buildControls(ex, controls) {
       s.box.value = s.range.value; s.beyond = null; document.getElementById("clamped").hidden = true;
       sendMotors();
     });
-    s.box.addEventListener("change", () => { typedMotor(ex, k, s, m); sendMotors(); });
+    s.box.addEventListener("change", () => { if (typedMotor(ex, k, s, m)) sendMotors(); });
     s.range.addEventListener("pointerdown", () => { ex.dragging = true; });
     s.range.addEventListener("pointerup", () => { ex.dragging = false; resync(ex); });
     return s;
