@@ -69,6 +69,16 @@ def test_motors_in_degrees_and_a_payload_on_any_model(capsys):
     assert out["angles_in"] == "deg"
 
 
+def test_the_text_report_gives_the_motors_in_si_with_their_unit(capsys):
+    """Typed in degrees, the text report's motors are radians, and say so (they were bare
+    numbers beside the degrees typed)."""
+    assert main(["torques", "--mechanism", "double", "--motors", "40", "45", "50", "--deg"]) == 0
+    rows = [line.split() for line in capsys.readouterr().out.splitlines()[1:4]]
+    assert [r[0] for r in rows] == ["l1_input_1", "l1_input_2", "l1_input_3"]
+    assert [r[2] for r in rows] == ["rad"] * 3
+    np.testing.assert_allclose([float(r[1]) for r in rows], np.radians([40, 45, 50]), atol=1e-6)
+
+
 def test_a_pose_file_with_velocities_and_accelerations(capsys, tmp_path):
     mech = rsrkit.load("rsr_single")
     names = mech.actuation.motors

@@ -230,18 +230,17 @@ def torques_report(
 ) -> str:
     """``rsrkit torques``: per pose, the motor values, torques and the loop forces (SI)."""
     names = mech.actuation.motors
-    effort = [
-        "torque {:+.6e} N m" if a else "force {:+.6e} N"
-        for a in angular_motors(mech.model, mech.actuation)
-    ]
+    angular = angular_motors(mech.model, mech.actuation)
+    effort = ["torque {:+.6e} N m" if a else "force {:+.6e} N" for a in angular]
+    position = ["rad" if a else "m" for a in angular]  # SI, whatever units were typed
     what = "torques along the motion" if moving else "gravity compensation"
     lines = [f"{mech.name}: {what}" + (f", payload {payload}" if payload else "")]
     width = max(len(n) for n in names)
     for k, (m, f) in enumerate(zip(motors, forces, strict=True)):
         if len(motors) > 1:
             lines.append(f"  pose {k}:")
-        for name, value, tau, unit in zip(names, m, f.torque, effort, strict=True):
-            lines.append(f"    {name:<{width}}  {value:+.6f}  " + unit.format(tau))
+        for name, value, at, tau, unit in zip(names, m, position, f.torque, effort, strict=True):
+            lines.append(f"    {name:<{width}}  {value:+.6f} {at:<3}  " + unit.format(tau))
         loads = [float(np.linalg.norm(v[:3])) for v in f.loop_forces]
         if loads:
             k_max = int(np.argmax(loads))
