@@ -442,13 +442,16 @@ _CLASS = '<default><default class="sl"><joint type="slide" range="-0.1 0.2"/></d
         ("", "", '<joint name="h" type="hinge" limited="false" range="-30 30"/>'),
         ("", "", '<joint name="h" type="hinge" limited="true" range="-30 40"/>'),
         ("", "", '<joint name="h" type="hinge" axis="0 0 1"/>'),
+        ("", "", '<joint name="h" type="hinge" ref="45" range="-30 60"/>'),
+        ("", "", '<joint name="s" type="slide" ref="0.05" range="-0.1 0.2"/>'),
     ],
 )
 def test_joint_limits_are_the_ones_mujoco_compiles(tmp_path, compiler, defaults, joints):
     """A slide's range is metres whatever the compiler's angle unit, limited="false" lifts
     a range, and a default class's range and type count: the model's limits are MuJoCo's
     (jnt_range where jnt_limited, else none). Pinocchio 4.1 alone reads a slide's range
-    as degrees (0.2 m -> 0.0035 m) and keeps the range of limited="false"."""
+    as degrees (0.2 m -> 0.0035 m), keeps the range of limited="false" and shifts the
+    limits of a joint with a ref by -ref (Menagerie Cassie's knees were 0.785 rad off)."""
     mujoco = pytest.importorskip("mujoco")
     first = joints.split('name="')[1].split('"')[0]
     text = (

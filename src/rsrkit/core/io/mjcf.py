@@ -406,9 +406,11 @@ def _degrees(root: etree._Element) -> bool:
 
 def _mujoco_limits(root: etree._Element, model: pin.Model, where: str) -> None:
     """Give every hinge and slide joint of ``model`` the limits MuJoCo gives it. Pinocchio
-    4.1's parser misreads two cases, worked around here only: a slide's ``range`` under
-    ``angle="degree"`` is converted as if it were an angle (0.2 m became 0.0035 m), and
-    ``limited="false"`` keeps the range as limits. MuJoCo's rule: ``limited`` true, or
+    4.1's parser misreads three cases, worked around here only: a slide's ``range`` under
+    ``angle="degree"`` is converted as if it were an angle (0.2 m became 0.0035 m),
+    ``limited="false"`` keeps the range as limits, and a joint with a ``ref`` has its
+    limits shifted by -ref (its q is MuJoCo's qpos, which the range bounds: Menagerie
+    Cassie's knees were 0.785 rad off). MuJoCo's rule: ``limited`` true, or
     ``auto`` (the default) with a ``range`` given, bounds the joint by the range (a
     hinge's in the compiler's angle unit); otherwise it is unbounded."""
     degrees = _degrees(root)
