@@ -13,6 +13,9 @@ import rsrkit
 from rsrkit.cli import main
 from rsrkit.errors import ModelFormatError
 
+from .test_corpus_mjcf import EXPECTED as MJCF_CORPUS
+from .test_corpus_mjcf import MJCF as MJCF_DIR
+
 # Ground pivots O2 = (0, 0), O4 = (D, 0); the crank points along +y at q = 0; the coupler
 # point B is the anchor, given in the coupler's frame (at the crank tip A = (0, A_LEN)).
 A_LEN, D = 0.1, 0.3
@@ -488,3 +491,28 @@ def test_a_geom_pinocchio_cannot_build_is_named_with_its_line(tmp_path, defaults
     path.write_text(text)
     with pytest.raises(ModelFormatError, match=r"g.xml: line 3: <geom type='(sdf|hfield)'>"):
         rsrkit.load(path)
+
+
+@pytest.mark.parametrize("name", sorted(MJCF_CORPUS))
+def test_the_corpus_robots_have_mujocos_joint_limits(name):
+    """Every MJCF robot of the corpus: each hinge's and slide's limits are MuJoCo's
+    jnt_range (unbounded where not jnt_limited). Menagerie Cassie's knees and tarsi were
+    0.785 rad off (Pinocchio shifts a joint's limits by its ref)."""
+    mujoco = pytest.importorskip("mujoco")
+    path = MJCF_DIR / name / MJCF_CORPUS[name]["file"]
+    mj = mujoco.MjModel.from_xml_path(str(path))
+    model = rsrkit.load(path, respect_limits=False).closed_loop.model
+    checked = 0
+    for j in range(mj.njnt):
+        if mj.jnt_type[j] not in (
+            int(mujoco.mjtJoint.mjJNT_HINGE),
+            int(mujoco.mjtJoint.mjJNT_SLIDE),
+        ):
+            continue
+        joint = mujoco.mj_id2name(mj, mujoco.mjtObj.mjOBJ_JOINT, j)
+        q = model.joints[model.getJointId(joint)].idx_q
+        want = mj.jnt_range[j] if mj.jnt_limited[j] else (-np.inf, np.inf)
+        got = (model.lowerPositionLimit[q], model.upperPositionLimit[q])
+        np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-15, err_msg=joint)
+        checked += 1
+    assert checked > 0
