@@ -121,3 +121,50 @@ def test_a_solution_of_another_mechanism_is_no_warm_start(path):
     target = double.forward_kinematics(home).frames[double.end_effectors[0]]
     with pytest.raises(ParameterError, match=match):
         double.inverse_kinematics({double.end_effectors[0]: target.translation}, q0=foreign)
+
+
+@pytest.fixture(scope="module")
+def cassie_v2():
+    return rsrkit.load("cassie_v2")
+
+
+def _crank_rods(mech, q: np.ndarray) -> np.ndarray:
+    names = [
+        f"{s}-{j}" for s in ("left", "right") for j in ("tarsus-crank-joint", "crank-rod-joint")
+    ]
+    return q[[mech.model.joints[mech.model.getJointId(n)].idx_q for n in names]]
+
+
+def _chain(mech, target: np.ndarray, steps: int = 40):
+    home, sol = mech.motor_values(mech.q0), None
+    for k in range(1, steps + 1):
+        sol = mech.forward_kinematics(home + (target - home) * k / steps, q0=sol)
+    return sol
+
+
+def test_a_robot_without_an_orientation_keeps_home_s_foot_crank_branch(cassie_v2, path):
+    """cassie_v2's passive block has no orientation to keep (its springs turn its spaces):
+    a cold call keeps home's branch of each foot's crank and rod, as a chain of 40 warm
+    steps does. Its 0.15 rad foot step from home had closed the right crank at -0.126 on
+    the other branch, 0.26 from the chain's +0.131, and 2 of 17 seeded settings within
+    0.2 rad of home were there."""
+    home = cassie_v2.motor_values(cassie_v2.q0)
+    feet = home.copy()
+    feet[[4, 9]] += 0.15
+    np.testing.assert_allclose(
+        _crank_rods(cassie_v2, cassie_v2.forward_kinematics(feet).q),
+        _crank_rods(cassie_v2, _chain(cassie_v2, feet).q),
+        atol=1e-4,
+    )
+    rng, compared = np.random.default_rng(0), 0
+    for _ in range(30):
+        target = np.clip(home + rng.uniform(-0.2, 0.2, home.size), *cassie_v2.motor_bounds)
+        try:
+            chain = _chain(cassie_v2, target)
+        except rsrkit.RsrkitError:  # the path passes a singularity: no reference there
+            continue
+        cold = cassie_v2.forward_kinematics(target)
+        gap = np.max(np.abs(_crank_rods(cassie_v2, cold.q) - _crank_rods(cassie_v2, chain.q)))
+        assert gap < 1e-4, (target, gap)
+        compared += 1
+    assert compared >= 15

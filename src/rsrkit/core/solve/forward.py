@@ -63,6 +63,8 @@ if TYPE_CHECKING:
 
 __all__ = [
     "ANY",
+    "BEND_FLOOR",
+    "BEND_RATIO",
     "CONTINUATION_STEP",
     "SINGULAR_RCOND",
     "ForwardSolution",
@@ -95,6 +97,17 @@ PATH_TOLERANCE = 1e-9
 #: closure, so the answer is found by continuation instead (a guard for robots without
 #: a mode classifier, where the answer could otherwise silently change assembly mode).
 JUMP_LIMIT = 0.5
+#: For a robot whose passive block has no orientation to keep (the start's sign is 0: no
+#: classifier, and a block whose spaces turn, such as Cassie's springs), a solve whose
+#: correction from its prediction is more than BEND_RATIO times its motor step is not
+#: trusted to keep the start's branch: the closure bends too much over that step. Shorter
+#: steps follow (the correction shrinks with the square of the step). cassie_v2's 0.15
+#: rad foot step from home closed on the other branch of the foot crank, 0.13 from its
+#: prediction; the 40-step chain it must equal takes 0.03 rad steps. Corrections up to
+#: BEND_FLOOR always pass: a start closed only to its tolerance is corrected too, by more
+#: near a singularity (1.2e-4 over a 1.5e-5 step of cassie_v2 at rcond 2e-7).
+BEND_RATIO = 0.25
+BEND_FLOOR = 0.01
 #: A warm start's first-order prediction gives way to the family's closed form when the
 #: two agree within this [rad, or mechanism sizes for translations]: the closed form is
 #: then on the start's branch (two branches meet only at a singularity), and a warm call
@@ -254,9 +267,11 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
         if seeded:
             guess = closed_form
         # without a classifier, only a short step from the start's tangent keeps its branch
-        distant = "" if seeded or requested is not None else _distant(cl, step)
+        trusted = seeded or requested is not None  # the family's closed form, or its modes
+        distant = "" if trusted else _distant(cl, step)
+        span = 0.0 if trusted else _span(cl, step)
         first = _correct(cl, guess, target, tolerance, max_iter)
-        judged = _judge(cl, first, requested, start_sign, check_singularity, guess, distant)
+        judged = _judge(cl, first, requested, start_sign, check_singularity, guess, distant, span)
         iterations = judged.result.iterations
         failures = [judged]
         origins: list[np.ndarray] = []
@@ -416,10 +431,12 @@ def _judge(
     check_singularity: bool,
     guess: np.ndarray | None = None,
     distant: str = "",
+    span: float = 0.0,
 ) -> _Judged:
     """Checks of one corrector result, in the order a user cares about (``guess``: the
     prediction it started from, for the jump guard; ``distant``: why its branch cannot be
-    trusted (a motor step too long, _distant), or "")."""
+    trusted (a motor step too long, _distant), or ""; ``span``: the motor step it solved
+    over, for the bend guard of robots without an orientation, or 0 for none)."""
     q = result.q
     base = _analyse(cl, q, result.jacobian)
     mode = cl.family.assembly_mode(q)
@@ -436,6 +453,18 @@ def _judge(
     elif requested is None and guess is not None and _jump(cl, guess, q) > JUMP_LIMIT:
         problem = "branch"
         detail = f"the solve moved {_jump(cl, guess, q):.3g} away from its prediction"
+    elif (
+        requested is None
+        and not start_sign
+        and span > 0.0
+        and guess is not None
+        and (_jump(cl, guess, q) > max(BEND_RATIO * span, BEND_FLOOR))
+    ):
+        problem = "branch"
+        detail = (
+            f"the solve moved {_jump(cl, guess, q):.3g} away from its prediction over a motor "
+            f"step of {span:.3g}, with no orientation of the passive block to keep"
+        )
     elif requested is None and distant:
         problem, detail = "branch", distant
     elif check_singularity and base.rcond < cl.singular_rcond:
@@ -537,7 +566,9 @@ def _continuation(
         result = _correct(cl, guess, goal, tol if last else path_tol, max_iter)
         spent += result.iterations
         # Intermediate steps must stay regular even when the caller does not check.
-        judged = _judge(cl, result, requested, sign, check_singularity or not last, guess)
+        judged = _judge(
+            cl, result, requested, sign, check_singularity or not last, guess, span=_span(cl, step)
+        )
         if not judged.ok:
             halvings += 1
             if halvings > MAX_HALVINGS:

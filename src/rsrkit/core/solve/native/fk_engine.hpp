@@ -59,6 +59,8 @@ using IndexVector = std::vector<Index>;
 constexpr double POLISH_RCOND = 1e-2;
 constexpr double CLOSURE_FLOOR = 1e-15;
 constexpr double JUMP_LIMIT = 0.5;
+constexpr double BEND_RATIO = 0.25;  // forward.py's BEND_RATIO and BEND_FLOOR
+constexpr double BEND_FLOOR = 0.01;
 constexpr double PREDICTION_AGREEMENT = 1e-2;
 constexpr double ARMIJO = 1e-4;
 constexpr double MIN_STEP = 1e-3;
@@ -1208,10 +1210,11 @@ class Engine {
 
   // _judge: the checks of one corrector result, in Python's order.
   // `distant`: the motor step from the start is too long to trust a direct solve's branch
-  // (forward.py's _distant).
+  // (forward.py's _distant); `span`: the motor step solved over, for the bend guard of a
+  // start without an orientation (0: none).
   void judge(Workspace &w, Judged &j, int requested, int start_sign, bool check_singularity,
              const VectorXd *guess, MatrixXd &tangent, bool with_tangent = true,
-             bool distant = false) const {
+             bool distant = false, double span = 0.0) const {
     analyse(w, tangent, j.rcond, j.sign, with_tangent);
     j.mode = mode_of(w.q);
     j.within = within_limits(w.q);
@@ -1225,6 +1228,9 @@ class Engine {
     else if (requested == START_BRANCH && start_sign && j.sign && j.sign != start_sign)
       j.problem = BRANCH;
     else if (requested == START_BRANCH && guess != nullptr && jump(w, *guess, w.q) > JUMP_LIMIT)
+      j.problem = BRANCH;
+    else if (requested == START_BRANCH && !start_sign && span > 0.0 && guess != nullptr &&
+             jump(w, *guess, w.q) > std::max(BEND_RATIO * span, BEND_FLOOR))
       j.problem = BRANCH;
     else if (requested == START_BRANCH && distant)
       j.problem = BRANCH;
@@ -1332,12 +1338,13 @@ class Engine {
         closed_form = closed_form_guess(w);
     }
     // without a classifier, only a short step from the start's tangent keeps its branch
-    const bool distant =
-        req.requested == START_BRANCH && !closed_form && motor_span(w.step) > CONTINUATION_STEP;
+    const bool trusted = req.requested != START_BRANCH || closed_form;
+    const double span = trusted ? 0.0 : motor_span(w.step);
+    const bool distant = span > CONTINUATION_STEP;
     held_values(w.target, w.held);
     Judged j = correct(w, w.q_guess, tol, req.max_iter);
     judge(w, j, req.requested, start_sign, req.check_singularity, &w.q_guess, w.tangent,
-          req.answer_tangent, distant);
+          req.answer_tangent, distant, span);
     w.out = j;
     if (j.problem != OK) {
       // Continuation along the straight motor path from the start, then from home
@@ -1438,7 +1445,8 @@ class Engine {
       Judged step = correct(w, w.path_guess, last ? tol : path_tol, max_iter);
       spent += step.iterations;
       // Intermediate steps must stay regular even when the caller does not check.
-      judge(w, step, requested, sign, check_singularity || !last, &w.path_guess, w.tangent);
+      judge(w, step, requested, sign, check_singularity || !last, &w.path_guess, w.tangent, true,
+            false, motor_span(w.path_values));
       if (step.problem != OK) {
         if (++halvings > MAX_HALVINGS) return step;
         h *= 0.5;
