@@ -215,3 +215,14 @@ def test_a_prismatic_motor_reports_a_force_in_newtons(capsys, tmp_path):
     for line, force in zip(lines, out["poses"][0]["torque"], strict=True):
         assert line.endswith(" N") and "force" in line and "torque" not in line
         assert float(line.split("force")[1].split()[0]) == pytest.approx(force, rel=1e-6)
+
+
+def test_the_singularity_threshold_is_the_models_own():
+    """Cassie loads with singular_rcond 1e-8 (its home is at 1.3e-7, which FK accepts):
+    inverse dynamics judges the same pose by the same threshold, and names the real cause
+    (gravity loads its free rotors), where it said "forward singularity ... < 1e-06"."""
+    cassie = rsrkit.load("cassie")
+    sol = cassie.forward_kinematics(cassie.motor_values(cassie.q0))
+    assert cassie.closed_loop.singular_rcond < sol.rcond < 1e-6
+    with pytest.raises(rsrkit.UnderactuatedError):
+        gravity_compensation(cassie, sol.q)

@@ -43,7 +43,7 @@ from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..model.configuration import check_closed, check_configuration, check_frames
 from ..solve import structure
 from ..solve.conditioning import analyse_passive, passive_rank
-from ..solve.forward import SINGULAR_RCOND, ForwardSolution, forward_kinematics
+from ..solve.forward import ForwardSolution, forward_kinematics
 from ..solve.options import FKOptions
 
 __all__ = [
@@ -346,10 +346,10 @@ def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singu
     unbalanced = float(np.abs(r).max(initial=0.0))
     balanced = unbalanced <= tol * max(size, 1e-300) or unbalanced == 0.0
     analysis = analyse_passive(block, weighted, nv)
-    if check_singularity and analysis.rcond < SINGULAR_RCOND and block.passive_v.size:
+    if check_singularity and analysis.rcond < cl.singular_rcond and block.passive_v.size:
         raise SingularityError(
             f"{cl.name} is at a forward singularity (reciprocal condition "
-            f"{analysis.rcond:.2e} < {SINGULAR_RCOND:g}): the loop forces are unbounded",
+            f"{analysis.rcond:.2e} < {cl.singular_rcond:g}): the loop forces are unbounded",
             analysis.rcond,
         )
     if not balanced and raise_on_failure:
