@@ -516,3 +516,33 @@ def test_the_corpus_robots_have_mujocos_joint_limits(name):
         np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-15, err_msg=joint)
         checked += 1
     assert checked > 0
+
+
+@pytest.mark.parametrize("preset", ["paper", "paper_eq9"])
+def test_an_exported_stack_loads_at_its_keyframe_home_in_the_designed_mode(tmp_path, preset):
+    """rsrkit's MJCF export of the double layer, read back (and converted to a folder):
+    the home search starts from the file's home keyframe (else from MuJoCo's qpos0, the
+    hinges at their refs), so FK answers where the paper's closed form puts the top
+    platform. From Pinocchio's neutral (every hinge at 0,
+    singular) the search had closed in another mode, 8 cm off at random motors."""
+    from rsrkit.rsr.closed_form import design_poses
+
+    out = tmp_path / "double.xml"
+    args = ["export-mjcf", "--mechanism", "double", "--out", str(out)]
+    assert main(args + ([] if preset == "paper" else ["--preset", preset])) == 0
+    assert main(["convert", str(out), str(tmp_path / "folder")]) == 0
+    # without its keyframe, MuJoCo's qpos0 (every hinge at its ref) is the start
+    text = out.read_text(encoding="utf-8")
+    keyless = tmp_path / "keyless.xml"
+    keyless.write_text(text[: text.index("<keyframe>")] + text[text.index("</keyframe>") + 11 :])
+    design = rsrkit.load("rsr_double").design if preset == "paper" else None
+    if design is None:
+        design = rsrkit.build(rsrkit.PAPER_EQ9, layers=2).design
+    home = design.layer.home_input
+    rng = np.random.default_rng(2)
+    for mech in (rsrkit.load(out), rsrkit.load(tmp_path / "folder"), rsrkit.load(keyless)):
+        for beta in [np.full(3, home), *(home + rng.uniform(-0.2, 0.2, (5, 3)))]:
+            top = mech.forward_kinematics(beta, frames=["l2_platform"]).frames["l2_platform"]
+            paper = design_poses(design, beta).top
+            np.testing.assert_allclose(top.translation, paper.position[0], atol=1e-9)
+            np.testing.assert_allclose(top.rotation, paper.rotation[0], atol=1e-9)

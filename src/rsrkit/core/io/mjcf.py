@@ -29,6 +29,10 @@ inactive one, is refused: Pinocchio would drop the first and enforce the second)
   ``joint1`` of a joint equality leads it: ``joint2 = (joint1 - c0) / c1``); an actuator
   on a tendon, site or body is refused (rsrkit's motors are joints).
 
+The home search starts where MuJoCo places the model: its ``home`` keyframe, else its
+qpos0 (every hinge and slide at its ``ref``) ([`_mujoco_home`][]), not at Pinocchio's
+neutral configuration.
+
 A body with several joints, which Pinocchio's parser makes one composite joint, is split
 into a chain of one-dof joints named as the file names them ([`rsrkit.core.io.composite`][]):
 they can then be motors and couplings, as MuJoCo's actuators and equalities make them.
@@ -144,6 +148,7 @@ def load_mjcf(
         actuation,
         name=name or root.get("model") or path.stem,
         where=where,
+        home=_mujoco_home(root, model, where),
         source=path.parent,
         tolerance=tolerance,
         respect_limits=respect_limits,
@@ -395,6 +400,79 @@ def _check_geoms(root: etree._Element, where: str) -> None:
                 f"{_source(geom, where)}: <geom type={kind!r}> cannot be read: Pinocchio's "
                 f"MJCF parser builds {', '.join(_GEOM_TYPES)} geoms"
             )
+
+
+def _qpos_layout(root: etree._Element) -> list[tuple[etree._Element, int]]:
+    """Every joint of the worldbody's bodies (``<joint>`` and ``<freejoint>``) in MuJoCo's
+    qpos order, with its number of coordinates: body by body in the file's order (a
+    body's joints, then its children), free 7, ball 4, hinge and slide 1."""
+    kinds = _class_values(root, "type")
+    out: list[tuple[etree._Element, int]] = []
+
+    def bodies(body: etree._Element, childclass: str | None) -> None:
+        childclass = body.get("childclass", childclass)
+        for element in body:
+            if element.tag == "freejoint":
+                out.append((element, 7))
+            elif element.tag == "joint":
+                kind = element.get("type", kinds.get(element.get("class", childclass or "main")))
+                out.append((element, {"free": 7, "ball": 4}.get(kind or "hinge", 1)))
+        for child in body.iterfind("body"):
+            bodies(child, childclass)
+
+    for world in root.iterfind("worldbody"):
+        for body in world.iterfind("body"):
+            bodies(body, None)
+    return out
+
+
+def _mujoco_home(root: etree._Element, model: pin.Model, where: str) -> dict[str, float]:
+    """Where the home search starts, as MuJoCo places the model: the ``home`` keyframe's
+    qpos (a file exported by rsrkit has one), else MuJoCo's qpos0, each hinge and slide
+    at its ``ref`` (its own or its class's; a hinge's in the compiler's angle unit), by
+    joint name. Pinocchio's neutral configuration puts every joint at 0 instead, which
+    for a file written at a closed pose with ``ref`` is another configuration, and the
+    search could close in another assembly mode (rsrkit's own double-layer export did)."""
+    layout = _qpos_layout(root)
+    key = next((k for k in root.iterfind("keyframe/key") if k.get("name") == "home"), None)
+    values: dict[str, float] = {}
+    if key is not None and key.get("qpos") is not None:
+        try:
+            qpos = [float(v) for v in key.get("qpos", "").split()]
+        except ValueError:
+            qpos = []
+        if len(qpos) != sum(size for _, size in layout):
+            raise ModelFormatError(
+                f"{_source(key, where)}: <key name='home'> has {len(qpos)} qpos values; the "
+                f"model's joints have {sum(size for _, size in layout)} coordinates"
+            )
+        at = 0
+        for joint, size in layout:
+            if size == 1 and joint.get("name") and model.existJointName(joint.get("name")):
+                values[joint.get("name", "")] = qpos[at]
+            at += size
+        return values
+    degrees, kinds = _degrees(root), _joint_attribute(root, "type")
+    for name, ref in _joint_attribute(root, "ref").items():
+        if (
+            ref is None
+            or not model.existJointName(name)
+            or (kinds.get(name) or "hinge")
+            not in (
+                "hinge",
+                "slide",
+            )
+        ):
+            continue
+        try:
+            value = float(ref)
+        except ValueError:
+            raise ModelFormatError(
+                f"{where}: joint {name!r} has ref={ref!r}, not a number"
+            ) from None
+        hinge = (kinds.get(name) or "hinge") == "hinge"
+        values[name] = math.radians(value) if degrees and hinge else value
+    return values
 
 
 def _degrees(root: etree._Element) -> bool:
