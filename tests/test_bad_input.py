@@ -25,6 +25,23 @@ def test_impossible_dimensions(field, value):
         rsrkit.LayerParameters(**kwargs)
 
 
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        {"base_radius": 1e200, "link_length": 1e200, "home_input": 1.2},
+        {"base_radius": 1e150, "link_length": 1e150, "home_input": 1.2},
+        {"base_radius": 0.045, "link_length": 0.04, "density": 1e200},
+    ],
+)
+def test_dimensions_too_large_to_compute_with_are_refused(kwargs):
+    """Lengths above rsrkit.limits.MAX_MAGNITUDE (1024 m) or a density above any
+    material's: refused by name, where rsrkit.build raised a bare OverflowError and
+    generate wrote inertias of inf and nan into robot.urdf."""
+    field = next(k for k, v in kwargs.items() if v > 1e100)
+    with pytest.raises(ParameterError, match=rf"{field} must be a finite number in \(0, "):
+        rsrkit.LayerParameters(**kwargs)
+
+
 def test_link_too_short_to_close_the_legs():
     with pytest.raises(ParameterError, match=r"too short.*link_length > 0\.01"):
         rsrkit.LayerParameters(base_radius=0.05, platform_radius=0.03, link_length=0.009)

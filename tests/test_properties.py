@@ -384,7 +384,7 @@ def test_inputs_the_fuzzing_found_get_clear_messages(paper_single):
         paper_single.height_tilt_ik(0.06, [], None)
     with pytest.raises(P, match=r"branch \[0\.0, 0\.0\] is not one of inward, outward"):
         paper_single.height_tilt_ik(0.06, 0.0, 0.0, branch=np.zeros(2))
-    with pytest.raises(P, match="base_radius must be a finite positive number"):
+    with pytest.raises(P, match=r"base_radius must be a finite number in \(0, 1024\]"):
         rsrkit.LayerParameters(base_radius=10**400, link_length=0.04)
     with pytest.raises(P, match="input_limits must be a pair"):
         rsrkit.LayerParameters(base_radius=0.045, link_length=0.04, input_limits=(0, 10**400))

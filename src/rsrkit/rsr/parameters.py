@@ -12,7 +12,7 @@ from typing import Any
 
 from .._validate import boolean, finite_scalar, integer, interval, positive
 from ..errors import ParameterError, UnknownNameError
-from ..limits import MAX_LAYERS
+from ..limits import MAX_LAYERS, MAX_MAGNITUDE
 
 __all__ = [
     "PAPER",
@@ -35,6 +35,15 @@ _UNITS = {
     "density": "kg/m^3",
     "effort": "N m",
     "velocity": "rad/s",
+}
+
+#: Largest lengths [m] and density [kg/m^3] of a layer: lengths within the magnitudes
+#: rsrkit computes with (rsrkit.limits.MAX_MAGNITUDE), a density above any material's
+#: (osmium: 22 590), so that masses and inertias stay finite (R = l = 1e150 m, or a
+#: density of 1e200, wrote inf and nan into the URDF).
+_HIGHEST = {
+    **{name: MAX_MAGNITUDE for name, unit in _UNITS.items() if unit == "m"},
+    "density": 1e5,
 }
 
 
@@ -77,7 +86,7 @@ class LayerParameters:
         if self.platform_radius is None:
             object.__setattr__(self, "platform_radius", self.base_radius)
         for name, unit in _UNITS.items():
-            positive(getattr(self, name), name, unit)
+            positive(getattr(self, name), name, unit, high=_HIGHEST.get(name))
         object.__setattr__(self, "input_limits", interval(self.input_limits, "input_limits", "rad"))
         object.__setattr__(
             self, "passive_limits", interval(self.passive_limits, "passive_limits", "rad")
