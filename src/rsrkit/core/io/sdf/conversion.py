@@ -98,7 +98,9 @@ class SdfConversion:
             ``continuous`` joint's value is its angle, stored by Pinocchio as cos, sin).
         notes: what was approximated, left out or assumed, one sentence each.
         couplings: ``(gearbox_joint, input_joint, output_joint, factor)`` per SDF gearbox
-            whose two angles are carried by tree joints: ``q[output] = factor * q[input]``.
+            whose two angles are carried by tree joints: ``q[output] = factor * q[input]``
+            (recorded, not applied: the converted URDF and the loaded mechanism leave both
+            joints free, as the notes say).
         loop_joints: the SDF joints that close the loops, in the order of ``loops``.
         source: the SDF file read.
         resources: the roots its mesh files were checked against (its folder, the

@@ -93,8 +93,9 @@ def gearbox_couplings(
             out.append((g.name, j_in, j_out, factor))
             notes.append(
                 f"gearbox {g.name!r} (ratio {ratio:g}, reference body {ref!r}) is a coupling, "
-                f"not a loop: left out of the URDF, kept as q[{j_out}] = {factor:g} * "
-                f"q[{j_in}] in couplings"
+                f"not a loop: left out of the URDF, and q[{j_out}] = {factor:g} * q[{j_in}] "
+                "is recorded (SdfConversion.couplings) but not applied: both joints move "
+                "freely of each other"
             )
         else:
             notes.append(
