@@ -157,3 +157,17 @@ def test_generate_never_leaves_a_half_written_folder(tmp_path, monkeypatch):
         write_models(changed, tmp_path)
     after = {p: p.read_bytes() for p in tmp_path.rglob("*") if p.is_file()}
     assert after == before
+
+
+def test_a_single_layer_is_one_design_whether_called_coupled_or_not(tmp_path):
+    """One layer has nothing to couple: StackDesign(coupled=False) is the coupled design,
+    so generate --uncoupled then generate into the same folder is the same design (it was
+    refused as "holds a different design" over byte-identical URDFs)."""
+    from rsrkit.cli import main
+
+    assert rsrkit.StackDesign(rsrkit.PAPER, 1, coupled=False) == rsrkit.StackDesign(rsrkit.PAPER)
+    out = str(tmp_path / "L1")
+    assert main(["generate", "--out", out, "--layers", "1", "--uncoupled"]) == 0
+    first = (tmp_path / "L1" / "rsr_single" / "robot.yaml").read_bytes()
+    assert main(["generate", "--out", out, "--layers", "1"]) == 0
+    assert (tmp_path / "L1" / "rsr_single" / "robot.yaml").read_bytes() == first

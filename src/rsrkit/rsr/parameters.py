@@ -218,7 +218,8 @@ class StackDesign:
         layers: number of stacked layers N >= 1 (1 = single, 2 = double).
         coupled: in a coupled stack each upper layer's input revolute is tied to the
             output revolute of the layer below (the paper's double layer, 3 inputs);
-            uncoupled stacks have 3 N inputs.
+            uncoupled stacks have 3 N inputs. A single layer is always coupled (True):
+            it has nothing to couple, and the two were one design recorded two ways.
     """
 
     layer: LayerParameters
@@ -236,7 +237,9 @@ class StackDesign:
                 "velocity coordinates a layer)"
             ) from None
         object.__setattr__(self, "layers", layers)
-        object.__setattr__(self, "coupled", boolean(self.coupled, "coupled"))
+        # one layer has no coupling to make or leave out: one design, written one way
+        coupled = boolean(self.coupled, "coupled") or layers == 1
+        object.__setattr__(self, "coupled", coupled)
         if self.layers > 1 and not self.layer.equal_radii:
             raise ParameterError(
                 f"stacking needs platform_radius == base_radius (the upper layer's base is the "
@@ -247,7 +250,7 @@ class StackDesign:
     def name(self) -> str:
         """Model name: rsr_single, rsr_double, rsr_double_uncoupled, rsr_stack<N>[_uncoupled]."""
         base = {1: "rsr_single", 2: "rsr_double"}.get(self.layers, f"rsr_stack{self.layers}")
-        return base if (self.coupled or self.layers == 1) else base + "_uncoupled"
+        return base if self.coupled else base + "_uncoupled"
 
     @property
     def n_inputs(self) -> int:
