@@ -200,3 +200,29 @@ def test_a_three_layer_stack_simulates_too():
     assert r.max_position_error < POSITION_BOUND and r.max_loop_drift < STEP_DRIFT_BOUND
     # eq. 41 at 4.5 s (before the 5 s blend), scaled by N / 2 = 1.5
     assert r.theory_position[0, 2] == pytest.approx(1.5e-3 * (-0.8 * 4.5**2 + 8 * 4.5 + 95))
+
+
+@pytest.mark.parametrize("native_path", [True, False], ids=["native", "python"])
+def test_computed_torque_tracks_exactly_with_redundant_loop_rows(native_path):
+    """Cassie's loop Jacobian has redundant rows (rank 22 of 30): the torques must invert
+    the response each step applies, so that the motors follow the reference to
+    round-off, as on every other robot. Inverting the mu-regularised response instead
+    missed by 5.8e-5 rad after one step and 3.7e-3 rad over 0.5 s."""
+    import contextlib
+
+    from rsrkit.core.dynamics import native as native_loop
+    from rsrkit.core.dynamics.tracking import track_reference
+    from rsrkit.core.model.motors import motor_values
+
+    if native_path and not native_loop.available():
+        pytest.skip(native_loop.native_status())
+    cassie = rsrkit.load("cassie")
+    home = motor_values(cassie.closed_loop, cassie.q0)
+    times = np.linspace(0.0, 0.5, 21)
+    sine = 0.05 * np.sin(2 * np.pi * times / 0.5)[:, None] * np.linspace(1, 0.5, home.size)
+    reference = spline_reference(times, home + sine)
+    with contextlib.nullcontext() if native_path else native_loop.python_only():
+        report = track_reference(cassie, reference, SimulationSettings(dt=1e-3))
+    assert report.run.saturated_steps == 0
+    assert (report.run.native_steps > 0) == native_path
+    assert report.motor_error.max() < 1e-12

@@ -212,11 +212,12 @@ class ConstrainedDynamics:
     def responses(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(a at zero motor torque, d a / d tau_motors, the same converged).
 
-        The second is the response of the mu-regularised KKT factorisation (what the
-        computed-torque controller inverts); ``constraintDynamics`` iterates that system
-        to the unregularised solution, and one such proximal step on the response gives
-        the third (its error is then of order (mu / Delassus)^2): a + converged @ tau is
-        [`acceleration`][] under tau to round-off, without a second dynamics call.
+        The second is the response of the mu-regularised KKT factorisation;
+        ``constraintDynamics`` iterates that system to the unregularised solution, and one
+        such proximal step on the response gives the third (its error is then of order
+        (mu / Delassus)^2): a + converged @ tau is [`acceleration`][] under tau to
+        round-off, without a second dynamics call, and is what the computed-torque
+        controller inverts (the two differ where loop rows are redundant: Cassie's).
         """
         nm = self.cl.motors.v.size
         a = self._solve(q, v, self._tau)
@@ -433,7 +434,9 @@ def track(
         a_free, response, converged = dynamics.responses(q, v)
         motors = motor_values(cl, q)
         wanted = a_ref[k] + kd * (v_ref[k] - v[mv]) + kp * (ref[k] - motors)
-        tau = _solve_small(response[mv], wanted - a_free[mv])
+        # the torques invert the response this step applies (``converged``): with redundant
+        # loop rows (Cassie's) the regularised one differs, and the motors missed the target
+        tau = _solve_small(converged[mv], wanted - a_free[mv])
         clipped = np.minimum(np.maximum(tau, -limit), limit)
         saturated += bool((clipped != tau).any())
         # the constrained dynamics is linear in the torques: a = a(0) + (d a / d tau) tau

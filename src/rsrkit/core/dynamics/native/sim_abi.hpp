@@ -8,4 +8,4 @@
 // refuses a module built with another number.
 #pragma once
 
-#define RSRKIT_SIM_ENGINE_ABI 5
+#define RSRKIT_SIM_ENGINE_ABI 6

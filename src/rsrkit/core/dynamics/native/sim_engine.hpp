@@ -625,10 +625,12 @@ class Simulator {
         const Index i = k * nm + m;
         wanted[m] = a_ref[i] + setup.kd * (v_ref[i] - v[motor_v[m]]) +
                     setup.kp * (ref[i] - motors[m]) - a[motor_v[m]];
-        for (Index c = 0; c < nm; ++c) Rm(m, c) = Xm(motor_v[m], c);
+        // the torques invert the response the step applies (Xc); with redundant loop rows
+        // (Cassie's) the regularised Xm differs from it, and the motors missed the target
+        for (Index c = 0; c < nm; ++c) Rm(m, c) = Xc(Xc.rows() - nv + motor_v[m], c);
       }
       if (reduced_step) {
-        tau.noalias() = Mr * wanted;  // Rm = Xm's motor rows = Mr^-1 (T's are the identity)
+        tau.noalias() = Mr * wanted;  // Rm = Xc's motor rows = Mr^-1 (T's are the identity)
       } else {
         lu_tau.compute(Rm);
         tau = lu_tau.solve(wanted);
