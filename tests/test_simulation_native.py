@@ -215,7 +215,8 @@ def test_the_compiled_loop_projects_cassie_as_python_s_full_path(cassie):
     fast, slow = _both(cassie, reference, SimulationSettings(dt=5e-4), start=cassie.q0)
     assert fast.native_steps == fast.torque.shape[0] == 100
     assert slow.native_steps == 0
-    assert np.abs(fast.q[-1] - fast.q[0]).max() > 0.05  # rad: it moved
+    # it moved, at least by its largest motor offset (0.041 rad), which the motors track
+    assert np.abs(fast.q[-1] - fast.q[0]).max() >= 0.99 * np.abs(offset).max()
     np.testing.assert_allclose(fast.q, slow.q, rtol=0, atol=5e-9)
     np.testing.assert_allclose(
         fast.torque, slow.torque, rtol=0, atol=1e-8 * np.abs(slow.torque).max()
