@@ -149,6 +149,26 @@ def test_a_frame_csv_moves_the_frame_onto_its_targets(tmp_path, capsys, single):
     assert "--frame" in capsys.readouterr().err
 
 
+@pytest.mark.parametrize("dt", ["0.001", "0.003"])
+def test_targets_between_samples_are_judged_at_their_own_times(tmp_path, capsys, single, dt):
+    """Targets at times off the dt grid, and a dt that does not divide the window: the run
+    ends at the last target's time, and each target is judged at its own time (FK's
+    kinematics of the frame there is the reference). Judged at the nearest sample, the
+    error was the frame's speed times up to dt / 2 (5.7e-5 m for an exact path), and a dt
+    of 3 ms stopped the run 1 ms short of the last target."""
+    t = np.array([0.0, 0.0737, 0.19, 0.2011, 0.2503, 0.3])
+    path = follow(single, _motor_path(single, t), (PLATFORM,))
+    xyz = np.array([s.frames[PLATFORM].translation for s in path])
+    csv = _write(tmp_path / "f.csv", ["time", "x", "y", "z"], np.column_stack([t, xyz]))
+    argv = ["trajectory", "--model", "rsr_single", "--csv", str(csv), "--frame", PLATFORM]
+    assert main([*argv, "--dt", dt, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["duration"] == pytest.approx(0.3, abs=1e-12)
+    assert out["steps"] * out["dt"] == pytest.approx(0.3, abs=1e-12)
+    assert out["dt"] <= float(dt)
+    assert out["max_frame_error"] < 1e-9
+
+
 def test_out_of_limit_motor_rows_are_named(tmp_path, capsys):
     single = rsrkit.load("rsr_single")
     rows = [[0.0, 0.7, 0.7, 0.7], [0.1, 0.7, 4.0, 0.7]]

@@ -43,7 +43,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Protocol
 
 import eigenpy
@@ -286,6 +286,8 @@ class MotorTrack:
         projection_time: wall-clock time spent in the per-step projection [s].
         native_steps: steps taken by the compiled loop ([`rsrkit.core.dynamics.native`][]);
             the others ran in Python.
+        dt: the time step taken [s]: the settings' dt, or the largest step below it that
+            divides the reference's window (so that the run ends at its stop).
     """
 
     time: np.ndarray
@@ -299,6 +301,7 @@ class MotorTrack:
     projection_fallbacks: int = 0
     projection_time: float = 0.0
     native_steps: int = 0
+    dt: float = 0.0
 
 
 def _solve_small(A: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -381,6 +384,12 @@ def track(
             "about 0.8 KB each); give a larger dt or a shorter window"
         )
     steps = max(1, round(window / dt))
+    if abs(window / dt - steps) > 1e-9 * steps:
+        # dt does not divide the window: the largest step below it that does, so that the
+        # run ends at the reference's stop (it ended up to dt / 2 before or after it)
+        steps = math.ceil(window / dt)
+        settings = replace(settings, dt=window / steps)
+        dt = settings.dt
     times = reference.start + dt * np.arange(steps + 1)
     ref, v_ref, a_ref = _motor_reference(reference, times, settings)
     kp = settings.bandwidth**2
@@ -431,7 +440,7 @@ def track(
     def python_step(k: int, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Step k on the Python path: the state at k + 1, written into the run's arrays."""
         nonlocal saturated, projecting
-        a_free, response, converged = dynamics.responses(q, v)
+        a_free, _, converged = dynamics.responses(q, v)
         motors = motor_values(cl, q)
         wanted = a_ref[k] + kd * (v_ref[k] - v[mv]) + kp * (ref[k] - motors)
         # the torques invert the response this step applies (``converged``): with redundant
@@ -502,4 +511,5 @@ def track(
         projector.fallbacks,
         projecting,
         native_steps,
+        dt,
     )

@@ -10,16 +10,18 @@ the IK that made the motor reference and of the tracking.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
 
-from ..frames import frame_id
+from ...errors import RsrkitError
 from ..model.closed_loop import ModelLike, closed_loop_of
+from ..model.configuration import frame_placements
 from ..model.motors import motor_values
 from ..solve.forward import forward_kinematics
+from ..solve.options import FKOptions
 from .simulation import MotorTrack, SimulationSettings, track
 
 if TYPE_CHECKING:
@@ -104,25 +106,19 @@ def track_reference(
     settings = settings or SimulationSettings()
     start = forward_kinematics(cl, reference.evaluate(np.array([reference.start]))[0])
     run = track(cl, reference, start.q, settings)
+    if run.dt != settings.dt:  # the step that divides the window (MotorTrack.dt)
+        settings = replace(settings, dt=run.dt)
     motors = np.array([motor_values(cl, q) for q in run.q])
     motor_error = np.abs(motors - run.reference).max(axis=1)
     frame_error = rotation_error = None
     if frame is not None and targets is not None and target_time is not None:
-        fid = frame_id(cl.model, frame)
-        data = cl.model.createData()
-        picks = np.clip(np.searchsorted(run.time, target_time), 0, run.time.size - 1)
-        before = np.clip(picks - 1, 0, run.time.size - 1)
-        closer = np.abs(run.time[before] - target_time) < np.abs(run.time[picks] - target_time)
-        picks = np.where(closer, before, picks)
-        frame_error = np.empty(picks.size)
-        rotation_error = np.empty(picks.size) if targets.shape[1] == 6 else None
-        for k, i in enumerate(picks):
-            pin.framesForwardKinematics(cl.model, data, run.q[i])
-            placement = data.oMf[fid]
-            frame_error[k] = np.linalg.norm(placement.translation - targets[k, :3])
-            if rotation_error is not None:
-                wanted = pin.exp3(targets[k, 3:])
-                rotation_error[k] = np.linalg.norm(pin.log3(wanted.T @ placement.rotation))
+        placements = _frame_at_times(cl, run, reference, motors, frame, target_time)
+        pairs = list(zip(placements, targets, strict=True))
+        frame_error = np.array([np.linalg.norm(m.translation - t[:3]) for m, t in pairs])
+        if targets.shape[1] == 6:
+            rotation_error = np.array(
+                [np.linalg.norm(pin.log3(pin.exp3(t[3:]).T @ m.rotation)) for m, t in pairs]
+            )
     return TrackingReport(
         mechanism=cl.name,
         run=run,
@@ -133,3 +129,28 @@ def track_reference(
         frame_error=frame_error,
         rotation_error=rotation_error,
     )
+
+
+def _frame_at_times(cl, run: MotorTrack, reference, motors, frame: str, times) -> list:
+    """The simulated frame's placement at each of ``times`` [s], between the run's samples:
+    closed (FK, warm from the nearest sample) at the motors the run had there, the
+    reference's plus its tracking error interpolated from the two samples around. Judged
+    at the nearest sample instead, a target between samples was off by the frame's speed
+    times up to dt / 2 (5.7e-5 m for a 4e-14 m IK path at 1 ms)."""
+    lag = motors - run.reference  # the simulated motors minus the reference's, at samples
+    last = run.time.size - 1
+    wanted = reference.evaluate(np.asarray(times, dtype=float))
+    out = []
+    for t, motors_t in zip(times, wanted, strict=True):
+        i = int(np.clip(np.searchsorted(run.time, t) - 1, 0, max(last - 1, 0)))
+        j = min(i + 1, last)
+        span = run.time[j] - run.time[i]
+        w = float(np.clip((t - run.time[i]) / span, 0.0, 1.0)) if span > 0.0 else 0.0
+        nearest = i if w < 0.5 else j
+        at = motors_t + (1.0 - w) * lag[i] + w * lag[j]
+        try:
+            sol = forward_kinematics(cl, at, FKOptions(q0=run.q[nearest], frames=[frame]))
+            out.append(sol.frames[frame])
+        except RsrkitError:  # not closed there (a singularity): the nearest sample's
+            out.append(frame_placements(cl, run.q[nearest], [frame])[frame])
+    return out
