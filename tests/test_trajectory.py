@@ -103,12 +103,18 @@ def test_sampling_outside_the_trajectory_is_an_error():
         sample(TrajectoryReading.literal(), [16.0])
 
 
-def test_inputs_by_numerical_ik_follow_the_closed_form_ik(double):
+def test_the_knot_inputs_are_the_closed_form_ik_checked_by_forward_kinematics(double):
+    """Every knot takes the closed form's inputs, which forward kinematics closes on the
+    target (no Newton step was needed), and the report says so: it had called them
+    numerical IK, compared with the closed form they are."""
+    from rsrkit.reports import _ik_method
+
     reading = TrajectoryReading.smoothed()
     inputs = input_trajectory(double, reading, start=4.6, stop=5.6)
     assert inputs.closed_form_deviation < 1e-9
     assert inputs.task_error < 1e-10
-    assert inputs.iterations[1:].mean() < 4  # warm started along the path
+    assert not inputs.iterations.any()
+    assert _ik_method(inputs) == "by closed-form IK"
     # between the knots: cubic Hermite against the closed form at the same times
     t = np.linspace(4.6, 5.6, 1001)
     path = sample(reading, t)

@@ -205,9 +205,9 @@ def trajectory_summary(
     return "\n".join(
         [
             f"{r.mechanism}: {r.inputs.reading.describe()}",
-            f"  inputs by numerical IK on {r.inputs.knot_time.size} knots "
-            f"({r.inputs.solve_time:.2f} s; vs closed-form IK "
-            f"{r.inputs.closed_form_deviation:.1e} rad)",
+            f"  inputs {_ik_method(r.inputs)} on {r.inputs.knot_time.size} knots "
+            f"({r.inputs.solve_time:.2f} s), each checked by forward kinematics: task error "
+            f"{r.inputs.task_error:.1e}",
             f"  simulated {r.duration:g} s in {r.steps} steps of {s.dt * 1e3:g} ms "
             f"({s.stabilization} drift handling, {s.feedforward} feedforward): "
             f"{r.wall_time:.2f} s wall clock, {r.real_time_factor:.1f}x real time",
@@ -218,6 +218,17 @@ def trajectory_summary(
             + (f"; {r.saturated_steps} steps saturated" if r.saturated_steps else ""),
         ]
     )
+
+
+def _ik_method(inputs) -> str:
+    """How the knots' inputs were found: the closed form (Newton steps 0), Newton from it
+    at some knots, or numerical IK, with its deviation from the closed form."""
+    refined = int(np.count_nonzero(inputs.iterations))
+    if refined == 0:
+        return "by closed-form IK"
+    if refined < inputs.iterations.size:
+        return f"by closed-form IK ({refined} refined by Newton steps)"
+    return f"by numerical IK (vs closed-form IK {inputs.closed_form_deviation:.1e} rad)"
 
 
 def torques_report(
