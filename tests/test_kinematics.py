@@ -202,6 +202,19 @@ def test_ik_names_the_leg_whose_input_would_leave_its_limits(single):
     assert 0 < info.value.shortfall < 0.01
 
 
+def test_with_the_limits_lifted_the_closed_form_ik_answers_past_them():
+    """Loaded with respect_limits=False, the same target is reached on the outward
+    branch with leg 1 past pi: the answer's FK (plain Pinocchio) meets the target, where
+    the IK refused it by the URDF limits the model does not keep."""
+    free = rsrkit.load("rsr_single", respect_limits=False)
+    z, rx, ry = top_task(free, free.forward_kinematics(np.radians([35, 55, 45])).q)
+    answer = free.height_tilt_ik(z, rx, ry, branch="outward")
+    assert answer.branch == "outward"
+    assert np.angle(np.exp(1j * answer.beta[0])) < 0.0 or answer.beta[0] > np.pi  # past pi
+    np.testing.assert_allclose(top_task(free, answer.q), [z, rx, ry], atol=1e-12)
+    assert free.closed_loop.solver.max_error(answer.q) < 1e-12
+
+
 def test_stack_forward_kinematics_takes_the_mechanism_options():
     """Stack.forward_kinematics names Mechanism.forward_kinematics's keyword options one by
     one (and passes them on): the two lists, their defaults and their order must agree, and

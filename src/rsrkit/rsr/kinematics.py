@@ -225,6 +225,7 @@ def _closed_form_inputs(stack: Stack, target: np.ndarray, branch: str) -> np.nda
     except SingularityError as exc:
         raise SingularityError(f"{stack.name}: {exc}", exc.measure, exc.legs) from None
     lo, hi, limited = (a[:3] for a in stack.motor_limits)
+    limited = limited & stack.closed_loop.respect_limits  # limits lifted: none to keep
     wrapped = np.where(limited, lo + np.mod(exact - lo, 2.0 * np.pi), exact)
     outside = limited & (wrapped > hi + 1e-12)
     if outside.any():
