@@ -215,6 +215,21 @@ def test_with_the_limits_lifted_the_closed_form_ik_answers_past_them():
     assert free.closed_loop.solver.max_error(answer.q) < 1e-12
 
 
+def test_a_target_met_only_off_the_asked_branch_is_refused_for_that_cause():
+    """Unequal radii (the numerical IK): a target whose legs are outward, inward, outward
+    cannot be met with every leg outward; the refusal names the branch the path leaves
+    and has no task shortfall to report (it said "task error 1.67e-15" as the cause)."""
+    import dataclasses
+
+    mech = rsrkit.build(dataclasses.replace(rsrkit.PAPER, platform_radius=0.035))
+    z, rx, ry = top_task(mech, mech.forward_kinematics([2.53645, 1.27496, 2.17266]).q)
+    with pytest.raises(
+        UnreachableError, match=r"leaves that branch at .* \(legs outward, inward"
+    ) as info:
+        mech.height_tilt_ik(z, rx, ry, branch="outward")
+    assert info.value.shortfall == math.inf
+
+
 def test_stack_forward_kinematics_takes_the_mechanism_options():
     """Stack.forward_kinematics names Mechanism.forward_kinematics's keyword options one by
     one (and passes them on): the two lists, their defaults and their order must agree, and

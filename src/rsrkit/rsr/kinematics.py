@@ -188,10 +188,10 @@ def height_tilt_ik(
     ):
         attempt = _ik_continuation(stack, start, target, tol, max_iter, wanted)
     if not attempt.reached:
-        _raise_unreachable(stack, target, branch, attempt.error, attempt.iterations)
+        _raise_unreachable(stack, target, branch, attempt)
     answer = _verified(stack, attempt.fk.beta, target, attempt.fk, tol, wanted, attempt.iterations)
     if answer is None:
-        _raise_unreachable(stack, target, branch, attempt.error, attempt.iterations)
+        _raise_unreachable(stack, target, branch, attempt)
     return answer
 
 
@@ -276,6 +276,10 @@ class _IKAttempt:
     error: np.ndarray
     iterations: int
     reached: bool
+    # where a continuation met its step's task with the legs off the branch asked: their
+    # branches, and how far along the task path [0, 1] (the cause of the refusal)
+    branches: tuple[str, ...] = ()
+    progress: float = 0.0
 
 
 def _ik_newton(stack, start: StackSolution, target, tol: float, max_iter: int) -> _IKAttempt:
@@ -336,11 +340,13 @@ def _ik_continuation(
         goal = origin + (target - origin) * s_next
         attempt = _ik_newton(stack, fk, goal, tol if last else 1e-9, max_iter)
         spent += attempt.iterations
-        same = branch is None or _branch_name(leg_branches(stack, attempt.fk.q)) == branch
+        legs = leg_branches(stack, attempt.fk.q)
+        same = branch is None or _branch_name(legs) == branch
         if not (attempt.reached and same):
             halvings += 1
             if halvings > max_halvings:
-                return _IKAttempt(attempt.fk, attempt.error, spent, False)
+                off = legs if attempt.reached else ()
+                return _IKAttempt(attempt.fk, attempt.error, spent, False, off, s)
             h *= 0.5
             continue
         if last:
@@ -362,13 +368,24 @@ def _check_ik_mechanism(stack: object) -> None:
         )
 
 
-def _raise_unreachable(stack, target, branch, error, iterations) -> NoReturn:
+def _raise_unreachable(stack, target, branch, attempt: _IKAttempt) -> NoReturn:
+    """The refusal of a target the IK did not reach on ``branch``: the task error left,
+    or, where the continuation met its steps' task only with the legs on another branch,
+    that cause and where along the path."""
+    where = f"z = {target[0]:.6g} m, rx = {target[1]:.6g} rad, ry = {target[2]:.6g} rad"
+    if attempt.branches:
+        raise UnreachableError(
+            f"{stack.name} did not reach {where} on the {branch} branch: the task path from "
+            f"the start leaves that branch at {100.0 * attempt.progress:.3g} % (legs "
+            f"{', '.join(attempt.branches)} there); try the other branch or another beta0",
+            math.inf,
+        )
+    error = float(np.abs(attempt.error).max())
     raise UnreachableError(
-        f"{stack.name} did not reach z = {target[0]:.6g} m, rx = {target[1]:.6g} rad, ry = "
-        f"{target[2]:.6g} rad on the {branch} branch: task error "
-        f"{float(np.abs(error).max()):.3g} after {iterations} steps (a singularity between the "
-        "start and the target? try beta0 closer to the answer)",
-        float(np.abs(error).max()),
+        f"{stack.name} did not reach {where} on the {branch} branch: task error {error:.3g} "
+        f"after {attempt.iterations} steps (a singularity between the start and the target? "
+        "try beta0 closer to the answer)",
+        error,
     )
 
 
