@@ -285,7 +285,9 @@ def inverse_kinematics(
             world]) or ``{frame: FrameTarget}``; several frames at once for legged robots.
         q0: start (a closed configuration or ForwardSolution), tried first; default home,
             ranked with the family's closed-form starts.
-        mode: assembly mode of the answer (default the mechanism's designed mode).
+        mode: assembly mode of the answer (default the mechanism's designed mode). The
+            search starts at home's motors (or ``q0``'s) closed in that mode: a mode home
+            is not in needs a ``q0`` in it (AssemblyModeError otherwise).
         tol: task tolerance, relative to the mechanism's size for positions, in rad for
             rotations.
         max_iter: Newton steps per start (continuation included), 1 to
