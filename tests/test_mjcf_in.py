@@ -240,16 +240,20 @@ def test_meshes_are_read_only_from_the_model_folder(tmp_path, four_bar):
         rsrkit.load(folder / "robot.xml")
 
 
-def test_convert_writes_an_mjcf_file_as_a_model_folder(four_bar, tmp_path):
-    """The written folder is the four-bar (tests/test_mjcf_convert.py checks it against MuJoCo)."""
-    assert main(["convert", str(four_bar), str(tmp_path / "out")]) == 0
-    again = rsrkit.load(tmp_path / "out")
-    sol = again.forward_kinematics(np.array([0.25]))
-    model = again.closed_loop.model
+def _assert_closes_where_the_closed_form_says(mech, crank: float) -> None:
+    """FK of the four-bar at ``crank`` puts its loop point where _closed_form does."""
+    sol = mech.forward_kinematics(np.array([crank]))
+    model = mech.closed_loop.model
     data = model.createData()
     pin.framesForwardKinematics(model, data, sol.q)
     b = data.oMf[model.getFrameId("mjcf_connect0_b")].translation
-    np.testing.assert_allclose(b[:2], _closed_form(0.25), atol=1e-9)
+    np.testing.assert_allclose(b[:2], _closed_form(crank), atol=1e-9)
+
+
+def test_convert_writes_an_mjcf_file_as_a_model_folder(four_bar, tmp_path):
+    """The written folder is the four-bar (tests/test_mjcf_convert.py checks it against MuJoCo)."""
+    assert main(["convert", str(four_bar), str(tmp_path / "out")]) == 0
+    _assert_closes_where_the_closed_form_says(rsrkit.load(tmp_path / "out"), 0.25)
 
 
 _TENDON_HAND = """<mujoco><worldbody>
@@ -332,12 +336,16 @@ def test_actuators_and_equalities_of_included_files_are_read_as_mujoco_reads_the
     assert mech.closed_loop.actuation.motors == tuple(driven) == ("crank_joint",)
     assert len(mech.closed_loop.closures) == mj.neq == 1
     assert mech.dof().mobility == mj.nv - mj.neq * 2  # a planar connect removes 2 freedoms
-    sol = mech.forward_kinematics(np.array([0.25]))
-    model = mech.closed_loop.model
-    data = model.createData()
-    pin.framesForwardKinematics(model, data, sol.q)
-    b = data.oMf[model.getFrameId("mjcf_connect0_b")].translation
-    np.testing.assert_allclose(b[:2], _closed_form(0.25), atol=1e-9)
+    _assert_closes_where_the_closed_form_says(mech, 0.25)
+
+
+def _mujoco_at(mujoco, path, qpos):
+    """MuJoCo's model of ``path`` and its data after mj_forward at ``qpos``."""
+    mj = mujoco.MjModel.from_xml_path(str(path))
+    d = mujoco.MjData(mj)
+    d.qpos[:] = qpos
+    mujoco.mj_forward(mj, d)
+    return mj, d
 
 
 def test_a_joint_coupling_of_an_included_file_is_a_coupling(tmp_path):
@@ -357,10 +365,7 @@ def test_a_joint_coupling_of_an_included_file_is_a_coupling(tmp_path):
     mech = rsrkit.load(path)
     assert mech.closed_loop.actuation.motors == ("j1",) and mech.dof().mobility == 1
     sol = mech.forward_kinematics(np.array([0.3]))
-    mj = mujoco.MjModel.from_xml_path(str(path))
-    d = mujoco.MjData(mj)
-    d.qpos[:] = sol.q
-    mujoco.mj_forward(mj, d)
+    _, d = _mujoco_at(mujoco, path, sol.q)
     assert abs(d.efc_pos[0]) < 1e-12 and abs(sol.q[1] - 0.6) < 1e-12  # MuJoCo's equality holds
 
 
@@ -418,10 +423,7 @@ def test_a_tendon_over_a_chain_of_coupled_joints_drives_the_chains_leader(tmp_pa
     mech = rsrkit.load(path)
     assert mech.closed_loop.actuation.motors == ("s3",) and mech.dof().mobility == 1
     sol = mech.forward_kinematics(np.array([0.05]))
-    mj = mujoco.MjModel.from_xml_path(str(path))
-    d = mujoco.MjData(mj)
-    d.qpos[:] = sol.q
-    mujoco.mj_forward(mj, d)
+    mj, d = _mujoco_at(mujoco, path, sol.q)
     np.testing.assert_allclose(d.efc_pos[: mj.neq], 0.0, atol=1e-12)  # the equalities hold
     assert abs(d.ten_length[0] - 0.2) < 1e-12  # s0 + ... + s3, each at the motor's 0.05
 
