@@ -4,10 +4,11 @@
 forward kinematics closes, the passive block's reciprocal condition at least
 ``min_rcond``, and inside the workspace by the family's test when it has one,
 ``Family.outside_workspace``, such as a collision test; other robots' poses are not
-checked for collisions, which the plan says), computes each one's identification Jacobian (d measured frame / d
-parameters, columns scaled to unit norm over all candidates and restricted to the
-parameter combinations the candidates determine at all), and picks ``poses`` of them by
-a greedy D-optimal choice followed by exchange passes (Fedorov's), maximising
+checked for collisions, which the plan says), computes each one's identification
+Jacobian (d measured frame / d parameters, columns scaled to unit norm over all
+candidates and restricted to the parameter combinations the candidates determine at
+all), and picks ``poses`` of them by a greedy D-optimal choice followed by exchange
+passes (Fedorov's), maximising
 
     O1 = (s_1 s_2 ... s_r)^(1/r) / sqrt(m)
 
