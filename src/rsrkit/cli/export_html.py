@@ -53,9 +53,7 @@ def run(args: argparse.Namespace) -> int:
     if frames is not None:
         # The axes move with the mechanism: computed at every frame of the animation.
         per_frame = [screw_axes(args, mech, f) for f in frames] if screws else None
-        path = export_html(
-            mech, args.out, configurations=frames, host=host, frame_screws=per_frame
-        )
+        path = export_html(mech, args.out, configurations=frames, host=host, frame_screws=per_frame)
     else:
         path = export_html(mech, args.out, q, screws=screws, host=host)
     print(path)
