@@ -2,9 +2,10 @@
 
 CI runs everything (``python -m pytest``, the README's command); the fast subset is for the
 edit-test loop: about 1 800 of the 3 800 tests, about two minutes of CPU in all, a little
-over a minute on 2 cores (2026-12-25: 1795 of 3822 collected, 70 s). A test is slow when its calls, or fixtures of its
-own, take about 0.6 s or more in all (1 s with the machine loaded, measured once from the
-whole suite's ``--durations``; for a parametrised test the sum over its cases). Whole
+over a minute on 2 cores (2026-12-25: 1795 of 3822 collected, 70 s). A test is slow when
+its calls, or fixtures of its own, take about 0.6 s or more in all (1 s with the machine
+loaded, measured once from the whole suite's ``--durations``; for a parametrised test the
+sum over its cases). Whole
 modules are slow where every test starts a browser, a notebook kernel, an example script or
 a live server, or needs the whole robot corpus. ``tests/conftest.py`` marks them at
 collection; ``tests/test_slow_list.py`` checks that every name here is a test that exists,
