@@ -293,15 +293,18 @@ def _class_values(
     return given
 
 
-def _with_classes(root: etree._Element, tag: str = "joint") -> Iterator[tuple[etree._Element, str]]:
-    """Every ``tag`` element of the worldbody and its bodies, and its class by MuJoCo's
-    rule: the element's ``class``, else the nearest enclosing body's ``childclass``, else
-    ``main``."""
+def _with_classes(root: etree._Element, *tags: str) -> Iterator[tuple[etree._Element, str]]:
+    """Every element of ``tags`` (default ``joint``) of the worldbody and its bodies, in
+    MuJoCo's order (body by body in the file's order: a body's elements, then its
+    children), and its class by MuJoCo's rule: the element's ``class``, else the nearest
+    enclosing body's ``childclass``, else ``main``."""
+    wanted = tags or ("joint",)
 
     def bodies(body: etree._Element, childclass: str | None):
         childclass = body.get("childclass", childclass)
-        for element in body.iterfind(tag):
-            yield element, element.get("class", childclass or "main")
+        for element in body:
+            if element.tag in wanted:
+                yield element, element.get("class", childclass or "main")
         for child in body.iterfind("body"):
             yield from bodies(child, childclass)
 
@@ -318,6 +321,30 @@ def _joint_attribute(root: etree._Element, attribute: str) -> dict[str, str | No
         for joint, cls in _with_classes(root)
         if joint.get("name")
     }
+
+
+def _joint_kinds(root: etree._Element) -> dict[str, str]:
+    """MuJoCo's type of every named joint (its own, else its class's; hinge by default)."""
+    return {name: kind or "hinge" for name, kind in _joint_attribute(root, "type").items()}
+
+
+def _refs(root: etree._Element, where: str) -> dict[str, float]:
+    """MuJoCo's qpos0 of every named hinge and slide with a ``ref`` (its own or its
+    class's), by joint name [rad or m]: a hinge's ``ref`` is in the compiler's angle
+    unit."""
+    degrees, kinds = _degrees(root), _joint_kinds(root)
+    out = {}
+    for name, text in _joint_attribute(root, "ref").items():
+        if text is None or kinds[name] not in ("hinge", "slide"):
+            continue
+        try:
+            value = float(text)
+        except ValueError:
+            raise ModelFormatError(
+                f"{where}: joint {name!r} has ref={text!r}, not a number"
+            ) from None
+        out[name] = math.radians(value) if degrees and kinds[name] == "hinge" else value
+    return out
 
 
 #: xml:base, the attribute that marks an inlined element with the file it came from (as
@@ -402,76 +429,49 @@ def _check_geoms(root: etree._Element, where: str) -> None:
             )
 
 
+#: Coordinates of a MuJoCo joint in qpos, by type (hinge and slide: 1).
+_QPOS_SIZES = {"free": 7, "ball": 4}
+
+
 def _qpos_layout(root: etree._Element) -> list[tuple[etree._Element, int]]:
     """Every joint of the worldbody's bodies (``<joint>`` and ``<freejoint>``) in MuJoCo's
-    qpos order, with its number of coordinates: body by body in the file's order (a
-    body's joints, then its children), free 7, ball 4, hinge and slide 1."""
+    qpos order, with its number of coordinates (``_QPOS_SIZES``)."""
     kinds = _class_values(root, "type")
-    out: list[tuple[etree._Element, int]] = []
-
-    def bodies(body: etree._Element, childclass: str | None) -> None:
-        childclass = body.get("childclass", childclass)
-        for element in body:
-            if element.tag == "freejoint":
-                out.append((element, 7))
-            elif element.tag == "joint":
-                kind = element.get("type", kinds.get(element.get("class", childclass or "main")))
-                out.append((element, {"free": 7, "ball": 4}.get(kind or "hinge", 1)))
-        for child in body.iterfind("body"):
-            bodies(child, childclass)
-
-    for world in root.iterfind("worldbody"):
-        for body in world.iterfind("body"):
-            bodies(body, None)
+    out = []
+    for joint, cls in _with_classes(root, "joint", "freejoint"):
+        kind = "free" if joint.tag == "freejoint" else joint.get("type", kinds.get(cls))
+        out.append((joint, _QPOS_SIZES.get(kind or "hinge", 1)))
     return out
 
 
 def _mujoco_home(root: etree._Element, model: pin.Model, where: str) -> dict[str, float]:
     """Where the home search starts, as MuJoCo places the model: the ``home`` keyframe's
-    qpos (a file exported by rsrkit has one), else MuJoCo's qpos0, each hinge and slide
-    at its ``ref`` (its own or its class's; a hinge's in the compiler's angle unit), by
-    joint name. Pinocchio's neutral configuration puts every joint at 0 instead, which
-    for a file written at a closed pose with ``ref`` is another configuration, and the
-    search could close in another assembly mode (rsrkit's own double-layer export did)."""
-    layout = _qpos_layout(root)
+    qpos (a file exported by rsrkit has one), else MuJoCo's qpos0 ([`_refs`][]), by
+    joint name, for the hinges and slides of ``model``. Pinocchio's neutral configuration
+    puts every joint at 0 instead, which for a file written at a closed pose with ``ref``
+    is another configuration, and the search could close in another assembly mode
+    (rsrkit's own double-layer export did)."""
     key = next((k for k in root.iterfind("keyframe/key") if k.get("name") == "home"), None)
+    if key is None or key.get("qpos") is None:
+        return {n: v for n, v in _refs(root, where).items() if model.existJointName(n)}
+    layout = _qpos_layout(root)
+    try:
+        qpos = [float(v) for v in key.get("qpos", "").split()]
+    except ValueError:
+        qpos = []
+    coordinates = sum(size for _, size in layout)
+    if len(qpos) != coordinates:
+        raise ModelFormatError(
+            f"{_source(key, where)}: <key name='home'> has {len(qpos)} qpos values; the "
+            f"model's joints have {coordinates} coordinates"
+        )
     values: dict[str, float] = {}
-    if key is not None and key.get("qpos") is not None:
-        try:
-            qpos = [float(v) for v in key.get("qpos", "").split()]
-        except ValueError:
-            qpos = []
-        if len(qpos) != sum(size for _, size in layout):
-            raise ModelFormatError(
-                f"{_source(key, where)}: <key name='home'> has {len(qpos)} qpos values; the "
-                f"model's joints have {sum(size for _, size in layout)} coordinates"
-            )
-        at = 0
-        for joint, size in layout:
-            if size == 1 and joint.get("name") and model.existJointName(joint.get("name")):
-                values[joint.get("name", "")] = qpos[at]
-            at += size
-        return values
-    degrees, kinds = _degrees(root), _joint_attribute(root, "type")
-    for name, ref in _joint_attribute(root, "ref").items():
-        if (
-            ref is None
-            or not model.existJointName(name)
-            or (kinds.get(name) or "hinge")
-            not in (
-                "hinge",
-                "slide",
-            )
-        ):
-            continue
-        try:
-            value = float(ref)
-        except ValueError:
-            raise ModelFormatError(
-                f"{where}: joint {name!r} has ref={ref!r}, not a number"
-            ) from None
-        hinge = (kinds.get(name) or "hinge") == "hinge"
-        values[name] = math.radians(value) if degrees and hinge else value
+    at = 0
+    for joint, size in layout:
+        name = joint.get("name")
+        if size == 1 and name and model.existJointName(name):
+            values[name] = qpos[at]
+        at += size
     return values
 
 
@@ -492,12 +492,10 @@ def _mujoco_limits(root: etree._Element, model: pin.Model, where: str) -> None:
     ``auto`` (the default) with a ``range`` given, bounds the joint by the range (a
     hinge's in the compiler's angle unit); otherwise it is unbounded."""
     degrees = _degrees(root)
-    kinds = _joint_attribute(root, "type")
     ranges = _joint_attribute(root, "range")
     limited = _joint_attribute(root, "limited")
     lower, upper = model.lowerPositionLimit.copy(), model.upperPositionLimit.copy()
-    for name, kind in kinds.items():
-        kind = kind or "hinge"
+    for name, kind in _joint_kinds(root).items():
         if kind not in ("hinge", "slide") or not model.existJointName(name):
             continue
         q = model.joints[model.getJointId(name)].idx_q
@@ -752,7 +750,7 @@ def _joint_of(model: pin.Model, name: str, line: str):
 
 
 def _couplings(model: pin.Model, root: etree._Element, where: str) -> tuple[JointCoupling, ...]:
-    degrees = _degrees(root)
+    refs = _refs(root, where)
     default_ref = [j for d in root.iter("default") for j in d.iterfind("joint") if j.get("ref")]
     out = []
     for element in root.iterfind("equality/joint"):
@@ -781,7 +779,7 @@ def _couplings(model: pin.Model, root: etree._Element, where: str) -> tuple[Join
                 "write ref on the joints themselves"
             )
         coef += [0.0, 1.0][len(coef) :]
-        ref1, ref2 = (_ref(root, name, degrees, line) for name in (follower, leader))
+        ref1, ref2 = (refs.get(name, 0.0) for name in (follower, leader))
         f, lead = _joint_of(model, follower, line), _joint_of(model, leader, line)
         out.append(
             JointCoupling(
@@ -843,20 +841,6 @@ def _driven_leaders(
             "joints lead their couplings); rsrkit couples a joint to one leader"
         )
     return tuple(out)
-
-
-def _ref(root: etree._Element, name: str, degrees: bool, line: str) -> float:
-    """The reference position of joint ``name`` [rad or m] (0 when not given)."""
-    joint = next((j for j in root.iter("joint") if j.get("name") == name), None)
-    if joint is None or joint.get("ref") is None:
-        return 0.0
-    text = joint.get("ref", "")
-    try:
-        value = float(text)
-    except ValueError:
-        raise ModelFormatError(f"{line}: joint {name!r} has ref={text!r}, not a number") from None
-    hinge = (_joint_attribute(root, "type").get(name) or "hinge") == "hinge"
-    return math.radians(value) if degrees and hinge else value
 
 
 def _motors(
