@@ -439,6 +439,8 @@ def _judge(
     over, for the bend guard of robots without an orientation, or 0 for none)."""
     q = result.q
     base = _analyse(cl, q, result.jacobian)
+    # the correction from the prediction, for the branch guards of the start's branch
+    moved = _jump(cl, guess, q) if requested is None and guess is not None else 0.0
     mode = cl.family.assembly_mode(q)
     within = within_limits(cl, q)
     problem, detail = "", ""
@@ -450,20 +452,13 @@ def _judge(
         problem = "limits"
     elif requested is None and start_sign and base.sign and base.sign != start_sign:
         problem, detail = "branch", "crossed a singularity (the passive block changed orientation)"
-    elif requested is None and guess is not None and _jump(cl, guess, q) > JUMP_LIMIT:
-        problem = "branch"
-        detail = f"the solve moved {_jump(cl, guess, q):.3g} away from its prediction"
-    elif (
-        requested is None
-        and not start_sign
-        and span > 0.0
-        and guess is not None
-        and (_jump(cl, guess, q) > max(BEND_RATIO * span, BEND_FLOOR))
-    ):
+    elif moved > JUMP_LIMIT:
+        problem, detail = "branch", f"the solve moved {moved:.3g} away from its prediction"
+    elif not start_sign and span > 0.0 and moved > max(BEND_RATIO * span, BEND_FLOOR):
         problem = "branch"
         detail = (
-            f"the solve moved {_jump(cl, guess, q):.3g} away from its prediction over a motor "
-            f"step of {span:.3g}, with no orientation of the passive block to keep"
+            f"the solve moved {moved:.3g} away from its prediction over a motor step of "
+            f"{span:.3g}, with no orientation of the passive block to keep"
         )
     elif requested is None and distant:
         problem, detail = "branch", distant

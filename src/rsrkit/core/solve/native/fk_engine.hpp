@@ -1216,6 +1216,9 @@ class Engine {
              const VectorXd *guess, MatrixXd &tangent, bool with_tangent = true,
              bool distant = false, double span = 0.0) const {
     analyse(w, tangent, j.rcond, j.sign, with_tangent);
+    // the correction from the prediction, for the branch guards of the start's branch
+    const double moved =
+        requested == START_BRANCH && guess != nullptr ? jump(w, *guess, w.q) : 0.0;
     j.mode = mode_of(w.q);
     j.within = within_limits(w.q);
     j.problem = OK;
@@ -1227,10 +1230,9 @@ class Engine {
       j.problem = LIMITS;
     else if (requested == START_BRANCH && start_sign && j.sign && j.sign != start_sign)
       j.problem = BRANCH;
-    else if (requested == START_BRANCH && guess != nullptr && jump(w, *guess, w.q) > JUMP_LIMIT)
+    else if (moved > JUMP_LIMIT)
       j.problem = BRANCH;
-    else if (requested == START_BRANCH && !start_sign && span > 0.0 && guess != nullptr &&
-             jump(w, *guess, w.q) > std::max(BEND_RATIO * span, BEND_FLOOR))
+    else if (!start_sign && span > 0.0 && moved > std::max(BEND_RATIO * span, BEND_FLOOR))
       j.problem = BRANCH;
     else if (requested == START_BRANCH && distant)
       j.problem = BRANCH;
