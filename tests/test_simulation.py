@@ -100,17 +100,34 @@ def test_the_accelerations_keep_the_loops_and_couplings_closed(double):
     assert np.abs(a).max() > 1.0
 
 
+def _finite_differences(dynamics, q, v, nm: int):
+    """(a at zero torque, d a / d tau) from accelerations (linear in tau, so exact up to
+    the solver's own convergence)."""
+    a0 = dynamics.acceleration(q, v, np.zeros(nm))
+    steps = [dynamics.acceleration(q, v, 1e-2 * np.eye(nm)[k]) for k in range(nm)]
+    return a0, np.column_stack([(a - a0) / 1e-2 for a in steps])
+
+
 def test_the_motor_response_is_the_derivative_of_the_acceleration(double):
     dynamics = ConstrainedDynamics(double, SimulationSettings())
     fk = double.forward_kinematics(np.radians([42.0, 47.0, 44.0]))
     v = fk.tangent @ np.array([0.1, 0.2, -0.1])
     a0, response = dynamics.motor_response(fk.q, v)
-    np.testing.assert_allclose(dynamics.acceleration(fk.q, v, np.zeros(3)), a0, atol=1e-9)
-    for k in range(3):
-        tau = np.zeros(3)
-        tau[k] = 1e-2
-        a = dynamics.acceleration(fk.q, v, tau)
-        np.testing.assert_allclose((a - a0) / 1e-2, response[:, k], rtol=1e-7, atol=1e-6)
+    a_zero, derivative = _finite_differences(dynamics, fk.q, v, 3)
+    np.testing.assert_allclose(a_zero, a0, atol=1e-9)
+    np.testing.assert_allclose(derivative, response, rtol=1e-7, atol=1e-6)
+
+
+def test_the_motor_response_is_the_derivative_with_redundant_loop_rows():
+    """Cassie (loop rows of rank 22 of 30): the response is the converged one, within
+    4.5e-6 of the derivative's scale (constraintDynamics' own convergence); the
+    regularised KKT's, which motor_response gave, is 6.5e-4 off."""
+    cassie = rsrkit.load("cassie")
+    dynamics = ConstrainedDynamics(cassie, SimulationSettings())
+    v = np.zeros(cassie.model.nv)
+    _, response = dynamics.motor_response(cassie.q0, v)
+    _, derivative = _finite_differences(dynamics, cassie.q0, v, response.shape[1])
+    assert np.abs(response - derivative).max() <= 1e-5 * np.abs(derivative).max()
 
 
 @pytest.mark.parametrize("name", ["rsr_single", "rsr_double"])

@@ -205,9 +205,10 @@ class ConstrainedDynamics:
         return -self.kp * self.cl.solver.coupling_residual(q) - self.kd * (self.G @ v)
 
     def motor_response(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(a at zero motor torque, d a / d tau_motors) with loops and couplings enforced."""
-        a, response, _ = self.responses(q, v)
-        return a, response
+        """(a at zero motor torque, d a / d tau_motors) with loops and couplings enforced
+        (the converged response of [`responses`][])."""
+        a, _, converged = self.responses(q, v)
+        return a, converged
 
     def responses(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(a at zero motor torque, d a / d tau_motors, the same converged).
