@@ -186,6 +186,9 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_the_compiled_loop_runs_other_robots_as_python_does",
         "test_the_compiled_loop_runs_the_python_loop_s_trajectory",
     ),
+    "test_simulation_projection.py": (
+        "test_a_motor_path_into_a_singularity_is_refused_as_a_singularity",
+    ),
     "test_trajectory_csv.py": ("test_a_motor_csv_is_simulated_and_tracked",),
     "test_view_cli.py": (
         "test_server_dies_with_its_parent",

@@ -173,3 +173,37 @@ def test_a_singular_passive_block_raises_a_singularity_error_naming_the_time(dou
     fk = double.forward_kinematics(np.radians([40.0, 45.0, 52.0]))
     with pytest.raises(SingularityError, match=r"rsr_double are singular at t = 0\.7500 s"):
         _projector(double).project(fk.q, np.ones(3), 0.75)
+
+
+def test_a_motor_path_into_a_singularity_is_refused_as_a_singularity(tmp_path):
+    """cassie_v2 (its SDF converted): these 30 ms of motor moves from home reach a singular
+    configuration of the passive joints near their end. The refusal names the singularity
+    (it said only that the solve failed); the reference is a numpy SVD of the passive block
+    at the refused state, and forward kinematics of the motors there, which refuses too."""
+    import re
+
+    from rsrkit.core.dynamics.reference import spline_reference
+    from rsrkit.core.solve import structure
+    from rsrkit.errors import RsrkitError, SingularityError
+
+    from .robot_corpus import CASSIE_DIR, load_robot
+
+    if not CASSIE_DIR.is_dir():
+        pytest.skip("example-robot-data has no cassie_v2.sdf")
+    mech = load_robot("cassie", tmp_path)
+    home = mech.motor_values(mech.q0)
+    offset = np.random.default_rng(3).uniform(-0.02, 0.02, home.size) * mech.motor_units
+    reference = spline_reference([0.0, 0.03], np.vstack([home, home + offset]))
+    with pytest.raises(SingularityError, match=r"cassie are singular at t = 0\.0\d+ s") as info:
+        track(mech, reference, mech.q0, SimulationSettings(dt=5e-4))
+    block = structure.passive(mech.closed_loop)
+
+    def condition(q):  # the passive block's 2-norm reciprocal condition on its rank
+        _, _, J = mech.closed_loop.solver.linearize(q)
+        s = np.linalg.svd(J[:, block.passive_v], compute_uv=False)
+        return s[block.rank - 1] / s[0]
+
+    assert condition(info.value.q) < 1e-6 < 1e-4 < condition(mech.q0)
+    refused_at = float(re.search(r"t = ([0-9.]+) s", str(info.value)).group(1))
+    with pytest.raises(RsrkitError):
+        mech.forward_kinematics(reference.evaluate(np.array([refused_at]))[0])

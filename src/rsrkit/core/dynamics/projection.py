@@ -168,15 +168,29 @@ class StateProjection:
         drift = solver.max_error(q)
         held = structure.held(cl, motor_values(cl, q))
         closed = solver.solve(q, held, self.tolerance, max_iter=FULL_ITERATIONS)
+        weighted = closed.jacobian * self._weights
+        analysis = analyse_passive(self.block, weighted, cl.nv)
         if not closed.converged and closed.residual > self.accept:
+            # the cause, where it is one: near a singularity of the passive joints the
+            # loops cannot be closed with the motors held (forward kinematics refuses
+            # those motors too, by the same threshold)
+            if analysis.rcond < cl.singular_rcond:
+                raise SingularityError(
+                    f"the passive joints of {cl.name} are singular at t = {time:.4f} s "
+                    f"(reciprocal condition {analysis.rcond:.2g}, below the model's "
+                    f"{cl.singular_rcond:.2g}): the motors no longer fix them and the loops "
+                    f"cannot be closed there (residual {closed.residual:.3g}); the motor "
+                    "path leads into a singular configuration",
+                    analysis.rcond,
+                    q=closed.q,
+                )
             raise ConvergenceError(
                 f"the projection of {cl.name} onto the closed loops failed at t = "
-                f"{time:.4f} s (residual {closed.residual:.3g}; a singular configuration?)",
+                f"{time:.4f} s (residual {closed.residual:.3g}, reciprocal condition of the "
+                f"passive joints {analysis.rcond:.2g})",
                 closed.residual,
                 closed.iterations,
             )
-        weighted = closed.jacobian * self._weights
-        analysis = analyse_passive(self.block, weighted, cl.nv)
         if not analysis.rcond > 0.0:
             raise SingularityError(
                 f"the passive joints of {cl.name} are singular at t = {time:.4f} s (the "
