@@ -4,6 +4,10 @@ The whole multibody (every link with its inertia, gravity -9.81 m/s^2 along z) i
 integrated in time by Pinocchio's ``constraintDynamics`` with ``ProximalSettings``, the
 loops held by legacy ``RigidConstraintModel`` constraints (Baumgarte corrected), the
 motors driven by a computed-torque controller tracking a motor reference.
+The joints' armature is part of the mass matrix (``constraintDynamics`` adds
+``model.armature``); passive joint forces are not applied, as in Pinocchio's own
+algorithms: viscous damping (``model.damping``), dry friction and joint springs (which a
+``pin.Model`` cannot hold) from the model's file (docs/motion.md).
 
 Couplings (URDF mimic tags) are part of the plant, enforced exactly: ``constraintDynamics``
 cannot take joint-space constraints and Pinocchio 4.1's mimic joints break its
