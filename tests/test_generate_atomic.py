@@ -188,6 +188,17 @@ def test_generate_layers_writes_one_stack_and_keeps_the_others(tmp_path, capsys)
     assert main(["generate", "--out", str(out)]) == 2
     assert "not model folders" in capsys.readouterr().err
     assert (out / "notes.txt").read_text() == "mine"
+    (out / "notes.txt").unlink()
+    # so is a file of the user's in a model folder that would be rewritten (it was lost)
+    (out / "rsr_single" / "notes.txt").write_text("mine too")
+    before = _snapshot(out)
+    assert main(["generate", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "rsr_single/notes.txt" in err and len(err.strip().splitlines()) == 1
+    assert _snapshot(out) == before
+    # a model folder not rewritten keeps what it holds
+    assert main(["generate", "--out", str(out), "--layers", "3"]) == 0
+    assert (out / "rsr_single" / "notes.txt").read_text() == "mine too"
 
 
 def test_generated_folders_keep_normal_permissions(tmp_path):

@@ -4,8 +4,9 @@ The folder ``out`` is replaced whole (``rsrkit._atomic.atomic_folder``: staging,
 lock, one atomic exchange), so a kill at any moment of ``rsrkit generate`` leaves the
 old set of models or the new one, never a mix, and two runs at once do not interleave.
 Model folders already in ``out`` that are not rewritten are kept; anything else in
-``out`` makes the write refuse (``out`` is a folder of model folders, not a place to
-mix with other files).
+``out``, or in a rewritten model folder besides its robot.urdf and robot.yaml, makes the
+write refuse (``out`` is a folder of model folders, not a place to mix with other files:
+the rewrite would lose them).
 """
 
 from __future__ import annotations
@@ -73,11 +74,20 @@ def write_models(
         existing, others = model_folders(out)  # under the lock
         if check is not None:
             check(out)
+        # and what a rewritten model folder holds besides its two files, which it would lose
+        others += [
+            f"{name}/{inner.name}"
+            for name in existing
+            if name in names
+            for inner in sorted((out / name).iterdir())
+            if inner.name not in (URDF_FILE, SIDECAR_FILE)
+        ]
         if others:
             shown = ", ".join(others[:5]) + (", ..." if len(others) > 5 else "")
             raise OutputError(
-                f"{out} holds entries that are not model folders ({shown}); generate replaces "
-                "the whole folder: give a new or empty folder (--out DIR)"
+                f"{out} holds entries that are not model folders or their two files "
+                f"({shown}); generate replaces the whole folder: move them, or give a new "
+                "or empty folder (--out DIR)"
             )
         for name in existing:
             if name not in names:
