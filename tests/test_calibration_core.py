@@ -360,3 +360,29 @@ def _tip(model, q) -> np.ndarray:
     data = model.createData()
     pin.framesForwardKinematics(model, data, q)
     return data.oMf[model.getFrameId("tip")].translation
+
+
+def test_a_moved_ujoint_revolute_is_written_to_the_urdf_joint_it_replaces(tmp_path):
+    """battobot_6d's sidecar makes URDF joint ``free_knee_left`` a UJOINT_YZ, revolutes
+    ``free_knee_left_Y`` (the joint's origin) then ``free_knee_left_Z`` (at the identity):
+    a calibrated origin of the first is written to the URDF joint, and the folder loads
+    with it; one of the second, which the URDF cannot hold, is refused by name."""
+    from rsrkit.core.calibration.output import calibrated_urdf
+    from rsrkit.errors import ParameterError
+
+    folder = shutil.copytree(ROBOTS_DIR / "battobot_6d", tmp_path / "battobot_6d")
+    nominal = rsrkit.load(folder).model
+    urdf = (folder / "robot.urdf").read_text()
+    step = pin.SE3(pin.exp3(np.array([0.0, 2e-3, 0.0])), np.array([1e-3, -2e-3, 5e-4]))
+    moved = nominal.copy()
+    first = nominal.getJointId("free_knee_left_Y")
+    moved.jointPlacements[first] = nominal.jointPlacements[first] * step
+    (folder / "robot.urdf").write_text(calibrated_urdf(urdf, nominal, moved))
+    written = rsrkit.load(folder).model
+    got, want = written.jointPlacements[first], moved.jointPlacements[first]
+    assert np.abs(got.homogeneous - want.homogeneous).max() < 1e-9
+    second = nominal.getJointId("free_knee_left_Z")
+    moved = nominal.copy()
+    moved.jointPlacements[second] = step
+    with pytest.raises(ParameterError, match="'free_knee_left_Z' has no URDF joint"):
+        calibrated_urdf(urdf, nominal, moved)

@@ -82,3 +82,24 @@ def test_loop_jacobian_against_finite_differences(double):
         plus = solver.loop_residual(pin.integrate(double.model, q, dv))
         minus = solver.loop_residual(pin.integrate(double.model, q, -dv))
         np.testing.assert_allclose(J[:, k], (plus - minus) / (2 * eps), atol=1e-7)
+
+
+@pytest.mark.parametrize("name", ["battobot_6d", "digit_like_2legs"])
+def test_replaced_joints_are_named_as_gepettos_loader_names_them(name, tmp_path):
+    """A sidecar UJOINT_AB becomes <joint>_A and <joint>_B with A and B its axis letters,
+    as in Gepetto's loader (example-parallel-robots' loader_tools) and in the independent
+    reference (tests/reference/closure.py); rsrkit wrote the letters A and B themselves,
+    so a motor or frame named as their tools name it was not found."""
+    import shutil
+
+    from .reference import load_reference
+
+    folder = ROOT / "tests" / "data" / "robots" / name
+    assert list(rsrkit.load(folder).model.names) == list(load_reference(folder).model.names)
+    if name == "battobot_6d":  # a revolute of a UJOINT as a motor, as Gepetto's tools lock it
+        copy = shutil.copytree(folder, tmp_path / name)
+        sidecar = yaml.safe_load((copy / "robot.yaml").read_text())
+        sidecar["name_mot"] = [*sidecar["name_mot"], "free_knee_left_Y"]
+        (copy / "robot.yaml").write_text(yaml.safe_dump(sidecar))
+        mech = rsrkit.load(copy)
+        assert mech.closed_loop.motors.names[-1] == "free_knee_left_Y"

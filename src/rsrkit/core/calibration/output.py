@@ -25,6 +25,7 @@ from ...errors import ModelFormatError, ParameterError
 from ..io.convert import write_mechanism
 from ..io.folder import write_model_folder
 from ..io.formats import SIDECAR_FILE, URDF_FILE
+from ..io.replace import ujoint_names
 from ..io.sidecar import parse_sidecar
 from ..mechanism import Mechanism
 from ..model.closed_loop import closed_loop_of
@@ -74,6 +75,21 @@ def _origins(model: pin.Model) -> dict[str, tuple[pin.SE3, str]]:
     return out
 
 
+def _ujoint_firsts(model: pin.Model, urdf_joints) -> dict[str, str]:
+    """The first revolute of each sidecar UJOINT in ``model`` -> the URDF joint it replaces
+    (rsrkit.core.io.replace: ``<joint>_A`` carries the joint's origin, its child
+    ``<joint>_B`` sits at the identity; A, B axis letters)."""
+    out = {}
+    for jid in range(1, model.njoints):
+        parent, name = model.parents[jid], model.names[jid]
+        stem = name[:-2]
+        if parent and stem in urdf_joints and stem not in model.names:
+            for a in "XYZ":
+                if ujoint_names(stem, f"UJOINT_{a}{name[-1]}") == (model.names[parent], name):
+                    out[model.names[parent]] = stem
+    return out
+
+
 def calibrated_urdf(urdf_xml: str, nominal: pin.Model, calibrated: pin.Model) -> str:
     """``urdf_xml`` with the origins of the joints and fixed joints whose origin differs
     between the trees ``nominal`` and ``calibrated`` rewritten (module docstring)."""
@@ -81,13 +97,14 @@ def calibrated_urdf(urdf_xml: str, nominal: pin.Model, calibrated: pin.Model) ->
     joints = {j.get("name"): j for j in root.iterchildren("joint")}
     edits: list[tuple[etree._Element, str, str]] = []
     after_all = _origins(calibrated)
+    replaced = _ujoint_firsts(nominal, joints)
     for key, (before, name) in _origins(nominal).items():
         after = after_all[key][0]
         if before.isApprox(after, 1e-15):
             continue
         joint = joints.get(name)
-        if joint is None and name.endswith("_A"):  # a sidecar's UJOINT: its first revolute
-            joint = joints.get(name[:-2])
+        if joint is None and name in replaced:  # a sidecar's UJOINT: its first revolute
+            joint = joints[replaced[name]]
         if joint is None:
             raise ParameterError(
                 f"joint {name!r} has no URDF joint of that name to write its calibrated "

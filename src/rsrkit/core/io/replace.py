@@ -6,8 +6,10 @@ URDF has no ball or universal joint, so Gepetto's format names URDF joints to re
 - ``SPHERICAL``: a ball joint (``pin.JointModelSpherical``) at the old joint's placement,
   same name; the old ``<axis>`` plays no role.
 - ``UJOINT_AB`` (A, B in X, Y, Z, distinct): a revolute about the old joint frame's A
-  axis named ``<name>_A``, then one about B named ``<name>_B``; the body, its frames and
-  its geometry hang on the second. The old name disappears, as in Gepetto's loader.
+  axis, then one about B, named by their axis letters as Gepetto's loader names them
+  ([`ujoint_names`][]: ``free_knee`` as ``UJOINT_YZ`` becomes ``free_knee_Y`` and
+  ``free_knee_Z``); the body, its frames and its geometry hang on the second. The old
+  name disappears, as in Gepetto's loader.
 - ``FIXED``: the joint is locked at its neutral value (``pin.buildReducedModel``).
 
 Where Gepetto's loader is lenient, rsrkit refuses: an entry naming no joint (a typo
@@ -26,7 +28,7 @@ import pinocchio as pin
 
 from ...errors import ModelFormatError
 
-__all__ = ["JOINT_TYPES", "Q_ARRAYS", "V_ARRAYS", "replace_joints"]
+__all__ = ["JOINT_TYPES", "Q_ARRAYS", "V_ARRAYS", "replace_joints", "ujoint_names"]
 
 _AXES = {"X": pin.JointModelRX, "Y": pin.JointModelRY, "Z": pin.JointModelRZ}
 #: Replacement types understood (UJOINT_ with two distinct axes).
@@ -108,6 +110,12 @@ def replace_joints(
     return model, list(geometry)
 
 
+def ujoint_names(name: str, kind: str) -> tuple[str, str]:
+    """The names of the two revolutes that replace URDF joint ``name`` as ``kind``
+    (``UJOINT_AB``): ``<name>_A`` then ``<name>_B``, A and B its axis letters."""
+    return f"{name}_{kind[-2]}", f"{name}_{kind[-1]}"
+
+
 def _rebuild(model: pin.Model, geometry, swapped: dict[str, str]):
     new = pin.Model()
     new.name = model.name
@@ -125,10 +133,10 @@ def _rebuild(model: pin.Model, geometry, swapped: dict[str, str]):
         elif kind == "SPHERICAL":
             jid = new.addJoint(parent, pin.JointModelSpherical(), placement, name)
         else:  # UJOINT_AB
-            a, b = kind[-2], kind[-1]
-            first = new.addJoint(parent, _AXES[a](), placement, f"{name}_A")
+            first_name, second_name = ujoint_names(name, kind)
+            first = new.addJoint(parent, _AXES[kind[-2]](), placement, first_name)
             first_joint[j] = first
-            jid = new.addJoint(first, _AXES[b](), pin.SE3.Identity(), f"{name}_B")
+            jid = new.addJoint(first, _AXES[kind[-1]](), pin.SE3.Identity(), second_name)
             new.appendBodyToJoint(first, pin.Inertia.Zero(), pin.SE3.Identity())
             for limit in ("lowerPositionLimit", "upperPositionLimit"):
                 values = getattr(new, limit)
@@ -142,10 +150,13 @@ def _rebuild(model: pin.Model, geometry, swapped: dict[str, str]):
         frame = model.frames[f]
         parent_frame = frame_map.get(frame.parentFrame, 0)
         if frame.type == pin.FrameType.JOINT and frame.parentJoint in first_joint:
-            # the old joint's frame becomes <name>_A and <name>_B; children go on _B
+            # the old joint's frame becomes the two revolutes'; children go on the second
+            first_name, second_name = ujoint_names(
+                frame.name, swapped[model.names[frame.parentJoint]]
+            )
             a = new.addFrame(
                 pin.Frame(
-                    f"{frame.name}_A",
+                    first_name,
                     first_joint[frame.parentJoint],
                     parent_frame,
                     pin.SE3.Identity(),
@@ -155,7 +166,7 @@ def _rebuild(model: pin.Model, geometry, swapped: dict[str, str]):
             )
             frame_map[f] = new.addFrame(
                 pin.Frame(
-                    f"{frame.name}_B",
+                    second_name,
                     body_joint[frame.parentJoint],
                     a,
                     pin.SE3.Identity(),
