@@ -289,8 +289,21 @@ def analyse_passive(
         return PassiveAnalysis(1.0 if k == 0 else 0.0, T)
     rcond = float(s[k - 1] / s[0])
     if rcond > 0.0:
-        T[passive, :] = -(Vt[:k].T @ ((U[:, :k].T @ Jm) / s[:k, None])) / scale[:, None]
+        V = Vt[:k].T
+        X = -(V @ ((U[:, :k].T @ Jm) / s[:k, None])) / scale[:, None]
+        T[passive, :] = _least_norm(X, V * scale[:, None])
     return PassiveAnalysis(rcond, T)
+
+
+def _least_norm(X: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """X projected onto the span of ``rows``' columns: of the solutions J_p X = -J_m that
+    differ by idle motions, the least one in the plain norm of v. The rank is decided on
+    the unit columns J_p D^-1 = U S V^T, whose solution D^-1 V S^-1 U^T (-J_m) is least
+    in |D x| instead: it spun a rod whose ball-joint axis lies nearly along it (a column
+    1e-6 of the largest, reachy_mini's) at 1e4 rad/s per rad/s of the motors. The row
+    space of J_p at that rank is the span of D V, so ``rows`` = D V."""
+    Q, _ = np.linalg.qr(rows)
+    return Q @ (Q.T @ X)
 
 
 def passive_singular_values(mechanism: ModelLike, q: np.ndarray) -> np.ndarray:

@@ -207,6 +207,8 @@ struct Workspace {
   VectorXd q, q_try, r, r_try, dv, dv_alpha, dvp, held, target, step, predicted;
   VectorXd q_guess, q_best, q_start, col_norm, tmp_v, rb, values, unit_scale;
   VectorXd est_v, est_sign, est_old;  // the band's condition estimate
+  MatrixXd least_rows, least_x;      // least_norm's D V and the rows it projects
+  Eigen::HouseholderQR<MatrixXd> least_qr;
   MatrixXd J, Jw, Jp, Jm, T, tangent, best_tangent, start_tangent, X;
   Eigen::PartialPivLU<MatrixXd> lu;
   // The orientation of a block that is not square: Jp V, U^T Jp V and its LU.
@@ -977,6 +979,40 @@ class Engine {
         tangent.row(spec.passive_v[kp]) -= (v[(Index)j] / w.col_norm[kp]) * coef;
       }
     }
+    // the least solution, piece by piece (their columns are disjoint): the span of D V
+    // is that of each piece's singular vectors among the k kept
+    for (size_t piece = 0; piece < svd_pieces.size(); ++piece) {
+      const Block &p = svd_pieces[piece];
+      const BlockWork &b = w.pieces[piece];
+      const Index n = (Index)p.cols.size();
+      Index kept = 0;
+      for (Index t = 0; t < k; ++t) kept += w.values_desc[(size_t)t].piece == piece;
+      if (kept == 0) continue;
+      w.least_rows.resize(n, kept);
+      w.least_x.resize(n, nm);
+      for (Index t = 0, c = 0; t < k; ++t) {
+        const PieceValue &e = w.values_desc[(size_t)t];
+        if (e.piece != piece) continue;
+        for (Index j = 0; j < n; ++j)
+          w.least_rows(j, c) = b.svd.matrixV()(j, e.i) * w.col_norm[p.cols[(size_t)j]];
+        ++c;
+      }
+      for (Index j = 0; j < n; ++j) w.least_x.row(j) = tangent.row(spec.passive_v[p.cols[(size_t)j]]);
+      least_norm(w);
+      for (Index j = 0; j < n; ++j) tangent.row(spec.passive_v[p.cols[(size_t)j]]) = w.least_x.row(j);
+    }
+  }
+
+  // conditioning.py's _least_norm: w.least_x projected onto the span of w.least_rows'
+  // columns (D V: the row space of the passive block at its rank), in place. Of the
+  // solutions that differ by idle motions, the least in the plain norm of v; the unit
+  // columns' own solution is least in |D x| and spun a rod whose ball-joint axis lies
+  // nearly along it at 1e4 rad/s per rad/s of the motors (reachy_mini).
+  static void least_norm(Workspace &w) {
+    w.least_qr.compute(w.least_rows);
+    const Index n = w.least_rows.rows(), c = w.least_rows.cols();
+    const MatrixXd Q = w.least_qr.householderQ() * MatrixXd::Identity(n, c);
+    w.least_x = Q * (Q.transpose() * w.least_x);
   }
 
   // How the passive block is factorised, in words (tests and benchmarks read it):
@@ -1175,8 +1211,11 @@ class Engine {
       MatrixXd coef = w.svd.matrixU().leftCols(k).transpose() * w.Jm;
       for (Index i = 0; i < k; ++i) coef.row(i) /= s[i];
       w.T.noalias() = w.svd.matrixV().leftCols(k) * coef;
-      for (Index i = 0; i < np; ++i)
-        tangent.row(spec.passive_v[i]) = -w.T.row(i) / w.col_norm[i];
+      w.least_x.resize(np, nm);
+      for (Index i = 0; i < np; ++i) w.least_x.row(i) = -w.T.row(i) / w.col_norm[i];
+      w.least_rows = w.col_norm.asDiagonal() * w.svd.matrixV().leftCols(k);
+      least_norm(w);
+      for (Index i = 0; i < np; ++i) tangent.row(spec.passive_v[i]) = w.least_x.row(i);
     }
   }
 
