@@ -127,3 +127,30 @@ def test_a_representative_outside_the_range_is_wrapped_not_refused(cad_reachy):
     start[cl.full_turns.q] -= 2 * math.pi
     fk = mech.forward_kinematics(motors, q0=start)
     assert np.allclose(fk.q, mech.q0, atol=1e-9)
+
+
+def test_whole_turns_on_a_joint_with_sdfs_huge_limits_keep_the_pose(tmp_path):
+    """SDF writes +-1e16 for no limit (archirob_delta's distal revolutes, converted): 200
+    whole turns added to one (a value beyond the magnitude bound, the same pose) are
+    reduced into [-pi, pi), not into a window that starts at -1e16, where floats are 2
+    apart and the angle was lost (the loop residual went from 5e-13 to 7e-8, and closed
+    configurations were refused as open). The reference: plain Pinocchio's frame
+    placements of the configuration as given."""
+    from rsrkit.core.model.configuration import check_configuration
+
+    from .robot_corpus import convert_sdf
+
+    mech = rsrkit.load(convert_sdf("archirob_delta", tmp_path))
+    iq = mech.model.joints[mech.model.getJointId("distal_link_3_joint__rx")].idx_q
+    assert mech.model.lowerPositionLimit[iq] == -1e16  # the premise
+    q = mech.q0.copy()
+    q[iq] += 200 * 2 * math.pi
+    reduced = check_configuration(mech.closed_loop, q)
+    assert abs(reduced[iq] - mech.q0[iq]) < 1e-12
+    placements = []
+    for config in (q, reduced):
+        data = mech.model.createData()
+        pin.framesForwardKinematics(mech.model, data, config)
+        placements.append(np.array([f.homogeneous for f in data.oMf]))
+    assert np.abs(placements[0] - placements[1]).max() < 1e-12
+    assert mech.loop_residual(q) < 1e-11

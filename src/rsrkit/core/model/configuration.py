@@ -197,7 +197,13 @@ def _sane_magnitudes(cl: ClosedLoopModel, q: np.ndarray, name: str) -> np.ndarra
         out = np.array(q, dtype=float)
         turned = idx[huge]
         lo = cl.model.lowerPositionLimit[turned]
-        limited = np.isfinite(lo) & (lo < cl.model.upperPositionLimit[turned])
+        # into the joint's range from its lower limit; a limit beyond the magnitude bound
+        # (SDF's +-1e16 for "none") is no range: from it, floats 2 apart, the angle was lost
+        limited = (
+            np.isfinite(lo)
+            & (lo < cl.model.upperPositionLimit[turned])
+            & (np.abs(lo) <= bound[huge])
+        )
         out[turned] = reduced(out[turned], np.where(limited, lo, -math.pi))
     for start, n in c.units:
         norm = math.sqrt(float(out[start : start + n] @ out[start : start + n]))
