@@ -35,10 +35,9 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from ..._validate import finite_scalar
 from ...errors import ParameterError
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
-from ..model.configuration import check_configuration
-from ..solve.closure import ClosureTolerance
 from .end_effector import PlatformChoice, choose_platform
 from .screws import (
     RANK_TOL,
@@ -48,10 +47,17 @@ from .screws import (
     screw_geometry,
     spherical_twists,
 )
-from .singularity import SingularityMeasures, platform_jacobian, singularity_measures
+from .singularity import (
+    CLOSED_TOLERANCE,
+    SingularityMeasures,
+    check_closed_configuration,
+    platform_jacobian,
+    singularity_measures,
+)
 
 __all__ = [
     "CLOSED_TOLERANCE",
+    "MAX_RANK_TOL",
     "MOTION_TOL",
     "NEAR_RANK_TOL",
     "FreeMotion",
@@ -67,12 +73,11 @@ __all__ = [
     "platform_twist_system",
 ]
 
+#: Largest relative singular-value tolerance a rank takes: beyond it well-conditioned
+#: directions are counted as zero (tol = 0.5 gave the single layer a mobility of 9, not 3).
+MAX_RANK_TOL = 1e-2
 
-#: Largest loop / coupling error [m, rad] of a configuration accepted as closed, unless the
-#: model's own closure tolerance (relative to its size, as forward kinematics applies it)
-#: accepts more: a CAD-rounded model loaded with ``tolerance=1e-6`` is analysed where its
-#: forward kinematics closes it.
-CLOSED_TOLERANCE = 1e-8
+
 #: Relative singular value of the constraint Jacobian below which a constraint direction
 #: counts as redundant "within tolerance" (unless the model's closure tolerance, relative
 #: to its size, is looser): published models round rpy to 5 digits (1.57075 for pi / 2,
@@ -395,32 +400,9 @@ def _least_pitch(v0: np.ndarray, w: np.ndarray, T: np.ndarray) -> np.ndarray:
 
 
 # -- the analysis --------------------------------------------------------------------
-def _check_closed(cl: ClosedLoopModel, q: np.ndarray | None) -> np.ndarray:
-    if q is None:
-        return cl.q0.copy()
-    q = check_configuration(cl, q)
-    solver = cl.solver
-    e, c = solver.loop_residual(q), solver.coupling_residual(q)
-    model = ClosureTolerance.relative(cl.tolerance, cl.scale)
-    accepted = ClosureTolerance(
-        max(CLOSED_TOLERANCE, model.length), max(CLOSED_TOLERANCE, model.angle), cl.scale
-    )
-    if not solver.is_closed(e, c, accepted):
-        gap, angle = solver.errors(e, c)
-        # within CAD rounding (1e-8..1e-5 of the size) a looser tolerance may be what is meant
-        rounded = max(gap / cl.scale, angle) <= 1e-4
-        raise ParameterError(
-            f"q is not a closed configuration of {cl.name}: loop gap {gap:.3g} m (accepted "
-            f"{accepted.length:.3g}), rotation/coupling error {angle:.3g} rad (accepted "
-            f"{accepted.angle:.3g}); close it first (forward_kinematics(motors))"
-            + (
-                ", or load the model with a larger closure tolerance if its loops close only "
-                "that well"
-                if rounded
-                else ""
-            )
-        )
-    return q
+def _rank_tolerance(tol: object) -> float:
+    """A relative singular-value tolerance: in (0, MAX_RANK_TOL], else a ParameterError."""
+    return finite_scalar(tol, "the rank tolerance tol", low=0.0, high=MAX_RANK_TOL, low_open=True)
 
 
 def platform_twist_system(
@@ -428,7 +410,8 @@ def platform_twist_system(
 ) -> ScrewSystem:
     """The platform's instantaneous twist system at closed q: J_e(world) null(J)."""
     cl = closed_loop_of(mechanism)
-    q = _check_closed(cl, q)
+    q = check_closed_configuration(cl, q)
+    tol = _rank_tolerance(tol)
     choice = choose_platform(cl, platform)
     N = _null(cl.solver.constraint_jacobian(q), tol)
     Je = platform_jacobian(cl, q, choice.frame_id, pin.WORLD)
@@ -499,8 +482,8 @@ def parasitic_motion(
 ) -> ParasiticMotion:
     """Displacement along non-free directions since ``reference_q`` (default home)."""
     cl = closed_loop_of(mechanism)
-    q = _check_closed(cl, q)
-    ref = _check_closed(cl, reference_q)
+    q = check_closed_configuration(cl, q)
+    ref = check_closed_configuration(cl, reference_q)
     choice = choose_platform(cl, platform)
     data = cl.model.createData()
     poses = []
@@ -544,10 +527,11 @@ def mobility(
         q: a closed configuration (nq); ``mech.forward_kinematics(motors).q`` gives one.
         platform: frame whose motion is "the platform's" (default: see
             [`rsrkit.core.analysis.end_effector`][]).
-        tol: relative singular-value tolerance of every rank.
+        tol: relative singular-value tolerance of every rank (at most [`MAX_RANK_TOL`][]).
     """
     cl = closed_loop_of(mechanism)
-    q = _check_closed(cl, q)
+    q = check_closed_configuration(cl, q)
+    tol = _rank_tolerance(tol)
     model = cl.model
     choice = choose_platform(cl, platform)
     J = cl.solver.constraint_jacobian(q)

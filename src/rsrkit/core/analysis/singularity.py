@@ -50,6 +50,7 @@ from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..model.configuration import check_configuration
 from ..model.motors import motor_values
 from ..solve import structure
+from ..solve.closure import ClosureTolerance
 from ..solve.conditioning import closed_loop_tangent
 from ..solve.forward import SINGULAR_RCOND, ForwardSolution, forward_kinematics
 from ..solve.options import FKOptions
@@ -57,6 +58,7 @@ from .end_effector import choose_platform
 from .screws import RANK_TOL
 
 __all__ = [
+    "CLOSED_TOLERANCE",
     "GENERIC_STEP",
     "KINDS",
     "SINGULAR_RATIO",
@@ -67,6 +69,7 @@ __all__ = [
     "ScanPoint",
     "SingularPoint",
     "SingularityMeasures",
+    "check_closed_configuration",
     "closed_loop_jacobian",
     "forward_jacobian",
     "generic_ranks",
@@ -83,6 +86,12 @@ SINGULAR_RATIO = SINGULAR_RCOND
 #: Motor perturbation [rad or m] of the samples that fix the generic ranks.
 GENERIC_STEP = 0.05
 KINDS = ("constraint", "forward", "inverse")
+
+#: Largest loop / coupling error [m, rad] of a configuration accepted as closed, unless the
+#: model's own closure tolerance (relative to its size, as forward kinematics applies it)
+#: accepts more: a CAD-rounded model loaded with ``tolerance=1e-6`` is analysed where its
+#: forward kinematics closes it.
+CLOSED_TOLERANCE = 1e-8
 
 
 @dataclass(frozen=True)
@@ -174,6 +183,38 @@ class GenericRanks:
         return JacobianMeasure(kind, singular_values, rank, scale, self.threshold)
 
 
+def check_closed_configuration(mechanism: ModelLike, q: np.ndarray | None) -> np.ndarray:
+    """q checked (``check_configuration``) and closed within [`CLOSED_TOLERANCE`][] or the
+    model's own closure tolerance, else a ParameterError naming the gap: the analyses are
+    of closed configurations only. None: the home configuration (a copy)."""
+    cl = closed_loop_of(mechanism)
+    if q is None:
+        return cl.q0.copy()
+    q = check_configuration(cl, q)
+    solver = cl.solver
+    e, c = solver.loop_residual(q), solver.coupling_residual(q)
+    model = ClosureTolerance.relative(cl.tolerance, cl.scale)
+    accepted = ClosureTolerance(
+        max(CLOSED_TOLERANCE, model.length), max(CLOSED_TOLERANCE, model.angle), cl.scale
+    )
+    if not solver.is_closed(e, c, accepted):
+        gap, angle = solver.errors(e, c)
+        # within CAD rounding (1e-8..1e-5 of the size) a looser tolerance may be what is meant
+        rounded = max(gap / cl.scale, angle) <= 1e-4
+        raise ParameterError(
+            f"q is not a closed configuration of {cl.name}: loop gap {gap:.3g} m (accepted "
+            f"{accepted.length:.3g}), rotation/coupling error {angle:.3g} rad (accepted "
+            f"{accepted.angle:.3g}); close it first (forward_kinematics(motors))"
+            + (
+                ", or load the model with a larger closure tolerance if its loops close only "
+                "that well"
+                if rounded
+                else ""
+            )
+        )
+    return q
+
+
 # -- the Jacobians ---------------------------------------------------------------------
 def platform_jacobian(
     mechanism: ModelLike,
@@ -181,18 +222,25 @@ def platform_jacobian(
     frame_id: int,
     reference: pin.ReferenceFrame = pin.LOCAL_WORLD_ALIGNED,
 ) -> np.ndarray:
-    """6 x nv Jacobian of the platform frame's twist ([v; w]) in the given reference."""
-    model = closed_loop_of(mechanism).model
+    """6 x nv Jacobian of the platform frame's twist ([v; w]) in the given reference, at
+    any configuration q (nq) of the tree."""
+    cl = closed_loop_of(mechanism)
+    model = cl.model
+    if not (isinstance(frame_id, (int, np.integer)) and 0 <= frame_id < model.nframes):
+        raise ParameterError(
+            f"frame id {frame_id!r} is not a frame of {cl.name} (0..{model.nframes - 1})"
+        )
     data = model.createData()
-    pin.computeJointJacobians(model, data, np.asarray(q, dtype=float))
+    pin.computeJointJacobians(model, data, check_configuration(cl, q))
     pin.updateFramePlacements(model, data)
     return pin.getFrameJacobian(model, data, frame_id, reference)
 
 
 def closed_loop_jacobian(mechanism: ModelLike, q: np.ndarray) -> np.ndarray:
-    """dq/dq_motor (nv x motors): dq_passive = -pinv(J_passive) J_motor dq_motor."""
+    """dq/dq_motor (nv x motors) at the closed configuration q: dq_passive =
+    -pinv(J_passive) J_motor dq_motor."""
     cl = closed_loop_of(mechanism)
-    return closed_loop_tangent(cl, cl.solver.constraint_jacobian(np.asarray(q, dtype=float)))
+    return closed_loop_tangent(cl, cl.solver.constraint_jacobian(check_closed_configuration(cl, q)))
 
 
 def forward_jacobian(
@@ -201,6 +249,7 @@ def forward_jacobian(
     """F (6 x motors): the platform twist [v of its origin; w] (world axes) per motor rate."""
     cl = closed_loop_of(mechanism)
     choice = choose_platform(cl, platform)
+    q = check_closed_configuration(cl, q)
     return platform_jacobian(cl, q, choice.frame_id) @ closed_loop_jacobian(cl, q)
 
 
@@ -288,7 +337,7 @@ def singularity_measures(
 ) -> SingularityMeasures:
     """The constraint, forward (type II) and inverse (type I) measures at closed q."""
     cl = closed_loop_of(mechanism)
-    q = check_configuration(cl, q)
+    q = check_closed_configuration(cl, q)
     choice = choose_platform(cl, platform)
     expected = expected or generic_ranks(cl, platform)
     raw = _raw(cl, q, choice.frame_id)
@@ -460,7 +509,13 @@ def scan_inputs(
     swept back and forth so that each solve starts from a neighbour."""
     cl = closed_loop_of(mechanism)
     n = len(cl.actuation.motors)
-    if len(motors) != 2 or len(set(motors)) != 2 or not all(0 <= m < n for m in motors):
+    integral = all(isinstance(m, (int, np.integer)) and not isinstance(m, bool) for m in motors)
+    if (
+        len(motors) != 2
+        or not integral
+        or len(set(motors)) != 2
+        or not all(0 <= m < n for m in motors)
+    ):
         raise ParameterError(f"motors must be two distinct indices in 0..{n - 1}, got {motors!r}")
     a0 = np.asarray(axes[0], dtype=float)
     a1 = np.asarray(axes[1], dtype=float)
