@@ -162,9 +162,18 @@ def test_menagerie_cassie_converts_keeping_its_home_and_answers_shared_names(tmp
         pin.framesForwardKinematics(m.model, datas[-1], m.q0)
     bodies = [f.name for f in source_mech.model.frames if f.type == pin.FrameType.BODY]
     assert len(bodies) > 20
+    # a body named like a ball joint is that joint's frame: Gepetto's loader asserts that
+    # every frame named in joint_name is a JOINT frame (example-parallel-robots'
+    # loader_tools), and refused the folder while the link kept the name
+    balls = yaml.safe_load((out / "robot.yaml").read_text())["joint_name"]
+    assert sorted(balls) == ["left-achilles-rod", "right-achilles-rod"]  # the premise
+    urdf = pin.buildModelFromUrdf(str(out / "robot.urdf"))
+    for ball in balls:
+        assert {f.type for f in urdf.frames if f.name == ball} == {pin.FrameType.JOINT}
     for body in bodies:
         a = datas[0].oMf[source_mech.model.getFrameId(body, pin.FrameType.BODY)]
-        b = datas[1].oMf[mech.model.getFrameId(body, pin.FrameType.BODY)]
+        kind = pin.FrameType.JOINT if body in balls else pin.FrameType.BODY
+        b = datas[1].oMf[mech.model.getFrameId(body, kind)]
         assert np.abs(a.homogeneous - b.homogeneous).max() < 1e-9, body
     name = mech.closed_loop.end_effectors[-1]
     shared = [i for i, f in enumerate(mech.model.frames) if f.name == name]

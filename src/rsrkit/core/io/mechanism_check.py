@@ -58,6 +58,17 @@ def mapped_configuration(
     return q
 
 
+def _written_frame(model: pin.Model, name: str) -> int | None:
+    """The frame of the written model that stands for the source's frame ``name``."""
+    if model.existFrame(name, pin.FrameType.BODY):
+        return model.getFrameId(name, pin.FrameType.BODY)
+    if model.existFrame(name, pin.FrameType.JOINT):
+        joint = model.frames[model.getFrameId(name, pin.FrameType.JOINT)].parentJoint
+        if model.joints[joint].shortname() == "JointModelSpherical":
+            return model.getFrameId(name, pin.FrameType.JOINT)
+    return None
+
+
 def check_same_mechanism(
     source: Mechanism,
     written: Mechanism,
@@ -91,14 +102,16 @@ def check_same_mechanism(
         raise ModelFormatError(f"{where}: the written folder's couplings are not the source's")
     names = _frames_compared(source)
     model = written.model
-    missing = [n for n in names if not model.existFrame(n, pin.FrameType.BODY)]
+    # a BODY frame, or the JOINT frame of a ball written in place of its body's link
+    # (urdf_writer: a body named like a ball joint)
+    ids_b = [_written_frame(model, n) for n in names]
+    missing = [n for n, i in zip(names, ids_b, strict=True) if i is None]
     if missing:
         raise ModelFormatError(f"{where}: the written folder has no frame {', '.join(missing[:5])}")
     ids_a = [
         next(i for i, f in enumerate(source.model.frames) if f.name == n and f.type in _KEPT_FRAMES)
         for n in names
     ]
-    ids_b = [model.getFrameId(n, pin.FrameType.BODY) for n in names]
     rng = np.random.default_rng(seed)
     home = source.motor_values(source.q0)
     kinds = [

@@ -40,8 +40,11 @@ the written folder is the same mechanism. The rules:
   written as the cylinder that holds it (its radius, length + 2 radius), other shapes
   are left out. A body named like a joint (MJCF allows it; its joint's frame was renamed
   ``<name>_joint`` by the MJCF reader) keeps its name, so the URDF has a link and a joint
-  of one name, and Pinocchio two frames of it, which commands refuse as ambiguous. Each
-  such change is one line of ``notes`` and of a comment atop the URDF.
+  of one name, and Pinocchio two frames of it, which commands refuse as ambiguous; but
+  where that joint is a ball, which the sidecar replaces, the link is ``<name>_link``:
+  Gepetto's loader refuses a BODY frame of a replaced joint's name, and the ball's JOINT
+  frame ``<name>`` is where the body was. Each such change is one line of ``notes`` and
+  of a comment atop the URDF.
 
 Numbers are in the canonical form of ``rsrkit._canonical``: lengths within 5e-12 of
 their group's scale, angles within 5e-13 rad.
@@ -218,6 +221,13 @@ class _Writer:
         self.frames = list(self.model.frames)
         self.where = where
         self.names = _Names({f.name for f in self.frames} | set(self.model.names))
+        # the ball joints, which the sidecar replaces (Gepetto's loader asks that every
+        # frame of a replaced joint's name be that joint's)
+        self.balls = {
+            self.model.names[j]
+            for j in range(1, self.model.njoints)
+            if self.model.joints[j].shortname() == "JointModelSpherical"
+        }
         self.notes: list[str] = []
         self.robot = ET.Element("robot", name=name)
         self.links: dict[int, ET.Element] = {}  # joint id -> its link
@@ -245,7 +255,20 @@ class _Writer:
                 ),
                 None,
             )
-            if body is not None:
+            if body is not None and frames[body].name in self.balls:
+                # a body named like a ball joint (MJCF allows it): the link takes a fresh
+                # name, or Gepetto's loader meets a BODY frame of the replaced joint's name
+                # and refuses the folder. The ball's JOINT frame of that name sits where the
+                # body's did (the link is its frame).
+                self.used.add(body)
+                name = frames[body].name
+                self.link_names[j] = self.names.fresh(f"{name}_link")
+                self.notes.append(
+                    f"link {name} written as {self.link_names[j]}: the ball joint {name}, which "
+                    f"the sidecar replaces, has its name (the frame {name} is the joint's, at "
+                    "the same placement)"
+                )
+            elif body is not None:
                 self.used.add(body)
                 self.link_names[j] = frames[body].name
             else:
