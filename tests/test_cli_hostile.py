@@ -165,12 +165,12 @@ def test_version(capsys):
     with pytest.raises(SystemExit) as info:
         main(["--version"])
     assert info.value.code == 0
-    # the version, then which forward-kinematics and 3-RSR kernel paths run
-    # (tests/test_native.py, tests/test_rsr_kernels.py)
-    assert (
-        capsys.readouterr().out.strip()
-        == f"rsrkit {rsrkit.__version__}; {rsrkit.native_status()}; {kernels_status()}"
-    )
+    # the version, then which forward-kinematics, simulation-loop and 3-RSR kernel paths
+    # run (tests/test_native.py, tests/test_simulation_native.py, tests/test_rsr_kernels.py)
+    from rsrkit.core.dynamics.native import native_status as simulation_status
+
+    paths = f"{rsrkit.native_status()}; {simulation_status()}; {kernels_status()}"
+    assert capsys.readouterr().out.strip() == f"rsrkit {rsrkit.__version__}; {paths}"
 
 
 def test_a_closed_pipe_is_no_traceback():

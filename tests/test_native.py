@@ -482,7 +482,11 @@ def test_without_the_engine_rsrkit_says_so_once_and_solves_in_python(capsys):
         raise ImportError(f"No module named {name!r}")
 
     module, status = native._load({}, missing)
-    assert module is None and "does not load" in status
+    # a module that is there but does not load, or the build's own line when it made none
+    # (an install without a compiler)
+    record = (native._HERE / "BUILD_STATUS").read_text().strip()
+    expected = record if record.startswith("not built") else "does not load"
+    assert module is None and expected in status
     module, status = native._load({"RSRKIT_NATIVE": "0"})
     assert module is None and status == "disabled by RSRKIT_NATIVE=0"
     code = (
@@ -581,3 +585,25 @@ def test_the_compiled_prediction_is_the_stacks_closed_form(mechanisms, name):
     with rsr_native.python_only():
         assert eq9.predict(np.full(3, star)) is None
     assert native.engine_of(eq9).core.predict(np.full(3, star)) is None
+
+
+def test_without_the_engine_a_command_that_fails_says_one_line_and_one_that_works_the_notice(
+    monkeypatch, capsys
+):
+    """An install without a compiler: the notice that forward kinematics runs in Python
+    comes after a command that succeeded, once; a command that fails says only its error
+    (it said the notice first: two lines where bad input gets one)."""
+    from rsrkit.cli import main
+
+    monkeypatch.setattr(native._switch, "module", None)
+    monkeypatch.setattr(native._switch, "status", "not built: g++ failed: no compiler")
+    monkeypatch.setattr(native, "_told", False)
+    singular = ["fk", "--preset", "paper_eq9", "--beta", "55.0397", "55.0397", "55.0397", "--deg"]
+    assert main(singular) == 2  # refused by forward kinematics, on the Python path
+    err = capsys.readouterr().err
+    assert len(err.splitlines()) == 1 and "error" in err
+    monkeypatch.setattr(native, "_told", False)
+    assert main(["fk", "--mechanism", "single", "--beta", "40", "45", "50", "--deg"]) == 0
+    assert capsys.readouterr().err == (
+        "rsrkit: pure-Python forward kinematics: not built: g++ failed: no compiler\n"
+    )

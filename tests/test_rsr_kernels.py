@@ -243,7 +243,11 @@ def test_without_the_kernels_rsrkit_says_so_and_runs_numpy():
         raise ImportError(f"No module named {name!r}")
 
     module, status = native._load({}, missing)
-    assert module is None and "does not load" in status
+    # a module that is there but does not load, or the build's own line when it made none
+    # (an install without a compiler)
+    record = (native._HERE / "BUILD_STATUS").read_text().strip()
+    expected = record if record.startswith("not built") else "does not load"
+    assert module is None and expected in status
     module, status = native._load({"RSRKIT_NATIVE": "0"})
     assert module is None and status == "disabled by RSRKIT_NATIVE=0"
     code = (

@@ -48,6 +48,16 @@ from .rsr.stack import Stack, StackSolution
 
 __version__ = "0.2.0"
 
+
+def compiled_status() -> str:
+    """One line: which compiled code runs (forward kinematics, the simulation loop, the
+    3-RSR kernels) and, where Python or numpy runs instead, why."""
+    from .core.dynamics.native import native_status as simulation_status
+    from .rsr.native import kernels_status
+
+    return f"{native_status()}; {simulation_status()}; {kernels_status()}"
+
+
 __all__ = [
     "PAPER",
     "PAPER_EQ9",
@@ -73,6 +83,7 @@ __all__ = [
     "build",
     "calibrate",
     "calibration_plan",
+    "compiled_status",
     "list_example_robots",
     "list_models",
     "load",

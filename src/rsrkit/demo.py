@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
+from . import compiled_status
 from .core.analysis.mobility import mobility
-from .core.solve.native import native_status
 from .demo_outputs import write_demo_outputs
 from .errors import ModelFormatError
 from .reports import (
@@ -24,7 +24,6 @@ from .rsr.branches import analyse_stack
 from .rsr.dof import dof_by_layers
 from .rsr.finite_screws import finite_motion
 from .rsr.kinematics import top_task
-from .rsr.native import kernels_status
 from .rsr.parameters import PAPER
 from .rsr.registry import MODELS, build, load
 from .rsr.stack import Stack
@@ -162,7 +161,7 @@ def _second_opinion(mechs: dict[str, Stack]) -> None:
 def run_demo(out: str | Path = "rsrkit-out") -> None:
     """Build, load and solve every registered mechanism, print the report and write the
     viewable outputs into ``out``."""
-    print(f"compiled code: {native_status()}; {kernels_status()}")  # which path runs
+    print(f"compiled code: {compiled_status()}")  # which paths run
     mechs = _models()
     _degrees_of_freedom(mechs)
     _kinematics(mechs)

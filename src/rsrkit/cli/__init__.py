@@ -25,6 +25,7 @@ from importlib import import_module
 import numpy as np
 
 from .. import __version__
+from ..core.solve.native import held_notice
 from ..errors import RsrkitError
 from ..limits import MAX_ERROR_CHARS
 from .advice import for_command_line
@@ -64,10 +65,9 @@ class _Version(argparse.Action):
     """``--version``: one unwrapped line (argparse's own action wraps it at 80 columns)."""
 
     def __call__(self, parser, namespace, values, option_string=None):
-        from .. import native_status
-        from ..rsr.native import kernels_status
+        from .. import compiled_status
 
-        print(f"rsrkit {__version__}; {native_status()}; {kernels_status()}")
+        print(f"rsrkit {__version__}; {compiled_status()}")
         parser.exit()
 
 
@@ -133,9 +133,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         check_paths(args)  # before any work: readable inputs; outputs writable, not inputs
         check_dimensions(args)  # --base-radius / --link-length, named as typed
-        with for_command(args):  # progress bars on a terminal, not with --json
+        # the notice of an install without the engine waits for success: an error stays
+        # one line
+        with for_command(args), held_notice() as notices:  # progress bars on a terminal
             code = int(args._run(args) or 0)
         sys.stdout.flush()  # a closed pipe shows here, not at the interpreter's exit
+        for line in notices:
+            print(line, file=sys.stderr)
         return code
     except RsrkitError as exc:
         return _report(command, for_command_line(str(exc), args))

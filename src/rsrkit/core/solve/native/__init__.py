@@ -15,7 +15,8 @@ The engine lives with the closed-loop model (one per
 gives a model over a new workspace, hence a new engine); single calls share its
 workspace under a lock, batches get their own, and solves release the GIL.
 ``RSRKIT_NATIVE=0`` turns it off; when it cannot be loaded, rsrkit says so once on stderr
-and runs the Python path ([`native_status`][]).
+(the command line after a command that succeeded, [`held_notice`][]) and runs the Python
+path ([`native_status`][]).
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ import importlib
 import os
 import sys
 import weakref
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -56,6 +57,7 @@ __all__ = [
     "available",
     "closed_form_mode",
     "engine_of",
+    "held_notice",
     "native_status",
     "python_only",
     "solve",
@@ -82,6 +84,7 @@ def _load(
 
 _switch = NativeSwitch(*_load())
 _told = False
+_held: list[str] | None = None  # held_notice's list while one is open
 
 
 def available() -> bool:
@@ -98,7 +101,24 @@ def _tell_once() -> None:
     global _told
     if not _told and _switch.module is None and not _switch.status.startswith("disabled"):
         _told = True
-        print(f"rsrkit: {native_status()}", file=sys.stderr)
+        line = f"rsrkit: {native_status()}"
+        if _held is not None:
+            _held.append(line)
+        else:
+            print(line, file=sys.stderr)
+
+
+@contextlib.contextmanager
+def held_notice() -> Iterator[list[str]]:
+    """Inside the block the once-per-process notice that the engine is not there is kept in
+    the list yielded instead of printed: the command line prints it when the command
+    succeeds, so that an error stays one line."""
+    global _held
+    before, _held = _held, []
+    try:
+        yield _held
+    finally:
+        _held = before
 
 
 def python_only() -> contextlib.AbstractContextManager[None]:
