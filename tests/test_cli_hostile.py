@@ -169,8 +169,32 @@ def test_version(capsys):
     # run (tests/test_native.py, tests/test_simulation_native.py, tests/test_rsr_kernels.py)
     from rsrkit.core.dynamics.native import native_status as simulation_status
 
-    paths = f"{rsrkit.native_status()}; {simulation_status()}; {kernels_status()}"
-    assert capsys.readouterr().out.strip() == f"rsrkit {rsrkit.__version__}; {paths}"
+    line = capsys.readouterr().out.strip()
+    assert line.startswith(f"rsrkit {rsrkit.__version__}; ") and "\n" not in line
+    for status in (rsrkit.native_status(), simulation_status(), kernels_status()):
+        label, _, reason = status.partition(": ")
+        assert label in line and reason in line
+
+
+def test_one_reason_for_every_compiled_path_is_said_once(monkeypatch):
+    """Without a compiler the three paths share one long reason: said once, not three
+    times in one line."""
+    import rsrkit.core.dynamics.native as sim
+    import rsrkit.rsr.native as kernels
+
+    why = "not built: the C++ build failed at install time"
+    monkeypatch.setattr(rsrkit, "native_status", lambda: f"pure-Python forward kinematics: {why}")
+    monkeypatch.setattr(sim, "native_status", lambda: f"pure-Python simulation loop: {why}")
+    monkeypatch.setattr(kernels, "kernels_status", lambda: f"numpy 3-RSR kernels: {why}")
+    assert rsrkit.compiled_status() == (
+        "pure-Python forward kinematics, pure-Python simulation loop and numpy 3-RSR "
+        f"kernels: {why}"
+    )
+    monkeypatch.setattr(kernels, "kernels_status", lambda: "native C++ 3-RSR kernels")
+    assert rsrkit.compiled_status() == (
+        f"pure-Python forward kinematics: {why}; pure-Python simulation loop: {why}; "
+        "native C++ 3-RSR kernels"
+    )
 
 
 def test_a_closed_pipe_is_no_traceback():

@@ -55,7 +55,12 @@ def compiled_status() -> str:
     from .core.dynamics.native import native_status as simulation_status
     from .rsr.native import kernels_status
 
-    return f"{native_status()}; {simulation_status()}; {kernels_status()}"
+    lines = [native_status(), simulation_status(), kernels_status()]
+    reasons = {line.partition(": ")[2] for line in lines}
+    if len(reasons) == 1 and "" not in reasons:  # one reason for all (no compiler): once
+        labels = [line.partition(": ")[0] for line in lines]
+        return f"{', '.join(labels[:-1])} and {labels[-1]}: {reasons.pop()}"
+    return "; ".join(lines)
 
 
 __all__ = [
