@@ -183,7 +183,9 @@ def test_one_reason_for_every_compiled_path_is_said_once(monkeypatch):
     import rsrkit.rsr.native as kernels
 
     why = "not built: the C++ build failed at install time"
-    monkeypatch.setattr(rsrkit, "native_status", lambda: f"pure-Python forward kinematics: {why}")
+    import rsrkit.core.solve.native as fk
+
+    monkeypatch.setattr(fk, "native_status", lambda: f"pure-Python forward kinematics: {why}")
     monkeypatch.setattr(sim, "native_status", lambda: f"pure-Python simulation loop: {why}")
     monkeypatch.setattr(kernels, "kernels_status", lambda: f"numpy 3-RSR kernels: {why}")
     assert rsrkit.compiled_status() == (

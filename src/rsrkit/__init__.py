@@ -42,25 +42,12 @@ from .errors import (
     UnknownNameError,
     UnreachableError,
 )
+from .rsr.native import compiled_status
 from .rsr.parameters import PAPER, PAPER_EQ9, PRESETS, LayerParameters, StackDesign, preset
 from .rsr.registry import build, list_models, load, models_dir
 from .rsr.stack import Stack, StackSolution
 
 __version__ = "0.2.0"
-
-
-def compiled_status() -> str:
-    """One line: which compiled code runs (forward kinematics, the simulation loop, the
-    3-RSR kernels) and, where Python or numpy runs instead, why."""
-    from .core.dynamics.native import native_status as simulation_status
-    from .rsr.native import kernels_status
-
-    lines = [native_status(), simulation_status(), kernels_status()]
-    reasons = {line.partition(": ")[2] for line in lines}
-    if len(reasons) == 1 and "" not in reasons:  # one reason for all (no compiler): once
-        labels = [line.partition(": ")[0] for line in lines]
-        return f"{', '.join(labels[:-1])} and {labels[-1]}: {reasons.pop()}"
-    return "; ".join(lines)
 
 
 __all__ = [

@@ -41,6 +41,7 @@ __all__ = [
     "ABI",
     "PARALLEL_FROM",
     "available",
+    "compiled_status",
     "coupled_stack",
     "kernels",
     "kernels_status",
@@ -82,6 +83,21 @@ def kernels() -> Any:
 def kernels_status() -> str:
     """One line: which path the 3-RSR closed form, workspace and design use, and why."""
     return _switch.line("numpy 3-RSR closed form and workspace", "kernels disabled (python_only)")
+
+
+def compiled_status() -> str:
+    """One line: which compiled code of rsrkit runs (the core's forward kinematics and
+    simulation loop, this family's kernels) and, where Python or numpy runs instead, why
+    (a reason they share, such as no compiler at install time, said once)."""
+    from ...core.dynamics.native import native_status as simulation_status
+    from ...core.solve.native import native_status
+
+    lines = [native_status(), simulation_status(), kernels_status()]
+    reasons = {line.partition(": ")[2] for line in lines}
+    if len(reasons) == 1 and "" not in reasons:
+        labels = [line.partition(": ")[0] for line in lines]
+        return f"{', '.join(labels[:-1])} and {labels[-1]}: {reasons.pop()}"
+    return "; ".join(lines)
 
 
 def threads_for(samples: int, environ: dict[str, str] | os._Environ = os.environ) -> int:
