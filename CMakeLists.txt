@@ -205,5 +205,8 @@ if(RSRKIT_FK_LIMIT)
     # a benchmark, not the core: it plugs the 3-RSR prediction (stack_kernels.hpp) in
     "${CMAKE_SOURCE_DIR}/src/rsrkit/rsr/native")
   target_link_libraries(fk_limit PRIVATE pinocchio::pinocchio_default)
-  target_compile_options(fk_limit PRIVATE -O2)
+  # _fk_engine's own options (one place for them): it was -O2 without -fno-math-errno,
+  # about 5 % slower than the extension it stands for
+  get_property(limit_options GLOBAL PROPERTY RSRKIT__fk_engine_OPTIONS)
+  target_compile_options(fk_limit PRIVATE ${limit_options})
 endif()

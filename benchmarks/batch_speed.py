@@ -177,8 +177,11 @@ def claims(quick: bool = True) -> list[dict]:
             "met": threads >= 1.8,
         },
         {
-            "claim": "FK batch / loop of single calls (double layer, random rows)",
-            "figure": f"{versus:.1f}x",
+            "claim": (
+                f"FK batch (its default: {os.cpu_count()} threads) / loop of single calls "
+                "(double layer, random rows)"
+            ),
+            "figure": f"{versus:.1f}x (one thread: {r['default, 1 thread'] / r['loop']:.1f}x)",
             "target": ">= 4x",
             "met": versus >= 4.0,
         },

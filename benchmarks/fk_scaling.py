@@ -211,10 +211,9 @@ def claims(quick: bool = True) -> list[dict]:
     ]
     cassie = rsrkit.load("cassie")
     path = _path(cassie, steps, 0.05)
-    ours = min(_warm_us(cassie, path) for _ in range(rounds))
     from fk_speed import build_limit
 
-    program, why = build_limit(ROOT / "build" / "fk-limit")
+    program, why = build_limit(ROOT / "build" / "fk-limit")  # before any round: a build
     if program is None:
         out.append(
             {
@@ -225,9 +224,14 @@ def claims(quick: bool = True) -> list[dict]:
             }
         )
         return out
+    # interleaved rounds, the least of each: both sides see the same stretches of the load
+    ours, limit = math.inf, math.inf
     with tempfile.TemporaryDirectory() as tmp:
-        limit = _limit(program, cassie, path, path[:20], rounds, Path(tmp)).get("warm")
-    if limit is None:
+        for _ in range(rounds):
+            ours = min(ours, _warm_us(cassie, path))
+            once = _limit(program, cassie, path, path[:20], 1, Path(tmp)).get("warm")
+            limit = math.inf if once is None else min(limit, once)
+    if not math.isfinite(limit):
         out.append(
             {
                 "claim": "Cassie warm FK / C++ limit",

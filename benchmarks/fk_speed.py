@@ -53,7 +53,12 @@ def build_limit(out_dir: Path) -> tuple[Path | None, str]:
     the same flags, plus Boost.Serialization to load the model), unless a build newer than
     its sources is there; (program, '') or (None, why not)."""
     program = out_dir / "fk_limit"
-    sources = (LIMIT_SOURCE, *ENGINE_DIR.glob("*.hpp"), FAMILY_DIR / "stack_kernels.hpp")
+    sources = (
+        LIMIT_SOURCE,
+        *ENGINE_DIR.glob("*.hpp"),
+        FAMILY_DIR / "stack_kernels.hpp",
+        ROOT / "CMakeLists.txt",  # its flags
+    )
     if program.exists() and all(program.stat().st_mtime > s.stat().st_mtime for s in sources):
         return program, ""
     configure = ["cmake", "-S", str(ROOT), "-B", str(out_dir), "-DRSRKIT_FK_LIMIT=ON"]

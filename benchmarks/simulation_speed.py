@@ -9,9 +9,11 @@ For each robot, measured side by side in one process at the same time step dt (d
   computed-torque controller and the projection (the light path, or the full one where
   the passive block is not square, as Cassie's), per step;
 - rsrkit Python: the same run on the Python loop (``native.python_only``);
-- MuJoCo: ``mj_step`` on the MJCF rsrkit exports for the same mechanism (``export_mjcf``,
-  timestep dt), its position servos fed the same motor reference every step; the cost
-  of the bare ``mj_step(nstep=N)`` call is printed too (no Python between the steps).
+- MuJoCo: its steps on the MJCF rsrkit exports for the same mechanism (``export_mjcf``,
+  timestep dt), its position servos fed the same motor reference every step, in its own
+  C loop (``mujoco.rollout``: no Python between the steps, as in rsrkit's compiled loop;
+  the claim's figure); the same fed step by step from Python (``mj_step``, about 1 us of
+  Python more per step) and ``mj_step(nstep=N)`` with the targets held are printed too.
 After each run, the largest loop error of the states it produced, by rsrkit's own
 measure (``solver.max_error``: loop gaps [m], 6d rotations and couplings [rad]):
 rsrkit's before its projection (the drift of one step) and after it; MuJoCo's soft
@@ -41,6 +43,7 @@ from pathlib import Path
 
 import mujoco
 import numpy as np
+from mujoco import rollout as mujoco_rollout
 
 import rsrkit
 from rsrkit.core.dynamics import native
@@ -150,6 +153,25 @@ def _mujoco(mech, reference, q_start, dt: float, steps: int):
         data.ctrl[:] = ctrl[0]
         mujoco.mj_step(model, data, nstep=steps)
 
+    # MuJoCo's own C loop fed the same targets (``mujoco.rollout``): the fed run without
+    # the Python between its steps, as rsrkit's compiled loop has none
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    reset()
+    initial = np.empty(mujoco.mj_stateSize(model, spec))
+    mujoco.mj_getState(model, data, initial, spec)
+    controls = np.ascontiguousarray(ctrl[1 : steps + 1][None])
+    states = np.empty((1, steps, initial.size))
+
+    def rollout_run():
+        mujoco_rollout.rollout(model, data, initial, controls, state=states)
+
+    fed_run()
+    fed_qpos = data.qpos.copy()
+    rollout_run()
+    qpos = states[0, -1, 1 : 1 + model.nq]  # FULLPHYSICS: time, qpos, qvel, ...
+    if not np.allclose(qpos, fed_qpos, rtol=0.0, atol=1e-9):  # the same run, or no figure
+        return f"MuJoCo's rollout is {np.abs(qpos - fed_qpos).max():.1e} from its fed run"
+
     def drift() -> float:
         reset()
         largest = 0.0
@@ -162,7 +184,7 @@ def _mujoco(mech, reference, q_start, dt: float, steps: int):
                 largest = max(largest, mech.solver.max_error(q))
         return largest
 
-    return fed_run, bare_run, drift
+    return fed_run, bare_run, rollout_run, drift
 
 
 def measure(
@@ -185,7 +207,8 @@ def measure(
     ``<loop> drift`` and ``<loop> residual`` (largest loop error before and after the
     projection) [m or rad]; ``ran``: the loop that took the run (``python`` where the
     compiled loop refuses it, which then runs in its place); ``mujoco``
-    (CPU s per fed mj_step), ``mujoco bare`` and ``mujoco drift`` when MuJoCo ran.
+    (CPU s per step of its rollout loop fed the targets), ``mujoco fed`` (step by step
+    from Python), ``mujoco bare`` (targets held) and ``mujoco drift`` when MuJoCo ran.
     """
     settings = SimulationSettings(dt=dt)
     mech, reference, q_start = _case(name, start, duration)
@@ -223,9 +246,9 @@ def measure(
     found = _mujoco(mech, reference, q_start, dt, steps)
     timed = {label: functools.partial(rsrkit_run, label) for label in runs}
     if not isinstance(found, str):
-        fed_run, bare_run, drift = found
-        timed.update({"mujoco": fed_run, "mujoco bare": bare_run})
-        cpu.update({"mujoco": _cpu(fed_run)[0], "mujoco bare": _cpu(bare_run)[0]})
+        fed_run, bare_run, rollout_run, drift = found
+        timed.update({"mujoco fed": fed_run, "mujoco bare": bare_run, "mujoco": rollout_run})
+        cpu.update({name: _cpu(timed[name])[0] for name in ("mujoco fed", "mujoco bare", "mujoco")})
     for _ in range(rounds - 1):
         for label, run in timed.items():
             cpu[label] = min(cpu[label], _cpu(run)[0])
@@ -250,17 +273,19 @@ def measure(
     if isinstance(found, str):
         echo(f"  MuJoCo: {found}")
         return out
-    fed, bare = cpu["mujoco"] / steps, cpu["mujoco bare"] / steps
-    out.update({"mujoco": fed, "mujoco bare": bare, "mujoco drift": drift()})
+    looped, fed, bare = (cpu[k] / steps for k in ("mujoco", "mujoco fed", "mujoco bare"))
+    out.update({"mujoco": looped, "mujoco fed": fed, "mujoco bare": bare})
+    out["mujoco drift"] = drift()
     echo(
-        f"  MuJoCo mj_step: {fed * 1e6:8.1f} us/step CPU with the targets set from "
-        f"Python, {bare * 1e6:.1f} us bare; loop drift {out['mujoco drift']:.1e}"
+        f"  MuJoCo: {looped * 1e6:8.1f} us/step CPU in its rollout loop fed the targets, "
+        f"{fed * 1e6:.1f} us fed from Python step by step, {bare * 1e6:.1f} us with the "
+        f"targets held (mj_step nstep); loop error of its states {out['mujoco drift']:.1e}"
     )
     for label in runs:
         per = out[label]
         echo(
-            f"  rsrkit {label} / MuJoCo: {per / fed:.2f}x the fed step, {per / bare:.2f}x "
-            "the bare one"
+            f"  rsrkit {label} / MuJoCo: {per / looped:.2f}x its rollout step, "
+            f"{per / fed:.2f}x the fed step, {per / bare:.2f}x the held one"
         )
     return out
 
@@ -290,8 +315,12 @@ def claims(quick: bool = True) -> list[dict]:
     ratio = double[ran] / double["mujoco"]
     rows.append(
         {
-            "claim": f"double layer step ({ran} loop) / MuJoCo mj_step (same dt)",
-            "figure": f"{ratio:.2f}x ({double[ran] * 1e6:.1f} vs {double['mujoco'] * 1e6:.1f} us)",
+            "claim": f"double layer step ({ran} loop) / MuJoCo's step in its rollout loop "
+            "(same dt, same targets)",
+            "figure": (
+                f"{ratio:.2f}x ({double[ran] * 1e6:.1f} vs {double['mujoco'] * 1e6:.1f} us; "
+                f"{double[ran] / double['mujoco fed']:.2f}x its step fed from Python)"
+            ),
             "target": "<= 1x",
             "met": ratio <= 1.0,
         }
@@ -299,10 +328,11 @@ def claims(quick: bool = True) -> list[dict]:
     drift = double[f"{ran} drift"]
     rows.append(
         {
-            "claim": "loop drift after 1 s (rsrkit vs MuJoCo)",
+            "claim": "loop drift over 1 s (rsrkit's per step; the states' loop error, both)",
             "figure": (
-                f"{drift:.1e} m per step before the projection ({double[f'{ran} residual']:.0e}"
-                f" after) vs MuJoCo's {double['mujoco drift']:.1e} m"
+                f"{drift:.1e} m per step before the projection; the states' largest loop "
+                f"error {double[f'{ran} residual']:.0e} vs MuJoCo's "
+                f"{double['mujoco drift']:.1e} (m or rad)"
             ),
             "target": "< 1e-9 m",
             "met": drift < 1e-9,
@@ -316,7 +346,8 @@ def claims(quick: bool = True) -> list[dict]:
         ratio, figure = None, "did not run"
     rows.append(
         {
-            "claim": f"Cassie step ({ran or 'no'} loop) / MuJoCo mj_step (same dt)",
+            "claim": f"Cassie step ({ran or 'no'} loop) / MuJoCo's step in its rollout loop "
+            "(same dt)",
             "figure": figure,
             "target": "printed beside MuJoCo's",
             "met": None,
