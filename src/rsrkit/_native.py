@@ -17,6 +17,7 @@ import contextlib
 import importlib
 import os
 import re
+import threading
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
@@ -77,6 +78,8 @@ class NativeSwitch:
 
     def __init__(self, module: Any, status: str):
         self.module, self.status, self.enabled = module, status, True
+        self._off = 0  # python_only blocks open, in any thread
+        self._lock = threading.Lock()
 
     def available(self) -> bool:
         """Whether the extension is loaded and enabled."""
@@ -93,9 +96,16 @@ class NativeSwitch:
 
     @contextlib.contextmanager
     def python_only(self) -> Iterator[None]:
-        """The extension off inside the block (tests, benchmarks; not thread-safe)."""
-        before, self.enabled = self.enabled, False
+        """The extension off inside the block (tests, benchmarks), for the whole process:
+        other threads' calls run in Python too while it is open. Blocks may overlap
+        (nested, or in several threads): the extension is on again once the last ends
+        (each restored the flag it found, and two overlapping blocks left it off)."""
+        with self._lock:
+            self._off += 1
+            self.enabled = False
         try:
             yield
         finally:
-            self.enabled = before
+            with self._lock:
+                self._off -= 1
+                self.enabled = self._off == 0

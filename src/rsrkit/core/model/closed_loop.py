@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
@@ -56,8 +57,10 @@ class ClosedLoopModel:
             the platform rule takes given ones.
         family: the family's plug-ins (modes, predictor, seeds; [`Family`][]).
         solver: the constraint set and its workspace ([`LoopSolver`][]: constraint
-            models and datas over ``data``); one thread at a time.
-        data: the ``pin.Data`` the solver works in.
+            models and datas over ``data``) of the calling thread: the model's own in the
+            thread that built it, one of its own in any other (built on first use), so
+            that threads sharing a mechanism never share a workspace.
+        data: the ``pin.Data`` the calling thread's solver works in.
         motors: the motor map (indices, units, limits, bounds).
         joint_limits: the finite ranges of the one-dof joints.
         full_turns: the passive revolutes that wrap modulo 2 pi.
@@ -77,14 +80,32 @@ class ClosedLoopModel:
     singular_rcond: float
     end_effectors: tuple[str, ...]
     family: Family
-    solver: LoopSolver
-    data: pin.Data
+    own_solver: LoopSolver
     motors: MotorMap
     joint_limits: JointLimits
     full_turns: FullTurns
     coordinates: Coordinates
     velocity_units: np.ndarray
     end_effectors_given: bool = False
+    # the thread that built the model (it uses ``own_solver``) and the other threads'
+    # workspaces: Python-side solves on a mechanism shared by threads gave wrong answers
+    _owner: int = field(default_factory=threading.get_ident, init=False, repr=False)
+    _threads: threading.local = field(default_factory=threading.local, init=False, repr=False)
+
+    @property
+    def solver(self) -> LoopSolver:
+        """The calling thread's loop solver and workspace (Attributes)."""
+        if threading.get_ident() == self._owner:
+            return self.own_solver
+        solver = getattr(self._threads, "solver", None)
+        if solver is None:
+            solver = self._threads.solver = self.own_solver.fresh()
+        return solver
+
+    @property
+    def data(self) -> pin.Data:
+        """The ``pin.Data`` of the calling thread's solver."""
+        return self.solver.data
 
     @property
     def nq(self) -> int:
@@ -107,7 +128,7 @@ class ClosedLoopModel:
     def with_workspace(self, solver: LoopSolver) -> ClosedLoopModel:
         """The same model over another workspace (``solver`` and its ``data``): for
         another thread."""
-        return replace(self, solver=solver, data=solver.data)
+        return replace(self, own_solver=solver)
 
 
 def closed_loop_model(
@@ -151,8 +172,7 @@ def closed_loop_model(
         end_effectors=tuple(end_effectors),
         end_effectors_given=bool(end_effectors),
         family=family,
-        solver=solver,
-        data=solver.data,
+        own_solver=solver,
         motors=motor_map(model, actuation, scale, respect),
         joint_limits=joint_limits(model, turns),
         full_turns=turns,

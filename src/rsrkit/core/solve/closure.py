@@ -191,6 +191,10 @@ class LoopSolver:
         )
 
     # -- residuals and Jacobians -------------------------------------------------------
+    def fresh(self) -> LoopSolver:
+        """The same constraint set over a workspace of its own (a new ``pin.Data``)."""
+        return LoopSolver(self.model, self.closures, self.couplings, self.model.createData())
+
     def loop_residual(self, q: np.ndarray) -> np.ndarray:
         """Stacked loop errors at q (frame B seen from frame A), ``loop_rows`` entries."""
         pin.forwardKinematics(self.model, self.data, q)

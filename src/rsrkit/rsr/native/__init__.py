@@ -120,7 +120,8 @@ def threads_for(samples: int, environ: dict[str, str] | os._Environ = os.environ
 
 
 def python_only() -> contextlib.AbstractContextManager[None]:
-    """Run the numpy reference inside the block (tests, benchmarks; not thread-safe)."""
+    """Run the numpy reference inside the block (tests, benchmarks; for the whole process:
+    other threads too)."""
     return _switch.python_only()
 
 

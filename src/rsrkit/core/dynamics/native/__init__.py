@@ -86,8 +86,8 @@ def native_status() -> str:
 
 
 def python_only() -> contextlib.AbstractContextManager[None]:
-    """Run simulations on the pure-Python loop inside the block (tests, benchmarks; not
-    thread-safe)."""
+    """Run simulations on the pure-Python loop inside the block (tests, benchmarks; for the
+    whole process: other threads too)."""
     return _switch.python_only()
 
 

@@ -123,7 +123,7 @@ def held_notice() -> Iterator[list[str]]:
 
 def python_only() -> contextlib.AbstractContextManager[None]:
     """Run forward kinematics on the pure-Python path inside the block (tests, benchmarks;
-    not thread-safe)."""
+    for the whole process: other threads too)."""
     return _switch.python_only()
 
 
