@@ -97,7 +97,8 @@ class Mechanism:
     """A closed-loop mechanism as Pinocchio sees it, with rsrkit's solvers on top.
 
     What describes the mechanism is read from ``closed_loop``; ``data`` and
-    ``solver`` are its workspace, one thread at a time ([`copy`][] gives an independent mechanism).
+    ``solver`` are the calling thread's workspace (each thread has its own, so threads may
+    share a mechanism; [`copy`][] gives an independent one).
     ``singular_rcond`` and ``end_effectors`` may be set (the model is rebuilt); better,
     pass them to the constructor.
 
