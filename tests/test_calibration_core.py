@@ -386,3 +386,37 @@ def test_a_moved_ujoint_revolute_is_written_to_the_urdf_joint_it_replaces(tmp_pa
     moved.jointPlacements[second] = step
     with pytest.raises(ParameterError, match="'free_knee_left_Z' has no URDF joint"):
         calibrated_urdf(urdf, nominal, moved)
+
+
+def test_the_identification_jacobian_through_a_rank_deficient_passive_block():
+    """Menagerie's Robotiq 2F-85: planar finger loops closed by points, a square passive
+    block of rank 5 of 7 (two rows repeat others; two spring-loaded finger freedoms). Its
+    round-off (singular values of 1e-17) made np.linalg.solve give columns of 1e32 and
+    wrong identifiability. Now every column is of the size of the frame's motion, and the
+    motor's is the derivative of re-solved forward kinematics (the placements' columns
+    depend on how the idle freedoms are held, so finite differences do not fix them)."""
+    from pathlib import Path
+
+    from rsrkit.core.solve import structure
+
+    path = Path(__file__).parent / "data" / "robots_mjcf" / "menagerie_robotiq_2f85" / "2f85.xml"
+    mech = rsrkit.load(path, respect_limits=False)  # its home sits at a joint's limit
+    block = structure.passive(mech.closed_loop)
+    assert block.rows == block.passive_v.size > block.rank  # the premise: square, deficient
+    params = motor_offsets(mech) + joint_placements(mech, ["left_coupler_joint"])
+    values = np.zeros(len(params))
+    readings = mech.motor_values(mech.q0)[None] + 0.3
+    frame = "left_pad"
+    jac = identification_jacobian(mech, params, readings, frame, values=values)
+    assert np.isfinite(jac).all() and np.abs(jac).max() < 10.0  # m per m or rad
+    h = 1e-4  # FK closes these loops to ~1e-10: a smaller step would read its noise
+    ends = []
+    for sign in (1.0, -1.0):
+        moved = values.copy()
+        moved[0] += sign * h  # the motor's offset
+        cl = apply(mech, params, moved)
+        sol = forward_kinematics(cl, readings[0], FKOptions(q0=cl.q0, frames=(frame,)))
+        ends.append(sol.frames[frame].translation)
+    fd = (ends[0] - ends[1]) / (2 * h)
+    assert np.abs(fd).max() > 0.01  # the offset does move the frame
+    assert np.abs(jac[:, 0] - fd).max() < 1e-4 * np.abs(fd).max()

@@ -26,6 +26,7 @@ from ..frames import frame_id
 from ..loops import coupling_matrix
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..model.configuration import check_frames
+from ..solve import structure
 from ..solve.forward import ForwardSolution, forward_kinematics
 from ..solve.options import FKOptions
 from .parameters import ParameterSet, PlacementStep, placement_steps, placements, with_tree
@@ -72,6 +73,7 @@ class Layout:
         loops: per loop, moves[frame_b] - moves[frame_a] (what moves one side against
             the other).
         coupling_rows: (couplings, nv) d(coupling residuals)/dv.
+        passive_rank: generic rank of the passive block (loop and coupling rows).
     """
 
     frame_id: int
@@ -82,6 +84,7 @@ class Layout:
     bases: tuple[tuple[int, np.ndarray, np.ndarray], ...] = ()
     loops: tuple[np.ndarray, ...] = ()
     coupling_rows: np.ndarray | None = None
+    passive_rank: int = 0
 
 
 def layout(cl: ClosedLoopModel, parameters: ParameterSet, values, frame: str) -> Layout:
@@ -108,7 +111,8 @@ def layout(cl: ClosedLoopModel, parameters: ParameterSet, values, frame: str) ->
         moves[frame_id(model, c.frame_b)] - moves[frame_id(model, c.frame_a)] for c in cl.closures
     )
     rows = coupling_matrix(cl.nv, cl.couplings)
-    return Layout(fid, frame_joint, passive_v, tuple(steps), moves, tuple(bases), loops, rows)
+    rank = structure.passive(cl).rank
+    return Layout(fid, frame_joint, passive_v, tuple(steps), moves, tuple(bases), loops, rows, rank)
 
 
 def pose_jacobian(
@@ -149,22 +153,30 @@ def pose_jacobian(
     if rows_q:
         cq = np.vstack(rows_q)[:, where.passive_v]
         cp = np.vstack(rows_p)
-        dq_dp = -_solve_passive(cq, cp)
+        dq_dp = -_solve_passive(cq, cp, where.passive_rank)
         total = yp + yq[:, where.passive_v] @ dq_dp
     else:
         total = yp
     return total, placement
 
 
-def _solve_passive(cq: np.ndarray, cp: np.ndarray) -> np.ndarray:
-    """cq^+ cp: an LU solve when the passive block is square (forward kinematics has
-    checked it regular), else the least-squares pseudo-inverse (redundant loop rows)."""
-    if cq.shape[0] == cq.shape[1]:
+def _solve_passive(cq: np.ndarray, cp: np.ndarray, rank: int) -> np.ndarray:
+    """cq^+ cp: an LU solve when the passive block is square and of full generic rank
+    ``rank`` (forward kinematics has checked it regular), else the least-squares,
+    least-norm solution on its ``rank`` largest singular values (redundant loop rows, idle
+    freedoms). A square block of lower rank does not make ``np.linalg.solve`` raise: its
+    round-off (singular values of 1e-17, a gripper's planar loops closed by points) gave
+    columns of 1e32 and wrong identifiability."""
+    if cq.shape[0] == cq.shape[1] == rank:
         try:
             return np.linalg.solve(cq, cp)
         except np.linalg.LinAlgError:
             pass
-    return np.linalg.pinv(cq, rcond=1e-10) @ cp
+    U, s, Vt = np.linalg.svd(cq, full_matrices=False)
+    k = min(rank, s.size)
+    if k == 0 or not s[0] > 0.0:
+        return np.zeros((cq.shape[1], cp.shape[1]))
+    return Vt[:k].T @ ((U[:, :k].T @ cp) / s[:k, None])
 
 
 # -- forward kinematics of the data ------------------------------------------------------
