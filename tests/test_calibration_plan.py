@@ -170,3 +170,15 @@ def test_a_plan_without_a_workspace_test_says_its_poses_are_not_checked(capsys):
     assert not plan.workspace_checked and plan.as_dict()["workspace_checked"] is False
     assert main(["calibrate-plan", "--model", five_bar, "--poses", "4"]) == 0
     assert "not checked for collisions" in capsys.readouterr().out
+
+
+def test_a_frame_no_parameter_moves_is_one_line_not_a_traceback(tmp_path, capsys):
+    """Menagerie's 2F-85: its default frame, a spring link, does not move with the motor's
+    offset at any pose (its freedom is idle): nothing to plan, said in one line (it was a
+    ValueError from a reshape of a rank-0 basis)."""
+    model = DATA / "robots_mjcf" / "menagerie_robotiq_2f85" / "2f85.xml"
+    out = tmp_path / "plan.csv"
+    assert main(["calibrate-plan", "--model", str(model), "--poses", "6", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "does not move with any" in err
+    assert not out.exists()

@@ -224,6 +224,12 @@ def calibration_plan(
     Js = J / scale
     _, s, Vt = np.linalg.svd(Js, full_matrices=False)
     rank = int(np.sum(s > _RANK_TOL * s[0])) if s.size and s[0] > 0 else 0
+    if rank == 0:  # nothing to plan for: the frame does not move with these parameters
+        raise ParameterError(
+            f"frame {name} of {cl.name} does not move with any of the {len(params)} "
+            f"parameters ({', '.join(params.names[:4])}{', ...' if len(params) > 4 else ''}) "
+            "at the candidate poses: measure a frame they move (frame=..., --frame)"
+        )
     blocks = (Js @ Vt[:rank].T).reshape(len(motors), -1, rank)
     chosen = _greedy(blocks, int(poses))
     random = rng.choice(len(motors), size=int(poses), replace=False)
