@@ -420,3 +420,22 @@ def test_the_identification_jacobian_through_a_rank_deficient_passive_block():
     fd = (ends[0] - ends[1]) / (2 * h)
     assert np.abs(fd).max() > 0.01  # the offset does move the frame
     assert np.abs(jac[:, 0] - fd).max() < 1e-4 * np.abs(fd).max()
+
+
+def test_a_measurement_the_fit_cannot_reach_is_refused_naming_its_row(measured, tmp_path):
+    """One row 5 m off: the fit stays far from it, and the calibration exited 0 with a
+    written folder (points in millimetres did too, 345 m after the fit). Refused with the
+    row's line; the unedited file calibrates (the fixture's own tests)."""
+    from rsrkit.core.calibration.identify import FIT_LIMIT
+
+    mech, csv_path = measured
+    lines = csv_path.read_text().splitlines()
+    header, rows = lines[0].split(","), [line.split(",") for line in lines[1:]]
+    x = header.index("x")
+    rows[3][x] = repr(float(rows[3][x]) + 5.0)
+    edited = tmp_path / "edited.csv"
+    edited.write_text("\n".join([",".join(header), *(",".join(r) for r in rows)]) + "\n")
+    with pytest.raises(MeasurementError, match=r"^line \d+: the measured point") as info:
+        calibrate(mech, edited, "motors")
+    assert info.value.row == 5  # the header is line 1
+    assert f"at most {FIT_LIMIT:g} of it" in str(info.value)

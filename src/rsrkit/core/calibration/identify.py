@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pinocchio as pin
 
-from ...errors import ConvergenceError, ParameterError, UnidentifiableError
+from ...errors import ConvergenceError, MeasurementError, ParameterError, UnidentifiableError
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..solve.forward import ForwardSolution
 from .derivatives import close_poses, layout, pose_jacobian, unclosed_error
@@ -39,6 +39,7 @@ from .parameters import ParameterSet, parameter_set, placements, with_tree
 
 __all__ = [
     "DEFAULT_OPTIONS",
+    "FIT_LIMIT",
     "UNIDENTIFIABLE_CHOICES",
     "CalibrationOptions",
     "CalibrationResult",
@@ -47,6 +48,11 @@ __all__ = [
 
 #: What to do with parameter groups the data cannot tell apart.
 UNIDENTIFIABLE_CHOICES = ("refuse", "project")
+#: Largest distance between a measured point and where the calibrated model puts it,
+#: relative to the mechanism's size: beyond it the row is not a measurement of this
+#: frame at this pose in metres (a calibration corrects millimetres on a robot of tens of
+#: centimetres), and nothing is returned.
+FIT_LIMIT = 0.05
 
 
 @dataclass(frozen=True)
@@ -375,7 +381,26 @@ def calibrate(
             refuse(cl, groups, relative, options.rcond)
         keep = np.delete(vt, null, axis=0)
     current, iterations = _levenberg_marquardt(problem, first, keep, options)
+    _check_fit(cl, measurements, current.residuals)
     return _result(model, cl, parameters, measurements, first, current, iterations, options, units)
+
+
+def _check_fit(cl: ClosedLoopModel, measurements: Measurements, residuals: np.ndarray) -> None:
+    """MeasurementError naming the worst row when the fitted model stays more than
+    FIT_LIMIT of the size from a measured point: a calibration that exited 0 and wrote a
+    folder for points in millimetres (a fit 345 m off on a 0.1 m robot) or a row 5 m off."""
+    gaps = np.linalg.norm(residuals[:, :3], axis=1)
+    worst = int(np.argmax(gaps)) if gaps.size else 0
+    if gaps.size and gaps[worst] > FIT_LIMIT * cl.scale:
+        line = measurements.lines[worst] if measurements.lines else worst + 1
+        where = f"line {line}" if measurements.lines else f"row {line}"
+        raise MeasurementError(
+            f"{where}: the measured point of {measurements.frame} is {gaps[worst]:.3g} m from "
+            f"where the calibrated model puts it, {gaps[worst] / cl.scale:.2g} of the size of "
+            f"{cl.name} ({cl.scale:.3g} m; at most {FIT_LIMIT:g} of it is a calibration): "
+            "the row is not this frame at this pose, or the points are not in metres",
+            line,
+        )
 
 
 def _result(given, cl, parameters, measurements, first, current, iterations, options, units):
