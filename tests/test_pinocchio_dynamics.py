@@ -381,3 +381,29 @@ def test_the_mimic_model_is_what_pinocchio_reads_from_the_urdf_mimic_tags(double
         assert a.oMi[i].isApprox(b.oMi[i], 1e-14), ours.names[i]
     with pytest.raises(ParameterError, match="at least 16 entries"):
         reduce_configuration(q[:15], double.couplings)
+
+
+def test_a_coupling_pinocchio_mimic_joints_cannot_hold_is_refused_by_name():
+    """Menagerie's 2F-85 couples its right driver to the left one, a joint further down
+    the tree. Pinocchio 4.1's transformJointIntoMimic refuses that order (the reference:
+    the call itself); mimic_model raised Pinocchio's bare ValueError, and
+    rigid_constraint_models' refusal advised the very mimic_model that fails."""
+    from pathlib import Path
+
+    from rsrkit.errors import ModelFormatError
+
+    path = Path(__file__).parent / "data" / "robots_mjcf" / "menagerie_robotiq_2f85" / "2f85.xml"
+    mech = rsrkit.load(path)
+    (c,) = mech.couplings
+    leader, follower = mech.model.getJointId(c.leader), mech.model.getJointId(c.follower)
+    with pytest.raises(ValueError):
+        pin.transformJointIntoMimic(mech.model, leader, follower, c.multiplier, c.offset)
+    with pytest.raises(ModelFormatError, match=f"{c.follower} <- {c.leader}"):
+        mech.mimic_model()
+    with pytest.raises(RsrkitError) as info:
+        mech.rigid_constraint_models()
+    assert "mimic_model" not in str(info.value)
+    double = rsrkit.load("rsr_double")  # leaders before followers: its mimic model
+    assert double.mimic_model().nq == double.model.nq - len(double.couplings)
+    with pytest.raises(RsrkitError, match="mimic_model"):
+        double.rigid_constraint_models()

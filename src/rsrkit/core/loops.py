@@ -36,6 +36,7 @@ __all__ = [
     "is_prismatic",
     "make_loop_closures",
     "mimic_model",
+    "mimic_unsupported",
     "reduce_configuration",
     "rigid_constraint_models",
 ]
@@ -231,6 +232,15 @@ def mimic_model(model: pin.Model, couplings: Sequence[JointCoupling]) -> pin.Mod
     ``getConstraintsJacobian`` and ``ConstraintCholeskyDecomposition`` refuse it
     (``docs/pinocchio_notes.md``).
     """
+    unsupported = mimic_unsupported(model, couplings)
+    if unsupported:
+        pairs = ", ".join(f"{c.follower} <- {c.leader}" for c in unsupported)
+        raise ModelFormatError(
+            f"{len(unsupported)} of the couplings ({pairs}) have their leader after their "
+            "follower in the tree, which Pinocchio 4.1's mimic joints cannot express "
+            "(pin.transformJointIntoMimic refuses it): no mimic model of this mechanism; "
+            "its couplings are enforced as constraint rows by rsrkit's solvers and simulation"
+        )
     out = model
     for c in couplings:
         out = pin.transformJointIntoMimic(
@@ -241,6 +251,13 @@ def mimic_model(model: pin.Model, couplings: Sequence[JointCoupling]) -> pin.Mod
             float(c.offset),
         )
     return out
+
+
+def mimic_unsupported(model: pin.Model, couplings: Sequence[JointCoupling]) -> list[JointCoupling]:
+    """The couplings whose leader comes after their follower in the tree (a larger joint
+    id): Pinocchio 4.1's ``transformJointIntoMimic`` refuses them ("index_mimicking is
+    greater than index_mimicked"), so [`mimic_model`][] cannot hold them."""
+    return [c for c in couplings if model.getJointId(c.leader) > model.getJointId(c.follower)]
 
 
 def _kept(size: int, couplings: Sequence[JointCoupling], velocity: bool) -> np.ndarray:

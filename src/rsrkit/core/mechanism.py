@@ -23,7 +23,14 @@ from ..errors import ParameterError, RsrkitError
 from ..limits import LIMIT_TOLERANCE
 from .analysis.end_effector import default_end_effectors
 from .analysis.mobility import MobilityReport, mobility
-from .loops import Actuation, JointCoupling, LoopClosure, mimic_model, rigid_constraint_models
+from .loops import (
+    Actuation,
+    JointCoupling,
+    LoopClosure,
+    mimic_model,
+    mimic_unsupported,
+    rigid_constraint_models,
+)
 from .model import (
     GENERIC,
     UNCLASSIFIED,
@@ -267,13 +274,18 @@ class Mechanism:
         """
         if self.couplings and not loops_only:
             pairs = ", ".join(f"{c.follower} <- {c.leader}" for c in self.couplings)
+            mimic = (
+                ""
+                if mimic_unsupported(self.model, self.couplings)
+                else "or use mech.mimic_model() with pin.crba / pin.nle and frame Jacobians "
+                "(docs/usage.md), "
+            )
             raise RsrkitError(
                 f"{self.name} has {len(self.couplings)} joint couplings ({pairs}) that no "
                 "pin.RigidConstraintModel can express, so pin.constraintDynamics with the "
                 "loops alone simulates the uncoupled mechanism; simulate it with "
-                "rsrkit.core.dynamics.simulation, or use mech.mimic_model() with pin.crba / "
-                "pin.nle and frame Jacobians (docs/usage.md), or pass loops_only=True if "
-                "you add the coupling forces yourself"
+                f"rsrkit.core.dynamics.simulation, {mimic}or pass loops_only=True if you add "
+                "the coupling forces yourself"
             )
         return rigid_constraint_models(self.model, self.closures, baumgarte)
 
