@@ -34,7 +34,7 @@ from rsrkit.core.calibration import (
 )
 from rsrkit.core.solve.forward import forward_kinematics
 from rsrkit.core.solve.options import FKOptions
-from rsrkit.errors import MeasurementError
+from rsrkit.errors import MeasurementError, UnidentifiableError
 
 from .reference.calibration import Perturbation, perturb_urdf, simulate, write_csv
 from .robot_corpus import ROBOTS_DIR
@@ -439,3 +439,35 @@ def test_a_measurement_the_fit_cannot_reach_is_refused_naming_its_row(measured, 
         calibrate(mech, edited, "motors")
     assert info.value.row == 5  # the header is line 1
     assert f"at most {FIT_LIMIT:g} of it" in str(info.value)
+
+
+def test_a_projected_fit_keeps_the_groups_it_froze_unidentifiable(tmp_path):
+    """The five-bar's motors and two of its joints, measured at 12 poses: the data cannot
+    tell some groups apart (the refusal names them). Fitted with unidentifiable='project',
+    the fit holds those combinations where the nominal model had them, so they stay
+    unidentifiable, without standard errors; the final model's Jacobian gave them finite
+    ones (free1.z 3.8e-3 +- 2.7e-4 m against a true 0.5e-3: z = 12)."""
+    mech = rsrkit.load(FIVE_BAR)
+    home = mech.motor_values(mech.q0)
+    readings = home + np.random.default_rng(4).uniform(-0.4, 0.4, (12, 2))
+    truth = [
+        Perturbation("mot1", offset=0.009),
+        Perturbation("mot2", offset=-0.004),
+        Perturbation("free1", (0.0012, -0.0008, 0.0005), (0.003, -0.002, 0.004)),
+        Perturbation("effector_frame", (0.0015, 0.001, -0.0007), (0.002, 0.001, -0.003)),
+    ]
+    text = perturb_urdf((FIVE_BAR / "robot.urdf").read_text(encoding="utf-8"), truth)
+    sim = simulate(
+        text, (FIVE_BAR / "robot.yaml").read_text(), readings, "effector", mech.q0, 1e-5, 1
+    )
+    data = write_csv(tmp_path / "data.csv", sim)
+    joints = ["free1", "effector_frame"]
+    with pytest.raises(UnidentifiableError) as info:
+        calibrate(mech, data, "motors+joints", joints=joints)
+    result = calibrate(
+        mech, data, "motors+joints", CalibrationOptions(unidentifiable="project"), joints=joints
+    )
+    for group in info.value.groups:
+        assert group in result.unidentifiable
+        for name in group:
+            assert np.isnan(result.standard_errors[result.names.index(name)])

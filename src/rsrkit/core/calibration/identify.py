@@ -382,7 +382,10 @@ def calibrate(
         keep = np.delete(vt, null, axis=0)
     current, iterations = _levenberg_marquardt(problem, first, keep, options)
     _check_fit(cl, measurements, current.residuals)
-    return _result(model, cl, parameters, measurements, first, current, iterations, options, units)
+    frozen = groups if keep is not None else ()
+    return _result(
+        model, cl, parameters, measurements, first, current, iterations, options, units, frozen
+    )
 
 
 def _check_fit(cl: ClosedLoopModel, measurements: Measurements, residuals: np.ndarray) -> None:
@@ -403,10 +406,16 @@ def _check_fit(cl: ClosedLoopModel, measurements: Measurements, residuals: np.nd
         )
 
 
-def _result(given, cl, parameters, measurements, first, current, iterations, options, units):
+def _result(
+    given, cl, parameters, measurements, first, current, iterations, options, units, frozen=()
+):
+    """The result at the fit's end. ``frozen``: the groups the projected fit held where
+    the nominal model left them; they stay unidentifiable, without standard errors,
+    whatever the final Jacobian says (it gave them finite ones, 12 of them off)."""
     jac = current.jacobian
     seen = identifiability(jac, parameters.names, units, options.rcond)
-    relative, groups, norms = seen.relative, seen.groups, seen.norms
+    relative, norms = seen.relative, seen.norms
+    groups = tuple(dict.fromkeys((*frozen, *seen.groups)))
     safe = np.where(norms > 0.0, norms, 1.0)
     keep = np.ones(relative.size, dtype=bool)
     keep[seen.null] = False  # the combinations the data do not see (and unseen parameters)
@@ -421,7 +430,9 @@ def _result(given, cl, parameters, measurements, first, current, iterations, opt
     se = np.sqrt(np.clip(np.diag(cov), 0.0, None))
     for g in groups:
         for name in g:
-            se[parameters.names.index(name)] = np.nan
+            k = parameters.names.index(name)
+            se[k] = np.nan
+            cov[k, :] = cov[:, k] = np.nan
     calibrated = with_tree(cl, placements(cl.model, parameters, current.values))
     arrays = [current.values, se, cov, relative, first.residuals, current.residuals]
     for a in arrays:
