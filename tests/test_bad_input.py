@@ -171,3 +171,17 @@ def test_a_single_layer_is_one_design_whether_called_coupled_or_not(tmp_path):
     first = (tmp_path / "L1" / "rsr_single" / "robot.yaml").read_bytes()
     assert main(["generate", "--out", out, "--layers", "1"]) == 0
     assert (tmp_path / "L1" / "rsr_single" / "robot.yaml").read_bytes() == first
+
+
+def test_a_continuous_mimic_follower_is_refused_naming_what_it_may_be(tmp_path):
+    """A coupling's follower must be revolute or prismatic (one coordinate); the refusal
+    listed 'continuous' among the kinds it takes."""
+    folder = shutil.copytree(ROOT / "urdf" / "rsr_double", tmp_path / "double")
+    urdf = folder / "robot.urdf"
+    text = urdf.read_text()
+    old = '<joint name="l2_input_1" type="revolute">'
+    assert old in text  # the premise: l2_input_1 follows l1_passive_1
+    urdf.write_text(text.replace(old, '<joint name="l2_input_1" type="continuous">'))
+    with pytest.raises(ModelFormatError, match="l2_input_1") as info:
+        rsrkit.load(folder)
+    assert "(revolute or prismatic)" in str(info.value)

@@ -372,9 +372,10 @@ def _joint(model: pin.Model, name: str, where: str, what: str, nq: tuple[int, ..
         )
     joint = model.joints[model.getJointId(name)]
     if joint.nv != 1 or joint.nq not in nq:
+        kinds = "revolute, continuous or prismatic" if 2 in nq else "revolute or prismatic"
         raise ModelFormatError(
             f"{where}: {what} {name!r} is a {joint.shortname()} joint; it must have one degree "
-            "of freedom (revolute, continuous or prismatic)"
+            f"of freedom ({kinds})"
         )
     return joint
 
