@@ -542,7 +542,10 @@ def test_the_version_line_names_the_forward_kinematics_path(capsys):
         main(["--version"])
     assert done.value.code == 0
     line = capsys.readouterr().out.strip()
-    assert line.startswith(f"rsrkit {rsrkit.__version__}; {native.native_status()}; ")
+    assert line.startswith(f"rsrkit {rsrkit.__version__}; ")
+    # its label and why (a reason every compiled path shares is said once, after them all)
+    label, _, reason = native.native_status().partition(": ")
+    assert label in line and reason in line
 
 
 @needs_native
