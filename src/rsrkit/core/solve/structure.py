@@ -18,7 +18,7 @@ import numpy as np
 
 from ..model.closed_loop import ClosedLoopModel
 from ..model.motors import held_values, motor_values
-from .closure import ClosureTolerance, HeldJoints, LoopSolver
+from .closure import ClosureTolerance, HeldJoints
 from .conditioning import (
     PassiveAnalysis,
     PassiveStructure,
@@ -77,8 +77,7 @@ def share_structure(new: ClosedLoopModel, old: ClosedLoopModel) -> None:
 def own_workspace(cl: ClosedLoopModel) -> ClosedLoopModel:
     """The same model over a workspace of its own (a new ``LoopSolver`` and ``pin.Data``,
     for another thread), keeping what ``cl`` derived."""
-    solver = LoopSolver(cl.model, cl.closures, cl.couplings, cl.model.createData())
-    new = cl.with_workspace(solver)
+    new = cl.with_workspace(cl.own_solver.fresh())
     share_structure(new, cl)
     return new
 
