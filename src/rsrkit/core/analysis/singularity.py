@@ -250,7 +250,8 @@ def forward_jacobian(
     cl = closed_loop_of(mechanism)
     choice = choose_platform(cl, platform)
     q = check_closed_configuration(cl, q)
-    return platform_jacobian(cl, q, choice.frame_id) @ closed_loop_jacobian(cl, q)
+    tangent = closed_loop_tangent(cl, cl.solver.constraint_jacobian(q))
+    return platform_jacobian(cl, q, choice.frame_id) @ tangent
 
 
 def _singular_values(a: np.ndarray) -> np.ndarray:
