@@ -80,13 +80,12 @@ def _ujoint_firsts(model: pin.Model, urdf_joints) -> dict[str, str]:
     (rsrkit.core.io.replace: ``<joint>_A`` carries the joint's origin, its child
     ``<joint>_B`` sits at the identity; A, B axis letters)."""
     out = {}
-    for jid in range(1, model.njoints):
-        parent, name = model.parents[jid], model.names[jid]
-        stem = name[:-2]
-        if parent and stem in urdf_joints and stem not in model.names:
-            for a in "XYZ":
-                if ujoint_names(stem, f"UJOINT_{a}{name[-1]}") == (model.names[parent], name):
-                    out[model.names[parent]] = stem
+    for jid in range(2, model.njoints):  # a first revolute is the parent of its second
+        first, second = model.names[model.parents[jid]], model.names[jid]
+        stem, kind = second[:-2], f"UJOINT_{first[-1]}{second[-1]}"
+        replaced = stem in urdf_joints and stem not in model.names
+        if replaced and ujoint_names(stem, kind) == (first, second):
+            out[first] = stem
     return out
 
 
