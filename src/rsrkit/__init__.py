@@ -49,7 +49,6 @@ from .rsr.stack import Stack, StackSolution
 
 __version__ = "0.2.0"
 
-
 __all__ = [
     "PAPER",
     "PAPER_EQ9",
