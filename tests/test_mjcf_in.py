@@ -584,6 +584,56 @@ def test_the_corpus_robots_have_mujocos_joint_limits(name):
     assert checked > 0
 
 
+def _assert_mujocos_joint_dynamics(path) -> int:
+    """Every hinge, slide and ball joint of the MJCF file ``path``, loaded by rsrkit: its
+    degrees of freedom's damping, dry friction and armature are MuJoCo's compiled
+    dof_damping, dof_frictionloss and dof_armature. Returns the joints checked."""
+    mujoco = pytest.importorskip("mujoco")
+    mj = mujoco.MjModel.from_xml_path(str(path))
+    model = rsrkit.load(path, respect_limits=False).closed_loop.model
+    kinds = {int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE)}
+    checked = 0
+    for j in range(mj.njnt):
+        nv = 3 if mj.jnt_type[j] == int(mujoco.mjtJoint.mjJNT_BALL) else 1
+        if nv == 1 and mj.jnt_type[j] not in kinds:
+            continue
+        joint = mujoco.mj_id2name(mj, mujoco.mjtObj.mjOBJ_JOINT, j)
+        v, dof = model.joints[model.getJointId(joint)].idx_v, mj.jnt_dofadr[j]
+        for ours, theirs in (
+            (model.damping, mj.dof_damping),
+            (model.friction, mj.dof_frictionloss),
+            (model.armature, mj.dof_armature),
+        ):
+            np.testing.assert_array_equal(ours[v : v + nv], theirs[dof : dof + nv], joint)
+        checked += 1
+    return checked
+
+
+def test_a_ball_joints_damping_and_friction_are_mujocos(tmp_path):
+    """Pinocchio 4.1 reads a ball's armature but leaves its damping and frictionloss at 0:
+    the loader gives them MuJoCo's values, the joint's own or its class's."""
+    text = """<mujoco model="b"><default><joint damping="0.2"/>
+<default class="rod"><joint type="ball" frictionloss="0.4"/></default></default>
+<worldbody><body name="a"><joint name="b" type="ball" damping="0.01" armature="0.03"/>
+<geom type="sphere" size="0.1" mass="1"/><body name="c" pos="0 0 0.2" childclass="rod">
+<joint name="r"/><geom type="sphere" size="0.1" mass="1"/>
+<body name="e" pos="0 0 0.2"><joint name="h" type="hinge" axis="0 0 1" frictionloss="0.6"/>
+<geom type="sphere" size="0.1" mass="1"/></body></body></body></worldbody>
+<actuator><motor joint="h"/></actuator></mujoco>"""
+    path = tmp_path / "b.xml"
+    path.write_text(text)
+    assert _assert_mujocos_joint_dynamics(path) == 3
+    model = rsrkit.load(path).closed_loop.model
+    assert model.damping[:3].tolist() == [0.01] * 3 and model.friction[3:6].tolist() == [0.4] * 3
+
+
+@pytest.mark.parametrize("name", sorted(MJCF_CORPUS))
+def test_the_corpus_robots_have_mujocos_joint_damping_friction_and_armature(name):
+    """Every MJCF robot of the corpus (Menagerie Cassie's two ball joints, damping 0.01,
+    lost theirs to Pinocchio's parser)."""
+    assert _assert_mujocos_joint_dynamics(MJCF_DIR / name / MJCF_CORPUS[name]["file"]) > 0
+
+
 @pytest.mark.parametrize("preset", ["paper", "paper_eq9"])
 def test_an_exported_stack_loads_at_its_keyframe_home_in_the_designed_mode(tmp_path, preset):
     """rsrkit's MJCF export of the double layer, read back (and converted to a folder):
