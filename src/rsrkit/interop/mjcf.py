@@ -19,6 +19,8 @@ Pinocchio tree, geometry, loops, couplings and motors), with ``xml.etree.Element
   joint2=leader polycoef="a0 m 0 0 0">``: MuJoCo's polynomial acts on deviations from
   qpos0, y - y0 = a0 + a1 (x - x0), hence a0 = m x0 + offset - y0, which is 0 because the
   written follower value is m x0 + offset;
+- each joint's ``damping`` is the robot's own viscous damping (``model.damping``) plus a
+  numerical aid that makes the motion die out ([`mjcf_servos`][], [`MjcfSettings`][]);
 - each motor is a ``<position>`` actuator (ctrl = target [rad or m]) with gains from the
   inertia it drives ([`mjcf_servos`][]), ``ctrlrange`` from its limits and ``forcerange``
   from the URDF effort;
@@ -108,9 +110,12 @@ class MjcfSettings:
             instead of the derived ones (None: derived).
         motor_armature: rotor inertia added to each motor joint [kg m^2 or kg]; None: the
             inertia the motor drives (a matched rotor, [`mjcf_servos`][] says why).
-        joint_damping: viscous damping of every joint [N m s/rad or N s/m]; None: the
-            joint's inertia times ``damping_rate``.
-        damping_rate: [1/s], see ``joint_damping``.
+        joint_damping: the numerical damping aid on every joint [N m s/rad or N s/m],
+            added to the robot's own ``model.damping`` (which is always written; a
+            negative or non-finite one is refused); None: the aid is the joint's inertia
+            times ``damping_rate``. Each joint's ``damping`` is own + aid
+            ([`mjcf_servos`][]), a ball's the mean over its three degrees of freedom.
+        damping_rate: [1/s], see ``joint_damping``; 0 writes the robot's own damping alone.
         equality_solref: (time constant [s], damping ratio) of the loop and coupling
             constraints; MuJoCo needs the time constant >= 2 timesteps.
         equality_solimp: MuJoCo's constraint impedance (dmin, dmax, width [m], midpoint,
@@ -432,6 +437,12 @@ def export_mjcf(
     )
     damping = joint_damping(mech, settings.damping_rate, settings.joint_damping)
     notes: list[str] = []
+    dropped_free = [jm.name for jm in maps if jm.kind == "free" and _own_damping(model, jm).any()]
+    if dropped_free:
+        notes.append(
+            f"the damping of free joint(s) {_listed(dropped_free)} is not written "
+            "(MuJoCo's <freejoint> takes none)"
+        )
 
     root = ET.Element("mujoco", model=mech.name)
     compiler = ET.SubElement(
@@ -624,6 +635,12 @@ def _joint(body, model, jm: JointMap, frame, q_ref, damping, motor_dofs, setting
     element.set("damping", _fmt(damping[dofs[0]]))
     if motor_dofs.get(dofs[0], 0.0) > 0.0:
         element.set("armature", _fmt(motor_dofs[dofs[0]]))
+
+
+def _own_damping(model: pin.Model, jm: JointMap) -> np.ndarray:
+    """The robot's own damping on the degrees of freedom of ``jm``'s joint."""
+    joint = model.joints[jm.joint]
+    return np.asarray(model.damping[joint.idx_v : joint.idx_v + joint.nv], dtype=float)
 
 
 def _hosts(mech: Mechanism, maps: tuple[JointMap, ...]) -> list[int]:

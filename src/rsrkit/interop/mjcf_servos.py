@@ -14,9 +14,13 @@ explicit position feedback then oscillates at sqrt(kp / M_ii) ~ 1/dt and diverge
 default armature is the matched rotor, a_i = I_i (the gearing that minimises the motor's
 torque for a given acceleration), which keeps that local frequency below sqrt(2) omega.
 
-Joint damping, which only makes the motion die out (it does no work at rest), is
-``rate * M_jj`` per degree of freedom (the inertia of the subtree about that joint) unless a
-fixed value is asked for.
+Joint damping is the robot's own viscous damping, ``model.damping`` (URDF ``<dynamics
+damping>``, SDF ``<damping>``, MJCF ``damping``: the damping rsrkit's simulation applies,
+checked by [`viscous_damping`][rsrkit.core.dynamics.damping.viscous_damping]), plus a
+numerical aid that only makes the motion die out (it does no work at rest): ``rate * M_jj``
+per degree of freedom (the inertia of the subtree about that joint), or a fixed value
+instead of ``rate * M_jj`` when one is asked for. The fixed value replaces the aid only,
+never the robot's own damping; ``rate = 0`` (or a fixed 0) writes exactly the robot's own.
 """
 
 from __future__ import annotations
@@ -26,6 +30,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
+
+from ..core.dynamics.damping import viscous_damping
 
 if TYPE_CHECKING:
     from ..core.mechanism import Mechanism
@@ -96,7 +102,16 @@ def servo_gains(
 
 
 def joint_damping(mech: Mechanism, rate: float, fixed: float | None = None) -> np.ndarray:
-    """(nv,) viscous damping per degree of freedom [N m s/rad or N s/m]."""
+    """(nv,) viscous damping per degree of freedom [N m s/rad or N s/m]: the robot's own
+    ``model.damping`` plus the aid, ``rate * M_jj`` at home or, ``fixed`` given, that value
+    on every degree of freedom (module docstring).
+
+    Raises ParameterError for a negative or non-finite ``model.damping`` entry, naming its
+    joint.
+    """
+    own = viscous_damping(mech)
     if fixed is not None:
-        return np.full(mech.nv, float(fixed))
-    return rate * np.diag(_mass_matrix(mech, mech.q0))
+        aid = np.full(mech.nv, float(fixed))
+    else:
+        aid = rate * np.diag(_mass_matrix(mech, mech.q0))
+    return own + aid if own.any() else aid  # undamped: the aid's very bits (-0.0 kept)
