@@ -8,7 +8,12 @@ limits when it closes outside them, and accepted only when it is
 - closed to the model's tolerance (relative to its size),
 - inside the joint limits (when they are respected), and
 - regular: forward kinematics' own rule ([`regular`][]: the reciprocal condition of
-  the passive block at its generic rank not below ``singular_rcond``).
+  the passive block at its generic rank not below ``singular_rcond``), and
+- reproducible: the model with its joint placements moved by one ulp (another CPU's
+  round-off) closes the same start within [`REPRODUCIBLE`][] of it. A free closure that
+  round-off moves (a chaotic path, a drift along the free motion: the home would differ
+  by CPU) is closed again with the motors held at the start's values, and the start is
+  rejected when that one moves too.
 
 The starts, in order: the sidecar's home (when it gives one, else the neutral
 configuration), the middle of the ranges, the neutral configuration, each clipped into
@@ -32,7 +37,9 @@ from ...errors import ConvergenceError, ParameterError
 from ...limits import LIMIT_TOLERANCE
 from ..loops import Actuation, JointCoupling, LoopClosure
 from ..model.closed_loop import ClosedLoopModel, closed_loop_model
+from ..model.configuration import velocity_units
 from ..model.limits import spans_full_turn
+from ..model.motors import motor_map
 from .closure import ClosureResult, ClosureTolerance, HeldJoints, LoopSolver
 from .conditioning import RANK_TOL, analyse_passive, passive_rank
 from .forward import SINGULAR_RCOND
@@ -44,6 +51,7 @@ __all__ = [
     "HOME_RETRIES",
     "LIMIT_MARGIN",
     "NEAR_RETRIES",
+    "REPRODUCIBLE",
     "HomeChoice",
     "HomeProblem",
     "find_home",
@@ -71,6 +79,12 @@ CAD_FLOOR = 1e-6
 LIMIT_MARGIN = 0.05
 #: Free-joint offsets [rad] of the closed samples that fix the generic rank at a candidate.
 _PROBE = 0.05
+#: How far [rad, or sizes] a start's closure may move when the model's joint placements
+#: move by one ulp (another CPU's round-off): a closure that moves more (a chaotic path,
+#: a drift along the free motion) is not taken as a home.
+REPRODUCIBLE = 1e-5
+# (the distance itself is round-off's chaos: a note that printed it would differ by CPU)
+_UNREPRODUCIBLE = f"not reproducible (one ulp of the geometry moves it over {REPRODUCIBLE:g})"
 
 
 @dataclass(frozen=True)
@@ -204,20 +218,39 @@ def find_home(
     outside = ""
     tried = 0
     first_name = ""
+    twin: tuple[pin.Model, LoopSolver] | None = None
     for name, start in starts:
         tried += 1
         first_name = first_name or name
-        result, off = _close_inside(solver, model, start, held, tol, problem.respect_limits)
+        hold = held
+        result, off = _close_inside(solver, model, start, hold, tol, problem.respect_limits)
         outside = outside or off
         if not result.converged or (problem.respect_limits and _outside_limits(model, result.q)):
             failed.append(result)
             rejected.append((name, _why_not(solver, result, off, problem)))
             continue
+        twin = twin or _twin(problem)
+        apart = _apart(problem, twin, start, hold, tol, result.q)
+        if apart > REPRODUCIBLE and not held.idx_q.size and problem.actuation.motors:
+            # a free closure that round-off moves: forward kinematics from the start
+            rejected.append((name, f"{_UNREPRODUCIBLE}; motors held there"))
+            name, hold = f"{name}, motors held", _motors_held(problem, start)
+            result, off = _close_inside(solver, model, start, hold, tol, problem.respect_limits)
+            if not result.converged or (
+                problem.respect_limits and _outside_limits(model, result.q)
+            ):
+                failed.append(result)
+                rejected.append((name, _why_not(solver, result, off, problem)))
+                continue
+            apart = _apart(problem, twin, start, hold, tol, result.q)
+        if apart > REPRODUCIBLE:
+            rejected.append((name, _UNREPRODUCIBLE))
+            continue
         ok, rcond = _regular_at(problem, solver, result.q)
         if ok:
             q, moved = result.q, ""
             if off:  # pulled back onto the limits it closed outside of: moved off them
-                q, rcond, moved = _off_limits(problem, solver, q, held, tol, rcond)
+                q, rcond, moved = _off_limits(problem, solver, q, hold, tol, rcond)
             default = not rejected and not moved
             return q, HomeChoice(name, rcond, True, tuple(rejected), default, moved=moved)
         if singular is None:
@@ -259,6 +292,33 @@ def find_home(
         best.residual,
         best.iterations,
     )
+
+
+def _twin(problem: HomeProblem) -> tuple[pin.Model, LoopSolver]:
+    """The model with every joint placement's translation one ulp larger, and its solver:
+    the round-off of another CPU, to tell a reproducible closure from one it moves."""
+    model = pin.Model(problem.model)
+    for j in range(1, model.njoints):
+        M = model.jointPlacements[j]
+        model.jointPlacements[j] = pin.SE3(M.rotation, np.nextafter(M.translation, np.inf))
+    return model, LoopSolver(model, problem.closures, problem.couplings)
+
+
+def _apart(problem: HomeProblem, twin, start, held: HeldJoints, tol, q: np.ndarray) -> float:
+    """How far [rad, or sizes] the twin model closes ``start`` from ``q`` (inf when it
+    does not close inside the limits)."""
+    model = problem.model
+    again, _ = _close_inside(twin[1], twin[0], start, held, tol, problem.respect_limits)
+    if not again.converged or (problem.respect_limits and _outside_limits(model, again.q)):
+        return np.inf
+    units = velocity_units(model, problem.scale)
+    return float(np.abs(pin.difference(model, q, again.q) / units).max(initial=0.0))
+
+
+def _motors_held(problem: HomeProblem, start: np.ndarray) -> HeldJoints:
+    """The motors held at their values in ``start``."""
+    motors = motor_map(problem.model, problem.actuation, problem.scale, problem.respect_limits)
+    return HeldJoints(motors.q, motors.v, np.asarray(start, dtype=float)[motors.q])
 
 
 def _close_inside(
