@@ -25,7 +25,9 @@ import pinocchio as pin
 import pytest
 
 import rsrkit.core.io.loader as loader
+import rsrkit.core.solve.home as home
 from rsrkit.core.solve.home import REPRODUCIBLE
+from rsrkit.errors import ConvergenceError
 
 from .robot_corpus import load_robot
 
@@ -81,3 +83,15 @@ def test_the_home_is_the_same_with_glibcs_maths_without_avx_and_fma(tmp_path):
     there = json.loads(run.stdout.splitlines()[-1])
     for name in FRAGILE:
         assert np.abs(np.array(there[name]) - here[name]).max() < REPRODUCIBLE, name
+
+
+@pytest.mark.parametrize("name", ["5bar_linkage_iso6d", "rsr_single"])
+def test_when_no_closure_is_reproducible_the_error_says_so(name, tmp_path, monkeypatch):
+    """Every closed start rejected (a bound no closure meets): a ConvergenceError naming
+    the cause, not a crash (min() of no failed start) nor a false "outside the limits"."""
+    mech = load_robot(name, tmp_path)
+    monkeypatch.setattr(home, "REPRODUCIBLE", -1.0)
+    with pytest.raises(ConvergenceError, match=r"none reproducibly.*give a home"):
+        load_robot(name, tmp_path / "again")
+    with pytest.raises(ConvergenceError, match=r"none reproducibly.*near a singularity"):
+        mech.rehome(motors=mech.motor_values(mech.q0))

@@ -219,13 +219,14 @@ def find_home(
     tried = 0
     first_name = ""
     twin: tuple[pin.Model, LoopSolver] | None = None
+    unreproducible = 0  # starts that closed, but not reproducibly
     for name, start in starts:
         tried += 1
         first_name = first_name or name
         hold = held
         result, off = _close_inside(solver, model, start, hold, tol, problem.respect_limits)
-        outside = outside or off
         if not result.converged or (problem.respect_limits and _outside_limits(model, result.q)):
+            outside = outside or off
             failed.append(result)
             rejected.append((name, _why_not(solver, result, off, problem)))
             continue
@@ -239,12 +240,14 @@ def find_home(
             if not result.converged or (
                 problem.respect_limits and _outside_limits(model, result.q)
             ):
+                outside = outside or off
                 failed.append(result)
                 rejected.append((name, _why_not(solver, result, off, problem)))
                 continue
             apart = _apart(problem, twin, start, hold, tol, result.q)
         if apart > REPRODUCIBLE:
             rejected.append((name, _UNREPRODUCIBLE))
+            unreproducible += 1
             continue
         ok, rcond = _regular_at(problem, solver, result.q)
         if ok:
@@ -258,6 +261,20 @@ def find_home(
         rejected.append((name, f"singular (reciprocal condition {rcond:.2e})"))
     if singular is not None:
         return singular
+    if unreproducible:
+        advice = (
+            "the motor values asked may be near a singularity: ask others"
+            if held.idx_q.size
+            else "give a home (--home, or rsrkit: home: in robot.yaml)"
+        )
+        raise ConvergenceError(
+            f"{where}: the loops close from {unreproducible} of the {tried} starts tried "
+            f"(the {first_name} configuration first), but none reproducibly: one ulp of the "
+            "geometry, another CPU's round-off, moves each closure by more than "
+            f"{REPRODUCIBLE:g} (rad or sizes), so the home would differ by machine; {advice}",
+            0.0,
+            0,
+        )
     best = min(failed, key=lambda r: r.residual)  # the first of the smallest
     if outside:
         raise ConvergenceError(
