@@ -52,7 +52,7 @@ def _by_pinocchio_dof(model: mujoco.MjModel, mech) -> list[tuple[list[int], list
     """(MuJoCo dofs, the Pinocchio dofs each one stands for) per written joint: a hinge or
     slide is its dof; a floating joint's three slides its three linear dofs; a ball's three
     dofs (alone or a floating joint's) the mean of its three angular ones; a free joint
-    none (MuJoCo's <freejoint> carries no damping)."""
+    none here (its own damping alone is written, no aid: test_a_free_joints_own_damping_*)."""
     out = []
     for jm in joint_layout(mech):
         v = mech.model.joints[jm.joint].idx_v
@@ -137,8 +137,8 @@ def test_a_menagerie_model_keeps_its_published_damping(name, tmp_path):
     width = {0: 6, 1: 3, 2: 1, 3: 1}  # free, ball, slide, hinge
     compared = 0
     for j in range(source.njnt):
-        if source.jnt_type[j] == 0:  # a free joint: written as <freejoint>, which has no
-            continue  # damping (and the export names an unnamed one)
+        if source.jnt_type[j] == 0:  # a free joint (the export names an unnamed one):
+            continue  # test_a_free_joints_own_damping_*
         n = width[int(source.jnt_type[j])]
         a = source.dof_damping[source.jnt_dofadr[j] :][:n]
         k = exported.joint(source.joint(j).name).id
@@ -209,15 +209,21 @@ def test_the_command_refuses_a_urdf_negative_damping_in_one_line(tmp_path, capsy
     assert not out.exists()
 
 
-def test_a_free_joints_own_damping_is_named_in_a_note(tmp_path):
-    """MuJoCo's <freejoint> takes no damping: Talos's floating base, damped, is left
-    undamped with a note naming it."""
+def test_a_free_joints_own_damping_is_written_without_the_aid(tmp_path):
+    """Talos's floating base: undamped, a <freejoint> (no aid on a free base); damped 0.5,
+    a <joint type="free"> that MuJoCo compiles to 0.5 on its six dofs; damped unevenly,
+    the mean of its six, with a note naming it (MuJoCo's free joint takes one value)."""
     mech = load_robot("menagerie_pal_talos", tmp_path)
     (free,) = (jm for jm in joint_layout(mech) if jm.kind == "free")
     assert not any("free joint" in n for n in export_mjcf(mech, meshes="none").notes)
+    assert 'type="free"' not in mjcf_xml(mech, MjcfSettings(), meshes="none")
     v = mech.model.joints[free.joint].idx_v
-    damping = np.array(mech.model.damping)
-    damping[v : v + 6] = 0.5
-    mech.model.damping = damping
-    notes = export_mjcf(mech, meshes="none").notes
-    assert any(f"free joint(s) {free.name} is not written" in n for n in notes)
+    for own, mean in (([0.5] * 6, 0.5), ([0.2] * 3 + [0.8] * 3, 0.5)):
+        damping = np.array(mech.model.damping)
+        damping[v : v + 6] = own
+        mech.model.damping = damping
+        model = _compiled(mech, MjcfSettings(), tmp_path / "talos.xml")
+        dof = model.jnt_dofadr[model.joint(free.name).id]
+        np.testing.assert_array_equal(model.dof_damping[dof : dof + 6], [mean] * 6)
+        noted = [n for n in export_mjcf(mech, meshes="none").notes if free.name in n]
+        assert bool(noted) == (len(set(own)) > 1), noted

@@ -585,19 +585,19 @@ def test_the_corpus_robots_have_mujocos_joint_limits(name):
 
 
 def _assert_mujocos_joint_dynamics(path) -> int:
-    """Every hinge, slide and ball joint of the MJCF file ``path``, loaded by rsrkit: its
-    degrees of freedom's damping, dry friction and armature are MuJoCo's compiled
-    dof_damping, dof_frictionloss and dof_armature. Returns the joints checked."""
+    """Every named joint of the MJCF file ``path``, loaded by rsrkit: its degrees of
+    freedom's damping, dry friction and armature are MuJoCo's compiled dof_damping,
+    dof_frictionloss and dof_armature. Returns the joints checked."""
     mujoco = pytest.importorskip("mujoco")
     mj = mujoco.MjModel.from_xml_path(str(path))
     model = rsrkit.load(path, respect_limits=False).closed_loop.model
-    kinds = {int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE)}
+    width = {0: 6, 1: 3, 2: 1, 3: 1}  # MuJoCo's free, ball, slide, hinge
     checked = 0
     for j in range(mj.njnt):
-        nv = 3 if mj.jnt_type[j] == int(mujoco.mjtJoint.mjJNT_BALL) else 1
-        if nv == 1 and mj.jnt_type[j] not in kinds:
-            continue
+        nv = width[int(mj.jnt_type[j])]
         joint = mujoco.mj_id2name(mj, mujoco.mjtObj.mjOBJ_JOINT, j)
+        if not joint:  # an unnamed joint (Menagerie Cassie's free base): no name to match
+            continue
         v, dof = model.joints[model.getJointId(joint)].idx_v, mj.jnt_dofadr[j]
         for ours, theirs in (
             (model.damping, mj.dof_damping),
@@ -610,19 +610,22 @@ def _assert_mujocos_joint_dynamics(path) -> int:
 
 
 def test_a_ball_joints_damping_and_friction_are_mujocos(tmp_path):
-    """Pinocchio 4.1 reads a ball's armature but leaves its damping and frictionloss at 0:
-    the loader gives them MuJoCo's values, the joint's own or its class's."""
+    """Pinocchio 4.1 reads a ball's or free joint's armature but leaves its damping and
+    frictionloss at 0: the loader gives them MuJoCo's values, the joint's own or its
+    class's."""
     text = """<mujoco model="b"><default><joint damping="0.2"/>
 <default class="rod"><joint type="ball" frictionloss="0.4"/></default></default>
 <worldbody><body name="a"><joint name="b" type="ball" damping="0.01" armature="0.03"/>
 <geom type="sphere" size="0.1" mass="1"/><body name="c" pos="0 0 0.2" childclass="rod">
 <joint name="r"/><geom type="sphere" size="0.1" mass="1"/>
 <body name="e" pos="0 0 0.2"><joint name="h" type="hinge" axis="0 0 1" frictionloss="0.6"/>
-<geom type="sphere" size="0.1" mass="1"/></body></body></body></worldbody>
+<geom type="sphere" size="0.1" mass="1"/></body></body></body>
+<body name="f"><joint name="fr" type="free" damping="0.5" frictionloss="0.1"/>
+<geom type="sphere" size="0.1" mass="1"/></body></worldbody>
 <actuator><motor joint="h"/></actuator></mujoco>"""
     path = tmp_path / "b.xml"
     path.write_text(text)
-    assert _assert_mujocos_joint_dynamics(path) == 3
+    assert _assert_mujocos_joint_dynamics(path) == 4
     model = rsrkit.load(path).closed_loop.model
     assert model.damping[:3].tolist() == [0.01] * 3 and model.friction[3:6].tolist() == [0.4] * 3
 

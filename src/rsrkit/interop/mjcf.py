@@ -437,11 +437,11 @@ def export_mjcf(
     )
     damping = joint_damping(mech, settings.damping_rate, settings.joint_damping)
     notes: list[str] = []
-    dropped_free = [jm.name for jm in maps if jm.kind == "free" and _own_damping(model, jm).any()]
-    if dropped_free:
+    uneven = [jm.name for jm in maps if jm.kind == "free" and np.ptp(_own_damping(model, jm)) > 0]
+    if uneven:
         notes.append(
-            f"the damping of free joint(s) {_listed(dropped_free)} is not written "
-            "(MuJoCo's <freejoint> takes none)"
+            f"free joint(s) {_listed(uneven)}: MuJoCo damps a free joint's six degrees of "
+            "freedom alike; the mean of their damping is written"
         )
 
     root = ET.Element("mujoco", model=mech.name)
@@ -594,8 +594,12 @@ def _joint(body, model, jm: JointMap, frame, q_ref, damping, motor_dofs, setting
     q_ref) in the body's frame (the identity unless a massless parent was merged in)."""
     joint = model.joints[jm.joint]
     dofs = range(joint.idx_v, joint.idx_v + joint.nv)
-    if jm.kind == "free":
-        ET.SubElement(body, "freejoint", name=jm.name)
+    if jm.kind == "free":  # the robot's own damping only: no aid on a free base
+        own = float(np.mean(_own_damping(model, jm)))
+        if own:
+            ET.SubElement(body, "joint", name=jm.name, type="free", damping=_fmt(own))
+        else:
+            ET.SubElement(body, "freejoint", name=jm.name)
         return
     if jm.kind in ("floating", "ball"):
         if jm.kind == "floating":

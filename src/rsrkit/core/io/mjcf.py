@@ -137,7 +137,7 @@ def load_mjcf(
     roots.check_geometry(*geometry, where=where)
     model, joint_of = split_composites(model, geometry, _composite_parts(root))
     _mujoco_limits(root, model, where)
-    _mujoco_ball_dynamics(root, model)
+    _mujoco_dof_dynamics(root, model)
     _rename_joint_frames(model)
     points = _connect_anchors(root, model, points, joint_of, where)
     closures = _closures(model, points, frames, joint_of, where)
@@ -521,21 +521,21 @@ def _mujoco_limits(root: etree._Element, model: pin.Model, where: str) -> None:
     model.lowerPositionLimit, model.upperPositionLimit = lower, upper
 
 
-def _mujoco_ball_dynamics(root: etree._Element, model: pin.Model) -> None:
-    """Give every ball joint of ``model`` the viscous damping and dry friction MuJoCo gives
-    its three degrees of freedom. Pinocchio 4.1's parser reads a ball's ``armature`` but
-    leaves its ``damping`` and ``frictionloss`` at 0 (Menagerie Cassie's two balls lost
-    their damping="0.01"), worked around here only; its own value, else its class's, as
-    MuJoCo resolves it (_check_numbers made each one number)."""
-    balls = [
+def _mujoco_dof_dynamics(root: etree._Element, model: pin.Model) -> None:
+    """Give every ball and free joint of ``model`` the viscous damping and dry friction
+    MuJoCo gives its three or six degrees of freedom. Pinocchio 4.1's parser reads their
+    ``armature`` but leaves ``damping`` and ``frictionloss`` at 0 (Menagerie Cassie's two
+    balls lost their damping="0.01"), worked around here only; the joint's own value, else
+    its class's, as MuJoCo resolves it (_check_numbers made each one number)."""
+    joints = [
         name
         for name, kind in _joint_kinds(root).items()
-        if kind == "ball" and model.existJointName(name)
+        if kind in ("ball", "free") and model.existJointName(name)
     ]
     damping, friction = model.damping.copy(), model.friction.copy()
     for values, attribute in ((damping, "damping"), (friction, "frictionloss")):
         given = _joint_attribute(root, attribute)
-        for name in balls:
+        for name in joints:
             if (text := given[name]) is not None:
                 joint = model.joints[model.getJointId(name)]
                 values[joint.idx_v : joint.idx_v + joint.nv] = float(text)
