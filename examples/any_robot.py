@@ -3,6 +3,7 @@
     python examples/any_robot.py [FOLDER]
 
 Any folder with robot.urdf + robot.yaml (the extended-URDF sidecar) works the same way.
+A folder rsrkit cannot load is reported in one line (exit code 2).
 """
 
 import sys
@@ -16,7 +17,11 @@ here = Path(__file__).resolve().parent
 folder = (
     Path(sys.argv[1]) if len(sys.argv) > 1 else here.parent / "tests/data/robots/digit_like_2legs"
 )
-robot = rsrkit.load(folder)
+try:
+    robot = rsrkit.load(folder)
+except rsrkit.RsrkitError as exc:  # a missing folder, a broken file: one line, not a traceback
+    print(f"any_robot.py: error: {exc}", file=sys.stderr)
+    sys.exit(2)
 print(robot)
 print("motors:", ", ".join(robot.actuation.motors))
 

@@ -2,7 +2,8 @@
 
     python examples/trajectory.py
 
-Simulates the first two seconds (the height ramp) and compares with the closed form.
+Simulates the first two seconds (of the height ramp, which runs 0-5 s; the tilt ramp
+follows, 5-10 s) and compares with the closed form.
 """
 
 import rsrkit

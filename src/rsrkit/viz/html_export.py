@@ -90,9 +90,11 @@ def export_html(
     Returns:
         The path written.
     """
+    raw = os.fspath(path)
     path = Path(path)
-    if path.is_dir() or str(path).endswith("/"):
-        raise ParameterError(f"{str(path)!r} is a folder; give a file name such as page.html")
+    # the raw argument: Path("out/new/") drops the slash that says "a folder"
+    if path.is_dir() or raw.endswith(("/", os.sep)):
+        raise ParameterError(f"{raw!r} is a folder; give a file name such as page.html")
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
