@@ -37,7 +37,6 @@ from __future__ import annotations
 
 import contextlib
 import contextvars
-import io
 import itertools
 import math
 import os
@@ -107,19 +106,44 @@ def start_visualizer(host: str = DEFAULT_HOST) -> meshcat.Visualizer:
     proc = _start_server(check_viewer_host(host))
     try:
         zmq_url, web_url = _read_urls(proc)
-        with contextlib.redirect_stdout(io.StringIO()):  # ViewerWindow prints the URL
-            window = meshcat.visualizer.ViewerWindow(
-                zmq_url=zmq_url, start_server=False, server_args=[]
-            )
+        window = _window(zmq_url)
     except BaseException:
         proc.kill()
         proc.wait()
+        _close_pipes(proc)
         raise
     window.server_proc = proc
     window.web_url = web_url
-    for stream in (proc.stdout, proc.stderr):
-        threading.Thread(target=_drain, args=(stream,), daemon=True).start()
+    window.rsrkit_drains = [
+        threading.Thread(target=_drain, args=(stream,), daemon=True)
+        for stream in (proc.stdout, proc.stderr)
+    ]
+    for drain in window.rsrkit_drains:
+        drain.start()
     return meshcat.Visualizer(window=window)
+
+
+def _window(zmq_url: str) -> meshcat.visualizer.ViewerWindow:
+    """``ViewerWindow(zmq_url, start_server=False)`` as meshcat 0.3.2 makes it (ask the
+    URL, then connect again), but closing the first socket, which meshcat drops open
+    (a ResourceWarning), and without printing the URL."""
+    window = meshcat.visualizer.ViewerWindow.__new__(meshcat.visualizer.ViewerWindow)
+    window.server_proc = None
+    window.zmq_url = zmq_url
+    window.connect_zmq()
+    try:
+        window.web_url = window.request_web_url()
+    finally:
+        window.zmq_socket.close(linger=0)
+    window.connect_zmq()
+    return window
+
+
+def _close_pipes(proc: subprocess.Popen) -> None:
+    for stream in (proc.stdout, proc.stderr):
+        if stream is not None:
+            with contextlib.suppress(OSError, ValueError):
+                stream.close()
 
 
 def check_viewer_host(host: object) -> str:
@@ -193,19 +217,26 @@ def server_pid(vis: meshcat.Visualizer) -> int | None:
 
 
 def stop_server(vis: meshcat.Visualizer, timeout: float = 5.0) -> None:
-    """Close the zmq socket and stop the server subprocess that ``vis`` started."""
+    """Close the zmq socket, stop the server subprocess that ``vis`` started and close
+    its output pipes (once its drains have read them to the end)."""
     window = vis.window
     with contextlib.suppress(Exception):
         window.zmq_socket.close(linger=0)
     proc = getattr(window, "server_proc", None)
-    if proc is None or proc.poll() is not None:
+    if proc is None:
         return
-    proc.terminate()
-    try:
-        proc.wait(timeout=timeout)
-    except subprocess.TimeoutExpired:  # deaf to SIGTERM: kill it
-        proc.kill()
-        proc.wait(timeout=timeout)
+    if proc.poll() is None:
+        proc.terminate()
+        try:
+            proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:  # deaf to SIGTERM: kill it
+            proc.kill()
+            proc.wait(timeout=timeout)
+    drains = getattr(window, "rsrkit_drains", ())
+    for drain in drains:
+        drain.join(timeout)  # the server is gone: its pipes reach their end
+    if not any(drain.is_alive() for drain in drains):  # a reader blocked in read() holds
+        _close_pipes(proc)  # the stream's lock, and close() would wait for it
 
 
 def set_camera(vis: meshcat.Visualizer, eye: np.ndarray, target: np.ndarray) -> None:
