@@ -207,3 +207,21 @@ def test_generated_folders_keep_normal_permissions(tmp_path):
     umask = os.umask(0)
     os.umask(umask)
     assert out.stat().st_mode & 0o777 == 0o777 & ~umask
+
+
+def test_generate_keeps_a_repositorys_dot_entries(tmp_path):
+    """Models kept under git: the output folder's .git and .gitignore survive a rewrite
+    (they were dropped: the listing skipped dot entries, so the new folder lacked them)."""
+    out = tmp_path / "models"
+    assert main(["generate", "--out", str(out)]) == 0
+    (out / ".gitignore").write_text("*.html\n")
+    (out / ".git" / "objects").mkdir(parents=True)
+    (out / ".git" / "HEAD").write_text("ref: refs/heads/main\n")
+    (out / ".git" / "link").symlink_to("HEAD")
+    assert main(["generate", "--out", str(out), "--layers", "3"]) == 0
+    assert (out / ".gitignore").read_text() == "*.html\n"
+    assert (out / ".git" / "HEAD").read_text() == "ref: refs/heads/main\n"
+    assert (out / ".git" / "objects").is_dir() and (out / ".git" / "link").is_symlink()
+    assert sorted(p.name for p in out.iterdir() if not p.name.startswith(".")) == sorted(
+        [*NAMES, "rsr_stack3"]
+    )

@@ -39,20 +39,21 @@ class ModelFiles(Protocol):
     def sidecar(self) -> LoopSidecar: ...
 
 
-def model_folders(out: Path) -> tuple[list[str], list[str]]:
-    """(model folders, other entries) directly under ``out`` (dot entries ignored)."""
+def model_folders(out: Path) -> tuple[list[str], list[str], list[str]]:
+    """(model folders, dot entries, other entries) directly under ``out``."""
     models: list[str] = []
+    hidden: list[str] = []
     others: list[str] = []
     if not out.is_dir():
-        return models, others
+        return models, hidden, others
     for entry in sorted(out.iterdir()):
-        if entry.name.startswith("."):
-            continue
-        if entry.is_dir() and (entry / URDF_FILE).is_file() and (entry / SIDECAR_FILE).is_file():
+        if entry.name.startswith("."):  # .git, .gitignore: kept as they are
+            hidden.append(entry.name)
+        elif entry.is_dir() and (entry / URDF_FILE).is_file() and (entry / SIDECAR_FILE).is_file():
             models.append(entry.name)
         else:
             others.append(entry.name)
-    return models, others
+    return models, hidden, others
 
 
 def write_models(
@@ -60,7 +61,8 @@ def write_models(
     out: str | Path,
     check: Callable[[Path], None] | None = None,
 ) -> list[Path]:
-    """Write each model to ``out/<name>/``, replacing what was there; returns the folders.
+    """Write each model to ``out/<name>/``, replacing what was there (the other model
+    folders and the dot entries, such as ``.git``, are kept); returns the folders.
 
     ``check(out)`` runs under the lock, after a killed run's leftovers are undone and
     before anything is replaced (it raises to refuse the write).
@@ -73,7 +75,7 @@ def write_models(
         raise OutputError(f"{out} is a symbolic link; give the real folder")
     names = [m.name for m in models]
     with atomic_folder(out) as staging:
-        existing, others = model_folders(out)  # under the lock
+        existing, hidden, others = model_folders(out)  # under the lock
         if check is not None:
             check(out)
         # and what a rewritten model folder holds besides its two files, which it would lose
@@ -94,6 +96,11 @@ def write_models(
         for name in existing:
             if name not in names:
                 shutil.copytree(out / name, staging / name)
+        for name in hidden:  # a repository's .git and .gitignore survive the rewrite
+            if (out / name).is_dir() and not (out / name).is_symlink():
+                shutil.copytree(out / name, staging / name, symlinks=True)
+            else:
+                shutil.copy2(out / name, staging / name, follow_symlinks=False)
         for m in models:
             folder = staging / m.name
             folder.mkdir()
