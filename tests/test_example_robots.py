@@ -119,11 +119,22 @@ def test_convert_writes_a_folder_every_command_loads(tmp_path, capsys, cassie):
     assert main(["convert", "cassie", str(out)]) == 0
     again = rsrkit.load(out)
     assert again.nq == cassie.nq and again.actuation.motors == cassie.actuation.motors
-    assert main(["convert", "cassie", str(out)]) == 2  # not over an existing folder
-    assert "--force" in capsys.readouterr().err
-    (out / "notes.txt").write_text("mine")  # --force replaces whatever the folder holds
-    assert main(["convert", "cassie", str(out), "--force"]) == 0
+    assert main(["convert", "cassie", str(out)]) == 0  # over its own earlier output
+    (out / "notes.txt").write_text("mine")  # a file the new folder would not hold: refused
+    assert main(["convert", "cassie", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "notes.txt" in err and "--force" in err and len(err.strip().splitlines()) == 1
+    assert (out / "notes.txt").read_text() == "mine"
+    assert main(["convert", "cassie", str(out), "--force"]) == 0  # replaced whole
     assert sorted(p.name for p in out.iterdir()) == ["robot.urdf", "robot.yaml"]
+    # a folder that is not a model's is never replaced, --force or not
+    project = tmp_path / "project"
+    project.mkdir()
+    (project / "important.txt").write_text("mine")
+    for force in ([], ["--force"]):
+        assert main(["convert", "cassie", str(project), *force]) == 2
+        assert "is not a model folder" in capsys.readouterr().err
+        assert (project / "important.txt").read_text() == "mine"
 
 
 def test_a_converted_example_robot_loads_with_its_own_settings(cassie, cassie_folder, capsys):

@@ -23,7 +23,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("out", metavar="OUT", help="model folder to write")
     parser.add_argument(
-        "--force", action="store_true", help="replace OUT when it exists and is not empty"
+        "--force",
+        action="store_true",
+        help="replace the model folder OUT even when it holds files the new one will not",
     )
     parser.add_argument(
         "--motors",

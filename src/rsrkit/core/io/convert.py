@@ -51,7 +51,7 @@ from .example_robots import (
     tree_package_dirs,
 )
 from .files import read_bounded
-from .folder import write_model_folder
+from .folder import FolderNotReplaceable, write_model_folder
 from .formats import EXAMPLE, MJCF, SDF, SIDECAR_FILE, URDF_FILE, ModelSource, model_source
 from .loader import load_folder, read_folder
 from .mechanism_check import check_same_mechanism
@@ -87,9 +87,11 @@ def convert(
 
     Args:
         source: what to convert ([`rsrkit.core.io.formats.model_source`][] decides which).
-        out: the folder to write (replaced whole; an existing non-empty folder only with
-            ``force``).
-        force: replace an existing folder.
+        out: the folder to write, replaced whole: new, empty or a model folder
+            (``robot.urdf`` and ``robot.yaml``; any other non-empty folder is refused,
+            ``force`` or not).
+        force: replace a model folder even when it holds files the new one will not (by
+            default refused: the replacement would lose them).
         motors: the actuated joints to write (``name_mot``), replacing what the source
             says (an SDF's transmissions and actuating plugins, a sidecar's ``name_mot``);
             each must be a one-dof joint of the written URDF.
@@ -107,11 +109,19 @@ def convert(
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise OutputError(f"{out} exists and is not a folder")
-    if out.is_dir() and any(out.iterdir()) and not force:
-        raise OutputError(f"{out} exists and is not empty; pass --force to replace it")
+    if out.is_dir() and any(out.iterdir()) and not _is_model_folder(out):
+        held = sorted(p.name for p in out.iterdir())
+        shown = ", ".join(held[:5]) + (", ..." if len(held) > 5 else "")
+        raise OutputError(
+            f"{out} is not a model folder (it holds {shown}, no {URDF_FILE} and "
+            f"{SIDECAR_FILE}); converting replaces the whole folder: give a new or empty one"
+        )
     found = model_source(source)
     with _stages(progress, f"converting {Path(found.name).name}") as stage:
-        written = _convert(found, out, stage, motors, loader or load_folder, force)
+        try:
+            written = _convert(found, out, stage, motors, loader or load_folder, force)
+        except FolderNotReplaceable as exc:
+            raise FolderNotReplaceable(f"{exc}; or pass --force to replace it whole") from None
         stage("written")
         return written
 
@@ -380,3 +390,8 @@ def _place_beside(texture: Path, mesh: Path, mesh_rel: Path, copies, where: str)
             "a copy of the mesh could not find it: move it beside the mesh"
         )
     copies.setdefault(texture, mesh_rel.parent / texture.relative_to(mesh.parent))
+
+
+def _is_model_folder(folder: Path) -> bool:
+    """Whether ``folder`` holds a model's two files (what ``convert`` may replace)."""
+    return (folder / URDF_FILE).is_file() and (folder / SIDECAR_FILE).is_file()

@@ -22,7 +22,19 @@ from ..._atomic import OutputError, atomic_folder
 from .loader import SIDECAR_FILE, URDF_FILE
 from .sidecar import LoopSidecar
 
-__all__ = ["ModelFiles", "check_replaceable", "model_folders", "write_model_folder", "write_models"]
+__all__ = [
+    "FolderNotReplaceable",
+    "ModelFiles",
+    "check_replaceable",
+    "model_folders",
+    "write_model_folder",
+    "write_models",
+]
+
+
+class FolderNotReplaceable(OutputError):
+    """A folder to be replaced by a model holds files the model would not (they would be
+    lost); a command that can be told to replace it anyway adds its flag to the advice."""
 
 
 class ModelFiles(Protocol):
@@ -141,8 +153,9 @@ def write_model_folder(
 
 def check_replaceable(folder: str | Path, files: Sequence[Path] = ()) -> None:
     """Whether [`write_model_folder`][] may replace ``folder`` with a model and ``files``
-    (paths inside it): OutputError naming the files it holds besides those (dot files
-    included), which the replacement would lose. A folder that does not exist passes."""
+    (paths inside it): FolderNotReplaceable naming the files it holds besides those (dot
+    files included), which the replacement would lose. A folder that does not exist
+    passes."""
     folder = Path(folder)
     kept = {URDF_FILE, SIDECAR_FILE, *(Path(f).as_posix() for f in files)}
     if not folder.is_dir():
@@ -155,7 +168,7 @@ def check_replaceable(folder: str | Path, files: Sequence[Path] = ()) -> None:
     )
     if lost:
         shown = ", ".join(lost[:5]) + (", ..." if len(lost) > 5 else "")
-        raise OutputError(
+        raise FolderNotReplaceable(
             f"{folder} holds files besides a model's ({shown}); writing the model replaces "
             "the whole folder and would lose them: move them, or give a new or empty folder"
         )
