@@ -161,10 +161,10 @@ def test_numbered_uuids_are_scoped_to_a_block():
 
 
 def test_configurations_one_ulp_apart_give_the_same_page(single):
-    """The numbers a page embeds (transforms, properties, animation keys) are on a 1e-12
+    """The numbers a page embeds (transforms, properties, animation keys) are on a 1e-9
     grid: configurations one ulp apart, as another CPU's code paths may compute them,
     give the same bytes, still and animated (before, every computed float was embedded to
-    its last bit). The grid keeps the pose to 1e-12 m, as the decoded transforms show."""
+    its last bit). The grid keeps the pose to 1e-9 m, as the decoded transforms show."""
     from rsrkit.viz.html_export import page_html
 
     frames = [single.forward_kinematics([0.7 + 0.02 * k, 0.8, 0.9]).q for k in range(4)]
@@ -175,8 +175,20 @@ def test_configurations_one_ulp_apart_give_the_same_page(single):
     assert page == page_html(single, configurations=moved)
     transforms = [c for c in _commands(page) if c.get("type") == "set_transform"]
     assert transforms and all(
-        abs(x - round(x, 12)) < 1e-15 for c in transforms for x in c["matrix"]
+        abs(x - round(x, 9)) < 1e-15 for c in transforms for x in c["matrix"]
     )
+
+
+def test_configurations_of_another_code_path_give_the_same_page(single):
+    """Configurations 1e-13 rad apart, as the native engine and numpy's path (a machine
+    without a compiler) compute them: the same animated page. On the former 1e-12 grid
+    the page differed (trajectory --html: 124 of 70 088 keys under RSRKIT_NATIVE=0)."""
+    from rsrkit.viz.html_export import page_html
+
+    rng = np.random.default_rng(0)
+    frames = [single.forward_kinematics([0.7 + 0.02 * k, 0.8, 0.9]).q for k in range(8)]
+    moved = [q + 1e-13 * rng.standard_normal(q.size) for q in frames]
+    assert page_html(single, configurations=frames) == page_html(single, configurations=moved)
 
 
 def test_a_home_whose_geometry_is_one_ulp_off_gives_the_same_page(single, monkeypatch):

@@ -30,7 +30,7 @@ What is broken, and what we do instead (docs/pinocchio_notes.md, "meshcat 0.3.2"
 - The commands a static page embeds carry computed floats to their last bit (a
   transform's matrix, a property, an animation's keys), which another CPU's code paths
   change; inside :func:`canonical_numbers` (also used by ``page_html``) they are written
-  on a 1e-12 grid.
+  on a 1e-9 grid.
 """
 
 from __future__ import annotations
@@ -306,10 +306,13 @@ _PAGE_NUMBERS: contextvars.ContextVar[bool] = contextvars.ContextVar(
 )
 
 
-#: The grid of the numbers a static page embeds: 1e-12 (metres of a transform, or the
-#: dimensionless entries of a rotation and a quaternion), so that a rotation's zero that
-#: is 1e-16 on one CPU and -2e-16 on another is 0 on both.
-PAGE_EXPONENT = -12
+#: The grid of the numbers a static page embeds: 1e-9 (a nanometre of a transform, or of
+#: the dimensionless entries of a rotation and a quaternion, far below a pixel), so that a
+#: rotation's zero that is 1e-16 on one CPU and -2e-16 on another is 0 on both, and a
+#: number computed by another code path (no compiler: numpy's instead of the native
+#: engine's, 1e-14 apart) lands on another grid point once in ~1e5 numbers, not ~1e2
+#: (1e-12 changed 124 of a trajectory page's 70 088 animation keys).
+PAGE_EXPONENT = -9
 
 
 def _on_grid(value: object) -> object:
