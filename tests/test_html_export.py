@@ -174,9 +174,7 @@ def test_configurations_one_ulp_apart_give_the_same_page(single):
     page = page_html(single, configurations=frames)
     assert page == page_html(single, configurations=moved)
     transforms = [c for c in _commands(page) if c.get("type") == "set_transform"]
-    assert transforms and all(
-        abs(x - round(x, 9)) < 1e-15 for c in transforms for x in c["matrix"]
-    )
+    assert transforms and all(abs(x - round(x, 9)) < 1e-15 for c in transforms for x in c["matrix"])
 
 
 def test_configurations_of_another_code_path_give_the_same_page(single):
