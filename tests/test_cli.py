@@ -67,7 +67,17 @@ def test_demo_reports_the_three_models(tmp_path):
     assert "new MeshCat.Viewer" in paths[0].read_text()
     for png in paths[1:]:  # the demo's plots are the real thing: full size, not blank
         assert png_size(png) == (900, 600)
-        assert_not_blank(png)
+        # the error plot: Pinocchio's solve is the closed form to round-off, so its three
+        # lines lie flat on the round-off floor (plot_error), with less ink than a curve
+        assert_not_blank(png, least_ink=0.01 if png.name.endswith("_error.png") else 0.02)
+    # and it says so, as the figure the demo draws shows
+    from rsrkit.demo_outputs import error_figure
+
+    double = rsrkit.load("rsr_double")
+    beta = np.radians([[40.0, 45.0, 50.0], [35.0, 55.0, 45.0], [50.0, 40.0, 45.0]])
+    solved = [double.forward_kinematics(b).q for b in beta]
+    title = error_figure(double, beta, solved, np.arange(3), "sample").axes[0].get_title()
+    assert "round-off, below" in title, title
 
 
 def test_fk_json_schema():

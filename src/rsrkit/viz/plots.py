@@ -9,6 +9,8 @@ every input is in SI units and radians.
 
 from __future__ import annotations
 
+import io
+import re
 from collections.abc import Sequence
 from contextlib import contextmanager
 from pathlib import Path
@@ -29,6 +31,7 @@ __all__ = [
     "ERROR_FLOOR",
     "FIGURE_FORMATS",
     "HEIGHT",
+    "ROUNDOFF_ULPS",
     "WIDTH",
     "figure_format",
     "plot_error",
@@ -46,6 +49,9 @@ WIDTH = 900
 HEIGHT = 600
 #: Smallest error drawn on a log axis (exact zeros are drawn here).
 ERROR_FLOOR = 1e-18
+#: Errors below this many ulps of the compared values' scale are round-off, which
+#: another CPU's code paths change (0 here, 1.4e-17 there): drawn at that floor.
+ROUNDOFF_ULPS = 64
 
 
 def _figure(width: int, height: int) -> Figure:
@@ -86,8 +92,36 @@ def save_figure(fig, path: str | Path, dpi: int = DPI) -> Path:
     except OSError as exc:
         raise OutputError(f"cannot write {path}: {exc.strerror}") from None
     with atomic_output(path, "wb") as handle, _reproducible(fmt) as metadata:
-        fig.savefig(handle, format=fmt, dpi=dpi, metadata=metadata)
+        if fmt == "svg":
+            text = io.BytesIO()
+            fig.savefig(text, format=fmt, dpi=dpi, metadata=metadata)
+            handle.write(_numbered_ids(text.getvalue()))
+        else:
+            fig.savefig(handle, format=fmt, dpi=dpi, metadata=metadata)
     return path
+
+
+#: An id matplotlib's SVG writer makes: a letter (p: clip path, m: marker, h: hatch) and
+#: ten hex digits of a hash of the salt and the element's content.
+_SVG_ID = re.compile(rb'id="([a-z])([0-9a-f]{10})"')
+
+
+def _numbered_ids(svg: bytes) -> bytes:
+    """Library workaround, matplotlib: an SVG id hashes its element's content, floats to
+    their last bit (a clip rectangle's corners), so another CPU's round-off changes the
+    id while the file's drawn numbers (to 6 digits) stay: each id is renamed to its letter
+    and its rank in the file (p0, p1, m0, ...), every reference with it."""
+    names: dict[bytes, bytes] = {}
+    counts: dict[bytes, int] = {}
+    for match in _SVG_ID.finditer(svg):
+        old = match.group(1) + match.group(2)
+        if old not in names:
+            counts[match.group(1)] = counts.get(match.group(1), -1) + 1
+            names[old] = match.group(1) + str(counts[match.group(1)]).encode()
+    if not names:
+        return svg
+    pattern = re.compile(rb'(?<=[#"])(' + b"|".join(map(re.escape, names)) + rb')(?=[")])')
+    return pattern.sub(lambda m: names[m.group(1)], svg)
 
 
 #: Fixed salt of the SVG element ids (``svg.hashsalt``); any constant will do.
@@ -232,7 +266,9 @@ def plot_error(
     width: int = WIDTH,
     height: int = HEIGHT,
 ) -> Figure:
-    """|numerical - reference| per component against ``x``, log scale.
+    """|numerical - reference| per component against ``x``, log scale; an error below
+    round-off (``ROUNDOFF_ULPS`` ulps of the reference's largest value) is drawn at that
+    floor, so that the plot is the same on every CPU.
 
     Args:
         x: abscissa (samples,).
@@ -251,14 +287,19 @@ def plot_error(
             f"{numerical.shape}"
         )
     error = np.abs(numerical - reference)
+    finite = np.abs(reference[np.isfinite(reference)])
+    scale = float(finite.max()) if finite.size else 0.0
+    floor = max(ERROR_FLOOR, ROUNDOFF_ULPS * float(np.finfo(float).eps) * scale)
     fig = _figure(width, height)
     ax = fig.subplots()
     for k in range(error.shape[1]):
         label = labels[k] if k < len(labels) else f"component {k + 1}"
-        ax.semilogy(x, np.maximum(error[:, k], ERROR_FLOOR), label=label)
+        ax.semilogy(x, np.maximum(error[:, k], floor), label=label)
     ax.set_xlabel(xlabel)
     ax.set_ylabel(f"|numerical - reference| [{unit}]")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize="small")
-    ax.set_title(f"{title} (max {np.nanmax(error):.2e} {unit})")
+    largest = float(np.nanmax(error))
+    shown = f"max {largest:.2e}" if largest > floor else f"round-off, below {floor:.0e}"
+    ax.set_title(f"{title} ({shown} {unit})")
     return fig
