@@ -594,3 +594,16 @@ def test_cli_an_output_the_system_refuses_is_one_line(flag, name, tmp_path, caps
     err = capsys.readouterr().err.strip()
     assert "\n" not in err and f"{flag} " in err and "file systems take at most 255 per name" in err
     assert list(tmp_path.iterdir()) == []
+
+
+def test_the_local_cluster_leaves_no_scratch_behind(tmp_path, monkeypatch):
+    """The workers' scratch lives in a folder of the run's, removed after it: Dask's
+    default left dask-scratch-space/ (its lock files) in the temporary folder."""
+    import tempfile
+
+    monkeypatch.setenv("TMPDIR", str(tmp_path))
+    monkeypatch.setattr(tempfile, "tempdir", None)  # read TMPDIR again
+    with dask_client(workers=1) as client:
+        assert client.submit(sum, [1, 2]).result() == 3
+        assert [p.name.startswith("rsrkit-dask-") for p in tmp_path.iterdir()] == [True]
+    assert list(tmp_path.iterdir()) == []

@@ -28,6 +28,7 @@ import contextlib
 import logging
 import math
 import os
+import tempfile
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
@@ -360,7 +361,17 @@ def dask_client(scheduler: str | None = None, workers: int | None = None) -> Ite
     # Dask sets MALLOC_TRIM_THRESHOLD_ in its workers, which fixes glibc's mmap threshold
     # at 128 KiB: every numpy temporary of the evaluation is then mapped and unmapped,
     # and the evaluation runs about 3x slower than in this process. Unset it.
-    with dask.config.set({"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None}):
+    # The workers' scratch (spill files, lock files) in a folder of this run's, removed
+    # after it: by default Dask leaves /tmp/dask-scratch-space/ behind.
+    with (
+        tempfile.TemporaryDirectory(prefix="rsrkit-dask-") as scratch,
+        dask.config.set(
+            {
+                "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
+                "temporary-directory": scratch,  # the scheduler's and the workers'
+            }
+        ),
+    ):
         cluster = LocalCluster(
             n_workers=count,
             threads_per_worker=1,
@@ -369,9 +380,9 @@ def dask_client(scheduler: str | None = None, workers: int | None = None) -> Ite
             dashboard_address=None,
             silence_logs=logging.ERROR,
         )
-    client = Client(cluster)
-    try:
-        yield client
-    finally:
-        client.close()
-        cluster.close()
+        client = Client(cluster)
+        try:
+            yield client
+        finally:
+            client.close()
+            cluster.close()
