@@ -22,7 +22,7 @@ from rsrkit.core.dynamics.inverse_dynamics import (
     inverse_dynamics,
 )
 
-from .robot_corpus import GEPETTO, convert_sdf
+from .robot_corpus import GEPETTO, ROBOTS_DIR, convert_sdf
 
 DELTA = GEPETTO / "robot_delta"
 
@@ -226,3 +226,17 @@ def test_the_singularity_threshold_is_the_models_own():
     assert cassie.closed_loop.singular_rcond < sol.rcond < 1e-6
     with pytest.raises(rsrkit.UnderactuatedError):
         gravity_compensation(cassie, sol.q)
+
+
+def test_a_load_on_idle_freedoms_at_rest_names_idle_free(capsys):
+    """Robotiq's 2F-85 at rest: gravity loads freedoms no motor drives, so no torques hold
+    it (exit 2, one line); the advice names --idle free only where it applies (not when
+    --idle fixed was asked), and --idle free gives the torques of the motion."""
+    model = ["torques", "--model", str(ROBOTS_DIR / "robotiq_2f85")]
+    assert main(model) == 2
+    err = capsys.readouterr().err.strip().splitlines()[-1]
+    assert "cannot balance this load" in err and "--idle free lets" in err
+    assert main([*model, "--idle", "fixed"]) == 2
+    assert "--idle free" not in capsys.readouterr().err
+    assert main([*model, "--idle", "free"]) == 0
+    assert "idle freedoms accelerate" in capsys.readouterr().out

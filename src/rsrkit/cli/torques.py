@@ -19,7 +19,7 @@ from ..core.dynamics.inverse_dynamics import (
 )
 from ..core.io.files import csv_number, read_csv
 from ..core.mechanism import Mechanism
-from ..errors import ParameterError
+from ..errors import ParameterError, UnderactuatedError
 from ..limits import MAX_MAGNITUDE
 from ..reports import torques_report
 from ._robot import add_robot_arguments, robot
@@ -246,9 +246,19 @@ def run(args: argparse.Namespace) -> int:
     for m, dm, ddm in _progress(zip(motors, velocity, acceleration, strict=True), len(motors)):
         state = closed_loop_motion(mech, m, dm, ddm, q0=previous)
         previous = state.forward
-        forces.append(
-            inverse_dynamics(mech, state.q, state.v, state.a, payloads=payloads, idle=idle)
-        )
+        try:
+            forces.append(
+                inverse_dynamics(mech, state.q, state.v, state.a, payloads=payloads, idle=idle)
+            )
+        except UnderactuatedError as exc:
+            if args.idle is not None or idle != "fixed":  # asked, or moving: no hint
+                raise
+            raise UnderactuatedError(
+                f"{exc}; --idle free lets those freedoms move instead (the torques while "
+                "they accelerate as the dynamics gives)",
+                exc.residual,
+                exc.joints,
+            ) from None
     if args.json:
         out = _json(mech, motors, velocity, acceleration, forces, payloads, args, idle)
         print(canonical_json(out))
