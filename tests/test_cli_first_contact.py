@@ -247,3 +247,26 @@ def test_fk_and_ik_print_motors_in_the_same_units(capsys):
     assert main(argv) == 0
     ik_line = capsys.readouterr().out.splitlines()[0]
     assert fk_line == ik_line == "5bar_linkage: motors (mot1 5.7296 deg, mot2 11.4592 deg)"
+
+
+def test_ik_prints_the_frame_it_was_asked_to_place(capsys):
+    """ik --frame on a frame that is not an end effector (the 5-bar's rod_2 tip): its
+    placement is printed, first, beside the end effectors' (it printed only theirs), and
+    is where Pinocchio's forward kinematics of the returned q puts that frame."""
+    import pinocchio as pin
+
+    model = str(DATA / "robots" / "5bar_linkage")
+    mech = rsrkit.load(model)
+    q = mech.forward_kinematics([0.1, 0.2]).q
+    target = mech.frame_placements(q, ["closedloop1_A"])["closedloop1_A"].translation
+    argv = ["ik", "--model", model, "--frame", "closedloop1_A", "--position", *map(str, target)]
+    assert main([*argv, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert list(out["frames"])[:2] == ["closedloop1_A", "effector"]
+    data = mech.model.createData()
+    pin.framesForwardKinematics(mech.model, data, np.array(out["q"]))
+    placed = data.oMf[mech.model.getFrameId("closedloop1_A")].translation
+    np.testing.assert_allclose(out["frames"]["closedloop1_A"]["position"], placed, atol=1e-9)
+    np.testing.assert_allclose(placed, target, atol=1e-8)
+    assert main(argv) == 0
+    assert "closedloop1_A" in capsys.readouterr().out

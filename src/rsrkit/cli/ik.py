@@ -105,6 +105,8 @@ def _run_model(args: argparse.Namespace) -> int:
     mech = mechanism(args)
     frame = mech.check_frames([args.frame])[0]
     sol = mech.inverse_kinematics({frame: _target(args)}, q0=mech.q0)
+    # the frame asked for first, then the mechanism's end effectors (FK's frames)
+    frames = {**mech.frame_placements(sol.q, [frame]), **sol.frames}
     if args.json:
         print(
             canonical_json(
@@ -112,7 +114,7 @@ def _run_model(args: argparse.Namespace) -> int:
                     "motors": [float(v) for v in sol.motors],
                     "motor_names": list(mech.actuation.motors),
                     "q": [float(v) for v in sol.q],
-                    "frames": frames_json(sol.frames),
+                    "frames": frames_json(frames),
                     "residual": float(sol.residual),
                     "converged": bool(sol.forward.converged),
                 }
@@ -120,7 +122,7 @@ def _run_model(args: argparse.Namespace) -> int:
         )
         return 0
     print(f"{mech.name}: motors ({motor_text(mech, sol.motors)})")
-    print(format_frames(sol.frames))
+    print(format_frames(frames))
     print(
         f"  loop residual {sol.residual:.2e} m, target error {sol.position_error:.2e} m, "
         f"{sol.rotation_error:.2e} rad"
