@@ -172,3 +172,23 @@ def test_the_viewer_page_of_cassie_carries_its_meshes(tmp_path, capsys):
     text = page.read_text()
     assert page.stat().st_size > 1_000_000  # the STL meshes are embedded
     assert "meshcat" in text.lower()
+
+
+def test_a_converted_example_robot_keeps_its_end_effectors(cassie, cassie_folder):
+    """The folder records the table's end effectors (rsrkit.end_effectors in robot.yaml):
+    it reports the feet and analyses the right foot as the name does (it took the default
+    rule's right shin and ten *-reference frames: platform DOF 4 where the name has 5)."""
+    assert "end_effectors:" in (cassie_folder / "robot.yaml").read_text()
+    folder = rsrkit.load(cassie_folder)
+    assert folder.end_effectors == cassie.end_effectors == EXAMPLE_ROBOTS["cassie"].end_effectors
+    ours, theirs = folder.dof(), cassie.dof()
+    assert ours.platform.name == theirs.platform.name == "right-foot"
+    assert ours.platform_dof == theirs.platform_dof == 5
+
+
+def test_a_sidecars_end_effectors_must_be_frame_names(tmp_path):
+    from rsrkit.core.io.sidecar import parse_sidecar
+
+    text = "closed_loop: []\ntype: []\nname_mot: [a]\nrsrkit:\n  end_effectors: [1, 2]\n"
+    with pytest.raises(rsrkit.ModelFormatError, match="end_effectors must be a list"):
+        parse_sidecar(text, "robot.yaml")

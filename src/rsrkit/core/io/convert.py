@@ -150,7 +150,8 @@ def _convert(
         tolerance = entry.tolerance if entry.tolerance != DEFAULT_TOLERANCE else None
         rcond = entry.singular_rcond if entry.singular_rcond != SINGULAR_RCOND else None
         limits = None if entry.respect_limits else False
-        return _write_sdf(conv, out, stage, tolerance, rcond, limits, overwrite=force)
+        effectors = tuple(entry.end_effectors or ())
+        return _write_sdf(conv, out, stage, tolerance, rcond, limits, effectors, overwrite=force)
     if found.kind == MJCF:
         return _write_mjcf(found.local_path(), out, stage, motors, force)
     if found.kind == SDF:
@@ -223,12 +224,13 @@ def _write_sdf(
     tolerance: float | None = None,
     singular_rcond: float | None = None,
     respect_limits: bool | None = None,
+    end_effectors: tuple[str, ...] = (),
     *,
     overwrite: bool = False,
 ) -> Path:
     """An SDF conversion as a model folder, its sidecar with ``tolerance``,
-    ``singular_rcond`` and ``respect_limits`` (an example robot's own, which the folder
-    then loads with)."""
+    ``singular_rcond``, ``respect_limits`` and ``end_effectors`` (an example robot's own,
+    which the folder then loads with)."""
     stage("read")
     roots = conv.resources or ResourceRoots.of_model(Path(conv.source).parent)
     urdf_xml, files = _bundle(conv.written_urdf_xml(), roots, conv.source or "<sdf>", stage)
@@ -238,6 +240,7 @@ def _write_sdf(
         tolerance=tolerance,
         singular_rcond=singular_rcond,
         respect_limits=respect_limits,
+        end_effectors=end_effectors,
     )
     return write_model_folder(out, urdf_xml, sidecar.to_yaml(), files, overwrite=overwrite)
 

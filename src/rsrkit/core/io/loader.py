@@ -143,8 +143,8 @@ def load_text(
     Meshes are resolved from ``package_dir`` and ``package_dirs`` by the rule of
     [`rsrkit.core.io.resources`][] (``trust=True``: from anywhere). The tolerance under
     the sidecar's ``rsrkit`` key stands for a default ``tolerance``, its singularity
-    threshold for one ``extra`` does not give, and its ``respect_limits: false`` lifts the
-    limits (as example-robot-data's cassie_v2 loads).
+    threshold and end effectors for those ``extra`` does not give, and its
+    ``respect_limits: false`` lifts the limits (as example-robot-data's cassie_v2 loads).
     """
     if sidecar.tolerance is not None and tolerance == DEFAULT_TOLERANCE:  # the model's own
         tolerance = sidecar.tolerance
@@ -153,6 +153,8 @@ def load_text(
     tolerance = relative_tolerance(tolerance)  # before the home solve, with the Mechanism's range
     if sidecar.singular_rcond is not None and "singular_rcond" not in (extra or {}):
         extra = {**(extra or {}), "singular_rcond": sidecar.singular_rcond}
+    if sidecar.end_effectors and not (extra or {}).get("end_effectors"):
+        extra = {**(extra or {}), "end_effectors": sidecar.end_effectors}
     where = str(source / URDF_FILE) if source is not None else "<urdf>"
     roots = ResourceRoots.of_model(package_dir, package_dirs, trust=trust)
     tree = parse_xml(urdf_xml, where)

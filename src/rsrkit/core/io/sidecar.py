@@ -81,6 +81,9 @@ class LoopSidecar:
             default).
         respect_limits: False when the model's own poses leave its URDF limits (under
             ``rsrkit``: a converted cassie_v2's reference pose); None: the loader's choice.
+        end_effectors: the frames forward kinematics reports and the DOF analysis takes
+            as the platform, last (``end_effectors`` under ``rsrkit``: a converted
+            example robot's, e.g. Cassie's feet); empty: the loader's rule.
     """
 
     closed_loop: tuple[tuple[str, str], ...]
@@ -94,6 +97,7 @@ class LoopSidecar:
     tolerance: float | None = None
     singular_rcond: float | None = None
     respect_limits: bool | None = None
+    end_effectors: tuple[str, ...] = ()
 
     def to_yaml(self) -> str:
         """The YAML text, deterministic (same sidecar, same bytes)."""
@@ -117,6 +121,8 @@ class LoopSidecar:
                 extra[key] = float(f"{value:.12g}")
         if self.respect_limits is not None:
             extra["respect_limits"] = bool(self.respect_limits)
+        if self.end_effectors:
+            extra["end_effectors"] = list(self.end_effectors)
         if self.configurations:
             extra["configurations"] = {
                 name: {k: _canonical_value(v) for k, v in values.items()}
@@ -290,6 +296,7 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
     configurations: dict[str, dict[str, JointValue]] = {}
     settings: dict[str, float | None] = {"tolerance": None, "singular_rcond": None}
     limits: bool | None = None
+    effectors: tuple[str, ...] = ()
     ours = content.get("rsrkit")
     if ours is not None:
         if not isinstance(ours, dict):
@@ -305,6 +312,12 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
             raise ModelFormatError(
                 f"{source}: rsrkit.respect_limits must be true or false, got {brief(limits)}"
             )
+        raw = ours.get("end_effectors", [])
+        if not isinstance(raw, list) or not all(isinstance(f, str) and f for f in raw):
+            raise ModelFormatError(
+                f"{source}: rsrkit.end_effectors must be a list of frame names, got {brief(raw)}"
+            )
+        effectors = tuple(raw)
     names, kinds = _replacements(content, source)
     return LoopSidecar(
         tuple(loops),
@@ -317,6 +330,7 @@ def parse_sidecar(text: str, source: str = "<string>") -> LoopSidecar:
         configurations,
         **settings,
         respect_limits=limits,
+        end_effectors=effectors,
     )
 
 
