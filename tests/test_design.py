@@ -596,6 +596,9 @@ def test_cli_an_output_the_system_refuses_is_one_line(flag, name, tmp_path, caps
     assert list(tmp_path.iterdir()) == []
 
 
+# the module's cluster_client may hold the HTTP port in this process: a second cluster
+# takes another one and says so
+@pytest.mark.filterwarnings("ignore:Port 8787 is already in use")
 def test_the_local_cluster_leaves_no_scratch_behind(tmp_path, monkeypatch):
     """The workers' scratch lives in a folder of the run's, removed after it: Dask's
     default left dask-scratch-space/ (its lock files) in the temporary folder."""
