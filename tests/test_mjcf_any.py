@@ -20,6 +20,7 @@ import pinocchio as pin
 import pytest
 
 import rsrkit
+from rsrkit._atomic import OutputError
 from rsrkit.cli import main
 from rsrkit.core.dynamics.inverse_dynamics import gravity_compensation
 from rsrkit.core.io.loader import load_text
@@ -211,6 +212,25 @@ def test_robots_whose_motors_cannot_hold_them_are_named_by_rsrkits_statics(robot
     assert any(UNHOLDABLE[name] in joint for joint in caught.value.joints)
     scale = np.abs(gravity_compensation(mech, fk.q, raise_on_failure=False).tree_torque).max()
     assert caught.value.residual > 1e-6 * scale
+
+
+def test_a_second_export_under_one_name_replaces_its_meshes(robots, tmp_path):
+    """The delta, then the 5-bar, exported as m.xml: m_meshes/ holds the 5-bar's meshes
+    only (the delta's 9 were left beside them); a file of the user's there is refused,
+    named, and kept with the folder as it was."""
+    path = tmp_path / "m.xml"
+    write_mjcf(robots["robot_delta"], path)
+    write_mjcf(robots["5bar_linkage"], path)
+    five = {
+        g.meshPath.rsplit("/", 1)[-1] for g in robots["5bar_linkage"].visual_model.geometryObjects
+    }
+    assert sorted(p.name for p in (tmp_path / "m_meshes").iterdir()) == sorted(five)
+    assert mujoco.MjModel.from_xml_path(str(path)).nmesh == len(five)
+    (tmp_path / "m_meshes" / "notes.txt").write_text("mine")
+    with pytest.raises(OutputError, match=r"notes\.txt"):
+        write_mjcf(robots["robot_delta"], path)
+    assert (tmp_path / "m_meshes" / "notes.txt").read_text() == "mine"
+    assert len(list((tmp_path / "m_meshes").iterdir())) == len(five) + 1
 
 
 def test_meshes_are_copied_beside_the_xml_and_only_those_referenced(robots, tmp_path):

@@ -57,8 +57,9 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from .._atomic import OutputError, write_text
+from .._atomic import OutputError, atomic_folder, write_text
 from .._canonical import canonical_xml
+from ..core.io.folder import FolderNotReplaceable
 from ..core.io.resources import is_mesh, resources_of
 from ..core.mechanism import Mechanism
 from ..errors import ModelFormatError, ParameterError
@@ -66,7 +67,7 @@ from ..rsr.layout import stack_names
 from ..rsr.parameters import StackDesign
 from .mjcf_inertia import BOUND_FRACTION, inertia_bounds, unusable, violates_triangle
 from .mjcf_joints import FLOATING_BALL, FLOATING_SLIDES, JointMap, joint_maps, qpos_values
-from .mjcf_meshes import MESH_MODES, MeshAsset, MeshPlan, copy_meshes, plan_meshes
+from .mjcf_meshes import MESH_FORMATS, MESH_MODES, MeshAsset, MeshPlan, copy_meshes, plan_meshes
 from .mjcf_servos import ServoGains, joint_damping, servo_gains
 from .mjcf_validation import ExportCheck, check_mjcf
 
@@ -806,8 +807,28 @@ def write_export(export: MjcfExport, path: str | Path, *, check: bool = True) ->
         raise OutputError(f"cannot write {path}: {exc.strerror}") from None
     copies = [a for a in export.meshes if not Path(a.file).is_absolute()]
     if copies:
-        copy_meshes(MeshPlan(tuple(copies), {}, ()), path.parent / mesh_folder(path))
+        _write_mesh_folder(MeshPlan(tuple(copies), {}, ()), path.parent / mesh_folder(path))
     return write_text(path, export.xml)
+
+
+def _write_mesh_folder(plan: MeshPlan, folder: Path) -> None:
+    """The export's mesh folder, replaced whole by the meshes ``plan`` copies (an earlier
+    export's are not left beside them); refused when it holds files other than meshes,
+    which the replacement would lose."""
+    if folder.is_dir():
+        kept = sorted(
+            path.relative_to(folder).as_posix()
+            for path in folder.rglob("*")
+            if (path.is_symlink() or not path.is_dir()) and path.suffix.lower() not in MESH_FORMATS
+        )
+        if kept:
+            shown = ", ".join(kept[:5]) + (", ..." if len(kept) > 5 else "")
+            raise FolderNotReplaceable(
+                f"{folder} holds files besides meshes ({shown}); the export replaces the "
+                "whole folder and would lose them: move them, or export under another name"
+            )
+    with atomic_folder(folder) as staging:
+        copy_meshes(plan, staging)
 
 
 def motor_joints(design: StackDesign) -> tuple[str, ...]:
