@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import operator
-from collections.abc import Collection, Iterable
+from collections.abc import Collection, Iterable, Sequence
 from typing import SupportsIndex, cast
 
 import numpy as np
@@ -27,6 +27,7 @@ __all__ = [
     "finite_vector",
     "integer",
     "interval",
+    "listed",
     "one_of",
     "positive",
     "real_array",
@@ -54,6 +55,11 @@ def brief(value: object, limit: int = MAX_MESSAGE) -> str:
 def clip(text: str, limit: int = MAX_MESSAGE) -> str:
     """``text`` cut to ``limit`` characters, "..." marking the cut."""
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def listed(names: Sequence[str], most: int = 5) -> str:
+    """At most ``most`` names, comma-separated, "..." marking the rest."""
+    return ", ".join(names[:most]) + (", ..." if len(names) > most else "")
 
 
 def _span(low: float | None, high: float | None, low_open: bool = False) -> str:

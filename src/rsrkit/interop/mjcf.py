@@ -59,6 +59,7 @@ import pinocchio as pin
 
 from .._atomic import OutputError, atomic_folder, write_text
 from .._canonical import canonical_xml
+from .._validate import listed
 from ..core.io.folder import FolderNotReplaceable
 from ..core.io.resources import is_mesh, resources_of
 from ..core.mechanism import Mechanism
@@ -441,7 +442,7 @@ def export_mjcf(
     uneven = [jm.name for jm in maps if jm.kind == "free" and np.ptp(_own_damping(model, jm)) > 0]
     if uneven:
         notes.append(
-            f"free joint(s) {_listed(uneven)}: MuJoCo damps a free joint's six degrees of "
+            f"free joint(s) {listed(uneven, 8)}: MuJoCo damps a free joint's six degrees of "
             "freedom alike; the mean of their damping is written"
         )
 
@@ -514,16 +515,16 @@ def export_mjcf(
         compiler.set("boundinertia", _fmt(bounds.inertia))
         unusable_bodies = [n for n, i in moving.items() if unusable(i)]
         notes.append(
-            f"bodies without a usable inertia ({_listed(unusable_bodies)}): MuJoCo's "
+            f"bodies without a usable inertia ({listed(unusable_bodies, 8)}): MuJoCo's "
             f"boundmass={bounds.mass:g} kg and boundinertia={bounds.inertia:g} kg m^2 "
             f"({BOUND_FRACTION:g} of the heaviest body, rounded down) raise "
-            f"{_listed(list(bounds.raised))}"
+            f"{listed(list(bounds.raised), 8)}"
         )
     if unbalanced:
         compiler.set("balanceinertia", "true")
         notes.append(
             "inertias that violate the triangle inequality (MuJoCo refuses them) were "
-            f"balanced by MuJoCo's balanceinertia: {_listed(unbalanced)}"
+            f"balanced by MuJoCo's balanceinertia: {listed(unbalanced, 8)}"
         )
     for k, (obj, collision) in enumerate(objects):
         name = obj.name + ("_collision" if collision else "")
@@ -676,11 +677,6 @@ def _hosts(mech: Mechanism, maps: tuple[JointMap, ...]) -> list[int]:
     return host
 
 
-def _listed(names: list[str]) -> str:
-    """At most 8 names, comma-separated."""
-    return ", ".join(names[:8]) + (", ..." if len(names) > 8 else "")
-
-
 def _sites(model: pin.Model, names: list[str], bodies: dict[int, ET.Element]) -> None:
     """Every BODY or OP_FRAME frame that is not a MuJoCo body becomes a site."""
     written = set(names)
@@ -822,9 +818,8 @@ def _write_mesh_folder(plan: MeshPlan, folder: Path) -> None:
             if (path.is_symlink() or not path.is_dir()) and path.suffix.lower() not in MESH_FORMATS
         )
         if kept:
-            shown = ", ".join(kept[:5]) + (", ..." if len(kept) > 5 else "")
             raise FolderNotReplaceable(
-                f"{folder} holds files besides meshes ({shown}); the export replaces the "
+                f"{folder} holds files besides meshes ({listed(kept)}); the export replaces the "
                 "whole folder and would lose them: move them, or export under another name"
             )
     with atomic_folder(folder) as staging:

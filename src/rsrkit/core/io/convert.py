@@ -38,6 +38,7 @@ from lxml import etree
 
 from ..._atomic import OutputError, path_problem
 from ..._progress import bar
+from ..._validate import listed
 from ...errors import ModelFormatError, RsrkitError
 from ...limits import MAX_SIDECAR_BYTES
 from ..mechanism import DEFAULT_TOLERANCE, Mechanism
@@ -51,7 +52,7 @@ from .example_robots import (
     tree_package_dirs,
 )
 from .files import read_bounded
-from .folder import FolderNotReplaceable, write_model_folder
+from .folder import FolderNotReplaceable, is_model_folder, write_model_folder
 from .formats import EXAMPLE, MJCF, SDF, SIDECAR_FILE, URDF_FILE, ModelSource, model_source
 from .loader import load_folder, read_folder
 from .mechanism_check import check_same_mechanism
@@ -109,11 +110,10 @@ def convert(
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise OutputError(f"{out} exists and is not a folder")
-    if out.is_dir() and any(out.iterdir()) and not _is_model_folder(out):
+    if out.is_dir() and any(out.iterdir()) and not is_model_folder(out):
         held = sorted(p.name for p in out.iterdir())
-        shown = ", ".join(held[:5]) + (", ..." if len(held) > 5 else "")
         raise OutputError(
-            f"{out} is not a model folder (it holds {shown}, no {URDF_FILE} and "
+            f"{out} is not a model folder (it holds {listed(held)}, no {URDF_FILE} and "
             f"{SIDECAR_FILE}); converting replaces the whole folder: give a new or empty one"
         )
     found = model_source(source)
@@ -393,8 +393,3 @@ def _place_beside(texture: Path, mesh: Path, mesh_rel: Path, copies, where: str)
             "a copy of the mesh could not find it: move it beside the mesh"
         )
     copies.setdefault(texture, mesh_rel.parent / texture.relative_to(mesh.parent))
-
-
-def _is_model_folder(folder: Path) -> bool:
-    """Whether ``folder`` holds a model's two files (what ``convert`` may replace)."""
-    return (folder / URDF_FILE).is_file() and (folder / SIDECAR_FILE).is_file()

@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Protocol
 
 from ..._atomic import OutputError, atomic_folder
+from ..._validate import listed
 from .loader import SIDECAR_FILE, URDF_FILE
 from .sidecar import LoopSidecar
 
@@ -26,6 +27,7 @@ __all__ = [
     "FolderNotReplaceable",
     "ModelFiles",
     "check_replaceable",
+    "is_model_folder",
     "model_folders",
     "write_model_folder",
     "write_models",
@@ -51,6 +53,11 @@ class ModelFiles(Protocol):
     def sidecar(self) -> LoopSidecar: ...
 
 
+def is_model_folder(folder: Path) -> bool:
+    """Whether ``folder`` holds a model's two files, ``robot.urdf`` and ``robot.yaml``."""
+    return (folder / URDF_FILE).is_file() and (folder / SIDECAR_FILE).is_file()
+
+
 def model_folders(out: Path) -> tuple[list[str], list[str], list[str]]:
     """(model folders, dot entries, other entries) directly under ``out``."""
     models: list[str] = []
@@ -61,7 +68,7 @@ def model_folders(out: Path) -> tuple[list[str], list[str], list[str]]:
     for entry in sorted(out.iterdir()):
         if entry.name.startswith("."):  # .git, .gitignore: kept as they are
             hidden.append(entry.name)
-        elif entry.is_dir() and (entry / URDF_FILE).is_file() and (entry / SIDECAR_FILE).is_file():
+        elif is_model_folder(entry):
             models.append(entry.name)
         else:
             others.append(entry.name)
@@ -99,10 +106,9 @@ def write_models(
             if inner.name not in (URDF_FILE, SIDECAR_FILE)
         ]
         if others:
-            shown = ", ".join(others[:5]) + (", ..." if len(others) > 5 else "")
             raise OutputError(
                 f"{out} holds entries that are not model folders or their two files "
-                f"({shown}); generate replaces the whole folder: move them, or give a new "
+                f"({listed(others)}); generate replaces the whole folder: move them, or give a new "
                 "or empty folder (--out DIR)"
             )
         for name in existing:
@@ -167,8 +173,7 @@ def check_replaceable(folder: str | Path, files: Sequence[Path] = ()) -> None:
         if (rel := path.relative_to(folder).as_posix()) not in kept
     )
     if lost:
-        shown = ", ".join(lost[:5]) + (", ..." if len(lost) > 5 else "")
         raise FolderNotReplaceable(
-            f"{folder} holds files besides a model's ({shown}); writing the model replaces "
+            f"{folder} holds files besides a model's ({listed(lost)}); writing the model replaces "
             "the whole folder and would lose them: move them, or give a new or empty folder"
         )
