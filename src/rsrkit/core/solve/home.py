@@ -225,7 +225,7 @@ def find_home(
         first_name = first_name or name
         hold = held
         result, off = _close_inside(solver, model, start, hold, tol, problem.respect_limits)
-        if not result.converged or (problem.respect_limits and _outside_limits(model, result.q)):
+        if not _closed_inside(problem, result):
             outside = outside or off
             failed.append(result)
             rejected.append((name, _why_not(solver, result, off, problem)))
@@ -237,9 +237,7 @@ def find_home(
             rejected.append((name, f"{_UNREPRODUCIBLE}; motors held there"))
             name, hold = f"{name}, motors held", _motors_held(problem, start)
             result, off = _close_inside(solver, model, start, hold, tol, problem.respect_limits)
-            if not result.converged or (
-                problem.respect_limits and _outside_limits(model, result.q)
-            ):
+            if not _closed_inside(problem, result):
                 outside = outside or off
                 failed.append(result)
                 rejected.append((name, _why_not(solver, result, off, problem)))
@@ -326,10 +324,17 @@ def _apart(problem: HomeProblem, twin, start, held: HeldJoints, tol, q: np.ndarr
     does not close inside the limits)."""
     model = problem.model
     again, _ = _close_inside(twin[1], twin[0], start, held, tol, problem.respect_limits)
-    if not again.converged or (problem.respect_limits and _outside_limits(model, again.q)):
+    if not _closed_inside(problem, again):
         return np.inf
     units = velocity_units(model, problem.scale)
     return float(np.abs(pin.difference(model, q, again.q) / units).max(initial=0.0))
+
+
+def _closed_inside(problem: HomeProblem, result: ClosureResult) -> bool:
+    """Whether ``result`` closed the loops inside the joint limits (where respected)."""
+    return result.converged and not (
+        problem.respect_limits and _outside_limits(problem.model, result.q)
+    )
 
 
 def _motors_held(problem: HomeProblem, start: np.ndarray) -> HeldJoints:
