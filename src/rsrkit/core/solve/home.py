@@ -220,28 +220,35 @@ def find_home(
     first_name = ""
     twin: tuple[pin.Model, LoopSolver] | None = None
     unreproducible = 0  # starts that closed, but not reproducibly
+
+    def close(name: str, start, hold: HeldJoints) -> tuple[ClosureResult, str] | None:
+        """``start`` closed with ``hold`` (and whether it was pulled back inside the
+        limits), or None, recorded as failed, when it does not close inside them."""
+        nonlocal outside
+        result, off = _close_inside(solver, model, start, hold, tol, problem.respect_limits)
+        if _closed_inside(problem, result):
+            return result, off
+        outside = outside or off
+        failed.append(result)
+        rejected.append((name, _why_not(solver, result, off, problem)))
+        return None
+
     for name, start in starts:
         tried += 1
         first_name = first_name or name
         hold = held
-        result, off = _close_inside(solver, model, start, hold, tol, problem.respect_limits)
-        if not _closed_inside(problem, result):
-            outside = outside or off
-            failed.append(result)
-            rejected.append((name, _why_not(solver, result, off, problem)))
+        if (closed := close(name, start, hold)) is None:
             continue
+        result, off = closed
         twin = twin or _twin(problem)
         apart = _apart(problem, twin, start, hold, tol, result.q)
         if apart > REPRODUCIBLE and not held.idx_q.size and problem.actuation.motors:
             # a free closure that round-off moves: forward kinematics from the start
             rejected.append((name, f"{_UNREPRODUCIBLE}; motors held there"))
             name, hold = f"{name}, motors held", _motors_held(problem, start)
-            result, off = _close_inside(solver, model, start, hold, tol, problem.respect_limits)
-            if not _closed_inside(problem, result):
-                outside = outside or off
-                failed.append(result)
-                rejected.append((name, _why_not(solver, result, off, problem)))
+            if (closed := close(name, start, hold)) is None:
                 continue
+            result, off = closed
             apart = _apart(problem, twin, start, hold, tol, result.q)
         if apart > REPRODUCIBLE:
             rejected.append((name, _UNREPRODUCIBLE))
