@@ -13,13 +13,14 @@ from .._progress import bar
 from .._validate import brief
 from ..core.dynamics.inverse_dynamics import (
     IDLE,
+    UNCHECKED,
     Payload,
     closed_loop_motion,
     inverse_dynamics,
 )
 from ..core.io.files import csv_number, read_csv
 from ..core.mechanism import Mechanism
-from ..errors import ParameterError, UnderactuatedError
+from ..errors import ParameterError, RsrkitError, SingularityError, UnderactuatedError
 from ..limits import MAX_MAGNITUDE
 from ..reports import torques_report
 from ._robot import add_robot_arguments, robot
@@ -42,6 +43,10 @@ VELOCITY, ACCELERATION = "v:", "a:"
 #: velocity products of the dynamics lose their digits (1e160 overflows to NaN).
 MAX_SPEED = 1e4
 MAX_ACCELERATION = 1e8
+#: The command line's words for inverse dynamics' check_singularity advice.
+PYTHON_UNCHECKED = (
+    "in Python, inverse_dynamics(..., check_singularity=False) returns them unchecked"
+)
 #: Largest --payload [kg] and |--offset| component [m].
 MAX_PAYLOAD = 1e6
 MAX_OFFSET = 100.0
@@ -218,6 +223,19 @@ def _check_rates(path, lines, mech, values, prefix, limit, degrees, per) -> None
     )
 
 
+def _idle_free_hint(mech: Mechanism, state, payloads) -> str:
+    """The advice of a load on idle freedoms at rest: --idle free, said only where it gives
+    torques (Cassie's are refused there too: its loop forces are ill-conditioned)."""
+    try:
+        inverse_dynamics(mech, state.q, state.v, state.a, payloads=payloads, idle="free")
+    except RsrkitError:
+        return ""
+    return (
+        "; --idle free lets those freedoms move instead (the torques while they accelerate "
+        "as the dynamics gives)"
+    )
+
+
 def _progress(items, total: int):
     return bar(items, long=total >= 200, total=total, desc="torques", unit="pose")
 
@@ -253,12 +271,11 @@ def run(args: argparse.Namespace) -> int:
         except UnderactuatedError as exc:
             if args.idle is not None or idle != "fixed":  # asked, or moving: no hint
                 raise
-            raise UnderactuatedError(
-                f"{exc}; --idle free lets those freedoms move instead (the torques while "
-                "they accelerate as the dynamics gives)",
-                exc.residual,
-                exc.joints,
-            ) from None
+            hint = _idle_free_hint(mech, state, payloads)
+            raise UnderactuatedError(f"{exc}{hint}", exc.residual, exc.joints) from None
+        except SingularityError as exc:  # the check is open in Python only
+            message = str(exc).replace(UNCHECKED, PYTHON_UNCHECKED)
+            raise SingularityError(message, exc.measure, exc.legs, exc.q) from None
     if args.json:
         out = _json(mech, motors, velocity, acceleration, forces, payloads, args, idle)
         print(canonical_json(out))
@@ -323,6 +340,7 @@ __all__ = [
     "MAX_ROWS",
     "MAX_SPEED",
     "NAME",
+    "PYTHON_UNCHECKED",
     "VELOCITY",
     "add_arguments",
     "read_pose_file",

@@ -21,6 +21,14 @@ of mass) leaves a residual, ``unbalanced``; above the tolerance it raises
 Every answer is re-checked: the residual of the equations of motion, and, where the torques
 are unique and balanced, against the reduced (virtual-work) form tau = T^T tau_tree with
 T = dq/d(motors) the closed-loop tangent (J T = 0 and S T = I give T^T S^T tau = tau).
+Both rest on the passive block of J, and the loop forces grow as the load over its
+reciprocal condition: below [`SINGULAR_RCOND`][rsrkit.core.solve.forward.SINGULAR_RCOND]
+(1e-6) they are refused ([`SingularityError`][]) even where a model's own, lower
+threshold admits its kinematics (which their closure residual re-checks; forces have no
+such check). Example-robot-data's Cassie (threshold 1e-8, reciprocal condition 1.3e-7 at
+every pose: its knee-spring loops sit 5 digits from a singular position) gave 1.3e7 N in a
+knee-spring loop at home with ``idle="free"``, and its joint placements moved by 1e-10 m
+or rad changed its torques by up to 1.5e-4 of their size.
 
 [`closed_loop_motion`][] builds a consistent (q, v, a) from motor values, velocities and
 accelerations: q by forward kinematics, v = T dm, and a = T ddm + c where the drift c (with
@@ -50,13 +58,14 @@ from ..model.configuration import (
 )
 from ..solve import structure
 from ..solve.conditioning import analyse_passive, passive_rank
-from ..solve.forward import ForwardSolution, forward_kinematics
+from ..solve.forward import SINGULAR_RCOND, ForwardSolution, _singular_loops, forward_kinematics
 from ..solve.options import FKOptions
 from .damping import viscous_damping
 
 __all__ = [
     "IDLE",
     "TOLERANCE",
+    "UNCHECKED",
     "ClosedChainForces",
     "ClosedLoopMotion",
     "Payload",
@@ -71,6 +80,9 @@ __all__ = [
 TOLERANCE = 1e-8
 #: How idle freedoms are treated (``inverse_dynamics``).
 IDLE = ("fixed", "free")
+#: The advice of a refusal for ill-conditioned loop forces (the command line says it as
+#: it applies there).
+UNCHECKED = "check_singularity=False returns them unchecked"
 
 
 @dataclass(frozen=True)
@@ -276,7 +288,9 @@ def inverse_dynamics(
         raise_on_failure: raise UnderactuatedError when the load cannot be balanced
             (else return ``balanced=False``).
         check_singularity: raise SingularityError at a forward singularity, where the
-            loop forces are unbounded.
+            loop forces are unbounded (the passive block's reciprocal condition below the
+            model's ``singular_rcond``), and where they are ill-conditioned (below
+            ``SINGULAR_RCOND``, 1e-6, for a model whose own threshold is lower).
     """
     cl = closed_loop_of(mechanism)
     tol = finite_scalar(tol, "tol", low=1e-15, high=1e-2)
@@ -392,6 +406,8 @@ def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singu
     for c in cl.closures:
         forces.append(x[start : start + c.rows].copy())
         start += c.rows
+    if check_singularity and analysis.rcond < SINGULAR_RCOND and block.passive_v.size:
+        raise _ill_conditioned(cl, q, J, analysis.rcond, forces)
     return ClosedChainForces(
         torque=tau.copy(),
         loop_forces=tuple(forces),
@@ -404,6 +420,26 @@ def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singu
         rcond=analysis.rcond,
         acceleration=a + N @ alpha,
         idle_acceleration=alpha.copy(),
+    )
+
+
+def _ill_conditioned(cl: ClosedLoopModel, q, J, rcond: float, forces) -> SingularityError:
+    """The refusal of loop forces solved through a passive block whose reciprocal
+    condition ``rcond`` lies between the model's own threshold and SINGULAR_RCOND."""
+    loops = _singular_loops(cl, J)
+    loads = [float(np.linalg.norm(f[:3])) for f in forces]
+    where = ""
+    if loads:
+        k = int(np.argmax(loads))
+        where = f" ({loads[k]:.2g} N at {cl.closures[k].name} here)"
+    return SingularityError(
+        f"the loop forces of {cl.name} are ill-conditioned: reciprocal condition {rcond:.2e} < "
+        f"{SINGULAR_RCOND:g} (the model's own threshold {cl.singular_rcond:g} admits its "
+        f"kinematics, not its forces); they grow as the load over it{where} and the torques "
+        f"are solved with them; {cl.family.describe_loops(loops)}; {UNCHECKED}",
+        rcond,
+        loops,
+        q,
     )
 
 
