@@ -17,19 +17,21 @@ from __future__ import annotations
 __all__ = ["SLOW_MODULES", "SLOW_TESTS", "is_slow"]
 
 #: Modules all of whose tests are slow: headless Chromium, notebook kernels, example scripts,
-#: the explorer's live server, MuJoCo simulations of exported models; and the whole robot
-#: corpus (a module fixture loading two dozen robots, seconds per worker) behind nearly
-#: every test.
+#: the explorer's live server, MuJoCo simulations of exported models, Talos, Panda and
+#: Cassie loaded for checks of their own; and the whole robot corpus (a module fixture
+#: loading two dozen robots, seconds per worker) behind nearly every test.
 SLOW_MODULES = frozenset(
     {
         "test_browser.py",
         "test_examples.py",
         "test_explorer.py",
         "test_inverse_dynamics.py",
+        "test_ik_limits.py",
         "test_mjcf_any.py",
         "test_mujoco.py",
         "test_notebooks.py",
         "test_pinocchio_dynamics.py",
+        "test_torques_conditioning.py",
         "test_types.py",
     }
 )

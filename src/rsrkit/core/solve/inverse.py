@@ -4,10 +4,12 @@ Damped Gauss-Newton on the motors over the closed-loop map: each step solves the
 frames' task error through J_task dq/dmotors (the FK tangent), then closes the loops at
 the new motor values by [`forward_kinematics`][], warm
 started, so that every iterate (and the answer) is a forward-kinematics solution in the
-requested assembly mode, within the joint limits. A backtracking line search keeps the
-task error decreasing; when the iteration stalls far from the target, continuation
-along the straight task path (positions interpolated, rotations along the geodesic)
-from the start is tried.
+requested assembly mode, within the joint limits. A motor at a limit that the step
+would push out of its range is held there and the step solved for the others (an active
+set: a step clipped to the limits afterwards is no descent direction, and stalls). A
+backtracking line search keeps the task error decreasing; when the iteration stalls far
+from the target, continuation along the straight task path (positions interpolated,
+rotations along the geodesic) from the start is tried.
 
 One local solve can end in a least-squares minimum that is not the target (a full pose
 of a three-motor mechanism has several), so the search is multi-start and
@@ -21,7 +23,8 @@ from the world origin than any closed configuration can put its frame
 ([`frame_reach`][]) is refused at once. Every answer is
 solved once more by forward kinematics (loops, limits, mode, regularity) and checked
 against the target; a target that cannot be met raises
-[`UnreachableError`][] saying how far the closest reached pose is.
+[`UnreachableError`][] saying how far the closest reached pose is, and which motors the
+limits hold there.
 """
 
 from __future__ import annotations
@@ -33,7 +36,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
-from ..._validate import brief, finite_array, finite_vector, integer
+from ..._validate import brief, finite_array, finite_vector, integer, listed
 from ...errors import ParameterError, RsrkitError, SingularityError, UnreachableError
 from ..frames import frame_id
 from ..model.configuration import (
@@ -67,6 +70,9 @@ __all__ = [
 #: change per step [rad, or sizes for prismatic motors].
 DAMPING = 1e-12
 STEP_LIMIT = 0.2
+#: A motor this close to a bound it respects [rad, or sizes] is at it: a step that would
+#: push it out holds it there.
+BOUND_SLACK = 1e-12
 #: Continuation: largest task change per step [sizes for positions, rad for rotations].
 PATH_STEP = 0.2
 MAX_HALVINGS = 8
@@ -426,12 +432,19 @@ class _Search:
                 f"inverse kinematics of {self.cl.name} ran no start; this is a bug, please "
                 "report it"
             )
+        held = _held_motors(self.cl, self.goal, best.fk)
+        cause = "need more freedoms than the motors give"
+        if held:  # what stops the search there: the limits of these motors
+            one = len(held) == 1
+            cause = (
+                f"need {listed(held)} beyond the limit{'' if one else 's'} the closest pose "
+                f"holds {'it' if one else 'them'} at"
+            )
         return UnreachableError(
             f"{self.cl.name} cannot bring {', '.join(t.frame for t in self.goal)} to the "
             f"target: the closest pose found from {self.starts} starts is "
             f"{best.position_error:.3g} m and {best.rotation_error:.3g} rad away after "
-            f"{self.steps} steps (the target may be outside the workspace, or need more "
-            "freedoms than the motors give)",
+            f"{self.steps} steps (the target may be outside the workspace, or {cause})",
             self.misfit(best.position_error, best.rotation_error),
         )
 
@@ -520,9 +533,7 @@ def _newton(cl, start: ForwardSolution, goal, tol: float, budget: _Budget, mode)
             return _Attempt(fk, p_err, r_err, False)
         budget.left -= 1
         G = A @ fk.tangent  # d task / d motors
-        s0 = float(np.linalg.norm(G, 2)) if G.size else 0.0
-        damping = DAMPING * max(s0 * s0, 1e-30)
-        step = -np.linalg.solve(G.T @ G + damping * np.eye(G.shape[1]), G.T @ e)
+        step, _ = _step(G, e, fk.motors, cl)
         biggest = float(np.max(np.abs(step) / cl.motors.units)) if step.size else 0.0
         if not np.isfinite(biggest):
             return _Attempt(fk, p_err, r_err, False)
@@ -545,6 +556,52 @@ def _newton(cl, start: ForwardSolution, goal, tol: float, budget: _Budget, mode)
         history.append(merit)
         if len(history) > STALL_STEPS and merit > 0.5 * history[-1 - STALL_STEPS]:
             return _Attempt(fk, p_err, r_err, False)
+
+
+def _step(G: np.ndarray, e: np.ndarray, motors: np.ndarray, cl) -> tuple[np.ndarray, np.ndarray]:
+    """(the damped least-squares motor step for the task error ``e``, Jacobian ``G``, from
+    ``motors``; the motors the limits hold in it).
+
+    Where that step would push a motor at a bound it respects out of its range, the step
+    is the bounded least-squares one instead (scipy's BVLS, of the same damped problem
+    with the motors kept within their bounds): clipping the step afterwards gives no
+    descent direction, as the other motors do not make up for the one the clip stops, and
+    the line search then finds no decrease, or one that crawls along the bound (Talos'
+    arms start at home with two joints and the gripper at a limit). The bounded step is
+    the least-squares step of the motors it leaves free, and holds exactly the motors
+    whose limits stop the descent (their gradient points out of the range): a start that
+    cannot descend any more is at a stationary point of the least squares within the
+    limits, and the refusal names the motors held there."""
+    s0 = float(np.linalg.norm(G, 2)) if G.size else 0.0
+    damping = DAMPING * max(s0 * s0, 1e-30)
+    step = -np.linalg.solve(G.T @ G + damping * np.eye(G.shape[1]), G.T @ e)
+    slack = BOUND_SLACK * cl.motors.units
+    low = np.minimum(cl.motors.bound_lower - motors, 0.0)
+    high = np.maximum(cl.motors.bound_upper - motors, 0.0)
+    at_lower, at_upper = low >= -slack, high <= slack
+    held = np.zeros(step.size, dtype=bool)
+    size = float(np.linalg.norm(e))
+    if size == 0.0 or not ((at_lower & (step < 0.0)) | (at_upper & (step > 0.0))).any():
+        return step, held
+    from scipy.optimize import lsq_linear
+
+    # in units of the error and of G's norm: BVLS' optimality test is absolute
+    s = max(s0, 1e-300)
+    bounded = lsq_linear(
+        np.vstack([G / s, np.sqrt(damping) / s * np.eye(step.size)]),
+        np.concatenate([-e / (s * size), np.zeros(step.size)]),
+        bounds=(low / size, high / size),
+        method="bvls",
+    )
+    held = (bounded.active_mask != 0) & (at_lower | at_upper)
+    return np.clip(bounded.x * size, low, high), held
+
+
+def _held_motors(cl, goal, fk: ForwardSolution) -> list[str]:
+    """The motors that a step from ``fk`` towards ``goal`` holds at a limit, named."""
+    e, A, _, _ = _task(cl, fk.q, goal)
+    _, held = _step(A @ fk.tangent, e, fk.motors, cl)
+    return [name for name, h in zip(cl.motors.names, held, strict=True) if h]
 
 
 def _trial(
