@@ -527,11 +527,16 @@ def mobility(
         q: a closed configuration (nq); ``mech.forward_kinematics(motors).q`` gives one.
         platform: frame whose motion is "the platform's" (default: see
             [`rsrkit.core.analysis.end_effector`][]).
-        tol: relative singular-value tolerance of every rank (at most [`MAX_RANK_TOL`][]).
+        tol: relative singular-value tolerance of every rank (at most [`MAX_RANK_TOL`][]),
+            and at least the model's closure tolerance (relative to its size).
     """
     cl = closed_loop_of(mechanism)
     q = check_closed_configuration(cl, q)
-    tol = _rank_tolerance(tol)
+    # A configuration closed to the model's tolerance gives a Jacobian known to that
+    # relative size only: no rank is resolved below it. Menagerie's ToddlerBot (loaded at
+    # 1e-6, its published digits leave the neck 3.6e-8 m open) kept a singular value of
+    # 5.7e-9 of the largest, mobility 37 where MuJoCo's own Jacobian gives 38.
+    tol = max(_rank_tolerance(tol), float(cl.tolerance))
     model = cl.model
     choice = choose_platform(cl, platform)
     J = cl.solver.constraint_jacobian(q)

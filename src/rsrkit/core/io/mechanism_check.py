@@ -5,9 +5,11 @@
 the source's closed configurations (home and seeded motor settings near it, mapped joint
 by joint into the written model) every BODY and OP_FRAME frame of the source is a BODY
 frame of the written model at the same world placement, to [`SAME_TOLERANCE`][] = 1e-9
-of the scale (and rad), its loops closed and its own FK solving there. ``rsrkit convert``
-runs it before it writes an MJCF file's folder; anything else that writes a mechanism
-(calibration) can run it the same way.
+of the scale (and rad), its loops as open as the source's there (to the same 1e-9: a
+CAD-rounded source, such as Menagerie's ToddlerBot, whose published digits leave its neck
+3.6e-8 m open, is written as open as it is) and its own FK solving there. ``rsrkit
+convert`` runs it before it writes an MJCF file's folder; anything else that writes a
+mechanism (calibration) can run it the same way.
 """
 
 from __future__ import annotations
@@ -82,9 +84,11 @@ def check_same_mechanism(
     near them (moved by up to ``CHECK_STEP`` rad, or that times the scale for a slide),
     mapped joint by joint (``q_slices``): every BODY and OP_FRAME frame of ``source`` is a
     BODY frame of ``written`` at the same world placement to [`SAME_TOLERANCE`][] (of
-    the scale, and in rad), the written loops hold, and ``written``'s own FK from there
-    closes. Settings where the source's FK fails are skipped; returns how many were
-    compared (at least one, else an error)."""
+    the scale, and in rad), the written loops are open by what the source's are there
+    (to ``SAME_TOLERANCE``: the source's own closure, within its tolerance, is the
+    reference, not zero), and ``written``'s own FK from there closes. Settings where the
+    source's FK fails are skipped; returns how many were compared (at least one, else an
+    error)."""
     if tuple(written.actuation.motors) != tuple(source.actuation.motors):
         raise ModelFormatError(
             f"{where}: the written folder's motors {list(written.actuation.motors)} are not "
@@ -141,11 +145,15 @@ def check_same_mechanism(
                     f"{where}: frame {n} of the written folder is {gap:.3g} of the scale and "
                     f"{turn:.3g} rad from the source's at motors {shown}; nothing written"
                 )
-        residual = written.loop_residual(q)
-        if not residual <= SAME_TOLERANCE * max(source.scale, 1.0):  # m and rad rows
+        # the source's loops close to its tolerance only (a CAD-rounded model's never
+        # better than its published digits): the written ones must be as open, no more
+        # and no less
+        residual, own = written.loop_residual(q), source.loop_residual(solved.q)
+        if not abs(residual - own) <= SAME_TOLERANCE * max(source.scale, 1.0):  # m and rad
             raise ModelFormatError(
                 f"{where}: the written folder's loops are {residual:.3g} open at the "
-                f"source's configuration for motors {shown}; nothing written"
+                f"source's configuration for motors {shown}, where the source's are "
+                f"{own:.3g}; nothing written"
             )
         try:
             written.forward_kinematics(motors, q0=q)
