@@ -37,6 +37,11 @@ A body with several joints, which Pinocchio's parser makes one composite joint, 
 into a chain of one-dof joints named as the file names them ([`rsrkit.core.io.composite`][]):
 they can then be motors and couplings, as MuJoCo's actuators and equalities make them.
 
+Every mend finds its joint by its place in the tree, not by its name
+([`rsrkit.core.io.mjcf_tree`][]): a joint without a ``name`` (Pinocchio's parser names it
+``<body>Joint_<k>``) is mended like a named one, and a file whose joints Pinocchio's
+model cannot be matched with is refused, naming the joint.
+
 An ``<include>`` is read as MuJoCo reads it, as the text of its file
 ([`_inline_includes`][]): its actuators, equalities and assets are the model's, and
 messages about them name the included file and its line. Files the model names
@@ -67,6 +72,16 @@ from ..loops import JointCoupling, LoopClosure, make_loop_closures
 from ..mechanism import DEFAULT_TOLERANCE, Mechanism
 from .composite import split_composites
 from .loader import assemble, motor_actuation
+from .mjcf_tree import (
+    XML_BASE,
+    MjcfJoint,
+    class_values,
+    composite_names,
+    element_source,
+    match_joints,
+    mjcf_joints,
+    with_classes,
+)
 from .resources import ResourceRoots
 from .xml_input import read_xml_file
 
@@ -115,6 +130,9 @@ def load_mjcf(
     _check_numbers(root, where)
     _check_geoms(root, where)
     _check_files(root, roots, path.parent, where)
+    # the file's joints in MuJoCo's order, each named as Pinocchio's parser names it: every
+    # mend below finds its joint by its place in the tree, named or not
+    joints = mjcf_joints(root, where, WORLD_BODY if _misread_worldbody(root) else "")
     # Pinocchio names the meshes' files relative to the path it is given: an absolute one,
     # so that they are found whatever the working folder is later
     with _readable_by_pinocchio(root, path, included) as readable:
@@ -135,13 +153,14 @@ def load_mjcf(
                 raise ModelFormatError(f"{where}: cannot load the {kind} geometry: {exc}") from None
     # the files Pinocchio did read, by the rule every command applies (resources.py)
     roots.check_geometry(*geometry, where=where)
-    model, joint_of = split_composites(model, geometry, _composite_parts(root))
-    _mujoco_limits(root, model, where)
-    _mujoco_dof_dynamics(root, model)
+    model, joint_of = split_composites(model, geometry, composite_names(joints))
+    matched = match_joints(joints, model, where)
+    _mujoco_limits(root, model, matched, where)
+    _mujoco_dof_dynamics(root, model, matched)
     _rename_joint_frames(model)
     points = _connect_anchors(root, model, points, joint_of, where)
     closures = _closures(model, points, frames, joint_of, where)
-    written = _couplings(model, root, where)
+    written = _couplings(model, root, matched, where)
     motors, notes = _motors(root, where, written)
     couplings = _driven_leaders(written, motors, where)
     actuation = motor_actuation(model, motors, where)
@@ -153,7 +172,7 @@ def load_mjcf(
         actuation,
         name=name or root.get("model") or path.stem,
         where=where,
-        home=_mujoco_home(root, model, where),
+        home=_mujoco_home(root, matched, where),
         source=path.parent,
         tolerance=tolerance,
         respect_limits=respect_limits,
@@ -164,17 +183,12 @@ def load_mjcf(
 
 def composite_parts(path: str | os.PathLike) -> dict[str, list[str]]:
     """The joints of each body with several, by the name Pinocchio's parser gives the one
-    composite joint it makes of them (``Composite_<first joint>``), in the file's order."""
-    return _composite_parts(read_xml_file(Path(path), MAX_URDF_BYTES, "MJCF file"))
-
-
-def _composite_parts(root: etree._Element) -> dict[str, list[str]]:
-    parts: dict[str, list[str]] = {}
-    for body in root.iter("body"):
-        names = [j.get("name", "") for j in body.iterfind("joint")]
-        if len(names) > 1 and all(names):
-            parts[f"Composite_{names[0]}"] = names
-    return parts
+    composite joint it makes of them (``Composite_<first joint>``), in the file's order:
+    each joint by its name, or the one Pinocchio's parser gives a joint without a name
+    (``<body>Joint_<k>``, [`mjcf_joints`][rsrkit.core.io.mjcf_tree.mjcf_joints])."""
+    where = str(path)
+    root = read_xml_file(Path(path), MAX_URDF_BYTES, "MJCF file")
+    return composite_names(mjcf_joints(root, where, WORLD_BODY if _misread_worldbody(root) else ""))
 
 
 #: A body's pose attributes, and the value of each that leaves the body where its parent is.
@@ -252,7 +266,7 @@ def _readable_by_pinocchio(root: etree._Element, path: Path, included: bool) -> 
         for c in compilers:
             c.set(key, str(folder / (given if given is not None else asset)))
     for element in copy.iter():
-        element.attrib.pop(_XML_BASE, None)
+        element.attrib.pop(XML_BASE, None)
     with tempfile.TemporaryDirectory(prefix="rsrkit-mjcf-") as tmp:
         target = Path(tmp) / path.name
         target.write_bytes(etree.tostring(copy))
@@ -274,87 +288,30 @@ def _hold_worldbody(root: etree._Element) -> None:
 def _default_joint_pos(root: etree._Element) -> dict[str, str | None]:
     """The joint ``pos`` each ``<default>`` class of ``root`` gives, by class name (empty
     when none gives one)."""
-    given = _class_values(root, "pos")
+    given = class_values(root, "pos")
     return given if any(given.values()) else {}
 
 
-def _class_values(
-    root: etree._Element, attribute: str, tag: str = "joint"
-) -> dict[str, str | None]:
-    """The ``attribute`` each ``<default>`` class of ``root`` gives its ``tag`` elements (a
-    nested class inherits its parent's), by class name (``main`` for the top one)."""
-    given: dict[str, str | None] = {}
-
-    def classes(default: etree._Element, inherited: str | None) -> None:
-        element = default.find(tag)
-        own = element.get(attribute) if element is not None else None
-        value = own if own is not None else inherited
-        given[default.get("class", "main")] = value
-        for child in default.iterfind("default"):
-            classes(child, value)
-
-    for top in root.iterfind("default"):
-        classes(top, None)
-    return given
-
-
-def _with_classes(root: etree._Element, *tags: str) -> Iterator[tuple[etree._Element, str]]:
-    """Every element of ``tags`` (default ``joint``) of the worldbody and its bodies, in
-    MuJoCo's order (body by body in the file's order: a body's elements, then its
-    children), and its class by MuJoCo's rule: the element's ``class``, else the nearest
-    enclosing body's ``childclass``, else ``main``."""
-    wanted = tags or ("joint",)
-
-    def bodies(body: etree._Element, childclass: str | None):
-        childclass = body.get("childclass", childclass)
-        for element in body:
-            if element.tag in wanted:
-                yield element, element.get("class", childclass or "main")
-        for child in body.iterfind("body"):
-            yield from bodies(child, childclass)
-
-    for world in root.iterfind("worldbody"):
-        yield from bodies(world, None)
-
-
-def _joint_attribute(root: etree._Element, attribute: str) -> dict[str, str | None]:
-    """The value of ``attribute`` of every named joint as MuJoCo resolves it (its own, else
-    its class's), by joint name."""
-    given = _class_values(root, attribute)
-    return {
-        joint.get("name", ""): joint.get(attribute, given.get(cls))
-        for joint, cls in _with_classes(root)
-        if joint.get("name")
-    }
-
-
-def _joint_kinds(root: etree._Element) -> dict[str, str]:
-    """MuJoCo's type of every named joint (its own, else its class's; hinge by default)."""
-    return {name: kind or "hinge" for name, kind in _joint_attribute(root, "type").items()}
-
-
-def _refs(root: etree._Element, where: str) -> dict[str, float]:
-    """MuJoCo's qpos0 of every named hinge and slide with a ``ref`` (its own or its
-    class's), by joint name [rad or m]: a hinge's ``ref`` is in the compiler's angle
-    unit."""
-    degrees, kinds = _degrees(root), _joint_kinds(root)
+def _refs(
+    root: etree._Element, joints: Sequence[tuple[MjcfJoint, int]], where: str
+) -> dict[str, float]:
+    """MuJoCo's qpos0 of every hinge and slide with a ``ref`` (its own or its class's), by
+    joint name in the model (``joints``: [`match_joints`][rsrkit.core.io.mjcf_tree.match_joints])
+    [rad or m]: a hinge's ``ref`` is in the compiler's angle unit."""
+    degrees, given = _degrees(root), class_values(root, "ref")
     out = {}
-    for name, text in _joint_attribute(root, "ref").items():
-        if text is None or kinds[name] not in ("hinge", "slide"):
+    for joint, _ in joints:
+        text = joint.value("ref", given)
+        if text is None or joint.kind not in ("hinge", "slide"):
             continue
         try:
             value = float(text)
         except ValueError:
             raise ModelFormatError(
-                f"{where}: joint {name!r} has ref={text!r}, not a number"
+                f"{where}: joint {joint.name!r} has ref={text!r}, not a number"
             ) from None
-        out[name] = math.radians(value) if degrees and kinds[name] == "hinge" else value
+        out[joint.name] = math.radians(value) if degrees and joint.kind == "hinge" else value
     return out
-
-
-#: xml:base, the attribute that marks an inlined element with the file it came from (as
-#: XInclude does); [`_source`][] reads it for messages.
-_XML_BASE = "{http://www.w3.org/XML/1998/namespace}base"
 
 
 def _inline_includes(root: etree._Element, roots: ResourceRoots, folder: Path, where: str) -> bool:
@@ -367,7 +324,7 @@ def _inline_includes(root: etree._Element, roots: ResourceRoots, folder: Path, w
     total, depth = 0, 0
     while includes := list(root.iter("include")):
         for include in includes:
-            line = f"{_source(include, where)}: <include file={include.get('file')!r}>"
+            line = f"{element_source(include, where)}: <include file={include.get('file')!r}>"
             if depth == MAX_INCLUDE_DEPTH:
                 raise ModelFormatError(
                     f"{line}: includes nest deeper than {MAX_INCLUDE_DEPTH} files"
@@ -385,30 +342,19 @@ def _inline_includes(root: etree._Element, roots: ResourceRoots, folder: Path, w
             parent.remove(include)
             for k, element in enumerate(list(child)):  # moved out of child: a copy of its list
                 if isinstance(element.tag, str):  # not a comment
-                    element.set(_XML_BASE, str(found))
+                    element.set(XML_BASE, str(found))
                 parent.insert(at + k, element)
         depth += 1
     return depth > 0
 
 
-def _source(element: etree._Element, where: str) -> str:
-    """``FILE: line N`` of ``element``: the included file it came from, else ``where``."""
-    node: etree._Element | None = element
-    while node is not None:
-        base = node.get(_XML_BASE)
-        if base is not None:
-            return f"{base}: line {element.sourceline}"
-        node = node.getparent()
-    return f"{where}: line {element.sourceline}"
-
-
 def _write_default_joint_pos(root: etree._Element) -> bool:
     """Write on every ``<joint>`` of the bodies without a ``pos`` of its own the one its
-    ``<default>`` class gives, by MuJoCo's rule ([`_with_classes`][]; a nested
-    class inherits its parent's value); whether any was written."""
+    ``<default>`` class gives, by MuJoCo's rule ([`with_classes`][]; a nested class
+    inherits its parent's value); whether any was written."""
     given = _default_joint_pos(root)
     changed = False
-    for joint, cls in _with_classes(root):
+    for joint, cls in with_classes(root):
         pos = given.get(cls)
         if joint.get("pos") is None and pos is not None:
             joint.set("pos", pos)
@@ -424,59 +370,47 @@ _GEOM_TYPES = ("plane", "sphere", "capsule", "ellipsoid", "cylinder", "box", "me
 def _check_geoms(root: etree._Element, where: str) -> None:
     """Refuse, naming it, a geom whose type (its own or its class's; ``sphere`` by
     default) Pinocchio's parser cannot build."""
-    given = _class_values(root, "type", "geom")
-    for geom, cls in _with_classes(root, "geom"):
+    given = class_values(root, "type", "geom")
+    for geom, cls in with_classes(root, "geom"):
         kind = geom.get("type", given.get(cls)) or "sphere"
         if kind not in _GEOM_TYPES:
             raise ModelFormatError(
-                f"{_source(geom, where)}: <geom type={kind!r}> cannot be read: Pinocchio's "
+                f"{element_source(geom, where)}: <geom type={kind!r}> cannot be read: Pinocchio's "
                 f"MJCF parser builds {', '.join(_GEOM_TYPES)} geoms"
             )
 
 
-#: Coordinates of a MuJoCo joint in qpos, by type (hinge and slide: 1).
-_QPOS_SIZES = {"free": 7, "ball": 4}
+#: Each joint of the file with its joint in the model, in MuJoCo's order
+#: ([`match_joints`][rsrkit.core.io.mjcf_tree.match_joints]).
+_Matched = Sequence[tuple[MjcfJoint, int]]
 
 
-def _qpos_layout(root: etree._Element) -> list[tuple[etree._Element, int]]:
-    """Every joint of the worldbody's bodies (``<joint>`` and ``<freejoint>``) in MuJoCo's
-    qpos order, with its number of coordinates (``_QPOS_SIZES``)."""
-    kinds = _class_values(root, "type")
-    out = []
-    for joint, cls in _with_classes(root, "joint", "freejoint"):
-        kind = "free" if joint.tag == "freejoint" else joint.get("type", kinds.get(cls))
-        out.append((joint, _QPOS_SIZES.get(kind or "hinge", 1)))
-    return out
-
-
-def _mujoco_home(root: etree._Element, model: pin.Model, where: str) -> dict[str, float]:
+def _mujoco_home(root: etree._Element, joints: _Matched, where: str) -> dict[str, float]:
     """Where the home search starts, as MuJoCo places the model: the ``home`` keyframe's
     qpos (a file exported by rsrkit has one), else MuJoCo's qpos0 ([`_refs`][]), by
-    joint name, for the hinges and slides of ``model``. Pinocchio's neutral configuration
-    puts every joint at 0 instead, which for a file written at a closed pose with ``ref``
-    is another configuration, and the search could close in another assembly mode
-    (rsrkit's own double-layer export did)."""
+    joint name, for the hinges and slides (``joints``, every joint of the file, named or
+    not). Pinocchio's neutral configuration puts every joint at 0 instead, which for a
+    file written at a closed pose with ``ref`` is another configuration, and the search
+    could close in another assembly mode (rsrkit's own double-layer export did)."""
     key = next((k for k in root.iterfind("keyframe/key") if k.get("name") == "home"), None)
     if key is None or key.get("qpos") is None:
-        return {n: v for n, v in _refs(root, where).items() if model.existJointName(n)}
-    layout = _qpos_layout(root)
+        return _refs(root, joints, where)
     try:
         qpos = [float(v) for v in key.get("qpos", "").split()]
     except ValueError:
         qpos = []
-    coordinates = sum(size for _, size in layout)
+    coordinates = sum(joint.nq for joint, _ in joints)
     if len(qpos) != coordinates:
         raise ModelFormatError(
-            f"{_source(key, where)}: <key name='home'> has {len(qpos)} qpos values; the "
-            f"model's joints have {coordinates} coordinates"
+            f"{element_source(key, where)}: <key name='home'> has {len(qpos)} qpos values; "
+            f"the model's joints have {coordinates} coordinates"
         )
     values: dict[str, float] = {}
     at = 0
-    for joint, size in layout:
-        name = joint.get("name")
-        if size == 1 and name and model.existJointName(name):
-            values[name] = qpos[at]
-        at += size
+    for joint, _ in joints:
+        if joint.nq == 1:
+            values[joint.name] = qpos[at]
+        at += joint.nq
     return values
 
 
@@ -487,58 +421,58 @@ def _degrees(root: etree._Element) -> bool:
     return (angles[-1] if angles else "degree") != "radian"
 
 
-def _mujoco_limits(root: etree._Element, model: pin.Model, where: str) -> None:
-    """Give every hinge and slide joint of ``model`` the limits MuJoCo gives it. Pinocchio
-    4.1's parser misreads three cases, worked around here only: a slide's ``range`` under
-    ``angle="degree"`` is converted as if it were an angle (0.2 m became 0.0035 m),
-    ``limited="false"`` keeps the range as limits, and a joint with a ``ref`` has its
-    limits shifted by -ref (its q is MuJoCo's qpos, which the range bounds: Menagerie
-    Cassie's knees were 0.785 rad off). MuJoCo's rule: ``limited`` true, or
-    ``auto`` (the default) with a ``range`` given, bounds the joint by the range (a
-    hinge's in the compiler's angle unit); otherwise it is unbounded."""
+def _mujoco_limits(root: etree._Element, model: pin.Model, joints: _Matched, where: str) -> None:
+    """Give every hinge and slide joint of ``model`` (``joints``: each with its element,
+    named or not) the limits MuJoCo gives it. Pinocchio 4.1's parser misreads three
+    cases, worked around here only: a slide's ``range`` under ``angle="degree"`` is
+    converted as if it were an angle (0.2 m became 0.0035 m), ``limited="false"`` keeps
+    the range as limits, and a joint with a ``ref`` has its limits shifted by -ref (its q
+    is MuJoCo's qpos, which the range bounds: Menagerie Cassie's knees were 0.785 rad
+    off). MuJoCo's rule: ``limited`` true, or ``auto`` (the default) with a ``range``
+    given, bounds the joint by the range (a hinge's in the compiler's angle unit);
+    otherwise it is unbounded."""
     degrees = _degrees(root)
-    ranges = _joint_attribute(root, "range")
-    limited = _joint_attribute(root, "limited")
+    ranges, limited = class_values(root, "range"), class_values(root, "limited")
     lower, upper = model.lowerPositionLimit.copy(), model.upperPositionLimit.copy()
-    for name, kind in _joint_kinds(root).items():
-        if kind not in ("hinge", "slide") or not model.existJointName(name):
+    for joint, j in joints:
+        if joint.kind not in ("hinge", "slide"):
             continue
-        q = model.joints[model.getJointId(name)].idx_q
-        flag = (limited[name] or "auto").strip().lower()
-        text = ranges[name]
+        q = model.joints[j].idx_q
+        flag = (joint.value("limited", limited) or "auto").strip().lower()
+        text = joint.value("range", ranges)
         bounded = flag == "true" or (flag == "auto" and text is not None)
         try:
             values = [float(v) for v in text.split()] if bounded and text is not None else []
         except ValueError:
             raise ModelFormatError(
-                f"{where}: joint {name!r}: range {text!r} is not two numbers"
+                f"{where}: joint {joint.name!r}: range {text!r} is not two numbers"
             ) from None
         if len(values) == 2:
-            scale = math.pi / 180.0 if degrees and kind == "hinge" else 1.0
+            scale = math.pi / 180.0 if degrees and joint.kind == "hinge" else 1.0
             lower[q], upper[q] = values[0] * scale, values[1] * scale
         else:
             lower[q], upper[q] = -math.inf, math.inf
     model.lowerPositionLimit, model.upperPositionLimit = lower, upper
 
 
-def _mujoco_dof_dynamics(root: etree._Element, model: pin.Model) -> None:
-    """Give every ball and free joint of ``model`` the viscous damping and dry friction
-    MuJoCo gives its three or six degrees of freedom. Pinocchio 4.1's parser reads their
-    ``armature`` but leaves ``damping`` and ``frictionloss`` at 0 (Menagerie Cassie's two
-    balls lost their damping="0.01"), worked around here only; the joint's own value, else
-    its class's, as MuJoCo resolves it (_check_numbers made each one number)."""
-    joints = [
-        name
-        for name, kind in _joint_kinds(root).items()
-        if kind in ("ball", "free") and model.existJointName(name)
-    ]
+def _mujoco_dof_dynamics(root: etree._Element, model: pin.Model, joints: _Matched) -> None:
+    """Give every ball and free joint of ``model`` (``joints``: each with its element,
+    named or not) the viscous damping and dry friction MuJoCo gives its three or six
+    degrees of freedom. Pinocchio 4.1's parser reads their ``armature`` but leaves
+    ``damping`` and ``frictionloss`` at 0 (Menagerie Cassie's two balls lost their
+    damping="0.01"), worked around here only; the joint's own value, else its class's, as
+    MuJoCo resolves it (_check_numbers made each one number; a ``<freejoint>`` has
+    neither)."""
     damping, friction = model.damping.copy(), model.friction.copy()
     for values, attribute in ((damping, "damping"), (friction, "frictionloss")):
-        given = _joint_attribute(root, attribute)
-        for name in joints:
-            if (text := given[name]) is not None:
-                joint = model.joints[model.getJointId(name)]
-                values[joint.idx_v : joint.idx_v + joint.nv] = float(text)
+        given = class_values(root, attribute)
+        for joint, j in joints:
+            if (
+                joint.kind in ("ball", "free")
+                and (text := joint.value(attribute, given)) is not None
+            ):
+                v = model.joints[j].idx_v
+                values[v : v + model.joints[j].nv] = float(text)
     model.damping, model.friction = damping, friction
 
 
@@ -602,7 +536,7 @@ def _check_numbers(root: etree._Element, where: str) -> None:
                 if not (low <= len(values) <= high and all(map(math.isfinite, values))):
                     count = f"{low}" if low == high else f"{low} to {high}"
                     raise ModelFormatError(
-                        f"{_source(element, where)}: <{tag} {attr}={text!r}> must hold "
+                        f"{element_source(element, where)}: <{tag} {attr}={text!r}> must hold "
                         f"{count} finite numbers"
                     )
 
@@ -616,7 +550,7 @@ def _check_equalities(root: etree._Element, where: str) -> None:
     (tendon, flex, distance) would be lost, an inactive one would still be a loop."""
     for section in root.iterfind("equality"):
         for element in section:
-            line = f"{_source(element, where)}: <equality><{element.tag}>"
+            line = f"{element_source(element, where)}: <equality><{element.tag}>"
             if element.tag not in _EQUALITIES:
                 raise ModelFormatError(
                     f"{line} is not read; rsrkit reads {', '.join(_EQUALITIES)} equalities"
@@ -647,7 +581,7 @@ def _check_files(root: etree._Element, roots: ResourceRoots, folder: Path, where
             value = compiler.get(key)
             if value is not None and dirs.setdefault(key, value) != value:
                 raise ModelFormatError(
-                    f"{_source(compiler, where)}: <compiler {key}={value!r}> after "
+                    f"{element_source(compiler, where)}: <compiler {key}={value!r}> after "
                     f"{key}={dirs[key]!r}: Pinocchio reads the first <compiler>, MuJoCo the "
                     f"last setting, so they would read different files; give {key} once"
                 )
@@ -661,7 +595,7 @@ def _check_files(root: etree._Element, roots: ResourceRoots, folder: Path, where
             file = file.replace("\\", "/").rsplit("/", 1)[-1]
         key = _FILE_ELEMENTS[element.tag]
         sub = dirs.get(key, dirs.get("assetdir", ""))
-        line = f"{_source(element, where)}: <{element.tag} file={file!r}>"
+        line = f"{element_source(element, where)}: <{element.tag} file={file!r}>"
         found = roots.locate(file, line, base=folder / sub)
         if element.tag == "mesh":
             total += found.stat().st_size
@@ -787,12 +721,14 @@ def _joint_of(model: pin.Model, name: str, line: str):
     return joint
 
 
-def _couplings(model: pin.Model, root: etree._Element, where: str) -> tuple[JointCoupling, ...]:
-    refs = _refs(root, where)
+def _couplings(
+    model: pin.Model, root: etree._Element, joints: _Matched, where: str
+) -> tuple[JointCoupling, ...]:
+    refs = _refs(root, joints, where)
     default_ref = [j for d in root.iter("default") for j in d.iterfind("joint") if j.get("ref")]
     out = []
     for element in root.iterfind("equality/joint"):
-        line = f"{_source(element, where)}: <equality><joint>"
+        line = f"{element_source(element, where)}: <equality><joint>"
         follower, leader = element.get("joint1"), element.get("joint2")
         if follower is None:
             raise ModelFormatError(f"{line} has no joint1")
@@ -812,8 +748,9 @@ def _couplings(model: pin.Model, root: etree._Element, where: str) -> tuple[Join
             )
         if default_ref:
             raise ModelFormatError(
-                f"{line}: a <default> class sets a joint ref ({_source(default_ref[0], where)}), "
-                "which the coupling's offset would need; "
+                f"{line}: a <default> class sets a joint ref "
+                f"({element_source(default_ref[0], where)}), which the coupling's offset would "
+                "need; "
                 "write ref on the joints themselves"
             )
         coef += [0.0, 1.0][len(coef) :]
@@ -908,7 +845,7 @@ def _motors(
                 )
                 if target is None:
                     raise ModelFormatError(
-                        f"{_source(element, where)}: <actuator><{element.tag}> "
+                        f"{element_source(element, where)}: <actuator><{element.tag}> "
                         "drives nothing (no joint, tendon, site or body)"
                     )
                 left_out.append(f"<{element.tag}> on {target}")
@@ -938,7 +875,7 @@ def _tendon_joint(
     length). Anything else (a spatial tendon, joints the equalities leave independent)
     is refused."""
     name = actuator.get("tendon")
-    line = f"{_source(actuator, where)}: <actuator><{actuator.tag}> drives tendon {name!r}"
+    line = f"{element_source(actuator, where)}: <actuator><{actuator.tag}> drives tendon {name!r}"
     fixed = next((t for t in root.iterfind("tendon/fixed") if t.get("name") == name), None)
     if fixed is None:
         raise ModelFormatError(f"{line}, which is not a tendon of the file")
