@@ -56,6 +56,9 @@ MODEL_JSON_KEYS = (
     "measure_unit",
     "bounds",
     "elapsed",
+    "seconds",
+    "held",
+    "notes",
 )
 
 #: Keys of the --json object.
@@ -166,9 +169,18 @@ def _run_model(args: argparse.Namespace) -> int:
     )
     size = "n/a" if cloud.measure is None else f"{cloud.measure:.4g} {units}"
     print(f"  the cloud spans {cloud.dimension} dimension(s); convex hull {size}")
+    if cloud.held:
+        print(f"  held at home (they cannot move {cloud.frame}): {', '.join(cloud.held)}")
     if cloud.failures:
         print(f"  not closed: {cloud.failures}")
-    print(f"  {cloud.elapsed:.2f} s")
+    spent = ", ".join(
+        f"{key} {seconds:.2f} s ({count}, {seconds / max(count, 1):.3g} s each)"
+        for key, seconds in cloud.seconds.items()
+        for count in [cloud.reached if key == "reached" else cloud.failures.get(key, 0)]
+    )
+    print(f"  {cloud.elapsed:.2f} s" + (f": {spent}" if spent else ""))
+    for note in cloud.notes:
+        print(f"  note: {note}")
     if args.plot:
         print(f"  plot written to {args.plot}")
     return 0

@@ -22,7 +22,14 @@ from ..loops import Actuation
 if TYPE_CHECKING:
     from .closed_loop import ClosedLoopModel
 
-__all__ = ["MotorMap", "held_values", "motor_map", "motor_values", "motor_vector"]
+__all__ = [
+    "MotorMap",
+    "held_values",
+    "motor_difference",
+    "motor_map",
+    "motor_values",
+    "motor_vector",
+]
 
 
 @dataclass(frozen=True)
@@ -101,6 +108,14 @@ def motor_values(cl: ClosedLoopModel, q: np.ndarray) -> np.ndarray:
         out.append(math.atan2(q[m.q[k + 1]], q[m.q[k]]) if n == 2 else q[m.q[k]])
         k += n
     return np.array(out)
+
+
+def motor_difference(cl: ClosedLoopModel, difference: np.ndarray) -> np.ndarray:
+    """Motor differences [rad or m], the continuous motors' wrapped into (-pi, pi]."""
+    out = np.array(difference, dtype=float)
+    continuous = cl.motors.continuous
+    out[continuous] = np.angle(np.exp(1j * out[continuous]))
+    return out
 
 
 def held_values(cl: ClosedLoopModel, motors: np.ndarray) -> np.ndarray:

@@ -43,7 +43,7 @@ from ..model.configuration import (
     frame_placements,
 )
 from ..model.limits import limit_violation, within_limits, worst_limit, wrap, wrap_velocity
-from ..model.motors import motor_values, motor_vector
+from ..model.motors import motor_difference, motor_values, motor_vector
 from . import native
 from .closure import ClosureResult, ClosureTolerance
 from .conditioning import analyse_passive
@@ -256,7 +256,7 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
             start = check_configuration(cl, q0, "q0")
             judged_start = _analyse(cl, start)
             start_tangent, start_sign = judged_start.tangent, judged_start.sign
-        step = _wrap(cl, target - motor_values(cl, start))
+        step = motor_difference(cl, target - motor_values(cl, start))
         predicted = start_tangent @ step
         guess = pin.integrate(cl.model, start, predicted + _curvature(previous, step))
         closed_form = None  # the family's prediction, where it may start this solve
@@ -541,7 +541,7 @@ def _continuation(
     step that fails, changes mode, leaves the limits or comes near a singularity. Only a
     result at ``target`` itself is ever returned as acceptable."""
     held0 = motor_values(cl, origin)
-    path = _wrap(cl, target - held0)  # continuous motors: the shorter way round
+    path = motor_difference(cl, target - held0)  # continuous motors: the shorter way round
     path_tol = ClosureTolerance.relative(PATH_TOLERANCE, tol.scale)
     current = _judge(cl, _correct(cl, origin, held0, path_tol, max_iter), requested, sign, True)
     spent = current.result.iterations
@@ -556,7 +556,7 @@ def _continuation(
         last = s_next >= 1.0
         goal = target if last else held0 + path * s_next
         q = current.result.q
-        step = _wrap(cl, goal - motor_values(cl, q))
+        step = motor_difference(cl, goal - motor_values(cl, q))
         guess = pin.integrate(cl.model, q, current.tangent @ step)
         result = _correct(cl, guess, goal, tol if last else path_tol, max_iter)
         spent += result.iterations
@@ -607,7 +607,7 @@ def _recheck(cl, judged: _Judged, target, tol: ClosureTolerance, requested) -> N
     problems = []
     if not cl.solver.is_closed(e, c, tol):
         problems.append(f"loops not closed (residual {cl.solver.worst(e, c):.3g})")
-    off = np.abs(_wrap(cl, motor_values(cl, q) - target))
+    off = np.abs(motor_difference(cl, motor_values(cl, q) - target))
     if off.size and float(off.max()) > 1e-10 * float(np.max(cl.motors.units)):
         problems.append(f"motors off the request by {float(off.max()):.3g}")
     mode = cl.family.assembly_mode(q)
@@ -873,14 +873,6 @@ def _curvature(previous: ForwardSolution | None, step: np.ndarray) -> np.ndarray
         return 0.0
     ratio = n_step / n_last
     return previous.last_correction * (ratio * ratio) if ratio < 2.0 else 0.0
-
-
-def _wrap(cl: ClosedLoopModel, difference: np.ndarray) -> np.ndarray:
-    """Motor differences, continuous motors' wrapped into (-pi, pi]."""
-    out = np.array(difference, dtype=float)
-    continuous = cl.motors.continuous
-    out[continuous] = np.angle(np.exp(1j * out[continuous]))
-    return out
 
 
 def _fmt(values: np.ndarray) -> str:

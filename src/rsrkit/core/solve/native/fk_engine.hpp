@@ -1315,7 +1315,7 @@ class Engine {
     }
   }
 
-  // Motor differences with the continuous motors' wrapped into (-pi, pi] (forward.py's _wrap).
+  // Motor differences, the continuous motors' wrapped into (-pi, pi] (motors.motor_difference).
   void wrap_motors(VectorXd &difference) const {
     for (Index k = 0; k < nm; ++k)
       if (spec.motor_continuous[k]) difference[k] = wrap_angle(difference[k]);
