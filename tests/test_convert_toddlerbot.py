@@ -34,15 +34,10 @@ from rsrkit.core.io.mjcf import composite_parts, load_mjcf
 from rsrkit.core.io.urdf_writer import mechanism_folder_text
 from rsrkit.errors import ModelFormatError
 
+from .test_cad_tolerance import TODDLERBOT
+
 mujoco = pytest.importorskip("mujoco")
 
-TODDLERBOT = (
-    Path(__file__).parent
-    / "data"
-    / "robots_mjcf"
-    / "menagerie_toddlerbot_2xc"
-    / "toddlerbot_2xc.xml"
-)
 #: Each rod's end, on the rod and on the neck (``neck_yaw_link``): site1, site2, the
 #: bodies from the neck to site1's.
 RODS = {
