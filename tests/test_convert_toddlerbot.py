@@ -22,6 +22,7 @@ import io
 import xml.etree.ElementTree as ET
 from decimal import Decimal
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pinocchio as pin
@@ -185,22 +186,45 @@ def test_the_written_folder_moves_as_mujoco_moves_the_file(written):
     assert compared > 40
 
 
-class _MoreOpen:
-    """A written mechanism whose loops read ``extra`` more open than they are."""
+class _OneLoopMoreOpen:
+    """A written mechanism whose loop ``k`` reads ``extra`` more open than it is (its
+    first row moved away from zero by ``extra``: its gap grows by at most that)."""
 
-    def __init__(self, mech: rsrkit.Mechanism, extra: float):
-        self._mech, self._extra = mech, extra
+    def __init__(self, mech: rsrkit.Mechanism, k: int, extra: float):
+        self._mech, self._k, self._extra = mech, k, extra
 
     def __getattr__(self, name: str):
         return getattr(self._mech, name)
 
-    def loop_residual(self, q: np.ndarray) -> float:
-        return self._mech.loop_residual(q) + self._extra
+    @property
+    def closed_loop(self):
+        cl = self._mech.closed_loop
+        first = sum(c.rows for c in cl.closures[: self._k])
+
+        def loop_residual(q: np.ndarray) -> np.ndarray:
+            rows = cl.solver.loop_residual(q).copy()
+            rows[first] += np.copysign(self._extra, rows[first])
+            return rows
+
+        solver = SimpleNamespace(
+            loop_residual=loop_residual, coupling_residual=cl.solver.coupling_residual
+        )
+        return SimpleNamespace(closures=cl.closures, solver=solver)
+
+
+def _gaps_at_home(mech) -> list[float]:
+    cl = mech.closed_loop
+    rows, start, gaps = cl.solver.loop_residual(mech.q0), 0, []
+    for c in cl.closures:
+        block = rows[start : start + c.rows].reshape(-1, 3)
+        gaps.append(float(np.sqrt((block * block).sum(axis=1)).max()))
+        start += c.rows
+    return gaps
 
 
 def test_the_check_holds_the_folder_to_the_source_not_to_its_tolerance(written):
-    """The check passes the faithful folder, and refuses one whose loops are 2e-9 m
-    more open than the source's, although that is far inside the 5.6e-7 m the robot
+    """The check passes the faithful folder, and refuses one whose most open loop is 2e-9
+    m more open than the source's, although that is far inside the 5.6e-7 m the robot
     closes to (its tolerance 1e-6 of its 0.56 m size): the bound is the source's own
     residual plus 1e-9, not the closure tolerance."""
     source = load_mjcf(TODDLERBOT)
@@ -208,11 +232,28 @@ def test_the_check_holds_the_folder_to_the_source_not_to_its_tolerance(written):
     assert check_same_mechanism(source, written, slices, "toddlerbot") >= 1
     extra = 2 * SAME_TOLERANCE
     assert extra < 1e-2 * source.tolerance * source.scale
-    more_open = _MoreOpen(written, extra)
+    gaps = _gaps_at_home(written)
+    widest = int(np.argmax(gaps))
+    more_open = _OneLoopMoreOpen(written, widest, extra)
     with pytest.raises(
-        ModelFormatError, match=r"loops are 3\.81e-08 open .*source's are 3\.61e-08"
+        ModelFormatError, match=r"loop .* is 3\.8\d*e-08 open .*source's is 3\.61e-08"
     ):
         check_same_mechanism(source, more_open, slices, "toddlerbot")  # type: ignore[arg-type]
+
+
+def test_a_loop_written_wrongly_does_not_hide_under_a_wider_one(written):
+    """Each loop is held to its own gap in the source: a less open loop (the back rod's,
+    1e-8 m at home) written 2e-8 m more open is refused, although the largest gap of all
+    (the front rod's 3.6e-8 m) is unchanged."""
+    source = load_mjcf(TODDLERBOT)
+    slices = mechanism_folder_text(source, part_names=composite_parts(TODDLERBOT)).q_slices
+    gaps = _gaps_at_home(written)
+    widest = max(gaps)
+    k = min((g, i) for i, g in enumerate(gaps) if g > 0.0)[1]
+    assert gaps[k] + 2e-8 < widest
+    hidden = _OneLoopMoreOpen(written, k, 2e-8)
+    with pytest.raises(ModelFormatError, match=r"loop .* is 2\.8\d*e-08 open .*source's is 1e-08"):
+        check_same_mechanism(source, hidden, slices, "toddlerbot")  # type: ignore[arg-type]
 
 
 #: The last digit of the neck's four site2 positions, moved by at most 3e-8 m so that the

@@ -146,15 +146,19 @@ def check_same_mechanism(
                     f"{turn:.3g} rad from the source's at motors {shown}; nothing written"
                 )
         # the source's loops close to its tolerance only (a CAD-rounded model's never
-        # better than its published digits): the written ones must be as open, no more
-        # and no less
-        residual, own = written.loop_residual(q), source.loop_residual(solved.q)
-        if not abs(residual - own) <= SAME_TOLERANCE * max(source.scale, 1.0):  # m and rad
-            raise ModelFormatError(
-                f"{where}: the written folder's loops are {residual:.3g} open at the "
-                f"source's configuration for motors {shown}, where the source's are "
-                f"{own:.3g}; nothing written"
-            )
+        # better than its published digits): each written loop must be as open as the
+        # source's in its place, no more and no less (their largest alone would let one
+        # written wrongly hide under another's gap)
+        gaps, own = _loop_gaps(written, q), _loop_gaps(source, solved.q)
+        # in the source's order (the loops' frames and types were compared in it above)
+        labels = [c.name for c in source.closures] + ["couplings"]
+        for loop, gap, reference in zip(labels, gaps, own, strict=True):
+            if not abs(gap - reference) <= SAME_TOLERANCE * max(source.scale, 1.0):  # m, rad
+                raise ModelFormatError(
+                    f"{where}: the written folder's loop {loop} is {gap:.3g} open at the "
+                    f"source's configuration for motors {shown}, where the source's is "
+                    f"{reference:.3g}; nothing written"
+                )
         try:
             written.forward_kinematics(motors, q0=q)
         except RsrkitError as exc:
@@ -166,3 +170,18 @@ def check_same_mechanism(
     if compared == 0:
         raise ModelFormatError(f"{where}: the source's FK closes at none of the checked motors")
     return compared
+
+
+def _loop_gaps(mech: Mechanism, q: np.ndarray) -> list[float]:
+    """Each loop's gap [m] or 6d-loop rotation error [rad] at q, the larger (the norms of
+    its rows' 3-vectors, as ``loop_residual`` measures them), in the mechanism's order,
+    then the couplings' largest error [rad or m]."""
+    cl = mech.closed_loop
+    rows = cl.solver.loop_residual(q)
+    gaps, start = [], 0
+    for closure in cl.closures:
+        block = rows[start : start + closure.rows].reshape(-1, 3)
+        gaps.append(float(np.sqrt((block * block).sum(axis=1)).max(initial=0.0)))
+        start += closure.rows
+    gaps.append(float(np.abs(cl.solver.coupling_residual(q)).max(initial=0.0)))
+    return gaps
