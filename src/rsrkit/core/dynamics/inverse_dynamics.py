@@ -12,11 +12,14 @@ M(q) a + h(q, v) + D v = S^T tau + J^T lambda + G^T mu, with
 
 are solved for x = (tau, lambda, mu) as the linear system [S^T J^T G^T] x = tau_tree. Where
 the loops are redundant (a planar loop closed in 6d) the loop forces are statically
-indeterminate and the minimum-norm ones are returned; the motor torques stay unique unless
-the motors themselves are redundant (``torque_unique``). A load the motors and loops cannot
-balance (gravity on a freedom no motor drives: a rod spinning about an axis off its centre
-of mass) leaves a residual, ``unbalanced``; above the tolerance it raises
-[`UnderactuatedError`][] naming the loaded joints.
+indeterminate and the minimum-norm ones are returned (along the Jacobian's row space at
+its generic rank: a redundant row left as round-off carries none; the norm is that of the
+unknowns each weighted by its column's norm, so that forces and torques weigh alike, not
+that of the plain forces); the motor torques stay unique unless the motors themselves are
+redundant (``torque_unique``). A load the motors and loops cannot balance (gravity on a
+freedom no motor drives: a rod spinning about an axis off its centre of mass) leaves a
+residual, ``unbalanced``; above the tolerance it raises [`UnderactuatedError`][] naming
+the loaded joints.
 
 Every answer is re-checked: the residual of the equations of motion, and, where the torques
 are unique and balanced, against the reduced (virtual-work) form tau = T^T tau_tree with
@@ -57,7 +60,7 @@ from ..model.configuration import (
     joint_of_velocity,
 )
 from ..solve import structure
-from ..solve.conditioning import analyse_passive, passive_rank
+from ..solve.conditioning import _unit_columns, analyse_passive, passive_rank
 from ..solve.forward import SINGULAR_RCOND, ForwardSolution, _singular_loops, forward_kinematics
 from ..solve.options import FKOptions
 from .damping import viscous_damping
@@ -344,31 +347,52 @@ def _idle_basis(cl: ClosedLoopModel, J: np.ndarray) -> np.ndarray:
     return out
 
 
+def _force_basis(weighted: np.ndarray, rank: int) -> np.ndarray:
+    """(rows, rank) orthonormal basis of the weighted constraint Jacobian's column space at
+    its generic ``rank``: the constraint forces (over the row weights) that do work.
+
+    A redundant row combination (a planar loop closed by ball joints, whose out-of-plane
+    row should be zero) is round-off, not zero (2e-10 of the largest row in cassie_v2's
+    left pitch-rod loop at home): a force along it does no work but carries that
+    round-off's motor part into the torques (2.7e-4 N m there, against torques of 1.8
+    N m). Forces along it are left out, as the rank leaves such directions out of
+    every passive solve."""
+    if not rank:
+        return np.zeros((weighted.shape[0], 0))
+    U, _, _ = np.linalg.svd(_unit_columns(weighted)[0], full_matrices=False)
+    return U[:, :rank]
+
+
 def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singularity):
     cl = ws.cl
     block = structure.passive(cl)
     nm, nv = cl.motors.v.size, cl.nv
     S = np.zeros((nm, nv))
     S[np.arange(nm), cl.motors.v] = 1.0
-    # unknowns: tau, lambda (loops), mu (couplings), then the idle accelerations alpha:
-    # S^T tau + J^T lambda + G^T mu - M N alpha = M a + h
-    A = np.hstack([S.T, J.T, -MN])
+    weighted = J * structure.row_weights(cl)[:, None]
+    # the torques are unique unless some loop rows involve the motors alone (redundant
+    # motors): then the whole Jacobian has a higher rank than its passive block
+    full_rank = passive_rank(weighted, np.arange(nv))
+    torque_unique = full_rank == block.rank
+    # unknowns: tau, the loop and coupling forces (lambda, mu) as z along the Jacobian's
+    # row space at its generic rank, then the idle accelerations alpha:
+    # S^T tau + J^T (w Y z) - M N alpha = M a + h
+    Y = _force_basis(weighted, full_rank)
+    A = np.hstack([S.T, weighted.T @ Y, -MN])
     norms = np.linalg.norm(A, axis=0)
-    # unit columns; a column that is round-off (an out-of-plane row of a planar loop closed
-    # in 6d: ~1e-16) is a zero column, not one to blow up to unit size
+    # unit columns; a column that is round-off is a zero column, not one to blow up
     scale = np.where(norms > 1e-12 * float(norms.max(initial=0.0)), norms, np.inf)
     U, s, Vt = np.linalg.svd(A / scale, full_matrices=True)
     # rank([S^T J^T]) = motors + rank of the passive block: its generic rank, as in
     # forward kinematics (a relative threshold would keep near-null directions of badly
     # scaled models and add garbage along them)
     rank = min(nm + block.rank + N.shape[1], int(np.count_nonzero(s > 0.0)))
-    y = Vt[:rank].T @ ((U[:, :rank].T @ b) / s[:rank])
-    x = y / scale
-    null = Vt[rank:].T / scale[:, None]  # (unknowns, free combinations)
-    weighted = J * structure.row_weights(cl)[:, None]
-    # the torques are unique unless some loop rows involve the motors alone (redundant
-    # motors): then the whole Jacobian has a higher rank than its passive block
-    torque_unique = passive_rank(weighted, np.arange(nv)) == block.rank
+    y = Vt[:rank].T @ ((U[:, :rank].T @ b) / s[:rank]) / scale
+    rows, k = J.shape[0], Y.shape[1]
+    transmitted = structure.row_weights(cl) * (Y @ y[nm : nm + k])  # lambda and mu
+    x = np.concatenate([y[:nm], transmitted, y[nm + k :]])  # tau, lambda and mu, alpha
+    indeterminate = nm + rows + N.shape[1] - rank  # free force combinations
+    A = np.hstack([S.T, J.T, -MN])
     supplied = A @ x
     r = supplied - b
     size = max(float(np.abs(b).max(initial=0.0)), float(np.abs(supplied).max(initial=0.0)))
@@ -390,7 +414,6 @@ def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singu
             _loaded_names(cl, r),
         )
     tau = x[:nm]
-    rows = J.shape[0]
     alpha = x[nm + rows :]
     if balanced and torque_unique:
         reduced = analysis.tangent.T @ (b + MN @ alpha)
@@ -416,7 +439,7 @@ def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singu
         unbalanced=unbalanced,
         balanced=balanced,
         torque_unique=torque_unique,
-        indeterminate=int(null.shape[1]),
+        indeterminate=int(indeterminate),
         rcond=analysis.rcond,
         acceleration=a + N @ alpha,
         idle_acceleration=alpha.copy(),
