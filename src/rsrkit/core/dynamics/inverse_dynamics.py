@@ -12,10 +12,11 @@ M(q) a + h(q, v) + D v = S^T tau + J^T lambda + G^T mu, with
 
 are solved for x = (tau, lambda, mu) as the linear system [S^T J^T G^T] x = tau_tree. Where
 the loops are redundant (a planar loop closed in 6d) the loop forces are statically
-indeterminate and the minimum-norm ones are returned (along the Jacobian's row space at
-its generic rank: a redundant row left as round-off carries none; the norm is that of the
-unknowns each weighted by its column's norm, so that forces and torques weigh alike, not
-that of the plain forces); the motor torques stay unique unless the motors themselves are
+indeterminate and the minimum-norm ones are returned (along the Jacobian's column space
+at its generic rank, [`force_basis`][rsrkit.core.solve.conditioning.force_basis]: a
+redundant row left as round-off carries none; the norm is that of the unknowns each
+weighted by its column's norm, so that forces and torques weigh alike, not that of the
+plain forces); the motor torques stay unique unless the motors themselves are
 redundant (``torque_unique``). A load the motors and loops cannot balance (gravity on a
 freedom no motor drives: a rod spinning about an axis off its centre of mass) leaves a
 residual, ``unbalanced``; above the tolerance it raises [`UnderactuatedError`][] naming
@@ -60,8 +61,8 @@ from ..model.configuration import (
     joint_of_velocity,
 )
 from ..solve import structure
-from ..solve.conditioning import _unit_columns, analyse_passive, passive_rank
-from ..solve.forward import SINGULAR_RCOND, ForwardSolution, _singular_loops, forward_kinematics
+from ..solve.conditioning import analyse_passive, force_basis
+from ..solve.forward import SINGULAR_RCOND, ForwardSolution, forward_kinematics, singular_loops
 from ..solve.options import FKOptions
 from .damping import viscous_damping
 
@@ -347,37 +348,24 @@ def _idle_basis(cl: ClosedLoopModel, J: np.ndarray) -> np.ndarray:
     return out
 
 
-def _force_basis(weighted: np.ndarray, rank: int) -> np.ndarray:
-    """(rows, rank) orthonormal basis of the weighted constraint Jacobian's column space at
-    its generic ``rank``: the constraint forces (over the row weights) that do work.
-
-    A redundant row combination (a planar loop closed by ball joints, whose out-of-plane
-    row should be zero) is round-off, not zero (2e-10 of the largest row in cassie_v2's
-    left pitch-rod loop at home): a force along it does no work but carries that
-    round-off's motor part into the torques (2.7e-4 N m there, against torques of 1.8
-    N m). Forces along it are left out, as the rank leaves such directions out of
-    every passive solve."""
-    if not rank:
-        return np.zeros((weighted.shape[0], 0))
-    U, _, _ = np.linalg.svd(_unit_columns(weighted)[0], full_matrices=False)
-    return U[:, :rank]
-
-
 def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singularity):
     cl = ws.cl
     block = structure.passive(cl)
     nm, nv = cl.motors.v.size, cl.nv
     S = np.zeros((nm, nv))
     S[np.arange(nm), cl.motors.v] = 1.0
-    weighted = J * structure.row_weights(cl)[:, None]
+    w = structure.row_weights(cl)
+    weighted = J * w[:, None]
+    # The loop and coupling forces that do work: a redundant row combination is round-off,
+    # not zero (2e-10 of the largest row in cassie_v2's left pitch-rod loop at home), and a
+    # force along it, doing no work, carried that round-off's motor part into the torques
+    # (2.7e-4 N m there, against torques of 1.8 N m).
+    Y = force_basis(weighted)
     # the torques are unique unless some loop rows involve the motors alone (redundant
     # motors): then the whole Jacobian has a higher rank than its passive block
-    full_rank = passive_rank(weighted, np.arange(nv))
-    torque_unique = full_rank == block.rank
-    # unknowns: tau, the loop and coupling forces (lambda, mu) as z along the Jacobian's
-    # row space at its generic rank, then the idle accelerations alpha:
-    # S^T tau + J^T (w Y z) - M N alpha = M a + h
-    Y = _force_basis(weighted, full_rank)
+    torque_unique = Y.shape[1] == block.rank
+    # unknowns: tau, the loop and coupling forces (lambda, mu) as z along Y, then the idle
+    # accelerations alpha: S^T tau + J^T (w Y z) - M N alpha = M a + h
     A = np.hstack([S.T, weighted.T @ Y, -MN])
     norms = np.linalg.norm(A, axis=0)
     # unit columns; a column that is round-off is a zero column, not one to blow up
@@ -389,7 +377,7 @@ def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singu
     rank = min(nm + block.rank + N.shape[1], int(np.count_nonzero(s > 0.0)))
     y = Vt[:rank].T @ ((U[:, :rank].T @ b) / s[:rank]) / scale
     rows, k = J.shape[0], Y.shape[1]
-    transmitted = structure.row_weights(cl) * (Y @ y[nm : nm + k])  # lambda and mu
+    transmitted = w * (Y @ y[nm : nm + k])  # lambda and mu
     x = np.concatenate([y[:nm], transmitted, y[nm + k :]])  # tau, lambda and mu, alpha
     indeterminate = nm + rows + N.shape[1] - rank  # free force combinations
     A = np.hstack([S.T, J.T, -MN])
@@ -449,7 +437,7 @@ def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singu
 def _ill_conditioned(cl: ClosedLoopModel, q, J, rcond: float, forces) -> SingularityError:
     """The refusal of loop forces solved through a passive block whose reciprocal
     condition ``rcond`` lies between the model's own threshold and SINGULAR_RCOND."""
-    loops = _singular_loops(cl, J)
+    loops = singular_loops(cl, J)
     loads = [float(np.linalg.norm(f[:3])) for f in forces]
     where = ""
     if loads:

@@ -36,6 +36,7 @@ __all__ = [
     "PassiveStructure",
     "analyse_passive",
     "closed_loop_tangent",
+    "force_basis",
     "lu_rcond",
     "passive_blocks",
     "passive_rank",
@@ -239,6 +240,20 @@ def passive_rank(weighted_jacobian: np.ndarray, passive_v: np.ndarray) -> int:
         return 0
     s = np.linalg.svd(_unit_columns(Jp)[0], compute_uv=False)
     return int(np.count_nonzero(s > RANK_TOL * s[0])) if s[0] > 0.0 else 0
+
+
+def force_basis(weighted_jacobian: np.ndarray) -> np.ndarray:
+    """(rows, rank) orthonormal basis of the weighted constraint Jacobian's column space at
+    its numerical rank (unit columns, relative threshold RANK_TOL, as [`passive_rank`][]
+    over every column): the constraint forces (over the row weights) that do work. A
+    redundant row combination left as round-off (a planar loop closed by ball joints) is
+    outside it."""
+    rows = weighted_jacobian.shape[0]
+    if weighted_jacobian.size == 0:
+        return np.zeros((rows, 0))
+    U, s, _ = np.linalg.svd(_unit_columns(weighted_jacobian)[0], full_matrices=False)
+    rank = int(np.count_nonzero(s > RANK_TOL * s[0])) if s[0] > 0.0 else 0
+    return U[:, :rank]
 
 
 @dataclass(frozen=True)

@@ -70,6 +70,7 @@ __all__ = [
     "ForwardSolution",
     "forward_kinematics",
     "python_forward_kinematics",
+    "singular_loops",
 ]
 
 #: ``mode=ANY`` accepts any closed configuration (still within limits when respected).
@@ -745,7 +746,7 @@ def _failure(cl, target, failures, iterations, names, raise_on_failure, asked: _
             q,
         )
     if cause == "singular":
-        legs = _singular_loops(cl, worst.result.jacobian)
+        legs = singular_loops(cl, worst.result.jacobian)
         if worst.at_target:
             what = f"{where} is singular: the motors no longer determine the passive joints"
             if worst.problem == "limits":  # and its joints are known only to about tol / rcond
@@ -828,7 +829,7 @@ def _mode_name(requested: str | None) -> str:
 def _check_regular(cl: ClosedLoopModel, target: np.ndarray, judged: _Judged) -> None:
     if judged.rcond >= cl.singular_rcond:
         return
-    legs = _singular_loops(cl, judged.result.jacobian)
+    legs = singular_loops(cl, judged.result.jacobian)
     raise SingularityError(
         f"{cl.name} is singular at motors {_fmt(target)}: the motors no longer determine "
         f"the passive joints (reciprocal condition {judged.rcond:.2e} < {cl.singular_rcond:g}); "
@@ -839,7 +840,7 @@ def _check_regular(cl: ClosedLoopModel, target: np.ndarray, judged: _Judged) -> 
     )
 
 
-def _singular_loops(cl: ClosedLoopModel, jacobian: np.ndarray) -> tuple[int, ...]:
+def singular_loops(cl: ClosedLoopModel, jacobian: np.ndarray) -> tuple[int, ...]:
     """Loops (1-based; a family's describe_loops names them) that carry the lost rank: the
     rows of the left singular vectors of the passive block whose singular values fall
     below the singularity threshold (at least the last one within its generic rank)."""
