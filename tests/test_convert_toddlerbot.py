@@ -39,6 +39,10 @@ from .test_cad_tolerance import TODDLERBOT
 
 mujoco = pytest.importorskip("mujoco")
 
+#: Round-off of a gap between two points about 0.5 m from the origin (64 ulps there): far
+#: below the file's last digit (1e-8 m) that the gaps are, and no last bits of a float.
+ROUNDOFF = 64 * float(np.spacing(0.5))
+
 #: Each rod's end, on the rod and on the neck (``neck_yaw_link``): site1, site2, the
 #: bodies from the neck to site1's.
 RODS = {
@@ -130,7 +134,7 @@ def test_the_published_digits_leave_the_neck_open_by_their_last_one():
     mujoco.mj_forward(m, d)
     rows = _connect_rows(m, d)
     expected = [gaps["front"], gaps["front"], gaps["back"], gaps["back"]]  # file order
-    np.testing.assert_allclose(rows, np.array(expected, dtype=float), rtol=0, atol=1e-16)
+    np.testing.assert_allclose(rows, np.array(expected, dtype=float), rtol=0, atol=ROUNDOFF)
 
 
 def test_convert_writes_it_as_open_as_the_file(written):
@@ -153,9 +157,9 @@ def test_convert_writes_it_as_open_as_the_file(written):
             data.oMf[model.getFrameId(c.frame_a)].translation
             - data.oMf[model.getFrameId(c.frame_b)].translation
         )
-        np.testing.assert_allclose(ours, theirs[model.names[a.parentJoint]], rtol=0, atol=1e-15)
+        np.testing.assert_allclose(ours, theirs[model.names[a.parentJoint]], rtol=0, atol=ROUNDOFF)
     front = float(np.linalg.norm([float(x) for x in _decimal_gaps()["front"]]))
-    assert written.loop_residual(written.q0) == pytest.approx(front, rel=0, abs=1e-15)
+    assert written.loop_residual(written.q0) == pytest.approx(front, rel=0, abs=ROUNDOFF)
     assert front == pytest.approx(np.sqrt(13) * 1e-8, rel=1e-8)
 
 
@@ -302,7 +306,7 @@ def test_the_38th_freedom_is_hidden_only_by_the_last_printed_digit():
         assert text.count(old) == 1
         text = text.replace(old, new)
     closed, rerounded = _equality_jacobian_at_qpos0(mujoco.MjModel.from_xml_string(text))
-    assert 2e-8 < gap < 4e-8 and closed < 1e-15
+    assert 2e-8 < gap < 4e-8 and closed < ROUNDOFF
     assert published[11] > 1e-2 and rerounded[11] == pytest.approx(published[11], rel=1e-6)
     assert 1e-9 < published[12] < 1e-7  # counted by an exact rank (1e-9), not at 1e-7
     assert rerounded[12] < 1e-9  # counted by neither
