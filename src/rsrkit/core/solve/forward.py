@@ -284,11 +284,15 @@ def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSo
         settled = q0 is None and seeded and judged.problem == "singular"
         if not judged.ok and not settled:
             origins = [start] if _start_acceptable(cl, start, requested) else []
-            if q0 is not None and _start_acceptable(cl, cl.q0, requested):
+            # Home too, unless the start is home with home's orientation: the same path
+            # again, which fails the same way (a workspace sweep restarts from home after
+            # each refusal: Cassie's refused samples ran each continuation twice).
+            at_home = np.array_equal(start, cl.q0) and start_sign == home_sign(cl)
+            if q0 is not None and not at_home and _start_acceptable(cl, cl.q0, requested):
                 origins.append(cl.q0)
             for origin in origins:
                 sign = start_sign if origin is start else home_sign(cl)
-                label = "home" if origin is cl.q0 or q0 is None else "the start"
+                label = "home" if origin is cl.q0 or q0 is None or at_home else "the start"
                 judged, spent = _continuation(
                     cl,
                     origin,

@@ -1396,15 +1396,19 @@ class Engine {
     w.out = j;
     if (j.problem != OK) {
       // Continuation along the straight motor path from the start, then from home
-      // (forward.py: the origins that are in the requested mode and within limits), except
-      // after a singular attempt from the family's prediction (forward.py's rule: the
-      // continuation can only stall before that configuration).
+      // (forward.py: the origins that are in the requested mode and within limits, home
+      // only when it is not the start), except after a singular attempt from the family's
+      // prediction (forward.py's rule: the continuation can only stall before that
+      // configuration).
       int iterations = j.iterations;
       bool found = false;
       const bool settled = seeded && j.problem == SINGULAR;
       for (int o = 0; o < 2 && !found && !settled; ++o) {
         const bool home = o == 1;
         if (home && req.start_q == nullptr) break;
+        // forward.py's rule: not home again when the start is home with home's
+        // orientation (the same path, failing the same way).
+        if (home && start_sign == spec.home_sign && w.q_start == spec.q_home) break;
         const VectorXd &origin = home ? spec.q_home : w.q_start;
         if (!start_acceptable(origin, req.requested)) continue;
         int spent = 0;
