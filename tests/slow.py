@@ -155,6 +155,7 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_every_corpus_robot_passes_the_check_and_needs_no_bounds",
     ),
     "test_mobility.py": ("test_dof_as_a_function_of_the_number_of_layers",),
+    "test_mobility_tolerance.py": ("test_toddlerbot_dof_json_carries_the_tolerance",),
     "test_native.py": (
         "test_the_engine_returns_the_python_answer_on_seeded_sweeps",
         "test_without_the_engine_rsrkit_says_so_once_and_solves_in_python",

@@ -16,6 +16,7 @@ KEYS = {
     "nv",
     "constraint_rows",
     "constraint_rank",
+    "rank_tolerance",
     "redundant_constraints",
     "couplings",
     "mobility",

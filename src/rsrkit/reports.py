@@ -51,7 +51,8 @@ def dof_report(report: MobilityReport) -> str:
     lines = [
         f"{r.name}: platform {r.platform.name!r} ({r.platform.rule})",
         f"  nv {r.nv}, constraint rows {r.constraint_rows} ({r.couplings} coupling), rank "
-        f"{r.constraint_rank}, redundant {r.redundant_constraints}",
+        f"{r.constraint_rank} (relative tolerance {r.rank_tolerance:.3g}), redundant "
+        f"{r.redundant_constraints}",
         f"  mobility {r.mobility}, platform DOF {r.platform_dof} ({r.motion_type}), motors "
         f"{r.motors} (independent {r.independent_motors}), idle motions {r.idle_motions}",
         f"  actuation {'ok' if r.actuation_ok else 'NOT ok'}: with the motors held the "

@@ -24,6 +24,11 @@ constraint_jacobian``, nv columns) at a closed configuration q:
   through the platform centre);
 - the Grübler-Kutzbach count beside it ([`GrublerCount`][]).
 
+Every rank, null space and basis above counts the singular values above one relative
+tolerance times the largest: [`rsrkit.core.analysis.singularity.rank_tolerance`][], the
+caller's ``tol`` (default 1e-9) raised to the model's closure tolerance when that is
+looser. The report records it (``rank_tolerance``) and warns when it raised the caller's.
+
 The platform is chosen by [`rsrkit.core.analysis.end_effector.choose_platform`][].
 """
 
@@ -35,7 +40,6 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from ..._validate import finite_scalar
 from ...errors import ParameterError
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from .end_effector import PlatformChoice, choose_platform
@@ -49,9 +53,11 @@ from .screws import (
 )
 from .singularity import (
     CLOSED_TOLERANCE,
+    MAX_RANK_TOL,
     SingularityMeasures,
     check_closed_configuration,
     platform_jacobian,
+    rank_tolerance,
     singularity_measures,
 )
 
@@ -71,12 +77,8 @@ __all__ = [
     "near_mobility",
     "parasitic_motion",
     "platform_twist_system",
+    "rank_tolerance",
 ]
-
-#: Largest relative singular-value tolerance a rank takes: beyond it well-conditioned
-#: directions are counted as zero (tol = 0.5 gave the single layer a mobility of 9, not 3).
-MAX_RANK_TOL = 1e-2
-
 
 #: Relative singular value of the constraint Jacobian below which a constraint direction
 #: counts as redundant "within tolerance" (unless the model's closure tolerance, relative
@@ -224,6 +226,10 @@ class MobilityReport:
         nv: velocity dimension of the kinematic tree.
         constraint_rows: loop rows + coupling rows.
         constraint_rank: rank of the constraint Jacobian.
+        rank_tolerance: the relative singular-value tolerance of every rank of the report
+            (dimensionless: a singular value counts when above it times the largest, or
+            times 1 if that is smaller): the ``tol`` asked for raised to the model's
+            closure tolerance ([`rsrkit.core.analysis.singularity.rank_tolerance`][]).
         redundant_constraints: rows - rank.
         couplings: number of coupling rows.
         mobility: nv - rank.
@@ -241,7 +247,8 @@ class MobilityReport:
         parasitic: parasitic motion since the home configuration.
         end_effectors: every end effector of the mechanism (its own or the default rule's).
         near: the mobility within a geometric tolerance ([`NearMobility`][]).
-        warnings: one line each: the exact and the tolerance mobility differ.
+        warnings: one line each: the exact and the tolerance mobility differ; the
+            ``tol`` asked for was below the model's closure tolerance and raised to it.
     """
 
     name: str
@@ -250,6 +257,7 @@ class MobilityReport:
     nv: int
     constraint_rows: int
     constraint_rank: int
+    rank_tolerance: float
     redundant_constraints: int
     couplings: int
     mobility: int
@@ -277,7 +285,8 @@ class MobilityReport:
         loop_orders, order_count, reason}; ``sigma_min``: {constraint, forward, inverse}
         (see [`rsrkit.core.analysis.singularity`][]); ``singular``: the singular kinds, []
         when regular; ``platform``: {name, rule}; ``end_effectors``: every end effector;
-        ``mobility_within_tolerance``: [`NearMobility.as_dict`][]; ``warnings``: lines.
+        ``mobility_within_tolerance``: [`NearMobility.as_dict`][]; ``warnings``: lines;
+        ``rank_tolerance``: the relative tolerance of the ranks (dimensionless).
         """
         near = None if self.near is None else self.near.as_dict()
         return {
@@ -288,6 +297,7 @@ class MobilityReport:
             "nv": self.nv,
             "constraint_rows": self.constraint_rows,
             "constraint_rank": self.constraint_rank,
+            "rank_tolerance": self.rank_tolerance,
             "redundant_constraints": self.redundant_constraints,
             "couplings": self.couplings,
             "mobility": self.mobility,
@@ -400,18 +410,14 @@ def _least_pitch(v0: np.ndarray, w: np.ndarray, T: np.ndarray) -> np.ndarray:
 
 
 # -- the analysis --------------------------------------------------------------------
-def _rank_tolerance(tol: object) -> float:
-    """A relative singular-value tolerance: in (0, MAX_RANK_TOL], else a ParameterError."""
-    return finite_scalar(tol, "the rank tolerance tol", low=0.0, high=MAX_RANK_TOL, low_open=True)
-
-
 def platform_twist_system(
     mechanism: ModelLike, q: np.ndarray, platform: str | None = None, tol: float = RANK_TOL
 ) -> ScrewSystem:
-    """The platform's instantaneous twist system at closed q: J_e(world) null(J)."""
+    """The platform's instantaneous twist system at closed q: J_e(world) null(J), ranked
+    at [`rsrkit.core.analysis.singularity.rank_tolerance`][] (mechanism, tol)."""
     cl = closed_loop_of(mechanism)
     q = check_closed_configuration(cl, q)
-    tol = _rank_tolerance(tol)
+    tol = rank_tolerance(cl, tol)
     choice = choose_platform(cl, platform)
     N = _null(cl.solver.constraint_jacobian(q), tol)
     Je = platform_jacobian(cl, q, choice.frame_id, pin.WORLD)
@@ -424,9 +430,14 @@ def _loop_path(model: pin.Model, a: int, b: int) -> list[int]:
     return sorted(j for j in sa ^ sb if j != 0)
 
 
-def grubler_count(mechanism: ModelLike, q: np.ndarray, mobility: int) -> GrublerCount:
-    """The Grübler-Kutzbach count (spatial and with per-loop orders) beside ``mobility``."""
+def grubler_count(
+    mechanism: ModelLike, q: np.ndarray, mobility: int, tol: float = RANK_TOL
+) -> GrublerCount:
+    """The Grübler-Kutzbach count (spatial and with per-loop orders) beside ``mobility``;
+    the loop orders ranked at [`rsrkit.core.analysis.singularity.rank_tolerance`][]
+    (mechanism, tol)."""
     cl = closed_loop_of(mechanism)
+    tol = rank_tolerance(cl, tol)
     model = cl.model
     free_flyers = [
         j for j in range(1, model.njoints) if model.joints[j].shortname() == "JointModelFreeFlyer"
@@ -448,7 +459,7 @@ def grubler_count(mechanism: ModelLike, q: np.ndarray, mobility: int) -> Grubler
             twists = twists.union(
                 spherical_twists((data.oMi[c.joint_a] * c.placement_a).translation)
             )
-        orders.append(twists.rank())
+        orders.append(twists.rank(tol))
     order_count = model.nv + 3 * n3 - sum(orders) - ncpl
     reason = ""
     if spatial != mobility:
@@ -479,11 +490,15 @@ def parasitic_motion(
     q: np.ndarray,
     reference_q: np.ndarray | None = None,
     platform: str | None = None,
+    tol: float = RANK_TOL,
 ) -> ParasiticMotion:
-    """Displacement along non-free directions since ``reference_q`` (default home)."""
+    """Displacement along non-free directions since ``reference_q`` (default home); the
+    free directions those of [`platform_twist_system`][] (mechanism, q, platform, tol)."""
     cl = closed_loop_of(mechanism)
     q = check_closed_configuration(cl, q)
     ref = check_closed_configuration(cl, reference_q)
+    tol = rank_tolerance(cl, tol)
+    motion_tol = max(MOTION_TOL, tol)  # no angular part resolved below the rank tolerance
     choice = choose_platform(cl, platform)
     data = cl.model.createData()
     poses = []
@@ -491,12 +506,15 @@ def parasitic_motion(
         pin.framesForwardKinematics(cl.model, data, x)
         poses.append(data.oMf[choice.frame_id].copy())
     ref_pose, pose = poses
-    motions, _ = free_motions(platform_twist_system(cl, ref, platform), ref_pose.translation)
+    twists = platform_twist_system(cl, ref, platform, tol)
+    motions, _ = free_motions(twists, ref_pose.translation, motion_tol)
     rot = np.column_stack([m.axis for m in motions if m.kind != "translation"] or [np.zeros(3)])
     tra = np.column_stack([m.axis for m in motions if m.kind == "translation"] or [np.zeros(3)])
     dp = pose.translation - ref_pose.translation
     rho = pin.log3(pose.rotation @ ref_pose.rotation.T)
-    here, _ = free_motions(platform_twist_system(cl, q, platform), pose.translation)
+    here, _ = free_motions(
+        platform_twist_system(cl, q, platform, tol), pose.translation, motion_tol
+    )
     t_here = [m.axis for m in here if m.kind == "translation"]
     T = np.column_stack(t_here) if t_here else np.zeros((3, 0))
     rate = 0.0
@@ -506,7 +524,7 @@ def parasitic_motion(
         v = pin.SE3(np.eye(3), m.point - pose.translation).act(pin.Motion(m.pitch * m.axis, m.axis))
         lin = v.linear - T @ (T.T @ v.linear)
         rate = max(rate, float(np.linalg.norm(lin)))
-    rate = 0.0 if rate <= RANK_TOL * max(1.0, float(np.linalg.norm(pose.translation))) else rate
+    rate = 0.0 if rate <= tol * max(1.0, float(np.linalg.norm(pose.translation))) else rate
     return ParasiticMotion(
         translation=dp - tra @ (tra.T @ dp),
         rotation=rho - rot @ (rot.T @ rho),
@@ -518,7 +536,7 @@ def mobility(
     mechanism: ModelLike,
     q: np.ndarray | None = None,
     platform: str | None = None,
-    tol: float = RANK_TOL,
+    tol: float | None = None,
 ) -> MobilityReport:
     """The DOF analysis of ``mechanism`` at the closed configuration q (default: home).
 
@@ -527,16 +545,16 @@ def mobility(
         q: a closed configuration (nq); ``mech.forward_kinematics(motors).q`` gives one.
         platform: frame whose motion is "the platform's" (default: see
             [`rsrkit.core.analysis.end_effector`][]).
-        tol: relative singular-value tolerance of every rank (at most [`MAX_RANK_TOL`][]),
-            and at least the model's closure tolerance (relative to its size).
+        tol: relative singular-value tolerance of every rank (default 1e-9, at most
+            [`rsrkit.core.analysis.singularity.MAX_RANK_TOL`][]), raised to the model's
+            closure tolerance when that is looser
+            ([`rsrkit.core.analysis.singularity.rank_tolerance`][]; the report's
+            ``rank_tolerance``, and a warning when a ``tol`` given was raised).
     """
     cl = closed_loop_of(mechanism)
     q = check_closed_configuration(cl, q)
-    # A configuration closed to the model's tolerance gives a Jacobian known to that
-    # relative size only: no rank is resolved below it. Menagerie's ToddlerBot (loaded at
-    # 1e-6, its published digits leave the neck 3.6e-8 m open) kept a singular value of
-    # 5.7e-9 of the largest, mobility 37 where MuJoCo's own Jacobian gives 38.
-    tol = max(_rank_tolerance(tol), float(cl.tolerance))
+    asked = tol
+    tol = rank_tolerance(cl, asked)
     model = cl.model
     choice = choose_platform(cl, platform)
     J = cl.solver.constraint_jacobian(q)
@@ -554,11 +572,17 @@ def mobility(
     data = model.createData()
     pin.framesForwardKinematics(model, data, q)
     centre = data.oMf[choice.frame_id].translation
-    motions, kind = free_motions(platform_twists, centre)
+    motions, kind = free_motions(platform_twists, centre, max(MOTION_TOL, tol))
     near = near_mobility(cl, J, tol)
     warnings: tuple[str, ...] = ()
+    if asked is not None and asked < tol:
+        warnings += (
+            f"rank tolerance {asked:.3g} asked for, below the model's closure tolerance "
+            f"{cl.tolerance:.3g}: the ranks use {tol:.3g}, as a configuration closed to that "
+            "relative tolerance gives Jacobians known only to that size",
+        )
     if near.mobility != mob:
-        warnings = (
+        warnings += (
             f"mobility {mob} exactly, {near.mobility} within the relative tolerance "
             f"{near.tolerance:.3g}: {len(near.singular_values)} constraint direction(s) "
             f"redundant only within it (singular values "
@@ -572,6 +596,7 @@ def mobility(
         nv=model.nv,
         constraint_rows=rows,
         constraint_rank=rank,
+        rank_tolerance=tol,
         redundant_constraints=rows - rank,
         couplings=len(cl.couplings),
         mobility=mob,
@@ -584,9 +609,9 @@ def mobility(
         motor_locked_dof=locked_dof,
         idle_motions=idle,
         actuation_ok=independent == len(cl.actuation.motors) and locked_dof == 0,
-        grubler=grubler_count(cl, q, mob),
-        singularity=singularity_measures(cl, q, platform),
-        parasitic=parasitic_motion(cl, q, None, platform),
+        grubler=grubler_count(cl, q, mob, tol),
+        singularity=singularity_measures(cl, q, platform, tol=tol),
+        parasitic=parasitic_motion(cl, q, None, platform, tol),
         end_effectors=tuple(cl.end_effectors),
         near=near,
         warnings=warnings,
@@ -596,8 +621,11 @@ def mobility(
 def near_mobility(cl: ClosedLoopModel, J: np.ndarray, tol: float = RANK_TOL) -> NearMobility:
     """The mobility of ``cl`` within a geometric tolerance from its constraint Jacobian J
     (rows x nv) at a closed q: the relative tolerance is [`NEAR_RANK_TOL`][] or the
-    model's closure tolerance, the looser; ``tol``: the exact rank's."""
-    near_tol = max(NEAR_RANK_TOL, float(cl.tolerance), tol)
+    exact rank's, the looser; the exact rank's is
+    [`rsrkit.core.analysis.singularity.rank_tolerance`][] (cl, tol), at least the
+    model's closure tolerance."""
+    tol = rank_tolerance(cl, tol)
+    near_tol = max(NEAR_RANK_TOL, tol)
     nv = J.shape[1]
     if J.shape[0] == 0:
         return NearMobility(near_tol, nv, (), ())

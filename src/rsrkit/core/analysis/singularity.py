@@ -24,10 +24,13 @@ sigma_r (r = the matrix's generic rank) and the condition number sigma_1 / sigma
 The generic rank r of each matrix is the largest rank seen at the home configuration and
 at a few closed configurations with slightly moved motors ([`generic_ranks`][]): the
 rank is lower semicontinuous, so its maximum over nearby generic samples is its value
-almost everywhere. The same samples give each matrix's scale (its largest sigma_1). A
-measure is called singular when sigma_r / scale falls below the model's own
-``singular_rcond`` (the threshold of its forward kinematics, [`SINGULAR_RATIO`][] = 1e-6
-unless the model gives another: Cassie's knee springs, near-singular by design, keep
+almost everywhere. Every rank here (the generic ranks and the idle motions removed from
+``forward``) counts the singular values above [`rank_tolerance`][] times the largest: 1e-9
+relative, or the model's closure tolerance when looser, as in
+[`rsrkit.core.analysis.mobility.mobility`][]. The same samples give each matrix's scale
+(its largest sigma_1). A measure is called singular when sigma_r / scale falls below the
+model's own ``singular_rcond`` (the threshold of its forward kinematics, [`SINGULAR_RATIO`][]
+= 1e-6 unless the model gives another: Cassie's knee springs, near-singular by design, keep
 sigma_r / scale near 1e-7 at every pose and its model says 1e-8); the scale is fixed per
 mechanism because sigma_1 itself may vanish at a singularity (with
 every leg of a parallel mechanism stretched at once, F is zero). The values mix metres and
@@ -45,6 +48,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from ..._validate import finite_scalar
 from ...errors import ParameterError
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..model.configuration import check_configuration
@@ -61,6 +65,7 @@ __all__ = [
     "CLOSED_TOLERANCE",
     "GENERIC_STEP",
     "KINDS",
+    "MAX_RANK_TOL",
     "SINGULAR_RATIO",
     "GenericRanks",
     "GridScan",
@@ -74,6 +79,7 @@ __all__ = [
     "forward_jacobian",
     "generic_ranks",
     "platform_jacobian",
+    "rank_tolerance",
     "scan_inputs",
     "scan_path",
     "singularity_measures",
@@ -92,6 +98,31 @@ KINDS = ("constraint", "forward", "inverse")
 #: accepts more: a CAD-rounded model loaded with ``tolerance=1e-6`` is analysed where its
 #: forward kinematics closes it.
 CLOSED_TOLERANCE = 1e-8
+
+#: Largest relative singular-value tolerance a rank takes: beyond it well-conditioned
+#: directions are counted as zero (tol = 0.5 gave the single layer a mobility of 9, not 3).
+MAX_RANK_TOL = 1e-2
+
+
+def rank_tolerance(mechanism: ModelLike, tol: float | None = None) -> float:
+    """The relative singular-value tolerance (dimensionless) of the ranks of this module
+    and of [`rsrkit.core.analysis.mobility`][]: ``tol`` (default 1e-9, ``RANK_TOL`` of
+    [`rsrkit.core.analysis.screws`][]; in (0, [`MAX_RANK_TOL`][]], else a ParameterError),
+    raised to the model's closure tolerance (``tolerance``, relative to its size) when that
+    is looser.
+
+    A configuration closed to the model's tolerance gives a Jacobian known to that
+    relative size only: no rank is resolved below it. Menagerie's ToddlerBot (loaded at
+    1e-6, its published digits leave the neck 3.6e-8 m open) keeps a constraint singular
+    value of 5.7e-9 of the largest: counted, mobility 37 where MuJoCo's own Jacobian
+    gives 38.
+    """
+    cl = closed_loop_of(mechanism)
+    asked = RANK_TOL if tol is None else tol
+    checked = finite_scalar(
+        asked, "the rank tolerance tol", low=0.0, high=MAX_RANK_TOL, low_open=True
+    )
+    return max(checked, float(cl.tolerance))
 
 
 @dataclass(frozen=True)
@@ -169,13 +200,15 @@ class SingularityMeasures:
 class GenericRanks:
     """Generic ranks and scales (largest sigma_1) of the constraint, passive (non-idle)
     and forward-map Jacobians of one mechanism and platform, and the mechanism's
-    singularity threshold (its ``singular_rcond``)."""
+    singularity threshold (its ``singular_rcond``); ``tolerance``: the relative
+    singular-value tolerance of the ranks ([`rank_tolerance`][])."""
 
     constraint: int
     forward: int
     inverse: int
     scales: tuple[float, float, float]
     threshold: float = SINGULAR_RATIO
+    tolerance: float = RANK_TOL
 
     def measure(self, kind: str, singular_values: np.ndarray) -> JacobianMeasure:
         k = KINDS.index(kind)
@@ -262,34 +295,34 @@ def _singular_values(a: np.ndarray) -> np.ndarray:
     return np.linalg.svd(a, compute_uv=False)
 
 
-def _non_idle_passive(cl: ClosedLoopModel, J: np.ndarray, Je: np.ndarray) -> np.ndarray:
+def _non_idle_passive(cl: ClosedLoopModel, J: np.ndarray, Je: np.ndarray, tol: float) -> np.ndarray:
     """J_passive restricted to the complement of the idle passive motions (those that
     keep every loop closed and the platform still with the motors held)."""
     passive = structure.passive(cl).passive_v
     stacked = np.vstack([J[:, passive], Je[:, passive]])
     _, s, vt = np.linalg.svd(stacked, full_matrices=True)
-    r = int(np.count_nonzero(s > RANK_TOL * max(1.0, float(s[0]) if s.size else 1.0)))
+    r = int(np.count_nonzero(s > tol * max(1.0, float(s[0]) if s.size else 1.0)))
     return J[:, passive] @ vt[:r, :].T
 
 
-def _raw(cl: ClosedLoopModel, q: np.ndarray, frame_id: int) -> dict[str, np.ndarray]:
+def _raw(cl: ClosedLoopModel, q: np.ndarray, frame_id: int, tol: float) -> dict[str, np.ndarray]:
     J = cl.solver.constraint_jacobian(q)
     Je = platform_jacobian(cl, q, frame_id)
     F = Je @ closed_loop_tangent(cl, J)
     return {
         "constraint": _singular_values(J),
-        "forward": _singular_values(_non_idle_passive(cl, J, Je)),
+        "forward": _singular_values(_non_idle_passive(cl, J, Je, tol)),
         "inverse": _singular_values(F),
     }
 
 
-def _rank(s: np.ndarray) -> int:
+def _rank(s: np.ndarray, tol: float) -> int:
     if s.size == 0:
         return 0
-    return int(np.count_nonzero(s > RANK_TOL * max(1.0, float(s[0]))))
+    return int(np.count_nonzero(s > tol * max(1.0, float(s[0]))))
 
 
-_GENERIC: weakref.WeakKeyDictionary[ClosedLoopModel, dict[int, GenericRanks]] = (
+_GENERIC: weakref.WeakKeyDictionary[ClosedLoopModel, dict[tuple[int, float], GenericRanks]] = (
     weakref.WeakKeyDictionary()
 )
 
@@ -301,16 +334,20 @@ def _any_mode(cl: ClosedLoopModel, motors: np.ndarray, q0: np.ndarray) -> Forwar
     return forward_kinematics(cl, motors, options)
 
 
-def generic_ranks(mechanism: ModelLike, platform: str | None = None) -> GenericRanks:
-    """The generic ranks of the three Jacobians (max over home and 3 nearby samples).
+def generic_ranks(
+    mechanism: ModelLike, platform: str | None = None, tol: float | None = None
+) -> GenericRanks:
+    """The generic ranks of the three Jacobians (max over home and 3 nearby samples), at
+    the relative tolerance [`rank_tolerance`][] (mechanism, tol).
 
-    Cached per model and platform frame.
+    Cached per model, platform frame and tolerance.
     """
     cl = closed_loop_of(mechanism)
     choice = choose_platform(cl, platform)
+    tol = rank_tolerance(cl, tol)
     cache = _GENERIC.setdefault(cl, {})
-    if choice.frame_id in cache:
-        return cache[choice.frame_id]
+    if (choice.frame_id, tol) in cache:
+        return cache[choice.frame_id, tol]
     rng = np.random.default_rng(20260101)
     lo, hi = cl.motors.bound_lower, cl.motors.bound_upper
     home = motor_values(cl, cl.q0)
@@ -323,12 +360,12 @@ def generic_ranks(mechanism: ModelLike, platform: str | None = None) -> GenericR
     best = {k: 0 for k in KINDS}
     scale = {k: 0.0 for k in KINDS}
     for q in samples:
-        for k, s in _raw(cl, q, choice.frame_id).items():
-            best[k] = max(best[k], _rank(s))
+        for k, s in _raw(cl, q, choice.frame_id, tol).items():
+            best[k] = max(best[k], _rank(s, tol))
             scale[k] = max(scale[k], float(s[0]) if s.size else 0.0)
     scales = (scale["constraint"], scale["forward"], scale["inverse"])  # KINDS' order
-    ranks = GenericRanks(**best, scales=scales, threshold=cl.singular_rcond)
-    cache[choice.frame_id] = ranks
+    ranks = GenericRanks(**best, scales=scales, threshold=cl.singular_rcond, tolerance=tol)
+    cache[choice.frame_id, tol] = ranks
     return ranks
 
 
@@ -337,13 +374,15 @@ def singularity_measures(
     q: np.ndarray,
     platform: str | None = None,
     expected: GenericRanks | None = None,
+    tol: float | None = None,
 ) -> SingularityMeasures:
-    """The constraint, forward (type II) and inverse (type I) measures at closed q."""
+    """The constraint, forward (type II) and inverse (type I) measures at closed q; their
+    ranks at ``expected.tolerance``, by default [`rank_tolerance`][] (mechanism, tol)."""
     cl = closed_loop_of(mechanism)
     q = check_closed_configuration(cl, q)
     choice = choose_platform(cl, platform)
-    expected = expected or generic_ranks(cl, platform)
-    raw = _raw(cl, q, choice.frame_id)
+    expected = expected or generic_ranks(cl, platform, tol)
+    raw = _raw(cl, q, choice.frame_id, expected.tolerance)
     return SingularityMeasures(**{k: expected.measure(k, raw[k]) for k in KINDS})
 
 
@@ -391,7 +430,7 @@ def _point(
     fk = _any_mode(cl, motors, q0)
     if not fk.converged:
         return ScanPoint(np.asarray(motors, float), fk.q, False, None, None)
-    raw = _raw(cl, fk.q, frame_id)
+    raw = _raw(cl, fk.q, frame_id, expected.tolerance)
     measures = SingularityMeasures(**{k: expected.measure(k, raw[k]) for k in KINDS})
     Jp = cl.solver.constraint_jacobian(fk.q)[:, structure.passive(cl).passive_v]
     det = float(np.linalg.det(Jp)) if Jp.shape[0] == Jp.shape[1] else None
