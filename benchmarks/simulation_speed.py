@@ -120,7 +120,10 @@ def _mujoco(mech, reference, q_start, dt: float, steps: int):
     bare ``mj_step(nstep=steps)`` run, the largest loop error of the fed run's states), or a
     reason string."""
     try:
-        export = export_mjcf(mech, MjcfSettings(timestep=dt, force_limits=False), meshes="none")
+        # Without the collision geoms: with contacts off MuJoCo would only place them
+        # (4 % of the double layer's step), and rsrkit's step places no geometry.
+        settings = MjcfSettings(timestep=dt, force_limits=False, collision_geometry=False)
+        export = export_mjcf(mech, settings, meshes="none")
         model = load_model(export.xml)
     except RsrkitError as exc:
         return f"no MJCF: {exc}"

@@ -147,12 +147,19 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_frame_ik_meets_regular_targets_on_a_robot_we_did_not_write",
     ),
     "test_mjcf.py": ("test_cli_writes_the_same_file_as_the_api",),
+    "test_mjcf_collision_geometry.py": (
+        "test_collision_geoms_are_the_urdfs_collision_objects_one_to_one",
+        "test_write_mjcf_of_panda_simulates_with_contacts_enabled",
+    ),
     "test_mjcf_convert.py": ("test_the_writer_is_generic_a_urdf_folder_round_trips",),
     "test_mjcf_export_checked.py": (
         "test_a_massless_coupler_and_a_point_mass_crank_load_with_mujocos_bounds",
         "test_a_loop_mujoco_cannot_hold_is_refused_in_one_line_and_nothing_written",
         "test_corpus_robots_we_did_not_write_load_step_and_hold_their_loops",
         "test_every_corpus_robot_passes_the_check_and_needs_no_bounds",
+    ),
+    "test_mjcf_export_pair.py": (
+        "test_a_kill_between_the_two_writes_leaves_a_consistent_pair_the_next_export_cleans",
     ),
     "test_mobility.py": ("test_dof_as_a_function_of_the_number_of_layers",),
     "test_mobility_tolerance.py": ("test_toddlerbot_dof_json_carries_the_tolerance",),

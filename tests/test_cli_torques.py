@@ -196,7 +196,8 @@ def test_export_mjcf_json(capsys, tmp_path):
     data = json.loads(capsys.readouterr().out)
     mech = rsrkit.load(five)
     assert data["path"] == str(out) and data["motors"] == list(mech.actuation.motors)
-    assert sorted(data["meshes"]) == sorted(p.name for p in (tmp_path / "five_meshes").iterdir())
+    (version,) = (tmp_path / "five_meshes").iterdir()  # the mesh set five.xml names
+    assert sorted(data["meshes"]) == sorted(p.name for p in version.iterdir())
     assert len(data["kp"]) == len(data["kv"]) == 2 and min(data["kp"]) > 0
 
 

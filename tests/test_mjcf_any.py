@@ -215,22 +215,28 @@ def test_robots_whose_motors_cannot_hold_them_are_named_by_rsrkits_statics(robot
 
 
 def test_a_second_export_under_one_name_replaces_its_meshes(robots, tmp_path):
-    """The delta, then the 5-bar, exported as m.xml: m_meshes/ holds the 5-bar's meshes
-    only (the delta's 9 were left beside them); a file of the user's there is refused,
-    named, and kept with the folder as it was."""
+    """The delta, then the 5-bar, exported as m.xml: m_meshes/ holds the 5-bar's mesh set
+    only, in the folder the XML names (the delta's 9 were left beside them); a file of the
+    user's there is refused, named, and kept with the folder as it was."""
     path = tmp_path / "m.xml"
     write_mjcf(robots["robot_delta"], path)
     write_mjcf(robots["5bar_linkage"], path)
     five = {
         g.meshPath.rsplit("/", 1)[-1] for g in robots["5bar_linkage"].visual_model.geometryObjects
     }
-    assert sorted(p.name for p in (tmp_path / "m_meshes").iterdir()) == sorted(five)
+    (version,) = (tmp_path / "m_meshes").iterdir()
+    assert ET.parse(path).getroot().find("compiler").get("meshdir") == f"m_meshes/{version.name}"
+    assert sorted(p.name for p in version.iterdir()) == sorted(five)
     assert mujoco.MjModel.from_xml_path(str(path)).nmesh == len(five)
     (tmp_path / "m_meshes" / "notes.txt").write_text("mine")
     with pytest.raises(OutputError, match=r"notes\.txt"):
         write_mjcf(robots["robot_delta"], path)
     assert (tmp_path / "m_meshes" / "notes.txt").read_text() == "mine"
-    assert len(list((tmp_path / "m_meshes").iterdir())) == len(five) + 1
+    assert sorted(p.name for p in (tmp_path / "m_meshes").iterdir()) == [
+        "notes.txt",
+        version.name,
+    ]
+    assert sorted(p.name for p in version.iterdir()) == sorted(five)
 
 
 def test_meshes_are_copied_beside_the_xml_and_only_those_referenced(robots, tmp_path):
@@ -241,8 +247,12 @@ def test_meshes_are_copied_beside_the_xml_and_only_those_referenced(robots, tmp_
     shutil.copy(model_dir / "rod.stl", model_dir / "unused.stl")
     mech = rsrkit.load(model_dir)
     path = write_mjcf(mech, tmp_path / "out" / "five.xml")
-    folder = tmp_path / "out" / "five_meshes"
-    referenced = {g.meshPath for g in mech.visual_model.geometryObjects}
+    (folder,) = (tmp_path / "out" / "five_meshes").iterdir()  # the set this XML names
+    referenced = {
+        g.meshPath
+        for geometry in (mech.visual_model, mech.collision_model)
+        for g in geometry.geometryObjects
+    }
     copied = sorted(p.name for p in folder.iterdir())
     assert copied == sorted({p.rsplit("/", 1)[-1] for p in referenced})
     assert "unused.stl" not in copied and "rod.stl" in copied
@@ -251,7 +261,7 @@ def test_meshes_are_copied_beside_the_xml_and_only_those_referenced(robots, tmp_
     for name in copied:
         assert (folder / name).read_bytes() == (mech.source / name).read_bytes()
     root = ET.parse(path).getroot()
-    assert root.find("compiler").get("meshdir") == "five_meshes"
+    assert root.find("compiler").get("meshdir") == f"five_meshes/{folder.name}"
     # reference mode: absolute paths to the files the model loaded; none: no mesh at all
     resolved = {str(Path(p).resolve()) for p in referenced}
     assert {m.get("file") for m in ET.fromstring(mjcf_xml(mech)).iter("mesh")} == resolved

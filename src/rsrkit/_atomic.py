@@ -49,6 +49,7 @@ __all__ = [
     "atomic_folder",
     "atomic_output",
     "check_target",
+    "folder_lock",
     "path_problem",
     "remove_stale_temporaries",
     "temporary_prefix",
@@ -317,42 +318,55 @@ def atomic_folder(target: str | Path) -> Iterator[Path]:
         raise OutputError(f"{target} exists and is not a folder")
     try:
         parent.mkdir(parents=True, exist_ok=True)
-        lock = os.open(parent, os.O_RDONLY)
     except OSError as exc:
         raise OutputError(f"cannot write into {parent}: {exc.strerror}") from None
-    staging = None
+    with folder_lock(parent):
+        staging = None
+        try:
+            _step("locked")
+            _recover(target)
+            staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.staging-", dir=parent))
+            os.chmod(staging, _mode_of(target, 0o777))
+            yield staging
+            _step("filled")
+            _fsync_tree(staging)
+            _step("flushed")
+            if not target.exists():
+                staging.rename(target)
+                staging = None
+            elif _exchange(staging, target):
+                _step("exchanged")  # staging now holds the old folder
+            else:
+                old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-", dir=parent))
+                old.rmdir()
+                target.rename(old)
+                _step("moved-old")
+                staging.rename(target)
+                staging = old
+            _fsync_tree_parent(parent)
+            _step("swapped")
+        except OutputError:
+            raise
+        except OSError as exc:
+            raise OutputError(f"cannot write {target}: {exc.strerror or exc}") from None
+        finally:
+            if staging is not None:
+                shutil.rmtree(staging, ignore_errors=True)
+
+
+@contextlib.contextmanager
+def folder_lock(folder: str | Path) -> Iterator[None]:
+    """An exclusive ``flock`` on ``folder`` (an existing folder) while the block runs: a
+    second writer into it waits for the first. OutputError when it cannot be opened."""
     try:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        _step("locked")
-        _recover(target)
-        staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.staging-", dir=parent))
-        os.chmod(staging, _mode_of(target, 0o777))
-        yield staging
-        _step("filled")
-        _fsync_tree(staging)
-        _step("flushed")
-        if not target.exists():
-            staging.rename(target)
-            staging = None
-        elif _exchange(staging, target):
-            _step("exchanged")  # staging now holds the old folder
-        else:
-            old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-", dir=parent))
-            old.rmdir()
-            target.rename(old)
-            _step("moved-old")
-            staging.rename(target)
-            staging = old
-        _fsync_tree_parent(parent)
-        _step("swapped")
-    except OutputError:
-        raise
+        fd = os.open(folder, os.O_RDONLY)
     except OSError as exc:
-        raise OutputError(f"cannot write {target}: {exc.strerror or exc}") from None
+        raise OutputError(f"cannot write into {folder}: {exc.strerror}") from None
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
     finally:
-        if staging is not None:
-            shutil.rmtree(staging, ignore_errors=True)
-        os.close(lock)  # releases the lock
+        os.close(fd)  # releases the lock
 
 
 def _fsync_tree_parent(parent: Path) -> None:

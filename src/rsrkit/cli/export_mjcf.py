@@ -32,8 +32,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--meshes",
         choices=MESH_MODES,
         default="copy",
-        help="copy the referenced mesh files into FILE_meshes/ (default), reference them "
-        "by absolute path, or leave them out",
+        help="copy the referenced mesh files into FILE_meshes/ (default; a subfolder named "
+        "after their bytes, replaced together with the file), reference them by absolute "
+        "path, or leave them out",
     )
     parser.add_argument(
         "--resource-root",

@@ -26,7 +26,12 @@ Pinocchio tree, geometry, loops, couplings and motors), with ``xml.etree.Element
   from the URDF effort;
 - joint limits are written when the mechanism respects them (a robot loaded with
   ``respect_limits=False`` closes outside them, where MuJoCo would push it back);
-- meshes are copied into a folder beside the XML, or referenced ([`mjcf_meshes`][]);
+- the visual geometry is written as MuJoCo Menagerie writes it (group 2, no contacts), the
+  collision geometry (URDF ``<collision>``, Pinocchio's collision model) as collision
+  geoms (group 3, ``contype = conaffinity = 1``), both with their meshes;
+- meshes are copied into a folder beside the XML, or referenced ([`mjcf_meshes`][]): a
+  copy goes into ``<stem>_meshes/v<hash>/``, a subfolder named after its files' bytes, so
+  that a new export never changes the files an existing XML reads ([`write_export`][]);
 - bodies whose inertia MuJoCo refuses (no mass, a point mass) get MuJoCo's
   ``boundmass``/``boundinertia``, with a note naming them ([`mjcf_inertia`][]).
 
@@ -38,7 +43,8 @@ writer keeps 6 significant digits (a body at x = 0.123456789012 m is written 0.1
 2e-7 m off), far above the 1e-9 m to which MuJoCo's settled poses meet rsrkit's; MjSpec
 compiles the finished text for the check.
 
-Contacts are off by default (``contype = conaffinity = 0``): the links of a closed chain
+Contacts are off by default (``<option><flag contact="disable"/>``; the collision geoms
+are written all the same, for a scene that enables them): the links of a closed chain
 touch at their joints by construction. The keyframe ``home`` holds qpos0 and the home
 motor targets. Numbers are in rsrkit's canonical form (``rsrkit._canonical``: lengths
 to 12 significant digits, joint values on a 1e-12 grid, quaternions on 1e-13), so the same
@@ -47,8 +53,10 @@ mechanism gives the same bytes on every CPU.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
+import shutil
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -57,7 +65,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from .._atomic import OutputError, atomic_folder, write_text
+from .._atomic import OutputError, atomic_folder, folder_lock, write_text
 from .._canonical import canonical_xml
 from .._validate import listed
 from ..core.io.folder import FolderNotReplaceable
@@ -68,7 +76,15 @@ from ..rsr.layout import stack_names
 from ..rsr.parameters import StackDesign
 from .mjcf_inertia import BOUND_FRACTION, inertia_bounds, unusable, violates_triangle
 from .mjcf_joints import FLOATING_BALL, FLOATING_SLIDES, JointMap, joint_maps, qpos_values
-from .mjcf_meshes import MESH_FORMATS, MESH_MODES, MeshAsset, MeshPlan, copy_meshes, plan_meshes
+from .mjcf_meshes import (
+    MESH_FORMATS,
+    MESH_MODES,
+    MeshAsset,
+    MeshPlan,
+    copy_meshes,
+    mesh_version,
+    plan_meshes,
+)
 from .mjcf_servos import ServoGains, joint_damping, servo_gains
 from .mjcf_validation import ExportCheck, check_mjcf
 
@@ -124,7 +140,11 @@ class MjcfSettings:
             power); dmin = dmax close to 1 makes the constraints nearly hard.
         joint_limits: write the URDF joint limits (None: when the mechanism respects them).
         force_limits: limit each servo's force to the URDF effort (when the URDF gives one).
-        contacts: write the collision geometry with contacts enabled (default off).
+        contacts: enable MuJoCo's contacts (default off: ``<flag contact="disable"/>``);
+            the collision geometry is written either way, unless ``collision_geometry``.
+        collision_geometry: write the collision geometry (default); False leaves it out
+            (with contacts off MuJoCo only places those geoms: a timing of its step on
+            the mechanism alone leaves them out, benchmarks/simulation_speed.py).
         solver_tolerance: MuJoCo's early-termination threshold of its constraint solver
             (``<option tolerance>``, relative cost improvement). MuJoCo's default 1e-8 leaves
             force residuals that keep light links on stiff loops trembling for ever (the
@@ -148,6 +168,7 @@ class MjcfSettings:
     force_limits: bool = True
     contacts: bool = False
     solver_tolerance: float = 1e-14
+    collision_geometry: bool = True
 
     def __post_init__(self) -> None:
         for name in ("timestep", "servo_frequency", "servo_damping_ratio"):
@@ -187,9 +208,13 @@ class MjcfSettings:
                 f"servo_frequency {self.servo_frequency!r} rad/s is too stiff for the timestep "
                 f"{self.timestep!r} s: keep it at most 0.5 / timestep = {0.5 / self.timestep:g}"
             )
-        for name in ("gravity", "force_limits", "contacts"):
+        for name in ("gravity", "force_limits", "contacts", "collision_geometry"):
             if not isinstance(getattr(self, name), bool):
                 raise ParameterError(f"{name} must be True or False, got {getattr(self, name)!r}")
+        if self.contacts and not self.collision_geometry:
+            raise ParameterError(
+                "contacts=True needs the collision geometry: collision_geometry must be True"
+            )
         if self.joint_limits is not None and not isinstance(self.joint_limits, bool):
             raise ParameterError(
                 f"joint_limits must be None, True or False, got {self.joint_limits!r}"
@@ -227,7 +252,8 @@ class MjcfExport:
         meshes: the mesh assets (files to copy for ``meshes='copy'``).
         notes: what was left out or approximated, one sentence each.
         robot: the mechanism's name.
-        mesh_dir: the mesh folder the XML names, relative to it (``copy`` only).
+        mesh_dir: the folder the XML's ``meshdir`` names, relative to the XML
+            (``<mesh folder>/v<hash>``, [`mjcf_meshes.mesh_version`][]; ``copy`` only).
     """
 
     xml: str
@@ -368,7 +394,7 @@ def _geom(body: ET.Element, obj, name: str, plan: MeshPlan, collision: bool) -> 
         geom.set("conaffinity", "1")
         geom.set("group", "3")
     else:
-        geom.set("group", "1")
+        geom.set("group", "2")
         # meshColor is single precision: write its shortest float32 form
         rgba = np.clip(np.asarray(obj.meshColor, dtype=np.float32), 0.0, 1.0)
         geom.set("rgba", " ".join(np.format_float_positional(v, trim="-") for v in rgba))
@@ -376,9 +402,11 @@ def _geom(body: ET.Element, obj, name: str, plan: MeshPlan, collision: bool) -> 
 
 
 def _geometry_models(mech: Mechanism, settings: MjcfSettings):
-    """(geometry model, is collision) of what the MJCF holds."""
-    models = [(mech.visual_model, False)]
-    return [*models, (mech.collision_model, True)] if settings.contacts else models
+    """(geometry model, is collision) of what the MJCF holds: both, whether or not
+    contacts are enabled (``settings.contacts``), unless ``settings.collision_geometry``
+    is False."""
+    visual = [(mech.visual_model, False)]
+    return [*visual, (mech.collision_model, True)] if settings.collision_geometry else visual
 
 
 def _mesh_geometry(mech: Mechanism, settings: MjcfSettings):
@@ -450,10 +478,12 @@ def export_mjcf(
     compiler = ET.SubElement(
         root, "compiler", angle="radian", autolimits="true", inertiafromgeom="false"
     )
+    folder = None
     if meshes == "copy" and plan.assets:
-        compiler.set("meshdir", mesh_dir or "meshes")
+        folder = f"{mesh_dir or 'meshes'}/{mesh_version(plan.assets)}"
+        compiler.set("meshdir", folder)
     gravity = model.gravity.linear if settings.gravity else np.zeros(3)
-    ET.SubElement(
+    option = ET.SubElement(
         root,
         "option",
         timestep=_fmt(settings.timestep),
@@ -461,6 +491,8 @@ def export_mjcf(
         integrator="implicitfast",
         tolerance=_fmt(settings.solver_tolerance),
     )
+    if not settings.contacts:
+        ET.SubElement(option, "flag", contact="disable")
     default = ET.SubElement(root, "default")
     ET.SubElement(default, "geom", contype="0", conaffinity="0")
     ET.SubElement(
@@ -587,7 +619,6 @@ def export_mjcf(
     ET.indent(tree, space="  ")
     text = "<?xml version='1.0' encoding='utf-8'?>\n"
     text += ET.tostring(root, encoding="unicode") + "\n"
-    folder = (mesh_dir or "meshes") if meshes == "copy" and plan.assets else None
     return MjcfExport(text, q_ref, maps, gains, plan.assets, tuple(notes), mech.name, folder)
 
 
@@ -763,9 +794,10 @@ def write_mjcf(
     resource_roots: Sequence[str | os.PathLike] = (),
 ) -> Path:
     """Write the MJCF to ``path`` (parent folders created) and, with ``meshes='copy'``,
-    the mesh files the model references into ``<stem>_meshes/`` beside it, once MuJoCo has
-    loaded and stepped it ([`check_export`][]); every file is written atomically, none
-    when the check fails. Returns the XML's path."""
+    the mesh files the model references into ``<stem>_meshes/v<hash>/`` beside it, once
+    MuJoCo has loaded and stepped it ([`check_export`][]); the XML and its meshes are
+    replaced together ([`write_export`][]), nothing is written when the check fails.
+    Returns the XML's path."""
     mech = _mechanism(source)
     if meshes not in MESH_MODES:
         raise ParameterError(f"meshes must be one of {', '.join(MESH_MODES)}, got {meshes!r}")
@@ -791,9 +823,27 @@ def check_export(export: MjcfExport) -> ExportCheck:
 
 def write_export(export: MjcfExport, path: str | Path, *, check: bool = True) -> Path:
     """Write an [`export_mjcf`][] result to ``path`` with its mesh files (those of a
-    ``copy`` export, into ``<stem>_meshes/``, the folder it was exported for), after
-    [`check_export`][] (``check=False``: written unchecked). Nothing is written when the
-    check fails."""
+    ``copy`` export, into the folder its ``meshdir`` names: ``<stem>_meshes/v<hash>/``),
+    after [`check_export`][] (``check=False``: written unchecked). Nothing is written when
+    the check fails.
+
+    The XML and its meshes are replaced together: at every instant the XML at ``path``
+    names a complete mesh set, the old one or the new one. Under a lock on ``path``'s
+    folder (a second writer waits):
+
+    1. the new set is written as a folder of its own, ``<stem>_meshes/v<hash>/``
+       (``rsrkit._atomic.atomic_folder``; the old XML reads the old set, untouched);
+    2. the XML is replaced atomically (``rsrkit._atomic.write_text``): it names the new set;
+    3. what the old XML read is removed from ``<stem>_meshes/`` (the old sets, the mesh
+       files of an export written before the sets had folders of their own, what killed
+       runs left).
+
+    A failure in 1 or 2 removes the new set (unless the old XML reads it too) and leaves
+    the old pair; a kill leaves the old pair or the new one, and the next export removes
+    the rest. A mesh folder that holds files other than meshes is refused before anything
+    is written (the export replaces its content and would lose them), and so is one that
+    the XML's name does not allow (``path`` a folder).
+    """
     if check:
         check_export(export)
     path = Path(path)
@@ -801,29 +851,101 @@ def write_export(export: MjcfExport, path: str | Path, *, check: bool = True) ->
         path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise OutputError(f"cannot write {path}: {exc.strerror}") from None
+    if path.is_dir():
+        raise OutputError(f"{path} is a folder; give a file name (for example {path / 'out'})")
     copies = [a for a in export.meshes if not Path(a.file).is_absolute()]
-    if copies:
-        _write_mesh_folder(MeshPlan(tuple(copies), {}, ()), path.parent / mesh_folder(path))
-    return write_text(path, export.xml)
+    if copies and export.mesh_dir:
+        versioned = path.parent / export.mesh_dir
+        base, keep = versioned.parent, versioned.name
+    else:
+        base, keep = path.parent / mesh_folder(path), None
+    with folder_lock(path.parent):
+        if keep is None:
+            xml = write_text(path, export.xml)
+            if base.is_dir() and not _not_meshes(base):
+                _prune(base, None)  # an earlier copy export's meshes, no longer named
+            return xml
+        _refuse_other_files(base)
+        existed = (base / keep).exists()
+        try:
+            if not _holds(base / keep, copies):  # else: the same set, left as the XML reads it
+                with atomic_folder(base / keep) as staging:
+                    copy_meshes(MeshPlan(tuple(copies), {}, ()), staging)
+            _between_the_two_writes()
+            xml = write_text(path, export.xml)
+        except BaseException:
+            if not existed:  # no XML reads it: the old one names the old set
+                shutil.rmtree(base / keep, ignore_errors=True)
+                with contextlib.suppress(OSError):
+                    base.rmdir()  # created for this export, and empty again
+            raise
+        _prune(base, keep)
+    return xml
 
 
-def _write_mesh_folder(plan: MeshPlan, folder: Path) -> None:
-    """The export's mesh folder, replaced whole by the meshes ``plan`` copies (an earlier
-    export's are not left beside them); refused when it holds files other than meshes,
-    which the replacement would lose."""
-    if folder.is_dir():
-        kept = sorted(
-            path.relative_to(folder).as_posix()
-            for path in folder.rglob("*")
-            if (path.is_symlink() or not path.is_dir()) and path.suffix.lower() not in MESH_FORMATS
+def _holds(folder: Path, copies: list[MeshAsset]) -> bool:
+    """Whether ``folder`` holds exactly the files ``copies`` copy, with their bytes."""
+    wanted = {a.file: a.source for a in copies}
+    try:
+        if not folder.is_dir() or folder.is_symlink():
+            return False
+        if sorted(p.name for p in folder.iterdir()) != sorted(wanted):
+            return False
+        return all((folder / f).read_bytes() == s.read_bytes() for f, s in wanted.items())
+    except OSError:
+        return False
+
+
+def _between_the_two_writes() -> None:
+    """Called once the new mesh set is written and before the XML is (tests inject
+    failures and kills here)."""
+
+
+_TEMPORARY = ".rsrkit-tmp-"
+
+
+def _not_meshes(folder: Path) -> list[str]:
+    """The files under ``folder`` that an export did not write: neither meshes nor an
+    interrupted write's temporaries (relative paths, sorted)."""
+    return sorted(
+        path.relative_to(folder).as_posix()
+        for path in folder.rglob("*")
+        if (path.is_symlink() or not path.is_dir())
+        and path.suffix.lower() not in MESH_FORMATS
+        and _TEMPORARY not in path.name
+    )
+
+
+def _refuse_other_files(folder: Path) -> None:
+    """Refuse a mesh folder that holds files besides meshes, which the export would lose."""
+    if folder.exists() and not folder.is_dir():
+        raise FolderNotReplaceable(
+            f"{folder} is not a folder the export wrote; move it, or export under another name"
         )
-        if kept:
-            raise FolderNotReplaceable(
-                f"{folder} holds files besides meshes ({listed(kept)}); the export replaces the "
-                "whole folder and would lose them: move them, or export under another name"
-            )
-    with atomic_folder(folder) as staging:
-        copy_meshes(plan, staging)
+    kept = _not_meshes(folder) if folder.is_dir() else []
+    if kept:
+        raise FolderNotReplaceable(
+            f"{folder} holds files besides meshes ({listed(kept)}); the export replaces the "
+            "whole folder and would lose them: move them, or export under another name"
+        )
+
+
+def _prune(folder: Path, keep: str | None) -> None:
+    """Remove every entry of the mesh folder ``folder`` but ``keep`` (the set the new XML
+    names): the old sets, an older export's loose mesh files, what killed runs left. With
+    ``keep`` None the folder goes too."""
+    for entry in list(folder.iterdir()):
+        if entry.name == keep:
+            continue
+        if entry.is_dir() and not entry.is_symlink():
+            if not _not_meshes(entry):
+                shutil.rmtree(entry, ignore_errors=True)
+        elif entry.suffix.lower() in MESH_FORMATS or _TEMPORARY in entry.name:
+            with contextlib.suppress(OSError):
+                entry.unlink()
+    if keep is None:
+        with contextlib.suppress(OSError):
+            folder.rmdir()
 
 
 def motor_joints(design: StackDesign) -> tuple[str, ...]:

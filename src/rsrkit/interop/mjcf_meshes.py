@@ -11,7 +11,9 @@ out of the MJCF with a note (the inertias are written explicitly, so no mass is 
 
 from __future__ import annotations
 
+import hashlib
 import os
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,9 +25,11 @@ from ..errors import ModelFormatError, ParameterError
 __all__ = [
     "MESH_FORMATS",
     "MESH_MODES",
+    "VERSION_NAME",
     "MeshAsset",
     "MeshPlan",
     "copy_meshes",
+    "mesh_version",
     "plan_meshes",
 ]
 
@@ -34,6 +38,10 @@ MESH_FORMATS = (".stl", ".obj", ".msh")
 #: ``copy``: files copied into a folder beside the XML; ``reference``: absolute paths to the
 #: files the model loaded; ``none``: no mesh geometry (primitives only).
 MESH_MODES = ("copy", "reference", "none")
+#: The name of one export's mesh set inside the mesh folder (``<stem>_meshes/v<16 hex>/``):
+#: ``v`` and the first 16 hex digits of a SHA-256 of the files' names and bytes
+#: ([`mesh_version`][]), so that an XML names the exact set it was written with.
+VERSION_NAME = re.compile(r"v[0-9a-f]{16}")
 
 
 @dataclass(frozen=True)
@@ -160,3 +168,26 @@ def copy_meshes(plan: MeshPlan, folder: str | os.PathLike) -> list[Path]:
         written.append(write_bytes(out / asset.file, data))
         done.add(asset.file)
     return written
+
+
+def mesh_version(assets: Iterable[MeshAsset]) -> str:
+    """The name of the folder that holds the copied files of ``assets`` (those whose
+    ``file`` is a name, not an absolute path): ``v`` + 16 hex digits of the SHA-256 of
+    their names and bytes. The same files give the same name (the same XML bytes on
+    every machine); different files a different one, so that a new export's meshes never
+    land in the folder an existing XML reads."""
+    digest = hashlib.sha256()
+    files: dict[str, Path] = {}
+    for asset in assets:
+        if not Path(asset.file).is_absolute():
+            files.setdefault(asset.file, asset.source)
+    for file in sorted(files):
+        try:
+            data = files[file].read_bytes()
+        except OSError as exc:
+            raise ModelFormatError(f"cannot read mesh {files[file]}: {exc.strerror}") from None
+        name = file.encode("utf-8", "surrogateescape")
+        digest.update(len(name).to_bytes(8, "little") + name)
+        digest.update(len(data).to_bytes(8, "little"))
+        digest.update(hashlib.sha256(data).digest())
+    return "v" + digest.hexdigest()[:16]
