@@ -28,6 +28,7 @@ SLOW_MODULES = frozenset(
         "test_explorer.py",
         "test_inverse_dynamics.py",
         "test_ik_limits.py",
+        "test_ik_refusal_cause.py",
         "test_mjcf_any.py",
         "test_mujoco.py",
         "test_notebooks.py",

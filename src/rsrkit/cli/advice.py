@@ -1,10 +1,12 @@
 """The Python API's advice in an error message, said as it applies on the command line.
 
 The solvers' refusals end with advice in the API's words (``pass mode='any'``,
-``respect_limits=False``, ``check_singularity=False``, ``a q0 ...``). On the command line
+``respect_limits=False``, ``check_singularity=False``, ``a q0 ...``, inverse kinematics'
+``a larger max_iter``). On the command line
 some of it has an option: ``--mode any`` accepts any assembly mode (every command that
 takes a robot has it), ``--ignore-limits`` lifts the URDF limits of a ``--model``; the
-start (``q0``) and the singularity check are open in Python only. The command line's own
+start (``q0``), the singularity check and the solvers' step budgets (``max_iter``) are open
+in Python only. The command line's own
 hint "add --deg" is said only where the command has a --deg that applies (``rsrkit ik``'s
 is for the 3-RSR tilt, refused with ``--model``); elsewhere the values are said in
 radians, as such a command takes them. :func:`for_command_line` rewrites each piece once, here,
@@ -50,6 +52,14 @@ _PYTHON_ONLY: tuple[tuple[re.Pattern[str], str], ...] = (
     (
         re.compile(r"\(a q0 in the (\S+) mode gives one\)"),
         r"(in Python, a q0 in the \1 mode gives one)",
+    ),
+    (  # inverse kinematics' budget (rsrkit ik runs the API's default max_iter)
+        re.compile(r"a larger max_iter(?: \(|, )at most (\d+)(?:\)|,) may"),
+        r"in Python, a larger inverse_kinematics(..., max_iter=...), at most \1, may",
+    ),
+    (
+        re.compile(r"max_iter is at its largest; a q0 nearer the target may reach it"),
+        "max_iter is at its largest; in Python, a q0 nearer the target may reach it",
     ),
 )
 _LIMITS = re.compile(r"(?:load with )?respect_limits=False to lift the URDF limits")

@@ -23,14 +23,19 @@ from the world origin than any closed configuration can put its frame
 ([`frame_reach`][]) is refused at once. Every answer is
 solved once more by forward kinematics (loops, limits, mode, regularity) and checked
 against the target; a target that cannot be met raises
-[`UnreachableError`][] saying how far the closest reached pose is, and which motors the
-limits hold there.
+[`UnreachableError`][] saying how far the closest reached pose is and why the search
+ended there, as it observed it: the start's ``max_iter`` steps ran out while the error
+was still decreasing (a larger ``max_iter`` is advised), or the search stalled there (no
+step decreased the error, or the squared error did not halve in STALL_STEPS steps),
+naming the motors the limits hold at that pose, if any, and where the budget cut other
+starts (still descending) or the continuation short (only then is a larger ``max_iter``
+advised for a stall).
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -302,7 +307,9 @@ def inverse_kinematics(
     Raises:
         UnreachableError: the target position is beyond the frame's reach (at once), or
             the closest pose found from every start is further than ``tol``; the message
-            and ``shortfall`` say by how much.
+            and ``shortfall`` say by how much, and the message why the search ended there
+            (its ``max_iter`` steps spent while still descending, or a stall, with the
+            motors the limits hold there named).
         SingularityError: the target is met only at a singular configuration.
     """
     goal = _targets(cl, targets)
@@ -338,25 +345,55 @@ def _motors_of(cl: ClosedLoopModel, q0: object) -> np.ndarray:
     return motor_values(cl, check_configuration(cl, q0, "q0"))
 
 
+#: Why a start's Newton search ended short of the target (``_Attempt.stop``): its budget
+#: of steps was spent; no step along the solved direction decreased the error; the
+#: squared error did not halve in STALL_STEPS steps; the solved step was not finite.
+BUDGET, NO_DESCENT, SLOW, NOT_FINITE = "budget", "no descent", "slow", "not finite"
+#: Why the continuation of the first start ended without the target for want of steps
+#: (``_Budget.path``): they ran out on the way, or too few were left to try it.
+PATH_CUT, PATH_TOO_LONG = "cut", "too long"
+
+
 @dataclass(frozen=True)
 class _Attempt:
+    """Where one start's Newton search ended: the pose, its task error, whether it is at
+    the target, and otherwise why it stopped (BUDGET, NO_DESCENT, SLOW or NOT_FINITE) and
+    its last steps' progress (the factor by which the squared error fell over the last
+    ``progress[1]`` accepted steps, at most STALL_STEPS)."""
+
     fk: ForwardSolution
     position_error: float
     rotation_error: float
     reached: bool
+    stop: str = ""
+    progress: tuple[float, int] = (1.0, 0)
+    #: why a pose at the target failed its re-check (``_Search._checked``)
+    rejected: str = ""
+
+    @property
+    def descending(self) -> bool:
+        """Whether the search was still descending when it stopped: its last steps cut
+        the squared error at least at the rate the stall test asks for (by half in
+        STALL_STEPS steps)."""
+        factor, steps = self.progress
+        return steps > 0 and factor <= 0.5 ** (steps / STALL_STEPS)
 
 
 class _Budget:
     """Newton steps left to one start (its continuation included), and whether line-search
     trials are tested by one corrector solve before their forward kinematics (once a
     trial needed more than a corrector's work, or failed: the search is near a boundary
-    of the workspace, where an FK's continuation makes every trial costly)."""
+    of the workspace, where an FK's continuation makes every trial costly), and whether
+    the budget cut the continuation short (PATH_CUT) or left too few steps to try it
+    (PATH_TOO_LONG), and how far along the path it had come (a fraction of it)."""
 
-    __slots__ = ("careful", "left")
+    __slots__ = ("along", "careful", "left", "path")
 
     def __init__(self):
         self.left = 0
         self.careful = False
+        self.path = ""
+        self.along = 0.0
 
 
 class _Search:
@@ -368,6 +405,15 @@ class _Search:
         self.steps = 0
         self.tried: list[np.ndarray] = []
         self.best: _Attempt | None = None
+        #: starts other than the closest pose's whose budget ran out while they were
+        #: still descending (a larger max_iter may take them closer)
+        self.cut = 0
+        #: why the last pose found at the target failed its re-check (``_checked``)
+        self.rejected = ""
+        #: whether the budget cut the continuation (of the first start) short, and how
+        #: far along its path
+        self.path = ""
+        self.along = 0.0
         self.singular: SingularityError | None = None
         self.budget = _Budget()
 
@@ -386,19 +432,23 @@ class _Search:
         self.starts += 1
         self.tried.append(start.motors)
         budget = self.budget
-        budget.left = self.max_iter
+        budget.left, budget.path = self.max_iter, ""
         attempt = _newton(cl, start, goal, tol, budget, mode)
         if not attempt.reached and budget.left and self.starts == 1:
             attempt = _continuation(cl, start, goal, tol, budget, mode, attempt)
+            self.path, self.along = budget.path, budget.along
         self.steps += self.max_iter - budget.left
         if attempt.reached:
             answer = self._checked(attempt)
             if answer is not None:
                 return answer
+            attempt = replace(attempt, rejected=self.rejected)
         if self.best is None or self.misfit(
             attempt.position_error, attempt.rotation_error
         ) < self.misfit(self.best.position_error, self.best.rotation_error):
-            self.best = attempt
+            self.best, attempt = attempt, self.best
+        if attempt is not None and attempt.stop == BUDGET and attempt.descending:
+            self.cut += 1
         return None
 
     def _checked(self, attempt: _Attempt) -> InverseSolution | None:
@@ -410,10 +460,12 @@ class _Search:
         except SingularityError as exc:
             self.singular = self.singular or exc
             return None
-        except RsrkitError:
+        except RsrkitError as exc:
+            self.rejected = str(exc)
             return None
         p_err, r_err = _task_error(cl, fk.q, self.goal)
         if p_err > self.tol * cl.scale or r_err > self.tol:
+            self.rejected = f"solved again, it is {p_err:.3g} m and {r_err:.3g} rad from the target"
             return None
         return InverseSolution(fk.motors, fk, self.goal, p_err, r_err, self.steps)
 
@@ -432,6 +484,50 @@ class _Search:
                 f"inverse kinematics of {self.cl.name} ran no start; this is a bug, please "
                 "report it"
             )
+        closest = (
+            f"{self.cl.name} cannot bring {', '.join(t.frame for t in self.goal)} to the "
+            f"target: the closest pose found from {self.starts} starts is "
+            f"{best.position_error:.3g} m and {best.rotation_error:.3g} rad away after "
+            f"{self.steps} steps"
+        )
+        return UnreachableError(
+            f"{closest} {self._cause(best)}",
+            self.misfit(best.position_error, best.rotation_error),
+        )
+
+    def _cause(self, best: _Attempt) -> str:
+        """Why the search ended at the closest pose, as it observed it there: the pose met
+        the target but failed its re-check; its start's budget ran out while the error was
+        still decreasing; or the search stalled there, with motors held at their limits
+        (those a step from there holds) or none. A stall says too where the budget cut
+        other starts (still descending) or the continuation short."""
+        if best.reached:
+            return (
+                "(the search met the target there, but that pose failed its re-check by "
+                f"forward kinematics: {best.rejected})"
+            )
+        larger = self.max_iter < MAX_ITER_LIMIT
+        factor, steps = best.progress
+        fell = (
+            f"the squared error fell to {factor:.3g} times its value over the last {steps} "
+            f"step{'' if steps == 1 else 's'}"
+        )
+        if best.stop == BUDGET and best.descending:
+            advice = (
+                f"a larger max_iter (at most {MAX_ITER_LIMIT}) may take it closer or to the target"
+                if larger
+                else "max_iter is at its largest; a q0 nearer the target may reach it"
+            )
+            return (
+                f"(its start used all of its max_iter={self.max_iter} Newton steps while the "
+                f"error was still decreasing: {fell}; {advice})"
+            )
+        how = {
+            BUDGET: f"its start's max_iter={self.max_iter} steps ran out while it crawled: {fell}",
+            NO_DESCENT: "no step from there decreases the error",
+            SLOW: f"{fell}, not to half of it",
+            NOT_FINITE: "the step solved there is not finite",
+        }[best.stop]
         held = _held_motors(self.cl, self.goal, best.fk)
         cause = "need more freedoms than the motors give"
         if held:  # what stops the search there: the limits of these motors
@@ -440,12 +536,34 @@ class _Search:
                 f"need {listed(held)} beyond the limit{'' if one else 's'} the closest pose "
                 f"holds {'it' if one else 'them'} at"
             )
-        return UnreachableError(
-            f"{self.cl.name} cannot bring {', '.join(t.frame for t in self.goal)} to the "
-            f"target: the closest pose found from {self.starts} starts is "
-            f"{best.position_error:.3g} m and {best.rotation_error:.3g} rad away after "
-            f"{self.steps} steps (the target may be outside the workspace, or {cause})",
-            self.misfit(best.position_error, best.rotation_error),
+        cut = []
+        if self.cut:
+            one = self.cut == 1
+            cut.append(
+                f"{self.cut} other start{' was' if one else 's were'} still descending when "
+                f"{'its' if one else 'their'} max_iter={self.max_iter} steps ran out"
+            )
+        if self.path:
+            cut.append(
+                "the continuation from the first start along the straight path to the "
+                + (
+                    f"target ran out of its max_iter={self.max_iter} steps "
+                    f"{self.along:.2g} of the way along, still advancing"
+                    if self.path == PATH_CUT
+                    else f"target needs more steps than its max_iter={self.max_iter} left it, "
+                    "and was not tried"
+                )
+            )
+        others = ""
+        if cut:
+            others = "; " + ", and ".join(cut)
+            if larger:
+                # a start cut short may end closer; a continuation counts only at the target
+                gain = "get closer or reach the target" if self.cut else "reach the target"
+                others += f" (a larger max_iter, at most {MAX_ITER_LIMIT}, may {gain})"
+        return (
+            f"(the search stalled there: {how}; the target may be outside the workspace, "
+            f"or {cause}{others})"
         )
 
 
@@ -526,17 +644,21 @@ def _newton(cl, start: ForwardSolution, goal, tol: float, budget: _Budget, mode)
     e, A, p_err, r_err = _task(cl, fk.q, goal)
     merit = _merit(e)
     history = [merit]
+
+    def stopped(why: str) -> _Attempt:
+        return _Attempt(fk, p_err, r_err, False, why, _progress(history))
+
     while True:
         if p_err <= tol * cl.scale and r_err <= tol:
             return _Attempt(fk, p_err, r_err, True)
         if budget.left <= 0:
-            return _Attempt(fk, p_err, r_err, False)
+            return stopped(BUDGET)
         budget.left -= 1
         G = A @ fk.tangent  # d task / d motors
         step, _ = _step(G, e, fk.motors, cl)
         biggest = float(np.max(np.abs(step) / cl.motors.units)) if step.size else 0.0
         if not np.isfinite(biggest):
-            return _Attempt(fk, p_err, r_err, False)
+            return stopped(NOT_FINITE)
         if biggest > STEP_LIMIT:
             step *= STEP_LIMIT / biggest
         alpha, accepted = 1.0, None
@@ -550,12 +672,21 @@ def _newton(cl, start: ForwardSolution, goal, tol: float, budget: _Budget, mode)
             alpha *= 0.5
         if accepted is None:
             # No decrease: a least-squares minimum (unreachable target) or a stall.
-            return _Attempt(fk, p_err, r_err, False)
+            return stopped(NO_DESCENT)
         fk, e, A, p_err, r_err = accepted
         merit = _merit(e)
         history.append(merit)
         if len(history) > STALL_STEPS and merit > 0.5 * history[-1 - STALL_STEPS]:
-            return _Attempt(fk, p_err, r_err, False)
+            return stopped(SLOW)
+
+
+def _progress(history: list[float]) -> tuple[float, int]:
+    """(the factor by which the squared task error fell over the last accepted steps, how
+    many: at most STALL_STEPS) from the squared errors after each step, start first."""
+    steps = min(STALL_STEPS, len(history) - 1)
+    if steps == 0 or history[-1 - steps] == 0.0:
+        return 1.0, 0
+    return history[-1] / history[-1 - steps], steps
 
 
 def _step(G: np.ndarray, e: np.ndarray, motors: np.ndarray, cl) -> tuple[np.ndarray, np.ndarray]:
@@ -661,10 +792,13 @@ def _continuation(cl, start, goal, tol, budget: _Budget, mode, failed: _Attempt)
             span = max(span, float(np.linalg.norm(t.position - pose.translation)) / cl.scale)
         if t.rotation is not None:
             span = max(span, float(np.linalg.norm(pin.log3(pose.rotation.T @ t.rotation))))
-    if span <= PATH_STEP or span / PATH_STEP > budget.left:
+    if span <= PATH_STEP:
+        return failed
+    if span / PATH_STEP > budget.left:
+        budget.path = PATH_TOO_LONG
         return failed
     h = PATH_STEP / span
-    s, fk, halvings = 0.0, start, 0
+    s, fk, halvings, advancing = 0.0, start, 0, True
     while budget.left > 0:
         s_next = min(1.0, s + h)
         last = s_next >= 1.0
@@ -673,6 +807,8 @@ def _continuation(cl, start, goal, tol, budget: _Budget, mode, failed: _Attempt)
         )
         budget.left -= 1  # every path step counts, even one met at once
         attempt = _newton(cl, fk, step_goal, tol if last else 1e-6, budget, mode)
+        if attempt.stop != BUDGET or attempt.progress[1]:  # not one met with no step left
+            advancing = attempt.reached or (attempt.stop == BUDGET and attempt.descending)
         if not attempt.reached:
             halvings += 1
             if halvings > MAX_HALVINGS:
@@ -682,6 +818,8 @@ def _continuation(cl, start, goal, tol, budget: _Budget, mode, failed: _Attempt)
         if last:
             return attempt
         s, fk = s_next, attempt.fk
+    if budget.left <= 0 and advancing:  # cut short, not stuck
+        budget.path, budget.along = PATH_CUT, s
     return failed
 
 
