@@ -123,3 +123,32 @@ def test_the_idle_free_hint_is_given_only_where_idle_free_gives_torques(capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "cannot balance this load" in err[0]
     assert "--idle free" not in err[0]
+
+
+def test_the_refusal_gives_the_largest_loop_force_in_n_and_moment_in_n_m(cassie, home):
+    """Cassie's knee-spring and tarsus loops are 6d: each transmits a wrench, force [N]
+    then moment [N m] (Pinocchio's frame anchor: its velocity error is a motion, linear
+    first), its foot loops are 3d, a force [N]. The refusal states the largest loop force
+    in N and the largest 6d loop's moment in N m, each naming its loop, as scipy's loop
+    forces give them (split by the loops' row counts)."""
+    cl = cassie.closed_loop
+    _, forces, _ = _reference(cassie, home.q)
+    assert {c.type for c in cl.closures} == {"3d", "6d"} and not cl.couplings
+    loops, start = [], 0
+    for c, cm in zip(cl.closures, cl.solver.constraint_models, strict=True):
+        anchor = "FrameAnchor" if c.type == "6d" else "PointAnchor"
+        assert cm.shortname() == f"{anchor}ConstraintModel"
+        assert c.rows == cm.residualSize() == (6 if c.type == "6d" else 3)
+        loops.append((c, forces[start : start + c.rows]))
+        start += c.rows
+    assert start == forces.size
+    force, at_force = max((float(np.linalg.norm(f[:3])), c.name) for c, f in loops)
+    moment, at_moment = max(
+        (float(np.linalg.norm(f[3:])), c.name) for c, f in loops if c.type == "6d"
+    )
+    assert at_force != at_moment  # 3.1e6 N in a knee-spring loop, 3 N m in a tarsus loop
+    with pytest.raises(rsrkit.SingularityError) as caught:
+        inverse_dynamics(cassie, home.q, home.v, home.a, idle="free")
+    message = str(caught.value)
+    assert f"the largest loop force is {force:.2g} N, at {at_force}" in message
+    assert f"the largest loop moment {moment:.2g} N m, at {at_moment}" in message

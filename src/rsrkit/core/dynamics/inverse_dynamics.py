@@ -52,7 +52,7 @@ import pinocchio as pin
 from ..._validate import brief, finite_scalar, finite_vector
 from ...errors import ParameterError, SingularityError, UnderactuatedError
 from ..frames import frame_id
-from ..loops import constraint_datas
+from ..loops import constraint_datas, is_prismatic
 from ..model.closed_loop import ClosedLoopModel, ModelLike, closed_loop_of
 from ..model.configuration import (
     check_closed,
@@ -418,7 +418,7 @@ def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singu
         forces.append(x[start : start + c.rows].copy())
         start += c.rows
     if check_singularity and analysis.rcond < SINGULAR_RCOND and block.passive_v.size:
-        raise _ill_conditioned(cl, q, J, analysis.rcond, forces)
+        raise _ill_conditioned(cl, q, J, analysis.rcond, forces, x[start : nm + rows])
     return ClosedChainForces(
         torque=tau.copy(),
         loop_forces=tuple(forces),
@@ -434,15 +434,14 @@ def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singu
     )
 
 
-def _ill_conditioned(cl: ClosedLoopModel, q, J, rcond: float, forces) -> SingularityError:
+def _ill_conditioned(
+    cl: ClosedLoopModel, q, J, rcond: float, forces, coupling_forces
+) -> SingularityError:
     """The refusal of loop forces solved through a passive block whose reciprocal
     condition ``rcond`` lies between the model's own threshold and SINGULAR_RCOND."""
     loops = singular_loops(cl, J)
-    loads = [float(np.linalg.norm(f[:3])) for f in forces]
-    where = ""
-    if loads:
-        k = int(np.argmax(loads))
-        where = f" ({loads[k]:.2g} N at {cl.closures[k].name} here)"
+    largest = _largest_forces(cl, forces, coupling_forces)
+    where = f" (here {largest})" if largest else ""
     return SingularityError(
         f"the loop forces of {cl.name} are ill-conditioned: reciprocal condition {rcond:.2e} < "
         f"{SINGULAR_RCOND:g} (the model's own threshold {cl.singular_rcond:g} admits its "
@@ -452,6 +451,46 @@ def _ill_conditioned(cl: ClosedLoopModel, q, J, rcond: float, forces) -> Singula
         loops,
         q,
     )
+
+
+def _largest_forces(cl: ClosedLoopModel, forces, coupling_forces) -> str:
+    """The largest transmitted loads, each in its unit, as words ("" with none): the
+    largest force [N] of a loop (a point loop's three rows, a 6d loop's first three), the
+    largest moment [N m] of a 6d loop (its last three rows: a 6d loop transmits a wrench,
+    force then moment), and the largest coupling load (the torque [N m] on a revolute
+    follower, the force [N] on a prismatic one)."""
+    parts = []
+    if forces:
+        norms = [float(np.linalg.norm(f[:3])) for f in forces]
+        k = int(np.argmax(norms))
+        force = f"the largest loop force is {norms[k]:.2g} N"
+        moments = [
+            (float(np.linalg.norm(f[3:6])), j)
+            for j, (f, c) in enumerate(zip(forces, cl.closures, strict=True))
+            if c.type == "6d"
+        ]
+        if moments:
+            moment, m = max(moments)
+            moment_text = f"the largest loop moment {moment:.2g} N m"
+            if m == k:
+                parts.append(f"{force} and {moment_text}, both at {cl.closures[k].name}")
+            else:
+                parts.append(
+                    f"{force}, at {cl.closures[k].name}, and {moment_text}, at "
+                    f"{cl.closures[m].name}"
+                )
+        else:
+            parts.append(f"{force}, at {cl.closures[k].name}")
+    if len(coupling_forces):
+        i = int(np.argmax(np.abs(coupling_forces)))
+        c = cl.solver.couplings[i]
+        prismatic = is_prismatic(cl.model.joints[cl.model.getJointId(c.follower)])
+        load = "force" if prismatic else "torque"
+        parts.append(
+            f"the largest coupling {load} {abs(float(coupling_forces[i])):.2g} "
+            f"{'N' if prismatic else 'N m'}, on {c.follower}"
+        )
+    return "; ".join(parts)
 
 
 def _loaded_names(cl: ClosedLoopModel, r: np.ndarray) -> tuple[str, ...]:
