@@ -23,6 +23,7 @@ __all__ = ["SLOW_MODULES", "SLOW_TESTS", "is_slow"]
 SLOW_MODULES = frozenset(
     {
         "test_browser.py",
+        "test_continuation_origins.py",
         "test_convert_toddlerbot.py",
         "test_examples.py",
         "test_explorer.py",
