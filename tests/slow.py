@@ -98,6 +98,9 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
         "test_bad_arguments_give_one_line",
         "test_bad_pose_files_give_one_line",
     ),
+    "test_cli_torques_advice.py": (  # Cassie loaded, its refusal solved
+        "test_the_command_line_message_is_the_api_s_said_by_advice",
+    ),
     "test_corpus_mjcf.py": ("test_mjcf_robot",),
     "test_corpus_rsrkit.py": ("test_new_corpus_robot_loads_right_or_refuses_in_one_line",),
     "test_corpus_reference.py": ("test_corpus_robot",),

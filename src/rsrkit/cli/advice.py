@@ -1,8 +1,8 @@
 """The Python API's advice in an error message, said as it applies on the command line.
 
 The solvers' refusals end with advice in the API's words (``pass mode='any'``,
-``respect_limits=False``, ``check_singularity=False``, ``a q0 ...``, inverse kinematics'
-``a larger max_iter``). On the command line
+``respect_limits=False``, ``check_singularity=False`` of forward kinematics and of inverse
+dynamics, ``a q0 ...``, inverse kinematics' ``a larger max_iter``). On the command line
 some of it has an option: ``--mode any`` accepts any assembly mode (every command that
 takes a robot has it), ``--ignore-limits`` lifts the URDF limits of a ``--model``; the
 start (``q0``), the singularity check and the solvers' step budgets (``max_iter``) are open
@@ -48,6 +48,10 @@ _PYTHON_ONLY: tuple[tuple[re.Pattern[str], str], ...] = (
     (
         re.compile(r"check_singularity=False returns it anyway"),
         "in Python, forward_kinematics(..., check_singularity=False) returns it anyway",
+    ),
+    (  # inverse dynamics' ill-conditioned loop forces (inverse_dynamics.UNCHECKED)
+        re.compile(r"check_singularity=False returns them unchecked"),
+        "in Python, inverse_dynamics(..., check_singularity=False) returns them unchecked",
     ),
     (
         re.compile(r"\(a q0 in the (\S+) mode gives one\)"),

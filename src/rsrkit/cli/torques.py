@@ -13,14 +13,13 @@ from .._progress import bar
 from .._validate import brief
 from ..core.dynamics.inverse_dynamics import (
     IDLE,
-    UNCHECKED,
     Payload,
     closed_loop_motion,
     inverse_dynamics,
 )
 from ..core.io.files import csv_number, read_csv
 from ..core.mechanism import Mechanism
-from ..errors import ParameterError, RsrkitError, SingularityError, UnderactuatedError
+from ..errors import ParameterError, RsrkitError, UnderactuatedError
 from ..limits import MAX_MAGNITUDE
 from ..reports import torques_report
 from ._robot import add_robot_arguments, robot
@@ -43,10 +42,6 @@ VELOCITY, ACCELERATION = "v:", "a:"
 #: velocity products of the dynamics lose their digits (1e160 overflows to NaN).
 MAX_SPEED = 1e4
 MAX_ACCELERATION = 1e8
-#: The command line's words for inverse dynamics' check_singularity advice.
-PYTHON_UNCHECKED = (
-    "in Python, inverse_dynamics(..., check_singularity=False) returns them unchecked"
-)
 #: Largest --payload [kg] and |--offset| component [m].
 MAX_PAYLOAD = 1e6
 MAX_OFFSET = 100.0
@@ -273,9 +268,6 @@ def run(args: argparse.Namespace) -> int:
                 raise
             hint = _idle_free_hint(mech, state, payloads)
             raise UnderactuatedError(f"{exc}{hint}", exc.residual, exc.joints) from None
-        except SingularityError as exc:  # the check is open in Python only
-            message = str(exc).replace(UNCHECKED, PYTHON_UNCHECKED)
-            raise SingularityError(message, exc.measure, exc.legs, exc.q) from None
     if args.json:
         out = _json(mech, motors, velocity, acceleration, forces, payloads, args, idle)
         print(canonical_json(out))
@@ -340,7 +332,6 @@ __all__ = [
     "MAX_ROWS",
     "MAX_SPEED",
     "NAME",
-    "PYTHON_UNCHECKED",
     "VELOCITY",
     "add_arguments",
     "read_pose_file",

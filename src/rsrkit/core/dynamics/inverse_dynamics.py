@@ -84,8 +84,8 @@ __all__ = [
 TOLERANCE = 1e-8
 #: How idle freedoms are treated (``inverse_dynamics``).
 IDLE = ("fixed", "free")
-#: The advice of a refusal for ill-conditioned loop forces (the command line says it as
-#: it applies there).
+#: The advice of a refusal for ill-conditioned loop forces (``rsrkit.cli.advice`` says
+#: it as it applies on the command line).
 UNCHECKED = "check_singularity=False returns them unchecked"
 
 

@@ -176,6 +176,9 @@ def _loop_gaps(mech: Mechanism, q: np.ndarray) -> list[float]:
     """Each loop's gap [m] or 6d-loop rotation error [rad] at q, the larger (the norms of
     its rows' 3-vectors, as ``loop_residual`` measures them), in the mechanism's order,
     then the couplings' largest error [rad or m]."""
+    # Not LoopSolver.errors: that is the largest gap and the largest angle over all the
+    # loops together (the closure test), where the check compares each loop with the
+    # source's own; their largest is the same number, LoopSolver.max_error (tested).
     cl = mech.closed_loop
     rows = cl.solver.loop_residual(q)
     gaps, start = [], 0
