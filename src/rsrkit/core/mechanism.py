@@ -404,7 +404,8 @@ class Mechanism:
         lambda cl: (cl.joint_limits.q, cl.joint_limits.lower, cl.joint_limits.upper)
     )
     """(idx_q, lower, upper) of the one-dof joints whose URDF gives a finite range that
-    limits the pose (not the full turns: [`rsrkit.core.model.limits`][])."""
+    limits the pose (not the full turns), and of the balls with a cone (the row of the
+    quaternion's w, [cos(theta / 2), 1]): [`rsrkit.core.model.limits`][]."""
 
     def wrap_velocity(self, dv: np.ndarray) -> np.ndarray:
         """A tangent-space difference with full-turn revolutes' entries in (-pi, pi]."""
@@ -415,7 +416,8 @@ class Mechanism:
         return limits.wrap(self.closed_loop, q)
 
     def within_limits(self, q: np.ndarray, slack: float = LIMIT_SLACK) -> bool:
-        """Every one-dof joint within its URDF range (up to ``slack``) at q."""
+        """Every one-dof joint within its URDF range, and every ball with a cone within
+        it, up to ``slack`` [rad or m], at q."""
         return limits.within_limits(self.closed_loop, q, slack)
 
     def limit_violation(self, q: np.ndarray) -> str:

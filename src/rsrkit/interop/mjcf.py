@@ -71,6 +71,7 @@ from .._validate import listed
 from ..core.io.folder import FolderNotReplaceable
 from ..core.io.resources import is_mesh, resources_of
 from ..core.mechanism import Mechanism
+from ..core.model.limits import ball_cone
 from ..errors import ModelFormatError, ParameterError
 from ..rsr.layout import stack_names
 from ..rsr.parameters import StackDesign
@@ -609,6 +610,15 @@ def export_mjcf(
             + ", ".join(Path(p).name for p in plan.skipped[:5])
             + (", ..." if len(plan.skipped) > 5 else "")
         )
+    for jm in maps:
+        if limits and jm.kind == "ball" and _ball_range(model, jm) is None:
+            cone = ball_cone(model, model.joints[jm.joint])
+            if cone is not None:
+                notes.append(
+                    f"ball joint {jm.name}'s cone of {cone:.6g} rad not written: MuJoCo "
+                    "would measure it from the ball's rotation at home, where its body is "
+                    "written, not from its zero"
+                )
     if not limits and len(mech.joint_limits[0]):
         notes.append(
             "joint limits not written (the mechanism does not respect them: it was loaded "
@@ -648,9 +658,13 @@ def _joint(body, model, jm: JointMap, frame, q_ref, damping, motor_dofs, setting
                     damping=_fmt(damping[dofs[k]]),
                 )
         ball_damping = float(np.mean([damping[v] for v in dofs[-3:]]))
-        ET.SubElement(
+        element = ET.SubElement(
             body, "joint", name=jm.mjcf_names[-1], type="ball", damping=_fmt(ball_damping)
         )
+        cone = _ball_range(model, jm) if limits and jm.kind == "ball" else None
+        if cone is not None:
+            element.set("range", _num([0.0, cone]))
+            element.set("limited", "true")
         return
     element = ET.SubElement(
         body,
@@ -672,6 +686,16 @@ def _joint(body, model, jm: JointMap, frame, q_ref, damping, motor_dofs, setting
     element.set("damping", _fmt(damping[dofs[0]]))
     if motor_dofs.get(dofs[0], 0.0) > 0.0:
         element.set("armature", _fmt(motor_dofs[dofs[0]]))
+
+
+def _ball_range(model: pin.Model, jm: JointMap) -> float | None:
+    """The cone [rad] of ball ``jm`` as MuJoCo's range can say it, or None: MuJoCo measures
+    a ball's angle from its body's frame, written at the ball's home rotation, so only a
+    home at the ball's zero rotation keeps the cone's meaning."""
+    cone = ball_cone(model, model.joints[jm.joint])
+    if cone is None or not np.array_equal(jm.home.rotation, np.eye(3)):
+        return None
+    return cone
 
 
 def _own_damping(model: pin.Model, jm: JointMap) -> np.ndarray:

@@ -29,6 +29,10 @@ inactive one, is refused: Pinocchio would drop the first and enforce the second)
   ``joint1`` of a joint equality leads it: ``joint2 = (joint1 - c0) / c1``); an actuator
   on a tendon, site or body is refused (rsrkit's motors are joints).
 
+Joint limits are MuJoCo's ([`_mujoco_limits`][]), and a limited ``ball``'s range, a cone
+on its rotation angle that Pinocchio drops, is kept in the model's limits and checked
+with the other joint limits ([`rsrkit.core.model.limits`][]).
+
 The home search starts where MuJoCo places the model: its ``home`` keyframe, else its
 qpos0 (every hinge and slide at its ``ref``) ([`_mujoco_home`][]), not at Pinocchio's
 neutral configuration.
@@ -70,6 +74,7 @@ from ...errors import ModelFormatError
 from ...limits import MAX_MODEL_MESH_BYTES, MAX_NV, MAX_URDF_BYTES
 from ..loops import JointCoupling, LoopClosure, make_loop_closures
 from ..mechanism import DEFAULT_TOLERANCE, Mechanism
+from ..model.limits import set_ball_cone
 from .composite import split_composites
 from .loader import assemble, motor_actuation
 from .mjcf_tree import (
@@ -430,12 +435,21 @@ def _mujoco_limits(root: etree._Element, model: pin.Model, joints: _Matched, whe
     is MuJoCo's qpos, which the range bounds: Menagerie Cassie's knees were 0.785 rad
     off). MuJoCo's rule: ``limited`` true, or ``auto`` (the default) with a ``range``
     given, bounds the joint by the range (a hinge's in the compiler's angle unit);
-    otherwise it is unbounded."""
+    otherwise it is unbounded.
+
+    A bounded ``ball`` joint's range ``"0 theta"`` is a cone, which Pinocchio 4.1 drops
+    (its quaternion keeps the limits +-1.01 whatever the range): MuJoCo limits the angle
+    of the ball's rotation to theta (in the compiler's angle unit), and so does rsrkit,
+    through the model's limits ([`set_ball_cone`][rsrkit.core.model.limits.set_ball_cone],
+    checked where every joint limit is: [`rsrkit.core.model.limits`][]). A first number
+    other than 0 is refused (MuJoCo refuses it), as is a negative theta (no rotation
+    would be within); a theta of pi or more limits nothing."""
     degrees = _degrees(root)
     ranges, limited = class_values(root, "range"), class_values(root, "limited")
     lower, upper = model.lowerPositionLimit.copy(), model.upperPositionLimit.copy()
+    cones: list[tuple[int, float]] = []
     for joint, j in joints:
-        if joint.kind not in ("hinge", "slide"):
+        if joint.kind not in ("hinge", "slide", "ball"):
             continue
         q = model.joints[j].idx_q
         flag = (joint.value("limited", limited) or "auto").strip().lower()
@@ -447,12 +461,36 @@ def _mujoco_limits(root: etree._Element, model: pin.Model, joints: _Matched, whe
             raise ModelFormatError(
                 f"{where}: joint {joint.name!r}: range {text!r} is not two numbers"
             ) from None
+        if joint.kind == "ball":
+            if len(values) == 2:
+                cones.append((j, _ball_cone(joint.name, values, degrees, where)))
+            continue
         if len(values) == 2:
             scale = math.pi / 180.0 if degrees and joint.kind == "hinge" else 1.0
             lower[q], upper[q] = values[0] * scale, values[1] * scale
         else:
             lower[q], upper[q] = -math.inf, math.inf
     model.lowerPositionLimit, model.upperPositionLimit = lower, upper
+    for j, angle in cones:
+        if angle < math.pi:  # a cone of pi or more holds every rotation
+            set_ball_cone(model, j, angle)
+
+
+def _ball_cone(name: str, values: Sequence[float], degrees: bool, where: str) -> float:
+    """The cone angle [rad] of a bounded ball joint's ``range`` (``values``, two numbers),
+    as MuJoCo reads it: ``"0 theta"``, theta in the compiler's angle unit."""
+    if values[0] != 0.0:
+        raise ModelFormatError(
+            f"{where}: ball joint {name!r} has range {values[0]:g} {values[1]:g}; a ball's "
+            "range is '0 theta' (MuJoCo refuses another first number)"
+        )
+    angle = math.radians(values[1]) if degrees else values[1]
+    if angle < 0.0:
+        raise ModelFormatError(
+            f"{where}: ball joint {name!r} has range 0 {values[1]:g}: a negative cone angle, "
+            "outside which every rotation lies"
+        )
+    return angle
 
 
 def _mujoco_dof_dynamics(root: etree._Element, model: pin.Model, joints: _Matched) -> None:

@@ -63,6 +63,7 @@ import pinocchio as pin
 from ..._canonical import canonical_urdf
 from ...errors import ModelFormatError
 from ..mechanism import Mechanism
+from ..model.limits import ball_cone
 from .composite import Step, composite_chain
 from .sidecar import JointValue, LoopSidecar
 from .urdf_elements import num, vec, write_inertial, write_origin
@@ -309,6 +310,12 @@ class _Writer:
             ET.SubElement(element, "axis", xyz=vec(axis))
         if kind == "spherical":  # a placeholder the sidecar replaces
             self.replaced.append(name)
+            cone = ball_cone(model, jmodel) if jmodel.idx_q == iq else None
+            if cone is not None:  # neither URDF nor the sidecar has a ball's cone
+                self.notes.append(
+                    f"ball joint {name}'s cone of {cone:.6g} rad (the largest angle of its "
+                    "rotation) left out: the written folder does not limit it"
+                )
             pi = num(math.pi)
             ET.SubElement(element, "limit", lower=f"-{pi}", upper=pi, effort="0", velocity="0")
             return

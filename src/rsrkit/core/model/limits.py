@@ -8,13 +8,23 @@ is never refused for its representative); it only chooses the representative
 [lower, lower + 2 pi), one above down into [upper - 2 pi, upper). So a returned angle lies
 within [lower - gap, upper + gap], gap = 2 pi - span (0 for a span of 2 pi or more, at
 most the tolerance for a CAD-rounded +-3.14159). The native engine applies the same rule
-(fk_engine.hpp's wrap)."""
+(fk_engine.hpp's wrap).
+
+A ball joint (Pinocchio's spherical joint) may carry a cone: the largest rotation angle of
+its quaternion (MuJoCo's ``range="0 theta"`` of a limited ``ball``), held in the model's
+position limits by the one convention of [`set_ball_cone`][] and read back by
+[`ball_cone`][]. Its row in [`JointLimits`][] is the quaternion's w coordinate
+[cos(theta / 2), 1]; the Python checks ([`within_limits`][], [`worst_limit`][]) compare the
+ball's angle 2 atan2(|(x, y, z)|, |w|) (MuJoCo's) with theta, up to the slack [rad]. The
+native engine checks that row as a box (w >= cos(theta / 2) - slack): the same test for a
+quaternion with w >= 0, stricter for one with w < 0 (the same rotation as -q), which it
+then counts as outside and, where limits are respected, hands back to the Python path."""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -29,10 +39,13 @@ if TYPE_CHECKING:
 __all__ = [
     "FullTurns",
     "JointLimits",
+    "ball_angle",
+    "ball_cone",
     "full_turns",
     "joint_limits",
     "limit_violation",
     "reduced",
+    "set_ball_cone",
     "spans_full_turn",
     "within_limits",
     "worst_limit",
@@ -44,16 +57,21 @@ __all__ = [
 @dataclass(frozen=True)
 class JointLimits:
     """The one-dof joints whose URDF gives a finite range that limits the pose (every
-    one but the full turns, whose range only chooses a representative).
+    one but the full turns, whose range only chooses a representative), and the ball
+    joints with a cone ([`ball_cone`][]).
 
     Attributes:
-        q: their q indices (int array).
-        lower, upper: their ranges [rad or m].
+        q: their q indices (int array): a ball's is its quaternion's w coordinate.
+        lower, upper: their ranges [rad or m]; a ball's: [cos(theta / 2), 1].
+        cone_rows: the rows of q that are balls' cones (int array).
+        cone_angle: each one's largest rotation angle theta [rad].
     """
 
     q: np.ndarray
     lower: np.ndarray
     upper: np.ndarray
+    cone_rows: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    cone_angle: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
 
 @dataclass(frozen=True)
@@ -83,9 +101,58 @@ def spans_full_turn(lower: float, upper: float) -> bool:
     )
 
 
+def _spherical(joint) -> bool:
+    return joint.nq == 4 and joint.nv == 3 and "Spherical" in joint.shortname()
+
+
+def set_ball_cone(model: pin.Model, joint_id: int, angle: float) -> None:
+    """Hold in ``model``'s position limits that ball joint ``joint_id`` rotates by at most
+    ``angle`` [rad, 0 <= angle < pi]: its quaternion's (x, y, z, w) limits become the box
+    of the quaternions with w >= 0 within the cone, [-s, s]^3 x [c, 1] (s = sin(angle / 2),
+    c = cos(angle / 2)), which [`ball_cone`][] reads back. Pinocchio itself does not use a
+    spherical joint's limits (its random configurations ignore them)."""
+    joint = model.joints[joint_id]
+    if not _spherical(joint):
+        raise ValueError(f"joint {model.names[joint_id]!r} is a {joint.shortname()}, not a ball")
+    if not 0.0 <= angle < math.pi:
+        raise ValueError(f"a ball's cone angle must lie in [0, pi), got {angle!r}")
+    s, c = math.sin(0.5 * angle), math.cos(0.5 * angle)
+    lower, upper = model.lowerPositionLimit.copy(), model.upperPositionLimit.copy()
+    i = joint.idx_q
+    lower[i : i + 4] = (-s, -s, -s, c)
+    upper[i : i + 4] = (s, s, s, 1.0)
+    model.lowerPositionLimit, model.upperPositionLimit = lower, upper
+
+
+def ball_cone(model: pin.Model, joint) -> float | None:
+    """The cone angle [rad] of ball joint ``joint`` (a joint model of ``model``) that
+    [`set_ball_cone`][] wrote in its limits, or None (not a ball, or Pinocchio's own
+    limits: no cone)."""
+    if not _spherical(joint):
+        return None
+    i = joint.idx_q
+    lo = model.lowerPositionLimit[i : i + 4]
+    hi = model.upperPositionLimit[i : i + 4]
+    s, c = float(hi[0]), float(lo[3])
+    if not (0.0 <= s < 1.0 and 0.0 < c <= 1.0 and hi[3] == 1.0):
+        return None
+    if not (hi[1] == hi[2] == s and lo[0] == lo[1] == lo[2] == -s):
+        return None
+    return 2.0 * math.atan2(s, c)
+
+
+def ball_angle(q: np.ndarray, w_index: int) -> float:
+    """The rotation angle [rad, in [0, pi]] of the ball whose quaternion's w coordinate is
+    ``q[w_index]`` (Pinocchio's order x, y, z, w): 2 atan2(|(x, y, z)|, |w|), MuJoCo's
+    angle of a ball (q and -q are the same rotation)."""
+    xyz = q[w_index - 3 : w_index]
+    return 2.0 * math.atan2(math.sqrt(float(xyz @ xyz)), abs(float(q[w_index])))
+
+
 def joint_limits(model: pin.Model, turns: FullTurns | None = None) -> JointLimits:
-    """The finite ranges of ``model``'s one-dof joints, but those of ``turns``."""
-    idx, lo, hi = [], [], []
+    """The finite ranges of ``model``'s one-dof joints, but those of ``turns``, and the
+    cones of its ball joints ([`ball_cone`][])."""
+    idx, lo, hi, rows, angles = [], [], [], [], []
     skip = set() if turns is None else {int(i) for i in turns.q}
     for joint in model.joints[1:]:
         if joint.nq == 1 and joint.idx_q not in skip:
@@ -95,7 +162,19 @@ def joint_limits(model: pin.Model, turns: FullTurns | None = None) -> JointLimit
                 idx.append(joint.idx_q)
                 lo.append(a)
                 hi.append(b)
-    return JointLimits(np.array(idx, dtype=int), np.array(lo), np.array(hi))
+        elif (angle := ball_cone(model, joint)) is not None:
+            rows.append(len(idx))
+            angles.append(angle)
+            idx.append(joint.idx_q + 3)
+            lo.append(math.cos(0.5 * angle))
+            hi.append(1.0)
+    return JointLimits(
+        np.array(idx, dtype=int),
+        np.array(lo),
+        np.array(hi),
+        np.array(rows, dtype=int),
+        np.array(angles),
+    )
 
 
 def full_turns(
@@ -161,19 +240,39 @@ def wrap(cl: ClosedLoopModel, q: np.ndarray) -> np.ndarray:
     return out
 
 
-def within_limits(cl: ClosedLoopModel, q: np.ndarray, slack: float = LIMIT_TOLERANCE) -> bool:
-    """Every one-dof joint within its URDF range (up to ``slack``) at q."""
-    limits = cl.joint_limits
+def _excess(limits: JointLimits, q: np.ndarray) -> np.ndarray:
+    """How far each row of ``limits`` lies outside its range at q [rad or m] (<= 0 within;
+    NaN for a NaN value): a ball's cone row, by how far its angle exceeds the cone's."""
     values = q[limits.q]
-    return bool((values >= limits.lower - slack).all() and (values <= limits.upper + slack).all())
+    excess = np.maximum(limits.lower - values, values - limits.upper)
+    for row, angle in zip(limits.cone_rows, limits.cone_angle, strict=True):
+        excess[row] = ball_angle(q, int(limits.q[row])) - angle
+    return excess
+
+
+def within_limits(cl: ClosedLoopModel, q: np.ndarray, slack: float = LIMIT_TOLERANCE) -> bool:
+    """Every one-dof joint within its URDF range, and every ball with a cone within it
+    (its angle at most the cone's), up to ``slack`` [rad or m], at q."""
+    limits = cl.joint_limits
+    if limits.cone_rows.size == 0:
+        values = q[limits.q]
+        return bool(
+            (values >= limits.lower - slack).all() and (values <= limits.upper + slack).all()
+        )
+    return bool((_excess(limits, q) <= slack).all())
 
 
 def limit_violation(cl: ClosedLoopModel, q: np.ndarray) -> str:
     """The joint furthest outside its limits at q, as text ('' when none is)."""
-    worst = worst_limit(cl, q)
+    worst = _worst(cl, q)
     if worst is None:
         return ""
-    joint, value, lo, hi = worst
+    (joint, value, lo, hi), cone = worst
+    if cone:
+        return (
+            f"ball joint {joint} is rotated by {value:.6g} rad, outside its cone of "
+            f"{hi:.6g} rad by {value - hi:.3g} (tolerance {LIMIT_TOLERANCE:g})"
+        )
     excess = max(lo - value, value - hi)
     return (
         f"joint {joint} = {value:.6g} is outside its limits [{lo:.6g}, {hi:.6g}] by "
@@ -182,22 +281,34 @@ def limit_violation(cl: ClosedLoopModel, q: np.ndarray) -> str:
 
 
 def worst_limit(cl: ClosedLoopModel, q: np.ndarray) -> tuple[str, float, float, float] | None:
-    """(joint, value, lower, upper) of the one-dof joint furthest outside its limits at
-    q beyond [`rsrkit.limits.LIMIT_TOLERANCE`][] [rad or m], or None when every joint
-    is within."""
+    """(joint, value, lower, upper) of the joint furthest outside its limits at q beyond
+    [`rsrkit.limits.LIMIT_TOLERANCE`][] [rad or m], or None when every joint is within:
+    for a ball outside its cone, (joint, its angle, 0, the cone's angle) [rad]."""
+    worst = _worst(cl, q)
+    return None if worst is None else worst[0]
+
+
+def _worst(
+    cl: ClosedLoopModel, q: np.ndarray
+) -> tuple[tuple[str, float, float, float], bool] | None:
+    """[`worst_limit`][]'s answer and whether it is a ball's cone."""
     limits = cl.joint_limits
-    idx, lo, hi = limits.q, limits.lower, limits.upper
+    idx = limits.q
     if idx.size == 0:
         return None
-    values = q[idx]
-    excess = np.maximum(lo - values, values - hi)
+    excess = _excess(limits, q)
     k = int(np.argmax(excess))
     if not excess[k] > LIMIT_TOLERANCE:
         return None
     model = cl.model
+    cone = limits.cone_rows.size > 0 and k in limits.cone_rows
+    width, start = (4, idx[k] - 3) if cone else (1, idx[k])
     joint = next(
         n
         for j, n in zip(model.joints[1:], list(model.names)[1:], strict=True)
-        if j.idx_q == idx[k] and j.nq == 1
+        if j.idx_q == start and j.nq == width
     )
-    return joint, float(values[k]), float(lo[k]), float(hi[k])
+    if cone:
+        angle = float(limits.cone_angle[int(np.flatnonzero(limits.cone_rows == k)[0])])
+        return (joint, ball_angle(q, int(idx[k])), 0.0, angle), True
+    return (joint, float(q[idx[k]]), float(limits.lower[k]), float(limits.upper[k])), False
