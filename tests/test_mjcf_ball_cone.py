@@ -206,7 +206,11 @@ def test_the_writers_keep_the_cone_or_say_they_drop_it(tmp_path):
     folder = tmp_path / "turned"
     folder.mkdir()
     mech = rsrkit.load(_write(folder, turned))
-    assert abs(mech.motor_values(mech.q0)[0]) > 0.1  # the ball turned at home
+    # home is the file's keyframe, the ball's rotation included (it was read for the
+    # hinge only, and the search closed the weld halfway, at 0.15 rad)
+    assert mech.motor_values(mech.q0) == pytest.approx([0.3], abs=1e-12)
+    key = mujoco.MjModel.from_xml_path(str(folder / "robot.xml")).key_qpos[0]
+    np.testing.assert_allclose(mech.q0[[4, 1, 2, 3]], key[1:5], atol=1e-12)  # w x y z
     export = export_mjcf(mech, meshes="none")
     assert _mujoco_cones(mujoco.MjModel.from_xml_string(export.xml)) == {"ball": None}
     assert [n for n in export.notes if "cone" in n] == [

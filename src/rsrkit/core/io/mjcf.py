@@ -88,6 +88,7 @@ from .mjcf_tree import (
     with_classes,
 )
 from .resources import ResourceRoots
+from .sidecar import JointValue
 from .xml_input import read_xml_file
 
 __all__ = ["composite_parts", "load_mjcf"]
@@ -390,16 +391,19 @@ def _check_geoms(root: etree._Element, where: str) -> None:
 _Matched = Sequence[tuple[MjcfJoint, int]]
 
 
-def _mujoco_home(root: etree._Element, joints: _Matched, where: str) -> dict[str, float]:
+def _mujoco_home(root: etree._Element, joints: _Matched, where: str) -> dict[str, JointValue]:
     """Where the home search starts, as MuJoCo places the model: the ``home`` keyframe's
     qpos (a file exported by rsrkit has one), else MuJoCo's qpos0 ([`_refs`][]), by
-    joint name, for the hinges and slides (``joints``, every joint of the file, named or
-    not). Pinocchio's neutral configuration puts every joint at 0 instead, which for a
-    file written at a closed pose with ``ref`` is another configuration, and the search
-    could close in another assembly mode (rsrkit's own double-layer export did)."""
+    joint name, for the hinges, slides and balls (``joints``, every joint of the file,
+    named or not; a free joint starts at its body's placement: Pinocchio's coordinates
+    are relative to it, MuJoCo's in the world). Pinocchio's neutral configuration puts
+    every joint at 0 instead, which for a file written at a closed pose with ``ref`` is
+    another configuration, and the search could close in another assembly mode (rsrkit's
+    own double-layer export did; a ball's keyframe rotation, ignored, let the search
+    close a welded ball and hinge halfway between them)."""
     key = next((k for k in root.iterfind("keyframe/key") if k.get("name") == "home"), None)
     if key is None or key.get("qpos") is None:
-        return _refs(root, joints, where)
+        return dict(_refs(root, joints, where))
     try:
         qpos = [float(v) for v in key.get("qpos", "").split()]
     except ValueError:
@@ -410,11 +414,16 @@ def _mujoco_home(root: etree._Element, joints: _Matched, where: str) -> dict[str
             f"{element_source(key, where)}: <key name='home'> has {len(qpos)} qpos values; "
             f"the model's joints have {coordinates} coordinates"
         )
-    values: dict[str, float] = {}
+    values: dict[str, JointValue] = {}
     at = 0
     for joint, _ in joints:
         if joint.nq == 1:
             values[joint.name] = qpos[at]
+        elif joint.kind == "ball":  # MuJoCo's w x y z, relative to the body as Pinocchio's
+            w, x, y, z = qpos[at : at + 4]
+            norm = math.sqrt(w * w + x * x + y * y + z * z)  # MuJoCo normalises it too
+            if norm > 0.0:
+                values[joint.name] = (x / norm, y / norm, z / norm, w / norm)
         at += joint.nq
     return values
 
