@@ -217,3 +217,32 @@ def test_the_writers_keep_the_cone_or_say_they_drop_it(tmp_path):
         "ball joint ball's cone of 0.523599 rad not written: MuJoCo would measure it from "
         "the ball's rotation at home, where its body is written, not from its zero"
     ]
+
+
+def test_menagerie_cassies_home_is_its_keyframe():
+    """Menagerie Cassie's home keyframe, its achilles-rod balls' rotations included, is
+    where the home search starts: every joint of the closed home lies within 0.03 rad of
+    the keyframe, which MuJoCo's own equalities leave 1.5e-3 open (the balls started at
+    the identity instead, and the home closed 0.21 rad from the keyframe's rods, 0.15
+    from its heel springs)."""
+    import pinocchio as pin
+
+    path = MJCF_DIR / "menagerie_agility_cassie" / "cassie.xml"
+    mj = mujoco.MjModel.from_xml_path(str(path))
+    key = mj.key_qpos[0]
+    mech = rsrkit.load(path)
+    model, q = mech.closed_loop.model, mech.q0
+    off = {}
+    for j in range(1, model.njoints):
+        name = model.names[j]
+        k = mujoco.mj_name2id(mj, mujoco.mjtObj.mjOBJ_JOINT, name)
+        at, joint = int(mj.jnt_qposadr[k]), model.joints[j]
+        if joint.nq == 1:
+            off[name] = abs(float(q[joint.idx_q]) - float(key[at]))
+        elif joint.nq == 4:  # Pinocchio's x y z w, MuJoCo's w x y z
+            x, y, z, w = q[joint.idx_q : joint.idx_q + 4]
+            ours = pin.Quaternion(w, x, y, z).toRotationMatrix()
+            theirs = pin.Quaternion(*key[at : at + 4]).normalized().toRotationMatrix()
+            off[name] = float(np.linalg.norm(pin.log3(ours.T @ theirs)))
+    assert {"left-achilles-rod", "right-achilles-rod", "left-heel-spring"} <= set(off)
+    assert max(off.values()) < 0.03, sorted(off.items(), key=lambda kv: -kv[1])[:3]
