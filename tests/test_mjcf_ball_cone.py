@@ -8,6 +8,10 @@ configuration MuJoCo holds outside the limit (ball angle 0.6 rad, cone 0.5236 ra
 ``within_limits``. The reference is MuJoCo's compiled model (``jnt_range``,
 ``jnt_limited``) and, at a configuration, the ball's angle 2 acos(|w|) of its qpos
 quaternion and the limit rows MuJoCo instantiates there (``MjData.nl``).
+
+The quaternion joints' other loss: the home keyframe's ball and free-joint values, which
+the home search ignored (it read hinges and slides), are where it starts now, checked
+against MuJoCo's placements at the keyframe.
 """
 
 from __future__ import annotations
@@ -246,3 +250,33 @@ def test_menagerie_cassies_home_is_its_keyframe():
             off[name] = float(np.linalg.norm(pin.log3(ours.T @ theirs)))
     assert {"left-achilles-rod", "right-achilles-rod", "left-heel-spring"} <= set(off)
     assert max(off.values()) < 0.03, sorted(off.items(), key=lambda kv: -kv[1])[:3]
+
+
+@pytest.mark.parametrize(
+    "folder, file, tolerance",
+    [
+        ("menagerie_agility_cassie", "cassie.xml", None),
+        ("menagerie_toddlerbot_2xc", "toddlerbot_2xc.xml", 1e-6),
+    ],
+)
+def test_a_free_base_starts_where_the_keyframe_puts_it(folder, file, tolerance):
+    """A free joint's keyframe pose, which MuJoCo writes in the world: the home's base is
+    MuJoCo's body placement at the keyframe (mj_forward's xpos, xmat), to 1e-12. It was
+    left at Pinocchio's neutral: Cassie's pelvis 1.006 m below it, ToddlerBot's 0.31 m."""
+    import pinocchio as pin
+
+    path = MJCF_DIR / folder / file
+    mj = mujoco.MjModel.from_xml_path(str(path))
+    data = mujoco.MjData(mj)
+    names = [mujoco.mj_id2name(mj, mujoco.mjtObj.mjOBJ_KEY, k) for k in range(mj.nkey)]
+    mujoco.mj_resetDataKeyframe(mj, data, names.index("home"))
+    mujoco.mj_forward(mj, data)
+    free = [k for k in range(mj.njnt) if mj.jnt_type[k] == mujoco.mjtJoint.mjJNT_FREE]
+    body = int(mj.jnt_bodyid[free[0]])
+    mech = rsrkit.load(path) if tolerance is None else rsrkit.load(path, tolerance=tolerance)
+    model = mech.closed_loop.model
+    (base,) = [j for j in range(1, model.njoints) if model.joints[j].nq == 7]
+    placed = model.createData()
+    pin.forwardKinematics(model, placed, mech.q0)
+    np.testing.assert_allclose(placed.oMi[base].translation, data.xpos[body], atol=1e-12)
+    np.testing.assert_allclose(placed.oMi[base].rotation, data.xmat[body].reshape(3, 3), atol=1e-12)

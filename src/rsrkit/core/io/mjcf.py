@@ -178,7 +178,7 @@ def load_mjcf(
         actuation,
         name=name or root.get("model") or path.stem,
         where=where,
-        home=_mujoco_home(root, matched, where),
+        home=_mujoco_home(root, model, matched, where),
         source=path.parent,
         tolerance=tolerance,
         respect_limits=respect_limits,
@@ -391,12 +391,15 @@ def _check_geoms(root: etree._Element, where: str) -> None:
 _Matched = Sequence[tuple[MjcfJoint, int]]
 
 
-def _mujoco_home(root: etree._Element, joints: _Matched, where: str) -> dict[str, JointValue]:
+def _mujoco_home(
+    root: etree._Element, model: pin.Model, joints: _Matched, where: str
+) -> dict[str, JointValue]:
     """Where the home search starts, as MuJoCo places the model: the ``home`` keyframe's
     qpos (a file exported by rsrkit has one), else MuJoCo's qpos0 ([`_refs`][]), by
-    joint name, for the hinges, slides and balls (``joints``, every joint of the file,
-    named or not; a free joint starts at its body's placement: Pinocchio's coordinates
-    are relative to it, MuJoCo's in the world). Pinocchio's neutral configuration puts
+    joint name (``joints``, every joint of the file, named or not, each with its joint in
+    ``model``): a ball's quaternion, which MuJoCo writes w x y z, in Pinocchio's order; a
+    free joint's, which MuJoCo writes in the world, relative to the body's placement, as
+    Pinocchio's are. Pinocchio's neutral configuration puts
     every joint at 0 instead, which for a file written at a closed pose with ``ref`` is
     another configuration, and the search could close in another assembly mode (rsrkit's
     own double-layer export did; a ball's keyframe rotation, ignored, let the search
@@ -416,14 +419,20 @@ def _mujoco_home(root: etree._Element, joints: _Matched, where: str) -> dict[str
         )
     values: dict[str, JointValue] = {}
     at = 0
-    for joint, _ in joints:
+    for joint, j in joints:
         if joint.nq == 1:
             values[joint.name] = qpos[at]
-        elif joint.kind == "ball":  # MuJoCo's w x y z, relative to the body as Pinocchio's
-            w, x, y, z = qpos[at : at + 4]
+        elif joint.kind in ("ball", "free"):
+            pos = qpos[at : at + 3] if joint.kind == "free" else [0.0, 0.0, 0.0]
+            w, x, y, z = qpos[at + joint.nq - 4 : at + joint.nq]
             norm = math.sqrt(w * w + x * x + y * y + z * z)  # MuJoCo normalises it too
             if norm > 0.0:
-                values[joint.name] = (x / norm, y / norm, z / norm, w / norm)
+                rotation = pin.Quaternion(w / norm, x / norm, y / norm, z / norm)
+                pose = pin.SE3(rotation.toRotationMatrix(), np.asarray(pos, dtype=float))
+                if joint.kind == "free":  # MuJoCo's in the world, Pinocchio's from the body
+                    pose = model.jointPlacements[j].actInv(pose)
+                coordinates = pin.SE3ToXYZQUAT(pose)
+                values[joint.name] = tuple(float(v) for v in coordinates[-joint.nq :])
         at += joint.nq
     return values
 
