@@ -280,3 +280,23 @@ def test_a_free_base_starts_where_the_keyframe_puts_it(folder, file, tolerance):
     pin.forwardKinematics(model, placed, mech.q0)
     np.testing.assert_allclose(placed.oMi[base].translation, data.xpos[body], atol=1e-12)
     np.testing.assert_allclose(placed.oMi[base].rotation, data.xmat[body].reshape(3, 3), atol=1e-12)
+
+
+@pytest.mark.parametrize("kind", ["hinge", "slide"])
+def test_a_limited_joint_without_a_range_is_refused_as_mujoco_refuses_it(tmp_path, kind):
+    """``limited="true"`` with no range: MuJoCo refuses a hinge or slide (its range
+    defaults to 0 0); rsrkit left the joint unbounded, and now refuses it in one line
+    naming it. A ball gets the cone 0 (held still), as MuJoCo compiles it."""
+    text = _chain(f'<joint name="b" type="{kind}" limited="true"/>')
+    path = _write(tmp_path, text)
+    with pytest.raises(ValueError, match="range"):
+        mujoco.MjModel.from_xml_path(str(path))
+    with pytest.raises(ModelFormatError, match=r"joint 'b' is limited but has no range"):
+        rsrkit.load(path)
+
+
+def test_a_limited_ball_without_a_range_is_held_still_as_in_mujoco(tmp_path):
+    path = _write(tmp_path, _chain('<joint name="b" type="ball" limited="true"/>'))
+    mj = mujoco.MjModel.from_xml_path(str(path))
+    assert _mujoco_cones(mj) == {"b": 0.0}
+    assert _rsrkit_cones(rsrkit.load(path)) == _mujoco_cones(mj)

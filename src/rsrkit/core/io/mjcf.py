@@ -473,6 +473,14 @@ def _mujoco_limits(root: etree._Element, model: pin.Model, joints: _Matched, whe
         flag = (joint.value("limited", limited) or "auto").strip().lower()
         text = joint.value("range", ranges)
         bounded = flag == "true" or (flag == "auto" and text is not None)
+        if flag == "true" and text is None and joint.kind == "ball":
+            cones.append((j, 0.0))  # MuJoCo's range defaults to 0 0: a ball held still
+            continue
+        if flag == "true" and text is None:  # MuJoCo's range then defaults to 0 0
+            raise ModelFormatError(
+                f"{where}: joint {joint.name!r} is limited but has no range (MuJoCo refuses "
+                "it: range[0] should be smaller than range[1]); give its range"
+            )
         try:
             values = [float(v) for v in text.split()] if bounded and text is not None else []
         except ValueError:
