@@ -103,3 +103,19 @@ def test_redundant_loop_rows_get_the_least_weighted_norm(name):
     assert norm == pytest.approx(least, rel=1e-9)
     np.testing.assert_allclose(forces.torque, tau, rtol=0, atol=1e-9 * least)
     np.testing.assert_allclose(ours / w, lam / w, rtol=0, atol=1e-9 * least)
+
+
+def test_the_report_gives_a_6d_loops_moment_in_n_m():
+    """``rsrkit torques``' text: the largest loop force [N] (a loop's first three rows)
+    and, for 6d loops, the largest moment [N m] (their last three), each at its loop."""
+    from rsrkit.reports import torques_report
+
+    mech = rsrkit.load(str(ROBOTS / "battobot_6d"))
+    state = _motion(mech, 5)
+    forces = inverse_dynamics(mech, state.q, state.v, state.a, idle="free")
+    six = [k for k, c in enumerate(mech.closures) if c.type == "6d"]
+    assert six
+    moments = {k: float(np.linalg.norm(forces.loop_forces[k][3:6])) for k in six}
+    k = max(moments, key=moments.__getitem__)
+    text = torques_report(mech, [mech.motor_values(state.q)], [forces], moving=True)
+    assert f"largest moment {moments[k]:.4e} N m at {mech.closures[k].name}" in text

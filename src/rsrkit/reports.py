@@ -254,10 +254,21 @@ def torques_report(
         for name, value, at, tau, unit in zip(names, m, position, f.torque, effort, strict=True):
             lines.append(f"    {name:<{width}}  {value:+.6f} {at:<3}  " + unit.format(tau))
         loads = [float(np.linalg.norm(v[:3])) for v in f.loop_forces]
+        # a 6d loop transmits a wrench: its last three rows are a moment [N m]
+        moments = [
+            (float(np.linalg.norm(v[3:6])), k)
+            for k, (v, c) in enumerate(zip(f.loop_forces, mech.closures, strict=True))
+            if c.type == "6d"
+        ]
         if loads:
             k_max = int(np.argmax(loads))
+            moment = ""
+            if moments:
+                m_max, k_m = max(moments)
+                moment = f", largest moment {m_max:.4e} N m at {mech.closures[k_m].name}"
             lines.append(
                 f"    loops: largest force {loads[k_max]:.4e} N at {mech.closures[k_max].name}"
+                + moment
                 + (
                     f" ({f.indeterminate} indeterminate combination(s), minimum norm)"
                     if f.indeterminate
