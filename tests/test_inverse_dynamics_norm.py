@@ -9,8 +9,9 @@ The reference is scipy's: the minimum-norm least-squares solution of
 the loops' Jacobian, the weights w written out here (1/scale on a loop's force rows, its
 first three, 1 on a 6d loop's moment rows and on coupling rows); idle accelerations, with
 ``idle="free"``, are unique and solved first. Where the motors themselves are redundant
-(pybullet_minitaur, whose legs are planar only to 9e-5 rad) the solution minimises the
-unknowns as weighted by their columns' norms, a different norm: not checked here (open).
+(pybullet_minitaur, whose legs are planar only to 9e-5 rad) the torques are the least of
+every balancing solution, then the loop forces the least with them, checked against
+scipy's null space of the full system.
 """
 
 from __future__ import annotations
@@ -119,3 +120,44 @@ def test_the_report_gives_a_6d_loops_moment_in_n_m():
     k = max(moments, key=moments.__getitem__)
     text = torques_report(mech, [mech.motor_values(state.q)], [forces], moving=True)
     assert f"largest moment {moments[k]:.4e} N m at {mech.closures[k].name}" in text
+
+
+#: Loads on pybullet_minitaur at home: none, and a point mass on a lower leg, off its plane.
+LOADS = [None, Payload("lower_leg_front_leftL_link", 2.0, (0.05, 0.03, -0.02))]
+
+
+@pytest.mark.parametrize("payload", LOADS)
+def test_redundant_motors_get_the_least_torques_then_the_least_loop_forces(payload):
+    """pybullet_minitaur at home: its legs are planar only to 9e-5 rad, so each leg's
+    out-of-plane loop row also loads its two motors, whose torques are then not unique.
+    rsrkit returns the least |tau| of every balancing solution, then the least
+    |lambda / w| with that tau: scipy's, from the full system's null space, to 1e-9 (the
+    least |(tau, lambda / w)| together put 32.1 and 31.6 N m on the loaded leg's motors,
+    and the column-weighted norm 0.60 and 0.026, where 0.2868 and -0.2868 balance it)."""
+    mech = rsrkit.load(str(ROBOTS / "pybullet_minitaur"))
+    state = _motion(mech, -1)
+    loads = () if payload is None else (payload,)
+    forces = inverse_dynamics(mech, state.q, state.v, state.a, payloads=loads)
+    assert not forces.torque_unique and forces.indeterminate == 4 and forces.balanced
+    cl = mech.closed_loop
+    model = pin.Model(cl.model)
+    if payload is not None:  # a point mass on the frame's joint
+        frame = model.frames[model.getFrameId(payload.frame)]
+        lever = frame.placement.act(np.asarray(payload.offset))
+        model.inertias[frame.parentJoint] += pin.Inertia(payload.mass, lever, np.zeros((3, 3)))
+    data = model.createData()
+    b = pin.rnea(model, data, state.q, state.v, state.a)
+    J = cl.solver.constraint_jacobian(state.q)
+    w = _weights(mech)
+    nm = cl.motors.v.size
+    S = np.zeros((nm, cl.nv))
+    S[np.arange(nm), cl.motors.v] = 1.0
+    A = np.hstack([S.T, J.T * w])
+    u0 = sl.lstsq(A, b, cond=1e-12)[0]
+    N = sl.null_space(A, rcond=1e-12)
+    tau = u0[:nm] + N[:nm] @ sl.lstsq(N[:nm], -u0[:nm], cond=1e-12)[0]
+    scaled = sl.lstsq(J.T * w, b - S.T @ tau, cond=1e-12)[0]  # lambda / w
+    size = float(np.abs(b).max())
+    np.testing.assert_allclose(forces.torque, tau, rtol=0, atol=1e-9 * size)
+    ours = np.concatenate([*forces.loop_forces, forces.coupling_forces])
+    np.testing.assert_allclose(ours / w, scaled, rtol=0, atol=1e-9 * max(1.0, np.abs(scaled).max()))

@@ -17,7 +17,11 @@ at its generic rank, [`force_basis`][rsrkit.core.solve.conditioning.force_basis]
 redundant row left as round-off carries none; the norm is that of the unknowns each
 weighted by its column's norm, so that forces and torques weigh alike, not that of the
 plain forces); the motor torques stay unique unless the motors themselves are
-redundant (``torque_unique``). A load the motors and loops cannot balance (gravity on a
+redundant (``torque_unique`` False: loop rows that load the motors alone, as
+pybullet_minitaur's out-of-plane rows, its legs planar only to 9e-5 rad), when the least
+torques |tau| of every balancing solution are returned, and with them the least loop
+forces |lambda / w| ([`_least_torques`][], w the row weights: a force counted as its
+moment at the mechanism's size). A load the motors and loops cannot balance (gravity on a
 freedom no motor drives: a rod spinning about an axis off its centre of mass) leaves a
 residual, ``unbalanced``; above the tolerance it raises [`UnderactuatedError`][] naming
 the loaded joints.
@@ -130,7 +134,8 @@ class ClosedChainForces:
         balanced: unbalanced is within the tolerance.
         torque_unique: the motor torques are determined (no redundant motors).
         indeterminate: number of independent constraint-force combinations left free
-            (redundant loop rows); the minimum-norm forces are returned.
+            (redundant loop rows, or redundant motors); the minimum-norm forces are
+            returned (with redundant motors, the least torques first: module docstring).
         rcond: reciprocal condition of the passive block (0: forward singularity).
         acceleration: (nv,) the acceleration the forces produce: the given one, plus with
             ``idle="free"`` the idle freedoms' own acceleration.
@@ -377,6 +382,8 @@ def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singu
     rank = min(nm + block.rank + N.shape[1], int(np.count_nonzero(s > 0.0)))
     y = Vt[:rank].T @ ((U[:, :rank].T @ b) / s[:rank]) / scale
     rows, k = J.shape[0], Y.shape[1]
+    if not torque_unique:
+        y = _least_torques(y, Vt[rank:].T / scale[:, None], nm, k)
     transmitted = w * (Y @ y[nm : nm + k])  # lambda and mu
     x = np.concatenate([y[:nm], transmitted, y[nm + k :]])  # tau, lambda and mu, alpha
     indeterminate = nm + rows + N.shape[1] - rank  # free force combinations
@@ -432,6 +439,25 @@ def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singu
         acceleration=a + N @ alpha,
         idle_acceleration=alpha.copy(),
     )
+
+
+def _least_torques(y: np.ndarray, Z: np.ndarray, nm: int, k: int) -> np.ndarray:
+    """Of the solutions y + Z c ((tau, z, alpha), Z: the null directions), the one of least
+    |tau| [N m, N], then of least |z| (= |lambda / w|, Y orthonormal) among those: with
+    redundant motors the least effort, not the least norm of tau and z together, which
+    can balance large opposite torques by loop forces (pybullet_minitaur with 2 kg on a
+    lower leg: 32.1 and 31.6 N m where 0.60 and 0.026 do)."""
+    if not Z.size:
+        return y
+    Zt = Z[:nm]
+    c = -np.linalg.lstsq(Zt, y[:nm], rcond=None)[0]
+    _, s, Vt = np.linalg.svd(Zt, full_matrices=True)
+    kept = int(np.count_nonzero(s > 1e-12 * float(s.max(initial=0.0))))
+    P = Vt[kept:].T  # moves of c that keep tau
+    if P.size:
+        Zf = Z[nm : nm + k] @ P
+        c = c - P @ np.linalg.lstsq(Zf, y[nm : nm + k] + Z[nm : nm + k] @ c, rcond=None)[0]
+    return y + Z @ c
 
 
 def _ill_conditioned(
