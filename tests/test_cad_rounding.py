@@ -57,6 +57,11 @@ def four_bar_urdf() -> str:
 
 @pytest.fixture(scope="module")
 def four_bar(tmp_path_factory):
+    return four_bar_folder(tmp_path_factory)
+
+
+def four_bar_folder(tmp_path_factory):
+    """The CAD-rounded four-bar's model folder, written under a fresh temporary folder."""
     folder = tmp_path_factory.mktemp("cad") / "four_bar_cad"
     folder.mkdir()
     (folder / "robot.urdf").write_text(four_bar_urdf())

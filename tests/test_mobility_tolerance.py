@@ -10,7 +10,6 @@ count of a four-bar, and plain numpy SVD counts of the Jacobians."""
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
@@ -28,15 +27,8 @@ from rsrkit.core.analysis.singularity import singularity_measures
 from rsrkit.errors import ParameterError
 from rsrkit.reports import dof_report
 
-from .test_cad_rounding import four_bar_urdf
-
-TODDLERBOT = (
-    Path(__file__).parent
-    / "data"
-    / "robots_mjcf"
-    / "menagerie_toddlerbot_2xc"
-    / "toddlerbot_2xc.xml"
-)
+from .test_cad_rounding import four_bar_folder
+from .test_cad_tolerance import TODDLERBOT
 
 
 def _count(a: np.ndarray, tol: float) -> int:
@@ -152,15 +144,7 @@ def test_toddlerbot_dof_json_carries_the_tolerance(capsys):
 # -- a CAD-rounded four-bar loaded at 1e-4: the tolerance decides its mobility ------------
 @pytest.fixture(scope="module")
 def four_bar(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("cad") / "four_bar_cad"
-    folder.mkdir()
-    (folder / "robot.urdf").write_text(four_bar_urdf())
-    (folder / "robot.yaml").write_text(
-        "closed_loop: [[tip_c, tip_r]]\ntype: [3d]\nname_mot: [crank_joint]\n"
-        "rsrkit:\n  home: {crank_joint: 2.278381, coupler_joint: -3.141593, "
-        "rocker_joint: 3.531353}\n"
-    )
-    return rsrkit.load(folder, tolerance=1e-4)
+    return rsrkit.load(four_bar_folder(tmp_path_factory), tolerance=1e-4)
 
 
 def test_four_bar_twist_system_is_the_reports(four_bar):
