@@ -50,6 +50,7 @@ __all__ = [
     "atomic_output",
     "check_target",
     "folder_lock",
+    "is_temporary",
     "path_problem",
     "remove_stale_temporaries",
     "temporary_prefix",
@@ -67,6 +68,11 @@ _TMP_TAG = ".rsrkit-tmp-"
 
 class OutputError(RsrkitError, OSError):
     """An output file cannot be written (missing folder, no permission, disk full)."""
+
+
+def is_temporary(name: str) -> bool:
+    """Whether the file name ``name`` is one of rsrkit's temporaries (of any process)."""
+    return _TMP_TAG in name
 
 
 def temporary_prefix(path: Path) -> str:

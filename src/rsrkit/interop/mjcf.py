@@ -65,7 +65,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from .._atomic import OutputError, atomic_folder, folder_lock, write_text
+from .._atomic import OutputError, atomic_folder, folder_lock, is_temporary, write_text
 from .._canonical import canonical_xml
 from .._validate import listed
 from ..core.io.folder import FolderNotReplaceable
@@ -611,14 +611,13 @@ def export_mjcf(
             + (", ..." if len(plan.skipped) > 5 else "")
         )
     for jm in maps:
-        if limits and jm.kind == "ball" and _ball_range(model, jm) is None:
-            cone = ball_cone(model, model.joints[jm.joint])
-            if cone is not None:
-                notes.append(
-                    f"ball joint {jm.name}'s cone of {cone:.6g} rad not written: MuJoCo "
-                    "would measure it from the ball's rotation at home, where its body is "
-                    "written, not from its zero"
-                )
+        cone = ball_cone(model, model.joints[jm.joint]) if jm.kind == "ball" else None
+        if limits and cone is not None and not _range_keeps_cone(jm):
+            notes.append(
+                f"ball joint {jm.name}'s cone of {cone:.6g} rad not written: MuJoCo "
+                "would measure it from the ball's rotation at home, where its body is "
+                "written, not from its zero"
+            )
     if not limits and len(mech.joint_limits[0]):
         notes.append(
             "joint limits not written (the mechanism does not respect them: it was loaded "
@@ -661,8 +660,8 @@ def _joint(body, model, jm: JointMap, frame, q_ref, damping, motor_dofs, setting
         element = ET.SubElement(
             body, "joint", name=jm.mjcf_names[-1], type="ball", damping=_fmt(ball_damping)
         )
-        cone = _ball_range(model, jm) if limits and jm.kind == "ball" else None
-        if cone is not None:
+        cone = ball_cone(model, joint) if limits and jm.kind == "ball" else None
+        if cone is not None and _range_keeps_cone(jm):
             element.set("range", _num([0.0, cone]))
             element.set("limited", "true")
         return
@@ -688,14 +687,11 @@ def _joint(body, model, jm: JointMap, frame, q_ref, damping, motor_dofs, setting
         element.set("armature", _fmt(motor_dofs[dofs[0]]))
 
 
-def _ball_range(model: pin.Model, jm: JointMap) -> float | None:
-    """The cone [rad] of ball ``jm`` as MuJoCo's range can say it, or None: MuJoCo measures
-    a ball's angle from its body's frame, written at the ball's home rotation, so only a
-    home at the ball's zero rotation keeps the cone's meaning."""
-    cone = ball_cone(model, model.joints[jm.joint])
-    if cone is None or not np.array_equal(jm.home.rotation, np.eye(3)):
-        return None
-    return cone
+def _range_keeps_cone(jm: JointMap) -> bool:
+    """Whether MuJoCo's range of ball ``jm`` can say its cone: MuJoCo measures a ball's
+    angle from its body's frame, written at the ball's home rotation, so only a home at
+    the ball's zero rotation keeps the cone's meaning."""
+    return bool(np.array_equal(jm.home.rotation, np.eye(3)))
 
 
 def _own_damping(model: pin.Model, jm: JointMap) -> np.ndarray:
@@ -925,9 +921,6 @@ def _between_the_two_writes() -> None:
     failures and kills here)."""
 
 
-_TEMPORARY = ".rsrkit-tmp-"
-
-
 def _not_meshes(folder: Path) -> list[str]:
     """The files under ``folder`` that an export did not write: neither meshes nor an
     interrupted write's temporaries (relative paths, sorted)."""
@@ -936,7 +929,7 @@ def _not_meshes(folder: Path) -> list[str]:
         for path in folder.rglob("*")
         if (path.is_symlink() or not path.is_dir())
         and path.suffix.lower() not in MESH_FORMATS
-        and _TEMPORARY not in path.name
+        and not is_temporary(path.name)
     )
 
 
@@ -964,7 +957,7 @@ def _prune(folder: Path, keep: str | None) -> None:
         if entry.is_dir() and not entry.is_symlink():
             if not _not_meshes(entry):
                 shutil.rmtree(entry, ignore_errors=True)
-        elif entry.suffix.lower() in MESH_FORMATS or _TEMPORARY in entry.name:
+        elif entry.suffix.lower() in MESH_FORMATS or is_temporary(entry.name):
             with contextlib.suppress(OSError):
                 entry.unlink()
     if keep is None:

@@ -431,8 +431,8 @@ def _mujoco_home(
                 pose = pin.SE3(rotation.toRotationMatrix(), np.asarray(pos, dtype=float))
                 if joint.kind == "free":  # MuJoCo's in the world, Pinocchio's from the body
                     pose = model.jointPlacements[j].actInv(pose)
-                coordinates = pin.SE3ToXYZQUAT(pose)
-                values[joint.name] = tuple(float(v) for v in coordinates[-joint.nq :])
+                xyz_quat = pin.SE3ToXYZQUAT(pose)
+                values[joint.name] = tuple(float(v) for v in xyz_quat[-joint.nq :])
         at += joint.nq
     return values
 
