@@ -43,5 +43,17 @@ def double_uncoupled() -> rsrkit.Mechanism:
 
 
 @pytest.fixture(scope="session")
+def talos() -> rsrkit.Mechanism:
+    """Example-robot-data's Talos (frame IK next to joint limits: test_ik_*)."""
+    return rsrkit.load("talos")
+
+
+@pytest.fixture(scope="session")
+def panda() -> rsrkit.Mechanism:
+    """Example-robot-data's Panda (its finger starts at a limit: test_ik_*)."""
+    return rsrkit.load("panda")
+
+
+@pytest.fixture(scope="session")
 def external() -> dict[str, rsrkit.Mechanism]:
     return {name: rsrkit.load(EXTERNAL_DIR / name) for name in EXTERNAL_ROBOTS}

@@ -26,16 +26,6 @@ SPREAD = 0.5
 BOX = 0.1
 
 
-@pytest.fixture(scope="module")
-def talos() -> rsrkit.Mechanism:
-    return rsrkit.load("talos")
-
-
-@pytest.fixture(scope="module")
-def panda() -> rsrkit.Mechanism:
-    return rsrkit.load("panda")
-
-
 def _reachable_targets(mech: rsrkit.Mechanism, frame: str, count: int, seed: int):
     """``count`` placements of ``frame`` at seeded configurations within the limits: home
     moved by up to SPREAD per joint, clipped to the limits (a joint often ends at one, as

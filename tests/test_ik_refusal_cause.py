@@ -23,16 +23,6 @@ from rsrkit.core.solve.reach import frame_reach
 from tests.test_ik_limits import TOL, _reachable_targets
 
 
-@pytest.fixture(scope="module")
-def panda() -> rsrkit.Mechanism:
-    return rsrkit.load("panda")
-
-
-@pytest.fixture(scope="module")
-def talos() -> rsrkit.Mechanism:
-    return rsrkit.load("talos")
-
-
 def _count(message: str, word: str) -> int:
     """The number before the first ``word`` of the message (``8 starts``, ``24 steps``)."""
     words = message.split()
