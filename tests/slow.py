@@ -57,6 +57,7 @@ SLOW_TESTS: dict[str, tuple[str, ...]] = {
     "test_calibration_mjcf.py": (
         "test_an_mjcf_robot_calibrated_is_written_as_a_folder_that_reproduces_the_measurements",
     ),
+    "test_engine_refusals.py": ("test_engine_refusals_are_the_python_ones",),
     "test_example_options.py": ("test_cassie_keeps_its_needs_unless_asked",),
     "test_canonical_json.py": (
         "test_numpys_simd_paths_off_print_the_same_bytes",

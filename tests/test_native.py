@@ -93,8 +93,21 @@ def _python(mech, motors, **options):
 
 
 def _native(mech, motors, q0=None, predict=True, frames=None, mode=None, check=True):
+    """The engine's answer, the type of the error it words from its attempts, or None
+    (handed back to the Python path)."""
     options = FKOptions(q0=q0, frames=frames, mode=mode, check_singularity=check, predict=predict)
-    return native.solve(mech.closed_loop, motors, options)
+    try:
+        return native.solve(mech.closed_loop, motors, options)
+    except rsrkit.RsrkitError as exc:
+        return type(exc)
+
+
+def _same_outcome(mech, fast, slow, where: str) -> None:
+    """The engine's answer or refusal is the Python one (a refusal: the same error)."""
+    if isinstance(fast, type):
+        assert slow is fast, f"{where}: the engine refused ({fast.__name__}), Python: {slow}"
+    else:
+        _same(mech, fast, slow, where)
 
 
 def _same(mech, fast, slow, where: str) -> None:
@@ -164,7 +177,8 @@ def test_the_engine_returns_the_python_answer_on_seeded_sweeps(mechanisms, name)
             if fast is None:
                 continue
             finished += 1
-            _same(mech, fast, _python(mech, motors, **options), f"{name} cold #{k} {options}")
+            slow = _python(mech, motors, **options)
+            _same_outcome(mech, fast, slow, f"{name} cold #{k} {options}")
     # warm along a path (the second-order predictor engaged), from each path's solutions
     rng = np.random.default_rng(11)
     lo, hi = mech.motor_bounds
@@ -180,7 +194,7 @@ def test_the_engine_returns_the_python_answer_on_seeded_sweeps(mechanisms, name)
         total += 1
         if fast is not None:
             finished += 1
-            _same(mech, fast, slow, f"{name} warm step {k}")
+            _same_outcome(mech, fast, slow, f"{name} warm step {k}")
         if isinstance(slow, type):
             break
         previous = slow
@@ -189,16 +203,16 @@ def test_the_engine_returns_the_python_answer_on_seeded_sweeps(mechanisms, name)
 
 @needs_native
 def test_the_engine_hands_back_what_it_cannot_finish_and_the_answer_stays_pythons():
-    """Inputs the Python path refuses or solves by continuation: a refusal is handed back
-    and stays the Python error; a continuation the engine finishes itself (it runs the
+    """Inputs the Python path refuses or solves by continuation: bad input is handed back
+    and stays the Python error, a refusal raises the Python path's error class (worded
+    from the engine's attempts); a continuation the engine finishes itself (it runs the
     continuation in C++) must be the Python answer, else it is handed back too."""
     eq9 = _stack("eq9_double")
     beta = [0.4044598249906142, 1.0143430597395557, 0.23891763521930776]  # needs continuation
     slow = _python(eq9, beta, predict=False)
     fast = _native(eq9, beta, predict=False)
     if fast is not None:
-        _same(eq9, fast, slow, "eq9 continuation input")
-    assert fast is None or not isinstance(slow, type)
+        _same_outcome(eq9, fast, slow, "eq9 continuation input")
     single = rsrkit.load("rsr_single")
     _, hi, _ = single.motor_limits
     # outside the limits, NaN: handed back, and the full call raises the Python error
@@ -209,9 +223,9 @@ def test_the_engine_hands_back_what_it_cannot_finish_and_the_answer_stays_python
     # a forward singularity: refused by both (paper_eq9's knee crossing, beta* = 55.04 deg)
     eq9_single = rsrkit.build(rsrkit.PAPER_EQ9, layers=1)
     star = float(np.arccos(rsrkit.PAPER_EQ9.base_radius / rsrkit.PAPER_EQ9.link_length))
-    assert _native(eq9_single, [star] * 3) is None
-    with pytest.raises(rsrkit.RsrkitError):
-        eq9_single.forward_kinematics([star] * 3)
+    refused = _python(eq9_single, [star] * 3)
+    assert refused is rsrkit.SingularityError
+    assert _native(eq9_single, [star] * 3) is refused
     # mode="any" and frames= are honoured
     motors = _home_motors(single) + 0.1
     fast = _native(single, motors, mode="any", frames=("l1_platform",))

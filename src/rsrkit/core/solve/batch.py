@@ -253,10 +253,10 @@ def _threads(threads: object) -> int:
     return int(threads)
 
 
-#: Engine statuses (fk_engine.hpp's Status) of a row whose whole native solve, its
-#: continuations included, ran into one of forward.py's checks (named as it names them):
-#: an independent batch reports those from the engine's last attempt.
-_REFUSED = {2: "converge", 3: "mode", 4: "limits", 5: "branch", 6: "singular"}
+#: Engine statuses of a row whose whole native solve, its continuations included, ran
+#: into one of forward.py's checks: an independent batch reports those from the engine's
+#: last attempt.
+_REFUSED = native.PROBLEMS
 
 #: Those, and a failed re-check (7): a single call from the same start would repeat it.
 _SOLVE_FAILED = (*_REFUSED, 7)

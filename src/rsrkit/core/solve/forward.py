@@ -217,6 +217,86 @@ def python_forward_kinematics(
     return solution if result is None or not result[1] else _as_result(cl, solution, result)
 
 
+#: How a failed attempt of the engine ended (fk_engine.hpp's AttemptEnd), besides the
+#: direct solve (0): a continuation that could not start at its origin, one that stalled.
+_NO_START, _STALLED = 1, 2
+
+
+def _engine_refusal(
+    cl: ClosedLoopModel, motors: object, options: FKOptions, refusal: tuple, result: tuple | None
+) -> ForwardSolution:
+    """The native engine's refused call (``refusal``: its iterations, the continuations it
+    started and its failed attempts, fk_module.cpp's ``refusal``) raised as the Python path
+    raises it, or returned unconverged: the same arguments checked in the same order, the
+    attempts' checks and iterates as the engine found them, worded by the same
+    ``_failure``, without solving again (a refused sample of a workspace sweep spent most
+    of its time there)."""
+    target = motor_vector(cl, motors)
+    with _singular_solves(cl, target):
+        requested = _requested_mode(cl, options.mode)
+        relative = check_tolerance(cl, options.tol)
+        max_iter = _positive_int(options.max_iter, "max_iter")
+        frames = options.frames
+        names = cl.end_effectors if frames is None else check_frames(cl, frames)
+        q0 = options.q0
+        if q0 is None:
+            start = cl.q0
+        elif isinstance(q0, ForwardSolution):
+            check_solution(cl, q0)
+            start = q0.q
+        else:
+            start = check_configuration(cl, q0, "q0")
+        iterations, paths, attempts = refusal
+        failures = [_engine_attempt(cl, *attempt) for attempt in attempts]
+        start_mode = cl.family.assembly_mode(start)
+        check = bool(options.check_singularity)
+        asked = _Asked(requested, check, max_iter, start_mode, paths, relative)
+        solution = _failure(
+            cl, target, failures, iterations, names, options.raise_on_failure, asked
+        )
+    return solution if result is None or not result[1] else _as_result(cl, solution, result)
+
+
+def _engine_attempt(
+    cl: ClosedLoopModel,
+    q: np.ndarray,
+    gap: float,
+    angle: float,
+    iterations: int,
+    converged: bool,
+    mode: str,
+    within: bool,
+    rcond: float,
+    sign: int,
+    status: int,
+    guard: int,
+    moved: float,
+    span: float,
+    end: int,
+    from_home: bool,
+    s: float,
+    at_target: bool,
+) -> _Judged:
+    """One failed attempt of the engine as _judge and _continuation describe theirs: its
+    checks as the engine made them (problem, mode, limits, rcond, orientation), the
+    Jacobian and tangent at its iterate from Pinocchio (the error's singular loops, an
+    unconverged answer's tangent)."""
+    jacobian = cl.solver.constraint_jacobian(q)
+    tangent = _analyse(cl, q, jacobian).tangent
+    closure = ClosureResult(q, gap, angle, iterations, converged, jacobian)
+    problem = native.PROBLEMS[status]
+    if guard:
+        detail = _branch_detail(guard, moved, span)
+    else:
+        detail = _problem_detail(cl, problem, q, closure.residual, iterations, mode, rcond)
+    label = "home" if from_home else "the start"
+    if end == _NO_START:
+        detail = _no_start(label, detail)
+    elif end == _STALLED:
+        detail = _stalled(label, s, detail)
+    return _Judged(closure, mode, within, rcond, tangent, sign, problem, detail, at_target)
+
+
 def _as_result(cl: ClosedLoopModel, sol: ForwardSolution, result: tuple) -> ForwardSolution:
     """``sol`` as ``result``'s class, its extra fields filled with the placements of their
     frames (taken from ``sol.frames`` when it holds them)."""
@@ -448,7 +528,7 @@ def _judge(
     moved = _jump(cl, guess, q) if requested is None and guess is not None else 0.0
     mode = cl.family.assembly_mode(q)
     within = within_limits(cl, q)
-    problem, detail = "", ""
+    problem, guard = "", 0
     if not result.converged:
         problem = "converge"
     elif requested not in (None, ANY) and mode != requested:
@@ -456,24 +536,45 @@ def _judge(
     elif cl.respect_limits and not within:
         problem = "limits"
     elif requested is None and start_sign and base.sign and base.sign != start_sign:
-        problem, detail = "branch", "crossed a singularity (the passive block changed orientation)"
+        guard = _ORIENTATION
     elif moved > JUMP_LIMIT:
-        problem, detail = "branch", f"the solve moved {moved:.3g} away from its prediction"
+        guard = _JUMP
     elif not start_sign and span > 0.0 and moved > max(BEND_RATIO * span, BEND_FLOOR):
-        problem = "branch"
-        detail = (
-            f"the solve moved {moved:.3g} away from its prediction over a motor step of "
-            f"{span:.3g}, with no orientation of the passive block to keep"
-        )
+        guard = _BEND
     elif requested is None and distant:
-        problem, detail = "branch", distant
+        guard = _DISTANT
     elif check_singularity and base.rcond < cl.singular_rcond:
         problem = "singular"
-    if problem and not detail:
+    detail = ""
+    if guard:
+        problem, detail = "branch", _branch_detail(guard, moved, span)
+    elif problem:
         detail = _problem_detail(
             cl, problem, q, result.residual, result.iterations, mode, base.rcond
         )
     return _Judged(result, mode, within, base.rcond, base.tangent, base.sign, problem, detail)
+
+
+#: The branch guards of _judge, in its order (the engine's Judged::branch codes): the
+#: passive block changed orientation, the solve moved more than JUMP_LIMIT from its
+#: prediction, it bent more than BEND_RATIO over its motor step, the motor step from the
+#: start is too long to trust (_distant).
+_ORIENTATION, _JUMP, _BEND, _DISTANT = 1, 2, 3, 4
+
+
+def _branch_detail(guard: int, moved: float, span: float) -> str:
+    """Why a solve is not trusted on the start's branch, for its ``guard`` (the solve
+    moved ``moved`` from its prediction over a motor step of ``span``)."""
+    if guard == _ORIENTATION:
+        return "crossed a singularity (the passive block changed orientation)"
+    if guard == _JUMP:
+        return f"the solve moved {moved:.3g} away from its prediction"
+    if guard == _BEND:
+        return (
+            f"the solve moved {moved:.3g} away from its prediction over a motor step of "
+            f"{span:.3g}, with no orientation of the passive block to keep"
+        )
+    return _distant_detail(span)
 
 
 def _problem_detail(
@@ -510,8 +611,10 @@ def _distant(cl: ClosedLoopModel, step: np.ndarray) -> str:
     cannot be trusted to keep the start's branch, or "" when the step is short enough
     (at most CONTINUATION_STEP): the branch check of robots without a classifier."""
     span = _span(cl, step)
-    if span <= CONTINUATION_STEP:
-        return ""
+    return "" if span <= CONTINUATION_STEP else _distant_detail(span)
+
+
+def _distant_detail(span: float) -> str:
     return (
         f"a motor step of {span:.3g} from the start, longer than the {CONTINUATION_STEP:g} "
         "over which a direct solve is trusted to keep its branch"
@@ -551,8 +654,7 @@ def _continuation(
     current = _judge(cl, _correct(cl, origin, held0, path_tol, max_iter), requested, sign, True)
     spent = current.result.iterations
     if not current.ok:
-        detail = f"continuation from {label} could not start there: {current.detail}"
-        return replace(current, detail=detail, at_target=False), spent
+        return replace(current, detail=_no_start(label, current.detail), at_target=False), spent
     span = _span(cl, path)
     h = 1.0 if span == 0.0 else min(1.0, CONTINUATION_STEP / span)
     s, halvings = 0.0, 0
@@ -572,10 +674,7 @@ def _continuation(
         if not judged.ok:
             halvings += 1
             if halvings > MAX_HALVINGS:
-                detail = (
-                    f"continuation from {label} stalled at {100.0 * s:.4g} % of the motor "
-                    f"path: {judged.detail}"
-                )
+                detail = _stalled(label, s, judged.detail)
                 return replace(judged, detail=detail, at_target=last), spent
             h *= 0.5
             continue
@@ -584,6 +683,16 @@ def _continuation(
             return judged, spent
         s, current = s_next, judged
         h = min(2.0 * h, 1.0 if span == 0.0 else CONTINUATION_STEP / span)
+
+
+def _no_start(label: str, detail: str) -> str:
+    """A continuation from ``label`` that failed at its origin, with that ``detail``."""
+    return f"continuation from {label} could not start there: {detail}"
+
+
+def _stalled(label: str, s: float, detail: str) -> str:
+    """A continuation from ``label`` that stalled at the fraction ``s`` of its path."""
+    return f"continuation from {label} stalled at {100.0 * s:.4g} % of the motor path: {detail}"
 
 
 def _polish(cl, judged: _Judged, target, tol: ClosureTolerance, requested, start_sign):

@@ -596,7 +596,7 @@ def _closed(search: _Search, motors: np.ndarray, start: ForwardSolution) -> Forw
         trial = FKOptions(
             q0=q0, mode=search.mode, max_iter=TRIAL_ITERATIONS, check_singularity=False
         )
-        return native.solve(cl, motors, trial)
+        return native.solve(cl, motors, trial, refusals=False)
     try:
         return forward_kinematics(
             cl, motors, FKOptions(q0=q0, mode=search.mode, check_singularity=False)
@@ -747,7 +747,7 @@ def _trial(
         return None
     options = FKOptions(q0=fk, mode=mode, max_iter=TRIAL_ITERATIONS, check_singularity=False)
     if native.engine_of(cl) is not None:
-        trial = native.solve(cl, motors, options)
+        trial = native.solve(cl, motors, options, refusals=False)
     else:
         try:
             trial = forward_kinematics(cl, motors, options)

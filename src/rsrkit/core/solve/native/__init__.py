@@ -5,9 +5,11 @@ The extension ``_fk_engine`` (``fk_engine.hpp``, built at install time by the re
 [`rsrkit.core.solve.forward.forward_kinematics`][] when nothing unusual happens: the
 prediction, the reduced Newton corrector, the checks (mode, limits, branch, singularity),
 the continuation along the motor path when the first solve fails them, the polish, the
-re-check from scratch, the conditioning and tangent, and the frame placements. On
-anything else (bad input, a call that fails) it hands the call back and the Python solver
-runs exactly as it would have, so results and errors are the Python ones.
+re-check from scratch, the conditioning and tangent, and the frame placements. A call
+that fails hands back its failed attempts, which the Python path words into the error it
+would raise (``forward.py``'s ``_failure``); on anything else (bad input, a failure of a
+path the engine does not follow) it hands the call back and the Python solver runs
+exactly as it would have, so results and errors are the Python ones.
 ``tests/test_native.py`` checks that both give the same answers.
 
 The engine lives with the closed-loop model (one per
@@ -52,6 +54,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "ABI",
+    "PROBLEMS",
     "Engine",
     "ModePairs",
     "available",
@@ -69,6 +72,9 @@ _HERE = Path(__file__).resolve().parent
 ABI = header_abi(_HERE / "engine_abi.hpp", "RSRKIT_FK_ENGINE_ABI")
 _FLOAT64 = np.dtype(np.float64)
 _REQUESTED = {None: -1}  # see _requested
+#: Engine statuses (fk_engine.hpp's Status) of a call that ran into one of forward.py's
+#: checks, each named as forward.py names the problem.
+PROBLEMS = {2: "converge", 3: "mode", 4: "limits", 5: "branch", 6: "singular"}
 
 
 def _load(
@@ -299,12 +305,16 @@ def solve(
     motors: object,
     options: FKOptions,
     result: tuple | None = None,
+    *,
+    refusals: bool = True,
 ) -> ForwardSolution | None:
     """forward_kinematics on the native path, or None to run the Python path (which then
     raises the errors of bad arguments). Same arguments as ``forward_kinematics``:
     ``result`` is (class, ((field, frame ids), ...)), a ForwardSolution subclass to return
     and its extra fields holding tuples of frame placements (e.g. a family's platforms);
-    default a plain ForwardSolution."""
+    default a plain ForwardSolution. A call the engine refuses raises the Python path's
+    error, worded from the engine's attempts, or with ``refusals=False`` returns None (a
+    caller that only needs to know: inverse kinematics' trial solves)."""
     if _switch.module is None or not _switch.enabled:
         _tell_once()
         return None
@@ -371,6 +381,10 @@ def solve(
         return None
     if out.__class__ is int:  # a status: the Python path takes over
         return None
+    if out.__class__ is tuple:  # a refusal, worded by the Python path from its attempts
+        if not refusals:
+            return None
+        return (_forward or _forward_module())._engine_refusal(cl, motors, options, out, result)
     # ``out`` is a ForwardSolution (or ``result``'s class) whose __dict__ the engine filled
     # with every field: tests/test_native.py checks that it is complete.
     return out

@@ -5,9 +5,11 @@
 // line-by-line transcription of rsrkit/core/solve/forward.py (prediction, the reduced
 // Newton corrector LoopSolver.solve_reduced, _judge, the continuation along the motor
 // path, _polish, _recheck, the conditioning and the closed-loop tangent of
-// conditioning.py); docs/solvers.md states the contract. A call that fails (or bad input)
-// returns a status and Python runs its own solver, so failures and their error messages
-// stay the Python ones.
+// conditioning.py); docs/solvers.md states the contract. A call that fails returns a
+// status; when asked (Request::record_attempts) it also keeps its failed attempts
+// (Workspace::attempts), from which Python words the refusal (forward.py's _failure)
+// without solving again. Bad input, and the failures of paths the engine does not follow,
+// leave the whole call to Python's solver.
 //
 // Units as in Python: q in Pinocchio's configuration space, v in its tangent space, loop
 // gaps in metres, rotations and couplings in radians; tolerances are absolute here (the
@@ -165,6 +167,7 @@ struct Request {
   bool keep_correction = false;         // a warm start: return last_step / last_correction
   bool answer_tangent = true;           // false: w.tangent of the answer is not wanted (a
                                         // batch that returns none); not computed then
+  bool record_attempts = false;         // a refusal keeps its attempts (Workspace::attempts)
 };
 
 struct Tolerance {
@@ -181,7 +184,27 @@ struct Judged {
   double rcond = 0.0;
   int sign = 0;
   int problem = OK;
+  // A BRANCH problem's guard (forward.py's _judge, in its order): 1 the passive block
+  // changed orientation, 2 the solve moved `moved` from its prediction (JUMP_LIMIT), 3 it
+  // bent more than BEND_RATIO over a motor step of `span`, 4 the motor step `span` from
+  // the start is too long to trust (CONTINUATION_STEP).
+  int branch = 0;
+  double moved = 0.0, span = 0.0;
   double residual() const { return std::max(gap, angle); }
+};
+
+// How a failed attempt ended (forward.py's failures): the direct solve, a continuation
+// that could not start at its origin, or one that stalled at a fraction `s` of its path.
+enum AttemptEnd : int { DIRECT = 0, NO_START = 1, STALLED = 2 };
+
+// One failed attempt of a refused call: its checks, where it ended, how, and from where.
+struct Attempt {
+  Judged judged;
+  VectorXd q;
+  int end = DIRECT;
+  bool from_home = false;  // a continuation's origin is called "home" (else "the start")
+  double s = 0.0;          // STALLED: the fraction of the path accepted
+  bool at_target = true;   // false: it ended short of the requested motors
 };
 
 // One block's factorisation and buffers.
@@ -237,6 +260,11 @@ struct Workspace {
   // Outputs of the last successful solve (w.q, w.tangent hold the answer).
   VectorXd out_step, out_correction;
   Judged out;
+  // A refused call's failed attempts (Request::record_attempts), in the order made, and
+  // the continuations it started (forward.py's origins): valid when solve() returned a
+  // problem status and `attempts` is not empty.
+  std::vector<Attempt> attempts;
+  int origins = 0;
 
   explicit Workspace(const Model &model) : data(model) {}
 };
@@ -1268,6 +1296,9 @@ class Engine {
     j.mode = mode_of(w.q);
     j.within = within_limits(w.q);
     j.problem = OK;
+    j.branch = 0;
+    j.moved = moved;
+    j.span = span;
     if (!j.converged)
       j.problem = NOT_CONVERGED;
     else if (requested > ANY && j.mode != requested)
@@ -1275,15 +1306,16 @@ class Engine {
     else if (spec.respect_limits && !j.within)
       j.problem = LIMITS;
     else if (requested == START_BRANCH && start_sign && j.sign && j.sign != start_sign)
-      j.problem = BRANCH;
+      j.branch = 1;
     else if (moved > JUMP_LIMIT)
-      j.problem = BRANCH;
+      j.branch = 2;
     else if (!start_sign && span > 0.0 && moved > std::max(BEND_RATIO * span, BEND_FLOOR))
-      j.problem = BRANCH;
+      j.branch = 3;
     else if (requested == START_BRANCH && distant)
-      j.problem = BRANCH;
+      j.branch = 4;
     else if (check_singularity && j.rcond < spec.singular_rcond)
       j.problem = SINGULAR;
+    if (j.branch) j.problem = BRANCH;
   }
 
   // -- input checks (core.model.motors.motor_vector) -----------------------------------------------
@@ -1394,6 +1426,14 @@ class Engine {
     judge(w, j, req.requested, start_sign, req.check_singularity, &w.q_guess, w.tangent,
           req.answer_tangent, distant, span);
     w.out = j;
+    // A refusal is worded by Python from the attempts (forward.py's _failure) only where
+    // Python's path makes the same ones: not for a warm start whose first-order prediction
+    // kept the solve off the family's closed form (Python then tries the closed form too).
+    const bool record = req.record_attempts &&
+                        !(req.start_q != nullptr && req.predict && spec.predictor && !closed_form);
+    w.attempts.clear();
+    w.origins = 0;
+    if (j.problem != OK && record) w.attempts.push_back(Attempt{j, w.q});
     if (j.problem != OK) {
       // Continuation along the straight motor path from the start, then from home
       // (forward.py: the origins that are in the requested mode and within limits, home
@@ -1403,30 +1443,42 @@ class Engine {
       int iterations = j.iterations;
       bool found = false;
       const bool settled = seeded && j.problem == SINGULAR;
+      // forward.py's rule: not home again when the start is home with home's
+      // orientation (the same path, failing the same way); a continuation from there is
+      // called home's.
+      const bool at_home =
+          req.start_q == nullptr || (start_sign == spec.home_sign && w.q_start == spec.q_home);
       for (int o = 0; o < 2 && !found && !settled; ++o) {
         const bool home = o == 1;
         if (home && req.start_q == nullptr) break;
-        // forward.py's rule: not home again when the start is home with home's
-        // orientation (the same path, failing the same way).
-        if (home && start_sign == spec.home_sign && w.q_start == spec.q_home) break;
+        if (home && at_home) break;
         const VectorXd &origin = home ? spec.q_home : w.q_start;
         if (!start_acceptable(origin, req.requested)) continue;
         int spent = 0;
+        ++w.origins;
+        Attempt end;
         Judged c = continuation(w, origin, tol, req.max_iter, req.requested,
                                 home ? spec.home_sign : start_sign, req.check_singularity,
-                                spent);
+                                spent, end);
         iterations += spent;
         if (c.problem == OK) {
           j = c;
           found = true;
         } else {
           w.out = c;
+          if (record) {
+            end.judged = c;
+            end.q = w.q;
+            end.from_home = home || at_home;
+            w.attempts.push_back(std::move(end));
+          }
         }
       }
       if (!found) {  // the last attempt's checks, with every attempt's iterations
         w.out.iterations = iterations;
         return w.out.problem;
       }
+      w.attempts.clear();  // an answer: a later refusal (its re-check) is Python's
       j.iterations = iterations;
     }
     polish(w, j, tol, req.requested, start_sign, req.answer_tangent);
@@ -1464,8 +1516,10 @@ class Engine {
   // each step along the closed-loop tangent, correcting it, and halving a step that fails
   // (changes mode, leaves the limits, comes near a singularity). On success the answer is
   // in w.q, w.tangent and w.J (as after correct and judge); `spent`: iterations.
+  // A failure says how it ended in `end` (its end, s and at_target).
   Judged continuation(Workspace &w, const VectorXd &origin, const Tolerance &tol, int max_iter,
-                      int requested, int sign, bool check_singularity, int &spent) const {
+                      int requested, int sign, bool check_singularity, int &spent,
+                      Attempt &end) const {
     const Tolerance path_tol{PATH_TOLERANCE * spec.scale, PATH_TOLERANCE};
     motor_values(origin, w.path_held0);
     w.path_span = w.target - w.path_held0;  // continuous motors: the shorter way round
@@ -1474,7 +1528,11 @@ class Engine {
     Judged current = correct(w, origin, path_tol, max_iter);
     judge(w, current, requested, sign, true, nullptr, w.tangent);
     spent = current.iterations;
-    if (current.problem != OK) return current;
+    if (current.problem != OK) {
+      end.end = NO_START;
+      end.at_target = false;
+      return current;
+    }
     w.path_q = w.q;
     w.path_tangent = w.tangent;
     const double span = motor_span(w.path_span);
@@ -1500,7 +1558,12 @@ class Engine {
       judge(w, step, requested, sign, check_singularity || !last, &w.path_guess, w.tangent, true,
             false, motor_span(w.path_values));
       if (step.problem != OK) {
-        if (++halvings > MAX_HALVINGS) return step;
+        if (++halvings > MAX_HALVINGS) {
+          end.end = STALLED;
+          end.s = s;
+          end.at_target = last;
+          return step;
+        }
         h *= 0.5;
         continue;
       }

@@ -377,13 +377,30 @@ PyObject *interned(const char *name) {
   return s;  // kept for the life of the module
 }
 
+// A refused call's attempts as Python words them (forward.py's _engine_refusal): (total
+// iterations, continuations started, attempts), each attempt (q, gap, angle, iterations,
+// converged, mode, within limits, rcond, sign, problem, branch guard, moved, span, end,
+// from home, s, at target): Judged and Attempt's fields, the mode by name.
+py::object refusal(const PyEngine &e, const Workspace &w) {
+  py::list attempts;
+  for (const Attempt &a : w.attempts) {
+    const Judged &j = a.judged;
+    attempts.append(py::make_tuple(
+        copy_vector(a.q), j.gap, j.angle, j.iterations, j.converged, e.modes[(size_t)j.mode],
+        j.within, j.rcond, j.sign, j.problem, j.branch, j.moved, j.span, a.end, a.from_home,
+        a.s, a.at_target));
+  }
+  return py::make_tuple(w.out.iterations, w.origins, attempts);
+}
+
 // One call on the engine's shared workspace (mutex-guarded, GIL released while solving).
 // start: None (home), a configuration (kind 1) or a ForwardSolution (kind 2, its q, tangent,
 // sign and predictor state); frames: None (the end effectors) or (names, ids); result:
 // (class, groups), groups ((field, frame ids), ...) naming extra fields that hold tuples
 // of placements (e.g. a family's platforms). Returns the status (an int) when Python must
-// take over, else an instance of the class holding every field (its __dict__, built here:
-// the dataclass __init__ would only assign them again).
+// take over, the refusal's attempts (refusal()) when Python can word it from them, else an
+// instance of the class holding every field (its __dict__, built here: the dataclass
+// __init__ would only assign them again).
 py::object solve(PyEngine &e, py::handle motors, py::handle start, int kind, py::handle guess,
                  bool predict, int requested, double tol_angle, int max_iter,
                  bool check_singularity, py::handle frames, py::handle result) {
@@ -437,6 +454,7 @@ py::object solve(PyEngine &e, py::handle motors, py::handle start, int kind, py:
   r.max_iter = max_iter;
   r.check_singularity = check_singularity;
   r.keep_correction = warm;
+  r.record_attempts = true;
   // The frames asked for, then each group's (placements computed once per frame id).
   py::tuple names = e.default_names;
   std::vector<Index> ids_storage;
@@ -457,8 +475,8 @@ py::object solve(PyEngine &e, py::handle motors, py::handle start, int kind, py:
     lock.lock();
     status = e.solve(e.shared, r);
   }
-  if (status != OK) return py::int_(status);
   Workspace &w = e.shared;
+  if (status != OK) return w.attempts.empty() ? py::object(py::int_(status)) : refusal(e, w);
   if (result.ptr() != e.result.ptr()) {  // a new (class, groups): checked once (under the lock)
     py::tuple rt = py::reinterpret_borrow<py::tuple>(result);
     if (rt.size() != 2 || !PyType_Check(rt[0].ptr()))
