@@ -52,8 +52,8 @@ def measure(
 ) -> dict[str, float]:
     """The loop of single calls chains a path (``q0`` the previous answer), as a user would,
     over the same rows as the batch. A row that fails (a singular pose) costs the chained
-    single call the native solve's continuation, then the Python solver's for its error's
-    full report (5-50 ms); the independent batch starts it cold from the family's
+    single call the native solve's continuation and its error, worded from the engine's
+    attempts; the independent batch starts it cold from the family's
     prediction, refuses it after that attempt (forward.py: a singular attempt from the
     prediction gets no continuation) and reports it (tests/test_batch_refusals.py)."""
     n = len(rows)
