@@ -3,8 +3,8 @@
 Run: python benchmarks/refusal_speed.py [--samples N]
 
 A workspace sweep (``rsrkit workspace``) refuses most of Cassie's motor samples: the motor
-path from home stops at a singularity. Over the first N seeded right-foot samples of that
-sweep that are refused, in rounds interleaved in one run:
+path from home stops at a singularity. Over the first N refused samples of a seeded
+right-foot sweep of 4N (``workspace.motor_samples``, in its order), interleaved in one run:
 - the call as it runs: the native engine's solve, its error worded from the engine's
   attempts (forward.py's ``_engine_refusal``);
 - the engine's solve followed by the Python solver's (what a refusal cost before the
@@ -19,26 +19,13 @@ from __future__ import annotations
 import argparse
 import time
 
-import numpy as np
-
 import rsrkit
-from rsrkit.core.analysis.workspace import motor_box, moving_motors
+from rsrkit.core.analysis.workspace import motor_samples
 from rsrkit.core.model.closed_loop import closed_loop_of
-from rsrkit.core.model.motors import motor_values
 from rsrkit.core.solve import native
 from rsrkit.core.solve.forward import forward_kinematics, python_forward_kinematics
 from rsrkit.core.solve.options import FKOptions
 from rsrkit.errors import RsrkitError
-
-
-def _samples(cl, n: int) -> np.ndarray:
-    """The workspace sweep's seeded right-foot samples (seed 0), in its order."""
-    lo, hi = motor_box(cl)
-    moving = moving_motors(cl, "right-foot")
-    unit = np.random.default_rng(0).random((n, int(moving.sum())))
-    rows = np.tile(motor_values(cl, cl.q0), (n, 1))
-    rows[:, moving] = lo[moving] + unit * (hi[moving] - lo[moving])
-    return rows
 
 
 def _error(call, *args) -> type | None:
@@ -58,7 +45,9 @@ def main() -> None:
     cl = closed_loop_of(rsrkit.load_example_robot("cassie"))
     options = FKOptions(q0=cl.q0)
     refused = [
-        m for m in _samples(cl, 4 * args.samples) if _error(forward_kinematics, cl, m, options)
+        m
+        for m in motor_samples(cl, "right-foot", 4 * args.samples, 0)
+        if _error(forward_kinematics, cl, m, options)
     ]
     rows = refused[: args.samples]
 

@@ -14,9 +14,8 @@ import numpy as np
 import pytest
 
 import rsrkit
-from rsrkit.core.analysis.workspace import motor_box, moving_motors
+from rsrkit.core.analysis.workspace import motor_samples
 from rsrkit.core.model.closed_loop import closed_loop_of
-from rsrkit.core.model.motors import motor_values
 from rsrkit.core.solve import batch, native
 from rsrkit.core.solve.forward import python_forward_kinematics
 from rsrkit.core.solve.options import FKOptions
@@ -29,14 +28,9 @@ def cassie():
 
 
 def _refused_samples(cl, n: int = 3) -> np.ndarray:
-    """The workspace's first seeded samples of the right foot (seed 0): Cassie's motor
+    """A seeded workspace sweep's samples of the right foot (seed 0): Cassie's motor
     paths from home stop at a singularity on the way to each (test_workspace_cassie)."""
-    lo, hi = motor_box(cl)
-    moving = moving_motors(cl, "right-foot")
-    unit = np.random.default_rng(0).random((n, int(moving.sum())))
-    rows = np.tile(motor_values(cl, cl.q0), (n, 1))
-    rows[:, moving] = lo[moving] + unit * (hi[moving] - lo[moving])
-    return rows
+    return motor_samples(cl, "right-foot", n, 0)
 
 
 def test_python_path_from_home_follows_one_path(cassie):

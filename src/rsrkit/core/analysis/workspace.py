@@ -48,6 +48,7 @@ __all__ = [
     "ReachableCloud",
     "morton_order",
     "motor_box",
+    "motor_samples",
     "moving_motors",
     "reachable_cloud",
 ]
@@ -201,6 +202,21 @@ def _hull(points: np.ndarray) -> tuple[int, float | None]:
         return dim, None
 
 
+def motor_samples(mechanism: ModelLike, frame: str, samples: int, seed: int) -> np.ndarray:
+    """(samples, motors) motor values of a sweep for ``frame``, in the order it solves
+    them: the motors that move the frame ([`moving_motors`][]) uniform in their box
+    ([`motor_box`][], seeded by ``seed``), in Morton order (neighbours in turn); the others
+    held at home [rad, or m for prismatic motors]."""
+    cl = closed_loop_of(mechanism)
+    lo, hi = motor_box(cl)
+    moving = moving_motors(cl, frame)
+    unit = np.random.default_rng(seed).random((samples, int(moving.sum())))
+    unit = unit[morton_order(unit)]
+    values = np.tile(motor_values(cl, cl.q0), (samples, 1))
+    values[:, moving] = lo[moving] + unit * (hi[moving] - lo[moving])
+    return values
+
+
 def reachable_cloud(
     mechanism: ModelLike,
     frame: str | None = None,
@@ -226,14 +242,8 @@ def reachable_cloud(
         frame = choose_platform(cl).name
     (frame,) = check_frames(cl, [frame])
     tick = time.perf_counter()
-    lo, hi = motor_box(cl)
-    home = motor_values(cl, cl.q0)
     moving = moving_motors(cl, frame)
-    rng = np.random.default_rng(seed)
-    unit = rng.random((samples, int(moving.sum())))
-    unit = unit[morton_order(unit)]
-    values = np.tile(home, (samples, 1))
-    values[:, moving] = lo[moving] + unit * (hi[moving] - lo[moving])
+    values = motor_samples(cl, frame, samples, seed)
     reached, points, refused = [], [], []
     failures: dict[str, int] = {}  # error class name (" on the path") -> count
     seconds: dict[str, float] = {}
@@ -264,14 +274,14 @@ def reachable_cloud(
         mechanism=cl.name,
         frame=frame,
         samples=samples,
-        motors=np.array(reached).reshape(-1, lo.size),
+        motors=np.array(reached).reshape(-1, values.shape[1]),
         points=pts,
         failures=failures,
         dimension=dim,
         measure=measure,
         bounds=bounds,
         elapsed=time.perf_counter() - tick,
-        refused=np.array(refused).reshape(-1, lo.size),
+        refused=np.array(refused).reshape(-1, values.shape[1]),
         seconds=seconds,
         held=tuple(n for n, m in zip(cl.motors.names, moving, strict=True) if not m),
         notes=_notes(cl, samples, failures, stops),
