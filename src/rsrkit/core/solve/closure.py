@@ -33,6 +33,7 @@ import pinocchio as pin
 from ..loops import JointCoupling, LoopClosure, constraint_datas, constraint_models, coupling_matrix
 
 __all__ = [
+    "STILL_POINT",
     "ClosureResult",
     "ClosureTolerance",
     "HeldJoints",
@@ -117,6 +118,12 @@ class ClosureResult:
         return self.gap <= tol.length and self.angle <= tol.angle
 
 
+#: A joint moves neither anchor point of a point loop when it moves anchor A's point by at
+#: most this, relative to the mechanism's size, per unit of its velocity
+#: (LoopSolver._current_step_jacobian).
+STILL_POINT = 1e-9
+
+
 class LoopSolver:
     """Residuals, Jacobians and the correctors of a model's loops and couplings.
 
@@ -174,12 +181,21 @@ class LoopSolver:
                 np.flatnonzero(~self._block_is_position),
             )
         )
-        # 6d loops: (first row, extracted data) for the exact Jacobian of their log6 error.
+        # 6d loops: (first row, extracted data) for the exact Jacobian of their log6 error;
+        # point loops: (first row, extracted data, the v columns that move anchor A but
+        # not B) for the Newton step's Jacobian (_current_step_jacobian).
         self._frame_loops = []
+        self._turning = []
         row = 0
+        moves = model.sparsity_pattern_vector
         for c, e in zip(self.closures, self._errors, strict=True):
             if c.type == "6d":
                 self._frame_loops.append((row, e))
+            else:
+                a, b = np.asarray(moves[c.joint_a]), np.asarray(moves[c.joint_b])
+                cols = np.flatnonzero(a & ~b)
+                if cols.size:
+                    self._turning.append((row, e, cols))
             row += c.rows
         self._metrics: dict[bytes, np.ndarray] = {}
         self._kkt = (
@@ -241,6 +257,24 @@ class LoopSolver:
         """Constraint Jacobian from the joint Jacobians and loop data already in ``data``."""
         J = self._current_loop_jacobian()
         return np.concatenate((J, self.coupling_matrix)) if self.couplings else J
+
+    def _current_step_jacobian(self, scale: float) -> np.ndarray:
+        """The Newton step's Jacobian (as _current_jacobian, from ``data``; ``scale``: the
+        mechanism's size [m]): in a point loop's rows, a joint that moves neither anchor
+        point (by less than STILL_POINT x scale per unit of its velocity: a pin through the
+        anchor, which the loop never sees) has a zero column. The exact derivative of the
+        loop's error (frame B's origin seen from frame A) gives such a joint, when it turns
+        frame A, the turn of the open gap, R_A^T (w x (p_B - p_A)), along which the
+        minimum-norm step moved it (icube_pantograph's tool pin, idle: 6e-5 rad in one cold
+        solve); now it stays where the solve started. Zero is that column where the loop is
+        closed. The engine's too (fk_engine.hpp)."""
+        J = self._current_jacobian()
+        for row, e, cols in self._turning:
+            twists = self.data.J[:, cols]
+            moved = twists[:3] + np.cross(twists[3:].T, e.oMc1.translation).T
+            still = cols[np.sqrt(np.einsum("ij,ij->j", moved, moved)) <= STILL_POINT * scale]
+            J[row : row + 3, still] = 0.0
+        return J
 
     def linearize(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(loop errors, coupling residuals, constraint Jacobian (rows, nv)) at q, from one
@@ -330,7 +364,7 @@ class LoopSolver:
         it = 0
         while not self.is_closed(e, c, tol) and it < max_iter:
             it += 1
-            J = self._current_jacobian()
+            J = self._current_step_jacobian(scale)
             r = np.concatenate([e, c]) if c.size else e
             dv[passive_v] = -step_solver(weight * J[:, passive_v], weight[:, 0] * r)
             q_try, e_try, c_try, merit_try = self._line_search(q, dv, held, merit, scale)

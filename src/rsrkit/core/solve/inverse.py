@@ -49,6 +49,7 @@ from ..model.configuration import (
     check_frames,
     check_solution,
     frame_placements,
+    joint_of_velocity,
 )
 from ..model.limits import within_limits, wrap
 from ..model.motors import motor_values
@@ -57,7 +58,7 @@ from .closure import ClosureTolerance
 from .forward import ANY, ForwardSolution, forward_kinematics
 from .options import FKOptions
 from .reach import frame_reach
-from .structure import held, passive, step_solver
+from .structure import held, passive, row_weights, step_solver
 
 if TYPE_CHECKING:
     from ..model.closed_loop import ClosedLoopModel
@@ -530,6 +531,17 @@ class _Search:
         }[best.stop]
         held = _held_motors(self.cl, self.goal, best.fk)
         cause = "need more freedoms than the motors give"
+        frames, idle = _idle_turners(self.cl, self.goal, best.fk)
+        if idle:  # the targeted rotation turns with a freedom the motors do not fix
+            one = len(idle) == 1
+            cause += (
+                f": the rotation of {listed(frames)} turns with {listed(idle)}, "
+                f"{'a freedom' if one else 'freedoms'} the motors do not fix (forward "
+                f"kinematics keeps {'it' if one else 'them'} near the warm start's value, "
+                "as closely as each solve does), so a position target of "
+                f"{'that frame' if len(frames) == 1 else 'those frames'} avoids "
+                f"{'it' if one else 'them'}"
+            )
         if held:  # what stops the search there: the limits of these motors
             one = len(held) == 1
             cause = (
@@ -733,6 +745,42 @@ def _held_motors(cl, goal, fk: ForwardSolution) -> list[str]:
     e, A, _, _ = _task(cl, fk.q, goal)
     _, held = _step(A @ fk.tangent, e, fk.motors, cl)
     return [name for name, h in zip(cl.motors.names, held, strict=True) if h]
+
+
+#: An idle motion turns a frame when the frame turns by more than this [rad] per unit of
+#: the motion (an orthonormal direction of joint velocities, rad or m).
+_IDLE_TURN = 1e-6
+
+
+def _idle_turners(cl, goal, fk: ForwardSolution) -> tuple[list[str], list[str]]:
+    """(frames, joints): the frames whose rotation ``goal`` targets that the idle motions
+    at ``fk`` turn (the passive block's null space beyond its generic rank: motions the
+    motors do not fix, which forward kinematics holds at their warm-start value), and the
+    passive joints of those motions, named."""
+    structure = passive(cl)
+    frames = [t.frame for t in goal if t.rotation is not None]
+    if not structure.idle or not frames:
+        return [], []
+    model, data = cl.model, cl.data
+    jacobian = cl.solver.constraint_jacobian(fk.q) * row_weights(cl)[:, None]
+    _, _, vt = np.linalg.svd(jacobian[:, structure.passive_v])
+    motions = vt[structure.rank :].T  # (passive, idle), orthonormal
+    pin.computeJointJacobians(model, data, fk.q)
+    pin.updateFramePlacements(model, data)
+    turned: list[str] = []
+    names: list[str] = []
+    for frame in frames:
+        J = pin.getFrameJacobian(model, data, frame_id(model, frame), pin.LOCAL_WORLD_ALIGNED)
+        turns = J[3:6][:, structure.passive_v] @ motions
+        for k in np.flatnonzero(np.linalg.norm(turns, axis=0) > _IDLE_TURN):
+            if frame not in turned:
+                turned.append(frame)
+            weights = np.abs(motions[:, k])
+            for i in np.flatnonzero(weights > 0.1 * weights.max()):
+                name = joint_of_velocity(model, int(structure.passive_v[i]))
+                if name not in names:
+                    names.append(name)
+    return turned, names
 
 
 def _trial(

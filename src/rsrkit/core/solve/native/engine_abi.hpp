@@ -6,4 +6,4 @@
 // one-line "reinstall rsrkit" status and the Python path runs.
 #pragma once
 
-#define RSRKIT_FK_ENGINE_ABI 15
+#define RSRKIT_FK_ENGINE_ABI 16

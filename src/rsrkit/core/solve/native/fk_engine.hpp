@@ -69,6 +69,7 @@ constexpr double MIN_STEP = 1e-3;
 constexpr double LU_RCOND_FLOOR = 1e-6;
 constexpr double STEP_DAMPING = 1e-8;
 constexpr double RANK_TOL = 1e-8;  // conditioning.RANK_TOL
+constexpr double STILL_POINT = 1e-9;  // closure.STILL_POINT
 constexpr double MOTOR_RECHECK = 1e-10;
 constexpr int POLISH_ITERATIONS = 3;
 constexpr double CONTINUATION_STEP = 0.2;
@@ -443,7 +444,11 @@ class Engine {
   // d(residual)/dv from the joint Jacobians in `data` (after computeJointJacobians).
   // Only the entries of the structural pattern are written (the rest stays the zero that
   // prepare() set): a joint that moves both anchors moves the loop rigidly.
-  void jacobian(const Data &data, MatrixXd &J) const {
+  // `closing`: the Newton step's Jacobian (LoopSolver._current_step_jacobian): in a point
+  // loop's rows, a joint that moves neither anchor point (a pin through the anchor: the
+  // loop never sees it) has a zero column instead of the exact derivative's turn of the
+  // open gap, R1^T (w x (p2 - p1)), so the minimum-norm step leaves it where it is.
+  void jacobian(const Data &data, MatrixXd &J, bool closing = false) const {
     Index row = 0;
     for (size_t li = 0; li < spec.loops.size(); ++li) {
       const Loop &l = spec.loops[li];
@@ -455,9 +460,14 @@ class Engine {
         // d/dv of R1^T (p2 - p1): -R1^T (v + w x p2) for a joint moving anchor 1 alone,
         // +R1^T (v + w x p2) for one moving anchor 2 alone ((v, w): its world twist).
         const Eigen::Matrix3d R1t = oMc1.rotation().transpose();
-        const Eigen::Vector3d p2 = oMc2.translation();
+        const Eigen::Vector3d p1 = oMc1.translation(), p2 = oMc2.translation();
         for (Index jj : loop_cols[li]) {
           const auto Jcol = data.J.col(jj);
+          if (closing && s1[jj] &&
+              (Jcol.head<3>() + Jcol.tail<3>().cross(p1)).norm() <= STILL_POINT * spec.scale) {
+            J.col(jj).segment<3>(row).setZero();  // it moves neither point
+            continue;
+          }
           const Eigen::Vector3d point = Jcol.head<3>() + Jcol.tail<3>().cross(p2);
           if (s1[jj])
             J.col(jj).segment<3>(row).noalias() = -(R1t * point);
@@ -1095,7 +1105,7 @@ class Engine {
     while (!closed(w.r, tol) && it < max_iter) {
       ++it;
       pinocchio::computeJointJacobians(model, data);
-      jacobian(data, w.J);
+      jacobian(data, w.J, true);
       w.rb = w.r.cwiseProduct(row_weight);
       if (pattern_path) {
         step_solve_pattern(w, w.rb, w.dvp);
