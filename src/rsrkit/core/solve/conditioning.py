@@ -8,8 +8,9 @@ The *passive structure* of a mechanism is fixed: the generic rank r of J_p (its 
 almost everywhere), the idle freedoms n_p - r (passive motions the motors do not fix:
 a rod spinning between two ball joints, an unactuated joint in an open sub-chain) and
 the redundant rows n_rows - r (the out-of-plane rows of a planar loop closed in 6d).
-Forward kinematics holds idle freedoms at their warm-start value (minimum-norm steps),
-and singularity checks measure the r-th singular value, not the smallest.
+Forward kinematics leaves idle freedoms to their warm-start value to first order (each
+step is of minimum norm: none along them), and singularity checks measure the r-th
+singular value, not the smallest.
 
 Conditioning is measured with the columns of J_p scaled to unit norm (revolute columns
 are in m/rad, free-flyer translations dimensionless) and the position rows divided by
@@ -71,7 +72,8 @@ class PassiveStructure:
 
     @property
     def idle(self) -> int:
-        """Passive freedoms the motors do not fix (held at their warm-start value)."""
+        """Passive freedoms the motors do not fix (each step of forward kinematics has no
+        component along them: docs/solvers.md says how far a whole solve moves them)."""
         return int(self.passive_v.size - self.rank)
 
     @property

@@ -134,7 +134,8 @@ class ForwardSolution:
             forward singularity), at its generic rank.
         tangent: dq/d(motors) at q, (nv, motors): the closed-loop Jacobian of the whole
             configuration (a warm start from this solution uses it).
-        idle: passive freedoms the motors do not fix (held at their warm-start value).
+        idle: passive freedoms the motors do not fix (no Newton step moves along them;
+            a whole solve may, docs/solvers.md).
         reason: why ``converged`` is False (empty otherwise).
         sign: orientation of the passive block (``structure.passive_sign``: the sign of
             its determinant, or of its projection on home's singular directions when it is

@@ -755,7 +755,7 @@ _IDLE_TURN = 1e-6
 def _idle_turners(cl, goal, fk: ForwardSolution) -> tuple[list[str], list[str]]:
     """(frames, joints): the frames whose rotation ``goal`` targets that the idle motions
     at ``fk`` turn (the passive block's null space beyond its generic rank: motions the
-    motors do not fix, which forward kinematics holds at their warm-start value), and the
+    motors do not fix, which forward kinematics keeps near their warm-start value), and the
     passive joints of those motions, named."""
     structure = passive(cl)
     frames = [t.frame for t in goal if t.rotation is not None]
