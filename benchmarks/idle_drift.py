@@ -22,15 +22,9 @@ import numpy as np
 import pinocchio as pin
 
 import rsrkit
-from rsrkit.core.solve.structure import passive, row_weights
+from rsrkit.core.solve.structure import idle_basis, passive
 
 ROBOTS = Path(__file__).resolve().parents[1] / "tests" / "data" / "robots"
-
-
-def _idle_basis(cl, q: np.ndarray, structure) -> np.ndarray:
-    """(passive, idle) orthonormal idle directions at q."""
-    J = cl.solver.constraint_jacobian(q) * row_weights(cl)[:, None]
-    return np.linalg.svd(J[:, structure.passive_v])[2][structure.rank :].T
 
 
 def main() -> None:
@@ -52,7 +46,7 @@ def main() -> None:
         rng = np.random.default_rng(1)
         along = across = from_home = 0.0
         done = 0
-        at_home = _idle_basis(cl, mech.q0, structure)
+        at_home = idle_basis(cl, cl.solver.constraint_jacobian(mech.q0))
         for _ in range(args.samples):
             motors = np.clip(home + rng.uniform(-0.1, 0.1, home.size) * mech.motor_units, lo, hi)
             try:
@@ -62,12 +56,12 @@ def main() -> None:
             except rsrkit.RsrkitError:
                 continue
             done += 1
-            N = _idle_basis(cl, cold.q, structure)
-            d = pin.difference(mech.model, cold.q, warm.q)[structure.passive_v]
+            N = idle_basis(cl, cl.solver.constraint_jacobian(cold.q))
+            d = pin.difference(mech.model, cold.q, warm.q)
             idle = N @ (N.T @ d)
             along = max(along, float(np.abs(idle).max()))
-            across = max(across, float(np.abs(d - idle).max()))
-            moved = pin.difference(mech.model, mech.q0, cold.q)[structure.passive_v]
+            across = max(across, float(np.abs((d - idle)[structure.passive_v]).max()))
+            moved = pin.difference(mech.model, mech.q0, cold.q)
             from_home = max(from_home, float(np.abs(at_home.T @ moved).max()))
         print(
             f"{folder.name:22s} {structure.idle:4d} {done:2d} {along:14.2g} {across:8.2g} "

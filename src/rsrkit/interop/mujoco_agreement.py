@@ -29,6 +29,7 @@ import pinocchio as pin
 from ..core.dynamics.inverse_dynamics import gravity_compensation
 from ..core.frames import frame_id
 from ..core.mechanism import Mechanism
+from ..core.solve.structure import idle_basis
 from .mjcf import MjcfSettings, mjcf_xml
 from .mujoco_check import (
     MAX_DURATION,
@@ -137,11 +138,7 @@ def _fixed_frames(mech: Mechanism, q: np.ndarray, names) -> list[str]:
     """The frames whose placement no idle motion changes at q."""
     if not mech.passive.idle:
         return list(names)
-    J = mech.solver.constraint_jacobian(q) * mech.row_weights[:, None]
-    passive = mech.passive.passive_v
-    _, _, Vt = np.linalg.svd(J[:, passive], full_matrices=True)
-    N = np.zeros((mech.nv, mech.passive.idle))
-    N[passive] = Vt[mech.passive.rank :].T
+    N = idle_basis(mech.closed_loop, mech.solver.constraint_jacobian(q))
     data = mech.model.createData()
     pin.computeJointJacobians(mech.model, data, q)
     pin.updateFramePlacements(mech.model, data)

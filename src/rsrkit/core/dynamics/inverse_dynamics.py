@@ -311,7 +311,7 @@ def inverse_dynamics(
     J = ws.jacobian(q)
     _check_state(ws, q, v, a, J, tol)
     b = ws.tree_torque(q, v, a)
-    N = _idle_basis(cl, J) if idle == "free" else np.zeros((cl.nv, 0))
+    N = structure.idle_basis(cl, J) if idle == "free" else np.zeros((cl.nv, 0))
     MN = ws.mass_matrix(q) @ N if N.size else N
     return _solve(ws, q, a, J, b, MN, N, tol, raise_on_failure, check_singularity)
 
@@ -339,18 +339,6 @@ def gravity_compensation(
         raise_on_failure=raise_on_failure,
         check_singularity=check_singularity,
     )
-
-
-def _idle_basis(cl: ClosedLoopModel, J: np.ndarray) -> np.ndarray:
-    """(nv, idle) orthonormal passive motions in the null space of the passive block."""
-    block = structure.passive(cl)
-    out = np.zeros((cl.nv, block.idle))
-    if not out.size:
-        return out
-    Jp = (J * structure.row_weights(cl)[:, None])[:, block.passive_v]
-    _, _, Vt = np.linalg.svd(Jp, full_matrices=True)
-    out[block.passive_v] = Vt[block.rank :].T
-    return out
 
 
 def _solve(ws: _Workspace, q, a, J, b, MN, N, tol, raise_on_failure, check_singularity):

@@ -58,7 +58,7 @@ from .closure import ClosureTolerance
 from .forward import ANY, ForwardSolution, forward_kinematics
 from .options import FKOptions
 from .reach import frame_reach
-from .structure import held, passive, row_weights, step_solver
+from .structure import held, idle_basis, passive, step_solver
 
 if TYPE_CHECKING:
     from ..model.closed_loop import ClosedLoopModel
@@ -757,27 +757,24 @@ def _idle_turners(cl, goal, fk: ForwardSolution) -> tuple[list[str], list[str]]:
     at ``fk`` turn (the passive block's null space beyond its generic rank: motions the
     motors do not fix, which forward kinematics keeps near their warm-start value), and the
     passive joints of those motions, named."""
-    structure = passive(cl)
     frames = [t.frame for t in goal if t.rotation is not None]
-    if not structure.idle or not frames:
+    if not passive(cl).idle or not frames:
         return [], []
     model, data = cl.model, cl.data
-    jacobian = cl.solver.constraint_jacobian(fk.q) * row_weights(cl)[:, None]
-    _, _, vt = np.linalg.svd(jacobian[:, structure.passive_v])
-    motions = vt[structure.rank :].T  # (passive, idle), orthonormal
+    motions = idle_basis(cl, cl.solver.constraint_jacobian(fk.q))  # (nv, idle)
     pin.computeJointJacobians(model, data, fk.q)
     pin.updateFramePlacements(model, data)
     turned: list[str] = []
     names: list[str] = []
     for frame in frames:
         J = pin.getFrameJacobian(model, data, frame_id(model, frame), pin.LOCAL_WORLD_ALIGNED)
-        turns = J[3:6][:, structure.passive_v] @ motions
+        turns = J[3:6] @ motions
         for k in np.flatnonzero(np.linalg.norm(turns, axis=0) > _IDLE_TURN):
             if frame not in turned:
                 turned.append(frame)
             weights = np.abs(motions[:, k])
             for i in np.flatnonzero(weights > 0.1 * weights.max()):
-                name = joint_of_velocity(model, int(structure.passive_v[i]))
+                name = joint_of_velocity(model, int(i))
                 if name not in names:
                     names.append(name)
     return turned, names

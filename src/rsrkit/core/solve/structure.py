@@ -33,6 +33,7 @@ __all__ = [
     "held",
     "home_analysis",
     "home_sign",
+    "idle_basis",
     "orientation_basis",
     "own_workspace",
     "passive",
@@ -185,6 +186,20 @@ def row_weights(cl: ClosedLoopModel) -> np.ndarray:
 def weighted_jacobian(cl: ClosedLoopModel, q: np.ndarray) -> np.ndarray:
     """The constraint Jacobian at q with [`row_weights`][] applied."""
     return cl.solver.constraint_jacobian(q) * row_weights(cl)[:, None]
+
+
+def idle_basis(cl: ClosedLoopModel, jacobian: np.ndarray) -> np.ndarray:
+    """(nv, idle) orthonormal idle motions at a configuration whose constraint Jacobian
+    (rows, nv, unweighted) is ``jacobian``: the null space of the weighted passive block
+    beyond its generic rank (passive motions the motors do not fix), zero on the motors."""
+    block = passive(cl)
+    out = np.zeros((cl.nv, block.idle))
+    if not out.size:
+        return out
+    Jp = (jacobian * row_weights(cl)[:, None])[:, block.passive_v]
+    _, _, Vt = np.linalg.svd(Jp, full_matrices=True)
+    out[block.passive_v] = Vt[block.rank :].T
+    return out
 
 
 def passive(cl: ClosedLoopModel) -> PassiveStructure:
