@@ -234,19 +234,7 @@ def _engine_refusal(
     of its time there)."""
     target = motor_vector(cl, motors)
     with _singular_solves(cl, target):
-        requested = _requested_mode(cl, options.mode)
-        relative = check_tolerance(cl, options.tol)
-        max_iter = _positive_int(options.max_iter, "max_iter")
-        frames = options.frames
-        names = cl.end_effectors if frames is None else check_frames(cl, frames)
-        q0 = options.q0
-        if q0 is None:
-            start = cl.q0
-        elif isinstance(q0, ForwardSolution):
-            check_solution(cl, q0)
-            start = q0.q
-        else:
-            start = check_configuration(cl, q0, "q0")
+        requested, relative, max_iter, names, start = _arguments(cl, options)
         iterations, paths, attempts = refusal
         failures = [_engine_attempt(cl, *attempt) for attempt in attempts]
         start_mode = cl.family.assembly_mode(start)
@@ -317,25 +305,37 @@ def _as_result(cl: ClosedLoopModel, sol: ForwardSolution, result: tuple) -> Forw
     return out
 
 
+def _arguments(cl: ClosedLoopModel, options: FKOptions):
+    """(requested mode, relative tolerance, max_iter, frame names, start configuration) of
+    a call, each checked, in the order the Python path checks them (after the motors)."""
+    requested = _requested_mode(cl, options.mode)
+    relative = check_tolerance(cl, options.tol)
+    max_iter = _positive_int(options.max_iter, "max_iter")
+    frames, q0 = options.frames, options.q0
+    names = cl.end_effectors if frames is None else check_frames(cl, frames)
+    if q0 is None:
+        start = cl.q0
+    elif isinstance(q0, ForwardSolution):
+        check_solution(cl, q0)
+        start = q0.q
+    else:
+        start = check_configuration(cl, q0, "q0")
+    return requested, relative, max_iter, names, start
+
+
 def _solve(cl: ClosedLoopModel, motors: object, options: FKOptions) -> ForwardSolution:
-    q0, frames, mode, tol = options.q0, options.frames, options.mode, options.tol
-    max_iter, raise_on_failure = options.max_iter, options.raise_on_failure
+    q0, raise_on_failure = options.q0, options.raise_on_failure
     check_singularity, predict = options.check_singularity, options.predict
     target = motor_vector(cl, motors)
     with _singular_solves(cl, target):
-        requested = _requested_mode(cl, mode)
-        relative = check_tolerance(cl, tol)
+        requested, relative, max_iter, names, start = _arguments(cl, options)
         tolerance = ClosureTolerance.relative(relative, cl.scale)
-        max_iter = _positive_int(max_iter, "max_iter")
-        names = cl.end_effectors if frames is None else check_frames(cl, frames)
         previous = q0 if isinstance(q0, ForwardSolution) else None
         if q0 is None:
-            start, start_tangent, start_sign = cl.q0, home_analysis(cl).tangent, home_sign(cl)
+            start_tangent, start_sign = home_analysis(cl).tangent, home_sign(cl)
         elif previous is not None:
-            check_solution(cl, previous)
-            start, start_tangent, start_sign = previous.q, previous.tangent, previous.sign
+            start_tangent, start_sign = previous.tangent, previous.sign
         else:
-            start = check_configuration(cl, q0, "q0")
             judged_start = _analyse(cl, start)
             start_tangent, start_sign = judged_start.tangent, judged_start.sign
         step = motor_difference(cl, target - motor_values(cl, start))
