@@ -1453,14 +1453,13 @@ class Engine {
       int iterations = j.iterations;
       bool found = false;
       const bool settled = seeded && j.problem == SINGULAR;
-      // forward.py's rule: not home again when the start is home with home's
-      // orientation (the same path, failing the same way); a continuation from there is
-      // called home's.
+      // forward.py's rule: not home again when the start is home (a cold call, or home
+      // with home's orientation: the same path, failing the same way); a continuation
+      // from there is called home's.
       const bool at_home =
           req.start_q == nullptr || (start_sign == spec.home_sign && w.q_start == spec.q_home);
       for (int o = 0; o < 2 && !found && !settled; ++o) {
         const bool home = o == 1;
-        if (home && req.start_q == nullptr) break;
         if (home && at_home) break;
         const VectorXd &origin = home ? spec.q_home : w.q_start;
         if (!start_acceptable(origin, req.requested)) continue;
