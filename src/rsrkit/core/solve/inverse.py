@@ -530,24 +530,25 @@ class _Search:
             NOT_FINITE: "the step solved there is not finite",
         }[best.stop]
         held = _held_motors(self.cl, self.goal, best.fk)
-        cause = "need more freedoms than the motors give"
-        frames, idle = _idle_turners(self.cl, self.goal, best.fk)
-        if idle:  # the targeted rotation turns with a freedom the motors do not fix
-            one = len(idle) == 1
-            cause += (
-                f": the rotation of {listed(frames)} turns with {listed(idle)}, "
-                f"{'a freedom' if one else 'freedoms'} the motors do not fix (forward "
-                f"kinematics keeps {'it' if one else 'them'} near the warm start's value, "
-                "as closely as each solve does), so a position target of "
-                f"{'that frame' if len(frames) == 1 else 'those frames'} avoids "
-                f"{'it' if one else 'them'}"
-            )
         if held:  # what stops the search there: the limits of these motors
             one = len(held) == 1
             cause = (
                 f"need {listed(held)} beyond the limit{'' if one else 's'} the closest pose "
                 f"holds {'it' if one else 'them'} at"
             )
+        else:
+            cause = "need more freedoms than the motors give"
+            frames, idle = _idle_turners(self.cl, self.goal, best.fk)
+            if idle:  # the targeted rotation turns with a freedom the motors do not fix
+                one = len(idle) == 1
+                cause += (
+                    f": the rotation of {listed(frames)} turns with {listed(idle)}, "
+                    f"{'a freedom' if one else 'freedoms'} the motors do not fix (forward "
+                    f"kinematics keeps {'it' if one else 'them'} near the warm start's "
+                    "value, as closely as each solve does), so a position target of "
+                    f"{'that frame' if len(frames) == 1 else 'those frames'} avoids "
+                    f"{'it' if one else 'them'}"
+                )
         cut = []
         if self.cut:
             one = self.cut == 1
