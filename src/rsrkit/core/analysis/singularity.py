@@ -301,8 +301,7 @@ def _non_idle_passive(cl: ClosedLoopModel, J: np.ndarray, Je: np.ndarray, tol: f
     passive = structure.passive(cl).passive_v
     stacked = np.vstack([J[:, passive], Je[:, passive]])
     _, s, vt = np.linalg.svd(stacked, full_matrices=True)
-    r = int(np.count_nonzero(s > tol * max(1.0, float(s[0]) if s.size else 1.0)))
-    return J[:, passive] @ vt[:r, :].T
+    return J[:, passive] @ vt[: _rank(s, tol), :].T
 
 
 def _raw(cl: ClosedLoopModel, q: np.ndarray, frame_id: int, tol: float) -> dict[str, np.ndarray]:
